@@ -1,0 +1,22 @@
+cmake_minimum_required(VERSION 3.20)
+project(ndrender VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(NDRENDER_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(NDRENDER_BUILD_BENCHMARKS "Build the Google Benchmark programs under tests/bench" ON)
+option(NDRENDER_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(renderer/cmake/dependencies.cmake)
+include(renderer/cmake/warnings.cmake)
+
+add_subdirectory(renderer)
+if(NDRENDER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,27 @@
+# Every dependency comes from Debian 12's packages (renderer/tools/setup.sh installs them) and is
+# used through its imported target only.
+
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(nlohmann_json 3.11 CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+
+# Debian bookworm ships an OpenImageIO export that lists /usr/include/opencv4 as an include
+# directory, although libopenimageio-dev does not pull in OpenCV. CMake then refuses to generate.
+# Drop that one path (ndrender never includes OpenCV).
+get_target_property(_ndrender_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+if(_ndrender_oiio_includes)
+  list(FILTER _ndrender_oiio_includes EXCLUDE REGEX "opencv4$")
+  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
+                        INTERFACE_INCLUDE_DIRECTORIES "${_ndrender_oiio_includes}")
+endif()
+
+find_package(Threads REQUIRED)
+
+if(NDRENDER_BUILD_TESTS)
+  find_package(GTest CONFIG REQUIRED)
+endif()
+if(NDRENDER_BUILD_BENCHMARKS)
+  find_package(benchmark CONFIG REQUIRED)
+endif()

@@ -1,0 +1,70 @@
+#pragma once
+// Errors in ndrender come in three kinds, handled the same way everywhere:
+//
+//  1. The user's input is wrong (a scene, a matrix file, an argument, an output path). Throw an
+//     ndr::InputError (or ndr::OutputError when the output cannot be written) that says where
+//     (file:line:col, or file plus JSON path) and what was expected. main() prints it as one line
+//     and exits with the error's code. Library code never prints and never exits.
+//  2. An expected "no result" (a vertex behind an eye, a frame already rendered) is a return
+//     value: std::optional, or an empty container.
+//  3. Programmer invariants are NDR_DCHECK: checked in debug builds, free in release builds.
+
+#include <cassert>
+#include <stdexcept>
+#include <string>
+
+namespace ndr {
+
+// Process exit codes. Documented in the README; tests match them.
+enum class ExitCode : int {
+  kOk = 0,
+  kDifferent = 1,     // `compare`: some frame differs from its reference
+  kBadInput = 2,      // an input (scene, matrix, Gaussian, argument) is wrong or missing
+  kOutputFailed = 3,  // an output could not be written, or an external tool failed
+  kInternal = 4,      // a bug: an exception that is none of the above
+};
+
+// Where in an input a problem is. Any part may be empty; to_string() prints what is known, in the
+// order compilers use: "file:line:col", "file: /json/path" or "file".
+struct SourceLocation {
+  std::string file;
+  int line = 0;    // 1-based; 0 = unknown
+  int column = 0;  // 1-based; 0 = unknown
+  std::string json_path;  // RFC 6901 pointer, e.g. "/objects/0/keys/1/pose"
+
+  std::string to_string() const;
+};
+
+// Base of every error that reaches the user. what() is the complete one-line message.
+class Error : public std::runtime_error {
+ public:
+  Error(ExitCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  ExitCode code() const { return code_; }
+
+ private:
+  ExitCode code_;
+};
+
+// Kind 1: a bad input. The message reads "<where>: <what is wrong>".
+class InputError : public Error {
+ public:
+  InputError(const SourceLocation& where, const std::string& message);
+  explicit InputError(const std::string& message) : Error(ExitCode::kBadInput, message) {}
+  const SourceLocation& where() const { return where_; }
+
+ private:
+  SourceLocation where_;
+};
+
+// An output that cannot be written (bad path, unwritable folder, encoder failure, a failed
+// external renderer). The message names the file.
+class OutputError : public Error {
+ public:
+  OutputError(const std::string& path, const std::string& message)
+      : Error(ExitCode::kOutputFailed, path + ": " + message) {}
+};
+
+}  // namespace ndr
+
+// Kind 3: programmer invariants.
+#define NDR_DCHECK(cond) assert(cond)

@@ -1,0 +1,40 @@
+#pragma once
+// PosePath: a pose as a function of time, through any number of keys.
+//
+// Geodesic (the paper's method): between keys a and b, with x = (t − t_a)/(t_b − t_a),
+//   R(t) = R_{a→b}(xθ) · R_a,  R_{a→b} = R_b R_aᵀ   (eq. 13),  translation linear.
+// Every time is evaluated in closed form from the keys, never accumulated. Before the first key
+// and after the last, the pose holds.
+//
+// IMPLEMENTATION OWNER: rotation-core work (issue 2); the spline schemes come with issue 5.
+
+#include <vector>
+
+#include "math/pose.h"
+
+namespace ndr {
+
+enum class RotationInterpolation {
+  kGeodesic,    // piecewise geodesic, eq. 13 (the paper)
+  kCatmullRom,  // C¹ interpolating spline in SO(n) (issue 5)
+  kBSpline,     // C² approximating cumulative cubic B-spline (issue 5)
+};
+
+struct PoseKey {
+  double time = 0;  // in frames for scenes; any unit for the CLI
+  Pose pose;
+};
+
+class PosePath {
+ public:
+  PosePath() = default;  // empty: at() returns the identity of dimension dim given there
+  // Keys must have strictly increasing times and share one dimension; throws InputError if not.
+  explicit PosePath(std::vector<PoseKey> keys,
+                    RotationInterpolation method = RotationInterpolation::kGeodesic);
+
+  Pose at(double t, int dim_if_empty = 0) const;
+  const std::vector<PoseKey>& keys() const;
+  RotationInterpolation method() const;
+};
+
+}  // namespace ndr

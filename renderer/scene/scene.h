@@ -1,0 +1,115 @@
+#pragma once
+// Scene: the built, validated scene, ready to render. build_scene() (scene_builder.h) makes it
+// from a SceneDescription (the parsed file, with source locations); tests and tools may also
+// build one directly. Every value here is already checked: renderers trust it.
+//
+// Conventions: n-D points are columns of an n×V matrix. Times are in frames. Colours are linear
+// light (not sRGB). Sizes on screen are in pixels.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "math/gaussian_path.h"
+#include "math/pose_path.h"
+
+namespace ndr {
+
+struct LinearRgb {
+  float r = 0, g = 0, b = 0;
+};
+
+using Edge = std::array<std::uint32_t, 2>;
+
+// Vertices and edges in the object's own frame.
+struct WireMesh {
+  Eigen::MatrixXd vertices;  // n×V
+  std::vector<Edge> edges;
+};
+
+enum class DepthCue {
+  kNone,
+  kFade,  // farther along the removed axes → dimmer
+  kHue,   // farther along the removed axes → hue shifts toward depth_color
+};
+
+struct ObjectStyle {
+  LinearRgb edge_color{0.9f, 0.9f, 0.95f};
+  LinearRgb vertex_color{1.0f, 0.55f, 0.1f};
+  float opacity = 1.0f;           // multiplies edges, vertices and trails
+  float edge_width_px = 1.5f;
+  float vertex_radius_px = 2.5f;  // 0: no vertex dots
+  DepthCue depth_cue = DepthCue::kFade;
+  float depth_cue_strength = 0.6f;  // 0..1: how much the farthest point is dimmed or shifted
+  LinearRgb depth_color{0.1f, 0.3f, 1.0f};  // for kHue
+};
+
+// The path of chosen vertices across frames, drawn as dots (the paper's Fig. 1).
+struct Trail {
+  std::vector<std::uint32_t> vertices;  // indices into the object's mesh
+  LinearRgb color{0.0f, 0.0f, 0.0f};
+  float dot_radius_px = 2.0f;
+  int every = 1;   // a dot every `every` frames
+  int length = 0;  // how many frames back; 0 = from the first frame of the animation
+};
+
+struct SceneObject {
+  std::string name;
+  // For a Gaussian, the unit template: principal axes and circles in the planes of pairs of axes.
+  WireMesh mesh;
+  ObjectStyle style;
+  std::vector<Trail> trails;
+  PosePath motion;  // object frame → world, per frame
+  // For a Gaussian object: at time t, a template point u is first mapped to μ(t) + E(t)·diag(s·√λ(t))·u.
+  std::optional<GaussianPath> gaussian;
+  double gaussian_scale = 1.0;  // s: the ellipsoid drawn at s standard deviations
+};
+
+enum class ProjectionKind { kPerspective, kOrthographic };
+
+// One step of the perspective chain (method.md §3), removing the last coordinate y_i:
+//   y'_k = f · y_k / (y_i + d),  k < i.
+struct ProjectionStep {
+  double focal_length = 1.0;  // f
+  double eye_distance = 3.0;  // d
+};
+
+struct Camera {
+  ProjectionKind kind = ProjectionKind::kPerspective;
+  // steps[0] takes n → n−1, steps[1] takes n−1 → n−2, …, the last takes 3 → 2: n−2 steps.
+  std::vector<ProjectionStep> steps;
+  // Pixels per unit of the final 2-D image plane. nullopt: fit the image over the whole animation
+  // (one scale and centre for every frame, so the picture does not jitter).
+  std::optional<double> scale;
+  double margin = 0.08;  // fraction of the shorter image side kept free when fitting
+  PosePath motion;       // the camera frame in the world; view = Rᵀ·(world − translation)
+};
+
+struct ImageSettings {
+  int width = 1280;
+  int height = 720;
+  LinearRgb background{0.02f, 0.02f, 0.03f};
+  float background_alpha = 1.0f;
+  int antialias = 2;  // quality 0 (none) … 3 (best); see the rasteriser
+};
+
+struct AnimationSettings {
+  int frame_count = 1;
+  double fps = 30.0;
+};
+
+struct Scene {
+  std::string name;         // used for the default output folder out/<name>/
+  std::string source_path;  // the scene file, for messages and metadata
+  int dim = 4;              // n ≥ 2
+  AnimationSettings animation;
+  ImageSettings image;
+  Camera camera;
+  std::vector<SceneObject> objects;
+};
+
+}  // namespace ndr

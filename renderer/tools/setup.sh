@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# setup.sh: install what is missing (Debian 12, as root), then configure and build ndrender.
+#
+#   renderer/tools/setup.sh            packages to build and run ndrender, then build it
+#   renderer/tools/setup.sh --tests    also what the test suite needs (GoogleTest, Benchmark,
+#                                      cairo, POV-Ray, Slurm, the pinned npm packages)
+#   renderer/tools/setup.sh --sanitize build into build-asan/ with ASan + UBSan instead
+#
+# It is idempotent: packages already installed are not touched, apt-get update runs only when
+# something has to be installed, and the build is incremental.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+want_tests=0
+sanitize=0
+for arg in "$@"; do
+  case $arg in
+    --tests) want_tests=1 ;;
+    --sanitize) sanitize=1; want_tests=1 ;;
+    *) echo "setup.sh: unknown option '$arg' (expected --tests or --sanitize)" >&2; exit 2 ;;
+  esac
+done
+
+say() { printf '[setup] %s\n' "$*" >&2; }
+
+packages=(cmake g++ ninja-build pkg-config libeigen3-dev libopenimageio-dev openimageio-tools
+          libtinygltf-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core povray)
+if [ $want_tests = 1 ]; then
+  packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev slurm-wlm munge)
+fi
+command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" != 0 ]; then
+    say "missing packages: ${missing[*]}; run this script as root to install them"; exit 1
+  fi
+  say "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q >/dev/null
+  apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# npm packages for the glTF checks (validator, three.js), pinned by package-lock.json.
+node_dir=$root/tests/export/node
+if [ $want_tests = 1 ] && [ -f "$node_dir/package-lock.json" ]; then
+  stamp=$node_dir/node_modules/.package-lock.json
+  if [ ! -f "$stamp" ] || [ "$node_dir/package-lock.json" -nt "$stamp" ]; then
+    say "installing the pinned npm packages in tests/export/node"
+    (cd "$node_dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  fi
+fi
+
+build=$root/build
+flags=(-DCMAKE_BUILD_TYPE=Release)
+if [ $sanitize = 1 ]; then
+  build=$root/build-asan
+  flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DNDRENDER_SANITIZE=ON -DNDRENDER_BUILD_BENCHMARKS=OFF)
+fi
+[ $want_tests = 1 ] || flags+=(-DNDRENDER_BUILD_TESTS=OFF -DNDRENDER_BUILD_BENCHMARKS=OFF)
+if [ $want_tests = 1 ] && [ $sanitize = 0 ]; then
+  flags+=(-DNDRENDER_BUILD_TESTS=ON -DNDRENDER_BUILD_BENCHMARKS=ON)
+fi
+
+cmake -S "$root" -B "$build" -G Ninja "${flags[@]}" >/dev/null
+jobs=${NDRENDER_JOBS:-$(nproc)}
+say "building in ${build#"$root"/} with $jobs jobs"
+cmake --build "$build" -j "$jobs"

@@ -1,0 +1,46 @@
+# The test tree mirrors renderer/: tests/math, tests/scene, tests/render, … Each folder has its
+# own CMakeLists.txt and uses the two helpers below.
+
+set(NDRENDER_SOURCE_DIR ${PROJECT_SOURCE_DIR})
+include(GoogleTest)
+
+# ndrender_add_gtest(<target> <sources>...): one GoogleTest program, each TEST a ctest test.
+function(ndrender_add_gtest target)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE ndrender_lib GTest::gtest_main GTest::gmock
+                                          ndrender_warnings)
+  target_compile_definitions(${target} PRIVATE
+    NDRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    NDRENDER_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    NDRENDER_EXE="$<TARGET_FILE:ndrender>")
+  add_dependencies(${target} ndrender)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "NDRENDER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+# ndrender_add_cli_test(<name> PASS <regex> [EXIT_CODE <n>] ARGS <args>...):
+# runs the ndrender executable as a user would and checks what it prints (stdout and stderr) and,
+# with EXIT_CODE, its exit status (through tests/cli/expect_exit.sh).
+function(ndrender_add_cli_test name)
+  cmake_parse_arguments(T "" "PASS;EXIT_CODE" "ARGS" ${ARGN})
+  if(DEFINED T_EXIT_CODE)
+    add_test(NAME ${name}
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.sh ${T_EXIT_CODE}
+                     $<TARGET_FILE:ndrender> ${T_ARGS}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  else()
+    add_test(NAME ${name} COMMAND $<TARGET_FILE:ndrender> ${T_ARGS}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endif()
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${T_PASS}")
+endfunction()
+
+foreach(area core math scene render export farm cli experiment)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
+
+if(NDRENDER_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

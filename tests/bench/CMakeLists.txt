@@ -1,0 +1,9 @@
+# Google Benchmark programs, one per file bench_<area>.cpp. Speed and memory targets are checked
+# here, as ratios against a baseline measured in the same run (see the README's Performance).
+file(GLOB NDRENDER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${NDRENDER_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE ndrender_lib benchmark::benchmark ndrender_warnings)
+  target_compile_definitions(${name} PRIVATE NDRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
