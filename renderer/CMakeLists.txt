@@ -1,7 +1,7 @@
 # ndrender_lib holds all of the logic; the ndrender executable only turns argv into a call.
 # Sources are collected per folder (one concept per file, .h beside its .cpp).
 file(GLOB_RECURSE NDRENDER_LIB_SOURCES CONFIGURE_DEPENDS
-     core/*.cpp math/*.cpp scene/*.cpp render/*.cpp export/*.cpp farm/*.cpp cli/*.cpp
+     core/*.cpp math/*.cpp geometry/*.cpp scene/*.cpp render/*.cpp export/*.cpp farm/*.cpp cli/*.cpp
      experiment/*.cpp)
 
 add_library(ndrender_lib STATIC ${NDRENDER_LIB_SOURCES})

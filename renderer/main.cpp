@@ -22,9 +22,11 @@ int main(int argc, char** argv) {
   ndr::cli::add_interp_rotation_command(*interp, result);
   ndr::cli::add_interp_gaussian_command(*interp, result);
   ndr::cli::add_bhattacharyya_command(app, result);
+  ndr::cli::add_check_command(app, result);
   ndr::cli::add_render_command(app, result);
   ndr::cli::add_compare_command(app, result);
   ndr::cli::add_export_command(app, result);
+  ndr::cli::add_frames_command(app, result);
   ndr::cli::add_experiment_command(app, result);
 
   try {
