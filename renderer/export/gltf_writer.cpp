@@ -1,0 +1,355 @@
+#include "export/gltf_writer.h"
+
+// Debian's libtinygltf is a shared library: include the header only, never define
+// TINYGLTF_IMPLEMENTATION here (it would duplicate every symbol).
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace ndr {
+namespace fs = std::filesystem;
+namespace tg = tinygltf;
+
+namespace {
+
+// nlohmann::json → tinygltf::Value, for extras.
+tg::Value to_value(const nlohmann::json& j) {
+  switch (j.type()) {
+    case nlohmann::json::value_t::object: {
+      tg::Value::Object o;
+      for (const auto& [k, v] : j.items()) o[k] = to_value(v);
+      return tg::Value(std::move(o));
+    }
+    case nlohmann::json::value_t::array: {
+      tg::Value::Array a;
+      for (const auto& v : j) a.push_back(to_value(v));
+      return tg::Value(std::move(a));
+    }
+    case nlohmann::json::value_t::string: return tg::Value(j.get<std::string>());
+    case nlohmann::json::value_t::boolean: return tg::Value(j.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+    case nlohmann::json::value_t::number_unsigned: {
+      const auto i = j.get<long long>();
+      // tinygltf's Value holds an int; larger integers survive as reals.
+      if (i >= std::numeric_limits<int>::min() && i <= std::numeric_limits<int>::max()) {
+        return tg::Value(static_cast<int>(i));
+      }
+      return tg::Value(static_cast<double>(i));
+    }
+    case nlohmann::json::value_t::number_float: return tg::Value(j.get<double>());
+    default: return tg::Value();
+  }
+}
+
+class ModelBuilder {
+ public:
+  explicit ModelBuilder(tg::Model& m) : m_(m) {
+    m_.buffers.resize(1);
+  }
+
+  // Appends a 4-byte aligned buffer view; target 0 = none (animation data).
+  int view(const void* src, std::size_t bytes, int target) {
+    auto& d = m_.buffers[0].data;
+    while (d.size() % 4 != 0) d.push_back(0);
+    tg::BufferView v;
+    v.buffer = 0;
+    v.byteOffset = d.size();
+    v.byteLength = bytes;
+    v.target = target;
+    const auto* p = static_cast<const unsigned char*>(src);
+    d.insert(d.end(), p, p + bytes);
+    m_.bufferViews.push_back(v);
+    return static_cast<int>(m_.bufferViews.size()) - 1;
+  }
+
+  int accessor(int view_index, int component, std::size_t count, int type,
+               std::vector<double> min = {}, std::vector<double> max = {}) {
+    tg::Accessor a;
+    a.bufferView = view_index;
+    a.componentType = component;
+    a.count = count;
+    a.type = type;
+    a.minValues = std::move(min);
+    a.maxValues = std::move(max);
+    m_.accessors.push_back(a);
+    return static_cast<int>(m_.accessors.size()) - 1;
+  }
+
+  // A float VEC3/VEC4 vertex attribute with its per-component bounds.
+  template <int Rows>
+  int attribute(const Eigen::Matrix<float, Rows, Eigen::Dynamic>& values, bool bounds) {
+    std::vector<double> mn, mx;
+    if (bounds) {
+      mn.resize(Rows);
+      mx.resize(Rows);
+      for (int r = 0; r < Rows; ++r) {
+        // An empty stream has no bounds; glTF forbids count 0 anyway, the caller skips it.
+        mn[r] = values.cols() ? values.row(r).minCoeff() : 0.0;
+        mx[r] = values.cols() ? values.row(r).maxCoeff() : 0.0;
+      }
+    }
+    const int v = view(values.data(), sizeof(float) * values.size(), TINYGLTF_TARGET_ARRAY_BUFFER);
+    return accessor(v, TINYGLTF_COMPONENT_TYPE_FLOAT, static_cast<std::size_t>(values.cols()),
+                    Rows == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4, std::move(mn), std::move(mx));
+  }
+
+ private:
+  tg::Model& m_;
+};
+
+void check_animation(const LineAnimation& a) {
+  const std::size_t k = a.key_times.size();
+  if (k == 0) throw InputError("glTF export: the animation has no key frames");
+  if (a.key_frames.size() != k) throw InputError("glTF export: key_frames and key_times differ in length");
+  for (std::size_t i = 1; i < k; ++i) {
+    if (!(a.key_times[i] > a.key_times[i - 1])) {
+      throw InputError("glTF export: key times must increase strictly");
+    }
+  }
+  for (const auto& mesh : a.meshes) {
+    for (const auto& s : mesh.positions) {
+      if (s.keys.size() != k) {
+        throw InputError("glTF export: mesh '" + mesh.name + "' has " + std::to_string(s.keys.size()) +
+                         " position keys, expected " + std::to_string(k));
+      }
+      for (const auto& key : s.keys) {
+        if (key.cols() != s.keys[0].cols()) throw InputError("glTF export: vertex count changes between keys");
+        if (!key.allFinite()) throw InputError("glTF export: mesh '" + mesh.name + "' has a non-finite position");
+      }
+    }
+    for (const auto& c : mesh.colors) {
+      if (c.keys.size() != 1 && c.keys.size() != k) {
+        throw InputError("glTF export: a colour stream must have 1 or " + std::to_string(k) + " keys");
+      }
+    }
+    for (const auto& p : mesh.primitives) {
+      if (p.positions < 0 || p.positions >= static_cast<int>(mesh.positions.size()) || p.colors < 0 ||
+          p.colors >= static_cast<int>(mesh.colors.size())) {
+        throw InputError("glTF export: primitive '" + p.name + "' refers to a missing stream");
+      }
+      const auto nv = mesh.positions[p.positions].keys[0].cols();
+      if (mesh.colors[p.colors].keys[0].cols() != nv) {
+        throw InputError("glTF export: primitive '" + p.name + "' has colours for a different vertex count");
+      }
+      if (p.mode == LineMode::kLines && p.indices.size() % 2 != 0) {
+        throw InputError("glTF export: primitive '" + p.name + "' has an odd number of line indices");
+      }
+      for (auto i : p.indices) {
+        if (i >= nv) throw InputError("glTF export: primitive '" + p.name + "' indexes past its vertices");
+      }
+    }
+  }
+}
+
+bool has_translucency(const KeyedColors& c) {
+  for (const auto& k : c.keys) {
+    if (k.cols() && k.row(3).minCoeff() < 1.0f) return true;
+  }
+  return false;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  return s;
+}
+
+}  // namespace
+
+std::size_t gltf_buffer_bytes(const LineAnimation& a) {
+  const std::size_t k = a.key_times.size();
+  const std::size_t targets = k > 0 ? k - 1 : 0;
+  std::size_t bytes = 0;
+  for (const auto& mesh : a.meshes) {
+    for (const auto& s : mesh.positions) {
+      if (!s.keys.empty()) bytes += 12 * static_cast<std::size_t>(s.keys[0].cols()) * (1 + targets);
+    }
+    for (const auto& c : mesh.colors) {
+      if (!c.keys.empty()) bytes += 16 * static_cast<std::size_t>(c.keys[0].cols()) * c.keys.size();
+    }
+    for (const auto& p : mesh.primitives) bytes += 4 * p.indices.size();
+  }
+  if (targets > 0) bytes += 4 * k + 4 * k * targets;  // times + weights
+  return bytes;
+}
+
+void build_gltf_model(const LineAnimation& a, tg::Model& m) {
+  check_animation(a);
+  const std::size_t bytes = gltf_buffer_bytes(a);
+  if (bytes > kMaxGltfBufferBytes) {
+    throw InputError("glTF export: the scene needs " + std::to_string(bytes >> 20) +
+                     " MiB of vertex and morph data, over the limit of " +
+                     std::to_string(kMaxGltfBufferBytes >> 20) + " MiB");
+  }
+
+  m = tg::Model();
+  m.asset.version = "2.0";
+  m.asset.generator = "ndrender 0.1.0";
+  ModelBuilder b(m);
+  m.buffers[0].data.reserve(bytes + 64 * 1024);
+
+  const std::size_t nkeys = a.key_times.size();
+  const std::size_t ntargets = nkeys - 1;
+
+  // Materials: unlit (colour = COLOR_0 × baseColorFactor, no lighting), opaque or blended.
+  auto add_material = [&](const std::string& name, bool blend) {
+    tg::Material mat;
+    mat.name = name;
+    mat.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
+    mat.pbrMetallicRoughness.metallicFactor = 0.0;  // the fallback for viewers without the extension
+    mat.pbrMetallicRoughness.roughnessFactor = 1.0;
+    mat.alphaMode = blend ? "BLEND" : "OPAQUE";
+    mat.extensions["KHR_materials_unlit"] = tg::Value(tg::Value::Object());
+    m.materials.push_back(mat);
+    return static_cast<int>(m.materials.size()) - 1;
+  };
+  int opaque_material = -1, blend_material = -1;
+
+  tg::Scene scene;
+  scene.name = "ndrender";
+  scene.extras = to_value(a.extras);
+
+  for (const auto& mesh : a.meshes) {
+    // Streams → accessors: base, then one delta per target.
+    struct StreamAccessors {
+      int base = -1;
+      std::vector<int> deltas;  // empty: static
+    };
+    std::vector<StreamAccessors> pos(mesh.positions.size()), col(mesh.colors.size());
+    for (std::size_t s = 0; s < mesh.positions.size(); ++s) {
+      const auto& keys = mesh.positions[s].keys;
+      if (keys[0].cols() == 0) continue;
+      pos[s].base = b.attribute<3>(keys[0], true);
+      for (std::size_t j = 1; j < nkeys; ++j) {
+        const Eigen::Matrix3Xf delta = keys[j] - keys[0];
+        pos[s].deltas.push_back(b.attribute<3>(delta, true));  // min/max required on targets too
+      }
+    }
+    for (std::size_t s = 0; s < mesh.colors.size(); ++s) {
+      const auto& keys = mesh.colors[s].keys;
+      if (keys[0].cols() == 0) continue;
+      // COLOR_0 must lie in [0, 1]; the clamp only guards against rounding in the caller's colours.
+      const Eigen::Matrix4Xf base = keys[0].cwiseMax(0.0f).cwiseMin(1.0f);
+      col[s].base = b.attribute<4>(base, false);
+      if (keys.size() > 1) {
+        for (std::size_t j = 1; j < nkeys; ++j) {
+          const Eigen::Matrix4Xf delta = keys[j].cwiseMax(0.0f).cwiseMin(1.0f) - base;
+          col[s].deltas.push_back(b.attribute<4>(delta, false));
+        }
+      }
+    }
+
+    tg::Mesh gm;
+    gm.name = mesh.name;
+    for (const auto& p : mesh.primitives) {
+      if (pos[p.positions].base < 0) continue;  // no vertices: glTF forbids empty accessors
+      if (p.mode == LineMode::kLines && p.indices.empty()) continue;
+      tg::Primitive gp;
+      gp.mode = p.mode == LineMode::kLines ? TINYGLTF_MODE_LINE : TINYGLTF_MODE_POINTS;
+      gp.attributes["POSITION"] = pos[p.positions].base;
+      gp.attributes["COLOR_0"] = col[p.colors].base;
+      if (!p.indices.empty()) {
+        const int v = b.view(p.indices.data(), 4 * p.indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+        gp.indices = b.accessor(v, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, p.indices.size(), TINYGLTF_TYPE_SCALAR);
+      }
+      const bool blend = has_translucency(mesh.colors[p.colors]);
+      int& mat = blend ? blend_material : opaque_material;
+      if (mat < 0) mat = add_material(blend ? "ndrender unlit (blend)" : "ndrender unlit", blend);
+      gp.material = mat;
+      for (std::size_t j = 0; j < ntargets; ++j) {
+        std::map<std::string, int> target{{"POSITION", pos[p.positions].deltas[j]}};
+        if (!col[p.colors].deltas.empty()) target["COLOR_0"] = col[p.colors].deltas[j];
+        gp.targets.push_back(std::move(target));
+      }
+      tg::Value::Object pextras;
+      pextras["name"] = tg::Value(p.name);
+      gp.extras = tg::Value(std::move(pextras));
+      gm.primitives.push_back(std::move(gp));
+    }
+    if (gm.primitives.empty()) continue;  // nothing drawable: a node without a mesh would do nothing
+    if (ntargets > 0) {
+      gm.weights.assign(ntargets, 0.0);  // rest pose = key 0
+      tg::Value::Array names;
+      for (std::size_t j = 1; j < nkeys; ++j) {
+        names.push_back(tg::Value("frame " + std::to_string(a.key_frames[j])));
+      }
+      tg::Value::Object mextras;
+      mextras["targetNames"] = tg::Value(std::move(names));  // three.js and Blender name targets from it
+      gm.extras = tg::Value(std::move(mextras));
+    }
+    m.meshes.push_back(std::move(gm));
+
+    tg::Node node;
+    node.name = mesh.name;
+    node.mesh = static_cast<int>(m.meshes.size()) - 1;
+    node.extras = to_value(mesh.extras);
+    m.nodes.push_back(std::move(node));
+    scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
+  }
+  if (scene.nodes.empty()) throw InputError("glTF export: the scene has nothing to draw");
+  m.scenes.push_back(std::move(scene));
+  m.defaultScene = 0;
+  if (opaque_material >= 0 || blend_material >= 0) m.extensionsUsed.push_back("KHR_materials_unlit");
+
+  if (ntargets > 0) {
+    std::vector<float> t(nkeys);
+    for (std::size_t k = 0; k < nkeys; ++k) t[k] = static_cast<float>(a.key_times[k]);
+    // Key k holds the one-hot weights e_{k−1} (key 0: the rest pose, all zeros).
+    std::vector<float> w(nkeys * ntargets, 0.0f);
+    for (std::size_t k = 1; k < nkeys; ++k) w[k * ntargets + (k - 1)] = 1.0f;
+    const int input = b.accessor(b.view(t.data(), 4 * t.size(), 0), TINYGLTF_COMPONENT_TYPE_FLOAT, nkeys,
+                                 TINYGLTF_TYPE_SCALAR, {t.front()}, {t.back()});  // min/max required
+    const int output = b.accessor(b.view(w.data(), 4 * w.size(), 0), TINYGLTF_COMPONENT_TYPE_FLOAT, w.size(),
+                                  TINYGLTF_TYPE_SCALAR);  // count = keys × targets
+    tg::Animation anim;
+    anim.name = a.animation_name;
+    for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+      tg::AnimationSampler s;
+      s.input = input;
+      s.output = output;
+      s.interpolation = a.interpolation == KeyInterpolation::kLinear ? "LINEAR" : "STEP";
+      anim.samplers.push_back(s);
+      tg::AnimationChannel c;
+      c.sampler = static_cast<int>(anim.samplers.size()) - 1;
+      c.target_node = static_cast<int>(n);
+      c.target_path = "weights";
+      anim.channels.push_back(c);
+    }
+    m.animations.push_back(std::move(anim));
+  }
+}
+
+void write_gltf(const LineAnimation& animation, const fs::path& path) {
+  const std::string ext = lower(path.extension().string());
+  if (ext != ".glb" && ext != ".gltf") {
+    throw InputError("-o " + path.string() + ": the output must end in .glb (binary) or .gltf (JSON)");
+  }
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw OutputError(path.string(), "is a folder, expected a .glb or .gltf file");
+
+  tg::Model model;
+  build_gltf_model(animation, model);
+
+  AtomicFile file(path);
+  {
+    std::ofstream out(file.temp_path(), std::ios::binary);
+    if (!out) throw OutputError(path.string(), "cannot create the temporary file " + file.temp_path().string());
+    tg::TinyGLTF io;
+    const bool binary = ext == ".glb";
+    if (!io.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/!binary, /*writeBinary=*/binary)) {
+      throw OutputError(path.string(), "tinygltf could not write the file");
+    }
+    out.close();
+    if (!out) throw OutputError(path.string(), "write failed (disk full?)");
+  }
+  file.commit();
+}
+
+}  // namespace ndr

@@ -1,0 +1,51 @@
+#pragma once
+// GltfWriter: encode a LineAnimation (3-D line meshes keyed over time) as glTF 2.0 and write it
+// atomically as .glb (binary) or .gltf (JSON with the buffer embedded as a data: URI), chosen by
+// the file's extension.
+//
+// Encoding (what viewers such as three.js and Blender play without any extra step):
+//  - every mesh becomes one node; each primitive is LINES (mode 1, edge index pairs) or POINTS
+//    (mode 0), always with `mode` set — tinygltf's default −1 would be read as TRIANGLES;
+//  - POSITION is key 0; COLOR_0 (float RGBA) carries the colour of key 0 with the depth cue baked
+//    in; the material is KHR_materials_unlit (BLEND when some alpha is below 1);
+//  - the animation is morph targets: key j ≥ 1 becomes target j−1 with the displacement
+//      ΔP_j = P_j − P_0  (and ΔC_j = C_j − C_0 as a COLOR_0 target when the colour changes),
+//    so that P(w) = P_0 + Σ_j w_j ΔP_j. A `weights` track holds, at key time t_k, the one-hot
+//    vector e_{k−1} (all zeros at t_0). With LINEAR interpolation the weights cross-fade between
+//    neighbouring keys, which moves every vertex on the straight chord between two keys; with
+//    STEP each key holds until the next. The sampler output therefore has K·(K−1) floats
+//    (keys × targets, as glTF requires), which grows as K²: callers cap K (gltf_exporter.h);
+//  - min/max are written on every POSITION accessor, morph targets included, and on the time
+//    accessor (the validator requires both); the target names go to mesh.extras.targetNames.
+//
+// Throws InputError for data the format cannot hold (sizes, inconsistent streams) and
+// OutputError for a bad or unwritable path. Library code: never prints.
+
+#include <cstddef>
+#include <filesystem>
+
+#include "export/line_animation.h"
+
+namespace tinygltf {
+class Model;
+}
+
+namespace ndr {
+
+// The largest binary buffer the writer produces. GLB stores chunk lengths as uint32 (4 GiB);
+// a .gltf embeds the buffer as base64 (4/3 larger) in one JSON string, and tinygltf holds the
+// model and its serialisation in memory at once, so 1 GiB keeps the peak around 3–4 GiB.
+inline constexpr std::size_t kMaxGltfBufferBytes = std::size_t{1} << 30;
+
+// Bytes of binary data that write_gltf() will produce for `animation` (before any padding of a
+// few bytes per view). Lets callers refuse a scene before computing it all.
+std::size_t gltf_buffer_bytes(const LineAnimation& animation);
+
+// Builds the glTF model in memory (for tests and for write_gltf).
+void build_gltf_model(const LineAnimation& animation, tinygltf::Model& model);
+
+// Writes `animation` to `path` (.glb or .gltf, case-insensitive), through a temporary file that
+// is renamed into place only when complete.
+void write_gltf(const LineAnimation& animation, const std::filesystem::path& path);
+
+}  // namespace ndr

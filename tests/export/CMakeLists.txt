@@ -1,0 +1,29 @@
+# Export tests: the glTF writer and exporter, the POV-Ray writer, camera and runner, and the checks
+# by the real tools (Khronos glTF-Validator and three.js under Node; POV-Ray itself).
+
+ndrender_add_gtest(export_test
+  gltf_writer_test.cpp)
+
+# Node runs the glTF checks. Missing node is a broken setup (setup.sh installs it): the tests are
+# still added and fail with a message, never silently skipped.
+find_program(NODE node)
+set(NDRENDER_NODE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/node)
+set(NDRENDER_EXPORT_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${NDRENDER_EXPORT_OUT})
+if(NODE)
+  set(_node ${NODE})
+else()
+  set(_node /nonexistent/node-not-found-run-setup.sh--tests)
+endif()
+
+# The synthetic fixture: closed-form data through the writer, checked by both tools.
+add_executable(gltf_fixture gltf_fixture.cpp)
+target_link_libraries(gltf_fixture PRIVATE ndrender_lib ndrender_warnings)
+add_test(NAME ExportGltfFixtureWrite
+         COMMAND gltf_fixture ${NDRENDER_EXPORT_OUT}/fixture)
+set_tests_properties(ExportGltfFixtureWrite PROPERTIES FIXTURES_SETUP gltf_fixture)
+add_test(NAME ExportGltfFixtureChecks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gltf_checks.sh ${_node} ${NDRENDER_NODE_DIR}
+                 ${NDRENDER_EXPORT_OUT}/fixture.expect.json
+                 ${NDRENDER_EXPORT_OUT}/fixture.glb ${NDRENDER_EXPORT_OUT}/fixture.gltf)
+set_tests_properties(ExportGltfFixtureChecks PROPERTIES FIXTURES_REQUIRED gltf_fixture)
