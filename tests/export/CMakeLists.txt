@@ -2,7 +2,10 @@
 # by the real tools (Khronos glTF-Validator and three.js under Node; POV-Ray itself).
 
 ndrender_add_gtest(export_test
-  gltf_writer_test.cpp)
+  gltf_writer_test.cpp
+  pov_test.cpp
+  image_masks.cpp)
+target_include_directories(export_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Node runs the glTF checks. Missing node is a broken setup (setup.sh installs it): the tests are
 # still added and fail with a message, never silently skipped.

@@ -1,0 +1,99 @@
+#include "export/pov_scene_writer.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace ndr {
+
+namespace {
+
+void append(std::string& out, const char* fmt, auto... args) {
+  char buf[512];
+  const int n = std::snprintf(buf, sizeof buf, fmt, args...);
+  out.append(buf, static_cast<std::size_t>(std::max(0, std::min<int>(n, sizeof buf - 1))));
+}
+
+// %.9g keeps float-level precision of every coordinate (POV parses doubles).
+void vec(std::string& out, const Eigen::Vector3d& v) { append(out, "<%.9g, %.9g, %.9g>", v.x(), v.y(), v.z()); }
+
+void pigment(std::string& out, const PovColor& c) {
+  if (c.transmit > 0) {
+    append(out, "pigment { rgbt <%.6g, %.6g, %.6g, %.6g> }", c.r, c.g, c.b, c.transmit);
+  } else {
+    append(out, "pigment { rgb <%.6g, %.6g, %.6g> }", c.r, c.g, c.b);
+  }
+}
+
+}  // namespace
+
+bool is_degenerate(const PovStroke& s) {
+  // POV-Ray compares the ends exactly (zero length) and needs positive radii; 1e-9 relative
+  // leaves room for the %.9g printing, which could make nearly equal ends print equal.
+  const double scale = 1.0 + std::max(s.a.cwiseAbs().maxCoeff(), s.b.cwiseAbs().maxCoeff());
+  return (s.b - s.a).norm() <= 1e-9 * scale || !(s.ra > 0) || !(s.rb > 0);
+}
+
+std::string pov_source(const PovFrame& f) {
+  std::string out;
+  out.reserve(256 + 160 * (f.strokes.size() + f.dots.size()));
+  out += "// " + f.title + "\n";
+  append(out, "// Written by ndrender. Render: povray +I<this file> +O<frame>.png +W%d +H%d -D -V +A0.3 +FN\n",
+         f.width, f.height);
+  out += "// The camera is ndrender's last projection step 3 -> 2 and framing (ndrender/export/pov_camera.h).\n";
+  out += "#version 3.7;\n";
+  out += "global_settings { assumed_gamma 1.0 }\n";
+  append(out, "background { rgb <%.6g, %.6g, %.6g> }\n", f.background.r, f.background.g, f.background.b);
+  out += "camera {\n";
+  out += f.camera.orthographic ? "  orthographic\n" : "  perspective\n";
+  out += "  location ";
+  vec(out, f.camera.location);
+  out += "\n  direction ";
+  vec(out, f.camera.direction);
+  out += "\n  right ";
+  vec(out, f.camera.right);
+  out += "\n  up ";
+  vec(out, f.camera.up);
+  out += "\n}\n";
+  if (f.look == PovLook::kFlat) {
+    // Unlit: the colour is the pigment, no ambient, no lights (the rasteriser's look).
+    out += "#declare StrokeFinish = finish { ambient 0 emission 1 diffuse 0 specular 0 }\n";
+  } else {
+    out += "#declare StrokeFinish = finish { ambient 0.12 diffuse 0.75 specular 0.35 roughness 0.02 }\n";
+    // Lights above-left and behind the eye, a dimmer fill from the right.
+    const Eigen::Vector3d eye = f.camera.location;
+    const double reach = 4.0 * (1.0 + f.camera.right.norm() + std::abs(eye.z()));
+    append(out, "light_source { <%.6g, %.6g, %.6g> rgb 1.0 }\n", eye.x() - reach, eye.y() + reach, eye.z() - reach);
+    append(out, "light_source { <%.6g, %.6g, %.6g> rgb 0.35 shadowless }\n", eye.x() + reach, eye.y(), eye.z() - reach);
+  }
+  for (const PovStroke& s : f.strokes) {
+    if (is_degenerate(s)) continue;
+    // Equal radii within float precision: a cylinder, the simpler and faster primitive.
+    if (std::abs(s.ra - s.rb) <= 1e-7 * std::max(s.ra, s.rb)) {
+      out += "cylinder { ";
+      vec(out, s.a);
+      out += ", ";
+      vec(out, s.b);
+      append(out, ", %.9g ", s.ra);
+    } else {
+      out += "cone { ";
+      vec(out, s.a);
+      append(out, ", %.9g, ", s.ra);
+      vec(out, s.b);
+      append(out, ", %.9g ", s.rb);
+    }
+    out += "texture { ";
+    pigment(out, s.color);
+    out += " finish { StrokeFinish } } }\n";
+  }
+  for (const PovDot& d : f.dots) {
+    if (!(d.radius > 0)) continue;
+    out += "sphere { ";
+    vec(out, d.centre);
+    append(out, ", %.9g texture { ", d.radius);
+    pigment(out, d.color);
+    out += " finish { StrokeFinish } } }\n";
+  }
+  return out;
+}
+
+}  // namespace ndr

@@ -1,0 +1,63 @@
+#pragma once
+// PovSceneWriter: one frame of the 3-D view as a POV-Ray 3.7 scene (.pov source text).
+//
+// The frame is plain data: the matched camera (pov_camera.h), the background, and strokes —
+// edges as cones/cylinders between two 3-D points, vertices and trail dots as spheres — each with
+// its own straight (not premultiplied) linear colour and transmit = 1 − opacity. Two looks:
+//  - kFlat: unlit flat colour, `finish { ambient 0 emission 1 diffuse 0 }` and no lights, so a
+//    pixel's colour is the stroke's colour and its coverage — the look of ndrender's rasteriser,
+//    used by the cross-check;
+//  - kBeauty: two lights, diffuse and specular shading, for a "real" ray-traced render.
+// `global_settings { assumed_gamma 1.0 }` makes the colours linear light; POV-Ray writes the PNG
+// sRGB-encoded, as ndrender does.
+//
+// A stroke whose ends coincide is left out: POV-Ray stops the whole parse at a degenerate
+// cylinder or cone ("Degenerate cylinder", exit 1).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "export/pov_camera.h"
+#include "scene/scene.h"
+
+namespace ndr {
+
+struct PovColor {
+  float r = 1, g = 1, b = 1;  // straight linear RGB
+  float transmit = 0;         // 1 − opacity
+};
+
+// A cone from a (radius ra) to b (radius rb); a cylinder when the radii are equal.
+struct PovStroke {
+  Eigen::Vector3d a, b;
+  double ra = 0, rb = 0;
+  PovColor color;
+};
+
+struct PovDot {
+  Eigen::Vector3d centre;
+  double radius = 0;
+  PovColor color;
+};
+
+enum class PovLook { kFlat, kBeauty };
+
+struct PovFrame {
+  std::string title;  // a comment line at the top (scene, frame)
+  int width = 0, height = 0;
+  LinearRgb background;
+  PovCamera camera;
+  PovLook look = PovLook::kFlat;
+  std::vector<PovStroke> strokes;
+  std::vector<PovDot> dots;
+};
+
+// Whether POV-Ray would reject the stroke as degenerate (zero length or zero radius).
+bool is_degenerate(const PovStroke& stroke);
+
+// The .pov source text. Strokes for which is_degenerate() holds are skipped.
+std::string pov_source(const PovFrame& frame);
+
+}  // namespace ndr

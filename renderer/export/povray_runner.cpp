@@ -1,0 +1,175 @@
+#include "export/povray_runner.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <fcntl.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+extern char** environ;
+
+namespace ndr {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool is_executable(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+}
+
+struct Outcome {
+  bool ok = true;
+  std::string message;
+};
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Outcome render_one(const fs::path& povray, const PovrayJob& job, const PovrayOptions& o, int threads) {
+  AtomicFile png(job.png);  // throws OutputError for a missing or unwritable folder
+  const fs::path dir = job.png.parent_path().empty() ? fs::path(".") : job.png.parent_path();
+  const fs::path log = dir / (png.temp_path().filename().string() + ".log");
+  const std::string in = "+I" + fs::absolute(job.pov).string();
+  const std::string out = "+O" + png.temp_path().filename().string();
+  const std::string w = "+W" + std::to_string(o.width), h = "+H" + std::to_string(o.height);
+  const std::string wt = "+WT" + std::to_string(threads);
+  std::vector<std::string> args{povray.string(), in, out, w, h, "-D", "-V"};
+  args.insert(args.end(), o.quality.begin(), o.quality.end());
+  args.push_back("+FN");
+  args.push_back(wt);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  // Run in the output folder: POV-Ray's "restricted" file-I/O security allows the working folder.
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  pid_t pid = 0;
+  const int spawn_error = posix_spawn(&pid, povray.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawn_error != 0) {
+    std::error_code ec;
+    fs::remove(log, ec);
+    return {false, "cannot start " + povray.string() + ": " + std::strerror(spawn_error)};
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  const std::string text = read_text(log);
+  std::error_code ec;
+  fs::remove(log, ec);
+  const bool exited_ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (!exited_ok || !fs::exists(png.temp_path())) {
+    std::string why = WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
+                                        : "killed by signal " + std::to_string(WTERMSIG(status));
+    return {false, "povray failed (" + why + "): " + povray_error_message(text)};
+  }
+  png.commit();
+  return {};
+}
+
+}  // namespace
+
+std::optional<fs::path> find_povray() {
+  if (const char* env = std::getenv("NDRENDER_POVRAY"); env && *env) {
+    if (is_executable(env)) return fs::path(env);
+    return std::nullopt;  // an explicit choice that does not exist: do not fall back silently
+  }
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "/usr/bin:/bin");
+  std::string d;
+  while (std::getline(dirs, d, ':')) {
+    if (d.empty()) continue;
+    if (const fs::path p = fs::path(d) / "povray"; is_executable(p)) return p;
+  }
+  return std::nullopt;
+}
+
+std::string povray_error_message(const std::string& log) {
+  std::vector<std::string> hits;
+  std::string last;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (line.empty()) continue;
+    // The per-run "cannot open the user configuration file" note is harmless noise.
+    if (line.find("user configuration file") != std::string::npos) continue;
+    last = line;
+    if (line.find("rror") != std::string::npos && hits.size() < 3) hits.push_back(line);
+  }
+  if (hits.empty()) return last.empty() ? "no message" : last;
+  std::string msg;
+  for (const auto& h : hits) msg += (msg.empty() ? "" : "; ") + h;
+  return msg;
+}
+
+void run_povray(const std::vector<PovrayJob>& jobs, const PovrayOptions& options) {
+  const auto povray = find_povray();
+  if (!povray) {
+    throw Error(ExitCode::kOutputFailed,
+                std::getenv("NDRENDER_POVRAY")
+                    ? std::string("--render: NDRENDER_POVRAY=") + std::getenv("NDRENDER_POVRAY") + " is not an executable"
+                    : "--render: povray not found on PATH (Debian: apt-get install povray; or set NDRENDER_POVRAY)");
+  }
+  if (jobs.empty()) return;
+  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  const int parallel = std::clamp(options.parallel > 0 ? options.parallel : cores, 1, static_cast<int>(jobs.size()));
+  // Cores left idle by too few frames go to POV-Ray's own threads.
+  const int threads = std::max(1, cores / parallel);
+
+  std::vector<Outcome> outcomes(jobs.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex error_mutex;
+  std::exception_ptr first_exception;
+  auto worker = [&] {
+    for (std::size_t i; (i = next++) < jobs.size();) {
+      try {
+        outcomes[i] = render_one(*povray, jobs[i], options, threads);
+      } catch (...) {
+        std::lock_guard lock(error_mutex);
+        if (!first_exception) first_exception = std::current_exception();
+        outcomes[i] = {false, ""};
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < parallel; ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (first_exception) std::rethrow_exception(first_exception);
+
+  std::size_t failed = 0, first = jobs.size();
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (!outcomes[i].ok) {
+      ++failed;
+      if (first == jobs.size() || jobs[i].frame < jobs[first].frame) first = i;
+    }
+  }
+  if (failed > 0) {
+    std::string msg = "frame " + std::to_string(jobs[first].frame) + ": " + outcomes[first].message;
+    if (failed > 1) msg += " (" + std::to_string(failed - 1) + " more frames failed)";
+    throw OutputError(jobs[first].pov.string(), msg);
+  }
+}
+
+}  // namespace ndr

@@ -1,0 +1,44 @@
+#pragma once
+// Test helpers for the POV-Ray checks: read a PNG into float linear-ish values, threshold it to a
+// stroke mask, compare masks by intersection over union, and find a blob's centroid.
+//
+// Threshold (the "edge mask"): a pixel is ink when any of its sRGB-encoded channels differs from
+// the background's by more than `threshold` (0..1 of full scale). Both renderers anti-alias, so a
+// stroke's border pixels carry partial coverage; comparing encoded values at one threshold keeps
+// both masks' borders at the same coverage level.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace ndr::test {
+
+struct Image {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> pixels;  // sRGB-encoded values 0..1, row-major
+  float at(int x, int y, int c) const { return pixels[(std::size_t(y) * width + x) * channels + c]; }
+};
+
+Image read_image(const std::filesystem::path& path);  // throws std::runtime_error
+
+struct Mask {
+  int width = 0, height = 0;
+  std::vector<unsigned char> on;
+  std::size_t count() const;
+};
+
+// Ink where some channel differs from `background` (encoded, 0..1) by more than `threshold`.
+Mask ink_mask(const Image& image, const Eigen::Vector3f& background, float threshold);
+// The background = the colour of the corner pixel (0, 0).
+Eigen::Vector3f corner_colour(const Image& image);
+
+double intersection_over_union(const Mask& a, const Mask& b);
+
+void write_mask(const Mask& m, const std::filesystem::path& path);
+
+// Centroid of |image − background| summed over channels (pixel centres at i + ½).
+Eigen::Vector2d ink_centroid(const Image& image, const Eigen::Vector3f& background);
+
+}  // namespace ndr::test
