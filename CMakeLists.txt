@@ -8,6 +8,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Reuse objects across build folders (several worktrees, the sanitizer build) when ccache exists.
+find_program(NDRENDER_CCACHE ccache)
+if(NDRENDER_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${NDRENDER_CCACHE})
+endif()
+
 option(NDRENDER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NDRENDER_BUILD_BENCHMARKS "Build the Google Benchmark programs under tests/bench" ON)
 option(NDRENDER_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
