@@ -8,9 +8,12 @@
 //
 // IMPLEMENTATION OWNER: rotation-core work (issue 2); the spline schemes come with issue 5.
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "math/pose.h"
+#include "math/rotation_power.h"
 
 namespace ndr {
 
@@ -19,6 +22,10 @@ enum class RotationInterpolation {
   kCatmullRom,  // C¹ interpolating spline in SO(n) (issue 5)
   kBSpline,     // C² approximating cumulative cubic B-spline (issue 5)
 };
+
+// "geodesic", "catmull-rom", "bspline" ↔ the enum. parse_… returns nullopt for any other name.
+std::optional<RotationInterpolation> parse_rotation_interpolation(const std::string& name);
+std::string to_string(RotationInterpolation method);
 
 struct PoseKey {
   double time = 0;  // in frames for scenes; any unit for the CLI
@@ -35,6 +42,18 @@ class PosePath {
   Pose at(double t, int dim_if_empty = 0) const;
   const std::vector<PoseKey>& keys() const;
   RotationInterpolation method() const;
+
+ private:
+  // Geodesic segment k, between keys k and k+1: the decomposition of R_{k→k+1} and
+  // C = R''_aᵀ · R_k, so that R(t) = R_k + D(x)·C (rotation_power.h) costs one product.
+  struct GeodesicSegment {
+    RotationPower relative;
+    Eigen::MatrixXd basis_t_start;
+  };
+
+  std::vector<PoseKey> keys_;
+  RotationInterpolation method_ = RotationInterpolation::kGeodesic;
+  std::vector<GeodesicSegment> segments_;
 };
 
 }  // namespace ndr

@@ -38,10 +38,45 @@ class RotationPower {
   // R'' (n×n, orthonormal) and θ (m angles in (−π, π]); plane j is spanned by columns 2j, 2j+1.
   const Eigen::MatrixXd& basis() const;
   const Eigen::VectorXd& angles() const;
+
+  // --- Extras beyond the contract ---
+
+  // m = ⌊n/2⌋ planes. The first rotating_planes() of them have θ ≠ 0 (generic planes first, then
+  // the half-turns, which have θ = π exactly); the rest, and the last column when n is odd, are
+  // fixed by R.
+  int rotating_planes() const { return rotating_planes_; }
+
+  // D(x) = R''_a · (R'_a(xθ) − I), n × 2p, over the p rotating planes, so that
+  //   R^x = I + D(x) · R''_aᵀ   and   R^x · A = A + D(x) · (R''_aᵀ A).
+  // The form I + low-rank is exact at x = 0 and keeps small angles accurate (cos − 1 is computed
+  // as −2 sin²(xθ/2)). PosePath uses it with R''_aᵀ R_a precomputed: one product per frame.
+  Eigen::MatrixXd rotated_basis_delta(double x) const;
+  // R''_a: the first 2p columns of basis().
+  auto rotating_basis() const {
+    return basis_.leftCols(2 * rotating_planes_);
+  }
+
+  // Numerical thresholds of the decomposition (documented in rotation_power.cpp).
+  // A 2×2 Schur block with π − |θ| below this is a half-turn (its angle noise is ~n·1e-16).
+  static constexpr double kHalfTurnAngle = 1e-9;
+  // The canonical half-turn basis skips a projected unit vector whose residual is below this.
+  static constexpr double kHalfTurnResidual = 1e-6;
+
+ private:
+  int n_ = 0;
+  int rotating_planes_ = 0;
+  Eigen::MatrixXd basis_;
+  Eigen::VectorXd angles_;
 };
 
 // exp of a skew-symmetric matrix (the inverse of RotationPower::log), through the real Schur form
 // of the skew matrix. Throws InputError if `skew` is not skew-symmetric to 1e-9·‖skew‖.
 Eigen::MatrixXd rotation_exp(const Eigen::MatrixXd& skew);
+
+// The canonical orthonormal basis of a subspace W (given by any orthonormal basis, as columns):
+// Gram-Schmidt on the projections of e₁, e₂, … onto W, in that order, skipping any whose residual
+// is below RotationPower::kHalfTurnResidual. The result depends only on W, not on the basis
+// given. Used for the half-turn rule; exposed so that tests can check it directly.
+Eigen::MatrixXd canonical_subspace_basis(const Eigen::MatrixXd& w);
 
 }  // namespace ndr

@@ -1,0 +1,126 @@
+// Reading and writing the CLI's matrix text format (see matrix_io.h).
+#include "math/matrix_io.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
+
+namespace ndr {
+namespace {
+
+SourceLocation at(const std::string& file, int line = 0, int column = 0) {
+  SourceLocation where;
+  where.file = file;
+  where.line = line;
+  where.column = column;
+  return where;
+}
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+}  // namespace
+
+Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& source) {
+  std::vector<std::vector<double>> rows;
+  int first_row_line = 0;
+  std::size_t pos = 0;
+  int line_number = 0;
+  while (pos <= text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line(text.data() + pos, end - pos);
+    ++line_number;
+    std::vector<double> row;
+    std::size_t i = 0;
+    while (i < line.size() && is_blank(line[i])) ++i;
+    const bool comment = i < line.size() && line[i] == '#';
+    while (!comment && i < line.size()) {
+      std::size_t j = i;
+      while (j < line.size() && !is_blank(line[j])) ++j;
+      const std::string_view token = line.substr(i, j - i);
+      // from_chars rejects a leading '+', which people write; accept it.
+      const std::size_t skip = (token.size() > 1 && token[0] == '+') ? 1 : 0;
+      double value = 0;
+      const auto [ptr, ec] =
+          std::from_chars(token.data() + skip, token.data() + token.size(), value);
+      if (ec == std::errc::result_out_of_range) {
+        throw InputError(at(source, line_number, static_cast<int>(i) + 1),
+                         "the number '" + std::string(token) + "' is out of the range of a double");
+      }
+      if (ec != std::errc() || ptr != token.data() + token.size()) {
+        throw InputError(at(source, line_number, static_cast<int>(i) + 1),
+                         "cannot read '" + std::string(token) +
+                             "' as a number (expected n lines of n numbers separated by spaces)");
+      }
+      row.push_back(value);
+      i = j;
+      while (i < line.size() && is_blank(line[i])) ++i;
+    }
+    if (!row.empty()) {
+      if (rows.empty()) {
+        first_row_line = line_number;
+      } else if (row.size() != rows.front().size()) {
+        throw InputError(at(source, line_number),
+                         "this row has " + std::to_string(row.size()) + " numbers but the row on line " +
+                             std::to_string(first_row_line) + " has " +
+                             std::to_string(rows.front().size()) +
+                             " (the matrix is not square: expected n lines of n numbers)");
+      }
+      rows.push_back(std::move(row));
+    }
+    pos = end + 1;
+  }
+  if (rows.empty()) {
+    throw InputError(at(source),
+                     "no matrix: the input is empty or only comments (expected n lines of n "
+                     "numbers)");
+  }
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
+                    static_cast<Eigen::Index>(rows.front().size()));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (std::size_t c = 0; c < rows[r].size(); ++c) m(r, c) = rows[r][c];
+  }
+  return m;
+}
+
+Eigen::MatrixXd read_matrix_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError(at(path), "is a folder, expected a matrix file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(at(path),
+                     std::string("cannot open the matrix file: ") + std::strerror(errno));
+  }
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  if (in.bad()) {
+    throw InputError(at(path), "cannot read the matrix file");
+  }
+  return parse_matrix_text(contents.str(), path);
+}
+
+std::string format_matrix(const Eigen::MatrixXd& m) {
+  std::string out;
+  out.reserve(static_cast<std::size_t>(m.size()) * 25);
+  char buf[40];
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) {
+      std::snprintf(buf, sizeof buf, "%.17g", m(i, j));
+      if (j > 0) out += ' ';
+      out += buf;
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace ndr
