@@ -1,8 +1,105 @@
-// PLACEHOLDER until its owner lands the real command; it registers nothing yet.
+// `ndrender export gltf SCENE -o FILE.glb|FILE.gltf [--frames A-B] [--max-keys N] [--step]`
+// `ndrender export pov  SCENE [-o DIR] [--frames A-B] [--render] [--look flat|beauty] [--jobs N]`
+//
+// gltf: the animation as a glTF 2.0 line mesh (LINES edges, POINTS vertices and trail dots,
+//       COLOR_0 with the depth cue baked in, morph targets + a weights track; export/gltf_exporter.h).
+// pov:  one POV-Ray scene per frame, DIR/frame_0000.pov …, whose camera performs ndrender's last
+//       projection step and framing (export/pov_exporter.h); --render runs povray on them, in
+//       parallel, into DIR/frame_0000.png …. Default DIR: out/<scene name>/pov.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
 #include "cli/commands.h"
+#include "core/error.h"
+#include "export/gltf_exporter.h"
+#include "export/gltf_writer.h"
+#include "export/pov_exporter.h"
+#include "farm/frame_selection.h"
+#include "scene/scene_loader.h"
 
 namespace ndr::cli {
+namespace {
 
-void add_export_command(CLI::App&, CommandResult&) {}
+namespace fs = std::filesystem;
+
+struct GltfCommandOptions {
+  std::string scene;
+  std::string output;
+  std::string frames;
+  int max_keys = kDefaultGltfMaxKeys;
+  bool step = false;
+};
+
+struct PovCommandOptions {
+  std::string scene;
+  std::string output;
+  std::string frames;
+  std::string look = "flat";
+  bool render = false;
+  int jobs = 0;
+};
+
+int run_gltf(const GltfCommandOptions& o) {
+  check_gltf_output_path(o.output);  // a bad path fails before the scene is even read
+  const Scene scene = load_scene(o.scene);
+  GltfExportOptions options;
+  if (!o.frames.empty()) options.frames = parse_frame_range(o.frames, scene.animation.frame_count, "--frames");
+  options.max_keys = o.max_keys;
+  options.interpolation = o.step ? KeyInterpolation::kStep : KeyInterpolation::kLinear;
+  export_gltf(scene, o.output, options);
+  const int frames = options.frames ? options.frames->last - options.frames->first + 1 : scene.animation.frame_count;
+  const int keys = static_cast<int>(gltf_key_frames(0, std::max(0, frames - 1), options.max_keys).size());
+  std::printf("wrote %s: %zu objects, %d frames as %d keys (%d morph targets), %s\n", o.output.c_str(),
+              scene.objects.size(), frames, keys, keys - 1, o.step ? "STEP" : "LINEAR");
+  return 0;
+}
+
+int run_pov(const PovCommandOptions& o) {
+  const Scene scene = load_scene(o.scene);
+  const fs::path dir = o.output.empty() ? fs::path("out") / scene.name / "pov" : fs::path(o.output);
+  PovExportOptions options;
+  if (!o.frames.empty()) options.frames = parse_frame_range(o.frames, scene.animation.frame_count, "--frames");
+  options.look = o.look == "beauty" ? PovLook::kBeauty : PovLook::kFlat;
+  options.render = o.render;
+  options.parallel = o.jobs;
+  const auto jobs = export_pov(scene, dir, options);
+  std::printf("wrote %zu POV-Ray frames to %s%s\n", jobs.size(), dir.c_str(),
+              o.render ? " and rendered them to PNG" : "");
+  return 0;
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app, CommandResult& result) {
+  CLI::App* cmd = app.add_subcommand("export", "Export the animation for other tools: glTF (three.js, Blender) or POV-Ray");
+  cmd->require_subcommand(1);
+
+  auto g = std::make_shared<GltfCommandOptions>();
+  CLI::App* gltf = cmd->add_subcommand("gltf", "Animated glTF 2.0 line mesh (.glb or .gltf): the projection stopped at 3-D");
+  gltf->add_option("scene", g->scene, "Scene file (JSON)")->required();
+  gltf->add_option("-o,--output", g->output, "Output file, .glb (binary) or .gltf (JSON, buffer embedded)")->required();
+  gltf->add_option("--frames", g->frames, "Only frames A-B (inclusive), A- (to the end) or A");
+  gltf->add_option("--max-keys", g->max_keys,
+                   "At most this many keyed frames (morph targets + 1); longer animations are sampled evenly")
+      ->check(CLI::Range(2, kMaxGltfMaxKeys))
+      ->capture_default_str();
+  gltf->add_flag("--step", g->step, "STEP interpolation: hold each keyed frame (default LINEAR: cross-fade between keys)");
+  gltf->callback([g, &result] { result.exit_code = run_gltf(*g); });
+
+  auto p = std::make_shared<PovCommandOptions>();
+  CLI::App* pov = cmd->add_subcommand("pov", "One POV-Ray scene per frame, with ndrender's camera; --render makes PNGs");
+  pov->add_option("scene", p->scene, "Scene file (JSON)")->required();
+  pov->add_option("-o,--output", p->output, "Output folder (default: out/<scene name>/pov)");
+  pov->add_option("--frames", p->frames, "Only frames A-B (inclusive), A- (to the end) or A");
+  pov->add_flag("--render", p->render, "Render the frames with povray (headless, in parallel) into PNGs beside them");
+  pov->add_option("--look", p->look, "flat: unlit colours, the rasteriser's look; beauty: lit and shaded")
+      ->check(CLI::IsMember({"flat", "beauty"}))
+      ->capture_default_str();
+  pov->add_option("--jobs", p->jobs, "povray processes at once (default: one per core)")->check(CLI::Range(1, 256));
+  pov->callback([p, &result] { result.exit_code = run_pov(*p); });
+}
 
 }  // namespace ndr::cli

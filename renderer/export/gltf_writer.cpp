@@ -326,13 +326,19 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
   }
 }
 
-void write_gltf(const LineAnimation& animation, const fs::path& path) {
+void check_gltf_output_path(const fs::path& path) {
   const std::string ext = lower(path.extension().string());
   if (ext != ".glb" && ext != ".gltf") {
     throw InputError("-o " + path.string() + ": the output must end in .glb (binary) or .gltf (JSON)");
   }
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw OutputError(path.string(), "is a folder, expected a .glb or .gltf file");
+  AtomicFile probe(path);  // throws OutputError for a missing or unwritable folder; creates nothing
+}
+
+void write_gltf(const LineAnimation& animation, const fs::path& path) {
+  check_gltf_output_path(path);
+  const std::string ext = lower(path.extension().string());
 
   tg::Model model;
   build_gltf_model(animation, model);

@@ -44,6 +44,10 @@ std::size_t gltf_buffer_bytes(const LineAnimation& animation);
 // Builds the glTF model in memory (for tests and for write_gltf).
 void build_gltf_model(const LineAnimation& animation, tinygltf::Model& model);
 
+// Checks an output path before any work: it ends in .glb or .gltf (InputError), is not a folder,
+// and its folder exists and is writable (OutputError).
+void check_gltf_output_path(const std::filesystem::path& path);
+
 // Writes `animation` to `path` (.glb or .gltf, case-insensitive), through a temporary file that
 // is renamed into place only when complete.
 void write_gltf(const LineAnimation& animation, const std::filesystem::path& path);

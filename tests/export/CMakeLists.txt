@@ -4,6 +4,7 @@
 ndrender_add_gtest(export_test
   gltf_writer_test.cpp
   pov_test.cpp
+  pov_crosscheck_test.cpp
   image_masks.cpp)
 target_include_directories(export_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -30,3 +31,23 @@ add_test(NAME ExportGltfFixtureChecks
                  ${NDRENDER_EXPORT_OUT}/fixture.expect.json
                  ${NDRENDER_EXPORT_OUT}/fixture.glb ${NDRENDER_EXPORT_OUT}/fixture.gltf)
 set_tests_properties(ExportGltfFixtureChecks PROPERTIES FIXTURES_REQUIRED gltf_fixture)
+
+# Every scene in scenes/ (and the cross-check scenes) → .glb (paper_fig1 also → .gltf), checked by
+# the validator and three.js against what gltf_expect works out from the scene.
+add_executable(gltf_expect gltf_expect.cpp)
+target_link_libraries(gltf_expect PRIVATE ndrender_lib ndrender_warnings)
+file(GLOB NDRENDER_EXPORT_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json
+     ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.json)
+list(FILTER NDRENDER_EXPORT_SCENES EXCLUDE REGEX "schema\\.json$")
+foreach(scene ${NDRENDER_EXPORT_SCENES})
+  get_filename_component(name ${scene} NAME_WE)
+  set(exts glb)
+  if(name STREQUAL "paper_fig1")
+    list(APPEND exts gltf)
+  endif()
+  add_test(NAME ExportGltf.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export_gltf_check.sh $<TARGET_FILE:ndrender>
+                   $<TARGET_FILE:gltf_expect> ${_node} ${NDRENDER_NODE_DIR} ${scene}
+                   ${NDRENDER_EXPORT_OUT}/${name} ${exts}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()

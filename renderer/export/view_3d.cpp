@@ -1,0 +1,58 @@
+#include "export/view_3d.h"
+
+#include "render/depth_cue.h"
+#include "render/view_transform.h"
+
+namespace ndr {
+
+View3d::View3d(const Scene& scene)
+    : scene_(scene), chain_(scene.camera, scene.dim), framing_(fit_framing(scene, chain_)) {
+  if (chain_.step_count() == 0) {
+    last_ = {false, 1.0, 0.0};  // 2-D: the image plane is the view itself
+  } else {
+    const int s = chain_.step_count() - 1;
+    last_ = {chain_.kind() == ProjectionKind::kPerspective, chain_.focal_length(s), chain_.eye_distance(s)};
+  }
+}
+
+PovImageFraming View3d::image_framing() const {
+  return {framing_.width, framing_.height, framing_.scale, framing_.centre};
+}
+
+std::optional<View3dPoint> View3d::to_3d(std::vector<double>& y) const {
+  if (scene_.dim == 2) return View3dPoint{{y[0], y[1], 0.0}, 0.0};
+  const auto p = chain_.project_to_3d_in_place(y);
+  if (!p) return std::nullopt;
+  // The rasteriser's depth adds the last step's w_3 = y_3 + d_3 (projection_chain.h).
+  return View3dPoint{p->view3, p->depth + p->view3.z() + last_.eye_distance};
+}
+
+void View3d::vertices(int object, double t, std::vector<std::optional<View3dPoint>>& out) const {
+  const SceneObject& o = scene_.objects[object];
+  const AffineMap map = view_from_object(scene_, o, t);
+  const Eigen::Index count = o.mesh.vertices.cols();
+  out.assign(static_cast<std::size_t>(count), std::nullopt);
+  std::vector<double> y(static_cast<std::size_t>(scene_.dim));
+  Eigen::Map<Eigen::VectorXd> view(y.data(), scene_.dim);
+  for (Eigen::Index j = 0; j < count; ++j) {
+    view.noalias() = map.linear * o.mesh.vertices.col(j) + map.offset;
+    out[static_cast<std::size_t>(j)] = to_3d(y);
+  }
+}
+
+std::optional<View3dPoint> View3d::vertex(int object, std::uint32_t v, double t) const {
+  const SceneObject& o = scene_.objects[object];
+  const AffineMap map = view_from_object(scene_, o, t);
+  std::vector<double> y(static_cast<std::size_t>(scene_.dim));
+  Eigen::Map<Eigen::VectorXd>(y.data(), scene_.dim).noalias() = map.linear * o.mesh.vertices.col(v) + map.offset;
+  return to_3d(y);
+}
+
+Eigen::Vector4f View3d::cued_colour(const LinearRgb& base, const ObjectStyle& style, double depth) const {
+  const Rgba c = depth_cued_color(base, style, framing_.depth_fraction(depth));
+  // Straight colour for formats without premultiplication; a fully transparent stroke keeps its hue.
+  if (c.a <= 0) return {base.r, base.g, base.b, 0.0f};
+  return {c.r / c.a, c.g / c.a, c.b / c.a, c.a};
+}
+
+}  // namespace ndr

@@ -1,0 +1,38 @@
+# `ndrender export gltf|pov`: the command line as a user types it (issue 4). The real-tool checks
+# of what it writes are in tests/export (validator, three.js, POV-Ray cross-check).
+set(_exp_out ${PROJECT_BINARY_DIR}/tests/cli/export_out)
+file(MAKE_DIRECTORY ${_exp_out} ${_exp_out}/folder.glb)
+
+ndrender_add_cli_test(CliExportGltfWrites PASS "wrote .*paper_fig1.glb: 1 objects, 60 frames as 60 keys \\(59 morph targets\\), LINEAR"
+  ARGS export gltf scenes/paper_fig1.json -o ${_exp_out}/paper_fig1.glb)
+ndrender_add_cli_test(CliExportGltfSampledKeys PASS "60 frames as 16 keys \\(15 morph targets\\), STEP"
+  ARGS export gltf scenes/paper_fig1.json -o ${_exp_out}/paper_fig1_16.gltf --max-keys 16 --step)
+ndrender_add_cli_test(CliExportGltfBadExtension EXIT_CODE 2 PASS "error: -o .*x\\.obj: the output must end in \\.glb \\(binary\\) or \\.gltf \\(JSON\\)"
+  ARGS export gltf scenes/paper_fig1.json -o ${_exp_out}/x.obj)
+ndrender_add_cli_test(CliExportGltfMissingFolder EXIT_CODE 3 PASS "error: .*no/such/x\\.glb: folder '.*no/such' does not exist"
+  ARGS export gltf scenes/paper_fig1.json -o ${_exp_out}/no/such/x.glb)
+ndrender_add_cli_test(CliExportGltfUnwritableFolder EXIT_CODE 3 PASS "error: /proc/x\\.glb: "
+  ARGS export gltf scenes/paper_fig1.json -o /proc/x.glb)
+ndrender_add_cli_test(CliExportGltfOutputIsAFolder EXIT_CODE 3 PASS "error: .*folder\\.glb: is a folder, expected a \\.glb or \\.gltf file"
+  ARGS export gltf scenes/paper_fig1.json -o ${_exp_out}/folder.glb)
+ndrender_add_cli_test(CliExportGltfTooLarge EXIT_CODE 2 PASS "too large for glTF export: 262144 vertices × 128 keyed frames need about [0-9]+ MiB of vertex data, over the 1024 MiB limit"
+  ARGS export gltf tests/export/limits/gltf_too_large_18cube.json -o ${_exp_out}/big.glb)
+ndrender_add_cli_test(CliExportGltfBadFrames EXIT_CODE 2 PASS "--frames"
+  ARGS export gltf scenes/paper_fig1.json -o ${_exp_out}/f.glb --frames 50-70)
+
+ndrender_add_cli_test(CliExportPovWrites PASS "wrote 2 POV-Ray frames to .*pov_fig1$"
+  ARGS export pov scenes/paper_fig1.json -o ${_exp_out}/pov_fig1 --frames 0-1)
+ndrender_add_cli_test(CliExportPovRenders PASS "wrote 1 POV-Ray frames to .*pov_fig1_render and rendered them to PNG"
+  ARGS export pov scenes/paper_fig1.json -o ${_exp_out}/pov_fig1_render --frames 59 --render)
+ndrender_add_cli_test(CliExportPovOutputIsAFile EXIT_CODE 3 PASS "error: .*expect_exit\\.sh: is a file, expected the folder for the \\.pov frames"
+  ARGS export pov scenes/paper_fig1.json -o tests/cli/expect_exit.sh)
+ndrender_add_cli_test(CliExportPovTooLarge EXIT_CODE 2 PASS "too large for POV-Ray export: 589824 edges, vertices and trail dots per frame, over the limit of 500000"
+  ARGS export pov tests/export/limits/pov_too_large_16cube.json -o ${_exp_out}/big_pov)
+# povray missing when --render asks for it: a one-line error and exit 3, before anything is written.
+add_test(NAME CliExportPovPovrayMissing
+         COMMAND ${CMAKE_COMMAND} -E env NDRENDER_POVRAY=/nonexistent/povray
+                 ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.sh 3 $<TARGET_FILE:ndrender>
+                 export pov scenes/paper_fig1.json -o ${_exp_out}/pov_missing --render
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(CliExportPovPovrayMissing PROPERTIES PASS_REGULAR_EXPRESSION
+  "^ndrender: error: --render: NDRENDER_POVRAY=/nonexistent/povray is not an executable\n\\[exit 3\\]")

@@ -1,0 +1,120 @@
+// The POV-Ray cross-check: the same frames drawn by ndrender's rasteriser and ray traced by
+// POV-Ray from `export pov` scenes must cover the same pixels.
+//
+// POV-Ray shares nothing with the rasteriser but the n → 3 part of the projection: it performs
+// the last step 3 → 2 with its own camera (matched, pov_camera.h), traces its own cones and
+// spheres, and anti-aliases its own way. So agreement checks the last step, the framing, the
+// stroke widths, the vertex dots and the trail dots of the rasteriser against an independent
+// renderer.
+//
+// Edge masks: a pixel is ink when some sRGB-encoded channel differs from the background by more
+// than kInkThreshold = 0.25 of full scale (64 of 255). That is about half the contrast of the
+// faintest stroke in these scenes (a fade-cued far edge at ~40 % opacity), so both renderers'
+// masks cut through the anti-aliased border at the same coverage level.
+// Tolerance: intersection over union ≥ kMinIou = 0.9. A stroke of w ≈ 2 px has a border of 2
+// pixels per unit length out of ~3 covered; the two renderers' AA filters differ (POV's adaptive
+// supersampling vs. the rasteriser's coverage profile), which costs a few percent; a camera that
+// is off by half a pixel, a wrong width, or a wrong scale drops the IoU below 0.8.
+// Images are small (the scenes' size halved) and 3 frames per scene: ~9 povray runs in parallel.
+// On failure both masks and both frames stay in the test's output folder.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "export/pov_exporter.h"
+#include "export/view_3d.h"
+#include "image_masks.h"
+#include "render/frame_renderer.h"
+#include "render/image_writer.h"
+#include "scene/scene_loader.h"
+
+namespace ndr {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr float kInkThreshold = 0.25f;
+constexpr double kMinIou = 0.9;
+
+struct Case {
+  std::string scene;  // relative to the source tree
+  double image_scale;
+};
+
+struct Frame {
+  std::string scene_name;
+  int frame;
+  fs::path raster, pov_png;
+};
+
+TEST(PovCrossCheck, RasteriserAndPovrayDrawTheSameEdges) {
+  const std::vector<Case> cases{{"scenes/paper_fig1.json", 0.25},
+                                {"tests/export/scenes/crosscheck_5cube_hue.json", 0.75},
+                                {"tests/export/scenes/crosscheck_gaussian_ortho.json", 0.75}};
+  const fs::path out = fs::path(NDRENDER_BINARY_DIR) / "tests" / "export" / "out" / "crosscheck";
+  fs::remove_all(out);
+  fs::create_directories(out);
+
+  std::vector<Scene> scenes;
+  scenes.reserve(cases.size());
+  std::vector<Frame> frames;
+  std::vector<PovrayJob> jobs;
+  for (const Case& c : cases) {
+    Scene s = load_scene(fs::path(NDRENDER_SOURCE_DIR) / c.scene);
+    s.image.width = static_cast<int>(s.image.width * c.image_scale);
+    s.image.height = static_cast<int>(s.image.height * c.image_scale);
+    scenes.push_back(std::move(s));
+    const Scene& scene = scenes.back();
+    const fs::path dir = out / scene.name;
+    fs::create_directories(dir);
+
+    const FrameRenderer renderer(scene);
+    const View3d view(scene);
+    FrameWorkspace workspace;
+    Framebuffer framebuffer;
+    const int last = scene.animation.frame_count - 1;
+    for (int f : {0, last / 2, last}) {
+      renderer.render(f, workspace, framebuffer);
+      Frame fr{scene.name, f, dir / ("raster_" + std::to_string(f) + ".png"), dir / ("pov_" + std::to_string(f) + ".png")};
+      write_frame(framebuffer, fr.raster, {});
+      const fs::path pov = dir / ("pov_" + std::to_string(f) + ".pov");
+      write_file_atomically(pov, pov_source(build_pov_frame(view, f, PovLook::kFlat)));
+      jobs.push_back({f, pov, fr.pov_png});
+      frames.push_back(fr);
+    }
+  }
+  PovrayOptions options;
+  options.width = 0;  // per job below: the sizes differ between scenes
+  // run_povray takes one size: group the jobs by scene.
+  std::size_t j = 0;
+  for (const Scene& s : scenes) {
+    std::vector<PovrayJob> group(jobs.begin() + j, jobs.begin() + j + 3);
+    j += 3;
+    options.width = s.image.width;
+    options.height = s.image.height;
+    run_povray(group, options);
+  }
+
+  for (const Frame& fr : frames) {
+    const test::Image raster = test::read_image(fr.raster);
+    const test::Image pov = test::read_image(fr.pov_png);
+    ASSERT_EQ(raster.width, pov.width);
+    ASSERT_EQ(raster.height, pov.height);
+    const Eigen::Vector3f bg = test::corner_colour(raster);
+    const test::Mask a = test::ink_mask(raster, bg, kInkThreshold);
+    const test::Mask b = test::ink_mask(pov, bg, kInkThreshold);
+    const double iou = test::intersection_over_union(a, b);
+    std::printf("[crosscheck] %s frame %d: %dx%d, ink %zu px (raster) vs %zu px (POV-Ray), IoU %.3f\n",
+                fr.scene_name.c_str(), fr.frame, raster.width, raster.height, a.count(), b.count(), iou);
+    EXPECT_GT(a.count(), 50u) << "the frame should show the object";
+    EXPECT_GE(iou, kMinIou) << fr.scene_name << " frame " << fr.frame << ": masks in " << fr.raster.parent_path();
+    if (iou < kMinIou || std::getenv("NDRENDER_KEEP_MASKS")) {
+      test::write_mask(a, fr.raster.parent_path() / ("mask_raster_" + std::to_string(fr.frame) + ".png"));
+      test::write_mask(b, fr.raster.parent_path() / ("mask_pov_" + std::to_string(fr.frame) + ".png"));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ndr
