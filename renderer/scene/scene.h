@@ -14,6 +14,7 @@
 
 #include <Eigen/Dense>
 
+#include "geometry/wire_mesh.h"
 #include "math/gaussian_path.h"
 #include "math/pose_path.h"
 
@@ -23,13 +24,7 @@ struct LinearRgb {
   float r = 0, g = 0, b = 0;
 };
 
-using Edge = std::array<std::uint32_t, 2>;
-
-// Vertices and edges in the object's own frame.
-struct WireMesh {
-  Eigen::MatrixXd vertices;  // n×V
-  std::vector<Edge> edges;
-};
+// Edge and WireMesh (vertices and edges in the object's own frame) are in geometry/wire_mesh.h.
 
 enum class DepthCue {
   kNone,

@@ -1,0 +1,535 @@
+#include "scene/scene_builder.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "geometry/cell120.h"
+#include "geometry/cell24.h"
+#include "geometry/cell600.h"
+#include "geometry/cross_polytope.h"
+#include "geometry/explicit_mesh.h"
+#include "geometry/gaussian_ellipsoid_template.h"
+#include "geometry/hypercube.h"
+#include "geometry/off_reader.h"
+#include "geometry/point_set_reader.h"
+#include "geometry/simplex.h"
+#include "math/gaussian_interpolation.h"
+#include "math/rotation_check.h"
+#include "scene/json_source_map.h"
+#include "scene/plane_rotation.h"
+#include "scene/scene_keys.h"
+#include "scene/scene_limits.h"
+#include "scene/srgb.h"
+
+namespace ndr {
+namespace {
+
+// Scene matrices are typed by hand, often to 6 or 7 digits (cos 45° = 0.7071068): accept an
+// orthogonality residual up to 1e-6·n and snap the matrix to the nearest rotation, so that every
+// key is exactly in SO(n) for the interpolation. Anything farther off is an error.
+constexpr RotationTolerance kSceneRotationTolerance{1e-6};
+// Symmetry of a covariance, relative to its largest entry: hand-typed values are symmetric
+// exactly or not at all, so this only absorbs rounding in generated files.
+constexpr double kCovarianceSymmetryTolerance = 1e-9;
+
+std::string number_text(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", x);
+  return buffer;
+}
+
+std::string name_of(const SourceLocation& where) { return JsonSourceMap::value_name(where.json_path); }
+
+// The message of an error raised without a location ("<input>: …"), for re-raising it at one.
+std::string unlocated_message(const std::exception& e) {
+  std::string message = e.what();
+  const std::string prefix = SourceLocation{}.to_string() + ": ";
+  if (message.rfind(prefix, 0) == 0) message = message.substr(prefix.size());
+  return message;
+}
+
+std::string join(const std::vector<std::string>& names, const char* separator = ", ") {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? separator : "") + names[i];
+  return s;
+}
+
+[[noreturn]] void fail(const SourceLocation& where, const std::string& message) { throw InputError(where, message); }
+
+// A range check on one value: "<name> is <v>; expected <expected>".
+double check_number(const Located<double>& v, bool ok, const std::string& expected) {
+  if (!ok) fail(v.where, name_of(v.where) + " is " + number_text(v.value) + "; expected " + expected);
+  return v.value;
+}
+double number_in(const Located<double>& v, double lo, double hi, const std::string& expected) {
+  return check_number(v, v.value >= lo && v.value <= hi, expected);
+}
+double positive(const Located<double>& v, double hi, const std::string& expected) {
+  return check_number(v, v.value > 0 && v.value <= hi, expected);
+}
+long long integer_in(const Located<long long>& v, long long lo, long long hi, const std::string& expected) {
+  if (v.value < lo || v.value > hi) fail(v.where, name_of(v.where) + " is " + std::to_string(v.value) + "; expected " + expected);
+  return v.value;
+}
+
+RotationInterpolation interpolation_from(const Field<std::string>& f) {
+  if (!f) return RotationInterpolation::kGeodesic;
+  // The names of issue 5; math/pose_path.h's own parser arrives with the spline work.
+  if (f->value == "geodesic") return RotationInterpolation::kGeodesic;
+  if (f->value == "catmull-rom") return RotationInterpolation::kCatmullRom;
+  if (f->value == "bspline") return RotationInterpolation::kBSpline;
+  fail(f->where, "unknown interpolation \"" + f->value + "\"; expected one of " + join(interpolation_names()));
+}
+
+class Builder {
+ public:
+  explicit Builder(const SceneDescription& d) : d_(d) {}
+
+  Scene build() {
+    Scene s;
+    s.source_path = d_.file;
+    s.name = d_.name ? d_.name->value : std::filesystem::path(d_.file).stem().string();
+    if (d_.name && s.name.empty()) fail(d_.name->where, "the scene's name is empty; expected a non-empty string (it names the output folder)");
+    n_ = static_cast<int>(integer_in(d_.dim, kMinDim, kMaxDim, "an integer " + std::to_string(kMinDim) + " … " + std::to_string(kMaxDim)));
+    s.dim = n_;
+
+    MeshSize total;
+    for (std::size_t i = 0; i < d_.objects.size(); ++i) {
+      s.objects.push_back(object(d_.objects[i], i));
+      total.vertices += static_cast<double>(s.objects.back().mesh.vertices.cols());
+      total.edges += static_cast<double>(s.objects.back().mesh.edges.size());
+      // The running total, so that a scene of many large objects stops at the one that overflows.
+      check_size(total, d_.objects[i].where, "the objects up to this one have");
+    }
+    CameraDescription no_camera;
+    no_camera.where = d_.where;
+    s.camera = camera(d_.camera ? *d_.camera : no_camera);
+    s.animation = animation();
+    s.image = image();
+    return s;
+  }
+
+ private:
+  // ---- sizes --------------------------------------------------------------------------------
+  bool fits(const MeshSize& size, int n) const {
+    return size.edges <= kMaxEdges && size.vertices <= kMaxVertices && estimated_bytes(size, n) <= kMaxSceneBytes;
+  }
+  // what: "a 24-cube has", "the objects up to this one have".
+  void check_size(const MeshSize& size, const SourceLocation& where, const std::string& what, const std::string& hint = "") const {
+    if (fits(size, n_)) return;
+    fail(where, what + " " + format_count(size.vertices) + " vertices and " + format_count(size.edges) + " edges (about " +
+                    format_bytes(estimated_bytes(size, n_)) + " to render); the limit is " + format_count(kMaxEdges) + " edges, " +
+                    format_count(kMaxVertices) + " vertices and about " + format_bytes(kMaxSceneBytes) +
+                    " for the whole scene; expected a smaller shape" + hint);
+  }
+  void check_generated_size(const MeshSize& size, const ShapeDescription& shape, const std::string& label) const {
+    std::string hint;
+    if (shape.type.value == "hypercube" && !fits(size, n_)) {
+      int largest = 1;
+      while (largest < kMaxHypercubeDim && fits(hypercube_size(largest + 1), largest + 1)) ++largest;
+      hint = " (the " + std::to_string(largest) + "-cube is the largest that fits)";
+    }
+    check_size(size, shape.where, label + " has", hint);
+  }
+
+  // ---- shapes -------------------------------------------------------------------------------
+  std::string shape_label(const std::string& type) const {
+    const std::string n = std::to_string(n_);
+    if (type == "hypercube") return "a " + n + "-cube";
+    if (type == "simplex") return "a " + n + "-simplex";
+    if (type == "cross-polytope") return "a " + n + "-cross-polytope";
+    return "this " + type;
+  }
+
+  std::filesystem::path resolve(const Located<std::string>& file) const {
+    const std::filesystem::path p(file.value);
+    return p.is_absolute() ? p : std::filesystem::path(d_.directory) / p;
+  }
+
+  void require_4d(const ShapeDescription& shape) const {
+    if (n_ != 4)
+      fail(shape.type.where, "the " + shape.type.value + " is 4-dimensional but the scene's dim is " + std::to_string(n_) +
+                                 "; expected dim 4, or a shape that exists in every dimension (hypercube, simplex, cross-polytope)");
+  }
+
+  Eigen::MatrixXd vertex_matrix(const MatrixDescription& m) const {
+    Eigen::MatrixXd v(n_, static_cast<Eigen::Index>(m.rows.size()));
+    for (std::size_t c = 0; c < m.rows.size(); ++c) {
+      const NumberList& row = m.rows[c];
+      if (row.values.size() != static_cast<std::size_t>(n_))
+        fail(row.where, name_of(row.where) + " has " + std::to_string(row.values.size()) + " coordinates; expected " +
+                            std::to_string(n_) + " (the scene's dim)");
+      for (int k = 0; k < n_; ++k) v(k, static_cast<Eigen::Index>(c)) = row.values[k].value;
+    }
+    return v;
+  }
+
+  WireMesh mesh(const ShapeDescription& shape) const {
+    const std::string& type = shape.type.value;
+    const auto require = [&](bool present, const char* key, const char* example) {
+      if (!present) fail(shape.where, "this " + type + " shape has no \"" + key + "\"; expected \"" + key + "\": " + example);
+    };
+    if (type == "hypercube") {
+      check_generated_size(hypercube_size(n_), shape, shape_label(type));
+      return make_hypercube(n_);
+    }
+    if (type == "simplex") {
+      check_generated_size(simplex_size(n_), shape, shape_label(type));
+      return make_simplex(n_);
+    }
+    if (type == "cross-polytope") {
+      check_generated_size(cross_polytope_size(n_), shape, shape_label(type));
+      return make_cross_polytope(n_);
+    }
+    if (type == "24-cell") return require_4d(shape), make_24_cell();
+    if (type == "120-cell") return require_4d(shape), make_120_cell();
+    if (type == "600-cell") return require_4d(shape), make_600_cell();
+    if (type == "off") {
+      require(shape.file.has_value(), "file", "\"data/polytope.off\", an n-D OFF file");
+      OffPolytope off = read_off(resolve(*shape.file), shape.file->where);
+      if (off.mesh.vertices.rows() != n_)
+        fail(shape.file->where, "the OFF file '" + resolve(*shape.file).string() + "' is " + std::to_string(off.mesh.vertices.rows()) +
+                                    "-dimensional but the scene's dim is " + std::to_string(n_) + "; expected a " +
+                                    std::to_string(n_) + "-D OFF file (header " + std::to_string(n_) + "OFF)");
+      check_generated_size({static_cast<double>(off.mesh.vertices.cols()), static_cast<double>(off.mesh.edges.size())}, shape,
+                           "the OFF file");
+      return std::move(off.mesh);
+    }
+    if (type == "points") {
+      require(shape.file.has_value(), "file", "\"data/points.csv\", one point a line");
+      Eigen::MatrixXd points = read_point_set(resolve(*shape.file), shape.file->where);
+      if (points.rows() != n_)
+        fail(shape.file->where, "the points in '" + resolve(*shape.file).string() + "' have " + std::to_string(points.rows()) +
+                                    " coordinates but the scene's dim is " + std::to_string(n_) + "; expected " +
+                                    std::to_string(n_) + " numbers a line");
+      check_generated_size({static_cast<double>(points.cols()), 0}, shape, "the point file");
+      return WireMesh{std::move(points), {}};
+    }
+    if (type == "mesh") {
+      require(shape.vertices.has_value(), "vertices", "[[x, y, …], …]");
+      Eigen::MatrixXd v = vertex_matrix(*shape.vertices);
+      std::vector<Edge> edges;
+      if (shape.edges) {
+        for (const EdgeDescription& e : *shape.edges) {
+          Edge edge{};
+          for (int k = 0; k < 2; ++k) {
+            if (e.ends[k].value < 0 || e.ends[k].value >= v.cols())
+              fail(e.ends[k].where, "vertex index " + std::to_string(e.ends[k].value) + " is out of range; expected 0 … " +
+                                        std::to_string(v.cols() - 1) + " (the shape has " + std::to_string(v.cols()) + " vertices)");
+            edge[k] = static_cast<std::uint32_t>(e.ends[k].value);
+          }
+          edges.push_back(edge);
+        }
+        if (const auto problem = find_edge_problem(edges, static_cast<std::size_t>(v.cols())))
+          fail((*shape.edges)[problem->edge].where, problem->message);
+      }
+      return make_explicit_mesh(std::move(v), std::move(edges));
+    }
+    NDR_DCHECK(type == "gaussian");
+    int segments = kDefaultEllipseSegments;
+    if (shape.segments) {
+      segments = static_cast<int>(integer_in(*shape.segments, 4, 4096, "a multiple of 4 from 4 to 4096"));
+      if (segments % 4 != 0) fail(shape.segments->where, "\"segments\" is " + std::to_string(segments) + "; expected a multiple of 4 (each ellipse passes through its four axis ends)");
+    }
+    check_generated_size(gaussian_ellipsoid_template_size(n_, segments), shape, "this Gaussian's ellipsoid");
+    return make_gaussian_ellipsoid_template(n_, segments);
+  }
+
+  // ---- Gaussians ----------------------------------------------------------------------------
+  Eigen::VectorXd vector(const NumberList& list, const std::string& what) const {
+    if (list.values.size() != static_cast<std::size_t>(n_))
+      fail(list.where, name_of(list.where) + " has " + std::to_string(list.values.size()) + " numbers; expected " +
+                           std::to_string(n_) + " (the scene's dim" + (what.empty() ? "" : ", " + what) + ")");
+    Eigen::VectorXd v(n_);
+    for (int k = 0; k < n_; ++k) v[k] = list.values[k].value;
+    return v;
+  }
+
+  Eigen::MatrixXd square(const MatrixDescription& m, const std::string& what) const {
+    if (m.rows.size() != static_cast<std::size_t>(n_))
+      fail(m.where, name_of(m.where) + " has " + std::to_string(m.rows.size()) + " rows; expected " + std::to_string(n_) +
+                        " rows of " + std::to_string(n_) + " numbers (" + what + ", n = dim)");
+    Eigen::MatrixXd r(n_, n_);
+    for (int i = 0; i < n_; ++i) {
+      const NumberList& row = m.rows[i];
+      if (row.values.size() != static_cast<std::size_t>(n_))
+        fail(row.where, "row " + std::to_string(i) + " of " + name_of(m.where) + " has " + std::to_string(row.values.size()) +
+                            " numbers; expected " + std::to_string(n_) + " (" + what + ", n = dim)");
+      for (int j = 0; j < n_; ++j) r(i, j) = row.values[j].value;
+    }
+    return r;
+  }
+
+  Eigen::MatrixXd covariance(const MatrixDescription& m, bool diagonal) const {
+    Eigen::MatrixXd cov;
+    if (diagonal) {
+      cov = vector(m.rows[0], "one variance per axis").asDiagonal();
+    } else {
+      cov = square(m, "a covariance matrix");
+      const double scale = cov.cwiseAbs().maxCoeff();
+      const double asymmetry = (cov - cov.transpose()).cwiseAbs().maxCoeff();
+      if (asymmetry > kCovarianceSymmetryTolerance * scale)
+        fail(m.where, "the covariance is not symmetric (max|Σ − Σᵀ| = " + number_text(asymmetry) +
+                          "); expected a symmetric positive-definite matrix");
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(cov, Eigen::EigenvaluesOnly);
+    if (eigen.info() != Eigen::Success || !(eigen.eigenvalues().minCoeff() > 0))
+      fail(m.where, "the covariance is not positive definite (smallest eigenvalue " + number_text(eigen.eigenvalues().minCoeff()) +
+                        "); expected a symmetric positive-definite matrix (every variance > 0)");
+    return cov;
+  }
+
+  GaussianMethod gaussian_method(const Field<std::string>& f) const {
+    if (!f) return GaussianMethod::kPaper;
+    const std::vector<std::string> names = gaussian_method_names();
+    if (std::find(names.begin(), names.end(), f->value) == names.end())
+      fail(f->where, "unknown Gaussian method \"" + f->value + "\"; expected one of " + join(names));
+    return parse_gaussian_method(f->value);
+  }
+
+  GaussianPath gaussian_path(const ShapeDescription& shape) const {
+    std::vector<GaussianKey> keys;
+    if (shape.gaussian_keys) {
+      if (shape.mean || shape.cov)
+        fail(shape.mean ? shape.mean->where : shape.cov->where,
+             "this Gaussian has both \"keys\" and a fixed \"mean\"/\"cov\"; expected one or the other");
+      if (shape.gaussian_keys->empty()) fail(shape.gaussian_keys_where, "\"keys\" is empty; expected at least one {\"frame\", \"mean\", \"cov\"}");
+      const GaussianKeyDescription* previous = nullptr;
+      for (const GaussianKeyDescription& k : *shape.gaussian_keys) {
+        if (previous) check_increasing(k.frame, previous->frame);
+        keys.push_back({k.frame.value, Gaussian{vector(k.mean, "the mean"), covariance(k.cov, k.cov_is_diagonal)}});
+        previous = &k;
+      }
+    } else {
+      if (!shape.mean || !shape.cov)
+        fail(shape.where, std::string("this Gaussian has no \"") + (shape.mean ? "cov" : shape.cov ? "mean" : "keys") +
+                              "\"; expected \"keys\": [{\"frame\", \"mean\", \"cov\"}, …], or a fixed \"mean\" and \"cov\"");
+      keys.push_back({0, Gaussian{vector(*shape.mean, "the mean"), covariance(*shape.cov, shape.cov_is_diagonal)}});
+    }
+    const GaussianMethod method = gaussian_method(shape.method);
+    try {
+      return GaussianPath(std::move(keys), method);
+    } catch (const InputError& e) {
+      fail(shape.gaussian_keys ? shape.gaussian_keys_where : shape.where, unlocated_message(e));
+    }
+  }
+
+  // ---- keys ---------------------------------------------------------------------------------
+  static void check_increasing(const Located<double>& frame, const Located<double>& previous) {
+    if (!(frame.value > previous.value))
+      fail(frame.where, "key frame " + number_text(frame.value) + " is not after the previous key's frame " +
+                            number_text(previous.value) + " (line " + std::to_string(previous.where.line) +
+                            "); expected strictly increasing frames");
+  }
+
+  Eigen::MatrixXd key_rotation(const PoseKeyDescription& k) const {
+    if (k.matrix && k.rotations)
+      fail(k.rotations_where, "this key has both \"matrix\" and \"rotations\"; expected one of them (or neither, for the identity)");
+    if (k.matrix) {
+      const Eigen::MatrixXd m = square(*k.matrix, "an n×n rotation matrix");
+      try {
+        check_rotation(m, kSceneRotationTolerance, {});
+      } catch (const RotationError& e) {
+        throw RotationError(e.kind(), k.matrix->where,
+                            unlocated_message(e) + "; expected a rotation matrix (R Rᵀ = I and det R = +1, to 1e-6·n), or give the pose as \"rotations\"",
+                            e.residual());
+      }
+      return nearest_rotation(m, k.matrix->where);
+    }
+    std::vector<PlaneRotation> planes;
+    if (k.rotations)
+      for (const PlaneRotationDescription& r : *k.rotations) {
+        const std::string axes = "an axis 0 … " + std::to_string(n_ - 1) + " (axes are numbered from 0; dim is " + std::to_string(n_) + ")";
+        const int i = static_cast<int>(integer_in(r.i, 0, n_ - 1, axes));
+        const int j = static_cast<int>(integer_in(r.j, 0, n_ - 1, axes));
+        if (i == j) fail(r.where, "this rotation's plane is [" + std::to_string(i) + ", " + std::to_string(j) + "]; expected two different axes");
+        planes.push_back({i, j, r.degrees.value});
+      }
+    return compose_plane_rotations(n_, planes);
+  }
+
+  PosePath pose_path(const std::optional<KeyListDescription>& keys, const Field<std::string>& interpolation) const {
+    const RotationInterpolation method = interpolation_from(interpolation);
+    std::vector<PoseKey> out;
+    if (keys) {
+      const PoseKeyDescription* previous = nullptr;
+      for (const PoseKeyDescription& k : keys->keys) {
+        if (previous) check_increasing(k.frame, previous->frame);
+        Pose pose{key_rotation(k), Eigen::VectorXd::Zero(n_)};
+        if (k.translation) pose.translation = vector(*k.translation, "the translation");
+        out.push_back({k.frame.value, std::move(pose)});
+        previous = &k;
+      }
+    }
+    // No keys: one identity key, so that every path answers at() in the scene's dimension.
+    if (out.empty()) out.push_back({0, Pose::identity(n_)});
+    try {
+      return PosePath(std::move(out), method);
+    } catch (const InputError& e) {
+      fail(keys ? keys->where : SourceLocation{d_.file, 0, 0, {}}, unlocated_message(e));
+    }
+  }
+
+  void note_frames(const std::optional<KeyListDescription>& keys) {
+    if (keys)
+      for (const auto& k : keys->keys) last_key_frame_ = std::max(last_key_frame_, k.frame.value);
+  }
+
+  // ---- style, trails, objects ---------------------------------------------------------------
+  ObjectStyle style(const std::optional<StyleDescription>& sd) const {
+    ObjectStyle s;
+    if (!sd) return s;
+    const auto color = [](const Field<SrgbColor>& c, LinearRgb& out) {
+      if (!c) return;
+      for (const double x : {c->value.r, c->value.g, c->value.b})
+        if (!(x >= 0 && x <= 1))
+          fail(c->where, name_of(c->where) + " has the component " + number_text(x) +
+                             "; expected sRGB components 0 … 1, or \"#rrggbb\"");
+      out = linear_from_srgb(c->value);
+    };
+    color(sd->edge_color, s.edge_color);
+    color(sd->vertex_color, s.vertex_color);
+    color(sd->depth_color, s.depth_color);
+    if (sd->opacity) s.opacity = static_cast<float>(number_in(*sd->opacity, 0, 1, "an opacity 0 … 1"));
+    if (sd->edge_width) s.edge_width_px = static_cast<float>(number_in(*sd->edge_width, 0, 64, "an edge width 0 … 64 pixels (0: no edges)"));
+    if (sd->vertex_radius) s.vertex_radius_px = static_cast<float>(number_in(*sd->vertex_radius, 0, 64, "a vertex radius 0 … 64 pixels (0: no dots)"));
+    if (sd->depth_cue_strength) s.depth_cue_strength = static_cast<float>(number_in(*sd->depth_cue_strength, 0, 1, "a strength 0 … 1"));
+    if (sd->depth_cue) {
+      const std::string& v = sd->depth_cue->value;
+      if (v == "none") s.depth_cue = DepthCue::kNone;
+      else if (v == "fade") s.depth_cue = DepthCue::kFade;
+      else if (v == "hue") s.depth_cue = DepthCue::kHue;
+      else fail(sd->depth_cue->where, "unknown depth cue \"" + v + "\"; expected \"none\", \"fade\" or \"hue\"");
+    }
+    return s;
+  }
+
+  Trail trail(const TrailDescription& td, Eigen::Index vertex_count) const {
+    Trail t;
+    if (td.vertices.empty()) fail(td.vertices_where, "\"vertices\" is empty; expected at least one vertex index to follow");
+    for (const auto& v : td.vertices) {
+      if (v.value < 0 || v.value >= vertex_count)
+        fail(v.where, "trail vertex " + std::to_string(v.value) + " is out of range; expected 0 … " +
+                          std::to_string(vertex_count - 1) + " (the object has " + std::to_string(vertex_count) + " vertices)");
+      t.vertices.push_back(static_cast<std::uint32_t>(v.value));
+    }
+    if (td.color) {
+      for (const double x : {td.color->value.r, td.color->value.g, td.color->value.b})
+        if (!(x >= 0 && x <= 1))
+          fail(td.color->where, name_of(td.color->where) + " has the component " + number_text(x) + "; expected sRGB components 0 … 1, or \"#rrggbb\"");
+      t.color = linear_from_srgb(td.color->value);
+    }
+    if (td.dot_radius) t.dot_radius_px = static_cast<float>(positive(*td.dot_radius, 64, "a dot radius > 0 and ≤ 64 pixels"));
+    if (td.every) t.every = static_cast<int>(integer_in(*td.every, 1, kMaxFrames, "an integer ≥ 1"));
+    if (td.length) t.length = static_cast<int>(integer_in(*td.length, 0, kMaxFrames, "an integer ≥ 0 (0: from the first frame)"));
+    return t;
+  }
+
+  SceneObject object(const ObjectDescription& od, std::size_t index) {
+    SceneObject o;
+    const ShapeDescription& shape = od.shape;
+    if (od.name) {
+      o.name = od.name->value;
+    } else {
+      o.name = shape.file ? std::filesystem::path(shape.file->value).stem().string() : shape.type.value;
+      if (d_.objects.size() > 1) o.name += " " + std::to_string(index);
+    }
+    o.mesh = mesh(shape);
+    if (shape.scale) {
+      const double scale = positive(*shape.scale, 1e12, "a scale factor > 0");
+      o.mesh.vertices *= scale;
+    }
+    if (shape.type.value == "gaussian") {
+      o.gaussian = gaussian_path(shape);
+      if (shape.sigma) o.gaussian_scale = positive(*shape.sigma, 1e6, "a number of standard deviations > 0");
+      for (const auto& k : o.gaussian->keys()) last_key_frame_ = std::max(last_key_frame_, k.time);
+    }
+    o.style = style(od.style);
+    for (const TrailDescription& t : od.trails) o.trails.push_back(trail(t, o.mesh.vertices.cols()));
+    o.motion = pose_path(od.keys, od.interpolation);
+    note_frames(od.keys);
+    return o;
+  }
+
+  // ---- camera, animation, image -------------------------------------------------------------
+  std::vector<double> per_step(const std::optional<NumberList>& list, bool single, double fallback, const char* what) const {
+    const std::size_t steps = static_cast<std::size_t>(n_ - 2);
+    std::vector<double> values(steps, fallback);
+    if (!list) return values;
+    const std::string expected = std::string("a ") + what + " > 0";
+    if (single) {
+      const double v = positive(list->values[0], 1e12, expected);
+      std::fill(values.begin(), values.end(), v);
+      return values;
+    }
+    if (list->values.size() != steps)
+      fail(list->where, name_of(list->where) + " lists " + std::to_string(list->values.size()) + " values; expected " +
+                            std::to_string(steps) + ", one per projection step n → n−1, …, 3 → 2 (n = " + std::to_string(n_) +
+                            "), or a single number for every step");
+    for (std::size_t i = 0; i < steps; ++i) values[i] = positive(list->values[i], 1e12, expected);
+    return values;
+  }
+
+  Camera camera(const CameraDescription& cd) {
+    Camera c;
+    if (cd.projection) {
+      if (cd.projection->value == "perspective") c.kind = ProjectionKind::kPerspective;
+      else if (cd.projection->value == "orthographic") c.kind = ProjectionKind::kOrthographic;
+      else fail(cd.projection->where, "unknown projection \"" + cd.projection->value + "\"; expected \"perspective\" or \"orthographic\"");
+    }
+    const ProjectionStep defaults;
+    const std::vector<double> f = per_step(cd.focal_length, cd.focal_length_single, defaults.focal_length, "focal length");
+    const std::vector<double> e = per_step(cd.eye_distance, cd.eye_distance_single, defaults.eye_distance, "eye distance");
+    for (std::size_t i = 0; i < f.size(); ++i) c.steps.push_back({f[i], e[i]});
+    if (cd.scale) c.scale = positive(*cd.scale, 1e12, "\"fit\" or a scale > 0 (pixels per unit)");
+    if (cd.margin) c.margin = check_number(*cd.margin, cd.margin->value >= 0 && cd.margin->value < 0.5, "a margin 0 ≤ margin < 0.5 (a fraction of the shorter image side)");
+    c.motion = pose_path(cd.keys, cd.interpolation);
+    note_frames(cd.keys);
+    return c;
+  }
+
+  AnimationSettings animation() const {
+    AnimationSettings a;
+    // Without "frames", the animation runs to the last key, so a scene need not repeat it.
+    a.frame_count = static_cast<int>(std::min<double>(kMaxFrames, std::max(0.0, std::ceil(last_key_frame_)) + 1));
+    if (d_.animation && d_.animation->frames)
+      a.frame_count = static_cast<int>(integer_in(*d_.animation->frames, 1, kMaxFrames, "an integer 1 … " + format_count(kMaxFrames)));
+    if (d_.animation && d_.animation->fps) a.fps = positive(*d_.animation->fps, 1000, "a number > 0 and ≤ 1000");
+    return a;
+  }
+
+  ImageSettings image() const {
+    ImageSettings im;
+    if (!d_.image) return im;
+    const ImageDescription& id = *d_.image;
+    const std::string side = "an integer 1 … " + std::to_string(kMaxImageSide) + " pixels";
+    if (id.width) im.width = static_cast<int>(integer_in(*id.width, 1, kMaxImageSide, side));
+    if (id.height) im.height = static_cast<int>(integer_in(*id.height, 1, kMaxImageSide, side));
+    if (static_cast<double>(im.width) * im.height > kMaxPixels)
+      fail(id.width ? id.width->where : id.height->where,
+           "the image is " + std::to_string(im.width) + "×" + std::to_string(im.height) + " = " +
+               format_count(static_cast<double>(im.width) * im.height) + " pixels (a " +
+               format_bytes(16.0 * im.width * im.height) + " float RGBA framebuffer); the limit is " + format_count(kMaxPixels) +
+               " pixels; expected a smaller image");
+    if (id.antialias) im.antialias = static_cast<int>(integer_in(*id.antialias, 0, 3, "a quality 0 (none) … 3 (best)"));
+    if (id.background) {
+      for (const double x : {id.background->value.r, id.background->value.g, id.background->value.b})
+        if (!(x >= 0 && x <= 1))
+          fail(id.background->where, "\"background\" has the component " + number_text(x) + "; expected sRGB components 0 … 1, or \"#rrggbb\"");
+      im.background = linear_from_srgb(id.background->value);
+    }
+    if (id.background_alpha) im.background_alpha = static_cast<float>(number_in(*id.background_alpha, 0, 1, "an opacity 0 … 1"));
+    return im;
+  }
+
+  const SceneDescription& d_;
+  int n_ = 4;
+  double last_key_frame_ = 0;
+};
+
+}  // namespace
+
+Scene build_scene(const SceneDescription& description) { return Builder(description).build(); }
+
+}  // namespace ndr

@@ -1,0 +1,18 @@
+#pragma once
+// SceneBuilder: SceneDescription → Scene. It applies the defaults (scenes/README.md), checks every
+// value's range and every dimension against n, checks that key matrices are rotations (eq. 1),
+// that key frames increase, that the scene fits the size limits (scene_limits.h), reads the
+// referenced OFF and point files, generates the shapes (renderer/geometry/) and turns the keys
+// into PosePath (eq. 13) and GaussianPath (eqs. 16-19) objects.
+//
+// Every error is an InputError at the location of the offending value: "file:line:col: /pointer:
+// what is wrong; expected what".
+
+#include "scene/scene.h"
+#include "scene/scene_description.h"
+
+namespace ndr {
+
+Scene build_scene(const SceneDescription& description);
+
+}  // namespace ndr

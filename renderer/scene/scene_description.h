@@ -1,0 +1,160 @@
+#pragma once
+// SceneDescription: a scene file as parsed — plain data that mirrors the file's keys, before any
+// default, range check or shape generation. Every value carries the SourceLocation (file, line,
+// column, JSON pointer) of its text, so that build_scene() (scene_builder.h) can report
+// "file:line:col: …; expected …" for problems it finds later.
+//
+// The parser (scene_parser.h) has already checked the structure: every key is known, every value
+// has the right JSON type (integers are whole numbers, colours are "#rrggbb" or [r, g, b]).
+// Absent keys are empty optionals; build_scene() applies the defaults documented in
+// scenes/README.md.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace ndr {
+
+template <class T>
+struct Located {
+  T value{};
+  SourceLocation where;
+};
+
+template <class T>
+using Field = std::optional<Located<T>>;
+
+// An sRGB colour with components in 0 … 1 (as written; "#rrggbb" is divided by 255).
+struct SrgbColor {
+  double r = 0, g = 0, b = 0;
+};
+
+struct NumberList {  // [x, y, …]
+  SourceLocation where;
+  std::vector<Located<double>> values;
+};
+
+struct MatrixDescription {  // [[…], […], …], row by row
+  SourceLocation where;
+  std::vector<NumberList> rows;
+};
+
+struct PlaneRotationDescription {  // [i, j, degrees]
+  SourceLocation where;
+  Located<long long> i, j;
+  Located<double> degrees;
+};
+
+struct PoseKeyDescription {
+  SourceLocation where;
+  Located<double> frame;
+  std::optional<MatrixDescription> matrix;
+  std::optional<std::vector<PlaneRotationDescription>> rotations;
+  SourceLocation rotations_where;
+  std::optional<NumberList> translation;
+};
+
+struct KeyListDescription {
+  SourceLocation where;
+  std::vector<PoseKeyDescription> keys;
+};
+
+struct GaussianKeyDescription {
+  SourceLocation where;
+  Located<double> frame;
+  NumberList mean;
+  MatrixDescription cov;  // a full matrix, or one row holding the diagonal (cov_is_diagonal)
+  bool cov_is_diagonal = false;
+};
+
+struct EdgeDescription {
+  SourceLocation where;
+  std::array<Located<long long>, 2> ends;
+};
+
+struct ShapeDescription {
+  SourceLocation where;
+  Located<std::string> type;  // "hypercube", "simplex", …, written as a string or {"type": …}
+  Field<double> scale;
+  Field<std::string> file;  // "off", "points": relative to the scene file's folder
+  std::optional<MatrixDescription> vertices;  // "mesh"
+  std::optional<std::vector<EdgeDescription>> edges;
+  SourceLocation edges_where;
+  // "gaussian": either keys, or one mean and cov (a Gaussian that does not change)
+  std::optional<std::vector<GaussianKeyDescription>> gaussian_keys;
+  SourceLocation gaussian_keys_where;
+  std::optional<NumberList> mean;
+  std::optional<MatrixDescription> cov;
+  bool cov_is_diagonal = false;
+  Field<std::string> method;
+  Field<double> sigma;
+  Field<long long> segments;
+};
+
+struct StyleDescription {
+  SourceLocation where;
+  Field<SrgbColor> edge_color, vertex_color, depth_color;
+  Field<double> opacity, edge_width, vertex_radius, depth_cue_strength;
+  Field<std::string> depth_cue;
+};
+
+struct TrailDescription {
+  SourceLocation where;
+  std::vector<Located<long long>> vertices;
+  SourceLocation vertices_where;
+  Field<SrgbColor> color;
+  Field<double> dot_radius;
+  Field<long long> every, length;
+};
+
+struct ObjectDescription {
+  SourceLocation where;
+  Field<std::string> name;
+  ShapeDescription shape;
+  std::optional<StyleDescription> style;
+  std::vector<TrailDescription> trails;
+  std::optional<KeyListDescription> keys;
+  Field<std::string> interpolation;
+};
+
+struct CameraDescription {
+  SourceLocation where;
+  Field<std::string> projection;
+  std::optional<NumberList> focal_length, eye_distance;  // one value: a list of length 1 marked single
+  bool focal_length_single = false, eye_distance_single = false;
+  Field<double> scale;  // absent or "fit": fit the image
+  Field<double> margin;
+  std::optional<KeyListDescription> keys;
+  Field<std::string> interpolation;
+};
+
+struct ImageDescription {
+  SourceLocation where;
+  Field<long long> width, height, antialias;
+  Field<SrgbColor> background;
+  Field<double> background_alpha;
+};
+
+struct AnimationDescription {
+  SourceLocation where;
+  Field<long long> frames;
+  Field<double> fps;
+};
+
+struct SceneDescription {
+  std::string file;       // as given to the loader
+  std::string directory;  // where relative file names are taken from
+  SourceLocation where;   // the root object
+  Field<std::string> name;
+  Located<long long> dim;
+  std::optional<AnimationDescription> animation;
+  std::optional<ImageDescription> image;
+  std::optional<CameraDescription> camera;
+  std::vector<ObjectDescription> objects;
+  SourceLocation objects_where;
+};
+
+}  // namespace ndr

@@ -1,0 +1,10 @@
+#include "scene/scene_loader.h"
+
+#include "scene/scene_builder.h"
+#include "scene/scene_parser.h"
+
+namespace ndr {
+
+Scene load_scene(const std::filesystem::path& path) { return build_scene(parse_scene_file(path)); }
+
+}  // namespace ndr

@@ -1,0 +1,13 @@
+#pragma once
+// SceneSummary: one paragraph describing a built scene — n, frames and image, each object with its
+// vertex and edge counts, and the estimated cost — for `ndrender check` and for logs.
+
+#include <string>
+
+#include "scene/scene.h"
+
+namespace ndr {
+
+std::string summarize_scene(const Scene& scene);
+
+}  // namespace ndr
