@@ -3,12 +3,13 @@
 namespace ndr {
 
 std::string SourceLocation::to_string() const {
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on `s += ":" + x`.
   std::string s = file.empty() ? std::string("<input>") : file;
   if (line > 0) {
-    s += ":" + std::to_string(line);
-    if (column > 0) s += ":" + std::to_string(column);
+    s.append(":").append(std::to_string(line));
+    if (column > 0) s.append(":").append(std::to_string(column));
   }
-  if (!json_path.empty()) s += ": " + json_path;
+  if (!json_path.empty()) s.append(": ").append(json_path);
   return s;
 }
 
