@@ -1,8 +1,161 @@
-// PLACEHOLDER until its owner lands the real command; it registers nothing yet.
+// `ndrender compare REF_DIR SCENE|FRAMES_DIR [--fail T] [--fail-percent P] [--diff-dir D] [-q]`
+//
+// Golden-image regression tests for users' own scenes, with the code and the default tolerances
+// of the project's golden tests (render/image_compare.h, render/frame_comparison.h).
+// REF_DIR holds reference frames (frame_<number>.png|exr; any subset of the animation). The
+// second argument is either a scene — then exactly those frames are rendered, in the references'
+// format and bit depth, into a temporary folder — or a folder of frames compared by file name.
+//
+// Prints one line per frame that differs (and a summary unless -q), writes
+// D/<frame>.diff.png (|actual − reference| × 8) for each, plus D/<frame>.actual.<ext> when it
+// rendered the scene. Exit 0: every frame matches; 1: some differ (a size mismatch or a missing
+// frame is a difference); 2: bad input (no reference frames, an unreadable image, a bad scene).
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
 #include "cli/commands.h"
+#include "core/error.h"
+#include "render/frame_comparison.h"
+#include "render/render_animation.h"
+#include "scene/scene_loader.h"
 
 namespace ndr::cli {
+namespace {
 
-void add_compare_command(CLI::App&, CommandResult&) {}
+namespace fs = std::filesystem;
+
+struct CompareCommandOptions {
+  std::string reference_dir;
+  std::string candidate;  // a scene file or a folder of frames
+  CompareTolerance tolerance;
+  std::string diff_dir = "out/compare-diff";
+  int threads = 0;
+  bool quiet = false;
+};
+
+// A temporary folder that removes itself.
+class TemporaryFolder {
+ public:
+  TemporaryFolder() {
+    std::error_code ec;
+    path_ = fs::temp_directory_path(ec) / ("ndrender-compare-" + std::to_string(::getpid()));
+    fs::remove_all(path_, ec);
+    if (!fs::create_directories(path_, ec)) {
+      throw OutputError(path_.string(), "cannot create a temporary folder for the rendered frames");
+    }
+  }
+  ~TemporaryFolder() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// The format and bit depth of the reference frames (they must agree).
+std::pair<ImageFormat, int> reference_format(const std::vector<fs::path>& references) {
+  std::optional<std::pair<ImageFormat, int>> found;
+  for (const fs::path& ref : references) {
+    const ImageFormat format = ref.extension() == ".exr" ? ImageFormat::kExr : ImageFormat::kPng;
+    int bits = 8;
+    if (format == ImageFormat::kPng) {
+      auto in = OIIO::ImageInput::open(ref.string());
+      if (!in) throw InputError(ref.string() + ": cannot read the reference frame: " + OIIO::geterror());
+      bits = in->spec().format == OIIO::TypeDesc::UINT16 ? 16 : 8;
+    }
+    if (found && (found->first != format || found->second != bits)) {
+      throw InputError(ref.string() + ": the reference frames mix formats or bit depths; keep one kind per folder");
+    }
+    found = std::pair{format, bits};
+  }
+  return *found;
+}
+
+int run_compare(const CompareCommandOptions& o) {
+  const fs::path reference_dir = o.reference_dir;
+  const std::vector<fs::path> references = list_frame_files(reference_dir);
+  if (references.empty()) {
+    throw InputError(reference_dir.string() + ": no reference frames (files named frame_<number>.png or .exr)");
+  }
+  const fs::path diff_dir = o.diff_dir;
+  std::vector<FrameComparison> results;
+  std::error_code ec;
+  if (fs::is_directory(o.candidate, ec)) {
+    results = compare_frame_folders(reference_dir, o.candidate, o.tolerance, diff_dir);
+  } else {
+    const Scene scene = load_scene(o.candidate);
+    const TemporaryFolder rendered;
+    RenderOptions options;
+    options.output_dir = rendered.path();
+    std::tie(options.format, options.bits) = reference_format(references);
+    options.threads = o.threads;
+    std::vector<std::pair<fs::path, fs::path>> pairs;
+    for (const fs::path& ref : references) {
+      const int frame = *frame_number_of(ref);
+      if (frame >= scene.animation.frame_count) {
+        throw InputError(ref.string() + ": frame " + std::to_string(frame) + " is beyond the scene's " +
+                         std::to_string(scene.animation.frame_count) + " frames (0 … " +
+                         std::to_string(scene.animation.frame_count - 1) + ")");
+      }
+      options.frames.push_back(frame);
+      pairs.emplace_back(ref, frame_file(scene, options, frame));
+    }
+    render_animation(scene, options);
+    results = compare_frames(pairs, o.tolerance, diff_dir);
+    for (const FrameComparison& c : results) {
+      if (c.passed() || c.missing) continue;
+      // Keep the rendered frame beside its diff: the temporary folder goes away.
+      const fs::path kept = diff_dir / (c.reference.stem().string() + ".actual" + c.actual.extension().string());
+      fs::create_directories(diff_dir, ec);
+      fs::copy_file(c.actual, kept, fs::copy_options::overwrite_existing, ec);
+    }
+  }
+  int differing = 0;
+  for (const FrameComparison& c : results) {
+    if (c.passed()) continue;
+    ++differing;
+    std::printf("%s\n", c.line().c_str());
+  }
+  if (!o.quiet) {
+    std::printf("compared %zu frames with %s: %d differ (tolerance: %.4g per channel, %.4g %% of pixels)\n",
+                results.size(), reference_dir.c_str(), differing, o.tolerance.fail, o.tolerance.fail_percent);
+  }
+  return differing == 0 ? static_cast<int>(ExitCode::kOk) : static_cast<int>(ExitCode::kDifferent);
+}
+
+}  // namespace
+
+void add_compare_command(CLI::App& app, CommandResult& result) {
+  auto options = std::make_shared<CompareCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("compare", "Compare rendered frames with reference frames (golden images)");
+  cmd->add_option("reference", options->reference_dir, "Folder of reference frames (frame_<n>.png|exr)")->required();
+  cmd->add_option("candidate", options->candidate, "A scene to render, or a folder of frames")->required();
+  cmd->add_option("--fail", options->tolerance.fail, "A pixel fails when a channel differs by more than this (0-1)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--fail-percent", options->tolerance.fail_percent,
+                  "A frame differs when more than this percentage of its pixels fail")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  cmd->add_option("--diff-dir", options->diff_dir, "Where to write the difference images")->capture_default_str();
+  cmd->add_option("--threads", options->threads, "Worker threads when rendering (default: every core)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("-q,--quiet", options->quiet, "Only the lines of differing frames");
+  cmd->callback([options, &result] { result.exit_code = run_compare(*options); });
+}
 
 }  // namespace ndr::cli

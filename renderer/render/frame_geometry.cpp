@@ -1,0 +1,46 @@
+#include "render/frame_geometry.h"
+
+#include "render/mesh_projection.h"
+
+namespace ndr {
+
+namespace {
+PixelPoint to_pixels(const Framing& framing, const ProjectedPoint& p) {
+  const Eigen::Vector2d px = framing.pixel_from_image(p.image);
+  return {px.x(), px.y(), p.depth};
+}
+}  // namespace
+
+void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain, const Framing& framing, double t) {
+  objects_.resize(scene.objects.size());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& object = scene.objects[i];
+    ObjectGeometry& out = objects_[i];
+    out.view_from_object = ndr::view_from_object(scene, object, t);
+    out.vertices.resize(static_cast<std::size_t>(object.mesh.vertices.cols()));
+    project_vertices(chain, out.view_from_object, object.mesh.vertices,
+                     [&](Eigen::Index j, const std::optional<ProjectedPoint>& p) {
+                       PixelVertex& v = out.vertices[static_cast<std::size_t>(j)];
+                       v.visible = p.has_value();
+                       if (p) v.point = to_pixels(framing, *p);
+                     });
+  }
+}
+
+std::optional<PixelSegment> FrameGeometry::clip_edge(const WireMesh& mesh, const ProjectionChain& chain,
+                                                     const Framing& framing, int object, std::uint32_t a,
+                                                     std::uint32_t b, std::vector<double>& scratch) const {
+  const AffineMap& map = objects_[object].view_from_object;
+  const Eigen::Index n = mesh.vertices.rows();
+  scratch.resize(4 * static_cast<std::size_t>(n));
+  Eigen::Map<Eigen::VectorXd> va(scratch.data(), n), vb(scratch.data() + n, n);
+  va.noalias() = map.linear * mesh.vertices.col(a) + map.offset;
+  vb.noalias() = map.linear * mesh.vertices.col(b) + map.offset;
+  const auto segment = chain.project_segment(std::span<const double>(scratch.data(), n),
+                                             std::span<const double>(scratch.data() + n, n),
+                                             std::span<double>(scratch.data() + 2 * n, 2 * n));
+  if (!segment) return std::nullopt;
+  return PixelSegment{to_pixels(framing, segment->a), to_pixels(framing, segment->b)};
+}
+
+}  // namespace ndr

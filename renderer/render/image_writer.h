@@ -1,0 +1,40 @@
+#pragma once
+// Frame files, written through OpenImageIO and always atomically (core/atomic_file.h: a temporary
+// file beside the target, renamed into place when complete).
+//
+//  PNG, 8 or 16 bit: sRGB-encoded (srgb.h), quantised here (no float conversion in OIIO). RGB
+//      when the scene's background is opaque (every pixel then is), else RGBA with straight
+//      alpha (colour un-premultiplied, alpha linear). zlib level 1 and no row filter
+//      (png:compressionLevel = 1, png:filter = 8): the fastest settings, about the same size for
+//      line art (shared/notes/ecosystem-debian12.md, measured frame-write costs).
+//  EXR: float R, G, B, A (linear, premultiplied, as EXR expects) and Z, the depth of the nearest
+//      stroke at each pixel (ProjectionChain's depth; +∞ where nothing was drawn). zip
+//      compression (lossless), and a fixed DateTime so the bytes are reproducible.
+
+#include <filesystem>
+#include <string>
+
+#include "render/framebuffer.h"
+
+namespace ndr {
+
+enum class ImageFormat { kPng, kExr };
+
+// "png" / "exr" (without the dot) and back; parse throws InputError naming the choices.
+std::string extension_of(ImageFormat format);
+ImageFormat parse_image_format(const std::string& name);
+
+struct FrameFileOptions {
+  ImageFormat format = ImageFormat::kPng;
+  int bits = 8;       // PNG: 8 or 16; EXR: always 32-bit float
+  bool alpha = false; // PNG: write an alpha channel (a background that is not opaque)
+};
+
+// Throws OutputError naming `target` if the file cannot be written. EXR needs a framebuffer with a
+// depth plane.
+void write_frame(const Framebuffer& framebuffer, const std::filesystem::path& target, const FrameFileOptions& options);
+
+// A finished frame: the file exists, OpenImageIO can open it, and it has this size.
+bool frame_file_is_complete(const std::filesystem::path& path, int width, int height);
+
+}  // namespace ndr

@@ -1,0 +1,66 @@
+#pragma once
+// render_animation: the whole pipeline, from a built scene to frame files on disk.
+//
+//   built scene
+//   → FrameRenderer: projection chain, framing over the whole animation, trail paths   (once)
+//   → for each selected frame, on a pool of worker threads:
+//       poses at t → world → view (camera) → projection chain → framing → rasterise
+//       (trails, edges, vertex dots)                                 (FrameRenderer::render)
+//       → write the frame file atomically                            (image_writer.h)
+//
+// Frames are independent: each worker owns one framebuffer and one workspace, and a frame's
+// pixels depend on nothing but the scene and its number, so the output is the same for any
+// thread count, any frame order and any sharding (the framing is fitted over all frames, not the
+// selected ones).
+//
+// Interruption: when *cancel becomes true (the render command sets it on SIGINT/SIGTERM), no new
+// frame is started; frames in flight are finished and written. An exception in a frame stops the
+// others the same way, and is rethrown once they have finished. Written frames are never
+// removed; a frame that was not finished leaves no file (only AtomicFile's temporary, removed
+// when its writer unwinds).
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "render/image_writer.h"
+#include "scene/scene.h"
+
+namespace ndr {
+
+struct RenderProgress {
+  int rendered = 0;  // frames drawn and written so far
+  int skipped = 0;   // frames found already done (--resume)
+  int total = 0;     // frames selected
+  double elapsed_seconds = 0;
+};
+
+struct RenderOptions {
+  std::filesystem::path output_dir;  // must exist
+  ImageFormat format = ImageFormat::kPng;
+  int bits = 8;                      // PNG: 8 or 16
+  std::vector<int> frames;           // the frames to render (e.g. from select_frames), in order
+  bool resume = false;               // skip frames whose file is complete (frame_file_is_complete)
+  int threads = 0;                   // 0: every core
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<void(const RenderProgress&)> on_progress;  // after each frame; never concurrently
+};
+
+struct RenderSummary {
+  int rendered = 0;
+  int skipped = 0;
+  bool cancelled = false;  // stopped early by *cancel; some selected frames were not rendered
+  double seconds = 0;
+};
+
+RenderSummary render_animation(const Scene& scene, const RenderOptions& options);
+
+// The file of frame `frame` for these options (frame_path() with the format's extension).
+std::filesystem::path frame_file(const Scene& scene, const RenderOptions& options, int frame);
+
+// The frames of options.frames that a run would actually render: all of them, or with
+// options.resume those whose file is not complete yet.
+std::vector<int> frames_to_render(const Scene& scene, const RenderOptions& options);
+
+}  // namespace ndr

@@ -1,0 +1,44 @@
+#pragma once
+// sRGB encoding of linear light (IEC 61966-2-1), and its quantisation to 8 or 16 bits:
+//
+//   encode(L) = 12.92·L                     for L ≤ 0.0031308
+//             = 1.055·L^(1/2.4) − 0.055     otherwise          (L clamped to [0, 1])
+//
+// Frames stay linear until they are written; the writer quantises through lookup tables built
+// once from the exact formula:
+//   8 bit:  a table of 2^16 + 1 entries indexed by round(L·2^16): within 0.03 LSB of
+//           round(255·encode(L)) (the formula's slope is at most 12.92).
+//   16 bit: the encoded value interpolated linearly in a table of 2^16 + 1 floats (error below
+//           0.05 LSB of 16 bits), then rounded.
+
+#include <cstdint>
+
+namespace ndr {
+
+float srgb_encode(float linear);  // exact, clamped to [0, 1]
+float srgb_decode(float encoded);
+
+class SrgbQuantizer {
+ public:
+  static constexpr int kTableBits = 16;
+  static constexpr int kTableSize = (1 << kTableBits) + 1;
+
+  static const SrgbQuantizer& instance();  // built on first use, thread-safe
+
+  std::uint8_t to_uint8(float linear) const { return table8_[index(linear)]; }
+  std::uint16_t to_uint16(float linear) const;
+
+ private:
+  SrgbQuantizer();
+  static int index(float linear) {
+    // NaN and negative values go to 0, values above 1 to the top entry.
+    const float scaled = linear * float(1 << kTableBits) + 0.5f;
+    if (!(scaled > 0.0f)) return 0;
+    if (scaled >= float(kTableSize - 1)) return kTableSize - 1;
+    return static_cast<int>(scaled);
+  }
+  std::uint8_t table8_[kTableSize];
+  float table_[kTableSize];
+};
+
+}  // namespace ndr
