@@ -73,8 +73,10 @@ std::string unique_name(const std::string& wanted, std::set<std::string>& used, 
 
 }  // namespace
 
-LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& options) {
-  const Scene& scene = view.scene();
+namespace {
+
+// The range, the cap and the size, checked before any projection work.
+std::vector<int> checked_key_frames(const Scene& scene, const GltfExportOptions& options) {
   const int frame_count = std::max(1, scene.animation.frame_count);
   const FrameRange range = options.frames.value_or(FrameRange{0, frame_count - 1});
   if (range.first < 0 || range.last >= frame_count || range.first > range.last) {
@@ -95,6 +97,16 @@ LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& 
                          " keyed frames need about " + std::to_string(bytes >> 20) + " MiB of vertex data, over the " +
                          std::to_string(kMaxGltfBufferBytes >> 20) + " MiB limit; lower --max-keys or export fewer --frames");
   }
+  return keys;
+}
+
+}  // namespace
+
+LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& options) {
+  const Scene& scene = view.scene();
+  const int frame_count = std::max(1, scene.animation.frame_count);
+  const FrameRange range = options.frames.value_or(FrameRange{0, frame_count - 1});
+  const std::vector<int> keys = checked_key_frames(scene, options);
 
   LineAnimation a;
   a.key_frames = keys;
@@ -209,6 +221,7 @@ LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& 
 
 void export_gltf(const Scene& scene, const std::filesystem::path& path, const GltfExportOptions& options) {
   check_gltf_output_path(path);  // before the work, not after it
+  checked_key_frames(scene, options);
   const View3d view(scene);
   write_gltf(build_line_animation(view, options), path);
 }

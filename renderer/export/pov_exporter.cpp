@@ -1,6 +1,7 @@
 #include "export/pov_exporter.h"
 
 #include <algorithm>
+#include <cmath>
 #include <system_error>
 
 #include "core/atomic_file.h"
@@ -12,7 +13,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-PovColor pov_colour(const Eigen::Vector4f& c) { return {c[0], c[1], c[2], 1.0f - c[3]}; }
+// Straight RGBA → POV colour. A ray crosses a cone or sphere through two surfaces, each
+// transmitting t, so the stroke lets t² of the background through and shows c·(1 − t²):
+// t = √(1 − α) gives exactly "c over background with opacity α" (measured: t = 0.5 black on
+// white renders linear 0.25, not 0.5).
+float transmit_for(float alpha) { return std::sqrt(std::clamp(1.0f - alpha, 0.0f, 1.0f)); }
+PovColor pov_colour(const Eigen::Vector4f& c) { return {c[0], c[1], c[2], transmit_for(c[3])}; }
 
 // The part of a–b in front of the last eye (w = z + d > near), or nullopt. The same clip as the
 // rasteriser's (projection_chain.cpp), in the 3-D view where the segment is still straight.
@@ -111,7 +117,7 @@ PovFrame build_pov_frame(const View3d& view, int frame, PovLook look) {
     for (int t = 0; t < static_cast<int>(obj.trails.size()); ++t) {
       const Trail& trail = obj.trails[t];
       if (trail.dot_radius_px <= 0) continue;
-      const PovColor colour{trail.color.r, trail.color.g, trail.color.b, 1.0f - std::clamp(style.opacity, 0.0f, 1.0f)};
+      const PovColor colour{trail.color.r, trail.color.g, trail.color.b, transmit_for(style.opacity)};
       for (std::uint32_t v : trail.vertices) {
         for (int k : trail_dot_frames(scene, o, t)) {
           if (!trail_dot_shown(trail, k, frame)) continue;

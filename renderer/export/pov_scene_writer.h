@@ -3,7 +3,7 @@
 //
 // The frame is plain data: the matched camera (pov_camera.h), the background, and strokes —
 // edges as cones/cylinders between two 3-D points, vertices and trail dots as spheres — each with
-// its own straight (not premultiplied) linear colour and transmit = 1 − opacity. Two looks:
+// its own straight (not premultiplied) linear colour and transmit (see PovColor). Two looks:
 //  - kFlat: unlit flat colour, `finish { ambient 0 emission 1 diffuse 0 }` and no lights, so a
 //    pixel's colour is the stroke's colour and its coverage — the look of ndrender's rasteriser,
 //    used by the cross-check;
@@ -26,7 +26,7 @@ namespace ndr {
 
 struct PovColor {
   float r = 1, g = 1, b = 1;  // straight linear RGB
-  float transmit = 0;         // 1 − opacity
+  float transmit = 0;         // per surface: √(1 − opacity), a ray crosses two (pov_exporter.cpp)
 };
 
 // A cone from a (radius ra) to b (radius rb); a cylinder when the radii are equal.

@@ -15,12 +15,12 @@ ndrender_add_cli_test(CliExportGltfUnwritableFolder EXIT_CODE 3 PASS "error: /pr
   ARGS export gltf scenes/paper_fig1.json -o /proc/x.glb)
 ndrender_add_cli_test(CliExportGltfOutputIsAFolder EXIT_CODE 3 PASS "error: .*folder\\.glb: is a folder, expected a \\.glb or \\.gltf file"
   ARGS export gltf scenes/paper_fig1.json -o ${_exp_out}/folder.glb)
-ndrender_add_cli_test(CliExportGltfTooLarge EXIT_CODE 2 PASS "too large for glTF export: 262144 vertices × 128 keyed frames need about [0-9]+ MiB of vertex data, over the 1024 MiB limit"
-  ARGS export gltf tests/export/limits/gltf_too_large_18cube.json -o ${_exp_out}/big.glb)
+ndrender_add_cli_test(CliExportGltfTooLarge EXIT_CODE 2 PASS "too large for glTF export: 262144 vertices × 200 keyed frames need about [0-9]+ MiB of vertex data, over the 1024 MiB limit"
+  ARGS export gltf tests/export/limits/gltf_too_large_18cube.json -o ${_exp_out}/big.glb --max-keys 200)
 ndrender_add_cli_test(CliExportGltfBadFrames EXIT_CODE 2 PASS "--frames"
   ARGS export gltf scenes/paper_fig1.json -o ${_exp_out}/f.glb --frames 50-70)
 
-ndrender_add_cli_test(CliExportPovWrites PASS "wrote 2 POV-Ray frames to .*pov_fig1$"
+ndrender_add_cli_test(CliExportPovWrites PASS "wrote 2 POV-Ray frames to .*pov_fig1\n"
   ARGS export pov scenes/paper_fig1.json -o ${_exp_out}/pov_fig1 --frames 0-1)
 ndrender_add_cli_test(CliExportPovRenders PASS "wrote 1 POV-Ray frames to .*pov_fig1_render and rendered them to PNG"
   ARGS export pov scenes/paper_fig1.json -o ${_exp_out}/pov_fig1_render --frames 59 --render)

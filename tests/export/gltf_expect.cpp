@@ -8,7 +8,8 @@
 //    targets, a clip of (F − 1)/fps seconds;
 //  - at the first, a middle and the last key: every vertex at (y_1, y_2, −y_3) of the rasteriser's
 //    projection chain stopped at 3-D, with the rasteriser's depth-cued colours; trail dots where
-//    the trail showed them, the others on their vertex.
+//    the trail showed them, the others on their vertex (positions of the first 2048 vertices of each
+//    primitive: three_check.mjs compares that prefix).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -79,7 +80,11 @@ int main(int argc, char** argv) {
         view.vertices(o, f, pts);
         json prims = json::array();
         json pos = json::array(), ce = json::array(), cv = json::array();
-        for (const auto& q : pts) {
+        // The first kMaxChecked vertices: enough to catch a wrong key, target or axis, while the
+        // expectation of a 20-cube (a million vertices) stays small.
+        constexpr std::size_t kMaxChecked = 2048;
+        for (std::size_t j = 0; j < std::min(pts.size(), kMaxChecked); ++j) {
+          const auto& q = pts[j];
           push3(pos, q->p);
           for (float c : view.cued_colour(obj.style.edge_color, obj.style, q->depth)) ce.push_back(c);
           for (float c : view.cued_colour(obj.style.vertex_color, obj.style, q->depth)) cv.push_back(c);

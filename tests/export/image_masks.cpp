@@ -24,6 +24,12 @@ Image read_image(const std::filesystem::path& path) {
   return im;
 }
 
+Image to_linear(const Image& srgb) {
+  Image out = srgb;
+  for (float& v : out.pixels) v = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+  return out;
+}
+
 std::size_t Mask::count() const {
   std::size_t n = 0;
   for (auto v : on) n += v;

@@ -2,10 +2,12 @@
 // Test helpers for the POV-Ray checks: read a PNG into float linear-ish values, threshold it to a
 // stroke mask, compare masks by intersection over union, and find a blob's centroid.
 //
-// Threshold (the "edge mask"): a pixel is ink when any of its sRGB-encoded channels differs from
-// the background's by more than `threshold` (0..1 of full scale). Both renderers anti-alias, so a
-// stroke's border pixels carry partial coverage; comparing encoded values at one threshold keeps
-// both masks' borders at the same coverage level.
+// Threshold (the "edge mask"): a pixel is ink when any of its channels differs from the
+// background's by more than `threshold` (0..1 of full scale), compared in LINEAR light
+// (to_linear()): both renderers compute coverage × colour in linear light and only then encode
+// sRGB, so in linear light a threshold cuts every stroke's anti-aliased border at the same
+// coverage whichever renderer drew it (encoded values would stretch dark borders and squash
+// light ones, differently for each renderer's filter).
 
 #include <filesystem>
 #include <string>
@@ -17,11 +19,12 @@ namespace ndr::test {
 
 struct Image {
   int width = 0, height = 0, channels = 0;
-  std::vector<float> pixels;  // sRGB-encoded values 0..1, row-major
+  std::vector<float> pixels;  // values 0..1 as stored (sRGB-encoded for PNG), row-major
   float at(int x, int y, int c) const { return pixels[(std::size_t(y) * width + x) * channels + c]; }
 };
 
 Image read_image(const std::filesystem::path& path);  // throws std::runtime_error
+Image to_linear(const Image& srgb);                   // the sRGB transfer function undone
 
 struct Mask {
   int width = 0, height = 0;

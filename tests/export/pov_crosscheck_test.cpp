@@ -7,14 +7,15 @@
 // stroke widths, the vertex dots and the trail dots of the rasteriser against an independent
 // renderer.
 //
-// Edge masks: a pixel is ink when some sRGB-encoded channel differs from the background by more
-// than kInkThreshold = 0.25 of full scale (64 of 255). That is about half the contrast of the
-// faintest stroke in these scenes (a fade-cued far edge at ~40 % opacity), so both renderers'
-// masks cut through the anti-aliased border at the same coverage level.
-// Tolerance: intersection over union ≥ kMinIou = 0.9. A stroke of w ≈ 2 px has a border of 2
-// pixels per unit length out of ~3 covered; the two renderers' AA filters differ (POV's adaptive
-// supersampling vs. the rasteriser's coverage profile), which costs a few percent; a camera that
-// is off by half a pixel, a wrong width, or a wrong scale drops the IoU below 0.8.
+// Edge masks: a pixel is ink when some channel, in LINEAR light, differs from the background by
+// more than kInkThreshold = 0.3 of full scale (image_masks.h says why linear). For a stroke of
+// full contrast that is 30 % coverage; for the faintest strokes here (fade-cued far edges at
+// ~45 % opacity) about two thirds — always inside the anti-aliased border, never in the tail.
+// Tolerance: intersection over union ≥ kMinIou = 0.9. The strokes are 1.6–2.5 px wide, so about
+// half of every mask is border pixels, where the two anti-aliasing filters differ (POV-Ray's
+// adaptive supersampling, a box filter, vs. the rasteriser's coverage profile): measured IoU is
+// 0.93–0.96. Shifting the POV-Ray mask by one pixel drops it to 0.53–0.72 (measured on these
+// frames), so a camera or framing error of that size cannot pass.
 // Images are small (the scenes' size halved) and 3 frames per scene: ~9 povray runs in parallel.
 // On failure both masks and both frames stay in the test's output folder.
 #include <gtest/gtest.h>
@@ -34,7 +35,7 @@ namespace ndr {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr float kInkThreshold = 0.25f;
+constexpr float kInkThreshold = 0.3f;
 constexpr double kMinIou = 0.9;
 
 struct Case {
@@ -97,11 +98,11 @@ TEST(PovCrossCheck, RasteriserAndPovrayDrawTheSameEdges) {
   }
 
   for (const Frame& fr : frames) {
-    const test::Image raster = test::read_image(fr.raster);
-    const test::Image pov = test::read_image(fr.pov_png);
+    const test::Image raster = test::to_linear(test::read_image(fr.raster));
+    const test::Image pov = test::to_linear(test::read_image(fr.pov_png));
     ASSERT_EQ(raster.width, pov.width);
     ASSERT_EQ(raster.height, pov.height);
-    const Eigen::Vector3f bg = test::corner_colour(raster);
+    const Eigen::Vector3f bg = test::corner_colour(raster);  // the fit keeps a margin: corners are background
     const test::Mask a = test::ink_mask(raster, bg, kInkThreshold);
     const test::Mask b = test::ink_mask(pov, bg, kInkThreshold);
     const double iou = test::intersection_over_union(a, b);

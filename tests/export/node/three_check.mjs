@@ -50,7 +50,8 @@ function primitivesOf(node) {
 
 const nodes = new Map();
 for (const en of expect.nodes) {
-  const obj = gltf.scene.getObjectByName(en.name);
+  // GLTFLoader names objects with PropertyBinding.sanitizeNodeName (spaces → '_', no '.:/[]').
+  const obj = gltf.scene.getObjectByName(THREE.PropertyBinding.sanitizeNodeName(en.name));
   if (!obj) { fail(`node '${en.name}' not found`); continue; }
   const prims = primitivesOf(obj);
   nodes.set(en.name, prims);
@@ -134,12 +135,13 @@ for (const ef of expect.frames ?? []) {
       if (!o.matrixWorld.equals(new THREE.Matrix4())) fail(`${where}: node has a transform`);
       const got = morphed(o, 'position', 3);
       const want = ep.positions;
-      if (got.length !== want.length) { fail(`${where}: ${got.length / 3} positions, expected ${want.length / 3}`); return; }
+      // The expectation may list only the first vertices (gltf_expect caps huge meshes).
+      if (got.length < want.length) { fail(`${where}: ${got.length / 3} positions, expected ≥ ${want.length / 3}`); return; }
       let extent = 1;
       for (const v of want) extent = Math.max(extent, Math.abs(v));
       const tol = 1e-4 * extent;
       let worst = 0, worstAt = -1;
-      for (let i = 0; i < got.length; ++i) {
+      for (let i = 0; i < want.length; ++i) {
         const e = Math.abs(got[i] - want[i]);
         if (e > worst) { worst = e; worstAt = i; }
       }
