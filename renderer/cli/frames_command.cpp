@@ -7,7 +7,8 @@
 //   --check    every selected frame must exist, be readable by OpenImageIO and have the scene's
 //              size; prints "missing|invalid <frame> <path>[: why]" for each one that is not, and
 //              exits 1 if any is (the farm's assembly job runs this before assembling)
-//   --clean    remove temporary files that interrupted writers left beside the selected frames;
+//   --clean    remove temporary files that interrupted writers left beside the selected frames
+//              (printing each), and list nothing else unless --missing or --check is given;
 //              only safe when no process is rendering those frames
 //
 // The selection is the render command's: --frames narrows the range, --shard (or a Slurm array
@@ -82,6 +83,7 @@ int run_frames(const FramesOptions& options) {
       }
     }
     if (bad > 0) {
+      std::fflush(stdout);  // the list before the summary, also when both go to one pipe
       std::fprintf(stderr, "ndrender frames: %d of %zu selected frames in %s are missing or invalid\n", bad,
                    frames.size(), dir.c_str());
       return static_cast<int>(ExitCode::kDifferent);
@@ -90,6 +92,8 @@ int run_frames(const FramesOptions& options) {
     return 0;
   }
 
+  // --clean alone only cleans; with --missing it also lists.
+  if (options.clean && !options.missing) return 0;
   for (int f : frames) {
     const fs::path path = frame_path(dir, f, frame_count, extension);
     std::error_code ec;

@@ -100,7 +100,12 @@ do_start() {
   [ -s /etc/munge/munge.key ] || setpriv --reuid=munge --regid=munge --init-groups mungekey -c
 
   mkdir -p "$BASE"/{state,spool,log,munge}
+  chmod 0755 "$BASE"
   chown munge:munge "$BASE/munge"; chmod 0755 "$BASE/munge"  # munged wants o+x on its socket dir
+  if ! setpriv --reuid=munge --regid=munge --init-groups test -w "$BASE/munge"; then
+    log "user munge cannot reach $BASE/munge: every folder above it needs o+x (mktemp -d makes 0700 ones)"
+    exit 1
+  fi
   cat >"$CONF" <<EOF
 # Written by slurm_local.sh: one node, localhost only, no accounting, no cgroups.
 ClusterName=ndrlocal

@@ -1,0 +1,37 @@
+# `ndrender frames SCENE`: which frames a shard covers, and --check naming missing ones. The
+# output folder is one that does not exist, so nothing is written (listing needs no files).
+set(_scene tests/farm/tiny_animation.json)  # 10 frames
+set(_out /nonexistent/ndr-farm)
+
+ndrender_add_cli_test(CliFramesListsAShard EXIT_CODE 0
+  PASS "^1 /nonexistent/ndr-farm/frame_0001\\.png\n5 /nonexistent/ndr-farm/frame_0005\\.png\n9 /nonexistent/ndr-farm/frame_0009\\.png\n\\[exit 0\\]"
+  ARGS frames ${_scene} -o ${_out} --shard 1/4)
+ndrender_add_cli_test(CliFramesShardsANarrowedRange EXIT_CODE 0
+  PASS "^5 [^\n]*frame_0005\\.png\n8 [^\n]*frame_0008\\.png\n\\[exit 0\\]"
+  ARGS frames ${_scene} -o ${_out} --frames 3-8 --shard 2/3)
+ndrender_add_cli_test(CliFramesShardBeyondTheFrameCountIsEmpty EXIT_CODE 0
+  PASS "^\\[exit 0\\]"
+  ARGS frames ${_scene} -o ${_out} --shard 12/13)
+ndrender_add_cli_test(CliFramesShardFromSlurmEnvironment EXIT_CODE 0
+  PASS "^3 [^\n]*frame_0003\\.png\n7 [^\n]*frame_0007\\.png\n\\[exit 0\\]"
+  ARGS frames ${_scene} -o ${_out})
+# --array=1-4: task 4 is shard 3 of 4.
+set_tests_properties(CliFramesShardFromSlurmEnvironment PROPERTIES ENVIRONMENT
+  "SLURM_ARRAY_TASK_ID=4;SLURM_ARRAY_TASK_COUNT=4;SLURM_ARRAY_TASK_MIN=1;SLURM_ARRAY_TASK_MAX=4;SLURM_ARRAY_TASK_STEP=1")
+ndrender_add_cli_test(CliFramesExplicitShardBeatsTheEnvironment EXIT_CODE 0
+  PASS "^0 [^\n]*frame_0000\\.png\n5 [^\n]*frame_0005\\.png\n\\[exit 0\\]"
+  ARGS frames ${_scene} -o ${_out} --shard 0/5)
+set_tests_properties(CliFramesExplicitShardBeatsTheEnvironment PROPERTIES ENVIRONMENT
+  "SLURM_ARRAY_TASK_ID=1;SLURM_ARRAY_TASK_COUNT=4;SLURM_ARRAY_TASK_MIN=0")
+ndrender_add_cli_test(CliFramesRejectsIndexNotBelowCount EXIT_CODE 2
+  PASS "ndrender: error: --shard '3/2': the shard index I must be in 0 … N−1; expected I/N"
+  ARGS frames ${_scene} -o ${_out} --shard 3/2)
+ndrender_add_cli_test(CliFramesRejectsShardText EXIT_CODE 2
+  PASS "ndrender: error: --shard 'a/b': expected I/N with whole numbers 0 ≤ I < N, e.g. 0/4"
+  ARGS frames ${_scene} -o ${_out} --shard a/b)
+ndrender_add_cli_test(CliFramesRejectsFramesOutOfRange EXIT_CODE 2
+  PASS "ndrender: error: --frames '5-10': frames out of range; expected A-B, A- or A with 0 ≤ A ≤ B ≤ 9 \\(the scene has 10 frames\\)"
+  ARGS frames ${_scene} -o ${_out} --frames 5-10)
+ndrender_add_cli_test(CliFramesCheckNamesEveryMissingFrame EXIT_CODE 1
+  PASS "^missing 2 /nonexistent/ndr-farm/frame_0002\\.png\nmissing 3 /nonexistent/ndr-farm/frame_0003\\.png\nndrender frames: 2 of 2 selected frames in /nonexistent/ndr-farm are missing or invalid\n\\[exit 1\\]"
+  ARGS frames ${_scene} -o ${_out} --frames 2-3 --check)
