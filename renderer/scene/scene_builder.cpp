@@ -94,13 +94,11 @@ class Builder {
     n_ = static_cast<int>(integer_in(d_.dim, kMinDim, kMaxDim, "an integer " + std::to_string(kMinDim) + " … " + std::to_string(kMaxDim)));
     s.dim = n_;
 
-    MeshSize total;
+    check_predicted_sizes();
     for (std::size_t i = 0; i < d_.objects.size(); ++i) {
       s.objects.push_back(object(d_.objects[i], i));
-      total.vertices += static_cast<double>(s.objects.back().mesh.vertices.cols());
-      total.edges += static_cast<double>(s.objects.back().mesh.edges.size());
-      // The running total, so that a scene of many large objects stops at the one that overflows.
-      check_size(total, d_.objects[i].where, "the objects up to this one have");
+      total_.vertices += static_cast<double>(s.objects.back().mesh.vertices.cols());
+      total_.edges += static_cast<double>(s.objects.back().mesh.edges.size());
     }
     CameraDescription no_camera;
     no_camera.where = d_.where;
@@ -123,6 +121,9 @@ class Builder {
                     format_count(kMaxVertices) + " vertices and about " + format_bytes(kMaxSceneBytes) +
                     " for the whole scene; expected a smaller shape" + hint);
   }
+  // Before a shape is generated (or after a file is read): the shape alone, then with the objects
+  // before it, so that a scene of many large objects stops at the one that overflows, before
+  // generating it.
   void check_generated_size(const MeshSize& size, const ShapeDescription& shape, const std::string& label) const {
     std::string hint;
     if (shape.type.value == "hypercube" && !fits(size, n_)) {
@@ -131,6 +132,28 @@ class Builder {
       hint = " (the " + std::to_string(largest) + "-cube is the largest that fits)";
     }
     check_size(size, shape.where, label + " has", hint);
+    check_size({total_.vertices + size.vertices, total_.edges + size.edges}, shape.where,
+               "with this shape, the objects so far have");
+  }
+
+  // The sizes of the generated shapes are known from the description: check the running total
+  // before generating anything, so that a scene too large as a whole fails at once.
+  void check_predicted_sizes() const {
+    MeshSize total;
+    for (const ObjectDescription& o : d_.objects) {
+      const std::string& type = o.shape.type.value;
+      MeshSize size;
+      if (type == "hypercube") size = hypercube_size(n_);
+      else if (type == "simplex") size = simplex_size(n_);
+      else if (type == "cross-polytope") size = cross_polytope_size(n_);
+      else if (type == "gaussian" && (!o.shape.segments || (o.shape.segments->value >= 4 && o.shape.segments->value <= 4096)))
+        size = gaussian_ellipsoid_template_size(n_, o.shape.segments ? static_cast<int>(o.shape.segments->value) : kDefaultEllipseSegments);
+      else continue;  // files are checked once read; the 4-D polytopes and meshes are small
+      if (!fits(size, n_)) continue;  // reported with the shape's own message when it is built
+      total.vertices += size.vertices;
+      total.edges += size.edges;
+      check_size(total, o.shape.where, "with this shape, the objects so far have");
+    }
   }
 
   // ---- shapes -------------------------------------------------------------------------------
@@ -142,9 +165,16 @@ class Builder {
     return "this " + type;
   }
 
-  std::filesystem::path resolve(const Located<std::string>& file) const {
+  // A referenced file, relative to the scene file's folder; InputError at the name if it is missing.
+  std::filesystem::path resolve(const Located<std::string>& file, const std::string& what) const {
     const std::filesystem::path p(file.value);
-    return p.is_absolute() ? p : std::filesystem::path(d_.directory) / p;
+    const std::filesystem::path resolved = p.is_absolute() ? p : std::filesystem::path(d_.directory) / p;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(resolved, ec))
+      fail(file.where, "cannot find the " + what + " '" + file.value + "'" +
+                           (p.is_absolute() ? "" : " (looked for '" + resolved.string() + "')") +
+                           "; expected an existing file" + (p.is_absolute() ? "" : ", relative to the scene file's folder"));
+    return resolved;
   }
 
   void require_4d(const ShapeDescription& shape) const {
@@ -187,9 +217,10 @@ class Builder {
     if (type == "600-cell") return require_4d(shape), make_600_cell();
     if (type == "off") {
       require(shape.file.has_value(), "file", "\"data/polytope.off\", an n-D OFF file");
-      OffPolytope off = read_off(resolve(*shape.file), shape.file->where);
+      const std::filesystem::path path = resolve(*shape.file, "OFF file");
+      OffPolytope off = read_off(path, shape.file->where);
       if (off.mesh.vertices.rows() != n_)
-        fail(shape.file->where, "the OFF file '" + resolve(*shape.file).string() + "' is " + std::to_string(off.mesh.vertices.rows()) +
+        fail(shape.file->where, "the OFF file '" + shape.file->value + "' is " + std::to_string(off.mesh.vertices.rows()) +
                                     "-dimensional but the scene's dim is " + std::to_string(n_) + "; expected a " +
                                     std::to_string(n_) + "-D OFF file (header " + std::to_string(n_) + "OFF)");
       check_generated_size({static_cast<double>(off.mesh.vertices.cols()), static_cast<double>(off.mesh.edges.size())}, shape,
@@ -198,9 +229,10 @@ class Builder {
     }
     if (type == "points") {
       require(shape.file.has_value(), "file", "\"data/points.csv\", one point a line");
-      Eigen::MatrixXd points = read_point_set(resolve(*shape.file), shape.file->where);
+      const std::filesystem::path path = resolve(*shape.file, "point file");
+      Eigen::MatrixXd points = read_point_set(path, shape.file->where);
       if (points.rows() != n_)
-        fail(shape.file->where, "the points in '" + resolve(*shape.file).string() + "' have " + std::to_string(points.rows()) +
+        fail(shape.file->where, "the points in '" + shape.file->value + "' have " + std::to_string(points.rows()) +
                                     " coordinates but the scene's dim is " + std::to_string(n_) + "; expected " +
                                     std::to_string(n_) + " numbers a line");
       check_generated_size({static_cast<double>(points.cols()), 0}, shape, "the point file");
@@ -224,6 +256,7 @@ class Builder {
         if (const auto problem = find_edge_problem(edges, static_cast<std::size_t>(v.cols())))
           fail((*shape.edges)[problem->edge].where, problem->message);
       }
+      check_generated_size({static_cast<double>(v.cols()), static_cast<double>(edges.size())}, shape, "this mesh");
       return make_explicit_mesh(std::move(v), std::move(edges));
     }
     NDR_DCHECK(type == "gaussian");
@@ -526,6 +559,7 @@ class Builder {
   const SceneDescription& d_;
   int n_ = 4;
   double last_key_frame_ = 0;
+  MeshSize total_;  // the objects built so far
 };
 
 }  // namespace

@@ -1,0 +1,28 @@
+ndrender_add_gtest(scene_tests
+  json_source_map_test.cpp
+  nearest_name_test.cpp
+  plane_rotation_test.cpp
+  srgb_test.cpp
+  scene_loader_test.cpp
+  bad_scene_test.cpp
+  scene_schema_test.cpp)
+
+# Every scene in scenes/ passes scenes/scene.schema.json (Debian's python3-jsonschema), and every
+# bad scene marked "// schema: reject" fails it, so the schema is shown to reject things too.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  file(GLOB NDRENDER_BAD_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.json)
+  set(NDRENDER_SCHEMA_REJECTS)
+  foreach(f ${NDRENDER_BAD_SCENES})
+    file(STRINGS ${f} marker REGEX "^// schema: reject")
+    if(marker)
+      list(APPEND NDRENDER_SCHEMA_REJECTS ${f})
+    endif()
+  endforeach()
+  add_test(NAME SceneSchema.EveryScenePassesAndMarkedBadScenesFail
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
+                   ${PROJECT_SOURCE_DIR}/scenes/scene.schema.json ${PROJECT_SOURCE_DIR}/scenes
+                   --reject ${NDRENDER_SCHEMA_REJECTS})
+  set_tests_properties(SceneSchema.EveryScenePassesAndMarkedBadScenesFail PROPERTIES
+                       PASS_REGULAR_EXPRESSION " 0 problems")
+endif()

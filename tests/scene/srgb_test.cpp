@@ -1,0 +1,18 @@
+#include <gtest/gtest.h>
+
+#include "scene/srgb.h"
+
+namespace ndr {
+namespace {
+
+TEST(Srgb, ConvertsToLinearLight) {
+  EXPECT_EQ(linear_from_srgb(0.0), 0.0f);
+  EXPECT_EQ(linear_from_srgb(1.0), 1.0f);
+  // Reference values of IEC 61966-2-1; 1e-6 is float rounding.
+  EXPECT_NEAR(linear_from_srgb(0.5), 0.2140411, 1e-6);
+  EXPECT_NEAR(linear_from_srgb(0.04045), 0.04045 / 12.92, 1e-7);  // the toe
+  EXPECT_NEAR(linear_from_srgb(128 / 255.0), 0.2158605, 1e-6);
+}
+
+}  // namespace
+}  // namespace ndr
