@@ -1,5 +1,6 @@
 // `ndrender export gltf SCENE -o FILE.glb|FILE.gltf [--frames A-B] [--max-keys N] [--step]`
-// `ndrender export pov  SCENE [-o DIR] [--frames A-B] [--render] [--look flat|beauty] [--jobs N]`
+// `ndrender export pov  SCENE [-o DIR] [--frames A-B] [--render] [--look flat|beauty] [--jobs N]
+//                            [--width W] [--height H]`
 //
 // gltf: the animation as a glTF 2.0 line mesh (LINES edges, POINTS vertices and trail dots,
 //       COLOR_0 with the depth cue baked in, morph targets + a weights track; export/gltf_exporter.h).
@@ -40,6 +41,8 @@ struct PovCommandOptions {
   std::string look = "flat";
   bool render = false;
   int jobs = 0;
+  int width = 0;   // 0: the scene's
+  int height = 0;
 };
 
 int run_gltf(const GltfCommandOptions& o) {
@@ -58,7 +61,10 @@ int run_gltf(const GltfCommandOptions& o) {
 }
 
 int run_pov(const PovCommandOptions& o) {
-  const Scene scene = load_scene(o.scene);
+  Scene scene = load_scene(o.scene);
+  // Like `render --width/--height`: the framing then fits the new size.
+  if (o.width > 0) scene.image.width = o.width;
+  if (o.height > 0) scene.image.height = o.height;
   const fs::path dir = o.output.empty() ? fs::path("out") / scene.name / "pov" : fs::path(o.output);
   PovExportOptions options;
   if (!o.frames.empty()) options.frames = parse_frame_range(o.frames, scene.animation.frame_count, "--frames");
@@ -98,6 +104,8 @@ void add_export_command(CLI::App& app, CommandResult& result) {
   pov->add_option("--look", p->look, "flat: unlit colours, the rasteriser's look; beauty: lit and shaded")
       ->check(CLI::IsMember({"flat", "beauty"}))
       ->capture_default_str();
+  pov->add_option("--width", p->width, "Override the scene's image width")->check(CLI::Range(1, 16384));
+  pov->add_option("--height", p->height, "Override the scene's image height")->check(CLI::Range(1, 16384));
   pov->add_option("--jobs", p->jobs, "povray processes at once (default: one per core)")->check(CLI::Range(1, 256));
   pov->callback([p, &result] { result.exit_code = run_pov(*p); });
 }
