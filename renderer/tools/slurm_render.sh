@@ -191,7 +191,7 @@ say "assembly job $assembly_job: check the frames$([ $gif = 1 ] && echo ", GIF p
 echo "ASSEMBLY_JOB=$assembly_job"
 
 [ $wait_for_it = 1 ] || exit 0
-while [ -n "$(squeue -h -j "$assembly_job" -o %T 2>/dev/null)" ]; do sleep 0.5; done
+while [ -n "$(squeue -h -j "$assembly_job" -o %T 2>/dev/null)" ]; do sleep 0.2; done
 state=$(scontrol show job "$assembly_job" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 || true)
 if [ "$state" = COMPLETED ]; then
   say "assembly job $assembly_job completed: $outdir is complete"

@@ -12,7 +12,9 @@
 #      the assembly job must be cancelled, `frames --check` must name the missing frames;
 #      then re-queue it (the same slurm_render.sh command resubmits only shard 2): the animation
 #      must complete, identical to the reference, the frame done before the kill not redone, and
-#      no temporary file left.
+#      no temporary file left;
+#   5. as 4, with a 2-task array whose shard 1 Slurm itself re-queues part-way (scontrol requeue,
+#      what it does after a node failure): the original assembly job must then complete.
 #
 # Exit 77 (ctest SKIP_RETURN_CODE) only when Slurm is not installed or we are not root.
 # NDR_SLURM_TEST_KEEP=1 keeps the work folder (frames, Slurm logs) even when the test passes.
@@ -168,3 +170,32 @@ expect_identical "$work/run2/frames"
 [ "$(stat -c '%i %Y.%y' "$work/run2/frames/frame_0002.png")" = "$done_before" ] ||
   fail "frame 2 was rendered again; a resumed shard must redo only its missing frames"
 step "run 2: complete and byte-identical; frame 2 kept, no temporaries left"
+
+step "run 3: shard 1 of 2 stalls; Slurm re-queues it part-way (scontrol requeue, as after a node failure)"
+mkdir -p "$work/run3"
+NDR_TEST_STALL_SHARD=1/2 "$tools/slurm_render.sh" --ndrender "$wrapper" -n 2 "$scene" "$work/run3/frames" >"$work/run3.ids"
+source "$work/run3.ids"
+for _ in $(seq 600); do [ -e "$work/run3/stalled" ] && break; sleep 0.1; done
+[ -e "$work/run3/stalled" ] || fail "shard 1 did not reach its stall point within 60 s"
+done_before=$(stat -c '%i %Y.%y' "$work/run3/frames/frame_0001.png")
+scontrol requeue "${ARRAY_JOB}_1"
+# A re-queued job is held for about two minutes (Slurm's fixed requeue delay, Reason=BeginTime);
+# release it as soon as it is pending again (an update before the requeue has finished is lost).
+for _ in $(seq 600); do
+  reason=$(squeue -h -j "${ARRAY_JOB}_1" -o '%T %r' 2>/dev/null || true)
+  case $reason in
+    "PENDING BeginTime") scontrol update JobId="${ARRAY_JOB}_1" StartTime=now ;;
+    RUNNING*|"") break ;;
+  esac
+  sleep 0.1
+done
+for _ in $(seq 600); do [ -z "$(squeue -h -j "$ARRAY_JOB,$ASSEMBLY_JOB" 2>/dev/null)" ] && break; sleep 0.1; done
+[ -z "$(squeue -h -j "$ARRAY_JOB,$ASSEMBLY_JOB")" ] || fail "jobs still queued 60 s after the requeue"
+# The same assembly job, still waiting on afterok, ran once the re-queued task had succeeded.
+[ "$(job_state "$ASSEMBLY_JOB")" = COMPLETED ] || fail "assembly job $ASSEMBLY_JOB: $(job_state "$ASSEMBLY_JOB")"
+[ "$(scontrol show job "${ARRAY_JOB}_1" | grep -o 'Restarts=[0-9]*')" = Restarts=1 ] ||
+  fail "task ${ARRAY_JOB}_1 was not restarted by Slurm"
+expect_identical "$work/run3/frames"
+[ "$(stat -c '%i %Y.%y' "$work/run3/frames/frame_0001.png")" = "$done_before" ] ||
+  fail "frame 1 was rendered again; a re-queued shard must redo only its missing frames"
+step "run 3: the original assembly completed; byte-identical, frame 1 kept, no temporaries left"
