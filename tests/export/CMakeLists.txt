@@ -3,6 +3,7 @@
 
 ndrender_add_gtest(export_test
   gltf_writer_test.cpp
+  gltf_exporter_test.cpp
   pov_test.cpp
   pov_crosscheck_test.cpp
   image_masks.cpp)

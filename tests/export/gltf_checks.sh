@@ -6,6 +6,10 @@
 # installs them, so their absence in a test run is a broken setup, not an optional feature.
 set -uo pipefail
 node=$1 node_dir=$2 expect=$3; shift 3
+if ! [ -x "$node" ]; then
+  echo "gltf_checks: node not found (CMake's find_program(NODE node) found none); run renderer/tools/setup.sh --tests" >&2
+  exit 1
+fi
 for pkg in gltf-validator three; do
   if [ ! -f "$node_dir/node_modules/$pkg/package.json" ]; then
     echo "gltf_checks: $node_dir/node_modules/$pkg is missing; run renderer/tools/setup.sh --tests (npm ci)" >&2
