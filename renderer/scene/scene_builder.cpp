@@ -75,10 +75,7 @@ long long integer_in(const Located<long long>& v, long long lo, long long hi, co
 
 RotationInterpolation interpolation_from(const Field<std::string>& f) {
   if (!f) return RotationInterpolation::kGeodesic;
-  // The names of issue 5; math/pose_path.h's own parser arrives with the spline work.
-  if (f->value == "geodesic") return RotationInterpolation::kGeodesic;
-  if (f->value == "catmull-rom") return RotationInterpolation::kCatmullRom;
-  if (f->value == "bspline") return RotationInterpolation::kBSpline;
+  if (const auto method = parse_rotation_interpolation(f->value)) return *method;
   fail(f->where, "unknown interpolation \"" + f->value + "\"; expected one of " + join(interpolation_names()));
 }
 

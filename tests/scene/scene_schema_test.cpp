@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "math/gaussian_interpolation.h"
+#include "math/pose_path.h"
 #include "scene/scene_keys.h"
 
 namespace ndr {
@@ -63,6 +64,14 @@ TEST_F(SceneSchema, ListsTheSameNames) {
   // The string shorthand lists the shapes that need no further keys.
   std::set<std::string> shorthand = as_set(def("shape").at("oneOf").at(0).at("enum"));
   EXPECT_EQ(shorthand, (std::set<std::string>{"hypercube", "simplex", "cross-polytope", "24-cell", "120-cell", "600-cell"}));
+}
+
+TEST(SceneKeys, InterpolationNamesAreThoseOfPosePath) {
+  for (const std::string& name : interpolation_names()) {
+    const auto method = parse_rotation_interpolation(name);
+    ASSERT_TRUE(method.has_value()) << name;
+    EXPECT_EQ(to_string(*method), name);
+  }
 }
 
 TEST(SceneReadme, DocumentsEveryKeyAndName) {
