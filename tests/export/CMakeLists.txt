@@ -51,4 +51,20 @@ foreach(scene ${NDRENDER_EXPORT_SCENES})
                    $<TARGET_FILE:gltf_expect> ${_node} ${NDRENDER_NODE_DIR} ${scene}
                    ${NDRENDER_EXPORT_OUT}/${name} ${exts}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ExportGltf.${name} PROPERTIES FIXTURES_SETUP gltf_${name})
 endforeach()
+
+# Blender's own glTF importer, where Blender is installed (setup.sh does not install it: ~300 MB;
+# `apt-get install blender` adds these tests): shape keys, action length, last-frame positions.
+find_program(BLENDER blender)
+if(BLENDER)
+  foreach(name paper_fig1 gaussians_4d crosscheck_gaussian_ortho)
+    if(TEST ExportGltf.${name})
+      add_test(NAME ExportBlender.${name}
+               COMMAND ${BLENDER} -b --python ${CMAKE_CURRENT_SOURCE_DIR}/blender_check.py --
+                       ${NDRENDER_EXPORT_OUT}/${name}.glb ${NDRENDER_EXPORT_OUT}/${name}.expect.json)
+      set_tests_properties(ExportBlender.${name} PROPERTIES FIXTURES_REQUIRED gltf_${name}
+                           PASS_REGULAR_EXPRESSION "import OK")
+    endif()
+  endforeach()
+endif()
