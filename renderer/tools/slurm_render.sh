@@ -154,7 +154,7 @@ $nd frames $sc -o $od$range --check --clean
 "
 [ $gif = 1 ] && assembly_script+="$nd render $sc -o $od$range --resume --gif
 "
-[ -n "$gltf" ] && assembly_script+="$nd export gltf $sc -o $(q "$gltf")
+[ -n "$gltf" ] && assembly_script+="$nd export gltf $sc -o $(q "$gltf")${frames:+ --frames $(q "$frames")}
 "
 
 name=ndr-$(basename "${scene%.*}")

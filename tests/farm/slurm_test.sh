@@ -5,8 +5,9 @@
 #      trap stops them by their recorded PIDs whatever happens, and the test fails if any process
 #      of that cluster is still alive afterwards;
 #   2. render tests/farm/tiny_animation.json once in one process (the reference);
-#   3. render it with slurm_render.sh as a 4-task array plus the dependent assembly job: every frame
-#      and the GIF must be byte-identical to the reference (PNG and GIF bytes are deterministic);
+#   3. render it with slurm_render.sh as a 4-task array plus the dependent assembly job (with the
+#      glTF export): every frame, the GIF and the glTF must be byte-identical to the reference
+#      (PNG, GIF and GLB bytes are deterministic);
 #   4. render it again into a fresh folder, with shard 2 stalled after its first frame (leaving a
 #      half-written temporary, as a kill during a write would), scancel that array index part-way:
 #      the assembly job must be cancelled, `frames --check` must name the missing frames;
@@ -131,12 +132,14 @@ expect_identical() {  # expect_identical DIR: every frame (and the GIF) as in th
 job_state() { scontrol show job "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 | sort -u | paste -sd, ; }
 
 step "run 1: a 4-task array and the assembly job"
-NDR_TEST_CHECK_ENV=1 "$tools/slurm_render.sh" --ndrender "$wrapper" -n 4 --wait "$scene" "$work/run1" >"$work/run1.ids" ||
-  fail "slurm_render.sh --wait failed"
+NDR_TEST_CHECK_ENV=1 "$tools/slurm_render.sh" --ndrender "$wrapper" -n 4 --gltf "$work/run1/anim.glb" --wait \
+  "$scene" "$work/run1" >"$work/run1.ids" || fail "slurm_render.sh --wait failed"
 source "$work/run1.ids"
 [ "$(job_state "$ARRAY_JOB")" = COMPLETED ] || fail "array job $ARRAY_JOB: $(job_state "$ARRAY_JOB")"
 expect_identical "$work/run1"
-step "run 1: 10 frames and the GIF byte-identical to the single-process render"
+"$ndrender" export gltf "$scene" -o "$work/ref/anim.glb" >/dev/null
+cmp -s "$work/ref/anim.glb" "$work/run1/anim.glb" || fail "the assembly job's glTF differs from a direct export"
+step "run 1: 10 frames, the GIF and the glTF byte-identical to the single-process render"
 
 step "run 2: shard 2 stalls after its first frame; scancel that index part-way"
 mkdir -p "$work/run2"
