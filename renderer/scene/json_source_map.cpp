@@ -12,6 +12,8 @@ class Scanner {
       : text_(text), entries_(entries), duplicates_(duplicates) {}
 
   void run() {
+    // A UTF-8 byte order mark, which nlohmann skips too, is not a column.
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") i_ = 3;
     skip_space();
     const TextPosition start = position_;
     value("", start);

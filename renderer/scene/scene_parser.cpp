@@ -97,6 +97,7 @@ class Reader {
       const double x = v.get<double>();
       // 60.0 is a whole number written as a float: accept it, as JSON does not distinguish them.
       if (std::isfinite(x) && x == std::floor(x) && std::abs(x) < 9e15) return {static_cast<long long>(x), at(pointer)};
+      if (std::abs(x) >= 9e15) fail(pointer, name(pointer) + " is " + v.dump() + ", too large; expected " + expected);
       fail(pointer, name(pointer) + " is " + v.dump() + ", not a whole number; expected " + expected);
     }
     wrong_type(v, pointer, expected);

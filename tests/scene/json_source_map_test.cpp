@@ -33,6 +33,12 @@ TEST(JsonSourceMap, FindsValuesAndKeysThroughCommentsAndEscapes) {
   EXPECT_TRUE(map.duplicate_keys().empty());
 }
 
+TEST(JsonSourceMap, SkipsAByteOrderMark) {
+  const JsonSourceMap map = JsonSourceMap::scan("\xEF\xBB\xBF{\"a\": 1}");
+  EXPECT_EQ(map.find("/a").key.column, 2);
+  EXPECT_EQ(map.find("/a").value.column, 7);
+}
+
 TEST(JsonSourceMap, ReportsDuplicateKeys) {
   const JsonSourceMap map = JsonSourceMap::scan("{\"a\": {\"b\": 1,\n \"b\": 2}}");
   ASSERT_EQ(map.duplicate_keys().size(), 1u);
