@@ -197,5 +197,12 @@ if [ "$state" = COMPLETED ]; then
   say "assembly job $assembly_job completed: $outdir is complete"
   exit 0
 fi
-say "assembly job $assembly_job ended ${state:-(state no longer known)}; see $log_dir, or run this command again to resubmit the missing shards"
+say "assembly job $assembly_job ended ${state:-(state no longer known)}; run this command again to resubmit the shards with missing frames"
+log_file=$log_dir/assemble-$assembly_job.out
+if [ -s "$log_file" ]; then
+  say "its log, $log_file:"
+  tail -n 30 "$log_file" >&2
+else
+  say "it did not run (a task failed or was cancelled); task logs: $log_dir"
+fi
 exit 1

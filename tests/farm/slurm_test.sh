@@ -15,7 +15,8 @@
 #      must complete, identical to the reference, the frame done before the kill not redone, and
 #      no temporary file left;
 #   5. as 4, with a 2-task array whose shard 1 Slurm itself re-queues part-way (scontrol requeue,
-#      what it does after a node failure): the original assembly job must then complete.
+#      what it does after a node failure): the original assembly job must then complete;
+#   6. a task that exits 0 but lost a frame: the assembly job must fail, naming the frame.
 #
 # Exit 77 (ctest SKIP_RETURN_CODE) only when Slurm is not installed or we are not root.
 # NDR_SLURM_TEST_KEEP=1 keeps the work folder (frames, Slurm logs) even when the test passes.
@@ -80,7 +81,8 @@ ref_gif=${ref_gif#./}
 
 # The tasks run ndrender through this wrapper. With NDR_TEST_CHECK_ENV=1 it checks that the Slurm
 # environment alone names the shard the script passes explicitly; with NDR_TEST_STALL_SHARD=I/N
-# it stalls that shard once, after its first frame.
+# it stalls that shard once, after its first frame; with NDR_TEST_LOSE_FRAME=F a shard deletes
+# frame F after rendering and still exits 0.
 wrapper=$work/ndrender-task
 cat >"$wrapper" <<EOF
 #!/usr/bin/env bash
@@ -108,6 +110,12 @@ if [ "\$1" = render ]; then
     head -c 100 "\${mine[0]#* }" >"\$(dirname "\$next")/.\$(basename "\$next" .png).\$\$.0.tmp.png"
     touch "\$out/../stalled"
     sleep 300  # until scancel
+  fi
+  if [ -n "\$shard" ] && [ -n "\${NDR_TEST_LOSE_FRAME:-}" ]; then
+    # A task that "succeeds" but loses a frame (say, to a node's failing disk).
+    "\$real" "\$@"
+    rm -f "\$out/frame_\$(printf %04d "\$NDR_TEST_LOSE_FRAME").png"
+    exit 0
   fi
 fi
 exec "\$real" "\$@"
@@ -202,3 +210,16 @@ expect_identical "$work/run3/frames"
 [ "$(stat -c '%i %Y.%y' "$work/run3/frames/frame_0001.png")" = "$done_before" ] ||
   fail "frame 1 was rendered again; a re-queued shard must redo only its missing frames"
 step "run 3: the original assembly completed; byte-identical, frame 1 kept, no temporaries left"
+
+step "run 4: a task succeeds but loses frame 4; the assembly job must fail and name it"
+set +e
+NDR_TEST_LOSE_FRAME=4 "$tools/slurm_render.sh" --ndrender "$wrapper" -n 1 --no-gif --wait "$scene" "$work/run4" \
+  >"$work/run4.ids" 2>"$work/run4.err"
+rc=$?
+set -e
+source "$work/run4.ids"
+[ $rc = 1 ] || fail "slurm_render.sh --wait exited $rc with a frame missing: $(cat "$work/run4.err")"
+[ "$(job_state "$ASSEMBLY_JOB")" = FAILED ] || fail "assembly job $ASSEMBLY_JOB: $(job_state "$ASSEMBLY_JOB")"
+grep -q "^missing 4 $work/run4/frame_0004.png" "$work/run4.err" ||
+  fail "the assembly job's failure does not name frame 4: $(cat "$work/run4.err")"
+step "run 4: the assembly job failed, naming frame 4"
