@@ -26,7 +26,7 @@ say() { printf '[setup] %s\n' "$*" >&2; }
 packages=(cmake g++ ninja-build pkg-config libeigen3-dev libopenimageio-dev openimageio-tools
           libtinygltf-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core povray)
 if [ $want_tests = 1 ]; then
-  packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev slurm-wlm munge python3-jsonschema)
+  packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev slurm-wlm munge python3-jsonschema python3-numpy)
 fi
 command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
