@@ -6,9 +6,10 @@
 # face_relief.pov (beside this script) is rendered with POV-Ray under its 45 light directions from
 # three camera angles about the vertical axis, θ₀, (θ₀+θ₁)/2 and θ₁, at 28×32 pixels, 8-bit
 # greyscale, into
-#   OUT_DIR/a/light00.png … light44.png        camera at θ₀   (default −10°)
+#   OUT_DIR/a/light00.png … light44.png        camera at θ₀   (default 0°, frontal)
 #   OUT_DIR/middle/light00.png … light44.png   camera at (θ₀+θ₁)/2
-#   OUT_DIR/b/light00.png … light44.png        camera at θ₁   (default 30°)
+#   OUT_DIR/b/light00.png … light44.png        camera at θ₁   (default 24°)
+# The default angles follow Yale Face Database B's poses: frontal, 12° and 24° off the camera axis.
 # OUT_DIR defaults to tests/data/faces. Set THETA0 / THETA1 (degrees) to change the angles.
 # The PNGs are rewritten by oiiotool without POV-Ray's render-date chunks, so a re-render gives
 # byte-identical files (POV-Ray's pixels are deterministic).
@@ -19,8 +20,8 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)
 out=${1:-$root/tests/data/faces}
-theta0=${THETA0:--10}
-theta1=${THETA1:-30}
+theta0=${THETA0:-0}
+theta1=${THETA1:-24}
 middle=$(awk -v a="$theta0" -v b="$theta1" 'BEGIN { printf "%.10g", (a + b) / 2 }')
 
 for tool in povray oiiotool; do
