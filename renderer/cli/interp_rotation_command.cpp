@@ -73,8 +73,13 @@ std::vector<PoseKey> read_keys_file(const std::string& path) {
     doc = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
   } catch (const nlohmann::json::parse_error& e) {
     const auto [line, col] = line_col(text, e.byte);
-    throw InputError(located(path, line, col),
-                     "not valid JSON (expected a list of {\"t\": number, \"matrix\": [[...]]})");
+    // nlohmann's message ends in the reason, after "... column N: ".
+    const std::string what = e.what();
+    const std::size_t column_at = what.find("column");
+    const std::size_t reason_at =
+        column_at == std::string::npos ? std::string::npos : what.find(": ", column_at);
+    const std::string reason = reason_at == std::string::npos ? "" : ": " + what.substr(reason_at + 2);
+    throw InputError(located(path, line, col), "not valid JSON" + reason);
   }
   auto at = [&](const std::string& pointer) { return located(path, 0, 0, pointer); };
   if (!doc.is_array()) {

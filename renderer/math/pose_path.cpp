@@ -63,8 +63,17 @@ PosePath::PosePath(std::vector<PoseKey> keys, RotationInterpolation method)
     check_rotation(p.rotation, RotationTolerance{}, labelled(key_label(i, keys_[i].time)));
   }
   if (method_ != RotationInterpolation::kGeodesic) {
-    throw InputError( "the " + to_string(method_) +
-                                           " pose interpolation is not implemented yet");
+    if (keys_.size() < 2) return;
+    std::vector<double> times;
+    std::vector<Pose> poses;
+    for (const PoseKey& k : keys_) {
+      times.push_back(k.time);
+      poses.push_back(k.pose);
+    }
+    spline_.emplace(method_ == RotationInterpolation::kCatmullRom ? RotationSpline::Kind::kCatmullRom
+                                                                  : RotationSpline::Kind::kBSpline,
+                    times, poses);
+    return;
   }
   // One decomposition per segment, at construction; at() is then one matrix product (eq. 13).
   segments_.reserve(keys_.size() - 1);
@@ -85,6 +94,7 @@ Pose PosePath::at(double t, int dim_if_empty) const {
   // Hold outside the keys.
   if (!(t > keys_.front().time)) return keys_.front().pose;
   if (!(t < keys_.back().time)) return keys_.back().pose;
+  if (spline_) return spline_->at(t);
   // Segment k with t_k ≤ t < t_{k+1}.
   const auto it = std::upper_bound(keys_.begin(), keys_.end(), t,
                                    [](double v, const PoseKey& k) { return v < k.time; });

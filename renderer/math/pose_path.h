@@ -6,7 +6,9 @@
 // Every time is evaluated in closed form from the keys, never accumulated. Before the first key
 // and after the last, the pose holds.
 //
-// IMPLEMENTATION OWNER: rotation-core work (issue 2); the spline schemes come with issue 5.
+// Catmull-Rom (C¹, through the keys) and B-spline (C², approximating, but through the first and
+// last key): math/rotation_spline.h; translation follows the matching Euclidean scheme. With two
+// keys every method gives the geodesic.
 
 #include <optional>
 #include <string>
@@ -14,6 +16,7 @@
 
 #include "math/pose.h"
 #include "math/rotation_power.h"
+#include "math/rotation_spline.h"
 
 namespace ndr {
 
@@ -53,7 +56,8 @@ class PosePath {
 
   std::vector<PoseKey> keys_;
   RotationInterpolation method_ = RotationInterpolation::kGeodesic;
-  std::vector<GeodesicSegment> segments_;
+  std::vector<GeodesicSegment> segments_;    // kGeodesic
+  std::optional<RotationSpline> spline_;      // kCatmullRom, kBSpline
 };
 
 }  // namespace ndr

@@ -1,0 +1,89 @@
+// Tests of the matrix text format of the CLI (math/matrix_io.h).
+#include "math/matrix_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "core/error.h"
+#include "rotation_test_support.h"
+
+namespace ndr {
+namespace {
+
+std::string message_of(const std::string& text) {
+  try {
+    parse_matrix_text(text, "m.txt");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(MatrixText, ParsesRowsCommentsAndBlankLines) {
+  const Eigen::MatrixXd m = parse_matrix_text(
+      "# a comment\n  # indented comment\n\n 1  -2.5e0\t+3\r\n4 5 6\n7 8 9", "m.txt");
+  Eigen::MatrixXd expected(3, 3);
+  expected << 1, -2.5, 3, 4, 5, 6, 7, 8, 9;
+  EXPECT_EQ(m, expected);
+}
+
+TEST(MatrixText, NonFiniteNumbersParseForTheRotationCheck) {
+  const Eigen::MatrixXd m = parse_matrix_text("nan inf\n0 1\n", "m.txt");
+  EXPECT_TRUE(std::isnan(m(0, 0)));
+  EXPECT_TRUE(std::isinf(m(0, 1)));
+}
+
+TEST(MatrixText, ErrorsNameFileLineAndColumn) {
+  EXPECT_EQ(message_of("1 0\n0 1x\n"),
+            "m.txt:2:3: cannot read '1x' as a number (expected n lines of n numbers separated by "
+            "spaces)");
+  EXPECT_EQ(message_of("1 0 0\n# c\n0 1\n"),
+            "m.txt:3: this row has 2 numbers but the row on line 1 has 3 (the matrix is not "
+            "square: expected n lines of n numbers)");
+  EXPECT_EQ(message_of(""),
+            "m.txt: no matrix: the input is empty or only comments (expected n lines of n "
+            "numbers)");
+  EXPECT_EQ(message_of("# only\n\n"), message_of(""));
+  EXPECT_NE(message_of("1e999 0\n0 1\n").find("m.txt:1:1: the number '1e999' is out of the range"),
+            std::string::npos);
+}
+
+TEST(MatrixText, SeventeenDigitsRoundTripExactly) {
+  auto rng = rotation_testing::seeded_engine();
+  const Eigen::MatrixXd r = rotation_testing::random_rotation(7, rng);
+  const std::string text = format_matrix(r);
+  EXPECT_EQ(parse_matrix_text(text, "out"), r);
+  EXPECT_EQ(format_matrix(Eigen::MatrixXd::Identity(2, 2)), "1 0\n0 1\n");
+}
+
+TEST(MatrixFile, MissingFileAndFolderAreInputErrors) {
+  try {
+    read_matrix_file("/nonexistent/R.txt");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "/nonexistent/R.txt: cannot open the matrix file: No such file or directory");
+  }
+  EXPECT_THROW(read_matrix_file(std::filesystem::temp_directory_path().string()), InputError);
+}
+
+TEST(MatrixFile, ReadsAFile) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("ndr_matrix_io_test_" + std::to_string(::getpid()) + ".txt");
+  {
+    std::ofstream out(path);
+    out << "0 -1\n1 0\n";
+  }
+  const Eigen::MatrixXd m = read_matrix_file(path.string());
+  std::filesystem::remove(path);
+  Eigen::MatrixXd expected(2, 2);
+  expected << 0, -1, 1, 0;
+  EXPECT_EQ(m, expected);
+}
+
+}  // namespace
+}  // namespace ndr
