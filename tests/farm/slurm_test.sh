@@ -79,8 +79,9 @@ mapfile -t ref_frames < <(cd "$work/ref" && ls frame_*.png)
 ref_gif=$(cd "$work/ref" && ls ./*.gif 2>/dev/null | head -n 1 || true)
 ref_gif=${ref_gif#./}
 
-# The tasks run ndrender through this wrapper. With NDR_TEST_CHECK_ENV=1 it checks that the Slurm
-# environment alone names the shard the script passes explicitly; with NDR_TEST_STALL_SHARD=I/N
+# The tasks run ndrender through this wrapper. With NDR_TEST_CHECK_ENV=I/N, shard I checks that
+# the Slurm environment alone names the shard the script passes explicitly (one task suffices,
+# and each ndrender start costs ≈0.5 s of CPU); with NDR_TEST_STALL_SHARD=I/N
 # it stalls that shard once, after its first frame; with NDR_TEST_LOSE_FRAME=F a shard deletes
 # frame F after rendering and still exits 0.
 wrapper=$work/ndrender-task
@@ -94,12 +95,14 @@ if [ "\$1" = render ]; then
   for ((i = 0; i < \${#args[@]}; ++i)); do
     case \${args[i]} in --shard) shard=\${args[i+1]} ;; -o) out=\${args[i+1]} ;; esac
   done
-  if [ "\${NDR_TEST_CHECK_ENV:-0}" = 1 ] && [ -n "\$shard" ] && [ "\${SLURM_ARRAY_TASK_COUNT:-}" = "\${shard#*/}" ]; then
+  if [ "\${NDR_TEST_CHECK_ENV:-}" = "\$shard" ] && [ -n "\$shard" ] &&
+     [ "\${SLURM_ARRAY_TASK_COUNT:-}" = "\${shard#*/}" ]; then
     # Without --shard, SLURM_ARRAY_TASK_ID/COUNT alone must select frames I, I+N, … (10 frames).
     expected=\$(for ((f = \${shard%/*}; f < 10; f += \${shard#*/})); do echo \$f; done)
     actual=\$("\$real" frames "\$scene" -o "\$out" | cut -d' ' -f1)
     [ "\$actual" = "\$expected" ] ||
       { echo "wrapper: the Slurm environment selects frames \$actual, not those of --shard \$shard" >&2; exit 9; }
+    touch "\$out/../env-checked"
   fi
   if [ -n "\$shard" ] && [ "\$shard" = "\${NDR_TEST_STALL_SHARD:-}" ] && [ ! -e "\$out/../stalled" ]; then
     mapfile -t mine < <("\$real" frames "\$scene" -o "\$out" --shard "\$shard")
@@ -140,11 +143,12 @@ expect_identical() {  # expect_identical DIR: every frame (and the GIF) as in th
 job_state() { scontrol show job "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 | sort -u | paste -sd, ; }
 
 step "run 1: a 4-task array and the assembly job"
-NDR_TEST_CHECK_ENV=1 "$tools/slurm_render.sh" --ndrender "$wrapper" -n 4 --gltf "$work/run1/anim.glb" --wait \
+NDR_TEST_CHECK_ENV=3/4 "$tools/slurm_render.sh" --ndrender "$wrapper" -n 4 --gltf "$work/run1/anim.glb" --wait \
   "$scene" "$work/run1" >"$work/run1.ids" || fail "slurm_render.sh --wait failed"
 source "$work/run1.ids"
 [ "$(job_state "$ARRAY_JOB")" = COMPLETED ] || fail "array job $ARRAY_JOB: $(job_state "$ARRAY_JOB")"
 expect_identical "$work/run1"
+[ -e "$work/env-checked" ] || fail "task 3 did not check the shard its Slurm environment selects"
 "$ndrender" export gltf "$scene" -o "$work/ref/anim.glb" >/dev/null
 cmp -s "$work/ref/anim.glb" "$work/run1/anim.glb" || fail "the assembly job's glTF differs from a direct export"
 step "run 1: 10 frames, the GIF and the glTF byte-identical to the single-process render"
