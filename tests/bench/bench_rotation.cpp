@@ -1,0 +1,217 @@
+// Benchmark of the rotation core (issue 2 §7): the one-time decomposition and the per-frame power
+// R^x of RotationPower, against, on the same matrices in the same run:
+//   - one n×n GEMM (the floor for forming R^x),
+//   - Eigen's RealSchur alone (the floor for the decomposition),
+//   - Eigen's unsupported MatrixPower, MatrixPower<MatrixXd>(R)(x) (fresh, as a user calls it; and
+//     cached, reusing one MatrixPower object, for reference),
+//   - expm(x·L) with L = logm(R) computed once.
+// After the runs a summary prints the ratios per n and checks the issue's targets at n = 256.
+//
+//   bench_rotation [--ndr_max_n=N] [Google Benchmark flags]
+// --ndr_max_n (default 1024) drops the larger sizes: n = 1024 takes about a minute in total.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Dense>
+#include <cstdio>
+#include <cstdlib>
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <random>
+#include <string>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "math/rotation_power.h"
+
+namespace {
+
+const Eigen::MatrixXd& rotation_of_size(int n) {
+  static std::map<int, Eigen::MatrixXd> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  std::mt19937_64 rng(12345u + static_cast<unsigned>(n));
+  std::normal_distribution<double> normal;
+  const Eigen::MatrixXd a = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
+  Eigen::MatrixXd q = qr.householderQ();
+  if (q.determinant() < 0) q.col(0) *= -1.0;
+  return cache.emplace(n, std::move(q)).first->second;
+}
+
+// x changes every frame, as in an animation.
+double frame_x(std::int64_t i) { return 0.3 + 1e-3 * static_cast<double>(i % 1000); }
+
+void bm_decomposition(benchmark::State& state) {
+  const Eigen::MatrixXd& r = rotation_of_size(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    ndr::RotationPower p(r);
+    benchmark::DoNotOptimize(p.angles().data());
+  }
+}
+
+void bm_real_schur(benchmark::State& state) {
+  const Eigen::MatrixXd& r = rotation_of_size(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    Eigen::RealSchur<Eigen::MatrixXd> schur(r, /*computeU=*/true);
+    benchmark::DoNotOptimize(schur.matrixT().data());
+  }
+}
+
+void bm_power(benchmark::State& state) {
+  const Eigen::MatrixXd& r = rotation_of_size(static_cast<int>(state.range(0)));
+  const ndr::RotationPower p(r);
+  std::int64_t i = 0;
+  for (auto _ : state) {
+    Eigen::MatrixXd rx = p.power(frame_x(i++));
+    benchmark::DoNotOptimize(rx.data());
+  }
+}
+
+void bm_gemm(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd& r = rotation_of_size(n);
+  const Eigen::MatrixXd b = r.transpose();
+  for (auto _ : state) {
+    Eigen::MatrixXd c(n, n);
+    c.noalias() = r * b;
+    benchmark::DoNotOptimize(c.data());
+  }
+}
+
+void bm_matrix_power_fresh(benchmark::State& state) {
+  const Eigen::MatrixXd& r = rotation_of_size(static_cast<int>(state.range(0)));
+  std::int64_t i = 0;
+  for (auto _ : state) {
+    Eigen::MatrixXd rx = Eigen::MatrixPower<Eigen::MatrixXd>(r)(frame_x(i++));
+    benchmark::DoNotOptimize(rx.data());
+  }
+}
+
+void bm_matrix_power_cached(benchmark::State& state) {
+  const Eigen::MatrixXd& r = rotation_of_size(static_cast<int>(state.range(0)));
+  Eigen::MatrixPower<Eigen::MatrixXd> mp(r);
+  Eigen::MatrixXd warm = mp(0.5);  // the Schur form is computed on the first call
+  benchmark::DoNotOptimize(warm.data());
+  std::int64_t i = 0;
+  for (auto _ : state) {
+    Eigen::MatrixXd rx = mp(frame_x(i++));
+    benchmark::DoNotOptimize(rx.data());
+  }
+}
+
+void bm_expm_of_scaled_log(benchmark::State& state) {
+  const Eigen::MatrixXd& r = rotation_of_size(static_cast<int>(state.range(0)));
+  const Eigen::MatrixXd l = r.log();  // once, not timed
+  std::int64_t i = 0;
+  for (auto _ : state) {
+    Eigen::MatrixXd rx = (frame_x(i++) * l).exp();
+    benchmark::DoNotOptimize(rx.data());
+  }
+}
+
+// Records every run's CPU time per "family/n" for the summary; with --benchmark_repetitions the
+// fastest repetition counts (the least disturbed by other processes on a shared machine).
+class SummaryReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
+      const std::string name = run.benchmark_name();
+      const auto slash = name.find('/');
+      if (slash == std::string::npos) continue;
+      const int n = std::atoi(name.c_str() + slash + 1);
+      const double seconds =
+          run.GetAdjustedCPUTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      auto [it, inserted] = seconds_[name.substr(0, slash)].emplace(n, seconds);
+      if (!inserted) it->second = std::min(it->second, seconds);
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+
+  double get(const std::string& family, int n) const {
+    auto f = seconds_.find(family);
+    if (f == seconds_.end()) return 0;
+    auto t = f->second.find(n);
+    return t == f->second.end() ? 0 : t->second;
+  }
+
+  void print_summary(const std::vector<int>& sizes) const {
+    std::printf("\nRatios of CPU times (MP, MPcached, expm: > 1 means RotationPower is faster)\n");
+    std::printf("%6s %12s %12s %12s %14s %14s %12s %12s\n", "n", "power ms", "decomp ms",
+                "MP/power", "MPcached/pow", "expm/power", "power/GEMM", "decomp/Schur");
+    for (int n : sizes) {
+      const double power = get("power", n), decomp = get("decomposition", n);
+      auto ratio = [](double a, double b) { return (a > 0 && b > 0) ? a / b : 0.0; };
+      std::printf("%6d %12.4f %12.4f %12.1f %14.1f %14.1f %12.2f %12.2f\n", n, power * 1e3,
+                  decomp * 1e3, ratio(get("matrix_power_fresh", n), power),
+                  ratio(get("matrix_power_cached", n), power),
+                  ratio(get("expm_of_scaled_log", n), power), ratio(power, get("gemm", n)),
+                  ratio(decomp, get("real_schur", n)));
+    }
+    const int n = 256;
+    const double power = get("power", n);
+    if (power > 0 && get("matrix_power_fresh", n) > 0 && get("expm_of_scaled_log", n) > 0) {
+      auto verdict = [](bool ok) { return ok ? "met" : "MISSED"; };
+      const double mp = get("matrix_power_fresh", n) / power;
+      const double ex = get("expm_of_scaled_log", n) / power;
+      const double gm = power / get("gemm", n);
+      const double sc = get("decomposition", n) / get("real_schur", n);
+      std::printf("\nTargets at n = 256:\n");
+      std::printf("  power >= 50x faster than MatrixPower: %.1fx  %s\n", mp, verdict(mp >= 50));
+      std::printf("  power >= 3x faster than expm(x*L):    %.1fx  %s\n", ex, verdict(ex >= 3));
+      std::printf("  power <= 1.5x one GEMM:               %.2fx  %s\n", gm, verdict(gm <= 1.5));
+      std::printf("  decomposition <= 2x one RealSchur:    %.2fx  %s\n", sc, verdict(sc <= 2));
+    }
+  }
+
+ private:
+  std::map<std::string, std::map<int, double>> seconds_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int max_n = 1024;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--ndr_max_n=", 12) == 0) {
+      max_n = std::atoi(argv[i] + 12);
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  std::vector<int> sizes;
+  for (int n : {4, 16, 64, 256, 1024}) {
+    if (n <= max_n) sizes.push_back(n);
+  }
+  struct Family {
+    const char* name;
+    void (*fn)(benchmark::State&);
+  };
+  const Family families[] = {{"decomposition", bm_decomposition},
+                             {"real_schur", bm_real_schur},
+                             {"power", bm_power},
+                             {"gemm", bm_gemm},
+                             {"matrix_power_fresh", bm_matrix_power_fresh},
+                             {"matrix_power_cached", bm_matrix_power_cached},
+                             {"expm_of_scaled_log", bm_expm_of_scaled_log}};
+  for (int n : sizes) rotation_of_size(n);  // build the inputs before any timing
+  // n-major order: the runs compared with each other at one n follow each other in time, so a
+  // change in the load of a shared machine affects them alike.
+  for (int n : sizes) {
+    for (const Family& f : families) {
+      // A short minimum time keeps the slow baselines at a few iterations for large n.
+      benchmark::RegisterBenchmark(f.name, f.fn)
+          ->Arg(n)
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(n >= 256 ? 0.2 : 0.1);
+    }
+  }
+  int new_argc = static_cast<int>(args.size());
+  benchmark::Initialize(&new_argc, args.data());
+  SummaryReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.print_summary(sizes);
+  benchmark::Shutdown();
+  return 0;
+}
