@@ -1,0 +1,77 @@
+# `ndrender interp gaussian` and `ndrender bhattacharyya` as a user runs them (issue 2 §5).
+# Numbers are checked against an independent numpy implementation in tests/experiment
+# (reference_gaussian.py); here: the output format, exact cases, and every bad input.
+# The PASS regexes write '.' for a literal [ or ] and for ';': CMake does not split a list at a
+# ';' inside unbalanced square brackets, which would swallow the ARGS.
+set(_g ${NDRENDER_SOURCE_DIR}/tests/cli/data/gaussian)
+
+# x = 0 gives the mean back exactly: (1−0)μ₀ + 0·μ₁ = μ₀ in floating point.
+ndrender_add_cli_test(InterpGaussianAtZeroKeepsTheMean EXIT_CODE 0
+  PASS "^.\n  \"mean\": .1, 2, 3.,\n  \"cov\": .\n"
+  ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json --at 0)
+# Linear (eq. 20) at 0.5 of these entries is exact in binary: (Σ₀ + Σ₁)/2.
+ndrender_add_cli_test(InterpGaussianLinearMidpointIsExact EXIT_CODE 0
+  PASS "\"mean\": \\[0, 1, 4\\],\n  \"cov\": \\[\n    \\[3, 0.5, 0.25\\],\n    \\[0.5, 4, -0.25\\],\n    \\[0.25, -0.25, 2.5\\]\n  \\]\n}"
+  ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json --at 0.5 --method linear)
+# 17 significant digits: 0.1 is printed as 0.10000000000000001.
+ndrender_add_cli_test(InterpGaussianPrintsSeventeenDigits EXIT_CODE 0
+  PASS "\"mean\": \\[0.20000000000000001\\]"
+  ARGS interp gaussian --from ${_g}/one_d_0.json --to ${_g}/one_d_2.json --at 0.1 --method linear)
+foreach(m paper linear log-euclidean affine-invariant bures-wasserstein paper-matched)
+  ndrender_add_cli_test(InterpGaussianMethod-${m} EXIT_CODE 0
+    PASS "^.\n  \"mean\": .[-0-9.e, ]+.,\n  \"cov\": .\n(    .[-0-9.e, ]+.,?\n)(    .[-0-9.e, ]+.,?\n)(    .[-0-9.e, ]+.\n)  .\n.\n.exit 0.\n"
+    ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json --at 0.3 --method ${m})
+endforeach()
+ndrender_add_cli_test(InterpGaussianUnknownMethod EXIT_CODE 2
+  PASS "unknown Gaussian interpolation method 'spline'. expected one of: paper, linear, log-euclidean"
+  ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json --at 0.3 --method spline)
+ndrender_add_cli_test(InterpGaussianMissingFile EXIT_CODE 2
+  PASS "ndrender: error: [^\n]*nope.json: cannot open the file \\(No such file or directory\\)\n\\[exit 2\\]"
+  ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/nope.json --at 0.3)
+ndrender_add_cli_test(InterpGaussianBadJsonHasLineAndColumn EXIT_CODE 2
+  PASS "bad_syntax.json:3:1: syntax error while parsing array - unexpected '}'. expected '.'\n.exit 2.\n"
+  ARGS interp gaussian --from ${_g}/bad_syntax.json --to ${_g}/g1.json --at 0.3)
+ndrender_add_cli_test(InterpGaussianNaN EXIT_CODE 2
+  PASS "nan.json:1:14: syntax error while parsing value - invalid literal. last read: '0, N'"
+  ARGS interp gaussian --from ${_g}/nan.json --to ${_g}/g2d.json --at 0.3)
+ndrender_add_cli_test(InterpGaussianNotPositiveDefinite EXIT_CODE 2
+  PASS "not_spd.json: /cov: is not positive definite \\(smallest eigenvalue -1\\)"
+  ARGS interp gaussian --from ${_g}/g2d.json --to ${_g}/not_spd.json --at 0.3)
+ndrender_add_cli_test(InterpGaussianSingular EXIT_CODE 2
+  PASS "singular.json: /cov: is numerically singular"
+  ARGS interp gaussian --from ${_g}/singular.json --to ${_g}/g2d.json --at 0.3)
+ndrender_add_cli_test(InterpGaussianNotSymmetric EXIT_CODE 2
+  PASS "not_symmetric.json: /cov: is not symmetric: entry \\[1\\]\\[0\\] = 0.25 but \\[0\\]\\[1\\] = 0.5"
+  ARGS interp gaussian --from ${_g}/not_symmetric.json --to ${_g}/g2d.json --at 0.3)
+ndrender_add_cli_test(InterpGaussianNotSquare EXIT_CODE 2
+  PASS "non_square.json: /cov/0: has 3 entries. expected 2"
+  ARGS interp gaussian --from ${_g}/non_square.json --to ${_g}/g2d.json --at 0.3)
+ndrender_add_cli_test(InterpGaussianEmptyFile EXIT_CODE 2
+  PASS "empty.json: the file is empty. expected a JSON object"
+  ARGS interp gaussian --from ${_g}/empty.json --to ${_g}/g2d.json --at 0.3)
+ndrender_add_cli_test(InterpGaussianDimensionMismatch EXIT_CODE 2
+  PASS "g2d.json: is a 2-D Gaussian but [^\n]*g0.json is 3-D. expected the same dimension"
+  ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g2d.json --at 0.3)
+ndrender_add_cli_test(InterpGaussianNonFiniteX EXIT_CODE 2
+  PASS "--at: expected a finite number"
+  ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json --at nan)
+ndrender_add_cli_test(InterpGaussianMissingOption EXIT_CODE 2
+  PASS "--at is required"
+  ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json)
+
+# D = Δμ²/(4(σ₀²+σ₁²)) = 4/8 for unit variances 2 apart: exactly 0.5.
+ndrender_add_cli_test(BhattacharyyaOneDimensionalClosedForm EXIT_CODE 0
+  PASS "^0.5\n\\[exit 0\\]"
+  ARGS bhattacharyya ${_g}/one_d_0.json ${_g}/one_d_2.json)
+ndrender_add_cli_test(BhattacharyyaOfItselfIsZero EXIT_CODE 0
+  PASS "^0\n\\[exit 0\\]"
+  ARGS bhattacharyya ${_g}/g1.json ${_g}/g1.json)
+ndrender_add_cli_test(BhattacharyyaDimensionMismatch EXIT_CODE 2
+  PASS "g2d.json: is a 2-D Gaussian but [^\n]*g0.json is 3-D"
+  ARGS bhattacharyya ${_g}/g0.json ${_g}/g2d.json)
+ndrender_add_cli_test(BhattacharyyaNotPositiveDefinite EXIT_CODE 2
+  PASS "not_spd.json: /cov: is not positive definite"
+  ARGS bhattacharyya ${_g}/not_spd.json ${_g}/g2d.json)
+ndrender_add_cli_test(BhattacharyyaMissingFile EXIT_CODE 2
+  PASS "nope.json: cannot open the file"
+  ARGS bhattacharyya ${_g}/nope.json ${_g}/g2d.json)

@@ -1,0 +1,196 @@
+// The interpolations beyond the paper (issue 5): log-Euclidean, affine-invariant and
+// Bures–Wasserstein, each tested by the properties its definition implies. Reference values use
+// Eigen's general (Schur–Parlett) matrix functions, a different formulation from the library's
+// symmetric eigen-decompositions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "gaussian_test_support.h"
+#include "math/gaussian_interpolation.h"
+
+namespace ndr {
+namespace {
+
+using testing::max_abs_diff;
+using testing::random_gaussian;
+using testing::seeded_engine;
+
+const int kDims[] = {1, 2, 3, 4, 6, 8};
+const double kXs[] = {-0.5, 0.0, 0.3, 0.5, 1.0, 1.7};
+
+// Entries O(1), eigenvalues in [0.5, 3] (condition ≤ 6, raised to the powers used here ≤ ~40):
+// the matrix functions are accurate to ~1e-14; 1e-9 is loose enough for the Schur–Parlett
+// reference on these inputs and still far below any formula error (which would be O(0.1)).
+constexpr double kTol = 1e-9;
+
+Eigen::MatrixXd general_sqrt(const Eigen::MatrixXd& a) { return a.sqrt(); }
+Eigen::MatrixXd general_log(const Eigen::MatrixXd& a) { return a.log(); }
+Eigen::MatrixXd general_inv_sqrt(const Eigen::MatrixXd& a) { return a.sqrt().inverse(); }
+
+// The affine-invariant distance ‖log(Σa^-½ Σb Σa^-½)‖_F.
+double affine_distance(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const Eigen::MatrixXd s = general_inv_sqrt(a);
+  return general_log(s * b * s).norm();
+}
+
+// The squared Bures–Wasserstein distance: W² = tr Σa + tr Σb − 2 tr (Σa^½ Σb Σa^½)^½.
+double bures_wasserstein_squared(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const Eigen::MatrixXd s = general_sqrt(a);
+  return a.trace() + b.trace() - 2 * general_sqrt(s * b * s).trace();
+}
+
+TEST(LogEuclidean, CommutesWithTheMatrixLog) {
+  auto rng = seeded_engine();
+  for (int n : kDims) {
+    const Gaussian g0 = random_gaussian(n, rng);
+    const Gaussian g1 = random_gaussian(n, rng);
+    const GaussianInterpolation interp(g0, g1, GaussianMethod::kLogEuclidean);
+    for (double x : kXs) {
+      const Eigen::MatrixXd lhs = general_log(interp.at(x).cov);
+      const Eigen::MatrixXd rhs = (1 - x) * general_log(g0.cov) + x * general_log(g1.cov);
+      EXPECT_LT(max_abs_diff(lhs, rhs), kTol) << "n=" << n << " x=" << x;
+    }
+  }
+}
+
+TEST(LogEuclidean, DeterminantIsGeometric) {
+  auto rng = seeded_engine();
+  const Gaussian g0 = random_gaussian(5, rng);
+  const Gaussian g1 = random_gaussian(5, rng);
+  const GaussianInterpolation interp(g0, g1, GaussianMethod::kLogEuclidean);
+  for (double x : kXs) {
+    // ln det = tr log is linear in log Σ: ln det Σ_x = (1−x) ln det Σ₀ + x ln det Σ₁.
+    EXPECT_NEAR(std::log(interp.at(x).cov.determinant()),
+                (1 - x) * std::log(g0.cov.determinant()) + x * std::log(g1.cov.determinant()), 1e-11);
+  }
+}
+
+TEST(LogEuclidean, CommutingCovariancesGiveTheGeometricPath) {
+  Gaussian g0{Eigen::VectorXd::Zero(3), Eigen::Vector3d(4.0, 1.0, 0.5).asDiagonal()};
+  Gaussian g1{Eigen::VectorXd::Zero(3), Eigen::Vector3d(1.0, 9.0, 2.0).asDiagonal()};
+  const GaussianInterpolation interp(g0, g1, GaussianMethod::kLogEuclidean);
+  for (double x : kXs) {
+    const Eigen::Vector3d expected(std::pow(4.0, 1 - x) * std::pow(1.0, x), std::pow(1.0, 1 - x) * std::pow(9.0, x),
+                                   std::pow(0.5, 1 - x) * std::pow(2.0, x));
+    EXPECT_LT(max_abs_diff(interp.at(x).cov, expected.asDiagonal().toDenseMatrix()), 1e-12);
+  }
+}
+
+// The midpoint of the affine-invariant geodesic is the matrix geometric mean G = Σ₀ # Σ₁, the
+// unique SPD solution of the Riccati equation G Σ₀⁻¹ G = Σ₁.
+TEST(AffineInvariant, MidpointSolvesTheRiccatiEquation) {
+  auto rng = seeded_engine();
+  for (int n : kDims) {
+    const Gaussian g0 = random_gaussian(n, rng);
+    const Gaussian g1 = random_gaussian(n, rng);
+    const Eigen::MatrixXd g = GaussianInterpolation(g0, g1, GaussianMethod::kAffineInvariant).at(0.5).cov;
+    EXPECT_LT(max_abs_diff(g * g0.cov.inverse() * g, g1.cov), kTol) << "n=" << n;
+  }
+}
+
+TEST(AffineInvariant, IsAGeodesicOfTheRiemannianDistance) {
+  auto rng = seeded_engine();
+  for (int n : kDims) {
+    const Gaussian g0 = random_gaussian(n, rng);
+    const Gaussian g1 = random_gaussian(n, rng);
+    const GaussianInterpolation interp(g0, g1, GaussianMethod::kAffineInvariant);
+    const double d = affine_distance(g0.cov, g1.cov);
+    for (double x : kXs) {
+      const Eigen::MatrixXd sx = interp.at(x).cov;
+      EXPECT_NEAR(affine_distance(g0.cov, sx), std::abs(x) * d, kTol) << "n=" << n << " x=" << x;
+      EXPECT_NEAR(affine_distance(sx, g1.cov), std::abs(1 - x) * d, kTol) << "n=" << n << " x=" << x;
+    }
+  }
+}
+
+TEST(AffineInvariant, IsInvariantUnderCongruence) {
+  auto rng = seeded_engine();
+  std::normal_distribution<double> normal;
+  const int n = 4;
+  const Gaussian g0 = random_gaussian(n, rng);
+  const Gaussian g1 = random_gaussian(n, rng);
+  // A well-conditioned invertible A = I + small random part.
+  const Eigen::MatrixXd a =
+      Eigen::MatrixXd::Identity(n, n) + 0.3 * Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+  const Gaussian h0{a * g0.mean, symmetrized(a * g0.cov * a.transpose())};
+  const Gaussian h1{a * g1.mean, symmetrized(a * g1.cov * a.transpose())};
+  const GaussianInterpolation plain(g0, g1, GaussianMethod::kAffineInvariant);
+  const GaussianInterpolation moved(h0, h1, GaussianMethod::kAffineInvariant);
+  for (double x : kXs) {
+    EXPECT_LT(max_abs_diff(moved.at(x).cov, a * plain.at(x).cov * a.transpose()), kTol) << "x=" << x;
+  }
+}
+
+TEST(AffineInvariant, ReversedPathIsTheSamePath) {
+  auto rng = seeded_engine();
+  const Gaussian g0 = random_gaussian(5, rng);
+  const Gaussian g1 = random_gaussian(5, rng);
+  const GaussianInterpolation forward(g0, g1, GaussianMethod::kAffineInvariant);
+  const GaussianInterpolation backward(g1, g0, GaussianMethod::kAffineInvariant);
+  for (double x : kXs) EXPECT_LT(max_abs_diff(forward.at(x).cov, backward.at(1 - x).cov), kTol);
+}
+
+// The transport midpoint as issue 5 writes it, with T in its other closed form
+// T = Σ₁^½ (Σ₁^½ Σ₀ Σ₁^½)^-½ Σ₁^½ (both are the unique SPD T with TΣ₀T = Σ₁).
+TEST(BuresWasserstein, MidpointIsTheTransportMidpoint) {
+  auto rng = seeded_engine();
+  for (int n : kDims) {
+    const Gaussian g0 = random_gaussian(n, rng);
+    const Gaussian g1 = random_gaussian(n, rng);
+    const Eigen::MatrixXd s1 = general_sqrt(g1.cov);
+    const Eigen::MatrixXd t = s1 * general_inv_sqrt(s1 * g0.cov * s1) * s1;
+    ASSERT_LT(max_abs_diff(t * g0.cov * t, g1.cov), kTol) << "the reference T is not the transport map";
+    const Eigen::MatrixXd half = 0.5 * (Eigen::MatrixXd::Identity(n, n) + t);
+    const Eigen::MatrixXd expected = half * g0.cov * half;
+    const GaussianInterpolation interp(g0, g1, GaussianMethod::kBuresWasserstein);
+    EXPECT_LT(max_abs_diff(interp.at(0.5).cov, expected), kTol) << "n=" << n;
+  }
+}
+
+TEST(BuresWasserstein, IsAGeodesicOfTheWassersteinDistance) {
+  auto rng = seeded_engine();
+  for (int n : kDims) {
+    const Gaussian g0 = random_gaussian(n, rng);
+    const Gaussian g1 = random_gaussian(n, rng);
+    const GaussianInterpolation interp(g0, g1, GaussianMethod::kBuresWasserstein);
+    const double w2 = bures_wasserstein_squared(g0.cov, g1.cov);
+    for (double x = 0; x <= 1.0 + 1e-12; x += 0.25) {
+      const Eigen::MatrixXd sx = interp.at(x).cov;
+      // W²(Σ₀, Σ_x) = x² W² and W²(Σ_x, Σ₁) = (1−x)² W². W² is a difference of traces of O(10):
+      // its rounding is ~n·ε·10 ≈ 1e-14 (compared squared: W itself would amplify that to 1e-7).
+      EXPECT_NEAR(bures_wasserstein_squared(g0.cov, sx), x * x * w2, 1e-10) << "n=" << n << " x=" << x;
+      EXPECT_NEAR(bures_wasserstein_squared(sx, g1.cov), (1 - x) * (1 - x) * w2, 1e-10) << "n=" << n << " x=" << x;
+    }
+  }
+}
+
+TEST(BuresWasserstein, CommutingCovariancesInterpolateTheSquareRoots) {
+  Gaussian g0{Eigen::VectorXd::Zero(3), Eigen::Vector3d(4.0, 1.0, 0.25).asDiagonal()};
+  Gaussian g1{Eigen::VectorXd::Zero(3), Eigen::Vector3d(1.0, 9.0, 4.0).asDiagonal()};
+  const GaussianInterpolation interp(g0, g1, GaussianMethod::kBuresWasserstein);
+  for (double x : kXs) {
+    const Eigen::Vector3d root((1 - x) * 2.0 + x * 1.0, (1 - x) * 1.0 + x * 3.0, (1 - x) * 0.5 + x * 2.0);
+    EXPECT_LT(max_abs_diff(interp.at(x).cov, root.array().square().matrix().asDiagonal().toDenseMatrix()), 1e-12);
+  }
+}
+
+// Σ₁ = c²·Σ₀: both the paper's method and Bures–Wasserstein keep the axes and move every √λ
+// linearly, Σ_x = ((1−x) + xc)² Σ₀.
+TEST(GaussianMethods, PaperAndBuresWassersteinAgreeOnAScaling) {
+  auto rng = seeded_engine();
+  const Gaussian g0 = random_gaussian(4, rng);
+  Gaussian g1 = g0;
+  g1.cov *= 2.25;
+  const GaussianInterpolation paper(g0, g1, GaussianMethod::kPaper);
+  const GaussianInterpolation bw(g0, g1, GaussianMethod::kBuresWasserstein);
+  for (double x : kXs) {
+    const double s = (1 - x) + x * 1.5;
+    EXPECT_LT(max_abs_diff(paper.at(x).cov, s * s * g0.cov), kTol);
+    EXPECT_LT(max_abs_diff(bw.at(x).cov, s * s * g0.cov), kTol);
+  }
+}
+
+}  // namespace
+}  // namespace ndr
