@@ -242,6 +242,17 @@ OIIO::ImageBuf render_line_plot(const LinePlot& plot) {
       canvas.shape(sx(s.x[i]), sy(s.y[i]), 3.8, marker(k, 3.8), plot_color(k));
     }
   }
+  // Each series' minimum: a ring around its marker.
+  for (size_t k = 0; k < plot.series.size(); ++k) {
+    const PlotSeries& s = plot.series[k];
+    size_t best = s.y.size();
+    for (size_t i = 0; i < s.y.size(); ++i) {
+      if (std::isfinite(s.y[i]) && (best == s.y.size() || s.y[i] < s.y[best])) best = i;
+    }
+    if (best == s.y.size()) continue;
+    canvas.shape(sx(s.x[best]), sy(s.y[best]), 10,
+                 [](double x, double y) { return x * x + y * y <= 81 && x * x + y * y >= 56; }, plot_color(k));
+  }
   // Axes box and ticks.
   canvas.fill_rect(left - 0.75, top, left + 0.75, bottom, kInk);
   canvas.fill_rect(right - 0.75, top, right + 0.75, bottom, kInk);

@@ -1,6 +1,7 @@
 #pragma once
 // LinePlot: a small 2-D line chart (axes, ticks, grid, labels, legend) drawn by the project with
-// OpenImageIO, for the Gaussian experiment's plot (like the paper's Fig. 3). Lines and markers are
+// OpenImageIO, for the Gaussian experiment's plot (like the paper's Fig. 3); each series' minimum
+// is ringed. Lines and markers are
 // anti-aliased by exact coverage (lines) and 4×4 supersampling (markers); text goes through
 // ImageBufAlgo::render_text with the DejaVuSans font (Debian's fonts-dejavu-core).
 //
