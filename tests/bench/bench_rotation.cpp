@@ -8,7 +8,8 @@
 // After the runs a summary prints the ratios per n and checks the targets at n = 256.
 //
 //   bench_rotation [--ndr_max_n=N] [Google Benchmark flags]
-// --ndr_max_n (default 1024) drops the larger sizes: n = 1024 takes about a minute in total.
+// --ndr_max_n (default 1024) drops the larger sizes: n = 1024 alone takes several minutes (its
+// MatrixPower and RealSchur runs are one iteration each of 10-30 s).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
@@ -141,6 +142,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                 "MP/power", "MPcached/pow", "expm/power", "power/GEMM", "decomp/Schur");
     for (int n : sizes) {
       const double power = get("power", n), decomp = get("decomposition", n);
+      if (power == 0 && decomp == 0) continue;  // filtered out
       auto ratio = [](double a, double b) { return (a > 0 && b > 0) ? a / b : 0.0; };
       std::printf("%6d %12.4f %12.4f %12.1f %14.1f %14.1f %12.2f %12.2f\n", n, power * 1e3,
                   decomp * 1e3, ratio(get("matrix_power_fresh", n), power),
@@ -187,24 +189,24 @@ int main(int argc, char** argv) {
   struct Family {
     const char* name;
     void (*fn)(benchmark::State&);
+    double min_time;  // seconds; the slow baselines stop after one iteration at large n
   };
-  const Family families[] = {{"decomposition", bm_decomposition},
-                             {"real_schur", bm_real_schur},
-                             {"power", bm_power},
-                             {"gemm", bm_gemm},
-                             {"matrix_power_fresh", bm_matrix_power_fresh},
-                             {"matrix_power_cached", bm_matrix_power_cached},
-                             {"expm_of_scaled_log", bm_expm_of_scaled_log}};
+  const Family families[] = {{"decomposition", bm_decomposition, 0.2},
+                             {"real_schur", bm_real_schur, 0.2},
+                             {"power", bm_power, 0.5},
+                             {"gemm", bm_gemm, 0.5},
+                             {"matrix_power_fresh", bm_matrix_power_fresh, 0.2},
+                             {"matrix_power_cached", bm_matrix_power_cached, 0.2},
+                             {"expm_of_scaled_log", bm_expm_of_scaled_log, 0.5}};
   for (int n : sizes) rotation_of_size(n);  // build the inputs before any timing
   // n-major order: the runs compared with each other at one n follow each other in time, so a
   // change in the load of a shared machine affects them alike.
   for (int n : sizes) {
     for (const Family& f : families) {
-      // A short minimum time keeps the slow baselines at a few iterations for large n.
       benchmark::RegisterBenchmark(f.name, f.fn)
           ->Arg(n)
           ->Unit(benchmark::kMillisecond)
-          ->MinTime(n >= 256 ? 0.2 : 0.1);
+          ->MinTime(f.min_time);
     }
   }
   int new_argc = static_cast<int>(args.size());
