@@ -32,7 +32,14 @@ void run_interp_gaussian(const InterpGaussianOptions& options) {
                      " is " + std::to_string(g0.mean.size()) + "-D; expected the same dimension");
   }
   const GaussianInterpolation interpolation(g0, g1, method);
-  const std::string json = gaussian_to_json(interpolation.at(options.at));
+  const Gaussian g = interpolation.at(options.at);
+  // A far extrapolation (|x| ~ 1e150 and beyond) overflows; JSON has no inf, so refuse it.
+  if (!g.mean.allFinite() || !g.cov.allFinite()) {
+    char at[32];
+    std::snprintf(at, sizeof at, "%g", options.at);
+    throw InputError(std::string("--at ") + at + ": the interpolated Gaussian overflows double precision");
+  }
+  const std::string json = gaussian_to_json(g);
   std::fwrite(json.data(), 1, json.size(), stdout);
 }
 

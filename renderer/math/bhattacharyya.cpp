@@ -29,7 +29,13 @@ double bhattacharyya_distance(const Gaussian& g0, const Gaussian& g1) {
   const Eigen::VectorXd dmu = g1.mean - g0.mean;
   const double mahalanobis = dmu.dot(llt_mean.solve(dmu));
   const double log_ratio = log_det_spd(llt_mean) - 0.5 * (log_det_spd(llt0) + log_det_spd(llt1));
-  return 0.125 * mahalanobis + 0.5 * log_ratio;
+  const double distance = 0.125 * mahalanobis + 0.5 * log_ratio;
+  // Entries near the double range (|Σ| ~ 1e308) overflow the sums above; say so instead of
+  // returning inf or NaN.
+  if (!std::isfinite(distance)) {
+    throw InputError("the Bhattacharyya distance overflows double precision (entries too large)");
+  }
+  return distance;
 }
 
 }  // namespace ndr

@@ -55,6 +55,9 @@ ndrender_add_cli_test(InterpGaussianDimensionMismatch EXIT_CODE 2
 ndrender_add_cli_test(InterpGaussianNonFiniteX EXIT_CODE 2
   PASS "--at: expected a finite number"
   ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json --at nan)
+ndrender_add_cli_test(InterpGaussianOverflow EXIT_CODE 2
+  PASS "the interpolated Gaussian overflows double precision"
+  ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json --at 1e300)
 ndrender_add_cli_test(InterpGaussianMissingOption EXIT_CODE 2
   PASS "--at is required"
   ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json)
