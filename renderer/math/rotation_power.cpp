@@ -204,9 +204,10 @@ Eigen::MatrixXd RotationPower::rotated_basis_delta(double x) const {
 }
 
 Eigen::MatrixXd RotationPower::power(double x) const {
-  Eigen::MatrixXd result = Eigen::MatrixXd::Identity(n_, n_);
-  if (rotating_planes_ == 0) return result;
-  result.noalias() += rotated_basis_delta(x) * rotating_basis().transpose();  // eq. 8: one GEMM
+  if (rotating_planes_ == 0) return Eigen::MatrixXd::Identity(n_, n_);
+  Eigen::MatrixXd result(n_, n_);
+  result.noalias() = rotated_basis_delta(x) * rotating_basis().transpose();  // eq. 8: one GEMM
+  result.diagonal().array() += 1.0;
   return result;
 }
 
