@@ -84,7 +84,7 @@ PosePath::PosePath(std::vector<PoseKey> keys, RotationInterpolation method)
     RotationTolerance tolerance;
     tolerance.orthogonality *= 3;
     GeodesicSegment segment{RotationPower(relative, tolerance), Eigen::MatrixXd()};
-    segment.basis_t_start = segment.relative.rotating_basis().transpose() * ra;
+    segment.basis_t_start = segment.relative.rotating_basis_transposed() * ra;
     segments_.push_back(std::move(segment));
   }
 }

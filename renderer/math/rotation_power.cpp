@@ -188,6 +188,7 @@ RotationPower::RotationPower(const Eigen::MatrixXd& r, const RotationTolerance& 
       angles_(first_half_turn - 1) = -angles_(first_half_turn - 1);
     }
   }
+  rotating_basis_t_ = rotating_basis().transpose();
 }
 
 int RotationPower::dim() const { return n_; }
@@ -206,7 +207,7 @@ Eigen::MatrixXd RotationPower::rotated_basis_delta(double x) const {
 Eigen::MatrixXd RotationPower::power(double x) const {
   if (rotating_planes_ == 0) return Eigen::MatrixXd::Identity(n_, n_);
   Eigen::MatrixXd result(n_, n_);
-  result.noalias() = rotated_basis_delta(x) * rotating_basis().transpose();  // eq. 8: one GEMM
+  result.noalias() = rotated_basis_delta(x) * rotating_basis_t_;  // eq. 8: one GEMM
   result.diagonal().array() += 1.0;
   return result;
 }
@@ -225,7 +226,7 @@ Eigen::MatrixXd RotationPower::apply_power(double x, const Eigen::MatrixXd& poin
   if (2.0 * two_p * n_ * k <= two_p * n_ * n_ + static_cast<double>(n_) * n_ * k) {
     const auto ba = rotating_basis();
     Eigen::MatrixXd y(ba.cols(), points.cols());
-    y.noalias() = ba.transpose() * points;  // coordinates in the planes
+    y.noalias() = rotating_basis_t_ * points;  // coordinates in the planes
     Eigen::MatrixXd z(ba.cols(), points.cols());
     for (int j = 0; j < rotating_planes_; ++j) {
       const double phi = x * angles_(j);

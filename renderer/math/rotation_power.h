@@ -51,10 +51,12 @@ class RotationPower {
   // The form I + low-rank is exact at x = 0 and keeps small angles accurate (cos − 1 is computed
   // as −2 sin²(xθ/2)). PosePath uses it with R''_aᵀ R_a precomputed: one product per frame.
   Eigen::MatrixXd rotated_basis_delta(double x) const;
-  // R''_a: the first 2p columns of basis().
+  // R''_a: the first 2p columns of basis(), and R''_aᵀ stored as its own matrix (a product with a
+  // plain matrix is about 20% faster at n = 1024 than with a transposed view).
   auto rotating_basis() const {
     return basis_.leftCols(2 * rotating_planes_);
   }
+  const Eigen::MatrixXd& rotating_basis_transposed() const { return rotating_basis_t_; }
 
   // Numerical thresholds of the decomposition (documented in rotation_power.cpp).
   // A 2×2 Schur block with π − |θ| below this is a half-turn (its angle noise is ~n·1e-16).
@@ -67,6 +69,7 @@ class RotationPower {
   int rotating_planes_ = 0;
   Eigen::MatrixXd basis_;
   Eigen::VectorXd angles_;
+  Eigen::MatrixXd rotating_basis_t_;  // R''_aᵀ, 2p × n
 };
 
 // exp of a skew-symmetric matrix (the inverse of RotationPower::log), through the real Schur form
