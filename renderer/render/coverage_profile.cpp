@@ -38,7 +38,7 @@ CoverageProfile::CoverageProfile(float half_width, int quality)
   reach_ = quality_ == 0 ? solid * 1.0001f + 1e-4f : half_width_ + filter_radius(quality_);
   reach_squared_ = reach_ * reach_;
   index_scale_ = kTableSize / reach_;
-  table_.resize(kTableSize);
+  table_.assign(kTableSize + kSlack, 0.0f);  // the entries past kTableSize: beyond the reach
   for (int i = 0; i < kTableSize; ++i) {
     if (quality_ == 0) {
       // Aliased: an entry is covered when its interval starts inside the stroke (d ≤ h).

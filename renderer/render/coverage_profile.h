@@ -14,12 +14,14 @@
 // the coverage summed over a column across a long line is its width: strokes keep their weight at
 // any position and slope.
 //
-// c is tabulated against d: kTableSize entries over [0, R), R the reach h + filter radius, each
-// holding c at the middle of its interval (so within ½·R/kTableSize px of the exact d; the
+// c is tabulated against d: kTableSize entries over [0, R), R the reach h + filter radius (then
+// zeros), each holding c at the middle of its interval (so within ½·R/kTableSize px of the exact d; the
 // filters' slopes are at most 1). Indexing by d² instead would save the square root but not the
 // accuracy: the box filter at h = ½ has a kink at d = 0, where d² resolves d poorly.
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 namespace ndr {
@@ -27,6 +29,7 @@ namespace ndr {
 class CoverageProfile {
  public:
   static constexpr int kTableSize = 1024;
+  static constexpr int kSlack = 8;  // zero entries past the reach
 
   CoverageProfile() : CoverageProfile(0.5f, 2) {}
   CoverageProfile(float half_width, int quality);
@@ -38,11 +41,30 @@ class CoverageProfile {
 
   // The exact filtered coverage at distance d (what the table samples).
   float exact(float d) const;
-  // The tabulated coverage at squared distance d2 (0 beyond the reach).
-  float at_squared(float d2) const {
-    const int i = static_cast<int>(std::sqrt(d2) * index_scale_);
-    return i < kTableSize ? table_[i] : 0.0f;
-  }
+  // The tabulated coverage at distance 0 ≤ d < 2³¹/kTableSize·R (0 at and beyond the reach),
+  // without a branch: the table has one more entry, 0, that every distance beyond the reach
+  // maps to (an integer min, which compiles to a conditional move).
+  float at_distance(float d) const { return lookup().at_distance(d); }
+  // The same at squared distance d2.
+  float at_squared(float d2) const { return at_distance(std::sqrt(d2)); }
+
+  // The table as plain values, for inner loops: a local copy that stores to float pixels cannot
+  // alias, so the compiler keeps it in registers.
+  struct Lookup {
+    const float* table;
+    float index_scale;
+    float at_distance(float d) const { return at_index(d * index_scale); }
+    // At a distance already multiplied by index_scale.
+    float at_index(float scaled) const {
+      const int i = static_cast<int>(scaled);
+      return table[i < kTableSize ? i : kTableSize];
+    }
+    // The same without the bound, for distances known to be within the reach up to rounding
+    // (the interior of a stroke's band): the table's kSlack extra zeros absorb the rounding.
+    float at_index_within_reach(float scaled) const { return table[static_cast<int>(scaled)]; }
+    float at_squared(float d2) const { return at_distance(std::sqrt(d2)); }
+  };
+  Lookup lookup() const { return {table_.data(), index_scale_}; }
 
  private:
   float half_width_;

@@ -1,6 +1,8 @@
 #include "render/frame_renderer.h"
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <limits>
 
 #include "core/error.h"
@@ -43,14 +45,14 @@ Rgba FrameRenderer::background() const {
   return premultiplied(im.background, std::clamp(im.background_alpha, 0.0f, 1.0f));
 }
 
-void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer, bool with_depth) const {
+void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer, bool with_depth,
+                           int threads) const {
   if (framebuffer.width() != scene_.image.width || framebuffer.height() != scene_.image.height ||
       framebuffer.has_depth() != with_depth) {
     framebuffer = Framebuffer(scene_.image.width, scene_.image.height, with_depth);
   }
-  project(frame, workspace);
-  framebuffer.clear(background());
-  rasterize(frame, workspace, framebuffer);
+  project(frame, workspace);               // poses at t → view → chain → framing, depth order
+  rasterize(frame, workspace, framebuffer, threads);  // background, trails, edges and vertex dots
 }
 
 void FrameRenderer::project(int frame, FrameWorkspace& workspace) const {
@@ -86,7 +88,8 @@ void FrameRenderer::sort_draw_order(FrameWorkspace& workspace) const {
   });
 }
 
-void FrameRenderer::draw_trails(int frame, Framebuffer& framebuffer) const {
+void FrameRenderer::collect_trail_dots(int frame, FrameWorkspace& workspace) const {
+  workspace.trail_dots.clear();
   for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
     const SceneObject& object = scene_.objects[o];
     for (int t = 0; t < static_cast<int>(object.trails.size()); ++t) {
@@ -94,33 +97,116 @@ void FrameRenderer::draw_trails(int frame, Framebuffer& framebuffer) const {
       if (trail.dot_radius_px <= 0) continue;
       const Rgba color = premultiplied(trail.color, std::clamp(object.style.opacity, 0.0f, 1.0f));
       trails_.for_each_dot(scene_, o, t, frame, [&](const PixelPoint& p) {
-        draw_dot(framebuffer, profiles_[o].trails[t], stroke_end(p, color));
+        workspace.trail_dots.push_back({stroke_end(p, color), &profiles_[o].trails[t]});
       });
     }
   }
 }
 
-void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer) const {
-  draw_trails(frame, framebuffer);
-  const FrameGeometry& geometry = workspace.geometry;
-  for (const auto& [key, item] : workspace.draw_order) {
-    // The object owning the item: the last offset ≤ item (few objects, so a short search).
-    const int o = static_cast<int>(std::upper_bound(item_offsets_.begin(), item_offsets_.end(), item) -
-                                   item_offsets_.begin()) - 1;
-    const SceneObject& object = scene_.objects[o];
-    const ObjectStyle& style = object.style;
-    const std::size_t local = item - item_offsets_[o];
-    if (local < object.mesh.edges.size()) {
-      const auto s = geometry.edge(scene_, chain_, framing_, o, local, workspace.scratch);
-      NDR_DCHECK(s);  // sort_draw_order lists only edges with a visible part
-      if (!s) continue;
-      draw_stroke(framebuffer, profiles_[o].edge,
-                  stroke_end(s->a, depth_cued_color(style.edge_color, style, framing_.depth_fraction(s->a.depth))),
-                  stroke_end(s->b, depth_cued_color(style.edge_color, style, framing_.depth_fraction(s->b.depth))));
-    } else {
-      const PixelPoint& p = geometry.vertices(o)[local - object.mesh.edges.size()].point;
-      draw_dot(framebuffer, profiles_[o].vertex,
-               stroke_end(p, depth_cued_color(style.vertex_color, style, framing_.depth_fraction(p.depth))));
+std::optional<std::pair<StrokeEnd, StrokeEnd>> FrameRenderer::item_stroke(std::uint32_t item,
+                                                                           const FrameWorkspace& workspace,
+                                                                           std::vector<double>& scratch,
+                                                                           const CoverageProfile*& profile) const {
+  // The object owning the item: the last offset ≤ item (few objects, so a short search).
+  const int o = static_cast<int>(std::upper_bound(item_offsets_.begin(), item_offsets_.end(), item) -
+                                 item_offsets_.begin()) - 1;
+  const SceneObject& object = scene_.objects[o];
+  const ObjectStyle& style = object.style;
+  const std::size_t local = item - item_offsets_[o];
+  if (local < object.mesh.edges.size()) {
+    const auto s = workspace.geometry.edge(scene_, chain_, framing_, o, local, scratch);
+    if (!s) return std::nullopt;
+    profile = &profiles_[o].edge;
+    return std::pair{stroke_end(s->a, depth_cued_color(style.edge_color, style, framing_.depth_fraction(s->a.depth))),
+                     stroke_end(s->b, depth_cued_color(style.edge_color, style, framing_.depth_fraction(s->b.depth)))};
+  }
+  const PixelPoint& p = workspace.geometry.vertices(o)[local - object.mesh.edges.size()].point;
+  profile = &profiles_[o].vertex;
+  const StrokeEnd dot = stroke_end(p, depth_cued_color(style.vertex_color, style, framing_.depth_fraction(p.depth)));
+  return std::pair{dot, dot};
+}
+
+void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer, int threads) const {
+  const int width = framebuffer.width(), height = framebuffer.height();
+  const int tiles_x = (width + kTile - 1) / kTile, tiles_y = (height + kTile - 1) / kTile;
+  const std::size_t tiles = std::size_t(tiles_x) * tiles_y;
+  workspace.tile_dots.resize(tiles);
+  workspace.tile_strokes.resize(tiles);
+  for (auto& bin : workspace.tile_dots) bin.clear();
+  for (auto& bin : workspace.tile_strokes) bin.clear();
+
+  // Bin: every stroke into the tiles it may touch, trail dots first, then the depth order.
+  collect_trail_dots(frame, workspace);
+  for (std::size_t i = 0; i < workspace.trail_dots.size(); ++i) {
+    const TrailDot& dot = workspace.trail_dots[i];
+    if (const auto s = prepare_stroke(width, height, *dot.profile, dot.centre, dot.centre)) {
+      for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
+        workspace.tile_dots[std::size_t(ty) * tiles_x + tx].push_back(static_cast<std::uint32_t>(i));
+      });
+    }
+  }
+  const bool keep = workspace.draw_order.size() <= kPreparedLimit;
+  workspace.prepared.resize(keep ? workspace.draw_order.size() : 0);
+  workspace.prepared_profile.resize(workspace.prepared.size());
+  for (std::size_t pos = 0; pos < workspace.draw_order.size(); ++pos) {
+    const CoverageProfile* profile = nullptr;
+    const auto ends = item_stroke(workspace.draw_order[pos].second, workspace, workspace.scratch, profile);
+    if (!ends) continue;
+    if (const auto s = prepare_stroke(width, height, *profile, ends->first, ends->second)) {
+      for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
+        workspace.tile_strokes[std::size_t(ty) * tiles_x + tx].push_back(static_cast<std::uint32_t>(pos));
+      });
+      if (keep) {
+        workspace.prepared[pos] = *s;
+        workspace.prepared_profile[pos] = profile;
+      }
+    }
+  }
+
+  // Draw: tile by tile (tiles share no pixel, so any number of threads may draw them).
+  if (threads <= 1 || tiles == 1) {
+    for (int ty = 0; ty < tiles_y; ++ty)
+      for (int tx = 0; tx < tiles_x; ++tx) draw_tile(tx, ty, workspace, framebuffer, workspace.scratch);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    std::vector<double> scratch;
+    for (std::size_t t = next++; t < tiles; t = next++) {
+      draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), workspace, framebuffer, scratch);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min<int>(threads, static_cast<int>(tiles)); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+}
+
+void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace, Framebuffer& framebuffer,
+                              std::vector<double>& scratch) const {
+  const int width = framebuffer.width(), height = framebuffer.height();
+  const int tiles_x = (width + kTile - 1) / kTile;
+  const PixelRect rect{tx * kTile, ty * kTile, std::min(width, (tx + 1) * kTile), std::min(height, (ty + 1) * kTile)};
+  framebuffer.clear(background(), rect.x0, rect.y0, rect.x1, rect.y1);
+  const std::size_t tile = std::size_t(ty) * tiles_x + tx;
+  for (std::uint32_t i : workspace.tile_dots[tile]) {
+    const TrailDot& dot = workspace.trail_dots[i];
+    if (const auto s = prepare_stroke(width, height, *dot.profile, dot.centre, dot.centre)) {
+      fill_stroke(framebuffer, *dot.profile, *s, rect);
+    }
+  }
+  const bool keep = workspace.prepared.size() == workspace.draw_order.size();
+  for (std::uint32_t pos : workspace.tile_strokes[tile]) {
+    if (keep) {
+      fill_stroke(framebuffer, *workspace.prepared_profile[pos], workspace.prepared[pos], rect);
+      continue;
+    }
+    const CoverageProfile* profile = nullptr;
+    const auto ends = item_stroke(workspace.draw_order[pos].second, workspace, scratch, profile);
+    NDR_DCHECK(ends);  // binned strokes are visible
+    if (!ends) continue;
+    if (const auto s = prepare_stroke(width, height, *profile, ends->first, ends->second)) {
+      fill_stroke(framebuffer, *profile, *s, rect);
     }
   }
 }

@@ -6,7 +6,12 @@
 // render(frame) is then the per-frame pipeline:
 //
 //   poses at t = frame → view_from_object → image2_from_view → pixel_from_image   (FrameGeometry)
-//   → clear to the background → trails → edges and vertex dots, far to near        (rasterize)
+//   → trails → edges and vertex dots, far to near, over the background             (rasterize)
+//
+// The rasteriser works tile by tile (kTile × kTile pixels): every stroke is first binned into
+// the tiles it may touch, in drawing order; then each tile is cleared and its strokes drawn while
+// its pixels stay in cache. The picture is the same as drawing every stroke over the whole frame
+// in order (each pixel sees the same strokes in the same order), only the memory traffic differs.
 //
 // Drawing order: objects' trails first (the path lies under the object), then every edge and
 // vertex dot of every object in one order, farthest first by depth (edge: the mean of its two
@@ -17,6 +22,7 @@
 // owns its FrameWorkspace and Framebuffer.
 
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -24,21 +30,39 @@
 #include "render/frame_geometry.h"
 #include "render/framebuffer.h"
 #include "render/framing.h"
+#include "render/line_rasterizer.h"
 #include "render/projection_chain.h"
 #include "render/trail.h"
 #include "scene/scene.h"
 
 namespace ndr {
 
+// One trail dot of the frame being drawn.
+struct TrailDot {
+  StrokeEnd centre;
+  const CoverageProfile* profile = nullptr;
+};
+
 // A worker's per-frame scratch, reused from frame to frame.
 struct FrameWorkspace {
   FrameGeometry geometry;
   std::vector<std::pair<float, std::uint32_t>> draw_order;  // (depth key, item), sorted far → near
+  std::vector<TrailDot> trail_dots;                         // this frame's, oldest first
+  std::vector<std::vector<std::uint32_t>> tile_dots;        // per tile: indices into trail_dots
+  std::vector<std::vector<std::uint32_t>> tile_strokes;     // per tile: positions in draw_order
+  // The strokes of draw_order as binned, kept for drawing when there are few enough of them
+  // (FrameRenderer::kPreparedLimit); beyond that each tile prepares its strokes again, which
+  // costs time but no memory per edge.
+  std::vector<PreparedStroke> prepared;
+  std::vector<const CoverageProfile*> prepared_profile;
   std::vector<double> scratch;
 };
 
 class FrameRenderer {
  public:
+  static constexpr int kTile = 128;  // 128 × 128 float RGBA pixels: 256 KiB, inside an L2 cache
+  static constexpr std::size_t kPreparedLimit = std::size_t{1} << 20;  // 72 MiB of prepared strokes  // 64 × 64 float RGBA pixels: 64 KiB, well inside L2
+
   explicit FrameRenderer(const Scene& scene, const FramingOptions& framing_options = {});
 
   const Scene& scene() const { return scene_; }
@@ -48,11 +72,22 @@ class FrameRenderer {
 
   // The whole pipeline for one frame. `framebuffer` is (re)allocated to the scene's size if it
   // has another size; `with_depth` asks for its depth plane (the EXR Z channel).
-  void render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer, bool with_depth = false) const;
+  // `threads` > 1 draws the tiles of this one frame on that many threads (for a single frame, or
+  // fewer frames than cores); the picture is the same for any count.
+  void render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer, bool with_depth = false,
+              int threads = 1) const;
 
-  // The stages, for tests and benchmarks: project, then draw what was projected.
+  // The stages, for tests and benchmarks: project (and sort), then clear the framebuffer to the
+  // background and draw what was projected.
   void project(int frame, FrameWorkspace& workspace) const;
-  void rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer) const;
+  void rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer, int threads = 1) const;
+
+  // Draw item `item` (draw_order's second) as a stroke: its ends and its profile; nullopt if
+  // nothing of it is in front of the eyes.
+  // `scratch`: for edges that cross an eye's near plane (one per thread).
+  std::optional<std::pair<StrokeEnd, StrokeEnd>> item_stroke(std::uint32_t item, const FrameWorkspace& workspace,
+                                                              std::vector<double>& scratch,
+                                                              const CoverageProfile*& profile) const;
 
  private:
   struct ObjectProfiles {
@@ -61,7 +96,9 @@ class FrameRenderer {
     std::vector<CoverageProfile> trails;
   };
 
-  void draw_trails(int frame, Framebuffer& framebuffer) const;
+  void collect_trail_dots(int frame, FrameWorkspace& workspace) const;
+  void draw_tile(int tx, int ty, const FrameWorkspace& workspace, Framebuffer& framebuffer,
+                 std::vector<double>& scratch) const;
   void sort_draw_order(FrameWorkspace& workspace) const;
 
   const Scene& scene_;

@@ -51,4 +51,17 @@ void Framebuffer::clear(const Rgba& background) {
   std::fill(depth_.begin(), depth_.end(), std::numeric_limits<float>::infinity());
 }
 
+void Framebuffer::clear(const Rgba& background, int x0, int y0, int x1, int y1) {
+  for (int y = y0; y < y1; ++y) {
+    float* p = pixel(x0, y);
+    for (int x = x0; x < x1; ++x, p += 4) {
+      p[0] = background.r;
+      p[1] = background.g;
+      p[2] = background.b;
+      p[3] = background.a;
+    }
+    if (has_depth()) std::fill(depth_row(y) + x0, depth_row(y) + x1, std::numeric_limits<float>::infinity());
+  }
+}
+
 }  // namespace ndr

@@ -44,6 +44,8 @@ class Framebuffer {
   bool has_depth() const { return !depth_.empty(); }
 
   void clear(const Rgba& background);
+  // Clears the pixels x0 ≤ x < x1, y0 ≤ y < y1 (and their depth) only.
+  void clear(const Rgba& background, int x0, int y0, int x1, int y1);
 
   float* row(int y) { return pixels_.data() + std::size_t(y) * width_ * 4; }
   const float* row(int y) const { return pixels_.data() + std::size_t(y) * width_ * 4; }
@@ -53,6 +55,8 @@ class Framebuffer {
     const float* p = pixel(x, y);
     return {p[0], p[1], p[2], p[3]};
   }
+  float* data() { return pixels_.data(); }
+  float* depth_data() { return depth_.data(); }
   float* depth_row(int y) { return depth_.data() + std::size_t(y) * width_; }
   const float* depth_row(int y) const { return depth_.data() + std::size_t(y) * width_; }
 

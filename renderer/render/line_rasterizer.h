@@ -1,17 +1,26 @@
 #pragma once
-// draw_stroke: one anti-aliased stroke into a Framebuffer — the capsule of all points within the
-// profile's reach of the segment a–b (round caps; a == b draws a round dot).
+// Anti-aliased strokes into a Framebuffer: the capsule of all points within the profile's reach
+// of a segment a–b (round caps; a == b is a round dot).
 //
 // For each pixel centre q near the segment: t = clamp((q − a)·(b − a) / |b − a|², 0, 1) is the
 // nearest point's parameter, d² = |q − (a + t(b − a))|² its squared distance, the coverage is
 // CoverageProfile::at_squared(d²), the colour and depth are interpolated at t, and the
 // premultiplied colour × coverage is composited "over" the pixel (framebuffer.h).
 //
-// Rows are visited only where the capsule is, and in each row only the columns of the segment's
-// slab [y − reach, y + reach], so a long diagonal costs its length, not its bounding box.
-// Coordinates are pixels (pixel (i, j) is centred at (i + ½, j + ½)); they may be anywhere — even
-// far outside the picture after near-plane clipping — the segment is first clipped (in double
-// precision) to the picture grown by the reach. Non-finite ends draw nothing.
+// Each row is visited only across the capsule: the intersection of the segment's extent in the
+// row's slab (grown by the reach) and of the infinite band |distance to the line| ≤ reach, so a
+// long diagonal costs its area, not its bounding box. Coordinates are pixels (pixel (i, j) is
+// centred at (i + ½, j + ½)); they may be anywhere — even far outside the picture after
+// near-plane clipping: prepare_stroke() first clips the segment, in double precision, to the
+// picture grown by the reach. Non-finite ends draw nothing.
+//
+// Strokes can be drawn whole (draw_stroke) or tile by tile (prepare_stroke, for_each_tile,
+// fill_stroke with a clip rectangle): FrameRenderer bins a frame's strokes into tiles so that
+// every tile's pixels stay in cache while its strokes are drawn, in their order.
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include "render/coverage_profile.h"
 #include "render/framebuffer.h"
@@ -24,6 +33,75 @@ struct StrokeEnd {
   float depth = 0;      // for the depth plane, if the framebuffer has one
 };
 
+// Pixels x0 ≤ x < x1, y0 ≤ y < y1.
+struct PixelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// A stroke clipped to the picture and set up for drawing, in float.
+struct PreparedStroke {
+  float ax = 0, ay = 0, dx = 0, dy = 0;
+  float inv_length2 = 0;  // 0 for a dot: every pixel's nearest point is a
+  float band_half_width = 0;  // horizontal half-width of the band |distance to the line| ≤ reach
+  Rgba c0, dc;            // colour at a, and its change to b
+  float z0 = 0, dz = 0;
+  float reach = 0;
+  bool gradient = false;
+
+  // The x range of pixel centres in the horizontal slab y_lo ≤ y ≤ y_hi that can be within the
+  // reach; empty (lo > hi) when none.
+  void slab_x_range(float y_lo, float y_hi, float& x_lo, float& x_hi) const {
+    if (dy == 0.0f) {  // horizontal, or a dot: the slab meets all of it or none of it
+      x_lo = std::min(ax, ax + dx) - reach;
+      x_hi = std::max(ax, ax + dx) + reach;
+      return;
+    }
+    // The segment's part inside the slab grown by the reach, itself grown by the reach …
+    float ta = (y_lo - reach - ay) / dy, tb = (y_hi + reach - ay) / dy;
+    if (ta > tb) std::swap(ta, tb);
+    ta = std::max(ta, 0.0f);
+    tb = std::min(tb, 1.0f);
+    if (ta > tb) {
+      x_lo = 1.0f, x_hi = 0.0f;
+      return;
+    }
+    x_lo = std::min(ax + ta * dx, ax + tb * dx) - reach;
+    x_hi = std::max(ax + ta * dx, ax + tb * dx) + reach;
+    // … intersected with the band around the whole line, across the slab.
+    if (inv_length2 > 0.0f) {
+      const float xa = ax + (y_lo - ay) * dx / dy, xb = ax + (y_hi - ay) * dx / dy;
+      x_lo = std::max(x_lo, std::min(xa, xb) - band_half_width);
+      x_hi = std::min(x_hi, std::max(xa, xb) + band_half_width);
+    }
+  }
+};
+
+// nullopt when nothing of the stroke can reach a pixel of a width × height picture.
+std::optional<PreparedStroke> prepare_stroke(int width, int height, const CoverageProfile& profile,
+                                             const StrokeEnd& a, const StrokeEnd& b);
+
+// Draws the part of the stroke inside `clip` (which must lie inside the framebuffer).
+void fill_stroke(Framebuffer& framebuffer, const CoverageProfile& profile, const PreparedStroke& stroke,
+                 const PixelRect& clip);
+
+// fn(tile_x, tile_y) for every tile (tile × tile pixels, tiles_x × tiles_y of them) that the
+// stroke may touch, row by row.
+template <class Fn>
+void for_each_tile(const PreparedStroke& s, int tile, int tiles_x, int tiles_y, Fn&& fn) {
+  const float y_lo = std::min(s.ay, s.ay + s.dy) - s.reach, y_hi = std::max(s.ay, s.ay + s.dy) + s.reach;
+  const int row_lo = std::max(0, static_cast<int>(std::floor(y_lo / tile)));
+  const int row_hi = std::min(tiles_y - 1, static_cast<int>(std::floor(y_hi / tile)));
+  for (int ty = row_lo; ty <= row_hi; ++ty) {
+    float x_lo, x_hi;
+    s.slab_x_range(float(ty * tile), float((ty + 1) * tile), x_lo, x_hi);
+    if (x_lo > x_hi) continue;
+    const int col_lo = std::max(0, static_cast<int>(std::floor(x_lo / tile)));
+    const int col_hi = std::min(tiles_x - 1, static_cast<int>(std::floor(x_hi / tile)));
+    for (int tx = col_lo; tx <= col_hi; ++tx) fn(tx, ty);
+  }
+}
+
+// The whole stroke at once.
 void draw_stroke(Framebuffer& framebuffer, const CoverageProfile& profile, const StrokeEnd& a, const StrokeEnd& b);
 
 inline void draw_dot(Framebuffer& framebuffer, const CoverageProfile& profile, const StrokeEnd& centre) {

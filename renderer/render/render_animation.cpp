@@ -40,6 +40,12 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
 
+  // Frames in parallel; when there are fewer frames than threads, each frame's tiles too.
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t wanted = options.threads > 0 ? static_cast<std::size_t>(options.threads) : cores;
+  const int threads_per_frame =
+      static_cast<int>(std::max<std::size_t>(1, wanted / std::max<std::size_t>(1, options.frames.size())));
+
   auto worker = [&] {
     FrameWorkspace workspace;  // this worker's geometry and draw list
     Framebuffer framebuffer;   // this worker's one framebuffer
@@ -51,7 +57,8 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
         const fs::path path = frame_file(scene, options, frame);
         const bool done = options.resume && frame_file_is_complete(path, scene.image.width, scene.image.height);
         if (!done) {
-          renderer.render(frame, workspace, framebuffer, with_depth);  // pose → view → chain → framing → raster
+          // pose → view → chain → framing → raster
+          renderer.render(frame, workspace, framebuffer, with_depth, threads_per_frame);
           write_frame(framebuffer, path, file_options);                 // atomic: temp file + rename
         }
         std::lock_guard lock(mutex);
@@ -68,8 +75,6 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
     }
   };
 
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t wanted = options.threads > 0 ? static_cast<std::size_t>(options.threads) : cores;
   const std::size_t count = std::max<std::size_t>(1, std::min(wanted, options.frames.size()));
   if (count == 1) {
     worker();

@@ -8,7 +8,8 @@
 //       (trails, edges, vertex dots)                                 (FrameRenderer::render)
 //       → write the frame file atomically                            (image_writer.h)
 //
-// Frames are independent: each worker owns one framebuffer and one workspace, and a frame's
+// Frames are independent: each worker owns one framebuffer and one workspace (with fewer frames
+// than threads, a frame's tiles are drawn on several threads as well), and a frame's
 // pixels depend on nothing but the scene and its number, so the output is the same for any
 // thread count, any frame order and any sharding (the framing is fitted over all frames, not the
 // selected ones).

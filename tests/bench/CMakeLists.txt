@@ -7,3 +7,11 @@ foreach(src ${NDRENDER_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE ndrender_lib benchmark::benchmark ndrender_warnings)
   target_compile_definitions(${name} PRIVATE NDRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# bench_render compares the rasteriser with cairo (Debian's libcairo2-dev) stroking the same
+# segments, in the same run.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+if(TARGET bench_render)
+  target_link_libraries(bench_render PRIVATE PkgConfig::CAIRO)
+endif()

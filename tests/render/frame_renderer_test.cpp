@@ -171,6 +171,26 @@ TEST(FrameRenderer, DepthPlaneHoldsTheNearestDepth) {
   EXPECT_TRUE(std::isinf(fb.depth_row(0)[0]));   // nothing drawn there
 }
 
+TEST(FrameRenderer, TileThreadsDoNotChangeThePicture) {
+  // Tiles share no pixel and each draws its strokes in the frame's order: any thread count gives
+  // the same floats.
+  Scene scene = test::empty_scene(7, 300, 200);
+  scene.animation.frame_count = 3;
+  scene.objects.push_back(test::turning_hypercube(7, 3, 0.7));
+  const FrameRenderer renderer(scene);
+  FrameWorkspace w1, w3;
+  Framebuffer one, three;
+  renderer.render(1, w1, one, true, 1);
+  renderer.render(1, w3, three, true, 3);
+  for (int y = 0; y < 200; ++y) {
+    for (int x = 0; x < 300; ++x) {
+      const Rgba a = one.at(x, y), b = three.at(x, y);
+      ASSERT_TRUE(a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a) << x << "," << y;
+      ASSERT_EQ(one.depth_row(y)[x], three.depth_row(y)[x]);
+    }
+  }
+}
+
 TEST(DepthCue, FadeAndHue) {
   ObjectStyle style;
   style.opacity = 0.8f;

@@ -1,0 +1,354 @@
+// Render benchmarks (issue 3): frames per second of the rasteriser and of rasteriser + PNG,
+// for the default scene (scenes/paper_fig1.json) and n-cubes (n = 4, 8, 12, 16) fitted to
+// 1920×1080, each beside cairo (Debian's libcairo) drawing the same projected strokes, one
+// cairo_stroke() per segment, in the same run. The ratios and the targets are printed at the end:
+//   - 12-cube, raster alone: ndrender ≥ 5× faster than cairo;
+//   - default scene with PNG output: ndrender ≥ 2× faster than cairo drawing + saving;
+// and, in child processes (peak RSS from wait4), one 1920×1080 frame of the 16-cube and of
+// scenes/hypercube_20d.json (the 20-cube: 10.5 M edges) rendered through render_animation to PNG:
+//   - 20-cube: < 2 GiB.
+//
+//   build/tests/bench/bench_render                      everything (the 20-cube takes a while)
+//   build/tests/bench/bench_render --skip-memory        without the memory children
+//   build/tests/bench/bench_render --benchmark_filter=Cube12
+//
+// Fairness: both sides draw on one core. ndrender's time includes projecting the frame (pose,
+// view, chain, framing) and its depth sort; cairo is handed the finished pixel segments and only
+// strokes them. The n-cubes are drawn in one flat colour (no depth cue), so both sides draw the
+// same segments in the same colours; the default scene keeps its depth cue, which ndrender
+// interpolates along each edge and cairo gets as one colour per segment. cairo blends in 8-bit
+// sRGB; ndrender in float linear light.
+#include <benchmark/benchmark.h>
+#include <cairo.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "geometry/hypercube.h"
+#include "render/depth_cue.h"
+#include "render/frame_renderer.h"
+#include "render/image_writer.h"
+#include "render/render_animation.h"
+#include "render/srgb.h"
+#include "scene/scene_loader.h"
+
+namespace ndr {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A generic pose of the n-cube: rotations in planes (k, k+3 mod n) by varied angles, so that no
+// two vertices project to one point (as scenes/hypercube_20d.json does).
+Scene hypercube_scene(int n) {
+  Scene scene;
+  scene.name = "bench_hypercube_" + std::to_string(n);
+  scene.dim = n;
+  scene.image.width = 1920;
+  scene.image.height = 1080;
+  scene.camera.steps.assign(n - 2, ProjectionStep{1.3, 3.0});
+  SceneObject cube;
+  cube.name = "cube";
+  cube.mesh = make_hypercube(n);
+  Eigen::MatrixXd r = Eigen::MatrixXd::Identity(n, n);
+  for (int k = 0; k < n; ++k) {
+    const int i = k, j = (k + 3) % n;
+    const double a = (17.0 + 11.0 * k) * M_PI / 180.0;
+    Eigen::MatrixXd g = Eigen::MatrixXd::Identity(n, n);
+    g(i, i) = g(j, j) = std::cos(a);
+    g(i, j) = -std::sin(a);
+    g(j, i) = std::sin(a);
+    r = g * r;
+  }
+  cube.motion = PosePath({{0.0, {r, Eigen::VectorXd::Zero(n)}}});
+  cube.style.edge_width_px = 1.0f;
+  cube.style.vertex_radius_px = 0.0f;  // segments only: the comparison is about stroking edges
+  cube.style.opacity = n >= 12 ? 0.35f : 1.0f;
+  cube.style.edge_color = {0.8f, 0.85f, 1.0f};
+  // One flat colour per segment, as cairo is given: both sides do the same work. (The default
+  // scene keeps its depth cue, which ndrender interpolates along each edge and cairo does not.)
+  cube.style.depth_cue = DepthCue::kNone;
+  scene.objects.push_back(std::move(cube));
+  return scene;
+}
+
+struct Case {
+  std::string name;
+  Scene scene;
+  int frame = 0;
+};
+
+std::vector<Case>& cases() {
+  static std::vector<Case> all = [] {
+    std::vector<Case> c;
+    Scene fig1 = load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/paper_fig1.json");
+    fig1.image.width = 1920;
+    fig1.image.height = 1080;
+    const int middle = fig1.animation.frame_count / 2;
+    c.push_back({"PaperFig1", std::move(fig1), middle});
+    for (int n : {4, 8, 12, 16}) c.push_back({"Cube" + std::to_string(n), hypercube_scene(n), 0});
+    return c;
+  }();
+  return all;
+}
+
+// What cairo draws: the same strokes in the same order, in pixels, with sRGB colours.
+struct CairoStroke {
+  double x0, y0, x1, y1;
+  double r, g, b, a;
+  double width;  // 0: a dot of radius `radius`
+  double radius;
+};
+
+double to_srgb(float linear_premultiplied, float alpha) {
+  return srgb_encode(alpha > 0 ? linear_premultiplied / alpha : 0.0f);
+}
+
+std::vector<CairoStroke> cairo_strokes(const FrameRenderer& renderer, int frame) {
+  const Scene& scene = renderer.scene();
+  FrameWorkspace ws;
+  renderer.project(frame, ws);
+  std::vector<CairoStroke> out;
+  const Framing& framing = renderer.framing();
+  auto colour = [&](CairoStroke& s, const Rgba& c) {
+    s.r = to_srgb(c.r, c.a), s.g = to_srgb(c.g, c.a), s.b = to_srgb(c.b, c.a), s.a = c.a;
+  };
+  // Trails first, as ndrender draws them.
+  for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
+    for (const Trail& trail : scene.objects[o].trails) {
+      const int every = std::max(1, trail.every);
+      for (std::uint32_t v : trail.vertices) {
+        for (int k = 0; k <= frame; k += every) {
+          FrameWorkspace past;
+          renderer.project(k, past);
+          const PixelVertex& p = past.geometry.vertices(o)[v];
+          if (!p.visible) continue;
+          CairoStroke s{p.point.x, p.point.y, p.point.x, p.point.y, 0, 0, 0, 0, 0, trail.dot_radius_px};
+          colour(s, premultiplied(trail.color, scene.objects[o].style.opacity));
+          out.push_back(s);
+        }
+      }
+    }
+  }
+  std::vector<std::uint32_t> offsets;
+  std::uint32_t total = 0;
+  for (const SceneObject& o : scene.objects) {
+    offsets.push_back(total);
+    total += static_cast<std::uint32_t>(o.mesh.edges.size() + o.mesh.vertices.cols());
+  }
+  offsets.push_back(total);
+  std::vector<double> scratch;
+  for (const auto& [key, item] : ws.draw_order) {
+    const int o = static_cast<int>(std::upper_bound(offsets.begin(), offsets.end(), item) - offsets.begin()) - 1;
+    const SceneObject& object = scene.objects[o];
+    const std::size_t local = item - offsets[o];
+    if (local < object.mesh.edges.size()) {
+      const auto seg = ws.geometry.edge(scene, renderer.chain(), framing, o, local, scratch);
+      if (!seg) continue;
+      CairoStroke s{seg->a.x, seg->a.y, seg->b.x, seg->b.y, 0, 0, 0, 0, object.style.edge_width_px, 0};
+      colour(s, depth_cued_color(object.style.edge_color, object.style,
+                                 framing.depth_fraction(0.5 * (seg->a.depth + seg->b.depth))));
+      out.push_back(s);
+    } else {
+      const PixelPoint& p = ws.geometry.vertices(o)[local - object.mesh.edges.size()].point;
+      CairoStroke s{p.x, p.y, p.x, p.y, 0, 0, 0, 0, 0, object.style.vertex_radius_px};
+      colour(s, depth_cued_color(object.style.vertex_color, object.style, framing.depth_fraction(p.depth)));
+      out.push_back(s);
+    }
+  }
+  return out;
+}
+
+void cairo_draw(cairo_t* cr, const Scene& scene, const std::vector<CairoStroke>& strokes) {
+  const LinearRgb bg = scene.image.background;
+  cairo_set_source_rgb(cr, srgb_encode(bg.r), srgb_encode(bg.g), srgb_encode(bg.b));
+  cairo_paint(cr);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  for (const CairoStroke& s : strokes) {
+    cairo_set_source_rgba(cr, s.r, s.g, s.b, s.a);
+    if (s.width > 0) {
+      cairo_set_line_width(cr, s.width);
+      cairo_move_to(cr, s.x0, s.y0);
+      cairo_line_to(cr, s.x1, s.y1);
+      cairo_stroke(cr);
+    } else {
+      cairo_arc(cr, s.x0, s.y0, s.radius, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+  }
+}
+
+fs::path bench_dir() {
+  const fs::path dir = fs::temp_directory_path() / ("ndrender-bench-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+void set_counters(benchmark::State& state, const Case& c, std::size_t strokes) {
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["strokes"] = double(strokes);
+  state.SetLabel(std::to_string(c.scene.image.width) + "x" + std::to_string(c.scene.image.height));
+}
+
+int all_cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
+void BM_Ndrender(benchmark::State& state, int index, bool png, int threads) {
+  const Case& c = cases()[index];
+  const FrameRenderer renderer(c.scene);
+  FrameWorkspace ws;
+  Framebuffer fb;
+  const fs::path path = bench_dir() / (c.name + ".png");
+  for (auto _ : state) {
+    renderer.render(c.frame, ws, fb, false, threads);
+    if (png) write_frame(fb, path, {});
+    benchmark::DoNotOptimize(fb.row(0));
+  }
+  set_counters(state, c, ws.draw_order.size());
+}
+
+void BM_Cairo(benchmark::State& state, int index, bool png) {
+  const Case& c = cases()[index];
+  const FrameRenderer renderer(c.scene);
+  const std::vector<CairoStroke> strokes = cairo_strokes(renderer, c.frame);
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, c.scene.image.width, c.scene.image.height);
+  cairo_t* cr = cairo_create(surface);
+  const std::string path = (bench_dir() / (c.name + "_cairo.png")).string();
+  for (auto _ : state) {
+    cairo_draw(cr, c.scene, strokes);
+    cairo_surface_flush(surface);
+    if (png) cairo_surface_write_to_png(surface, path.c_str());
+    benchmark::DoNotOptimize(cairo_image_surface_get_data(surface));
+  }
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  set_counters(state, c, strokes.size());
+}
+
+void register_all() {
+  for (int i = 0; i < static_cast<int>(cases().size()); ++i) {
+    const std::string& name = cases()[i].name;
+    for (bool png : {false, true}) {
+      const std::string suffix = png ? "/RasterPng" : "/Raster";
+      benchmark::RegisterBenchmark(("Ndrender/" + name + suffix).c_str(), BM_Ndrender, i, png, 1)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("Cairo/" + name + suffix).c_str(), BM_Cairo, i, png)->Unit(benchmark::kMillisecond);
+    }
+    // One frame's tiles on every core (wall time is what counts here).
+    benchmark::RegisterBenchmark(("NdrenderAllCores/" + name + "/Raster").c_str(), BM_Ndrender, i, false, all_cores())
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+}
+
+// Keeps each benchmark's time per iteration for the ratio table.
+class RecordingReporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> seconds;  // CPU seconds per iteration (less disturbed than wall time on a shared machine)
+  std::map<std::string, double> wall;     // wall seconds per iteration
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      if (r.run_type == Run::RT_Iteration && r.iterations > 0) {
+        seconds[r.benchmark_name()] = r.GetAdjustedCPUTime() / 1e3;  // ms → s
+        wall[r.benchmark_name()] = r.GetAdjustedRealTime() / 1e3;
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+// Peak resident memory of a child process that renders one frame of `scene` to PNG.
+double child_peak_rss_mib(const std::function<Scene()>& make_scene) {
+  std::fflush(stdout);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    try {
+      const Scene scene = make_scene();
+      RenderOptions options;
+      options.output_dir = bench_dir() / "memory";
+      fs::create_directories(options.output_dir);
+      options.frames = {0};
+      options.threads = 1;
+      render_animation(scene, options);
+      ::_exit(0);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "memory child: %s\n", e.what());
+      ::_exit(1);
+    }
+  }
+  int status = 0;
+  struct rusage usage {};
+  ::wait4(pid, &status, 0, &usage);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+  return usage.ru_maxrss / 1024.0;  // KiB → MiB
+}
+
+void print_summary(const RecordingReporter& rep, bool memory) {
+  std::printf("\nper CPU second of one core:\n%-12s %-10s %12s %12s %10s\n", "scene", "stage", "ndrender fps", "cairo fps",
+              "speed-up");
+  double cube12_raster = 0, fig1_png = 0;
+  for (const Case& c : cases()) {
+    for (const char* stage : {"Raster", "RasterPng"}) {
+      const auto ours = rep.seconds.find("Ndrender/" + c.name + "/" + stage);
+      const auto theirs = rep.seconds.find("Cairo/" + c.name + "/" + stage);
+      if (ours == rep.seconds.end() || theirs == rep.seconds.end()) continue;
+      const double ratio = theirs->second / ours->second;
+      std::printf("%-12s %-10s %12.1f %12.1f %9.2fx\n", c.name.c_str(), stage, 1 / ours->second, 1 / theirs->second, ratio);
+      if (c.name == "Cube12" && std::string(stage) == "Raster") cube12_raster = ratio;
+      if (c.name == "PaperFig1" && std::string(stage) == "RasterPng") fig1_png = ratio;
+    }
+  }
+  std::printf("\none frame's tiles on all %d cores (wall time) against cairo on one core (CPU time):\n", all_cores());
+  for (const Case& c : cases()) {
+    const auto ours = rep.wall.find("NdrenderAllCores/" + c.name + "/Raster/real_time");
+    const auto theirs = rep.seconds.find("Cairo/" + c.name + "/Raster");
+    if (ours == rep.wall.end() || theirs == rep.seconds.end()) continue;
+    std::printf("%-12s %-10s %12.1f %12.1f %9.2fx\n", c.name.c_str(), "Raster", 1 / ours->second, 1 / theirs->second,
+                theirs->second / ours->second);
+  }
+  if (cube12_raster > 0) {
+    std::printf("target: 12-cube raster >= 5x cairo: %.2fx %s\n", cube12_raster, cube12_raster >= 5 ? "PASS" : "FAIL");
+  }
+  if (fig1_png > 0) {
+    std::printf("target: default scene with PNG >= 2x cairo: %.2fx %s\n", fig1_png, fig1_png >= 2 ? "PASS" : "FAIL");
+  }
+  if (memory) {
+    const double m16 = child_peak_rss_mib([] { return hypercube_scene(16); });
+    std::printf("peak RSS, one 1920x1080 frame of the 16-cube (render_animation, PNG): %.0f MiB\n", m16);
+    const double m20 = child_peak_rss_mib([] { return load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/hypercube_20d.json"); });
+    std::printf("peak RSS, one 1920x1080 frame of scenes/hypercube_20d.json (20-cube): %.0f MiB %s (target < 2048 MiB)\n",
+                m20, m20 > 0 && m20 < 2048 ? "PASS" : "FAIL");
+  }
+}
+
+}  // namespace
+}  // namespace ndr
+
+int main(int argc, char** argv) {
+  bool memory = true;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--skip-memory") == 0) {
+      memory = false;
+    } else {
+      args.push_back(argv[i]);
+    }
+  }
+  int count = static_cast<int>(args.size());
+  benchmark::Initialize(&count, args.data());
+  if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;
+  ndr::register_all();
+  ndr::RecordingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  ndr::print_summary(reporter, memory);
+  std::error_code ec;
+  std::filesystem::remove_all(ndr::bench_dir(), ec);
+  return 0;
+}
