@@ -12,8 +12,6 @@
 // frame is a difference); 2: bad input (no reference frames, an unreadable image, a bad scene).
 #include <unistd.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -26,7 +24,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "render/frame_comparison.h"
-#include "render/render_animation.h"
+#include "render/scene_comparison.h"
 #include "scene/scene_loader.h"
 
 namespace ndr::cli {
@@ -66,25 +64,6 @@ class TemporaryFolder {
   fs::path path_;
 };
 
-// The format and bit depth of the reference frames (they must agree).
-std::pair<ImageFormat, int> reference_format(const std::vector<fs::path>& references) {
-  std::optional<std::pair<ImageFormat, int>> found;
-  for (const fs::path& ref : references) {
-    const ImageFormat format = ref.extension() == ".exr" ? ImageFormat::kExr : ImageFormat::kPng;
-    int bits = 8;
-    if (format == ImageFormat::kPng) {
-      auto in = OIIO::ImageInput::open(ref.string());
-      if (!in) throw InputError(ref.string() + ": cannot read the reference frame: " + OIIO::geterror());
-      bits = in->spec().format == OIIO::TypeDesc::UINT16 ? 16 : 8;
-    }
-    if (found && (found->first != format || found->second != bits)) {
-      throw InputError(ref.string() + ": the reference frames mix formats or bit depths; keep one kind per folder");
-    }
-    found = std::pair{format, bits};
-  }
-  return *found;
-}
-
 int run_compare(const CompareCommandOptions& o) {
   const fs::path reference_dir = o.reference_dir;
   const std::vector<fs::path> references = list_frame_files(reference_dir);
@@ -99,23 +78,7 @@ int run_compare(const CompareCommandOptions& o) {
   } else {
     const Scene scene = load_scene(o.candidate);
     const TemporaryFolder rendered;
-    RenderOptions options;
-    options.output_dir = rendered.path();
-    std::tie(options.format, options.bits) = reference_format(references);
-    options.threads = o.threads;
-    std::vector<std::pair<fs::path, fs::path>> pairs;
-    for (const fs::path& ref : references) {
-      const int frame = *frame_number_of(ref);
-      if (frame >= scene.animation.frame_count) {
-        throw InputError(ref.string() + ": frame " + std::to_string(frame) + " is beyond the scene's " +
-                         std::to_string(scene.animation.frame_count) + " frames (0 … " +
-                         std::to_string(scene.animation.frame_count - 1) + ")");
-      }
-      options.frames.push_back(frame);
-      pairs.emplace_back(ref, frame_file(scene, options, frame));
-    }
-    render_animation(scene, options);
-    results = compare_frames(pairs, o.tolerance, diff_dir);
+    results = compare_scene_with_references(scene, reference_dir, rendered.path(), o.tolerance, diff_dir, o.threads);
     for (const FrameComparison& c : results) {
       if (c.passed() || c.missing) continue;
       // Keep the rendered frame beside its diff: the temporary folder goes away.

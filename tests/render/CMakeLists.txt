@@ -4,3 +4,8 @@ file(GLOB NDRENDER_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 if(NDRENDER_RENDER_TESTS)
   ndrender_add_gtest(render_tests ${NDRENDER_RENDER_TESTS})
 endif()
+
+# The golden-image tests (tests/golden/<case>/: a scene and its reference frames), as their own
+# program so that `ctest -R Golden` selects them. Built from here because tests/CMakeLists.txt
+# walks the folders that mirror renderer/.
+ndrender_add_gtest(golden_tests ${CMAKE_CURRENT_SOURCE_DIR}/../golden/golden_test.cpp)
