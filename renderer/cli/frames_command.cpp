@@ -1,11 +1,11 @@
 // `ndrender frames SCENE [-o DIR] [--frames A-B] [--shard I/N] [--format png|exr] [--missing]
-//                        [--check] [--clean]`:
+//                        [--check] [--clean] [--width W] [--height H]`:
 // what a shard of a farm render covers, and whether it is done.
 //
 //   (default)  one line per selected frame: "<frame> <path>", in frame order
 //   --missing  only the selected frames whose file does not exist yet
 //   --check    every selected frame must exist, be readable by OpenImageIO and have the scene's
-//              size; prints "missing|invalid <frame> <path>[: why]" for each one that is not, and
+//              size (the scene's, or --width/--height when the render overrode it); prints "missing|invalid <frame> <path>[: why]" for each one that is not, and
 //              exits 1 if any is (the farm's assembly job runs this before assembling)
 //   --clean    remove temporary files that interrupted writers left beside the selected frames
 //              (printing each), and list nothing else unless --missing or --check is given;
@@ -42,10 +42,14 @@ struct FramesOptions {
   bool missing = false;
   bool check = false;
   bool clean = false;
+  int width = 0;   // 0: the scene's (as for `render --width`)
+  int height = 0;  // 0: the scene's
 };
 
 int run_frames(const FramesOptions& options) {
-  const Scene scene = load_scene(options.scene);
+  Scene scene = load_scene(options.scene);
+  if (options.width > 0) scene.image.width = options.width;
+  if (options.height > 0) scene.image.height = options.height;
   const int frame_count = scene.animation.frame_count;
   const fs::path dir = options.output.empty() ? fs::path("out") / scene.name : fs::path(options.output);
 
@@ -117,6 +121,10 @@ void add_frames_command(CLI::App& app, CommandResult& result) {
   cmd->add_option("--format", options->format, "Format of the frame files (as for render --format)")
       ->check(CLI::IsMember({"png", "exr"}))
       ->capture_default_str();
+  cmd->add_option("--width", options->width, "The image width the frames were rendered at, if render --width overrode the scene's")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--height", options->height, "The image height the frames were rendered at, if render --height overrode the scene's")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--missing", options->missing, "List only the frames whose file does not exist yet");
   cmd->add_flag("--check", options->check,
                 "Check every selected frame exists, reads back and has the scene's size; exit 1 naming any that do not");

@@ -78,12 +78,14 @@ std::vector<PoseKey> read_keys_file(const std::string& path) {
     const std::size_t column_at = what.find("column");
     const std::size_t reason_at =
         column_at == std::string::npos ? std::string::npos : what.find(": ", column_at);
-    const std::string reason = reason_at == std::string::npos ? "" : ": " + what.substr(reason_at + 2);
+    const std::string reason =
+        reason_at == std::string::npos ? "" : ": " + what.substr(reason_at + 2);
     throw InputError(located(path, line, col), "not valid JSON" + reason);
   }
   auto at = [&](const std::string& pointer) { return located(path, 0, 0, pointer); };
   if (!doc.is_array()) {
-    throw InputError(at("/"), "expected a list of keys [{\"t\": number, \"matrix\": [[...]]}, ...]");
+    throw InputError(at("/"),
+                     "expected a list of keys [{\"t\": number, \"matrix\": [[...]]}, ...]");
   }
   if (doc.empty()) throw InputError(at("/"), "the list of keys is empty");
   std::vector<PoseKey> keys;
@@ -105,7 +107,8 @@ std::vector<PoseKey> read_keys_file(const std::string& path) {
       throw InputError(at(base + "/t"), "times must increase strictly from key to key");
     }
     if (!k.contains("matrix") || !k["matrix"].is_array() || k["matrix"].empty()) {
-      throw InputError(at(base + "/matrix"), "expected the rotation as a list of rows [[...], ...]");
+      throw InputError(at(base + "/matrix"),
+                       "expected the rotation as a list of rows [[...], ...]");
     }
     const nlohmann::json& rows = k["matrix"];
     const std::size_t n = rows.size();
@@ -159,11 +162,11 @@ void run_interp_rotation(const InterpRotationOptions& o) {
     } else {
       const Eigen::MatrixXd a = read_rotation_file(o.from);
       if (a.rows() != b.rows()) {
-        throw InputError(located(o.to),
-                         "the matrix is " + std::to_string(b.rows()) + "x" +
-                             std::to_string(b.rows()) + " but --from " + o.from + " is " +
-                             std::to_string(a.rows()) + "x" + std::to_string(a.rows()) +
-                             " (both must have the same dimension)");
+        throw InputError(located(o.to), "the matrix is " + std::to_string(b.rows()) + "x" +
+                                            std::to_string(b.rows()) + " but --from " + o.from +
+                                            " is " + std::to_string(a.rows()) + "x" +
+                                            std::to_string(a.rows()) +
+                                            " (both must have the same dimension)");
       }
       // B·Aᵀ of two rotations within the tolerance is within about twice of it.
       RotationTolerance tolerance;

@@ -39,10 +39,9 @@ double permutation_sign(const std::vector<int>& perm) {
   return sign;
 }
 
-// Pairs the axes of N₀ and N₁ (method.md §4 for kPaper; plus the assignment for kPaperMatched).
-EigenMatching match_frames(const Gaussian& g0, const Gaussian& g1, bool by_assignment) {
-  const GaussianFrame f0 = principal_frame(g0);
-  const GaussianFrame f1 = principal_frame(g1);
+}  // namespace
+
+EigenMatching match_frames(const GaussianFrame& f0, const GaussianFrame& f1, bool by_assignment) {
   const Eigen::Index n = f0.axes.cols();
   EigenMatching m;
   m.permutation.resize(static_cast<size_t>(n));
@@ -64,6 +63,12 @@ EigenMatching match_frames(const Gaussian& g0, const Gaussian& g1, bool by_assig
   m.lengths0 = f0.axis_lengths;
   m.lengths1 = lengths1;
   return m;
+}
+
+namespace {
+
+EigenMatching match_frames(const Gaussian& g0, const Gaussian& g1, bool by_assignment) {
+  return match_frames(principal_frame(g0), principal_frame(g1), by_assignment);
 }
 
 }  // namespace

@@ -68,6 +68,12 @@ Eigen::VectorXd eigenvector_signs(const Eigen::VectorXd& dots, double det_sign);
 inline constexpr double kMatchTieBreak = 1e-10;
 std::vector<int> match_eigenvectors(const Eigen::MatrixXd& dots);
 
+// Pairs the axes of frame f0 with those of the principal frame f1 (method.md §4): by the order of
+// the columns (kPaper: both descending) or by match_eigenvectors (by_assignment, kPaperMatched),
+// then eigenvector_signs. f0.axes must have det +1; f0 need not be a principal frame, which lets
+// a path through several keys chain the matched frames (GaussianPath's splines).
+EigenMatching match_frames(const GaussianFrame& f0, const GaussianFrame& f1, bool by_assignment);
+
 class GaussianInterpolation {
  public:
   // Throws InputError if the two are of different dimensions or not symmetric positive definite.

@@ -6,8 +6,9 @@
 
 namespace ndr {
 
-GaussianPath::GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method)
-    : keys_(std::move(keys)), method_(method) {
+GaussianPath::GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method,
+                           RotationInterpolation interpolation)
+    : keys_(std::move(keys)), method_(method), interpolation_(interpolation) {
   if (keys_.empty()) throw InputError("a Gaussian path needs at least one key");
   for (size_t i = 0; i < keys_.size(); ++i) {
     const std::string key = "key " + std::to_string(i);
@@ -26,10 +27,44 @@ GaussianPath::GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method)
       }
     }
   }
-  segments_.reserve(keys_.size() - 1);
-  for (size_t i = 0; i + 1 < keys_.size(); ++i) {
-    segments_.emplace_back(keys_[i].gaussian, keys_[i + 1].gaussian, method_);
+  if (interpolation_ == RotationInterpolation::kGeodesic) {
+    segments_.reserve(keys_.size() - 1);
+    for (size_t i = 0; i + 1 < keys_.size(); ++i) {
+      segments_.emplace_back(keys_[i].gaussian, keys_[i + 1].gaussian, method_);
+    }
+    return;
   }
+  if (method_ != GaussianMethod::kPaper && method_ != GaussianMethod::kPaperMatched) {
+    throw InputError(to_string(interpolation_) + " interpolation of Gaussian keys follows their axes, so it needs the method \"paper\" or \"paper-matched\", not \"" + to_string(method_) + "\"");
+  }
+  if (keys_.size() < 2) return;  // a single key holds
+  // The chain of matched frames A_i (see the header), each pose (A_i, (μ_i, √λ_i)).
+  const Eigen::Index n = keys_[0].gaussian.mean.size();
+  std::vector<double> times;
+  std::vector<Pose> poses;
+  GaussianFrame previous;
+  for (size_t i = 0; i < keys_.size(); ++i) {
+    GaussianFrame frame = principal_frame(keys_[i].gaussian);
+    if (i > 0) {
+      const EigenMatching m = match_frames(previous, frame, method_ == GaussianMethod::kPaperMatched);
+      frame.axes = m.axes1;
+      frame.axis_lengths = m.lengths1;
+    }
+    Eigen::VectorXd stacked(2 * n);
+    stacked << frame.mean, frame.axis_lengths;
+    times.push_back(keys_[i].time);
+    poses.push_back({frame.axes, stacked});
+    previous = std::move(frame);
+  }
+  spline_.emplace(interpolation_ == RotationInterpolation::kCatmullRom ? RotationSpline::Kind::kCatmullRom
+                                                                         : RotationSpline::Kind::kBSpline,
+                  times, poses);
+}
+
+GaussianFrame GaussianPath::spline_frame_at(double t) const {
+  const Pose pose = spline_->at(t);  // clamped to the keys' range: holds outside it
+  const Eigen::Index n = pose.rotation.rows();
+  return {pose.translation.head(n), pose.rotation, pose.translation.tail(n).cwiseAbs()};
 }
 
 GaussianPath::Place GaussianPath::locate(double t) const {
@@ -50,12 +85,19 @@ GaussianPath::Place GaussianPath::locate(double t) const {
 
 Gaussian GaussianPath::at(double t) const {
   if (keys_.empty()) return {};
+  if (spline_) {
+    const GaussianFrame f = spline_frame_at(t);
+    // eq. 19 with the spline's frame and lengths.
+    const Eigen::MatrixXd cov = f.axes * f.axis_lengths.array().square().matrix().asDiagonal() * f.axes.transpose();
+    return {f.mean, 0.5 * (cov + cov.transpose())};
+  }
   const Place p = locate(t);
   return p.segment < 0 ? keys_[p.key].gaussian : segments_[p.segment].at(p.x);
 }
 
 GaussianFrame GaussianPath::frame_at(double t) const {
   if (keys_.empty()) return {};
+  if (spline_) return spline_frame_at(t);
   const Place p = locate(t);
   if (p.segment >= 0) return segments_[p.segment].frame_at(p.x);
   // Holding a key: use the adjacent segment's frame at its end, so that the axes do not jump

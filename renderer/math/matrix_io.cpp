@@ -68,9 +68,9 @@ Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& so
         first_row_line = line_number;
       } else if (row.size() != rows.front().size()) {
         throw InputError(at(source, line_number),
-                         "this row has " + std::to_string(row.size()) + " numbers but the row on line " +
-                             std::to_string(first_row_line) + " has " +
-                             std::to_string(rows.front().size()) +
+                         "this row has " + std::to_string(row.size()) +
+                             " numbers but the row on line " + std::to_string(first_row_line) +
+                             " has " + std::to_string(rows.front().size()) +
                              " (the matrix is not square: expected n lines of n numbers)");
       }
       rows.push_back(std::move(row));
@@ -97,8 +97,7 @@ Eigen::MatrixXd read_matrix_file(const std::string& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw InputError(at(path),
-                     std::string("cannot open the matrix file: ") + std::strerror(errno));
+    throw InputError(at(path), std::string("cannot open the matrix file: ") + std::strerror(errno));
   }
   std::ostringstream contents;
   contents << in.rdbuf();

@@ -15,9 +15,12 @@ std::optional<RotationInterpolation> parse_rotation_interpolation(const std::str
 
 std::string to_string(RotationInterpolation method) {
   switch (method) {
-    case RotationInterpolation::kGeodesic: return "geodesic";
-    case RotationInterpolation::kCatmullRom: return "catmull-rom";
-    case RotationInterpolation::kBSpline: return "bspline";
+    case RotationInterpolation::kGeodesic:
+      return "geodesic";
+    case RotationInterpolation::kCatmullRom:
+      return "catmull-rom";
+    case RotationInterpolation::kBSpline:
+      return "bspline";
   }
   return "geodesic";
 }
@@ -45,20 +48,18 @@ PosePath::PosePath(std::vector<PoseKey> keys, RotationInterpolation method)
   for (std::size_t i = 0; i < keys_.size(); ++i) {
     const Pose& p = keys_[i].pose;
     if (p.rotation.rows() != n || p.rotation.cols() != n || p.translation.size() != n) {
-      throw InputError(
-                       key_label(i, keys_[i].time) + " is not " + std::to_string(n) +
-                           "-D like key 0 (rotation " + std::to_string(p.rotation.rows()) + "x" +
-                           std::to_string(p.rotation.cols()) + ", translation of size " +
-                           std::to_string(p.translation.size()) + ")");
+      throw InputError(key_label(i, keys_[i].time) + " is not " + std::to_string(n) +
+                       "-D like key 0 (rotation " + std::to_string(p.rotation.rows()) + "x" +
+                       std::to_string(p.rotation.cols()) + ", translation of size " +
+                       std::to_string(p.translation.size()) + ")");
     }
     if (i > 0 && !(keys_[i].time > keys_[i - 1].time)) {
-      throw InputError( key_label(i, keys_[i].time) +
-                                             " does not come after the key before it (times "
-                                             "must increase strictly)");
+      throw InputError(key_label(i, keys_[i].time) +
+                       " does not come after the key before it (times "
+                       "must increase strictly)");
     }
     if (!p.translation.allFinite()) {
-      throw InputError( key_label(i, keys_[i].time) +
-                                             " has a NaN or Inf translation");
+      throw InputError(key_label(i, keys_[i].time) + " has a NaN or Inf translation");
     }
     check_rotation(p.rotation, RotationTolerance{}, labelled(key_label(i, keys_[i].time)));
   }
@@ -70,8 +71,9 @@ PosePath::PosePath(std::vector<PoseKey> keys, RotationInterpolation method)
       times.push_back(k.time);
       poses.push_back(k.pose);
     }
-    spline_.emplace(method_ == RotationInterpolation::kCatmullRom ? RotationSpline::Kind::kCatmullRom
-                                                                  : RotationSpline::Kind::kBSpline,
+    spline_.emplace(method_ == RotationInterpolation::kCatmullRom
+                        ? RotationSpline::Kind::kCatmullRom
+                        : RotationSpline::Kind::kBSpline,
                     times, poses);
     return;
   }

@@ -56,8 +56,8 @@ class PosePath {
 
   std::vector<PoseKey> keys_;
   RotationInterpolation method_ = RotationInterpolation::kGeodesic;
-  std::vector<GeodesicSegment> segments_;    // kGeodesic
-  std::optional<RotationSpline> spline_;      // kCatmullRom, kBSpline
+  std::vector<GeodesicSegment> segments_;  // kGeodesic
+  std::optional<RotationSpline> spline_;   // kCatmullRom, kBSpline
 };
 
 }  // namespace ndr

@@ -42,8 +42,9 @@ void check_shape_and_finite(const Eigen::MatrixXd& r, const SourceLocation& wher
 }
 
 [[noreturn]] void throw_reflection(const SourceLocation& where, const std::string& what) {
-  throw RotationError(RotationError::Kind::kReflection, where,
-                      what + " has det = -1: it is a reflection, not a rotation (expected det = +1)");
+  throw RotationError(
+      RotationError::Kind::kReflection, where,
+      what + " has det = -1: it is a reflection, not a rotation (expected det = +1)");
 }
 
 }  // namespace

@@ -2,9 +2,10 @@
 //
 // Decomposition. Eigen's RealSchur gives R = U·T·Uᵀ with U orthogonal and T quasi-triangular. R is
 // normal, so T is block diagonal up to rounding: 2×2 blocks for the planes with complex
-// eigenvalues e^{±iθ}, 1×1 blocks for the real eigenvalues +1 and −1. For a 2×2 block [[a, b], [c, d]]
-// the angle is read as θ = atan2((c − b)/2, (a + d)/2): the skew part gives sin θ, the trace part
-// cos θ, so the angle is exact in (−π, π] even when the block is not perfectly normalised (eq. 7).
+// eigenvalues e^{±iθ}, 1×1 blocks for the real eigenvalues +1 and −1. For a 2×2 block [[a, b], [c,
+// d]] the angle is read as θ = atan2((c − b)/2, (a + d)/2): the skew part gives sin θ, the trace
+// part cos θ, so the angle is accurate in (−π, π] even when the block is not perfectly normalised
+// (eq. 7).
 //
 // The half-turn rule (eigenvalue −1, θ = π). A half-turn has no unique plane decomposition: any
 // orthonormal pairing of its −1 eigenspace W gives the same R, but different R^x. RealSchur may
@@ -48,7 +49,7 @@ struct Plane {
   double angle;
 };
 
-// Appends the delta columns of one plane: B·(R₂(φ) − I) restricted to the plane (b0, b1).
+// Writes the two delta columns of one plane (b0, b1): [b0 b1]·(R₂(φ) − I).
 // cos φ − 1 = −2 sin²(φ/2) avoids cancellation for small φ.
 template <typename Out, typename In>
 void write_delta_pair(Out&& out0, Out&& out1, const In& b0, const In& b1, double phi) {
@@ -117,9 +118,8 @@ RotationPower::RotationPower(const Eigen::MatrixXd& r, const RotationTolerance& 
 
   Eigen::RealSchur<Eigen::MatrixXd> schur(r, /*computeU=*/true);
   if (schur.info() != Eigen::Success) {
-    throw InputError(
-                     "the real Schur iteration did not converge for this " + std::to_string(n) +
-                         "x" + std::to_string(n) + " rotation");
+    throw InputError("the real Schur iteration did not converge for this " + std::to_string(n) +
+                     "x" + std::to_string(n) + " rotation");
   }
   const Eigen::MatrixXd& t = schur.matrixT();
   const Eigen::MatrixXd& u = schur.matrixU();
@@ -214,9 +214,8 @@ Eigen::MatrixXd RotationPower::power(double x) const {
 
 Eigen::MatrixXd RotationPower::apply_power(double x, const Eigen::MatrixXd& points) const {
   if (points.rows() != n_) {
-    throw InputError( "cannot rotate points of dimension " +
-                                           std::to_string(points.rows()) + " by a rotation of " +
-                                           std::to_string(n_) + "-D space");
+    throw InputError("cannot rotate points of dimension " + std::to_string(points.rows()) +
+                     " by a rotation of " + std::to_string(n_) + "-D space");
   }
   Eigen::MatrixXd result = points;
   if (rotating_planes_ == 0 || points.cols() == 0) return result;
@@ -262,7 +261,7 @@ Eigen::MatrixXd RotationPower::log() const {
 Eigen::MatrixXd rotation_exp(const Eigen::MatrixXd& skew) {
   if (skew.size() == 0 || skew.rows() != skew.cols()) {
     throw InputError("rotation_exp needs a square, non-empty skew-symmetric matrix, got " +
-                                std::to_string(skew.rows()) + "x" + std::to_string(skew.cols()));
+                     std::to_string(skew.rows()) + "x" + std::to_string(skew.cols()));
   }
   if (!skew.allFinite()) {
     throw InputError("rotation_exp: the matrix has NaN or Inf entries");
@@ -273,8 +272,8 @@ Eigen::MatrixXd rotation_exp(const Eigen::MatrixXd& skew) {
   const double asymmetry = (skew + skew.transpose()).cwiseAbs().maxCoeff();
   if (asymmetry > 1e-9 * scale) {
     throw InputError("rotation_exp: the matrix is not skew-symmetric (max|S + S^T| = " +
-                                std::to_string(asymmetry) + ", relative " +
-                                std::to_string(asymmetry / scale) + " > 1e-9)");
+                     std::to_string(asymmetry) + ", relative " + std::to_string(asymmetry / scale) +
+                     " > 1e-9)");
   }
   const Eigen::MatrixXd k = 0.5 * (skew - skew.transpose());
   // A skew matrix is normal: its real Schur form is blockdiag(ωⱼ·[[0, −1], [1, 0]], 0, …) up to

@@ -53,9 +53,7 @@ class RotationPower {
   Eigen::MatrixXd rotated_basis_delta(double x) const;
   // R''_a: the first 2p columns of basis(), and R''_aᵀ stored as its own matrix (a product with a
   // plain matrix is about 20% faster at n = 1024 than with a transposed view).
-  auto rotating_basis() const {
-    return basis_.leftCols(2 * rotating_planes_);
-  }
+  auto rotating_basis() const { return basis_.leftCols(2 * rotating_planes_); }
   const Eigen::MatrixXd& rotating_basis_transposed() const { return rotating_basis_t_; }
 
   // Numerical thresholds of the decomposition (documented in rotation_power.cpp).

@@ -40,15 +40,14 @@ RotationSpline::RotationSpline(Kind kind, const std::vector<double>& times,
     : kind_(kind), times_(times) {
   const int count = static_cast<int>(times.size());
   NDR_DCHECK(count >= 2 && poses.size() == times.size());
-  const Eigen::Index n = poses.front().rotation.rows();
 
   if (kind_ == Kind::kCatmullRom) {
     // Key velocities (world frame): Catmull-Rom tangents from the neighbouring keys' logs.
     std::vector<Eigen::MatrixXd> logs;  // log(R_{j+1} R_jᵀ)
     for (int j = 0; j + 1 < count; ++j) {
-      logs.push_back(RotationPower(poses[j + 1].rotation * poses[j].rotation.transpose(),
-                                   relative_tolerance())
-                         .log());
+      logs.push_back(
+          RotationPower(poses[j + 1].rotation * poses[j].rotation.transpose(), relative_tolerance())
+              .log());
     }
     std::vector<Eigen::MatrixXd> v(count);
     std::vector<Eigen::VectorXd> w(count);  // the translation's tangents
@@ -98,7 +97,8 @@ RotationSpline::RotationSpline(Kind kind, const std::vector<double>& times,
   // intervals: τ_{−2}, τ_{−1} and τ_K, τ_{K+1}.
   auto tau = [&](int j) {
     if (j < 0) return times[0] + j * (times[1] - times[0]);
-    if (j >= count) return times[count - 1] + (j - count + 1) * (times[count - 1] - times[count - 2]);
+    if (j >= count)
+      return times[count - 1] + (j - count + 1) * (times[count - 1] - times[count - 2]);
     return times[j];
   };
   auto local_knots = [&](int i) {
@@ -143,7 +143,6 @@ RotationSpline::RotationSpline(Kind kind, const std::vector<double>& times,
     s.knots = local_knots(i);
     segments_.push_back(std::move(s));
   }
-  (void)n;
 }
 
 std::array<double, 3> RotationSpline::weights(const Segment& s, double t) const {
@@ -161,15 +160,16 @@ std::array<double, 3> RotationSpline::weights(const Segment& s, double t) const 
 Pose RotationSpline::at(double t) const {
   t = std::clamp(t, times_.front(), times_.back());
   const auto it = std::upper_bound(times_.begin(), times_.end(), t);
-  const std::size_t i =
-      std::min<std::size_t>(static_cast<std::size_t>(it - times_.begin()) - 1, segments_.size() - 1);
+  const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - times_.begin()) - 1,
+                                              segments_.size() - 1);
   const Segment& s = segments_[i];
   const std::array<double, 3> beta = weights(s, t);
   Pose pose{s.base, s.base_translation};
   for (int k = 0; k < 3; ++k) {
     const Factor& f = s.factors[k];
     // exp(β_k·Ω_k) applied on the left, innermost first (world frame, as eq. 13).
-    if (beta[k] != 0.0) pose.rotation = powers_[f.power].apply_power(f.scale * beta[k], pose.rotation);
+    if (beta[k] != 0.0)
+      pose.rotation = powers_[f.power].apply_power(f.scale * beta[k], pose.rotation);
     pose.translation += beta[k] * f.difference;
   }
   return pose;

@@ -12,10 +12,11 @@
 // kCatmullRom (C¹, interpolating): a cubic Bézier per segment [t_i, t_{i+1}] in the cumulative
 // form (Kim, Kim and Shin 1995), base R_i, with Bernstein cumulative weights
 // β₁ = 1 − (1−x)³, β₂ = 3x² − 2x³, β₃ = x³. The world angular velocity at key i is the
-// non-uniform Catmull-Rom tangent  v_i = (log(R_{i+1}R_iᵀ) + log(R_i R_{i−1}ᵀ)) / (t_{i+1} − t_{i−1}),
-// one-sided at the ends (v_0 = log(R_1R_0ᵀ)/(t_1 − t_0)); Ω₁ = v_i·Δ/3, Ω₃ = v_{i+1}·Δ/3 and
-// Ω₂ = log(exp(−Ω₃)R_{i+1} · (exp(Ω₁)R_i)ᵀ). The curve passes through every key with velocity v_i
-// from both sides.
+// non-uniform Catmull-Rom tangent
+//   v_i = (log(R_{i+1}R_iᵀ) + log(R_i R_{i−1}ᵀ)) / (t_{i+1} − t_{i−1}),
+// one-sided at the ends (v_0 = log(R_1R_0ᵀ)/(t_1 − t_0)). With Δ = t_{i+1} − t_i:
+//   Ω₁ = v_i·Δ/3,  Ω₃ = v_{i+1}·Δ/3,  Ω₂ = log(exp(−Ω₃)R_{i+1} · (exp(Ω₁)R_i)ᵀ).
+// The curve passes through every key with velocity v_i from both sides.
 //
 // kBSpline (C², approximating): the cumulative cubic B-spline with the keys as control points and
 // knots at the key times (non-uniform allowed), Ω_j = log(R_j R_{j−1}ᵀ), β_k the cumulative sums of

@@ -318,7 +318,8 @@ class Builder {
     return parse_gaussian_method(f->value);
   }
 
-  GaussianPath gaussian_path(const ShapeDescription& shape) const {
+  // The object's "interpolation" applies to its Gaussian keys too (scenes/README.md).
+  GaussianPath gaussian_path(const ShapeDescription& shape, const Field<std::string>& interpolation) const {
     std::vector<GaussianKey> keys;
     if (shape.gaussian_keys) {
       if (shape.mean || shape.cov)
@@ -338,8 +339,12 @@ class Builder {
       keys.push_back({0, Gaussian{vector(*shape.mean, "the mean"), covariance(*shape.cov, shape.cov_is_diagonal)}});
     }
     const GaussianMethod method = gaussian_method(shape.method);
+    // With one or two keys every scheme is the geodesic, which every method has.
+    const RotationInterpolation scheme = keys.size() > 2 ? interpolation_from(interpolation) : RotationInterpolation::kGeodesic;
+    if (scheme != RotationInterpolation::kGeodesic && method != GaussianMethod::kPaper && method != GaussianMethod::kPaperMatched)
+      fail(interpolation->where, "\"" + interpolation->value + "\" interpolation of Gaussian keys follows their axes; expected the Gaussian's \"method\" to be \"paper\" or \"paper-matched\" (it is \"" + to_string(method) + "\"), or \"interpolation\": \"geodesic\"");
     try {
-      return GaussianPath(std::move(keys), method);
+      return GaussianPath(std::move(keys), method, scheme);
     } catch (const InputError& e) {
       fail(shape.gaussian_keys ? shape.gaussian_keys_where : shape.where, unlocated_message(e));
     }
@@ -471,7 +476,7 @@ class Builder {
       o.mesh.vertices *= scale;
     }
     if (shape.type.value == "gaussian") {
-      o.gaussian = gaussian_path(shape);
+      o.gaussian = gaussian_path(shape, od.interpolation);
       if (shape.sigma) o.gaussian_scale = positive(*shape.sigma, 1e6, "a number of standard deviations > 0");
       for (const auto& k : o.gaussian->keys()) last_key_frame_ = std::max(last_key_frame_, k.time);
     }

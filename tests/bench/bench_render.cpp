@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <thread>
@@ -186,9 +187,13 @@ void cairo_draw(cairo_t* cr, const Scene& scene, const std::vector<CairoStroke>&
   }
 }
 
-fs::path bench_dir() {
-  const fs::path dir = fs::temp_directory_path() / ("ndrender-bench-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+// One scratch folder for the whole run (the memory children inherit it), removed at the end.
+const fs::path& bench_dir() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("ndrender-bench-" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
   return dir;
 }
 
@@ -342,6 +347,7 @@ int main(int argc, char** argv) {
     }
   }
   int count = static_cast<int>(args.size());
+  ndr::bench_dir();  // created before any child process
   benchmark::Initialize(&count, args.data());
   if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;
   ndr::register_all();

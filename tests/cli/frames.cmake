@@ -35,3 +35,15 @@ ndrender_add_cli_test(CliFramesRejectsFramesOutOfRange EXIT_CODE 2
 ndrender_add_cli_test(CliFramesCheckNamesEveryMissingFrame EXIT_CODE 1
   PASS "^missing 2 /nonexistent/ndr-farm/frame_0002\\.png\nmissing 3 /nonexistent/ndr-farm/frame_0003\\.png\nndrender frames: 2 of 2 selected frames in /nonexistent/ndr-farm are missing or invalid\n\\[exit 1\\]"
   ARGS frames ${_scene} -o ${_out} --frames 2-3 --check)
+
+# --check compares each frame's size with the scene's, or with --width/--height when the render
+# overrode it: frames rendered at 48×32 fail the check against the scene's size and pass it with
+# the same overrides.
+set(_sized ${PROJECT_BINARY_DIR}/test_output/cli/frames_sized)
+add_test(NAME CliFramesCheckFollowsTheSizeOverride
+  COMMAND sh -c "rm -rf '${_sized}' && \"$0\" render '${PROJECT_SOURCE_DIR}/${_scene}' -o '${_sized}' --frames 0-1 --width 48 --height 32 -q && \
+\"$0\" frames '${PROJECT_SOURCE_DIR}/${_scene}' -o '${_sized}' --frames 0-1 --check; echo exit=$?; \
+\"$0\" frames '${PROJECT_SOURCE_DIR}/${_scene}' -o '${_sized}' --frames 0-1 --check --width 48 --height 32; echo exit=$?"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(CliFramesCheckFollowsTheSizeOverride PROPERTIES
+  PASS_REGULAR_EXPRESSION "^invalid 0 [^\n]*frame_0000\\.png: is 48×32 pixels, expected 96×72\ninvalid 1 [^\n]*\nndrender frames: 2 of 2 selected frames [^\n]* are missing or invalid\nexit=1\n2 of 2 selected frames OK in [^\n]*\nexit=0\n$")

@@ -20,7 +20,9 @@ using rotation_testing::seeded_engine;
 
 constexpr double kPi = std::numbers::pi;
 
-PoseKey key(double t, const Eigen::MatrixXd& r, const Eigen::VectorXd& p) { return {t, Pose{r, p}}; }
+PoseKey key(double t, const Eigen::MatrixXd& r, const Eigen::VectorXd& p) {
+  return {t, Pose{r, p}};
+}
 
 std::vector<PoseKey> random_keys(int n, int count, std::mt19937_64& rng) {
   std::normal_distribution<double> normal;
@@ -69,9 +71,9 @@ TEST(PosePathGeodesic, MatchesEquationThirteenBetweenKeys) {
             a.pose.rotation;
         EXPECT_LE(max_abs_diff(pose.rotation, expected), 1e-12 * n) << "n = " << n << " t = " << t;
         EXPECT_LE(orthogonality_residual(pose.rotation), 1e-12 * n);
-        EXPECT_LE(max_abs_diff(pose.translation,
-                               (1 - x) * a.pose.translation + x * b.pose.translation),
-                  1e-14);
+        EXPECT_LE(
+            max_abs_diff(pose.translation, (1 - x) * a.pose.translation + x * b.pose.translation),
+            1e-14);
       }
     }
   }

@@ -71,7 +71,8 @@ inline Eigen::MatrixXd rotation_power(const Eigen::MatrixXd& r, double x) {
     const Eigen::VectorXd& a = basis[j];
     const Eigen::VectorXd& b = basis[j + 1];
     // Rotation by xπ from a towards b: a ↦ c·a + s·b, b ↦ −s·a + c·b.
-    result += c * (a * a.transpose() + b * b.transpose()) + s * (b * a.transpose() - a * b.transpose());
+    result +=
+        c * (a * a.transpose() + b * b.transpose()) + s * (b * a.transpose() - a * b.transpose());
   }
   return result;
 }

@@ -44,8 +44,8 @@ std::string run(const std::string& command) {
 class InterpRotationCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("ndr_rotation_cli_" + std::to_string(::getpid()));
+    dir_ =
+        std::filesystem::temp_directory_path() / ("ndr_rotation_cli_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir_);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }

@@ -371,11 +371,10 @@ TEST(RotationPowerReference, MatchesComplexDiagonalisation) {
 }
 
 // --- Large n (the issue tests up to 1024) ---
-// A dense random rotation of size 1024 costs about 10 s to decompose (RealSchur), too much for
-// every run of the suite: the default test uses a structured one whose Schur form is cheap (its
-// planes lie in coordinate planes) but which still exercises every path at n = 1024: 300 generic
-// planes, 142 scattered non-adjacent −1 eigenvalues paired by the rule, and fixed axes. The dense
-// case runs with NDRENDER_TEST_LARGE=1. Both are skipped under the sanitizers (minutes there).
+// Two cases at n = 1024: a structured rotation whose Schur form is cheap (its planes lie in
+// coordinate planes) but which exercises every path: 300 generic planes, 142 scattered
+// non-adjacent −1 eigenvalues paired by the rule, and fixed axes; and a dense random rotation
+// (about 10 s of RealSchur). Both are skipped under the sanitizers (minutes there).
 
 TEST(RotationPowerLarge, StructuredDimension1024) {
   if (rotation_testing::kSanitized) GTEST_SKIP() << "n = 1024 runs in the unsanitised build only";
@@ -411,7 +410,6 @@ TEST(RotationPowerLarge, StructuredDimension1024) {
 
 TEST(RotationPowerLarge, DenseDimension1024) {
   if (rotation_testing::kSanitized) GTEST_SKIP() << "n = 1024 runs in the unsanitised build only";
-  if (!std::getenv("NDRENDER_TEST_LARGE")) GTEST_SKIP() << "set NDRENDER_TEST_LARGE=1 to run (~15 s)";
   const int n = 1024;
   auto rng = seeded_engine();
   const Eigen::MatrixXd r = random_rotation(n, rng);

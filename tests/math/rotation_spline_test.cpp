@@ -123,8 +123,9 @@ TEST_P(RotationSplineDims, BSplineApproximatesButStartsAndEndsAtTheKeys) {
             1e-8);
   EXPECT_LE(max_abs_diff(path.at(keys.back().time - 1e-9).rotation, keys.back().pose.rotation),
             1e-8);
-  EXPECT_LE(max_abs_diff(path.at(keys.back().time - 1e-9).translation, keys.back().pose.translation),
-            1e-8);
+  EXPECT_LE(
+      max_abs_diff(path.at(keys.back().time - 1e-9).translation, keys.back().pose.translation),
+      1e-8);
   // Approximating: an interior key is not on the curve (1-rad steps put it well off).
   EXPECT_GT(max_abs_diff(path.at(keys[2].time).rotation, keys[2].pose.rotation), 1e-3);
 }
@@ -154,16 +155,16 @@ TEST_P(RotationSplineDims, TwoKeysGiveTheGeodesic) {
       n >= 4 ? std::vector<double>{kPi, 0.5} : std::vector<double>{kPi};
   for (const Eigen::MatrixXd& relative :
        {random_rotation(n, rng), rotation_in_basis(random_rotation(n, rng), half_turn_angles)}) {
-    const std::vector<PoseKey> keys = {
-        {1.0, Pose{r0, Eigen::VectorXd::Zero(n)}},
-        {3.5, Pose{relative * r0, Eigen::VectorXd::Ones(n)}}};
+    const std::vector<PoseKey> keys = {{1.0, Pose{r0, Eigen::VectorXd::Zero(n)}},
+                                       {3.5, Pose{relative * r0, Eigen::VectorXd::Ones(n)}}};
     const PosePath geodesic(keys, RotationInterpolation::kGeodesic);
     for (auto method : kSplines) {
       const PosePath path(keys, method);
       for (double t = 1.0; t <= 3.5; t += 0.125) {
         const Pose a = path.at(t), b = geodesic.at(t);
         // Same path and the same timing; a few products of rounding-level errors apart.
-        EXPECT_LE(max_abs_diff(a.rotation, b.rotation), 1e-12 * n) << to_string(method) << " t " << t;
+        EXPECT_LE(max_abs_diff(a.rotation, b.rotation), 1e-12 * n)
+            << to_string(method) << " t " << t;
         EXPECT_LE(max_abs_diff(a.translation, b.translation), 1e-14);
       }
     }
@@ -195,7 +196,8 @@ TEST(RotationSplinePlane, CatmullRomIsTheCubicHermiteOfTheAngle) {
   // Uniform keys at angles 0, 2, 1: tangents (one-sided at the ends) 2, (2 − 1)/2 = 0.5, −1.
   const std::vector<double> angles = {0, 2, 1};
   std::vector<PoseKey> keys;
-  for (int i = 0; i < 3; ++i) keys.push_back({double(i), Pose{plane(angles[i]), Eigen::Vector2d::Zero()}});
+  for (int i = 0; i < 3; ++i)
+    keys.push_back({double(i), Pose{plane(angles[i]), Eigen::Vector2d::Zero()}});
   const PosePath path(keys, RotationInterpolation::kCatmullRom);
   auto hermite = [](double p0, double p1, double m0, double m1, double x) {
     const double x2 = x * x, x3 = x2 * x;
@@ -215,16 +217,16 @@ TEST(RotationSplineHalfTurn, SegmentsTurnByTheDocumentedRule) {
   Eigen::MatrixXd h = Eigen::MatrixXd::Identity(4, 4);
   h(0, 0) = h(1, 1) = -1;
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(4);
-  const std::vector<PoseKey> keys = {{0, Pose{Eigen::MatrixXd::Identity(4, 4), zero}},
-                                     {1, Pose{h, zero}},
-                                     {2, Pose{h, zero}}};
+  const std::vector<PoseKey> keys = {
+      {0, Pose{Eigen::MatrixXd::Identity(4, 4), zero}}, {1, Pose{h, zero}}, {2, Pose{h, zero}}};
   for (auto method : kSplines) {
     const PosePath path(keys, method);
     for (double t = 0.1; t < 1.0; t += 0.1) {
       const Eigen::MatrixXd r = path.at(t).rotation;
       EXPECT_GT(r(1, 0), 0) << to_string(method) << ": e₁ turns towards +e₂ at t = " << t;
       EXPECT_LE(max_abs_diff(r.bottomRightCorner(2, 2), Eigen::Matrix2d::Identity()), 1e-15);
-      EXPECT_LE(std::abs(r(0, 0) - r(1, 1)) + std::abs(r(1, 0) + r(0, 1)), 1e-15) << "a plane rotation";
+      EXPECT_LE(std::abs(r(0, 0) - r(1, 1)) + std::abs(r(1, 0) + r(0, 1)), 1e-15)
+          << "a plane rotation";
     }
   }
   const PosePath catmull(keys, RotationInterpolation::kCatmullRom);

@@ -71,7 +71,8 @@ inline Eigen::MatrixXd block_rotation(int n, const std::vector<double>& angles) 
 }
 
 // Q·R′(θ)·Qᵀ: a rotation with known planes (columns of Q) and angles (eq. 9).
-inline Eigen::MatrixXd rotation_in_basis(const Eigen::MatrixXd& q, const std::vector<double>& angles) {
+inline Eigen::MatrixXd rotation_in_basis(const Eigen::MatrixXd& q,
+                                         const std::vector<double>& angles) {
   return q * block_rotation(static_cast<int>(q.rows()), angles) * q.transpose();
 }
 
