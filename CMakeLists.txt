@@ -8,10 +8,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Reuse objects across build folders (several worktrees, the sanitizer build) when ccache exists.
+# Reuse objects across build folders and clones (CI builds a fresh clone each time) when ccache
+# exists (renderer/tools/setup.sh installs it): paths are hashed relative to the source folder and
+# the build folder is left out of the hash, so two clones of one commit share every object.
 find_program(NDRENDER_CCACHE ccache)
 if(NDRENDER_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${NDRENDER_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      CCACHE_NOHASHDIR=true ${NDRENDER_CCACHE})
 endif()
 
 option(NDRENDER_BUILD_TESTS "Build the GoogleTest suite" ON)

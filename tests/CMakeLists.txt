@@ -4,9 +4,16 @@
 set(NDRENDER_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 include(GoogleTest)
 
-# ndrender_add_gtest(<target> <sources>...): one GoogleTest program, each TEST a ctest test.
+# ndrender_add_gtest(<target> <sources>... [ASAN_OPTIONS <options>]): one GoogleTest program,
+# each TEST a ctest test, run with NDRENDER_SOURCE_DIR set (and ASAN_OPTIONS, if given, in place
+# of tests/run_tests.sh's).
 function(ndrender_add_gtest target)
-  add_executable(${target} ${ARGN})
+  cmake_parse_arguments(G "" "ASAN_OPTIONS" "" ${ARGN})
+  set(_asan "")
+  if(G_ASAN_OPTIONS)
+    set(_asan ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=set:${G_ASAN_OPTIONS}")
+  endif()
+  add_executable(${target} ${G_UNPARSED_ARGUMENTS})
   target_link_libraries(${target} PRIVATE ndrender_lib GTest::gtest_main GTest::gmock
                                           ndrender_warnings)
   target_compile_definitions(${target} PRIVATE
@@ -15,7 +22,7 @@ function(ndrender_add_gtest target)
     NDRENDER_EXE="$<TARGET_FILE:ndrender>")
   add_dependencies(${target} ndrender)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "NDRENDER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+                       PROPERTIES ENVIRONMENT "NDRENDER_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${_asan})
 endfunction()
 
 # ndrender_add_cli_test(<name> PASS <regex> [EXIT_CODE <n>] ARGS <args>...):

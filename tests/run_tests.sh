@@ -10,6 +10,7 @@ if [ "${1:-}" = --sanitize ]; then
   build=$root/build-asan
   setup_flags=(--sanitize)
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
+  export LSAN_OPTIONS=suppressions=$root/tests/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 elif [ -n "${1:-}" ]; then
   echo "run_tests.sh: unknown option '$1' (expected --sanitize)" >&2; exit 2

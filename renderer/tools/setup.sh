@@ -23,7 +23,7 @@ done
 
 say() { printf '[setup] %s\n' "$*" >&2; }
 
-packages=(cmake g++ ninja-build pkg-config libeigen3-dev libopenimageio-dev openimageio-tools
+packages=(cmake g++ ninja-build ccache pkg-config libeigen3-dev libopenimageio-dev openimageio-tools
           libtinygltf-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core povray)
 if [ $want_tests = 1 ]; then
   packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev slurm-wlm munge python3-jsonschema python3-numpy)
@@ -58,7 +58,10 @@ build=$root/build
 flags=(-DCMAKE_BUILD_TYPE=Release)
 if [ $sanitize = 1 ]; then
   build=$root/build-asan
-  flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DNDRENDER_SANITIZE=ON -DNDRENDER_BUILD_BENCHMARKS=OFF)
+  # -O1 -g1: fast enough to run the whole suite, line tables for the sanitizers' stack traces;
+  # no NDEBUG, so Eigen's assertions and the project's debug checks are on as well.
+  flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
+         -DNDRENDER_SANITIZE=ON -DNDRENDER_BUILD_BENCHMARKS=OFF)
 fi
 [ $want_tests = 1 ] || flags+=(-DNDRENDER_BUILD_TESTS=OFF -DNDRENDER_BUILD_BENCHMARKS=OFF)
 if [ $want_tests = 1 ] && [ $sanitize = 0 ]; then
