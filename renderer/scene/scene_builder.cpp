@@ -406,9 +406,16 @@ class Builder {
     }
   }
 
+  // The last key of any object, Gaussian or the camera: without "frames", the animation ends there.
+  void note_frame(const Located<double>& frame) {
+    if (frame.value > last_key_frame_) {
+      last_key_frame_ = frame.value;
+      last_key_where_ = frame.where;
+    }
+  }
   void note_frames(const std::optional<KeyListDescription>& keys) {
     if (keys)
-      for (const auto& k : keys->keys) last_key_frame_ = std::max(last_key_frame_, k.frame.value);
+      for (const auto& k : keys->keys) note_frame(k.frame);
   }
 
   // ---- style, trails, objects ---------------------------------------------------------------
@@ -478,7 +485,8 @@ class Builder {
     if (shape.type.value == "gaussian") {
       o.gaussian = gaussian_path(shape, od.interpolation);
       if (shape.sigma) o.gaussian_scale = positive(*shape.sigma, 1e6, "a number of standard deviations > 0");
-      for (const auto& k : o.gaussian->keys()) last_key_frame_ = std::max(last_key_frame_, k.time);
+      if (shape.gaussian_keys)
+        for (const GaussianKeyDescription& k : *shape.gaussian_keys) note_frame(k.frame);
     }
     o.style = style(od.style);
     for (const TrailDescription& t : od.trails) o.trails.push_back(trail(t, o.mesh.vertices.cols()));
@@ -527,9 +535,16 @@ class Builder {
   AnimationSettings animation() const {
     AnimationSettings a;
     // Without "frames", the animation runs to the last key, so a scene need not repeat it.
-    a.frame_count = static_cast<int>(std::min<double>(kMaxFrames, std::max(0.0, std::ceil(last_key_frame_)) + 1));
-    if (d_.animation && d_.animation->frames)
+    if (d_.animation && d_.animation->frames) {
       a.frame_count = static_cast<int>(integer_in(*d_.animation->frames, 1, kMaxFrames, "an integer 1 … " + format_count(kMaxFrames)));
+    } else {
+      const double frames = std::max(0.0, std::ceil(last_key_frame_)) + 1;
+      if (frames > kMaxFrames)
+        fail(last_key_where_, "this key at frame " + number_text(last_key_frame_) + " would make the animation " + number_text(frames) +
+                                  " frames long; expected the last key below frame " + format_count(kMaxFrames) +
+                                  " (the most frames a scene may have), or an explicit \"animation\": {\"frames\": N}");
+      a.frame_count = static_cast<int>(frames);
+    }
     if (d_.animation && d_.animation->fps) a.fps = positive(*d_.animation->fps, 1000, "a number > 0 and ≤ 1000");
     return a;
   }
@@ -561,6 +576,7 @@ class Builder {
   const SceneDescription& d_;
   int n_ = 4;
   double last_key_frame_ = 0;
+  SourceLocation last_key_where_;
   MeshSize total_;  // the objects built so far
 };
 
