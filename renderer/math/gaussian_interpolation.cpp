@@ -102,6 +102,10 @@ std::vector<GaussianMethod> all_gaussian_methods() {
   return methods;
 }
 
+bool follows_axes(GaussianMethod method) {
+  return method == GaussianMethod::kPaper || method == GaussianMethod::kPaperMatched;
+}
+
 Eigen::VectorXd eigenvector_signs(const Eigen::VectorXd& dots, double det_sign) {
   const Eigen::Index n = dots.size();
   // Flip a matched axis when the angle between the pair is more than π/2 (method.md §4; at
@@ -253,7 +257,7 @@ Gaussian GaussianInterpolation::at(double x) const {
 }
 
 GaussianFrame GaussianInterpolation::frame_at(double x) const {
-  if (method_ == GaussianMethod::kPaper || method_ == GaussianMethod::kPaperMatched) {
+  if (follows_axes(method_)) {
     GaussianFrame frame;
     frame.mean = (1 - x) * g0_.mean + x * g1_.mean;
     frame.axes = rotation_->apply_power(x, matching_.axes0);

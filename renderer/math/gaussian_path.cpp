@@ -8,7 +8,7 @@ namespace ndr {
 
 GaussianPath::GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method,
                            RotationInterpolation interpolation)
-    : keys_(std::move(keys)), method_(method), interpolation_(interpolation) {
+    : keys_(std::move(keys)), method_(method) {
   if (keys_.empty()) throw InputError("a Gaussian path needs at least one key");
   for (size_t i = 0; i < keys_.size(); ++i) {
     const std::string key = "key " + std::to_string(i);
@@ -27,15 +27,15 @@ GaussianPath::GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method,
       }
     }
   }
-  if (interpolation_ == RotationInterpolation::kGeodesic) {
+  if (interpolation == RotationInterpolation::kGeodesic) {
     segments_.reserve(keys_.size() - 1);
     for (size_t i = 0; i + 1 < keys_.size(); ++i) {
       segments_.emplace_back(keys_[i].gaussian, keys_[i + 1].gaussian, method_);
     }
     return;
   }
-  if (method_ != GaussianMethod::kPaper && method_ != GaussianMethod::kPaperMatched) {
-    throw InputError(to_string(interpolation_) + " interpolation of Gaussian keys follows their axes, so it needs the method \"paper\" or \"paper-matched\", not \"" + to_string(method_) + "\"");
+  if (!follows_axes(method_)) {
+    throw InputError(to_string(interpolation) + " interpolation of Gaussian keys follows their axes, so it needs the method \"paper\" or \"paper-matched\", not \"" + to_string(method_) + "\"");
   }
   if (keys_.size() < 2) return;  // a single key holds
   // The chain of matched frames A_i (see the header), each pose (A_i, (μ_i, √λ_i)).
@@ -56,7 +56,7 @@ GaussianPath::GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method,
     poses.push_back({frame.axes, stacked});
     previous = std::move(frame);
   }
-  spline_.emplace(interpolation_ == RotationInterpolation::kCatmullRom ? RotationSpline::Kind::kCatmullRom
+  spline_.emplace(interpolation == RotationInterpolation::kCatmullRom ? RotationSpline::Kind::kCatmullRom
                                                                          : RotationSpline::Kind::kBSpline,
                   times, poses);
 }
@@ -88,8 +88,7 @@ Gaussian GaussianPath::at(double t) const {
   if (spline_) {
     const GaussianFrame f = spline_frame_at(t);
     // eq. 19 with the spline's frame and lengths.
-    const Eigen::MatrixXd cov = f.axes * f.axis_lengths.array().square().matrix().asDiagonal() * f.axes.transpose();
-    return {f.mean, 0.5 * (cov + cov.transpose())};
+    return {f.mean, symmetrized(f.axes * f.axis_lengths.array().square().matrix().asDiagonal() * f.axes.transpose())};
   }
   const Place p = locate(t);
   return p.segment < 0 ? keys_[p.key].gaussian : segments_[p.segment].at(p.x);

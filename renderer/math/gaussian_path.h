@@ -14,8 +14,8 @@
 // √λ follow its Euclidean weights, as the translation of a pose does; Σ(t) = A(t) Λ(t) A(t)ᵀ.
 // With two keys this is exactly the paper's eqs. 16-19. A spline of lengths can overshoot below
 // zero between keys far apart in size; the axis length is then its magnitude (as for
-// extrapolation in GaussianInterpolation::frame_at). Only the frame-based methods (kPaper,
-// kPaperMatched) have frames to follow, so the other methods accept only kGeodesic.
+// extrapolation in GaussianInterpolation::frame_at). Only the methods for which follows_axes() holds
+// have axes to follow, so the other methods accept only kGeodesic.
 //
 // IMPLEMENTATION OWNER: Gaussian work.
 
@@ -46,7 +46,6 @@ class GaussianPath {
   GaussianFrame frame_at(double t) const;
   const std::vector<GaussianKey>& keys() const;
   GaussianMethod method() const { return method_; }
-  RotationInterpolation interpolation() const { return interpolation_; }
 
  private:
   // The segment holding t and its local parameter x ∈ [0, 1]; −1 before the first key or after
@@ -61,9 +60,8 @@ class GaussianPath {
 
   std::vector<GaussianKey> keys_;
   GaussianMethod method_ = GaussianMethod::kPaper;
-  RotationInterpolation interpolation_ = RotationInterpolation::kGeodesic;
   std::vector<GaussianInterpolation> segments_;  // kGeodesic: segments_[i] from keys_[i] to keys_[i+1]
-  // Splines: rotation = the matched frame A(t), translation = (μ(t), √λ(t)) stacked (2n entries).
+  // Splines (empty for kGeodesic): rotation = the matched frame A(t), translation = (μ(t), √λ(t)) stacked (2n entries).
   std::optional<RotationSpline> spline_;
 };
 

@@ -341,7 +341,7 @@ class Builder {
     const GaussianMethod method = gaussian_method(shape.method);
     // With one or two keys every scheme is the geodesic, which every method has.
     const RotationInterpolation scheme = keys.size() > 2 ? interpolation_from(interpolation) : RotationInterpolation::kGeodesic;
-    if (scheme != RotationInterpolation::kGeodesic && method != GaussianMethod::kPaper && method != GaussianMethod::kPaperMatched)
+    if (scheme != RotationInterpolation::kGeodesic && !follows_axes(method))
       fail(interpolation->where, "\"" + interpolation->value + "\" interpolation of Gaussian keys follows their axes; expected the Gaussian's \"method\" to be \"paper\" or \"paper-matched\" (it is \"" + to_string(method) + "\"), or \"interpolation\": \"geodesic\"");
     try {
       return GaussianPath(std::move(keys), method, scheme);
