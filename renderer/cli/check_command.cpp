@@ -11,9 +11,13 @@
 namespace ndr::cli {
 
 void add_check_command(CLI::App& app, CommandResult&) {
-  CLI::App* check = app.add_subcommand("check", "Load and validate a scene file; print a summary of what it would render");
+  CLI::App* check = app.add_subcommand(
+      "check", "Load and validate a scene file; print a summary of what it would render");
   auto scene_path = std::make_shared<std::string>();
-  check->add_option("scene", *scene_path, "The scene file (JSON with comments, see scenes/README.md)")->required();
+  check
+      ->add_option("scene", *scene_path,
+                   "The scene file (JSON with comments, see scenes/README.md)")
+      ->required();
   check->callback([scene_path] {
     const Scene scene = load_scene(*scene_path);
     std::printf("%s\n", summarize_scene(scene).c_str());

@@ -16,12 +16,12 @@ struct CommandResult {
 // `interp` has two subcommands, each in its own file; they add themselves to the `interp` app.
 void add_interp_rotation_command(CLI::App& interp, CommandResult& result);  // interp rotation
 void add_interp_gaussian_command(CLI::App& interp, CommandResult& result);  // interp gaussian
-void add_bhattacharyya_command(CLI::App& app, CommandResult& result);  // bhattacharyya G0 G1
-void add_check_command(CLI::App& app, CommandResult& result);          // check SCENE
-void add_render_command(CLI::App& app, CommandResult& result);         // render SCENE
-void add_compare_command(CLI::App& app, CommandResult& result);        // compare REF SCENE|DIR
-void add_export_command(CLI::App& app, CommandResult& result);         // export gltf|pov
-void add_frames_command(CLI::App& app, CommandResult& result);         // frames SCENE
-void add_experiment_command(CLI::App& app, CommandResult& result);     // experiment gaussian
+void add_bhattacharyya_command(CLI::App& app, CommandResult& result);       // bhattacharyya G0 G1
+void add_check_command(CLI::App& app, CommandResult& result);               // check SCENE
+void add_render_command(CLI::App& app, CommandResult& result);              // render SCENE
+void add_compare_command(CLI::App& app, CommandResult& result);             // compare REF SCENE|DIR
+void add_export_command(CLI::App& app, CommandResult& result);              // export gltf|pov
+void add_frames_command(CLI::App& app, CommandResult& result);              // frames SCENE
+void add_experiment_command(CLI::App& app, CommandResult& result);          // experiment gaussian
 
 }  // namespace ndr::cli

@@ -68,7 +68,8 @@ int run_compare(const CompareCommandOptions& o) {
   const fs::path reference_dir = o.reference_dir;
   const std::vector<fs::path> references = list_frame_files(reference_dir);
   if (references.empty()) {
-    throw InputError(reference_dir.string() + ": no reference frames (files named frame_<number>.png or .exr)");
+    throw InputError(reference_dir.string() +
+                     ": no reference frames (files named frame_<number>.png or .exr)");
   }
   const fs::path diff_dir = o.diff_dir;
   std::vector<FrameComparison> results;
@@ -78,11 +79,13 @@ int run_compare(const CompareCommandOptions& o) {
   } else {
     const Scene scene = load_scene(o.candidate);
     const TemporaryFolder rendered;
-    results = compare_scene_with_references(scene, reference_dir, rendered.path(), o.tolerance, diff_dir, o.threads);
+    results = compare_scene_with_references(scene, reference_dir, rendered.path(), o.tolerance,
+                                            diff_dir, o.threads);
     for (const FrameComparison& c : results) {
       if (c.passed() || c.missing) continue;
       // Keep the rendered frame beside its diff: the temporary folder goes away.
-      const fs::path kept = diff_dir / (c.reference.stem().string() + ".actual" + c.actual.extension().string());
+      const fs::path kept =
+          diff_dir / (c.reference.stem().string() + ".actual" + c.actual.extension().string());
       fs::create_directories(diff_dir, ec);
       fs::copy_file(c.actual, kept, fs::copy_options::overwrite_existing, ec);
     }
@@ -94,8 +97,10 @@ int run_compare(const CompareCommandOptions& o) {
     std::printf("%s\n", c.line().c_str());
   }
   if (!o.quiet) {
-    std::printf("compared %zu frames with %s: %d differ (tolerance: %.4g per channel, %.4g %% of pixels)\n",
-                results.size(), reference_dir.c_str(), differing, o.tolerance.fail, o.tolerance.fail_percent);
+    std::printf(
+        "compared %zu frames with %s: %d differ (tolerance: %.4g per channel, %.4g %% of pixels)\n",
+        results.size(), reference_dir.c_str(), differing, o.tolerance.fail,
+        o.tolerance.fail_percent);
   }
   return differing == 0 ? static_cast<int>(ExitCode::kOk) : static_cast<int>(ExitCode::kDifferent);
 }
@@ -104,18 +109,25 @@ int run_compare(const CompareCommandOptions& o) {
 
 void add_compare_command(CLI::App& app, CommandResult& result) {
   auto options = std::make_shared<CompareCommandOptions>();
-  CLI::App* cmd = app.add_subcommand("compare", "Compare rendered frames with reference frames (golden images)");
-  cmd->add_option("reference", options->reference_dir, "Folder of reference frames (frame_<n>.png|exr)")->required();
-  cmd->add_option("candidate", options->candidate, "A scene to render, or a folder of frames")->required();
-  cmd->add_option("--fail", options->tolerance.fail, "A pixel fails when a channel differs by more than this (0-1)")
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "Compare rendered frames with reference frames (golden images)");
+  cmd->add_option("reference", options->reference_dir,
+                  "Folder of reference frames (frame_<n>.png|exr)")
+      ->required();
+  cmd->add_option("candidate", options->candidate, "A scene to render, or a folder of frames")
+      ->required();
+  cmd->add_option("--fail", options->tolerance.fail,
+                  "A pixel fails when a channel differs by more than this (0-1)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--fail-percent", options->tolerance.fail_percent,
                   "A frame differs when more than this percentage of its pixels fail")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
-  cmd->add_option("--diff-dir", options->diff_dir, "Where to write the difference images")->capture_default_str();
-  cmd->add_option("--threads", options->threads, "Worker threads when rendering (default: every core)")
+  cmd->add_option("--diff-dir", options->diff_dir, "Where to write the difference images")
+      ->capture_default_str();
+  cmd->add_option("--threads", options->threads,
+                  "Worker threads when rendering (default: every core)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", options->quiet, "Only the lines of differing frames");
   cmd->callback([options, &result] { result.exit_code = run_compare(*options); });

@@ -24,12 +24,18 @@ struct ExperimentGaussianOptions {
 // The plot's labels: the method names as the README's table spells them.
 std::string method_label(GaussianMethod m) {
   switch (m) {
-    case GaussianMethod::kPaper: return "paper (eqs. 16-19)";
-    case GaussianMethod::kLinear: return "linear (eq. 20)";
-    case GaussianMethod::kLogEuclidean: return "log-Euclidean";
-    case GaussianMethod::kAffineInvariant: return "affine-invariant";
-    case GaussianMethod::kBuresWasserstein: return "Bures-Wasserstein";
-    case GaussianMethod::kPaperMatched: return "paper, matched axes";
+    case GaussianMethod::kPaper:
+      return "paper (eqs. 16-19)";
+    case GaussianMethod::kLinear:
+      return "linear (eq. 20)";
+    case GaussianMethod::kLogEuclidean:
+      return "log-Euclidean";
+    case GaussianMethod::kAffineInvariant:
+      return "affine-invariant";
+    case GaussianMethod::kBuresWasserstein:
+      return "Bures-Wasserstein";
+    case GaussianMethod::kPaperMatched:
+      return "paper, matched axes";
   }
   return to_string(m);
 }
@@ -46,14 +52,16 @@ void run_experiment_gaussian(const ExperimentGaussianOptions& o) {
   std::error_code ec;
   fs::create_directories(o.out, ec);
   if (ec || !fs::is_directory(o.out)) {
-    throw OutputError(o.out, "cannot create the output folder" + (ec ? " (" + ec.message() + ")" : std::string()));
+    throw OutputError(o.out, "cannot create the output folder" +
+                                 (ec ? " (" + ec.message() + ")" : std::string()));
   }
   const GaussianExperimentResult result = run_gaussian_experiment(options);
 
   write_file_atomically(fs::path(o.out) / "distances.csv", result.csv());
 
   LinePlot plot;
-  plot.title = "Bhattacharyya distance to the middle distribution (" + std::to_string(result.feature_dims) + "-D)";
+  plot.title = "Bhattacharyya distance to the middle distribution (" +
+               std::to_string(result.feature_dims) + "-D)";
   plot.x_label = "x   (0 = A, 1 = B)";
   plot.y_label = "Bhattacharyya distance";
   plot.x_markers = {0.5};
@@ -66,29 +74,37 @@ void run_experiment_gaussian(const ExperimentGaussianOptions& o) {
   }
   write_line_plot(fs::path(o.out) / "distances.png", plot);
 
-  std::printf("samples: A %d, B %d, middle %d; dimension %d -> %d\n", result.samples_a, result.samples_b,
-              result.samples_middle, result.input_dims, result.feature_dims);
+  std::printf("samples: A %d, B %d, middle %d; dimension %d -> %d\n", result.samples_a,
+              result.samples_b, result.samples_middle, result.input_dims, result.feature_dims);
   std::printf("%-18s %10s %22s\n", "method", "argmin x", "min distance");
   for (const MethodMinimum& m : result.minima()) {
     std::printf("%-18s %10.4g %22.17g\n", to_string(m.method).c_str(), m.x, m.distance);
   }
-  std::printf("wrote %s and %s\n", (fs::path(o.out) / "distances.csv").c_str(), (fs::path(o.out) / "distances.png").c_str());
+  std::printf("wrote %s and %s\n", (fs::path(o.out) / "distances.csv").c_str(),
+              (fs::path(o.out) / "distances.png").c_str());
 }
 
 }  // namespace
 
 void add_experiment_command(CLI::App& app, CommandResult& /*result*/) {
-  CLI::App* experiment = app.add_subcommand("experiment", "Reproduce the paper's experiments on your data");
+  CLI::App* experiment =
+      app.add_subcommand("experiment", "Reproduce the paper's experiments on your data");
   experiment->require_subcommand(1);
   auto o = std::make_shared<ExperimentGaussianOptions>();
-  CLI::App* cmd = experiment->add_subcommand(
-      "gaussian", "Bhattacharyya distance between Gaussians interpolated from A to B and the middle set M (paper §4.2)");
-  cmd->add_option("--a", o->a, "Set A (x = 0): a folder of greyscale images or a CSV file, one sample a line")->required();
+  CLI::App* cmd =
+      experiment->add_subcommand("gaussian",
+                                 "Bhattacharyya distance between Gaussians interpolated from A to "
+                                 "B and the middle set M (paper §4.2)");
+  cmd->add_option("--a", o->a,
+                  "Set A (x = 0): a folder of greyscale images or a CSV file, one sample a line")
+      ->required();
   cmd->add_option("--b", o->b, "Set B (x = 1), like A")->required();
   cmd->add_option("--middle", o->middle, "Set M, observed between A and B, like A")->required();
-  cmd->add_option("--pca", o->pca, "PCA over the union to K dimensions (0 = keep the vectors)")->capture_default_str();
+  cmd->add_option("--pca", o->pca, "PCA over the union to K dimensions (0 = keep the vectors)")
+      ->capture_default_str();
   cmd->add_option("--step", o->step, "Step S of x from 0 to 1")->capture_default_str();
-  cmd->add_option("-o,--output", o->out, "Output folder for distances.csv and distances.png")->required();
+  cmd->add_option("-o,--output", o->out, "Output folder for distances.csv and distances.png")
+      ->required();
   cmd->callback([o] { run_experiment_gaussian(*o); });
 }
 

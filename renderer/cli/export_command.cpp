@@ -3,7 +3,8 @@
 //                            [--width W] [--height H]`
 //
 // gltf: the animation as a glTF 2.0 line mesh (LINES edges, POINTS vertices and trail dots,
-//       COLOR_0 with the depth cue baked in, morph targets + a weights track; export/gltf_exporter.h).
+//       COLOR_0 with the depth cue baked in, morph targets + a weights track;
+//       export/gltf_exporter.h).
 // pov:  one POV-Ray scene per frame, DIR/frame_0000.pov …, whose camera performs ndrender's last
 //       projection step and framing (export/pov_exporter.h); --render runs povray on them, in
 //       parallel, into DIR/frame_0000.png …. Default DIR: out/<scene name>/pov.
@@ -41,7 +42,7 @@ struct PovCommandOptions {
   std::string look = "flat";
   bool render = false;
   int jobs = 0;
-  int width = 0;   // 0: the scene's
+  int width = 0;  // 0: the scene's
   int height = 0;
 };
 
@@ -49,14 +50,18 @@ int run_gltf(const GltfCommandOptions& o) {
   check_gltf_output_path(o.output);  // a bad path fails before the scene is even read
   const Scene scene = load_scene(o.scene);
   GltfExportOptions options;
-  if (!o.frames.empty()) options.frames = parse_frame_range(o.frames, scene.animation.frame_count, "--frames");
+  if (!o.frames.empty())
+    options.frames = parse_frame_range(o.frames, scene.animation.frame_count, "--frames");
   options.max_keys = o.max_keys;
   options.interpolation = o.step ? KeyInterpolation::kStep : KeyInterpolation::kLinear;
   export_gltf(scene, o.output, options);
-  const int frames = options.frames ? options.frames->last - options.frames->first + 1 : scene.animation.frame_count;
-  const int keys = static_cast<int>(gltf_key_frames(0, std::max(0, frames - 1), options.max_keys).size());
-  std::printf("wrote %s: %zu objects, %d frames as %d keys (%d morph targets), %s\n", o.output.c_str(),
-              scene.objects.size(), frames, keys, keys - 1, o.step ? "STEP" : "LINEAR");
+  const int frames = options.frames ? options.frames->last - options.frames->first + 1
+                                    : scene.animation.frame_count;
+  const int keys =
+      static_cast<int>(gltf_key_frames(0, std::max(0, frames - 1), options.max_keys).size());
+  std::printf("wrote %s: %zu objects, %d frames as %d keys (%d morph targets), %s\n",
+              o.output.c_str(), scene.objects.size(), frames, keys, keys - 1,
+              o.step ? "STEP" : "LINEAR");
   return 0;
 }
 
@@ -67,7 +72,8 @@ int run_pov(const PovCommandOptions& o) {
   if (o.height > 0) scene.image.height = o.height;
   const fs::path dir = o.output.empty() ? fs::path("out") / scene.name / "pov" : fs::path(o.output);
   PovExportOptions options;
-  if (!o.frames.empty()) options.frames = parse_frame_range(o.frames, scene.animation.frame_count, "--frames");
+  if (!o.frames.empty())
+    options.frames = parse_frame_range(o.frames, scene.animation.frame_count, "--frames");
   options.look = o.look == "beauty" ? PovLook::kBeauty : PovLook::kFlat;
   options.render = o.render;
   options.parallel = o.jobs;
@@ -80,33 +86,46 @@ int run_pov(const PovCommandOptions& o) {
 }  // namespace
 
 void add_export_command(CLI::App& app, CommandResult& result) {
-  CLI::App* cmd = app.add_subcommand("export", "Export the animation for other tools: glTF (three.js, Blender) or POV-Ray");
+  CLI::App* cmd = app.add_subcommand(
+      "export", "Export the animation for other tools: glTF (three.js, Blender) or POV-Ray");
   cmd->require_subcommand(1);
 
   auto g = std::make_shared<GltfCommandOptions>();
-  CLI::App* gltf = cmd->add_subcommand("gltf", "Animated glTF 2.0 line mesh (.glb or .gltf): the projection stopped at 3-D");
+  CLI::App* gltf = cmd->add_subcommand(
+      "gltf", "Animated glTF 2.0 line mesh (.glb or .gltf): the projection stopped at 3-D");
   gltf->add_option("scene", g->scene, "Scene file (JSON)")->required();
-  gltf->add_option("-o,--output", g->output, "Output file, .glb (binary) or .gltf (JSON, buffer embedded)")->required();
+  gltf->add_option("-o,--output", g->output,
+                   "Output file, .glb (binary) or .gltf (JSON, buffer embedded)")
+      ->required();
   gltf->add_option("--frames", g->frames, "Only frames A-B (inclusive), A- (to the end) or A");
   gltf->add_option("--max-keys", g->max_keys,
-                   "At most this many keyed frames (morph targets + 1); longer animations are sampled evenly")
+                   "At most this many keyed frames (morph targets + 1); longer animations are "
+                   "sampled evenly")
       ->check(CLI::Range(2, kMaxGltfMaxKeys))
       ->capture_default_str();
-  gltf->add_flag("--step", g->step, "STEP interpolation: hold each keyed frame (default LINEAR: cross-fade between keys)");
+  gltf->add_flag(
+      "--step", g->step,
+      "STEP interpolation: hold each keyed frame (default LINEAR: cross-fade between keys)");
   gltf->callback([g, &result] { result.exit_code = run_gltf(*g); });
 
   auto p = std::make_shared<PovCommandOptions>();
-  CLI::App* pov = cmd->add_subcommand("pov", "One POV-Ray scene per frame, with ndrender's camera; --render makes PNGs");
+  CLI::App* pov = cmd->add_subcommand(
+      "pov", "One POV-Ray scene per frame, with ndrender's camera; --render makes PNGs");
   pov->add_option("scene", p->scene, "Scene file (JSON)")->required();
   pov->add_option("-o,--output", p->output, "Output folder (default: out/<scene name>/pov)");
   pov->add_option("--frames", p->frames, "Only frames A-B (inclusive), A- (to the end) or A");
-  pov->add_flag("--render", p->render, "Render the frames with povray (headless, in parallel) into PNGs beside them");
-  pov->add_option("--look", p->look, "flat: unlit colours, the rasteriser's look; beauty: lit and shaded")
+  pov->add_flag("--render", p->render,
+                "Render the frames with povray (headless, in parallel) into PNGs beside them");
+  pov->add_option("--look", p->look,
+                  "flat: unlit colours, the rasteriser's look; beauty: lit and shaded")
       ->check(CLI::IsMember({"flat", "beauty"}))
       ->capture_default_str();
-  pov->add_option("--width", p->width, "Override the scene's image width")->check(CLI::Range(1, 16384));
-  pov->add_option("--height", p->height, "Override the scene's image height")->check(CLI::Range(1, 16384));
-  pov->add_option("--jobs", p->jobs, "povray processes at once (default: one per core)")->check(CLI::Range(1, 256));
+  pov->add_option("--width", p->width, "Override the scene's image width")
+      ->check(CLI::Range(1, 16384));
+  pov->add_option("--height", p->height, "Override the scene's image height")
+      ->check(CLI::Range(1, 16384));
+  pov->add_option("--jobs", p->jobs, "povray processes at once (default: one per core)")
+      ->check(CLI::Range(1, 256));
   pov->callback([p, &result] { result.exit_code = run_pov(*p); });
 }
 

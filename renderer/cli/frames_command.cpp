@@ -5,8 +5,9 @@
 //   (default)  one line per selected frame: "<frame> <path>", in frame order
 //   --missing  only the selected frames whose file does not exist yet
 //   --check    every selected frame must exist, be readable by OpenImageIO and have the scene's
-//              size (the scene's, or --width/--height when the render overrode it); prints "missing|invalid <frame> <path>[: why]" for each one that is not, and
-//              exits 1 if any is (the farm's assembly job runs this before assembling)
+//              size (the scene's, or --width/--height when the render overrode it); prints
+//              "missing|invalid <frame> <path>[: why]" for each one that is not, and exits 1 if any
+//              is (the farm's assembly job runs this before assembling)
 //   --clean    remove temporary files that interrupted writers left beside the selected frames
 //              (printing each), and list nothing else unless --missing or --check is given;
 //              only safe when no process is rendering those frames
@@ -35,9 +36,9 @@ namespace fs = std::filesystem;
 
 struct FramesOptions {
   std::string scene;
-  std::string output;  // empty: out/<scene name>, as for `render`
-  std::string frames;  // empty: every frame
-  std::string shard;   // empty: from SLURM_ARRAY_TASK_*, else the whole range
+  std::string output;          // empty: out/<scene name>, as for `render`
+  std::string frames;          // empty: every frame
+  std::string shard;           // empty: from SLURM_ARRAY_TASK_*, else the whole range
   std::string format = "png";  // the frame files' format, as given to `render --format`
   bool missing = false;
   bool check = false;
@@ -51,12 +52,14 @@ int run_frames(const FramesOptions& options) {
   if (options.width > 0) scene.image.width = options.width;
   if (options.height > 0) scene.image.height = options.height;
   const int frame_count = scene.animation.frame_count;
-  const fs::path dir = options.output.empty() ? fs::path("out") / scene.name : fs::path(options.output);
+  const fs::path dir =
+      options.output.empty() ? fs::path("out") / scene.name : fs::path(options.output);
 
   std::optional<FrameRange> range;
   if (!options.frames.empty()) range = parse_frame_range(options.frames, frame_count, "--frames");
-  const std::optional<Shard> shard =
-      options.shard.empty() ? shard_from_environment() : std::optional<Shard>(parse_shard(options.shard));
+  const std::optional<Shard> shard = options.shard.empty()
+                                         ? shard_from_environment()
+                                         : std::optional<Shard>(parse_shard(options.shard));
   const std::vector<int> frames = select_frames(frame_count, range, shard);
   // The render command names its files frame_path(DIR, frame, count, format).
   const std::string& extension = options.format;
@@ -66,7 +69,8 @@ int run_frames(const FramesOptions& options) {
       for (const fs::path& temp : stale_temporaries(frame_path(dir, f, frame_count, extension))) {
         std::error_code ec;
         if (!fs::remove(temp, ec) && ec) {
-          throw OutputError(temp.string(), "cannot remove the stale temporary file: " + ec.message());
+          throw OutputError(temp.string(),
+                            "cannot remove the stale temporary file: " + ec.message());
         }
         std::printf("removed stale temporary %s\n", temp.c_str());
       }
@@ -77,7 +81,8 @@ int run_frames(const FramesOptions& options) {
     int bad = 0;
     for (int f : frames) {
       const fs::path path = frame_path(dir, f, frame_count, extension);
-      const std::optional<std::string> problem = frame_problem(path, scene.image.width, scene.image.height);
+      const std::optional<std::string> problem =
+          frame_problem(path, scene.image.width, scene.image.height);
       if (!problem) continue;
       ++bad;
       if (*problem == "missing") {
@@ -88,7 +93,8 @@ int run_frames(const FramesOptions& options) {
     }
     if (bad > 0) {
       std::fflush(stdout);  // the list before the summary, also when both go to one pipe
-      std::fprintf(stderr, "ndrender frames: %d of %zu selected frames in %s are missing or invalid\n", bad,
+      std::fprintf(stderr,
+                   "ndrender frames: %d of %zu selected frames in %s are missing or invalid\n", bad,
                    frames.size(), dir.c_str());
       return static_cast<int>(ExitCode::kDifferent);
     }
@@ -112,24 +118,34 @@ int run_frames(const FramesOptions& options) {
 void add_frames_command(CLI::App& app, CommandResult& result) {
   auto options = std::make_shared<FramesOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "frames", "List the frames (number and output path) that a shard renders, or check that they are done");
+      "frames",
+      "List the frames (number and output path) that a shard renders, or check that they are done");
   cmd->add_option("scene", options->scene, "Scene file (JSON)")->required();
-  cmd->add_option("-o,--output", options->output, "Output folder of the render (default: out/<scene name>)");
+  cmd->add_option("-o,--output", options->output,
+                  "Output folder of the render (default: out/<scene name>)");
   cmd->add_option("--frames", options->frames, "Only frames A-B (inclusive), A- (to the end) or A");
-  cmd->add_option("--shard", options->shard,
-                  "Shard I/N: frames I, I+N, I+2N, ... of the range (default: from SLURM_ARRAY_TASK_ID/COUNT)");
+  cmd->add_option(
+      "--shard", options->shard,
+      "Shard I/N: frames I, I+N, I+2N, ... of the range (default: from SLURM_ARRAY_TASK_ID/COUNT)");
   cmd->add_option("--format", options->format, "Format of the frame files (as for render --format)")
       ->check(CLI::IsMember({"png", "exr"}))
       ->capture_default_str();
-  cmd->add_option("--width", options->width, "The image width the frames were rendered at, if render --width overrode the scene's")
+  cmd->add_option(
+         "--width", options->width,
+         "The image width the frames were rendered at, if render --width overrode the scene's")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--height", options->height, "The image height the frames were rendered at, if render --height overrode the scene's")
+  cmd->add_option(
+         "--height", options->height,
+         "The image height the frames were rendered at, if render --height overrode the scene's")
       ->check(CLI::PositiveNumber);
-  cmd->add_flag("--missing", options->missing, "List only the frames whose file does not exist yet");
+  cmd->add_flag("--missing", options->missing,
+                "List only the frames whose file does not exist yet");
   cmd->add_flag("--check", options->check,
-                "Check every selected frame exists, reads back and has the scene's size; exit 1 naming any that do not");
+                "Check every selected frame exists, reads back and has the scene's size; exit 1 "
+                "naming any that do not");
   cmd->add_flag("--clean", options->clean,
-                "Remove temporary files left by interrupted writers of the selected frames (only when nothing renders them)");
+                "Remove temporary files left by interrupted writers of the selected frames (only "
+                "when nothing renders them)");
   cmd->callback([options, &result] { result.exit_code = run_frames(*options); });
 }
 

@@ -28,8 +28,9 @@ void run_interp_gaussian(const InterpGaussianOptions& options) {
   const Gaussian g0 = read_gaussian_file(options.from);
   const Gaussian g1 = read_gaussian_file(options.to);
   if (g0.mean.size() != g1.mean.size()) {
-    throw InputError(options.to + ": is a " + std::to_string(g1.mean.size()) + "-D Gaussian but " + options.from +
-                     " is " + std::to_string(g0.mean.size()) + "-D; expected the same dimension");
+    throw InputError(options.to + ": is a " + std::to_string(g1.mean.size()) + "-D Gaussian but " +
+                     options.from + " is " + std::to_string(g0.mean.size()) +
+                     "-D; expected the same dimension");
   }
   const GaussianInterpolation interpolation(g0, g1, method);
   const Gaussian g = interpolation.at(options.at);
@@ -37,7 +38,8 @@ void run_interp_gaussian(const InterpGaussianOptions& options) {
   if (!g.mean.allFinite() || !g.cov.allFinite()) {
     char at[32];
     std::snprintf(at, sizeof at, "%g", options.at);
-    throw InputError(std::string("--at ") + at + ": the interpolated Gaussian overflows double precision");
+    throw InputError(std::string("--at ") + at +
+                     ": the interpolated Gaussian overflows double precision");
   }
   const std::string json = gaussian_to_json(g);
   std::fwrite(json.data(), 1, json.size(), stdout);
@@ -47,14 +49,19 @@ void run_interp_gaussian(const InterpGaussianOptions& options) {
 
 void add_interp_gaussian_command(CLI::App& interp, CommandResult& /*result*/) {
   auto options = std::make_shared<InterpGaussianOptions>();
-  CLI::App* cmd = interp.add_subcommand(
-      "gaussian", "Print the Gaussian interpolated between two Gaussian JSON files at X (0 = --from, 1 = --to)");
-  cmd->add_option("--from", options->from, "Gaussian at X = 0: {\"mean\": [...], \"cov\": [[...], ...]}")->required();
+  CLI::App* cmd = interp.add_subcommand("gaussian",
+                                        "Print the Gaussian interpolated between two Gaussian JSON "
+                                        "files at X (0 = --from, 1 = --to)");
+  cmd->add_option("--from", options->from,
+                  "Gaussian at X = 0: {\"mean\": [...], \"cov\": [[...], ...]}")
+      ->required();
   cmd->add_option("--to", options->to, "Gaussian at X = 1")->required();
-  cmd->add_option("--at", options->at, "X, any real number (outside [0, 1] extrapolates)")->required();
+  cmd->add_option("--at", options->at, "X, any real number (outside [0, 1] extrapolates)")
+      ->required();
   std::string names;
   for (const std::string& n : gaussian_method_names()) names += (names.empty() ? "" : "|") + n;
-  cmd->add_option("--method", options->method, "Interpolation method: " + names)->capture_default_str();
+  cmd->add_option("--method", options->method, "Interpolation method: " + names)
+      ->capture_default_str();
   cmd->callback([options] { run_interp_gaussian(*options); });
 }
 

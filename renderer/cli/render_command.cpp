@@ -6,9 +6,11 @@
 // DIR/frame_0000.png … (farm/frame_selection.h names them), through render_animation().
 //   --frames / --shard   which frames (a shard renders every N-th of the range; without --shard a
 //                        Slurm array task's environment picks it)
-//   --list-frames        print "<frame> <path>" for each frame this run would render; render nothing
+//   --list-frames        print "<frame> <path>" for each frame this run would render; render
+//   nothing
 //   --resume             skip frames whose file is already complete
-//   --gif                afterwards, assemble DIR/preview.gif from every frame of the --frames range
+//   --gif                afterwards, assemble DIR/preview.gif from every frame of the --frames
+//   range
 //                        (all shards' frames must be on disk)
 //   -q                   no progress bar and no summary line
 // Ctrl-C (SIGINT) or SIGTERM: the frames in flight are finished, no new frame is started, and the
@@ -94,9 +96,11 @@ fs::path output_folder(const RenderCommandOptions& o, const Scene& scene) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir, ec)) {
-    throw OutputError(dir.string(), "cannot create the output folder" + (ec ? ": " + ec.message() : std::string()));
+    throw OutputError(dir.string(), "cannot create the output folder" +
+                                        (ec ? ": " + ec.message() : std::string()));
   }
-  if (::access(dir.c_str(), W_OK) != 0) throw OutputError(dir.string(), "the output folder is not writable");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw OutputError(dir.string(), "the output folder is not writable");
   return dir;
 }
 
@@ -104,7 +108,8 @@ int run_render(const RenderCommandOptions& o) {
   Scene scene = load_scene(o.scene);
   if (o.width > 0) scene.image.width = o.width;
   if (o.height > 0) scene.image.height = o.height;
-  check_image_size(scene.image.width, scene.image.height, o.width > 0 || o.height > 0 ? "--width/--height" : "image");
+  check_image_size(scene.image.width, scene.image.height,
+                   o.width > 0 || o.height > 0 ? "--width/--height" : "image");
 
   RenderOptions options;
   options.format = parse_image_format(o.format);
@@ -114,7 +119,8 @@ int run_render(const RenderCommandOptions& o) {
   const int frame_count = scene.animation.frame_count;
   std::optional<FrameRange> range;
   if (!o.frames.empty()) range = parse_frame_range(o.frames, frame_count, "--frames");
-  const std::optional<Shard> shard = o.shard.empty() ? shard_from_environment() : parse_shard(o.shard, "--shard");
+  const std::optional<Shard> shard =
+      o.shard.empty() ? shard_from_environment() : parse_shard(o.shard, "--shard");
   options.frames = select_frames(frame_count, range, shard);
 
   if (o.list_frames) {
@@ -143,13 +149,14 @@ int run_render(const RenderCommandOptions& o) {
   }
   if (show_progress && summary.rendered + summary.skipped > 0) std::fputc('\n', stderr);
   if (summary.cancelled) {
-    std::fprintf(stderr, "ndrender: interrupted: %d frames written to %s; rerun with --resume to finish\n",
+    std::fprintf(stderr,
+                 "ndrender: interrupted: %d frames written to %s; rerun with --resume to finish\n",
                  summary.rendered, options.output_dir.c_str());
     return kInterruptedExit;
   }
   if (!o.quiet) {
-    std::printf("rendered %d frames (%d already done) into %s in %.2f s\n", summary.rendered, summary.skipped,
-                options.output_dir.c_str(), summary.seconds);
+    std::printf("rendered %d frames (%d already done) into %s in %.2f s\n", summary.rendered,
+                summary.skipped, options.output_dir.c_str(), summary.seconds);
   }
   if (o.gif) {
     // Every frame of the range, not just this shard's: the preview shows the whole animation.
@@ -168,7 +175,8 @@ int run_render(const RenderCommandOptions& o) {
       throw OutputError(gif_preview_path(options.output_dir).string(),
                         "cannot assemble the GIF preview: " + std::to_string(missing.size()) +
                             " frames of the range are not rendered yet (the first is frame " +
-                            std::to_string(missing.front()) + "); render them (all shards), then rerun with --resume --gif");
+                            std::to_string(missing.front()) +
+                            "); render them (all shards), then rerun with --resume --gif");
     }
     write_gif_preview(files, gif_preview_path(options.output_dir), scene.animation.fps);
     if (!o.quiet) std::printf("wrote %s\n", gif_preview_path(options.output_dir).c_str());
@@ -184,17 +192,24 @@ void add_render_command(CLI::App& app, CommandResult& result) {
   cmd->add_option("scene", options->scene, "Scene file (JSON, scenes/README.md)")->required();
   cmd->add_option("-o,--output", options->output, "Output folder (default: out/<scene name>/)");
   cmd->add_option("--frames", options->frames, "Frame range A-B, A- or A (inclusive, 0-based)");
-  cmd->add_option("--shard", options->shard, "Render shard I of N: frames I, I+N, … of the range (I/N)");
-  cmd->add_flag("--list-frames", options->list_frames, "Print '<frame> <path>' for each frame to render; render nothing");
+  cmd->add_option("--shard", options->shard,
+                  "Render shard I of N: frames I, I+N, … of the range (I/N)");
+  cmd->add_flag("--list-frames", options->list_frames,
+                "Print '<frame> <path>' for each frame to render; render nothing");
   cmd->add_flag("--resume", options->resume, "Skip frames whose file is already complete");
   cmd->add_option("--format", options->format, "Frame file format")
       ->check(CLI::IsMember({"png", "exr"}))
       ->capture_default_str();
-  cmd->add_option("--bits", options->bits, "PNG bits per channel")->check(CLI::IsMember({8, 16}))->capture_default_str();
+  cmd->add_option("--bits", options->bits, "PNG bits per channel")
+      ->check(CLI::IsMember({8, 16}))
+      ->capture_default_str();
   cmd->add_flag("--gif", options->gif, "Also assemble DIR/preview.gif from the frames on disk");
-  cmd->add_option("--width", options->width, "Override the scene's image width")->check(CLI::PositiveNumber);
-  cmd->add_option("--height", options->height, "Override the scene's image height")->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", options->threads, "Worker threads (default: every core)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--width", options->width, "Override the scene's image width")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--height", options->height, "Override the scene's image height")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", options->threads, "Worker threads (default: every core)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary");
   cmd->callback([options, &result] { result.exit_code = run_render(*options); });
 }

@@ -39,7 +39,9 @@ AtomicFile::~AtomicFile() {
 void AtomicFile::commit() {
   std::error_code ec;
   fs::rename(temp_, target_, ec);
-  if (ec) throw OutputError(target_.string(), "cannot rename the finished file into place: " + ec.message());
+  if (ec)
+    throw OutputError(target_.string(),
+                      "cannot rename the finished file into place: " + ec.message());
   committed_ = true;
 }
 

@@ -28,8 +28,8 @@ enum class ExitCode : int {
 // order compilers use: "file:line:col", "file: /json/path" or "file".
 struct SourceLocation {
   std::string file;
-  int line = 0;    // 1-based; 0 = unknown
-  int column = 0;  // 1-based; 0 = unknown
+  int line = 0;           // 1-based; 0 = unknown
+  int column = 0;         // 1-based; 0 = unknown
   std::string json_path;  // RFC 6901 pointer, e.g. "/objects/0/keys/1/pose"
 
   std::string to_string() const;

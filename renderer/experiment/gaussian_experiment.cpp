@@ -24,7 +24,8 @@ std::vector<double> experiment_xs(double step) {
 
 GaussianExperimentResult run_gaussian_experiment(const GaussianExperimentOptions& options) {
   if (options.pca_components < 0) {
-    throw InputError("--pca " + std::to_string(options.pca_components) + ": expected 0 (none) or a positive number");
+    throw InputError("--pca " + std::to_string(options.pca_components) +
+                     ": expected 0 (none) or a positive number");
   }
   GaussianExperimentResult result;
   result.xs = experiment_xs(options.step);
@@ -35,8 +36,9 @@ GaussianExperimentResult run_gaussian_experiment(const GaussianExperimentOptions
   const SampleSet m = read_sample_set(options.middle);
   for (const SampleSet* s : {&b, &m}) {
     if (s->samples.cols() != a.samples.cols()) {
-      throw InputError(s->source + ": samples have " + std::to_string(s->samples.cols()) + " values but " + a.source +
-                       "'s have " + std::to_string(a.samples.cols()) + "; expected one dimension for all three sets");
+      throw InputError(s->source + ": samples have " + std::to_string(s->samples.cols()) +
+                       " values but " + a.source + "'s have " + std::to_string(a.samples.cols()) +
+                       "; expected one dimension for all three sets");
     }
   }
   result.input_dims = static_cast<int>(a.samples.cols());
@@ -58,7 +60,8 @@ GaussianExperimentResult run_gaussian_experiment(const GaussianExperimentOptions
   result.b = fit_gaussian(fb, "set B (" + b.source + ")");
   result.middle = fit_gaussian(fm, "middle set (" + m.source + ")");
 
-  result.distances.resize(static_cast<Eigen::Index>(result.xs.size()), static_cast<Eigen::Index>(result.methods.size()));
+  result.distances.resize(static_cast<Eigen::Index>(result.xs.size()),
+                          static_cast<Eigen::Index>(result.methods.size()));
   for (size_t j = 0; j < result.methods.size(); ++j) {
     const GaussianInterpolation interp(result.a, result.b, result.methods[j]);
     for (size_t i = 0; i < result.xs.size(); ++i) {
@@ -71,7 +74,8 @@ GaussianExperimentResult run_gaussian_experiment(const GaussianExperimentOptions
 std::vector<MethodMinimum> GaussianExperimentResult::minima() const {
   std::vector<MethodMinimum> out;
   for (size_t j = 0; j < methods.size(); ++j) {
-    MethodMinimum best{methods[j], xs.empty() ? 0.0 : xs[0], distances.rows() ? distances(0, j) : 0.0};
+    MethodMinimum best{methods[j], xs.empty() ? 0.0 : xs[0],
+                       distances.rows() ? distances(0, j) : 0.0};
     for (size_t i = 1; i < xs.size(); ++i) {
       if (distances(i, j) < best.distance) best = {methods[j], xs[i], distances(i, j)};
     }

@@ -23,8 +23,8 @@ namespace ndr {
 
 struct GaussianExperimentOptions {
   std::filesystem::path a, b, middle;  // folders of images or CSV files
-  int pca_components = 11;            // K; 0 = none
-  double step = 0.05;                 // S, in (0, 1]
+  int pca_components = 11;             // K; 0 = none
+  double step = 0.05;                  // S, in (0, 1]
   std::vector<GaussianMethod> methods = all_gaussian_methods();
 };
 

@@ -47,7 +47,8 @@ class Canvas {
 
   // A segment of the given width with round caps; coverage from the distance of each pixel centre
   // to the segment (a one-pixel linear ramp at the edge).
-  void segment(double ax, double ay, double bx, double by, double width, const Color& c, double dash = 0) {
+  void segment(double ax, double ay, double bx, double by, double width, const Color& c,
+               double dash = 0) {
     const double r = width / 2;
     const int x0 = static_cast<int>(std::floor(std::min(ax, bx) - r - 1));
     const int x1 = static_cast<int>(std::ceil(std::max(ax, bx) + r + 1));
@@ -67,7 +68,8 @@ class Canvas {
   }
 
   // A filled shape given by an inside test around (cx, cy), 4×4 supersampled.
-  void shape(double cx, double cy, double radius, const std::function<bool(double, double)>& inside, const Color& c) {
+  void shape(double cx, double cy, double radius, const std::function<bool(double, double)>& inside,
+             const Color& c) {
     for (int y = static_cast<int>(cy - radius - 2); y <= static_cast<int>(cy + radius + 2); ++y) {
       for (int x = static_cast<int>(cx - radius - 2); x <= static_cast<int>(cx + radius + 2); ++x) {
         int hits = 0;
@@ -95,14 +97,20 @@ class Canvas {
 // Marker k (circle, square, diamond, triangle up, triangle down, hexagon-ish star) of radius r.
 std::function<bool(double, double)> marker(size_t k, double r) {
   switch (k % 6) {
-    case 0: return [r](double x, double y) { return x * x + y * y <= r * r; };
-    case 1: return [r](double x, double y) { return std::max(std::abs(x), std::abs(y)) <= 0.85 * r; };
-    case 2: return [r](double x, double y) { return std::abs(x) + std::abs(y) <= 1.2 * r; };
-    case 3: return [r](double x, double y) { return y <= 0.8 * r && y >= -r + 2 * std::abs(x) * 0.95; };
-    case 4: return [r](double x, double y) { return y >= -0.8 * r && y <= r - 2 * std::abs(x) * 0.95; };
+    case 0:
+      return [r](double x, double y) { return x * x + y * y <= r * r; };
+    case 1:
+      return [r](double x, double y) { return std::max(std::abs(x), std::abs(y)) <= 0.85 * r; };
+    case 2:
+      return [r](double x, double y) { return std::abs(x) + std::abs(y) <= 1.2 * r; };
+    case 3:
+      return [r](double x, double y) { return y <= 0.8 * r && y >= -r + 2 * std::abs(x) * 0.95; };
+    case 4:
+      return [r](double x, double y) { return y >= -0.8 * r && y <= r - 2 * std::abs(x) * 0.95; };
     default:
       return [r](double x, double y) {
-        return std::min(std::abs(x), std::abs(y)) <= 0.35 * r && std::max(std::abs(x), std::abs(y)) <= r;
+        return std::min(std::abs(x), std::abs(y)) <= 0.35 * r &&
+               std::max(std::abs(x), std::abs(y)) <= r;
       };
   }
 }
@@ -130,12 +138,14 @@ class TextPen {
         return;
       }
     }
-    throw OutputError("plot", "cannot load the font DejaVuSans for the plot's text (install fonts-dejavu-core)");
+    throw OutputError(
+        "plot", "cannot load the font DejaVuSans for the plot's text (install fonts-dejavu-core)");
   }
 
   void draw(OIIO::ImageBuf& image, int x, int y, const std::string& text, int size, const Color& c,
             OIIO::ImageBufAlgo::TextAlignX ax, OIIO::ImageBufAlgo::TextAlignY ay) const {
-    if (!OIIO::ImageBufAlgo::render_text(image, x, y, text, size, font_, OIIO::cspan<float>(c.data(), 3), ax, ay)) {
+    if (!OIIO::ImageBufAlgo::render_text(image, x, y, text, size, font_,
+                                         OIIO::cspan<float>(c.data(), 3), ax, ay)) {
       throw OutputError("plot", "cannot render text '" + text + "': " + image.geterror());
     }
   }
@@ -188,7 +198,8 @@ OIIO::ImageBuf render_line_plot(const LinePlot& plot) {
 
   // Legend width from the longest label, so long method names never overlap the plot.
   int legend_text = 0;
-  for (const PlotSeries& s : plot.series) legend_text = std::max(legend_text, pen.width(s.label, 15));
+  for (const PlotSeries& s : plot.series)
+    legend_text = std::max(legend_text, pen.width(s.label, 15));
   const int legend_w = legend_text + 62;
   const double left = 92, right = w - legend_w - 40, top = 56, bottom = h - 68;
 
@@ -208,7 +219,10 @@ OIIO::ImageBuf render_line_plot(const LinePlot& plot) {
   if (!(xhi > xlo)) xhi = xlo + 1;
   if (!(yhi > ylo)) yhi = ylo + 1;
   const double pad = 0.06 * (yhi - ylo);
-  if (ylo >= 0 && ylo - pad < 0.25 * (yhi - ylo)) ylo = 0; else ylo -= pad;
+  if (ylo >= 0 && ylo - pad < 0.25 * (yhi - ylo))
+    ylo = 0;
+  else
+    ylo -= pad;
   yhi += pad;
   const std::vector<double> yt = nice_ticks(ylo, yhi, 6);
   const std::vector<double> xt = nice_ticks(xlo, xhi, 10);
@@ -250,8 +264,10 @@ OIIO::ImageBuf render_line_plot(const LinePlot& plot) {
       if (std::isfinite(s.y[i]) && (best == s.y.size() || s.y[i] < s.y[best])) best = i;
     }
     if (best == s.y.size()) continue;
-    canvas.shape(sx(s.x[best]), sy(s.y[best]), 10,
-                 [](double x, double y) { return x * x + y * y <= 81 && x * x + y * y >= 56; }, plot_color(k));
+    canvas.shape(
+        sx(s.x[best]), sy(s.y[best]), 10,
+        [](double x, double y) { return x * x + y * y <= 81 && x * x + y * y >= 56; },
+        plot_color(k));
   }
   // Axes box and ticks.
   canvas.fill_rect(left - 0.75, top, left + 0.75, bottom, kInk);
@@ -275,20 +291,21 @@ OIIO::ImageBuf render_line_plot(const LinePlot& plot) {
   OIIO::ImageBuf image = canvas.image();
   using AX = IBA::TextAlignX;
   using AY = IBA::TextAlignY;
-  pen.draw(image, static_cast<int>((left + right) / 2), 16, plot.title, 19, kInk, AX::Center, AY::Top);
+  pen.draw(image, static_cast<int>((left + right) / 2), 16, plot.title, 19, kInk, AX::Center,
+           AY::Top);
   for (double t : xt) {
-    pen.draw(image, static_cast<int>(sx(t)), static_cast<int>(bottom + 10), tick_label(t, xt[1] - xt[0]), 14, kInk,
-             AX::Center, AY::Top);
+    pen.draw(image, static_cast<int>(sx(t)), static_cast<int>(bottom + 10),
+             tick_label(t, xt[1] - xt[0]), 14, kInk, AX::Center, AY::Top);
   }
   for (double t : yt) {
-    pen.draw(image, static_cast<int>(left - 10), static_cast<int>(sy(t)), tick_label(t, yt[1] - yt[0]), 14, kInk,
-             AX::Right, AY::Center);
+    pen.draw(image, static_cast<int>(left - 10), static_cast<int>(sy(t)),
+             tick_label(t, yt[1] - yt[0]), 14, kInk, AX::Right, AY::Center);
   }
-  pen.draw(image, static_cast<int>((left + right) / 2), static_cast<int>(bottom + 36), plot.x_label, 16, kInk,
-           AX::Center, AY::Top);
+  pen.draw(image, static_cast<int>((left + right) / 2), static_cast<int>(bottom + 36), plot.x_label,
+           16, kInk, AX::Center, AY::Top);
   for (size_t k = 0; k < plot.series.size(); ++k) {
-    pen.draw(image, static_cast<int>(lx + 50), static_cast<int>(ly + 20 + 26.0 * k), plot.series[k].label, 15, kInk,
-             AX::Left, AY::Center);
+    pen.draw(image, static_cast<int>(lx + 50), static_cast<int>(ly + 20 + 26.0 * k),
+             plot.series[k].label, 15, kInk, AX::Left, AY::Center);
   }
   // The y label reads bottom to top: drawn into its own strip, turned a quarter left, pasted.
   if (!plot.y_label.empty()) {

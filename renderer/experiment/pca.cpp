@@ -11,8 +11,9 @@ Pca::Pca(const Eigen::MatrixXd& samples, int components) {
   const Eigen::Index n = samples.rows(), d = samples.cols();
   const Eigen::Index limit = std::min<Eigen::Index>(n - 1, d);
   if (components < 1 || components > limit) {
-    throw InputError("--pca " + std::to_string(components) + ": expected 1 to " + std::to_string(limit) +
-                     " components for " + std::to_string(n) + " samples of dimension " + std::to_string(d) +
+    throw InputError("--pca " + std::to_string(components) + ": expected 1 to " +
+                     std::to_string(limit) + " components for " + std::to_string(n) +
+                     " samples of dimension " + std::to_string(d) +
                      " (or 0 to keep the vectors as they are)");
   }
   mean_ = samples.colwise().mean().transpose();

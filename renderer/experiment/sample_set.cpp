@@ -21,11 +21,13 @@ namespace fs = std::filesystem;
 namespace {
 
 // Extensions read as images; other files in the folder (a README, a .pov) are ignored.
-const std::set<std::string> kImageExtensions = {".png", ".jpg", ".jpeg", ".pgm", ".pnm", ".ppm", ".tif",
-                                                ".tiff", ".bmp", ".exr", ".hdr", ".tga", ".gif", ".webp"};
+const std::set<std::string> kImageExtensions = {".png", ".jpg", ".jpeg", ".pgm", ".pnm",
+                                                ".ppm", ".tif", ".tiff", ".bmp", ".exr",
+                                                ".hdr", ".tga", ".gif",  ".webp"};
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -42,13 +44,15 @@ SourceLocation at(const fs::path& file, int line = 0, int column = 0) {
 SampleSet read_sample_set(const fs::path& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) return read_image_samples(path);
-  if (!fs::exists(path, ec)) throw InputError(at(path), "no such file or folder; expected a folder of images or a CSV file");
+  if (!fs::exists(path, ec))
+    throw InputError(at(path), "no such file or folder; expected a folder of images or a CSV file");
   return read_csv_samples(path);
 }
 
 SampleSet read_csv_samples(const fs::path& file) {
   std::ifstream in(file);
-  if (!in) throw InputError(at(file), std::string("cannot open the file (") + std::strerror(errno) + ")");
+  if (!in)
+    throw InputError(at(file), std::string("cannot open the file (") + std::strerror(errno) + ")");
   std::vector<std::vector<double>> rows;
   int first_line = 0;
   std::string line;
@@ -69,25 +73,30 @@ SampleSet read_csv_samples(const fs::path& file) {
       char* stop = nullptr;
       const double v = field.empty() ? 0.0 : std::strtod(field.c_str(), &stop);
       if (field.empty() || *stop != '\0') {
-        throw InputError(at(file, number, column), "'" + field + "' is not a number; expected comma-separated numbers");
+        throw InputError(at(file, number, column),
+                         "'" + field + "' is not a number; expected comma-separated numbers");
       }
-      if (!std::isfinite(v)) throw InputError(at(file, number, column), "'" + field + "' is not a finite number");
+      if (!std::isfinite(v))
+        throw InputError(at(file, number, column), "'" + field + "' is not a finite number");
       row.push_back(v);
       if (comma == std::string::npos) break;
       pos = comma + 1;
     }
     if (!rows.empty() && row.size() != rows.front().size()) {
-      throw InputError(at(file, number), "has " + std::to_string(row.size()) + " values; expected " +
+      throw InputError(at(file, number), "has " + std::to_string(row.size()) +
+                                             " values; expected " +
                                              std::to_string(rows.front().size()) + " like line " +
                                              std::to_string(first_line));
     }
     if (rows.empty()) first_line = number;
     rows.push_back(std::move(row));
   }
-  if (rows.empty()) throw InputError(at(file), "has no samples; expected one sample a line, comma-separated");
+  if (rows.empty())
+    throw InputError(at(file), "has no samples; expected one sample a line, comma-separated");
   SampleSet set;
   set.source = file.string();
-  set.samples.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.front().size()));
+  set.samples.resize(static_cast<Eigen::Index>(rows.size()),
+                     static_cast<Eigen::Index>(rows.front().size()));
   for (size_t i = 0; i < rows.size(); ++i) {
     for (size_t j = 0; j < rows[i].size(); ++j) set.samples(i, j) = rows[i][j];
   }
@@ -105,7 +114,8 @@ SampleSet read_image_samples(const fs::path& folder) {
     }
   }
   if (ec) throw InputError(at(folder), "cannot list the folder (" + ec.message() + ")");
-  if (files.empty()) throw InputError(at(folder), "has no image files; expected greyscale images (.png, .pgm, ...)");
+  if (files.empty())
+    throw InputError(at(folder), "has no image files; expected greyscale images (.png, .pgm, ...)");
   std::sort(files.begin(), files.end());
   SampleSet set;
   set.source = folder.string();
@@ -118,12 +128,14 @@ SampleSet read_image_samples(const fs::path& folder) {
     if (k == 0) {
       set.image_width = spec.width;
       set.image_height = spec.height;
-      set.samples.resize(static_cast<Eigen::Index>(files.size()), static_cast<Eigen::Index>(spec.width) * spec.height);
+      set.samples.resize(static_cast<Eigen::Index>(files.size()),
+                         static_cast<Eigen::Index>(spec.width) * spec.height);
     } else if (spec.width != set.image_width || spec.height != set.image_height) {
-      throw InputError(at(files[k]), "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                                         "; expected " + std::to_string(set.image_width) + "x" +
-                                         std::to_string(set.image_height) + " like " +
-                                         files.front().filename().string() + " (scale the images to one size)");
+      throw InputError(at(files[k]),
+                       "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                           "; expected " + std::to_string(set.image_width) + "x" +
+                           std::to_string(set.image_height) + " like " +
+                           files.front().filename().string() + " (scale the images to one size)");
     }
     std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
     image.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pixels.data());

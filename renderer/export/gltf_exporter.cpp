@@ -16,8 +16,9 @@ std::vector<int> gltf_key_frames(int first, int last, int max_keys) {
   std::vector<int> out;
   out.reserve(static_cast<std::size_t>(keys));
   for (int i = 0; i < keys; ++i) {
-    const int f = keys == 1 ? first
-                            : first + static_cast<int>(std::lround(double(i) * (last - first) / (keys - 1)));
+    const int f =
+        keys == 1 ? first
+                  : first + static_cast<int>(std::lround(double(i) * (last - first) / (keys - 1)));
     if (out.empty() || out.back() != f) out.push_back(f);
   }
   return out;
@@ -37,7 +38,9 @@ bool trail_dot_shown(const Trail& trail, int k, int f) {
 
 namespace {
 
-bool depth_cued(const ObjectStyle& s) { return s.depth_cue != DepthCue::kNone && s.depth_cue_strength > 0; }
+bool depth_cued(const ObjectStyle& s) {
+  return s.depth_cue != DepthCue::kNone && s.depth_cue_strength > 0;
+}
 
 std::size_t estimate_bytes(const Scene& scene, std::size_t keys) {
   std::size_t bytes = keys > 1 ? 4 * keys * keys : 0;  // times + weights
@@ -57,17 +60,21 @@ std::size_t estimate_bytes(const Scene& scene, std::size_t keys) {
 
 std::string unique_name(const std::string& wanted, std::set<std::string>& used, int index) {
   std::string name = wanted.empty() ? "object " + std::to_string(index) : wanted;
-  // glTF allows duplicate names, but three.js's getObjectByName and Blender's objects need them apart.
-  for (int k = 2; used.count(name); ++k) name = (wanted.empty() ? "object" : wanted) + " " + std::to_string(k);
+  // glTF allows duplicate names, but three.js's getObjectByName and Blender's objects need them
+  // apart.
+  for (int k = 2; used.count(name); ++k)
+    name = (wanted.empty() ? "object" : wanted) + " " + std::to_string(k);
   used.insert(name);
   return name;
 }
 
-[[noreturn]] void behind_eye(const Scene& scene, const SceneObject& obj, std::uint32_t v, int frame) {
+[[noreturn]] void behind_eye(const Scene& scene, const SceneObject& obj, std::uint32_t v,
+                             int frame) {
   throw InputError(SourceLocation{scene.source_path, 0, 0, ""},
-                   "glTF export: vertex " + std::to_string(v) + " of object '" + obj.name + "' is behind an eye at frame " +
-                       std::to_string(frame) +
-                       " (a glTF vertex cannot disappear); move the camera back (a larger eye distance) or export "
+                   "glTF export: vertex " + std::to_string(v) + " of object '" + obj.name +
+                       "' is behind an eye at frame " + std::to_string(frame) +
+                       " (a glTF vertex cannot disappear); move the camera back (a larger eye "
+                       "distance) or export "
                        "other --frames");
 }
 
@@ -91,11 +98,14 @@ std::vector<int> checked_key_frames(const Scene& scene, const GltfExportOptions&
   const std::size_t bytes = estimate_bytes(scene, keys.size());
   if (bytes > kMaxGltfBufferBytes) {
     std::size_t vertices = 0;
-    for (const auto& o : scene.objects) vertices += static_cast<std::size_t>(o.mesh.vertices.cols());
+    for (const auto& o : scene.objects)
+      vertices += static_cast<std::size_t>(o.mesh.vertices.cols());
     throw InputError(SourceLocation{scene.source_path, 0, 0, ""},
-                     "too large for glTF export: " + std::to_string(vertices) + " vertices × " + std::to_string(keys.size()) +
-                         " keyed frames need about " + std::to_string(bytes >> 20) + " MiB of vertex data, over the " +
-                         std::to_string(kMaxGltfBufferBytes >> 20) + " MiB limit; lower --max-keys or export fewer --frames");
+                     "too large for glTF export: " + std::to_string(vertices) + " vertices × " +
+                         std::to_string(keys.size()) + " keyed frames need about " +
+                         std::to_string(bytes >> 20) + " MiB of vertex data, over the " +
+                         std::to_string(kMaxGltfBufferBytes >> 20) +
+                         " MiB limit; lower --max-keys or export fewer --frames");
   }
   return keys;
 }
@@ -125,9 +135,10 @@ LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& 
       {"key_frames", keys},
       {"interpolation", options.interpolation == KeyInterpolation::kLinear ? "LINEAR" : "STEP"},
       {"axes", "glTF (x, y, z) = (y1, y2, -y3): the projection chain stopped at 3-D"},
-      {"eye", {{"position", {0.0, 0.0, view.last_step().eye_distance}},
-               {"focal_length", view.last_step().focal_length},
-               {"perspective", view.last_step().perspective}}},
+      {"eye",
+       {{"position", {0.0, 0.0, view.last_step().eye_distance}},
+        {"focal_length", view.last_step().focal_length},
+        {"perspective", view.last_step().perspective}}},
   };
 
   std::set<std::string> used_names;
@@ -198,28 +209,35 @@ LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& 
           const Eigen::Vector3f head = mesh.positions[0].keys[k].col(trail.vertices[s]);
           for (std::size_t d = 0; d < dot_frames.size(); ++d) {
             const auto col = static_cast<Eigen::Index>(s * dot_frames.size() + d);
-            p.col(col) = trail_dot_shown(trail, dot_frames[d], f) ? Eigen::Vector3f(at_dot.col(col)) : head;
+            p.col(col) =
+                trail_dot_shown(trail, dot_frames[d], f) ? Eigen::Vector3f(at_dot.col(col)) : head;
           }
         }
         stream.keys.push_back(std::move(p));
       }
       const float alpha = std::clamp(style.opacity, 0.0f, 1.0f);
       KeyedColors colour;
-      colour.keys.push_back(Eigen::Vector4f(trail.color.r, trail.color.g, trail.color.b, alpha).replicate(1, nd));
+      colour.keys.push_back(
+          Eigen::Vector4f(trail.color.r, trail.color.g, trail.color.b, alpha).replicate(1, nd));
       mesh.positions.push_back(std::move(stream));
       mesh.colors.push_back(std::move(colour));
-      mesh.primitives.push_back({"trail " + std::to_string(t), LineMode::kPoints,
-                                 static_cast<int>(mesh.positions.size()) - 1, static_cast<int>(mesh.colors.size()) - 1, {}});
+      mesh.primitives.push_back({"trail " + std::to_string(t),
+                                 LineMode::kPoints,
+                                 static_cast<int>(mesh.positions.size()) - 1,
+                                 static_cast<int>(mesh.colors.size()) - 1,
+                                 {}});
     }
     if (!mesh.primitives.empty()) a.meshes.push_back(std::move(mesh));
   }
   if (a.meshes.empty()) {
-    throw InputError(SourceLocation{scene.source_path, 0, 0, ""}, "glTF export: the scene has nothing to draw");
+    throw InputError(SourceLocation{scene.source_path, 0, 0, ""},
+                     "glTF export: the scene has nothing to draw");
   }
   return a;
 }
 
-void export_gltf(const Scene& scene, const std::filesystem::path& path, const GltfExportOptions& options) {
+void export_gltf(const Scene& scene, const std::filesystem::path& path,
+                 const GltfExportOptions& options) {
   check_gltf_output_path(path);  // before the work, not after it
   checked_key_frames(scene, options);
   const View3d view(scene);

@@ -72,6 +72,7 @@ bool trail_dot_shown(const Trail& trail, int k, int f);
 LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& options);
 
 // Loads nothing: exports an already built scene to `path` (.glb or .gltf), atomically.
-void export_gltf(const Scene& scene, const std::filesystem::path& path, const GltfExportOptions& options = {});
+void export_gltf(const Scene& scene, const std::filesystem::path& path,
+                 const GltfExportOptions& options = {});
 
 }  // namespace ndr

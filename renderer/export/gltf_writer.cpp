@@ -33,8 +33,10 @@ tg::Value to_value(const nlohmann::json& j) {
       for (const auto& v : j) a.push_back(to_value(v));
       return tg::Value(std::move(a));
     }
-    case nlohmann::json::value_t::string: return tg::Value(j.get<std::string>());
-    case nlohmann::json::value_t::boolean: return tg::Value(j.get<bool>());
+    case nlohmann::json::value_t::string:
+      return tg::Value(j.get<std::string>());
+    case nlohmann::json::value_t::boolean:
+      return tg::Value(j.get<bool>());
     case nlohmann::json::value_t::number_integer:
     case nlohmann::json::value_t::number_unsigned: {
       const auto i = j.get<long long>();
@@ -44,16 +46,16 @@ tg::Value to_value(const nlohmann::json& j) {
       }
       return tg::Value(static_cast<double>(i));
     }
-    case nlohmann::json::value_t::number_float: return tg::Value(j.get<double>());
-    default: return tg::Value();
+    case nlohmann::json::value_t::number_float:
+      return tg::Value(j.get<double>());
+    default:
+      return tg::Value();
   }
 }
 
 class ModelBuilder {
  public:
-  explicit ModelBuilder(tg::Model& m) : m_(m) {
-    m_.buffers.resize(1);
-  }
+  explicit ModelBuilder(tg::Model& m) : m_(m) { m_.buffers.resize(1); }
 
   // Appends a 4-byte aligned buffer view; target 0 = none (animation data).
   int view(const void* src, std::size_t bytes, int target) {
@@ -98,7 +100,8 @@ class ModelBuilder {
     }
     const int v = view(values.data(), sizeof(float) * values.size(), TINYGLTF_TARGET_ARRAY_BUFFER);
     return accessor(v, TINYGLTF_COMPONENT_TYPE_FLOAT, static_cast<std::size_t>(values.cols()),
-                    Rows == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4, std::move(mn), std::move(mx));
+                    Rows == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4, std::move(mn),
+                    std::move(mx));
   }
 
  private:
@@ -108,7 +111,8 @@ class ModelBuilder {
 void check_animation(const LineAnimation& a) {
   const std::size_t k = a.key_times.size();
   if (k == 0) throw InputError("glTF export: the animation has no key frames");
-  if (a.key_frames.size() != k) throw InputError("glTF export: key_frames and key_times differ in length");
+  if (a.key_frames.size() != k)
+    throw InputError("glTF export: key_frames and key_times differ in length");
   for (std::size_t i = 1; i < k; ++i) {
     if (!(a.key_times[i] > a.key_times[i - 1])) {
       throw InputError("glTF export: key times must increase strictly");
@@ -117,33 +121,40 @@ void check_animation(const LineAnimation& a) {
   for (const auto& mesh : a.meshes) {
     for (const auto& s : mesh.positions) {
       if (s.keys.size() != k) {
-        throw InputError("glTF export: mesh '" + mesh.name + "' has " + std::to_string(s.keys.size()) +
-                         " position keys, expected " + std::to_string(k));
+        throw InputError("glTF export: mesh '" + mesh.name + "' has " +
+                         std::to_string(s.keys.size()) + " position keys, expected " +
+                         std::to_string(k));
       }
       for (const auto& key : s.keys) {
-        if (key.cols() != s.keys[0].cols()) throw InputError("glTF export: vertex count changes between keys");
-        if (!key.allFinite()) throw InputError("glTF export: mesh '" + mesh.name + "' has a non-finite position");
+        if (key.cols() != s.keys[0].cols())
+          throw InputError("glTF export: vertex count changes between keys");
+        if (!key.allFinite())
+          throw InputError("glTF export: mesh '" + mesh.name + "' has a non-finite position");
       }
     }
     for (const auto& c : mesh.colors) {
       if (c.keys.size() != 1 && c.keys.size() != k) {
-        throw InputError("glTF export: a colour stream must have 1 or " + std::to_string(k) + " keys");
+        throw InputError("glTF export: a colour stream must have 1 or " + std::to_string(k) +
+                         " keys");
       }
     }
     for (const auto& p : mesh.primitives) {
-      if (p.positions < 0 || p.positions >= static_cast<int>(mesh.positions.size()) || p.colors < 0 ||
-          p.colors >= static_cast<int>(mesh.colors.size())) {
+      if (p.positions < 0 || p.positions >= static_cast<int>(mesh.positions.size()) ||
+          p.colors < 0 || p.colors >= static_cast<int>(mesh.colors.size())) {
         throw InputError("glTF export: primitive '" + p.name + "' refers to a missing stream");
       }
       const auto nv = mesh.positions[p.positions].keys[0].cols();
       if (mesh.colors[p.colors].keys[0].cols() != nv) {
-        throw InputError("glTF export: primitive '" + p.name + "' has colours for a different vertex count");
+        throw InputError("glTF export: primitive '" + p.name +
+                         "' has colours for a different vertex count");
       }
       if (p.mode == LineMode::kLines && p.indices.size() % 2 != 0) {
-        throw InputError("glTF export: primitive '" + p.name + "' has an odd number of line indices");
+        throw InputError("glTF export: primitive '" + p.name +
+                         "' has an odd number of line indices");
       }
       for (auto i : p.indices) {
-        if (i >= nv) throw InputError("glTF export: primitive '" + p.name + "' indexes past its vertices");
+        if (i >= nv)
+          throw InputError("glTF export: primitive '" + p.name + "' indexes past its vertices");
       }
     }
   }
@@ -203,7 +214,8 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
     tg::Material mat;
     mat.name = name;
     mat.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
-    mat.pbrMetallicRoughness.metallicFactor = 0.0;  // the fallback for viewers without the extension
+    mat.pbrMetallicRoughness.metallicFactor =
+        0.0;  // the fallback for viewers without the extension
     mat.pbrMetallicRoughness.roughnessFactor = 1.0;
     mat.alphaMode = blend ? "BLEND" : "OPAQUE";
     mat.extensions["KHR_materials_unlit"] = tg::Value(tg::Value::Object());
@@ -256,8 +268,10 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
       gp.attributes["POSITION"] = pos[p.positions].base;
       gp.attributes["COLOR_0"] = col[p.colors].base;
       if (!p.indices.empty()) {
-        const int v = b.view(p.indices.data(), 4 * p.indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-        gp.indices = b.accessor(v, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, p.indices.size(), TINYGLTF_TYPE_SCALAR);
+        const int v =
+            b.view(p.indices.data(), 4 * p.indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+        gp.indices = b.accessor(v, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, p.indices.size(),
+                                TINYGLTF_TYPE_SCALAR);
       }
       const bool blend = has_translucency(mesh.colors[p.colors]);
       int& mat = blend ? blend_material : opaque_material;
@@ -273,7 +287,8 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
       gp.extras = tg::Value(std::move(pextras));
       gm.primitives.push_back(std::move(gp));
     }
-    if (gm.primitives.empty()) continue;  // nothing drawable: a node without a mesh would do nothing
+    if (gm.primitives.empty())
+      continue;  // nothing drawable: a node without a mesh would do nothing
     if (ntargets > 0) {
       gm.weights.assign(ntargets, 0.0);  // rest pose = key 0
       tg::Value::Array names;
@@ -281,7 +296,8 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
         names.push_back(tg::Value("frame " + std::to_string(a.key_frames[j])));
       }
       tg::Value::Object mextras;
-      mextras["targetNames"] = tg::Value(std::move(names));  // three.js and Blender name targets from it
+      mextras["targetNames"] =
+          tg::Value(std::move(names));  // three.js and Blender name targets from it
       gm.extras = tg::Value(std::move(mextras));
     }
     m.meshes.push_back(std::move(gm));
@@ -296,7 +312,8 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
   if (scene.nodes.empty()) throw InputError("glTF export: the scene has nothing to draw");
   m.scenes.push_back(std::move(scene));
   m.defaultScene = 0;
-  if (opaque_material >= 0 || blend_material >= 0) m.extensionsUsed.push_back("KHR_materials_unlit");
+  if (opaque_material >= 0 || blend_material >= 0)
+    m.extensionsUsed.push_back("KHR_materials_unlit");
 
   if (ntargets > 0) {
     std::vector<float> t(nkeys);
@@ -304,10 +321,12 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
     // Key k holds the one-hot weights e_{k−1} (key 0: the rest pose, all zeros).
     std::vector<float> w(nkeys * ntargets, 0.0f);
     for (std::size_t k = 1; k < nkeys; ++k) w[k * ntargets + (k - 1)] = 1.0f;
-    const int input = b.accessor(b.view(t.data(), 4 * t.size(), 0), TINYGLTF_COMPONENT_TYPE_FLOAT, nkeys,
-                                 TINYGLTF_TYPE_SCALAR, {t.front()}, {t.back()});  // min/max required
-    const int output = b.accessor(b.view(w.data(), 4 * w.size(), 0), TINYGLTF_COMPONENT_TYPE_FLOAT, w.size(),
-                                  TINYGLTF_TYPE_SCALAR);  // count = keys × targets
+    const int input =
+        b.accessor(b.view(t.data(), 4 * t.size(), 0), TINYGLTF_COMPONENT_TYPE_FLOAT, nkeys,
+                   TINYGLTF_TYPE_SCALAR, {t.front()}, {t.back()});  // min/max required
+    const int output =
+        b.accessor(b.view(w.data(), 4 * w.size(), 0), TINYGLTF_COMPONENT_TYPE_FLOAT, w.size(),
+                   TINYGLTF_TYPE_SCALAR);  // count = keys × targets
     tg::Animation anim;
     anim.name = a.animation_name;
     for (std::size_t n = 0; n < m.nodes.size(); ++n) {
@@ -329,10 +348,12 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
 void check_gltf_output_path(const fs::path& path) {
   const std::string ext = lower(path.extension().string());
   if (ext != ".glb" && ext != ".gltf") {
-    throw InputError("-o " + path.string() + ": the output must end in .glb (binary) or .gltf (JSON)");
+    throw InputError("-o " + path.string() +
+                     ": the output must end in .glb (binary) or .gltf (JSON)");
   }
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw OutputError(path.string(), "is a folder, expected a .glb or .gltf file");
+  if (fs::is_directory(path, ec))
+    throw OutputError(path.string(), "is a folder, expected a .glb or .gltf file");
   AtomicFile probe(path);  // throws OutputError for a missing or unwritable folder; creates nothing
 }
 
@@ -346,7 +367,9 @@ void write_gltf(const LineAnimation& animation, const fs::path& path) {
   AtomicFile file(path);
   {
     std::ofstream out(file.temp_path(), std::ios::binary);
-    if (!out) throw OutputError(path.string(), "cannot create the temporary file " + file.temp_path().string());
+    if (!out)
+      throw OutputError(path.string(),
+                        "cannot create the temporary file " + file.temp_path().string());
     tg::TinyGLTF io;
     const bool binary = ext == ".glb";
     if (!io.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/!binary, /*writeBinary=*/binary)) {

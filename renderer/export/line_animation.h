@@ -10,12 +10,11 @@
 // The glTF writer encodes key k as morph target k (delta from key 0) and plays the targets with
 // a `weights` track at the key times (see gltf_writer.h for the encoding).
 
+#include <Eigen/Dense>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
-#include <nlohmann/json.hpp>
 
 namespace ndr {
 
@@ -32,10 +31,10 @@ struct KeyedColors {
 enum class LineMode { kLines, kPoints };
 
 struct LinePrimitive {
-  std::string name;        // "edges", "vertices", "trail 0", …: kept in the primitive's extras
+  std::string name;  // "edges", "vertices", "trail 0", …: kept in the primitive's extras
   LineMode mode = LineMode::kLines;
-  int positions = 0;       // index into LineMesh::positions
-  int colors = 0;          // index into LineMesh::colors; same vertex count as the positions
+  int positions = 0;  // index into LineMesh::positions
+  int colors = 0;     // index into LineMesh::colors; same vertex count as the positions
   std::vector<std::uint32_t> indices;  // kLines: pairs of vertex indices; kPoints: empty = all
 };
 

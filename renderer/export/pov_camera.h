@@ -36,8 +36,8 @@ struct PovLastStep {
 struct PovImageFraming {
   int width = 0;
   int height = 0;
-  double scale = 1;                                   // s, pixels per image-plane unit
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();   // c
+  double scale = 1;                                  // s, pixels per image-plane unit
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // c
 };
 
 struct PovCamera {
@@ -50,14 +50,16 @@ struct PovCamera {
 
 // `z_behind`: for orthographic cameras, a Z in front of which everything lies (POV-Ray sees only
 // what is ahead of the location).
-PovCamera match_pov_camera(const PovLastStep& step, const PovImageFraming& framing, double z_behind = -1e3);
+PovCamera match_pov_camera(const PovLastStep& step, const PovImageFraming& framing,
+                           double z_behind = -1e3);
 
 // The world radius that covers `pixels` on screen at 3-D point p (see above).
-double pixels_to_world(const PovLastStep& step, const PovImageFraming& framing, const Eigen::Vector3d& p,
-                       double pixels);
+double pixels_to_world(const PovLastStep& step, const PovImageFraming& framing,
+                       const Eigen::Vector3d& p, double pixels);
 
 // Where POV-Ray's camera puts the 3-D point p, in pixels (px, py): ndrender's last step and
 // framing. For tests and the clipping of strokes at the eye.
-Eigen::Vector2d pov_pixel_of(const PovLastStep& step, const PovImageFraming& framing, const Eigen::Vector3d& p);
+Eigen::Vector2d pov_pixel_of(const PovLastStep& step, const PovImageFraming& framing,
+                             const Eigen::Vector3d& p);
 
 }  // namespace ndr

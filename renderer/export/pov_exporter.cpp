@@ -22,8 +22,9 @@ PovColor pov_colour(const Eigen::Vector4f& c) { return {c[0], c[1], c[2], transm
 
 // The part of a–b in front of the last eye (w = z + d > near), or nullopt. The same clip as the
 // rasteriser's (projection_chain.cpp), in the 3-D view where the segment is still straight.
-std::optional<std::pair<View3dPoint, View3dPoint>> clip_to_last_eye(View3dPoint a, View3dPoint b, const PovLastStep& step,
-                                                                     double near) {
+std::optional<std::pair<View3dPoint, View3dPoint>> clip_to_last_eye(View3dPoint a, View3dPoint b,
+                                                                    const PovLastStep& step,
+                                                                    double near) {
   if (!step.perspective) return std::make_pair(a, b);
   const double wa = a.p.z() + step.eye_distance, wb = b.p.z() + step.eye_distance;
   if (wa <= near && wb <= near) return std::nullopt;
@@ -67,10 +68,13 @@ PovFrame build_pov_frame(const View3d& view, int frame, PovLook look) {
   const PovLastStep& step = view.last_step();
   const PovImageFraming fr = view.image_framing();
   // The rasteriser's near plane of the last step (projection_chain.cpp: 1% of the eye distance).
-  const double near = view.chain().step_count() > 0 ? view.chain().near_distance(view.chain().step_count() - 1) : 0.0;
+  const double near = view.chain().step_count() > 0
+                          ? view.chain().near_distance(view.chain().step_count() - 1)
+                          : 0.0;
 
   PovFrame out;
-  out.title = "ndrender: scene '" + scene.name + "' (" + std::to_string(scene.dim) + "-D), frame " + std::to_string(frame);
+  out.title = "ndrender: scene '" + scene.name + "' (" + std::to_string(scene.dim) + "-D), frame " +
+              std::to_string(frame);
   out.width = scene.image.width;
   out.height = scene.image.height;
   out.background = scene.image.background;
@@ -81,7 +85,8 @@ PovFrame build_pov_frame(const View3d& view, int frame, PovLook look) {
   // (z = 0), so the strokes keep their pixel size where the object is and shrink with distance.
   const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   auto radius = [&](const Eigen::Vector3d& p, double px) {
-    return look == PovLook::kFlat ? pixels_to_world(step, fr, p, px) : pixels_to_world(step, fr, origin, px);
+    return look == PovLook::kFlat ? pixels_to_world(step, fr, p, px)
+                                  : pixels_to_world(step, fr, origin, px);
   };
 
   std::vector<std::optional<View3dPoint>> pts;
@@ -102,8 +107,8 @@ PovFrame build_pov_frame(const View3d& view, int frame, PovLook look) {
         if (!seg) continue;
         const Eigen::Vector4f ca = view.cued_colour(style.edge_color, style, seg->first.depth);
         const Eigen::Vector4f cb = view.cued_colour(style.edge_color, style, seg->second.depth);
-        PovStroke s{seg->first.p, seg->second.p, radius(seg->first.p, half_width), radius(seg->second.p, half_width),
-                    pov_colour(0.5f * (ca + cb))};
+        PovStroke s{seg->first.p, seg->second.p, radius(seg->first.p, half_width),
+                    radius(seg->second.p, half_width), pov_colour(0.5f * (ca + cb))};
         if (!is_degenerate(s)) out.strokes.push_back(s);
       }
     }
@@ -117,7 +122,8 @@ PovFrame build_pov_frame(const View3d& view, int frame, PovLook look) {
     for (int t = 0; t < static_cast<int>(obj.trails.size()); ++t) {
       const Trail& trail = obj.trails[t];
       if (trail.dot_radius_px <= 0) continue;
-      const PovColor colour{trail.color.r, trail.color.g, trail.color.b, transmit_for(style.opacity)};
+      const PovColor colour{trail.color.r, trail.color.g, trail.color.b,
+                            transmit_for(style.opacity)};
       for (std::uint32_t v : trail.vertices) {
         for (int k : trail_dot_frames(scene, o, t)) {
           if (!trail_dot_shown(trail, k, frame)) continue;
@@ -133,7 +139,8 @@ PovFrame build_pov_frame(const View3d& view, int frame, PovLook look) {
   return out;
 }
 
-std::vector<PovrayJob> export_pov(const Scene& scene, const fs::path& dir, const PovExportOptions& options) {
+std::vector<PovrayJob> export_pov(const Scene& scene, const fs::path& dir,
+                                  const PovExportOptions& options) {
   const int frame_count = std::max(1, scene.animation.frame_count);
   const FrameRange range = options.frames.value_or(FrameRange{0, frame_count - 1});
   if (range.first < 0 || range.last >= frame_count || range.first > range.last) {
@@ -143,11 +150,14 @@ std::vector<PovrayJob> export_pov(const Scene& scene, const fs::path& dir, const
   const std::size_t objects = objects_per_frame(scene);
   if (objects > kMaxPovObjectsPerFrame) {
     throw InputError(SourceLocation{scene.source_path, 0, 0, ""},
-                     "too large for POV-Ray export: " + std::to_string(objects) + " edges, vertices and trail dots per frame, over the limit of " +
-                         std::to_string(kMaxPovObjectsPerFrame) + " (each costs POV-Ray about 1 KB to parse: " +
+                     "too large for POV-Ray export: " + std::to_string(objects) +
+                         " edges, vertices and trail dots per frame, over the limit of " +
+                         std::to_string(kMaxPovObjectsPerFrame) +
+                         " (each costs POV-Ray about 1 KB to parse: " +
                          std::to_string(objects >> 10) + " MB a frame)");
   }
-  if (options.render && !find_povray()) run_povray({}, {});  // the one-line "povray not found" error, before any work
+  if (options.render && !find_povray())
+    run_povray({}, {});  // the one-line "povray not found" error, before any work
   make_output_folder(dir);
 
   const View3d view(scene);

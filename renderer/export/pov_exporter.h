@@ -35,8 +35,8 @@ inline constexpr std::size_t kMaxPovObjectsPerFrame = 500'000;
 struct PovExportOptions {
   std::optional<FrameRange> frames;  // default: every frame
   PovLook look = PovLook::kFlat;
-  bool render = false;               // run povray on the written frames
-  int parallel = 0;                  // povray processes at once (0: one per core)
+  bool render = false;  // run povray on the written frames
+  int parallel = 0;     // povray processes at once (0: one per core)
   std::vector<std::string> quality{"+A0.3"};
 };
 
@@ -46,6 +46,7 @@ PovFrame build_pov_frame(const View3d& view, int frame, PovLook look);
 // Writes the frames (each atomically) and, with options.render, renders them. Returns the jobs
 // (frame, .pov, .png) in frame order. Throws InputError for a bad range or a scene too large,
 // OutputError for an output folder that cannot be made or written, and the runner's errors.
-std::vector<PovrayJob> export_pov(const Scene& scene, const std::filesystem::path& dir, const PovExportOptions& options);
+std::vector<PovrayJob> export_pov(const Scene& scene, const std::filesystem::path& dir,
+                                  const PovExportOptions& options);
 
 }  // namespace ndr

@@ -14,7 +14,9 @@ void append(std::string& out, const char* fmt, auto... args) {
 }
 
 // %.9g keeps float-level precision of every coordinate (POV parses doubles).
-void vec(std::string& out, const Eigen::Vector3d& v) { append(out, "<%.9g, %.9g, %.9g>", v.x(), v.y(), v.z()); }
+void vec(std::string& out, const Eigen::Vector3d& v) {
+  append(out, "<%.9g, %.9g, %.9g>", v.x(), v.y(), v.z());
+}
 
 void pigment(std::string& out, const PovColor& c) {
   if (c.transmit > 0) {
@@ -37,12 +39,17 @@ std::string pov_source(const PovFrame& f) {
   std::string out;
   out.reserve(256 + 160 * (f.strokes.size() + f.dots.size()));
   out += "// " + f.title + "\n";
-  append(out, "// Written by ndrender. Render: povray +I<this file> +O<frame>.png +W%d +H%d -D -V +A0.3 +FN\n",
+  append(out,
+         "// Written by ndrender. Render: povray +I<this file> +O<frame>.png +W%d +H%d -D -V +A0.3 "
+         "+FN\n",
          f.width, f.height);
-  out += "// The camera is ndrender's last projection step 3 -> 2 and framing (ndrender/export/pov_camera.h).\n";
+  out +=
+      "// The camera is ndrender's last projection step 3 -> 2 and framing "
+      "(ndrender/export/pov_camera.h).\n";
   out += "#version 3.7;\n";
   out += "global_settings { assumed_gamma 1.0 }\n";
-  append(out, "background { rgb <%.6g, %.6g, %.6g> }\n", f.background.r, f.background.g, f.background.b);
+  append(out, "background { rgb <%.6g, %.6g, %.6g> }\n", f.background.r, f.background.g,
+         f.background.b);
   out += "camera {\n";
   out += f.camera.orthographic ? "  orthographic\n" : "  perspective\n";
   out += "  location ";
@@ -58,12 +65,16 @@ std::string pov_source(const PovFrame& f) {
     // Unlit: the colour is the pigment, no ambient, no lights (the rasteriser's look).
     out += "#declare StrokeFinish = finish { ambient 0 emission 1 diffuse 0 specular 0 }\n";
   } else {
-    out += "#declare StrokeFinish = finish { ambient 0.12 diffuse 0.75 specular 0.35 roughness 0.02 }\n";
+    out +=
+        "#declare StrokeFinish = finish { ambient 0.12 diffuse 0.75 specular 0.35 roughness 0.02 "
+        "}\n";
     // Lights above-left and behind the eye, a dimmer fill from the right.
     const Eigen::Vector3d eye = f.camera.location;
     const double reach = 4.0 * (1.0 + f.camera.right.norm() + std::abs(eye.z()));
-    append(out, "light_source { <%.6g, %.6g, %.6g> rgb 1.0 }\n", eye.x() - reach, eye.y() + reach, eye.z() - reach);
-    append(out, "light_source { <%.6g, %.6g, %.6g> rgb 0.35 shadowless }\n", eye.x() + reach, eye.y(), eye.z() - reach);
+    append(out, "light_source { <%.6g, %.6g, %.6g> rgb 1.0 }\n", eye.x() - reach, eye.y() + reach,
+           eye.z() - reach);
+    append(out, "light_source { <%.6g, %.6g, %.6g> rgb 0.35 shadowless }\n", eye.x() + reach,
+           eye.y(), eye.z() - reach);
   }
   for (const PovStroke& s : f.strokes) {
     if (is_degenerate(s)) continue;

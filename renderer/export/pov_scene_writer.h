@@ -14,10 +14,9 @@
 // A stroke whose ends coincide is left out: POV-Ray stops the whole parse at a degenerate
 // cylinder or cone ("Degenerate cylinder", exit 1).
 
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "export/pov_camera.h"
 #include "scene/scene.h"
@@ -26,7 +25,7 @@ namespace ndr {
 
 struct PovColor {
   float r = 1, g = 1, b = 1;  // straight linear RGB
-  float transmit = 0;         // per surface: √(1 − opacity), a ray crosses two (pov_exporter.cpp)
+  float transmit = 0;  // per surface: √(1 − opacity), a ray crosses two (pov_exporter.cpp)
 };
 
 // A cone from a (radius ra) to b (radius rb); a cylinder when the radii are equal.

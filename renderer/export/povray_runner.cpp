@@ -1,9 +1,9 @@
 #include "export/povray_runner.h"
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <fcntl.h>
 
 #include <algorithm>
 #include <atomic>
@@ -42,7 +42,8 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-Outcome render_one(const fs::path& povray, const PovrayJob& job, const PovrayOptions& o, int threads) {
+Outcome render_one(const fs::path& povray, const PovrayJob& job, const PovrayOptions& o,
+                   int threads) {
   AtomicFile png(job.png);  // throws OutputError for a missing or unwritable folder
   const fs::path dir = job.png.parent_path().empty() ? fs::path(".") : job.png.parent_path();
   const fs::path log = dir / (png.temp_path().filename().string() + ".log");
@@ -66,7 +67,8 @@ Outcome render_one(const fs::path& povray, const PovrayJob& job, const PovrayOpt
   // Run in the output folder: POV-Ray's "restricted" file-I/O security allows the working folder.
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
   pid_t pid = 0;
-  const int spawn_error = posix_spawn(&pid, povray.c_str(), &actions, nullptr, argv.data(), environ);
+  const int spawn_error =
+      posix_spawn(&pid, povray.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (spawn_error != 0) {
     std::error_code ec;
@@ -127,14 +129,17 @@ std::string povray_error_message(const std::string& log) {
 void run_povray(const std::vector<PovrayJob>& jobs, const PovrayOptions& options) {
   const auto povray = find_povray();
   if (!povray) {
-    throw Error(ExitCode::kOutputFailed,
-                std::getenv("NDRENDER_POVRAY")
-                    ? std::string("--render: NDRENDER_POVRAY=") + std::getenv("NDRENDER_POVRAY") + " is not an executable"
-                    : "--render: povray not found on PATH (Debian: apt-get install povray; or set NDRENDER_POVRAY)");
+    throw Error(ExitCode::kOutputFailed, std::getenv("NDRENDER_POVRAY")
+                                             ? std::string("--render: NDRENDER_POVRAY=") +
+                                                   std::getenv("NDRENDER_POVRAY") +
+                                                   " is not an executable"
+                                             : "--render: povray not found on PATH (Debian: "
+                                               "apt-get install povray; or set NDRENDER_POVRAY)");
   }
   if (jobs.empty()) return;
   const int cores = std::max(1u, std::thread::hardware_concurrency());
-  const int parallel = std::clamp(options.parallel > 0 ? options.parallel : cores, 1, static_cast<int>(jobs.size()));
+  const int parallel =
+      std::clamp(options.parallel > 0 ? options.parallel : cores, 1, static_cast<int>(jobs.size()));
   // Cores left idle by too few frames go to POV-Ray's own threads.
   const int threads = std::max(1, cores / parallel);
 

@@ -25,7 +25,7 @@ struct PovrayJob {
 struct PovrayOptions {
   int width = 0;
   int height = 0;
-  int parallel = 0;                 // povray processes at once; 0 = one per core
+  int parallel = 0;                           // povray processes at once; 0 = one per core
   std::vector<std::string> quality{"+A0.3"};  // anti-aliasing switches (tests ask for more)
 };
 

@@ -11,7 +11,8 @@ View3d::View3d(const Scene& scene)
     last_ = {false, 1.0, 0.0};  // 2-D: the image plane is the view itself
   } else {
     const int s = chain_.step_count() - 1;
-    last_ = {chain_.kind() == ProjectionKind::kPerspective, chain_.focal_length(s), chain_.eye_distance(s)};
+    last_ = {chain_.kind() == ProjectionKind::kPerspective, chain_.focal_length(s),
+             chain_.eye_distance(s)};
   }
 }
 
@@ -44,13 +45,16 @@ std::optional<View3dPoint> View3d::vertex(int object, std::uint32_t v, double t)
   const SceneObject& o = scene_.objects[object];
   const AffineMap map = view_from_object(scene_, o, t);
   std::vector<double> y(static_cast<std::size_t>(scene_.dim));
-  Eigen::Map<Eigen::VectorXd>(y.data(), scene_.dim).noalias() = map.linear * o.mesh.vertices.col(v) + map.offset;
+  Eigen::Map<Eigen::VectorXd>(y.data(), scene_.dim).noalias() =
+      map.linear * o.mesh.vertices.col(v) + map.offset;
   return to_3d(y);
 }
 
-Eigen::Vector4f View3d::cued_colour(const LinearRgb& base, const ObjectStyle& style, double depth) const {
+Eigen::Vector4f View3d::cued_colour(const LinearRgb& base, const ObjectStyle& style,
+                                    double depth) const {
   const Rgba c = depth_cued_color(base, style, framing_.depth_fraction(depth));
-  // Straight colour for formats without premultiplication; a fully transparent stroke keeps its hue.
+  // Straight colour for formats without premultiplication; a fully transparent stroke keeps its
+  // hue.
   if (c.a <= 0) return {base.r, base.g, base.b, 0.0f};
   return {c.r / c.a, c.g / c.a, c.b / c.a, c.a};
 }

@@ -14,10 +14,9 @@
 // f = 1). A 3-D scene has only the last step. A vertex behind one of the eyes of steps n … 4 has
 // no 3-D place (nullopt).
 
+#include <Eigen/Dense>
 #include <optional>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "export/pov_camera.h"
 #include "render/framing.h"

@@ -92,7 +92,8 @@ std::optional<Shard> shard_from_environment() {
   // Slurm before 18.08 set no SLURM_ARRAY_TASK_COUNT; derive it from MIN, MAX and STEP.
   if (!count && max) count = (*max - base) / stride + 1;
   if (!count) {
-    throw InputError("SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_COUNT is not; pass --shard I/N");
+    throw InputError(
+        "SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_COUNT is not; pass --shard I/N");
   }
   const std::string state = "SLURM_ARRAY_TASK_ID=" + std::to_string(*id) +
                             " SLURM_ARRAY_TASK_MIN=" + std::to_string(base) +
@@ -100,7 +101,8 @@ std::optional<Shard> shard_from_environment() {
                             " SLURM_ARRAY_TASK_COUNT=" + std::to_string(*count);
   // An id list such as --array=1,5,6 has no uniform step; the index would not be well defined.
   if (*id < base || (*id - base) % stride != 0) {
-    throw InputError(state + ": the task id is not MIN + k·STEP; submit --array=0-(N-1) or pass --shard I/N");
+    throw InputError(
+        state + ": the task id is not MIN + k·STEP; submit --array=0-(N-1) or pass --shard I/N");
   }
   const long long index = (*id - base) / stride;
   if (*count < 1 || index >= *count || *count > std::numeric_limits<int>::max()) {

@@ -28,7 +28,8 @@ struct Shard {
 
 // "A-B", "A-" (to the end) or "A" → a range; throws InputError (naming `option`) if malformed or
 // outside 0 … frame_count−1.
-FrameRange parse_frame_range(const std::string& text, int frame_count, const std::string& option = "--frames");
+FrameRange parse_frame_range(const std::string& text, int frame_count,
+                             const std::string& option = "--frames");
 
 // "I/N" → a shard; throws InputError if malformed or I ∉ [0, N).
 Shard parse_shard(const std::string& text, const std::string& option = "--shard");

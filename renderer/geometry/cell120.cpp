@@ -21,7 +21,8 @@ WireMesh make_120_cell() {
   WireMesh mesh;
   mesh.vertices.resize(4, static_cast<Eigen::Index>(points.size()));
   const double scale = 1 / (2 * std::sqrt(2.0));
-  for (std::size_t v = 0; v < points.size(); ++v) mesh.vertices.col(static_cast<Eigen::Index>(v)) = scale * points[v];
+  for (std::size_t v = 0; v < points.size(); ++v)
+    mesh.vertices.col(static_cast<Eigen::Index>(v)) = scale * points[v];
   mesh.edges = shortest_edges(mesh.vertices);
   return mesh;
 }

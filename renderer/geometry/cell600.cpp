@@ -15,7 +15,8 @@ WireMesh make_600_cell() {
   append_signed_permutations({phi / 2, 0.5, 0.5 / phi, 0}, true, points);
   WireMesh mesh;
   mesh.vertices.resize(4, static_cast<Eigen::Index>(points.size()));
-  for (std::size_t v = 0; v < points.size(); ++v) mesh.vertices.col(static_cast<Eigen::Index>(v)) = points[v];
+  for (std::size_t v = 0; v < points.size(); ++v)
+    mesh.vertices.col(static_cast<Eigen::Index>(v)) = points[v];
   mesh.edges = shortest_edges(mesh.vertices);
   return mesh;
 }

@@ -16,7 +16,8 @@ WireMesh make_cross_polytope(int n) {
   }
   for (int a = 0; a < 2 * n; ++a)
     for (int b = a + 1; b < 2 * n; ++b)
-      if (b != (a ^ 1)) mesh.edges.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)});
+      if (b != (a ^ 1))
+        mesh.edges.push_back({static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)});
   return mesh;
 }
 

@@ -27,7 +27,8 @@ const std::array<std::array<int, 4>, 12>& even_permutations_of_4() {
   return table;
 }
 
-void append_signed_permutations(const Eigen::Vector4d& base, bool even_only, std::vector<Eigen::Vector4d>& out) {
+void append_signed_permutations(const Eigen::Vector4d& base, bool even_only,
+                                std::vector<Eigen::Vector4d>& out) {
   std::vector<std::array<int, 4>> perms;
   if (even_only) {
     const auto& even = even_permutations_of_4();

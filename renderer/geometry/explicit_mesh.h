@@ -17,7 +17,8 @@ struct EdgeProblem {
 };
 
 // The first edge whose indices are out of range or equal, or nothing when all are valid.
-std::optional<EdgeProblem> find_edge_problem(const std::vector<Edge>& edges, std::size_t vertex_count);
+std::optional<EdgeProblem> find_edge_problem(const std::vector<Edge>& edges,
+                                             std::size_t vertex_count);
 
 // vertices: n×V. Precondition: !find_edge_problem(edges, V).
 WireMesh make_explicit_mesh(Eigen::MatrixXd vertices, std::vector<Edge> edges);

@@ -18,7 +18,9 @@ WireMesh make_gaussian_ellipsoid_template(int n, int segments) {
   WireMesh mesh;
   mesh.vertices = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(size.vertices));
   mesh.edges.reserve(static_cast<std::size_t>(size.edges));
-  const auto axis_end = [](int k, bool negative) { return static_cast<std::uint32_t>(2 * k + (negative ? 1 : 0)); };
+  const auto axis_end = [](int k, bool negative) {
+    return static_cast<std::uint32_t>(2 * k + (negative ? 1 : 0));
+  };
   for (int k = 0; k < n; ++k) {
     mesh.vertices(k, 2 * k) = 1;
     mesh.vertices(k, 2 * k + 1) = -1;

@@ -22,7 +22,9 @@ WireMesh make_hypercube(int n) {
     for (int k = 0; k < n; ++k) {
       const bool set = (v >> k) & 1u;
       mesh.vertices(k, static_cast<Eigen::Index>(v)) = set ? c : -c;
-      if (!set) mesh.edges.push_back({static_cast<std::uint32_t>(v), static_cast<std::uint32_t>(v | (std::uint64_t{1} << k))});
+      if (!set)
+        mesh.edges.push_back({static_cast<std::uint32_t>(v),
+                              static_cast<std::uint32_t>(v | (std::uint64_t{1} << k))});
     }
   }
   return mesh;

@@ -4,7 +4,8 @@
 //
 // Vertex v has coordinate k positive when bit k of v is set (vertex 0 is (−1, …, −1)/√n, vertex
 // 2ⁿ−1 is (+1, …, +1)/√n). Edges join the vertices that differ in one bit: 2ⁿ vertices and
-// n·2ⁿ⁻¹ edges, listed vertex by vertex, bit by bit (edge (v, v | 2ᵏ) for every v with bit k clear).
+// n·2ⁿ⁻¹ edges, listed vertex by vertex, bit by bit (edge (v, v | 2ᵏ) for every v with bit k
+// clear).
 
 #include "geometry/wire_mesh.h"
 

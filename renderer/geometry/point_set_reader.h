@@ -3,10 +3,9 @@
 // commas and/or whitespace. '#' starts a comment. A first line that is not all numbers is a
 // header and is skipped. Every point must have the same number of coordinates.
 
+#include <Eigen/Dense>
 #include <filesystem>
 #include <string>
-
-#include <Eigen/Dense>
 
 #include "core/error.h"
 

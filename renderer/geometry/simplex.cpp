@@ -19,7 +19,8 @@ WireMesh make_simplex(int n) {
   mesh.vertices.colwise() -= centroid;
   mesh.vertices /= mesh.vertices.col(0).norm();
   for (int i = 0; i <= n; ++i)
-    for (int j = i + 1; j <= n; ++j) mesh.edges.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+    for (int j = i + 1; j <= n; ++j)
+      mesh.edges.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
   return mesh;
 }
 

@@ -7,17 +7,22 @@
 
 namespace ndr {
 
-std::string read_text_file(const std::filesystem::path& path, const std::string& what, const SourceLocation& where) {
+std::string read_text_file(const std::filesystem::path& path, const std::string& what,
+                           const SourceLocation& where) {
   std::error_code ec;
   SourceLocation at = where;
   if (at.file.empty()) at.file = path.string();
   if (!std::filesystem::exists(path, ec))
-    throw InputError(at, "cannot find the " + what + " '" + path.string() + "'; expected an existing file" +
-                             (path.is_relative() ? " (relative paths are taken from the scene file's folder)" : ""));
+    throw InputError(
+        at,
+        "cannot find the " + what + " '" + path.string() + "'; expected an existing file" +
+            (path.is_relative() ? " (relative paths are taken from the scene file's folder)" : ""));
   if (std::filesystem::is_directory(path, ec))
     throw InputError(at, "the " + what + " '" + path.string() + "' is a folder; expected a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(at, "cannot open the " + what + " '" + path.string() + "': " + std::strerror(errno));
+  if (!in)
+    throw InputError(
+        at, "cannot open the " + what + " '" + path.string() + "': " + std::strerror(errno));
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw InputError(at, "cannot read the " + what + " '" + path.string() + "'");

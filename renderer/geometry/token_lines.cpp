@@ -12,7 +12,8 @@ std::vector<TokenLine> split_token_lines(std::string_view text, std::string_view
   while (i <= text.size()) {
     const std::size_t end = std::min(text.find('\n', i), text.size());
     std::string_view row = text.substr(i, end - i);
-    if (const std::size_t hash = row.find('#'); hash != std::string_view::npos) row = row.substr(0, hash);
+    if (const std::size_t hash = row.find('#'); hash != std::string_view::npos)
+      row = row.substr(0, hash);
     TokenLine tl{line, {}};
     std::size_t k = 0;
     const auto is_sep = [&](char c) {
@@ -23,7 +24,8 @@ std::vector<TokenLine> split_token_lines(std::string_view text, std::string_view
       while (k < row.size() && is_sep(row[k])) ++k;
       const std::size_t start = k;
       while (k < row.size() && !is_sep(row[k])) ++k;
-      if (k > start) tl.tokens.push_back({row.substr(start, k - start), static_cast<int>(start) + 1});
+      if (k > start)
+        tl.tokens.push_back({row.substr(start, k - start), static_cast<int>(start) + 1});
     }
     if (!tl.tokens.empty()) lines.push_back(std::move(tl));
     ++line;
@@ -36,7 +38,8 @@ std::optional<double> parse_finite_double(std::string_view token) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);  // from_chars rejects '+'
   double value = 0;
   const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(value)) return std::nullopt;
+  if (ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(value))
+    return std::nullopt;
   return value;
 }
 

@@ -21,7 +21,8 @@ struct TokenLine {
 };
 
 // The views point into `text`, which must outlive the result.
-std::vector<TokenLine> split_token_lines(std::string_view text, std::string_view extra_separators = {});
+std::vector<TokenLine> split_token_lines(std::string_view text,
+                                         std::string_view extra_separators = {});
 
 // The whole token as a finite double, or nothing.
 std::optional<double> parse_finite_double(std::string_view token);

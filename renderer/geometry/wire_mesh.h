@@ -6,11 +6,10 @@
 // MeshSize counts a mesh before it is built, in doubles so that sizes far beyond memory (a 64-cube
 // has 2⁶⁴ vertices) can still be stated in an error message instead of overflowing.
 
+#include <Eigen/Dense>
 #include <array>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Dense>
 
 namespace ndr {
 

@@ -18,8 +18,9 @@ double bhattacharyya_distance(const Gaussian& g0, const Gaussian& g1) {
   check_gaussian(g0, named_input("first Gaussian"));
   check_gaussian(g1, named_input("second Gaussian"));
   if (g0.mean.size() != g1.mean.size()) {
-    throw InputError("the two Gaussians have different dimensions (" + std::to_string(g0.mean.size()) + " and " +
-                     std::to_string(g1.mean.size()) + ")");
+    throw InputError("the two Gaussians have different dimensions (" +
+                     std::to_string(g0.mean.size()) + " and " + std::to_string(g1.mean.size()) +
+                     ")");
   }
   const Eigen::MatrixXd cov0 = symmetrized(g0.cov);
   const Eigen::MatrixXd cov1 = symmetrized(g1.cov);

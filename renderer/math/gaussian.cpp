@@ -26,16 +26,19 @@ std::string number(double v) {
 
 void check_gaussian(const Gaussian& g, const SourceLocation& where) {
   const Eigen::Index n = g.mean.size();
-  if (n == 0) throw InputError(below(where, "/mean"), "the mean is empty; expected at least 1 number");
+  if (n == 0)
+    throw InputError(below(where, "/mean"), "the mean is empty; expected at least 1 number");
   if (g.cov.rows() != n || g.cov.cols() != n) {
-    throw InputError(below(where, "/cov"), "the covariance is " + std::to_string(g.cov.rows()) + "x" +
-                                               std::to_string(g.cov.cols()) + "; expected " +
+    throw InputError(below(where, "/cov"), "the covariance is " + std::to_string(g.cov.rows()) +
+                                               "x" + std::to_string(g.cov.cols()) + "; expected " +
                                                std::to_string(n) + "x" + std::to_string(n) +
-                                               " to match the mean's " + std::to_string(n) + " entries");
+                                               " to match the mean's " + std::to_string(n) +
+                                               " entries");
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isfinite(g.mean(i))) {
-      throw InputError(below(where, "/mean/" + std::to_string(i)), "is " + number(g.mean(i)) + "; expected a finite number");
+      throw InputError(below(where, "/mean/" + std::to_string(i)),
+                       "is " + number(g.mean(i)) + "; expected a finite number");
     }
   }
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -53,24 +56,26 @@ void check_gaussian(const Gaussian& g, const SourceLocation& where) {
   if (asymmetry > 1e-9 * scale) {
     Eigen::Index i = 0, j = 0;
     (g.cov - g.cov.transpose()).cwiseAbs().maxCoeff(&i, &j);
-    throw InputError(below(where, "/cov"),
-                     "is not symmetric: entry [" + std::to_string(i) + "][" + std::to_string(j) + "] = " +
-                         number(g.cov(i, j)) + " but [" + std::to_string(j) + "][" + std::to_string(i) +
-                         "] = " + number(g.cov(j, i)));
+    throw InputError(below(where, "/cov"), "is not symmetric: entry [" + std::to_string(i) + "][" +
+                                               std::to_string(j) + "] = " + number(g.cov(i, j)) +
+                                               " but [" + std::to_string(j) + "][" +
+                                               std::to_string(i) + "] = " + number(g.cov(j, i)));
   }
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(symmetrized(g.cov), Eigen::EigenvaluesOnly);
   const double lambda_min = eig.eigenvalues()(0);
   const double lambda_max = eig.eigenvalues()(n - 1);
   if (lambda_max <= 0 || lambda_min <= 0) {
-    throw InputError(below(where, "/cov"), "is not positive definite (smallest eigenvalue " + number(lambda_min) +
+    throw InputError(below(where, "/cov"), "is not positive definite (smallest eigenvalue " +
+                                               number(lambda_min) +
                                                "); a covariance needs all eigenvalues > 0");
   }
   // Numerically singular: below this floor the eigenvalue is indistinguishable from rounding in
   // an eigen-solver, and Σ⁻¹, log Σ and Σ^{-1/2} are noise.
-  const double floor = kSpdFloor * static_cast<double>(n) * std::numeric_limits<double>::epsilon() * lambda_max;
+  const double floor =
+      kSpdFloor * static_cast<double>(n) * std::numeric_limits<double>::epsilon() * lambda_max;
   if (lambda_min <= floor) {
-    throw InputError(below(where, "/cov"), "is numerically singular (eigenvalues from " + number(lambda_min) +
-                                               " to " + number(lambda_max) +
+    throw InputError(below(where, "/cov"), "is numerically singular (eigenvalues from " +
+                                               number(lambda_min) + " to " + number(lambda_max) +
                                                "); a covariance needs all eigenvalues > 0");
   }
 }
@@ -99,7 +104,8 @@ GaussianFrame principal_frame(const Gaussian& g) {
   return frame;
 }
 
-Eigen::MatrixXd symmetric_function(const Eigen::MatrixXd& s, const std::function<double(double)>& f) {
+Eigen::MatrixXd symmetric_function(const Eigen::MatrixXd& s,
+                                   const std::function<double(double)>& f) {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(s);
   const Eigen::VectorXd fl = eig.eigenvalues().unaryExpr(f);
   return symmetrized(eig.eigenvectors() * fl.asDiagonal() * eig.eigenvectors().transpose());

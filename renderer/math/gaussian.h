@@ -50,7 +50,8 @@ inline constexpr double kSpdFloor = 16.0;
 GaussianFrame principal_frame(const Gaussian& g);
 
 // f(S) = E f(Λ) Eᵀ for a symmetric S = E Λ Eᵀ (only the lower triangle of s is read).
-Eigen::MatrixXd symmetric_function(const Eigen::MatrixXd& s, const std::function<double(double)>& f);
+Eigen::MatrixXd symmetric_function(const Eigen::MatrixXd& s,
+                                   const std::function<double(double)>& f);
 
 // A SourceLocation naming an input that is not a file ("first Gaussian", "key 2").
 inline SourceLocation named_input(const std::string& name) {

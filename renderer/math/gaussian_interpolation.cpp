@@ -79,7 +79,8 @@ GaussianMethod parse_gaussian_method(const std::string& name) {
   }
   std::string names;
   for (const MethodName& m : kMethodNames) names += std::string(names.empty() ? "" : ", ") + m.name;
-  throw InputError("unknown Gaussian interpolation method '" + name + "'; expected one of: " + names);
+  throw InputError("unknown Gaussian interpolation method '" + name +
+                   "'; expected one of: " + names);
 }
 
 std::string to_string(GaussianMethod method) {
@@ -177,13 +178,15 @@ std::vector<int> match_eigenvectors(const Eigen::MatrixXd& dots) {
   return perm;
 }
 
-GaussianInterpolation::GaussianInterpolation(const Gaussian& g0, const Gaussian& g1, GaussianMethod method)
+GaussianInterpolation::GaussianInterpolation(const Gaussian& g0, const Gaussian& g1,
+                                             GaussianMethod method)
     : method_(method) {
   check_gaussian(g0, named_input("first Gaussian"));
   check_gaussian(g1, named_input("second Gaussian"));
   if (g0.mean.size() != g1.mean.size()) {
     throw InputError("cannot interpolate between Gaussians of different dimensions (" +
-                     std::to_string(g0.mean.size()) + " and " + std::to_string(g1.mean.size()) + ")");
+                     std::to_string(g0.mean.size()) + " and " + std::to_string(g1.mean.size()) +
+                     ")");
   }
   g0_ = {g0.mean, symmetrized(g0.cov)};
   g1_ = {g1.mean, symmetrized(g1.cov)};
@@ -204,18 +207,23 @@ GaussianInterpolation::GaussianInterpolation(const Gaussian& g0, const Gaussian&
       break;
     case GaussianMethod::kAffineInvariant: {
       sqrt0_ = symmetric_function(g0_.cov, [](double l) { return std::sqrt(l); });
-      const Eigen::MatrixXd inv_sqrt0 = symmetric_function(g0_.cov, [](double l) { return 1.0 / std::sqrt(l); });
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(symmetrized(inv_sqrt0 * g1_.cov * inv_sqrt0));
+      const Eigen::MatrixXd inv_sqrt0 =
+          symmetric_function(g0_.cov, [](double l) { return 1.0 / std::sqrt(l); });
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(
+          symmetrized(inv_sqrt0 * g1_.cov * inv_sqrt0));
       m_vectors_ = eig.eigenvectors();
       m_values_ = eig.eigenvalues();
       break;
     }
     case GaussianMethod::kBuresWasserstein: {
-      const Eigen::MatrixXd sqrt0 = symmetric_function(g0_.cov, [](double l) { return std::sqrt(l); });
-      const Eigen::MatrixXd inv_sqrt0 = symmetric_function(g0_.cov, [](double l) { return 1.0 / std::sqrt(l); });
+      const Eigen::MatrixXd sqrt0 =
+          symmetric_function(g0_.cov, [](double l) { return std::sqrt(l); });
+      const Eigen::MatrixXd inv_sqrt0 =
+          symmetric_function(g0_.cov, [](double l) { return 1.0 / std::sqrt(l); });
       // (Σ₀^½ Σ₁ Σ₀^½)^½: congruent to Σ₁, so positive definite; max(·, 0) only guards rounding.
-      const Eigen::MatrixXd middle = symmetric_function(symmetrized(sqrt0 * g1_.cov * sqrt0),
-                                                        [](double l) { return std::sqrt(std::max(l, 0.0)); });
+      const Eigen::MatrixXd middle =
+          symmetric_function(symmetrized(sqrt0 * g1_.cov * sqrt0),
+                             [](double l) { return std::sqrt(std::max(l, 0.0)); });
       transport_ = symmetrized(inv_sqrt0 * middle * inv_sqrt0);
       break;
     }

@@ -42,7 +42,7 @@ enum class GaussianMethod {
 // "paper-matched"; throws InputError listing the names.
 GaussianMethod parse_gaussian_method(const std::string& name);
 std::string to_string(GaussianMethod method);
-std::vector<std::string> gaussian_method_names();  // in enum order
+std::vector<std::string> gaussian_method_names();    // in enum order
 std::vector<GaussianMethod> all_gaussian_methods();  // in enum order
 // kPaper and kPaperMatched: the methods that move Σ = E Λ Eᵀ by its axes E (eqs. 16-19), and so
 // the only ones a spline through the keys' axes can follow (GaussianPath).

@@ -22,8 +22,8 @@ GaussianPath::GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method,
       }
       if (keys_[i].gaussian.mean.size() != keys_[0].gaussian.mean.size()) {
         throw InputError(key + ": a " + std::to_string(keys_[i].gaussian.mean.size()) +
-                         "-D Gaussian in a path of " + std::to_string(keys_[0].gaussian.mean.size()) +
-                         "-D keys");
+                         "-D Gaussian in a path of " +
+                         std::to_string(keys_[0].gaussian.mean.size()) + "-D keys");
       }
     }
   }
@@ -35,7 +35,10 @@ GaussianPath::GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method,
     return;
   }
   if (!follows_axes(method_)) {
-    throw InputError(to_string(interpolation) + " interpolation of Gaussian keys follows their axes, so it needs the method \"paper\" or \"paper-matched\", not \"" + to_string(method_) + "\"");
+    throw InputError(to_string(interpolation) +
+                     " interpolation of Gaussian keys follows their axes, so it needs the method "
+                     "\"paper\" or \"paper-matched\", not \"" +
+                     to_string(method_) + "\"");
   }
   if (keys_.size() < 2) return;  // a single key holds
   // The chain of matched frames A_i (see the header), each pose (A_i, (μ_i, √λ_i)).
@@ -46,7 +49,8 @@ GaussianPath::GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method,
   for (size_t i = 0; i < keys_.size(); ++i) {
     GaussianFrame frame = principal_frame(keys_[i].gaussian);
     if (i > 0) {
-      const EigenMatching m = match_frames(previous, frame, method_ == GaussianMethod::kPaperMatched);
+      const EigenMatching m =
+          match_frames(previous, frame, method_ == GaussianMethod::kPaperMatched);
       frame.axes = m.axes1;
       frame.axis_lengths = m.lengths1;
     }
@@ -56,8 +60,9 @@ GaussianPath::GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method,
     poses.push_back({frame.axes, stacked});
     previous = std::move(frame);
   }
-  spline_.emplace(interpolation == RotationInterpolation::kCatmullRom ? RotationSpline::Kind::kCatmullRom
-                                                                         : RotationSpline::Kind::kBSpline,
+  spline_.emplace(interpolation == RotationInterpolation::kCatmullRom
+                      ? RotationSpline::Kind::kCatmullRom
+                      : RotationSpline::Kind::kBSpline,
                   times, poses);
 }
 
@@ -75,8 +80,9 @@ GaussianPath::Place GaussianPath::locate(double t) const {
     return place;
   }
   // The first key after t; t lies in the segment before it.
-  const auto next = std::upper_bound(keys_.begin(), keys_.end(), t,
-                                     [](double time, const GaussianKey& k) { return time < k.time; });
+  const auto next =
+      std::upper_bound(keys_.begin(), keys_.end(), t,
+                       [](double time, const GaussianKey& k) { return time < k.time; });
   const int i = static_cast<int>(next - keys_.begin()) - 1;
   place.segment = i;
   place.x = (t - keys_[i].time) / (keys_[i + 1].time - keys_[i].time);
@@ -88,7 +94,8 @@ Gaussian GaussianPath::at(double t) const {
   if (spline_) {
     const GaussianFrame f = spline_frame_at(t);
     // eq. 19 with the spline's frame and lengths.
-    return {f.mean, symmetrized(f.axes * f.axis_lengths.array().square().matrix().asDiagonal() * f.axes.transpose())};
+    return {f.mean, symmetrized(f.axes * f.axis_lengths.array().square().matrix().asDiagonal() *
+                                f.axes.transpose())};
   }
   const Place p = locate(t);
   return p.segment < 0 ? keys_[p.key].gaussian : segments_[p.segment].at(p.x);

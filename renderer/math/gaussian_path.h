@@ -14,8 +14,8 @@
 // √λ follow its Euclidean weights, as the translation of a pose does; Σ(t) = A(t) Λ(t) A(t)ᵀ.
 // With two keys this is exactly the paper's eqs. 16-19. A spline of lengths can overshoot below
 // zero between keys far apart in size; the axis length is then its magnitude (as for
-// extrapolation in GaussianInterpolation::frame_at). Only the methods for which follows_axes() holds
-// have axes to follow, so the other methods accept only kGeodesic.
+// extrapolation in GaussianInterpolation::frame_at). Only the methods for which follows_axes()
+// holds have axes to follow, so the other methods accept only kGeodesic.
 //
 // IMPLEMENTATION OWNER: Gaussian work.
 
@@ -39,7 +39,8 @@ class GaussianPath {
   // Keys: at least one, finite strictly increasing times, one dimension, each a valid Gaussian
   // (check_gaussian); throws InputError naming the key ("key 2: ...") if not, or if a spline
   // interpolation is asked of a method other than kPaper / kPaperMatched.
-  explicit GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method = GaussianMethod::kPaper,
+  explicit GaussianPath(std::vector<GaussianKey> keys,
+                        GaussianMethod method = GaussianMethod::kPaper,
                         RotationInterpolation interpolation = RotationInterpolation::kGeodesic);
 
   Gaussian at(double t) const;
@@ -60,8 +61,10 @@ class GaussianPath {
 
   std::vector<GaussianKey> keys_;
   GaussianMethod method_ = GaussianMethod::kPaper;
-  std::vector<GaussianInterpolation> segments_;  // kGeodesic: segments_[i] from keys_[i] to keys_[i+1]
-  // Splines (empty for kGeodesic): rotation = the matched frame A(t), translation = (μ(t), √λ(t)) stacked (2n entries).
+  std::vector<GaussianInterpolation>
+      segments_;  // kGeodesic: segments_[i] from keys_[i] to keys_[i+1]
+  // Splines (empty for kGeodesic): rotation = the matched frame A(t), translation = (μ(t), √λ(t))
+  // stacked (2n entries).
   std::optional<RotationSpline> spline_;
 };
 

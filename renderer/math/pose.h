@@ -1,5 +1,6 @@
 #pragma once
-// Pose: the placement of an n-D object frame in the world frame: world = rotation · p + translation.
+// Pose: the placement of an n-D object frame in the world frame: world = rotation · p +
+// translation.
 
 #include <Eigen/Dense>
 

@@ -18,7 +18,8 @@ struct RotationTolerance {
 class RotationError : public InputError {
  public:
   enum class Kind { kEmpty, kNotSquare, kNonFinite, kNotOrthogonal, kReflection };
-  RotationError(Kind kind, const SourceLocation& where, const std::string& message, double residual = 0)
+  RotationError(Kind kind, const SourceLocation& where, const std::string& message,
+                double residual = 0)
       : InputError(where, message), kind_(kind), residual_(residual) {}
   Kind kind() const { return kind_; }
   double residual() const { return residual_; }  // ‖RᵀR − I‖_max for kNotOrthogonal

@@ -21,10 +21,14 @@ double gaussian_cdf(double s) { return 0.5 * std::erfc(-s / (kGaussianSigma * st
 
 float filter_radius(int quality) {
   switch (quality) {
-    case 0: return 0.0f;
-    case 1: return 0.5f;
-    case 2: return 1.0f;
-    default: return kGaussianCut;
+    case 0:
+      return 0.0f;
+    case 1:
+      return 0.5f;
+    case 2:
+      return 1.0f;
+    default:
+      return kGaussianCut;
   }
 }
 }  // namespace
@@ -52,9 +56,12 @@ CoverageProfile::CoverageProfile(float half_width, int quality)
 float CoverageProfile::exact(float d) const {
   const double h = half_width_;
   switch (quality_) {
-    case 0: return d <= std::max(h, 0.5) ? 1.0f : 0.0f;
-    case 1: return static_cast<float>(box_cdf(d + h) - box_cdf(d - h));
-    case 2: return static_cast<float>(tent_cdf(d + h) - tent_cdf(d - h));
+    case 0:
+      return d <= std::max(h, 0.5) ? 1.0f : 0.0f;
+    case 1:
+      return static_cast<float>(box_cdf(d + h) - box_cdf(d - h));
+    case 2:
+      return static_cast<float>(tent_cdf(d + h) - tent_cdf(d - h));
     default:
       if (d >= h + kGaussianCut) return 0.0f;
       return static_cast<float>(gaussian_cdf(d + h) - gaussian_cdf(d - h));

@@ -15,8 +15,8 @@
 // any position and slope.
 //
 // c is tabulated against d: kTableSize entries over [0, R), R the reach h + filter radius (then
-// zeros), each holding c at the middle of its interval (so within ½·R/kTableSize px of the exact d; the
-// filters' slopes are at most 1). Indexing by d² instead would save the square root but not the
+// zeros), each holding c at the middle of its interval (so within ½·R/kTableSize px of the exact d;
+// the filters' slopes are at most 1). Indexing by d² instead would save the square root but not the
 // accuracy: the box filter at h = ½ has a kink at d = 0, where d² resolves d poorly.
 
 #include <algorithm>

@@ -18,6 +18,8 @@ namespace ndr {
 Rgba depth_cued_color(const LinearRgb& base, const ObjectStyle& style, float depth_fraction);
 
 // A plain premultiplied colour: c·α.
-inline Rgba premultiplied(const LinearRgb& c, float alpha) { return {c.r * alpha, c.g * alpha, c.b * alpha, alpha}; }
+inline Rgba premultiplied(const LinearRgb& c, float alpha) {
+  return {c.r * alpha, c.g * alpha, c.b * alpha, alpha};
+}
 
 }  // namespace ndr

@@ -15,9 +15,11 @@ std::optional<int> frame_number_of(const fs::path& file) {
   if (ext != ".png" && ext != ".exr") return std::nullopt;
   const std::string stem = file.stem().string();
   const std::string prefix = "frame_";
-  if (stem.size() <= prefix.size() || stem.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
+  if (stem.size() <= prefix.size() || stem.compare(0, prefix.size(), prefix) != 0)
+    return std::nullopt;
   const std::string digits = stem.substr(prefix.size());
-  if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c); })) {
+  if (digits.size() > 9 ||
+      !std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c); })) {
     return std::nullopt;
   }
   return std::stoi(digits);
@@ -46,8 +48,9 @@ std::string FrameComparison::line() const {
   return text;
 }
 
-std::vector<FrameComparison> compare_frames(const std::vector<std::pair<fs::path, fs::path>>& reference_and_actual,
-                                            const CompareTolerance& tolerance, const std::optional<fs::path>& diff_dir) {
+std::vector<FrameComparison> compare_frames(
+    const std::vector<std::pair<fs::path, fs::path>>& reference_and_actual,
+    const CompareTolerance& tolerance, const std::optional<fs::path>& diff_dir) {
   std::vector<FrameComparison> out;
   for (const auto& [reference, actual] : reference_and_actual) {
     FrameComparison c;
@@ -72,7 +75,8 @@ std::vector<FrameComparison> compare_frames(const std::vector<std::pair<fs::path
   return out;
 }
 
-std::vector<FrameComparison> compare_frame_folders(const fs::path& reference_dir, const fs::path& actual_dir,
+std::vector<FrameComparison> compare_frame_folders(const fs::path& reference_dir,
+                                                   const fs::path& actual_dir,
                                                    const CompareTolerance& tolerance,
                                                    const std::optional<fs::path>& diff_dir) {
   std::vector<std::pair<fs::path, fs::path>> pairs;

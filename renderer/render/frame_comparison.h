@@ -36,13 +36,15 @@ struct FrameComparison {
 // diff_dir: where to write "<frame name>.diff.png" for each frame that differs (created if
 // needed); nullopt writes none.
 std::vector<FrameComparison> compare_frames(
-    const std::vector<std::pair<std::filesystem::path, std::filesystem::path>>& reference_and_actual,
-    const CompareTolerance& tolerance = {}, const std::optional<std::filesystem::path>& diff_dir = std::nullopt);
+    const std::vector<std::pair<std::filesystem::path, std::filesystem::path>>&
+        reference_and_actual,
+    const CompareTolerance& tolerance = {},
+    const std::optional<std::filesystem::path>& diff_dir = std::nullopt);
 
 // Every reference frame of reference_dir against the file of the same name in actual_dir.
-std::vector<FrameComparison> compare_frame_folders(const std::filesystem::path& reference_dir,
-                                                   const std::filesystem::path& actual_dir,
-                                                   const CompareTolerance& tolerance = {},
-                                                   const std::optional<std::filesystem::path>& diff_dir = std::nullopt);
+std::vector<FrameComparison> compare_frame_folders(
+    const std::filesystem::path& reference_dir, const std::filesystem::path& actual_dir,
+    const CompareTolerance& tolerance = {},
+    const std::optional<std::filesystem::path>& diff_dir = std::nullopt);
 
 }  // namespace ndr

@@ -11,7 +11,8 @@ PixelPoint to_pixels(const Framing& framing, const ProjectedPoint& p) {
 }
 }  // namespace
 
-void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain, const Framing& framing, double t) {
+void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain,
+                            const Framing& framing, double t) {
   objects_.resize(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
@@ -27,9 +28,11 @@ void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain, co
   }
 }
 
-std::optional<PixelSegment> FrameGeometry::clip_edge(const WireMesh& mesh, const ProjectionChain& chain,
-                                                     const Framing& framing, int object, std::uint32_t a,
-                                                     std::uint32_t b, std::vector<double>& scratch) const {
+std::optional<PixelSegment> FrameGeometry::clip_edge(const WireMesh& mesh,
+                                                     const ProjectionChain& chain,
+                                                     const Framing& framing, int object,
+                                                     std::uint32_t a, std::uint32_t b,
+                                                     std::vector<double>& scratch) const {
   const AffineMap& map = objects_[object].view_from_object;
   const Eigen::Index n = mesh.vertices.rows();
   scratch.resize(4 * static_cast<std::size_t>(n));

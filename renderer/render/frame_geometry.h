@@ -2,7 +2,8 @@
 // FrameGeometry: one frame's projected geometry for every object, in pixels:
 //
 //   pixel = pixel_from_image ∘ image2_from_view ∘ view_from_object(t) (v)
-//           (framing.h)        (projection_chain.h)  (view_transform.h: camera ∘ pose(t) ∘ Gaussian(t))
+//           (framing.h)        (projection_chain.h)  (view_transform.h: camera ∘ pose(t) ∘
+//           Gaussian(t))
 //
 // Only the vertices are stored (position, depth, and whether they are in front of every eye).
 // Edges are streamed from the mesh by for_each_edge(): an edge whose two ends are in front is the
@@ -11,11 +12,10 @@
 // is clipped there (ProjectionChain::project_segment). No per-edge storage, so a 20-cube's
 // ten million edges cost nothing beyond the mesh itself.
 
+#include <Eigen/Dense>
 #include <optional>
 #include <span>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "render/framing.h"
 #include "render/projection_chain.h"
@@ -49,8 +49,9 @@ class FrameGeometry {
 
   // Edge `edge` of `object` in pixels: its part in front of every eye, or nullopt if none.
   // `scratch` is reused between calls (only edges that cross an eye's near plane need it).
-  std::optional<PixelSegment> edge(const Scene& scene, const ProjectionChain& chain, const Framing& framing,
-                                   int object, std::size_t edge, std::vector<double>& scratch) const {
+  std::optional<PixelSegment> edge(const Scene& scene, const ProjectionChain& chain,
+                                   const Framing& framing, int object, std::size_t edge,
+                                   std::vector<double>& scratch) const {
     const Edge& e = scene.objects[object].mesh.edges[edge];
     const PixelVertex& a = objects_[object].vertices[e[0]];
     const PixelVertex& b = objects_[object].vertices[e[1]];
@@ -58,10 +59,11 @@ class FrameGeometry {
     return clip_edge(scene.objects[object].mesh, chain, framing, object, e[0], e[1], scratch);
   }
 
-  // fn(const PixelSegment&) for each edge of `object` with a part in front of every eye, in mesh order.
+  // fn(const PixelSegment&) for each edge of `object` with a part in front of every eye, in mesh
+  // order.
   template <class Fn>
-  void for_each_edge(const Scene& scene, const ProjectionChain& chain, const Framing& framing, int object,
-                     Fn&& fn) const {
+  void for_each_edge(const Scene& scene, const ProjectionChain& chain, const Framing& framing,
+                     int object, Fn&& fn) const {
     std::vector<double> scratch;
     for (std::size_t i = 0; i < scene.objects[object].mesh.edges.size(); ++i) {
       if (auto segment = edge(scene, chain, framing, object, i, scratch)) fn(*segment);
@@ -70,8 +72,9 @@ class FrameGeometry {
 
  private:
   // The edge a–b of which at least one end is behind an eye: clipped in view space.
-  std::optional<PixelSegment> clip_edge(const WireMesh& mesh, const ProjectionChain& chain, const Framing& framing,
-                                        int object, std::uint32_t a, std::uint32_t b, std::vector<double>& scratch) const;
+  std::optional<PixelSegment> clip_edge(const WireMesh& mesh, const ProjectionChain& chain,
+                                        const Framing& framing, int object, std::uint32_t a,
+                                        std::uint32_t b, std::vector<double>& scratch) const;
 
   struct ObjectGeometry {
     AffineMap view_from_object;

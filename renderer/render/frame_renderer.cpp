@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <thread>
 #include <limits>
+#include <thread>
 
 #include "core/error.h"
 #include "render/depth_cue.h"
@@ -27,15 +27,17 @@ FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_o
   std::uint64_t items = 0;
   for (const SceneObject& object : scene.objects) {
     ObjectProfiles p{CoverageProfile(0.5f * object.style.edge_width_px, quality),
-                     CoverageProfile(object.style.vertex_radius_px, quality), {}};
+                     CoverageProfile(object.style.vertex_radius_px, quality),
+                     {}};
     for (const Trail& trail : object.trails) p.trails.emplace_back(trail.dot_radius_px, quality);
     profiles_.push_back(std::move(p));
     item_offsets_.push_back(static_cast<std::uint32_t>(items));
     items += object.mesh.edges.size() + static_cast<std::uint64_t>(object.mesh.vertices.cols());
   }
   if (items > std::numeric_limits<std::uint32_t>::max()) {
-    throw InputError("scene '" + scene.name + "': " + std::to_string(items) +
-                     " edges and vertices are more than one frame can draw (the limit is 2^32 − 1)");
+    throw InputError(
+        "scene '" + scene.name + "': " + std::to_string(items) +
+        " edges and vertices are more than one frame can draw (the limit is 2^32 − 1)");
   }
   item_offsets_.push_back(static_cast<std::uint32_t>(items));
 }
@@ -45,13 +47,13 @@ Rgba FrameRenderer::background() const {
   return premultiplied(im.background, std::clamp(im.background_alpha, 0.0f, 1.0f));
 }
 
-void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer, bool with_depth,
-                           int threads) const {
+void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
+                           bool with_depth, int threads) const {
   if (framebuffer.width() != scene_.image.width || framebuffer.height() != scene_.image.height ||
       framebuffer.has_depth() != with_depth) {
     framebuffer = Framebuffer(scene_.image.width, scene_.image.height, with_depth);
   }
-  project(frame, workspace);               // poses at t → view → chain → framing, depth order
+  project(frame, workspace);  // poses at t → view → chain → framing, depth order
   rasterize(frame, workspace, framebuffer, threads);  // background, trails, edges and vertex dots
 }
 
@@ -69,7 +71,8 @@ void FrameRenderer::sort_draw_order(FrameWorkspace& workspace) const {
     const std::uint32_t first = item_offsets_[o];
     for (std::size_t e = 0; e < object.mesh.edges.size(); ++e) {
       if (const auto s = geometry.edge(scene_, chain_, framing_, o, e, workspace.scratch)) {
-        order.emplace_back(static_cast<float>(0.5 * (s->a.depth + s->b.depth)), first + static_cast<std::uint32_t>(e));
+        order.emplace_back(static_cast<float>(0.5 * (s->a.depth + s->b.depth)),
+                           first + static_cast<std::uint32_t>(e));
       }
     }
     if (object.style.vertex_radius_px > 0) {
@@ -77,7 +80,8 @@ void FrameRenderer::sort_draw_order(FrameWorkspace& workspace) const {
       const auto vertex_first = first + static_cast<std::uint32_t>(object.mesh.edges.size());
       for (std::size_t v = 0; v < vertices.size(); ++v) {
         if (vertices[v].visible) {
-          order.emplace_back(static_cast<float>(vertices[v].point.depth), vertex_first + static_cast<std::uint32_t>(v));
+          order.emplace_back(static_cast<float>(vertices[v].point.depth),
+                             vertex_first + static_cast<std::uint32_t>(v));
         }
       }
     }
@@ -103,13 +107,14 @@ void FrameRenderer::collect_trail_dots(int frame, FrameWorkspace& workspace) con
   }
 }
 
-std::optional<std::pair<StrokeEnd, StrokeEnd>> FrameRenderer::item_stroke(std::uint32_t item,
-                                                                           const FrameWorkspace& workspace,
-                                                                           std::vector<double>& scratch,
-                                                                           const CoverageProfile*& profile) const {
+std::optional<std::pair<StrokeEnd, StrokeEnd>> FrameRenderer::item_stroke(
+    std::uint32_t item, const FrameWorkspace& workspace, std::vector<double>& scratch,
+    const CoverageProfile*& profile) const {
   // The object owning the item: the last offset ≤ item (few objects, so a short search).
-  const int o = static_cast<int>(std::upper_bound(item_offsets_.begin(), item_offsets_.end(), item) -
-                                 item_offsets_.begin()) - 1;
+  const int o =
+      static_cast<int>(std::upper_bound(item_offsets_.begin(), item_offsets_.end(), item) -
+                       item_offsets_.begin()) -
+      1;
   const SceneObject& object = scene_.objects[o];
   const ObjectStyle& style = object.style;
   const std::size_t local = item - item_offsets_[o];
@@ -117,16 +122,20 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> FrameRenderer::item_stroke(std::u
     const auto s = workspace.geometry.edge(scene_, chain_, framing_, o, local, scratch);
     if (!s) return std::nullopt;
     profile = &profiles_[o].edge;
-    return std::pair{stroke_end(s->a, depth_cued_color(style.edge_color, style, framing_.depth_fraction(s->a.depth))),
-                     stroke_end(s->b, depth_cued_color(style.edge_color, style, framing_.depth_fraction(s->b.depth)))};
+    return std::pair{stroke_end(s->a, depth_cued_color(style.edge_color, style,
+                                                       framing_.depth_fraction(s->a.depth))),
+                     stroke_end(s->b, depth_cued_color(style.edge_color, style,
+                                                       framing_.depth_fraction(s->b.depth)))};
   }
   const PixelPoint& p = workspace.geometry.vertices(o)[local - object.mesh.edges.size()].point;
   profile = &profiles_[o].vertex;
-  const StrokeEnd dot = stroke_end(p, depth_cued_color(style.vertex_color, style, framing_.depth_fraction(p.depth)));
+  const StrokeEnd dot =
+      stroke_end(p, depth_cued_color(style.vertex_color, style, framing_.depth_fraction(p.depth)));
   return std::pair{dot, dot};
 }
 
-void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer, int threads) const {
+void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
+                              int threads) const {
   const int width = framebuffer.width(), height = framebuffer.height();
   const int tiles_x = (width + kTile - 1) / kTile, tiles_y = (height + kTile - 1) / kTile;
   const std::size_t tiles = std::size_t(tiles_x) * tiles_y;
@@ -141,7 +150,8 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
     const TrailDot& dot = workspace.trail_dots[i];
     if (const auto s = prepare_stroke(width, height, *dot.profile, dot.centre, dot.centre)) {
       for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
-        workspace.tile_dots[std::size_t(ty) * tiles_x + tx].push_back(static_cast<std::uint32_t>(i));
+        workspace.tile_dots[std::size_t(ty) * tiles_x + tx].push_back(
+            static_cast<std::uint32_t>(i));
       });
     }
   }
@@ -150,11 +160,13 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   workspace.prepared_profile.resize(workspace.prepared.size());
   for (std::size_t pos = 0; pos < workspace.draw_order.size(); ++pos) {
     const CoverageProfile* profile = nullptr;
-    const auto ends = item_stroke(workspace.draw_order[pos].second, workspace, workspace.scratch, profile);
+    const auto ends =
+        item_stroke(workspace.draw_order[pos].second, workspace, workspace.scratch, profile);
     if (!ends) continue;
     if (const auto s = prepare_stroke(width, height, *profile, ends->first, ends->second)) {
       for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
-        workspace.tile_strokes[std::size_t(ty) * tiles_x + tx].push_back(static_cast<std::uint32_t>(pos));
+        workspace.tile_strokes[std::size_t(ty) * tiles_x + tx].push_back(
+            static_cast<std::uint32_t>(pos));
       });
       if (keep) {
         workspace.prepared[pos] = *s;
@@ -166,27 +178,31 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   // Draw: tile by tile (tiles share no pixel, so any number of threads may draw them).
   if (threads <= 1 || tiles == 1) {
     for (int ty = 0; ty < tiles_y; ++ty)
-      for (int tx = 0; tx < tiles_x; ++tx) draw_tile(tx, ty, workspace, framebuffer, workspace.scratch);
+      for (int tx = 0; tx < tiles_x; ++tx)
+        draw_tile(tx, ty, workspace, framebuffer, workspace.scratch);
     return;
   }
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     std::vector<double> scratch;
     for (std::size_t t = next++; t < tiles; t = next++) {
-      draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), workspace, framebuffer, scratch);
+      draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), workspace,
+                framebuffer, scratch);
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(threads, static_cast<int>(tiles)); ++t) pool.emplace_back(worker);
+  for (int t = 1; t < std::min<int>(threads, static_cast<int>(tiles)); ++t)
+    pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
 }
 
-void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace, Framebuffer& framebuffer,
-                              std::vector<double>& scratch) const {
+void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,
+                              Framebuffer& framebuffer, std::vector<double>& scratch) const {
   const int width = framebuffer.width(), height = framebuffer.height();
   const int tiles_x = (width + kTile - 1) / kTile;
-  const PixelRect rect{tx * kTile, ty * kTile, std::min(width, (tx + 1) * kTile), std::min(height, (ty + 1) * kTile)};
+  const PixelRect rect{tx * kTile, ty * kTile, std::min(width, (tx + 1) * kTile),
+                       std::min(height, (ty + 1) * kTile)};
   framebuffer.clear(background(), rect.x0, rect.y0, rect.x1, rect.y1);
   const std::size_t tile = std::size_t(ty) * tiles_x + tx;
   for (std::uint32_t i : workspace.tile_dots[tile]) {

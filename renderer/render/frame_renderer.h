@@ -61,7 +61,9 @@ struct FrameWorkspace {
 class FrameRenderer {
  public:
   static constexpr int kTile = 128;  // 128 × 128 float RGBA pixels: 256 KiB, inside an L2 cache
-  static constexpr std::size_t kPreparedLimit = std::size_t{1} << 20;  // 72 MiB of prepared strokes  // 64 × 64 float RGBA pixels: 64 KiB, well inside L2
+  static constexpr std::size_t kPreparedLimit =
+      std::size_t{1}
+      << 20;  // 72 MiB of prepared strokes  // 64 × 64 float RGBA pixels: 64 KiB, well inside L2
 
   explicit FrameRenderer(const Scene& scene, const FramingOptions& framing_options = {});
 
@@ -74,20 +76,22 @@ class FrameRenderer {
   // has another size; `with_depth` asks for its depth plane (the EXR Z channel).
   // `threads` > 1 draws the tiles of this one frame on that many threads (for a single frame, or
   // fewer frames than cores); the picture is the same for any count.
-  void render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer, bool with_depth = false,
-              int threads = 1) const;
+  void render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
+              bool with_depth = false, int threads = 1) const;
 
   // The stages, for tests and benchmarks: project (and sort), then clear the framebuffer to the
   // background and draw what was projected.
   void project(int frame, FrameWorkspace& workspace) const;
-  void rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer, int threads = 1) const;
+  void rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
+                 int threads = 1) const;
 
   // Draw item `item` (draw_order's second) as a stroke: its ends and its profile; nullopt if
   // nothing of it is in front of the eyes.
   // `scratch`: for edges that cross an eye's near plane (one per thread).
-  std::optional<std::pair<StrokeEnd, StrokeEnd>> item_stroke(std::uint32_t item, const FrameWorkspace& workspace,
-                                                              std::vector<double>& scratch,
-                                                              const CoverageProfile*& profile) const;
+  std::optional<std::pair<StrokeEnd, StrokeEnd>> item_stroke(std::uint32_t item,
+                                                             const FrameWorkspace& workspace,
+                                                             std::vector<double>& scratch,
+                                                             const CoverageProfile*& profile) const;
 
  private:
   struct ObjectProfiles {
@@ -106,7 +110,8 @@ class FrameRenderer {
   Framing framing_;
   TrailPaths trails_;
   std::vector<ObjectProfiles> profiles_;
-  std::vector<std::uint32_t> item_offsets_;  // first draw item of each object; items: edges, then vertices
+  std::vector<std::uint32_t>
+      item_offsets_;  // first draw item of each object; items: edges, then vertices
 };
 
 }  // namespace ndr

@@ -11,7 +11,8 @@ namespace ndr {
 
 void check_image_size(std::int64_t width, std::int64_t height, const char* what) {
   if (width < 1 || height < 1) {
-    throw InputError(std::string(what) + " size " + std::to_string(width) + "×" + std::to_string(height) +
+    throw InputError(std::string(what) + " size " + std::to_string(width) + "×" +
+                     std::to_string(height) +
                      " is not positive: width and height must be at least 1");
   }
   // Doubles: width·height of two huge ints must not overflow before it is compared.
@@ -19,11 +20,12 @@ void check_image_size(std::int64_t width, std::int64_t height, const char* what)
   if (pixels > double(kMaxImagePixels)) {
     constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
     char text[256];
-    std::snprintf(text, sizeof text,
-                  "%s size %lld×%lld (%.1f Mpx) is too large to render: it needs %.2f GiB per float RGBA "
-                  "framebuffer (one per thread); the limit is %.1f Mpx (%.2f GiB)",
-                  what, static_cast<long long>(width), static_cast<long long>(height), pixels / 1e6,
-                  pixels * 16 / kGiB, double(kMaxImagePixels) / 1e6, double(kMaxImagePixels) * 16 / kGiB);
+    std::snprintf(
+        text, sizeof text,
+        "%s size %lld×%lld (%.1f Mpx) is too large to render: it needs %.2f GiB per float RGBA "
+        "framebuffer (one per thread); the limit is %.1f Mpx (%.2f GiB)",
+        what, static_cast<long long>(width), static_cast<long long>(height), pixels / 1e6,
+        pixels * 16 / kGiB, double(kMaxImagePixels) / 1e6, double(kMaxImagePixels) * 16 / kGiB);
     throw InputError(text);
   }
 }
@@ -60,7 +62,8 @@ void Framebuffer::clear(const Rgba& background, int x0, int y0, int x1, int y1) 
       p[2] = background.b;
       p[3] = background.a;
     }
-    if (has_depth()) std::fill(depth_row(y) + x0, depth_row(y) + x1, std::numeric_limits<float>::infinity());
+    if (has_depth())
+      std::fill(depth_row(y) + x0, depth_row(y) + x1, std::numeric_limits<float>::infinity());
   }
 }
 

@@ -18,7 +18,8 @@ float Framing::depth_fraction(double depth) const {
 double widest_stroke_px(const Scene& scene) {
   double widest = 0;
   for (const SceneObject& object : scene.objects) {
-    widest = std::max({widest, 0.5 * object.style.edge_width_px, double(object.style.vertex_radius_px)});
+    widest =
+        std::max({widest, 0.5 * object.style.edge_width_px, double(object.style.vertex_radius_px)});
     for (const Trail& trail : object.trails) widest = std::max(widest, double(trail.dot_radius_px));
   }
   return widest;
@@ -32,19 +33,22 @@ std::vector<int> framing_sample_frames(const Scene& scene, const FramingOptions&
   }
   int samples = frames;
   if (work_per_frame * frames > options.work_budget) {
-    samples = std::clamp(static_cast<int>(options.work_budget / std::max(work_per_frame, 1.0)), 2, frames);
+    samples = std::clamp(static_cast<int>(options.work_budget / std::max(work_per_frame, 1.0)), 2,
+                         frames);
   }
   std::vector<int> out;
   out.reserve(samples);
   for (int s = 0; s < samples; ++s) {
     // Evenly spaced, first and last included; with samples == frames this is every frame.
-    const int frame = samples == 1 ? 0 : static_cast<int>(std::lround(double(s) * (frames - 1) / (samples - 1)));
+    const int frame =
+        samples == 1 ? 0 : static_cast<int>(std::lround(double(s) * (frames - 1) / (samples - 1)));
     if (out.empty() || out.back() != frame) out.push_back(frame);
   }
   return out;
 }
 
-Framing fit_framing(const Scene& scene, const ProjectionChain& chain, const FramingOptions& options) {
+Framing fit_framing(const Scene& scene, const ProjectionChain& chain,
+                    const FramingOptions& options) {
   Framing framing;
   framing.width = scene.image.width;
   framing.height = scene.image.height;
@@ -55,13 +59,14 @@ Framing fit_framing(const Scene& scene, const ProjectionChain& chain, const Fram
   for (int frame : framing_sample_frames(scene, options)) {
     for (const SceneObject& object : scene.objects) {
       const AffineMap map = view_from_object(scene, object, frame);
-      project_vertices(chain, map, object.mesh.vertices, [&](Eigen::Index, const std::optional<ProjectedPoint>& p) {
-        if (!p) return;  // behind an eye: it has no place in the picture to fit
-        lo = lo.cwiseMin(p->image);
-        hi = hi.cwiseMax(p->image);
-        depth_lo = std::min(depth_lo, p->depth);
-        depth_hi = std::max(depth_hi, p->depth);
-      });
+      project_vertices(chain, map, object.mesh.vertices,
+                       [&](Eigen::Index, const std::optional<ProjectedPoint>& p) {
+                         if (!p) return;  // behind an eye: it has no place in the picture to fit
+                         lo = lo.cwiseMin(p->image);
+                         hi = hi.cwiseMax(p->image);
+                         depth_lo = std::min(depth_lo, p->depth);
+                         depth_hi = std::max(depth_hi, p->depth);
+                       });
     }
   }
   const bool any_visible = lo.x() <= hi.x();

@@ -24,13 +24,14 @@ namespace ndr {
 struct Framing {
   int width = 0;
   int height = 0;
-  double scale = 1;                             // pixels per image-plane unit
+  double scale = 1;                                  // pixels per image-plane unit
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // the image-plane point at the picture centre
   double depth_near = 0;
   double depth_far = 0;
 
   Eigen::Vector2d pixel_from_image(const Eigen::Vector2d& p) const {
-    return {0.5 * width + scale * (p.x() - centre.x()), 0.5 * height - scale * (p.y() - centre.y())};
+    return {0.5 * width + scale * (p.x() - centre.x()),
+            0.5 * height - scale * (p.y() - centre.y())};
   }
   // 0 at the nearest depth of the animation, 1 at the farthest (clamped).
   float depth_fraction(double depth) const;
@@ -45,7 +46,8 @@ struct FramingOptions {
 // The frames the fit looks at: all of them, or an even sample within the work budget.
 std::vector<int> framing_sample_frames(const Scene& scene, const FramingOptions& options = {});
 
-Framing fit_framing(const Scene& scene, const ProjectionChain& chain, const FramingOptions& options = {});
+Framing fit_framing(const Scene& scene, const ProjectionChain& chain,
+                    const FramingOptions& options = {});
 
 // The widest stroke of the scene in pixels (half edge width, vertex or trail dot radius), so the
 // fit keeps whole dots inside the picture.

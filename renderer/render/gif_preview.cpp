@@ -26,9 +26,12 @@ namespace {
 OIIO::ImageBuf read_linear_rgb(const fs::path& path) {
   OIIO::ImageBuf in(path.string());
   // PNG → 16-bit integers (8-bit data expands exactly), decoded through a table; EXR → float.
-  const bool encoded = in.spec().format != OIIO::TypeDesc::FLOAT && in.spec().format != OIIO::TypeDesc::HALF;
-  if (!in.read(0, 0, true, encoded ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT) || in.spec().nchannels < 3) {
-    throw InputError(path.string() + ": cannot read this frame for the GIF preview: " + in.geterror());
+  const bool encoded =
+      in.spec().format != OIIO::TypeDesc::FLOAT && in.spec().format != OIIO::TypeDesc::HALF;
+  if (!in.read(0, 0, true, encoded ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT) ||
+      in.spec().nchannels < 3) {
+    throw InputError(path.string() +
+                     ": cannot read this frame for the GIF preview: " + in.geterror());
   }
   const OIIO::ImageSpec& spec = in.spec();
   OIIO::ImageBuf out(OIIO::ImageSpec(spec.width, spec.height, 3, OIIO::TypeDesc::FLOAT));
@@ -57,14 +60,16 @@ OIIO::ImageBuf read_linear_rgb(const fs::path& path) {
         row_out[3 * x + c] = v;
       }
     }
-    out.set_pixels(OIIO::ROI(0, spec.width, y, y + 1, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, row_out.data());
+    out.set_pixels(OIIO::ROI(0, spec.width, y, y + 1, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
+                   row_out.data());
   }
   return out;
 }
 
 }  // namespace
 
-void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& target, double fps, int max_size) {
+void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& target, double fps,
+                       int max_size) {
   if (frames.empty()) throw InputError(target.string() + ": no frames to assemble into a GIF");
   AtomicFile file(target);
   std::unique_ptr<OIIO::ImageOutput> out;
@@ -77,17 +82,20 @@ void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& targ
       source_height = linear.spec().height;
       const double shrink = std::min(1.0, double(max_size) / std::max(source_width, source_height));
       gif_spec = OIIO::ImageSpec(std::max(1, int(std::lround(source_width * shrink))),
-                                 std::max(1, int(std::lround(source_height * shrink))), 3, OIIO::TypeDesc::UINT8);
+                                 std::max(1, int(std::lround(source_height * shrink))), 3,
+                                 OIIO::TypeDesc::UINT8);
       gif_spec.attribute("FramesPerSecond", static_cast<float>(fps));
       out = OIIO::ImageOutput::create(file.temp_path().string());
-      if (!out) throw OutputError(target.string(), "OpenImageIO has no GIF writer: " + OIIO::geterror());
+      if (!out)
+        throw OutputError(target.string(), "OpenImageIO has no GIF writer: " + OIIO::geterror());
       std::vector<OIIO::ImageSpec> specs(frames.size(), gif_spec);
       if (!out->open(file.temp_path().string(), static_cast<int>(specs.size()), specs.data())) {
         throw OutputError(target.string(), "cannot open for writing: " + out->geterror());
       }
     } else {
       if (linear.spec().width != source_width || linear.spec().height != source_height) {
-        throw InputError(frames[i].string() + ": frame size " + std::to_string(linear.spec().width) + "×" +
+        throw InputError(frames[i].string() + ": frame size " +
+                         std::to_string(linear.spec().width) + "×" +
                          std::to_string(linear.spec().height) + " differs from the first frame's " +
                          std::to_string(source_width) + "×" + std::to_string(source_height));
       }
@@ -97,18 +105,23 @@ void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& targ
     }
     OIIO::ImageBuf small = linear;
     if (gif_spec.width != source_width || gif_spec.height != source_height) {
-      small = OIIO::ImageBufAlgo::resize(linear, "", 0, OIIO::ROI(0, gif_spec.width, 0, gif_spec.height, 0, 1, 0, 3));
+      small = OIIO::ImageBufAlgo::resize(
+          linear, "", 0, OIIO::ROI(0, gif_spec.width, 0, gif_spec.height, 0, 1, 0, 3));
     }
     const SrgbQuantizer& q = SrgbQuantizer::instance();
     std::vector<float> pixels(std::size_t(gif_spec.width) * gif_spec.height * 3);
-    small.get_pixels(OIIO::ROI(0, gif_spec.width, 0, gif_spec.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, pixels.data());
+    small.get_pixels(OIIO::ROI(0, gif_spec.width, 0, gif_spec.height, 0, 1, 0, 3),
+                     OIIO::TypeDesc::FLOAT, pixels.data());
     std::vector<std::uint8_t> bytes(pixels.size());
-    std::transform(pixels.begin(), pixels.end(), bytes.begin(), [&](float v) { return q.to_uint8(v); });
+    std::transform(pixels.begin(), pixels.end(), bytes.begin(),
+                   [&](float v) { return q.to_uint8(v); });
     if (!out->write_image(OIIO::TypeDesc::UINT8, bytes.data())) {
-      throw OutputError(target.string(), "cannot write frame " + std::to_string(i) + ": " + out->geterror());
+      throw OutputError(target.string(),
+                        "cannot write frame " + std::to_string(i) + ": " + out->geterror());
     }
   }
-  if (!out->close()) throw OutputError(target.string(), "cannot finish the GIF: " + out->geterror());
+  if (!out->close())
+    throw OutputError(target.string(), "cannot finish the GIF: " + out->geterror());
   out.reset();
   file.commit();
 }

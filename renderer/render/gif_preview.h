@@ -17,7 +17,7 @@ std::filesystem::path gif_preview_path(const std::filesystem::path& dir);
 
 // Throws InputError if a frame cannot be read or sizes differ, OutputError if the GIF cannot be
 // written. Written atomically.
-void write_gif_preview(const std::vector<std::filesystem::path>& frames, const std::filesystem::path& target,
-                       double fps, int max_size = 640);
+void write_gif_preview(const std::vector<std::filesystem::path>& frames,
+                       const std::filesystem::path& target, double fps, int max_size = 640);
 
 }  // namespace ndr

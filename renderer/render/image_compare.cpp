@@ -18,9 +18,10 @@ std::string ImageDifference::summary() const {
   if (!comparable) return problem;
   char text[256];
   const double percent = pixels > 0 ? 100.0 * double(failing_pixels) / double(pixels) : 0.0;
-  std::snprintf(text, sizeof text, "%lld of %lld pixels (%.3g %%) differ; max difference %.4g at (%d, %d) channel %d",
-                static_cast<long long>(failing_pixels), static_cast<long long>(pixels), percent, max_error, max_x,
-                max_y, max_channel);
+  std::snprintf(text, sizeof text,
+                "%lld of %lld pixels (%.3g %%) differ; max difference %.4g at (%d, %d) channel %d",
+                static_cast<long long>(failing_pixels), static_cast<long long>(pixels), percent,
+                max_error, max_x, max_y, max_channel);
   return text;
 }
 
@@ -34,8 +35,8 @@ int z_channel_of(const OIIO::ImageSpec& spec) {
 }
 
 // Pixels whose depth differs (see the header), added to the colour comparison's failures.
-std::int64_t failing_depth_pixels(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, int z, double fail,
-                                  const std::vector<bool>& colour_failed) {
+std::int64_t failing_depth_pixels(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, int z,
+                                  double fail, const std::vector<bool>& colour_failed) {
   const OIIO::ImageSpec& spec = a.spec();
   std::vector<float> za(std::size_t(spec.width) * spec.height), zb(za.size());
   const OIIO::ROI roi(spec.x, spec.x + spec.width, spec.y, spec.y + spec.height, 0, 1, z, z + 1);
@@ -44,8 +45,9 @@ std::int64_t failing_depth_pixels(const OIIO::ImageBuf& a, const OIIO::ImageBuf&
   std::int64_t extra = 0;
   for (std::size_t i = 0; i < za.size(); ++i) {
     const bool empty_a = std::isinf(za[i]), empty_b = std::isinf(zb[i]);
-    const bool differs = empty_a != empty_b ||
-                         (!empty_a && std::abs(za[i] - zb[i]) > fail * std::max(1.0f, std::abs(zb[i])));
+    const bool differs =
+        empty_a != empty_b ||
+        (!empty_a && std::abs(za[i] - zb[i]) > fail * std::max(1.0f, std::abs(zb[i])));
     if (differs && !colour_failed[i]) ++extra;
   }
   return extra;
@@ -61,14 +63,15 @@ ImageDifference compare_images(const OIIO::ImageBuf& actual, const OIIO::ImageBu
   if (a.width != r.width || a.height != r.height || a.nchannels != r.nchannels) {
     d.comparable = false;
     d.problem = "size differs: " + std::to_string(a.width) + "×" + std::to_string(a.height) + "×" +
-                std::to_string(a.nchannels) + " channels, reference " + std::to_string(r.width) + "×" +
-                std::to_string(r.height) + "×" + std::to_string(r.nchannels);
+                std::to_string(a.nchannels) + " channels, reference " + std::to_string(r.width) +
+                "×" + std::to_string(r.height) + "×" + std::to_string(r.nchannels);
     return d;
   }
   const int z = z_channel_of(r);
   OIIO::ROI colour = reference.roi();
   if (z >= 0) colour.chend = std::min(colour.chend, z);  // Z is compared on its own terms
-  const auto result = OIIO::ImageBufAlgo::compare(actual, reference, float(tolerance.fail), float(tolerance.fail), colour);
+  const auto result = OIIO::ImageBufAlgo::compare(actual, reference, float(tolerance.fail),
+                                                  float(tolerance.fail), colour);
   d.failing_pixels = static_cast<std::int64_t>(result.nfail);
   d.max_error = result.maxerror;
   d.max_x = result.maxx;
@@ -103,11 +106,13 @@ OIIO::ImageBuf read_image(const fs::path& path) {
   return image;
 }
 
-ImageDifference compare_image_files(const fs::path& actual, const fs::path& reference, const CompareTolerance& tolerance) {
+ImageDifference compare_image_files(const fs::path& actual, const fs::path& reference,
+                                    const CompareTolerance& tolerance) {
   return compare_images(read_image(actual), read_image(reference), tolerance);
 }
 
-void write_difference_image(const OIIO::ImageBuf& actual, const OIIO::ImageBuf& reference, const fs::path& target) {
+void write_difference_image(const OIIO::ImageBuf& actual, const OIIO::ImageBuf& reference,
+                            const fs::path& target) {
   const int width = std::max(actual.spec().width, reference.spec().width);
   const int height = std::max(actual.spec().height, reference.spec().height);
   const int channels = std::min({3, actual.spec().nchannels, reference.spec().nchannels});
@@ -118,8 +123,11 @@ void write_difference_image(const OIIO::ImageBuf& actual, const OIIO::ImageBuf& 
     for (int x = 0; x < width; ++x) {
       // Outside an image its values count as 0 (so a size change shows as the other image).
       for (int c = 0; c < channels; ++c) {
-        pa[c] = x < actual.spec().width && y < actual.spec().height ? actual.getchannel(x, y, 0, c) : 0.0f;
-        pr[c] = x < reference.spec().width && y < reference.spec().height ? reference.getchannel(x, y, 0, c) : 0.0f;
+        pa[c] = x < actual.spec().width && y < actual.spec().height ? actual.getchannel(x, y, 0, c)
+                                                                    : 0.0f;
+        pr[c] = x < reference.spec().width && y < reference.spec().height
+                    ? reference.getchannel(x, y, 0, c)
+                    : 0.0f;
       }
       for (int c = 0; c < 3; ++c) {
         const int k = std::min(c, channels - 1);  // a grey image shows its one channel in all three

@@ -15,11 +15,11 @@
 //   fail_percent = 0.05 %: about 10 pixels of a 160×120 golden frame, room for those edge pixels
 //     on a few strokes, while one missing or moved edge (tens to hundreds of pixels) still fails.
 
+#include <OpenImageIO/imagebuf.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
-
-#include <OpenImageIO/imagebuf.h>
 
 namespace ndr {
 
@@ -29,8 +29,8 @@ struct CompareTolerance {
 };
 
 struct ImageDifference {
-  bool comparable = true;    // false: sizes or channels differ (always a failure)
-  std::string problem;       // why not comparable
+  bool comparable = true;  // false: sizes or channels differ (always a failure)
+  std::string problem;     // why not comparable
   std::int64_t pixels = 0;
   std::int64_t failing_pixels = 0;
   double max_error = 0;
@@ -38,7 +38,8 @@ struct ImageDifference {
   double mean_error = 0;
   bool passed = false;
 
-  std::string summary() const;  // one line, e.g. "37 of 19200 pixels (0.19 %) differ by > 0.0078; max 0.52 at (80, 61) channel 1"
+  std::string summary() const;  // one line, e.g. "37 of 19200 pixels (0.19 %) differ by > 0.0078;
+                                // max 0.52 at (80, 61) channel 1"
 };
 
 ImageDifference compare_images(const OIIO::ImageBuf& actual, const OIIO::ImageBuf& reference,
@@ -46,7 +47,8 @@ ImageDifference compare_images(const OIIO::ImageBuf& actual, const OIIO::ImageBu
 
 // Reads both files as float (throws InputError naming the file if one cannot be read).
 OIIO::ImageBuf read_image(const std::filesystem::path& path);
-ImageDifference compare_image_files(const std::filesystem::path& actual, const std::filesystem::path& reference,
+ImageDifference compare_image_files(const std::filesystem::path& actual,
+                                    const std::filesystem::path& reference,
                                     const CompareTolerance& tolerance = {});
 
 // |actual − reference| × kDiffGain on the colour channels, opaque, as an 8-bit PNG (atomically):

@@ -70,11 +70,12 @@ void fail(const fs::path& target, const std::string& what, OIIO::ImageOutput* ou
   throw OutputError(target.string(), message);
 }
 
-void write_png(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& temp, const fs::path& target,
-               const FrameFileOptions& options) {
+void write_png(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& temp,
+               const fs::path& target, const FrameFileOptions& options) {
   const bool sixteen = options.bits == 16;
   const int channels = options.alpha ? 4 : 3;
-  OIIO::ImageSpec spec(fb.width(), fb.height(), channels, sixteen ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
+  OIIO::ImageSpec spec(fb.width(), fb.height(), channels,
+                       sixteen ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
   spec.attribute("png:compressionLevel", 1);
   spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
   spec.attribute("oiio:ColorSpace", "sRGB");
@@ -97,13 +98,15 @@ void write_png(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& te
   }
 }
 
-void write_exr(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& temp, const fs::path& target) {
+void write_exr(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& temp,
+               const fs::path& target) {
   OIIO::ImageSpec spec(fb.width(), fb.height(), 5, OIIO::TypeDesc::FLOAT);
   spec.channelnames = {"R", "G", "B", "A", "Z"};
   spec.alpha_channel = 3;
   spec.z_channel = 4;
   spec.attribute("compression", "zip");
-  spec.attribute("DateTime", "2000:01:01 00:00:00");  // reproducible bytes (the writer stamps "now" otherwise)
+  spec.attribute("DateTime",
+                 "2000:01:01 00:00:00");  // reproducible bytes (the writer stamps "now" otherwise)
   if (!out.open(temp.string(), spec)) fail(target, "cannot open for writing", &out);
   std::vector<float> row(std::size_t(fb.width()) * 5);
   for (int y = 0; y < fb.height(); ++y) {
@@ -113,20 +116,25 @@ void write_exr(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& te
       std::copy(px + 4 * x, px + 4 * x + 4, row.data() + 5 * x);
       row[5 * x + 4] = z ? z[x] : std::numeric_limits<float>::infinity();
     }
-    if (!out.write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data())) fail(target, "write failed", &out);
+    if (!out.write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data()))
+      fail(target, "write failed", &out);
   }
 }
 
 }  // namespace
 
-void write_frame(const Framebuffer& framebuffer, const fs::path& target, const FrameFileOptions& options) {
+void write_frame(const Framebuffer& framebuffer, const fs::path& target,
+                 const FrameFileOptions& options) {
   if (options.format == ImageFormat::kPng && options.bits != 8 && options.bits != 16) {
-    throw InputError("--bits: PNG frames have 8 or 16 bits per channel, not " + std::to_string(options.bits));
+    throw InputError("--bits: PNG frames have 8 or 16 bits per channel, not " +
+                     std::to_string(options.bits));
   }
   AtomicFile file(target);
   {
     auto out = OIIO::ImageOutput::create(file.temp_path().string());
-    if (!out) throw OutputError(target.string(), "OpenImageIO has no writer for this file type: " + OIIO::geterror());
+    if (!out)
+      throw OutputError(target.string(),
+                        "OpenImageIO has no writer for this file type: " + OIIO::geterror());
     if (options.format == ImageFormat::kExr) {
       write_exr(framebuffer, *out, file.temp_path(), target);
     } else {

@@ -26,13 +26,14 @@ ImageFormat parse_image_format(const std::string& name);
 
 struct FrameFileOptions {
   ImageFormat format = ImageFormat::kPng;
-  int bits = 8;       // PNG: 8 or 16; EXR: always 32-bit float
-  bool alpha = false; // PNG: write an alpha channel (a background that is not opaque)
+  int bits = 8;        // PNG: 8 or 16; EXR: always 32-bit float
+  bool alpha = false;  // PNG: write an alpha channel (a background that is not opaque)
 };
 
 // Throws OutputError naming `target` if the file cannot be written. EXR needs a framebuffer with a
 // depth plane.
-void write_frame(const Framebuffer& framebuffer, const std::filesystem::path& target, const FrameFileOptions& options);
+void write_frame(const Framebuffer& framebuffer, const std::filesystem::path& target,
+                 const FrameFileOptions& options);
 
 // A finished frame: the file exists, OpenImageIO can open it, and it has this size.
 bool frame_file_is_complete(const std::filesystem::path& path, int width, int height);

@@ -9,7 +9,8 @@ namespace ndr {
 namespace {
 
 Rgba lerp(const Rgba& p, const Rgba& q, float t) {
-  return {p.r + t * (q.r - p.r), p.g + t * (q.g - p.g), p.b + t * (q.b - p.b), p.a + t * (q.a - p.a)};
+  return {p.r + t * (q.r - p.r), p.g + t * (q.g - p.g), p.b + t * (q.b - p.b),
+          p.a + t * (q.a - p.a)};
 }
 
 // Liang–Barsky: shrinks [t0, t1] to the part of a + t·(b − a) inside [lo, hi] along one axis.
@@ -54,8 +55,8 @@ inline Float4 broadcast_alpha(Float4 c) { return Float4{c[3], c[3], c[3], c[3]};
 // dst + cov·(c − α·dst). (Four pixels at a time with SSE and 4×4 transposes measured slower: the
 // transposes cost more than the scalar arithmetic they replace.)
 template <bool kGradient>
-inline void interior_run(float* p, std::size_t step, int n, float d, float dd, Float4 c, Float4 c_step,
-                         const CoverageProfile::Lookup& profile) {
+inline void interior_run(float* p, std::size_t step, int n, float d, float dd, Float4 c,
+                         Float4 c_step, const CoverageProfile::Lookup& profile) {
   Float4 ca = broadcast_alpha(c);
   const Float4 ca_step = broadcast_alpha(c_step);
   for (int k = 0; k < n; ++k, d += dd, p += step) {
@@ -87,11 +88,13 @@ inline int ceil_int(float x) {
 // and y swapped. Steep strokes are drawn that way, so that every scanline holds at least
 // 2R/√2 pixels and the per-scanline set-up is shared by as many pixels as possible.
 template <bool kGradient, bool kDepth, bool kTransposed>
-void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile, const PreparedStroke& stroke,
-               const PixelRect& clip) {
-  // Pixel i of scanline j is at base + j·scan_step + i·pixel_step (floats; depth: one float a pixel).
+void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile,
+               const PreparedStroke& stroke, const PixelRect& clip) {
+  // Pixel i of scanline j is at base + j·scan_step + i·pixel_step (floats; depth: one float a
+  // pixel).
   const std::size_t width = static_cast<std::size_t>(fb.width());
-  const std::size_t pixel_step = kTransposed ? 4 * width : 4, scan_step = kTransposed ? 4 : 4 * width;
+  const std::size_t pixel_step = kTransposed ? 4 * width : 4,
+                    scan_step = kTransposed ? 4 : 4 * width;
   const std::size_t zpixel_step = kTransposed ? width : 1, zscan_step = kTransposed ? 1 : width;
   float* const base = fb.data();
   float* const zbase = kDepth ? fb.depth_data() : nullptr;
@@ -100,7 +103,8 @@ void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile, const P
   const CoverageProfile::Lookup profile = coverage_profile.lookup();
   const float reach = s.reach;
   // Rows whose centre j + ½ lies within the reach of the segment's y extent.
-  const float y_lo = std::min(s.ay, s.ay + s.dy) - reach, y_hi = std::max(s.ay, s.ay + s.dy) + reach;
+  const float y_lo = std::min(s.ay, s.ay + s.dy) - reach,
+              y_hi = std::max(s.ay, s.ay + s.dy) + reach;
   const int row_lo = std::max(clip.y0, ceil_int(std::max(y_lo - 0.5f, clip.y0 - 1.0f)));
   const int row_hi = std::min(clip.y1 - 1, floor_int(std::min(y_hi - 0.5f, clip.y1 + 1.0f)));
   // Column bounds are clamped to this range before they become ints.
@@ -138,13 +142,14 @@ void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile, const P
   }
 
   const float length = 1.0f / std::sqrt(s.inv_length2);
-  const float du = s.dx * s.inv_length2;            // u per pixel in x
+  const float du = s.dx * s.inv_length2;  // u per pixel in x
   const float inv_du = du != 0.0f ? 1.0f / du : 0.0f;
-  const float dd = s.dy / length;                   // signed line distance per pixel in x
-  const float cap_u = reach / length;               // the caps reach u = −R/L and 1 + R/L
+  const float dd = s.dy / length;      // signed line distance per pixel in x
+  const float cap_u = reach / length;  // the caps reach u = −R/L and 1 + R/L
   // Which end is on the left of a row: a when u grows with x.
   const bool a_left = du > 0.0f;
-  const float lx = a_left ? s.ax : bx, ly = a_left ? s.ay : by, rx = a_left ? bx : s.ax, ry = a_left ? by : s.ay;
+  const float lx = a_left ? s.ax : bx, ly = a_left ? s.ay : by, rx = a_left ? bx : s.ax,
+              ry = a_left ? by : s.ay;
   const Float4 lc = a_left ? c0 : c1, rc = a_left ? c1 : c0;
   const float lz = a_left ? s.z0 : z1, rz = a_left ? z1 : s.z0;
 
@@ -154,7 +159,8 @@ void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile, const P
   const float slope = s.dy != 0.0f ? s.dx / s.dy : 0.0f;  // x of the line per row
   const float inv_dy = s.dy != 0.0f ? 1.0f / s.dy : 0.0f;
   const float delta = s.band_half_width * std::abs(du) + 1e-4f;
-  const float k_index = std::abs(dd) * profile.index_scale;  // table steps per pixel in x, across a row
+  const float k_index =
+      std::abs(dd) * profile.index_scale;  // table steps per pixel in x, across a row
   const float dd_index = dd * profile.index_scale;
   const Float4 c_step = dc * du;
   const Float4 ca_step = broadcast_alpha(c_step);
@@ -167,15 +173,18 @@ void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile, const P
     const float t_row = oy * inv_dy;
     if (s.dy != 0.0f && t_row >= delta && t_row <= 1.0f - delta) {
       const float x_c = s.ax + oy * slope;  // the line's x in this row
-      const int lo = std::max(clip.x0, ceil_int(std::clamp(x_c - s.band_half_width - 0.5f, x_min, x_max)));
-      const int hi = std::min(clip.x1 - 1, floor_int(std::clamp(x_c + s.band_half_width - 0.5f, x_min, x_max)));
+      const int lo =
+          std::max(clip.x0, ceil_int(std::clamp(x_c - s.band_half_width - 0.5f, x_min, x_max)));
+      const int hi = std::min(clip.x1 - 1,
+                              floor_int(std::clamp(x_c + s.band_half_width - 0.5f, x_min, x_max)));
       const float offset = lo + 0.5f - x_c;
       // The distance to the line in table steps (signed; its magnitude indexes the table).
       float d = offset * k_index;
       float u = t_row + offset * du;
       Float4 c = c0 + dc * u;
       if constexpr (!kDepth) {
-        interior_run<kGradient>(row + lo * pixel_step, pixel_step, hi - lo + 1, d, k_index, c, c_step, profile);
+        interior_run<kGradient>(row + lo * pixel_step, pixel_step, hi - lo + 1, d, k_index, c,
+                                c_step, profile);
       } else {
         Float4 ca = broadcast_alpha(c);
         float* pixel = row + lo * pixel_step;
@@ -203,7 +212,8 @@ void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile, const P
     float in_x_lo, in_x_hi;
     if (du != 0.0f) {
       const float x_u0 = s.ax - uy * inv_du, x_u1 = s.ax + (1.0f - uy) * inv_du;
-      const float x_ucap0 = s.ax + (-cap_u - uy) * inv_du, x_ucap1 = s.ax + (1.0f + cap_u - uy) * inv_du;
+      const float x_ucap0 = s.ax + (-cap_u - uy) * inv_du,
+                  x_ucap1 = s.ax + (1.0f + cap_u - uy) * inv_du;
       x_lo = std::max(x_lo, std::min(x_ucap0, x_ucap1));
       x_hi = std::min(x_hi, std::max(x_ucap0, x_ucap1));
       in_x_lo = std::min(x_u0, x_u1);
@@ -222,7 +232,8 @@ void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile, const P
       // No interior pixel in this row: each is nearest to the end on its side of u = ½.
       for (int i = lo; i <= hi; ++i) {
         const bool near_a = uy + (i + 0.5f - s.ax) * du < 0.5f;
-        cap(row, zrow, i, cy, near_a ? s.ax : bx, near_a ? s.ay : by, near_a ? c0 : c1, near_a ? s.z0 : z1);
+        cap(row, zrow, i, cy, near_a ? s.ax : bx, near_a ? s.ay : by, near_a ? c0 : c1,
+            near_a ? s.z0 : z1);
       }
       continue;
     }
@@ -232,7 +243,8 @@ void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile, const P
     float u = uy + (in_lo + 0.5f - s.ax) * du;
     Float4 c = c0 + dc * u;
     if constexpr (!kDepth) {
-      interior_run<kGradient>(row + in_lo * pixel_step, pixel_step, in_hi - in_lo + 1, d, dd_index, c, c_step, profile);
+      interior_run<kGradient>(row + in_lo * pixel_step, pixel_step, in_hi - in_lo + 1, d, dd_index,
+                              c, c_step, profile);
     } else {
       Float4 ca = broadcast_alpha(c);
       float* pixel = row + in_lo * pixel_step;
@@ -253,7 +265,8 @@ void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile, const P
 
 std::optional<PreparedStroke> prepare_stroke(int width, int height, const CoverageProfile& profile,
                                              const StrokeEnd& a, const StrokeEnd& b) {
-  if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) return std::nullopt;
+  if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y))
+    return std::nullopt;
   // Clip to the picture grown by the reach: nothing outside it can touch a pixel centre.
   const double grow = profile.reach() + 1.0;
   double t0 = 0, t1 = 1;
@@ -270,7 +283,8 @@ std::optional<PreparedStroke> prepare_stroke(int width, int height, const Covera
   const float length2 = s.dx * s.dx + s.dy * s.dy;
   // A segment shorter than 1/1000 px is drawn as a dot: its parameter carries no information.
   s.inv_length2 = length2 > 1e-6f ? 1.0f / length2 : 0.0f;
-  if (s.inv_length2 > 0.0f && s.dy != 0.0f) s.band_half_width = s.reach * std::sqrt(length2) / std::abs(s.dy);
+  if (s.inv_length2 > 0.0f && s.dy != 0.0f)
+    s.band_half_width = s.reach * std::sqrt(length2) / std::abs(s.dy);
   const float f0 = static_cast<float>(t0), f1 = static_cast<float>(t1);
   s.c0 = lerp(a.color, b.color, f0);
   const Rgba c1 = lerp(a.color, b.color, f1);
@@ -283,7 +297,8 @@ std::optional<PreparedStroke> prepare_stroke(int width, int height, const Covera
 
 namespace {
 template <bool kTransposed>
-void fill_oriented(Framebuffer& fb, const CoverageProfile& profile, const PreparedStroke& s, const PixelRect& clip) {
+void fill_oriented(Framebuffer& fb, const CoverageProfile& profile, const PreparedStroke& s,
+                   const PixelRect& clip) {
   if (fb.has_depth()) {
     s.gradient ? fill_rows<true, true, kTransposed>(fb, profile, s, clip)
                : fill_rows<false, true, kTransposed>(fb, profile, s, clip);
@@ -294,7 +309,8 @@ void fill_oriented(Framebuffer& fb, const CoverageProfile& profile, const Prepar
 }
 }  // namespace
 
-void fill_stroke(Framebuffer& fb, const CoverageProfile& profile, const PreparedStroke& s, const PixelRect& clip) {
+void fill_stroke(Framebuffer& fb, const CoverageProfile& profile, const PreparedStroke& s,
+                 const PixelRect& clip) {
   if (std::abs(s.dy) <= std::abs(s.dx)) {
     fill_oriented<false>(fb, profile, s, clip);
     return;
@@ -307,7 +323,8 @@ void fill_stroke(Framebuffer& fb, const CoverageProfile& profile, const Prepared
   fill_oriented<true>(fb, profile, t, {clip.y0, clip.x0, clip.y1, clip.x1});
 }
 
-void draw_stroke(Framebuffer& fb, const CoverageProfile& profile, const StrokeEnd& a, const StrokeEnd& b) {
+void draw_stroke(Framebuffer& fb, const CoverageProfile& profile, const StrokeEnd& a,
+                 const StrokeEnd& b) {
   if (const auto s = prepare_stroke(fb.width(), fb.height(), profile, a, b)) {
     fill_stroke(fb, profile, *s, {0, 0, fb.width(), fb.height()});
   }

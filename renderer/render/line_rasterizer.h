@@ -41,9 +41,9 @@ struct PixelRect {
 // A stroke clipped to the picture and set up for drawing, in float.
 struct PreparedStroke {
   float ax = 0, ay = 0, dx = 0, dy = 0;
-  float inv_length2 = 0;  // 0 for a dot: every pixel's nearest point is a
+  float inv_length2 = 0;      // 0 for a dot: every pixel's nearest point is a
   float band_half_width = 0;  // horizontal half-width of the band |distance to the line| ≤ reach
-  Rgba c0, dc;            // colour at a, and its change to b
+  Rgba c0, dc;                // colour at a, and its change to b
   float z0 = 0, dz = 0;
   float reach = 0;
   bool gradient = false;
@@ -81,14 +81,15 @@ std::optional<PreparedStroke> prepare_stroke(int width, int height, const Covera
                                              const StrokeEnd& a, const StrokeEnd& b);
 
 // Draws the part of the stroke inside `clip` (which must lie inside the framebuffer).
-void fill_stroke(Framebuffer& framebuffer, const CoverageProfile& profile, const PreparedStroke& stroke,
-                 const PixelRect& clip);
+void fill_stroke(Framebuffer& framebuffer, const CoverageProfile& profile,
+                 const PreparedStroke& stroke, const PixelRect& clip);
 
 // fn(tile_x, tile_y) for every tile (tile × tile pixels, tiles_x × tiles_y of them) that the
 // stroke may touch, row by row.
 template <class Fn>
 void for_each_tile(const PreparedStroke& s, int tile, int tiles_x, int tiles_y, Fn&& fn) {
-  const float y_lo = std::min(s.ay, s.ay + s.dy) - s.reach, y_hi = std::max(s.ay, s.ay + s.dy) + s.reach;
+  const float y_lo = std::min(s.ay, s.ay + s.dy) - s.reach,
+              y_hi = std::max(s.ay, s.ay + s.dy) + s.reach;
   const int row_lo = std::max(0, static_cast<int>(std::floor(y_lo / tile)));
   const int row_hi = std::min(tiles_y - 1, static_cast<int>(std::floor(y_hi / tile)));
   for (int ty = row_lo; ty <= row_hi; ++ty) {
@@ -102,9 +103,11 @@ void for_each_tile(const PreparedStroke& s, int tile, int tiles_x, int tiles_y, 
 }
 
 // The whole stroke at once.
-void draw_stroke(Framebuffer& framebuffer, const CoverageProfile& profile, const StrokeEnd& a, const StrokeEnd& b);
+void draw_stroke(Framebuffer& framebuffer, const CoverageProfile& profile, const StrokeEnd& a,
+                 const StrokeEnd& b);
 
-inline void draw_dot(Framebuffer& framebuffer, const CoverageProfile& profile, const StrokeEnd& centre) {
+inline void draw_dot(Framebuffer& framebuffer, const CoverageProfile& profile,
+                     const StrokeEnd& centre) {
   draw_stroke(framebuffer, profile, centre, centre);
 }
 

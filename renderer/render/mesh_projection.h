@@ -4,11 +4,10 @@
 // in blocks of columns, so the view-space coordinates never exist for the whole mesh at once:
 // a 20-cube's million vertices cost one block (n × kBlock doubles) of scratch.
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <optional>
 #include <span>
-
-#include <Eigen/Dense>
 
 #include "render/projection_chain.h"
 #include "render/view_transform.h"
@@ -28,8 +27,8 @@ void project_vertices(const ProjectionChain& chain, const AffineMap& view_from_o
     block.noalias() = view_from_object.linear * vertices.middleCols(begin, size);
     block.colwise() += view_from_object.offset;
     for (Eigen::Index j = 0; j < size; ++j) {
-      const std::optional<ProjectedPoint> p =
-          chain.project_in_place(std::span<double>(block.col(j).data(), static_cast<std::size_t>(block.rows())));
+      const std::optional<ProjectedPoint> p = chain.project_in_place(
+          std::span<double>(block.col(j).data(), static_cast<std::size_t>(block.rows())));
       fn(begin + j, p);
     }
   }

@@ -39,8 +39,9 @@ std::string ProgressMeter::line(int bar_width) const {
   std::string bar = "[" + std::string(filled, '#') + std::string(bar_width - filled, '-') + "]";
   char text[128];
   const auto left = seconds_left();
-  std::snprintf(text, sizeof text, " %*d/%d frames  %5.1f fps  ETA %s", static_cast<int>(std::to_string(total_).size()),
-                done(), total_, frames_per_second(), left ? format_duration(*left).c_str() : "--:--");
+  std::snprintf(text, sizeof text, " %*d/%d frames  %5.1f fps  ETA %s",
+                static_cast<int>(std::to_string(total_).size()), done(), total_,
+                frames_per_second(), left ? format_duration(*left).c_str() : "--:--");
   return bar + text;
 }
 

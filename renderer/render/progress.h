@@ -20,7 +20,7 @@ class ProgressMeter {
 
   int done() const { return rendered_ + skipped_; }
   int total() const { return total_; }
-  double frames_per_second() const;          // 0 until a frame is rendered
+  double frames_per_second() const;            // 0 until a frame is rendered
   std::optional<double> seconds_left() const;  // nullopt until a rate is known
 
   // "[###########---------]  12/48 frames   9.8 fps  ETA 0:04" (bar_width characters of bar).

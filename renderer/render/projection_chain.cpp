@@ -17,12 +17,14 @@ constexpr double kMinNear = 1e-9;
 }  // namespace
 
 ProjectionChain::ProjectionChain(const Camera& camera, int dim) : kind_(camera.kind), dim_(dim) {
-  if (dim < 2) throw InputError("projection: the dimension must be at least 2, got " + std::to_string(dim));
+  if (dim < 2)
+    throw InputError("projection: the dimension must be at least 2, got " + std::to_string(dim));
   const auto needed = static_cast<std::size_t>(dim - 2);
   if (camera.steps.size() != needed && !(camera.steps.size() == 1 && needed > 0) &&
       !(camera.steps.empty() && needed == 0)) {
-    throw InputError("projection: a " + std::to_string(dim) + "-D camera needs " + std::to_string(needed) +
-                     " projection steps (or one for all), got " + std::to_string(camera.steps.size()));
+    throw InputError("projection: a " + std::to_string(dim) + "-D camera needs " +
+                     std::to_string(needed) + " projection steps (or one for all), got " +
+                     std::to_string(camera.steps.size()));
   }
   steps_.reserve(needed);
   for (std::size_t s = 0; s < needed; ++s) {
@@ -32,7 +34,8 @@ ProjectionChain::ProjectionChain(const Camera& camera, int dim) : kind_(camera.k
   }
 }
 
-std::optional<ProjectedPoint> ProjectionChain::project(const Eigen::Ref<const Eigen::VectorXd>& view) const {
+std::optional<ProjectedPoint> ProjectionChain::project(
+    const Eigen::Ref<const Eigen::VectorXd>& view) const {
   NDR_DCHECK(view.size() == dim_);
   std::vector<double> y(view.data(), view.data() + dim_);
   return project_in_place(y);
@@ -43,9 +46,10 @@ std::optional<ProjectedPoint> ProjectionChain::project_in_place(std::span<double
   double depth = 0;
   for (std::size_t s = 0; s < steps_.size(); ++s) {
     const Step& step = steps_[s];
-    const int last = dim_ - 1 - static_cast<int>(s);  // index of y_i, the coordinate this step removes
-    const double w = y[last] + step.eye_distance;        // distance from the eye along y_i
-    double scale = step.focal_length;                    // orthographic: y'_k = f·y_k
+    const int last =
+        dim_ - 1 - static_cast<int>(s);            // index of y_i, the coordinate this step removes
+    const double w = y[last] + step.eye_distance;  // distance from the eye along y_i
+    double scale = step.focal_length;              // orthographic: y'_k = f·y_k
     if (kind_ == ProjectionKind::kPerspective) {
       if (w <= step.near) return std::nullopt;  // behind (or at) the eye: no image
       scale /= w;                               // eq. 15: y'_k = f·y_k / (y_i + d)
@@ -82,7 +86,8 @@ std::optional<ProjectedSegment> ProjectionChain::project_segment(std::span<const
         const double* front = a_behind ? pb : pa;
         const double w_behind = a_behind ? wa : wb;
         const double w_front = a_behind ? wb : wa;
-        const double t = (step.near - w_behind) / (w_front - w_behind);  // w_front > near ≥ w_behind
+        const double t =
+            (step.near - w_behind) / (w_front - w_behind);  // w_front > near ≥ w_behind
         for (int k = 0; k < last; ++k) behind[k] += t * (front[k] - behind[k]);
         (a_behind ? wa : wb) = step.near;
         out.clipped = true;

@@ -15,11 +15,10 @@
 // the space its step removes it from. For n = 3 this is the usual camera-space Z; larger means
 // farther along the removed axes. Depth cueing and the EXR Z channel use it.
 
+#include <Eigen/Dense>
 #include <optional>
 #include <span>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "scene/scene.h"
 
@@ -69,9 +68,11 @@ class ProjectionChain {
 
   // The visible part of the view-space segment a–b: clipped at each step's near plane;
   // nullopt when nothing of it is in front of every eye. `scratch` holds 2·dim() values.
-  std::optional<ProjectedSegment> project_segment(std::span<const double> a, std::span<const double> b,
+  std::optional<ProjectedSegment> project_segment(std::span<const double> a,
+                                                  std::span<const double> b,
                                                   std::span<double> scratch) const;
-  std::optional<ProjectedSegment> project_segment(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+  std::optional<ProjectedSegment> project_segment(const Eigen::VectorXd& a,
+                                                  const Eigen::VectorXd& b) const;
 
  private:
   struct Step {

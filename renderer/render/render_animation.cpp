@@ -13,14 +13,16 @@ namespace ndr {
 namespace fs = std::filesystem;
 
 fs::path frame_file(const Scene& scene, const RenderOptions& options, int frame) {
-  return frame_path(options.output_dir, frame, scene.animation.frame_count, extension_of(options.format));
+  return frame_path(options.output_dir, frame, scene.animation.frame_count,
+                    extension_of(options.format));
 }
 
 std::vector<int> frames_to_render(const Scene& scene, const RenderOptions& options) {
   if (!options.resume) return options.frames;
   std::vector<int> out;
   for (int frame : options.frames) {
-    if (!frame_file_is_complete(frame_file(scene, options, frame), scene.image.width, scene.image.height)) {
+    if (!frame_file_is_complete(frame_file(scene, options, frame), scene.image.width,
+                                scene.image.height)) {
       out.push_back(frame);
     }
   }
@@ -31,7 +33,8 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const FrameRenderer renderer(scene);  // chain, framing and trails: fixed for the whole animation
-  const FrameFileOptions file_options{options.format, options.bits, scene.image.background_alpha < 1.0f};
+  const FrameFileOptions file_options{options.format, options.bits,
+                                      scene.image.background_alpha < 1.0f};
   const bool with_depth = options.format == ImageFormat::kExr;
 
   RenderSummary summary;
@@ -42,9 +45,10 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
 
   // Frames in parallel; when there are fewer frames than threads, each frame's tiles too.
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t wanted = options.threads > 0 ? static_cast<std::size_t>(options.threads) : cores;
-  const int threads_per_frame =
-      static_cast<int>(std::max<std::size_t>(1, wanted / std::max<std::size_t>(1, options.frames.size())));
+  const std::size_t wanted =
+      options.threads > 0 ? static_cast<std::size_t>(options.threads) : cores;
+  const int threads_per_frame = static_cast<int>(
+      std::max<std::size_t>(1, wanted / std::max<std::size_t>(1, options.frames.size())));
 
   auto worker = [&] {
     FrameWorkspace workspace;  // this worker's geometry and draw list
@@ -55,16 +59,18 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
       const int frame = options.frames[i];
       try {
         const fs::path path = frame_file(scene, options, frame);
-        const bool done = options.resume && frame_file_is_complete(path, scene.image.width, scene.image.height);
+        const bool done =
+            options.resume && frame_file_is_complete(path, scene.image.width, scene.image.height);
         if (!done) {
           // pose → view → chain → framing → raster
           renderer.render(frame, workspace, framebuffer, with_depth, threads_per_frame);
-          write_frame(framebuffer, path, file_options);                 // atomic: temp file + rename
+          write_frame(framebuffer, path, file_options);  // atomic: temp file + rename
         }
         std::lock_guard lock(mutex);
         (done ? summary.skipped : summary.rendered)++;
         if (options.on_progress) {
-          options.on_progress({summary.rendered, summary.skipped, static_cast<int>(options.frames.size()),
+          options.on_progress({summary.rendered, summary.skipped,
+                               static_cast<int>(options.frames.size()),
                                std::chrono::duration<double>(Clock::now() - start).count()});
         }
       } catch (...) {

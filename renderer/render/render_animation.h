@@ -40,10 +40,10 @@ struct RenderProgress {
 struct RenderOptions {
   std::filesystem::path output_dir;  // must exist
   ImageFormat format = ImageFormat::kPng;
-  int bits = 8;                      // PNG: 8 or 16
-  std::vector<int> frames;           // the frames to render (e.g. from select_frames), in order
-  bool resume = false;               // skip frames whose file is complete (frame_file_is_complete)
-  int threads = 0;                   // 0: every core
+  int bits = 8;             // PNG: 8 or 16
+  std::vector<int> frames;  // the frames to render (e.g. from select_frames), in order
+  bool resume = false;      // skip frames whose file is complete (frame_file_is_complete)
+  int threads = 0;          // 0: every core
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const RenderProgress&)> on_progress;  // after each frame; never concurrently
 };

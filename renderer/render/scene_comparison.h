@@ -21,11 +21,9 @@ std::pair<ImageFormat, int> reference_format(const std::vector<std::filesystem::
 
 // Renders the reference folder's frames of `scene` into `render_dir` (which must exist) and
 // compares them. Throws InputError if the folder holds no frames, or one beyond the animation.
-std::vector<FrameComparison> compare_scene_with_references(const Scene& scene,
-                                                           const std::filesystem::path& reference_dir,
-                                                           const std::filesystem::path& render_dir,
-                                                           const CompareTolerance& tolerance = {},
-                                                           const std::optional<std::filesystem::path>& diff_dir = std::nullopt,
-                                                           int threads = 0);
+std::vector<FrameComparison> compare_scene_with_references(
+    const Scene& scene, const std::filesystem::path& reference_dir,
+    const std::filesystem::path& render_dir, const CompareTolerance& tolerance = {},
+    const std::optional<std::filesystem::path>& diff_dir = std::nullopt, int threads = 0);
 
 }  // namespace ndr

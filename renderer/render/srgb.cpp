@@ -23,7 +23,8 @@ const SrgbQuantizer& SrgbQuantizer::instance() {
 
 SrgbQuantizer::SrgbQuantizer() {
   for (int i = 0; i < kTableSize; ++i) {
-    const float encoded = srgb_encode(static_cast<float>(static_cast<double>(i) / (1 << kTableBits)));
+    const float encoded =
+        srgb_encode(static_cast<float>(static_cast<double>(i) / (1 << kTableBits)));
     table_[i] = encoded;
     table8_[i] = static_cast<std::uint8_t>(std::lround(encoded * 255.0f));
   }

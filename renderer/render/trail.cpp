@@ -14,11 +14,13 @@ TrailPaths::TrailPaths(const Scene& scene, const ProjectionChain& chain, const F
     for (std::size_t t = 0; t < object.trails.size(); ++t) {
       for (std::uint32_t v : object.trails[t].vertices) {
         if (v >= object.mesh.vertices.cols()) {
-          throw InputError("object '" + object.name + "': trail vertex " + std::to_string(v) + " does not exist (the mesh has " +
+          throw InputError("object '" + object.name + "': trail vertex " + std::to_string(v) +
+                           " does not exist (the mesh has " +
                            std::to_string(object.mesh.vertices.cols()) + " vertices)");
         }
       }
-      paths_[o][t].assign(static_cast<std::size_t>(frame_count_) * object.trails[t].vertices.size(), PixelVertex{});
+      paths_[o][t].assign(static_cast<std::size_t>(frame_count_) * object.trails[t].vertices.size(),
+                          PixelVertex{});
     }
   }
   Eigen::VectorXd view(scene.dim);

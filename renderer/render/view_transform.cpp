@@ -16,8 +16,8 @@ AffineMap view_from_object(const Scene& scene, const SceneObject& object, double
   const Pose world_from_camera = scene.camera.motion.at(t, n);
   const Eigen::MatrixXd view_from_world = world_from_camera.rotation.transpose();
   map.linear = view_from_world * world_from_object.rotation * map.linear;
-  map.offset = view_from_world * (world_from_object.rotation * map.offset + world_from_object.translation -
-                                  world_from_camera.translation);
+  map.offset = view_from_world * (world_from_object.rotation * map.offset +
+                                  world_from_object.translation - world_from_camera.translation);
   return map;
 }
 

@@ -42,7 +42,8 @@ class Scanner {
       } else if (c == '/' && i_ + 1 < text_.size() && text_[i_ + 1] == '*') {
         advance();
         advance();
-        while (!done() && !(peek() == '*' && i_ + 1 < text_.size() && text_[i_ + 1] == '/')) advance();
+        while (!done() && !(peek() == '*' && i_ + 1 < text_.size() && text_[i_ + 1] == '/'))
+          advance();
         if (!done()) {
           advance();
           advance();
@@ -88,11 +89,21 @@ class Scanner {
         const char e = peek();
         advance();
         switch (e) {
-          case 'b': out += '\b'; break;
-          case 'f': out += '\f'; break;
-          case 'n': out += '\n'; break;
-          case 'r': out += '\r'; break;
-          case 't': out += '\t'; break;
+          case 'b':
+            out += '\b';
+            break;
+          case 'f':
+            out += '\f';
+            break;
+          case 'n':
+            out += '\n';
+            break;
+          case 'r':
+            out += '\r';
+            break;
+          case 't':
+            out += '\t';
+            break;
           case 'u': {
             std::uint32_t cp = hex4();
             // A UTF-16 surrogate pair encodes one code point above U+FFFF.
@@ -105,7 +116,8 @@ class Scanner {
             append_utf8(out, cp);
             break;
           }
-          default: out += e;  // " \ /
+          default:
+            out += e;  // " \ /
         }
       } else {
         out += peek();
@@ -156,7 +168,9 @@ class Scanner {
       // number, true, false, null: up to the next delimiter
       while (!done()) {
         const char d = peek();
-        if (d == ',' || d == '}' || d == ']' || d == ' ' || d == '\t' || d == '\n' || d == '\r' || d == '/') break;
+        if (d == ',' || d == '}' || d == ']' || d == ' ' || d == '\t' || d == '\n' || d == '\r' ||
+            d == '/')
+          break;
         advance();
       }
     }

@@ -20,7 +20,8 @@ class JsonSourceMap {
  public:
   struct Entry {
     TextPosition value;  // first character of the value
-    TextPosition key;    // first character (the quote) of the member's key; == value for array elements and the root
+    TextPosition key;    // first character (the quote) of the member's key; == value for array
+                         // elements and the root
   };
   struct DuplicateKey {
     std::string pointer;  // the later occurrence

@@ -11,6 +11,7 @@
 namespace ndr {
 
 std::size_t edit_distance(std::string_view a, std::string_view b);
-std::optional<std::string> nearest_name(std::string_view word, const std::vector<std::string>& candidates);
+std::optional<std::string> nearest_name(std::string_view word,
+                                        const std::vector<std::string>& candidates);
 
 }  // namespace ndr

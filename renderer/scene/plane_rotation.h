@@ -6,14 +6,13 @@
 // A scene key's list [[i₁, j₁, θ₁], …, [i_k, j_k, θ_k]] is composed in order: the first rotation
 // is applied first, R = R_k ⋯ R₂ R₁ (each new rotation multiplies from the left).
 
-#include <vector>
-
 #include <Eigen/Dense>
+#include <vector>
 
 namespace ndr {
 
 struct PlaneRotation {
-  int i = 0, j = 1;     // 0 ≤ i, j < n, i ≠ j
+  int i = 0, j = 1;  // 0 ≤ i, j < n, i ≠ j
   double degrees = 0;
 };
 

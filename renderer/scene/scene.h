@@ -6,13 +6,12 @@
 // Conventions: n-D points are columns of an n×V matrix. Times are in frames. Colours are linear
 // light (not sRGB). Sizes on screen are in pixels.
 
+#include <Eigen/Dense>
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "geometry/wire_mesh.h"
 #include "math/gaussian_path.h"
@@ -35,7 +34,7 @@ enum class DepthCue {
 struct ObjectStyle {
   LinearRgb edge_color{0.9f, 0.9f, 0.95f};
   LinearRgb vertex_color{1.0f, 0.55f, 0.1f};
-  float opacity = 1.0f;           // multiplies edges, vertices and trails
+  float opacity = 1.0f;  // multiplies edges, vertices and trails
   float edge_width_px = 1.5f;
   float vertex_radius_px = 2.5f;  // 0: no vertex dots
   DepthCue depth_cue = DepthCue::kFade;
@@ -59,7 +58,8 @@ struct SceneObject {
   ObjectStyle style;
   std::vector<Trail> trails;
   PosePath motion;  // object frame → world, per frame
-  // For a Gaussian object: at time t, a template point u is first mapped to μ(t) + E(t)·diag(s·√λ(t))·u.
+  // For a Gaussian object: at time t, a template point u is first mapped to μ(t) +
+  // E(t)·diag(s·√λ(t))·u.
   std::optional<GaussianPath> gaussian;
   double gaussian_scale = 1.0;  // s: the ellipsoid drawn at s standard deviations
 };

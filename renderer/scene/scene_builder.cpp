@@ -39,7 +39,9 @@ std::string number_text(double x) {
   return buffer;
 }
 
-std::string name_of(const SourceLocation& where) { return JsonSourceMap::value_name(where.json_path); }
+std::string name_of(const SourceLocation& where) {
+  return JsonSourceMap::value_name(where.json_path);
+}
 
 // The message of an error raised without a location ("<input>: …"), for re-raising it at one.
 std::string unlocated_message(const std::exception& e) {
@@ -55,11 +57,14 @@ std::string join(const std::vector<std::string>& names, const char* separator = 
   return s;
 }
 
-[[noreturn]] void fail(const SourceLocation& where, const std::string& message) { throw InputError(where, message); }
+[[noreturn]] void fail(const SourceLocation& where, const std::string& message) {
+  throw InputError(where, message);
+}
 
 // A range check on one value: "<name> is <v>; expected <expected>".
 double check_number(const Located<double>& v, bool ok, const std::string& expected) {
-  if (!ok) fail(v.where, name_of(v.where) + " is " + number_text(v.value) + "; expected " + expected);
+  if (!ok)
+    fail(v.where, name_of(v.where) + " is " + number_text(v.value) + "; expected " + expected);
   return v.value;
 }
 double number_in(const Located<double>& v, double lo, double hi, const std::string& expected) {
@@ -68,15 +73,18 @@ double number_in(const Located<double>& v, double lo, double hi, const std::stri
 double positive(const Located<double>& v, double hi, const std::string& expected) {
   return check_number(v, v.value > 0 && v.value <= hi, expected);
 }
-long long integer_in(const Located<long long>& v, long long lo, long long hi, const std::string& expected) {
-  if (v.value < lo || v.value > hi) fail(v.where, name_of(v.where) + " is " + std::to_string(v.value) + "; expected " + expected);
+long long integer_in(const Located<long long>& v, long long lo, long long hi,
+                     const std::string& expected) {
+  if (v.value < lo || v.value > hi)
+    fail(v.where, name_of(v.where) + " is " + std::to_string(v.value) + "; expected " + expected);
   return v.value;
 }
 
 RotationInterpolation interpolation_from(const Field<std::string>& f) {
   if (!f) return RotationInterpolation::kGeodesic;
   if (const auto method = parse_rotation_interpolation(f->value)) return *method;
-  fail(f->where, "unknown interpolation \"" + f->value + "\"; expected one of " + join(interpolation_names()));
+  fail(f->where, "unknown interpolation \"" + f->value + "\"; expected one of " +
+                     join(interpolation_names()));
 }
 
 class Builder {
@@ -87,8 +95,12 @@ class Builder {
     Scene s;
     s.source_path = d_.file;
     s.name = d_.name ? d_.name->value : std::filesystem::path(d_.file).stem().string();
-    if (d_.name && s.name.empty()) fail(d_.name->where, "the scene's name is empty; expected a non-empty string (it names the output folder)");
-    n_ = static_cast<int>(integer_in(d_.dim, kMinDim, kMaxDim, "an integer " + std::to_string(kMinDim) + " … " + std::to_string(kMaxDim)));
+    if (d_.name && s.name.empty())
+      fail(d_.name->where,
+           "the scene's name is empty; expected a non-empty string (it names the output folder)");
+    n_ = static_cast<int>(
+        integer_in(d_.dim, kMinDim, kMaxDim,
+                   "an integer " + std::to_string(kMinDim) + " … " + std::to_string(kMaxDim)));
     s.dim = n_;
 
     check_predicted_sizes();
@@ -108,24 +120,30 @@ class Builder {
  private:
   // ---- sizes --------------------------------------------------------------------------------
   bool fits(const MeshSize& size, int n) const {
-    return size.edges <= kMaxEdges && size.vertices <= kMaxVertices && estimated_bytes(size, n) <= kMaxSceneBytes;
+    return size.edges <= kMaxEdges && size.vertices <= kMaxVertices &&
+           estimated_bytes(size, n) <= kMaxSceneBytes;
   }
   // what: "a 24-cube has", "the objects up to this one have".
-  void check_size(const MeshSize& size, const SourceLocation& where, const std::string& what, const std::string& hint = "") const {
+  void check_size(const MeshSize& size, const SourceLocation& where, const std::string& what,
+                  const std::string& hint = "") const {
     if (fits(size, n_)) return;
-    fail(where, what + " " + format_count(size.vertices) + " vertices and " + format_count(size.edges) + " edges (about " +
-                    format_bytes(estimated_bytes(size, n_)) + " to render); the limit is " + format_count(kMaxEdges) + " edges, " +
-                    format_count(kMaxVertices) + " vertices and about " + format_bytes(kMaxSceneBytes) +
+    fail(where, what + " " + format_count(size.vertices) + " vertices and " +
+                    format_count(size.edges) + " edges (about " +
+                    format_bytes(estimated_bytes(size, n_)) + " to render); the limit is " +
+                    format_count(kMaxEdges) + " edges, " + format_count(kMaxVertices) +
+                    " vertices and about " + format_bytes(kMaxSceneBytes) +
                     " for the whole scene; expected a smaller shape" + hint);
   }
   // Before a shape is generated (or after a file is read): the shape alone, then with the objects
   // before it, so that a scene of many large objects stops at the one that overflows, before
   // generating it.
-  void check_generated_size(const MeshSize& size, const ShapeDescription& shape, const std::string& label) const {
+  void check_generated_size(const MeshSize& size, const ShapeDescription& shape,
+                            const std::string& label) const {
     std::string hint;
     if (shape.type.value == "hypercube" && !fits(size, n_)) {
       int largest = 1;
-      while (largest < kMaxHypercubeDim && fits(hypercube_size(largest + 1), largest + 1)) ++largest;
+      while (largest < kMaxHypercubeDim && fits(hypercube_size(largest + 1), largest + 1))
+        ++largest;
       hint = " (the " + std::to_string(largest) + "-cube is the largest that fits)";
     }
     check_size(size, shape.where, label + " has", hint);
@@ -140,12 +158,19 @@ class Builder {
     for (const ObjectDescription& o : d_.objects) {
       const std::string& type = o.shape.type.value;
       MeshSize size;
-      if (type == "hypercube") size = hypercube_size(n_);
-      else if (type == "simplex") size = simplex_size(n_);
-      else if (type == "cross-polytope") size = cross_polytope_size(n_);
-      else if (type == "gaussian" && (!o.shape.segments || (o.shape.segments->value >= 4 && o.shape.segments->value <= 4096)))
-        size = gaussian_ellipsoid_template_size(n_, o.shape.segments ? static_cast<int>(o.shape.segments->value) : kDefaultEllipseSegments);
-      else continue;  // files are checked once read; the 4-D polytopes and meshes are small
+      if (type == "hypercube")
+        size = hypercube_size(n_);
+      else if (type == "simplex")
+        size = simplex_size(n_);
+      else if (type == "cross-polytope")
+        size = cross_polytope_size(n_);
+      else if (type == "gaussian" && (!o.shape.segments || (o.shape.segments->value >= 4 &&
+                                                            o.shape.segments->value <= 4096)))
+        size = gaussian_ellipsoid_template_size(n_, o.shape.segments
+                                                        ? static_cast<int>(o.shape.segments->value)
+                                                        : kDefaultEllipseSegments);
+      else
+        continue;  // files are checked once read; the 4-D polytopes and meshes are small
       if (!fits(size, n_)) continue;  // reported with the shape's own message when it is built
       total.vertices += size.vertices;
       total.edges += size.edges;
@@ -162,22 +187,27 @@ class Builder {
     return "this " + type;
   }
 
-  // A referenced file, relative to the scene file's folder; InputError at the name if it is missing.
+  // A referenced file, relative to the scene file's folder; InputError at the name if it is
+  // missing.
   std::filesystem::path resolve(const Located<std::string>& file, const std::string& what) const {
     const std::filesystem::path p(file.value);
-    const std::filesystem::path resolved = p.is_absolute() ? p : std::filesystem::path(d_.directory) / p;
+    const std::filesystem::path resolved =
+        p.is_absolute() ? p : std::filesystem::path(d_.directory) / p;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(resolved, ec))
       fail(file.where, "cannot find the " + what + " '" + file.value + "'" +
                            (p.is_absolute() ? "" : " (looked for '" + resolved.string() + "')") +
-                           "; expected an existing file" + (p.is_absolute() ? "" : ", relative to the scene file's folder"));
+                           "; expected an existing file" +
+                           (p.is_absolute() ? "" : ", relative to the scene file's folder"));
     return resolved;
   }
 
   void require_4d(const ShapeDescription& shape) const {
     if (n_ != 4)
-      fail(shape.type.where, "the " + shape.type.value + " is 4-dimensional but the scene's dim is " + std::to_string(n_) +
-                                 "; expected dim 4, or a shape that exists in every dimension (hypercube, simplex, cross-polytope)");
+      fail(shape.type.where, "the " + shape.type.value +
+                                 " is 4-dimensional but the scene's dim is " + std::to_string(n_) +
+                                 "; expected dim 4, or a shape that exists in every dimension "
+                                 "(hypercube, simplex, cross-polytope)");
   }
 
   Eigen::MatrixXd vertex_matrix(const MatrixDescription& m) const {
@@ -185,8 +215,8 @@ class Builder {
     for (std::size_t c = 0; c < m.rows.size(); ++c) {
       const NumberList& row = m.rows[c];
       if (row.values.size() != static_cast<std::size_t>(n_))
-        fail(row.where, name_of(row.where) + " has " + std::to_string(row.values.size()) + " coordinates; expected " +
-                            std::to_string(n_) + " (the scene's dim)");
+        fail(row.where, name_of(row.where) + " has " + std::to_string(row.values.size()) +
+                            " coordinates; expected " + std::to_string(n_) + " (the scene's dim)");
       for (int k = 0; k < n_; ++k) v(k, static_cast<Eigen::Index>(c)) = row.values[k].value;
     }
     return v;
@@ -195,7 +225,9 @@ class Builder {
   WireMesh mesh(const ShapeDescription& shape) const {
     const std::string& type = shape.type.value;
     const auto require = [&](bool present, const char* key, const char* example) {
-      if (!present) fail(shape.where, "this " + type + " shape has no \"" + key + "\"; expected \"" + key + "\": " + example);
+      if (!present)
+        fail(shape.where, "this " + type + " shape has no \"" + key + "\"; expected \"" + key +
+                              "\": " + example);
     };
     if (type == "hypercube") {
       check_generated_size(hypercube_size(n_), shape, shape_label(type));
@@ -217,11 +249,14 @@ class Builder {
       const std::filesystem::path path = resolve(*shape.file, "OFF file");
       OffPolytope off = read_off(path, shape.file->where);
       if (off.mesh.vertices.rows() != n_)
-        fail(shape.file->where, "the OFF file '" + shape.file->value + "' is " + std::to_string(off.mesh.vertices.rows()) +
-                                    "-dimensional but the scene's dim is " + std::to_string(n_) + "; expected a " +
-                                    std::to_string(n_) + "-D OFF file (header " + std::to_string(n_) + "OFF)");
-      check_generated_size({static_cast<double>(off.mesh.vertices.cols()), static_cast<double>(off.mesh.edges.size())}, shape,
-                           "the OFF file");
+        fail(shape.file->where, "the OFF file '" + shape.file->value + "' is " +
+                                    std::to_string(off.mesh.vertices.rows()) +
+                                    "-dimensional but the scene's dim is " + std::to_string(n_) +
+                                    "; expected a " + std::to_string(n_) + "-D OFF file (header " +
+                                    std::to_string(n_) + "OFF)");
+      check_generated_size({static_cast<double>(off.mesh.vertices.cols()),
+                            static_cast<double>(off.mesh.edges.size())},
+                           shape, "the OFF file");
       return std::move(off.mesh);
     }
     if (type == "points") {
@@ -229,9 +264,10 @@ class Builder {
       const std::filesystem::path path = resolve(*shape.file, "point file");
       Eigen::MatrixXd points = read_point_set(path, shape.file->where);
       if (points.rows() != n_)
-        fail(shape.file->where, "the points in '" + shape.file->value + "' have " + std::to_string(points.rows()) +
-                                    " coordinates but the scene's dim is " + std::to_string(n_) + "; expected " +
-                                    std::to_string(n_) + " numbers a line");
+        fail(shape.file->where, "the points in '" + shape.file->value + "' have " +
+                                    std::to_string(points.rows()) +
+                                    " coordinates but the scene's dim is " + std::to_string(n_) +
+                                    "; expected " + std::to_string(n_) + " numbers a line");
       check_generated_size({static_cast<double>(points.cols()), 0}, shape, "the point file");
       return WireMesh{std::move(points), {}};
     }
@@ -244,8 +280,10 @@ class Builder {
           Edge edge{};
           for (int k = 0; k < 2; ++k) {
             if (e.ends[k].value < 0 || e.ends[k].value >= v.cols())
-              fail(e.ends[k].where, "vertex index " + std::to_string(e.ends[k].value) + " is out of range; expected 0 … " +
-                                        std::to_string(v.cols() - 1) + " (the shape has " + std::to_string(v.cols()) + " vertices)");
+              fail(e.ends[k].where, "vertex index " + std::to_string(e.ends[k].value) +
+                                        " is out of range; expected 0 … " +
+                                        std::to_string(v.cols() - 1) + " (the shape has " +
+                                        std::to_string(v.cols()) + " vertices)");
             edge[k] = static_cast<std::uint32_t>(e.ends[k].value);
           }
           edges.push_back(edge);
@@ -253,24 +291,31 @@ class Builder {
         if (const auto problem = find_edge_problem(edges, static_cast<std::size_t>(v.cols())))
           fail((*shape.edges)[problem->edge].where, problem->message);
       }
-      check_generated_size({static_cast<double>(v.cols()), static_cast<double>(edges.size())}, shape, "this mesh");
+      check_generated_size({static_cast<double>(v.cols()), static_cast<double>(edges.size())},
+                           shape, "this mesh");
       return make_explicit_mesh(std::move(v), std::move(edges));
     }
     NDR_DCHECK(type == "gaussian");
     int segments = kDefaultEllipseSegments;
     if (shape.segments) {
-      segments = static_cast<int>(integer_in(*shape.segments, 4, 4096, "a multiple of 4 from 4 to 4096"));
-      if (segments % 4 != 0) fail(shape.segments->where, "\"segments\" is " + std::to_string(segments) + "; expected a multiple of 4 (each ellipse passes through its four axis ends)");
+      segments =
+          static_cast<int>(integer_in(*shape.segments, 4, 4096, "a multiple of 4 from 4 to 4096"));
+      if (segments % 4 != 0)
+        fail(shape.segments->where,
+             "\"segments\" is " + std::to_string(segments) +
+                 "; expected a multiple of 4 (each ellipse passes through its four axis ends)");
     }
-    check_generated_size(gaussian_ellipsoid_template_size(n_, segments), shape, "this Gaussian's ellipsoid");
+    check_generated_size(gaussian_ellipsoid_template_size(n_, segments), shape,
+                         "this Gaussian's ellipsoid");
     return make_gaussian_ellipsoid_template(n_, segments);
   }
 
   // ---- Gaussians ----------------------------------------------------------------------------
   Eigen::VectorXd vector(const NumberList& list, const std::string& what) const {
     if (list.values.size() != static_cast<std::size_t>(n_))
-      fail(list.where, name_of(list.where) + " has " + std::to_string(list.values.size()) + " numbers; expected " +
-                           std::to_string(n_) + " (the scene's dim" + (what.empty() ? "" : ", " + what) + ")");
+      fail(list.where, name_of(list.where) + " has " + std::to_string(list.values.size()) +
+                           " numbers; expected " + std::to_string(n_) + " (the scene's dim" +
+                           (what.empty() ? "" : ", " + what) + ")");
     Eigen::VectorXd v(n_);
     for (int k = 0; k < n_; ++k) v[k] = list.values[k].value;
     return v;
@@ -278,14 +323,16 @@ class Builder {
 
   Eigen::MatrixXd square(const MatrixDescription& m, const std::string& what) const {
     if (m.rows.size() != static_cast<std::size_t>(n_))
-      fail(m.where, name_of(m.where) + " has " + std::to_string(m.rows.size()) + " rows; expected " + std::to_string(n_) +
-                        " rows of " + std::to_string(n_) + " numbers (" + what + ", n = dim)");
+      fail(m.where, name_of(m.where) + " has " + std::to_string(m.rows.size()) +
+                        " rows; expected " + std::to_string(n_) + " rows of " + std::to_string(n_) +
+                        " numbers (" + what + ", n = dim)");
     Eigen::MatrixXd r(n_, n_);
     for (int i = 0; i < n_; ++i) {
       const NumberList& row = m.rows[i];
       if (row.values.size() != static_cast<std::size_t>(n_))
-        fail(row.where, "row " + std::to_string(i) + " of " + name_of(m.where) + " has " + std::to_string(row.values.size()) +
-                            " numbers; expected " + std::to_string(n_) + " (" + what + ", n = dim)");
+        fail(row.where, "row " + std::to_string(i) + " of " + name_of(m.where) + " has " +
+                            std::to_string(row.values.size()) + " numbers; expected " +
+                            std::to_string(n_) + " (" + what + ", n = dim)");
       for (int j = 0; j < n_; ++j) r(i, j) = row.values[j].value;
     }
     return r;
@@ -305,7 +352,8 @@ class Builder {
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(cov, Eigen::EigenvaluesOnly);
     if (eigen.info() != Eigen::Success || !(eigen.eigenvalues().minCoeff() > 0))
-      fail(m.where, "the covariance is not positive definite (smallest eigenvalue " + number_text(eigen.eigenvalues().minCoeff()) +
+      fail(m.where, "the covariance is not positive definite (smallest eigenvalue " +
+                        number_text(eigen.eigenvalues().minCoeff()) +
                         "); expected a symmetric positive-definite matrix (every variance > 0)");
     return cov;
   }
@@ -314,35 +362,51 @@ class Builder {
     if (!f) return GaussianMethod::kPaper;
     const std::vector<std::string> names = gaussian_method_names();
     if (std::find(names.begin(), names.end(), f->value) == names.end())
-      fail(f->where, "unknown Gaussian method \"" + f->value + "\"; expected one of " + join(names));
+      fail(f->where,
+           "unknown Gaussian method \"" + f->value + "\"; expected one of " + join(names));
     return parse_gaussian_method(f->value);
   }
 
   // The object's "interpolation" applies to its Gaussian keys too (scenes/README.md).
-  GaussianPath gaussian_path(const ShapeDescription& shape, const Field<std::string>& interpolation) const {
+  GaussianPath gaussian_path(const ShapeDescription& shape,
+                             const Field<std::string>& interpolation) const {
     std::vector<GaussianKey> keys;
     if (shape.gaussian_keys) {
       if (shape.mean || shape.cov)
         fail(shape.mean ? shape.mean->where : shape.cov->where,
-             "this Gaussian has both \"keys\" and a fixed \"mean\"/\"cov\"; expected one or the other");
-      if (shape.gaussian_keys->empty()) fail(shape.gaussian_keys_where, "\"keys\" is empty; expected at least one {\"frame\", \"mean\", \"cov\"}");
+             "this Gaussian has both \"keys\" and a fixed \"mean\"/\"cov\"; expected one or the "
+             "other");
+      if (shape.gaussian_keys->empty())
+        fail(shape.gaussian_keys_where,
+             "\"keys\" is empty; expected at least one {\"frame\", \"mean\", \"cov\"}");
       const GaussianKeyDescription* previous = nullptr;
       for (const GaussianKeyDescription& k : *shape.gaussian_keys) {
         if (previous) check_increasing(k.frame, previous->frame);
-        keys.push_back({k.frame.value, Gaussian{vector(k.mean, "the mean"), covariance(k.cov, k.cov_is_diagonal)}});
+        keys.push_back({k.frame.value, Gaussian{vector(k.mean, "the mean"),
+                                                covariance(k.cov, k.cov_is_diagonal)}});
         previous = &k;
       }
     } else {
       if (!shape.mean || !shape.cov)
-        fail(shape.where, std::string("this Gaussian has no \"") + (shape.mean ? "cov" : shape.cov ? "mean" : "keys") +
-                              "\"; expected \"keys\": [{\"frame\", \"mean\", \"cov\"}, …], or a fixed \"mean\" and \"cov\"");
-      keys.push_back({0, Gaussian{vector(*shape.mean, "the mean"), covariance(*shape.cov, shape.cov_is_diagonal)}});
+        fail(shape.where, std::string("this Gaussian has no \"") +
+                              (shape.mean  ? "cov"
+                               : shape.cov ? "mean"
+                                           : "keys") +
+                              "\"; expected \"keys\": [{\"frame\", \"mean\", \"cov\"}, …], or a "
+                              "fixed \"mean\" and \"cov\"");
+      keys.push_back({0, Gaussian{vector(*shape.mean, "the mean"),
+                                  covariance(*shape.cov, shape.cov_is_diagonal)}});
     }
     const GaussianMethod method = gaussian_method(shape.method);
     // With one or two keys every scheme is the geodesic, which every method has.
-    const RotationInterpolation scheme = keys.size() > 2 ? interpolation_from(interpolation) : RotationInterpolation::kGeodesic;
+    const RotationInterpolation scheme =
+        keys.size() > 2 ? interpolation_from(interpolation) : RotationInterpolation::kGeodesic;
     if (scheme != RotationInterpolation::kGeodesic && !follows_axes(method))
-      fail(interpolation->where, "\"" + interpolation->value + "\" interpolation of Gaussian keys follows their axes; expected the Gaussian's \"method\" to be \"paper\" or \"paper-matched\" (it is \"" + to_string(method) + "\"), or \"interpolation\": \"geodesic\"");
+      fail(interpolation->where,
+           "\"" + interpolation->value +
+               "\" interpolation of Gaussian keys follows their axes; expected the Gaussian's "
+               "\"method\" to be \"paper\" or \"paper-matched\" (it is \"" +
+               to_string(method) + "\"), or \"interpolation\": \"geodesic\"");
     try {
       return GaussianPath(std::move(keys), method, scheme);
     } catch (const InputError& e) {
@@ -353,21 +417,26 @@ class Builder {
   // ---- keys ---------------------------------------------------------------------------------
   static void check_increasing(const Located<double>& frame, const Located<double>& previous) {
     if (!(frame.value > previous.value))
-      fail(frame.where, "key frame " + number_text(frame.value) + " is not after the previous key's frame " +
-                            number_text(previous.value) + " (line " + std::to_string(previous.where.line) +
-                            "); expected strictly increasing frames");
+      fail(frame.where,
+           "key frame " + number_text(frame.value) + " is not after the previous key's frame " +
+               number_text(previous.value) + " (line " + std::to_string(previous.where.line) +
+               "); expected strictly increasing frames");
   }
 
   Eigen::MatrixXd key_rotation(const PoseKeyDescription& k) const {
     if (k.matrix && k.rotations)
-      fail(k.rotations_where, "this key has both \"matrix\" and \"rotations\"; expected one of them (or neither, for the identity)");
+      fail(k.rotations_where,
+           "this key has both \"matrix\" and \"rotations\"; expected one of them (or neither, for "
+           "the identity)");
     if (k.matrix) {
       const Eigen::MatrixXd m = square(*k.matrix, "an n×n rotation matrix");
       try {
         check_rotation(m, kSceneRotationTolerance, {});
       } catch (const RotationError& e) {
         throw RotationError(e.kind(), k.matrix->where,
-                            unlocated_message(e) + "; expected a rotation matrix (R Rᵀ = I and det R = +1, to 1e-6·n), or give the pose as \"rotations\"",
+                            unlocated_message(e) +
+                                "; expected a rotation matrix (R Rᵀ = I and det R = +1, to "
+                                "1e-6·n), or give the pose as \"rotations\"",
                             e.residual());
       }
       return nearest_rotation(m, k.matrix->where);
@@ -375,16 +444,20 @@ class Builder {
     std::vector<PlaneRotation> planes;
     if (k.rotations)
       for (const PlaneRotationDescription& r : *k.rotations) {
-        const std::string axes = "an axis 0 … " + std::to_string(n_ - 1) + " (axes are numbered from 0; dim is " + std::to_string(n_) + ")";
+        const std::string axes = "an axis 0 … " + std::to_string(n_ - 1) +
+                                 " (axes are numbered from 0; dim is " + std::to_string(n_) + ")";
         const int i = static_cast<int>(integer_in(r.i, 0, n_ - 1, axes));
         const int j = static_cast<int>(integer_in(r.j, 0, n_ - 1, axes));
-        if (i == j) fail(r.where, "this rotation's plane is [" + std::to_string(i) + ", " + std::to_string(j) + "]; expected two different axes");
+        if (i == j)
+          fail(r.where, "this rotation's plane is [" + std::to_string(i) + ", " +
+                            std::to_string(j) + "]; expected two different axes");
         planes.push_back({i, j, r.degrees.value});
       }
     return compose_plane_rotations(n_, planes);
   }
 
-  PosePath pose_path(const std::optional<KeyListDescription>& keys, const Field<std::string>& interpolation) const {
+  PosePath pose_path(const std::optional<KeyListDescription>& keys,
+                     const Field<std::string>& interpolation) const {
     const RotationInterpolation method = interpolation_from(interpolation);
     std::vector<PoseKey> out;
     if (keys) {
@@ -433,38 +506,59 @@ class Builder {
     color(sd->edge_color, s.edge_color);
     color(sd->vertex_color, s.vertex_color);
     color(sd->depth_color, s.depth_color);
-    if (sd->opacity) s.opacity = static_cast<float>(number_in(*sd->opacity, 0, 1, "an opacity 0 … 1"));
-    if (sd->edge_width) s.edge_width_px = static_cast<float>(number_in(*sd->edge_width, 0, 64, "an edge width 0 … 64 pixels (0: no edges)"));
-    if (sd->vertex_radius) s.vertex_radius_px = static_cast<float>(number_in(*sd->vertex_radius, 0, 64, "a vertex radius 0 … 64 pixels (0: no dots)"));
-    if (sd->depth_cue_strength) s.depth_cue_strength = static_cast<float>(number_in(*sd->depth_cue_strength, 0, 1, "a strength 0 … 1"));
+    if (sd->opacity)
+      s.opacity = static_cast<float>(number_in(*sd->opacity, 0, 1, "an opacity 0 … 1"));
+    if (sd->edge_width)
+      s.edge_width_px = static_cast<float>(
+          number_in(*sd->edge_width, 0, 64, "an edge width 0 … 64 pixels (0: no edges)"));
+    if (sd->vertex_radius)
+      s.vertex_radius_px = static_cast<float>(
+          number_in(*sd->vertex_radius, 0, 64, "a vertex radius 0 … 64 pixels (0: no dots)"));
+    if (sd->depth_cue_strength)
+      s.depth_cue_strength =
+          static_cast<float>(number_in(*sd->depth_cue_strength, 0, 1, "a strength 0 … 1"));
     if (sd->depth_cue) {
       const std::string& v = sd->depth_cue->value;
-      if (v == "none") s.depth_cue = DepthCue::kNone;
-      else if (v == "fade") s.depth_cue = DepthCue::kFade;
-      else if (v == "hue") s.depth_cue = DepthCue::kHue;
-      else fail(sd->depth_cue->where, "unknown depth cue \"" + v + "\"; expected \"none\", \"fade\" or \"hue\"");
+      if (v == "none")
+        s.depth_cue = DepthCue::kNone;
+      else if (v == "fade")
+        s.depth_cue = DepthCue::kFade;
+      else if (v == "hue")
+        s.depth_cue = DepthCue::kHue;
+      else
+        fail(sd->depth_cue->where,
+             "unknown depth cue \"" + v + "\"; expected \"none\", \"fade\" or \"hue\"");
     }
     return s;
   }
 
   Trail trail(const TrailDescription& td, Eigen::Index vertex_count) const {
     Trail t;
-    if (td.vertices.empty()) fail(td.vertices_where, "\"vertices\" is empty; expected at least one vertex index to follow");
+    if (td.vertices.empty())
+      fail(td.vertices_where,
+           "\"vertices\" is empty; expected at least one vertex index to follow");
     for (const auto& v : td.vertices) {
       if (v.value < 0 || v.value >= vertex_count)
-        fail(v.where, "trail vertex " + std::to_string(v.value) + " is out of range; expected 0 … " +
-                          std::to_string(vertex_count - 1) + " (the object has " + std::to_string(vertex_count) + " vertices)");
+        fail(v.where, "trail vertex " + std::to_string(v.value) +
+                          " is out of range; expected 0 … " + std::to_string(vertex_count - 1) +
+                          " (the object has " + std::to_string(vertex_count) + " vertices)");
       t.vertices.push_back(static_cast<std::uint32_t>(v.value));
     }
     if (td.color) {
       for (const double x : {td.color->value.r, td.color->value.g, td.color->value.b})
         if (!(x >= 0 && x <= 1))
-          fail(td.color->where, name_of(td.color->where) + " has the component " + number_text(x) + "; expected sRGB components 0 … 1, or \"#rrggbb\"");
+          fail(td.color->where, name_of(td.color->where) + " has the component " + number_text(x) +
+                                    "; expected sRGB components 0 … 1, or \"#rrggbb\"");
       t.color = linear_from_srgb(td.color->value);
     }
-    if (td.dot_radius) t.dot_radius_px = static_cast<float>(positive(*td.dot_radius, 64, "a dot radius > 0 and ≤ 64 pixels"));
-    if (td.every) t.every = static_cast<int>(integer_in(*td.every, 1, kMaxFrames, "an integer ≥ 1"));
-    if (td.length) t.length = static_cast<int>(integer_in(*td.length, 0, kMaxFrames, "an integer ≥ 0 (0: from the first frame)"));
+    if (td.dot_radius)
+      t.dot_radius_px =
+          static_cast<float>(positive(*td.dot_radius, 64, "a dot radius > 0 and ≤ 64 pixels"));
+    if (td.every)
+      t.every = static_cast<int>(integer_in(*td.every, 1, kMaxFrames, "an integer ≥ 1"));
+    if (td.length)
+      t.length = static_cast<int>(
+          integer_in(*td.length, 0, kMaxFrames, "an integer ≥ 0 (0: from the first frame)"));
     return t;
   }
 
@@ -474,7 +568,8 @@ class Builder {
     if (od.name) {
       o.name = od.name->value;
     } else {
-      o.name = shape.file ? std::filesystem::path(shape.file->value).stem().string() : shape.type.value;
+      o.name =
+          shape.file ? std::filesystem::path(shape.file->value).stem().string() : shape.type.value;
       if (d_.objects.size() > 1) o.name += " " + std::to_string(index);
     }
     o.mesh = mesh(shape);
@@ -484,19 +579,22 @@ class Builder {
     }
     if (shape.type.value == "gaussian") {
       o.gaussian = gaussian_path(shape, od.interpolation);
-      if (shape.sigma) o.gaussian_scale = positive(*shape.sigma, 1e6, "a number of standard deviations > 0");
+      if (shape.sigma)
+        o.gaussian_scale = positive(*shape.sigma, 1e6, "a number of standard deviations > 0");
       if (shape.gaussian_keys)
         for (const GaussianKeyDescription& k : *shape.gaussian_keys) note_frame(k.frame);
     }
     o.style = style(od.style);
-    for (const TrailDescription& t : od.trails) o.trails.push_back(trail(t, o.mesh.vertices.cols()));
+    for (const TrailDescription& t : od.trails)
+      o.trails.push_back(trail(t, o.mesh.vertices.cols()));
     o.motion = pose_path(od.keys, od.interpolation);
     note_frames(od.keys);
     return o;
   }
 
   // ---- camera, animation, image -------------------------------------------------------------
-  std::vector<double> per_step(const std::optional<NumberList>& list, bool single, double fallback, const char* what) const {
+  std::vector<double> per_step(const std::optional<NumberList>& list, bool single, double fallback,
+                               const char* what) const {
     const std::size_t steps = static_cast<std::size_t>(n_ - 2);
     std::vector<double> values(steps, fallback);
     if (!list) return values;
@@ -507,9 +605,10 @@ class Builder {
       return values;
     }
     if (list->values.size() != steps)
-      fail(list->where, name_of(list->where) + " lists " + std::to_string(list->values.size()) + " values; expected " +
-                            std::to_string(steps) + ", one per projection step n → n−1, …, 3 → 2 (n = " + std::to_string(n_) +
-                            "), or a single number for every step");
+      fail(list->where, name_of(list->where) + " lists " + std::to_string(list->values.size()) +
+                            " values; expected " + std::to_string(steps) +
+                            ", one per projection step n → n−1, …, 3 → 2 (n = " +
+                            std::to_string(n_) + "), or a single number for every step");
     for (std::size_t i = 0; i < steps; ++i) values[i] = positive(list->values[i], 1e12, expected);
     return values;
   }
@@ -517,16 +616,24 @@ class Builder {
   Camera camera(const CameraDescription& cd) {
     Camera c;
     if (cd.projection) {
-      if (cd.projection->value == "perspective") c.kind = ProjectionKind::kPerspective;
-      else if (cd.projection->value == "orthographic") c.kind = ProjectionKind::kOrthographic;
-      else fail(cd.projection->where, "unknown projection \"" + cd.projection->value + "\"; expected \"perspective\" or \"orthographic\"");
+      if (cd.projection->value == "perspective")
+        c.kind = ProjectionKind::kPerspective;
+      else if (cd.projection->value == "orthographic")
+        c.kind = ProjectionKind::kOrthographic;
+      else
+        fail(cd.projection->where, "unknown projection \"" + cd.projection->value +
+                                       "\"; expected \"perspective\" or \"orthographic\"");
     }
     const ProjectionStep defaults;
-    const std::vector<double> f = per_step(cd.focal_length, cd.focal_length_single, defaults.focal_length, "focal length");
-    const std::vector<double> e = per_step(cd.eye_distance, cd.eye_distance_single, defaults.eye_distance, "eye distance");
+    const std::vector<double> f =
+        per_step(cd.focal_length, cd.focal_length_single, defaults.focal_length, "focal length");
+    const std::vector<double> e =
+        per_step(cd.eye_distance, cd.eye_distance_single, defaults.eye_distance, "eye distance");
     for (std::size_t i = 0; i < f.size(); ++i) c.steps.push_back({f[i], e[i]});
     if (cd.scale) c.scale = positive(*cd.scale, 1e12, "\"fit\" or a scale > 0 (pixels per unit)");
-    if (cd.margin) c.margin = check_number(*cd.margin, cd.margin->value >= 0 && cd.margin->value < 0.5, "a margin 0 ≤ margin < 0.5 (a fraction of the shorter image side)");
+    if (cd.margin)
+      c.margin = check_number(*cd.margin, cd.margin->value >= 0 && cd.margin->value < 0.5,
+                              "a margin 0 ≤ margin < 0.5 (a fraction of the shorter image side)");
     c.motion = pose_path(cd.keys, cd.interpolation);
     note_frames(cd.keys);
     return c;
@@ -536,16 +643,21 @@ class Builder {
     AnimationSettings a;
     // Without "frames", the animation runs to the last key, so a scene need not repeat it.
     if (d_.animation && d_.animation->frames) {
-      a.frame_count = static_cast<int>(integer_in(*d_.animation->frames, 1, kMaxFrames, "an integer 1 … " + format_count(kMaxFrames)));
+      a.frame_count = static_cast<int>(integer_in(*d_.animation->frames, 1, kMaxFrames,
+                                                  "an integer 1 … " + format_count(kMaxFrames)));
     } else {
       const double frames = std::max(0.0, std::ceil(last_key_frame_)) + 1;
       if (frames > kMaxFrames)
-        fail(last_key_where_, "this key at frame " + number_text(last_key_frame_) + " would make the animation " + number_text(frames) +
-                                  " frames long; expected the last key below frame " + format_count(kMaxFrames) +
-                                  " (the most frames a scene may have), or an explicit \"animation\": {\"frames\": N}");
+        fail(last_key_where_, "this key at frame " + number_text(last_key_frame_) +
+                                  " would make the animation " + number_text(frames) +
+                                  " frames long; expected the last key below frame " +
+                                  format_count(kMaxFrames) +
+                                  " (the most frames a scene may have), or an explicit "
+                                  "\"animation\": {\"frames\": N}");
       a.frame_count = static_cast<int>(frames);
     }
-    if (d_.animation && d_.animation->fps) a.fps = positive(*d_.animation->fps, 1000, "a number > 0 and ≤ 1000");
+    if (d_.animation && d_.animation->fps)
+      a.fps = positive(*d_.animation->fps, 1000, "a number > 0 and ≤ 1000");
     return a;
   }
 
@@ -560,16 +672,23 @@ class Builder {
       fail(id.width ? id.width->where : id.height->where,
            "the image is " + std::to_string(im.width) + "×" + std::to_string(im.height) + " = " +
                format_count(static_cast<double>(im.width) * im.height) + " pixels (a " +
-               format_bytes(16.0 * im.width * im.height) + " float RGBA framebuffer); the limit is " + format_count(kMaxPixels) +
+               format_bytes(16.0 * im.width * im.height) +
+               " float RGBA framebuffer); the limit is " + format_count(kMaxPixels) +
                " pixels; expected a smaller image");
-    if (id.antialias) im.antialias = static_cast<int>(integer_in(*id.antialias, 0, 3, "a quality 0 (none) … 3 (best)"));
+    if (id.antialias)
+      im.antialias =
+          static_cast<int>(integer_in(*id.antialias, 0, 3, "a quality 0 (none) … 3 (best)"));
     if (id.background) {
-      for (const double x : {id.background->value.r, id.background->value.g, id.background->value.b})
+      for (const double x :
+           {id.background->value.r, id.background->value.g, id.background->value.b})
         if (!(x >= 0 && x <= 1))
-          fail(id.background->where, "\"background\" has the component " + number_text(x) + "; expected sRGB components 0 … 1, or \"#rrggbb\"");
+          fail(id.background->where, "\"background\" has the component " + number_text(x) +
+                                         "; expected sRGB components 0 … 1, or \"#rrggbb\"");
       im.background = linear_from_srgb(id.background->value);
     }
-    if (id.background_alpha) im.background_alpha = static_cast<float>(number_in(*id.background_alpha, 0, 1, "an opacity 0 … 1"));
+    if (id.background_alpha)
+      im.background_alpha =
+          static_cast<float>(number_in(*id.background_alpha, 0, 1, "an opacity 0 … 1"));
     return im;
   }
 

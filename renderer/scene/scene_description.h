@@ -123,7 +123,8 @@ struct ObjectDescription {
 struct CameraDescription {
   SourceLocation where;
   Field<std::string> projection;
-  std::optional<NumberList> focal_length, eye_distance;  // one value: a list of length 1 marked single
+  std::optional<NumberList> focal_length,
+      eye_distance;  // one value: a list of length 1 marked single
   bool focal_length_single = false, eye_distance_single = false;
   Field<double> scale;  // absent or "fit": fit the image
   Field<double> margin;

@@ -7,10 +7,12 @@ const std::map<std::string, std::vector<std::string>>& scene_keys() {
       {"scene", {"$schema", "name", "dim", "animation", "image", "camera", "objects"}},
       {"animation", {"frames", "fps"}},
       {"image", {"width", "height", "background", "background_alpha", "antialias"}},
-      {"camera", {"projection", "focal_length", "eye_distance", "scale", "margin", "keys", "interpolation"}},
+      {"camera",
+       {"projection", "focal_length", "eye_distance", "scale", "margin", "keys", "interpolation"}},
       {"object", {"name", "shape", "style", "trails", "keys", "interpolation"}},
-      {"style", {"edge_color", "vertex_color", "opacity", "edge_width", "vertex_radius", "depth_cue",
-                 "depth_cue_strength", "depth_color"}},
+      {"style",
+       {"edge_color", "vertex_color", "opacity", "edge_width", "vertex_radius", "depth_cue",
+        "depth_cue_strength", "depth_color"}},
       {"trail", {"vertices", "color", "dot_radius", "every", "length"}},
       {"key", {"frame", "matrix", "rotations", "translation"}},
       {"gaussian key", {"frame", "mean", "cov"}},
@@ -29,8 +31,9 @@ const std::map<std::string, std::vector<std::string>>& scene_keys() {
 }
 
 const std::vector<std::string>& shape_types() {
-  static const std::vector<std::string> types = {"hypercube", "simplex", "cross-polytope", "24-cell", "120-cell",
-                                                 "600-cell",  "off",     "mesh",           "points",  "gaussian"};
+  static const std::vector<std::string> types = {
+      "hypercube", "simplex", "cross-polytope", "24-cell", "120-cell",
+      "600-cell",  "off",     "mesh",           "points",  "gaussian"};
   return types;
 }
 

@@ -7,7 +7,9 @@
 
 namespace ndr {
 
-double estimated_bytes(const MeshSize& size, int n) { return size.vertices * (16.0 * n + 16) + size.edges * 40; }
+double estimated_bytes(const MeshSize& size, int n) {
+  return size.vertices * (16.0 * n + 16) + size.edges * 40;
+}
 
 std::string format_bytes(double bytes) {
   const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
@@ -17,7 +19,11 @@ std::string format_bytes(double bytes) {
     ++u;
   }
   char buffer[64];
-  std::snprintf(buffer, sizeof buffer, u == 0 ? "%.0f %s" : bytes < 10 ? "%.1f %s" : "%.0f %s", bytes, units[u]);
+  std::snprintf(buffer, sizeof buffer,
+                u == 0       ? "%.0f %s"
+                : bytes < 10 ? "%.1f %s"
+                             : "%.0f %s",
+                bytes, units[u]);
   return buffer;
 }
 
@@ -39,13 +45,16 @@ std::string format_count(double count) {
 SceneCost estimate_cost(const Scene& scene) {
   SceneCost cost;
   for (const SceneObject& o : scene.objects) {
-    const MeshSize size{static_cast<double>(o.mesh.vertices.cols()), static_cast<double>(o.mesh.edges.size())};
+    const MeshSize size{static_cast<double>(o.mesh.vertices.cols()),
+                        static_cast<double>(o.mesh.edges.size())};
     cost.vertices += size.vertices;
     cost.edges += size.edges;
     cost.bytes += estimated_bytes(size, scene.dim);
     for (const Trail& t : o.trails) {
-      const int frames = t.length > 0 ? std::min(t.length, scene.animation.frame_count) : scene.animation.frame_count;
-      cost.trail_dots += static_cast<double>(t.vertices.size()) * std::ceil(frames / static_cast<double>(t.every));
+      const int frames = t.length > 0 ? std::min(t.length, scene.animation.frame_count)
+                                      : scene.animation.frame_count;
+      cost.trail_dots +=
+          static_cast<double>(t.vertices.size()) * std::ceil(frames / static_cast<double>(t.every));
     }
   }
   cost.edge_draws = cost.edges * scene.animation.frame_count;

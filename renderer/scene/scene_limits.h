@@ -19,8 +19,8 @@ struct Scene;
 
 inline constexpr int kMinDim = 2;
 inline constexpr int kMaxDim = 64;
-inline constexpr double kMaxEdges = 50'000'000;            // all objects together
-inline constexpr double kMaxVertices = 16'777'216;         // 2²⁴, all objects together
+inline constexpr double kMaxEdges = 50'000'000;             // all objects together
+inline constexpr double kMaxVertices = 16'777'216;          // 2²⁴, all objects together
 inline constexpr double kMaxSceneBytes = 2.0 * (1u << 30);  // 2 GiB, the memory model above
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr double kMaxPixels = 8192.0 * 8192.0;  // a 1 GiB float RGBA framebuffer
@@ -34,8 +34,8 @@ std::string format_count(double count);
 
 struct SceneCost {
   double vertices = 0, edges = 0, trail_dots = 0;
-  double bytes = 0;        // the memory model above, for the whole scene
-  double edge_draws = 0;   // edges × frames, for the whole animation
+  double bytes = 0;       // the memory model above, for the whole scene
+  double edge_draws = 0;  // edges × frames, for the whole animation
 };
 SceneCost estimate_cost(const Scene& scene);
 

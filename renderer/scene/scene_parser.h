@@ -12,7 +12,8 @@
 namespace ndr {
 
 // `file` names the text in messages; `directory` is where its relative file names point.
-SceneDescription parse_scene(const std::string& text, const std::string& file, const std::string& directory = ".");
+SceneDescription parse_scene(const std::string& text, const std::string& file,
+                             const std::string& directory = ".");
 // Reads the file (InputError if it is missing) and parses it.
 SceneDescription parse_scene_file(const std::filesystem::path& path);
 

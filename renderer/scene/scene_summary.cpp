@@ -21,24 +21,34 @@ std::string plural(double count, const char* one, const char* many) {
 
 std::string summarize_scene(const Scene& scene) {
   const SceneCost cost = estimate_cost(scene);
-  std::string s = "Scene \"" + scene.name + "\": n = " + std::to_string(scene.dim) + ", " +
-                  plural(scene.animation.frame_count, "frame", "frames") + " at " + fixed(scene.animation.fps, 3 * (scene.animation.fps != static_cast<int>(scene.animation.fps))) +
-                  " fps, " + std::to_string(scene.image.width) + "×" + std::to_string(scene.image.height) + " pixels, " +
-                  (scene.camera.kind == ProjectionKind::kPerspective ? "perspective" : "orthographic") + " camera" +
-                  (scene.camera.scale ? " with a fixed scale" : " fitted to the animation") + ". " +
-                  plural(static_cast<double>(scene.objects.size()), "object", "objects") + ": ";
+  std::string s =
+      "Scene \"" + scene.name + "\": n = " + std::to_string(scene.dim) + ", " +
+      plural(scene.animation.frame_count, "frame", "frames") + " at " +
+      fixed(scene.animation.fps,
+            3 * (scene.animation.fps != static_cast<int>(scene.animation.fps))) +
+      " fps, " + std::to_string(scene.image.width) + "×" + std::to_string(scene.image.height) +
+      " pixels, " +
+      (scene.camera.kind == ProjectionKind::kPerspective ? "perspective" : "orthographic") +
+      " camera" + (scene.camera.scale ? " with a fixed scale" : " fitted to the animation") + ". " +
+      plural(static_cast<double>(scene.objects.size()), "object", "objects") + ": ";
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
-    s += (i ? "; " : "") + o.name + " (" + plural(static_cast<double>(o.mesh.vertices.cols()), "vertex", "vertices") + ", " +
+    s += (i ? "; " : "") + o.name + " (" +
+         plural(static_cast<double>(o.mesh.vertices.cols()), "vertex", "vertices") + ", " +
          plural(static_cast<double>(o.mesh.edges.size()), "edge", "edges");
-    if (o.gaussian) s += ", a Gaussian through " + plural(static_cast<double>(o.gaussian->keys().size()), "key", "keys");
-    else s += ", " + plural(static_cast<double>(o.motion.keys().size()), "key", "keys");
-    if (!o.trails.empty()) s += ", " + plural(static_cast<double>(o.trails.size()), "trail", "trails");
+    if (o.gaussian)
+      s += ", a Gaussian through " +
+           plural(static_cast<double>(o.gaussian->keys().size()), "key", "keys");
+    else
+      s += ", " + plural(static_cast<double>(o.motion.keys().size()), "key", "keys");
+    if (!o.trails.empty())
+      s += ", " + plural(static_cast<double>(o.trails.size()), "trail", "trails");
     s += ")";
   }
-  s += ". Estimated cost: " + format_count(cost.edges) + " edges a frame, " + format_count(cost.edge_draws) +
-       " edge draws in all" + (cost.trail_dots > 0 ? ", " + format_count(cost.trail_dots) + " trail dots" : "") + ", about " +
-       format_bytes(cost.bytes) + " of memory.";
+  s += ". Estimated cost: " + format_count(cost.edges) + " edges a frame, " +
+       format_count(cost.edge_draws) + " edge draws in all" +
+       (cost.trail_dots > 0 ? ", " + format_count(cost.trail_dots) + " trail dots" : "") +
+       ", about " + format_bytes(cost.bytes) + " of memory.";
   return s;
 }
 

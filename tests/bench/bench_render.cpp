@@ -132,7 +132,8 @@ std::vector<CairoStroke> cairo_strokes(const FrameRenderer& renderer, int frame)
           renderer.project(k, past);
           const PixelVertex& p = past.geometry.vertices(o)[v];
           if (!p.visible) continue;
-          CairoStroke s{p.point.x, p.point.y, p.point.x, p.point.y, 0, 0, 0, 0, 0, trail.dot_radius_px};
+          CairoStroke s{p.point.x, p.point.y, p.point.x, p.point.y, 0,
+                        0,         0,         0,         0,         trail.dot_radius_px};
           colour(s, premultiplied(trail.color, scene.objects[o].style.opacity));
           out.push_back(s);
         }
@@ -148,20 +149,24 @@ std::vector<CairoStroke> cairo_strokes(const FrameRenderer& renderer, int frame)
   offsets.push_back(total);
   std::vector<double> scratch;
   for (const auto& [key, item] : ws.draw_order) {
-    const int o = static_cast<int>(std::upper_bound(offsets.begin(), offsets.end(), item) - offsets.begin()) - 1;
+    const int o =
+        static_cast<int>(std::upper_bound(offsets.begin(), offsets.end(), item) - offsets.begin()) -
+        1;
     const SceneObject& object = scene.objects[o];
     const std::size_t local = item - offsets[o];
     if (local < object.mesh.edges.size()) {
       const auto seg = ws.geometry.edge(scene, renderer.chain(), framing, o, local, scratch);
       if (!seg) continue;
-      CairoStroke s{seg->a.x, seg->a.y, seg->b.x, seg->b.y, 0, 0, 0, 0, object.style.edge_width_px, 0};
+      CairoStroke s{seg->a.x, seg->a.y, seg->b.x, seg->b.y, 0, 0, 0, 0, object.style.edge_width_px,
+                    0};
       colour(s, depth_cued_color(object.style.edge_color, object.style,
                                  framing.depth_fraction(0.5 * (seg->a.depth + seg->b.depth))));
       out.push_back(s);
     } else {
       const PixelPoint& p = ws.geometry.vertices(o)[local - object.mesh.edges.size()].point;
       CairoStroke s{p.x, p.y, p.x, p.y, 0, 0, 0, 0, 0, object.style.vertex_radius_px};
-      colour(s, depth_cued_color(object.style.vertex_color, object.style, framing.depth_fraction(p.depth)));
+      colour(s, depth_cued_color(object.style.vertex_color, object.style,
+                                 framing.depth_fraction(p.depth)));
       out.push_back(s);
     }
   }
@@ -198,7 +203,8 @@ const fs::path& bench_dir() {
 }
 
 void set_counters(benchmark::State& state, const Case& c, std::size_t strokes) {
-  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["fps"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["strokes"] = double(strokes);
   state.SetLabel(std::to_string(c.scene.image.width) + "x" + std::to_string(c.scene.image.height));
 }
@@ -223,7 +229,8 @@ void BM_Cairo(benchmark::State& state, int index, bool png) {
   const Case& c = cases()[index];
   const FrameRenderer renderer(c.scene);
   const std::vector<CairoStroke> strokes = cairo_strokes(renderer, c.frame);
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, c.scene.image.width, c.scene.image.height);
+  cairo_surface_t* surface =
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, c.scene.image.width, c.scene.image.height);
   cairo_t* cr = cairo_create(surface);
   const std::string path = (bench_dir() / (c.name + "_cairo.png")).string();
   for (auto _ : state) {
@@ -244,10 +251,12 @@ void register_all() {
       const std::string suffix = png ? "/RasterPng" : "/Raster";
       benchmark::RegisterBenchmark(("Ndrender/" + name + suffix).c_str(), BM_Ndrender, i, png, 1)
           ->Unit(benchmark::kMillisecond);
-      benchmark::RegisterBenchmark(("Cairo/" + name + suffix).c_str(), BM_Cairo, i, png)->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("Cairo/" + name + suffix).c_str(), BM_Cairo, i, png)
+          ->Unit(benchmark::kMillisecond);
     }
     // One frame's tiles on every core (wall time is what counts here).
-    benchmark::RegisterBenchmark(("NdrenderAllCores/" + name + "/Raster").c_str(), BM_Ndrender, i, false, all_cores())
+    benchmark::RegisterBenchmark(("NdrenderAllCores/" + name + "/Raster").c_str(), BM_Ndrender, i,
+                                 false, all_cores())
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
@@ -256,8 +265,9 @@ void register_all() {
 // Keeps each benchmark's time per iteration for the ratio table.
 class RecordingReporter : public benchmark::ConsoleReporter {
  public:
-  std::map<std::string, double> seconds;  // CPU seconds per iteration (less disturbed than wall time on a shared machine)
-  std::map<std::string, double> wall;     // wall seconds per iteration
+  std::map<std::string, double>
+      seconds;  // CPU seconds per iteration (less disturbed than wall time on a shared machine)
+  std::map<std::string, double> wall;  // wall seconds per iteration
   void ReportRuns(const std::vector<Run>& runs) override {
     for (const Run& r : runs) {
       if (r.run_type == Run::RT_Iteration && r.iterations > 0) {
@@ -296,8 +306,8 @@ double child_peak_rss_mib(const std::function<Scene()>& make_scene) {
 }
 
 void print_summary(const RecordingReporter& rep, bool memory) {
-  std::printf("\nper CPU second of one core:\n%-12s %-10s %12s %12s %10s\n", "scene", "stage", "ndrender fps", "cairo fps",
-              "speed-up");
+  std::printf("\nper CPU second of one core:\n%-12s %-10s %12s %12s %10s\n", "scene", "stage",
+              "ndrender fps", "cairo fps", "speed-up");
   double cube12_raster = 0, fig1_png = 0;
   for (const Case& c : cases()) {
     for (const char* stage : {"Raster", "RasterPng"}) {
@@ -305,31 +315,40 @@ void print_summary(const RecordingReporter& rep, bool memory) {
       const auto theirs = rep.seconds.find("Cairo/" + c.name + "/" + stage);
       if (ours == rep.seconds.end() || theirs == rep.seconds.end()) continue;
       const double ratio = theirs->second / ours->second;
-      std::printf("%-12s %-10s %12.1f %12.1f %9.2fx\n", c.name.c_str(), stage, 1 / ours->second, 1 / theirs->second, ratio);
+      std::printf("%-12s %-10s %12.1f %12.1f %9.2fx\n", c.name.c_str(), stage, 1 / ours->second,
+                  1 / theirs->second, ratio);
       if (c.name == "Cube12" && std::string(stage) == "Raster") cube12_raster = ratio;
       if (c.name == "PaperFig1" && std::string(stage) == "RasterPng") fig1_png = ratio;
     }
   }
-  std::printf("\none frame's tiles on all %d cores (wall time) against cairo on one core (CPU time):\n", all_cores());
+  std::printf(
+      "\none frame's tiles on all %d cores (wall time) against cairo on one core (CPU time):\n",
+      all_cores());
   for (const Case& c : cases()) {
     const auto ours = rep.wall.find("NdrenderAllCores/" + c.name + "/Raster/real_time");
     const auto theirs = rep.seconds.find("Cairo/" + c.name + "/Raster");
     if (ours == rep.wall.end() || theirs == rep.seconds.end()) continue;
-    std::printf("%-12s %-10s %12.1f %12.1f %9.2fx\n", c.name.c_str(), "Raster", 1 / ours->second, 1 / theirs->second,
-                theirs->second / ours->second);
+    std::printf("%-12s %-10s %12.1f %12.1f %9.2fx\n", c.name.c_str(), "Raster", 1 / ours->second,
+                1 / theirs->second, theirs->second / ours->second);
   }
   if (cube12_raster > 0) {
-    std::printf("target: 12-cube raster >= 5x cairo: %.2fx %s\n", cube12_raster, cube12_raster >= 5 ? "PASS" : "FAIL");
+    std::printf("target: 12-cube raster >= 5x cairo: %.2fx %s\n", cube12_raster,
+                cube12_raster >= 5 ? "PASS" : "FAIL");
   }
   if (fig1_png > 0) {
-    std::printf("target: default scene with PNG >= 2x cairo: %.2fx %s\n", fig1_png, fig1_png >= 2 ? "PASS" : "FAIL");
+    std::printf("target: default scene with PNG >= 2x cairo: %.2fx %s\n", fig1_png,
+                fig1_png >= 2 ? "PASS" : "FAIL");
   }
   if (memory) {
     const double m16 = child_peak_rss_mib([] { return hypercube_scene(16); });
-    std::printf("peak RSS, one 1920x1080 frame of the 16-cube (render_animation, PNG): %.0f MiB\n", m16);
-    const double m20 = child_peak_rss_mib([] { return load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/hypercube_20d.json"); });
-    std::printf("peak RSS, one 1920x1080 frame of scenes/hypercube_20d.json (20-cube): %.0f MiB %s (target < 2048 MiB)\n",
-                m20, m20 > 0 && m20 < 2048 ? "PASS" : "FAIL");
+    std::printf("peak RSS, one 1920x1080 frame of the 16-cube (render_animation, PNG): %.0f MiB\n",
+                m16);
+    const double m20 = child_peak_rss_mib(
+        [] { return load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/hypercube_20d.json"); });
+    std::printf(
+        "peak RSS, one 1920x1080 frame of scenes/hypercube_20d.json (20-cube): %.0f MiB %s (target "
+        "< 2048 MiB)\n",
+        m20, m20 > 0 && m20 < 2048 ? "PASS" : "FAIL");
   }
 }
 

@@ -1,7 +1,6 @@
 // The stages of the Gaussian experiment: PCA, the Gaussian fit, the sweep and its CSV, the plot.
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/imagebufalgo.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -41,7 +40,8 @@ TEST(Pca, FindsTheDirectionsOfLargestVariance) {
   EXPECT_NEAR(p.col(0).mean(), 0.0, 1e-12);
   // Projecting loses nothing here: |y − m|² = |p|² for every sample.
   const Eigen::MatrixXd centred = samples.rowwise() - pca.mean().transpose();
-  EXPECT_NEAR((centred.rowwise().squaredNorm() - p.rowwise().squaredNorm()).cwiseAbs().maxCoeff(), 0.0, 1e-9);
+  EXPECT_NEAR((centred.rowwise().squaredNorm() - p.rowwise().squaredNorm()).cwiseAbs().maxCoeff(),
+              0.0, 1e-9);
   EXPECT_THROW(Pca(samples, 4), InputError);
   EXPECT_THROW(Pca(samples.topRows(3), 3), InputError);  // 3 samples span only 2 dimensions
 }
@@ -66,7 +66,8 @@ TEST(FitGaussian, SingularCovarianceHasAClearMessage) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "set A (faces/a): the sample covariance of 3 samples in 5 dimensions is singular; 3 samples span at "
+                 "set A (faces/a): the sample covariance of 3 samples in 5 dimensions is singular; "
+                 "3 samples span at "
                  "most 2 of the 5 dimensions: use --pca K with K < 3");
   }
   EXPECT_THROW(fit_gaussian(s.topRows(1), "one"), InputError);
@@ -102,11 +103,13 @@ TEST(GaussianExperiment, RunsOnTheCsvFixture) {
     EXPECT_NEAR(r.distances(4, j), bhattacharyya_distance(r.b, r.middle), 1e-9);
   }
   const std::string csv = r.csv();
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "x,paper,linear,log-euclidean,affine-invariant,bures-wasserstein,paper-matched");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "x,paper,linear,log-euclidean,affine-invariant,bures-wasserstein,paper-matched");
   EXPECT_NE(csv.find("\n0.25,"), std::string::npos);
   const std::vector<MethodMinimum> minima = r.minima();
   ASSERT_EQ(minima.size(), r.methods.size());
-  for (size_t j = 0; j < minima.size(); ++j) EXPECT_EQ(minima[j].distance, r.distances.col(j).minCoeff());
+  for (size_t j = 0; j < minima.size(); ++j)
+    EXPECT_EQ(minima[j].distance, r.distances.col(j).minCoeff());
 }
 
 TEST(GaussianExperiment, RejectsInconsistentSets) {
@@ -121,7 +124,8 @@ TEST(GaussianExperiment, RejectsInconsistentSets) {
     run_gaussian_experiment(o);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("two.csv: samples have 2 values but"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("two.csv: samples have 2 values but"), std::string::npos)
+        << e.what();
   }
   fs::remove_all(dir);
   o.b = kData / "b.csv";
@@ -165,15 +169,19 @@ TEST(LinePlot, DrawsSeriesLegendAndText) {
     const auto c = plot_color(k);
     int hits = 0;
     for (OIIO::ImageBuf::ConstIterator<float> it(image); !it.done(); ++it) {
-      if (std::abs(it[0] - c[0]) < 0.05 && std::abs(it[1] - c[1]) < 0.05 && std::abs(it[2] - c[2]) < 0.05) ++hits;
+      if (std::abs(it[0] - c[0]) < 0.05 && std::abs(it[1] - c[1]) < 0.05 &&
+          std::abs(it[2] - c[2]) < 0.05)
+        ++hits;
     }
     EXPECT_GT(hits, 300) << "series " << k;
   }
   // Text and axes: dark pixels exist (the ink is 0.15 grey).
   int dark = 0;
-  for (OIIO::ImageBuf::ConstIterator<float> it(image); !it.done(); ++it) dark += it[0] < 0.3 && it[1] < 0.3 ? 1 : 0;
+  for (OIIO::ImageBuf::ConstIterator<float> it(image); !it.done(); ++it)
+    dark += it[0] < 0.3 && it[1] < 0.3 ? 1 : 0;
   EXPECT_GT(dark, 1000);
-  const fs::path png = fs::temp_directory_path() / ("ndr_plot_" + std::to_string(::getpid()) + ".png");
+  const fs::path png =
+      fs::temp_directory_path() / ("ndr_plot_" + std::to_string(::getpid()) + ".png");
   write_line_plot(png, plot);
   EXPECT_GT(fs::file_size(png), 1000u);
   fs::remove(png);

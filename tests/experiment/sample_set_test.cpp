@@ -1,9 +1,8 @@
 // SampleSet: CSV and image-folder input of the Gaussian experiment, and their errors.
 #include "experiment/sample_set.h"
 
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/imagebuf.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -19,8 +18,9 @@ namespace fs = std::filesystem;
 class SampleSetTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ndr_sample_set_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("ndr_sample_set_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -64,13 +64,17 @@ TEST_F(SampleSetTest, CsvSkipsCommentsAndBlankLines) {
 
 TEST_F(SampleSetTest, CsvErrorsSayWhere) {
   const std::string f = (dir_ / "s.csv").string();
-  EXPECT_EQ(error_of(csv("1,2\n3,x\n")), f + ":2:3: 'x' is not a number; expected comma-separated numbers");
+  EXPECT_EQ(error_of(csv("1,2\n3,x\n")),
+            f + ":2:3: 'x' is not a number; expected comma-separated numbers");
   EXPECT_EQ(error_of(csv("1,2\n3,4,5\n")), f + ":2: has 3 values; expected 2 like line 1");
-  EXPECT_EQ(error_of(csv("1,,2\n")), f + ":1:3: '' is not a number; expected comma-separated numbers");
+  EXPECT_EQ(error_of(csv("1,,2\n")),
+            f + ":1:3: '' is not a number; expected comma-separated numbers");
   EXPECT_EQ(error_of(csv("1,nan\n")), f + ":1:3: 'nan' is not a finite number");
-  EXPECT_EQ(error_of(csv("# nothing\n")), f + ": has no samples; expected one sample a line, comma-separated");
-  EXPECT_EQ(error_of(dir_ / "none"), (dir_ / "none").string() +
-                                         ": no such file or folder; expected a folder of images or a CSV file");
+  EXPECT_EQ(error_of(csv("# nothing\n")),
+            f + ": has no samples; expected one sample a line, comma-separated");
+  EXPECT_EQ(error_of(dir_ / "none"),
+            (dir_ / "none").string() +
+                ": no such file or folder; expected a folder of images or a CSV file");
 }
 
 TEST_F(SampleSetTest, ImageFolderIsReadInNameOrderAsGreyscale) {
@@ -89,13 +93,16 @@ TEST_F(SampleSetTest, ImageFolderIsReadInNameOrderAsGreyscale) {
 }
 
 TEST_F(SampleSetTest, ImageFolderErrors) {
-  EXPECT_EQ(error_of(dir_), dir_.string() + ": has no image files; expected greyscale images (.png, .pgm, ...)");
+  EXPECT_EQ(error_of(dir_),
+            dir_.string() + ": has no image files; expected greyscale images (.png, .pgm, ...)");
   write_grey(dir_ / "a.png", 4, 3, 0.5f);
   write_grey(dir_ / "b.png", 5, 3, 0.5f);
-  EXPECT_EQ(error_of(dir_), (dir_ / "b.png").string() + ": is 5x3; expected 4x3 like a.png (scale the images to one size)");
+  EXPECT_EQ(error_of(dir_), (dir_ / "b.png").string() +
+                                ": is 5x3; expected 4x3 like a.png (scale the images to one size)");
   fs::remove(dir_ / "b.png");
   std::ofstream(dir_ / "c.png") << "not a png";
-  EXPECT_NE(error_of(dir_).find((dir_ / "c.png").string() + ": cannot read the image"), std::string::npos);
+  EXPECT_NE(error_of(dir_).find((dir_ / "c.png").string() + ": cannot read the image"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -8,14 +8,13 @@
 //    targets, a clip of (F − 1)/fps seconds;
 //  - at the first, a middle and the last key: every vertex at (y_1, y_2, −y_3) of the rasteriser's
 //    projection chain stopped at 3-D, with the rasteriser's depth-cued colours; trail dots where
-//    the trail showed them, the others on their vertex (positions of the first 2048 vertices of each
-//    primitive: three_check.mjs compares that prefix).
+//    the trail showed them, the others on their vertex (positions of the first 2048 vertices of
+//    each primitive: three_check.mjs compares that prefix).
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "export/view_3d.h"
 #include "scene/scene_loader.h"
@@ -58,12 +57,21 @@ int main(int argc, char** argv) {
       std::size_t lines = 0;
       for (const auto& e : obj.mesh.edges) lines += e[0] != e[1];
       const auto nv = obj.mesh.vertices.cols();
-      if (lines) prims.push_back({{"name", "edges"}, {"mode", "LINES"}, {"vertices", nv}, {"indices", 2 * lines}});
-      if (obj.style.vertex_radius_px > 0) prims.push_back({{"name", "vertices"}, {"mode", "POINTS"}, {"vertices", nv}, {"indices", 0}});
+      if (lines)
+        prims.push_back(
+            {{"name", "edges"}, {"mode", "LINES"}, {"vertices", nv}, {"indices", 2 * lines}});
+      if (obj.style.vertex_radius_px > 0)
+        prims.push_back(
+            {{"name", "vertices"}, {"mode", "POINTS"}, {"vertices", nv}, {"indices", 0}});
       for (std::size_t t = 0; t < obj.trails.size(); ++t) {
         const int every = std::max(1, obj.trails[t].every);
-        const std::size_t dots = std::size_t((frames + every - 1) / every) * obj.trails[t].vertices.size();
-        if (dots) prims.push_back({{"name", "trail " + std::to_string(t)}, {"mode", "POINTS"}, {"vertices", dots}, {"indices", 0}});
+        const std::size_t dots =
+            std::size_t((frames + every - 1) / every) * obj.trails[t].vertices.size();
+        if (dots)
+          prims.push_back({{"name", "trail " + std::to_string(t)},
+                           {"mode", "POINTS"},
+                           {"vertices", dots},
+                           {"indices", 0}});
       }
       expect["nodes"].push_back({{"name", obj.name}, {"primitives", prims}});
     }
@@ -86,8 +94,10 @@ int main(int argc, char** argv) {
         for (std::size_t j = 0; j < std::min(pts.size(), kMaxChecked); ++j) {
           const auto& q = pts[j];
           push3(pos, q->p);
-          for (float c : view.cued_colour(obj.style.edge_color, obj.style, q->depth)) ce.push_back(c);
-          for (float c : view.cued_colour(obj.style.vertex_color, obj.style, q->depth)) cv.push_back(c);
+          for (float c : view.cued_colour(obj.style.edge_color, obj.style, q->depth))
+            ce.push_back(c);
+          for (float c : view.cued_colour(obj.style.vertex_color, obj.style, q->depth))
+            cv.push_back(c);
         }
         bool lines = false;
         for (const auto& e : obj.mesh.edges) lines |= e[0] != e[1];

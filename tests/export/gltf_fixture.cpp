@@ -11,9 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "export/gltf_writer.h"
 
@@ -97,9 +96,12 @@ int main(int argc, char** argv) {
   expect["duration"] = a.key_times.back();
   expect["nodes"] = {
       {{"name", "square"},
-       {"primitives", {{{"name", "edges"}, {"mode", "LINES"}, {"vertices", 4}, {"indices", 8}},
-                       {{"name", "vertices"}, {"mode", "POINTS"}, {"vertices", 4}, {"indices", 0}}}}},
-      {{"name", "trail"}, {"primitives", {{{"name", "trail 0"}, {"mode", "POINTS"}, {"vertices", 3}, {"indices", 0}}}}}};
+       {"primitives",
+        {{{"name", "edges"}, {"mode", "LINES"}, {"vertices", 4}, {"indices", 8}},
+         {{"name", "vertices"}, {"mode", "POINTS"}, {"vertices", 4}, {"indices", 0}}}}},
+      {{"name", "trail"},
+       {"primitives",
+        {{{"name", "trail 0"}, {"mode", "POINTS"}, {"vertices", 3}, {"indices", 0}}}}}};
   expect["frames"] = nlohmann::json::array();
   for (std::size_t k = 0; k < a.key_times.size(); ++k) {
     nlohmann::json frame{{"frame", a.key_frames[k]}, {"time", a.key_times[k]}};
@@ -109,7 +111,8 @@ int main(int argc, char** argv) {
         {{"name", "square"},
          {"primitives",
           {{{"positions", flat(sq.positions[0].keys[k])}, {"colors", flat(sq.colors[0].keys[k])}},
-           {{"positions", flat(sq.positions[0].keys[k])}, {"colors", flat(sq.colors[1].keys[0])}}}}},
+           {{"positions", flat(sq.positions[0].keys[k])},
+            {"colors", flat(sq.colors[1].keys[0])}}}}},
         {{"name", "trail"}, {"primitives", {{{"positions", flat(tr.positions[0].keys[k])}}}}}};
     expect["frames"].push_back(frame);
   }

@@ -97,7 +97,8 @@ TEST(GltfWriter, WeightsOutputIsKeysTimesTargetsAndOneHot) {
   const auto& v = m.bufferViews[out.bufferView];
   const float* w = reinterpret_cast<const float*>(m.buffers[0].data.data() + v.byteOffset);
   for (int k = 0; k < 5; ++k)
-    for (int j = 0; j < 4; ++j) EXPECT_EQ(w[k * 4 + j], (k >= 1 && j == k - 1) ? 1.0f : 0.0f) << k << "," << j;
+    for (int j = 0; j < 4; ++j)
+      EXPECT_EQ(w[k * 4 + j], (k >= 1 && j == k - 1) ? 1.0f : 0.0f) << k << "," << j;
   // Animation views have no target (34962/34963 are for vertex/index data only).
   EXPECT_EQ(v.target, 0);
 }
@@ -154,7 +155,8 @@ TEST(GltfWriter, RoundTripsThroughTinyGltfReader) {
     EXPECT_EQ(m.animations.size(), 1u);
   }
   // No temporary file is left behind.
-  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().extension().string().find("tmp"), std::string::npos) << e.path();
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().extension().string().find("tmp"), std::string::npos) << e.path();
 }
 
 TEST(GltfWriter, RejectsUnknownExtension) {
@@ -162,7 +164,8 @@ TEST(GltfWriter, RejectsUnknownExtension) {
 }
 
 TEST(GltfWriter, RejectsMissingFolder) {
-  EXPECT_THROW(write_gltf(triangle_animation(2), temp_dir() / "no" / "such" / "x.glb"), OutputError);
+  EXPECT_THROW(write_gltf(triangle_animation(2), temp_dir() / "no" / "such" / "x.glb"),
+               OutputError);
 }
 
 TEST(GltfWriter, RejectsKeyCountMismatch) {

@@ -26,7 +26,8 @@ Image read_image(const std::filesystem::path& path) {
 
 Image to_linear(const Image& srgb) {
   Image out = srgb;
-  for (float& v : out.pixels) v = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+  for (float& v : out.pixels)
+    v = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
   return out;
 }
 

@@ -9,18 +9,19 @@
 // coverage whichever renderer drew it (encoded values would stretch dark borders and squash
 // light ones, differently for each renderer's filter).
 
+#include <Eigen/Dense>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <Eigen/Dense>
 
 namespace ndr::test {
 
 struct Image {
   int width = 0, height = 0, channels = 0;
   std::vector<float> pixels;  // values 0..1 as stored (sRGB-encoded for PNG), row-major
-  float at(int x, int y, int c) const { return pixels[(std::size_t(y) * width + x) * channels + c]; }
+  float at(int x, int y, int c) const {
+    return pixels[(std::size_t(y) * width + x) * channels + c];
+  }
 };
 
 Image read_image(const std::filesystem::path& path);  // throws std::runtime_error

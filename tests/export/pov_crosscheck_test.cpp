@@ -77,7 +77,8 @@ TEST(PovCrossCheck, RasteriserAndPovrayDrawTheSameEdges) {
     const int last = scene.animation.frame_count - 1;
     for (int f : {0, last / 2, last}) {
       renderer.render(f, workspace, framebuffer);
-      Frame fr{scene.name, f, dir / ("raster_" + std::to_string(f) + ".png"), dir / ("pov_" + std::to_string(f) + ".png")};
+      Frame fr{scene.name, f, dir / ("raster_" + std::to_string(f) + ".png"),
+               dir / ("pov_" + std::to_string(f) + ".png")};
       write_frame(framebuffer, fr.raster, {});
       const fs::path pov = dir / ("pov_" + std::to_string(f) + ".pov");
       write_file_atomically(pov, pov_source(build_pov_frame(view, f, PovLook::kFlat)));
@@ -102,17 +103,22 @@ TEST(PovCrossCheck, RasteriserAndPovrayDrawTheSameEdges) {
     const test::Image pov = test::to_linear(test::read_image(fr.pov_png));
     ASSERT_EQ(raster.width, pov.width);
     ASSERT_EQ(raster.height, pov.height);
-    const Eigen::Vector3f bg = test::corner_colour(raster);  // the fit keeps a margin: corners are background
+    const Eigen::Vector3f bg =
+        test::corner_colour(raster);  // the fit keeps a margin: corners are background
     const test::Mask a = test::ink_mask(raster, bg, kInkThreshold);
     const test::Mask b = test::ink_mask(pov, bg, kInkThreshold);
     const double iou = test::intersection_over_union(a, b);
-    std::printf("[crosscheck] %s frame %d: %dx%d, ink %zu px (raster) vs %zu px (POV-Ray), IoU %.3f\n",
-                fr.scene_name.c_str(), fr.frame, raster.width, raster.height, a.count(), b.count(), iou);
+    std::printf(
+        "[crosscheck] %s frame %d: %dx%d, ink %zu px (raster) vs %zu px (POV-Ray), IoU %.3f\n",
+        fr.scene_name.c_str(), fr.frame, raster.width, raster.height, a.count(), b.count(), iou);
     EXPECT_GT(a.count(), 50u) << "the frame should show the object";
-    EXPECT_GE(iou, kMinIou) << fr.scene_name << " frame " << fr.frame << ": masks in " << fr.raster.parent_path();
+    EXPECT_GE(iou, kMinIou) << fr.scene_name << " frame " << fr.frame << ": masks in "
+                            << fr.raster.parent_path();
     if (iou < kMinIou || std::getenv("NDRENDER_KEEP_MASKS")) {
-      test::write_mask(a, fr.raster.parent_path() / ("mask_raster_" + std::to_string(fr.frame) + ".png"));
-      test::write_mask(b, fr.raster.parent_path() / ("mask_pov_" + std::to_string(fr.frame) + ".png"));
+      test::write_mask(
+          a, fr.raster.parent_path() / ("mask_raster_" + std::to_string(fr.frame) + ".png"));
+      test::write_mask(b,
+                       fr.raster.parent_path() / ("mask_pov_" + std::to_string(fr.frame) + ".png"));
     }
   }
 }

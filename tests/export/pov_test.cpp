@@ -24,22 +24,25 @@ fs::path out_dir(const std::string& name) {
   return d;
 }
 
-PovFrame dots_frame(const PovLastStep& step, const PovImageFraming& fr, const std::vector<Eigen::Vector3d>& points,
-                    double radius_px) {
+PovFrame dots_frame(const PovLastStep& step, const PovImageFraming& fr,
+                    const std::vector<Eigen::Vector3d>& points, double radius_px) {
   PovFrame f;
   f.title = "camera test";
   f.width = fr.width;
   f.height = fr.height;
   f.background = {0, 0, 0};
   f.camera = match_pov_camera(step, fr);
-  for (const auto& p : points) f.dots.push_back({p, pixels_to_world(step, fr, p, radius_px), {1, 1, 1, 0}});
+  for (const auto& p : points)
+    f.dots.push_back({p, pixels_to_world(step, fr, p, radius_px), {1, 1, 1, 0}});
   return f;
 }
 
 // Renders the dots and checks each dot's ink centroid, in a window around where ndrender's
 // projection puts it, against pov_pixel_of().
-void expect_dots_at_projection(const std::string& name, const PovLastStep& step, const PovImageFraming& fr) {
-  const std::vector<Eigen::Vector3d> points{{0.0, 0.0, 0.0}, {0.9, 0.5, 0.7}, {-0.8, -0.4, -0.6}, {0.7, -0.6, 0.2}};
+void expect_dots_at_projection(const std::string& name, const PovLastStep& step,
+                               const PovImageFraming& fr) {
+  const std::vector<Eigen::Vector3d> points{
+      {0.0, 0.0, 0.0}, {0.9, 0.5, 0.7}, {-0.8, -0.4, -0.6}, {0.7, -0.6, 0.2}};
   const fs::path dir = out_dir(name);
   write_file_atomically(dir / "dots.pov", pov_source(dots_frame(step, fr, points, 2.0)));
   PovrayOptions options;
@@ -50,7 +53,8 @@ void expect_dots_at_projection(const std::string& name, const PovLastStep& step,
   const test::Image im = test::read_image(dir / "dots.png");
   for (const auto& p : points) {
     const Eigen::Vector2d want = pov_pixel_of(step, fr, p);
-    ASSERT_TRUE(want.x() > 6 && want.x() < fr.width - 6 && want.y() > 6 && want.y() < fr.height - 6) << want.transpose();
+    ASSERT_TRUE(want.x() > 6 && want.x() < fr.width - 6 && want.y() > 6 && want.y() < fr.height - 6)
+        << want.transpose();
     double total = 0, sx = 0, sy = 0;
     for (int y = int(want.y()) - 5; y <= int(want.y()) + 5; ++y) {
       for (int x = int(want.x()) - 5; x <= int(want.x()) + 5; ++x) {
@@ -87,7 +91,8 @@ TEST(PovCamera, FormulaMapsPixelRaysOntoTheFraming) {
   const PovCamera cam = match_pov_camera(step, fr);
   for (double px : {0.5, 31.5, 159.5}) {
     for (double py : {0.5, 77.5, 119.5}) {
-      const Eigen::Vector3d ray = cam.direction + (px / 160 - 0.5) * cam.right + (0.5 - py / 120) * cam.up;
+      const Eigen::Vector3d ray =
+          cam.direction + (px / 160 - 0.5) * cam.right + (0.5 - py / 120) * cam.up;
       const Eigen::Vector3d p = cam.location + 1.7 * ray;
       const Eigen::Vector2d back = pov_pixel_of(step, fr, p);
       EXPECT_NEAR(back.x(), px, 1e-9);
@@ -98,10 +103,11 @@ TEST(PovCamera, FormulaMapsPixelRaysOntoTheFraming) {
 
 TEST(PovSceneWriter, SkipsDegenerateStrokesAndPovrayAcceptsTheRest) {
   PovFrame f = dots_frame({true, 1, 3}, {64, 48, 20, {0, 0}}, {}, 1);
-  f.strokes.push_back({{0, 0, 0}, {0, 0, 0}, 0.01, 0.01, {}});           // zero length
-  f.strokes.push_back({{0, 0, 0}, {1, 0, 0}, 0.0, 0.0, {}});             // zero radius
-  f.strokes.push_back({{-1, 0, 0}, {1, 0.5, 0.5}, 0.02, 0.03, {1, 0, 0, 0.5}});  // a translucent cone
-  f.strokes.push_back({{-1, -1, 0}, {1, -1, 0}, 0.02, 0.02, {0, 1, 0, 0}});      // a cylinder
+  f.strokes.push_back({{0, 0, 0}, {0, 0, 0}, 0.01, 0.01, {}});  // zero length
+  f.strokes.push_back({{0, 0, 0}, {1, 0, 0}, 0.0, 0.0, {}});    // zero radius
+  f.strokes.push_back(
+      {{-1, 0, 0}, {1, 0.5, 0.5}, 0.02, 0.03, {1, 0, 0, 0.5}});              // a translucent cone
+  f.strokes.push_back({{-1, -1, 0}, {1, -1, 0}, 0.02, 0.02, {0, 1, 0, 0}});  // a cylinder
   EXPECT_TRUE(is_degenerate(f.strokes[0]));
   EXPECT_TRUE(is_degenerate(f.strokes[1]));
   const std::string src = pov_source(f);
@@ -119,13 +125,17 @@ TEST(PovSceneWriter, SkipsDegenerateStrokesAndPovrayAcceptsTheRest) {
 
 TEST(PovrayRunner, FailedFrameNamesTheFrameAndPovraysMessage) {
   const fs::path dir = out_dir("failure");
-  write_file_atomically(dir / "frame_0006.pov", "#version 3.7;\nsphere { <0,0,0>, 1 pigment { rgb 1 } }\n");
-  write_file_atomically(dir / "frame_0007.pov", "#version 3.7;\ncylinder { <0,0,0>, <0,0,0>, 1 }\n");
+  write_file_atomically(dir / "frame_0006.pov",
+                        "#version 3.7;\nsphere { <0,0,0>, 1 pigment { rgb 1 } }\n");
+  write_file_atomically(dir / "frame_0007.pov",
+                        "#version 3.7;\ncylinder { <0,0,0>, <0,0,0>, 1 }\n");
   PovrayOptions o;
   o.width = 32;
   o.height = 24;
   try {
-    run_povray({{6, dir / "frame_0006.pov", dir / "frame_0006.png"}, {7, dir / "frame_0007.pov", dir / "frame_0007.png"}}, o);
+    run_povray({{6, dir / "frame_0006.pov", dir / "frame_0006.png"},
+                {7, dir / "frame_0007.pov", dir / "frame_0007.png"}},
+               o);
     FAIL() << "expected an OutputError";
   } catch (const OutputError& e) {
     const std::string msg = e.what();
@@ -136,7 +146,8 @@ TEST(PovrayRunner, FailedFrameNamesTheFrameAndPovraysMessage) {
   EXPECT_TRUE(fs::exists(dir / "frame_0006.png"));   // the good frame is kept
   EXPECT_FALSE(fs::exists(dir / "frame_0007.png"));  // no broken frame
   for (const auto& e : fs::directory_iterator(dir)) {
-    EXPECT_EQ(e.path().filename().string().rfind(".", 0), std::string::npos) << "temporary left: " << e.path();
+    EXPECT_EQ(e.path().filename().string().rfind(".", 0), std::string::npos)
+        << "temporary left: " << e.path();
   }
 }
 
@@ -156,14 +167,16 @@ TEST(PovrayRunner, MissingPovrayIsAnOutputFailure) {
 
 TEST(PovrayRunner, ErrorMessageKeepsErrorLinesOnOneLine) {
   const std::string log =
-      "povray: cannot open the user configuration file /root/.povray/3.7/povray.conf: No such file\n"
+      "povray: cannot open the user configuration file /root/.povray/3.7/povray.conf: No such "
+      "file\n"
       "Persistence of Vision(tm) Ray Tracer Version 3.7.0.10.unofficial\n"
       "File 'x.pov' line 2: Possible Parse Error: Degenerate cylinder, base point = apex point.\n"
       "Fatal error in parser: Cannot parse input.\n"
       "Render failed\n";
-  EXPECT_EQ(povray_error_message(log),
-            "File 'x.pov' line 2: Possible Parse Error: Degenerate cylinder, base point = apex point.; "
-            "Fatal error in parser: Cannot parse input.");
+  EXPECT_EQ(
+      povray_error_message(log),
+      "File 'x.pov' line 2: Possible Parse Error: Degenerate cylinder, base point = apex point.; "
+      "Fatal error in parser: Cannot parse input.");
   EXPECT_EQ(povray_error_message(""), "no message");
 }
 

@@ -155,9 +155,8 @@ TEST(ParseFrameRange, AcceptsTheThreeForms) {
 }
 
 TEST(ParseFrameRange, RejectsMalformedOrOutOfRangeText) {
-  for (const std::string text :
-       {"", "-", "a-b", "1-x", "5-3", "0-10", "10", "10-", "-1", "-1-4", "1--4", "1-2-3", " 1-2",
-        "1-2 ", "3-+4"}) {
+  for (const std::string text : {"", "-", "a-b", "1-x", "5-3", "0-10", "10", "10-", "-1", "-1-4",
+                                 "1--4", "1-2-3", " 1-2", "1-2 ", "3-+4"}) {
     expect_one_line_input_error([&] { parse_frame_range(text, 10, "--frames"); },
                                 "--frames '" + text + "'");
   }

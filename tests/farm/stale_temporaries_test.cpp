@@ -1,10 +1,10 @@
 #include "farm/stale_temporaries.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "core/atomic_file.h"
 #include "farm/frame_selection.h"
@@ -15,7 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("ndr_farm_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(testing::TempDir()) / ("ndr_farm_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -37,13 +38,13 @@ TEST(StaleTemporaries, FindsWhatAnUncommittedAtomicFileLeaves) {
 TEST(StaleTemporaries, IgnoresOtherFramesAndOtherFiles) {
   const fs::path dir = fresh_dir("others");
   const fs::path frame = dir / "frame_0007.png";
-  touch(frame);                                   // the finished frame itself
-  touch(dir / ".frame_0007.123.0.tmp.png");       // ours
-  touch(dir / ".frame_0007.456.3.tmp.png");       // ours, another attempt
-  touch(dir / ".frame_0017.123.0.tmp.png");       // another frame
-  touch(dir / ".frame_00070.123.0.tmp.png");      // another frame whose name starts alike
-  touch(dir / ".frame_0007.x.0.tmp.png");         // not AtomicFile's pattern
-  touch(dir / ".frame_0007.123.0.tmp.exr");       // another format
+  touch(frame);                               // the finished frame itself
+  touch(dir / ".frame_0007.123.0.tmp.png");   // ours
+  touch(dir / ".frame_0007.456.3.tmp.png");   // ours, another attempt
+  touch(dir / ".frame_0017.123.0.tmp.png");   // another frame
+  touch(dir / ".frame_00070.123.0.tmp.png");  // another frame whose name starts alike
+  touch(dir / ".frame_0007.x.0.tmp.png");     // not AtomicFile's pattern
+  touch(dir / ".frame_0007.123.0.tmp.exr");   // another format
   touch(dir / "frame_0007.png.tmp");
   const std::vector<fs::path> found = stale_temporaries(frame);
   ASSERT_EQ(found.size(), 2u);

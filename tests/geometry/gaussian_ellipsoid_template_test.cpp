@@ -1,9 +1,9 @@
+#include "geometry/gaussian_ellipsoid_template.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "geometry/gaussian_ellipsoid_template.h"
 
 namespace ndr {
 namespace {
@@ -28,16 +28,19 @@ TEST(GaussianEllipsoidTemplate, AxesAndCirclesAreUnit) {
   const WireMesh m = make_gaussian_ellipsoid_template(n, segments);
   // Every template point lies on the unit sphere (axis ends and circle points); 1e-15 is rounding
   // of cos² + sin².
-  for (Eigen::Index v = 0; v < m.vertices.cols(); ++v) EXPECT_NEAR(m.vertices.col(v).norm(), 1.0, 1e-15);
+  for (Eigen::Index v = 0; v < m.vertices.cols(); ++v)
+    EXPECT_NEAR(m.vertices.col(v).norm(), 1.0, 1e-15);
   for (int k = 0; k < n; ++k) {
     EXPECT_EQ(m.vertices(k, 2 * k), 1.0);
     EXPECT_EQ(m.vertices(k, 2 * k + 1), -1.0);
-    EXPECT_EQ(m.edges[k], (Edge{static_cast<std::uint32_t>(2 * k), static_cast<std::uint32_t>(2 * k + 1)}));
+    EXPECT_EQ(m.edges[k],
+              (Edge{static_cast<std::uint32_t>(2 * k), static_cast<std::uint32_t>(2 * k + 1)}));
   }
   // Circle edges are chords of 2π/segments: length 2 sin(π/segments).
   const double chord = 2 * std::sin(std::numbers::pi / segments);
   for (std::size_t e = n; e < m.edges.size(); ++e)
-    EXPECT_NEAR((m.vertices.col(m.edges[e][0]) - m.vertices.col(m.edges[e][1])).norm(), chord, 1e-14);
+    EXPECT_NEAR((m.vertices.col(m.edges[e][0]) - m.vertices.col(m.edges[e][1])).norm(), chord,
+                1e-14);
   // Each circle lies in its plane: the points of circle (0, 1) have zero coordinates 2 and 3.
   for (int v = 2 * n; v < 2 * n + segments - 4; ++v) {
     EXPECT_EQ(m.vertices(2, v), 0.0);

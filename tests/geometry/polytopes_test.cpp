@@ -29,7 +29,8 @@ void expect_regular(const WireMesh& m, const Expected& e) {
   ASSERT_EQ(m.vertices.cols(), static_cast<Eigen::Index>(e.vertices));
   ASSERT_EQ(m.edges.size(), static_cast<std::size_t>(e.edges));
   EXPECT_LT(m.vertices.rowwise().sum().norm() / e.vertices, kTol) << "not centred at the origin";
-  for (Eigen::Index v = 0; v < m.vertices.cols(); ++v) EXPECT_NEAR(m.vertices.col(v).norm(), 1.0, kTol) << "vertex " << v;
+  for (Eigen::Index v = 0; v < m.vertices.cols(); ++v)
+    EXPECT_NEAR(m.vertices.col(v).norm(), 1.0, kTol) << "vertex " << v;
   std::vector<int> degree(static_cast<std::size_t>(m.vertices.cols()), 0);
   std::set<std::pair<std::uint32_t, std::uint32_t>> unique;
   for (const Edge& edge : m.edges) {

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "geometry/text_file.h"
+
+#include <gtest/gtest.h>
 
 namespace ndr {
 namespace {
@@ -16,11 +16,13 @@ TEST(TextPosition, CountsLinesAndCodePoints) {
 
 TEST(ReadTextFile, MissingFileNamesThePlaceThatAskedForIt) {
   try {
-    read_text_file("no/such/file.off", "OFF file", SourceLocation{"scene.json", 3, 9, "/objects/0/shape/file"});
+    read_text_file("no/such/file.off", "OFF file",
+                   SourceLocation{"scene.json", 3, 9, "/objects/0/shape/file"});
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "scene.json:3:9: /objects/0/shape/file: cannot find the OFF file 'no/such/file.off'; expected an existing file "
+              "scene.json:3:9: /objects/0/shape/file: cannot find the OFF file 'no/such/file.off'; "
+              "expected an existing file "
               "(relative paths are taken from the scene file's folder)");
   }
 }

@@ -37,7 +37,8 @@ fs::path golden_root() { return fs::path(NDRENDER_SOURCE_DIR) / "tests" / "golde
 std::vector<std::string> golden_cases() {
   std::vector<std::string> cases;
   for (const auto& entry : fs::directory_iterator(golden_root())) {
-    if (entry.is_directory() && fs::exists(entry.path() / "scene.json")) cases.push_back(entry.path().filename().string());
+    if (entry.is_directory() && fs::exists(entry.path() / "scene.json"))
+      cases.push_back(entry.path().filename().string());
   }
   std::sort(cases.begin(), cases.end());
   return cases;
@@ -72,7 +73,8 @@ TEST_P(GoldenTest, MatchesReference) {
     options.output_dir = reference;
     for (int f = 0; f < scene.animation.frame_count; ++f) options.frames.push_back(f);
     render_animation(scene, options);
-    std::printf("updated %d reference frames in %s\n", scene.animation.frame_count, reference.c_str());
+    std::printf("updated %d reference frames in %s\n", scene.animation.frame_count,
+                reference.c_str());
     return;
   }
 
@@ -80,16 +82,20 @@ TEST_P(GoldenTest, MatchesReference) {
   const fs::path actual = out / "actual", diff = out / "diff";
   fs::remove_all(out);
   fs::create_directories(actual);
-  const std::vector<FrameComparison> results = compare_scene_with_references(scene, reference, actual, {}, diff);
+  const std::vector<FrameComparison> results =
+      compare_scene_with_references(scene, reference, actual, {}, diff);
   ASSERT_FALSE(results.empty()) << reference << " holds no reference frames";
   for (const FrameComparison& c : results) {
-    EXPECT_TRUE(c.passed()) << c.line() << "\n  actual: " << c.actual << "\n  reference: " << c.reference
-                            << "\n  regenerate (after looking at the frames): tests/golden/regenerate.sh";
+    EXPECT_TRUE(c.passed())
+        << c.line() << "\n  actual: " << c.actual << "\n  reference: " << c.reference
+        << "\n  regenerate (after looking at the frames): tests/golden/regenerate.sh";
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Golden, GoldenTest, ::testing::ValuesIn(golden_cases()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return pascal_case(info.param); });
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return pascal_case(info.param);
+                         });
 
 }  // namespace
 }  // namespace ndr

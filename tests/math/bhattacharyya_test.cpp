@@ -1,10 +1,11 @@
 // The Bhattacharyya distance (method.md §5) against closed forms.
+#include "math/bhattacharyya.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "gaussian_test_support.h"
-#include "math/bhattacharyya.h"
 
 namespace ndr {
 namespace {
@@ -20,11 +21,12 @@ Gaussian one_d(double mean, double variance) {
 constexpr double kRel = 1e-13;
 
 TEST(Bhattacharyya, OneDimensionalClosedForm) {
-  for (const auto& [m0, v0, m1, v1] : {std::tuple{0.0, 1.0, 1.0, 1.0}, std::tuple{-2.0, 0.5, 3.0, 4.0},
-                                       std::tuple{1.0, 1e-3, 1.0, 10.0}, std::tuple{5.0, 2.0, -5.0, 0.1}}) {
+  for (const auto& [m0, v0, m1, v1] :
+       {std::tuple{0.0, 1.0, 1.0, 1.0}, std::tuple{-2.0, 0.5, 3.0, 4.0},
+        std::tuple{1.0, 1e-3, 1.0, 10.0}, std::tuple{5.0, 2.0, -5.0, 0.1}}) {
     // D = (μ₁−μ₀)² / (4(σ₀²+σ₁²)) + ½ ln((σ₀²+σ₁²) / (2σ₀σ₁))
-    const double expected =
-        (m1 - m0) * (m1 - m0) / (4 * (v0 + v1)) + 0.5 * std::log((v0 + v1) / (2 * std::sqrt(v0 * v1)));
+    const double expected = (m1 - m0) * (m1 - m0) / (4 * (v0 + v1)) +
+                            0.5 * std::log((v0 + v1) / (2 * std::sqrt(v0 * v1)));
     EXPECT_NEAR(bhattacharyya_distance(one_d(m0, v0), one_d(m1, v1)), expected, kRel * expected);
   }
 }
@@ -60,7 +62,8 @@ TEST(Bhattacharyya, HighDimensionalScaledIdentitiesDoNotUnderflow) {
   const double a = 1e-3, b = 4e-3;
   Gaussian g0{Eigen::VectorXd::Zero(n), a * Eigen::MatrixXd::Identity(n, n)};
   Gaussian g1{Eigen::VectorXd::Constant(n, 0.01), b * Eigen::MatrixXd::Identity(n, n)};
-  const double expected = g1.mean.squaredNorm() / (4 * (a + b)) + 0.5 * n * std::log((a + b) / (2 * std::sqrt(a * b)));
+  const double expected =
+      g1.mean.squaredNorm() / (4 * (a + b)) + 0.5 * n * std::log((a + b) / (2 * std::sqrt(a * b)));
   // 256 log terms summed: relative 1e-12.
   EXPECT_NEAR(bhattacharyya_distance(g0, g1), expected, 1e-12 * expected);
 }
@@ -75,8 +78,8 @@ TEST(Bhattacharyya, IsSymmetricZeroOnEqualAndAffineInvariant) {
     EXPECT_GT(d, 0);
     EXPECT_NEAR(bhattacharyya_distance(g1, g0), d, kRel * d);
     EXPECT_NEAR(bhattacharyya_distance(g0, g0), 0.0, 1e-14);
-    const Eigen::MatrixXd a =
-        Eigen::MatrixXd::Identity(n, n) + 0.3 * Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+    const Eigen::MatrixXd a = Eigen::MatrixXd::Identity(n, n) +
+                              0.3 * Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
     const Eigen::VectorXd shift = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
     const Gaussian h0{a * g0.mean + shift, symmetrized(a * g0.cov * a.transpose())};
     const Gaussian h1{a * g1.mean + shift, symmetrized(a * g1.cov * a.transpose())};
@@ -86,7 +89,8 @@ TEST(Bhattacharyya, IsSymmetricZeroOnEqualAndAffineInvariant) {
 }
 
 TEST(Bhattacharyya, RejectsBadInputs) {
-  EXPECT_THROW(bhattacharyya_distance(one_d(0, 1), Gaussian{Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity()}),
+  EXPECT_THROW(bhattacharyya_distance(one_d(0, 1),
+                                      Gaussian{Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity()}),
                InputError);
   EXPECT_THROW(bhattacharyya_distance(one_d(0, 1), one_d(0, -1)), InputError);
   EXPECT_THROW(bhattacharyya_distance(one_d(0, 1), one_d(std::nan(""), 1)), InputError);

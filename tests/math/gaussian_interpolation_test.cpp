@@ -1,5 +1,7 @@
 // The paper's Gaussian interpolation (eqs. 16-19, method.md §4), the linear baseline (eq. 20),
 // the sign rule and the eigenvector assignment.
+#include "math/gaussian_interpolation.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "gaussian_test_support.h"
-#include "math/gaussian_interpolation.h"
 
 namespace ndr {
 namespace {
@@ -64,13 +65,15 @@ TEST(GaussianInterpolation, EigenvaluesFollowEq17) {
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> e0(g0.cov), e1(g1.cov);
       for (int i = 0; i < n; ++i) {
         EXPECT_NEAR(m.lengths0(i) * m.lengths0(i), e0.eigenvalues()(n - 1 - i), kTol);
-        EXPECT_NEAR(m.lengths1(i) * m.lengths1(i), e1.eigenvalues()(n - 1 - m.permutation[i]), kTol);
+        EXPECT_NEAR(m.lengths1(i) * m.lengths1(i), e1.eigenvalues()(n - 1 - m.permutation[i]),
+                    kTol);
       }
       for (double x : kXs) {
         Eigen::VectorXd expected = ((1 - x) * m.lengths0 + x * m.lengths1).array().square();
         std::sort(expected.begin(), expected.end());
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ex(interp.at(x).cov, Eigen::EigenvaluesOnly);
-        EXPECT_LT(max_abs_diff(ex.eigenvalues(), expected), kTol) << to_string(method) << " n=" << n << " x=" << x;
+        EXPECT_LT(max_abs_diff(ex.eigenvalues(), expected), kTol)
+            << to_string(method) << " n=" << n << " x=" << x;
       }
     }
   }
@@ -178,7 +181,8 @@ TEST(EigenvectorSigns, ReflectionFlipsBackTheSmallestDot) {
 TEST(GaussianInterpolation, NaiveFlipsWouldGiveAReflection) {
   const Gaussian g0 = diagonal_gaussian({3.0, 2.0, 1.0});
   const Eigen::MatrixXd e1 =
-      Eigen::AngleAxisd(160.0 * M_PI / 180.0, Eigen::Vector3d(1.0, 1.2, 1.4).normalized()).toRotationMatrix();
+      Eigen::AngleAxisd(160.0 * M_PI / 180.0, Eigen::Vector3d(1.0, 1.2, 1.4).normalized())
+          .toRotationMatrix();
   Gaussian g1 = g0;
   g1.cov = e1 * Eigen::Vector3d(5.0, 1.5, 0.5).asDiagonal() * e1.transpose();
   const GaussianInterpolation interp(g0, g1, GaussianMethod::kPaper);
@@ -218,7 +222,8 @@ TEST(GaussianInterpolation, FrameAtIsTheDrawableFrameOfAt) {
     const GaussianInterpolation interp(g0, g1, method);
     for (double x : {0.0, 0.25, 0.5, 1.0}) {
       const GaussianFrame f = interp.frame_at(x);
-      const Eigen::MatrixXd cov = f.axes * f.axis_lengths.array().square().matrix().asDiagonal() * f.axes.transpose();
+      const Eigen::MatrixXd cov =
+          f.axes * f.axis_lengths.array().square().matrix().asDiagonal() * f.axes.transpose();
       EXPECT_LT(max_abs_diff(cov, interp.at(x).cov), kTol) << to_string(method) << " x=" << x;
       EXPECT_NEAR(f.axes.determinant(), 1.0, 1e-12) << to_string(method);
     }
@@ -244,7 +249,8 @@ TEST(GaussianInterpolation, RejectsInvalidInputs) {
 }
 
 TEST(GaussianMethodNames, ParseAndPrintRoundTrip) {
-  for (GaussianMethod method : all_gaussian_methods()) EXPECT_EQ(parse_gaussian_method(to_string(method)), method);
+  for (GaussianMethod method : all_gaussian_methods())
+    EXPECT_EQ(parse_gaussian_method(to_string(method)), method);
   EXPECT_EQ(gaussian_method_names().size(), all_gaussian_methods().size());
   try {
     parse_gaussian_method("cubic");
@@ -266,7 +272,9 @@ TEST(PaperMatched, KeepsAxesWhenTheEigenvaluesSwap) {
   for (double x : kXs) {
     const double a = (1 - x) * std::sqrt(2.0) + x * 1.0;
     const double b = (1 - x) * 1.0 + x * std::sqrt(2.0);
-    EXPECT_LT(max_abs_diff(matched.at(x).cov, Eigen::Vector2d(a * a, b * b).asDiagonal().toDenseMatrix()), kTol);
+    EXPECT_LT(
+        max_abs_diff(matched.at(x).cov, Eigen::Vector2d(a * a, b * b).asDiagonal().toDenseMatrix()),
+        kTol);
   }
   // The paper's own matching pairs the long axes (x with y) and turns the ellipse by 90°: at
   // x = 0.5 it is diag(2, 1) turned by ±45° (both senses are a quarter turn away; the dots are 0).

@@ -63,7 +63,8 @@ TEST(LogEuclidean, DeterminantIsGeometric) {
   for (double x : kXs) {
     // ln det = tr log is linear in log Σ: ln det Σ_x = (1−x) ln det Σ₀ + x ln det Σ₁.
     EXPECT_NEAR(std::log(interp.at(x).cov.determinant()),
-                (1 - x) * std::log(g0.cov.determinant()) + x * std::log(g1.cov.determinant()), 1e-11);
+                (1 - x) * std::log(g0.cov.determinant()) + x * std::log(g1.cov.determinant()),
+                1e-11);
   }
 }
 
@@ -72,7 +73,8 @@ TEST(LogEuclidean, CommutingCovariancesGiveTheGeometricPath) {
   Gaussian g1{Eigen::VectorXd::Zero(3), Eigen::Vector3d(1.0, 9.0, 2.0).asDiagonal()};
   const GaussianInterpolation interp(g0, g1, GaussianMethod::kLogEuclidean);
   for (double x : kXs) {
-    const Eigen::Vector3d expected(std::pow(4.0, 1 - x) * std::pow(1.0, x), std::pow(1.0, 1 - x) * std::pow(9.0, x),
+    const Eigen::Vector3d expected(std::pow(4.0, 1 - x) * std::pow(1.0, x),
+                                   std::pow(1.0, 1 - x) * std::pow(9.0, x),
                                    std::pow(0.5, 1 - x) * std::pow(2.0, x));
     EXPECT_LT(max_abs_diff(interp.at(x).cov, expected.asDiagonal().toDenseMatrix()), 1e-12);
   }
@@ -85,7 +87,8 @@ TEST(AffineInvariant, MidpointSolvesTheRiccatiEquation) {
   for (int n : kDims) {
     const Gaussian g0 = random_gaussian(n, rng);
     const Gaussian g1 = random_gaussian(n, rng);
-    const Eigen::MatrixXd g = GaussianInterpolation(g0, g1, GaussianMethod::kAffineInvariant).at(0.5).cov;
+    const Eigen::MatrixXd g =
+        GaussianInterpolation(g0, g1, GaussianMethod::kAffineInvariant).at(0.5).cov;
     EXPECT_LT(max_abs_diff(g * g0.cov.inverse() * g, g1.cov), kTol) << "n=" << n;
   }
 }
@@ -100,7 +103,8 @@ TEST(AffineInvariant, IsAGeodesicOfTheRiemannianDistance) {
     for (double x : kXs) {
       const Eigen::MatrixXd sx = interp.at(x).cov;
       EXPECT_NEAR(affine_distance(g0.cov, sx), std::abs(x) * d, kTol) << "n=" << n << " x=" << x;
-      EXPECT_NEAR(affine_distance(sx, g1.cov), std::abs(1 - x) * d, kTol) << "n=" << n << " x=" << x;
+      EXPECT_NEAR(affine_distance(sx, g1.cov), std::abs(1 - x) * d, kTol)
+          << "n=" << n << " x=" << x;
     }
   }
 }
@@ -112,14 +116,15 @@ TEST(AffineInvariant, IsInvariantUnderCongruence) {
   const Gaussian g0 = random_gaussian(n, rng);
   const Gaussian g1 = random_gaussian(n, rng);
   // A well-conditioned invertible A = I + small random part.
-  const Eigen::MatrixXd a =
-      Eigen::MatrixXd::Identity(n, n) + 0.3 * Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+  const Eigen::MatrixXd a = Eigen::MatrixXd::Identity(n, n) +
+                            0.3 * Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
   const Gaussian h0{a * g0.mean, symmetrized(a * g0.cov * a.transpose())};
   const Gaussian h1{a * g1.mean, symmetrized(a * g1.cov * a.transpose())};
   const GaussianInterpolation plain(g0, g1, GaussianMethod::kAffineInvariant);
   const GaussianInterpolation moved(h0, h1, GaussianMethod::kAffineInvariant);
   for (double x : kXs) {
-    EXPECT_LT(max_abs_diff(moved.at(x).cov, a * plain.at(x).cov * a.transpose()), kTol) << "x=" << x;
+    EXPECT_LT(max_abs_diff(moved.at(x).cov, a * plain.at(x).cov * a.transpose()), kTol)
+        << "x=" << x;
   }
 }
 
@@ -141,7 +146,8 @@ TEST(BuresWasserstein, MidpointIsTheTransportMidpoint) {
     const Gaussian g1 = random_gaussian(n, rng);
     const Eigen::MatrixXd s1 = general_sqrt(g1.cov);
     const Eigen::MatrixXd t = s1 * general_inv_sqrt(s1 * g0.cov * s1) * s1;
-    ASSERT_LT(max_abs_diff(t * g0.cov * t, g1.cov), kTol) << "the reference T is not the transport map";
+    ASSERT_LT(max_abs_diff(t * g0.cov * t, g1.cov), kTol)
+        << "the reference T is not the transport map";
     const Eigen::MatrixXd half = 0.5 * (Eigen::MatrixXd::Identity(n, n) + t);
     const Eigen::MatrixXd expected = half * g0.cov * half;
     const GaussianInterpolation interp(g0, g1, GaussianMethod::kBuresWasserstein);
@@ -160,8 +166,10 @@ TEST(BuresWasserstein, IsAGeodesicOfTheWassersteinDistance) {
       const Eigen::MatrixXd sx = interp.at(x).cov;
       // W²(Σ₀, Σ_x) = x² W² and W²(Σ_x, Σ₁) = (1−x)² W². W² is a difference of traces of O(10):
       // its rounding is ~n·ε·10 ≈ 1e-14 (compared squared: W itself would amplify that to 1e-7).
-      EXPECT_NEAR(bures_wasserstein_squared(g0.cov, sx), x * x * w2, 1e-10) << "n=" << n << " x=" << x;
-      EXPECT_NEAR(bures_wasserstein_squared(sx, g1.cov), (1 - x) * (1 - x) * w2, 1e-10) << "n=" << n << " x=" << x;
+      EXPECT_NEAR(bures_wasserstein_squared(g0.cov, sx), x * x * w2, 1e-10)
+          << "n=" << n << " x=" << x;
+      EXPECT_NEAR(bures_wasserstein_squared(sx, g1.cov), (1 - x) * (1 - x) * w2, 1e-10)
+          << "n=" << n << " x=" << x;
     }
   }
 }
@@ -171,8 +179,11 @@ TEST(BuresWasserstein, CommutingCovariancesInterpolateTheSquareRoots) {
   Gaussian g1{Eigen::VectorXd::Zero(3), Eigen::Vector3d(1.0, 9.0, 4.0).asDiagonal()};
   const GaussianInterpolation interp(g0, g1, GaussianMethod::kBuresWasserstein);
   for (double x : kXs) {
-    const Eigen::Vector3d root((1 - x) * 2.0 + x * 1.0, (1 - x) * 1.0 + x * 3.0, (1 - x) * 0.5 + x * 2.0);
-    EXPECT_LT(max_abs_diff(interp.at(x).cov, root.array().square().matrix().asDiagonal().toDenseMatrix()), 1e-12);
+    const Eigen::Vector3d root((1 - x) * 2.0 + x * 1.0, (1 - x) * 1.0 + x * 3.0,
+                               (1 - x) * 0.5 + x * 2.0);
+    EXPECT_LT(
+        max_abs_diff(interp.at(x).cov, root.array().square().matrix().asDiagonal().toDenseMatrix()),
+        1e-12);
   }
 }
 

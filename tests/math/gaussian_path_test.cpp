@@ -1,8 +1,9 @@
 // GaussianPath: keys, segments, holding before and after.
+#include "math/gaussian_path.h"
+
 #include <gtest/gtest.h>
 
 #include "gaussian_test_support.h"
-#include "math/gaussian_path.h"
 #include "math/rotation_power.h"
 
 namespace ndr {
@@ -17,12 +18,14 @@ constexpr double kTol = 1e-10;
 
 TEST(GaussianPath, HitsKeysHoldsOutsideAndInterpolatesSegments) {
   auto rng = seeded_engine();
-  std::vector<GaussianKey> keys = {{0.0, random_gaussian(4, rng)}, {2.0, random_gaussian(4, rng)},
+  std::vector<GaussianKey> keys = {{0.0, random_gaussian(4, rng)},
+                                   {2.0, random_gaussian(4, rng)},
                                    {5.0, random_gaussian(4, rng)}};
   for (GaussianMethod method : all_gaussian_methods()) {
     const GaussianPath path(keys, method);
     for (const GaussianKey& k : keys) {
-      EXPECT_LT(max_abs_diff(path.at(k.time).cov, k.gaussian.cov), kTol) << to_string(method) << " t=" << k.time;
+      EXPECT_LT(max_abs_diff(path.at(k.time).cov, k.gaussian.cov), kTol)
+          << to_string(method) << " t=" << k.time;
       EXPECT_LT(max_abs_diff(path.at(k.time).mean, k.gaussian.mean), kTol);
     }
     EXPECT_EQ(path.at(-3.0).cov, keys[0].gaussian.cov);
@@ -44,7 +47,8 @@ TEST(GaussianPath, SingleKeyHolds) {
 
 TEST(GaussianPath, FrameIsContinuousAcrossTheHold) {
   auto rng = seeded_engine();
-  const std::vector<GaussianKey> keys = {{0.0, random_gaussian(3, rng)}, {1.0, random_gaussian(3, rng)}};
+  const std::vector<GaussianKey> keys = {{0.0, random_gaussian(3, rng)},
+                                         {1.0, random_gaussian(3, rng)}};
   const GaussianPath path(keys);
   EXPECT_LT(max_abs_diff(path.frame_at(-1.0).axes, path.frame_at(1e-12).axes), 1e-9);
   EXPECT_LT(max_abs_diff(path.frame_at(2.0).axes, path.frame_at(1.0 - 1e-12).axes), 1e-9);
@@ -78,7 +82,8 @@ constexpr GaussianMethod kFrameMethods[] = {GaussianMethod::kPaper, GaussianMeth
 
 std::vector<GaussianKey> random_keys(int n, int count, std::mt19937_64& rng) {
   std::vector<GaussianKey> keys;
-  for (int i = 0; i < count; ++i) keys.push_back({2.0 * i + 0.5 * (i % 2), random_gaussian(n, rng)});
+  for (int i = 0; i < count; ++i)
+    keys.push_back({2.0 * i + 0.5 * (i % 2), random_gaussian(n, rng)});
   return keys;
 }
 
@@ -103,7 +108,8 @@ class GaussianSplineDims : public ::testing::TestWithParam<int> {};
 TEST_P(GaussianSplineDims, TwoKeysGiveThePapersInterpolation) {
   const int n = GetParam();
   auto rng = seeded_engine();
-  const std::vector<GaussianKey> keys = {{0.0, random_gaussian(n, rng)}, {3.0, random_gaussian(n, rng)}};
+  const std::vector<GaussianKey> keys = {{0.0, random_gaussian(n, rng)},
+                                         {3.0, random_gaussian(n, rng)}};
   for (GaussianMethod method : kFrameMethods) {
     const GaussianInterpolation paper(keys[0].gaussian, keys[1].gaussian, method);
     for (RotationInterpolation scheme : kGaussianSplines) {
@@ -156,7 +162,8 @@ TEST_P(GaussianSplineDims, VelocityIsContinuousAtKeys) {
     }
     return j;
   };
-  EXPECT_GT(jump(GaussianPath(keys, GaussianMethod::kPaper)), 0.05) << "the piecewise path has kinks";
+  EXPECT_GT(jump(GaussianPath(keys, GaussianMethod::kPaper)), 0.05)
+      << "the piecewise path has kinks";
   for (GaussianMethod method : kFrameMethods) {
     for (RotationInterpolation scheme : kGaussianSplines) {
       EXPECT_LE(jump(GaussianPath(keys, method, scheme)), 2e-3)
@@ -190,9 +197,11 @@ INSTANTIATE_TEST_SUITE_P(Dimensions, GaussianSplineDims, ::testing::Values(3, 4,
 TEST(GaussianSpline, NeedsAFrameBasedMethod) {
   auto rng = seeded_engine();
   const auto keys = random_keys(3, 3, rng);
-  for (GaussianMethod method : {GaussianMethod::kLinear, GaussianMethod::kLogEuclidean,
-                                GaussianMethod::kAffineInvariant, GaussianMethod::kBuresWasserstein}) {
-    EXPECT_THROW(GaussianPath(keys, method, RotationInterpolation::kCatmullRom), InputError) << to_string(method);
+  for (GaussianMethod method :
+       {GaussianMethod::kLinear, GaussianMethod::kLogEuclidean, GaussianMethod::kAffineInvariant,
+        GaussianMethod::kBuresWasserstein}) {
+    EXPECT_THROW(GaussianPath(keys, method, RotationInterpolation::kCatmullRom), InputError)
+        << to_string(method);
     EXPECT_NO_THROW(GaussianPath(keys, method, RotationInterpolation::kGeodesic));
   }
 }

@@ -126,10 +126,12 @@ TEST(FrameRenderer, NearStrokesAreDrawnOverFarOnes) {
         0, 0, 0, 0,        //
         near, near, far, far;
     o.mesh.vertices = v;
-    o.mesh.edges = red_first ? std::vector<Edge>{{0, 1}, {2, 3}} : std::vector<Edge>{{2, 3}, {0, 1}};
+    o.mesh.edges =
+        red_first ? std::vector<Edge>{{0, 1}, {2, 3}} : std::vector<Edge>{{2, 3}, {0, 1}};
     o.style.vertex_radius_px = 0;
     o.style.edge_width_px = 3;
-    o.style.depth_cue = DepthCue::kHue;  // near: the edge colour (red); far: the depth colour (blue)
+    o.style.depth_cue =
+        DepthCue::kHue;  // near: the edge colour (red); far: the depth colour (blue)
     o.style.depth_cue_strength = 1;
     o.style.edge_color = {1, 0, 0};
     o.style.depth_color = {0, 0, 1};
@@ -168,7 +170,7 @@ TEST(FrameRenderer, DepthPlaneHoldsTheNearestDepth) {
   scene.objects.push_back(test::point_object(Eigen::Vector3d(0, 0, 1), 3.0f));
   const Framebuffer fb = render(scene, 0, true);
   EXPECT_FLOAT_EQ(fb.depth_row(20)[20], 4.0f);  // z + d = 1 + 3
-  EXPECT_TRUE(std::isinf(fb.depth_row(0)[0]));   // nothing drawn there
+  EXPECT_TRUE(std::isinf(fb.depth_row(0)[0]));  // nothing drawn there
 }
 
 TEST(FrameRenderer, TileThreadsDoNotChangeThePicture) {

@@ -1,9 +1,8 @@
 // sRGB encoding and its lookup tables, frame files (PNG 8/16, EXR with Z), the GIF preview,
 // and image comparison.
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
@@ -89,12 +88,14 @@ TEST(ImageWriter, PngRoundTripIsSrgbEncoded) {
     EXPECT_EQ(in.nativespec().format, bits == 8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16);
     const double step = bits == 8 ? 1 / 255.0 : 1 / 65535.0;
     for (int x = 0; x < 33; x += 4) {
-      EXPECT_NEAR(in.getchannel(x, 3, 0, 0), srgb_encode(fb.at(x, 3).r), 0.55 * step) << bits << " " << x;
+      EXPECT_NEAR(in.getchannel(x, 3, 0, 0), srgb_encode(fb.at(x, 3).r), 0.55 * step)
+          << bits << " " << x;
     }
   }
   // No temporary file is left beside the frames.
   int files = 0;
-  for (const auto& e : fs::directory_iterator(dir)) files += e.path().filename().string()[0] == '.' ? 100 : 1;
+  for (const auto& e : fs::directory_iterator(dir))
+    files += e.path().filename().string()[0] == '.' ? 100 : 1;
   EXPECT_EQ(files, 2);
 }
 
@@ -135,7 +136,8 @@ TEST(ImageWriter, ExrHoldsLinearRgbaAndDepth) {
 TEST(ImageWriter, UnwritableFolderIsAnOutputError) {
   const Framebuffer fb(4, 4);
   EXPECT_THROW(write_frame(fb, "/dev/null/frame_0000.png", {}), OutputError);
-  EXPECT_THROW(write_frame(fb, scratch_dir("bits") / "f.png", {ImageFormat::kPng, 12, false}), InputError);
+  EXPECT_THROW(write_frame(fb, scratch_dir("bits") / "f.png", {ImageFormat::kPng, 12, false}),
+               InputError);
 }
 
 TEST(ImageSize, LimitStatesTheCost) {
@@ -203,7 +205,8 @@ TEST(ImageCompare, DefaultTolerances) {
 }
 
 TEST(FrameComparison, FoldersByName) {
-  const fs::path ref = scratch_dir("cmp_ref"), got = scratch_dir("cmp_got"), diff = scratch_dir("cmp_diff");
+  const fs::path ref = scratch_dir("cmp_ref"), got = scratch_dir("cmp_got"),
+                 diff = scratch_dir("cmp_diff");
   Framebuffer fb(20, 10);
   fb.clear({0.2f, 0.2f, 0.2f, 1});
   write_frame(fb, ref / "frame_0000.png", {});

@@ -64,9 +64,11 @@ TEST(LineRasterizer, ColumnCoverageSumsToTheWidth) {
         for (int x = 15; x < 45; x += 7) {
           double sum = 0;
           for (int row = 0; row < fb.height(); ++row) sum += fb.at(x, row).a;
-          // The Gaussian's translates sum to 1 ± 1.5 % (a ripple of period 1 px), and it is cut at 3σ.
+          // The Gaussian's translates sum to 1 ± 1.5 % (a ripple of period 1 px), and it is cut at
+          // 3σ.
           const double tolerance = quality == 3 ? 1e-2 : 2e-3;
-          EXPECT_NEAR(sum, width, tolerance) << "quality " << quality << " width " << width << " y " << y;
+          EXPECT_NEAR(sum, width, tolerance)
+              << "quality " << quality << " width " << width << " y " << y;
         }
       }
     }
@@ -117,7 +119,8 @@ TEST(LineRasterizer, NonFiniteEndsDrawNothing) {
 
 TEST(LineRasterizer, ColourIsInterpolatedAlongTheStroke) {
   Framebuffer fb = blank(40, 5);
-  draw_stroke(fb, CoverageProfile(1.0f, 0), at(0.5, 2.5, {1, 0, 0, 1}), at(38.5, 2.5, {0, 0, 1, 1}));
+  draw_stroke(fb, CoverageProfile(1.0f, 0), at(0.5, 2.5, {1, 0, 0, 1}),
+              at(38.5, 2.5, {0, 0, 1, 1}));
   EXPECT_NEAR(fb.at(0, 2).r, 1.0f, 1e-6);
   EXPECT_NEAR(fb.at(19, 2).r, 0.5f, 1e-6);  // the middle pixel, t = 19/38
   EXPECT_NEAR(fb.at(19, 2).b, 0.5f, 1e-6);
@@ -161,7 +164,8 @@ TEST(CoverageProfile, ExactValuesOfTheFilters) {
   EXPECT_FLOAT_EQ(CoverageProfile(0.5f, 2).exact(1.5f), 0.0f);
   // The table agrees with the formula to the table's resolution (½·R/1024 px times slope ≤ 1).
   const CoverageProfile p(0.75f, 2);
-  for (float d = 0; d < p.reach(); d += 0.01f) EXPECT_NEAR(p.at_squared(d * d), p.exact(d), 2e-3) << d;
+  for (float d = 0; d < p.reach(); d += 0.01f)
+    EXPECT_NEAR(p.at_squared(d * d), p.exact(d), 2e-3) << d;
   EXPECT_EQ(p.at_squared(p.reach_squared()), 0.0f);
 }
 

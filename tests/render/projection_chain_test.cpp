@@ -87,7 +87,8 @@ TEST(ProjectionChain, PointBehindAnEyeHasNoImage) {
 
 TEST(ProjectionChain, SegmentInFrontMatchesItsEnds) {
   const ProjectionChain chain(perspective({{1.5, 3.0}, {1.0, 4.0}}), 4);
-  const Eigen::VectorXd a = Eigen::Vector4d(0.3, -0.2, 0.5, 0.9), b = Eigen::Vector4d(-0.7, 0.4, -0.1, -0.6);
+  const Eigen::VectorXd a = Eigen::Vector4d(0.3, -0.2, 0.5, 0.9),
+                        b = Eigen::Vector4d(-0.7, 0.4, -0.1, -0.6);
   const auto s = chain.project_segment(a, b);
   ASSERT_TRUE(s);
   EXPECT_FALSE(s->clipped);

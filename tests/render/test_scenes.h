@@ -50,7 +50,8 @@ inline SceneObject turning_hypercube(int n, int frames, double turn) {
   o.name = "cube";
   o.mesh = make_hypercube(n);
   Eigen::MatrixXd end = plane_rotation(n, 0, n - 1, turn) * plane_rotation(n, 1, 2, 0.5 * turn);
-  o.motion = PosePath({{0.0, Pose::identity(n)}, {double(std::max(1, frames - 1)), {end, Eigen::VectorXd::Zero(n)}}});
+  o.motion = PosePath({{0.0, Pose::identity(n)},
+                       {double(std::max(1, frames - 1)), {end, Eigen::VectorXd::Zero(n)}}});
   o.style.edge_width_px = 1.5f;
   o.style.vertex_radius_px = 2.0f;
   return o;

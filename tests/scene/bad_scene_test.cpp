@@ -52,9 +52,11 @@ TEST_P(BadScene, IsRejectedWithItsMessageAndLocation) {
     FAIL() << path << " loaded without an error";
   } catch (const InputError& e) {
     const std::string message = e.what();
-    EXPECT_TRUE(std::regex_search(message, std::regex(expect))) << "message: " << message << "\nexpected: " << expect;
+    EXPECT_TRUE(std::regex_search(message, std::regex(expect)))
+        << "message: " << message << "\nexpected: " << expect;
     const SourceLocation& where = e.where();
-    const std::string position = std::to_string(where.line) + (where.column > 0 ? ":" + std::to_string(where.column) : "");
+    const std::string position =
+        std::to_string(where.line) + (where.column > 0 ? ":" + std::to_string(where.column) : "");
     EXPECT_EQ(position, at) << message;
     // One line, starting with the location: "file:line[:col]: …".
     EXPECT_EQ(message.find('\n'), std::string::npos);
@@ -84,9 +86,10 @@ TEST(BadSceneCorpus, CoversTheRequiredKinds) {
   // The kinds issue 3 names, each present in the corpus (a renamed file must not drop one).
   const std::vector<std::string> names = bad_cases();
   for (const char* required :
-       {"syntax_error", "unknown_key", "wrong_type_dim", "opacity_out_of_range", "not_orthogonal", "reflection",
-        "missing_off_file", "malformed_off", "too_large_30_cube", "translation_dim_mismatch", "non_increasing_frames",
-        "trail_vertex_out_of_range", "bad_colour_hex"})
+       {"syntax_error", "unknown_key", "wrong_type_dim", "opacity_out_of_range", "not_orthogonal",
+        "reflection", "missing_off_file", "malformed_off", "too_large_30_cube",
+        "translation_dim_mismatch", "non_increasing_frames", "trail_vertex_out_of_range",
+        "bad_colour_hex"})
     EXPECT_NE(std::find(names.begin(), names.end(), required), names.end()) << required;
 }
 

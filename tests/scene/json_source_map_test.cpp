@@ -1,17 +1,17 @@
-#include <gtest/gtest.h>
-
 #include "scene/json_source_map.h"
+
+#include <gtest/gtest.h>
 
 namespace ndr {
 namespace {
 
 TEST(JsonSourceMap, FindsValuesAndKeysThroughCommentsAndEscapes) {
   const std::string text =
-      "// a comment with \"quotes\" and { braces\n"  // line 1
-      "{\n"                                          // 2
-      "  \"dim\": 4, /* block\n"                      // 3
+      "// a comment with \"quotes\" and { braces\n"             // line 1
+      "{\n"                                                     // 2
+      "  \"dim\": 4, /* block\n"                                // 3
       "   comment */ \"a\\\"b/c~\": [10, {\"θ\": \"x,]\"}],\n"  // 4
-      "  \"\\u00e9\": null\n"                         // 5
+      "  \"\\u00e9\": null\n"                                   // 5
       "}\n";
   const JsonSourceMap map = JsonSourceMap::scan(text);
   EXPECT_EQ(map.find("/dim").value.line, 3);

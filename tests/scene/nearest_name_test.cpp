@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "scene/nearest_name.h"
+
+#include <gtest/gtest.h>
 
 namespace ndr {
 namespace {

@@ -1,8 +1,8 @@
+#include "scene/plane_rotation.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "scene/plane_rotation.h"
 
 namespace ndr {
 namespace {

@@ -1,5 +1,7 @@
 // load_scene on good scenes: every committed scene loads, defaults are the documented ones, and
 // the keys become the poses, colours and shapes they describe.
+#include "scene/scene_loader.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 
 #include "scene/plane_rotation.h"
 #include "scene/scene_builder.h"
-#include "scene/scene_loader.h"
 #include "scene/scene_parser.h"
 #include "scene/srgb.h"
 
@@ -17,7 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 Scene build(const std::string& text) {
-  return build_scene(parse_scene(text, "test.json", (fs::path(NDRENDER_SOURCE_DIR) / "scenes").string()));
+  return build_scene(
+      parse_scene(text, "test.json", (fs::path(NDRENDER_SOURCE_DIR) / "scenes").string()));
 }
 
 std::string error_of(const std::string& text) {
@@ -130,7 +132,8 @@ TEST(SceneLoader, ColoursAreSrgbConvertedToLinearLight) {
 }
 
 TEST(SceneLoader, CameraTakesPerStepListsOrthographicAndFixedScale) {
-  const Scene s = build(R"({"dim": 5, "camera": {"projection": "orthographic", "focal_length": [1, 2, 3],
+  const Scene s =
+      build(R"({"dim": 5, "camera": {"projection": "orthographic", "focal_length": [1, 2, 3],
     "eye_distance": 4, "scale": 120, "margin": 0,
     "keys": [{"frame": 0}, {"frame": 30, "rotations": [[0, 4, 90]]}], "interpolation": "geodesic"},
     "objects": [{"shape": "simplex"}]})");
@@ -142,7 +145,8 @@ TEST(SceneLoader, CameraTakesPerStepListsOrthographicAndFixedScale) {
   EXPECT_EQ(s.camera.margin, 0.0);
   EXPECT_EQ(s.camera.motion.keys().size(), 2u);
   EXPECT_EQ(s.animation.frame_count, 31);  // camera keys count for the default too
-  EXPECT_FALSE(build(R"({"dim": 3, "camera": {"scale": "fit"}, "objects": [{"shape": "simplex"}]})").camera.scale);
+  EXPECT_FALSE(build(R"({"dim": 3, "camera": {"scale": "fit"}, "objects": [{"shape": "simplex"}]})")
+                   .camera.scale);
 }
 
 TEST(SceneLoader, TrailsAndShapesFromFiles) {
@@ -175,7 +179,8 @@ TEST(SceneLoader, GaussianObjectsCarryTheirPathAndTemplate) {
   const SceneObject& o = s.objects[0];
   ASSERT_TRUE(o.gaussian.has_value());
   EXPECT_EQ(o.gaussian->keys().size(), 2u);
-  EXPECT_EQ(o.gaussian->keys()[0].gaussian.cov, Eigen::Vector3d(1, 2, 3).asDiagonal().toDenseMatrix());
+  EXPECT_EQ(o.gaussian->keys()[0].gaussian.cov,
+            Eigen::Vector3d(1, 2, 3).asDiagonal().toDenseMatrix());
   EXPECT_EQ(o.gaussian_scale, 2.0);
   EXPECT_EQ(o.mesh.vertices.cols(), 6 + 3 * 4);  // 2n + C(n,2)·(segments − 4)
   EXPECT_EQ(s.animation.frame_count, 21);
@@ -185,11 +190,18 @@ TEST(SceneLoader, GaussianObjectsCarryTheirPathAndTemplate) {
 
 TEST(SceneLoader, ErrorsNameTheirValue) {
   // A few messages in full (the corpus in tests/scene/bad covers the rest).
-  EXPECT_EQ(error_of("{\n\"dim\": 4,\n\"objects\": [{\"shape\": \"hypercube\", \"style\": {\"opacity\": -1}}]}"),
-            "test.json:3:57: /objects/0/style/opacity: \"opacity\" is -1; expected an opacity 0 … 1");
-  EXPECT_EQ(error_of("[1, 2]"), "test.json:1:1: the scene is an array of 2; expected an object {\"dim\": …, \"objects\": […]}");
-  EXPECT_EQ(error_of("{\"dim\": 4, \"objects\": [{\"shape\": \"hypercube\", \"interpolation\": \"slerp\"}]}"),
-            "test.json:1:64: /objects/0/interpolation: unknown interpolation \"slerp\"; expected one of geodesic, catmull-rom, bspline");
+  EXPECT_EQ(
+      error_of("{\n\"dim\": 4,\n\"objects\": [{\"shape\": \"hypercube\", \"style\": {\"opacity\": "
+               "-1}}]}"),
+      "test.json:3:57: /objects/0/style/opacity: \"opacity\" is -1; expected an opacity 0 … 1");
+  EXPECT_EQ(error_of("[1, 2]"),
+            "test.json:1:1: the scene is an array of 2; expected an object {\"dim\": …, "
+            "\"objects\": […]}");
+  EXPECT_EQ(
+      error_of(
+          "{\"dim\": 4, \"objects\": [{\"shape\": \"hypercube\", \"interpolation\": \"slerp\"}]}"),
+      "test.json:1:64: /objects/0/interpolation: unknown interpolation \"slerp\"; expected one of "
+      "geodesic, catmull-rom, bspline");
 }
 
 }  // namespace

@@ -47,7 +47,8 @@ TEST_F(SceneSchema, ListsExactlyTheParsersKeys) {
   const auto& keys = scene_keys();
   EXPECT_EQ(property_names(schema_), as_set(keys.at("scene")));
   for (const char* section : {"animation", "image", "camera"})
-    EXPECT_EQ(property_names(schema_.at("properties").at(section)), as_set(keys.at(section))) << section;
+    EXPECT_EQ(property_names(schema_.at("properties").at(section)), as_set(keys.at(section)))
+        << section;
   EXPECT_EQ(property_names(def("object")), as_set(keys.at("object")));
   EXPECT_EQ(property_names(def("style")), as_set(keys.at("style")));
   EXPECT_EQ(property_names(def("trail")), as_set(keys.at("trail")));
@@ -58,12 +59,15 @@ TEST_F(SceneSchema, ListsExactlyTheParsersKeys) {
 }
 
 TEST_F(SceneSchema, ListsTheSameNames) {
-  EXPECT_EQ(as_set(schema_.at("properties").at("camera").at("properties").at("interpolation").at("enum")),
-            as_set(interpolation_names()));
-  EXPECT_EQ(as_set(shape_variant("gaussian").at("properties").at("method").at("enum")), as_set(gaussian_method_names()));
+  EXPECT_EQ(
+      as_set(schema_.at("properties").at("camera").at("properties").at("interpolation").at("enum")),
+      as_set(interpolation_names()));
+  EXPECT_EQ(as_set(shape_variant("gaussian").at("properties").at("method").at("enum")),
+            as_set(gaussian_method_names()));
   // The string shorthand lists the shapes that need no further keys.
   std::set<std::string> shorthand = as_set(def("shape").at("oneOf").at(0).at("enum"));
-  EXPECT_EQ(shorthand, (std::set<std::string>{"hypercube", "simplex", "cross-polytope", "24-cell", "120-cell", "600-cell"}));
+  EXPECT_EQ(shorthand, (std::set<std::string>{"hypercube", "simplex", "cross-polytope", "24-cell",
+                                              "120-cell", "600-cell"}));
 }
 
 TEST(SceneKeys, InterpolationNamesAreThoseOfPosePath) {
@@ -77,15 +81,20 @@ TEST(SceneKeys, InterpolationNamesAreThoseOfPosePath) {
 TEST(SceneReadme, DocumentsEveryKeyAndName) {
   const std::string readme = read("scenes/README.md");
   for (const auto& [section, keys] : scene_keys())
-    for (const std::string& key : keys) EXPECT_NE(readme.find("`" + key + "`"), std::string::npos) << section << ": " << key;
-  for (const std::string& type : shape_types()) EXPECT_NE(readme.find("`" + type + "`"), std::string::npos) << type;
-  for (const std::string& name : interpolation_names()) EXPECT_NE(readme.find("`\"" + name + "\"`"), std::string::npos) << name;
-  for (const std::string& name : gaussian_method_names()) EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << name;
+    for (const std::string& key : keys)
+      EXPECT_NE(readme.find("`" + key + "`"), std::string::npos) << section << ": " << key;
+  for (const std::string& type : shape_types())
+    EXPECT_NE(readme.find("`" + type + "`"), std::string::npos) << type;
+  for (const std::string& name : interpolation_names())
+    EXPECT_NE(readme.find("`\"" + name + "\"`"), std::string::npos) << name;
+  for (const std::string& name : gaussian_method_names())
+    EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << name;
 }
 
 TEST(SceneReadme, ListsEveryCommittedScene) {
   const std::string readme = read("scenes/README.md");
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(NDRENDER_SOURCE_DIR) / "scenes")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(NDRENDER_SOURCE_DIR) / "scenes")) {
     const std::string name = entry.path().filename().string();
     if (entry.path().extension() == ".json" && !name.ends_with(".schema.json"))
       EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << name;

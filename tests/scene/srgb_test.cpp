@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "scene/srgb.h"
+
+#include <gtest/gtest.h>
 
 namespace ndr {
 namespace {
