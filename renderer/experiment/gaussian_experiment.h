@@ -10,8 +10,6 @@
 //
 // The paper's finding, on Yale Face Database B: its method is closest to N_M near x = 0.5, and
 // closer than the linear method.
-//
-// IMPLEMENTATION OWNER: Gaussian work (issue 5).
 
 #include <filesystem>
 #include <string>

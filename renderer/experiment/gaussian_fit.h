@@ -1,8 +1,6 @@
 #pragma once
 // The maximum-likelihood mean and the unbiased sample covariance of a set of samples:
 //   μ = (1/N) Σ yᵢ,   Σ = (1/(N − 1)) Σ (yᵢ − μ)(yᵢ − μ)ᵀ.
-//
-// IMPLEMENTATION OWNER: Gaussian work (issue 5).
 
 #include <Eigen/Dense>
 #include <string>

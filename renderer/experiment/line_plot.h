@@ -4,8 +4,6 @@
 // is ringed. Lines and markers are
 // anti-aliased by exact coverage (lines) and 4×4 supersampling (markers); text goes through
 // ImageBufAlgo::render_text with the DejaVuSans font (Debian's fonts-dejavu-core).
-//
-// IMPLEMENTATION OWNER: Gaussian work (issue 5).
 
 #include <OpenImageIO/imagebuf.h>
 

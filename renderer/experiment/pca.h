@@ -3,8 +3,6 @@
 // all images to an 11-D space). For samples X (one per row) with mean m, the K leading right
 // singular vectors V_K of the centred data X − 1mᵀ span the K-D subspace of largest variance, and
 // a sample y maps to V_Kᵀ (y − m).
-//
-// IMPLEMENTATION OWNER: Gaussian work (issue 5).
 
 #include <Eigen/Dense>
 

@@ -6,8 +6,6 @@
 //    must have one size; or
 //  - a CSV file: one sample a line, numbers separated by commas; blank lines and lines starting
 //    with '#' are skipped; every line has the same number of values.
-//
-// IMPLEMENTATION OWNER: Gaussian work (issue 5).
 
 #include <Eigen/Dense>
 #include <filesystem>

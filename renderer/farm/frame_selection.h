@@ -6,8 +6,6 @@
 // range. When no --shard is given, SLURM_ARRAY_TASK_ID / SLURM_ARRAY_TASK_COUNT (relative to
 // SLURM_ARRAY_TASK_MIN) choose it, so a Slurm job array needs no wrapper. Any N ≥ 1 is allowed;
 // shards beyond the frame count are empty. Every frame belongs to exactly one shard.
-//
-// IMPLEMENTATION OWNER: farm work (issue 6). The render command and the farm scripts use it.
 
 #include <filesystem>
 #include <optional>

@@ -6,8 +6,6 @@
 //
 // It is 0 exactly when the two are equal, symmetric in its arguments, and invariant under any
 // affine change of coordinates applied to both.
-//
-// IMPLEMENTATION OWNER: Gaussian work (issue 2).
 
 #include "math/gaussian.h"
 

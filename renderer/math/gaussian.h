@@ -7,8 +7,6 @@
 //
 // This file also holds the small toolbox of symmetric-matrix functions (E f(Λ) Eᵀ) that the
 // interpolation methods are written in.
-//
-// IMPLEMENTATION OWNER: Gaussian work (issue 2, extended by issue 5).
 
 #include <Eigen/Dense>
 #include <functional>

@@ -16,8 +16,6 @@
 //          the eigenvector assignment maximising Σ|e₀ᵢ·e₁π(i)| (Hungarian algorithm, ties broken
 //          towards the eigenvalue order, see match_eigenvectors), then the sign rule of
 //          method.md §4, then eqs. 16-19.
-//
-// IMPLEMENTATION OWNER: Gaussian work (issue 2, extended by issue 5).
 
 #include <optional>
 #include <string>

@@ -5,8 +5,6 @@
 //
 // read with line:col for syntax errors and a JSON path for everything else, validated by
 // check_gaussian, and written with 17 significant digits (so a double survives the round trip).
-//
-// IMPLEMENTATION OWNER: Gaussian work (issue 2).
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

@@ -6,7 +6,7 @@
 // Geodesic (default): each segment is interpolated by GaussianInterpolation (the paper's method by
 // default): between keys a and b, N(t) = N_{a→b}(x) with x = (t − t_a)/(t_b − t_a).
 //
-// Catmull-Rom and B-spline (issue 5): the paper's decomposition Σ = E Λ Eᵀ (eq. 19) carried through
+// Catmull-Rom and B-spline: the paper's decomposition Σ = E Λ Eᵀ (eq. 19) carried through
 // all the keys at once. The keys' principal frames are matched in a chain, each against the one
 // before it as already matched (match_frames: the order or the assignment of the method, then the
 // sign rule of method.md §4), giving frames A_0 … A_{K−1} in SO(n) whose columns correspond. The
@@ -16,8 +16,6 @@
 // zero between keys far apart in size; the axis length is then its magnitude (as for
 // extrapolation in GaussianInterpolation::frame_at). Only the methods for which follows_axes()
 // holds have axes to follow, so the other methods accept only kGeodesic.
-//
-// IMPLEMENTATION OWNER: Gaussian work.
 
 #include <optional>
 #include <vector>

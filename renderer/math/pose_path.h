@@ -22,8 +22,8 @@ namespace ndr {
 
 enum class RotationInterpolation {
   kGeodesic,    // piecewise geodesic, eq. 13 (the paper)
-  kCatmullRom,  // C¹ interpolating spline in SO(n) (issue 5)
-  kBSpline,     // C² approximating cumulative cubic B-spline (issue 5)
+  kCatmullRom,  // C¹ interpolating spline in SO(n)
+  kBSpline,     // C² approximating cumulative cubic B-spline
 };
 
 // "geodesic", "catmull-rom", "bspline" ↔ the enum. parse_… returns nullopt for any other name.

@@ -8,9 +8,6 @@
 //
 // Half-turns (eigenvalue −1, θ = π) are collected and paired into planes by the documented rule
 // in rotation_power.cpp; see the README's Maths section.
-//
-// IMPLEMENTATION OWNER: rotation-core work (issue 2). Signatures here are a contract that the
-// Gaussian, scene and render code build on.
 
 #include <Eigen/Dense>
 

@@ -1,5 +1,5 @@
 #pragma once
-// RotationSpline: smooth pose curves through three or more keys in SO(n) × ℝⁿ (issue 5, the
+// RotationSpline: smooth pose curves through three or more keys in SO(n) × ℝⁿ (the
 // paper's §5 future work), built on RotationPower's log and powers (eqs. 3, 8).
 //
 // Both schemes are cumulative products of scaled exponentials in the world frame, the form of the

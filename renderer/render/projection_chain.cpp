@@ -114,7 +114,7 @@ std::optional<ProjectedSegment> ProjectionChain::project_segment(const Eigen::Ve
                          std::span<const double>(b.data(), b.size()), scratch);
 }
 
-// Added for the export work (issue 4): the loop of project_in_place() without its last step.
+// The loop of project_in_place() without its last step.
 std::optional<ProjectedPoint3> ProjectionChain::project_to_3d_in_place(std::span<double> y) const {
   NDR_DCHECK(static_cast<int>(y.size()) == dim_ && dim_ >= 3);
   double depth = 0;

@@ -58,7 +58,7 @@ class ProjectionChain {
 
   // The chain stopped at 3-D, for exports whose viewer performs the last step 3 → 2 itself (glTF
   // viewers, POV-Ray's camera): every step but the last, overwriting `y` (dim() ≥ 3 values).
-  // nullopt when the point is behind one of those eyes. (Added for the export work, issue 4.)
+  // nullopt when the point is behind one of those eyes.
   std::optional<ProjectedPoint3> project_to_3d_in_place(std::span<double> y) const;
 
   // image2_from_view: nullopt when the point is behind an eye at some step.

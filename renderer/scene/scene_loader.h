@@ -6,8 +6,6 @@
 // Throws InputError with file:line:col (or the JSON path) and what was expected for any problem:
 // a missing file, a syntax error, an unknown key, a wrong type, a value out of range, a matrix
 // that is not a rotation, a referenced file that is missing, a size too large to render.
-//
-// IMPLEMENTATION OWNER: scene work (issue 3).
 
 #include <filesystem>
 
