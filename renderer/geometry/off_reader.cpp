@@ -8,7 +8,7 @@
 #include <sstream>
 #include <utility>
 
-#include "geometry/text_file.h"
+#include "core/input_file.h"
 #include "geometry/token_lines.h"
 
 namespace ndr {
@@ -190,7 +190,7 @@ OffPolytope parse_off(const std::string& text, const std::string& file) {
 }
 
 OffPolytope read_off(const std::filesystem::path& path, const SourceLocation& where) {
-  return parse_off(read_text_file(path, "OFF file", where), path.string());
+  return parse_off(read_input_file(path, "OFF file", where, kMaxMeshFileBytes), path.string());
 }
 
 std::string format_off(const OffPolytope& polytope) {

@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "geometry/text_file.h"
+#include "core/input_file.h"
 #include "geometry/token_lines.h"
 
 namespace ndr {
@@ -59,7 +59,7 @@ Eigen::MatrixXd parse_point_set(const std::string& text, const std::string& file
 }
 
 Eigen::MatrixXd read_point_set(const std::filesystem::path& path, const SourceLocation& where) {
-  return parse_point_set(read_text_file(path, "point file", where), path.string());
+  return parse_point_set(read_input_file(path, "point file", where, kMaxMeshFileBytes), path.string());
 }
 
 }  // namespace ndr

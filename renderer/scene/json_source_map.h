@@ -12,7 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "geometry/text_file.h"
+#include "core/input_file.h"
 
 namespace ndr {
 

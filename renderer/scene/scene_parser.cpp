@@ -4,7 +4,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "geometry/text_file.h"
+#include "core/input_file.h"
 #include "scene/json_source_map.h"
 #include "scene/nearest_name.h"
 #include "scene/scene_keys.h"
@@ -563,7 +563,7 @@ SceneDescription parse_scene(const std::string& text, const std::string& file,
 }
 
 SceneDescription parse_scene_file(const std::filesystem::path& path) {
-  const std::string text = read_text_file(path, "scene file");
+  const std::string text = read_input_file(path, "scene file", {}, kMaxSceneFileBytes);
   const std::filesystem::path dir =
       path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   return parse_scene(text, path.string(), dir.string());
