@@ -12,6 +12,7 @@
 #include <cassert>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace ndr {
 
@@ -63,6 +64,11 @@ class OutputError : public Error {
   OutputError(const std::string& path, const std::string& message)
       : Error(ExitCode::kOutputFailed, path + ": " + message) {}
 };
+
+// An echoed value (a key, a string from a scene, a file name) as it goes into a message:
+// control characters escaped (\n, \t, \x1b, …), so a value can neither start a second line
+// nor reach the terminal as an escape sequence, and cut after `max_chars` code points with "…".
+std::string printable(std::string_view value, std::size_t max_chars = 80);
 
 }  // namespace ndr
 

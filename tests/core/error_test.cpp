@@ -18,3 +18,25 @@ TEST(InputError, MessageStartsWithWhere) {
 }
 
 }  // namespace ndr
+
+namespace ndr {
+namespace {
+
+TEST(Printable, EscapesControlCharactersSoAValueStaysOnOneLine) {
+  EXPECT_EQ(printable("a\nb\tc\x1b[31m"), "a\\nb\\tc\\x1b[31m");
+  EXPECT_EQ(printable("\x7f"), "\\x7f");
+  EXPECT_EQ(printable("\xc2\x9b"
+                      "2J"),
+            "\\xc2\\x9b2J");                       // C1 CSI
+  EXPECT_EQ(printable("\xff\xfe"), "\\xff\\xfe");  // not UTF-8
+  EXPECT_EQ(printable("θ=π"), "θ=π");              // UTF-8 passes through
+}
+
+TEST(Printable, CutsLongValuesByCodePoints) {
+  EXPECT_EQ(printable(std::string(200, 'k'), 80), std::string(80, 'k') + "…");
+  EXPECT_EQ(printable("θθθθ", 2), "θθ…");
+  EXPECT_EQ(printable(std::string(80, 'k'), 80), std::string(80, 'k'));
+}
+
+}  // namespace
+}  // namespace ndr
