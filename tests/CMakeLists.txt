@@ -51,3 +51,6 @@ endforeach()
 if(NDRENDER_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# Every C++ file follows .clang-format (clang-format 14); CI runs this with the rest.
+add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/tests/check_format.sh)

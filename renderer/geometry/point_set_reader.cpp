@@ -59,7 +59,8 @@ Eigen::MatrixXd parse_point_set(const std::string& text, const std::string& file
 }
 
 Eigen::MatrixXd read_point_set(const std::filesystem::path& path, const SourceLocation& where) {
-  return parse_point_set(read_input_file(path, "point file", where, kMaxMeshFileBytes), path.string());
+  return parse_point_set(read_input_file(path, "point file", where, kMaxMeshFileBytes),
+                         path.string());
 }
 
 }  // namespace ndr
