@@ -2,6 +2,7 @@
 """Checks the relative links of every Markdown file in the repository.
 
     python3 tests/docs/check_links.py [REPO_ROOT]
+    python3 tests/docs/check_links.py --self-test
 
 Every relative link or image target in every *.md (inline links, reference definitions, and the
 src/href of inline HTML) must name a file or folder of the tree a clone gets: the files git tracks
@@ -13,18 +14,22 @@ External links (http:, https:, mailto:, …) are not checked: the test must not 
 
 Prints one line per broken link, `file:line: target: what is wrong`, and exits 1 if there is any;
 exits 0 and prints a count otherwise. Outside a git checkout, every file on disk counts.
+--self-test runs the checker on a small tree with known broken links and fails unless it reports
+exactly those.
 """
 
 import os
 import re
 import subprocess
 import sys
+import tempfile
 import urllib.parse
 
 SKIPPED_DIRS = {"node_modules", ".git"}
 SCHEME = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*:")
 FENCE = re.compile(r"^ {0,3}(`{3,}|~{3,})")
 HEADING = re.compile(r"^ {0,3}(#{1,6})\s+(.*?)\s*#*\s*$")
+SETEXT_UNDERLINE = re.compile(r"^ {0,3}(=+|-+)\s*$")
 REFERENCE_DEFINITION = re.compile(r"^ {0,3}\[[^\]]+\]:\s*(<[^>]*>|\S+)")
 HTML_ATTRIBUTE = re.compile(r"""<(?:a|img|source)\b[^>]*?\b(?:href|src)\s*=\s*["']([^"']+)["']""",
                             re.IGNORECASE)
@@ -37,9 +42,11 @@ def is_build_dir(name):
     return name.startswith("build")
 
 
-def tree_files(root):
+def tree_files(root, use_git=True):
     """The repository's files as a clone has them, relative paths with '/'."""
     try:
+        if not use_git:
+            raise OSError("git not wanted")
         out = subprocess.run(
             ["git", "-C", root, "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
             check=True, capture_output=True).stdout
@@ -141,15 +148,23 @@ def github_slug(heading):
 def anchors(text):
     """Every anchor a link into this Markdown text may name."""
     found, seen = set(), {}
+
+    def add(heading):
+        slug = github_slug(heading)
+        count = seen.get(slug, 0)
+        seen[slug] = count + 1
+        found.add(slug if count == 0 else f"{slug}-{count}")
+
+    previous = ""
     for _, line, _ in prose_lines(text):
         match = HEADING.match(line)
         if match:
-            slug = github_slug(match.group(2))
-            count = seen.get(slug, 0)
-            seen[slug] = count + 1
-            found.add(slug if count == 0 else f"{slug}-{count}")
+            add(match.group(2))
+        elif SETEXT_UNDERLINE.match(line) and previous.strip() and previous[0] not in "|-*#>":
+            add(previous.strip())  # "Heading" underlined with === or ---
         for m in HTML_ANCHOR.finditer(line):
             found.add(m.group(1))
+        previous = line
     return found
 
 
@@ -186,13 +201,12 @@ def check_link(root, source, target, files, dirs, anchor_cache):
     return None
 
 
-def main(argv):
-    default_root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
-    root = os.path.abspath(argv[1] if len(argv) > 1 else default_root)
-    files = tree_files(root)
+def check_tree(root, use_git=True):
+    """(problems as (source, line, target, what), links checked, Markdown files read)."""
+    files = tree_files(root, use_git)
     dirs = tree_dirs(files)
     anchor_cache = {}
-    broken = checked = 0
+    problems, checked = [], 0
     documents = markdown_files(files)
     for source in documents:
         with open(os.path.join(root, source), encoding="utf-8") as f:
@@ -201,13 +215,75 @@ def main(argv):
             checked += 1
             problem = check_link(root, source, target, files, dirs, anchor_cache)
             if problem:
-                broken += 1
-                print(f"{source}:{number}: {target}: {problem}")
-    if broken:
-        print(f"{broken} of {checked} links in {len(documents)} Markdown files are broken")
+                problems.append((source, number, target, problem))
+    return problems, checked, len(documents)
+
+
+# --self-test: a small tree with known good and broken links, so that the checker is shown to
+# find each kind of broken link and to pass the good ones (and code, which is not read).
+SELF_TEST_TREE = {
+    "README.md": """# Title
+
+## Second heading: with `code`, punctuation & a (note)
+
+Good: [file](docs/guide.md), [folder](docs/), [anchor](#title),
+[anchor with punctuation](#second-heading-with-code-punctuation--a-note),
+[other file's setext heading](docs/guide.md#usage-notes), ![image](docs/pic.png "title"),
+[external](https://example.com/missing.md), [in a table](docs/guide.md) | x |.
+Broken: [missing](docs/missing.md), [anchor](#no-heading), [other anchor](docs/guide.md#nope),
+[outside](../outside.md), [absolute](/docs/guide.md), <img src="docs/none.png" alt="">.
+Not read: `[code span](docs/code-span.md)`
+
+```
+[fenced](docs/fenced.md)
+```
+
+    [indented](docs/indented.md)
+""",
+    "docs/guide.md": "Usage notes\n===========\n\n[back](../README.md#title) [bad](../README.md#x)\n",
+    "docs/pic.png": "",
+}
+SELF_TEST_BROKEN = {
+    ("README.md", "docs/missing.md"),
+    ("README.md", "#no-heading"),
+    ("README.md", "docs/guide.md#nope"),
+    ("README.md", "../outside.md"),
+    ("README.md", "/docs/guide.md"),
+    ("README.md", "docs/none.png"),
+    ("docs/guide.md", "../README.md#x"),
+}
+
+
+def self_test():
+    with tempfile.TemporaryDirectory() as root:
+        for path, text in SELF_TEST_TREE.items():
+            os.makedirs(os.path.join(root, os.path.dirname(path)), exist_ok=True)
+            with open(os.path.join(root, path), "w", encoding="utf-8") as f:
+                f.write(text)
+        problems, _, _ = check_tree(root, use_git=False)
+    found = {(source, target) for source, _, target, _ in problems}
+    for source, target in sorted(SELF_TEST_BROKEN - found):
+        print(f"self-test: {source}: {target} is broken but was not reported")
+    for source, target in sorted(found - SELF_TEST_BROKEN):
+        print(f"self-test: {source}: {target} was reported but is fine")
+    if found != SELF_TEST_BROKEN:
         return 1
-    print(f"all {checked} relative and external links in {len(documents)} Markdown files checked; "
-          "every relative one resolves")
+    print(f"self-test: all {len(SELF_TEST_BROKEN)} broken links found, no good one reported")
+    return 0
+
+
+def main(argv):
+    if argv[1:] == ["--self-test"]:
+        return self_test()
+    default_root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+    root = os.path.abspath(argv[1] if len(argv) > 1 else default_root)
+    problems, checked, documents = check_tree(root)
+    for source, number, target, problem in problems:
+        print(f"{source}:{number}: {target}: {problem}")
+    if problems:
+        print(f"{len(problems)} of {checked} links in {documents} Markdown files are broken")
+        return 1
+    print(f"all {checked} links in {documents} Markdown files checked: every relative one resolves")
     return 0
 
 
