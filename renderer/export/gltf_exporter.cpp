@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "export/gltf_writer.h"
+#include "render/trail.h"
 
 namespace ndr {
 
@@ -22,18 +23,6 @@ std::vector<int> gltf_key_frames(int first, int last, int max_keys) {
     if (out.empty() || out.back() != f) out.push_back(f);
   }
   return out;
-}
-
-std::vector<int> trail_dot_frames(const Scene& scene, int object, int trail) {
-  const int every = std::max(1, scene.objects[object].trails[trail].every);
-  std::vector<int> out;
-  for (int k = 0; k < std::max(1, scene.animation.frame_count); k += every) out.push_back(k);
-  return out;
-}
-
-bool trail_dot_shown(const Trail& trail, int k, int f) {
-  const int first = trail.length > 0 ? std::max(0, f - trail.length) : 0;
-  return k >= first && k <= f;
 }
 
 namespace {
@@ -112,13 +101,12 @@ std::vector<int> checked_key_frames(const Scene& scene, const GltfExportOptions&
 
 }  // namespace
 
-LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& options) {
-  const Scene& scene = view.scene();
-  const int frame_count = std::max(1, scene.animation.frame_count);
-  const FrameRange range = options.frames.value_or(FrameRange{0, frame_count - 1});
-  const std::vector<int> keys = checked_key_frames(scene, options);
+namespace {
 
-  LineAnimation a;
+// The keyed frames' times, the interpolation and the scene's extras.
+void set_timeline(LineAnimation& a, const View3d& view, const FrameRange& range,
+                  const std::vector<int>& keys, const GltfExportOptions& options) {
+  const Scene& scene = view.scene();
   a.key_frames = keys;
   const double fps = scene.animation.fps > 0 ? scene.animation.fps : 30.0;
   for (int f : keys) a.key_times.push_back((f - range.first) / fps);
@@ -130,7 +118,7 @@ LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& 
       {"source", scene.source_path},
       {"scene", scene.name},
       {"fps", fps},
-      {"frame_count", frame_count},
+      {"frame_count", std::max(1, scene.animation.frame_count)},
       {"frames", {range.first, range.last}},
       {"key_frames", keys},
       {"interpolation", options.interpolation == KeyInterpolation::kLinear ? "LINEAR" : "STEP"},
@@ -140,93 +128,118 @@ LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& 
         {"focal_length", view.last_step().focal_length},
         {"perspective", view.last_step().perspective}}},
   };
+}
 
-  std::set<std::string> used_names;
+// Stream 0: the mesh's vertices at every key; colours 0: edge colours; colours 1: vertex colours
+// (when the style draws vertex dots). Colours are keyed only when depth cueing changes them.
+void add_vertex_streams(LineMesh& mesh, const View3d& view, int o, const std::vector<int>& keys) {
+  const Scene& scene = view.scene();
+  const SceneObject& obj = scene.objects[o];
+  const ObjectStyle& style = obj.style;
+  const auto nv = obj.mesh.vertices.cols();
+  const bool cued = depth_cued(style);
+  const bool dots = style.vertex_radius_px > 0;
+  mesh.positions.resize(1);
+  mesh.colors.resize(dots ? 2 : 1);
   std::vector<std::optional<View3dPoint>> pts;
+  for (int f : keys) {
+    view.vertices(o, f, pts);
+    Eigen::Matrix3Xf p(3, nv);
+    Eigen::Matrix4Xf ce(4, nv), cv(4, dots ? nv : 0);
+    for (Eigen::Index j = 0; j < nv; ++j) {
+      const auto& q = pts[static_cast<std::size_t>(j)];
+      if (!q) behind_eye(scene, obj, static_cast<std::uint32_t>(j), f);
+      p.col(j) = gltf_from_view3(q->p);
+      ce.col(j) = view.cued_colour(style.edge_color, style, q->depth);
+      if (dots) cv.col(j) = view.cued_colour(style.vertex_color, style, q->depth);
+    }
+    mesh.positions[0].keys.push_back(std::move(p));
+    if (cued || mesh.colors[0].keys.empty()) {
+      mesh.colors[0].keys.push_back(std::move(ce));
+      if (dots) mesh.colors[1].keys.push_back(std::move(cv));
+    }
+  }
+}
+
+// The "edges" LINES primitive (loops on one vertex draw nothing) and the "vertices" POINTS.
+void add_edge_and_vertex_primitives(LineMesh& mesh, const SceneObject& obj) {
+  LinePrimitive edges{"edges", LineMode::kLines, 0, 0, {}};
+  edges.indices.reserve(2 * obj.mesh.edges.size());
+  for (const Edge& e : obj.mesh.edges) {
+    if (e[0] == e[1]) continue;
+    edges.indices.push_back(e[0]);
+    edges.indices.push_back(e[1]);
+  }
+  if (!edges.indices.empty()) mesh.primitives.push_back(std::move(edges));
+  if (obj.style.vertex_radius_px > 0)
+    mesh.primitives.push_back({"vertices", LineMode::kPoints, 0, 1, {}});
+}
+
+// Trail t as stream 1 + t: one point per (trail vertex, dot frame), at the dot's fixed position
+// when the key frame shows it (Trail::shows), otherwise on its vertex's current position.
+void add_trail(LineMesh& mesh, const View3d& view, int o, int t, const std::vector<int>& keys) {
+  const Scene& scene = view.scene();
+  const SceneObject& obj = scene.objects[o];
+  const Trail& trail = obj.trails[t];
+  if (trail.vertices.empty()) return;
+  const std::vector<int> dot_frames = trail_dot_frames(scene, o, t);
+  const auto nd = static_cast<Eigen::Index>(dot_frames.size() * trail.vertices.size());
+  // Where each trail vertex is at each dot frame (fixed: dots stay where they were drawn).
+  Eigen::Matrix3Xf at_dot(3, nd);
+  for (std::size_t s = 0; s < trail.vertices.size(); ++s) {
+    for (std::size_t d = 0; d < dot_frames.size(); ++d) {
+      const auto q = view.vertex(o, trail.vertices[s], dot_frames[d]);
+      if (!q) behind_eye(scene, obj, trail.vertices[s], dot_frames[d]);
+      at_dot.col(static_cast<Eigen::Index>(s * dot_frames.size() + d)) = gltf_from_view3(q->p);
+    }
+  }
+  KeyedPositions stream;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    Eigen::Matrix3Xf p(3, nd);
+    for (std::size_t s = 0; s < trail.vertices.size(); ++s) {
+      const Eigen::Vector3f head = mesh.positions[0].keys[k].col(trail.vertices[s]);
+      for (std::size_t d = 0; d < dot_frames.size(); ++d) {
+        const auto col = static_cast<Eigen::Index>(s * dot_frames.size() + d);
+        p.col(col) = trail.shows(dot_frames[d], keys[k]) ? Eigen::Vector3f(at_dot.col(col)) : head;
+      }
+    }
+    stream.keys.push_back(std::move(p));
+  }
+  const float alpha = std::clamp(obj.style.opacity, 0.0f, 1.0f);
+  KeyedColors colour;
+  colour.keys.push_back(
+      Eigen::Vector4f(trail.color.r, trail.color.g, trail.color.b, alpha).replicate(1, nd));
+  mesh.positions.push_back(std::move(stream));
+  mesh.colors.push_back(std::move(colour));
+  mesh.primitives.push_back({"trail " + std::to_string(t),
+                             LineMode::kPoints,
+                             static_cast<int>(mesh.positions.size()) - 1,
+                             static_cast<int>(mesh.colors.size()) - 1,
+                             {}});
+}
+
+}  // namespace
+
+LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& options) {
+  const Scene& scene = view.scene();
+  const int frame_count = std::max(1, scene.animation.frame_count);
+  const FrameRange range = options.frames.value_or(FrameRange{0, frame_count - 1});
+  const std::vector<int> keys = checked_key_frames(scene, options);
+
+  LineAnimation a;
+  set_timeline(a, view, range, keys, options);
+  std::set<std::string> used_names;
   for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
     const SceneObject& obj = scene.objects[o];
-    const ObjectStyle& style = obj.style;
-    const auto nv = obj.mesh.vertices.cols();
     LineMesh mesh;
     mesh.name = unique_name(obj.name, used_names, o);
     mesh.extras = {{"object", obj.name},
-                   {"vertices", nv},
+                   {"vertices", obj.mesh.vertices.cols()},
                    {"edges", obj.mesh.edges.size()},
                    {"gaussian", obj.gaussian.has_value()}};
-    const bool cued = depth_cued(style);
-    const bool dots = style.vertex_radius_px > 0;
-
-    // Stream 0: the mesh's vertices; colours 0: edge colours; colours 1: vertex colours.
-    mesh.positions.resize(1);
-    mesh.colors.resize(dots ? 2 : 1);
-    for (int f : keys) {
-      view.vertices(o, f, pts);
-      Eigen::Matrix3Xf p(3, nv);
-      Eigen::Matrix4Xf ce(4, nv), cv(4, dots ? nv : 0);
-      for (Eigen::Index j = 0; j < nv; ++j) {
-        const auto& q = pts[static_cast<std::size_t>(j)];
-        if (!q) behind_eye(scene, obj, static_cast<std::uint32_t>(j), f);
-        p.col(j) = gltf_from_view3(q->p);
-        ce.col(j) = view.cued_colour(style.edge_color, style, q->depth);
-        if (dots) cv.col(j) = view.cued_colour(style.vertex_color, style, q->depth);
-      }
-      mesh.positions[0].keys.push_back(std::move(p));
-      if (cued || mesh.colors[0].keys.empty()) {
-        mesh.colors[0].keys.push_back(std::move(ce));
-        if (dots) mesh.colors[1].keys.push_back(std::move(cv));
-      }
-    }
-    LinePrimitive edges{"edges", LineMode::kLines, 0, 0, {}};
-    edges.indices.reserve(2 * obj.mesh.edges.size());
-    for (const Edge& e : obj.mesh.edges) {
-      if (e[0] == e[1]) continue;  // a loop on one vertex draws nothing
-      edges.indices.push_back(e[0]);
-      edges.indices.push_back(e[1]);
-    }
-    if (!edges.indices.empty()) mesh.primitives.push_back(std::move(edges));
-    if (dots) mesh.primitives.push_back({"vertices", LineMode::kPoints, 0, 1, {}});
-
-    // Trails: stream 1 + t; one point per (trail vertex, dot frame).
-    for (int t = 0; t < static_cast<int>(obj.trails.size()); ++t) {
-      const Trail& trail = obj.trails[t];
-      if (trail.vertices.empty()) continue;
-      const std::vector<int> dot_frames = trail_dot_frames(scene, o, t);
-      const auto nd = static_cast<Eigen::Index>(dot_frames.size() * trail.vertices.size());
-      // Where each trail vertex is at each dot frame (fixed: dots stay where they were drawn).
-      Eigen::Matrix3Xf at_dot(3, nd);
-      for (std::size_t s = 0; s < trail.vertices.size(); ++s) {
-        for (std::size_t d = 0; d < dot_frames.size(); ++d) {
-          const auto q = view.vertex(o, trail.vertices[s], dot_frames[d]);
-          if (!q) behind_eye(scene, obj, trail.vertices[s], dot_frames[d]);
-          at_dot.col(static_cast<Eigen::Index>(s * dot_frames.size() + d)) = gltf_from_view3(q->p);
-        }
-      }
-      KeyedPositions stream;
-      for (std::size_t k = 0; k < keys.size(); ++k) {
-        const int f = keys[k];
-        Eigen::Matrix3Xf p(3, nd);
-        for (std::size_t s = 0; s < trail.vertices.size(); ++s) {
-          const Eigen::Vector3f head = mesh.positions[0].keys[k].col(trail.vertices[s]);
-          for (std::size_t d = 0; d < dot_frames.size(); ++d) {
-            const auto col = static_cast<Eigen::Index>(s * dot_frames.size() + d);
-            p.col(col) =
-                trail_dot_shown(trail, dot_frames[d], f) ? Eigen::Vector3f(at_dot.col(col)) : head;
-          }
-        }
-        stream.keys.push_back(std::move(p));
-      }
-      const float alpha = std::clamp(style.opacity, 0.0f, 1.0f);
-      KeyedColors colour;
-      colour.keys.push_back(
-          Eigen::Vector4f(trail.color.r, trail.color.g, trail.color.b, alpha).replicate(1, nd));
-      mesh.positions.push_back(std::move(stream));
-      mesh.colors.push_back(std::move(colour));
-      mesh.primitives.push_back({"trail " + std::to_string(t),
-                                 LineMode::kPoints,
-                                 static_cast<int>(mesh.positions.size()) - 1,
-                                 static_cast<int>(mesh.colors.size()) - 1,
-                                 {}});
-    }
+    add_vertex_streams(mesh, view, o, keys);
+    add_edge_and_vertex_primitives(mesh, obj);
+    for (int t = 0; t < static_cast<int>(obj.trails.size()); ++t) add_trail(mesh, view, o, t, keys);
     if (!mesh.primitives.empty()) a.meshes.push_back(std::move(mesh));
   }
   if (a.meshes.empty()) {

@@ -63,12 +63,6 @@ inline Eigen::Vector3f gltf_from_view3(const Eigen::Vector3d& p) {
   return {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(-p.z())};
 }
 
-// The trail dots the animation ever shows, for trail `trail` of `object`: the frames
-// k ∈ [0, frame_count) with k ≡ 0 (mod every), the same for every vertex of the trail.
-std::vector<int> trail_dot_frames(const Scene& scene, int object, int trail);
-// Whether the dot of frame k shows at frame f (trail.h: max(0, f − length) ≤ k ≤ f).
-bool trail_dot_shown(const Trail& trail, int k, int f);
-
 LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& options);
 
 // Loads nothing: exports an already built scene to `path` (.glb or .gltf), atomically.

@@ -6,7 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "export/gltf_exporter.h"  // trail_dot_frames, trail_dot_shown
+#include "render/trail.h"
 
 namespace ndr {
 namespace fs = std::filesystem;
@@ -126,7 +126,7 @@ PovFrame build_pov_frame(const View3d& view, int frame, PovLook look) {
                             transmit_for(style.opacity)};
       for (std::uint32_t v : trail.vertices) {
         for (int k : trail_dot_frames(scene, o, t)) {
-          if (!trail_dot_shown(trail, k, frame)) continue;
+          if (!trail.shows(k, frame)) continue;
           const auto q = view.vertex(o, v, k);
           if (!q || (step.perspective && q->p.z() + step.eye_distance <= near)) continue;
           out.dots.push_back({q->p, radius(q->p, trail.dot_radius_px), colour});

@@ -5,35 +5,45 @@
 
 namespace ndr {
 
+std::vector<int> trail_dot_frames(const Scene& scene, int object, int trail) {
+  const Trail& t = scene.objects[object].trails[trail];
+  std::vector<int> out;
+  for (int k = 0; k < std::max(1, scene.animation.frame_count); k += t.step()) out.push_back(k);
+  return out;
+}
+
+namespace {
+
+void check_trail_vertices(const SceneObject& object, const Trail& trail) {
+  for (std::uint32_t v : trail.vertices) {
+    if (v >= object.mesh.vertices.cols()) {
+      throw InputError("object '" + object.name + "': trail vertex " + std::to_string(v) +
+                       " does not exist (the mesh has " +
+                       std::to_string(object.mesh.vertices.cols()) + " vertices)");
+    }
+  }
+}
+
+}  // namespace
+
 TrailPaths::TrailPaths(const Scene& scene, const ProjectionChain& chain, const Framing& framing)
     : frame_count_(std::max(1, scene.animation.frame_count)) {
   paths_.resize(scene.objects.size());
+  Eigen::VectorXd view(scene.dim);
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const SceneObject& object = scene.objects[o];
-    paths_[o].resize(object.trails.size());
     for (std::size_t t = 0; t < object.trails.size(); ++t) {
-      for (std::uint32_t v : object.trails[t].vertices) {
-        if (v >= object.mesh.vertices.cols()) {
-          throw InputError("object '" + object.name + "': trail vertex " + std::to_string(v) +
-                           " does not exist (the mesh has " +
-                           std::to_string(object.mesh.vertices.cols()) + " vertices)");
-        }
-      }
-      paths_[o][t].assign(static_cast<std::size_t>(frame_count_) * object.trails[t].vertices.size(),
-                          PixelVertex{});
-    }
-  }
-  Eigen::VectorXd view(scene.dim);
-  for (int k = 0; k < frame_count_; ++k) {
-    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-      const SceneObject& object = scene.objects[o];
-      if (object.trails.empty()) continue;
-      const AffineMap map = view_from_object(scene, object, k);
-      for (std::size_t t = 0; t < object.trails.size(); ++t) {
-        const std::vector<std::uint32_t>& vertices = object.trails[t].vertices;
+      check_trail_vertices(object, object.trails[t]);
+      const std::vector<std::uint32_t>& vertices = object.trails[t].vertices;
+      const std::vector<int> dot_frames =
+          trail_dot_frames(scene, static_cast<int>(o), static_cast<int>(t));
+      Path& path = paths_[o].emplace_back(
+          Path{dot_frames.size(), std::vector<PixelVertex>(dot_frames.size() * vertices.size())});
+      for (std::size_t d = 0; d < dot_frames.size(); ++d) {
+        const AffineMap map = view_from_object(scene, object, dot_frames[d]);
         for (std::size_t slot = 0; slot < vertices.size(); ++slot) {
           view.noalias() = map.linear * object.mesh.vertices.col(vertices[slot]) + map.offset;
-          PixelVertex& out = paths_[o][t][slot * frame_count_ + k];
+          PixelVertex& out = path.positions[slot * dot_frames.size() + d];
           if (const auto p = chain.project(view)) {
             const Eigen::Vector2d px = framing.pixel_from_image(p->image);
             out = {{px.x(), px.y(), p->depth}, true};
@@ -44,9 +54,10 @@ TrailPaths::TrailPaths(const Scene& scene, const ProjectionChain& chain, const F
   }
 }
 
-PixelVertex TrailPaths::at(int object, int trail, int vertex_slot, int frame) const {
-  if (frame < 0 || frame >= frame_count_) return {};
-  return paths_[object][trail][static_cast<std::size_t>(vertex_slot) * frame_count_ + frame];
+const PixelVertex& TrailPaths::at(int object, int trail, std::size_t vertex_slot, int dot) const {
+  const Path& path = paths_[object][trail];
+  NDR_DCHECK(dot >= 0 && static_cast<std::size_t>(dot) < path.dot_count);
+  return path.positions[vertex_slot * path.dot_count + static_cast<std::size_t>(dot)];
 }
 
 }  // namespace ndr

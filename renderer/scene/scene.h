@@ -7,6 +7,7 @@
 // light (not sRGB). Sizes on screen are in pixels.
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -49,6 +50,22 @@ struct Trail {
   float dot_radius_px = 2.0f;
   int every = 1;   // a dot every `every` frames
   int length = 0;  // how many frames back; 0 = from the first frame of the animation
+
+  // The trail-dot rule, its one home: frame f shows the dot of frame k when
+  //   max(0, f − length) ≤ k ≤ f  (length 0: from the first frame)  and  k ≡ 0 (mod every),
+  // so the dots stay where they were drawn instead of crawling along the path.
+  bool shows(int k, int f) const { return k % step() == 0 && k >= oldest_shown(f) && k <= f; }
+  // The first k that frame f shows (a multiple of `every`; > f when it shows none).
+  int oldest_shown(int f) const {
+    const int first = length > 0 ? std::max(0, f - length) : 0;
+    return (first + step() - 1) / step() * step();
+  }
+  // The most dots one trail vertex has in any frame of a frame_count-frame animation.
+  int most_shown(int frame_count) const {
+    const int span = std::max(0, frame_count - 1);
+    return (length > 0 ? std::min(length, span) : span) / step() + 1;
+  }
+  int step() const { return std::max(1, every); }
 };
 
 struct SceneObject {

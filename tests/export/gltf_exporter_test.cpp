@@ -30,18 +30,6 @@ TEST(GltfKeyFrames, SingleFrameIsOneKey) {
   EXPECT_EQ(gltf_key_frames(5, 5, 128), std::vector<int>{5});
 }
 
-TEST(TrailDots, ShownFromTheFirstFrameOrWithinLength) {
-  Trail all;  // length 0: every dot up to the current frame
-  EXPECT_TRUE(trail_dot_shown(all, 0, 0));
-  EXPECT_TRUE(trail_dot_shown(all, 0, 30));
-  EXPECT_FALSE(trail_dot_shown(all, 31, 30));
-  Trail recent;
-  recent.length = 5;  // render/trail.h: max(0, f − length) ≤ k ≤ f
-  EXPECT_FALSE(trail_dot_shown(recent, 24, 30));
-  EXPECT_TRUE(trail_dot_shown(recent, 25, 30));
-  EXPECT_TRUE(trail_dot_shown(recent, 30, 30));
-}
-
 TEST(GltfAxes, ViewerOnPlusZSeesNdrendersPicture) {
   // ndrender's eye is at y_3 = −d looking along +y_3; glTF viewers look along −z: z = −y_3.
   const Eigen::Vector3f g = gltf_from_view3({0.5, -0.25, 2.0});
