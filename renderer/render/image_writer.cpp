@@ -10,7 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "render/srgb.h"
+#include "core/srgb.h"
 
 namespace ndr {
 

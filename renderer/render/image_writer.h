@@ -2,7 +2,7 @@
 // Frame files, written through OpenImageIO and always atomically (core/atomic_file.h: a temporary
 // file beside the target, renamed into place when complete).
 //
-//  PNG, 8 or 16 bit: sRGB-encoded (srgb.h), quantised here (no float conversion in OIIO). RGB
+//  PNG, 8 or 16 bit: sRGB-encoded (core/srgb.h), quantised here (no float conversion in OIIO). RGB
 //      when the scene's background is opaque (every pixel then is), else RGBA with straight
 //      alpha (colour un-premultiplied, alpha linear). zlib level 1 and no row filter
 //      (png:compressionLevel = 1, png:filter = 8): the fastest settings, about the same size for

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/srgb.h"
 #include "geometry/cell120.h"
 #include "geometry/cell24.h"
 #include "geometry/cell600.h"
@@ -20,7 +21,6 @@
 #include "scene/plane_rotation.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_limits.h"
-#include "scene/srgb.h"
 
 namespace ndr {
 namespace {
@@ -32,6 +32,10 @@ constexpr RotationTolerance kSceneRotationTolerance{1e-6};
 // Symmetry of a covariance, relative to its largest entry: hand-typed values are symmetric
 // exactly or not at all, so this only absorbs rounding in generated files.
 constexpr double kCovarianceSymmetryTolerance = 1e-9;
+
+LinearRgb linear_from_srgb(const SrgbColor& c) {
+  return {srgb_decode(c.r), srgb_decode(c.g), srgb_decode(c.b)};
+}
 
 std::string number_text(double x) {
   char buffer[32];

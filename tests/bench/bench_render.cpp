@@ -34,12 +34,12 @@
 #include <thread>
 #include <vector>
 
+#include "core/srgb.h"
 #include "geometry/hypercube.h"
 #include "render/depth_cue.h"
 #include "render/frame_renderer.h"
 #include "render/image_writer.h"
 #include "render/render_animation.h"
-#include "render/srgb.h"
 #include "scene/scene_loader.h"
 
 namespace ndr {

@@ -8,11 +8,11 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/srgb.h"
 #include "render/frame_comparison.h"
 #include "render/gif_preview.h"
 #include "render/image_compare.h"
 #include "render/image_writer.h"
-#include "render/srgb.h"
 
 namespace ndr {
 namespace {

@@ -2,7 +2,6 @@ ndrender_add_gtest(scene_tests
   json_source_map_test.cpp
   nearest_name_test.cpp
   plane_rotation_test.cpp
-  srgb_test.cpp
   scene_loader_test.cpp
   bad_scene_test.cpp
   scene_schema_test.cpp)

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/srgb.h"
 #include "scene/plane_rotation.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_parser.h"
-#include "scene/srgb.h"
 
 namespace ndr {
 namespace {
@@ -118,11 +118,11 @@ TEST(SceneLoader, ColoursAreSrgbConvertedToLinearLight) {
   const Scene s = build(R"({"dim": 2, "image": {"background": "#808080", "background_alpha": 0},
     "objects": [{"shape": "hypercube", "style": {"edge_color": [1, 0.5, 0], "depth_cue": "hue",
       "depth_color": "#FF0000", "opacity": 0.25, "edge_width": 3, "vertex_radius": 0, "depth_cue_strength": 1}}]})");
-  EXPECT_FLOAT_EQ(s.image.background.r, linear_from_srgb(128 / 255.0));
+  EXPECT_FLOAT_EQ(s.image.background.r, srgb_decode(128 / 255.0));
   EXPECT_EQ(s.image.background_alpha, 0.0f);
   const ObjectStyle& st = s.objects[0].style;
   EXPECT_EQ(st.edge_color.r, 1.0f);
-  EXPECT_FLOAT_EQ(st.edge_color.g, linear_from_srgb(0.5));
+  EXPECT_FLOAT_EQ(st.edge_color.g, srgb_decode(0.5));
   EXPECT_EQ(st.edge_color.b, 0.0f);
   EXPECT_EQ(st.depth_color.r, 1.0f);
   EXPECT_EQ(st.depth_cue, DepthCue::kHue);

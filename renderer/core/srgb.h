@@ -1,8 +1,13 @@
 #pragma once
-// sRGB encoding of linear light (IEC 61966-2-1), and its quantisation to 8 or 16 bits:
+// sRGB (IEC 61966-2-1): the transfer function both ways, and its quantisation to 8 or 16 bits.
 //
 //   encode(L) = 12.92·L                     for L ≤ 0.0031308
 //             = 1.055·L^(1/2.4) − 0.055     otherwise          (L clamped to [0, 1])
+//   decode(c) = c/12.92                     for c ≤ 0.04045    (the linear toe, below which the
+//             = ((c + 0.055)/1.055)^2.4     otherwise           power law's slope is infinite)
+//
+// Scene files give colours in sRGB (as every colour picker shows them); the framebuffer works in
+// linear light (scene.h), and frames are encoded only when they are written.
 //
 // Frames stay linear until they are written; the writer quantises through lookup tables built
 // once from the exact formula:
@@ -15,8 +20,8 @@
 
 namespace ndr {
 
-float srgb_encode(float linear);  // exact, clamped to [0, 1]
-float srgb_decode(float encoded);
+float srgb_encode(float linear);    // exact, clamped to [0, 1]
+float srgb_decode(double encoded);  // exact, clamped to [0, 1]
 
 class SrgbQuantizer {
  public:

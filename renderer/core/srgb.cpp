@@ -1,4 +1,4 @@
-#include "render/srgb.h"
+#include "core/srgb.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,8 +11,8 @@ float srgb_encode(float linear) {
   return static_cast<float>(l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055);
 }
 
-float srgb_decode(float encoded) {
-  const double e = std::clamp(static_cast<double>(encoded), 0.0, 1.0);
+float srgb_decode(double encoded) {
+  const double e = std::clamp(encoded, 0.0, 1.0);
   return static_cast<float>(e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4));
 }
 
