@@ -41,23 +41,40 @@ std::optional<ProjectedPoint> ProjectionChain::project(
   return project_in_place(y);
 }
 
-std::optional<ProjectedPoint> ProjectionChain::project_in_place(std::span<double> y) const {
-  NDR_DCHECK(static_cast<int>(y.size()) == dim_);
+// Eq. 15 of step s on one point: y'_k = f·y_k / w (perspective) or f·y_k (orthographic), k < i,
+// for the y_i with eye-space distance w = y_i + d_i.
+void ProjectionChain::divide(std::size_t s, double* y, double w) const {
+  const Step& step = steps_[s];
+  double scale = step.focal_length;                       // orthographic: y'_k = f·y_k
+  if (kind_ == ProjectionKind::kPerspective) scale /= w;  // eq. 15: y'_k = f·y_k / (y_i + d)
+  for (int k = 0; k < removed_axis(s); ++k) y[k] *= scale;
+}
+
+std::optional<double> ProjectionChain::project_steps(std::span<double> y, std::size_t count) const {
   double depth = 0;
-  for (std::size_t s = 0; s < steps_.size(); ++s) {
-    const Step& step = steps_[s];
-    const int last =
-        dim_ - 1 - static_cast<int>(s);            // index of y_i, the coordinate this step removes
-    const double w = y[last] + step.eye_distance;  // distance from the eye along y_i
-    double scale = step.focal_length;              // orthographic: y'_k = f·y_k
-    if (kind_ == ProjectionKind::kPerspective) {
-      if (w <= step.near) return std::nullopt;  // behind (or at) the eye: no image
-      scale /= w;                               // eq. 15: y'_k = f·y_k / (y_i + d)
-    }
-    for (int k = 0; k < last; ++k) y[k] *= scale;
+  for (std::size_t s = 0; s < count; ++s) {
+    const double w = y[removed_axis(s)] + steps_[s].eye_distance;  // distance from the eye
+    if (kind_ == ProjectionKind::kPerspective && w <= steps_[s].near)
+      return std::nullopt;  // behind (or at) the eye: no image
+    divide(s, y.data(), w);
     depth += w;
   }
-  return ProjectedPoint{{y[0], y[1]}, depth};
+  return depth;
+}
+
+std::optional<ProjectedPoint> ProjectionChain::project_in_place(std::span<double> y) const {
+  NDR_DCHECK(static_cast<int>(y.size()) == dim_);
+  const std::optional<double> depth = project_steps(y, steps_.size());
+  if (!depth) return std::nullopt;
+  return ProjectedPoint{{y[0], y[1]}, *depth};
+}
+
+// Every step but the last.
+std::optional<ProjectedPoint3> ProjectionChain::project_to_3d_in_place(std::span<double> y) const {
+  NDR_DCHECK(static_cast<int>(y.size()) == dim_ && dim_ >= 3);
+  const std::optional<double> depth = project_steps(y, steps_.size() - 1);
+  if (!depth) return std::nullopt;
+  return ProjectedPoint3{{y[0], y[1], y[2]}, *depth};
 }
 
 std::optional<ProjectedSegment> ProjectionChain::project_segment(std::span<const double> a,
@@ -72,10 +89,9 @@ std::optional<ProjectedSegment> ProjectionChain::project_segment(std::span<const
   ProjectedSegment out;
   for (std::size_t s = 0; s < steps_.size(); ++s) {
     const Step& step = steps_[s];
-    const int last = dim_ - 1 - static_cast<int>(s);
+    const int last = removed_axis(s);
     double wa = pa[last] + step.eye_distance;
     double wb = pb[last] + step.eye_distance;
-    double scale_a = step.focal_length, scale_b = step.focal_length;
     if (kind_ == ProjectionKind::kPerspective) {
       if (wa <= step.near && wb <= step.near) return std::nullopt;  // wholly behind this eye
       // Clip in this step's space, where the segment is still straight: move the end that is
@@ -92,13 +108,9 @@ std::optional<ProjectedSegment> ProjectionChain::project_segment(std::span<const
         (a_behind ? wa : wb) = step.near;
         out.clipped = true;
       }
-      scale_a /= wa;  // eq. 15 for each end
-      scale_b /= wb;
     }
-    for (int k = 0; k < last; ++k) {
-      pa[k] *= scale_a;
-      pb[k] *= scale_b;
-    }
+    divide(s, pa, wa);
+    divide(s, pb, wb);
     out.a.depth += wa;
     out.b.depth += wb;
   }
@@ -112,25 +124,6 @@ std::optional<ProjectedSegment> ProjectionChain::project_segment(const Eigen::Ve
   std::vector<double> scratch(2 * static_cast<std::size_t>(dim_));
   return project_segment(std::span<const double>(a.data(), a.size()),
                          std::span<const double>(b.data(), b.size()), scratch);
-}
-
-// The loop of project_in_place() without its last step.
-std::optional<ProjectedPoint3> ProjectionChain::project_to_3d_in_place(std::span<double> y) const {
-  NDR_DCHECK(static_cast<int>(y.size()) == dim_ && dim_ >= 3);
-  double depth = 0;
-  for (std::size_t s = 0; s + 1 < steps_.size(); ++s) {
-    const Step& step = steps_[s];
-    const int last = dim_ - 1 - static_cast<int>(s);
-    const double w = y[last] + step.eye_distance;
-    double scale = step.focal_length;
-    if (kind_ == ProjectionKind::kPerspective) {
-      if (w <= step.near) return std::nullopt;
-      scale /= w;  // eq. 15
-    }
-    for (int k = 0; k < last; ++k) y[k] *= scale;
-    depth += w;
-  }
-  return ProjectedPoint3{{y[0], y[1], y[2]}, depth};
 }
 
 }  // namespace ndr

@@ -80,6 +80,14 @@ class ProjectionChain {
     double eye_distance;
     double near;
   };
+  // The index of y_i, the coordinate step s removes (step 0 removes y_n).
+  int removed_axis(std::size_t s) const { return dim_ - 1 - static_cast<int>(s); }
+  // Eq. 15 of step s on y[0 … i−1], given the eye-space distance w = y_i + d_i of the point.
+  void divide(std::size_t s, double* y, double w) const;
+  // The first `count` steps on y, in place (the one step loop of project_in_place and
+  // project_to_3d_in_place): the depth they add, or nullopt when y is behind one of their eyes.
+  std::optional<double> project_steps(std::span<double> y, std::size_t count) const;
+
   ProjectionKind kind_;
   int dim_;
   std::vector<Step> steps_;  // steps_[0] removes y_n, the last removes y_3
