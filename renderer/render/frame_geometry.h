@@ -6,7 +6,7 @@
 //           Gaussian(t))
 //
 // Only the vertices are stored (position, depth, and whether they are in front of every eye).
-// Edges are streamed from the mesh by for_each_edge(): an edge whose two ends are in front is the
+// Edges are projected one at a time by edge(): an edge whose two ends are in front is the
 // segment between their images (a perspective step maps a segment in front of the eye to a
 // segment); an edge with an end behind some eye goes back through the chain from view space and
 // is clipped there (ProjectionChain::project_segment). No per-edge storage, so a 20-cube's
@@ -43,7 +43,6 @@ class FrameGeometry {
   // Projects every object's vertices at time t. Reuses the buffers of the previous call.
   void compute(const Scene& scene, const ProjectionChain& chain, const Framing& framing, double t);
 
-  int object_count() const { return static_cast<int>(objects_.size()); }
   std::span<const PixelVertex> vertices(int object) const { return objects_[object].vertices; }
   const AffineMap& view_from_object(int object) const { return objects_[object].view_from_object; }
 
@@ -57,17 +56,6 @@ class FrameGeometry {
     const PixelVertex& b = objects_[object].vertices[e[1]];
     if (a.visible && b.visible) return PixelSegment{a.point, b.point};
     return clip_edge(scene.objects[object].mesh, chain, framing, object, e[0], e[1], scratch);
-  }
-
-  // fn(const PixelSegment&) for each edge of `object` with a part in front of every eye, in mesh
-  // order.
-  template <class Fn>
-  void for_each_edge(const Scene& scene, const ProjectionChain& chain, const Framing& framing,
-                     int object, Fn&& fn) const {
-    std::vector<double> scratch;
-    for (std::size_t i = 0; i < scene.objects[object].mesh.edges.size(); ++i) {
-      if (auto segment = edge(scene, chain, framing, object, i, scratch)) fn(*segment);
-    }
   }
 
  private:

@@ -61,9 +61,9 @@ struct FrameWorkspace {
 class FrameRenderer {
  public:
   static constexpr int kTile = 128;  // 128 × 128 float RGBA pixels: 256 KiB, inside an L2 cache
-  static constexpr std::size_t kPreparedLimit =
-      std::size_t{1}
-      << 20;  // 72 MiB of prepared strokes  // 64 × 64 float RGBA pixels: 64 KiB, well inside L2
+  // The most strokes kept prepared between binning and drawing (FrameWorkspace::prepared):
+  // 2^20 strokes of 72 bytes, 72 MiB.
+  static constexpr std::size_t kPreparedLimit = std::size_t{1} << 20;
 
   explicit FrameRenderer(const Scene& scene, const FramingOptions& framing_options = {});
 

@@ -106,11 +106,6 @@ OIIO::ImageBuf read_image(const fs::path& path) {
   return image;
 }
 
-ImageDifference compare_image_files(const fs::path& actual, const fs::path& reference,
-                                    const CompareTolerance& tolerance) {
-  return compare_images(read_image(actual), read_image(reference), tolerance);
-}
-
 void write_difference_image(const OIIO::ImageBuf& actual, const OIIO::ImageBuf& reference,
                             const fs::path& target) {
   const int width = std::max(actual.spec().width, reference.spec().width);

@@ -47,9 +47,6 @@ ImageDifference compare_images(const OIIO::ImageBuf& actual, const OIIO::ImageBu
 
 // Reads both files as float (throws InputError naming the file if one cannot be read).
 OIIO::ImageBuf read_image(const std::filesystem::path& path);
-ImageDifference compare_image_files(const std::filesystem::path& actual,
-                                    const std::filesystem::path& reference,
-                                    const CompareTolerance& tolerance = {});
 
 // |actual − reference| × kDiffGain on the colour channels, opaque, as an 8-bit PNG (atomically):
 // the gain makes a one-step difference visible. Sizes may differ: the union is shown, the
