@@ -10,6 +10,8 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <optional>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -104,8 +106,28 @@ class ModelBuilder {
                     std::move(mx));
   }
 
+  // The unlit material (colour = COLOR_0 × baseColorFactor, no lighting), opaque or blended: added
+  // on first use.
+  int material(bool blend) {
+    int& index = blend ? blend_material_ : opaque_material_;
+    if (index >= 0) return index;
+    tg::Material mat;
+    mat.name = blend ? "ndrender unlit (blend)" : "ndrender unlit";
+    mat.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
+    mat.pbrMetallicRoughness.metallicFactor =
+        0.0;  // the fallback for viewers without the extension
+    mat.pbrMetallicRoughness.roughnessFactor = 1.0;
+    mat.alphaMode = blend ? "BLEND" : "OPAQUE";
+    mat.extensions["KHR_materials_unlit"] = tg::Value(tg::Value::Object());
+    m_.materials.push_back(mat);
+    index = static_cast<int>(m_.materials.size()) - 1;
+    return index;
+  }
+  bool uses_materials() const { return opaque_material_ >= 0 || blend_material_ >= 0; }
+
  private:
   tg::Model& m_;
+  int opaque_material_ = -1, blend_material_ = -1;
 };
 
 void check_animation(const LineAnimation& a) {
@@ -191,6 +213,150 @@ std::size_t gltf_buffer_bytes(const LineAnimation& a) {
   return bytes;
 }
 
+namespace {
+
+// A stream's accessors: its base (key 0), then one delta per morph target (none: static).
+struct StreamAccessors {
+  int base = -1;
+  std::vector<int> deltas;
+};
+
+std::vector<StreamAccessors> position_accessors(ModelBuilder& b, const LineMesh& mesh,
+                                                std::size_t nkeys) {
+  std::vector<StreamAccessors> out(mesh.positions.size());
+  for (std::size_t s = 0; s < mesh.positions.size(); ++s) {
+    const auto& keys = mesh.positions[s].keys;
+    if (keys[0].cols() == 0) continue;
+    out[s].base = b.attribute<3>(keys[0], true);
+    for (std::size_t j = 1; j < nkeys; ++j) {
+      const Eigen::Matrix3Xf delta = keys[j] - keys[0];
+      out[s].deltas.push_back(b.attribute<3>(delta, true));  // min/max required on targets too
+    }
+  }
+  return out;
+}
+
+std::vector<StreamAccessors> colour_accessors(ModelBuilder& b, const LineMesh& mesh,
+                                              std::size_t nkeys) {
+  std::vector<StreamAccessors> out(mesh.colors.size());
+  for (std::size_t s = 0; s < mesh.colors.size(); ++s) {
+    const auto& keys = mesh.colors[s].keys;
+    if (keys[0].cols() == 0) continue;
+    // COLOR_0 must lie in [0, 1]; the clamp only guards against rounding in the caller's colours.
+    const Eigen::Matrix4Xf base = keys[0].cwiseMax(0.0f).cwiseMin(1.0f);
+    out[s].base = b.attribute<4>(base, false);
+    if (keys.size() > 1) {
+      for (std::size_t j = 1; j < nkeys; ++j) {
+        const Eigen::Matrix4Xf delta = keys[j].cwiseMax(0.0f).cwiseMin(1.0f) - base;
+        out[s].deltas.push_back(b.attribute<4>(delta, false));
+      }
+    }
+  }
+  return out;
+}
+
+// One primitive with its indices, material and morph targets; nullopt when it draws nothing
+// (glTF forbids empty accessors).
+std::optional<tg::Primitive> gltf_primitive(ModelBuilder& b, const LineMesh& mesh,
+                                            const LinePrimitive& p,
+                                            const std::vector<StreamAccessors>& pos,
+                                            const std::vector<StreamAccessors>& col,
+                                            std::size_t ntargets) {
+  if (pos[p.positions].base < 0) return std::nullopt;
+  if (p.mode == LineMode::kLines && p.indices.empty()) return std::nullopt;
+  tg::Primitive gp;
+  gp.mode = p.mode == LineMode::kLines ? TINYGLTF_MODE_LINE : TINYGLTF_MODE_POINTS;
+  gp.attributes["POSITION"] = pos[p.positions].base;
+  gp.attributes["COLOR_0"] = col[p.colors].base;
+  if (!p.indices.empty()) {
+    const int v =
+        b.view(p.indices.data(), 4 * p.indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    gp.indices =
+        b.accessor(v, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, p.indices.size(), TINYGLTF_TYPE_SCALAR);
+  }
+  gp.material = b.material(has_translucency(mesh.colors[p.colors]));
+  for (std::size_t j = 0; j < ntargets; ++j) {
+    std::map<std::string, int> target{{"POSITION", pos[p.positions].deltas[j]}};
+    if (!col[p.colors].deltas.empty()) target["COLOR_0"] = col[p.colors].deltas[j];
+    gp.targets.push_back(std::move(target));
+  }
+  tg::Value::Object pextras;
+  pextras["name"] = tg::Value(p.name);
+  gp.extras = tg::Value(std::move(pextras));
+  return gp;
+}
+
+// The rest pose (key 0: all weights 0) and the targets' names, which three.js and Blender use.
+void set_morph_targets(tg::Mesh& gm, const LineAnimation& a) {
+  const std::size_t nkeys = a.key_times.size();
+  if (nkeys < 2) return;
+  gm.weights.assign(nkeys - 1, 0.0);
+  tg::Value::Array names;
+  for (std::size_t j = 1; j < nkeys; ++j) {
+    names.push_back(tg::Value("frame " + std::to_string(a.key_frames[j])));
+  }
+  tg::Value::Object mextras;
+  mextras["targetNames"] = tg::Value(std::move(names));
+  gm.extras = tg::Value(std::move(mextras));
+}
+
+// The weights track: one sampler and channel per node, key k holding the one-hot weights e_{k−1}.
+void add_weights_animation(ModelBuilder& b, const LineAnimation& a, tg::Model& m) {
+  const std::size_t nkeys = a.key_times.size();
+  const std::size_t ntargets = nkeys - 1;
+  std::vector<float> t(nkeys);
+  for (std::size_t k = 0; k < nkeys; ++k) t[k] = static_cast<float>(a.key_times[k]);
+  std::vector<float> w(nkeys * ntargets, 0.0f);  // key 0: the rest pose, all zeros
+  for (std::size_t k = 1; k < nkeys; ++k) w[k * ntargets + (k - 1)] = 1.0f;
+  const int input =
+      b.accessor(b.view(t.data(), 4 * t.size(), 0), TINYGLTF_COMPONENT_TYPE_FLOAT, nkeys,
+                 TINYGLTF_TYPE_SCALAR, {t.front()}, {t.back()});  // min/max required
+  const int output = b.accessor(b.view(w.data(), 4 * w.size(), 0), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                w.size(), TINYGLTF_TYPE_SCALAR);  // count = keys × targets
+  tg::Animation anim;
+  anim.name = a.animation_name;
+  for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+    tg::AnimationSampler s;
+    s.input = input;
+    s.output = output;
+    s.interpolation = a.interpolation == KeyInterpolation::kLinear ? "LINEAR" : "STEP";
+    anim.samplers.push_back(s);
+    tg::AnimationChannel c;
+    c.sampler = static_cast<int>(anim.samplers.size()) - 1;
+    c.target_node = static_cast<int>(n);
+    c.target_path = "weights";
+    anim.channels.push_back(c);
+  }
+  m.animations.push_back(std::move(anim));
+}
+
+// One node and mesh for a LineMesh; false when it has nothing drawable (a node without a mesh
+// would do nothing).
+bool add_mesh_node(ModelBuilder& b, const LineAnimation& a, const LineMesh& mesh, tg::Model& m,
+                   tg::Scene& scene) {
+  const std::size_t nkeys = a.key_times.size();
+  const std::vector<StreamAccessors> pos = position_accessors(b, mesh, nkeys);
+  const std::vector<StreamAccessors> col = colour_accessors(b, mesh, nkeys);
+  tg::Mesh gm;
+  gm.name = mesh.name;
+  for (const auto& p : mesh.primitives) {
+    if (auto gp = gltf_primitive(b, mesh, p, pos, col, nkeys - 1))
+      gm.primitives.push_back(std::move(*gp));
+  }
+  if (gm.primitives.empty()) return false;
+  set_morph_targets(gm, a);
+  m.meshes.push_back(std::move(gm));
+  tg::Node node;
+  node.name = mesh.name;
+  node.mesh = static_cast<int>(m.meshes.size()) - 1;
+  node.extras = to_value(mesh.extras);
+  m.nodes.push_back(std::move(node));
+  scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
+  return true;
+}
+
+}  // namespace
+
 void build_gltf_model(const LineAnimation& a, tg::Model& m) {
   check_animation(a);
   const std::size_t bytes = gltf_buffer_bytes(a);
@@ -199,150 +365,21 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
                      " MiB of vertex and morph data, over the limit of " +
                      std::to_string(kMaxGltfBufferBytes >> 20) + " MiB");
   }
-
   m = tg::Model();
   m.asset.version = "2.0";
   m.asset.generator = "ndrender 0.1.0";
   ModelBuilder b(m);
   m.buffers[0].data.reserve(bytes + 64 * 1024);
 
-  const std::size_t nkeys = a.key_times.size();
-  const std::size_t ntargets = nkeys - 1;
-
-  // Materials: unlit (colour = COLOR_0 × baseColorFactor, no lighting), opaque or blended.
-  auto add_material = [&](const std::string& name, bool blend) {
-    tg::Material mat;
-    mat.name = name;
-    mat.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
-    mat.pbrMetallicRoughness.metallicFactor =
-        0.0;  // the fallback for viewers without the extension
-    mat.pbrMetallicRoughness.roughnessFactor = 1.0;
-    mat.alphaMode = blend ? "BLEND" : "OPAQUE";
-    mat.extensions["KHR_materials_unlit"] = tg::Value(tg::Value::Object());
-    m.materials.push_back(mat);
-    return static_cast<int>(m.materials.size()) - 1;
-  };
-  int opaque_material = -1, blend_material = -1;
-
   tg::Scene scene;
   scene.name = "ndrender";
   scene.extras = to_value(a.extras);
-
-  for (const auto& mesh : a.meshes) {
-    // Streams → accessors: base, then one delta per target.
-    struct StreamAccessors {
-      int base = -1;
-      std::vector<int> deltas;  // empty: static
-    };
-    std::vector<StreamAccessors> pos(mesh.positions.size()), col(mesh.colors.size());
-    for (std::size_t s = 0; s < mesh.positions.size(); ++s) {
-      const auto& keys = mesh.positions[s].keys;
-      if (keys[0].cols() == 0) continue;
-      pos[s].base = b.attribute<3>(keys[0], true);
-      for (std::size_t j = 1; j < nkeys; ++j) {
-        const Eigen::Matrix3Xf delta = keys[j] - keys[0];
-        pos[s].deltas.push_back(b.attribute<3>(delta, true));  // min/max required on targets too
-      }
-    }
-    for (std::size_t s = 0; s < mesh.colors.size(); ++s) {
-      const auto& keys = mesh.colors[s].keys;
-      if (keys[0].cols() == 0) continue;
-      // COLOR_0 must lie in [0, 1]; the clamp only guards against rounding in the caller's colours.
-      const Eigen::Matrix4Xf base = keys[0].cwiseMax(0.0f).cwiseMin(1.0f);
-      col[s].base = b.attribute<4>(base, false);
-      if (keys.size() > 1) {
-        for (std::size_t j = 1; j < nkeys; ++j) {
-          const Eigen::Matrix4Xf delta = keys[j].cwiseMax(0.0f).cwiseMin(1.0f) - base;
-          col[s].deltas.push_back(b.attribute<4>(delta, false));
-        }
-      }
-    }
-
-    tg::Mesh gm;
-    gm.name = mesh.name;
-    for (const auto& p : mesh.primitives) {
-      if (pos[p.positions].base < 0) continue;  // no vertices: glTF forbids empty accessors
-      if (p.mode == LineMode::kLines && p.indices.empty()) continue;
-      tg::Primitive gp;
-      gp.mode = p.mode == LineMode::kLines ? TINYGLTF_MODE_LINE : TINYGLTF_MODE_POINTS;
-      gp.attributes["POSITION"] = pos[p.positions].base;
-      gp.attributes["COLOR_0"] = col[p.colors].base;
-      if (!p.indices.empty()) {
-        const int v =
-            b.view(p.indices.data(), 4 * p.indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-        gp.indices = b.accessor(v, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, p.indices.size(),
-                                TINYGLTF_TYPE_SCALAR);
-      }
-      const bool blend = has_translucency(mesh.colors[p.colors]);
-      int& mat = blend ? blend_material : opaque_material;
-      if (mat < 0) mat = add_material(blend ? "ndrender unlit (blend)" : "ndrender unlit", blend);
-      gp.material = mat;
-      for (std::size_t j = 0; j < ntargets; ++j) {
-        std::map<std::string, int> target{{"POSITION", pos[p.positions].deltas[j]}};
-        if (!col[p.colors].deltas.empty()) target["COLOR_0"] = col[p.colors].deltas[j];
-        gp.targets.push_back(std::move(target));
-      }
-      tg::Value::Object pextras;
-      pextras["name"] = tg::Value(p.name);
-      gp.extras = tg::Value(std::move(pextras));
-      gm.primitives.push_back(std::move(gp));
-    }
-    if (gm.primitives.empty())
-      continue;  // nothing drawable: a node without a mesh would do nothing
-    if (ntargets > 0) {
-      gm.weights.assign(ntargets, 0.0);  // rest pose = key 0
-      tg::Value::Array names;
-      for (std::size_t j = 1; j < nkeys; ++j) {
-        names.push_back(tg::Value("frame " + std::to_string(a.key_frames[j])));
-      }
-      tg::Value::Object mextras;
-      mextras["targetNames"] =
-          tg::Value(std::move(names));  // three.js and Blender name targets from it
-      gm.extras = tg::Value(std::move(mextras));
-    }
-    m.meshes.push_back(std::move(gm));
-
-    tg::Node node;
-    node.name = mesh.name;
-    node.mesh = static_cast<int>(m.meshes.size()) - 1;
-    node.extras = to_value(mesh.extras);
-    m.nodes.push_back(std::move(node));
-    scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
-  }
+  for (const auto& mesh : a.meshes) add_mesh_node(b, a, mesh, m, scene);
   if (scene.nodes.empty()) throw InputError("glTF export: the scene has nothing to draw");
   m.scenes.push_back(std::move(scene));
   m.defaultScene = 0;
-  if (opaque_material >= 0 || blend_material >= 0)
-    m.extensionsUsed.push_back("KHR_materials_unlit");
-
-  if (ntargets > 0) {
-    std::vector<float> t(nkeys);
-    for (std::size_t k = 0; k < nkeys; ++k) t[k] = static_cast<float>(a.key_times[k]);
-    // Key k holds the one-hot weights e_{k−1} (key 0: the rest pose, all zeros).
-    std::vector<float> w(nkeys * ntargets, 0.0f);
-    for (std::size_t k = 1; k < nkeys; ++k) w[k * ntargets + (k - 1)] = 1.0f;
-    const int input =
-        b.accessor(b.view(t.data(), 4 * t.size(), 0), TINYGLTF_COMPONENT_TYPE_FLOAT, nkeys,
-                   TINYGLTF_TYPE_SCALAR, {t.front()}, {t.back()});  // min/max required
-    const int output =
-        b.accessor(b.view(w.data(), 4 * w.size(), 0), TINYGLTF_COMPONENT_TYPE_FLOAT, w.size(),
-                   TINYGLTF_TYPE_SCALAR);  // count = keys × targets
-    tg::Animation anim;
-    anim.name = a.animation_name;
-    for (std::size_t n = 0; n < m.nodes.size(); ++n) {
-      tg::AnimationSampler s;
-      s.input = input;
-      s.output = output;
-      s.interpolation = a.interpolation == KeyInterpolation::kLinear ? "LINEAR" : "STEP";
-      anim.samplers.push_back(s);
-      tg::AnimationChannel c;
-      c.sampler = static_cast<int>(anim.samplers.size()) - 1;
-      c.target_node = static_cast<int>(n);
-      c.target_path = "weights";
-      anim.channels.push_back(c);
-    }
-    m.animations.push_back(std::move(anim));
-  }
+  if (b.uses_materials()) m.extensionsUsed.push_back("KHR_materials_unlit");
+  if (a.key_times.size() > 1) add_weights_animation(b, a, m);
 }
 
 void check_gltf_output_path(const fs::path& path) {

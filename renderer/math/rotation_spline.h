@@ -58,6 +58,10 @@ class RotationSpline {
     std::array<double, 6> knots{};  // B-spline: t_{i−2} … t_{i+3}; Catmull-Rom: t_i, t_{i+1}
   };
 
+  // The two constructions (the maths above): one Bézier segment per key interval, or the
+  // B-spline's segments with their phantom end points.
+  void build_catmull_rom(const std::vector<Pose>& poses);
+  void build_bspline(const std::vector<Pose>& poses);
   std::array<double, 3> weights(const Segment& s, double t) const;
 
   Kind kind_;

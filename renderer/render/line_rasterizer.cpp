@@ -76,48 +76,52 @@ inline int ceil_int(float x) {
   return i + (x > static_cast<float>(i));
 }
 
-// Each row of the stroke is cut where the nearest point of the segment changes kind: where it is
-// an end (the caps: distance to that end, one square root), and where it is inside the segment
-// (the interior: distance to the line, linear in x — stepped by a constant, as are the colour and
-// the depth). With u(x) the parameter of the nearest point of the whole line, the interior is
-// 0 ≤ u ≤ 1, and the capsule lies inside the band |distance to the line| ≤ R and the slab
-// −R/L ≤ u ≤ 1 + R/L; all four bounds are straight lines, so each row's span is a few
-// multiply-adds. Rounding may put a pixel at u ≈ 0 on either side of a cut: both sides give the
-// same distance there.
-// kTransposed: the scanlines are columns instead of rows, and the stroke and clip arrive with x
-// and y swapped. Steep strokes are drawn that way, so that every scanline holds at least
-// 2R/√2 pixels and the per-scanline set-up is shared by as many pixels as possible.
-template <bool kGradient, bool kDepth, bool kTransposed>
-void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile,
-               const PreparedStroke& stroke, const PixelRect& clip) {
-  // Pixel i of scanline j is at base + j·scan_step + i·pixel_step (floats; depth: one float a
-  // pixel).
-  const std::size_t width = static_cast<std::size_t>(fb.width());
-  const std::size_t pixel_step = kTransposed ? 4 * width : 4,
-                    scan_step = kTransposed ? 4 : 4 * width;
-  const std::size_t zpixel_step = kTransposed ? width : 1, zscan_step = kTransposed ? 1 : width;
-  float* const base = fb.data();
-  float* const zbase = kDepth ? fb.depth_data() : nullptr;
-  // Local copies: stores to the (float) pixels may not alias them, so they stay in registers.
-  const PreparedStroke s = stroke;
-  const CoverageProfile::Lookup profile = coverage_profile.lookup();
-  const float reach = s.reach;
-  // Rows whose centre j + ½ lies within the reach of the segment's y extent.
-  const float y_lo = std::min(s.ay, s.ay + s.dy) - reach,
-              y_hi = std::max(s.ay, s.ay + s.dy) + reach;
-  const int row_lo = std::max(clip.y0, ceil_int(std::max(y_lo - 0.5f, clip.y0 - 1.0f)));
-  const int row_hi = std::min(clip.y1 - 1, floor_int(std::min(y_hi - 0.5f, clip.y1 + 1.0f)));
-  // Column bounds are clamped to this range before they become ints.
-  const float x_min = clip.x0 - 1.0f, x_max = clip.x1 + 1.0f;
-  const bool dot = s.inv_length2 == 0.0f;
-  const float bx = s.ax + s.dx, by = s.ay + s.dy;
-  const Float4 c0{s.c0.r, s.c0.g, s.c0.b, s.c0.a};
-  const Float4 dc{s.dc.r, s.dc.g, s.dc.b, s.dc.a};
-  const Float4 c1 = c0 + dc;
-  const float z1 = s.z0 + s.dz;
+// The helpers below are forced inline: fill_rows keeps every value of the stroke in registers
+// (stores to the float pixels could alias anything reached through a pointer), which holds only
+// while the helpers' state stays a local of fill_rows.
+#define NDR_RASTER_INLINE [[gnu::always_inline]] inline
 
-  // A cap pixel i of row j: the nearest point is the end (ex, ey), colour c, depth z.
-  auto cap = [&](float* row, float* zrow, int i, float cy, float ex, float ey, Float4 c, float z) {
+// The framebuffer as the scanlines of one stroke: pixel i of scanline j is at
+// base + j·scan_step + i·pixel_step floats (its depth at zbase + j·zscan_step + i·zpixel_step),
+// and the clip is in the same coordinates. kTransposed: the scanlines are columns instead of rows,
+// and the caller has swapped x and y of the stroke and the clip.
+template <bool kDepth, bool kTransposed>
+struct Scanlines {
+  Scanlines(Framebuffer& fb, const CoverageProfile& coverage_profile, const PixelRect& clip_rect)
+      : width(static_cast<std::size_t>(fb.width())),
+        pixel_step(kTransposed ? 4 * width : 4),
+        scan_step(kTransposed ? 4 : 4 * width),
+        zpixel_step(kTransposed ? width : 1),
+        zscan_step(kTransposed ? 1 : width),
+        base(fb.data()),
+        zbase(kDepth ? fb.depth_data() : nullptr),
+        profile(coverage_profile.lookup()),
+        clip(clip_rect),
+        x_min(clip_rect.x0 - 1.0f),
+        x_max(clip_rect.x1 + 1.0f) {}
+
+  NDR_RASTER_INLINE float* row(int j) const { return base + j * scan_step; }
+  NDR_RASTER_INLINE float* zrow(int j) const { return kDepth ? zbase + j * zscan_step : nullptr; }
+  // The first (last) pixel of a scanline whose centre i + ½ is at or after (before) x, within the
+  // clip. x is clamped to just outside the clip first, so that it fits an int.
+  NDR_RASTER_INLINE int first(float x) const {
+    return std::max(clip.x0, ceil_int(std::clamp(x - 0.5f, x_min, x_max)));
+  }
+  NDR_RASTER_INLINE int last(float x) const {
+    return std::min(clip.x1 - 1, floor_int(std::clamp(x - 0.5f, x_min, x_max)));
+  }
+  // Scanlines j whose centre j + ½ lies in [y_lo, y_hi], within the clip.
+  NDR_RASTER_INLINE int first_scanline(float y_lo) const {
+    return std::max(clip.y0, ceil_int(std::max(y_lo - 0.5f, clip.y0 - 1.0f)));
+  }
+  NDR_RASTER_INLINE int last_scanline(float y_hi) const {
+    return std::min(clip.y1 - 1, floor_int(std::min(y_hi - 0.5f, clip.y1 + 1.0f)));
+  }
+
+  // A cap pixel i of scanline j (centre ordinate cy): the nearest point of the stroke is the end
+  // (ex, ey), with colour c and depth z.
+  NDR_RASTER_INLINE void cap(float* row, float* zrow, int i, float cy, float ex, float ey, Float4 c,
+                             float z) const {
     const float px = i + 0.5f - ex, py = cy - ey;
     const float coverage = profile.at_squared(px * px + py * py);
     blend(row + i * pixel_step, c, coverage);
@@ -125,84 +129,142 @@ void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile,
       float& zp = zrow[i * zpixel_step];
       if (coverage > 0.0f && c[3] > 0.0f) zp = std::min(zp, z);
     }
-  };
-
-  if (dot) {
-    const float reach2 = reach * reach;
-    for (int j = row_lo; j <= row_hi; ++j) {
-      const float cy = j + 0.5f, oy = cy - s.ay;
-      const float half = std::sqrt(std::max(0.0f, reach2 - oy * oy));  // the disc's chord
-      const int lo = std::max(clip.x0, ceil_int(std::clamp(s.ax - half - 0.5f, x_min, x_max)));
-      const int hi = std::min(clip.x1 - 1, floor_int(std::clamp(s.ax + half - 0.5f, x_min, x_max)));
-      float* row = base + j * scan_step;
-      float* zrow = kDepth ? zbase + j * zscan_step : nullptr;
-      for (int i = lo; i <= hi; ++i) cap(row, zrow, i, cy, s.ax, s.ay, c0, s.z0);
-    }
-    return;
   }
 
-  const float length = 1.0f / std::sqrt(s.inv_length2);
-  const float du = s.dx * s.inv_length2;  // u per pixel in x
-  const float inv_du = du != 0.0f ? 1.0f / du : 0.0f;
-  const float dd = s.dy / length;      // signed line distance per pixel in x
-  const float cap_u = reach / length;  // the caps reach u = −R/L and 1 + R/L
-  // Which end is on the left of a row: a when u grows with x.
-  const bool a_left = du > 0.0f;
-  const float lx = a_left ? s.ax : bx, ly = a_left ? s.ay : by, rx = a_left ? bx : s.ax,
-              ry = a_left ? by : s.ay;
-  const Float4 lc = a_left ? c0 : c1, rc = a_left ? c1 : c0;
-  const float lz = a_left ? s.z0 : z1, rz = a_left ? z1 : s.z0;
+  // The interior pixels lo … hi of a scanline, where the nearest point is inside the segment: the
+  // table distance d (signed) steps by dd, the parameter u by du, the colour c by c_step, and the
+  // depth is z0 + u·dz; c0 is the colour of a stroke without a gradient.
+  template <bool kGradient>
+  NDR_RASTER_INLINE void interior(float* row, float* zrow, int lo, int hi, float d, float dd,
+                                  float u, float du, Float4 c, Float4 c_step, Float4 c0, float z0,
+                                  float dz) const {
+    if constexpr (!kDepth) {
+      interior_run<kGradient>(row + lo * pixel_step, pixel_step, hi - lo + 1, d, dd, c, c_step,
+                              profile);
+    } else {
+      Float4 ca = broadcast_alpha(c);
+      const Float4 ca_step = broadcast_alpha(c_step);
+      const Float4 c0_alpha = broadcast_alpha(c0);
+      float* pixel = row + lo * pixel_step;
+      for (int i = lo; i <= hi; ++i, d += dd, pixel += pixel_step) {
+        const float coverage = profile.at_index_within_reach(std::abs(d));
+        blend(pixel, kGradient ? c : c0, kGradient ? ca : c0_alpha, coverage);
+        float& zp = zrow[i * zpixel_step];
+        if (coverage > 0.0f && c[3] > 0.0f) zp = std::min(zp, z0 + u * dz);
+        u += du;
+        if constexpr (kGradient) c += c_step, ca += ca_step;
+      }
+    }
+  }
 
-  // Rows whose every pixel is interior take a short path: across the band at height y the
-  // parameter is (y − a_y)/dy ± hb·|du|, so a row is all interior when (y − a_y)/dy lies in
-  // [δ, 1 − δ], δ = hb·|du| (plus a hair for rounding).
-  const float slope = s.dy != 0.0f ? s.dx / s.dy : 0.0f;  // x of the line per row
-  const float inv_dy = s.dy != 0.0f ? 1.0f / s.dy : 0.0f;
-  const float delta = s.band_half_width * std::abs(du) + 1e-4f;
-  const float k_index =
-      std::abs(dd) * profile.index_scale;  // table steps per pixel in x, across a row
-  const float dd_index = dd * profile.index_scale;
-  const Float4 c_step = dc * du;
-  const Float4 ca_step = broadcast_alpha(c_step);
-  const Float4 c0_alpha = broadcast_alpha(c0);
+  const std::size_t width;
+  const std::size_t pixel_step, scan_step, zpixel_step, zscan_step;
+  float* const base;
+  float* const zbase;
+  const CoverageProfile::Lookup profile;
+  const PixelRect clip;
+  const float x_min, x_max;  // column bounds are clamped to this range before they become ints
+};
 
+// A dot (a == b): each scanline crosses the disc of the reach in one chord, all cap pixels.
+template <bool kDepth, bool kTransposed>
+NDR_RASTER_INLINE void fill_dot(const Scanlines<kDepth, kTransposed>& lines,
+                                const PreparedStroke& s) {
+  const float reach = s.reach, reach2 = reach * reach;
+  const Float4 c0{s.c0.r, s.c0.g, s.c0.b, s.c0.a};
+  // (A segment shorter than 1/1000 px is a dot too: its extent still bounds the scanlines.)
+  const int row_lo = lines.first_scanline(std::min(s.ay, s.ay + s.dy) - reach);
+  const int row_hi = lines.last_scanline(std::max(s.ay, s.ay + s.dy) + reach);
   for (int j = row_lo; j <= row_hi; ++j) {
     const float cy = j + 0.5f, oy = cy - s.ay;
-    float* row = base + j * scan_step;
-    float* zrow = kDepth ? zbase + j * zscan_step : nullptr;
-    const float t_row = oy * inv_dy;
-    if (s.dy != 0.0f && t_row >= delta && t_row <= 1.0f - delta) {
-      const float x_c = s.ax + oy * slope;  // the line's x in this row
-      const int lo =
-          std::max(clip.x0, ceil_int(std::clamp(x_c - s.band_half_width - 0.5f, x_min, x_max)));
-      const int hi = std::min(clip.x1 - 1,
-                              floor_int(std::clamp(x_c + s.band_half_width - 0.5f, x_min, x_max)));
-      const float offset = lo + 0.5f - x_c;
-      // The distance to the line in table steps (signed; its magnitude indexes the table).
-      float d = offset * k_index;
-      float u = t_row + offset * du;
-      Float4 c = c0 + dc * u;
-      if constexpr (!kDepth) {
-        interior_run<kGradient>(row + lo * pixel_step, pixel_step, hi - lo + 1, d, k_index, c,
-                                c_step, profile);
-      } else {
-        Float4 ca = broadcast_alpha(c);
-        float* pixel = row + lo * pixel_step;
-        for (int i = lo; i <= hi; ++i, d += k_index, pixel += pixel_step) {
-          const float coverage = profile.at_index_within_reach(std::abs(d));
-          blend(pixel, kGradient ? c : c0, kGradient ? ca : c0_alpha, coverage);
-          float& zp = zrow[i * zpixel_step];
-          if (coverage > 0.0f && c[3] > 0.0f) zp = std::min(zp, s.z0 + u * s.dz);
-          u += du;
-          if constexpr (kGradient) c += c_step, ca += ca_step;
-        }
-      }
-      continue;
-    }
+    const float half = std::sqrt(std::max(0.0f, reach2 - oy * oy));  // the disc's chord
+    const int lo = lines.first(s.ax - half), hi = lines.last(s.ax + half);
+    float* row = lines.row(j);
+    float* zrow = lines.zrow(j);
+    for (int i = lo; i <= hi; ++i) lines.cap(row, zrow, i, cy, s.ax, s.ay, c0, s.z0);
+  }
+}
 
+// A segment, scanline by scanline. Each scanline is cut where the nearest point of the segment
+// changes kind: where it is an end (the caps: distance to that end, one square root), and where it
+// is inside the segment (the interior: distance to the line, linear in x — stepped by a constant,
+// as are the colour and the depth). With u(x) the parameter of the nearest point of the whole
+// line, the interior is 0 ≤ u ≤ 1, and the capsule lies inside the band |distance to the line| ≤ R
+// and the slab −R/L ≤ u ≤ 1 + R/L; all four bounds are straight lines, so each scanline's span is
+// a few multiply-adds. Rounding may put a pixel at u ≈ 0 on either side of a cut: both sides give
+// the same distance there.
+template <bool kGradient, bool kDepth, bool kTransposed>
+struct SegmentRows {
+  NDR_RASTER_INLINE SegmentRows(const Scanlines<kDepth, kTransposed>& scanlines,
+                                const PreparedStroke& stroke)
+      : lines(scanlines),
+        s(stroke),
+        bx(s.ax + s.dx),
+        by(s.ay + s.dy),
+        c0{s.c0.r, s.c0.g, s.c0.b, s.c0.a},
+        dc{s.dc.r, s.dc.g, s.dc.b, s.dc.a},
+        c1(c0 + dc),
+        z1(s.z0 + s.dz),
+        length(1.0f / std::sqrt(s.inv_length2)),
+        du(s.dx * s.inv_length2),
+        inv_du(du != 0.0f ? 1.0f / du : 0.0f),
+        dd(s.dy / length),
+        cap_u(s.reach / length),
+        a_left(du > 0.0f),
+        lx(a_left ? s.ax : bx),
+        ly(a_left ? s.ay : by),
+        rx(a_left ? bx : s.ax),
+        ry(a_left ? by : s.ay),
+        lc(a_left ? c0 : c1),
+        rc(a_left ? c1 : c0),
+        lz(a_left ? s.z0 : z1),
+        rz(a_left ? z1 : s.z0),
+        slope(s.dy != 0.0f ? s.dx / s.dy : 0.0f),
+        inv_dy(s.dy != 0.0f ? 1.0f / s.dy : 0.0f),
+        delta(s.band_half_width * std::abs(du) + 1e-4f),
+        k_index(std::abs(dd) * scanlines.profile.index_scale),
+        dd_index(dd * scanlines.profile.index_scale),
+        c_step(dc * du) {}
+
+  // Scanlines whose centre j + ½ lies within the reach of the segment's y extent.
+  NDR_RASTER_INLINE void fill() const {
+    const float y_lo = std::min(s.ay, by) - s.reach, y_hi = std::max(s.ay, by) + s.reach;
+    const int row_hi = lines.last_scanline(y_hi);
+    for (int j = lines.first_scanline(y_lo); j <= row_hi; ++j) {
+      const float oy = j + 0.5f - s.ay;
+      const float t_row = oy * inv_dy;
+      if (s.dy != 0.0f && t_row >= delta && t_row <= 1.0f - delta) {
+        interior_row(j, oy, t_row);
+      } else {
+        mixed_row(j, oy);
+      }
+    }
+  }
+
+  // A scanline whose every pixel is interior: across the band at height y the parameter is
+  // (y − a_y)/dy ± hb·|du|, so a scanline is all interior when (y − a_y)/dy lies in [δ, 1 − δ],
+  // δ = hb·|du| (plus a hair for rounding).
+  NDR_RASTER_INLINE void interior_row(int j, float oy, float t_row) const {
+    const float x_c = s.ax + oy * slope;  // the line's x in this scanline
+    const int lo = lines.first(x_c - s.band_half_width);
+    const int hi = lines.last(x_c + s.band_half_width);
+    const float offset = lo + 0.5f - x_c;
+    // The distance to the line in table steps (signed; its magnitude indexes the table).
+    const float d = offset * k_index;
+    const float u = t_row + offset * du;
+    lines.template interior<kGradient>(lines.row(j), lines.zrow(j), lo, hi, d, k_index, u, du,
+                                       c0 + dc * u, c_step, c0, s.z0, s.dz);
+  }
+
+  // A scanline that meets a cap: cap pixels left of the interior, the interior, cap pixels right
+  // of it (or, with no interior pixel, each pixel nearest to the end on its side of u = ½).
+  NDR_RASTER_INLINE void mixed_row(int j, float oy) const {
+    const float cy = j + 0.5f;
+    float* row = lines.row(j);
+    float* zrow = lines.zrow(j);
     const float uy = oy * s.dy * s.inv_length2;  // u at x = a_x; u(x) = uy + (x − a_x)·du
     // The span: the band ∩ the cap slab, as x of pixel centres.
-    float x_lo = x_min, x_hi = x_max;
+    float x_lo = lines.x_min, x_hi = lines.x_max;
     if (s.dy != 0.0f) {
       const float x_line = s.ax + oy * slope;
       x_lo = std::max(x_lo, x_line - s.band_half_width);
@@ -219,47 +281,69 @@ void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile,
       in_x_lo = std::min(x_u0, x_u1);
       in_x_hi = std::max(x_u0, x_u1);
     } else if (uy >= 0.0f && uy <= 1.0f) {
-      in_x_lo = x_min, in_x_hi = x_max;  // vertical, and this row is beside the segment
+      in_x_lo = lines.x_min, in_x_hi = lines.x_max;  // vertical, and beside the segment
     } else {
-      in_x_lo = x_max, in_x_hi = x_min;  // vertical, and this row is beyond an end
+      in_x_lo = lines.x_max, in_x_hi = lines.x_min;  // vertical, and beyond an end
     }
-    const int lo = std::max(clip.x0, ceil_int(std::clamp(x_lo - 0.5f, x_min, x_max)));
-    const int hi = std::min(clip.x1 - 1, floor_int(std::clamp(x_hi - 0.5f, x_min, x_max)));
-    if (lo > hi) continue;
-    int in_lo = std::max(lo, ceil_int(std::clamp(in_x_lo - 0.5f, x_min, x_max)));
-    int in_hi = std::min(hi, floor_int(std::clamp(in_x_hi - 0.5f, x_min, x_max)));
+    const int lo = lines.first(x_lo), hi = lines.last(x_hi);
+    if (lo > hi) return;
+    const int in_lo = std::max(lo, lines.first(in_x_lo));
+    const int in_hi = std::min(hi, lines.last(in_x_hi));
     if (in_lo > in_hi) {
-      // No interior pixel in this row: each is nearest to the end on its side of u = ½.
       for (int i = lo; i <= hi; ++i) {
         const bool near_a = uy + (i + 0.5f - s.ax) * du < 0.5f;
-        cap(row, zrow, i, cy, near_a ? s.ax : bx, near_a ? s.ay : by, near_a ? c0 : c1,
-            near_a ? s.z0 : z1);
+        lines.cap(row, zrow, i, cy, near_a ? s.ax : bx, near_a ? s.ay : by, near_a ? c0 : c1,
+                  near_a ? s.z0 : z1);
       }
-      continue;
+      return;
     }
-    for (int i = lo; i < in_lo; ++i) cap(row, zrow, i, cy, lx, ly, lc, lz);
+    for (int i = lo; i < in_lo; ++i) lines.cap(row, zrow, i, cy, lx, ly, lc, lz);
     // Interior: d(x) = ((x − a_x)·dy − (y − a_y)·dx)/L, stepped by dd; colour and depth by du.
-    float d = ((in_lo + 0.5f - s.ax) * s.dy - oy * s.dx) / length * profile.index_scale;
-    float u = uy + (in_lo + 0.5f - s.ax) * du;
-    Float4 c = c0 + dc * u;
-    if constexpr (!kDepth) {
-      interior_run<kGradient>(row + in_lo * pixel_step, pixel_step, in_hi - in_lo + 1, d, dd_index,
-                              c, c_step, profile);
-    } else {
-      Float4 ca = broadcast_alpha(c);
-      float* pixel = row + in_lo * pixel_step;
-      for (int i = in_lo; i <= in_hi; ++i, d += dd_index, pixel += pixel_step) {
-        const float coverage = profile.at_index_within_reach(std::abs(d));
-        blend(pixel, kGradient ? c : c0, kGradient ? ca : c0_alpha, coverage);
-        float& zp = zrow[i * zpixel_step];
-        if (coverage > 0.0f && c[3] > 0.0f) zp = std::min(zp, s.z0 + u * s.dz);
-        u += du;
-        if constexpr (kGradient) c += c_step, ca += ca_step;
-      }
-    }
-    for (int i = in_hi + 1; i <= hi; ++i) cap(row, zrow, i, cy, rx, ry, rc, rz);
+    const float d = ((in_lo + 0.5f - s.ax) * s.dy - oy * s.dx) / length * lines.profile.index_scale;
+    const float u = uy + (in_lo + 0.5f - s.ax) * du;
+    lines.template interior<kGradient>(row, zrow, in_lo, in_hi, d, dd_index, u, du, c0 + dc * u,
+                                       c_step, c0, s.z0, s.dz);
+    for (int i = in_hi + 1; i <= hi; ++i) lines.cap(row, zrow, i, cy, rx, ry, rc, rz);
+  }
+
+  const Scanlines<kDepth, kTransposed>& lines;
+  // Local copies: stores to the (float) pixels may not alias them, so they stay in registers.
+  const PreparedStroke s;
+  const float bx, by;
+  const Float4 c0, dc, c1;  // the colours at a and b, and their difference
+  const float z1;
+  const float length;
+  const float du;  // u per pixel in x
+  const float inv_du;
+  const float dd;     // signed line distance per pixel in x
+  const float cap_u;  // the caps reach u = −R/L and 1 + R/L
+  const bool a_left;  // which end is on the left of a scanline: a when u grows with x
+  const float lx, ly, rx, ry;
+  const Float4 lc, rc;
+  const float lz, rz;
+  const float slope;  // x of the line per scanline
+  const float inv_dy;
+  const float delta;
+  const float k_index;   // table steps per pixel in x, across an all-interior scanline
+  const float dd_index;  // the same, signed
+  const Float4 c_step;
+};
+
+// kTransposed: steep strokes are drawn by columns, so that every scanline holds at least
+// 2R/√2 pixels and the per-scanline set-up is shared by as many pixels as possible.
+template <bool kGradient, bool kDepth, bool kTransposed>
+void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile,
+               const PreparedStroke& stroke, const PixelRect& clip) {
+  const Scanlines<kDepth, kTransposed> lines(fb, coverage_profile, clip);
+  const PreparedStroke s = stroke;
+  if (s.inv_length2 == 0.0f) {
+    fill_dot(lines, s);
+  } else {
+    SegmentRows<kGradient, kDepth, kTransposed>(lines, s).fill();
   }
 }
+
+#undef NDR_RASTER_INLINE
 
 }  // namespace
 
