@@ -1,8 +1,10 @@
 #include "scene/scene_limits.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "core/error.h"
 #include "scene/scene.h"
 
 namespace ndr {
@@ -42,23 +44,74 @@ std::string format_count(double count) {
   return out;
 }
 
-SceneCost estimate_cost(const Scene& scene) {
+namespace {
+
+// Trail vertices × dot frames: the points TrailPaths traces once.
+double trail_path_points(const Trail& t, int frame_count) {
+  return static_cast<double>(t.vertices.size()) * ((std::max(1, frame_count) - 1) / t.step() + 1);
+}
+
+RenderMemory render_memory(const Scene& scene, bool depth_plane) {
+  RenderMemory m;
+  for (const SceneObject& o : scene.objects) {
+    const double v = static_cast<double>(o.mesh.vertices.cols());
+    const double e = static_cast<double>(o.mesh.edges.size());
+    m.meshes += v * 8.0 * scene.dim + e * 8;
+    m.geometry += estimated_bytes({v, e}, scene.dim) - (v * 8.0 * scene.dim + e * 8);
+    for (const Trail& t : o.trails) {
+      m.trail_paths += kTrailPathBytes * trail_path_points(t, scene.animation.frame_count);
+      m.trail_dots += kTrailDotBytes * static_cast<double>(t.vertices.size()) *
+                      t.most_shown(scene.animation.frame_count);
+    }
+  }
+  m.framebuffer = static_cast<double>(scene.image.width) * scene.image.height *
+                  (kPixelBytes + (depth_plane ? kDepthPixelBytes : 0));
+  return m;
+}
+
+// What to change when one frame does not fit: the advice for the largest part.
+std::string too_large_advice(const RenderMemory& m) {
+  const double trails = m.trail_paths + m.trail_dots;
+  if (trails >= m.framebuffer && trails >= m.meshes + m.geometry)
+    return "use fewer trail vertices, a shorter trail \"length\" or a larger \"every\"";
+  if (m.framebuffer >= m.meshes + m.geometry) return "render a smaller image (--width/--height)";
+  return "use smaller meshes";
+}
+
+}  // namespace
+
+SceneCost estimate_cost(const Scene& scene, bool depth_plane) {
   SceneCost cost;
   for (const SceneObject& o : scene.objects) {
-    const MeshSize size{static_cast<double>(o.mesh.vertices.cols()),
-                        static_cast<double>(o.mesh.edges.size())};
-    cost.vertices += size.vertices;
-    cost.edges += size.edges;
-    cost.bytes += estimated_bytes(size, scene.dim);
+    cost.vertices += static_cast<double>(o.mesh.vertices.cols());
+    cost.edges += static_cast<double>(o.mesh.edges.size());
     for (const Trail& t : o.trails) {
-      const int frames = t.length > 0 ? std::min(t.length, scene.animation.frame_count)
-                                      : scene.animation.frame_count;
       cost.trail_dots +=
-          static_cast<double>(t.vertices.size()) * std::ceil(frames / static_cast<double>(t.every));
+          static_cast<double>(t.vertices.size()) * t.most_shown(scene.animation.frame_count);
+      cost.trail_path_points += trail_path_points(t, scene.animation.frame_count);
     }
   }
   cost.edge_draws = cost.edges * scene.animation.frame_count;
+  cost.memory = render_memory(scene, depth_plane);
+  cost.bytes = cost.memory.total(1);
   return cost;
+}
+
+int frames_in_flight_that_fit(const Scene& scene, bool depth_plane) {
+  const SceneCost cost = estimate_cost(scene, depth_plane);
+  const RenderMemory& m = cost.memory;
+  if (m.total(1) > kMaxSceneBytes) {
+    throw InputError(SourceLocation{scene.source_path, 0, 0, ""},
+                     "too large to render: one frame needs about " + format_bytes(m.total(1)) +
+                         " of memory (trail dots " + format_bytes(m.trail_dots) + ": " +
+                         format_count(cost.trail_dots) + " a frame; trail paths " +
+                         format_bytes(m.trail_paths) + "; framebuffer " +
+                         format_bytes(m.framebuffer) + "; meshes " +
+                         format_bytes(m.meshes + m.geometry) + "), over the limit of " +
+                         format_bytes(kMaxSceneBytes) + "; " + too_large_advice(m));
+  }
+  const double fit = std::floor((kMaxSceneBytes - m.once()) / m.per_frame());
+  return static_cast<int>(std::clamp(fit, 1.0, 1e6));
 }
 
 }  // namespace ndr

@@ -2,11 +2,24 @@
 // SceneLimits: how large a scene may be, and what it costs. A scene beyond a limit is refused
 // before anything is generated, with the limit and the cost in the message.
 //
-// Memory model (per object, bytes): V·(16·n + 16) + E·40 —
+// Memory model of a mesh (per object, bytes): V·(16·n + 16) + E·40 —
 //   the mesh (8n per vertex coordinate set, 8 per edge), the per-frame transformed vertices
 //   (another 8n), their projections and depths (16 per vertex), and the rasteriser's per-edge
 //   work (about 32 per edge). The 20-cube (1 048 576 vertices, 10 485 760 edges) comes to about
 //   0.72 GiB; the 22-cube (4.2 M vertices, 46 M edges) would be 3.2 GiB and is refused.
+//
+// Memory model of a render (RenderMemory, bytes), everything a frame costs:
+//   once:                 the meshes, V·8n + E·8, and the trail paths, 32 per trail vertex and
+//                         dot frame (render/trail.h traces them once, at the dot frames);
+//   per frame in flight:  its geometry, V·(8n + 16) + E·32 (the rest of the mesh model), its
+//                         trail dots, 56 each (Trail::most_shown(): trail vertices × the dots one
+//                         vertex has within reach), and its framebuffer, 16 bytes a pixel (20 with
+//                         the EXR depth plane).
+// Once + one frame must fit kMaxSceneBytes, or the render is refused; more frames are drawn at
+// once only while they fit (frames_in_flight_that_fit), so `--threads` never multiplies the
+// framebuffers past the limit. The 1 024 trail vertices of a 10-cube over 100 000 frames need
+// about 5.3 GiB of dots in a late frame, and are refused; an 8192×8192 frame (1 GiB) is drawn one
+// at a time.
 
 #include <cstdint>
 #include <string>
@@ -21,10 +34,16 @@ inline constexpr int kMinDim = 2;
 inline constexpr int kMaxDim = 64;
 inline constexpr double kMaxEdges = 50'000'000;             // all objects together
 inline constexpr double kMaxVertices = 16'777'216;          // 2²⁴, all objects together
-inline constexpr double kMaxSceneBytes = 2.0 * (1u << 30);  // 2 GiB, the memory model above
+inline constexpr double kMaxSceneBytes = 2.0 * (1u << 30);  // 2 GiB, the memory models above
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr double kMaxPixels = 8192.0 * 8192.0;  // a 1 GiB float RGBA framebuffer
 inline constexpr int kMaxFrames = 1'000'000;
+
+// The bytes of the memory model per unit.
+inline constexpr double kTrailPathBytes = 32;  // one PixelVertex per trail vertex and dot frame
+inline constexpr double kTrailDotBytes = 56;   // a TrailDot and its tile-bin entries
+inline constexpr double kPixelBytes = 16;      // float RGBA
+inline constexpr double kDepthPixelBytes = 4;  // the EXR Z channel's plane
 
 double estimated_bytes(const MeshSize& size, int n);
 // "1.9 GiB", "731 MiB", "12 KiB"
@@ -32,11 +51,29 @@ std::string format_bytes(double bytes);
 // "201 326 592" (thin spaces would be nicer, but terminals differ: plain spaces)
 std::string format_count(double count);
 
-struct SceneCost {
-  double vertices = 0, edges = 0, trail_dots = 0;
-  double bytes = 0;       // the memory model above, for the whole scene
-  double edge_draws = 0;  // edges × frames, for the whole animation
+struct RenderMemory {
+  // Once per render.
+  double meshes = 0, trail_paths = 0;
+  // Per frame in flight.
+  double geometry = 0, trail_dots = 0, framebuffer = 0;
+
+  double once() const { return meshes + trail_paths; }
+  double per_frame() const { return geometry + trail_dots + framebuffer; }
+  double total(int frames_in_flight) const { return once() + frames_in_flight * per_frame(); }
 };
-SceneCost estimate_cost(const Scene& scene);
+
+struct SceneCost {
+  double vertices = 0, edges = 0;
+  double trail_dots = 0;         // the most dots one frame draws (all trails)
+  double trail_path_points = 0;  // trail vertices × dot frames, traced once
+  double edge_draws = 0;         // edges × frames, for the whole animation
+  RenderMemory memory;           // with a depth plane when asked for
+  double bytes = 0;              // memory.total(1): a render that draws one frame at a time
+};
+SceneCost estimate_cost(const Scene& scene, bool depth_plane = false);
+
+// How many frames a render may draw at once within kMaxSceneBytes (≥ 1). Throws InputError,
+// naming the scene file, what is too large and the limit, when not even one frame fits.
+int frames_in_flight_that_fit(const Scene& scene, bool depth_plane);
 
 }  // namespace ndr

@@ -48,7 +48,8 @@ std::string summarize_scene(const Scene& scene) {
   s += ". Estimated cost: " + format_count(cost.edges) + " edges a frame, " +
        format_count(cost.edge_draws) + " edge draws in all" +
        (cost.trail_dots > 0 ? ", " + format_count(cost.trail_dots) + " trail dots" : "") +
-       ", about " + format_bytes(cost.bytes) + " of memory.";
+       ", about " + format_bytes(cost.bytes) + " of memory to render one frame at a time (" +
+       format_bytes(cost.memory.per_frame()) + " more for each further frame in flight).";
   return s;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // SceneSummary: one paragraph describing a built scene — n, frames and image, each object with its
-// vertex and edge counts, and the estimated cost — for `ndrender check` and for logs.
+// vertex and edge counts, and the estimated cost (scene_limits.h: edges, trail dots and memory,
+// one frame at a time and for each further frame in flight) — for `ndrender check` and for logs.
 
 #include <string>
 
