@@ -35,6 +35,7 @@
 #include "render/gif_preview.h"
 #include "render/progress.h"
 #include "render/render_animation.h"
+#include "scene/scene_limits.h"
 #include "scene/scene_loader.h"
 
 namespace ndr::cli {
@@ -129,6 +130,15 @@ int run_render(const RenderCommandOptions& o) {
       std::printf("%d %s\n", frame, frame_file(scene, options, frame).c_str());
     }
     return 0;
+  }
+  const RenderThreads threads = plan_render_threads(scene, options);  // refuses what cannot fit
+  if (threads.frames_in_flight < threads.wanted) {
+    std::fprintf(stderr,
+                 "ndrender: note: drawing %d frame%s at a time instead of %d, each on %d threads: "
+                 "a frame needs about %s, and the memory limit is %s\n",
+                 threads.frames_in_flight, threads.frames_in_flight == 1 ? "" : "s", threads.wanted,
+                 threads.tile_threads, format_bytes(threads.frame_bytes).c_str(),
+                 format_bytes(kMaxSceneBytes).c_str());
   }
   options.output_dir = output_folder(o, scene);
 

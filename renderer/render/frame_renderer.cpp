@@ -1,11 +1,10 @@
 #include "render/frame_renderer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <limits>
-#include <thread>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "render/depth_cue.h"
 #include "render/line_rasterizer.h"
 
@@ -175,26 +174,14 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
     }
   }
 
-  // Draw: tile by tile (tiles share no pixel, so any number of threads may draw them).
-  if (threads <= 1 || tiles == 1) {
-    for (int ty = 0; ty < tiles_y; ++ty)
-      for (int tx = 0; tx < tiles_x; ++tx)
-        draw_tile(tx, ty, workspace, framebuffer, workspace.scratch);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    std::vector<double> scratch;
-    for (std::size_t t = next++; t < tiles; t = next++) {
-      draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), workspace,
-                framebuffer, scratch);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min<int>(threads, static_cast<int>(tiles)); ++t)
-    pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  // Draw: tile by tile (tiles share no pixel, so any number of threads may draw them). Worker 0
+  // uses the workspace's scratch, the others one of their own.
+  std::vector<std::vector<double>> scratch(
+      static_cast<std::size_t>(parallel_workers(tiles, std::max(1, threads)) - 1));
+  parallel_for(tiles, std::max(1, threads), nullptr, [&](std::size_t t, int worker) {
+    draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), workspace, framebuffer,
+              worker == 0 ? workspace.scratch : scratch[worker - 1]);
+  });
 }
 
 void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,

@@ -1,12 +1,12 @@
 #include "render/render_animation.h"
 
 #include <chrono>
-#include <exception>
 #include <mutex>
-#include <thread>
 
+#include "core/parallel_for.h"
 #include "farm/frame_selection.h"
 #include "render/frame_renderer.h"
+#include "scene/scene_limits.h"
 
 namespace ndr {
 
@@ -29,70 +29,84 @@ std::vector<int> frames_to_render(const Scene& scene, const RenderOptions& optio
   return out;
 }
 
+RenderThreads plan_render_threads(const Scene& scene, const RenderOptions& options) {
+  RenderThreads plan;
+  plan.wanted = parallel_workers(options.frames.size(), options.threads);
+  const bool depth = options.format == ImageFormat::kExr;
+  plan.frames_in_flight = std::min(plan.wanted, frames_in_flight_that_fit(scene, depth));
+  plan.frame_bytes = estimate_cost(scene, depth).memory.per_frame();
+  // Threads left over, when there are fewer frames in flight than threads, draw each frame's
+  // tiles.
+  const int threads = options.threads > 0 ? options.threads : hardware_threads();
+  plan.tile_threads = std::max(1, threads / plan.frames_in_flight);
+  return plan;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// One frame thread's own buffers, reused from frame to frame.
+struct FrameSlot {
+  FrameWorkspace workspace;  // geometry and draw list
+  Framebuffer framebuffer;
+};
+
+// The frames done so far, reported to options.on_progress (never concurrently).
+class FrameTally {
+ public:
+  explicit FrameTally(const RenderOptions& options) : options_(options) {}
+
+  void add(bool skipped) {
+    std::lock_guard lock(mutex_);
+    (skipped ? summary_.skipped : summary_.rendered)++;
+    if (options_.on_progress) {
+      options_.on_progress({summary_.rendered, summary_.skipped,
+                            static_cast<int>(options_.frames.size()), seconds()});
+    }
+  }
+
+  RenderSummary summary() const {
+    RenderSummary s = summary_;
+    s.cancelled = s.rendered + s.skipped < static_cast<int>(options_.frames.size());
+    s.seconds = seconds();
+    return s;
+  }
+
+ private:
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  const RenderOptions& options_;
+  const Clock::time_point start_ = Clock::now();
+  std::mutex mutex_;
+  RenderSummary summary_;
+};
+
+}  // namespace
+
 RenderSummary render_animation(const Scene& scene, const RenderOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
+  FrameTally tally(options);
+  const RenderThreads threads = plan_render_threads(scene, options);
   const FrameRenderer renderer(scene);  // chain, framing and trails: fixed for the whole animation
   const FrameFileOptions file_options{options.format, options.bits,
                                       scene.image.background_alpha < 1.0f};
   const bool with_depth = options.format == ImageFormat::kExr;
-
-  RenderSummary summary;
-  std::mutex mutex;  // guards summary, the progress callback and the first error
-  std::exception_ptr error;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-
-  // Frames in parallel; when there are fewer frames than threads, each frame's tiles too.
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t wanted =
-      options.threads > 0 ? static_cast<std::size_t>(options.threads) : cores;
-  const int threads_per_frame = static_cast<int>(
-      std::max<std::size_t>(1, wanted / std::max<std::size_t>(1, options.frames.size())));
-
-  auto worker = [&] {
-    FrameWorkspace workspace;  // this worker's geometry and draw list
-    Framebuffer framebuffer;   // this worker's one framebuffer
-    while (!stop.load() && !(options.cancel && options.cancel->load())) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= options.frames.size()) break;
-      const int frame = options.frames[i];
-      try {
-        const fs::path path = frame_file(scene, options, frame);
-        const bool done =
-            options.resume && frame_file_is_complete(path, scene.image.width, scene.image.height);
-        if (!done) {
-          // pose → view → chain → framing → raster
-          renderer.render(frame, workspace, framebuffer, with_depth, threads_per_frame);
-          write_frame(framebuffer, path, file_options);  // atomic: temp file + rename
-        }
-        std::lock_guard lock(mutex);
-        (done ? summary.skipped : summary.rendered)++;
-        if (options.on_progress) {
-          options.on_progress({summary.rendered, summary.skipped,
-                               static_cast<int>(options.frames.size()),
-                               std::chrono::duration<double>(Clock::now() - start).count()});
-        }
-      } catch (...) {
-        std::lock_guard lock(mutex);
-        if (!error) error = std::current_exception();
-        stop = true;
-      }
+  std::vector<FrameSlot> slots(static_cast<std::size_t>(threads.frames_in_flight));
+  auto render_frame = [&](std::size_t i, int worker) {
+    const int frame = options.frames[i];
+    const fs::path path = frame_file(scene, options, frame);
+    const bool done =
+        options.resume && frame_file_is_complete(path, scene.image.width, scene.image.height);
+    if (!done) {
+      FrameSlot& slot = slots[static_cast<std::size_t>(worker)];
+      // pose at t → view → projection chain → framing → rasteriser
+      renderer.render(frame, slot.workspace, slot.framebuffer, with_depth, threads.tile_threads);
+      write_frame(slot.framebuffer, path, file_options);  // atomic: temp file + rename
     }
+    tally.add(done);
   };
-
-  const std::size_t count = std::max<std::size_t>(1, std::min(wanted, options.frames.size()));
-  if (count == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < count; ++t) pool.emplace_back(worker);
-    for (std::thread& t : pool) t.join();
-  }
-  if (error) std::rethrow_exception(error);
-  summary.cancelled = summary.rendered + summary.skipped < static_cast<int>(options.frames.size());
-  summary.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return summary;
+  parallel_for(options.frames.size(), threads.frames_in_flight, options.cancel, render_frame);
+  return tally.summary();
 }
 
 }  // namespace ndr

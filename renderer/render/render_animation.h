@@ -3,16 +3,17 @@
 //
 //   built scene
 //   → FrameRenderer: projection chain, framing over the whole animation, trail paths   (once)
-//   → for each selected frame, on a pool of worker threads:
+//   → for each selected frame, in parallel (parallel_for, core/parallel_for.h):
 //       poses at t → world → view (camera) → projection chain → framing → rasterise
 //       (trails, edges, vertex dots)                                 (FrameRenderer::render)
 //       → write the frame file atomically                            (image_writer.h)
 //
-// Frames are independent: each worker owns one framebuffer and one workspace (with fewer frames
-// than threads, a frame's tiles are drawn on several threads as well), and a frame's
-// pixels depend on nothing but the scene and its number, so the output is the same for any
-// thread count, any frame order and any sharding (the framing is fitted over all frames, not the
-// selected ones).
+// Frames are independent: each frame thread owns one framebuffer and one workspace (with fewer
+// frames in flight than threads, a frame's tiles are drawn on several threads as well), and a
+// frame's pixels depend on nothing but the scene and its number, so the output is the same for
+// any thread count, any frame order and any sharding (the framing is fitted over all frames, not
+// the selected ones). How many frames are in flight at once is bounded by the memory model
+// (scene_limits.h: each costs a framebuffer and its trail dots).
 //
 // Interruption: when *cancel becomes true (the render command sets it on SIGINT/SIGTERM), no new
 // frame is started; frames in flight are finished and written. An exception in a frame stops the
@@ -54,6 +55,18 @@ struct RenderSummary {
   bool cancelled = false;  // stopped early by *cancel; some selected frames were not rendered
   double seconds = 0;
 };
+
+// How a render spreads over threads (core/parallel_for.h): frames_in_flight frames at once, each
+// with its own framebuffer, and each drawn on tile_threads threads. Without a memory limit that is
+// min(threads, frames) frames; with fewer frames in flight than threads, the rest draw tiles.
+struct RenderThreads {
+  int wanted = 1;            // min(options.threads or every core, the frames selected)
+  int frames_in_flight = 1;  // ≤ wanted: as many as fit the memory limit (scene_limits.h)
+  int tile_threads = 1;
+  double frame_bytes = 0;  // the memory of each frame in flight (scene_limits.h)
+};
+// Throws InputError when not even one frame in flight fits the memory limit.
+RenderThreads plan_render_threads(const Scene& scene, const RenderOptions& options);
 
 RenderSummary render_animation(const Scene& scene, const RenderOptions& options);
 

@@ -65,3 +65,22 @@ ndrender_add_cli_test(CliRenderBadShard EXIT_CODE 2 PASS "ndrender: error: [^\n]
   ARGS render ${_scene} -o ${_out}/shard --shard 3/3)
 ndrender_add_cli_test(CliRenderBadFormat EXIT_CODE 2 PASS "--format: bmp not in \\{png,exr\\}"
   ARGS render ${_scene} -o ${_out}/format --format bmp)
+
+# The memory model (scene_limits.h) counts everything a frame costs. issue 10, D13: 1 024 trail
+# vertices over 100 000 frames (a late frame draws 102 400 000 dots) are refused at once, and
+# `check` states the figure; D14: 8192² frames with --threads 8 are drawn one at a time, said in
+# one line on stderr (here before an unwritable output folder stops the run, to keep it cheap).
+set(_trails ${PROJECT_SOURCE_DIR}/tests/cli/data/trails_too_long.json)
+ndrender_add_cli_test(CliRenderRefusesTrailsBeyondTheMemoryLimit EXIT_CODE 2
+  PASS "^ndrender: error: [^\n]*trails_too_long\\.json: too large to render: one frame needs about [0-9.]+ GiB of memory \\(trail dots [0-9.]+ GiB: 102 400 000 a frame; trail paths [0-9.]+ GiB; framebuffer [^;]+; meshes [^)]+\\), over the limit of 2\\.0 GiB; use fewer trail vertices, a shorter trail \"length\" or a larger \"every\"\n\\[exit 2\\]\n$"
+  ARGS render ${_trails} --frames 99999 -q --threads 1 -o ${_out}/trails)
+set_tests_properties(CliRenderRefusesTrailsBeyondTheMemoryLimit PROPERTIES TIMEOUT 20)
+ndrender_add_cli_test(CliCheckStatesTheTrailCost EXIT_CODE 0
+  PASS "102 400 000 trail dots, about [0-9.]+ GiB of memory to render one frame at a time \\([0-9.]+ GiB more for each further frame in flight\\)"
+  ARGS check ${_trails})
+ndrender_add_cli_test(CliRenderDrawsLargeFramesOneAtATime EXIT_CODE 3
+  PASS "^ndrender: note: drawing 1 frame at a time instead of 8, each on 8 threads: a frame needs about 1\\.0 GiB, and the memory limit is 2\\.0 GiB\nndrender: error: /dev/null/frames: cannot create the output folder"
+  ARGS render scenes/paper_fig1.json --width 8192 --height 8192 --threads 8 --frames 0-7 -o /dev/null/frames)
+ndrender_add_cli_test(CliRenderKeepsThreadsThatFit EXIT_CODE 3
+  PASS "^ndrender: error: /dev/null/frames: cannot create the output folder"
+  ARGS render scenes/paper_fig1.json --width 4096 --height 4095 --threads 8 --frames 0-7 -o /dev/null/frames)

@@ -120,6 +120,28 @@ TEST(RenderAnimation, UnwritableFolderIsAnOutputError) {
   EXPECT_THROW(render_animation(scene, options_for("/dev/null/out", {0}, 1)), OutputError);
 }
 
+// Threads beyond the frames draw tiles; frames in flight are bounded by the memory model: 8192²
+// frames (1 GiB each) with 8 threads are drawn one at a time, on 8 threads each (issue 10, D14).
+TEST(RenderAnimation, ThreadsSplitBetweenFramesAndTilesWithinTheMemoryLimit) {
+  Scene scene = small_animation();
+  RenderOptions o = options_for("", {0, 1, 2, 3, 4, 5}, 8);
+  RenderThreads t = plan_render_threads(scene, o);
+  EXPECT_EQ(t.wanted, 6);
+  EXPECT_EQ(t.frames_in_flight, 6);
+  EXPECT_EQ(t.tile_threads, 1);
+  o.frames = {2, 3};
+  t = plan_render_threads(scene, o);
+  EXPECT_EQ(t.frames_in_flight, 2);
+  EXPECT_EQ(t.tile_threads, 4);
+  scene.image.width = scene.image.height = 8192;
+  o.frames = {0, 1, 2, 3, 4, 5};
+  t = plan_render_threads(scene, o);
+  EXPECT_EQ(t.wanted, 6);
+  EXPECT_EQ(t.frames_in_flight, 1);
+  EXPECT_EQ(t.tile_threads, 8);
+  EXPECT_GT(t.frame_bytes, 8192.0 * 8192 * 16);
+}
+
 TEST(RenderAnimation, ExrFramesCarryDepth) {
   const Scene scene = small_animation();
   const fs::path dir = scratch_dir("exr");
