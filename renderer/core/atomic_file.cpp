@@ -1,10 +1,15 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
-#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <system_error>
+#include <vector>
 
 #include "core/error.h"
 
@@ -12,7 +17,36 @@ namespace ndr {
 namespace fs = std::filesystem;
 
 namespace {
-std::atomic<unsigned> g_temp_counter{0};
+
+// The process's umask, read without changing it: umask(2) can only be read by setting it, which
+// would race with files other threads create meanwhile. Linux ≥ 4.7 reports it in
+// /proc/self/status (read each time, about 20 µs, so a changed umask counts); elsewhere 022.
+mode_t process_umask() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("Umask:", 0) == 0) {
+      return static_cast<mode_t>(std::strtol(line.c_str() + 6, nullptr, 8));
+    }
+  }
+  return 022;
+}
+
+std::string errno_text(int error) { return std::strerror(error); }
+
+}  // namespace
+
+int write_all_at(int fd, const void* data, std::size_t size, long long offset) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::pwrite(fd, p, size, static_cast<off_t>(offset));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return errno;
+    if (n == 0) return ENOSPC;  // nothing accepted and no error: treat as a full device
+    p += n;
+    size -= static_cast<std::size_t>(n);
+    offset += n;
+  }
+  return 0;
 }
 
 AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
@@ -25,34 +59,59 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
   if (::access(dir.c_str(), W_OK) != 0) {
     throw OutputError(target_.string(), "folder '" + dir.string() + "' is not writable");
   }
-  temp_ = dir / ("." + target_.stem().string() + "." + std::to_string(::getpid()) + "." +
-                 std::to_string(g_temp_counter++) + ".tmp" + target_.extension().string());
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string.
+  std::string suffix(".tmp");
+  suffix += target_.extension().string();
+  std::string leaf(".");
+  leaf += target_.stem().string();
+  leaf += ".XXXXXX";
+  leaf += suffix;
+  const std::string name = (dir / leaf).string();
+  std::vector<char> buffer(name.begin(), name.end());
+  buffer.push_back('\0');
+  fd_ = ::mkostemps(buffer.data(), static_cast<int>(suffix.size()), O_CLOEXEC);
+  if (fd_ < 0) {
+    throw OutputError(target_.string(), "cannot create a temporary file in '" + dir.string() +
+                                            "': " + errno_text(errno));
+  }
+  temp_ = buffer.data();
+  // mkstemp creates 0600; outputs are shared files, so 0644 as the umask allows.
+  if (::fchmod(fd_, 0644 & ~process_umask()) != 0) {
+    const int error = errno;
+    ::close(fd_);
+    ::unlink(temp_.c_str());
+    throw OutputError(target_.string(),
+                      "cannot set the temporary file's mode: " + errno_text(error));
+  }
 }
 
 AtomicFile::~AtomicFile() {
-  if (!committed_) {
-    std::error_code ec;
-    fs::remove(temp_, ec);
-  }
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_ && !temp_.empty()) ::unlink(temp_.c_str());
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  const int error = write_all_at(fd_, bytes.data(), bytes.size(), written_);
+  if (error != 0) throw OutputError(target_.string(), "write failed: " + errno_text(error));
+  written_ += static_cast<long long>(bytes.size());
 }
 
 void AtomicFile::commit() {
-  std::error_code ec;
-  fs::rename(temp_, target_, ec);
-  if (ec)
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
+    throw OutputError(target_.string(), "write failed when closing: " + errno_text(errno));
+  }
+  if (::rename(temp_.c_str(), target_.c_str()) != 0) {
     throw OutputError(target_.string(),
-                      "cannot rename the finished file into place: " + ec.message());
+                      "cannot rename the finished file into place: " + errno_text(errno));
+  }
   committed_ = true;
 }
 
-void write_file_atomically(const fs::path& target, const std::string& contents) {
+void write_file_atomically(const fs::path& target, std::string_view contents) {
   AtomicFile file(target);
-  {
-    std::ofstream out(file.temp_path(), std::ios::binary);
-    out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-    out.close();
-    if (!out) throw OutputError(target.string(), "write failed (disk full?)");
-  }
+  file.write(contents);
   file.commit();
 }
 

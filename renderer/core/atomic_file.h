@@ -1,36 +1,60 @@
 #pragma once
 // AtomicFile: write an output under a temporary name in the same folder, then rename it into
-// place, so that an interrupted run never leaves a half-written file behind. Every writer in
-// ndrender (frames, glTF, POV-Ray scenes, CSV, plots) goes through it.
+// place, so that an interrupted or failed run never leaves a half-written file under the final
+// name. Every writer in ndrender (frames, GIF previews, glTF, POV-Ray scenes, CSV, plots) goes
+// through it.
+//
+// The temporary is created by mkostemps(): "<dir>/.<stem>.XXXXXX.tmp<ext>", where XXXXXX is six
+// random letters and digits chosen by the C library, opened with O_CREAT|O_EXCL (so a planted
+// file or symlink at that name is never opened or followed: mkostemps picks another name), then
+// fchmod'ed to 0644 minus the umask (mkstemp itself creates 0600). All writes go to that
+// descriptor, never to the name: an attacker who can rename entries in a shared folder can swap
+// the name under us, but not what the descriptor points at. The extension stays last so that
+// format-sniffing writers (OpenImageIO) still see it. farm/stale_temporaries.h finds what an
+// interrupted writer leaves behind by this pattern.
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace ndr {
 
 class AtomicFile {
  public:
-  // Chooses a temporary path beside `target` ("<dir>/.<name>.<pid>.<n>.tmp", keeping the
-  // extension last so that format-sniffing writers such as OpenImageIO still see it).
-  // Throws OutputError if the folder does not exist or is not writable.
+  // Creates the temporary file beside `target`. Throws OutputError if the folder does not exist,
+  // is not writable, or the file cannot be created.
   explicit AtomicFile(std::filesystem::path target);
-  ~AtomicFile();  // removes the temporary file unless commit() succeeded
+  ~AtomicFile();  // closes the descriptor and removes the temporary unless commit() succeeded
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   const std::filesystem::path& temp_path() const { return temp_; }
   const std::filesystem::path& target() const { return target_; }
+  // The open, writable descriptor of the temporary file (−1 after commit()).
+  int fd() const { return fd_; }
 
-  // Renames the temporary file onto the target. Throws OutputError on failure.
+  // Appends all of `bytes` to what write() wrote before. Throws OutputError naming the target on
+  // any failure (a full disk: ENOSPC, a quota, an I/O error).
+  void write(std::string_view bytes);
+
+  // Closes the descriptor (a failed close is a failed write: NFS and quotas report there), then
+  // renames the temporary onto the target. Throws OutputError on failure; the temporary is then
+  // removed by the destructor and the target is untouched.
   void commit();
 
  private:
   std::filesystem::path target_;
   std::filesystem::path temp_;
+  int fd_ = -1;
+  long long written_ = 0;  // bytes appended by write()
   bool committed_ = false;
 };
 
-// Writes `contents` to `target` atomically.
-void write_file_atomically(const std::filesystem::path& target, const std::string& contents);
+// Writes `contents` to `target` atomically. Throws OutputError naming `target`.
+void write_file_atomically(const std::filesystem::path& target, std::string_view contents);
+
+// Writes all of `size` bytes at `offset` of `fd`, retrying short writes and EINTR; returns 0 or
+// the errno of the failure (ENOSPC when the device accepted nothing more).
+int write_all_at(int fd, const void* data, std::size_t size, long long offset);
 
 }  // namespace ndr

@@ -1,4 +1,5 @@
-// StaleTemporaries (stale_temporaries.h): match AtomicFile's ".<stem>.<pid>.<n>.tmp<ext>" names.
+// StaleTemporaries (stale_temporaries.h): match AtomicFile's ".<stem>.XXXXXX.tmp<ext>" names, and
+// the ".<stem>.<pid>.<n>.tmp<ext>" names that versions before mkstemp left.
 #include "farm/stale_temporaries.h"
 
 #include <algorithm>
@@ -11,6 +12,20 @@ namespace {
 bool is_decimal(const std::string& text) {
   return !text.empty() &&
          std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// mkstemp's six random letters and digits.
+bool is_mkstemp_suffix(const std::string& text) {
+  return text.size() == 6 && std::all_of(text.begin(), text.end(), [](char c) {
+           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+         });
+}
+
+// The old "<pid>.<n>".
+bool is_pid_and_counter(const std::string& text) {
+  const std::size_t dot = text.find('.');
+  return dot != std::string::npos && is_decimal(text.substr(0, dot)) &&
+         is_decimal(text.substr(dot + 1));
 }
 
 }  // namespace
@@ -32,15 +47,10 @@ std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path
         !name.ends_with(suffix)) {
       continue;
     }
-    // The middle must be "<pid>.<n>", so that frame_0007 never claims frame_0007b's files.
+    // The middle must be AtomicFile's, so that frame_0007 never claims frame_0007b's files.
     const std::string middle =
         name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
-    const std::size_t dot = middle.find('.');
-    if (dot == std::string::npos || !is_decimal(middle.substr(0, dot)) ||
-        !is_decimal(middle.substr(dot + 1))) {
-      continue;
-    }
-    found.push_back(it->path());
+    if (is_mkstemp_suffix(middle) || is_pid_and_counter(middle)) found.push_back(it->path());
   }
   std::sort(found.begin(), found.end());
   return found;

@@ -108,9 +108,9 @@ if [ "\$1" = render ]; then
     mapfile -t mine < <("\$real" frames "\$scene" -o "\$out" --shard "\$shard")
     "\$real" render "\$scene" -o "\$out" --frames "\${mine[0]%% *}" --shard 0/1 --resume
     # What a kill in the middle of writing the next frame leaves: a half-written temporary,
-    # named as AtomicFile names it.
+    # named as AtomicFile names it (six random letters and digits).
     next=\${mine[1]#* }
-    head -c 100 "\${mine[0]#* }" >"\$(dirname "\$next")/.\$(basename "\$next" .png).\$\$.0.tmp.png"
+    head -c 100 "\${mine[0]#* }" >"\$(dirname "\$next")/.\$(basename "\$next" .png).k3Xq9Z.tmp.png"
     touch "\$out/../stalled"
     sleep 300  # until scancel
   fi
