@@ -20,6 +20,7 @@
 #include "export/gltf_writer.h"
 #include "export/pov_exporter.h"
 #include "farm/frame_selection.h"
+#include "render/frame_files.h"
 #include "scene/scene_loader.h"
 
 namespace ndr::cli {
@@ -70,7 +71,7 @@ int run_pov(const PovCommandOptions& o) {
   // Like `render --width/--height`: the framing then fits the new size.
   if (o.width > 0) scene.image.width = o.width;
   if (o.height > 0) scene.image.height = o.height;
-  const fs::path dir = o.output.empty() ? fs::path("out") / scene.name / "pov" : fs::path(o.output);
+  const fs::path dir = output_folder_or_default(o.output, scene.name, "pov");
   PovExportOptions options;
   if (!o.frames.empty())
     options.frames = parse_frame_range(o.frames, scene.animation.frame_count, "--frames");

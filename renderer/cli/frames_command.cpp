@@ -4,8 +4,9 @@
 //
 //   (default)  one line per selected frame: "<frame> <path>", in frame order
 //   --missing  only the selected frames whose file does not exist yet
-//   --check    every selected frame must exist, be readable by OpenImageIO and have the scene's
-//              size (the scene's, or --width/--height when the render overrode it); prints
+//   --check    every selected frame must be complete as `render --resume` means it
+//              (render/frame_files.h: it exists, decodes fully, and has the scene's size, or
+//              --width/--height when the render overrode it); prints
 //              "missing|invalid <frame> <path>[: why]" for each one that is not, and exits 1 if any
 //              is (the farm's assembly job runs this before assembling)
 //   --clean    remove temporary files that interrupted writers left beside the selected frames
@@ -24,9 +25,9 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
-#include "farm/frame_check.h"
 #include "farm/frame_selection.h"
 #include "farm/stale_temporaries.h"
+#include "render/frame_files.h"
 #include "scene/scene_loader.h"
 
 namespace ndr::cli {
@@ -52,8 +53,7 @@ int run_frames(const FramesOptions& options) {
   if (options.width > 0) scene.image.width = options.width;
   if (options.height > 0) scene.image.height = options.height;
   const int frame_count = scene.animation.frame_count;
-  const fs::path dir =
-      options.output.empty() ? fs::path("out") / scene.name : fs::path(options.output);
+  const fs::path dir = output_folder_or_default(options.output, scene.name);
 
   std::optional<FrameRange> range;
   if (!options.frames.empty()) range = parse_frame_range(options.frames, frame_count, "--frames");
@@ -81,14 +81,13 @@ int run_frames(const FramesOptions& options) {
     int bad = 0;
     for (int f : frames) {
       const fs::path path = frame_path(dir, f, frame_count, extension);
-      const std::optional<std::string> problem =
-          frame_problem(path, scene.image.width, scene.image.height);
-      if (!problem) continue;
+      const FrameReport report = check_frame(path, scene.image.width, scene.image.height);
+      if (report.complete()) continue;
       ++bad;
-      if (*problem == "missing") {
+      if (report.status == FrameStatus::kMissing) {
         std::printf("missing %d %s\n", f, path.c_str());
       } else {
-        std::printf("invalid %d %s: %s\n", f, path.c_str(), problem->c_str());
+        std::printf("invalid %d %s: %s\n", f, path.c_str(), report.describe().c_str());
       }
     }
     if (bad > 0) {
@@ -141,8 +140,8 @@ void add_frames_command(CLI::App& app, CommandResult& result) {
   cmd->add_flag("--missing", options->missing,
                 "List only the frames whose file does not exist yet");
   cmd->add_flag("--check", options->check,
-                "Check every selected frame exists, reads back and has the scene's size; exit 1 "
-                "naming any that do not");
+                "Check every selected frame exists, decodes fully and has the scene's size (what "
+                "render --resume trusts); exit 1 naming any that do not");
   cmd->add_flag("--clean", options->clean,
                 "Remove temporary files left by interrupted writers of the selected frames (only "
                 "when nothing renders them)");

@@ -31,6 +31,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "farm/frame_selection.h"
+#include "render/frame_files.h"
 #include "render/framebuffer.h"
 #include "render/gif_preview.h"
 #include "render/progress.h"
@@ -92,7 +93,7 @@ class InterruptGuard {
 constexpr int kInterruptedExit = 130;  // 128 + SIGINT, the shell's convention
 
 fs::path output_folder(const RenderCommandOptions& o, const Scene& scene) {
-  const fs::path dir = o.output.empty() ? fs::path("out") / scene.name : fs::path(o.output);
+  const fs::path dir = output_folder_or_default(o.output, scene.name);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir, ec)) {
@@ -124,7 +125,7 @@ int run_render(const RenderCommandOptions& o) {
   options.frames = select_frames(frame_count, range, shard);
 
   if (o.list_frames) {
-    options.output_dir = o.output.empty() ? fs::path("out") / scene.name : fs::path(o.output);
+    options.output_dir = output_folder_or_default(o.output, scene.name);
     for (int frame : frames_to_render(scene, options)) {
       std::printf("%d %s\n", frame, frame_file(scene, options, frame).c_str());
     }

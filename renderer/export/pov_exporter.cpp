@@ -7,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "export/gltf_exporter.h"  // trail_dot_frames, trail_dot_shown
+#include "render/frame_files.h"
 
 namespace ndr {
 namespace fs = std::filesystem;

@@ -135,19 +135,4 @@ std::vector<int> select_frames(int frame_count, const std::optional<FrameRange>&
   return frames;
 }
 
-std::filesystem::path frame_path(const std::filesystem::path& dir, int frame, int frame_count,
-                                 const std::string& extension) {
-  NDR_DCHECK(frame >= 0);
-  int digits = 1;
-  for (int largest = frame_count > 1 ? frame_count - 1 : 0; largest >= 10; largest /= 10) ++digits;
-  if (digits < 4) digits = 4;
-  std::string number = std::to_string(frame);
-  if (static_cast<int>(number.size()) < digits) {
-    number.insert(0, static_cast<std::size_t>(digits) - number.size(), '0');
-  }
-  std::string ext = extension;
-  if (!ext.empty() && ext.front() != '.') ext.insert(0, 1, '.');  // "png" and ".png" both work
-  return dir / ("frame_" + number + ext);
-}
-
 }  // namespace ndr

@@ -7,7 +7,6 @@
 // SLURM_ARRAY_TASK_MIN) choose it, so a Slurm job array needs no wrapper. Any N ≥ 1 is allowed;
 // shards beyond the frame count are empty. Every frame belongs to exactly one shard.
 
-#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,10 +38,5 @@ std::optional<Shard> shard_from_environment();
 // The frames this process renders, in increasing order.
 std::vector<int> select_frames(int frame_count, const std::optional<FrameRange>& range,
                                const std::optional<Shard>& shard);
-
-// The deterministic output path of one frame: DIR/frame_0007.png. The number has at least four
-// digits, more when frame_count needs them, so names sort in frame order.
-std::filesystem::path frame_path(const std::filesystem::path& dir, int frame, int frame_count,
-                                 const std::string& extension);
 
 }  // namespace ndr

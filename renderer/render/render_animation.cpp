@@ -5,7 +5,7 @@
 #include <mutex>
 #include <thread>
 
-#include "farm/frame_selection.h"
+#include "render/frame_files.h"
 #include "render/frame_renderer.h"
 
 namespace ndr {
@@ -21,8 +21,8 @@ std::vector<int> frames_to_render(const Scene& scene, const RenderOptions& optio
   if (!options.resume) return options.frames;
   std::vector<int> out;
   for (int frame : options.frames) {
-    if (!frame_file_is_complete(frame_file(scene, options, frame), scene.image.width,
-                                scene.image.height)) {
+    if (!frame_is_complete(frame_file(scene, options, frame), scene.image.width,
+                           scene.image.height)) {
       out.push_back(frame);
     }
   }
@@ -60,7 +60,7 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
       try {
         const fs::path path = frame_file(scene, options, frame);
         const bool done =
-            options.resume && frame_file_is_complete(path, scene.image.width, scene.image.height);
+            options.resume && frame_is_complete(path, scene.image.width, scene.image.height);
         if (!done) {
           // pose → view → chain → framing → raster
           renderer.render(frame, workspace, framebuffer, with_depth, threads_per_frame);

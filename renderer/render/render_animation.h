@@ -42,7 +42,7 @@ struct RenderOptions {
   ImageFormat format = ImageFormat::kPng;
   int bits = 8;             // PNG: 8 or 16
   std::vector<int> frames;  // the frames to render (e.g. from select_frames), in order
-  bool resume = false;      // skip frames whose file is complete (frame_file_is_complete)
+  bool resume = false;      // skip frames whose file is complete (frame_is_complete)
   int threads = 0;          // 0: every core
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const RenderProgress&)> on_progress;  // after each frame; never concurrently

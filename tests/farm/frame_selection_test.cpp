@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "render/frame_files.h"
 
 namespace ndr {
 namespace {
@@ -218,16 +219,6 @@ TEST(ShardFromEnvironment, RejectsInconsistentVariables) {
     SlurmEnvironment env("3", nullptr);
     expect_one_line_input_error([] { shard_from_environment(); }, "--shard");
   }
-}
-
-TEST(FramePath, IsDeterministicAndSortsInFrameOrder) {
-  EXPECT_EQ(frame_path("out/a", 7, 12, "png"), std::filesystem::path("out/a/frame_0007.png"));
-  EXPECT_EQ(frame_path("out/a", 7, 12, ".png"), std::filesystem::path("out/a/frame_0007.png"));
-  EXPECT_EQ(frame_path("d", 0, 1, "png").filename(), "frame_0000.png");
-  EXPECT_EQ(frame_path("d", 9999, 10000, "png").filename(), "frame_9999.png");
-  // More than 10 000 frames: every name gets five digits, so they still sort.
-  EXPECT_EQ(frame_path("d", 7, 10001, "png").filename(), "frame_00007.png");
-  EXPECT_EQ(frame_path("d", 10000, 10001, "png").filename(), "frame_10000.png");
 }
 
 TEST(FramePath, TwoShardsNeverShareAFile) {

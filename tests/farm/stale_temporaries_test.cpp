@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/atomic_file.h"
-#include "farm/frame_selection.h"
+#include "render/frame_files.h"
 
 namespace ndr {
 namespace {

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "farm/frame_selection.h"
+#include "render/frame_files.h"
 #include "test_scenes.h"
 
 namespace ndr {
@@ -126,7 +127,7 @@ TEST(RenderAnimation, ExrFramesCarryDepth) {
   RenderOptions o = options_for(dir, {1}, 1);
   o.format = ImageFormat::kExr;
   render_animation(scene, o);
-  EXPECT_TRUE(frame_file_is_complete(dir / "frame_0001.exr", 96, 64));
+  EXPECT_TRUE(frame_is_complete(dir / "frame_0001.exr", 96, 64));
 }
 
 }  // namespace

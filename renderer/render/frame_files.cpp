@@ -1,0 +1,115 @@
+#include "render/frame_files.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <system_error>
+#include <vector>
+
+#include "core/error.h"
+#include "render/oiio_message.h"
+#include "render/png_structure.h"
+
+namespace ndr {
+
+namespace fs = std::filesystem;
+
+fs::path frame_path(const fs::path& dir, int frame, int frame_count, const std::string& extension) {
+  NDR_DCHECK(frame >= 0);
+  int digits = 1;
+  for (int largest = frame_count > 1 ? frame_count - 1 : 0; largest >= 10; largest /= 10) ++digits;
+  if (digits < 4) digits = 4;
+  std::string number = std::to_string(frame);
+  if (static_cast<int>(number.size()) < digits) {
+    number.insert(0, static_cast<std::size_t>(digits) - number.size(), '0');
+  }
+  std::string ext = extension;
+  if (!ext.empty() && ext.front() != '.') ext.insert(0, 1, '.');
+  return dir / ("frame_" + number + ext);
+}
+
+fs::path default_output_folder(const std::string& scene_name) {
+  const bool one_component = !scene_name.empty() && scene_name != "." && scene_name != ".." &&
+                             scene_name.find('/') == std::string::npos &&
+                             scene_name.find('\0') == std::string::npos;
+  if (!one_component) {
+    throw InputError("scene name '" + printable(scene_name) +
+                     "' cannot name the default output folder out/<scene name>; expected one "
+                     "folder name, or pass -o DIR");
+  }
+  return fs::path("out") / scene_name;
+}
+
+fs::path output_folder_or_default(const std::string& given, const std::string& scene_name,
+                                  const fs::path& subfolder) {
+  if (!given.empty()) return given;
+  return subfolder.empty() ? default_output_folder(scene_name)
+                           : default_output_folder(scene_name) / subfolder;
+}
+
+std::string FrameReport::describe() const {
+  switch (status) {
+    case FrameStatus::kComplete:
+      return "complete";
+    case FrameStatus::kMissing:
+      return "missing";
+    case FrameStatus::kUnreadable:
+      return "cannot be read: " + detail;
+    case FrameStatus::kWrongSize:
+      return "is " + detail;
+    case FrameStatus::kUndecodable:
+      return "cannot be decoded: " + detail;
+  }
+  return detail;
+}
+
+namespace {
+
+// Decodes every scanline, 64 rows at a time in the file's own pixel type (no conversion, and a
+// bounded buffer whatever the frame's size).
+bool decodes_completely(OIIO::ImageInput& in) {
+  const OIIO::ImageSpec& spec = in.spec();
+  constexpr int kRows = 64;
+  std::vector<std::byte> rows(spec.scanline_bytes(true) * kRows);
+  for (int y = spec.y; y < spec.y + spec.height; y += kRows) {
+    const int end = std::min(y + kRows, spec.y + spec.height);
+    if (!in.read_scanlines(0, 0, y, end, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN,
+                           rows.data())) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+FrameReport check_frame(const fs::path& path, int width, int height, FrameCheck check) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) return {FrameStatus::kMissing, ""};
+  if (!fs::is_regular_file(status)) return {FrameStatus::kUnreadable, "not a regular file"};
+  auto in = OIIO::ImageInput::open(path.string());
+  if (!in) return {FrameStatus::kUnreadable, oiio_message(OIIO::geterror())};
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width != width || spec.height != height) {
+    return {FrameStatus::kWrongSize, std::to_string(spec.width) + "×" +
+                                         std::to_string(spec.height) + " pixels, expected " +
+                                         std::to_string(width) + "×" + std::to_string(height)};
+  }
+  if (check == FrameCheck::kHeaderOnly) return {FrameStatus::kComplete, ""};
+  // A cut-off PNG is found before libpng reads it (png_structure.h says why).
+  if (const auto problem = png_structure_problem(path)) {
+    return {FrameStatus::kUndecodable, *problem};
+  }
+  if (!decodes_completely(*in)) {
+    return {FrameStatus::kUndecodable, oiio_message(in->geterror())};
+  }
+  return {FrameStatus::kComplete, ""};
+}
+
+bool frame_is_complete(const fs::path& path, int width, int height) {
+  return check_frame(path, width, height, FrameCheck::kFullDecode).complete();
+}
+
+}  // namespace ndr

@@ -1,0 +1,60 @@
+#pragma once
+// FrameFiles: where a render's files go, and whether a frame on disk is done. The one home of
+//  - the frame path, DIR/frame_0007.png: the number has at least four digits, more when the
+//    frame count needs them, so names sort in frame order (render, frames, export pov);
+//  - the default output folder, out/<scene name> (render, frames; export pov adds /pov);
+//  - the frame check: `render --resume` skips a frame, and `frames --check` passes it, exactly
+//    when check_frame(…, FrameCheck::kFullDecode) says kComplete, so the two always agree.
+//
+// A complete frame is a regular file that OpenImageIO opens, whose size is the expected width ×
+// height, and (kFullDecode) whose every scanline decodes: a frame cut short by a full disk or a
+// killed writer keeps an intact header and fails only there (a cut-off PNG is found by its chunk
+// layout before libpng reads it: png_structure.h). The full check costs about 6 ms of CPU for a
+// 1920×1080 8-bit frame of paper_fig1 (121 KB on disk, 6 MB of pixels inflated) on this project's
+// machine, so resuming 10 000 finished 1080p frames costs about a minute of one core.
+// kHeaderOnly stops after the size (about 0.1 ms).
+
+#include <filesystem>
+#include <string>
+
+namespace ndr {
+
+// DIR/frame_<number>.<extension> ("png" and ".png" both work).
+std::filesystem::path frame_path(const std::filesystem::path& dir, int frame, int frame_count,
+                                 const std::string& extension);
+
+// out/<scene name>. Throws InputError if the name is not one path component (empty, ".", "..",
+// or with a '/' or NUL): the default folder never leaves out/, whatever the scene says.
+std::filesystem::path default_output_folder(const std::string& scene_name);
+
+// The folder given with -o, or else default_output_folder(scene_name) / subfolder.
+std::filesystem::path output_folder_or_default(const std::string& given,
+                                               const std::string& scene_name,
+                                               const std::filesystem::path& subfolder = {});
+
+enum class FrameStatus {
+  kComplete,
+  kMissing,      // no file at that path
+  kUnreadable,   // not a regular file, or OpenImageIO cannot open it as an image
+  kWrongSize,    // an image of another width × height
+  kUndecodable,  // the header is fine but the pixel data is truncated or corrupt
+};
+
+enum class FrameCheck { kHeaderOnly, kFullDecode };
+
+struct FrameReport {
+  FrameStatus status = FrameStatus::kMissing;
+  std::string detail;  // OpenImageIO's message, or the size found; one line
+
+  bool complete() const { return status == FrameStatus::kComplete; }
+  // "missing", "cannot be read: …", "is 64×48 pixels, expected 320×240", "cannot be decoded: …".
+  std::string describe() const;
+};
+
+FrameReport check_frame(const std::filesystem::path& path, int width, int height,
+                        FrameCheck check = FrameCheck::kFullDecode);
+
+// check_frame(path, width, height, FrameCheck::kFullDecode).complete(): what --resume trusts.
+bool frame_is_complete(const std::filesystem::path& path, int width, int height);
+
+}  // namespace ndr
