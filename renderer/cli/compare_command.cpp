@@ -10,7 +10,7 @@
 // D/<frame>.diff.png (|actual − reference| × 8) for each, plus D/<frame>.actual.<ext> when it
 // rendered the scene. Exit 0: every frame matches; 1: some differ (a size mismatch or a missing
 // frame is a difference); 2: bad input (no reference frames, an unreadable image, a bad scene).
-#include <unistd.h>
+#include <stdlib.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -22,7 +22,9 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "render/frame_comparison.h"
 #include "render/scene_comparison.h"
 #include "scene/scene_loader.h"
@@ -41,16 +43,17 @@ struct CompareCommandOptions {
   bool quiet = false;
 };
 
-// A temporary folder that removes itself.
+// A temporary folder that removes itself, made by mkdtemp (a fresh, unpredictable name, mode
+// 0700), so nothing planted in the shared temporary folder is reused or followed.
 class TemporaryFolder {
  public:
   TemporaryFolder() {
     std::error_code ec;
-    path_ = fs::temp_directory_path(ec) / ("ndrender-compare-" + std::to_string(::getpid()));
-    fs::remove_all(path_, ec);
-    if (!fs::create_directories(path_, ec)) {
-      throw OutputError(path_.string(), "cannot create a temporary folder for the rendered frames");
+    std::string name = (fs::temp_directory_path(ec) / "ndrender-compare-XXXXXX").string();
+    if (ec || ::mkdtemp(name.data()) == nullptr) {
+      throw OutputError(name, "cannot create a temporary folder for the rendered frames");
     }
+    path_ = name;
   }
   ~TemporaryFolder() {
     std::error_code ec;
@@ -87,7 +90,8 @@ int run_compare(const CompareCommandOptions& o) {
       const fs::path kept =
           diff_dir / (c.reference.stem().string() + ".actual" + c.actual.extension().string());
       fs::create_directories(diff_dir, ec);
-      fs::copy_file(c.actual, kept, fs::copy_options::overwrite_existing, ec);
+      // Copied atomically (never through a file or symlink already at the name).
+      write_file_atomically(kept, read_input_file(c.actual, "rendered frame", {}, 4ull << 30));
     }
   }
   int differing = 0;

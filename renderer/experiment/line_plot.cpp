@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <functional>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/atomic_image_output.h"
 
 namespace ndr {
 
@@ -321,13 +321,9 @@ OIIO::ImageBuf render_line_plot(const LinePlot& plot) {
 
 void write_line_plot(const std::filesystem::path& png, const LinePlot& plot) {
   const OIIO::ImageBuf image = render_line_plot(plot);
-  AtomicFile file(png);
   OIIO::ImageBuf out = image;
   out.specmod().attribute("png:compressionLevel", 6);
-  if (!out.write(file.temp_path().string(), OIIO::TypeDesc::UINT8)) {
-    throw OutputError(png.string(), "cannot write the PNG: " + out.geterror());
-  }
-  file.commit();
+  write_image_atomically(out, png, OIIO::TypeDesc::UINT8);
 }
 
 }  // namespace ndr

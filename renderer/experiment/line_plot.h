@@ -33,7 +33,8 @@ std::vector<double> nice_ticks(double lo, double hi, int target);
 // Draws the plot into an RGB float image. Throws OutputError if no font can be loaded.
 OIIO::ImageBuf render_line_plot(const LinePlot& plot);
 
-// render_line_plot, written as an 8-bit PNG through an AtomicFile. Throws OutputError.
+// render_line_plot, written atomically as an 8-bit PNG (render/atomic_image_output.h). Throws
+// OutputError.
 void write_line_plot(const std::filesystem::path& png, const LinePlot& plot);
 
 // The colour of series i: a qualitative palette that stays distinct in greyscale print.

@@ -7,11 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <memory>
 #include <string>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/atomic_image_output.h"
+#include "render/oiio_message.h"
+#include "render/png_structure.h"
 #include "render/srgb.h"
 
 namespace ndr {
@@ -24,14 +25,17 @@ namespace {
 
 // A frame file as linear RGB float (alpha folded in: colour over black).
 OIIO::ImageBuf read_linear_rgb(const fs::path& path) {
+  if (const auto problem = png_structure_problem(path)) {
+    throw InputError(path.string() + ": cannot read this frame for the GIF preview: " + *problem);
+  }
   OIIO::ImageBuf in(path.string());
   // PNG → 16-bit integers (8-bit data expands exactly), decoded through a table; EXR → float.
   const bool encoded =
       in.spec().format != OIIO::TypeDesc::FLOAT && in.spec().format != OIIO::TypeDesc::HALF;
   if (!in.read(0, 0, true, encoded ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT) ||
       in.spec().nchannels < 3) {
-    throw InputError(path.string() +
-                     ": cannot read this frame for the GIF preview: " + in.geterror());
+    throw InputError(path.string() + ": cannot read this frame for the GIF preview: " +
+                     oiio_message(in.geterror()));
   }
   const OIIO::ImageSpec& spec = in.spec();
   OIIO::ImageBuf out(OIIO::ImageSpec(spec.width, spec.height, 3, OIIO::TypeDesc::FLOAT));
@@ -71,8 +75,7 @@ OIIO::ImageBuf read_linear_rgb(const fs::path& path) {
 void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& target, double fps,
                        int max_size) {
   if (frames.empty()) throw InputError(target.string() + ": no frames to assemble into a GIF");
-  AtomicFile file(target);
-  std::unique_ptr<OIIO::ImageOutput> out;
+  AtomicImageOutput file(target);
   OIIO::ImageSpec gif_spec;
   int source_width = 0, source_height = 0;
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -85,12 +88,9 @@ void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& targ
                                  std::max(1, int(std::lround(source_height * shrink))), 3,
                                  OIIO::TypeDesc::UINT8);
       gif_spec.attribute("FramesPerSecond", static_cast<float>(fps));
-      out = OIIO::ImageOutput::create(file.temp_path().string());
-      if (!out)
-        throw OutputError(target.string(), "OpenImageIO has no GIF writer: " + OIIO::geterror());
       std::vector<OIIO::ImageSpec> specs(frames.size(), gif_spec);
-      if (!out->open(file.temp_path().string(), static_cast<int>(specs.size()), specs.data())) {
-        throw OutputError(target.string(), "cannot open for writing: " + out->geterror());
+      if (!file.output().open(file.open_name(), static_cast<int>(specs.size()), specs.data())) {
+        file.fail("cannot open for writing");
       }
     } else {
       if (linear.spec().width != source_width || linear.spec().height != source_height) {
@@ -99,8 +99,8 @@ void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& targ
                          std::to_string(linear.spec().height) + " differs from the first frame's " +
                          std::to_string(source_width) + "×" + std::to_string(source_height));
       }
-      if (!out->open(file.temp_path().string(), gif_spec, OIIO::ImageOutput::AppendSubimage)) {
-        throw OutputError(target.string(), "cannot append a frame: " + out->geterror());
+      if (!file.output().open(file.open_name(), gif_spec, OIIO::ImageOutput::AppendSubimage)) {
+        file.fail("cannot append a frame");
       }
     }
     OIIO::ImageBuf small = linear;
@@ -115,14 +115,10 @@ void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& targ
     std::vector<std::uint8_t> bytes(pixels.size());
     std::transform(pixels.begin(), pixels.end(), bytes.begin(),
                    [&](float v) { return q.to_uint8(v); });
-    if (!out->write_image(OIIO::TypeDesc::UINT8, bytes.data())) {
-      throw OutputError(target.string(),
-                        "cannot write frame " + std::to_string(i) + ": " + out->geterror());
+    if (!file.output().write_image(OIIO::TypeDesc::UINT8, bytes.data())) {
+      file.fail("cannot write frame " + std::to_string(i));
     }
   }
-  if (!out->close())
-    throw OutputError(target.string(), "cannot finish the GIF: " + out->geterror());
-  out.reset();
   file.commit();
 }
 

@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/atomic_image_output.h"
+#include "render/oiio_message.h"
+#include "render/png_structure.h"
 
 namespace ndr {
 
@@ -97,11 +99,15 @@ ImageDifference compare_images(const OIIO::ImageBuf& actual, const OIIO::ImageBu
 }
 
 OIIO::ImageBuf read_image(const fs::path& path) {
+  // A cut-off PNG is refused before libpng reads it (and prints its own lines; png_structure.h).
+  if (const auto problem = png_structure_problem(path)) {
+    throw InputError(path.string() + ": cannot read the image: " + *problem);
+  }
   OIIO::ImageBuf image(path.string());
   if (!image.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-    std::string why = image.geterror();
-    if (why.empty()) why = "not an image OpenImageIO can read";
-    throw InputError(path.string() + ": cannot read the image: " + why);
+    const std::string why = image.geterror();
+    throw InputError(path.string() + ": cannot read the image: " +
+                     (why.empty() ? "not an image OpenImageIO can read" : oiio_message(why)));
   }
   return image;
 }
@@ -137,11 +143,7 @@ void write_difference_image(const OIIO::ImageBuf& actual, const OIIO::ImageBuf& 
     }
   }
   diff.set_pixels(diff.roi(), OIIO::TypeDesc::UINT8, out.data());
-  AtomicFile file(target);
-  if (!diff.write(file.temp_path().string(), OIIO::TypeDesc::UINT8)) {
-    throw OutputError(target.string(), "cannot write the difference image: " + diff.geterror());
-  }
-  file.commit();
+  write_image_atomically(diff, target, OIIO::TypeDesc::UINT8);
 }
 
 }  // namespace ndr

@@ -5,11 +5,10 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
-#include <system_error>
 #include <vector>
 
-#include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/atomic_image_output.h"
 #include "render/srgb.h"
 
 namespace ndr {
@@ -61,17 +60,7 @@ void quantise_row(const float* px, int width, bool alpha, T* out) {
   }
 }
 
-void fail(const fs::path& target, const std::string& what, OIIO::ImageOutput* out) {
-  std::string message = what;
-  if (out) {
-    const std::string detail = out->geterror();
-    if (!detail.empty()) message += ": " + detail;
-  }
-  throw OutputError(target.string(), message);
-}
-
-void write_png(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& temp,
-               const fs::path& target, const FrameFileOptions& options) {
+void write_png(const Framebuffer& fb, AtomicImageOutput& file, const FrameFileOptions& options) {
   const bool sixteen = options.bits == 16;
   const int channels = options.alpha ? 4 : 3;
   OIIO::ImageSpec spec(fb.width(), fb.height(), channels,
@@ -80,7 +69,8 @@ void write_png(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& te
   spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
   spec.attribute("oiio:ColorSpace", "sRGB");
   if (options.alpha) spec.attribute("oiio:UnassociatedAlpha", 1);  // we hand over straight alpha
-  if (!out.open(temp.string(), spec)) fail(target, "cannot open for writing", &out);
+  file.open(spec);
+  OIIO::ImageOutput& out = file.output();
   std::vector<std::uint8_t> row8;
   std::vector<std::uint16_t> row16;
   for (int y = 0; y < fb.height(); ++y) {
@@ -94,12 +84,11 @@ void write_png(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& te
       quantise_row(fb.row(y), fb.width(), options.alpha, row8.data());
       ok = out.write_scanline(y, 0, OIIO::TypeDesc::UINT8, row8.data());
     }
-    if (!ok) fail(target, "write failed", &out);
+    if (!ok) file.fail("write failed");
   }
 }
 
-void write_exr(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& temp,
-               const fs::path& target) {
+void write_exr(const Framebuffer& fb, AtomicImageOutput& file) {
   OIIO::ImageSpec spec(fb.width(), fb.height(), 5, OIIO::TypeDesc::FLOAT);
   spec.channelnames = {"R", "G", "B", "A", "Z"};
   spec.alpha_channel = 3;
@@ -107,7 +96,7 @@ void write_exr(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& te
   spec.attribute("compression", "zip");
   spec.attribute("DateTime",
                  "2000:01:01 00:00:00");  // reproducible bytes (the writer stamps "now" otherwise)
-  if (!out.open(temp.string(), spec)) fail(target, "cannot open for writing", &out);
+  file.open(spec);
   std::vector<float> row(std::size_t(fb.width()) * 5);
   for (int y = 0; y < fb.height(); ++y) {
     const float* px = fb.row(y);
@@ -116,8 +105,8 @@ void write_exr(const Framebuffer& fb, OIIO::ImageOutput& out, const fs::path& te
       std::copy(px + 4 * x, px + 4 * x + 4, row.data() + 5 * x);
       row[5 * x + 4] = z ? z[x] : std::numeric_limits<float>::infinity();
     }
-    if (!out.write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data()))
-      fail(target, "write failed", &out);
+    if (!file.output().write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data()))
+      file.fail("write failed");
   }
 }
 
@@ -129,33 +118,13 @@ void write_frame(const Framebuffer& framebuffer, const fs::path& target,
     throw InputError("--bits: PNG frames have 8 or 16 bits per channel, not " +
                      std::to_string(options.bits));
   }
-  AtomicFile file(target);
-  {
-    auto out = OIIO::ImageOutput::create(file.temp_path().string());
-    if (!out)
-      throw OutputError(target.string(),
-                        "OpenImageIO has no writer for this file type: " + OIIO::geterror());
-    if (options.format == ImageFormat::kExr) {
-      write_exr(framebuffer, *out, file.temp_path(), target);
-    } else {
-      write_png(framebuffer, *out, file.temp_path(), target, options);
-    }
-    if (!out->close()) fail(target, "cannot finish the file", out.get());
+  AtomicImageOutput file(target);
+  if (options.format == ImageFormat::kExr) {
+    write_exr(framebuffer, file);
+  } else {
+    write_png(framebuffer, file, options);
   }
   file.commit();
-}
-
-bool frame_file_is_complete(const fs::path& path, int width, int height) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return false;
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) {
-    OIIO::geterror();  // clear the thread's error message
-    return false;
-  }
-  const bool ok = in->spec().width == width && in->spec().height == height;
-  in->close();
-  return ok;
 }
 
 }  // namespace ndr

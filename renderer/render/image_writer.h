@@ -1,6 +1,7 @@
 #pragma once
-// Frame files, written through OpenImageIO and always atomically (core/atomic_file.h: a temporary
-// file beside the target, renamed into place when complete).
+// Frame files, written through OpenImageIO and always atomically (atomic_image_output.h: a
+// temporary file beside the target, written through its descriptor, every write checked, renamed
+// into place only when complete). render/frame_files.h names them and checks them.
 //
 //  PNG, 8 or 16 bit: sRGB-encoded (srgb.h), quantised here (no float conversion in OIIO). RGB
 //      when the scene's background is opaque (every pixel then is), else RGBA with straight
@@ -30,12 +31,9 @@ struct FrameFileOptions {
   bool alpha = false;  // PNG: write an alpha channel (a background that is not opaque)
 };
 
-// Throws OutputError naming `target` if the file cannot be written. EXR needs a framebuffer with a
-// depth plane.
+// Throws OutputError naming `target` if any step of the write fails (a full disk included); the
+// target is then untouched and no temporary is left. EXR needs a framebuffer with a depth plane.
 void write_frame(const Framebuffer& framebuffer, const std::filesystem::path& target,
                  const FrameFileOptions& options);
-
-// A finished frame: the file exists, OpenImageIO can open it, and it has this size.
-bool frame_file_is_complete(const std::filesystem::path& path, int width, int height);
 
 }  // namespace ndr

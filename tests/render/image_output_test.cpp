@@ -6,9 +6,15 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <functional>
+#include <vector>
 
+#include "../core/file_size_limit.h"
 #include "core/error.h"
+#include "render/atomic_image_output.h"
 #include "render/frame_comparison.h"
+#include "render/frame_files.h"
 #include "render/gif_preview.h"
 #include "render/image_compare.h"
 #include "render/image_writer.h"
@@ -80,8 +86,8 @@ TEST(ImageWriter, PngRoundTripIsSrgbEncoded) {
   for (int bits : {8, 16}) {
     const fs::path path = dir / ("frame_" + std::to_string(bits) + ".png");
     write_frame(fb, path, {ImageFormat::kPng, bits, false});
-    EXPECT_TRUE(frame_file_is_complete(path, 33, 17));
-    EXPECT_FALSE(frame_file_is_complete(path, 32, 17));
+    EXPECT_TRUE(frame_is_complete(path, 33, 17));
+    EXPECT_FALSE(frame_is_complete(path, 32, 17));
     OIIO::ImageBuf in(path.string());
     ASSERT_TRUE(in.read(0, 0, true, OIIO::TypeDesc::FLOAT));
     EXPECT_EQ(in.spec().nchannels, 3);  // opaque: RGB
@@ -226,6 +232,63 @@ TEST(FrameComparison, FoldersByName) {
   EXPECT_EQ(frame_number_of("frame_0042.png"), 42);
   EXPECT_FALSE(frame_number_of("frame_42.tmp"));
   EXPECT_FALSE(frame_number_of("preview.gif"));
+}
+
+// Every image writer, with writes failing past 2 KB (as on a full disk): an OutputError naming the
+// target and the system's reason, the old file at the name untouched, and no temporary left.
+void expect_write_fails_cleanly(const fs::path& target, const std::function<void()>& write) {
+  std::ofstream(target) << "old";
+  try {
+    const test::FileSizeLimit limit(2048);
+    write();
+    ADD_FAILURE() << "no error writing " << target;
+  } catch (const OutputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(target.string() + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find("File too large"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  std::ifstream in(target);
+  std::string old;
+  in >> old;
+  EXPECT_EQ(old, "old") << target;
+  for (const auto& e : fs::directory_iterator(target.parent_path())) {
+    EXPECT_NE(e.path().filename().string()[0], '.') << "temporary left: " << e.path();
+  }
+}
+
+TEST(ImageWriter, EveryFailedWriteIsAnOutputError) {
+  const fs::path dir = scratch_dir("write_fails");
+  // Noise compresses badly: every format needs well over 2 KB.
+  Framebuffer fb(64, 64, true);
+  for (int y = 0; y < 64; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const unsigned v = static_cast<unsigned>(x * 7919 + y * 104729) * 2654435761u;
+      float* p = fb.pixel(x, y);
+      p[0] = float(v & 255) / 255.0f;
+      p[1] = float((v >> 8) & 255) / 255.0f;
+      p[2] = float((v >> 16) & 255) / 255.0f;
+      p[3] = 1.0f;
+      fb.depth_row(y)[x] = float(v & 1023);
+    }
+  }
+  expect_write_fails_cleanly(dir / "frame_0000.png", [&] {
+    write_frame(fb, dir / "frame_0000.png", {ImageFormat::kPng, 8});
+  });
+  expect_write_fails_cleanly(dir / "frame_0001.png", [&] {
+    write_frame(fb, dir / "frame_0001.png", {ImageFormat::kPng, 16, true});
+  });
+  expect_write_fails_cleanly(dir / "frame_0002.exr",
+                             [&] { write_frame(fb, dir / "frame_0002.exr", {ImageFormat::kExr}); });
+  const fs::path source = dir / "source.png";
+  write_frame(fb, source, {});
+  expect_write_fails_cleanly(dir / "preview.gif", [&] {
+    write_gif_preview({source, source}, dir / "preview.gif", 10);
+  });
+  // Difference images and plots: an ImageBuf through write_image_atomically.
+  expect_write_fails_cleanly(dir / "diff.png", [&] {
+    write_image_atomically(read_image(source), dir / "diff.png", OIIO::TypeDesc::UINT16);
+  });
 }
 
 }  // namespace
