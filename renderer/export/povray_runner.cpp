@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,13 +11,13 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <thread>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/frame_files.h"
 
 extern char** environ;
 
@@ -35,23 +36,48 @@ struct Outcome {
   std::string message;
 };
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// Everything written to the descriptor `fd` (a memfd) so far.
+std::string read_all(int fd) {
+  std::string text;
+  char buffer[4096];
+  for (off_t offset = 0;;) {
+    const ssize_t n = ::pread(fd, buffer, sizeof buffer, offset);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+    offset += n;
+  }
+  return text;
 }
 
+// An anonymous in-memory file for povray's messages: nothing named on disk that a planted symlink
+// could redirect, and nothing to clean up.
+class MessageLog {
+ public:
+  MessageLog() : fd_(::memfd_create("ndrender-povray-log", MFD_CLOEXEC)) {
+    if (fd_ < 0)
+      throw OutputError("povray", std::string("cannot create its log: ") + std::strerror(errno));
+  }
+  ~MessageLog() { ::close(fd_); }
+  MessageLog(const MessageLog&) = delete;
+  MessageLog& operator=(const MessageLog&) = delete;
+  int fd() const { return fd_; }
+
+ private:
+  int fd_;
+};
+
+// povray writes the PNG to its standard output (+O-), which is the AtomicFile's descriptor: the
+// image never goes through a name in the output folder, and its messages go to a MessageLog.
 Outcome render_one(const fs::path& povray, const PovrayJob& job, const PovrayOptions& o,
                    int threads) {
   AtomicFile png(job.png);  // throws OutputError for a missing or unwritable folder
+  const MessageLog log;
   const fs::path dir = job.png.parent_path().empty() ? fs::path(".") : job.png.parent_path();
-  const fs::path log = dir / (png.temp_path().filename().string() + ".log");
   const std::string in = "+I" + fs::absolute(job.pov).string();
-  const std::string out = "+O" + png.temp_path().filename().string();
   const std::string w = "+W" + std::to_string(o.width), h = "+H" + std::to_string(o.height);
   const std::string wt = "+WT" + std::to_string(threads);
-  std::vector<std::string> args{povray.string(), in, out, w, h, "-D", "-V"};
+  std::vector<std::string> args{povray.string(), in, "+O-", w, h, "-D", "-V"};
   args.insert(args.end(), o.quality.begin(), o.quality.end());
   args.push_back("+FN");
   args.push_back(wt);
@@ -62,8 +88,8 @@ Outcome render_one(const fs::path& povray, const PovrayJob& job, const PovrayOpt
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawn_file_actions_adddup2(&actions, png.fd(), 1);
+  posix_spawn_file_actions_adddup2(&actions, log.fd(), 2);
   // Run in the output folder: POV-Ray's "restricted" file-I/O security allows the working folder.
   posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
   pid_t pid = 0;
@@ -71,21 +97,23 @@ Outcome render_one(const fs::path& povray, const PovrayJob& job, const PovrayOpt
       posix_spawn(&pid, povray.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (spawn_error != 0) {
-    std::error_code ec;
-    fs::remove(log, ec);
     return {false, "cannot start " + povray.string() + ": " + std::strerror(spawn_error)};
   }
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
-  const std::string text = read_text(log);
-  std::error_code ec;
-  fs::remove(log, ec);
   const bool exited_ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  if (!exited_ok || !fs::exists(png.temp_path())) {
+  if (!exited_ok) {
     std::string why = WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
                                         : "killed by signal " + std::to_string(WTERMSIG(status));
-    return {false, "povray failed (" + why + "): " + povray_error_message(text)};
+    return {false, "povray failed (" + why + "): " + povray_error_message(read_all(log.fd()))};
+  }
+  // povray may not notice a failed write to its standard output (a full disk): the PNG counts
+  // only when it decodes completely, read back through the descriptor's own inode.
+  const FrameReport written =
+      check_frame("/proc/self/fd/" + std::to_string(png.fd()), o.width, o.height);
+  if (!written.complete()) {
+    return {false, "povray's PNG " + written.describe() + " (a full disk?)"};
   }
   png.commit();
   return {};

@@ -1,11 +1,14 @@
 #pragma once
 // PovrayRunner: render .pov frames to PNG with the POV-Ray executable, several at a time,
-// headless:  povray +I<frame>.pov +O<frame>.png +W<w> +H<h> -D -V +A0.3 +FN +WT<threads>
+// headless:  povray +I<frame>.pov +O- +W<w> +H<h> -D -V +A0.3 +FN +WT<threads>
 //   -D: no display (the system povray.ini turns it on), -V: no progress spam, +A0.3: adaptive
-//   anti-aliasing, +FN: 8-bit PNG. povray runs in the frame's folder on bare file names, so its
-//   file-I/O security ("restricted": read/write in the working folder) never gets in the way.
-// Each PNG is rendered under a temporary name beside its target and renamed when povray has
-// succeeded (core/atomic_file.h), so a failed or interrupted render leaves no broken frame.
+//   anti-aliasing, +FN: 8-bit PNG, +O-: the PNG to standard output. povray runs in the frame's
+//   folder, so its file-I/O security ("restricted": read/write in the working folder) never gets
+//   in the way.
+// Each PNG goes to an AtomicFile's descriptor (core/atomic_file.h) given to povray as its standard
+// output, its messages to an anonymous memory file; the PNG is renamed into place only when povray
+// succeeded and the PNG decodes completely at the right size, so a failed, interrupted or
+// out-of-space render leaves no broken frame, and nothing is opened by a guessable name.
 //
 // Which povray: $NDRENDER_POVRAY if set, else `povray` on $PATH.
 
