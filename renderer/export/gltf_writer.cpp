@@ -8,8 +8,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <limits>
+#include <ostream>
+#include <streambuf>
+#include <string_view>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -20,12 +23,20 @@ namespace tg = tinygltf;
 
 namespace {
 
+// A string from the scene (a name, the source path) as it goes into the glTF JSON. The serializer
+// escapes quotes, backslashes and control characters for JSON; printable() first makes it valid
+// UTF-8 (nlohmann's dump throws on anything else, which would be an internal error) and keeps
+// newlines and terminal escapes out of viewers' outlines. Not cut short.
+std::string gltf_string(std::string_view text) {
+  return printable(text, std::numeric_limits<std::size_t>::max());
+}
+
 // nlohmann::json → tinygltf::Value, for extras.
 tg::Value to_value(const nlohmann::json& j) {
   switch (j.type()) {
     case nlohmann::json::value_t::object: {
       tg::Value::Object o;
-      for (const auto& [k, v] : j.items()) o[k] = to_value(v);
+      for (const auto& [k, v] : j.items()) o[gltf_string(k)] = to_value(v);
       return tg::Value(std::move(o));
     }
     case nlohmann::json::value_t::array: {
@@ -34,7 +45,7 @@ tg::Value to_value(const nlohmann::json& j) {
       return tg::Value(std::move(a));
     }
     case nlohmann::json::value_t::string:
-      return tg::Value(j.get<std::string>());
+      return tg::Value(gltf_string(j.get<std::string>()));
     case nlohmann::json::value_t::boolean:
       return tg::Value(j.get<bool>());
     case nlohmann::json::value_t::number_integer:
@@ -52,6 +63,38 @@ tg::Value to_value(const nlohmann::json& j) {
       return tg::Value();
   }
 }
+
+// A stream buffer onto an AtomicFile: 64 KiB at a time through AtomicFile::write(), which throws
+// OutputError on any failed write. Writing through the descriptor, not a std::ofstream on the
+// temporary's name, keeps the bytes in the file AtomicFile created (see core/atomic_file.h).
+class AtomicFileBuffer : public std::streambuf {
+ public:
+  explicit AtomicFileBuffer(AtomicFile& file) : file_(file), buffer_(1 << 16) {
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+  }
+
+ protected:
+  int_type overflow(int_type c) override {
+    sync_or_throw();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override {
+    sync_or_throw();
+    return 0;
+  }
+
+ private:
+  void sync_or_throw() {
+    file_.write(std::string_view(pbase(), static_cast<std::size_t>(pptr() - pbase())));
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+  }
+  AtomicFile& file_;
+  std::vector<char> buffer_;
+};
 
 class ModelBuilder {
  public:
@@ -121,7 +164,7 @@ void check_animation(const LineAnimation& a) {
   for (const auto& mesh : a.meshes) {
     for (const auto& s : mesh.positions) {
       if (s.keys.size() != k) {
-        throw InputError("glTF export: mesh '" + mesh.name + "' has " +
+        throw InputError("glTF export: mesh '" + printable(mesh.name) + "' has " +
                          std::to_string(s.keys.size()) + " position keys, expected " +
                          std::to_string(k));
       }
@@ -129,7 +172,8 @@ void check_animation(const LineAnimation& a) {
         if (key.cols() != s.keys[0].cols())
           throw InputError("glTF export: vertex count changes between keys");
         if (!key.allFinite())
-          throw InputError("glTF export: mesh '" + mesh.name + "' has a non-finite position");
+          throw InputError("glTF export: mesh '" + printable(mesh.name) +
+                           "' has a non-finite position");
       }
     }
     for (const auto& c : mesh.colors) {
@@ -141,7 +185,8 @@ void check_animation(const LineAnimation& a) {
     for (const auto& p : mesh.primitives) {
       if (p.positions < 0 || p.positions >= static_cast<int>(mesh.positions.size()) ||
           p.colors < 0 || p.colors >= static_cast<int>(mesh.colors.size())) {
-        throw InputError("glTF export: primitive '" + p.name + "' refers to a missing stream");
+        throw InputError("glTF export: primitive '" + printable(p.name) +
+                         "' refers to a missing stream");
       }
       const auto nv = mesh.positions[p.positions].keys[0].cols();
       if (mesh.colors[p.colors].keys[0].cols() != nv) {
@@ -154,7 +199,8 @@ void check_animation(const LineAnimation& a) {
       }
       for (auto i : p.indices) {
         if (i >= nv)
-          throw InputError("glTF export: primitive '" + p.name + "' indexes past its vertices");
+          throw InputError("glTF export: primitive '" + printable(p.name) +
+                           "' indexes past its vertices");
       }
     }
   }
@@ -259,7 +305,7 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
     }
 
     tg::Mesh gm;
-    gm.name = mesh.name;
+    gm.name = gltf_string(mesh.name);
     for (const auto& p : mesh.primitives) {
       if (pos[p.positions].base < 0) continue;  // no vertices: glTF forbids empty accessors
       if (p.mode == LineMode::kLines && p.indices.empty()) continue;
@@ -283,7 +329,7 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
         gp.targets.push_back(std::move(target));
       }
       tg::Value::Object pextras;
-      pextras["name"] = tg::Value(p.name);
+      pextras["name"] = tg::Value(gltf_string(p.name));
       gp.extras = tg::Value(std::move(pextras));
       gm.primitives.push_back(std::move(gp));
     }
@@ -303,7 +349,7 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
     m.meshes.push_back(std::move(gm));
 
     tg::Node node;
-    node.name = mesh.name;
+    node.name = gltf_string(mesh.name);
     node.mesh = static_cast<int>(m.meshes.size()) - 1;
     node.extras = to_value(mesh.extras);
     m.nodes.push_back(std::move(node));
@@ -328,7 +374,7 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
         b.accessor(b.view(w.data(), 4 * w.size(), 0), TINYGLTF_COMPONENT_TYPE_FLOAT, w.size(),
                    TINYGLTF_TYPE_SCALAR);  // count = keys × targets
     tg::Animation anim;
-    anim.name = a.animation_name;
+    anim.name = gltf_string(a.animation_name);
     for (std::size_t n = 0; n < m.nodes.size(); ++n) {
       tg::AnimationSampler s;
       s.input = input;
@@ -354,7 +400,8 @@ void check_gltf_output_path(const fs::path& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec))
     throw OutputError(path.string(), "is a folder, expected a .glb or .gltf file");
-  AtomicFile probe(path);  // throws OutputError for a missing or unwritable folder; creates nothing
+  // Throws OutputError for a missing or unwritable folder; the probe's temporary is removed.
+  AtomicFile probe(path);
 }
 
 void write_gltf(const LineAnimation& animation, const fs::path& path) {
@@ -366,17 +413,15 @@ void write_gltf(const LineAnimation& animation, const fs::path& path) {
 
   AtomicFile file(path);
   {
-    std::ofstream out(file.temp_path(), std::ios::binary);
-    if (!out)
-      throw OutputError(path.string(),
-                        "cannot create the temporary file " + file.temp_path().string());
+    AtomicFileBuffer buffer(file);
+    std::ostream out(&buffer);
+    out.exceptions(std::ios::badbit);  // a failed write rethrows the buffer's OutputError
     tg::TinyGLTF io;
     const bool binary = ext == ".glb";
-    if (!io.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/!binary, /*writeBinary=*/binary)) {
+    if (!io.WriteGltfSceneToStream(&model, out, /*prettyPrint=*/!binary, /*writeBinary=*/binary) ||
+        !out.flush()) {
       throw OutputError(path.string(), "tinygltf could not write the file");
     }
-    out.close();
-    if (!out) throw OutputError(path.string(), "write failed (disk full?)");
   }
   file.commit();
 }

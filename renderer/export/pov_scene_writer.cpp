@@ -28,6 +28,15 @@ void pigment(std::string& out, const PovColor& c) {
 
 }  // namespace
 
+std::string pov_comment_text(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) {
+    const bool printable_ascii = c >= 0x20 && c <= 0x7E;
+    if (!printable_ascii || c == '"' || c == '\\' || c == '#') c = '?';
+  }
+  return out;
+}
+
 bool is_degenerate(const PovStroke& s) {
   // POV-Ray compares the ends exactly (zero length) and needs positive radii; 1e-9 relative
   // leaves room for the %.9g printing, which could make nearly equal ends print equal.
@@ -38,7 +47,7 @@ bool is_degenerate(const PovStroke& s) {
 std::string pov_source(const PovFrame& f) {
   std::string out;
   out.reserve(256 + 160 * (f.strokes.size() + f.dots.size()));
-  out += "// " + f.title + "\n";
+  out += "// " + pov_comment_text(f.title) + "\n";
   append(out,
          "// Written by ndrender. Render: povray +I<this file> +O<frame>.png +W%d +H%d -D -V +A0.3 "
          "+FN\n",

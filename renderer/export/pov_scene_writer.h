@@ -16,6 +16,7 @@
 
 #include <Eigen/Dense>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "export/pov_camera.h"
@@ -44,7 +45,7 @@ struct PovDot {
 enum class PovLook { kFlat, kBeauty };
 
 struct PovFrame {
-  std::string title;  // a comment line at the top (scene, frame)
+  std::string title;  // a comment line at the top (scene, frame); any text, see pov_comment_text
   int width = 0, height = 0;
   LinearRgb background;
   PovCamera camera;
@@ -55,6 +56,13 @@ struct PovFrame {
 
 // Whether POV-Ray would reject the stroke as degenerate (zero length or zero radius).
 bool is_degenerate(const PovStroke& stroke);
+
+// `text` made safe for one `//` comment line of SDL: every byte outside printable ASCII (newlines,
+// carriage returns, control characters and all of UTF-8's multi-byte sequences), every double
+// quote and every backslash becomes '?', so nothing in it can end the comment and start a
+// directive (#fopen, #write …).
+// Scene strings reach a .pov only through here; the writer never emits one outside a comment.
+std::string pov_comment_text(std::string_view text);
 
 // The .pov source text. Strokes for which is_degenerate() holds are skipped.
 std::string pov_source(const PovFrame& frame);

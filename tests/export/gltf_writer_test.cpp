@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../core/file_size_limit.h"
 #include "core/error.h"
 
 namespace ndr {
@@ -180,6 +181,47 @@ TEST(GltfWriter, RejectsIndexPastTheVertices) {
   a.meshes[0].primitives[0].indices.back() = 3;
   tinygltf::Model m;
   EXPECT_THROW(build_gltf_model(a, m), InputError);
+}
+
+TEST(GltfWriter, NamesAreDataInTheJson) {
+  // Quotes, backslashes, newlines, terminal escapes and bytes that are not UTF-8 in every string
+  // that reaches the file: the file stays valid JSON (nlohmann would throw on the bytes), and each
+  // name reads back as printable() of what was given.
+  const std::string hostile = "a\"b\\c\nd\x1b[31m</script>\xff\xfe";
+  LineAnimation a = triangle_animation(2);
+  a.meshes[0].name = hostile;
+  a.meshes[0].primitives[0].name = hostile;
+  a.animation_name = hostile;
+  a.extras = {{"source", hostile}, {"scene", hostile}};
+  const fs::path p = temp_dir() / "names.gltf";
+  write_gltf(a, p);
+  tinygltf::TinyGLTF io;
+  tinygltf::Model m;
+  std::string err, warn;
+  ASSERT_TRUE(io.LoadASCIIFromFile(&m, &err, &warn, p.string())) << err;
+  const std::string expected = printable(hostile, 1000);
+  EXPECT_EQ(m.nodes[0].name, expected);
+  EXPECT_EQ(m.meshes[0].name, expected);
+  EXPECT_EQ(m.animations[0].name, expected);
+  EXPECT_EQ(m.scenes[0].extras.Get("source").Get<std::string>(), expected);
+  EXPECT_EQ(m.meshes[0].primitives[0].extras.Get("name").Get<std::string>(), expected);
+}
+
+TEST(GltfWriter, FailedWriteIsAnOutputErrorAndLeavesNoFile) {
+  const fs::path dir = temp_dir() / "write_fails";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* name : {"x.glb", "x.gltf"}) {
+    try {
+      const test::FileSizeLimit limit(512);
+      write_gltf(triangle_animation(8), dir / name);
+      ADD_FAILURE() << "no error writing " << name;
+    } catch (const OutputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind((dir / name).string() + ": write failed: ", 0), 0u)
+          << e.what();
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
 }
 
 }  // namespace

@@ -5,13 +5,19 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "export/pov_camera.h"
+#include "export/pov_exporter.h"
 #include "export/pov_scene_writer.h"
 #include "export/povray_runner.h"
 #include "image_masks.h"
+#include "scene/scene_loader.h"
 
 namespace ndr {
 namespace {
@@ -178,6 +184,111 @@ TEST(PovrayRunner, ErrorMessageKeepsErrorLinesOnOneLine) {
       "File 'x.pov' line 2: Possible Parse Error: Degenerate cylinder, base point = apex point.; "
       "Fatal error in parser: Cannot parse input.");
   EXPECT_EQ(povray_error_message(""), "no message");
+}
+
+// Strings that try to leave a `//` comment of SDL and run directives: a newline, a carriage
+// return, a form feed, NEL and LINE SEPARATOR (in UTF-8), a quote and a backslash, a block
+// comment's end, and bytes that are not UTF-8. `target` is where the directives would write.
+std::vector<std::string> sdl_injections(const fs::path& target) {
+  const std::string directives =
+      "#fopen F \"" + target.string() + "\" write #write(F,\"pwned\\n\") #fclose F #declare X=1;";
+  return {"x\n" + directives + "\n//", "x\r" + directives,           "x\f" + directives,
+          "x\xc2\x85" + directives,    "x\xe2\x80\xa8" + directives, "x\" " + directives + " \\",
+          "*/ " + directives,          "\xff\xfe\n" + directives};
+}
+
+// A small scene from a file, with every string that can reach a .pov (the scene's name, its
+// source path, every object's name) replaced by `text`: the writer must be safe whatever the
+// scene parser lets through.
+Scene hostile_scene(const fs::path& dir, const std::string& text) {
+  const fs::path file = dir / "scene.json";
+  std::ofstream(file)
+      << R"({"dim": 4, "animation": {"frames": 2}, "image": {"width": 32, "height": 24},
+    "objects": [{"name": "a", "shape": "hypercube", "trails": [{"vertices": [0]}]},
+                {"name": "b", "shape": "simplex"}]})";
+  Scene scene = load_scene(file);
+  scene.name = text;
+  scene.source_path = text;
+  for (SceneObject& object : scene.objects) object.name = text;
+  return scene;
+}
+
+// Every '#' in a .pov is on one of the exporter's own directive lines.
+void expect_only_own_directives(const fs::path& pov) {
+  std::ifstream in(pov, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream lines(text);
+  int comments = 0;
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_EQ(line.find('\r'), std::string::npos) << pov;
+    if (line.rfind("//", 0) == 0) {
+      ++comments;
+      EXPECT_EQ(line.find('#'), std::string::npos) << "a directive inside a comment: " << line;
+      continue;
+    }
+    if (line.find('#') == std::string::npos) continue;
+    EXPECT_TRUE(line == "#version 3.7;" || line.rfind("#declare StrokeFinish = finish {", 0) == 0)
+        << pov << ": " << line;
+  }
+  EXPECT_EQ(comments, 3) << "the exporter writes three comment lines";
+  for (unsigned char c : text) {
+    EXPECT_TRUE(c == '\n' || (c >= 0x20 && c < 0x7F)) << "byte " << int(c) << " in " << pov;
+  }
+}
+
+TEST(PovExport, SceneStringsNeverBecomeDirectives) {
+  const fs::path dir = out_dir("injection");
+  for (const std::string& text : sdl_injections(dir / "pwned.txt")) {
+    const fs::path out = dir / "pov";
+    fs::remove_all(out);
+    PovExportOptions options;
+    for (const PovrayJob& job : export_pov(hostile_scene(dir, text), out, options)) {
+      expect_only_own_directives(job.pov);
+    }
+  }
+}
+
+TEST(PovExport, CommentTextKeepsPrintableAscii) {
+  EXPECT_EQ(pov_comment_text("scene 'paper_fig1' (4-D), frame 7"),
+            "scene 'paper_fig1' (4-D), frame 7");
+  EXPECT_EQ(pov_comment_text("a\nb\rc\"d\\e\xc3\xa9"), "a?b?c?d?e??");
+}
+
+// Every regular file under `root`, with its size and modification time.
+std::map<fs::path, std::pair<std::uintmax_t, fs::file_time_type>> files_under(
+    const fs::path& root) {
+  std::map<fs::path, std::pair<std::uintmax_t, fs::file_time_type>> out;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.is_regular_file()) out[e.path()] = {e.file_size(), e.last_write_time()};
+  }
+  return out;
+}
+
+TEST(PovExport, RenderWritesNothingOutsideTheOutputFolder) {
+  // povray runs the .pov files: an injected #fopen … #write would run with it. The directives aim
+  // at the folder above the output folder and at the output folder itself (povray's working
+  // folder, which its own file-I/O security allows).
+  const fs::path dir = out_dir("injection_render");
+  const fs::path out = dir / "pov";
+  fs::create_directories(out);
+  const Scene scene = hostile_scene(
+      dir, sdl_injections(dir / "pwned.txt")[0] + "\n" + sdl_injections("pwned.txt")[0]);
+  const auto before = files_under(dir);
+  PovExportOptions options;
+  options.render = true;
+  options.frames = FrameRange{0, 0};
+  const std::vector<PovrayJob> jobs = export_pov(scene, out, options);
+  ASSERT_EQ(jobs.size(), 1u);
+  EXPECT_TRUE(fs::is_regular_file(jobs[0].png));
+  EXPECT_FALSE(fs::exists(dir / "pwned.txt"));
+  EXPECT_FALSE(fs::exists(out / "pwned.txt"));
+  for (const auto& [path, stamp] : files_under(dir)) {
+    if (path.parent_path() == out) {
+      EXPECT_TRUE(path == jobs[0].pov || path == jobs[0].png) << "unexpected file " << path;
+    } else {
+      EXPECT_TRUE(before.count(path) && before.at(path) == stamp) << "changed: " << path;
+    }
+  }
 }
 
 }  // namespace
