@@ -7,9 +7,10 @@
 //  - OpenImageIO's writers open their file by name. AtomicFile created the temporary with O_EXCL
 //    under an unpredictable name, but in a folder that others can write, the name could be
 //    swapped for a symlink between that creation and OIIO's open. So the bytes go through an
-//    IOProxy on AtomicFile's descriptor (`supports("ioproxy")`: PNG and OpenEXR do), which no
-//    rename in the folder can redirect. A plugin without IOProxy support is given
-//    /proc/self/fd/<fd>: Linux resolves that to the same open file, not through the folder.
+//    IOProxy on AtomicFile's descriptor (`supports("ioproxy")`: OIIO 2.4's PNG, OpenEXR and GIF
+//    writers do), which no rename in the folder can redirect. A plugin without IOProxy support
+//    is given /proc/self/fd/<fd>: Linux resolves that to the same open file, not through the
+//    folder (such a plugin's write errors are then only what it reports itself).
 //  - The proxy records the first failed write (ENOSPC, EIO) itself, and commit() fails on it even
 //    when the plugin does not report it: OIIO 2.4's PNG writer ignores short writes, so a full disk
 //    used to give exit 0 with empty frames under their final names.

@@ -29,3 +29,13 @@ ndrender_add_cli_test(CliCompareMissingFolder EXIT_CODE 2 PASS "ndrender: error:
   ARGS compare no/such/dir ${_golden}/tesseract_trail/scene.json)
 ndrender_add_cli_test(CliCompareBadScene EXIT_CODE 2 PASS "ndrender: error: no/such\\.json"
   ARGS compare ${_golden}/tesseract_trail/reference no/such.json)
+
+# A truncated PNG is one error line naming the file, not libpng's own lines besides it.
+set(_trunc ${_out}/truncated)
+add_test(NAME CliCompareTruncatedPngIsOneLine
+  COMMAND sh -c "rm -rf '${_trunc}' && mkdir -p '${_trunc}' && \
+head -c 2000 '${_golden}/tesseract_trail/reference/frame_0000.png' > '${_trunc}/frame_0000.png' && \
+\"$0\" compare '${_golden}/tesseract_trail/reference' '${_trunc}' --diff-dir '${_trunc}/diff' 2>&1; echo exit=$?"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(CliCompareTruncatedPngIsOneLine PROPERTIES
+  PASS_REGULAR_EXPRESSION "^ndrender: error: [^\n]*truncated/frame_0000\\.png: cannot read the image: truncated inside the IDAT chunk at byte [0-9]+ \\(the file has 2000 bytes\\)\nexit=2\n$")

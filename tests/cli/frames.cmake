@@ -47,3 +47,17 @@ add_test(NAME CliFramesCheckFollowsTheSizeOverride
           $<TARGET_FILE:ndrender>)
 set_tests_properties(CliFramesCheckFollowsTheSizeOverride PROPERTIES
   PASS_REGULAR_EXPRESSION "^invalid 0 [^\n]*frame_0000\\.png: is 48×32 pixels, expected 96×72\ninvalid 1 [^\n]*\nndrender frames: 2 of 2 selected frames [^\n]* are missing or invalid\nexit=1\n2 of 2 selected frames OK in [^\n]*\nexit=0\n$")
+
+# `frames --check` and `render --resume` agree on what a complete frame is: a frame cut short
+# (its header intact, as a full disk or a killed writer leaves it) is invalid for the one and
+# redone by the other, and then passes.
+set(_cut ${PROJECT_BINARY_DIR}/test_output/cli/frames_cut)
+add_test(NAME CliFramesCheckAndResumeAgreeOnATruncatedFrame
+  COMMAND sh -c "rm -rf '${_cut}' && \"$0\" render '${PROJECT_SOURCE_DIR}/${_scene}' -o '${_cut}' --frames 0-1 -q && \
+head -c 1500 '${_cut}/frame_0001.png' > '${_cut}/cut' && mv '${_cut}/cut' '${_cut}/frame_0001.png' && \
+\"$0\" frames '${PROJECT_SOURCE_DIR}/${_scene}' -o '${_cut}' --frames 0-1 --check; echo exit=$?; \
+\"$0\" render '${PROJECT_SOURCE_DIR}/${_scene}' -o '${_cut}' --frames 0-1 --resume; \
+\"$0\" frames '${PROJECT_SOURCE_DIR}/${_scene}' -o '${_cut}' --frames 0-1 --check; echo exit=$?"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(CliFramesCheckAndResumeAgreeOnATruncatedFrame PROPERTIES
+  PASS_REGULAR_EXPRESSION "^invalid 1 [^\n]*frame_0001\\.png: cannot be decoded: truncated inside the IDAT chunk at byte [0-9]+ \\(the file has 1500 bytes\\)\nndrender frames: 1 of 2 selected frames [^\n]*\nexit=1\nrendered 1 frames \\(1 already done\\) into [^\n]*\n2 of 2 selected frames OK in [^\n]*\nexit=0\n$")
