@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/frame_files.h"
 #include "render/trail.h"
 
 namespace ndr {

@@ -5,6 +5,7 @@
 
 #include "core/parallel_for.h"
 #include "farm/frame_selection.h"
+#include "render/frame_files.h"
 #include "render/frame_renderer.h"
 #include "scene/scene_limits.h"
 
@@ -21,8 +22,8 @@ std::vector<int> frames_to_render(const Scene& scene, const RenderOptions& optio
   if (!options.resume) return options.frames;
   std::vector<int> out;
   for (int frame : options.frames) {
-    if (!frame_file_is_complete(frame_file(scene, options, frame), scene.image.width,
-                                scene.image.height)) {
+    if (!frame_is_complete(frame_file(scene, options, frame), scene.image.width,
+                           scene.image.height)) {
       out.push_back(frame);
     }
   }
@@ -96,7 +97,7 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
     const int frame = options.frames[i];
     const fs::path path = frame_file(scene, options, frame);
     const bool done =
-        options.resume && frame_file_is_complete(path, scene.image.width, scene.image.height);
+        options.resume && frame_is_complete(path, scene.image.width, scene.image.height);
     if (!done) {
       FrameSlot& slot = slots[static_cast<std::size_t>(worker)];
       // pose at t → view → projection chain → framing → rasteriser
