@@ -1,11 +1,13 @@
 // RotationPower: the real Schur decomposition of a rotation and its powers (paper eqs. 7-12).
 //
-// Decomposition. Eigen's RealSchur gives R = U·T·Uᵀ with U orthogonal and T quasi-triangular. R is
-// normal, so T is block diagonal up to rounding: 2×2 blocks for the planes with complex
-// eigenvalues e^{±iθ}, 1×1 blocks for the real eigenvalues +1 and −1. For a 2×2 block [[a, b], [c,
-// d]] the angle is read as θ = atan2((c − b)/2, (a + d)/2): the skew part gives sin θ, the trace
-// part cos θ, so the angle is accurate in (−π, π] even when the block is not perfectly normalised
-// (eq. 7).
+// Decomposition. R = U·T·Uᵀ with U orthogonal and T quasi-triangular: Eigen's RealSchur of R (the
+// reference, RotationDecomposition::kRealSchur), or by default a symmetric eigensolver on
+// (R + Rᵀ)/2 followed by small real Schur forms (symmetric_eigen_form below, several times
+// faster). R is normal, so T is block diagonal up to rounding: 2×2 blocks for the planes with
+// complex eigenvalues e^{±iθ}, 1×1 blocks for the real eigenvalues +1 and −1. For a 2×2 block
+// [[a, b], [c, d]] the angle is read as θ = atan2((c − b)/2, (a + d)/2): the skew part gives
+// sin θ, the trace part cos θ, so the angle is accurate in (−π, π] even when the block is not
+// perfectly normalised (eq. 7).
 //
 // The half-turn rule (eigenvalue −1, θ = π). A half-turn has no unique plane decomposition: any
 // orthonormal pairing of its −1 eigenspace W gives the same R, but different R^x. RealSchur may
@@ -35,6 +37,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -109,26 +112,123 @@ Eigen::MatrixXd canonical_subspace_basis(const Eigen::MatrixXd& w) {
   return w * q.leftCols(found);
 }
 
-RotationPower::RotationPower(const Eigen::MatrixXd& r, const RotationTolerance& tolerance) {
+namespace {
+
+// R = U·T·Uᵀ with U orthogonal and T block diagonal up to rounding (R is normal): 2×2 blocks for
+// the planes, 1×1 blocks for the eigenvalues ±1, and an exact 0 below the diagonal between
+// consecutive blocks, as RealSchur leaves it.
+struct SchurForm {
+  Eigen::MatrixXd u;
+  Eigen::MatrixXd t;
+};
+
+SchurForm real_schur_form(const Eigen::MatrixXd& r) {
+  Eigen::RealSchur<Eigen::MatrixXd> schur(r, /*computeU=*/true);
+  if (schur.info() != Eigen::Success) {
+    throw InputError("the real Schur iteration did not converge for this " +
+                     std::to_string(r.rows()) + "x" + std::to_string(r.rows()) + " rotation");
+  }
+  return {schur.matrixU(), schur.matrixT()};
+}
+
+// The groups of indices 0 … n−1 joined by `linked(i, j)`, each sorted, in order of their first
+// index (union-find with path halving).
+template <typename Linked>
+std::vector<std::vector<Eigen::Index>> connected_groups(Eigen::Index n, Linked linked) {
+  std::vector<Eigen::Index> parent(n);
+  for (Eigen::Index i = 0; i < n; ++i) parent[i] = i;
+  auto root = [&](Eigen::Index i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (Eigen::Index i = 0; i < j; ++i) {
+      if (linked(i, j)) {
+        const Eigen::Index a = root(i), b = root(j);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  std::vector<std::vector<Eigen::Index>> groups;
+  std::vector<Eigen::Index> group_of(n, -1);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Index g = root(i);
+    if (group_of[g] < 0) {
+      group_of[g] = static_cast<Eigen::Index>(groups.size());
+      groups.emplace_back();
+    }
+    groups[group_of[g]].push_back(i);
+  }
+  return groups;
+}
+
+// The same form through the symmetric part (RotationDecomposition::kSymmetricEigen).
+//
+// Why it works. R = Q·R′(θ)·Qᵀ gives S = (R + Rᵀ)/2 = Q·blockdiag(cos θⱼ·I₂, …, ±1)·Qᵀ: every
+// plane of R is an eigenspace of S, so a symmetric eigensolver (V, orthonormal) finds the planes,
+// and E = VᵀRV is block diagonal with R restricted to them. What S cannot tell apart are planes
+// with equal cos θ (θ and −θ, repeated angles) and planes closer in cos θ than the solver's
+// rounding: there V mixes planes and E couples eigenvectors across them. So the eigenvectors are
+// grouped by E itself: i and j share a group when |Eᵢⱼ| or |Eⱼᵢ| exceeds τ = kCouplingUlps·n·ε
+// (the rounding of the solver and of the two products), and each group's small block of E gets a
+// real Schur form of its own. A coupling below τ that is dropped moves R^x by at most about τ.
+// In the worst case (all angles equal) there is one group and this is RealSchur of R plus a
+// symmetric solve; in the common case the groups are the planes, of size 2.
+SchurForm symmetric_eigen_form(const Eigen::MatrixXd& r) {
+  const Eigen::Index n = r.rows();
+  const Eigen::MatrixXd s = 0.5 * (r + r.transpose());
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(s);
+  if (eigen.info() != Eigen::Success) return real_schur_form(r);
+  const Eigen::MatrixXd& v = eigen.eigenvectors();
+  Eigen::MatrixXd rv(n, n), e(n, n);
+  rv.noalias() = r * v;
+  e.noalias() = v.transpose() * rv;
+
+  const double tau = RotationPower::kCouplingUlps * static_cast<double>(n) *
+                     std::numeric_limits<double>::epsilon();
+  const auto groups = connected_groups(n, [&](Eigen::Index i, Eigen::Index j) {
+    return std::abs(e(i, j)) > tau || std::abs(e(j, i)) > tau;
+  });
+
+  SchurForm form{Eigen::MatrixXd(n, n), Eigen::MatrixXd::Zero(n, n)};
+  Eigen::Index at = 0;
+  for (const std::vector<Eigen::Index>& g : groups) {
+    const auto k = static_cast<Eigen::Index>(g.size());
+    if (k == 1) {  // an eigenvector R keeps: eigenvalue ±1
+      form.u.col(at) = v.col(g[0]);
+      form.t(at, at) = e(g[0], g[0]);
+    } else {
+      const Eigen::MatrixXd block = e(g, g);
+      Eigen::RealSchur<Eigen::MatrixXd> schur(block, /*computeU=*/true);
+      if (schur.info() != Eigen::Success) return real_schur_form(r);
+      form.u.middleCols(at, k).noalias() = v(Eigen::all, g) * schur.matrixU();
+      form.t.block(at, at, k, k) = schur.matrixT();
+    }
+    at += k;
+  }
+  return form;
+}
+
+}  // namespace
+
+RotationPower::RotationPower(const Eigen::MatrixXd& r, const RotationTolerance& tolerance,
+                             RotationDecomposition method) {
   check_rotation(r, tolerance);
   n_ = static_cast<int>(r.rows());
   const Eigen::Index n = n_;
   basis_.resize(n, n);
   angles_ = Eigen::VectorXd::Zero(n / 2);
 
-  Eigen::RealSchur<Eigen::MatrixXd> schur(r, /*computeU=*/true);
-  if (schur.info() != Eigen::Success) {
-    throw InputError("the real Schur iteration did not converge for this " + std::to_string(n) +
-                     "x" + std::to_string(n) + " rotation");
-  }
-  const Eigen::MatrixXd& t = schur.matrixT();
-  const Eigen::MatrixXd& u = schur.matrixU();
+  const SchurForm schur = method == RotationDecomposition::kSymmetricEigen ? symmetric_eigen_form(r)
+                                                                           : real_schur_form(r);
+  const Eigen::MatrixXd& t = schur.t;
+  const Eigen::MatrixXd& u = schur.u;
 
   std::vector<Plane> generic;
   std::vector<Eigen::Index> half_turn_cols;  // spans W, the −1 eigenspace
   std::vector<Eigen::Index> fixed_cols;      // eigenvalue +1
   for (Eigen::Index i = 0; i < n;) {
-    // RealSchur sets the subdiagonal entry between blocks to exactly 0.
+    // Both forms leave the subdiagonal entry between blocks exactly 0.
     if (i + 1 < n && t(i + 1, i) != 0.0) {
       const double a = t(i, i), b = t(i, i + 1), c = t(i + 1, i), d = t(i + 1, i + 1);
       const double theta = std::atan2(0.5 * (c - b), 0.5 * (a + d));  // eq. 7, in (−π, π]

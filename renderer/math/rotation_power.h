@@ -15,11 +15,23 @@
 
 namespace ndr {
 
+// How RotationPower finds the planes of R. Both give the same R^x (to rounding) and the same
+// half-turn planes; the order and in-plane bases of the generic planes may differ.
+enum class RotationDecomposition {
+  // The symmetric part S = (R + Rᵀ)/2 has eigenvalues cos θⱼ and R's planes as eigenspaces:
+  // a symmetric eigensolver (several times faster than RealSchur), then a small real Schur form
+  // on each group of S's eigenvectors that R couples (rotation_power.cpp says why that is exact).
+  kSymmetricEigen,
+  // Eigen's RealSchur of R itself (eqs. 9-12 as the paper computes them): the reference.
+  kRealSchur,
+};
+
 class RotationPower {
  public:
   // Decomposes r. Throws RotationError (see rotation_check.h) if r is not in SO(n) within
   // `tolerance`.
-  explicit RotationPower(const Eigen::MatrixXd& r, const RotationTolerance& tolerance = {});
+  explicit RotationPower(const Eigen::MatrixXd& r, const RotationTolerance& tolerance = {},
+                         RotationDecomposition method = RotationDecomposition::kSymmetricEigen);
 
   int dim() const;
 
@@ -58,6 +70,9 @@ class RotationPower {
   static constexpr double kHalfTurnAngle = 1e-9;
   // The canonical half-turn basis skips a projected unit vector whose residual is below this.
   static constexpr double kHalfTurnResidual = 1e-6;
+  // kSymmetricEigen: two eigenvectors of S whose coupling |vᵢᵀ R vⱼ| exceeds this times n·ε are
+  // decomposed together (a coupling below it is rounding of the eigensolver and the product).
+  static constexpr double kCouplingUlps = 64.0;
 
  private:
   int n_ = 0;

@@ -1,7 +1,9 @@
-// Benchmark of the rotation core (issue 2 §7): the one-time decomposition and the per-frame power
-// R^x of RotationPower, against, on the same matrices in the same run:
+// Benchmark of the rotation core: the one-time decomposition (the default symmetric-eigen path,
+// and the real Schur reference path) and the per-frame power R^x of RotationPower, against, on the
+// same matrices in the same run:
 //   - one n×n GEMM (the floor for forming R^x),
-//   - Eigen's RealSchur alone (the floor for the decomposition),
+//   - Eigen's RealSchur alone (the floor of the reference decomposition, and the baseline the
+//     fast path is measured against: ≥ 5× faster at n = 256, ≥ 10× at n = 1024),
 //   - Eigen's unsupported MatrixPower, MatrixPower<MatrixXd>(R)(x) (fresh, as a user calls it; and
 //     cached, reusing one MatrixPower object, for reference),
 //   - expm(x·L) with L = logm(R) computed once.
@@ -46,6 +48,14 @@ void bm_decomposition(benchmark::State& state) {
   const Eigen::MatrixXd& r = rotation_of_size(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     ndr::RotationPower p(r);
+    benchmark::DoNotOptimize(p.angles().data());
+  }
+}
+
+void bm_decomposition_schur(benchmark::State& state) {
+  const Eigen::MatrixXd& r = rotation_of_size(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    ndr::RotationPower p(r, {}, ndr::RotationDecomposition::kRealSchur);
     benchmark::DoNotOptimize(p.angles().data());
   }
 }
@@ -138,17 +148,19 @@ class SummaryReporter : public benchmark::ConsoleReporter {
 
   void print_summary(const std::vector<int>& sizes) const {
     std::printf("\nRatios of CPU times (MP, MPcached, expm: > 1 means RotationPower is faster)\n");
-    std::printf("%6s %12s %12s %12s %14s %14s %12s %12s\n", "n", "power ms", "decomp ms",
-                "MP/power", "MPcached/pow", "expm/power", "power/GEMM", "decomp/Schur");
+    std::printf("%6s %12s %12s %12s %14s %14s %12s %12s %14s\n", "n", "power ms", "decomp ms",
+                "MP/power", "MPcached/pow", "expm/power", "power/GEMM", "Schur/decomp",
+                "decSchur/Schur");
     for (int n : sizes) {
       const double power = get("power", n), decomp = get("decomposition", n);
       if (power == 0 && decomp == 0) continue;  // filtered out
       auto ratio = [](double a, double b) { return (a > 0 && b > 0) ? a / b : 0.0; };
-      std::printf("%6d %12.4f %12.4f %12.1f %14.1f %14.1f %12.2f %12.2f\n", n, power * 1e3,
+      std::printf("%6d %12.4f %12.4f %12.1f %14.1f %14.1f %12.2f %12.2f %14.2f\n", n, power * 1e3,
                   decomp * 1e3, ratio(get("matrix_power_fresh", n), power),
                   ratio(get("matrix_power_cached", n), power),
                   ratio(get("expm_of_scaled_log", n), power), ratio(power, get("gemm", n)),
-                  ratio(decomp, get("real_schur", n)));
+                  ratio(get("real_schur", n), decomp),
+                  ratio(get("decomposition_schur", n), get("real_schur", n)));
     }
     const int n = 256;
     const double power = get("power", n);
@@ -157,12 +169,21 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       const double mp = get("matrix_power_fresh", n) / power;
       const double ex = get("expm_of_scaled_log", n) / power;
       const double gm = power / get("gemm", n);
-      const double sc = get("decomposition", n) / get("real_schur", n);
+      const double sc = get("decomposition_schur", n) / get("real_schur", n);
+      const double fast = get("real_schur", n) / get("decomposition", n);
       std::printf("\nTargets at n = 256:\n");
       std::printf("  power >= 50x faster than MatrixPower: %.1fx  %s\n", mp, verdict(mp >= 50));
       std::printf("  power >= 3x faster than expm(x*L):    %.1fx  %s\n", ex, verdict(ex >= 3));
       std::printf("  power <= 1.5x one GEMM:               %.2fx  %s\n", gm, verdict(gm <= 1.5));
-      std::printf("  decomposition <= 2x one RealSchur:    %.2fx  %s\n", sc, verdict(sc <= 2));
+      std::printf("  reference decomposition <= 2x RealSchur: %.2fx  %s\n", sc, verdict(sc <= 2));
+      std::printf("  decomposition >= 5x faster than RealSchur: %.2fx  %s\n", fast,
+                  verdict(fast >= 5));
+    }
+    const double schur_1024 = get("real_schur", 1024), decomp_1024 = get("decomposition", 1024);
+    if (schur_1024 > 0 && decomp_1024 > 0) {
+      const double fast = schur_1024 / decomp_1024;
+      std::printf("Target at n = 1024:\n  decomposition >= 10x faster than RealSchur: %.2fx  %s\n",
+                  fast, fast >= 10 ? "met" : "MISSED");
     }
   }
 
@@ -192,6 +213,7 @@ int main(int argc, char** argv) {
     double min_time;  // seconds; the slow baselines stop after one iteration at large n
   };
   const Family families[] = {{"decomposition", bm_decomposition, 0.2},
+                             {"decomposition_schur", bm_decomposition_schur, 0.2},
                              {"real_schur", bm_real_schur, 0.2},
                              {"power", bm_power, 0.5},
                              {"gemm", bm_gemm, 0.5},
