@@ -1,22 +1,25 @@
 // ndrender: render animations of n-dimensional objects.
 //
-// main() only wires the subcommands (renderer/cli/) to CLI11 and turns errors into exit codes:
-// ndr::Error → its one-line message and code; anything else → "internal error" and 4.
+// main() only wires the subcommands (renderer/cli/) to CLI11 and turns errors into exit codes,
+// each error as one line through cli/message.h:
+//   --help, --version            → printed to stdout, 0
+//   a CLI11 parse error          → "ndrender: error: <CLI11's message>", 2
+//   ndr::Error                   → "ndrender: error: <its message>", its code
+//   anything else                → "ndrender: internal error: <what>", 4
 
 #include <CLI/CLI.hpp>
-#include <cstdio>
 #include <exception>
 
 #include "cli/commands.h"
+#include "cli/message.h"
 #include "core/error.h"
 
-int main(int argc, char** argv) {
-  CLI::App app{"ndrender: render animations of n-dimensional objects"};
+namespace {
+
+void add_commands(CLI::App& app, ndr::cli::CommandResult& result) {
   app.set_version_flag("--version", "ndrender 0.1.0");
   app.require_subcommand(1);
   app.fallthrough();
-
-  ndr::cli::CommandResult result;
   CLI::App* interp = app.add_subcommand("interp", "Interpolate rotations or Gaussians");
   interp->require_subcommand(1);
   ndr::cli::add_interp_rotation_command(*interp, result);
@@ -28,17 +31,27 @@ int main(int argc, char** argv) {
   ndr::cli::add_export_command(app, result);
   ndr::cli::add_frames_command(app, result);
   ndr::cli::add_experiment_command(app, result);
+}
 
+}  // namespace
+
+int main(int argc, char** argv) {
+  using ndr::cli::print_message;
+  CLI::App app{"ndrender: render animations of n-dimensional objects"};
+  ndr::cli::CommandResult result;
   try {
+    add_commands(app, result);
     app.parse(argc, argv);  // runs the chosen subcommand's callback
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --help-all, --version
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : static_cast<int>(ndr::ExitCode::kBadInput);
+    print_message(ndr::cli::kErrorHead, e.what());
+    return static_cast<int>(ndr::ExitCode::kBadInput);
   } catch (const ndr::Error& e) {
-    std::fprintf(stderr, "ndrender: error: %s\n", e.what());
+    print_message(ndr::cli::kErrorHead, e.what());
     return static_cast<int>(e.code());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "ndrender: internal error: %s\n", e.what());
+    print_message(ndr::cli::kInternalErrorHead, e.what());
     return static_cast<int>(ndr::ExitCode::kInternal);
   }
   return result.exit_code;

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/number_option.h"
 #include "core/error.h"
 #include "render/frame_comparison.h"
 #include "render/scene_comparison.h"
@@ -116,19 +117,16 @@ void add_compare_command(CLI::App& app, CommandResult& result) {
       ->required();
   cmd->add_option("candidate", options->candidate, "A scene to render, or a folder of frames")
       ->required();
-  cmd->add_option("--fail", options->tolerance.fail,
-                  "A pixel fails when a channel differs by more than this (0-1)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  cmd->add_option("--fail-percent", options->tolerance.fail_percent,
-                  "A frame differs when more than this percentage of its pixels fail")
-      ->check(CLI::Range(0.0, 100.0))
-      ->capture_default_str();
+  add_real_option(*cmd, "--fail", options->tolerance.fail,
+                  "A pixel fails when a channel differs by more than this (0-1)", {0.0});
+  add_real_option(*cmd, "--fail-percent", options->tolerance.fail_percent,
+                  "A frame differs when more than this percentage of its pixels fail",
+                  {0.0, 100.0});
   cmd->add_option("--diff-dir", options->diff_dir, "Where to write the difference images")
       ->capture_default_str();
-  cmd->add_option("--threads", options->threads,
-                  "Worker threads when rendering (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+  add_integer_option(*cmd, "--threads", options->threads,
+                     "Worker threads when rendering (default: every core)", kNonNegativeIntegers)
+      ->default_str("");
   cmd->add_flag("-q,--quiet", options->quiet, "Only the lines of differing frames");
   cmd->callback([options, &result] { result.exit_code = run_compare(*options); });
 }

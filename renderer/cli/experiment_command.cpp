@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/number_option.h"
 #include "core/atomic_file.h"
 #include "experiment/gaussian_experiment.h"
 #include "experiment/line_plot.h"
@@ -100,9 +101,10 @@ void add_experiment_command(CLI::App& app, CommandResult& /*result*/) {
       ->required();
   cmd->add_option("--b", o->b, "Set B (x = 1), like A")->required();
   cmd->add_option("--middle", o->middle, "Set M, observed between A and B, like A")->required();
-  cmd->add_option("--pca", o->pca, "PCA over the union to K dimensions (0 = keep the vectors)")
-      ->capture_default_str();
-  cmd->add_option("--step", o->step, "Step S of x from 0 to 1")->capture_default_str();
+  add_integer_option(*cmd, "--pca", o->pca,
+                     "PCA over the union to K dimensions (0 = keep the vectors)",
+                     kNonNegativeIntegers);
+  add_real_option(*cmd, "--step", o->step, "Step S of x from 0 to 1", {0.0, 1.0, true});
   cmd->add_option("-o,--output", o->out, "Output folder for distances.csv and distances.png")
       ->required();
   cmd->callback([o] { run_experiment_gaussian(*o); });

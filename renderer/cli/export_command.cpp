@@ -15,6 +15,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/number_option.h"
 #include "core/error.h"
 #include "export/gltf_exporter.h"
 #include "export/gltf_writer.h"
@@ -98,11 +99,10 @@ void add_export_command(CLI::App& app, CommandResult& result) {
                    "Output file, .glb (binary) or .gltf (JSON, buffer embedded)")
       ->required();
   gltf->add_option("--frames", g->frames, "Only frames A-B (inclusive), A- (to the end) or A");
-  gltf->add_option("--max-keys", g->max_keys,
-                   "At most this many keyed frames (morph targets + 1); longer animations are "
-                   "sampled evenly")
-      ->check(CLI::Range(2, kMaxGltfMaxKeys))
-      ->capture_default_str();
+  add_integer_option(*gltf, "--max-keys", g->max_keys,
+                     "At most this many keyed frames (morph targets + 1); longer animations are "
+                     "sampled evenly",
+                     {2, kMaxGltfMaxKeys});
   gltf->add_flag(
       "--step", g->step,
       "STEP interpolation: hold each keyed frame (default LINEAR: cross-fade between keys)");
@@ -120,12 +120,10 @@ void add_export_command(CLI::App& app, CommandResult& result) {
                   "flat: unlit colours, the rasteriser's look; beauty: lit and shaded")
       ->check(CLI::IsMember({"flat", "beauty"}))
       ->capture_default_str();
-  pov->add_option("--width", p->width, "Override the scene's image width")
-      ->check(CLI::Range(1, 16384));
-  pov->add_option("--height", p->height, "Override the scene's image height")
-      ->check(CLI::Range(1, 16384));
-  pov->add_option("--jobs", p->jobs, "povray processes at once (default: one per core)")
-      ->check(CLI::Range(1, 256));
+  add_image_size_options(*pov, p->width, p->height);
+  add_integer_option(*pov, "--jobs", p->jobs, "povray processes at once (default: one per core)",
+                     {1, 256})
+      ->default_str("");
   pov->callback([p, &result] { result.exit_code = run_pov(*p); });
 }
 

@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/message.h"
+#include "cli/number_option.h"
 #include "core/error.h"
 #include "farm/frame_check.h"
 #include "farm/frame_selection.h"
@@ -93,9 +95,9 @@ int run_frames(const FramesOptions& options) {
     }
     if (bad > 0) {
       std::fflush(stdout);  // the list before the summary, also when both go to one pipe
-      std::fprintf(stderr,
-                   "ndrender frames: %d of %zu selected frames in %s are missing or invalid\n", bad,
-                   frames.size(), dir.c_str());
+      print_message("ndrender frames", std::to_string(bad) + " of " +
+                                           std::to_string(frames.size()) + " selected frames in " +
+                                           dir.string() + " are missing or invalid");
       return static_cast<int>(ExitCode::kDifferent);
     }
     std::printf("%zu of %zu selected frames OK in %s\n", frames.size(), frames.size(), dir.c_str());
@@ -130,14 +132,8 @@ void add_frames_command(CLI::App& app, CommandResult& result) {
   cmd->add_option("--format", options->format, "Format of the frame files (as for render --format)")
       ->check(CLI::IsMember({"png", "exr"}))
       ->capture_default_str();
-  cmd->add_option(
-         "--width", options->width,
-         "The image width the frames were rendered at, if render --width overrode the scene's")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option(
-         "--height", options->height,
-         "The image height the frames were rendered at, if render --height overrode the scene's")
-      ->check(CLI::PositiveNumber);
+  add_image_size_options(*cmd, options->width, options->height,
+                         "If render --width/--height overrode the scene's: the frames' image");
   cmd->add_flag("--missing", options->missing,
                 "List only the frames whose file does not exist yet");
   cmd->add_flag("--check", options->check,

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/number_option.h"
 #include "math/gaussian_interpolation.h"
 #include "math/gaussian_io.h"
 
@@ -23,7 +24,6 @@ struct InterpGaussianOptions {
 };
 
 void run_interp_gaussian(const InterpGaussianOptions& options) {
-  if (!std::isfinite(options.at)) throw InputError("--at: expected a finite number");
   const GaussianMethod method = parse_gaussian_method(options.method);
   const Gaussian g0 = read_gaussian_file(options.from);
   const Gaussian g1 = read_gaussian_file(options.to);
@@ -56,7 +56,8 @@ void add_interp_gaussian_command(CLI::App& interp, CommandResult& /*result*/) {
                   "Gaussian at X = 0: {\"mean\": [...], \"cov\": [[...], ...]}")
       ->required();
   cmd->add_option("--to", options->to, "Gaussian at X = 1")->required();
-  cmd->add_option("--at", options->at, "X, any real number (outside [0, 1] extrapolates)")
+  add_real_option(*cmd, "--at", options->at, "X, any real number (outside [0, 1] extrapolates)", {})
+      ->default_str("")
       ->required();
   std::string names;
   for (const std::string& n : gaussian_method_names()) names += (names.empty() ? "" : "|") + n;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/number_option.h"
 #include "core/error.h"
 #include "math/matrix_io.h"
 #include "math/pose_path.h"
@@ -139,7 +140,6 @@ std::vector<PoseKey> read_keys_file(const std::string& path) {
 }
 
 void run_interp_rotation(const InterpRotationOptions& o) {
-  if (!std::isfinite(o.at)) throw InputError("--at: expected a finite number");
   Eigen::MatrixXd result;
   if (!o.keys.empty()) {
     const auto method = parse_rotation_interpolation(o.method);
@@ -193,7 +193,8 @@ void add_interp_rotation_command(CLI::App& interp, CommandResult&) {
   CLI::Option* to = cmd->add_option("--to", options->to, "End rotation B (matrix text file)");
   CLI::Option* keys = cmd->add_option(
       "--keys", options->keys, "Keys file: JSON list of {\"t\": number, \"matrix\": [[...]]}");
-  cmd->add_option("--at", options->at, "X (any real: 0 gives A, 1 gives B) or the time T")
+  add_real_option(*cmd, "--at", options->at, "X (any real: 0 gives A, 1 gives B) or the time T", {})
+      ->default_str("")
       ->required();
   cmd->add_option("--method", options->method,
                   "With --keys: geodesic (the paper), catmull-rom (C1, through the keys) or "

@@ -29,6 +29,8 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/message.h"
+#include "cli/number_option.h"
 #include "core/error.h"
 #include "farm/frame_selection.h"
 #include "render/framebuffer.h"
@@ -149,9 +151,9 @@ int run_render(const RenderCommandOptions& o) {
   }
   if (show_progress && summary.rendered + summary.skipped > 0) std::fputc('\n', stderr);
   if (summary.cancelled) {
-    std::fprintf(stderr,
-                 "ndrender: interrupted: %d frames written to %s; rerun with --resume to finish\n",
-                 summary.rendered, options.output_dir.c_str());
+    print_message("ndrender: interrupted", std::to_string(summary.rendered) +
+                                               " frames written to " + options.output_dir.string() +
+                                               "; rerun with --resume to finish");
     return kInterruptedExit;
   }
   if (!o.quiet) {
@@ -200,16 +202,12 @@ void add_render_command(CLI::App& app, CommandResult& result) {
   cmd->add_option("--format", options->format, "Frame file format")
       ->check(CLI::IsMember({"png", "exr"}))
       ->capture_default_str();
-  cmd->add_option("--bits", options->bits, "PNG bits per channel")
-      ->check(CLI::IsMember({8, 16}))
-      ->capture_default_str();
+  add_integer_choice_option(*cmd, "--bits", options->bits, "PNG bits per channel", {8, 16});
   cmd->add_flag("--gif", options->gif, "Also assemble DIR/preview.gif from the frames on disk");
-  cmd->add_option("--width", options->width, "Override the scene's image width")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--height", options->height, "Override the scene's image height")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", options->threads, "Worker threads (default: every core)")
-      ->check(CLI::NonNegativeNumber);
+  add_image_size_options(*cmd, options->width, options->height);
+  add_integer_option(*cmd, "--threads", options->threads, "Worker threads (default: every core)",
+                     kNonNegativeIntegers)
+      ->default_str("");
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary");
   cmd->callback([options, &result] { result.exit_code = run_render(*options); });
 }

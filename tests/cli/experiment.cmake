@@ -32,7 +32,7 @@ ndrender_add_cli_test(ExperimentGaussianMixedDimensions EXIT_CODE 2
   PASS "b.csv: samples have 8 values but [^\n]*faces/a's have 896. expected one dimension for all three sets"
   ARGS experiment gaussian --a ${_faces}/a --b ${_csv}/b.csv --middle ${_csv}/middle.csv -o ${_out}/mixed)
 ndrender_add_cli_test(ExperimentGaussianBadStep EXIT_CODE 2
-  PASS "--step 0: expected a number in \\(0, 1.\n"
+  PASS "--step is 0. expected a finite number in \\(0, 1.\n"
   ARGS experiment gaussian --a ${_csv}/a.csv --b ${_csv}/b.csv --middle ${_csv}/middle.csv --step 0 -o ${_out}/step)
 ndrender_add_cli_test(ExperimentGaussianUnwritableOutput EXIT_CODE 3
   PASS "/proc/ndrender-no-such-dir: cannot create the output folder"

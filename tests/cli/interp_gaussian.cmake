@@ -53,7 +53,7 @@ ndrender_add_cli_test(InterpGaussianDimensionMismatch EXIT_CODE 2
   PASS "g2d.json: is a 2-D Gaussian but [^\n]*g0.json is 3-D. expected the same dimension"
   ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g2d.json --at 0.3)
 ndrender_add_cli_test(InterpGaussianNonFiniteX EXIT_CODE 2
-  PASS "--at: expected a finite number"
+  PASS "--at is nan. expected a finite number"
   ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json --at nan)
 ndrender_add_cli_test(InterpGaussianOverflow EXIT_CODE 2
   PASS "the interpolated Gaussian overflows double precision"

@@ -1,0 +1,23 @@
+#include "cli/message.h"
+
+#include <cstdio>
+
+#include "core/error.h"
+
+namespace ndr::cli {
+
+std::string message_line(std::string_view head, std::string_view text) {
+  std::string line(head);
+  line += ": ";
+  line += printable(text, std::string::npos);
+  line += '\n';
+  return line;
+}
+
+void print_message(std::string_view head, std::string_view text) {
+  const std::string line = message_line(head, text);
+  std::fwrite(line.data(), 1, line.size(), stderr);
+  std::fflush(stderr);
+}
+
+}  // namespace ndr::cli

@@ -1,0 +1,47 @@
+# The one-line contract of the command line (issue 10 §5): every error, the command line parser's
+# (CLI11's) included, is exactly one line "ndrender: error: …" on stderr with exit 2, and a value
+# echoed into it cannot start a second line; --help and --version still print to stdout, exit 0.
+# PASS regexes write '.' for a literal [ or ] (CMake does not split lists inside brackets).
+set(_scene tests/golden/tesseract_trail/scene.json)
+set(_g ${NDRENDER_SOURCE_DIR}/tests/cli/data/gaussian)
+
+# CLI11's own errors, one of each kind, re-emitted as one line.
+ndrender_add_one_line_test(OneLineNoSubcommand EXIT_CODE 2
+  PASS "^ndrender: error: A subcommand is required\n\\[exit 2\\]\n$" ARGS)
+# (CLI11 reports the missing subcommand before the extra arguments.)
+ndrender_add_one_line_test(OneLineUnknownSubcommand EXIT_CODE 2
+  PASS "^ndrender: error: A subcommand is required\n" ARGS rendr ${_scene})
+ndrender_add_one_line_test(OneLineUnknownOption EXIT_CODE 2
+  PASS "^ndrender: error: [^\n]*not expected: --bogus\n" ARGS render ${_scene} --bogus)
+ndrender_add_one_line_test(OneLineMissingRequiredOption EXIT_CODE 2
+  PASS "^ndrender: error: --at is required\n"
+  ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json)
+ndrender_add_one_line_test(OneLineMissingPositional EXIT_CODE 2
+  PASS "^ndrender: error: scene is required\n" ARGS check)
+ndrender_add_one_line_test(OneLineOptionWithoutValue EXIT_CODE 2
+  PASS "^ndrender: error: --width: 1 required INT missing\n" ARGS render ${_scene} --width)
+ndrender_add_one_line_test(OneLineNotAMember EXIT_CODE 2
+  PASS "^ndrender: error: --format: gif not in {png,exr}\n" ARGS render ${_scene} --format gif)
+ndrender_add_one_line_test(OneLineExcludedOptions EXIT_CODE 2
+  PASS "^ndrender: error: --to excludes --keys\n"
+  ARGS interp rotation --keys tests/cli/data/rotation/keys3.json --to tests/cli/data/rotation/identity3.txt --at 0.5)
+ndrender_add_one_line_test(OneLineSubcommandOfSubcommandRequired EXIT_CODE 2
+  PASS "^ndrender: error: A subcommand is required\n" ARGS export)
+# A newline and an escape sequence in an argument are echoed escaped, on the one line.
+string(ASCII 27 _esc)
+ndrender_add_one_line_test(OneLineEscapesAnEchoedArgument EXIT_CODE 2
+  PASS "^ndrender: error: [^\n]*not expected: x\\\\nndrender: error: forged\\\\x1b.31m\n"
+  ARGS render ${_scene} "x\nndrender: error: forged${_esc}[31m")
+ndrender_add_one_line_test(OneLineEscapesAnEchoedOptionValue EXIT_CODE 2
+  PASS "^ndrender: error: --at is \"1\\\\nndrender: error: forged\". expected a finite number\n"
+  ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json "--at=1\nndrender: error: forged")
+# The library's own errors take the same path.
+ndrender_add_one_line_test(OneLineInputError EXIT_CODE 2
+  PASS "^ndrender: error: no/such\\.json: " ARGS check no/such.json)
+
+# --help and --version are not errors: stdout, exit 0, for the program and for a subcommand.
+add_test(NAME OneLineHelpGoesToStdout
+  COMMAND sh -c "\"$0\" render --help 2>/dev/null | head -n 1; \"$0\" --help >/dev/null 2>&1; echo exit=$?; \"$0\" --version 2>/dev/null"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(OneLineHelpGoesToStdout PROPERTIES
+  PASS_REGULAR_EXPRESSION "^Render a scene's frames to PNG or EXR files\nexit=0\nndrender 0\\.1\\.0\n$")
