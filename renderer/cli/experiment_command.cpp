@@ -22,25 +22,6 @@ struct ExperimentGaussianOptions {
   double step = 0.05;
 };
 
-// The plot's labels: the method names as the README's table spells them.
-std::string method_label(GaussianMethod m) {
-  switch (m) {
-    case GaussianMethod::kPaper:
-      return "paper (eqs. 16-19)";
-    case GaussianMethod::kLinear:
-      return "linear (eq. 20)";
-    case GaussianMethod::kLogEuclidean:
-      return "log-Euclidean";
-    case GaussianMethod::kAffineInvariant:
-      return "affine-invariant";
-    case GaussianMethod::kBuresWasserstein:
-      return "Bures-Wasserstein";
-    case GaussianMethod::kPaperMatched:
-      return "paper, matched axes";
-  }
-  return to_string(m);
-}
-
 void run_experiment_gaussian(const ExperimentGaussianOptions& o) {
   namespace fs = std::filesystem;
   GaussianExperimentOptions options;
@@ -68,7 +49,7 @@ void run_experiment_gaussian(const ExperimentGaussianOptions& o) {
   plot.x_markers = {0.5};
   for (size_t j = 0; j < result.methods.size(); ++j) {
     PlotSeries s;
-    s.label = method_label(result.methods[j]);
+    s.label = display_name(result.methods[j]);
     s.x = result.xs;
     for (size_t i = 0; i < result.xs.size(); ++i) s.y.push_back(result.distances(i, j));
     plot.series.push_back(std::move(s));

@@ -2,7 +2,6 @@
 // Gaussian interpolated from G0 (X = 0) to G1 (X = 1), as Gaussian JSON with 17 significant
 // digits (math/gaussian_io.h). NAME is one of math/gaussian_interpolation.h's methods, default
 // "paper" (eqs. 16-19).
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -33,14 +32,7 @@ void run_interp_gaussian(const InterpGaussianOptions& options) {
                      "-D; expected the same dimension");
   }
   const GaussianInterpolation interpolation(g0, g1, method);
-  const Gaussian g = interpolation.at(options.at);
-  // A far extrapolation (|x| ~ 1e150 and beyond) overflows; JSON has no inf, so refuse it.
-  if (!g.mean.allFinite() || !g.cov.allFinite()) {
-    char at[32];
-    std::snprintf(at, sizeof at, "%g", options.at);
-    throw InputError(std::string("--at ") + at +
-                     ": the interpolated Gaussian overflows double precision");
-  }
+  const Gaussian g = interpolation.at(options.at);  // refuses an x where N_x is no Gaussian
   const std::string json = gaussian_to_json(g);
   std::fwrite(json.data(), 1, json.size(), stdout);
 }

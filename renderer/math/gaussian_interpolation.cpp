@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <sstream>
 
 namespace ndr {
 
@@ -11,17 +12,26 @@ namespace {
 
 struct MethodName {
   GaussianMethod method;
-  const char* name;
+  const char* name;   // in files and on the command line
+  const char* label;  // in plots and tables, as the README spells it
 };
 
 constexpr MethodName kMethodNames[] = {
-    {GaussianMethod::kPaper, "paper"},
-    {GaussianMethod::kLinear, "linear"},
-    {GaussianMethod::kLogEuclidean, "log-euclidean"},
-    {GaussianMethod::kAffineInvariant, "affine-invariant"},
-    {GaussianMethod::kBuresWasserstein, "bures-wasserstein"},
-    {GaussianMethod::kPaperMatched, "paper-matched"},
+    {GaussianMethod::kPaper, "paper", "paper (eqs. 16-19)"},
+    {GaussianMethod::kLinear, "linear", "linear (eq. 20)"},
+    {GaussianMethod::kLogEuclidean, "log-euclidean", "log-Euclidean"},
+    {GaussianMethod::kAffineInvariant, "affine-invariant", "affine-invariant"},
+    {GaussianMethod::kBuresWasserstein, "bures-wasserstein", "Bures-Wasserstein"},
+    {GaussianMethod::kPaperMatched, "paper-matched", "paper, matched axes"},
 };
+
+const MethodName& method_name(GaussianMethod method) {
+  for (const MethodName& m : kMethodNames) {
+    if (m.method == method) return m;
+  }
+  NDR_DCHECK(false);
+  return kMethodNames[0];
+}
 
 // +1 for an even permutation, −1 for an odd one (by its cycles: a k-cycle has sign (−1)^(k−1)).
 double permutation_sign(const std::vector<int>& perm) {
@@ -71,7 +81,40 @@ EigenMatching match_frames(const Gaussian& g0, const Gaussian& g1, bool by_assig
   return match_frames(principal_frame(g0), principal_frame(g1), by_assignment);
 }
 
+// x as people write it: 3, -0.5, 1e+300.
+std::string number_text(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
 }  // namespace
+
+void check_interpolated_gaussian(const Gaussian& g, const std::string& parameter, double value,
+                                 const std::string& what, const std::string& hint) {
+  const std::string at = parameter + " = " + number_text(value);
+  // A far extrapolation (|x| ~ 1e150 and beyond) overflows.
+  if (!g.mean.allFinite() || !g.cov.allFinite()) {
+    throw InputError(at + ": the interpolated Gaussian overflows double precision");
+  }
+  const Eigen::Index n = g.cov.rows();
+  if (n == 0) return;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(g.cov, Eigen::EigenvaluesOnly);
+  const double lambda_min = eig.eigenvalues()(0);
+  const double lambda_max = eig.eigenvalues()(n - 1);
+  // check_gaussian's rule, so that a result is as valid as an input.
+  const double floor =
+      kSpdFloor * static_cast<double>(n) * std::numeric_limits<double>::epsilon() * lambda_max;
+  if (lambda_min > floor && lambda_max > 0) return;
+  const std::string problem =
+      lambda_min <= 0
+          ? "is not positive definite (smallest eigenvalue " + number_text(lambda_min) + ")"
+          : "is numerically singular (eigenvalues from " + number_text(lambda_min) + " to " +
+                number_text(lambda_max) + ")";
+  throw InputError(at + ": " + what + "'s covariance " + problem + ", so it is no Gaussian; " +
+                   hint);
+}
 
 GaussianMethod parse_gaussian_method(const std::string& name) {
   for (const MethodName& m : kMethodNames) {
@@ -83,13 +126,9 @@ GaussianMethod parse_gaussian_method(const std::string& name) {
                    "'; expected one of: " + names);
 }
 
-std::string to_string(GaussianMethod method) {
-  for (const MethodName& m : kMethodNames) {
-    if (m.method == method) return m.name;
-  }
-  NDR_DCHECK(false);
-  return "?";
-}
+std::string to_string(GaussianMethod method) { return method_name(method).name; }
+
+std::string display_name(GaussianMethod method) { return method_name(method).label; }
 
 std::vector<std::string> gaussian_method_names() {
   std::vector<std::string> names;
@@ -261,7 +300,11 @@ Eigen::MatrixXd GaussianInterpolation::covariance_at(double x) const {
 
 Gaussian GaussianInterpolation::at(double x) const {
   // eq. 16 for every method.
-  return {(1 - x) * g0_.mean + x * g1_.mean, covariance_at(x)};
+  Gaussian g{(1 - x) * g0_.mean + x * g1_.mean, covariance_at(x)};
+  check_interpolated_gaussian(g, "x", x, "the " + to_string(method_) + " interpolation",
+                              "an extrapolation (x outside [0, 1]) can leave the positive definite "
+                              "matrices");
+  return g;
 }
 
 GaussianFrame GaussianInterpolation::frame_at(double x) const {

@@ -40,6 +40,8 @@ enum class GaussianMethod {
 // "paper-matched"; throws InputError listing the names.
 GaussianMethod parse_gaussian_method(const std::string& name);
 std::string to_string(GaussianMethod method);
+// The name in plots and tables: "paper (eqs. 16-19)", "linear (eq. 20)", "log-Euclidean", …
+std::string display_name(GaussianMethod method);
 std::vector<std::string> gaussian_method_names();    // in enum order
 std::vector<GaussianMethod> all_gaussian_methods();  // in enum order
 // kPaper and kPaperMatched: the methods that move Σ = E Λ Eᵀ by its axes E (eqs. 16-19), and so
@@ -75,11 +77,22 @@ std::vector<int> match_eigenvectors(const Eigen::MatrixXd& dots);
 // a path through several keys chain the matched frames (GaussianPath's splines).
 EigenMatching match_frames(const GaussianFrame& f0, const GaussianFrame& f1, bool by_assignment);
 
+// Throws InputError unless g, the value of an interpolation (`what`, e.g. "the linear
+// interpolation") at parameter = value (e.g. "x = 3"), is a Gaussian: every entry finite, the
+// covariance positive definite and not numerically singular (check_gaussian's rule). The message
+// ends in `hint`, how that can happen. Beyond [0, 1] eq. 20's (1−x)Σ₀ + xΣ₁ loses positive
+// definiteness, an axis length (1−x)√λ₀ + x√λ₁ of eq. 17 can pass through 0, and (1−x)I + xT of
+// Bures–Wasserstein can become singular.
+void check_interpolated_gaussian(const Gaussian& g, const std::string& parameter, double value,
+                                 const std::string& what, const std::string& hint);
+
 class GaussianInterpolation {
  public:
   // Throws InputError if the two are of different dimensions or not symmetric positive definite.
   GaussianInterpolation(const Gaussian& g0, const Gaussian& g1, GaussianMethod method);
 
+  // N_x; throws InputError naming x if it is no Gaussian (check_interpolated_gaussian), as an
+  // extrapolation (x outside [0, 1]) can give, or far beyond [0, 1] an overflow.
   Gaussian at(double x) const;
   // The drawable principal frame of at(x). For kPaper and kPaperMatched this is the path's own
   // frame, E_x of eq. 18 with axis lengths |(1−x)√λ₀ᵢ + x√λ₁π(i)| in matched order, so that the

@@ -94,8 +94,12 @@ Gaussian GaussianPath::at(double t) const {
   if (spline_) {
     const GaussianFrame f = spline_frame_at(t);
     // eq. 19 with the spline's frame and lengths.
-    return {f.mean, symmetrized(f.axes * f.axis_lengths.array().square().matrix().asDiagonal() *
-                                f.axes.transpose())};
+    Gaussian g{f.mean, symmetrized(f.axes * f.axis_lengths.array().square().matrix().asDiagonal() *
+                                   f.axes.transpose())};
+    check_interpolated_gaussian(g, "t", t, "the spline through the keys",
+                                "a spline of axis lengths can overshoot through 0 between keys "
+                                "far apart in size");
+    return g;
   }
   const Place p = locate(t);
   return p.segment < 0 ? keys_[p.key].gaussian : segments_[p.segment].at(p.x);

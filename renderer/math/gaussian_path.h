@@ -41,6 +41,8 @@ class GaussianPath {
                         GaussianMethod method = GaussianMethod::kPaper,
                         RotationInterpolation interpolation = RotationInterpolation::kGeodesic);
 
+  // Throws InputError naming t where the result is no Gaussian (check_interpolated_gaussian);
+  // frame_at() instead draws a zero-length axis.
   Gaussian at(double t) const;
   GaussianFrame frame_at(double t) const;
   const std::vector<GaussianKey>& keys() const;

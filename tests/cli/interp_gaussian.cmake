@@ -55,9 +55,43 @@ ndrender_add_cli_test(InterpGaussianDimensionMismatch EXIT_CODE 2
 ndrender_add_cli_test(InterpGaussianNonFiniteX EXIT_CODE 2
   PASS "--at is nan. expected a finite number"
   ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json --at nan)
-ndrender_add_cli_test(InterpGaussianOverflow EXIT_CODE 2
-  PASS "the interpolated Gaussian overflows double precision"
+ndrender_add_one_line_test(InterpGaussianOverflow EXIT_CODE 2
+  PASS "^ndrender: error: x = 1e.300: the interpolated Gaussian overflows double precision
+"
   ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json --at 1e300)
+
+# An extrapolation that is no Gaussian is refused, naming x and why (math/gaussian_interpolation.h).
+# Linear (eq. 20) from I to diag(4, 0.5) is diag(1 + 3x, 1 − x/2): positive definite only for
+# −1/3 < x < 2, exactly singular at x = 2 (−1·1 + 2·0.5 = 0 in binary), and at x = 1.5 still fine.
+ndrender_add_cli_test(InterpGaussianLinearExtrapolationInsideTheCone EXIT_CODE 0
+  PASS "\"cov\": .
+    .5.5, 0.,
+    .0, 0.25.
+"
+  ARGS interp gaussian --from ${_g}/g2d.json --to ${_g}/stretched_2d.json --at 1.5 --method linear)
+ndrender_add_one_line_test(InterpGaussianLinearExtrapolationNotPositiveDefinite EXIT_CODE 2
+  PASS "^ndrender: error: x = 3: the linear interpolation's covariance is not positive definite \\(smallest eigenvalue -0.5\\), so it is no Gaussian. an extrapolation \\(x outside .0, 1.\\) can leave the positive definite matrices\n"
+  ARGS interp gaussian --from ${_g}/g2d.json --to ${_g}/stretched_2d.json --at 3 --method linear)
+ndrender_add_one_line_test(InterpGaussianLinearExtrapolationBelowZero EXIT_CODE 2
+  PASS "^ndrender: error: x = -1: the linear interpolation's covariance is not positive definite \\(smallest eigenvalue -2\\)"
+  ARGS interp gaussian --from ${_g}/g2d.json --to ${_g}/stretched_2d.json --at -1 --method linear)
+ndrender_add_one_line_test(InterpGaussianLinearExtrapolationSingular EXIT_CODE 2
+  PASS "^ndrender: error: x = 2: the linear interpolation's covariance is not positive definite \\(smallest eigenvalue 0\\)"
+  ARGS interp gaussian --from ${_g}/g2d.json --to ${_g}/stretched_2d.json --at 2 --method linear)
+# The paper's axis lengths (eq. 17) from (2, 1) to (3, 2) are (2 + x, 1 + x): at x = −1 the
+# second is 0, at x = −2 the first (exactly 0 in binary: not positive definite).
+ndrender_add_one_line_test(InterpGaussianPaperAxisThroughZero EXIT_CODE 2
+  PASS "^ndrender: error: x = -1: the paper interpolation's covariance is not positive definite \\(smallest eigenvalue 0\\)"
+  ARGS interp gaussian --from ${_g}/axes_2_1.json --to ${_g}/axes_3_2.json --at -1)
+ndrender_add_one_line_test(InterpGaussianPaperOtherAxisThroughZero EXIT_CODE 2
+  PASS "^ndrender: error: x = -2: the paper interpolation's covariance is not positive definite \\(smallest eigenvalue 0\\)"
+  ARGS interp gaussian --from ${_g}/axes_2_1.json --to ${_g}/axes_3_2.json --at -2)
+ndrender_add_cli_test(InterpGaussianPaperExtrapolationBetweenZeros EXIT_CODE 0
+  PASS "\"cov\": .
+    .0.25, 0.,
+    .0, 0.25.
+"
+  ARGS interp gaussian --from ${_g}/axes_2_1.json --to ${_g}/axes_3_2.json --at -1.5)
 ndrender_add_cli_test(InterpGaussianMissingOption EXIT_CODE 2
   PASS "--at is required"
   ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json)

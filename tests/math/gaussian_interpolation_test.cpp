@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "gaussian_test_support.h"
@@ -102,6 +103,9 @@ TEST(GaussianInterpolation, MeanMovesLinearlyEq16) {
   for (GaussianMethod method : all_gaussian_methods()) {
     const GaussianInterpolation interp(g0, g1, method);
     for (double x : kXs) {
+      // Linear extrapolation of random covariances can leave the positive definite matrices,
+      // and at() then refuses (InterpolatedGaussian tests that); the mean is the same in all.
+      if (method == GaussianMethod::kLinear && (x < 0 || x > 1)) continue;
       EXPECT_LT(max_abs_diff(interp.at(x).mean, (1 - x) * g0.mean + x * g1.mean), kTol);
     }
   }
@@ -113,8 +117,14 @@ TEST(GaussianInterpolation, LinearIsEq20) {
   const Gaussian g1 = random_gaussian(6, rng);
   const GaussianInterpolation interp(g0, g1, GaussianMethod::kLinear);
   for (double x : kXs) {
-    // Entrywise (1−x)a + xb: exact up to one rounding per entry.
-    EXPECT_LT(max_abs_diff(interp.at(x).cov, (1 - x) * g0.cov + x * g1.cov), 1e-15);
+    // Entrywise (1−x)a + xb: exact up to one rounding per entry. An extrapolation that is not
+    // positive definite is refused instead (with another seed the grid may reach one).
+    const Eigen::MatrixXd expected = (1 - x) * g0.cov + x * g1.cov;
+    if (Eigen::LLT<Eigen::MatrixXd>(expected).info() != Eigen::Success) {
+      EXPECT_THROW(interp.at(x), InputError) << "x=" << x;
+      continue;
+    }
+    EXPECT_LT(max_abs_diff(interp.at(x).cov, expected), 1e-15);
   }
 }
 
@@ -344,6 +354,101 @@ TEST(PaperMatched, NeverWorseThanEigenvalueOrder) {
     EXPECT_GE(matched_total, paper_total - n * 2 * kMatchTieBreak) << "n=" << n;
     EXPECT_NEAR(m.axes1.determinant(), 1.0, 1e-12);
   }
+}
+
+}  // namespace
+}  // namespace ndr
+
+namespace ndr {
+namespace {
+
+std::string refusal_at(const GaussianInterpolation& interp, double x) {
+  try {
+    interp.at(x);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Linear (eq. 20) from I to diag(4, 0.5) is diag(1 + 3x, 1 − x/2): positive definite exactly for
+// −1/3 < x < 2. Outside, at() refuses and says at which x and why.
+TEST(InterpolatedGaussian, LinearExtrapolationOutOfTheConeIsRefusedNamingX) {
+  const GaussianInterpolation interp(diagonal_gaussian({1.0, 1.0}), diagonal_gaussian({4.0, 0.5}),
+                                     GaussianMethod::kLinear);
+  EXPECT_EQ(refusal_at(interp, 1.5), "");
+  EXPECT_EQ(refusal_at(interp, -0.3), "");
+  EXPECT_EQ(refusal_at(interp, 3.0),
+            "x = 3: the linear interpolation's covariance is not positive definite (smallest "
+            "eigenvalue -0.5), so it is no Gaussian; an extrapolation (x outside [0, 1]) can "
+            "leave the positive definite matrices");
+  EXPECT_NE(refusal_at(interp, -1.0)
+                .find("x = -1: the linear interpolation's covariance is not "
+                      "positive definite (smallest eigenvalue -2)"),
+            std::string::npos);
+  EXPECT_NE(refusal_at(interp, 2.0).find("x = 2: "), std::string::npos);  // exactly singular
+}
+
+// The paper's axis lengths (eq. 17) from (2, 1) to (3, 2) are (2 + x, 1 + x): Σ is singular
+// where one passes through 0 (x = −1, −2) and a Gaussian on either side of it.
+TEST(InterpolatedGaussian, PaperAxisLengthThroughZeroIsRefused) {
+  for (GaussianMethod method : {GaussianMethod::kPaper, GaussianMethod::kPaperMatched}) {
+    const GaussianInterpolation interp(diagonal_gaussian({4.0, 1.0}), diagonal_gaussian({9.0, 4.0}),
+                                       method);
+    for (double x : {-1.0, -2.0}) {
+      EXPECT_NE(refusal_at(interp, x).find("x = " + std::to_string(static_cast<int>(x)) + ": the " +
+                                           to_string(method) + " interpolation's covariance is"),
+                std::string::npos)
+          << to_string(method) << " x=" << x;
+    }
+    for (double x : {-0.5, -1.5, -3.0}) EXPECT_EQ(refusal_at(interp, x), "") << x;
+    // The drawable frame does not refuse: a zero axis is a flat ellipsoid.
+    EXPECT_NEAR(interp.frame_at(-1.0).axis_lengths.minCoeff(), 0.0, 1e-15);
+  }
+}
+
+TEST(InterpolatedGaussian, FarExtrapolationThatOverflowsIsRefused) {
+  const GaussianInterpolation interp(diagonal_gaussian({1.0, 2.0}), diagonal_gaussian({3.0, 1.0}),
+                                     GaussianMethod::kLogEuclidean);
+  EXPECT_EQ(refusal_at(interp, 1e300),
+            "x = 1e+300: the interpolated Gaussian overflows double precision");
+  // exp(x log 3) underflows the other axis long before it overflows: numerically singular.
+  EXPECT_NE(refusal_at(interp, 400).find("numerically singular"), std::string::npos);
+}
+
+// The rule on random inputs, every method, x from −3 to 4: at() either returns a valid Gaussian
+// (check_gaussian, the rule for inputs) or refuses naming x, and never refuses in [0, 1]. For the
+// linear method the refusal is checked against an independent test of definiteness (Cholesky) of
+// (1−x)Σ₀ + xΣ₁, away from the boundary (|λ_min| > 1e-9, far above the 1e-14 floor).
+TEST(InterpolatedGaussian, EveryResultIsAGaussianOrARefusalNamingX) {
+  auto rng = seeded_engine();
+  int refused = 0;
+  for (GaussianMethod method : all_gaussian_methods()) {
+    for (int n : {1, 2, 3, 5, 8}) {
+      const Gaussian g0 = random_gaussian(n, rng, 0.1, 3.0);
+      const Gaussian g1 = random_gaussian(n, rng, 0.1, 3.0);
+      const GaussianInterpolation interp(g0, g1, method);
+      for (double x = -3.0; x <= 4.0; x += 0.25) {
+        const std::string where =
+            to_string(method) + " n=" + std::to_string(n) + " x=" + std::to_string(x);
+        const std::string refusal = refusal_at(interp, x);
+        if (refusal.empty()) {
+          EXPECT_NO_THROW(check_gaussian(interp.at(x))) << where;
+        } else {
+          ++refused;
+          EXPECT_FALSE(x >= 0 && x <= 1) << where << ": " << refusal;
+          EXPECT_EQ(refusal.rfind("x = ", 0), 0u) << where << ": " << refusal;
+        }
+        if (method != GaussianMethod::kLinear) continue;
+        const Eigen::MatrixXd linear = (1 - x) * g0.cov + x * g1.cov;
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(linear, Eigen::EigenvaluesOnly);
+        if (std::abs(eig.eigenvalues()(0)) < 1e-9) continue;
+        const bool definite = Eigen::LLT<Eigen::MatrixXd>(linear).info() == Eigen::Success;
+        EXPECT_EQ(refusal.empty(), definite) << where << ": " << refusal;
+      }
+    }
+  }
+  EXPECT_GT(refused, 0);  // the grid reaches beyond the cone: the test can see a refusal
 }
 
 }  // namespace

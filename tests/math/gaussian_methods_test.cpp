@@ -181,6 +181,10 @@ TEST(BuresWasserstein, CommutingCovariancesInterpolateTheSquareRoots) {
   for (double x : kXs) {
     const Eigen::Vector3d root((1 - x) * 2.0 + x * 1.0, (1 - x) * 1.0 + x * 3.0,
                                (1 - x) * 0.5 + x * 2.0);
+    if (root.cwiseAbs().minCoeff() == 0) {  // x = −0.5: the second root is 0, Σ is singular
+      EXPECT_THROW(interp.at(x), InputError) << "x=" << x;
+      continue;
+    }
     EXPECT_LT(
         max_abs_diff(interp.at(x).cov, root.array().square().matrix().asDiagonal().toDenseMatrix()),
         1e-12);
