@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/number_option.h"
 #include "core/atomic_file.h"
 #include "experiment/gaussian_experiment.h"
 #include "experiment/line_plot.h"
@@ -20,25 +21,6 @@ struct ExperimentGaussianOptions {
   int pca = 11;
   double step = 0.05;
 };
-
-// The plot's labels: the method names as the README's table spells them.
-std::string method_label(GaussianMethod m) {
-  switch (m) {
-    case GaussianMethod::kPaper:
-      return "paper (eqs. 16-19)";
-    case GaussianMethod::kLinear:
-      return "linear (eq. 20)";
-    case GaussianMethod::kLogEuclidean:
-      return "log-Euclidean";
-    case GaussianMethod::kAffineInvariant:
-      return "affine-invariant";
-    case GaussianMethod::kBuresWasserstein:
-      return "Bures-Wasserstein";
-    case GaussianMethod::kPaperMatched:
-      return "paper, matched axes";
-  }
-  return to_string(m);
-}
 
 void run_experiment_gaussian(const ExperimentGaussianOptions& o) {
   namespace fs = std::filesystem;
@@ -67,7 +49,7 @@ void run_experiment_gaussian(const ExperimentGaussianOptions& o) {
   plot.x_markers = {0.5};
   for (size_t j = 0; j < result.methods.size(); ++j) {
     PlotSeries s;
-    s.label = method_label(result.methods[j]);
+    s.label = display_name(result.methods[j]);
     s.x = result.xs;
     for (size_t i = 0; i < result.xs.size(); ++i) s.y.push_back(result.distances(i, j));
     plot.series.push_back(std::move(s));
@@ -100,9 +82,10 @@ void add_experiment_command(CLI::App& app, CommandResult& /*result*/) {
       ->required();
   cmd->add_option("--b", o->b, "Set B (x = 1), like A")->required();
   cmd->add_option("--middle", o->middle, "Set M, observed between A and B, like A")->required();
-  cmd->add_option("--pca", o->pca, "PCA over the union to K dimensions (0 = keep the vectors)")
-      ->capture_default_str();
-  cmd->add_option("--step", o->step, "Step S of x from 0 to 1")->capture_default_str();
+  add_integer_option(*cmd, "--pca", o->pca,
+                     "PCA over the union to K dimensions (0 = keep the vectors)",
+                     kNonNegativeIntegers);
+  add_real_option(*cmd, "--step", o->step, "Step S of x from 0 to 1", {0.0, 1.0, true});
   cmd->add_option("-o,--output", o->out, "Output folder for distances.csv and distances.png")
       ->required();
   cmd->callback([o] { run_experiment_gaussian(*o); });

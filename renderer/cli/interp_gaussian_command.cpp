@@ -2,12 +2,12 @@
 // Gaussian interpolated from G0 (X = 0) to G1 (X = 1), as Gaussian JSON with 17 significant
 // digits (math/gaussian_io.h). NAME is one of math/gaussian_interpolation.h's methods, default
 // "paper" (eqs. 16-19).
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/number_option.h"
 #include "math/gaussian_interpolation.h"
 #include "math/gaussian_io.h"
 
@@ -23,7 +23,6 @@ struct InterpGaussianOptions {
 };
 
 void run_interp_gaussian(const InterpGaussianOptions& options) {
-  if (!std::isfinite(options.at)) throw InputError("--at: expected a finite number");
   const GaussianMethod method = parse_gaussian_method(options.method);
   const Gaussian g0 = read_gaussian_file(options.from);
   const Gaussian g1 = read_gaussian_file(options.to);
@@ -33,14 +32,7 @@ void run_interp_gaussian(const InterpGaussianOptions& options) {
                      "-D; expected the same dimension");
   }
   const GaussianInterpolation interpolation(g0, g1, method);
-  const Gaussian g = interpolation.at(options.at);
-  // A far extrapolation (|x| ~ 1e150 and beyond) overflows; JSON has no inf, so refuse it.
-  if (!g.mean.allFinite() || !g.cov.allFinite()) {
-    char at[32];
-    std::snprintf(at, sizeof at, "%g", options.at);
-    throw InputError(std::string("--at ") + at +
-                     ": the interpolated Gaussian overflows double precision");
-  }
+  const Gaussian g = interpolation.at(options.at);  // refuses an x where N_x is no Gaussian
   const std::string json = gaussian_to_json(g);
   std::fwrite(json.data(), 1, json.size(), stdout);
 }
@@ -56,7 +48,8 @@ void add_interp_gaussian_command(CLI::App& interp, CommandResult& /*result*/) {
                   "Gaussian at X = 0: {\"mean\": [...], \"cov\": [[...], ...]}")
       ->required();
   cmd->add_option("--to", options->to, "Gaussian at X = 1")->required();
-  cmd->add_option("--at", options->at, "X, any real number (outside [0, 1] extrapolates)")
+  add_real_option(*cmd, "--at", options->at, "X, any real number (outside [0, 1] extrapolates)", {})
+      ->default_str("")
       ->required();
   std::string names;
   for (const std::string& n : gaussian_method_names()) names += (names.empty() ? "" : "|") + n;
