@@ -1,190 +1,295 @@
 #include "geometry/off_reader.h"
 
 #include <algorithm>
-#include <cctype>
-#include <charconv>
 #include <cstdio>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <utility>
 
 #include "core/input_file.h"
+#include "geometry/mesh_file_limits.h"
 #include "geometry/token_lines.h"
 
 namespace ndr {
 namespace {
 
-// Above this many vertices an OFF file is beyond anything the renderer accepts; stop before
-// allocating for it.
-constexpr unsigned long long kMaxOffVertices = 1ull << 26;
 constexpr int kMaxOffDim = 64;
+
+// What a declared count is checked against before anything is allocated for it: the numbers it
+// asks for, at one byte each (separators not even counted), must fit into the rest of the file.
+// A vertex line holds n numbers; a face or edge line at least three ("2 a b").
+constexpr unsigned long long vertex_line_bytes(int dim) { return static_cast<unsigned>(dim); }
+constexpr unsigned long long kElementLineBytes = 3;
+
+struct OffCounts {
+  unsigned long long vertices = 0, faces = 0, edges = 0;
+  std::vector<unsigned long long> higher;  // cells, 4-faces, …: ranks 3, 4, …
+};
 
 class OffParser {
  public:
-  OffParser(const std::string& text, const std::string& file)
-      : file_(file), lines_(split_token_lines(text)) {}
+  OffParser(std::string_view text, const std::string& file)
+      : text_(text), file_(file), lines_(text) {}
 
   OffPolytope parse() {
-    const int dim = header();
-    const TokenLine& counts = next_line("the counts line (vertices, faces, edges)");
-    if (counts.tokens.size() < 2)
-      fail(counts, 0,
-           "the counts line has " + std::to_string(counts.tokens.size()) +
-               " number; expected at least the vertex and face counts");
-    const unsigned long long v_count = count(counts, 0, "vertex count");
-    const unsigned long long f_count = count(counts, 1, "face count");
-    const unsigned long long e_count =
-        counts.tokens.size() > 2 ? count(counts, 2, "edge count") : 0;
-    if (v_count > kMaxOffVertices)
-      fail(counts, 0,
-           "the file declares " + std::to_string(v_count) + " vertices; expected at most " +
-               std::to_string(kMaxOffVertices));
-
-    OffPolytope result;
-    result.mesh.vertices.resize(dim, static_cast<Eigen::Index>(v_count));
-    for (unsigned long long v = 0; v < v_count; ++v) {
-      const TokenLine& row =
-          next_line("vertex " + std::to_string(v) + " of " + std::to_string(v_count));
-      if (row.tokens.size() != static_cast<std::size_t>(dim))
-        fail(row, std::min<std::size_t>(row.tokens.size(), dim),
-             "vertex " + std::to_string(v) + " has " + std::to_string(row.tokens.size()) +
-                 " coordinates; expected " + std::to_string(dim) + " (the file is " +
-                 std::to_string(dim) + "-D)");
-      for (int k = 0; k < dim; ++k) {
-        const auto x = parse_finite_double(row.tokens[k].text);
-        if (!x)
-          fail(row, k,
-               "'" + std::string(row.tokens[k].text) +
-                   "' is not a finite number; expected a coordinate");
-        result.mesh.vertices(k, static_cast<Eigen::Index>(v)) = *x;
-      }
-    }
-
-    std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
-    const auto add_edge = [&](std::uint32_t a, std::uint32_t b) {
-      if (a == b) return;  // a repeated index in a face is a degenerate side, not an edge
-      const auto key = std::minmax(a, b);
-      if (seen.insert(key).second) result.mesh.edges.push_back({a, b});
-    };
-    for (unsigned long long f = 0; f < f_count; ++f) {
-      const TokenLine& row =
-          next_line("face " + std::to_string(f) + " of " + std::to_string(f_count));
-      const unsigned long long k = count(row, 0, "number of vertices of the face");
-      if (k < 2)
-        fail(row, 0, "a face with " + std::to_string(k) + " vertices; expected at least 2");
-      if (row.tokens.size() < k + 1)
-        fail(row, row.tokens.size(),
-             "face " + std::to_string(f) + " lists " + std::to_string(row.tokens.size() - 1) +
-                 " vertex indices; expected " + std::to_string(k));
-      std::vector<std::uint32_t> face;
-      for (unsigned long long i = 1; i <= k; ++i) face.push_back(index(row, i, v_count));
-      for (std::size_t i = 0; i < face.size(); ++i) {
-        if (face.size() == 2 && i == 1) break;  // a 2-gon is one edge, not two
-        add_edge(face[i], face[(i + 1) % face.size()]);
-      }
-      result.faces.push_back(std::move(face));
-    }
-    if (f_count == 0)  // the edge-list extension (header comment)
-      for (unsigned long long e = 0; e < e_count; ++e) {
-        const TokenLine& row =
-            next_line("edge " + std::to_string(e) + " of " + std::to_string(e_count));
-        const unsigned long long k = count(row, 0, "edge's vertex count");
-        if (k != 2 || row.tokens.size() < 3)
-          fail(row, 0, "an edge line must read '2 a b'; expected two vertex indices after the 2");
-        add_edge(index(row, 1, v_count), index(row, 2, v_count));
-      }
-    return result;
+    dim_ = header();
+    const OffCounts counts = read_counts();
+    read_vertices(counts.vertices);
+    if (counts.faces > 0)
+      read_faces(counts.faces, counts.vertices);
+    else
+      read_edge_list(counts.edges, counts.vertices);  // the extension (header comment)
+    read_higher_elements(counts);
+    expect_end(counts);
+    return std::move(result_);
   }
 
  private:
+  SourceLocation at(const TokenLine& row, std::size_t token) const {
+    return SourceLocation{file_, row.line, row.column_of(token), {}};
+  }
   [[noreturn]] void fail(const TokenLine& row, std::size_t token,
                          const std::string& message) const {
-    const int column = token < row.tokens.size() ? row.tokens[token].column
-                       : row.tokens.empty()      ? 1
-                                                 : row.tokens.back().column +
-                                                  static_cast<int>(row.tokens.back().text.size());
-    throw InputError(SourceLocation{file_, row.line, column, {}}, message);
+    throw InputError(at(row, token), message);
   }
   [[noreturn]] void fail_at_end(const std::string& what) const {
-    const int line = lines_.empty() ? 1 : lines_.back().line;
+    const TextPosition end = text_position(text_, text_.size());
     throw InputError(
-        SourceLocation{file_, line, 0, {}},
+        SourceLocation{file_, end.line, end.column, {}},
         "the OFF file ends before " + what + "; expected more lines (check the counts line)");
   }
   const TokenLine& next_line(const std::string& what) {
-    if (next_ >= lines_.size()) fail_at_end(what);
-    return lines_[next_++];
+    const TokenLine* row = lines_.next();
+    if (!row) fail_at_end(what);
+    return *row;
   }
-  unsigned long long count(const TokenLine& row, std::size_t token, const std::string& what) const {
+  unsigned long long count_of(const TokenLine& row, std::size_t token,
+                              const std::string& what) const {
     const auto c = parse_count(row.tokens[token].text);
     if (!c)
       fail(row, token,
-           "'" + std::string(row.tokens[token].text) + "' is not a count; expected the " + what +
+           "'" + printable(row.tokens[token].text) + "' is not a count; expected the " + what +
                ", a whole number ≥ 0");
     return *c;
   }
-  std::uint32_t index(const TokenLine& row, std::size_t token, unsigned long long v_count) const {
+  std::uint32_t index(const TokenLine& row, std::size_t token, unsigned long long limit,
+                      const std::string& what = "vertex index") const {
     const auto c = parse_count(row.tokens[token].text);
-    if (!c || *c >= v_count)
+    if (!c || *c >= limit)
       fail(row, token,
-           "vertex index '" + std::string(row.tokens[token].text) +
-               "' is out of range; expected 0 … " + std::to_string(v_count == 0 ? 0 : v_count - 1));
+           what + " '" + printable(row.tokens[token].text) + "' is out of range; expected " +
+               (limit == 0 ? "none (the file declares 0)" : "0 … " + std::to_string(limit - 1)));
     return static_cast<std::uint32_t>(*c);
   }
 
-  int header() {
-    if (lines_.empty())
-      throw InputError(SourceLocation{file_, 1, 1, {}},
-                       "the OFF file is empty; expected a header such as '4OFF'");
-    const TokenLine& row = lines_[next_++];
-    const std::string_view word = row.tokens[0].text;
-    const auto bad = [&] {
-      fail(row, 0,
-           "the header is '" + std::string(word) +
-               "'; expected 'OFF', '<n>OFF' (e.g. '4OFF') or 'nOFF'");
-    };
-    if (word.size() < 3 || word.substr(word.size() - 3) != "OFF") bad();
-    const std::string_view prefix = word.substr(0, word.size() - 3);
-    int dim = 3;
-    if (prefix == "n") {
-      // Geomview's nOFF: the dimension follows as its own token (on the same or the next line).
-      std::string_view dim_token;
-      const TokenLine* where = &row;
-      std::size_t index = 1;
-      if (row.tokens.size() > 1) {
-        dim_token = row.tokens[1].text;
-      } else {
-        where = &next_line("the dimension after nOFF");
-        dim_token = where->tokens[0].text;
-        index = 0;
-      }
-      const auto d = parse_count(dim_token);
-      if (!d || *d < 1 || *d > kMaxOffDim) fail(*where, index, "the nOFF dimension must be 1 … 64");
-      dim = static_cast<int>(*d);
-      if (index == 1 && row.tokens.size() > 2) fail(row, 2, "unexpected text after the header");
-      if (index == 0 && where->tokens.size() > 1)
-        fail(*where, 1, "unexpected text after the dimension");
-      return dim;
-    }
-    if (!prefix.empty()) {
-      const auto d = parse_count(prefix);
-      if (!d) bad();
-      if (*d < 1 || *d > kMaxOffDim)
-        fail(row, 0, "a " + std::string(prefix) + "-D OFF file; expected 1 … 64 dimensions");
-      dim = static_cast<int>(*d);
-    }
-    if (row.tokens.size() > 1)
-      fail(row, 1, "unexpected text after the header; expected the counts on the next line");
-    return dim;
-  }
+  int header();
+  int noff_dimension(const TokenLine& header_row);
+  int dimension(const TokenLine& row, std::size_t token) const;
+  OffCounts read_counts();
+  void check_counts_fit(const TokenLine& row, const OffCounts& counts) const;
+  void read_vertices(unsigned long long count);
+  void read_faces(unsigned long long count, unsigned long long vertices);
+  void read_edge_list(unsigned long long count, unsigned long long vertices);
+  void add_edge(std::uint32_t a, std::uint32_t b);
+  void read_higher_elements(const OffCounts& counts);
+  void expect_end(const OffCounts& counts);
 
+  std::string_view text_;
   std::string file_;
-  std::vector<TokenLine> lines_;
-  std::size_t next_ = 0;
+  TokenLineReader lines_;
+  int dim_ = 3;
+  OffPolytope result_;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> seen_edges_;
 };
 
-}  // namespace
+int OffParser::header() {
+  const TokenLine* row = lines_.next();
+  if (!row)
+    throw InputError(SourceLocation{file_, 1, 1, {}},
+                     "the OFF file is empty; expected a header such as '4OFF'");
+  const std::string_view word = row->tokens[0].text;
+  const auto bad = [&] {
+    fail(*row, 0,
+         "the header is '" + printable(word) +
+             "'; expected 'OFF', '<n>OFF' (e.g. '4OFF') or 'nOFF'");
+  };
+  if (word.size() < 3 || word.substr(word.size() - 3) != "OFF") bad();
+  const std::string_view prefix = word.substr(0, word.size() - 3);
+  if (prefix == "n") return noff_dimension(*row);  // Geomview's nOFF
+  int dim = 3;
+  if (!prefix.empty()) {
+    const auto d = parse_count(prefix);
+    if (!d) bad();
+    if (*d < 1 || *d > kMaxOffDim)
+      fail(*row, 0, "a " + printable(prefix) + "-D OFF file; expected 1 … 64 dimensions");
+    dim = static_cast<int>(*d);
+  }
+  if (row->tokens.size() > 1)
+    fail(*row, 1, "unexpected text after the header; expected the counts on the next line");
+  return dim;
+}
 
+// nOFF: the dimension follows as its own token, on the same line or the next.
+int OffParser::noff_dimension(const TokenLine& header_row) {
+  if (header_row.tokens.size() > 1) {
+    const int dim = dimension(header_row, 1);
+    if (header_row.tokens.size() > 2) fail(header_row, 2, "unexpected text after the header");
+    return dim;
+  }
+  const TokenLine& row = next_line("the dimension after nOFF");  // header_row is gone now
+  const int dim = dimension(row, 0);
+  if (row.tokens.size() > 1) fail(row, 1, "unexpected text after the dimension");
+  return dim;
+}
+
+int OffParser::dimension(const TokenLine& row, std::size_t token) const {
+  const auto d = parse_count(row.tokens[token].text);
+  if (!d || *d < 1 || *d > kMaxOffDim) fail(row, token, "the nOFF dimension must be 1 … 64");
+  return static_cast<int>(*d);
+}
+
+// "V F E" and, from 4-D on, one count per higher rank up to n − 1 (cells, 4-faces, …).
+OffCounts OffParser::read_counts() {
+  const TokenLine& row = next_line("the counts line (vertices, faces, edges)");
+  const std::size_t max_counts = std::max(3, dim_);
+  if (row.tokens.size() < 2)
+    fail(row, 0,
+         "the counts line has " + std::to_string(row.tokens.size()) +
+             " number; expected at least the vertex and face counts");
+  if (row.tokens.size() > max_counts)
+    fail(row, max_counts,
+         "the counts line has " + std::to_string(row.tokens.size()) +
+             " numbers; expected at most " + std::to_string(max_counts) + " for a " +
+             std::to_string(dim_) +
+             "-D file (vertices, faces, edges, then one count per rank up to " +
+             std::to_string(dim_ - 1) + ")");
+  OffCounts counts;
+  counts.vertices = count_of(row, 0, "vertex count");
+  counts.faces = count_of(row, 1, "face count");
+  if (row.tokens.size() > 2) counts.edges = count_of(row, 2, "edge count");
+  for (std::size_t k = 3; k < row.tokens.size(); ++k)
+    counts.higher.push_back(count_of(row, k, "count of " + std::to_string(k) + "-faces"));
+  check_counts_fit(row, counts);
+  return counts;
+}
+
+// The vertex and face lines (or the edge lines) must follow, so what their counts ask for must
+// fit into the bytes after the counts line and into the scene limits. (The higher elements are
+// optional: they are not drawn.)
+void OffParser::check_counts_fit(const TokenLine& row, const OffCounts& counts) const {
+  check_declared_vertices(counts.vertices, dim_, "vertices", at(row, 0));
+  check_declared_edges(counts.faces, "faces", at(row, 1));
+  check_declared_edges(counts.edges, "edges", at(row, 2));
+  const unsigned long long room = lines_.bytes_left();
+  const unsigned long long vertex_bytes = counts.vertices * vertex_line_bytes(dim_);
+  if (vertex_bytes > room)
+    fail(row, 0,
+         "the file declares " + std::to_string(counts.vertices) + " vertices, but the " +
+             std::to_string(room) + " bytes after the counts line hold at most " +
+             std::to_string(room / vertex_line_bytes(dim_)) + " " + std::to_string(dim_) +
+             "-D vertex lines; expected the number of vertex lines that follow");
+  const bool edge_list = counts.faces == 0;
+  const unsigned long long elements = edge_list ? counts.edges : counts.faces;
+  const unsigned long long element_room = (room - vertex_bytes) / kElementLineBytes;
+  if (elements > element_room)
+    fail(row, edge_list ? 2 : 1,
+         "the file declares " + std::to_string(elements) + (edge_list ? " edges" : " faces") +
+             ", but the bytes after its vertices hold at most " + std::to_string(element_room) +
+             "; expected the number of " + (edge_list ? "edge" : "face") + " lines that follow");
+}
+
+void OffParser::read_vertices(unsigned long long count) {
+  result_.mesh.vertices.resize(dim_, static_cast<Eigen::Index>(count));
+  for (unsigned long long v = 0; v < count; ++v) {
+    const TokenLine& row =
+        next_line("vertex " + std::to_string(v) + " of " + std::to_string(count));
+    if (row.tokens.size() != static_cast<std::size_t>(dim_))
+      fail(row, std::min<std::size_t>(row.tokens.size(), dim_),
+           "vertex " + std::to_string(v) + " has " + std::to_string(row.tokens.size()) +
+               " coordinates; expected " + std::to_string(dim_) + " (the file is " +
+               std::to_string(dim_) + "-D)");
+    for (int k = 0; k < dim_; ++k) {
+      const auto x = parse_finite_double(row.tokens[k].text);
+      if (!x)
+        fail(row, k,
+             "'" + printable(row.tokens[k].text) +
+                 "' is not a finite number; expected a coordinate");
+      result_.mesh.vertices(k, static_cast<Eigen::Index>(v)) = *x;
+    }
+  }
+}
+
+void OffParser::read_faces(unsigned long long count, unsigned long long vertices) {
+  result_.faces.reserve(count);
+  for (unsigned long long f = 0; f < count; ++f) {
+    const TokenLine& row = next_line("face " + std::to_string(f) + " of " + std::to_string(count));
+    const unsigned long long k = count_of(row, 0, "number of vertices of the face");
+    if (k < 2) fail(row, 0, "a face with " + std::to_string(k) + " vertices; expected at least 2");
+    if (k > row.tokens.size() - 1)  // the line holds the face; no count beyond it is allocated
+      fail(row, row.tokens.size(),
+           "face " + std::to_string(f) + " lists " + std::to_string(row.tokens.size() - 1) +
+               " vertex indices; expected " + std::to_string(k));
+    std::vector<std::uint32_t> face;
+    face.reserve(k);
+    for (std::size_t i = 1; i <= k; ++i) face.push_back(index(row, i, vertices));
+    const std::size_t sides = face.size() == 2 ? 1 : face.size();  // a 2-gon is one edge
+    for (std::size_t i = 0; i < sides; ++i) add_edge(face[i], face[(i + 1) % face.size()]);
+    check_declared_edges(result_.mesh.edges.size(), "edges in its faces", at(row, 0));
+    result_.faces.push_back(std::move(face));
+  }
+}
+
+void OffParser::read_edge_list(unsigned long long count, unsigned long long vertices) {
+  for (unsigned long long e = 0; e < count; ++e) {
+    const TokenLine& row = next_line("edge " + std::to_string(e) + " of " + std::to_string(count));
+    const unsigned long long k = count_of(row, 0, "edge's vertex count");
+    if (k != 2 || row.tokens.size() < 3)
+      fail(row, 0, "an edge line must read '2 a b'; expected two vertex indices after the 2");
+    add_edge(index(row, 1, vertices), index(row, 2, vertices));
+  }
+}
+
+void OffParser::add_edge(std::uint32_t a, std::uint32_t b) {
+  if (a == b) return;  // a repeated index in a face is a degenerate side, not an edge
+  if (seen_edges_.insert(std::minmax(a, b)).second) result_.mesh.edges.push_back({a, b});
+}
+
+// Cells, 4-faces, …: each "k i₁ … i_k", indices into the rank below. They are not drawn, and a
+// file may list fewer than it declares, but what it lists must be such lines.
+void OffParser::read_higher_elements(const OffCounts& counts) {
+  unsigned long long below = counts.faces;
+  for (std::size_t j = 0; j < counts.higher.size(); ++j) {
+    const std::string rank = std::to_string(j + 3) + "-face";
+    for (unsigned long long e = 0; e < counts.higher[j]; ++e) {
+      const TokenLine* row = lines_.next();
+      if (!row) return;
+      const unsigned long long k = count_of(*row, 0, "number of elements of the " + rank);
+      if (k < 1 || k > row->tokens.size() - 1)
+        fail(*row, 0,
+             "a " + rank + " of " + std::to_string(k) + " elements on a line of " +
+                 std::to_string(row->tokens.size() - 1) + " indices; expected 'k i₁ … i_k'");
+      for (std::size_t i = 1; i <= k; ++i)
+        index(*row, i, below, std::to_string(j + 2) + "-face index");
+    }
+    below = counts.higher[j];
+  }
+}
+
+void OffParser::expect_end(const OffCounts& counts) {
+  const TokenLine* row = lines_.next();
+  if (!row) return;
+  std::string declared =
+      std::to_string(counts.vertices) + " vertices, " + std::to_string(counts.faces) + " faces";
+  if (counts.faces == 0 && counts.edges > 0)
+    declared += ", " + std::to_string(counts.edges) + " edges";
+  fail(*row, 0,
+       "unexpected '" + printable(row->tokens[0].text) + "' after the declared data (" + declared +
+           (counts.higher.empty() ? "" : " and the higher elements") +
+           "); expected the end of the file");
+}
+
+}  // namespace
 OffPolytope parse_off(const std::string& text, const std::string& file) {
   return OffParser(text, file).parse();
 }

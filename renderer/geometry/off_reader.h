@@ -7,7 +7,14 @@
 //   x y z w                   one vertex a line, exactly n coordinates
 //   4 0 1 3 2                 one face a line: k, then k vertex indices (0-based) in cyclic order;
 //   …                         extra numbers after them (a colour) are ignored
-//   (cells and higher elements follow; they are not needed for a wireframe and are skipped)
+//   3 0 1 2 3                 cells and higher elements, "k i₁ … i_k" (indices into the rank
+//   …                         below), up to their declared counts; they are not needed for a
+//                             wireframe: a file may list fewer, and they are only checked
+//
+// Anything after the declared data is an error. Every count is checked before anything is
+// allocated for it: against the scene limits (geometry/mesh_file_limits.h) and against what the
+// rest of the file can hold (a vertex line holds n numbers of at least one byte, a face line at
+// least three), and a face's size against the indices on its line.
 //
 // Edges: OFF files usually do not list edges (the edge count is informative only), so they are the
 // sides of the faces, without duplicates, in order of first appearance. A file with zero faces

@@ -1,65 +1,73 @@
 #include "geometry/point_set_reader.h"
 
-#include <vector>
+#include <algorithm>
 
 #include "core/input_file.h"
+#include "geometry/mesh_file_limits.h"
 #include "geometry/token_lines.h"
 
 namespace ndr {
 
 namespace {
-// Above this many coordinates (2 GiB of doubles) a point file is beyond what the renderer accepts.
-constexpr std::size_t kMaxPointCoordinates = std::size_t{1} << 28;
+
+constexpr std::string_view kSeparators = ",;";
+
+// A header names the columns ("x0,x1,label"): no field of it reads as a number. A row with any
+// number in it ("inf,0,0", "1,2,x") is data, and its bad fields are errors.
+bool is_header(const TokenLine& row) {
+  return std::none_of(row.tokens.begin(), row.tokens.end(),
+                      [](const Token& t) { return reads_as_number(t.text); });
+}
+
+[[noreturn]] void fail(const std::string& file, const TokenLine& row, std::size_t token,
+                       const std::string& message) {
+  throw InputError(SourceLocation{file, row.line, row.column_of(token), {}}, message);
+}
+
+void read_point(const TokenLine& row, const TokenLine& first, const std::string& file,
+                Eigen::Ref<Eigen::VectorXd> point) {
+  const auto dim = static_cast<std::size_t>(point.size());
+  if (row.tokens.size() != dim)
+    fail(file, row, std::min(row.tokens.size(), dim),
+         "this point has " + std::to_string(row.tokens.size()) + " coordinates; expected " +
+             std::to_string(dim) + ", like the first point (line " + std::to_string(first.line) +
+             ")");
+  for (std::size_t k = 0; k < dim; ++k) {
+    const auto x = parse_finite_double(row.tokens[k].text);
+    if (!x)
+      fail(file, row, k,
+           "'" + printable(row.tokens[k].text) + "' is not a finite number; expected a coordinate");
+    point(static_cast<Eigen::Index>(k)) = *x;
+  }
+}
+
 }  // namespace
 
 Eigen::MatrixXd parse_point_set(const std::string& text, const std::string& file) {
-  std::vector<TokenLine> lines = split_token_lines(text, ",;");
-  std::size_t first = 0;
-  const auto numeric = [](const TokenLine& row) {
-    for (const Token& t : row.tokens)
-      if (!parse_finite_double(t.text)) return false;
-    return true;
-  };
-  if (!lines.empty() && !numeric(lines[0])) first = 1;  // a header row such as "x,y,z,w"
-  if (first >= lines.size())
+  TokenLineReader lines(text, kSeparators);
+  const TokenLine* row = lines.next();
+  if (row && is_header(*row)) row = lines.next();
+  if (!row)
     throw InputError(
         SourceLocation{file, 1, 1, {}},
         "the point file has no points; expected one point a line, e.g. '0.5, 1, -2, 0'");
-  const std::size_t dim = lines[first].tokens.size();
-  const std::size_t count = lines.size() - first;
-  if (dim * count > kMaxPointCoordinates)
-    throw InputError(SourceLocation{file, 1, 1, {}},
-                     "the point file has " + std::to_string(count) + " points; expected at most " +
-                         std::to_string(kMaxPointCoordinates / dim));
-  Eigen::MatrixXd points(static_cast<Eigen::Index>(dim), static_cast<Eigen::Index>(count));
-  for (std::size_t p = 0; p < count; ++p) {
-    const TokenLine& row = lines[first + p];
-    if (row.tokens.size() != dim) {
-      const std::size_t k = std::min(row.tokens.size(), dim);
-      const int column =
-          k < row.tokens.size()
-              ? row.tokens[k].column
-              : row.tokens.back().column + static_cast<int>(row.tokens.back().text.size());
-      throw InputError(SourceLocation{file, row.line, column, {}},
-                       "this point has " + std::to_string(row.tokens.size()) +
-                           " coordinates; expected " + std::to_string(dim) +
-                           ", like the first point (line " + std::to_string(lines[first].line) +
-                           ")");
-    }
-    for (std::size_t k = 0; k < dim; ++k) {
-      const auto x = parse_finite_double(row.tokens[k].text);
-      if (!x)
-        throw InputError(SourceLocation{file, row.line, row.tokens[k].column, {}},
-                         "'" + std::string(row.tokens[k].text) +
-                             "' is not a finite number; expected a coordinate");
-      points(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(p)) = *x;
-    }
-  }
+  const TokenLine first = *row;
+  const std::size_t count =
+      1 + count_token_lines(std::string_view(text).substr(text.size() - lines.bytes_left()),
+                            kSeparators);
+  check_declared_vertices(count, static_cast<int>(first.tokens.size()), "points",
+                          SourceLocation{file, first.line, 1, {}});
+  Eigen::MatrixXd points(static_cast<Eigen::Index>(first.tokens.size()),
+                         static_cast<Eigen::Index>(count));
+  read_point(first, first, file, points.col(0));
+  for (Eigen::Index p = 1; p < points.cols(); ++p)
+    read_point(*lines.next(), first, file, points.col(p));
   return points;
 }
 
 Eigen::MatrixXd read_point_set(const std::filesystem::path& path, const SourceLocation& where) {
-  return parse_point_set(read_input_file(path, "point file", where, kMaxMeshFileBytes), path.string());
+  return parse_point_set(read_input_file(path, "point file", where, kMaxMeshFileBytes),
+                         path.string());
 }
 
 }  // namespace ndr

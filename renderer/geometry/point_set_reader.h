@@ -1,7 +1,10 @@
 #pragma once
 // PointSetReader: n-D points from a text or CSV file, one point a line, coordinates separated by
-// commas and/or whitespace. '#' starts a comment. A first line that is not all numbers is a
-// header and is skipped. Every point must have the same number of coordinates.
+// commas, semicolons and/or whitespace. '#' starts a comment. The first line is a header, and is
+// skipped, only when none of its fields reads as a number ("x0,x1,label"; "inf,0,0" is a point,
+// and an error). Every point must have the same number of finite coordinates. The number of
+// points is checked against the scene limits (geometry/mesh_file_limits.h) before the points are
+// allocated.
 
 #include <Eigen/Dense>
 #include <filesystem>

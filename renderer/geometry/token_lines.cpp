@@ -1,46 +1,93 @@
 #include "geometry/token_lines.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <system_error>
 
 namespace ndr {
 
-std::vector<TokenLine> split_token_lines(std::string_view text, std::string_view extra_separators) {
-  std::vector<TokenLine> lines;
-  int line = 1;
-  std::size_t i = 0;
-  while (i <= text.size()) {
-    const std::size_t end = std::min(text.find('\n', i), text.size());
-    std::string_view row = text.substr(i, end - i);
-    if (const std::size_t hash = row.find('#'); hash != std::string_view::npos)
-      row = row.substr(0, hash);
-    TokenLine tl{line, {}};
-    std::size_t k = 0;
-    const auto is_sep = [&](char c) {
-      return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' ||
-             extra_separators.find(c) != std::string_view::npos;
-    };
-    while (k < row.size()) {
-      while (k < row.size() && is_sep(row[k])) ++k;
-      const std::size_t start = k;
-      while (k < row.size() && !is_sep(row[k])) ++k;
-      if (k > start)
-        tl.tokens.push_back({row.substr(start, k - start), static_cast<int>(start) + 1});
-    }
-    if (!tl.tokens.empty()) lines.push_back(std::move(tl));
-    ++line;
-    i = end + 1;
-  }
-  return lines;
+int TokenLine::column_of(std::size_t index) const {
+  if (index < tokens.size()) return tokens[index].column;
+  if (tokens.empty()) return 1;
+  const Token& last = tokens.back();
+  int width = 0;
+  for (const char c : last.text) width += (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+  return last.column + width;
 }
 
+TokenLineReader::TokenLineReader(std::string_view text, std::string_view extra_separators)
+    : text_(text), extra_separators_(extra_separators) {}
+
+bool TokenLineReader::is_separator(char c) const {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' ||
+         extra_separators_.find(c) != std::string_view::npos;
+}
+
+void TokenLineReader::split(std::string_view row, int line) {
+  current_.line = line;
+  current_.tokens.clear();
+  int column = 1;
+  std::size_t k = 0;
+  const auto advance = [&] {
+    // A UTF-8 continuation byte does not start a new column.
+    column += (static_cast<unsigned char>(row[k]) & 0xC0) != 0x80;
+    ++k;
+  };
+  while (k < row.size()) {
+    while (k < row.size() && is_separator(row[k])) advance();
+    const std::size_t start = k;
+    const int start_column = column;
+    while (k < row.size() && !is_separator(row[k])) advance();
+    if (k > start) current_.tokens.push_back({row.substr(start, k - start), start_column});
+  }
+}
+
+const TokenLine* TokenLineReader::next() {
+  while (offset_ < text_.size()) {
+    const std::size_t newline = text_.find('\n', offset_);
+    const std::size_t end = std::min(newline, text_.size());
+    std::string_view row = text_.substr(offset_, end - offset_);
+    row = row.substr(0, row.find('#'));
+    offset_ = newline == std::string_view::npos ? text_.size() : newline + 1;
+    split(row, line_++);
+    if (!current_.tokens.empty()) return &current_;
+  }
+  return nullptr;
+}
+
+std::size_t count_token_lines(std::string_view text, std::string_view extra_separators) {
+  TokenLineReader reader(text, extra_separators);
+  std::size_t count = 0;
+  while (reader.next()) ++count;
+  return count;
+}
+
+namespace {
+
+// from_chars reads no leading '+', which the formats allow ("+-1" stays wrong).
+std::string_view without_plus(std::string_view token) {
+  if (token.size() > 1 && token[0] == '+' && token[1] != '-') token.remove_prefix(1);
+  return token;
+}
+
+}  // namespace
+
 std::optional<double> parse_finite_double(std::string_view token) {
-  if (!token.empty() && token.front() == '+') token.remove_prefix(1);  // from_chars rejects '+'
+  token = without_plus(token);
   double value = 0;
   const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
   if (ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(value))
     return std::nullopt;
   return value;
+}
+
+bool reads_as_number(std::string_view token) {
+  token = without_plus(token);
+  double value = 0;
+  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  return !token.empty() && ptr == token.data() + token.size() &&
+         (ec == std::errc() || ec == std::errc::result_out_of_range);
 }
 
 std::optional<unsigned long long> parse_count(std::string_view token) {

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+
+#include "scene/scene_limits.h"
 
 namespace ndr {
 namespace {
@@ -26,15 +29,16 @@ TEST(PointSetReader, ReadsTheCommittedTorus) {
   for (Eigen::Index i = 0; i < p.cols(); ++i) EXPECT_NEAR(p.col(i).norm(), 1.0, 1e-8);
 }
 
+std::string message(const std::string& text) {
+  try {
+    parse_point_set(text, "p.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 TEST(PointSetReader, ReportsRaggedRowsBadNumbersAndEmptyFiles) {
-  const auto message = [](const std::string& text) -> std::string {
-    try {
-      parse_point_set(text, "p.csv");
-    } catch (const InputError& e) {
-      return e.what();
-    }
-    return "(no error)";
-  };
   EXPECT_EQ(message("1,2\n3\n"),
             "p.csv:2:2: this point has 1 coordinates; expected 2, like the first point (line 1)");
   EXPECT_EQ(message("1,2\n3,4,5\n"),
@@ -44,6 +48,42 @@ TEST(PointSetReader, ReportsRaggedRowsBadNumbersAndEmptyFiles) {
   EXPECT_EQ(
       message("# nothing\nx,y\n"),
       "p.csv:1:1: the point file has no points; expected one point a line, e.g. '0.5, 1, -2, 0'");
+}
+
+// A first row is a header only when none of its fields reads as a number (issue 10: "inf,0,0"
+// was dropped as a header).
+TEST(PointSetReader, AFirstRowIsAHeaderOnlyWithoutNumbers) {
+  EXPECT_EQ(parse_point_set("x0,x1,label\n1,2,3\n", "p.csv").cols(), 1);
+  EXPECT_EQ(parse_point_set("x y\n1 2\n3 4\n", "p.csv").cols(), 2);
+  EXPECT_EQ(message("inf,0,0\n1,2,3\n"),
+            "p.csv:1:1: 'inf' is not a finite number; expected a coordinate");
+  EXPECT_EQ(message("x,1,2\n1,2,3\n"),
+            "p.csv:1:1: 'x' is not a finite number; expected a coordinate");
+  EXPECT_EQ(message("NaN, label\n1,2\n"),
+            "p.csv:1:1: 'NaN' is not a finite number; expected a coordinate");
+  EXPECT_EQ(message("2, label\n1,2\n"),
+            "p.csv:1:4: 'label' is not a finite number; expected a coordinate");
+  EXPECT_EQ(message("x,y\n1e999,0\n"),
+            "p.csv:2:1: '1e999' is not a finite number; expected a coordinate");
+  // Columns count code points, and echoed fields are escaped.
+  EXPECT_EQ(message("1,2,3\n0,\xc3\xa9\xc3\xa9,x\n"),
+            "p.csv:2:3: '\xc3\xa9\xc3\xa9' is not a finite number; expected a coordinate");
+  EXPECT_EQ(message("1,2,3\n\xc3\xa9\xc3\xa9,1,2,x\n"),
+            "p.csv:2:8: this point has 4 coordinates; expected 3, like the first point (line 1)");
+  EXPECT_EQ(message("1,2,3\n0,1,\x1b[31m\n"),
+            "p.csv:2:5: '\\x1b[31m' is not a finite number; expected a coordinate");
+}
+
+// The number of points is checked against the vertex limit before the points are allocated.
+TEST(PointSetReader, PointsAtAndBeyondTheVertexLimit) {
+  const auto max = static_cast<std::size_t>(kMaxVertices);
+  std::string points;
+  points.reserve(2 * (max + 1));
+  for (std::size_t i = 0; i < max; ++i) points += "0\n";
+  EXPECT_EQ(parse_point_set(points, "p.csv").cols(), static_cast<Eigen::Index>(max));
+  EXPECT_EQ(message(points + "1\n"),
+            "p.csv:1:1: the file has 16 777 217 points; expected at most 16 777 216, the "
+            "renderer's vertex limit");
 }
 
 }  // namespace
