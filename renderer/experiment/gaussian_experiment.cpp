@@ -1,24 +1,85 @@
 #include "experiment/gaussian_experiment.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 
 #include "experiment/gaussian_fit.h"
 #include "experiment/pca.h"
 #include "experiment/sample_set.h"
+#include "scene/scene_limits.h"
 
 namespace ndr {
 
-std::vector<double> experiment_xs(double step) {
-  if (!(step > 0 && step <= 1)) {
-    std::ostringstream s;
-    s << "--step " << step << ": expected a number in (0, 1]";
-    throw InputError(s.str());
+namespace {
+
+std::string number_text(double value) {
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
+
+std::size_t sweep_values(double step) {
+  if (!(step > 0 && step <= 1))
+    throw InputError("--step " + number_text(step) + ": expected a number in (0, 1]");
+  const double values = std::floor((1 + 1e-9) / step) + 1;
+  if (values > static_cast<double>(kMaxSweepValues))
+    throw InputError("--step " + number_text(step) + " gives " + format_count(values) +
+                     " values of x; expected at most " +
+                     format_count(static_cast<double>(kMaxSweepValues)) + " (a step of at least " +
+                     number_text(1.0 / (kMaxSweepValues - 1)) + ")");
+  return static_cast<std::size_t>(values);
+}
+
+void check_same_dimension(const SampleSet& a, const SampleSet& s) {
+  if (s.samples.cols() != a.samples.cols()) {
+    throw InputError(s.source + ": samples have " + std::to_string(s.samples.cols()) +
+                     " values but " + a.source + "'s have " + std::to_string(a.samples.cols()) +
+                     "; expected one dimension for all three sets");
   }
+}
+
+// The fit works in K dimensions (K = --pca, or D without PCA): checked before the union is
+// gathered, the PCA run or a K×K covariance formed.
+void check_run_cost(const GaussianExperimentOptions& options, const SampleSet& a,
+                    Eigen::Index count, std::size_t xs) {
+  const Eigen::Index dims = a.samples.cols();
+  if (static_cast<double>(count) * static_cast<double>(dims) >
+      static_cast<double>(kMaxSampleValues))
+    throw InputError("the three sets hold " + format_count(double(count) * double(dims)) +
+                     " values; expected at most " + format_count(double(kMaxSampleValues)) +
+                     " together (fewer or smaller samples)");
+  if (options.pca_components > 0) check_pca_components(options.pca_components, count, dims);
+  const int k = options.pca_components > 0
+                    ? options.pca_components
+                    : static_cast<int>(std::min<Eigen::Index>(dims, INT32_MAX));
+  const std::string which =
+      options.pca_components > 0
+          ? "--pca " + std::to_string(k)
+          : "--pca 0 keeps the " + std::to_string(dims) + " values of a sample";
+  if (k > kMaxFeatureDims)
+    throw InputError(which + ": the Gaussians would be " + std::to_string(k) +
+                     "-D; expected at most " + std::to_string(kMaxFeatureDims) +
+                     " dimensions (give --pca K with K ≤ " + std::to_string(kMaxFeatureDims) + ")");
+  const double cost = static_cast<double>(xs) * k * k;
+  if (cost > kMaxSweepCost)
+    throw InputError(std::to_string(xs) + " values of x in " + std::to_string(k) +
+                     " dimensions cost " + format_count(cost) +
+                     " (values of x × K²); expected at most " + format_count(kMaxSweepCost) +
+                     " (a larger --step or a smaller --pca)");
+}
+
+}  // namespace
+
+std::vector<double> experiment_xs(double step) {
+  const std::size_t count = sweep_values(step);
   std::vector<double> xs;
+  xs.reserve(count);
   // i·S, not a running sum, so that 0.05·20 is exactly 1 and no error accumulates.
-  for (int i = 0; i * step <= 1 + 1e-9; ++i) xs.push_back(std::min(1.0, i * step));
+  for (std::size_t i = 0; i < count; ++i)
+    xs.push_back(std::min(1.0, static_cast<double>(i) * step));
   return xs;
 }
 
@@ -33,22 +94,19 @@ GaussianExperimentResult run_gaussian_experiment(const GaussianExperimentOptions
 
   const SampleSet a = read_sample_set(options.a);
   const SampleSet b = read_sample_set(options.b);
+  check_same_dimension(a, b);
   const SampleSet m = read_sample_set(options.middle);
-  for (const SampleSet* s : {&b, &m}) {
-    if (s->samples.cols() != a.samples.cols()) {
-      throw InputError(s->source + ": samples have " + std::to_string(s->samples.cols()) +
-                       " values but " + a.source + "'s have " + std::to_string(a.samples.cols()) +
-                       "; expected one dimension for all three sets");
-    }
-  }
+  check_same_dimension(a, m);
   result.input_dims = static_cast<int>(a.samples.cols());
   result.samples_a = static_cast<int>(a.samples.rows());
   result.samples_b = static_cast<int>(b.samples.rows());
   result.samples_middle = static_cast<int>(m.samples.rows());
+  const Eigen::Index count = a.samples.rows() + b.samples.rows() + m.samples.rows();
+  check_run_cost(options, a, count, result.xs.size());
 
   Eigen::MatrixXd fa = a.samples, fb = b.samples, fm = m.samples;
   if (options.pca_components > 0) {
-    Eigen::MatrixXd all(fa.rows() + fb.rows() + fm.rows(), fa.cols());
+    Eigen::MatrixXd all(count, fa.cols());
     all << fa, fb, fm;
     const Pca pca(all, options.pca_components);
     fa = pca.project(fa);

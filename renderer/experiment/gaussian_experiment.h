@@ -11,6 +11,7 @@
 // The paper's finding, on Yale Face Database B: its method is closest to N_M near x = 0.5, and
 // closer than the linear method.
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,6 +19,13 @@
 #include "math/gaussian_interpolation.h"
 
 namespace ndr {
+
+// What a run may cost, checked before the expensive steps with a message that says which option
+// to change. The sweep's work grows as (values of x) × K² per method (a K×K covariance
+// interpolated and compared at each x, with K³ decompositions on K ≤ kMaxFeatureDims).
+inline constexpr std::size_t kMaxSweepValues = 100'001;   // --step ≥ 1e-5
+inline constexpr int kMaxFeatureDims = 1024;              // K, or D with --pca 0
+inline constexpr double kMaxSweepCost = double(1 << 26);  // values of x × K²
 
 struct GaussianExperimentOptions {
   std::filesystem::path a, b, middle;  // folders of images or CSV files
@@ -48,11 +56,11 @@ struct GaussianExperimentResult {
 };
 
 // The sweep's x values: i·S for i = 0, 1, … while i·S ≤ 1 (+1e-9 for rounding). Throws InputError
-// unless 0 < S ≤ 1.
+// unless 0 < S ≤ 1 and the values are at most kMaxSweepValues.
 std::vector<double> experiment_xs(double step);
 
 // Runs steps 1-4. Throws InputError on bad or inconsistent inputs (unreadable sets, different
-// dimensions, a singular covariance, K out of range).
+// dimensions, a singular covariance, K out of range) and on a run beyond the limits above.
 GaussianExperimentResult run_gaussian_experiment(const GaussianExperimentOptions& options);
 
 }  // namespace ndr

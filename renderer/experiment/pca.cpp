@@ -7,15 +7,19 @@
 
 namespace ndr {
 
-Pca::Pca(const Eigen::MatrixXd& samples, int components) {
-  const Eigen::Index n = samples.rows(), d = samples.cols();
-  const Eigen::Index limit = std::min<Eigen::Index>(n - 1, d);
+void check_pca_components(int components, Eigen::Index samples, Eigen::Index dims) {
+  const Eigen::Index limit = std::min<Eigen::Index>(samples - 1, dims);
   if (components < 1 || components > limit) {
     throw InputError("--pca " + std::to_string(components) + ": expected 1 to " +
-                     std::to_string(limit) + " components for " + std::to_string(n) +
-                     " samples of dimension " + std::to_string(d) +
+                     std::to_string(limit) + " components for " + std::to_string(samples) +
+                     " samples of dimension " + std::to_string(dims) +
                      " (or 0 to keep the vectors as they are)");
   }
+}
+
+Pca::Pca(const Eigen::MatrixXd& samples, int components) {
+  const Eigen::Index n = samples.rows();
+  check_pca_components(components, n, samples.cols());
   mean_ = samples.colwise().mean().transpose();
   const Eigen::MatrixXd centred = samples.rowwise() - mean_.transpose();
   // SVD of the centred data rather than an eigen-decomposition of its D×D covariance: D can be

@@ -8,10 +8,14 @@
 
 namespace ndr {
 
+// Throws InputError unless 1 ≤ K ≤ min(N − 1, D) for N samples of dimension D: checked before
+// the data is gathered for the fit, and by the constructor.
+void check_pca_components(int components, Eigen::Index samples, Eigen::Index dims);
+
 class Pca {
  public:
   // Fits K components to `samples` (one per row). Throws InputError unless
-  // 1 ≤ K ≤ min(N − 1, D) for N samples of dimension D.
+  // 1 ≤ K ≤ min(N − 1, D) for N samples of dimension D (check_pca_components).
   Pca(const Eigen::MatrixXd& samples, int components);
 
   // The coordinates of `samples` (one per row) in the component basis: (Y − 1mᵀ)·V_K.

@@ -1,18 +1,17 @@
 #include "experiment/sample_set.h"
 
-#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <set>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
+#include "core/input_file.h"
+#include "geometry/token_lines.h"
+#include "scene/scene_limits.h"
 
 namespace ndr {
 
@@ -39,6 +38,139 @@ SourceLocation at(const fs::path& file, int line = 0, int column = 0) {
   return where;
 }
 
+std::string values_limit_text() {
+  return format_count(static_cast<double>(kMaxSampleValues)) + " values (" +
+         format_bytes(8.0 * kMaxSampleValues) + " of doubles)";
+}
+
+std::string_view trimmed(std::string_view s) {
+  const std::size_t lead = s.find_first_not_of(" \t");
+  if (lead == std::string_view::npos) return {};
+  return s.substr(lead, s.find_last_not_of(" \t") - lead + 1);
+}
+
+// One CSV line's values, appended to `values`; throws at the field that is not a finite number.
+void parse_csv_line(std::string_view line, int number, const fs::path& file,
+                    std::vector<double>& values) {
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t comma = std::min(line.find(',', pos), line.size());
+    const std::string_view raw = line.substr(pos, comma - pos);
+    const std::string_view field = trimmed(raw);
+    const std::size_t lead =
+        field.empty() ? 0 : static_cast<std::size_t>(field.data() - raw.data());
+    const SourceLocation where = at(file, number, text_position(line, pos + lead).column);
+    const auto v = parse_finite_double(field);
+    if (!v && reads_as_number(field))
+      throw InputError(where, "'" + printable(field) + "' is not a finite number");
+    if (!v)
+      throw InputError(
+          where, "'" + printable(field) + "' is not a number; expected comma-separated numbers");
+    if (values.size() == kMaxSampleValues)
+      throw InputError(where, "the samples up to here hold more than " + values_limit_text() +
+                                  "; expected at most that");
+    values.push_back(*v);
+    if (comma == line.size()) return;
+    pos = comma + 1;
+  }
+}
+
+// A folder entry with an image extension must be a regular file of at most kMaxImageFileBytes:
+// checked before OpenImageIO opens it (a FIFO would block it, a huge file is never an image).
+void check_image_file(const fs::directory_entry& entry) {
+  std::error_code ec;
+  if (!entry.is_regular_file(ec))
+    throw InputError(at(entry.path()),
+                     std::string(entry.is_directory(ec) ? "is a folder" : "is not a regular file") +
+                         "; expected an image file");
+  const std::uintmax_t bytes = entry.file_size(ec);
+  if (ec) throw InputError(at(entry.path()), "cannot read the image (" + ec.message() + ")");
+  if (bytes > kMaxImageFileBytes)
+    throw InputError(at(entry.path()), "is " + format_count(static_cast<double>(bytes)) +
+                                           " bytes; expected at most " +
+                                           format_count(static_cast<double>(kMaxImageFileBytes)) +
+                                           " (" +
+                                           format_bytes(static_cast<double>(kMaxImageFileBytes)) +
+                                           "), the limit for an image file");
+}
+
+std::vector<fs::path> image_files(const fs::path& folder) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name[0] == '.' ||
+        !kImageExtensions.count(lower(entry.path().extension().string())))
+      continue;
+    check_image_file(entry);
+    files.push_back(entry.path());
+  }
+  if (ec) throw InputError(at(folder), "cannot list the folder (" + ec.message() + ")");
+  if (files.empty())
+    throw InputError(at(folder), "has no image files; expected greyscale images (.png, .pgm, ...)");
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The header of the first image fixes the size of the samples: checked against the limit before
+// any pixel is read.
+void size_samples(SampleSet& set, const OIIO::ImageSpec& spec, const fs::path& file,
+                  std::size_t count) {
+  const double values = static_cast<double>(count) * spec.width * spec.height;
+  if (values > static_cast<double>(kMaxSampleValues))
+    throw InputError(at(file), "is " + std::to_string(spec.width) + "x" +
+                                   std::to_string(spec.height) + ": the " + std::to_string(count) +
+                                   " images of the folder hold " + format_count(values) +
+                                   " values; expected at most " + values_limit_text() +
+                                   " (scale the images down, or use fewer)");
+  set.image_width = spec.width;
+  set.image_height = spec.height;
+  set.samples.resize(static_cast<Eigen::Index>(count),
+                     static_cast<Eigen::Index>(spec.width) * spec.height);
+}
+
+OIIO::ImageSpec open_image_header(const fs::path& file, std::unique_ptr<OIIO::ImageInput>& in) {
+  in = OIIO::ImageInput::open(file.string());
+  if (!in)
+    throw InputError(at(file), "cannot read the image (" + printable(OIIO::geterror()) + ")");
+  const OIIO::ImageSpec spec = in->spec();
+  if (spec.width < 1 || spec.height < 1 || spec.depth != 1 || spec.nchannels < 1)
+    throw InputError(at(file), "is " + std::to_string(spec.width) + "x" +
+                                   std::to_string(spec.height) + "x" + std::to_string(spec.depth) +
+                                   " with " + std::to_string(spec.nchannels) +
+                                   " channels; expected a 2-D image");
+  const double values = static_cast<double>(spec.width) * spec.height * spec.nchannels;
+  if (values > static_cast<double>(kMaxSampleValues))
+    throw InputError(at(file),
+                     "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                         " with " + std::to_string(spec.nchannels) +
+                         " channels: " + format_count(values) + " values; expected at most " +
+                         values_limit_text() + " (scale the image down)");
+  return spec;
+}
+
+// Row k of the samples: the image as greyscale (channel 0, or Rec. 709 luma for colour).
+void read_image_row(const fs::path& file, const fs::path& first, std::size_t count, SampleSet& set,
+                    Eigen::Index k) {
+  std::unique_ptr<OIIO::ImageInput> in;
+  const OIIO::ImageSpec spec = open_image_header(file, in);
+  if (k == 0) size_samples(set, spec, file, count);
+  if (spec.width != set.image_width || spec.height != set.image_height)
+    throw InputError(at(file),
+                     "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                         "; expected " + std::to_string(set.image_width) + "x" +
+                         std::to_string(set.image_height) + " like " +
+                         printable(first.filename().string()) + " (scale the images to one size)");
+  const int c = spec.nchannels;
+  std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * c);
+  if (!in->read_image(0, 0, 0, c, OIIO::TypeDesc::FLOAT, pixels.data()))
+    throw InputError(at(file), "cannot read the image (" + printable(in->geterror()) + ")");
+  for (Eigen::Index i = 0; i < set.samples.cols(); ++i) {
+    const float* p = &pixels[static_cast<std::size_t>(i) * c];
+    set.samples(k, i) = c >= 3 ? 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2] : p[0];
+  }
+}
+
 }  // namespace
 
 SampleSet read_sample_set(const fs::path& path) {
@@ -49,104 +181,51 @@ SampleSet read_sample_set(const fs::path& path) {
   return read_csv_samples(path);
 }
 
-SampleSet read_csv_samples(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in)
-    throw InputError(at(file), std::string("cannot open the file (") + std::strerror(errno) + ")");
-  std::vector<std::vector<double>> rows;
+SampleSet parse_csv_samples(std::string_view text, const fs::path& file) {
+  std::vector<double> values;
+  std::size_t width = 0;
   int first_line = 0;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const size_t start = line.find_first_not_of(" \t");
-    if (start == std::string::npos || line[start] == '#') continue;
-    std::vector<double> row;
-    size_t pos = 0;
-    while (true) {
-      const size_t comma = line.find(',', pos);
-      const size_t end = comma == std::string::npos ? line.size() : comma;
-      std::string field = line.substr(pos, end - pos);
-      const size_t lead = field.find_first_not_of(" \t");
-      const int column = static_cast<int>(pos + (lead == std::string::npos ? 0 : lead)) + 1;
-      const size_t last = field.find_last_not_of(" \t");
-      field = lead == std::string::npos ? "" : field.substr(lead, last - lead + 1);
-      char* stop = nullptr;
-      const double v = field.empty() ? 0.0 : std::strtod(field.c_str(), &stop);
-      if (field.empty() || *stop != '\0') {
-        throw InputError(at(file, number, column),
-                         "'" + field + "' is not a number; expected comma-separated numbers");
-      }
-      if (!std::isfinite(v))
-        throw InputError(at(file, number, column), "'" + field + "' is not a finite number");
-      row.push_back(v);
-      if (comma == std::string::npos) break;
-      pos = comma + 1;
-    }
-    if (!rows.empty() && row.size() != rows.front().size()) {
-      throw InputError(at(file, number), "has " + std::to_string(row.size()) +
-                                             " values; expected " +
-                                             std::to_string(rows.front().size()) + " like line " +
+  int number = 1;
+  for (std::size_t start = 0; start < text.size(); ++number) {
+    const std::size_t newline = std::min(text.find('\n', start), text.size());
+    std::string_view line = text.substr(start, newline - start);
+    start = newline + 1;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    const std::string_view content = trimmed(line);
+    if (content.empty() || content[0] == '#') continue;
+    const std::size_t before = values.size();
+    parse_csv_line(line, number, file, values);
+    const std::size_t row = values.size() - before;
+    if (first_line == 0) {
+      first_line = number;
+      width = row;
+    } else if (row != width) {
+      throw InputError(at(file, number), "has " + std::to_string(row) + " values; expected " +
+                                             std::to_string(width) + " like line " +
                                              std::to_string(first_line));
     }
-    if (rows.empty()) first_line = number;
-    rows.push_back(std::move(row));
   }
-  if (rows.empty())
+  if (values.empty())
     throw InputError(at(file), "has no samples; expected one sample a line, comma-separated");
   SampleSet set;
   set.source = file.string();
-  set.samples.resize(static_cast<Eigen::Index>(rows.size()),
-                     static_cast<Eigen::Index>(rows.front().size()));
-  for (size_t i = 0; i < rows.size(); ++i) {
-    for (size_t j = 0; j < rows[i].size(); ++j) set.samples(i, j) = rows[i][j];
-  }
+  const auto rows = static_cast<Eigen::Index>(values.size() / width);
+  set.samples =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          values.data(), rows, static_cast<Eigen::Index>(width));
   return set;
 }
 
+SampleSet read_csv_samples(const fs::path& file) {
+  return parse_csv_samples(read_input_file(file, "CSV file", {}, kMaxSampleFileBytes), file);
+}
+
 SampleSet read_image_samples(const fs::path& folder) {
-  std::vector<fs::path> files;
-  std::error_code ec;
-  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && !name.empty() && name[0] != '.' &&
-        kImageExtensions.count(lower(entry.path().extension().string()))) {
-      files.push_back(entry.path());
-    }
-  }
-  if (ec) throw InputError(at(folder), "cannot list the folder (" + ec.message() + ")");
-  if (files.empty())
-    throw InputError(at(folder), "has no image files; expected greyscale images (.png, .pgm, ...)");
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = image_files(folder);
   SampleSet set;
   set.source = folder.string();
-  for (size_t k = 0; k < files.size(); ++k) {
-    OIIO::ImageBuf image(files[k].string());
-    if (!image.read(0, 0, /*force=*/true, OIIO::TypeDesc::FLOAT)) {
-      throw InputError(at(files[k]), "cannot read the image (" + image.geterror() + ")");
-    }
-    const OIIO::ImageSpec& spec = image.spec();
-    if (k == 0) {
-      set.image_width = spec.width;
-      set.image_height = spec.height;
-      set.samples.resize(static_cast<Eigen::Index>(files.size()),
-                         static_cast<Eigen::Index>(spec.width) * spec.height);
-    } else if (spec.width != set.image_width || spec.height != set.image_height) {
-      throw InputError(at(files[k]),
-                       "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                           "; expected " + std::to_string(set.image_width) + "x" +
-                           std::to_string(set.image_height) + " like " +
-                           files.front().filename().string() + " (scale the images to one size)");
-    }
-    std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-    image.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pixels.data());
-    const int c = spec.nchannels;
-    for (int i = 0; i < spec.width * spec.height; ++i) {
-      const float* p = &pixels[static_cast<size_t>(i) * c];
-      // Greyscale (+ alpha) uses channel 0; colour becomes Rec. 709 luma.
-      const double grey = c >= 3 ? 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2] : p[0];
-      set.samples(static_cast<Eigen::Index>(k), i) = grey;
-    }
-  }
+  for (std::size_t k = 0; k < files.size(); ++k)
+    read_image_row(files[k], files.front(), files.size(), set, static_cast<Eigen::Index>(k));
   return set;
 }
 

@@ -6,12 +6,23 @@
 //    must have one size; or
 //  - a CSV file: one sample a line, numbers separated by commas; blank lines and lines starting
 //    with '#' are skipped; every line has the same number of values.
+//
+// Both are bounded before they are read: the CSV file is a regular file of at most
+// kMaxSampleFileBytes (core/input_file.h), each image a regular file of at most
+// kMaxImageFileBytes, and a set holds at most kMaxSampleValues values (checked from the CSV as it
+// is read, and from the first image's header times the number of images).
 
 #include <Eigen/Dense>
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace ndr {
+
+inline constexpr std::size_t kMaxSampleValues = std::size_t{1} << 27;  // 1 GiB of doubles a set
+inline constexpr std::uintmax_t kMaxImageFileBytes = 256ull << 20;     // one image file
 
 struct SampleSet {
   std::string source;       // the folder or file it was read from
@@ -25,6 +36,8 @@ struct SampleSet {
 SampleSet read_sample_set(const std::filesystem::path& path);
 
 SampleSet read_csv_samples(const std::filesystem::path& file);
+// The CSV text of `file` (which names it in errors).
+SampleSet parse_csv_samples(std::string_view text, const std::filesystem::path& file);
 SampleSet read_image_samples(const std::filesystem::path& folder);
 
 }  // namespace ndr

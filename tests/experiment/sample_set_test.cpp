@@ -3,6 +3,7 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -103,6 +104,63 @@ TEST_F(SampleSetTest, ImageFolderErrors) {
   std::ofstream(dir_ / "c.png") << "not a png";
   EXPECT_NE(error_of(dir_).find((dir_ / "c.png").string() + ": cannot read the image"),
             std::string::npos);
+}
+
+// Issue 10: every input is a regular file within its limit, checked before it is read.
+TEST_F(SampleSetTest, CsvMustBeARegularFile) {
+  const fs::path fifo = dir_ / "fifo.csv";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(error_of(fifo), fifo.string() + ": the CSV file '" + fifo.string() +
+                                "' is a FIFO, not a regular file; expected a file");
+}
+
+TEST_F(SampleSetTest, CsvValuesAreFiniteNumbersAtTheirColumn) {
+  const std::string f = (dir_ / "s.csv").string();
+  EXPECT_EQ(error_of(csv("1,inf\n")), f + ":1:3: 'inf' is not a finite number");
+  EXPECT_EQ(error_of(csv("1,-1e999\n")), f + ":1:3: '-1e999' is not a finite number");
+  // Columns count code points; echoed fields are escaped.
+  EXPECT_EQ(error_of(csv("1,2\n\xc3\xa9,\x1b[2J\n")),
+            f + ":2:1: '\xc3\xa9' is not a number; expected comma-separated numbers");
+  EXPECT_EQ(error_of(csv("\xc3\xa9\xc3\xa9 ,\x1b[2J\n")),
+            f + ":1:1: '\xc3\xa9\xc3\xa9' is not a number; expected comma-separated numbers");
+  EXPECT_EQ(error_of(csv("1,2\n3, \x1b[2J\n")),
+            f + ":2:4: '\\x1b[2J' is not a number; expected comma-separated numbers");
+  EXPECT_EQ(read_sample_set(csv("+1,2\n")).samples(0, 0), 1.0);
+}
+
+TEST_F(SampleSetTest, ImageFilesMustBeRegularFilesWithinTheLimit) {
+  write_grey(dir_ / "a.png", 4, 3, 0.5f);
+  const fs::path fifo = dir_ / "b.png";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(error_of(dir_), fifo.string() + ": is not a regular file; expected an image file");
+  fs::remove(fifo);
+  fs::create_directory(dir_ / "c.png");
+  EXPECT_EQ(error_of(dir_), (dir_ / "c.png").string() + ": is a folder; expected an image file");
+  fs::remove(dir_ / "c.png");
+  const fs::path big = dir_ / "d.png";
+  std::ofstream(big) << "x";
+  fs::resize_file(big, kMaxImageFileBytes + 1);  // sparse: takes no space
+  EXPECT_EQ(error_of(dir_), big.string() +
+                                ": is 268 435 457 bytes; expected at most 268 435 456 (256 MiB), "
+                                "the limit for an image file");
+  // (Not opened at the limit: OpenImageIO then tries every format's reader on 256 MiB.)
+}
+
+// A header is enough to refuse an image: no pixel is read or allocated for it.
+TEST_F(SampleSetTest, ImageSizesAreBoundedFromTheHeader) {
+  std::ofstream(dir_ / "huge.pgm") << "P5\n30000 30000\n255\n" << std::string(16, '\0');
+  EXPECT_EQ(error_of(dir_), (dir_ / "huge.pgm").string() +
+                                ": is 30000x30000 with 1 channels: 900 000 000 values; expected at "
+                                "most 134 217 728 values (1.0 GiB of doubles) (scale the image "
+                                "down)");
+  fs::remove(dir_ / "huge.pgm");
+  // 15 images of 3000x3000 are 135 000 000 values, one image 9 000 000.
+  for (int i = 0; i < 15; ++i)
+    std::ofstream(dir_ / ("i" + std::to_string(10 + i) + ".pgm")) << "P5\n3000 3000\n255\n";
+  EXPECT_EQ(error_of(dir_), (dir_ / "i10.pgm").string() +
+                                ": is 3000x3000: the 15 images of the folder hold 135 000 000 "
+                                "values; expected at most 134 217 728 values (1.0 GiB of doubles) "
+                                "(scale the images down, or use fewer)");
 }
 
 }  // namespace
