@@ -3,14 +3,22 @@
 #include "scene/scene_limits.h"
 
 namespace ndr {
+namespace {
+
+void check_at_most(double count, double limit, const std::string& noun, const std::string& kind,
+                   const SourceLocation& where) {
+  if (count > limit)
+    throw InputError(where, "the file has " + format_count(count) + " " + noun +
+                                "; expected at most " + format_count(limit) + ", the renderer's " +
+                                kind + " limit");
+}
+
+}  // namespace
 
 void check_declared_vertices(unsigned long long count, int dim, const std::string& noun,
                              const SourceLocation& where) {
   const double vertices = static_cast<double>(count);
-  if (vertices > kMaxVertices)
-    throw InputError(where, "the file has " + format_count(vertices) + " " + noun +
-                                "; expected at most " + format_count(kMaxVertices) +
-                                ", the renderer's vertex limit");
+  check_at_most(vertices, kMaxVertices, noun, "vertex", where);
   const double bytes = estimated_bytes(MeshSize{vertices, 0}, dim);
   if (bytes > kMaxSceneBytes)
     throw InputError(where, format_count(vertices) + " " + noun + " in " + std::to_string(dim) +
@@ -20,11 +28,7 @@ void check_declared_vertices(unsigned long long count, int dim, const std::strin
 
 void check_declared_edges(unsigned long long count, const std::string& noun,
                           const SourceLocation& where) {
-  const double edges = static_cast<double>(count);
-  if (edges > kMaxEdges)
-    throw InputError(where, "the file has " + format_count(edges) + " " + noun +
-                                "; expected at most " + format_count(kMaxEdges) +
-                                ", the renderer's edge limit");
+  check_at_most(static_cast<double>(count), kMaxEdges, noun, "edge", where);
 }
 
 }  // namespace ndr
