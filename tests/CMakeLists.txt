@@ -48,6 +48,13 @@ foreach(area core math geometry scene render export farm cli experiment)
   endif()
 endforeach()
 
+# The fuzzers need clang's libFuzzer and the sanitizer pass's instrumented objects.
+if(NDRENDER_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_subdirectory(fuzz)
+elseif(NDRENDER_SANITIZE)
+  message(STATUS "tests/fuzz: skipped (the fuzzers need clang; renderer/tools/setup.sh --sanitize uses it)")
+endif()
+
 if(NDRENDER_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The README's test command: install what is missing, build, run every test.
 #   tests/run_tests.sh             the whole suite (GoogleTest, CLI, golden images, exports, Slurm)
-#   tests/run_tests.sh --sanitize  the same suite built with ASan + UBSan (in build-asan/)
+#   tests/run_tests.sh --sanitize  the same suite built with clang, ASan + UBSan (in build-asan/),
+#                                  and each libFuzzer harness of tests/fuzz for
+#                                  NDRENDER_FUZZ_SECONDS (default 30) from its seed corpus
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$root/build

@@ -4,7 +4,8 @@
 #   renderer/tools/setup.sh            packages to build and run ndrender, then build it
 #   renderer/tools/setup.sh --tests    also what the test suite needs (GoogleTest, Benchmark,
 #                                      cairo, POV-Ray, Slurm, the pinned npm packages)
-#   renderer/tools/setup.sh --sanitize build into build-asan/ with ASan + UBSan instead
+#   renderer/tools/setup.sh --sanitize build into build-asan/ with clang, ASan + UBSan instead,
+#                                      and the libFuzzer harnesses of tests/fuzz
 #
 # It is idempotent: packages already installed are not touched, apt-get update runs only when
 # something has to be installed, and the build is incremental.
@@ -26,8 +27,12 @@ say() { printf '[setup] %s\n' "$*" >&2; }
 packages=(cmake g++ ninja-build ccache pkg-config libeigen3-dev libopenimageio-dev openimageio-tools
           libtinygltf-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core povray)
 if [ $want_tests = 1 ]; then
-  packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev slurm-wlm munge python3-jsonschema python3-numpy)
+  packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev slurm-wlm munge python3-jsonschema python3-numpy
+             clang-format)
 fi
+# libFuzzer and the sanitizer runtimes are in libclang-rt-14-dev, only a recommended package of
+# clang's (and recommends are not installed): named here.
+if [ $sanitize = 1 ]; then packages+=(clang libclang-rt-14-dev); fi
 command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)
 
 missing=()
@@ -60,8 +65,16 @@ if [ $sanitize = 1 ]; then
   build=$root/build-asan
   # -O1 -g1: fast enough to run the whole suite, line tables for the sanitizers' stack traces;
   # no NDEBUG, so Eigen's assertions and the project's debug checks are on as well.
+  # clang++, for libFuzzer: the fuzzers link the objects of this same build (tests/fuzz).
   flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
-         -DNDRENDER_SANITIZE=ON -DNDRENDER_BUILD_BENCHMARKS=OFF)
+         -DCMAKE_CXX_COMPILER=clang++ -DNDRENDER_SANITIZE=ON -DNDRENDER_BUILD_BENCHMARKS=OFF)
+  # A build-asan/ configured with another compiler (g++, before the fuzzers) cannot switch: start
+  # its configuration afresh (the objects come back from ccache).
+  cache=$build/CMakeCache.txt
+  if [ -f "$cache" ] && ! grep -q '^CMAKE_CXX_COMPILER:[^=]*=.*clang++' "$cache"; then
+    say "build-asan/ was configured with another compiler; configuring it again for clang++"
+    rm -rf "$cache" "$build/CMakeFiles"
+  fi
 fi
 [ $want_tests = 1 ] || flags+=(-DNDRENDER_BUILD_TESTS=OFF -DNDRENDER_BUILD_BENCHMARKS=OFF)
 if [ $want_tests = 1 ] && [ $sanitize = 0 ]; then

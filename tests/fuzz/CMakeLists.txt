@@ -1,0 +1,30 @@
+# libFuzzer harnesses (issue 10 §7), built in the sanitizer pass only (clang,
+# tests/run_tests.sh --sanitize): every object of ndrender_lib there already carries ASan, UBSan
+# and libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link, renderer/cmake/
+# warnings.cmake), so a fuzzer is its harness linked with -fsanitize=fuzzer against the same
+# ndrender_lib — no third build.
+#
+# Each fuzzer is a ctest test that runs for NDRENDER_FUZZ_SECONDS (default 30) from a temporary
+# copy of its seed corpus in corpus/<name>/ (run_fuzzer.sh); any crash, leak, sanitizer report,
+# uncaught exception other than ndr::InputError, 10 s input or 6 GiB of memory fails it.
+
+# <source name>:<ctest name>
+set(NDRENDER_FUZZERS off:OffReader point_set:PointSetReader matrix:MatrixReader
+    gaussian:GaussianReader rotation_keys:RotationKeysReader scene:SceneLoader
+    sample_csv:SampleCsvReader)
+
+foreach(entry ${NDRENDER_FUZZERS})
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 name)
+  list(GET entry 1 test)
+  set(target ${name}_fuzzer)
+  add_executable(${target} ${name}_fuzzer.cpp)
+  target_link_libraries(${target} PRIVATE ndrender_lib ndrender_warnings)
+  target_compile_definitions(${target} PRIVATE NDRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  add_test(NAME Fuzz${test}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:${target}>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
+  # ctest's own limit: the fuzzing time plus start-up and the final merge.
+  set_tests_properties(Fuzz${test} PROPERTIES TIMEOUT 1800 LABELS fuzz)
+endforeach()
