@@ -14,12 +14,11 @@ std::string SourceLocation::to_string() const {
 }
 
 InputError::InputError(const SourceLocation& where, const std::string& message)
-    : Error(ExitCode::kBadInput, where.to_string() + ": " + message), where_(where) {}
+    : Error(ExitCode::kBadInput, where.to_string() + ": " + message),
+      where_(where),
+      message_(message) {}
 
-namespace {
-
-// The length of the well-formed UTF-8 sequence at text[i] (1 to 4), or 0 if it is not one.
-std::size_t utf8_length(std::string_view text, std::size_t i) {
+std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   const unsigned char c = byte(i);
   const std::size_t n = c < 0x80           ? 1
@@ -39,6 +38,8 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
   return n;
 }
 
+namespace {
+
 void append_hex_escape(std::string& out, unsigned char c) {
   static constexpr char kHex[] = "0123456789abcdef";
   out += "\\x";
@@ -57,7 +58,7 @@ std::string printable(std::string_view value, std::size_t max_chars) {
       break;
     }
     const unsigned char c = static_cast<unsigned char>(value[i]);
-    const std::size_t n = utf8_length(value, i);
+    const std::size_t n = utf8_sequence_length(value, i);
     if (n == 0) {  // not UTF-8: shown as the byte
       append_hex_escape(out, c);
       ++i;

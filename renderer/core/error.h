@@ -46,15 +46,23 @@ class Error : public std::runtime_error {
   ExitCode code_;
 };
 
-// Kind 1: a bad input. The message reads "<where>: <what is wrong>".
+// Kind 1: a bad input. The location and the message are kept apart: what() is
+// "<where>: <message>", message() the bare "<what is wrong>; expected <what>", so an error found
+// without a place (in math code, say) is moved to one with relocated(), not by editing its text.
 class InputError : public Error {
  public:
   InputError(const SourceLocation& where, const std::string& message);
-  explicit InputError(const std::string& message) : Error(ExitCode::kBadInput, message) {}
+  // An error whose place the message names itself ("--at: …").
+  explicit InputError(const std::string& message)
+      : Error(ExitCode::kBadInput, message), message_(message) {}
   const SourceLocation& where() const { return where_; }
+  const std::string& message() const { return message_; }
+  // The same message at another place.
+  InputError relocated(const SourceLocation& where) const { return InputError(where, message_); }
 
  private:
   SourceLocation where_;
+  std::string message_;
 };
 
 // An output that cannot be written (bad path, unwritable folder, encoder failure, a failed
@@ -69,6 +77,10 @@ class OutputError : public Error {
 // control characters escaped (\n, \t, \x1b, …), so a value can neither start a second line
 // nor reach the terminal as an escape sequence, and cut after `max_chars` code points with "…".
 std::string printable(std::string_view value, std::size_t max_chars = 80);
+
+// The length of the well-formed UTF-8 sequence at text[i] (1 to 4), or 0 if it is not one
+// (overlong forms and surrogates are not).
+std::size_t utf8_sequence_length(std::string_view text, std::size_t i);
 
 }  // namespace ndr
 

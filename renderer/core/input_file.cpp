@@ -48,10 +48,10 @@ std::string read_input_file(const std::filesystem::path& path, const std::string
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) {
     if (errno == ENOENT || errno == ENOTDIR)
-      throw InputError(
-          at, "cannot find " + quoted + "; expected an existing file" +
-                  (path.is_relative() ? " (relative paths are taken from the scene file's folder)"
-                                      : ""));
+      throw InputError(at, "cannot find " + quoted + "; expected an existing file" +
+                               (path.is_relative() && !where.file.empty()
+                                    ? " (relative paths are taken from the scene file's folder)"
+                                    : ""));
     throw InputError(at, "cannot open " + quoted + ": " + std::strerror(errno));
   }
   if (!S_ISREG(st.st_mode))

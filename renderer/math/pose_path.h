@@ -10,6 +10,8 @@
 // last key): math/rotation_spline.h; translation follows the matching Euclidean scheme. With two
 // keys every method gives the geodesic.
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +36,14 @@ struct PoseKey {
   double time = 0;  // in frames for scenes; any unit for the CLI
   Pose pose;
 };
+
+// The least gap between the times of two keys that the readers of keys accept: 1e-9 relative to
+// the larger time (absolute below 1). Closer keys cannot be told apart in any frame, and the
+// splines divide by the gap (a gap of 5e-324 makes their tangents infinite).
+inline bool keys_far_enough_apart(double previous, double next) {
+  const double scale = std::max({1.0, std::abs(previous), std::abs(next)});
+  return next - previous >= 1e-9 * scale;
+}
 
 class PosePath {
  public:

@@ -1,9 +1,11 @@
 #include "scene/scene_builder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
+#include "core/json_reader.h"
 #include "geometry/cell120.h"
 #include "geometry/cell24.h"
 #include "geometry/cell600.h"
@@ -16,10 +18,10 @@
 #include "geometry/simplex.h"
 #include "math/gaussian_interpolation.h"
 #include "math/rotation_check.h"
-#include "scene/json_source_map.h"
 #include "scene/plane_rotation.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_limits.h"
+#include "scene/shape_type.h"
 #include "scene/srgb.h"
 
 namespace ndr {
@@ -32,6 +34,10 @@ constexpr RotationTolerance kSceneRotationTolerance{1e-6};
 // Symmetry of a covariance, relative to its largest entry: hand-typed values are symmetric
 // exactly or not at all, so this only absorbs rounding in generated files.
 constexpr double kCovarianceSymmetryTolerance = 1e-9;
+// Frames per second: at 0.01 a GIF frame lasts 100 s (its delay is a 16-bit count of 1/100 s),
+// and frame/fps stays a normal float for glTF's key times at every frame count the limits allow.
+constexpr double kMinFps = 0.01;
+constexpr double kMaxFps = 1000;
 
 std::string number_text(double x) {
   char buffer[32];
@@ -40,15 +46,7 @@ std::string number_text(double x) {
 }
 
 std::string name_of(const SourceLocation& where) {
-  return JsonSourceMap::value_name(where.json_path);
-}
-
-// The message of an error raised without a location ("<input>: …"), for re-raising it at one.
-std::string unlocated_message(const std::exception& e) {
-  std::string message = e.what();
-  const std::string prefix = SourceLocation{}.to_string() + ": ";
-  if (message.rfind(prefix, 0) == 0) message = message.substr(prefix.size());
-  return message;
+  return JsonDocument::value_name(where.json_path);
 }
 
 std::string join(const std::vector<std::string>& names, const char* separator = ", ") {
@@ -94,10 +92,7 @@ class Builder {
   Scene build() {
     Scene s;
     s.source_path = d_.file;
-    s.name = d_.name ? d_.name->value : std::filesystem::path(d_.file).stem().string();
-    if (d_.name && s.name.empty())
-      fail(d_.name->where,
-           "the scene's name is empty; expected a non-empty string (it names the output folder)");
+    s.name = d_.name ? scene_name(*d_.name) : std::filesystem::path(d_.file).stem().string();
     n_ = static_cast<int>(
         integer_in(d_.dim, kMinDim, kMaxDim,
                    "an integer " + std::to_string(kMinDim) + " … " + std::to_string(kMaxDim)));
@@ -118,6 +113,21 @@ class Builder {
   }
 
  private:
+  // The name becomes the default output folder out/<name> and goes into exported files: one path
+  // component of safe characters, never a way out of out/ or into a file's syntax.
+  static std::string scene_name(const Located<std::string>& name) {
+    const std::string& s = name.value;
+    const bool safe_characters = std::all_of(s.begin(), s.end(), [](char c) {
+      return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+             c == '-' || c == '_' || c == '.';  // ASCII only, whatever the locale
+    });
+    if (s.empty() || s[0] == '.' || !safe_characters)
+      fail(name.where, "the scene's name is \"" + printable(s) +
+                           "\"; expected a non-empty name of letters, digits, '-', '_' and '.' "
+                           "that does not start with '.' (it names the output folder out/<name>)");
+    return s;
+  }
+
   // ---- sizes --------------------------------------------------------------------------------
   bool fits(const MeshSize& size, int n) const {
     return size.edges <= kMaxEdges && size.vertices <= kMaxVertices &&
@@ -140,7 +150,7 @@ class Builder {
   void check_generated_size(const MeshSize& size, const ShapeDescription& shape,
                             const std::string& label) const {
     std::string hint;
-    if (shape.type.value == "hypercube" && !fits(size, n_)) {
+    if (shape.type.value == ShapeType::kHypercube && !fits(size, n_)) {
       int largest = 1;
       while (largest < kMaxHypercubeDim && fits(hypercube_size(largest + 1), largest + 1))
         ++largest;
@@ -156,16 +166,13 @@ class Builder {
   void check_predicted_sizes() const {
     MeshSize total;
     for (const ObjectDescription& o : d_.objects) {
-      const std::string& type = o.shape.type.value;
+      const ShapeType type = o.shape.type.value;
       MeshSize size;
-      if (type == "hypercube")
-        size = hypercube_size(n_);
-      else if (type == "simplex")
-        size = simplex_size(n_);
-      else if (type == "cross-polytope")
-        size = cross_polytope_size(n_);
-      else if (type == "gaussian" && (!o.shape.segments || (o.shape.segments->value >= 4 &&
-                                                            o.shape.segments->value <= 4096)))
+      if (const auto polytope = polytope_size(type))
+        size = *polytope;
+      else if (type == ShapeType::kGaussian &&
+               (!o.shape.segments ||
+                (o.shape.segments->value >= 4 && o.shape.segments->value <= 4096)))
         size = gaussian_ellipsoid_template_size(n_, o.shape.segments
                                                         ? static_cast<int>(o.shape.segments->value)
                                                         : kDefaultEllipseSegments);
@@ -179,12 +186,24 @@ class Builder {
   }
 
   // ---- shapes -------------------------------------------------------------------------------
-  std::string shape_label(const std::string& type) const {
+  // The size of the n-D polytopes, known before they are generated.
+  std::optional<MeshSize> polytope_size(ShapeType type) const {
+    switch (type) {
+      case ShapeType::kHypercube:
+        return hypercube_size(n_);
+      case ShapeType::kSimplex:
+        return simplex_size(n_);
+      case ShapeType::kCrossPolytope:
+        return cross_polytope_size(n_);
+      default:
+        return std::nullopt;
+    }
+  }
+  std::string polytope_label(ShapeType type) const {
     const std::string n = std::to_string(n_);
-    if (type == "hypercube") return "a " + n + "-cube";
-    if (type == "simplex") return "a " + n + "-simplex";
-    if (type == "cross-polytope") return "a " + n + "-cross-polytope";
-    return "this " + type;
+    if (type == ShapeType::kHypercube) return "a " + n + "-cube";
+    if (type == ShapeType::kSimplex) return "a " + n + "-simplex";
+    return "a " + n + "-cross-polytope";
   }
 
   // A referenced file, relative to the scene file's folder; InputError at the name if it is
@@ -204,7 +223,7 @@ class Builder {
 
   void require_4d(const ShapeDescription& shape) const {
     if (n_ != 4)
-      fail(shape.type.where, "the " + shape.type.value +
+      fail(shape.type.where, "the " + to_string(shape.type.value) +
                                  " is 4-dimensional but the scene's dim is " + std::to_string(n_) +
                                  "; expected dim 4, or a shape that exists in every dimension "
                                  "(hypercube, simplex, cross-polytope)");
@@ -222,80 +241,103 @@ class Builder {
     return v;
   }
 
+  [[noreturn]] static void missing(const ShapeDescription& shape, const char* key,
+                                   const char* example) {
+    fail(shape.where, "this " + to_string(shape.type.value) + " shape has no \"" + key +
+                          "\"; expected \"" + key + "\": " + example);
+  }
+
   WireMesh mesh(const ShapeDescription& shape) const {
-    const std::string& type = shape.type.value;
-    const auto require = [&](bool present, const char* key, const char* example) {
-      if (!present)
-        fail(shape.where, "this " + type + " shape has no \"" + key + "\"; expected \"" + key +
-                              "\": " + example);
-    };
-    if (type == "hypercube") {
-      check_generated_size(hypercube_size(n_), shape, shape_label(type));
-      return make_hypercube(n_);
+    switch (shape.type.value) {
+      case ShapeType::kHypercube:
+      case ShapeType::kSimplex:
+      case ShapeType::kCrossPolytope:
+        return polytope(shape);
+      case ShapeType::kCell24:
+        return require_4d(shape), make_24_cell();
+      case ShapeType::kCell120:
+        return require_4d(shape), make_120_cell();
+      case ShapeType::kCell600:
+        return require_4d(shape), make_600_cell();
+      case ShapeType::kOff:
+        return off_mesh(shape);
+      case ShapeType::kPoints:
+        return point_mesh(shape);
+      case ShapeType::kMesh:
+        return explicit_mesh(shape);
+      case ShapeType::kGaussian:
+        return gaussian_template(shape);
     }
-    if (type == "simplex") {
-      check_generated_size(simplex_size(n_), shape, shape_label(type));
-      return make_simplex(n_);
-    }
-    if (type == "cross-polytope") {
-      check_generated_size(cross_polytope_size(n_), shape, shape_label(type));
-      return make_cross_polytope(n_);
-    }
-    if (type == "24-cell") return require_4d(shape), make_24_cell();
-    if (type == "120-cell") return require_4d(shape), make_120_cell();
-    if (type == "600-cell") return require_4d(shape), make_600_cell();
-    if (type == "off") {
-      require(shape.file.has_value(), "file", "\"data/polytope.off\", an n-D OFF file");
-      const std::filesystem::path path = resolve(*shape.file, "OFF file");
-      OffPolytope off = read_off(path, shape.file->where);
-      if (off.mesh.vertices.rows() != n_)
-        fail(shape.file->where, "the OFF file '" + shape.file->value + "' is " +
-                                    std::to_string(off.mesh.vertices.rows()) +
-                                    "-dimensional but the scene's dim is " + std::to_string(n_) +
-                                    "; expected a " + std::to_string(n_) + "-D OFF file (header " +
-                                    std::to_string(n_) + "OFF)");
-      check_generated_size({static_cast<double>(off.mesh.vertices.cols()),
-                            static_cast<double>(off.mesh.edges.size())},
-                           shape, "the OFF file");
-      return std::move(off.mesh);
-    }
-    if (type == "points") {
-      require(shape.file.has_value(), "file", "\"data/points.csv\", one point a line");
-      const std::filesystem::path path = resolve(*shape.file, "point file");
-      Eigen::MatrixXd points = read_point_set(path, shape.file->where);
-      if (points.rows() != n_)
-        fail(shape.file->where, "the points in '" + shape.file->value + "' have " +
-                                    std::to_string(points.rows()) +
-                                    " coordinates but the scene's dim is " + std::to_string(n_) +
-                                    "; expected " + std::to_string(n_) + " numbers a line");
-      check_generated_size({static_cast<double>(points.cols()), 0}, shape, "the point file");
-      return WireMesh{std::move(points), {}};
-    }
-    if (type == "mesh") {
-      require(shape.vertices.has_value(), "vertices", "[[x, y, …], …]");
-      Eigen::MatrixXd v = vertex_matrix(*shape.vertices);
-      std::vector<Edge> edges;
-      if (shape.edges) {
-        for (const EdgeDescription& e : *shape.edges) {
-          Edge edge{};
-          for (int k = 0; k < 2; ++k) {
-            if (e.ends[k].value < 0 || e.ends[k].value >= v.cols())
-              fail(e.ends[k].where, "vertex index " + std::to_string(e.ends[k].value) +
-                                        " is out of range; expected 0 … " +
-                                        std::to_string(v.cols() - 1) + " (the shape has " +
-                                        std::to_string(v.cols()) + " vertices)");
-            edge[k] = static_cast<std::uint32_t>(e.ends[k].value);
-          }
-          edges.push_back(edge);
-        }
-        if (const auto problem = find_edge_problem(edges, static_cast<std::size_t>(v.cols())))
-          fail((*shape.edges)[problem->edge].where, problem->message);
+    NDR_DCHECK(false);
+    return {};
+  }
+
+  WireMesh polytope(const ShapeDescription& shape) const {
+    const ShapeType type = shape.type.value;
+    check_generated_size(*polytope_size(type), shape, polytope_label(type));
+    if (type == ShapeType::kHypercube) return make_hypercube(n_);
+    if (type == ShapeType::kSimplex) return make_simplex(n_);
+    return make_cross_polytope(n_);
+  }
+
+  WireMesh off_mesh(const ShapeDescription& shape) const {
+    if (!shape.file) missing(shape, "file", "\"data/polytope.off\", an n-D OFF file");
+    const std::filesystem::path path = resolve(*shape.file, "OFF file");
+    OffPolytope off = read_off(path, shape.file->where);
+    if (off.mesh.vertices.rows() != n_)
+      fail(shape.file->where, "the OFF file '" + printable(shape.file->value) + "' is " +
+                                  std::to_string(off.mesh.vertices.rows()) +
+                                  "-dimensional but the scene's dim is " + std::to_string(n_) +
+                                  "; expected a " + std::to_string(n_) + "-D OFF file (header " +
+                                  std::to_string(n_) + "OFF)");
+    check_generated_size(
+        {static_cast<double>(off.mesh.vertices.cols()), static_cast<double>(off.mesh.edges.size())},
+        shape, "the OFF file");
+    return std::move(off.mesh);
+  }
+
+  WireMesh point_mesh(const ShapeDescription& shape) const {
+    if (!shape.file) missing(shape, "file", "\"data/points.csv\", one point a line");
+    const std::filesystem::path path = resolve(*shape.file, "point file");
+    Eigen::MatrixXd points = read_point_set(path, shape.file->where);
+    if (points.rows() != n_)
+      fail(shape.file->where, "the points in '" + printable(shape.file->value) + "' have " +
+                                  std::to_string(points.rows()) +
+                                  " coordinates but the scene's dim is " + std::to_string(n_) +
+                                  "; expected " + std::to_string(n_) + " numbers a line");
+    check_generated_size({static_cast<double>(points.cols()), 0}, shape, "the point file");
+    return WireMesh{std::move(points), {}};
+  }
+
+  std::vector<Edge> edges(const std::vector<EdgeDescription>& list, Eigen::Index vertices) const {
+    std::vector<Edge> out;
+    for (const EdgeDescription& e : list) {
+      Edge edge{};
+      for (int k = 0; k < 2; ++k) {
+        if (e.ends[k].value < 0 || e.ends[k].value >= vertices)
+          fail(e.ends[k].where, "vertex index " + std::to_string(e.ends[k].value) +
+                                    " is out of range; expected 0 … " +
+                                    std::to_string(vertices - 1) + " (the shape has " +
+                                    std::to_string(vertices) + " vertices)");
+        edge[k] = static_cast<std::uint32_t>(e.ends[k].value);
       }
-      check_generated_size({static_cast<double>(v.cols()), static_cast<double>(edges.size())},
-                           shape, "this mesh");
-      return make_explicit_mesh(std::move(v), std::move(edges));
+      out.push_back(edge);
     }
-    NDR_DCHECK(type == "gaussian");
+    if (const auto problem = find_edge_problem(out, static_cast<std::size_t>(vertices)))
+      fail(list[problem->edge].where, problem->message);
+    return out;
+  }
+
+  WireMesh explicit_mesh(const ShapeDescription& shape) const {
+    if (!shape.vertices) missing(shape, "vertices", "[[x, y, …], …]");
+    Eigen::MatrixXd v = vertex_matrix(*shape.vertices);
+    std::vector<Edge> e = shape.edges ? edges(*shape.edges, v.cols()) : std::vector<Edge>{};
+    check_generated_size({static_cast<double>(v.cols()), static_cast<double>(e.size())}, shape,
+                         "this mesh");
+    return make_explicit_mesh(std::move(v), std::move(e));
+  }
+
+  WireMesh gaussian_template(const ShapeDescription& shape) const {
     int segments = kDefaultEllipseSegments;
     if (shape.segments) {
       segments =
@@ -410,7 +452,7 @@ class Builder {
     try {
       return GaussianPath(std::move(keys), method, scheme);
     } catch (const InputError& e) {
-      fail(shape.gaussian_keys ? shape.gaussian_keys_where : shape.where, unlocated_message(e));
+      throw e.relocated(shape.gaussian_keys ? shape.gaussian_keys_where : shape.where);
     }
   }
 
@@ -421,6 +463,12 @@ class Builder {
            "key frame " + number_text(frame.value) + " is not after the previous key's frame " +
                number_text(previous.value) + " (line " + std::to_string(previous.where.line) +
                "); expected strictly increasing frames");
+    if (!keys_far_enough_apart(previous.value, frame.value))
+      fail(frame.where, "key frame " + number_text(frame.value) + " is only " +
+                            number_text(frame.value - previous.value) +
+                            " after the previous key's frame (line " +
+                            std::to_string(previous.where.line) +
+                            "); expected keys at least 1e-9 frames apart (relative to the frame)");
   }
 
   Eigen::MatrixXd key_rotation(const PoseKeyDescription& k) const {
@@ -434,7 +482,7 @@ class Builder {
         check_rotation(m, kSceneRotationTolerance, {});
       } catch (const RotationError& e) {
         throw RotationError(e.kind(), k.matrix->where,
-                            unlocated_message(e) +
+                            e.message() +
                                 "; expected a rotation matrix (R Rᵀ = I and det R = +1, to "
                                 "1e-6·n), or give the pose as \"rotations\"",
                             e.residual());
@@ -475,7 +523,7 @@ class Builder {
     try {
       return PosePath(std::move(out), method);
     } catch (const InputError& e) {
-      fail(keys ? keys->where : SourceLocation{d_.file, 0, 0, {}}, unlocated_message(e));
+      throw e.relocated(keys ? keys->where : SourceLocation{d_.file, 0, 0, {}});
     }
   }
 
@@ -568,8 +616,8 @@ class Builder {
     if (od.name) {
       o.name = od.name->value;
     } else {
-      o.name =
-          shape.file ? std::filesystem::path(shape.file->value).stem().string() : shape.type.value;
+      o.name = shape.file ? std::filesystem::path(shape.file->value).stem().string()
+                          : to_string(shape.type.value);
       if (d_.objects.size() > 1) o.name += " " + std::to_string(index);
     }
     o.mesh = mesh(shape);
@@ -577,7 +625,7 @@ class Builder {
       const double scale = positive(*shape.scale, 1e12, "a scale factor > 0");
       o.mesh.vertices *= scale;
     }
-    if (shape.type.value == "gaussian") {
+    if (shape.type.value == ShapeType::kGaussian) {
       o.gaussian = gaussian_path(shape, od.interpolation);
       if (shape.sigma)
         o.gaussian_scale = positive(*shape.sigma, 1e6, "a number of standard deviations > 0");
@@ -657,7 +705,9 @@ class Builder {
       a.frame_count = static_cast<int>(frames);
     }
     if (d_.animation && d_.animation->fps)
-      a.fps = positive(*d_.animation->fps, 1000, "a number > 0 and ≤ 1000");
+      a.fps = number_in(*d_.animation->fps, kMinFps, kMaxFps,
+                        "a number " + number_text(kMinFps) + " … " + number_text(kMaxFps) +
+                            " (a GIF holds frames up to 655 s long; glTF times are floats)");
     return a;
   }
 

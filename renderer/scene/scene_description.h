@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "scene/shape_type.h"
 
 namespace ndr {
 
@@ -77,7 +78,7 @@ struct EdgeDescription {
 
 struct ShapeDescription {
   SourceLocation where;
-  Located<std::string> type;  // "hypercube", "simplex", …, written as a string or {"type": …}
+  Located<ShapeType> type;  // written as a string "hypercube" or as {"type": "hypercube", …}
   Field<double> scale;
   Field<std::string> file;  // "off", "points": relative to the scene file's folder
   std::optional<MatrixDescription> vertices;  // "mesh"

@@ -1,40 +1,25 @@
 #include "scene/scene_keys.h"
 
+#include "scene/scene_parser.h"
+
 namespace ndr {
 
-const std::map<std::string, std::vector<std::string>>& scene_keys() {
-  static const std::map<std::string, std::vector<std::string>> keys = {
-      {"scene", {"$schema", "name", "dim", "animation", "image", "camera", "objects"}},
-      {"animation", {"frames", "fps"}},
-      {"image", {"width", "height", "background", "background_alpha", "antialias"}},
-      {"camera",
-       {"projection", "focal_length", "eye_distance", "scale", "margin", "keys", "interpolation"}},
-      {"object", {"name", "shape", "style", "trails", "keys", "interpolation"}},
-      {"style",
-       {"edge_color", "vertex_color", "opacity", "edge_width", "vertex_radius", "depth_cue",
-        "depth_cue_strength", "depth_color"}},
-      {"trail", {"vertices", "color", "dot_radius", "every", "length"}},
-      {"key", {"frame", "matrix", "rotations", "translation"}},
-      {"gaussian key", {"frame", "mean", "cov"}},
-      {"shape hypercube", {"type", "scale"}},
-      {"shape simplex", {"type", "scale"}},
-      {"shape cross-polytope", {"type", "scale"}},
-      {"shape 24-cell", {"type", "scale"}},
-      {"shape 120-cell", {"type", "scale"}},
-      {"shape 600-cell", {"type", "scale"}},
-      {"shape off", {"type", "file", "scale"}},
-      {"shape mesh", {"type", "vertices", "edges", "scale"}},
-      {"shape points", {"type", "file", "scale"}},
-      {"shape gaussian", {"type", "keys", "mean", "cov", "method", "sigma", "segments"}},
-  };
-  return keys;
-}
-
-const std::vector<std::string>& shape_types() {
-  static const std::vector<std::string> types = {
-      "hypercube", "simplex", "cross-polytope", "24-cell", "120-cell",
-      "600-cell",  "off",     "mesh",           "points",  "gaussian"};
-  return types;
+std::map<std::string, std::vector<std::string>> scene_keys() {
+  // One of each section and each shape type; the values only need the right JSON types.
+  static const char* const kEverySection = R"({
+    "name": "every_section", "dim": 4, "animation": {}, "image": {},
+    "camera": {"keys": [{"frame": 0}]},
+    "objects": [
+      {"shape": {"type": "hypercube"}, "style": {}, "trails": [{"vertices": [0]}],
+       "keys": [{"frame": 0}]},
+      {"shape": {"type": "simplex"}}, {"shape": {"type": "cross-polytope"}},
+      {"shape": {"type": "24-cell"}}, {"shape": {"type": "120-cell"}},
+      {"shape": {"type": "600-cell"}}, {"shape": {"type": "off"}}, {"shape": {"type": "mesh"}},
+      {"shape": {"type": "points"}},
+      {"shape": {"type": "gaussian", "keys": [{"frame": 0, "mean": [0], "cov": [1]}]}}
+    ]
+  })";
+  return scene_keys_read(kEverySection);
 }
 
 const std::vector<std::string>& interpolation_names() {

@@ -1,7 +1,8 @@
 #pragma once
-// SceneKeys: every key a scene file may contain, section by section. The parser accepts exactly
-// these (anything else is an "unknown key" error with a suggestion); tests check that
-// scenes/scene.schema.json and scenes/README.md list the same keys.
+// SceneKeys: the keys and names of the scene format as the parser reads them, for the tests that
+// check that scenes/scene.schema.json and scenes/README.md describe the same format. The keys are
+// not a second list: they are what the parser asks for (scene_keys_read) when it reads a scene
+// that holds every section.
 
 #include <map>
 #include <string>
@@ -11,9 +12,7 @@ namespace ndr {
 
 // Sections: "scene", "animation", "image", "camera", "object", "style", "trail", "key",
 // "gaussian key", and "shape <type>" for each shape type.
-const std::map<std::string, std::vector<std::string>>& scene_keys();
-// The shape types, in the order scenes/README.md lists them.
-const std::vector<std::string>& shape_types();
+std::map<std::string, std::vector<std::string>> scene_keys();
 // "geodesic", "catmull-rom", "bspline".
 const std::vector<std::string>& interpolation_names();
 

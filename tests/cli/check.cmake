@@ -32,3 +32,39 @@ foreach(_scene ${_bad_scenes})
   ndrender_add_cli_test(CliCheckRejects${_name} EXIT_CODE 2 PASS "ndrender: error: [^\n]*${_expect}"
     ARGS check ${_scene})
 endforeach()
+
+# Hostile scene files (issue 10): each ends with exit 2 and one line at its place, never a crash,
+# a hang or exit 4. A scene must be a regular file: not a folder, a device or a FIFO.
+ndrender_add_cli_test(CliCheckSceneIsAFolder EXIT_CODE 2
+  PASS "ndrender: error: tests/scene/bad: the scene file 'tests/scene/bad' is a folder. expected a file\n\\[exit 2\\]"
+  ARGS check tests/scene/bad)
+ndrender_add_cli_test(CliCheckSceneIsADevice EXIT_CODE 2
+  PASS "ndrender: error: /dev/zero: the scene file '/dev/zero' is a device, not a regular file. expected a file\n\\[exit 2\\]"
+  ARGS check /dev/zero)
+add_test(NAME CliCheckSceneIsAFifo
+         COMMAND bash -c "d=$(mktemp -d) && mkfifo \"$d/s.json\" && \"$0\" 2 \"$1\" check \"$d/s.json\"; r=$?; rm -rf \"$d\"; exit $r"
+                 ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.sh $<TARGET_FILE:ndrender>)
+set_tests_properties(CliCheckSceneIsAFifo PROPERTIES TIMEOUT 30
+  PASS_REGULAR_EXPRESSION "s\\.json' is a FIFO, not a regular file. expected a file\n\\[exit 2\\]")
+
+# 30 000 nested arrays (a SIGSEGV in the recursive reader) and 40 siblings 10 000 deep (4.3 GB):
+# both stop at the 65th level, at line:col, in one pass. Generated at configure time.
+string(REPEAT "[" 30000 _open)
+string(REPEAT "]" 30000 _close)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/deep_30000.json
+     "{\"dim\":4,\"objects\":[{\"shape\":\"hypercube\",\"keys\":${_open}${_close}}]}")
+string(REPEAT "[" 10000 _open)
+string(REPEAT "]" 10000 _close)
+string(REPEAT ",${_open}${_close}" 39 _more)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/deep_siblings.json
+     "{\"dim\":4,\"objects\":[{\"shape\":\"hypercube\",\"keys\":[${_open}${_close}${_more}]}]}")
+foreach(_deep deep_30000 deep_siblings)
+  ndrender_add_cli_test(CliCheckRejectsNesting-${_deep} EXIT_CODE 2
+    PASS "ndrender: error: [^\n]*${_deep}\\.json:1:110: the arrays and objects nest deeper than 64 levels here. expected at most 64\n\\[exit 2\\]"
+    ARGS check ${CMAKE_CURRENT_BINARY_DIR}/${_deep}.json)
+  set_tests_properties(CliCheckRejectsNesting-${_deep} PROPERTIES TIMEOUT 20)
+endforeach()
+
+# The NUL-after-a-comment scene made `check` loop forever: it must end (the bad-scene corpus above
+# checks its message); a scene's own limit on time makes a hang a failure, not a stuck CI.
+set_tests_properties(CliCheckRejectsNulAfterComment PROPERTIES TIMEOUT 20)

@@ -1,6 +1,4 @@
 ndrender_add_gtest(scene_tests
-  json_source_map_test.cpp
-  nearest_name_test.cpp
   plane_rotation_test.cpp
   srgb_test.cpp
   scene_loader_test.cpp

@@ -1,5 +1,5 @@
-// The three descriptions of the format agree: the parser's keys (scene_keys.h), the JSON Schema
-// (scenes/scene.schema.json) and the documentation (scenes/README.md).
+// The three descriptions of the format agree: the keys the parser reads (scene_keys.h), the JSON
+// Schema (scenes/scene.schema.json) and the documentation (scenes/README.md).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include "math/gaussian_interpolation.h"
 #include "math/pose_path.h"
 #include "scene/scene_keys.h"
+#include "scene/shape_type.h"
 
 namespace ndr {
 namespace {
@@ -44,7 +45,7 @@ class SceneSchema : public testing::Test {
 };
 
 TEST_F(SceneSchema, ListsExactlyTheParsersKeys) {
-  const auto& keys = scene_keys();
+  const auto keys = scene_keys();
   EXPECT_EQ(property_names(schema_), as_set(keys.at("scene")));
   for (const char* section : {"animation", "image", "camera"})
     EXPECT_EQ(property_names(schema_.at("properties").at(section)), as_set(keys.at(section)))
@@ -54,7 +55,7 @@ TEST_F(SceneSchema, ListsExactlyTheParsersKeys) {
   EXPECT_EQ(property_names(def("trail")), as_set(keys.at("trail")));
   EXPECT_EQ(property_names(def("key")), as_set(keys.at("key")));
   EXPECT_EQ(property_names(def("gaussianKey")), as_set(keys.at("gaussian key")));
-  for (const std::string& type : shape_types())
+  for (const std::string& type : shape_type_names())
     EXPECT_EQ(property_names(shape_variant(type)), as_set(keys.at("shape " + type))) << type;
 }
 
@@ -83,7 +84,7 @@ TEST(SceneReadme, DocumentsEveryKeyAndName) {
   for (const auto& [section, keys] : scene_keys())
     for (const std::string& key : keys)
       EXPECT_NE(readme.find("`" + key + "`"), std::string::npos) << section << ": " << key;
-  for (const std::string& type : shape_types())
+  for (const std::string& type : shape_type_names())
     EXPECT_NE(readme.find("`" + type + "`"), std::string::npos) << type;
   for (const std::string& name : interpolation_names())
     EXPECT_NE(readme.find("`\"" + name + "\"`"), std::string::npos) << name;

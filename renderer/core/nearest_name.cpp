@@ -1,4 +1,4 @@
-#include "scene/nearest_name.h"
+#include "core/nearest_name.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,0 +1,161 @@
+#pragma once
+// JsonDocument and JsonValue: the one reader of every JSON input (scenes, Gaussian files,
+// rotation keys, and any later one). It parses JSON with comments (`//` and `/* */`) itself, in
+// one pass, into a tree of values that know where they are: every later error (a wrong type, a
+// value out of range, an unknown key) points at file:line:col (columns count UTF-8 code points,
+// core/input_file.h) and the JSON pointer (RFC 6901), and reads "X is Y; expected Z".
+//
+// Rules every JSON input obeys, checked while parsing (InputError at the place, exit 2):
+//  - RFC 8259 plus comments; a UTF-8 byte order mark at the start is skipped; strings are UTF-8;
+//  - at most kMaxJsonDepth nested arrays and objects, so no input can exhaust the stack;
+//  - every number within the range of a double (1e309 is an error, not infinity; 1e-400 is 0);
+//  - no key twice in one object;
+//  - no NUL in a string (written \u0000): names and paths cannot hold one.
+// The tree costs a fixed amount per value plus the decoded strings: linear in the text.
+//
+// Unknown keys are found as pbrt finds unused parameters (ReportUnused): a reader asks each
+// object for the keys it knows (member()), and report_unused() names the first key nobody asked
+// for, suggesting the nearest key that was asked for.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.h"
+#include "core/input_file.h"
+
+namespace ndr {
+
+inline constexpr int kMaxJsonDepth = 64;
+
+class JsonValue;
+
+enum class JsonType : std::uint8_t { kNull, kBoolean, kNumber, kString, kArray, kObject };
+
+class JsonDocument {
+ public:
+  // Parses `text`. `file` names it in messages; `root_name` is how messages name the whole value
+  // ("the scene", "the Gaussian").
+  static JsonDocument parse(std::string_view text, std::string file, std::string root_name);
+  // read_input_file(path, what, where), then parse().
+  static JsonDocument read_file(const std::filesystem::path& path, const std::string& what,
+                                std::string root_name, const SourceLocation& where = {});
+
+  JsonValue root() const;
+  const std::string& file() const { return file_; }
+  // The location of the value at `pointer`, or of its nearest enclosing value (for errors found
+  // by code that knows only the pointer, e.g. check_gaussian's "/cov/1/0").
+  SourceLocation locate(const std::string& pointer) const;
+
+  // Throws InputError at the first member (in the order of the text) of an object that was asked
+  // for keys whose key no one asked for: "unknown key \"k\" in the style (did you mean …?);
+  // expected one of …".
+  void report_unused() const;
+  // The keys asked for, by section (see JsonValue::as_object), in the order first asked.
+  std::map<std::string, std::vector<std::string>> keys_asked() const;
+
+  // RFC 6901 escaping of one reference token: '~' → "~0", '/' → "~1".
+  static std::string escape(std::string_view token);
+  // How a message names the value at `pointer` (as JsonValue::name; "" → "the value").
+  static std::string value_name(const std::string& pointer);
+
+ private:
+  friend class JsonValue;
+  friend class JsonParser;
+  static constexpr std::uint32_t kNone = 0xFFFFFFFF;
+  struct Node {
+    JsonType type = JsonType::kNull;
+    bool boolean = false;
+    bool is_whole = false;      // a number written without fraction or exponent, in long long
+    mutable bool read = false;  // a member whose key someone asked for
+    std::uint32_t parent = kNone;
+    std::uint32_t index = 0;                // among the parent's children
+    std::uint32_t first = 0, count = 0;     // children in children_
+    std::uint32_t text = 0, text_size = 0;  // a number's text in strings_; a string's index
+    std::uint32_t key = 0, key_size = 0;    // a member's key, in strings_
+    TextPosition at, key_at;
+    double number = 0;
+    long long integer = 0;
+  };
+  struct ObjectUse {
+    std::string section;
+    std::vector<std::string> asked;
+  };
+
+  const Node& node(std::uint32_t i) const { return nodes_[i]; }
+  std::string_view key_of(const Node& n) const { return {strings_.data() + n.key, n.key_size}; }
+  SourceLocation location(std::uint32_t i, TextPosition p) const;
+  ObjectUse& use(std::uint32_t object) const;
+
+  std::string file_;
+  std::string root_name_;
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> children_;
+  std::string strings_;  // decoded keys and number texts, back to back
+  std::vector<std::string> string_values_;
+  mutable std::map<std::uint32_t, ObjectUse> uses_;  // by object node
+};
+
+// A handle on one value of a JsonDocument (which must outlive it).
+class JsonValue {
+ public:
+  JsonType type() const;
+  bool is_null() const { return type() == JsonType::kNull; }
+  bool is_boolean() const { return type() == JsonType::kBoolean; }
+  bool is_number() const { return type() == JsonType::kNumber; }
+  bool is_string() const { return type() == JsonType::kString; }
+  bool is_array() const { return type() == JsonType::kArray; }
+  bool is_object() const { return type() == JsonType::kObject; }
+
+  // The contents; each requires the matching type.
+  bool boolean() const;
+  double number() const;                   // finite
+  std::optional<long long> whole() const;  // the number, if it is a whole number in long long
+  std::string_view number_text() const;    // as written
+  const std::string& string() const;
+  std::size_t size() const;                   // elements of an array, members of an object
+  JsonValue operator[](std::size_t i) const;  // element i of an array
+
+  // Member `key` of an object, if present. Asking records `key` as known in this object, present
+  // or not (see JsonDocument::report_unused).
+  std::optional<JsonValue> member(std::string_view key) const;
+
+  // Where the value starts, with its JSON pointer; key_where(): where its key starts (the value
+  // itself for array elements and the root).
+  SourceLocation where() const;
+  SourceLocation key_where() const;
+  std::string pointer() const;
+  // How a message names the value: its key with the indices below it ("\"rotations\"[0][2]"),
+  // or the document's name for the root ("the scene").
+  std::string name() const;
+  // The value for a message: "the string \"x\"", "the number 5", "an array of 3", "an object", …
+  std::string description() const;
+
+  // Checked access, each an InputError "<name> is <description>; expected <expected>" otherwise.
+  double as_number(const std::string& expected = "a number") const;
+  long long as_integer(const std::string& expected = "an integer") const;  // 60.0 counts
+  const std::string& as_string(const std::string& expected = "a string") const;
+  std::size_t as_array(const std::string& expected) const;  // returns the size
+  // An object whose unknown keys report_unused() names as "in the <section>" ("at the top level"
+  // for the section "scene").
+  const JsonValue& as_object(const std::string& section, const std::string& expected) const;
+
+  const JsonDocument& document() const { return *document_; }
+
+  [[noreturn]] void fail(const std::string& message) const;  // InputError at where()
+  [[noreturn]] void wrong_type(const std::string& expected) const;
+
+ private:
+  friend class JsonDocument;
+  friend class JsonParser;
+  JsonValue(const JsonDocument* document, std::uint32_t node) : document_(document), node_(node) {}
+  const JsonDocument::Node& checked(JsonType type) const;  // the node, of that type
+  const JsonDocument* document_;
+  std::uint32_t node_;
+};
+
+}  // namespace ndr
