@@ -28,9 +28,10 @@ void run_interp_gaussian(const InterpGaussianOptions& options) {
   const Gaussian g0 = read_gaussian_file(options.from);
   const Gaussian g1 = read_gaussian_file(options.to);
   if (g0.mean.size() != g1.mean.size()) {
-    throw InputError(options.to + ": is a " + std::to_string(g1.mean.size()) + "-D Gaussian but " +
-                     options.from + " is " + std::to_string(g0.mean.size()) +
-                     "-D; expected the same dimension");
+    throw InputError(SourceLocation{options.to, 0, 0, {}},
+                     "is a " + std::to_string(g1.mean.size()) + "-D Gaussian but " +
+                         printable(options.from) + " is " + std::to_string(g0.mean.size()) +
+                         "-D; expected the same dimension");
   }
   const GaussianInterpolation interpolation(g0, g1, method);
   const Gaussian g = interpolation.at(options.at);

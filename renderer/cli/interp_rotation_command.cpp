@@ -9,14 +9,14 @@
 // Matrix files: math/matrix_io.h. Output: the same format, 17 significant digits, on stdout.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/json_reader.h"
+#include "math/json_matrix.h"
 #include "math/matrix_io.h"
 #include "math/pose_path.h"
 #include "math/rotation_power.h"
@@ -32,14 +32,12 @@ struct InterpRotationOptions {
   double at = 0;
 };
 
-SourceLocation located(const std::string& file, int line = 0, int column = 0,
-                       const std::string& json_path = "") {
-  SourceLocation where;
-  where.file = file;
-  where.line = line;
-  where.column = column;
-  where.json_path = json_path;
-  return where;
+SourceLocation located(const std::string& file) { return SourceLocation{file, 0, 0, {}}; }
+
+std::string number_text(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", x);
+  return buffer;
 }
 
 Eigen::MatrixXd read_rotation_file(const std::string& path) {
@@ -48,93 +46,55 @@ Eigen::MatrixXd read_rotation_file(const std::string& path) {
   return m;
 }
 
-std::pair<int, int> line_col(const std::string& text, std::size_t byte) {
-  int line = 1, col = 1;
-  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return {line, col};
+const char* const kKeyForm = "{\"t\": number, \"matrix\": [[…], …]}";
+
+// The time of key `k`, after the keys before it.
+double key_time(const JsonValue& t, const std::vector<PoseKey>& before) {
+  const double time = t.as_number("the key's time, a number");
+  if (before.empty()) return time;
+  const double previous = before.back().time;
+  if (!(time > previous))
+    t.fail("\"t\" is " + printable(t.number_text()) +
+           ", not after the previous key's time; "
+           "expected times that increase strictly from key to key");
+  if (!keys_far_enough_apart(previous, time))
+    t.fail("\"t\" is " + printable(t.number_text()) + ", only " + number_text(time - previous) +
+           " after the previous key's time; expected keys at least 1e-9 apart (relative to the "
+           "larger time)");
+  return time;
 }
 
-// Reads K.json: a list of {"t": number, "matrix": [[…], …]}. Errors name the JSON path.
+PoseKey read_key(const JsonValue& k, const std::vector<PoseKey>& before) {
+  k.as_object("key", std::string("a key ") + kKeyForm);
+  const auto t = k.member("t");
+  const auto matrix = k.member("matrix");
+  if (!t || !matrix)
+    k.fail(k.name() + " has no \"" + (t ? "matrix" : "t") + "\"; expected " + kKeyForm);
+  const double time = key_time(*t, before);
+  const Eigen::MatrixXd m = json_matrix(*matrix, "the rotation, a list of rows [[…], …]");
+  const auto size = [](Eigen::Index r, Eigen::Index c) {
+    return std::to_string(r) + "x" + std::to_string(c);
+  };
+  if (m.rows() != m.cols())
+    matrix->fail("\"matrix\" is " + size(m.rows(), m.cols()) + "; expected a square matrix");
+  if (!before.empty() && m.rows() != before.front().pose.rotation.rows()) {
+    const Eigen::Index n = before.front().pose.rotation.rows();
+    matrix->fail("\"matrix\" is " + size(m.rows(), m.cols()) + " but key 0 is " + size(n, n) +
+                 "; expected every key of the same dimension");
+  }
+  check_rotation(m, RotationTolerance{}, matrix->where());
+  return {time, Pose{m, Eigen::VectorXd::Zero(m.rows())}};
+}
+
+// Reads K.json: a list of {"t": number, "matrix": [[…], …]}, through the JSON reader.
 std::vector<PoseKey> read_keys_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(located(path), "cannot open the keys file");
-  }
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
-    const auto [line, col] = line_col(text, e.byte);
-    // nlohmann's message ends in the reason, after "... column N: ".
-    const std::string what = e.what();
-    const std::size_t column_at = what.find("column");
-    const std::size_t reason_at =
-        column_at == std::string::npos ? std::string::npos : what.find(": ", column_at);
-    const std::string reason =
-        reason_at == std::string::npos ? "" : ": " + what.substr(reason_at + 2);
-    throw InputError(located(path, line, col), "not valid JSON" + reason);
-  }
-  auto at = [&](const std::string& pointer) { return located(path, 0, 0, pointer); };
-  if (!doc.is_array()) {
-    throw InputError(at("/"),
-                     "expected a list of keys [{\"t\": number, \"matrix\": [[...]]}, ...]");
-  }
-  if (doc.empty()) throw InputError(at("/"), "the list of keys is empty");
+  const JsonDocument document = JsonDocument::read_file(path, "keys file", "the keys");
+  const JsonValue list = document.root();
+  if (list.as_array(std::string("a list of keys [") + kKeyForm + ", …]") == 0)
+    list.fail(std::string("the list of keys is empty; expected at least one key ") + kKeyForm);
   std::vector<PoseKey> keys;
-  for (std::size_t i = 0; i < doc.size(); ++i) {
-    const std::string base = "/" + std::to_string(i);
-    const nlohmann::json& k = doc[i];
-    if (!k.is_object()) throw InputError(at(base), "expected {\"t\": number, \"matrix\": [[...]]}");
-    for (const auto& item : k.items()) {
-      if (item.key() != "t" && item.key() != "matrix") {
-        throw InputError(at(base + "/" + item.key()),
-                         "unknown key (a key has only \"t\" and \"matrix\")");
-      }
-    }
-    if (!k.contains("t") || !k["t"].is_number()) {
-      throw InputError(at(base + "/t"), "expected the key's time as a number");
-    }
-    const double t = k["t"].get<double>();
-    if (i > 0 && !(t > keys.back().time)) {
-      throw InputError(at(base + "/t"), "times must increase strictly from key to key");
-    }
-    if (!k.contains("matrix") || !k["matrix"].is_array() || k["matrix"].empty()) {
-      throw InputError(at(base + "/matrix"),
-                       "expected the rotation as a list of rows [[...], ...]");
-    }
-    const nlohmann::json& rows = k["matrix"];
-    const std::size_t n = rows.size();
-    Eigen::MatrixXd m(n, n);
-    for (std::size_t r = 0; r < n; ++r) {
-      const std::string row_path = base + "/matrix/" + std::to_string(r);
-      if (!rows[r].is_array() || rows[r].size() != n) {
-        throw InputError(at(row_path), "expected a row of " + std::to_string(n) +
-                                           " numbers (the matrix is not square)");
-      }
-      for (std::size_t c = 0; c < n; ++c) {
-        if (!rows[r][c].is_number()) {
-          throw InputError(at(row_path + "/" + std::to_string(c)), "expected a number");
-        }
-        m(r, c) = rows[r][c].get<double>();
-      }
-    }
-    if (!keys.empty() && m.rows() != keys.front().pose.rotation.rows()) {
-      throw InputError(at(base + "/matrix"),
-                       "the matrix is " + std::to_string(n) + "x" + std::to_string(n) +
-                           " but key 0 is " + std::to_string(keys.front().pose.rotation.rows()) +
-                           "x" + std::to_string(keys.front().pose.rotation.rows()));
-    }
-    check_rotation(m, RotationTolerance{}, at(base + "/matrix"));
-    keys.push_back({t, Pose{m, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n))}});
-  }
+  for (std::size_t i = 0; i < list.size(); ++i) keys.push_back(read_key(list[i], keys));
+  document.report_unused();
   return keys;
 }
 

@@ -7,21 +7,22 @@
 // check_gaussian, and written with 17 significant digits (so a double survives the round trip).
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 
+#include "core/json_reader.h"
 #include "math/gaussian.h"
 
 namespace ndr {
 
-// Reads and validates a Gaussian file. Throws InputError naming the file: "G.json: cannot open
-// ...", "G.json:3:7: syntax error ...", "G.json: /cov/1/0: expected a number, got string",
-// "G.json: /cov: is not positive definite ...". `//` and `/* */` comments are allowed.
-Gaussian read_gaussian_file(const std::filesystem::path& path);
+// Reads and validates a Gaussian file through the JSON reader (core/json_reader.h): every error
+// names the file, line:col and JSON pointer, e.g. "G.json:3:7: /cov/1: \"cov\"[1] has 1
+// numbers; expected 2 …", "G.json:2:10: /cov: is not positive definite …"; an unknown key is an
+// error. `where` is the place that named the file (it is the file itself when empty).
+Gaussian read_gaussian_file(const std::filesystem::path& path, const SourceLocation& where = {});
 
-// The same from an already parsed JSON value (e.g. inside a scene). where.json_path is the
-// pointer to `value`; errors name the paths below it. Unknown keys are an error.
-Gaussian gaussian_from_json(const nlohmann::json& value, const SourceLocation& where);
+// The same from a JSON value (the root of a Gaussian file, or a value inside another document):
+// {"mean": […], "cov": [[…], …]}, validated by check_gaussian, with errors at the values.
+Gaussian gaussian_from_json(const JsonValue& value);
 
 // {"mean": [...], "cov": [[...], ...]} with every number printed with 17 significant digits
 // ("%.17g"), one covariance row per line, ending in a newline.
@@ -29,9 +30,5 @@ std::string gaussian_to_json(const Gaussian& g);
 
 // Writes gaussian_to_json(g) to `path` atomically (core/atomic_file.h).
 void write_gaussian_file(const std::filesystem::path& path, const Gaussian& g);
-
-// Parses a whole JSON file (comments allowed) with file:line:col errors; shared by the Gaussian
-// readers. Throws InputError.
-nlohmann::json read_json_file(const std::filesystem::path& path);
 
 }  // namespace ndr

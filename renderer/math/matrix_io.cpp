@@ -1,16 +1,12 @@
 // Reading and writing the CLI's matrix text format (see matrix_io.h).
 #include "math/matrix_io.h"
 
-#include <cerrno>
 #include <charconv>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace ndr {
 namespace {
@@ -51,12 +47,14 @@ Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& so
       const auto [ptr, ec] =
           std::from_chars(token.data() + skip, token.data() + token.size(), value);
       if (ec == std::errc::result_out_of_range) {
-        throw InputError(at(source, line_number, static_cast<int>(i) + 1),
-                         "the number '" + std::string(token) + "' is out of the range of a double");
+        throw InputError(
+            at(source, line_number, static_cast<int>(i) + 1),
+            "the number '" + printable(token) +
+                "' is out of the range of a double; expected a magnitude below 1.8e308");
       }
       if (ec != std::errc() || ptr != token.data() + token.size()) {
         throw InputError(at(source, line_number, static_cast<int>(i) + 1),
-                         "cannot read '" + std::string(token) +
+                         "cannot read '" + printable(token) +
                              "' as a number (expected n lines of n numbers separated by spaces)");
       }
       row.push_back(value);
@@ -91,20 +89,7 @@ Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& so
 }
 
 Eigen::MatrixXd read_matrix_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(at(path), "is a folder, expected a matrix file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(at(path), std::string("cannot open the matrix file: ") + std::strerror(errno));
-  }
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  if (in.bad()) {
-    throw InputError(at(path), "cannot read the matrix file");
-  }
-  return parse_matrix_text(contents.str(), path);
+  return parse_matrix_text(read_input_file(path, "matrix file", {}, kMaxMatrixFileBytes), path);
 }
 
 std::string format_matrix(const Eigen::MatrixXd& m) {

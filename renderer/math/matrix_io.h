@@ -14,7 +14,8 @@ namespace ndr {
 // shape or the values otherwise (NaN and Inf parse; see check_rotation).
 Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& source);
 
-// Reads and parses a file. Throws InputError if it cannot be read.
+// Reads (core/input_file.h: a regular file of at most kMaxMatrixFileBytes) and parses a file.
+// Throws InputError if it cannot be read.
 Eigen::MatrixXd read_matrix_file(const std::string& path);
 
 // One line per row, entries "%.17g" separated by one space, each line ending in '\n'.

@@ -213,10 +213,7 @@ Eigen::MatrixXd RotationPower::power(double x) const {
 }
 
 Eigen::MatrixXd RotationPower::apply_power(double x, const Eigen::MatrixXd& points) const {
-  if (points.rows() != n_) {
-    throw InputError("cannot rotate points of dimension " + std::to_string(points.rows()) +
-                     " by a rotation of " + std::to_string(n_) + "-D space");
-  }
+  NDR_DCHECK(points.rows() == n_);  // the caller's points live in the rotation's space
   Eigen::MatrixXd result = points;
   if (rotating_planes_ == 0 || points.cols() == 0) return result;
   const double two_p = 2.0 * rotating_planes_;
@@ -259,10 +256,7 @@ Eigen::MatrixXd RotationPower::log() const {
 }
 
 Eigen::MatrixXd rotation_exp(const Eigen::MatrixXd& skew) {
-  if (skew.size() == 0 || skew.rows() != skew.cols()) {
-    throw InputError("rotation_exp needs a square, non-empty skew-symmetric matrix, got " +
-                     std::to_string(skew.rows()) + "x" + std::to_string(skew.cols()));
-  }
+  NDR_DCHECK(skew.size() > 0 && skew.rows() == skew.cols());  // callers build it square
   if (!skew.allFinite()) {
     throw InputError("rotation_exp: the matrix has NaN or Inf entries");
   }

@@ -27,6 +27,7 @@ class RotationPower {
   Eigen::MatrixXd power(double x) const;
 
   // R^x · points, with points as columns, without forming the n×n matrix when that is cheaper.
+  // Requires points.rows() == n (a debug check).
   Eigen::MatrixXd apply_power(double x, const Eigen::MatrixXd& points) const;
 
   // The principal logarithm: the skew-symmetric L with exp(L) = R and R^x = exp(xL).
@@ -68,7 +69,8 @@ class RotationPower {
 };
 
 // exp of a skew-symmetric matrix (the inverse of RotationPower::log), through the real Schur form
-// of the skew matrix. Throws InputError if `skew` is not skew-symmetric to 1e-9·‖skew‖.
+// of the skew matrix. Requires a square, non-empty matrix (a debug check); throws InputError if
+// `skew` is not finite or not skew-symmetric to 1e-9·‖skew‖.
 Eigen::MatrixXd rotation_exp(const Eigen::MatrixXd& skew);
 
 // The canonical orthonormal basis of a subspace W (given by any orthonormal basis, as columns):

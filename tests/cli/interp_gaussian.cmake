@@ -26,28 +26,28 @@ ndrender_add_cli_test(InterpGaussianUnknownMethod EXIT_CODE 2
   PASS "unknown Gaussian interpolation method 'spline'. expected one of: paper, linear, log-euclidean"
   ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/g1.json --at 0.3 --method spline)
 ndrender_add_cli_test(InterpGaussianMissingFile EXIT_CODE 2
-  PASS "ndrender: error: [^\n]*nope.json: cannot open the file \\(No such file or directory\\)\n\\[exit 2\\]"
+  PASS "ndrender: error: [^\n]*nope.json: cannot find the Gaussian file '[^\n]*nope.json'. expected an existing file\n\\[exit 2\\]"
   ARGS interp gaussian --from ${_g}/g0.json --to ${_g}/nope.json --at 0.3)
 ndrender_add_cli_test(InterpGaussianBadJsonHasLineAndColumn EXIT_CODE 2
-  PASS "bad_syntax.json:3:1: syntax error while parsing array - unexpected '}'. expected '.'\n.exit 2.\n"
+  PASS "bad_syntax.json:3:1: syntax error: found '}'. expected ',' or '.' after an array element\n.exit 2.\n"
   ARGS interp gaussian --from ${_g}/bad_syntax.json --to ${_g}/g1.json --at 0.3)
 ndrender_add_cli_test(InterpGaussianNaN EXIT_CODE 2
-  PASS "nan.json:1:14: syntax error while parsing value - invalid literal. last read: '0, N'"
+  PASS "nan.json:1:14: syntax error: found 'N'. expected a value"
   ARGS interp gaussian --from ${_g}/nan.json --to ${_g}/g2d.json --at 0.3)
 ndrender_add_cli_test(InterpGaussianNotPositiveDefinite EXIT_CODE 2
-  PASS "not_spd.json: /cov: is not positive definite \\(smallest eigenvalue -1\\)"
+  PASS "not_spd.json:1:25: /cov: is not positive definite \\(smallest eigenvalue -1\\)"
   ARGS interp gaussian --from ${_g}/g2d.json --to ${_g}/not_spd.json --at 0.3)
 ndrender_add_cli_test(InterpGaussianSingular EXIT_CODE 2
-  PASS "singular.json: /cov: is numerically singular"
+  PASS "singular.json:1:25: /cov: is numerically singular"
   ARGS interp gaussian --from ${_g}/singular.json --to ${_g}/g2d.json --at 0.3)
 ndrender_add_cli_test(InterpGaussianNotSymmetric EXIT_CODE 2
-  PASS "not_symmetric.json: /cov: is not symmetric: entry \\[1\\]\\[0\\] = 0.25 but \\[0\\]\\[1\\] = 0.5"
+  PASS "not_symmetric.json:1:25: /cov: is not symmetric: entry \\[1\\]\\[0\\] = 0.25 but \\[0\\]\\[1\\] = 0.5"
   ARGS interp gaussian --from ${_g}/not_symmetric.json --to ${_g}/g2d.json --at 0.3)
 ndrender_add_cli_test(InterpGaussianNotSquare EXIT_CODE 2
-  PASS "non_square.json: /cov/0: has 3 entries. expected 2"
+  PASS "non_square.json:1:26: /cov/0: \"cov\".0. has 3 numbers. expected 2, one per entry of the mean"
   ARGS interp gaussian --from ${_g}/non_square.json --to ${_g}/g2d.json --at 0.3)
 ndrender_add_cli_test(InterpGaussianEmptyFile EXIT_CODE 2
-  PASS "empty.json: the file is empty. expected a JSON object"
+  PASS "empty.json:1:1: the file is empty. expected a JSON value"
   ARGS interp gaussian --from ${_g}/empty.json --to ${_g}/g2d.json --at 0.3)
 ndrender_add_cli_test(InterpGaussianDimensionMismatch EXIT_CODE 2
   PASS "g2d.json: is a 2-D Gaussian but [^\n]*g0.json is 3-D. expected the same dimension"
@@ -73,8 +73,20 @@ ndrender_add_cli_test(BhattacharyyaDimensionMismatch EXIT_CODE 2
   PASS "g2d.json: is a 2-D Gaussian but [^\n]*g0.json is 3-D"
   ARGS bhattacharyya ${_g}/g0.json ${_g}/g2d.json)
 ndrender_add_cli_test(BhattacharyyaNotPositiveDefinite EXIT_CODE 2
-  PASS "not_spd.json: /cov: is not positive definite"
+  PASS "not_spd.json:1:25: /cov: is not positive definite"
   ARGS bhattacharyya ${_g}/not_spd.json ${_g}/g2d.json)
 ndrender_add_cli_test(BhattacharyyaMissingFile EXIT_CODE 2
-  PASS "nope.json: cannot open the file"
+  PASS "nope.json: cannot find the Gaussian file"
   ARGS bhattacharyya ${_g}/nope.json ${_g}/g2d.json)
+
+# Every JSON input follows core/json_reader.h's rules, Gaussian files too: a key twice, a folder,
+# a device.
+ndrender_add_cli_test(InterpGaussianDuplicateKey EXIT_CODE 2
+  PASS "duplicate_key\\.json:3:2: /cov: \"cov\" is given twice \\(first at line 2, column 2\\). expected each key once\n\\[exit 2\\]"
+  ARGS interp gaussian --from ${_g}/duplicate_key.json --to ${_g}/g2d.json --at 0.3)
+ndrender_add_cli_test(InterpGaussianFolder EXIT_CODE 2
+  PASS "the Gaussian file '${_g}' is a folder. expected a file\n\\[exit 2\\]"
+  ARGS interp gaussian --from ${_g} --to ${_g}/g2d.json --at 0.3)
+ndrender_add_cli_test(BhattacharyyaDevice EXIT_CODE 2
+  PASS "the Gaussian file '/dev/zero' is a device, not a regular file. expected a file\n\\[exit 2\\]"
+  ARGS bhattacharyya /dev/zero ${_g}/g2d.json)

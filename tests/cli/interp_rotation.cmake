@@ -70,7 +70,7 @@ ndrender_add_cli_test(InterpRotationOnlyComments EXIT_CODE 2
   PASS "${_rot}/comments_only\\.txt: no matrix"
   ARGS interp rotation --to ${_rot}/comments_only.txt --at 0.5)
 ndrender_add_cli_test(InterpRotationMissingFile EXIT_CODE 2
-  PASS "${_rot}/does_not_exist\\.txt: cannot open the matrix file: No such file or directory"
+  PASS "${_rot}/does_not_exist\\.txt: cannot find the matrix file '${_rot}/does_not_exist\\.txt'. expected an existing file\n"
   ARGS interp rotation --to ${_rot}/does_not_exist.txt --at 0.5)
 ndrender_add_cli_test(InterpRotationUnparsableNumber EXIT_CODE 2
   PASS "${_rot}/bad_number\\.txt:3:5: cannot read '1,0' as a number"
@@ -85,16 +85,16 @@ ndrender_add_cli_test(InterpRotationNeedsAt EXIT_CODE 2
   PASS "--at is required"
   ARGS interp rotation --to ${_rot}/identity3.txt)
 ndrender_add_cli_test(InterpRotationKeysNotOrthogonal EXIT_CODE 2
-  PASS "${_rot}/keys_not_orthogonal\\.json: /1/matrix: the matrix is not orthogonal"
+  PASS "${_rot}/keys_not_orthogonal\\.json:3:22: /1/matrix: the matrix is not orthogonal"
   ARGS interp rotation --keys ${_rot}/keys_not_orthogonal.json --at 0.5)
 ndrender_add_cli_test(InterpRotationKeysSyntax EXIT_CODE 2
-  PASS "${_rot}/keys_syntax\\.json:3:18: not valid JSON: syntax error while parsing object - unexpected string literal; expected '}'"
+  PASS "${_rot}/keys_syntax\\.json:3:11: syntax error: found a string. expected ',' or '}' after an object member"
   ARGS interp rotation --keys ${_rot}/keys_syntax.json --at 0.5)
 ndrender_add_cli_test(InterpRotationKeysBadTime EXIT_CODE 2
-  PASS "${_rot}/keys_bad_time\\.json: /1/t: expected the key's time as a number"
+  PASS "${_rot}/keys_bad_time\\.json:3:9: /1/t: \"t\" is the string \"one\". expected the key's time, a number"
   ARGS interp rotation --keys ${_rot}/keys_bad_time.json --at 0.5)
 ndrender_add_cli_test(InterpRotationKeysRagged EXIT_CODE 2
-  PASS "${_rot}/keys_ragged\\.json: /0/matrix/1: expected a row of 2 numbers"
+  PASS "${_rot}/keys_ragged\\.json:2:31: /0/matrix/1: \"matrix\".1. has 1 numbers. expected 2, as many as the first row"
   ARGS interp rotation --keys ${_rot}/keys_ragged.json --at 0.5)
 ndrender_add_cli_test(InterpRotationUnknownMethod EXIT_CODE 2
   PASS "--method: unknown method 'cubic' \\(expected geodesic, catmull-rom or bspline\\)"
@@ -102,3 +102,29 @@ ndrender_add_cli_test(InterpRotationUnknownMethod EXIT_CODE 2
 ndrender_add_cli_test(InterpRotationKeysExcludeTo EXIT_CODE 2
   PASS "excludes"
   ARGS interp rotation --keys ${_rot}/keys3.json --to ${_rot}/identity3.txt --at 0.5)
+
+# Keys closer than the readers accept (math/pose_path.h keys_far_enough_apart) fail at the key's
+# time in the keys file, not inside the spline; at 1e-12 apart as at 5e-324.
+ndrender_add_cli_test(InterpRotationKeysTooClose EXIT_CODE 2
+  PASS "${_rot}/keys_too_close\\.json:3:9: /1/t: \"t\" is 5e-324, only 4.94066e-324 after the previous key's time. expected keys at least 1e-9 apart"
+  ARGS interp rotation --keys ${_rot}/keys_too_close.json --at 0.5 --method catmull-rom)
+ndrender_add_cli_test(InterpRotationKeysTooCloseSmallGap EXIT_CODE 2
+  PASS "${_rot}/keys_too_close_small\\.json:3:9: /1/t: \"t\" is 1e-12, only 1e-12 after"
+  ARGS interp rotation --keys ${_rot}/keys_too_close_small.json --at 0.5)
+# Every JSON input follows core/json_reader.h's rules: a key twice, an unknown key.
+ndrender_add_cli_test(InterpRotationKeysDuplicateKey EXIT_CODE 2
+  PASS "${_rot}/keys_duplicate\\.json:2:40: /0/t: \"t\" is given twice \\(first at line 2, column 4\\)"
+  ARGS interp rotation --keys ${_rot}/keys_duplicate.json --at 0.5)
+ndrender_add_cli_test(InterpRotationKeysUnknownKey EXIT_CODE 2
+  PASS "${_rot}/keys_unknown_key\\.json:2:40: /0/matrx: unknown key \"matrx\" in the key \\(did you mean \"matrix\"\\?\\). expected one of t, matrix"
+  ARGS interp rotation --keys ${_rot}/keys_unknown_key.json --at 0.5)
+# Inputs must be regular files: a folder, a device.
+ndrender_add_cli_test(InterpRotationKeysFolder EXIT_CODE 2
+  PASS "${_rot}: the keys file '${_rot}' is a folder. expected a file\n\\[exit 2\\]"
+  ARGS interp rotation --keys ${_rot} --at 0.5)
+ndrender_add_cli_test(InterpRotationMatrixDevice EXIT_CODE 2
+  PASS "/dev/zero: the matrix file '/dev/zero' is a device, not a regular file. expected a file\n\\[exit 2\\]"
+  ARGS interp rotation --to /dev/zero --at 0.5)
+ndrender_add_cli_test(InterpRotationMatrixFolder EXIT_CODE 2
+  PASS "${_rot}: the matrix file '${_rot}' is a folder. expected a file\n\\[exit 2\\]"
+  ARGS interp rotation --to ${_rot} --at 0.5)

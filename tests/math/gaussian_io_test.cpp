@@ -71,64 +71,109 @@ TEST_F(GaussianIo, AcceptsCommentsAndIntegers) {
 
 TEST_F(GaussianIo, ErrorsNameTheFileAndWhere) {
   const std::string file = (dir_ / "g.json").string();
-  EXPECT_EQ(error_of("{\"mean\": [1, 2],\n \"cov\": [[1, 0], [0, 1],]}"),
-            file +
-                ":2:25: syntax error while parsing value - unexpected ']'; expected '[', '{', or a "
-                "literal");
+  EXPECT_EQ(
+      error_of("{\"mean\": [1, 2],\n \"cov\": [[1, 0], [0, 1],]}"),
+      file +
+          ":2:25: syntax error: a trailing comma before ']' is not allowed (the comma at line "
+          "2, column 24); expected another element");
   EXPECT_EQ(error_of("{\"mean\": [1, \"x\"], \"cov\": [[1, 0], [0, 1]]}"),
-            file + ": /mean/1: expected a number, got string");
-  EXPECT_EQ(error_of("{\"mean\": [1, 2], \"cov\": [[1, 0], [0]]}"),
-            file + ": /cov/1: has 1 entries; expected 2");
-  EXPECT_EQ(error_of("{\"mean\": [1, 2], \"cov\": [[1, 0]]}"),
-            file + ": /cov: has 1 rows; expected 2 to match the mean's 2 entries");
-  EXPECT_EQ(error_of("{\"mean\": [1], \"cov\": [[1]], \"covariance\": 3}"),
-            file + ": /covariance: unknown key; a Gaussian has only \"mean\" and \"cov\"");
-  EXPECT_EQ(error_of("{\"mean\": [1]}"), file + ": missing key \"cov\"");
-  EXPECT_EQ(error_of("[1, 2]"),
-            file + ": expected an object {\"mean\": [...], \"cov\": [[...], ...]}, got array");
-  EXPECT_EQ(error_of("   \n"), file + ": the file is empty; expected a JSON object");
-  EXPECT_EQ(error_of("{\"mean\": [1e999], \"cov\": [[1]]}"),
-            file + ": number overflow parsing '1e999'; expected finite numbers");
-  EXPECT_EQ(error_of("{\"mean\": [0, 0], \"cov\": [[1, 2], [3, 1]]}"),
-            file + ": /cov: is not symmetric: entry [1][0] = 3 but [0][1] = 2");
-  EXPECT_EQ(error_of("{\"mean\": [0, 0], \"cov\": [[1, 0], [0, -2]]}"),
             file +
-                ": /cov: is not positive definite (smallest eigenvalue -2); a covariance needs all "
-                "eigenvalues > 0");
+                ":1:14: /mean/1: \"mean\"[1] is the string \"x\"; expected a number (in a mean "
+                "[μ₁, …, μₙ])");
+  EXPECT_EQ(error_of("{\"mean\": [1, 2], \"cov\": [[1, 0], [0]]}"),
+            file +
+                ":1:34: /cov/1: \"cov\"[1] has 1 numbers; expected 2, as many as the first row "
+                "(in a covariance, n rows of n numbers)");
+  EXPECT_EQ(error_of("{\"mean\": [1, 2], \"cov\": [[1, 0]]}"),
+            file + ":1:25: /cov: \"cov\" has 1 rows; expected 2, one per entry of the mean");
+  EXPECT_EQ(error_of("{\"mean\": [1], \"cov\": [[1]], \"covariance\": 3}"),
+            file +
+                ":1:29: /covariance: unknown key \"covariance\" in the Gaussian; expected one of "
+                "mean, cov");
+  EXPECT_EQ(
+      error_of("{\"mean\": [1]}"),
+      file + ":1:1: the Gaussian has no \"cov\"; expected {\"mean\": […], \"cov\": [[…], …]}");
+  EXPECT_EQ(error_of("[1, 2]"),
+            file +
+                ":1:1: the Gaussian is an array of 2; expected a Gaussian {\"mean\": […], "
+                "\"cov\": [[…], …]}");
+  EXPECT_EQ(error_of("   \n"), file + ":1:1: the file is empty; expected a JSON value");
+  EXPECT_EQ(error_of("{\"mean\": [1e999], \"cov\": [[1]]}"),
+            file +
+                ":1:11: the number 1e999 is too large for a double; expected a magnitude below "
+                "1.8e308");
+  EXPECT_EQ(error_of("{\"mean\": [0, 0], \"cov\": [[1, 2], [3, 1]]}"),
+            file + ":1:25: /cov: is not symmetric: entry [1][0] = 3 but [0][1] = 2");
+  EXPECT_EQ(
+      error_of("{\"mean\": [0, 0], \"cov\": [[1, 0], [0, -2]]}"),
+      file +
+          ":1:25: /cov: is not positive definite (smallest eigenvalue -2); a covariance needs "
+          "all eigenvalues > 0");
   // λ_min = 1e-17 > 0, but below 16·n·ε·λ_max ≈ 7e-15: indistinguishable from rounding.
   EXPECT_EQ(error_of("{\"mean\": [0, 0], \"cov\": [[1, 0], [0, 1e-17]]}"),
             file +
-                ": /cov: is numerically singular (eigenvalues from 1e-17 to 1); a covariance needs "
-                "all eigenvalues > 0");
+                ":1:25: /cov: is numerically singular (eigenvalues from 1e-17 to 1); a covariance "
+                "needs all eigenvalues > 0");
   EXPECT_EQ(error_of("{\"mean\": [0, 0], \"cov\": [[1, NaN], [0, 1]]}"),
-            file + ":1:30: syntax error while parsing value - invalid literal; last read: '1, N'");
+            file +
+                ":1:30: syntax error: found 'N'; expected a value (an object, array, string, "
+                "number, true, false or null)");
   EXPECT_EQ(error_of("{\"mean\": [], \"cov\": []}"),
-            file + ": /mean: the mean is empty; expected at least 1 number");
+            file + ":1:10: /mean: the mean is empty; expected at least 1 number");
 }
 
-TEST_F(GaussianIo, MissingFileIsAnInputError) {
-  try {
-    read_gaussian_file(dir_ / "nope.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              (dir_ / "nope.json").string() + ": cannot open the file (No such file or directory)");
+// The rules of every JSON input hold in Gaussian files too (core/json_reader.h).
+TEST_F(GaussianIo, DuplicateKeysOverflowAndMisspeltKeysAreErrors) {
+  const std::string file = (dir_ / "g.json").string();
+  EXPECT_EQ(error_of("{\"mean\": [0],\n \"cov\": [[1]],\n \"mean\": [1]}"),
+            file +
+                ":3:2: /mean: \"mean\" is given twice (first at line 1, column 2); expected "
+                "each key once");
+  EXPECT_EQ(error_of("{\"mean\": [0], \"cov\": [[-2e308]]}"),
+            file +
+                ":1:24: the number -2e308 is too large for a double; expected a magnitude "
+                "below 1.8e308");
+  EXPECT_EQ(error_of("{\"mean\": [0], \"cov\": [[1]], \"men\": [0]}"),
+            file +
+                ":1:29: /men: unknown key \"men\" in the Gaussian (did you mean \"mean\"?); "
+                "expected one of mean, cov");
+}
+
+TEST_F(GaussianIo, OnlyRegularFilesAreRead) {
+  for (const fs::path& p : {fs::path("/dev/zero"), dir_}) {
+    try {
+      read_gaussian_file(p);
+      FAIL() << p;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_TRUE(m.find("is a device, not a regular file") != std::string::npos ||
+                  m.find("is a folder") != std::string::npos)
+          << m;
+    }
   }
 }
 
-TEST_F(GaussianIo, EmbeddedGaussiansReportTheirJsonPath) {
-  const nlohmann::json scene =
-      nlohmann::json::parse(R"({"objects": [{"gaussian": {"mean": [0], "cov": [[0]]}}]})");
-  SourceLocation where;
-  where.file = "scene.json";
-  where.json_path = "/objects/0/gaussian";
+TEST_F(GaussianIo, MissingFileIsAnInputError) {
+  const std::string file = (dir_ / "nope.json").string();
   try {
-    gaussian_from_json(scene["objects"][0]["gaussian"], where);
+    read_gaussian_file(file);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(
-        std::string(e.what()).find("scene.json: /objects/0/gaussian/cov: is not positive definite"),
-        std::string::npos)
+    EXPECT_EQ(std::string(e.what()),
+              file + ": cannot find the Gaussian file '" + file + "'; expected an existing file");
+  }
+}
+
+TEST_F(GaussianIo, EmbeddedGaussiansReportTheirPlace) {
+  const JsonDocument scene = JsonDocument::parse(
+      R"({"objects": [{"gaussian": {"mean": [0], "cov": [[0]]}}]})", "scene.json", "the scene");
+  try {
+    gaussian_from_json(*scene.root().member("objects")->operator[](0).member("gaussian"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).find("scene.json:1:48: /objects/0/gaussian/cov: is not "
+                                         "positive definite"),
+              0u)
         << e.what();
   }
 }

@@ -332,13 +332,18 @@ TEST(RotationPowerErrors, RejectsNonRotations) {
   EXPECT_THROW(RotationPower{reflection}, RotationError);
   EXPECT_THROW(RotationPower{Eigen::MatrixXd(2, 3)}, RotationError);
   EXPECT_THROW(RotationPower{2.0 * identity(2)}, RotationError);
+#ifndef NDEBUG
+  // Points of another dimension are the caller's bug: a debug check, not an input error.
   const RotationPower p(identity(3));
-  EXPECT_THROW(p.apply_power(0.5, Eigen::MatrixXd::Zero(4, 2)), InputError);
+  EXPECT_DEATH(p.apply_power(0.5, Eigen::MatrixXd::Zero(4, 2)), "points.rows");
+#endif
 }
 
 TEST(RotationExp, RejectsNonSkewMatrices) {
   EXPECT_THROW(rotation_exp(identity(3)), InputError);
-  EXPECT_THROW(rotation_exp(Eigen::MatrixXd(2, 3)), InputError);
+#ifndef NDEBUG
+  EXPECT_DEATH(rotation_exp(Eigen::MatrixXd(2, 3)), "skew.rows");  // a caller's bug
+#endif
   EXPECT_EQ(rotation_exp(Eigen::MatrixXd::Zero(4, 4)), identity(4));
 }
 
