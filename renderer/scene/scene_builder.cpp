@@ -81,7 +81,7 @@ long long integer_in(const Located<long long>& v, long long lo, long long hi,
 RotationInterpolation interpolation_from(const Field<std::string>& f) {
   if (!f) return RotationInterpolation::kGeodesic;
   if (const auto method = parse_rotation_interpolation(f->value)) return *method;
-  fail(f->where, "unknown interpolation \"" + f->value + "\"; expected one of " +
+  fail(f->where, "unknown interpolation \"" + printable(f->value) + "\"; expected one of " +
                      join(interpolation_names()));
 }
 
@@ -214,10 +214,12 @@ class Builder {
         p.is_absolute() ? p : std::filesystem::path(d_.directory) / p;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(resolved, ec))
-      fail(file.where, "cannot find the " + what + " '" + file.value + "'" +
-                           (p.is_absolute() ? "" : " (looked for '" + resolved.string() + "')") +
-                           "; expected an existing file" +
-                           (p.is_absolute() ? "" : ", relative to the scene file's folder"));
+      fail(file.where,
+           "cannot find the " + what + " '" + printable(file.value, 4096) + "'" +
+               (p.is_absolute() ? ""
+                                : " (looked for '" + printable(resolved.string(), 4096) + "')") +
+               "; expected an existing file" +
+               (p.is_absolute() ? "" : ", relative to the scene file's folder"));
     return resolved;
   }
 
@@ -404,8 +406,8 @@ class Builder {
     if (!f) return GaussianMethod::kPaper;
     const std::vector<std::string> names = gaussian_method_names();
     if (std::find(names.begin(), names.end(), f->value) == names.end())
-      fail(f->where,
-           "unknown Gaussian method \"" + f->value + "\"; expected one of " + join(names));
+      fail(f->where, "unknown Gaussian method \"" + printable(f->value) + "\"; expected one of " +
+                         join(names));
     return parse_gaussian_method(f->value);
   }
 
@@ -445,7 +447,7 @@ class Builder {
         keys.size() > 2 ? interpolation_from(interpolation) : RotationInterpolation::kGeodesic;
     if (scheme != RotationInterpolation::kGeodesic && !follows_axes(method))
       fail(interpolation->where,
-           "\"" + interpolation->value +
+           "\"" + printable(interpolation->value) +
                "\" interpolation of Gaussian keys follows their axes; expected the Gaussian's "
                "\"method\" to be \"paper\" or \"paper-matched\" (it is \"" +
                to_string(method) + "\"), or \"interpolation\": \"geodesic\"");
@@ -575,7 +577,7 @@ class Builder {
         s.depth_cue = DepthCue::kHue;
       else
         fail(sd->depth_cue->where,
-             "unknown depth cue \"" + v + "\"; expected \"none\", \"fade\" or \"hue\"");
+             "unknown depth cue \"" + printable(v) + "\"; expected \"none\", \"fade\" or \"hue\"");
     }
     return s;
   }
@@ -669,7 +671,7 @@ class Builder {
       else if (cd.projection->value == "orthographic")
         c.kind = ProjectionKind::kOrthographic;
       else
-        fail(cd.projection->where, "unknown projection \"" + cd.projection->value +
+        fail(cd.projection->where, "unknown projection \"" + printable(cd.projection->value) +
                                        "\"; expected \"perspective\" or \"orthographic\"");
     }
     const ProjectionStep defaults;

@@ -15,6 +15,22 @@ TEST(InputError, MessageStartsWithWhere) {
   InputError e(SourceLocation{"s.json", 2, 5, ""}, "unknown key 'colour'");
   EXPECT_STREQ(e.what(), "s.json:2:5: unknown key 'colour'");
   EXPECT_EQ(e.code(), ExitCode::kBadInput);
+  EXPECT_EQ(e.message(), "unknown key 'colour'");
+}
+
+// An error found without a place (in math code) is moved to one without editing its text, and
+// moving it again replaces the place rather than adding a second one.
+TEST(InputError, RelocatedKeepsTheMessageAndReplacesThePlace) {
+  const InputError unplaced("key 1 does not come after the key before it");
+  const InputError moved = unplaced.relocated(SourceLocation{"s.json", 4, 3, "/objects/0/keys"});
+  EXPECT_STREQ(moved.what(),
+               "s.json:4:3: /objects/0/keys: key 1 does not come after the key before it");
+  EXPECT_EQ(moved.message(), unplaced.message());
+  EXPECT_EQ(moved.where().line, 4);
+  const InputError again = moved.relocated(SourceLocation{"t.json", 9, 1, ""});
+  EXPECT_STREQ(again.what(), "t.json:9:1: key 1 does not come after the key before it");
+  const InputError empty_place(SourceLocation{}, "m");
+  EXPECT_STREQ(empty_place.relocated(SourceLocation{"u.json", 2, 0, ""}).what(), "u.json:2: m");
 }
 
 }  // namespace ndr

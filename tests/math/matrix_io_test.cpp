@@ -66,9 +66,23 @@ TEST(MatrixFile, MissingFileAndFolderAreInputErrors) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "/nonexistent/R.txt: cannot open the matrix file: No such file or directory");
+                 "/nonexistent/R.txt: cannot find the matrix file '/nonexistent/R.txt'; expected "
+                 "an existing file");
   }
-  EXPECT_THROW(read_matrix_file(std::filesystem::temp_directory_path().string()), InputError);
+  // Only regular files are read (core/input_file.h): a folder or a device is an error before any
+  // read, never an endless read of /dev/zero.
+  for (const std::string path :
+       {std::filesystem::temp_directory_path().string(), std::string("/dev/zero")}) {
+    try {
+      read_matrix_file(path);
+      ADD_FAILURE() << path;
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_TRUE(m.find("is a folder") != std::string::npos ||
+                  m.find("is a device, not a regular file") != std::string::npos)
+          << m;
+    }
+  }
 }
 
 TEST(MatrixFile, ReadsAFile) {
