@@ -5,8 +5,8 @@ namespace ndr {
 Gaussian fit_gaussian(const Eigen::MatrixXd& samples, const std::string& name) {
   const Eigen::Index n = samples.rows(), d = samples.cols();
   if (n < 2) {
-    throw InputError(name + ": has " + std::to_string(n) +
-                     " sample; a covariance needs at least 2");
+    throw InputError(SourceLocation{name},
+                     "has " + std::to_string(n) + " sample; a covariance needs at least 2");
   }
   Gaussian g;
   g.mean = samples.colwise().mean().transpose();
@@ -21,8 +21,9 @@ Gaussian fit_gaussian(const Eigen::MatrixXd& samples, const std::string& name) {
                      " of the " + std::to_string(d) + " dimensions: use --pca K with K < " +
                      std::to_string(n)
                : "; the samples do not vary in every direction: use --pca K to drop the flat ones";
-    throw InputError(name + ": the sample covariance of " + std::to_string(n) + " samples in " +
-                     std::to_string(d) + " dimensions is singular" + hint);
+    throw InputError(SourceLocation{name}, "the sample covariance of " + std::to_string(n) +
+                                               " samples in " + std::to_string(d) +
+                                               " dimensions is singular" + hint);
   }
   return g;
 }

@@ -26,7 +26,8 @@ namespace {
 // A frame file as linear RGB float (alpha folded in: colour over black).
 OIIO::ImageBuf read_linear_rgb(const fs::path& path) {
   if (const auto problem = png_structure_problem(path)) {
-    throw InputError(path.string() + ": cannot read this frame for the GIF preview: " + *problem);
+    throw InputError(SourceLocation{path.string()},
+                     "cannot read this frame for the GIF preview: " + *problem);
   }
   OIIO::ImageBuf in(path.string());
   // PNG → 16-bit integers (8-bit data expands exactly), decoded through a table; EXR → float.
@@ -34,8 +35,8 @@ OIIO::ImageBuf read_linear_rgb(const fs::path& path) {
       in.spec().format != OIIO::TypeDesc::FLOAT && in.spec().format != OIIO::TypeDesc::HALF;
   if (!in.read(0, 0, true, encoded ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT) ||
       in.spec().nchannels < 3) {
-    throw InputError(path.string() + ": cannot read this frame for the GIF preview: " +
-                     oiio_message(in.geterror()));
+    throw InputError(SourceLocation{path.string()},
+                     "cannot read this frame for the GIF preview: " + oiio_message(in.geterror()));
   }
   const OIIO::ImageSpec& spec = in.spec();
   OIIO::ImageBuf out(OIIO::ImageSpec(spec.width, spec.height, 3, OIIO::TypeDesc::FLOAT));
@@ -74,7 +75,8 @@ OIIO::ImageBuf read_linear_rgb(const fs::path& path) {
 
 void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& target, double fps,
                        int max_size) {
-  if (frames.empty()) throw InputError(target.string() + ": no frames to assemble into a GIF");
+  if (frames.empty())
+    throw InputError(SourceLocation{target.string()}, "no frames to assemble into a GIF");
   AtomicImageOutput file(target);
   OIIO::ImageSpec gif_spec;
   int source_width = 0, source_height = 0;
@@ -94,10 +96,11 @@ void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& targ
       }
     } else {
       if (linear.spec().width != source_width || linear.spec().height != source_height) {
-        throw InputError(frames[i].string() + ": frame size " +
-                         std::to_string(linear.spec().width) + "×" +
-                         std::to_string(linear.spec().height) + " differs from the first frame's " +
-                         std::to_string(source_width) + "×" + std::to_string(source_height));
+        throw InputError(SourceLocation{frames[i].string()},
+                         "frame size " + std::to_string(linear.spec().width) + "×" +
+                             std::to_string(linear.spec().height) +
+                             " differs from the first frame's " + std::to_string(source_width) +
+                             "×" + std::to_string(source_height));
       }
       if (!file.output().open(file.open_name(), gif_spec, OIIO::ImageOutput::AppendSubimage)) {
         file.fail("cannot append a frame");

@@ -21,13 +21,13 @@ std::pair<ImageFormat, int> reference_format(const std::vector<fs::path>& refere
     if (format == ImageFormat::kPng) {
       auto in = OIIO::ImageInput::open(ref.string());
       if (!in)
-        throw InputError(ref.string() + ": cannot read the reference frame: " + OIIO::geterror());
+        throw InputError(SourceLocation{ref.string()},
+                         "cannot read the reference frame: " + OIIO::geterror());
       bits = in->spec().format == OIIO::TypeDesc::UINT16 ? 16 : 8;
     }
     if (found && (found->first != format || found->second != bits)) {
-      throw InputError(
-          ref.string() +
-          ": the reference frames mix formats or bit depths; keep one kind per folder");
+      throw InputError(SourceLocation{ref.string()},
+                       "the reference frames mix formats or bit depths; keep one kind per folder");
     }
     found = std::pair{format, bits};
   }
@@ -39,8 +39,8 @@ std::vector<FrameComparison> compare_scene_with_references(
     const CompareTolerance& tolerance, const std::optional<fs::path>& diff_dir, int threads) {
   const std::vector<fs::path> references = list_frame_files(reference_dir);
   if (references.empty()) {
-    throw InputError(reference_dir.string() +
-                     ": no reference frames (files named frame_<number>.png or .exr)");
+    throw InputError(SourceLocation{reference_dir.string()},
+                     "no reference frames (files named frame_<number>.png or .exr)");
   }
   RenderOptions options;
   options.output_dir = render_dir;
@@ -50,9 +50,10 @@ std::vector<FrameComparison> compare_scene_with_references(
   for (const fs::path& ref : references) {
     const int frame = *frame_number_of(ref);
     if (frame >= scene.animation.frame_count) {
-      throw InputError(ref.string() + ": frame " + std::to_string(frame) +
-                       " is beyond the scene's " + std::to_string(scene.animation.frame_count) +
-                       " frames (0 … " + std::to_string(scene.animation.frame_count - 1) + ")");
+      throw InputError(SourceLocation{ref.string()},
+                       "frame " + std::to_string(frame) + " is beyond the scene's " +
+                           std::to_string(scene.animation.frame_count) + " frames (0 … " +
+                           std::to_string(scene.animation.frame_count - 1) + ")");
     }
     options.frames.push_back(frame);
     // Matched by frame number, not by name: the references may number their files differently.
