@@ -56,6 +56,7 @@ struct CommandRun {
 CommandRun ndrender(const std::string& args) {
   const fs::path log = fs::path(NDRENDER_BINARY_DIR) / "test_output" / "output_faults" /
                        ("run_" + std::to_string(::getpid()) + ".log");
+  fs::create_directories(log.parent_path());  // a test may run first in a fresh build
   const std::string command =
       std::string("'") + NDRENDER_EXE + "' " + args + " >'" + log.string() + "' 2>&1";
   const int status = std::system(command.c_str());
