@@ -68,33 +68,31 @@ std::string read_input_file(const std::filesystem::path& path, const std::string
     throw InputError(at, quoted + " is " + size_text(size) + "; expected at most " +
                              size_text(max_bytes) + ", the limit for " + what + "s");
 
-  std::string text;
-  text.resize(static_cast<std::size_t>(size));
+  // The size fstat() gave is read into place; whatever follows (a file that grew since, or one
+  // whose size the kernel does not report, as in /proc) is appended in small steps, so memory
+  // stays the file's size and the limit holds either way.
+  std::string text(static_cast<std::size_t>(size), '\0');
   std::size_t done = 0;
+  char chunk[1 << 16];
   for (;;) {
-    if (done == text.size()) {
-      // The file may have grown since fstat(): read on in steps, still within the limit.
-      if (text.size() >= max_bytes) {
-        char probe;
-        const ssize_t n = ::read(file.fd, &probe, 1);
-        if (n == 0) break;
-        if (n > 0)
-          throw InputError(at, quoted + " is larger than " + size_text(max_bytes) +
-                                   "; expected at most that, the limit for " + what + "s");
-      } else {
-        text.resize(static_cast<std::size_t>(
-            std::min<std::uintmax_t>(max_bytes, std::max<std::size_t>(4096, text.size() * 2))));
-      }
-    }
-    const ssize_t n = ::read(file.fd, text.data() + done, text.size() - done);
+    const bool in_place = done < text.size();
+    char* into = in_place ? text.data() + done : chunk;
+    const std::size_t room = in_place ? text.size() - done : sizeof chunk;
+    const ssize_t n = ::read(file.fd, into, room);
     if (n == 0) break;
     if (n < 0) {
       if (errno == EINTR) continue;
       throw InputError(at, "cannot read " + quoted + ": " + std::strerror(errno));
     }
+    if (!in_place) {
+      if (done + static_cast<std::size_t>(n) > max_bytes)
+        throw InputError(at, quoted + " is larger than " + size_text(max_bytes) +
+                                 "; expected at most that, the limit for " + what + "s");
+      text.append(chunk, static_cast<std::size_t>(n));
+    }
     done += static_cast<std::size_t>(n);
   }
-  text.resize(done);
+  text.resize(done);  // a file that shrank since fstat()
   return text;
 }
 
