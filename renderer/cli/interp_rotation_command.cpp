@@ -17,6 +17,7 @@
 #include "cli/number_option.h"
 #include "core/error.h"
 #include "core/json_reader.h"
+#include "core/number_text.h"
 #include "math/json_matrix.h"
 #include "math/matrix_io.h"
 #include "math/pose_path.h"
@@ -34,12 +35,6 @@ struct InterpRotationOptions {
 };
 
 SourceLocation located(const std::string& file) { return SourceLocation{file, 0, 0, {}}; }
-
-std::string number_text(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
 
 Eigen::MatrixXd read_rotation_file(const std::string& path) {
   const Eigen::MatrixXd m = read_matrix_file(path);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/number_text.h"
 #include "scene/scene_limits.h"
 
 namespace ndr::cli {
@@ -14,12 +15,6 @@ namespace ndr::cli {
 namespace {
 
 // A bound as people write it: 0.05, 100, 1e-06.
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 // The whole text as a T (for a double: NaN and ±inf included), or nothing.
 template <class T>
 std::optional<T> parse_whole(std::string_view text) {

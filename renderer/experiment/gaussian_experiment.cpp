@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/number_text.h"
 #include "experiment/gaussian_fit.h"
 #include "experiment/pca.h"
 #include "experiment/sample_set.h"
@@ -14,12 +15,6 @@
 namespace ndr {
 
 namespace {
-
-std::string number_text(double value) {
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
 
 std::size_t sweep_values(double step) {
   if (!(step > 0 && step <= 1))

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include "core/number_text.h"
+
 namespace ndr {
 
 namespace {
@@ -13,13 +15,6 @@ SourceLocation below(const SourceLocation& where, const std::string& suffix) {
   SourceLocation at = where;
   at.json_path += suffix;
   return at;
-}
-
-std::string number(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
 }
 
 }  // namespace
@@ -38,14 +33,14 @@ void check_gaussian(const Gaussian& g, const SourceLocation& where) {
   for (Eigen::Index i = 0; i < n; ++i) {
     if (!std::isfinite(g.mean(i))) {
       throw InputError(below(where, "/mean/" + std::to_string(i)),
-                       "is " + number(g.mean(i)) + "; expected a finite number");
+                       "is " + number_text(g.mean(i)) + "; expected a finite number");
     }
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j < n; ++j) {
       if (!std::isfinite(g.cov(i, j))) {
         throw InputError(below(where, "/cov/" + std::to_string(i) + "/" + std::to_string(j)),
-                         "is " + number(g.cov(i, j)) + "; expected a finite number");
+                         "is " + number_text(g.cov(i, j)) + "; expected a finite number");
       }
     }
   }
@@ -56,17 +51,17 @@ void check_gaussian(const Gaussian& g, const SourceLocation& where) {
   if (asymmetry > 1e-9 * scale) {
     Eigen::Index i = 0, j = 0;
     (g.cov - g.cov.transpose()).cwiseAbs().maxCoeff(&i, &j);
-    throw InputError(below(where, "/cov"), "is not symmetric: entry [" + std::to_string(i) + "][" +
-                                               std::to_string(j) + "] = " + number(g.cov(i, j)) +
-                                               " but [" + std::to_string(j) + "][" +
-                                               std::to_string(i) + "] = " + number(g.cov(j, i)));
+    throw InputError(below(where, "/cov"),
+                     "is not symmetric: entry [" + std::to_string(i) + "][" + std::to_string(j) +
+                         "] = " + number_text(g.cov(i, j)) + " but [" + std::to_string(j) + "][" +
+                         std::to_string(i) + "] = " + number_text(g.cov(j, i)));
   }
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(symmetrized(g.cov), Eigen::EigenvaluesOnly);
   const double lambda_min = eig.eigenvalues()(0);
   const double lambda_max = eig.eigenvalues()(n - 1);
   if (lambda_max <= 0 || lambda_min <= 0) {
     throw InputError(below(where, "/cov"), "is not positive definite (smallest eigenvalue " +
-                                               number(lambda_min) +
+                                               number_text(lambda_min) +
                                                "); a covariance needs all eigenvalues > 0");
   }
   // Numerically singular: below this floor the eigenvalue is indistinguishable from rounding in
@@ -75,7 +70,8 @@ void check_gaussian(const Gaussian& g, const SourceLocation& where) {
       kSpdFloor * static_cast<double>(n) * std::numeric_limits<double>::epsilon() * lambda_max;
   if (lambda_min <= floor) {
     throw InputError(below(where, "/cov"), "is numerically singular (eigenvalues from " +
-                                               number(lambda_min) + " to " + number(lambda_max) +
+                                               number_text(lambda_min) + " to " +
+                                               number_text(lambda_max) +
                                                "); a covariance needs all eigenvalues > 0");
   }
 }

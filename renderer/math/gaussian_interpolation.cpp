@@ -6,6 +6,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "core/number_text.h"
+
 namespace ndr {
 
 namespace {
@@ -82,13 +84,6 @@ EigenMatching match_frames(const Gaussian& g0, const Gaussian& g1, bool by_assig
 }
 
 // x as people write it: 3, -0.5, 1e+300.
-std::string number_text(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 void check_interpolated_gaussian(const Gaussian& g, const std::string& parameter, double value,

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/json_reader.h"
+#include "core/number_text.h"
 #include "core/srgb.h"
 #include "geometry/cell120.h"
 #include "geometry/cell24.h"
@@ -43,12 +44,6 @@ LinearRgb linear_from_srgb(const SrgbColor& c) {
   return {srgb_decode(c.r), srgb_decode(c.g), srgb_decode(c.b)};
 }
 
-std::string number_text(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", x);
-  return buffer;
-}
-
 std::string name_of(const SourceLocation& where) {
   return JsonDocument::value_name(where.json_path);
 }
@@ -66,7 +61,7 @@ std::string join(const std::vector<std::string>& names, const char* separator = 
 // A range check on one value: "<name> is <v>; expected <expected>".
 double check_number(const Located<double>& v, bool ok, const std::string& expected) {
   if (!ok)
-    fail(v.where, name_of(v.where) + " is " + number_text(v.value) + "; expected " + expected);
+    fail(v.where, name_of(v.where) + " is " + number_text(v.value, 10) + "; expected " + expected);
   return v.value;
 }
 double number_in(const Located<double>& v, double lo, double hi, const std::string& expected) {
@@ -395,8 +390,9 @@ class Builder {
       const double scale = cov.cwiseAbs().maxCoeff();
       const double asymmetry = (cov - cov.transpose()).cwiseAbs().maxCoeff();
       if (asymmetry > kCovarianceSymmetryTolerance * scale)
-        fail(m.where, "the covariance is not symmetric (max|Σ − Σᵀ| = " + number_text(asymmetry) +
-                          "); expected a symmetric positive-definite matrix");
+        fail(m.where,
+             "the covariance is not symmetric (max|Σ − Σᵀ| = " + number_text(asymmetry, 10) +
+                 "); expected a symmetric positive-definite matrix");
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(cov, Eigen::EigenvaluesOnly);
     if (eigen.info() != Eigen::Success || !(eigen.eigenvalues().minCoeff() > 0))
@@ -466,12 +462,12 @@ class Builder {
   static void check_increasing(const Located<double>& frame, const Located<double>& previous) {
     if (!(frame.value > previous.value))
       fail(frame.where,
-           "key frame " + number_text(frame.value) + " is not after the previous key's frame " +
-               number_text(previous.value) + " (line " + std::to_string(previous.where.line) +
+           "key frame " + number_text(frame.value, 10) + " is not after the previous key's frame " +
+               number_text(previous.value, 10) + " (line " + std::to_string(previous.where.line) +
                "); expected strictly increasing frames");
     if (!keys_far_enough_apart(previous.value, frame.value))
-      fail(frame.where, "key frame " + number_text(frame.value) + " is only " +
-                            number_text(frame.value - previous.value) +
+      fail(frame.where, "key frame " + number_text(frame.value, 10) + " is only " +
+                            number_text(frame.value - previous.value, 10) +
                             " after the previous key's frame (line " +
                             std::to_string(previous.where.line) +
                             "); expected keys at least 1e-9 frames apart (relative to the frame)");
@@ -553,7 +549,7 @@ class Builder {
       if (!c) return;
       for (const double x : {c->value.r, c->value.g, c->value.b})
         if (!(x >= 0 && x <= 1))
-          fail(c->where, name_of(c->where) + " has the component " + number_text(x) +
+          fail(c->where, name_of(c->where) + " has the component " + number_text(x, 10) +
                              "; expected sRGB components 0 … 1, or \"#rrggbb\"");
       out = linear_from_srgb(c->value);
     };
@@ -601,7 +597,8 @@ class Builder {
     if (td.color) {
       for (const double x : {td.color->value.r, td.color->value.g, td.color->value.b})
         if (!(x >= 0 && x <= 1))
-          fail(td.color->where, name_of(td.color->where) + " has the component " + number_text(x) +
+          fail(td.color->where, name_of(td.color->where) + " has the component " +
+                                    number_text(x, 10) +
                                     "; expected sRGB components 0 … 1, or \"#rrggbb\"");
       t.color = linear_from_srgb(td.color->value);
     }
@@ -702,8 +699,8 @@ class Builder {
     } else {
       const double frames = std::max(0.0, std::ceil(last_key_frame_)) + 1;
       if (frames > kMaxFrames)
-        fail(last_key_where_, "this key at frame " + number_text(last_key_frame_) +
-                                  " would make the animation " + number_text(frames) +
+        fail(last_key_where_, "this key at frame " + number_text(last_key_frame_, 10) +
+                                  " would make the animation " + number_text(frames, 10) +
                                   " frames long; expected the last key below frame " +
                                   format_count(kMaxFrames) +
                                   " (the most frames a scene may have), or an explicit "
@@ -712,7 +709,7 @@ class Builder {
     }
     if (d_.animation && d_.animation->fps)
       a.fps = number_in(*d_.animation->fps, kMinFps, kMaxFps,
-                        "a number " + number_text(kMinFps) + " … " + number_text(kMaxFps) +
+                        "a number " + number_text(kMinFps, 10) + " … " + number_text(kMaxFps, 10) +
                             " (a GIF holds frames up to 655 s long; glTF times are floats)");
     return a;
   }
@@ -738,7 +735,7 @@ class Builder {
       for (const double x :
            {id.background->value.r, id.background->value.g, id.background->value.b})
         if (!(x >= 0 && x <= 1))
-          fail(id.background->where, "\"background\" has the component " + number_text(x) +
+          fail(id.background->where, "\"background\" has the component " + number_text(x, 10) +
                                          "; expected sRGB components 0 … 1, or \"#rrggbb\"");
       im.background = linear_from_srgb(id.background->value);
     }
