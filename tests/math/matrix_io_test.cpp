@@ -71,7 +71,7 @@ TEST(MatrixFile, MissingFileAndFolderAreInputErrors) {
   }
   // Only regular files are read (core/input_file.h): a folder or a device is an error before any
   // read, never an endless read of /dev/zero.
-  for (const std::string path :
+  for (const std::string& path :
        {std::filesystem::temp_directory_path().string(), std::string("/dev/zero")}) {
     try {
       read_matrix_file(path);
