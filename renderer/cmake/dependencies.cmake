@@ -18,6 +18,8 @@ if(_ndrender_oiio_includes)
 endif()
 
 find_package(Threads REQUIRED)
+# zlib: the PNG frame check inflates the image data itself (render/png_structure.h).
+find_package(ZLIB REQUIRED)
 
 if(NDRENDER_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

@@ -89,6 +89,15 @@ FrameReport check_frame(const fs::path& path, int width, int height, FrameCheck 
   const fs::file_status status = fs::status(path, ec);
   if (!fs::exists(status)) return {FrameStatus::kMissing, ""};
   if (!fs::is_regular_file(status)) return {FrameStatus::kUnreadable, "not a regular file"};
+  const bool full = check == FrameCheck::kFullDecode;
+  // A PNG is checked whole by the project's own code before libpng sees it (png_structure.h says
+  // why): every chunk and CRC, and image data that inflates to exactly its rows. For a PNG that
+  // is the full decode; other formats are decoded by OpenImageIO below.
+  if (full) {
+    if (const auto problem = png_structure_problem(path)) {
+      return {FrameStatus::kUndecodable, *problem};
+    }
+  }
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) return {FrameStatus::kUnreadable, oiio_message(OIIO::geterror())};
   const OIIO::ImageSpec& spec = in->spec();
@@ -97,11 +106,7 @@ FrameReport check_frame(const fs::path& path, int width, int height, FrameCheck 
                                          std::to_string(spec.height) + " pixels, expected " +
                                          std::to_string(width) + "×" + std::to_string(height)};
   }
-  if (check == FrameCheck::kHeaderOnly) return {FrameStatus::kComplete, ""};
-  // A cut-off PNG is found before libpng reads it (png_structure.h says why).
-  if (const auto problem = png_structure_problem(path)) {
-    return {FrameStatus::kUndecodable, *problem};
-  }
+  if (!full || std::string(in->format_name()) == "png") return {FrameStatus::kComplete, ""};
   if (!decodes_completely(*in)) {
     return {FrameStatus::kUndecodable, oiio_message(in->geterror())};
   }

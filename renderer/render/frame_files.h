@@ -8,10 +8,12 @@
 //
 // A complete frame is a regular file that OpenImageIO opens, whose size is the expected width ×
 // height, and (kFullDecode) whose every scanline decodes: a frame cut short by a full disk or a
-// killed writer keeps an intact header and fails only there (a cut-off PNG is found by its chunk
-// layout before libpng reads it: png_structure.h). The full check costs about 6 ms of CPU for a
-// 1920×1080 8-bit frame of paper_fig1 (121 KB on disk, 6 MB of pixels inflated) on this project's
-// machine, so resuming 10 000 finished 1080p frames costs about a minute of one core.
+// killed writer keeps an intact header and fails only there. A PNG is checked whole by the
+// project's own code, every chunk, CRC and row, before libpng reads it (png_structure.h); other
+// formats are decoded scanline by scanline through OpenImageIO. The full check of a 1920×1080
+// 8-bit PNG frame of paper_fig1 (121 KB on disk, 8 MB of rows inflated) costs a few ms of CPU
+// (tests/bench/bench_frame_check.cpp), so resuming 10 000 finished 1080p frames costs well under a
+// minute of one core.
 // kHeaderOnly stops after the size (about 0.1 ms).
 
 #include <filesystem>

@@ -26,7 +26,7 @@ namespace {
 // A frame file as linear RGB float (alpha folded in: colour over black).
 OIIO::ImageBuf read_linear_rgb(const fs::path& path) {
   if (const auto problem = png_structure_problem(path)) {
-    throw InputError(SourceLocation{path.string()},
+    throw InputError(SourceLocation{path.string(), 0, 0, {}},
                      "cannot read this frame for the GIF preview: " + *problem);
   }
   OIIO::ImageBuf in(path.string());
@@ -35,7 +35,7 @@ OIIO::ImageBuf read_linear_rgb(const fs::path& path) {
       in.spec().format != OIIO::TypeDesc::FLOAT && in.spec().format != OIIO::TypeDesc::HALF;
   if (!in.read(0, 0, true, encoded ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT) ||
       in.spec().nchannels < 3) {
-    throw InputError(SourceLocation{path.string()},
+    throw InputError(SourceLocation{path.string(), 0, 0, {}},
                      "cannot read this frame for the GIF preview: " + oiio_message(in.geterror()));
   }
   const OIIO::ImageSpec& spec = in.spec();
@@ -76,7 +76,7 @@ OIIO::ImageBuf read_linear_rgb(const fs::path& path) {
 void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& target, double fps,
                        int max_size) {
   if (frames.empty())
-    throw InputError(SourceLocation{target.string()}, "no frames to assemble into a GIF");
+    throw InputError(SourceLocation{target.string(), 0, 0, {}}, "no frames to assemble into a GIF");
   AtomicImageOutput file(target);
   OIIO::ImageSpec gif_spec;
   int source_width = 0, source_height = 0;
@@ -96,7 +96,7 @@ void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& targ
       }
     } else {
       if (linear.spec().width != source_width || linear.spec().height != source_height) {
-        throw InputError(SourceLocation{frames[i].string()},
+        throw InputError(SourceLocation{frames[i].string(), 0, 0, {}},
                          "frame size " + std::to_string(linear.spec().width) + "×" +
                              std::to_string(linear.spec().height) +
                              " differs from the first frame's " + std::to_string(source_width) +

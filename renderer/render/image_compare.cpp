@@ -101,12 +101,12 @@ ImageDifference compare_images(const OIIO::ImageBuf& actual, const OIIO::ImageBu
 OIIO::ImageBuf read_image(const fs::path& path) {
   // A cut-off PNG is refused before libpng reads it (and prints its own lines; png_structure.h).
   if (const auto problem = png_structure_problem(path)) {
-    throw InputError(SourceLocation{path.string()}, "cannot read the image: " + *problem);
+    throw InputError(SourceLocation{path.string(), 0, 0, {}}, "cannot read the image: " + *problem);
   }
   OIIO::ImageBuf image(path.string());
   if (!image.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
     const std::string why = image.geterror();
-    throw InputError(SourceLocation{path.string()},
+    throw InputError(SourceLocation{path.string(), 0, 0, {}},
                      "cannot read the image: " +
                          (why.empty() ? "not an image OpenImageIO can read" : oiio_message(why)));
   }

@@ -9,3 +9,8 @@ endif()
 # program so that `ctest -R Golden` selects them. Built from here because tests/CMakeLists.txt
 # walks the folders that mirror renderer/.
 ndrender_add_gtest(golden_tests ${CMAKE_CURRENT_SOURCE_DIR}/../golden/golden_test.cpp)
+
+# frame_files_test and png_structure_test build PNG files by hand (CRCs, zlib streams).
+if(TARGET render_tests)
+  target_link_libraries(render_tests PRIVATE ZLIB::ZLIB)
+endif()

@@ -5,6 +5,7 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -149,27 +150,29 @@ TEST_F(FrameFilesTest, FolderAtAFramesName) {
   EXPECT_EQ(check_frame(dir_ / "frame_0006.png", 32, 24).status, FrameStatus::kUnreadable);
 }
 
-TEST_F(FrameFilesTest, FullDecodeOf1080pIsFewMilliseconds) {
-  // What --resume pays per finished frame, for a frame like ndrender's (line art on a flat
-  // background: paper_fig1 at 1920×1080 is 121 KB). CPU time, not wall time: the shared 2-core VM
-  // runs at a load of 10+. About 6 ms measured; the bound is 15× that, to catch a pathological
-  // path (a decode per pixel, a conversion of the whole frame to float), not to benchmark.
-  Framebuffer fb(1920, 1080);
-  fb.clear({1, 1, 1, 1});
-  for (int y = 0; y < 1080; y += 7) {
-    for (int x = y % 300; x < 1920; x += 3) fb.pixel(x, y)[1] = 0.2f;
-  }
-  const fs::path p = dir_ / "frame_1080.png";
-  write_frame(fb, p, {});
-  constexpr int kRuns = 5;
-  const std::clock_t start = std::clock();
-  for (int i = 0; i < kRuns; ++i) ASSERT_TRUE(frame_is_complete(p, 1920, 1080));
-  const double ms = 1000.0 * double(std::clock() - start) / CLOCKS_PER_SEC / kRuns;
-  std::printf("full check of a 1920×1080 8-bit PNG (%ju bytes): %.1f ms of CPU\n",
-              static_cast<std::uintmax_t>(fs::file_size(p)), ms);
-#if !defined(__SANITIZE_ADDRESS__)  // instrumented code is 3–10× slower: measure, do not bound
-  EXPECT_LT(ms, 90.0);
-#endif
+TEST_F(FrameFilesTest, DamagedDataOfTheRightLength) {
+  // The file is whole and its CRCs are right, but the image data is not: a frame written by a
+  // faulty disk or tool. The check finds it without libpng (render/png_structure.h), so no
+  // "libpng error" line reaches stderr (the CLI test FramesCheckDamagedPng checks that).
+  const fs::path whole = write_frame_file("frame_0007.png", 64, 64);
+  std::ifstream in(whole, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::size_t idat = bytes.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  const std::uint32_t length = (std::uint32_t(std::uint8_t(bytes[idat - 4])) << 24) |
+                               (std::uint32_t(std::uint8_t(bytes[idat - 3])) << 16) |
+                               (std::uint32_t(std::uint8_t(bytes[idat - 2])) << 8) |
+                               std::uint32_t(std::uint8_t(bytes[idat - 1]));
+  for (std::size_t i = idat + 4 + length / 2; i < idat + 4 + length / 2 + 8; ++i) bytes[i] ^= 0x5a;
+  const std::uint32_t crc = static_cast<std::uint32_t>(
+      crc32(0, reinterpret_cast<const Bytef*>(bytes.data() + idat), length + 4));
+  for (int k = 0; k < 4; ++k) bytes[idat + 4 + length + k] = char((crc >> (24 - 8 * k)) & 255);
+  std::ofstream(whole, std::ios::binary) << bytes;
+  const FrameReport r = check_frame(whole, 64, 64);
+  EXPECT_EQ(r.status, FrameStatus::kUndecodable) << r.describe();
+  EXPECT_EQ(r.describe().rfind("cannot be decoded: the image data is corrupt", 0), 0u)
+      << r.describe();
 }
 
 }  // namespace
