@@ -67,7 +67,7 @@ GaussianPath::GaussianPath(std::vector<GaussianKey> keys, GaussianMethod method,
 }
 
 GaussianFrame GaussianPath::spline_frame_at(double t) const {
-  const Pose pose = spline_->at(t);  // clamped to the keys' range: holds outside it
+  const Pose pose = spline_->at(eased_time(t));  // clamped to the keys' range: holds outside it
   const Eigen::Index n = pose.rotation.rows();
   return {pose.translation.head(n), pose.rotation, pose.translation.tail(n).cwiseAbs()};
 }
@@ -86,7 +86,17 @@ GaussianPath::Place GaussianPath::locate(double t) const {
   const int i = static_cast<int>(next - keys_.begin()) - 1;
   place.segment = i;
   place.x = (t - keys_[i].time) / (keys_[i + 1].time - keys_[i].time);
+  // Easing remaps x before eqs. 16-19 (easing.h): same path, other timing.
+  const Easing& ease = keys_[i + 1].ease;
+  if (ease.kind() != Easing::Kind::kLinear) place.x = ease(place.x);
   return place;
+}
+
+double GaussianPath::eased_time(double t) const {
+  const Place p = locate(t);
+  if (p.segment < 0 || keys_[p.segment + 1].ease.kind() == Easing::Kind::kLinear) return t;
+  const double ta = keys_[p.segment].time, tb = keys_[p.segment + 1].time;
+  return ta + p.x * (tb - ta);
 }
 
 Gaussian GaussianPath::at(double t) const {

@@ -16,10 +16,15 @@
 // zero between keys far apart in size; the axis length is then its magnitude (as for
 // extrapolation in GaussianInterpolation::frame_at). Only the methods for which follows_axes()
 // holds have axes to follow, so the other methods accept only kGeodesic.
+//
+// Easing (GaussianKey::ease, easing.h): the segment parameter is remapped, x' = ease(x), before
+// eqs. 16-19 (or, for a spline, t' = t_a + x'·(t_b − t_a)); the path is the same, only its timing
+// changes.
 
 #include <optional>
 #include <vector>
 
+#include "math/easing.h"
 #include "math/gaussian_interpolation.h"
 #include "math/pose_path.h"
 #include "math/rotation_spline.h"
@@ -29,6 +34,7 @@ namespace ndr {
 struct GaussianKey {
   double time = 0;
   Gaussian gaussian;
+  Easing ease{};  // the timing of the segment that ends at this key (easing.h)
 };
 
 class GaussianPath {
@@ -58,6 +64,8 @@ class GaussianPath {
   };
   Place locate(double t) const;
   GaussianFrame spline_frame_at(double t) const;
+  // A spline is evaluated at t_a + ease(x)·(t_b − t_a) of the key segment holding t.
+  double eased_time(double t) const;
 
   std::vector<GaussianKey> keys_;
   GaussianMethod method_ = GaussianMethod::kPaper;

@@ -2,6 +2,7 @@
 #include "math/pose_path.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace ndr {
@@ -44,8 +45,19 @@ SourceLocation labelled(const std::string& name) {
 PosePath::PosePath(std::vector<PoseKey> keys, RotationInterpolation method)
     : keys_(std::move(keys)), method_(method) {
   if (keys_.empty()) return;
-  const Eigen::Index n = keys_.front().pose.rotation.rows();
+  const Eigen::Index n = keys_.front().pose.translation.size();
   for (std::size_t i = 0; i < keys_.size(); ++i) {
+    if (keys_[i].turn) {
+      if (i == 0)
+        throw InputError(key_label(i, keys_[i].time) +
+                         " is a relative turn, but there is no key before it to turn from");
+      if (keys_[i].turn->dim() != n)
+        throw InputError(key_label(i, keys_[i].time) + " turns in " +
+                         std::to_string(keys_[i].turn->dim()) + "-D, not " + std::to_string(n) +
+                         "-D like key 0");
+      // R_b = exp(L)·R_a, from the pose before it as accumulated.
+      keys_[i].pose.rotation = keys_[i].turn->at(1.0) * keys_[i - 1].pose.rotation;
+    }
     const Pose& p = keys_[i].pose;
     if (p.rotation.rows() != n || p.rotation.cols() != n || p.translation.size() != n) {
       throw InputError(key_label(i, keys_[i].time) + " is not " + std::to_string(n) +
@@ -67,7 +79,7 @@ PosePath::PosePath(std::vector<PoseKey> keys, RotationInterpolation method)
     if (keys_.size() < 2) return;
     std::vector<double> times;
     std::vector<Pose> poses;
-    for (const PoseKey& k : keys_) {
+    for (const PoseKey& k : spline_keys()) {
       times.push_back(k.time);
       poses.push_back(k.pose);
     }
@@ -81,35 +93,86 @@ PosePath::PosePath(std::vector<PoseKey> keys, RotationInterpolation method)
   segments_.reserve(keys_.size() - 1);
   for (std::size_t i = 0; i + 1 < keys_.size(); ++i) {
     const Eigen::MatrixXd& ra = keys_[i].pose.rotation;
-    const Eigen::MatrixXd relative = keys_[i + 1].pose.rotation * ra.transpose();  // R_{a→b}
-    // The product of two rotations each within the tolerance is within twice of it.
-    RotationTolerance tolerance;
-    tolerance.orthogonality *= 3;
-    GeodesicSegment segment{RotationPower(relative, tolerance), Eigen::MatrixXd()};
-    segment.basis_t_start = segment.relative.rotating_basis_transposed() * ra;
+    GeodesicSegment segment;
+    if (keys_[i + 1].turn) {
+      segment.turn = *keys_[i + 1].turn;  // R(x) = exp(x·L)·R_a
+      segment.basis_t_start = segment.turn->basis_transposed() * ra;
+    } else {
+      const Eigen::MatrixXd relative = keys_[i + 1].pose.rotation * ra.transpose();  // R_{a→b}
+      // The product of two rotations each within the tolerance is within twice of it.
+      RotationTolerance tolerance;
+      tolerance.orthogonality *= 3;
+      segment.relative.emplace(relative, tolerance);
+      segment.basis_t_start = segment.relative->rotating_basis_transposed() * ra;
+    }
     segments_.push_back(std::move(segment));
   }
 }
 
+// The keys the splines pass through: the keys, with each relative turn whose largest angle
+// exceeds 90° cut into equal steps of at most 90° along exp(x·L), so that each step's principal
+// log (which the splines take) is that step of L.
+std::vector<PoseKey> PosePath::spline_keys() const {
+  constexpr double kLargestStep = 0.5 * 3.14159265358979323846;
+  std::vector<PoseKey> out;
+  for (std::size_t i = 0; i < keys_.size(); ++i) {
+    const PoseKey& b = keys_[i];
+    if (b.turn && b.turn->largest_angle() > kLargestStep) {
+      const PoseKey& a = keys_[i - 1];
+      const int steps = static_cast<int>(std::ceil(b.turn->largest_angle() / kLargestStep));
+      for (int m = 1; m < steps; ++m) {
+        const double x = static_cast<double>(m) / steps;
+        out.push_back({a.time + x * (b.time - a.time),
+                       Pose{b.turn->at(x) * a.pose.rotation,
+                            (1.0 - x) * a.pose.translation + x * b.pose.translation},
+                       std::nullopt, Easing()});
+      }
+    }
+    out.push_back({b.time, b.pose, std::nullopt, Easing()});
+  }
+  return out;
+}
+
+void PosePath::set_spin(PoseSpin spin) {
+  NDR_DCHECK(spin.period > 0);
+  spin_ = std::move(spin);
+}
+
 Pose PosePath::at(double t, int dim_if_empty) const {
+  Pose pose = keyed_at(t, dim_if_empty);
+  if (spin_ && spin_->generator.angles().size() > 0) {
+    // exp((t / period)·S)·R_keys(t), in the low-rank form R + D·(Bᵀ R).
+    const RelativeTurn& s = spin_->generator;
+    const Eigen::MatrixXd projected = s.basis_transposed() * pose.rotation;
+    pose.rotation.noalias() += s.delta(t / spin_->period) * projected;
+  }
+  return pose;
+}
+
+Pose PosePath::keyed_at(double t, int dim_if_empty) const {
   if (keys_.empty()) return Pose::identity(dim_if_empty);
   // Hold outside the keys.
   if (!(t > keys_.front().time)) return keys_.front().pose;
   if (!(t < keys_.back().time)) return keys_.back().pose;
-  if (spline_) return spline_->at(t);
   // Segment k with t_k ≤ t < t_{k+1}.
   const auto it = std::upper_bound(keys_.begin(), keys_.end(), t,
                                    [](double v, const PoseKey& k) { return v < k.time; });
   const std::size_t k = static_cast<std::size_t>(it - keys_.begin()) - 1;
   const PoseKey& a = keys_[k];
   const PoseKey& b = keys_[k + 1];
-  const double x = (t - a.time) / (b.time - a.time);
+  const bool eased = b.ease.kind() != Easing::Kind::kLinear;
+  const double x =
+      eased ? b.ease((t - a.time) / (b.time - a.time)) : (t - a.time) / (b.time - a.time);
+  if (spline_) return spline_->at(eased ? a.time + x * (b.time - a.time) : t);
   const GeodesicSegment& segment = segments_[k];
   Pose pose;
-  // Eq. 13: R(t) = R_{a→b}^x · R_a = R_a + D(x)·(R''_aᵀ R_a).
+  // Eq. 13: R(t) = R_{a→b}^x · R_a = R_a + D(x)·(R''_aᵀ R_a); a relative key: exp(x·L)·R_a.
   pose.rotation = a.pose.rotation;
-  if (segment.relative.rotating_planes() > 0) {
-    pose.rotation.noalias() += segment.relative.rotated_basis_delta(x) * segment.basis_t_start;
+  if (segment.turn) {
+    if (segment.turn->angles().size() > 0)
+      pose.rotation.noalias() += segment.turn->delta(x) * segment.basis_t_start;
+  } else if (segment.relative->rotating_planes() > 0) {
+    pose.rotation.noalias() += segment.relative->rotated_basis_delta(x) * segment.basis_t_start;
   }
   pose.translation = (1.0 - x) * a.pose.translation + x * b.pose.translation;
   return pose;

@@ -9,6 +9,20 @@
 // Catmull-Rom (C¹, through the keys) and B-spline (C², approximating, but through the first and
 // last key): math/rotation_spline.h; translation follows the matching Euclidean scheme. With two
 // keys every method gives the geodesic.
+//
+// Beyond the paper (scenes/README.md, Keys):
+//  - A relative key (PoseKey::turn, relative_turn.h) says how much to turn: the segment ending at
+//    it is R(x) = exp(x·L)·R_a and its pose is R_b = exp(L)·R_a, computed here from the pose
+//    before it (accumulated, so keys after it start from there). Its own rotation is ignored.
+//    The splines pass through the accumulated poses; a turn whose largest angle exceeds 90° is
+//    first cut into ⌈largest/90°⌉ equal steps along exp(x·L) (extra keys), so that every step's
+//    principal log, which the splines take, is that step of L and the full turns survive.
+//  - Easing (PoseKey::ease, easing.h) remaps the segment parameter before eq. 13: x' = ease(x),
+//    R(t) = R_{a→b}(x'θ)·R_a, translation (1 − x')·p_a + x'·p_b. A spline is evaluated at
+//    t_a + x'·(t_b − t_a) of the key segment that holds t.
+//  - A spin (PoseSpin) turns the whole path at constant angular velocity:
+//    R(t) = exp((t / period)·S)·R_keys(t), in the world frame, like the keys; the translation is
+//    not turned (the object spins about its own origin). It does not hold outside the keys.
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +30,9 @@
 #include <string>
 #include <vector>
 
+#include "math/easing.h"
 #include "math/pose.h"
+#include "math/relative_turn.h"
 #include "math/rotation_power.h"
 #include "math/rotation_spline.h"
 
@@ -34,7 +50,17 @@ std::string to_string(RotationInterpolation method);
 
 struct PoseKey {
   double time = 0;  // in frames for scenes; any unit for the CLI
-  Pose pose;
+  Pose pose;        // the rotation is ignored (replaced by exp(L)·R_{k−1}) when `turn` is set
+  // A relative key: the segment from the key before turns by exp(x·L) (not allowed on key 0).
+  std::optional<RelativeTurn> turn{};
+  Easing ease{};  // the timing of the segment that ends at this key
+};
+
+// A constant angular velocity over the whole animation: exp((t / period)·S) with S's angles in
+// radians (a spin of k turns in a plane has the angle 2πk).
+struct PoseSpin {
+  RelativeTurn generator;
+  double period = 1;  // > 0
 };
 
 // The least gap between the times of two keys that the readers of keys accept: 1e-9 relative to
@@ -51,23 +77,33 @@ class PosePath {
   // Keys must have strictly increasing times and share one dimension; throws InputError if not.
   explicit PosePath(std::vector<PoseKey> keys,
                     RotationInterpolation method = RotationInterpolation::kGeodesic);
+  // Adds a spin on top of the keys (replacing any before).
+  void set_spin(PoseSpin spin);
 
   Pose at(double t, int dim_if_empty = 0) const;
+  // The keys as given, with the poses of relative keys accumulated.
   const std::vector<PoseKey>& keys() const;
   RotationInterpolation method() const;
+  const std::optional<PoseSpin>& spin() const { return spin_; }
 
  private:
-  // Geodesic segment k, between keys k and k+1: the decomposition of R_{k→k+1} and
-  // C = R''_aᵀ · R_k, so that R(t) = R_k + D(x)·C (rotation_power.h) costs one product.
+  // Geodesic segment k, between keys k and k+1: the decomposition of R_{k→k+1} (or the relative
+  // key's turn) and C = R''_aᵀ · R_k, so that R(t) = R_k + D(x)·C (rotation_power.h) costs one
+  // product.
   struct GeodesicSegment {
-    RotationPower relative;
+    std::optional<RotationPower> relative;  // absolute keys: R_{k→k+1}
+    std::optional<RelativeTurn> turn;       // a relative key: L
     Eigen::MatrixXd basis_t_start;
   };
+  Pose keyed_at(double t, int dim_if_empty) const;
+  void accumulate_turns();
+  std::vector<PoseKey> spline_keys() const;
 
   std::vector<PoseKey> keys_;
   RotationInterpolation method_ = RotationInterpolation::kGeodesic;
   std::vector<GeodesicSegment> segments_;  // kGeodesic
   std::optional<RotationSpline> spline_;   // kCatmullRom, kBSpline
+  std::optional<PoseSpin> spin_;
 };
 
 }  // namespace ndr
