@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/scene_warnings.h"
 #include "scene/scene_loader.h"
 #include "scene/scene_summary.h"
 
@@ -20,6 +21,7 @@ void add_check_command(CLI::App& app, CommandResult&) {
       ->required();
   check->callback([scene_path] {
     const Scene scene = load_scene(*scene_path);
+    print_scene_warnings(scene);
     std::printf("%s\n", summarize_scene(scene).c_str());
   });
 }

@@ -16,6 +16,7 @@
 
 #include "cli/commands.h"
 #include "cli/number_option.h"
+#include "cli/scene_warnings.h"
 #include "core/error.h"
 #include "export/gltf_exporter.h"
 #include "export/gltf_writer.h"
@@ -51,6 +52,7 @@ struct PovCommandOptions {
 int run_gltf(const GltfCommandOptions& o) {
   check_gltf_output_path(o.output);  // a bad path fails before the scene is even read
   const Scene scene = load_scene(o.scene);
+  print_scene_warnings(scene);
   GltfExportOptions options;
   if (!o.frames.empty())
     options.frames = parse_frame_range(o.frames, scene.animation.frame_count, "--frames");
@@ -69,6 +71,7 @@ int run_gltf(const GltfCommandOptions& o) {
 
 int run_pov(const PovCommandOptions& o) {
   Scene scene = load_scene(o.scene);
+  print_scene_warnings(scene);
   // Like `render --width/--height`: the framing then fits the new size.
   if (o.width > 0) scene.image.width = o.width;
   if (o.height > 0) scene.image.height = o.height;

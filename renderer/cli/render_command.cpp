@@ -31,6 +31,7 @@
 #include "cli/commands.h"
 #include "cli/message.h"
 #include "cli/number_option.h"
+#include "cli/scene_warnings.h"
 #include "core/error.h"
 #include "farm/frame_selection.h"
 #include "render/frame_files.h"
@@ -110,6 +111,7 @@ fs::path output_folder(const RenderCommandOptions& o, const Scene& scene) {
 
 int run_render(const RenderCommandOptions& o) {
   Scene scene = load_scene(o.scene);
+  print_scene_warnings(scene);
   if (o.width > 0) scene.image.width = o.width;
   if (o.height > 0) scene.image.height = o.height;
   check_image_size(scene.image.width, scene.image.height,

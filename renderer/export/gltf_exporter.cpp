@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "export/gltf_writer.h"
+#include "render/eye_clearance.h"
 #include "render/trail.h"
 
 namespace ndr {
@@ -218,6 +219,15 @@ void add_trail(LineMesh& mesh, const View3d& view, int o, int t, const std::vect
                              {}});
 }
 
+// The rule of check and render (render/eye_clearance.h), at the exported frames: a vertex behind an
+// eye cannot disappear from a glTF mesh, so the scene is refused where they warn.
+void refuse_vertices_behind_eyes(const Scene& scene, const std::vector<int>& frames) {
+  const std::vector<std::string> problems =
+      eye_clearance_messages(scene, check_eye_clearance(scene, frames));
+  if (!problems.empty())
+    throw InputError(SourceLocation{scene.source_path, 0, 0, ""}, "glTF export: " + problems[0]);
+}
+
 }  // namespace
 
 LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& options) {
@@ -225,6 +235,7 @@ LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& 
   const int frame_count = std::max(1, scene.animation.frame_count);
   const FrameRange range = options.frames.value_or(FrameRange{0, frame_count - 1});
   const std::vector<int> keys = checked_key_frames(scene, options);
+  refuse_vertices_behind_eyes(scene, keys);
 
   LineAnimation a;
   set_timeline(a, view, range, keys, options);

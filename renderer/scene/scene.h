@@ -112,6 +112,9 @@ struct ImageSettings {
 struct AnimationSettings {
   int frame_count = 1;
   double fps = 30.0;
+  // The animation repeats with period frame_count: frame N ≡ frame 0 (spins complete their turns
+  // at frame N, not at frame N − 1).
+  bool loop = false;
 };
 
 struct Scene {
@@ -122,6 +125,9 @@ struct Scene {
   ImageSettings image;
   Camera camera;
   std::vector<SceneObject> objects;
+  // Problems that do not stop a render, one line each ("<where>: <what>; <what to do>"), printed
+  // by check, render and export (cli/scene_warnings.h).
+  std::vector<std::string> warnings;
 };
 
 }  // namespace ndr

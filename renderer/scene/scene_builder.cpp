@@ -20,10 +20,12 @@
 #include "geometry/simplex.h"
 #include "math/gaussian_interpolation.h"
 #include "math/rotation_check.h"
+#include "scene/motion_builder.h"
 #include "scene/plane_rotation.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_limits.h"
 #include "scene/shape_type.h"
+#include "scene/tour.h"
 
 namespace ndr {
 namespace {
@@ -108,6 +110,8 @@ class Builder {
     s.camera = camera(d_.camera ? *d_.camera : no_camera);
     s.animation = animation();
     s.image = image();
+    apply_spins(s);
+    s.warnings = std::move(warnings_);
     return s;
   }
 
@@ -412,8 +416,8 @@ class Builder {
   }
 
   // The object's "interpolation" applies to its Gaussian keys too (scenes/README.md).
-  GaussianPath gaussian_path(const ShapeDescription& shape,
-                             const Field<std::string>& interpolation) const {
+  GaussianPath gaussian_path(const ShapeDescription& shape, const Field<std::string>& interpolation,
+                             const std::optional<EaseDescription>& ease) const {
     std::vector<GaussianKey> keys;
     if (shape.gaussian_keys) {
       if (shape.mean || shape.cov)
@@ -426,8 +430,9 @@ class Builder {
       const GaussianKeyDescription* previous = nullptr;
       for (const GaussianKeyDescription& k : *shape.gaussian_keys) {
         if (previous) check_increasing(k.frame, previous->frame);
-        keys.push_back({k.frame.value, Gaussian{vector(k.mean, "the mean"),
-                                                covariance(k.cov, k.cov_is_diagonal)}});
+        keys.push_back({k.frame.value,
+                        Gaussian{vector(k.mean, "the mean"), covariance(k.cov, k.cov_is_diagonal)},
+                        easing_or(k.ease, ease)});
         previous = &k;
       }
     } else {
@@ -507,16 +512,18 @@ class Builder {
   }
 
   PosePath pose_path(const std::optional<KeyListDescription>& keys,
-                     const Field<std::string>& interpolation) const {
+                     const Field<std::string>& interpolation,
+                     const std::optional<EaseDescription>& ease) {
     const RotationInterpolation method = interpolation_from(interpolation);
     std::vector<PoseKey> out;
     if (keys) {
       const PoseKeyDescription* previous = nullptr;
       for (const PoseKeyDescription& k : keys->keys) {
         if (previous) check_increasing(k.frame, previous->frame);
-        Pose pose{key_rotation(k), Eigen::VectorXd::Zero(n_)};
-        if (k.translation) pose.translation = vector(*k.translation, "the translation");
-        out.push_back({k.frame.value, std::move(pose)});
+        PoseKey key = motion_key(k, previous, ease);
+        if (previous && !k.turn)
+          warn_unreachable(*previous, k, out.back().pose.rotation, key.pose.rotation);
+        out.push_back(std::move(key));
         previous = &k;
       }
     }
@@ -527,6 +534,104 @@ class Builder {
     } catch (const InputError& e) {
       throw e.relocated(keys ? keys->where : SourceLocation{d_.file, 0, 0, {}});
     }
+  }
+
+  // ---- motion beyond the paper: relative turns, easing, spins (motion_builder.h) -------------
+  PoseKey motion_key(const PoseKeyDescription& k, const PoseKeyDescription* previous,
+                     const std::optional<EaseDescription>& ease) const {
+    PoseKey key{k.frame.value, Pose{Eigen::MatrixXd(), Eigen::VectorXd::Zero(n_)}};
+    if (k.turn) {
+      if (k.matrix || k.rotations)
+        fail(k.turn->where, std::string("this key has both \"turn\" and \"") +
+                                (k.matrix ? "matrix" : "rotations") +
+                                "\"; expected one of them (\"turn\" says how much to turn from "
+                                "the previous key, the others where to end up)");
+      if (!previous)
+        fail(k.turn->where,
+             "the first key has a \"turn\", but there is no key before it to turn from; "
+             "expected \"rotations\" or \"matrix\" in the first key (or a key before this one)");
+      key.turn = build_turn(n_, *k.turn);
+    } else {
+      key.pose.rotation = key_rotation(k);
+    }
+    if (k.translation) key.pose.translation = vector(*k.translation, "the translation");
+    key.ease = easing_or(k.ease, ease);
+    return key;
+  }
+
+  void warn_unreachable(const PoseKeyDescription& previous, const PoseKeyDescription& key,
+                        const Eigen::MatrixXd& ra, const Eigen::MatrixXd& rb) {
+    if (ra.size() == 0) return;  // after a relative key: its pose is known to PosePath only
+    // Equal poses: the keys' rotations agree to rounding (both are snapped rotations).
+    const bool equal = (ra - rb).cwiseAbs().maxCoeff() <= 1e-9;
+    if (auto w = unreachable_rotation_warning(previous, key, equal)) warnings_.push_back(*w);
+  }
+
+  // "tour" (scene/tour.h): keys at frames 0, F, 2F, … through the targets.
+  PosePath tour_path(const TourDescription& t, const ObjectDescription& od) {
+    if (od.keys)
+      fail(t.where,
+           "this object has both \"tour\" and \"keys\"; expected one of them (a tour "
+           "makes the keys)");
+    const bool planned = t.type.value == "planned";
+    if (!planned && t.type.value != "grand")
+      fail(t.type.where, "unknown tour type \"" + printable(t.type.value) +
+                             "\"; expected \"grand\" (random targets) or \"planned\" (a list)");
+    const int per_target =
+        t.frames_per_target
+            ? static_cast<int>(integer_in(*t.frames_per_target, 1, kMaxFrames, "an integer ≥ 1"))
+            : 60;
+    std::vector<Eigen::MatrixXd> targets;
+    if (planned) {
+      if (t.target_count || t.targets.empty())
+        fail(t.target_count ? t.target_count->where : t.where,
+             "a planned tour needs \"targets\": [{\"rotations\": […]}, …], a non-empty list of "
+             "poses");
+      if (t.seed)
+        fail(t.seed->where,
+             "a planned tour has no \"seed\"; expected no \"seed\" "
+             "(only a grand tour draws random targets)");
+      for (const PoseKeyDescription& k : t.targets) targets.push_back(key_rotation(k));
+    } else {
+      if (!t.target_count)
+        fail(t.where,
+             "this grand tour has no \"targets\"; expected \"targets\": K, the number "
+             "of random poses to visit");
+      if (!t.targets.empty())
+        fail(t.targets_where,
+             "a grand tour's \"targets\" is a number; expected \"targets\": K "
+             "(for a list of poses, use \"type\": \"planned\")");
+      const int count =
+          static_cast<int>(integer_in(*t.target_count, 1, 100000, "an integer 1 … 100 000"));
+      const long long seed = t.seed ? integer_in(*t.seed, 0, (1LL << 62), "an integer ≥ 0") : 1;
+      targets = grand_tour_targets(n_, count, static_cast<std::uint64_t>(seed));
+    }
+    const bool loop = d_.animation && d_.animation->loop && d_.animation->loop->value;
+    const double last =
+        static_cast<double>(targets.size() - (loop && targets.size() > 1 ? 0 : 1)) * per_target;
+    if (last > kMaxFrames)
+      fail(t.where, "this tour ends at frame " + number_text(last, 10) + "; expected at most " +
+                        format_count(kMaxFrames) + " frames (fewer targets or frames_per_target)");
+    note_frame({last, t.where});
+    try {
+      return PosePath(tour_keys(targets, per_target, loop, easing_or(std::nullopt, od.ease)),
+                      interpolation_from(od.interpolation));
+    } catch (const InputError& e) {
+      throw e.relocated(t.where);
+    }
+  }
+
+  // The spins, once the animation's length is known: the period is the frame count with
+  // "loop", else the span from the first frame to the last.
+  void apply_spins(Scene& s) const {
+    const double period =
+        s.animation.loop ? s.animation.frame_count : std::max(1, s.animation.frame_count - 1);
+    const auto spin = [&](const std::optional<PlaneAngleListDescription>& d, PosePath& motion) {
+      if (d) motion.set_spin({build_spin(n_, *d), period});
+    };
+    for (std::size_t i = 0; i < d_.objects.size(); ++i)
+      spin(d_.objects[i].spin, s.objects[i].motion);
+    if (d_.camera) spin(d_.camera->spin, s.camera.motion);
   }
 
   // The last key of any object, Gaussian or the camera: without "frames", the animation ends there.
@@ -629,7 +734,7 @@ class Builder {
       o.mesh.vertices *= scale;
     }
     if (shape.type.value == ShapeType::kGaussian) {
-      o.gaussian = gaussian_path(shape, od.interpolation);
+      o.gaussian = gaussian_path(shape, od.interpolation, od.ease);
       if (shape.sigma)
         o.gaussian_scale = positive(*shape.sigma, 1e6, "a number of standard deviations > 0");
       if (shape.gaussian_keys)
@@ -638,8 +743,12 @@ class Builder {
     o.style = style(od.style);
     for (const TrailDescription& t : od.trails)
       o.trails.push_back(trail(t, o.mesh.vertices.cols()));
-    o.motion = pose_path(od.keys, od.interpolation);
-    note_frames(od.keys);
+    if (od.tour) {
+      o.motion = tour_path(*od.tour, od);
+    } else {
+      o.motion = pose_path(od.keys, od.interpolation, od.ease);
+      note_frames(od.keys);
+    }
     return o;
   }
 
@@ -685,7 +794,7 @@ class Builder {
     if (cd.margin)
       c.margin = check_number(*cd.margin, cd.margin->value >= 0 && cd.margin->value < 0.5,
                               "a margin 0 ≤ margin < 0.5 (a fraction of the shorter image side)");
-    c.motion = pose_path(cd.keys, cd.interpolation);
+    c.motion = pose_path(cd.keys, cd.interpolation, cd.ease);
     note_frames(cd.keys);
     return c;
   }
@@ -697,7 +806,10 @@ class Builder {
       a.frame_count = static_cast<int>(integer_in(*d_.animation->frames, 1, kMaxFrames,
                                                   "an integer 1 … " + format_count(kMaxFrames)));
     } else {
-      const double frames = std::max(0.0, std::ceil(last_key_frame_)) + 1;
+      // With "loop", the last key is frame N ≡ frame 0, the first frame not rendered.
+      const bool loop = d_.animation && d_.animation->loop && d_.animation->loop->value;
+      const double frames = loop ? std::max(1.0, std::ceil(last_key_frame_))
+                                 : std::max(0.0, std::ceil(last_key_frame_)) + 1;
       if (frames > kMaxFrames)
         fail(last_key_where_, "this key at frame " + number_text(last_key_frame_, 10) +
                                   " would make the animation " + number_text(frames, 10) +
@@ -707,6 +819,7 @@ class Builder {
                                   "\"animation\": {\"frames\": N}");
       a.frame_count = static_cast<int>(frames);
     }
+    a.loop = d_.animation && d_.animation->loop && d_.animation->loop->value;
     if (d_.animation && d_.animation->fps)
       a.fps = number_in(*d_.animation->fps, kMinFps, kMaxFps,
                         "a number " + number_text(kMinFps, 10) + " … " + number_text(kMaxFps, 10) +
@@ -750,6 +863,7 @@ class Builder {
   double last_key_frame_ = 0;
   SourceLocation last_key_where_;
   MeshSize total_;  // the objects built so far
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace

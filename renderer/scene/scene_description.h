@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "scene/motion_description.h"
 #include "scene/shape_type.h"
 
 namespace ndr {
@@ -56,6 +57,19 @@ struct PoseKeyDescription {
   std::optional<std::vector<PlaneRotationDescription>> rotations;
   SourceLocation rotations_where;
   std::optional<NumberList> translation;
+  std::optional<PlaneAngleListDescription> turn;  // a relative key, instead of rotations/matrix
+  std::optional<EaseDescription> ease;            // the segment ending at this key
+};
+
+// "tour": generated keys (scene/tour.h). "grand": `targets` Haar-random poses from `seed`;
+// "planned": the listed targets (each a key without "frame").
+struct TourDescription {
+  SourceLocation where;
+  Located<std::string> type;
+  Field<long long> target_count;            // grand
+  std::vector<PoseKeyDescription> targets;  // planned
+  SourceLocation targets_where;
+  Field<long long> seed, frames_per_target;
 };
 
 struct KeyListDescription {
@@ -69,6 +83,7 @@ struct GaussianKeyDescription {
   NumberList mean;
   MatrixDescription cov;  // a full matrix, or one row holding the diagonal (cov_is_diagonal)
   bool cov_is_diagonal = false;
+  std::optional<EaseDescription> ease;
 };
 
 struct EdgeDescription {
@@ -119,6 +134,9 @@ struct ObjectDescription {
   std::vector<TrailDescription> trails;
   std::optional<KeyListDescription> keys;
   Field<std::string> interpolation;
+  std::optional<EaseDescription> ease;            // the default for its keys
+  std::optional<PlaneAngleListDescription> spin;  // [[i, j, turns], …]
+  std::optional<TourDescription> tour;            // instead of keys
 };
 
 struct CameraDescription {
@@ -131,6 +149,8 @@ struct CameraDescription {
   Field<double> margin;
   std::optional<KeyListDescription> keys;
   Field<std::string> interpolation;
+  std::optional<EaseDescription> ease;
+  std::optional<PlaneAngleListDescription> spin;
 };
 
 struct ImageDescription {
@@ -144,6 +164,7 @@ struct AnimationDescription {
   SourceLocation where;
   Field<long long> frames;
   Field<double> fps;
+  Field<bool> loop;
 };
 
 struct SceneDescription {

@@ -11,7 +11,7 @@ std::map<std::string, std::vector<std::string>> scene_keys() {
     "camera": {"keys": [{"frame": 0}]},
     "objects": [
       {"shape": {"type": "hypercube"}, "style": {}, "trails": [{"vertices": [0]}],
-       "keys": [{"frame": 0}]},
+       "keys": [{"frame": 0}], "tour": {"type": "planned", "targets": [{}]}},
       {"shape": {"type": "simplex"}}, {"shape": {"type": "cross-polytope"}},
       {"shape": {"type": "24-cell"}}, {"shape": {"type": "120-cell"}},
       {"shape": {"type": "600-cell"}}, {"shape": {"type": "off"}}, {"shape": {"type": "mesh"}},

@@ -32,6 +32,12 @@ auto string_value(std::string expected) {
     return Located<std::string>{v.as_string(expected), v.where()};
   };
 }
+auto boolean(std::string expected) {
+  return [expected](const JsonValue& v) {
+    if (!v.is_boolean()) v.wrong_type(expected);
+    return Located<bool>{v.boolean(), v.where()};
+  };
+}
 auto numbers(std::string expected) {
   return [expected](const JsonValue& v) {
     const std::size_t n = v.as_array(expected);
@@ -129,6 +135,49 @@ void covariance(const JsonValue& v, MatrixDescription& cov, bool& diagonal) {
   }
 }
 
+// ---- motion: ease, turn, spin (motion_description.h) --------------------------------------------
+
+EaseDescription ease(const JsonValue& v) {
+  const std::string expected =
+      "an easing: \"linear\", \"smooth\", \"ease-in\", \"ease-out\", \"ease-in-out\", or a "
+      "cubic Bézier [x1, y1, x2, y2] as in CSS";
+  EaseDescription e;
+  e.where = v.where();
+  if (v.is_string()) {
+    e.name = v.string();
+    return e;
+  }
+  if (!v.is_array()) v.wrong_type(expected);
+  for (const Located<double>& x : numbers(expected)(v).values) e.bezier.push_back(x.value);
+  return e;
+}
+
+// [[i, j, angle], …]; `angle` names the unit ("degrees", "turns").
+auto plane_angles(std::string list_expected, std::string angle) {
+  return [=](const JsonValue& v) {
+    PlaneAngleListDescription list{v.where(), {}};
+    list.planes = tuples<PlaneAngleDescription>(
+        list_expected, "a plane [i, j, " + angle + "] (axes numbered from 0)", 3,
+        [&](const JsonValue& e) {
+          PlaneAngleDescription p;
+          p.where = e.where();
+          p.i = integer("the axis index i, an integer")(e[0]).value;
+          p.i_where = e[0].where();
+          p.j = integer("the axis index j, an integer")(e[1]).value;
+          p.j_where = e[1].where();
+          p.angle = number("the angle in " + angle)(e[2]).value;
+          return p;
+        })(v);
+    return list;
+  };
+}
+
+void motion_defaults(const JsonValue& v, std::optional<EaseDescription>& e,
+                     std::optional<PlaneAngleListDescription>& spin) {
+  read(v, "ease", e, ease);
+  read(v, "spin", spin, plane_angles("a list of spins [[i, j, turns], …]", "turns"));
+}
+
 // ---- sections -----------------------------------------------------------------------------------
 
 PoseKeyDescription key(const JsonValue& v) {
@@ -149,6 +198,8 @@ PoseKeyDescription key(const JsonValue& v) {
         })(*x);
   }
   read(v, "translation", k.translation, numbers("a translation [x, y, …] with n numbers"));
+  read(v, "turn", k.turn, plane_angles("a list of relative turns [[i, j, degrees], …]", "degrees"));
+  read(v, "ease", k.ease, ease);
   return k;
 }
 
@@ -157,6 +208,47 @@ KeyListDescription keys(const JsonValue& v) {
   KeyListDescription list{v.where(), {}};
   for (std::size_t i = 0; i < n; ++i) list.keys.push_back(key(v[i]));
   return list;
+}
+
+// A planned tour's target: a key without a frame.
+PoseKeyDescription tour_target(const JsonValue& v) {
+  v.as_object("tour target", "a target {\"rotations\": […]} or {\"matrix\": […]}");
+  PoseKeyDescription k;
+  k.where = v.where();
+  k.frame.where = v.where();
+  read(v, "matrix", k.matrix, matrix("an n×n rotation matrix [[…], …]"));
+  if (const auto x = v.member("rotations")) {
+    k.rotations_where = x->where();
+    k.rotations = tuples<PlaneRotationDescription>(
+        "a list of plane rotations [[i, j, degrees], …]",
+        "a plane rotation [i, j, degrees] (axes numbered from 0)", 3, [](const JsonValue& e) {
+          return PlaneRotationDescription{e.where(), integer("the axis index i, an integer")(e[0]),
+                                          integer("the axis index j, an integer")(e[1]),
+                                          number("the angle in degrees")(e[2])};
+        })(*x);
+  }
+  return k;
+}
+
+TourDescription tour(const JsonValue& v) {
+  v.as_object("tour", "a tour {\"type\": \"grand\" or \"planned\", …}");
+  TourDescription t;
+  t.where = v.where();
+  t.type = string_value("\"grand\" or \"planned\"")(required(
+      v, "type", "this tour has no \"type\"; expected \"type\": \"grand\" or \"planned\""));
+  if (const auto x = v.member("targets")) {
+    t.targets_where = x->where();
+    if (x->is_array()) {
+      for (std::size_t i = 0; i < x->size(); ++i) t.targets.push_back(tour_target((*x)[i]));
+    } else {
+      t.target_count = integer(
+          "the number of random targets (grand tour), or a list of targets (planned tour)")(*x);
+    }
+  }
+  read(v, "seed", t.seed, integer("the random seed, an integer ≥ 0"));
+  read(v, "frames_per_target", t.frames_per_target,
+       integer("the frames from one target to the next, an integer ≥ 1"));
+  return t;
 }
 
 GaussianKeyDescription gaussian_key(const JsonValue& v) {
@@ -173,6 +265,7 @@ GaussianKeyDescription gaussian_key(const JsonValue& v) {
   g.frame = number("the key's frame number")(frame);
   g.mean = numbers("a mean [x, y, …] with n numbers")(mean);
   covariance(cov, g.cov, g.cov_is_diagonal);
+  read(v, "ease", g.ease, ease);
   return g;
 }
 
@@ -308,14 +401,17 @@ ObjectDescription object(const JsonValue& v) {
   }
   read(v, "keys", o.keys, keys);
   read(v, "interpolation", o.interpolation, interpolation);
+  motion_defaults(v, o.ease, o.spin);
+  read(v, "tour", o.tour, tour);
   return o;
 }
 
 AnimationDescription animation(const JsonValue& v) {
   v.as_object("animation", "an object {\"frames\": …, \"fps\": …}");
-  AnimationDescription a{v.where(), {}, {}};
+  AnimationDescription a{v.where(), {}, {}, {}};
   read(v, "frames", a.frames, integer("the number of frames, an integer ≥ 1"));
   read(v, "fps", a.fps, number("frames per second, a number 0.01 … 1000"));
+  read(v, "loop", a.loop, boolean("true or false"));
   return a;
 }
 
@@ -347,6 +443,7 @@ CameraDescription camera(const JsonValue& v) {
   read(v, "margin", c.margin, number("a fraction of the shorter image side, 0 ≤ margin < 0.5"));
   read(v, "keys", c.keys, keys);
   read(v, "interpolation", c.interpolation, interpolation);
+  motion_defaults(v, c.ease, c.spin);
   return c;
 }
 

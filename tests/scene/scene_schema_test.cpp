@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "math/easing.h"
 #include "math/gaussian_interpolation.h"
 #include "math/pose_path.h"
 #include "scene/scene_keys.h"
@@ -55,6 +56,8 @@ TEST_F(SceneSchema, ListsExactlyTheParsersKeys) {
   EXPECT_EQ(property_names(def("trail")), as_set(keys.at("trail")));
   EXPECT_EQ(property_names(def("key")), as_set(keys.at("key")));
   EXPECT_EQ(property_names(def("gaussianKey")), as_set(keys.at("gaussian key")));
+  EXPECT_EQ(property_names(def("tour")), as_set(keys.at("tour")));
+  EXPECT_EQ(property_names(def("tourTarget")), as_set(keys.at("tour target")));
   for (const std::string& type : shape_type_names())
     EXPECT_EQ(property_names(shape_variant(type)), as_set(keys.at("shape " + type))) << type;
 }
@@ -65,6 +68,7 @@ TEST_F(SceneSchema, ListsTheSameNames) {
       as_set(interpolation_names()));
   EXPECT_EQ(as_set(shape_variant("gaussian").at("properties").at("method").at("enum")),
             as_set(gaussian_method_names()));
+  EXPECT_EQ(as_set(def("ease").at("oneOf").at(0).at("enum")), as_set(Easing::names()));
   // The string shorthand lists the shapes that need no further keys.
   std::set<std::string> shorthand = as_set(def("shape").at("oneOf").at(0).at("enum"));
   EXPECT_EQ(shorthand, (std::set<std::string>{"hypercube", "simplex", "cross-polytope", "24-cell",
@@ -90,6 +94,8 @@ TEST(SceneReadme, DocumentsEveryKeyAndName) {
     EXPECT_NE(readme.find("`\"" + name + "\"`"), std::string::npos) << name;
   for (const std::string& name : gaussian_method_names())
     EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << name;
+  for (const std::string& name : Easing::names())
+    EXPECT_NE(readme.find("`\"" + name + "\"`"), std::string::npos) << name;
 }
 
 TEST(SceneReadme, ListsEveryCommittedScene) {

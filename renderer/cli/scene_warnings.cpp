@@ -1,0 +1,14 @@
+#include "cli/scene_warnings.h"
+
+#include "cli/message.h"
+#include "render/eye_clearance.h"
+
+namespace ndr::cli {
+
+void print_scene_warnings(const Scene& scene) {
+  for (const std::string& w : scene.warnings) print_message(kWarningHead, w);
+  for (const std::string& m : eye_clearance_messages(scene, check_eye_clearance(scene)))
+    print_message(kWarningHead, scene.source_path + ": " + m);
+}
+
+}  // namespace ndr::cli
