@@ -33,3 +33,23 @@ ndrender_add_cli_test(CliExportGltfRefusesAnEyeInsideTheObjectByTheSameRule EXIT
 ndrender_add_cli_test(CliCheckDoesNotWarnAboutADistantEye EXIT_CODE 0
   PASS "^Scene \"paper_fig1\""
   ARGS check scenes/paper_fig1.json)
+
+# The issue's "done when": the 360° scene spins (frames 0 and 30 differ, so the comparison can fail), and its frame at a
+# quarter turn is the picture of a scene keyed at 90° (compare with the default tolerances).
+set(_motion_out ${PROJECT_BINARY_DIR}/test_output/cli/motion)
+set(_motion_data ${PROJECT_SOURCE_DIR}/tests/cli/data/motion)
+add_test(NAME CliQuarterOfAFullTurnIsTheNinetyDegreePicture
+  COMMAND sh -c "rm -rf '${_motion_out}/q' '${_motion_out}/n' && \
+\"$0\" render '${_motion_data}/quarter_of_360.json' -o '${_motion_out}/q' --frames 30 -q && \
+\"$0\" render '${_motion_data}/ninety_degrees.json' -o '${_motion_out}/n' --frames 30 -q && \
+\"$0\" compare '${_motion_out}/n' '${_motion_out}/q' --diff-dir '${_motion_out}/qn_diff'; echo exit=$?" $<TARGET_FILE:ndrender>)
+set_tests_properties(CliQuarterOfAFullTurnIsTheNinetyDegreePicture PROPERTIES
+  PASS_REGULAR_EXPRESSION "compared 1 frames? [^\n]*: 0 differ[^\n]*\nexit=0\n$")
+add_test(NAME CliFullTurnFramesDiffer
+  COMMAND sh -c "rm -rf '${_motion_out}/a' '${_motion_out}/b' && \
+\"$0\" render '${_motion_data}/quarter_of_360.json' -o '${_motion_out}/a' --frames 0 -q && \
+\"$0\" render '${_motion_data}/quarter_of_360.json' -o '${_motion_out}/b' --frames 30 -q && \
+mv '${_motion_out}/b/frame_0030.png' '${_motion_out}/b/frame_0000.png' && \
+\"$0\" compare '${_motion_out}/a' '${_motion_out}/b' --diff-dir '${_motion_out}/ab_diff'; echo exit=$?" $<TARGET_FILE:ndrender>)
+set_tests_properties(CliFullTurnFramesDiffer PROPERTIES
+  PASS_REGULAR_EXPRESSION "compared 1 frames? [^\n]*: 1 differ[^\n]*\nexit=1\n$")

@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <numbers>
 
+#include "math/rotation_power.h"
 #include "scene/plane_rotation.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_loader.h"
 #include "scene/scene_parser.h"
+#include "scene/tour.h"
 
 namespace ndr {
 namespace {
@@ -126,6 +128,50 @@ TEST(MotionScene, CameraTakesEaseAndSpin) {
   EXPECT_LT(max_abs_diff(s.camera.motion.at(10).rotation, compose_plane_rotations(4, {{0, 1, 90}})),
             1e-12);
   EXPECT_LT(s.camera.motion.at(3).translation(3), 0.3);  // ease-in starts slowly
+}
+
+TEST(MotionScene, GrandTourVisitsItsSeedsHaarTargetsAndLoopsBack) {
+  const Scene s = build(R"({"dim": 6, "animation": {"loop": true}, "objects": [
+      {"shape": "cross-polytope", "tour": {"type": "grand", "targets": 4, "seed": 11,
+                                           "frames_per_target": 10}}]})");
+  EXPECT_EQ(s.animation.frame_count, 40);  // 4 targets × 10 frames, frame 40 ≡ frame 0
+  const std::vector<Eigen::MatrixXd> targets = grand_tour_targets(6, 4, 11);
+  const PosePath& p = s.objects[0].motion;
+  for (int m = 0; m < 4; ++m) EXPECT_EQ(p.at(10 * m).rotation, targets[m]) << m;
+  EXPECT_EQ(p.at(40).rotation, targets[0]);
+  // Between targets: the paper's geodesic.
+  const Eigen::MatrixXd half =
+      RotationPower(targets[2] * targets[1].transpose()).power(0.5) * targets[1];
+  EXPECT_LT(max_abs_diff(p.at(15).rotation, half), 1e-12);
+  // Another seed, other targets.
+  EXPECT_GT(max_abs_diff(grand_tour_targets(6, 1, 12)[0], targets[0]), 0.1);
+}
+
+TEST(MotionScene, GrandTourOfTheSameSeedIsPinned) {
+  // The same seed gives the same targets on every machine: entries of seed 7's first 6-D target
+  // (the scene tour_6d_clusters.json) from a separate pure-Python computation (the same stream,
+  // then Gram-Schmidt, which gives the positive-diagonal QR directly, and the det fix), to 1e-12:
+  // the C library's log, cos and sin may differ in the last ulp between platforms.
+  const Eigen::MatrixXd q = grand_tour_targets(6, 1, 7)[0];
+  const Scene again = load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/tour_6d_clusters.json");
+  EXPECT_EQ(again.objects[0].motion.at(0).rotation, q);
+  EXPECT_EQ(again.objects[3].motion.at(100).rotation, again.objects[0].motion.at(100).rotation);
+  const double expected[3][2] = {{-0.07095792687534623, 0.252094578936332},
+                                 {0.3885116463175563, -0.10213329196460083},
+                                 {0.4831256244002244, 0.10621358104129133}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 2; ++j) EXPECT_NEAR(q(i, j), expected[i][j], 1e-12) << i << ", " << j;
+}
+
+TEST(MotionScene, PlannedTourTakesTheListedTargets) {
+  const Scene s = build(R"({"dim": 4, "objects": [{"shape": "hypercube", "tour": {
+      "type": "planned", "frames_per_target": 5,
+      "targets": [{}, {"rotations": [[0, 3, 90]]}, {"rotations": [[1, 2, 60]]}]}}]})");
+  EXPECT_EQ(s.animation.frame_count, 11);  // keys at 0, 5, 10
+  const PosePath& p = s.objects[0].motion;
+  EXPECT_LT(max_abs_diff(p.at(5).rotation, compose_plane_rotations(4, {{0, 3, 90}})), 1e-12);
+  EXPECT_LT(max_abs_diff(p.at(2.5).rotation, compose_plane_rotations(4, {{0, 3, 45}})), 1e-12);
+  EXPECT_LT(max_abs_diff(p.at(10).rotation, compose_plane_rotations(4, {{1, 2, 60}})), 1e-12);
 }
 
 }  // namespace
