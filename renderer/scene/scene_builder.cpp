@@ -603,7 +603,8 @@ class Builder {
              "(for a list of poses, use \"type\": \"planned\")");
       const int count =
           static_cast<int>(integer_in(*t.target_count, 1, 100000, "an integer 1 … 100 000"));
-      const long long seed = t.seed ? integer_in(*t.seed, 0, (1LL << 62), "an integer ≥ 0") : 1;
+      const long long seed =
+          t.seed ? integer_in(*t.seed, 0, (1LL << 62), "an integer 0 … 2^62") : 1;
       targets = grand_tour_targets(n_, count, static_cast<std::uint64_t>(seed));
     }
     const bool loop = d_.animation && d_.animation->loop && d_.animation->loop->value;
