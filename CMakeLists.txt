@@ -20,6 +20,12 @@ endif()
 option(NDRENDER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NDRENDER_BUILD_BENCHMARKS "Build the Google Benchmark programs under tests/bench" ON)
 option(NDRENDER_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python module (renderer/python): release builds only. Under the sanitizers CPython would
+# need an LD_PRELOAD of libasan, and LeakSanitizer reports CPython's own leaks.
+option(NDRENDER_BUILD_PYTHON "Build the ndrender Python module (pybind11)" ON)
+if(NDRENDER_SANITIZE)
+  set(NDRENDER_BUILD_PYTHON OFF)
+endif()
 
 include(renderer/cmake/dependencies.cmake)
 include(renderer/cmake/warnings.cmake)

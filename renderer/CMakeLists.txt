@@ -15,3 +15,9 @@ target_link_libraries(ndrender_lib
 
 add_executable(ndrender main.cpp)
 target_link_libraries(ndrender PRIVATE ndrender_lib ndrender_warnings)
+
+# The Python module links the same library into a shared object: position-independent code.
+if(NDRENDER_BUILD_PYTHON)
+  set_target_properties(ndrender_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  add_subdirectory(python)
+endif()

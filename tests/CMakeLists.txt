@@ -42,7 +42,7 @@ function(ndrender_add_cli_test name)
   set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${T_PASS}")
 endfunction()
 
-foreach(area core math geometry scene render export farm cli experiment docs)
+foreach(area core math geometry scene render export farm cli experiment docs python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -19,6 +19,16 @@ endif()
 
 find_package(Threads REQUIRED)
 
+# The Python module (renderer/python) and bench_python: Debian's interpreter, which has
+# python3-numpy; a python3 earlier on PATH (a virtualenv, pyenv) may lack numpy or be another
+# version. Pass -DPython3_EXECUTABLE=... to build for another. Found here, at the top, so that the
+# imported targets are seen by renderer/python and tests/ alike.
+if(NDRENDER_BUILD_PYTHON)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the ndrender module is for")
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+endif()
+
 if(NDRENDER_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()

@@ -60,6 +60,14 @@ void quantise_row(const float* px, int width, bool alpha, T* out) {
   }
 }
 
+}  // namespace
+
+void quantise_srgb8_row(const float* row, int width, bool alpha, std::uint8_t* out) {
+  quantise_row(row, width, alpha, out);
+}
+
+namespace {
+
 void write_png(const Framebuffer& fb, AtomicImageOutput& file, const FrameFileOptions& options) {
   const bool sixteen = options.bits == 16;
   const int channels = options.alpha ? 4 : 3;

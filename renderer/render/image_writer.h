@@ -12,6 +12,7 @@
 //      stroke at each pixel (ProjectionChain's depth; +∞ where nothing was drawn). zip
 //      compression (lossless), and a fixed DateTime so the bytes are reproducible.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -35,5 +36,10 @@ struct FrameFileOptions {
 // target is then untouched and no temporary is left. EXR needs a framebuffer with a depth plane.
 void write_frame(const Framebuffer& framebuffer, const std::filesystem::path& target,
                  const FrameFileOptions& options);
+
+// The 8-bit PNG writer's quantisation of one framebuffer row, for callers that want the pixels
+// rather than a file (the Python module): sRGB-encoded colour and, with `alpha`, a fourth channel
+// of straight alpha; width × (alpha ? 4 : 3) bytes.
+void quantise_srgb8_row(const float* row, int width, bool alpha, std::uint8_t* out);
 
 }  // namespace ndr

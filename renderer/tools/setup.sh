@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # setup.sh: install what is missing (Debian 12, as root), then configure and build ndrender.
 #
-#   renderer/tools/setup.sh            packages to build and run ndrender, then build it
+#   renderer/tools/setup.sh            packages to build and run ndrender (and its Python module,
+#                                      renderer/python), then build it
 #   renderer/tools/setup.sh --tests    also what the test suite needs (GoogleTest, Benchmark,
-#                                      cairo, POV-Ray, Slurm, the pinned npm packages)
+#                                      cairo, POV-Ray, Slurm, pytest and Jupyter's nbconvert,
+#                                      the pinned npm packages)
 #   renderer/tools/setup.sh --sanitize build into build-asan/ with clang, ASan + UBSan instead,
 #                                      and the libFuzzer harnesses of tests/fuzz
 #
@@ -25,10 +27,11 @@ done
 say() { printf '[setup] %s\n' "$*" >&2; }
 
 packages=(cmake g++ ninja-build ccache pkg-config libeigen3-dev libopenimageio-dev openimageio-tools
-          libtinygltf-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core povray)
+          libtinygltf-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core povray
+          python3-dev pybind11-dev python3-numpy)
 if [ $want_tests = 1 ]; then
   packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev slurm-wlm munge python3-jsonschema python3-numpy
-             clang-format)
+             clang-format python3-pytest jupyter-nbconvert python3-ipykernel)
 fi
 # libFuzzer and the sanitizer runtimes are in libclang-rt-14-dev, only a recommended package of
 # clang's (and recommends are not installed): named here.

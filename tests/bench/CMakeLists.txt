@@ -1,6 +1,9 @@
 # Google Benchmark programs, one per file bench_<area>.cpp. Speed and memory targets are checked
 # here, as ratios against a baseline measured in the same run (see the README's Performance).
 file(GLOB NDRENDER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+if(NOT NDRENDER_BUILD_PYTHON)
+  list(FILTER NDRENDER_BENCH_SOURCES EXCLUDE REGEX "bench_python\\.cpp$")
+endif()
 foreach(src ${NDRENDER_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -14,4 +17,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 if(TARGET bench_render)
   target_link_libraries(bench_render PRIVATE PkgConfig::CAIRO)
+endif()
+
+# bench_python embeds Debian's python3 and imports the module built in renderer/python.
+if(TARGET bench_python)
+  target_link_libraries(bench_python PRIVATE pybind11::embed)
+  target_compile_definitions(bench_python PRIVATE NDRENDER_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+  add_dependencies(bench_python ndrender_python)
 endif()

@@ -1,0 +1,79 @@
+"""Animations for notebooks: a scene's frames as an animated GIF, shown inline with no server.
+
+``show(scene)`` renders the frames at a preview size into a temporary folder, assembles them with
+the library's GIF writer (the same as ``ndrender render --gif``) and returns an ``Animation``,
+which Jupyter displays as an ``<img>`` whose source is a ``data:image/gif;base64,...`` URI, so the
+notebook carries the animation itself (it plays in a saved or exported notebook too).
+"""
+
+import base64
+import os
+import tempfile
+
+from ._core import Scene, write_gif
+
+
+class Animation:
+    """An animated GIF in memory. ``data`` holds its bytes; ``save(path)`` writes them."""
+
+    def __init__(self, data, width, height, fps):
+        self.data = data
+        self.width = width
+        self.height = height
+        self.fps = fps
+
+    def data_uri(self):
+        """The GIF as a data: URI."""
+        return "data:image/gif;base64," + base64.b64encode(self.data).decode("ascii")
+
+    def _repr_html_(self):
+        return '<img src="{}" width="{}" height="{}" alt="ndrender animation"/>'.format(
+            self.data_uri(), self.width, self.height)
+
+    def _repr_mimebundle_(self, include=None, exclude=None):
+        return {"text/html": self._repr_html_(), "text/plain": repr(self)}
+
+    def save(self, path):
+        """Writes the GIF to path (a temporary beside it, then renamed)."""
+        tmp = "{}.tmp-{}".format(path, os.getpid())
+        with open(tmp, "wb") as f:
+            f.write(self.data)
+        os.replace(tmp, path)
+
+    def __repr__(self):
+        return "<ndrender.Animation {}x{}, {} bytes of GIF at {:g} fps>".format(
+            self.width, self.height, len(self.data), self.fps)
+
+
+def _preview_size(scene, size):
+    """The scene's image size scaled down (never up) to fit size x size, aspect kept."""
+    scale = min(1.0, size / max(scene.width, scene.height))
+    return max(1, round(scene.width * scale)), max(1, round(scene.height * scale))
+
+
+def to_gif(scene, path=None, frames=None, size=480, threads=0):
+    """The animation as an animated GIF, rendered at most size x size (aspect kept, lines keep
+    their widths in pixels). frames: as Scene.render_to (None: all). Returns an Animation; with
+    path, also writes it there."""
+    width, height = _preview_size(scene, size)
+    small = scene.resized(width, height) if (width, height) != (scene.width, scene.height) else scene
+    with tempfile.TemporaryDirectory(prefix="ndrender-gif-") as tmp:
+        files = small.render_to(tmp, frames=frames, threads=threads)
+        target = os.path.join(tmp, "animation.gif")
+        write_gif([str(f) for f in files], target, small.fps, max(width, height))
+        with open(target, "rb") as f:
+            animation = Animation(f.read(), width, height, small.fps)
+    if path is not None:
+        animation.save(path)
+    return animation
+
+
+def show(scene, frames=None, size=480, threads=0):
+    """The scene's animation, for a notebook cell: an Animation that Jupyter shows inline.
+
+    ``ndrender.show(ndrender.Scene.load("scenes/paper_fig1.json"))``
+    """
+    return to_gif(scene, frames=frames, size=size, threads=threads)
+
+
+Scene.to_gif = to_gif

@@ -1,0 +1,83 @@
+#include "python_errors.h"
+
+#include <exception>
+#include <string>
+
+#include "math/rotation_check.h"
+
+namespace ndr::python {
+
+namespace py = pybind11;
+
+namespace {
+
+const char* rotation_error_kind(RotationError::Kind kind) {
+  switch (kind) {
+    case RotationError::Kind::kEmpty:
+      return "empty";
+    case RotationError::Kind::kNotSquare:
+      return "not-square";
+    case RotationError::Kind::kNonFinite:
+      return "non-finite";
+    case RotationError::Kind::kNotOrthogonal:
+      return "not-orthogonal";
+    case RotationError::Kind::kReflection:
+      return "reflection";
+  }
+  return "unknown";
+}
+
+py::object error_class(const char* name) {
+  return py::module_::import("ndrender.errors").attr(name);
+}
+
+// Sets the Python error to an instance of `cls` built with `args` and `kwargs`.
+void raise(const py::object& cls, const py::tuple& args, const py::dict& kwargs) {
+  const py::object instance = cls(*args, **kwargs);
+  PyErr_SetObject(cls.ptr(), instance.ptr());
+}
+
+py::object optional_text(const std::string& s) {
+  if (s.empty()) return py::none();
+  return py::str(s);
+}
+py::object optional_number(int n) {
+  if (n <= 0) return py::none();
+  return py::int_(n);
+}
+
+py::dict location_fields(const InputError& e) {
+  py::dict kwargs;
+  const SourceLocation& where = e.where();
+  kwargs["file"] = optional_text(where.file);
+  kwargs["line"] = optional_number(where.line);
+  kwargs["column"] = optional_number(where.column);
+  kwargs["pointer"] = optional_text(where.json_path);
+  kwargs["message"] = py::str(e.message());
+  return kwargs;
+}
+
+void translate(std::exception_ptr p) {
+  try {
+    if (p) std::rethrow_exception(p);
+  } catch (const SceneInputError& e) {
+    raise(error_class("SceneError"), py::make_tuple(e.what()), location_fields(e));
+  } catch (const RotationError& e) {
+    py::dict kwargs = location_fields(e);
+    kwargs["residual"] = e.residual();
+    kwargs["kind"] = rotation_error_kind(e.kind());
+    raise(error_class("RotationError"), py::make_tuple(e.what()), kwargs);
+  } catch (const InputError& e) {
+    raise(error_class("InputError"), py::make_tuple(e.what()), location_fields(e));
+  } catch (const OutputError& e) {
+    raise(error_class("OutputError"), py::make_tuple(e.what()), py::dict());
+  } catch (const Error& e) {
+    raise(error_class("Error"), py::make_tuple(e.what()), py::dict());
+  }
+}
+
+}  // namespace
+
+void register_error_translator() { py::register_exception_translator(&translate); }
+
+}  // namespace ndr::python

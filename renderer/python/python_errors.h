@@ -1,0 +1,43 @@
+#pragma once
+// How ndrender's C++ errors (core/error.h) reach Python: one exception class each, defined in
+// ndrender/errors.py, with the fields of the CLI's error line kept apart.
+//
+//   ndr::InputError     → ndrender.InputError (a ValueError): .file, .line, .column, .pointer,
+//                         .message (None where unknown); str(e) is the CLI's line after
+//                         "ndrender: error: ".
+//   ndr::RotationError  → ndrender.RotationError (an InputError) with .residual and .kind.
+//   SceneInputError     → ndrender.SceneError (an InputError): any bad input met while loading,
+//                         building or rendering a scene (a key that is no rotation included).
+//   ndr::OutputError    → ndrender.OutputError (an OSError).
+//   other ndr::Error    → ndrender.Error, the base of them all.
+
+#include <pybind11/pybind11.h>
+
+#include <utility>
+
+#include "core/error.h"
+
+namespace ndr::python {
+
+// An InputError met on the way from a scene to its frames; see as_scene_error.
+class SceneInputError : public InputError {
+ public:
+  explicit SceneInputError(const InputError& error) : InputError(error) {}
+};
+
+// Registers the translator above with pybind11 (once, at import).
+void register_error_translator();
+
+// Runs f(), turning any InputError it throws into a SceneInputError.
+template <class F>
+decltype(auto) as_scene_error(F&& f) {
+  try {
+    return std::forward<F>(f)();
+  } catch (const SceneInputError&) {
+    throw;
+  } catch (const InputError& error) {
+    throw SceneInputError(error);
+  }
+}
+
+}  // namespace ndr::python

@@ -1,0 +1,437 @@
+// ndrender.Scene: a built scene (scene/scene.h) and the FrameRenderer that draws its frames.
+//
+// Threads: a Scene is immutable once made (resized() returns a new one). Its FrameRenderer (the
+// projection chain, the framing over the whole animation, the trail paths) is built once, on the
+// first render, under std::call_once, and is itself immutable (frame_renderer.h). Every render
+// call owns its workspace and framebuffer and releases the GIL while it draws, so any number of
+// Python threads may render frames of one Scene at once; the pictures do not depend on threads.
+#include "scene_bindings.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+#include "core/parallel_for.h"
+#include "export/gltf_exporter.h"
+#include "farm/frame_selection.h"
+#include "python_errors.h"
+#include "render/frame_files.h"
+#include "render/frame_renderer.h"
+#include "render/framebuffer.h"
+#include "render/gif_preview.h"
+#include "render/image_writer.h"
+#include "render/render_animation.h"
+#include "scene/scene_builder.h"
+#include "scene/scene_limits.h"
+#include "scene/scene_loader.h"
+#include "scene/scene_parser.h"
+#include "scene/scene_summary.h"
+
+namespace ndr::python {
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Held by unique_ptr (the once_flag makes it neither copyable nor movable).
+class PythonScene {
+ public:
+  explicit PythonScene(Scene scene) : scene_(std::make_shared<const Scene>(std::move(scene))) {}
+
+  const Scene& scene() const { return *scene_; }
+
+  // Built on first use; thread-safe (call with the GIL released: it may take a while).
+  const FrameRenderer& renderer() const {
+    std::call_once(renderer_once_,
+                   [this] { renderer_ = std::make_unique<const FrameRenderer>(*scene_); });
+    return *renderer_;
+  }
+
+ private:
+  std::shared_ptr<const Scene> scene_;
+  mutable std::once_flag renderer_once_;
+  mutable std::unique_ptr<const FrameRenderer> renderer_;
+};
+
+// A scene from JSON text; without a "name" it is called "scene" (the default output folder).
+Scene scene_from_json(const std::string& text, const std::string& file,
+                      const std::string& directory) {
+  const SceneDescription description = parse_scene(text, file, directory);
+  Scene scene = build_scene(description);
+  if (!description.name) scene.name = "scene";
+  return scene;
+}
+
+std::string frame_range_text(int frame_count) {
+  return "expected a frame 0 … " + std::to_string(frame_count - 1) + " of this " +
+         std::to_string(frame_count) + "-frame animation";
+}
+
+int checked_frame(long long frame, int frame_count, const char* what) {
+  if (frame < 0 || frame >= frame_count) {
+    throw InputError(std::string(what) + ": " + std::to_string(frame) + " is not a frame; " +
+                     frame_range_text(frame_count));
+  }
+  return static_cast<int>(frame);
+}
+
+// frames: None (all), an int, "A-B" (as --frames), or an iterable of ints (sorted, each once).
+std::vector<int> frames_of(const py::object& frames, int frame_count) {
+  if (frames.is_none()) return select_frames(frame_count, std::nullopt, std::nullopt);
+  if (py::isinstance<py::str>(frames)) {
+    const FrameRange range = parse_frame_range(frames.cast<std::string>(), frame_count, "frames");
+    return select_frames(frame_count, range, std::nullopt);
+  }
+  if (py::isinstance<py::int_>(frames)) {
+    return {checked_frame(frames.cast<long long>(), frame_count, "frames")};
+  }
+  std::vector<int> out;
+  for (const py::handle f : py::iter(frames)) {
+    out.push_back(checked_frame(f.cast<long long>(), frame_count, "frames"));
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  if (out.empty()) throw InputError("frames: the list is empty; expected at least one frame");
+  return out;
+}
+
+int threads_of(int threads) {
+  if (threads < 0) {
+    throw InputError("threads: " + std::to_string(threads) +
+                     " is negative; expected 0 (every core) or a count");
+  }
+  return threads > 0 ? threads : hardware_threads();
+}
+
+enum class PixelType { kLinearFloat, kSrgb8 };
+
+PixelType pixel_type_of(const py::object& dtype) {
+  if (dtype.is_none()) return PixelType::kLinearFloat;
+  const py::dtype d = py::dtype::from_args(dtype);
+  if (d.equal(py::dtype::of<float>())) return PixelType::kLinearFloat;
+  if (d.equal(py::dtype::of<std::uint8_t>())) return PixelType::kSrgb8;
+  throw py::type_error("dtype: " + py::str(static_cast<const py::handle&>(d)).cast<std::string>() +
+                       "; expected numpy.float32 (linear, premultiplied) or numpy.uint8 (sRGB)");
+}
+
+// The framebuffer's pixels into `out` (height × width × 4): float32 as they are, or uint8 as the
+// PNG writer quantises them (render/image_writer.h), with alpha 255 where the scene is opaque.
+void copy_pixels(const Framebuffer& fb, PixelType type, bool alpha, void* out) {
+  const std::size_t row_values = std::size_t(fb.width()) * 4;
+  if (type == PixelType::kLinearFloat) {
+    auto* dst = static_cast<float*>(out);
+    for (int y = 0; y < fb.height(); ++y) {
+      std::memcpy(dst + y * row_values, fb.row(y), row_values * sizeof(float));
+    }
+    return;
+  }
+  auto* dst = static_cast<std::uint8_t*>(out);
+  std::vector<std::uint8_t> rgb(std::size_t(fb.width()) * 3);
+  for (int y = 0; y < fb.height(); ++y) {
+    std::uint8_t* row = dst + y * row_values;
+    if (alpha) {
+      quantise_srgb8_row(fb.row(y), fb.width(), true, row);
+      continue;
+    }
+    // An opaque scene: the PNG writer writes RGB, so quantise as it does and add alpha 255.
+    quantise_srgb8_row(fb.row(y), fb.width(), false, rgb.data());
+    for (int x = 0; x < fb.width(); ++x) {
+      std::memcpy(row + 4 * x, rgb.data() + 3 * x, 3);
+      row[4 * x + 3] = 255;
+    }
+  }
+}
+
+py::object render_frame(const PythonScene& self, long long frame_number, const py::object& dtype,
+                        int threads, bool depth) {
+  const Scene& scene = self.scene();
+  const int frame = as_scene_error(
+      [&] { return checked_frame(frame_number, scene.animation.frame_count, "frame"); });
+  const PixelType type = pixel_type_of(dtype);
+  const int tile_threads = threads_of(threads);
+  as_scene_error([&] { return frames_in_flight_that_fit(scene, depth); });  // refuses too large
+  const std::vector<py::ssize_t> shape{scene.image.height, scene.image.width, 4};
+  py::array image = type == PixelType::kLinearFloat ? py::array(py::array_t<float>(shape))
+                                                    : py::array(py::array_t<std::uint8_t>(shape));
+  std::optional<py::array_t<float>> depth_plane;
+  if (depth) depth_plane.emplace(std::vector<py::ssize_t>{scene.image.height, scene.image.width});
+  void* pixels = image.mutable_data();
+  float* depth_out = depth_plane ? depth_plane->mutable_data() : nullptr;
+  const bool alpha = scene.image.background_alpha < 1.0f;
+  {
+    py::gil_scoped_release release;
+    as_scene_error([&] {
+      const FrameRenderer& renderer = self.renderer();
+      FrameWorkspace workspace;
+      Framebuffer framebuffer;
+      renderer.render(frame, workspace, framebuffer, depth, tile_threads);
+      copy_pixels(framebuffer, type, alpha, pixels);
+      if (depth_out) {
+        for (int y = 0; y < framebuffer.height(); ++y) {
+          std::memcpy(depth_out + std::size_t(y) * framebuffer.width(), framebuffer.depth_row(y),
+                      std::size_t(framebuffer.width()) * sizeof(float));
+        }
+      }
+      return 0;
+    });
+  }
+  if (depth_plane) return py::make_tuple(image, *depth_plane);
+  return image;
+}
+
+fs::path output_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) {
+    throw OutputError(dir.string(), "cannot create the output folder" +
+                                        (ec ? ": " + ec.message() : std::string()));
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw OutputError(dir.string(), "the output folder is not writable");
+  }
+  return dir;
+}
+
+// Runs work() on its own thread with the GIL released, checking for Python signals (Ctrl-C, a
+// notebook's interrupt) every 50 ms: on one, *cancel is set, work() is awaited (it finishes what
+// is in flight) and the KeyboardInterrupt is raised.
+template <class T, class Work>
+T run_interruptible(std::atomic<bool>* cancel, Work work) {
+  std::future<T> result;
+  {
+    py::gil_scoped_release release;
+    result = std::async(std::launch::async, std::move(work));
+  }
+  for (;;) {
+    bool ready;
+    {
+      py::gil_scoped_release release;
+      ready = result.wait_for(std::chrono::milliseconds(50)) == std::future_status::ready;
+    }
+    if (ready) return result.get();
+    if (PyErr_CheckSignals() != 0) {
+      cancel->store(true);
+      {
+        py::gil_scoped_release release;
+        result.wait();
+      }
+      try {
+        result.get();
+      } catch (...) {
+        // The interrupt is what the user asked about; the render's own error is secondary.
+      }
+      throw py::error_already_set();
+    }
+  }
+}
+
+std::vector<fs::path> render_to(const PythonScene& self, const fs::path& dir,
+                                const py::object& frames, const std::string& format, int bits,
+                                int threads, bool resume) {
+  const Scene& scene = self.scene();
+  RenderOptions options;
+  as_scene_error([&] {
+    options.format = parse_image_format(format);
+    options.frames = frames_of(frames, scene.animation.frame_count);
+    return 0;
+  });
+  if (bits != 8 && bits != 16) {
+    throw InputError("bits: " + std::to_string(bits) + "; expected 8 or 16");
+  }
+  options.bits = bits;
+  options.threads = threads_of(threads);
+  options.resume = resume;
+  as_scene_error([&] { return plan_render_threads(scene, options); });  // refuses too large
+  options.output_dir = output_folder(dir);
+  std::atomic<bool> cancel{false};
+  options.cancel = &cancel;
+  run_interruptible<int>(&cancel, [&] {
+    as_scene_error([&] { return render_animation(scene, options); });
+    return 0;
+  });
+  std::vector<fs::path> files;
+  for (int frame : options.frames) files.push_back(frame_file(scene, options, frame));
+  return files;
+}
+
+void export_gltf_file(const PythonScene& self, const fs::path& path, const py::object& frames,
+                      int max_keys, bool step) {
+  const Scene& scene = self.scene();
+  GltfExportOptions options;
+  options.max_keys = max_keys;
+  options.interpolation = step ? KeyInterpolation::kStep : KeyInterpolation::kLinear;
+  as_scene_error([&] {
+    if (!frames.is_none()) {
+      const std::vector<int> selected = frames_of(frames, scene.animation.frame_count);
+      const FrameRange range{selected.front(), selected.back()};
+      if (static_cast<int>(selected.size()) != range.last - range.first + 1) {
+        throw InputError(
+            "frames: not one range of consecutive frames; expected \"A-B\", "
+            "range(A, B + 1) or None");
+      }
+      options.frames = range;
+    }
+    if (max_keys < 2 || max_keys > kMaxGltfMaxKeys) {
+      throw InputError("max_keys: " + std::to_string(max_keys) + "; expected 2 … " +
+                       std::to_string(kMaxGltfMaxKeys));
+    }
+    return 0;
+  });
+  py::gil_scoped_release release;
+  as_scene_error([&] {
+    export_gltf(scene, path, options);
+    return 0;
+  });
+}
+
+std::unique_ptr<PythonScene> resized(const PythonScene& self, int width, int height) {
+  Scene scene = self.scene();
+  as_scene_error([&] {
+    check_image_size(width, height, "width/height");
+    return 0;
+  });
+  scene.image.width = width;
+  scene.image.height = height;
+  return std::make_unique<PythonScene>(std::move(scene));
+}
+
+const char* const kSceneDoc = R"(A built ndrender scene (the format: scenes/README.md).
+
+Scene.load(path) and Scene.from_dict(d) raise SceneError, with .file, .line, .column, .pointer
+and .message, for any problem of the scene. A Scene is immutable (resized() returns a new one);
+any number of threads may render frames of one Scene at once: every render releases the GIL.)";
+
+}  // namespace
+
+void bind_scenes(py::module_& m) {
+  py::class_<PythonScene>(m, "Scene", kSceneDoc)
+      .def_static(
+          "load",
+          [](const fs::path& path) {
+            py::gil_scoped_release release;
+            return std::make_unique<PythonScene>(as_scene_error([&] { return load_scene(path); }));
+          },
+          py::arg("path"),
+          "Reads, checks and builds a scene file (JSON with comments), as `ndrender check` does; "
+          "relative file names in it are relative to its folder.")
+      .def_static(
+          "from_json",
+          [](const std::string& text, const std::string& file, const fs::path& directory) {
+            py::gil_scoped_release release;
+            return std::make_unique<PythonScene>(
+                as_scene_error([&] { return scene_from_json(text, file, directory.string()); }));
+          },
+          py::arg("text"), py::arg("file") = "<json>", py::arg("directory") = ".",
+          "A scene from JSON text; `file` names it in errors, `directory` is where its relative "
+          "file names point. Without a \"name\" the scene is called \"scene\".")
+      .def_static(
+          "from_dict",
+          [](const py::object& d, const fs::path& directory) {
+            // json.dumps with one key a line, so that errors point at a line of that text; numpy
+            // arrays and numbers become lists and numbers.
+            const py::cpp_function plain([](const py::object& o) -> py::object {
+              if (py::hasattr(o, "tolist")) return o.attr("tolist")();
+              throw py::type_error(std::string(py::str(py::type::of(o))) +
+                                   " is not JSON; expected dicts, lists, strings, numbers, bools, "
+                                   "None or numpy arrays");
+            });
+            const std::string text =
+                py::module_::import("json")
+                    .attr("dumps")(d, py::arg("indent") = 2, py::arg("allow_nan") = false,
+                                   py::arg("default") = plain)
+                    .cast<std::string>();
+            py::gil_scoped_release release;
+            return std::make_unique<PythonScene>(as_scene_error(
+                [&] { return scene_from_json(text, "<dict>", directory.string()); }));
+          },
+          py::arg("d"), py::arg("directory") = ".",
+          "A scene from a dict of the scene file's form (numpy arrays allowed as values). Errors "
+          "name \"<dict>\" with the line and column of json.dumps(d, indent=2) and the JSON "
+          "pointer. Without a \"name\" the scene is called \"scene\".")
+      .def_property_readonly("name", [](const PythonScene& s) { return s.scene().name; })
+      .def_property_readonly("source", [](const PythonScene& s) { return s.scene().source_path; })
+      .def_property_readonly(
+          "dim", [](const PythonScene& s) { return s.scene().dim; }, "n")
+      .def_property_readonly("frame_count",
+                             [](const PythonScene& s) { return s.scene().animation.frame_count; })
+      .def_property_readonly("fps", [](const PythonScene& s) { return s.scene().animation.fps; })
+      .def_property_readonly("width", [](const PythonScene& s) { return s.scene().image.width; })
+      .def_property_readonly("height", [](const PythonScene& s) { return s.scene().image.height; })
+      .def_property_readonly(
+          "objects",
+          [](const PythonScene& s) {
+            std::vector<std::string> names;
+            for (const SceneObject& o : s.scene().objects) names.push_back(o.name);
+            return names;
+          },
+          "The objects' names, in scene order.")
+      .def_property_readonly(
+          "summary", [](const PythonScene& s) { return summarize_scene(s.scene()); },
+          "What `ndrender check` prints: n, frames, image, objects and the estimated cost.")
+      .def("resized", &resized, py::arg("width"), py::arg("height"),
+           "The same scene at another image size (as `ndrender render --width W --height H`).")
+      .def("render", &render_frame, py::arg("frame"), py::arg("dtype") = py::none(),
+           py::arg("threads") = 0, py::arg("depth") = false,
+           R"(Frame `frame` as an (height, width, 4) numpy array.
+
+dtype=numpy.float32 (the default): linear light, premultiplied RGBA, the framebuffer itself.
+dtype=numpy.uint8: sRGB with straight alpha, quantised as the PNG writer does (alpha 255 when the
+scene's background is opaque), so it equals the PNG `ndrender render` writes.
+threads: how many threads draw the frame's tiles (0: every core); the picture is the same for any
+count. depth=True also returns the (height, width) float32 depth plane (+inf where nothing was
+drawn), the EXR's Z channel: (image, depth). The GIL is released while drawing.)")
+      .def("render_to", &render_to, py::arg("dir"), py::arg("frames") = py::none(),
+           py::arg("format") = "png", py::arg("bits") = 8, py::arg("threads") = 0,
+           py::arg("resume") = false,
+           R"(Renders frames into files dir/frame_0000.png ..., as `ndrender render SCENE -o dir`.
+
+frames: None (all), an int, "A-B" (as --frames) or an iterable of frame numbers. format: "png" or
+"exr"; bits: 8 or 16 (PNG). threads: 0 for every core. resume=True skips complete frames.
+Returns the files' paths. Frames are written atomically; the GIL is released, and Ctrl-C (or a
+notebook's interrupt) finishes the frames in flight and raises KeyboardInterrupt.)")
+      .def("export_gltf", &export_gltf_file, py::arg("path"), py::arg("frames") = py::none(),
+           py::arg("max_keys") = kDefaultGltfMaxKeys, py::arg("step") = false,
+           "Writes the animation as glTF (.glb or .gltf), as `ndrender export gltf`: frames is "
+           "None, \"A-B\" or range(A, B + 1); at most max_keys keyed frames; step=True holds each "
+           "key instead of cross-fading.")
+      .def("__repr__", [](const PythonScene& s) {
+        const Scene& scene = s.scene();
+        return "<ndrender.Scene '" + printable(scene.name) + "': " + std::to_string(scene.dim) +
+               "-D, " + std::to_string(scene.objects.size()) + " objects, " +
+               std::to_string(scene.animation.frame_count) + " frames, " +
+               std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) + ">";
+      });
+
+  m.def(
+      "write_gif",
+      [](const std::vector<fs::path>& frames, const fs::path& target, double fps, int max_size) {
+        if (frames.empty()) throw InputError("frames: no frame files; expected at least one");
+        if (!(fps > 0)) throw InputError("fps: not positive; expected frames per second > 0");
+        if (max_size < 1) throw InputError("max_size: below 1; expected a size in pixels");
+        py::gil_scoped_release release;
+        write_gif_preview(frames, target, fps, max_size);
+      },
+      py::arg("frames"), py::arg("target"), py::arg("fps"), py::arg("max_size") = 640,
+      "An animated GIF from frame files (PNG or EXR), as `ndrender render --gif` writes it: "
+      "scaled down in linear light to fit max_size × max_size, looping forever.");
+}
+
+}  // namespace ndr::python

@@ -1,0 +1,202 @@
+"""Scenes from Python: errors with fields, frames equal to the CLI's files, exports, threads."""
+
+import copy
+import json
+import threading
+
+import numpy as np
+import pytest
+
+import ndrender
+from conftest import SOURCE_DIR, cli_error_line, read_png, run_cli, small_scene_dict
+
+
+def write_scene(path, d):
+    path.write_text(json.dumps(d, indent=2))
+    return path
+
+
+def test_load_and_properties(small_scene_file):
+    s = ndrender.Scene.load(small_scene_file)
+    assert (s.name, s.dim, s.frame_count, s.fps, s.width, s.height) == \
+        ("small_cube", 4, 8, 10.0, 96, 64)
+    assert s.objects == ["hypercube"] and s.source == str(small_scene_file)
+    assert "4-D" in repr(s) and "hypercube" in s.summary
+    r = s.resized(40, 30)
+    assert (r.width, r.height, s.width) == (40, 30, 96)
+    assert r.render(0).shape == (30, 40, 4)
+
+
+def test_load_error_has_the_fields_of_the_cli_line(tmp_path):
+    d = small_scene_dict()
+    d["objects"][0]["style"] = {"edge_colour": "#ff0000"}
+    path = write_scene(tmp_path / "bad.json", d)
+    line = cli_error_line("check", path)
+    with pytest.raises(ndrender.SceneError) as info:
+        ndrender.Scene.load(path)
+    e = info.value
+    assert str(e) == line
+    assert e.file == str(path) and e.pointer == "/objects/0/style/edge_colour"
+    assert isinstance(e.line, int) and isinstance(e.column, int)
+    assert line == f"{e.file}:{e.line}:{e.column}: {e.pointer}: {e.message}"
+    # The line and column are those of the key in the file.
+    text_line = path.read_text().splitlines()[e.line - 1]
+    assert text_line[e.column - 1:].startswith('"edge_colour"')
+    assert "did you mean \"edge_color\"" in e.message
+    assert isinstance(e, ndrender.InputError) and isinstance(e, ValueError)
+
+
+def test_syntax_and_missing_file_errors(tmp_path):
+    path = tmp_path / "broken.json"
+    path.write_text('{"dim": 4,\n  "objects": [ }')
+    line = cli_error_line("check", path)
+    with pytest.raises(ndrender.SceneError) as info:
+        ndrender.Scene.load(path)
+    assert str(info.value) == line and info.value.line == 2
+    with pytest.raises(ndrender.SceneError) as info:
+        ndrender.Scene.load(tmp_path / "missing.json")
+    assert str(info.value) == cli_error_line("check", tmp_path / "missing.json")
+
+
+def test_a_key_that_is_no_rotation_is_a_scene_error(tmp_path):
+    d = small_scene_dict()
+    d["objects"][0]["keys"][1] = {"frame": 7, "matrix": [[1, 0, 0, 0], [0, 1, 0, 0],
+                                                         [0, 0, 1, 0], [0, 0, 0, 2]]}
+    path = write_scene(tmp_path / "pose.json", d)
+    line = cli_error_line("check", path)
+    with pytest.raises(ndrender.SceneError) as info:
+        ndrender.Scene.load(path)
+    assert str(info.value) == line
+    assert info.value.pointer.startswith("/objects/0/keys/1")
+
+
+def test_from_dict(tmp_path):
+    d = small_scene_dict()
+    s = ndrender.Scene.from_dict(d)
+    assert s.frame_count == 8 and s.name == "small_cube"
+    nameless = copy.deepcopy(d)
+    del nameless["name"]
+    assert ndrender.Scene.from_dict(nameless).name == "scene"
+    # numpy values are accepted as lists and numbers.
+    d2 = copy.deepcopy(d)
+    d2["image"]["width"] = np.int64(50)
+    d2["objects"][0]["keys"][0]["rotations"] = np.array([[0, 3, 10]])
+    assert ndrender.Scene.from_dict(d2).width == 50
+    bad = copy.deepcopy(d)
+    bad["animation"]["frames"] = -3
+    with pytest.raises(ndrender.SceneError) as info:
+        ndrender.Scene.from_dict(bad)
+    e = info.value
+    assert e.file == "<dict>" and e.pointer == "/animation/frames"
+    assert e.line is not None and e.message in str(e)
+    with pytest.raises(TypeError):
+        ndrender.Scene.from_dict({"dim": 4, "objects": [object()]})
+    # The same dict from the same text gives the same scene as the file.
+    path = write_scene(tmp_path / "small_cube.json", d)
+    assert np.array_equal(ndrender.Scene.load(path).render(3), s.render(3))
+
+
+@pytest.mark.parametrize("image", [{}, {"background": "#204060", "background_alpha": 0.5}])
+def test_render_uint8_equals_the_cli_png(tmp_path, image):
+    # The same pipeline and the same quantisation as the PNG writer: equal bytes, no tolerance.
+    d = small_scene_dict(**image)
+    path = write_scene(tmp_path / "small_cube.json", d)
+    out = tmp_path / "cli"
+    run_cli("render", path, "-o", out, "-q")
+    s = ndrender.Scene.load(path)
+    opaque = not image
+    for frame in range(s.frame_count):
+        png = read_png(out / f"frame_{frame:04d}.png")
+        pixels = s.render(frame, dtype=np.uint8)
+        assert pixels.shape == (64, 96, 4) and pixels.dtype == np.uint8
+        if opaque:
+            assert png.shape[2] == 3 and (pixels[..., 3] == 255).all()
+            assert np.array_equal(pixels[..., :3], png), frame
+        else:
+            assert png.shape[2] == 4
+            assert np.array_equal(pixels, png), frame
+
+
+def test_render_float_is_linear_premultiplied(tmp_path):
+    d = small_scene_dict(background="#ffffff")
+    s = ndrender.Scene.from_dict(d)
+    image = s.render(0)
+    assert image.dtype == np.float32 and image.shape == (64, 96, 4)
+    assert np.array_equal(image[0, 0], np.ones(4, dtype=np.float32))  # white, opaque corner
+    assert image[..., :3].min() < 0.5  # the cube's dark edges are drawn
+    image2, depth = s.render(0, depth=True)
+    assert np.array_equal(image, image2) and depth.shape == (64, 96)
+    assert np.isinf(depth[0, 0]) and np.isfinite(depth).any()
+    # One thread or many: the same picture (frame_renderer.h).
+    assert np.array_equal(s.render(5, threads=1), s.render(5, threads=3))
+
+
+def test_frame_errors():
+    s = ndrender.Scene.from_dict(small_scene_dict())
+    with pytest.raises(ndrender.SceneError) as info:
+        s.render(8)
+    assert "8 is not a frame" in str(info.value) and "0 … 7" in str(info.value)
+    with pytest.raises(ndrender.SceneError):
+        s.render(-1)
+    with pytest.raises(TypeError):
+        s.render(0, dtype=np.float64)
+    with pytest.raises(ndrender.SceneError):
+        s.render_to("/nonexistent-dir-never", frames=[99])
+    with pytest.raises(ndrender.SceneError):
+        s.render_to("/nonexistent-dir-never", frames="3-20")
+
+
+def test_render_to_writes_the_files_of_the_cli(tmp_path, small_scene_file):
+    cli_dir, py_dir = tmp_path / "cli", tmp_path / "py"
+    run_cli("render", small_scene_file, "-o", cli_dir, "--frames", "2-5", "-q")
+    s = ndrender.Scene.load(small_scene_file)
+    files = s.render_to(py_dir, frames="2-5")
+    assert [f.name for f in files] == [f"frame_{k:04d}.png" for k in range(2, 6)]
+    for f in files:
+        assert f.read_bytes() == (cli_dir / f.name).read_bytes(), f.name
+    assert [f.name for f in s.render_to(py_dir, frames=[7, 1, 7])] == \
+        ["frame_0001.png", "frame_0007.png"]
+    exr = s.render_to(tmp_path / "exr", frames=0, format="exr")
+    assert exr[0].suffix == ".exr" and exr[0].stat().st_size > 0
+    with pytest.raises(ndrender.OutputError):
+        s.render_to(small_scene_file / "sub", frames=0)  # a file is in the way
+    with pytest.raises(ndrender.InputError):
+        s.render_to(py_dir, bits=12)
+
+
+def test_export_gltf_equals_the_cli(tmp_path, small_scene_file):
+    run_cli("export", "gltf", small_scene_file, "-o", tmp_path / "cli.glb")
+    ndrender.Scene.load(small_scene_file).export_gltf(tmp_path / "py.glb")
+    assert (tmp_path / "py.glb").read_bytes() == (tmp_path / "cli.glb").read_bytes()
+    run_cli("export", "gltf", small_scene_file, "-o", tmp_path / "cli2.gltf", "--frames", "1-4",
+            "--step")
+    ndrender.Scene.load(small_scene_file).export_gltf(tmp_path / "py2.gltf", frames="1-4",
+                                                       step=True)
+    assert (tmp_path / "py2.gltf").read_bytes() == (tmp_path / "cli2.gltf").read_bytes()
+    with pytest.raises(ndrender.SceneError):
+        ndrender.Scene.load(small_scene_file).export_gltf(tmp_path / "x.glb", frames=[1, 3])
+
+
+def test_threads_render_one_scene_at_once():
+    s = ndrender.Scene.from_dict(small_scene_dict(frames=16))
+    expected = [s.render(k, threads=1) for k in range(16)]
+    results = {}
+
+    def work(k):
+        results[k] = s.render(k, threads=1)
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(16)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for k in range(16):
+        assert np.array_equal(results[k], expected[k]), k
+
+
+def test_the_default_scene_renders():
+    s = ndrender.Scene.load(SOURCE_DIR / "scenes" / "paper_fig1.json")
+    assert s.frame_count == 60 and s.dim == 4
+    image = s.resized(160, 120).render(30, dtype=np.uint8)
+    assert image.shape == (120, 160, 4)
+    assert (image[..., :3] < 128).any()  # dark lines on the white background
