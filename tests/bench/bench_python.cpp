@@ -39,6 +39,13 @@ Eigen::MatrixXd rotation16() {
   return q;
 }
 
+// The time of one call (the CPU time divided by the calls), shown as "per_call".
+void set_per_call(benchmark::State& state) {
+  state.counters["per_call"] =
+      benchmark::Counter(kCallsPerIteration, benchmark::Counter::kIsIterationInvariantRate |
+                                                 benchmark::Counter::kInvert);
+}
+
 void bm_cpp_power(benchmark::State& state) {
   const ndr::RotationPower p(rotation16());
   double x = 0.3;
@@ -49,9 +56,7 @@ void bm_cpp_power(benchmark::State& state) {
       benchmark::ClobberMemory();
     }
   }
-  state.counters["per_call_us"] =
-      benchmark::Counter(kCallsPerIteration * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
-                                                        benchmark::Counter::kInvert);
+  set_per_call(state);
 }
 
 void bm_python_power(benchmark::State& state) {
@@ -67,9 +72,7 @@ def loop(calls, x=0.3):
            scope);
   const py::object loop = scope["loop"];
   for (auto _ : state) loop(kCallsPerIteration);
-  state.counters["per_call_us"] =
-      benchmark::Counter(kCallsPerIteration * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
-                                                        benchmark::Counter::kInvert);
+  set_per_call(state);
 }
 
 void bm_python_call(benchmark::State& state) {
@@ -82,9 +85,7 @@ void bm_python_call(benchmark::State& state) {
       benchmark::DoNotOptimize(r.ptr());
     }
   }
-  state.counters["per_call_us"] =
-      benchmark::Counter(kCallsPerIteration * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
-                                                        benchmark::Counter::kInvert);
+  set_per_call(state);
 }
 
 // The fastest repetition of each benchmark's CPU time per call, for the summary.

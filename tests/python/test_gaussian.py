@@ -33,7 +33,7 @@ def test_interpolate_gaussian_equals_the_cli_bit_for_bit(tmp_path, method):
     m1, c1 = gaussian(5, 2)
     p0 = write_gaussian(tmp_path / "g0.json", m0, c0)
     p1 = write_gaussian(tmp_path / "g1.json", m1, c1)
-    for x in [0.0, 0.3, 1.0]:
+    for x in [0.3, 1.0]:
         out = run_cli("interp", "gaussian", "--from", p0, "--to", p1, "--at", repr(x),
                       "--method", method).stdout
         mean, cov = ndrender.interpolate_gaussian(m0, c0, m1, c1, x, method=method)

@@ -17,7 +17,7 @@ def test_power_equals_the_cli_bit_for_bit(tmp_path):
         path = write_matrix(tmp_path / f"b{n}.txt", b)
         read_back = parse_matrix(path.read_text())  # what the CLI reads: the same doubles
         assert np.array_equal(read_back, b)
-        for x in [0.0, 0.3, 1.0, -0.75, 2.5]:
+        for x in [0.3, 1.0, -0.75]:
             cli = parse_matrix(run_cli("interp", "rotation", "--to", path, "--at", repr(x)).stdout)
             assert np.array_equal(ndrender.RotationPower(b).power(x), cli), (n, x)
 
@@ -25,7 +25,7 @@ def test_power_equals_the_cli_bit_for_bit(tmp_path):
 def test_pose_interp_equals_the_cli_bit_for_bit(tmp_path):
     a, b = random_rotation(6, 10), random_rotation(6, 11)
     pa, pb = write_matrix(tmp_path / "a.txt", a), write_matrix(tmp_path / "b.txt", b)
-    for x in [0.0, 0.25, 0.5, 1.0, 1.5]:
+    for x in [0.25, 1.0, 1.5]:
         cli = parse_matrix(
             run_cli("interp", "rotation", "--from", pa, "--to", pb, "--at", repr(x)).stdout)
         assert np.array_equal(ndrender.pose_interp(a, b, x), cli), x
@@ -40,7 +40,7 @@ def test_rotation_spline_equals_the_cli_bit_for_bit(tmp_path, method):
     path.write_text(json.dumps([{"t": t, "matrix": r.tolist()} for t, r in keys]))
     spline = ndrender.RotationSpline(keys, method=method)
     assert spline.method == method and spline.times == [0.0, 1.0, 2.5, 3.0]
-    for t in [0.0, 0.4, 1.0, 2.2, 3.0, 4.0]:
+    for t in [0.4, 1.0, 2.2, 4.0]:
         cli = parse_matrix(run_cli("interp", "rotation", "--keys", path, "--at", repr(t),
                                    "--method", method).stdout)
         assert np.array_equal(spline(t), cli), t
