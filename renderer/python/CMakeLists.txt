@@ -21,6 +21,7 @@ set_target_properties(ndrender_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${NDRENDER_PYTHON_PACKAGE_DIR})
 target_link_libraries(ndrender_python PRIVATE ndrender_lib ndrender_warnings)
+target_compile_definitions(ndrender_python PRIVATE NDRENDER_VERSION="${PROJECT_VERSION}")
 # The static library's own symbols stay inside the module (no clash with another extension that
 # links Eigen or OpenImageIO code of another version).
 target_link_options(ndrender_python PRIVATE -Wl,--exclude-libs,ALL)

@@ -10,6 +10,7 @@
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "ndrender's library for Python: SO(n) powers, Gaussian interpolation, scenes.";
+  m.attr("__version__") = NDRENDER_VERSION;
   ndr::python::register_error_translator();
   ndr::python::bind_rotations(m);
   ndr::python::bind_gaussians(m);

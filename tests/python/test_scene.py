@@ -200,3 +200,24 @@ def test_the_default_scene_renders():
     image = s.resized(160, 120).render(30, dtype=np.uint8)
     assert image.shape == (120, 160, 4)
     assert (image[..., :3] < 128).any()  # dark lines on the white background
+
+
+def test_render_to_stops_on_keyboard_interrupt(tmp_path):
+    # SIGINT arrives while render_to runs with the GIL released: it finishes the frames in
+    # flight, raises KeyboardInterrupt, and leaves only complete frames (no temporaries).
+    import os
+    import signal
+
+    s = ndrender.Scene.from_dict(small_scene_dict(frames=3000, width=200, height=150))
+    timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            s.render_to(tmp_path, threads=2)
+    finally:
+        timer.cancel()
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert 0 < len(names) < 3000, len(names)  # stopped early, after some frames
+    assert all(n.startswith("frame_") and n.endswith(".png") for n in names), names[:5]
+    last = read_png(tmp_path / names[-1])
+    assert last.shape == (150, 200, 3)  # the last one written is whole

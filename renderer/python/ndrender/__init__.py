@@ -18,6 +18,7 @@ GIL; the maths functions are short and keep it.
 
 from .errors import Error, InputError, OutputError, RotationError, SceneError
 from ._core import (
+    __version__,
     GaussianInterpolation,
     PoseInterpolation,
     RotationPower,
