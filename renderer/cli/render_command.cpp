@@ -12,6 +12,10 @@
 //   --gif                afterwards, assemble DIR/preview.gif from every frame of the --frames
 //   range
 //                        (all shards' frames must be on disk)
+//   --video FILE         a video of the frames (render/render_video.h, video_format.h): streamed
+//                        to ffmpeg as they render, with no frame files unless -o is given too;
+//                        with --resume, made from the frame files on disk (every frame of the
+//                        --frames range must be there: a farm's shards render them first)
 //   -q                   no progress bar and no summary line
 // Ctrl-C (SIGINT) or SIGTERM: the frames in flight are finished, no new frame is started, and the
 // command exits with 130; a second signal kills at once (no finished frame is ever lost, and no
@@ -22,6 +26,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -38,6 +43,9 @@
 #include "render/gif_preview.h"
 #include "render/progress.h"
 #include "render/render_animation.h"
+#include "render/render_video.h"
+#include "render/video_encoder.h"
+#include "render/video_format.h"
 #include "scene/scene_limits.h"
 #include "scene/scene_loader.h"
 
@@ -60,6 +68,10 @@ struct RenderCommandOptions {
   bool resume = false;
   bool gif = false;
   bool quiet = false;
+  std::string video;  // --video FILE
+  int quality = -1;   // -1: the format's default CRF
+  std::string preset = "medium";
+  GifSettings gif_settings;
 };
 
 // The interruption flag. A signal handler can only reach a global; a lock-free atomic<bool> is
@@ -108,6 +120,54 @@ fs::path output_folder(const RenderCommandOptions& o, const Scene& scene) {
   return dir;
 }
 
+// --video's settings from the options; throws InputError.
+VideoSettings video_settings(const RenderCommandOptions& o) {
+  VideoSettings settings;
+  settings.format = parse_video_format(o.video);
+  if (o.quality >= 0) settings.quality = o.quality;
+  settings.preset = parse_encoder_preset(o.preset);
+  settings.gif = o.gif_settings;
+  check_video_settings(settings);
+  return settings;
+}
+
+// The folder the video goes into, created if missing (as -o's folder is).
+void make_video_folder(const fs::path& file) {
+  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) {
+    throw OutputError(file.string(), "cannot create the video's folder" +
+                                         (ec ? ": " + ec.message() : std::string()));
+  }
+}
+
+// Every frame file of the animation's range (all shards'), or OutputError naming the first
+// missing one and what to do.
+std::vector<fs::path> frames_on_disk(const Scene& scene, const RenderOptions& options,
+                                     const std::optional<FrameRange>& range,
+                                     const std::string& what, const fs::path& target) {
+  std::vector<fs::path> files;
+  std::vector<int> missing;
+  for (int frame : select_frames(scene.animation.frame_count, range, std::nullopt)) {
+    fs::path path = frame_file(scene, options, frame);
+    std::error_code ec;
+    if (fs::is_regular_file(path, ec)) {
+      files.push_back(std::move(path));
+    } else {
+      missing.push_back(frame);
+    }
+  }
+  if (!missing.empty()) {
+    throw OutputError(target.string(),
+                      "cannot assemble the " + what + ": " + std::to_string(missing.size()) +
+                          " frames of the range are not rendered yet (the first is frame " +
+                          std::to_string(missing.front()) +
+                          "); render them (all shards), then rerun with --resume");
+  }
+  return files;
+}
+
 int run_render(const RenderCommandOptions& o) {
   Scene scene = load_scene(o.scene);
   if (o.width > 0) scene.image.width = o.width;
@@ -127,6 +187,22 @@ int run_render(const RenderCommandOptions& o) {
       o.shard.empty() ? shard_from_environment() : parse_shard(o.shard, "--shard");
   options.frames = select_frames(frame_count, range, shard);
 
+  // --video: checked before any work, ffmpeg included (exit 3 naming the package).
+  std::optional<VideoOutput> video;
+  if (!o.video.empty()) {
+    video.emplace();
+    video->file = o.video;
+    video->settings = video_settings(o);
+    if (!o.resume && shard && shard->count > 1) {
+      throw InputError("--video with shard " + std::to_string(shard->index) + "/" +
+                       std::to_string(shard->count) +
+                       ": a shard renders part of the animation only; render the shards' frames "
+                       "with -o DIR, then make the video with --resume --video");
+    }
+    if (!o.list_frames) video->ffmpeg = require_ffmpeg();
+  }
+  const bool stream = video && !o.resume;  // straight to ffmpeg, frame files only with -o
+
   if (o.list_frames) {
     options.output_dir = output_folder_or_default(o.output, scene.name);
     for (int frame : frames_to_render(scene, options)) {
@@ -143,14 +219,21 @@ int run_render(const RenderCommandOptions& o) {
                  threads.tile_threads, format_bytes(threads.frame_bytes).c_str(),
                  format_bytes(kMaxSceneBytes).c_str());
   }
-  options.output_dir = output_folder(o, scene);
+  options.write_files = !stream || !o.output.empty();
+  if (options.write_files) options.output_dir = output_folder(o, scene);
+  if (video) make_video_folder(video->file);
 
   const bool show_progress = !o.quiet && ::isatty(STDERR_FILENO);
   ProgressMeter meter(static_cast<int>(options.frames.size()));
-  if (show_progress) {
-    options.on_progress = [&meter](const RenderProgress& p) {
-      meter.update(p.rendered, p.skipped, p.elapsed_seconds);
-      std::fprintf(stderr, "\r%s", meter.line().c_str());
+  auto draw_progress = [&meter](const RenderProgress& p) {
+    meter.update(p.rendered, p.skipped, p.elapsed_seconds);
+    std::fprintf(stderr, "\r%s", meter.line().c_str());
+    std::fflush(stderr);
+  };
+  if (show_progress) options.on_progress = draw_progress;
+  if (video && show_progress) {
+    video->finishing = [&] {
+      std::fprintf(stderr, "\r%s  finishing the video", meter.line().c_str());
       std::fflush(stderr);
     };
   }
@@ -158,18 +241,58 @@ int run_render(const RenderCommandOptions& o) {
   {
     InterruptGuard guard;
     options.cancel = &g_interrupted;
-    summary = render_animation(scene, options);
+    summary = stream ? render_video(scene, options, *video) : render_animation(scene, options);
   }
   if (show_progress && summary.rendered + summary.skipped > 0) std::fputc('\n', stderr);
   if (summary.cancelled) {
-    print_message("ndrender: interrupted", std::to_string(summary.rendered) +
-                                               " frames written to " + options.output_dir.string() +
-                                               "; rerun with --resume to finish");
+    print_message("ndrender: interrupted",
+                  options.write_files
+                      ? std::to_string(summary.rendered) + " frames written to " +
+                            options.output_dir.string() + "; rerun with --resume to finish"
+                      : "no video written");
     return kInterruptedExit;
   }
   if (!o.quiet) {
-    std::printf("rendered %d frames (%d already done) into %s in %.2f s\n", summary.rendered,
-                summary.skipped, options.output_dir.c_str(), summary.seconds);
+    if (stream) {
+      std::printf(
+          "wrote %s (%d frames%s) in %.2f s\n", video->file.c_str(), summary.rendered,
+          options.write_files ? (", also as frames in " + options.output_dir.string()).c_str() : "",
+          summary.seconds);
+    } else {
+      std::printf("rendered %d frames (%d already done) into %s in %.2f s\n", summary.rendered,
+                  summary.skipped, options.output_dir.c_str(), summary.seconds);
+    }
+  }
+  if (video && !stream) {
+    // Every frame of the range, not just this shard's, from the files on disk.
+    const std::vector<fs::path> files = frames_on_disk(scene, options, range, "video", video->file);
+    ProgressMeter video_meter(static_cast<int>(files.size()));
+    std::function<void(const RenderProgress&)> video_progress;
+    if (show_progress) {
+      video_progress = [&video_meter](const RenderProgress& p) {
+        video_meter.update(p.rendered, 0, p.elapsed_seconds);
+        std::fprintf(stderr, "\r%s", video_meter.line().c_str());
+        std::fflush(stderr);
+      };
+      video->finishing = [&] {
+        std::fprintf(stderr, "\r%s  finishing the video", video_meter.line().c_str());
+        std::fflush(stderr);
+      };
+    }
+    RenderSummary assembled;
+    {
+      InterruptGuard guard;
+      assembled = assemble_video(scene, files, *video, &g_interrupted, video_progress);
+    }
+    if (show_progress) std::fputc('\n', stderr);
+    if (assembled.cancelled) {
+      print_message("ndrender: interrupted", "no video written");
+      return kInterruptedExit;
+    }
+    if (!o.quiet) {
+      std::printf("wrote %s (%d frames from %s) in %.2f s\n", video->file.c_str(),
+                  assembled.rendered, options.output_dir.c_str(), assembled.seconds);
+    }
   }
   if (o.gif) {
     // Every frame of the range, not just this shard's: the preview shows the whole animation.
@@ -220,6 +343,27 @@ void add_render_command(CLI::App& app, CommandResult& result) {
                      kNonNegativeIntegers)
       ->default_str("");
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary");
+  cmd->add_option("--video", options->video,
+                  "Also write the animation as FILE.mp4 (H.264), .webm (VP9), .mov (ProRes 4444) "
+                  "or .gif through ffmpeg; no frame files unless -o is given; with --resume, made "
+                  "from the frames on disk");
+  add_integer_option(*cmd, "--quality", options->quality,
+                     "--video .mp4/.webm: CRF, lower is better (default: mp4 16, webm 30)", {0, 63})
+      ->default_str("");
+  cmd->add_option("--preset", options->preset,
+                  "--video .mp4/.webm: encoder speed against file size")
+      ->check(CLI::IsMember({"fast", "medium", "slow"}))
+      ->capture_default_str();
+  add_integer_option(*cmd, "--gif-width", options->gif_settings.width,
+                     "--video .gif: width (height in ratio; default: the frames')", {1, 16384})
+      ->default_str("");
+  add_integer_option(*cmd, "--gif-colors", options->gif_settings.colors,
+                     "--video .gif: colours in its one palette", {2, 256});
+  cmd->add_option("--gif-dither", options->gif_settings.dither, "--video .gif: dithering")
+      ->check(CLI::IsMember({"none", "bayer", "floyd_steinberg", "sierra2_4a"}))
+      ->capture_default_str();
+  add_integer_option(*cmd, "--gif-loops", options->gif_settings.loops,
+                     "--video .gif: times it plays (0: forever)", kNonNegativeIntegers);
   cmd->callback([options, &result] { result.exit_code = run_render(*options); });
 }
 

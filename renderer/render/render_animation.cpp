@@ -102,7 +102,8 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
       FrameSlot& slot = slots[static_cast<std::size_t>(worker)];
       // pose at t → view → projection chain → framing → rasteriser
       renderer.render(frame, slot.workspace, slot.framebuffer, with_depth, threads.tile_threads);
-      write_frame(slot.framebuffer, path, file_options);  // atomic: temp file + rename
+      if (options.write_files) write_frame(slot.framebuffer, path, file_options);  // atomic
+      if (options.on_frame) options.on_frame(i, slot.framebuffer);
     }
     tally.add(done);
   };

@@ -47,6 +47,11 @@ struct RenderOptions {
   int threads = 0;          // 0: every core
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const RenderProgress&)> on_progress;  // after each frame; never concurrently
+  // Streaming (render_video.h): write_files = false renders without writing frame files, and
+  // on_frame(i, framebuffer) is called on the worker's thread for each rendered frame i (the
+  // position in `frames`), after its file is written; it may block (a full reorder buffer).
+  bool write_files = true;
+  std::function<void(std::size_t index, const Framebuffer& framebuffer)> on_frame;
 };
 
 struct RenderSummary {

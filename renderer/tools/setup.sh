@@ -25,7 +25,7 @@ done
 say() { printf '[setup] %s\n' "$*" >&2; }
 
 packages=(cmake g++ ninja-build ccache pkg-config libeigen3-dev libopenimageio-dev openimageio-tools
-          libtinygltf-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core povray)
+          libtinygltf-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core povray ffmpeg)
 if [ $want_tests = 1 ]; then
   packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev slurm-wlm munge python3-jsonschema python3-numpy
              clang-format)

@@ -9,3 +9,24 @@ endif()
 # program so that `ctest -R Golden` selects them. Built from here because tests/CMakeLists.txt
 # walks the folders that mirror renderer/.
 ndrender_add_gtest(golden_tests ${CMAKE_CURRENT_SOURCE_DIR}/../golden/golden_test.cpp)
+
+# The media that `render --video` writes, checked with ffprobe and decoded with ffmpeg (Debian's
+# ffmpeg, installed by setup): video_media_test.py (mp4, webm, mov), gif_quality_test.py (the
+# GIF's colours in CIEDE2000), and ciede2000.py's own check against Sharma et al.'s test data.
+find_program(NDRENDER_PYTHON3_MEDIA NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT NDRENDER_PYTHON3_MEDIA)
+  find_program(NDRENDER_PYTHON3_MEDIA NAMES python3 REQUIRED)
+endif()
+add_test(NAME Ciede2000SharmaData
+         COMMAND ${NDRENDER_PYTHON3_MEDIA} ${CMAKE_CURRENT_SOURCE_DIR}/ciede2000.py)
+set_tests_properties(Ciede2000SharmaData PROPERTIES PASS_REGULAR_EXPRESSION "\nok\n"
+                     ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+foreach(media video_media gif_quality)
+  add_test(NAME MediaTest_${media}
+           COMMAND ${NDRENDER_PYTHON3_MEDIA} ${CMAKE_CURRENT_SOURCE_DIR}/${media}_test.py
+                   $<TARGET_FILE:ndrender> ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR}/test_output/media/${media})
+  set_tests_properties(MediaTest_${media} PROPERTIES PASS_REGULAR_EXPRESSION "all checks passed"
+                       FAIL_REGULAR_EXPRESSION "FAIL" TIMEOUT 180
+                       ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endforeach()
