@@ -41,9 +41,11 @@
 #include "render/frame_files.h"
 #include "render/framebuffer.h"
 #include "render/gif_preview.h"
+#include "render/pixel_scale.h"
 #include "render/progress.h"
 #include "render/render_animation.h"
 #include "render/render_video.h"
+#include "render/still_file.h"
 #include "render/video_encoder.h"
 #include "render/video_format.h"
 #include "scene/scene_limits.h"
@@ -68,8 +70,11 @@ struct RenderCommandOptions {
   bool resume = false;
   bool gif = false;
   bool quiet = false;
-  std::string video;  // --video FILE
-  int quality = -1;   // -1: the format's default CRF
+  std::string frame;         // --frame N: one frame (a still with -o FILE.png)
+  double pixel_scale = 1.0;  // --pixel-scale K
+  double dpi = 0;            // --dpi D; 0: 300 for a still, none for frames
+  std::string video;         // --video FILE
+  int quality = -1;          // -1: the format's default CRF
   std::string preset = "medium";
   GifSettings gif_settings;
 };
@@ -131,13 +136,13 @@ VideoSettings video_settings(const RenderCommandOptions& o) {
   return settings;
 }
 
-// The folder the video goes into, created if missing (as -o's folder is).
-void make_video_folder(const fs::path& file) {
+// The folder a file (a video, a still) goes into, created if missing (as -o's folder is).
+void make_parent_folder(const fs::path& file, const std::string& whose) {
   const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (!fs::is_directory(dir, ec)) {
-    throw OutputError(file.string(), "cannot create the video's folder" +
+    throw OutputError(file.string(), "cannot create " + whose + " folder" +
                                          (ec ? ": " + ec.message() : std::string()));
   }
 }
@@ -168,24 +173,84 @@ std::vector<fs::path> frames_on_disk(const Scene& scene, const RenderOptions& op
   return files;
 }
 
+// -o FILE.png|.exr|.tif with one frame: that frame as one file (render/still_file.h), with a
+// resolution (--dpi, default 300) in PNG and TIFF.
+int run_still(const Scene& scene, RenderOptions options, const RenderCommandOptions& o) {
+  const fs::path target = o.output;
+  const int frame = options.frames.front();
+  if (o.list_frames) {
+    std::printf("%d %s\n", frame, target.c_str());
+    return 0;
+  }
+  if (!o.video.empty() || o.gif) {
+    throw InputError("-o " + printable(target.string()) +
+                     " is one still; --video and --gif need a folder of frames (-o DIR) or none");
+  }
+  options.format = *still_format_for(target);
+  FrameFileOptions file_options{
+      options.format, o.bits,
+      scene.image.background_alpha<1.0f, o.dpi> 0 ? o.dpi : kDefaultStillDpi};
+  if (options.format == ImageFormat::kExr) file_options.dpi = 0;
+  make_parent_folder(target, "the still's");
+  options.resume = false;
+  options.write_files = false;
+  options.on_frame = [&](std::size_t, const Framebuffer& framebuffer) {
+    write_frame(framebuffer, target, file_options);  // atomic: temp file + rename
+  };
+  RenderSummary summary;
+  {
+    InterruptGuard guard;
+    options.cancel = &g_interrupted;
+    summary = render_animation(scene, options);
+  }
+  if (summary.cancelled) {
+    print_message("ndrender: interrupted", "no still written");
+    return kInterruptedExit;
+  }
+  if (!o.quiet) {
+    std::printf("wrote %s (frame %d, %d×%d", target.c_str(), frame, scene.image.width,
+                scene.image.height);
+    if (file_options.dpi > 0) std::printf(", %g dpi", file_options.dpi);
+    std::printf(") in %.2f s\n", summary.seconds);
+  }
+  return 0;
+}
+
 int run_render(const RenderCommandOptions& o) {
   Scene scene = load_scene(o.scene);
   if (o.width > 0) scene.image.width = o.width;
   if (o.height > 0) scene.image.height = o.height;
+  apply_pixel_scale(scene, o.pixel_scale);  // sizes in pixels ×K (render/pixel_scale.h)
   check_image_size(scene.image.width, scene.image.height,
-                   o.width > 0 || o.height > 0 ? "--width/--height" : "image");
+                   o.pixel_scale != 1.0          ? "--pixel-scale"
+                   : o.width > 0 || o.height > 0 ? "--width/--height"
+                                                 : "image");
 
   RenderOptions options;
   options.format = parse_image_format(o.format);
   options.bits = o.bits;
+  options.dpi = o.dpi;
   options.resume = o.resume;
   options.threads = o.threads;
   const int frame_count = scene.animation.frame_count;
   std::optional<FrameRange> range;
+  if (!o.frame.empty() && !o.frames.empty()) {
+    throw InputError("--frame and --frames are both given; expected one of them");
+  }
   if (!o.frames.empty()) range = parse_frame_range(o.frames, frame_count, "--frames");
+  if (!o.frame.empty()) {
+    range = parse_frame_range(o.frame, frame_count, "--frame");
+    if (range->first != range->last) {
+      throw InputError("--frame is " + printable(o.frame) +
+                       "; expected one frame number (--frames " + "takes a range)");
+    }
+  }
   const std::optional<Shard> shard =
       o.shard.empty() ? shard_from_environment() : parse_shard(o.shard, "--shard");
   options.frames = select_frames(frame_count, range, shard);
+  if (!o.output.empty() && is_still_output(o.output, options.frames.size())) {
+    return run_still(scene, options, o);
+  }
 
   // --video: checked before any work, ffmpeg included (exit 3 naming the package).
   std::optional<VideoOutput> video;
@@ -221,7 +286,7 @@ int run_render(const RenderCommandOptions& o) {
   }
   options.write_files = !stream || !o.output.empty();
   if (options.write_files) options.output_dir = output_folder(o, scene);
-  if (video) make_video_folder(video->file);
+  if (video) make_parent_folder(video->file, "the video's");
 
   const bool show_progress = !o.quiet && ::isatty(STDERR_FILENO);
   ProgressMeter meter(static_cast<int>(options.frames.size()));
@@ -328,6 +393,16 @@ void add_render_command(CLI::App& app, CommandResult& result) {
   cmd->add_option("scene", options->scene, "Scene file (JSON, scenes/README.md)")->required();
   cmd->add_option("-o,--output", options->output, "Output folder (default: out/<scene name>/)");
   cmd->add_option("--frames", options->frames, "Frame range A-B, A- or A (inclusive, 0-based)");
+  cmd->add_option("--frame", options->frame,
+                  "One frame N; with -o FILE.png|.exr|.tif|.tiff it is written as that one file");
+  add_real_option(*cmd, "--pixel-scale", options->pixel_scale,
+                  "Render at K times the size, every pixel size (edges, dots, trails) ×K too",
+                  {0, 64, true});
+  add_real_option(*cmd, "--dpi", options->dpi,
+                  "Resolution recorded in PNG and TIFF files (default: 300 for a still, none for "
+                  "frames)",
+                  {0, 1e6, true})
+      ->default_str("");
   cmd->add_option("--shard", options->shard,
                   "Render shard I of N: frames I, I+N, … of the range (I/N)");
   cmd->add_flag("--list-frames", options->list_frames,

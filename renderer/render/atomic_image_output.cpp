@@ -54,7 +54,10 @@ AtomicImageOutput::AtomicImageOutput(fs::path target)
     throw OutputError(file_.target().string(), "OpenImageIO has no writer for this file type: " +
                                                    oiio_message(OIIO::geterror()));
   }
-  if (out_->supports("ioproxy") && out_->set_ioproxy(proxy_.get())) {
+  // OIIO 2.4's TIFF writer through an IOProxy writes a TIFF without its ImageLength field: it is
+  // given the descriptor's /proc path instead, like a plugin without proxy support.
+  const bool proxy_ok = std::string(out_->format_name()) != "tiff";
+  if (proxy_ok && out_->supports("ioproxy") && out_->set_ioproxy(proxy_.get())) {
     open_name_ = file_.temp_path().string();  // for the plugin's messages; the proxy is used
   } else {
     open_name_ = "/proc/self/fd/" + std::to_string(file_.fd());

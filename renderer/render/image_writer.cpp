@@ -15,7 +15,17 @@ namespace ndr {
 
 namespace fs = std::filesystem;
 
-std::string extension_of(ImageFormat format) { return format == ImageFormat::kExr ? "exr" : "png"; }
+std::string extension_of(ImageFormat format) {
+  switch (format) {
+    case ImageFormat::kExr:
+      return "exr";
+    case ImageFormat::kTiff:
+      return "tif";
+    case ImageFormat::kPng:
+      break;
+  }
+  return "png";
+}
 
 ImageFormat parse_image_format(const std::string& name) {
   if (name == "png") return ImageFormat::kPng;
@@ -69,6 +79,13 @@ void write_png(const Framebuffer& fb, AtomicImageOutput& file, const FrameFileOp
   spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
   spec.attribute("oiio:ColorSpace", "sRGB");
   if (options.alpha) spec.attribute("oiio:UnassociatedAlpha", 1);  // we hand over straight alpha
+  if (options.format == ImageFormat::kTiff) spec.attribute("compression", "zip");
+  if (options.dpi > 0) {
+    // Floats: OIIO 2.4's PNG writer misreads an integer XResolution (300 became 100 dpi).
+    spec.attribute("XResolution", static_cast<float>(options.dpi));
+    spec.attribute("YResolution", static_cast<float>(options.dpi));
+    spec.attribute("ResolutionUnit", "inch");
+  }
   file.open(spec);
   OIIO::ImageOutput& out = file.output();
   std::vector<std::uint8_t> row8;
@@ -114,7 +131,7 @@ void write_exr(const Framebuffer& fb, AtomicImageOutput& file) {
 
 void write_frame(const Framebuffer& framebuffer, const fs::path& target,
                  const FrameFileOptions& options) {
-  if (options.format == ImageFormat::kPng && options.bits != 8 && options.bits != 16) {
+  if (options.format != ImageFormat::kExr && options.bits != 8 && options.bits != 16) {
     throw InputError("--bits: PNG frames have 8 or 16 bits per channel, not " +
                      std::to_string(options.bits));
   }

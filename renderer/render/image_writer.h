@@ -8,6 +8,10 @@
 //      alpha (colour un-premultiplied, alpha linear). zlib level 1 and no row filter
 //      (png:compressionLevel = 1, png:filter = 8): the fastest settings, about the same size for
 //      line art (shared/notes/ecosystem-debian12.md, measured frame-write costs).
+//  TIFF (stills, render/still_file.h): as PNG (8 or 16 bit sRGB, RGB or straight RGBA), zip
+//      compression.
+//  PNG and TIFF carry a resolution when FrameFileOptions::dpi is set (PNG's pHYs chunk holds
+//      whole pixels per metre: 300 dpi is stored as 11811/m, read back as 299.9994 dpi).
 //  EXR: float R, G, B, A (linear, premultiplied, as EXR expects) and Z, the depth of the nearest
 //      stroke at each pixel (ProjectionChain's depth; +∞ where nothing was drawn). zip
 //      compression (lossless), and a fixed DateTime so the bytes are reproducible.
@@ -19,7 +23,7 @@
 
 namespace ndr {
 
-enum class ImageFormat { kPng, kExr };
+enum class ImageFormat { kPng, kExr, kTiff };
 
 // "png" / "exr" (without the dot) and back; parse throws InputError naming the choices.
 std::string extension_of(ImageFormat format);
@@ -29,6 +33,7 @@ struct FrameFileOptions {
   ImageFormat format = ImageFormat::kPng;
   int bits = 8;        // PNG: 8 or 16; EXR: always 32-bit float
   bool alpha = false;  // PNG: write an alpha channel (a background that is not opaque)
+  double dpi = 0;      // PNG, TIFF: pixels per inch to record; 0 records none
 };
 
 // Throws OutputError naming `target` if any step of the write fails (a full disk included); the

@@ -90,7 +90,7 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
   const RenderThreads threads = plan_render_threads(scene, options);
   const FrameRenderer renderer(scene);  // chain, framing and trails: fixed for the whole animation
   const FrameFileOptions file_options{options.format, options.bits,
-                                      scene.image.background_alpha < 1.0f};
+                                      scene.image.background_alpha < 1.0f, options.dpi};
   const bool with_depth = options.format == ImageFormat::kExr;
   std::vector<FrameSlot> slots(static_cast<std::size_t>(threads.frames_in_flight));
   auto render_frame = [&](std::size_t i, int worker) {
