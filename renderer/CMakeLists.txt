@@ -7,6 +7,9 @@ file(GLOB_RECURSE NDRENDER_LIB_SOURCES CONFIGURE_DEPENDS
 add_library(ndrender_lib STATIC ${NDRENDER_LIB_SOURCES})
 target_include_directories(ndrender_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ndrender_lib PUBLIC JSON_DIAGNOSTICS=1 EIGEN_NO_AUTOMATIC_RESIZING)
+# The version that render manifests record (render/render_manifest.h).
+set_source_files_properties(render/render_manifest.cpp PROPERTIES
+                            COMPILE_DEFINITIONS NDRENDER_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ndrender_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
          OpenImageIO::OpenImageIO_Util TinyGLTF::TinyGLTF CLI11::CLI11 Threads::Threads

@@ -8,8 +8,11 @@
 //              (render/frame_files.h: it exists, decodes fully, and has the scene's size, or
 //              --width/--height when the render overrode it); prints
 //              "missing|invalid <frame> <path>[: why]" for each one that is not, and exits 1 if any
-//              is (the farm's assembly job runs this before assembling)
-//   --clean    remove temporary files that interrupted writers left beside the selected frames
+//              is (the farm's assembly job runs this before assembling); frame files in DIR
+//              outside the animation (an earlier, longer render's) are listed as
+//              "outside <path>" and also exit 1
+//   --clean    remove temporary files (only; `render --clean` removes a whole earlier render) that
+//   interrupted writers left beside the selected frames
 //              (printing each), and list nothing else unless --missing or --check is given;
 //              only safe when no process is rendering those frames
 //
@@ -30,6 +33,7 @@
 #include "farm/frame_selection.h"
 #include "farm/stale_temporaries.h"
 #include "render/frame_files.h"
+#include "render/render_manifest.h"
 #include "scene/scene_loader.h"
 
 namespace ndr::cli {
@@ -92,6 +96,16 @@ int run_frames(const FramesOptions& options) {
         std::printf("invalid %d %s: %s\n", f, path.c_str(), report.describe().c_str());
       }
     }
+    // Frame files of an earlier, longer render: a glob or %04d would take them in.
+    const std::vector<fs::path> outside = frames_outside(dir, frame_count);
+    for (const fs::path& path : outside) std::printf("outside %s\n", path.c_str());
+    if (!outside.empty()) {
+      std::fflush(stdout);
+      print_message("ndrender frames", std::to_string(outside.size()) + " frame files in " +
+                                           dir.string() + " are outside the animation's frames 0-" +
+                                           std::to_string(frame_count - 1) +
+                                           " (render --clean removes them)");
+    }
     if (bad > 0) {
       std::fflush(stdout);  // the list before the summary, also when both go to one pipe
       print_message("ndrender frames", std::to_string(bad) + " of " +
@@ -99,6 +113,7 @@ int run_frames(const FramesOptions& options) {
                                            dir.string() + " are missing or invalid");
       return static_cast<int>(ExitCode::kDifferent);
     }
+    if (!outside.empty()) return static_cast<int>(ExitCode::kDifferent);
     std::printf("%zu of %zu selected frames OK in %s\n", frames.size(), frames.size(), dir.c_str());
     return 0;
   }

@@ -8,7 +8,10 @@
 //                        Slurm array task's environment picks it)
 //   --list-frames        print "<frame> <path>" for each frame this run would render; render
 //   nothing
-//   --resume             skip frames whose file is already complete
+//   --resume             skip frames whose file is already complete; the folder's manifest
+//                        (DIR/ndrender.json, render/render_manifest.h) must describe the same
+//                        scene, size and format, else exit 2
+//   --clean              first remove an earlier render's frames, temporaries and manifest
 //   --gif                afterwards, assemble DIR/preview.gif from every frame of the --frames
 //   range
 //                        (all shards' frames must be on disk)
@@ -44,6 +47,7 @@
 #include "render/pixel_scale.h"
 #include "render/progress.h"
 #include "render/render_animation.h"
+#include "render/render_manifest.h"
 #include "render/render_video.h"
 #include "render/still_file.h"
 #include "render/video_encoder.h"
@@ -70,6 +74,7 @@ struct RenderCommandOptions {
   bool resume = false;
   bool gif = false;
   bool quiet = false;
+  bool clean = false;
   std::string frame;         // --frame N: one frame (a still with -o FILE.png)
   double pixel_scale = 1.0;  // --pixel-scale K
   double dpi = 0;            // --dpi D; 0: 300 for a still, none for frames
@@ -171,6 +176,49 @@ std::vector<fs::path> frames_on_disk(const Scene& scene, const RenderOptions& op
                           "); render them (all shards), then rerun with --resume");
   }
   return files;
+}
+
+// The folder's manifest (render/render_manifest.h): --clean removes an earlier render's files;
+// --resume refuses a folder that holds another render (exit 2, naming what changed); frames
+// outside this animation are counted in a warning. Then the manifest of this render is written.
+void claim_output_folder(const Scene& scene, const RenderOptions& options,
+                         const RenderCommandOptions& o) {
+  const fs::path& dir = options.output_dir;
+  const RenderManifest manifest = describe_render(scene, options.format, options.bits);
+  if (o.clean) {
+    std::vector<fs::path> files = render_files(dir);
+    std::error_code ec;
+    if (fs::exists(dir / kManifestName, ec)) files.push_back(dir / kManifestName);
+    for (const fs::path& file : files) {
+      if (!fs::remove(file, ec) && ec) {
+        throw OutputError(file.string(), "cannot remove it: " + ec.message());
+      }
+    }
+    if (!o.quiet && !files.empty()) {
+      std::printf("removed %zu files of an earlier render from %s\n", files.size(), dir.c_str());
+    }
+  } else if (o.resume) {
+    if (const auto existing = read_manifest(dir)) {
+      const std::vector<std::string> changed = manifest.differences(*existing);
+      if (!changed.empty()) {
+        std::string what;
+        for (const std::string& c : changed) what += (what.empty() ? "" : ", ") + c;
+        throw InputError(SourceLocation{(dir / kManifestName).string()},
+                         "--resume: this folder holds another render: " + what +
+                             " changed; expected the same scene, size and format (rerun with "
+                             "--clean instead of --resume to start over)");
+      }
+    }
+  }
+  const std::vector<fs::path> outside = frames_outside(dir, scene.animation.frame_count);
+  if (!outside.empty()) {
+    print_message("ndrender: warning", dir.string() + " holds " + std::to_string(outside.size()) +
+                                           " frame files outside this animation's frames 0-" +
+                                           std::to_string(scene.animation.frame_count - 1) +
+                                           " (the first is " + outside.front().filename().string() +
+                                           "); render --clean removes them, or use another folder");
+  }
+  write_manifest(dir, manifest);
 }
 
 // -o FILE.png|.exr|.tif with one frame: that frame as one file (render/still_file.h), with a
@@ -285,7 +333,10 @@ int run_render(const RenderCommandOptions& o) {
                  format_bytes(kMaxSceneBytes).c_str());
   }
   options.write_files = !stream || !o.output.empty();
-  if (options.write_files) options.output_dir = output_folder(o, scene);
+  if (options.write_files) {
+    options.output_dir = output_folder(o, scene);
+    claim_output_folder(scene, options, o);
+  }
   if (video) make_parent_folder(video->file, "the video's");
 
   const bool show_progress = !o.quiet && ::isatty(STDERR_FILENO);
@@ -407,7 +458,13 @@ void add_render_command(CLI::App& app, CommandResult& result) {
                   "Render shard I of N: frames I, I+N, … of the range (I/N)");
   cmd->add_flag("--list-frames", options->list_frames,
                 "Print '<frame> <path>' for each frame to render; render nothing");
-  cmd->add_flag("--resume", options->resume, "Skip frames whose file is already complete");
+  cmd->add_flag("--resume", options->resume,
+                "Skip frames whose file is already complete (the folder's ndrender.json must "
+                "describe the same scene, size and format)");
+  cmd->add_flag("--clean", options->clean,
+                "First remove the frame files (frame_NNNN.*), their temporaries and the manifest "
+                "of an earlier render from the output folder; other files are kept (frames "
+                "--clean removes temporaries only)");
   cmd->add_option("--format", options->format, "Frame file format")
       ->check(CLI::IsMember({"png", "exr"}))
       ->capture_default_str();
