@@ -10,6 +10,8 @@
 #   2. assembly job `--dependency=afterok:<array>`: runs
 #        ndrender frames SCENE -o OUTDIR --check --clean         (fails naming every missing frame)
 #        ndrender render SCENE -o OUTDIR --resume --gif          (renders nothing; builds the GIF)
+#        ndrender render SCENE -o OUTDIR --resume --video FILE   (only with --video FILE: the
+#                                                                 video of the frames on disk)
 #        ndrender export gltf SCENE -o FILE                      (only with --gltf FILE)
 #
 # Run it again with the same arguments to finish an animation after a task failed or was
@@ -25,6 +27,7 @@
 #   --frames A-B           only these frames (inclusive; also "A-" and "A")
 #   --format png|exr       frame file format (render --format; default png)
 #   --gltf FILE            also export the animation as glTF in the assembly job
+#   --video FILE           also assemble FILE.mp4|.webm|.mov|.gif from the frames in that job
 #   --no-gif               do not build the GIF preview
 #   --ndrender PATH        the ndrender executable (default: $NDRENDER, else build/renderer/ndrender
 #                          of this checkout, else ndrender on PATH)
@@ -48,7 +51,7 @@ say() { echo "[slurm_render] $*" >&2; }
 die() { say "error: $*"; exit 2; }
 absolute() { case $1 in /*) printf '%s\n' "$1" ;; *) printf '%s\n' "$PWD/$1" ;; esac; }
 
-shards=4 frames="" format=png gltf="" gif=1 ndrender=${NDRENDER:-} max_running="" cpus=1 log_dir="" all=0
+shards=4 frames="" format=png gltf="" video="" gif=1 ndrender=${NDRENDER:-} max_running="" cpus=1 log_dir="" all=0
 wait_for_it=0 dry_run=0
 sbatch_args=()
 positional=()
@@ -62,6 +65,8 @@ while [ $# -gt 0 ]; do
     --format=*) format=${1#*=}; shift ;;
     --gltf) gltf=${2:?}; shift 2 ;;
     --gltf=*) gltf=${1#*=}; shift ;;
+    --video) video=${2:?}; shift 2 ;;
+    --video=*) video=${1#*=}; shift ;;
     --no-gif) gif=0; shift ;;
     --ndrender) ndrender=${2:?}; shift 2 ;;
     --ndrender=*) ndrender=${1#*=}; shift ;;
@@ -104,6 +109,7 @@ else
   outdir=$(absolute "$(dirname "$first_path")")
 fi
 [ -n "$gltf" ] && gltf=$(absolute "$gltf")
+[ -n "$video" ] && video=$(absolute "$video")
 log_dir=$(absolute "${log_dir:-$outdir/slurm-logs}")
 range_args=(--format "$format")
 [ -n "$frames" ] && range_args+=(--frames "$frames")
@@ -153,6 +159,8 @@ unset SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_COUNT SLURM_ARRAY_TASK_MIN SLURM_ARRA
 $nd frames $sc -o $od$range --check --clean
 "
 [ $gif = 1 ] && assembly_script+="$nd render $sc -o $od$range --resume --gif
+"
+[ -n "$video" ] && assembly_script+="$nd render $sc -o $od$range --resume --video $(q "$video")
 "
 [ -n "$gltf" ] && assembly_script+="$nd export gltf $sc -o $(q "$gltf")${frames:+ --frames $(q "$frames")}
 "

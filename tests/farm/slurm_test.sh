@@ -143,7 +143,8 @@ expect_identical() {  # expect_identical DIR: every frame (and the GIF) as in th
 job_state() { scontrol show job "$1" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 | sort -u | paste -sd, ; }
 
 step "run 1: a 4-task array and the assembly job"
-NDR_TEST_CHECK_ENV=3/4 "$tools/slurm_render.sh" --ndrender "$wrapper" -n 4 --gltf "$work/run1/anim.glb" --wait \
+NDR_TEST_CHECK_ENV=3/4 "$tools/slurm_render.sh" --ndrender "$wrapper" -n 4 --gltf "$work/run1/anim.glb" \
+  --video "$work/run1/anim.mp4" --wait \
   "$scene" "$work/run1" >"$work/run1.ids" || fail "slurm_render.sh --wait failed"
 source "$work/run1.ids"
 [ "$(job_state "$ARRAY_JOB")" = COMPLETED ] || fail "array job $ARRAY_JOB: $(job_state "$ARRAY_JOB")"
@@ -151,7 +152,11 @@ expect_identical "$work/run1"
 [ -e "$work/env-checked" ] || fail "task 3 did not check the shard its Slurm environment selects"
 "$ndrender" export gltf "$scene" -o "$work/ref/anim.glb" >/dev/null
 cmp -s "$work/ref/anim.glb" "$work/run1/anim.glb" || fail "the assembly job's glTF differs from a direct export"
-step "run 1: 10 frames, the GIF and the glTF byte-identical to the single-process render"
+# The assembly job's video: every frame of the animation, at the scene's 10 fps.
+video_frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,r_frame_rate \
+  -of csv=p=0 "$work/run1/anim.mp4") || fail "the assembly job wrote no readable video"
+[ "$video_frames" = "10/1,10" ] || fail "the assembly job's video: $video_frames (expected 10/1,10)"
+step "run 1: 10 frames, the GIF and the glTF byte-identical to the single-process render; the video has 10 frames"
 
 step "run 2: shard 2 stalls after its first frame; scancel that index part-way"
 mkdir -p "$work/run2"
