@@ -1,5 +1,5 @@
 // `ndrender frames SCENE [-o DIR] [--frames A-B] [--shard I/N] [--format png|exr] [--missing]
-//                        [--check] [--clean] [--width W] [--height H]`:
+//                        [--check] [--clean] [--width W] [--height H] [--pixel-scale K]`:
 // what a shard of a farm render covers, and whether it is done.
 //
 //   (default)  one line per selected frame: "<frame> <path>", in frame order
@@ -33,6 +33,7 @@
 #include "farm/frame_selection.h"
 #include "farm/stale_temporaries.h"
 #include "render/frame_files.h"
+#include "render/pixel_scale.h"
 #include "render/render_manifest.h"
 #include "scene/scene_loader.h"
 
@@ -50,14 +51,16 @@ struct FramesOptions {
   bool missing = false;
   bool check = false;
   bool clean = false;
-  int width = 0;   // 0: the scene's (as for `render --width`)
-  int height = 0;  // 0: the scene's
+  int width = 0;             // 0: the scene's (as for `render --width`)
+  int height = 0;            // 0: the scene's
+  double pixel_scale = 1.0;  // as given to render --pixel-scale
 };
 
 int run_frames(const FramesOptions& options) {
   Scene scene = load_scene(options.scene);
   if (options.width > 0) scene.image.width = options.width;
   if (options.height > 0) scene.image.height = options.height;
+  apply_pixel_scale(scene, options.pixel_scale);  // as render --pixel-scale sizes the frames
   const int frame_count = scene.animation.frame_count;
   const fs::path dir = output_folder_or_default(options.output, scene.name);
 
@@ -148,6 +151,8 @@ void add_frames_command(CLI::App& app, CommandResult& result) {
       ->capture_default_str();
   add_image_size_options(*cmd, options->width, options->height,
                          "If render --width/--height overrode the scene's: the frames' image");
+  add_real_option(*cmd, "--pixel-scale", options->pixel_scale,
+                  "If render had --pixel-scale K: the frames are K times the size", {0, 64, true});
   cmd->add_flag("--missing", options->missing,
                 "List only the frames whose file does not exist yet");
   cmd->add_flag("--check", options->check,

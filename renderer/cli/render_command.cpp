@@ -197,17 +197,17 @@ void claim_output_folder(const Scene& scene, const RenderOptions& options,
     if (!o.quiet && !files.empty()) {
       std::printf("removed %zu files of an earlier render from %s\n", files.size(), dir.c_str());
     }
-  } else if (o.resume) {
-    if (const auto existing = read_manifest(dir)) {
-      const std::vector<std::string> changed = manifest.differences(*existing);
-      if (!changed.empty()) {
-        std::string what;
-        for (const std::string& c : changed) what += (what.empty() ? "" : ", ") + c;
-        throw InputError(SourceLocation{(dir / kManifestName).string()},
-                         "--resume: this folder holds another render: " + what +
-                             " changed; expected the same scene, size and format (rerun with "
-                             "--clean instead of --resume to start over)");
-      }
+  }
+  const std::optional<RenderManifest> existing = read_manifest(dir);
+  if (existing && o.resume) {
+    const std::vector<std::string> changed = manifest.differences(*existing);
+    if (!changed.empty()) {
+      std::string what;
+      for (const std::string& c : changed) what += (what.empty() ? "" : ", ") + c;
+      throw InputError(SourceLocation{(dir / kManifestName).string()},
+                       "--resume: this folder holds another render: " + what +
+                           " changed; expected the same scene, size and format (rerun with "
+                           "--clean instead of --resume to start over)");
     }
   }
   const std::vector<fs::path> outside = frames_outside(dir, scene.animation.frame_count);
@@ -218,7 +218,11 @@ void claim_output_folder(const Scene& scene, const RenderOptions& options,
                                            " (the first is " + outside.front().filename().string() +
                                            "); render --clean removes them, or use another folder");
   }
-  write_manifest(dir, manifest);
+  // Rewritten only when it changes: a resumed run (or a shard) writes nothing it need not.
+  if (!existing || !manifest.differences(*existing).empty() ||
+      existing->version != manifest.version) {
+    write_manifest(dir, manifest);
+  }
 }
 
 // -o FILE.png|.exr|.tif with one frame: that frame as one file (render/still_file.h), with a

@@ -60,4 +60,4 @@ add_test(NAME NumericOptionsAllRefuseNonsense
   COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/numeric_options.sh $<TARGET_FILE:ndrender>
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test_output/cli/numeric_options)
 set_tests_properties(NumericOptionsAllRefuseNonsense PROPERTIES
-  PASS_REGULAR_EXPRESSION "checked [0-9]+ values of 1[0-9] numeric options in 10 subcommands: 0 failures\n$")
+  PASS_REGULAR_EXPRESSION "checked [0-9]+ values of [0-9]+ numeric options in 10 subcommands: 0 failures\n$")

@@ -25,7 +25,7 @@ add_test(NAME CliStillTwoFramesMakeAFolder
   COMMAND sh -c "rm -rf '${_out}/two.png'; \"$0\" render '${_scene}' --frames 1-2 -o '${_out}/two.png' -q && ls '${_out}/two.png'"
           $<TARGET_FILE:ndrender>)
 set_tests_properties(CliStillTwoFramesMakeAFolder PROPERTIES PASS_REGULAR_EXPRESSION
-  "^frame_0001\\.png\nframe_0002\\.png\n$")
+  "^frame_0001\\.png\nframe_0002\\.png\nndrender\\.json\n$")
 ndrender_add_cli_test(CliStillListsItsFile EXIT_CODE 0 PASS "^4 [^\n]*/list/f\\.png\n\\[exit 0\\]"
   ARGS render ${_scene} --frame 4 -o ${_out}/list/f.png --list-frames)
 ndrender_add_one_line_test(CliStillFrameIsOneNumber EXIT_CODE 2

@@ -35,7 +35,7 @@ add_test(NAME CliVideoAloneWritesNoFrames
 set_tests_properties(CliVideoAloneWritesNoFrames PROPERTIES PASS_REGULAR_EXPRESSION
   "^wrote [^\n]*/alone/v\\.webm \\(6 frames\\) in [0-9.]+ s\nv\\.webm\n$")
 add_test(NAME CliVideoWithFrames
-  COMMAND sh -c "rm -rf '${_out}/both'; \"$0\" render '${_scene}' -o '${_out}/both' --video '${_out}/both.mp4' && ls '${_out}/both' | wc -l"
+  COMMAND sh -c "rm -rf '${_out}/both'; \"$0\" render '${_scene}' -o '${_out}/both' --video '${_out}/both.mp4' && ls '${_out}/both' | grep -c '^frame_.*\\.png$'"
           $<TARGET_FILE:ndrender>)
 set_tests_properties(CliVideoWithFrames PROPERTIES PASS_REGULAR_EXPRESSION
   "^wrote [^\n]*/both\\.mp4 \\(6 frames, also as frames in [^\n]*/both\\) in [0-9.]+ s\n6\n$")

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "render/frame_files.h"
+#include "render/render_manifest.h"
 
 namespace ndr {
 namespace {
@@ -161,6 +162,7 @@ TEST_P(FullDisk, FailsWithExit3LeavesNoBrokenFrameAndResumeFinishesExactly) {
   int complete = 0;
   for (const std::string& name : names_in(out)) {
     EXPECT_NE(name[0], '.') << "temporary left behind: " << name;
+    if (name == kManifestName) continue;  // the folder's manifest (render_manifest.h), not a frame
     const FrameReport report = check_frame(out / name, kWidth, kHeight);
     EXPECT_TRUE(report.complete()) << name << " " << report.describe();
     EXPECT_EQ(bytes_of(out / name), bytes_of(clean / name)) << name;
