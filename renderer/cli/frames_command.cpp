@@ -1,5 +1,5 @@
 // `ndrender frames SCENE [-o DIR] [--frames A-B] [--shard I/N] [--format png|exr] [--missing]
-//                        [--check] [--clean] [--width W] [--height H]`:
+//                        [--check] [--clean] [--width W] [--height H] [--pixel-scale K]`:
 // what a shard of a farm render covers, and whether it is done.
 //
 //   (default)  one line per selected frame: "<frame> <path>", in frame order
@@ -8,8 +8,11 @@
 //              (render/frame_files.h: it exists, decodes fully, and has the scene's size, or
 //              --width/--height when the render overrode it); prints
 //              "missing|invalid <frame> <path>[: why]" for each one that is not, and exits 1 if any
-//              is (the farm's assembly job runs this before assembling)
-//   --clean    remove temporary files that interrupted writers left beside the selected frames
+//              is (the farm's assembly job runs this before assembling); frame files in DIR
+//              outside the animation (an earlier, longer render's) are listed as
+//              "outside <path>" and also exit 1
+//   --clean    remove temporary files (only; `render --clean` removes a whole earlier render) that
+//   interrupted writers left beside the selected frames
 //              (printing each), and list nothing else unless --missing or --check is given;
 //              only safe when no process is rendering those frames
 //
@@ -30,6 +33,8 @@
 #include "farm/frame_selection.h"
 #include "farm/stale_temporaries.h"
 #include "render/frame_files.h"
+#include "render/pixel_scale.h"
+#include "render/render_manifest.h"
 #include "scene/scene_loader.h"
 
 namespace ndr::cli {
@@ -46,14 +51,16 @@ struct FramesOptions {
   bool missing = false;
   bool check = false;
   bool clean = false;
-  int width = 0;   // 0: the scene's (as for `render --width`)
-  int height = 0;  // 0: the scene's
+  int width = 0;             // 0: the scene's (as for `render --width`)
+  int height = 0;            // 0: the scene's
+  double pixel_scale = 1.0;  // as given to render --pixel-scale
 };
 
 int run_frames(const FramesOptions& options) {
   Scene scene = load_scene(options.scene);
   if (options.width > 0) scene.image.width = options.width;
   if (options.height > 0) scene.image.height = options.height;
+  apply_pixel_scale(scene, options.pixel_scale);  // as render --pixel-scale sizes the frames
   const int frame_count = scene.animation.frame_count;
   const fs::path dir = output_folder_or_default(options.output, scene.name);
 
@@ -92,6 +99,16 @@ int run_frames(const FramesOptions& options) {
         std::printf("invalid %d %s: %s\n", f, path.c_str(), report.describe().c_str());
       }
     }
+    // Frame files of an earlier, longer render: a glob or %04d would take them in.
+    const std::vector<fs::path> outside = frames_outside(dir, frame_count);
+    for (const fs::path& path : outside) std::printf("outside %s\n", path.c_str());
+    if (!outside.empty()) {
+      std::fflush(stdout);
+      print_message("ndrender frames", std::to_string(outside.size()) + " frame files in " +
+                                           dir.string() + " are outside the animation's frames 0-" +
+                                           std::to_string(frame_count - 1) +
+                                           " (render --clean removes them)");
+    }
     if (bad > 0) {
       std::fflush(stdout);  // the list before the summary, also when both go to one pipe
       print_message("ndrender frames", std::to_string(bad) + " of " +
@@ -99,6 +116,7 @@ int run_frames(const FramesOptions& options) {
                                            dir.string() + " are missing or invalid");
       return static_cast<int>(ExitCode::kDifferent);
     }
+    if (!outside.empty()) return static_cast<int>(ExitCode::kDifferent);
     std::printf("%zu of %zu selected frames OK in %s\n", frames.size(), frames.size(), dir.c_str());
     return 0;
   }
@@ -133,6 +151,8 @@ void add_frames_command(CLI::App& app, CommandResult& result) {
       ->capture_default_str();
   add_image_size_options(*cmd, options->width, options->height,
                          "If render --width/--height overrode the scene's: the frames' image");
+  add_real_option(*cmd, "--pixel-scale", options->pixel_scale,
+                  "If render had --pixel-scale K: the frames are K times the size", {0, 64, true});
   cmd->add_flag("--missing", options->missing,
                 "List only the frames whose file does not exist yet");
   cmd->add_flag("--check", options->check,

@@ -8,10 +8,17 @@
 //                        Slurm array task's environment picks it)
 //   --list-frames        print "<frame> <path>" for each frame this run would render; render
 //   nothing
-//   --resume             skip frames whose file is already complete
+//   --resume             skip frames whose file is already complete; the folder's manifest
+//                        (DIR/ndrender.json, render/render_manifest.h) must describe the same
+//                        scene, size and format, else exit 2
+//   --clean              first remove an earlier render's frames, temporaries and manifest
 //   --gif                afterwards, assemble DIR/preview.gif from every frame of the --frames
 //   range
 //                        (all shards' frames must be on disk)
+//   --video FILE         a video of the frames (render/render_video.h, video_format.h): streamed
+//                        to ffmpeg as they render, with no frame files unless -o is given too;
+//                        with --resume, made from the frame files on disk (every frame of the
+//                        --frames range must be there: a farm's shards render them first)
 //   -q                   no progress bar and no summary line
 // Ctrl-C (SIGINT) or SIGTERM: the frames in flight are finished, no new frame is started, and the
 // command exits with 130; a second signal kills at once (no finished frame is ever lost, and no
@@ -22,6 +29,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -37,8 +45,14 @@
 #include "render/frame_files.h"
 #include "render/framebuffer.h"
 #include "render/gif_preview.h"
+#include "render/pixel_scale.h"
 #include "render/progress.h"
 #include "render/render_animation.h"
+#include "render/render_manifest.h"
+#include "render/render_video.h"
+#include "render/still_file.h"
+#include "render/video_encoder.h"
+#include "render/video_format.h"
 #include "scene/scene_limits.h"
 #include "scene/scene_loader.h"
 
@@ -61,6 +75,14 @@ struct RenderCommandOptions {
   bool resume = false;
   bool gif = false;
   bool quiet = false;
+  bool clean = false;
+  std::string frame;         // --frame N: one frame (a still with -o FILE.png)
+  double pixel_scale = 1.0;  // --pixel-scale K
+  double dpi = 0;            // --dpi D; 0: 300 for a still, none for frames
+  std::string video;         // --video FILE
+  int quality = -1;          // -1: the format's default CRF
+  std::string preset = "medium";
+  GifSettings gif_settings;
 };
 
 // The interruption flag. A signal handler can only reach a global; a lock-free atomic<bool> is
@@ -109,25 +131,196 @@ fs::path output_folder(const RenderCommandOptions& o, const Scene& scene) {
   return dir;
 }
 
+// --video's settings from the options; throws InputError.
+VideoSettings video_settings(const RenderCommandOptions& o) {
+  VideoSettings settings;
+  settings.format = parse_video_format(o.video);
+  if (o.quality >= 0) settings.quality = o.quality;
+  settings.preset = parse_encoder_preset(o.preset);
+  settings.gif = o.gif_settings;
+  check_video_settings(settings);
+  return settings;
+}
+
+// The folder a file (a video, a still) goes into, created if missing (as -o's folder is).
+void make_parent_folder(const fs::path& file, const std::string& whose) {
+  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) {
+    throw OutputError(file.string(), "cannot create " + whose + " folder" +
+                                         (ec ? ": " + ec.message() : std::string()));
+  }
+}
+
+// Every frame file of the animation's range (all shards'), or OutputError naming the first
+// missing one and what to do.
+std::vector<fs::path> frames_on_disk(const Scene& scene, const RenderOptions& options,
+                                     const std::optional<FrameRange>& range,
+                                     const std::string& what, const fs::path& target) {
+  std::vector<fs::path> files;
+  std::vector<int> missing;
+  for (int frame : select_frames(scene.animation.frame_count, range, std::nullopt)) {
+    fs::path path = frame_file(scene, options, frame);
+    std::error_code ec;
+    if (fs::is_regular_file(path, ec)) {
+      files.push_back(std::move(path));
+    } else {
+      missing.push_back(frame);
+    }
+  }
+  if (!missing.empty()) {
+    throw OutputError(target.string(),
+                      "cannot assemble the " + what + ": " + std::to_string(missing.size()) +
+                          " frames of the range are not rendered yet (the first is frame " +
+                          std::to_string(missing.front()) +
+                          "); render them (all shards), then rerun with --resume");
+  }
+  return files;
+}
+
+// The folder's manifest (render/render_manifest.h): --clean removes an earlier render's files;
+// --resume refuses a folder that holds another render (exit 2, naming what changed); frames
+// outside this animation are counted in a warning. Then the manifest of this render is written.
+void claim_output_folder(const Scene& scene, const RenderOptions& options,
+                         const RenderCommandOptions& o) {
+  const fs::path& dir = options.output_dir;
+  const RenderManifest manifest = describe_render(scene, options.format, options.bits);
+  if (o.clean) {
+    std::vector<fs::path> files = render_files(dir);
+    std::error_code ec;
+    if (fs::exists(dir / kManifestName, ec)) files.push_back(dir / kManifestName);
+    for (const fs::path& file : files) {
+      if (!fs::remove(file, ec) && ec) {
+        throw OutputError(file.string(), "cannot remove it: " + ec.message());
+      }
+    }
+    if (!o.quiet && !files.empty()) {
+      std::printf("removed %zu files of an earlier render from %s\n", files.size(), dir.c_str());
+    }
+  }
+  const std::optional<RenderManifest> existing = read_manifest(dir);
+  if (existing && o.resume) {
+    const std::vector<std::string> changed = manifest.differences(*existing);
+    if (!changed.empty()) {
+      std::string what;
+      for (const std::string& c : changed) what += (what.empty() ? "" : ", ") + c;
+      throw InputError(SourceLocation{(dir / kManifestName).string()},
+                       "--resume: this folder holds another render: " + what +
+                           " changed; expected the same scene, size and format (rerun with "
+                           "--clean instead of --resume to start over)");
+    }
+  }
+  const std::vector<fs::path> outside = frames_outside(dir, scene.animation.frame_count);
+  if (!outside.empty()) {
+    print_message("ndrender: warning", dir.string() + " holds " + std::to_string(outside.size()) +
+                                           " frame files outside this animation's frames 0-" +
+                                           std::to_string(scene.animation.frame_count - 1) +
+                                           " (the first is " + outside.front().filename().string() +
+                                           "); render --clean removes them, or use another folder");
+  }
+  // Rewritten only when it changes: a resumed run (or a shard) writes nothing it need not.
+  if (!existing || !manifest.differences(*existing).empty() ||
+      existing->version != manifest.version) {
+    write_manifest(dir, manifest);
+  }
+}
+
+// -o FILE.png|.exr|.tif with one frame: that frame as one file (render/still_file.h), with a
+// resolution (--dpi, default 300) in PNG and TIFF.
+int run_still(const Scene& scene, RenderOptions options, const RenderCommandOptions& o) {
+  const fs::path target = o.output;
+  const int frame = options.frames.front();
+  if (o.list_frames) {
+    std::printf("%d %s\n", frame, target.c_str());
+    return 0;
+  }
+  if (!o.video.empty() || o.gif) {
+    throw InputError("-o " + printable(target.string()) +
+                     " is one still; --video and --gif need a folder of frames (-o DIR) or none");
+  }
+  options.format = *still_format_for(target);
+  FrameFileOptions file_options{
+      options.format, o.bits,
+      scene.image.background_alpha<1.0f, o.dpi> 0 ? o.dpi : kDefaultStillDpi};
+  if (options.format == ImageFormat::kExr) file_options.dpi = 0;
+  make_parent_folder(target, "the still's");
+  options.resume = false;
+  options.write_files = false;
+  options.on_frame = [&](std::size_t, const Framebuffer& framebuffer) {
+    write_frame(framebuffer, target, file_options);  // atomic: temp file + rename
+  };
+  RenderSummary summary;
+  {
+    InterruptGuard guard;
+    options.cancel = &g_interrupted;
+    summary = render_animation(scene, options);
+  }
+  if (summary.cancelled) {
+    print_message("ndrender: interrupted", "no still written");
+    return kInterruptedExit;
+  }
+  if (!o.quiet) {
+    std::printf("wrote %s (frame %d, %d×%d", target.c_str(), frame, scene.image.width,
+                scene.image.height);
+    if (file_options.dpi > 0) std::printf(", %g dpi", file_options.dpi);
+    std::printf(") in %.2f s\n", summary.seconds);
+  }
+  return 0;
+}
+
 int run_render(const RenderCommandOptions& o) {
   Scene scene = load_scene(o.scene);
   print_scene_warnings(scene);
   if (o.width > 0) scene.image.width = o.width;
   if (o.height > 0) scene.image.height = o.height;
+  apply_pixel_scale(scene, o.pixel_scale);  // sizes in pixels ×K (render/pixel_scale.h)
   check_image_size(scene.image.width, scene.image.height,
-                   o.width > 0 || o.height > 0 ? "--width/--height" : "image");
+                   o.pixel_scale != 1.0          ? "--pixel-scale"
+                   : o.width > 0 || o.height > 0 ? "--width/--height"
+                                                 : "image");
 
   RenderOptions options;
   options.format = parse_image_format(o.format);
   options.bits = o.bits;
+  options.dpi = o.dpi;
   options.resume = o.resume;
   options.threads = o.threads;
   const int frame_count = scene.animation.frame_count;
   std::optional<FrameRange> range;
+  if (!o.frame.empty() && !o.frames.empty()) {
+    throw InputError("--frame and --frames are both given; expected one of them");
+  }
   if (!o.frames.empty()) range = parse_frame_range(o.frames, frame_count, "--frames");
+  if (!o.frame.empty()) {
+    range = parse_frame_range(o.frame, frame_count, "--frame");
+    if (range->first != range->last) {
+      throw InputError("--frame is " + printable(o.frame) +
+                       "; expected one frame number (--frames " + "takes a range)");
+    }
+  }
   const std::optional<Shard> shard =
       o.shard.empty() ? shard_from_environment() : parse_shard(o.shard, "--shard");
   options.frames = select_frames(frame_count, range, shard);
+  if (!o.output.empty() && is_still_output(o.output, options.frames.size())) {
+    return run_still(scene, options, o);
+  }
+
+  // --video: checked before any work, ffmpeg included (exit 3 naming the package).
+  std::optional<VideoOutput> video;
+  if (!o.video.empty()) {
+    video.emplace();
+    video->file = o.video;
+    video->settings = video_settings(o);
+    if (!o.resume && shard && shard->count > 1) {
+      throw InputError("--video with shard " + std::to_string(shard->index) + "/" +
+                       std::to_string(shard->count) +
+                       ": a shard renders part of the animation only; render the shards' frames "
+                       "with -o DIR, then make the video with --resume --video");
+    }
+    if (!o.list_frames) video->ffmpeg = require_ffmpeg();
+  }
+  const bool stream = video && !o.resume;  // straight to ffmpeg, frame files only with -o
 
   if (o.list_frames) {
     options.output_dir = output_folder_or_default(o.output, scene.name);
@@ -145,14 +338,24 @@ int run_render(const RenderCommandOptions& o) {
                  threads.tile_threads, format_bytes(threads.frame_bytes).c_str(),
                  format_bytes(kMaxSceneBytes).c_str());
   }
-  options.output_dir = output_folder(o, scene);
+  options.write_files = !stream || !o.output.empty();
+  if (options.write_files) {
+    options.output_dir = output_folder(o, scene);
+    claim_output_folder(scene, options, o);
+  }
+  if (video) make_parent_folder(video->file, "the video's");
 
   const bool show_progress = !o.quiet && ::isatty(STDERR_FILENO);
   ProgressMeter meter(static_cast<int>(options.frames.size()));
-  if (show_progress) {
-    options.on_progress = [&meter](const RenderProgress& p) {
-      meter.update(p.rendered, p.skipped, p.elapsed_seconds);
-      std::fprintf(stderr, "\r%s", meter.line().c_str());
+  auto draw_progress = [&meter](const RenderProgress& p) {
+    meter.update(p.rendered, p.skipped, p.elapsed_seconds);
+    std::fprintf(stderr, "\r%s", meter.line().c_str());
+    std::fflush(stderr);
+  };
+  if (show_progress) options.on_progress = draw_progress;
+  if (video && show_progress) {
+    video->finishing = [&] {
+      std::fprintf(stderr, "\r%s  finishing the video", meter.line().c_str());
       std::fflush(stderr);
     };
   }
@@ -160,18 +363,58 @@ int run_render(const RenderCommandOptions& o) {
   {
     InterruptGuard guard;
     options.cancel = &g_interrupted;
-    summary = render_animation(scene, options);
+    summary = stream ? render_video(scene, options, *video) : render_animation(scene, options);
   }
   if (show_progress && summary.rendered + summary.skipped > 0) std::fputc('\n', stderr);
   if (summary.cancelled) {
-    print_message("ndrender: interrupted", std::to_string(summary.rendered) +
-                                               " frames written to " + options.output_dir.string() +
-                                               "; rerun with --resume to finish");
+    print_message("ndrender: interrupted",
+                  options.write_files
+                      ? std::to_string(summary.rendered) + " frames written to " +
+                            options.output_dir.string() + "; rerun with --resume to finish"
+                      : "no video written");
     return kInterruptedExit;
   }
   if (!o.quiet) {
-    std::printf("rendered %d frames (%d already done) into %s in %.2f s\n", summary.rendered,
-                summary.skipped, options.output_dir.c_str(), summary.seconds);
+    if (stream) {
+      std::printf(
+          "wrote %s (%d frames%s) in %.2f s\n", video->file.c_str(), summary.rendered,
+          options.write_files ? (", also as frames in " + options.output_dir.string()).c_str() : "",
+          summary.seconds);
+    } else {
+      std::printf("rendered %d frames (%d already done) into %s in %.2f s\n", summary.rendered,
+                  summary.skipped, options.output_dir.c_str(), summary.seconds);
+    }
+  }
+  if (video && !stream) {
+    // Every frame of the range, not just this shard's, from the files on disk.
+    const std::vector<fs::path> files = frames_on_disk(scene, options, range, "video", video->file);
+    ProgressMeter video_meter(static_cast<int>(files.size()));
+    std::function<void(const RenderProgress&)> video_progress;
+    if (show_progress) {
+      video_progress = [&video_meter](const RenderProgress& p) {
+        video_meter.update(p.rendered, 0, p.elapsed_seconds);
+        std::fprintf(stderr, "\r%s", video_meter.line().c_str());
+        std::fflush(stderr);
+      };
+      video->finishing = [&] {
+        std::fprintf(stderr, "\r%s  finishing the video", video_meter.line().c_str());
+        std::fflush(stderr);
+      };
+    }
+    RenderSummary assembled;
+    {
+      InterruptGuard guard;
+      assembled = assemble_video(scene, files, *video, &g_interrupted, video_progress);
+    }
+    if (show_progress) std::fputc('\n', stderr);
+    if (assembled.cancelled) {
+      print_message("ndrender: interrupted", "no video written");
+      return kInterruptedExit;
+    }
+    if (!o.quiet) {
+      std::printf("wrote %s (%d frames from %s) in %.2f s\n", video->file.c_str(),
+                  assembled.rendered, options.output_dir.c_str(), assembled.seconds);
+    }
   }
   if (o.gif) {
     // Every frame of the range, not just this shard's: the preview shows the whole animation.
@@ -207,11 +450,27 @@ void add_render_command(CLI::App& app, CommandResult& result) {
   cmd->add_option("scene", options->scene, "Scene file (JSON, scenes/README.md)")->required();
   cmd->add_option("-o,--output", options->output, "Output folder (default: out/<scene name>/)");
   cmd->add_option("--frames", options->frames, "Frame range A-B, A- or A (inclusive, 0-based)");
+  cmd->add_option("--frame", options->frame,
+                  "One frame N; with -o FILE.png|.exr|.tif|.tiff it is written as that one file");
+  add_real_option(*cmd, "--pixel-scale", options->pixel_scale,
+                  "Render at K times the size, every pixel size (edges, dots, trails) ×K too",
+                  {0, 64, true});
+  add_real_option(*cmd, "--dpi", options->dpi,
+                  "Resolution recorded in PNG and TIFF files (default: 300 for a still, none for "
+                  "frames)",
+                  {0, 1e6, true})
+      ->default_str("");
   cmd->add_option("--shard", options->shard,
                   "Render shard I of N: frames I, I+N, … of the range (I/N)");
   cmd->add_flag("--list-frames", options->list_frames,
                 "Print '<frame> <path>' for each frame to render; render nothing");
-  cmd->add_flag("--resume", options->resume, "Skip frames whose file is already complete");
+  cmd->add_flag("--resume", options->resume,
+                "Skip frames whose file is already complete (the folder's ndrender.json must "
+                "describe the same scene, size and format)");
+  cmd->add_flag("--clean", options->clean,
+                "First remove the frame files (frame_NNNN.*), their temporaries and the manifest "
+                "of an earlier render from the output folder; other files are kept (frames "
+                "--clean removes temporaries only)");
   cmd->add_option("--format", options->format, "Frame file format")
       ->check(CLI::IsMember({"png", "exr"}))
       ->capture_default_str();
@@ -222,6 +481,27 @@ void add_render_command(CLI::App& app, CommandResult& result) {
                      kNonNegativeIntegers)
       ->default_str("");
   cmd->add_flag("-q,--quiet", options->quiet, "No progress bar and no summary");
+  cmd->add_option("--video", options->video,
+                  "Also write the animation as FILE.mp4 (H.264), .webm (VP9), .mov (ProRes 4444) "
+                  "or .gif through ffmpeg; no frame files unless -o is given; with --resume, made "
+                  "from the frames on disk");
+  add_integer_option(*cmd, "--quality", options->quality,
+                     "--video .mp4/.webm: CRF, lower is better (default: mp4 16, webm 30)", {0, 63})
+      ->default_str("");
+  cmd->add_option("--preset", options->preset,
+                  "--video .mp4/.webm: encoder speed against file size")
+      ->check(CLI::IsMember({"fast", "medium", "slow"}))
+      ->capture_default_str();
+  add_integer_option(*cmd, "--gif-width", options->gif_settings.width,
+                     "--video .gif: width (height in ratio; default: the frames')", {1, 16384})
+      ->default_str("");
+  add_integer_option(*cmd, "--gif-colors", options->gif_settings.colors,
+                     "--video .gif: colours in its one palette", {2, 256});
+  cmd->add_option("--gif-dither", options->gif_settings.dither, "--video .gif: dithering")
+      ->check(CLI::IsMember({"none", "bayer", "floyd_steinberg", "sierra2_4a"}))
+      ->capture_default_str();
+  add_integer_option(*cmd, "--gif-loops", options->gif_settings.loops,
+                     "--video .gif: times it plays (0: forever)", kNonNegativeIntegers);
   cmd->callback([options, &result] { result.exit_code = run_render(*options); });
 }
 

@@ -42,11 +42,17 @@ struct RenderOptions {
   std::filesystem::path output_dir;  // must exist
   ImageFormat format = ImageFormat::kPng;
   int bits = 8;             // PNG: 8 or 16
+  double dpi = 0;           // PNG: the resolution to record (image_writer.h); 0: none
   std::vector<int> frames;  // the frames to render (e.g. from select_frames), in order
   bool resume = false;      // skip frames whose file is complete (frame_is_complete)
   int threads = 0;          // 0: every core
   const std::atomic<bool>* cancel = nullptr;
   std::function<void(const RenderProgress&)> on_progress;  // after each frame; never concurrently
+  // Streaming (render_video.h): write_files = false renders without writing frame files, and
+  // on_frame(i, framebuffer) is called on the worker's thread for each rendered frame i (the
+  // position in `frames`), after its file is written; it may block (a full reorder buffer).
+  bool write_files = true;
+  std::function<void(std::size_t index, const Framebuffer& framebuffer)> on_frame;
 };
 
 struct RenderSummary {
