@@ -11,7 +11,7 @@ target_link_libraries(ndrender_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
          OpenImageIO::OpenImageIO_Util TinyGLTF::TinyGLTF CLI11::CLI11 Threads::Threads
          ndrender_sanitizers
-  PRIVATE ndrender_warnings)
+  PRIVATE PkgConfig::CAIRO ndrender_warnings)
 
 add_executable(ndrender main.cpp)
 target_link_libraries(ndrender PRIVATE ndrender_lib ndrender_warnings)

@@ -1,5 +1,5 @@
 // `ndrender render SCENE [-o DIR] [--frames A-B] [--shard I/N] [--list-frames] [--resume]
-//                        [--format png|exr] [--bits 8|16] [--gif] [--width W] [--height H]
+//                        [--format png|exr|svg|pdf] [--bits 8|16] [--gif] [--width W] [--height H]
 //                        [--threads N] [-q]`
 //
 // Renders the scene's frames into DIR (default out/<scene name>/, created if missing) as
@@ -117,6 +117,10 @@ int run_render(const RenderCommandOptions& o) {
 
   RenderOptions options;
   options.format = parse_image_format(o.format);
+  if (o.gif && (options.format == ImageFormat::kSvg || options.format == ImageFormat::kPdf)) {
+    throw InputError("--gif: the GIF preview is assembled from PNG or EXR frames, not from " +
+                     o.format + " frames; expected --format png or exr with --gif");
+  }
   options.bits = o.bits;
   options.resume = o.resume;
   options.threads = o.threads;
@@ -201,7 +205,8 @@ int run_render(const RenderCommandOptions& o) {
 
 void add_render_command(CLI::App& app, CommandResult& result) {
   auto options = std::make_shared<RenderCommandOptions>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a scene's frames to PNG or EXR files");
+  CLI::App* cmd =
+      app.add_subcommand("render", "Render a scene's frames to PNG, EXR, SVG or PDF files");
   cmd->add_option("scene", options->scene, "Scene file (JSON, scenes/README.md)")->required();
   cmd->add_option("-o,--output", options->output, "Output folder (default: out/<scene name>/)");
   cmd->add_option("--frames", options->frames, "Frame range A-B, A- or A (inclusive, 0-based)");
@@ -211,7 +216,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
                 "Print '<frame> <path>' for each frame to render; render nothing");
   cmd->add_flag("--resume", options->resume, "Skip frames whose file is already complete");
   cmd->add_option("--format", options->format, "Frame file format")
-      ->check(CLI::IsMember({"png", "exr"}))
+      ->check(CLI::IsMember({"png", "exr", "svg", "pdf"}))
       ->capture_default_str();
   add_integer_choice_option(*cmd, "--bits", options->bits, "PNG bits per channel", {8, 16});
   cmd->add_flag("--gif", options->gif, "Also assemble DIR/preview.gif from the frames on disk");

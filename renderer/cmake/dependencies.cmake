@@ -19,6 +19,11 @@ endif()
 
 find_package(Threads REQUIRED)
 
+# cairo draws the SVG and PDF frames (render/vector_frame_writer.h); Debian ships no CMake config
+# for it, so it comes through pkg-config's imported target.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
 if(NDRENDER_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()

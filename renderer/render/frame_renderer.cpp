@@ -143,36 +143,25 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   for (auto& bin : workspace.tile_dots) bin.clear();
   for (auto& bin : workspace.tile_strokes) bin.clear();
 
-  // Bin: every stroke into the tiles it may touch, trail dots first, then the depth order.
-  collect_trail_dots(frame, workspace);
-  for (std::size_t i = 0; i < workspace.trail_dots.size(); ++i) {
-    const TrailDot& dot = workspace.trail_dots[i];
-    if (const auto s = prepare_stroke(width, height, *dot.profile, dot.centre, dot.centre)) {
-      for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
-        workspace.tile_dots[std::size_t(ty) * tiles_x + tx].push_back(
-            static_cast<std::uint32_t>(i));
-      });
-    }
-  }
+  // Bin: every stroke of the draw list into the tiles it may touch, in drawing order.
   const bool keep = workspace.draw_order.size() <= kPreparedLimit;
   workspace.prepared.resize(keep ? workspace.draw_order.size() : 0);
   workspace.prepared_profile.resize(workspace.prepared.size());
-  for (std::size_t pos = 0; pos < workspace.draw_order.size(); ++pos) {
-    const CoverageProfile* profile = nullptr;
-    const auto ends =
-        item_stroke(workspace.draw_order[pos].second, workspace, workspace.scratch, profile);
-    if (!ends) continue;
-    if (const auto s = prepare_stroke(width, height, *profile, ends->first, ends->second)) {
-      for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
-        workspace.tile_strokes[std::size_t(ty) * tiles_x + tx].push_back(
-            static_cast<std::uint32_t>(pos));
+  for_each_stroke(
+      frame, workspace,
+      [&](StrokeKind kind, std::size_t index, const StrokeEnd& a, const StrokeEnd& b,
+          const CoverageProfile& profile) {
+        const auto s = prepare_stroke(width, height, profile, a, b);
+        if (!s) return;
+        auto& bins = kind == StrokeKind::kTrailDot ? workspace.tile_dots : workspace.tile_strokes;
+        for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
+          bins[std::size_t(ty) * tiles_x + tx].push_back(static_cast<std::uint32_t>(index));
+        });
+        if (kind == StrokeKind::kItem && keep) {
+          workspace.prepared[index] = *s;
+          workspace.prepared_profile[index] = &profile;
+        }
       });
-      if (keep) {
-        workspace.prepared[pos] = *s;
-        workspace.prepared_profile[pos] = profile;
-      }
-    }
-  }
 
   // Draw: tile by tile (tiles share no pixel, so any number of threads may draw them). Worker 0
   // uses the workspace's scratch, the others one of their own.

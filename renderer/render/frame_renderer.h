@@ -85,6 +85,28 @@ class FrameRenderer {
   void rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
                  int threads = 1) const;
 
+  // The frame's draw list, in drawing order: every trail dot (oldest first), then every item of
+  // draw_order (far → near), as fn(kind, index, a, b, profile) with index into
+  // workspace.trail_dots or draw_order, the stroke's ends (a == b for a dot) and its profile.
+  // Items with nothing in front of the eyes are left out. project(frame, workspace) must have run.
+  // The rasteriser bins this list into tiles; the vector writer (vector_frame_writer.h) strokes
+  // it with cairo: one list, so both draw the same strokes in the same order.
+  enum class StrokeKind { kTrailDot, kItem };
+  template <class Fn>
+  void for_each_stroke(int frame, FrameWorkspace& workspace, Fn&& fn) const {
+    collect_trail_dots(frame, workspace);
+    for (std::size_t i = 0; i < workspace.trail_dots.size(); ++i) {
+      const TrailDot& dot = workspace.trail_dots[i];
+      fn(StrokeKind::kTrailDot, i, dot.centre, dot.centre, *dot.profile);
+    }
+    for (std::size_t pos = 0; pos < workspace.draw_order.size(); ++pos) {
+      const CoverageProfile* profile = nullptr;
+      const auto ends =
+          item_stroke(workspace.draw_order[pos].second, workspace, workspace.scratch, profile);
+      if (ends) fn(StrokeKind::kItem, pos, ends->first, ends->second, *profile);
+    }
+  }
+
   // Draw item `item` (draw_order's second) as a stroke: its ends and its profile; nullopt if
   // nothing of it is in front of the eyes.
   // `scratch`: for edges that cross an eye's near plane (one per thread).

@@ -15,12 +15,27 @@ namespace ndr {
 
 namespace fs = std::filesystem;
 
-std::string extension_of(ImageFormat format) { return format == ImageFormat::kExr ? "exr" : "png"; }
+std::string extension_of(ImageFormat format) {
+  switch (format) {
+    case ImageFormat::kPng:
+      return "png";
+    case ImageFormat::kExr:
+      return "exr";
+    case ImageFormat::kSvg:
+      return "svg";
+    case ImageFormat::kPdf:
+      return "pdf";
+  }
+  return "png";
+}
 
 ImageFormat parse_image_format(const std::string& name) {
   if (name == "png") return ImageFormat::kPng;
   if (name == "exr") return ImageFormat::kExr;
-  throw InputError("--format: '" + name + "' is not an image format; expected png or exr");
+  if (name == "svg") return ImageFormat::kSvg;
+  if (name == "pdf") return ImageFormat::kPdf;
+  throw InputError("--format: '" + printable(name) +
+                   "' is not an image format; expected png, exr, svg or pdf");
 }
 
 namespace {
@@ -118,6 +133,7 @@ void write_frame(const Framebuffer& framebuffer, const fs::path& target,
     throw InputError("--bits: PNG frames have 8 or 16 bits per channel, not " +
                      std::to_string(options.bits));
   }
+  NDR_DCHECK(options.format == ImageFormat::kPng || options.format == ImageFormat::kExr);
   AtomicImageOutput file(target);
   if (options.format == ImageFormat::kExr) {
     write_exr(framebuffer, file);

@@ -19,9 +19,11 @@
 
 namespace ndr {
 
-enum class ImageFormat { kPng, kExr };
+// kSvg and kPdf are vector frames, drawn by render/vector_frame_writer.h (not write_frame).
+enum class ImageFormat { kPng, kExr, kSvg, kPdf };
 
-// "png" / "exr" (without the dot) and back; parse throws InputError naming the choices.
+// "png" / "exr" / "svg" / "pdf" (without the dot) and back; parse throws InputError naming the
+// choices.
 std::string extension_of(ImageFormat format);
 ImageFormat parse_image_format(const std::string& name);
 
@@ -33,6 +35,7 @@ struct FrameFileOptions {
 
 // Throws OutputError naming `target` if any step of the write fails (a full disk included); the
 // target is then untouched and no temporary is left. EXR needs a framebuffer with a depth plane.
+// PNG or EXR only.
 void write_frame(const Framebuffer& framebuffer, const std::filesystem::path& target,
                  const FrameFileOptions& options);
 

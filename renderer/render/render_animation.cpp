@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <mutex>
+#include <optional>
 
 #include "core/parallel_for.h"
 #include "farm/frame_selection.h"
 #include "render/frame_files.h"
 #include "render/frame_renderer.h"
+#include "render/vector_frame_writer.h"
 #include "scene/scene_limits.h"
 
 namespace ndr {
@@ -18,12 +20,30 @@ fs::path frame_file(const Scene& scene, const RenderOptions& options, int frame)
                     extension_of(options.format));
 }
 
+namespace {
+
+std::optional<VectorFormat> vector_format(ImageFormat format) {
+  if (format == ImageFormat::kSvg) return VectorFormat::kSvg;
+  if (format == ImageFormat::kPdf) return VectorFormat::kPdf;
+  return std::nullopt;
+}
+
+// What --resume trusts: a raster frame decodes at the scene's size; a vector frame ends with its
+// format's trailer.
+bool frame_done(const Scene& scene, const RenderOptions& options, const fs::path& path) {
+  if (const auto vector = vector_format(options.format)) {
+    return vector_frame_is_complete(path, *vector);
+  }
+  return frame_is_complete(path, scene.image.width, scene.image.height);
+}
+
+}  // namespace
+
 std::vector<int> frames_to_render(const Scene& scene, const RenderOptions& options) {
   if (!options.resume) return options.frames;
   std::vector<int> out;
   for (int frame : options.frames) {
-    if (!frame_is_complete(frame_file(scene, options, frame), scene.image.width,
-                           scene.image.height)) {
+    if (!frame_done(scene, options, frame_file(scene, options, frame))) {
       out.push_back(frame);
     }
   }
@@ -92,13 +112,17 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
   const FrameFileOptions file_options{options.format, options.bits,
                                       scene.image.background_alpha < 1.0f};
   const bool with_depth = options.format == ImageFormat::kExr;
+  const std::optional<VectorFormat> vector = vector_format(options.format);
   std::vector<FrameSlot> slots(static_cast<std::size_t>(threads.frames_in_flight));
   auto render_frame = [&](std::size_t i, int worker) {
     const int frame = options.frames[i];
     const fs::path path = frame_file(scene, options, frame);
-    const bool done =
-        options.resume && frame_is_complete(path, scene.image.width, scene.image.height);
-    if (!done) {
+    const bool done = options.resume && frame_done(scene, options, path);
+    if (!done && vector) {
+      // pose at t → view → projection chain → framing → the draw list, stroked by cairo
+      write_vector_frame(renderer, frame, slots[static_cast<std::size_t>(worker)].workspace, path,
+                         *vector);
+    } else if (!done) {
       FrameSlot& slot = slots[static_cast<std::size_t>(worker)];
       // pose at t → view → projection chain → framing → rasteriser
       renderer.render(frame, slot.workspace, slot.framebuffer, with_depth, threads.tile_threads);

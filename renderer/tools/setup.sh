@@ -3,7 +3,8 @@
 #
 #   renderer/tools/setup.sh            packages to build and run ndrender, then build it
 #   renderer/tools/setup.sh --tests    also what the test suite needs (GoogleTest, Benchmark,
-#                                      cairo, POV-Ray, Slurm, the pinned npm packages)
+#                                      POV-Ray, Slurm, rsvg-convert and pdftoppm for the SVG and
+#                                      PDF cross-checks, the pinned npm packages)
 #   renderer/tools/setup.sh --sanitize build into build-asan/ with clang, ASan + UBSan instead,
 #                                      and the libFuzzer harnesses of tests/fuzz
 #
@@ -25,10 +26,10 @@ done
 say() { printf '[setup] %s\n' "$*" >&2; }
 
 packages=(cmake g++ ninja-build ccache pkg-config libeigen3-dev libopenimageio-dev openimageio-tools
-          libtinygltf-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core povray)
+          libtinygltf-dev nlohmann-json3-dev libcli11-dev fonts-dejavu-core povray libcairo2-dev)
 if [ $want_tests = 1 ]; then
-  packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev libcairo2-dev slurm-wlm munge python3-jsonschema python3-numpy
-             clang-format)
+  packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev slurm-wlm munge python3-jsonschema python3-numpy
+             clang-format librsvg2-bin poppler-utils)
 fi
 # libFuzzer and the sanitizer runtimes are in libclang-rt-14-dev, only a recommended package of
 # clang's (and recommends are not installed): named here.

@@ -9,9 +9,7 @@ foreach(src ${NDRENDER_BENCH_SOURCES})
 endforeach()
 
 # bench_render compares the rasteriser with cairo (Debian's libcairo2-dev) stroking the same
-# segments, in the same run.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# segments, in the same run (PkgConfig::CAIRO: renderer/cmake/dependencies.cmake).
 if(TARGET bench_render)
   target_link_libraries(bench_render PRIVATE PkgConfig::CAIRO)
 endif()

@@ -6,8 +6,22 @@ ndrender_add_gtest(export_test
   gltf_exporter_test.cpp
   pov_test.cpp
   pov_crosscheck_test.cpp
+  vector_crosscheck_test.cpp
   image_masks.cpp)
 target_include_directories(export_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The SVG and PDF cross-check rasterises with librsvg and poppler (setup.sh --tests installs
+# librsvg2-bin and poppler-utils). A missing tool is a broken setup: the test fails naming it.
+find_program(NDRENDER_RSVG_CONVERT_PROGRAM rsvg-convert)
+find_program(NDRENDER_PDFTOPPM_PROGRAM pdftoppm)
+foreach(tool RSVG_CONVERT PDFTOPPM)
+  if(NDRENDER_${tool}_PROGRAM)
+    set(_path ${NDRENDER_${tool}_PROGRAM})
+  else()
+    set(_path /nonexistent/${tool}-not-found-run-setup.sh--tests)
+  endif()
+  target_compile_definitions(export_test PRIVATE NDRENDER_${tool}="${_path}")
+endforeach()
 
 # Node runs the glTF checks. Missing node is a broken setup (setup.sh installs it): the tests are
 # still added and fail with a message, never silently skipped.

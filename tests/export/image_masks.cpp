@@ -55,6 +55,31 @@ Mask ink_mask(const Image& im, const Eigen::Vector3f& bg, float threshold) {
   return m;
 }
 
+Mask half_maximum_mask(const Image& im, const Eigen::Vector3f& bg, int radius, float floor) {
+  std::vector<float> d(std::size_t(im.width) * im.height, 0.0f);
+  for (int y = 0; y < im.height; ++y) {
+    for (int x = 0; x < im.width; ++x) {
+      float v = 0;
+      for (int k = 0; k < im.channels; ++k) v = std::max(v, std::abs(im.at(x, y, k) - bg[k]));
+      d[std::size_t(y) * im.width + x] = v;
+    }
+  }
+  Mask m{im.width, im.height, std::vector<unsigned char>(d.size(), 0)};
+  for (int y = 0; y < im.height; ++y) {
+    for (int x = 0; x < im.width; ++x) {
+      float peak = 0;
+      for (int j = std::max(0, y - radius); j <= std::min(im.height - 1, y + radius); ++j) {
+        for (int i = std::max(0, x - radius); i <= std::min(im.width - 1, x + radius); ++i) {
+          peak = std::max(peak, d[std::size_t(j) * im.width + i]);
+        }
+      }
+      const std::size_t at = std::size_t(y) * im.width + x;
+      m.on[at] = peak > floor && d[at] > 0.5f * peak;
+    }
+  }
+  return m;
+}
+
 double intersection_over_union(const Mask& a, const Mask& b) {
   if (a.width != b.width || a.height != b.height) return 0;
   std::size_t inter = 0, uni = 0;

@@ -35,6 +35,13 @@ struct Mask {
 
 // Ink where some channel differs from `background` (encoded, 0..1) by more than `threshold`.
 Mask ink_mask(const Image& image, const Eigen::Vector3f& background, float threshold);
+// Ink at half maximum: where some channel differs from `background` by more than half of the
+// largest difference within `radius` pixels (and that largest difference exceeds `floor`). It cuts
+// every stroke at half its own contrast, faint or strong, so it compares stroke widths (full width
+// at half maximum) whatever the colours, and whatever space the image was blended in when each
+// image is given in its own renderer's blending space.
+Mask half_maximum_mask(const Image& image, const Eigen::Vector3f& background, int radius,
+                       float floor);
 // The background = the colour of the corner pixel (0, 0).
 Eigen::Vector3f corner_colour(const Image& image);
 

@@ -189,6 +189,46 @@ INSTANTIATE_TEST_SUITE_P(Formats, FullDisk,
                                          FrameFormat{"exr", "--format exr", "exr"}),
                          [](const auto& test) { return test.param.name; });
 
+// SVG and PDF frames (cairo writes through AtomicFile's stream): the same rule.
+class FullDiskVector : public testing::TestWithParam<std::string> {};
+
+TEST_P(FullDiskVector, FailsWithExit3LeavesNoBrokenFrameAndResumeFinishesExactly) {
+  const std::string& extension = GetParam();
+  const fs::path clean = scratch_dir("clean_" + extension);
+  ASSERT_EQ(ndrender(render_args(clean, "--format " + extension)).exit_code, 0);
+  std::size_t total = 0;
+  for (int f = 0; f < kFrames; ++f)
+    total += fs::file_size(frame_path(clean, f, kFrames, extension));
+
+  Tmpfs disk(total / 2);
+  NDR_MOUNT_OR_SKIP(disk);
+  const fs::path out = disk.dir() / "f";
+  const CommandRun full = ndrender(render_args(out, "--format " + extension + " --threads 2"));
+  EXPECT_EQ(full.exit_code, 3) << full.output;
+  EXPECT_EQ(full.output.rfind("ndrender: error: " + out.string() + "/frame_", 0), 0u)
+      << full.output;
+  EXPECT_NE(full.output.find("No space left on device"), std::string::npos) << full.output;
+  EXPECT_EQ(std::count(full.output.begin(), full.output.end(), '\n'), 1) << full.output;
+  int complete = 0;
+  for (const std::string& name : names_in(out)) {
+    EXPECT_NE(name[0], '.') << "temporary left behind: " << name;
+    EXPECT_EQ(bytes_of(out / name), bytes_of(clean / name)) << name;
+    ++complete;
+  }
+  EXPECT_LT(complete, kFrames) << "the disk never filled: the test shows nothing";
+
+  ASSERT_TRUE(disk.resize(64 << 20));
+  const CommandRun resumed = ndrender(render_args(out, "--format " + extension + " --resume"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(names_in(out), names_in(clean));
+  for (int f = 0; f < kFrames; ++f) {
+    const fs::path name = frame_path("", f, kFrames, extension);
+    EXPECT_EQ(bytes_of(out / name), bytes_of(clean / name)) << name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, FullDiskVector, testing::Values("svg", "pdf"));
+
 TEST(FullDiskOtherWriters, GifPreviewFailsWithExit3AndLeavesNoPreview) {
   Tmpfs disk(8 << 20);
   NDR_MOUNT_OR_SKIP(disk);

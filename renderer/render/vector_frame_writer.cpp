@@ -1,0 +1,244 @@
+#include "render/vector_frame_writer.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <system_error>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/srgb.h"
+#include "render/depth_cue.h"
+
+namespace ndr {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+unsigned char to_byte(float unit) {
+  return static_cast<unsigned char>(std::lround(std::clamp(unit, 0.0f, 1.0f) * 255.0f));
+}
+
+// The stroke's flat colour: the mean of its ends' premultiplied colours. Over an opaque
+// background it is composited over the background here, in linear light, and written opaque:
+// SVG and PDF viewers blend in sRGB-encoded values, which would make every translucent stroke
+// (opacity, the fade cue) darker or lighter than the rasteriser's. Over a background that is not
+// opaque it stays translucent (straight colour and alpha), for compositing later.
+void set_color(VectorPath& path, const Rgba& a, const Rgba& b, const Rgba& background) {
+  Rgba m{0.5f * (a.r + b.r), 0.5f * (a.g + b.g), 0.5f * (a.b + b.b), 0.5f * (a.a + b.a)};
+  if (m.a <= 0.0f) return;  // alpha stays 0: nothing to draw
+  if (background.a >= 1.0f) {
+    const float keep = 1.0f - m.a;
+    m = {m.r + background.r * keep, m.g + background.g * keep, m.b + background.b * keep, 1.0f};
+  }
+  const float inv = 1.0f / m.a;
+  path.r = to_byte(srgb_encode(m.r * inv));
+  path.g = to_byte(srgb_encode(m.g * inv));
+  path.b = to_byte(srgb_encode(m.b * inv));
+  path.alpha = to_byte(m.a);
+}
+
+// Liang–Barsky: the part of a–b inside [x0, x1] × [y0, y1], or nullopt.
+std::optional<VectorPath::Segment> clip_segment(VectorPath::Segment s, double x0, double y0,
+                                                double x1, double y1) {
+  if (!std::isfinite(s.ax) || !std::isfinite(s.ay) || !std::isfinite(s.bx) ||
+      !std::isfinite(s.by)) {
+    return std::nullopt;
+  }
+  const double dx = s.bx - s.ax, dy = s.by - s.ay;
+  double t0 = 0, t1 = 1;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {s.ax - x0, x1 - s.ax, s.ay - y0, y1 - s.ay};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0) {
+      if (q[i] < 0) return std::nullopt;  // parallel to this edge and outside it
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0) {
+      t0 = std::max(t0, t);
+    } else {
+      t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return std::nullopt;
+  }
+  return VectorPath::Segment{s.ax + t0 * dx, s.ay + t0 * dy, s.ax + t1 * dx, s.ay + t1 * dy};
+}
+
+// Where cairo's stream callback writes: the atomic file (PDF), or a buffer (SVG, edited before it
+// is written), with the first failure kept (an exception cannot cross cairo's C frames).
+struct StreamTarget {
+  AtomicFile* file = nullptr;
+  std::string* buffer = nullptr;
+  std::exception_ptr failure;
+};
+
+// cairo names the SVG's group after its surface's serial number in the process ("surface26"):
+// the bytes of a frame would depend on how many frames the process drew before. Renamed to
+// "surface1", as a lone frame's is.
+void normalise_surface_id(std::string& svg) {
+  constexpr std::string_view kOpen = "<g id=\"surface";
+  const std::size_t at = svg.find(kOpen);
+  if (at == std::string::npos) return;
+  std::size_t end = at + kOpen.size();
+  while (end < svg.size() && svg[end] >= '0' && svg[end] <= '9') ++end;
+  svg.replace(at + kOpen.size(), end - (at + kOpen.size()), "1");
+}
+
+extern "C" cairo_status_t write_to_target(void* closure, const unsigned char* data,
+                                          unsigned int length) {
+  auto* target = static_cast<StreamTarget*>(closure);
+  if (target->failure) return CAIRO_STATUS_WRITE_ERROR;
+  try {
+    const std::string_view bytes(reinterpret_cast<const char*>(data), length);
+    if (target->buffer) {
+      target->buffer->append(bytes);
+    } else {
+      target->file->write(bytes);
+    }
+  } catch (...) {
+    target->failure = std::current_exception();
+    return CAIRO_STATUS_WRITE_ERROR;
+  }
+  return CAIRO_STATUS_SUCCESS;
+}
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+
+void draw_paths(cairo_t* cr, const Scene& scene, const std::vector<VectorPath>& paths) {
+  const ImageSettings& im = scene.image;
+  const float background_alpha = std::clamp(im.background_alpha, 0.0f, 1.0f);
+  if (background_alpha > 0.0f) {
+    cairo_set_source_rgba(cr, to_byte(srgb_encode(im.background.r)) / 255.0,
+                          to_byte(srgb_encode(im.background.g)) / 255.0,
+                          to_byte(srgb_encode(im.background.b)) / 255.0, background_alpha);
+    cairo_rectangle(cr, 0, 0, im.width, im.height);
+    cairo_fill(cr);
+  }
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (const VectorPath& path : paths) {
+    cairo_set_source_rgba(cr, path.r / 255.0, path.g / 255.0, path.b / 255.0, path.alpha / 255.0);
+    cairo_set_line_width(cr, path.width);
+    for (const VectorPath::Segment& s : path.segments) {
+      cairo_move_to(cr, s.ax, s.ay);
+      cairo_line_to(cr, s.bx, s.by);
+    }
+    cairo_stroke(cr);
+  }
+}
+
+}  // namespace
+
+std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
+                                     FrameWorkspace& workspace) {
+  const Scene& scene = renderer.scene();
+  const Rgba background = renderer.background();
+  renderer.project(frame, workspace);
+  std::vector<VectorPath> paths;
+  renderer.for_each_stroke(
+      frame, workspace,
+      [&](FrameRenderer::StrokeKind, std::size_t, const StrokeEnd& a, const StrokeEnd& b,
+          const CoverageProfile& profile) {
+        // The rasteriser's stroke is the band |s| ≤ h (quality 0: never thinner than a pixel).
+        const double width = 2.0 * (profile.quality() == 0 ? std::max(profile.half_width(), 0.5f)
+                                                           : profile.half_width());
+        if (!(width > 0)) return;
+        const double grow = width + 1.0;
+        const auto s = clip_segment({a.x, a.y, b.x, b.y}, -grow, -grow, scene.image.width + grow,
+                                    scene.image.height + grow);
+        if (!s) return;
+        VectorPath candidate;
+        set_color(candidate, a.color, b.color, background);
+        if (candidate.alpha == 0) return;  // invisible (opacity 0, or faded out entirely)
+        candidate.width = width;
+        if (!paths.empty()) {
+          VectorPath& last = paths.back();
+          if (last.r == candidate.r && last.g == candidate.g && last.b == candidate.b &&
+              last.alpha == candidate.alpha && last.width == candidate.width) {
+            last.segments.push_back(*s);
+            return;
+          }
+        }
+        candidate.segments.push_back(*s);
+        paths.push_back(std::move(candidate));
+      });
+  return paths;
+}
+
+void write_vector_frame(const FrameRenderer& renderer, int frame, FrameWorkspace& workspace,
+                        const fs::path& target, VectorFormat format) {
+  const std::vector<VectorPath> paths = vector_paths(renderer, frame, workspace);
+  const Scene& scene = renderer.scene();
+  AtomicFile file(target);
+  std::string svg;
+  StreamTarget stream{&file, format == VectorFormat::kSvg ? &svg : nullptr, nullptr};
+  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+      format == VectorFormat::kSvg
+          ? cairo_svg_surface_create_for_stream(write_to_target, &stream, scene.image.width,
+                                                scene.image.height)
+          : cairo_pdf_surface_create_for_stream(write_to_target, &stream, scene.image.width,
+                                                scene.image.height));
+  if (format == VectorFormat::kSvg) {
+    cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
+  } else {
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "ndrender");
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE,
+                                   "2000-01-01T00:00:00Z");
+  }
+  {
+    std::unique_ptr<cairo_t, ContextDeleter> cr(cairo_create(surface.get()));
+    draw_paths(cr.get(), scene, paths);
+    if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) {
+      throw OutputError(target.string(), std::string("drawing failed: ") +
+                                             cairo_status_to_string(cairo_status(cr.get())));
+    }
+  }
+  cairo_surface_finish(surface.get());  // the SVG surface writes everything here
+  if (stream.failure) std::rethrow_exception(stream.failure);
+  if (const cairo_status_t status = cairo_surface_status(surface.get());
+      status != CAIRO_STATUS_SUCCESS) {
+    throw OutputError(target.string(),
+                      std::string("write failed: ") + cairo_status_to_string(status));
+  }
+  surface.reset();
+  if (format == VectorFormat::kSvg) {
+    normalise_surface_id(svg);
+    file.write(svg);
+  }
+  file.commit();
+}
+
+bool vector_frame_is_complete(const fs::path& path, VectorFormat format) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  constexpr std::streamoff kTail = 32;
+  if (size <= 0) return false;
+  in.seekg(std::max<std::streamoff>(0, size - kTail));
+  std::string tail(static_cast<std::size_t>(std::min(size, kTail)), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  if (!in) return false;
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
+  const std::string_view trailer = format == VectorFormat::kSvg ? "</svg>" : "%%EOF";
+  return tail.size() >= trailer.size() && tail.ends_with(trailer);
+}
+
+}  // namespace ndr

@@ -1,0 +1,121 @@
+// The SVG and PDF cross-check: the same frames drawn by ndrender's rasteriser and written as SVG
+// and PDF (render/vector_frame_writer.h), then rasterised by independent programs, rsvg-convert
+// (librsvg) and pdftoppm (poppler), at the raster frame's size, must cover the same pixels.
+//
+// librsvg and poppler share nothing with the rasteriser: they stroke cairo's paths with their own
+// scan converters, in sRGB-encoded values. Agreement checks that the vector frame holds the
+// rasteriser's strokes (positions, widths, dots, trail dots, order and colours well enough to
+// make the same ink) and that the document's size and units put them on the same pixels.
+//
+// Masks at half maximum (image_masks.h): a pixel is ink when it differs from the background by
+// more than half the largest difference within kPeakRadius px, each image in its own renderer's
+// blending space: the raster frame in linear light, librsvg's and poppler's in sRGB-encoded values
+// (they blend there). So every stroke is cut at half its coverage in both, faint or strong; a
+// fixed threshold in one space (the POV-Ray check's) cuts the viewers' anti-aliased borders
+// elsewhere than the rasteriser's, by up to a pixel for the faded strokes.
+// Tolerance: IoU ≥ kMinIou = 0.9, the bar. Measured on these frames: 0.945–0.982. What
+// remains is the filters (the rasteriser's tent vs. the viewers' box coverage) and the vector
+// frame's flat colour per edge. A one-pixel shift of a whole frame gives 0.46–0.69 (checked
+// below, so the check can fail on a misplaced document). Not used here: the 8-cube, whose edges
+// overlap so densely that precomposited opaque strokes (vector_frame_writer.h) and the
+// rasteriser's translucent ones give masks of IoU 0.84–0.85 (measured at frame 30).
+// On failure the masks stay in the test's output folder.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "image_masks.h"
+#include "render/frame_renderer.h"
+#include "render/image_writer.h"
+#include "render/vector_frame_writer.h"
+#include "scene/scene_loader.h"
+
+namespace ndr {
+namespace {
+namespace fs = std::filesystem;
+
+constexpr int kPeakRadius = 2;       // px: the strokes' cores are within 2 px of their borders
+constexpr float kPeakFloor = 0.05f;  // of full scale: below, a pixel is background noise
+constexpr double kMinIou = 0.9;
+
+struct Case {
+  std::string scene;  // relative to the source tree
+  int frame;
+  double image_scale;
+};
+
+// The mask shifted right by one pixel (what a half-pixel-per-side placement error would do).
+test::Mask shifted(const test::Mask& m) {
+  test::Mask out{m.width, m.height, std::vector<unsigned char>(m.on.size(), 0)};
+  for (int y = 0; y < m.height; ++y) {
+    for (int x = 1; x < m.width; ++x) {
+      out.on[std::size_t(y) * m.width + x] = m.on[std::size_t(y) * m.width + x - 1];
+    }
+  }
+  return out;
+}
+
+void run(const std::string& command) { ASSERT_EQ(std::system(command.c_str()), 0) << command; }
+
+TEST(VectorCrossCheck, SvgAndPdfCoverTheRasterisersPixels) {
+  const std::vector<Case> cases{{"scenes/paper_fig1.json", 59, 0.5},
+                                {"tests/export/scenes/crosscheck_5cube_hue.json", 12, 1.0},
+                                {"tests/export/scenes/crosscheck_gaussian_ortho.json", 20, 1.0},
+                                {"scenes/cell24.json", 30, 0.5}};
+  const fs::path out = fs::path(NDRENDER_BINARY_DIR) / "tests" / "export" / "out" / "vector";
+  fs::remove_all(out);
+  fs::create_directories(out);
+
+  for (const Case& c : cases) {
+    Scene scene = load_scene(fs::path(NDRENDER_SOURCE_DIR) / c.scene);
+    scene.image.width = static_cast<int>(scene.image.width * c.image_scale);
+    scene.image.height = static_cast<int>(scene.image.height * c.image_scale);
+    const FrameRenderer renderer(scene);
+    FrameWorkspace workspace;
+    Framebuffer framebuffer;
+    renderer.render(c.frame, workspace, framebuffer);
+    const fs::path dir = out / scene.name;
+    fs::create_directories(dir);
+    const fs::path raster = dir / "raster.png", svg = dir / "frame.svg", pdf = dir / "frame.pdf";
+    write_frame(framebuffer, raster, {});
+    write_vector_frame(renderer, c.frame, workspace, svg, VectorFormat::kSvg);
+    write_vector_frame(renderer, c.frame, workspace, pdf, VectorFormat::kPdf);
+    const std::string w = std::to_string(scene.image.width), h = std::to_string(scene.image.height);
+    run(std::string(NDRENDER_RSVG_CONVERT) + " -w " + w + " -h " + h + " -o '" +
+        (dir / "svg.png").string() + "' '" + svg.string() + "'");
+    // pdftoppm names its output <root>.png with -singlefile.
+    run(std::string(NDRENDER_PDFTOPPM) + " -png -singlefile -scale-to-x " + w + " -scale-to-y " +
+        h + " '" + pdf.string() + "' '" + (dir / "pdf").string() + "'");
+
+    const test::Image ours = test::to_linear(test::read_image(raster));
+    const Eigen::Vector3f bg = test::corner_colour(ours);  // the fit keeps a margin
+    const test::Mask a = test::half_maximum_mask(ours, bg, kPeakRadius, kPeakFloor);
+    EXPECT_GT(a.count(), 200u) << "the frame should show the object";
+    for (const char* name : {"svg", "pdf"}) {
+      const test::Image theirs = test::read_image(dir / (std::string(name) + ".png"));
+      ASSERT_EQ(theirs.width, ours.width) << name;
+      ASSERT_EQ(theirs.height, ours.height) << name;
+      const test::Mask b =
+          test::half_maximum_mask(theirs, test::corner_colour(theirs), kPeakRadius, kPeakFloor);
+      const double iou = test::intersection_over_union(a, b);
+      const double iou_shifted = test::intersection_over_union(a, shifted(b));
+      std::printf(
+          "[vector] %s frame %d %s: %dx%d, ink %zu px (raster) vs %zu px, IoU %.3f "
+          "(shifted by 1 px: %.3f)\n",
+          scene.name.c_str(), c.frame, name, ours.width, ours.height, a.count(), b.count(), iou,
+          iou_shifted);
+      EXPECT_GE(iou, kMinIou) << scene.name << " " << name << ": masks in " << dir;
+      EXPECT_LT(iou_shifted, kMinIou) << "the check should see a one-pixel shift";
+      if (iou < kMinIou || std::getenv("NDRENDER_KEEP_MASKS")) {
+        test::write_mask(a, dir / "mask_raster.png");
+        test::write_mask(b, dir / (std::string("mask_") + name + ".png"));
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ndr
