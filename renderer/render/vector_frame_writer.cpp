@@ -74,6 +74,28 @@ std::optional<VectorPath::Segment> clip_segment(VectorPath::Segment s, double x0
   return VectorPath::Segment{s.ax + t0 * dx, s.ay + t0 * dy, s.ax + t1 * dx, s.ay + t1 * dy};
 }
 
+// The pixels a stroke can paint: its segment's box grown by half its width and a pixel of
+// anti-aliasing.
+struct Box {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool meets(const Box& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
+  void include(const Box& o) {
+    x0 = std::min(x0, o.x0);
+    y0 = std::min(y0, o.y0);
+    x1 = std::max(x1, o.x1);
+    y1 = std::max(y1, o.y1);
+  }
+};
+
+Box segment_box(const VectorPath::Segment& s, double width) {
+  const double r = 0.5 * width + 1.0;
+  return {std::min(s.ax, s.bx) - r, std::min(s.ay, s.by) - r, std::max(s.ax, s.bx) + r,
+          std::max(s.ay, s.by) + r};
+}
+
+// How many paths back a stroke may join one (bounds the cost at kLookBack box tests a stroke).
+constexpr std::size_t kLookBack = 64;
+
 // Where cairo's stream callback writes: the atomic file (PDF), or a buffer (SVG, edited before it
 // is written), with the first failure kept (an exception cannot cross cairo's C frames).
 struct StreamTarget {
@@ -150,6 +172,7 @@ std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
   const Rgba background = renderer.background();
   renderer.project(frame, workspace);
   std::vector<VectorPath> paths;
+  std::vector<Box> boxes;  // per path: where its strokes can paint
   renderer.for_each_stroke(
       frame, workspace,
       [&](FrameRenderer::StrokeKind, std::size_t, const StrokeEnd& a, const StrokeEnd& b,
@@ -166,14 +189,22 @@ std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
         set_color(candidate, a.color, b.color, background);
         if (candidate.alpha == 0) return;  // invisible (opacity 0, or faded out entirely)
         candidate.width = width;
-        if (!paths.empty()) {
-          VectorPath& last = paths.back();
-          if (last.r == candidate.r && last.g == candidate.g && last.b == candidate.b &&
-              last.alpha == candidate.alpha && last.width == candidate.width) {
-            last.segments.push_back(*s);
+        // Join the stroke to an earlier path of its colour and width when no path drawn since
+        // can touch it (their boxes, grown by their strokes' reach, do not meet its box): moving
+        // it back past paths it does not touch leaves the picture as it was.
+        const Box box = segment_box(*s, width);
+        const std::size_t oldest = paths.size() > kLookBack ? paths.size() - kLookBack : 0;
+        for (std::size_t i = paths.size(); i-- > oldest;) {
+          VectorPath& p = paths[i];
+          if (p.r == candidate.r && p.g == candidate.g && p.b == candidate.b &&
+              p.alpha == candidate.alpha && p.width == candidate.width) {
+            p.segments.push_back(*s);
+            boxes[i].include(box);
             return;
           }
+          if (boxes[i].meets(box)) break;
         }
+        boxes.push_back(box);
         candidate.segments.push_back(*s);
         paths.push_back(std::move(candidate));
       });

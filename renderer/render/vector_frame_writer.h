@@ -13,10 +13,12 @@
 //    sRGB-encoded values, which would make it darker on white and dimmer on black than the
 //    rasteriser's. Where such strokes cross, the nearer one covers the farther. Over a
 //    background that is not opaque, strokes keep their alpha.
-//  - Consecutive strokes of the draw list with the same colour (8-bit sRGB and 8-bit alpha) and
-//    width are joined into one path ("M a L b M c L d …"), so an 8-cube's 1280 strokes become a
-//    few hundred paths. Order is kept: only neighbours in the draw list are joined (a path's
-//    translucent strokes, over a transparent background, are painted once where they cross).
+//  - Strokes of the same colour (8-bit sRGB and 8-bit alpha) and width are joined into one path
+//    ("M a L b M c L d …"): a stroke joins the newest such path among the last 64 when no path
+//    drawn after that one can touch it (their bounding boxes, grown by the strokes' reach, are
+//    apart), so the picture is the one the draw order gives. An 8-cube's 1280 strokes become about
+//    300 paths (README: sizes per scene). A translucent path (over a transparent background) is
+//    painted once where its own strokes cross.
 //  - Viewers blend and anti-alias in sRGB-encoded values, the rasteriser in linear light; the
 //    cross-check (tests/export/vector_crosscheck_test.cpp) compares ink masks, not pixels.
 // Units: the SVG's unit is the pixel (width="320px", cairo_svg_surface_set_document_unit); the

@@ -77,7 +77,7 @@ TEST(VectorFrameWriter, JoinsRunsOfEqualStrokesIntoPaths) {
   std::size_t strokes = 0;
   for (const VectorPath& p : paths) strokes += p.segments.size();
   EXPECT_EQ(strokes, 1280u);
-  EXPECT_LT(paths.size(), strokes / 2) << paths.size() << " paths";
+  EXPECT_LT(paths.size(), strokes / 3) << paths.size() << " paths";  // measured: 296
 }
 
 TEST(VectorFrameWriter, PdfIsCompleteAndReproducible) {
