@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
 
 #include "core/error.h"
 #include "core/parallel_for.h"
@@ -29,6 +30,18 @@ FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_o
                      CoverageProfile(object.style.vertex_radius_px, quality),
                      {}};
     for (const Trail& trail : object.trails) p.trails.emplace_back(trail.dot_radius_px, quality);
+    if (!object.vertex_radii_px.empty()) {
+      // Radii come in steps of kVertexRadiusStep up to 64 px: at most 257 profiles.
+      std::map<long, std::uint16_t> index_of_step;
+      p.vertex_size_of.reserve(object.vertex_radii_px.size());
+      for (const float r : object.vertex_radii_px) {
+        const long step = std::lround(r / SceneObject::kVertexRadiusStep);
+        auto [it, added] =
+            index_of_step.try_emplace(step, static_cast<std::uint16_t>(p.vertex_sizes.size()));
+        if (added) p.vertex_sizes.emplace_back(r, quality);
+        p.vertex_size_of.push_back(it->second);
+      }
+    }
     profiles_.push_back(std::move(p));
     item_offsets_.push_back(static_cast<std::uint32_t>(items));
     items += object.mesh.edges.size() + static_cast<std::uint64_t>(object.mesh.vertices.cols());
@@ -74,7 +87,7 @@ void FrameRenderer::sort_draw_order(FrameWorkspace& workspace) const {
                            first + static_cast<std::uint32_t>(e));
       }
     }
-    if (object.style.vertex_radius_px > 0) {
+    if (object.style.vertex_radius_px > 0 || !object.vertex_radii_px.empty()) {
       const auto vertices = geometry.vertices(o);
       const auto vertex_first = first + static_cast<std::uint32_t>(object.mesh.edges.size());
       for (std::size_t v = 0; v < vertices.size(); ++v) {
@@ -126,10 +139,15 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> FrameRenderer::item_stroke(
                      stroke_end(s->b, depth_cued_color(style.edge_color, style,
                                                        framing_.depth_fraction(s->b.depth)))};
   }
-  const PixelPoint& p = workspace.geometry.vertices(o)[local - object.mesh.edges.size()].point;
-  profile = &profiles_[o].vertex;
+  const std::size_t v = local - object.mesh.edges.size();
+  const PixelPoint& p = workspace.geometry.vertices(o)[v].point;
+  const ObjectProfiles& profiles = profiles_[o];
+  profile = profiles.vertex_size_of.empty() ? &profiles.vertex
+                                            : &profiles.vertex_sizes[profiles.vertex_size_of[v]];
+  const LinearRgb& color =
+      object.vertex_colors.empty() ? style.vertex_color : object.vertex_colors[v];
   const StrokeEnd dot =
-      stroke_end(p, depth_cued_color(style.vertex_color, style, framing_.depth_fraction(p.depth)));
+      stroke_end(p, depth_cued_color(color, style, framing_.depth_fraction(p.depth)));
   return std::pair{dot, dot};
 }
 

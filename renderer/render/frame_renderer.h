@@ -120,6 +120,10 @@ class FrameRenderer {
     CoverageProfile edge;
     CoverageProfile vertex;
     std::vector<CoverageProfile> trails;
+    // With per-vertex radii (SceneObject::vertex_radii_px): one profile per radius that occurs,
+    // and each vertex's index into them.
+    std::vector<CoverageProfile> vertex_sizes;
+    std::vector<std::uint16_t> vertex_size_of;
   };
 
   void collect_trail_dots(int frame, FrameWorkspace& workspace) const;

@@ -79,6 +79,11 @@ struct SceneObject {
   // E(t)·diag(s·√λ(t))·u.
   std::optional<GaussianPath> gaussian;
   double gaussian_scale = 1.0;  // s: the ellipsoid drawn at s standard deviations
+  // Per vertex, from data (a point file's color_by and size_by); empty: the style's colour and
+  // radius for every vertex.
+  std::vector<LinearRgb> vertex_colors;
+  std::vector<float> vertex_radii_px;                // in steps of kVertexRadiusStep px
+  static constexpr float kVertexRadiusStep = 0.25f;  // so that few coverage tables serve them
 };
 
 enum class ProjectionKind { kPerspective, kOrthographic };

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/input_file.h"
 #include "core/json_reader.h"
 #include "core/number_text.h"
 #include "core/srgb.h"
@@ -16,11 +17,13 @@
 #include "geometry/gaussian_ellipsoid_template.h"
 #include "geometry/hypercube.h"
 #include "geometry/off_reader.h"
+#include "geometry/point_columns_reader.h"
 #include "geometry/point_set_reader.h"
 #include "geometry/simplex.h"
 #include "math/gaussian_interpolation.h"
 #include "math/rotation_check.h"
 #include "scene/plane_rotation.h"
+#include "scene/point_data_style.h"
 #include "scene/scene_keys.h"
 #include "scene/scene_limits.h"
 #include "scene/shape_type.h"
@@ -297,10 +300,21 @@ class Builder {
     return std::move(off.mesh);
   }
 
-  WireMesh point_mesh(const ShapeDescription& shape) const {
+  WireMesh point_mesh(const ShapeDescription& shape, SceneObject* object = nullptr) const {
     if (!shape.file) missing(shape, "file", "\"data/points.csv\", one point a line");
     const std::filesystem::path path = resolve(*shape.file, "point file");
-    Eigen::MatrixXd points = read_point_set(path, shape.file->where);
+    const std::string text =
+        read_input_file(path, "point file", shape.file->where, kMaxMeshFileBytes);
+    // A header names the columns: coordinates, colours and sizes by name (point_data_style.h).
+    if (object && (uses_point_columns(shape) || point_file_has_header(text))) {
+      PointColumns columns =
+          parse_point_columns(text, path.string(), point_columns_request(shape, n_));
+      check_generated_size({static_cast<double>(columns.points.cols()), 0}, shape,
+                           "the point file");
+      apply_point_data_style(shape, columns, path.string(), *object);
+      return WireMesh{std::move(columns.points), {}};
+    }
+    Eigen::MatrixXd points = parse_point_set(text, path.string());
     if (points.rows() != n_)
       fail(shape.file->where, "the points in '" + printable(shape.file->value) + "' have " +
                                   std::to_string(points.rows()) +
@@ -623,7 +637,7 @@ class Builder {
                           : to_string(shape.type.value);
       if (d_.objects.size() > 1) o.name += " " + std::to_string(index);
     }
-    o.mesh = mesh(shape);
+    o.mesh = shape.type.value == ShapeType::kPoints ? point_mesh(shape, &o) : mesh(shape);
     if (shape.scale) {
       const double scale = positive(*shape.scale, 1e12, "a scale factor > 0");
       o.mesh.vertices *= scale;

@@ -93,6 +93,11 @@ struct ShapeDescription {
   Field<std::string> method;
   Field<double> sigma;
   Field<long long> segments;
+  // "points": coordinates, colours and sizes from named columns (point_columns_reader.h)
+  std::optional<std::vector<Located<std::string>>> columns;
+  Field<std::string> color_by, color_map, size_by;
+  std::optional<NumberList> color_range, size_range;
+  Field<bool> clip;
 };
 
 struct StyleDescription {

@@ -214,6 +214,27 @@ void gaussian_shape(const JsonValue& v, ShapeDescription& s) {
   read(v, "segments", s.segments, integer("the segments per ellipse, a multiple of 4"));
 }
 
+// The keys of a point file with named columns (issue 12).
+void point_columns(const JsonValue& v, ShapeDescription& s) {
+  if (const auto x = v.member("columns")) {
+    const std::size_t n = x->as_array("a list of column names [\"x0\", \"x1\", …]");
+    const auto name = string_value("a column name, a string");
+    s.columns.emplace();
+    for (std::size_t i = 0; i < n; ++i) s.columns->push_back(name((*x)[i]));
+  }
+  read(v, "color_by", s.color_by, string_value("a column name, a string"));
+  read(v, "color_map", s.color_map,
+       string_value("a colour map name: okabe-ito, viridis, magma or cividis"));
+  read(v, "color_range", s.color_range, numbers("a range [low, high] of color_by's values"));
+  read(v, "clip", s.clip, [](const JsonValue& b) {
+    if (!b.is_boolean()) b.wrong_type("true or false");
+    return Located<bool>{b.boolean(), b.where()};
+  });
+  read(v, "size_by", s.size_by, string_value("a column name, a string"));
+  read(v, "size_range", s.size_range,
+       numbers("a range [smallest, largest] of dot radii in pixels"));
+}
+
 ShapeDescription shape(const JsonValue& v) {
   const std::string types = join(shape_type_names());
   ShapeDescription s;
@@ -235,8 +256,11 @@ ShapeDescription shape(const JsonValue& v) {
   v.as_object("shape " + to_string(s.type.value), "");
   switch (s.type.value) {
     case ShapeType::kOff:
+      read(v, "file", s.file, string_value("a file name, relative to the scene file's folder"));
+      break;
     case ShapeType::kPoints:
       read(v, "file", s.file, string_value("a file name, relative to the scene file's folder"));
+      point_columns(v, s);
       break;
     case ShapeType::kMesh:
       read(v, "vertices", s.vertices, matrix("a list of vertices [[x, y, …], …]"));

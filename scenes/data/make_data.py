@@ -2,6 +2,9 @@
 """Writes the data files of scenes/data/ (run from anywhere; deterministic):
   duoprism_5_6.off     the 5-6 duoprism, a 4-D polytope (30 vertices, 60 edges, 41 faces), as 4OFF
   clifford_torus.csv   1200 points on the Clifford torus in 4-D, (cos a, sin a, cos b, sin b)/√2
+  clusters_6d.csv      600 points in 6-D: three clusters (column "class") around the vertices of
+                       a simplex, with a numeric column "weight" (the distance from the cluster's
+                       centre) and a header naming the columns
 """
 import math
 import pathlib
@@ -35,5 +38,28 @@ def clifford_torus(na, nb):
     return "\n".join(rows) + "\n"
 
 
+def clusters_6d(per_cluster):
+    # A fixed linear congruential generator (not random.Random: its algorithm may change),
+    # Box–Muller for normal deviates.
+    state = [12345]
+
+    def uniform():
+        state[0] = (1103515245 * state[0] + 12345) % 2**31
+        return (state[0] + 0.5) / 2**31
+
+    def normal():
+        return math.sqrt(-2 * math.log(uniform())) * math.cos(2 * math.pi * uniform())
+
+    centres = {"north": (1, 0, 0, 0, 0, 0.5), "east": (-0.5, 0.87, 0, 0, 0.5, 0), "south": (-0.5, -0.87, 0.6, 0.5, 0, 0)}
+    rows = ["# three clusters in 6-D, written by scenes/data/make_data.py", "x0,x1,x2,x3,x4,x5,class,weight"]
+    for i in range(per_cluster):
+        for name, c in centres.items():
+            d = [0.28 * normal() for _ in c]
+            weight = math.sqrt(sum(x * x for x in d))
+            rows.append(",".join("%.6g" % (a + b) for a, b in zip(c, d)) + f",{name},%.6g" % weight)
+    return "\n".join(rows) + "\n"
+
+
 (here / "duoprism_5_6.off").write_text(duoprism(5, 6))
 (here / "clifford_torus.csv").write_text(clifford_torus(40, 30))
+(here / "clusters_6d.csv").write_text(clusters_6d(200))

@@ -2,7 +2,8 @@ ndrender_add_gtest(scene_tests
   plane_rotation_test.cpp
   scene_loader_test.cpp
   bad_scene_test.cpp
-  scene_schema_test.cpp)
+  scene_schema_test.cpp
+  color_map_test.cpp)
 
 # Every scene in scenes/ passes scenes/scene.schema.json (Debian's python3-jsonschema), and every
 # bad scene marked "// schema: reject" fails it, so the schema is shown to reject things too.

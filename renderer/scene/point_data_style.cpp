@@ -1,0 +1,159 @@
+#include "scene/point_data_style.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/json_reader.h"
+#include "core/nearest_name.h"
+#include "core/number_text.h"
+#include "scene/color_map.h"
+
+namespace ndr {
+
+namespace {
+
+std::string name_of(const SourceLocation& where) {
+  return JsonDocument::value_name(where.json_path);
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
+  return s;
+}
+
+ColumnName column(const Located<std::string>& name) { return {name.value, name.where}; }
+
+std::optional<ColorMapKind> color_map_of(const ShapeDescription& shape) {
+  if (!shape.color_map) return std::nullopt;
+  if (const auto kind = parse_color_map(shape.color_map->value)) return kind;
+  const auto near = nearest_name(shape.color_map->value, color_map_names());
+  throw InputError(shape.color_map->where, "unknown colour map \"" +
+                                               printable(shape.color_map->value) + "\"" +
+                                               (near ? " (did you mean \"" + *near + "\"?)" : "") +
+                                               "; expected one of " + joined(color_map_names()));
+}
+
+// [low, high] from a two-number list, low < high (sizes: 0 < low ≤ high ≤ 64).
+std::pair<double, double> range_of(const NumberList& list, bool sizes) {
+  if (list.values.size() != 2) {
+    throw InputError(list.where, name_of(list.where) + " has " +
+                                     std::to_string(list.values.size()) +
+                                     " numbers; expected two, [low, high]");
+  }
+  const double lo = list.values[0].value, hi = list.values[1].value;
+  const bool ok = sizes ? (lo > 0 && lo <= hi && hi <= 64) : lo < hi;
+  if (!ok) {
+    throw InputError(list.where, name_of(list.where) + " is [" + number_text(lo) + ", " +
+                                     number_text(hi) + "]; expected " +
+                                     (sizes ? "radii 0 < low ≤ high ≤ 64 pixels" : "low < high"));
+  }
+  return {lo, hi};
+}
+
+std::pair<double, double> data_range(const std::vector<double>& v) {
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return {*lo, *hi};
+}
+
+}  // namespace
+
+bool uses_point_columns(const ShapeDescription& shape) {
+  return shape.columns || shape.color_by || shape.color_map || shape.color_range || shape.clip ||
+         shape.size_by || shape.size_range;
+}
+
+PointColumnsRequest point_columns_request(const ShapeDescription& shape, int dim) {
+  PointColumnsRequest r;
+  r.dim = dim;
+  if (shape.columns) {
+    for (const auto& c : *shape.columns) r.coordinates.push_back(column(c));
+  }
+  if (shape.color_by) r.color_by = column(*shape.color_by);
+  if (shape.size_by) r.size_by = column(*shape.size_by);
+  const auto kind = color_map_of(shape);
+  r.color_categories = kind && is_qualitative(*kind);
+  for (const Field<std::string>* f : {&shape.color_map}) {
+    if (*f && !shape.color_by) {
+      throw InputError((*f)->where, name_of((*f)->where) +
+                                        " needs a column to colour by; expected \"color_by\": "
+                                        "a column name as well");
+    }
+  }
+  if ((shape.color_range || shape.clip) && !shape.color_by) {
+    const SourceLocation where = shape.color_range ? shape.color_range->where : shape.clip->where;
+    throw InputError(where, name_of(where) +
+                                " needs a column to colour by; expected \"color_by\": a column "
+                                "name as well");
+  }
+  if (shape.size_range && !shape.size_by) {
+    throw InputError(shape.size_range->where,
+                     name_of(shape.size_range->where) +
+                         " needs a column to size by; expected \"size_by\": a column name as well");
+  }
+  return r;
+}
+
+void apply_point_data_style(const ShapeDescription& shape, const PointColumns& columns,
+                            const std::string& file, SceneObject& object) {
+  const std::size_t rows = static_cast<std::size_t>(columns.points.cols());
+  if (shape.color_by) {
+    const std::string column = "\"" + printable(shape.color_by->value) + "\"";
+    const auto kind = color_map_of(shape);
+    if (!columns.categories.empty() || (kind && is_qualitative(*kind))) {
+      if (kind && !is_qualitative(*kind)) {
+        throw InputError(shape.color_map->where,
+                         "column " + column + " of '" + printable(file) + "' holds text ('" +
+                             printable(columns.categories.front()) + "' in row 1), which " +
+                             printable(shape.color_map->value) +
+                             " cannot colour; expected numbers, or \"color_map\": \"okabe-ito\"");
+      }
+      if (shape.color_range) {
+        throw InputError(shape.color_range->where,
+                         name_of(shape.color_range->where) + " is for numbers, but column " +
+                             column + " holds categories; expected no color_range");
+      }
+      const auto& palette = okabe_ito_palette();
+      if (columns.categories.size() > palette.size()) {
+        throw InputError(shape.color_by->where,
+                         "column " + column + " of '" + printable(file) + "' has " +
+                             std::to_string(columns.categories.size()) +
+                             " categories; expected at most " + std::to_string(palette.size()) +
+                             ", the colours of the Okabe–Ito palette");
+      }
+      object.vertex_colors.reserve(rows);
+      for (std::uint32_t c : columns.color_category) object.vertex_colors.push_back(palette[c]);
+    } else {
+      const ColorMapKind map = kind.value_or(ColorMapKind::kViridis);
+      const auto [lo, hi] = shape.color_range ? range_of(*shape.color_range, false)
+                                              : data_range(columns.color_values);
+      const bool clip = !shape.clip || shape.clip->value;
+      object.vertex_colors.reserve(rows);
+      for (std::size_t i = 0; i < rows; ++i) {
+        const double v = columns.color_values[i];
+        if (!clip && (v < lo || v > hi)) {
+          throw InputError(SourceLocation{file, 0, 0, {}},
+                           "column " + column + " is " + number_text(v) + " in row " +
+                               std::to_string(i + 1) + ", outside color_range [" + number_text(lo) +
+                               ", " + number_text(hi) +
+                               "]; expected values in the range, or \"clip\": true");
+        }
+        object.vertex_colors.push_back(sample_color_map(map, hi > lo ? (v - lo) / (hi - lo) : 0.5));
+      }
+    }
+  }
+  if (shape.size_by) {
+    const auto [r0, r1] =
+        shape.size_range ? range_of(*shape.size_range, true) : std::pair{1.5, 6.0};
+    const auto [lo, hi] = data_range(columns.size_values);
+    const double step = SceneObject::kVertexRadiusStep;
+    object.vertex_radii_px.reserve(rows);
+    for (double v : columns.size_values) {
+      const double r = r0 + (r1 - r0) * (hi > lo ? (v - lo) / (hi - lo) : 0.5);
+      object.vertex_radii_px.push_back(
+          static_cast<float>(std::max(step, std::round(r / step) * step)));
+    }
+  }
+}
+
+}  // namespace ndr
