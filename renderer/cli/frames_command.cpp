@@ -1,4 +1,5 @@
-// `ndrender frames SCENE [-o DIR] [--frames A-B] [--shard I/N] [--format png|exr] [--missing]
+// `ndrender frames SCENE [-o DIR] [--frames A-B] [--shard I/N] [--format png|exr|svg|pdf]
+// [--missing]
 //                        [--check] [--clean] [--width W] [--height H]`:
 // what a shard of a farm render covers, and whether it is done.
 //
@@ -129,7 +130,7 @@ void add_frames_command(CLI::App& app, CommandResult& result) {
       "--shard", options->shard,
       "Shard I/N: frames I, I+N, I+2N, ... of the range (default: from SLURM_ARRAY_TASK_ID/COUNT)");
   cmd->add_option("--format", options->format, "Format of the frame files (as for render --format)")
-      ->check(CLI::IsMember({"png", "exr"}))
+      ->check(CLI::IsMember({"png", "exr", "svg", "pdf"}))
       ->capture_default_str();
   add_image_size_options(*cmd, options->width, options->height,
                          "If render --width/--height overrode the scene's: the frames' image");

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "render/oiio_message.h"
 #include "render/png_structure.h"
+#include "render/vector_frame_writer.h"
 
 namespace ndr {
 
@@ -89,6 +90,14 @@ FrameReport check_frame(const fs::path& path, int width, int height, FrameCheck 
   const fs::file_status status = fs::status(path, ec);
   if (!fs::exists(status)) return {FrameStatus::kMissing, ""};
   if (!fs::is_regular_file(status)) return {FrameStatus::kUnreadable, "not a regular file"};
+  // SVG and PDF frames (vector_frame_writer.h): complete when they end with their trailer (their
+  // size is the document's, which the writer set; it is not read back).
+  if (path.extension() == ".svg" || path.extension() == ".pdf") {
+    const VectorFormat format =
+        path.extension() == ".svg" ? VectorFormat::kSvg : VectorFormat::kPdf;
+    if (vector_frame_is_complete(path, format)) return {FrameStatus::kComplete, ""};
+    return {FrameStatus::kUndecodable, "the document does not end with its format's trailer"};
+  }
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) return {FrameStatus::kUnreadable, oiio_message(OIIO::geterror())};
   const OIIO::ImageSpec& spec = in->spec();

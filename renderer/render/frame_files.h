@@ -12,7 +12,8 @@
 // layout before libpng reads it: png_structure.h). The full check costs about 6 ms of CPU for a
 // 1920×1080 8-bit frame of paper_fig1 (121 KB on disk, 6 MB of pixels inflated) on this project's
 // machine, so resuming 10 000 finished 1080p frames costs about a minute of one core.
-// kHeaderOnly stops after the size (about 0.1 ms).
+// kHeaderOnly stops after the size (about 0.1 ms). An SVG or PDF frame (by its extension) is
+// complete when it ends with its format's trailer (vector_frame_is_complete).
 
 #include <filesystem>
 #include <string>

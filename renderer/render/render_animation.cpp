@@ -28,22 +28,14 @@ std::optional<VectorFormat> vector_format(ImageFormat format) {
   return std::nullopt;
 }
 
-// What --resume trusts: a raster frame decodes at the scene's size; a vector frame ends with its
-// format's trailer.
-bool frame_done(const Scene& scene, const RenderOptions& options, const fs::path& path) {
-  if (const auto vector = vector_format(options.format)) {
-    return vector_frame_is_complete(path, *vector);
-  }
-  return frame_is_complete(path, scene.image.width, scene.image.height);
-}
-
 }  // namespace
 
 std::vector<int> frames_to_render(const Scene& scene, const RenderOptions& options) {
   if (!options.resume) return options.frames;
   std::vector<int> out;
   for (int frame : options.frames) {
-    if (!frame_done(scene, options, frame_file(scene, options, frame))) {
+    if (!frame_is_complete(frame_file(scene, options, frame), scene.image.width,
+                           scene.image.height)) {
       out.push_back(frame);
     }
   }
@@ -117,7 +109,8 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
   auto render_frame = [&](std::size_t i, int worker) {
     const int frame = options.frames[i];
     const fs::path path = frame_file(scene, options, frame);
-    const bool done = options.resume && frame_done(scene, options, path);
+    const bool done =
+        options.resume && frame_is_complete(path, scene.image.width, scene.image.height);
     if (!done && vector) {
       // pose at t → view → projection chain → framing → the draw list, stroked by cairo
       write_vector_frame(renderer, frame, slots[static_cast<std::size_t>(worker)].workspace, path,

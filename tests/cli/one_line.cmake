@@ -21,7 +21,7 @@ ndrender_add_one_line_test(OneLineMissingPositional EXIT_CODE 2
 ndrender_add_one_line_test(OneLineOptionWithoutValue EXIT_CODE 2
   PASS "^ndrender: error: --width: 1 required INT missing\n" ARGS render ${_scene} --width)
 ndrender_add_one_line_test(OneLineNotAMember EXIT_CODE 2
-  PASS "^ndrender: error: --format: gif not in {png,exr}\n" ARGS render ${_scene} --format gif)
+  PASS "^ndrender: error: --format: gif not in {png,exr,svg,pdf}\n" ARGS render ${_scene} --format gif)
 ndrender_add_one_line_test(OneLineExcludedOptions EXIT_CODE 2
   PASS "^ndrender: error: --to excludes --keys\n"
   ARGS interp rotation --keys tests/cli/data/rotation/keys3.json --to tests/cli/data/rotation/identity3.txt --at 0.5)
@@ -44,4 +44,4 @@ add_test(NAME OneLineHelpGoesToStdout
   COMMAND sh -c "\"$0\" render --help 2>/dev/null | head -n 1; \"$0\" --help >/dev/null 2>&1; echo exit=$?; \"$0\" --version 2>/dev/null"
           $<TARGET_FILE:ndrender>)
 set_tests_properties(OneLineHelpGoesToStdout PROPERTIES
-  PASS_REGULAR_EXPRESSION "^Render a scene's frames to PNG or EXR files\nexit=0\nndrender 0\\.1\\.0\n$")
+  PASS_REGULAR_EXPRESSION "^Render a scene's frames to PNG, EXR, SVG or PDF files\nexit=0\nndrender 0\\.1\\.0\n$")

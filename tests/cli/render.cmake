@@ -63,7 +63,7 @@ ndrender_add_cli_test(CliRenderFrameRangeOutside EXIT_CODE 2 PASS "ndrender: err
   ARGS render ${_scene} -o ${_out}/range --frames 4-99)
 ndrender_add_cli_test(CliRenderBadShard EXIT_CODE 2 PASS "ndrender: error: [^\n]*--shard"
   ARGS render ${_scene} -o ${_out}/shard --shard 3/3)
-ndrender_add_cli_test(CliRenderBadFormat EXIT_CODE 2 PASS "--format: bmp not in \\{png,exr\\}"
+ndrender_add_cli_test(CliRenderBadFormat EXIT_CODE 2 PASS "--format: bmp not in \\{png,exr,svg,pdf\\}"
   ARGS render ${_scene} -o ${_out}/format --format bmp)
 
 # The memory model (scene_limits.h) counts everything a frame costs. issue 10, D13: 1 024 trail

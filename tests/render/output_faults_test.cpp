@@ -225,6 +225,18 @@ TEST_P(FullDiskVector, FailsWithExit3LeavesNoBrokenFrameAndResumeFinishesExactly
     const fs::path name = frame_path("", f, kFrames, extension);
     EXPECT_EQ(bytes_of(out / name), bytes_of(clean / name)) << name;
   }
+  const CommandRun check = ndrender("frames '" + kScene + "' -o '" + out.string() +
+                                    "' --check --width " + std::to_string(kWidth) + " --height " +
+                                    std::to_string(kHeight) + " --format " + extension);
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  // A frame cut short is found.
+  const fs::path first = out / frame_path("", 0, kFrames, extension);
+  const std::string bytes = bytes_of(first);
+  std::ofstream(first, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+  const CommandRun cut = ndrender("frames '" + kScene + "' -o '" + out.string() +
+                                  "' --check --width " + std::to_string(kWidth) + " --height " +
+                                  std::to_string(kHeight) + " --format " + extension);
+  EXPECT_EQ(cut.exit_code, 1) << cut.output;
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, FullDiskVector, testing::Values("svg", "pdf"));
