@@ -1,5 +1,5 @@
 // `ndrender render SCENE [-o DIR] [--frames A-B] [--shard I/N] [--list-frames] [--resume]
-//                        [--format png|exr] [--bits 8|16] [--gif] [--width W] [--height H]
+//                        [--format png|exr|svg|pdf] [--bits 8|16] [--gif] [--width W] [--height H]
 //                        [--threads N] [-q]`
 //
 // Renders the scene's frames into DIR (default out/<scene name>/, created if missing) as
@@ -43,6 +43,7 @@
 #include "core/error.h"
 #include "farm/frame_selection.h"
 #include "render/frame_files.h"
+#include "render/frame_renderer.h"
 #include "render/framebuffer.h"
 #include "render/gif_preview.h"
 #include "render/pixel_scale.h"
@@ -51,6 +52,7 @@
 #include "render/render_manifest.h"
 #include "render/render_video.h"
 #include "render/still_file.h"
+#include "render/vector_frame_writer.h"
 #include "render/video_encoder.h"
 #include "render/video_format.h"
 #include "scene/scene_limits.h"
@@ -240,6 +242,17 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
                      " is one still; --video and --gif need a folder of frames (-o DIR) or none");
   }
   options.format = *still_format_for(target);
+  if (const std::optional<VectorFormat> vector = vector_format(options.format)) {
+    make_parent_folder(target, "the still's");
+    const FrameRenderer renderer(scene);
+    FrameWorkspace workspace;
+    write_vector_frame(renderer, frame, workspace, target, *vector);  // atomic: temp file + rename
+    if (!o.quiet) {
+      std::printf("wrote %s (frame %d, %d×%d px)\n", target.c_str(), frame, scene.image.width,
+                  scene.image.height);
+    }
+    return 0;
+  }
   FrameFileOptions file_options{
       options.format, o.bits,
       scene.image.background_alpha<1.0f, o.dpi> 0 ? o.dpi : kDefaultStillDpi};
@@ -282,6 +295,14 @@ int run_render(const RenderCommandOptions& o) {
 
   RenderOptions options;
   options.format = parse_image_format(o.format);
+  if (o.gif && (options.format == ImageFormat::kSvg || options.format == ImageFormat::kPdf)) {
+    throw InputError("--gif: the GIF preview is assembled from PNG or EXR frames, not from " +
+                     o.format + " frames; expected --format png or exr with --gif");
+  }
+  if (!o.video.empty() && vector_format(options.format)) {
+    throw InputError("--video: a video is encoded from raster frames, not from " + o.format +
+                     " frames; expected --format png or exr with --video");
+  }
   options.bits = o.bits;
   options.dpi = o.dpi;
   options.resume = o.resume;
@@ -446,7 +467,8 @@ int run_render(const RenderCommandOptions& o) {
 
 void add_render_command(CLI::App& app, CommandResult& result) {
   auto options = std::make_shared<RenderCommandOptions>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a scene's frames to PNG or EXR files");
+  CLI::App* cmd =
+      app.add_subcommand("render", "Render a scene's frames to PNG, EXR, SVG or PDF files");
   cmd->add_option("scene", options->scene, "Scene file (JSON, scenes/README.md)")->required();
   cmd->add_option("-o,--output", options->output, "Output folder (default: out/<scene name>/)");
   cmd->add_option("--frames", options->frames, "Frame range A-B, A- or A (inclusive, 0-based)");
@@ -472,7 +494,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
                 "of an earlier render from the output folder; other files are kept (frames "
                 "--clean removes temporaries only)");
   cmd->add_option("--format", options->format, "Frame file format")
-      ->check(CLI::IsMember({"png", "exr"}))
+      ->check(CLI::IsMember({"png", "exr", "svg", "pdf"}))
       ->capture_default_str();
   add_integer_choice_option(*cmd, "--bits", options->bits, "PNG bits per channel", {8, 16});
   cmd->add_flag("--gif", options->gif, "Also assemble DIR/preview.gif from the frames on disk");

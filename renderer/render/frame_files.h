@@ -14,7 +14,8 @@
 // 8-bit PNG frame of paper_fig1 (121 KB on disk, 8 MB of rows inflated) costs a few ms of CPU
 // (tests/bench/bench_frame_check.cpp), so resuming 10 000 finished 1080p frames costs well under a
 // minute of one core.
-// kHeaderOnly stops after the size (about 0.1 ms).
+// kHeaderOnly stops after the size (about 0.1 ms). An SVG or PDF frame (by its extension) is
+// complete when it ends with its format's trailer (vector_frame_is_complete).
 
 #include <filesystem>
 #include <string>

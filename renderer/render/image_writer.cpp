@@ -17,12 +17,16 @@ namespace fs = std::filesystem;
 
 std::string extension_of(ImageFormat format) {
   switch (format) {
+    case ImageFormat::kPng:
+      return "png";
     case ImageFormat::kExr:
       return "exr";
     case ImageFormat::kTiff:
       return "tif";
-    case ImageFormat::kPng:
-      break;
+    case ImageFormat::kSvg:
+      return "svg";
+    case ImageFormat::kPdf:
+      return "pdf";
   }
   return "png";
 }
@@ -30,7 +34,10 @@ std::string extension_of(ImageFormat format) {
 ImageFormat parse_image_format(const std::string& name) {
   if (name == "png") return ImageFormat::kPng;
   if (name == "exr") return ImageFormat::kExr;
-  throw InputError("--format: '" + name + "' is not an image format; expected png or exr");
+  if (name == "svg") return ImageFormat::kSvg;
+  if (name == "pdf") return ImageFormat::kPdf;
+  throw InputError("--format: '" + printable(name) +
+                   "' is not an image format; expected png, exr, svg or pdf");
 }
 
 namespace {
@@ -143,6 +150,7 @@ void write_frame(const Framebuffer& framebuffer, const fs::path& target,
     throw InputError("--bits: PNG frames have 8 or 16 bits per channel, not " +
                      std::to_string(options.bits));
   }
+  NDR_DCHECK(options.format == ImageFormat::kPng || options.format == ImageFormat::kExr);
   AtomicImageOutput file(target);
   if (options.format == ImageFormat::kExr) {
     write_exr(framebuffer, file);

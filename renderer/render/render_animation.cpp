@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <mutex>
+#include <optional>
 
 #include "core/parallel_for.h"
 #include "farm/frame_selection.h"
 #include "render/frame_files.h"
 #include "render/frame_renderer.h"
+#include "render/vector_frame_writer.h"
 #include "scene/scene_limits.h"
 
 namespace ndr {
@@ -17,6 +19,8 @@ fs::path frame_file(const Scene& scene, const RenderOptions& options, int frame)
   return frame_path(options.output_dir, frame, scene.animation.frame_count,
                     extension_of(options.format));
 }
+
+namespace {}  // namespace
 
 std::vector<int> frames_to_render(const Scene& scene, const RenderOptions& options) {
   if (!options.resume) return options.frames;
@@ -92,13 +96,18 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
   const FrameFileOptions file_options{options.format, options.bits,
                                       scene.image.background_alpha < 1.0f, options.dpi};
   const bool with_depth = options.format == ImageFormat::kExr;
+  const std::optional<VectorFormat> vector = vector_format(options.format);
   std::vector<FrameSlot> slots(static_cast<std::size_t>(threads.frames_in_flight));
   auto render_frame = [&](std::size_t i, int worker) {
     const int frame = options.frames[i];
     const fs::path path = frame_file(scene, options, frame);
     const bool done =
         options.resume && frame_is_complete(path, scene.image.width, scene.image.height);
-    if (!done) {
+    if (!done && vector) {
+      // pose at t → view → projection chain → framing → the draw list, stroked by cairo
+      write_vector_frame(renderer, frame, slots[static_cast<std::size_t>(worker)].workspace, path,
+                         *vector);
+    } else if (!done) {
       FrameSlot& slot = slots[static_cast<std::size_t>(worker)];
       // pose at t → view → projection chain → framing → rasteriser
       renderer.render(frame, slot.workspace, slot.framebuffer, with_depth, threads.tile_threads);

@@ -6,10 +6,9 @@
 namespace ndr {
 
 const std::vector<StillFormat>& still_formats() {
-  static const std::vector<StillFormat> formats{{".png", ImageFormat::kPng},
-                                                {".exr", ImageFormat::kExr},
-                                                {".tif", ImageFormat::kTiff},
-                                                {".tiff", ImageFormat::kTiff}};
+  static const std::vector<StillFormat> formats{
+      {".png", ImageFormat::kPng},   {".exr", ImageFormat::kExr}, {".tif", ImageFormat::kTiff},
+      {".tiff", ImageFormat::kTiff}, {".svg", ImageFormat::kSvg}, {".pdf", ImageFormat::kPdf}};
   return formats;
 }
 

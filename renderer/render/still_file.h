@@ -20,7 +20,7 @@ struct StillFormat {
   ImageFormat format;
 };
 
-// .png, .exr, .tif, .tiff.
+// .png, .exr, .tif, .tiff, and the vector formats .svg and .pdf (render/vector_frame_writer.h).
 const std::vector<StillFormat>& still_formats();
 
 // The format for a name's extension (case-insensitive), or nullopt when it is not a still's.
