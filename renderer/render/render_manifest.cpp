@@ -41,12 +41,12 @@ class Fnv1a64 {
 };
 
 const std::regex& frame_name() {
-  static const std::regex re(R"(frame_([0-9]+)\.(png|exr|tif))");
+  static const std::regex re(R"(frame_([0-9]+)\.(png|exr|tif|svg|pdf))");
   return re;
 }
 
 const std::regex& temporary_name() {
-  static const std::regex re(R"(\.frame_[0-9]+\..+\.tmp\.(png|exr|tif))");
+  static const std::regex re(R"(\.frame_[0-9]+\..+\.tmp\.(png|exr|tif|svg|pdf))");
   return re;
 }
 
