@@ -38,6 +38,9 @@
 #include "render/gif_preview.h"
 #include "render/image_writer.h"
 #include "render/render_animation.h"
+#include "render/render_video.h"
+#include "render/video_encoder.h"
+#include "render/video_format.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_limits.h"
 #include "scene/scene_loader.h"
@@ -272,6 +275,34 @@ std::vector<fs::path> render_to(const PythonScene& self, const fs::path& dir,
   return files;
 }
 
+// `ndrender render SCENE --video path [--quality Q]`: the same render_video(), frames streamed to
+// ffmpeg with no frame files.
+fs::path to_video(const PythonScene& self, const fs::path& path, const py::object& quality,
+                  int threads) {
+  const Scene& scene = self.scene();
+  VideoOutput video;
+  video.file = path;
+  RenderOptions options;
+  as_scene_error([&] {
+    video.settings.format = parse_video_format(path);
+    if (!quality.is_none()) video.settings.quality = quality.cast<int>();
+    check_video_settings(video.settings);
+    options.frames = frames_of(py::none(), scene.animation.frame_count);
+    return 0;
+  });
+  video.ffmpeg = require_ffmpeg("to_video");
+  options.threads = threads_of(threads);
+  options.write_files = false;
+  as_scene_error([&] { return plan_render_threads(scene, options); });  // refuses too large
+  std::atomic<bool> cancel{false};
+  options.cancel = &cancel;
+  run_interruptible<int>(&cancel, [&] {
+    as_scene_error([&] { return render_video(scene, options, video); });
+    return 0;
+  });
+  return path;
+}
+
 void export_gltf_file(const PythonScene& self, const fs::path& path, const py::object& frames,
                       int max_keys, bool step) {
   const Scene& scene = self.scene();
@@ -407,6 +438,15 @@ frames: None (all), an int, "A-B" (as --frames) or an iterable of frame numbers.
 "exr"; bits: 8 or 16 (PNG). threads: 0 for every core. resume=True skips complete frames.
 Returns the files' paths. Frames are written atomically; the GIL is released, and Ctrl-C (or a
 notebook's interrupt) finishes the frames in flight and raises KeyboardInterrupt.)")
+      .def("to_video", &to_video, py::arg("path"), py::arg("quality") = py::none(),
+           py::arg("threads") = 0,
+           R"(Renders the whole animation into a video, as `ndrender render SCENE --video path`.
+
+The format is the extension's: .mp4 (H.264, yuv420p, BT.709), .webm (VP9), .mov (ProRes 4444, with
+alpha when the background is transparent) or .gif (one palette). quality: the CRF (mp4 0-51,
+webm 0-63; None for the format's default). Frames go straight to Debian's ffmpeg (an
+ndrender.Error names the package when it is missing); no frame file is written, and the video is
+renamed into place only once ffmpeg has finished. Returns the path. The GIL is released.)")
       .def("export_gltf", &export_gltf_file, py::arg("path"), py::arg("frames") = py::none(),
            py::arg("max_keys") = kDefaultGltfMaxKeys, py::arg("step") = false,
            "Writes the animation as glTF (.glb or .gltf), as `ndrender export gltf`: frames is "

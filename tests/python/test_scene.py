@@ -221,3 +221,30 @@ def test_render_to_stops_on_keyboard_interrupt(tmp_path):
     assert all(n.startswith("frame_") and n.endswith(".png") for n in names), names[:5]
     last = read_png(tmp_path / names[-1])
     assert last.shape == (150, 200, 3)  # the last one written is whole
+
+
+def test_to_video_equals_the_cli(tmp_path, small_scene_file):
+    """Scene.to_video is `ndrender render SCENE --video FILE`: the same frames to the same ffmpeg
+    command, so the two mp4 files decode to the same pixels (x264 with the same settings and input
+    is deterministic on one machine), and ffprobe sees the scene's frames, fps and size."""
+    import shutil
+    import subprocess
+    if shutil.which("ffmpeg") is None:
+        pytest.skip("ffmpeg is missing (renderer/tools/setup.sh installs it)")
+    s = ndrender.Scene.load(small_scene_file)
+    ours = tmp_path / "python.mp4"
+    assert s.to_video(ours) == ours
+    cli = tmp_path / "cli.mp4"
+    run_cli("render", small_scene_file, "--video", cli, "-q")
+    probe = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0",
+                            "-show_entries", "stream=nb_read_frames,r_frame_rate,width,height",
+                            "-of", "csv=p=0", str(ours)], capture_output=True, text=True, check=True)
+    assert probe.stdout.strip() == f"{s.width},{s.height},10/1,{s.frame_count}"
+
+    def decoded(path):
+        return subprocess.run(["ffmpeg", "-v", "error", "-i", str(path), "-f", "rawvideo",
+                               "-pix_fmt", "rgb24", "-"], capture_output=True, check=True).stdout
+    assert decoded(ours) == decoded(cli)
+    with pytest.raises(ndrender.InputError, match="quality"):
+        s.to_video(tmp_path / "bad.mp4", quality=99)
+    assert not (tmp_path / "bad.mp4").exists()
