@@ -17,6 +17,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/external_program.h"
 #include "render/frame_files.h"
 
 extern char** environ;
@@ -25,11 +26,6 @@ namespace ndr {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool is_executable(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
-}
 
 struct Outcome {
   bool ok = true;
@@ -121,20 +117,7 @@ Outcome render_one(const fs::path& povray, const PovrayJob& job, const PovrayOpt
 
 }  // namespace
 
-std::optional<fs::path> find_povray() {
-  if (const char* env = std::getenv("NDRENDER_POVRAY"); env && *env) {
-    if (is_executable(env)) return fs::path(env);
-    return std::nullopt;  // an explicit choice that does not exist: do not fall back silently
-  }
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "/usr/bin:/bin");
-  std::string d;
-  while (std::getline(dirs, d, ':')) {
-    if (d.empty()) continue;
-    if (const fs::path p = fs::path(d) / "povray"; is_executable(p)) return p;
-  }
-  return std::nullopt;
-}
+std::optional<fs::path> find_povray() { return find_program("povray", "NDRENDER_POVRAY"); }
 
 std::string povray_error_message(const std::string& log) {
   std::vector<std::string> hits;

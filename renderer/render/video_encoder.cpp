@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/external_program.h"
 
 extern char** environ;
 
@@ -21,11 +22,6 @@ namespace ndr {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool is_executable(const fs::path& p) {
-  std::error_code ec;
-  return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
-}
 
 std::string read_all(int fd) {
   std::string text;
@@ -45,20 +41,7 @@ constexpr int kOutputFd = 3;
 
 }  // namespace
 
-std::optional<fs::path> find_ffmpeg() {
-  if (const char* env = std::getenv("NDRENDER_FFMPEG"); env && *env) {
-    if (is_executable(env)) return fs::path(env);
-    return std::nullopt;  // an explicit choice that does not exist: no silent fallback
-  }
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path ? path : "/usr/bin:/bin");
-  std::string d;
-  while (std::getline(dirs, d, ':')) {
-    if (d.empty()) continue;
-    if (const fs::path p = fs::path(d) / "ffmpeg"; is_executable(p)) return p;
-  }
-  return std::nullopt;
-}
+std::optional<fs::path> find_ffmpeg() { return find_program("ffmpeg", "NDRENDER_FFMPEG"); }
 
 fs::path require_ffmpeg(const std::string& option) {
   if (auto ffmpeg = find_ffmpeg()) return *ffmpeg;

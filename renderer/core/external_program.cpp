@@ -1,0 +1,37 @@
+#include "core/external_program.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <sstream>
+#include <system_error>
+
+namespace ndr {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+bool is_executable(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+}
+
+}  // namespace
+
+std::optional<fs::path> find_program(const std::string& name, const char* override_variable) {
+  if (const char* env = std::getenv(override_variable); env && *env) {
+    if (is_executable(env)) return fs::path(env);
+    return std::nullopt;  // an explicit choice that does not exist: no silent fall-back
+  }
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "/usr/bin:/bin");
+  std::string d;
+  while (std::getline(dirs, d, ':')) {
+    if (d.empty()) continue;
+    if (const fs::path p = fs::path(d) / name; is_executable(p)) return p;
+  }
+  return std::nullopt;
+}
+
+}  // namespace ndr

@@ -1,0 +1,19 @@
+#pragma once
+// find_program: where an external tool that ndrender runs (ffmpeg for videos, povray for reference
+// renders) is, the one rule for both:
+//  - the environment variable `override_variable` (NDRENDER_FFMPEG, NDRENDER_POVRAY), when set and
+//    not empty, names the executable; if it is not an executable regular file the result is
+//    nullopt, never a silent fall-back to another copy;
+//  - else the first executable regular file `name` in a folder of PATH (/usr/bin:/bin when PATH is
+//    unset). The name is only looked up, never passed to a shell.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace ndr {
+
+std::optional<std::filesystem::path> find_program(const std::string& name,
+                                                  const char* override_variable);
+
+}  // namespace ndr
