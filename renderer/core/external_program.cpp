@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <sstream>
 #include <system_error>
@@ -32,6 +33,19 @@ std::optional<fs::path> find_program(const std::string& name, const char* overri
     if (const fs::path p = fs::path(d) / name; is_executable(p)) return p;
   }
   return std::nullopt;
+}
+
+std::string read_tool_messages(int fd) {
+  std::string text;
+  char buffer[4096];
+  for (off_t offset = 0;;) {
+    const ssize_t n = ::pread(fd, buffer, sizeof buffer, offset);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+    offset += n;
+  }
+  return text;
 }
 
 }  // namespace ndr

@@ -6,6 +6,7 @@
 //    nullopt, never a silent fall-back to another copy;
 //  - else the first executable regular file `name` in a folder of PATH (/usr/bin:/bin when PATH is
 //    unset). The name is only looked up, never passed to a shell.
+// read_tool_messages: what such a tool wrote into its message log.
 
 #include <filesystem>
 #include <optional>
@@ -15,5 +16,9 @@ namespace ndr {
 
 std::optional<std::filesystem::path> find_program(const std::string& name,
                                                   const char* override_variable);
+
+// Everything written so far to the descriptor `fd` of a tool's message log (a memfd given to the
+// child as its stderr), read from the start with pread: the descriptor's offset is the child's.
+std::string read_tool_messages(int fd);
 
 }  // namespace ndr

@@ -32,20 +32,6 @@ struct Outcome {
   std::string message;
 };
 
-// Everything written to the descriptor `fd` (a memfd) so far.
-std::string read_all(int fd) {
-  std::string text;
-  char buffer[4096];
-  for (off_t offset = 0;;) {
-    const ssize_t n = ::pread(fd, buffer, sizeof buffer, offset);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    text.append(buffer, static_cast<std::size_t>(n));
-    offset += n;
-  }
-  return text;
-}
-
 // An anonymous in-memory file for povray's messages: nothing named on disk that a planted symlink
 // could redirect, and nothing to clean up.
 class MessageLog {
@@ -102,7 +88,8 @@ Outcome render_one(const fs::path& povray, const PovrayJob& job, const PovrayOpt
   if (!exited_ok) {
     std::string why = WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
                                         : "killed by signal " + std::to_string(WTERMSIG(status));
-    return {false, "povray failed (" + why + "): " + povray_error_message(read_all(log.fd()))};
+    return {false,
+            "povray failed (" + why + "): " + povray_error_message(read_tool_messages(log.fd()))};
   }
   // povray may not notice a failed write to its standard output (a full disk): the PNG counts
   // only when it decodes completely, read back through the descriptor's own inode.

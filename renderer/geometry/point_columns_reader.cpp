@@ -11,13 +11,6 @@ namespace ndr {
 
 namespace {
 
-constexpr std::string_view kSeparators = ",;";
-
-bool is_header(const TokenLine& row) {
-  return std::none_of(row.tokens.begin(), row.tokens.end(),
-                      [](const Token& t) { return reads_as_number(t.text); });
-}
-
 std::string column_label(const std::string& name) { return "\"" + printable(name) + "\""; }
 
 std::string list_of(const std::vector<std::string>& names) {
@@ -60,9 +53,9 @@ double number_in(const std::string& file, const TokenLine& row, std::size_t rank
 
 PointColumns parse_point_columns(const std::string& text, const std::string& file,
                                  const PointColumnsRequest& request) {
-  TokenLineReader lines(text, kSeparators);
+  TokenLineReader lines(text, kPointFileSeparators);
   const TokenLine* row = lines.next();
-  if (!row || !is_header(*row)) {
+  if (!row || !is_header_row(*row)) {
     throw InputError(SourceLocation{file, row ? row->line : 1, 1, {}},
                      "the point file has no header row; expected a first line that names the "
                      "columns (e.g. 'x0,x1,x2,x3,class'), for \"columns\", \"color_by\" and "
@@ -124,7 +117,7 @@ PointColumns parse_point_columns(const std::string& text, const std::string& fil
 
   const std::size_t count =
       1 + count_token_lines(std::string_view(text).substr(text.size() - lines.bytes_left()),
-                            kSeparators);
+                            kPointFileSeparators);
   check_declared_vertices(count, request.dim, "points", SourceLocation{file, row->line, 1, {}});
   out.points.resize(request.dim, static_cast<Eigen::Index>(count));
   if (color && !categories) out.color_values.reserve(count);
@@ -172,9 +165,9 @@ PointColumns parse_point_columns(const std::string& text, const std::string& fil
 }
 
 bool point_file_has_header(const std::string& text) {
-  TokenLineReader lines(text, kSeparators);
+  TokenLineReader lines(text, kPointFileSeparators);
   const TokenLine* row = lines.next();
-  return row && is_header(*row);
+  return row && is_header_row(*row);
 }
 
 }  // namespace ndr

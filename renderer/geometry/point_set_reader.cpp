@@ -10,15 +10,6 @@ namespace ndr {
 
 namespace {
 
-constexpr std::string_view kSeparators = ",;";
-
-// A header names the columns ("x0,x1,label"): no field of it reads as a number. A row with any
-// number in it ("inf,0,0", "1,2,x") is data, and its bad fields are errors.
-bool is_header(const TokenLine& row) {
-  return std::none_of(row.tokens.begin(), row.tokens.end(),
-                      [](const Token& t) { return reads_as_number(t.text); });
-}
-
 [[noreturn]] void fail(const std::string& file, const TokenLine& row, std::size_t token,
                        const std::string& message) {
   throw InputError(SourceLocation{file, row.line, row.column_of(token), {}}, message);
@@ -44,9 +35,9 @@ void read_point(const TokenLine& row, const TokenLine& first, const std::string&
 }  // namespace
 
 Eigen::MatrixXd parse_point_set(const std::string& text, const std::string& file) {
-  TokenLineReader lines(text, kSeparators);
+  TokenLineReader lines(text, kPointFileSeparators);
   const TokenLine* row = lines.next();
-  if (row && is_header(*row)) row = lines.next();
+  if (row && is_header_row(*row)) row = lines.next();
   if (!row)
     throw InputError(
         SourceLocation{file, 1, 1, {}},
@@ -54,7 +45,7 @@ Eigen::MatrixXd parse_point_set(const std::string& text, const std::string& file
   const TokenLine first = *row;
   const std::size_t count =
       1 + count_token_lines(std::string_view(text).substr(text.size() - lines.bytes_left()),
-                            kSeparators);
+                            kPointFileSeparators);
   check_declared_vertices(count, static_cast<int>(first.tokens.size()), "points",
                           SourceLocation{file, first.line, 1, {}});
   Eigen::MatrixXd points(static_cast<Eigen::Index>(first.tokens.size()),

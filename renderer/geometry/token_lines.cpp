@@ -97,4 +97,9 @@ std::optional<unsigned long long> parse_count(std::string_view token) {
   return value;
 }
 
+bool is_header_row(const TokenLine& row) {
+  return std::none_of(row.tokens.begin(), row.tokens.end(),
+                      [](const Token& t) { return reads_as_number(t.text); });
+}
+
 }  // namespace ndr

@@ -58,6 +58,13 @@ std::optional<double> parse_finite_double(std::string_view token);
 // Whether the whole token reads as a number at all, finite or not ("1", "-2e5", "inf", "nan",
 // "1e999"): a row of such tokens is data, never a header.
 bool reads_as_number(std::string_view token);
+
+// The separators of point files besides whitespace (CSV and semicolon-separated files).
+inline constexpr std::string_view kPointFileSeparators = ",;";
+
+// A header row names columns ("x0,x1,label"): none of its fields reads as a number. A row with any
+// number in it ("inf,0,0", "1,2,x") is data, and its bad fields are errors.
+bool is_header_row(const TokenLine& row);
 // The whole token as a non-negative integer that fits in 64 bits, or nothing.
 std::optional<unsigned long long> parse_count(std::string_view token);
 

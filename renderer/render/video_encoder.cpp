@@ -23,19 +23,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_all(int fd) {
-  std::string text;
-  char buffer[4096];
-  for (off_t offset = 0;;) {
-    const ssize_t n = ::pread(fd, buffer, sizeof buffer, offset);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    text.append(buffer, static_cast<std::size_t>(n));
-    offset += n;
-  }
-  return text;
-}
-
 // The descriptor ffmpeg writes the file to: /proc/self/fd/3 in the child.
 constexpr int kOutputFd = 3;
 
@@ -147,7 +134,8 @@ void VideoEncoder::fail(const std::string& what) {
     pipe_fd_ = -1;
   }
   if (pid_ > 0) wait_for_ffmpeg();  // it has stopped reading: let it finish its message
-  throw OutputError(target_.string(), what + ": " + ffmpeg_error_message(read_all(log_fd_)));
+  throw OutputError(target_.string(),
+                    what + ": " + ffmpeg_error_message(read_tool_messages(log_fd_)));
 }
 
 void VideoEncoder::write_frame(const std::uint8_t* pixels) {
@@ -168,8 +156,8 @@ void VideoEncoder::finish() {
   if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
     const std::string why = WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
                                               : "signal " + std::to_string(WTERMSIG(status));
-    throw OutputError(target_.string(),
-                      "ffmpeg failed (" + why + "): " + ffmpeg_error_message(read_all(log_fd_)));
+    throw OutputError(target_.string(), "ffmpeg failed (" + why + "): " +
+                                            ffmpeg_error_message(read_tool_messages(log_fd_)));
   }
   file_.commit();
 }
