@@ -156,10 +156,11 @@ void make_parent_folder(const fs::path& file, const std::string& whose) {
 }
 
 // Every frame file of the animation's range (all shards'), or OutputError naming the first
-// missing one and what to do.
+// missing one and what to do (`rerun`: the flags that finish the job once they are rendered).
 std::vector<fs::path> frames_on_disk(const Scene& scene, const RenderOptions& options,
                                      const std::optional<FrameRange>& range,
-                                     const std::string& what, const fs::path& target) {
+                                     const std::string& what, const fs::path& target,
+                                     const std::string& rerun) {
   std::vector<fs::path> files;
   std::vector<int> missing;
   for (int frame : select_frames(scene.animation.frame_count, range, std::nullopt)) {
@@ -176,7 +177,7 @@ std::vector<fs::path> frames_on_disk(const Scene& scene, const RenderOptions& op
                       "cannot assemble the " + what + ": " + std::to_string(missing.size()) +
                           " frames of the range are not rendered yet (the first is frame " +
                           std::to_string(missing.front()) +
-                          "); render them (all shards), then rerun with --resume");
+                          "); render them (all shards), then rerun with " + rerun);
   }
   return files;
 }
@@ -408,7 +409,8 @@ int run_render(const RenderCommandOptions& o) {
   }
   if (video && !stream) {
     // Every frame of the range, not just this shard's, from the files on disk.
-    const std::vector<fs::path> files = frames_on_disk(scene, options, range, "video", video->file);
+    const std::vector<fs::path> files =
+        frames_on_disk(scene, options, range, "video", video->file, "--resume");
     ProgressMeter video_meter(static_cast<int>(files.size()));
     std::function<void(const RenderProgress&)> video_progress;
     if (show_progress) {
@@ -439,24 +441,9 @@ int run_render(const RenderCommandOptions& o) {
   }
   if (o.gif) {
     // Every frame of the range, not just this shard's: the preview shows the whole animation.
-    std::vector<fs::path> files;
-    std::vector<int> missing;
-    for (int frame : select_frames(frame_count, range, std::nullopt)) {
-      fs::path path = frame_file(scene, options, frame);
-      std::error_code ec;
-      if (fs::is_regular_file(path, ec)) {
-        files.push_back(std::move(path));
-      } else {
-        missing.push_back(frame);
-      }
-    }
-    if (!missing.empty()) {
-      throw OutputError(gif_preview_path(options.output_dir).string(),
-                        "cannot assemble the GIF preview: " + std::to_string(missing.size()) +
-                            " frames of the range are not rendered yet (the first is frame " +
-                            std::to_string(missing.front()) +
-                            "); render them (all shards), then rerun with --resume --gif");
-    }
+    const std::vector<fs::path> files =
+        frames_on_disk(scene, options, range, "GIF preview", gif_preview_path(options.output_dir),
+                       "--resume --gif");
     write_gif_preview(files, gif_preview_path(options.output_dir), scene.animation.fps);
     if (!o.quiet) std::printf("wrote %s\n", gif_preview_path(options.output_dir).c_str());
   }
