@@ -200,11 +200,14 @@ for _ in $(seq 600); do [ -e "$work/run3/stalled" ] && break; sleep 0.1; done
 done_before=$(stat -c '%i %Y.%y' "$work/run3/frames/frame_0001.png")
 scontrol requeue "${ARRAY_JOB}_1"
 # A re-queued job is held for about two minutes (Slurm's fixed requeue delay, Reason=BeginTime);
-# release it as soon as it is pending again (an update before the requeue has finished is lost).
+# release it once it is pending again (an update before the requeue has finished is lost), but
+# not within the second of the requeue: slurmd revokes the old launch credential with a timestamp
+# in whole seconds, and refuses a new launch whose credential carries the same second ("Job
+# credential revoked", seen on a loaded machine), which cancels the assembly job.
 for _ in $(seq 600); do
   reason=$(squeue -h -j "${ARRAY_JOB}_1" -o '%T %r' 2>/dev/null || true)
   case $reason in
-    "PENDING BeginTime") scontrol update JobId="${ARRAY_JOB}_1" StartTime=now ;;
+    "PENDING BeginTime") sleep 2; scontrol update JobId="${ARRAY_JOB}_1" StartTime=now ;;
     RUNNING*|"") break ;;
   esac
   sleep 0.1
