@@ -1,11 +1,13 @@
 // The interpolations beyond the paper (issue 5): log-Euclidean, affine-invariant and
 // Bures–Wasserstein, each tested by the properties its definition implies. Reference values use
-// Eigen's general (Schur–Parlett) matrix functions, a different formulation from the library's
-// symmetric eigen-decompositions.
+// general matrix iterations that never diagonalise (Denman–Beavers square roots; the logarithm by
+// inverse scaling and squaring with the series of atanh), a different formulation from the
+// library's symmetric eigen-decompositions. (Eigen's unsupported MatrixFunctions would do as a
+// reference too, but instantiating its Schur–Parlett machinery cost this file ~100 s of compile
+// time, the longest of the build.)
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "gaussian_test_support.h"
 #include "math/gaussian_interpolation.h"
@@ -21,13 +23,65 @@ const int kDims[] = {1, 2, 3, 4, 6, 8};
 const double kXs[] = {-0.5, 0.0, 0.3, 0.5, 1.0, 1.7};
 
 // Entries O(1), eigenvalues in [0.5, 3] (condition ≤ 6, raised to the powers used here ≤ ~40):
-// the matrix functions are accurate to ~1e-14; 1e-9 is loose enough for the Schur–Parlett
-// reference on these inputs and still far below any formula error (which would be O(0.1)).
+// the reference iterations below are accurate to ~1e-13 on these inputs (a few roundings per
+// step, amplified by at most 2⁶ in the logarithm's squaring); 1e-9 is loose enough for them and
+// still far below any formula error (which would be O(0.1)).
 constexpr double kTol = 1e-9;
 
-Eigen::MatrixXd general_sqrt(const Eigen::MatrixXd& a) { return a.sqrt(); }
-Eigen::MatrixXd general_log(const Eigen::MatrixXd& a) { return a.log(); }
-Eigen::MatrixXd general_inv_sqrt(const Eigen::MatrixXd& a) { return a.sqrt().inverse(); }
+// The principal square root by the Denman–Beavers iteration Y ← (Y + Z⁻¹)/2, Z ← (Z + Y⁻¹)/2
+// from Y = A, Z = I, which converges quadratically to A^½ (and Z to A^-½) for a matrix with no
+// eigenvalue on the closed negative real axis; it uses only products and inverses.
+Eigen::MatrixXd general_sqrt(const Eigen::MatrixXd& a) {
+  Eigen::MatrixXd y = a;
+  Eigen::MatrixXd z = Eigen::MatrixXd::Identity(a.rows(), a.cols());
+  for (int k = 0; k < 100; ++k) {
+    const Eigen::MatrixXd y_next = 0.5 * (y + z.inverse());
+    z = 0.5 * (z + y.inverse());
+    const double step = (y_next - y).norm();
+    y = y_next;
+    if (step <= 1e-15 * y.norm()) break;
+  }
+  return y;
+}
+
+// The principal logarithm by inverse scaling and squaring: log A = 2^k log A^(1/2^k), with square
+// roots taken until ‖A^(1/2^k) − I‖ < 1/4, then log B = 2 atanh Z = 2 Σ Z^(2j+1)/(2j+1) with
+// Z = (B − I)(B + I)⁻¹ (‖Z‖ ≲ 1/7, so 24 terms leave less than 1e-40).
+Eigen::MatrixXd general_log(const Eigen::MatrixXd& a) {
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(a.rows(), a.cols());
+  Eigen::MatrixXd b = a;
+  double scale = 1;
+  while ((b - identity).norm() >= 0.25) {
+    b = general_sqrt(b);
+    scale *= 2;
+  }
+  const Eigen::MatrixXd z = (b - identity) * (b + identity).inverse();
+  const Eigen::MatrixXd z2 = z * z;
+  Eigen::MatrixXd power = z;
+  Eigen::MatrixXd sum = z;
+  for (int j = 1; j < 24; ++j) {
+    power = power * z2;
+    sum += power / (2.0 * j + 1);
+  }
+  return 2 * scale * sum;
+}
+
+Eigen::MatrixXd general_inv_sqrt(const Eigen::MatrixXd& a) { return general_sqrt(a).inverse(); }
+
+TEST(ReferenceMatrixFunctions, InvertEachOther) {
+  // The reference itself, on a matrix that is not symmetric (eigenvalues 1, 2, 3 in a skewed
+  // basis): sqrt² = A, and log of a product of commuting powers adds. 1e-11: a few roundings of
+  // entries O(10) per iteration step.
+  Eigen::Matrix3d basis;
+  basis << 1, 0.3, -0.2, 0.1, 1, 0.4, -0.3, 0.2, 1;
+  const Eigen::MatrixXd a = basis * Eigen::Vector3d(1, 2, 3).asDiagonal() * basis.inverse();
+  const Eigen::MatrixXd root = general_sqrt(a);
+  EXPECT_LT(max_abs_diff(root * root, a), 1e-11);
+  EXPECT_LT(max_abs_diff(general_log(a * a), 2 * general_log(a)), 1e-11);
+  const Eigen::MatrixXd expected_log =
+      basis * Eigen::Vector3d(0, std::log(2.0), std::log(3.0)).asDiagonal() * basis.inverse();
+  EXPECT_LT(max_abs_diff(general_log(a), expected_log), 1e-11);
+}
 
 // The affine-invariant distance ‖log(Σa^-½ Σb Σa^-½)‖_F.
 double affine_distance(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
