@@ -174,6 +174,14 @@ std::vector<std::vector<Eigen::Index>> connected_groups(Eigen::Index n, Linked l
 // real Schur form of its own. A coupling below τ that is dropped moves R^x by at most about τ.
 // In the worst case (all angles equal) there is one group and this is RealSchur of R plus a
 // symmetric solve; in the common case the groups are the planes, of size 2.
+//
+// Why the groups are clusters of close eigenvalues: E commutes with VᵀSV = Λ up to rounding, so
+// (λᵢ − λⱼ)·Eᵢⱼ = O(n·ε) and only eigenvectors with close eigenvalues can couple. Why the test is
+// on E and not on the gap λⱼ − λᵢ: the solver mixes eigenvectors δ apart by ~ε/δ, and what that
+// costs depends on how differently R acts on them (harmless for θ and θ + δ, about 2 sin θ·ε/δ in
+// E for θ and −θ + δ); E measures exactly that, a gap threshold would have to assume the worst.
+// Not computeDirect: Eigen has it for fixed-size 2×2 and 3×3 only, with relative eigenvalue
+// errors up to 1e-8 documented for 3×3 (and S's eigenvalues are always double).
 SchurForm symmetric_eigen_form(const Eigen::MatrixXd& r) {
   const Eigen::Index n = r.rows();
   const Eigen::MatrixXd s = 0.5 * (r + r.transpose());
