@@ -45,6 +45,8 @@ namespace ndr {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// kSymmetricEigen: a cluster of more than max(this, n/2) eigenvectors goes to RealSchur of R.
+constexpr Eigen::Index kLargestCluster = 64;
 
 struct Plane {
   Eigen::Index col0;
@@ -197,6 +199,16 @@ SchurForm symmetric_eigen_form(const Eigen::MatrixXd& r) {
   const auto groups = connected_groups(n, [&](Eigen::Index i, Eigen::Index j) {
     return std::abs(e(i, j)) > tau || std::abs(e(j, i)) > tau;
   });
+
+  // Why hand a huge cluster to the reference: the Schur form of a k×k block costs like RealSchur of
+  // R itself when k is near n, and measured 5× more than RealSchur of R for an isoclinic rotation
+  // at n = 256 (bench_rotation's isoclinic rows; many equal eigenvalues make the Francis iteration
+  // on the block converge slowly). Below 64 either way takes well under a millisecond.
+  std::size_t largest = 0;
+  for (const std::vector<Eigen::Index>& g : groups) largest = std::max(largest, g.size());
+  if (largest > static_cast<std::size_t>(std::max<Eigen::Index>(kLargestCluster, n / 2))) {
+    return real_schur_form(r);
+  }
 
   SchurForm form{Eigen::MatrixXd(n, n), Eigen::MatrixXd::Zero(n, n)};
   Eigen::Index at = 0;

@@ -6,8 +6,14 @@
 //     fast path is measured against: ≥ 5× faster at n = 256, ≥ 10× at n = 1024),
 //   - Eigen's unsupported MatrixPower, MatrixPower<MatrixXd>(R)(x) (fresh, as a user calls it; and
 //     cached, reusing one MatrixPower object, for reference),
-//   - expm(x·L) with L = logm(R) computed once.
-// After the runs a summary prints the ratios per n and checks the targets at n = 256.
+//   - expm(x·L) with L = logm(R) computed once,
+//   - and, up to n = 256, the default decomposition's worst case (an isoclinic rotation) against
+//     RealSchur of the same matrix.
+// After the runs a summary prints the ratios per n and checks the targets at n = 256 and
+// n = 1024, and an accuracy table: at every n whose two decompositions ran, the default path
+// against the RealSchur reference (max |Δ| of R^x, target 1e-10) and the orthogonality of R^x
+// (max |RᵀR − I|, target 1e-12·n). This is where the n = 1024 agreement is checked; ctest's
+// tests/math/rotation_decomposition_test.cpp stops at n = 256 to stay fast.
 //
 //   bench_rotation [--ndr_max_n=N] [Google Benchmark flags]
 // --ndr_max_n (default 1024) drops the larger sizes: n = 1024 alone takes several minutes (its
@@ -16,6 +22,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -39,6 +46,40 @@ const Eigen::MatrixXd& rotation_of_size(int n) {
   Eigen::MatrixXd q = qr.householderQ();
   if (q.determinant() < 0) q.col(0) *= -1.0;
   return cache.emplace(n, std::move(q)).first->second;
+}
+
+// The worst case of the default path: an isoclinic rotation (every plane turned by the same
+// angle, in a random basis), where S = cos θ·I and all n eigenvectors form one cluster, so the
+// small real Schur form is n×n.
+const Eigen::MatrixXd& isoclinic_rotation_of_size(int n) {
+  static std::map<int, Eigen::MatrixXd> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  const Eigen::MatrixXd& q = rotation_of_size(n);
+  Eigen::MatrixXd block = Eigen::MatrixXd::Identity(n, n);
+  const double c = std::cos(1.1), s = std::sin(1.1);
+  for (int j = 0; j + 1 < n; j += 2) {
+    block(j, j) = block(j + 1, j + 1) = c;
+    block(j + 1, j) = s;
+    block(j, j + 1) = -s;
+  }
+  return cache.emplace(n, q * block * q.transpose()).first->second;
+}
+
+void bm_isoclinic_decomposition(benchmark::State& state) {
+  const Eigen::MatrixXd& r = isoclinic_rotation_of_size(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    ndr::RotationPower p(r);
+    benchmark::DoNotOptimize(p.angles().data());
+  }
+}
+
+void bm_isoclinic_real_schur(benchmark::State& state) {
+  const Eigen::MatrixXd& r = isoclinic_rotation_of_size(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    Eigen::RealSchur<Eigen::MatrixXd> schur(r, /*computeU=*/true);
+    benchmark::DoNotOptimize(schur.matrixT().data());
+  }
 }
 
 // x changes every frame, as in an animation.
@@ -146,6 +187,31 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     return t == f->second.end() ? 0 : t->second;
   }
 
+  // The accuracy of the default path at every n whose two decompositions were timed (so that
+  // --benchmark_filter also chooses which sizes are checked). Not timed: one more decomposition
+  // by each path per n.
+  void print_accuracy(const std::vector<int>& sizes) const {
+    std::printf("\nAccuracy of the default decomposition (symmetric eigen) against RealSchur\n");
+    std::printf("%6s %22s %14s %26s %14s\n", "n", "max|R^x fast - ref|", "<= 1e-10",
+                "max|RxT Rx - I| / n", "<= 1e-12");
+    for (int n : sizes) {
+      if (get("decomposition", n) == 0 || get("decomposition_schur", n) == 0) continue;
+      const Eigen::MatrixXd& r = rotation_of_size(n);
+      const ndr::RotationPower fast(r);
+      const ndr::RotationPower reference(r, {}, ndr::RotationDecomposition::kRealSchur);
+      double agreement = 0, orthogonality = 0;
+      for (double x : {-0.7, 0.3, 1.0, 1.9}) {
+        const Eigen::MatrixXd a = fast.power(x);
+        agreement = std::max(agreement, (a - reference.power(x)).cwiseAbs().maxCoeff());
+        const Eigen::MatrixXd ata = a.transpose() * a - Eigen::MatrixXd::Identity(n, n);
+        orthogonality = std::max(orthogonality, ata.cwiseAbs().maxCoeff() / n);
+      }
+      std::printf("%6d %22.3g %14s %26.3g %14s\n", n, agreement,
+                  agreement <= 1e-10 ? "met" : "MISSED", orthogonality,
+                  orthogonality <= 1e-12 ? "met" : "MISSED");
+    }
+  }
+
   void print_summary(const std::vector<int>& sizes) const {
     std::printf("\nRatios of CPU times (MP, MPcached, expm: > 1 means RotationPower is faster)\n");
     std::printf("%6s %12s %12s %12s %14s %14s %12s %12s %14s\n", "n", "power ms", "decomp ms",
@@ -169,21 +235,34 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       const double mp = get("matrix_power_fresh", n) / power;
       const double ex = get("expm_of_scaled_log", n) / power;
       const double gm = power / get("gemm", n);
-      const double sc = get("decomposition_schur", n) / get("real_schur", n);
-      const double fast = get("real_schur", n) / get("decomposition", n);
-      std::printf("\nTargets at n = 256:\n");
+      std::printf("\nTargets of the per-frame power at n = 256:\n");
       std::printf("  power >= 50x faster than MatrixPower: %.1fx  %s\n", mp, verdict(mp >= 50));
       std::printf("  power >= 3x faster than expm(x*L):    %.1fx  %s\n", ex, verdict(ex >= 3));
       std::printf("  power <= 1.5x one GEMM:               %.2fx  %s\n", gm, verdict(gm <= 1.5));
-      std::printf("  reference decomposition <= 2x RealSchur: %.2fx  %s\n", sc, verdict(sc <= 2));
-      std::printf("  decomposition >= 5x faster than RealSchur: %.2fx  %s\n", fast,
-                  verdict(fast >= 5));
     }
-    const double schur_1024 = get("real_schur", 1024), decomp_1024 = get("decomposition", 1024);
-    if (schur_1024 > 0 && decomp_1024 > 0) {
-      const double fast = schur_1024 / decomp_1024;
-      std::printf("Target at n = 1024:\n  decomposition >= 10x faster than RealSchur: %.2fx  %s\n",
-                  fast, fast >= 10 ? "met" : "MISSED");
+    for (int at : sizes) {
+      const double iso = get("isoclinic_decomposition", at);
+      const double iso_schur = get("isoclinic_real_schur", at);
+      if (iso == 0 || iso_schur == 0) continue;
+      std::printf(
+          "Worst case, isoclinic n = %d (one cluster of n): default %.1f ms, RealSchur "
+          "alone %.1f ms, RealSchur / default %.2fx\n",
+          at, iso * 1e3, iso_schur * 1e3, iso_schur / iso);
+    }
+    // The decomposition's targets need only the three decomposition families, so that
+    // --benchmark_filter='(decomposition|real_schur)' prints them.
+    std::printf("\nTargets of the decomposition (CPU time of Eigen's RealSchur alone / ours):\n");
+    for (const auto& [at, target] : {std::pair{256, 5.0}, std::pair{1024, 10.0}}) {
+      const double schur = get("real_schur", at), decomp = get("decomposition", at);
+      const double reference = get("decomposition_schur", at);
+      if (schur == 0 || decomp == 0) continue;
+      std::printf(
+          "  n = %4d: default (symmetric eigen) >= %.0fx faster than RealSchur: %.2fx  %s\n", at,
+          target, schur / decomp, schur / decomp >= target ? "met" : "MISSED");
+      if (reference > 0) {
+        std::printf("  n = %4d: reference path <= 2x RealSchur: %.2fx  %s\n", at, reference / schur,
+                    reference / schur <= 2 ? "met" : "MISSED");
+      }
     }
   }
 
@@ -219,12 +298,16 @@ int main(int argc, char** argv) {
                              {"gemm", bm_gemm, 0.5},
                              {"matrix_power_fresh", bm_matrix_power_fresh, 0.2},
                              {"matrix_power_cached", bm_matrix_power_cached, 0.2},
-                             {"expm_of_scaled_log", bm_expm_of_scaled_log, 0.5}};
+                             {"expm_of_scaled_log", bm_expm_of_scaled_log, 0.5},
+                             {"isoclinic_decomposition", bm_isoclinic_decomposition, 0.2},
+                             {"isoclinic_real_schur", bm_isoclinic_real_schur, 0.2}};
   for (int n : sizes) rotation_of_size(n);  // build the inputs before any timing
   // n-major order: the runs compared with each other at one n follow each other in time, so a
   // change in the load of a shared machine affects them alike.
   for (int n : sizes) {
     for (const Family& f : families) {
+      // The isoclinic worst case stops at 256 (at 1024 each run is minutes).
+      if (n > 256 && std::strncmp(f.name, "isoclinic", 9) == 0) continue;
       benchmark::RegisterBenchmark(f.name, f.fn)
           ->Arg(n)
           ->Unit(benchmark::kMillisecond)
@@ -236,6 +319,7 @@ int main(int argc, char** argv) {
   SummaryReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.print_summary(sizes);
+  reporter.print_accuracy(sizes);
   benchmark::Shutdown();
   return 0;
 }

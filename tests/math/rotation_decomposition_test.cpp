@@ -83,6 +83,19 @@ TEST(RotationDecomposition, MatchesRealSchurWithManyRepeatedAngles) {
     expect_matches_reference(rotation_in_basis(random_rotation(n, rng), angles),
                              "repeated in fours, n = " + std::to_string(n));
   }
+  // Both sides of the cluster size handed to RealSchur of R (more than max(64, n/2) vectors): at
+  // n = 128, half the planes at one angle (a cluster of 64, decomposed as a block), and all of
+  // them (a cluster of 128, the reference's own decomposition).
+  if (!rotation_testing::kSanitized) {
+    const int n = 128;
+    std::vector<double> half(n / 2, 0.9);
+    for (int j = n / 4; j < n / 2; ++j) half[j] = uniform(rng);
+    expect_matches_reference(rotation_in_basis(random_rotation(n, rng), half),
+                             "half the planes at one angle, n = 128");
+    expect_matches_reference(
+        rotation_in_basis(random_rotation(n, rng), std::vector<double>(n / 2, 0.9)),
+        "isoclinic, n = 128");
+  }
 }
 
 TEST(RotationDecomposition, MatchesRealSchurOnTheHardCases) {
