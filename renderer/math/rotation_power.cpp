@@ -45,6 +45,8 @@ namespace ndr {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// kSymmetricEigen: a cluster of more than max(this, n/2) eigenvectors goes to RealSchur of R.
+constexpr Eigen::Index kLargestCluster = 64;
 
 struct Plane {
   Eigen::Index col0;
@@ -174,6 +176,14 @@ std::vector<std::vector<Eigen::Index>> connected_groups(Eigen::Index n, Linked l
 // real Schur form of its own. A coupling below τ that is dropped moves R^x by at most about τ.
 // In the worst case (all angles equal) there is one group and this is RealSchur of R plus a
 // symmetric solve; in the common case the groups are the planes, of size 2.
+//
+// Why the groups are clusters of close eigenvalues: E commutes with VᵀSV = Λ up to rounding, so
+// (λᵢ − λⱼ)·Eᵢⱼ = O(n·ε) and only eigenvectors with close eigenvalues can couple. Why the test is
+// on E and not on the gap λⱼ − λᵢ: the solver mixes eigenvectors δ apart by ~ε/δ, and what that
+// costs depends on how differently R acts on them (harmless for θ and θ + δ, about 2 sin θ·ε/δ in
+// E for θ and −θ + δ); E measures exactly that, a gap threshold would have to assume the worst.
+// Not computeDirect: Eigen has it for fixed-size 2×2 and 3×3 only, with relative eigenvalue
+// errors up to 1e-8 documented for 3×3 (and S's eigenvalues are always double).
 SchurForm symmetric_eigen_form(const Eigen::MatrixXd& r) {
   const Eigen::Index n = r.rows();
   const Eigen::MatrixXd s = 0.5 * (r + r.transpose());
@@ -189,6 +199,16 @@ SchurForm symmetric_eigen_form(const Eigen::MatrixXd& r) {
   const auto groups = connected_groups(n, [&](Eigen::Index i, Eigen::Index j) {
     return std::abs(e(i, j)) > tau || std::abs(e(j, i)) > tau;
   });
+
+  // Why hand a huge cluster to the reference: the Schur form of a k×k block costs like RealSchur of
+  // R itself when k is near n, and measured 5× more than RealSchur of R for an isoclinic rotation
+  // at n = 256 (bench_rotation's isoclinic rows; many equal eigenvalues make the Francis iteration
+  // on the block converge slowly). Below 64 either way takes well under a millisecond.
+  std::size_t largest = 0;
+  for (const std::vector<Eigen::Index>& g : groups) largest = std::max(largest, g.size());
+  if (largest > static_cast<std::size_t>(std::max<Eigen::Index>(kLargestCluster, n / 2))) {
+    return real_schur_form(r);
+  }
 
   SchurForm form{Eigen::MatrixXd(n, n), Eigen::MatrixXd::Zero(n, n)};
   Eigen::Index at = 0;
