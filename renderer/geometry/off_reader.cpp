@@ -221,7 +221,7 @@ void OffParser::read_vertices(unsigned long long count) {
 }
 
 void OffParser::read_faces(unsigned long long count, unsigned long long vertices) {
-  result_.faces.reserve(count);
+  result_.mesh.faces.start.reserve(count + 1);
   for (unsigned long long f = 0; f < count; ++f) {
     const TokenLine& row = next_line("face " + std::to_string(f) + " of " + std::to_string(count));
     const unsigned long long k = count_of(row, 0, "number of vertices of the face");
@@ -236,7 +236,7 @@ void OffParser::read_faces(unsigned long long count, unsigned long long vertices
     const std::size_t sides = face.size() == 2 ? 1 : face.size();  // a 2-gon is one edge
     for (std::size_t i = 0; i < sides; ++i) add_edge(face[i], face[(i + 1) % face.size()]);
     check_declared_edges(result_.mesh.edges.size(), "edges in its faces", at(row, 0));
-    result_.faces.push_back(std::move(face));
+    result_.mesh.faces.push_back(face);
   }
 }
 
@@ -255,8 +255,9 @@ void OffParser::add_edge(std::uint32_t a, std::uint32_t b) {
   if (seen_edges_.insert(std::minmax(a, b)).second) result_.mesh.edges.push_back({a, b});
 }
 
-// Cells, 4-faces, …: each "k i₁ … i_k", indices into the rank below. They are not drawn, and a
-// file may list fewer than it declares, but what it lists must be such lines.
+// Cells, 4-faces, …: each "k i₁ … i_k", indices into the rank below. The cells (rank 3) go into
+// mesh.cells; the higher ranks are not drawn. A file may list fewer than it declares, but what it
+// lists must be such lines. (What is stored is bounded by the file's size, which is limited.)
 void OffParser::read_higher_elements(const OffCounts& counts) {
   unsigned long long below = counts.faces;
   for (std::size_t j = 0; j < counts.higher.size(); ++j) {
@@ -269,8 +270,10 @@ void OffParser::read_higher_elements(const OffCounts& counts) {
         fail(*row, 0,
              "a " + rank + " of " + std::to_string(k) + " elements on a line of " +
                  std::to_string(row->tokens.size() - 1) + " indices; expected 'k i₁ … i_k'");
+      std::vector<std::uint32_t> element;
       for (std::size_t i = 1; i <= k; ++i)
-        index(*row, i, below, std::to_string(j + 2) + "-face index");
+        element.push_back(index(*row, i, below, std::to_string(j + 2) + "-face index"));
+      if (j == 0) result_.mesh.cells.push_back(element);
     }
     below = counts.higher[j];
   }
@@ -301,9 +304,12 @@ OffPolytope read_off(const std::filesystem::path& path, const SourceLocation& wh
 std::string format_off(const OffPolytope& polytope) {
   const WireMesh& mesh = polytope.mesh;
   std::ostringstream out;
-  const bool edge_list = polytope.faces.empty() && !mesh.edges.empty();
-  out << mesh.vertices.rows() << "OFF\n# Vertices, Faces, Edges\n"
-      << mesh.vertices.cols() << ' ' << polytope.faces.size() << ' ' << mesh.edges.size() << "\n";
+  const bool edge_list = mesh.faces.empty() && !mesh.edges.empty();
+  const bool cells = !mesh.faces.empty() && !mesh.cells.empty() && mesh.vertices.rows() >= 4;
+  out << mesh.vertices.rows() << "OFF\n# Vertices, Faces, Edges" << (cells ? ", Cells" : "") << "\n"
+      << mesh.vertices.cols() << ' ' << mesh.faces.size() << ' ' << mesh.edges.size();
+  if (cells) out << ' ' << mesh.cells.size();
+  out << "\n";
   char buffer[32];
   for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v) {
     for (Eigen::Index k = 0; k < mesh.vertices.rows(); ++k) {
@@ -312,12 +318,16 @@ std::string format_off(const OffPolytope& polytope) {
     }
     out << '\n';
   }
-  if (!polytope.faces.empty()) out << "# Faces\n";
-  for (const auto& face : polytope.faces) {
-    out << face.size();
-    for (const std::uint32_t i : face) out << ' ' << i;
-    out << '\n';
-  }
+  const auto polygons = [&](const PolygonList& list, const char* title) {
+    if (!list.empty()) out << title;
+    for (std::size_t f = 0; f < list.size(); ++f) {
+      out << list[f].size();
+      for (const std::uint32_t i : list[f]) out << ' ' << i;
+      out << '\n';
+    }
+  };
+  polygons(mesh.faces, "# Faces\n");
+  if (cells) polygons(mesh.cells, "# Cells\n");
   if (edge_list) {
     out << "# Edges (ndrender's extension for a file without faces)\n";
     for (const Edge& e : mesh.edges) out << "2 " << e[0] << ' ' << e[1] << '\n';

@@ -7,9 +7,10 @@
 //   x y z w                   one vertex a line, exactly n coordinates
 //   4 0 1 3 2                 one face a line: k, then k vertex indices (0-based) in cyclic order;
 //   …                         extra numbers after them (a colour) are ignored
-//   3 0 1 2 3                 cells and higher elements, "k i₁ … i_k" (indices into the rank
-//   …                         below), up to their declared counts; they are not needed for a
-//                             wireframe: a file may list fewer, and they are only checked
+//   6 0 1 2 3 4 5             cells and higher elements, "k i₁ … i_k" (indices into the rank
+//   …                         below), up to their declared counts: a file may list fewer; the
+//                             cells (face indices) go into mesh.cells, the higher ranks are
+//                             only checked
 //
 // Anything after the declared data is an error. Every count is checked before anything is
 // allocated for it: against the scene limits (geometry/mesh_file_limits.h) and against what the
@@ -31,9 +32,10 @@
 
 namespace ndr {
 
+// The faces are mesh.faces (every face line, 2-gons included, so that cell lines index them), the
+// cells mesh.cells (the cell lines the file lists).
 struct OffPolytope {
-  WireMesh mesh;  // n×V vertices; edges from the faces (or the edge list)
-  std::vector<std::vector<std::uint32_t>> faces;
+  WireMesh mesh;  // n×V vertices; edges from the faces (or the edge list); faces; cells
 };
 
 // `file` names the text in messages. Throws InputError("file:line:col: …") on any malformed part.
@@ -41,8 +43,9 @@ OffPolytope parse_off(const std::string& text, const std::string& file);
 // Reads and parses a file; `where` is the place that named it (for a missing file).
 OffPolytope read_off(const std::filesystem::path& path, const SourceLocation& where = {});
 
-// The polytope as n-D OFF text ("<n>OFF" header, coordinates to full double precision). With no
-// faces, the edges are listed as "2 a b" lines.
+// The polytope as n-D OFF text ("<n>OFF" header, coordinates to full double precision), with its
+// cells when it has faces and cells and n ≥ 4. With no faces, the edges are listed as "2 a b"
+// lines.
 std::string format_off(const OffPolytope& polytope);
 
 }  // namespace ndr

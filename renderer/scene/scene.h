@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/polytope_faces.h"
 #include "geometry/wire_mesh.h"
 #include "math/gaussian_path.h"
 #include "math/pose_path.h"
@@ -41,6 +42,10 @@ struct ObjectStyle {
   DepthCue depth_cue = DepthCue::kFade;
   float depth_cue_strength = 0.6f;  // 0..1: how much the farthest point is dimmed or shifted
   LinearRgb depth_color{0.1f, 0.3f, 1.0f};  // for kHue
+  // Faces (mesh.faces) are drawn when face_opacity > 0, each filled with face_color (or the
+  // object's face_colors), depth-cued like the edges, alpha opacity × face_opacity.
+  LinearRgb face_color{0.16f, 0.42f, 0.78f};
+  float face_opacity = 0.0f;
 };
 
 // The path of chosen vertices across frames, drawn as dots (the paper's Fig. 1).
@@ -71,7 +76,12 @@ struct Trail {
 struct SceneObject {
   std::string name;
   // For a Gaussian, the unit template: principal axes and circles in the planes of pairs of axes.
+  // mesh.faces and mesh.cells are built only when the object draws them; an exporter that needs
+  // them calls ensure_faces() (scene/object_faces.h).
   WireMesh mesh;
+  // The generated polytope the mesh is (kNone for files, meshes, points, Gaussians): what
+  // ensure_faces() builds its faces and cells from.
+  FacedShape faced_shape = FacedShape::kNone;
   ObjectStyle style;
   std::vector<Trail> trails;
   PosePath motion;  // object frame → world, per frame
@@ -82,7 +92,10 @@ struct SceneObject {
   // Per vertex, from data (a point file's color_by and size_by); empty: the style's colour and
   // radius for every vertex.
   std::vector<LinearRgb> vertex_colors;
-  std::vector<float> vertex_radii_px;                // in steps of kVertexRadiusStep px
+  std::vector<float> vertex_radii_px;  // in steps of kVertexRadiusStep px
+  // Per face (mesh.faces), e.g. the colour of the cell a face was drawn for; empty: the style's
+  // face_color for every face.
+  std::vector<LinearRgb> face_colors;
   static constexpr float kVertexRadiusStep = 0.25f;  // so that few coverage tables serve them
 };
 

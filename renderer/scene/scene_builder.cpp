@@ -19,10 +19,13 @@
 #include "geometry/off_reader.h"
 #include "geometry/point_columns_reader.h"
 #include "geometry/point_set_reader.h"
+#include "geometry/shrunk_cells.h"
 #include "geometry/simplex.h"
 #include "math/gaussian_interpolation.h"
 #include "math/rotation_check.h"
+#include "scene/color_map.h"
 #include "scene/motion_builder.h"
+#include "scene/object_faces.h"
 #include "scene/plane_rotation.h"
 #include "scene/point_data_style.h"
 #include "scene/scene_keys.h"
@@ -44,6 +47,9 @@ constexpr double kCovarianceSymmetryTolerance = 1e-9;
 // and frame/fps stays a normal float for glTF's key times at every frame count the limits allow.
 constexpr double kMinFps = 0.01;
 constexpr double kMaxFps = 1000;
+// Cells drawn without "face_opacity" / "cell_shrink" (scenes/README.md, Style).
+constexpr float kDefaultCellOpacity = 0.35f;
+constexpr double kDefaultCellShrink = 0.25;
 
 LinearRgb linear_from_srgb(const SrgbColor& c) {
   return {srgb_decode(c.r), srgb_decode(c.g), srgb_decode(c.b)};
@@ -205,6 +211,24 @@ class Builder {
         return std::nullopt;
     }
   }
+  static FacedShape faced_shape(ShapeType type) {
+    switch (type) {
+      case ShapeType::kHypercube:
+        return FacedShape::kHypercube;
+      case ShapeType::kSimplex:
+        return FacedShape::kSimplex;
+      case ShapeType::kCrossPolytope:
+        return FacedShape::kCrossPolytope;
+      case ShapeType::kCell24:
+        return FacedShape::kCell24;
+      case ShapeType::kCell120:
+        return FacedShape::kCell120;
+      case ShapeType::kCell600:
+        return FacedShape::kCell600;
+      default:
+        return FacedShape::kNone;
+    }
+  }
   std::string polytope_label(ShapeType type) const {
     const std::string n = std::to_string(n_);
     if (type == ShapeType::kHypercube) return "a " + n + "-cube";
@@ -347,13 +371,39 @@ class Builder {
     return out;
   }
 
+  // A mesh's "faces": polygons of distinct, valid vertex indices (their sides need not be edges).
+  PolygonList faces(const std::vector<FaceDescription>& list, Eigen::Index vertices) const {
+    PolygonList out;
+    std::vector<std::uint32_t> face;
+    for (const FaceDescription& f : list) {
+      face.clear();
+      for (const Located<long long>& i : f.vertices) {
+        if (i.value < 0 || i.value >= vertices)
+          fail(i.where, "vertex index " + std::to_string(i.value) +
+                            " is out of range; expected 0 … " + std::to_string(vertices - 1) +
+                            " (the shape has " + std::to_string(vertices) + " vertices)");
+        const auto v = static_cast<std::uint32_t>(i.value);
+        if (std::find(face.begin(), face.end(), v) != face.end())
+          fail(i.where, "vertex " + std::to_string(v) +
+                            " is repeated in this face; expected each vertex once, in cyclic "
+                            "order");
+        face.push_back(v);
+      }
+      out.push_back(face);
+    }
+    return out;
+  }
+
   WireMesh explicit_mesh(const ShapeDescription& shape) const {
     if (!shape.vertices) missing(shape, "vertices", "[[x, y, …], …]");
     Eigen::MatrixXd v = vertex_matrix(*shape.vertices);
     std::vector<Edge> e = shape.edges ? edges(*shape.edges, v.cols()) : std::vector<Edge>{};
     check_generated_size({static_cast<double>(v.cols()), static_cast<double>(e.size())}, shape,
                          "this mesh");
-    return make_explicit_mesh(std::move(v), std::move(e));
+    PolygonList f = shape.faces ? faces(*shape.faces, v.cols()) : PolygonList{};
+    WireMesh mesh = make_explicit_mesh(std::move(v), std::move(e));
+    mesh.faces = std::move(f);
+    return mesh;
   }
 
   WireMesh gaussian_template(const ShapeDescription& shape) const {
@@ -676,6 +726,10 @@ class Builder {
     color(sd->edge_color, s.edge_color);
     color(sd->vertex_color, s.vertex_color);
     color(sd->depth_color, s.depth_color);
+    color(sd->face_color, s.face_color);
+    if (sd->face_opacity)
+      s.face_opacity = static_cast<float>(
+          number_in(*sd->face_opacity, 0, 1, "a face opacity 0 … 1 (0: no faces)"));
     if (sd->opacity)
       s.opacity = static_cast<float>(number_in(*sd->opacity, 0, 1, "an opacity 0 … 1"));
     if (sd->edge_width)
@@ -744,6 +798,7 @@ class Builder {
       if (d_.objects.size() > 1) o.name += " " + std::to_string(index);
     }
     o.mesh = shape.type.value == ShapeType::kPoints ? point_mesh(shape, &o) : mesh(shape);
+    o.faced_shape = faced_shape(shape.type.value);
     if (shape.scale) {
       const double scale = positive(*shape.scale, 1e12, "a scale factor > 0");
       o.mesh.vertices *= scale;
@@ -758,6 +813,7 @@ class Builder {
     o.style = style(od.style);
     for (const TrailDescription& t : od.trails)
       o.trails.push_back(trail(t, o.mesh.vertices.cols()));
+    faces_and_cells(od, o);
     if (od.tour) {
       o.motion = tour_path(*od.tour, od);
     } else {
@@ -765,6 +821,110 @@ class Builder {
       note_frames(od.keys);
     }
     return o;
+  }
+
+  // ---- faces and cells (issue 14) ------------------------------------------------------------
+  static bool draws_cells(const std::optional<StyleDescription>& sd) {
+    return sd && (sd->cell_colors || sd->cell_shrink || sd->cells);
+  }
+  // The key that asks for cells, for messages.
+  static SourceLocation cell_key_where(const StyleDescription& sd) {
+    if (sd.cells) return sd.cells_where;
+    if (sd.cell_colors) return sd.cell_colors_where;
+    return sd.cell_shrink->where;
+  }
+
+  // Builds what the object draws: its faces when face_opacity > 0; with a cell key, its cells,
+  // shrunk into a mesh of their own (geometry/shrunk_cells.h) that replaces the object's mesh.
+  void faces_and_cells(const ObjectDescription& od, SceneObject& o) {
+    const bool cells = draws_cells(od.style);
+    if (!cells && o.style.face_opacity <= 0) return;
+    const SourceLocation where = cells ? cell_key_where(*od.style) : od.style->face_opacity->where;
+    try {
+      ensure_faces(o, cells, d_.file, total_faces_);
+    } catch (const InputError& e) {
+      throw e.relocated(where);
+    }
+    if (!cells) {
+      if (o.mesh.faces.empty())
+        warnings_.push_back(where.to_string() + ": object '" + printable(o.name) +
+                            "' has no faces, so face_opacity draws nothing; expected a polytope, "
+                            "an OFF file with faces or a mesh with \"faces\"");
+      total_faces_ += drawn_polygons(o.mesh).polygons;
+      return;
+    }
+    const StyleDescription& sd = *od.style;
+    if (o.mesh.cells.empty())
+      fail(where, "object '" + printable(o.name) +
+                      "' has no cells; expected a polytope of dim ≥ 3, or an OFF file that "
+                      "lists its cells (4OFF), for the cell keys");
+    if (!od.trails.empty())
+      fail(od.trails.front().where,
+           "this object draws its cells, which replace its vertices by one shrunk copy per "
+           "cell; expected no trails on it (put the trail on a second object without cell keys)");
+    const std::size_t count = o.mesh.cells.size();
+    std::vector<std::uint32_t> chosen;
+    if (sd.cells) {
+      if (sd.cells->empty())
+        fail(sd.cells_where, "\"cells\" is empty; expected at least one cell index");
+      std::vector<bool> seen(count, false);
+      for (const Located<long long>& c : *sd.cells) {
+        const auto i = static_cast<std::size_t>(
+            integer_in(c, 0, static_cast<long long>(count) - 1,
+                       "a cell index 0 … " + std::to_string(count - 1) + " (the object has " +
+                           std::to_string(count) + " cells)"));
+        if (seen[i])
+          fail(c.where, "cell " + std::to_string(i) + " is listed twice; expected each once");
+        seen[i] = true;
+        chosen.push_back(static_cast<std::uint32_t>(i));
+      }
+    } else {
+      for (std::size_t c = 0; c < count; ++c) chosen.push_back(static_cast<std::uint32_t>(c));
+    }
+    const double shrink =
+        sd.cell_shrink
+            ? check_number(*sd.cell_shrink, sd.cell_shrink->value >= 0 && sd.cell_shrink->value < 1,
+                           "a shrink factor 0 ≤ s < 1 (0: cells touch)")
+            : kDefaultCellShrink;
+    std::vector<LinearRgb> palette;
+    if (sd.cell_colors) {
+      if (sd.cell_colors->empty())
+        fail(sd.cell_colors_where,
+             "\"cell_colors\" is empty; expected a palette of colours, or one per cell");
+      for (const Located<SrgbColor>& c : *sd.cell_colors) {
+        for (const double x : {c.value.r, c.value.g, c.value.b})
+          if (!(x >= 0 && x <= 1))
+            fail(c.where, name_of(c.where) + " has the component " + number_text(x, 10) +
+                              "; expected sRGB components 0 … 1, or \"#rrggbb\"");
+        palette.push_back(linear_from_srgb(c.value));
+      }
+    } else {
+      palette = okabe_ito_palette();
+      palette.pop_back();  // black, the palette's last, would vanish on a dark background
+    }
+    // The shrunk copy's size: each chosen cell's distinct vertices, faces and sides.
+    double vertices = 0, edges = 0;
+    DrawnPolygons drawn;
+    for (const std::uint32_t c : chosen)
+      for (const std::uint32_t f : o.mesh.cells[c]) {
+        drawn.polygons += 1;
+        drawn.corners += static_cast<double>(o.mesh.faces[f].size());
+      }
+    vertices = drawn.corners;  // at most (each corner a vertex), an upper bound
+    edges = drawn.corners;
+    check_size({total_.vertices + vertices, total_.edges + edges}, where,
+               "with its shrunk cells, the objects so far have");
+    const std::string problem = face_size_problem(drawn, total_faces_, 0);
+    if (!problem.empty())
+      fail(where, "the shrunk cells have " + problem + "; expected fewer cells");
+    ShrunkCells shrunk = shrink_cells(o.mesh, chosen, shrink);
+    o.mesh = std::move(shrunk.mesh);
+    o.faced_shape = FacedShape::kNone;  // the faces and cells are built
+    o.face_colors.clear();
+    for (const std::uint32_t c : shrunk.face_cell)
+      o.face_colors.push_back(palette[c % palette.size()]);
+    if (!od.style->face_opacity) o.style.face_opacity = kDefaultCellOpacity;
+    total_faces_ += drawn_polygons(o.mesh).polygons;
   }
 
   // ---- camera, animation, image -------------------------------------------------------------
@@ -877,7 +1037,8 @@ class Builder {
   int n_ = 4;
   double last_key_frame_ = 0;
   SourceLocation last_key_where_;
-  MeshSize total_;  // the objects built so far
+  MeshSize total_;          // the objects built so far
+  double total_faces_ = 0;  // the polygons they draw
   std::vector<std::string> warnings_;
 };
 

@@ -91,6 +91,11 @@ struct EdgeDescription {
   std::array<Located<long long>, 2> ends;
 };
 
+struct FaceDescription {
+  SourceLocation where;
+  std::vector<Located<long long>> vertices;  // in cyclic order
+};
+
 struct ShapeDescription {
   SourceLocation where;
   Located<ShapeType> type;  // written as a string "hypercube" or as {"type": "hypercube", …}
@@ -99,6 +104,7 @@ struct ShapeDescription {
   std::optional<MatrixDescription> vertices;  // "mesh"
   std::optional<std::vector<EdgeDescription>> edges;
   SourceLocation edges_where;
+  std::optional<std::vector<FaceDescription>> faces;  // "mesh": polygons, vertex indices
   // "gaussian": either keys, or one mean and cov (a Gaussian that does not change)
   std::optional<std::vector<GaussianKeyDescription>> gaussian_keys;
   SourceLocation gaussian_keys_where;
@@ -117,9 +123,14 @@ struct ShapeDescription {
 
 struct StyleDescription {
   SourceLocation where;
-  Field<SrgbColor> edge_color, vertex_color, depth_color;
-  Field<double> opacity, edge_width, vertex_radius, depth_cue_strength;
+  Field<SrgbColor> edge_color, vertex_color, depth_color, face_color;
+  Field<double> opacity, edge_width, vertex_radius, depth_cue_strength, face_opacity, cell_shrink;
   Field<std::string> depth_cue;
+  // Cells (issue 14): a palette or one colour per cell, and the cells to draw.
+  std::optional<std::vector<Located<SrgbColor>>> cell_colors;
+  SourceLocation cell_colors_where;
+  std::optional<std::vector<Located<long long>>> cells;
+  SourceLocation cells_where;
 };
 
 struct TrailDescription {

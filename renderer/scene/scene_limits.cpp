@@ -44,6 +44,37 @@ std::string format_count(double count) {
   return out;
 }
 
+DrawnPolygons drawn_polygons(const FaceSize& size, bool faces, bool cells) {
+  DrawnPolygons d;
+  if (faces) d = {size.faces, size.face_corners};
+  if (cells && size.faces > 0) {
+    d.polygons += size.cell_faces;
+    d.corners += size.cell_faces * size.face_corners / size.faces;
+  }
+  return d;
+}
+
+DrawnPolygons drawn_polygons(const WireMesh& mesh) {
+  FaceSize size{
+      static_cast<double>(mesh.faces.size()), static_cast<double>(mesh.faces.index.size()),
+      static_cast<double>(mesh.cells.size()), static_cast<double>(mesh.cells.index.size())};
+  return drawn_polygons(size, true, true);
+}
+
+double estimated_face_bytes(const DrawnPolygons& d) {
+  return d.polygons * (kFaceListBytes + kFaceFrameBytes) +
+         d.corners * (kFaceCornerListBytes + kFaceCornerFrameBytes);
+}
+
+std::string face_size_problem(const DrawnPolygons& drawn, double so_far, double mesh_bytes) {
+  const double bytes = estimated_face_bytes(drawn);
+  if (drawn.polygons + so_far <= kMaxFaces && bytes + mesh_bytes <= kMaxSceneBytes) return {};
+  return format_count(drawn.polygons) + " faces to draw (about " + format_bytes(bytes) +
+         (so_far > 0 ? ", with " + format_count(so_far) + " faces of the objects before it" : "") +
+         "); the limit is " + format_count(kMaxFaces) + " faces and about " +
+         format_bytes(kMaxSceneBytes) + " for the whole scene";
+}
+
 namespace {
 
 // Trail vertices × dot frames: the points TrailPaths traces once.
@@ -53,11 +84,18 @@ double trail_path_points(const Trail& t, int frame_count) {
 
 RenderMemory render_memory(const Scene& scene, bool depth_plane) {
   RenderMemory m;
+  const bool draws_faces =
+      std::any_of(scene.objects.begin(), scene.objects.end(),
+                  [](const auto& o) { return o.style.face_opacity > 0 && !o.mesh.faces.empty(); });
+  if (draws_faces) m.geometry += kFaceBufferBytes;
   for (const SceneObject& o : scene.objects) {
     const double v = static_cast<double>(o.mesh.vertices.cols());
     const double e = static_cast<double>(o.mesh.edges.size());
     m.meshes += v * 8.0 * scene.dim + e * 8;
     m.geometry += estimated_bytes({v, e}, scene.dim) - (v * 8.0 * scene.dim + e * 8);
+    const DrawnPolygons drawn = drawn_polygons(o.mesh);
+    m.meshes += drawn.polygons * kFaceListBytes + drawn.corners * kFaceCornerListBytes;
+    m.geometry += drawn.polygons * kFaceFrameBytes + drawn.corners * kFaceCornerFrameBytes;
     for (const Trail& t : o.trails) {
       m.trail_paths += kTrailPathBytes * trail_path_points(t, scene.animation.frame_count);
       m.trail_dots += kTrailDotBytes * static_cast<double>(t.vertices.size()) *
@@ -85,6 +123,7 @@ SceneCost estimate_cost(const Scene& scene, bool depth_plane) {
   for (const SceneObject& o : scene.objects) {
     cost.vertices += static_cast<double>(o.mesh.vertices.cols());
     cost.edges += static_cast<double>(o.mesh.edges.size());
+    cost.faces += drawn_polygons(o.mesh).polygons;
     for (const Trail& t : o.trails) {
       cost.trail_dots +=
           static_cast<double>(t.vertices.size()) * t.most_shown(scene.animation.frame_count);

@@ -8,6 +8,13 @@
 //   work (about 32 per edge). The 20-cube (1 048 576 vertices, 10 485 760 edges) comes to about
 //   0.72 GiB; the 22-cube (4.2 M vertices, 46 M edges) would be 3.2 GiB and is refused.
 //
+// Faces and cells (built only when drawn or exported, geometry/polytope_faces.h): F polygons with
+// K corners in all (a cell's faces count again, once per cell that draws them) cost F·48 + K·28 —
+// the lists (4 per polygon, 4 per corner), and per frame the projected, clipped polygons (about 24
+// per corner) and their depth-sorted tile bins (about 44 per polygon). The faces of all objects
+// together are limited to kMaxFaces. A frame that draws faces also holds its drawing threads'
+// A-buffers, kFaceBufferBytes each (render/fragment_buffer.h: 2¹⁸ fragments of 32 bytes, twice).
+//
 // Memory model of a render (RenderMemory, bytes), everything a frame costs:
 //   once:                 the meshes, V·8n + E·8, and the trail paths, 32 per trail vertex and
 //                         dot frame (render/trail.h traces them once, at the dot frames);
@@ -24,6 +31,7 @@
 #include <cstdint>
 #include <string>
 
+#include "geometry/polytope_faces.h"
 #include "geometry/wire_mesh.h"
 
 namespace ndr {
@@ -38,12 +46,29 @@ inline constexpr double kMaxSceneBytes = 2.0 * (1u << 30);  // 2 GiB, the memory
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr double kMaxPixels = 8192.0 * 8192.0;  // a 1 GiB float RGBA framebuffer
 inline constexpr int kMaxFrames = 1'000'000;
+inline constexpr double kMaxFaces = 10'000'000;  // polygons drawn, all objects together
 
 // The bytes of the memory model per unit.
 inline constexpr double kTrailPathBytes = 32;  // one PixelVertex per trail vertex and dot frame
 inline constexpr double kTrailDotBytes = 56;   // a TrailDot and its tile-bin entries
 inline constexpr double kPixelBytes = 16;      // float RGBA
 inline constexpr double kDepthPixelBytes = 4;  // the EXR Z channel's plane
+inline constexpr double kFaceListBytes = 4, kFaceCornerListBytes = 4;      // once
+inline constexpr double kFaceFrameBytes = 44, kFaceCornerFrameBytes = 24;  // per frame
+inline constexpr double kFaceBufferBytes = 16.0 * (1 << 20);               // per frame
+
+// The polygons a mesh's faces and cells make the renderer draw, and their corners: the faces
+// (when `faces`), and every cell's faces again (when `cells`, the faces then counted at the
+// average corner count).
+struct DrawnPolygons {
+  double polygons = 0, corners = 0;
+};
+DrawnPolygons drawn_polygons(const FaceSize& size, bool faces, bool cells);
+DrawnPolygons drawn_polygons(const WireMesh& mesh);  // what is built: all of it
+double estimated_face_bytes(const DrawnPolygons& drawn);
+// Empty when `drawn` (with `so_far`, the polygons of the objects before) fits kMaxFaces and,
+// with the mesh's own bytes, kMaxSceneBytes; else "<count> faces (about <bytes>); the limit is …".
+std::string face_size_problem(const DrawnPolygons& drawn, double so_far, double mesh_bytes);
 
 double estimated_bytes(const MeshSize& size, int n);
 // "1.9 GiB", "731 MiB", "12 KiB"
@@ -64,6 +89,7 @@ struct RenderMemory {
 
 struct SceneCost {
   double vertices = 0, edges = 0;
+  double faces = 0;              // polygons drawn (drawn_polygons() of every mesh)
   double trail_dots = 0;         // the most dots one frame draws (all trails)
   double trail_path_points = 0;  // trail vertices × dot frames, traced once
   double edge_draws = 0;         // edges × frames, for the whole animation

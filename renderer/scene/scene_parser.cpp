@@ -366,6 +366,20 @@ ShapeDescription shape(const JsonValue& v) {
               return EdgeDescription{e.where(), {index(e[0]), index(e[1])}};
             })(*x);
       }
+      if (const auto x = v.member("faces")) {
+        const std::size_t n =
+            x->as_array("a list of faces [[a, b, c, …], …] (0-based vertex indices)");
+        const auto index = integer("a vertex index, an integer ≥ 0");
+        s.faces.emplace();
+        for (std::size_t i = 0; i < n; ++i) {
+          const JsonValue f = (*x)[i];
+          if (!f.is_array() || f.size() < 3)
+            f.wrong_type("a face [a, b, c, …] of at least three vertex indices in cyclic order");
+          FaceDescription face{f.where(), {}};
+          for (std::size_t k = 0; k < f.size(); ++k) face.vertices.push_back(index(f[k]));
+          s.faces->push_back(std::move(face));
+        }
+      }
       break;
     case ShapeType::kGaussian:
       gaussian_shape(v, s);
@@ -389,6 +403,23 @@ StyleDescription style(const JsonValue& v) {
   read(v, "depth_cue", s.depth_cue, string_value("\"none\", \"fade\" or \"hue\""));
   read(v, "depth_cue_strength", s.depth_cue_strength, number("a strength 0 … 1"));
   read(v, "depth_color", s.depth_color, color);
+  read(v, "face_color", s.face_color, color);
+  read(v, "face_opacity", s.face_opacity, number("a face opacity 0 … 1"));
+  read(v, "cell_shrink", s.cell_shrink, number("a shrink factor 0 ≤ s < 1"));
+  if (const auto x = v.member("cell_colors")) {
+    const std::size_t n =
+        x->as_array("a list of colours [\"#rrggbb\", …] (a palette, or one per cell)");
+    s.cell_colors_where = x->where();
+    s.cell_colors.emplace();
+    for (std::size_t i = 0; i < n; ++i) s.cell_colors->push_back(color((*x)[i]));
+  }
+  if (const auto x = v.member("cells")) {
+    const std::size_t n = x->as_array("a list of cell indices [i, …]");
+    s.cells_where = x->where();
+    const auto index = integer("a cell index, an integer ≥ 0");
+    s.cells.emplace();
+    for (std::size_t i = 0; i < n; ++i) s.cells->push_back(index((*x)[i]));
+  }
   return s;
 }
 

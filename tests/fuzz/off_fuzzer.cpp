@@ -10,7 +10,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ndr::fuzz::require(off.mesh.vertices.allFinite());
     for (const ndr::Edge& e : off.mesh.edges)
       ndr::fuzz::require(e[0] < vertices && e[1] < vertices && e[0] != e[1]);
-    for (const auto& face : off.faces) ndr::fuzz::require(face.size() >= 2);
+    const ndr::PolygonList& faces = off.mesh.faces;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      ndr::fuzz::require(faces[f].size() >= 2);
+      for (const std::uint32_t v : faces[f]) ndr::fuzz::require(v < vertices);
+    }
+    for (std::size_t c = 0; c < off.mesh.cells.size(); ++c)
+      for (const std::uint32_t f : off.mesh.cells[c]) ndr::fuzz::require(f < faces.size());
   });
   return 0;
 }
