@@ -1,5 +1,7 @@
 #include "render/frame_geometry.h"
 
+#include <algorithm>
+
 #include "render/mesh_projection.h"
 
 namespace ndr {
@@ -26,6 +28,31 @@ void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain,
                        if (p) v.point = to_pixels(framing, *p);
                      });
   }
+}
+
+void FrameGeometry::face(const Scene& scene, const ProjectionChain& chain, const Framing& framing,
+                         int object, std::size_t face, std::vector<double>& scratch,
+                         std::vector<double>& view, std::vector<ProjectedPoint>& image,
+                         std::vector<PixelPoint>& out) const {
+  out.clear();
+  const WireMesh& mesh = scene.objects[object].mesh;
+  const auto corners = mesh.faces[face];
+  const auto& vertices = objects_[object].vertices;
+  const bool all_visible = std::all_of(corners.begin(), corners.end(),
+                                       [&](std::uint32_t v) { return vertices[v].visible; });
+  if (all_visible) {
+    for (const std::uint32_t v : corners) out.push_back(vertices[v].point);
+    return;
+  }
+  const AffineMap& map = objects_[object].view_from_object;
+  const Eigen::Index n = mesh.vertices.rows();
+  view.resize(corners.size() * static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    Eigen::Map<Eigen::VectorXd> y(view.data() + i * n, n);
+    y.noalias() = map.linear * mesh.vertices.col(corners[i]) + map.offset;
+  }
+  chain.project_polygon(view, corners.size(), scratch, image);
+  for (const ProjectedPoint& p : image) out.push_back(to_pixels(framing, p));
 }
 
 std::optional<PixelSegment> FrameGeometry::clip_edge(const WireMesh& mesh,

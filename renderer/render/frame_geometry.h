@@ -10,7 +10,9 @@
 // segment between their images (a perspective step maps a segment in front of the eye to a
 // segment); an edge with an end behind some eye goes back through the chain from view space and
 // is clipped there (ProjectionChain::project_segment). No per-edge storage, so a 20-cube's
-// ten million edges cost nothing beyond the mesh itself.
+// ten million edges cost nothing beyond the mesh itself. Faces are projected alike by face(): the
+// polygon of the corners' images when every corner is in front, else clipped in view space
+// (ProjectionChain::project_polygon).
 
 #include <Eigen/Dense>
 #include <optional>
@@ -57,6 +59,12 @@ class FrameGeometry {
     if (a.visible && b.visible) return PixelSegment{a.point, b.point};
     return clip_edge(scene.objects[object].mesh, chain, framing, object, e[0], e[1], scratch);
   }
+
+  // Face `face` of `object` (mesh.faces) in pixels, into `out` (cleared first): its part in front
+  // of every eye, empty if none. `scratch`, `view` and `image` are reused between calls.
+  void face(const Scene& scene, const ProjectionChain& chain, const Framing& framing, int object,
+            std::size_t face, std::vector<double>& scratch, std::vector<double>& view,
+            std::vector<ProjectedPoint>& image, std::vector<PixelPoint>& out) const;
 
  private:
   // The edge a–b of which at least one end is behind an eye: clipped in view space.

@@ -72,6 +72,37 @@ void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& fr
 void FrameRenderer::project(int frame, FrameWorkspace& workspace) const {
   workspace.geometry.compute(scene_, chain_, framing_, frame);  // times are in frames
   sort_draw_order(workspace);
+  collect_faces(workspace);
+}
+
+void FrameRenderer::collect_faces(FrameWorkspace& workspace) const {
+  workspace.faces.clear();
+  workspace.face_order.clear();
+  workspace.face_sides.clear();
+  std::uint32_t order = 0;
+  for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
+    const SceneObject& object = scene_.objects[o];
+    const std::size_t count = object.mesh.faces.size();
+    if (!(object.style.face_opacity > 0) || count == 0) continue;
+    ObjectStyle style = object.style;
+    style.opacity =
+        std::clamp(style.opacity, 0.0f, 1.0f) * std::clamp(style.face_opacity, 0.0f, 1.0f);
+    Rgba near_color = depth_cued_color(style.face_color, style, 0.0f);
+    Rgba far_color = depth_cued_color(style.face_color, style, 1.0f);
+    for (std::size_t f = 0; f < count; ++f, ++order) {
+      if (!object.face_colors.empty()) {
+        near_color = depth_cued_color(object.face_colors[f], style, 0.0f);
+        far_color = depth_cued_color(object.face_colors[f], style, 1.0f);
+      }
+      workspace.geometry.face(scene_, chain_, framing_, o, f, workspace.polygon_scratch,
+                              workspace.polygon_view, workspace.polygon_image, workspace.polygon);
+      const auto face = prepare_face(workspace.polygon, scene_.image.width, scene_.image.height,
+                                     framing_, near_color, far_color, workspace.face_sides);
+      if (!face) continue;
+      workspace.faces.push_back(*face);
+      workspace.face_order.push_back(order);
+    }
+  }
 }
 
 void FrameRenderer::sort_draw_order(FrameWorkspace& workspace) const {
@@ -158,8 +189,21 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   const std::size_t tiles = std::size_t(tiles_x) * tiles_y;
   workspace.tile_dots.resize(tiles);
   workspace.tile_strokes.resize(tiles);
+  workspace.tile_faces.resize(tiles);
   for (auto& bin : workspace.tile_dots) bin.clear();
   for (auto& bin : workspace.tile_strokes) bin.clear();
+  for (auto& bin : workspace.tile_faces) bin.clear();
+  for (std::size_t f = 0; f < workspace.faces.size(); ++f) {
+    const PreparedFace& face = workspace.faces[f];
+    const int x0 = std::clamp(static_cast<int>(face.x0) / kTile, 0, tiles_x - 1);
+    const int x1 = std::clamp(static_cast<int>(face.x1) / kTile, 0, tiles_x - 1);
+    const int y0 = std::clamp(static_cast<int>(face.y0) / kTile, 0, tiles_y - 1);
+    const int y1 = std::clamp(static_cast<int>(face.y1) / kTile, 0, tiles_y - 1);
+    for (int ty = y0; ty <= y1; ++ty)
+      for (int tx = x0; tx <= x1; ++tx)
+        workspace.tile_faces[std::size_t(ty) * tiles_x + tx].push_back(
+            static_cast<std::uint32_t>(f));
+  }
 
   // Bin: every stroke of the draw list into the tiles it may touch, in drawing order.
   const bool keep = workspace.draw_order.size() <= kPreparedLimit;
@@ -183,16 +227,21 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
 
   // Draw: tile by tile (tiles share no pixel, so any number of threads may draw them). Worker 0
   // uses the workspace's scratch, the others one of their own.
-  std::vector<std::vector<double>> scratch(
-      static_cast<std::size_t>(parallel_workers(tiles, std::max(1, threads)) - 1));
+  const int workers = parallel_workers(tiles, std::max(1, threads));
+  std::vector<std::vector<double>> scratch(static_cast<std::size_t>(workers - 1));
+  if (!workspace.faces.empty() && workspace.fragments.size() < static_cast<std::size_t>(workers))
+    workspace.fragments.resize(static_cast<std::size_t>(workers));
+  FragmentBuffer none;
   parallel_for(tiles, std::max(1, threads), nullptr, [&](std::size_t t, int worker) {
     draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), workspace, framebuffer,
-              worker == 0 ? workspace.scratch : scratch[worker - 1]);
+              worker == 0 ? workspace.scratch : scratch[worker - 1],
+              workspace.faces.empty() ? none : workspace.fragments[worker]);
   });
 }
 
 void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,
-                              Framebuffer& framebuffer, std::vector<double>& scratch) const {
+                              Framebuffer& framebuffer, std::vector<double>& scratch,
+                              FragmentBuffer& fragments) const {
   const int width = framebuffer.width(), height = framebuffer.height();
   const int tiles_x = (width + kTile - 1) / kTile;
   const PixelRect rect{tx * kTile, ty * kTile, std::min(width, (tx + 1) * kTile),
@@ -204,6 +253,10 @@ void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,
     if (const auto s = prepare_stroke(width, height, *dot.profile, dot.centre, dot.centre)) {
       fill_stroke(framebuffer, *dot.profile, *s, rect);
     }
+  }
+  if (!workspace.tile_faces[tile].empty()) {
+    draw_tile_fragments(tile, rect, workspace, framebuffer, scratch, fragments);
+    return;
   }
   const bool keep = workspace.prepared.size() == workspace.draw_order.size();
   for (std::uint32_t pos : workspace.tile_strokes[tile]) {
@@ -219,6 +272,61 @@ void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,
       fill_stroke(framebuffer, *profile, *s, rect);
     }
   }
+}
+
+}  // namespace ndr
+
+namespace ndr {
+
+void FrameRenderer::draw_tile_fragments(std::size_t tile, const PixelRect& rect,
+                                        const FrameWorkspace& workspace, Framebuffer& framebuffer,
+                                        std::vector<double>& scratch,
+                                        FragmentBuffer& fragments) const {
+  int band_height = rect.y1 - rect.y0;
+  for (int y = rect.y0; y < rect.y1;) {
+    const PixelRect band{rect.x0, y, rect.x1, std::min(rect.y1, y + band_height)};
+    if (!fill_band(tile, band, workspace, framebuffer, scratch, fragments) && band_height > 1) {
+      band_height = std::max(1, band_height / 2);  // too many fragments: a thinner band
+      continue;
+    }
+    fragments.resolve(framebuffer);
+    y = band.y1;
+  }
+}
+
+bool FrameRenderer::fill_band(std::size_t tile, const PixelRect& band,
+                              const FrameWorkspace& workspace, Framebuffer& framebuffer,
+                              std::vector<double>& scratch, FragmentBuffer& fragments) const {
+  const bool single_row = band.y1 - band.y0 == 1;
+  const auto full = [&] {
+    return !single_row && fragments.size() > FragmentBuffer::kMaxBandFragments;
+  };
+  fragments.begin(band);
+  for (const std::uint32_t f : workspace.tile_faces[tile]) {
+    fragments.set_source(workspace.face_order[f], 0.0f);
+    fill_face(workspace.faces[f], workspace.face_sides.data(), band, fragments);
+    if (full()) return false;
+  }
+  const float bias =
+      static_cast<float>(kStrokeDepthBias * (framing_.depth_far - framing_.depth_near));
+  const bool keep = workspace.prepared.size() == workspace.draw_order.size();
+  const int width = framebuffer.width(), height = framebuffer.height();
+  for (const std::uint32_t pos : workspace.tile_strokes[tile]) {
+    // After every face at equal keys: strokes are drawn over the faces they lie on.
+    fragments.set_source(0x80000000u + pos, std::max(0.0f, bias));
+    if (keep) {
+      collect_stroke(framebuffer, *workspace.prepared_profile[pos], workspace.prepared[pos], band,
+                     fragments);
+    } else {
+      const CoverageProfile* profile = nullptr;
+      const auto ends = item_stroke(workspace.draw_order[pos].second, workspace, scratch, profile);
+      if (!ends) continue;
+      if (const auto s = prepare_stroke(width, height, *profile, ends->first, ends->second))
+        collect_stroke(framebuffer, *profile, *s, band, fragments);
+    }
+    if (full()) return false;
+  }
+  return true;
 }
 
 }  // namespace ndr

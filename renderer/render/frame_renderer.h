@@ -18,6 +18,18 @@
 // ends), ties in scene order — so nearer strokes are composited over farther ones. The order
 // depends only on the frame, never on threads: frames are reproducible bit for bit.
 //
+// Faces (objects with face_opacity > 0, issue 14) are projected and clipped like edges
+// (FrameGeometry::face) and binned into tiles by their bounds. A tile that no face touches is
+// drawn as above, so scenes without faces are unchanged to the bit. A tile with faces is drawn
+// through an A-buffer (fragment_buffer.h): after its trail dots, every face and every stroke of
+// the tile becomes fragments, and each pixel composites its fragments sorted by depth, far to
+// near — exact transparency whatever the order of the faces, with edges and dots in depth order
+// among the faces. A stroke's sort key is its depth less kStrokeDepthBias of the animation's depth
+// range, so that an edge on a face's boundary (at the face's own depth) stays on top of it. The
+// A-buffer holds one band of the tile at a time, at most FragmentBuffer::kMaxBandFragments: a
+// band that would hold more is halved and filled again, so memory stays bounded for any depth
+// complexity.
+//
 // A FrameRenderer is immutable after construction and shared by all worker threads; each worker
 // owns its FrameWorkspace and Framebuffer.
 
@@ -27,6 +39,8 @@
 #include <vector>
 
 #include "render/coverage_profile.h"
+#include "render/face_rasterizer.h"
+#include "render/fragment_buffer.h"
 #include "render/frame_geometry.h"
 #include "render/framebuffer.h"
 #include "render/framing.h"
@@ -56,6 +70,16 @@ struct FrameWorkspace {
   std::vector<PreparedStroke> prepared;
   std::vector<const CoverageProfile*> prepared_profile;
   std::vector<double> scratch;
+  // Faces: this frame's, ready to fill, with their sides and tie-break order ((object, face) in
+  // scene order), the faces of each tile, an A-buffer per drawing thread, and projection scratch.
+  std::vector<PreparedFace> faces;
+  std::vector<std::uint32_t> face_order;
+  std::vector<FaceSide> face_sides;
+  std::vector<std::vector<std::uint32_t>> tile_faces;
+  std::vector<FragmentBuffer> fragments;
+  std::vector<PixelPoint> polygon;
+  std::vector<ProjectedPoint> polygon_image;
+  std::vector<double> polygon_view, polygon_scratch;
 };
 
 class FrameRenderer {
@@ -64,6 +88,8 @@ class FrameRenderer {
   // The most strokes kept prepared between binning and drawing (FrameWorkspace::prepared):
   // 2^20 strokes of 72 bytes, 72 MiB.
   static constexpr std::size_t kPreparedLimit = std::size_t{1} << 20;
+  // A stroke's A-buffer sort key is its depth less this fraction of the depth range (see above).
+  static constexpr double kStrokeDepthBias = 0.02;
 
   explicit FrameRenderer(const Scene& scene, const FramingOptions& framing_options = {});
 
@@ -128,8 +154,17 @@ class FrameRenderer {
 
   void collect_trail_dots(int frame, FrameWorkspace& workspace) const;
   void draw_tile(int tx, int ty, const FrameWorkspace& workspace, Framebuffer& framebuffer,
-                 std::vector<double>& scratch) const;
+                 std::vector<double>& scratch, FragmentBuffer& fragments) const;
+  // A tile with faces: its faces and strokes through the A-buffer, band by band.
+  void draw_tile_fragments(std::size_t tile, const PixelRect& rect, const FrameWorkspace& workspace,
+                           Framebuffer& framebuffer, std::vector<double>& scratch,
+                           FragmentBuffer& fragments) const;
+  // Fills `fragments` with the band's fragments; false (and stops) when they exceed the limit.
+  bool fill_band(std::size_t tile, const PixelRect& band, const FrameWorkspace& workspace,
+                 Framebuffer& framebuffer, std::vector<double>& scratch,
+                 FragmentBuffer& fragments) const;
   void sort_draw_order(FrameWorkspace& workspace) const;
+  void collect_faces(FrameWorkspace& workspace) const;
 
   const Scene& scene_;
   ProjectionChain chain_;

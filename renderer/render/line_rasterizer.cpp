@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "render/fragment_buffer.h"
+
 namespace ndr {
 
 namespace {
@@ -84,10 +86,12 @@ inline int ceil_int(float x) {
 // The framebuffer as the scanlines of one stroke: pixel i of scanline j is at
 // base + j·scan_step + i·pixel_step floats (its depth at zbase + j·zscan_step + i·zpixel_step),
 // and the clip is in the same coordinates. kTransposed: the scanlines are columns instead of rows,
-// and the caller has swapped x and y of the stroke and the clip.
-template <bool kDepth, bool kTransposed>
+// and the caller has swapped x and y of the stroke and the clip. kFragments: every pixel's colour
+// × coverage and depth go to a FragmentBuffer instead of being composited (faces, issue 14).
+template <bool kDepth, bool kTransposed, bool kFragments = false>
 struct Scanlines {
-  Scanlines(Framebuffer& fb, const CoverageProfile& coverage_profile, const PixelRect& clip_rect)
+  Scanlines(Framebuffer& fb, const CoverageProfile& coverage_profile, const PixelRect& clip_rect,
+            FragmentBuffer* fragment_buffer = nullptr)
       : width(static_cast<std::size_t>(fb.width())),
         pixel_step(kTransposed ? 4 * width : 4),
         scan_step(kTransposed ? 4 : 4 * width),
@@ -98,9 +102,22 @@ struct Scanlines {
         profile(coverage_profile.lookup()),
         clip(clip_rect),
         x_min(clip_rect.x0 - 1.0f),
-        x_max(clip_rect.x1 + 1.0f) {}
+        x_max(clip_rect.x1 + 1.0f),
+        fragments(fragment_buffer) {}
 
-  NDR_RASTER_INLINE float* row(int j) const { return base + j * scan_step; }
+  NDR_RASTER_INLINE float* row(int j) const {
+    if constexpr (kFragments) scanline = j;
+    return base + j * scan_step;
+  }
+  // Pixel i of the current scanline as a fragment.
+  NDR_RASTER_INLINE void emit(int i, Float4 c, float coverage, float z) const {
+    const Float4 src = c * coverage;
+    if constexpr (kTransposed) {
+      fragments->add(scanline, i, src[0], src[1], src[2], src[3], z);
+    } else {
+      fragments->add(i, scanline, src[0], src[1], src[2], src[3], z);
+    }
+  }
   NDR_RASTER_INLINE float* zrow(int j) const { return kDepth ? zbase + j * zscan_step : nullptr; }
   // The first (last) pixel of a scanline whose centre i + ½ is at or after (before) x, within the
   // clip. x is clamped to just outside the clip first, so that it fits an int.
@@ -124,6 +141,10 @@ struct Scanlines {
                              float z) const {
     const float px = i + 0.5f - ex, py = cy - ey;
     const float coverage = profile.at_squared(px * px + py * py);
+    if constexpr (kFragments) {
+      emit(i, c, coverage, z);
+      return;
+    }
     blend(row + i * pixel_step, c, coverage);
     if constexpr (kDepth) {
       float& zp = zrow[i * zpixel_step];
@@ -138,7 +159,13 @@ struct Scanlines {
   NDR_RASTER_INLINE void interior(float* row, float* zrow, int lo, int hi, float d, float dd,
                                   float u, float du, Float4 c, Float4 c_step, Float4 c0, float z0,
                                   float dz) const {
-    if constexpr (!kDepth) {
+    if constexpr (kFragments) {
+      for (int i = lo; i <= hi; ++i, d += dd) {
+        emit(i, kGradient ? c : c0, profile.at_index_within_reach(std::abs(d)), z0 + u * dz);
+        u += du;
+        if constexpr (kGradient) c += c_step;
+      }
+    } else if constexpr (!kDepth) {
       interior_run<kGradient>(row + lo * pixel_step, pixel_step, hi - lo + 1, d, dd, c, c_step,
                               profile);
     } else {
@@ -164,11 +191,13 @@ struct Scanlines {
   const CoverageProfile::Lookup profile;
   const PixelRect clip;
   const float x_min, x_max;  // column bounds are clamped to this range before they become ints
+  FragmentBuffer* const fragments;
+  mutable int scanline = 0;  // kFragments: the scanline row() was last asked for
 };
 
 // A dot (a == b): each scanline crosses the disc of the reach in one chord, all cap pixels.
-template <bool kDepth, bool kTransposed>
-NDR_RASTER_INLINE void fill_dot(const Scanlines<kDepth, kTransposed>& lines,
+template <bool kDepth, bool kTransposed, bool kFragments>
+NDR_RASTER_INLINE void fill_dot(const Scanlines<kDepth, kTransposed, kFragments>& lines,
                                 const PreparedStroke& s) {
   const float reach = s.reach, reach2 = reach * reach;
   const Float4 c0{s.c0.r, s.c0.g, s.c0.b, s.c0.a};
@@ -193,9 +222,9 @@ NDR_RASTER_INLINE void fill_dot(const Scanlines<kDepth, kTransposed>& lines,
 // and the slab −R/L ≤ u ≤ 1 + R/L; all four bounds are straight lines, so each scanline's span is
 // a few multiply-adds. Rounding may put a pixel at u ≈ 0 on either side of a cut: both sides give
 // the same distance there.
-template <bool kGradient, bool kDepth, bool kTransposed>
+template <bool kGradient, bool kDepth, bool kTransposed, bool kFragments>
 struct SegmentRows {
-  NDR_RASTER_INLINE SegmentRows(const Scanlines<kDepth, kTransposed>& scanlines,
+  NDR_RASTER_INLINE SegmentRows(const Scanlines<kDepth, kTransposed, kFragments>& scanlines,
                                 const PreparedStroke& stroke)
       : lines(scanlines),
         s(stroke),
@@ -306,7 +335,7 @@ struct SegmentRows {
     for (int i = in_hi + 1; i <= hi; ++i) lines.cap(row, zrow, i, cy, rx, ry, rc, rz);
   }
 
-  const Scanlines<kDepth, kTransposed>& lines;
+  const Scanlines<kDepth, kTransposed, kFragments>& lines;
   // Local copies: stores to the (float) pixels may not alias them, so they stay in registers.
   const PreparedStroke s;
   const float bx, by;
@@ -331,15 +360,16 @@ struct SegmentRows {
 
 // kTransposed: steep strokes are drawn by columns, so that every scanline holds at least
 // 2R/√2 pixels and the per-scanline set-up is shared by as many pixels as possible.
-template <bool kGradient, bool kDepth, bool kTransposed>
+template <bool kGradient, bool kDepth, bool kTransposed, bool kFragments = false>
 void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile,
-               const PreparedStroke& stroke, const PixelRect& clip) {
-  const Scanlines<kDepth, kTransposed> lines(fb, coverage_profile, clip);
+               const PreparedStroke& stroke, const PixelRect& clip,
+               FragmentBuffer* fragments = nullptr) {
+  const Scanlines<kDepth, kTransposed, kFragments> lines(fb, coverage_profile, clip, fragments);
   const PreparedStroke s = stroke;
   if (s.inv_length2 == 0.0f) {
     fill_dot(lines, s);
   } else {
-    SegmentRows<kGradient, kDepth, kTransposed>(lines, s).fill();
+    SegmentRows<kGradient, kDepth, kTransposed, kFragments>(lines, s).fill();
   }
 }
 
@@ -405,6 +435,22 @@ void fill_stroke(Framebuffer& fb, const CoverageProfile& profile, const Prepared
   std::swap(t.dx, t.dy);
   t.band_half_width = t.dy != 0.0f ? t.reach / (std::sqrt(t.inv_length2) * std::abs(t.dy)) : 0.0f;
   fill_oriented<true>(fb, profile, t, {clip.y0, clip.x0, clip.y1, clip.x1});
+}
+
+void collect_stroke(Framebuffer& fb, const CoverageProfile& profile, const PreparedStroke& s,
+                    const PixelRect& clip, FragmentBuffer& out) {
+  if (std::abs(s.dy) <= std::abs(s.dx)) {
+    s.gradient ? fill_rows<true, false, false, true>(fb, profile, s, clip, &out)
+               : fill_rows<false, false, false, true>(fb, profile, s, clip, &out);
+    return;
+  }
+  PreparedStroke t = s;
+  std::swap(t.ax, t.ay);
+  std::swap(t.dx, t.dy);
+  t.band_half_width = t.dy != 0.0f ? t.reach / (std::sqrt(t.inv_length2) * std::abs(t.dy)) : 0.0f;
+  const PixelRect swapped{clip.y0, clip.x0, clip.y1, clip.x1};
+  t.gradient ? fill_rows<true, false, true, true>(fb, profile, t, swapped, &out)
+             : fill_rows<false, false, true, true>(fb, profile, t, swapped, &out);
 }
 
 void draw_stroke(Framebuffer& fb, const CoverageProfile& profile, const StrokeEnd& a,

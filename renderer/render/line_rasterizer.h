@@ -84,6 +84,12 @@ std::optional<PreparedStroke> prepare_stroke(int width, int height, const Covera
 void fill_stroke(Framebuffer& framebuffer, const CoverageProfile& profile,
                  const PreparedStroke& stroke, const PixelRect& clip);
 
+class FragmentBuffer;
+// The same pixels as fill_stroke, as fragments (colour × coverage, depth) for the A-buffer
+// (fragment_buffer.h) instead of composited; `clip` inside the buffer's band.
+void collect_stroke(Framebuffer& framebuffer, const CoverageProfile& profile,
+                    const PreparedStroke& stroke, const PixelRect& clip, FragmentBuffer& out);
+
 // fn(tile_x, tile_y) for every tile (tile × tile pixels, tiles_x × tiles_y of them) that the
 // stroke may touch, row by row.
 template <class Fn>

@@ -119,6 +119,62 @@ std::optional<ProjectedSegment> ProjectionChain::project_segment(std::span<const
   return out;
 }
 
+void ProjectionChain::project_polygon(std::span<const double> corners, std::size_t count,
+                                      std::vector<double>& scratch,
+                                      std::vector<ProjectedPoint>& out) const {
+  NDR_DCHECK(corners.size() >= count * static_cast<std::size_t>(dim_));
+  out.clear();
+  // A corner is dim_ coordinates and the depth so far: stride dim_ + 1. Two lists, ping-pong; a
+  // convex polygon clipped by one plane gains at most one corner, a non-convex one at most one per
+  // crossing: each list has room for 2·count + 2 · steps corners.
+  const std::size_t stride = static_cast<std::size_t>(dim_) + 1;
+  const std::size_t room = 2 * count + 2 * steps_.size() + 4;
+  scratch.resize(2 * room * stride);
+  double* from = scratch.data();
+  double* to = scratch.data() + room * stride;
+  for (std::size_t c = 0; c < count; ++c) {
+    std::copy_n(corners.data() + c * dim_, dim_, from + c * stride);
+    from[c * stride + dim_] = 0;
+  }
+  std::size_t n = count;
+  for (std::size_t s = 0; s < steps_.size() && n > 0; ++s) {
+    const Step& step = steps_[s];
+    const int last = removed_axis(s);
+    const auto w = [&](const double* p) { return p[last] + step.eye_distance; };
+    if (kind_ == ProjectionKind::kPerspective) {
+      // Sutherland–Hodgman: keep the corners with w > near, and add the crossing of every side
+      // that passes the plane, at w = near exactly.
+      std::size_t m = 0;
+      for (std::size_t i = 0; i < n && m + 2 <= room; ++i) {
+        const double* p = from + i * stride;
+        const double* q = from + ((i + 1) % n) * stride;
+        const double wp = w(p), wq = w(q);
+        const bool p_in = wp > step.near, q_in = wq > step.near;
+        if (p_in) std::copy_n(p, stride, to + m++ * stride);
+        if (p_in != q_in) {
+          const double t = (step.near - wp) / (wq - wp);
+          double* r = to + m++ * stride;
+          for (std::size_t k = 0; k < stride; ++k) r[k] = p[k] + t * (q[k] - p[k]);
+          r[last] = step.near - step.eye_distance;  // exactly on the plane
+        }
+      }
+      std::swap(from, to);
+      n = m;
+      if (n < 3) return;  // nothing (or a sliver with no area) in front of this eye
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      double* p = from + i * stride;
+      const double wp = w(p);
+      divide(s, p, wp);
+      p[dim_] += wp;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* p = from + i * stride;
+    out.push_back({{p[0], p[1]}, p[dim_]});
+  }
+}
+
 std::optional<ProjectedSegment> ProjectionChain::project_segment(const Eigen::VectorXd& a,
                                                                  const Eigen::VectorXd& b) const {
   std::vector<double> scratch(2 * static_cast<std::size_t>(dim_));

@@ -74,6 +74,16 @@ class ProjectionChain {
   std::optional<ProjectedSegment> project_segment(const Eigen::VectorXd& a,
                                                   const Eigen::VectorXd& b) const;
 
+  // The visible part of the view-space polygon whose `count` corners are the consecutive dim()
+  // values of `corners`: clipped at each step's near plane w_i = near_i IN THAT STEP'S SPACE
+  // (Sutherland–Hodgman against one plane; a perspective step maps a planar polygon in front of
+  // the eye to a planar polygon, so clipping step by step is exact, as for segments), then
+  // divided. Each clip corner's depth so far is interpolated with its coordinates. Writes the
+  // image corners to `out` (cleared first; empty when nothing is in front of every eye).
+  // `scratch` is reused between calls.
+  void project_polygon(std::span<const double> corners, std::size_t count,
+                       std::vector<double>& scratch, std::vector<ProjectedPoint>& out) const;
+
  private:
   struct Step {
     double focal_length;

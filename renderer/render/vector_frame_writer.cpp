@@ -8,6 +8,7 @@
 #include <cmath>
 #include <exception>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -161,6 +162,14 @@ void draw_paths(cairo_t* cr, const Scene& scene, const std::vector<VectorPath>& 
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (const VectorPath& path : paths) {
     cairo_set_source_rgba(cr, path.r / 255.0, path.g / 255.0, path.b / 255.0, path.alpha / 255.0);
+    if (!path.polygon.empty()) {
+      cairo_move_to(cr, path.polygon[0].first, path.polygon[0].second);
+      for (std::size_t i = 1; i < path.polygon.size(); ++i)
+        cairo_line_to(cr, path.polygon[i].first, path.polygon[i].second);
+      cairo_close_path(cr);
+      cairo_fill(cr);
+      continue;
+    }
     cairo_set_line_width(cr, path.width);
     for (const VectorPath::Segment& s : path.segments) {
       cairo_move_to(cr, s.ax, s.ay);
@@ -168,6 +177,93 @@ void draw_paths(cairo_t* cr, const Scene& scene, const std::vector<VectorPath>& 
     }
     cairo_stroke(cr);
   }
+}
+
+// A face of the frame for the vector file: its polygon (clipped to the grown picture), its flat
+// colour and its mean depth.
+struct VectorFace {
+  VectorPath path;
+  double depth = 0;
+};
+
+// The corners of `polygon` inside the rectangle [x0, x1] × [y0, y1] (Sutherland–Hodgman, one
+// side at a time), so that cairo's fixed-point coordinates hold them.
+std::vector<std::pair<double, double>> clip_polygon(const std::vector<PixelPoint>& polygon,
+                                                    double x0, double y0, double x1, double y1) {
+  std::vector<std::pair<double, double>> in, out;
+  for (const PixelPoint& p : polygon) in.push_back({p.x, p.y});
+  const auto side = [&](auto inside, auto cross) {
+    out.clear();
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const auto& p = in[i];
+      const auto& q = in[(i + 1) % in.size()];
+      if (inside(p)) out.push_back(p);
+      if (inside(p) != inside(q)) out.push_back(cross(p, q));
+    }
+    std::swap(in, out);
+  };
+  const auto at_x = [](double x) {
+    return [x](const auto& p, const auto& q) {
+      const double t = (x - p.first) / (q.first - p.first);
+      return std::pair<double, double>{x, p.second + t * (q.second - p.second)};
+    };
+  };
+  const auto at_y = [](double y) {
+    return [y](const auto& p, const auto& q) {
+      const double t = (y - p.second) / (q.second - p.second);
+      return std::pair<double, double>{p.first + t * (q.first - p.first), y};
+    };
+  };
+  side([&](const auto& p) { return p.first >= x0; }, at_x(x0));
+  side([&](const auto& p) { return p.first <= x1; }, at_x(x1));
+  side([&](const auto& p) { return p.second >= y0; }, at_y(y0));
+  side([&](const auto& p) { return p.second <= y1; }, at_y(y1));
+  return in;
+}
+
+// Every drawn face of the frame, far to near by mean depth (ties in scene order).
+std::vector<VectorFace> vector_faces(const FrameRenderer& renderer, FrameWorkspace& workspace) {
+  const Scene& scene = renderer.scene();
+  const Framing& framing = renderer.framing();
+  std::vector<VectorFace> faces;
+  const double grow = 2.0;
+  for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
+    const SceneObject& object = scene.objects[o];
+    if (!(object.style.face_opacity > 0)) continue;
+    ObjectStyle style = object.style;
+    style.opacity =
+        std::clamp(style.opacity, 0.0f, 1.0f) * std::clamp(style.face_opacity, 0.0f, 1.0f);
+    for (std::size_t f = 0; f < object.mesh.faces.size(); ++f) {
+      workspace.geometry.face(scene, renderer.chain(), framing, o, f, workspace.polygon_scratch,
+                              workspace.polygon_view, workspace.polygon_image, workspace.polygon);
+      if (workspace.polygon.size() < 3) continue;
+      double depth = 0;
+      bool finite = true;
+      for (const PixelPoint& p : workspace.polygon) {
+        depth += p.depth;
+        finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
+      }
+      if (!finite) continue;
+      depth /= static_cast<double>(workspace.polygon.size());
+      VectorFace face;
+      face.depth = depth;
+      face.path.polygon = clip_polygon(workspace.polygon, -grow, -grow, scene.image.width + grow,
+                                       scene.image.height + grow);
+      if (face.path.polygon.size() < 3) continue;
+      const LinearRgb& base = object.face_colors.empty() ? style.face_color : object.face_colors[f];
+      const Rgba c = depth_cued_color(base, style, framing.depth_fraction(depth));
+      if (!(c.a > 0.0f)) continue;
+      face.path.r = to_byte(srgb_encode(c.r / c.a));
+      face.path.g = to_byte(srgb_encode(c.g / c.a));
+      face.path.b = to_byte(srgb_encode(c.b / c.a));
+      face.path.alpha = to_byte(c.a);
+      if (face.path.alpha == 0) continue;
+      faces.push_back(std::move(face));
+    }
+  }
+  std::stable_sort(faces.begin(), faces.end(),
+                   [](const VectorFace& a, const VectorFace& b) { return a.depth > b.depth; });
+  return faces;
 }
 
 }  // namespace
@@ -179,10 +275,22 @@ std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
   renderer.project(frame, workspace);
   std::vector<VectorPath> paths;
   std::vector<Box> boxes;  // per path: where its strokes can paint
+  std::vector<VectorFace> faces = vector_faces(renderer, workspace);
+  std::size_t next_face = 0;
+  // The faces farther than `depth` go before the next stroke; a face is never joined to others,
+  // and no stroke after it joins a path before it (its box is the whole picture).
+  const auto faces_beyond = [&](double depth) {
+    for (; next_face < faces.size() && faces[next_face].depth > depth; ++next_face) {
+      paths.push_back(std::move(faces[next_face].path));
+      boxes.push_back({-1e300, -1e300, 1e300, 1e300});
+    }
+  };
   renderer.for_each_stroke(
       frame, workspace,
-      [&](FrameRenderer::StrokeKind, std::size_t, const StrokeEnd& a, const StrokeEnd& b,
+      [&](FrameRenderer::StrokeKind kind, std::size_t index, const StrokeEnd& a, const StrokeEnd& b,
           const CoverageProfile& profile) {
+        if (kind == FrameRenderer::StrokeKind::kItem && !faces.empty())
+          faces_beyond(workspace.draw_order[index].first);
         // The rasteriser's stroke is the band |s| ≤ h (quality 0: never thinner than a pixel).
         const double width = 2.0 * (profile.quality() == 0 ? std::max(profile.half_width(), 0.5f)
                                                            : profile.half_width());
@@ -202,7 +310,7 @@ std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
         const std::size_t oldest = paths.size() > kLookBack ? paths.size() - kLookBack : 0;
         for (std::size_t i = paths.size(); i-- > oldest;) {
           VectorPath& p = paths[i];
-          if (p.r == candidate.r && p.g == candidate.g && p.b == candidate.b &&
+          if (p.polygon.empty() && p.r == candidate.r && p.g == candidate.g && p.b == candidate.b &&
               p.alpha == candidate.alpha && p.width == candidate.width) {
             p.segments.push_back(*s);
             boxes[i].include(box);
@@ -214,6 +322,7 @@ std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
         candidate.segments.push_back(*s);
         paths.push_back(std::move(candidate));
       });
+  faces_beyond(-std::numeric_limits<double>::infinity());
   return paths;
 }
 

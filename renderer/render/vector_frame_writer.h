@@ -19,6 +19,11 @@
 //    apart), so the picture is the one the draw order gives. An 8-cube's 1280 strokes become about
 //    300 paths (README: sizes per scene). A translucent path (over a transparent background) is
 //    painted once where its own strokes cross.
+//  - Faces (face_opacity > 0) are filled polygons with one flat colour each (the depth cue at the
+//    corners' mean depth), placed among the strokes in painter's order by that mean depth (far
+//    to near): a vector file has no per-pixel sort, so where faces cross, the nearer by mean
+//    depth covers the other. They keep their alpha even over an opaque background (written
+//    opaque they would hide what lies behind them), so viewers blend them in sRGB.
 //  - Viewers blend and anti-alias in sRGB-encoded values, the rasteriser in linear light; the
 //    cross-check (tests/export/vector_crosscheck_test.cpp) compares ink masks, not pixels.
 // Units: the SVG's unit is the pixel (width="320px", cairo_svg_surface_set_document_unit); the
@@ -57,6 +62,8 @@ struct VectorPath {
     double ax = 0, ay = 0, bx = 0, by = 0;
   };
   std::vector<Segment> segments;
+  // A face instead (segments empty): one closed polygon, filled.
+  std::vector<std::pair<double, double>> polygon;
 };
 
 // The frame's draw list as paths, in drawing order (runs of equal colour and width joined).
