@@ -104,11 +104,26 @@ void fill_face(const PreparedFace& f, const FaceSide* sides, const PixelRect& cl
     // One pixel more on each side for rounding; the coverage decides.
     const int lo = std::max(clip.x0, static_cast<int>(std::ceil(x_lo - 0.5f)) - 1);
     const int hi = std::min(clip.x1 - 1, static_cast<int>(std::floor(x_hi - 0.5f)) + 1);
+    // The interior: where every side's s ≥ ½ (coverage 1), shrunk by a pixel for rounding.
+    float in_lo = x_lo, in_hi = x_hi;
+    for (const FaceSide* s = sides + f.first_side; s < end; ++s) {
+      const float rest = s->ny * cy + s->c - 0.5f;  // s − ½ = nx·x + rest
+      if (s->nx > 1e-6f) {
+        in_lo = std::max(in_lo, -rest / s->nx);
+      } else if (s->nx < -1e-6f) {
+        in_hi = std::min(in_hi, -rest / s->nx);
+      } else if (rest < 0.0f) {
+        in_hi = in_lo - 1;
+      }
+    }
+    const int inner_lo = in_lo <= in_hi ? static_cast<int>(std::ceil(in_lo - 0.5f)) + 1 : hi + 1;
+    const int inner_hi = in_lo <= in_hi ? static_cast<int>(std::floor(in_hi - 0.5f)) - 1 : hi;
     for (int i = lo; i <= hi; ++i) {
       const float cx = i + 0.5f;
       float coverage = 1.0f;
-      for (const FaceSide* s = sides + f.first_side; s < end; ++s)
-        coverage *= std::clamp(s->nx * cx + s->ny * cy + s->c + 0.5f, 0.0f, 1.0f);
+      if (i < inner_lo || i > inner_hi)
+        for (const FaceSide* s = sides + f.first_side; s < end; ++s)
+          coverage *= std::clamp(s->nx * cx + s->ny * cy + s->c + 0.5f, 0.0f, 1.0f);
       if (!(coverage > 0.0f)) continue;
       const float depth = f.d0 + f.ddx * cx + f.ddy * cy;
       const float t = std::clamp(f.f0 + f.fdx * cx + f.fdy * cy, 0.0f, 1.0f);

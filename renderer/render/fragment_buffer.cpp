@@ -33,12 +33,19 @@ void FragmentBuffer::resolve(Framebuffer& fb) {
     Fragment* first = sorted_.data() + start_[p];
     Fragment* last = sorted_.data() + start_[p + 1];
     if (first == last) continue;
-    if (last - first <= 16) {
-      for (Fragment* i = first + 1; i < last; ++i)  // insertion sort: few fragments a pixel
-        for (Fragment* j = i; j > first && farther(*j, *(j - 1)); --j) std::swap(*j, *(j - 1));
-    } else {
-      std::sort(first, last, farther);
+    // Insertion sort: the faces arrive far to near by mean depth (FrameRenderer bins them so),
+    // so a pixel's fragments are nearly sorted and this is about linear; when they are not (more
+    // moves than 8 a fragment), std::sort takes over. Either way the result is the same order.
+    std::size_t moves = 0;
+    const std::size_t budget = 8 * static_cast<std::size_t>(last - first) + 64;
+    for (Fragment* i = first + 1; i < last && moves <= budget; ++i) {
+      const Fragment f = *i;
+      Fragment* j = i;
+      for (; j > first && farther(f, *(j - 1)); --j) *j = *(j - 1);
+      *j = f;
+      moves += static_cast<std::size_t>(i - j);
     }
+    if (moves > budget) std::sort(first, last, farther);
     const int x = band_.x0 + static_cast<int>(p % band_width_);
     const int y = band_.y0 + static_cast<int>(p / band_width_);
     float* pixel = fb.pixel(x, y);

@@ -193,7 +193,16 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   for (auto& bin : workspace.tile_dots) bin.clear();
   for (auto& bin : workspace.tile_strokes) bin.clear();
   for (auto& bin : workspace.tile_faces) bin.clear();
-  for (std::size_t f = 0; f < workspace.faces.size(); ++f) {
+  // Faces are binned far to near by mean depth, so that each pixel's fragments arrive nearly in
+  // depth order and the A-buffer's sort has little to do (the sort still decides the order).
+  std::vector<std::uint32_t>& by_depth = workspace.faces_by_depth;
+  by_depth.resize(workspace.faces.size());
+  for (std::size_t f = 0; f < by_depth.size(); ++f) by_depth[f] = static_cast<std::uint32_t>(f);
+  std::sort(by_depth.begin(), by_depth.end(), [&](std::uint32_t p, std::uint32_t q) {
+    const float dp = workspace.faces[p].depth, dq = workspace.faces[q].depth;
+    return dp > dq || (dp == dq && workspace.face_order[p] < workspace.face_order[q]);
+  });
+  for (const std::uint32_t f : by_depth) {
     const PreparedFace& face = workspace.faces[f];
     const int x0 = std::clamp(static_cast<int>(face.x0) / kTile, 0, tiles_x - 1);
     const int x1 = std::clamp(static_cast<int>(face.x1) / kTile, 0, tiles_x - 1);
@@ -201,8 +210,7 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
     const int y1 = std::clamp(static_cast<int>(face.y1) / kTile, 0, tiles_y - 1);
     for (int ty = y0; ty <= y1; ++ty)
       for (int tx = x0; tx <= x1; ++tx)
-        workspace.tile_faces[std::size_t(ty) * tiles_x + tx].push_back(
-            static_cast<std::uint32_t>(f));
+        workspace.tile_faces[std::size_t(ty) * tiles_x + tx].push_back(f);
   }
 
   // Bin: every stroke of the draw list into the tiles it may touch, in drawing order.

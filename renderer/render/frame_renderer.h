@@ -74,6 +74,7 @@ struct FrameWorkspace {
   // scene order), the faces of each tile, an A-buffer per drawing thread, and projection scratch.
   std::vector<PreparedFace> faces;
   std::vector<std::uint32_t> face_order;
+  std::vector<std::uint32_t> faces_by_depth;  // far to near by mean depth: the binning order
   std::vector<FaceSide> face_sides;
   std::vector<std::vector<std::uint32_t>> tile_faces;
   std::vector<FragmentBuffer> fragments;

@@ -16,6 +16,10 @@ endforeach()
 if(TARGET bench_render)
   target_link_libraries(bench_render PRIVATE PkgConfig::CAIRO)
 endif()
+# bench_faces compares the A-buffer's faces with cairo filling the same polygons (issue 14).
+if(TARGET bench_faces)
+  target_link_libraries(bench_faces PRIVATE PkgConfig::CAIRO)
+endif()
 
 # bench_python embeds Debian's python3 and imports the module built in renderer/python.
 if(TARGET bench_python)

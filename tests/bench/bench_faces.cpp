@@ -1,0 +1,196 @@
+// Face benchmarks (issue 14): frames per second of ndrender drawing translucent faces through its
+// A-buffer (exact per-pixel depth order, render/fragment_buffer.h) at 1920×1080, beside cairo
+// (Debian's libcairo) filling the same projected polygons in painter's order (sorted far to near
+// by their mean depth, one cairo_fill() each), in the same run:
+//   - the 120-cell's 720 pentagons;
+//   - the 8-cube's 1 792 squares;
+// target: ndrender ≥ 2× cairo on both (CPU time of one core).
+//
+//   build/tests/bench/bench_faces
+//
+// Fairness: both sides draw faces only (no edges or dots), one flat colour per face (no depth
+// cue), at the same opacity, on one core. ndrender's time includes projecting the frame, clipping
+// and setting up the faces; cairo is handed the finished pixel polygons, already sorted. cairo
+// blends in 8-bit sRGB and its painter's order is wrong wherever faces cross; ndrender blends in
+// float linear light and sorts every pixel.
+#include <benchmark/benchmark.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/srgb.h"
+#include "geometry/cell120.h"
+#include "geometry/hypercube.h"
+#include "geometry/polytope_faces.h"
+#include "render/depth_cue.h"
+#include "render/frame_renderer.h"
+
+namespace ndr {
+namespace {
+
+Eigen::MatrixXd generic_rotation(int n) {
+  Eigen::MatrixXd r = Eigen::MatrixXd::Identity(n, n);
+  for (int k = 0; k < n; ++k) {
+    const int i = k, j = (k + 3) % n;
+    const double a = (17.0 + 11.0 * k) * M_PI / 180.0;
+    Eigen::MatrixXd g = Eigen::MatrixXd::Identity(n, n);
+    g(i, i) = g(j, j) = std::cos(a);
+    g(i, j) = -std::sin(a);
+    g(j, i) = std::sin(a);
+    r = g * r;
+  }
+  return r;
+}
+
+Scene faced_scene(const std::string& name, WireMesh mesh, FacedShape shape, float opacity) {
+  const int n = static_cast<int>(mesh.vertices.rows());
+  Scene scene;
+  scene.name = name;
+  scene.dim = n;
+  scene.image.width = 1920;
+  scene.image.height = 1080;
+  scene.camera.steps.assign(n - 2, ProjectionStep{1.3, 3.0});
+  SceneObject o;
+  o.name = name;
+  o.mesh = std::move(mesh);
+  build_polytope_faces(o.mesh, shape, false);
+  o.motion = PosePath({{0.0, {generic_rotation(n), Eigen::VectorXd::Zero(n)}}});
+  o.style.edge_width_px = 0;
+  o.style.vertex_radius_px = 0;
+  o.style.depth_cue = DepthCue::kNone;
+  o.style.face_opacity = opacity;
+  o.style.face_color = {0.2f, 0.45f, 0.85f};
+  scene.objects.push_back(std::move(o));
+  return scene;
+}
+
+struct Case {
+  std::string name;
+  Scene scene;
+};
+
+std::vector<Case>& cases() {
+  static std::vector<Case> all = [] {
+    std::vector<Case> c;
+    c.push_back({"Cell120", faced_scene("cell120", make_120_cell(), FacedShape::kCell120, 0.25f)});
+    c.push_back({"Cube8", faced_scene("cube8", make_hypercube(8), FacedShape::kHypercube, 0.15f)});
+    return c;
+  }();
+  return all;
+}
+
+struct CairoPolygon {
+  std::vector<std::pair<double, double>> corners;
+  double depth = 0;
+};
+
+// The same projected (and clipped) polygons as ndrender fills, far to near by mean depth.
+std::vector<CairoPolygon> cairo_polygons(const FrameRenderer& renderer) {
+  const Scene& scene = renderer.scene();
+  FrameWorkspace ws;
+  renderer.project(0, ws);
+  std::vector<CairoPolygon> out;
+  std::vector<double> scratch, view;
+  std::vector<ProjectedPoint> image;
+  std::vector<PixelPoint> polygon;
+  for (std::size_t f = 0; f < scene.objects[0].mesh.faces.size(); ++f) {
+    ws.geometry.face(scene, renderer.chain(), renderer.framing(), 0, f, scratch, view, image,
+                     polygon);
+    if (polygon.size() < 3) continue;
+    CairoPolygon p;
+    for (const PixelPoint& q : polygon) p.corners.push_back({q.x, q.y}), p.depth += q.depth;
+    p.depth /= static_cast<double>(polygon.size());
+    out.push_back(std::move(p));
+  }
+  std::stable_sort(out.begin(), out.end(), [](auto& a, auto& b) { return a.depth > b.depth; });
+  return out;
+}
+
+void BM_Ndrender(benchmark::State& state, int index) {
+  const Case& c = cases()[index];
+  const FrameRenderer renderer(c.scene);
+  FrameWorkspace ws;
+  Framebuffer fb;
+  for (auto _ : state) {
+    renderer.render(0, ws, fb, false, 1);
+    benchmark::DoNotOptimize(fb.row(0));
+  }
+  state.counters["fps"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["faces"] = double(ws.faces.size());
+}
+
+void BM_Cairo(benchmark::State& state, int index) {
+  const Case& c = cases()[index];
+  const FrameRenderer renderer(c.scene);
+  const std::vector<CairoPolygon> polygons = cairo_polygons(renderer);
+  const ObjectStyle& style = c.scene.objects[0].style;
+  const LinearRgb bg = c.scene.image.background;
+  cairo_surface_t* surface =
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, c.scene.image.width, c.scene.image.height);
+  cairo_t* cr = cairo_create(surface);
+  for (auto _ : state) {
+    cairo_set_source_rgb(cr, srgb_encode(bg.r), srgb_encode(bg.g), srgb_encode(bg.b));
+    cairo_paint(cr);
+    cairo_set_source_rgba(cr, srgb_encode(style.face_color.r), srgb_encode(style.face_color.g),
+                          srgb_encode(style.face_color.b), style.face_opacity);
+    for (const CairoPolygon& p : polygons) {
+      cairo_move_to(cr, p.corners[0].first, p.corners[0].second);
+      for (std::size_t i = 1; i < p.corners.size(); ++i)
+        cairo_line_to(cr, p.corners[i].first, p.corners[i].second);
+      cairo_close_path(cr);
+      cairo_fill(cr);
+    }
+    cairo_surface_flush(surface);
+    benchmark::DoNotOptimize(cairo_image_surface_get_data(surface));
+  }
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  state.counters["fps"] =
+      benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["faces"] = double(polygons.size());
+}
+
+class RecordingReporter : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> seconds;  // CPU seconds per iteration
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs)
+      if (r.run_type == Run::RT_Iteration && r.iterations > 0)
+        seconds[r.benchmark_name()] = r.GetAdjustedCPUTime() / 1e3;  // ms → s
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+}  // namespace
+}  // namespace ndr
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  for (int i = 0; i < static_cast<int>(ndr::cases().size()); ++i) {
+    const std::string& name = ndr::cases()[i].name;
+    benchmark::RegisterBenchmark(("Ndrender/" + name).c_str(), ndr::BM_Ndrender, i)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("Cairo/" + name).c_str(), ndr::BM_Cairo, i)
+        ->Unit(benchmark::kMillisecond);
+  }
+  ndr::RecordingReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::printf("\nper CPU second of one core, 1920x1080, faces only:\n%-10s %12s %12s %10s\n",
+              "scene", "ndrender fps", "cairo fps", "speed-up");
+  for (const auto& c : ndr::cases()) {
+    const auto ours = reporter.seconds.find("Ndrender/" + c.name);
+    const auto theirs = reporter.seconds.find("Cairo/" + c.name);
+    if (ours == reporter.seconds.end() || theirs == reporter.seconds.end()) continue;
+    const double ratio = theirs->second / ours->second;
+    std::printf("%-10s %12.1f %12.1f %9.2fx  target >= 2x: %s\n", c.name.c_str(), 1 / ours->second,
+                1 / theirs->second, ratio, ratio >= 2 ? "PASS" : "FAIL");
+  }
+  return 0;
+}
