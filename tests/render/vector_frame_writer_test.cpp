@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "geometry/polytope_faces.h"
 #include "scene/scene_loader.h"
 #include "test_scenes.h"
 
@@ -54,6 +55,34 @@ TEST(VectorFrameWriter, SvgIsInPixelsWithOneRectangleAndEveryStroke) {
   EXPECT_EQ(count(text, "M "), 48u);
   EXPECT_TRUE(vector_frame_is_complete(svg, VectorFormat::kSvg));
   EXPECT_FALSE(vector_frame_is_complete(svg, VectorFormat::kPdf));
+}
+
+TEST(VectorFrameWriter, FacesAreFilledPolygonsWithTheirAlpha) {
+  // The 4-cube with its 24 squares (issue 14): every face is one filled path with its alpha
+  // (kept even over the opaque background), and the strokes stay as before.
+  Scene scene = test::empty_scene(4, 160, 120);
+  scene.objects.push_back(test::turning_hypercube(4, 10, 0.5));
+  build_polytope_faces(scene.objects[0].mesh, FacedShape::kHypercube, false);
+  scene.objects[0].style.face_opacity = 0.3f;
+  scene.objects[0].style.depth_cue = DepthCue::kNone;
+  const FrameRenderer renderer(scene);
+  FrameWorkspace workspace;
+  const std::vector<VectorPath> paths = vector_paths(renderer, 3, workspace);
+  std::size_t faces = 0, strokes = 0;
+  for (const VectorPath& p : paths) {
+    if (!p.polygon.empty()) {
+      ++faces;
+      EXPECT_EQ(p.polygon.size(), 4u);  // the square, inside the picture: not clipped
+      EXPECT_EQ(p.alpha, 77);           // 0.3 · 255, rounded
+      EXPECT_TRUE(p.segments.empty());
+    }
+    strokes += p.segments.size();
+  }
+  EXPECT_EQ(faces, 24u);
+  EXPECT_EQ(strokes, 48u);
+  const fs::path svg = out_dir() / "cube_faces.svg";
+  write_vector_frame(renderer, 3, workspace, svg, VectorFormat::kSvg);
+  EXPECT_EQ(count(read_all(svg), "fill-opacity:0.301961"), 24u);
 }
 
 TEST(VectorFrameWriter, TransparentBackgroundHasNoRectangle) {
