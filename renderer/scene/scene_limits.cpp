@@ -55,10 +55,10 @@ DrawnPolygons drawn_polygons(const FaceSize& size, bool faces, bool cells) {
 }
 
 DrawnPolygons drawn_polygons(const WireMesh& mesh) {
-  FaceSize size{
-      static_cast<double>(mesh.faces.size()), static_cast<double>(mesh.faces.index.size()),
-      static_cast<double>(mesh.cells.size()), static_cast<double>(mesh.cells.index.size())};
-  return drawn_polygons(size, true, true);
+  // The renderer draws mesh.faces (drawn cells are faces of their own: geometry/shrunk_cells.h);
+  // the cell lists only cost their indices, counted as corners.
+  return {static_cast<double>(mesh.faces.size()),
+          static_cast<double>(mesh.faces.index.size() + mesh.cells.index.size())};
 }
 
 double estimated_face_bytes(const DrawnPolygons& d) {
@@ -95,7 +95,8 @@ RenderMemory render_memory(const Scene& scene, bool depth_plane) {
     m.geometry += estimated_bytes({v, e}, scene.dim) - (v * 8.0 * scene.dim + e * 8);
     const DrawnPolygons drawn = drawn_polygons(o.mesh);
     m.meshes += drawn.polygons * kFaceListBytes + drawn.corners * kFaceCornerListBytes;
-    m.geometry += drawn.polygons * kFaceFrameBytes + drawn.corners * kFaceCornerFrameBytes;
+    if (o.style.face_opacity > 0)
+      m.geometry += drawn.polygons * kFaceFrameBytes + drawn.corners * kFaceCornerFrameBytes;
     for (const Trail& t : o.trails) {
       m.trail_paths += kTrailPathBytes * trail_path_points(t, scene.animation.frame_count);
       m.trail_dots += kTrailDotBytes * static_cast<double>(t.vertices.size()) *
@@ -123,7 +124,7 @@ SceneCost estimate_cost(const Scene& scene, bool depth_plane) {
   for (const SceneObject& o : scene.objects) {
     cost.vertices += static_cast<double>(o.mesh.vertices.cols());
     cost.edges += static_cast<double>(o.mesh.edges.size());
-    cost.faces += drawn_polygons(o.mesh).polygons;
+    if (o.style.face_opacity > 0) cost.faces += drawn_polygons(o.mesh).polygons;
     for (const Trail& t : o.trails) {
       cost.trail_dots +=
           static_cast<double>(t.vertices.size()) * t.most_shown(scene.animation.frame_count);

@@ -64,7 +64,9 @@ struct DrawnPolygons {
   double polygons = 0, corners = 0;
 };
 DrawnPolygons drawn_polygons(const FaceSize& size, bool faces, bool cells);
-DrawnPolygons drawn_polygons(const WireMesh& mesh);  // what is built: all of it
+// What a built mesh draws when its object has face_opacity > 0: its faces (a drawn cell's faces
+// are faces of the mesh); the cells' indices are counted as corners (their memory).
+DrawnPolygons drawn_polygons(const WireMesh& mesh);
 double estimated_face_bytes(const DrawnPolygons& drawn);
 // Empty when `drawn` (with `so_far`, the polygons of the objects before) fits kMaxFaces and,
 // with the mesh's own bytes, kMaxSceneBytes; else "<count> faces (about <bytes>); the limit is …".
@@ -89,7 +91,7 @@ struct RenderMemory {
 
 struct SceneCost {
   double vertices = 0, edges = 0;
-  double faces = 0;              // polygons drawn (drawn_polygons() of every mesh)
+  double faces = 0;              // polygons a frame draws (objects with face_opacity > 0)
   double trail_dots = 0;         // the most dots one frame draws (all trails)
   double trail_path_points = 0;  // trail vertices × dot frames, traced once
   double edge_draws = 0;         // edges × frames, for the whole animation

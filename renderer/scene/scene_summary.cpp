@@ -36,6 +36,12 @@ std::string summarize_scene(const Scene& scene) {
     s += (i ? "; " : "") + o.name + " (" +
          plural(static_cast<double>(o.mesh.vertices.cols()), "vertex", "vertices") + ", " +
          plural(static_cast<double>(o.mesh.edges.size()), "edge", "edges");
+    if (o.style.face_opacity > 0 && !o.mesh.faces.empty())
+      s += ", " + plural(static_cast<double>(o.mesh.faces.size()), "face", "faces") +
+           (o.mesh.cells.empty()
+                ? ""
+                : " in " + plural(static_cast<double>(o.mesh.cells.size()), "cell", "cells")) +
+           " drawn";
     if (o.gaussian)
       s += ", a Gaussian through " +
            plural(static_cast<double>(o.gaussian->keys().size()), "key", "keys");
@@ -47,6 +53,7 @@ std::string summarize_scene(const Scene& scene) {
   }
   s += ". Estimated cost: " + format_count(cost.edges) + " edges a frame, " +
        format_count(cost.edge_draws) + " edge draws in all" +
+       (cost.faces > 0 ? ", " + format_count(cost.faces) + " faces" : "") +
        (cost.trail_dots > 0 ? ", " + format_count(cost.trail_dots) + " trail dots" : "") +
        ", about " + format_bytes(cost.bytes) + " of memory to render one frame at a time (" +
        format_bytes(cost.memory.per_frame()) + " more for each further frame in flight).";

@@ -7,6 +7,9 @@
 #include <string>
 
 #include "core/error.h"
+#include "geometry/hypercube.h"
+#include "geometry/polytope_faces.h"
+#include "scene/object_faces.h"
 #include "scene/scene.h"
 
 namespace ndr {
@@ -111,6 +114,48 @@ TEST(SceneLimits, RefusesWhenOneFrameDoesNotFit) {
   const std::string message = refusal(s, true);  // 2.07 GiB
   EXPECT_NE(message.find("too large to render"), std::string::npos) << message;
   EXPECT_NE(message.find("render a smaller image"), std::string::npos) << message;
+}
+
+TEST(SceneLimits, CountsTheFacesThatAreDrawn) {
+  // The 8-cube's 1 792 squares (4 corners each): 1 792·4 + 7 168·4 bytes of lists once, and
+  // 1 792·44 + 7 168·24 bytes and one A-buffer (16 MiB) per frame, only when face_opacity > 0.
+  Scene s = trail_scene(0, 0, 0, 1);
+  SceneObject cube;
+  cube.name = "cube";
+  cube.mesh = make_hypercube(8);
+  cube.faced_shape = FacedShape::kHypercube;
+  s.dim = 8;
+  s.objects.push_back(cube);
+  const SceneCost bare = estimate_cost(s);
+  ensure_faces(s, false);
+  ASSERT_EQ(s.objects[0].mesh.faces.size(), 1792u);
+  const SceneCost hidden = estimate_cost(s);
+  EXPECT_EQ(hidden.faces, 0);
+  EXPECT_DOUBLE_EQ(hidden.memory.meshes - bare.memory.meshes, 1792.0 * 4 + 7168.0 * 4);
+  EXPECT_DOUBLE_EQ(hidden.memory.geometry, bare.memory.geometry);
+  s.objects[0].style.face_opacity = 0.2f;
+  const SceneCost drawn = estimate_cost(s);
+  EXPECT_EQ(drawn.faces, 1792);
+  EXPECT_DOUBLE_EQ(drawn.memory.geometry - bare.memory.geometry,
+                   1792.0 * 44 + 7168.0 * 24 + 16.0 * (1 << 20));
+}
+
+TEST(SceneLimits, EnsureFacesRefusesTooManyBeforeBuilding) {
+  Scene s = trail_scene(0, 0, 0, 1);
+  s.source_path = "big.json";
+  SceneObject cube;
+  cube.name = "cube";
+  cube.mesh.vertices = Eigen::MatrixXd::Zero(20, 1);  // only its dimension matters here
+  cube.faced_shape = FacedShape::kHypercube;
+  s.objects.push_back(cube);
+  try {
+    ensure_faces(s, false);
+    FAIL() << "the 20-cube's 49 807 360 squares were built";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("49 807 360 faces to draw"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_TRUE(s.objects[0].mesh.faces.empty());
 }
 
 }  // namespace
