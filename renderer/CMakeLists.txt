@@ -14,7 +14,7 @@ target_link_libraries(ndrender_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
          OpenImageIO::OpenImageIO_Util TinyGLTF::TinyGLTF CLI11::CLI11 Threads::Threads
          ndrender_sanitizers
-  PRIVATE PkgConfig::CAIRO ndrender_warnings ZLIB::ZLIB)
+  PRIVATE PkgConfig::CAIRO PkgConfig::FREETYPE ndrender_warnings ZLIB::ZLIB)
 
 add_executable(ndrender main.cpp)
 target_link_libraries(ndrender PRIVATE ndrender_lib ndrender_warnings)

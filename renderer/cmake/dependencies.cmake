@@ -35,6 +35,8 @@ endif()
 # for it, so it comes through pkg-config's imported target.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# FreeType loads the overlay's font file for cairo (render/text_font.h).
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 
 if(NDRENDER_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

@@ -8,6 +8,8 @@
 #include "core/parallel_for.h"
 #include "render/depth_cue.h"
 #include "render/line_rasterizer.h"
+#include "render/overlay_layout.h"
+#include "render/overlay_raster.h"
 
 namespace ndr {
 
@@ -67,6 +69,7 @@ void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& fr
   }
   project(frame, workspace);  // poses at t → view → chain → framing, depth order
   rasterize(frame, workspace, framebuffer, threads);  // background, trails, edges and vertex dots
+  if (scene_.has_overlay()) draw_overlay(overlay_marks(*this, frame, workspace), framebuffer);
 }
 
 void FrameRenderer::project(int frame, FrameWorkspace& workspace) const {

@@ -7,6 +7,7 @@
 //
 //   poses at t = frame → view_from_object → image2_from_view → pixel_from_image   (FrameGeometry)
 //   → trails → edges and vertex dots, far to near, over the background             (rasterize)
+//   → the overlay's text and legends, over everything                 (overlay_raster.h)
 //
 // The rasteriser works tile by tile (kTile × kTile pixels): every stroke is first binned into
 // the tiles it may touch, in drawing order; then each tile is cleared and its strokes drawn while

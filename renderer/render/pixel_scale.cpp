@@ -16,6 +16,7 @@ void apply_pixel_scale(Scene& scene, double k) {
   scene.image.width = scaled_side(scene.image.width);
   scene.image.height = scaled_side(scene.image.height);
   const float kf = static_cast<float>(k);
+  scene.overlay.pixel_scale *= kf;  // the overlay's sizes, applied when it is laid out
   for (SceneObject& object : scene.objects) {
     object.style.edge_width_px *= kf;
     object.style.vertex_radius_px *= kf;

@@ -4,7 +4,8 @@
 //
 // Every size that the scene gives in pixels is multiplied by K: the image's width and height
 // (rounded to whole pixels), each style's edge_width and vertex_radius, each trail's dot_radius,
-// and an explicit camera scale (pixels per unit of the image plane). A fitted framing scales by
+// an explicit camera scale (pixels per unit of the image plane), and the overlay's sizes and
+// offsets (Overlay::pixel_scale). A fitted framing scales by
 // itself (its margin is a fraction of the image) but for the one pixel it keeps for the filter's
 // reach, which the camera margin makes up for, so that the framing is exactly k times the 1×. Not
 // to be confused with a shape's "scale" or the camera's "scale" key, which are lengths in the

@@ -17,6 +17,8 @@
 #include "core/error.h"
 #include "core/srgb.h"
 #include "render/depth_cue.h"
+#include "render/overlay_layout.h"
+#include "scene/color_map.h"
 
 namespace ndr {
 
@@ -170,6 +172,32 @@ void draw_paths(cairo_t* cr, const Scene& scene, const std::vector<VectorPath>& 
   }
 }
 
+double srgb_unit(float linear) { return to_byte(srgb_encode(linear)) / 255.0; }
+
+// The overlay's marks over the strokes, with the rasteriser's layout (overlay_layout.h). Colours
+// are sRGB-encoded; a colour bar is a linear gradient through 17 stops of its map.
+void draw_overlay_marks(cairo_t* cr, const std::vector<OverlayMark>& marks) {
+  for (const OverlayMark& m : marks) {
+    if (!(m.alpha > 0)) continue;
+    if (m.kind == OverlayMark::kColorBar) {
+      cairo_pattern_t* gradient = cairo_pattern_create_linear(0, m.y + m.h, 0, m.y);
+      constexpr int kStops = 17;
+      for (int i = 0; i < kStops; ++i) {
+        const double t = i / double(kStops - 1);
+        const LinearRgb c = sample_color_map(m.map, t);
+        cairo_pattern_add_color_stop_rgb(gradient, t, srgb_unit(c.r), srgb_unit(c.g),
+                                         srgb_unit(c.b));
+      }
+      cairo_set_source(cr, gradient);
+      cairo_pattern_destroy(gradient);
+    } else {
+      cairo_set_source_rgba(cr, srgb_unit(m.color.r), srgb_unit(m.color.g), srgb_unit(m.color.b),
+                            m.alpha);
+    }
+    draw_overlay_mark(cr, m);
+  }
+}
+
 }  // namespace
 
 std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
@@ -220,6 +248,7 @@ std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
 void write_vector_frame(const FrameRenderer& renderer, int frame, FrameWorkspace& workspace,
                         const fs::path& target, VectorFormat format) {
   const std::vector<VectorPath> paths = vector_paths(renderer, frame, workspace);
+  const std::vector<OverlayMark> marks = overlay_marks(renderer, frame, workspace);
   const Scene& scene = renderer.scene();
   AtomicFile file(target);
   std::string svg;
@@ -240,6 +269,7 @@ void write_vector_frame(const FrameRenderer& renderer, int frame, FrameWorkspace
   {
     std::unique_ptr<cairo_t, ContextDeleter> cr(cairo_create(surface.get()));
     draw_paths(cr.get(), scene, paths);
+    draw_overlay_marks(cr.get(), marks);
     if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) {
       throw OutputError(target.string(), std::string("drawing failed: ") +
                                              cairo_status_to_string(cairo_status(cr.get())));

@@ -20,8 +20,6 @@
 
 namespace ndr {
 
-enum class ColorMapKind { kOkabeIto, kViridis, kMagma, kCividis };
-
 // "okabe-ito", "viridis", "magma", "cividis".
 const std::vector<std::string>& color_map_names();
 std::optional<ColorMapKind> parse_color_map(const std::string& name);

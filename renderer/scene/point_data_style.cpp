@@ -123,11 +123,19 @@ void apply_point_data_style(const ShapeDescription& shape, const PointColumns& c
       }
       object.vertex_colors.reserve(rows);
       for (std::uint32_t c : columns.color_category) object.vertex_colors.push_back(palette[c]);
+      object.color_key.column = shape.color_by->value;
+      object.color_key.categories = columns.categories;
+      object.color_key.category_colors.assign(palette.begin(),
+                                              palette.begin() + columns.categories.size());
     } else {
       const ColorMapKind map = kind.value_or(ColorMapKind::kViridis);
       const auto [lo, hi] = shape.color_range ? range_of(*shape.color_range, false)
                                               : data_range(columns.color_values);
       const bool clip = !shape.clip || shape.clip->value;
+      object.color_key.column = shape.color_by->value;
+      object.color_key.map = map;
+      object.color_key.low = lo;
+      object.color_key.high = hi;
       object.vertex_colors.reserve(rows);
       for (std::size_t i = 0; i < rows; ++i) {
         const double v = columns.color_values[i];

@@ -17,6 +17,7 @@
 #include "geometry/wire_mesh.h"
 #include "math/gaussian_path.h"
 #include "math/pose_path.h"
+#include "scene/overlay.h"
 
 namespace ndr {
 
@@ -68,6 +69,19 @@ struct Trail {
   int step() const { return std::max(1, every); }
 };
 
+// Colour maps for colour from data (scene/color_map.h).
+enum class ColorMapKind { kOkabeIto, kViridis, kMagma, kCividis };
+
+// What an object's colours from data mean, for the legend and the colour bar: the color_by
+// column's categories and their colours, or its numeric map and range.
+struct ColorKey {
+  std::string column;  // empty: no colour from data
+  std::vector<std::string> categories;
+  std::vector<LinearRgb> category_colors;
+  std::optional<ColorMapKind> map;  // numbers
+  double low = 0, high = 1;
+};
+
 struct SceneObject {
   std::string name;
   // For a Gaussian, the unit template: principal axes and circles in the planes of pairs of axes.
@@ -84,6 +98,8 @@ struct SceneObject {
   std::vector<LinearRgb> vertex_colors;
   std::vector<float> vertex_radii_px;                // in steps of kVertexRadiusStep px
   static constexpr float kVertexRadiusStep = 0.25f;  // so that few coverage tables serve them
+  ColorKey color_key;
+  std::vector<VertexLabel> labels;  // text that follows vertices (overlay.h)
 };
 
 enum class ProjectionKind { kPerspective, kOrthographic };
@@ -130,9 +146,18 @@ struct Scene {
   ImageSettings image;
   Camera camera;
   std::vector<SceneObject> objects;
+  Overlay overlay;  // text and legends over the frame
   // Problems that do not stop a render, one line each ("<where>: <what>; <what to do>"), printed
   // by check, render and export (cli/scene_warnings.h).
   std::vector<std::string> warnings;
+
+  // Whether any text or legend is drawn over the frames.
+  bool has_overlay() const {
+    if (overlay.has_items()) return true;
+    for (const SceneObject& o : objects)
+      if (!o.labels.empty()) return true;
+    return false;
+  }
 };
 
 }  // namespace ndr

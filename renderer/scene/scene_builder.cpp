@@ -23,6 +23,7 @@
 #include "math/gaussian_interpolation.h"
 #include "math/rotation_check.h"
 #include "scene/motion_builder.h"
+#include "scene/overlay_builder.h"
 #include "scene/plane_rotation.h"
 #include "scene/point_data_style.h"
 #include "scene/scene_keys.h"
@@ -113,6 +114,7 @@ class Builder {
     s.camera = camera(d_.camera ? *d_.camera : no_camera);
     s.animation = animation();
     s.image = image();
+    build_overlay(d_, s);
     apply_spins(s);
     s.warnings = std::move(warnings_);
     return s;

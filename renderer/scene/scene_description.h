@@ -131,8 +131,36 @@ struct TrailDescription {
   Field<long long> every, length;
 };
 
+// A vertex label {"vertex": i, "text": "…"}.
+struct LabelDescription {
+  SourceLocation where;
+  Located<long long> vertex;
+  Located<std::string> text;
+};
+
+// One item of the overlay: true/false, a string (the title's text), or an object with its keys.
+// Keys an item does not have stay empty (the parser refuses them).
+struct OverlayItemDescription {
+  SourceLocation where;
+  bool on = true;
+  Field<std::string> text, format, anchor, object, label;
+  std::optional<NumberList> offset;
+  Field<double> size, length;
+  std::optional<std::vector<Located<std::string>>> names;
+  SourceLocation names_where;
+};
+
+struct OverlayDescription {
+  SourceLocation where;
+  Field<double> font_size, margin;
+  Field<SrgbColor> color;
+  std::optional<OverlayItemDescription> title, counter, axes, legend, color_bar;
+};
+
 struct ObjectDescription {
   SourceLocation where;
+  std::vector<LabelDescription> labels;
+  SourceLocation labels_where;
   Field<std::string> name;
   ShapeDescription shape;
   std::optional<StyleDescription> style;
@@ -181,6 +209,7 @@ struct SceneDescription {
   std::optional<AnimationDescription> animation;
   std::optional<ImageDescription> image;
   std::optional<CameraDescription> camera;
+  std::optional<OverlayDescription> overlay;
   std::vector<ObjectDescription> objects;
   SourceLocation objects_where;
 };

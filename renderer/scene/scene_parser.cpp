@@ -410,6 +410,98 @@ TrailDescription trail(const JsonValue& v) {
   return t;
 }
 
+// ---- overlay: text and legends (scene/overlay.h) ------------------------------------------------
+
+LabelDescription label(const JsonValue& v) {
+  v.as_object("label", "a label {\"vertex\": i, \"text\": \"…\"}");
+  LabelDescription l;
+  l.where = v.where();
+  l.vertex = integer("a vertex index, an integer ≥ 0")(
+      required(v, "vertex", "this label has no \"vertex\"; expected \"vertex\": the vertex index"));
+  l.text = string_value("the label's text, a string")(
+      required(v, "text", "this label has no \"text\"; expected \"text\": the label's text"));
+  return l;
+}
+
+// The keys every item has: where it sits and its font size.
+void placement(const JsonValue& v, OverlayItemDescription& item) {
+  read(v, "anchor", item.anchor,
+       string_value("an anchor: top-left, top, top-right, left, center, right, bottom-left, "
+                    "bottom or bottom-right"));
+  read(v, "offset", item.offset, numbers("an offset [dx, dy] in pixels"));
+  read(v, "size", item.size, number("a font size in pixels"));
+}
+
+enum class ItemKind { kTitle, kCounter, kAxes, kLegend, kColorBar };
+
+// An item: true or false, the title as a string, or an object with the item's keys.
+OverlayItemDescription overlay_item(const JsonValue& v, ItemKind kind) {
+  static const char* const kSection[] = {"overlay title", "overlay counter", "overlay axes",
+                                         "overlay legend", "overlay color bar"};
+  OverlayItemDescription item;
+  item.where = v.where();
+  if (v.is_boolean()) {
+    item.on = v.boolean();
+    return item;
+  }
+  if (kind == ItemKind::kTitle && v.is_string()) {
+    item.text = Located<std::string>{v.string(), v.where()};
+    return item;
+  }
+  v.as_object(kSection[static_cast<int>(kind)],
+              kind == ItemKind::kTitle ? "the title's text, or an object {\"text\": …}"
+                                       : "true, false, or an object with the item's keys");
+  placement(v, item);
+  switch (kind) {
+    case ItemKind::kTitle:
+      item.text = string_value("the title's text, a string")(
+          required(v, "text", "this title has no \"text\"; expected \"text\": the title"));
+      break;
+    case ItemKind::kCounter:
+      read(v, "format", item.format,
+           string_value("a counter format, text with {frame}, {frames} or {time}"));
+      break;
+    case ItemKind::kAxes:
+      read(v, "length", item.length, number("the longest axis' length in pixels"));
+      read(v, "object", item.object, string_value("an object's name"));
+      if (const auto x = v.member("names")) {
+        item.names_where = x->where();
+        const std::size_t n = x->as_array("a list of axis names [\"x\", \"y\", …], one per axis");
+        const auto name = string_value("an axis name, a string");
+        item.names.emplace();
+        for (std::size_t i = 0; i < n; ++i) item.names->push_back(name((*x)[i]));
+      }
+      break;
+    case ItemKind::kLegend:
+      break;
+    case ItemKind::kColorBar:
+      read(v, "length", item.length, number("the colour bar's length in pixels"));
+      read(v, "object", item.object, string_value("an object's name"));
+      read(v, "label", item.label, string_value("the colour bar's label, a string"));
+      break;
+  }
+  return item;
+}
+
+OverlayDescription overlay(const JsonValue& v) {
+  v.as_object("overlay", "an object {\"title\": …, \"counter\": …, …}");
+  OverlayDescription o;
+  o.where = v.where();
+  read(v, "font_size", o.font_size, number("a font size in pixels"));
+  read(v, "margin", o.margin, number("a margin in pixels"));
+  read(v, "color", o.color, color);
+  const auto item = [&](const char* key, std::optional<OverlayItemDescription>& out,
+                        ItemKind kind) {
+    if (const auto x = v.member(key)) out = overlay_item(*x, kind);
+  };
+  item("title", o.title, ItemKind::kTitle);
+  item("counter", o.counter, ItemKind::kCounter);
+  item("axes", o.axes, ItemKind::kAxes);
+  item("legend", o.legend, ItemKind::kLegend);
+  item("color_bar", o.color_bar, ItemKind::kColorBar);
+  return o;
+}
+
 ObjectDescription object(const JsonValue& v) {
   v.as_object("object", "an object {\"shape\": …}");
   ObjectDescription o;
@@ -427,6 +519,11 @@ ObjectDescription object(const JsonValue& v) {
   read(v, "interpolation", o.interpolation, interpolation);
   motion_defaults(v, o.ease, o.spin);
   read(v, "tour", o.tour, tour);
+  if (const auto x = v.member("labels")) {
+    const std::size_t n = x->as_array("a list of labels [{\"vertex\": i, \"text\": \"…\"}, …]");
+    o.labels_where = x->where();
+    for (std::size_t i = 0; i < n; ++i) o.labels.push_back(label((*x)[i]));
+  }
   return o;
 }
 
@@ -483,6 +580,7 @@ SceneDescription scene(const JsonValue& root) {
   read(root, "animation", d.animation, animation);
   read(root, "image", d.image, image);
   read(root, "camera", d.camera, camera);
+  read(root, "overlay", d.overlay, overlay);
   const JsonValue objects =
       required(root, "objects",
                "the scene has no \"objects\"; expected \"objects\": [ { \"shape\": … }, … ]");

@@ -117,5 +117,58 @@ TEST(VectorCrossCheck, SvgAndPdfCoverTheRasterisersPixels) {
   }
 }
 
+// The overlay's text and legends (render/overlay_layout.h) in the SVG and PDF cover the raster
+// frame's text pixels: the labelled 4-cube at 480×360 with its strokes made invisible (opacity 0),
+// so that the masks hold only glyphs, the axis glyph and the legend's swatch — thin shapes, whose
+// masks are the hardest to match — and then with its strokes. Same masks and bar as above.
+TEST(VectorCrossCheck, OverlayTextCoversTheSamePixels) {
+  const fs::path out = fs::path(NDRENDER_BINARY_DIR) / "tests" / "export" / "out" / "vector_text";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  for (const bool strokes : {false, true}) {
+    Scene scene = load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/labelled_4cube.json");
+    scene.image.width = 480;
+    scene.image.height = 360;
+    if (!strokes)
+      for (SceneObject& o : scene.objects) o.style.opacity = 0;
+    const int frame = 30;
+    const FrameRenderer renderer(scene);
+    FrameWorkspace workspace;
+    Framebuffer framebuffer;
+    renderer.render(frame, workspace, framebuffer);
+    const fs::path dir = out / (strokes ? "with_strokes" : "text_only");
+    fs::create_directories(dir);
+    const fs::path raster = dir / "raster.png", svg = dir / "frame.svg", pdf = dir / "frame.pdf";
+    write_frame(framebuffer, raster, {});
+    write_vector_frame(renderer, frame, workspace, svg, VectorFormat::kSvg);
+    write_vector_frame(renderer, frame, workspace, pdf, VectorFormat::kPdf);
+    run(std::string(NDRENDER_RSVG_CONVERT) + " -w 480 -h 360 -o '" + (dir / "svg.png").string() +
+        "' '" + svg.string() + "'");
+    run(std::string(NDRENDER_PDFTOPPM) + " -png -singlefile -scale-to-x 480 -scale-to-y 360 '" +
+        pdf.string() + "' '" + (dir / "pdf").string() + "'");
+    const test::Image ours = test::to_linear(test::read_image(raster));
+    const test::Mask a =
+        test::half_maximum_mask(ours, test::corner_colour(ours), kPeakRadius, kPeakFloor);
+    EXPECT_GT(a.count(), 1000u) << "the frame should show the overlay's text";
+    for (const char* name : {"svg", "pdf"}) {
+      const test::Image theirs = test::read_image(dir / (std::string(name) + ".png"));
+      ASSERT_EQ(theirs.width, ours.width) << name;
+      const test::Mask b =
+          test::half_maximum_mask(theirs, test::corner_colour(theirs), kPeakRadius, kPeakFloor);
+      const double iou = test::intersection_over_union(a, b);
+      const double iou_shifted = test::intersection_over_union(a, shifted(b));
+      std::printf("[vector text] %s %s: ink %zu px (raster) vs %zu px, IoU %.3f (shifted: %.3f)\n",
+                  strokes ? "with strokes" : "text only", name, a.count(), b.count(), iou,
+                  iou_shifted);
+      EXPECT_GE(iou, kMinIou) << name << ": masks in " << dir;
+      EXPECT_LT(iou_shifted, kMinIou) << "the check should see a one-pixel shift";
+      if (iou < kMinIou || std::getenv("NDRENDER_KEEP_MASKS")) {
+        test::write_mask(a, dir / "mask_raster.png");
+        test::write_mask(b, dir / (std::string("mask_") + name + ".png"));
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ndr

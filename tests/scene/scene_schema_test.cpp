@@ -60,6 +60,16 @@ TEST_F(SceneSchema, ListsExactlyTheParsersKeys) {
   EXPECT_EQ(property_names(def("tourTarget")), as_set(keys.at("tour target")));
   for (const std::string& type : shape_type_names())
     EXPECT_EQ(property_names(shape_variant(type)), as_set(keys.at("shape " + type))) << type;
+  EXPECT_EQ(property_names(schema_.at("properties").at("overlay")), as_set(keys.at("overlay")));
+  EXPECT_EQ(property_names(def("label")), as_set(keys.at("label")));
+  // Each item's object form (the last of its oneOf).
+  for (const auto& [name, section] :
+       std::vector<std::pair<const char*, const char*>>{{"overlayTitle", "overlay title"},
+                                                        {"overlayCounter", "overlay counter"},
+                                                        {"overlayAxes", "overlay axes"},
+                                                        {"overlayLegend", "overlay legend"},
+                                                        {"overlayColorBar", "overlay color bar"}})
+    EXPECT_EQ(property_names(def(name).at("oneOf").back()), as_set(keys.at(section))) << name;
 }
 
 TEST_F(SceneSchema, ListsTheSameNames) {

@@ -1,0 +1,254 @@
+#include "scene/overlay_builder.h"
+
+#include <cmath>
+
+#include "core/json_reader.h"
+#include "core/number_text.h"
+#include "core/srgb.h"
+#include "scene/color_map.h"
+#include "scene/overlay_text.h"
+
+namespace ndr {
+
+namespace {
+
+constexpr double kMaxFontSize = 1000;  // px
+constexpr double kMaxOffset = 1e5;     // px
+
+std::string name_of(const SourceLocation& where) {
+  return JsonDocument::value_name(where.json_path);
+}
+
+[[noreturn]] void fail(const SourceLocation& where, const std::string& message) {
+  throw InputError(where, message);
+}
+
+float in_range(const Located<double>& v, double lo, double hi, const std::string& expected) {
+  if (!(v.value >= lo && v.value <= hi))
+    fail(v.where, name_of(v.where) + " is " + number_text(v.value, 10) + "; expected " + expected);
+  return static_cast<float>(v.value);
+}
+
+float font_size(const Located<double>& v) {
+  return in_range(v, 1, kMaxFontSize, "a font size 1 … 1000 pixels");
+}
+
+const char* const kAnchorNames[] = {"top-left", "top",         "top-right", "left",        "center",
+                                    "right",    "bottom-left", "bottom",    "bottom-right"};
+
+Anchor anchor(const Located<std::string>& v) {
+  for (int i = 0; i < 9; ++i)
+    if (v.value == kAnchorNames[i]) return static_cast<Anchor>(i);
+  fail(v.where, "unknown anchor \"" + printable(v.value) +
+                    "\"; expected one of top-left, top, top-right, left, center, right, "
+                    "bottom-left, bottom, bottom-right");
+}
+
+OverlayPlacement placement(const OverlayItemDescription& d, Anchor fallback) {
+  OverlayPlacement p{fallback};
+  if (d.anchor) p.anchor = anchor(*d.anchor);
+  if (d.offset) {
+    if (d.offset->values.size() != 2)
+      fail(d.offset->where, name_of(d.offset->where) + " has " +
+                                std::to_string(d.offset->values.size()) +
+                                " numbers; expected an offset [dx, dy] in pixels");
+    const std::string expected = "an offset within ±100000 pixels";
+    p.dx = in_range(d.offset->values[0], -kMaxOffset, kMaxOffset, expected);
+    p.dy = in_range(d.offset->values[1], -kMaxOffset, kMaxOffset, expected);
+  }
+  if (d.size) p.size = font_size(*d.size);
+  return p;
+}
+
+std::string text(const Located<std::string>& v, std::size_t max_chars, const std::string& what) {
+  check_overlay_text(v.value, max_chars, v.where, what);
+  return v.value;
+}
+
+// "frame {frame} of {frames}" → pieces; "{{" and "}}" are braces.
+std::vector<CounterPiece> counter_format(const Located<std::string>& v) {
+  check_overlay_text(v.value, kMaxTitleChars, v.where, "the counter's format");
+  const std::string& s = v.value;
+  std::vector<CounterPiece> pieces;
+  std::string literal;
+  const auto expected = [&](const std::string& what) {
+    fail(v.where, "the counter's format \"" + printable(s) + "\" " + what +
+                      "; expected text with {frame}, {frames} or {time}, and {{ or }} for a brace");
+  };
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '{' && i + 1 < s.size() && s[i + 1] == '{') {
+      literal += '{';
+      ++i;
+    } else if (s[i] == '}' && i + 1 < s.size() && s[i + 1] == '}') {
+      literal += '}';
+      ++i;
+    } else if (s[i] == '{') {
+      const std::size_t close = s.find('}', i);
+      if (close == std::string::npos) expected("has a '{' without its '}'");
+      const std::string field = s.substr(i + 1, close - i - 1);
+      CounterPiece piece;
+      if (field == "frame") {
+        piece.kind = CounterPiece::kFrame;
+      } else if (field == "frames") {
+        piece.kind = CounterPiece::kFrames;
+      } else if (field == "time") {
+        piece.kind = CounterPiece::kTime;
+      } else {
+        expected("has the unknown field {" + printable(field, 20) + "}");
+      }
+      if (!literal.empty()) pieces.push_back({CounterPiece::kText, std::move(literal)});
+      literal.clear();
+      pieces.push_back(piece);
+      i = close;
+    } else if (s[i] == '}') {
+      expected("has a '}' without its '{'");
+    } else {
+      literal += s[i];
+    }
+  }
+  if (!literal.empty()) pieces.push_back({CounterPiece::kText, std::move(literal)});
+  return pieces;
+}
+
+int object_named(const Scene& scene, const Located<std::string>& name) {
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    if (scene.objects[i].name == name.value) return static_cast<int>(i);
+  std::string names;
+  for (std::size_t i = 0; i < scene.objects.size() && i < 8; ++i)
+    names += (i ? ", " : "") + printable(scene.objects[i].name, 30);
+  fail(name.where,
+       "no object is named \"" + printable(name.value) + "\"; expected one of " + names);
+}
+
+// x₀, x₁, …, x₁₂: "x" and the index in subscript digits.
+std::string default_axis_name(int i) {
+  static const char* const kSubscript[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+  std::string digits = std::to_string(i), name = "x";
+  for (const char d : digits) name += kSubscript[d - '0'];
+  return name;
+}
+
+}  // namespace
+
+std::vector<LegendEntry> legend_entries(const Scene& scene) {
+  std::vector<LegendEntry> entries;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const SceneObject& object = scene.objects[o];
+    const ColorKey& key = object.color_key;
+    if (!key.categories.empty()) {
+      for (std::size_t c = 0; c < key.categories.size(); ++c)
+        entries.push_back(
+            {key.categories[c], key.category_colors[c], static_cast<int>(o), static_cast<int>(c)});
+      continue;
+    }
+    LinearRgb color =
+        object.mesh.edges.empty() ? object.style.vertex_color : object.style.edge_color;
+    if (key.map) color = sample_color_map(*key.map, 0.5);
+    entries.push_back({object.name, color, static_cast<int>(o), -1});
+  }
+  return entries;
+}
+
+void build_overlay(const SceneDescription& d, Scene& scene) {
+  for (std::size_t o = 0; o < d.objects.size(); ++o) {
+    const ObjectDescription& od = d.objects[o];
+    SceneObject& object = scene.objects[o];
+    const auto vertices = object.mesh.vertices.cols();
+    for (const LabelDescription& l : od.labels) {
+      if (l.vertex.value < 0 || l.vertex.value >= vertices)
+        fail(l.vertex.where, "vertex index " + std::to_string(l.vertex.value) +
+                                 " is out of range; expected 0 … " + std::to_string(vertices - 1) +
+                                 " (the shape has " + std::to_string(vertices) + " vertices)");
+      object.labels.push_back(
+          {static_cast<std::uint32_t>(l.vertex.value), text(l.text, kMaxLabelChars, "the label")});
+    }
+  }
+  if (!d.overlay) return;
+  const OverlayDescription& od = *d.overlay;
+  Overlay& ov = scene.overlay;
+  if (od.font_size) ov.font_size = font_size(*od.font_size);
+  if (od.margin) ov.margin = in_range(*od.margin, 0, kMaxOffset, "a margin 0 … 100000 pixels");
+  if (od.color) {
+    for (const double x : {od.color->value.r, od.color->value.g, od.color->value.b})
+      if (!(x >= 0 && x <= 1))
+        fail(od.color->where, name_of(od.color->where) + " has the component " +
+                                  number_text(x, 10) + "; expected sRGB components 0 … 1");
+    ov.color_given = true;
+    ov.r = srgb_decode(od.color->value.r);
+    ov.g = srgb_decode(od.color->value.g);
+    ov.b = srgb_decode(od.color->value.b);
+  }
+  if (od.title && od.title->on) {
+    if (!od.title->text)
+      fail(od.title->where, "\"title\": true has no text; expected the title's text, a string");
+    ov.title = OverlayTitle{placement(*od.title, Anchor::kTop),
+                            text(*od.title->text, kMaxTitleChars, "the title")};
+  }
+  if (od.counter && od.counter->on) {
+    ov.counter = OverlayCounter{placement(*od.counter, Anchor::kBottomRight), {}};
+    ov.counter->pieces = od.counter->format ? counter_format(*od.counter->format)
+                                            : counter_format({"frame {frame}", od.counter->where});
+  }
+  if (od.axes && od.axes->on) {
+    const OverlayItemDescription& a = *od.axes;
+    OverlayAxes axes{placement(a, Anchor::kBottomLeft)};
+    if (a.length) axes.length = in_range(*a.length, 1, kMaxOffset, "a length 1 … 100000 pixels");
+    if (a.object) axes.object = object_named(scene, *a.object);
+    if (a.names) {
+      if (a.names->size() != static_cast<std::size_t>(scene.dim))
+        fail(a.names_where, name_of(a.names_where) + " lists " + std::to_string(a.names->size()) +
+                                " names; expected " + std::to_string(scene.dim) +
+                                ", one per axis (dim)");
+      for (const Located<std::string>& n : *a.names)
+        axes.names.push_back(text(n, kMaxLabelChars, "the axis name"));
+    } else {
+      for (int i = 0; i < scene.dim; ++i) axes.names.push_back(default_axis_name(i));
+    }
+    ov.axes = std::move(axes);
+  }
+  if (od.legend && od.legend->on) {
+    ov.legend = OverlayLegend{placement(*od.legend, Anchor::kTopRight)};
+    for (const LegendEntry& e : legend_entries(scene)) {
+      const ObjectDescription& object = d.objects[static_cast<std::size_t>(e.object)];
+      const std::string problem = overlay_text_problem(e.text, kMaxLabelChars);
+      if (problem.empty()) continue;
+      if (e.category >= 0) {
+        fail(object.shape.color_by->where,
+             "category \"" + overlay_text_echo(e.text) + "\" of column \"" +
+                 printable(scene.objects[e.object].color_key.column) + "\" " + problem +
+                 " and cannot be a legend entry; expected short printable categories, or no "
+                 "legend");
+      }
+      fail(object.name ? object.name->where : object.where,
+           "the object's name \"" + overlay_text_echo(e.text) + "\" " + problem +
+               " and cannot be a legend entry; expected a short printable \"name\", or no "
+               "legend");
+    }
+  }
+  if (od.color_bar && od.color_bar->on) {
+    const OverlayItemDescription& c = *od.color_bar;
+    OverlayColorBar bar{placement(c, Anchor::kRight)};
+    if (c.length) bar.length = in_range(*c.length, 1, kMaxOffset, "a length 1 … 100000 pixels");
+    if (c.object) {
+      bar.object = object_named(scene, *c.object);
+      if (!scene.objects[bar.object].color_key.map)
+        fail(c.object->where, "object \"" + printable(c.object->value) +
+                                  "\" takes no colours from numbers; expected an object with "
+                                  "\"color_by\" a numeric column");
+    } else {
+      bar.object = -1;
+      for (std::size_t o = 0; o < scene.objects.size() && bar.object < 0; ++o)
+        if (scene.objects[o].color_key.map) bar.object = static_cast<int>(o);
+      if (bar.object < 0)
+        fail(c.where,
+             "no object takes colours from numbers, so there is no colour bar to draw; "
+             "expected a points object with \"color_by\" a numeric column");
+    }
+    const ColorKey& key = scene.objects[bar.object].color_key;
+    bar.label = c.label ? text(*c.label, kMaxLabelChars, "the colour bar's label") : key.column;
+    check_overlay_text(bar.label, kMaxLabelChars, c.where, "the colour bar's label");
+    ov.color_bar = std::move(bar);
+  }
+}
+
+}  // namespace ndr
