@@ -138,8 +138,14 @@ class Layout {
     marks_.push_back(std::move(m));
   }
   void anchored_text(const std::string& t, const OverlayPlacement& p, double relative) {
-    const double size = size_of(p, relative);
-    const Extent e = measure_.measure(t, size);
+    double size = size_of(p, relative);
+    Extent e = measure_.measure(t, size);
+    // Wider than the picture within its margins (a long title on a thumbnail): smaller, to fit.
+    const double room = width() - 2 * margin_;
+    if (e.width > room && room > 0) {
+      size *= room / e.width;
+      e = measure_.measure(t, size);
+    }
     const auto [x, y] = place(p, e.width, e.height());
     text(t, x, y + e.ascent, size, e, color_);
   }
@@ -272,7 +278,7 @@ class Layout {
     const double size = size_of(b.place, 0.8);
     const double bar_w = 0.8 * s_;
     const double length = b.length > 0 ? b.length * k_ : 0.4 * height();
-    const double gap = 0.35 * size;
+    const double gap = 0.45 * size;
     const double values[3] = {key.high, 0.5 * (key.low + key.high), key.low};
     double widest = 0;
     std::string ticks[3];
@@ -297,19 +303,11 @@ class Layout {
     bar.h = length;
     bar.box = clipped_box(bar.x, bar.y, bar.x + bar_w, bar.y + length, width(), height());
     marks_.push_back(std::move(bar));
-    OverlayMark tick_lines;
-    tick_lines.kind = OverlayMark::kLines;
-    tick_lines.color = color_;
-    tick_lines.size = std::max(1.0, 0.08 * s_);
     for (int i = 0; i < 3; ++i) {
       const double y = top + 0.5 * length * i;
-      tick_lines.segments.push_back({x0 + bar_w, y, x0 + bar_w + 0.5 * gap, y});
       const Extent e = measure_.measure(ticks[i], size);
       text(ticks[i], x0 + bar_w + gap, y + 0.5 * e.height() - e.descent, size, e, color_);
     }
-    tick_lines.box = clipped_box(x0 + bar_w - 2, top - 2, x0 + bar_w + gap + 2, top + length + 2,
-                                 width(), height());
-    marks_.push_back(std::move(tick_lines));
   }
 
   const FrameRenderer& renderer_;

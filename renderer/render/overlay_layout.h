@@ -7,7 +7,8 @@
 // Layout (s = the font size, m = the margin, both × pixel_scale):
 //  - an item anchored at a corner or side sits m from the picture's edges there (centred along a
 //    side, or in the picture for "center"), then moved by its offset; its box is its text's logical
-//    extent (advance × ascent + descent), so the baseline does not move between frames;
+//    extent (advance × ascent + descent), so the baseline does not move between frames; a title or
+//    counter wider than the picture within its margins is made smaller to fit;
 //  - title 1.3 s, counter s; vertex labels 0.85 s, up and right of their vertex dot, with a halo
 //    of the background colour so that they stay legible over edges; hidden with their vertex;
 //  - the axis glyph: each axis e_i of the object's frame, from the frame's centre of the object,
@@ -17,7 +18,8 @@
 //    foreshortened axis (one along the removed directions) is short. Each labelled beyond its tip;
 //  - the legend: a swatch (0.7 s square) and the entry's text per row, rows 1.35 s apart;
 //  - the colour bar: a 0.8 s wide bar of the map, low at the bottom, `length` px tall (default
-//    40 % of the picture's height), the low, middle and high values beside it (3 significant
+//    40 % of the picture's height), the high, middle and low values beside its top, middle and
+//    bottom (3 significant
 //    digits), its label above.
 
 #include <string>

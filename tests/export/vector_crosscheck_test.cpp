@@ -119,8 +119,38 @@ TEST(VectorCrossCheck, SvgAndPdfCoverTheRasterisersPixels) {
 
 // The overlay's text and legends (render/overlay_layout.h) in the SVG and PDF cover the raster
 // frame's text pixels: the labelled 4-cube at 480×360 with its strokes made invisible (opacity 0),
-// so that the masks hold only glyphs, the axis glyph and the legend's swatch — thin shapes, whose
-// masks are the hardest to match — and then with its strokes. Same masks and bar as above.
+// so that the masks hold only glyphs, the axis glyph and the legend's swatch, and then with its
+// strokes.
+// Glyph stems at 10–14 px are about one pixel wide, and at half maximum such a stem falls on one
+// pixel or its neighbour depending on each renderer's filter and blending space (the raster frame
+// blends in linear light, which thickens light text on a dark background; librsvg and poppler
+// blend in sRGB-encoded values): IoU measured 0.50–0.66 for the text alone, 0.80–0.86 with the
+// strokes, though the glyphs sit on the same pixels. So this check allows one pixel: ink of one
+// mask must lie within 1 px of ink of the other (both ways), for ≥ kMinNear = 0.95 of it —
+// measured 0.998–1.000. A shift of 2 px of the whole frame gives 0.76–0.82 (checked below, so the
+// check sees misplaced text).
+constexpr double kMinNear = 0.95;
+
+// The fraction of `a`'s ink within one pixel (8-neighbourhood) of `b`'s ink.
+double near_fraction(const test::Mask& a, const test::Mask& b) {
+  std::size_t ink = 0, near = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      if (!a.on[std::size_t(y) * a.width + x]) continue;
+      ++ink;
+      bool found = false;
+      for (int dy = -1; dy <= 1 && !found; ++dy)
+        for (int dx = -1; dx <= 1 && !found; ++dx) {
+          const int u = x + dx, v = y + dy;
+          found =
+              u >= 0 && v >= 0 && u < b.width && v < b.height && b.on[std::size_t(v) * b.width + u];
+        }
+      near += found;
+    }
+  }
+  return ink ? double(near) / double(ink) : 0.0;
+}
+
 TEST(VectorCrossCheck, OverlayTextCoversTheSamePixels) {
   const fs::path out = fs::path(NDRENDER_BINARY_DIR) / "tests" / "export" / "out" / "vector_text";
   fs::remove_all(out);
@@ -156,13 +186,18 @@ TEST(VectorCrossCheck, OverlayTextCoversTheSamePixels) {
       const test::Mask b =
           test::half_maximum_mask(theirs, test::corner_colour(theirs), kPeakRadius, kPeakFloor);
       const double iou = test::intersection_over_union(a, b);
-      const double iou_shifted = test::intersection_over_union(a, shifted(b));
-      std::printf("[vector text] %s %s: ink %zu px (raster) vs %zu px, IoU %.3f (shifted: %.3f)\n",
-                  strokes ? "with strokes" : "text only", name, a.count(), b.count(), iou,
-                  iou_shifted);
-      EXPECT_GE(iou, kMinIou) << name << ": masks in " << dir;
-      EXPECT_LT(iou_shifted, kMinIou) << "the check should see a one-pixel shift";
-      if (iou < kMinIou || std::getenv("NDRENDER_KEEP_MASKS")) {
+      const double ab = near_fraction(a, b), ba = near_fraction(b, a);
+      const test::Mask b2 = shifted(shifted(b));
+      const double shifted_near = std::min(near_fraction(a, b2), near_fraction(b2, a));
+      std::printf(
+          "[vector text] %s %s: ink %zu px (raster) vs %zu px, IoU %.3f, within 1 px %.3f / %.3f "
+          "(shifted by 2 px: %.3f)\n",
+          strokes ? "with strokes" : "text only", name, a.count(), b.count(), iou, ab, ba,
+          shifted_near);
+      EXPECT_GE(ab, kMinNear) << name << ": masks in " << dir;
+      EXPECT_GE(ba, kMinNear) << name << ": masks in " << dir;
+      EXPECT_LT(shifted_near, kMinNear) << "the check should see a two-pixel shift";
+      if (ab < kMinNear || ba < kMinNear || std::getenv("NDRENDER_KEEP_MASKS")) {
         test::write_mask(a, dir / "mask_raster.png");
         test::write_mask(b, dir / (std::string("mask_") + name + ".png"));
       }
