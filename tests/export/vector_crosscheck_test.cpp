@@ -25,6 +25,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "image_masks.h"
@@ -176,6 +178,16 @@ TEST(VectorCrossCheck, OverlayTextCoversTheSamePixels) {
         "' '" + svg.string() + "'");
     run(std::string(NDRENDER_PDFTOPPM) + " -png -singlefile -scale-to-x 480 -scale-to-y 360 '" +
         pdf.string() + "' '" + (dir / "pdf").string() + "'");
+    // The PDF holds the text as text: poppler's pdftotext (beside pdftoppm) reads the title back.
+    const fs::path pdftotext = fs::path(NDRENDER_PDFTOPPM).parent_path() / "pdftotext";
+    run("'" + pdftotext.string() + "' '" + pdf.string() + "' '" + (dir / "pdf.txt").string() + "'");
+    {
+      std::ifstream in(dir / "pdf.txt");
+      const std::string words((std::istreambuf_iterator<char>(in)), {});
+      EXPECT_NE(words.find("A 4-cube turning in the x₀x₃ and x₁x₂ planes"), std::string::npos)
+          << words;
+      EXPECT_NE(words.find("1111"), std::string::npos) << words;
+    }
     const test::Image ours = test::to_linear(test::read_image(raster));
     const test::Mask a =
         test::half_maximum_mask(ours, test::corner_colour(ours), kPeakRadius, kPeakFloor);
