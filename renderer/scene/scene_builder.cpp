@@ -26,6 +26,7 @@
 #include "scene/color_map.h"
 #include "scene/motion_builder.h"
 #include "scene/object_faces.h"
+#include "scene/overlay_builder.h"
 #include "scene/plane_rotation.h"
 #include "scene/point_data_style.h"
 #include "scene/scene_keys.h"
@@ -119,6 +120,7 @@ class Builder {
     s.camera = camera(d_.camera ? *d_.camera : no_camera);
     s.animation = animation();
     s.image = image();
+    build_overlay(d_, s);
     apply_spins(s);
     s.warnings = std::move(warnings_);
     return s;
