@@ -29,14 +29,19 @@ std::optional<View3dPoint> View3d::to_3d(std::vector<double>& y) const {
 }
 
 void View3d::vertices(int object, double t, std::vector<std::optional<View3dPoint>>& out) const {
+  points(object, t, scene_.objects[object].mesh.vertices, out);
+}
+
+void View3d::points(int object, double t, const Eigen::MatrixXd& in,
+                    std::vector<std::optional<View3dPoint>>& out) const {
   const SceneObject& o = scene_.objects[object];
   const AffineMap map = view_from_object(scene_, o, t);
-  const Eigen::Index count = o.mesh.vertices.cols();
+  const Eigen::Index count = in.cols();
   out.assign(static_cast<std::size_t>(count), std::nullopt);
   std::vector<double> y(static_cast<std::size_t>(scene_.dim));
   Eigen::Map<Eigen::VectorXd> view(y.data(), scene_.dim);
   for (Eigen::Index j = 0; j < count; ++j) {
-    view.noalias() = map.linear * o.mesh.vertices.col(j) + map.offset;
+    view.noalias() = map.linear * in.col(j) + map.offset;
     out[static_cast<std::size_t>(j)] = to_3d(y);
   }
 }

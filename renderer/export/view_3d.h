@@ -42,6 +42,9 @@ class View3d {
 
   // Every vertex of `object` at time t (frames).
   void vertices(int object, double t, std::vector<std::optional<View3dPoint>>& out) const;
+  // Any points of the object's frame (n×P, e.g. cell-shrunk copies of its vertices) at time t.
+  void points(int object, double t, const Eigen::MatrixXd& in,
+              std::vector<std::optional<View3dPoint>>& out) const;
   // One mesh vertex at time t.
   std::optional<View3dPoint> vertex(int object, std::uint32_t v, double t) const;
 
