@@ -1,10 +1,12 @@
-// `ndrender export gltf SCENE -o FILE.glb|FILE.gltf [--frames A-B] [--max-keys N] [--step]`
+// `ndrender export gltf SCENE -o FILE.glb|FILE.gltf [--frames A-B] [--max-keys N] [--step]
+//                        [--edges lines|tubes|ribbons] [--edge-radius PX] [--faces]`
 // `ndrender export pov  SCENE [-o DIR] [--frames A-B] [--render] [--look flat|beauty] [--jobs N]
 //                            [--width W] [--height H]`
 //
-// gltf: the animation as a glTF 2.0 line mesh (LINES edges, POINTS vertices and trail dots,
-//       COLOR_0 with the depth cue baked in, morph targets + a weights track;
-//       export/gltf_exporter.h).
+// gltf: the animation as a glTF 2.0 mesh (LINES edges, or tubes/ribbons as TRIANGLES; POINTS
+//       vertices and trail dots; with --faces the style's faces or cells as blended TRIANGLES;
+//       COLOR_0 with the depth cue baked in, morph targets + a weights track, a camera node on
+//       ndrender's last eye; export/gltf_exporter.h).
 // pov:  one POV-Ray scene per frame, DIR/frame_0000.pov …, whose camera performs ndrender's last
 //       projection step and framing (export/pov_exporter.h); --render runs povray on them, in
 //       parallel, into DIR/frame_0000.png …. Default DIR: out/<scene name>/pov.
@@ -36,6 +38,9 @@ struct GltfCommandOptions {
   std::string frames;
   int max_keys = kDefaultGltfMaxKeys;
   bool step = false;
+  std::string edges = "lines";
+  double edge_radius = 0;
+  bool faces = false;
 };
 
 struct PovCommandOptions {
@@ -50,6 +55,8 @@ struct PovCommandOptions {
 };
 
 int run_gltf(const GltfCommandOptions& o) {
+  if (o.edge_radius > 0 && o.edges == "lines")
+    throw InputError("--edge-radius: only for --edges tubes or ribbons (lines have no radius)");
   check_gltf_output_path(o.output);  // a bad path fails before the scene is even read
   const Scene scene = load_scene(o.scene);
   print_scene_warnings(scene);
@@ -58,6 +65,11 @@ int run_gltf(const GltfCommandOptions& o) {
     options.frames = parse_frame_range(o.frames, scene.animation.frame_count, "--frames");
   options.max_keys = o.max_keys;
   options.interpolation = o.step ? KeyInterpolation::kStep : KeyInterpolation::kLinear;
+  options.edges = o.edges == "tubes"     ? GltfEdges::kTubes
+                  : o.edges == "ribbons" ? GltfEdges::kRibbons
+                                         : GltfEdges::kLines;
+  options.edge_radius_px = o.edge_radius;
+  options.faces = o.faces;
   export_gltf(scene, o.output, options);
   const int frames = options.frames ? options.frames->last - options.frames->first + 1
                                     : scene.animation.frame_count;
@@ -110,6 +122,19 @@ void add_export_command(CLI::App& app, CommandResult& result) {
   gltf->add_flag(
       "--step", g->step,
       "STEP interpolation: hold each keyed frame (default LINEAR: cross-fade between keys)");
+  gltf->add_option("--edges", g->edges,
+                   "lines: glTF LINES (1 px in WebGL, not rendered by Blender); tubes or ribbons: "
+                   "triangles as wide as the picture's strokes")
+      ->check(CLI::IsMember({"lines", "tubes", "ribbons"}))
+      ->capture_default_str();
+  add_real_option(*gltf, "--edge-radius", g->edge_radius,
+                  "Radius of tubes and ribbons in pixels of the scene's picture (default: half "
+                  "the style's edge width)",
+                  {0.0, 1000.0, true})
+      ->default_str("");
+  gltf->add_flag("--faces", g->faces,
+                 "Add the faces (or shrunk, coloured cells) the style draws, as alpha-blended "
+                 "TRIANGLES");
   gltf->callback([g, &result] { result.exit_code = run_gltf(*g); });
 
   auto p = std::make_shared<PovCommandOptions>();

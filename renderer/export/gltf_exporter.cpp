@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include "core/error.h"
+#include "export/face_drawing.h"
 #include "export/gltf_writer.h"
 #include "render/eye_clearance.h"
 #include "render/trail.h"
@@ -32,13 +34,29 @@ bool depth_cued(const ObjectStyle& s) {
   return s.depth_cue != DepthCue::kNone && s.depth_cue_strength > 0;
 }
 
-std::size_t estimate_bytes(const Scene& scene, std::size_t keys) {
+std::size_t estimate_bytes(const Scene& scene, std::size_t keys, const GltfExportOptions& options) {
   std::size_t bytes = keys > 1 ? 4 * keys * keys : 0;  // times + weights
   for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
     const SceneObject& obj = scene.objects[o];
     const std::size_t v = static_cast<std::size_t>(obj.mesh.vertices.cols());
     const std::size_t colour_keys = depth_cued(obj.style) ? keys : 1;
-    bytes += 12 * v * keys + 16 * v * colour_keys + 8 * obj.mesh.edges.size();
+    bytes += 12 * v * keys + 16 * v * colour_keys;
+    const std::size_t e = obj.mesh.edges.size();
+    switch (options.edges) {
+      case GltfEdges::kLines:
+        bytes += 8 * e;
+        break;
+      case GltfEdges::kTubes:  // 2·sides vertices and 2·sides triangles per edge
+        bytes += e * kGltfTubeSides * (2 * (12 * keys + 16 * colour_keys) + 24);
+        break;
+      case GltfEdges::kRibbons:  // 4 vertices, 2 triangles
+        bytes += e * (4 * (12 * keys + 16 * colour_keys) + 24);
+        break;
+    }
+    if (options.faces) {
+      const std::size_t p = face_drawing_points(obj);
+      bytes += p * (12 * keys + 16 * colour_keys) + 12 * p;  // triangles: fewer than corners
+    }
     if (obj.style.vertex_radius_px > 0) bytes += 16 * v * colour_keys;
     for (int t = 0; t < static_cast<int>(obj.trails.size()); ++t) {
       const std::size_t dots = trail_dot_frames(scene, o, t).size() * obj.trails[t].vertices.size();
@@ -85,7 +103,7 @@ std::vector<int> checked_key_frames(const Scene& scene, const GltfExportOptions&
                      std::to_string(kMaxGltfMaxKeys));
   }
   const std::vector<int> keys = gltf_key_frames(range.first, range.last, options.max_keys);
-  const std::size_t bytes = estimate_bytes(scene, keys.size());
+  const std::size_t bytes = estimate_bytes(scene, keys.size(), options);
   if (bytes > kMaxGltfBufferBytes) {
     std::size_t vertices = 0;
     for (const auto& o : scene.objects)
@@ -162,18 +180,161 @@ void add_vertex_streams(LineMesh& mesh, const View3d& view, int o, const std::ve
   }
 }
 
-// The "edges" LINES primitive (loops on one vertex draw nothing) and the "vertices" POINTS.
-void add_edge_and_vertex_primitives(LineMesh& mesh, const SceneObject& obj) {
-  LinePrimitive edges{"edges", LineMode::kLines, 0, 0, {}};
-  edges.indices.reserve(2 * obj.mesh.edges.size());
+// The edges that draw something (loops on one vertex draw nothing).
+std::vector<Edge> drawn_edges(const SceneObject& obj) {
+  std::vector<Edge> out;
+  out.reserve(obj.mesh.edges.size());
   for (const Edge& e : obj.mesh.edges) {
-    if (e[0] == e[1]) continue;
+    if (e[0] != e[1]) out.push_back(e);
+  }
+  return out;
+}
+
+// The "edges" LINES primitive.
+void add_edge_lines(LineMesh& mesh, const SceneObject& obj) {
+  LinePrimitive edges{"edges", LineMode::kLines, 0, 0, {}};
+  for (const Edge& e : drawn_edges(obj)) {
     edges.indices.push_back(e[0]);
     edges.indices.push_back(e[1]);
   }
   if (!edges.indices.empty()) mesh.primitives.push_back(std::move(edges));
-  if (obj.style.vertex_radius_px > 0)
-    mesh.primitives.push_back({"vertices", LineMode::kPoints, 0, 1, {}});
+}
+
+// The cross-section's axes n₁, n₂ for an edge a → b (view coordinates): n₁ ⟂ the edge and the
+// view direction, n₂ = u × n₁ (gltf_exporter.h).
+std::pair<Eigen::Vector3d, Eigen::Vector3d> section_axes(const Eigen::Vector3d& a,
+                                                         const Eigen::Vector3d& b,
+                                                         const PovLastStep& step) {
+  Eigen::Vector3d u = b - a;
+  const double len = u.norm();
+  u = len > 0 ? Eigen::Vector3d(u / len) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d eye(0, 0, -step.eye_distance);
+  const Eigen::Vector3d v =
+      step.perspective ? Eigen::Vector3d(0.5 * (a + b) - eye) : Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d n1 = u.cross(v);
+  if (!(n1.norm() > 1e-9 * std::max(1.0, v.norm()))) {
+    // The edge points at the eye: any axis across it.
+    n1 = u.cross(std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY());
+  }
+  n1.normalize();
+  return {n1, u.cross(n1)};
+}
+
+// Edges as tubes or ribbons: a stream of their own (positions and edge colours per key) and a
+// TRIANGLES primitive "edges" over it.
+void add_edge_geometry(LineMesh& mesh, const View3d& view, int o, const std::vector<int>& keys,
+                       const GltfExportOptions& options) {
+  const Scene& scene = view.scene();
+  const SceneObject& obj = scene.objects[o];
+  const ObjectStyle& style = obj.style;
+  const std::vector<Edge> edges = drawn_edges(obj);
+  if (edges.empty()) return;
+  const bool tubes = options.edges == GltfEdges::kTubes;
+  const int ring = tubes ? kGltfTubeSides : 2;  // vertices around each end
+  const auto per_edge = static_cast<Eigen::Index>(2 * ring);
+  const auto nv = static_cast<Eigen::Index>(edges.size()) * per_edge;
+  const double radius_px =
+      options.edge_radius_px > 0 ? options.edge_radius_px : 0.5 * style.edge_width_px;
+  const PovLastStep& step = view.last_step();
+  const PovImageFraming framing = view.image_framing();
+  const bool cued = depth_cued(style);
+
+  KeyedPositions positions;
+  KeyedColors colours;
+  std::vector<std::optional<View3dPoint>> pts;
+  for (int f : keys) {
+    view.vertices(o, f, pts);
+    Eigen::Matrix3Xf p(3, nv);
+    Eigen::Matrix4Xf c(4, nv);
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      const View3dPoint& a = *pts[edges[k][0]];  // present: add_vertex_streams checked them
+      const View3dPoint& b = *pts[edges[k][1]];
+      const auto [n1, n2] = section_axes(a.p, b.p, step);
+      const Eigen::Index base = static_cast<Eigen::Index>(k) * per_edge;
+      for (int end = 0; end < 2; ++end) {
+        const View3dPoint& q = end == 0 ? a : b;
+        const double r = pixels_to_world(step, framing, q.p, radius_px);
+        const Eigen::Vector4f colour = view.cued_colour(style.edge_color, style, q.depth);
+        for (int j = 0; j < ring; ++j) {
+          Eigen::Vector3d offset;
+          if (tubes) {
+            const double t = 2 * M_PI * j / ring;
+            offset = r * (std::cos(t) * n1 + std::sin(t) * n2);
+          } else {
+            offset = (j == 0 ? r : -r) * n1;
+          }
+          p.col(base + end * ring + j) = gltf_from_view3(q.p + offset);
+          c.col(base + end * ring + j) = colour;
+        }
+      }
+    }
+    positions.keys.push_back(std::move(p));
+    if (cued || colours.keys.empty()) colours.keys.push_back(std::move(c));
+  }
+  LinePrimitive prim{"edges",
+                     LineMode::kTriangles,
+                     static_cast<int>(mesh.positions.size()),
+                     static_cast<int>(mesh.colors.size()),
+                     {}};
+  prim.indices.reserve(edges.size() * (tubes ? 6 * ring : 6));
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const auto base = static_cast<std::uint32_t>(k * per_edge);
+    const auto r = static_cast<std::uint32_t>(ring);
+    if (tubes) {
+      for (std::uint32_t j = 0; j < r; ++j) {
+        const std::uint32_t a0 = base + j, a1 = base + (j + 1) % r;
+        const std::uint32_t b0 = a0 + r, b1 = a1 + r;
+        prim.indices.insert(prim.indices.end(), {a0, a1, b0, a1, b1, b0});
+      }
+    } else {
+      prim.indices.insert(prim.indices.end(),
+                          {base, base + 1, base + 2, base + 1, base + 3, base + 2});
+    }
+  }
+  mesh.positions.push_back(std::move(positions));
+  mesh.colors.push_back(std::move(colours));
+  mesh.primitives.push_back(std::move(prim));
+}
+
+// The faces or cells of the style (face_drawing.h) as a TRIANGLES primitive over their own
+// stream: positions and depth-cued face colours (alpha × face_opacity) per key.
+void add_faces(LineMesh& mesh, const View3d& view, int o, const std::vector<int>& keys) {
+  const Scene& scene = view.scene();
+  const SceneObject& obj = scene.objects[o];
+  const FaceDrawing d = face_drawing(obj);
+  if (d.empty()) return;
+  const ObjectStyle& style = obj.style;
+  const bool cued = depth_cued(style);
+  const Eigen::Index np = d.points.cols();
+  KeyedPositions positions;
+  KeyedColors colours;
+  std::vector<std::optional<View3dPoint>> pts;
+  for (int f : keys) {
+    view.points(o, f, d.points, pts);
+    Eigen::Matrix3Xf p(3, np);
+    Eigen::Matrix4Xf c(4, np);
+    for (Eigen::Index j = 0; j < np; ++j) {
+      const auto& q = pts[static_cast<std::size_t>(j)];
+      // Inside the convex hull of vertices in front of the eyes, so in front too; kept as a check.
+      if (!q) behind_eye(scene, obj, static_cast<std::uint32_t>(j), f);
+      p.col(j) = gltf_from_view3(q->p);
+      c.col(j) = view.cued_colour(d.colors[static_cast<std::size_t>(j)], style, q->depth);
+      c(3, j) *= d.opacity;
+    }
+    positions.keys.push_back(std::move(p));
+    if (cued || colours.keys.empty()) colours.keys.push_back(std::move(c));
+  }
+  LinePrimitive prim{"faces",
+                     LineMode::kTriangles,
+                     static_cast<int>(mesh.positions.size()),
+                     static_cast<int>(mesh.colors.size()),
+                     {}};
+  prim.indices.reserve(3 * d.triangles.size());
+  for (const Triangle& t : d.triangles) prim.indices.insert(prim.indices.end(), t.begin(), t.end());
+  mesh.positions.push_back(std::move(positions));
+  mesh.colors.push_back(std::move(colours));
+  mesh.primitives.push_back(std::move(prim));
+  mesh.extras["faces_drawn"] = d.polygons;
 }
 
 // Trail t as stream 1 + t: one point per (trail vertex, dot frame), at the dot's fixed position
@@ -249,15 +410,95 @@ LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& 
                    {"edges", obj.mesh.edges.size()},
                    {"gaussian", obj.gaussian.has_value()}};
     add_vertex_streams(mesh, view, o, keys);
-    add_edge_and_vertex_primitives(mesh, obj);
+    // Primitives in this order: edges, vertices, trails, faces (gltf_expect's order too).
+    if (options.edges == GltfEdges::kLines)
+      add_edge_lines(mesh, obj);
+    else if (obj.style.edge_width_px > 0)
+      add_edge_geometry(mesh, view, o, keys, options);
+    if (obj.style.vertex_radius_px > 0)
+      mesh.primitives.push_back({"vertices", LineMode::kPoints, 0, 1, {}});
     for (int t = 0; t < static_cast<int>(obj.trails.size()); ++t) add_trail(mesh, view, o, t, keys);
+    if (options.faces) add_faces(mesh, view, o, keys);
     if (!mesh.primitives.empty()) a.meshes.push_back(std::move(mesh));
   }
   if (a.meshes.empty()) {
     throw InputError(SourceLocation{scene.source_path, 0, 0, ""},
                      "glTF export: the scene has nothing to draw");
   }
+  if (options.faces && std::none_of(scene.objects.begin(), scene.objects.end(),
+                                    [](const SceneObject& o) { return draws_faces(o); })) {
+    throw InputError(SourceLocation{scene.source_path, 0, 0, ""},
+                     "glTF export --faces: no object of the scene draws faces (a style with "
+                     "face_opacity above 0 on a shape with faces; scenes/README.md)");
+  }
+  a.camera = gltf_camera(view, a);
   return a;
+}
+
+GltfCamera gltf_camera(const View3d& view, const LineAnimation& a) {
+  const PovLastStep& step = view.last_step();
+  const PovImageFraming fr = view.image_framing();
+  const double f = step.focal_length, s = fr.scale;
+  GltfCamera cam;
+  cam.name = "ndrender camera";
+  cam.perspective = step.perspective;
+  Eigen::Vector3d forward(0, 0, -1);
+  if (step.perspective) {
+    cam.position = {0, 0, step.eye_distance};
+    forward = Eigen::Vector3d(fr.centre.x(), fr.centre.y(), -f).normalized();
+    cam.yfov = 2 * std::atan(0.5 * fr.height / (s * f));
+    cam.aspect = double(fr.width) / fr.height;
+  } else {
+    cam.xmag = 0.5 * fr.width / (s * f);
+    cam.ymag = 0.5 * fr.height / (s * f);
+  }
+  // The extent of everything exported, along the view.
+  double z_max = -std::numeric_limits<double>::infinity(), near = z_max, far = -z_max;
+  near = std::numeric_limits<double>::infinity();
+  far = 0;
+  for (const LineMesh& m : a.meshes) {
+    for (const KeyedPositions& stream : m.positions) {
+      for (const Eigen::Matrix3Xf& key : stream.keys) {
+        for (Eigen::Index j = 0; j < key.cols(); ++j) {
+          const Eigen::Vector3d p = key.col(j).cast<double>();
+          z_max = std::max(z_max, p.z());
+          if (step.perspective) {
+            const double along = (p - cam.position).dot(forward);
+            near = std::min(near, along);
+            far = std::max(far, along);
+          }
+        }
+      }
+    }
+  }
+  if (!std::isfinite(z_max)) z_max = 0;
+  if (!step.perspective) {
+    // In front of everything, looking along −z (glTF orthographic znear may be 0).
+    double z_min = z_max;
+    for (const LineMesh& m : a.meshes)
+      for (const KeyedPositions& stream : m.positions)
+        for (const Eigen::Matrix3Xf& key : stream.keys)
+          if (key.cols()) z_min = std::min<double>(z_min, key.row(2).minCoeff());
+    const double margin = 1.0 + 0.1 * (z_max - z_min);
+    cam.position = {fr.centre.x() / f, fr.centre.y() / f, z_max + margin};
+    cam.znear = 0.5 * margin;
+    cam.zfar = z_max - z_min + 2 * margin;
+    return cam;
+  }
+  const double fallback = 0.01 * step.eye_distance;
+  cam.znear = std::isfinite(near) && near > 0 ? 0.5 * near : fallback;
+  cam.zfar = std::max(2 * far, 2 * cam.znear);
+  // Camera frame: −z along `forward`, +y as close to glTF's +y as that allows.
+  const Eigen::Vector3d z = -forward;
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitY().cross(z).normalized();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Matrix3d r;
+  r.col(0) = x;
+  r.col(1) = y;
+  r.col(2) = z;
+  const Eigen::Quaterniond q(r);
+  cam.rotation = {q.x(), q.y(), q.z(), q.w()};
+  return cam;
 }
 
 void export_gltf(const Scene& scene, const std::filesystem::path& path,

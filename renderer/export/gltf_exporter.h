@@ -27,6 +27,36 @@
 // targets play everywhere. Key k is at time (frame_k − first)/fps, so the clip lasts
 // (last − first)/fps seconds. STEP interpolation (--step) holds each key instead.
 //
+// Edges as geometry (--edges tubes|ribbons): each edge a–b becomes, at every key, triangles
+// around its 3-D segment whose radius at each end is `edge_radius_px` pixels of ndrender's
+// picture (pixels_to_world, pov_camera.h: ρ = r·w/(s·f), w the end's distance from the last eye),
+// so that from the glTF camera they are as wide as the rasteriser's strokes. The cross-section's
+// first axis is n₁ = u × v / |u × v| (u the edge's direction, v the view direction from the eye to
+// the edge's middle; orthographic: v = z), n₂ = u × n₁: it turns with the edge and the view,
+// never flips between keys, so the morph between two keys does not twist the tube. A tube is an
+// open prism of kGltfTubeSides sides (2·sides vertices, 2·sides triangles); a ribbon a quad
+// a ± ρ_a·n₁, b ± ρ_b·n₁ facing the eye (2 triangles). Morph targets move their vertices like
+// any others; between keys the cross-section is the chord between the keys' sections (exact at
+// keys). The colour is each end's depth-cued edge colour. Materials of triangles are
+// double-sided.
+//
+// Faces (--faces): the object's FaceDrawing (face_drawing.h: its faces, which are the shrunk
+// cells' faces in their cells' colours when the style draws cells) as a "faces" TRIANGLES
+// primitive over its own vertex stream, each polygon
+// triangulated once in n-D (polygon_triangulation.h); COLOR_0 is the depth-cued face colour with
+// alpha × face_opacity, so the material is BLEND. Morph targets as for lines.
+//
+// Camera: a perspective (orthographic) camera node at ndrender's last eye, (0, 0, d₃) in glTF
+// axes, looking at the picture's centre, i.e. along the ray through the framing's centre c,
+// (c_x, c_y, −f) (orthographic: along −z from (c_x/f, c_y/f, in front of everything));
+// yfov = 2·atan(H/(2·s·f)), aspectRatio = W/H (orthographic: xmag = W/(2·s·f), ymag = H/(2·s·f)).
+// With c = 0 (a framing centred on the eye's axis, as for the symmetric polytopes) the viewer's
+// picture is ndrender's exactly; otherwise glTF has no off-centre window, so the camera is turned
+// towards c instead, which shows every point on its own ray (no parallax) but on a plane tilted by
+// atan(|c|/f): ExportGltf's three.js check states the error in pixels.
+// znear and zfar are half the nearest and twice the farthest distance along the view of any
+// exported vertex.
+//
 // extras: the glTF scene has n, the source scene, fps, the frame range, the keyed frames and the
 // axis convention; each node has its object's name and counts.
 //
@@ -46,12 +76,20 @@
 namespace ndr {
 
 inline constexpr int kDefaultGltfMaxKeys = 128;
+inline constexpr int kGltfTubeSides = 8;      // a tube's cross-section: a regular octagon
 inline constexpr int kMaxGltfMaxKeys = 4096;  // 4096² weights = 64 MiB: the most --max-keys allows
+
+// How edges go into the file: LINES (1 px wide in WebGL, not rendered by Blender), or real
+// triangles that viewers draw with their width.
+enum class GltfEdges { kLines, kTubes, kRibbons };
 
 struct GltfExportOptions {
   std::optional<FrameRange> frames;  // default: the whole animation
   int max_keys = kDefaultGltfMaxKeys;
   KeyInterpolation interpolation = KeyInterpolation::kLinear;
+  GltfEdges edges = GltfEdges::kLines;
+  double edge_radius_px = 0;  // tubes and ribbons: radius in pixels (0: half the edge width)
+  bool faces = false;         // the faces and cells the style draws (face_drawing.h)
 };
 
 // The keyed frames of [first, last] under a cap of max_keys (≥ 2 when last > first): every frame,
@@ -64,6 +102,9 @@ inline Eigen::Vector3f gltf_from_view3(const Eigen::Vector3d& p) {
 }
 
 LineAnimation build_line_animation(const View3d& view, const GltfExportOptions& options);
+
+// The camera of the header comment, for the exported positions of `animation`.
+GltfCamera gltf_camera(const View3d& view, const LineAnimation& animation);
 
 // Loads nothing: exports an already built scene to `path` (.glb or .gltf), atomically.
 void export_gltf(const Scene& scene, const std::filesystem::path& path,

@@ -149,28 +149,30 @@ class ModelBuilder {
                     std::move(mx));
   }
 
-  // The unlit material (colour = COLOR_0 × baseColorFactor, no lighting), opaque or blended: added
-  // on first use.
-  int material(bool blend) {
-    int& index = blend ? blend_material_ : opaque_material_;
+  // The unlit material (colour = COLOR_0 × baseColorFactor, no lighting), opaque or blended, and
+  // double-sided for triangles (faces and ribbons have no front): added on first use.
+  int material(bool blend, bool double_sided) {
+    int& index = materials_[blend][double_sided];
     if (index >= 0) return index;
     tg::Material mat;
-    mat.name = blend ? "ndrender unlit (blend)" : "ndrender unlit";
+    mat.name = std::string(blend ? "ndrender unlit (blend)" : "ndrender unlit") +
+               (double_sided ? " double-sided" : "");
     mat.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
     mat.pbrMetallicRoughness.metallicFactor =
         0.0;  // the fallback for viewers without the extension
     mat.pbrMetallicRoughness.roughnessFactor = 1.0;
     mat.alphaMode = blend ? "BLEND" : "OPAQUE";
+    mat.doubleSided = double_sided;
     mat.extensions["KHR_materials_unlit"] = tg::Value(tg::Value::Object());
     m_.materials.push_back(mat);
     index = static_cast<int>(m_.materials.size()) - 1;
     return index;
   }
-  bool uses_materials() const { return opaque_material_ >= 0 || blend_material_ >= 0; }
+  bool uses_materials() const { return !m_.materials.empty(); }
 
  private:
   tg::Model& m_;
-  int opaque_material_ = -1, blend_material_ = -1;
+  int materials_[2][2] = {{-1, -1}, {-1, -1}};  // [blend][double-sided]
 };
 
 void check_animation(const LineAnimation& a) {
@@ -219,6 +221,10 @@ void check_animation(const LineAnimation& a) {
         throw InputError("glTF export: primitive '" + p.name +
                          "' has an odd number of line indices");
       }
+      if (p.mode == LineMode::kTriangles && p.indices.size() % 3 != 0) {
+        throw InputError("glTF export: primitive '" + p.name +
+                         "' has a number of triangle indices that is not a multiple of 3");
+      }
       for (auto i : p.indices) {
         if (i >= nv)
           throw InputError("glTF export: primitive '" + printable(p.name) +
@@ -235,6 +241,14 @@ bool has_translucency(const KeyedColors& c) {
   return false;
 }
 
+// Whether some primitive draws position stream s (positions) or colour stream s: streams that
+// none draws are left out of the file (the validator would report unused accessors).
+bool stream_used(const LineMesh& mesh, std::size_t s, bool positions) {
+  return std::any_of(mesh.primitives.begin(), mesh.primitives.end(), [&](const LinePrimitive& p) {
+    return static_cast<std::size_t>(positions ? p.positions : p.colors) == s;
+  });
+}
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return std::tolower(ch); });
   return s;
@@ -247,11 +261,15 @@ std::size_t gltf_buffer_bytes(const LineAnimation& a) {
   const std::size_t targets = k > 0 ? k - 1 : 0;
   std::size_t bytes = 0;
   for (const auto& mesh : a.meshes) {
-    for (const auto& s : mesh.positions) {
-      if (!s.keys.empty()) bytes += 12 * static_cast<std::size_t>(s.keys[0].cols()) * (1 + targets);
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      const auto& s = mesh.positions[i];
+      if (!s.keys.empty() && stream_used(mesh, i, true))
+        bytes += 12 * static_cast<std::size_t>(s.keys[0].cols()) * (1 + targets);
     }
-    for (const auto& c : mesh.colors) {
-      if (!c.keys.empty()) bytes += 16 * static_cast<std::size_t>(c.keys[0].cols()) * c.keys.size();
+    for (std::size_t i = 0; i < mesh.colors.size(); ++i) {
+      const auto& c = mesh.colors[i];
+      if (!c.keys.empty() && stream_used(mesh, i, false))
+        bytes += 16 * static_cast<std::size_t>(c.keys[0].cols()) * c.keys.size();
     }
     for (const auto& p : mesh.primitives) bytes += 4 * p.indices.size();
   }
@@ -272,7 +290,7 @@ std::vector<StreamAccessors> position_accessors(ModelBuilder& b, const LineMesh&
   std::vector<StreamAccessors> out(mesh.positions.size());
   for (std::size_t s = 0; s < mesh.positions.size(); ++s) {
     const auto& keys = mesh.positions[s].keys;
-    if (keys[0].cols() == 0) continue;
+    if (keys[0].cols() == 0 || !stream_used(mesh, s, true)) continue;
     out[s].base = b.attribute<3>(keys[0], true);
     for (std::size_t j = 1; j < nkeys; ++j) {
       const Eigen::Matrix3Xf delta = keys[j] - keys[0];
@@ -287,7 +305,7 @@ std::vector<StreamAccessors> colour_accessors(ModelBuilder& b, const LineMesh& m
   std::vector<StreamAccessors> out(mesh.colors.size());
   for (std::size_t s = 0; s < mesh.colors.size(); ++s) {
     const auto& keys = mesh.colors[s].keys;
-    if (keys[0].cols() == 0) continue;
+    if (keys[0].cols() == 0 || !stream_used(mesh, s, false)) continue;
     // COLOR_0 must lie in [0, 1]; the clamp only guards against rounding in the caller's colours.
     const Eigen::Matrix4Xf base = keys[0].cwiseMax(0.0f).cwiseMin(1.0f);
     out[s].base = b.attribute<4>(base, false);
@@ -309,9 +327,11 @@ std::optional<tg::Primitive> gltf_primitive(ModelBuilder& b, const LineMesh& mes
                                             const std::vector<StreamAccessors>& col,
                                             std::size_t ntargets) {
   if (pos[p.positions].base < 0) return std::nullopt;
-  if (p.mode == LineMode::kLines && p.indices.empty()) return std::nullopt;
+  if (p.mode != LineMode::kPoints && p.indices.empty()) return std::nullopt;
   tg::Primitive gp;
-  gp.mode = p.mode == LineMode::kLines ? TINYGLTF_MODE_LINE : TINYGLTF_MODE_POINTS;
+  gp.mode = p.mode == LineMode::kLines       ? TINYGLTF_MODE_LINE
+            : p.mode == LineMode::kTriangles ? TINYGLTF_MODE_TRIANGLES
+                                             : TINYGLTF_MODE_POINTS;
   gp.attributes["POSITION"] = pos[p.positions].base;
   gp.attributes["COLOR_0"] = col[p.colors].base;
   if (!p.indices.empty()) {
@@ -320,7 +340,7 @@ std::optional<tg::Primitive> gltf_primitive(ModelBuilder& b, const LineMesh& mes
     gp.indices =
         b.accessor(v, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, p.indices.size(), TINYGLTF_TYPE_SCALAR);
   }
-  gp.material = b.material(has_translucency(mesh.colors[p.colors]));
+  gp.material = b.material(has_translucency(mesh.colors[p.colors]), p.mode == LineMode::kTriangles);
   for (std::size_t j = 0; j < ntargets; ++j) {
     std::map<std::string, int> target{{"POSITION", pos[p.positions].deltas[j]}};
     if (!col[p.colors].deltas.empty()) target["COLOR_0"] = col[p.colors].deltas[j];
@@ -362,6 +382,7 @@ void add_weights_animation(ModelBuilder& b, const LineAnimation& a, tg::Model& m
   tg::Animation anim;
   anim.name = gltf_string(a.animation_name);
   for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+    if (m.nodes[n].mesh < 0) continue;  // the camera node has no weights
     tg::AnimationSampler s;
     s.input = input;
     s.output = output;
@@ -401,6 +422,34 @@ bool add_mesh_node(ModelBuilder& b, const LineAnimation& a, const LineMesh& mesh
   return true;
 }
 
+// The camera node (after the mesh nodes, so that node k is still mesh k).
+void add_camera_node(const GltfCamera& c, tg::Model& m, tg::Scene& scene) {
+  tg::Camera cam;
+  cam.name = gltf_string(c.name);
+  if (c.perspective) {
+    cam.type = "perspective";
+    cam.perspective.yfov = c.yfov;
+    cam.perspective.aspectRatio = c.aspect;
+    cam.perspective.znear = c.znear;
+    cam.perspective.zfar = c.zfar;  // 0: tinygltf leaves it out (an infinite projection)
+  } else {
+    cam.type = "orthographic";
+    cam.orthographic.xmag = c.xmag;
+    cam.orthographic.ymag = c.ymag;
+    cam.orthographic.znear = c.znear;
+    cam.orthographic.zfar = c.zfar;
+  }
+  m.cameras.push_back(std::move(cam));
+  tg::Node node;
+  node.name = gltf_string(c.name);
+  node.camera = static_cast<int>(m.cameras.size()) - 1;
+  node.translation = {c.position.x(), c.position.y(), c.position.z()};
+  if (c.rotation != Eigen::Vector4d(0, 0, 0, 1))
+    node.rotation = {c.rotation[0], c.rotation[1], c.rotation[2], c.rotation[3]};
+  m.nodes.push_back(std::move(node));
+  scene.nodes.push_back(static_cast<int>(m.nodes.size()) - 1);
+}
+
 }  // namespace
 
 void build_gltf_model(const LineAnimation& a, tg::Model& m) {
@@ -422,6 +471,7 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
   scene.extras = to_value(a.extras);
   for (const auto& mesh : a.meshes) add_mesh_node(b, a, mesh, m, scene);
   if (scene.nodes.empty()) throw InputError("glTF export: the scene has nothing to draw");
+  if (a.camera) add_camera_node(*a.camera, m, scene);
   m.scenes.push_back(std::move(scene));
   m.defaultScene = 0;
   if (b.uses_materials()) m.extensionsUsed.push_back("KHR_materials_unlit");

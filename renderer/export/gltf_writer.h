@@ -4,10 +4,13 @@
 // the file's extension.
 //
 // Encoding (what viewers such as three.js and Blender play without any extra step):
-//  - every mesh becomes one node; each primitive is LINES (mode 1, edge index pairs) or POINTS
-//    (mode 0), always with `mode` set — tinygltf's default −1 would be read as TRIANGLES;
+//  - every mesh becomes one node; each primitive is LINES (mode 1, edge index pairs), POINTS
+//    (mode 0) or TRIANGLES (mode 4, index triples), always with `mode` set;
 //  - POSITION is key 0; COLOR_0 (float RGBA) carries the colour of key 0 with the depth cue baked
-//    in; the material is KHR_materials_unlit (BLEND when some alpha is below 1);
+//    in; the material is KHR_materials_unlit (BLEND when some alpha is below 1; double-sided for
+//    TRIANGLES, which have no front);
+//  - the camera, when the animation has one, is a node after the mesh nodes with the camera's
+//    translation and rotation; the weights channels target the mesh nodes only;
 //  - the animation is morph targets: key j ≥ 1 becomes target j−1 with the displacement
 //      ΔP_j = P_j − P_0  (and ΔC_j = C_j − C_0 as a COLOR_0 target when the colour changes),
 //    so that P(w) = P_0 + Σ_j w_j ΔP_j. A `weights` track holds, at key time t_k, the one-hot

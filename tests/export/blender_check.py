@@ -3,7 +3,9 @@
 # against gltf_expect's expectations: one mesh object per node, targets + 1 shape keys (Basis and
 # one per morph target), a shape-key action lasting duration × the scene's fps, and the last
 # expected frame's positions after frame_set() (Blender is z-up: (x, y, z)_glTF = (x, z, −y)_Blender).
-# Tolerance 1e-4 × extent, as three_check.mjs. Exit 0 = pass, 1 = mismatch.
+# Tolerance 1e-4 × extent, as three_check.mjs. Triangles (faces, tubes, ribbons) must arrive as
+# Blender polygons, one per triangle, and the file's camera as a camera object.
+# Exit 0 = pass, 1 = mismatch.
 import json
 import sys
 
@@ -42,13 +44,22 @@ for node in expect["nodes"]:
             if abs(length - expect["duration"] * fps) > 1.0:
                 problems.append(f"'{ob.name}': action spans {length:.2f} frames, expected {expect['duration'] * fps:.2f}")
 
+    triangles = sum(p["indices"] // 3 for p in node["primitives"] if p["mode"] == "TRIANGLES")
+    if len(ob.data.polygons) != triangles:
+        problems.append(f"'{ob.name}': {len(ob.data.polygons)} polygons, expected {triangles} triangles")
+
+if "camera" in expect:
+    cameras = [o for o in scene.objects if o.type == "CAMERA"]
+    if len(cameras) != 1:
+        problems.append(f"{len(cameras)} camera objects, expected 1")
+
 last = expect["frames"][-1]
 frame = last["time"] * fps  # Blender's importer puts t = 0 at frame 0
 scene.frame_set(int(frame), subframe=frame - int(frame))
 depsgraph = bpy.context.evaluated_depsgraph_get()
 for node in last["nodes"]:
     ob = objects.get(node["name"])
-    if ob is None or not node["primitives"]:
+    if ob is None or not node["primitives"] or "positions" not in node["primitives"][0]:
         continue
     # The first primitive's vertices are the mesh's first vertices (the importer appends primitives).
     want = node["primitives"][0]["positions"]

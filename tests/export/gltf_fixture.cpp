@@ -7,7 +7,9 @@
 //  - mesh "square": 4 vertices on the unit circle at angles φ_i(t) = π/2·i + t (t in keys 0..4,
 //    at 0.25 s apart), z = 0.3·t; edges i–(i+1) mod 4 as LINES, the vertices as POINTS; the edge
 //    colour fades linearly from white to blue over the keys;
-//  - mesh "trail": 3 points at (k, −1, 0) for k = 0, 1, 2 that move up by 0.5 per key, alpha 0.5.
+//  - mesh "trail": 3 points at (k, −1, 0) for k = 0, 1, 2 that move up by 0.5 per key, alpha 0.5;
+//  - the square's inside as TRIANGLES (0 1 2, 0 2 3) in a colour of alpha 0.4 (BLEND,
+//    double-sided), and a perspective camera on the +z axis looking at the origin.
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -46,9 +48,13 @@ LineAnimation make_animation() {
     square.colors[0].keys.push_back(c);
   }
   square.colors[1].keys.push_back(Eigen::Matrix4Xf::Constant(4, 4, 1.0f));  // static vertex colour
+  Eigen::Matrix4Xf fill(4, 4);
+  fill.colwise() = Eigen::Vector4f(0.2f, 0.6f, 0.3f, 0.4f);
+  square.colors.push_back({{fill}});
   ndr::LinePrimitive edges{"edges", ndr::LineMode::kLines, 0, 0, {0, 1, 1, 2, 2, 3, 3, 0}};
   ndr::LinePrimitive vertices{"vertices", ndr::LineMode::kPoints, 0, 1, {}};
-  square.primitives = {edges, vertices};
+  ndr::LinePrimitive inside{"faces", ndr::LineMode::kTriangles, 0, 2, {0, 1, 2, 0, 2, 3}};
+  square.primitives = {edges, vertices, inside};
   square.extras = {{"object", "square"}};
 
   ndr::LineMesh trail;
@@ -65,6 +71,13 @@ LineAnimation make_animation() {
   trail.colors[0].keys.push_back(tc);
   trail.primitives = {{"trail 0", ndr::LineMode::kPoints, 0, 0, {}}};
   a.meshes = {square, trail};
+  ndr::GltfCamera camera;
+  camera.position = {0, 0, 5};
+  camera.yfov = 0.8;
+  camera.aspect = 4.0 / 3.0;
+  camera.znear = 0.5;
+  camera.zfar = 20;
+  a.camera = camera;
   return a;
 }
 
@@ -98,7 +111,8 @@ int main(int argc, char** argv) {
       {{"name", "square"},
        {"primitives",
         {{{"name", "edges"}, {"mode", "LINES"}, {"vertices", 4}, {"indices", 8}},
-         {{"name", "vertices"}, {"mode", "POINTS"}, {"vertices", 4}, {"indices", 0}}}}},
+         {{"name", "vertices"}, {"mode", "POINTS"}, {"vertices", 4}, {"indices", 0}},
+         {{"name", "faces"}, {"mode", "TRIANGLES"}, {"vertices", 4}, {"indices", 6}}}}},
       {{"name", "trail"},
        {"primitives",
         {{{"name", "trail 0"}, {"mode", "POINTS"}, {"vertices", 3}, {"indices", 0}}}}}};
@@ -111,8 +125,9 @@ int main(int argc, char** argv) {
         {{"name", "square"},
          {"primitives",
           {{{"positions", flat(sq.positions[0].keys[k])}, {"colors", flat(sq.colors[0].keys[k])}},
+           {{"positions", flat(sq.positions[0].keys[k])}, {"colors", flat(sq.colors[1].keys[0])}},
            {{"positions", flat(sq.positions[0].keys[k])},
-            {"colors", flat(sq.colors[1].keys[0])}}}}},
+            {"colors", flat(sq.colors[2].keys[0])}}}}},
         {{"name", "trail"}, {"primitives", {{{"positions", flat(tr.positions[0].keys[k])}}}}}};
     expect["frames"].push_back(frame);
   }

@@ -5,7 +5,12 @@
 //  - the animation clip's duration = (last exported frame − first) / fps;
 //  - for each expected frame, AnimationMixer.setTime(frame / fps) gives that frame's positions
 //    (and colours, when given), computed on the CPU exactly as three's shader does:
-//      p = p_base + Σ_j influence_j · Δp_j   (glTF morph targets are relative).
+//      p = p_base + Σ_j influence_j · Δp_j   (glTF morph targets are relative);
+//    for tubes and ribbons ("rings"), the mean of each ring of vertices is the end of its edge and
+//    every ring vertex is the ring's radius from it (same tolerance);
+//  - the file's camera (GLTFLoader's PerspectiveCamera or OrthographicCamera, aspect from the
+//    file) projects the expected points onto the expected pixels of ndrender's picture, within
+//    the expectation's tolerance_px.
 // Tolerance: positions are float32 in the file; |error| ≤ 1e-4 · max(1, extent of the frame) is
 // ~800 float32 ulps at unit scale, far below anything a viewer shows, yet a wrong key, a wrong
 // target or a swapped axis moves points by a sizeable fraction of the extent.
@@ -134,7 +139,32 @@ for (const ef of expect.frames ?? []) {
       const where = `frame ${ef.frame} (t=${ef.time} s) node '${en.name}' primitive ${k}`;
       if (!o.matrixWorld.equals(new THREE.Matrix4())) fail(`${where}: node has a transform`);
       const got = morphed(o, 'position', 3);
+      if (ep.rings) {
+        const { size, centres, radii } = ep.rings;
+        let extent = 1;
+        for (const v of centres) extent = Math.max(extent, Math.abs(v));
+        const tol = 1e-4 * extent;
+        let bad = 0, first = '';
+        for (let r = 0; r < radii.length && (r + 1) * size * 3 <= got.length; ++r) {
+          const c = [0, 0, 0];
+          for (let j = 0; j < size; ++j) for (let a = 0; a < 3; ++a) c[a] += got[3 * (r * size + j) + a] / size;
+          let e = 0;
+          for (let a = 0; a < 3; ++a) e = Math.max(e, Math.abs(c[a] - centres[3 * r + a]));
+          let re = 0;
+          for (let j = 0; j < size; ++j) {
+            const d = Math.hypot(...[0, 1, 2].map((a) => got[3 * (r * size + j) + a] - c[a]));
+            re = Math.max(re, Math.abs(d - radii[r]));
+          }
+          if (e > tol || re > tol) {
+            if (!bad) first = `ring ${r}: centre off by ${e.toExponential(2)}, radius by ${re.toExponential(2)} (> ${tol.toExponential(2)})`;
+            ++bad;
+          }
+        }
+        if (got.length < radii.length * size * 3) fail(`${where}: ${got.length / 3} vertices, expected ≥ ${radii.length * size}`);
+        if (bad) fail(`${where}: ${bad} rings off the edges; ${first}`);
+      }
       const want = ep.positions;
+      if (!want) return;
       // The expectation may list only the first vertices (gltf_expect caps huge meshes).
       if (got.length < want.length) { fail(`${where}: ${got.length / 3} positions, expected ≥ ${want.length / 3}`); return; }
       let extent = 1;
@@ -167,6 +197,33 @@ for (const ef of expect.frames ?? []) {
   ++checkedFrames;
 }
 
+let cameraNote = 'no camera expected';
+if (expect.camera) {
+  const cam = gltf.cameras[0];
+  if (gltf.cameras.length !== 1 || !cam) {
+    fail(`${gltf.cameras.length} cameras, expected 1`);
+  } else {
+    if (mixer) mixer.setTime(0);
+    gltf.scene.updateMatrixWorld(true);
+    cam.updateMatrixWorld(true);
+    const { width, height, tolerance_px: tol, points, pixels } = expect.camera;
+    if (cam.isPerspectiveCamera && Math.abs(cam.aspect - width / height) > 1e-9) {
+      fail(`camera aspect ${cam.aspect}, expected ${width / height}`);
+    }
+    let worst = 0, worstAt = -1;
+    for (let i = 0; i < points.length / 3; ++i) {
+      const v = new THREE.Vector3(points[3 * i], points[3 * i + 1], points[3 * i + 2]).project(cam);
+      const px = (v.x + 1) / 2 * width, py = (1 - v.y) / 2 * height;
+      const e = Math.hypot(px - pixels[2 * i], py - pixels[2 * i + 1]);
+      if (e > worst) { worst = e; worstAt = i; }
+    }
+    if (worst > tol) {
+      fail(`camera: point ${worstAt} lands ${worst.toFixed(4)} px from ndrender's pixel (> ${tol} px)`);
+    }
+    cameraNote = `the camera puts ${points.length / 3} points within ${worst.toExponential(2)} px of ndrender's`;
+  }
+}
+
 const nodeCount = expect.nodes.length;
 if (problems.length) {
   for (const p of problems.slice(0, 40)) console.log(`${file}: ${p}`);
@@ -175,4 +232,4 @@ if (problems.length) {
   process.exit(1);
 }
 console.log(`${file}: three.js ${THREE.REVISION} loads ${nodeCount} nodes, ${expect.targets} morph targets, ` +
-            `duration ${expect.duration} s; ${checkedFrames} frames match the scene`);
+            `duration ${expect.duration} s; ${checkedFrames} frames match the scene; ${cameraNote}`);
