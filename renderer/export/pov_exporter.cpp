@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "export/face_drawing.h"
 #include "render/frame_files.h"
 #include "render/trail.h"
 
@@ -20,6 +21,35 @@ namespace {
 // white renders linear 0.25, not 0.5).
 float transmit_for(float alpha) { return std::sqrt(std::clamp(1.0f - alpha, 0.0f, 1.0f)); }
 PovColor pov_colour(const Eigen::Vector4f& c) { return {c[0], c[1], c[2], transmit_for(c[3])}; }
+// A triangle is one flat surface: it lets 1 − α through.
+PovColor pov_face_colour(const Eigen::Vector4f& c) {
+  return {c[0], c[1], c[2], std::clamp(1.0f - c[3], 0.0f, 1.0f)};
+}
+
+// The object's faces or cells (face_drawing.h) at `frame` as one mesh2: colour per triangle the
+// mean of its corners' depth-cued face colours, alpha × face_opacity. A triangle with a corner
+// behind an eye of the steps n … 4 is left out (the rasteriser clips it in that space).
+PovMesh face_mesh(const View3d& view, int o, const FaceDrawing& d, int frame) {
+  PovMesh m;
+  const ObjectStyle& style = view.scene().objects[o].style;
+  std::vector<std::optional<View3dPoint>> pts;
+  view.points(o, frame, d.points, pts);
+  std::vector<Eigen::Vector4f> colour(pts.size());
+  m.vertices.resize(pts.size(), Eigen::Vector3d::Zero());
+  for (std::size_t j = 0; j < pts.size(); ++j) {
+    if (!pts[j]) continue;
+    m.vertices[j] = pts[j]->p;
+    colour[j] = view.cued_colour(d.colors[j], style, pts[j]->depth);
+  }
+  for (const Triangle& t : d.triangles) {
+    if (!pts[t[0]] || !pts[t[1]] || !pts[t[2]]) continue;
+    Eigen::Vector4f c = (colour[t[0]] + colour[t[1]] + colour[t[2]]) / 3.0f;
+    c[3] *= d.opacity;
+    m.triangles.push_back(t);
+    m.colors.push_back(pov_face_colour(c));
+  }
+  return m;
+}
 
 // The part of a–b in front of the last eye (w = z + d > near), or nullopt. The same clip as the
 // rasteriser's (projection_chain.cpp), in the 3-D view where the segment is still straight.
@@ -45,6 +75,7 @@ std::size_t objects_per_frame(const Scene& scene) {
   for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
     const SceneObject& obj = scene.objects[o];
     n += obj.mesh.edges.size();
+    n += face_drawing_points(obj);  // ≥ its triangles; a mesh2 triangle costs far less than 1 KB
     if (obj.style.vertex_radius_px > 0) n += static_cast<std::size_t>(obj.mesh.vertices.cols());
     for (int t = 0; t < static_cast<int>(obj.trails.size()); ++t) {
       n += trail_dot_frames(scene, o, t).size() * obj.trails[t].vertices.size();
@@ -120,6 +151,10 @@ PovFrame build_pov_frame(const View3d& view, int frame, PovLook look) {
                             pov_colour(view.cued_colour(style.vertex_color, style, q->depth))});
       }
     }
+    if (draws_faces(obj)) {
+      PovMesh m = face_mesh(view, o, face_drawing(obj), frame);
+      if (!m.triangles.empty()) out.meshes.push_back(std::move(m));
+    }
     for (int t = 0; t < static_cast<int>(obj.trails.size()); ++t) {
       const Trail& trail = obj.trails[t];
       if (trail.dot_radius_px <= 0) continue;
@@ -150,12 +185,12 @@ std::vector<PovrayJob> export_pov(const Scene& scene, const fs::path& dir,
   }
   const std::size_t objects = objects_per_frame(scene);
   if (objects > kMaxPovObjectsPerFrame) {
-    throw InputError(SourceLocation{scene.source_path, 0, 0, ""},
-                     "too large for POV-Ray export: " + std::to_string(objects) +
-                         " edges, vertices and trail dots per frame, over the limit of " +
-                         std::to_string(kMaxPovObjectsPerFrame) +
-                         " (each costs POV-Ray about 1 KB to parse: " +
-                         std::to_string(objects >> 10) + " MB a frame)");
+    throw InputError(
+        SourceLocation{scene.source_path, 0, 0, ""},
+        "too large for POV-Ray export: " + std::to_string(objects) +
+            " edges, vertices, trail dots and face corners per frame, over the limit of " +
+            std::to_string(kMaxPovObjectsPerFrame) + " (each costs POV-Ray about 1 KB to parse: " +
+            std::to_string(objects >> 10) + " MB a frame)");
   }
   if (options.render && !find_povray())
     run_povray({}, {});  // the one-line "povray not found" error, before any work

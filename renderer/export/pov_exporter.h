@@ -10,6 +10,8 @@
 //    far); the colour is the mean of the two ends' depth-cued colours;
 //  - vertices → spheres of the style's vertex radius, depth-cued; trail dots → spheres of the
 //    trail's colour, at the frames trail.h shows;
+//  - faces and cells the style draws (face_drawing.h) → one mesh2 per object, one colour per
+//    triangle (the mean of its corners' depth-cued face colours), transmit 1 − α·face_opacity;
 //  - an edge with an end behind the last eye is clipped at its near plane (w_3 = near_3, as the
 //    rasteriser clips); an edge with an end behind an eye of the steps n … 4 is left out (the
 //    rasteriser draws its front part), and an edge of zero length never reaches POV-Ray.

@@ -1,7 +1,9 @@
 #include "export/pov_scene_writer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace ndr {
 
@@ -24,6 +26,50 @@ void pigment(std::string& out, const PovColor& c) {
   } else {
     append(out, "pigment { rgb <%.6g, %.6g, %.6g> }", c.r, c.g, c.b);
   }
+}
+
+// Whether POV-Ray would drop the triangle (zero area, after the %.9g printing) with a warning.
+bool degenerate_triangle(const PovMesh& m, const std::array<std::uint32_t, 3>& t) {
+  const Eigen::Vector3d &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+  const double scale =
+      1.0 + std::max({a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(), c.cwiseAbs().maxCoeff()});
+  return (b - a).cross(c - a).norm() <= 1e-12 * scale * scale;
+}
+
+void write_mesh(std::string& out, const PovMesh& m) {
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < m.triangles.size(); ++i) {
+    if (!degenerate_triangle(m, m.triangles[i])) kept.push_back(i);
+  }
+  if (kept.empty()) return;
+  // One texture per distinct colour (a face colour without depth cue: one texture in all).
+  std::map<std::array<float, 4>, std::size_t> texture_of;
+  std::vector<PovColor> textures;
+  std::vector<std::size_t> texture(m.triangles.size());
+  for (std::size_t i : kept) {
+    const PovColor& c = m.colors[i];
+    const auto [it, added] =
+        texture_of.emplace(std::array<float, 4>{c.r, c.g, c.b, c.transmit}, textures.size());
+    if (added) textures.push_back(c);
+    texture[i] = it->second;
+  }
+  append(out, "mesh2 {\n  vertex_vectors { %zu", m.vertices.size());
+  for (const auto& v : m.vertices) {
+    out += ", ";
+    vec(out, v);
+  }
+  append(out, " }\n  texture_list { %zu", textures.size());
+  for (const PovColor& c : textures) {
+    out += ",\n    texture { ";
+    pigment(out, c);
+    out += " finish { StrokeFinish } }";
+  }
+  append(out, " }\n  face_indices { %zu", kept.size());
+  for (std::size_t i : kept) {
+    const auto& t = m.triangles[i];
+    append(out, ", <%u, %u, %u>, %zu", t[0], t[1], t[2], texture[i]);
+  }
+  out += " }\n}\n";
 }
 
 }  // namespace
@@ -56,7 +102,8 @@ std::string pov_source(const PovFrame& f) {
       "// The camera is ndrender's last projection step 3 -> 2 and framing "
       "(ndrender/export/pov_camera.h).\n";
   out += "#version 3.7;\n";
-  out += "global_settings { assumed_gamma 1.0 }\n";
+  out += f.meshes.empty() ? "global_settings { assumed_gamma 1.0 }\n"
+                          : "global_settings { assumed_gamma 1.0 max_trace_level 256 }\n";
   append(out, "background { rgb <%.6g, %.6g, %.6g> }\n", f.background.r, f.background.g,
          f.background.b);
   out += "camera {\n";
@@ -105,6 +152,7 @@ std::string pov_source(const PovFrame& f) {
     pigment(out, s.color);
     out += " finish { StrokeFinish } } }\n";
   }
+  for (const PovMesh& m : f.meshes) write_mesh(out, m);
   for (const PovDot& d : f.dots) {
     if (!(d.radius > 0)) continue;
     out += "sphere { ";

@@ -11,10 +11,18 @@
 // `global_settings { assumed_gamma 1.0 }` makes the colours linear light; POV-Ray writes the PNG
 // sRGB-encoded, as ndrender does.
 //
+// Faces are mesh2 objects: one per object, its vertices, one texture per distinct colour and a
+// texture index per triangle. A flat triangle is one surface, so its transmit is 1 − opacity
+// (pov_exporter.cpp). Scenes with faces raise max_trace_level to 256 (POV-Ray's default, 5,
+// would turn the sixth translucent layer a ray crosses black); adc_bailout (1/255) still ends a ray
+// once what lies behind cannot change the pixel.
+//
 // A stroke whose ends coincide is left out: POV-Ray stops the whole parse at a degenerate
 // cylinder or cone ("Degenerate cylinder", exit 1).
 
 #include <Eigen/Dense>
+#include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,6 +50,13 @@ struct PovDot {
   PovColor color;
 };
 
+// Triangles over shared vertices, each with its colour (faces and cells of one object).
+struct PovMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<PovColor> colors;  // one per triangle
+};
+
 enum class PovLook { kFlat, kBeauty };
 
 struct PovFrame {
@@ -52,6 +67,7 @@ struct PovFrame {
   PovLook look = PovLook::kFlat;
   std::vector<PovStroke> strokes;
   std::vector<PovDot> dots;
+  std::vector<PovMesh> meshes;
 };
 
 // Whether POV-Ray would reject the stroke as degenerate (zero length or zero radius).

@@ -4,6 +4,8 @@
 ndrender_add_gtest(export_test
   gltf_writer_test.cpp
   gltf_exporter_test.cpp
+  gltf_geometry_test.cpp
+  polygon_triangulation_test.cpp
   pov_test.cpp
   pov_crosscheck_test.cpp
   vector_crosscheck_test.cpp
@@ -68,8 +70,41 @@ foreach(scene ${NDRENDER_EXPORT_SCENES})
   set_tests_properties(ExportGltf.${name} PROPERTIES FIXTURES_SETUP gltf_${name})
 endforeach()
 
+# Edges as triangles: a few scenes that differ where tubes and ribbons can go wrong (trails,
+# 1200 edges, a 3-D scene, Gaussians, an orthographic camera, hue cueing) with --edges tubes and
+# --edges ribbons (.glb); and every scene whose style draws faces or cells (a face_opacity or cell
+# key in the file) with --faces --edges tubes, in .glb and .gltf.
+foreach(name paper_fig1 cell120 gaussians_3d crosscheck_gaussian_ortho crosscheck_5cube_hue)
+  set(scene ${NDRENDER_EXPORT_SCENES})
+  list(FILTER scene INCLUDE REGEX "/${name}\\.json$")
+  foreach(edges tubes ribbons)
+    add_test(NAME ExportGltfEdges.${edges}.${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export_gltf_check.sh $<TARGET_FILE:ndrender>
+                     $<TARGET_FILE:gltf_expect> ${_node} ${NDRENDER_NODE_DIR} ${scene}
+                     ${NDRENDER_EXPORT_OUT}/${name}_${edges} glb -- --edges ${edges}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  endforeach()
+endforeach()
+set(NDRENDER_EXPORT_FACE_SCENES)
+foreach(scene ${NDRENDER_EXPORT_SCENES})
+  file(READ ${scene} _text)
+  if(_text MATCHES "\"(face_opacity|cell_colors|cell_shrink|cells)\"")
+    list(APPEND NDRENDER_EXPORT_FACE_SCENES ${scene})
+  endif()
+endforeach()
+foreach(scene ${NDRENDER_EXPORT_FACE_SCENES})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME ExportGltfFaces.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export_gltf_check.sh $<TARGET_FILE:ndrender>
+                   $<TARGET_FILE:gltf_expect> ${_node} ${NDRENDER_NODE_DIR} ${scene}
+                   ${NDRENDER_EXPORT_OUT}/${name}_faces glb gltf -- --faces --edges tubes
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ExportGltfFaces.${name} PROPERTIES FIXTURES_SETUP gltf_${name}_faces)
+endforeach()
+
 # Blender's own glTF importer, where Blender is installed (setup.sh does not install it: ~300 MB;
 # `apt-get install blender` adds these tests): shape keys, action length, last-frame positions.
+# The faced scenes' --faces --edges tubes exports are checked too (polygons, camera).
 find_program(BLENDER blender)
 if(BLENDER)
   foreach(name paper_fig1 gaussians_4d crosscheck_gaussian_ortho)
@@ -81,4 +116,16 @@ if(BLENDER)
                            PASS_REGULAR_EXPRESSION "import OK")
     endif()
   endforeach()
+  foreach(scene ${NDRENDER_EXPORT_FACE_SCENES})
+    get_filename_component(name ${scene} NAME_WE)
+    add_test(NAME ExportBlender.${name}_faces
+             COMMAND ${BLENDER} -b --python ${CMAKE_CURRENT_SOURCE_DIR}/blender_check.py --
+                     ${NDRENDER_EXPORT_OUT}/${name}_faces.glb
+                     ${NDRENDER_EXPORT_OUT}/${name}_faces.expect.json)
+    set_tests_properties(ExportBlender.${name}_faces PROPERTIES FIXTURES_REQUIRED gltf_${name}_faces
+                         PASS_REGULAR_EXPRESSION "import OK")
+  endforeach()
+else()
+  message(STATUS "Blender not found: the ExportBlender.* import checks are not added "
+                 "(apt-get install blender adds them)")
 endif()

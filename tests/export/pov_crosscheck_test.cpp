@@ -49,11 +49,11 @@ struct Frame {
   fs::path raster, pov_png;
 };
 
-TEST(PovCrossCheck, RasteriserAndPovrayDrawTheSameEdges) {
-  const std::vector<Case> cases{{"scenes/paper_fig1.json", 0.25},
-                                {"tests/export/scenes/crosscheck_5cube_hue.json", 0.75},
-                                {"tests/export/scenes/crosscheck_gaussian_ortho.json", 0.75}};
-  const fs::path out = fs::path(NDRENDER_BINARY_DIR) / "tests" / "export" / "out" / "crosscheck";
+// Renders frames 0, middle and last of each case with the rasteriser and with POV-Ray (flat look)
+// into `folder`, and checks the ink masks (threshold `ink`, linear light) for IoU ≥ min_iou.
+void cross_check(const std::vector<Case>& cases, const std::string& folder, float ink,
+                 double min_iou) {
+  const fs::path out = fs::path(NDRENDER_BINARY_DIR) / "tests" / "export" / "out" / folder;
   fs::remove_all(out);
   fs::create_directories(out);
 
@@ -87,7 +87,6 @@ TEST(PovCrossCheck, RasteriserAndPovrayDrawTheSameEdges) {
     }
   }
   PovrayOptions options;
-  options.width = 0;  // per job below: the sizes differ between scenes
   // run_povray takes one size: group the jobs by scene.
   std::size_t j = 0;
   for (const Scene& s : scenes) {
@@ -105,22 +104,44 @@ TEST(PovCrossCheck, RasteriserAndPovrayDrawTheSameEdges) {
     ASSERT_EQ(raster.height, pov.height);
     const Eigen::Vector3f bg =
         test::corner_colour(raster);  // the fit keeps a margin: corners are background
-    const test::Mask a = test::ink_mask(raster, bg, kInkThreshold);
-    const test::Mask b = test::ink_mask(pov, bg, kInkThreshold);
+    const test::Mask a = test::ink_mask(raster, bg, ink);
+    const test::Mask b = test::ink_mask(pov, bg, ink);
     const double iou = test::intersection_over_union(a, b);
     std::printf(
         "[crosscheck] %s frame %d: %dx%d, ink %zu px (raster) vs %zu px (POV-Ray), IoU %.3f\n",
         fr.scene_name.c_str(), fr.frame, raster.width, raster.height, a.count(), b.count(), iou);
     EXPECT_GT(a.count(), 50u) << "the frame should show the object";
-    EXPECT_GE(iou, kMinIou) << fr.scene_name << " frame " << fr.frame << ": masks in "
+    EXPECT_GE(iou, min_iou) << fr.scene_name << " frame " << fr.frame << ": masks in "
                             << fr.raster.parent_path();
-    if (iou < kMinIou || std::getenv("NDRENDER_KEEP_MASKS")) {
+    if (iou < min_iou || std::getenv("NDRENDER_KEEP_MASKS")) {
       test::write_mask(
           a, fr.raster.parent_path() / ("mask_raster_" + std::to_string(fr.frame) + ".png"));
       test::write_mask(b,
                        fr.raster.parent_path() / ("mask_pov_" + std::to_string(fr.frame) + ".png"));
     }
   }
+}
+
+TEST(PovCrossCheck, RasteriserAndPovrayDrawTheSameEdges) {
+  cross_check({{"scenes/paper_fig1.json", 0.25},
+               {"tests/export/scenes/crosscheck_5cube_hue.json", 0.75},
+               {"tests/export/scenes/crosscheck_gaussian_ortho.json", 0.75}},
+              "crosscheck", kInkThreshold, kMinIou);
+}
+
+// Face masks: a 4-cube drawn by its translucent faces alone (no edges, no dots), so the ink is the
+// faces' silhouette. A pixel is face ink when some channel differs from the background by more
+// than kFaceInkThreshold = 0.1 in linear light: one layer of the scene's faces (opacity 0.35, blue
+// channel ~1) differs by ~0.35, so the cut lies at ~30 % coverage, inside the anti-aliased border
+// of both renderers. Tolerance IoU ≥ kMinFaceIou = 0.85 (issue 14): the masks are filled areas,
+// so only the border differs; a one-pixel shift of the POV-Ray mask costs more than the margin
+// on the thin slivers of faces seen edge-on.
+constexpr float kFaceInkThreshold = 0.1f;
+constexpr double kMinFaceIou = 0.85;
+
+TEST(PovCrossCheck, RasteriserAndPovrayDrawTheSameFaces) {
+  cross_check({{"tests/export/scenes/crosscheck_faces_4cube.json", 0.75}}, "crosscheck_faces",
+              kFaceInkThreshold, kMinFaceIou);
 }
 
 }  // namespace

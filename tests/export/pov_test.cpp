@@ -3,6 +3,7 @@
 // frame and povray's message. Each povray run is ~0.7 s (mostly start-up), so images are tiny.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -127,6 +128,46 @@ TEST(PovSceneWriter, SkipsDegenerateStrokesAndPovrayAcceptsTheRest) {
   o.height = 48;
   EXPECT_NO_THROW(run_povray({{0, dir / "frame_0000.pov", dir / "frame_0000.png"}}, o));
   EXPECT_TRUE(fs::exists(dir / "frame_0000.png"));
+}
+
+// Layers of white squares (two triangles each, α each) in front of a black background: POV-Ray
+// must show 1 − (1 − α)^layers in linear light, the "over" of all of them (a triangle is one
+// surface: transmit 1 − α). Ten layers pass only with max_trace_level raised (POV-Ray's default,
+// 5, would stop at 1 − 0.7⁵ = 0.83).
+double centre_of_layers(const std::string& name, int layers, float alpha) {
+  PovFrame f = dots_frame({true, 1, 3}, {48, 36, 20, {0, 0}}, {}, 1);
+  PovMesh m;
+  for (int l = 0; l < layers; ++l) {
+    const double z = 0.1 * l;
+    const auto b = static_cast<std::uint32_t>(m.vertices.size());
+    for (auto [x, y] : {std::pair{-3.0, -3.0}, {3.0, -3.0}, {3.0, 3.0}, {-3.0, 3.0}})
+      m.vertices.emplace_back(x, y, z);
+    m.triangles.push_back({b, b + 1, b + 2});
+    m.triangles.push_back({b, b + 2, b + 3});
+    m.colors.insert(m.colors.end(), 2, PovColor{1, 1, 1, 1 - alpha});
+  }
+  m.vertices.emplace_back(0, 0, 0);  // a degenerate triangle, which the writer leaves out
+  m.triangles.push_back({0, 0, static_cast<std::uint32_t>(m.vertices.size() - 1)});
+  m.colors.push_back({1, 0, 0, 0});
+  f.meshes.push_back(m);
+  const fs::path dir = out_dir(name);
+  const std::string src = pov_source(f);
+  EXPECT_NE(src.find("mesh2 {"), std::string::npos);
+  EXPECT_NE(src.find("max_trace_level 256"), std::string::npos);
+  EXPECT_NE(src.find("face_indices { " + std::to_string(2 * layers) + ","), std::string::npos);
+  write_file_atomically(dir / "layers.pov", src);
+  PovrayOptions o;
+  o.width = 48;
+  o.height = 36;
+  run_povray({{0, dir / "layers.pov", dir / "layers.png"}}, o);
+  const test::Image im = test::to_linear(test::read_image(dir / "layers.png"));
+  return im.at(24, 18, 0);
+}
+
+TEST(PovSceneWriter, TranslucentFacesCompositeAsOver) {
+  // Tolerance 0.006: one 8-bit sRGB step is ≤ 0.0045 in linear light at these levels.
+  EXPECT_NEAR(centre_of_layers("one_layer", 1, 0.4f), 0.4, 0.006);
+  EXPECT_NEAR(centre_of_layers("ten_layers", 10, 0.3f), 1 - std::pow(0.7, 10), 0.006);
 }
 
 TEST(PovrayRunner, FailedFrameNamesTheFrameAndPovraysMessage) {
