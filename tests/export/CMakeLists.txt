@@ -73,7 +73,8 @@ endforeach()
 # Edges as triangles: a few scenes that differ where tubes and ribbons can go wrong (trails,
 # 1200 edges, a 3-D scene, Gaussians, an orthographic camera, hue cueing) with --edges tubes and
 # --edges ribbons (.glb); and every scene whose style draws faces or cells (a face_opacity or cell
-# key in the file) with --faces --edges tubes, in .glb and .gltf.
+# key in the file) with --faces --edges tubes, in .glb and .gltf, 16 keys (the 120-cell's shrunk
+# cells are 100 MB at 60 keys).
 foreach(name paper_fig1 cell120 gaussians_3d crosscheck_gaussian_ortho crosscheck_5cube_hue)
   set(scene ${NDRENDER_EXPORT_SCENES})
   list(FILTER scene INCLUDE REGEX "/${name}\\.json$")
@@ -98,6 +99,7 @@ foreach(scene ${NDRENDER_EXPORT_FACE_SCENES})
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export_gltf_check.sh $<TARGET_FILE:ndrender>
                    $<TARGET_FILE:gltf_expect> ${_node} ${NDRENDER_NODE_DIR} ${scene}
                    ${NDRENDER_EXPORT_OUT}/${name}_faces glb gltf -- --faces --edges tubes
+                   --max-keys 16
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(ExportGltfFaces.${name} PROPERTIES FIXTURES_SETUP gltf_${name}_faces)
 endforeach()

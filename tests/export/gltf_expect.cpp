@@ -1,6 +1,6 @@
-// gltf_expect SCENE OUT.json [MAX_KEYS] [--faces] [--edges lines|tubes|ribbons]: what three.js
-// must find in `ndrender export gltf SCENE` (with the same options), worked out from the scene
-// itself rather than from the exporter's output:
+// gltf_expect SCENE OUT.json [MAX_KEYS] [--max-keys N] [--faces] [--edges lines|tubes|ribbons]:
+// what three.js must find in `ndrender export gltf SCENE` (with the same options), worked out from
+// the scene itself rather than from the exporter's output:
 //  - one node per object, named after it, with primitives "edges" (LINES: the mesh's V vertices,
 //    2·E indices for its E edges that join two different vertices), "vertices" (POINTS, V, when
 //    the style draws vertex dots) and "trail t" (POINTS, one per trail vertex and dot frame
@@ -86,6 +86,8 @@ int main(int argc, char** argv) {
         faces = true;
       } else if (a == "--edges" && i + 1 < argc) {
         edges = argv[++i];
+      } else if (a == "--max-keys" && i + 1 < argc) {
+        max_keys = std::stoi(argv[++i]);
       } else {
         max_keys = std::stoi(a);
       }
