@@ -1,15 +1,16 @@
 #include "render/image_writer.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/srgb.h"
-#include "render/atomic_image_output.h"
+#include "render/image_io.h"
+#include "render/png_writer.h"
 
 namespace ndr {
 
@@ -42,37 +43,61 @@ ImageFormat parse_image_format(const std::string& name) {
 
 namespace {
 
-// One row of a PNG: sRGB-encoded colour, straight alpha if asked.
+// One row of a PNG: sRGB-encoded colour, straight alpha if asked. After each pixel, the run of
+// pixels equal to it bit for bit (the flat background of line art, the inside of a wide stroke)
+// is found by comparing 16 bytes at a time, and takes its samples again: only the first pixel of
+// a run goes through the quantiser's tables (tests/bench/bench_png.cpp measures this against one
+// look-up per sample).
+template <class T>
+void quantise_pixel(const SrgbQuantizer& q, const float* px, bool alpha, T* out) {
+  float r = px[0], g = px[1], b = px[2];
+  if (alpha) {
+    const float a = std::clamp(px[3], 0.0f, 1.0f);
+    // PNG stores straight colour: divide the premultiplied colour by alpha where it is partial.
+    // Where alpha is 0 there is no colour to recover; 0 is what readers expect.
+    if (a < 1.0f) {
+      const float inv = a > 0.0f ? 1.0f / a : 0.0f;
+      r *= inv;
+      g *= inv;
+      b *= inv;
+    }
+    if constexpr (sizeof(T) == 1) {
+      out[3] = static_cast<T>(a * 255.0f + 0.5f);
+    } else {
+      out[3] = static_cast<T>(a * 65535.0f + 0.5f);
+    }
+  }
+  if constexpr (sizeof(T) == 1) {
+    out[0] = q.to_uint8(r);
+    out[1] = q.to_uint8(g);
+    out[2] = q.to_uint8(b);
+  } else {
+    out[0] = q.to_uint16(r);
+    out[1] = q.to_uint16(g);
+    out[2] = q.to_uint16(b);
+  }
+}
+
 template <class T>
 void quantise_row(const float* px, int width, bool alpha, T* out) {
   const SrgbQuantizer& q = SrgbQuantizer::instance();
   const int channels = alpha ? 4 : 3;
-  for (int x = 0; x < width; ++x, px += 4, out += channels) {
-    float r = px[0], g = px[1], b = px[2];
-    if (alpha) {
-      const float a = std::clamp(px[3], 0.0f, 1.0f);
-      // PNG stores straight colour: divide the premultiplied colour by alpha where it is partial.
-      // Where alpha is 0 there is no colour to recover; 0 is what readers expect.
-      if (a < 1.0f) {
-        const float inv = a > 0.0f ? 1.0f / a : 0.0f;
-        r *= inv;
-        g *= inv;
-        b *= inv;
-      }
-      if constexpr (sizeof(T) == 1) {
-        out[3] = static_cast<T>(a * 255.0f + 0.5f);
-      } else {
-        out[3] = static_cast<T>(a * 65535.0f + 0.5f);
-      }
-    }
-    if constexpr (sizeof(T) == 1) {
-      out[0] = q.to_uint8(r);
-      out[1] = q.to_uint8(g);
-      out[2] = q.to_uint8(b);
-    } else {
-      out[0] = q.to_uint16(r);
-      out[1] = q.to_uint16(g);
-      out[2] = q.to_uint16(b);
+  const auto bits = [](const float* p, std::uint64_t& lo, std::uint64_t& hi) {
+    std::memcpy(&lo, p, 8);
+    std::memcpy(&hi, p + 2, 8);
+  };
+  for (int x = 0; x < width;) {
+    quantise_pixel(q, px, alpha, out);
+    std::uint64_t lo, hi, next_lo, next_hi;
+    bits(px, lo, hi);
+    const T* first = out;
+    ++x;
+    px += 4;
+    out += channels;
+    for (; x < width; ++x, px += 4, out += channels) {
+      bits(px, next_lo, next_hi);
+      if (next_lo != lo || next_hi != hi) break;
+      for (int c = 0; c < channels; ++c) out[c] = first[c];
     }
   }
 }
@@ -83,63 +108,38 @@ void quantise_srgb8_row(const float* row, int width, bool alpha, std::uint8_t* o
   quantise_row(row, width, alpha, out);
 }
 
-namespace {
-
-void write_png(const Framebuffer& fb, AtomicImageOutput& file, const FrameFileOptions& options) {
-  const bool sixteen = options.bits == 16;
-  const int channels = options.alpha ? 4 : 3;
-  OIIO::ImageSpec spec(fb.width(), fb.height(), channels,
-                       sixteen ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8);
-  spec.attribute("png:compressionLevel", 1);
-  spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  if (options.alpha) spec.attribute("oiio:UnassociatedAlpha", 1);  // we hand over straight alpha
-  if (options.format == ImageFormat::kTiff) spec.attribute("compression", "zip");
-  if (options.dpi > 0) {
-    // Floats: OIIO 2.4's PNG writer misreads an integer XResolution (300 became 100 dpi).
-    spec.attribute("XResolution", static_cast<float>(options.dpi));
-    spec.attribute("YResolution", static_cast<float>(options.dpi));
-    spec.attribute("ResolutionUnit", "inch");
-  }
-  file.open(spec);
-  OIIO::ImageOutput& out = file.output();
-  std::vector<std::uint8_t> row8;
-  std::vector<std::uint16_t> row16;
-  for (int y = 0; y < fb.height(); ++y) {
-    bool ok;
-    if (sixteen) {
-      row16.resize(std::size_t(fb.width()) * channels);
-      quantise_row(fb.row(y), fb.width(), options.alpha, row16.data());
-      ok = out.write_scanline(y, 0, OIIO::TypeDesc::UINT16, row16.data());
-    } else {
-      row8.resize(std::size_t(fb.width()) * channels);
-      quantise_row(fb.row(y), fb.width(), options.alpha, row8.data());
-      ok = out.write_scanline(y, 0, OIIO::TypeDesc::UINT8, row8.data());
-    }
-    if (!ok) file.fail("write failed");
-  }
+void quantise_srgb16_row(const float* row, int width, bool alpha, std::uint16_t* out) {
+  quantise_row(row, width, alpha, out);
 }
 
-void write_exr(const Framebuffer& fb, AtomicImageOutput& file) {
-  OIIO::ImageSpec spec(fb.width(), fb.height(), 5, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = {"R", "G", "B", "A", "Z"};
-  spec.alpha_channel = 3;
-  spec.z_channel = 4;
-  spec.attribute("compression", "zip");
-  spec.attribute("DateTime",
-                 "2000:01:01 00:00:00");  // reproducible bytes (the writer stamps "now" otherwise)
-  file.open(spec);
-  std::vector<float> row(std::size_t(fb.width()) * 5);
+namespace {
+
+void write_png(const Framebuffer& fb, const fs::path& target, const FrameFileOptions& options) {
+  PngFormat format;
+  format.width = fb.width();
+  format.height = fb.height();
+  format.channels = options.alpha ? 4 : 3;
+  format.bits = options.bits;
+  format.dpi = options.dpi;
+  AtomicFile file(target);
+  PngWriter png(file, format);
+  std::vector<std::uint16_t> row16(options.bits == 16 ? std::size_t(fb.width()) * 4 : 0);
+  const std::size_t samples = std::size_t(fb.width()) * std::size_t(format.channels);
   for (int y = 0; y < fb.height(); ++y) {
-    const float* px = fb.row(y);
-    const float* z = fb.has_depth() ? fb.depth_row(y) : nullptr;
-    for (int x = 0; x < fb.width(); ++x) {
-      std::copy(px + 4 * x, px + 4 * x + 4, row.data() + 5 * x);
-      row[5 * x + 4] = z ? z[x] : std::numeric_limits<float>::infinity();
+    if (options.bits == 16) {
+      quantise_row(fb.row(y), fb.width(), options.alpha, row16.data());
+      std::uint8_t* out = png.row();
+      for (std::size_t i = 0; i < samples; ++i) {  // PNG's samples are big-endian
+        out[2 * i] = static_cast<std::uint8_t>(row16[i] >> 8);
+        out[2 * i + 1] = static_cast<std::uint8_t>(row16[i] & 0xff);
+      }
+    } else {
+      quantise_row(fb.row(y), fb.width(), options.alpha, png.row());
     }
-    if (!file.output().write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data()))
-      file.fail("write failed");
+    png.write_row();
   }
+  png.finish();
+  file.commit();
 }
 
 }  // namespace
@@ -150,14 +150,13 @@ void write_frame(const Framebuffer& framebuffer, const fs::path& target,
     throw InputError("--bits: PNG frames have 8 or 16 bits per channel, not " +
                      std::to_string(options.bits));
   }
-  NDR_DCHECK(options.format == ImageFormat::kPng || options.format == ImageFormat::kExr);
-  AtomicImageOutput file(target);
-  if (options.format == ImageFormat::kExr) {
-    write_exr(framebuffer, file);
+  NDR_DCHECK(options.format == ImageFormat::kPng || options.format == ImageFormat::kExr ||
+             options.format == ImageFormat::kTiff);
+  if (options.format == ImageFormat::kPng) {
+    write_png(framebuffer, target, options);
   } else {
-    write_png(framebuffer, file, options);
+    image_io().write_frame(framebuffer, target, options);  // EXR, TIFF: OpenImageIO
   }
-  file.commit();
 }
 
 }  // namespace ndr

@@ -1,18 +1,19 @@
 #pragma once
-// Frame files, written through OpenImageIO and always atomically (atomic_image_output.h: a
-// temporary file beside the target, written through its descriptor, every write checked, renamed
-// into place only when complete). render/frame_files.h names them and checks them.
+// Frame files, always written atomically (a temporary file beside the target, every write
+// checked, renamed into place only when complete). render/frame_files.h names them and checks
+// them.
 //
-//  PNG, 8 or 16 bit: sRGB-encoded (core/srgb.h), quantised here (no float conversion in OIIO). RGB
-//      when the scene's background is opaque (every pixel then is), else RGBA with straight
-//      alpha (colour un-premultiplied, alpha linear). zlib level 1 and no row filter
-//      (png:compressionLevel = 1, png:filter = 8): the fastest settings, about the same size for
-//      line art (shared/notes/ecosystem-debian12.md, measured frame-write costs).
+//  PNG, 8 or 16 bit: sRGB-encoded (core/srgb.h), quantised here. RGB when the scene's background
+//      is opaque (every pixel then is), else RGBA with straight alpha (colour un-premultiplied,
+//      alpha linear). Written by the project's own encoder (render/png_writer.h: Sub filter,
+//      zlib's Z_RLE), which reads back through OpenImageIO with the same pixels and metadata as
+//      OIIO's own PNG writer gave, at a fraction of the cost (tests/bench/bench_png.cpp).
 //  TIFF (stills, render/still_file.h): as PNG (8 or 16 bit sRGB, RGB or straight RGBA), zip
-//      compression.
+//      compression, through OpenImageIO in the image I/O module (render/image_io.h).
 //  PNG and TIFF carry a resolution when FrameFileOptions::dpi is set (PNG's pHYs chunk holds
 //      whole pixels per metre: 300 dpi is stored as 11811/m, read back as 299.9994 dpi).
-//  EXR: float R, G, B, A (linear, premultiplied, as EXR expects) and Z, the depth of the nearest
+//  EXR (through OpenImageIO, in the image I/O module): float R, G, B, A (linear, premultiplied, as
+//  EXR expects) and Z, the depth of the nearest
 //      stroke at each pixel (ProjectionChain's depth; +∞ where nothing was drawn). zip
 //      compression (lossless), and a fixed DateTime so the bytes are reproducible.
 
@@ -49,5 +50,7 @@ void write_frame(const Framebuffer& framebuffer, const std::filesystem::path& ta
 // rather than a file (the Python module): sRGB-encoded colour and, with `alpha`, a fourth channel
 // of straight alpha; width × (alpha ? 4 : 3) bytes.
 void quantise_srgb8_row(const float* row, int width, bool alpha, std::uint8_t* out);
+// The same for 16 bits (the 16-bit PNG's samples, in native byte order).
+void quantise_srgb16_row(const float* row, int width, bool alpha, std::uint16_t* out);
 
 }  // namespace ndr
