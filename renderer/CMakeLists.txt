@@ -10,17 +10,52 @@ target_compile_definitions(ndrender_lib PUBLIC JSON_DIAGNOSTICS=1 EIGEN_NO_AUTOM
 # The version that render manifests record (render/render_manifest.h).
 set_source_files_properties(render/render_manifest.cpp PROPERTIES
                             COMPILE_DEFINITIONS NDRENDER_VERSION="${PROJECT_VERSION}")
+# No OpenImageIO here: it lives in the image I/O module below, loaded with dlopen on first use
+# (render/image_io.h), so that the executable starts without OIIO's 263 libraries; nor
+# OpenImageIO_Util, which nothing here uses (core/parallel_for.h is the project's own). zlib: the
+# PNG writer and the PNG check (render/png_writer.h, render/png_structure.h).
 target_link_libraries(ndrender_lib
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO
-         OpenImageIO::OpenImageIO_Util TinyGLTF::TinyGLTF CLI11::CLI11 Threads::Threads
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+         TinyGLTF::TinyGLTF CLI11::CLI11 Threads::Threads ZLIB::ZLIB ${CMAKE_DL_LIBS}
          ndrender_sanitizers
-  PRIVATE PkgConfig::CAIRO ndrender_warnings ZLIB::ZLIB)
+  PRIVATE PkgConfig::CAIRO ndrender_warnings)
+# Position-independent: the image I/O module and the Python module link it into shared objects.
+set_target_properties(ndrender_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The image I/O module, libndrender_imageio.so (renderer/imageio/): every call into OpenImageIO.
+# Its code is a static library (which the benchmarks link directly) wrapped in a shared library
+# whose one exported symbol is ndrender_image_io_api() (render/image_io_api.h); the copies of
+# ndrender_lib's objects inside it stay hidden (--exclude-libs). It is written beside the
+# executable, where image_io() looks first.
+file(GLOB NDRENDER_IMAGEIO_SOURCES CONFIGURE_DEPENDS imageio/*.cpp)
+list(FILTER NDRENDER_IMAGEIO_SOURCES EXCLUDE REGEX "image_io_module\\.cpp$")
+add_library(ndrender_imageio_oiio STATIC ${NDRENDER_IMAGEIO_SOURCES})
+target_link_libraries(ndrender_imageio_oiio PUBLIC ndrender_lib OpenImageIO::OpenImageIO
+                      PRIVATE ndrender_warnings)
+set_target_properties(ndrender_imageio_oiio PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(ndrender_imageio SHARED imageio/image_io_module.cpp)
+target_link_libraries(ndrender_imageio PRIVATE ndrender_imageio_oiio ndrender_warnings)
+target_link_options(ndrender_imageio PRIVATE -Wl,--exclude-libs,ALL)
+set_target_properties(ndrender_imageio PROPERTIES
+  OUTPUT_NAME ndrender_imageio
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 add_executable(ndrender main.cpp)
 target_link_libraries(ndrender PRIVATE ndrender_lib ndrender_warnings)
+add_dependencies(ndrender ndrender_imageio)
 
-# The Python module links the same library into a shared object: position-independent code.
+# Programs of the test tree link the module (so image_io() finds it already loaded) and OIIO
+# itself (the tests read images with it to check the project's own code).
+add_library(ndrender_with_imageio INTERFACE)
+target_link_libraries(ndrender_with_imageio INTERFACE ndrender_lib ndrender_imageio
+                      OpenImageIO::OpenImageIO)
+# Nothing in a test program calls the module by name (image_io() finds it with dlsym), so the
+# linker's --as-needed would drop it: keep it.
+target_link_options(ndrender_with_imageio INTERFACE "LINKER:--no-as-needed")
+
 if(NDRENDER_BUILD_PYTHON)
-  set_target_properties(ndrender_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
   add_subdirectory(python)
 endif()

@@ -14,7 +14,7 @@ function(ndrender_add_gtest target)
     set(_asan ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=set:${G_ASAN_OPTIONS}")
   endif()
   add_executable(${target} ${G_UNPARSED_ARGUMENTS})
-  target_link_libraries(${target} PRIVATE ndrender_lib GTest::gtest_main GTest::gmock
+  target_link_libraries(${target} PRIVATE ndrender_with_imageio GTest::gtest_main GTest::gmock
                                           ndrender_warnings)
   target_compile_definitions(${target} PRIVATE
     NDRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,7 +1,5 @@
 #include "experiment/sample_set.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cctype>
 #include <set>
@@ -11,6 +9,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "geometry/token_lines.h"
+#include "render/image_io.h"
 #include "scene/scene_limits.h"
 
 namespace ndr {
@@ -114,8 +113,7 @@ std::vector<fs::path> image_files(const fs::path& folder) {
 
 // The header of the first image fixes the size of the samples: checked against the limit before
 // any pixel is read.
-void size_samples(SampleSet& set, const OIIO::ImageSpec& spec, const fs::path& file,
-                  std::size_t count) {
+void size_samples(SampleSet& set, const FloatImage& spec, const fs::path& file, std::size_t count) {
   const double values = static_cast<double>(count) * spec.width * spec.height;
   if (values > static_cast<double>(kMaxSampleValues))
     throw InputError(at(file), "is " + std::to_string(spec.width) + "x" +
@@ -129,21 +127,24 @@ void size_samples(SampleSet& set, const OIIO::ImageSpec& spec, const fs::path& f
                      static_cast<Eigen::Index>(spec.width) * spec.height);
 }
 
-OIIO::ImageSpec open_image_header(const fs::path& file, std::unique_ptr<OIIO::ImageInput>& in) {
-  in = OIIO::ImageInput::open(file.string());
-  if (!in)
-    throw InputError(at(file), "cannot read the image (" + printable(OIIO::geterror()) + ")");
-  const OIIO::ImageSpec spec = in->spec();
-  if (spec.width < 1 || spec.height < 1 || spec.depth != 1 || spec.nchannels < 1)
+// The header, through the image I/O module (render/image_io.h), checked before any pixel is read.
+FloatImage open_image_header(const fs::path& file) {
+  FloatImage spec;
+  try {
+    spec = image_io().read_header(file);
+  } catch (const InputError& e) {
+    throw InputError(at(file), e.message());
+  }
+  if (spec.width < 1 || spec.height < 1 || spec.depth != 1 || spec.channels < 1)
     throw InputError(at(file), "is " + std::to_string(spec.width) + "x" +
                                    std::to_string(spec.height) + "x" + std::to_string(spec.depth) +
-                                   " with " + std::to_string(spec.nchannels) +
+                                   " with " + std::to_string(spec.channels) +
                                    " channels; expected a 2-D image");
-  const double values = static_cast<double>(spec.width) * spec.height * spec.nchannels;
+  const double values = static_cast<double>(spec.width) * spec.height * spec.channels;
   if (values > static_cast<double>(kMaxSampleValues))
     throw InputError(at(file),
                      "is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                         " with " + std::to_string(spec.nchannels) +
+                         " with " + std::to_string(spec.channels) +
                          " channels: " + format_count(values) + " values; expected at most " +
                          values_limit_text() + " (scale the image down)");
   return spec;
@@ -152,8 +153,7 @@ OIIO::ImageSpec open_image_header(const fs::path& file, std::unique_ptr<OIIO::Im
 // Row k of the samples: the image as greyscale (channel 0, or Rec. 709 luma for colour).
 void read_image_row(const fs::path& file, const fs::path& first, std::size_t count, SampleSet& set,
                     Eigen::Index k) {
-  std::unique_ptr<OIIO::ImageInput> in;
-  const OIIO::ImageSpec spec = open_image_header(file, in);
+  const FloatImage spec = open_image_header(file);
   if (k == 0) size_samples(set, spec, file, count);
   if (spec.width != set.image_width || spec.height != set.image_height)
     throw InputError(at(file),
@@ -161,10 +161,16 @@ void read_image_row(const fs::path& file, const fs::path& first, std::size_t cou
                          "; expected " + std::to_string(set.image_width) + "x" +
                          std::to_string(set.image_height) + " like " +
                          printable(first.filename().string()) + " (scale the images to one size)");
-  const int c = spec.nchannels;
-  std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * c);
-  if (!in->read_image(0, 0, 0, c, OIIO::TypeDesc::FLOAT, pixels.data()))
-    throw InputError(at(file), "cannot read the image (" + printable(in->geterror()) + ")");
+  FloatImage image;
+  try {
+    image = image_io().read_image(file);
+  } catch (const InputError& e) {
+    throw InputError(at(file), e.message());
+  }
+  if (image.width != spec.width || image.height != spec.height || image.channels != spec.channels)
+    throw InputError(at(file), "changed while it was read; expected the same image");
+  const int c = image.channels;
+  const std::vector<float>& pixels = image.pixels;
   for (Eigen::Index i = 0; i < set.samples.cols(); ++i) {
     const float* p = &pixels[static_cast<std::size_t>(i) * c];
     set.samples(k, i) = c >= 3 ? 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2] : p[0];

@@ -1,4 +1,4 @@
-#include "render/atomic_image_output.h"
+#include "imageio/atomic_image_output.h"
 
 #include <OpenImageIO/filesystem.h>
 
@@ -7,7 +7,7 @@
 #include <mutex>
 
 #include "core/error.h"
-#include "render/oiio_message.h"
+#include "imageio/oiio_message.h"
 
 namespace ndr {
 

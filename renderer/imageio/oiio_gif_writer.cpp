@@ -1,4 +1,4 @@
-#include "render/gif_preview.h"
+#include "imageio/oiio_gif_writer.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -11,15 +11,13 @@
 
 #include "core/error.h"
 #include "core/srgb.h"
-#include "render/atomic_image_output.h"
-#include "render/oiio_message.h"
+#include "imageio/atomic_image_output.h"
+#include "imageio/oiio_message.h"
 #include "render/png_structure.h"
 
 namespace ndr {
 
 namespace fs = std::filesystem;
-
-fs::path gif_preview_path(const fs::path& dir) { return dir / "preview.gif"; }
 
 namespace {
 
@@ -73,8 +71,8 @@ OIIO::ImageBuf read_linear_rgb(const fs::path& path) {
 
 }  // namespace
 
-void write_gif_preview(const std::vector<fs::path>& frames, const fs::path& target, double fps,
-                       int max_size) {
+void oiio_write_gif_preview(const std::vector<fs::path>& frames, const fs::path& target, double fps,
+                            int max_size) {
   if (frames.empty())
     throw InputError(SourceLocation{target.string(), 0, 0, {}}, "no frames to assemble into a GIF");
   AtomicImageOutput file(target);

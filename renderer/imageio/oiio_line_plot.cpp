@@ -1,4 +1,4 @@
-#include "experiment/line_plot.h"
+#include "imageio/oiio_line_plot.h"
 
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -8,7 +8,6 @@
 #include <functional>
 
 #include "core/error.h"
-#include "render/atomic_image_output.h"
 
 namespace ndr {
 
@@ -160,38 +159,9 @@ class TextPen {
 
 }  // namespace
 
-std::array<float, 3> plot_color(size_t i) {
-  static const Color kPalette[] = {
-      {0.12f, 0.39f, 0.72f},  // blue
-      {0.84f, 0.15f, 0.16f},  // red
-      {0.17f, 0.60f, 0.17f},  // green
-      {0.55f, 0.34f, 0.75f},  // purple
-      {0.95f, 0.50f, 0.05f},  // orange
-      {0.10f, 0.70f, 0.78f},  // cyan
-      {0.55f, 0.35f, 0.25f},  // brown
-      {0.90f, 0.40f, 0.70f},  // pink
-  };
-  return kPalette[i % (sizeof kPalette / sizeof kPalette[0])];
-}
+namespace {
 
-std::vector<double> nice_ticks(double lo, double hi, int target) {
-  if (!(hi > lo)) hi = lo + 1;
-  const double raw = (hi - lo) / std::max(target, 1);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = mag;
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-    step = m * mag;
-    if (step >= raw) break;
-  }
-  // k·step from integers, not a running sum, so that 0.1·3 prints as 0.3.
-  std::vector<double> ticks;
-  const long first = static_cast<long>(std::floor(lo / step + 1e-9));
-  const long last = static_cast<long>(std::ceil(hi / step - 1e-9));
-  for (long k = first; k <= last; ++k) ticks.push_back(static_cast<double>(k) * step);
-  return ticks;
-}
-
-OIIO::ImageBuf render_line_plot(const LinePlot& plot) {
+OIIO::ImageBuf render_line_plot_buf(const LinePlot& plot) {
   namespace IBA = OIIO::ImageBufAlgo;
   const TextPen pen;
   const int w = plot.width, h = plot.height;
@@ -319,11 +289,21 @@ OIIO::ImageBuf render_line_plot(const LinePlot& plot) {
   return image;
 }
 
-void write_line_plot(const std::filesystem::path& png, const LinePlot& plot) {
-  const OIIO::ImageBuf image = render_line_plot(plot);
-  OIIO::ImageBuf out = image;
-  out.specmod().attribute("png:compressionLevel", 6);
-  write_image_atomically(out, png, OIIO::TypeDesc::UINT8);
+}  // namespace
+
+FloatImage oiio_render_line_plot(const LinePlot& plot) {
+  const OIIO::ImageBuf image = render_line_plot_buf(plot);
+  FloatImage out;
+  out.width = image.spec().width;
+  out.height = image.spec().height;
+  out.channels = 3;
+  out.channel_names = {"R", "G", "B"};
+  out.encoded = false;
+  out.bits = 32;
+  out.pixels.resize(std::size_t(out.width) * std::size_t(out.height) * 3);
+  image.get_pixels(OIIO::ROI(0, out.width, 0, out.height, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT,
+                   out.pixels.data());
+  return out;
 }
 
 }  // namespace ndr

@@ -1,4 +1,4 @@
-#include "render/oiio_message.h"
+#include "imageio/oiio_message.h"
 
 #include "core/error.h"
 

@@ -40,6 +40,13 @@ endforeach()
 add_custom_target(ndrender_python_files ALL DEPENDS ${_copied})
 add_dependencies(ndrender_python ndrender_python_files)
 
+# The image I/O module (render/image_io.h) beside _core.so, where image_io() looks first.
+add_custom_command(TARGET ndrender_python POST_BUILD
+                   COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:ndrender_imageio>
+                           ${NDRENDER_PYTHON_PACKAGE_DIR}/
+                   VERBATIM)
+add_dependencies(ndrender_python ndrender_imageio)
+
 # Where `cmake --install` puts the package: below the prefix (default /usr/local), in the folder
 # Debian's python3 searches for locally installed packages (lib/python3.X/dist-packages).
 set(NDRENDER_PYTHON_INSTALL_DIR
@@ -48,4 +55,6 @@ set(NDRENDER_PYTHON_INSTALL_DIR
 install(TARGETS ndrender_python LIBRARY DESTINATION ${NDRENDER_PYTHON_INSTALL_DIR}/ndrender
         COMPONENT python)
 install(FILES ${NDRENDER_PYTHON_SOURCES} DESTINATION ${NDRENDER_PYTHON_INSTALL_DIR}/ndrender
+        COMPONENT python)
+install(TARGETS ndrender_imageio LIBRARY DESTINATION ${NDRENDER_PYTHON_INSTALL_DIR}/ndrender
         COMPONENT python)

@@ -63,8 +63,8 @@ std::vector<FrameComparison> compare_frames(
       out.push_back(std::move(c));
       continue;
     }
-    const OIIO::ImageBuf actual_image = read_image(c.actual);
-    const OIIO::ImageBuf reference_image = read_image(reference);
+    const FloatImage actual_image = read_image(c.actual);
+    const FloatImage reference_image = read_image(reference);
     c.difference = compare_images(actual_image, reference_image, tolerance);
     if (!c.difference.passed && diff_dir) {
       fs::create_directories(*diff_dir, ec);

@@ -1,14 +1,12 @@
 #include "render/frame_files.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <system_error>
 #include <vector>
 
 #include "core/error.h"
-#include "render/oiio_message.h"
+#include "render/image_io.h"
 #include "render/png_structure.h"
 #include "render/vector_frame_writer.h"
 
@@ -65,26 +63,6 @@ std::string FrameReport::describe() const {
   return detail;
 }
 
-namespace {
-
-// Decodes every scanline, 64 rows at a time in the file's own pixel type (no conversion, and a
-// bounded buffer whatever the frame's size).
-bool decodes_completely(OIIO::ImageInput& in) {
-  const OIIO::ImageSpec& spec = in.spec();
-  constexpr int kRows = 64;
-  std::vector<std::byte> rows(spec.scanline_bytes(true) * kRows);
-  for (int y = spec.y; y < spec.y + spec.height; y += kRows) {
-    const int end = std::min(y + kRows, spec.y + spec.height);
-    if (!in.read_scanlines(0, 0, y, end, 0, 0, spec.nchannels, OIIO::TypeDesc::UNKNOWN,
-                           rows.data())) {
-      return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
 FrameReport check_frame(const fs::path& path, int width, int height, FrameCheck check) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
@@ -107,17 +85,16 @@ FrameReport check_frame(const fs::path& path, int width, int height, FrameCheck 
       return {FrameStatus::kUndecodable, *problem};
     }
   }
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) return {FrameStatus::kUnreadable, oiio_message(OIIO::geterror())};
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width != width || spec.height != height) {
-    return {FrameStatus::kWrongSize, std::to_string(spec.width) + "×" +
-                                         std::to_string(spec.height) + " pixels, expected " +
+  // A PNG's size is in its IHDR: read here, so that checking PNG frames never loads the image
+  // I/O module (render/image_io.h). Other formats: OpenImageIO, in the module.
+  const PngHeaderResult png = read_png_header(path);
+  if (png.status == PngHeaderStatus::kBad) return {FrameStatus::kUnreadable, png.problem};
+  if (png.status == PngHeaderStatus::kNotPng)
+    return image_io().check_frame(path, width, height, full);
+  if (png.header.width != width || png.header.height != height) {
+    return {FrameStatus::kWrongSize, std::to_string(png.header.width) + "×" +
+                                         std::to_string(png.header.height) + " pixels, expected " +
                                          std::to_string(width) + "×" + std::to_string(height)};
-  }
-  if (!full || std::string(in->format_name()) == "png") return {FrameStatus::kComplete, ""};
-  if (!decodes_completely(*in)) {
-    return {FrameStatus::kUndecodable, oiio_message(in->geterror())};
   }
   return {FrameStatus::kComplete, ""};
 }

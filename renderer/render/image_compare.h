@@ -4,9 +4,11 @@
 //
 // Two images match when they have the same width, height and channels, and no more than
 // fail_percent % of their pixels "fail". A pixel fails when any channel differs by more than
-// `fail` (OpenImageIO's ImageBufAlgo::compare, which counts failing pixels, on values in [0, 1];
-// for EXR frames the colour channels). An EXR depth channel (Z) fails a pixel when one side is
-// empty (+∞) and the other not, or the depths differ by more than `fail` relative to max(1, |Z|).
+// `fail` (on values in [0, 1] as read; for EXR frames the colour channels). The rule and the
+// statistics are those of OpenImageIO's ImageBufAlgo::compare, which this replaced when OIIO moved
+// into the image I/O module (render/image_io.h): the mean error is over every compared sample. An
+// EXR depth channel (Z) fails a pixel when one side is empty (+∞) and the other not, or the depths
+// differ by more than `fail` relative to max(1, |Z|).
 //
 // Default tolerances, and why:
 //   fail = 2/255: two steps of an 8-bit PNG. The renderer is deterministic, so frames from one
@@ -15,11 +17,11 @@
 //   fail_percent = 0.05 %: about 10 pixels of a 160×120 golden frame, room for those edge pixels
 //     on a few strokes, while one missing or moved edge (tens to hundreds of pixels) still fails.
 
-#include <OpenImageIO/imagebuf.h>
-
 #include <cstdint>
 #include <filesystem>
 #include <string>
+
+#include "render/float_image.h"
 
 namespace ndr {
 
@@ -42,17 +44,18 @@ struct ImageDifference {
                                 // max 0.52 at (80, 61) channel 1"
 };
 
-ImageDifference compare_images(const OIIO::ImageBuf& actual, const OIIO::ImageBuf& reference,
+ImageDifference compare_images(const FloatImage& actual, const FloatImage& reference,
                                const CompareTolerance& tolerance = {});
 
-// Reads both files as float (throws InputError naming the file if one cannot be read).
-OIIO::ImageBuf read_image(const std::filesystem::path& path);
+// Reads a file as float through the image I/O module (a PNG is checked by png_structure.h
+// first). Throws InputError naming the file if it cannot be read.
+FloatImage read_image(const std::filesystem::path& path);
 
 // |actual − reference| × kDiffGain on the colour channels, opaque, as an 8-bit PNG (atomically):
 // the gain makes a one-step difference visible. Sizes may differ: the union is shown, the
-// missing part as the other image's values.
+// missing part as the other image's values. Written by render/png_writer.h.
 constexpr float kDiffGain = 8.0f;
-void write_difference_image(const OIIO::ImageBuf& actual, const OIIO::ImageBuf& reference,
+void write_difference_image(const FloatImage& actual, const FloatImage& reference,
                             const std::filesystem::path& target);
 
 }  // namespace ndr

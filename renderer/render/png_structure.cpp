@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <fstream>
@@ -292,6 +293,35 @@ std::optional<std::string> png_structure_problem(const std::filesystem::path& pa
     }
     offset = end;
   }
+}
+
+PngHeaderResult read_png_header(const std::filesystem::path& path) {
+  PngHeaderResult result;
+  std::ifstream in(path, std::ios::binary);
+  unsigned char d[33];
+  in.read(reinterpret_cast<char*>(d), sizeof d);
+  const std::streamsize got = in ? std::streamsize(sizeof d) : in.gcount();
+  if (got < 8 || !std::equal(kSignature.begin(), kSignature.end(), d)) return result;
+  result.status = PngHeaderStatus::kBad;
+  if (got < 33) {
+    result.problem = "the file ends inside its IHDR chunk";
+    return result;
+  }
+  if (big_endian(d + 8) != 13 || chunk_name(d + 12) != "IHDR") {
+    result.problem = "the file does not start with an IHDR chunk";
+    return result;
+  }
+  Header h;
+  if (const auto problem = read_header(d + 16, h)) {
+    result.problem = *problem;
+    return result;
+  }
+  result.status = PngHeaderStatus::kPng;
+  result.header.width = static_cast<int>(h.width);
+  result.header.height = static_cast<int>(h.height);
+  result.header.bits = h.bit_depth;
+  result.header.channels = channels_of(h.colour_type);
+  return result;
 }
 
 }  // namespace ndr

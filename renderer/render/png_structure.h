@@ -30,4 +30,19 @@ namespace ndr {
 // "the image data is corrupt: row 17 has filter type 90 (expected 0 to 4)".
 std::optional<std::string> png_structure_problem(const std::filesystem::path& path);
 
+// What the IHDR of a PNG says (the first 33 bytes of the file; nothing else is read).
+struct PngHeader {
+  int width = 0, height = 0;
+  int bits = 0;      // bit depth
+  int channels = 0;  // 1 grey (or palette index), 2 grey + alpha, 3 RGB, 4 RGBA
+};
+enum class PngHeaderStatus { kPng, kNotPng, kBad };
+struct PngHeaderResult {
+  PngHeaderStatus status = PngHeaderStatus::kNotPng;
+  PngHeader header;     // kPng
+  std::string problem;  // kBad: e.g. "the file ends inside its IHDR chunk"
+};
+// kNotPng when the file does not start with the PNG signature (or cannot be opened).
+PngHeaderResult read_png_header(const std::filesystem::path& path);
+
 }  // namespace ndr

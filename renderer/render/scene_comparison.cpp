@@ -1,10 +1,9 @@
 #include "render/scene_comparison.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <string>
 
 #include "core/error.h"
+#include "render/png_structure.h"
 #include "render/render_animation.h"
 
 namespace ndr {
@@ -19,11 +18,13 @@ std::pair<ImageFormat, int> reference_format(const std::vector<fs::path>& refere
     const ImageFormat format = ref.extension() == ".exr" ? ImageFormat::kExr : ImageFormat::kPng;
     int bits = 8;
     if (format == ImageFormat::kPng) {
-      auto in = OIIO::ImageInput::open(ref.string());
-      if (!in)
+      const PngHeaderResult png = read_png_header(ref);
+      if (png.status != PngHeaderStatus::kPng)
         throw InputError(SourceLocation{ref.string()},
-                         "cannot read the reference frame: " + OIIO::geterror());
-      bits = in->spec().format == OIIO::TypeDesc::UINT16 ? 16 : 8;
+                         "cannot read the reference frame: " +
+                             (png.status == PngHeaderStatus::kBad ? png.problem
+                                                                  : std::string("not a PNG file")));
+      bits = png.header.bits == 16 ? 16 : 8;
     }
     if (found && (found->first != format || found->second != bits)) {
       throw InputError(SourceLocation{ref.string()},

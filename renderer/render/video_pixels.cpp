@@ -1,12 +1,10 @@
 #include "render/video_pixels.h"
 
-#include <OpenImageIO/imagebuf.h>
-
 #include <algorithm>
 
 #include "core/error.h"
 #include "core/srgb.h"
-#include "render/oiio_message.h"
+#include "render/image_io.h"
 #include "render/png_structure.h"
 
 namespace ndr {
@@ -50,30 +48,28 @@ Framebuffer read_frame_file(const fs::path& file, int width, int height) {
   if (const auto problem = png_structure_problem(file)) {
     throw InputError(SourceLocation{file.string()}, "cannot read this frame: " + *problem);
   }
-  OIIO::ImageBuf in(file.string());
   // Read as float: PNG values become encoded/maxval exactly; EXR stays linear.
-  if (!in.read(0, 0, true, OIIO::TypeDesc::FLOAT) || in.spec().nchannels < 3) {
-    throw InputError(SourceLocation{file.string()},
-                     "cannot read this frame: " + oiio_message(in.geterror()));
+  const FloatImage in = image_io().read_image(file);
+  if (in.channels < 3) {
+    throw InputError(SourceLocation{file.string()}, "cannot read this frame: it has " +
+                                                        std::to_string(in.channels) +
+                                                        " channels; expected RGB or RGBA");
   }
-  const OIIO::ImageSpec& spec = in.spec();
-  if (spec.width != width || spec.height != height) {
+  if (in.width != width || in.height != height) {
     throw InputError(SourceLocation{file.string()},
-                     "the frame is " + std::to_string(spec.width) + "×" +
-                         std::to_string(spec.height) + " pixels; expected " +
-                         std::to_string(width) + "×" + std::to_string(height));
+                     "the frame is " + std::to_string(in.width) + "×" + std::to_string(in.height) +
+                         " pixels; expected " + std::to_string(width) + "×" +
+                         std::to_string(height));
   }
-  const bool encoded = spec.format != OIIO::TypeDesc::FLOAT && spec.format != OIIO::TypeDesc::HALF;
-  const int channels = spec.nchannels;
+  const bool encoded = in.encoded;
+  const int channels = in.channels;
   const bool alpha = channels >= 4;
   Framebuffer fb(width, height);
-  std::vector<float> row(std::size_t(width) * std::size_t(channels));
   for (int y = 0; y < height; ++y) {
-    in.get_pixels(OIIO::ROI(0, width, y, y + 1, 0, 1, 0, channels), OIIO::TypeDesc::FLOAT,
-                  row.data());
+    const float* row = in.pixels.data() + std::size_t(y) * std::size_t(width) * channels;
     float* out = fb.row(y);
     for (int x = 0; x < width; ++x, out += 4) {
-      const float* p = row.data() + std::size_t(x) * channels;
+      const float* p = row + std::size_t(x) * channels;
       const float a = alpha ? std::clamp(p[3], 0.0f, 1.0f) : 1.0f;
       for (int c = 0; c < 3; ++c) {
         // PNG: sRGB-encoded straight colour → linear, premultiplied. EXR: already both.

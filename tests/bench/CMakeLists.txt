@@ -7,7 +7,7 @@ endif()
 foreach(src ${NDRENDER_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE ndrender_lib benchmark::benchmark ndrender_warnings)
+  target_link_libraries(${name} PRIVATE ndrender_with_imageio benchmark::benchmark ndrender_warnings)
   target_compile_definitions(${name} PRIVATE NDRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 
@@ -22,4 +22,11 @@ if(TARGET bench_python)
   target_link_libraries(bench_python PRIVATE pybind11::embed)
   target_compile_definitions(bench_python PRIVATE NDRENDER_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
   add_dependencies(bench_python ndrender_python)
+endif()
+
+# bench_png measures the project's PNG writer against OpenImageIO's (the image I/O module's code,
+# linked directly) and against libdeflate (Debian's libdeflate-dev, pkg-config), in one run.
+if(TARGET bench_png)
+  pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+  target_link_libraries(bench_png PRIVATE ndrender_imageio_oiio PkgConfig::LIBDEFLATE)
 endif()

@@ -1,5 +1,4 @@
 // The stages of the Gaussian experiment: PCA, the Gaussian fit, the sweep and its CSV, the plot.
-#include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -161,14 +160,16 @@ TEST(LinePlot, DrawsSeriesLegendAndText) {
     }
     plot.series.push_back(s);
   }
-  const OIIO::ImageBuf image = render_line_plot(plot);
-  ASSERT_EQ(image.spec().width, plot.width);
-  ASSERT_EQ(image.spec().height, plot.height);
+  const FloatImage image = render_line_plot(plot);
+  ASSERT_EQ(image.width, plot.width);
+  ASSERT_EQ(image.height, plot.height);
+  ASSERT_EQ(image.channels, 3);
   // Count pixels close to each series colour (within 0.05 per channel): lines, markers, legend.
   for (size_t k = 0; k < 3; ++k) {
     const auto c = plot_color(k);
     int hits = 0;
-    for (OIIO::ImageBuf::ConstIterator<float> it(image); !it.done(); ++it) {
+    for (std::size_t i = 0; i < image.pixels.size(); i += 3) {
+      const float* it = &image.pixels[i];
       if (std::abs(it[0] - c[0]) < 0.05 && std::abs(it[1] - c[1]) < 0.05 &&
           std::abs(it[2] - c[2]) < 0.05)
         ++hits;
@@ -177,8 +178,8 @@ TEST(LinePlot, DrawsSeriesLegendAndText) {
   }
   // Text and axes: dark pixels exist (the ink is 0.15 grey).
   int dark = 0;
-  for (OIIO::ImageBuf::ConstIterator<float> it(image); !it.done(); ++it)
-    dark += it[0] < 0.3 && it[1] < 0.3 ? 1 : 0;
+  for (std::size_t i = 0; i < image.pixels.size(); i += 3)
+    dark += image.pixels[i] < 0.3 && image.pixels[i + 1] < 0.3 ? 1 : 0;
   EXPECT_GT(dark, 1000);
   const fs::path png =
       fs::temp_directory_path() / ("ndr_plot_" + std::to_string(::getpid()) + ".png");

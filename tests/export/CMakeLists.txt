@@ -37,7 +37,7 @@ endif()
 
 # The synthetic fixture: closed-form data through the writer, checked by both tools.
 add_executable(gltf_fixture gltf_fixture.cpp)
-target_link_libraries(gltf_fixture PRIVATE ndrender_lib ndrender_warnings)
+target_link_libraries(gltf_fixture PRIVATE ndrender_with_imageio ndrender_warnings)
 add_test(NAME ExportGltfFixtureWrite
          COMMAND gltf_fixture ${NDRENDER_EXPORT_OUT}/fixture)
 set_tests_properties(ExportGltfFixtureWrite PROPERTIES FIXTURES_SETUP gltf_fixture)
@@ -50,7 +50,7 @@ set_tests_properties(ExportGltfFixtureChecks PROPERTIES FIXTURES_REQUIRED gltf_f
 # Every scene in scenes/ (and the cross-check scenes) → .glb (paper_fig1 also → .gltf), checked by
 # the validator and three.js against what gltf_expect works out from the scene.
 add_executable(gltf_expect gltf_expect.cpp)
-target_link_libraries(gltf_expect PRIVATE ndrender_lib ndrender_warnings)
+target_link_libraries(gltf_expect PRIVATE ndrender_with_imageio ndrender_warnings)
 file(GLOB NDRENDER_EXPORT_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json
      ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.json)
 list(FILTER NDRENDER_EXPORT_SCENES EXCLUDE REGEX "schema\\.json$")

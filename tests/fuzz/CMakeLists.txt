@@ -19,7 +19,7 @@ foreach(entry ${NDRENDER_FUZZERS})
   list(GET entry 1 test)
   set(target ${name}_fuzzer)
   add_executable(${target} ${name}_fuzzer.cpp)
-  target_link_libraries(${target} PRIVATE ndrender_lib ndrender_warnings)
+  target_link_libraries(${target} PRIVATE ndrender_with_imageio ndrender_warnings)
   target_compile_definitions(${target} PRIVATE NDRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   add_test(NAME Fuzz${test}

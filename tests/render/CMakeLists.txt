@@ -10,9 +10,10 @@ endif()
 # walks the folders that mirror renderer/.
 ndrender_add_gtest(golden_tests ${CMAKE_CURRENT_SOURCE_DIR}/../golden/golden_test.cpp)
 
-# frame_files_test and png_structure_test build PNG files by hand (CRCs, zlib streams).
+# frame_files_test and png_structure_test build PNG files by hand (CRCs, zlib streams);
+# png_writer_test compares the PNG writer with the OpenImageIO code it replaced (imageio/).
 if(TARGET render_tests)
-  target_link_libraries(render_tests PRIVATE ZLIB::ZLIB)
+  target_link_libraries(render_tests PRIVATE ZLIB::ZLIB ndrender_imageio_oiio)
 endif()
 
 # The media that `render --video` writes, checked with ffprobe and decoded with ffmpeg (Debian's

@@ -13,7 +13,6 @@
 #include "../core/file_size_limit.h"
 #include "core/error.h"
 #include "core/srgb.h"
-#include "render/atomic_image_output.h"
 #include "render/frame_comparison.h"
 #include "render/frame_files.h"
 #include "render/gif_preview.h"
@@ -177,16 +176,21 @@ TEST(GifPreview, AssemblesTheFramesOnDisk) {
   EXPECT_EQ(subimages, 3);
 }
 
-OIIO::ImageBuf solid(int w, int h, float v) {
-  OIIO::ImageBuf b(OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::FLOAT));
-  const float c[3] = {v, v, v};
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) b.setpixel(x, y, c);
+FloatImage solid(int w, int h, float v) {
+  FloatImage b;
+  b.width = w;
+  b.height = h;
+  b.channels = 3;
+  b.pixels.assign(std::size_t(w) * h * 3, v);
   return b;
 }
 
+void set_white(FloatImage& image, int x, int y) {
+  for (int c = 0; c < 3; ++c) image.pixels[(std::size_t(y) * image.width + x) * 3 + c] = 1.0f;
+}
+
 TEST(ImageCompare, DefaultTolerances) {
-  const OIIO::ImageBuf ref = solid(100, 100, 0.5f);
+  const FloatImage ref = solid(100, 100, 0.5f);
   // Identical: passes with no failing pixel.
   const ImageDifference same = compare_images(ref, ref);
   EXPECT_TRUE(same.passed);
@@ -194,11 +198,10 @@ TEST(ImageCompare, DefaultTolerances) {
   // One step (1/255) everywhere: under the 2/255 threshold.
   EXPECT_TRUE(compare_images(solid(100, 100, 0.5f + 1 / 255.0f), ref).passed);
   // 5 pixels far off of 10 000 (0.05 % allows 5): passes; 6 fail it.
-  OIIO::ImageBuf a = solid(100, 100, 0.5f);
-  const float white[3] = {1, 1, 1};
-  for (int i = 0; i < 5; ++i) a.setpixel(i, 0, white);
+  FloatImage a = solid(100, 100, 0.5f);
+  for (int i = 0; i < 5; ++i) set_white(a, i, 0);
   EXPECT_TRUE(compare_images(a, ref).passed);
-  a.setpixel(50, 50, white);
+  set_white(a, 50, 50);
   const ImageDifference d = compare_images(a, ref);
   EXPECT_FALSE(d.passed);
   EXPECT_EQ(d.failing_pixels, 6);
@@ -285,9 +288,14 @@ TEST(ImageWriter, EveryFailedWriteIsAnOutputError) {
   expect_write_fails_cleanly(dir / "preview.gif", [&] {
     write_gif_preview({source, source}, dir / "preview.gif", 10);
   });
-  // Difference images and plots: an ImageBuf through write_image_atomically.
+  // Difference images and plots: through write_png_file.
   expect_write_fails_cleanly(dir / "diff.png", [&] {
-    write_image_atomically(read_image(source), dir / "diff.png", OIIO::TypeDesc::UINT16);
+    const FloatImage image = read_image(source);
+    write_difference_image(image, image, dir / "diff.png");
+  });
+  // A TIFF still: OpenImageIO through AtomicImageOutput, in the image I/O module.
+  expect_write_fails_cleanly(dir / "still.tif", [&] {
+    write_frame(fb, dir / "still.tif", {ImageFormat::kTiff, 16});
   });
 }
 
