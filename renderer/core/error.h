@@ -71,12 +71,6 @@ class OutputError : public Error {
  public:
   OutputError(const std::string& path, const std::string& message)
       : Error(ExitCode::kOutputFailed, path + ": " + message) {}
-  // One whose complete message is known already (an OutputError carried back across the image
-  // I/O module's boundary, render/image_io.h).
-  static OutputError with_whole_message(const std::string& what) { return OutputError(what); }
-
- private:
-  explicit OutputError(const std::string& what) : Error(ExitCode::kOutputFailed, what) {}
 };
 
 // An echoed value (a key, a string from a scene, a file name) as it goes into a message:

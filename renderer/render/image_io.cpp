@@ -109,8 +109,13 @@ void rethrow(const ImageIoFailure& failure) {
       if (failure.where.file.empty() && failure.where.line == 0 && failure.where.json_path.empty())
         throw InputError(failure.message);
       throw InputError(failure.where, failure.message);
-    case ImageIoFailure::Kind::kOutput:
-      throw OutputError::with_whole_message(failure.what);
+    case ImageIoFailure::Kind::kOutput: {
+      // what() is "<file>: <message>" (OutputError's constructor); split anywhere at ": ", the
+      // two parts give the same text back.
+      const std::size_t colon = failure.what.find(": ");
+      if (colon == std::string::npos) throw OutputError(failure.what, "failed");
+      throw OutputError(failure.what.substr(0, colon), failure.what.substr(colon + 2));
+    }
     case ImageIoFailure::Kind::kOther:
       throw Error(failure.code, failure.what);
   }
