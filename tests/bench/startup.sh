@@ -35,7 +35,7 @@ run() {  # run NAME EXE
 run ndrender "$exe"
 [ -n "$baseline" ] && run baseline "$baseline"
 
-python3 - "$tmp" ${baseline:+baseline} <<'PY'
+/usr/bin/python3 - "$tmp" ${baseline:+baseline} <<'PY'
 import json, sys
 tmp = sys.argv[1]
 names = ["ndrender"] + sys.argv[2:]
