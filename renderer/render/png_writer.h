@@ -13,11 +13,10 @@
 // Compression: zlib level 1, no row filter (OpenImageIO's settings for our frames, so the files
 // are as small as before). tests/bench/bench_png.cpp measured the alternatives on frames of line
 // art (paper_fig1 at 800×800 and 1920×1080): zlib's Z_RLE strategy, with or without the Sub or
-// Up filter, were no faster within the noise of the shared machine, and the filtered ones wrote
-// 10–30 % larger files; libdeflate at level 1 (whole-buffer only: the image in memory first) was
-// slower. What makes this writer cheaper than OIIO's is
-// what is around zlib: no libpng, no OIIO layer, and the row quantiser's run reuse
-// (image_writer.h).
+// Up filter, was no faster within the noise of the shared machine and wrote 10–30 % larger files;
+// libdeflate at level 1 (whole-buffer only: the image in memory first) was no faster either.
+// What makes this writer cheaper than OIIO's is what is around zlib: no libpng, no OIIO layer,
+// and the row quantiser's run reuse (image_writer.h).
 
 #include <zlib.h>
 
