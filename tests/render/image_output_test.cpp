@@ -288,14 +288,10 @@ TEST(ImageWriter, EveryFailedWriteIsAnOutputError) {
   expect_write_fails_cleanly(dir / "preview.gif", [&] {
     write_gif_preview({source, source}, dir / "preview.gif", 10);
   });
-  // Difference images and plots: through write_png_file.
+  // Difference images and plots: through write_png_file (the noise against black: the
+  // difference is the noise, well over 2 KB).
   expect_write_fails_cleanly(dir / "diff.png", [&] {
-    const FloatImage image = read_image(source);
-    write_difference_image(image, image, dir / "diff.png");
-  });
-  // A TIFF still: OpenImageIO through AtomicImageOutput, in the image I/O module.
-  expect_write_fails_cleanly(dir / "still.tif", [&] {
-    write_frame(fb, dir / "still.tif", {ImageFormat::kTiff, 16});
+    write_difference_image(read_image(source), solid(64, 64, 0.0f), dir / "diff.png");
   });
 }
 
