@@ -288,10 +288,13 @@ TEST(ImageWriter, EveryFailedWriteIsAnOutputError) {
   expect_write_fails_cleanly(dir / "preview.gif", [&] {
     write_gif_preview({source, source}, dir / "preview.gif", 10);
   });
-  // Difference images and plots: through write_png_file (the noise against black: the
-  // difference is the noise, well over 2 KB).
+  // Difference images and plots: through write_png_file. Against 15/16 of itself the difference
+  // (× kDiffGain = 8) is half the noise, unsaturated: well over 2 KB.
   expect_write_fails_cleanly(dir / "diff.png", [&] {
-    write_difference_image(read_image(source), solid(64, 64, 0.0f), dir / "diff.png");
+    const FloatImage image = read_image(source);
+    FloatImage dimmed = image;
+    for (float& v : dimmed.pixels) v -= v / 16;
+    write_difference_image(image, dimmed, dir / "diff.png");
   });
 }
 
