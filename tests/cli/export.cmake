@@ -26,7 +26,7 @@ ndrender_add_cli_test(CliExportPovRenders PASS "wrote 1 POV-Ray frames to .*pov_
   ARGS export pov scenes/paper_fig1.json -o ${_exp_out}/pov_fig1_render --frames 59 --render)
 ndrender_add_cli_test(CliExportPovOutputIsAFile EXIT_CODE 3 PASS "error: .*expect_exit\\.sh: is a file, expected the folder for the \\.pov frames"
   ARGS export pov scenes/paper_fig1.json -o tests/cli/expect_exit.sh)
-ndrender_add_cli_test(CliExportPovTooLarge EXIT_CODE 2 PASS "too large for POV-Ray export: 589824 edges, vertices and trail dots per frame, over the limit of 500000"
+ndrender_add_cli_test(CliExportPovTooLarge EXIT_CODE 2 PASS "too large for POV-Ray export: 589824 edges, vertices, trail dots and face corners per frame, over the limit of 500000"
   ARGS export pov tests/export/limits/pov_too_large_16cube.json -o ${_exp_out}/big_pov)
 # povray missing when --render asks for it: a one-line error and exit 3, before anything is written.
 add_test(NAME CliExportPovPovrayMissing

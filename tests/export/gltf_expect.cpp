@@ -20,6 +20,7 @@
 //    (with per-face colours, e.g. shrunk cells', over one copy per vertex and colour);
 //  - the camera: the vertices of the first key, seen by the file's camera, land on the pixels of
 //    ndrender's last step and framing (pov_pixel_of), within `camera.tolerance_px`.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -228,9 +229,11 @@ int main(int argc, char** argv) {
       // picture. Tolerance: 1e-3 px where the framing is centred on the eye's axis or the camera
       // orthographic (glTF's frustum is then exact; float32 positions). A fitted, off-centre
       // framing turns the camera instead, which keeps every point on its ray but tilts the image
-      // plane by atan(|c|/f): measured 0.005–1.7 px over scenes/ (ctest -V prints the worst per
-      // file), so 2.5 px; a camera off the eye, a swapped axis or a yfov 3 % off moves the
-      // picture's outer points by more.
+      // plane by atan(|c|/f): measured 0.005–4.7 px over scenes/ (ctest -V prints the worst per
+      // file; 4.7 px is gaussian_spline_3d at 960×540, whose fitted framing is far off the axis),
+      // so 0.5 % of the picture's diagonal, at least 2.5 px (5.5 px at 960×540); a camera off the
+      // eye, a swapped axis or a yfov 3 % off moves the picture's outer points by about 3 times
+      // that.
       json points = json::array(), pixels = json::array();
       for (int o = 0; o < int(scene.objects.size()); ++o) {
         view.vertices(o, key_frames[0], pts);
@@ -243,9 +246,11 @@ int main(int argc, char** argv) {
         }
       }
       const bool centred = view.framing().centre.norm() == 0 || !view.last_step().perspective;
+      const double off_centre_px =
+          std::max(2.5, 0.005 * std::hypot(double(scene.image.width), double(scene.image.height)));
       expect["camera"] = {{"width", scene.image.width},
                           {"height", scene.image.height},
-                          {"tolerance_px", centred ? 1e-3 : 2.5},
+                          {"tolerance_px", centred ? 1e-3 : off_centre_px},
                           {"points", points},
                           {"pixels", pixels}};
     }
