@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/srgb.h"
+#include "generic_rotation.h"
 #include "geometry/cell120.h"
 #include "geometry/hypercube.h"
 #include "geometry/polytope_faces.h"
@@ -32,20 +33,6 @@
 
 namespace ndr {
 namespace {
-
-Eigen::MatrixXd generic_rotation(int n) {
-  Eigen::MatrixXd r = Eigen::MatrixXd::Identity(n, n);
-  for (int k = 0; k < n; ++k) {
-    const int i = k, j = (k + 3) % n;
-    const double a = (17.0 + 11.0 * k) * M_PI / 180.0;
-    Eigen::MatrixXd g = Eigen::MatrixXd::Identity(n, n);
-    g(i, i) = g(j, j) = std::cos(a);
-    g(i, j) = -std::sin(a);
-    g(j, i) = std::sin(a);
-    r = g * r;
-  }
-  return r;
-}
 
 Scene faced_scene(const std::string& name, WireMesh mesh, FacedShape shape, float opacity) {
   const int n = static_cast<int>(mesh.vertices.rows());
@@ -59,7 +46,7 @@ Scene faced_scene(const std::string& name, WireMesh mesh, FacedShape shape, floa
   o.name = name;
   o.mesh = std::move(mesh);
   build_polytope_faces(o.mesh, shape, false);
-  o.motion = PosePath({{0.0, {generic_rotation(n), Eigen::VectorXd::Zero(n)}}});
+  o.motion = PosePath({{0.0, {bench::generic_rotation(n), Eigen::VectorXd::Zero(n)}}});
   o.style.edge_width_px = 0;
   o.style.vertex_radius_px = 0;
   o.style.depth_cue = DepthCue::kNone;

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "core/srgb.h"
+#include "generic_rotation.h"
 #include "geometry/hypercube.h"
 #include "render/depth_cue.h"
 #include "render/frame_renderer.h"
@@ -59,17 +60,7 @@ Scene hypercube_scene(int n) {
   SceneObject cube;
   cube.name = "cube";
   cube.mesh = make_hypercube(n);
-  Eigen::MatrixXd r = Eigen::MatrixXd::Identity(n, n);
-  for (int k = 0; k < n; ++k) {
-    const int i = k, j = (k + 3) % n;
-    const double a = (17.0 + 11.0 * k) * M_PI / 180.0;
-    Eigen::MatrixXd g = Eigen::MatrixXd::Identity(n, n);
-    g(i, i) = g(j, j) = std::cos(a);
-    g(i, j) = -std::sin(a);
-    g(j, i) = std::sin(a);
-    r = g * r;
-  }
-  cube.motion = PosePath({{0.0, {r, Eigen::VectorXd::Zero(n)}}});
+  cube.motion = PosePath({{0.0, {bench::generic_rotation(n), Eigen::VectorXd::Zero(n)}}});
   cube.style.edge_width_px = 1.0f;
   cube.style.vertex_radius_px = 0.0f;  // segments only: the comparison is about stroking edges
   cube.style.opacity = n >= 12 ? 0.35f : 1.0f;
