@@ -168,10 +168,11 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> FrameRenderer::item_stroke(
     const auto s = workspace.geometry.edge(scene_, chain_, framing_, o, local, scratch);
     if (!s) return std::nullopt;
     profile = &profiles_[o].edge;
-    return std::pair{stroke_end(s->a, depth_cued_color(style.edge_color, style,
-                                                       framing_.depth_fraction(s->a.depth))),
-                     stroke_end(s->b, depth_cued_color(style.edge_color, style,
-                                                       framing_.depth_fraction(s->b.depth)))};
+    const LinearRgb& color =
+        object.edge_colors.empty() ? style.edge_color : object.edge_colors[local];
+    return std::pair{
+        stroke_end(s->a, depth_cued_color(color, style, framing_.depth_fraction(s->a.depth))),
+        stroke_end(s->b, depth_cued_color(color, style, framing_.depth_fraction(s->b.depth)))};
   }
   const std::size_t v = local - object.mesh.edges.size();
   const PixelPoint& p = workspace.geometry.vertices(o)[v].point;

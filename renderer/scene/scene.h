@@ -110,6 +110,8 @@ struct SceneObject {
   // Per face (mesh.faces), e.g. the colour of the cell a face was drawn for; empty: the style's
   // face_color for every face.
   std::vector<LinearRgb> face_colors;
+  // Per edge (mesh.edges), from a mesh's per_edge_colors; empty: the style's edge_color.
+  std::vector<LinearRgb> edge_colors;
   static constexpr float kVertexRadiusStep = 0.25f;  // so that few coverage tables serve them
   ColorKey color_key;
   std::vector<VertexLabel> labels;  // text that follows vertices (overlay.h)

@@ -816,6 +816,7 @@ class Builder {
     for (const TrailDescription& t : od.trails)
       o.trails.push_back(trail(t, o.mesh.vertices.cols()));
     faces_and_cells(od, o);
+    per_element_colors(shape, od, o);
     if (od.tour) {
       o.motion = tour_path(*od.tour, od);
     } else {
@@ -823,6 +824,43 @@ class Builder {
       note_frames(od.keys);
     }
     return o;
+  }
+
+  // ---- a mesh's colours per vertex and per edge ------------------------------------------------
+  static std::vector<LinearRgb> element_colors(const std::vector<Located<SrgbColor>>& colors,
+                                               const SourceLocation& where, std::size_t count,
+                                               const char* key, const char* element) {
+    if (colors.size() != count)
+      fail(where, "\"" + std::string(key) + "\" has " + std::to_string(colors.size()) +
+                      " colours; expected one per " + element + " (" + std::to_string(count) + ")");
+    std::vector<LinearRgb> out;
+    out.reserve(count);
+    for (const Located<SrgbColor>& c : colors) {
+      for (const double x : {c.value.r, c.value.g, c.value.b})
+        if (!(x >= 0 && x <= 1))
+          fail(c.where, name_of(c.where) + " has the component " + number_text(x, 10) +
+                            "; expected sRGB components 0 … 1, or \"#rrggbb\"");
+      out.push_back(linear_from_srgb(c.value));
+    }
+    return out;
+  }
+
+  void per_element_colors(const ShapeDescription& shape, const ObjectDescription& od,
+                          SceneObject& o) const {
+    if (!shape.per_vertex_colors && !shape.per_edge_colors) return;
+    const SourceLocation& where =
+        shape.per_vertex_colors ? shape.per_vertex_colors_where : shape.per_edge_colors_where;
+    if (draws_cells(od.style))
+      fail(where,
+           "a mesh's colours per vertex or edge cannot colour drawn cells (the shrunk "
+           "cells replace the mesh); expected cell_colors instead");
+    if (shape.per_vertex_colors)
+      o.vertex_colors = element_colors(*shape.per_vertex_colors, shape.per_vertex_colors_where,
+                                       static_cast<std::size_t>(o.mesh.vertices.cols()),
+                                       "per_vertex_colors", "vertex");
+    if (shape.per_edge_colors)
+      o.edge_colors = element_colors(*shape.per_edge_colors, shape.per_edge_colors_where,
+                                     o.mesh.edges.size(), "per_edge_colors", "edge");
   }
 
   // ---- faces and cells (issue 14) ------------------------------------------------------------

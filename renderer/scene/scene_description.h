@@ -105,6 +105,10 @@ struct ShapeDescription {
   std::optional<std::vector<EdgeDescription>> edges;
   SourceLocation edges_where;
   std::optional<std::vector<FaceDescription>> faces;  // "mesh": polygons, vertex indices
+  // "mesh": one colour per vertex and per edge (named apart from the style's vertex_color and
+  // edge_color, so that a misspelt style key still gets a useful nearest-name hint)
+  std::optional<std::vector<Located<SrgbColor>>> per_vertex_colors, per_edge_colors;
+  SourceLocation per_vertex_colors_where, per_edge_colors_where;
   // "gaussian": either keys, or one mean and cov (a Gaussian that does not change)
   std::optional<std::vector<GaussianKeyDescription>> gaussian_keys;
   SourceLocation gaussian_keys_where;

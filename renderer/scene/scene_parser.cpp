@@ -380,6 +380,19 @@ ShapeDescription shape(const JsonValue& v) {
           s.faces->push_back(std::move(face));
         }
       }
+      for (const auto& [key, out, where, what] :
+           {std::tuple{"per_vertex_colors", &s.per_vertex_colors, &s.per_vertex_colors_where,
+                       "one per vertex"},
+            std::tuple{"per_edge_colors", &s.per_edge_colors, &s.per_edge_colors_where,
+                       "one per edge"}}) {
+        if (const auto x = v.member(key)) {
+          const std::size_t n =
+              x->as_array(std::string("a list of colours [\"#rrggbb\", …], ") + what);
+          *where = x->where();
+          out->emplace();
+          for (std::size_t i = 0; i < n; ++i) (*out)->push_back(color((*x)[i]));
+        }
+      }
       break;
     case ShapeType::kGaussian:
       gaussian_shape(v, s);
