@@ -60,6 +60,17 @@ std::string name_of(const SourceLocation& where) {
   return JsonDocument::value_name(where.json_path);
 }
 
+[[noreturn]] void fail(const SourceLocation& where, const std::string& message);
+
+// A colour from the scene in linear light, its sRGB components checked to lie in 0 … 1.
+LinearRgb checked_color(const Located<SrgbColor>& c) {
+  for (const double x : {c.value.r, c.value.g, c.value.b})
+    if (!(x >= 0 && x <= 1))
+      fail(c.where, name_of(c.where) + " has the component " + number_text(x, 10) +
+                        "; expected sRGB components 0 … 1, or \"#rrggbb\"");
+  return linear_from_srgb(c.value);
+}
+
 std::string join(const std::vector<std::string>& names, const char* separator = ", ") {
   std::string s;
   for (std::size_t i = 0; i < names.size(); ++i) s += (i ? separator : "") + names[i];
@@ -718,12 +729,7 @@ class Builder {
     ObjectStyle s;
     if (!sd) return s;
     const auto color = [](const Field<SrgbColor>& c, LinearRgb& out) {
-      if (!c) return;
-      for (const double x : {c->value.r, c->value.g, c->value.b})
-        if (!(x >= 0 && x <= 1))
-          fail(c->where, name_of(c->where) + " has the component " + number_text(x, 10) +
-                             "; expected sRGB components 0 … 1, or \"#rrggbb\"");
-      out = linear_from_srgb(c->value);
+      if (c) out = checked_color(*c);
     };
     color(sd->edge_color, s.edge_color);
     color(sd->vertex_color, s.vertex_color);
@@ -770,14 +776,7 @@ class Builder {
                           " (the object has " + std::to_string(vertex_count) + " vertices)");
       t.vertices.push_back(static_cast<std::uint32_t>(v.value));
     }
-    if (td.color) {
-      for (const double x : {td.color->value.r, td.color->value.g, td.color->value.b})
-        if (!(x >= 0 && x <= 1))
-          fail(td.color->where, name_of(td.color->where) + " has the component " +
-                                    number_text(x, 10) +
-                                    "; expected sRGB components 0 … 1, or \"#rrggbb\"");
-      t.color = linear_from_srgb(td.color->value);
-    }
+    if (td.color) t.color = checked_color(*td.color);
     if (td.dot_radius)
       t.dot_radius_px =
           static_cast<float>(positive(*td.dot_radius, 64, "a dot radius > 0 and ≤ 64 pixels"));
@@ -835,13 +834,7 @@ class Builder {
                       " colours; expected one per " + element + " (" + std::to_string(count) + ")");
     std::vector<LinearRgb> out;
     out.reserve(count);
-    for (const Located<SrgbColor>& c : colors) {
-      for (const double x : {c.value.r, c.value.g, c.value.b})
-        if (!(x >= 0 && x <= 1))
-          fail(c.where, name_of(c.where) + " has the component " + number_text(x, 10) +
-                            "; expected sRGB components 0 … 1, or \"#rrggbb\"");
-      out.push_back(linear_from_srgb(c.value));
-    }
+    for (const Located<SrgbColor>& c : colors) out.push_back(checked_color(c));
     return out;
   }
 
@@ -931,13 +924,7 @@ class Builder {
       if (sd.cell_colors->empty())
         fail(sd.cell_colors_where,
              "\"cell_colors\" is empty; expected a palette of colours, or one per cell");
-      for (const Located<SrgbColor>& c : *sd.cell_colors) {
-        for (const double x : {c.value.r, c.value.g, c.value.b})
-          if (!(x >= 0 && x <= 1))
-            fail(c.where, name_of(c.where) + " has the component " + number_text(x, 10) +
-                              "; expected sRGB components 0 … 1, or \"#rrggbb\"");
-        palette.push_back(linear_from_srgb(c.value));
-      }
+      for (const Located<SrgbColor>& c : *sd.cell_colors) palette.push_back(checked_color(c));
     } else {
       palette = okabe_ito_palette();
       palette.pop_back();  // black, the palette's last, would vanish on a dark background

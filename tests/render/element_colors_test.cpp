@@ -9,6 +9,7 @@
 #include "render/frame_renderer.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_parser.h"
+#include "test_scenes.h"
 
 namespace ndr {
 namespace {
@@ -23,13 +24,7 @@ Scene triangle(const std::string& shape_extra, const std::string& style) {
   return build_scene(parse_scene(text, "element_colors_test.json"));
 }
 
-Framebuffer render(const Scene& scene) {
-  const FrameRenderer renderer(scene);
-  FrameWorkspace workspace;
-  Framebuffer fb;
-  renderer.render(0, workspace, fb);
-  return fb;
-}
+using test::render;
 
 float max_difference(const Framebuffer& a, const Framebuffer& b) {
   float worst = 0;

@@ -17,13 +17,7 @@
 namespace ndr {
 namespace {
 
-Framebuffer render(const Scene& scene, int frame = 0, int threads = 1) {
-  const FrameRenderer renderer(scene);
-  FrameWorkspace workspace;
-  Framebuffer fb;
-  renderer.render(frame, workspace, fb, false, threads);
-  return fb;
-}
+using test::render;
 
 float max_difference(const Framebuffer& a, const Framebuffer& b) {
   float worst = 0;
@@ -75,8 +69,8 @@ TEST(FaceRendering, ShufflingTheFacesGivesTheSameImage) {
 
 TEST(FaceRendering, TileThreadsAndBandsDoNotChangeThePicture) {
   const Scene scene = faced_cube(300, 200);
-  const Framebuffer one = render(scene, 3, 1);
-  const Framebuffer three = render(scene, 3, 3);
+  const Framebuffer one = render(scene, 3, false, 1);
+  const Framebuffer three = render(scene, 3, false, 3);
   EXPECT_EQ(max_difference(one, three), 0.0f);
 }
 

@@ -15,13 +15,7 @@
 namespace ndr {
 namespace {
 
-Framebuffer render(const Scene& scene, int frame = 0, bool with_depth = false) {
-  const FrameRenderer renderer(scene);
-  FrameWorkspace workspace;
-  Framebuffer fb;
-  renderer.render(frame, workspace, fb, with_depth);
-  return fb;
-}
+using test::render;
 
 TEST(FrameRenderer, VertexAtTheCentreOfProjectionLandsOnTheCentrePixel) {
   // A vertex at the origin projects to the image-plane origin (eq. 15 with y = 0), and with an

@@ -18,6 +18,7 @@
 #include "scene/color_map.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_parser.h"
+#include "test_scenes.h"
 
 namespace ndr {
 namespace {
@@ -34,13 +35,7 @@ Scene scene_from(const std::string& overlay, const std::string& object_extra = "
   return build_scene(parse_scene(text, "overlay_test.json"));
 }
 
-Framebuffer render(const Scene& scene, int frame) {
-  const FrameRenderer renderer(scene);
-  FrameWorkspace workspace;
-  Framebuffer fb;
-  renderer.render(frame, workspace, fb);
-  return fb;
-}
+using test::render;
 
 // The box of the pixels where a and b differ by more than 1/255 in some channel, and how many.
 struct Difference {

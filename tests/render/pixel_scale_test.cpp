@@ -12,19 +12,14 @@
 
 #include "render/frame_renderer.h"
 #include "scene/scene_loader.h"
+#include "test_scenes.h"
 
 namespace ndr {
 namespace {
 
 const std::string kSource = NDRENDER_SOURCE_DIR;
 
-Framebuffer render(const Scene& scene, int frame) {
-  const FrameRenderer renderer(scene);
-  FrameWorkspace workspace;
-  Framebuffer framebuffer;
-  renderer.render(frame, workspace, framebuffer);
-  return framebuffer;
-}
+using test::render;
 
 // The mean of each k×k block, in linear light (what the eye sees of the big frame at 1×).
 Framebuffer box_down(const Framebuffer& big, int k) {

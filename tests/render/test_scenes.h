@@ -7,9 +7,21 @@
 
 #include "geometry/hypercube.h"
 #include "math/pose_path.h"
+#include "render/frame_renderer.h"
 #include "scene/scene.h"
 
 namespace ndr::test {
+
+// One frame of `scene`, rendered as the CLI would (with the depth plane if asked, on `threads`
+// tile threads).
+inline Framebuffer render(const Scene& scene, int frame = 0, bool with_depth = false,
+                          int threads = 1) {
+  const FrameRenderer renderer(scene);
+  FrameWorkspace workspace;
+  Framebuffer framebuffer;
+  renderer.render(frame, workspace, framebuffer, with_depth, threads);
+  return framebuffer;
+}
 
 // A rotation by `angle` in the plane (i, j) of R^n.
 inline Eigen::MatrixXd plane_rotation(int n, int i, int j, double angle) {
