@@ -286,10 +286,6 @@ void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,
   }
 }
 
-}  // namespace ndr
-
-namespace ndr {
-
 void FrameRenderer::draw_tile_fragments(std::size_t tile, const PixelRect& rect,
                                         const FrameWorkspace& workspace, Framebuffer& framebuffer,
                                         std::vector<double>& scratch,
