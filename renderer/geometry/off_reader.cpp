@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -91,7 +92,11 @@ class OffParser {
   void read_vertices(unsigned long long count);
   void read_faces(unsigned long long count, unsigned long long vertices);
   void read_edge_list(unsigned long long count, unsigned long long vertices);
-  void add_edge(std::uint32_t a, std::uint32_t b);
+  bool add_edge(std::uint32_t a, std::uint32_t b);
+  std::optional<OffColor> color_after(const TokenLine& row, std::size_t first,
+                                      const std::string& what, bool map_index = false) const;
+  static void store(std::vector<std::optional<OffColor>>& colors, std::size_t i, std::size_t count,
+                    const std::optional<OffColor>& color);
   void read_higher_elements(const OffCounts& counts);
   void expect_end(const OffCounts& counts);
 
@@ -99,6 +104,7 @@ class OffParser {
   std::string file_;
   TokenLineReader lines_;
   int dim_ = 3;
+  bool colored_vertices_ = false;  // the "C" header
   OffPolytope result_;
   std::set<std::pair<std::uint32_t, std::uint32_t>> seen_edges_;
 };
@@ -112,10 +118,15 @@ int OffParser::header() {
   const auto bad = [&] {
     fail(*row, 0,
          "the header is '" + printable(word) +
-             "'; expected 'OFF', '<n>OFF' (e.g. '4OFF') or 'nOFF'");
+             "'; expected 'OFF', '<n>OFF' (e.g. '4OFF') or 'nOFF', each optionally after 'C' "
+             "(COFF)");
   };
   if (word.size() < 3 || word.substr(word.size() - 3) != "OFF") bad();
-  const std::string_view prefix = word.substr(0, word.size() - 3);
+  std::string_view prefix = word.substr(0, word.size() - 3);
+  if (!prefix.empty() && prefix[0] == 'C') {  // Geomview's COFF: every vertex has a colour
+    colored_vertices_ = true;
+    prefix.remove_prefix(1);
+  }
   if (prefix == "n") return noff_dimension(*row);  // Geomview's nOFF
   int dim = 3;
   if (!prefix.empty()) {
@@ -204,11 +215,11 @@ void OffParser::read_vertices(unsigned long long count) {
   for (unsigned long long v = 0; v < count; ++v) {
     const TokenLine& row =
         next_line("vertex " + std::to_string(v) + " of " + std::to_string(count));
-    if (row.tokens.size() != static_cast<std::size_t>(dim_))
-      fail(row, std::min<std::size_t>(row.tokens.size(), dim_),
-           "vertex " + std::to_string(v) + " has " + std::to_string(row.tokens.size()) +
-               " coordinates; expected " + std::to_string(dim_) + " (the file is " +
-               std::to_string(dim_) + "-D)");
+    const std::string name = "vertex " + std::to_string(v);
+    if (row.tokens.size() < static_cast<std::size_t>(dim_))
+      fail(row, row.tokens.size(),
+           name + " has " + std::to_string(row.tokens.size()) + " coordinates; expected " +
+               std::to_string(dim_) + " (the file is " + std::to_string(dim_) + "-D)");
     for (int k = 0; k < dim_; ++k) {
       const auto x = parse_finite_double(row.tokens[k].text);
       if (!x)
@@ -217,7 +228,36 @@ void OffParser::read_vertices(unsigned long long count) {
                  "' is not a finite number; expected a coordinate");
       result_.mesh.vertices(k, static_cast<Eigen::Index>(v)) = *x;
     }
+    const std::optional<OffColor> color = color_after(row, dim_, name + "'s coordinates");
+    if (colored_vertices_ && !color)
+      fail(row, row.tokens.size(),
+           name + " has no colour; expected r g b [a] after its " + std::to_string(dim_) +
+               " coordinates (the header's 'C': every vertex has a colour)");
+    store(result_.vertex_colors, v, count, color);
   }
+}
+
+// The numbers after `first` on the line: none, or a colour r g b [a] (off_color.h); with
+// `map_index`, also one number, a Geomview colour-map index, which is ignored.
+std::optional<OffColor> OffParser::color_after(const TokenLine& row, std::size_t first,
+                                               const std::string& what, bool map_index) const {
+  const std::size_t extra = row.tokens.size() - first;
+  if (extra == 0 || (extra == 1 && map_index)) return std::nullopt;
+  if (extra != 3 && extra != 4)
+    fail(row, extra > 4 ? first + 4 : first,
+         std::to_string(extra) + (extra == 1 ? " number" : " numbers") + " after " + what +
+             "; expected 0, 3 or 4 colour components (r g b [a])" +
+             (map_index ? ", or 1 colour-map index" : ""));
+  return parse_off_color(row, first, extra, file_);
+}
+
+// The colour of element i of `count` (the count is checked before: the list is allocated at its
+// first colour).
+void OffParser::store(std::vector<std::optional<OffColor>>& colors, std::size_t i,
+                      std::size_t count, const std::optional<OffColor>& color) {
+  if (!color) return;
+  if (colors.empty()) colors.resize(count);
+  colors[i] = color;
 }
 
 void OffParser::read_faces(unsigned long long count, unsigned long long vertices) {
@@ -233,6 +273,9 @@ void OffParser::read_faces(unsigned long long count, unsigned long long vertices
     std::vector<std::uint32_t> face;
     face.reserve(k);
     for (std::size_t i = 1; i <= k; ++i) face.push_back(index(row, i, vertices));
+    store(result_.face_colors, f, count,
+          color_after(row, k + 1,
+                      "face " + std::to_string(f) + "'s " + std::to_string(k) + " indices", true));
     const std::size_t sides = face.size() == 2 ? 1 : face.size();  // a 2-gon is one edge
     for (std::size_t i = 0; i < sides; ++i) add_edge(face[i], face[(i + 1) % face.size()]);
     check_declared_edges(result_.mesh.edges.size(), "edges in its faces", at(row, 0));
@@ -246,13 +289,20 @@ void OffParser::read_edge_list(unsigned long long count, unsigned long long vert
     const unsigned long long k = count_of(row, 0, "edge's vertex count");
     if (k != 2 || row.tokens.size() < 3)
       fail(row, 0, "an edge line must read '2 a b'; expected two vertex indices after the 2");
-    add_edge(index(row, 1, vertices), index(row, 2, vertices));
+    const std::uint32_t a = index(row, 1, vertices), b = index(row, 2, vertices);
+    const std::optional<OffColor> color =
+        color_after(row, 3, "edge " + std::to_string(e) + "'s 2 indices");
+    // Stored per edge of mesh.edges; the edges are at most `count`.
+    if (add_edge(a, b)) store(result_.edge_colors, result_.mesh.edges.size() - 1, count, color);
   }
+  if (!result_.edge_colors.empty()) result_.edge_colors.resize(result_.mesh.edges.size());
 }
 
-void OffParser::add_edge(std::uint32_t a, std::uint32_t b) {
-  if (a == b) return;  // a repeated index in a face is a degenerate side, not an edge
-  if (seen_edges_.insert(std::minmax(a, b)).second) result_.mesh.edges.push_back({a, b});
+bool OffParser::add_edge(std::uint32_t a, std::uint32_t b) {
+  if (a == b) return false;  // a repeated index in a face is a degenerate side, not an edge
+  if (!seen_edges_.insert(std::minmax(a, b)).second) return false;
+  result_.mesh.edges.push_back({a, b});
+  return true;
 }
 
 // Cells, 4-faces, …: each "k i₁ … i_k", indices into the rank below. The cells (rank 3) go into

@@ -2,15 +2,17 @@
 // OffReader: polytopes in the n-D OFF format that Stella4D, Miratope and Geomview exchange.
 //
 //   4OFF                      header: "OFF" (3-D), "<n>OFF" (n-D, e.g. 4OFF), or "nOFF" with n on
-//   # Vertices Faces Edges    the next line. '#' starts a comment anywhere.
-//   16 24 32 8                counts: vertices, faces (2-faces), edges, then higher elements
-//   x y z w                   one vertex a line, exactly n coordinates
-//   4 0 1 3 2                 one face a line: k, then k vertex indices (0-based) in cyclic order;
-//   …                         extra numbers after them (a colour) are ignored
+//   # Vertices Faces Edges    the next line, each optionally after Geomview's "C" (COFF, C4OFF,
+//   16 24 32 8                CnOFF). '#' starts a comment anywhere. Counts: vertices, faces
+//   x y z w [r g b [a]]       (2-faces), edges, then higher elements. One vertex a line: exactly n
+//   …                         coordinates, then optionally a colour (3 or 4 numbers)
+//   4 0 1 3 2 [r g b [a]]     one face a line: k, then k vertex indices (0-based) in cyclic order,
+//   …                         then optionally a colour (3 or 4 numbers), or 1 number: a Geomview
+//                             colour-map index, ignored (the map is not in the file)
 //   6 0 1 2 3 4 5             cells and higher elements, "k i₁ … i_k" (indices into the rank
 //   …                         below), up to their declared counts: a file may list fewer; the
 //                             cells (face indices) go into mesh.cells, the higher ranks are
-//                             only checked
+//                             only checked (numbers after their indices are ignored)
 //
 // Anything after the declared data is an error. Every count is checked before anything is
 // allocated for it: against the scene limits (geometry/mesh_file_limits.h) and against what the
@@ -19,23 +21,38 @@
 //
 // Edges: OFF files usually do not list edges (the edge count is informative only), so they are the
 // sides of the faces, without duplicates, in order of first appearance. A file with zero faces
-// and a non-zero edge count may list its edges instead, one a line, as "2 a b" (this project's
-// extension, which write_off() uses for meshes that have no faces).
+// and a non-zero edge count may list its edges instead, one a line, as "2 a b [r g b [a]]" (this
+// project's extension, which format_off() uses for meshes that have no faces); a line that repeats
+// an edge (or has a = b) adds nothing, and its colour is ignored.
+//
+// Colours (geometry/off_color.h for the components: 0 … 1, or integers 0 … 255 when any component
+// is above 1; the alpha is checked and dropped, as the scene's style sets the opacity):
+//  - every vertex, face and edge line may have one or not; any other number of numbers after the
+//    coordinates or indices is an error at the first number too many (or too few);
+//  - with the "C" header every vertex line must have one (Geomview's COFF); without it a file may
+//    colour some vertices and not others;
+//  - they are stored per element (OffPolytope), in sRGB as written, an element without a colour as
+//    nullopt, and a list is empty when no element of its kind has one.
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "geometry/off_color.h"
 #include "geometry/wire_mesh.h"
 
 namespace ndr {
 
 // The faces are mesh.faces (every face line, 2-gons included, so that cell lines index them), the
 // cells mesh.cells (the cell lines the file lists).
+// The colours, each list empty or one entry per element: vertex_colors per vertex, face_colors per
+// face line (mesh.faces), edge_colors per mesh.edges entry (only an edge-list file has them).
 struct OffPolytope {
   WireMesh mesh;  // n×V vertices; edges from the faces (or the edge list); faces; cells
+  std::vector<std::optional<OffColor>> vertex_colors, face_colors, edge_colors;
 };
 
 // `file` names the text in messages. Throws InputError("file:line:col: …") on any malformed part.
@@ -45,7 +62,7 @@ OffPolytope read_off(const std::filesystem::path& path, const SourceLocation& wh
 
 // The polytope as n-D OFF text ("<n>OFF" header, coordinates to full double precision), with its
 // cells when it has faces and cells and n ≥ 4. With no faces, the edges are listed as "2 a b"
-// lines.
+// lines. The colours are not written.
 std::string format_off(const OffPolytope& polytope);
 
 }  // namespace ndr

@@ -17,6 +17,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     for (std::size_t c = 0; c < off.mesh.cells.size(); ++c)
       for (const std::uint32_t f : off.mesh.cells[c]) ndr::fuzz::require(f < faces.size());
+    // Colours: none, or one entry per element, each component in [0, 1].
+    const auto colors = [](const std::vector<std::optional<ndr::OffColor>>& list,
+                           std::size_t count) {
+      ndr::fuzz::require(list.empty() || list.size() == count);
+      for (const auto& c : list)
+        if (c)
+          for (const double x : {c->r, c->g, c->b}) ndr::fuzz::require(x >= 0 && x <= 1);
+    };
+    colors(off.vertex_colors, vertices);
+    colors(off.face_colors, faces.size());
+    colors(off.edge_colors, off.mesh.edges.size());
   });
   return 0;
 }

@@ -21,8 +21,8 @@ std::string message_of(const std::string& text) {
 }
 
 TEST(OffReader, ReadsA4OffFileAndDerivesEdgesFromFaces) {
-  // A square pyramid-free 4-D example: the 4-simplex, its 10 triangles listed; colours after the
-  // indices are ignored; comments anywhere.
+  // A square pyramid-free 4-D example: the 4-simplex, its 10 triangles listed, the first with a
+  // colour after its indices; comments anywhere.
   const std::string text =
       "4OFF  # Stella4D style\n"
       "# Vertices, Faces, Edges, Cells\n"
@@ -40,6 +40,13 @@ TEST(OffReader, ReadsA4OffFileAndDerivesEdgesFromFaces) {
             (std::vector<std::uint32_t>{0, 1, 2, 3}));
   EXPECT_EQ(p.mesh.edges.size(), 10u);  // every pair once, though each side is in three triangles
   EXPECT_EQ(p.mesh.vertices(0, 4), 0.2);
+  ASSERT_EQ(p.face_colors.size(), 10u);  // one entry per face line, the others without a colour
+  ASSERT_TRUE(p.face_colors[0].has_value());
+  EXPECT_EQ(p.face_colors[0]->r, 1.0);
+  EXPECT_EQ(p.face_colors[0]->g, 0.0);
+  EXPECT_FALSE(p.face_colors[1].has_value());
+  EXPECT_TRUE(p.vertex_colors.empty());
+  EXPECT_TRUE(p.edge_colors.empty());
 }
 
 TEST(OffReader, AcceptsOffAndNOffHeaders) {
@@ -63,7 +70,8 @@ TEST(OffReader, RoundTripsFacesAndEdgeLists) {
   EXPECT_EQ(back.mesh.faces.index, square.mesh.faces.index);
   EXPECT_EQ(back.mesh.edges, square.mesh.edges);
   // Without faces: the edge list extension.
-  OffPolytope cube{make_hypercube(5)};
+  OffPolytope cube;
+  cube.mesh = make_hypercube(5);
   const OffPolytope cube_back = parse_off(format_off(cube), "cube.off");
   EXPECT_EQ(cube_back.mesh.vertices, cube.mesh.vertices);
   EXPECT_EQ(cube_back.mesh.edges, cube.mesh.edges);
@@ -81,12 +89,17 @@ TEST(OffReader, ReadsTheCommittedDuoprism) {
 
 TEST(OffReader, ReportsMalformedFilesWithLineAndColumn) {
   EXPECT_EQ(message_of(""), "t.off:1:1: the OFF file is empty; expected a header such as '4OFF'");
-  EXPECT_EQ(message_of("PLY\n"),
-            "t.off:1:1: the header is 'PLY'; expected 'OFF', '<n>OFF' (e.g. '4OFF') or 'nOFF'");
+  EXPECT_EQ(
+      message_of("PLY\n"),
+      "t.off:1:1: the header is 'PLY'; expected 'OFF', '<n>OFF' (e.g. '4OFF') or 'nOFF', each "
+      "optionally after 'C' (COFF)");
   EXPECT_EQ(message_of("4OFF\n2 0 0\n1 0 0 0\n0 1 x 0\n"),
             "t.off:4:5: 'x' is not a finite number; expected a coordinate");
   EXPECT_EQ(message_of("4OFF\n2 0 0\n1 0 0 0\n0 1 0\n"),
             "t.off:4:6: vertex 1 has 3 coordinates; expected 4 (the file is 4-D)");
+  EXPECT_EQ(message_of("4OFF\n2 0 0\n1 0 0 0\n0 1 0 0 1\n"),
+            "t.off:4:9: 1 number after vertex 1's coordinates; expected 0, 3 or 4 colour "
+            "components (r g b [a])");
   EXPECT_EQ(message_of("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"),
             "t.off:6:7: vertex index '3' is out of range; expected 0 … 2");
   EXPECT_EQ(message_of("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"),
@@ -97,6 +110,127 @@ TEST(OffReader, ReportsMalformedFilesWithLineAndColumn) {
       "line)");
   EXPECT_EQ(message_of("OFF\n-3 1 0\n"),
             "t.off:2:1: '-3' is not a count; expected the vertex count, a whole number ≥ 0");
+}
+
+// The colours are compared exactly: 0 … 1 values are the numbers as read, 0 … 255 values one
+// division by 255, as the expectations compute them.
+void expect_color(const std::optional<OffColor>& c, double r, double g, double b) {
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->r, r);
+  EXPECT_EQ(c->g, g);
+  EXPECT_EQ(c->b, b);
+}
+
+// A triangle in 3-D whose vertex, face or edge lines carry the given endings.
+std::string triangle_with(const std::string& header, const std::string& v0, const std::string& v1,
+                          const std::string& v2, const std::string& face) {
+  return header + "\n3 1 0\n0 0 0" + v0 + "\n1 0 0" + v1 + "\n0 1 0" + v2 + "\n3 0 1 2" + face +
+         "\n";
+}
+
+TEST(OffReader, ReadsColoursOnBothScales) {
+  // Vertex 0 on Geomview's 0 … 255 scale (a component above 1), vertex 1 on 0 … 1 with an alpha,
+  // vertex 2 without a colour; the face 0 … 1.
+  const OffPolytope p =
+      parse_off(triangle_with("OFF", " 255 128 0", " 0.25 0.5 1 0.75", "", " 0 0.5 1"), "t.off");
+  ASSERT_EQ(p.vertex_colors.size(), 3u);
+  expect_color(p.vertex_colors[0], 1.0, 128 / 255.0, 0.0);
+  expect_color(p.vertex_colors[1], 0.25, 0.5, 1.0);
+  EXPECT_FALSE(p.vertex_colors[2].has_value());
+  ASSERT_EQ(p.face_colors.size(), 1u);
+  expect_color(p.face_colors[0], 0.0, 0.5, 1.0);
+  // "1 1 1" is on the 0 … 1 scale (white); "2 1 1" on 0 … 255 (nearly black).
+  expect_color(parse_off(triangle_with("OFF", "", "", "", " 1 1 1"), "t.off").face_colors[0], 1, 1,
+               1);
+  expect_color(parse_off(triangle_with("OFF", "", "", "", " 2 1 1 255"), "t.off").face_colors[0],
+               2 / 255.0, 1 / 255.0, 1 / 255.0);
+  // The alpha decides the scale too (it is a component of the colour).
+  expect_color(parse_off(triangle_with("OFF", "", "", "", " 1 0 0 255"), "t.off").face_colors[0],
+               1 / 255.0, 0, 0);
+}
+
+TEST(OffReader, FacesWithoutColoursAndColourMapIndices) {
+  // Two of three faces coloured: the list has an entry per face line, nullopt for the other.
+  const std::string square =
+      "2OFF\n4 3 0\n0 0\n1 0\n1 1\n0 1\n3 0 1 2 1 0 0\n3 0 2 3\n2 0 1 0 0 1\n";
+  const OffPolytope p = parse_off(square, "t.off");
+  ASSERT_EQ(p.face_colors.size(), 3u);
+  expect_color(p.face_colors[0], 1, 0, 0);
+  EXPECT_FALSE(p.face_colors[1].has_value());
+  expect_color(p.face_colors[2], 0, 0, 1);  // a 2-gon may have one too
+  // One number after the indices is a Geomview colour-map index: no colour, no error.
+  const OffPolytope indexed = parse_off(triangle_with("OFF", "", "", "", " 7"), "t.off");
+  EXPECT_TRUE(indexed.face_colors.empty());
+  EXPECT_EQ(indexed.mesh.faces.size(), 1u);
+}
+
+TEST(OffReader, ColouredHeaderRequiresEveryVertexColour) {
+  const OffPolytope p =
+      parse_off(triangle_with("COFF", " 1 0 0", " 0 1 0 1", " 0 0 255", ""), "t.off");
+  ASSERT_EQ(p.vertex_colors.size(), 3u);
+  expect_color(p.vertex_colors[2], 0, 0, 1);
+  EXPECT_EQ(p.mesh.vertices.rows(), 3);
+  EXPECT_EQ(parse_off("C4OFF\n1 0 0\n0 0 0 0 1 1 1\n", "t.off").mesh.vertices.rows(), 4);
+  EXPECT_EQ(parse_off("CnOFF 5\n1 0 0\n0 0 0 0 0 1 1 1\n", "t.off").vertex_colors.size(), 1u);
+  EXPECT_EQ(message_of(triangle_with("COFF", " 1 0 0", "", " 0 0 1", "")),
+            "t.off:4:6: vertex 1 has no colour; expected r g b [a] after its 3 coordinates (the "
+            "header's 'C': every vertex has a colour)");
+  EXPECT_EQ(message_of("CCOFF\n"),
+            "t.off:1:1: the header is 'CCOFF'; expected 'OFF', '<n>OFF' (e.g. '4OFF') or 'nOFF', "
+            "each optionally after 'C' (COFF)");
+}
+
+TEST(OffReader, EdgeListLinesMayCarryColours) {
+  // Edge 0–1 twice: the first line's colour stays; the self-loop adds no edge and no colour.
+  const OffPolytope p = parse_off(
+      "2OFF\n3 0 5\n0 0\n1 0\n0 1\n2 0 1 255 0 0\n2 1 2\n2 1 0 0 0 1\n2 2 2 0 1 0\n2 2 0 0 1 "
+      "0 0.5\n",
+      "t.off");
+  ASSERT_EQ(p.mesh.edges.size(), 3u);
+  ASSERT_EQ(p.edge_colors.size(), 3u);  // per mesh.edges entry
+  expect_color(p.edge_colors[0], 1, 0, 0);
+  EXPECT_FALSE(p.edge_colors[1].has_value());
+  expect_color(p.edge_colors[2], 0, 1, 0);
+  EXPECT_EQ(message_of("2OFF\n2 0 1\n0 0\n1 0\n2 0 1 7\n"),
+            "t.off:5:7: 1 number after edge 0's 2 indices; expected 0, 3 or 4 colour components "
+            "(r g b [a])");
+}
+
+TEST(OffReader, BadColoursAreErrorsAtTheirComponent) {
+  const auto face = [](const std::string& ending) {
+    return message_of(triangle_with("OFF", "", "", "", ending));
+  };
+  // Column 9 is the first number after "3 0 1 2 " on line 6.
+  EXPECT_EQ(face(" 1 0"),
+            "t.off:6:9: 2 numbers after face 0's 3 indices; expected 0, 3 or 4 colour components "
+            "(r g b [a]), or 1 colour-map index");
+  EXPECT_EQ(face(" 1 0 0 1 1"),
+            "t.off:6:17: 5 numbers after face 0's 3 indices; expected 0, 3 or 4 colour "
+            "components (r g b [a]), or 1 colour-map index");
+  EXPECT_EQ(face(" 1 -0.5 0"),
+            "t.off:6:11: the colour component '-0.5' is negative; expected a colour component 0 "
+            "… 1, or an integer 0 … 255");
+  EXPECT_EQ(face(" 1 0 256"),
+            "t.off:6:13: the colour component '256' is above 255; expected a colour component 0 "
+            "… 1, or an integer 0 … 255");
+  EXPECT_EQ(face(" 0.5 200 0"),
+            "t.off:6:9: the colour component '0.5' is not a whole number, but the colour's "
+            "component '200' is above 1, so the colour is on the 0 … 255 scale; expected integers "
+            "0 … 255, or every component 0 … 1");
+  EXPECT_EQ(face(" 1 nan 0"),
+            "t.off:6:11: 'nan' is not a finite number; expected a colour component 0 … 1, or an "
+            "integer 0 … 255");
+  EXPECT_EQ(face(" red 0 0"),
+            "t.off:6:9: 'red' is not a finite number; expected a colour component 0 … 1, or an "
+            "integer 0 … 255");
+  // A vertex's colour, in a coloured 4-D file: the errors point into the vertex line.
+  EXPECT_EQ(message_of("C4OFF\n1 0 0\n0 0 0 0 1 1 2.5\n"),
+            "t.off:3:13: the colour component '2.5' is not a whole number, but the colour's "
+            "component '2.5' is above 1, so the colour is on the 0 … 255 scale; expected integers "
+            "0 … 255, or every component 0 … 1");
+  EXPECT_EQ(message_of("4OFF\n1 0 0\n0 0 0 0 1 1 1 1 1\n"),
+            "t.off:3:17: 5 numbers after vertex 0's coordinates; expected 0, 3 or 4 colour "
+            "components (r g b [a])");
 }
 
 std::string off_with_face(const std::string& face_line) {
