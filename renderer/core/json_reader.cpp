@@ -400,8 +400,14 @@ const std::string& JsonValue::string() const {
 std::size_t JsonValue::size() const { return document_->node(node_).count; }
 JsonValue JsonValue::operator[](std::size_t i) const {
   const auto& n = document_->node(node_);
-  NDR_DCHECK(n.type == JsonType::kArray && i < n.count);
+  NDR_DCHECK((n.type == JsonType::kArray || n.type == JsonType::kObject) && i < n.count);
   return JsonValue(document_, document_->children_[n.first + i]);
+}
+std::string_view JsonValue::key() const {
+  const auto& n = document_->node(node_);
+  if (n.parent == JsonDocument::kNone || document_->node(n.parent).type != JsonType::kObject)
+    return {};
+  return document_->key_of(n);
 }
 
 std::optional<JsonValue> JsonValue::member(std::string_view key) const {

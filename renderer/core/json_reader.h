@@ -117,8 +117,12 @@ class JsonValue {
   std::optional<long long> whole() const;  // the number, if it is a whole number in long long
   std::string_view number_text() const;    // as written
   const std::string& string() const;
-  std::size_t size() const;                   // elements of an array, members of an object
-  JsonValue operator[](std::size_t i) const;  // element i of an array
+  std::size_t size() const;  // elements of an array, members of an object
+  // Element i of an array, or member i of an object (in the order of the text; reading a member
+  // this way does not record its key as known, see member()).
+  JsonValue operator[](std::size_t i) const;
+  // The key of an object's member ("" for an array element or the root).
+  std::string_view key() const;
 
   // Member `key` of an object, if present. Asking records `key` as known in this object, present
   // or not (see JsonDocument::report_unused).

@@ -179,6 +179,23 @@ TEST(JsonReader, SyntaxErrorsSayWhatWasExpected) {
   EXPECT_EQ(position(error_of("[1] [2]")), "1:5");
 }
 
+TEST(JsonReader, WalksAnObjectsMembersInTheOrderOfTheText) {
+  // A map whose keys are data ({"<index>": colour}): read by position, with each key and place.
+  const JsonDocument d =
+      JsonDocument::parse("{\"map\": {\"7\": 1, \"a/b\": [2]}}", "t.json", "the test");
+  const JsonValue map = *d.root().member("map");
+  ASSERT_EQ(map.size(), 2u);
+  EXPECT_EQ(map[0].key(), "7");
+  EXPECT_EQ(map[0].key_where().column, 10);  // its opening quote
+  EXPECT_EQ(*map[0].whole(), 1);
+  EXPECT_EQ(map[1].key(), "a/b");
+  EXPECT_EQ(map[1].pointer(), "/map/a~1b");
+  EXPECT_EQ(map[1][0].key(), "");  // an array element has no key
+  EXPECT_EQ(d.root().key(), "");
+  // Reading members by position asks for no key: the map's keys are not "unknown" keys.
+  d.report_unused();
+}
+
 TEST(JsonReader, ReportsTheFirstKeyNobodyAskedFor) {
   const JsonDocument d = JsonDocument::parse("{\"style\": {\"edge_color\": 1, \"edge_colour\": 2}}",
                                              "t.json", "the scene");
