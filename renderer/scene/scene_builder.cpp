@@ -325,7 +325,8 @@ class Builder {
     return make_cross_polytope(n_);
   }
 
-  WireMesh off_mesh(const ShapeDescription& shape) const {
+  // The OFF file's mesh; its colours (if any) go to `colors`, the file's mesh left empty.
+  WireMesh off_mesh(const ShapeDescription& shape, OffPolytope* colors = nullptr) const {
     if (!shape.file) missing(shape, "file", "\"data/polytope.off\", an n-D OFF file");
     const std::filesystem::path path = resolve(*shape.file, "OFF file");
     OffPolytope off = read_off(path, shape.file->where);
@@ -338,7 +339,9 @@ class Builder {
     check_generated_size(
         {static_cast<double>(off.mesh.vertices.cols()), static_cast<double>(off.mesh.edges.size())},
         shape, "the OFF file");
-    return std::move(off.mesh);
+    WireMesh mesh = std::move(off.mesh);
+    if (colors) *colors = std::move(off);
+    return mesh;
   }
 
   WireMesh point_mesh(const ShapeDescription& shape, SceneObject* object = nullptr) const {
@@ -798,7 +801,13 @@ class Builder {
                           : to_string(shape.type.value);
       if (d_.objects.size() > 1) o.name += " " + std::to_string(index);
     }
-    o.mesh = shape.type.value == ShapeType::kPoints ? point_mesh(shape, &o) : mesh(shape);
+    OffPolytope off_colors;  // an OFF file's colours per element (its mesh is o.mesh)
+    if (shape.type.value == ShapeType::kPoints)
+      o.mesh = point_mesh(shape, &o);
+    else if (shape.type.value == ShapeType::kOff)
+      o.mesh = off_mesh(shape, &off_colors);
+    else
+      o.mesh = mesh(shape);
     o.faced_shape = faced_shape(shape.type.value);
     if (shape.scale) {
       const double scale = positive(*shape.scale, 1e12, "a scale factor > 0");
@@ -815,7 +824,7 @@ class Builder {
     for (const TrailDescription& t : od.trails)
       o.trails.push_back(trail(t, o.mesh.vertices.cols()));
     faces_and_cells(od, o);
-    per_element_colors(shape, od, o);
+    per_element_colors(shape, od, off_colors, o);
     if (od.tour) {
       o.motion = tour_path(*od.tour, od);
     } else {
@@ -825,35 +834,83 @@ class Builder {
     return o;
   }
 
-  // ---- a mesh's colours per vertex and per edge ------------------------------------------------
-  static std::vector<LinearRgb> element_colors(const std::vector<Located<SrgbColor>>& colors,
-                                               const SourceLocation& where, std::size_t count,
-                                               const char* key, const char* element) {
-    if (colors.size() != count)
-      fail(where, "\"" + std::string(key) + "\" has " + std::to_string(colors.size()) +
-                      " colours; expected one per " + element + " (" + std::to_string(count) + ")");
+  // ---- colours per vertex, edge and face: an OFF file's, then the scene's -----------------------
+  // The file's colours, each element without one in the style's colour; none when the file has
+  // none (the style's colour for every element).
+  static std::vector<LinearRgb> file_colors(const std::vector<std::optional<OffColor>>& colors,
+                                            const LinearRgb& style_color) {
     std::vector<LinearRgb> out;
-    out.reserve(count);
-    for (const Located<SrgbColor>& c : colors) out.push_back(checked_color(c));
+    out.reserve(colors.size());
+    for (const std::optional<OffColor>& c : colors)
+      out.push_back(c ? linear_from_srgb({c->r, c->g, c->b}) : style_color);
     return out;
   }
 
+  // per_vertex_colors or per_edge_colors over `colors` (the file's, or empty): a list replaces
+  // them all; a map sets the elements it lists, the others keeping the file's or the style's.
+  struct ElementKind {
+    const char* key;
+    const char* element;   // "vertex"
+    const char* elements;  // "vertices"
+  };
+  static void scene_colors(const ElementColorsDescription& d, std::size_t count,
+                           const ElementKind& kind, const LinearRgb& style_color,
+                           std::vector<LinearRgb>& colors) {
+    const std::string key = kind.key, element = kind.element, elements = kind.elements;
+    if (!d.is_map) {
+      if (d.colors.size() != count)
+        fail(d.where, "\"" + key + "\" has " + std::to_string(d.colors.size()) +
+                          " colours; expected one per " + element + " (" + std::to_string(count) +
+                          "), or a map {\"<index>\": colour, …} for some of them");
+      colors.clear();
+      colors.reserve(count);
+      for (const Located<SrgbColor>& c : d.colors) colors.push_back(checked_color(c));
+      return;
+    }
+    if (colors.empty()) colors.assign(count, style_color);
+    for (std::size_t i = 0; i < d.indices.size(); ++i) {
+      const Located<std::string>& index = d.indices[i];
+      // At most 18 digits fit in an unsigned long long; more are out of range anyway.
+      const unsigned long long k =
+          index.value.size() > 18 ? ~0ull : std::stoull(index.value);  // decimal (parser)
+      if (k >= count)
+        fail(index.where, "\"" + key + "\" has the key \"" + printable(index.value) +
+                              "\"; expected " +
+                              (count == 0 ? "no keys"
+                                          : (element == "edge" ? "an " : "a ") + element +
+                                                " index 0 … " + std::to_string(count - 1)) +
+                              " (the object has " + std::to_string(count) + " " + elements + ")");
+      colors[k] = checked_color(d.colors[i]);
+    }
+  }
+
+  // An OFF file's colours, then the scene's per_vertex_colors and per_edge_colors (which win).
+  // Objects that draw their cells use neither: the shrunk cells replace the mesh, and cell_colors
+  // colour them.
   void per_element_colors(const ShapeDescription& shape, const ObjectDescription& od,
-                          SceneObject& o) const {
-    if (!shape.per_vertex_colors && !shape.per_edge_colors) return;
-    const SourceLocation& where =
-        shape.per_vertex_colors ? shape.per_vertex_colors_where : shape.per_edge_colors_where;
-    if (draws_cells(od.style))
-      fail(where,
-           "a mesh's colours per vertex or edge cannot colour drawn cells (the shrunk "
-           "cells replace the mesh); expected cell_colors instead");
+                          const OffPolytope& file, SceneObject& o) const {
+    if (draws_cells(od.style)) {
+      if (shape.per_vertex_colors || shape.per_edge_colors)
+        fail(
+            shape.per_vertex_colors ? shape.per_vertex_colors->where : shape.per_edge_colors->where,
+            "colours per vertex or edge cannot colour drawn cells (the shrunk cells replace the "
+            "mesh); expected cell_colors instead");
+      return;
+    }
+    // (Only an OFF shape has file colours; a point file's colours from data are set already.)
+    if (!file.vertex_colors.empty())
+      o.vertex_colors = file_colors(file.vertex_colors, o.style.vertex_color);
+    if (!file.edge_colors.empty())
+      o.edge_colors = file_colors(file.edge_colors, o.style.edge_color);
+    if (!file.face_colors.empty())
+      o.face_colors = file_colors(file.face_colors, o.style.face_color);
     if (shape.per_vertex_colors)
-      o.vertex_colors = element_colors(*shape.per_vertex_colors, shape.per_vertex_colors_where,
-                                       static_cast<std::size_t>(o.mesh.vertices.cols()),
-                                       "per_vertex_colors", "vertex");
+      scene_colors(*shape.per_vertex_colors, static_cast<std::size_t>(o.mesh.vertices.cols()),
+                   {"per_vertex_colors", "vertex", "vertices"}, o.style.vertex_color,
+                   o.vertex_colors);
     if (shape.per_edge_colors)
-      o.edge_colors = element_colors(*shape.per_edge_colors, shape.per_edge_colors_where,
-                                     o.mesh.edges.size(), "per_edge_colors", "edge");
+      scene_colors(*shape.per_edge_colors, o.mesh.edges.size(),
+                   {"per_edge_colors", "edge", "edges"}, o.style.edge_color, o.edge_colors);
   }
 
   // ---- faces and cells (issue 14) ------------------------------------------------------------

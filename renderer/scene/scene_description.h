@@ -96,6 +96,16 @@ struct FaceDescription {
   std::vector<Located<long long>> vertices;  // in cyclic order
 };
 
+// Colours per element: a list, one per element in order, or a map {"<index>": colour, …} that
+// colours the listed elements only. The parser has checked that each key is a decimal index
+// ("0", "12": no sign, no leading zero); the builder checks its range.
+struct ElementColorsDescription {
+  SourceLocation where;
+  bool is_map = false;
+  std::vector<Located<SrgbColor>> colors;     // the list, or the map's values in the text's order
+  std::vector<Located<std::string>> indices;  // the map's keys (each at its key), with `colors`
+};
+
 struct ShapeDescription {
   SourceLocation where;
   Located<ShapeType> type;  // written as a string "hypercube" or as {"type": "hypercube", …}
@@ -105,10 +115,9 @@ struct ShapeDescription {
   std::optional<std::vector<EdgeDescription>> edges;
   SourceLocation edges_where;
   std::optional<std::vector<FaceDescription>> faces;  // "mesh": polygons, vertex indices
-  // "mesh": one colour per vertex and per edge (named apart from the style's vertex_color and
+  // "mesh", "off": colours per vertex and per edge (named apart from the style's vertex_color and
   // edge_color, so that a misspelt style key still gets a useful nearest-name hint)
-  std::optional<std::vector<Located<SrgbColor>>> per_vertex_colors, per_edge_colors;
-  SourceLocation per_vertex_colors_where, per_edge_colors_where;
+  std::optional<ElementColorsDescription> per_vertex_colors, per_edge_colors;
   // "gaussian": either keys, or one mean and cov (a Gaussian that does not change)
   std::optional<std::vector<GaussianKeyDescription>> gaussian_keys;
   SourceLocation gaussian_keys_where;

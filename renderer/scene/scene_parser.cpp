@@ -1,5 +1,8 @@
 #include "scene/scene_parser.h"
 
+#include <algorithm>
+#include <tuple>
+
 #include "core/json_reader.h"
 #include "core/nearest_name.h"
 #include "scene/scene_keys.h"
@@ -328,6 +331,45 @@ void point_columns(const JsonValue& v, ShapeDescription& s) {
        numbers("a range [smallest, largest] of dot radii in pixels"));
 }
 
+// A decimal element index as a map's key: digits only, no leading zero (so that no two keys name
+// one element).
+bool is_decimal_index(const std::string& key) {
+  if (key.empty() || (key.size() > 1 && key[0] == '0')) return false;
+  return std::all_of(key.begin(), key.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// "per_vertex_colors" and "per_edge_colors" of a mesh or an OFF shape: a list or a map.
+void element_colors(const JsonValue& v, ShapeDescription& s) {
+  for (const auto& [key, out, element] :
+       {std::tuple{"per_vertex_colors", &s.per_vertex_colors, "vertex"},
+        std::tuple{"per_edge_colors", &s.per_edge_colors, "edge"}}) {
+    const auto x = v.member(key);
+    if (!x) continue;
+    ElementColorsDescription& d = out->emplace();
+    d.where = x->where();
+    if (x->is_object()) {
+      d.is_map = true;
+      for (std::size_t i = 0; i < x->size(); ++i) {
+        const JsonValue m = (*x)[i];
+        const std::string index(m.key());
+        if (!is_decimal_index(index))
+          throw InputError(m.key_where(),
+                           "\"" + std::string(key) + "\" has the key \"" + printable(index) +
+                               "\"; expected " + element +
+                               " indices as keys, written in decimal (\"0\", \"12\": no sign, no "
+                               "leading zero)");
+        d.indices.push_back({index, m.key_where()});
+        d.colors.push_back(color(m));
+      }
+      continue;
+    }
+    const std::size_t n =
+        x->as_array(std::string("a list of colours [\"#rrggbb\", …], one per ") + element +
+                    ", or a map {\"<" + element + " index>\": \"#rrggbb\", …}");
+    for (std::size_t i = 0; i < n; ++i) d.colors.push_back(color((*x)[i]));
+  }
+}
+
 ShapeDescription shape(const JsonValue& v) {
   const std::string types = join(shape_type_names());
   ShapeDescription s;
@@ -350,6 +392,7 @@ ShapeDescription shape(const JsonValue& v) {
   switch (s.type.value) {
     case ShapeType::kOff:
       read(v, "file", s.file, string_value("a file name, relative to the scene file's folder"));
+      element_colors(v, s);
       break;
     case ShapeType::kPoints:
       read(v, "file", s.file, string_value("a file name, relative to the scene file's folder"));
@@ -380,19 +423,7 @@ ShapeDescription shape(const JsonValue& v) {
           s.faces->push_back(std::move(face));
         }
       }
-      for (const auto& [key, out, where, what] :
-           {std::tuple{"per_vertex_colors", &s.per_vertex_colors, &s.per_vertex_colors_where,
-                       "one per vertex"},
-            std::tuple{"per_edge_colors", &s.per_edge_colors, &s.per_edge_colors_where,
-                       "one per edge"}}) {
-        if (const auto x = v.member(key)) {
-          const std::size_t n =
-              x->as_array(std::string("a list of colours [\"#rrggbb\", …], ") + what);
-          *where = x->where();
-          out->emplace();
-          for (std::size_t i = 0; i < n; ++i) (*out)->push_back(color((*x)[i]));
-        }
-      }
+      element_colors(v, s);
       break;
     case ShapeType::kGaussian:
       gaussian_shape(v, s);
