@@ -95,8 +95,9 @@ class OffParser {
   bool add_edge(std::uint32_t a, std::uint32_t b);
   std::optional<OffColor> color_after(const TokenLine& row, std::size_t first,
                                       const std::string& what, bool map_index = false) const;
-  static void store(std::vector<std::optional<OffColor>>& colors, std::size_t i, std::size_t count,
+  static void store(std::vector<std::optional<OffColor>>& colors, std::size_t i,
                     const std::optional<OffColor>& color);
+  static void finish_colors(std::vector<std::optional<OffColor>>& colors, std::size_t count);
   void read_higher_elements(const OffCounts& counts);
   void expect_end(const OffCounts& counts);
 
@@ -233,8 +234,9 @@ void OffParser::read_vertices(unsigned long long count) {
       fail(row, row.tokens.size(),
            name + " has no colour; expected r g b [a] after its " + std::to_string(dim_) +
                " coordinates (the header's 'C': every vertex has a colour)");
-    store(result_.vertex_colors, v, count, color);
+    store(result_.vertex_colors, v, color);
   }
+  finish_colors(result_.vertex_colors, count);
 }
 
 // The numbers after `first` on the line: none, or a colour r g b [a] (off_color.h); with
@@ -251,13 +253,17 @@ std::optional<OffColor> OffParser::color_after(const TokenLine& row, std::size_t
   return parse_off_color(row, first, extra, file_);
 }
 
-// The colour of element i of `count` (the count is checked before: the list is allocated at its
-// first colour).
+// The colour of element i, the elements being read in order: the list starts at the first colour
+// (nullopt for the elements before it) and grows with the lines read, so that it never holds more
+// than the file has listed. finish_colors() pads it to the element count at the end.
 void OffParser::store(std::vector<std::optional<OffColor>>& colors, std::size_t i,
-                      std::size_t count, const std::optional<OffColor>& color) {
-  if (!color) return;
-  if (colors.empty()) colors.resize(count);
+                      const std::optional<OffColor>& color) {
+  if (colors.empty() && !color) return;
+  colors.resize(i + 1);
   colors[i] = color;
+}
+void OffParser::finish_colors(std::vector<std::optional<OffColor>>& colors, std::size_t count) {
+  if (!colors.empty()) colors.resize(count);
 }
 
 void OffParser::read_faces(unsigned long long count, unsigned long long vertices) {
@@ -273,7 +279,7 @@ void OffParser::read_faces(unsigned long long count, unsigned long long vertices
     std::vector<std::uint32_t> face;
     face.reserve(k);
     for (std::size_t i = 1; i <= k; ++i) face.push_back(index(row, i, vertices));
-    store(result_.face_colors, f, count,
+    store(result_.face_colors, f,
           color_after(row, k + 1,
                       "face " + std::to_string(f) + "'s " + std::to_string(k) + " indices", true));
     const std::size_t sides = face.size() == 2 ? 1 : face.size();  // a 2-gon is one edge
@@ -281,6 +287,7 @@ void OffParser::read_faces(unsigned long long count, unsigned long long vertices
     check_declared_edges(result_.mesh.edges.size(), "edges in its faces", at(row, 0));
     result_.mesh.faces.push_back(face);
   }
+  finish_colors(result_.face_colors, count);
 }
 
 void OffParser::read_edge_list(unsigned long long count, unsigned long long vertices) {
@@ -292,10 +299,9 @@ void OffParser::read_edge_list(unsigned long long count, unsigned long long vert
     const std::uint32_t a = index(row, 1, vertices), b = index(row, 2, vertices);
     const std::optional<OffColor> color =
         color_after(row, 3, "edge " + std::to_string(e) + "'s 2 indices");
-    // Stored per edge of mesh.edges; the edges are at most `count`.
-    if (add_edge(a, b)) store(result_.edge_colors, result_.mesh.edges.size() - 1, count, color);
+    if (add_edge(a, b)) store(result_.edge_colors, result_.mesh.edges.size() - 1, color);
   }
-  if (!result_.edge_colors.empty()) result_.edge_colors.resize(result_.mesh.edges.size());
+  finish_colors(result_.edge_colors, result_.mesh.edges.size());  // per mesh.edges entry
 }
 
 bool OffParser::add_edge(std::uint32_t a, std::uint32_t b) {

@@ -27,8 +27,9 @@
 //
 // Colours (geometry/off_color.h for the components: 0 … 1, or integers 0 … 255 when any component
 // is above 1; the alpha is checked and dropped, as the scene's style sets the opacity):
-//  - every vertex, face and edge line may have one or not; any other number of numbers after the
-//    coordinates or indices is an error at the first number too many (or too few);
+//  - every vertex, face and edge line may have one or not: 0, 3 or 4 numbers after its
+//    coordinates or indices (a face line also 1, the colour-map index). Any other count is an
+//    error, at the first of those numbers (1 or 2 of them) or at the fifth (more than 4);
 //  - with the "C" header every vertex line must have one (Geomview's COFF); without it a file may
 //    colour some vertices and not others;
 //  - they are stored per element (OffPolytope), in sRGB as written, an element without a colour as

@@ -103,14 +103,15 @@ struct SceneObject {
   // E(t)·diag(s·√λ(t))·u.
   std::optional<GaussianPath> gaussian;
   double gaussian_scale = 1.0;  // s: the ellipsoid drawn at s standard deviations
-  // Per vertex, from data (a point file's color_by and size_by); empty: the style's colour and
-  // radius for every vertex.
+  // Per vertex, from data (a point file's color_by and size_by), an OFF file's colours or
+  // per_vertex_colors; empty: the style's colour and radius for every vertex.
   std::vector<LinearRgb> vertex_colors;
   std::vector<float> vertex_radii_px;  // in steps of kVertexRadiusStep px
-  // Per face (mesh.faces), e.g. the colour of the cell a face was drawn for; empty: the style's
-  // face_color for every face.
+  // Per face (mesh.faces), e.g. the colour of the cell a face was drawn for, or an OFF file's
+  // (built only when the faces are drawn); empty: the style's face_color for every face.
   std::vector<LinearRgb> face_colors;
-  // Per edge (mesh.edges), from a mesh's per_edge_colors; empty: the style's edge_color.
+  // Per edge (mesh.edges), from an OFF file's edge lines or per_edge_colors; empty: the style's
+  // edge_color.
   std::vector<LinearRgb> edge_colors;
   static constexpr float kVertexRadiusStep = 0.25f;  // so that few coverage tables serve them
   ColorKey color_key;

@@ -902,7 +902,9 @@ class Builder {
       o.vertex_colors = file_colors(file.vertex_colors, o.style.vertex_color);
     if (!file.edge_colors.empty())
       o.edge_colors = file_colors(file.edge_colors, o.style.edge_color);
-    if (!file.face_colors.empty())
+    // Face colours only for an object that draws its faces (face_opacity > 0), as faces are built
+    // and drawn only then.
+    if (!file.face_colors.empty() && o.style.face_opacity > 0)
       o.face_colors = file_colors(file.face_colors, o.style.face_color);
     if (shape.per_vertex_colors)
       scene_colors(*shape.per_vertex_colors, static_cast<std::size_t>(o.mesh.vertices.cols()),

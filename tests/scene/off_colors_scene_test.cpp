@@ -47,7 +47,8 @@ void expect_rgb(const LinearRgb& c, double r, double g, double b) {
 }
 
 TEST(OffColorsScene, TheFilesColoursWithTheStylesForTheRest) {
-  const Scene s = build(scene(R"("off", "file": "two_triangles.off")", kStyle));
+  const Scene s = build(scene(R"("off", "file": "two_triangles.off")", kStyle + std::string(R"(,
+      "face_opacity": 0.5)")));
   const SceneObject& o = s.objects[0];
   ASSERT_EQ(o.vertex_colors.size(), 6u);
   expect_rgb(o.vertex_colors[0], 1, 0, 0);
@@ -58,6 +59,10 @@ TEST(OffColorsScene, TheFilesColoursWithTheStylesForTheRest) {
   expect_rgb(o.face_colors[0], 230 / 255.0, 159 / 255.0, 0);
   expect_rgb(o.face_colors[1], 0, 0x72 / 255.0, 0xb2 / 255.0);  // the style's
   EXPECT_TRUE(o.edge_colors.empty());  // the file colours no edge: the style's edge_color
+  // Without face_opacity the faces are not drawn, and their colours not built.
+  const Scene no_faces = build(scene(R"("off", "file": "two_triangles.off")", kStyle));
+  EXPECT_TRUE(no_faces.objects[0].face_colors.empty());
+  EXPECT_EQ(no_faces.objects[0].vertex_colors.size(), 6u);
   // A file without colours leaves all three to the style.
   const Scene plain = build(R"({"dim": 4, "objects": [{"shape": {"type": "off",
       "file": "../../../scenes/data/duoprism_5_6.off"}}]})");
@@ -129,7 +134,7 @@ TEST(OffColorsScene, AnObjectThatDrawsItsCellsUsesNoFileColours) {
   for (const LinearRgb& c : o.face_colors) expect_rgb(c, 0, 1, 0);
   // Without the cell keys the file's colours are used.
   const Scene plain = build(R"({"dim": 4, "objects": [{"shape": {"type": "off",
-      "file": "colored_tetrahedron.off"}}]})");
+      "file": "colored_tetrahedron.off"}, "style": {"face_opacity": 1}}]})");
   ASSERT_EQ(plain.objects[0].face_colors.size(), 4u);
   expect_rgb(plain.objects[0].face_colors[3], 1, 0, 0);
 }
