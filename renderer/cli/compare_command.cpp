@@ -72,7 +72,7 @@ int run_compare(const CompareCommandOptions& o) {
   const fs::path reference_dir = o.reference_dir;
   const std::vector<fs::path> references = list_frame_files(reference_dir);
   if (references.empty()) {
-    throw InputError(SourceLocation{reference_dir.string()},
+    throw InputError(SourceLocation{reference_dir.string(), 0, 0, {}},
                      "no reference frames (files named frame_<number>.png or .exr)");
   }
   const fs::path diff_dir = o.diff_dir;

@@ -208,7 +208,7 @@ void claim_output_folder(const Scene& scene, const RenderOptions& options,
     if (!changed.empty()) {
       std::string what;
       for (const std::string& c : changed) what += (what.empty() ? "" : ", ") + c;
-      throw InputError(SourceLocation{(dir / kManifestName).string()},
+      throw InputError(SourceLocation{(dir / kManifestName).string(), 0, 0, {}},
                        "--resume: this folder holds another render: " + what +
                            " changed; expected the same scene, size and format (rerun with "
                            "--clean instead of --resume to start over)");

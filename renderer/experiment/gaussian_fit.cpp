@@ -5,7 +5,7 @@ namespace ndr {
 Gaussian fit_gaussian(const Eigen::MatrixXd& samples, const std::string& name) {
   const Eigen::Index n = samples.rows(), d = samples.cols();
   if (n < 2) {
-    throw InputError(SourceLocation{name},
+    throw InputError(SourceLocation{name, 0, 0, {}},
                      "has " + std::to_string(n) + " sample; a covariance needs at least 2");
   }
   Gaussian g;
@@ -21,7 +21,7 @@ Gaussian fit_gaussian(const Eigen::MatrixXd& samples, const std::string& name) {
                      " of the " + std::to_string(d) + " dimensions: use --pca K with K < " +
                      std::to_string(n)
                : "; the samples do not vary in every direction: use --pca K to drop the flat ones";
-    throw InputError(SourceLocation{name}, "the sample covariance of " + std::to_string(n) +
+    throw InputError(SourceLocation{name, 0, 0, {}}, "the sample covariance of " + std::to_string(n) +
                                                " samples in " + std::to_string(d) +
                                                " dimensions is singular" + hint);
   }

@@ -24,7 +24,7 @@ std::optional<EdgeProblem> find_edge_problem(const std::vector<Edge>& edges,
 
 WireMesh make_explicit_mesh(Eigen::MatrixXd vertices, std::vector<Edge> edges) {
   NDR_DCHECK(!find_edge_problem(edges, static_cast<std::size_t>(vertices.cols())));
-  return WireMesh{std::move(vertices), std::move(edges)};
+  return WireMesh{std::move(vertices), std::move(edges), {}, {}};
 }
 
 }  // namespace ndr

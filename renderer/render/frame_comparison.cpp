@@ -28,13 +28,13 @@ std::optional<int> frame_number_of(const fs::path& file) {
 std::vector<fs::path> list_frame_files(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw InputError(SourceLocation{dir.string()}, "not a folder of frames");
+    throw InputError(SourceLocation{dir.string(), 0, 0, {}}, "not a folder of frames");
   std::vector<std::pair<int, fs::path>> found;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     if (!it->is_regular_file(ec)) continue;
     if (const auto n = frame_number_of(it->path())) found.emplace_back(*n, it->path());
   }
-  if (ec) throw InputError(SourceLocation{dir.string()}, "cannot list the folder: " + ec.message());
+  if (ec) throw InputError(SourceLocation{dir.string(), 0, 0, {}}, "cannot list the folder: " + ec.message());
   std::sort(found.begin(), found.end());
   std::vector<fs::path> out;
   for (auto& [n, p] : found) out.push_back(std::move(p));

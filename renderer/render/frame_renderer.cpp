@@ -30,6 +30,8 @@ FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_o
   for (const SceneObject& object : scene.objects) {
     ObjectProfiles p{CoverageProfile(0.5f * object.style.edge_width_px, quality),
                      CoverageProfile(object.style.vertex_radius_px, quality),
+                     {},
+                     {},
                      {}};
     for (const Trail& trail : object.trails) p.trails.emplace_back(trail.dot_radius_px, quality);
     if (!object.vertex_radii_px.empty()) {

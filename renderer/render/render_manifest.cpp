@@ -110,7 +110,7 @@ std::optional<RenderManifest> read_manifest(const fs::path& dir) {
     m.bits = j.at("bits").get<int>();
     return m;
   } catch (const nlohmann::json::exception&) {
-    throw InputError(SourceLocation{path.string()},
+    throw InputError(SourceLocation{path.string(), 0, 0, {}},
                      "is not an ndrender manifest; expected what `ndrender render` writes (remove "
                      "it, or use render --clean)");
   }

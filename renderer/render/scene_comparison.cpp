@@ -20,14 +20,14 @@ std::pair<ImageFormat, int> reference_format(const std::vector<fs::path>& refere
     if (format == ImageFormat::kPng) {
       const PngHeaderResult png = read_png_header(ref);
       if (png.status != PngHeaderStatus::kPng)
-        throw InputError(SourceLocation{ref.string()},
+        throw InputError(SourceLocation{ref.string(), 0, 0, {}},
                          "cannot read the reference frame: " +
                              (png.status == PngHeaderStatus::kBad ? png.problem
                                                                   : std::string("not a PNG file")));
       bits = png.header.bits == 16 ? 16 : 8;
     }
     if (found && (found->first != format || found->second != bits)) {
-      throw InputError(SourceLocation{ref.string()},
+      throw InputError(SourceLocation{ref.string(), 0, 0, {}},
                        "the reference frames mix formats or bit depths; keep one kind per folder");
     }
     found = std::pair{format, bits};
@@ -40,7 +40,7 @@ std::vector<FrameComparison> compare_scene_with_references(
     const CompareTolerance& tolerance, const std::optional<fs::path>& diff_dir, int threads) {
   const std::vector<fs::path> references = list_frame_files(reference_dir);
   if (references.empty()) {
-    throw InputError(SourceLocation{reference_dir.string()},
+    throw InputError(SourceLocation{reference_dir.string(), 0, 0, {}},
                      "no reference frames (files named frame_<number>.png or .exr)");
   }
   RenderOptions options;
@@ -51,7 +51,7 @@ std::vector<FrameComparison> compare_scene_with_references(
   for (const fs::path& ref : references) {
     const int frame = *frame_number_of(ref);
     if (frame >= scene.animation.frame_count) {
-      throw InputError(SourceLocation{ref.string()},
+      throw InputError(SourceLocation{ref.string(), 0, 0, {}},
                        "frame " + std::to_string(frame) + " is beyond the scene's " +
                            std::to_string(scene.animation.frame_count) + " frames (0 … " +
                            std::to_string(scene.animation.frame_count - 1) + ")");
