@@ -3,7 +3,7 @@
 // main() only wires the subcommands (renderer/cli/) to CLI11 and turns errors into exit codes,
 // each error as one line through cli/message.h:
 //   --help, --version            → printed to stdout, 0
-//   a CLI11 parse error          → "ndrender: error: <CLI11's message>", 2
+//   a CLI11 parse error          → "ndrender: error: <message>", 2 (cli/parse_error_message.h)
 //   ndr::Error                   → "ndrender: error: <its message>", its code
 //   anything else                → "ndrender: internal error: <what>", 4
 
@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/message.h"
+#include "cli/parse_error_message.h"
 #include "core/error.h"
 
 namespace {
@@ -20,6 +21,8 @@ void add_commands(CLI::App& app, ndr::cli::CommandResult& result) {
   app.set_version_flag("--version", "ndrender 0.1.0");
   app.require_subcommand(1);
   app.fallthrough();
+  // Before any command's callback runs: no option or argument given as "".
+  app.parse_complete_callback([&app] { ndr::cli::check_no_empty_values(app); });
   CLI::App* interp = app.add_subcommand("interp", "Interpolate rotations or Gaussians");
   interp->require_subcommand(1);
   ndr::cli::add_interp_rotation_command(*interp, result);
@@ -45,7 +48,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --help-all, --version
   } catch (const CLI::ParseError& e) {
-    print_message(ndr::cli::kErrorHead, e.what());
+    print_message(ndr::cli::kErrorHead, ndr::cli::parse_error_message(app, e));
     return static_cast<int>(ndr::ExitCode::kBadInput);
   } catch (const ndr::Error& e) {
     print_message(ndr::cli::kErrorHead, e.what());
