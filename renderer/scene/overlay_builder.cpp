@@ -191,7 +191,8 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
   }
   if (od.axes && od.axes->on) {
     const OverlayItemDescription& a = *od.axes;
-    OverlayAxes axes{placement(a, Anchor::kBottomLeft)};
+    OverlayAxes axes;
+    axes.place = placement(a, Anchor::kBottomLeft);
     if (a.length) axes.length = in_range(*a.length, 1, kMaxOffset, "a length 1 … 100000 pixels");
     if (a.object) axes.object = object_named(scene, *a.object);
     if (a.names) {
@@ -227,7 +228,8 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
   }
   if (od.color_bar && od.color_bar->on) {
     const OverlayItemDescription& c = *od.color_bar;
-    OverlayColorBar bar{placement(c, Anchor::kRight)};
+    OverlayColorBar bar;
+    bar.place = placement(c, Anchor::kRight);
     if (c.length) bar.length = in_range(*c.length, 1, kMaxOffset, "a length 1 … 100000 pixels");
     if (c.object) {
       bar.object = object_named(scene, *c.object);

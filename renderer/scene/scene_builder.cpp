@@ -356,7 +356,7 @@ class Builder {
       check_generated_size({static_cast<double>(columns.points.cols()), 0}, shape,
                            "the point file");
       apply_point_data_style(shape, columns, path.string(), *object);
-      return WireMesh{std::move(columns.points), {}};
+      return WireMesh{std::move(columns.points), {}, {}, {}};
     }
     Eigen::MatrixXd points = parse_point_set(text, path.string());
     if (points.rows() != n_)
@@ -365,7 +365,7 @@ class Builder {
                                   " coordinates but the scene's dim is " + std::to_string(n_) +
                                   "; expected " + std::to_string(n_) + " numbers a line");
     check_generated_size({static_cast<double>(points.cols()), 0}, shape, "the point file");
-    return WireMesh{std::move(points), {}};
+    return WireMesh{std::move(points), {}, {}, {}};
   }
 
   std::vector<Edge> edges(const std::vector<EdgeDescription>& list, Eigen::Index vertices) const {
