@@ -34,7 +34,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/srgb.h"
+#include "cairo_strokes.h"
 #include "generic_rotation.h"
 #include "geometry/hypercube.h"
 #include "render/depth_cue.h"
@@ -92,97 +92,6 @@ std::vector<Case>& cases() {
   return all;
 }
 
-// What cairo draws: the same strokes in the same order, in pixels, with sRGB colours.
-struct CairoStroke {
-  double x0, y0, x1, y1;
-  double r, g, b, a;
-  double width;  // 0: a dot of radius `radius`
-  double radius;
-};
-
-double to_srgb(float linear_premultiplied, float alpha) {
-  return srgb_encode(alpha > 0 ? linear_premultiplied / alpha : 0.0f);
-}
-
-std::vector<CairoStroke> cairo_strokes(const FrameRenderer& renderer, int frame) {
-  const Scene& scene = renderer.scene();
-  FrameWorkspace ws;
-  renderer.project(frame, ws);
-  std::vector<CairoStroke> out;
-  const Framing& framing = renderer.framing();
-  auto colour = [&](CairoStroke& s, const Rgba& c) {
-    s.r = to_srgb(c.r, c.a), s.g = to_srgb(c.g, c.a), s.b = to_srgb(c.b, c.a), s.a = c.a;
-  };
-  // Trails first, as ndrender draws them.
-  for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
-    for (const Trail& trail : scene.objects[o].trails) {
-      const int every = std::max(1, trail.every);
-      for (std::uint32_t v : trail.vertices) {
-        for (int k = 0; k <= frame; k += every) {
-          FrameWorkspace past;
-          renderer.project(k, past);
-          const PixelVertex& p = past.geometry.vertices(o)[v];
-          if (!p.visible) continue;
-          CairoStroke s{p.point.x, p.point.y, p.point.x, p.point.y, 0,
-                        0,         0,         0,         0,         trail.dot_radius_px};
-          colour(s, premultiplied(trail.color, scene.objects[o].style.opacity));
-          out.push_back(s);
-        }
-      }
-    }
-  }
-  std::vector<std::uint32_t> offsets;
-  std::uint32_t total = 0;
-  for (const SceneObject& o : scene.objects) {
-    offsets.push_back(total);
-    total += static_cast<std::uint32_t>(o.mesh.edges.size() + o.mesh.vertices.cols());
-  }
-  offsets.push_back(total);
-  std::vector<double> scratch;
-  for (const auto& [key, item] : ws.draw_order) {
-    const int o =
-        static_cast<int>(std::upper_bound(offsets.begin(), offsets.end(), item) - offsets.begin()) -
-        1;
-    const SceneObject& object = scene.objects[o];
-    const std::size_t local = item - offsets[o];
-    if (local < object.mesh.edges.size()) {
-      const auto seg = ws.geometry.edge(scene, renderer.chain(), framing, o, local, scratch);
-      if (!seg) continue;
-      CairoStroke s{seg->a.x, seg->a.y, seg->b.x, seg->b.y, 0, 0, 0, 0, object.style.edge_width_px,
-                    0};
-      colour(s, depth_cued_color(object.style.edge_color, object.style,
-                                 framing.depth_fraction(0.5 * (seg->a.depth + seg->b.depth))));
-      out.push_back(s);
-    } else {
-      const PixelPoint& p = ws.geometry.vertices(o)[local - object.mesh.edges.size()].point;
-      CairoStroke s{p.x, p.y, p.x, p.y, 0, 0, 0, 0, 0, object.style.vertex_radius_px};
-      colour(s, depth_cued_color(object.style.vertex_color, object.style,
-                                 framing.depth_fraction(p.depth)));
-      out.push_back(s);
-    }
-  }
-  return out;
-}
-
-void cairo_draw(cairo_t* cr, const Scene& scene, const std::vector<CairoStroke>& strokes) {
-  const LinearRgb bg = scene.image.background;
-  cairo_set_source_rgb(cr, srgb_encode(bg.r), srgb_encode(bg.g), srgb_encode(bg.b));
-  cairo_paint(cr);
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  for (const CairoStroke& s : strokes) {
-    cairo_set_source_rgba(cr, s.r, s.g, s.b, s.a);
-    if (s.width > 0) {
-      cairo_set_line_width(cr, s.width);
-      cairo_move_to(cr, s.x0, s.y0);
-      cairo_line_to(cr, s.x1, s.y1);
-      cairo_stroke(cr);
-    } else {
-      cairo_arc(cr, s.x0, s.y0, s.radius, 0, 2 * M_PI);
-      cairo_fill(cr);
-    }
-  }
-}
-
 // One scratch folder for the whole run (the memory children inherit it), removed at the end.
 const fs::path& bench_dir() {
   static const fs::path dir = [] {
@@ -219,13 +128,13 @@ void BM_Ndrender(benchmark::State& state, int index, bool png, int threads) {
 void BM_Cairo(benchmark::State& state, int index, bool png) {
   const Case& c = cases()[index];
   const FrameRenderer renderer(c.scene);
-  const std::vector<CairoStroke> strokes = cairo_strokes(renderer, c.frame);
+  const std::vector<bench::CairoStroke> strokes = bench::cairo_strokes(renderer, c.frame);
   cairo_surface_t* surface =
       cairo_image_surface_create(CAIRO_FORMAT_ARGB32, c.scene.image.width, c.scene.image.height);
   cairo_t* cr = cairo_create(surface);
   const std::string path = (bench_dir() / (c.name + "_cairo.png")).string();
   for (auto _ : state) {
-    cairo_draw(cr, c.scene, strokes);
+    bench::cairo_draw(cr, c.scene, strokes);
     cairo_surface_flush(surface);
     if (png) cairo_surface_write_to_png(surface, path.c_str());
     benchmark::DoNotOptimize(cairo_image_surface_get_data(surface));
