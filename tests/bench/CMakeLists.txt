@@ -34,3 +34,9 @@ if(TARGET bench_png)
   pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
   target_link_libraries(bench_png PRIVATE ndrender_imageio_oiio PkgConfig::LIBDEFLATE)
 endif()
+
+# cairo_frames: the cairo baseline of throughput_vs_cairo.sh, a whole process like `ndrender
+# render` (no Google Benchmark). Linked with ndrender_lib alone, as the ndrender executable is, so
+# neither process pays for loading OpenImageIO.
+add_executable(cairo_frames cairo_frames.cpp)
+target_link_libraries(cairo_frames PRIVATE ndrender_lib PkgConfig::CAIRO ndrender_warnings)
