@@ -7,9 +7,12 @@
 #            times), and the same 30 frames at 1920×1920 (--width/--height); target ≥ 3×.
 # For each: ndrender with --threads 1 (the comparison), ndrender on every core (a second line),
 # and BUILD_DIR/tests/bench/cairo_frames, the same frames drawn by cairo in one process on one
-# thread (tests/bench/cairo_frames.cpp names what each side does). The ratio is cairo's mean wall
-# time over ndrender's, and also over their CPU time (user + system, less disturbed on a shared
-# machine). RUNS (default 3) runs of each after one warm-up. Needs hyperfine (Debian's; setup.sh
+# thread (tests/bench/cairo_frames.cpp names what each side does). The targets are checked on
+# process time, the mean CPU time (user + system) of each process: on this shared 2-core machine
+# the wall time of a run depends on what else runs meanwhile (hyperfine times one command's runs
+# after the other's, so the load drifts between them), its CPU time much less. The wall-time
+# ratios are printed too, and ndrender on every core is compared by wall time (its CPU time is
+# spread over the cores). RUNS (default 3) runs of each after one warm-up. Needs hyperfine (Debian's; setup.sh
 # --tests installs it) and a build of the ndrender and cairo_frames targets.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -60,11 +63,12 @@ for name, label, target in cases:
         print(f"| {label} | {who} | {x['mean']:.3f} ± {x['stddev'] or 0:.3f} s | {cpu[who]:.3f} s"
               f" | {r['cairo']['mean'] / x['mean']:.2f}× | {cpu['cairo'] / cpu[who]:.2f}×"
               f" | {size(name, who):,} |")
-    ratio = r["cairo"]["mean"] / r["ndrender_1_thread"]["mean"]
-    verdicts.append(f"target: {label}, ndrender on one thread >= {target}x cairo's process time: "
-                    f"{ratio:.2f}x {'PASS' if ratio >= target else 'FAIL'}")
+    ratio = cpu["cairo"] / cpu["ndrender_1_thread"]
+    wall = r["cairo"]["mean"] / r["ndrender_1_thread"]["mean"]
+    verdicts.append(f"target: {label}, cairo's process time >= {target}x ndrender's on one thread: "
+                    f"{ratio:.2f}x {'PASS' if ratio >= target else 'FAIL'} (wall time: {wall:.2f}x)")
     both = r["cairo"]["mean"] / r["ndrender_all_cores"]["mean"]
-    verdicts.append(f"        (ndrender on every core: {both:.2f}x)")
+    verdicts.append(f"        ndrender on every core, wall time against cairo's: {both:.2f}x")
 print()
 print("\n".join(verdicts))
 PY
