@@ -1,21 +1,44 @@
 #!/usr/bin/env bash
 # The README's test command: install what is missing, build, run every test.
 #   tests/run_tests.sh             the whole suite (GoogleTest, CLI, golden images, exports, Slurm)
-#   tests/run_tests.sh --sanitize  the same suite built with clang, ASan + UBSan (in build-asan/),
-#                                  and each libFuzzer harness of tests/fuzz for
+#                                  on the release build, then the sanitizer pass's quick part:
+#                                  the same sources built with clang, ASan + UBSan (build-asan/),
+#                                  the tests below, and each libFuzzer harness of tests/fuzz for
 #                                  NDRENDER_FUZZ_SECONDS (default 30) from its seed corpus
+#   tests/run_tests.sh --release   the release suite alone (a quicker local run)
+#   tests/run_tests.sh --sanitize  the sanitizer pass alone, with its whole suite
+#
+# The sanitizer pass's quick part leaves out the tests that exercise other programs more than
+# ndrender's memory (three.js and the glTF validator under node, Slurm, POV-Ray, rsvg and poppler,
+# ffmpeg, clang-format, Python): the release pass runs them, and --sanitize runs them under the
+# sanitizers too.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build=$root/build
-setup_flags=(--tests)
-if [ "${1:-}" = --sanitize ]; then
-  build=$root/build-asan
-  setup_flags=(--sanitize)
+jobs=${NDRENDER_JOBS:-$(nproc)}
+mode=${1:-all}
+case "$mode" in
+  all | --release | --sanitize) ;;
+  *) echo "run_tests.sh: unknown option '$mode' (expected --release or --sanitize)" >&2; exit 2 ;;
+esac
+
+release_pass() {
+  "$root/renderer/tools/setup.sh" --tests
+  ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
+}
+
+# sanitizer_pass [CTEST_ARGS…]
+sanitizer_pass() {
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
   export LSAN_OPTIONS=suppressions=$root/tests/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-elif [ -n "${1:-}" ]; then
-  echo "run_tests.sh: unknown option '$1' (expected --sanitize)" >&2; exit 2
-fi
-"$root/renderer/tools/setup.sh" "${setup_flags[@]}"
-ctest --test-dir "$build" --output-on-failure -j "${NDRENDER_JOBS:-$(nproc)}"
+  "$root/renderer/tools/setup.sh" --sanitize
+  ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" "$@"
+}
+
+quick_exclude='^(ExportGltf|FarmSlurm|PovCrossCheck|VectorCrossCheck|CliExportPovRenders|MediaTest|python_|format$)'
+
+case "$mode" in
+  all) release_pass; sanitizer_pass -E "$quick_exclude" ;;
+  --release) release_pass ;;
+  --sanitize) sanitizer_pass ;;
+esac
