@@ -21,10 +21,10 @@ void run_bhattacharyya(const BhattacharyyaOptions& options) {
   const Gaussian g0 = read_gaussian_file(options.first);
   const Gaussian g1 = read_gaussian_file(options.second);
   if (g0.mean.size() != g1.mean.size()) {
-    throw InputError(SourceLocation{options.second, 0, 0, {}}, "is a " + std::to_string(g1.mean.size()) +
-                                                         "-D Gaussian but " + options.first +
-                                                         " is " + std::to_string(g0.mean.size()) +
-                                                         "-D; expected the same dimension");
+    throw InputError(SourceLocation{options.second, 0, 0, {}},
+                     "is a " + std::to_string(g1.mean.size()) + "-D Gaussian but " + options.first +
+                         " is " + std::to_string(g0.mean.size()) +
+                         "-D; expected the same dimension");
   }
   std::printf("%.17g\n", bhattacharyya_distance(g0, g1));
 }

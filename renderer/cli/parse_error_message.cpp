@@ -37,7 +37,8 @@ std::string parse_error_message(CLI::App& app, const CLI::ParseError& error) {
   if (rest.empty()) rest = app.remaining(true);
   const std::string choices = "expected one of " + joined(names);
   if (rest.empty() || (!rest.front().empty() && rest.front()[0] == '-'))
-    return (at == &app ? std::string("a command is required") : at->get_name() + " needs a command") +
+    return (at == &app ? std::string("a command is required")
+                       : at->get_name() + " needs a command") +
            "; " + choices;
   const std::string& word = rest.front();
   const auto nearest = word.size() <= 64 ? nearest_name(word, names) : std::nullopt;

@@ -30,10 +30,10 @@ std::size_t sweep_values(double step) {
 
 void check_same_dimension(const SampleSet& a, const SampleSet& s) {
   if (s.samples.cols() != a.samples.cols()) {
-    throw InputError(SourceLocation{s.source, 0, 0, {}}, "samples have " + std::to_string(s.samples.cols()) +
-                                                   " values but " + a.source + "'s have " +
-                                                   std::to_string(a.samples.cols()) +
-                                                   "; expected one dimension for all three sets");
+    throw InputError(SourceLocation{s.source, 0, 0, {}},
+                     "samples have " + std::to_string(s.samples.cols()) + " values but " +
+                         a.source + "'s have " + std::to_string(a.samples.cols()) +
+                         "; expected one dimension for all three sets");
   }
 }
 

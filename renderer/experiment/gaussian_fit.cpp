@@ -21,9 +21,9 @@ Gaussian fit_gaussian(const Eigen::MatrixXd& samples, const std::string& name) {
                      " of the " + std::to_string(d) + " dimensions: use --pca K with K < " +
                      std::to_string(n)
                : "; the samples do not vary in every direction: use --pca K to drop the flat ones";
-    throw InputError(SourceLocation{name, 0, 0, {}}, "the sample covariance of " + std::to_string(n) +
-                                               " samples in " + std::to_string(d) +
-                                               " dimensions is singular" + hint);
+    throw InputError(SourceLocation{name, 0, 0, {}},
+                     "the sample covariance of " + std::to_string(n) + " samples in " +
+                         std::to_string(d) + " dimensions is singular" + hint);
   }
   return g;
 }

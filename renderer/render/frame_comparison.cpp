@@ -34,7 +34,9 @@ std::vector<fs::path> list_frame_files(const fs::path& dir) {
     if (!it->is_regular_file(ec)) continue;
     if (const auto n = frame_number_of(it->path())) found.emplace_back(*n, it->path());
   }
-  if (ec) throw InputError(SourceLocation{dir.string(), 0, 0, {}}, "cannot list the folder: " + ec.message());
+  if (ec)
+    throw InputError(SourceLocation{dir.string(), 0, 0, {}},
+                     "cannot list the folder: " + ec.message());
   std::sort(found.begin(), found.end());
   std::vector<fs::path> out;
   for (auto& [n, p] : found) out.push_back(std::move(p));

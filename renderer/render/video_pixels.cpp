@@ -46,14 +46,15 @@ void video_pixels(const Framebuffer& fb, VideoFormat format, const LinearRgb& ba
 
 Framebuffer read_frame_file(const fs::path& file, int width, int height) {
   if (const auto problem = png_structure_problem(file)) {
-    throw InputError(SourceLocation{file.string(), 0, 0, {}}, "cannot read this frame: " + *problem);
+    throw InputError(SourceLocation{file.string(), 0, 0, {}},
+                     "cannot read this frame: " + *problem);
   }
   // Read as float: PNG values become encoded/maxval exactly; EXR stays linear.
   const FloatImage in = image_io().read_image(file);
   if (in.channels < 3) {
-    throw InputError(SourceLocation{file.string(), 0, 0, {}}, "cannot read this frame: it has " +
-                                                        std::to_string(in.channels) +
-                                                        " channels; expected RGB or RGBA");
+    throw InputError(SourceLocation{file.string(), 0, 0, {}},
+                     "cannot read this frame: it has " + std::to_string(in.channels) +
+                         " channels; expected RGB or RGBA");
   }
   if (in.width != width || in.height != height) {
     throw InputError(SourceLocation{file.string(), 0, 0, {}},
