@@ -48,15 +48,6 @@ PngWriter::PngWriter(AtomicFile& file, const PngFormat& format) : file_(file), f
   row_.assign(row_bytes_ + 1, 0);
   filtered_.assign(row_bytes_ + 1, 0);
   out_.resize(kIdatBytes);
-  // zlib's default window and memory; Z_RLE needs neither its hash chains nor a lazy search.
-  if (deflateInit2(&zs_, format.compression.level, Z_DEFLATED, 15, 8,
-                   format.compression.strategy) != Z_OK) {
-    throw OutputError(file.target().string(), "cannot start zlib");
-  }
-  zs_open_ = true;
-  zs_.next_out = out_.data();
-  zs_.avail_out = static_cast<uInt>(out_.size());
-
   file_.write(std::string_view(reinterpret_cast<const char*>(kSignature), sizeof kSignature));
   std::uint8_t ihdr[13];
   put32(ihdr, std::uint32_t(format.width));
@@ -89,6 +80,16 @@ PngWriter::PngWriter(AtomicFile& file, const PngFormat& format) : file_(file), f
   }
   static constexpr char kText[] = "oiio:ColorSpace\0sRGB";
   chunk("tEXt", reinterpret_cast<const std::uint8_t*>(kText), sizeof kText - 1);
+  // zlib last: a write above that fails (a full disk) throws from this constructor, and the
+  // destructor, which ends the stream, runs only for a constructed writer.
+  // zlib's default window and memory; Z_RLE needs neither its hash chains nor a lazy search.
+  if (deflateInit2(&zs_, format.compression.level, Z_DEFLATED, 15, 8,
+                   format.compression.strategy) != Z_OK) {
+    throw OutputError(file.target().string(), "cannot start zlib");
+  }
+  zs_open_ = true;
+  zs_.next_out = out_.data();
+  zs_.avail_out = static_cast<uInt>(out_.size());
 }
 
 PngWriter::~PngWriter() {
