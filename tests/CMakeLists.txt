@@ -42,6 +42,14 @@ function(ndrender_add_cli_test name)
   set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${T_PASS}")
 endfunction()
 
+# Tests that guard against a hang (a FIFO read forever, a parser that never ends, work that the
+# cost model should refuse first) have short timeouts; under the sanitizers everything runs about
+# ten times slower, so those timeouts are multiplied by this (the hang they catch is unbounded).
+set(NDRENDER_HANG_TIMEOUT_FACTOR 1)
+if(NDRENDER_SANITIZE)
+  set(NDRENDER_HANG_TIMEOUT_FACTOR 10)
+endif()
+
 foreach(area core math geometry scene render export farm cli experiment docs python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

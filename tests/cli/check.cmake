@@ -44,7 +44,8 @@ ndrender_add_cli_test(CliCheckSceneIsADevice EXIT_CODE 2
 add_test(NAME CliCheckSceneIsAFifo
          COMMAND bash -c "d=$(mktemp -d) && mkfifo \"$d/s.json\" && \"$0\" 2 \"$1\" check \"$d/s.json\"; r=$?; rm -rf \"$d\"; exit $r"
                  ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.sh $<TARGET_FILE:ndrender>)
-set_tests_properties(CliCheckSceneIsAFifo PROPERTIES TIMEOUT 30
+math(EXPR _hang "30 * ${NDRENDER_HANG_TIMEOUT_FACTOR}")
+set_tests_properties(CliCheckSceneIsAFifo PROPERTIES TIMEOUT ${_hang}
   PASS_REGULAR_EXPRESSION "s\\.json' is a FIFO, not a regular file. expected a file\n\\[exit 2\\]")
 
 # 30 000 nested arrays (a SIGSEGV in the recursive reader) and 40 siblings 10 000 deep (4.3 GB):
@@ -62,9 +63,11 @@ foreach(_deep deep_30000 deep_siblings)
   ndrender_add_cli_test(CliCheckRejectsNesting-${_deep} EXIT_CODE 2
     PASS "ndrender: error: [^\n]*${_deep}\\.json:1:110: the arrays and objects nest deeper than 64 levels here. expected at most 64\n\\[exit 2\\]"
     ARGS check ${CMAKE_CURRENT_BINARY_DIR}/${_deep}.json)
-  set_tests_properties(CliCheckRejectsNesting-${_deep} PROPERTIES TIMEOUT 20)
+  math(EXPR _hang "20 * ${NDRENDER_HANG_TIMEOUT_FACTOR}")
+  set_tests_properties(CliCheckRejectsNesting-${_deep} PROPERTIES TIMEOUT ${_hang})
 endforeach()
 
 # The NUL-after-a-comment scene made `check` loop forever: it must end (the bad-scene corpus above
 # checks its message); a scene's own limit on time makes a hang a failure, not a stuck CI.
-set_tests_properties(CliCheckRejectsNulAfterComment PROPERTIES TIMEOUT 20)
+math(EXPR _hang "20 * ${NDRENDER_HANG_TIMEOUT_FACTOR}")
+set_tests_properties(CliCheckRejectsNulAfterComment PROPERTIES TIMEOUT ${_hang})

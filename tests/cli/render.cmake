@@ -74,7 +74,8 @@ set(_trails ${PROJECT_SOURCE_DIR}/tests/cli/data/trails_too_long.json)
 ndrender_add_cli_test(CliRenderRefusesTrailsBeyondTheMemoryLimit EXIT_CODE 2
   PASS "^ndrender: error: [^\n]*trails_too_long\\.json: too large to render: one frame needs about [0-9.]+ GiB of memory \\(trail dots [0-9.]+ GiB: 102 400 000 a frame; trail paths [0-9.]+ GiB; framebuffer [^;]+; meshes [^)]+\\), over the limit of 2\\.0 GiB; use fewer trail vertices, a shorter trail \"length\" or a larger \"every\"\n\\[exit 2\\]\n$"
   ARGS render ${_trails} --frames 99999 -q --threads 1 -o ${_out}/trails)
-set_tests_properties(CliRenderRefusesTrailsBeyondTheMemoryLimit PROPERTIES TIMEOUT 20)
+math(EXPR _hang "20 * ${NDRENDER_HANG_TIMEOUT_FACTOR}")
+set_tests_properties(CliRenderRefusesTrailsBeyondTheMemoryLimit PROPERTIES TIMEOUT ${_hang})
 ndrender_add_cli_test(CliCheckStatesTheTrailCost EXIT_CODE 0
   PASS "102 400 000 trail dots, about [0-9.]+ GiB of memory to render one frame at a time \\([0-9.]+ GiB more for each further frame in flight\\)"
   ARGS check ${_trails})
