@@ -8,10 +8,12 @@
 #   tests/run_tests.sh --release   the release suite alone (a quicker local run)
 #   tests/run_tests.sh --sanitize  the sanitizer pass alone, with its whole suite
 #
-# The sanitizer pass's quick part leaves out the tests that exercise other programs more than
-# ndrender's memory (three.js and the glTF validator under node, Slurm, POV-Ray, rsvg and poppler,
-# ffmpeg, clang-format, Python): the release pass runs them, and --sanitize runs them under the
-# sanitizers too.
+# The sanitizer pass's quick part leaves out, to keep CI well under 20 minutes, the tests that
+# exercise other programs more than ndrender's memory (three.js and the glTF validator under node,
+# Slurm, POV-Ray, rsvg and poppler, ffmpeg, clang-format, Python) and the numerical tests of the
+# rotation powers, decompositions and Gaussian methods at large n and of the experiment (Eigen
+# at -O1 under ASan: each takes 10-35 s there). The release pass runs them all, and --sanitize
+# runs them under the sanitizers too.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=${NDRENDER_JOBS:-$(nproc)}
@@ -35,7 +37,9 @@ sanitizer_pass() {
   ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" "$@"
 }
 
-quick_exclude='^(ExportGltf|FarmSlurm|PovCrossCheck|VectorCrossCheck|CliExportPovRenders|MediaTest|python_|format$)'
+quick_exclude='^(ExportGltf|FarmSlurm|PovCrossCheck|VectorCrossCheck|CliExportPovRenders|MediaTest|python_|format$'
+quick_exclude+='|Dimensions/|RotationPower|RotationDecomposition|GaussianMethods|GaussianInterpolation'
+quick_exclude+='|ExperimentGaussian|ExperimentMatches|GaussianExperiment|GaussianCliMatches|CliExportGltfTooLarge)'
 
 case "$mode" in
   all) release_pass; sanitizer_pass -E "$quick_exclude" ;;
