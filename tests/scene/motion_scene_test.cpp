@@ -13,16 +13,14 @@
 #include "scene/scene_loader.h"
 #include "scene/scene_parser.h"
 #include "scene/tour.h"
+#include "scene_text.h"
 
 namespace ndr {
 namespace {
 
 namespace fs = std::filesystem;
 
-Scene build(const std::string& text) {
-  return build_scene(
-      parse_scene(text, "test.json", (fs::path(NDRENDER_SOURCE_DIR) / "scenes").string()));
-}
+Scene build(const std::string& text) { return test::build_scene_text(text); }
 
 double max_abs_diff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff();

@@ -9,26 +9,16 @@
 #include "core/srgb.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_parser.h"
+#include "scene_text.h"
 
 namespace ndr {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Scenes whose relative file names point into tests/data/off.
-Scene build(const std::string& text) {
-  return build_scene(
-      parse_scene(text, "test.json", (fs::path(NDRENDER_SOURCE_DIR) / "tests/data/off").string()));
-}
+Scene build(const std::string& text) { return test::build_scene_text(text, "tests/data/off"); }
 
-std::string error_of(const std::string& text) {
-  try {
-    build(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const std::string& text) { return test::scene_error(text, "tests/data/off"); }
 
 // One object in 3-D: the shape's keys after its type, and its style.
 std::string scene(const std::string& shape, const std::string& style = "") {

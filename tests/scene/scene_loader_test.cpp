@@ -11,25 +11,16 @@
 #include "scene/plane_rotation.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_parser.h"
+#include "scene_text.h"
 
 namespace ndr {
 namespace {
 
 namespace fs = std::filesystem;
 
-Scene build(const std::string& text) {
-  return build_scene(
-      parse_scene(text, "test.json", (fs::path(NDRENDER_SOURCE_DIR) / "scenes").string()));
-}
+Scene build(const std::string& text) { return test::build_scene_text(text); }
 
-std::string error_of(const std::string& text) {
-  try {
-    build(text);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const std::string& text) { return test::scene_error(text); }
 
 TEST(SceneLoader, EveryCommittedSceneLoads) {
   int count = 0;
