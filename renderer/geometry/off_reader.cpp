@@ -93,8 +93,11 @@ class OffParser {
   void read_faces(unsigned long long count, unsigned long long vertices);
   void read_edge_list(unsigned long long count, unsigned long long vertices);
   bool add_edge(std::uint32_t a, std::uint32_t b);
-  std::optional<OffColor> color_after(const TokenLine& row, std::size_t first,
-                                      const std::string& what, bool map_index = false) const;
+  // `what` names the numbers before the colour, for a message ("vertex 3's coordinates"); it is
+  // called only on an error, so that reading costs no string per element.
+  template <class What>
+  std::optional<OffColor> color_after(const TokenLine& row, std::size_t first, What&& what,
+                                      bool map_index = false) const;
   static void store(std::vector<std::optional<OffColor>>& colors, std::size_t i,
                     const std::optional<OffColor>& color);
   static void finish_colors(std::vector<std::optional<OffColor>>& colors, std::size_t count);
@@ -216,10 +219,10 @@ void OffParser::read_vertices(unsigned long long count) {
   for (unsigned long long v = 0; v < count; ++v) {
     const TokenLine& row =
         next_line("vertex " + std::to_string(v) + " of " + std::to_string(count));
-    const std::string name = "vertex " + std::to_string(v);
+    const auto name = [v] { return "vertex " + std::to_string(v); };
     if (row.tokens.size() < static_cast<std::size_t>(dim_))
       fail(row, row.tokens.size(),
-           name + " has " + std::to_string(row.tokens.size()) + " coordinates; expected " +
+           name() + " has " + std::to_string(row.tokens.size()) + " coordinates; expected " +
                std::to_string(dim_) + " (the file is " + std::to_string(dim_) + "-D)");
     for (int k = 0; k < dim_; ++k) {
       const auto x = parse_finite_double(row.tokens[k].text);
@@ -229,10 +232,11 @@ void OffParser::read_vertices(unsigned long long count) {
                  "' is not a finite number; expected a coordinate");
       result_.mesh.vertices(k, static_cast<Eigen::Index>(v)) = *x;
     }
-    const std::optional<OffColor> color = color_after(row, dim_, name + "'s coordinates");
+    const std::optional<OffColor> color =
+        color_after(row, dim_, [&] { return name() + "'s coordinates"; });
     if (colored_vertices_ && !color)
       fail(row, row.tokens.size(),
-           name + " has no colour; expected r g b [a] after its " + std::to_string(dim_) +
+           name() + " has no colour; expected r g b [a] after its " + std::to_string(dim_) +
                " coordinates (the header's 'C': every vertex has a colour)");
     store(result_.vertex_colors, v, color);
   }
@@ -241,13 +245,14 @@ void OffParser::read_vertices(unsigned long long count) {
 
 // The numbers after `first` on the line: none, or a colour r g b [a] (off_color.h); with
 // `map_index`, also one number, a Geomview colour-map index, which is ignored.
-std::optional<OffColor> OffParser::color_after(const TokenLine& row, std::size_t first,
-                                               const std::string& what, bool map_index) const {
+template <class What>
+std::optional<OffColor> OffParser::color_after(const TokenLine& row, std::size_t first, What&& what,
+                                               bool map_index) const {
   const std::size_t extra = row.tokens.size() - first;
   if (extra == 0 || (extra == 1 && map_index)) return std::nullopt;
   if (extra != 3 && extra != 4)
     fail(row, extra > 4 ? first + 4 : first,
-         std::to_string(extra) + (extra == 1 ? " number" : " numbers") + " after " + what +
+         std::to_string(extra) + (extra == 1 ? " number" : " numbers") + " after " + what() +
              "; expected 0, 3 or 4 colour components (r g b [a])" +
              (map_index ? ", or 1 colour-map index" : ""));
   return parse_off_color(row, first, extra, file_);
@@ -280,8 +285,10 @@ void OffParser::read_faces(unsigned long long count, unsigned long long vertices
     face.reserve(k);
     for (std::size_t i = 1; i <= k; ++i) face.push_back(index(row, i, vertices));
     store(result_.face_colors, f,
-          color_after(row, k + 1,
-                      "face " + std::to_string(f) + "'s " + std::to_string(k) + " indices", true));
+          color_after(
+              row, k + 1,
+              [&] { return "face " + std::to_string(f) + "'s " + std::to_string(k) + " indices"; },
+              true));
     const std::size_t sides = face.size() == 2 ? 1 : face.size();  // a 2-gon is one edge
     for (std::size_t i = 0; i < sides; ++i) add_edge(face[i], face[(i + 1) % face.size()]);
     check_declared_edges(result_.mesh.edges.size(), "edges in its faces", at(row, 0));
@@ -298,7 +305,7 @@ void OffParser::read_edge_list(unsigned long long count, unsigned long long vert
       fail(row, 0, "an edge line must read '2 a b'; expected two vertex indices after the 2");
     const std::uint32_t a = index(row, 1, vertices), b = index(row, 2, vertices);
     const std::optional<OffColor> color =
-        color_after(row, 3, "edge " + std::to_string(e) + "'s 2 indices");
+        color_after(row, 3, [&] { return "edge " + std::to_string(e) + "'s 2 indices"; });
     if (add_edge(a, b)) store(result_.edge_colors, result_.mesh.edges.size() - 1, color);
   }
   finish_colors(result_.edge_colors, result_.mesh.edges.size());  // per mesh.edges entry

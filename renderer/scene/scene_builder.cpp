@@ -942,10 +942,11 @@ class Builder {
         warnings_.push_back(where.to_string() + ": object '" + printable(o.name) +
                             "' has no faces, so face_opacity draws nothing; expected a polytope, "
                             "an OFF file with faces or a mesh with \"faces\"");
-      // A file's or a mesh's faces, counted by the same rule as a generated polytope's
-      // (ensure_faces has checked those before building them).
+      // A file's or a mesh's faces, counted by the same rule as a generated polytope's (which
+      // ensure_faces has checked before building them).
       const DrawnPolygons drawn = drawn_polygons(o.mesh);
-      const std::string problem = face_size_problem(drawn, total_faces_, 0);
+      const std::string problem =
+          o.faced_shape == FacedShape::kNone ? face_size_problem(drawn, total_faces_, 0) : "";
       if (!problem.empty())
         fail(where, "object '" + printable(o.name) + "' has " + problem +
                         "; expected fewer faces, or face_opacity 0");
