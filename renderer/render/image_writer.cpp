@@ -6,6 +6,10 @@
 #include <limits>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/srgb.h"
@@ -45,9 +49,9 @@ namespace {
 
 // One row of a PNG: sRGB-encoded colour, straight alpha if asked. After each pixel, the run of
 // pixels equal to it bit for bit (the flat background of line art, the inside of a wide stroke)
-// is found by comparing 16 bytes at a time, and takes its samples again: only the first pixel of
-// a run goes through the quantiser's tables (tests/bench/bench_png.cpp measures this against one
-// look-up per sample).
+// is measured first, comparing 16 bytes (one pixel) at a time, and then takes the first pixel's
+// samples by doubling copies: only the first pixel of a run goes through the quantiser's tables
+// (tests/bench/bench_png.cpp measures this against one look-up per sample).
 template <class T>
 void quantise_pixel(const SrgbQuantizer& q, const float* px, bool alpha, T* out) {
   float r = px[0], g = px[1], b = px[2];
@@ -78,27 +82,46 @@ void quantise_pixel(const SrgbQuantizer& q, const float* px, bool alpha, T* out)
   }
 }
 
+// The number of pixels from px on (at most n) whose 16 bytes equal those of `first`.
+inline int equal_pixels(const float* first, const float* px, int n) {
+  int k = 0;
+#if defined(__SSE2__)
+  const __m128i ref = _mm_loadu_si128(reinterpret_cast<const __m128i*>(first));
+  for (; k + 2 <= n; k += 2, px += 8) {
+    const __m128i a = _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(px)), ref);
+    const __m128i b =
+        _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(px + 4)), ref);
+    const int mask = _mm_movemask_epi8(a) | _mm_movemask_epi8(b) << 16;
+    if (mask != -1) return k + ((mask & 0xffff) == 0xffff ? 1 : 0);
+  }
+#endif
+  for (; k < n; ++k, px += 4) {
+    if (std::memcmp(px, first, 16) != 0) break;
+  }
+  return k;
+}
+
 template <class T>
 void quantise_row(const float* px, int width, bool alpha, T* out) {
   const SrgbQuantizer& q = SrgbQuantizer::instance();
-  const int channels = alpha ? 4 : 3;
-  const auto bits = [](const float* p, std::uint64_t& lo, std::uint64_t& hi) {
-    std::memcpy(&lo, p, 8);
-    std::memcpy(&hi, p + 2, 8);
-  };
+  const std::size_t channels = alpha ? 4 : 3;
   for (int x = 0; x < width;) {
     quantise_pixel(q, px, alpha, out);
-    std::uint64_t lo, hi, next_lo, next_hi;
-    bits(px, lo, hi);
-    const T* first = out;
-    ++x;
-    px += 4;
-    out += channels;
-    for (; x < width; ++x, px += 4, out += channels) {
-      bits(px, next_lo, next_hi);
-      if (next_lo != lo || next_hi != hi) break;
-      for (int c = 0; c < channels; ++c) out[c] = first[c];
+    const int run = equal_pixels(px, px + 4, width - x - 1);
+    // The run's samples: copies of the first pixel's; for a long run, doubling what is copied
+    // each time.
+    const std::size_t total = (std::size_t(run) + 1) * channels;
+    if (run < 8) {
+      for (std::size_t i = channels; i < total; ++i) out[i] = out[i - channels];
     }
+    for (std::size_t done = run < 8 ? total : channels; done < total;) {
+      const std::size_t n = std::min(done, total - done);
+      std::memcpy(out + done, out, n * sizeof(T));
+      done += n;
+    }
+    x += run + 1;
+    px += 4 * std::size_t(run + 1);
+    out += total;
   }
 }
 

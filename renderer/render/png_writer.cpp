@@ -80,6 +80,11 @@ PngWriter::PngWriter(AtomicFile& file, const PngFormat& format) : file_(file), f
   }
   static constexpr char kText[] = "oiio:ColorSpace\0sRGB";
   chunk("tEXt", reinterpret_cast<const std::uint8_t*>(kText), sizeof kText - 1);
+  if (format.compression.encoder == PngEncoder::kLineArt) {
+    line_art_ = std::make_unique<PngDeflate>(row_bytes_ + 1, pixel_bytes_);
+    above_.assign(row_bytes_ + 1, 0);
+    return;
+  }
   // zlib last: a write above that fails (a full disk) throws from this constructor, and the
   // destructor, which ends the stream, runs only for a constructed writer.
   // zlib's default window and memory; Z_RLE needs neither its hash chains nor a lazy search.
@@ -125,8 +130,31 @@ void PngWriter::deflate_row(int flush) {
   }
 }
 
+// The line-art encoder's output as full IDAT chunks; with `all`, the rest too.
+void PngWriter::write_full_idat_chunks(bool all) {
+  PngDeflate& out = *line_art_;
+  std::size_t done = 0;
+  while (out.size() - done >= kIdatBytes) {
+    chunk("IDAT", out.data() + done, kIdatBytes);
+    done += kIdatBytes;
+  }
+  if (all && out.size() > done) {
+    chunk("IDAT", out.data() + done, out.size() - done);
+    done = out.size();
+  }
+  out.take(done);
+}
+
 void PngWriter::write_row() {
   NDR_DCHECK(rows_written_ < format_.height);
+  if (line_art_) {
+    row_[0] = 0;  // no filter
+    line_art_->add_row(row_.data(), rows_written_ > 0 ? above_.data() : nullptr);
+    row_.swap(above_);  // the next row is written into the other buffer
+    ++rows_written_;
+    if (line_art_->size() >= kIdatBytes) write_full_idat_chunks(false);
+    return;
+  }
   std::uint8_t* in = row_.data();
   const std::uint8_t* s = in + 1;
   std::uint8_t* f = filtered_.data();
@@ -163,6 +191,12 @@ void PngWriter::write_row() {
 
 void PngWriter::finish() {
   NDR_DCHECK(rows_written_ == format_.height);
+  if (line_art_) {
+    line_art_->finish();
+    write_full_idat_chunks(true);
+    chunk("IEND", nullptr, 0);
+    return;
+  }
   zs_.next_in = nullptr;
   zs_.avail_in = 0;
   deflate_row(Z_FINISH);

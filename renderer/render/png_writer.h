@@ -10,28 +10,32 @@
 //   (whole pixels per metre, so 300 dpi is 11811/m); tEXt "oiio:ColorSpace" = "sRGB"; the image
 //   data in IDAT chunks of at most kIdatBytes; IEND.
 //
-// Compression: zlib level 1, no row filter (OpenImageIO's settings for our frames, so the files
-// are as small as before). tests/bench/bench_png.cpp measured the alternatives on frames of line
-// art (paper_fig1 at 800×800 and 1920×1080): zlib's Z_RLE strategy, with or without the Sub or
-// Up filter, was no faster within the noise of the shared machine and wrote 10–30 % larger files;
-// libdeflate at level 1 (whole-buffer only: the image in memory first) was no faster either.
-// What makes this writer cheaper than OIIO's is what is around zlib: no libpng, no OIIO layer,
-// and the row quantiser's run reuse (image_writer.h).
+// Compression: by default the project's line-art encoder (render/png_deflate.h: matches with the
+// pixel to the left and the row above only, dynamic Huffman blocks), no row filter. The other
+// encoder is zlib (level 1, no filter: OpenImageIO's settings for our frames), which the benchmark
+// and the tests compare against. tests/bench/bench_png.cpp measures both, with zlib's Z_RLE
+// strategy, the Sub and Up filters and libdeflate at level 1, on frames of line art in the same
+// run, for time and file size (the README's "PNG frames" has the table).
 
 #include <zlib.h>
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "render/png_deflate.h"
 
 namespace ndr {
 
 // How the image data is compressed. The defaults are the chosen settings; the benchmark sets
 // others to compare.
+enum class PngEncoder { kLineArt, kZlib };
 enum class PngFilter { kNone = 0, kSub = 1, kUp = 2 };  // the same filter on every row
 struct PngCompression {
+  PngEncoder encoder = PngEncoder::kLineArt;
+  // zlib only (the line-art encoder writes unfiltered rows):
   PngFilter filter = PngFilter::kNone;
   int level = 1;                      // zlib level
   int strategy = Z_DEFAULT_STRATEGY;  // Z_RLE, Z_DEFAULT_STRATEGY, …
@@ -65,6 +69,7 @@ class PngWriter {
 
  private:
   void deflate_row(int flush);
+  void write_full_idat_chunks(bool all);
   void chunk(const char* type, const std::uint8_t* data, std::size_t size);
 
   AtomicFile& file_;
@@ -78,6 +83,8 @@ class PngWriter {
   std::vector<std::uint8_t> out_;       // deflate output, flushed as IDAT chunks
   z_stream zs_{};
   bool zs_open_ = false;
+  std::vector<std::uint8_t> above_;  // the line-art encoder: the row before, filter byte first
+  std::unique_ptr<PngDeflate> line_art_;
 };
 
 // A whole 8-bit picture at once: `pixels` holds width × height × channels bytes, rows top to

@@ -1,10 +1,12 @@
-// The PNG frame path (render/png_writer.h, render/image_writer.h) against the one it replaced,
-// OpenImageIO's PNG writer at zlib level 1 with no row filter fed by one look-up per sample, in
-// the same run: time per frame and file size, for frame 30 of paper_fig1 (a 4-cube, line art on a
-// flat background) at 800×800 and 1920×1080, 8 and 16 bits. Also the other compressions that
-// were considered (zlib level 1 with and without the Sub filter, Z_RLE without it, libdeflate
-// level 1 on the whole image, the Up filter), and the row quantiser alone (it reuses the samples
-// of a pixel equal to the one before) against one table look-up per sample.
+// The PNG frame path (render/png_writer.h with its line-art encoder render/png_deflate.h,
+// render/image_writer.h) against the one it replaced, OpenImageIO's PNG writer at zlib level 1
+// with no row filter fed by one look-up per sample, in the same run: time per frame and file
+// size, for frame 30 of paper_fig1 (a 4-cube, line art on a flat background) at 800×800 and
+// 1920×1080 and a frame of the 12-cube (dense line art) at 1920×1920, 8 and 16 bits. Also the
+// other compressions (the project's writer through zlib level 1 with no filter, as it was before
+// the line-art encoder, with the Sub or Up filter, Z_RLE, libdeflate level 1 on the whole image),
+// and the row quantiser alone (it reuses the samples of a pixel equal to the one before)
+// against one table look-up per sample.
 //
 //   build/tests/bench/bench_png
 #include <benchmark/benchmark.h>
@@ -43,18 +45,22 @@ const fs::path& bench_dir() {
   return dir;
 }
 
-// Frame 30 of paper_fig1 at width × height.
+// Frame 30 of paper_fig1 at width × height (sparse line art: a 4-cube's 32 edges), except at
+// 1920×1920: frame 9 of the 12-cube of throughput_vs_cairo.sh (tests/bench/cube12_1920.json,
+// 24 576 translucent edges: dense line art, few runs, most pixels touched).
 const Framebuffer& frame(int width, int height) {
   static std::map<std::pair<int, int>, Framebuffer> frames;
   auto it = frames.find({width, height});
   if (it != frames.end()) return it->second;
-  Scene scene = load_scene(NDRENDER_SOURCE_DIR "/scenes/paper_fig1.json");
+  const bool cube12 = width == 1920 && height == 1920;
+  Scene scene = load_scene(cube12 ? NDRENDER_SOURCE_DIR "/tests/bench/cube12_1920.json"
+                                  : NDRENDER_SOURCE_DIR "/scenes/paper_fig1.json");
   scene.image.width = width;
   scene.image.height = height;
   const FrameRenderer renderer(scene);
   FrameWorkspace ws;
   Framebuffer fb;
-  renderer.render(30, ws, fb, false, 1);
+  renderer.render(cube12 ? 9 : 30, ws, fb, false, 1);
   return frames.emplace(std::pair{width, height}, std::move(fb)).first->second;
 }
 
@@ -113,7 +119,8 @@ void bm_own(benchmark::State& state, int w, int h, int bits, const std::string& 
   set_bytes(state, target(name));
 }
 
-// The project's writer with other compression settings (8 bit RGB).
+// The project's writer with other compression settings (8 bit RGB); `zlib1_nofilter` is what it
+// wrote before the line-art encoder (render/png_deflate.h).
 void bm_variant(benchmark::State& state, int w, int h, PngCompression compression,
                 const std::string& name) {
   const Framebuffer& fb = frame(w, h);
@@ -225,7 +232,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
   void print_summary() const {
     std::printf("\n%-34s %10s %10s %12s\n", "PNG write (against OpenImageIO)", "CPU ms", "speed-up",
                 "bytes");
-    for (const char* size : {"800x800", "1920x1080"}) {
+    for (const char* size : {"800x800", "1920x1080", "1920x1920"}) {
       for (const char* bits : {"8", "16"}) {
         const std::string base = std::string("oiio/") + size + "/" + bits;
         const auto b = results_.find(base);
@@ -253,7 +260,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::pair<int, int> sizes[] = {{800, 800}, {1920, 1080}};
+  const std::pair<int, int> sizes[] = {{800, 800}, {1920, 1080}, {1920, 1920}};
   for (const auto& [w, h] : sizes) {
     const std::string size = std::to_string(w) + "x" + std::to_string(h);
     frame(w, h);  // render before any timing
@@ -270,21 +277,31 @@ int main(int argc, char** argv) {
     }
     const std::string tail = "/" + size + "/8";
     benchmark::RegisterBenchmark(("rle_sub" + tail).c_str(), bm_variant, w, h,
-                                 PngCompression{PngFilter::kSub, 1, Z_RLE}, "rle_sub_" + size)
+                                 PngCompression{PngEncoder::kZlib, PngFilter::kSub, 1, Z_RLE},
+                                 "rle_sub_" + size)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("zlib1_sub" + tail).c_str(), bm_variant, w, h,
-                                 PngCompression{PngFilter::kSub, 1, Z_DEFAULT_STRATEGY},
-                                 "zlib1_sub_" + size)
+    benchmark::RegisterBenchmark(
+        ("zlib1_sub" + tail).c_str(), bm_variant, w, h,
+        PngCompression{PngEncoder::kZlib, PngFilter::kSub, 1, Z_DEFAULT_STRATEGY},
+        "zlib1_sub_" + size)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(
+        ("zlib1_nofilter" + tail).c_str(), bm_variant, w, h,
+        PngCompression{PngEncoder::kZlib, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY},
+        "zlib1_none_" + size)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("rle_nofilter" + tail).c_str(), bm_variant, w, h,
-                                 PngCompression{PngFilter::kNone, 1, Z_RLE}, "rle_none_" + size)
+                                 PngCompression{PngEncoder::kZlib, PngFilter::kNone, 1, Z_RLE},
+                                 "rle_none_" + size)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("rle_up" + tail).c_str(), bm_variant, w, h,
-                                 PngCompression{PngFilter::kUp, 1, Z_RLE}, "rle_up_" + size)
+                                 PngCompression{PngEncoder::kZlib, PngFilter::kUp, 1, Z_RLE},
+                                 "rle_up_" + size)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("zlib1_up" + tail).c_str(), bm_variant, w, h,
-                                 PngCompression{PngFilter::kUp, 1, Z_DEFAULT_STRATEGY},
-                                 "zlib1_up_" + size)
+    benchmark::RegisterBenchmark(
+        ("zlib1_up" + tail).c_str(), bm_variant, w, h,
+        PngCompression{PngEncoder::kZlib, PngFilter::kUp, 1, Z_DEFAULT_STRATEGY},
+        "zlib1_up_" + size)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("libdeflate1_nofilter" + tail).c_str(), bm_libdeflate, w, h,
                                  false, "libdeflate_none_" + size)

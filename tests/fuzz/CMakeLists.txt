@@ -11,7 +11,7 @@
 # <source name>:<ctest name>
 set(NDRENDER_FUZZERS off:OffReader point_set:PointSetReader matrix:MatrixReader
     gaussian:GaussianReader rotation_keys:RotationKeysReader scene:SceneLoader
-    sample_csv:SampleCsvReader png:PngCheck)
+    sample_csv:SampleCsvReader png:PngCheck png_deflate:PngDeflate)
 
 foreach(entry ${NDRENDER_FUZZERS})
   string(REPLACE ":" ";" entry ${entry})

@@ -143,6 +143,40 @@ TEST(PngWriter, ReadsBackThroughOpenImageIoBitExact) {
   }
 }
 
+TEST(PngWriter, EveryEncoderAndFilterReadsBackBitExact) {
+  // The line-art encoder (the default, render/png_deflate.h) and zlib with each filter, which
+  // bench_png compares it with: the same samples back through OIIO from each.
+  const fs::path dir = scratch_dir("encoders");
+  const Framebuffer fb = noise(301, 41, true, 77);
+  const std::vector<std::uint16_t> want = expected_samples(fb, false, 8);
+  const PngCompression settings[] = {
+      {PngEncoder::kLineArt, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY},
+      {PngEncoder::kZlib, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY},
+      {PngEncoder::kZlib, PngFilter::kSub, 1, Z_RLE},
+      {PngEncoder::kZlib, PngFilter::kUp, 6, Z_DEFAULT_STRATEGY}};
+  int i = 0;
+  for (const PngCompression& compression : settings) {
+    const fs::path path = dir / ("encoder_" + std::to_string(i++) + ".png");
+    {
+      AtomicFile file(path);
+      PngFormat format;
+      format.width = fb.width();
+      format.height = fb.height();
+      format.compression = compression;
+      PngWriter png(file, format);
+      for (int y = 0; y < fb.height(); ++y) {
+        quantise_srgb8_row(fb.row(y), fb.width(), false, png.row());
+        png.write_row();
+      }
+      png.finish();
+      file.commit();
+    }
+    SCOPED_TRACE(path.filename().string());
+    EXPECT_EQ(png_structure_problem(path), std::nullopt);
+    EXPECT_EQ(decode(path).samples, want);
+  }
+}
+
 TEST(PngWriter, SamePixelsMetadataAndChunksAsTheOpenImageIoWriter) {
   const fs::path dir = scratch_dir("same");
   for (int bits : {8, 16}) {
@@ -165,7 +199,9 @@ TEST(PngWriter, SamePixelsMetadataAndChunksAsTheOpenImageIoWriter) {
           ASSERT_NE(q, nullptr) << p.name();
           EXPECT_EQ(q->get_string(), p.get_string()) << p.name();
         }
-        if (dpi > 0) EXPECT_NEAR(a.spec.get_float_attribute("XResolution"), 300.0f, 0.01f);
+        if (dpi > 0) {
+          EXPECT_NEAR(a.spec.get_float_attribute("XResolution"), 300.0f, 0.01f);
+        }
       }
     }
   }
@@ -195,7 +231,9 @@ TEST(PngWriter, AFailedWriteLeavesNoFile) {
   const fs::path dir = scratch_dir("abandon");
   try {
     AtomicFile file(dir / "x.png");
-    PngWriter png(file, {3, 3, 3, 8});
+    PngFormat format;
+    format.width = format.height = 3;
+    PngWriter png(file, format);
     png.write_row();
     throw std::runtime_error("stop");
   } catch (const std::runtime_error&) {
