@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace ndr {
 
 float srgb_encode(float linear) {
@@ -28,6 +32,26 @@ SrgbQuantizer::SrgbQuantizer() {
     table_[i] = encoded;
     table8_[i] = static_cast<std::uint8_t>(std::lround(encoded * 255.0f));
   }
+}
+
+void SrgbQuantizer::rgb_to_uint8(const float* px, std::uint8_t* out) const {
+#if defined(__SSE2__)
+  // scaled = L·2^16 + 0.5, then clamped to [0, 2^16]: max(NaN, 0) is 0 (maxps returns its second
+  // operand when either is NaN), as index() sends NaN to 0; truncation then gives index().
+  const __m128 scaled = _mm_add_ps(
+      _mm_mul_ps(_mm_loadu_ps(px), _mm_set1_ps(float(1 << kTableBits))), _mm_set1_ps(0.5f));
+  const __m128 clamped =
+      _mm_min_ps(_mm_max_ps(scaled, _mm_setzero_ps()), _mm_set1_ps(float(kTableSize - 1)));
+  alignas(16) std::int32_t i[4];
+  _mm_store_si128(reinterpret_cast<__m128i*>(i), _mm_cvttps_epi32(clamped));
+  out[0] = table8_[i[0]];
+  out[1] = table8_[i[1]];
+  out[2] = table8_[i[2]];
+#else
+  out[0] = to_uint8(px[0]);
+  out[1] = to_uint8(px[1]);
+  out[2] = to_uint8(px[2]);
+#endif
 }
 
 std::uint16_t SrgbQuantizer::to_uint16(float linear) const {

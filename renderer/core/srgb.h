@@ -31,6 +31,9 @@ class SrgbQuantizer {
   static const SrgbQuantizer& instance();  // built on first use, thread-safe
 
   std::uint8_t to_uint8(float linear) const { return table8_[index(linear)]; }
+  // to_uint8 of the first three of px's four floats (a pixel's r, g, b), the indices computed
+  // four at a time with SSE2 where there is SSE2 (the same clamping and truncation as index()).
+  void rgb_to_uint8(const float* px, std::uint8_t* out) const;
   std::uint16_t to_uint16(float linear) const;
 
  private:

@@ -72,6 +72,10 @@ void quantise_pixel(const SrgbQuantizer& q, const float* px, bool alpha, T* out)
     }
   }
   if constexpr (sizeof(T) == 1) {
+    if (!alpha) {
+      q.rgb_to_uint8(px, out);  // opaque frames: no division, the pixel as it is
+      return;
+    }
     out[0] = q.to_uint8(r);
     out[1] = q.to_uint8(g);
     out[2] = q.to_uint8(b);
