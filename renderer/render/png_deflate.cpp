@@ -5,6 +5,10 @@
 #include <cstring>
 #include <numeric>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "core/error.h"
 #include "render/adler32.h"
 
@@ -272,6 +276,27 @@ void PngDeflate::add_row(const std::uint8_t* row, const std::uint8_t* above) {
   const std::size_t bpp = std::size_t(pixel_bytes_);
   const bool up = above != nullptr && up_allowed_;
   for (std::size_t p = 0; p < n;) {
+#if defined(__SSE2__)
+    // Dense line art: the next 16 bytes against both sources at once. Bit j of `starts` is set
+    // where 3 bytes from p + j on equal those of one source, the least a match needs; the bytes
+    // before the first such j are literals, which the byte-by-byte search below would find too.
+    if (p >= bpp && p + 16 <= n) {
+      const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + p));
+      const auto equal = [&bytes](const std::uint8_t* source) {
+        const __m128i other = _mm_loadu_si128(reinterpret_cast<const __m128i*>(source));
+        const auto m = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, other)));
+        return m & m >> 1 & m >> 2;
+      };
+      const unsigned starts = (equal(row + p - bpp) | (up ? equal(above + p) : 0u)) & 0x3fffu;
+      const std::size_t literals = starts != 0 ? std::size_t(std::countr_zero(starts)) : 14;
+      for (std::size_t i = 0; i < literals; ++i) {
+        tokens_.push_back(row[p + i]);
+        ++literal_counts_[row[p + i]];
+      }
+      p += literals;
+      if (literals > 0) continue;
+    }
+#endif
     const std::size_t max = std::min(kMaxMatch, n - p);
     std::size_t run = 0, same_as_above = 0;
     if (p >= bpp && row[p] == row[p - bpp]) run = match_length(row + p, row + p - bpp, max);
