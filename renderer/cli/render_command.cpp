@@ -1,6 +1,6 @@
 // `ndrender render SCENE [-o DIR] [--frames A-B] [--shard I/N] [--list-frames] [--resume]
-//                        [--format png|exr|svg|pdf] [--bits 8|16] [--gif] [--width W] [--height H]
-//                        [--threads N] [-q]`
+//                        [--format png|exr|svg|pdf] [--bits 8|16] [--png-compression fast|small]
+//                        [--gif] [--width W] [--height H] [--threads N] [-q]`
 //
 // Renders the scene's frames into DIR (default out/<scene name>/, created if missing) as
 // DIR/frame_0000.png … (farm/frame_selection.h names them), through render_animation().
@@ -70,6 +70,7 @@ struct RenderCommandOptions {
   std::string shard;
   std::string format = "png";
   int bits = 8;
+  std::string png_compression = "fast";
   int width = 0;   // 0: the scene's
   int height = 0;  // 0: the scene's
   int threads = 0;
@@ -258,6 +259,7 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
       options.format, o.bits,
       scene.image.background_alpha<1.0f, o.dpi> 0 ? o.dpi : kDefaultStillDpi};
   if (options.format == ImageFormat::kExr) file_options.dpi = 0;
+  file_options.png_compression = options.png_compression;
   make_parent_folder(target, "the still's");
   options.resume = false;
   options.write_files = false;
@@ -306,6 +308,8 @@ int run_render(const RenderCommandOptions& o) {
   }
   options.bits = o.bits;
   options.dpi = o.dpi;
+  options.png_compression =
+      o.png_compression == "small" ? PngCompressionMode::kSmall : PngCompressionMode::kFast;
   options.resume = o.resume;
   options.threads = o.threads;
   const int frame_count = scene.animation.frame_count;
@@ -484,6 +488,11 @@ void add_render_command(CLI::App& app, CommandResult& result) {
       ->check(CLI::IsMember({"png", "exr", "svg", "pdf"}))
       ->capture_default_str();
   add_integer_choice_option(*cmd, "--bits", options->bits, "PNG bits per channel", {8, 16});
+  cmd->add_option("--png-compression", options->png_compression,
+                  "PNG data: fast (the line-art encoder) or small (zlib: 2-4x slower, up to 40% "
+                  "smaller files where the picture is dense)")
+      ->check(CLI::IsMember({"fast", "small"}))
+      ->capture_default_str();
   cmd->add_flag("--gif", options->gif, "Also assemble DIR/preview.gif from the frames on disk");
   add_image_size_options(*cmd, options->width, options->height);
   add_integer_option(*cmd, "--threads", options->threads, "Worker threads (default: every core)",

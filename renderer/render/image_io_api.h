@@ -19,7 +19,7 @@ struct FrameReport;
 struct FloatImage;
 struct LinePlot;
 
-inline constexpr int kImageIoApiVersion = 1;
+inline constexpr int kImageIoApiVersion = 2;  // 2: FrameFileOptions::png_compression
 
 struct ImageIoFailure {
   enum class Kind { kNone, kInput, kOutput, kOther };

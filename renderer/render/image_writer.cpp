@@ -148,6 +148,9 @@ void write_png(const Framebuffer& fb, const fs::path& target, const FrameFileOpt
   format.channels = options.alpha ? 4 : 3;
   format.bits = options.bits;
   format.dpi = options.dpi;
+  if (options.png_compression == PngCompressionMode::kSmall) {
+    format.compression.encoder = PngEncoder::kZlib;  // level 1, no filter: PngCompression's
+  }
   AtomicFile file(target);
   PngWriter png(file, format);
   std::vector<std::uint16_t> row16(options.bits == 16 ? std::size_t(fb.width()) * 4 : 0);

@@ -33,11 +33,17 @@ enum class ImageFormat { kPng, kExr, kTiff, kSvg, kPdf };
 std::string extension_of(ImageFormat format);
 ImageFormat parse_image_format(const std::string& name);
 
+// How PNG image data is compressed (render/png_writer.h): kFast, the project's line-art encoder
+// (render/png_deflate.h), or kSmall, zlib at level 1 without row filters, which is 2–4× slower
+// and writes files up to 40 % smaller where the picture is dense (the README's "PNG frames").
+enum class PngCompressionMode { kFast, kSmall };
+
 struct FrameFileOptions {
   ImageFormat format = ImageFormat::kPng;
   int bits = 8;        // PNG: 8 or 16; EXR: always 32-bit float
   bool alpha = false;  // PNG: write an alpha channel (a background that is not opaque)
   double dpi = 0;      // PNG, TIFF: pixels per inch to record; 0 records none
+  PngCompressionMode png_compression = PngCompressionMode::kFast;
 };
 
 // Throws OutputError naming `target` if any step of the write fails (a full disk included); the

@@ -94,7 +94,8 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
   const RenderThreads threads = plan_render_threads(scene, options);
   const FrameRenderer renderer(scene);  // chain, framing and trails: fixed for the whole animation
   const FrameFileOptions file_options{options.format, options.bits,
-                                      scene.image.background_alpha < 1.0f, options.dpi};
+                                      scene.image.background_alpha < 1.0f, options.dpi,
+                                      options.png_compression};
   const bool with_depth = options.format == ImageFormat::kExr;
   const std::optional<VectorFormat> vector = vector_format(options.format);
   std::vector<FrameSlot> slots(static_cast<std::size_t>(threads.frames_in_flight));

@@ -41,8 +41,9 @@ struct RenderProgress {
 struct RenderOptions {
   std::filesystem::path output_dir;  // must exist
   ImageFormat format = ImageFormat::kPng;
-  int bits = 8;             // PNG: 8 or 16
-  double dpi = 0;           // PNG: the resolution to record (image_writer.h); 0: none
+  int bits = 8;    // PNG: 8 or 16
+  double dpi = 0;  // PNG: the resolution to record (image_writer.h); 0: none
+  PngCompressionMode png_compression = PngCompressionMode::kFast;  // image_writer.h
   std::vector<int> frames;  // the frames to render (e.g. from select_frames), in order
   bool resume = false;      // skip frames whose file is complete (frame_is_complete)
   int threads = 0;          // 0: every core

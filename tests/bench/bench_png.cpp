@@ -290,6 +290,15 @@ int main(int argc, char** argv) {
         PngCompression{PngEncoder::kZlib, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY},
         "zlib1_none_" + size)
         ->Unit(benchmark::kMillisecond);
+    for (int level : {6, 9}) {
+      for (PngFilter f : {PngFilter::kNone, PngFilter::kSub, PngFilter::kUp}) {
+        const std::string n = "zlib" + std::to_string(level) + "_f" + std::to_string(int(f));
+        benchmark::RegisterBenchmark(
+            (n + tail).c_str(), bm_variant, w, h,
+            PngCompression{PngEncoder::kZlib, f, level, Z_DEFAULT_STRATEGY}, n + "_" + size)
+            ->Unit(benchmark::kMillisecond);
+      }
+    }
     benchmark::RegisterBenchmark(("rle_nofilter" + tail).c_str(), bm_variant, w, h,
                                  PngCompression{PngEncoder::kZlib, PngFilter::kNone, 1, Z_RLE},
                                  "rle_none_" + size)

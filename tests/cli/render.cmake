@@ -18,6 +18,23 @@ ndrender_add_cli_test(CliRenderListFramesOfARange EXIT_CODE 0
 ndrender_add_cli_test(CliRenderExr EXIT_CODE 0 PASS "rendered 1 frames"
   ARGS render ${_scene} -o ${_out}/exr --format exr --frames 0)
 
+# --png-compression small writes the same pixels through zlib (compare with --fail 0: bit for bit
+# after decoding) and, on a dense frame (the 12-cube's 24 576 translucent edges at 640×640), a
+# smaller file.
+set(_dense ${PROJECT_SOURCE_DIR}/tests/bench/cube12_1920.json)
+add_test(NAME CliRenderPngCompressionSmall
+  COMMAND sh -c "rm -rf '${_out}/pngc' && \"$0\" render '${_dense}' -o '${_out}/pngc/fast' --frames 0 -q --width 640 --height 640 && \
+\"$0\" render '${_dense}' -o '${_out}/pngc/small' --frames 0 -q --width 640 --height 640 \
+--png-compression small && \
+\"$0\" compare '${_out}/pngc/fast' '${_out}/pngc/small' --fail 0 --fail-percent 0 && \
+test $(wc -c < '${_out}/pngc/small/frame_0000.png') -lt $(wc -c < '${_out}/pngc/fast/frame_0000.png') && \
+echo smaller" $<TARGET_FILE:ndrender>)
+set_tests_properties(CliRenderPngCompressionSmall PROPERTIES
+  PASS_REGULAR_EXPRESSION "compared 1 frames[^\n]*: 0 differ [^\n]*\nsmaller\n$")
+ndrender_add_cli_test(CliRenderPngCompressionChoices EXIT_CODE 2
+  PASS "^ndrender: error: --png-compression[^\n]*fast[^\n]*small"
+  ARGS render ${_scene} -o ${_out}/pngc_bad --png-compression best)
+
 # --resume: a second run over a larger range renders only the frames not yet on disk, and
 # --list-frames --resume lists only those.
 add_test(NAME CliRenderResumeSkipsDoneFrames
