@@ -489,7 +489,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
       ->capture_default_str();
   add_integer_choice_option(*cmd, "--bits", options->bits, "PNG bits per channel", {8, 16});
   cmd->add_option("--png-compression", options->png_compression,
-                  "PNG data: fast (the line-art encoder) or small (zlib: 2-4x slower, up to 40% "
+                  "PNG data: fast (the line-art encoder) or small (zlib: 2-3x slower, up to 40% "
                   "smaller files where the picture is dense)")
       ->check(CLI::IsMember({"fast", "small"}))
       ->capture_default_str();

@@ -34,7 +34,7 @@ std::string extension_of(ImageFormat format);
 ImageFormat parse_image_format(const std::string& name);
 
 // How PNG image data is compressed (render/png_writer.h): kFast, the project's line-art encoder
-// (render/png_deflate.h), or kSmall, zlib at level 1 without row filters, which is 2–4× slower
+// (render/png_deflate.h), or kSmall, zlib at level 1 without row filters, which is 2–3× slower
 // and writes files up to 40 % smaller where the picture is dense (the README's "PNG frames").
 enum class PngCompressionMode { kFast, kSmall };
 
