@@ -211,9 +211,9 @@ int main(int argc, char** argv) {
             for (float x : c) fc.push_back(x);
           };
           if (!obj.face_colors.empty()) {
-            const FacePoints fps = face_points(obj);
-            for (std::size_t j = 0; j < std::min(fps.vertex.size(), kMaxChecked); ++j)
-              add(pts[fps.vertex[j]], fps.colour[j]);
+            const FacePoints face_pts = face_points(obj);
+            for (std::size_t j = 0; j < std::min(face_pts.vertex.size(), kMaxChecked); ++j)
+              add(pts[face_pts.vertex[j]], face_pts.colour[j]);
           } else {
             for (std::size_t j = 0; j < std::min(pts.size(), kMaxChecked); ++j)
               add(pts[j], obj.style.face_color);

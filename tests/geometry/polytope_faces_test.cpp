@@ -51,7 +51,9 @@ void expect_faces_are_planar_edge_cycles(const WireMesh& m, std::size_t corners)
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(d);
     const auto sv = svd.singularValues();
     EXPECT_GT(sv[1], 0.1) << "face " << f << " degenerate";
-    if (sv.size() > 2) EXPECT_LT(sv[2], kPlaneTol) << "face " << f << " not planar";
+    if (sv.size() > 2) {
+      EXPECT_LT(sv[2], kPlaneTol) << "face " << f << " not planar";
+    }
   }
 }
 

@@ -99,8 +99,8 @@ TEST_P(PixelScaleIoU, FourTimesDownsampledMatchesOneTime) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PixelScaleIoU,
                          ::testing::Values("scenes/paper_fig1.json", "scenes/cell24.json"),
-                         [](const auto& info) {
-                           return info.param.find("paper") != std::string::npos ? "PaperFig1"
+                         [](const auto& test) {
+                           return test.param.find("paper") != std::string::npos ? "PaperFig1"
                                                                                 : "Cell24";
                          });
 

@@ -101,7 +101,9 @@ TEST(BadSceneCorpus, NonRotationsAreRotationErrors) {
       FAIL() << name;
     } catch (const RotationError& e) {
       EXPECT_EQ(e.kind(), kind) << name;
-      if (kind == RotationError::Kind::kNotOrthogonal) EXPECT_NEAR(e.residual(), 0.1, 1e-12);
+      if (kind == RotationError::Kind::kNotOrthogonal) {
+        EXPECT_NEAR(e.residual(), 0.1, 1e-12);
+      }
     }
   }
 }

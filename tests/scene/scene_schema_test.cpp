@@ -113,8 +113,9 @@ TEST(SceneReadme, ListsEveryCommittedScene) {
   for (const auto& entry :
        std::filesystem::directory_iterator(std::filesystem::path(NDRENDER_SOURCE_DIR) / "scenes")) {
     const std::string name = entry.path().filename().string();
-    if (entry.path().extension() == ".json" && !name.ends_with(".schema.json"))
+    if (entry.path().extension() == ".json" && !name.ends_with(".schema.json")) {
       EXPECT_NE(readme.find("`" + name + "`"), std::string::npos) << name;
+    }
   }
 }
 
