@@ -42,8 +42,9 @@ std::optional<PreparedFace> prepare_face(std::span<const PixelPoint> polygon, in
     if (!(length > 1e-9)) continue;  // a repeated corner
     // Inward normal: left of p→q when the corners turn counter-clockwise (area2 > 0, y down).
     const double nx = -dy / length * turn, ny = dx / length * turn;
-    sides.push_back({static_cast<float>(nx), static_cast<float>(ny),
-                     static_cast<float>(-(nx * p.x + ny * p.y))});
+    const float fx = static_cast<float>(nx);
+    sides.push_back({fx, static_cast<float>(ny), static_cast<float>(-(nx * p.x + ny * p.y)),
+                     std::abs(fx) > 1e-6f ? 1.0f / fx : 0.0f});
   }
   f.side_count = static_cast<std::uint32_t>(sides.size()) - f.first_side;
   // Depth plane: least squares over the corners, about their mean.
@@ -79,58 +80,14 @@ std::optional<PreparedFace> prepare_face(std::span<const PixelPoint> polygon, in
 
 void fill_face(const PreparedFace& f, const FaceSide* sides, const PixelRect& clip,
                FragmentBuffer& out) {
-  const int row_lo = std::max(clip.y0, static_cast<int>(std::ceil(f.y0 - 0.5f)));
-  const int row_hi = std::min(clip.y1 - 1, static_cast<int>(std::floor(f.y1 - 0.5f)));
-  const FaceSide* end = sides + f.first_side + f.side_count;
-  const Rgba& cn = f.near_color;
-  const Rgba dc{f.far_color.r - cn.r, f.far_color.g - cn.g, f.far_color.b - cn.b,
-                f.far_color.a - cn.a};
-  for (int j = row_lo; j <= row_hi; ++j) {
-    const float cy = j + 0.5f;
-    // The pixel centres x where every side's factor is > 0 (s_i > −½), within the clip.
-    float x_lo = std::max(f.x0, clip.x0 + 0.5f);
-    float x_hi = std::min(f.x1, clip.x1 - 0.5f);
-    for (const FaceSide* s = sides + f.first_side; s < end; ++s) {
-      const float rest = s->ny * cy + s->c + 0.5f;  // s + ½ = nx·x + rest
-      if (s->nx > 1e-6f) {
-        x_lo = std::max(x_lo, -rest / s->nx);
-      } else if (s->nx < -1e-6f) {
-        x_hi = std::min(x_hi, -rest / s->nx);
-      } else if (rest <= 0.0f) {
-        x_hi = x_lo - 1;  // a horizontal side with this scanline outside it
-      }
-    }
-    if (!(x_lo <= x_hi)) continue;
-    // One pixel more on each side for rounding; the coverage decides.
-    const int lo = std::max(clip.x0, static_cast<int>(std::ceil(x_lo - 0.5f)) - 1);
-    const int hi = std::min(clip.x1 - 1, static_cast<int>(std::floor(x_hi - 0.5f)) + 1);
-    // The interior: where every side's s ≥ ½ (coverage 1), shrunk by a pixel for rounding.
-    float in_lo = x_lo, in_hi = x_hi;
-    for (const FaceSide* s = sides + f.first_side; s < end; ++s) {
-      const float rest = s->ny * cy + s->c - 0.5f;  // s − ½ = nx·x + rest
-      if (s->nx > 1e-6f) {
-        in_lo = std::max(in_lo, -rest / s->nx);
-      } else if (s->nx < -1e-6f) {
-        in_hi = std::min(in_hi, -rest / s->nx);
-      } else if (rest < 0.0f) {
-        in_hi = in_lo - 1;
-      }
-    }
-    const int inner_lo = in_lo <= in_hi ? static_cast<int>(std::ceil(in_lo - 0.5f)) + 1 : hi + 1;
-    const int inner_hi = in_lo <= in_hi ? static_cast<int>(std::floor(in_hi - 0.5f)) - 1 : hi;
-    for (int i = lo; i <= hi; ++i) {
-      const float cx = i + 0.5f;
-      float coverage = 1.0f;
-      if (i < inner_lo || i > inner_hi)
-        for (const FaceSide* s = sides + f.first_side; s < end; ++s)
-          coverage *= std::clamp(s->nx * cx + s->ny * cy + s->c + 0.5f, 0.0f, 1.0f);
-      if (!(coverage > 0.0f)) continue;
-      const float depth = f.d0 + f.ddx * cx + f.ddy * cy;
-      const float t = std::clamp(f.f0 + f.fdx * cx + f.fdy * cy, 0.0f, 1.0f);
-      out.add(i, j, (cn.r + t * dc.r) * coverage, (cn.g + t * dc.g) * coverage,
-              (cn.b + t * dc.b) * coverage, (cn.a + t * dc.a) * coverage, depth);
-    }
-  }
+  const auto add = [&](int i, int j, float coverage) {
+    if (!(coverage > 0.0f)) return;
+    const FaceSample s = face_sample(f, i + 0.5f, j + 0.5f, coverage);
+    out.add(i, j, s.r, s.g, s.b, s.a, s.depth);
+  };
+  scan_face(f, sides, clip, add, [&](int j, int lo, int hi) {
+    for (int i = lo; i <= hi; ++i) add(i, j, 1.0f);
+  });
 }
 
 }  // namespace ndr

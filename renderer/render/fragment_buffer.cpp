@@ -11,6 +11,7 @@ void FragmentBuffer::begin(const PixelRect& band) {
 }
 
 void FragmentBuffer::resolve(Framebuffer& fb) {
+  if (fragments_.empty()) return;
   const std::size_t pixels = static_cast<std::size_t>(band_width_) * (band_.y1 - band_.y0);
   // Counting sort by pixel (stable: each pixel's fragments keep their arrival order) …
   start_.assign(pixels + 1, 0);

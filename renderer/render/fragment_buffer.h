@@ -33,6 +33,7 @@ class FragmentBuffer {
   void begin(const PixelRect& band);
   const PixelRect& band() const { return band_; }
   std::size_t size() const { return fragments_.size(); }
+  const std::vector<Fragment>& fragments() const { return fragments_; }  // in arrival order
 
   // What add() records with every fragment until the next call (a stroke's or face's identity).
   void set_source(std::uint32_t order, float key_bias) {

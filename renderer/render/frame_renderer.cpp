@@ -19,11 +19,13 @@ StrokeEnd stroke_end(const PixelPoint& p, const Rgba& color) {
 }
 }  // namespace
 
-FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_options)
+FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_options,
+                             FacePath face_path)
     : scene_(scene),
       chain_(scene.camera, scene.dim),
       framing_(fit_framing(scene, chain_, framing_options)),
       trails_(scene, chain_, framing_) {
+  if (face_path == FacePath::kFastest) one_face_color_ = one_face_color(scene);
   check_image_size(scene.image.width, scene.image.height);
   const int quality = scene.image.antialias;
   std::uint64_t items = 0;
@@ -245,17 +247,24 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   std::vector<std::vector<double>> scratch(static_cast<std::size_t>(workers - 1));
   if (!workspace.faces.empty() && workspace.fragments.size() < static_cast<std::size_t>(workers))
     workspace.fragments.resize(static_cast<std::size_t>(workers));
-  FragmentBuffer none;
+  if (!workspace.faces.empty() && one_face_color_ &&
+      workspace.transmittance.size() < static_cast<std::size_t>(workers))
+    workspace.transmittance.resize(static_cast<std::size_t>(workers));
+  FragmentBuffer no_fragments;
+  FaceTransmittance no_transmittance;
   parallel_for(tiles, std::max(1, threads), nullptr, [&](std::size_t t, int worker) {
+    const bool faces = !workspace.faces.empty();
+    const FaceBuffers buffers{
+        faces ? workspace.fragments[worker] : no_fragments,
+        faces && one_face_color_ ? workspace.transmittance[worker] : no_transmittance};
     draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), workspace, framebuffer,
-              worker == 0 ? workspace.scratch : scratch[worker - 1],
-              workspace.faces.empty() ? none : workspace.fragments[worker]);
+              worker == 0 ? workspace.scratch : scratch[worker - 1], buffers);
   });
 }
 
 void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,
                               Framebuffer& framebuffer, std::vector<double>& scratch,
-                              FragmentBuffer& fragments) const {
+                              const FaceBuffers& buffers) const {
   const int width = framebuffer.width(), height = framebuffer.height();
   const int tiles_x = (width + kTile - 1) / kTile;
   const PixelRect rect{tx * kTile, ty * kTile, std::min(width, (tx + 1) * kTile),
@@ -269,7 +278,7 @@ void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,
     }
   }
   if (!workspace.tile_faces[tile].empty()) {
-    draw_tile_fragments(tile, rect, workspace, framebuffer, scratch, fragments);
+    draw_tile_fragments(tile, rect, workspace, framebuffer, scratch, buffers);
     return;
   }
   const bool keep = workspace.prepared.size() == workspace.draw_order.size();
@@ -291,17 +300,43 @@ void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,
 void FrameRenderer::draw_tile_fragments(std::size_t tile, const PixelRect& rect,
                                         const FrameWorkspace& workspace, Framebuffer& framebuffer,
                                         std::vector<double>& scratch,
-                                        FragmentBuffer& fragments) const {
+                                        const FaceBuffers& buffers) const {
   int band_height = rect.y1 - rect.y0;
   for (int y = rect.y0; y < rect.y1;) {
     const PixelRect band{rect.x0, y, rect.x1, std::min(rect.y1, y + band_height)};
-    if (!fill_band(tile, band, workspace, framebuffer, scratch, fragments) && band_height > 1) {
+    const bool filled =
+        one_face_color_
+            ? fill_band_transmittance(tile, band, workspace, framebuffer, scratch, buffers)
+            : fill_band(tile, band, workspace, framebuffer, scratch, buffers.fragments);
+    if (!filled && band_height > 1) {
       band_height = std::max(1, band_height / 2);  // too many fragments: a thinner band
       continue;
     }
-    fragments.resolve(framebuffer);
+    // The two touch disjoint pixels: the fragments those with a stroke, the transmittance the
+    // others.
+    buffers.fragments.resolve(framebuffer);
+    if (one_face_color_) buffers.transmittance.resolve(framebuffer, *one_face_color_);
     y = band.y1;
   }
+}
+
+bool FrameRenderer::fill_band_transmittance(std::size_t tile, const PixelRect& band,
+                                            const FrameWorkspace& workspace,
+                                            Framebuffer& framebuffer, std::vector<double>& scratch,
+                                            const FaceBuffers& buffers) const {
+  FragmentBuffer& fragments = buffers.fragments;
+  FaceTransmittance& transmittance = buffers.transmittance;
+  const bool single_row = band.y1 - band.y0 == 1;
+  fragments.begin(band);
+  transmittance.begin(band, framebuffer.has_depth());
+  if (!add_band_strokes(tile, band, workspace, framebuffer, scratch, fragments)) return false;
+  transmittance.mark_strokes(fragments);
+  for (const std::uint32_t f : workspace.tile_faces[tile]) {
+    fragments.set_source(workspace.face_order[f], 0.0f);
+    transmittance.fill_face(workspace.faces[f], workspace.face_sides.data(), fragments);
+    if (!single_row && fragments.size() > FragmentBuffer::kMaxBandFragments) return false;
+  }
+  return true;
 }
 
 bool FrameRenderer::fill_band(std::size_t tile, const PixelRect& band,
@@ -317,6 +352,17 @@ bool FrameRenderer::fill_band(std::size_t tile, const PixelRect& band,
     fill_face(workspace.faces[f], workspace.face_sides.data(), band, fragments);
     if (full()) return false;
   }
+  return add_band_strokes(tile, band, workspace, framebuffer, scratch, fragments);
+}
+
+bool FrameRenderer::add_band_strokes(std::size_t tile, const PixelRect& band,
+                                     const FrameWorkspace& workspace, Framebuffer& framebuffer,
+                                     std::vector<double>& scratch,
+                                     FragmentBuffer& fragments) const {
+  const bool single_row = band.y1 - band.y0 == 1;
+  const auto full = [&] {
+    return !single_row && fragments.size() > FragmentBuffer::kMaxBandFragments;
+  };
   const float bias =
       static_cast<float>(kStrokeDepthBias * (framing_.depth_far - framing_.depth_near));
   const bool keep = workspace.prepared.size() == workspace.draw_order.size();

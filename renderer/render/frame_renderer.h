@@ -31,6 +31,14 @@
 // band that would hold more is halved and filled again, so memory stays bounded for any depth
 // complexity.
 //
+// The fast path (face_transmittance.h): when every face of the scene has one straight colour
+// (one_face_color, decided once at construction), the order of the faces' fragments does not
+// matter, so a band keeps only each pixel's transmittance T = Π(1 − αᵢ) and composites once.
+// The band's strokes are collected first; the pixels they touch keep the A-buffer (their face
+// fragments are stored and sorted with the strokes' as above), every other pixel is drawn from T.
+// The picture is the A-buffer's within float rounding ((7n + 4)·2⁻²⁴ per channel for n faces at
+// a pixel; face_transmittance.h). FacePath::kABuffer turns the fast path off (tests, benchmarks).
+//
 // A FrameRenderer is immutable after construction and shared by all worker threads; each worker
 // owns its FrameWorkspace and Framebuffer.
 
@@ -41,6 +49,7 @@
 
 #include "render/coverage_profile.h"
 #include "render/face_rasterizer.h"
+#include "render/face_transmittance.h"
 #include "render/fragment_buffer.h"
 #include "render/frame_geometry.h"
 #include "render/framebuffer.h"
@@ -79,6 +88,7 @@ struct FrameWorkspace {
   std::vector<FaceSide> face_sides;
   std::vector<std::vector<std::uint32_t>> tile_faces;
   std::vector<FragmentBuffer> fragments;
+  std::vector<FaceTransmittance> transmittance;  // per drawing thread, for the one-colour path
   std::vector<PixelPoint> polygon;
   std::vector<ProjectedPoint> polygon_image;
   std::vector<double> polygon_view, polygon_scratch;
@@ -93,12 +103,21 @@ class FrameRenderer {
   // A stroke's A-buffer sort key is its depth less this fraction of the depth range (see above).
   static constexpr double kStrokeDepthBias = 0.02;
 
-  explicit FrameRenderer(const Scene& scene, const FramingOptions& framing_options = {});
+  // How tiles with faces are composited: kFastest takes the one-colour transmittance path
+  // whenever one_face_color(scene) holds (same picture within float rounding, see above);
+  // kABuffer always stores and sorts every fragment (for tests and benchmarks to compare).
+  enum class FacePath { kFastest, kABuffer };
+
+  explicit FrameRenderer(const Scene& scene, const FramingOptions& framing_options = {},
+                         FacePath face_path = FacePath::kFastest);
 
   const Scene& scene() const { return scene_; }
   const ProjectionChain& chain() const { return chain_; }
   const Framing& framing() const { return framing_; }
   Rgba background() const;
+  // The straight colour of every face when the fast path is taken (face_transmittance.h);
+  // nullopt: every tile with faces goes through the A-buffer.
+  const std::optional<LinearRgb>& transmittance_color() const { return one_face_color_; }
 
   // The whole pipeline for one frame. `framebuffer` is (re)allocated to the scene's size if it
   // has another size; `with_depth` asks for its depth plane (the EXR Z channel).
@@ -155,16 +174,32 @@ class FrameRenderer {
   };
 
   void collect_trail_dots(int frame, FrameWorkspace& workspace) const;
+  // A worker's compositing buffers for tiles with faces.
+  struct FaceBuffers {
+    FragmentBuffer& fragments;
+    FaceTransmittance& transmittance;
+  };
   void draw_tile(int tx, int ty, const FrameWorkspace& workspace, Framebuffer& framebuffer,
-                 std::vector<double>& scratch, FragmentBuffer& fragments) const;
-  // A tile with faces: its faces and strokes through the A-buffer, band by band.
+                 std::vector<double>& scratch, const FaceBuffers& buffers) const;
+  // A tile with faces: its faces and strokes through the A-buffer (or, with one face colour,
+  // through the transmittance where no stroke is), band by band.
   void draw_tile_fragments(std::size_t tile, const PixelRect& rect, const FrameWorkspace& workspace,
                            Framebuffer& framebuffer, std::vector<double>& scratch,
-                           FragmentBuffer& fragments) const;
+                           const FaceBuffers& buffers) const;
   // Fills `fragments` with the band's fragments; false (and stops) when they exceed the limit.
   bool fill_band(std::size_t tile, const PixelRect& band, const FrameWorkspace& workspace,
                  Framebuffer& framebuffer, std::vector<double>& scratch,
                  FragmentBuffer& fragments) const;
+  // The one-colour path's band: the strokes' fragments first, then the faces into the
+  // transmittance (and into `fragments` where a stroke is); false when over the limit.
+  bool fill_band_transmittance(std::size_t tile, const PixelRect& band,
+                               const FrameWorkspace& workspace, Framebuffer& framebuffer,
+                               std::vector<double>& scratch, const FaceBuffers& buffers) const;
+  // Adds the band's strokes to `fragments` (after every face at equal keys); false when over
+  // the limit.
+  bool add_band_strokes(std::size_t tile, const PixelRect& band, const FrameWorkspace& workspace,
+                        Framebuffer& framebuffer, std::vector<double>& scratch,
+                        FragmentBuffer& fragments) const;
   void sort_draw_order(FrameWorkspace& workspace) const;
   void collect_faces(FrameWorkspace& workspace) const;
 
@@ -172,6 +207,7 @@ class FrameRenderer {
   ProjectionChain chain_;
   Framing framing_;
   TrailPaths trails_;
+  std::optional<LinearRgb> one_face_color_;  // set: the fast path (face_transmittance.h)
   std::vector<ObjectProfiles> profiles_;
   std::vector<std::uint32_t>
       item_offsets_;  // first draw item of each object; items: edges, then vertices

@@ -3,6 +3,7 @@
 // tests/data/off/two_triangles.off: two triangles far apart, vertices 0, 1, 3 and face 0 coloured.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -32,9 +33,9 @@ Framebuffer render_scene(const std::string& shape, const std::string& style) {
 
 const char* kOff = R"({"type": "off", "file": "two_triangles.off"})";
 
-bool same_pixel(const Framebuffer& a, const Framebuffer& b, int x, int y) {
+bool same_pixel(const Framebuffer& a, const Framebuffer& b, int x, int y, float tolerance = 0) {
   for (int c = 0; c < 4; ++c)
-    if (a.pixel(x, y)[c] != b.pixel(x, y)[c]) return false;
+    if (!(std::abs(a.pixel(x, y)[c] - b.pixel(x, y)[c]) <= tolerance)) return false;
   return true;
 }
 
@@ -61,7 +62,11 @@ TEST(OffColors, VertexColoursAreDrawnAsAMeshsPerVertexColours) {
 
 TEST(OffColors, FaceColoursAreDrawnAsTheStylesFaceColourWouldBe) {
   // Faces only: face 0 is #e69f00 in the file, face 1 takes the style's #0072b2. As the triangles
-  // are far apart, each pixel is that of a mesh drawn all in one colour or the other.
+  // are far apart, each pixel is that of a mesh drawn all in one colour or the other. The file's
+  // two colours go through the A-buffer, each one-colour mesh through the transmittance path
+  // (face_transmittance.h): one face a pixel, so they agree within its bound (7·1 + 4)·2⁻²⁴ =
+  // 6.6·10⁻⁷ per channel, not bit for bit.
+  const float rounding = 1e-6f;
   const std::string faces = R"("edge_width": 0, "vertex_radius": 0, "face_opacity": 1)";
   const Framebuffer off = render_scene(kOff, faces + R"(, "face_color": "#0072b2")");
   const std::string mesh = std::string(R"({"type": "mesh", "vertices": )") + kVertices +
@@ -71,7 +76,8 @@ TEST(OffColors, FaceColoursAreDrawnAsTheStylesFaceColourWouldBe) {
   int as_orange = 0, as_blue = 0;
   for (int y = 0; y < off.height(); ++y)
     for (int x = 0; x < off.width(); ++x) {
-      const bool o = same_pixel(off, orange, x, y), b = same_pixel(off, blue, x, y);
+      const bool o = same_pixel(off, orange, x, y, rounding),
+                 b = same_pixel(off, blue, x, y, rounding);
       ASSERT_TRUE(o || b) << x << "," << y;
       as_orange += o && !b;
       as_blue += b && !o;
