@@ -67,7 +67,7 @@ struct FaceSample {
 inline FaceSample face_sample(const PreparedFace& f, float cx, float cy, float coverage) {
   const Rgba& cn = f.near_color;
   const Rgba& cf = f.far_color;
-  const float t = std::clamp(f.f0 + f.fdx * cx + f.fdy * cy, 0.0f, 1.0f);
+  const float t = std::min(std::max(f.f0 + f.fdx * cx + f.fdy * cy, 0.0f), 1.0f);
   return {(cn.r + t * (cf.r - cn.r)) * coverage, (cn.g + t * (cf.g - cn.g)) * coverage,
           (cn.b + t * (cf.b - cn.b)) * coverage, (cn.a + t * (cf.a - cn.a)) * coverage,
           f.d0 + f.ddx * cx + f.ddy * cy};

@@ -59,24 +59,29 @@ void FaceTransmittance::fill_face(const PreparedFace& f, const FaceSide* sides,
                                   FragmentBuffer& marked) {
   float* const t = transmittance_.data();
   // One pixel through face_sample: the A-buffer's fragment (face_rasterizer.cpp), or its α in T.
+  // Without a fading depth cue or a depth plane, a pixel's α is the near α × coverage exactly
+  // (face_sample's (cn.a + t·0)·coverage), so an interior run is one constant factor, which the
+  // compiler vectorises, and an edge pixel needs no depth plane.
+  const float alpha = f.near_color.a;
+  const bool flat = f.far_color.a == alpha && !depth_plane_;
+  const float keep = 1.0f - alpha;
   const auto sample = [&](int i, int j, float coverage) {
     if (!(coverage > 0.0f)) return;
-    const FaceSample s = face_sample(f, i + 0.5f, j + 0.5f, coverage);
     const std::size_t p = index(i, j);
     if (marked_[p]) {
+      const FaceSample s = face_sample(f, i + 0.5f, j + 0.5f, coverage);
       marked.add(i, j, s.r, s.g, s.b, s.a, s.depth);
       return;
     }
+    if (flat) {
+      t[p] *= 1.0f - alpha * coverage;
+      return;
+    }
+    const FaceSample s = face_sample(f, i + 0.5f, j + 0.5f, coverage);
     if (!(s.a > 0.0f)) return;  // as FragmentBuffer::add drops it
     t[p] *= 1.0f - s.a;
     if (depth_plane_) nearest_[p] = std::min(nearest_[p], s.depth);
   };
-  // Without depth cue or depth plane every interior pixel has α = near α exactly (face_sample
-  // at coverage 1 with far α = near α: cn.a + t·0), so a run is one constant factor, which the
-  // compiler vectorises.
-  const float alpha = f.near_color.a;
-  const bool flat = f.far_color.a == alpha && !depth_plane_;
-  const float keep = 1.0f - alpha;
   const auto run = [&](int j, int lo, int hi) {
     if (!flat) {
       for (int i = lo; i <= hi; ++i) sample(i, j, 1.0f);
@@ -104,11 +109,21 @@ void FaceTransmittance::resolve(Framebuffer& fb, const LinearRgb& color) const {
     const float* t = transmittance_.data() + first;
     const std::uint8_t* marked = marked_.data() + first;
     float* pixel = fb.pixel(band_.x0, y);
-    for (int i = 0; i < band_width_; ++i, pixel += 4) {
-      const float tr = t[i];
-      if (marked[i] || tr == 1.0f) continue;  // T = 1: no face, or only α below float's 1 − α
-      const float covered = 1.0f - tr;
-      for (int k = 0; k < 4; ++k) pixel[k] = c[k] * covered + pixel[k] * tr;
+    const std::size_t row = static_cast<std::size_t>(y - band_.y0);
+    if (marked_lo_[row] > marked_hi_[row]) {
+      // No stroke in the row: every pixel, without a branch (T = 1 leaves a pixel as it was:
+      // c·0 + C·1 = C exactly).
+      for (int i = 0; i < band_width_; ++i, pixel += 4) {
+        const float tr = t[i], covered = 1.0f - tr;
+        for (int k = 0; k < 4; ++k) pixel[k] = c[k] * covered + pixel[k] * tr;
+      }
+    } else {
+      for (int i = 0; i < band_width_; ++i, pixel += 4) {
+        const float tr = t[i];
+        if (marked[i] || tr == 1.0f) continue;  // T = 1: no face (or only α below float's ulp)
+        const float covered = 1.0f - tr;
+        for (int k = 0; k < 4; ++k) pixel[k] = c[k] * covered + pixel[k] * tr;
+      }
     }
     if (!depth_plane_) continue;
     const float* nearest = nearest_.data() + first;
