@@ -78,8 +78,9 @@ std::optional<PreparedFace> prepare_face(std::span<const PixelPoint> polygon, in
   return f;
 }
 
-void fill_face(const PreparedFace& f, const FaceSide* sides, const PixelRect& clip,
+void fill_face(const PreparedFace& face, const FaceSide* sides, const PixelRect& clip,
                FragmentBuffer& out) {
+  const PreparedFace f = face;  // a local copy: the fragments' stores cannot alias it
   const auto add = [&](int i, int j, float coverage) {
     if (!(coverage > 0.0f)) return;
     const FaceSample s = face_sample(f, i + 0.5f, j + 0.5f, coverage);

@@ -55,8 +55,9 @@ void FaceTransmittance::mark_strokes(const FragmentBuffer& strokes) {
   }
 }
 
-void FaceTransmittance::fill_face(const PreparedFace& f, const FaceSide* sides,
+void FaceTransmittance::fill_face(const PreparedFace& face, const FaceSide* sides,
                                   FragmentBuffer& marked) {
+  const PreparedFace f = face;  // a local copy: the stores to T cannot alias it
   float* const t = transmittance_.data();
   // One pixel through face_sample: the A-buffer's fragment (face_rasterizer.cpp), or its α in T.
   // Without a fading depth cue or a depth plane, a pixel's α is the near α × coverage exactly

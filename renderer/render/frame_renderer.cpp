@@ -17,6 +17,13 @@ namespace {
 StrokeEnd stroke_end(const PixelPoint& p, const Rgba& color) {
   return {p.x, p.y, color, static_cast<float>(p.depth)};
 }
+
+// An anti-aliased stroke of width 0 covers nothing: c(d) = ∫_{d−0}^{d+0} k(s) ds = 0 at every d
+// (coverage_profile.h; only the aliased quality 0 draws it one pixel wide). Its pixels would get
+// "over" with α = 0, which leaves them as they are, so the rasteriser need not bin it.
+bool covers_nothing(const CoverageProfile& profile) {
+  return profile.half_width() == 0 && profile.quality() != 0;
+}
 }  // namespace
 
 FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_options,
@@ -229,6 +236,7 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
       frame, workspace,
       [&](StrokeKind kind, std::size_t index, const StrokeEnd& a, const StrokeEnd& b,
           const CoverageProfile& profile) {
+        if (covers_nothing(profile)) return;
         const auto s = prepare_stroke(width, height, profile, a, b);
         if (!s) return;
         auto& bins = kind == StrokeKind::kTrailDot ? workspace.tile_dots : workspace.tile_strokes;

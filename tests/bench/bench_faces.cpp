@@ -1,10 +1,13 @@
-// Face benchmarks (issue 14): frames per second of ndrender drawing translucent faces through its
-// A-buffer (exact per-pixel depth order, render/fragment_buffer.h) at 1920×1080, beside cairo
-// (Debian's libcairo) filling the same projected polygons in painter's order (sorted far to near
-// by their mean depth, one cairo_fill() each), in the same run:
+// Face benchmarks (issue 14): frames per second of ndrender drawing translucent faces at
+// 1920×1080, beside cairo (Debian's libcairo) filling the same projected polygons in painter's
+// order (sorted far to near by their mean depth, one cairo_fill() each), in the same run:
 //   - the 120-cell's 720 pentagons;
 //   - the 8-cube's 1 792 squares;
-// target: ndrender ≥ 2× cairo on both (CPU time of one core).
+// each twice: all faces in one colour, which ndrender composites exactly through the per-pixel
+// transmittance (render/face_transmittance.h, its fast path), and the faces in two alternating
+// colours, which need the general path: every fragment stored and sorted per pixel (the A-buffer,
+// render/fragment_buffer.h). cairo fills the same colours. Target: ndrender ≥ 2× cairo (CPU time
+// of one core); the table at the end prints each case's ratio.
 //
 //   build/tests/bench/bench_faces
 //
@@ -12,7 +15,8 @@
 // cue), at the same opacity, on one core. ndrender's time includes projecting the frame, clipping
 // and setting up the faces; cairo is handed the finished pixel polygons, already sorted. cairo
 // blends in 8-bit sRGB and its painter's order is wrong wherever faces cross; ndrender blends in
-// float linear light and sorts every pixel.
+// float linear light, exactly in depth order at every pixel (for one colour the order provably
+// does not matter, so it keeps only the transmittance; for two it sorts every pixel).
 #include <benchmark/benchmark.h>
 #include <cairo.h>
 
@@ -34,7 +38,10 @@
 namespace ndr {
 namespace {
 
-Scene faced_scene(const std::string& name, WireMesh mesh, FacedShape shape, float opacity) {
+constexpr LinearRgb kFirst{0.2f, 0.45f, 0.85f}, kSecond{0.85f, 0.35f, 0.2f};
+
+Scene faced_scene(const std::string& name, WireMesh mesh, FacedShape shape, float opacity,
+                  bool two_colours) {
   const int n = static_cast<int>(mesh.vertices.rows());
   Scene scene;
   scene.name = name;
@@ -51,7 +58,11 @@ Scene faced_scene(const std::string& name, WireMesh mesh, FacedShape shape, floa
   o.style.vertex_radius_px = 0;
   o.style.depth_cue = DepthCue::kNone;
   o.style.face_opacity = opacity;
-  o.style.face_color = {0.2f, 0.45f, 0.85f};
+  o.style.face_color = kFirst;
+  if (two_colours) {
+    for (std::size_t f = 0; f < o.mesh.faces.size(); ++f)
+      o.face_colors.push_back(f % 2 ? kSecond : kFirst);
+  }
   scene.objects.push_back(std::move(o));
   return scene;
 }
@@ -64,8 +75,13 @@ struct Case {
 std::vector<Case>& cases() {
   static std::vector<Case> all = [] {
     std::vector<Case> c;
-    c.push_back({"Cell120", faced_scene("cell120", make_120_cell(), FacedShape::kCell120, 0.25f)});
-    c.push_back({"Cube8", faced_scene("cube8", make_hypercube(8), FacedShape::kHypercube, 0.15f)});
+    for (const bool two : {false, true}) {
+      const std::string colours = two ? "/2colours" : "/1colour";
+      c.push_back({"Cell120" + colours,
+                   faced_scene("cell120", make_120_cell(), FacedShape::kCell120, 0.25f, two)});
+      c.push_back({"Cube8" + colours,
+                   faced_scene("cube8", make_hypercube(8), FacedShape::kHypercube, 0.15f, two)});
+    }
     return c;
   }();
   return all;
@@ -74,6 +90,7 @@ std::vector<Case>& cases() {
 struct CairoPolygon {
   std::vector<std::pair<double, double>> corners;
   double depth = 0;
+  LinearRgb color;
 };
 
 // The same projected (and clipped) polygons as ndrender fills, far to near by mean depth.
@@ -90,6 +107,8 @@ std::vector<CairoPolygon> cairo_polygons(const FrameRenderer& renderer) {
                      polygon);
     if (polygon.size() < 3) continue;
     CairoPolygon p;
+    const SceneObject& object = scene.objects[0];
+    p.color = object.face_colors.empty() ? object.style.face_color : object.face_colors[f];
     for (const PixelPoint& q : polygon) p.corners.push_back({q.x, q.y}), p.depth += q.depth;
     p.depth /= static_cast<double>(polygon.size());
     out.push_back(std::move(p));
@@ -110,6 +129,7 @@ void BM_Ndrender(benchmark::State& state, int index) {
   state.counters["fps"] =
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["faces"] = double(ws.faces.size());
+  state.SetLabel(renderer.transmittance_color() ? "transmittance" : "A-buffer");
 }
 
 void BM_Cairo(benchmark::State& state, int index) {
@@ -124,9 +144,9 @@ void BM_Cairo(benchmark::State& state, int index) {
   for (auto _ : state) {
     cairo_set_source_rgb(cr, srgb_encode(bg.r), srgb_encode(bg.g), srgb_encode(bg.b));
     cairo_paint(cr);
-    cairo_set_source_rgba(cr, srgb_encode(style.face_color.r), srgb_encode(style.face_color.g),
-                          srgb_encode(style.face_color.b), style.face_opacity);
     for (const CairoPolygon& p : polygons) {
+      cairo_set_source_rgba(cr, srgb_encode(p.color.r), srgb_encode(p.color.g),
+                            srgb_encode(p.color.b), style.face_opacity);
       cairo_move_to(cr, p.corners[0].first, p.corners[0].second);
       for (std::size_t i = 1; i < p.corners.size(); ++i)
         cairo_line_to(cr, p.corners[i].first, p.corners[i].second);
@@ -169,15 +189,16 @@ int main(int argc, char** argv) {
   }
   ndr::RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::printf("\nper CPU second of one core, 1920x1080, faces only:\n%-10s %12s %12s %10s\n",
-              "scene", "ndrender fps", "cairo fps", "speed-up");
+  std::printf("\nper CPU second of one core, 1920x1080, faces only:\n%-18s %-14s %12s %12s %10s\n",
+              "scene", "ndrender path", "ndrender fps", "cairo fps", "speed-up");
   for (const auto& c : ndr::cases()) {
     const auto ours = reporter.seconds.find("Ndrender/" + c.name);
     const auto theirs = reporter.seconds.find("Cairo/" + c.name);
     if (ours == reporter.seconds.end() || theirs == reporter.seconds.end()) continue;
     const double ratio = theirs->second / ours->second;
-    std::printf("%-10s %12.1f %12.1f %9.2fx  target >= 2x: %s\n", c.name.c_str(), 1 / ours->second,
-                1 / theirs->second, ratio, ratio >= 2 ? "PASS" : "FAIL");
+    const char* path = ndr::one_face_color(c.scene) ? "transmittance" : "A-buffer";
+    std::printf("%-18s %-14s %12.1f %12.1f %9.2fx  target >= 2x: %s\n", c.name.c_str(), path,
+                1 / ours->second, 1 / theirs->second, ratio, ratio >= 2 ? "PASS" : "FAIL");
   }
   return 0;
 }
