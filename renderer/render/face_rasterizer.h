@@ -94,9 +94,13 @@ void scan_face(const PreparedFace& f, const FaceSide* sides, const PixelRect& cl
     const float cy = j + 0.5f;
     // The pixel centres x where every side's factor is > 0 (s_i > −½), within the clip, and the
     // interior, where every s_i ≥ ½ (coverage 1).
-    float x_lo = std::max(f.x0, clip.x0 + 0.5f);
-    float x_hi = std::min(f.x1, clip.x1 - 0.5f);
-    float in_lo = x_lo, in_hi = x_hi;
+    // The bounding box is widened by a pixel: the product of the sides' factors is > 0 up to
+    // about a pixel beyond an acute corner (the coverage "falls off smoothly at corners"), and
+    // those pixels are drawn as they always were.
+    float in_lo = std::max(f.x0, clip.x0 + 0.5f);
+    float in_hi = std::min(f.x1, clip.x1 - 0.5f);
+    float x_lo = std::max(f.x0 - 1.0f, clip.x0 + 0.5f);
+    float x_hi = std::min(f.x1 + 1.0f, clip.x1 - 0.5f);
     for (std::uint32_t k = 0; k < n; ++k) {
       const FaceSide& s = side[k];
       const float r = s.ny * cy + s.c + 0.5f;
