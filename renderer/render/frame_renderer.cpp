@@ -67,7 +67,8 @@ void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& fr
                            bool with_depth, int threads) const {
   if (framebuffer.width() != scene_.image.width || framebuffer.height() != scene_.image.height ||
       framebuffer.has_depth() != with_depth) {
-    framebuffer = Framebuffer(scene_.image.width, scene_.image.height, with_depth);
+    // Filled with the background once: the first frame's clear then has nothing to do.
+    framebuffer = Framebuffer(scene_.image.width, scene_.image.height, with_depth, background());
   }
   project(frame, workspace);  // poses at t → view → chain → framing, depth order
   rasterize(frame, workspace, framebuffer, threads);  // background, trails, edges and vertex dots
@@ -240,7 +241,10 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
       });
 
   // Draw: tile by tile (tiles share no pixel, so any number of threads may draw them). Worker 0
-  // uses the workspace's scratch, the others one of their own.
+  // uses the workspace's scratch, the others one of their own. Each tile first restores the
+  // pixels the framebuffer's previous frame drew there (its dirty set, framebuffer.h) to the
+  // background; a new background makes every pixel dirty here, before the tiles start.
+  framebuffer.set_background(background());
   const int workers = parallel_workers(tiles, std::max(1, threads));
   std::vector<std::vector<double>> scratch(static_cast<std::size_t>(workers - 1));
   if (!workspace.faces.empty() && workspace.fragments.size() < static_cast<std::size_t>(workers))
@@ -260,22 +264,30 @@ void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,
   const int tiles_x = (width + kTile - 1) / kTile;
   const PixelRect rect{tx * kTile, ty * kTile, std::min(width, (tx + 1) * kTile),
                        std::min(height, (ty + 1) * kTile)};
-  framebuffer.clear(background(), rect.x0, rect.y0, rect.x1, rect.y1);
+  framebuffer.restore(rect.x0, rect.y0, rect.x1, rect.y1);
   const std::size_t tile = std::size_t(ty) * tiles_x + tx;
+  // Past kMarkTileStrokes strokes and dots the tile is marked whole: so many cover most of it,
+  // and marking each one's rows would cost more than restoring the few pixels they leave clean.
+  const bool marked =
+      workspace.tile_dots[tile].size() + workspace.tile_strokes[tile].size() > kMarkTileStrokes;
+  if (marked) framebuffer.mark_dirty(rect.x0, rect.y0, rect.x1, rect.y1);
   for (std::uint32_t i : workspace.tile_dots[tile]) {
     const TrailDot& dot = workspace.trail_dots[i];
     if (const auto s = prepare_stroke(width, height, *dot.profile, dot.centre, dot.centre)) {
-      fill_stroke(framebuffer, *dot.profile, *s, rect);
+      fill_stroke(framebuffer, *dot.profile, *s, rect, marked);
     }
   }
   if (!workspace.tile_faces[tile].empty()) {
+    // The A-buffer writes wherever a fragment lands: the whole tile may be drawn.
+    framebuffer.mark_dirty(rect.x0, rect.y0, rect.x1, rect.y1);
     draw_tile_fragments(tile, rect, workspace, framebuffer, scratch, fragments);
     return;
   }
   const bool keep = workspace.prepared.size() == workspace.draw_order.size();
   for (std::uint32_t pos : workspace.tile_strokes[tile]) {
     if (keep) {
-      fill_stroke(framebuffer, *workspace.prepared_profile[pos], workspace.prepared[pos], rect);
+      fill_stroke(framebuffer, *workspace.prepared_profile[pos], workspace.prepared[pos], rect,
+                  marked);
       continue;
     }
     const CoverageProfile* profile = nullptr;
@@ -283,7 +295,7 @@ void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,
     NDR_DCHECK(ends);  // binned strokes are visible
     if (!ends) continue;
     if (const auto s = prepare_stroke(width, height, *profile, ends->first, ends->second)) {
-      fill_stroke(framebuffer, *profile, *s, rect);
+      fill_stroke(framebuffer, *profile, *s, rect, marked);
     }
   }
 }

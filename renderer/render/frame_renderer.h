@@ -13,6 +13,9 @@
 // the tiles it may touch, in drawing order; then each tile is cleared and its strokes drawn while
 // its pixels stay in cache. The picture is the same as drawing every stroke over the whole frame
 // in order (each pixel sees the same strokes in the same order), only the memory traffic differs.
+// "Cleared" means restored from the framebuffer's previous frame: only the pixels that frame
+// drew are written (the dirty set, framebuffer.h), so the picture is the same whatever the
+// framebuffer held before.
 //
 // Drawing order: objects' trails first (the path lies under the object), then every edge and
 // vertex dot of every object in one order, farthest first by depth (edge: the mean of its two
@@ -87,6 +90,11 @@ struct FrameWorkspace {
 class FrameRenderer {
  public:
   static constexpr int kTile = 128;  // 128 × 128 float RGBA pixels: 256 KiB, inside an L2 cache
+  // A tile with more strokes (and trail dots) than this is marked dirty whole, not stroke by
+  // stroke (draw_tile): so many strokes cover most of it anyway.
+  static constexpr std::size_t kMarkTileStrokes = 24;
+  // Tiles drawn on different threads mark and restore different cells of the dirty set.
+  static_assert(kTile % Framebuffer::kDirtyRows == 0 && kTile % Framebuffer::kDirtyColumns == 0);
   // The most strokes kept prepared between binning and drawing (FrameWorkspace::prepared):
   // 2^20 strokes of 72 bytes, 72 MiB.
   static constexpr std::size_t kPreparedLimit = std::size_t{1} << 20;

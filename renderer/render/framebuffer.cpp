@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -38,33 +39,102 @@ std::size_t checked_pixel_count(int width, int height) {
 }
 }  // namespace
 
-Framebuffer::Framebuffer(int width, int height, bool with_depth)
-    : width_(width), height_(height), pixels_(checked_pixel_count(width, height) * 4) {
+Framebuffer::Framebuffer(int width, int height, bool with_depth, const Rgba& fill)
+    : width_(width), height_(height), background_(fill) {
+  pixels_.resize(checked_pixel_count(width, height) * 4);  // not zero-filled: fill() writes it
   if (with_depth) depth_.resize(std::size_t(width) * height);
+  cells_x_ = (width + kDirtyColumns - 1) / kDirtyColumns;
+  cells_y_ = (height + kDirtyRows - 1) / kDirtyRows;
+  dirty_.assign(std::size_t(cells_x_) * cells_y_, kClean);
+  this->fill(0, 0, width, height);
 }
 
-void Framebuffer::clear(const Rgba& background) {
-  for (std::size_t i = 0; i < pixels_.size(); i += 4) {
-    pixels_[i] = background.r;
-    pixels_[i + 1] = background.g;
-    pixels_[i + 2] = background.b;
-    pixels_[i + 3] = background.a;
-  }
-  std::fill(depth_.begin(), depth_.end(), std::numeric_limits<float>::infinity());
-}
-
-void Framebuffer::clear(const Rgba& background, int x0, int y0, int x1, int y1) {
+void Framebuffer::fill(int x0, int y0, int x1, int y1) {
+  if (x0 >= x1) return;
+  const Rgba bg = background_;
   for (int y = y0; y < y1; ++y) {
     float* p = pixel(x0, y);
-    for (int x = x0; x < x1; ++x, p += 4) {
-      p[0] = background.r;
-      p[1] = background.g;
-      p[2] = background.b;
-      p[3] = background.a;
-    }
+    for (int x = x0; x < x1; ++x, p += 4) std::memcpy(p, &bg, sizeof bg);
     if (has_depth())
       std::fill(depth_row(y) + x0, depth_row(y) + x1, std::numeric_limits<float>::infinity());
   }
+}
+
+void Framebuffer::clear(const Rgba& background) {
+  set_background(background);
+  restore(0, 0, width_, height_);
+}
+
+void Framebuffer::set_background(const Rgba& background) {
+  // A wrong mark elsewhere shows here, before it can leave stale pixels in a frame.
+  NDR_DCHECK(clean_pixels_are_background());
+  if (std::memcmp(&background, &background_, sizeof background) == 0) return;
+  background_ = background;
+  for (int band = 0; band < cells_y_; ++band) {
+    for (int c = 0; c < cells_x_; ++c) {
+      cell(band, c) = {c * kDirtyColumns, std::min(width_, (c + 1) * kDirtyColumns)};
+    }
+  }
+}
+
+void Framebuffer::restore(int x0, int y0, int x1, int y1) {
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0);
+  x1 = std::min(x1, width_), y1 = std::min(y1, height_);
+  if (x0 >= x1 || y0 >= y1) return;
+  for (int band = y0 / kDirtyRows; band <= (y1 - 1) / kDirtyRows; ++band) {
+    const int band_y0 = band * kDirtyRows, band_y1 = std::min(height_, band_y0 + kDirtyRows);
+    const int ry0 = std::max(y0, band_y0), ry1 = std::min(y1, band_y1);
+    for (int c = x0 / kDirtyColumns; c <= (x1 - 1) / kDirtyColumns; ++c) {
+      Span& span = cell(band, c);
+      if (span.lo >= span.hi) continue;
+      const int lo = std::max(span.lo, x0), hi = std::min(span.hi, x1);
+      fill(lo, ry0, hi, ry1);
+      const int cell_x0 = c * kDirtyColumns, cell_x1 = std::min(width_, cell_x0 + kDirtyColumns);
+      if (ry0 == band_y0 && ry1 == band_y1 && x0 <= cell_x0 && x1 >= cell_x1) span = kClean;
+    }
+  }
+}
+
+void Framebuffer::mark_dirty(int x0, int y0, int x1, int y1) {
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0);
+  x1 = std::min(x1, width_), y1 = std::min(y1, height_);
+  if (x0 >= x1 || y0 >= y1) return;
+  const int c0 = x0 / kDirtyColumns, c1 = (x1 - 1) / kDirtyColumns;
+  for (int band = y0 / kDirtyRows; band <= (y1 - 1) / kDirtyRows; ++band) {
+    for (int c = c0; c <= c1; ++c) {
+      Span& span = cell(band, c);
+      span.lo = std::min(span.lo, std::max(x0, c * kDirtyColumns));
+      span.hi = std::max(span.hi, std::min(x1, (c + 1) * kDirtyColumns));
+    }
+  }
+}
+
+bool Framebuffer::is_dirty(int x, int y) const {
+  const Span& span = cell(y / kDirtyRows, x / kDirtyColumns);
+  return x >= span.lo && x < span.hi;
+}
+
+std::size_t Framebuffer::dirty_pixels() const {
+  std::size_t total = 0;
+  for (int band = 0; band < cells_y_; ++band) {
+    const int rows = std::min(height_, (band + 1) * kDirtyRows) - band * kDirtyRows;
+    for (int c = 0; c < cells_x_; ++c) {
+      const Span& span = cell(band, c);
+      if (span.lo < span.hi) total += std::size_t(span.hi - span.lo) * rows;
+    }
+  }
+  return total;
+}
+
+bool Framebuffer::clean_pixels_are_background() const {
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      if (is_dirty(x, y)) continue;
+      if (std::memcmp(pixel(x, y), &background_, sizeof background_) != 0) return false;
+      if (has_depth() && depth_row(y)[x] != std::numeric_limits<float>::infinity()) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace ndr

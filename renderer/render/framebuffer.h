@@ -6,9 +6,32 @@
 // Compositing is Porter-Duff "over" on premultiplied colour (src over dst):
 //   C = C_s + C_d·(1 − α_s),   α = α_s + α_d·(1 − α_s)
 // which is exact in linear light; sRGB encoding happens only when a frame is written.
+//
+// The dirty set. A framebuffer knows its background (the colour of its last clear, or of its
+// construction) and a dirty set that contains every pixel that may differ from it:
+//
+//   invariant: every pixel outside the dirty set is the background, with depth +∞.
+//
+// The dirty set is kept per cell of kDirtyRows rows × kDirtyColumns columns, as the one span
+// [lo, hi) of columns of that cell that may have been written (the union of what was marked in
+// it). It may hold more than was written, never less. Clearing then writes only the dirty
+// spans: a frame of a few strokes clears the pixels its predecessor drew, not the whole frame
+// (33 MB at 1920×1080). Whoever writes pixels marks them first (mark_dirty): the rasteriser
+// (fill_stroke) marks the rows of each stroke, the A-buffer's tiles and the overlay's boxes
+// their rectangles, read_frame_file the whole frame. Writes through row(), pixel() or data()
+// that are not marked break the invariant: in builds with NDR_DCHECK on, set_background()
+// checks it (every clean pixel is compared with the background).
+//
+// Threads: marks and restores of different cells touch different memory, so tiles that are
+// unions of whole cells (FrameRenderer::kTile is a multiple of both cell sides) may be marked,
+// drawn and restored on different threads. set_background() and clear() touch every cell: one
+// thread, before the tiles start. Each Framebuffer has its own dirty set, so frames in flight
+// on several threads (one framebuffer each) do not interact.
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <vector>
 
 namespace ndr {
@@ -34,18 +57,64 @@ constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 26;
 // kMaxImagePixels; the message states the size, the memory it would cost and the limit.
 void check_image_size(std::int64_t width, std::int64_t height, const char* what = "image");
 
+// An allocator whose value-less construct() default-initialises: a std::vector<float> of it is
+// sized without being zero-filled (the Framebuffer fills it once, with its background).
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(static_cast<Args&&>(args)...);
+  }
+};
+
 class Framebuffer {
  public:
+  static constexpr int kDirtyRows = 4;      // rows per cell of the dirty set
+  static constexpr int kDirtyColumns = 32;  // columns per cell of the dirty set
+
   Framebuffer() = default;
-  Framebuffer(int width, int height, bool with_depth = false);
+  // Every pixel `fill` (default transparent black), depth +∞, nothing dirty; the memory is
+  // written once.
+  Framebuffer(int width, int height, bool with_depth = false, const Rgba& fill = {});
 
   int width() const { return width_; }
   int height() const { return height_; }
   bool has_depth() const { return !depth_.empty(); }
 
+  // The colour of every pixel outside the dirty set.
+  const Rgba& background() const { return background_; }
+
+  // Every pixel `background`, depth +∞; nothing dirty. Writes only the dirty spans when the
+  // background is unchanged, every pixel otherwise. One thread.
   void clear(const Rgba& background);
-  // Clears the pixels x0 ≤ x < x1, y0 ≤ y < y1 (and their depth) only.
-  void clear(const Rgba& background, int x0, int y0, int x1, int y1);
+  // Makes `background` the colour that restore() restores. If it differs (in any bit) from the
+  // current one, every pixel becomes dirty (none is known to be it yet); otherwise nothing
+  // changes. One thread, before any restore() for that background.
+  void set_background(const Rgba& background);
+  // The dirty pixels of x0 ≤ x < x1, y0 ≤ y < y1 back to the background (depth +∞). The cells
+  // the rectangle covers whole are clean afterwards; the others keep their span (a superset of
+  // what is still dirty). Cells of different calls on different threads must be disjoint.
+  void restore(int x0, int y0, int x1, int y1);
+
+  // Declares that the pixels x0 ≤ x < x1, y0 ≤ y < y1 (clipped to the picture) may be written.
+  void mark_dirty(int x0, int y0, int x1, int y1);
+  // Whether pixel (x, y) is in the dirty set.
+  bool is_dirty(int x, int y) const;
+  // The number of pixels in the dirty set (the sum of the cells' spans).
+  std::size_t dirty_pixels() const;
+  // The invariant: every pixel outside the dirty set is the background, depth +∞ (bit for bit).
+  bool clean_pixels_are_background() const;
 
   float* row(int y) { return pixels_.data() + std::size_t(y) * width_ * 4; }
   const float* row(int y) const { return pixels_.data() + std::size_t(y) * width_ * 4; }
@@ -61,10 +130,26 @@ class Framebuffer {
   const float* depth_row(int y) const { return depth_.data() + std::size_t(y) * width_; }
 
  private:
+  // Columns lo ≤ x < hi of one cell may be dirty; empty when lo ≥ hi.
+  struct Span {
+    std::int32_t lo, hi;
+  };
+  static constexpr Span kClean{INT32_MAX, INT32_MIN};  // min/max with it give the other span
+
+  Span& cell(int band, int column) { return dirty_[std::size_t(band) * cells_x_ + column]; }
+  const Span& cell(int band, int column) const {
+    return dirty_[std::size_t(band) * cells_x_ + column];
+  }
+  // Rows y0 ≤ y < y1, columns x0 ≤ x < x1 to the background.
+  void fill(int x0, int y0, int x1, int y1);
+
   int width_ = 0;
   int height_ = 0;
-  std::vector<float> pixels_;
-  std::vector<float> depth_;
+  int cells_x_ = 0, cells_y_ = 0;
+  Rgba background_;
+  std::vector<float, DefaultInitAllocator<float>> pixels_;
+  std::vector<float, DefaultInitAllocator<float>> depth_;
+  std::vector<Span> dirty_;  // cells_y_ × cells_x_, row by row
 };
 
 }  // namespace ndr

@@ -421,10 +421,44 @@ void fill_oriented(Framebuffer& fb, const CoverageProfile& profile, const Prepar
                : fill_rows<false, false, kTransposed>(fb, profile, s, clip);
   }
 }
+
+// Marks dirty (framebuffer.h) every pixel of `clip` that the stroke may write: for each band of
+// Framebuffer::kDirtyRows rows, the columns whose centres PreparedStroke::slab_x_range puts within
+// the reach of the segment across the band's row centres. Every pixel the scanlines change has
+// its centre within the reach (coverage is 0 at and beyond it, and a pixel blended with coverage
+// 0 keeps its bits). The float rounding of the scanlines' own bounds is covered twice over: the
+// reach is taken ½ px larger here, and one more pixel each side and one more row above and
+// below are marked.
+void mark_stroke(Framebuffer& fb, const PreparedStroke& stroke, const PixelRect& clip) {
+  PreparedStroke s = stroke;
+  s.reach += 0.5f;
+  if (s.inv_length2 > 0.0f && s.dy != 0.0f)  // the band's half-width is reach·L/|dy|
+    s.band_half_width = s.reach / (std::sqrt(s.inv_length2) * std::abs(s.dy));
+  const float y_lo = std::min(s.ay, s.ay + s.dy) - s.reach;
+  const float y_hi = std::max(s.ay, s.ay + s.dy) + s.reach;
+  // Rows whose centre j + ½ lies in [y_lo, y_hi], and one more each side, within the clip.
+  const int row_lo =
+      std::max(clip.y0, floor_int(std::clamp(y_lo - 0.5f, clip.y0 - 2.0f, clip.y1 + 2.0f)));
+  const int row_hi =
+      std::min(clip.y1 - 1, ceil_int(std::clamp(y_hi - 0.5f, clip.y0 - 2.0f, clip.y1 + 2.0f)));
+  constexpr int kRows = Framebuffer::kDirtyRows;
+  for (int y0 = row_lo; y0 <= row_hi;) {
+    const int y1 = std::min(row_hi, (y0 / kRows + 1) * kRows - 1);  // the band's last row
+    float x_lo, x_hi;
+    s.slab_x_range(y0 + 0.5f, y1 + 0.5f, x_lo, x_hi);
+    if (x_lo <= x_hi) {
+      const int lo = floor_int(std::clamp(x_lo - 0.5f, clip.x0 - 2.0f, clip.x1 + 2.0f));
+      const int hi = ceil_int(std::clamp(x_hi - 0.5f, clip.x0 - 2.0f, clip.x1 + 2.0f));
+      fb.mark_dirty(std::max(clip.x0, lo), y0, std::min(clip.x1, hi + 1), y1 + 1);
+    }
+    y0 = y1 + 1;
+  }
+}
 }  // namespace
 
 void fill_stroke(Framebuffer& fb, const CoverageProfile& profile, const PreparedStroke& s,
-                 const PixelRect& clip) {
+                 const PixelRect& clip, bool clip_marked) {
+  if (!clip_marked) mark_stroke(fb, s, clip);
   if (std::abs(s.dy) <= std::abs(s.dx)) {
     fill_oriented<false>(fb, profile, s, clip);
     return;

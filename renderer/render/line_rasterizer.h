@@ -80,9 +80,12 @@ struct PreparedStroke {
 std::optional<PreparedStroke> prepare_stroke(int width, int height, const CoverageProfile& profile,
                                              const StrokeEnd& a, const StrokeEnd& b);
 
-// Draws the part of the stroke inside `clip` (which must lie inside the framebuffer).
+// Draws the part of the stroke inside `clip` (which must lie inside the framebuffer), after
+// marking the pixels it may write dirty (framebuffer.h) — unless `clip_marked`: the caller has
+// marked the whole clip already (a tile with many strokes, where marking each would cost more
+// than restoring the whole tile).
 void fill_stroke(Framebuffer& framebuffer, const CoverageProfile& profile,
-                 const PreparedStroke& stroke, const PixelRect& clip);
+                 const PreparedStroke& stroke, const PixelRect& clip, bool clip_marked = false);
 
 class FragmentBuffer;
 // The same pixels as fill_stroke, as fragments (colour × coverage, depth) for the A-buffer

@@ -48,6 +48,7 @@ void draw_overlay(const std::vector<OverlayMark>& marks, Framebuffer& framebuffe
         row_colors[y] = sample_color_map(m.map, (m.y + m.h - centre) / m.h);
       }
     }
+    framebuffer.mark_dirty(b.x0, b.y0, b.x0 + w, b.y0 + h);
     for (int y = 0; y < h; ++y) {
       const unsigned char* coverage = data + static_cast<std::ptrdiff_t>(y) * stride;
       float* out = framebuffer.pixel(b.x0, b.y0 + y);

@@ -66,6 +66,7 @@ Framebuffer read_frame_file(const fs::path& file, int width, int height) {
   const int channels = in.channels;
   const bool alpha = channels >= 4;
   Framebuffer fb(width, height);
+  fb.mark_dirty(0, 0, width, height);  // every pixel is written below (framebuffer.h)
   for (int y = 0; y < height; ++y) {
     const float* row = in.pixels.data() + std::size_t(y) * std::size_t(width) * channels;
     float* out = fb.row(y);
