@@ -28,6 +28,7 @@
 // thread, before the tiles start. Each Framebuffer has its own dirty set, so frames in flight
 // on several threads (one framebuffer each) do not interact.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -151,5 +152,20 @@ class Framebuffer {
   std::vector<float, DefaultInitAllocator<float>> depth_;
   std::vector<Span> dirty_;  // cells_y_ × cells_x_, row by row
 };
+
+// Inline: the rasteriser marks every stroke, band by band.
+inline void Framebuffer::mark_dirty(int x0, int y0, int x1, int y1) {
+  x0 = std::max(x0, 0), y0 = std::max(y0, 0);
+  x1 = std::min(x1, width_), y1 = std::min(y1, height_);
+  if (x0 >= x1 || y0 >= y1) return;
+  const int c0 = x0 / kDirtyColumns, c1 = (x1 - 1) / kDirtyColumns;
+  for (int band = y0 / kDirtyRows; band <= (y1 - 1) / kDirtyRows; ++band) {
+    for (int c = c0; c <= c1; ++c) {
+      Span& span = cell(band, c);
+      span.lo = std::min(span.lo, std::max(x0, c * kDirtyColumns));
+      span.hi = std::max(span.hi, std::min(x1, (c + 1) * kDirtyColumns));
+    }
+  }
+}
 
 }  // namespace ndr

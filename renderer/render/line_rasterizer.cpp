@@ -422,35 +422,43 @@ void fill_oriented(Framebuffer& fb, const CoverageProfile& profile, const Prepar
   }
 }
 
-// Marks dirty (framebuffer.h) every pixel of `clip` that the stroke may write: for each band of
-// Framebuffer::kDirtyRows rows, the columns whose centres PreparedStroke::slab_x_range puts within
-// the reach of the segment across the band's row centres. Every pixel the scanlines change has
-// its centre within the reach (coverage is 0 at and beyond it, and a pixel blended with coverage
-// 0 keeps its bits). The float rounding of the scanlines' own bounds is covered twice over: the
-// reach is taken ½ px larger here, and one more pixel each side and one more row above and
-// below are marked.
-void mark_stroke(Framebuffer& fb, const PreparedStroke& stroke, const PixelRect& clip) {
-  PreparedStroke s = stroke;
-  s.reach += 0.5f;
-  if (s.inv_length2 > 0.0f && s.dy != 0.0f)  // the band's half-width is reach·L/|dy|
-    s.band_half_width = s.reach / (std::sqrt(s.inv_length2) * std::abs(s.dy));
-  const float y_lo = std::min(s.ay, s.ay + s.dy) - s.reach;
-  const float y_hi = std::max(s.ay, s.ay + s.dy) + s.reach;
-  // Rows whose centre j + ½ lies in [y_lo, y_hi], and one more each side, within the clip.
-  const int row_lo =
-      std::max(clip.y0, floor_int(std::clamp(y_lo - 0.5f, clip.y0 - 2.0f, clip.y1 + 2.0f)));
-  const int row_hi =
-      std::min(clip.y1 - 1, ceil_int(std::clamp(y_hi - 0.5f, clip.y0 - 2.0f, clip.y1 + 2.0f)));
+// Marks dirty (framebuffer.h) every pixel of `clip` that the stroke may write. Every pixel the
+// scanlines change has its centre within the reach R of the segment (coverage is 0 at and
+// beyond it, and a pixel blended with coverage 0 keeps its bits), so inside the segment's
+// extent grown by R and, across a band of rows y0 … y1, inside the band |distance to the line|
+// ≤ R: x(y) ± R·L/|dy| with x(y) = a_x + (y − a_y)·dx/dy (PreparedStroke::band_half_width), taken
+// at the rows' centres. That is a superset of PreparedStroke::slab_x_range, with no division per
+// band. The float rounding of the scanlines' own bounds is covered twice over: R is taken ½ px
+// larger here, and one more pixel each side and one more row above and below are marked.
+void mark_stroke(Framebuffer& fb, const PreparedStroke& s, const PixelRect& clip) {
+  const float reach = s.reach + 0.5f;
+  const float bx = s.ax + s.dx, by = s.ay + s.dy;
+  const float x_lo = std::min(s.ax, bx) - reach, x_hi = std::max(s.ax, bx) + reach;
+  const float y_lo = std::min(s.ay, by) - reach, y_hi = std::max(s.ay, by) + reach;
+  // Pixel columns and rows whose centres lie in [lo, hi], one more each side, within the clip.
+  const auto first = [](float v, int lo, int hi) {
+    return std::max(lo, floor_int(std::clamp(v - 0.5f, lo - 2.0f, hi + 2.0f)));
+  };
+  const auto last = [](float v, int lo, int hi) {
+    return std::min(hi - 1, ceil_int(std::clamp(v - 0.5f, lo - 2.0f, hi + 2.0f)));
+  };
+  const int col_lo = first(x_lo, clip.x0, clip.x1), col_hi = last(x_hi, clip.x0, clip.x1);
+  const int row_lo = first(y_lo, clip.y0, clip.y1), row_hi = last(y_hi, clip.y0, clip.y1);
+  if (col_lo > col_hi || row_lo > row_hi) return;
+  const bool banded = s.inv_length2 > 0.0f && s.dy != 0.0f;
+  if (!banded) {  // a dot, or horizontal: the extent is all there is
+    fb.mark_dirty(col_lo, row_lo, col_hi + 1, row_hi + 1);
+    return;
+  }
+  const float slope = s.dx / s.dy;
+  const float half_width = reach / (std::sqrt(s.inv_length2) * std::abs(s.dy));
   constexpr int kRows = Framebuffer::kDirtyRows;
   for (int y0 = row_lo; y0 <= row_hi;) {
     const int y1 = std::min(row_hi, (y0 / kRows + 1) * kRows - 1);  // the band's last row
-    float x_lo, x_hi;
-    s.slab_x_range(y0 + 0.5f, y1 + 0.5f, x_lo, x_hi);
-    if (x_lo <= x_hi) {
-      const int lo = floor_int(std::clamp(x_lo - 0.5f, clip.x0 - 2.0f, clip.x1 + 2.0f));
-      const int hi = ceil_int(std::clamp(x_hi - 0.5f, clip.x0 - 2.0f, clip.x1 + 2.0f));
-      fb.mark_dirty(std::max(clip.x0, lo), y0, std::min(clip.x1, hi + 1), y1 + 1);
-    }
+    const float xa = s.ax + (y0 + 0.5f - s.ay) * slope, xb = s.ax + (y1 + 0.5f - s.ay) * slope;
+    const int lo = std::max(col_lo, first(std::min(xa, xb) - half_width, clip.x0, clip.x1));
+    const int hi = std::min(col_hi, last(std::max(xa, xb) + half_width, clip.x0, clip.x1));
+    if (lo <= hi) fb.mark_dirty(lo, y0, hi + 1, y1 + 1);
     y0 = y1 + 1;
   }
 }

@@ -123,6 +123,8 @@ void BM_Ndrender(benchmark::State& state, int index, bool png, int threads) {
     benchmark::DoNotOptimize(fb.row(0));
   }
   set_counters(state, c, ws.draw_order.size());
+  // The pixels each frame restores to the background before drawing (framebuffer.h).
+  state.counters["restored_px"] = double(fb.dirty_pixels());
 }
 
 void BM_Cairo(benchmark::State& state, int index, bool png) {
