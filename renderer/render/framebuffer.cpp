@@ -113,11 +113,23 @@ std::size_t Framebuffer::dirty_pixels() const {
 }
 
 bool Framebuffer::clean_pixels_are_background() const {
-  for (int y = 0; y < height_; ++y) {
-    for (int x = 0; x < width_; ++x) {
-      if (is_dirty(x, y)) continue;
+  constexpr float kFar = std::numeric_limits<float>::infinity();
+  // Pixels x0 ≤ x < x1 of row y are the background.
+  const auto clean = [&](int y, int x0, int x1) {
+    for (int x = x0; x < x1; ++x) {
       if (std::memcmp(pixel(x, y), &background_, sizeof background_) != 0) return false;
-      if (has_depth() && depth_row(y)[x] != std::numeric_limits<float>::infinity()) return false;
+      if (has_depth() && depth_row(y)[x] != kFar) return false;
+    }
+    return true;
+  };
+  for (int y = 0; y < height_; ++y) {
+    for (int c = 0; c < cells_x_; ++c) {
+      const int x0 = c * kDirtyColumns, x1 = std::min(width_, x0 + kDirtyColumns);
+      const Span& span = cell(y / kDirtyRows, c);
+      const bool ok = span.lo >= span.hi ? clean(y, x0, x1)
+                                         : clean(y, x0, std::min(x1, span.lo)) &&
+                                               clean(y, std::max(x0, span.hi), x1);
+      if (!ok) return false;
     }
   }
   return true;
