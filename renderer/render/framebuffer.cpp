@@ -2,9 +2,15 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <new>
 #include <string>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "core/error.h"
 
@@ -30,6 +36,23 @@ void check_image_size(std::int64_t width, std::int64_t height, const char* what)
     throw InputError(text);
   }
 }
+
+void* allocate_plane(std::size_t bytes) {
+  if (bytes < kHugePageBytes) {
+    if (void* p = std::malloc(bytes)) return p;
+    throw std::bad_alloc();
+  }
+  // aligned_alloc wants a multiple of the alignment.
+  const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+  void* p = std::aligned_alloc(kHugePageBytes, rounded);
+  if (!p) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  ::madvise(p, rounded, MADV_HUGEPAGE);  // advice only: refused, the pages stay small
+#endif
+  return p;
+}
+
+void free_plane(void* plane) noexcept { std::free(plane); }
 
 namespace {
 // The pixel count, checked before anything is allocated.

@@ -31,7 +31,6 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <new>
 #include <vector>
 
@@ -58,17 +57,25 @@ constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 26;
 // kMaxImagePixels; the message states the size, the memory it would cost and the limit.
 void check_image_size(std::int64_t width, std::int64_t height, const char* what = "image");
 
-// An allocator whose value-less construct() default-initialises: a std::vector<float> of it is
-// sized without being zero-filled (the Framebuffer fills it once, with its background).
+// Memory for a framebuffer's planes, not initialised. Planes of kHugePageBytes or more start on a
+// kHugePageBytes boundary and ask Linux for transparent huge pages (madvise): the first write
+// to a 1920×1080 float frame (33 MB) then takes 16 page faults instead of 8 100, which on a
+// virtual machine cost most of the first frame. Elsewhere, or when refused, ordinary pages.
+constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+void* allocate_plane(std::size_t bytes);
+void free_plane(void* plane) noexcept;
+
+// A std::vector allocator over allocate_plane whose value-less construct() default-initialises:
+// a std::vector<float> of it is sized without being zero-filled (the Framebuffer fills it once,
+// with its background).
 template <class T>
-struct DefaultInitAllocator : std::allocator<T> {
+struct PlaneAllocator {
+  using value_type = T;
+  PlaneAllocator() = default;
   template <class U>
-  struct rebind {
-    using other = DefaultInitAllocator<U>;
-  };
-  DefaultInitAllocator() = default;
-  template <class U>
-  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  PlaneAllocator(const PlaneAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(allocate_plane(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t) noexcept { free_plane(p); }
   template <class U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;
@@ -76,6 +83,10 @@ struct DefaultInitAllocator : std::allocator<T> {
   template <class U, class... Args>
   void construct(U* p, Args&&... args) {
     ::new (static_cast<void*>(p)) U(static_cast<Args&&>(args)...);
+  }
+  template <class U>
+  bool operator==(const PlaneAllocator<U>&) const noexcept {
+    return true;
   }
 };
 
@@ -148,8 +159,8 @@ class Framebuffer {
   int height_ = 0;
   int cells_x_ = 0, cells_y_ = 0;
   Rgba background_;
-  std::vector<float, DefaultInitAllocator<float>> pixels_;
-  std::vector<float, DefaultInitAllocator<float>> depth_;
+  std::vector<float, PlaneAllocator<float>> pixels_;
+  std::vector<float, PlaneAllocator<float>> depth_;
   std::vector<Span> dirty_;  // cells_y_ × cells_x_, row by row
 };
 
