@@ -16,11 +16,12 @@
 // [lo, hi) of columns of that cell that may have been written (the union of what was marked in
 // it). It may hold more than was written, never less. Clearing then writes only the dirty
 // spans: a frame of a few strokes clears the pixels its predecessor drew, not the whole frame
-// (33 MB at 1920×1080). Whoever writes pixels marks them first (mark_dirty): the rasteriser
-// (fill_stroke) marks the rows of each stroke, the A-buffer's tiles and the overlay's boxes
-// their rectangles, read_frame_file the whole frame. Writes through row(), pixel() or data()
-// that are not marked break the invariant: in builds with NDR_DCHECK on, set_background()
-// checks it (every clean pixel is compared with the background).
+// (the 4-cube of bench_render restores 76 k of 2.07 M pixels at 1920×1080, 1.2 of 33 MB).
+// Whoever writes pixels marks them first (mark_dirty): the rasteriser (fill_stroke) marks the
+// rows of each stroke (FrameRenderer marks a tile of many strokes whole instead), the A-buffer's
+// tiles and the overlay's boxes their rectangles, read_frame_file the whole frame. Writes through
+// row(), pixel() or data() that are not marked break the invariant: in builds with NDR_DCHECK on,
+// set_background() checks it (every clean pixel is compared with the background).
 //
 // Threads: marks and restores of different cells touch different memory, so tiles that are
 // unions of whole cells (FrameRenderer::kTile is a multiple of both cell sides) may be marked,
