@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <random>
 #include <string>
 
@@ -16,6 +18,7 @@
 #include "render/coverage_profile.h"
 #include "render/frame_renderer.h"
 #include "render/line_rasterizer.h"
+#include "render/render_animation.h"
 #include "scene/scene_builder.h"
 #include "scene/scene_parser.h"
 #include "test_scenes.h"
@@ -188,6 +191,29 @@ TEST(FramebufferDirtySet, AFrameOverAnotherIsTheFrameAlone) {
     expect_reuse_is_invisible(scene, 0, scene, 7, depth, 1, 1);
     expect_reuse_is_invisible(scene, 7, scene, 3, depth, 3, 1);  // tiles on three threads
     expect_reuse_is_invisible(scene, 2, scene, 5, depth, 1, 3);
+  }
+}
+
+TEST(FramebufferDirtySet, FramesInFlightOnSeveralThreadsKeepTheirOwnDirtySets) {
+  // render_animation with two frames in flight: each worker reuses its own framebuffer for every
+  // other frame, in the order the workers take them; each frame is the frame alone.
+  const Scene scene = trailing_cube(400, 300);  // few enough strokes a tile to mark each
+  RenderOptions options;
+  options.output_dir = ".";  // not written: write_files is false
+  options.write_files = false;
+  options.frames = {0, 7, 1, 6, 2, 5, 3, 4};
+  options.threads = 2;
+  std::mutex mutex;
+  std::map<std::size_t, Framebuffer> frames;
+  options.on_frame = [&](std::size_t i, const Framebuffer& framebuffer) {
+    std::lock_guard lock(mutex);
+    frames.emplace(i, framebuffer);
+  };
+  ASSERT_EQ(plan_render_threads(scene, options).frames_in_flight, 2);
+  render_animation(scene, options);
+  ASSERT_EQ(frames.size(), options.frames.size());
+  for (const auto& [i, framebuffer] : frames) {
+    EXPECT_TRUE(same_bits(framebuffer, test::render(scene, options.frames[i]))) << "frame " << i;
   }
 }
 
