@@ -124,6 +124,24 @@ class Framebuffer {
   void mark_dirty(int x0, int y0, int x1, int y1);
   // Whether pixel (x, y) is in the dirty set.
   bool is_dirty(int x, int y) const;
+  // Calls f(x0, x1) for the dirty columns x0 ≤ x < x1 of row y, left to right, spans of
+  // neighbouring cells that touch joined into one; every other pixel of the row is the background.
+  template <class F>
+  void for_each_dirty_span(int y, F&& f) const {
+    const int band = y / kDirtyRows;
+    int lo = 0, hi = 0;  // the span being joined; empty when lo == hi
+    for (int c = 0; c < cells_x_; ++c) {
+      const Span& s = cell(band, c);
+      if (s.lo >= s.hi) continue;
+      if (lo < hi && s.lo > hi) {
+        f(lo, hi);
+        lo = hi = 0;
+      }
+      if (lo == hi) lo = s.lo;
+      hi = s.hi;
+    }
+    if (lo < hi) f(lo, hi);
+  }
   // The number of pixels in the dirty set (the sum of the cells' spans).
   std::size_t dirty_pixels() const;
   // The invariant: every pixel outside the dirty set is the background, depth +∞ (bit for bit).

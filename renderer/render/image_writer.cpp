@@ -129,6 +129,37 @@ void quantise_row(const float* px, int width, bool alpha, T* out) {
   }
 }
 
+// `count` copies of one pixel's `channels` samples: the first, then doubling what is copied.
+template <class T>
+void fill_pixels(T* out, const T* pixel, std::size_t channels, std::size_t count) {
+  if (count == 0) return;
+  std::memcpy(out, pixel, channels * sizeof(T));
+  const std::size_t total = count * channels;
+  for (std::size_t done = channels; done < total;) {
+    const std::size_t n = std::min(done, total - done);
+    std::memcpy(out + done, out, n * sizeof(T));
+    done += n;
+  }
+}
+
+// Row y of a frame whose pixels outside the dirty set are its background (framebuffer.h): the
+// dirty spans go through quantise_row, the rest takes `background`'s samples (the background
+// pixel quantised once), so a frame of a few strokes reads only the floats its strokes touched.
+template <class T>
+void quantise_frame_row(const Framebuffer& fb, int y, bool alpha, const T* background, T* out) {
+  const std::size_t channels = alpha ? 4 : 3;
+  const float* row = fb.row(y);
+  int x = 0;
+  fb.for_each_dirty_span(y, [&](int x0, int x1) {
+    x0 = std::clamp(x0, x, fb.width());
+    x1 = std::clamp(x1, x0, fb.width());
+    fill_pixels(out + std::size_t(x) * channels, background, channels, std::size_t(x0 - x));
+    quantise_row(row + std::size_t(x0) * 4, x1 - x0, alpha, out + std::size_t(x0) * channels);
+    x = x1;
+  });
+  fill_pixels(out + std::size_t(x) * channels, background, channels, std::size_t(fb.width() - x));
+}
+
 }  // namespace
 
 void quantise_srgb8_row(const float* row, int width, bool alpha, std::uint8_t* out) {
@@ -155,16 +186,24 @@ void write_png(const Framebuffer& fb, const fs::path& target, const FrameFileOpt
   PngWriter png(file, format);
   std::vector<std::uint16_t> row16(options.bits == 16 ? std::size_t(fb.width()) * 4 : 0);
   const std::size_t samples = std::size_t(fb.width()) * std::size_t(format.channels);
+  // The background's samples, for the pixels outside the dirty set (quantise_frame_row).
+  NDR_DCHECK(fb.clean_pixels_are_background());
+  const Rgba& bg = fb.background();
+  const float background[4] = {bg.r, bg.g, bg.b, bg.a};
+  std::uint8_t background8[4];
+  std::uint16_t background16[4];
+  quantise_row(background, 1, options.alpha, background8);
+  quantise_row(background, 1, options.alpha, background16);
   for (int y = 0; y < fb.height(); ++y) {
     if (options.bits == 16) {
-      quantise_row(fb.row(y), fb.width(), options.alpha, row16.data());
+      quantise_frame_row(fb, y, options.alpha, background16, row16.data());
       std::uint8_t* out = png.row();
       for (std::size_t i = 0; i < samples; ++i) {  // PNG's samples are big-endian
         out[2 * i] = static_cast<std::uint8_t>(row16[i] >> 8);
         out[2 * i + 1] = static_cast<std::uint8_t>(row16[i] & 0xff);
       }
     } else {
-      quantise_row(fb.row(y), fb.width(), options.alpha, png.row());
+      quantise_frame_row(fb, y, options.alpha, background8, png.row());
     }
     png.write_row();
   }

@@ -68,6 +68,7 @@ class FrameFilesTest : public testing::Test {
   // A frame as ndrender writes it, with pixels that compress poorly (so a cut lands in the data).
   fs::path write_frame_file(const std::string& name, int w, int h, int bits = 8) {
     Framebuffer fb(w, h);
+    fb.mark_dirty(0, 0, fb.width(), fb.height());  // written below, not drawn (framebuffer.h)
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
         float* p = fb.pixel(x, y);

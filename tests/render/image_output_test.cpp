@@ -68,6 +68,7 @@ TEST(Srgb, LookupTablesMatchTheFormula) {
 Framebuffer gradient(int w, int h, float alpha) {
   Framebuffer fb(w, h, true);
   fb.clear({0, 0, 0, alpha});
+  fb.mark_dirty(0, 0, fb.width(), fb.height());  // written below, not drawn (framebuffer.h)
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       float* p = fb.pixel(x, y);
@@ -264,6 +265,7 @@ TEST(ImageWriter, EveryFailedWriteIsAnOutputError) {
   const fs::path dir = scratch_dir("write_fails");
   // Noise compresses badly: every format needs well over 2 KB.
   Framebuffer fb(64, 64, true);
+  fb.mark_dirty(0, 0, fb.width(), fb.height());  // written below, not drawn (framebuffer.h)
   for (int y = 0; y < 64; ++y) {
     for (int x = 0; x < 64; ++x) {
       const unsigned v = static_cast<unsigned>(x * 7919 + y * 104729) * 2654435761u;

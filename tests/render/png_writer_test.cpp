@@ -19,8 +19,10 @@
 #include "core/error.h"
 #include "imageio/oiio_frame_writer.h"
 #include "render/frame_files.h"
+#include "render/frame_renderer.h"
 #include "render/image_writer.h"
 #include "render/png_structure.h"
+#include "scene/scene_loader.h"
 
 namespace ndr {
 namespace {
@@ -38,6 +40,7 @@ fs::path scratch_dir(const std::string& name) {
 // (exact 0 and 1 included), and values outside [0, 1] and NaN that the quantiser must clamp.
 Framebuffer noise(int w, int h, bool opaque, unsigned seed) {
   Framebuffer fb(w, h);
+  fb.mark_dirty(0, 0, fb.width(), fb.height());  // written below, not drawn (framebuffer.h)
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   float run[4] = {0, 0, 0, 1};
@@ -143,6 +146,34 @@ TEST(PngWriter, ReadsBackThroughOpenImageIoBitExact) {
   }
 }
 
+TEST(PngWriter, DrawnFramesReadOnlyTheirDirtySpansAndLoseNothing) {
+  // A rendered frame's pixels outside its dirty set are the background (framebuffer.h), and the
+  // writer quantises only the dirty spans: the file must still hold every pixel's samples, as
+  // quantising the whole frame gives them. Frames drawn one after another into one framebuffer
+  // (each restores what the one before drew), 8 and 16 bits, an opaque and a transparent scene.
+  const fs::path dir = scratch_dir("dirty");
+  for (const char* name : {"scenes/paper_fig1.json", "tests/golden/tesseract_trail/scene.json"}) {
+    Scene scene = load_scene(fs::path(NDRENDER_SOURCE_DIR) / name);
+    scene.image.width = 203;
+    scene.image.height = 117;
+    const FrameRenderer renderer(scene);
+    FrameWorkspace workspace;
+    Framebuffer fb;
+    for (const int frame : {0, 3, 5}) {
+      renderer.render(frame, workspace, fb, false, 1);
+      ASSERT_LT(fb.dirty_pixels(), std::size_t(203 * 117)) << "the test needs clean pixels";
+      for (const int bits : {8, 16}) {
+        const bool alpha = scene.image.background_alpha < 1.0f;
+        const fs::path path =
+            dir / ("f" + std::to_string(frame) + "_" + std::to_string(bits) + ".png");
+        write_frame(fb, path, {ImageFormat::kPng, bits, alpha});
+        SCOPED_TRACE(std::string(name) + " " + path.filename().string());
+        EXPECT_EQ(decode(path).samples, expected_samples(fb, alpha, bits));
+      }
+    }
+  }
+}
+
 TEST(PngWriter, EveryEncoderAndFilterReadsBackBitExact) {
   // The line-art encoder (the default, render/png_deflate.h) and zlib with each filter, which
   // bench_png compares it with: the same samples back through OIIO from each.
@@ -211,6 +242,7 @@ TEST(PngWriter, LargeFramesSpanSeveralIdatChunks) {
   // Noise does not compress: more than PngWriter::kIdatBytes of data, so several IDAT chunks.
   const fs::path path = scratch_dir("large") / "frame.png";
   Framebuffer fb(700, 300);
+  fb.mark_dirty(0, 0, fb.width(), fb.height());  // written below, not drawn (framebuffer.h)
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   for (int y = 0; y < 300; ++y)
