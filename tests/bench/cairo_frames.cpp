@@ -14,8 +14,9 @@
 //     with --threads 1; the script also times it on every core, as a second line);
 //   - ndrender rasterises in float linear light, premultiplied, with an analytic coverage profile
 //     per stroke, interpolates the depth cue along each edge, and quantises to 8-bit sRGB for its
-//     own PNG writer (zlib level 1, no row filters); it also writes its manifest (ndrender.json)
-//     and writes each frame atomically (a temporary file, then a rename);
+//     own PNG writer (its line-art deflate encoder, no row filters; only the pixels a stroke may
+//     have touched are quantised, the rest are the background's); it also writes its manifest
+//     (ndrender.json) and writes each frame atomically (a temporary file, then a rename);
 //   - cairo is handed the finished pixel segments, one sRGB colour each, and blends in 8-bit
 //     sRGB on an RGB24 surface (no alpha, as ndrender's opaque frames have none); its PNG writer
 //     is libpng's (cairo's defaults: zlib's default level, adaptive row filters), writing in place;
