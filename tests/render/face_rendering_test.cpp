@@ -17,15 +17,8 @@
 namespace ndr {
 namespace {
 
+using test::max_difference;
 using test::render;
-
-float max_difference(const Framebuffer& a, const Framebuffer& b) {
-  float worst = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width() * 4; ++x)
-      worst = std::max(worst, std::abs(a.row(y)[x] - b.row(y)[x]));
-  return worst;
-}
 
 // A turning 4-cube with translucent faces, edges and dots.
 Scene faced_cube(int width, int height) {

@@ -17,6 +17,8 @@
 namespace ndr {
 namespace {
 
+using test::max_difference;
+
 constexpr LinearRgb kBlue{0.2f, 0.45f, 0.85f};
 
 // `objects` objects of `faces` random parallelograms each (planar and convex, so drawn exactly as
@@ -72,14 +74,6 @@ Pictures render_both(const Scene& scene, bool with_depth = false, int threads = 
   p.fast_taken = fast.transmittance_color().has_value();
   p.exact_taken = exact.transmittance_color().has_value();
   return p;
-}
-
-float max_difference(const Framebuffer& a, const Framebuffer& b) {
-  float worst = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width() * 4; ++x)
-      worst = std::max(worst, std::abs(a.row(y)[x] - b.row(y)[x]));
-  return worst;
 }
 
 // Pixels where the faces changed the background by more than `by` in some channel.

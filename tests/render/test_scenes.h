@@ -1,6 +1,7 @@
 #pragma once
 // Small scenes built directly in C++ for the render tests (no scene file involved).
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -67,6 +68,17 @@ inline SceneObject turning_hypercube(int n, int frames, double turn) {
   o.style.edge_width_px = 1.5f;
   o.style.vertex_radius_px = 2.0f;
   return o;
+}
+
+// The largest difference of any channel of any pixel between two frames of one size.
+inline float max_difference(const Framebuffer& a, const Framebuffer& b) {
+  float worst = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width() * 4; ++x) {
+      worst = std::max(worst, std::abs(a.row(y)[x] - b.row(y)[x]));
+    }
+  }
+  return worst;
 }
 
 }  // namespace ndr::test
