@@ -31,7 +31,11 @@ release_pass() {
 # sanitizer_pass [CTEST_ARGS…]
 sanitizer_pass() {
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
-  export LSAN_OPTIONS=suppressions=$root/tests/lsan.supp:print_suppressions=0
+  # intercept_tls_get_addr=0: LeakSanitizer's tracking of __tls_get_addr crashes its own tracer at
+  # exit ("Tracer caught signal 11", exit 1, no leak report) in processes that dlopen the image I/O
+  # module (OpenImageIO's libraries use dynamic TLS): every `experiment gaussian` run here, and
+  # intermittently others; google/sanitizers#1322. Leaks are still reported.
+  export LSAN_OPTIONS=suppressions=$root/tests/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   "$root/renderer/tools/setup.sh" --sanitize
   ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" "$@"
