@@ -14,8 +14,11 @@ Eigen::MatrixXd json_matrix(const JsonValue& v, const std::string& expected) {
   const std::size_t rows = v.as_array(expected);
   if (rows == 0 || !v[0].is_array()) v.wrong_type(expected);
   const std::size_t columns = v[0].size();
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(columns));
   const std::string row_expected = "a row of numbers (in " + expected + ")";
+  // No matrix has rows of no numbers (and Eigen's row blocks of a 0-column matrix would offset a
+  // null pointer: found by the rotation-keys fuzzer).
+  if (columns == 0) v[0].fail(v[0].name() + " is empty; expected " + row_expected);
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(columns));
   for (std::size_t r = 0; r < rows; ++r) {
     const JsonValue row = v[r];
     if (row.as_array(row_expected) != columns)

@@ -96,6 +96,10 @@ ndrender_add_cli_test(InterpRotationKeysBadTime EXIT_CODE 2
 ndrender_add_cli_test(InterpRotationKeysRagged EXIT_CODE 2
   PASS "${_rot}/keys_ragged\\.json:2:31: /0/matrix/1: \"matrix\".1. has 1 numbers. expected 2, as many as the first row"
   ARGS interp rotation --keys ${_rot}/keys_ragged.json --at 0.5)
+# Rows of no numbers: one line (the rotation-keys fuzzer found Eigen's undefined behaviour here).
+ndrender_add_cli_test(InterpRotationKeysEmptyRows EXIT_CODE 2
+  PASS "^ndrender: error: [^\n]*keys_empty_rows\\.json:2:23: /0/matrix/0: \"matrix\".0. is empty. expected a row of numbers"
+  ARGS interp rotation --keys ${_rot}/keys_empty_rows.json --at 0.5)
 ndrender_add_cli_test(InterpRotationUnknownMethod EXIT_CODE 2
   PASS "--method: unknown method 'cubic' \\(expected geodesic, catmull-rom or bspline\\)"
   ARGS interp rotation --keys ${_rot}/keys3.json --at 0.5 --method cubic)

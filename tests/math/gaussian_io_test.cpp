@@ -84,6 +84,10 @@ TEST_F(GaussianIo, ErrorsNameTheFileAndWhere) {
             file +
                 ":1:34: /cov/1: \"cov\"[1] has 1 numbers; expected 2, as many as the first row "
                 "(in a covariance, n rows of n numbers)");
+  EXPECT_EQ(error_of("{\"mean\": [1, 2], \"cov\": [[], []]}"),
+            file +
+                ":1:26: /cov/0: \"cov\"[0] is empty; expected a row of numbers (in a "
+                "covariance, n rows of n numbers)");
   EXPECT_EQ(error_of("{\"mean\": [1, 2], \"cov\": [[1, 0]]}"),
             file + ":1:25: /cov: \"cov\" has 1 rows; expected 2, one per entry of the mean");
   EXPECT_EQ(error_of("{\"mean\": [1], \"cov\": [[1]], \"covariance\": 3}"),
