@@ -105,6 +105,22 @@ inline int equal_pixels(const float* first, const float* px, int n) {
   return k;
 }
 
+// out holds one pixel's `channels` samples; makes `count` pixels of them (count ≥ 1): sample by
+// sample for a short run, else doubling what is copied each time.
+template <class T>
+void repeat_first_pixel(T* out, std::size_t channels, std::size_t count) {
+  const std::size_t total = count * channels;
+  if (count <= 8) {
+    for (std::size_t i = channels; i < total; ++i) out[i] = out[i - channels];
+    return;
+  }
+  for (std::size_t done = channels; done < total;) {
+    const std::size_t n = std::min(done, total - done);
+    std::memcpy(out + done, out, n * sizeof(T));
+    done += n;
+  }
+}
+
 template <class T>
 void quantise_row(const float* px, int width, bool alpha, T* out) {
   const SrgbQuantizer& q = SrgbQuantizer::instance();
@@ -112,34 +128,19 @@ void quantise_row(const float* px, int width, bool alpha, T* out) {
   for (int x = 0; x < width;) {
     quantise_pixel(q, px, alpha, out);
     const int run = equal_pixels(px, px + 4, width - x - 1);
-    // The run's samples: copies of the first pixel's; for a long run, doubling what is copied
-    // each time.
-    const std::size_t total = (std::size_t(run) + 1) * channels;
-    if (run < 8) {
-      for (std::size_t i = channels; i < total; ++i) out[i] = out[i - channels];
-    }
-    for (std::size_t done = run < 8 ? total : channels; done < total;) {
-      const std::size_t n = std::min(done, total - done);
-      std::memcpy(out + done, out, n * sizeof(T));
-      done += n;
-    }
+    repeat_first_pixel(out, channels, std::size_t(run) + 1);  // the run's samples
     x += run + 1;
     px += 4 * std::size_t(run + 1);
-    out += total;
+    out += (std::size_t(run) + 1) * channels;
   }
 }
 
-// `count` copies of one pixel's `channels` samples: the first, then doubling what is copied.
+// `count` copies of one pixel's `channels` samples.
 template <class T>
 void fill_pixels(T* out, const T* pixel, std::size_t channels, std::size_t count) {
   if (count == 0) return;
   std::memcpy(out, pixel, channels * sizeof(T));
-  const std::size_t total = count * channels;
-  for (std::size_t done = channels; done < total;) {
-    const std::size_t n = std::min(done, total - done);
-    std::memcpy(out + done, out, n * sizeof(T));
-    done += n;
-  }
+  repeat_first_pixel(out, channels, count);
 }
 
 // Row y of a frame whose pixels outside the dirty set are its background (framebuffer.h): the
