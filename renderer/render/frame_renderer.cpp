@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <utility>
 
 #include "core/error.h"
 #include "core/parallel_for.h"
@@ -10,6 +11,7 @@
 #include "render/line_rasterizer.h"
 #include "render/overlay_layout.h"
 #include "render/overlay_raster.h"
+#include "render/stroke_transmittance.h"
 
 namespace ndr {
 
@@ -27,12 +29,15 @@ bool covers_nothing(const CoverageProfile& profile) {
 }  // namespace
 
 FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_options,
-                             FacePath face_path)
+                             FastPaths fast_paths)
     : scene_(scene),
       chain_(scene.camera, scene.dim),
       framing_(fit_framing(scene, chain_, framing_options)),
       trails_(scene, chain_, framing_) {
-  if (face_path == FacePath::kFastest) one_face_color_ = one_face_color(scene);
+  if (fast_paths == FastPaths::kAll) {
+    one_face_color_ = one_face_color(scene);
+    one_stroke_color_ = one_stroke_color(scene);
+  }
   check_image_size(scene.image.width, scene.image.height);
   const int quality = scene.image.antialias;
   std::uint64_t items = 0;
@@ -79,15 +84,16 @@ void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& fr
     // Filled with the background once: the first frame's clear then has nothing to do.
     framebuffer = Framebuffer(scene_.image.width, scene_.image.height, with_depth, background());
   }
-  project(frame, workspace);  // poses at t → view → chain → framing, depth order
+  project(frame, workspace, DrawOrder::kAny);  // poses at t → view → chain → framing, order
   rasterize(frame, workspace, framebuffer, threads);  // background, trails, edges and vertex dots
   if (scene_.has_overlay()) draw_overlay(overlay_marks(*this, frame, workspace), framebuffer);
 }
 
-void FrameRenderer::project(int frame, FrameWorkspace& workspace) const {
+void FrameRenderer::project(int frame, FrameWorkspace& workspace, DrawOrder order) const {
   workspace.geometry.compute(scene_, chain_, framing_, frame);  // times are in frames
-  sort_draw_order(workspace);
   collect_faces(workspace);
+  collect_draw_order(workspace,
+                     order == DrawOrder::kDepth || !one_stroke_color_ || !workspace.faces.empty());
 }
 
 void FrameRenderer::collect_faces(FrameWorkspace& workspace) const {
@@ -120,7 +126,7 @@ void FrameRenderer::collect_faces(FrameWorkspace& workspace) const {
   }
 }
 
-void FrameRenderer::sort_draw_order(FrameWorkspace& workspace) const {
+void FrameRenderer::collect_draw_order(FrameWorkspace& workspace, bool sort) const {
   auto& order = workspace.draw_order;
   order.clear();
   const FrameGeometry& geometry = workspace.geometry;
@@ -145,6 +151,7 @@ void FrameRenderer::sort_draw_order(FrameWorkspace& workspace) const {
     }
   }
   // Far to near; equal depths in scene order, so the order is a function of the frame alone.
+  if (!sort) return;
   std::sort(order.begin(), order.end(), [](const auto& p, const auto& q) {
     return p.first > q.first || (p.first == q.first && p.second < q.second);
   });
@@ -204,10 +211,8 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   const int tiles_x = (width + kTile - 1) / kTile, tiles_y = (height + kTile - 1) / kTile;
   const std::size_t tiles = std::size_t(tiles_x) * tiles_y;
   workspace.tile_dots.resize(tiles);
-  workspace.tile_strokes.resize(tiles);
   workspace.tile_faces.resize(tiles);
   for (auto& bin : workspace.tile_dots) bin.clear();
-  for (auto& bin : workspace.tile_strokes) bin.clear();
   for (auto& bin : workspace.tile_faces) bin.clear();
   // Faces are binned far to near by mean depth, so that each pixel's fragments arrive nearly in
   // depth order and the A-buffer's sort has little to do (the sort still decides the order).
@@ -229,26 +234,17 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
         workspace.tile_faces[std::size_t(ty) * tiles_x + tx].push_back(f);
   }
 
-  // Bin: every stroke of the draw list into the tiles it may touch, in drawing order.
-  const bool keep = workspace.draw_order.size() <= kPreparedLimit;
-  workspace.prepared.resize(keep ? workspace.draw_order.size() : 0);
-  workspace.prepared_profile.resize(workspace.prepared.size());
-  for_each_stroke(
-      frame, workspace,
-      [&](StrokeKind kind, std::size_t index, const StrokeEnd& a, const StrokeEnd& b,
-          const CoverageProfile& profile) {
-        if (covers_nothing(profile)) return;
-        const auto s = prepare_stroke(width, height, profile, a, b);
-        if (!s) return;
-        auto& bins = kind == StrokeKind::kTrailDot ? workspace.tile_dots : workspace.tile_strokes;
-        for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
-          bins[std::size_t(ty) * tiles_x + tx].push_back(static_cast<std::uint32_t>(index));
-        });
-        if (kind == StrokeKind::kItem && keep) {
-          workspace.prepared[index] = *s;
-          workspace.prepared_profile[index] = &profile;
-        }
-      });
+  // Trail dots: binned here, drawn by the first pass.
+  collect_trail_dots(frame, workspace);
+  for (std::size_t i = 0; i < workspace.trail_dots.size(); ++i) {
+    const TrailDot& dot = workspace.trail_dots[i];
+    if (covers_nothing(*dot.profile)) continue;
+    const auto s = prepare_stroke(width, height, *dot.profile, dot.centre, dot.centre);
+    if (!s) continue;
+    for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
+      workspace.tile_dots[std::size_t(ty) * tiles_x + tx].push_back(static_cast<std::uint32_t>(i));
+    });
+  }
 
   // Draw: tile by tile (tiles share no pixel, so any number of threads may draw them). Worker 0
   // uses the workspace's scratch, the others one of their own. Each tile first restores the
@@ -256,72 +252,191 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   // background; a new background makes every pixel dirty here, before the tiles start.
   framebuffer.set_background(background());
   const int workers = parallel_workers(tiles, std::max(1, threads));
-  std::vector<std::vector<double>> scratch(static_cast<std::size_t>(workers - 1));
-  if (!workspace.faces.empty() && workspace.fragments.size() < static_cast<std::size_t>(workers))
+  std::vector<std::vector<double>> scratch(static_cast<std::size_t>(std::max(1, threads) - 1));
+  const bool faces = !workspace.faces.empty();
+  if (faces && workspace.fragments.size() < static_cast<std::size_t>(workers))
     workspace.fragments.resize(static_cast<std::size_t>(workers));
-  if (!workspace.faces.empty() && one_face_color_ &&
+  if (faces && one_face_color_ &&
       workspace.transmittance.size() < static_cast<std::size_t>(workers))
     workspace.transmittance.resize(static_cast<std::size_t>(workers));
   FragmentBuffer no_fragments;
   FaceTransmittance no_transmittance;
-  parallel_for(tiles, std::max(1, threads), nullptr, [&](std::size_t t, int worker) {
-    const bool faces = !workspace.faces.empty();
-    const FaceBuffers buffers{
-        faces ? workspace.fragments[worker] : no_fragments,
-        faces && one_face_color_ ? workspace.transmittance[worker] : no_transmittance};
-    draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), workspace, framebuffer,
-              worker == 0 ? workspace.scratch : scratch[worker - 1], buffers);
+  float* stroke_plane = nullptr;
+  if (one_stroke_color_ && !framebuffer.has_depth()) {
+    if (workspace.stroke_transmittance.size() != std::size_t(width) * height)
+      workspace.stroke_transmittance.assign(std::size_t(width) * height, 1.0f);
+    stroke_plane = workspace.stroke_transmittance.data();
+  }
+
+  // The strokes in passes of kPreparedLimit, in drawing order, each binned and then drawn tile by
+  // tile: every pixel still sees every stroke in drawing order. A tile with faces composites all
+  // its strokes with its faces at once (the A-buffer), so with faces there is one pass, and past
+  // kPreparedLimit its strokes are prepared again while drawing (for_each_binned).
+  const std::size_t count = workspace.draw_order.size();
+  const std::size_t pass = faces ? std::max<std::size_t>(count, 1) : kPreparedLimit;
+  for (std::size_t first = 0; first == 0 || first < count; first += pass) {
+    const std::size_t last = std::min(count, first + pass);
+    bin_strokes(first, last, last - first <= kPreparedLimit, tiles_x, tiles_y, workspace, scratch,
+                threads);
+    parallel_for(tiles, std::max(1, threads), nullptr, [&](std::size_t t, int worker) {
+      const TileBuffers buffers{
+          faces ? workspace.fragments[worker] : no_fragments,
+          faces && one_face_color_ ? workspace.transmittance[worker] : no_transmittance,
+          stroke_plane};
+      draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), first == 0, workspace,
+                framebuffer, worker == 0 ? workspace.scratch : scratch[worker - 1], buffers);
+    });
+  }
+}
+
+void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, int tiles_x,
+                                int tiles_y, FrameWorkspace& workspace,
+                                std::vector<std::vector<double>>& scratch, int threads) const {
+  const int width = scene_.image.width, height = scene_.image.height;
+  const std::size_t tiles = std::size_t(tiles_x) * tiles_y;
+  const auto prepare = [&](std::size_t pos, std::vector<double>& own_scratch,
+                           const CoverageProfile*& profile) -> std::optional<PreparedStroke> {
+    const auto ends =
+        item_stroke(workspace.draw_order[pos].second, workspace, own_scratch, profile);
+    if (!ends || covers_nothing(*profile)) return std::nullopt;
+    return prepare_stroke(width, height, *profile, ends->first, ends->second);
+  };
+  // Each binning worker takes one contiguous part of [first, last); its entries in a tile come
+  // after those of the workers before it, so each tile's strokes stay in drawing order.
+  const int binners = last - first < kParallelBinning ? 1 : std::max(1, threads);
+  const std::size_t part = (last - first + binners - 1) / binners;
+  const auto part_range = [&](std::size_t b) {
+    return std::pair{std::min(last, first + b * part), std::min(last, first + (b + 1) * part)};
+  };
+  workspace.strokes_kept = keep;
+  workspace.pass_strokes.resize(keep ? last - first : 0);
+  auto& next = workspace.tile_next;
+  next.resize(static_cast<std::size_t>(binners));
+  for (auto& counts : next) counts.assign(tiles, 0);
+
+  // 1. Prepare every stroke once (kept in pass_strokes) and count each tile's.
+  parallel_for(static_cast<std::size_t>(binners), binners, nullptr, [&](std::size_t b, int worker) {
+    std::vector<double>& own_scratch = worker == 0 ? workspace.scratch : scratch[worker - 1];
+    std::vector<std::size_t>& counts = next[b];
+    const auto [begin, end] = part_range(b);
+    for (std::size_t pos = begin; pos < end; ++pos) {
+      const CoverageProfile* profile = nullptr;
+      const auto s = prepare(pos, own_scratch, profile);
+      if (keep)
+        workspace.pass_strokes[pos - first] = {s ? *s : PreparedStroke{}, s ? profile : nullptr};
+      if (!s) continue;
+      for_each_tile(*s, kTile, tiles_x, tiles_y,
+                    [&](int tx, int ty) { ++counts[std::size_t(ty) * tiles_x + tx]; });
+    }
+  });
+  // 2. Where each tile's entries start, and each worker's within them.
+  workspace.tile_start.resize(tiles + 1);
+  std::size_t total = 0;
+  for (std::size_t t = 0; t < tiles; ++t) {
+    workspace.tile_start[t] = total;
+    for (auto& counts : next) total += std::exchange(counts[t], total);
+  }
+  workspace.tile_start[tiles] = total;
+  workspace.binned_positions.resize(total);
+  workspace.binned_strokes.resize(keep ? total : 0);
+  // 3. Every stroke into its tiles' entries.
+  parallel_for(static_cast<std::size_t>(binners), binners, nullptr, [&](std::size_t b, int worker) {
+    std::vector<double>& own_scratch = worker == 0 ? workspace.scratch : scratch[worker - 1];
+    std::vector<std::size_t>& entry = next[b];
+    const auto [begin, end] = part_range(b);
+    for (std::size_t pos = begin; pos < end; ++pos) {
+      std::optional<PreparedStroke> s;
+      const CoverageProfile* profile = nullptr;
+      if (keep) {
+        const FrameWorkspace::BinnedStroke& p = workspace.pass_strokes[pos - first];
+        if (p.profile) s = p.stroke, profile = p.profile;
+      } else {
+        s = prepare(pos, own_scratch, profile);
+      }
+      if (!s) continue;
+      for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
+        const std::size_t k = entry[std::size_t(ty) * tiles_x + tx]++;
+        workspace.binned_positions[k] = static_cast<std::uint32_t>(pos);
+        if (keep) workspace.binned_strokes[k] = {*s, profile};
+      });
+    }
   });
 }
 
-void FrameRenderer::draw_tile(int tx, int ty, const FrameWorkspace& workspace,
-                              Framebuffer& framebuffer, std::vector<double>& scratch,
-                              const FaceBuffers& buffers) const {
-  const int width = framebuffer.width(), height = framebuffer.height();
-  const int tiles_x = (width + kTile - 1) / kTile;
-  const PixelRect rect{tx * kTile, ty * kTile, std::min(width, (tx + 1) * kTile),
-                       std::min(height, (ty + 1) * kTile)};
-  framebuffer.restore(rect.x0, rect.y0, rect.x1, rect.y1);
-  const std::size_t tile = std::size_t(ty) * tiles_x + tx;
-  // Past kMarkTileStrokes strokes and dots the tile is marked whole: so many cover most of it,
-  // and marking each one's rows would cost more than restoring the few pixels they leave clean.
-  const bool marked =
-      workspace.tile_dots[tile].size() + workspace.tile_strokes[tile].size() > kMarkTileStrokes;
-  if (marked) framebuffer.mark_dirty(rect.x0, rect.y0, rect.x1, rect.y1);
-  for (std::uint32_t i : workspace.tile_dots[tile]) {
-    const TrailDot& dot = workspace.trail_dots[i];
-    if (const auto s = prepare_stroke(width, height, *dot.profile, dot.centre, dot.centre)) {
-      fill_stroke(framebuffer, *dot.profile, *s, rect, marked);
+template <class Fn>
+void FrameRenderer::for_each_binned(const FrameWorkspace& workspace, std::size_t tile,
+                                    std::vector<double>& scratch, Fn&& fn) const {
+  const std::size_t begin = workspace.tile_start[tile], end = workspace.tile_start[tile + 1];
+  if (workspace.strokes_kept) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const FrameWorkspace::BinnedStroke& b = workspace.binned_strokes[k];
+      fn(workspace.binned_positions[k], b.stroke, *b.profile);
     }
-  }
-  if (!workspace.tile_faces[tile].empty()) {
-    // The A-buffer and the faces' transmittance write wherever a fragment lands: the whole tile
-    // may be drawn.
-    framebuffer.mark_dirty(rect.x0, rect.y0, rect.x1, rect.y1);
-    draw_tile_fragments(tile, rect, workspace, framebuffer, scratch, buffers);
     return;
   }
-  const bool keep = workspace.prepared.size() == workspace.draw_order.size();
-  for (std::uint32_t pos : workspace.tile_strokes[tile]) {
-    if (keep) {
-      fill_stroke(framebuffer, *workspace.prepared_profile[pos], workspace.prepared[pos], rect,
-                  marked);
-      continue;
-    }
+  const int width = scene_.image.width, height = scene_.image.height;
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::uint32_t pos = workspace.binned_positions[k];
     const CoverageProfile* profile = nullptr;
     const auto ends = item_stroke(workspace.draw_order[pos].second, workspace, scratch, profile);
     NDR_DCHECK(ends);  // binned strokes are visible
     if (!ends) continue;
-    if (const auto s = prepare_stroke(width, height, *profile, ends->first, ends->second)) {
-      fill_stroke(framebuffer, *profile, *s, rect, marked);
+    if (const auto s = prepare_stroke(width, height, *profile, ends->first, ends->second))
+      fn(pos, *s, *profile);
+  }
+}
+
+void FrameRenderer::draw_tile(int tx, int ty, bool first_pass, const FrameWorkspace& workspace,
+                              Framebuffer& framebuffer, std::vector<double>& scratch,
+                              const TileBuffers& buffers) const {
+  const int width = framebuffer.width(), height = framebuffer.height();
+  const int tiles_x = (width + kTile - 1) / kTile;
+  const PixelRect rect{tx * kTile, ty * kTile, std::min(width, (tx + 1) * kTile),
+                       std::min(height, (ty + 1) * kTile)};
+  const std::size_t tile = std::size_t(ty) * tiles_x + tx;
+  const std::size_t dots = first_pass ? workspace.tile_dots[tile].size() : 0;
+  const std::size_t strokes = binned_count(workspace, tile);
+  if (first_pass) framebuffer.restore(rect.x0, rect.y0, rect.x1, rect.y1);
+  // Past kMarkTileStrokes strokes and dots the tile is marked whole: so many cover most of it,
+  // and marking each one's rows would cost more than restoring the few pixels they leave clean.
+  const bool marked = dots + strokes > kMarkTileStrokes;
+  if (marked) framebuffer.mark_dirty(rect.x0, rect.y0, rect.x1, rect.y1);
+  if (first_pass) {
+    for (std::uint32_t i : workspace.tile_dots[tile]) {
+      const TrailDot& dot = workspace.trail_dots[i];
+      if (const auto s = prepare_stroke(width, height, *dot.profile, dot.centre, dot.centre)) {
+        fill_stroke(framebuffer, *dot.profile, *s, rect, marked);
+      }
+    }
+    if (!workspace.tile_faces[tile].empty()) {
+      // The A-buffer and the faces' transmittance write wherever a fragment lands: the whole
+      // tile may be drawn.
+      framebuffer.mark_dirty(rect.x0, rect.y0, rect.x1, rect.y1);
+      draw_tile_fragments(tile, rect, workspace, framebuffer, scratch, buffers);
+      return;
     }
   }
+  if (marked && buffers.stroke_transmittance) {
+    // Many strokes of one straight colour: each multiplies the pixels' transmittance, and the
+    // tile composites once (stroke_transmittance.h). The tile is marked whole (above).
+    float* const plane = buffers.stroke_transmittance;
+    for_each_binned(workspace, tile, scratch,
+                    [&](std::uint32_t, const PreparedStroke& s, const CoverageProfile& profile) {
+                      fill_stroke_transmittance(plane, width, profile, s, rect);
+                    });
+    resolve_stroke_transmittance(plane, framebuffer, rect, *one_stroke_color_);
+    return;
+  }
+  for_each_binned(workspace, tile, scratch,
+                  [&](std::uint32_t, const PreparedStroke& s, const CoverageProfile& profile) {
+                    fill_stroke(framebuffer, profile, s, rect, marked);
+                  });
 }
 
 void FrameRenderer::draw_tile_fragments(std::size_t tile, const PixelRect& rect,
                                         const FrameWorkspace& workspace, Framebuffer& framebuffer,
                                         std::vector<double>& scratch,
-                                        const FaceBuffers& buffers) const {
+                                        const TileBuffers& buffers) const {
   int band_height = rect.y1 - rect.y0;
   for (int y = rect.y0; y < rect.y1;) {
     const PixelRect band{rect.x0, y, rect.x1, std::min(rect.y1, y + band_height)};
@@ -344,7 +459,7 @@ void FrameRenderer::draw_tile_fragments(std::size_t tile, const PixelRect& rect,
 bool FrameRenderer::fill_band_transmittance(std::size_t tile, const PixelRect& band,
                                             const FrameWorkspace& workspace,
                                             Framebuffer& framebuffer, std::vector<double>& scratch,
-                                            const FaceBuffers& buffers) const {
+                                            const TileBuffers& buffers) const {
   FragmentBuffer& fragments = buffers.fragments;
   FaceTransmittance& transmittance = buffers.transmittance;
   const bool single_row = band.y1 - band.y0 == 1;
@@ -386,24 +501,17 @@ bool FrameRenderer::add_band_strokes(std::size_t tile, const PixelRect& band,
   };
   const float bias =
       static_cast<float>(kStrokeDepthBias * (framing_.depth_far - framing_.depth_near));
-  const bool keep = workspace.prepared.size() == workspace.draw_order.size();
-  const int width = framebuffer.width(), height = framebuffer.height();
-  for (const std::uint32_t pos : workspace.tile_strokes[tile]) {
-    // After every face at equal keys: strokes are drawn over the faces they lie on.
-    fragments.set_source(0x80000000u + pos, std::max(0.0f, bias));
-    if (keep) {
-      collect_stroke(framebuffer, *workspace.prepared_profile[pos], workspace.prepared[pos], band,
-                     fragments);
-    } else {
-      const CoverageProfile* profile = nullptr;
-      const auto ends = item_stroke(workspace.draw_order[pos].second, workspace, scratch, profile);
-      if (!ends) continue;
-      if (const auto s = prepare_stroke(width, height, *profile, ends->first, ends->second))
-        collect_stroke(framebuffer, *profile, *s, band, fragments);
-    }
-    if (full()) return false;
-  }
-  return true;
+  bool within_limit = true;
+  for_each_binned(workspace, tile, scratch,
+                  [&](std::uint32_t pos, const PreparedStroke& s, const CoverageProfile& profile) {
+                    if (!within_limit) return;
+                    // After every face at equal keys: strokes are drawn over the faces they lie
+                    // on.
+                    fragments.set_source(0x80000000u + pos, std::max(0.0f, bias));
+                    collect_stroke(framebuffer, profile, s, band, fragments);
+                    if (full()) within_limit = false;
+                  });
+  return within_limit;
 }
 
 }  // namespace ndr

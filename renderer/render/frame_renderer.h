@@ -15,7 +15,17 @@
 // in order (each pixel sees the same strokes in the same order), only the memory traffic differs.
 // "Cleared" means restored from the framebuffer's previous frame: only the pixels that frame
 // drew are written (the dirty set, framebuffer.h), so the picture is the same whatever the
-// framebuffer held before.
+// framebuffer held before. A frame of more than kPreparedLimit strokes (a 17-cube and up) is
+// binned and drawn in passes of that many, in drawing order, each over every tile: each pixel
+// still sees its strokes in order, and memory stays bounded. Binning runs on the tile threads,
+// each binning one contiguous part of the pass, so the order is kept there too.
+//
+// Strokes of one straight colour (stroke_transmittance.h; one_stroke_color, decided once at
+// construction, and no face in the frame): "over" then commutes, so the draw list is not sorted
+// (scene order), and a tile with more than kMarkTileStrokes strokes keeps one transmittance per
+// pixel, which every stroke multiplies by 1 − α·coverage, and composites once — the picture of
+// the ordered path within float rounding ((7n + 4)·2⁻²⁴ per channel for n strokes at a pixel).
+// Not with a depth plane (EXR), whose tiles draw "over" as below.
 //
 // Drawing order: objects' trails first (the path lies under the object), then every edge and
 // vertex dot of every object in one order, farthest first by depth (edge: the mean of its two
@@ -40,7 +50,7 @@
 // The band's strokes are collected first; the pixels they touch keep the A-buffer (their face
 // fragments are stored and sorted with the strokes' as above), every other pixel is drawn from T.
 // The picture is the A-buffer's within float rounding ((7n + 4)·2⁻²⁴ per channel for n faces at
-// a pixel; face_transmittance.h). FacePath::kABuffer turns the fast path off (tests, benchmarks).
+// a pixel; face_transmittance.h). FastPaths::kNone turns the fast paths off (tests, benchmarks).
 //
 // A FrameRenderer is immutable after construction and shared by all worker threads; each worker
 // owns its FrameWorkspace and Framebuffer.
@@ -76,15 +86,30 @@ struct FrameWorkspace {
   std::vector<std::pair<float, std::uint32_t>> draw_order;  // (depth key, item), sorted far → near
   std::vector<TrailDot> trail_dots;                         // this frame's, oldest first
   std::vector<std::vector<std::uint32_t>> tile_dots;        // per tile: indices into trail_dots
-  std::vector<std::vector<std::uint32_t>> tile_strokes;     // per tile: positions in draw_order
-  // The strokes of draw_order as binned, kept for drawing when there are few enough of them
-  // (FrameRenderer::kPreparedLimit); beyond that each tile prepares its strokes again, which
-  // costs time but no memory per edge.
-  std::vector<PreparedStroke> prepared;
-  std::vector<const CoverageProfile*> prepared_profile;
+  // The strokes of one pass (FrameRenderer::rasterize) binned into tiles, tile after tile, each
+  // tile's in drawing order: tile t's are entries tile_start[t] … tile_start[t + 1] − 1 of
+  // binned_positions (their positions in draw_order) and, when `strokes_kept`, of binned_strokes
+  // (the strokes as prepared, so that a tile reads its strokes in sequence). Only when a tile with
+  // faces needs more than kPreparedLimit strokes at once are they not kept: such a tile prepares
+  // its strokes again, which costs time but no memory per edge.
+  struct BinnedStroke {
+    PreparedStroke stroke;
+    const CoverageProfile* profile = nullptr;  // null: the stroke draws nothing
+  };
+  std::vector<std::size_t> tile_start;
+  std::vector<std::uint32_t> binned_positions;
+  std::vector<BinnedStroke> binned_strokes;
+  bool strokes_kept = true;
+  // Binning's scratch: the pass's strokes as prepared, in drawing order, and per binning worker
+  // and tile, the count and then the next entry.
+  std::vector<BinnedStroke> pass_strokes;
+  std::vector<std::vector<std::size_t>> tile_next;
   std::vector<double> scratch;
   // Faces: this frame's, ready to fill, with their sides and tie-break order ((object, face) in
   // scene order), the faces of each tile, an A-buffer per drawing thread, and projection scratch.
+  // Strokes of one straight colour (stroke_transmittance.h): the transmittance of every pixel,
+  // the framebuffer's layout, 1 wherever no tile is drawing; shared by the tiles' threads.
+  std::vector<float> stroke_transmittance;
   std::vector<PreparedFace> faces;
   std::vector<std::uint32_t> face_order;
   std::vector<std::uint32_t> faces_by_depth;  // far to near by mean depth: the binning order
@@ -105,19 +130,25 @@ class FrameRenderer {
   static constexpr std::size_t kMarkTileStrokes = 24;
   // Tiles drawn on different threads mark and restore different cells of the dirty set.
   static_assert(kTile % Framebuffer::kDirtyRows == 0 && kTile % Framebuffer::kDirtyColumns == 0);
-  // The most strokes kept prepared between binning and drawing (FrameWorkspace::prepared):
-  // 2^20 strokes of 72 bytes, 72 MiB.
+  // The most strokes binned and kept prepared at once (FrameWorkspace::binned_strokes): 2^20
+  // strokes of 80 bytes (with their profiles), 80 MiB and more where strokes span tiles, and as
+  // much again while binning. A frame with more strokes and no faces is drawn in passes of this
+  // many, in drawing order (each pass over every tile), so that no stroke is prepared twice.
   static constexpr std::size_t kPreparedLimit = std::size_t{1} << 20;
+  // Below this many strokes a pass is binned on one thread: starting a second costs more.
+  static constexpr std::size_t kParallelBinning = std::size_t{1} << 14;
   // A stroke's A-buffer sort key is its depth less this fraction of the depth range (see above).
   static constexpr double kStrokeDepthBias = 0.02;
 
-  // How tiles with faces are composited: kFastest takes the one-colour transmittance path
-  // whenever one_face_color(scene) holds (same picture within float rounding, see above);
-  // kABuffer always stores and sorts every fragment (for tests and benchmarks to compare).
-  enum class FacePath { kFastest, kABuffer };
+  // Whether the exact fast paths of one straight colour may be taken: kAll takes the faces'
+  // transmittance path whenever one_face_color(scene) holds, and the strokes' whenever
+  // one_stroke_color(scene) does (same picture within float rounding, see above); kNone always
+  // stores and sorts every face fragment and draws every stroke "over" in depth order (for tests
+  // and benchmarks to compare).
+  enum class FastPaths { kAll, kNone };
 
   explicit FrameRenderer(const Scene& scene, const FramingOptions& framing_options = {},
-                         FacePath face_path = FacePath::kFastest);
+                         FastPaths fast_paths = FastPaths::kAll);
 
   const Scene& scene() const { return scene_; }
   const ProjectionChain& chain() const { return chain_; }
@@ -126,6 +157,8 @@ class FrameRenderer {
   // The straight colour of every face when the fast path is taken (face_transmittance.h);
   // nullopt: every tile with faces goes through the A-buffer.
   const std::optional<LinearRgb>& transmittance_color() const { return one_face_color_; }
+  // The same for strokes (stroke_transmittance.h): the one straight colour of every edge and dot.
+  const std::optional<LinearRgb>& stroke_transmittance_color() const { return one_stroke_color_; }
 
   // The whole pipeline for one frame. `framebuffer` is (re)allocated to the scene's size if it
   // has another size; `with_depth` asks for its depth plane (the EXR Z channel).
@@ -135,8 +168,11 @@ class FrameRenderer {
               bool with_depth = false, int threads = 1) const;
 
   // The stages, for tests and benchmarks: project (and sort), then clear the framebuffer to the
-  // background and draw what was projected.
-  void project(int frame, FrameWorkspace& workspace) const;
+  // background and draw what was projected. kAny: draw_order need not be sorted by depth when
+  // the order does not change the picture (strokes of one straight colour and no face in the
+  // frame; stroke_transmittance.h), and is then left in scene order.
+  enum class DrawOrder { kDepth, kAny };
+  void project(int frame, FrameWorkspace& workspace, DrawOrder order = DrawOrder::kDepth) const;
   void rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
                  int threads = 1) const;
 
@@ -182,18 +218,36 @@ class FrameRenderer {
   };
 
   void collect_trail_dots(int frame, FrameWorkspace& workspace) const;
-  // A worker's compositing buffers for tiles with faces.
-  struct FaceBuffers {
+  // A worker's compositing buffers: for tiles with faces, and the strokes' transmittance plane
+  // (shared: tiles write disjoint pixels of it).
+  struct TileBuffers {
     FragmentBuffer& fragments;
     FaceTransmittance& transmittance;
+    float* stroke_transmittance;  // FrameWorkspace::stroke_transmittance, when the strokes' path
   };
-  void draw_tile(int tx, int ty, const FrameWorkspace& workspace, Framebuffer& framebuffer,
-                 std::vector<double>& scratch, const FaceBuffers& buffers) const;
+  // Bins the strokes at positions [first, last) of draw_order (FrameWorkspace::tile_start and
+  // binned_positions; if `keep`, binned_strokes too), on up to `threads` threads.
+  void bin_strokes(std::size_t first, std::size_t last, bool keep, int tiles_x, int tiles_y,
+                   FrameWorkspace& workspace, std::vector<std::vector<double>>& scratch,
+                   int threads) const;
+  // One pass's strokes in one tile; the first pass also restores the tile and draws its trail
+  // dots and faces.
+  void draw_tile(int tx, int ty, bool first_pass, const FrameWorkspace& workspace,
+                 Framebuffer& framebuffer, std::vector<double>& scratch,
+                 const TileBuffers& buffers) const;
+  // fn(position, stroke, profile) for every stroke binned into `tile` in this pass, in drawing
+  // order (prepared again here if the pass did not keep them). `scratch`: for item_stroke.
+  template <class Fn>
+  void for_each_binned(const FrameWorkspace& workspace, std::size_t tile,
+                       std::vector<double>& scratch, Fn&& fn) const;
+  static std::size_t binned_count(const FrameWorkspace& workspace, std::size_t tile) {
+    return workspace.tile_start[tile + 1] - workspace.tile_start[tile];
+  }
   // A tile with faces: its faces and strokes through the A-buffer (or, with one face colour,
   // through the transmittance where no stroke is), band by band.
   void draw_tile_fragments(std::size_t tile, const PixelRect& rect, const FrameWorkspace& workspace,
                            Framebuffer& framebuffer, std::vector<double>& scratch,
-                           const FaceBuffers& buffers) const;
+                           const TileBuffers& buffers) const;
   // Fills `fragments` with the band's fragments; false (and stops) when they exceed the limit.
   bool fill_band(std::size_t tile, const PixelRect& band, const FrameWorkspace& workspace,
                  Framebuffer& framebuffer, std::vector<double>& scratch,
@@ -202,20 +256,22 @@ class FrameRenderer {
   // transmittance (and into `fragments` where a stroke is); false when over the limit.
   bool fill_band_transmittance(std::size_t tile, const PixelRect& band,
                                const FrameWorkspace& workspace, Framebuffer& framebuffer,
-                               std::vector<double>& scratch, const FaceBuffers& buffers) const;
+                               std::vector<double>& scratch, const TileBuffers& buffers) const;
   // Adds the band's strokes to `fragments` (after every face at equal keys); false when over
   // the limit.
   bool add_band_strokes(std::size_t tile, const PixelRect& band, const FrameWorkspace& workspace,
                         Framebuffer& framebuffer, std::vector<double>& scratch,
                         FragmentBuffer& fragments) const;
-  void sort_draw_order(FrameWorkspace& workspace) const;
+  // draw_order: every visible item, sorted far to near unless `sort` is false (scene order).
+  void collect_draw_order(FrameWorkspace& workspace, bool sort) const;
   void collect_faces(FrameWorkspace& workspace) const;
 
   const Scene& scene_;
   ProjectionChain chain_;
   Framing framing_;
   TrailPaths trails_;
-  std::optional<LinearRgb> one_face_color_;  // set: the fast path (face_transmittance.h)
+  std::optional<LinearRgb> one_face_color_;    // set: the fast path (face_transmittance.h)
+  std::optional<LinearRgb> one_stroke_color_;  // set: the strokes' (stroke_transmittance.h)
   std::vector<ObjectProfiles> profiles_;
   std::vector<std::uint32_t>
       item_offsets_;  // first draw item of each object; items: edges, then vertices

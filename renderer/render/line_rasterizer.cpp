@@ -83,22 +83,34 @@ inline int ceil_int(float x) {
 // while the helpers' state stays a local of fill_rows.
 #define NDR_RASTER_INLINE [[gnu::always_inline]] inline
 
+// Where a stroke's pixels go: composited "over" the framebuffer's pixels; as fragments to a
+// FragmentBuffer (faces, issue 14); or as factors 1 − α·coverage of a transmittance plane (strokes
+// of one straight colour, stroke_transmittance.h).
+enum class Target { kPixels, kFragments, kTransmittance };
+
 // The framebuffer as the scanlines of one stroke: pixel i of scanline j is at
 // base + j·scan_step + i·pixel_step floats (its depth at zbase + j·zscan_step + i·zpixel_step),
 // and the clip is in the same coordinates. kTransposed: the scanlines are columns instead of rows,
 // and the caller has swapped x and y of the stroke and the clip. kFragments: every pixel's colour
-// × coverage and depth go to a FragmentBuffer instead of being composited (faces, issue 14).
-template <bool kDepth, bool kTransposed, bool kFragments = false>
+// × coverage and depth go to a FragmentBuffer instead of being composited. kTransmittance: `base`
+// is a plane of one float per pixel (no depth), multiplied by 1 − α·coverage.
+template <bool kDepth, bool kTransposed, Target kTarget = Target::kPixels>
 struct Scanlines {
-  Scanlines(Framebuffer& fb, const CoverageProfile& coverage_profile, const PixelRect& clip_rect,
+  static constexpr bool kFragments = kTarget == Target::kFragments;
+  static constexpr bool kTransmit = kTarget == Target::kTransmittance;
+  static constexpr std::size_t kChannels = kTransmit ? 1 : 4;  // floats per pixel at base
+  static_assert(!(kTransmit && kDepth));
+
+  Scanlines(std::size_t row_pixels, float* pixels, float* depth,
+            const CoverageProfile& coverage_profile, const PixelRect& clip_rect,
             FragmentBuffer* fragment_buffer = nullptr)
-      : width(static_cast<std::size_t>(fb.width())),
-        pixel_step(kTransposed ? 4 * width : 4),
-        scan_step(kTransposed ? 4 : 4 * width),
+      : width(row_pixels),
+        pixel_step(kTransposed ? kChannels * width : kChannels),
+        scan_step(kTransposed ? kChannels : kChannels * width),
         zpixel_step(kTransposed ? width : 1),
         zscan_step(kTransposed ? 1 : width),
-        base(fb.data()),
-        zbase(kDepth ? fb.depth_data() : nullptr),
+        base(pixels),
+        zbase(kDepth ? depth : nullptr),
         profile(coverage_profile.lookup()),
         clip(clip_rect),
         x_min(clip_rect.x0 - 1.0f),
@@ -145,6 +157,10 @@ struct Scanlines {
       emit(i, c, coverage, z);
       return;
     }
+    if constexpr (kTransmit) {
+      row[i * pixel_step] *= 1.0f - c[3] * coverage;
+      return;
+    }
     blend(row + i * pixel_step, c, coverage);
     if constexpr (kDepth) {
       float& zp = zrow[i * zpixel_step];
@@ -164,6 +180,14 @@ struct Scanlines {
         emit(i, kGradient ? c : c0, profile.at_index_within_reach(std::abs(d)), z0 + u * dz);
         u += du;
         if constexpr (kGradient) c += c_step;
+      }
+    } else if constexpr (kTransmit) {
+      float alpha = kGradient ? c[3] : c0[3];
+      const float alpha_step = c_step[3];
+      float* t = row + lo * pixel_step;
+      for (int i = lo; i <= hi; ++i, d += dd, t += pixel_step) {
+        *t *= 1.0f - alpha * profile.at_index_within_reach(std::abs(d));
+        if constexpr (kGradient) alpha += alpha_step;
       }
     } else if constexpr (!kDepth) {
       interior_run<kGradient>(row + lo * pixel_step, pixel_step, hi - lo + 1, d, dd, c, c_step,
@@ -196,8 +220,8 @@ struct Scanlines {
 };
 
 // A dot (a == b): each scanline crosses the disc of the reach in one chord, all cap pixels.
-template <bool kDepth, bool kTransposed, bool kFragments>
-NDR_RASTER_INLINE void fill_dot(const Scanlines<kDepth, kTransposed, kFragments>& lines,
+template <bool kDepth, bool kTransposed, Target kTarget>
+NDR_RASTER_INLINE void fill_dot(const Scanlines<kDepth, kTransposed, kTarget>& lines,
                                 const PreparedStroke& s) {
   const float reach = s.reach, reach2 = reach * reach;
   const Float4 c0{s.c0.r, s.c0.g, s.c0.b, s.c0.a};
@@ -222,9 +246,9 @@ NDR_RASTER_INLINE void fill_dot(const Scanlines<kDepth, kTransposed, kFragments>
 // and the slab −R/L ≤ u ≤ 1 + R/L; all four bounds are straight lines, so each scanline's span is
 // a few multiply-adds. Rounding may put a pixel at u ≈ 0 on either side of a cut: both sides give
 // the same distance there.
-template <bool kGradient, bool kDepth, bool kTransposed, bool kFragments>
+template <bool kGradient, bool kDepth, bool kTransposed, Target kTarget>
 struct SegmentRows {
-  NDR_RASTER_INLINE SegmentRows(const Scanlines<kDepth, kTransposed, kFragments>& scanlines,
+  NDR_RASTER_INLINE SegmentRows(const Scanlines<kDepth, kTransposed, kTarget>& scanlines,
                                 const PreparedStroke& stroke)
       : lines(scanlines),
         s(stroke),
@@ -335,7 +359,7 @@ struct SegmentRows {
     for (int i = in_hi + 1; i <= hi; ++i) lines.cap(row, zrow, i, cy, rx, ry, rc, rz);
   }
 
-  const Scanlines<kDepth, kTransposed, kFragments>& lines;
+  const Scanlines<kDepth, kTransposed, kTarget>& lines;
   // Local copies: stores to the (float) pixels may not alias them, so they stay in registers.
   const PreparedStroke s;
   const float bx, by;
@@ -360,17 +384,25 @@ struct SegmentRows {
 
 // kTransposed: steep strokes are drawn by columns, so that every scanline holds at least
 // 2R/√2 pixels and the per-scanline set-up is shared by as many pixels as possible.
-template <bool kGradient, bool kDepth, bool kTransposed, bool kFragments = false>
-void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile,
-               const PreparedStroke& stroke, const PixelRect& clip,
-               FragmentBuffer* fragments = nullptr) {
-  const Scanlines<kDepth, kTransposed, kFragments> lines(fb, coverage_profile, clip, fragments);
+template <bool kGradient, bool kDepth, bool kTransposed, Target kTarget = Target::kPixels>
+void fill_rows(std::size_t width, float* pixels, float* depth,
+               const CoverageProfile& coverage_profile, const PreparedStroke& stroke,
+               const PixelRect& clip, FragmentBuffer* fragments = nullptr) {
+  const Scanlines<kDepth, kTransposed, kTarget> lines(width, pixels, depth, coverage_profile, clip,
+                                                      fragments);
   const PreparedStroke s = stroke;
   if (s.inv_length2 == 0.0f) {
     fill_dot(lines, s);
   } else {
-    SegmentRows<kGradient, kDepth, kTransposed, kFragments>(lines, s).fill();
+    SegmentRows<kGradient, kDepth, kTransposed, kTarget>(lines, s).fill();
   }
+}
+
+template <bool kGradient, bool kDepth, bool kTransposed>
+void fill_rows(Framebuffer& fb, const CoverageProfile& coverage_profile,
+               const PreparedStroke& stroke, const PixelRect& clip) {
+  fill_rows<kGradient, kDepth, kTransposed>(static_cast<std::size_t>(fb.width()), fb.data(),
+                                            fb.depth_data(), coverage_profile, stroke, clip);
 }
 
 #undef NDR_RASTER_INLINE
@@ -410,6 +442,17 @@ std::optional<PreparedStroke> prepare_stroke(int width, int height, const Covera
 }
 
 namespace {
+// A steep stroke as the shallow one it is with x and y swapped (drawn by columns).
+PreparedStroke transposed(const PreparedStroke& s) {
+  PreparedStroke t = s;
+  std::swap(t.ax, t.ay);
+  std::swap(t.dx, t.dy);
+  t.band_half_width = t.dy != 0.0f ? t.reach / (std::sqrt(t.inv_length2) * std::abs(t.dy)) : 0.0f;
+  return t;
+}
+
+PixelRect transposed(const PixelRect& r) { return {r.y0, r.x0, r.y1, r.x1}; }
+
 template <bool kTransposed>
 void fill_oriented(Framebuffer& fb, const CoverageProfile& profile, const PreparedStroke& s,
                    const PixelRect& clip) {
@@ -472,27 +515,38 @@ void fill_stroke(Framebuffer& fb, const CoverageProfile& profile, const Prepared
     return;
   }
   // Steep: draw it by columns, as the shallow stroke it is with x and y swapped.
-  PreparedStroke t = s;
-  std::swap(t.ax, t.ay);
-  std::swap(t.dx, t.dy);
-  t.band_half_width = t.dy != 0.0f ? t.reach / (std::sqrt(t.inv_length2) * std::abs(t.dy)) : 0.0f;
-  fill_oriented<true>(fb, profile, t, {clip.y0, clip.x0, clip.y1, clip.x1});
+  fill_oriented<true>(fb, profile, transposed(s), transposed(clip));
 }
+
+namespace {
+// fill_rows into a plane without depth (fragments or transmittance), in both orientations.
+template <Target kTarget>
+void fill_plane(std::size_t width, float* plane, const CoverageProfile& profile,
+                const PreparedStroke& s, const PixelRect& clip, FragmentBuffer* out) {
+  if (std::abs(s.dy) <= std::abs(s.dx)) {
+    s.gradient
+        ? fill_rows<true, false, false, kTarget>(width, plane, nullptr, profile, s, clip, out)
+        : fill_rows<false, false, false, kTarget>(width, plane, nullptr, profile, s, clip, out);
+    return;
+  }
+  const PreparedStroke t = transposed(s);
+  t.gradient ? fill_rows<true, false, true, kTarget>(width, plane, nullptr, profile, t,
+                                                     transposed(clip), out)
+             : fill_rows<false, false, true, kTarget>(width, plane, nullptr, profile, t,
+                                                      transposed(clip), out);
+}
+}  // namespace
 
 void collect_stroke(Framebuffer& fb, const CoverageProfile& profile, const PreparedStroke& s,
                     const PixelRect& clip, FragmentBuffer& out) {
-  if (std::abs(s.dy) <= std::abs(s.dx)) {
-    s.gradient ? fill_rows<true, false, false, true>(fb, profile, s, clip, &out)
-               : fill_rows<false, false, false, true>(fb, profile, s, clip, &out);
-    return;
-  }
-  PreparedStroke t = s;
-  std::swap(t.ax, t.ay);
-  std::swap(t.dx, t.dy);
-  t.band_half_width = t.dy != 0.0f ? t.reach / (std::sqrt(t.inv_length2) * std::abs(t.dy)) : 0.0f;
-  const PixelRect swapped{clip.y0, clip.x0, clip.y1, clip.x1};
-  t.gradient ? fill_rows<true, false, true, true>(fb, profile, t, swapped, &out)
-             : fill_rows<false, false, true, true>(fb, profile, t, swapped, &out);
+  fill_plane<Target::kFragments>(static_cast<std::size_t>(fb.width()), fb.data(), profile, s, clip,
+                                 &out);
+}
+
+void fill_stroke_transmittance(float* plane, int plane_width, const CoverageProfile& profile,
+                               const PreparedStroke& s, const PixelRect& clip) {
+  fill_plane<Target::kTransmittance>(static_cast<std::size_t>(plane_width), plane, profile, s, clip,
+                                     nullptr);
 }
 
 void draw_stroke(Framebuffer& fb, const CoverageProfile& profile, const StrokeEnd& a,

@@ -87,6 +87,13 @@ std::optional<PreparedStroke> prepare_stroke(int width, int height, const Covera
 void fill_stroke(Framebuffer& framebuffer, const CoverageProfile& profile,
                  const PreparedStroke& stroke, const PixelRect& clip, bool clip_marked = false);
 
+// The same pixels as fill_stroke for a stroke among strokes of one straight colour
+// (stroke_transmittance.h): each pixel's transmittance in `plane` (one float per pixel, rows of
+// `plane_width`, the framebuffer's layout) is multiplied by 1 − α·coverage, α the stroke's alpha
+// at the pixel's nearest point. Nothing is composited or marked dirty; `clip` inside the plane.
+void fill_stroke_transmittance(float* plane, int plane_width, const CoverageProfile& profile,
+                               const PreparedStroke& stroke, const PixelRect& clip);
+
 class FragmentBuffer;
 // The same pixels as fill_stroke, as fragments (colour × coverage, depth) for the A-buffer
 // (fragment_buffer.h) instead of composited; `clip` inside the buffer's band.

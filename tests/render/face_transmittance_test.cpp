@@ -67,7 +67,7 @@ struct Pictures {
 
 Pictures render_both(const Scene& scene, bool with_depth = false, int threads = 1) {
   Pictures p;
-  const FrameRenderer fast(scene), exact(scene, {}, FrameRenderer::FacePath::kABuffer);
+  const FrameRenderer fast(scene), exact(scene, {}, FrameRenderer::FastPaths::kNone);
   FrameWorkspace w1, w2;
   fast.render(0, w1, p.fast, with_depth, threads);
   exact.render(0, w2, p.exact, with_depth, threads);

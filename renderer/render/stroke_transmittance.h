@@ -1,0 +1,39 @@
+#pragma once
+// Strokes of one straight colour: the transmittance path of the rasteriser (issue 16).
+//
+// "over" of premultiplied colours does not commute in general, which is why the rasteriser draws
+// strokes far to near. It does when every stroke has the same straight (not premultiplied)
+// colour c: with c̄ = (c_r, c_g, c_b, 1) and a stroke's alpha αᵢ at a pixel (its opacity, depth
+// fade and coverage), "over" is C ← c̄·αᵢ + (1 − αᵢ)·C, that is C − c̄ ← (1 − αᵢ)·(C − c̄), so
+// after strokes 1..n in any order
+//   C_n = c̄·(1 − T) + C_0·T,   T = Πᵢ (1 − αᵢ)
+// — the same algebra as the faces' fast path (face_transmittance.h, renderer/math/README.md §8),
+// and the same float bound against drawing in order: (7n + 4)·2⁻²⁴ per channel for n strokes at a
+// pixel. So such a frame needs no depth sort, and a tile with many strokes keeps one float per
+// pixel (fill_stroke_transmittance in line_rasterizer.h multiplies it) instead of four, and
+// composites once (resolve_stroke_transmittance).
+//
+// When: FrameRenderer asks one_stroke_color(scene) once. Edges and vertex dots of every object
+// must share one straight colour at every depth: no per-edge or per-vertex colours that differ, no
+// vertex dots in another colour, no kHue depth cue that changes it (kFade only changes α). Trails
+// are drawn before every stroke (under them), in any colour; faces composite through the A-buffer
+// (frame_renderer.h), so a frame with faces keeps the depth sort.
+
+#include <optional>
+
+#include "render/framebuffer.h"
+#include "render/line_rasterizer.h"
+#include "scene/scene.h"
+
+namespace ndr {
+
+// The one straight colour of every edge and vertex dot the scene draws, or nullopt.
+std::optional<LinearRgb> one_stroke_color(const Scene& scene);
+
+// Composites every pixel of `rect` whose transmittance in `plane` (the framebuffer's layout, one
+// float per pixel) is below 1: C = c̄·(1 − T) + C·T, c̄ = (color, 1); and sets T back to 1. The
+// caller has marked `rect` dirty (framebuffer.h).
+void resolve_stroke_transmittance(float* plane, Framebuffer& framebuffer, const PixelRect& rect,
+                                  const LinearRgb& color);
+
+}  // namespace ndr

@@ -1,0 +1,200 @@
+// Strokes of one straight colour (render/stroke_transmittance.h): when the path is taken, and that
+// it draws the picture of the ordered path ("over", far to near) within float rounding; and the
+// rasteriser's passes (FrameRenderer::kPreparedLimit strokes at a time), which keep every pixel's
+// drawing order.
+#include "render/stroke_transmittance.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "render/frame_renderer.h"
+#include "render/line_rasterizer.h"
+#include "test_scenes.h"
+
+namespace ndr {
+namespace {
+
+using test::empty_scene;
+using test::max_difference;
+using test::turning_hypercube;
+
+// An n-cube of one colour, fading with depth, at `width` × `height`: dense enough that its
+// tiles pass kMarkTileStrokes (the transmittance path's tiles).
+Scene one_colour_cube(int n, int width, int height, float vertex_radius) {
+  Scene scene = empty_scene(n, width, height, 1.3, 3.0);
+  SceneObject cube = turning_hypercube(n, 8, 0.9);
+  cube.style.edge_color = {0.8f, 0.85f, 1.0f};
+  cube.style.vertex_color = cube.style.edge_color;
+  cube.style.vertex_radius_px = vertex_radius;
+  cube.style.edge_width_px = 1.2f;
+  cube.style.opacity = 0.3f;
+  cube.style.depth_cue = DepthCue::kFade;
+  cube.style.depth_cue_strength = 0.6f;
+  scene.objects.push_back(std::move(cube));
+  scene.image.background = {0.1f, 0.05f, 0.0f};
+  return scene;
+}
+
+struct Pictures {
+  Framebuffer fast, ordered;
+};
+
+Pictures render_both(const Scene& scene, int frame, bool with_depth, int threads) {
+  const FrameRenderer fast(scene), ordered(scene, {}, FrameRenderer::FastPaths::kNone);
+  EXPECT_TRUE(fast.stroke_transmittance_color().has_value());
+  EXPECT_FALSE(ordered.stroke_transmittance_color().has_value());
+  Pictures p;
+  FrameWorkspace w1, w2;
+  fast.render(frame, w1, p.fast, with_depth, threads);
+  ordered.render(frame, w2, p.ordered, with_depth, threads);
+  return p;
+}
+
+// stroke_transmittance.h's bound for n strokes at a pixel: (7n + 4)·2⁻²⁴ per channel.
+float bound(int strokes) { return (7.0f * strokes + 4.0f) * std::ldexp(1.0f, -24); }
+
+// Pixels that differ from the background by more than 0.02 in red.
+int drawn_pixels(const Framebuffer& fb) {
+  int n = 0;
+  for (int y = 0; y < fb.height(); ++y)
+    for (int x = 0; x < fb.width(); ++x) n += std::abs(fb.at(x, y).r - 0.1f) > 0.02f;
+  return n;
+}
+
+TEST(StrokeTransmittance, OneColourIsFoundOnlyWhenEveryStrokeHasIt) {
+  Scene scene = one_colour_cube(4, 64, 48, 2.0f);
+  EXPECT_TRUE(one_stroke_color(scene).has_value());
+  // Dots in another colour: the default style's orange vertices.
+  scene.objects[0].style.vertex_color = {1.0f, 0.55f, 0.1f};
+  EXPECT_FALSE(one_stroke_color(scene).has_value());
+  // … unless no dot is drawn.
+  scene.objects[0].style.vertex_radius_px = 0.0f;
+  ASSERT_TRUE(one_stroke_color(scene).has_value());
+  EXPECT_EQ(one_stroke_color(scene)->g, 0.85f);
+  // Per-edge colours: one colour is one colour, two are not.
+  Scene per_edge = scene;
+  per_edge.objects[0].edge_colors.assign(per_edge.objects[0].mesh.edges.size(), {0.2f, 0.4f, 0.6f});
+  EXPECT_TRUE(one_stroke_color(per_edge).has_value());
+  per_edge.objects[0].edge_colors[3] = {0.2f, 0.4f, 0.7f};
+  EXPECT_FALSE(one_stroke_color(per_edge).has_value());
+  // A depth cue that changes the colour (kHue), and one that does not (strength 0).
+  Scene hue = scene;
+  hue.objects[0].style.depth_cue = DepthCue::kHue;
+  EXPECT_FALSE(one_stroke_color(hue).has_value());
+  hue.objects[0].style.depth_cue_strength = 0.0f;
+  EXPECT_TRUE(one_stroke_color(hue).has_value());
+  // A second object: the same colour keeps the path, another ends it.
+  Scene two = scene;
+  two.objects.push_back(two.objects[0]);
+  EXPECT_TRUE(one_stroke_color(two).has_value());
+  two.objects[1].style.edge_color = {1.0f, 1.0f, 1.0f};
+  EXPECT_FALSE(one_stroke_color(two).has_value());
+}
+
+TEST(StrokeTransmittance, ManyStrokesOfOneColourMatchTheOrderedPicture) {
+  // The 8-cube: 1 024 edges and 256 dots, so no pixel has more than 1 280 strokes.
+  for (const int threads : {1, 2}) {
+    for (const int frame : {0, 5}) {
+      const Scene scene = one_colour_cube(8, 300, 200, 1.5f);
+      const Pictures p = render_both(scene, frame, false, threads);
+      const float worst = max_difference(p.fast, p.ordered);
+      std::printf("threads %d, frame %d: worst channel difference %.3g (bound %.3g)\n", threads,
+                  frame, worst, bound(1280));
+      EXPECT_LE(worst, bound(1280));
+      // The strokes are drawn, and pile up: a fifth of the picture is covered, and the middle is
+      // far brighter than one stroke (opacity 0.3) could make it.
+      EXPECT_GT(drawn_pixels(p.fast), 300 * 200 / 5);
+      EXPECT_GT(p.fast.at(150, 100).a, 0.9f);
+    }
+  }
+}
+
+TEST(StrokeTransmittance, DepthPlaneKeepsTheOrderedTilesAndTheNearestDepth) {
+  // With a depth plane the tiles draw "over" (the plane needs each stroke's depth), but the draw
+  // list is left in scene order: the colours agree within rounding, the depths exactly (a
+  // minimum does not depend on the order).
+  const Scene scene = one_colour_cube(7, 200, 150, 0.0f);
+  const Pictures p = render_both(scene, 3, true, 1);
+  EXPECT_LE(max_difference(p.fast, p.ordered), bound(448));
+  ASSERT_TRUE(p.fast.has_depth() && p.ordered.has_depth());
+  int differing_depths = 0;
+  for (int y = 0; y < 150; ++y)
+    for (int x = 0; x < 200; ++x)
+      differing_depths += p.fast.depth_row(y)[x] != p.ordered.depth_row(y)[x];
+  EXPECT_EQ(differing_depths, 0);
+}
+
+TEST(StrokeTransmittance, TrailsOfAnotherColourStayUnderTheStrokes) {
+  // Trails are drawn before every stroke, in their own colour, and stay under them either way.
+  Scene scene = one_colour_cube(6, 200, 150, 0.0f);
+  scene.animation.frame_count = 8;
+  Trail trail;
+  trail.vertices = {0, 5, 17, 40};
+  trail.color = {1.0f, 0.2f, 0.1f};
+  trail.dot_radius_px = 3.0f;
+  scene.objects[0].trails.push_back(trail);
+  const Pictures p = render_both(scene, 7, false, 1);
+  EXPECT_LE(max_difference(p.fast, p.ordered), bound(192 + 8 * 4));
+}
+
+// Every stroke of the draw list drawn whole over one framebuffer, in order: the picture the tiles
+// and passes must reproduce (frame_renderer.h).
+Framebuffer drawn_in_order(const FrameRenderer& renderer, int frame) {
+  FrameWorkspace workspace;
+  Framebuffer fb(renderer.scene().image.width, renderer.scene().image.height, false,
+                 renderer.background());
+  renderer.project(frame, workspace);
+  renderer.for_each_stroke(
+      frame, workspace,
+      [&](FrameRenderer::StrokeKind, std::size_t, const StrokeEnd& a, const StrokeEnd& b,
+          const CoverageProfile& profile) { draw_stroke(fb, profile, a, b); });
+  return fb;
+}
+
+TEST(FrameRenderer, PassesOfStrokesKeepEveryPixelsDrawingOrder) {
+  // The 17-cube: 1 114 112 edges and 131 072 dots in two colours (the ordered path, sorted by
+  // depth), more than kPreparedLimit, so the frame is binned and drawn in two passes — on one
+  // thread and on two (where each pass is binned by two workers). One tile (96 × 64 px), so the
+  // tile's clip is the whole picture, as draw_stroke's: the pixels must agree to the bit.
+  static_assert(FrameRenderer::kPreparedLimit < 17 * (1u << 16));
+  Scene scene = empty_scene(17, 96, 64, 1.3, 3.0);
+  SceneObject cube = turning_hypercube(17, 2, 0.7);
+  cube.style.opacity = 0.02f;
+  cube.style.edge_width_px = 1.0f;
+  cube.style.vertex_radius_px = 1.0f;
+  scene.objects.push_back(std::move(cube));
+  const FrameRenderer renderer(scene);
+  ASSERT_FALSE(renderer.stroke_transmittance_color().has_value());
+  const Framebuffer reference = drawn_in_order(renderer, 1);
+  for (const int threads : {1, 2}) {
+    FrameWorkspace workspace;
+    Framebuffer fb;
+    renderer.render(1, workspace, fb, false, threads);
+    EXPECT_EQ(max_difference(fb, reference), 0.0f) << threads << " threads";
+  }
+  EXPECT_GT(reference.at(48, 32).a, 0.9f);  // thousands of strokes reached the middle
+}
+
+TEST(StrokeTransmittance, PassesOfOneColourComposeOverEachOther) {
+  // The same 17-cube in one colour: two passes of the transmittance path, the second composited
+  // over the first. The worst-case bound is loose for 10⁵ layers a pixel; the rounding errors of
+  // the two paths are far smaller in practice, and a pass lost or composited under the other
+  // would differ by far more than 10⁻³ (a quarter of an 8-bit step).
+  Scene scene = empty_scene(17, 96, 64, 1.3, 3.0);
+  SceneObject cube = turning_hypercube(17, 2, 0.7);
+  cube.style.opacity = 0.002f;
+  cube.style.edge_width_px = 1.0f;
+  cube.style.vertex_radius_px = 0.0f;
+  cube.style.depth_cue = DepthCue::kFade;
+  scene.objects.push_back(std::move(cube));
+  const Pictures p = render_both(scene, 1, false, 2);
+  const float worst = max_difference(p.fast, p.ordered);
+  std::printf("17-cube: worst channel difference %.3g\n", worst);
+  EXPECT_LE(worst, 1e-3f);
+  EXPECT_GT(p.fast.at(48, 32).a, 0.5f);
+}
+
+}  // namespace
+}  // namespace ndr
