@@ -64,6 +64,12 @@ FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_o
     item_offsets_.push_back(static_cast<std::uint32_t>(items));
     items += object.mesh.edges.size() + static_cast<std::uint64_t>(object.mesh.vertices.cols());
   }
+  drawable_first_.push_back(0);
+  for (const SceneObject& object : scene.objects) {
+    const bool dots = object.style.vertex_radius_px > 0 || !object.vertex_radii_px.empty();
+    drawable_first_.push_back(drawable_first_.back() + object.mesh.edges.size() +
+                              (dots ? static_cast<std::size_t>(object.mesh.vertices.cols()) : 0));
+  }
   if (items > std::numeric_limits<std::uint32_t>::max()) {
     throw InputError(
         "scene '" + scene.name + "': " + std::to_string(items) +
@@ -129,6 +135,10 @@ void FrameRenderer::collect_faces(FrameWorkspace& workspace) const {
 void FrameRenderer::collect_draw_order(FrameWorkspace& workspace, bool sort) const {
   auto& order = workspace.draw_order;
   order.clear();
+  // In scene order the list is implicit (draw_item): items with nothing in front of the eyes
+  // are left out when they are drawn (item_stroke).
+  workspace.scene_order = !sort;
+  if (!sort) return;
   const FrameGeometry& geometry = workspace.geometry;
   for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
     const SceneObject& object = scene_.objects[o];
@@ -151,7 +161,6 @@ void FrameRenderer::collect_draw_order(FrameWorkspace& workspace, bool sort) con
     }
   }
   // Far to near; equal depths in scene order, so the order is a function of the frame alone.
-  if (!sort) return;
   std::sort(order.begin(), order.end(), [](const auto& p, const auto& q) {
     return p.first > q.first || (p.first == q.first && p.second < q.second);
   });
@@ -194,7 +203,9 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> FrameRenderer::item_stroke(
         stroke_end(s->b, depth_cued_color(color, style, framing_.depth_fraction(s->b.depth)))};
   }
   const std::size_t v = local - object.mesh.edges.size();
-  const PixelPoint& p = workspace.geometry.vertices(o)[v].point;
+  const PixelVertex& vertex = workspace.geometry.vertices(o)[v];
+  if (!vertex.visible) return std::nullopt;
+  const PixelPoint& p = vertex.point;
   const ObjectProfiles& profiles = profiles_[o];
   profile = profiles.vertex_size_of.empty() ? &profiles.vertex
                                             : &profiles.vertex_sizes[profiles.vertex_size_of[v]];
@@ -272,7 +283,7 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   // tile: every pixel still sees every stroke in drawing order. A tile with faces composites all
   // its strokes with its faces at once (the A-buffer), so with faces there is one pass, and past
   // kPreparedLimit its strokes are prepared again while drawing (for_each_binned).
-  const std::size_t count = workspace.draw_order.size();
+  const std::size_t count = draw_count(workspace);
   const std::size_t pass = faces ? std::max<std::size_t>(count, 1) : kPreparedLimit;
   for (std::size_t first = 0; first == 0 || first < count; first += pass) {
     const std::size_t last = std::min(count, first + pass);
@@ -296,8 +307,7 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
   const std::size_t tiles = std::size_t(tiles_x) * tiles_y;
   const auto prepare = [&](std::size_t pos, std::vector<double>& own_scratch,
                            const CoverageProfile*& profile) -> std::optional<PreparedStroke> {
-    const auto ends =
-        item_stroke(workspace.draw_order[pos].second, workspace, own_scratch, profile);
+    const auto ends = item_stroke(draw_item(workspace, pos), workspace, own_scratch, profile);
     if (!ends || covers_nothing(*profile)) return std::nullopt;
     return prepare_stroke(width, height, *profile, ends->first, ends->second);
   };
@@ -378,7 +388,7 @@ void FrameRenderer::for_each_binned(const FrameWorkspace& workspace, std::size_t
   for (std::size_t k = begin; k < end; ++k) {
     const std::uint32_t pos = workspace.binned_positions[k];
     const CoverageProfile* profile = nullptr;
-    const auto ends = item_stroke(workspace.draw_order[pos].second, workspace, scratch, profile);
+    const auto ends = item_stroke(draw_item(workspace, pos), workspace, scratch, profile);
     NDR_DCHECK(ends);  // binned strokes are visible
     if (!ends) continue;
     if (const auto s = prepare_stroke(width, height, *profile, ends->first, ends->second))
@@ -419,9 +429,15 @@ void FrameRenderer::draw_tile(int tx, int ty, bool first_pass, const FrameWorksp
   if (marked && buffers.stroke_transmittance) {
     // Many strokes of one straight colour: each multiplies the pixels' transmittance, and the
     // tile composites once (stroke_transmittance.h). The tile is marked whole (above).
+    // Strokes that would only touch pixels already opaque to float rounding are skipped
+    // (OpaqueBlocks, rescanned every kOpaqueRescan strokes).
     float* const plane = buffers.stroke_transmittance;
+    OpaqueBlocks opaque(rect);
+    std::size_t until_scan = kOpaqueRescan;
     for_each_binned(workspace, tile, scratch,
                     [&](std::uint32_t, const PreparedStroke& s, const CoverageProfile& profile) {
+                      if (--until_scan == 0) opaque.scan(plane, width), until_scan = kOpaqueRescan;
+                      if (opaque.covers(s)) return;
                       fill_stroke_transmittance(plane, width, profile, s, rect);
                     });
     resolve_stroke_transmittance(plane, framebuffer, rect, *one_stroke_color_);

@@ -55,6 +55,7 @@
 // A FrameRenderer is immutable after construction and shared by all worker threads; each worker
 // owns its FrameWorkspace and Framebuffer.
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <utility>
@@ -69,6 +70,7 @@
 #include "render/framing.h"
 #include "render/line_rasterizer.h"
 #include "render/projection_chain.h"
+#include "render/stroke_transmittance.h"
 #include "render/trail.h"
 #include "scene/scene.h"
 
@@ -84,8 +86,12 @@ struct TrailDot {
 struct FrameWorkspace {
   FrameGeometry geometry;
   std::vector<std::pair<float, std::uint32_t>> draw_order;  // (depth key, item), sorted far → near
-  std::vector<TrailDot> trail_dots;                         // this frame's, oldest first
-  std::vector<std::vector<std::uint32_t>> tile_dots;        // per tile: indices into trail_dots
+  // Set by project(…, kAny) when the order does not change the picture: draw_order is left empty
+  // and the draw list is every drawable item in scene order (FrameRenderer::draw_count and
+  // draw_item read either).
+  bool scene_order = false;
+  std::vector<TrailDot> trail_dots;                   // this frame's, oldest first
+  std::vector<std::vector<std::uint32_t>> tile_dots;  // per tile: indices into trail_dots
   // The strokes of one pass (FrameRenderer::rasterize) binned into tiles, tile after tile, each
   // tile's in drawing order: tile t's are entries tile_start[t] … tile_start[t + 1] − 1 of
   // binned_positions (their positions in draw_order) and, when `strokes_kept`, of binned_strokes
@@ -135,6 +141,10 @@ class FrameRenderer {
   // much again while binning. A frame with more strokes and no faces is drawn in passes of this
   // many, in drawing order (each pass over every tile), so that no stroke is prepared twice.
   static constexpr std::size_t kPreparedLimit = std::size_t{1} << 20;
+  // A tile on the strokes' transmittance path looks for pixels opaque to float rounding
+  // (OpaqueBlocks) every this many strokes: a scan costs about as much as a few strokes.
+  static constexpr std::size_t kOpaqueRescan = 1024;
+  static_assert(kTile <= 64 * OpaqueBlocks::kBlock);
   // Below this many strokes a pass is binned on one thread: starting a second costs more.
   static constexpr std::size_t kParallelBinning = std::size_t{1} << 14;
   // A stroke's A-buffer sort key is its depth less this fraction of the depth range (see above).
@@ -190,14 +200,27 @@ class FrameRenderer {
       const TrailDot& dot = workspace.trail_dots[i];
       fn(StrokeKind::kTrailDot, i, dot.centre, dot.centre, *dot.profile);
     }
-    for (std::size_t pos = 0; pos < workspace.draw_order.size(); ++pos) {
+    for (std::size_t pos = 0; pos < draw_count(workspace); ++pos) {
       const CoverageProfile* profile = nullptr;
       const auto ends =
-          item_stroke(workspace.draw_order[pos].second, workspace, workspace.scratch, profile);
+          item_stroke(draw_item(workspace, pos), workspace, workspace.scratch, profile);
       if (ends) fn(StrokeKind::kItem, pos, ends->first, ends->second, *profile);
     }
   }
 
+  // The draw list's length, and the item at position `pos` of it (draw_order's, or in scene
+  // order every edge and every vertex with a dot, object by object).
+  std::size_t draw_count(const FrameWorkspace& workspace) const {
+    return workspace.scene_order ? drawable_first_.back() : workspace.draw_order.size();
+  }
+  std::uint32_t draw_item(const FrameWorkspace& workspace, std::size_t pos) const {
+    if (!workspace.scene_order) return workspace.draw_order[pos].second;
+    // The object: the last whose first drawable position is ≤ pos (few objects).
+    const std::size_t o = static_cast<std::size_t>(
+        std::upper_bound(drawable_first_.begin(), drawable_first_.end(), pos) -
+        drawable_first_.begin() - 1);
+    return item_offsets_[o] + static_cast<std::uint32_t>(pos - drawable_first_[o]);
+  }
   // Draw item `item` (draw_order's second) as a stroke: its ends and its profile; nullopt if
   // nothing of it is in front of the eyes.
   // `scratch`: for edges that cross an eye's near plane (one per thread).
@@ -275,6 +298,9 @@ class FrameRenderer {
   std::vector<ObjectProfiles> profiles_;
   std::vector<std::uint32_t>
       item_offsets_;  // first draw item of each object; items: edges, then vertices
+  // The first position of each object's items in the draw list in scene order (its edges, then
+  // its vertices if it draws dots), and the list's length last.
+  std::vector<std::size_t> drawable_first_;
 };
 
 }  // namespace ndr

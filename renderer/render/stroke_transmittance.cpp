@@ -1,6 +1,10 @@
 #include "render/stroke_transmittance.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+
+#include "core/error.h"
 
 namespace ndr {
 
@@ -36,6 +40,58 @@ std::optional<LinearRgb> one_stroke_color(const Scene& scene) {
       return std::nullopt;
   }
   return color;
+}
+
+OpaqueBlocks::OpaqueBlocks(const PixelRect& tile)
+    : tile_(tile),
+      blocks_x_((tile.x1 - tile.x0 + kBlock - 1) / kBlock),
+      blocks_y_((tile.y1 - tile.y0 + kBlock - 1) / kBlock),
+      rows_(static_cast<std::size_t>(std::max(0, blocks_y_)), 0) {
+  NDR_DCHECK(blocks_x_ <= 64);
+}
+
+void OpaqueBlocks::scan(const float* plane, int plane_width) {
+  const std::size_t width = static_cast<std::size_t>(plane_width);
+  for (int by = 0; by < blocks_y_; ++by) {
+    const int y0 = tile_.y0 + by * kBlock, y1 = std::min(tile_.y1, y0 + kBlock);
+    std::uint64_t mask = 0;
+    for (int bx = 0; bx < blocks_x_; ++bx) {
+      const int x0 = tile_.x0 + bx * kBlock, x1 = std::min(tile_.x1, x0 + kBlock);
+      bool opaque = true;
+      for (int y = y0; y < y1 && opaque; ++y) {
+        const float* t = plane + std::size_t(y) * width;
+        int below = 0;
+        for (int x = x0; x < x1; ++x) below += t[x] < kOpaque;
+        opaque = below == x1 - x0;
+      }
+      if (opaque) mask |= std::uint64_t{1} << bx;
+    }
+    rows_[static_cast<std::size_t>(by)] = mask;
+  }
+}
+
+bool OpaqueBlocks::covers(const PreparedStroke& s) const {
+  // The pixels whose centres lie within the reach of the stroke's bounding box (a superset of
+  // those it may change), as blocks of the tile.
+  const float bx = s.ax + s.dx, by = s.ay + s.dy;
+  const float x_lo = std::min(s.ax, bx) - s.reach - 0.5f,
+              x_hi = std::max(s.ax, bx) + s.reach - 0.5f;
+  const float y_lo = std::min(s.ay, by) - s.reach - 0.5f,
+              y_hi = std::max(s.ay, by) + s.reach - 0.5f;
+  const auto clamp_to = [](float v, int lo, int hi) {
+    return static_cast<int>(std::clamp(v, float(lo) - 1.0f, float(hi) + 1.0f));
+  };
+  const int c0 = std::max(tile_.x0, clamp_to(std::ceil(x_lo), tile_.x0, tile_.x1));
+  const int c1 = std::min(tile_.x1 - 1, clamp_to(std::floor(x_hi), tile_.x0, tile_.x1));
+  const int r0 = std::max(tile_.y0, clamp_to(std::ceil(y_lo), tile_.y0, tile_.y1));
+  const int r1 = std::min(tile_.y1 - 1, clamp_to(std::floor(y_hi), tile_.y0, tile_.y1));
+  if (c0 > c1 || r0 > r1) return true;  // nothing of it in the tile
+  const int b0 = (c0 - tile_.x0) / kBlock, b1 = (c1 - tile_.x0) / kBlock;
+  const std::uint64_t need =
+      (b1 - b0 == 63 ? ~std::uint64_t{0} : ((std::uint64_t{1} << (b1 - b0 + 1)) - 1)) << b0;
+  for (int r = (r0 - tile_.y0) / kBlock; r <= (r1 - tile_.y0) / kBlock; ++r)
+    if ((rows_[static_cast<std::size_t>(r)] & need) != need) return false;
+  return true;
 }
 
 void resolve_stroke_transmittance(float* plane, Framebuffer& framebuffer, const PixelRect& rect,

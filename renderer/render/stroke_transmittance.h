@@ -19,13 +19,36 @@
 // are drawn before every stroke (under them), in any colour; faces composite through the A-buffer
 // (frame_renderer.h), so a frame with faces keeps the depth sort.
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "render/framebuffer.h"
 #include "render/line_rasterizer.h"
 #include "scene/scene.h"
 
 namespace ndr {
+
+// The 8 × 8-pixel blocks of a tile where every pixel's transmittance is below kOpaque = 2⁻²⁴:
+// there the strokes still to come may be skipped. A pixel with T < 2⁻²⁴ is C = c̄·(1 − T) + C₀·T;
+// later strokes only make T smaller, which moves C by less than T·|C₀ − c̄| < 2⁻²⁴ — float
+// rounding. The middle of a dense wireframe (a 20-cube's thousands of strokes a pixel) reaches it
+// long before its last stroke. scan() finds the blocks (the caller rescans every so many
+// strokes); covers() says whether a stroke's reach lies inside them.
+class OpaqueBlocks {
+ public:
+  static constexpr int kBlock = 8;
+  static constexpr float kOpaque = 0x1p-24f;
+
+  explicit OpaqueBlocks(const PixelRect& tile);  // at most 64 blocks wide
+  void scan(const float* plane, int plane_width);
+  bool covers(const PreparedStroke& stroke) const;
+
+ private:
+  PixelRect tile_;
+  int blocks_x_ = 0, blocks_y_ = 0;
+  std::vector<std::uint64_t> rows_;  // per block row, bit bx: block bx is opaque
+};
 
 // The one straight colour of every edge and vertex dot the scene draws, or nullopt.
 std::optional<LinearRgb> one_stroke_color(const Scene& scene);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "render/frame_renderer.h"
 #include "render/line_rasterizer.h"
@@ -137,6 +138,34 @@ TEST(StrokeTransmittance, TrailsOfAnotherColourStayUnderTheStrokes) {
   scene.objects[0].trails.push_back(trail);
   const Pictures p = render_both(scene, 7, false, 1);
   EXPECT_LE(max_difference(p.fast, p.ordered), bound(192 + 8 * 4));
+}
+
+TEST(StrokeTransmittance, OpaqueBlocksCoverOnlyStrokesInsideThem) {
+  // A 64 × 40 tile at (64, 32) of a 160 × 96 plane; the pixels x < 100 of it are opaque
+  // (T = 2⁻²⁵, below 2⁻²⁴), except one pixel at (70, 50) at T = 2⁻²³.
+  const int width = 160;
+  std::vector<float> plane(std::size_t(width) * 96, 1.0f);
+  const PixelRect tile{64, 32, 128, 72};
+  for (int y = tile.y0; y < tile.y1; ++y)
+    for (int x = tile.x0; x < 100; ++x) plane[std::size_t(y) * width + x] = 0x1p-25f;
+  plane[std::size_t(50) * width + 70] = 0x1p-23f;
+  OpaqueBlocks blocks(tile);
+  const CoverageProfile profile(0.5f, 2);  // reach 1.5 px
+  const auto stroke = [&](double x0, double y0, double x1, double y1) {
+    return *prepare_stroke(width, 96, profile, {x0, y0, {1, 1, 1, 1}, 0},
+                           {x1, y1, {1, 1, 1, 1}, 0});
+  };
+  EXPECT_FALSE(blocks.covers(stroke(80, 40, 90, 45)));  // nothing scanned yet
+  blocks.scan(plane.data(), width);
+  // Blocks of 8 × 8 from x = 64: 64–71 holds the one clear pixel (rows 48–55), 72–79, 80–87 and
+  // 88–95 are opaque; 96–103 is not (x ≥ 100 are clear).
+  EXPECT_TRUE(blocks.covers(stroke(80, 40, 90, 45)));
+  EXPECT_TRUE(blocks.covers(stroke(75, 60, 93, 70)));
+  EXPECT_FALSE(blocks.covers(stroke(80, 40, 95, 45)));  // reaches x = 96 with its cap
+  EXPECT_FALSE(blocks.covers(stroke(66, 50, 80, 50)));  // the block of the clear pixel
+  EXPECT_TRUE(blocks.covers(stroke(66, 36, 80, 40)));   // the block above it is opaque
+  EXPECT_TRUE(blocks.covers(stroke(10, 10, 30, 20)));   // outside the tile: nothing to draw there
+  EXPECT_FALSE(blocks.covers(stroke(30, 50, 90, 50)));  // enters from the left, crossing x = 64–71
 }
 
 // Every stroke of the draw list drawn whole over one framebuffer, in order: the picture the tiles
