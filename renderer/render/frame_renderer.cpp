@@ -34,6 +34,12 @@ FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_o
       chain_(scene.camera, scene.dim),
       framing_(fit_framing(scene, chain_, framing_options)),
       trails_(scene, chain_, framing_) {
+  for (const SceneObject& object : scene.objects) {
+    if (object.style.face_opacity > 0 && !object.mesh.faces.empty()) {
+      tile_ = kFaceTile;
+      mark_tile_strokes_ = kMarkTileStrokes * kFaceTile * kFaceTile / (kTile * kTile);
+    }
+  }
   if (fast_paths == FastPaths::kAll) {
     one_face_color_ = one_face_color(scene);
     one_stroke_color_ = one_stroke_color(scene);
@@ -219,7 +225,7 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> FrameRenderer::item_stroke(
 void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
                               int threads) const {
   const int width = framebuffer.width(), height = framebuffer.height();
-  const int tiles_x = (width + kTile - 1) / kTile, tiles_y = (height + kTile - 1) / kTile;
+  const int tiles_x = (width + tile_ - 1) / tile_, tiles_y = (height + tile_ - 1) / tile_;
   const std::size_t tiles = std::size_t(tiles_x) * tiles_y;
   workspace.tile_dots.resize(tiles);
   workspace.tile_faces.resize(tiles);
@@ -236,10 +242,10 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   });
   for (const std::uint32_t f : by_depth) {
     const PreparedFace& face = workspace.faces[f];
-    const int x0 = std::clamp(static_cast<int>(face.x0) / kTile, 0, tiles_x - 1);
-    const int x1 = std::clamp(static_cast<int>(face.x1) / kTile, 0, tiles_x - 1);
-    const int y0 = std::clamp(static_cast<int>(face.y0) / kTile, 0, tiles_y - 1);
-    const int y1 = std::clamp(static_cast<int>(face.y1) / kTile, 0, tiles_y - 1);
+    const int x0 = std::clamp(static_cast<int>(face.x0) / tile_, 0, tiles_x - 1);
+    const int x1 = std::clamp(static_cast<int>(face.x1) / tile_, 0, tiles_x - 1);
+    const int y0 = std::clamp(static_cast<int>(face.y0) / tile_, 0, tiles_y - 1);
+    const int y1 = std::clamp(static_cast<int>(face.y1) / tile_, 0, tiles_y - 1);
     for (int ty = y0; ty <= y1; ++ty)
       for (int tx = x0; tx <= x1; ++tx)
         workspace.tile_faces[std::size_t(ty) * tiles_x + tx].push_back(f);
@@ -252,7 +258,7 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
     if (covers_nothing(*dot.profile)) continue;
     const auto s = prepare_stroke(width, height, *dot.profile, dot.centre, dot.centre);
     if (!s) continue;
-    for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
+    for_each_tile(*s, tile_, tiles_x, tiles_y, [&](int tx, int ty) {
       workspace.tile_dots[std::size_t(ty) * tiles_x + tx].push_back(static_cast<std::uint32_t>(i));
     });
   }
@@ -335,7 +341,7 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
       if (keep)
         workspace.pass_strokes[pos - first] = {s ? *s : PreparedStroke{}, s ? profile : nullptr};
       if (!s) continue;
-      for_each_tile(*s, kTile, tiles_x, tiles_y,
+      for_each_tile(*s, tile_, tiles_x, tiles_y,
                     [&](int tx, int ty) { ++counts[std::size_t(ty) * tiles_x + tx]; });
     }
   });
@@ -364,7 +370,7 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
         s = prepare(pos, own_scratch, profile);
       }
       if (!s) continue;
-      for_each_tile(*s, kTile, tiles_x, tiles_y, [&](int tx, int ty) {
+      for_each_tile(*s, tile_, tiles_x, tiles_y, [&](int tx, int ty) {
         const std::size_t k = entry[std::size_t(ty) * tiles_x + tx]++;
         workspace.binned_positions[k] = static_cast<std::uint32_t>(pos);
         if (keep) workspace.binned_strokes[k] = {*s, profile};
@@ -400,16 +406,16 @@ void FrameRenderer::draw_tile(int tx, int ty, bool first_pass, const FrameWorksp
                               Framebuffer& framebuffer, std::vector<double>& scratch,
                               const TileBuffers& buffers) const {
   const int width = framebuffer.width(), height = framebuffer.height();
-  const int tiles_x = (width + kTile - 1) / kTile;
-  const PixelRect rect{tx * kTile, ty * kTile, std::min(width, (tx + 1) * kTile),
-                       std::min(height, (ty + 1) * kTile)};
+  const int tiles_x = (width + tile_ - 1) / tile_;
+  const PixelRect rect{tx * tile_, ty * tile_, std::min(width, (tx + 1) * tile_),
+                       std::min(height, (ty + 1) * tile_)};
   const std::size_t tile = std::size_t(ty) * tiles_x + tx;
   const std::size_t dots = first_pass ? workspace.tile_dots[tile].size() : 0;
   const std::size_t strokes = binned_count(workspace, tile);
   if (first_pass) framebuffer.restore(rect.x0, rect.y0, rect.x1, rect.y1);
   // Past kMarkTileStrokes strokes and dots the tile is marked whole: so many cover most of it,
   // and marking each one's rows would cost more than restoring the few pixels they leave clean.
-  const bool marked = dots + strokes > kMarkTileStrokes;
+  const bool marked = dots + strokes > mark_tile_strokes_;
   if (marked) framebuffer.mark_dirty(rect.x0, rect.y0, rect.x1, rect.y1);
   if (first_pass) {
     for (std::uint32_t i : workspace.tile_dots[tile]) {

@@ -9,16 +9,16 @@
 //   → trails → edges and vertex dots, far to near, over the background             (rasterize)
 //   → the overlay's text and legends, over everything                 (overlay_raster.h)
 //
-// The rasteriser works tile by tile (kTile × kTile pixels): every stroke is first binned into
-// the tiles it may touch, in drawing order; then each tile is cleared and its strokes drawn while
-// its pixels stay in cache. The picture is the same as drawing every stroke over the whole frame
-// in order (each pixel sees the same strokes in the same order), only the memory traffic differs.
-// "Cleared" means restored from the framebuffer's previous frame: only the pixels that frame
-// drew are written (the dirty set, framebuffer.h), so the picture is the same whatever the
-// framebuffer held before. A frame of more than kPreparedLimit strokes (a 17-cube and up) is
-// binned and drawn in passes of that many, in drawing order, each over every tile: each pixel
-// still sees its strokes in order, and memory stays bounded. Binning runs on the tile threads,
-// each binning one contiguous part of the pass, so the order is kept there too.
+// The rasteriser works tile by tile (kTile × kTile pixels, kFaceTile in a scene with faces): every
+// stroke is first binned into the tiles it may touch, in drawing order; then each tile is cleared
+// and its strokes drawn while its pixels stay in cache. The picture is the same as drawing every
+// stroke over the whole frame in order (each pixel sees the same strokes in the same order), only
+// the memory traffic differs. "Cleared" means restored from the framebuffer's previous frame: only
+// the pixels that frame drew are written (the dirty set, framebuffer.h), so the picture is the same
+// whatever the framebuffer held before. A frame of more than kPreparedLimit strokes (a 17-cube and
+// up) is binned and drawn in passes of that many, in drawing order, each over every tile: each
+// pixel still sees its strokes in order, and memory stays bounded. Binning runs on the tile
+// threads, each binning one contiguous part of the pass, so the order is kept there too.
 //
 // Strokes of one straight colour (stroke_transmittance.h; one_stroke_color, decided once at
 // construction, and no face in the frame): "over" then commutes, so the draw list is not sorted
@@ -130,12 +130,21 @@ struct FrameWorkspace {
 
 class FrameRenderer {
  public:
-  static constexpr int kTile = 128;  // 128 × 128 float RGBA pixels: 256 KiB, inside an L2 cache
+  // 256 × 256 pixels: 1 MiB of float RGBA, 256 KiB of transmittance. Measured on 2026-12-23
+  // against 128 (bench_render, one core): 8.44× cairo for the 12-cube against 7.70×, 3.38× for
+  // the default scene against 3.31× — a stroke is cut into fewer tiles' pieces, each of which
+  // repeats the stroke's set-up.
+  static constexpr int kTile = 256;
+  // Tiles of a scene that draws faces: the A-buffer's bands span a tile, and at 256 px the
+  // general path (faces of several colours) measured 0.21× cairo against 0.35× at 128.
+  static constexpr int kFaceTile = 128;
   // A tile with more strokes (and trail dots) than this is marked dirty whole, not stroke by
-  // stroke (draw_tile): so many strokes cover most of it anyway.
-  static constexpr std::size_t kMarkTileStrokes = 24;
+  // stroke (draw_tile): so many strokes cover most of it anyway. (24 for tiles of 128 px.)
+  static constexpr std::size_t kMarkTileStrokes = 96;  // for kTile; a quarter for kFaceTile
   // Tiles drawn on different threads mark and restore different cells of the dirty set.
   static_assert(kTile % Framebuffer::kDirtyRows == 0 && kTile % Framebuffer::kDirtyColumns == 0);
+  static_assert(kFaceTile % Framebuffer::kDirtyRows == 0 &&
+                kFaceTile % Framebuffer::kDirtyColumns == 0 && kTile % kFaceTile == 0);
   // The most strokes binned and kept prepared at once (FrameWorkspace::binned_strokes): 2^20
   // strokes of 80 bytes (with their profiles), 80 MiB and more where strokes span tiles, and as
   // much again while binning. A frame with more strokes and no faces is drawn in passes of this
@@ -293,7 +302,9 @@ class FrameRenderer {
   ProjectionChain chain_;
   Framing framing_;
   TrailPaths trails_;
-  std::optional<LinearRgb> one_face_color_;    // set: the fast path (face_transmittance.h)
+  std::optional<LinearRgb> one_face_color_;  // set: the fast path (face_transmittance.h)
+  int tile_ = kTile;                         // kTile, or kFaceTile when the scene draws faces
+  std::size_t mark_tile_strokes_ = kMarkTileStrokes;
   std::optional<LinearRgb> one_stroke_color_;  // set: the strokes' (stroke_transmittance.h)
   std::vector<ObjectProfiles> profiles_;
   std::vector<std::uint32_t>

@@ -184,7 +184,7 @@ Scene trailing_cube(int width, int height) {
 }
 
 TEST(FramebufferDirtySet, AFrameOverAnotherIsTheFrameAlone) {
-  // 300×200: tiles of 128 px, the last ones partial.
+  // 300×200: two tiles of FrameRenderer::kTile (256 px), the second partial.
   const Scene scene = trailing_cube(300, 200);
   for (const bool depth : {false, true}) {
     SCOPED_TRACE(depth ? "with depth" : "without depth");
