@@ -5,10 +5,6 @@
 
 namespace ndr {
 
-namespace {
-bool same(const LinearRgb& p, const LinearRgb& q) { return p.r == q.r && p.g == q.g && p.b == q.b; }
-}  // namespace
-
 std::optional<LinearRgb> one_face_color(const Scene& scene) {
   std::optional<LinearRgb> color;
   for (const SceneObject& object : scene.objects) {
@@ -18,9 +14,9 @@ std::optional<LinearRgb> one_face_color(const Scene& scene) {
     // only when k is 0 or the two colours are equal.
     const bool hue = style.depth_cue == DepthCue::kHue && style.depth_cue_strength > 0;
     const auto add = [&](const LinearRgb& c) {
-      if (hue && !same(c, style.depth_color)) return false;
+      if (hue && c != style.depth_color) return false;
       if (!color) color = c;
-      return same(*color, c);
+      return *color == c;
     };
     if (object.face_colors.empty()) {
       if (!add(style.face_color)) return std::nullopt;

@@ -8,10 +8,6 @@
 
 namespace ndr {
 
-namespace {
-bool same(const LinearRgb& p, const LinearRgb& q) { return p.r == q.r && p.g == q.g && p.b == q.b; }
-}  // namespace
-
 std::optional<LinearRgb> one_stroke_color(const Scene& scene) {
   std::optional<LinearRgb> color;
   for (const SceneObject& object : scene.objects) {
@@ -20,9 +16,9 @@ std::optional<LinearRgb> one_stroke_color(const Scene& scene) {
     // only when k is 0 or the two colours are equal.
     const bool hue = style.depth_cue == DepthCue::kHue && style.depth_cue_strength > 0;
     const auto add = [&](const LinearRgb& c) {
-      if (hue && !same(c, style.depth_color)) return false;
+      if (hue && c != style.depth_color) return false;
       if (!color) color = c;
-      return same(*color, c);
+      return *color == c;
     };
     const auto add_all = [&](const std::vector<LinearRgb>& per_item, const LinearRgb& common) {
       if (per_item.empty()) return add(common);

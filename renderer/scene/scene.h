@@ -24,6 +24,7 @@ namespace ndr {
 
 struct LinearRgb {
   float r = 0, g = 0, b = 0;
+  friend bool operator==(const LinearRgb&, const LinearRgb&) = default;  // by value (−0 == +0)
 };
 
 // Edge and WireMesh (vertices and edges in the object's own frame) are in geometry/wire_mesh.h.

@@ -38,15 +38,16 @@ Scene one_colour_cube(int n, int width, int height, float vertex_radius) {
   return scene;
 }
 
-struct Pictures {
+struct StrokePictures {
   Framebuffer fast, ordered;
 };
 
-Pictures render_both(const Scene& scene, int frame, bool with_depth, int threads) {
+StrokePictures render_fast_and_ordered(const Scene& scene, int frame, bool with_depth,
+                                       int threads) {
   const FrameRenderer fast(scene), ordered(scene, {}, FrameRenderer::FastPaths::kNone);
   EXPECT_TRUE(fast.stroke_transmittance_color().has_value());
   EXPECT_FALSE(ordered.stroke_transmittance_color().has_value());
-  Pictures p;
+  StrokePictures p;
   FrameWorkspace w1, w2;
   fast.render(frame, w1, p.fast, with_depth, threads);
   ordered.render(frame, w2, p.ordered, with_depth, threads);
@@ -54,10 +55,10 @@ Pictures render_both(const Scene& scene, int frame, bool with_depth, int threads
 }
 
 // stroke_transmittance.h's bound for n strokes at a pixel: (7n + 4)·2⁻²⁴ per channel.
-float bound(int strokes) { return (7.0f * strokes + 4.0f) * std::ldexp(1.0f, -24); }
+float layer_bound(int strokes) { return (7.0f * strokes + 4.0f) * std::ldexp(1.0f, -24); }
 
 // Pixels that differ from the background by more than 0.02 in red.
-int drawn_pixels(const Framebuffer& fb) {
+int stroke_pixels(const Framebuffer& fb) {
   int n = 0;
   for (int y = 0; y < fb.height(); ++y)
     for (int x = 0; x < fb.width(); ++x) n += std::abs(fb.at(x, y).r - 0.1f) > 0.02f;
@@ -99,14 +100,14 @@ TEST(StrokeTransmittance, ManyStrokesOfOneColourMatchTheOrderedPicture) {
   for (const int threads : {1, 2}) {
     for (const int frame : {0, 5}) {
       const Scene scene = one_colour_cube(8, 300, 200, 1.5f);
-      const Pictures p = render_both(scene, frame, false, threads);
+      const StrokePictures p = render_fast_and_ordered(scene, frame, false, threads);
       const float worst = max_difference(p.fast, p.ordered);
       std::printf("threads %d, frame %d: worst channel difference %.3g (bound %.3g)\n", threads,
-                  frame, worst, bound(1280));
-      EXPECT_LE(worst, bound(1280));
+                  frame, worst, layer_bound(1280));
+      EXPECT_LE(worst, layer_bound(1280));
       // The strokes are drawn, and pile up: a fifth of the picture is covered, and the middle is
       // far brighter than one stroke (opacity 0.3) could make it.
-      EXPECT_GT(drawn_pixels(p.fast), 300 * 200 / 5);
+      EXPECT_GT(stroke_pixels(p.fast), 300 * 200 / 5);
       EXPECT_GT(p.fast.at(150, 100).a, 0.9f);
     }
   }
@@ -117,8 +118,8 @@ TEST(StrokeTransmittance, DepthPlaneKeepsTheOrderedTilesAndTheNearestDepth) {
   // list is left in scene order: the colours agree within rounding, the depths exactly (a
   // minimum does not depend on the order).
   const Scene scene = one_colour_cube(7, 200, 150, 0.0f);
-  const Pictures p = render_both(scene, 3, true, 1);
-  EXPECT_LE(max_difference(p.fast, p.ordered), bound(448));
+  const StrokePictures p = render_fast_and_ordered(scene, 3, true, 1);
+  EXPECT_LE(max_difference(p.fast, p.ordered), layer_bound(448));
   ASSERT_TRUE(p.fast.has_depth() && p.ordered.has_depth());
   int differing_depths = 0;
   for (int y = 0; y < 150; ++y)
@@ -136,8 +137,8 @@ TEST(StrokeTransmittance, TrailsOfAnotherColourStayUnderTheStrokes) {
   trail.color = {1.0f, 0.2f, 0.1f};
   trail.dot_radius_px = 3.0f;
   scene.objects[0].trails.push_back(trail);
-  const Pictures p = render_both(scene, 7, false, 1);
-  EXPECT_LE(max_difference(p.fast, p.ordered), bound(192 + 8 * 4));
+  const StrokePictures p = render_fast_and_ordered(scene, 7, false, 1);
+  EXPECT_LE(max_difference(p.fast, p.ordered), layer_bound(192 + 8 * 4));
 }
 
 TEST(StrokeTransmittance, OpaqueBlocksCoverOnlyStrokesInsideThem) {
@@ -218,7 +219,7 @@ TEST(StrokeTransmittance, PassesOfOneColourComposeOverEachOther) {
   cube.style.vertex_radius_px = 0.0f;
   cube.style.depth_cue = DepthCue::kFade;
   scene.objects.push_back(std::move(cube));
-  const Pictures p = render_both(scene, 1, false, 2);
+  const StrokePictures p = render_fast_and_ordered(scene, 1, false, 2);
   const float worst = max_difference(p.fast, p.ordered);
   std::printf("17-cube: worst channel difference %.3g\n", worst);
   EXPECT_LE(worst, 1e-3f);
