@@ -92,6 +92,10 @@ bool OpaqueBlocks::covers(const PreparedStroke& s) const {
 
 void resolve_stroke_transmittance(float* plane, Framebuffer& framebuffer, const PixelRect& rect,
                                   const LinearRgb& color) {
+  // No branch on T = 1: there c̄·0 + C·1 is C exactly (channels are ≥ 0), and a branch that
+  // mispredicts costs more than the four multiply-adds (one vector of four floats).
+  using Float4 = float __attribute__((vector_size(16)));
+  const Float4 c_bar{color.r, color.g, color.b, 1.0f};
   const std::size_t width = static_cast<std::size_t>(framebuffer.width());
   float* const pixels = framebuffer.data();
   for (int y = rect.y0; y < rect.y1; ++y) {
@@ -99,13 +103,11 @@ void resolve_stroke_transmittance(float* plane, Framebuffer& framebuffer, const 
     float* const row = pixels + 4 * std::size_t(y) * width;
     for (int x = rect.x0; x < rect.x1; ++x) {
       const float t = t_row[x];
-      if (t == 1.0f) continue;
-      float* p = row + 4 * std::size_t(x);
-      const float covered = 1.0f - t;
-      p[0] = color.r * covered + p[0] * t;
-      p[1] = color.g * covered + p[1] * t;
-      p[2] = color.b * covered + p[2] * t;
-      p[3] = covered + p[3] * t;
+      float* const p = row + 4 * std::size_t(x);
+      Float4 c;
+      __builtin_memcpy(&c, p, sizeof c);
+      c = c_bar * (1.0f - t) + c * t;
+      __builtin_memcpy(p, &c, sizeof c);
       t_row[x] = 1.0f;
     }
   }
