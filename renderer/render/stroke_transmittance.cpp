@@ -63,10 +63,12 @@ void OpaqueBlocks::scan(const float* plane, int plane_width) {
       if (opaque) mask |= std::uint64_t{1} << bx;
     }
     rows_[static_cast<std::size_t>(by)] = mask;
+    any_ = any_ || mask != 0;
   }
 }
 
 bool OpaqueBlocks::covers(const PreparedStroke& s) const {
+  if (!any_) return false;
   // The pixels whose centres lie within the reach of the stroke's bounding box (a superset of
   // those it may change), as blocks of the tile.
   const float bx = s.ax + s.dx, by = s.ay + s.dy;

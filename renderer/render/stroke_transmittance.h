@@ -48,6 +48,7 @@ class OpaqueBlocks {
   PixelRect tile_;
   int blocks_x_ = 0, blocks_y_ = 0;
   std::vector<std::uint64_t> rows_;  // per block row, bit bx: block bx is opaque
+  bool any_ = false;                 // some block is
 };
 
 // The one straight colour of every edge and vertex dot the scene draws, or nullopt.
