@@ -62,6 +62,8 @@ class JsonDocument {
   static std::string escape(std::string_view token);
   // How a message names the value at `pointer` (as JsonValue::name; "" → "the value").
   static std::string value_name(const std::string& pointer);
+  // The same for the value at `where` (its json_path).
+  static std::string value_name(const SourceLocation& where) { return value_name(where.json_path); }
 
  private:
   friend class JsonValue;

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/ascii_lower.h"
 #include "core/error.h"
 #include "core/input_file.h"
 #include "geometry/token_lines.h"
@@ -22,12 +23,6 @@ namespace {
 const std::set<std::string> kImageExtensions = {".png", ".jpg", ".jpeg", ".pgm", ".pnm",
                                                 ".ppm", ".tif", ".tiff", ".bmp", ".exr",
                                                 ".hdr", ".tga", ".gif",  ".webp"};
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 SourceLocation at(const fs::path& file, int line = 0, int column = 0) {
   SourceLocation where;
@@ -99,7 +94,7 @@ std::vector<fs::path> image_files(const fs::path& folder) {
   for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
     const std::string name = entry.path().filename().string();
     if (name.empty() || name[0] == '.' ||
-        !kImageExtensions.count(lower(entry.path().extension().string())))
+        !kImageExtensions.count(ascii_lower(entry.path().extension().string())))
       continue;
     check_image_file(entry);
     files.push_back(entry.path());

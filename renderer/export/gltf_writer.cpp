@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/ascii_lower.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 
@@ -249,11 +250,6 @@ bool stream_used(const LineMesh& mesh, std::size_t s, bool positions) {
   });
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return std::tolower(ch); });
-  return s;
-}
-
 }  // namespace
 
 std::size_t gltf_buffer_bytes(const LineAnimation& a) {
@@ -479,7 +475,7 @@ void build_gltf_model(const LineAnimation& a, tg::Model& m) {
 }
 
 void check_gltf_output_path(const fs::path& path) {
-  const std::string ext = lower(path.extension().string());
+  const std::string ext = ascii_lower(path.extension().string());
   if (ext != ".glb" && ext != ".gltf") {
     throw InputError("-o " + path.string() +
                      ": the output must end in .glb (binary) or .gltf (JSON)");
@@ -493,7 +489,7 @@ void check_gltf_output_path(const fs::path& path) {
 
 void write_gltf(const LineAnimation& animation, const fs::path& path) {
   check_gltf_output_path(path);
-  const std::string ext = lower(path.extension().string());
+  const std::string ext = ascii_lower(path.extension().string());
 
   tg::Model model;
   build_gltf_model(animation, model);

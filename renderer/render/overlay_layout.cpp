@@ -9,6 +9,7 @@
 
 #include "core/number_text.h"
 #include "core/srgb.h"
+#include "render/cairo_deleters.h"
 #include "render/text_font.h"
 #include "scene/color_map.h"
 #include "scene/overlay_builder.h"
@@ -16,10 +17,6 @@
 namespace ndr {
 
 namespace {
-
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
 
 // Measures text with the overlay's font (a 1×1 surface: only the metrics are used).
 class TextMeasure {
@@ -44,7 +41,7 @@ class TextMeasure {
   }
 
  private:
-  std::unique_ptr<cairo_t, ContextDeleter> cr_;
+  std::unique_ptr<cairo_t, CairoContextDeleter> cr_;
 };
 
 LinearRgb text_color(const Scene& scene) {

@@ -6,18 +6,12 @@
 #include <string>
 
 #include "core/error.h"
+#include "render/cairo_deleters.h"
 #include "scene/color_map.h"
 
 namespace ndr {
 
-namespace {
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-}  // namespace
+namespace {}  // namespace
 
 void draw_overlay(const std::vector<OverlayMark>& marks, Framebuffer& framebuffer) {
   std::vector<LinearRgb> row_colors;
@@ -26,10 +20,10 @@ void draw_overlay(const std::vector<OverlayMark>& marks, Framebuffer& framebuffe
     const int w = std::min(b.x1, framebuffer.width()) - b.x0;
     const int h = std::min(b.y1, framebuffer.height()) - b.y0;
     if (w <= 0 || h <= 0 || b.x0 < 0 || b.y0 < 0 || !(m.alpha > 0)) continue;
-    std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+    std::unique_ptr<cairo_surface_t, CairoSurfaceDeleter> surface(
         cairo_image_surface_create(CAIRO_FORMAT_A8, w, h));
     {
-      std::unique_ptr<cairo_t, ContextDeleter> cr(cairo_create(surface.get()));
+      std::unique_ptr<cairo_t, CairoContextDeleter> cr(cairo_create(surface.get()));
       cairo_translate(cr.get(), -b.x0, -b.y0);
       cairo_set_source_rgba(cr.get(), 0, 0, 0, 1);
       draw_overlay_mark(cr.get(), m);

@@ -9,11 +9,12 @@
 #include <memory>
 #include <vector>
 
+#include "render/png_signature.h"
+
 namespace ndr {
 
 namespace {
 
-constexpr std::array<unsigned char, 8> kSignature{0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
 constexpr std::uint32_t kMaxChunkLength = 0x7FFFFFFF;  // PNG spec: lengths fit in 31 bits
 // libpng's default user limits (PNG_USER_WIDTH_MAX, PNG_USER_HEIGHT_MAX): beyond them it refuses
 // the file with its own message, so they are refused here first.
@@ -227,7 +228,7 @@ std::optional<std::string> png_structure_problem(const std::filesystem::path& pa
   const std::uint64_t size = static_cast<std::uint64_t>(in.tellg());
   std::array<unsigned char, 8> header{};
   in.seekg(0);
-  if (!in.read(reinterpret_cast<char*>(header.data()), header.size()) || header != kSignature) {
+  if (!in.read(reinterpret_cast<char*>(header.data()), header.size()) || header != kPngSignature) {
     return std::nullopt;  // not a PNG
   }
   const std::string file_size = " (the file has " + std::to_string(size) + " bytes)";
@@ -301,7 +302,7 @@ PngHeaderResult read_png_header(const std::filesystem::path& path) {
   unsigned char d[33];
   in.read(reinterpret_cast<char*>(d), sizeof d);
   const std::streamsize got = in ? std::streamsize(sizeof d) : in.gcount();
-  if (got < 8 || !std::equal(kSignature.begin(), kSignature.end(), d)) return result;
+  if (got < 8 || !std::equal(kPngSignature.begin(), kPngSignature.end(), d)) return result;
   result.status = PngHeaderStatus::kBad;
   if (got < 33) {
     result.problem = "the file ends inside its IHDR chunk";

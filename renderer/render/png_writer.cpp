@@ -5,12 +5,11 @@
 #include <string>
 
 #include "core/error.h"
+#include "render/png_signature.h"
 
 namespace ndr {
 
 namespace {
-
-constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
 
 void put32(std::uint8_t* p, std::uint32_t v) {
   p[0] = std::uint8_t(v >> 24);
@@ -48,7 +47,8 @@ PngWriter::PngWriter(AtomicFile& file, const PngFormat& format) : file_(file), f
   row_.assign(row_bytes_ + 1, 0);
   filtered_.assign(row_bytes_ + 1, 0);
   out_.resize(kIdatBytes);
-  file_.write(std::string_view(reinterpret_cast<const char*>(kSignature), sizeof kSignature));
+  file_.write(
+      std::string_view(reinterpret_cast<const char*>(kPngSignature.data()), kPngSignature.size()));
   std::uint8_t ihdr[13];
   put32(ihdr, std::uint32_t(format.width));
   put32(ihdr + 4, std::uint32_t(format.height));

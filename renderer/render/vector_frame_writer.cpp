@@ -17,6 +17,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/srgb.h"
+#include "render/cairo_deleters.h"
 #include "render/depth_cue.h"
 #include "render/overlay_layout.h"
 #include "scene/color_map.h"
@@ -142,13 +143,6 @@ extern "C" cairo_status_t write_to_target(void* closure, const unsigned char* da
   }
   return CAIRO_STATUS_SUCCESS;
 }
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
 
 void draw_paths(cairo_t* cr, const Scene& scene, const std::vector<VectorPath>& paths) {
   const ImageSettings& im = scene.image;
@@ -362,7 +356,7 @@ void write_vector_frame(const FrameRenderer& renderer, int frame, FrameWorkspace
   AtomicFile file(target);
   std::string svg;
   StreamTarget stream{&file, format == VectorFormat::kSvg ? &svg : nullptr, nullptr};
-  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+  std::unique_ptr<cairo_surface_t, CairoSurfaceDeleter> surface(
       format == VectorFormat::kSvg
           ? cairo_svg_surface_create_for_stream(write_to_target, &stream, scene.image.width,
                                                 scene.image.height)
@@ -376,7 +370,7 @@ void write_vector_frame(const FrameRenderer& renderer, int frame, FrameWorkspace
                                    "2000-01-01T00:00:00Z");
   }
   {
-    std::unique_ptr<cairo_t, ContextDeleter> cr(cairo_create(surface.get()));
+    std::unique_ptr<cairo_t, CairoContextDeleter> cr(cairo_create(surface.get()));
     draw_paths(cr.get(), scene, paths);
     draw_overlay_marks(cr.get(), marks);
     if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) {

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdio>
 
+#include "core/ascii_lower.h"
 #include "core/error.h"
 
 namespace ndr {
@@ -11,12 +12,6 @@ namespace ndr {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
 
 // "0.02 0.02 0.03" as ffmpeg's colour syntax, 0xRRGGBB.
 std::string ffmpeg_color(const float rgb[3]) {
@@ -40,7 +35,7 @@ const char* kBt709Scale =
 }  // namespace
 
 std::optional<VideoFormat> video_format_for(const fs::path& file) {
-  const std::string ext = lower(file.extension().string());
+  const std::string ext = ascii_lower(file.extension().string());
   if (ext == ".mp4") return VideoFormat::kMp4;
   if (ext == ".webm") return VideoFormat::kWebm;
   if (ext == ".mov") return VideoFormat::kMov;

@@ -12,10 +12,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string name_of(const SourceLocation& where) {
-  return JsonDocument::value_name(where.json_path);
-}
-
 std::vector<TurnPlane> planes(int n, const PlaneAngleListDescription& list, double to_radians) {
   std::vector<TurnPlane> out;
   const std::string axes = "an axis 0 … " + std::to_string(n - 1) +
@@ -23,8 +19,8 @@ std::vector<TurnPlane> planes(int n, const PlaneAngleListDescription& list, doub
   for (const PlaneAngleDescription& p : list.planes) {
     for (const auto& [axis, where] : {std::pair{p.i, p.i_where}, std::pair{p.j, p.j_where}})
       if (axis < 0 || axis >= n)
-        throw InputError(where,
-                         name_of(where) + " is " + std::to_string(axis) + "; expected " + axes);
+        throw InputError(where, JsonDocument::value_name(where) + " is " + std::to_string(axis) +
+                                    "; expected " + axes);
     if (p.i == p.j)
       throw InputError(p.where, "this plane is [" + std::to_string(p.i) + ", " +
                                     std::to_string(p.j) + "]; expected two different axes");
@@ -64,17 +60,20 @@ Easing build_easing(const EaseDescription& e) {
                      "unknown easing \"" + printable(*e.name) + "\"; expected " + expected);
   }
   if (e.bezier.size() != 4)
-    throw InputError(e.where, name_of(e.where) + " has " + std::to_string(e.bezier.size()) +
-                                  " numbers; expected " + expected);
+    throw InputError(e.where, JsonDocument::value_name(e.where) + " has " +
+                                  std::to_string(e.bezier.size()) + " numbers; expected " +
+                                  expected);
   for (const int k : {0, 2})
     if (!(e.bezier[k] >= 0 && e.bezier[k] <= 1))
-      throw InputError(e.where, "x" + std::to_string(k / 2 + 1) + " of " + name_of(e.where) +
-                                    " is " + number_text(e.bezier[k], 10) + "; expected " +
-                                    expected + " (so that the timing never runs backwards)");
+      throw InputError(e.where, "x" + std::to_string(k / 2 + 1) + " of " +
+                                    JsonDocument::value_name(e.where) + " is " +
+                                    number_text(e.bezier[k], 10) + "; expected " + expected +
+                                    " (so that the timing never runs backwards)");
   for (const int k : {1, 3})
     if (!(std::abs(e.bezier[k]) <= 1e6))
-      throw InputError(e.where, "y" + std::to_string(k / 2 + 1) + " of " + name_of(e.where) +
-                                    " is " + number_text(e.bezier[k], 10) +
+      throw InputError(e.where, "y" + std::to_string(k / 2 + 1) + " of " +
+                                    JsonDocument::value_name(e.where) + " is " +
+                                    number_text(e.bezier[k], 10) +
                                     "; expected a number of at most 1e6 in magnitude");
   return Easing::cubic_bezier(e.bezier[0], e.bezier[1], e.bezier[2], e.bezier[3]);
 }

@@ -15,17 +15,10 @@ namespace {
 constexpr double kMaxFontSize = 1000;  // px
 constexpr double kMaxOffset = 1e5;     // px
 
-std::string name_of(const SourceLocation& where) {
-  return JsonDocument::value_name(where.json_path);
-}
-
-[[noreturn]] void fail(const SourceLocation& where, const std::string& message) {
-  throw InputError(where, message);
-}
-
 float in_range(const Located<double>& v, double lo, double hi, const std::string& expected) {
   if (!(v.value >= lo && v.value <= hi))
-    fail(v.where, name_of(v.where) + " is " + number_text(v.value, 10) + "; expected " + expected);
+    throw InputError(v.where, JsonDocument::value_name(v.where) + " is " +
+                                  number_text(v.value, 10) + "; expected " + expected);
   return static_cast<float>(v.value);
 }
 
@@ -39,9 +32,10 @@ const char* const kAnchorNames[] = {"top-left", "top",         "top-right", "lef
 Anchor anchor(const Located<std::string>& v) {
   for (int i = 0; i < 9; ++i)
     if (v.value == kAnchorNames[i]) return static_cast<Anchor>(i);
-  fail(v.where, "unknown anchor \"" + printable(v.value) +
-                    "\"; expected one of top-left, top, top-right, left, center, right, "
-                    "bottom-left, bottom, bottom-right");
+  throw InputError(v.where,
+                   "unknown anchor \"" + printable(v.value) +
+                       "\"; expected one of top-left, top, top-right, left, center, right, "
+                       "bottom-left, bottom, bottom-right");
 }
 
 OverlayPlacement placement(const OverlayItemDescription& d, Anchor fallback) {
@@ -49,9 +43,9 @@ OverlayPlacement placement(const OverlayItemDescription& d, Anchor fallback) {
   if (d.anchor) p.anchor = anchor(*d.anchor);
   if (d.offset) {
     if (d.offset->values.size() != 2)
-      fail(d.offset->where, name_of(d.offset->where) + " has " +
-                                std::to_string(d.offset->values.size()) +
-                                " numbers; expected an offset [dx, dy] in pixels");
+      throw InputError(d.offset->where, JsonDocument::value_name(d.offset->where) + " has " +
+                                            std::to_string(d.offset->values.size()) +
+                                            " numbers; expected an offset [dx, dy] in pixels");
     const std::string expected = "an offset within ±100000 pixels";
     p.dx = in_range(d.offset->values[0], -kMaxOffset, kMaxOffset, expected);
     p.dy = in_range(d.offset->values[1], -kMaxOffset, kMaxOffset, expected);
@@ -72,8 +66,9 @@ std::vector<CounterPiece> counter_format(const Located<std::string>& v) {
   std::vector<CounterPiece> pieces;
   std::string literal;
   const auto expected = [&](const std::string& what) {
-    fail(v.where, "the counter's format \"" + printable(s) + "\" " + what +
-                      "; expected text with {frame}, {frames} or {time}, and {{ or }} for a brace");
+    throw InputError(
+        v.where, "the counter's format \"" + printable(s) + "\" " + what +
+                     "; expected text with {frame}, {frames} or {time}, and {{ or }} for a brace");
   };
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s[i] == '{' && i + 1 < s.size() && s[i + 1] == '{') {
@@ -116,8 +111,8 @@ int object_named(const Scene& scene, const Located<std::string>& name) {
   std::string names;
   for (std::size_t i = 0; i < scene.objects.size() && i < 8; ++i)
     names += (i ? ", " : "") + printable(scene.objects[i].name, 30);
-  fail(name.where,
-       "no object is named \"" + printable(name.value) + "\"; expected one of " + names);
+  throw InputError(
+      name.where, "no object is named \"" + printable(name.value) + "\"; expected one of " + names);
 }
 
 // x₀, x₁, …, x₁₂: "x" and the index in subscript digits.
@@ -156,9 +151,10 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
     const auto vertices = object.mesh.vertices.cols();
     for (const LabelDescription& l : od.labels) {
       if (l.vertex.value < 0 || l.vertex.value >= vertices)
-        fail(l.vertex.where, "vertex index " + std::to_string(l.vertex.value) +
-                                 " is out of range; expected 0 … " + std::to_string(vertices - 1) +
-                                 " (the shape has " + std::to_string(vertices) + " vertices)");
+        throw InputError(l.vertex.where, "vertex index " + std::to_string(l.vertex.value) +
+                                             " is out of range; expected 0 … " +
+                                             std::to_string(vertices - 1) + " (the shape has " +
+                                             std::to_string(vertices) + " vertices)");
       object.labels.push_back(
           {static_cast<std::uint32_t>(l.vertex.value), text(l.text, kMaxLabelChars, "the label")});
     }
@@ -171,8 +167,9 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
   if (od.color) {
     for (const double x : {od.color->value.r, od.color->value.g, od.color->value.b})
       if (!(x >= 0 && x <= 1))
-        fail(od.color->where, name_of(od.color->where) + " has the component " +
-                                  number_text(x, 10) + "; expected sRGB components 0 … 1");
+        throw InputError(od.color->where, JsonDocument::value_name(od.color->where) +
+                                              " has the component " + number_text(x, 10) +
+                                              "; expected sRGB components 0 … 1");
     ov.color_given = true;
     ov.r = srgb_decode(od.color->value.r);
     ov.g = srgb_decode(od.color->value.g);
@@ -180,7 +177,8 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
   }
   if (od.title && od.title->on) {
     if (!od.title->text)
-      fail(od.title->where, "\"title\": true has no text; expected the title's text, a string");
+      throw InputError(od.title->where,
+                       "\"title\": true has no text; expected the title's text, a string");
     ov.title = OverlayTitle{placement(*od.title, Anchor::kTop),
                             text(*od.title->text, kMaxTitleChars, "the title")};
   }
@@ -197,9 +195,9 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
     if (a.object) axes.object = object_named(scene, *a.object);
     if (a.names) {
       if (a.names->size() != static_cast<std::size_t>(scene.dim))
-        fail(a.names_where, name_of(a.names_where) + " lists " + std::to_string(a.names->size()) +
-                                " names; expected " + std::to_string(scene.dim) +
-                                ", one per axis (dim)");
+        throw InputError(a.names_where, JsonDocument::value_name(a.names_where) + " lists " +
+                                            std::to_string(a.names->size()) + " names; expected " +
+                                            std::to_string(scene.dim) + ", one per axis (dim)");
       for (const Located<std::string>& n : *a.names)
         axes.names.push_back(text(n, kMaxLabelChars, "the axis name"));
     } else {
@@ -214,16 +212,18 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
       const std::string problem = overlay_text_problem(e.text, kMaxLabelChars);
       if (problem.empty()) continue;
       if (e.category >= 0) {
-        fail(object.shape.color_by->where,
-             "category \"" + overlay_text_echo(e.text) + "\" of column \"" +
-                 printable(scene.objects[e.object].color_key.column) + "\" " + problem +
-                 " and cannot be a legend entry; expected short printable categories, or no "
-                 "legend");
+        throw InputError(
+            object.shape.color_by->where,
+            "category \"" + overlay_text_echo(e.text) + "\" of column \"" +
+                printable(scene.objects[e.object].color_key.column) + "\" " + problem +
+                " and cannot be a legend entry; expected short printable categories, or no "
+                "legend");
       }
-      fail(object.name ? object.name->where : object.where,
-           "the object's name \"" + overlay_text_echo(e.text) + "\" " + problem +
-               " and cannot be a legend entry; expected a short printable \"name\", or no "
-               "legend");
+      throw InputError(
+          object.name ? object.name->where : object.where,
+          "the object's name \"" + overlay_text_echo(e.text) + "\" " + problem +
+              " and cannot be a legend entry; expected a short printable \"name\", or no "
+              "legend");
     }
   }
   if (od.color_bar && od.color_bar->on) {
@@ -234,17 +234,18 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
     if (c.object) {
       bar.object = object_named(scene, *c.object);
       if (!scene.objects[bar.object].color_key.map)
-        fail(c.object->where, "object \"" + printable(c.object->value) +
-                                  "\" takes no colours from numbers; expected an object with "
-                                  "\"color_by\" a numeric column");
+        throw InputError(c.object->where,
+                         "object \"" + printable(c.object->value) +
+                             "\" takes no colours from numbers; expected an object with "
+                             "\"color_by\" a numeric column");
     } else {
       bar.object = -1;
       for (std::size_t o = 0; o < scene.objects.size() && bar.object < 0; ++o)
         if (scene.objects[o].color_key.map) bar.object = static_cast<int>(o);
       if (bar.object < 0)
-        fail(c.where,
-             "no object takes colours from numbers, so there is no colour bar to draw; "
-             "expected a points object with \"color_by\" a numeric column");
+        throw InputError(c.where,
+                         "no object takes colours from numbers, so there is no colour bar to draw; "
+                         "expected a points object with \"color_by\" a numeric column");
     }
     const ColorKey& key = scene.objects[bar.object].color_key;
     bar.label = c.label ? text(*c.label, kMaxLabelChars, "the colour bar's label") : key.column;

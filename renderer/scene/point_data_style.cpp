@@ -12,10 +12,6 @@ namespace ndr {
 
 namespace {
 
-std::string name_of(const SourceLocation& where) {
-  return JsonDocument::value_name(where.json_path);
-}
-
 std::string joined(const std::vector<std::string>& names) {
   std::string s;
   for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
@@ -37,15 +33,15 @@ std::optional<ColorMapKind> color_map_of(const ShapeDescription& shape) {
 // [low, high] from a two-number list, low < high (sizes: 0 < low ≤ high ≤ 64).
 std::pair<double, double> range_of(const NumberList& list, bool sizes) {
   if (list.values.size() != 2) {
-    throw InputError(list.where, name_of(list.where) + " has " +
+    throw InputError(list.where, JsonDocument::value_name(list.where) + " has " +
                                      std::to_string(list.values.size()) +
                                      " numbers; expected two, [low, high]");
   }
   const double lo = list.values[0].value, hi = list.values[1].value;
   const bool ok = sizes ? (lo > 0 && lo <= hi && hi <= 64) : lo < hi;
   if (!ok) {
-    throw InputError(list.where, name_of(list.where) + " is [" + number_text(lo) + ", " +
-                                     number_text(hi) + "]; expected " +
+    throw InputError(list.where, JsonDocument::value_name(list.where) + " is [" + number_text(lo) +
+                                     ", " + number_text(hi) + "]; expected " +
                                      (sizes ? "radii 0 < low ≤ high ≤ 64 pixels" : "low < high"));
   }
   return {lo, hi};
@@ -75,20 +71,20 @@ PointColumnsRequest point_columns_request(const ShapeDescription& shape, int dim
   r.color_categories = kind && is_qualitative(*kind);
   for (const Field<std::string>* f : {&shape.color_map}) {
     if (*f && !shape.color_by) {
-      throw InputError((*f)->where, name_of((*f)->where) +
+      throw InputError((*f)->where, JsonDocument::value_name((*f)->where) +
                                         " needs a column to colour by; expected \"color_by\": "
                                         "a column name as well");
     }
   }
   if ((shape.color_range || shape.clip) && !shape.color_by) {
     const SourceLocation where = shape.color_range ? shape.color_range->where : shape.clip->where;
-    throw InputError(where, name_of(where) +
+    throw InputError(where, JsonDocument::value_name(where) +
                                 " needs a column to colour by; expected \"color_by\": a column "
                                 "name as well");
   }
   if (shape.size_range && !shape.size_by) {
     throw InputError(shape.size_range->where,
-                     name_of(shape.size_range->where) +
+                     JsonDocument::value_name(shape.size_range->where) +
                          " needs a column to size by; expected \"size_by\": a column name as well");
   }
   return r;
@@ -110,8 +106,9 @@ void apply_point_data_style(const ShapeDescription& shape, const PointColumns& c
       }
       if (shape.color_range) {
         throw InputError(shape.color_range->where,
-                         name_of(shape.color_range->where) + " is for numbers, but column " +
-                             column + " holds categories; expected no color_range");
+                         JsonDocument::value_name(shape.color_range->where) +
+                             " is for numbers, but column " + column +
+                             " holds categories; expected no color_range");
       }
       const auto& palette = okabe_ito_palette();
       if (columns.categories.size() > palette.size()) {

@@ -56,17 +56,13 @@ LinearRgb linear_from_srgb(const SrgbColor& c) {
   return {srgb_decode(c.r), srgb_decode(c.g), srgb_decode(c.b)};
 }
 
-std::string name_of(const SourceLocation& where) {
-  return JsonDocument::value_name(where.json_path);
-}
-
 [[noreturn]] void fail(const SourceLocation& where, const std::string& message);
 
 // A colour from the scene in linear light, its sRGB components checked to lie in 0 … 1.
 LinearRgb checked_color(const Located<SrgbColor>& c) {
   for (const double x : {c.value.r, c.value.g, c.value.b})
     if (!(x >= 0 && x <= 1))
-      fail(c.where, name_of(c.where) + " has the component " + number_text(x, 10) +
+      fail(c.where, JsonDocument::value_name(c.where) + " has the component " + number_text(x, 10) +
                         "; expected sRGB components 0 … 1, or \"#rrggbb\"");
   return linear_from_srgb(c.value);
 }
@@ -84,7 +80,8 @@ std::string join(const std::vector<std::string>& names, const char* separator = 
 // A range check on one value: "<name> is <v>; expected <expected>".
 double check_number(const Located<double>& v, bool ok, const std::string& expected) {
   if (!ok)
-    fail(v.where, name_of(v.where) + " is " + number_text(v.value, 10) + "; expected " + expected);
+    fail(v.where, JsonDocument::value_name(v.where) + " is " + number_text(v.value, 10) +
+                      "; expected " + expected);
   return v.value;
 }
 double number_in(const Located<double>& v, double lo, double hi, const std::string& expected) {
@@ -96,7 +93,8 @@ double positive(const Located<double>& v, double hi, const std::string& expected
 long long integer_in(const Located<long long>& v, long long lo, long long hi,
                      const std::string& expected) {
   if (v.value < lo || v.value > hi)
-    fail(v.where, name_of(v.where) + " is " + std::to_string(v.value) + "; expected " + expected);
+    fail(v.where, JsonDocument::value_name(v.where) + " is " + std::to_string(v.value) +
+                      "; expected " + expected);
   return v.value;
 }
 
@@ -279,8 +277,9 @@ class Builder {
     for (std::size_t c = 0; c < m.rows.size(); ++c) {
       const NumberList& row = m.rows[c];
       if (row.values.size() != static_cast<std::size_t>(n_))
-        fail(row.where, name_of(row.where) + " has " + std::to_string(row.values.size()) +
-                            " coordinates; expected " + std::to_string(n_) + " (the scene's dim)");
+        fail(row.where, JsonDocument::value_name(row.where) + " has " +
+                            std::to_string(row.values.size()) + " coordinates; expected " +
+                            std::to_string(n_) + " (the scene's dim)");
       for (int k = 0; k < n_; ++k) v(k, static_cast<Eigen::Index>(c)) = row.values[k].value;
     }
     return v;
@@ -440,8 +439,9 @@ class Builder {
   // ---- Gaussians ----------------------------------------------------------------------------
   Eigen::VectorXd vector(const NumberList& list, const std::string& what) const {
     if (list.values.size() != static_cast<std::size_t>(n_))
-      fail(list.where, name_of(list.where) + " has " + std::to_string(list.values.size()) +
-                           " numbers; expected " + std::to_string(n_) + " (the scene's dim" +
+      fail(list.where, JsonDocument::value_name(list.where) + " has " +
+                           std::to_string(list.values.size()) + " numbers; expected " +
+                           std::to_string(n_) + " (the scene's dim" +
                            (what.empty() ? "" : ", " + what) + ")");
     Eigen::VectorXd v(n_);
     for (int k = 0; k < n_; ++k) v[k] = list.values[k].value;
@@ -450,15 +450,15 @@ class Builder {
 
   Eigen::MatrixXd square(const MatrixDescription& m, const std::string& what) const {
     if (m.rows.size() != static_cast<std::size_t>(n_))
-      fail(m.where, name_of(m.where) + " has " + std::to_string(m.rows.size()) +
+      fail(m.where, JsonDocument::value_name(m.where) + " has " + std::to_string(m.rows.size()) +
                         " rows; expected " + std::to_string(n_) + " rows of " + std::to_string(n_) +
                         " numbers (" + what + ", n = dim)");
     Eigen::MatrixXd r(n_, n_);
     for (int i = 0; i < n_; ++i) {
       const NumberList& row = m.rows[i];
       if (row.values.size() != static_cast<std::size_t>(n_))
-        fail(row.where, "row " + std::to_string(i) + " of " + name_of(m.where) + " has " +
-                            std::to_string(row.values.size()) + " numbers; expected " +
+        fail(row.where, "row " + std::to_string(i) + " of " + JsonDocument::value_name(m.where) +
+                            " has " + std::to_string(row.values.size()) + " numbers; expected " +
                             std::to_string(n_) + " (" + what + ", n = dim)");
       for (int j = 0; j < n_; ++j) r(i, j) = row.values[j].value;
     }
@@ -1034,10 +1034,11 @@ class Builder {
       return values;
     }
     if (list->values.size() != steps)
-      fail(list->where, name_of(list->where) + " lists " + std::to_string(list->values.size()) +
-                            " values; expected " + std::to_string(steps) +
-                            ", one per projection step n → n−1, …, 3 → 2 (n = " +
-                            std::to_string(n_) + "), or a single number for every step");
+      fail(list->where,
+           JsonDocument::value_name(list->where) + " lists " + std::to_string(list->values.size()) +
+               " values; expected " + std::to_string(steps) +
+               ", one per projection step n → n−1, …, 3 → 2 (n = " + std::to_string(n_) +
+               "), or a single number for every step");
     for (std::size_t i = 0; i < steps; ++i) values[i] = positive(list->values[i], 1e12, expected);
     return values;
   }

@@ -8,7 +8,7 @@ namespace ndr {
 namespace {
 
 // The InputError that parsing (and reading every member of) `text` throws.
-InputError error_of(const std::string& text) {
+InputError json_error_of(const std::string& text) {
   try {
     JsonDocument::parse(text, "t.json", "the test");
   } catch (const InputError& e) {
@@ -90,23 +90,23 @@ TEST(JsonReader, TypedAccessSaysWhatWasExpected) {
 // Depth: 64 nested arrays and objects parse, 65 are an error at the 65th bracket.
 TEST(JsonReader, CapsNestingDepthAt64) {
   EXPECT_NO_THROW(JsonDocument::parse(nested(kMaxJsonDepth), "t.json", "the test"));
-  const InputError e = error_of(nested(kMaxJsonDepth + 1));
+  const InputError e = json_error_of(nested(kMaxJsonDepth + 1));
   EXPECT_EQ(position(e), "1:65");
   EXPECT_NE(e.message().find("nest deeper than 64 levels"), std::string::npos) << e.what();
   // Objects count as levels as arrays do.
   std::string objects;
   for (int i = 0; i < kMaxJsonDepth; ++i) objects += "{\"a\":";
-  EXPECT_EQ(position(error_of(objects + "[]")), "1:" + std::to_string(5 * kMaxJsonDepth + 1));
+  EXPECT_EQ(position(json_error_of(objects + "[]")), "1:" + std::to_string(5 * kMaxJsonDepth + 1));
 }
 
 // 30 000 nested arrays crashed the old recursive reader; 40 siblings 10 000 deep took GBs.
 TEST(JsonReader, DeepInputsFailFastWithoutExhaustingTheStack) {
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(position(error_of("{\"k\": " + nested(30000) + "}")), "1:70");
+  EXPECT_EQ(position(json_error_of("{\"k\": " + nested(30000) + "}")), "1:70");
   std::string siblings = "[";
   for (int i = 0; i < 40; ++i) siblings += (i ? "," : "") + nested(10000);
   siblings += "]";
-  EXPECT_EQ(position(error_of(siblings)), "1:65");
+  EXPECT_EQ(position(json_error_of(siblings)), "1:65");
   // Generous: both are one pass over under 1 MB.
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 }
@@ -118,28 +118,28 @@ TEST(JsonReader, EndsOnNulBytesAnywhere) {
   reproducer += '5';
   reproducer += '\0';
   reproducer += "\n{\"a\":[}";
-  const InputError e = error_of(reproducer);
+  const InputError e = json_error_of(reproducer);
   EXPECT_EQ(position(e), "2:7");
   EXPECT_NE(e.message().find("found '}'"), std::string::npos) << e.what();
-  EXPECT_EQ(position(error_of(std::string("{\"a\": 1\0}", 9))), "1:8");  // NUL between tokens
-  EXPECT_EQ(position(error_of(std::string("[1, 2]\0", 7))), "1:7");      // NUL after the value
-  EXPECT_EQ(position(error_of(std::string("\"a\0b\"", 5))), "1:3");      // raw NUL in a string
+  EXPECT_EQ(position(json_error_of(std::string("{\"a\": 1\0}", 9))), "1:8");  // NUL between tokens
+  EXPECT_EQ(position(json_error_of(std::string("[1, 2]\0", 7))), "1:7");      // NUL after the value
+  EXPECT_EQ(position(json_error_of(std::string("\"a\0b\"", 5))), "1:3");      // raw NUL in a string
 }
 
 TEST(JsonReader, RefusesNulInStrings) {
-  const InputError e = error_of("{\"name\":\n  \"out\\u0000x\"}");
+  const InputError e = json_error_of("{\"name\":\n  \"out\\u0000x\"}");
   EXPECT_EQ(position(e), "2:3");
   EXPECT_NE(e.message().find("NUL"), std::string::npos) << e.what();
-  EXPECT_EQ(position(error_of("{\"a\\u0000\": 1}")), "1:2");  // in a key too
+  EXPECT_EQ(position(json_error_of("{\"a\\u0000\": 1}")), "1:2");  // in a key too
 }
 
 TEST(JsonReader, NumbersBeyondADoubleAreErrorsAtTheirPlace) {
-  const InputError e = error_of("{\"dim\": 1e309}");
+  const InputError e = json_error_of("{\"dim\": 1e309}");
   EXPECT_EQ(position(e), "1:9");
   EXPECT_NE(e.message().find("the number 1e309 is too large for a double"), std::string::npos);
-  EXPECT_EQ(position(error_of("[0,\n -2e308]")), "2:2");
-  EXPECT_EQ(position(error_of("[1" + std::string(400, '0') + "]")), "1:2");  // no exponent
-  EXPECT_EQ(position(error_of("[0.5e99999999999999999999]")), "1:2");        // exponent overflows
+  EXPECT_EQ(position(json_error_of("[0,\n -2e308]")), "2:2");
+  EXPECT_EQ(position(json_error_of("[1" + std::string(400, '0') + "]")), "1:2");  // no exponent
+  EXPECT_EQ(position(json_error_of("[0.5e99999999999999999999]")), "1:2");  // exponent overflows
   // Underflow is not an error: below the smallest subnormal a magnitude rounds to 0.
   const JsonDocument d = JsonDocument::parse(
       "[1e-400, 5e-324, -0.0000000000000001e-320, 1.7976931348623157e308, 1e-99999999999999999999]",
@@ -152,31 +152,31 @@ TEST(JsonReader, NumbersBeyondADoubleAreErrorsAtTheirPlace) {
 }
 
 TEST(JsonReader, DuplicateKeysAreErrorsAtTheSecondKey) {
-  const InputError top = error_of("{\"a\": 1,\n \"a\": 2}");
+  const InputError top = json_error_of("{\"a\": 1,\n \"a\": 2}");
   EXPECT_EQ(position(top), "2:2");
   EXPECT_EQ(top.message(),
             "\"a\" is given twice (first at line 1, column 2); expected each key once");
-  const InputError inner = error_of("[{\"x\": {\"b\": 1, \"c\": 2, \"b\": 3}}]");
+  const InputError inner = json_error_of("[{\"x\": {\"b\": 1, \"c\": 2, \"b\": 3}}]");
   EXPECT_EQ(position(inner), "1:25");
   EXPECT_EQ(inner.where().json_path, "/0/x/b");
   // The same key in two objects is no duplicate; "\u0062" is "b".
   EXPECT_NO_THROW(JsonDocument::parse("[{\"b\": 1}, {\"b\": 2}]", "t.json", "the test"));
-  EXPECT_EQ(position(error_of("{\"b\": 1, \"\\u0062\": 2}")), "1:10");
+  EXPECT_EQ(position(json_error_of("{\"b\": 1, \"\\u0062\": 2}")), "1:10");
 }
 
 TEST(JsonReader, SyntaxErrorsSayWhatWasExpected) {
-  const InputError comma = error_of("{\"a\": [1, 2,\n]}");
+  const InputError comma = json_error_of("{\"a\": [1, 2,\n]}");
   EXPECT_EQ(position(comma), "2:1");
   EXPECT_NE(comma.message().find("a trailing comma before ']' is not allowed"), std::string::npos);
-  EXPECT_EQ(error_of("{\"a\": 1 \"b\": 2}").message(),
+  EXPECT_EQ(json_error_of("{\"a\": 1 \"b\": 2}").message(),
             "syntax error: found a string; expected ',' or '}' after an object member");
-  EXPECT_EQ(error_of("").message(), "the file is empty; expected a JSON value");
-  EXPECT_EQ(position(error_of("[1, NaN]")), "1:5");
-  EXPECT_EQ(position(error_of("/* open")), "1:1");
-  EXPECT_EQ(position(error_of("[01]")), "1:3");
-  EXPECT_EQ(position(error_of("\"\xff\"")), "1:2");     // not UTF-8
-  EXPECT_EQ(position(error_of("\"\\ud800\"")), "1:2");  // a lone surrogate
-  EXPECT_EQ(position(error_of("[1] [2]")), "1:5");
+  EXPECT_EQ(json_error_of("").message(), "the file is empty; expected a JSON value");
+  EXPECT_EQ(position(json_error_of("[1, NaN]")), "1:5");
+  EXPECT_EQ(position(json_error_of("/* open")), "1:1");
+  EXPECT_EQ(position(json_error_of("[01]")), "1:3");
+  EXPECT_EQ(position(json_error_of("\"\xff\"")), "1:2");     // not UTF-8
+  EXPECT_EQ(position(json_error_of("\"\\ud800\"")), "1:2");  // a lone surrogate
+  EXPECT_EQ(position(json_error_of("[1] [2]")), "1:5");
 }
 
 TEST(JsonReader, WalksAnObjectsMembersInTheOrderOfTheText) {

@@ -13,8 +13,8 @@
 // (they blend there). So every stroke is cut at half its coverage in both, faint or strong; a
 // fixed threshold in one space (the POV-Ray check's) cuts the viewers' anti-aliased borders
 // elsewhere than the rasteriser's, by up to a pixel for the faded strokes.
-// Tolerance: IoU ≥ kMinIou = 0.9, the bar. Measured on these frames: 0.945–0.982. What
-// remains is the filters (the rasteriser's tent vs. the viewers' box coverage) and the vector
+// Tolerance: IoU ≥ kMinVectorIou = 0.9, the bar. Measured on these frames: 0.945–0.982.
+// What remains is the filters (the rasteriser's tent vs. the viewers' box coverage) and the vector
 // frame's flat colour per edge. A one-pixel shift of a whole frame gives 0.46–0.69 (checked
 // below, so the check can fail on a misplaced document). Not used here: the 8-cube, whose edges
 // overlap so densely that precomposited opaque strokes (vector_frame_writer.h) and the
@@ -41,9 +41,9 @@ namespace fs = std::filesystem;
 
 constexpr int kPeakRadius = 2;       // px: the strokes' cores are within 2 px of their borders
 constexpr float kPeakFloor = 0.05f;  // of full scale: below, a pixel is background noise
-constexpr double kMinIou = 0.9;
+constexpr double kMinVectorIou = 0.9;
 
-struct Case {
+struct VectorCase {
   std::string scene;  // relative to the source tree
   int frame;
   double image_scale;
@@ -63,15 +63,16 @@ test::Mask shifted(const test::Mask& m) {
 void run(const std::string& command) { ASSERT_EQ(std::system(command.c_str()), 0) << command; }
 
 TEST(VectorCrossCheck, SvgAndPdfCoverTheRasterisersPixels) {
-  const std::vector<Case> cases{{"scenes/paper_fig1.json", 59, 0.5},
-                                {"tests/export/scenes/crosscheck_5cube_hue.json", 12, 1.0},
-                                {"tests/export/scenes/crosscheck_gaussian_ortho.json", 20, 1.0},
-                                {"scenes/cell24.json", 30, 0.5}};
+  const std::vector<VectorCase> cases{
+      {"scenes/paper_fig1.json", 59, 0.5},
+      {"tests/export/scenes/crosscheck_5cube_hue.json", 12, 1.0},
+      {"tests/export/scenes/crosscheck_gaussian_ortho.json", 20, 1.0},
+      {"scenes/cell24.json", 30, 0.5}};
   const fs::path out = fs::path(NDRENDER_BINARY_DIR) / "tests" / "export" / "out" / "vector";
   fs::remove_all(out);
   fs::create_directories(out);
 
-  for (const Case& c : cases) {
+  for (const VectorCase& c : cases) {
     Scene scene = load_scene(fs::path(NDRENDER_SOURCE_DIR) / c.scene);
     scene.image.width = static_cast<int>(scene.image.width * c.image_scale);
     scene.image.height = static_cast<int>(scene.image.height * c.image_scale);
@@ -109,9 +110,9 @@ TEST(VectorCrossCheck, SvgAndPdfCoverTheRasterisersPixels) {
           "(shifted by 1 px: %.3f)\n",
           scene.name.c_str(), c.frame, name, ours.width, ours.height, a.count(), b.count(), iou,
           iou_shifted);
-      EXPECT_GE(iou, kMinIou) << scene.name << " " << name << ": masks in " << dir;
-      EXPECT_LT(iou_shifted, kMinIou) << "the check should see a one-pixel shift";
-      if (iou < kMinIou || std::getenv("NDRENDER_KEEP_MASKS")) {
+      EXPECT_GE(iou, kMinVectorIou) << scene.name << " " << name << ": masks in " << dir;
+      EXPECT_LT(iou_shifted, kMinVectorIou) << "the check should see a one-pixel shift";
+      if (iou < kMinVectorIou || std::getenv("NDRENDER_KEEP_MASKS")) {
         test::write_mask(a, dir / "mask_raster.png");
         test::write_mask(b, dir / (std::string("mask_") + name + ".png"));
       }

@@ -19,14 +19,14 @@ using testing::max_abs_diff;
 using testing::random_gaussian;
 using testing::seeded_engine;
 
-const int kDims[] = {1, 2, 3, 4, 6, 8};
-const double kXs[] = {-0.5, 0.0, 0.3, 0.5, 1.0, 1.7};
+const int kMethodDims[] = {1, 2, 3, 4, 6, 8};
+const double kMethodXs[] = {-0.5, 0.0, 0.3, 0.5, 1.0, 1.7};
 
 // Entries O(1), eigenvalues in [0.5, 3] (condition ≤ 6, raised to the powers used here ≤ ~40):
 // the reference iterations below are accurate to ~1e-13 on these inputs (a few roundings per
 // step, amplified by at most 2⁶ in the logarithm's squaring); 1e-9 is loose enough for them and
 // still far below any formula error (which would be O(0.1)).
-constexpr double kTol = 1e-9;
+constexpr double kMethodTol = 1e-9;
 
 // The principal square root by the Denman–Beavers iteration Y ← (Y + Z⁻¹)/2, Z ← (Z + Y⁻¹)/2
 // from Y = A, Z = I, which converges quadratically to A^½ (and Z to A^-½) for a matrix with no
@@ -97,14 +97,14 @@ double bures_wasserstein_squared(const Eigen::MatrixXd& a, const Eigen::MatrixXd
 
 TEST(LogEuclidean, CommutesWithTheMatrixLog) {
   auto rng = seeded_engine();
-  for (int n : kDims) {
+  for (int n : kMethodDims) {
     const Gaussian g0 = random_gaussian(n, rng);
     const Gaussian g1 = random_gaussian(n, rng);
     const GaussianInterpolation interp(g0, g1, GaussianMethod::kLogEuclidean);
-    for (double x : kXs) {
+    for (double x : kMethodXs) {
       const Eigen::MatrixXd lhs = general_log(interp.at(x).cov);
       const Eigen::MatrixXd rhs = (1 - x) * general_log(g0.cov) + x * general_log(g1.cov);
-      EXPECT_LT(max_abs_diff(lhs, rhs), kTol) << "n=" << n << " x=" << x;
+      EXPECT_LT(max_abs_diff(lhs, rhs), kMethodTol) << "n=" << n << " x=" << x;
     }
   }
 }
@@ -114,7 +114,7 @@ TEST(LogEuclidean, DeterminantIsGeometric) {
   const Gaussian g0 = random_gaussian(5, rng);
   const Gaussian g1 = random_gaussian(5, rng);
   const GaussianInterpolation interp(g0, g1, GaussianMethod::kLogEuclidean);
-  for (double x : kXs) {
+  for (double x : kMethodXs) {
     // ln det = tr log is linear in log Σ: ln det Σ_x = (1−x) ln det Σ₀ + x ln det Σ₁.
     EXPECT_NEAR(std::log(interp.at(x).cov.determinant()),
                 (1 - x) * std::log(g0.cov.determinant()) + x * std::log(g1.cov.determinant()),
@@ -126,7 +126,7 @@ TEST(LogEuclidean, CommutingCovariancesGiveTheGeometricPath) {
   Gaussian g0{Eigen::VectorXd::Zero(3), Eigen::Vector3d(4.0, 1.0, 0.5).asDiagonal()};
   Gaussian g1{Eigen::VectorXd::Zero(3), Eigen::Vector3d(1.0, 9.0, 2.0).asDiagonal()};
   const GaussianInterpolation interp(g0, g1, GaussianMethod::kLogEuclidean);
-  for (double x : kXs) {
+  for (double x : kMethodXs) {
     const Eigen::Vector3d expected(std::pow(4.0, 1 - x) * std::pow(1.0, x),
                                    std::pow(1.0, 1 - x) * std::pow(9.0, x),
                                    std::pow(0.5, 1 - x) * std::pow(2.0, x));
@@ -138,26 +138,27 @@ TEST(LogEuclidean, CommutingCovariancesGiveTheGeometricPath) {
 // unique SPD solution of the Riccati equation G Σ₀⁻¹ G = Σ₁.
 TEST(AffineInvariant, MidpointSolvesTheRiccatiEquation) {
   auto rng = seeded_engine();
-  for (int n : kDims) {
+  for (int n : kMethodDims) {
     const Gaussian g0 = random_gaussian(n, rng);
     const Gaussian g1 = random_gaussian(n, rng);
     const Eigen::MatrixXd g =
         GaussianInterpolation(g0, g1, GaussianMethod::kAffineInvariant).at(0.5).cov;
-    EXPECT_LT(max_abs_diff(g * g0.cov.inverse() * g, g1.cov), kTol) << "n=" << n;
+    EXPECT_LT(max_abs_diff(g * g0.cov.inverse() * g, g1.cov), kMethodTol) << "n=" << n;
   }
 }
 
 TEST(AffineInvariant, IsAGeodesicOfTheRiemannianDistance) {
   auto rng = seeded_engine();
-  for (int n : kDims) {
+  for (int n : kMethodDims) {
     const Gaussian g0 = random_gaussian(n, rng);
     const Gaussian g1 = random_gaussian(n, rng);
     const GaussianInterpolation interp(g0, g1, GaussianMethod::kAffineInvariant);
     const double d = affine_distance(g0.cov, g1.cov);
-    for (double x : kXs) {
+    for (double x : kMethodXs) {
       const Eigen::MatrixXd sx = interp.at(x).cov;
-      EXPECT_NEAR(affine_distance(g0.cov, sx), std::abs(x) * d, kTol) << "n=" << n << " x=" << x;
-      EXPECT_NEAR(affine_distance(sx, g1.cov), std::abs(1 - x) * d, kTol)
+      EXPECT_NEAR(affine_distance(g0.cov, sx), std::abs(x) * d, kMethodTol)
+          << "n=" << n << " x=" << x;
+      EXPECT_NEAR(affine_distance(sx, g1.cov), std::abs(1 - x) * d, kMethodTol)
           << "n=" << n << " x=" << x;
     }
   }
@@ -176,8 +177,8 @@ TEST(AffineInvariant, IsInvariantUnderCongruence) {
   const Gaussian h1{a * g1.mean, symmetrized(a * g1.cov * a.transpose())};
   const GaussianInterpolation plain(g0, g1, GaussianMethod::kAffineInvariant);
   const GaussianInterpolation moved(h0, h1, GaussianMethod::kAffineInvariant);
-  for (double x : kXs) {
-    EXPECT_LT(max_abs_diff(moved.at(x).cov, a * plain.at(x).cov * a.transpose()), kTol)
+  for (double x : kMethodXs) {
+    EXPECT_LT(max_abs_diff(moved.at(x).cov, a * plain.at(x).cov * a.transpose()), kMethodTol)
         << "x=" << x;
   }
 }
@@ -188,30 +189,31 @@ TEST(AffineInvariant, ReversedPathIsTheSamePath) {
   const Gaussian g1 = random_gaussian(5, rng);
   const GaussianInterpolation forward(g0, g1, GaussianMethod::kAffineInvariant);
   const GaussianInterpolation backward(g1, g0, GaussianMethod::kAffineInvariant);
-  for (double x : kXs) EXPECT_LT(max_abs_diff(forward.at(x).cov, backward.at(1 - x).cov), kTol);
+  for (double x : kMethodXs)
+    EXPECT_LT(max_abs_diff(forward.at(x).cov, backward.at(1 - x).cov), kMethodTol);
 }
 
 // The transport midpoint as issue 5 writes it, with T in its other closed form
 // T = Σ₁^½ (Σ₁^½ Σ₀ Σ₁^½)^-½ Σ₁^½ (both are the unique SPD T with TΣ₀T = Σ₁).
 TEST(BuresWasserstein, MidpointIsTheTransportMidpoint) {
   auto rng = seeded_engine();
-  for (int n : kDims) {
+  for (int n : kMethodDims) {
     const Gaussian g0 = random_gaussian(n, rng);
     const Gaussian g1 = random_gaussian(n, rng);
     const Eigen::MatrixXd s1 = general_sqrt(g1.cov);
     const Eigen::MatrixXd t = s1 * general_inv_sqrt(s1 * g0.cov * s1) * s1;
-    ASSERT_LT(max_abs_diff(t * g0.cov * t, g1.cov), kTol)
+    ASSERT_LT(max_abs_diff(t * g0.cov * t, g1.cov), kMethodTol)
         << "the reference T is not the transport map";
     const Eigen::MatrixXd half = 0.5 * (Eigen::MatrixXd::Identity(n, n) + t);
     const Eigen::MatrixXd expected = half * g0.cov * half;
     const GaussianInterpolation interp(g0, g1, GaussianMethod::kBuresWasserstein);
-    EXPECT_LT(max_abs_diff(interp.at(0.5).cov, expected), kTol) << "n=" << n;
+    EXPECT_LT(max_abs_diff(interp.at(0.5).cov, expected), kMethodTol) << "n=" << n;
   }
 }
 
 TEST(BuresWasserstein, IsAGeodesicOfTheWassersteinDistance) {
   auto rng = seeded_engine();
-  for (int n : kDims) {
+  for (int n : kMethodDims) {
     const Gaussian g0 = random_gaussian(n, rng);
     const Gaussian g1 = random_gaussian(n, rng);
     const GaussianInterpolation interp(g0, g1, GaussianMethod::kBuresWasserstein);
@@ -232,7 +234,7 @@ TEST(BuresWasserstein, CommutingCovariancesInterpolateTheSquareRoots) {
   Gaussian g0{Eigen::VectorXd::Zero(3), Eigen::Vector3d(4.0, 1.0, 0.25).asDiagonal()};
   Gaussian g1{Eigen::VectorXd::Zero(3), Eigen::Vector3d(1.0, 9.0, 4.0).asDiagonal()};
   const GaussianInterpolation interp(g0, g1, GaussianMethod::kBuresWasserstein);
-  for (double x : kXs) {
+  for (double x : kMethodXs) {
     const Eigen::Vector3d root((1 - x) * 2.0 + x * 1.0, (1 - x) * 1.0 + x * 3.0,
                                (1 - x) * 0.5 + x * 2.0);
     if (root.cwiseAbs().minCoeff() == 0) {  // x = −0.5: the second root is 0, Σ is singular
@@ -254,10 +256,10 @@ TEST(GaussianMethods, PaperAndBuresWassersteinAgreeOnAScaling) {
   g1.cov *= 2.25;
   const GaussianInterpolation paper(g0, g1, GaussianMethod::kPaper);
   const GaussianInterpolation bw(g0, g1, GaussianMethod::kBuresWasserstein);
-  for (double x : kXs) {
+  for (double x : kMethodXs) {
     const double s = (1 - x) + x * 1.5;
-    EXPECT_LT(max_abs_diff(paper.at(x).cov, s * s * g0.cov), kTol);
-    EXPECT_LT(max_abs_diff(bw.at(x).cov, s * s * g0.cov), kTol);
+    EXPECT_LT(max_abs_diff(paper.at(x).cov, s * s * g0.cov), kMethodTol);
+    EXPECT_LT(max_abs_diff(bw.at(x).cov, s * s * g0.cov), kMethodTol);
   }
 }
 

@@ -14,7 +14,7 @@ using testing::random_gaussian;
 using testing::seeded_engine;
 
 // Same accuracy argument as the interpolation tests: O(1) entries, backward-stable steps.
-constexpr double kTol = 1e-10;
+constexpr double kPathTol = 1e-10;
 
 TEST(GaussianPath, HitsKeysHoldsOutsideAndInterpolatesSegments) {
   auto rng = seeded_engine();
@@ -24,15 +24,15 @@ TEST(GaussianPath, HitsKeysHoldsOutsideAndInterpolatesSegments) {
   for (GaussianMethod method : all_gaussian_methods()) {
     const GaussianPath path(keys, method);
     for (const GaussianKey& k : keys) {
-      EXPECT_LT(max_abs_diff(path.at(k.time).cov, k.gaussian.cov), kTol)
+      EXPECT_LT(max_abs_diff(path.at(k.time).cov, k.gaussian.cov), kPathTol)
           << to_string(method) << " t=" << k.time;
-      EXPECT_LT(max_abs_diff(path.at(k.time).mean, k.gaussian.mean), kTol);
+      EXPECT_LT(max_abs_diff(path.at(k.time).mean, k.gaussian.mean), kPathTol);
     }
     EXPECT_EQ(path.at(-3.0).cov, keys[0].gaussian.cov);
     EXPECT_EQ(path.at(9.0).cov, keys[2].gaussian.cov);
     const GaussianInterpolation second(keys[1].gaussian, keys[2].gaussian, method);
-    EXPECT_LT(max_abs_diff(path.at(3.5).cov, second.at(0.5).cov), kTol);
-    EXPECT_LT(max_abs_diff(path.frame_at(3.5).axes, second.frame_at(0.5).axes), kTol);
+    EXPECT_LT(max_abs_diff(path.at(3.5).cov, second.at(0.5).cov), kPathTol);
+    EXPECT_LT(max_abs_diff(path.frame_at(3.5).axes, second.frame_at(0.5).axes), kPathTol);
   }
 }
 

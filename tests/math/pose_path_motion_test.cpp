@@ -13,7 +13,7 @@ namespace {
 
 using rotation_testing::max_abs_diff;
 
-constexpr double kPi = std::numbers::pi;
+using rotation_testing::kPi;
 
 PoseKey absolute(double t, const Eigen::MatrixXd& r, int n) {
   return {t, Pose{r, Eigen::VectorXd::Zero(n)}};

@@ -18,7 +18,7 @@ using rotation_testing::plane;
 using rotation_testing::random_rotation;
 using rotation_testing::seeded_engine;
 
-constexpr double kPi = std::numbers::pi;
+using rotation_testing::kPi;
 
 PoseKey key(double t, const Eigen::MatrixXd& r, const Eigen::VectorXd& p) {
   return {t, Pose{r, p}};

@@ -18,7 +18,7 @@ using rotation_testing::orthogonality_residual;
 using rotation_testing::random_rotation;
 using rotation_testing::seeded_engine;
 
-constexpr double kPi = std::numbers::pi;
+using rotation_testing::kPi;
 
 Eigen::MatrixXd planes_matrix(int n, const std::vector<PlaneRotation>& r) {
   return compose_plane_rotations(n, r);

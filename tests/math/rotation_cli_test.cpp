@@ -23,7 +23,7 @@ using rotation_testing::random_rotation;
 using rotation_testing::rotation_in_basis;
 using rotation_testing::seeded_engine;
 
-constexpr double kPi = std::numbers::pi;
+using rotation_testing::kPi;
 
 // Runs a command and returns its stdout; fails the test on a non-zero exit.
 std::string run(const std::string& command) {

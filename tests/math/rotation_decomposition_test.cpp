@@ -22,7 +22,7 @@ using rotation_testing::random_rotation;
 using rotation_testing::rotation_in_basis;
 using rotation_testing::seeded_engine;
 
-constexpr double kPi = std::numbers::pi;
+using rotation_testing::kPi;
 
 // Checks the fast path against the reference at several exponents. Tolerances (issue 16):
 // agreement 1e-10 in the largest entry (both are backward stable; what differs is the rounding of

@@ -21,7 +21,7 @@ using rotation_testing::random_rotation;
 using rotation_testing::rotation_in_basis;
 using rotation_testing::seeded_engine;
 
-constexpr double kPi = std::numbers::pi;
+using rotation_testing::kPi;
 const std::vector<double> kExponents = {-0.5, 0.0, 0.3, 1.0, 1.7};
 
 // The accuracy bound for a product of O(n)-term sums of unit-size terms: 1e-12·n.

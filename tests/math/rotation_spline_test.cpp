@@ -19,7 +19,7 @@ using rotation_testing::random_rotation;
 using rotation_testing::rotation_in_basis;
 using rotation_testing::seeded_engine;
 
-constexpr double kPi = std::numbers::pi;
+using rotation_testing::kPi;
 constexpr RotationInterpolation kSplines[] = {RotationInterpolation::kCatmullRom,
                                               RotationInterpolation::kBSpline};
 

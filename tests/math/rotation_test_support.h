@@ -10,11 +10,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
 
 namespace ndr::rotation_testing {
+
+inline constexpr double kPi = std::numbers::pi;
 
 // True in the ASan/UBSan build of the suite, where the largest sizes are scaled down.
 #if defined(__SANITIZE_ADDRESS__)

@@ -24,16 +24,8 @@ Scene triangle(const std::string& shape_extra, const std::string& style) {
   return build_scene(parse_scene(text, "element_colors_test.json"));
 }
 
+using test::max_difference;
 using test::render;
-
-float max_difference(const Framebuffer& a, const Framebuffer& b) {
-  float worst = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x)
-      for (int c = 0; c < 4; ++c)
-        worst = std::max(worst, std::abs(a.pixel(x, y)[c] - b.pixel(x, y)[c]));
-  return worst;
-}
 
 const char* kEdges = R"(, "edges": [[0, 1], [1, 2], [2, 0]])";
 

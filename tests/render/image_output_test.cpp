@@ -24,7 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch_dir(const std::string& name) {
+fs::path image_output_scratch(const std::string& name) {
   const fs::path dir = fs::path(NDRENDER_BINARY_DIR) / "test_output" / "render" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -81,7 +81,7 @@ Framebuffer gradient(int w, int h, float alpha) {
 }
 
 TEST(ImageWriter, PngRoundTripIsSrgbEncoded) {
-  const fs::path dir = scratch_dir("png");
+  const fs::path dir = image_output_scratch("png");
   const Framebuffer fb = gradient(33, 17, 1.0f);
   for (int bits : {8, 16}) {
     const fs::path path = dir / ("frame_" + std::to_string(bits) + ".png");
@@ -107,7 +107,7 @@ TEST(ImageWriter, PngRoundTripIsSrgbEncoded) {
 
 TEST(ImageWriter, PngWithAlphaIsStraight) {
   // Premultiplied (0.25, 0, 0.125, α = 0.5) is straight (0.5, 0, 0.25) with alpha 0.5.
-  const fs::path path = scratch_dir("alpha") / "frame_0000.png";
+  const fs::path path = image_output_scratch("alpha") / "frame_0000.png";
   Framebuffer fb(4, 4);
   fb.clear({0.25f, 0.0f, 0.125f, 0.5f});
   write_frame(fb, path, {ImageFormat::kPng, 16, true});
@@ -125,7 +125,7 @@ TEST(ImageWriter, PngWithAlphaIsStraight) {
 }
 
 TEST(ImageWriter, ExrHoldsLinearRgbaAndDepth) {
-  const fs::path path = scratch_dir("exr") / "frame_0000.exr";
+  const fs::path path = image_output_scratch("exr") / "frame_0000.exr";
   const Framebuffer fb = gradient(9, 5, 1.0f);
   write_frame(fb, path, {ImageFormat::kExr, 32, false});
   OIIO::ImageBuf in(path.string());
@@ -142,8 +142,9 @@ TEST(ImageWriter, ExrHoldsLinearRgbaAndDepth) {
 TEST(ImageWriter, UnwritableFolderIsAnOutputError) {
   const Framebuffer fb(4, 4);
   EXPECT_THROW(write_frame(fb, "/dev/null/frame_0000.png", {}), OutputError);
-  EXPECT_THROW(write_frame(fb, scratch_dir("bits") / "f.png", {ImageFormat::kPng, 12, false}),
-               InputError);
+  EXPECT_THROW(
+      write_frame(fb, image_output_scratch("bits") / "f.png", {ImageFormat::kPng, 12, false}),
+      InputError);
 }
 
 TEST(ImageSize, LimitStatesTheCost) {
@@ -159,7 +160,7 @@ TEST(ImageSize, LimitStatesTheCost) {
 }
 
 TEST(GifPreview, AssemblesTheFramesOnDisk) {
-  const fs::path dir = scratch_dir("gif");
+  const fs::path dir = image_output_scratch("gif");
   std::vector<fs::path> frames;
   for (int i = 0; i < 3; ++i) {
     Framebuffer fb(64, 32);
@@ -215,8 +216,8 @@ TEST(ImageCompare, DefaultTolerances) {
 }
 
 TEST(FrameComparison, FoldersByName) {
-  const fs::path ref = scratch_dir("cmp_ref"), got = scratch_dir("cmp_got"),
-                 diff = scratch_dir("cmp_diff");
+  const fs::path ref = image_output_scratch("cmp_ref"), got = image_output_scratch("cmp_got"),
+                 diff = image_output_scratch("cmp_diff");
   Framebuffer fb(20, 10);
   fb.clear({0.2f, 0.2f, 0.2f, 1});
   write_frame(fb, ref / "frame_0000.png", {});
@@ -262,7 +263,7 @@ void expect_write_fails_cleanly(const fs::path& target, const std::function<void
 }
 
 TEST(ImageWriter, EveryFailedWriteIsAnOutputError) {
-  const fs::path dir = scratch_dir("write_fails");
+  const fs::path dir = image_output_scratch("write_fails");
   // Noise compresses badly: every format needs well over 2 KB.
   Framebuffer fb(64, 64, true);
   fb.mark_dirty(0, 0, fb.width(), fb.height());  // written below, not drawn (framebuffer.h)

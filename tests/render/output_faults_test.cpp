@@ -36,7 +36,7 @@ const std::string kScene = std::string(NDRENDER_SOURCE_DIR) + "/tests/farm/tiny_
 constexpr int kFrames = 10;
 constexpr int kWidth = 240, kHeight = 180;  // --width/--height: frames of a few KB each
 
-fs::path scratch_dir(const std::string& name) {
+fs::path output_faults_scratch(const std::string& name) {
   const fs::path dir = fs::path(NDRENDER_BINARY_DIR) / "test_output" / "output_faults" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -140,7 +140,7 @@ class FullDisk : public testing::TestWithParam<FrameFormat> {};
 TEST_P(FullDisk, FailsWithExit3LeavesNoBrokenFrameAndResumeFinishesExactly) {
   const FrameFormat& format = GetParam();
   // A clean render: the reference bytes, and how much room the frames need.
-  const fs::path clean = scratch_dir("clean_" + format.name);
+  const fs::path clean = output_faults_scratch("clean_" + format.name);
   ASSERT_EQ(ndrender(render_args(clean, format.args)).exit_code, 0);
   std::size_t total = 0;
   for (int f = 0; f < kFrames; ++f) {
@@ -196,7 +196,7 @@ class FullDiskVector : public testing::TestWithParam<std::string> {};
 
 TEST_P(FullDiskVector, FailsWithExit3LeavesNoBrokenFrameAndResumeFinishesExactly) {
   const std::string& extension = GetParam();
-  const fs::path clean = scratch_dir("clean_" + extension);
+  const fs::path clean = output_faults_scratch("clean_" + extension);
   ASSERT_EQ(ndrender(render_args(clean, "--format " + extension)).exit_code, 0);
   std::size_t total = 0;
   for (int f = 0; f < kFrames; ++f)
@@ -320,7 +320,7 @@ void plant_old_temporary_names(const fs::path& dir, const Victim& victim,
 }
 
 TEST(PlantedSymlinks, RenderWritesThroughNone) {
-  const fs::path root = scratch_dir("symlinks_render");
+  const fs::path root = output_faults_scratch("symlinks_render");
   const Victim victim(root);
   const fs::path shared = root / "shared";
   fs::create_directories(shared);
@@ -341,7 +341,7 @@ TEST(PlantedSymlinks, RenderWritesThroughNone) {
 }
 
 TEST(PlantedSymlinks, ExportsWriteThroughNone) {
-  const fs::path root = scratch_dir("symlinks_export");
+  const fs::path root = output_faults_scratch("symlinks_export");
   const Victim victim(root);
   const fs::path shared = root / "shared";
   fs::create_directories(shared);

@@ -17,7 +17,7 @@
 namespace ndr {
 namespace {
 
-const std::string kSource = NDRENDER_SOURCE_DIR;
+const std::string kPixelScaleSource = NDRENDER_SOURCE_DIR;
 
 using test::render;
 
@@ -63,7 +63,7 @@ double ink_iou(const Framebuffer& a, const Framebuffer& b, const LinearRgb& back
 }
 
 Scene small_scene(const std::string& file) {
-  Scene scene = load_scene(kSource + "/" + file);
+  Scene scene = load_scene(kPixelScaleSource + "/" + file);
   scene.image.width = 240;
   scene.image.height = 180;
   return scene;
@@ -105,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, PixelScaleIoU,
                          });
 
 TEST(PixelScale, ScalesEveryPixelSize) {
-  Scene scene = load_scene(kSource + "/scenes/paper_fig1.json");
+  Scene scene = load_scene(kPixelScaleSource + "/scenes/paper_fig1.json");
   scene.camera.scale = 100.0;
   const ObjectStyle style = scene.objects[0].style;
   const float dot = scene.objects[0].trails[0].dot_radius_px;

@@ -29,7 +29,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch_dir(const std::string& name) {
+fs::path png_writer_scratch(const std::string& name) {
   const fs::path dir = fs::path(NDRENDER_BINARY_DIR) / "test_output" / "png_writer" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -118,7 +118,7 @@ std::vector<std::string> chunk_types(const fs::path& path) {
 }
 
 TEST(PngWriter, ReadsBackThroughOpenImageIoBitExact) {
-  const fs::path dir = scratch_dir("roundtrip");
+  const fs::path dir = png_writer_scratch("roundtrip");
   const std::pair<int, int> sizes[] = {{1, 1}, {7, 5}, {333, 97}, {1, 64}, {130, 1}};
   unsigned seed = 1;
   for (const auto& [w, h] : sizes) {
@@ -151,7 +151,7 @@ TEST(PngWriter, DrawnFramesReadOnlyTheirDirtySpansAndLoseNothing) {
   // writer quantises only the dirty spans: the file must still hold every pixel's samples, as
   // quantising the whole frame gives them. Frames drawn one after another into one framebuffer
   // (each restores what the one before drew), 8 and 16 bits, an opaque and a transparent scene.
-  const fs::path dir = scratch_dir("dirty");
+  const fs::path dir = png_writer_scratch("dirty");
   for (const char* name : {"scenes/paper_fig1.json", "tests/golden/tesseract_trail/scene.json"}) {
     Scene scene = load_scene(fs::path(NDRENDER_SOURCE_DIR) / name);
     scene.image.width = 203;
@@ -177,7 +177,7 @@ TEST(PngWriter, DrawnFramesReadOnlyTheirDirtySpansAndLoseNothing) {
 TEST(PngWriter, EveryEncoderAndFilterReadsBackBitExact) {
   // The line-art encoder (the default, render/png_deflate.h) and zlib with each filter, which
   // bench_png compares it with: the same samples back through OIIO from each.
-  const fs::path dir = scratch_dir("encoders");
+  const fs::path dir = png_writer_scratch("encoders");
   const Framebuffer fb = noise(301, 41, true, 77);
   const std::vector<std::uint16_t> want = expected_samples(fb, false, 8);
   const PngCompression settings[] = {
@@ -209,7 +209,7 @@ TEST(PngWriter, EveryEncoderAndFilterReadsBackBitExact) {
 }
 
 TEST(PngWriter, SamePixelsMetadataAndChunksAsTheOpenImageIoWriter) {
-  const fs::path dir = scratch_dir("same");
+  const fs::path dir = png_writer_scratch("same");
   for (int bits : {8, 16}) {
     for (bool alpha : {false, true}) {
       for (double dpi : {0.0, 300.0}) {
@@ -240,7 +240,7 @@ TEST(PngWriter, SamePixelsMetadataAndChunksAsTheOpenImageIoWriter) {
 
 TEST(PngWriter, LargeFramesSpanSeveralIdatChunks) {
   // Noise does not compress: more than PngWriter::kIdatBytes of data, so several IDAT chunks.
-  const fs::path path = scratch_dir("large") / "frame.png";
+  const fs::path path = png_writer_scratch("large") / "frame.png";
   Framebuffer fb(700, 300);
   fb.mark_dirty(0, 0, fb.width(), fb.height());  // written below, not drawn (framebuffer.h)
   std::mt19937 rng(3);
@@ -255,12 +255,12 @@ TEST(PngWriter, LargeFramesSpanSeveralIdatChunks) {
 
 TEST(PngWriter, AFailedWriteLeavesNoFile) {
   // A folder that does not exist: OutputError naming the target, nothing written.
-  const fs::path missing = scratch_dir("fail") / "no" / "frame.png";
+  const fs::path missing = png_writer_scratch("fail") / "no" / "frame.png";
   const Framebuffer fb = noise(5, 5, true, 9);
   EXPECT_THROW(write_frame(fb, missing, {}), OutputError);
   EXPECT_FALSE(fs::exists(missing.parent_path()));
   // An exception between rows: the temporary is removed and the target untouched.
-  const fs::path dir = scratch_dir("abandon");
+  const fs::path dir = png_writer_scratch("abandon");
   try {
     AtomicFile file(dir / "x.png");
     PngFormat format;

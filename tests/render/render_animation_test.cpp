@@ -17,14 +17,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch_dir(const std::string& name) {
+fs::path render_animation_scratch(const std::string& name) {
   const fs::path dir = fs::path(NDRENDER_BINARY_DIR) / "test_output" / "render_animation" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
 }
 
-std::string bytes_of(const fs::path& p) {
+std::string animation_file_bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
@@ -50,7 +50,8 @@ RenderOptions options_for(const fs::path& dir, std::vector<int> frames, int thre
 
 TEST(RenderAnimation, OutputDoesNotDependOnThreadsOrSharding) {
   const Scene scene = small_animation();
-  const fs::path one = scratch_dir("one"), two = scratch_dir("two"), shards = scratch_dir("shards");
+  const fs::path one = render_animation_scratch("one"), two = render_animation_scratch("two"),
+                 shards = render_animation_scratch("shards");
   render_animation(scene, options_for(one, {0, 1, 2, 3, 4, 5}, 1));
   render_animation(scene, options_for(two, {0, 1, 2, 3, 4, 5}, 2));
   // Two shards of three frames each, rendered separately: the framing is the whole animation's.
@@ -58,18 +59,19 @@ TEST(RenderAnimation, OutputDoesNotDependOnThreadsOrSharding) {
   render_animation(scene, options_for(shards, select_frames(6, std::nullopt, Shard{1, 2}), 1));
   for (int f = 0; f < 6; ++f) {
     const std::string name = frame_path("", f, 6, "png").string();
-    const std::string reference = bytes_of(one / name);
+    const std::string reference = animation_file_bytes(one / name);
     ASSERT_FALSE(reference.empty()) << name;
-    EXPECT_EQ(reference, bytes_of(two / name)) << name;
-    EXPECT_EQ(reference, bytes_of(shards / name)) << name;
+    EXPECT_EQ(reference, animation_file_bytes(two / name)) << name;
+    EXPECT_EQ(reference, animation_file_bytes(shards / name)) << name;
   }
   // Frames differ from each other (the cube turns).
-  EXPECT_NE(bytes_of(one / "frame_0000.png"), bytes_of(one / "frame_0005.png"));
+  EXPECT_NE(animation_file_bytes(one / "frame_0000.png"),
+            animation_file_bytes(one / "frame_0005.png"));
 }
 
 TEST(RenderAnimation, ResumeSkipsCompleteFramesAndRedoesBrokenOnes) {
   const Scene scene = small_animation();
-  const fs::path dir = scratch_dir("resume");
+  const fs::path dir = render_animation_scratch("resume");
   RenderOptions o = options_for(dir, {0, 1, 2, 3}, 2);
   EXPECT_EQ(render_animation(scene, o).rendered, 4);
   // Frame 2 is broken (not an image), frame 3 removed.
@@ -86,7 +88,7 @@ TEST(RenderAnimation, ResumeSkipsCompleteFramesAndRedoesBrokenOnes) {
 
 TEST(RenderAnimation, CancelledBeforeTheStartRendersNothing) {
   const Scene scene = small_animation();
-  const fs::path dir = scratch_dir("cancel");
+  const fs::path dir = render_animation_scratch("cancel");
   std::atomic<bool> cancel{true};
   RenderOptions o = options_for(dir, {0, 1, 2}, 2);
   o.cancel = &cancel;
@@ -98,7 +100,7 @@ TEST(RenderAnimation, CancelledBeforeTheStartRendersNothing) {
 
 TEST(RenderAnimation, CancelledMidwayKeepsWhatWasWrittenAndLeavesNoTemporaries) {
   const Scene scene = small_animation();
-  const fs::path dir = scratch_dir("cancel_midway");
+  const fs::path dir = render_animation_scratch("cancel_midway");
   std::atomic<bool> cancel{false};
   RenderOptions o = options_for(dir, {0, 1, 2, 3, 4, 5}, 1);
   o.cancel = &cancel;
@@ -145,7 +147,7 @@ TEST(RenderAnimation, ThreadsSplitBetweenFramesAndTilesWithinTheMemoryLimit) {
 
 TEST(RenderAnimation, ExrFramesCarryDepth) {
   const Scene scene = small_animation();
-  const fs::path dir = scratch_dir("exr");
+  const fs::path dir = render_animation_scratch("exr");
   RenderOptions o = options_for(dir, {1}, 1);
   o.format = ImageFormat::kExr;
   render_animation(scene, o);

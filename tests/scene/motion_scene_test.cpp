@@ -20,16 +20,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Scene build(const std::string& text) { return test::build_scene_text(text); }
+Scene build_motion_scene(const std::string& text) { return test::build_scene_text(text); }
 
 double max_abs_diff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff();
 }
 
 TEST(MotionScene, FullTurnAsRelativeKeyMovesAndItsQuarterIsANinetyDegreeKey) {
-  const Scene turning = build(R"({"dim": 5, "objects": [{"shape": "hypercube", "keys": [
+  const Scene turning =
+      build_motion_scene(R"({"dim": 5, "objects": [{"shape": "hypercube", "keys": [
       {"frame": 0}, {"frame": 120, "turn": [[0, 4, 360], [1, 3, 360]]}]}]})");
-  const Scene ninety = build(R"({"dim": 5, "objects": [{"shape": "hypercube", "keys": [
+  const Scene ninety = build_motion_scene(R"({"dim": 5, "objects": [{"shape": "hypercube", "keys": [
       {"frame": 0}, {"frame": 30, "rotations": [[0, 4, 90], [1, 3, 90]]}]}]})");
   EXPECT_TRUE(turning.warnings.empty());
   const PosePath& path = turning.objects[0].motion;
@@ -52,12 +53,12 @@ TEST(MotionScene, TheIssuesAbsoluteFullTurnWarns) {
 }
 
 TEST(MotionScene, HalfTurnsAndSmallStepsDoNotWarn) {
-  EXPECT_TRUE(build(R"({"dim": 4, "objects": [{"shape": "hypercube", "keys": [
+  EXPECT_TRUE(build_motion_scene(R"({"dim": 4, "objects": [{"shape": "hypercube", "keys": [
       {"frame": 0, "rotations": [[0, 1, 10]]}, {"frame": 9, "rotations": [[1, 0, 170]]},
       {"frame": 19, "rotations": [[0, 1, 10], [2, 3, 180]]}]}]})")
                   .warnings.empty());
   // 180.5° is past a half-turn: warned (the geodesic goes the other way round).
-  EXPECT_EQ(build(R"({"dim": 4, "objects": [{"shape": "hypercube", "keys": [
+  EXPECT_EQ(build_motion_scene(R"({"dim": 4, "objects": [{"shape": "hypercube", "keys": [
       {"frame": 0}, {"frame": 9, "rotations": [[0, 1, 180.5]]}]}]})")
                 .warnings.size(),
             1u);
@@ -66,7 +67,7 @@ TEST(MotionScene, HalfTurnsAndSmallStepsDoNotWarn) {
 TEST(MotionScene, LoopingSpinHasNoStutter) {
   // One turn over 48 frames, looping: frame 48 ≡ frame 0, and the step from the last frame to the
   // first equals every other step (the issue's stutter test).
-  const Scene s = build(R"({"dim": 4, "animation": {"frames": 48, "loop": true},
+  const Scene s = build_motion_scene(R"({"dim": 4, "animation": {"frames": 48, "loop": true},
       "objects": [{"shape": "hypercube", "spin": [[0, 3, 1], [1, 2, 2]]}]})");
   ASSERT_TRUE(s.animation.loop);
   const PosePath& p = s.objects[0].motion;
@@ -81,14 +82,14 @@ TEST(MotionScene, LoopingSpinHasNoStutter) {
   EXPECT_LT(max_abs_diff(step(17, 18), ordinary), 1e-12);
   EXPECT_LT(max_abs_diff(p.at(n).rotation, p.at(0).rotation), 1e-12);
   // Without loop, the spin completes at the last frame instead: frame N − 1 ≡ frame 0, a repeat.
-  const Scene once = build(R"({"dim": 4, "animation": {"frames": 48},
+  const Scene once = build_motion_scene(R"({"dim": 4, "animation": {"frames": 48},
       "objects": [{"shape": "hypercube", "spin": [[0, 3, 1]]}]})");
   EXPECT_LT(max_abs_diff(once.objects[0].motion.at(47).rotation, Eigen::MatrixXd::Identity(4, 4)),
             1e-12);
 }
 
 TEST(MotionScene, LoopWithoutFramesEndsBeforeTheLastKey) {
-  const Scene s = build(R"({"dim": 5, "animation": {"loop": true}, "objects": [
+  const Scene s = build_motion_scene(R"({"dim": 5, "animation": {"loop": true}, "objects": [
       {"shape": "hypercube", "keys": [{"frame": 0}, {"frame": 120, "turn": [[0, 4, 360]]}]}]})");
   EXPECT_EQ(s.animation.frame_count, 120);
   const Scene committed = load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/spin_5cube.json");
@@ -99,7 +100,7 @@ TEST(MotionScene, LoopWithoutFramesEndsBeforeTheLastKey) {
 }
 
 TEST(MotionScene, EaseAppliesToPoseAndGaussianKeysWithKeyOverrides) {
-  const Scene s = build(R"({"dim": 3, "objects": [
+  const Scene s = build_motion_scene(R"({"dim": 3, "objects": [
       {"shape": "hypercube", "ease": "smooth", "keys": [
         {"frame": 0}, {"frame": 10, "rotations": [[0, 1, 90]], "translation": [1, 0, 0]},
         {"frame": 20, "rotations": [[0, 1, 180]], "ease": "linear"}]},
@@ -119,7 +120,7 @@ TEST(MotionScene, EaseAppliesToPoseAndGaussianKeysWithKeyOverrides) {
 }
 
 TEST(MotionScene, CameraTakesEaseAndSpin) {
-  const Scene s = build(R"({"dim": 4, "animation": {"frames": 11},
+  const Scene s = build_motion_scene(R"({"dim": 4, "animation": {"frames": 11},
       "camera": {"spin": [[0, 1, 0.25]], "ease": "ease-in", "keys": [
         {"frame": 0}, {"frame": 10, "translation": [0, 0, 0, 1]}]},
       "objects": [{"shape": "hypercube"}]})");
@@ -129,7 +130,7 @@ TEST(MotionScene, CameraTakesEaseAndSpin) {
 }
 
 TEST(MotionScene, GrandTourVisitsItsSeedsHaarTargetsAndLoopsBack) {
-  const Scene s = build(R"({"dim": 6, "animation": {"loop": true}, "objects": [
+  const Scene s = build_motion_scene(R"({"dim": 6, "animation": {"loop": true}, "objects": [
       {"shape": "cross-polytope", "tour": {"type": "grand", "targets": 4, "seed": 11,
                                            "frames_per_target": 10}}]})");
   EXPECT_EQ(s.animation.frame_count, 40);  // 4 targets × 10 frames, frame 40 ≡ frame 0
@@ -162,7 +163,7 @@ TEST(MotionScene, GrandTourOfTheSameSeedIsPinned) {
 }
 
 TEST(MotionScene, PlannedTourTakesTheListedTargets) {
-  const Scene s = build(R"({"dim": 4, "objects": [{"shape": "hypercube", "tour": {
+  const Scene s = build_motion_scene(R"({"dim": 4, "objects": [{"shape": "hypercube", "tour": {
       "type": "planned", "frames_per_target": 5,
       "targets": [{}, {"rotations": [[0, 3, 90]]}, {"rotations": [[1, 2, 60]]}]}}]})");
   EXPECT_EQ(s.animation.frame_count, 11);  // keys at 0, 5, 10
