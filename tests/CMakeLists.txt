@@ -4,18 +4,34 @@
 set(NDRENDER_SOURCE_DIR ${PROJECT_SOURCE_DIR})
 include(GoogleTest)
 
-# ndrender_add_gtest(<target> <sources>... [ASAN_OPTIONS <options>]): one GoogleTest program,
-# each TEST a ctest test, run with NDRENDER_SOURCE_DIR set (and ASAN_OPTIONS, if given, in place
-# of tests/run_tests.sh's).
+# ndrender_add_gtest(<target> <sources>... [IMAGEIO] [ASAN_OPTIONS <options>]): one GoogleTest
+# program, each TEST a ctest test, run with NDRENDER_SOURCE_DIR set (and ASAN_OPTIONS, if given, in
+# place of tests/run_tests.sh's).
+#
+# Each TEST is a process of its own, and a process linked with OpenImageIO spends 0.37 s starting
+# (0.63 s under ASan: the dynamic loader binding its 263 libraries; an empty program linked with
+# it, measured 2026-12-23) — most of the suite's time. So only programs whose sources call
+# OpenImageIO themselves (IMAGEIO) link it, with the image I/O module; the others link
+# ndrender_lib alone and find the module as the ndrender executable does, beside themselves (a
+# symbolic link to it, made when CMake configures), loading it on the first image read or write
+# (render/image_io.h).
 function(ndrender_add_gtest target)
-  cmake_parse_arguments(G "" "ASAN_OPTIONS" "" ${ARGN})
+  cmake_parse_arguments(G "IMAGEIO" "ASAN_OPTIONS" "" ${ARGN})
   set(_asan "")
   if(G_ASAN_OPTIONS)
     set(_asan ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=set:${G_ASAN_OPTIONS}")
   endif()
   add_executable(${target} ${G_UNPARSED_ARGUMENTS})
-  target_link_libraries(${target} PRIVATE ndrender_with_imageio GTest::gtest_main GTest::gmock
-                                          ndrender_warnings)
+  if(G_IMAGEIO)
+    target_link_libraries(${target} PRIVATE ndrender_with_imageio)
+  else()
+    target_link_libraries(${target} PRIVATE ndrender_lib)
+    add_dependencies(${target} ndrender_imageio)
+    get_target_property(_module_dir ndrender_imageio LIBRARY_OUTPUT_DIRECTORY)
+    set(_module ${CMAKE_SHARED_LIBRARY_PREFIX}ndrender_imageio${CMAKE_SHARED_LIBRARY_SUFFIX})
+    file(CREATE_LINK ${_module_dir}/${_module} ${CMAKE_CURRENT_BINARY_DIR}/${_module} SYMBOLIC)
+  endif()
+  target_link_libraries(${target} PRIVATE GTest::gtest_main GTest::gmock ndrender_warnings)
   target_compile_definitions(${target} PRIVATE
     NDRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     NDRENDER_BINARY_DIR="${PROJECT_BINARY_DIR}"

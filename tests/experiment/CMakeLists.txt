@@ -1,9 +1,13 @@
 # The Gaussian experiment (paper §4.2, issue 5): unit tests of its stages, and the CLI-level checks
 # against an independent numpy implementation (Debian's python3-numpy, for /usr/bin/python3).
+# sample_set_test writes its images with OpenImageIO: a program of its own, IMAGEIO
+# (tests/CMakeLists.txt says why).
 file(GLOB NDRENDER_EXPERIMENT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(REMOVE_ITEM NDRENDER_EXPERIMENT_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/sample_set_test.cpp)
 if(NDRENDER_EXPERIMENT_TESTS)
   ndrender_add_gtest(experiment_tests ${NDRENDER_EXPERIMENT_TESTS})
 endif()
+ndrender_add_gtest(sample_set_tests ${CMAKE_CURRENT_SOURCE_DIR}/sample_set_test.cpp IMAGEIO)
 
 # Debian's interpreter first: python3-numpy installs for it, and a python3 earlier on PATH
 # (pyenv, a venv) may lack numpy.

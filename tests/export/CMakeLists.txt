@@ -5,12 +5,17 @@ ndrender_add_gtest(export_test
   gltf_writer_test.cpp
   gltf_exporter_test.cpp
   gltf_geometry_test.cpp
-  polygon_triangulation_test.cpp
+  polygon_triangulation_test.cpp)
+# The tests that compare frames as masks read with OpenImageIO (image_masks.h): IMAGEIO
+# (tests/CMakeLists.txt says why).
+ndrender_add_gtest(export_image_test
   pov_test.cpp
   pov_crosscheck_test.cpp
   vector_crosscheck_test.cpp
-  image_masks.cpp)
+  image_masks.cpp
+  IMAGEIO)
 target_include_directories(export_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(export_image_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The SVG and PDF cross-check rasterises with librsvg and poppler (setup.sh --tests installs
 # librsvg2-bin and poppler-utils). A missing tool is a broken setup: the test fails naming it.
@@ -22,7 +27,7 @@ foreach(tool RSVG_CONVERT PDFTOPPM)
   else()
     set(_path /nonexistent/${tool}-not-found-run-setup.sh--tests)
   endif()
-  target_compile_definitions(export_test PRIVATE NDRENDER_${tool}="${_path}")
+  target_compile_definitions(export_image_test PRIVATE NDRENDER_${tool}="${_path}")
 endforeach()
 
 # Node runs the glTF checks. Missing node is a broken setup (setup.sh installs it): the tests are
