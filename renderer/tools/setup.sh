@@ -86,6 +86,17 @@ if [ $want_tests = 1 ] && [ $sanitize = 0 ]; then
   flags+=(-DNDRENDER_BUILD_TESTS=ON -DNDRENDER_BUILD_BENCHMARKS=ON)
 fi
 
+# NDRENDER_UNITY=1 (tests/run_tests.sh sets it, so CI has it): CMake unity builds, each target's
+# sources compiled NDRENDER_UNITY_BATCH (default 8) at a time in one translation unit, so the
+# headers (Eigen, nlohmann/json, GoogleTest) are parsed and their templates instantiated once per
+# batch instead of once per file: less compiling from an empty ccache (README, Performance). The
+# default, 0, compiles each file alone: an edit rebuilds one file, not its batch.
+if [ "${NDRENDER_UNITY:-0}" = 1 ]; then
+  flags+=(-DCMAKE_UNITY_BUILD=ON "-DCMAKE_UNITY_BUILD_BATCH_SIZE=${NDRENDER_UNITY_BATCH:-8}")
+else
+  flags+=(-DCMAKE_UNITY_BUILD=OFF)
+fi
+
 cmake -S "$root" -B "$build" -G Ninja "${flags[@]}" >/dev/null
 jobs=${NDRENDER_JOBS:-$(nproc)}
 say "building in ${build#"$root"/} with $jobs jobs"
