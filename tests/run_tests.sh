@@ -12,7 +12,9 @@
 # exercise other programs more than ndrender's memory (three.js and the glTF validator under node,
 # Slurm, POV-Ray, rsvg and poppler, ffmpeg, clang-format, Python) and the numerical tests of the
 # rotation powers, decompositions and Gaussian methods at large n and of the experiment (Eigen
-# at -O1 under ASan: each takes 10-35 s there). The release pass runs them all, and --sanitize
+# at -O1 under ASan: each takes 10-35 s there), and the bit-for-bit check of a 17-cube drawn in
+# two passes (9 s there; its one-colour twin, which runs the same passes, stays). The release
+# pass runs them all, and --sanitize
 # runs them under the sanitizers too.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -46,7 +48,8 @@ sanitizer_pass() {
 
 quick_exclude='^(ExportGltf|FarmSlurm|PovCrossCheck|VectorCrossCheck|CliExportPovRenders|MediaTest|python_|format$'
 quick_exclude+='|Dimensions/|RotationPower|RotationDecomposition|GaussianMethods|GaussianInterpolation'
-quick_exclude+='|ExperimentGaussian|ExperimentMatches|GaussianExperiment|GaussianCliMatches|CliExportGltfTooLarge)'
+quick_exclude+='|ExperimentGaussian|ExperimentMatches|GaussianExperiment|GaussianCliMatches|CliExportGltfTooLarge'
+quick_exclude+='|FrameRenderer\.PassesOf)'
 
 case "$mode" in
   all) release_pass; sanitizer_pass -E "$quick_exclude" ;;
