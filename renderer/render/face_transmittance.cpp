@@ -9,7 +9,7 @@ std::optional<LinearRgb> one_face_color(const Scene& scene) {
   std::optional<LinearRgb> color;
   for (const SceneObject& object : scene.objects) {
     const ObjectStyle& style = object.style;
-    if (!(style.face_opacity > 0) || object.mesh.faces.empty()) continue;
+    if (!object.draws_faces()) continue;
     // kHue mixes toward depth_color by k = strength·f (depth_cue.h): the colour stays the face's
     // only when k is 0 or the two colours are equal.
     const bool hue = style.depth_cue == DepthCue::kHue && style.depth_cue_strength > 0;

@@ -34,12 +34,9 @@ FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_o
       chain_(scene.camera, scene.dim),
       framing_(fit_framing(scene, chain_, framing_options)),
       trails_(scene, chain_, framing_) {
-  for (const SceneObject& object : scene.objects) {
-    if (object.style.face_opacity > 0 && !object.mesh.faces.empty()) {
-      tile_ = kFaceTile;
-      mark_tile_strokes_ = kMarkTileStrokes * kFaceTile * kFaceTile / (kTile * kTile);
-    }
-  }
+  if (std::any_of(scene.objects.begin(), scene.objects.end(),
+                  [](const SceneObject& o) { return o.draws_faces(); }))
+    tile_ = kFaceTile;
   if (fast_paths == FastPaths::kAll) {
     one_face_color_ = one_face_color(scene);
     one_stroke_color_ = one_stroke_color(scene);
@@ -72,9 +69,9 @@ FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_o
   }
   drawable_first_.push_back(0);
   for (const SceneObject& object : scene.objects) {
-    const bool dots = object.style.vertex_radius_px > 0 || !object.vertex_radii_px.empty();
-    drawable_first_.push_back(drawable_first_.back() + object.mesh.edges.size() +
-                              (dots ? static_cast<std::size_t>(object.mesh.vertices.cols()) : 0));
+    drawable_first_.push_back(
+        drawable_first_.back() + object.mesh.edges.size() +
+        (object.draws_dots() ? static_cast<std::size_t>(object.mesh.vertices.cols()) : 0));
   }
   if (items > std::numeric_limits<std::uint32_t>::max()) {
     throw InputError(
@@ -116,7 +113,7 @@ void FrameRenderer::collect_faces(FrameWorkspace& workspace) const {
   for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
     const SceneObject& object = scene_.objects[o];
     const std::size_t count = object.mesh.faces.size();
-    if (!(object.style.face_opacity > 0) || count == 0) continue;
+    if (!object.draws_faces()) continue;
     ObjectStyle style = object.style;
     style.opacity =
         std::clamp(style.opacity, 0.0f, 1.0f) * std::clamp(style.face_opacity, 0.0f, 1.0f);
@@ -155,7 +152,7 @@ void FrameRenderer::collect_draw_order(FrameWorkspace& workspace, bool sort) con
                            first + static_cast<std::uint32_t>(e));
       }
     }
-    if (object.style.vertex_radius_px > 0 || !object.vertex_radii_px.empty()) {
+    if (object.draws_dots()) {
       const auto vertices = geometry.vertices(o);
       const auto vertex_first = first + static_cast<std::uint32_t>(object.mesh.edges.size());
       for (std::size_t v = 0; v < vertices.size(); ++v) {
@@ -366,7 +363,7 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
       if (keep) {
         const FrameWorkspace::BinnedStroke& p = workspace.pass_strokes[pos - first];
         if (p.profile) s = p.stroke, profile = p.profile;
-      } else {
+      } else {  // not kept (a pass too long to keep): prepared again, as the tiles will do
         s = prepare(pos, own_scratch, profile);
       }
       if (!s) continue;
@@ -415,7 +412,7 @@ void FrameRenderer::draw_tile(int tx, int ty, bool first_pass, const FrameWorksp
   if (first_pass) framebuffer.restore(rect.x0, rect.y0, rect.x1, rect.y1);
   // Past kMarkTileStrokes strokes and dots the tile is marked whole: so many cover most of it,
   // and marking each one's rows would cost more than restoring the few pixels they leave clean.
-  const bool marked = dots + strokes > mark_tile_strokes_;
+  const bool marked = dots + strokes > mark_tile_strokes();
   if (marked) framebuffer.mark_dirty(rect.x0, rect.y0, rect.x1, rect.y1);
   if (first_pass) {
     for (std::uint32_t i : workspace.tile_dots[tile]) {

@@ -272,6 +272,10 @@ class FrameRenderer {
   template <class Fn>
   void for_each_binned(const FrameWorkspace& workspace, std::size_t tile,
                        std::vector<double>& scratch, Fn&& fn) const;
+  // kMarkTileStrokes scaled to the area of this renderer's tiles.
+  std::size_t mark_tile_strokes() const {
+    return kMarkTileStrokes * std::size_t(tile_) * tile_ / (std::size_t(kTile) * kTile);
+  }
   static std::size_t binned_count(const FrameWorkspace& workspace, std::size_t tile) {
     return workspace.tile_start[tile + 1] - workspace.tile_start[tile];
   }
@@ -302,9 +306,8 @@ class FrameRenderer {
   ProjectionChain chain_;
   Framing framing_;
   TrailPaths trails_;
-  std::optional<LinearRgb> one_face_color_;  // set: the fast path (face_transmittance.h)
-  int tile_ = kTile;                         // kTile, or kFaceTile when the scene draws faces
-  std::size_t mark_tile_strokes_ = kMarkTileStrokes;
+  std::optional<LinearRgb> one_face_color_;    // set: the fast path (face_transmittance.h)
+  int tile_ = kTile;                           // kTile, or kFaceTile when the scene draws faces
   std::optional<LinearRgb> one_stroke_color_;  // set: the strokes' (stroke_transmittance.h)
   std::vector<ObjectProfiles> profiles_;
   std::vector<std::uint32_t>

@@ -30,8 +30,7 @@ std::optional<LinearRgb> one_stroke_color(const Scene& scene) {
     // when they have a radius.
     if (!object.mesh.edges.empty() && !add_all(object.edge_colors, style.edge_color))
       return std::nullopt;
-    const bool dots = style.vertex_radius_px > 0 || !object.vertex_radii_px.empty();
-    if (dots && object.mesh.vertices.cols() > 0 &&
+    if (object.draws_dots() && object.mesh.vertices.cols() > 0 &&
         !add_all(object.vertex_colors, style.vertex_color))
       return std::nullopt;
   }

@@ -117,6 +117,10 @@ struct SceneObject {
   static constexpr float kVertexRadiusStep = 0.25f;  // so that few coverage tables serve them
   ColorKey color_key;
   std::vector<VertexLabel> labels;  // text that follows vertices (overlay.h)
+
+  // Whether the rasteriser draws the vertices as dots, and the faces.
+  bool draws_dots() const { return style.vertex_radius_px > 0 || !vertex_radii_px.empty(); }
+  bool draws_faces() const { return style.face_opacity > 0 && !mesh.faces.empty(); }
 };
 
 enum class ProjectionKind { kPerspective, kOrthographic };

@@ -84,9 +84,8 @@ double trail_path_points(const Trail& t, int frame_count) {
 
 RenderMemory render_memory(const Scene& scene, bool depth_plane) {
   RenderMemory m;
-  const bool draws_faces =
-      std::any_of(scene.objects.begin(), scene.objects.end(),
-                  [](const auto& o) { return o.style.face_opacity > 0 && !o.mesh.faces.empty(); });
+  const bool draws_faces = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                       [](const auto& o) { return o.draws_faces(); });
   if (draws_faces) m.geometry += kFaceBufferBytes;
   for (const SceneObject& o : scene.objects) {
     const double v = static_cast<double>(o.mesh.vertices.cols());

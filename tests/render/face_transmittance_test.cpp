@@ -159,8 +159,8 @@ TEST(FaceTransmittance, EdgesAndDotsAmongTheFacesMatchTheABuffer) {
 }
 
 TEST(FaceTransmittance, ThreadsDoNotChangeThePicture) {
-  // Larger than one tile (FrameRenderer::kTile, 256 px) each way, so that several threads draw
-  // tiles.
+  // Larger than one tile (FrameRenderer::kFaceTile, 128 px, in a scene with faces) each way, so
+  // that several threads draw tiles.
   Scene scene = random_faces(3, 6, 5);
   scene.image.width = 300;
   scene.image.height = 260;
