@@ -275,11 +275,13 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
     workspace.transmittance.resize(static_cast<std::size_t>(workers));
   FragmentBuffer no_fragments;
   FaceTransmittance no_transmittance;
-  float* stroke_plane = nullptr;
-  if (one_stroke_color_ && !framebuffer.has_depth()) {
-    if (workspace.stroke_transmittance.size() != std::size_t(width) * height)
-      workspace.stroke_transmittance.assign(std::size_t(width) * height, 1.0f);
-    stroke_plane = workspace.stroke_transmittance.data();
+  const bool stroke_planes = one_stroke_color_ && !framebuffer.has_depth();
+  if (stroke_planes) {
+    const std::size_t floats = 2 * std::size_t(tile_) * tile_;
+    if (workspace.stroke_transmittance.size() < static_cast<std::size_t>(workers))
+      workspace.stroke_transmittance.resize(static_cast<std::size_t>(workers));
+    for (auto& planes : workspace.stroke_transmittance)
+      if (planes.size() != floats) planes.assign(floats, 1.0f);
   }
 
   // The strokes in passes of kPreparedLimit, in drawing order, each binned and then drawn tile by
@@ -296,7 +298,7 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
       const TileBuffers buffers{
           faces ? workspace.fragments[worker] : no_fragments,
           faces && one_face_color_ ? workspace.transmittance[worker] : no_transmittance,
-          stroke_plane};
+          stroke_planes ? workspace.stroke_transmittance[worker].data() : nullptr};
       draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), first == 0, workspace,
                 framebuffer, worker == 0 ? workspace.scratch : scratch[worker - 1], buffers);
     });
@@ -409,10 +411,16 @@ void FrameRenderer::draw_tile(int tx, int ty, bool first_pass, const FrameWorksp
   const std::size_t tile = std::size_t(ty) * tiles_x + tx;
   const std::size_t dots = first_pass ? workspace.tile_dots[tile].size() : 0;
   const std::size_t strokes = binned_count(workspace, tile);
-  if (first_pass) framebuffer.restore(rect.x0, rect.y0, rect.x1, rect.y1);
   // Past kMarkTileStrokes strokes and dots the tile is marked whole: so many cover most of it,
   // and marking each one's rows would cost more than restoring the few pixels they leave clean.
   const bool marked = dots + strokes > mark_tile_strokes();
+  // Many strokes of one straight colour: each multiplies the pixels' transmittance, and the tile
+  // composites once (stroke_transmittance.h) — onto the background, when nothing else is drawn
+  // in the tile before them (then the tile is not restored first: every pixel is written).
+  const bool transmittance = marked && buffers.stroke_transmittance;
+  const bool onto_background =
+      transmittance && first_pass && dots == 0 && workspace.tile_faces[tile].empty();
+  if (first_pass && !onto_background) framebuffer.restore(rect.x0, rect.y0, rect.x1, rect.y1);
   if (marked) framebuffer.mark_dirty(rect.x0, rect.y0, rect.x1, rect.y1);
   if (first_pass) {
     for (std::uint32_t i : workspace.tile_dots[tile]) {
@@ -429,21 +437,21 @@ void FrameRenderer::draw_tile(int tx, int ty, bool first_pass, const FrameWorksp
       return;
     }
   }
-  if (marked && buffers.stroke_transmittance) {
-    // Many strokes of one straight colour: each multiplies the pixels' transmittance, and the
-    // tile composites once (stroke_transmittance.h). The tile is marked whole (above).
+  if (transmittance) {
     // Strokes that would only touch pixels already opaque to float rounding are skipped
     // (OpaqueBlocks, rescanned every kOpaqueRescan strokes).
-    float* const plane = buffers.stroke_transmittance;
+    const TransmittancePlanes planes{buffers.stroke_transmittance,
+                                     buffers.stroke_transmittance + std::size_t(tile_) * tile_,
+                                     rect};
     OpaqueBlocks opaque(rect);
     std::size_t until_scan = kOpaqueRescan;
     for_each_binned(workspace, tile, scratch,
                     [&](std::uint32_t, const PreparedStroke& s, const CoverageProfile& profile) {
-                      if (--until_scan == 0) opaque.scan(plane, width), until_scan = kOpaqueRescan;
+                      if (--until_scan == 0) opaque.scan(planes), until_scan = kOpaqueRescan;
                       if (opaque.covers(s)) return;
-                      fill_stroke_transmittance(plane, width, profile, s, rect);
+                      fill_stroke_transmittance(planes, profile, s);
                     });
-    resolve_stroke_transmittance(plane, framebuffer, rect, *one_stroke_color_);
+    resolve_stroke_transmittance(planes, framebuffer, *one_stroke_color_, onto_background);
     return;
   }
   for_each_binned(workspace, tile, scratch,

@@ -111,11 +111,11 @@ struct FrameWorkspace {
   std::vector<BinnedStroke> pass_strokes;
   std::vector<std::vector<std::size_t>> tile_next;
   std::vector<double> scratch;
+  // Strokes of one straight colour (stroke_transmittance.h): per drawing thread, the two factors
+  // of a tile's transmittance (TransmittancePlanes, kTile² floats each), all 1 between tiles.
+  std::vector<std::vector<float>> stroke_transmittance;
   // Faces: this frame's, ready to fill, with their sides and tie-break order ((object, face) in
   // scene order), the faces of each tile, an A-buffer per drawing thread, and projection scratch.
-  // Strokes of one straight colour (stroke_transmittance.h): the transmittance of every pixel,
-  // the framebuffer's layout, 1 wherever no tile is drawing; shared by the tiles' threads.
-  std::vector<float> stroke_transmittance;
   std::vector<PreparedFace> faces;
   std::vector<std::uint32_t> face_order;
   std::vector<std::uint32_t> faces_by_depth;  // far to near by mean depth: the binning order
@@ -255,7 +255,8 @@ class FrameRenderer {
   struct TileBuffers {
     FragmentBuffer& fragments;
     FaceTransmittance& transmittance;
-    float* stroke_transmittance;  // FrameWorkspace::stroke_transmittance, when the strokes' path
+    // The thread's FrameWorkspace::stroke_transmittance, when the strokes' path is taken.
+    float* stroke_transmittance;
   };
   // Bins the strokes at positions [first, last) of draw_order (FrameWorkspace::tile_start and
   // binned_positions; if `keep`, binned_strokes too), on up to `threads` threads.

@@ -52,18 +52,53 @@ inline void blend(float* pixel, Float4 color, Float4 alpha, float coverage) {
 
 inline Float4 broadcast_alpha(Float4 c) { return Float4{c[3], c[3], c[3], c[3]}; }
 
+// The table distance of pixel k of an interior run: d0 + k·dd, computed from k rather than
+// stepped, so that no pixel waits for the one before it (a stepped float is a chain of additions,
+// one pixel per addition's latency) and every path — composited, fragments, transmittance, scalar
+// or four lanes — gives each pixel the same bits.
+inline float run_distance(float d0, float dd, int k) { return d0 + static_cast<float>(k) * dd; }
+
 // A run of interior pixels (no depth plane): pixel k = 0 … n−1 at p + k·step floats, with table
 // distance |d0 + k·dd| (CoverageProfile::Lookup units) and colour c0 + k·c_step, each blended as
 // dst + cov·(c − α·dst). (Four pixels at a time with SSE and 4×4 transposes measured slower: the
 // transposes cost more than the scalar arithmetic they replace.)
 template <bool kGradient>
-inline void interior_run(float* p, std::size_t step, int n, float d, float dd, Float4 c,
+inline void interior_run(float* p, std::size_t step, int n, float d0, float dd, Float4 c,
                          Float4 c_step, const CoverageProfile::Lookup& profile) {
   Float4 ca = broadcast_alpha(c);
   const Float4 ca_step = broadcast_alpha(c_step);
-  for (int k = 0; k < n; ++k, d += dd, p += step) {
-    blend(p, c, ca, profile.at_index_within_reach(std::abs(d)));
+  for (int k = 0; k < n; ++k, p += step) {
+    blend(p, c, ca, profile.at_index_within_reach(std::abs(run_distance(d0, dd, k))));
     if constexpr (kGradient) c += c_step, ca += ca_step;
+  }
+}
+
+using Int4 = int __attribute__((vector_size(16)));
+
+// The same run into a transmittance plane (one float per pixel, contiguous): each factor
+// multiplied by 1 − α_k·coverage_k, α_k = α0 + k·α_step; four pixels at a time, the lanes'
+// distances and alphas the scalar formula's bit for bit, only the four table reads scalar.
+template <bool kGradient>
+inline void transmittance_run(float* t, int n, float d0, float dd, float alpha0, float alpha_step,
+                              const CoverageProfile::Lookup& profile) {
+  const auto alpha_at = [&](auto k) -> decltype(k) {
+    if constexpr (kGradient) return alpha0 + k * alpha_step;
+    return decltype(k){} + alpha0;  // loop-invariant
+  };
+  const Float4 lanes{0.0f, 1.0f, 2.0f, 3.0f};
+  const Int4 magnitude = Int4{} + 0x7fffffff;
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const Float4 kf = static_cast<float>(k) + lanes;
+    const Float4 d = d0 + kf * dd;
+    const Int4 index = __builtin_convertvector((Float4)((Int4)d & magnitude), Int4);  // |d|
+    const Float4 coverage{profile.table[index[0]], profile.table[index[1]], profile.table[index[2]],
+                          profile.table[index[3]]};
+    store4(t + k, load4(t + k) * (1.0f - alpha_at(kf) * coverage));
+  }
+  for (; k < n; ++k) {
+    t[k] *= 1.0f - alpha_at(static_cast<float>(k)) *
+                       profile.at_index_within_reach(std::abs(run_distance(d0, dd, k)));
   }
 }
 
@@ -93,13 +128,14 @@ enum class Target { kPixels, kFragments, kTransmittance };
 // and the clip is in the same coordinates. kTransposed: the scanlines are columns instead of rows,
 // and the caller has swapped x and y of the stroke and the clip. kFragments: every pixel's colour
 // × coverage and depth go to a FragmentBuffer instead of being composited. kTransmittance: `base`
-// is a plane of one float per pixel (no depth), multiplied by 1 − α·coverage.
+// is a plane of one float per pixel of the clip only (no depth; pixel i of scanline j at
+// base + (j − clip.y0)·width + i − clip.x0), multiplied by 1 − α·coverage.
 template <bool kDepth, bool kTransposed, Target kTarget = Target::kPixels>
 struct Scanlines {
   static constexpr bool kFragments = kTarget == Target::kFragments;
   static constexpr bool kTransmit = kTarget == Target::kTransmittance;
   static constexpr std::size_t kChannels = kTransmit ? 1 : 4;  // floats per pixel at base
-  static_assert(!(kTransmit && kDepth));
+  static_assert(!(kTransmit && (kDepth || kTransposed)));      // contiguous scanlines only
 
   Scanlines(std::size_t row_pixels, float* pixels, float* depth,
             const CoverageProfile& coverage_profile, const PixelRect& clip_rect,
@@ -119,7 +155,7 @@ struct Scanlines {
 
   NDR_RASTER_INLINE float* row(int j) const {
     if constexpr (kFragments) scanline = j;
-    return base + j * scan_step;
+    return base + (kTransmit ? j - clip.y0 : j) * scan_step;
   }
   // Pixel i of the current scanline as a fragment.
   NDR_RASTER_INLINE void emit(int i, Float4 c, float coverage, float z) const {
@@ -158,7 +194,7 @@ struct Scanlines {
       return;
     }
     if constexpr (kTransmit) {
-      row[i * pixel_step] *= 1.0f - c[3] * coverage;
+      row[i - clip.x0] *= 1.0f - c[3] * coverage;
       return;
     }
     blend(row + i * pixel_step, c, coverage);
@@ -176,19 +212,15 @@ struct Scanlines {
                                   float u, float du, Float4 c, Float4 c_step, Float4 c0, float z0,
                                   float dz) const {
     if constexpr (kFragments) {
-      for (int i = lo; i <= hi; ++i, d += dd) {
-        emit(i, kGradient ? c : c0, profile.at_index_within_reach(std::abs(d)), z0 + u * dz);
+      for (int i = lo; i <= hi; ++i) {
+        emit(i, kGradient ? c : c0,
+             profile.at_index_within_reach(std::abs(run_distance(d, dd, i - lo))), z0 + u * dz);
         u += du;
         if constexpr (kGradient) c += c_step;
       }
     } else if constexpr (kTransmit) {
-      float alpha = kGradient ? c[3] : c0[3];
-      const float alpha_step = c_step[3];
-      float* t = row + lo * pixel_step;
-      for (int i = lo; i <= hi; ++i, d += dd, t += pixel_step) {
-        *t *= 1.0f - alpha * profile.at_index_within_reach(std::abs(d));
-        if constexpr (kGradient) alpha += alpha_step;
-      }
+      transmittance_run<kGradient>(row + (lo - clip.x0), hi - lo + 1, d, dd,
+                                   kGradient ? c[3] : c0[3], c_step[3], profile);
     } else if constexpr (!kDepth) {
       interior_run<kGradient>(row + lo * pixel_step, pixel_step, hi - lo + 1, d, dd, c, c_step,
                               profile);
@@ -197,8 +229,8 @@ struct Scanlines {
       const Float4 ca_step = broadcast_alpha(c_step);
       const Float4 c0_alpha = broadcast_alpha(c0);
       float* pixel = row + lo * pixel_step;
-      for (int i = lo; i <= hi; ++i, d += dd, pixel += pixel_step) {
-        const float coverage = profile.at_index_within_reach(std::abs(d));
+      for (int i = lo; i <= hi; ++i, pixel += pixel_step) {
+        const float coverage = profile.at_index_within_reach(std::abs(run_distance(d, dd, i - lo)));
         blend(pixel, kGradient ? c : c0, kGradient ? ca : c0_alpha, coverage);
         float& zp = zrow[i * zpixel_step];
         if (coverage > 0.0f && c[3] > 0.0f) zp = std::min(zp, z0 + u * dz);
@@ -519,34 +551,45 @@ void fill_stroke(Framebuffer& fb, const CoverageProfile& profile, const Prepared
 }
 
 namespace {
-// fill_rows into a plane without depth (fragments or transmittance), in both orientations.
-template <Target kTarget>
-void fill_plane(std::size_t width, float* plane, const CoverageProfile& profile,
-                const PreparedStroke& s, const PixelRect& clip, FragmentBuffer* out) {
+// fill_rows into the fragments of a FragmentBuffer, in both orientations.
+void fill_fragments(std::size_t width, float* pixels, const CoverageProfile& profile,
+                    const PreparedStroke& s, const PixelRect& clip, FragmentBuffer* out) {
+  constexpr Target kTarget = Target::kFragments;
   if (std::abs(s.dy) <= std::abs(s.dx)) {
     s.gradient
-        ? fill_rows<true, false, false, kTarget>(width, plane, nullptr, profile, s, clip, out)
-        : fill_rows<false, false, false, kTarget>(width, plane, nullptr, profile, s, clip, out);
+        ? fill_rows<true, false, false, kTarget>(width, pixels, nullptr, profile, s, clip, out)
+        : fill_rows<false, false, false, kTarget>(width, pixels, nullptr, profile, s, clip, out);
     return;
   }
   const PreparedStroke t = transposed(s);
-  t.gradient ? fill_rows<true, false, true, kTarget>(width, plane, nullptr, profile, t,
+  t.gradient ? fill_rows<true, false, true, kTarget>(width, pixels, nullptr, profile, t,
                                                      transposed(clip), out)
-             : fill_rows<false, false, true, kTarget>(width, plane, nullptr, profile, t,
+             : fill_rows<false, false, true, kTarget>(width, pixels, nullptr, profile, t,
                                                       transposed(clip), out);
+}
+
+// fill_rows into one transmittance factor: the clip's pixels, by rows of the clip's width.
+void fill_factor(float* plane, const CoverageProfile& profile, const PreparedStroke& s,
+                 const PixelRect& clip) {
+  constexpr Target kTarget = Target::kTransmittance;
+  const std::size_t width = static_cast<std::size_t>(clip.x1 - clip.x0);
+  s.gradient ? fill_rows<true, false, false, kTarget>(width, plane, nullptr, profile, s, clip)
+             : fill_rows<false, false, false, kTarget>(width, plane, nullptr, profile, s, clip);
 }
 }  // namespace
 
 void collect_stroke(Framebuffer& fb, const CoverageProfile& profile, const PreparedStroke& s,
                     const PixelRect& clip, FragmentBuffer& out) {
-  fill_plane<Target::kFragments>(static_cast<std::size_t>(fb.width()), fb.data(), profile, s, clip,
-                                 &out);
+  fill_fragments(static_cast<std::size_t>(fb.width()), fb.data(), profile, s, clip, &out);
 }
 
-void fill_stroke_transmittance(float* plane, int plane_width, const CoverageProfile& profile,
-                               const PreparedStroke& s, const PixelRect& clip) {
-  fill_plane<Target::kTransmittance>(static_cast<std::size_t>(plane_width), plane, profile, s, clip,
-                                     nullptr);
+void fill_stroke_transmittance(const TransmittancePlanes& planes, const CoverageProfile& profile,
+                               const PreparedStroke& s) {
+  if (std::abs(s.dy) <= std::abs(s.dx)) {
+    fill_factor(planes.rows, profile, s, planes.tile);
+  } else {  // steep: by columns, the rows of the transposed factor
+    fill_factor(planes.columns, profile, transposed(s), transposed(planes.tile));
+  }
 }
 
 void draw_stroke(Framebuffer& fb, const CoverageProfile& profile, const StrokeEnd& a,

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <optional>
 
 #include "render/coverage_profile.h"
@@ -87,12 +88,34 @@ std::optional<PreparedStroke> prepare_stroke(int width, int height, const Covera
 void fill_stroke(Framebuffer& framebuffer, const CoverageProfile& profile,
                  const PreparedStroke& stroke, const PixelRect& clip, bool clip_marked = false);
 
-// The same pixels as fill_stroke for a stroke among strokes of one straight colour
-// (stroke_transmittance.h): each pixel's transmittance in `plane` (one float per pixel, rows of
-// `plane_width`, the framebuffer's layout) is multiplied by 1 − α·coverage, α the stroke's alpha
-// at the pixel's nearest point. Nothing is composited or marked dirty; `clip` inside the plane.
-void fill_stroke_transmittance(float* plane, int plane_width, const CoverageProfile& profile,
-                               const PreparedStroke& stroke, const PixelRect& clip);
+// The transmittance of every pixel of a tile, for strokes of one straight colour
+// (stroke_transmittance.h), kept as two factors so that every stroke's scanlines run along
+// contiguous floats: with w × h the tile's size and (x₀, y₀) its corner,
+//   T(x, y) = rows[(y − y₀)·w + x − x₀] · columns[(x − x₀)·h + y − y₀],
+// shallow strokes multiplying `rows`, steep ones `columns` (the transposed layout: their
+// scanlines are columns). Each holds w·h floats: a drawing thread's own, small enough to stay in
+// its cache while the tile's strokes are drawn.
+struct TransmittancePlanes {
+  float* rows = nullptr;
+  float* columns = nullptr;
+  PixelRect tile;
+
+  int width() const { return tile.x1 - tile.x0; }
+  int height() const { return tile.y1 - tile.y0; }
+  float& row_factor(int x, int y) const {
+    return rows[std::size_t(y - tile.y0) * width() + (x - tile.x0)];
+  }
+  float& column_factor(int x, int y) const {
+    return columns[std::size_t(x - tile.x0) * height() + (y - tile.y0)];
+  }
+  float at(int x, int y) const { return row_factor(x, y) * column_factor(x, y); }
+};
+
+// The same pixels as fill_stroke, within planes.tile, for a stroke among strokes of one straight
+// colour: each pixel's transmittance (one of its two factors) is multiplied by 1 − α·coverage, α
+// the stroke's alpha at the pixel's nearest point. Nothing is composited or marked dirty.
+void fill_stroke_transmittance(const TransmittancePlanes& planes, const CoverageProfile& profile,
+                               const PreparedStroke& stroke);
 
 class FragmentBuffer;
 // The same pixels as fill_stroke, as fragments (colour × coverage, depth) for the A-buffer

@@ -45,8 +45,7 @@ OpaqueBlocks::OpaqueBlocks(const PixelRect& tile)
   NDR_DCHECK(blocks_x_ <= 64);
 }
 
-void OpaqueBlocks::scan(const float* plane, int plane_width) {
-  const std::size_t width = static_cast<std::size_t>(plane_width);
+void OpaqueBlocks::scan(const TransmittancePlanes& planes) {
   for (int by = 0; by < blocks_y_; ++by) {
     const int y0 = tile_.y0 + by * kBlock, y1 = std::min(tile_.y1, y0 + kBlock);
     std::uint64_t mask = 0;
@@ -54,9 +53,8 @@ void OpaqueBlocks::scan(const float* plane, int plane_width) {
       const int x0 = tile_.x0 + bx * kBlock, x1 = std::min(tile_.x1, x0 + kBlock);
       bool opaque = true;
       for (int y = y0; y < y1 && opaque; ++y) {
-        const float* t = plane + std::size_t(y) * width;
         int below = 0;
-        for (int x = x0; x < x1; ++x) below += t[x] < kOpaque;
+        for (int x = x0; x < x1; ++x) below += planes.at(x, y) < kOpaque;
         opaque = below == x1 - x0;
       }
       if (opaque) mask |= std::uint64_t{1} << bx;
@@ -91,25 +89,36 @@ bool OpaqueBlocks::covers(const PreparedStroke& s) const {
   return true;
 }
 
-void resolve_stroke_transmittance(float* plane, Framebuffer& framebuffer, const PixelRect& rect,
-                                  const LinearRgb& color) {
+void resolve_stroke_transmittance(const TransmittancePlanes& planes, Framebuffer& framebuffer,
+                                  const LinearRgb& color, bool onto_background) {
   // No branch on T = 1: there c̄·0 + C·1 is C exactly (channels are ≥ 0), and a branch that
   // mispredicts costs more than the four multiply-adds (one vector of four floats).
   using Float4 = float __attribute__((vector_size(16)));
   const Float4 c_bar{color.r, color.g, color.b, 1.0f};
-  const std::size_t width = static_cast<std::size_t>(framebuffer.width());
-  float* const pixels = framebuffer.data();
-  for (int y = rect.y0; y < rect.y1; ++y) {
-    float* const t_row = plane + std::size_t(y) * width;
-    float* const row = pixels + 4 * std::size_t(y) * width;
-    for (int x = rect.x0; x < rect.x1; ++x) {
-      const float t = t_row[x];
-      float* const p = row + 4 * std::size_t(x);
-      Float4 c;
-      __builtin_memcpy(&c, p, sizeof c);
-      c = c_bar * (1.0f - t) + c * t;
-      __builtin_memcpy(p, &c, sizeof c);
-      t_row[x] = 1.0f;
+  const Rgba& b = framebuffer.background();
+  const Float4 background{b.r, b.g, b.b, b.a};
+  const PixelRect& rect = planes.tile;
+  // In blocks of kBlock × kBlock pixels: a row of the tile meets a cache line of the columns'
+  // factor per pixel, and a block uses each line it loads kBlock times.
+  constexpr int kBlock = 16;
+  for (int y0 = rect.y0; y0 < rect.y1; y0 += kBlock) {
+    for (int x0 = rect.x0; x0 < rect.x1; x0 += kBlock) {
+      const int y1 = std::min(rect.y1, y0 + kBlock), x1 = std::min(rect.x1, x0 + kBlock);
+      for (int y = y0; y < y1; ++y) {
+        float* const row = framebuffer.row(y);
+        for (int x = x0; x < x1; ++x) {
+          float& row_factor = planes.row_factor(x, y);
+          float& column_factor = planes.column_factor(x, y);
+          const float t = row_factor * column_factor;
+          float* const p = row + 4 * std::size_t(x);
+          Float4 c = background;
+          if (!onto_background) __builtin_memcpy(&c, p, sizeof c);
+          c = c_bar * (1.0f - t) + c * t;
+          __builtin_memcpy(p, &c, sizeof c);
+          row_factor = 1.0f;
+          column_factor = 1.0f;
+        }
+      }
     }
   }
 }

@@ -41,7 +41,7 @@ class OpaqueBlocks {
   static constexpr float kOpaque = 0x1p-24f;
 
   explicit OpaqueBlocks(const PixelRect& tile);  // at most 64 blocks wide
-  void scan(const float* plane, int plane_width);
+  void scan(const TransmittancePlanes& planes);
   bool covers(const PreparedStroke& stroke) const;
 
  private:
@@ -54,10 +54,11 @@ class OpaqueBlocks {
 // The one straight colour of every edge and vertex dot the scene draws, or nullopt.
 std::optional<LinearRgb> one_stroke_color(const Scene& scene);
 
-// Composites every pixel of `rect` whose transmittance in `plane` (the framebuffer's layout, one
-// float per pixel) is below 1: C = c̄·(1 − T) + C·T, c̄ = (color, 1); and sets T back to 1. The
-// caller has marked `rect` dirty (framebuffer.h).
-void resolve_stroke_transmittance(float* plane, Framebuffer& framebuffer, const PixelRect& rect,
-                                  const LinearRgb& color);
+// Composites every pixel of planes.tile with its transmittance T: C = c̄·(1 − T) + C·T,
+// c̄ = (color, 1); and sets both factors back to 1. The caller has marked the tile dirty
+// (framebuffer.h). `onto_background`: C is taken as the framebuffer's background instead of read
+// (the caller has not restored the tile: every pixel of it is written here).
+void resolve_stroke_transmittance(const TransmittancePlanes& planes, Framebuffer& framebuffer,
+                                  const LinearRgb& color, bool onto_background);
 
 }  // namespace ndr

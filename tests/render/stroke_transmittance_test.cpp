@@ -142,22 +142,28 @@ TEST(StrokeTransmittance, TrailsOfAnotherColourStayUnderTheStrokes) {
 }
 
 TEST(StrokeTransmittance, OpaqueBlocksCoverOnlyStrokesInsideThem) {
-  // A 64 × 40 tile at (64, 32) of a 160 × 96 plane; the pixels x < 100 of it are opaque
-  // (T = 2⁻²⁵, below 2⁻²⁴), except one pixel at (70, 50) at T = 2⁻²³.
-  const int width = 160;
-  std::vector<float> plane(std::size_t(width) * 96, 1.0f);
+  // A 64 × 40 tile at (64, 32) of a 160 × 96 picture; the pixels x < 100 of it are opaque
+  // (T = 2⁻¹² · 2⁻¹³ = 2⁻²⁵ from its two factors, below 2⁻²⁴; neither factor alone is), except one
+  // pixel at (70, 50) at T = 2⁻¹⁰ · 2⁻¹³ = 2⁻²³.
+  const int width = 160, height = 96;
   const PixelRect tile{64, 32, 128, 72};
-  for (int y = tile.y0; y < tile.y1; ++y)
-    for (int x = tile.x0; x < 100; ++x) plane[std::size_t(y) * width + x] = 0x1p-25f;
-  plane[std::size_t(50) * width + 70] = 0x1p-23f;
+  std::vector<float> rows(64 * 40, 1.0f), columns(rows);
+  const TransmittancePlanes planes{rows.data(), columns.data(), tile};
+  for (int y = tile.y0; y < tile.y1; ++y) {
+    for (int x = tile.x0; x < 100; ++x) {
+      planes.row_factor(x, y) = 0x1p-12f;
+      planes.column_factor(x, y) = 0x1p-13f;
+    }
+  }
+  planes.row_factor(70, 50) = 0x1p-10f;
   OpaqueBlocks blocks(tile);
   const CoverageProfile profile(0.5f, 2);  // reach 1.5 px
   const auto stroke = [&](double x0, double y0, double x1, double y1) {
-    return *prepare_stroke(width, 96, profile, {x0, y0, {1, 1, 1, 1}, 0},
+    return *prepare_stroke(width, height, profile, {x0, y0, {1, 1, 1, 1}, 0},
                            {x1, y1, {1, 1, 1, 1}, 0});
   };
   EXPECT_FALSE(blocks.covers(stroke(80, 40, 90, 45)));  // nothing scanned yet
-  blocks.scan(plane.data(), width);
+  blocks.scan(planes);
   // Blocks of 8 × 8 from x = 64: 64–71 holds the one clear pixel (rows 48–55), 72–79, 80–87 and
   // 88–95 are opaque; 96–103 is not (x ≥ 100 are clear).
   EXPECT_TRUE(blocks.covers(stroke(80, 40, 90, 45)));
