@@ -1,6 +1,9 @@
 #include "render/line_rasterizer.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 
@@ -102,6 +105,50 @@ inline void transmittance_run(float* t, int n, float d0, float dd, float alpha0,
   }
 }
 
+// The same run with AVX2 (eight lanes, the table read by one gather, the last lanes masked), for
+// CPUs that have it (raster_isa()): every pixel's factor is the baseline's, bit for bit — the same
+// operations in the same order, and no FMA (target "avx2" alone does not contract a·b + c).
+struct Avx2Run {
+  __m256 d0, dd, alpha0, alpha_step;
+  const float* table;
+
+  // 1 − α·coverage for pixels k … k+7; only the lanes of `mask` read the table when masked.
+  template <bool kGradient, bool kMasked>
+  [[gnu::target("avx2"), gnu::always_inline]] inline __m256 factors(int k, __m256 mask) const {
+    const __m256 kf = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(k)),
+                                    _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7));
+    const __m256 d = _mm256_add_ps(d0, _mm256_mul_ps(kf, dd));
+    const __m256i index = _mm256_cvttps_epi32(_mm256_andnot_ps(_mm256_set1_ps(-0.0f), d));  // |d|
+    __m256 coverage;
+    if constexpr (kMasked) {
+      coverage = _mm256_mask_i32gather_ps(_mm256_setzero_ps(), table, index, mask, 4);
+    } else {
+      coverage = _mm256_i32gather_ps(table, index, 4);
+    }
+    const __m256 alpha = kGradient ? _mm256_add_ps(alpha0, _mm256_mul_ps(kf, alpha_step)) : alpha0;
+    return _mm256_sub_ps(_mm256_set1_ps(1.0f), _mm256_mul_ps(alpha, coverage));
+  }
+};
+
+template <bool kGradient>
+[[gnu::target("avx2")]] inline void transmittance_run_avx2(float* t, int n, float d0, float dd,
+                                                           float alpha0, float alpha_step,
+                                                           const CoverageProfile::Lookup& profile) {
+  const Avx2Run run{_mm256_set1_ps(d0), _mm256_set1_ps(dd), _mm256_set1_ps(alpha0),
+                    _mm256_set1_ps(alpha_step), profile.table};
+  int k = 0;
+  for (; k + 8 <= n; k += 8) {
+    const __m256 f = run.factors<kGradient, false>(k, _mm256_setzero_ps());
+    _mm256_storeu_ps(t + k, _mm256_mul_ps(_mm256_loadu_ps(t + k), f));
+  }
+  if (k < n) {  // the last 1 … 7 pixels: the lanes past n neither read nor write
+    const __m256i mask =
+        _mm256_cmpgt_epi32(_mm256_set1_epi32(n - k), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    const __m256 f = run.factors<kGradient, true>(k, _mm256_castsi256_ps(mask));
+    _mm256_maskstore_ps(t + k, mask, _mm256_mul_ps(_mm256_maskload_ps(t + k, mask), f));
+  }
+}
+
 // floor and ceil to int for values of moderate size (callers clamp them first); std::floor
 // would be a library call on baseline x86-64.
 inline int floor_int(float x) {
@@ -121,7 +168,7 @@ inline int ceil_int(float x) {
 // Where a stroke's pixels go: composited "over" the framebuffer's pixels; as fragments to a
 // FragmentBuffer (faces, issue 14); or as factors 1 − α·coverage of a transmittance plane (strokes
 // of one straight colour, stroke_transmittance.h).
-enum class Target { kPixels, kFragments, kTransmittance };
+enum class Target { kPixels, kFragments, kTransmittance, kTransmittanceAvx2 };
 
 // The framebuffer as the scanlines of one stroke: pixel i of scanline j is at
 // base + j·scan_step + i·pixel_step floats (its depth at zbase + j·zscan_step + i·zpixel_step),
@@ -133,7 +180,8 @@ enum class Target { kPixels, kFragments, kTransmittance };
 template <bool kDepth, bool kTransposed, Target kTarget = Target::kPixels>
 struct Scanlines {
   static constexpr bool kFragments = kTarget == Target::kFragments;
-  static constexpr bool kTransmit = kTarget == Target::kTransmittance;
+  static constexpr bool kTransmit =
+      kTarget == Target::kTransmittance || kTarget == Target::kTransmittanceAvx2;
   static constexpr std::size_t kChannels = kTransmit ? 1 : 4;  // floats per pixel at base
   static_assert(!(kTransmit && (kDepth || kTransposed)));      // contiguous scanlines only
 
@@ -219,8 +267,13 @@ struct Scanlines {
         if constexpr (kGradient) c += c_step;
       }
     } else if constexpr (kTransmit) {
-      transmittance_run<kGradient>(row + (lo - clip.x0), hi - lo + 1, d, dd,
-                                   kGradient ? c[3] : c0[3], c_step[3], profile);
+      if constexpr (kTarget == Target::kTransmittanceAvx2) {
+        transmittance_run_avx2<kGradient>(row + (lo - clip.x0), hi - lo + 1, d, dd,
+                                          kGradient ? c[3] : c0[3], c_step[3], profile);
+      } else {
+        transmittance_run<kGradient>(row + (lo - clip.x0), hi - lo + 1, d, dd,
+                                     kGradient ? c[3] : c0[3], c_step[3], profile);
+      }
     } else if constexpr (!kDepth) {
       interior_run<kGradient>(row + lo * pixel_step, pixel_step, hi - lo + 1, d, dd, c, c_step,
                               profile);
@@ -569,12 +622,40 @@ void fill_fragments(std::size_t width, float* pixels, const CoverageProfile& pro
 }
 
 // fill_rows into one transmittance factor: the clip's pixels, by rows of the clip's width.
+template <Target kTarget>
 void fill_factor(float* plane, const CoverageProfile& profile, const PreparedStroke& s,
                  const PixelRect& clip) {
-  constexpr Target kTarget = Target::kTransmittance;
   const std::size_t width = static_cast<std::size_t>(clip.x1 - clip.x0);
   s.gradient ? fill_rows<true, false, false, kTarget>(width, plane, nullptr, profile, s, clip)
              : fill_rows<false, false, false, kTarget>(width, plane, nullptr, profile, s, clip);
+}
+
+// The same compiled for AVX2: flatten inlines fill_rows and all it calls into this one body, so
+// that the whole stroke, not only its runs, is AVX2 code (and the runs' gathers can be inlined).
+[[gnu::target("avx2"), gnu::flatten]] void fill_factor_avx2(float* plane,
+                                                            const CoverageProfile& profile,
+                                                            const PreparedStroke& s,
+                                                            const PixelRect& clip) {
+  fill_factor<Target::kTransmittanceAvx2>(plane, profile, s, clip);
+}
+
+void fill_factor_with(RasterIsa isa, float* plane, const CoverageProfile& profile,
+                      const PreparedStroke& s, const PixelRect& clip) {
+  if (isa == RasterIsa::kAvx2) {
+    fill_factor_avx2(plane, profile, s, clip);
+  } else {
+    fill_factor<Target::kTransmittance>(plane, profile, s, clip);
+  }
+}
+
+bool cpu_has_avx2() {
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+}
+
+std::atomic<RasterIsa>& chosen_isa() {
+  static std::atomic<RasterIsa> isa{cpu_has_avx2() ? RasterIsa::kAvx2 : RasterIsa::kBaseline};
+  return isa;
 }
 }  // namespace
 
@@ -583,12 +664,21 @@ void collect_stroke(Framebuffer& fb, const CoverageProfile& profile, const Prepa
   fill_fragments(static_cast<std::size_t>(fb.width()), fb.data(), profile, s, clip, &out);
 }
 
+RasterIsa raster_isa() { return chosen_isa().load(std::memory_order_relaxed); }
+
+bool set_raster_isa(RasterIsa isa) {
+  if (isa == RasterIsa::kAvx2 && !cpu_has_avx2()) return false;
+  chosen_isa().store(isa, std::memory_order_relaxed);
+  return true;
+}
+
 void fill_stroke_transmittance(const TransmittancePlanes& planes, const CoverageProfile& profile,
                                const PreparedStroke& s) {
+  const RasterIsa isa = raster_isa();
   if (std::abs(s.dy) <= std::abs(s.dx)) {
-    fill_factor(planes.rows, profile, s, planes.tile);
+    fill_factor_with(isa, planes.rows, profile, s, planes.tile);
   } else {  // steep: by columns, the rows of the transposed factor
-    fill_factor(planes.columns, profile, transposed(s), transposed(planes.tile));
+    fill_factor_with(isa, planes.columns, profile, transposed(s), transposed(planes.tile));
   }
 }
 

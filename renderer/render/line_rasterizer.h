@@ -111,6 +111,13 @@ struct TransmittancePlanes {
   float at(int x, int y) const { return row_factor(x, y) * column_factor(x, y); }
 };
 
+// The instruction set of fill_stroke_transmittance: AVX2 where the CPU has it (the table read by
+// one gather for eight pixels), otherwise the baseline x86-64 (SSE2). Both give the same bits;
+// set_raster_isa lets tests compare them (false, and no change, when the CPU lacks AVX2).
+enum class RasterIsa { kBaseline, kAvx2 };
+RasterIsa raster_isa();
+bool set_raster_isa(RasterIsa isa);
+
 // The same pixels as fill_stroke, within planes.tile, for a stroke among strokes of one straight
 // colour: each pixel's transmittance (one of its two factors) is multiplied by 1 − α·coverage, α
 // the stroke's alpha at the pixel's nearest point. Nothing is composited or marked dirty.

@@ -1,5 +1,7 @@
 #include "render/stroke_transmittance.h"
 
+#include <xmmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -97,7 +99,9 @@ void resolve_stroke_transmittance(const TransmittancePlanes& planes, Framebuffer
   const Float4 c_bar{color.r, color.g, color.b, 1.0f};
   const Rgba& b = framebuffer.background();
   const Float4 background{b.r, b.g, b.b, b.a};
-  const PixelRect& rect = planes.tile;
+  const PixelRect rect = planes.tile;
+  const std::size_t w = static_cast<std::size_t>(planes.width()),
+                    h = static_cast<std::size_t>(planes.height());
   // In blocks of kBlock × kBlock pixels: a row of the tile meets a cache line of the columns'
   // factor per pixel, and a block uses each line it loads kBlock times.
   constexpr int kBlock = 16;
@@ -105,22 +109,32 @@ void resolve_stroke_transmittance(const TransmittancePlanes& planes, Framebuffer
     for (int x0 = rect.x0; x0 < rect.x1; x0 += kBlock) {
       const int y1 = std::min(rect.y1, y0 + kBlock), x1 = std::min(rect.x1, x0 + kBlock);
       for (int y = y0; y < y1; ++y) {
-        float* const row = framebuffer.row(y);
-        for (int x = x0; x < x1; ++x) {
-          float& row_factor = planes.row_factor(x, y);
-          float& column_factor = planes.column_factor(x, y);
+        // Pixel x's factors at rows[x − x₀] and columns[(x − x₀)·h] (TransmittancePlanes).
+        float* const rows = planes.rows + std::size_t(y - rect.y0) * w;
+        float* const columns = planes.columns + std::size_t(y - rect.y0);
+        float* const pixels = framebuffer.row(y) + 4 * std::size_t(rect.x0);
+        for (std::size_t i = std::size_t(x0 - rect.x0); i < std::size_t(x1 - rect.x0); ++i) {
+          float& row_factor = rows[i];
+          float& column_factor = columns[i * h];
           const float t = row_factor * column_factor;
-          float* const p = row + 4 * std::size_t(x);
-          Float4 c = background;
-          if (!onto_background) __builtin_memcpy(&c, p, sizeof c);
-          c = c_bar * (1.0f - t) + c * t;
-          __builtin_memcpy(p, &c, sizeof c);
+          float* const p = pixels + 4 * i;
+          if (onto_background) {
+            // Every pixel of the tile is written, none read: streamed past the cache, so that
+            // each line is not read from memory first only to be overwritten.
+            _mm_stream_ps(p, static_cast<__m128>(c_bar * (1.0f - t) + background * t));
+          } else {
+            Float4 c;
+            __builtin_memcpy(&c, p, sizeof c);
+            c = c_bar * (1.0f - t) + c * t;
+            __builtin_memcpy(p, &c, sizeof c);
+          }
           row_factor = 1.0f;
           column_factor = 1.0f;
         }
       }
     }
   }
+  _mm_sfence();  // the streamed stores before any later access, on any thread
 }
 
 }  // namespace ndr

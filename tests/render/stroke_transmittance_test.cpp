@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "render/frame_renderer.h"
@@ -110,6 +111,55 @@ TEST(StrokeTransmittance, ManyStrokesOfOneColourMatchTheOrderedPicture) {
       EXPECT_GT(stroke_pixels(p.fast), 300 * 200 / 5);
       EXPECT_GT(p.fast.at(150, 100).a, 0.9f);
     }
+  }
+}
+
+// Sets the rasteriser's instruction set for one scope (line_rasterizer.h), and back.
+class ScopedRasterIsa {
+ public:
+  explicit ScopedRasterIsa(RasterIsa isa) : before_(raster_isa()), set_(set_raster_isa(isa)) {}
+  ~ScopedRasterIsa() { set_raster_isa(before_); }
+  bool set() const { return set_; }
+
+ private:
+  RasterIsa before_;
+  bool set_;
+};
+
+// The bits of every pixel (colour channels), for a bit-for-bit comparison.
+int differing_pixels(const Framebuffer& a, const Framebuffer& b) {
+  int n = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      const Rgba p = a.at(x, y), q = b.at(x, y);
+      n += std::memcmp(&p, &q, sizeof p) != 0;
+    }
+  }
+  return n;
+}
+
+TEST(StrokeTransmittance, Avx2AndBaselineDrawTheSameBits) {
+  // The AVX2 runs (eight lanes, a gather, masked ends) and the baseline's (four lanes, scalar
+  // ends) compute every factor by the same operations in the same order: the same picture, bit
+  // for bit, for strokes of every slope and length, with a fading alpha along them.
+  ScopedRasterIsa baseline(RasterIsa::kBaseline);
+  ASSERT_TRUE(baseline.set());
+  for (const int frame : {0, 3}) {
+    const Scene scene = one_colour_cube(8, 300, 200, 1.5f);
+    const FrameRenderer renderer(scene);
+    ASSERT_TRUE(renderer.stroke_transmittance_color().has_value());
+    FrameWorkspace w1, w2;
+    Framebuffer base, avx2;
+    renderer.render(frame, w1, base, false, 1);
+    {
+      ScopedRasterIsa wide(RasterIsa::kAvx2);
+      if (!wide.set()) GTEST_SKIP() << "this CPU has no AVX2: only the baseline runs here";
+      EXPECT_EQ(raster_isa(), RasterIsa::kAvx2);
+      renderer.render(frame, w2, avx2, false, 1);
+    }
+    EXPECT_EQ(raster_isa(), RasterIsa::kBaseline);
+    EXPECT_GT(stroke_pixels(base), 300 * 200 / 5);  // the comparison is about many strokes
+    EXPECT_EQ(differing_pixels(base, avx2), 0) << "frame " << frame;
   }
 }
 
