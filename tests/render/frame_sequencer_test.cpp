@@ -25,7 +25,6 @@ TEST(FrameSequencer, DeliversInOrderFromParallelWorkers) {
   std::thread consumer([&] {
     while (auto pixels = sequencer.take()) order.push_back((*pixels)[0]);
   });
-  std::atomic<int> in_buffer{0};
   // Uneven work so that frames finish out of order; 4 workers, capacity 3 (fewer than workers:
   // the bound, not the worker count, limits what waits).
   parallel_for(kCount, 4, nullptr, [&](std::size_t i, int) {
