@@ -9,9 +9,12 @@
 //   C_n = c̄·(1 − T) + C_0·T,   T = Πᵢ (1 − αᵢ)
 // — the same algebra as the faces' fast path (face_transmittance.h, renderer/math/README.md §8),
 // and the same float bound against drawing in order: (7n + 4)·2⁻²⁴ per channel for n strokes at a
-// pixel. So such a frame needs no depth sort, and a tile with many strokes keeps one float per
-// pixel (fill_stroke_transmittance in line_rasterizer.h multiplies it) instead of four, and
-// composites once (resolve_stroke_transmittance).
+// pixel. So such a frame needs no depth sort, and a tile with many strokes keeps its pixels'
+// transmittance instead of their four channels, and composites once
+// (resolve_stroke_transmittance). Being a product, T is kept as two factors (TransmittancePlanes in
+// line_rasterizer.h): shallow strokes multiply one laid out by rows, steep ones one laid out by
+// columns, so that every stroke's scanlines run along contiguous floats (fill_stroke_transmittance,
+// eight pixels at a time with AVX2); T(x, y) is their product.
 //
 // When: FrameRenderer asks one_stroke_color(scene) once. Edges and vertex dots of every object
 // must share one straight colour at every depth: no per-edge or per-vertex colours that differ, no
