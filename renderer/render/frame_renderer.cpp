@@ -322,7 +322,7 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
     return std::pair{std::min(last, first + b * part), std::min(last, first + (b + 1) * part)};
   };
   workspace.strokes_kept = keep;
-  workspace.pass_strokes.resize(keep ? last - first : 0);
+  workspace.pass_strokes.resize_uninitialized(keep ? last - first : 0);
   auto& next = workspace.tile_next;
   next.resize(static_cast<std::size_t>(binners));
   for (auto& counts : next) counts.assign(tiles, 0);
@@ -350,8 +350,8 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
     for (auto& counts : next) total += std::exchange(counts[t], total);
   }
   workspace.tile_start[tiles] = total;
-  workspace.binned_positions.resize(total);
-  workspace.binned_strokes.resize(keep ? total : 0);
+  workspace.binned_positions.resize_uninitialized(total);
+  workspace.binned_strokes.resize_uninitialized(keep ? total : 0);
   // 3. Every stroke into its tiles' entries.
   parallel_for(static_cast<std::size_t>(binners), binners, nullptr, [&](std::size_t b, int worker) {
     std::vector<double>& own_scratch = worker == 0 ? workspace.scratch : scratch[worker - 1];

@@ -61,6 +61,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/scratch_array.h"
 #include "render/coverage_profile.h"
 #include "render/face_rasterizer.h"
 #include "render/face_transmittance.h"
@@ -102,13 +103,14 @@ struct FrameWorkspace {
     PreparedStroke stroke;
     const CoverageProfile* profile = nullptr;  // null: the stroke draws nothing
   };
+  // Not zeroed when they grow (scratch_array.h): the binning threads write every entry first.
   std::vector<std::size_t> tile_start;
-  std::vector<std::uint32_t> binned_positions;
-  std::vector<BinnedStroke> binned_strokes;
+  ScratchArray<std::uint32_t> binned_positions;
+  ScratchArray<BinnedStroke> binned_strokes;
   bool strokes_kept = true;
   // Binning's scratch: the pass's strokes as prepared, in drawing order, and per binning worker
   // and tile, the count and then the next entry.
-  std::vector<BinnedStroke> pass_strokes;
+  ScratchArray<BinnedStroke> pass_strokes;
   std::vector<std::vector<std::size_t>> tile_next;
   std::vector<double> scratch;
   // Faces: this frame's, ready to fill, with their sides and tie-break order ((object, face) in
