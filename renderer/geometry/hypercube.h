@@ -14,6 +14,9 @@ namespace ndr {
 constexpr int kMaxHypercubeDim = 31;  // vertex indices are 32-bit
 
 MeshSize hypercube_size(int n);  // 2ⁿ vertices, n·2ⁿ⁻¹ edges (any n ≥ 1; no allocation)
-WireMesh make_hypercube(int n);  // 1 ≤ n ≤ kMaxHypercubeDim
+// 1 ≤ n ≤ kMaxHypercubeDim. Filled on `threads` threads (≤ 0: every core) in chunks of 2^14
+// vertices, so a 20-cube's 250 MB are written (and first touched) in parallel; smaller cubes are
+// one chunk. The mesh is the same for any thread count.
+WireMesh make_hypercube(int n, int threads = 0);
 
 }  // namespace ndr

@@ -107,7 +107,7 @@ RotationInterpolation interpolation_from(const Field<std::string>& f) {
 
 class Builder {
  public:
-  explicit Builder(const SceneDescription& d) : d_(d) {}
+  Builder(const SceneDescription& d, int threads) : d_(d), threads_(threads) {}
 
   Scene build() {
     Scene s;
@@ -319,7 +319,7 @@ class Builder {
   WireMesh polytope(const ShapeDescription& shape) const {
     const ShapeType type = shape.type.value;
     check_generated_size(*polytope_size(type), shape, polytope_label(type));
-    if (type == ShapeType::kHypercube) return make_hypercube(n_);
+    if (type == ShapeType::kHypercube) return make_hypercube(n_, threads_);
     if (type == ShapeType::kSimplex) return make_simplex(n_);
     return make_cross_polytope(n_);
   }
@@ -1129,6 +1129,7 @@ class Builder {
   }
 
   const SceneDescription& d_;
+  int threads_ = 0;  // for make_hypercube
   int n_ = 4;
   double last_key_frame_ = 0;
   SourceLocation last_key_where_;
@@ -1139,6 +1140,8 @@ class Builder {
 
 }  // namespace
 
-Scene build_scene(const SceneDescription& description) { return Builder(description).build(); }
+Scene build_scene(const SceneDescription& description, int threads) {
+  return Builder(description, threads).build();
+}
 
 }  // namespace ndr

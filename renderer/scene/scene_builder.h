@@ -13,6 +13,8 @@
 
 namespace ndr {
 
-Scene build_scene(const SceneDescription& description);
+// `threads`: for generating the big shapes (a hypercube of 2^14 vertices and more); ≤ 0: every
+// core. The scene is the same for any count.
+Scene build_scene(const SceneDescription& description, int threads = 0);
 
 }  // namespace ndr

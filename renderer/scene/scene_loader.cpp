@@ -5,6 +5,8 @@
 
 namespace ndr {
 
-Scene load_scene(const std::filesystem::path& path) { return build_scene(parse_scene_file(path)); }
+Scene load_scene(const std::filesystem::path& path, int threads) {
+  return build_scene(parse_scene_file(path), threads);
+}
 
 }  // namespace ndr

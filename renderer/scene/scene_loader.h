@@ -13,6 +13,7 @@
 
 namespace ndr {
 
-Scene load_scene(const std::filesystem::path& path);
+// `threads`: as build_scene's (scene_builder.h); ≤ 0: every core.
+Scene load_scene(const std::filesystem::path& path, int threads = 0);
 
 }  // namespace ndr

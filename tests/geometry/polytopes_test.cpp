@@ -60,6 +60,23 @@ TEST(Hypercube, VertexBitsGiveTheSigns) {
     for (int k = 0; k < 4; ++k) EXPECT_EQ(m.vertices(k, v), ((v >> k) & 1) ? c : -c);
 }
 
+TEST(Hypercube, ChunksOnThreadsGiveTheDocumentedOrder) {
+  // 2^16 vertices: four chunks of 2^14 (hypercube.h), filled on two threads.
+  const int n = 16;
+  const WireMesh one = make_hypercube(n, 1), two = make_hypercube(n, 2);
+  EXPECT_EQ(one.vertices, two.vertices);
+  ASSERT_EQ(one.edges, two.edges);
+  // Vertex by vertex, bit by bit: edge (v, v | 2^k) for every v with bit k clear.
+  std::vector<Edge> expected;
+  for (std::uint32_t v = 0; v < (1u << n); ++v)
+    for (int k = 0; k < n; ++k)
+      if (!((v >> k) & 1u)) expected.push_back({v, v | (1u << k)});
+  EXPECT_EQ(two.edges, expected);
+  const double c = 0.25;  // 1/√16
+  for (Eigen::Index v = 0; v < two.vertices.cols(); v += 4099)
+    for (int k = 0; k < n; ++k) ASSERT_EQ(two.vertices(k, v), ((v >> k) & 1) ? c : -c);
+}
+
 TEST(Hypercube, SizeOfLargeCubesDoesNotOverflow) {
   EXPECT_EQ(hypercube_size(24).edges, 201326592.0);
   EXPECT_EQ(hypercube_size(30).edges, 16106127360.0);
