@@ -246,7 +246,9 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
   options.format = *still_format_for(target);
   if (const std::optional<VectorFormat> vector = vector_format(options.format)) {
     make_parent_folder(target, "the still's");
-    const FrameRenderer renderer(scene);
+    FramingOptions framing_options;
+    framing_options.threads = options.threads;
+    const FrameRenderer renderer(scene, framing_options);
     FrameWorkspace workspace;
     write_vector_frame(renderer, frame, workspace, target, *vector);  // atomic: temp file + rename
     if (!o.quiet) {
@@ -286,8 +288,8 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
 }
 
 int run_render(const RenderCommandOptions& o) {
-  Scene scene = load_scene(o.scene);
-  print_scene_warnings(scene);
+  Scene scene = load_scene(o.scene, o.threads);
+  print_scene_warnings(scene, o.threads);
   if (o.width > 0) scene.image.width = o.width;
   if (o.height > 0) scene.image.height = o.height;
   apply_pixel_scale(scene, o.pixel_scale);  // sizes in pixels ×K (render/pixel_scale.h)

@@ -10,6 +10,7 @@ namespace ndr::cli {
 
 inline constexpr std::string_view kWarningHead = "ndrender: warning";
 
-void print_scene_warnings(const Scene& scene);
+// `threads`: for the eye clearance check (≤ 0: every core).
+void print_scene_warnings(const Scene& scene, int threads = 0);
 
 }  // namespace ndr::cli

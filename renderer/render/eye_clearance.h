@@ -31,9 +31,11 @@ struct EyeClearance {
 };
 
 // Every frame of the animation, or an even sample within the work budget (multiply-adds).
-EyeClearance check_eye_clearance(const Scene& scene, double work_budget = 4e8);
+// `threads`: for the vertices of each frame (≤ 0: every core); the answer is the same for any.
+EyeClearance check_eye_clearance(const Scene& scene, double work_budget = 4e8, int threads = 0);
 // The given frames (ascending), e.g. those an export writes.
-EyeClearance check_eye_clearance(const Scene& scene, const std::vector<int>& frames);
+EyeClearance check_eye_clearance(const Scene& scene, const std::vector<int>& frames,
+                                 int threads = 0);
 
 // One message per object, without a location: "object 'x' has vertices behind an eye of the
 // camera at frames 3–17, 40: …; expected …".

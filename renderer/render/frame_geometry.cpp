@@ -14,19 +14,20 @@ PixelPoint to_pixels(const Framing& framing, const ProjectedPoint& p) {
 }  // namespace
 
 void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain,
-                            const Framing& framing, double t) {
+                            const Framing& framing, double t, int threads) {
   objects_.resize(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
     ObjectGeometry& out = objects_[i];
     out.view_from_object = ndr::view_from_object(scene, object, t);
     out.vertices.resize(static_cast<std::size_t>(object.mesh.vertices.cols()));
-    project_vertices(chain, out.view_from_object, object.mesh.vertices,
-                     [&](Eigen::Index j, const std::optional<ProjectedPoint>& p) {
-                       PixelVertex& v = out.vertices[static_cast<std::size_t>(j)];
-                       v.visible = p.has_value();
-                       if (p) v.point = to_pixels(framing, *p);
-                     });
+    // Each vertex is written by the thread projecting its block.
+    project_vertex_blocks(chain, out.view_from_object, object.mesh.vertices, threads,
+                          [&](std::size_t, Eigen::Index j, const std::optional<ProjectedPoint>& p) {
+                            PixelVertex& v = out.vertices[static_cast<std::size_t>(j)];
+                            v.visible = p.has_value();
+                            if (p) v.point = to_pixels(framing, *p);
+                          });
   }
 }
 

@@ -42,8 +42,10 @@ struct PixelSegment {
 
 class FrameGeometry {
  public:
-  // Projects every object's vertices at time t. Reuses the buffers of the previous call.
-  void compute(const Scene& scene, const ProjectionChain& chain, const Framing& framing, double t);
+  // Projects every object's vertices at time t, on up to `threads` threads (≤ 0: every core;
+  // the same points for any count, mesh_projection.h). Reuses the buffers of the previous call.
+  void compute(const Scene& scene, const ProjectionChain& chain, const Framing& framing, double t,
+               int threads = 1);
 
   std::span<const PixelVertex> vertices(int object) const { return objects_[object].vertices; }
   const AffineMap& view_from_object(int object) const { return objects_[object].view_from_object; }

@@ -93,13 +93,14 @@ void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& fr
     // Filled with the background once: the first frame's clear then has nothing to do.
     framebuffer = Framebuffer(scene_.image.width, scene_.image.height, with_depth, background());
   }
-  project(frame, workspace, DrawOrder::kAny);  // poses at t → view → chain → framing, order
+  project(frame, workspace, DrawOrder::kAny, threads);  // poses at t → view → chain → framing
   rasterize(frame, workspace, framebuffer, threads);  // background, trails, edges and vertex dots
   if (scene_.has_overlay()) draw_overlay(overlay_marks(*this, frame, workspace), framebuffer);
 }
 
-void FrameRenderer::project(int frame, FrameWorkspace& workspace, DrawOrder order) const {
-  workspace.geometry.compute(scene_, chain_, framing_, frame);  // times are in frames
+void FrameRenderer::project(int frame, FrameWorkspace& workspace, DrawOrder order,
+                            int threads) const {
+  workspace.geometry.compute(scene_, chain_, framing_, frame, threads);  // times are in frames
   collect_faces(workspace);
   collect_draw_order(workspace,
                      order == DrawOrder::kDepth || !one_stroke_color_ || !workspace.faces.empty());

@@ -193,7 +193,9 @@ class FrameRenderer {
   // the order does not change the picture (strokes of one straight colour and no face in the
   // frame; stroke_transmittance.h), and is then left in scene order.
   enum class DrawOrder { kDepth, kAny };
-  void project(int frame, FrameWorkspace& workspace, DrawOrder order = DrawOrder::kDepth) const;
+  // `threads`: for projecting the vertices (the same points for any count).
+  void project(int frame, FrameWorkspace& workspace, DrawOrder order = DrawOrder::kDepth,
+               int threads = 1) const;
   void rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
                  int threads = 1) const;
 

@@ -53,22 +53,37 @@ Framing fit_framing(const Scene& scene, const ProjectionChain& chain,
   framing.width = scene.image.width;
   framing.height = scene.image.height;
 
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  Eigen::Vector2d lo(kInf, kInf), hi(-kInf, -kInf);
-  double depth_lo = kInf, depth_hi = -kInf;
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  struct Bounds {
+    Eigen::Vector2d lo{kInf, kInf}, hi{-kInf, -kInf};
+    double depth_lo = kInf, depth_hi = -kInf;
+    void add(const Eigen::Vector2d& image_lo, const Eigen::Vector2d& image_hi, double near,
+             double far) {
+      lo = lo.cwiseMin(image_lo);
+      hi = hi.cwiseMax(image_hi);
+      depth_lo = std::min(depth_lo, near);
+      depth_hi = std::max(depth_hi, far);
+    }
+  };
+  // Min and max pick one of their arguments, so bounds kept per block and combined in block order
+  // are those of the one loop over every vertex, to the bit (and whatever the threads).
+  Bounds all;
+  std::vector<Bounds> blocks;
   for (int frame : framing_sample_frames(scene, options)) {
     for (const SceneObject& object : scene.objects) {
       const AffineMap map = view_from_object(scene, object, frame);
-      project_vertices(chain, map, object.mesh.vertices,
-                       [&](Eigen::Index, const std::optional<ProjectedPoint>& p) {
-                         if (!p) return;  // behind an eye: it has no place in the picture to fit
-                         lo = lo.cwiseMin(p->image);
-                         hi = hi.cwiseMax(p->image);
-                         depth_lo = std::min(depth_lo, p->depth);
-                         depth_hi = std::max(depth_hi, p->depth);
-                       });
+      blocks.assign(projection_blocks(object.mesh.vertices.cols()), Bounds{});
+      project_vertex_blocks(
+          chain, map, object.mesh.vertices, options.threads,
+          [&](std::size_t b, Eigen::Index, const std::optional<ProjectedPoint>& p) {
+            if (!p) return;  // behind an eye: it has no place in the picture to fit
+            blocks[b].add(p->image, p->image, p->depth, p->depth);
+          });
+      for (const Bounds& b : blocks) all.add(b.lo, b.hi, b.depth_lo, b.depth_hi);
     }
   }
+  const Eigen::Vector2d lo = all.lo, hi = all.hi;
+  const double depth_lo = all.depth_lo, depth_hi = all.depth_hi;
   const bool any_visible = lo.x() <= hi.x();
   if (any_visible) {
     framing.depth_near = depth_lo;

@@ -41,6 +41,9 @@ struct FramingOptions {
   // Upper bound on the work of the fit, in multiply-adds (vertices × n² per frame): beyond it the
   // fit uses an evenly spaced sample of frames (always the first and the last).
   double work_budget = 4e9;
+  // Threads projecting each sampled frame's vertices (≤ 0: every core). The framing is the same
+  // for any count: each block of vertices keeps its own bounds, combined in block order.
+  int threads = 0;
 };
 
 // The frames the fit looks at: all of them, or an even sample within the work budget.

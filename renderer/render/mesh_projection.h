@@ -3,22 +3,38 @@
 //   image(v) = chain(A·v + c)   (view_transform.h, projection_chain.h),
 // in blocks of columns, so the view-space coordinates never exist for the whole mesh at once:
 // a 20-cube's million vertices cost one block (n × kBlock doubles) of scratch.
+//
+// project_vertex_blocks is the same loop on several threads, block by block. Each block is
+// projected exactly as in the serial loop (the same columns through the same product and the
+// same chain), so every point is the same bit for bit whatever the thread count.
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <optional>
 #include <span>
+#include <vector>
 
+#include "core/parallel_for.h"
 #include "render/projection_chain.h"
 #include "render/view_transform.h"
 
 namespace ndr {
 
+// The vertices per block: the product's columns at once.
+inline constexpr Eigen::Index kProjectionBlock = 1024;
+// Below this many blocks the loop stays on the calling thread: starting a thread costs more.
+inline constexpr Eigen::Index kParallelProjectionBlocks = 16;
+
+// The number of blocks of a mesh of `count` vertices.
+inline std::size_t projection_blocks(Eigen::Index count) {
+  return static_cast<std::size_t>((count + kProjectionBlock - 1) / kProjectionBlock);
+}
+
 // fn(vertex_index, const std::optional<ProjectedPoint>&) for each vertex in order.
 template <class Fn>
 void project_vertices(const ProjectionChain& chain, const AffineMap& view_from_object,
                       const Eigen::MatrixXd& vertices, Fn&& fn) {
-  constexpr Eigen::Index kBlock = 1024;
+  constexpr Eigen::Index kBlock = kProjectionBlock;
   const Eigen::Index count = vertices.cols();
   Eigen::MatrixXd view(vertices.rows(), std::min(kBlock, count));
   for (Eigen::Index begin = 0; begin < count; begin += kBlock) {
@@ -32,6 +48,37 @@ void project_vertices(const ProjectionChain& chain, const AffineMap& view_from_o
       fn(begin + j, p);
     }
   }
+}
+
+// fn(block, vertex_index, const std::optional<ProjectedPoint>&) for each vertex: block b is the
+// vertices b·kProjectionBlock … (b + 1)·kProjectionBlock − 1, in order on one thread; blocks run
+// on up to `threads` threads (≤ 0: every core) in any order. `block` lets the caller keep one
+// result per block and combine them in block order, so that reductions do not depend on threads.
+template <class Fn>
+void project_vertex_blocks(const ProjectionChain& chain, const AffineMap& view_from_object,
+                           const Eigen::MatrixXd& vertices, int threads, Fn&& fn) {
+  const Eigen::Index count = vertices.cols();
+  const std::size_t blocks = projection_blocks(count);
+  const int workers =
+      blocks < static_cast<std::size_t>(kParallelProjectionBlocks) ? 1
+                                                                   : parallel_workers(blocks, threads);
+  std::vector<Eigen::MatrixXd> views(static_cast<std::size_t>(workers));
+  parallel_for(blocks, workers, nullptr, [&](std::size_t b, int worker) {
+    const Eigen::Index begin = static_cast<Eigen::Index>(b) * kProjectionBlock;
+    const Eigen::Index size = std::min(kProjectionBlock, count - begin);
+    Eigen::MatrixXd& view = views[static_cast<std::size_t>(worker)];
+    // The serial loop's scratch has min(kBlock, count) columns: the same here, so that the
+    // product writes into a matrix of the same shape.
+    if (view.size() == 0) view.resize(vertices.rows(), std::min(kProjectionBlock, count));
+    auto block = view.leftCols(size);
+    block.noalias() = view_from_object.linear * vertices.middleCols(begin, size);
+    block.colwise() += view_from_object.offset;
+    for (Eigen::Index j = 0; j < size; ++j) {
+      const std::optional<ProjectedPoint> p = chain.project_in_place(
+          std::span<double>(block.col(j).data(), static_cast<std::size_t>(block.rows())));
+      fn(b, begin + j, p);
+    }
+  });
 }
 
 }  // namespace ndr

@@ -92,7 +92,10 @@ class FrameTally {
 RenderSummary render_animation(const Scene& scene, const RenderOptions& options) {
   FrameTally tally(options);
   const RenderThreads threads = plan_render_threads(scene, options);
-  const FrameRenderer renderer(scene);  // chain, framing and trails: fixed for the whole animation
+  // Chain, framing and trails: fixed for the whole animation; the framing's fit on every thread.
+  FramingOptions framing_options;
+  framing_options.threads = options.threads;
+  const FrameRenderer renderer(scene, framing_options);
   const FrameFileOptions file_options{options.format, options.bits,
                                       scene.image.background_alpha < 1.0f, options.dpi,
                                       options.png_compression};
