@@ -323,6 +323,7 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
     return std::pair{std::min(last, first + b * part), std::min(last, first + (b + 1) * part)};
   };
   workspace.strokes_kept = keep;
+  workspace.pass_first = first;
   workspace.pass_strokes.resize_uninitialized(keep ? last - first : 0);
   auto& next = workspace.tile_next;
   next.resize(static_cast<std::size_t>(binners));
@@ -352,8 +353,7 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
   }
   workspace.tile_start[tiles] = total;
   workspace.binned_positions.resize_uninitialized(total);
-  workspace.binned_strokes.resize_uninitialized(keep ? total : 0);
-  // 3. Every stroke into its tiles' entries.
+  // 3. Every stroke's position into its tiles' entries.
   parallel_for(static_cast<std::size_t>(binners), binners, nullptr, [&](std::size_t b, int worker) {
     std::vector<double>& own_scratch = worker == 0 ? workspace.scratch : scratch[worker - 1];
     std::vector<std::size_t>& entry = next[b];
@@ -369,9 +369,8 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
       }
       if (!s) continue;
       for_each_tile(*s, tile_, tiles_x, tiles_y, [&](int tx, int ty) {
-        const std::size_t k = entry[std::size_t(ty) * tiles_x + tx]++;
-        workspace.binned_positions[k] = static_cast<std::uint32_t>(pos);
-        if (keep) workspace.binned_strokes[k] = {*s, profile};
+        workspace.binned_positions[entry[std::size_t(ty) * tiles_x + tx]++] =
+            static_cast<std::uint32_t>(pos);
       });
     }
   });
@@ -382,9 +381,17 @@ void FrameRenderer::for_each_binned(const FrameWorkspace& workspace, std::size_t
                                     std::vector<double>& scratch, Fn&& fn) const {
   const std::size_t begin = workspace.tile_start[tile], end = workspace.tile_start[tile + 1];
   if (workspace.strokes_kept) {
+    // The tile's strokes are scattered through pass_strokes (in increasing order): each is
+    // fetched a few strokes ahead, while the ones before it are drawn.
+    constexpr std::size_t kAhead = 4;
+    const FrameWorkspace::BinnedStroke* strokes = workspace.pass_strokes.data();
+    const std::size_t first = workspace.pass_first;
     for (std::size_t k = begin; k < end; ++k) {
-      const FrameWorkspace::BinnedStroke& b = workspace.binned_strokes[k];
-      fn(workspace.binned_positions[k], b.stroke, *b.profile);
+      if (k + kAhead < end)
+        __builtin_prefetch(strokes + (workspace.binned_positions[k + kAhead] - first));
+      const std::uint32_t pos = workspace.binned_positions[k];
+      const FrameWorkspace::BinnedStroke& b = strokes[pos - first];
+      fn(pos, b.stroke, *b.profile);
     }
     return;
   }

@@ -95,10 +95,12 @@ struct FrameWorkspace {
   std::vector<std::vector<std::uint32_t>> tile_dots;  // per tile: indices into trail_dots
   // The strokes of one pass (FrameRenderer::rasterize) binned into tiles, tile after tile, each
   // tile's in drawing order: tile t's are entries tile_start[t] … tile_start[t + 1] − 1 of
-  // binned_positions (their positions in draw_order) and, when `strokes_kept`, of binned_strokes
-  // (the strokes as prepared, so that a tile reads its strokes in sequence). Only when a tile with
-  // faces needs more than kPreparedLimit strokes at once are they not kept: such a tile prepares
-  // its strokes again, which costs time but no memory per edge.
+  // binned_positions (their positions in draw_order). When `strokes_kept`, the strokes as
+  // prepared are pass_strokes (the pass's, in drawing order from pass_first): a tile reads its
+  // strokes there through their positions, in increasing order, each prepared once and stored
+  // once however many tiles it touches. Only when a tile with faces needs more than
+  // kPreparedLimit strokes at once are they not kept: such a tile prepares its strokes again,
+  // which costs time but no memory per edge.
   struct BinnedStroke {
     PreparedStroke stroke;
     const CoverageProfile* profile = nullptr;  // null: the stroke draws nothing
@@ -106,11 +108,10 @@ struct FrameWorkspace {
   // Not zeroed when they grow (scratch_array.h): the binning threads write every entry first.
   std::vector<std::size_t> tile_start;
   ScratchArray<std::uint32_t> binned_positions;
-  ScratchArray<BinnedStroke> binned_strokes;
-  bool strokes_kept = true;
-  // Binning's scratch: the pass's strokes as prepared, in drawing order, and per binning worker
-  // and tile, the count and then the next entry.
   ScratchArray<BinnedStroke> pass_strokes;
+  std::size_t pass_first = 0;
+  bool strokes_kept = true;
+  // Binning's scratch: per binning worker and tile, the count and then the next entry.
   std::vector<std::vector<std::size_t>> tile_next;
   std::vector<double> scratch;
   // Faces: this frame's, ready to fill, with their sides and tie-break order ((object, face) in
@@ -147,9 +148,9 @@ class FrameRenderer {
   static_assert(kTile % Framebuffer::kDirtyRows == 0 && kTile % Framebuffer::kDirtyColumns == 0);
   static_assert(kFaceTile % Framebuffer::kDirtyRows == 0 &&
                 kFaceTile % Framebuffer::kDirtyColumns == 0 && kTile % kFaceTile == 0);
-  // The most strokes binned and kept prepared at once (FrameWorkspace::binned_strokes): 2^20
-  // strokes of 80 bytes (with their profiles), 80 MiB and more where strokes span tiles, and as
-  // much again while binning. A frame with more strokes and no faces is drawn in passes of this
+  // The most strokes binned and kept prepared at once (FrameWorkspace::pass_strokes): 2^20
+  // strokes of 80 bytes (with their profiles), 80 MiB, and 4 bytes more for every tile a stroke
+  // touches (binned_positions). A frame with more strokes and no faces is drawn in passes of this
   // many, in drawing order (each pass over every tile), so that no stroke is prepared twice.
   static constexpr std::size_t kPreparedLimit = std::size_t{1} << 20;
   // A tile on the strokes' transmittance path looks for pixels opaque to float rounding
@@ -262,7 +263,7 @@ class FrameRenderer {
     float* stroke_transmittance;  // FrameWorkspace::stroke_transmittance, when the strokes' path
   };
   // Bins the strokes at positions [first, last) of draw_order (FrameWorkspace::tile_start and
-  // binned_positions; if `keep`, binned_strokes too), on up to `threads` threads.
+  // binned_positions; if `keep`, pass_strokes too), on up to `threads` threads.
   void bin_strokes(std::size_t first, std::size_t last, bool keep, int tiles_x, int tiles_y,
                    FrameWorkspace& workspace, std::vector<std::vector<double>>& scratch,
                    int threads) const;
