@@ -13,7 +13,8 @@
 // [intro.object]: the allocation itself makes its elements exist; their values are indeterminate
 // until written). Growing past the capacity frees the old block first, then allocates
 // max(n, 3/2 × capacity) elements, so that a size creeping up from pass to pass reallocates a few
-// times only, and the old and new blocks are never held at once.
+// times only, and the old and new blocks are never held at once. Big blocks ask for huge pages
+// (huge_pages.h).
 
 #include <algorithm>
 #include <cstddef>
@@ -21,6 +22,8 @@
 #include <memory>
 #include <new>
 #include <type_traits>
+
+#include "core/huge_pages.h"
 
 namespace ndr {
 
@@ -48,6 +51,7 @@ class ScratchArray {
       if (!p) throw std::bad_alloc();
       data_.reset(static_cast<T*>(p));
       capacity_ = grown;
+      advise_huge_pages(p, grown * sizeof(T));  // fresh from malloc: not touched yet
     }
     size_ = n;
   }

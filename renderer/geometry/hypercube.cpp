@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/huge_pages.h"
 #include "core/parallel_for.h"
 
 namespace ndr {
@@ -25,7 +26,11 @@ WireMesh make_hypercube(int n, int threads) {
   const double c = 1.0 / std::sqrt(static_cast<double>(n));  // circumradius 1
   WireMesh mesh;
   mesh.vertices.resize(n, static_cast<Eigen::Index>(count));  // not initialised: filled below
-  mesh.edges.resize(static_cast<std::size_t>(count / 2 * n));
+  advise_huge_pages(mesh.vertices.data(), sizeof(double) * mesh.vertices.size());
+  const std::size_t edges = static_cast<std::size_t>(count / 2 * n);
+  mesh.edges.reserve(edges);  // allocated, not yet touched: advised before resize zeroes it
+  advise_huge_pages(mesh.edges.data(), sizeof(Edge) * edges);
+  mesh.edges.resize(edges);
   // Chunk j is the vertices j·2^m … (j + 1)·2^m − 1 (m = min(n, kChunkBits)): their low m bits
   // take every value and their high bits are j's. Vertex v starts n − popcount(v) edges (one per
   // clear bit), so chunk j starts m·2^(m−1) + 2^m·(n − m − popcount(j)) of them, and its first

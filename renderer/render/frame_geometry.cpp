@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/huge_pages.h"
 #include "render/mesh_projection.h"
 
 namespace ndr {
@@ -20,7 +21,13 @@ void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain,
     const SceneObject& object = scene.objects[i];
     ObjectGeometry& out = objects_[i];
     out.view_from_object = ndr::view_from_object(scene, object, t);
-    out.vertices.resize(static_cast<std::size_t>(object.mesh.vertices.cols()));
+    const std::size_t count = static_cast<std::size_t>(object.mesh.vertices.cols());
+    if (count > out.vertices.capacity()) {  // a fresh block: huge pages before resize zeroes it
+      std::vector<PixelVertex>().swap(out.vertices);
+      out.vertices.reserve(count);
+      advise_huge_pages(out.vertices.data(), sizeof(PixelVertex) * count);
+    }
+    out.vertices.resize(count);
     // Each vertex is written by the thread projecting its block.
     project_vertex_blocks(chain, out.view_from_object, object.mesh.vertices, threads,
                           [&](std::size_t, Eigen::Index j, const std::optional<ProjectedPoint>& p) {

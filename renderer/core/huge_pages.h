@@ -1,0 +1,26 @@
+#pragma once
+// advise_huge_pages: asks the kernel to back a big, not yet touched allocation with transparent
+// huge pages (2 MiB on x86-64) instead of 4 KiB ones.
+//
+// Why: every first touch of a 4 KiB page is a page fault, and on the virtual machines the
+// renderer runs on a fault costs microseconds. A 20-cube's mesh, projected vertices and binned
+// strokes are some 400 MB, about 100 000 faults: measured on 2026-12-23, half of make_hypercube's
+// time and a tenth of binning's were faults. With huge pages they are 512 times fewer (the
+// kernel still zeroes the memory, now 2 MiB at a time).
+//
+// Linux only, and only where THP is "madvise" or "always" (/sys/kernel/mm/transparent_hugepage/
+// enabled; Debian's default is madvise): elsewhere, or if the kernel refuses, nothing happens and
+// the pages are ordinary ones. Only the whole 2 MiB blocks inside [data, data + bytes) are
+// advised, so neighbouring allocations are untouched. Call it before the memory is first written:
+// pages already touched stay small.
+
+#include <cstddef>
+
+namespace ndr {
+
+// Below this many bytes nothing is advised: a few huge pages would gain nothing.
+inline constexpr std::size_t kHugePageMinBytes = std::size_t{8} << 20;
+
+void advise_huge_pages(const void* data, std::size_t bytes);
+
+}  // namespace ndr
