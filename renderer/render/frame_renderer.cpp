@@ -293,7 +293,22 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
     const std::size_t last = std::min(count, first + pass);
     bin_strokes(first, last, last - first <= kPreparedLimit, tiles_x, tiles_y, workspace, scratch,
                 threads);
-    parallel_for(tiles, std::max(1, threads), nullptr, [&](std::size_t t, int worker) {
+    // The tiles with the most strokes (and dots and faces) first, ties in index order: each
+    // thread takes the next tile when it is free, so the last ones taken are the lightest and the
+    // threads finish together (a longest-first schedule). Tiles share no pixel: the order does
+    // not change the picture.
+    std::vector<std::uint32_t>& order = workspace.tile_order;
+    order.resize(tiles);
+    std::vector<std::size_t> load(tiles);
+    for (std::size_t t = 0; t < tiles; ++t) {
+      order[t] = static_cast<std::uint32_t>(t);
+      load[t] = binned_count(workspace, t) +
+                (first == 0 ? workspace.tile_dots[t].size() + workspace.tile_faces[t].size() : 0);
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t p, std::uint32_t q) { return load[p] > load[q]; });
+    parallel_for(tiles, std::max(1, threads), nullptr, [&](std::size_t i, int worker) {
+      const std::size_t t = order[i];
       const TileBuffers buffers{
           faces ? workspace.fragments[worker] : no_fragments,
           faces && one_face_color_ ? workspace.transmittance[worker] : no_transmittance,

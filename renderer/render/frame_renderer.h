@@ -113,6 +113,8 @@ struct FrameWorkspace {
   bool strokes_kept = true;
   // Binning's scratch: per binning worker and tile, the count and then the next entry.
   std::vector<std::vector<std::size_t>> tile_next;
+  // The order the tiles of a pass are handed to the threads: most strokes first.
+  std::vector<std::uint32_t> tile_order;
   std::vector<double> scratch;
   // Faces: this frame's, ready to fill, with their sides and tie-break order ((object, face) in
   // scene order), the faces of each tile, an A-buffer per drawing thread, and projection scratch.
