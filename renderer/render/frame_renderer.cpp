@@ -266,8 +266,10 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   // pixels the framebuffer's previous frame drew there (its dirty set, framebuffer.h) to the
   // background; a new background makes every pixel dirty here, before the tiles start.
   framebuffer.set_background(background());
-  const int workers = parallel_workers(tiles, std::max(1, threads));
+  const int workers = parallel_workers(tiles + 1, std::max(1, threads));  // + 1: the next pass
   std::vector<std::vector<double>> scratch(static_cast<std::size_t>(std::max(1, threads) - 1));
+  std::vector<std::vector<double>*> worker_scratch{&workspace.scratch};
+  for (auto& s : scratch) worker_scratch.push_back(&s);
   const bool faces = !workspace.faces.empty();
   if (faces && workspace.fragments.size() < static_cast<std::size_t>(workers))
     workspace.fragments.resize(static_cast<std::size_t>(workers));
@@ -287,12 +289,23 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
   // tile: every pixel still sees every stroke in drawing order. A tile with faces composites all
   // its strokes with its faces at once (the A-buffer), so with faces there is one pass, and past
   // kPreparedLimit its strokes are prepared again while drawing (for_each_binned).
+  // The first pass is binned on every thread; each later one on one thread, as one more task
+  // among the tiles of the pass before (into the other BinnedPass): while a thread draws a pass's
+  // heaviest tile, the other bins the next pass. Binning's result does not depend on where or
+  // when it runs.
   const std::size_t count = draw_count(workspace);
   const std::size_t pass = faces ? std::max<std::size_t>(count, 1) : kPreparedLimit;
-  for (std::size_t first = 0; first == 0 || first < count; first += pass) {
+  const auto bin_pass = [&](std::size_t first, FrameWorkspace::BinnedPass& out,
+                            std::span<std::vector<double>* const> own_scratch, int binners) {
     const std::size_t last = std::min(count, first + pass);
-    bin_strokes(first, last, last - first <= kPreparedLimit, tiles_x, tiles_y, workspace, scratch,
-                threads);
+    bin_strokes(first, last, last - first <= kPreparedLimit, tiles_x, tiles_y, workspace, out,
+                own_scratch, binners);
+  };
+  workspace.drawing = 0;
+  bin_pass(0, workspace.binned[0], worker_scratch, threads);
+  for (std::size_t first = 0; first == 0 || first < count; first += pass) {
+    const bool more = first + pass < count;
+    FrameWorkspace::BinnedPass& next = workspace.binned[1 - workspace.drawing];
     // The tiles with the most strokes (and dots and faces) first, ties in index order: each
     // thread takes the next tile when it is free, so the last ones taken are the lightest and the
     // threads finish together (a longest-first schedule). Tiles share no pixel: the order does
@@ -307,21 +320,29 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
     }
     std::stable_sort(order.begin(), order.end(),
                      [&](std::uint32_t p, std::uint32_t q) { return load[p] > load[q]; });
-    parallel_for(tiles, std::max(1, threads), nullptr, [&](std::size_t i, int worker) {
-      const std::size_t t = order[i];
+    // Task 1 (right after the heaviest tile) bins the next pass, if there is one.
+    parallel_for(tiles + (more ? 1 : 0), std::max(1, threads), nullptr, [&](std::size_t i,
+                                                                           int worker) {
+      if (more && i == 1) {
+        bin_pass(first + pass, next, std::span(&worker_scratch[worker], 1), 1);
+        return;
+      }
+      const std::size_t t = order[more && i > 1 ? i - 1 : i];
       const TileBuffers buffers{
           faces ? workspace.fragments[worker] : no_fragments,
           faces && one_face_color_ ? workspace.transmittance[worker] : no_transmittance,
           stroke_plane};
       draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), first == 0, workspace,
-                framebuffer, worker == 0 ? workspace.scratch : scratch[worker - 1], buffers);
+                framebuffer, *worker_scratch[worker], buffers);
     });
+    workspace.drawing = 1 - workspace.drawing;
   }
 }
 
 void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, int tiles_x,
-                                int tiles_y, FrameWorkspace& workspace,
-                                std::vector<std::vector<double>>& scratch, int threads) const {
+                                int tiles_y, const FrameWorkspace& workspace,
+                                FrameWorkspace::BinnedPass& out,
+                                std::span<std::vector<double>* const> scratch, int threads) const {
   const int width = scene_.image.width, height = scene_.image.height;
   const std::size_t tiles = std::size_t(tiles_x) * tiles_y;
   const auto prepare = [&](std::size_t pos, std::vector<double>& own_scratch,
@@ -337,54 +358,54 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
   const auto part_range = [&](std::size_t b) {
     return std::pair{std::min(last, first + b * part), std::min(last, first + (b + 1) * part)};
   };
-  workspace.strokes_kept = keep;
-  workspace.pass_first = first;
-  workspace.pass_strokes.resize_uninitialized(keep ? last - first : 0);
-  auto& next = workspace.tile_next;
+  out.strokes_kept = keep;
+  out.pass_first = first;
+  out.pass_strokes.resize_uninitialized(keep ? last - first : 0);
+  auto& next = out.tile_next;
   next.resize(static_cast<std::size_t>(binners));
   for (auto& counts : next) counts.assign(tiles, 0);
 
   // 1. Prepare every stroke once (kept in pass_strokes) and count each tile's.
   parallel_for(static_cast<std::size_t>(binners), binners, nullptr, [&](std::size_t b, int worker) {
-    std::vector<double>& own_scratch = worker == 0 ? workspace.scratch : scratch[worker - 1];
+    std::vector<double>& own_scratch = *scratch[static_cast<std::size_t>(worker)];
     std::vector<std::size_t>& counts = next[b];
     const auto [begin, end] = part_range(b);
     for (std::size_t pos = begin; pos < end; ++pos) {
       const CoverageProfile* profile = nullptr;
       const auto s = prepare(pos, own_scratch, profile);
       if (keep)
-        workspace.pass_strokes[pos - first] = {s ? *s : PreparedStroke{}, s ? profile : nullptr};
+        out.pass_strokes[pos - first] = {s ? *s : PreparedStroke{}, s ? profile : nullptr};
       if (!s) continue;
       for_each_tile(*s, tile_, tiles_x, tiles_y,
                     [&](int tx, int ty) { ++counts[std::size_t(ty) * tiles_x + tx]; });
     }
   });
   // 2. Where each tile's entries start, and each worker's within them.
-  workspace.tile_start.resize(tiles + 1);
+  out.tile_start.resize(tiles + 1);
   std::size_t total = 0;
   for (std::size_t t = 0; t < tiles; ++t) {
-    workspace.tile_start[t] = total;
+    out.tile_start[t] = total;
     for (auto& counts : next) total += std::exchange(counts[t], total);
   }
-  workspace.tile_start[tiles] = total;
-  workspace.binned_positions.resize_uninitialized(total);
+  out.tile_start[tiles] = total;
+  out.binned_positions.resize_uninitialized(total);
   // 3. Every stroke's position into its tiles' entries.
   parallel_for(static_cast<std::size_t>(binners), binners, nullptr, [&](std::size_t b, int worker) {
-    std::vector<double>& own_scratch = worker == 0 ? workspace.scratch : scratch[worker - 1];
+    std::vector<double>& own_scratch = *scratch[static_cast<std::size_t>(worker)];
     std::vector<std::size_t>& entry = next[b];
     const auto [begin, end] = part_range(b);
     for (std::size_t pos = begin; pos < end; ++pos) {
       std::optional<PreparedStroke> s;
       const CoverageProfile* profile = nullptr;
       if (keep) {
-        const FrameWorkspace::BinnedStroke& p = workspace.pass_strokes[pos - first];
+        const FrameWorkspace::BinnedStroke& p = out.pass_strokes[pos - first];
         if (p.profile) s = p.stroke, profile = p.profile;
       } else {  // not kept (a pass too long to keep): prepared again, as the tiles will do
         s = prepare(pos, own_scratch, profile);
       }
       if (!s) continue;
       for_each_tile(*s, tile_, tiles_x, tiles_y, [&](int tx, int ty) {
-        workspace.binned_positions[entry[std::size_t(ty) * tiles_x + tx]++] =
+        out.binned_positions[entry[std::size_t(ty) * tiles_x + tx]++] =
             static_cast<std::uint32_t>(pos);
       });
     }
@@ -394,17 +415,18 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
 template <class Fn>
 void FrameRenderer::for_each_binned(const FrameWorkspace& workspace, std::size_t tile,
                                     std::vector<double>& scratch, Fn&& fn) const {
-  const std::size_t begin = workspace.tile_start[tile], end = workspace.tile_start[tile + 1];
-  if (workspace.strokes_kept) {
+  const FrameWorkspace::BinnedPass& binned = workspace.drawn();
+  const std::size_t begin = binned.tile_start[tile], end = binned.tile_start[tile + 1];
+  if (binned.strokes_kept) {
     // The tile's strokes are scattered through pass_strokes (in increasing order): each is
     // fetched a few strokes ahead, while the ones before it are drawn.
     constexpr std::size_t kAhead = 4;
-    const FrameWorkspace::BinnedStroke* strokes = workspace.pass_strokes.data();
-    const std::size_t first = workspace.pass_first;
+    const FrameWorkspace::BinnedStroke* strokes = binned.pass_strokes.data();
+    const std::size_t first = binned.pass_first;
     for (std::size_t k = begin; k < end; ++k) {
       if (k + kAhead < end)
-        __builtin_prefetch(strokes + (workspace.binned_positions[k + kAhead] - first));
-      const std::uint32_t pos = workspace.binned_positions[k];
+        __builtin_prefetch(strokes + (binned.binned_positions[k + kAhead] - first));
+      const std::uint32_t pos = binned.binned_positions[k];
       const FrameWorkspace::BinnedStroke& b = strokes[pos - first];
       fn(pos, b.stroke, *b.profile);
     }
@@ -412,7 +434,7 @@ void FrameRenderer::for_each_binned(const FrameWorkspace& workspace, std::size_t
   }
   const int width = scene_.image.width, height = scene_.image.height;
   for (std::size_t k = begin; k < end; ++k) {
-    const std::uint32_t pos = workspace.binned_positions[k];
+    const std::uint32_t pos = binned.binned_positions[k];
     const CoverageProfile* profile = nullptr;
     const auto ends = item_stroke(draw_item(workspace, pos), workspace, scratch, profile);
     NDR_DCHECK(ends);  // binned strokes are visible

@@ -18,7 +18,8 @@
 // whatever the framebuffer held before. A frame of more than kPreparedLimit strokes (a 17-cube and
 // up) is binned and drawn in passes of that many, in drawing order, each over every tile: each
 // pixel still sees its strokes in order, and memory stays bounded. Binning runs on the tile
-// threads, each binning one contiguous part of the pass, so the order is kept there too.
+// threads, each binning one contiguous part of the pass, so the order is kept there too; each
+// pass after the first is binned on one thread while the pass before is drawn.
 //
 // Strokes of one straight colour (stroke_transmittance.h; one_stroke_color, decided once at
 // construction, and no face in the frame): "over" then commutes, so the draw list is not sorted
@@ -58,6 +59,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -105,14 +107,20 @@ struct FrameWorkspace {
     PreparedStroke stroke;
     const CoverageProfile* profile = nullptr;  // null: the stroke draws nothing
   };
-  // Not zeroed when they grow (scratch_array.h): the binning threads write every entry first.
-  std::vector<std::size_t> tile_start;
-  ScratchArray<std::uint32_t> binned_positions;
-  ScratchArray<BinnedStroke> pass_strokes;
-  std::size_t pass_first = 0;
-  bool strokes_kept = true;
-  // Binning's scratch: per binning worker and tile, the count and then the next entry.
-  std::vector<std::vector<std::size_t>> tile_next;
+  struct BinnedPass {
+    // Not zeroed when they grow (scratch_array.h): the binning threads write every entry first.
+    std::vector<std::size_t> tile_start;
+    ScratchArray<std::uint32_t> binned_positions;
+    ScratchArray<BinnedStroke> pass_strokes;
+    std::size_t pass_first = 0;
+    bool strokes_kept = true;
+    // Binning's scratch: per binning worker and tile, the count and then the next entry.
+    std::vector<std::vector<std::size_t>> tile_next;
+  };
+  // Two passes: the tiles draw binned[drawing] while the next pass is binned into the other.
+  BinnedPass binned[2];
+  int drawing = 0;
+  const BinnedPass& drawn() const { return binned[drawing]; }
   // The order the tiles of a pass are handed to the threads: most strokes first.
   std::vector<std::uint32_t> tile_order;
   std::vector<double> scratch;
@@ -264,11 +272,12 @@ class FrameRenderer {
     FaceTransmittance& transmittance;
     float* stroke_transmittance;  // FrameWorkspace::stroke_transmittance, when the strokes' path
   };
-  // Bins the strokes at positions [first, last) of draw_order (FrameWorkspace::tile_start and
-  // binned_positions; if `keep`, pass_strokes too), on up to `threads` threads.
+  // Bins the strokes at positions [first, last) of draw_order into `out` (tile_start and
+  // binned_positions; if `keep`, pass_strokes too), on up to `threads` threads, the binning
+  // worker w using *scratch[w] for item_stroke (scratch.size() ≥ threads).
   void bin_strokes(std::size_t first, std::size_t last, bool keep, int tiles_x, int tiles_y,
-                   FrameWorkspace& workspace, std::vector<std::vector<double>>& scratch,
-                   int threads) const;
+                   const FrameWorkspace& workspace, FrameWorkspace::BinnedPass& out,
+                   std::span<std::vector<double>* const> scratch, int threads) const;
   // One pass's strokes in one tile; the first pass also restores the tile and draws its trail
   // dots and faces.
   void draw_tile(int tx, int ty, bool first_pass, const FrameWorkspace& workspace,
@@ -284,7 +293,7 @@ class FrameRenderer {
     return kMarkTileStrokes * std::size_t(tile_) * tile_ / (std::size_t(kTile) * kTile);
   }
   static std::size_t binned_count(const FrameWorkspace& workspace, std::size_t tile) {
-    return workspace.tile_start[tile + 1] - workspace.tile_start[tile];
+    return workspace.drawn().tile_start[tile + 1] - workspace.drawn().tile_start[tile];
   }
   // A tile with faces: its faces and strokes through the A-buffer (or, with one face colour,
   // through the transmittance where no stroke is), band by band.

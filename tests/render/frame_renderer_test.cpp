@@ -187,6 +187,30 @@ TEST(FrameRenderer, TileThreadsDoNotChangeThePicture) {
   }
 }
 
+TEST(FrameRenderer, PassesBinnedWhileTheOnesBeforeAreDrawnDoNotDependOnThreads) {
+  // The 18-cube: 2 359 296 edges and 262 144 dots, three passes of kPreparedLimit; on two
+  // threads passes 2 and 3 are binned as one more task among the tiles of the pass before, into
+  // the other of the workspace's two binned passes. Six tiles of one colour (the transmittance
+  // path): the same floats on one thread and on two, and on two again in the same workspace.
+  static_assert(3 * FrameRenderer::kPreparedLimit > 18 * (1u << 17) + (1u << 18));
+  static_assert(2 * FrameRenderer::kPreparedLimit < 18 * (1u << 17) + (1u << 18));
+  Scene scene = test::empty_scene(18, 600, 400, 1.3, 3.0);
+  SceneObject cube = test::turning_hypercube(18, 2, 0.7);
+  cube.style.opacity = 0.02f;
+  cube.style.edge_width_px = 1.0f;
+  cube.style.vertex_radius_px = 1.0f;
+  scene.objects.push_back(std::move(cube));
+  const FrameRenderer renderer(scene);
+  FrameWorkspace w1, w2;
+  Framebuffer one, two;
+  renderer.render(1, w1, one, false, 1);
+  renderer.render(1, w2, two, false, 2);
+  EXPECT_EQ(test::max_difference(one, two), 0.0f);
+  renderer.render(1, w2, two, false, 2);  // the workspace's buffers again, swapped
+  EXPECT_EQ(test::max_difference(one, two), 0.0f);
+  EXPECT_GT(one.at(300, 200).a, 0.9f);  // thousands of strokes reached the middle
+}
+
 TEST(DepthCue, FadeAndHue) {
   ObjectStyle style;
   style.opacity = 0.8f;
