@@ -51,8 +51,7 @@ EyeClearance check_eye_clearance(const Scene& scene, double work_budget, int thr
   return out;
 }
 
-EyeClearance check_eye_clearance(const Scene& scene, const std::vector<int>& frames,
-                                 int threads) {
+EyeClearance check_eye_clearance(const Scene& scene, const std::vector<int>& frames, int threads) {
   EyeClearance out;
   if (scene.camera.kind != ProjectionKind::kPerspective || scene.dim <= 2) return out;
   const ProjectionChain chain(scene.camera, scene.dim);

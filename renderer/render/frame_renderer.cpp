@@ -94,7 +94,7 @@ void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& fr
     framebuffer = Framebuffer(scene_.image.width, scene_.image.height, with_depth, background());
   }
   project(frame, workspace, DrawOrder::kAny, threads);  // poses at t → view → chain → framing
-  rasterize(frame, workspace, framebuffer, threads);  // background, trails, edges and vertex dots
+  rasterize(frame, workspace, framebuffer, threads);    // background, trails, edges and vertex dots
   if (scene_.has_overlay()) draw_overlay(overlay_marks(*this, frame, workspace), framebuffer);
 }
 
@@ -321,20 +321,20 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
     std::stable_sort(order.begin(), order.end(),
                      [&](std::uint32_t p, std::uint32_t q) { return load[p] > load[q]; });
     // Task 1 (right after the heaviest tile) bins the next pass, if there is one.
-    parallel_for(tiles + (more ? 1 : 0), std::max(1, threads), nullptr, [&](std::size_t i,
-                                                                           int worker) {
-      if (more && i == 1) {
-        bin_pass(first + pass, next, std::span(&worker_scratch[worker], 1), 1);
-        return;
-      }
-      const std::size_t t = order[more && i > 1 ? i - 1 : i];
-      const TileBuffers buffers{
-          faces ? workspace.fragments[worker] : no_fragments,
-          faces && one_face_color_ ? workspace.transmittance[worker] : no_transmittance,
-          stroke_plane};
-      draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), first == 0, workspace,
-                framebuffer, *worker_scratch[worker], buffers);
-    });
+    parallel_for(
+        tiles + (more ? 1 : 0), std::max(1, threads), nullptr, [&](std::size_t i, int worker) {
+          if (more && i == 1) {
+            bin_pass(first + pass, next, std::span(&worker_scratch[worker], 1), 1);
+            return;
+          }
+          const std::size_t t = order[more && i > 1 ? i - 1 : i];
+          const TileBuffers buffers{
+              faces ? workspace.fragments[worker] : no_fragments,
+              faces && one_face_color_ ? workspace.transmittance[worker] : no_transmittance,
+              stroke_plane};
+          draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), first == 0,
+                    workspace, framebuffer, *worker_scratch[worker], buffers);
+        });
     workspace.drawing = 1 - workspace.drawing;
   }
 }
@@ -373,8 +373,7 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
     for (std::size_t pos = begin; pos < end; ++pos) {
       const CoverageProfile* profile = nullptr;
       const auto s = prepare(pos, own_scratch, profile);
-      if (keep)
-        out.pass_strokes[pos - first] = {s ? *s : PreparedStroke{}, s ? profile : nullptr};
+      if (keep) out.pass_strokes[pos - first] = {s ? *s : PreparedStroke{}, s ? profile : nullptr};
       if (!s) continue;
       for_each_tile(*s, tile_, tiles_x, tiles_y,
                     [&](int tx, int ty) { ++counts[std::size_t(ty) * tiles_x + tx]; });

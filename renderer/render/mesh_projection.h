@@ -59,9 +59,9 @@ void project_vertex_blocks(const ProjectionChain& chain, const AffineMap& view_f
                            const Eigen::MatrixXd& vertices, int threads, Fn&& fn) {
   const Eigen::Index count = vertices.cols();
   const std::size_t blocks = projection_blocks(count);
-  const int workers =
-      blocks < static_cast<std::size_t>(kParallelProjectionBlocks) ? 1
-                                                                   : parallel_workers(blocks, threads);
+  const int workers = blocks < static_cast<std::size_t>(kParallelProjectionBlocks)
+                          ? 1
+                          : parallel_workers(blocks, threads);
   std::vector<Eigen::MatrixXd> views(static_cast<std::size_t>(workers));
   parallel_for(blocks, workers, nullptr, [&](std::size_t b, int worker) {
     const Eigen::Index begin = static_cast<Eigen::Index>(b) * kProjectionBlock;

@@ -85,7 +85,7 @@ TEST(ProjectionThreads, EyeClearanceDoesNotDependOnThreads) {
   const EyeClearance one = check_eye_clearance(scene, frames, 1);
   const EyeClearance two = check_eye_clearance(scene, frames, 2);
   ASSERT_EQ(one.problems.size(), two.problems.size());
-  ASSERT_EQ(one.problems.size(), 1u);  // the scene does exercise the early stop …
+  ASSERT_EQ(one.problems.size(), 1u);            // the scene does exercise the early stop …
   ASSERT_EQ(one.problems[0].frames.size(), 1u);  // … and stops for some frames only
   EXPECT_EQ(one.problems[0].frames[0].first, 2);
   EXPECT_EQ(one.problems[0].frames[0].last, 7);
