@@ -18,7 +18,8 @@
 // whatever the framebuffer held before. A frame of more than kPreparedLimit strokes (a 17-cube and
 // up) is binned and drawn in passes of that many, in drawing order, each over every tile: each
 // pixel still sees its strokes in order, and memory stays bounded. Binning runs on the tile
-// threads, each binning one contiguous part of the pass, so the order is kept there too.
+// threads, each binning one contiguous part of the pass, so the order is kept there too; each
+// pass after the first is binned on one thread while the pass before is drawn.
 //
 // Strokes of one straight colour (stroke_transmittance.h; one_stroke_color, decided once at
 // construction, and no face in the frame): "over" then commutes, so the draw list is not sorted
@@ -58,9 +59,11 @@
 #include <algorithm>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
+#include "core/scratch_array.h"
 #include "render/coverage_profile.h"
 #include "render/face_rasterizer.h"
 #include "render/face_transmittance.h"
@@ -94,22 +97,32 @@ struct FrameWorkspace {
   std::vector<std::vector<std::uint32_t>> tile_dots;  // per tile: indices into trail_dots
   // The strokes of one pass (FrameRenderer::rasterize) binned into tiles, tile after tile, each
   // tile's in drawing order: tile t's are entries tile_start[t] … tile_start[t + 1] − 1 of
-  // binned_positions (their positions in draw_order) and, when `strokes_kept`, of binned_strokes
-  // (the strokes as prepared, so that a tile reads its strokes in sequence). Only when a tile with
-  // faces needs more than kPreparedLimit strokes at once are they not kept: such a tile prepares
-  // its strokes again, which costs time but no memory per edge.
+  // binned_positions (their positions in draw_order). When `strokes_kept`, the strokes as
+  // prepared are pass_strokes (the pass's, in drawing order from pass_first): a tile reads its
+  // strokes there through their positions, in increasing order, each prepared once and stored
+  // once however many tiles it touches. Only when a tile with faces needs more than
+  // kPreparedLimit strokes at once are they not kept: such a tile prepares its strokes again,
+  // which costs time but no memory per edge.
   struct BinnedStroke {
     PreparedStroke stroke;
     const CoverageProfile* profile = nullptr;  // null: the stroke draws nothing
   };
-  std::vector<std::size_t> tile_start;
-  std::vector<std::uint32_t> binned_positions;
-  std::vector<BinnedStroke> binned_strokes;
-  bool strokes_kept = true;
-  // Binning's scratch: the pass's strokes as prepared, in drawing order, and per binning worker
-  // and tile, the count and then the next entry.
-  std::vector<BinnedStroke> pass_strokes;
-  std::vector<std::vector<std::size_t>> tile_next;
+  struct BinnedPass {
+    // Not zeroed when they grow (scratch_array.h): the binning threads write every entry first.
+    std::vector<std::size_t> tile_start;
+    ScratchArray<std::uint32_t> binned_positions;
+    ScratchArray<BinnedStroke> pass_strokes;
+    std::size_t pass_first = 0;
+    bool strokes_kept = true;
+    // Binning's scratch: per binning worker and tile, the count and then the next entry.
+    std::vector<std::vector<std::size_t>> tile_next;
+  };
+  // Two passes: the tiles draw binned[drawing] while the next pass is binned into the other.
+  BinnedPass binned[2];
+  int drawing = 0;
+  const BinnedPass& drawn() const { return binned[drawing]; }
+  // The order the tiles of a pass are handed to the threads: most strokes first.
+  std::vector<std::uint32_t> tile_order;
   std::vector<double> scratch;
   // Strokes of one straight colour (stroke_transmittance.h): per drawing thread, the two factors
   // of a tile's transmittance (TransmittancePlanes, kTile² floats each), all 1 between tiles.
@@ -145,9 +158,9 @@ class FrameRenderer {
   static_assert(kTile % Framebuffer::kDirtyRows == 0 && kTile % Framebuffer::kDirtyColumns == 0);
   static_assert(kFaceTile % Framebuffer::kDirtyRows == 0 &&
                 kFaceTile % Framebuffer::kDirtyColumns == 0 && kTile % kFaceTile == 0);
-  // The most strokes binned and kept prepared at once (FrameWorkspace::binned_strokes): 2^20
-  // strokes of 80 bytes (with their profiles), 80 MiB and more where strokes span tiles, and as
-  // much again while binning. A frame with more strokes and no faces is drawn in passes of this
+  // The most strokes binned and kept prepared at once (FrameWorkspace::pass_strokes): 2^20
+  // strokes of 80 bytes (with their profiles), 80 MiB, and 4 bytes more for every tile a stroke
+  // touches (binned_positions). A frame with more strokes and no faces is drawn in passes of this
   // many, in drawing order (each pass over every tile), so that no stroke is prepared twice.
   static constexpr std::size_t kPreparedLimit = std::size_t{1} << 20;
   // A tile on the strokes' transmittance path looks for pixels opaque to float rounding
@@ -191,7 +204,9 @@ class FrameRenderer {
   // the order does not change the picture (strokes of one straight colour and no face in the
   // frame; stroke_transmittance.h), and is then left in scene order.
   enum class DrawOrder { kDepth, kAny };
-  void project(int frame, FrameWorkspace& workspace, DrawOrder order = DrawOrder::kDepth) const;
+  // `threads`: for projecting the vertices (the same points for any count).
+  void project(int frame, FrameWorkspace& workspace, DrawOrder order = DrawOrder::kDepth,
+               int threads = 1) const;
   void rasterize(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
                  int threads = 1) const;
 
@@ -258,11 +273,12 @@ class FrameRenderer {
     // The thread's FrameWorkspace::stroke_transmittance, when the strokes' path is taken.
     float* stroke_transmittance;
   };
-  // Bins the strokes at positions [first, last) of draw_order (FrameWorkspace::tile_start and
-  // binned_positions; if `keep`, binned_strokes too), on up to `threads` threads.
+  // Bins the strokes at positions [first, last) of draw_order into `out` (tile_start and
+  // binned_positions; if `keep`, pass_strokes too), on up to `threads` threads, the binning
+  // worker w using *scratch[w] for item_stroke (scratch.size() ≥ threads).
   void bin_strokes(std::size_t first, std::size_t last, bool keep, int tiles_x, int tiles_y,
-                   FrameWorkspace& workspace, std::vector<std::vector<double>>& scratch,
-                   int threads) const;
+                   const FrameWorkspace& workspace, FrameWorkspace::BinnedPass& out,
+                   std::span<std::vector<double>* const> scratch, int threads) const;
   // One pass's strokes in one tile; the first pass also restores the tile and draws its trail
   // dots and faces.
   void draw_tile(int tx, int ty, bool first_pass, const FrameWorkspace& workspace,
@@ -278,7 +294,7 @@ class FrameRenderer {
     return kMarkTileStrokes * std::size_t(tile_) * tile_ / (std::size_t(kTile) * kTile);
   }
   static std::size_t binned_count(const FrameWorkspace& workspace, std::size_t tile) {
-    return workspace.tile_start[tile + 1] - workspace.tile_start[tile];
+    return workspace.drawn().tile_start[tile + 1] - workspace.drawn().tile_start[tile];
   }
   // A tile with faces: its faces and strokes through the A-buffer (or, with one face colour,
   // through the transmittance where no stroke is), band by band.
