@@ -10,6 +10,10 @@ target_compile_definitions(ndrender_lib PUBLIC JSON_DIAGNOSTICS=1 EIGEN_NO_AUTOM
 # The version that render manifests record (render/render_manifest.h).
 set_source_files_properties(render/render_manifest.cpp PROPERTIES
                             COMPILE_DEFINITIONS NDRENDER_VERSION="${PROJECT_VERSION}")
+# Eigen's decompositions, compiled once for the whole project (math/eigen_decompositions.h): the
+# longest translation unit of the library, so not in a unity batch, where it would make one batch
+# the build's longest step; alone, it compiles beside the others.
+set_source_files_properties(math/eigen_decompositions.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # No OpenImageIO here: it lives in the image I/O module below, loaded with dlopen on first use
 # (render/image_io.h), so that the executable starts without OIIO's 263 libraries; nor
 # OpenImageIO_Util, which nothing here uses (core/parallel_for.h is the project's own). zlib: the

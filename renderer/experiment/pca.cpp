@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "math/eigen_decompositions.h"
 
 namespace ndr {
 

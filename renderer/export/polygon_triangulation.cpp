@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "math/eigen_decompositions.h"
+
 namespace ndr {
 
 namespace {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/number_text.h"
+#include "math/eigen_decompositions.h"
 
 namespace ndr {
 

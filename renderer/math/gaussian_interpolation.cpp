@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/number_text.h"
+#include "math/eigen_decompositions.h"
 
 namespace ndr {
 

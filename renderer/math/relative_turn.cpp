@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "math/eigen_decompositions.h"
 
 namespace ndr {
 

@@ -41,6 +41,8 @@
 #include <numbers>
 #include <vector>
 
+#include "math/eigen_decompositions.h"
+
 namespace ndr {
 namespace {
 

@@ -21,6 +21,7 @@
 #include "geometry/point_set_reader.h"
 #include "geometry/shrunk_cells.h"
 #include "geometry/simplex.h"
+#include "math/eigen_decompositions.h"
 #include "math/gaussian_interpolation.h"
 #include "math/rotation_check.h"
 #include "scene/color_map.h"

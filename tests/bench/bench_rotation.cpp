@@ -31,6 +31,7 @@
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "math/eigen_decompositions.h"
 #include "math/rotation_power.h"
 
 namespace {

@@ -16,6 +16,7 @@
 #include "geometry/cross_polytope.h"
 #include "geometry/hypercube.h"
 #include "geometry/simplex.h"
+#include "math/eigen_decompositions.h"
 
 namespace ndr {
 namespace {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gaussian_test_support.h"
+#include "math/eigen_decompositions.h"
 
 namespace ndr {
 namespace {

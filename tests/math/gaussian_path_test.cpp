@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "gaussian_test_support.h"
+#include "math/eigen_decompositions.h"
 #include "math/rotation_power.h"
 
 namespace ndr {

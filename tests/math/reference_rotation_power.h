@@ -16,6 +16,8 @@
 #include <numbers>
 #include <vector>
 
+#include "math/eigen_decompositions.h"
+
 namespace ndr::reference {
 
 // The same thresholds as the documented rule (RotationPower::kHalfTurnAngle, kHalfTurnResidual),
