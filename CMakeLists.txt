@@ -19,6 +19,11 @@ endif()
 
 option(NDRENDER_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NDRENDER_BUILD_BENCHMARKS "Build the Google Benchmark programs under tests/bench" ON)
+# The glTF checks by the real tools (Khronos glTF-Validator and three.js under Node, Blender where
+# installed; tests/export) and the programs gltf_fixture and gltf_expect that feed them. The
+# sanitizer pass's quick part turns them off (renderer/tools/setup.sh --quick): it leaves those
+# tests to the release pass, and would build the two programs for nothing.
+option(NDRENDER_GLTF_TOOL_CHECKS "Add the glTF checks by the real tools and their programs" ON)
 option(NDRENDER_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # The Python module (renderer/python): release builds only. Under the sanitizers CPython would
 # need an LD_PRELOAD of libasan, and LeakSanitizer reports CPython's own leaks.

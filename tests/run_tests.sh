@@ -8,7 +8,8 @@
 #   tests/run_tests.sh --release   the release suite alone (a quicker local run)
 #   tests/run_tests.sh --sanitize  the sanitizer pass alone, with its whole suite
 #
-# The sanitizer pass's quick part leaves out, to keep CI well under 20 minutes, the tests that
+# The sanitizer pass's quick part (setup.sh --sanitize --quick: without the programs of the glTF
+# tool checks, which it does not run) leaves out, to keep CI well under 20 minutes, the tests that
 # exercise other programs more than ndrender's memory (three.js and the glTF validator under node,
 # Slurm, POV-Ray, rsvg and poppler, ffmpeg, clang-format, Python) and the numerical tests of the
 # rotation powers, decompositions and Gaussian methods at large n and of the experiment (Eigen
@@ -33,8 +34,10 @@ release_pass() {
   ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
 }
 
-# sanitizer_pass [CTEST_ARGS…]
+# sanitizer_pass [--quick] [CTEST_ARGS…]
 sanitizer_pass() {
+  local setup_args=(--sanitize)
+  if [ "${1:-}" = --quick ]; then setup_args+=(--quick); shift; fi
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0
   # intercept_tls_get_addr=0: LeakSanitizer's tracking of __tls_get_addr crashes its own tracer at
   # exit ("Tracer caught signal 11", exit 1, no leak report) in processes that dlopen the image I/O
@@ -42,7 +45,7 @@ sanitizer_pass() {
   # intermittently others; google/sanitizers#1322. Leaks are still reported.
   export LSAN_OPTIONS=suppressions=$root/tests/lsan.supp:print_suppressions=0:intercept_tls_get_addr=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  "$root/renderer/tools/setup.sh" --sanitize
+  "$root/renderer/tools/setup.sh" "${setup_args[@]}"
   ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" "$@"
 }
 
@@ -52,7 +55,7 @@ quick_exclude+='|ExperimentGaussian|ExperimentMatches|GaussianExperiment|Gaussia
 quick_exclude+='|FrameRenderer\.PassesOf)'
 
 case "$mode" in
-  all) release_pass; sanitizer_pass -E "$quick_exclude" ;;
+  all) release_pass; sanitizer_pass --quick -E "$quick_exclude" ;;
   --release) release_pass ;;
   --sanitize) sanitizer_pass ;;
 esac

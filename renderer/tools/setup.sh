@@ -9,6 +9,10 @@
 #                                      the pinned npm packages)
 #   renderer/tools/setup.sh --sanitize build into build-asan/ with clang, ASan + UBSan instead,
 #                                      and the libFuzzer harnesses of tests/fuzz
+#   renderer/tools/setup.sh --sanitize --quick
+#                                      the same without what the sanitizer pass's quick part
+#                                      does not run (tests/run_tests.sh): the glTF checks by the
+#                                      real tools and their programs (NDRENDER_GLTF_TOOL_CHECKS)
 #
 # It is idempotent: packages already installed are not touched, apt-get update runs only when
 # something has to be installed, and the build is incremental.
@@ -17,13 +21,18 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 want_tests=0
 sanitize=0
+quick=0
 for arg in "$@"; do
   case $arg in
     --tests) want_tests=1 ;;
     --sanitize) sanitize=1; want_tests=1 ;;
-    *) echo "setup.sh: unknown option '$arg' (expected --tests or --sanitize)" >&2; exit 2 ;;
+    --quick) quick=1 ;;
+    *) echo "setup.sh: unknown option '$arg' (expected --tests, --sanitize or --quick)" >&2; exit 2 ;;
   esac
 done
+if [ $quick = 1 ] && [ $sanitize = 0 ]; then
+  echo "setup.sh: --quick goes with --sanitize" >&2; exit 2
+fi
 
 say() { printf '[setup] %s\n' "$*" >&2; }
 
@@ -82,6 +91,8 @@ if [ $sanitize = 1 ]; then
   fi
 fi
 [ $want_tests = 1 ] || flags+=(-DNDRENDER_BUILD_TESTS=OFF -DNDRENDER_BUILD_BENCHMARKS=OFF)
+# Given every time, so that a build-asan/ configured by --quick gets them back without it.
+if [ $quick = 1 ]; then flags+=(-DNDRENDER_GLTF_TOOL_CHECKS=OFF); else flags+=(-DNDRENDER_GLTF_TOOL_CHECKS=ON); fi
 if [ $want_tests = 1 ] && [ $sanitize = 0 ]; then
   flags+=(-DNDRENDER_BUILD_TESTS=ON -DNDRENDER_BUILD_BENCHMARKS=ON)
 fi

@@ -30,6 +30,12 @@ foreach(tool RSVG_CONVERT PDFTOPPM)
   target_compile_definitions(export_image_test PRIVATE NDRENDER_${tool}="${_path}")
 endforeach()
 
+# Everything below is the checks by the real tools and the two programs that feed them:
+# NDRENDER_GLTF_TOOL_CHECKS=OFF (CMakeLists.txt) leaves them out.
+if(NOT NDRENDER_GLTF_TOOL_CHECKS)
+  return()
+endif()
+
 # Node runs the glTF checks. Missing node is a broken setup (setup.sh installs it): the tests are
 # still added and fail with a message, never silently skipped.
 find_program(NODE node)
