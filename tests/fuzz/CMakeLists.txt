@@ -25,6 +25,9 @@ foreach(entry ${NDRENDER_FUZZERS})
   add_test(NAME Fuzz${test}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:${target}>
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
-  # ctest's own limit: the fuzzing time plus start-up and the final merge.
-  set_tests_properties(Fuzz${test} PROPERTIES TIMEOUT 1800 LABELS fuzz)
+  # ctest's own limit: the fuzzing time plus start-up and the final merge. COST: ctest -j starts
+  # the costliest tests first, and a fresh clone (CI) has no measured costs yet
+  # (Testing/Temporary/CTestCostData.txt), so without it the fuzzers, added last, would start last
+  # and the ninth would run alone at the end while the other core idled.
+  set_tests_properties(Fuzz${test} PROPERTIES TIMEOUT 1800 LABELS fuzz COST 30)
 endforeach()
