@@ -92,7 +92,11 @@ if [ $sanitize = 1 ]; then
 fi
 [ $want_tests = 1 ] || flags+=(-DNDRENDER_BUILD_TESTS=OFF -DNDRENDER_BUILD_BENCHMARKS=OFF)
 # Given every time, so that a build-asan/ configured by --quick gets them back without it.
-if [ $quick = 1 ]; then flags+=(-DNDRENDER_GLTF_TOOL_CHECKS=OFF); else flags+=(-DNDRENDER_GLTF_TOOL_CHECKS=ON); fi
+if [ $quick = 1 ]; then
+  flags+=(-DNDRENDER_GLTF_TOOL_CHECKS=OFF)
+else
+  flags+=(-DNDRENDER_GLTF_TOOL_CHECKS=ON)
+fi
 if [ $want_tests = 1 ] && [ $sanitize = 0 ]; then
   flags+=(-DNDRENDER_BUILD_TESTS=ON -DNDRENDER_BUILD_BENCHMARKS=ON)
 fi
