@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace ndr {
@@ -53,11 +55,15 @@ TEST(ParallelFor, CancelStopsNewIndices) {
 }
 
 TEST(ParallelFor, FirstExceptionIsRethrownAndStopsTheRest) {
+  // Every other index takes 200 µs, so that the 1 000 take 0.1 s on two workers: long enough
+  // for "no new index after the throw" to show (with empty work the other worker could run every
+  // index before the first one's exception is seen).
   std::atomic<int> ran{0};
   EXPECT_THROW(parallel_for(1000, 2, nullptr,
                             [&](std::size_t i, int) {
                               ++ran;
                               if (i == 3) throw std::runtime_error("frame 3");
+                              std::this_thread::sleep_for(std::chrono::microseconds(200));
                             }),
                std::runtime_error);
   EXPECT_LT(ran.load(), 1000);
