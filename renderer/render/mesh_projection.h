@@ -4,9 +4,10 @@
 // in blocks of columns, so the view-space coordinates never exist for the whole mesh at once:
 // a 20-cube's million vertices cost one block (n × kBlock doubles) of scratch.
 //
-// project_vertex_blocks is the same loop on several threads, block by block. Each block is
-// projected exactly as in the serial loop (the same columns through the same product and the
-// same chain), so every point is the same bit for bit whatever the thread count.
+// project_vertex_blocks runs the blocks on several threads (project_vertices: on this one, in
+// order). Each block is projected the same way wherever it runs (the same columns through the
+// same product and the same chain), so every point is the same bit for bit whatever the thread
+// count.
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -30,26 +31,6 @@ inline std::size_t projection_blocks(Eigen::Index count) {
   return static_cast<std::size_t>((count + kProjectionBlock - 1) / kProjectionBlock);
 }
 
-// fn(vertex_index, const std::optional<ProjectedPoint>&) for each vertex in order.
-template <class Fn>
-void project_vertices(const ProjectionChain& chain, const AffineMap& view_from_object,
-                      const Eigen::MatrixXd& vertices, Fn&& fn) {
-  constexpr Eigen::Index kBlock = kProjectionBlock;
-  const Eigen::Index count = vertices.cols();
-  Eigen::MatrixXd view(vertices.rows(), std::min(kBlock, count));
-  for (Eigen::Index begin = 0; begin < count; begin += kBlock) {
-    const Eigen::Index size = std::min(kBlock, count - begin);
-    auto block = view.leftCols(size);
-    block.noalias() = view_from_object.linear * vertices.middleCols(begin, size);
-    block.colwise() += view_from_object.offset;
-    for (Eigen::Index j = 0; j < size; ++j) {
-      const std::optional<ProjectedPoint> p = chain.project_in_place(
-          std::span<double>(block.col(j).data(), static_cast<std::size_t>(block.rows())));
-      fn(begin + j, p);
-    }
-  }
-}
-
 // fn(block, vertex_index, const std::optional<ProjectedPoint>&) for each vertex: block b is the
 // vertices b·kProjectionBlock … (b + 1)·kProjectionBlock − 1, in order on one thread; blocks run
 // on up to `threads` threads (≤ 0: every core) in any order. `block` lets the caller keep one
@@ -67,8 +48,8 @@ void project_vertex_blocks(const ProjectionChain& chain, const AffineMap& view_f
     const Eigen::Index begin = static_cast<Eigen::Index>(b) * kProjectionBlock;
     const Eigen::Index size = std::min(kProjectionBlock, count - begin);
     Eigen::MatrixXd& view = views[static_cast<std::size_t>(worker)];
-    // The serial loop's scratch has min(kBlock, count) columns: the same here, so that the
-    // product writes into a matrix of the same shape.
+    // Scratch of min(kProjectionBlock, count) columns for every block: each block's product is
+    // then computed in a matrix of one shape, whichever thread runs it.
     if (view.size() == 0) view.resize(vertices.rows(), std::min(kProjectionBlock, count));
     auto block = view.leftCols(size);
     block.noalias() = view_from_object.linear * vertices.middleCols(begin, size);
@@ -79,6 +60,16 @@ void project_vertex_blocks(const ProjectionChain& chain, const AffineMap& view_f
       fn(b, begin + j, p);
     }
   });
+}
+
+// fn(vertex_index, const std::optional<ProjectedPoint>&) for each vertex in order, on this
+// thread (project_vertex_blocks on one).
+template <class Fn>
+void project_vertices(const ProjectionChain& chain, const AffineMap& view_from_object,
+                      const Eigen::MatrixXd& vertices, Fn&& fn) {
+  project_vertex_blocks(chain, view_from_object, vertices, 1,
+                        [&](std::size_t, Eigen::Index vertex,
+                            const std::optional<ProjectedPoint>& p) { fn(vertex, p); });
 }
 
 }  // namespace ndr
