@@ -8,10 +8,10 @@
 
 namespace ndr {
 
-void advise_huge_pages(const void* data, std::size_t bytes) {
+void advise_huge_pages(const void* data, std::size_t bytes, std::size_t at_least) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (!data || bytes < kHugePageMinBytes) return;
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;  // x86-64's and arm64's huge page
+  if (!data || bytes < at_least) return;
+  constexpr std::uintptr_t kHuge = kHugePageBytes;
   const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
   const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
   if (end <= begin) return;
@@ -20,6 +20,7 @@ void advise_huge_pages(const void* data, std::size_t bytes) {
 #else
   (void)data;
   (void)bytes;
+  (void)at_least;
 #endif
 }
 

@@ -18,9 +18,14 @@
 
 namespace ndr {
 
-// Below this many bytes nothing is advised: a few huge pages would gain nothing.
+// A transparent huge page on x86-64 and arm64.
+inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+// Below this many bytes nothing is advised by default: a few huge pages would gain nothing.
 inline constexpr std::size_t kHugePageMinBytes = std::size_t{8} << 20;
 
-void advise_huge_pages(const void* data, std::size_t bytes);
+// Nothing when bytes < at_least (the framebuffer's planes, aligned to kHugePageBytes, ask from
+// one huge page on).
+void advise_huge_pages(const void* data, std::size_t bytes,
+                       std::size_t at_least = kHugePageMinBytes);
 
 }  // namespace ndr

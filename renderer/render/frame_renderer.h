@@ -108,8 +108,8 @@ struct FrameWorkspace {
     const CoverageProfile* profile = nullptr;  // null: the stroke draws nothing
   };
   struct BinnedPass {
-    // Not zeroed when they grow (scratch_array.h): the binning threads write every entry first.
     std::vector<std::size_t> tile_start;
+    // Not zeroed when they grow (scratch_array.h): the binning threads write every entry first.
     ScratchArray<std::uint32_t> binned_positions;
     ScratchArray<BinnedStroke> pass_strokes;
     std::size_t pass_first = 0;

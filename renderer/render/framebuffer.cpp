@@ -8,11 +8,8 @@
 #include <new>
 #include <string>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 #include "core/error.h"
+#include "core/huge_pages.h"
 
 namespace ndr {
 
@@ -46,9 +43,7 @@ void* allocate_plane(std::size_t bytes) {
   const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
   void* p = std::aligned_alloc(kHugePageBytes, rounded);
   if (!p) throw std::bad_alloc();
-#ifdef MADV_HUGEPAGE
-  ::madvise(p, rounded, MADV_HUGEPAGE);  // advice only: refused, the pages stay small
-#endif
+  advise_huge_pages(p, rounded, kHugePageBytes);  // advice only: refused, the pages stay small
   return p;
 }
 

@@ -35,6 +35,8 @@
 #include <new>
 #include <vector>
 
+#include "core/huge_pages.h"
+
 namespace ndr {
 
 // Premultiplied, linear-light RGBA.
@@ -62,7 +64,6 @@ void check_image_size(std::int64_t width, std::int64_t height, const char* what 
 // kHugePageBytes boundary and ask Linux for transparent huge pages (madvise): the first write
 // to a 1920×1080 float frame (33 MB) then takes 16 page faults instead of 8 100, which on a
 // virtual machine cost most of the first frame. Elsewhere, or when refused, ordinary pages.
-constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 void* allocate_plane(std::size_t bytes);
 void free_plane(void* plane) noexcept;
 
