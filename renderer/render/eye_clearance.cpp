@@ -3,41 +3,26 @@
 #include <algorithm>
 #include <atomic>
 
-#include "core/parallel_for.h"
 #include "render/framing.h"
+#include "render/mesh_projection.h"
 #include "render/projection_chain.h"
 #include "render/view_transform.h"
 
 namespace ndr {
 
 namespace {
-// Vertices per chunk of the parallel check, and the fewest chunks worth a second thread.
-constexpr Eigen::Index kChunk = 4096;
-constexpr std::size_t kParallelChunks = 4;
-
-// Whether some vertex of `object` is behind an eye at `view`: chunks of vertices on up to
-// `threads` threads, each vertex mapped and projected as one column (the same arithmetic on any
-// thread); once one is found, no new chunk starts.
+// Whether some vertex of `object` is behind an eye at `view`: the vertices projected as the frames
+// project them (mesh_projection.h), on up to `threads` threads; once one is found, no new block
+// starts.
 bool any_vertex_behind(const ProjectionChain& chain, const AffineMap& view,
                        const Eigen::MatrixXd& vertices, int threads) {
-  const Eigen::Index count = vertices.cols();
-  const std::size_t chunks = static_cast<std::size_t>((count + kChunk - 1) / kChunk);
-  const int workers = chunks < kParallelChunks ? 1 : parallel_workers(chunks, threads);
-  const Eigen::Index n = vertices.rows();
-  std::vector<Eigen::VectorXd> ys(static_cast<std::size_t>(workers), Eigen::VectorXd(n));
   std::atomic<bool> behind{false};
-  parallel_for(chunks, workers, &behind, [&](std::size_t c, int worker) {
-    Eigen::VectorXd& y = ys[static_cast<std::size_t>(worker)];
-    const Eigen::Index end = std::min(count, static_cast<Eigen::Index>(c + 1) * kChunk);
-    for (Eigen::Index v = static_cast<Eigen::Index>(c) * kChunk; v < end; ++v) {
-      y.noalias() = view.linear * vertices.col(v);  // AffineMap's A·v + c, without allocating
-      y += view.offset;
-      if (!chain.project_in_place(std::span<double>(y.data(), static_cast<std::size_t>(n)))) {
-        behind = true;
-        return;
-      }
-    }
-  });
+  project_vertex_blocks(
+      chain, view, vertices, threads,
+      [&](std::size_t, Eigen::Index, const std::optional<ProjectedPoint>& p) {
+        if (!p) behind.store(true, std::memory_order_relaxed);
+      },
+      &behind);
   return behind;
 }
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <optional>
 #include <span>
 #include <vector>
@@ -35,30 +36,36 @@ inline std::size_t projection_blocks(Eigen::Index count) {
 // vertices b·kProjectionBlock … (b + 1)·kProjectionBlock − 1, in order on one thread; blocks run
 // on up to `threads` threads (≤ 0: every core) in any order. `block` lets the caller keep one
 // result per block and combine them in block order, so that reductions do not depend on threads.
+// Once `stop` (if given) is true, no block starts.
 template <class Fn>
 void project_vertex_blocks(const ProjectionChain& chain, const AffineMap& view_from_object,
-                           const Eigen::MatrixXd& vertices, int threads, Fn&& fn) {
+                           const Eigen::MatrixXd& vertices, int threads, Fn&& fn,
+                           const std::atomic<bool>* stop = nullptr) {
   const Eigen::Index count = vertices.cols();
   const std::size_t blocks = projection_blocks(count);
   const int workers = blocks < static_cast<std::size_t>(kParallelProjectionBlocks)
                           ? 1
                           : parallel_workers(blocks, threads);
-  std::vector<Eigen::MatrixXd> views(static_cast<std::size_t>(workers));
-  parallel_for(blocks, workers, nullptr, [&](std::size_t b, int worker) {
+  struct Scratch {
+    Eigen::MatrixXd view, rows;
+    std::vector<std::optional<ProjectedPoint>> points;
+  };
+  std::vector<Scratch> scratch(static_cast<std::size_t>(workers));
+  parallel_for(blocks, workers, stop, [&](std::size_t b, int worker) {
     const Eigen::Index begin = static_cast<Eigen::Index>(b) * kProjectionBlock;
     const Eigen::Index size = std::min(kProjectionBlock, count - begin);
-    Eigen::MatrixXd& view = views[static_cast<std::size_t>(worker)];
+    Scratch& own = scratch[static_cast<std::size_t>(worker)];
+    Eigen::MatrixXd& view = own.view;
     // Scratch of min(kProjectionBlock, count) columns for every block: each block's product is
     // then computed in a matrix of one shape, whichever thread runs it.
     if (view.size() == 0) view.resize(vertices.rows(), std::min(kProjectionBlock, count));
     auto block = view.leftCols(size);
     block.noalias() = view_from_object.linear * vertices.middleCols(begin, size);
     block.colwise() += view_from_object.offset;
-    for (Eigen::Index j = 0; j < size; ++j) {
-      const std::optional<ProjectedPoint> p = chain.project_in_place(
-          std::span<double>(block.col(j).data(), static_cast<std::size_t>(block.rows())));
-      fn(b, begin + j, p);
-    }
+    own.points.resize(static_cast<std::size_t>(size));
+    chain.project_columns(block, own.rows, own.points);
+    for (Eigen::Index j = 0; j < size; ++j)
+      fn(b, begin + j, own.points[static_cast<std::size_t>(j)]);
   });
 }
 

@@ -62,6 +62,49 @@ std::optional<double> ProjectionChain::project_steps(std::span<double> y, std::s
   return depth;
 }
 
+void ProjectionChain::project_columns(const Eigen::Ref<const Eigen::MatrixXd>& block,
+                                      Eigen::MatrixXd& rows,
+                                      std::span<std::optional<ProjectedPoint>> out) const {
+  NDR_DCHECK(block.rows() == dim_ && static_cast<Eigen::Index>(out.size()) == block.cols());
+  const Eigen::Index m = block.cols();
+  rows.resize(m, dim_ + 3);  // each point's coordinates (a row), then its scale, depth and behind
+  rows.leftCols(dim_) = block.transpose();
+  double* const scale = rows.col(dim_).data();
+  double* const depth = rows.col(dim_ + 1).data();
+  double* const behind = rows.col(dim_ + 2).data();
+  std::fill_n(depth, m, 0.0);
+  std::fill_n(behind, m, 0.0);
+  const bool perspective = kind_ == ProjectionKind::kPerspective;
+  for (std::size_t s = 0; s < steps_.size(); ++s) {
+    const Step& step = steps_[s];
+    const int i = removed_axis(s);
+    // project_steps and divide, point by point: w = y_i + d_i, behind when w ≤ near_i (then the
+    // point's later values are never read), scale f_i / w, depth += w, y_k ·= scale for k < i.
+    const double* const y_i = rows.col(i).data();
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double w = y_i[j] + step.eye_distance;
+      if (perspective) {
+        behind[j] += w <= step.near ? 1.0 : 0.0;
+        scale[j] = step.focal_length / w;
+      } else {
+        scale[j] = step.focal_length;
+      }
+      depth[j] += w;
+    }
+    for (int k = 0; k < i; ++k) {
+      double* const y_k = rows.col(k).data();
+      for (Eigen::Index j = 0; j < m; ++j) y_k[j] *= scale[j];
+    }
+  }
+  for (Eigen::Index j = 0; j < m; ++j) {
+    if (behind[j] > 0) {
+      out[j] = std::nullopt;
+    } else {
+      out[j] = ProjectedPoint{{rows(j, 0), rows(j, 1)}, depth[j]};
+    }
+  }
+}
+
 std::optional<ProjectedPoint> ProjectionChain::project_in_place(std::span<double> y) const {
   NDR_DCHECK(static_cast<int>(y.size()) == dim_);
   const std::optional<double> depth = project_steps(y, steps_.size());

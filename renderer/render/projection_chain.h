@@ -66,6 +66,14 @@ class ProjectionChain {
   // The same, overwriting `y` (dim() values) as scratch: no allocation, for the per-vertex loop.
   std::optional<ProjectedPoint> project_in_place(std::span<double> y) const;
 
+  // project_in_place on every column of `block` (dim() × m view-space points): out[j] is column
+  // j's image, nullopt when it is behind an eye. The same operations on each point as
+  // project_in_place, so the same bits, but run step by step across all the points at once, on
+  // their coordinates transposed into `rows` (scratch, m × (dim() + 3)): each operation runs
+  // along contiguous values, with no chain of divisions from one step to the next of a point.
+  void project_columns(const Eigen::Ref<const Eigen::MatrixXd>& block, Eigen::MatrixXd& rows,
+                       std::span<std::optional<ProjectedPoint>> out) const;
+
   // The visible part of the view-space segment a–b: clipped at each step's near plane;
   // nullopt when nothing of it is in front of every eye. `scratch` holds 2·dim() values.
   std::optional<ProjectedSegment> project_segment(std::span<const double> a,

@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <random>
+#include <span>
+#include <vector>
+
 #include "core/error.h"
 
 namespace ndr {
@@ -131,6 +136,40 @@ TEST(ProjectionChain, ClippingInTheSecondStep) {
   EXPECT_TRUE(s->clipped);
   // y1 after step 1 is 1 at both ends; after clipping and step 2 it is 1/0.03.
   EXPECT_NEAR(s->b.image.x(), 1.0 / 0.03, 1e-9);
+}
+
+TEST(ProjectionChain, ColumnsAtOnceGiveEachPointsBits) {
+  // project_columns runs every step across all the points at once; each point must come out as
+  // project_in_place makes it, bit for bit (the same operations in the same order), including
+  // which points are behind an eye — with perspective and orthographic steps.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coordinate(-4.0, 4.0);
+  for (const ProjectionKind kind : {ProjectionKind::kPerspective, ProjectionKind::kOrthographic}) {
+    Camera camera = perspective({{1.3, 3.0}, {0.9, 2.5}, {1.1, 4.0}, {1.0, 3.5}});
+    camera.kind = kind;
+    const ProjectionChain chain(camera, 6);
+    Eigen::MatrixXd block(6, 333);  // an odd count: the loops' ends
+    for (Eigen::Index j = 0; j < block.cols(); ++j)
+      for (Eigen::Index k = 0; k < 6; ++k) block(k, j) = coordinate(rng);
+    Eigen::MatrixXd rows;
+    std::vector<std::optional<ProjectedPoint>> out(static_cast<std::size_t>(block.cols()));
+    chain.project_columns(block, rows, out);
+    int behind = 0;
+    for (Eigen::Index j = 0; j < block.cols(); ++j) {
+      Eigen::VectorXd y = block.col(j);
+      const auto one = chain.project_in_place(std::span<double>(y.data(), 6));
+      const auto& many = out[static_cast<std::size_t>(j)];
+      ASSERT_EQ(one.has_value(), many.has_value()) << j;
+      behind += !one;
+      if (!one) continue;
+      EXPECT_EQ(one->image.x(), many->image.x()) << j;
+      EXPECT_EQ(one->image.y(), many->image.y()) << j;
+      EXPECT_EQ(one->depth, many->depth) << j;
+    }
+    // Eyes 2.5 to 4 away and coordinates up to 4: many points are behind one in perspective.
+    if (kind == ProjectionKind::kPerspective) EXPECT_GT(behind, 20);
+    if (kind == ProjectionKind::kOrthographic) EXPECT_EQ(behind, 0);
+  }
 }
 
 }  // namespace
