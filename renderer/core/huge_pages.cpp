@@ -1,6 +1,9 @@
 #include "core/huge_pages.h"
 
+#include <algorithm>
 #include <cstdint>
+
+#include "core/parallel_for.h"
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -22,6 +25,19 @@ void advise_huge_pages(const void* data, std::size_t bytes, std::size_t at_least
   (void)bytes;
   (void)at_least;
 #endif
+}
+
+void touch_pages(void* data, std::size_t bytes, int threads) {
+  constexpr std::size_t kPage = 4096;
+  if (!data || bytes < kHugePageMinBytes) {  // not worth a thread
+    threads = 1;
+  }
+  unsigned char* const bytes_at = static_cast<unsigned char*>(data);
+  const std::size_t chunks = (bytes + kHugePageBytes - 1) / kHugePageBytes;
+  parallel_for(chunks, threads, nullptr, [&](std::size_t c, int) {
+    const std::size_t end = std::min(bytes, (c + 1) * kHugePageBytes);
+    for (std::size_t i = c * kHugePageBytes; i < end; i += kPage) bytes_at[i] = 0;
+  });
 }
 
 }  // namespace ndr

@@ -28,4 +28,12 @@ inline constexpr std::size_t kHugePageMinBytes = std::size_t{8} << 20;
 void advise_huge_pages(const void* data, std::size_t bytes,
                        std::size_t at_least = kHugePageMinBytes);
 
+// Touches every page of [data, data + bytes) once (writes a zero byte to each 4 KiB page), on up
+// to `threads` threads (≤ 0: every core): a big allocation's page faults — on a virtual machine,
+// the host's too — are then shared among the threads instead of taken one by one by the serial
+// zero-fill of a std::vector's resize that follows (which then only writes memory). For storage
+// a std::allocator has allocated but whose objects are not yet constructed (reserve): raw bytes,
+// which the resize then overwrites.
+void touch_pages(void* data, std::size_t bytes, int threads);
+
 }  // namespace ndr

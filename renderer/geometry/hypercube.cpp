@@ -30,6 +30,7 @@ WireMesh make_hypercube(int n, int threads) {
   const std::size_t edges = static_cast<std::size_t>(count / 2 * n);
   mesh.edges.reserve(edges);  // allocated, not yet touched: advised before resize zeroes it
   advise_huge_pages(mesh.edges.data(), sizeof(Edge) * edges);
+  touch_pages(mesh.edges.data(), sizeof(Edge) * edges, threads);
   mesh.edges.resize(edges);
   // Chunk j is the vertices j·2^m … (j + 1)·2^m − 1 (m = min(n, kChunkBits)): their low m bits
   // take every value and their high bits are j's. Vertex v starts n − popcount(v) edges (one per

@@ -26,6 +26,7 @@ void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain,
       std::vector<PixelVertex>().swap(out.vertices);
       out.vertices.reserve(count);
       advise_huge_pages(out.vertices.data(), sizeof(PixelVertex) * count);
+      touch_pages(out.vertices.data(), sizeof(PixelVertex) * count, threads);
     }
     out.vertices.resize(count);
     // Each vertex is written by the thread projecting its block.
