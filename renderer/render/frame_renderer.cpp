@@ -1,8 +1,10 @@
 #include "render/frame_renderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <utility>
 
 #include "core/error.h"
@@ -26,6 +28,11 @@ StrokeEnd stroke_end(const PixelPoint& p, const Rgba& color) {
 bool covers_nothing(const CoverageProfile& profile) {
   return profile.half_width() == 0 && profile.quality() != 0;
 }
+
+// Binning tests a stroke's reach against the opaque blocks from its ends in double, before
+// prepare_stroke rounds them to float: this much more reach covers that rounding (< 10⁻³ px for
+// any picture a float can address to a pixel).
+constexpr double kReachMargin = 1.0 / 64;
 }  // namespace
 
 FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_options,
@@ -79,6 +86,11 @@ FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_o
         " edges and vertices are more than one frame can draw (the limit is 2^32 − 1)");
   }
   item_offsets_.push_back(static_cast<std::uint32_t>(items));
+  if (drawable_first_.back() > kPreparedLimit) {
+    deal_blocks_ = drawable_first_.back() / kDealBlock;
+    deal_step_ = std::max<std::size_t>(1, deal_blocks_ / (kPreparedLimit / kDealBlock));
+    while (std::gcd(deal_step_, deal_blocks_) != 1) ++deal_step_;
+  }
 }
 
 Rgba FrameRenderer::background() const {
@@ -285,29 +297,53 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
       workspace.stroke_transmittance.resize(static_cast<std::size_t>(workers));
     for (auto& planes : workspace.stroke_transmittance)
       if (planes.size() != floats) planes.assign(floats, 1.0f);
+    workspace.carried_transmittance.resize(tiles);  // each tile's planes: when first used
+    for (auto& carried : workspace.carried_transmittance) {
+      if (!carried.pending) continue;  // a frame that stopped part-way (an exception)
+      std::fill(carried.planes.begin(), carried.planes.end(), 1.0f);
+      carried.pending = false;
+    }
   }
+  workspace.opaque_before.reset(width, height);
+  workspace.strokes_hidden = 0;
+  // After each pass: the carried tiles' opaque blocks, for binning the pass after next (the next
+  // is binned while this one is drawn, against what the one before left).
+  const auto keep_opaque_blocks = [&] {
+    if (!stroke_planes) return;
+    for (const FrameWorkspace::CarriedTransmittance& carried : workspace.carried_transmittance)
+      if (carried.pending && carried.opaque) workspace.opaque_before.add(*carried.opaque);
+  };
 
   // The strokes in passes of kPreparedLimit, in drawing order, each binned and then drawn tile by
   // tile: every pixel still sees every stroke in drawing order. A tile with faces composites all
   // its strokes with its faces at once (the A-buffer), so with faces there is one pass, and past
   // kPreparedLimit its strokes are prepared again while drawing (for_each_binned).
-  // The first pass is binned on every thread; each later one on one thread, as one more task
-  // among the tiles of the pass before (into the other BinnedPass): while a thread draws a pass's
-  // heaviest tile, the other bins the next pass. Binning's result does not depend on where or
-  // when it runs.
+  // The first pass is binned on every thread; each later one in parts, tasks among the tiles of
+  // the pass before (into the other BinnedPass): while a thread draws a pass's heaviest tile, the
+  // others bin the next pass. Binning's result does not depend on where or when it runs (the
+  // opaque blocks it skips by are those the pass before the one being drawn left).
   const std::size_t count = draw_count(workspace);
   const std::size_t pass = faces ? std::max<std::size_t>(count, 1) : kPreparedLimit;
-  const auto bin_pass = [&](std::size_t first, FrameWorkspace::BinnedPass& out,
+  const std::size_t passes = std::max<std::size_t>(1, (count + pass - 1) / pass);
+  // Each later pass is binned in parts, a task each: while one thread draws the pass's heaviest
+  // tile, the others bin, and every thread joins the binning when its tiles are done.
+  const std::size_t parts = 2 * static_cast<std::size_t>(std::max(1, threads));
+  const auto bin_part = [&](std::size_t first, std::size_t part, std::size_t of,
+                            FrameWorkspace::BinnedPass& out,
                             std::span<std::vector<double>* const> own_scratch, int binners) {
     const std::size_t last = std::min(count, first + pass);
-    bin_strokes(first, last, last - first <= kPreparedLimit, tiles_x, tiles_y, workspace, out,
-                own_scratch, binners);
+    const std::size_t length = (last - first + of - 1) / of;
+    const std::size_t begin = std::min(last, first + part * length);
+    bin_strokes(begin, std::min(last, begin + length), last - first <= kPreparedLimit, tiles_x,
+                tiles_y, workspace, out, own_scratch, binners);
   };
   workspace.drawing = 0;
-  bin_pass(0, workspace.binned[0], worker_scratch, threads);
+  workspace.binned[0].resize(1);
+  bin_part(0, 0, 1, workspace.binned[0][0], worker_scratch, threads);
   for (std::size_t first = 0; first == 0 || first < count; first += pass) {
     const bool more = first + pass < count;
-    FrameWorkspace::BinnedPass& next = workspace.binned[1 - workspace.drawing];
+    std::vector<FrameWorkspace::BinnedPass>& next = workspace.binned[1 - workspace.drawing];
+    if (more) next.resize(parts);
     // The tiles with the most strokes (and dots and faces) first, ties in index order: each
     // thread takes the next tile when it is free, so the last ones taken are the lightest and the
     // threads finish together (a longest-first schedule). Tiles share no pixel: the order does
@@ -322,22 +358,27 @@ void FrameRenderer::rasterize(int frame, FrameWorkspace& workspace, Framebuffer&
     }
     std::stable_sort(order.begin(), order.end(),
                      [&](std::uint32_t p, std::uint32_t q) { return load[p] > load[q]; });
-    // Task 1 (right after the heaviest tile) bins the next pass, if there is one.
-    parallel_for(
-        tiles + (more ? 1 : 0), std::max(1, threads), nullptr, [&](std::size_t i, int worker) {
-          if (more && i == 1) {
-            bin_pass(first + pass, next, std::span(&worker_scratch[worker], 1), 1);
-            return;
-          }
-          const std::size_t t = order[more && i > 1 ? i - 1 : i];
-          const TileBuffers buffers{
-              faces ? workspace.fragments[worker] : no_fragments,
-              faces && one_face_color_ ? workspace.transmittance[worker] : no_transmittance,
-              stroke_planes ? workspace.stroke_transmittance[worker].data() : nullptr};
-          draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), first == 0,
-                    workspace, framebuffer, *worker_scratch[worker], buffers);
-        });
+    // Tasks 1 … parts (right after the heaviest tile) bin the next pass, if there is one.
+    const std::size_t binning = more ? parts : 0;
+    parallel_for(tiles + binning, std::max(1, threads), nullptr, [&](std::size_t i, int worker) {
+      if (i >= 1 && i <= binning) {
+        bin_part(first + pass, i - 1, parts, next[i - 1], std::span(&worker_scratch[worker], 1), 1);
+        return;
+      }
+      const std::size_t t = order[i > binning ? i - binning : i];
+      const TileBuffers buffers{
+          faces ? workspace.fragments[worker] : no_fragments,
+          faces && one_face_color_ ? workspace.transmittance[worker] : no_transmittance,
+          stroke_planes ? workspace.stroke_transmittance[worker].data() : nullptr,
+          stroke_planes && passes > 1 ? &workspace.carried_transmittance[t] : nullptr};
+      draw_tile(static_cast<int>(t % tiles_x), static_cast<int>(t / tiles_x), first == 0, !more,
+                workspace, framebuffer, *worker_scratch[worker], buffers);
+    });
     workspace.drawing = 1 - workspace.drawing;
+    if (!more) break;
+    for (const FrameWorkspace::BinnedPass& part : workspace.drawn())  // the next pass's
+      for (const std::size_t h : part.hidden) workspace.strokes_hidden += h;
+    keep_opaque_blocks();
   }
 }
 
@@ -348,9 +389,17 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
   const int width = scene_.image.width, height = scene_.image.height;
   const std::size_t tiles = std::size_t(tiles_x) * tiles_y;
   const auto prepare = [&](std::size_t pos, std::vector<double>& own_scratch,
-                           const CoverageProfile*& profile) -> std::optional<PreparedStroke> {
+                           const CoverageProfile*& profile,
+                           std::size_t& hidden) -> std::optional<PreparedStroke> {
     const auto ends = item_stroke(draw_item(workspace, pos), workspace, own_scratch, profile);
     if (!ends || covers_nothing(*profile)) return std::nullopt;
+    // Every pixel it could touch is opaque already (a frame of several passes): it is skipped.
+    const StrokeEnd &a = ends->first, &b = ends->second;
+    if (workspace.opaque_before.covers(std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x),
+                                       std::max(a.y, b.y), profile->reach() + kReachMargin)) {
+      ++hidden;
+      return std::nullopt;
+    }
     return prepare_stroke(width, height, *profile, ends->first, ends->second);
   };
   // Each binning worker takes one contiguous part of [first, last); its entries in a tile come
@@ -366,6 +415,7 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
   auto& next = out.tile_next;
   next.resize(static_cast<std::size_t>(binners));
   for (auto& counts : next) counts.assign(tiles, 0);
+  out.hidden.assign(static_cast<std::size_t>(binners), 0);
 
   // 1. Prepare every stroke once (kept in pass_strokes) and count each tile's.
   parallel_for(static_cast<std::size_t>(binners), binners, nullptr, [&](std::size_t b, int worker) {
@@ -374,7 +424,7 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
     const auto [begin, end] = part_range(b);
     for (std::size_t pos = begin; pos < end; ++pos) {
       const CoverageProfile* profile = nullptr;
-      const auto s = prepare(pos, own_scratch, profile);
+      const auto s = prepare(pos, own_scratch, profile, out.hidden[b]);
       if (keep) out.pass_strokes[pos - first] = {s ? *s : PreparedStroke{}, s ? profile : nullptr};
       if (!s) continue;
       for_each_tile(*s, tile_, tiles_x, tiles_y,
@@ -402,7 +452,8 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
         const FrameWorkspace::BinnedStroke& p = out.pass_strokes[pos - first];
         if (p.profile) s = p.stroke, profile = p.profile;
       } else {  // not kept (a pass too long to keep): prepared again, as the tiles will do
-        s = prepare(pos, own_scratch, profile);
+        std::size_t hidden_again = 0;
+        s = prepare(pos, own_scratch, profile, hidden_again);
       }
       if (!s) continue;
       for_each_tile(*s, tile_, tiles_x, tiles_y, [&](int tx, int ty) {
@@ -416,7 +467,14 @@ void FrameRenderer::bin_strokes(std::size_t first, std::size_t last, bool keep, 
 template <class Fn>
 void FrameRenderer::for_each_binned(const FrameWorkspace& workspace, std::size_t tile,
                                     std::vector<double>& scratch, Fn&& fn) const {
-  const FrameWorkspace::BinnedPass& binned = workspace.drawn();
+  for (const FrameWorkspace::BinnedPass& part : workspace.drawn())
+    for_each_binned_in(part, workspace, tile, scratch, fn);
+}
+
+template <class Fn>
+void FrameRenderer::for_each_binned_in(const FrameWorkspace::BinnedPass& binned,
+                                       const FrameWorkspace& workspace, std::size_t tile,
+                                       std::vector<double>& scratch, Fn& fn) const {
   const std::size_t begin = binned.tile_start[tile], end = binned.tile_start[tile + 1];
   if (binned.strokes_kept) {
     // The tile's strokes are scattered through pass_strokes (in increasing order): each is
@@ -445,9 +503,9 @@ void FrameRenderer::for_each_binned(const FrameWorkspace& workspace, std::size_t
   }
 }
 
-void FrameRenderer::draw_tile(int tx, int ty, bool first_pass, const FrameWorkspace& workspace,
-                              Framebuffer& framebuffer, std::vector<double>& scratch,
-                              const TileBuffers& buffers) const {
+void FrameRenderer::draw_tile(int tx, int ty, bool first_pass, bool last_pass,
+                              const FrameWorkspace& workspace, Framebuffer& framebuffer,
+                              std::vector<double>& scratch, const TileBuffers& buffers) const {
   const int width = framebuffer.width(), height = framebuffer.height();
   const int tiles_x = (width + tile_ - 1) / tile_;
   const PixelRect rect{tx * tile_, ty * tile_, std::min(width, (tx + 1) * tile_),
@@ -461,11 +519,15 @@ void FrameRenderer::draw_tile(int tx, int ty, bool first_pass, const FrameWorksp
   // Many strokes of one straight colour: each multiplies the pixels' transmittance, and the tile
   // composites once (stroke_transmittance.h) — onto the background, when nothing else is drawn
   // in the tile before them (then the tile is not restored first: every pixel is written).
-  const bool transmittance = marked && buffers.stroke_transmittance;
+  // In a frame of several passes, a tile that has begun a transmittance keeps it to its last pass.
+  FrameWorkspace::CarriedTransmittance* const carried = buffers.carried;
+  const bool carrying = carried && carried->pending;
+  const bool transmittance = carrying || (marked && buffers.stroke_transmittance);
   const bool onto_background =
-      transmittance && first_pass && dots == 0 && workspace.tile_faces[tile].empty();
+      carrying ? carried->onto_background
+               : transmittance && first_pass && dots == 0 && workspace.tile_faces[tile].empty();
   if (first_pass && !onto_background) framebuffer.restore(rect.x0, rect.y0, rect.x1, rect.y1);
-  if (marked) framebuffer.mark_dirty(rect.x0, rect.y0, rect.x1, rect.y1);
+  if (marked || transmittance) framebuffer.mark_dirty(rect.x0, rect.y0, rect.x1, rect.y1);
   if (first_pass) {
     for (std::uint32_t i : workspace.tile_dots[tile]) {
       const TrailDot& dot = workspace.trail_dots[i];
@@ -484,18 +546,36 @@ void FrameRenderer::draw_tile(int tx, int ty, bool first_pass, const FrameWorksp
   if (transmittance) {
     // Strokes that would only touch pixels already opaque to float rounding are skipped
     // (OpaqueBlocks, rescanned every kOpaqueRescan strokes).
-    const TransmittancePlanes planes{buffers.stroke_transmittance,
-                                     buffers.stroke_transmittance + std::size_t(tile_) * tile_,
-                                     rect};
-    OpaqueBlocks opaque(rect);
+    float* plane_floats = buffers.stroke_transmittance;
+    std::optional<OpaqueBlocks> own_opaque;
+    std::optional<OpaqueBlocks>* opaque_blocks = &own_opaque;
+    if (carried) {
+      const std::size_t floats = 2 * std::size_t(tile_) * tile_;
+      if (carried->planes.size() != floats) carried->planes.assign(floats, 1.0f);
+      if (!carried->pending) {
+        carried->pending = true;
+        carried->onto_background = onto_background;
+        carried->opaque.reset();
+      }
+      plane_floats = carried->planes.data();
+      opaque_blocks = &carried->opaque;
+    }
+    const TransmittancePlanes planes{plane_floats, plane_floats + std::size_t(tile_) * tile_, rect};
+    if (!*opaque_blocks) opaque_blocks->emplace(rect);
+    OpaqueBlocks& opaque = **opaque_blocks;
     std::size_t until_scan = kOpaqueRescan;
     for_each_binned(workspace, tile, scratch,
                     [&](std::uint32_t, const PreparedStroke& s, const CoverageProfile& profile) {
                       if (--until_scan == 0) opaque.scan(planes), until_scan = kOpaqueRescan;
                       if (opaque.covers(s)) return;
-                      fill_stroke_transmittance(planes, profile, s);
+                      fill_stroke_transmittance(planes, profile, s, opaque.masks());
                     });
-    resolve_stroke_transmittance(planes, framebuffer, *one_stroke_color_, onto_background);
+    if (!carried || last_pass) {
+      resolve_stroke_transmittance(planes, framebuffer, *one_stroke_color_, onto_background);
+      if (carried) carried->pending = false;
+    } else {
+      opaque.scan(planes);  // for the next pass, from the first stroke
+    }
     return;
   }
   for_each_binned(workspace, tile, scratch,

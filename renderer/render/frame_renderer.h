@@ -15,18 +15,29 @@
 // stroke over the whole frame in order (each pixel sees the same strokes in the same order), only
 // the memory traffic differs. "Cleared" means restored from the framebuffer's previous frame: only
 // the pixels that frame drew are written (the dirty set, framebuffer.h), so the picture is the same
-// whatever the framebuffer held before. A frame of more than kPreparedLimit strokes (a 17-cube and
+// whatever the framebuffer held before. A frame of more than kPreparedLimit strokes (a 15-cube and
 // up) is binned and drawn in passes of that many, in drawing order, each over every tile: each
 // pixel still sees its strokes in order, and memory stays bounded. Binning runs on the tile
 // threads, each binning one contiguous part of the pass, so the order is kept there too; each
-// pass after the first is binned on one thread while the pass before is drawn.
+// pass after the first is binned in parts, tasks beside the tiles of the pass before.
 //
 // Strokes of one straight colour (stroke_transmittance.h; one_stroke_color, decided once at
 // construction, and no face in the frame): "over" then commutes, so the draw list is not sorted
 // (scene order), and a tile with more than kMarkTileStrokes strokes keeps one transmittance per
 // pixel, which every stroke multiplies by 1 − α·coverage, and composites once — the picture of
 // the ordered path within float rounding ((7n + 4)·2⁻²⁴ per channel for n strokes at a pixel).
-// Not with a depth plane (EXR), whose tiles draw "over" as below.
+// Not with a depth plane (EXR), whose tiles draw "over" as below. Past one pass (a 20-cube's
+// ten million edges), three things keep a dense frame cheap, none of them changing the picture
+// beyond that rounding:
+//   - the draw list is dealt out to the passes in blocks (dealt_position), so that every pass
+//     spreads over every tile the object covers and the threads share the drawing;
+//   - each tile carries its transmittance and its opaque blocks (pixels with T < 2⁻²⁴,
+//   OpaqueBlocks)
+//     from pass to pass and composites once, in its last pass (CarriedTransmittance): a pixel
+//     opaque after a few passes skips the strokes of all the others, scanline by scanline;
+//   - binning skips a stroke whose every pixel was opaque when the pass before the one being
+//     drawn ended (OpaqueBlockMap): it is neither prepared nor binned.
+// The skips depend only on the draw list and the pass structure, never on the threads.
 //
 // Drawing order: objects' trails first (the path lies under the object), then every edge and
 // vertex dot of every object in one order, farthest first by depth (edge: the mean of its two
@@ -116,17 +127,35 @@ struct FrameWorkspace {
     bool strokes_kept = true;
     // Binning's scratch: per binning worker and tile, the count and then the next entry.
     std::vector<std::vector<std::size_t>> tile_next;
+    // Per binning worker: the strokes not binned because every pixel they touch was opaque.
+    std::vector<std::size_t> hidden;
   };
-  // Two passes: the tiles draw binned[drawing] while the next pass is binned into the other.
-  BinnedPass binned[2];
+  // Two passes, each binned in parts (contiguous runs of the pass, in order: a tile's strokes are
+  // part 0's, then part 1's, …): the tiles draw binned[drawing] while the next pass's parts are
+  // binned into the other, each part a task of its own beside the tiles.
+  std::vector<BinnedPass> binned[2];
   int drawing = 0;
-  const BinnedPass& drawn() const { return binned[drawing]; }
+  const std::vector<BinnedPass>& drawn() const { return binned[drawing]; }
   // The order the tiles of a pass are handed to the threads: most strokes first.
   std::vector<std::uint32_t> tile_order;
   std::vector<double> scratch;
   // Strokes of one straight colour (stroke_transmittance.h): per drawing thread, the two factors
   // of a tile's transmittance (TransmittancePlanes, kTile² floats each), all 1 between tiles.
   std::vector<std::vector<float>> stroke_transmittance;
+  // The same in a frame of several passes, per tile instead: a tile's transmittance and opaque
+  // blocks are carried from pass to pass and composited once, by its last pass, so that a pixel
+  // opaque after one pass skips the strokes of every later one.
+  struct CarriedTransmittance {
+    std::vector<float> planes;  // 2·kTile² floats once used, all 1 between frames
+    std::optional<OpaqueBlocks> opaque;
+    bool pending = false;          // a pass has multiplied `planes` since they were composited
+    bool onto_background = false;  // the tile was not restored: the composite writes every pixel
+  };
+  std::vector<CarriedTransmittance> carried_transmittance;
+  // Their opaque blocks as the pass before the one being drawn left them: binning skips a stroke
+  // that would only touch pixels opaque there.
+  OpaqueBlockMap opaque_before;
+  std::size_t strokes_hidden = 0;  // the frame's strokes so skipped (for tests and benchmarks)
   // Faces: this frame's, ready to fill, with their sides and tie-break order ((object, face) in
   // scene order), the faces of each tile, an A-buffer per drawing thread, and projection scratch.
   std::vector<PreparedFace> faces;
@@ -158,13 +187,18 @@ class FrameRenderer {
   static_assert(kTile % Framebuffer::kDirtyRows == 0 && kTile % Framebuffer::kDirtyColumns == 0);
   static_assert(kFaceTile % Framebuffer::kDirtyRows == 0 &&
                 kFaceTile % Framebuffer::kDirtyColumns == 0 && kTile % kFaceTile == 0);
-  // The most strokes binned and kept prepared at once (FrameWorkspace::pass_strokes): 2^20
-  // strokes of 80 bytes (with their profiles), 80 MiB, and 4 bytes more for every tile a stroke
+  // The most strokes binned and kept prepared at once (FrameWorkspace::pass_strokes): 2^17
+  // strokes of 80 bytes (with their profiles), 10 MiB, and 4 bytes more for every tile a stroke
   // touches (binned_positions). A frame with more strokes and no faces is drawn in passes of this
   // many, in drawing order (each pass over every tile), so that no stroke is prepared twice.
-  static constexpr std::size_t kPreparedLimit = std::size_t{1} << 20;
+  // Measured on 2026-12-24 for the 20-cube (80 passes): 1.68 s a frame from cold memory against
+  // 1.89 s with passes of 2^18 (memory a fresh process touches costs about 1 ms per MiB on this
+  // virtual machine, and the opaque blocks binning skips by are a pass fresher); 2^16 gained
+  // nothing more.
+  static constexpr std::size_t kPreparedLimit = std::size_t{1} << 17;
   // A tile on the strokes' transmittance path looks for pixels opaque to float rounding
-  // (OpaqueBlocks) every this many strokes: a scan costs about as much as a few strokes.
+  // (OpaqueBlocks) every this many strokes: a scan costs about as much as a few strokes (it
+  // skips the blocks already opaque). 256 measured no faster for the 20-cube.
   static constexpr std::size_t kOpaqueRescan = 1024;
   static_assert(kTile <= 64 * OpaqueBlocks::kBlock);
   // Below this many strokes a pass is binned on one thread: starting a second costs more.
@@ -239,6 +273,7 @@ class FrameRenderer {
   }
   std::uint32_t draw_item(const FrameWorkspace& workspace, std::size_t pos) const {
     if (!workspace.scene_order) return workspace.draw_order[pos].second;
+    pos = dealt_position(pos);
     // The object: the last whose first drawable position is ≤ pos (few objects).
     const std::size_t o = static_cast<std::size_t>(
         std::upper_bound(drawable_first_.begin(), drawable_first_.end(), pos) -
@@ -272,6 +307,8 @@ class FrameRenderer {
     FaceTransmittance& transmittance;
     // The thread's FrameWorkspace::stroke_transmittance, when the strokes' path is taken.
     float* stroke_transmittance;
+    // The tile's FrameWorkspace::carried_transmittance in a frame of several passes, else null.
+    FrameWorkspace::CarriedTransmittance* carried;
   };
   // Bins the strokes at positions [first, last) of draw_order into `out` (tile_start and
   // binned_positions; if `keep`, pass_strokes too), on up to `threads` threads, the binning
@@ -280,8 +317,8 @@ class FrameRenderer {
                    const FrameWorkspace& workspace, FrameWorkspace::BinnedPass& out,
                    std::span<std::vector<double>* const> scratch, int threads) const;
   // One pass's strokes in one tile; the first pass also restores the tile and draws its trail
-  // dots and faces.
-  void draw_tile(int tx, int ty, bool first_pass, const FrameWorkspace& workspace,
+  // dots and faces, and the last composites a transmittance carried from pass to pass.
+  void draw_tile(int tx, int ty, bool first_pass, bool last_pass, const FrameWorkspace& workspace,
                  Framebuffer& framebuffer, std::vector<double>& scratch,
                  const TileBuffers& buffers) const;
   // fn(position, stroke, profile) for every stroke binned into `tile` in this pass, in drawing
@@ -289,12 +326,19 @@ class FrameRenderer {
   template <class Fn>
   void for_each_binned(const FrameWorkspace& workspace, std::size_t tile,
                        std::vector<double>& scratch, Fn&& fn) const;
+  // The same for one part of the pass.
+  template <class Fn>
+  void for_each_binned_in(const FrameWorkspace::BinnedPass& part, const FrameWorkspace& workspace,
+                          std::size_t tile, std::vector<double>& scratch, Fn& fn) const;
   // kMarkTileStrokes scaled to the area of this renderer's tiles.
   std::size_t mark_tile_strokes() const {
     return kMarkTileStrokes * std::size_t(tile_) * tile_ / (std::size_t(kTile) * kTile);
   }
   static std::size_t binned_count(const FrameWorkspace& workspace, std::size_t tile) {
-    return workspace.drawn().tile_start[tile + 1] - workspace.drawn().tile_start[tile];
+    std::size_t count = 0;
+    for (const FrameWorkspace::BinnedPass& part : workspace.drawn())
+      count += part.tile_start[tile + 1] - part.tile_start[tile];
+    return count;
   }
   // A tile with faces: its faces and strokes through the A-buffer (or, with one face colour,
   // through the transmittance where no stroke is), band by band.
@@ -332,6 +376,19 @@ class FrameRenderer {
   // The first position of each object's items in the draw list in scene order (its edges, then
   // its vertices if it draws dots), and the list's length last.
   std::vector<std::size_t> drawable_first_;
+  // A draw list in scene order of more than one pass (kPreparedLimit) is dealt out to the passes
+  // in blocks of kDealBlock items: position block k draws scene block k·deal_step_ mod
+  // deal_blocks_ (deal_step_ coprime to deal_blocks_, about the blocks' count over a pass's), so
+  // that each pass samples the whole object, spreads over every tile it covers, and the tiles'
+  // work is shared among the threads. Scene order only where the order does not change the
+  // picture; the full blocks are permuted, the last few items stay last.
+  static constexpr std::size_t kDealBlock = 1024;
+  std::size_t deal_blocks_ = 0, deal_step_ = 1;
+  std::size_t dealt_position(std::size_t pos) const {
+    const std::size_t block = pos / kDealBlock;
+    if (block >= deal_blocks_) return pos;
+    return (block * deal_step_ % deal_blocks_) * kDealBlock + pos % kDealBlock;
+  }
 };
 
 }  // namespace ndr

@@ -187,7 +187,7 @@ struct Scanlines {
 
   Scanlines(std::size_t row_pixels, float* pixels, float* depth,
             const CoverageProfile& coverage_profile, const PixelRect& clip_rect,
-            FragmentBuffer* fragment_buffer = nullptr)
+            FragmentBuffer* fragment_buffer = nullptr, const std::uint64_t* opaque_masks = nullptr)
       : width(row_pixels),
         pixel_step(kTransposed ? kChannels * width : kChannels),
         scan_step(kTransposed ? kChannels : kChannels * width),
@@ -199,7 +199,21 @@ struct Scanlines {
         clip(clip_rect),
         x_min(clip_rect.x0 - 1.0f),
         x_max(clip_rect.x1 + 1.0f),
-        fragments(fragment_buffer) {}
+        fragments(fragment_buffer),
+        opaque(opaque_masks) {}
+
+  // kTransmit: whether pixels lo … hi of scanline j all lie in opaque blocks (OpaqueMasks, in
+  // the clip's coordinates: one mask per kBlock scanlines, one bit per kBlock pixels).
+  NDR_RASTER_INLINE bool opaque_span(int j, int lo, int hi) const {
+    if constexpr (!kTransmit) return false;
+    if (!opaque) return false;
+    constexpr int kBlock = OpaqueMasks::kBlock;
+    const std::uint64_t mask = opaque[(j - clip.y0) / kBlock];
+    const int b0 = (lo - clip.x0) / kBlock, b1 = (hi - clip.x0) / kBlock;
+    // b1 − b0 ≤ 63: a tile is at most 64 blocks wide (2 << 63 wraps to 0, and 0 − 1 is all ones).
+    const std::uint64_t need = ((std::uint64_t{2} << (b1 - b0)) - 1) << b0;
+    return (mask & need) == need;
+  }
 
   NDR_RASTER_INLINE float* row(int j) const {
     if constexpr (kFragments) scanline = j;
@@ -301,7 +315,8 @@ struct Scanlines {
   const PixelRect clip;
   const float x_min, x_max;  // column bounds are clamped to this range before they become ints
   FragmentBuffer* const fragments;
-  mutable int scanline = 0;  // kFragments: the scanline row() was last asked for
+  const std::uint64_t* const opaque;  // kTransmit: OpaqueMasks for this orientation, or null
+  mutable int scanline = 0;           // kFragments: the scanline row() was last asked for
 };
 
 // A dot (a == b): each scanline crosses the disc of the reach in one chord, all cap pixels.
@@ -386,6 +401,7 @@ struct SegmentRows {
     const float x_c = s.ax + oy * slope;  // the line's x in this scanline
     const int lo = lines.first(x_c - s.band_half_width);
     const int hi = lines.last(x_c + s.band_half_width);
+    if (lo > hi || lines.opaque_span(j, lo, hi)) return;
     const float offset = lo + 0.5f - x_c;
     // The distance to the line in table steps (signed; its magnitude indexes the table).
     const float d = offset * k_index;
@@ -424,7 +440,7 @@ struct SegmentRows {
       in_x_lo = lines.x_max, in_x_hi = lines.x_min;  // vertical, and beyond an end
     }
     const int lo = lines.first(x_lo), hi = lines.last(x_hi);
-    if (lo > hi) return;
+    if (lo > hi || lines.opaque_span(j, lo, hi)) return;
     const int in_lo = std::max(lo, lines.first(in_x_lo));
     const int in_hi = std::min(hi, lines.last(in_x_hi));
     if (in_lo > in_hi) {
@@ -472,9 +488,10 @@ struct SegmentRows {
 template <bool kGradient, bool kDepth, bool kTransposed, Target kTarget = Target::kPixels>
 void fill_rows(std::size_t width, float* pixels, float* depth,
                const CoverageProfile& coverage_profile, const PreparedStroke& stroke,
-               const PixelRect& clip, FragmentBuffer* fragments = nullptr) {
+               const PixelRect& clip, FragmentBuffer* fragments = nullptr,
+               const std::uint64_t* opaque = nullptr) {
   const Scanlines<kDepth, kTransposed, kTarget> lines(width, pixels, depth, coverage_profile, clip,
-                                                      fragments);
+                                                      fragments, opaque);
   const PreparedStroke s = stroke;
   if (s.inv_length2 == 0.0f) {
     fill_dot(lines, s);
@@ -624,10 +641,12 @@ void fill_fragments(std::size_t width, float* pixels, const CoverageProfile& pro
 // fill_rows into one transmittance factor: the clip's pixels, by rows of the clip's width.
 template <Target kTarget>
 void fill_factor(float* plane, const CoverageProfile& profile, const PreparedStroke& s,
-                 const PixelRect& clip) {
+                 const PixelRect& clip, const std::uint64_t* opaque) {
   const std::size_t width = static_cast<std::size_t>(clip.x1 - clip.x0);
-  s.gradient ? fill_rows<true, false, false, kTarget>(width, plane, nullptr, profile, s, clip)
-             : fill_rows<false, false, false, kTarget>(width, plane, nullptr, profile, s, clip);
+  s.gradient ? fill_rows<true, false, false, kTarget>(width, plane, nullptr, profile, s, clip,
+                                                      nullptr, opaque)
+             : fill_rows<false, false, false, kTarget>(width, plane, nullptr, profile, s, clip,
+                                                       nullptr, opaque);
 }
 
 // The same compiled for AVX2: flatten inlines fill_rows and all it calls into this one body, so
@@ -635,16 +654,17 @@ void fill_factor(float* plane, const CoverageProfile& profile, const PreparedStr
 [[gnu::target("avx2"), gnu::flatten]] void fill_factor_avx2(float* plane,
                                                             const CoverageProfile& profile,
                                                             const PreparedStroke& s,
-                                                            const PixelRect& clip) {
-  fill_factor<Target::kTransmittanceAvx2>(plane, profile, s, clip);
+                                                            const PixelRect& clip,
+                                                            const std::uint64_t* opaque) {
+  fill_factor<Target::kTransmittanceAvx2>(plane, profile, s, clip, opaque);
 }
 
 void fill_factor_with(RasterIsa isa, float* plane, const CoverageProfile& profile,
-                      const PreparedStroke& s, const PixelRect& clip) {
+                      const PreparedStroke& s, const PixelRect& clip, const std::uint64_t* opaque) {
   if (isa == RasterIsa::kAvx2) {
-    fill_factor_avx2(plane, profile, s, clip);
+    fill_factor_avx2(plane, profile, s, clip, opaque);
   } else {
-    fill_factor<Target::kTransmittance>(plane, profile, s, clip);
+    fill_factor<Target::kTransmittance>(plane, profile, s, clip, opaque);
   }
 }
 
@@ -673,12 +693,13 @@ bool set_raster_isa(RasterIsa isa) {
 }
 
 void fill_stroke_transmittance(const TransmittancePlanes& planes, const CoverageProfile& profile,
-                               const PreparedStroke& s) {
+                               const PreparedStroke& s, const OpaqueMasks& opaque) {
   const RasterIsa isa = raster_isa();
   if (std::abs(s.dy) <= std::abs(s.dx)) {
-    fill_factor_with(isa, planes.rows, profile, s, planes.tile);
+    fill_factor_with(isa, planes.rows, profile, s, planes.tile, opaque.rows);
   } else {  // steep: by columns, the rows of the transposed factor
-    fill_factor_with(isa, planes.columns, profile, transposed(s), transposed(planes.tile));
+    fill_factor_with(isa, planes.columns, profile, transposed(s), transposed(planes.tile),
+                     opaque.columns);
   }
 }
 

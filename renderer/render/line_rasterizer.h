@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 
 #include "render/coverage_profile.h"
@@ -118,11 +119,22 @@ enum class RasterIsa { kBaseline, kAvx2 };
 RasterIsa raster_isa();
 bool set_raster_isa(RasterIsa isa);
 
+// The 8 × 8-pixel blocks of a tile whose every pixel's transmittance is opaque to float rounding
+// (OpaqueBlocks, stroke_transmittance.h), as two bit masks: rows[by] bit bx, and the same
+// transposed, columns[bx] bit by, for block (bx, by) of the tile. Null: none is known.
+struct OpaqueMasks {
+  static constexpr int kBlock = 8;
+  const std::uint64_t* rows = nullptr;
+  const std::uint64_t* columns = nullptr;
+};
+
 // The same pixels as fill_stroke, within planes.tile, for a stroke among strokes of one straight
 // colour: each pixel's transmittance (one of its two factors) is multiplied by 1 − α·coverage, α
-// the stroke's alpha at the pixel's nearest point. Nothing is composited or marked dirty.
+// the stroke's alpha at the pixel's nearest point. Nothing is composited or marked dirty. A
+// scanline whose pixels all lie in `opaque` blocks is skipped: more factors would only move
+// their colour by float rounding.
 void fill_stroke_transmittance(const TransmittancePlanes& planes, const CoverageProfile& profile,
-                               const PreparedStroke& stroke);
+                               const PreparedStroke& stroke, const OpaqueMasks& opaque = {});
 
 class FragmentBuffer;
 // The same pixels as fill_stroke, as fragments (colour × coverage, depth) for the A-buffer

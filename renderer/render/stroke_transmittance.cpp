@@ -43,15 +43,17 @@ OpaqueBlocks::OpaqueBlocks(const PixelRect& tile)
     : tile_(tile),
       blocks_x_((tile.x1 - tile.x0 + kBlock - 1) / kBlock),
       blocks_y_((tile.y1 - tile.y0 + kBlock - 1) / kBlock),
-      rows_(static_cast<std::size_t>(std::max(0, blocks_y_)), 0) {
-  NDR_DCHECK(blocks_x_ <= 64);
+      rows_(static_cast<std::size_t>(std::max(0, blocks_y_)), 0),
+      columns_(static_cast<std::size_t>(std::max(0, blocks_x_)), 0) {
+  NDR_DCHECK(blocks_x_ <= 64 && blocks_y_ <= 64);
 }
 
 void OpaqueBlocks::scan(const TransmittancePlanes& planes) {
   for (int by = 0; by < blocks_y_; ++by) {
     const int y0 = tile_.y0 + by * kBlock, y1 = std::min(tile_.y1, y0 + kBlock);
-    std::uint64_t mask = 0;
+    std::uint64_t mask = rows_[static_cast<std::size_t>(by)];  // opaque stays opaque
     for (int bx = 0; bx < blocks_x_; ++bx) {
+      if (mask >> bx & 1) continue;
       const int x0 = tile_.x0 + bx * kBlock, x1 = std::min(tile_.x1, x0 + kBlock);
       bool opaque = true;
       for (int y = y0; y < y1 && opaque; ++y) {
@@ -63,6 +65,12 @@ void OpaqueBlocks::scan(const TransmittancePlanes& planes) {
     }
     rows_[static_cast<std::size_t>(by)] = mask;
     any_ = any_ || mask != 0;
+  }
+  for (int bx = 0; bx < blocks_x_; ++bx) {
+    std::uint64_t column = 0;
+    for (int by = 0; by < blocks_y_; ++by)
+      column |= (rows_[static_cast<std::size_t>(by)] >> bx & 1) << by;
+    columns_[static_cast<std::size_t>(bx)] = column;
   }
 }
 
@@ -88,6 +96,55 @@ bool OpaqueBlocks::covers(const PreparedStroke& s) const {
       (b1 - b0 == 63 ? ~std::uint64_t{0} : ((std::uint64_t{1} << (b1 - b0 + 1)) - 1)) << b0;
   for (int r = (r0 - tile_.y0) / kBlock; r <= (r1 - tile_.y0) / kBlock; ++r)
     if ((rows_[static_cast<std::size_t>(r)] & need) != need) return false;
+  return true;
+}
+
+void OpaqueBlockMap::reset(int width, int height) {
+  blocks_x_ = (width + kBlock - 1) / kBlock;
+  blocks_y_ = (height + kBlock - 1) / kBlock;
+  words_ = (blocks_x_ + 63) / 64;
+  bits_.assign(std::size_t(words_) * std::size_t(blocks_y_), 0);
+  any_ = false;
+}
+
+void OpaqueBlockMap::add(const OpaqueBlocks& tile) {
+  const PixelRect& rect = tile.tile();
+  NDR_DCHECK(rect.x0 % kBlock == 0 && rect.y0 % kBlock == 0);
+  const int bx = rect.x0 / kBlock, by = rect.y0 / kBlock;
+  const int word = bx / 64, shift = bx % 64;
+  const std::vector<std::uint64_t>& rows = tile.rows();
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (rows[r] == 0) continue;
+    any_ = true;
+    std::uint64_t* row = bits_.data() + (std::size_t(by) + r) * std::size_t(words_);
+    row[word] |= rows[r] << shift;
+    if (shift > 0 && word + 1 < words_) row[word + 1] |= rows[r] >> (64 - shift);
+  }
+}
+
+bool OpaqueBlockMap::covers(double x0, double y0, double x1, double y1, double reach) const {
+  if (!any_) return false;
+  // Pixel i's centre i + ½ lies within the reach of [x0, x1] when i ∈ [x0 − reach − ½,
+  // x1 + reach − ½]; the bounds are clamped to just outside the picture first (to fit an int).
+  const auto first = [](double v, int count) {
+    return std::max(0, static_cast<int>(std::ceil(std::clamp(v, -1.0, double(count)))));
+  };
+  const auto last = [](double v, int count) {
+    return std::min(count - 1, static_cast<int>(std::floor(std::clamp(v, -1.0, double(count)))));
+  };
+  const int width = blocks_x_ * kBlock, height = blocks_y_ * kBlock;
+  const int c0 = first(x0 - reach - 0.5, width), c1 = last(x1 + reach - 0.5, width);
+  const int r0 = first(y0 - reach - 0.5, height), r1 = last(y1 + reach - 0.5, height);
+  if (c0 > c1 || r0 > r1) return false;  // nothing in the picture: not for this map to say
+  const int b0 = c0 / kBlock, b1 = c1 / kBlock;
+  for (int by = r0 / kBlock; by <= r1 / kBlock; ++by) {
+    const std::uint64_t* row = bits_.data() + std::size_t(by) * std::size_t(words_);
+    for (int w = b0 / 64; w <= b1 / 64; ++w) {
+      const int lo = std::max(b0, w * 64) - w * 64, hi = std::min(b1, w * 64 + 63) - w * 64;
+      const std::uint64_t need = ((std::uint64_t{2} << (hi - lo)) - 1) << lo;  // 2 << 63 is 0
+      if ((row[w] & need) != need) return false;
+    }
+  }
   return true;
 }
 

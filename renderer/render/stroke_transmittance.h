@@ -37,21 +37,50 @@ namespace ndr {
 // later strokes only make T smaller, which moves C by less than T·|C₀ − c̄| < 2⁻²⁴ — float
 // rounding. The middle of a dense wireframe (a 20-cube's thousands of strokes a pixel) reaches it
 // long before its last stroke. scan() finds the blocks (the caller rescans every so many
-// strokes); covers() says whether a stroke's reach lies inside them.
+// strokes; a block found opaque stays so, and is not looked at again); covers() says whether a
+// stroke's reach lies inside them, and masks() hands them to fill_stroke_transmittance, which
+// skips the scanlines that lie inside them.
 class OpaqueBlocks {
  public:
-  static constexpr int kBlock = 8;
+  static constexpr int kBlock = OpaqueMasks::kBlock;
   static constexpr float kOpaque = 0x1p-24f;
 
   explicit OpaqueBlocks(const PixelRect& tile);  // at most 64 blocks wide
   void scan(const TransmittancePlanes& planes);
   bool covers(const PreparedStroke& stroke) const;
 
+  const PixelRect& tile() const { return tile_; }
+  // Per block row of the tile, bit bx: block bx is opaque. A copy stays true for as long as the
+  // tile's transmittance is not composited: T only decreases.
+  const std::vector<std::uint64_t>& rows() const { return rows_; }
+  // The blocks for fill_stroke_transmittance, whose scanlines skip them.
+  OpaqueMasks masks() const { return {rows_.data(), columns_.data()}; }
+
  private:
   PixelRect tile_;
   int blocks_x_ = 0, blocks_y_ = 0;
-  std::vector<std::uint64_t> rows_;  // per block row, bit bx: block bx is opaque
-  bool any_ = false;                 // some block is
+  std::vector<std::uint64_t> rows_;     // per block row, bit bx: block bx is opaque
+  std::vector<std::uint64_t> columns_;  // the same transposed: per block column, bit by
+  bool any_ = false;                    // some block is
+};
+
+// The opaque blocks of a whole picture, gathered from its tiles' OpaqueBlocks: FrameRenderer
+// collects them after each pass of a frame drawn in several, and skips binning a later stroke
+// that would only touch pixels opaque here.
+class OpaqueBlockMap {
+ public:
+  static constexpr int kBlock = OpaqueBlocks::kBlock;
+
+  void reset(int width, int height);   // a width × height picture, no block opaque
+  void add(const OpaqueBlocks& tile);  // a tile's opaque blocks (its corner on the block grid)
+  // Whether every pixel of the picture whose centre lies within `reach` of the box
+  // [x0, x1] × [y0, y1] is in an opaque block; false when none of them is in the picture.
+  bool covers(double x0, double y0, double x1, double y1, double reach) const;
+
+ private:
+  int blocks_x_ = 0, blocks_y_ = 0, words_ = 0;  // words_: 64-bit words per row of blocks
+  std::vector<std::uint64_t> bits_;              // row by, bit bx of the row's words: opaque
+  bool any_ = false;
 };
 
 // The one straight colour of every edge and vertex dot the scene draws, or nullopt.

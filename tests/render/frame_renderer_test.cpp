@@ -188,14 +188,17 @@ TEST(FrameRenderer, TileThreadsDoNotChangeThePicture) {
 }
 
 TEST(FrameRenderer, PassesBinnedWhileTheOnesBeforeAreDrawnDoNotDependOnThreads) {
-  // The 18-cube: 2 359 296 edges and 262 144 dots, three passes of kPreparedLimit; on two
-  // threads passes 2 and 3 are binned as one more task among the tiles of the pass before, into
-  // the other of the workspace's two binned passes. Six tiles of one colour (the transmittance
-  // path): the same floats on one thread and on two, and on two again in the same workspace.
-  static_assert(3 * FrameRenderer::kPreparedLimit > 18 * (1u << 17) + (1u << 18));
-  static_assert(2 * FrameRenderer::kPreparedLimit < 18 * (1u << 17) + (1u << 18));
-  Scene scene = test::empty_scene(18, 600, 400, 1.3, 3.0);
-  SceneObject cube = test::turning_hypercube(18, 2, 0.7);
+  // The 16-cube: 524 288 edges and 65 536 dots, five passes of kPreparedLimit, dealt out to the
+  // passes in blocks (frame_renderer.h); on two threads each pass after the first is binned in
+  // parts, tasks among the tiles of the pass before, into the other of the workspace's two
+  // binned passes. Six tiles of one colour (the transmittance path), each carrying its
+  // transmittance and opaque blocks from pass to pass, and binning skipping strokes that only
+  // touch blocks opaque two passes before: the same floats on one thread and on two, and on two
+  // again in the same workspace.
+  static_assert(5 * FrameRenderer::kPreparedLimit > 16 * (1u << 15) + (1u << 16));
+  static_assert(4 * FrameRenderer::kPreparedLimit < 16 * (1u << 15) + (1u << 16));
+  Scene scene = test::empty_scene(16, 600, 400, 1.3, 3.0);
+  SceneObject cube = test::turning_hypercube(16, 2, 0.7);
   cube.style.opacity = 0.02f;
   cube.style.edge_width_px = 1.0f;
   cube.style.vertex_radius_px = 1.0f;

@@ -225,6 +225,132 @@ TEST(StrokeTransmittance, OpaqueBlocksCoverOnlyStrokesInsideThem) {
   EXPECT_FALSE(blocks.covers(stroke(30, 50, 90, 50)));  // enters from the left, crossing x = 64–71
 }
 
+TEST(StrokeTransmittance, OpaqueBlockMapGathersTilesAndCoversBoxesInsideThem) {
+  // Two 64 × 64 tiles side by side of a 128 × 70 picture, opaque in x 40 … 87 (blocks 5 … 10)
+  // for y < 32 (block rows 0 … 3); the second tile's corner is at x = 64, block 8.
+  const int width = 128, height = 70;
+  const PixelRect left{0, 0, 64, 64}, right{64, 0, 128, 64};
+  OpaqueBlockMap map;
+  map.reset(width, height);
+  EXPECT_FALSE(map.covers(50, 10, 60, 12, 1.5));  // nothing opaque yet
+  for (const PixelRect& tile : {left, right}) {
+    std::vector<float> rows(64 * 64, 1.0f), columns(rows);
+    const TransmittancePlanes planes{rows.data(), columns.data(), tile};
+    for (int y = 0; y < 32; ++y)
+      for (int x = std::max(40, tile.x0); x < std::min(88, tile.x1); ++x)
+        planes.row_factor(x, y) = 0x1p-25f;
+    OpaqueBlocks blocks(tile);
+    blocks.scan(planes);
+    map.add(blocks);
+  }
+  // Pixels whose centres lie within 1.5 px of the box: x 47 … 80 and y 8 … 21 for this one.
+  EXPECT_TRUE(map.covers(48.5, 9.5, 80.5, 20.5, 1.5));    // across the two tiles
+  EXPECT_TRUE(map.covers(41.5, 1.5, 86.5, 30.5, 1.5));    // the whole opaque part, just inside
+  EXPECT_FALSE(map.covers(41.0, 1.5, 86.5, 30.5, 1.5));   // reaches pixel 39 on the left
+  EXPECT_FALSE(map.covers(48.5, 9.5, 80.5, 31.0, 1.5));   // reaches row 32 below
+  EXPECT_FALSE(map.covers(-500, -500, -400, -400, 1.5));  // nothing in the picture to say of
+  map.reset(width, height);
+  EXPECT_FALSE(map.covers(48.5, 9.5, 80.5, 20.5, 1.5));  // reset: nothing opaque
+}
+
+TEST(StrokeTransmittance, ScanlinesInOpaqueBlocksAreSkipped) {
+  // fill_stroke_transmittance trusts the masks it is given: a scanline whose pixels all lie in
+  // blocks marked opaque keeps its factors (here 1, so that skipped rows show); the others are
+  // drawn as without masks.
+  const PixelRect tile{0, 0, 64, 64};
+  const CoverageProfile profile(0.5f, 2);
+  const auto stroke = [&](double x0, double y0, double x1, double y1) {
+    return *prepare_stroke(64, 64, profile, {x0, y0, {1, 1, 1, 0.5f}, 0},
+                           {x1, y1, {1, 1, 1, 0.5f}, 0});
+  };
+  const auto drawn = [](const std::vector<float>& factors, int first, int last, int length) {
+    // Whether some factor of lines first … last (rows of `length` floats) is below 1.
+    for (int j = first; j <= last; ++j)
+      for (int i = 0; i < length; ++i)
+        if (factors[std::size_t(j) * length + i] < 1.0f) return true;
+    return false;
+  };
+  std::uint64_t rows_mask[8] = {}, columns_mask[8] = {};
+  rows_mask[1] = 0xff;     // block row 1 (y 8 … 15): every block opaque
+  columns_mask[3] = 0x0f;  // block column 3 (x 24 … 31): y 0 … 31 only
+  const OpaqueMasks masks{rows_mask, columns_mask};
+  for (const bool masked : {false, true}) {
+    std::vector<float> rows(64 * 64, 1.0f), columns(rows);
+    const TransmittancePlanes planes{rows.data(), columns.data(), tile};
+    // Shallow, rows 4 … 20: rows 8 … 15 lie wholly in block row 1.
+    fill_stroke_transmittance(planes, profile, stroke(4, 6, 60, 18),
+                              masked ? masks : OpaqueMasks{});
+    EXPECT_EQ(drawn(rows, 8, 15, 64), !masked);
+    EXPECT_TRUE(drawn(rows, 4, 7, 64));
+    EXPECT_TRUE(drawn(rows, 16, 20, 64));
+    // Steep, x 26 … 29 (columns of the transposed factor), from y 2 to 60: its columns leave
+    // y < 32, so none is skipped; one ending at y = 28 is.
+    fill_stroke_transmittance(planes, profile, stroke(28, 2, 27.5, 60),
+                              masked ? masks : OpaqueMasks{});
+    EXPECT_TRUE(drawn(columns, 26, 29, 64));
+    std::vector<float> short_columns(64 * 64, 1.0f);
+    const TransmittancePlanes short_planes{rows.data(), short_columns.data(), tile};
+    fill_stroke_transmittance(short_planes, profile, stroke(28, 3, 27.5, 28),
+                              masked ? masks : OpaqueMasks{});
+    EXPECT_EQ(drawn(short_columns, 24, 31, 64), !masked);
+  }
+}
+
+TEST(StrokeTransmittance, TransmittanceCarriedThroughPassesMatchesTheOrderedPicture) {
+  // The 16-cube of one colour over six tiles: four passes, each tile carrying its transmittance
+  // and opaque blocks from pass to pass and compositing once, binning skipping the strokes whose
+  // pixels were all opaque two passes before. Dense enough that the middle is opaque to float
+  // rounding long before its last stroke (so strokes are skipped), the picture must still be the
+  // ordered path's: within 10⁻³ (a quarter of an 8-bit step; the worst-case bound is loose for
+  // 10⁴ layers a pixel, and a pass lost or composited twice would differ by far more).
+  Scene scene = empty_scene(16, 600, 400, 1.3, 3.0);
+  SceneObject cube = turning_hypercube(16, 2, 0.7);
+  cube.style.opacity = 0.3f;
+  cube.style.edge_width_px = 1.0f;
+  cube.style.vertex_radius_px = 0.0f;
+  cube.style.depth_cue = DepthCue::kFade;
+  scene.objects.push_back(std::move(cube));
+  static_assert(16 * (1u << 15) == 4 * FrameRenderer::kPreparedLimit);
+  const FrameRenderer fast(scene), ordered(scene, {}, FrameRenderer::FastPaths::kNone);
+  FrameWorkspace w1, w2;
+  Framebuffer a, b;
+  fast.render(1, w1, a, false, 2);
+  ordered.render(1, w2, b, false, 2);
+  const float worst = max_difference(a, b);
+  std::printf("16-cube over six tiles: worst channel difference %.3g, %zu strokes skipped\n", worst,
+              w1.strokes_hidden);
+  EXPECT_LE(worst, 1e-3f);
+  EXPECT_GT(w1.strokes_hidden, 1000u);  // the opaque middle was skipped
+  EXPECT_EQ(w2.strokes_hidden, 0u);     // the ordered path skips nothing
+  EXPECT_GT(a.at(300, 200).a, 0.999f);
+}
+
+TEST(FrameRenderer, DealtDrawListHoldsEveryItemOnce) {
+  // A draw list in scene order of more than one pass is dealt out in blocks: every item still
+  // has exactly one position.
+  Scene scene = empty_scene(16, 64, 48, 1.3, 3.0);
+  SceneObject cube = turning_hypercube(16, 2, 0.7);
+  cube.style.vertex_radius_px = 1.0f;
+  cube.style.vertex_color = cube.style.edge_color;
+  scene.objects.push_back(std::move(cube));
+  const FrameRenderer renderer(scene);
+  ASSERT_TRUE(renderer.stroke_transmittance_color().has_value());
+  FrameWorkspace workspace;
+  renderer.project(0, workspace, FrameRenderer::DrawOrder::kAny);
+  ASSERT_TRUE(workspace.scene_order);
+  const std::size_t count = renderer.draw_count(workspace);
+  ASSERT_EQ(count, 16u * (1u << 15) + (1u << 16));
+  std::vector<char> seen(count, 0);
+  std::size_t moved = 0;
+  for (std::size_t pos = 0; pos < count; ++pos) {
+    const std::uint32_t item = renderer.draw_item(workspace, pos);
+    ASSERT_LT(item, count);
+    ASSERT_EQ(seen[item]++, 0) << "item " << item << " at position " << pos;
+    moved += item != pos;
+  }
+  EXPECT_GT(moved, count / 2);  // dealt, not left in scene order
+}
+
 // Every stroke of the draw list drawn whole over one framebuffer, in order: the picture the tiles
 // and passes must reproduce (frame_renderer.h).
 Framebuffer drawn_in_order(const FrameRenderer& renderer, int frame) {
@@ -241,7 +367,7 @@ Framebuffer drawn_in_order(const FrameRenderer& renderer, int frame) {
 
 TEST(FrameRenderer, PassesOfStrokesKeepEveryPixelsDrawingOrder) {
   // The 17-cube: 1 114 112 edges and 131 072 dots in two colours (the ordered path, sorted by
-  // depth), more than kPreparedLimit, so the frame is binned and drawn in two passes — on one
+  // depth), more than kPreparedLimit, so the frame is binned and drawn in ten passes — on one
   // thread and on two (where each pass is binned by two workers). One tile (96 × 64 px), so the
   // tile's clip is the whole picture, as draw_stroke's: the pixels must agree to the bit.
   static_assert(FrameRenderer::kPreparedLimit < 17 * (1u << 16));
@@ -264,10 +390,10 @@ TEST(FrameRenderer, PassesOfStrokesKeepEveryPixelsDrawingOrder) {
 }
 
 TEST(StrokeTransmittance, PassesOfOneColourComposeOverEachOther) {
-  // The same 17-cube in one colour: two passes of the transmittance path, the second composited
-  // over the first. The worst-case bound is loose for 10⁵ layers a pixel; the rounding errors of
-  // the two paths are far smaller in practice, and a pass lost or composited under the other
-  // would differ by far more than 10⁻³ (a quarter of an 8-bit step).
+  // The same 17-cube in one colour: nine passes of the transmittance path, dealt out in blocks,
+  // their factors carried from pass to pass in the one tile. The worst-case bound is loose for 10⁵
+  // layers a pixel; the rounding errors of the two paths are far smaller in practice, and a pass
+  // lost or composited twice would differ by far more than 10⁻³ (a quarter of an 8-bit step).
   Scene scene = empty_scene(17, 96, 64, 1.3, 3.0);
   SceneObject cube = turning_hypercube(17, 2, 0.7);
   cube.style.opacity = 0.002f;
