@@ -41,6 +41,7 @@ Scene one_colour_cube(int n, int width, int height, float vertex_radius) {
 
 struct StrokePictures {
   Framebuffer fast, ordered;
+  std::size_t fast_hidden = 0, ordered_hidden = 0;  // FrameWorkspace::strokes_hidden
 };
 
 StrokePictures render_fast_and_ordered(const Scene& scene, int frame, bool with_depth,
@@ -52,7 +53,22 @@ StrokePictures render_fast_and_ordered(const Scene& scene, int frame, bool with_
   FrameWorkspace w1, w2;
   fast.render(frame, w1, p.fast, with_depth, threads);
   ordered.render(frame, w2, p.ordered, with_depth, threads);
+  p.fast_hidden = w1.strokes_hidden;
+  p.ordered_hidden = w2.strokes_hidden;
   return p;
+}
+
+// A dense n-cube of one colour, 1 px edges fading with depth and no dots, frame 1 of its turn:
+// a frame of several passes from n = 15 on.
+Scene faded_cube(int n, int width, int height, float opacity) {
+  Scene scene = empty_scene(n, width, height, 1.3, 3.0);
+  SceneObject cube = turning_hypercube(n, 2, 0.7);
+  cube.style.opacity = opacity;
+  cube.style.edge_width_px = 1.0f;
+  cube.style.vertex_radius_px = 0.0f;
+  cube.style.depth_cue = DepthCue::kFade;
+  scene.objects.push_back(std::move(cube));
+  return scene;
 }
 
 // stroke_transmittance.h's bound for n strokes at a pixel: (7n + 4)·2⁻²⁴ per channel.
@@ -303,26 +319,15 @@ TEST(StrokeTransmittance, TransmittanceCarriedThroughPassesMatchesTheOrderedPict
   // rounding long before its last stroke (so strokes are skipped), the picture must still be the
   // ordered path's: within 10⁻³ (a quarter of an 8-bit step; the worst-case bound is loose for
   // 10⁴ layers a pixel, and a pass lost or composited twice would differ by far more).
-  Scene scene = empty_scene(16, 600, 400, 1.3, 3.0);
-  SceneObject cube = turning_hypercube(16, 2, 0.7);
-  cube.style.opacity = 0.3f;
-  cube.style.edge_width_px = 1.0f;
-  cube.style.vertex_radius_px = 0.0f;
-  cube.style.depth_cue = DepthCue::kFade;
-  scene.objects.push_back(std::move(cube));
   static_assert(16 * (1u << 15) == 4 * FrameRenderer::kPreparedLimit);
-  const FrameRenderer fast(scene), ordered(scene, {}, FrameRenderer::FastPaths::kNone);
-  FrameWorkspace w1, w2;
-  Framebuffer a, b;
-  fast.render(1, w1, a, false, 2);
-  ordered.render(1, w2, b, false, 2);
-  const float worst = max_difference(a, b);
+  const StrokePictures p = render_fast_and_ordered(faded_cube(16, 600, 400, 0.3f), 1, false, 2);
+  const float worst = max_difference(p.fast, p.ordered);
   std::printf("16-cube over six tiles: worst channel difference %.3g, %zu strokes skipped\n", worst,
-              w1.strokes_hidden);
+              p.fast_hidden);
   EXPECT_LE(worst, 1e-3f);
-  EXPECT_GT(w1.strokes_hidden, 1000u);  // the opaque middle was skipped
-  EXPECT_EQ(w2.strokes_hidden, 0u);     // the ordered path skips nothing
-  EXPECT_GT(a.at(300, 200).a, 0.999f);
+  EXPECT_GT(p.fast_hidden, 1000u);  // the opaque middle was skipped
+  EXPECT_EQ(p.ordered_hidden, 0u);  // the ordered path skips nothing
+  EXPECT_GT(p.fast.at(300, 200).a, 0.999f);
 }
 
 TEST(FrameRenderer, DealtDrawListHoldsEveryItemOnce) {
@@ -394,14 +399,7 @@ TEST(StrokeTransmittance, PassesOfOneColourComposeOverEachOther) {
   // their factors carried from pass to pass in the one tile. The worst-case bound is loose for 10⁵
   // layers a pixel; the rounding errors of the two paths are far smaller in practice, and a pass
   // lost or composited twice would differ by far more than 10⁻³ (a quarter of an 8-bit step).
-  Scene scene = empty_scene(17, 96, 64, 1.3, 3.0);
-  SceneObject cube = turning_hypercube(17, 2, 0.7);
-  cube.style.opacity = 0.002f;
-  cube.style.edge_width_px = 1.0f;
-  cube.style.vertex_radius_px = 0.0f;
-  cube.style.depth_cue = DepthCue::kFade;
-  scene.objects.push_back(std::move(cube));
-  const StrokePictures p = render_fast_and_ordered(scene, 1, false, 2);
+  const StrokePictures p = render_fast_and_ordered(faded_cube(17, 96, 64, 0.002f), 1, false, 2);
   const float worst = max_difference(p.fast, p.ordered);
   std::printf("17-cube: worst channel difference %.3g\n", worst);
   EXPECT_LE(worst, 1e-3f);
