@@ -144,7 +144,8 @@ struct FrameWorkspace {
   std::vector<std::vector<float>> stroke_transmittance;
   // The same in a frame of several passes, per tile instead: a tile's transmittance and opaque
   // blocks are carried from pass to pass and composited once, by its last pass, so that a pixel
-  // opaque after one pass skips the strokes of every later one.
+  // opaque after one pass skips the strokes of every later one. Only tiles on this path get
+  // planes: two floats a pixel of the tiles they cover, 20 MiB for every tile at 1080p.
   struct CarriedTransmittance {
     std::vector<float> planes;  // 2·kTile² floats once used, all 1 between frames
     std::optional<OpaqueBlocks> opaque;
