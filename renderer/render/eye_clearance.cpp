@@ -1,6 +1,5 @@
 #include "render/eye_clearance.h"
 
-#include <algorithm>
 #include <atomic>
 
 #include "render/framing.h"

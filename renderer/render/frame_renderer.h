@@ -31,10 +31,9 @@
 // beyond that rounding:
 //   - the draw list is dealt out to the passes in blocks (dealt_position), so that every pass
 //     spreads over every tile the object covers and the threads share the drawing;
-//   - each tile carries its transmittance and its opaque blocks (pixels with T < 2⁻²⁴,
-//   OpaqueBlocks)
-//     from pass to pass and composites once, in its last pass (CarriedTransmittance): a pixel
-//     opaque after a few passes skips the strokes of all the others, scanline by scanline;
+//   - each tile carries its transmittance and its opaque blocks (T < 2⁻²⁴, OpaqueBlocks) from
+//     pass to pass and composites once, in its last pass (CarriedTransmittance): a pixel opaque
+//     after a few passes skips the strokes of all the others, scanline by scanline;
 //   - binning skips a stroke whose every pixel was opaque when the pass before the one being
 //     drawn ended (OpaqueBlockMap): it is neither prepared nor binned.
 // The skips depend only on the draw list and the pass structure, never on the threads.

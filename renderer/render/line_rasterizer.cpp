@@ -209,9 +209,8 @@ struct Scanlines {
     if (!opaque) return false;
     constexpr int kBlock = OpaqueMasks::kBlock;
     const std::uint64_t mask = opaque[(j - clip.y0) / kBlock];
-    const int b0 = (lo - clip.x0) / kBlock, b1 = (hi - clip.x0) / kBlock;
-    // b1 − b0 ≤ 63: a tile is at most 64 blocks wide (2 << 63 wraps to 0, and 0 − 1 is all ones).
-    const std::uint64_t need = ((std::uint64_t{2} << (b1 - b0)) - 1) << b0;
+    // A tile is at most 64 blocks wide.
+    const std::uint64_t need = OpaqueMasks::bits((lo - clip.x0) / kBlock, (hi - clip.x0) / kBlock);
     return (mask & need) == need;
   }
 

@@ -126,6 +126,11 @@ struct OpaqueMasks {
   static constexpr int kBlock = 8;
   const std::uint64_t* rows = nullptr;
   const std::uint64_t* columns = nullptr;
+
+  // The bits lo … hi of a mask, 0 ≤ lo ≤ hi ≤ 63 (2 << 63 wraps to 0, and 0 − 1 is all ones).
+  static constexpr std::uint64_t bits(int lo, int hi) {
+    return ((std::uint64_t{2} << (hi - lo)) - 1) << lo;
+  }
 };
 
 // The same pixels as fill_stroke, within planes.tile, for a stroke among strokes of one straight

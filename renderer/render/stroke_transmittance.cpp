@@ -92,8 +92,7 @@ bool OpaqueBlocks::covers(const PreparedStroke& s) const {
   const int r1 = std::min(tile_.y1 - 1, clamp_to(std::floor(y_hi), tile_.y0, tile_.y1));
   if (c0 > c1 || r0 > r1) return true;  // nothing of it in the tile
   const int b0 = (c0 - tile_.x0) / kBlock, b1 = (c1 - tile_.x0) / kBlock;
-  const std::uint64_t need =
-      (b1 - b0 == 63 ? ~std::uint64_t{0} : ((std::uint64_t{1} << (b1 - b0 + 1)) - 1)) << b0;
+  const std::uint64_t need = OpaqueMasks::bits(b0, b1);
   for (int r = (r0 - tile_.y0) / kBlock; r <= (r1 - tile_.y0) / kBlock; ++r)
     if ((rows_[static_cast<std::size_t>(r)] & need) != need) return false;
   return true;
@@ -141,7 +140,7 @@ bool OpaqueBlockMap::covers(double x0, double y0, double x1, double y1, double r
     const std::uint64_t* row = bits_.data() + std::size_t(by) * std::size_t(words_);
     for (int w = b0 / 64; w <= b1 / 64; ++w) {
       const int lo = std::max(b0, w * 64) - w * 64, hi = std::min(b1, w * 64 + 63) - w * 64;
-      const std::uint64_t need = ((std::uint64_t{2} << (hi - lo)) - 1) << lo;  // 2 << 63 is 0
+      const std::uint64_t need = OpaqueMasks::bits(lo, hi);
       if ((row[w] & need) != need) return false;
     }
   }
