@@ -7,13 +7,13 @@
 //   ndr::Error                   → "ndrender: error: <its message>", its code
 //   anything else                → "ndrender: internal error: <what>", 4
 
+#include <ndrender/cli/commands.h>
+#include <ndrender/cli/message.h>
+#include <ndrender/cli/parse_error_message.h>
+#include <ndrender/core/error.h>
+
 #include <CLI/CLI.hpp>
 #include <exception>
-
-#include "cli/commands.h"
-#include "cli/message.h"
-#include "cli/parse_error_message.h"
-#include "core/error.h"
 
 namespace {
 

@@ -14,7 +14,7 @@ include(GoogleTest)
 # OpenImageIO themselves (IMAGEIO) link it, with the image I/O module; the others link
 # ndrender_lib alone and find the module as the ndrender executable does, beside themselves (a
 # symbolic link to it, made when CMake configures), loading it on the first image read or write
-# (render/image_io.h).
+# (encode/image_io.h).
 function(ndrender_add_gtest target)
   cmake_parse_arguments(G "IMAGEIO" "ASAN_OPTIONS" "" ${ARGN})
   set(_asan "")
@@ -32,6 +32,8 @@ function(ndrender_add_gtest target)
     file(CREATE_LINK ${_module_dir}/${_module} ${CMAKE_CURRENT_BINARY_DIR}/${_module} SYMBOLIC)
   endif()
   target_link_libraries(${target} PRIVATE GTest::gtest_main GTest::gmock ndrender_warnings)
+  # Shared test helpers are included by their folder here: "render/test_scenes.h".
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${target} PRIVATE
     NDRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     NDRENDER_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -66,7 +68,8 @@ if(NDRENDER_SANITIZE)
   set(NDRENDER_HANG_TIMEOUT_FACTOR 10)
 endif()
 
-foreach(area core math geometry scene render export farm cli experiment docs python)
+foreach(area core math geometry scene projection raster overlay vector encode output render export farm
+             cli experiment docs python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

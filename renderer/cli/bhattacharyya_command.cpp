@@ -1,12 +1,12 @@
 // `ndrender bhattacharyya G0.json G1.json`: prints the Bhattacharyya distance between two Gaussian
 // JSON files (method.md §5; math/bhattacharyya.h) with 17 significant digits.
+#include <ndrender/cli/commands.h>
+#include <ndrender/math/bhattacharyya.h>
+#include <ndrender/math/gaussian_io.h>
+
 #include <cstdio>
 #include <memory>
 #include <string>
-
-#include "cli/commands.h"
-#include "math/bhattacharyya.h"
-#include "math/gaussian_io.h"
 
 namespace ndr::cli {
 

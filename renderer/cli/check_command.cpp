@@ -1,13 +1,13 @@
 // `ndrender check SCENE`: load and validate a scene without rendering it. Prints a one-paragraph
 // summary (scene_summary.h) and exits 0; a bad scene is an InputError, which main() prints as one
 // line "ndrender: error: file:line:col: …" with exit code 2.
+#include <ndrender/cli/commands.h>
+#include <ndrender/cli/scene_warnings.h>
+#include <ndrender/scene/scene_loader.h>
+#include <ndrender/scene/scene_summary.h>
+
 #include <cstdio>
 #include <string>
-
-#include "cli/commands.h"
-#include "cli/scene_warnings.h"
-#include "scene/scene_loader.h"
-#include "scene/scene_summary.h"
 
 namespace ndr::cli {
 

@@ -1,7 +1,7 @@
 // `ndrender compare REF_DIR SCENE|FRAMES_DIR [--fail T] [--fail-percent P] [--diff-dir D] [-q]`
 //
 // Golden-image regression tests for users' own scenes, with the code and the default tolerances
-// of the project's golden tests (render/image_compare.h, render/frame_comparison.h).
+// of the project's golden tests (compare/image_compare.h, compare/frame_comparison.h).
 // REF_DIR holds reference frames (frame_<number>.png|exr; any subset of the animation). The
 // second argument is either a scene — then exactly those frames are rendered, in the references'
 // format and bit depth, into a temporary folder — or a folder of frames compared by file name.
@@ -10,6 +10,14 @@
 // D/<frame>.diff.png (|actual − reference| × 8) for each, plus D/<frame>.actual.<ext> when it
 // rendered the scene. Exit 0: every frame matches; 1: some differ (a size mismatch or a missing
 // frame is a difference); 2: bad input (no reference frames, an unreadable image, a bad scene).
+#include <ndrender/cli/commands.h>
+#include <ndrender/cli/number_option.h>
+#include <ndrender/compare/frame_comparison.h>
+#include <ndrender/compare/scene_comparison.h>
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/core/error.h>
+#include <ndrender/core/input_file.h>
+#include <ndrender/scene/scene_loader.h>
 #include <stdlib.h>
 
 #include <cstdio>
@@ -20,15 +28,6 @@
 #include <system_error>
 #include <utility>
 #include <vector>
-
-#include "cli/commands.h"
-#include "cli/number_option.h"
-#include "core/atomic_file.h"
-#include "core/error.h"
-#include "core/input_file.h"
-#include "render/frame_comparison.h"
-#include "render/scene_comparison.h"
-#include "scene/scene_loader.h"
 
 namespace ndr::cli {
 namespace {

@@ -1,16 +1,16 @@
 // `ndrender experiment gaussian --a A --b B --middle M [--pca K] [--step S] -o DIR`: the paper's
 // experiment (§4.2, Fig. 3) on any data (experiment/gaussian_experiment.h). Writes
 // DIR/distances.csv and DIR/distances.png and prints each method's minimum and its x.
+#include <ndrender/cli/commands.h>
+#include <ndrender/cli/number_option.h>
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/experiment/gaussian_experiment.h>
+#include <ndrender/experiment/line_plot.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
-
-#include "cli/commands.h"
-#include "cli/number_option.h"
-#include "core/atomic_file.h"
-#include "experiment/gaussian_experiment.h"
-#include "experiment/line_plot.h"
 
 namespace ndr::cli {
 

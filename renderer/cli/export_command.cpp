@@ -10,22 +10,22 @@
 // pov:  one POV-Ray scene per frame, DIR/frame_0000.pov …, whose camera performs ndrender's last
 //       projection step and framing (export/pov_exporter.h); --render runs povray on them, in
 //       parallel, into DIR/frame_0000.png …. Default DIR: out/<scene name>/pov.
+#include <ndrender/cli/commands.h>
+#include <ndrender/cli/number_option.h>
+#include <ndrender/cli/scene_warnings.h>
+#include <ndrender/core/error.h>
+#include <ndrender/export/gltf_exporter.h>
+#include <ndrender/export/gltf_writer.h>
+#include <ndrender/export/pov_exporter.h>
+#include <ndrender/output/frame_files.h>
+#include <ndrender/output/frame_selection.h>
+#include <ndrender/scene/scene_loader.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
-
-#include "cli/commands.h"
-#include "cli/number_option.h"
-#include "cli/scene_warnings.h"
-#include "core/error.h"
-#include "export/gltf_exporter.h"
-#include "export/gltf_writer.h"
-#include "export/pov_exporter.h"
-#include "farm/frame_selection.h"
-#include "render/frame_files.h"
-#include "scene/scene_loader.h"
 
 namespace ndr::cli {
 namespace {

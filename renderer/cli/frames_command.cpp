@@ -6,7 +6,7 @@
 //   (default)  one line per selected frame: "<frame> <path>", in frame order
 //   --missing  only the selected frames whose file does not exist yet
 //   --check    every selected frame must be complete as `render --resume` means it
-//              (render/frame_files.h: it exists, decodes fully, and has the scene's size, or
+//              (output/frame_files.h: it exists, decodes fully, and has the scene's size, or
 //              --width/--height when the render overrode it); prints
 //              "missing|invalid <frame> <path>[: why]" for each one that is not, and exits 1 if any
 //              is (the farm's assembly job runs this before assembling); frame files in DIR
@@ -18,7 +18,18 @@
 //              only safe when no process is rendering those frames
 //
 // The selection is the render command's: --frames narrows the range, --shard (or a Slurm array
-// task's environment) picks every N-th frame of it (farm/frame_selection.h).
+// task's environment) picks every N-th frame of it (output/frame_selection.h).
+#include <ndrender/cli/commands.h>
+#include <ndrender/cli/message.h>
+#include <ndrender/cli/number_option.h>
+#include <ndrender/core/error.h>
+#include <ndrender/output/frame_files.h>
+#include <ndrender/output/frame_selection.h>
+#include <ndrender/output/render_manifest.h>
+#include <ndrender/output/stale_temporaries.h>
+#include <ndrender/scene/pixel_scale.h>
+#include <ndrender/scene/scene_loader.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -26,17 +37,6 @@
 #include <string>
 #include <system_error>
 #include <vector>
-
-#include "cli/commands.h"
-#include "cli/message.h"
-#include "cli/number_option.h"
-#include "core/error.h"
-#include "farm/frame_selection.h"
-#include "farm/stale_temporaries.h"
-#include "render/frame_files.h"
-#include "render/pixel_scale.h"
-#include "render/render_manifest.h"
-#include "scene/scene_loader.h"
 
 namespace ndr::cli {
 namespace {

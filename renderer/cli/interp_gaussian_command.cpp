@@ -2,14 +2,14 @@
 // Gaussian interpolated from G0 (X = 0) to G1 (X = 1), as Gaussian JSON with 17 significant
 // digits (math/gaussian_io.h). NAME is one of math/gaussian_interpolation.h's methods, default
 // "paper" (eqs. 16-19).
+#include <ndrender/cli/commands.h>
+#include <ndrender/cli/number_option.h>
+#include <ndrender/math/gaussian_interpolation.h>
+#include <ndrender/math/gaussian_io.h>
+
 #include <cstdio>
 #include <memory>
 #include <string>
-
-#include "cli/commands.h"
-#include "cli/number_option.h"
-#include "math/gaussian_interpolation.h"
-#include "math/gaussian_io.h"
 
 namespace ndr::cli {
 

@@ -7,21 +7,21 @@
 //     prints R(T) of the path through the keys; K.json = [{"t": number, "matrix": [[…], …]}, …].
 //
 // Matrix files: math/matrix_io.h. Output: the same format, 17 significant digits, on stdout.
+#include <ndrender/cli/commands.h>
+#include <ndrender/cli/number_option.h>
+#include <ndrender/core/error.h>
+#include <ndrender/core/json_reader.h>
+#include <ndrender/core/number_text.h>
+#include <ndrender/math/json_matrix.h>
+#include <ndrender/math/matrix_io.h>
+#include <ndrender/math/pose_path.h>
+#include <ndrender/math/rotation_power.h>
+
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include "cli/commands.h"
-#include "cli/number_option.h"
-#include "core/error.h"
-#include "core/json_reader.h"
-#include "core/number_text.h"
-#include "math/json_matrix.h"
-#include "math/matrix_io.h"
-#include "math/pose_path.h"
-#include "math/rotation_power.h"
 
 namespace ndr::cli {
 namespace {

@@ -1,8 +1,7 @@
-#include "cli/message.h"
+#include <ndrender/cli/message.h>
+#include <ndrender/core/error.h>
 
 #include <cstdio>
-
-#include "core/error.h"
 
 namespace ndr::cli {
 

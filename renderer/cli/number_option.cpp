@@ -1,14 +1,13 @@
-#include "cli/number_option.h"
+#include <ndrender/cli/number_option.h>
+#include <ndrender/core/error.h>
+#include <ndrender/core/number_text.h>
+#include <ndrender/scene/scene_limits.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <optional>
 #include <sstream>
-
-#include "core/error.h"
-#include "core/number_text.h"
-#include "scene/scene_limits.h"
 
 namespace ndr::cli {
 

@@ -1,9 +1,8 @@
-#include "cli/parse_error_message.h"
+#include <ndrender/cli/parse_error_message.h>
+#include <ndrender/core/error.h>
+#include <ndrender/core/nearest_name.h>
 
 #include <vector>
-
-#include "core/error.h"
-#include "core/nearest_name.h"
 
 namespace ndr::cli {
 namespace {

@@ -3,13 +3,13 @@
 //                        [--gif] [--width W] [--height H] [--threads N] [-q]`
 //
 // Renders the scene's frames into DIR (default out/<scene name>/, created if missing) as
-// DIR/frame_0000.png … (farm/frame_selection.h names them), through render_animation().
+// DIR/frame_0000.png … (output/frame_selection.h names them), through render_animation().
 //   --frames / --shard   which frames (a shard renders every N-th of the range; without --shard a
 //                        Slurm array task's environment picks it)
 //   --list-frames        print "<frame> <path>" for each frame this run would render; render
 //   nothing
 //   --resume             skip frames whose file is already complete; the folder's manifest
-//                        (DIR/ndrender.json, render/render_manifest.h) must describe the same
+//                        (DIR/ndrender.json, output/render_manifest.h) must describe the same
 //                        scene, size and format, else exit 2
 //   --clean              first remove an earlier render's frames, temporaries and manifest
 //   --gif                afterwards, assemble DIR/preview.gif from every frame of the --frames
@@ -23,6 +23,27 @@
 // Ctrl-C (SIGINT) or SIGTERM: the frames in flight are finished, no new frame is started, and the
 // command exits with 130; a second signal kills at once (no finished frame is ever lost, and no
 // partial frame file is left under a frame's name). Rerun with --resume to continue.
+#include <ndrender/cli/commands.h>
+#include <ndrender/cli/message.h>
+#include <ndrender/cli/number_option.h>
+#include <ndrender/cli/scene_warnings.h>
+#include <ndrender/core/error.h>
+#include <ndrender/encode/gif_preview.h>
+#include <ndrender/encode/video_encoder.h>
+#include <ndrender/encode/video_format.h>
+#include <ndrender/output/frame_files.h>
+#include <ndrender/output/frame_selection.h>
+#include <ndrender/output/progress.h>
+#include <ndrender/output/render_manifest.h>
+#include <ndrender/output/still_file.h>
+#include <ndrender/raster/framebuffer.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/render/render_animation.h>
+#include <ndrender/render/render_video.h>
+#include <ndrender/scene/pixel_scale.h>
+#include <ndrender/scene/scene_limits.h>
+#include <ndrender/scene/scene_loader.h>
+#include <ndrender/vector/vector_frame_writer.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -35,28 +56,6 @@
 #include <system_error>
 #include <thread>
 #include <vector>
-
-#include "cli/commands.h"
-#include "cli/message.h"
-#include "cli/number_option.h"
-#include "cli/scene_warnings.h"
-#include "core/error.h"
-#include "farm/frame_selection.h"
-#include "render/frame_files.h"
-#include "render/frame_renderer.h"
-#include "render/framebuffer.h"
-#include "render/gif_preview.h"
-#include "render/pixel_scale.h"
-#include "render/progress.h"
-#include "render/render_animation.h"
-#include "render/render_manifest.h"
-#include "render/render_video.h"
-#include "render/still_file.h"
-#include "render/vector_frame_writer.h"
-#include "render/video_encoder.h"
-#include "render/video_format.h"
-#include "scene/scene_limits.h"
-#include "scene/scene_loader.h"
 
 namespace ndr::cli {
 namespace {
@@ -183,7 +182,7 @@ std::vector<fs::path> frames_on_disk(const Scene& scene, const RenderOptions& op
   return files;
 }
 
-// The folder's manifest (render/render_manifest.h): --clean removes an earlier render's files;
+// The folder's manifest (output/render_manifest.h): --clean removes an earlier render's files;
 // --resume refuses a folder that holds another render (exit 2, naming what changed); frames
 // outside this animation are counted in a warning. Then the manifest of this render is written.
 void claim_output_folder(const Scene& scene, const RenderOptions& options,
@@ -230,7 +229,7 @@ void claim_output_folder(const Scene& scene, const RenderOptions& options,
   }
 }
 
-// -o FILE.png|.exr|.tif with one frame: that frame as one file (render/still_file.h), with a
+// -o FILE.png|.exr|.tif with one frame: that frame as one file (output/still_file.h), with a
 // resolution (--dpi, default 300) in PNG and TIFF.
 int run_still(const Scene& scene, RenderOptions options, const RenderCommandOptions& o) {
   const fs::path target = o.output;
@@ -292,7 +291,7 @@ int run_render(const RenderCommandOptions& o) {
   print_scene_warnings(scene, o.threads);
   if (o.width > 0) scene.image.width = o.width;
   if (o.height > 0) scene.image.height = o.height;
-  apply_pixel_scale(scene, o.pixel_scale);  // sizes in pixels ×K (render/pixel_scale.h)
+  apply_pixel_scale(scene, o.pixel_scale);  // sizes in pixels ×K (scene/pixel_scale.h)
   check_image_size(scene.image.width, scene.image.height,
                    o.pixel_scale != 1.0          ? "--pixel-scale"
                    : o.width > 0 || o.height > 0 ? "--width/--height"

@@ -1,7 +1,6 @@
-#include "cli/scene_warnings.h"
-
-#include "cli/message.h"
-#include "render/eye_clearance.h"
+#include <ndrender/cli/message.h>
+#include <ndrender/cli/scene_warnings.h>
+#include <ndrender/projection/eye_clearance.h>
 
 namespace ndr::cli {
 

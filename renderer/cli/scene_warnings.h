@@ -1,10 +1,10 @@
 #pragma once
 // print_scene_warnings: the warnings of a built scene (Scene::warnings, and the eye clearance of
-// render/eye_clearance.h) on stderr, one line each,
+// projection/eye_clearance.h) on stderr, one line each,
 // "ndrender: warning: <where>: <what>; <what to do>". check, render and export print them the same
 // way; a warning never changes the exit code.
 
-#include "scene/scene.h"
+#include <ndrender/scene/scene.h>
 
 namespace ndr::cli {
 

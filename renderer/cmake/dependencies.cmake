@@ -18,7 +18,7 @@ if(_ndrender_oiio_includes)
 endif()
 
 find_package(Threads REQUIRED)
-# zlib: the PNG frame check inflates the image data itself (render/png_structure.h).
+# zlib: the PNG frame check inflates the image data itself (encode/png_structure.h).
 find_package(ZLIB REQUIRED)
 
 # The Python module (renderer/python) and bench_python: Debian's interpreter, which has
@@ -31,11 +31,11 @@ if(NDRENDER_BUILD_PYTHON)
   find_package(pybind11 2.10 CONFIG REQUIRED)
 endif()
 
-# cairo draws the SVG and PDF frames (render/vector_frame_writer.h); Debian ships no CMake config
+# cairo draws the SVG and PDF frames (vector/vector_frame_writer.h); Debian ships no CMake config
 # for it, so it comes through pkg-config's imported target.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-# FreeType loads the overlay's font file for cairo (render/text_font.h).
+# FreeType loads the overlay's font file for cairo (overlay/text_font.h).
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 
 if(NDRENDER_BUILD_TESTS)

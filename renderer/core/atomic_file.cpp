@@ -1,6 +1,6 @@
-#include "core/atomic_file.h"
-
 #include <fcntl.h>
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/core/error.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -10,8 +10,6 @@
 #include <fstream>
 #include <system_error>
 #include <vector>
-
-#include "core/error.h"
 
 namespace ndr {
 namespace fs = std::filesystem;

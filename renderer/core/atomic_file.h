@@ -10,7 +10,7 @@
 // fchmod'ed to 0644 minus the umask (mkstemp itself creates 0600). All writes go to that
 // descriptor, never to the name: an attacker who can rename entries in a shared folder can swap
 // the name under us, but not what the descriptor points at. The extension stays last so that
-// format-sniffing writers (OpenImageIO) still see it. farm/stale_temporaries.h finds what an
+// format-sniffing writers (OpenImageIO) still see it. output/stale_temporaries.h finds what an
 // interrupted writer leaves behind by this pattern.
 
 #include <filesystem>

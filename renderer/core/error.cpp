@@ -1,4 +1,4 @@
-#include "core/error.h"
+#include <ndrender/core/error.h>
 
 namespace ndr {
 

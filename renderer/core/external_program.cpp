@@ -1,5 +1,4 @@
-#include "core/external_program.h"
-
+#include <ndrender/core/external_program.h>
 #include <unistd.h>
 
 #include <cerrno>

@@ -1,9 +1,8 @@
-#include "core/huge_pages.h"
+#include <ndrender/core/huge_pages.h>
+#include <ndrender/core/parallel_for.h>
 
 #include <algorithm>
 #include <cstdint>
-
-#include "core/parallel_for.h"
 
 #if defined(__linux__)
 #include <sys/mman.h>

@@ -1,6 +1,5 @@
-#include "core/input_file.h"
-
 #include <fcntl.h>
+#include <ndrender/core/input_file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 

@@ -7,13 +7,13 @@
 // which could hang the reader or never end) of at most `max_bytes`, and both are checked on the
 // open descriptor before anything is read.
 
+#include <ndrender/core/error.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
-
-#include "core/error.h"
 
 namespace ndr {
 

@@ -1,11 +1,10 @@
-#include "core/json_reader.h"
+#include <ndrender/core/json_reader.h>
+#include <ndrender/core/nearest_name.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <unordered_map>
-
-#include "core/nearest_name.h"
 
 namespace ndr {
 

@@ -17,6 +17,9 @@
 // object for the keys it knows (member()), and report_unused() names the first key nobody asked
 // for, suggesting the nearest key that was asked for.
 
+#include <ndrender/core/error.h>
+#include <ndrender/core/input_file.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -24,9 +27,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "core/error.h"
-#include "core/input_file.h"
 
 namespace ndr {
 

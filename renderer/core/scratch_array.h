@@ -16,14 +16,14 @@
 // times only, and the old and new blocks are never held at once. Big blocks ask for huge pages
 // (huge_pages.h).
 
+#include <ndrender/core/huge_pages.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <memory>
 #include <new>
 #include <type_traits>
-
-#include "core/huge_pages.h"
 
 namespace ndr {
 

@@ -1,4 +1,4 @@
-#include "core/srgb.h"
+#include <ndrender/core/srgb.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,16 +1,15 @@
-#include "experiment/gaussian_experiment.h"
+#include <ndrender/core/number_text.h>
+#include <ndrender/experiment/gaussian_experiment.h>
+#include <ndrender/experiment/gaussian_fit.h>
+#include <ndrender/experiment/pca.h>
+#include <ndrender/experiment/sample_set.h>
+#include <ndrender/scene/scene_limits.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <sstream>
-
-#include "core/number_text.h"
-#include "experiment/gaussian_fit.h"
-#include "experiment/pca.h"
-#include "experiment/sample_set.h"
-#include "scene/scene_limits.h"
 
 namespace ndr {
 

@@ -11,12 +11,12 @@
 // The paper's finding, on Yale Face Database B: its method is closest to N_M near x = 0.5, and
 // closer than the linear method.
 
+#include <ndrender/math/gaussian_interpolation.h>
+
 #include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include "math/gaussian_interpolation.h"
 
 namespace ndr {
 

@@ -1,4 +1,4 @@
-#include "experiment/gaussian_fit.h"
+#include <ndrender/experiment/gaussian_fit.h>
 
 namespace ndr {
 

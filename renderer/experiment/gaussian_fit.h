@@ -2,10 +2,10 @@
 // The maximum-likelihood mean and the unbiased sample covariance of a set of samples:
 //   μ = (1/N) Σ yᵢ,   Σ = (1/(N − 1)) Σ (yᵢ − μ)(yᵢ − μ)ᵀ.
 
+#include <ndrender/math/gaussian.h>
+
 #include <Eigen/Dense>
 #include <string>
-
-#include "math/gaussian.h"
 
 namespace ndr {
 

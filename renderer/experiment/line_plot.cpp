@@ -1,12 +1,11 @@
-#include "experiment/line_plot.h"
+#include <ndrender/encode/image_io.h>
+#include <ndrender/encode/png_writer.h>
+#include <ndrender/experiment/line_plot.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
-
-#include "render/image_io.h"
-#include "render/png_writer.h"
 
 namespace ndr {
 

@@ -5,12 +5,12 @@
 // anti-aliased by exact coverage (lines) and 4×4 supersampling (markers); text goes through
 // ImageBufAlgo::render_text with the DejaVuSans font (Debian's fonts-dejavu-core).
 
+#include <ndrender/encode/float_image.h>
+
 #include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include "render/float_image.h"
 
 namespace ndr {
 
@@ -30,11 +30,11 @@ struct LinePlot {
 // "Nice" tick positions covering [lo, hi] with about `target` steps of 1, 2, 2.5 or 5 × 10^k.
 std::vector<double> nice_ticks(double lo, double hi, int target);
 
-// Draws the plot into an RGB float image (through the image I/O module, render/image_io.h, for
+// Draws the plot into an RGB float image (through the image I/O module, encode/image_io.h, for
 // its text). Throws OutputError if no font can be loaded.
 FloatImage render_line_plot(const LinePlot& plot);
 
-// render_line_plot, written atomically as an 8-bit PNG (render/png_writer.h). Throws
+// render_line_plot, written atomically as an 8-bit PNG (encode/png_writer.h). Throws
 // OutputError.
 void write_line_plot(const std::filesystem::path& png, const LinePlot& plot);
 

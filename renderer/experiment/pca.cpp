@@ -1,10 +1,9 @@
-#include "experiment/pca.h"
+#include <ndrender/core/error.h>
+#include <ndrender/experiment/pca.h>
+#include <ndrender/math/eigen_decompositions.h>
 
 #include <algorithm>
 #include <string>
-
-#include "core/error.h"
-#include "math/eigen_decompositions.h"
 
 namespace ndr {
 

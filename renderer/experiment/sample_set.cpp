@@ -1,17 +1,16 @@
-#include "experiment/sample_set.h"
+#include <ndrender/core/ascii_lower.h>
+#include <ndrender/core/error.h>
+#include <ndrender/core/input_file.h>
+#include <ndrender/encode/image_io.h>
+#include <ndrender/experiment/sample_set.h>
+#include <ndrender/geometry/token_lines.h>
+#include <ndrender/scene/scene_limits.h>
 
 #include <algorithm>
 #include <cctype>
 #include <set>
 #include <string_view>
 #include <vector>
-
-#include "core/ascii_lower.h"
-#include "core/error.h"
-#include "core/input_file.h"
-#include "geometry/token_lines.h"
-#include "render/image_io.h"
-#include "scene/scene_limits.h"
 
 namespace ndr {
 
@@ -122,7 +121,7 @@ void size_samples(SampleSet& set, const FloatImage& spec, const fs::path& file, 
                      static_cast<Eigen::Index>(spec.width) * spec.height);
 }
 
-// The header, through the image I/O module (render/image_io.h), checked before any pixel is read.
+// The header, through the image I/O module (encode/image_io.h), checked before any pixel is read.
 FloatImage open_image_header(const fs::path& file) {
   FloatImage spec;
   try {

@@ -1,4 +1,4 @@
-#include "export/face_drawing.h"
+#include <ndrender/export/face_drawing.h>
 
 #include <cstring>
 #include <map>

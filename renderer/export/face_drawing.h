@@ -15,11 +15,11 @@
 // The points are in the object's frame, so that they go through view_from_object and the chain as
 // the mesh's vertices do (View3d::points).
 
+#include <ndrender/export/polygon_triangulation.h>
+#include <ndrender/scene/scene.h>
+
 #include <Eigen/Dense>
 #include <vector>
-
-#include "export/polygon_triangulation.h"
-#include "scene/scene.h"
 
 namespace ndr {
 

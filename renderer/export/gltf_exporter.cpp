@@ -1,15 +1,14 @@
-#include "export/gltf_exporter.h"
+#include <ndrender/core/error.h>
+#include <ndrender/export/face_drawing.h>
+#include <ndrender/export/gltf_exporter.h>
+#include <ndrender/export/gltf_writer.h>
+#include <ndrender/projection/eye_clearance.h>
+#include <ndrender/projection/trail.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
-
-#include "core/error.h"
-#include "export/face_drawing.h"
-#include "export/gltf_writer.h"
-#include "render/eye_clearance.h"
-#include "render/trail.h"
 
 namespace ndr {
 
@@ -380,8 +379,8 @@ void add_trail(LineMesh& mesh, const View3d& view, int o, int t, const std::vect
                              {}});
 }
 
-// The rule of check and render (render/eye_clearance.h), at the exported frames: a vertex behind an
-// eye cannot disappear from a glTF mesh, so the scene is refused where they warn.
+// The rule of check and render (projection/eye_clearance.h), at the exported frames: a vertex
+// behind an eye cannot disappear from a glTF mesh, so the scene is refused where they warn.
 void refuse_vertices_behind_eyes(const Scene& scene, const std::vector<int>& frames) {
   const std::vector<std::string> problems =
       eye_clearance_messages(scene, check_eye_clearance(scene, frames));

@@ -64,14 +64,14 @@
 // steps n … 4 at every keyed frame (a glTF vertex cannot disappear), and the binary data must fit
 // kMaxGltfBufferBytes (1 GiB) — the message states what the scene needs.
 
+#include <ndrender/export/line_animation.h>
+#include <ndrender/export/view_3d.h>
+#include <ndrender/output/frame_selection.h>
+#include <ndrender/scene/scene.h>
+
 #include <filesystem>
 #include <optional>
 #include <vector>
-
-#include "export/line_animation.h"
-#include "export/view_3d.h"
-#include "farm/frame_selection.h"
-#include "scene/scene.h"
 
 namespace ndr {
 

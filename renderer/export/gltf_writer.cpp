@@ -1,7 +1,10 @@
-#include "export/gltf_writer.h"
+#include <ndrender/export/gltf_writer.h>
 
 // Debian's libtinygltf is a shared library: include the header only, never define
 // TINYGLTF_IMPLEMENTATION here (it would duplicate every symbol).
+#include <ndrender/core/ascii_lower.h>
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/core/error.h>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -15,10 +18,6 @@
 #include <streambuf>
 #include <string_view>
 #include <vector>
-
-#include "core/ascii_lower.h"
-#include "core/atomic_file.h"
-#include "core/error.h"
 
 namespace ndr {
 namespace fs = std::filesystem;

@@ -24,10 +24,10 @@
 // Throws InputError for data the format cannot hold (sizes, inconsistent streams) and
 // OutputError for a bad or unwritable path. Library code: never prints.
 
+#include <ndrender/export/line_animation.h>
+
 #include <cstddef>
 #include <filesystem>
-
-#include "export/line_animation.h"
 
 namespace tinygltf {
 class Model;

@@ -1,10 +1,9 @@
-#include "export/polygon_triangulation.h"
+#include <ndrender/export/polygon_triangulation.h>
+#include <ndrender/math/eigen_decompositions.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-
-#include "math/eigen_decompositions.h"
 
 namespace ndr {
 

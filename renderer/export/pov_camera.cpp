@@ -1,4 +1,4 @@
-#include "export/pov_camera.h"
+#include <ndrender/export/pov_camera.h>
 
 namespace ndr {
 

@@ -1,14 +1,13 @@
-#include "export/pov_exporter.h"
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/core/error.h>
+#include <ndrender/export/face_drawing.h>
+#include <ndrender/export/pov_exporter.h>
+#include <ndrender/output/frame_files.h>
+#include <ndrender/projection/trail.h>
 
 #include <algorithm>
 #include <cmath>
 #include <system_error>
-
-#include "core/atomic_file.h"
-#include "core/error.h"
-#include "export/face_drawing.h"
-#include "render/frame_files.h"
-#include "render/trail.h"
 
 namespace ndr {
 namespace fs = std::filesystem;

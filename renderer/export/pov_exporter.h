@@ -19,16 +19,16 @@
 // Limit: at most kMaxPovObjectsPerFrame strokes per frame (InputError before anything is
 // written): POV-Ray parses each object into about 1 KB, and the .pov text takes ~150 bytes.
 
+#include <ndrender/export/pov_scene_writer.h>
+#include <ndrender/export/povray_runner.h>
+#include <ndrender/export/view_3d.h>
+#include <ndrender/output/frame_selection.h>
+#include <ndrender/scene/scene.h>
+
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "export/pov_scene_writer.h"
-#include "export/povray_runner.h"
-#include "export/view_3d.h"
-#include "farm/frame_selection.h"
-#include "scene/scene.h"
 
 namespace ndr {
 

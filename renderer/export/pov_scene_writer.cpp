@@ -1,4 +1,4 @@
-#include "export/pov_scene_writer.h"
+#include <ndrender/export/pov_scene_writer.h>
 
 #include <algorithm>
 #include <cmath>

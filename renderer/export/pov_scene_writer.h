@@ -20,15 +20,15 @@
 // A stroke whose ends coincide is left out: POV-Ray stops the whole parse at a degenerate
 // cylinder or cone ("Degenerate cylinder", exit 1).
 
+#include <ndrender/export/pov_camera.h>
+#include <ndrender/scene/scene.h>
+
 #include <Eigen/Dense>
 #include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "export/pov_camera.h"
-#include "scene/scene.h"
 
 namespace ndr {
 

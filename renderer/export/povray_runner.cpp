@@ -1,6 +1,9 @@
-#include "export/povray_runner.h"
-
 #include <fcntl.h>
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/core/error.h>
+#include <ndrender/core/external_program.h>
+#include <ndrender/export/povray_runner.h>
+#include <ndrender/output/frame_files.h>
 #include <spawn.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
@@ -14,11 +17,6 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
-
-#include "core/atomic_file.h"
-#include "core/error.h"
-#include "core/external_program.h"
-#include "render/frame_files.h"
 
 extern char** environ;
 

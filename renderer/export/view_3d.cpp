@@ -1,7 +1,6 @@
-#include "export/view_3d.h"
-
-#include "render/depth_cue.h"
-#include "render/view_transform.h"
+#include <ndrender/export/view_3d.h>
+#include <ndrender/projection/view_transform.h>
+#include <ndrender/raster/depth_cue.h>
 
 namespace ndr {
 

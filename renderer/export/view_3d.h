@@ -14,14 +14,14 @@
 // f = 1). A 3-D scene has only the last step. A vertex behind one of the eyes of steps n … 4 has
 // no 3-D place (nullopt).
 
+#include <ndrender/export/pov_camera.h>
+#include <ndrender/projection/framing.h>
+#include <ndrender/projection/projection_chain.h>
+#include <ndrender/scene/scene.h>
+
 #include <Eigen/Dense>
 #include <optional>
 #include <vector>
-
-#include "export/pov_camera.h"
-#include "render/framing.h"
-#include "render/projection_chain.h"
-#include "scene/scene.h"
 
 namespace ndr {
 

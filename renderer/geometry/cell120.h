@@ -5,7 +5,7 @@
 //   ±φ²); even permutations of (0, ±φ⁻², ±1, ±φ²), (0, ±φ⁻¹, ±φ, ±√5), (±φ⁻¹, ±1, ±φ, ±2);
 // scaled by 1/(2√2) to circumradius 1. Edges: shortest_edges().
 
-#include "geometry/wire_mesh.h"
+#include <ndrender/geometry/wire_mesh.h>
 
 namespace ndr {
 

@@ -1,8 +1,7 @@
-#include "geometry/cell24.h"
+#include <ndrender/geometry/cell24.h>
+#include <ndrender/geometry/shortest_edges.h>
 
 #include <cmath>
-
-#include "geometry/shortest_edges.h"
 
 namespace ndr {
 

@@ -3,7 +3,7 @@
 // 24 octahedral cells). Vertices: all permutations of (±1, ±1, 0, 0), scaled by 1/√2 to
 // circumradius 1; the edge length then equals the circumradius, 1. Edges: shortest_edges().
 
-#include "geometry/wire_mesh.h"
+#include <ndrender/geometry/wire_mesh.h>
 
 namespace ndr {
 

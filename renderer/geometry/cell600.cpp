@@ -1,9 +1,8 @@
-#include "geometry/cell600.h"
+#include <ndrender/geometry/cell600.h>
+#include <ndrender/geometry/even_permutations.h>
+#include <ndrender/geometry/shortest_edges.h>
 
 #include <cmath>
-
-#include "geometry/even_permutations.h"
-#include "geometry/shortest_edges.h"
 
 namespace ndr {
 

@@ -7,7 +7,7 @@
 //   96 even permutations of ½·(±φ, ±1, ±1/φ, 0).
 // The edge length is 1/φ. Edges: shortest_edges().
 
-#include "geometry/wire_mesh.h"
+#include <ndrender/geometry/wire_mesh.h>
 
 namespace ndr {
 

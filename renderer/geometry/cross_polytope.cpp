@@ -1,6 +1,5 @@
-#include "geometry/cross_polytope.h"
-
-#include "core/error.h"
+#include <ndrender/core/error.h>
+#include <ndrender/geometry/cross_polytope.h>
 
 namespace ndr {
 

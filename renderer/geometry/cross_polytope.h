@@ -3,7 +3,7 @@
 // 2k+1 is −e_k. Every pair of vertices is joined except the opposite pairs: 2n(n−1) edges of
 // length √2.
 
-#include "geometry/wire_mesh.h"
+#include <ndrender/geometry/wire_mesh.h>
 
 namespace ndr {
 

@@ -1,4 +1,4 @@
-#include "geometry/even_permutations.h"
+#include <ndrender/geometry/even_permutations.h>
 
 #include <algorithm>
 

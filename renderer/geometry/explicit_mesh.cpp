@@ -1,6 +1,5 @@
-#include "geometry/explicit_mesh.h"
-
-#include "core/error.h"
+#include <ndrender/core/error.h>
+#include <ndrender/geometry/explicit_mesh.h>
 
 namespace ndr {
 

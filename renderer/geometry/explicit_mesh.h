@@ -2,11 +2,11 @@
 // ExplicitMesh: a wireframe given as plain lists — vertices (each n coordinates) and edges (pairs
 // of 0-based vertex indices) — checked before it becomes a WireMesh.
 
+#include <ndrender/geometry/wire_mesh.h>
+
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "geometry/wire_mesh.h"
 
 namespace ndr {
 

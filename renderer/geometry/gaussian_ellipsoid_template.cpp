@@ -1,9 +1,8 @@
-#include "geometry/gaussian_ellipsoid_template.h"
+#include <ndrender/core/error.h>
+#include <ndrender/geometry/gaussian_ellipsoid_template.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "core/error.h"
 
 namespace ndr {
 

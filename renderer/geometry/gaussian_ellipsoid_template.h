@@ -12,7 +12,7 @@
 // passes through +e_i, +e_j, −e_i, −e_j, which it shares with the axes.
 // Counts: 2n + C(n,2)·(segments − 4) vertices, n + C(n,2)·segments edges.
 
-#include "geometry/wire_mesh.h"
+#include <ndrender/geometry/wire_mesh.h>
 
 namespace ndr {
 

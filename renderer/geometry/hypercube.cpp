@@ -1,12 +1,11 @@
-#include "geometry/hypercube.h"
+#include <ndrender/core/error.h>
+#include <ndrender/core/huge_pages.h>
+#include <ndrender/core/parallel_for.h>
+#include <ndrender/geometry/hypercube.h>
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
-
-#include "core/error.h"
-#include "core/huge_pages.h"
-#include "core/parallel_for.h"
 
 namespace ndr {
 

@@ -7,7 +7,7 @@
 // n·2ⁿ⁻¹ edges, listed vertex by vertex, bit by bit (edge (v, v | 2ᵏ) for every v with bit k
 // clear).
 
-#include "geometry/wire_mesh.h"
+#include <ndrender/geometry/wire_mesh.h>
 
 namespace ndr {
 

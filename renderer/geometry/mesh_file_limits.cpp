@@ -1,6 +1,6 @@
-#include "geometry/mesh_file_limits.h"
-
-#include "scene/scene_limits.h"
+#include <ndrender/core/number_text.h>
+#include <ndrender/geometry/mesh_file_limits.h>
+#include <ndrender/geometry/mesh_limits.h>
 
 namespace ndr {
 namespace {

@@ -1,11 +1,11 @@
 #pragma once
-// The sizes a mesh file (OFF, point set) may declare: the scene limits (scene/scene_limits.h),
+// The sizes a mesh file (OFF, point set) may declare: the mesh limits (geometry/mesh_limits.h),
 // checked as soon as a count is known and before anything is allocated for it, so that a file of
 // a few bytes cannot ask for gigabytes.
 
-#include <string>
+#include <ndrender/core/error.h>
 
-#include "core/error.h"
+#include <string>
 
 namespace ndr {
 

@@ -1,8 +1,7 @@
-#include "geometry/off_color.h"
+#include <ndrender/core/error.h>
+#include <ndrender/geometry/off_color.h>
 
 #include <cmath>
-
-#include "core/error.h"
 
 namespace ndr {
 

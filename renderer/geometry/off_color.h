@@ -11,10 +11,10 @@
 //
 // The components are sRGB, as written; the scene converts them to linear light (core/srgb.h).
 
+#include <ndrender/geometry/token_lines.h>
+
 #include <cstddef>
 #include <string>
-
-#include "geometry/token_lines.h"
 
 namespace ndr {
 

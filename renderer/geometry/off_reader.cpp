@@ -1,4 +1,7 @@
-#include "geometry/off_reader.h"
+#include <ndrender/core/input_file.h>
+#include <ndrender/geometry/mesh_file_limits.h>
+#include <ndrender/geometry/off_reader.h>
+#include <ndrender/geometry/token_lines.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -7,10 +10,6 @@
 #include <sstream>
 #include <string_view>
 #include <utility>
-
-#include "core/input_file.h"
-#include "geometry/mesh_file_limits.h"
-#include "geometry/token_lines.h"
 
 namespace ndr {
 namespace {

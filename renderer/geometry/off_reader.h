@@ -35,15 +35,15 @@
 //  - they are stored per element (OffPolytope), in sRGB as written, an element without a colour as
 //    nullopt, and a list is empty when no element of its kind has one.
 
+#include <ndrender/core/error.h>
+#include <ndrender/geometry/off_color.h>
+#include <ndrender/geometry/wire_mesh.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "core/error.h"
-#include "geometry/off_color.h"
-#include "geometry/wire_mesh.h"
 
 namespace ndr {
 

@@ -1,11 +1,10 @@
-#include "geometry/point_columns_reader.h"
+#include <ndrender/core/nearest_name.h>
+#include <ndrender/geometry/mesh_file_limits.h>
+#include <ndrender/geometry/point_columns_reader.h>
+#include <ndrender/geometry/token_lines.h>
 
 #include <algorithm>
 #include <unordered_map>
-
-#include "core/nearest_name.h"
-#include "geometry/mesh_file_limits.h"
-#include "geometry/token_lines.h"
 
 namespace ndr {
 

@@ -16,14 +16,14 @@
 // a number …"); a name that is not a column is an error at the scene key that gave it, listing the
 // columns. The number of rows is checked against the scene limits before anything is allocated.
 
+#include <ndrender/core/error.h>
+
 #include <Eigen/Dense>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "core/error.h"
 
 namespace ndr {
 

@@ -1,10 +1,9 @@
-#include "geometry/point_set_reader.h"
+#include <ndrender/core/input_file.h>
+#include <ndrender/geometry/mesh_file_limits.h>
+#include <ndrender/geometry/point_set_reader.h>
+#include <ndrender/geometry/token_lines.h>
 
 #include <algorithm>
-
-#include "core/input_file.h"
-#include "geometry/mesh_file_limits.h"
-#include "geometry/token_lines.h"
 
 namespace ndr {
 

@@ -6,11 +6,11 @@
 // points is checked against the scene limits (geometry/mesh_file_limits.h) before the points are
 // allocated.
 
+#include <ndrender/core/error.h>
+
 #include <Eigen/Dense>
 #include <filesystem>
 #include <string>
-
-#include "core/error.h"
 
 namespace ndr {
 

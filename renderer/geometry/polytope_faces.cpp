@@ -1,12 +1,11 @@
-#include "geometry/polytope_faces.h"
+#include <ndrender/core/error.h>
+#include <ndrender/geometry/polytope_faces.h>
 
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <map>
 #include <unordered_map>
-
-#include "core/error.h"
 
 namespace ndr {
 namespace {

@@ -27,7 +27,7 @@
 // the 3-flat through two faces that share an edge bounds a cell when every vertex lies on one
 // side of it; the cell is every face in that flat.
 
-#include "geometry/wire_mesh.h"
+#include <ndrender/geometry/wire_mesh.h>
 
 namespace ndr {
 

@@ -1,4 +1,4 @@
-#include "geometry/shortest_edges.h"
+#include <ndrender/geometry/shortest_edges.h>
 
 #include <limits>
 

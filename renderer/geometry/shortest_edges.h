@@ -6,7 +6,7 @@
 //
 // O(V²) distance tests; meant for the few hundred vertices of the 24-, 120- and 600-cell.
 
-#include "geometry/wire_mesh.h"
+#include <ndrender/geometry/wire_mesh.h>
 
 namespace ndr {
 

@@ -1,9 +1,8 @@
-#include "geometry/shrunk_cells.h"
+#include <ndrender/core/error.h>
+#include <ndrender/geometry/shrunk_cells.h>
 
 #include <algorithm>
 #include <map>
-
-#include "core/error.h"
 
 namespace ndr {
 

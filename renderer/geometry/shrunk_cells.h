@@ -9,10 +9,10 @@
 // n-D frame, before any pose or projection, so a shrunk cell stays a similar copy of the cell in
 // every frame. With s = 0 the cells touch, and a face shared by two cells is drawn twice.
 
+#include <ndrender/geometry/wire_mesh.h>
+
 #include <span>
 #include <vector>
-
-#include "geometry/wire_mesh.h"
 
 namespace ndr {
 

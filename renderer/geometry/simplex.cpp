@@ -1,8 +1,7 @@
-#include "geometry/simplex.h"
+#include <ndrender/core/error.h>
+#include <ndrender/geometry/simplex.h>
 
 #include <cmath>
-
-#include "core/error.h"
 
 namespace ndr {
 

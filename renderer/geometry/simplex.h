@@ -6,7 +6,7 @@
 // pairwise at distance √2; subtract their centroid and scale to radius 1. Vertex k < n lies along
 // e_k (before centring); vertex n is the extra point.
 
-#include "geometry/wire_mesh.h"
+#include <ndrender/geometry/wire_mesh.h>
 
 namespace ndr {
 

@@ -1,4 +1,4 @@
-#include "geometry/token_lines.h"
+#include <ndrender/geometry/token_lines.h>
 
 #include <algorithm>
 #include <charconv>

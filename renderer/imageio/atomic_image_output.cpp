@@ -1,13 +1,11 @@
-#include "imageio/atomic_image_output.h"
-
 #include <OpenImageIO/filesystem.h>
+#include <ndrender/core/error.h>
+#include <ndrender/imageio/atomic_image_output.h>
+#include <ndrender/imageio/oiio_message.h>
 
 #include <algorithm>
 #include <cstring>
 #include <mutex>
-
-#include "core/error.h"
-#include "imageio/oiio_message.h"
 
 namespace ndr {
 

@@ -17,12 +17,11 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
+#include <ndrender/core/atomic_file.h>
 
 #include <filesystem>
 #include <memory>
 #include <string>
-
-#include "core/atomic_file.h"
 
 namespace ndr {
 

@@ -1,13 +1,13 @@
-// The image I/O module's entry point (render/image_io_api.h): the table of functions, each
+// The image I/O module's entry point (encode/image_io_api.h): the table of functions, each
 // catching what the OpenImageIO code throws and handing it back as an ImageIoFailure.
 
-#include <exception>
+#include <ndrender/encode/image_io_api.h>
+#include <ndrender/imageio/oiio_frame_writer.h>
+#include <ndrender/imageio/oiio_gif_writer.h>
+#include <ndrender/imageio/oiio_image_reader.h>
+#include <ndrender/imageio/oiio_line_plot.h>
 
-#include "imageio/oiio_frame_writer.h"
-#include "imageio/oiio_gif_writer.h"
-#include "imageio/oiio_image_reader.h"
-#include "imageio/oiio_line_plot.h"
-#include "render/image_io_api.h"
+#include <exception>
 
 namespace ndr {
 namespace {

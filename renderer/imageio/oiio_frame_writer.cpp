@@ -1,14 +1,12 @@
-#include "imageio/oiio_frame_writer.h"
-
 #include <OpenImageIO/imageio.h>
+#include <ndrender/core/error.h>
+#include <ndrender/imageio/atomic_image_output.h>
+#include <ndrender/imageio/oiio_frame_writer.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
-
-#include "core/error.h"
-#include "imageio/atomic_image_output.h"
 
 namespace ndr {
 

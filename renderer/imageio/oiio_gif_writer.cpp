@@ -1,19 +1,17 @@
-#include "imageio/oiio_gif_writer.h"
-
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
+#include <ndrender/core/error.h>
+#include <ndrender/core/srgb.h>
+#include <ndrender/encode/png_structure.h>
+#include <ndrender/imageio/atomic_image_output.h>
+#include <ndrender/imageio/oiio_gif_writer.h>
+#include <ndrender/imageio/oiio_message.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
-
-#include "core/error.h"
-#include "core/srgb.h"
-#include "imageio/atomic_image_output.h"
-#include "imageio/oiio_message.h"
-#include "render/png_structure.h"
 
 namespace ndr {
 

@@ -1,5 +1,5 @@
 #pragma once
-// render/gif_preview.h's animated GIF, assembled in the image I/O module: frames read, scaled and
+// encode/gif_preview.h's animated GIF, assembled in the image I/O module: frames read, scaled and
 // written through OpenImageIO (its GIF writer).
 
 #include <filesystem>

@@ -1,14 +1,12 @@
-#include "imageio/oiio_image_reader.h"
-
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imageio.h>
+#include <ndrender/core/error.h>
+#include <ndrender/imageio/oiio_image_reader.h>
+#include <ndrender/imageio/oiio_message.h>
 
 #include <algorithm>
 #include <cstddef>
 #include <vector>
-
-#include "core/error.h"
-#include "imageio/oiio_message.h"
 
 namespace ndr {
 

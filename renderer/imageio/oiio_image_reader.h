@@ -1,12 +1,12 @@
 #pragma once
 // Reading images through OpenImageIO, in the image I/O module: any format OIIO reads, as float
-// (render/float_image.h), and the frame check of render/frame_files.h for the formats the project
+// (encode/float_image.h), and the frame check of output/frame_files.h for the formats the project
 // does not check itself (EXR, TIFF).
 
-#include <filesystem>
+#include <ndrender/encode/float_image.h>
+#include <ndrender/encode/frame_report.h>
 
-#include "render/float_image.h"
-#include "render/frame_files.h"
+#include <filesystem>
 
 namespace ndr {
 

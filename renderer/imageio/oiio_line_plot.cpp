@@ -1,13 +1,11 @@
-#include "imageio/oiio_line_plot.h"
-
 #include <OpenImageIO/imagebufalgo.h>
+#include <ndrender/core/error.h>
+#include <ndrender/imageio/oiio_line_plot.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
-
-#include "core/error.h"
 
 namespace ndr {
 

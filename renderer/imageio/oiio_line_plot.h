@@ -2,8 +2,8 @@
 // experiment/line_plot.h's picture, drawn in the image I/O module: the canvas is the project's,
 // the text goes through OpenImageIO's ImageBufAlgo::render_text (FreeType).
 
-#include "experiment/line_plot.h"
-#include "render/float_image.h"
+#include <ndrender/encode/float_image.h>
+#include <ndrender/experiment/line_plot.h>
 
 namespace ndr {
 

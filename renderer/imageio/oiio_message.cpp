@@ -1,6 +1,5 @@
-#include "imageio/oiio_message.h"
-
-#include "core/error.h"
+#include <ndrender/core/error.h>
+#include <ndrender/imageio/oiio_message.h>
 
 namespace ndr {
 

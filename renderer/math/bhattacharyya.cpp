@@ -1,4 +1,4 @@
-#include "math/bhattacharyya.h"
+#include <ndrender/math/bhattacharyya.h>
 
 #include <cmath>
 #include <string>

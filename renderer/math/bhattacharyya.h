@@ -7,7 +7,7 @@
 // It is 0 exactly when the two are equal, symmetric in its arguments, and invariant under any
 // affine change of coordinates applied to both.
 
-#include "math/gaussian.h"
+#include <ndrender/math/gaussian.h>
 
 namespace ndr {
 

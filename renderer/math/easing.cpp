@@ -1,10 +1,9 @@
 // Easing: the timing curves of easing.h.
-#include "math/easing.h"
+#include <ndrender/core/error.h>
+#include <ndrender/math/easing.h>
 
 #include <algorithm>
 #include <cmath>
-
-#include "core/error.h"
 
 namespace ndr {
 namespace {

@@ -1,6 +1,6 @@
 // The one compiled copy of each Eigen decomposition that the project uses
 // (eigen_decompositions.h says why).
-#include "math/eigen_decompositions.h"
+#include <ndrender/math/eigen_decompositions.h>
 
 template class Eigen::BDCSVD<Eigen::MatrixXd>;
 template class Eigen::JacobiSVD<Eigen::MatrixXd>;

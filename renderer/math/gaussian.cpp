@@ -1,12 +1,11 @@
-#include "math/gaussian.h"
+#include <ndrender/core/number_text.h>
+#include <ndrender/math/eigen_decompositions.h>
+#include <ndrender/math/gaussian.h>
 
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <string>
-
-#include "core/number_text.h"
-#include "math/eigen_decompositions.h"
 
 namespace ndr {
 

@@ -8,11 +8,11 @@
 // This file also holds the small toolbox of symmetric-matrix functions (E f(Λ) Eᵀ) that the
 // interpolation methods are written in.
 
+#include <ndrender/core/error.h>
+
 #include <Eigen/Dense>
 #include <functional>
 #include <string>
-
-#include "core/error.h"
 
 namespace ndr {
 

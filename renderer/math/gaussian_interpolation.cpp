@@ -1,13 +1,12 @@
-#include "math/gaussian_interpolation.h"
+#include <ndrender/core/number_text.h>
+#include <ndrender/math/eigen_decompositions.h>
+#include <ndrender/math/gaussian_interpolation.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <sstream>
-
-#include "core/number_text.h"
-#include "math/eigen_decompositions.h"
 
 namespace ndr {
 

@@ -17,13 +17,13 @@
 //          towards the eigenvalue order, see match_eigenvectors), then the sign rule of
 //          method.md §4, then eqs. 16-19.
 
+#include <ndrender/math/bhattacharyya.h>
+#include <ndrender/math/gaussian.h>
+#include <ndrender/math/rotation_power.h>
+
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "math/bhattacharyya.h"
-#include "math/gaussian.h"
-#include "math/rotation_power.h"
 
 namespace ndr {
 

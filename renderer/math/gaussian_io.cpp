@@ -1,9 +1,8 @@
-#include "math/gaussian_io.h"
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/math/gaussian_io.h>
+#include <ndrender/math/json_matrix.h>
 
 #include <cstdio>
-
-#include "core/atomic_file.h"
-#include "math/json_matrix.h"
 
 namespace ndr {
 namespace {

@@ -6,11 +6,11 @@
 // read with line:col for syntax errors and a JSON path for everything else, validated by
 // check_gaussian, and written with 17 significant digits (so a double survives the round trip).
 
+#include <ndrender/core/json_reader.h>
+#include <ndrender/math/gaussian.h>
+
 #include <filesystem>
 #include <string>
-
-#include "core/json_reader.h"
-#include "math/gaussian.h"
 
 namespace ndr {
 

@@ -1,4 +1,4 @@
-#include "math/gaussian_path.h"
+#include <ndrender/math/gaussian_path.h>
 
 #include <algorithm>
 #include <cmath>

@@ -21,13 +21,13 @@
 // eqs. 16-19 (or, for a spline, t' = t_a + x'·(t_b − t_a)); the path is the same, only its timing
 // changes.
 
+#include <ndrender/math/easing.h>
+#include <ndrender/math/gaussian_interpolation.h>
+#include <ndrender/math/pose_path.h>
+#include <ndrender/math/rotation_spline.h>
+
 #include <optional>
 #include <vector>
-
-#include "math/easing.h"
-#include "math/gaussian_interpolation.h"
-#include "math/pose_path.h"
-#include "math/rotation_spline.h"
 
 namespace ndr {
 

@@ -1,5 +1,5 @@
 // Haar-random rotations and the portable generator behind them (haar_rotation.h).
-#include "math/haar_rotation.h"
+#include <ndrender/math/haar_rotation.h>
 
 #include <cmath>
 

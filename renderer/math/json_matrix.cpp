@@ -1,4 +1,4 @@
-#include "math/json_matrix.h"
+#include <ndrender/math/json_matrix.h>
 
 namespace ndr {
 

@@ -3,10 +3,10 @@
 // rotation keys), read through the JSON reader (core/json_reader.h), so that an error points at
 // the number or row that is wrong.
 
+#include <ndrender/core/json_reader.h>
+
 #include <Eigen/Dense>
 #include <string>
-
-#include "core/json_reader.h"
 
 namespace ndr {
 

@@ -1,12 +1,11 @@
 // Reading and writing the CLI's matrix text format (see matrix_io.h).
-#include "math/matrix_io.h"
+#include <ndrender/core/error.h>
+#include <ndrender/core/input_file.h>
+#include <ndrender/math/matrix_io.h>
 
 #include <charconv>
 #include <cstdio>
 #include <vector>
-
-#include "core/error.h"
-#include "core/input_file.h"
 
 namespace ndr {
 namespace {

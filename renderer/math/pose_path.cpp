@@ -1,5 +1,5 @@
 // PosePath: closed-form evaluation of a pose through keys (paper eq. 13 for the geodesic).
-#include "math/pose_path.h"
+#include <ndrender/math/pose_path.h>
 
 #include <algorithm>
 #include <cmath>

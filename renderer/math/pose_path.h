@@ -24,17 +24,17 @@
 //    R(t) = exp((t / period)·S)·R_keys(t), in the world frame, like the keys; the translation is
 //    not turned (the object spins about its own origin). It does not hold outside the keys.
 
+#include <ndrender/math/easing.h>
+#include <ndrender/math/pose.h>
+#include <ndrender/math/relative_turn.h>
+#include <ndrender/math/rotation_power.h>
+#include <ndrender/math/rotation_spline.h>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "math/easing.h"
-#include "math/pose.h"
-#include "math/relative_turn.h"
-#include "math/rotation_power.h"
-#include "math/rotation_spline.h"
 
 namespace ndr {
 

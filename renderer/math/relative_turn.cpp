@@ -1,12 +1,11 @@
 // RelativeTurn: exp(x·L) for a generator with angles of any size (relative_turn.h).
-#include "math/relative_turn.h"
+#include <ndrender/core/error.h>
+#include <ndrender/math/eigen_decompositions.h>
+#include <ndrender/math/relative_turn.h>
 
 #include <cmath>
 #include <map>
 #include <utility>
-
-#include "core/error.h"
-#include "math/eigen_decompositions.h"
 
 namespace ndr {
 

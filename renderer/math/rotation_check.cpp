@@ -1,10 +1,9 @@
 // Validation of rotation inputs (eq. 1) and the opt-in nearest rotation (polar decomposition).
-#include "math/rotation_check.h"
+#include <ndrender/math/eigen_decompositions.h>
+#include <ndrender/math/rotation_check.h>
 
 #include <cmath>
 #include <cstdio>
-
-#include "math/eigen_decompositions.h"
 
 namespace ndr {
 namespace {

@@ -3,10 +3,10 @@
 // say what is wrong, and the opt-in repair of a slightly-off input (nearest rotation, by polar
 // decomposition).
 
+#include <ndrender/core/error.h>
+
 #include <Eigen/Dense>
 #include <string>
-
-#include "core/error.h"
 
 namespace ndr {
 

@@ -33,15 +33,14 @@
 // Powers (eq. 8). R^x = R''·R'(xθ)·R''ᵀ = I + R''_a·(R'_a(xθ) − I)·R''_aᵀ over the rotating planes
 // a. R''_a·(R'_a(xθ) − I) is formed column pair by column pair in O(n²), so a frame costs one
 // n×2p×n matrix product (p ≤ n/2 rotating planes): one n×n GEMM for a generic rotation.
-#include "math/rotation_power.h"
+#include <ndrender/math/eigen_decompositions.h>
+#include <ndrender/math/rotation_power.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <vector>
-
-#include "math/eigen_decompositions.h"
 
 namespace ndr {
 namespace {

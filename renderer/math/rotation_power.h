@@ -9,9 +9,9 @@
 // Half-turns (eigenvalue −1, θ = π) are collected and paired into planes by the documented rule
 // in rotation_power.cpp; see the README's Maths section.
 
-#include <Eigen/Dense>
+#include <ndrender/math/rotation_check.h>
 
-#include "math/rotation_check.h"
+#include <Eigen/Dense>
 
 namespace ndr {
 

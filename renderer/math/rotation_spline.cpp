@@ -1,6 +1,6 @@
 // RotationSpline: cumulative Catmull-Rom (C¹) and B-spline (C²) curves in SO(n) × ℝⁿ; the maths is
 // in rotation_spline.h.
-#include "math/rotation_spline.h"
+#include <ndrender/math/rotation_spline.h>
 
 #include <algorithm>
 

@@ -26,11 +26,11 @@
 //
 // With two keys both schemes reduce exactly to the geodesic of eq. 13 (same path, same timing).
 
+#include <ndrender/math/pose.h>
+#include <ndrender/math/rotation_power.h>
+
 #include <array>
 #include <vector>
-
-#include "math/pose.h"
-#include "math/rotation_power.h"
 
 namespace ndr {
 

@@ -40,7 +40,7 @@ endforeach()
 add_custom_target(ndrender_python_files ALL DEPENDS ${_copied})
 add_dependencies(ndrender_python ndrender_python_files)
 
-# The image I/O module (render/image_io.h) beside _core.so, where image_io() looks first.
+# The image I/O module (encode/image_io.h) beside _core.so, where image_io() looks first.
 add_custom_command(TARGET ndrender_python POST_BUILD
                    COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:ndrender_imageio>
                            ${NDRENDER_PYTHON_PACKAGE_DIR}/

@@ -2,6 +2,8 @@
 // called as `ndrender interp gaussian` and `ndrender bhattacharyya` call them.
 #include "gaussian_bindings.h"
 
+#include <ndrender/math/bhattacharyya.h>
+#include <ndrender/math/gaussian_interpolation.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -10,8 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "math/bhattacharyya.h"
-#include "math/gaussian_interpolation.h"
 #include "numpy_arrays.h"
 
 namespace ndr::python {

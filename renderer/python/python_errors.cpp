@@ -1,9 +1,9 @@
 #include "python_errors.h"
 
+#include <ndrender/math/rotation_check.h>
+
 #include <exception>
 #include <string>
-
-#include "math/rotation_check.h"
 
 namespace ndr::python {
 

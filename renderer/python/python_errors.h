@@ -11,11 +11,10 @@
 //   ndr::OutputError    → ndrender.OutputError (an OSError).
 //   other ndr::Error    → ndrender.Error, the base of them all.
 
+#include <ndrender/core/error.h>
 #include <pybind11/pybind11.h>
 
 #include <utility>
-
-#include "core/error.h"
 
 namespace ndr::python {
 

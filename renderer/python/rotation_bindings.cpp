@@ -3,6 +3,11 @@
 // it, so that the numbers are the same to the last bit.
 #include "rotation_bindings.h"
 
+#include <ndrender/core/error.h>
+#include <ndrender/math/gaussian.h>
+#include <ndrender/math/pose_path.h>
+#include <ndrender/math/rotation_check.h>
+#include <ndrender/math/rotation_power.h>
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -10,11 +15,6 @@
 #include <utility>
 #include <vector>
 
-#include "core/error.h"
-#include "math/gaussian.h"
-#include "math/pose_path.h"
-#include "math/rotation_check.h"
-#include "math/rotation_power.h"
 #include "numpy_arrays.h"
 
 namespace ndr::python {

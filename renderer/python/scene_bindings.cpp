@@ -7,6 +7,24 @@
 // Python threads may render frames of one Scene at once; the pictures do not depend on threads.
 #include "scene_bindings.h"
 
+#include <ndrender/core/error.h>
+#include <ndrender/core/parallel_for.h>
+#include <ndrender/encode/gif_preview.h>
+#include <ndrender/encode/image_writer.h>
+#include <ndrender/encode/video_encoder.h>
+#include <ndrender/encode/video_format.h>
+#include <ndrender/export/gltf_exporter.h>
+#include <ndrender/output/frame_files.h>
+#include <ndrender/output/frame_selection.h>
+#include <ndrender/raster/framebuffer.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/render/render_animation.h>
+#include <ndrender/render/render_video.h>
+#include <ndrender/scene/scene_builder.h>
+#include <ndrender/scene/scene_limits.h>
+#include <ndrender/scene/scene_loader.h>
+#include <ndrender/scene/scene_parser.h>
+#include <ndrender/scene/scene_summary.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -27,25 +45,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/error.h"
-#include "core/parallel_for.h"
-#include "export/gltf_exporter.h"
-#include "farm/frame_selection.h"
 #include "python_errors.h"
-#include "render/frame_files.h"
-#include "render/frame_renderer.h"
-#include "render/framebuffer.h"
-#include "render/gif_preview.h"
-#include "render/image_writer.h"
-#include "render/render_animation.h"
-#include "render/render_video.h"
-#include "render/video_encoder.h"
-#include "render/video_format.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_limits.h"
-#include "scene/scene_loader.h"
-#include "scene/scene_parser.h"
-#include "scene/scene_summary.h"
 
 namespace ndr::python {
 
@@ -136,7 +136,7 @@ PixelType pixel_type_of(const py::object& dtype) {
 }
 
 // The framebuffer's pixels into `out` (height × width × 4): float32 as they are, or uint8 as the
-// PNG writer quantises them (render/image_writer.h), with alpha 255 where the scene is opaque.
+// PNG writer quantises them (encode/image_writer.h), with alpha 255 where the scene is opaque.
 void copy_pixels(const Framebuffer& fb, PixelType type, bool alpha, void* out) {
   const std::size_t row_values = std::size_t(fb.width()) * 4;
   if (type == PixelType::kLinearFloat) {

@@ -1,4 +1,11 @@
-#include "render/frame_renderer.h"
+#include <ndrender/core/error.h>
+#include <ndrender/core/parallel_for.h>
+#include <ndrender/overlay/overlay_layout.h>
+#include <ndrender/overlay/overlay_raster.h>
+#include <ndrender/raster/depth_cue.h>
+#include <ndrender/raster/line_rasterizer.h>
+#include <ndrender/raster/stroke_transmittance.h>
+#include <ndrender/render/frame_renderer.h>
 
 #include <algorithm>
 #include <cmath>
@@ -6,14 +13,6 @@
 #include <map>
 #include <numeric>
 #include <utility>
-
-#include "core/error.h"
-#include "core/parallel_for.h"
-#include "render/depth_cue.h"
-#include "render/line_rasterizer.h"
-#include "render/overlay_layout.h"
-#include "render/overlay_raster.h"
-#include "render/stroke_transmittance.h"
 
 namespace ndr {
 

@@ -66,26 +66,26 @@
 // A FrameRenderer is immutable after construction and shared by all worker threads; each worker
 // owns its FrameWorkspace and Framebuffer.
 
+#include <ndrender/core/scratch_array.h>
+#include <ndrender/projection/frame_geometry.h>
+#include <ndrender/projection/framing.h>
+#include <ndrender/projection/projection_chain.h>
+#include <ndrender/projection/trail.h>
+#include <ndrender/raster/coverage_profile.h>
+#include <ndrender/raster/face_rasterizer.h>
+#include <ndrender/raster/face_transmittance.h>
+#include <ndrender/raster/fragment_buffer.h>
+#include <ndrender/raster/framebuffer.h>
+#include <ndrender/raster/line_rasterizer.h>
+#include <ndrender/raster/stroke_transmittance.h>
+#include <ndrender/scene/scene.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <utility>
 #include <vector>
-
-#include "core/scratch_array.h"
-#include "render/coverage_profile.h"
-#include "render/face_rasterizer.h"
-#include "render/face_transmittance.h"
-#include "render/fragment_buffer.h"
-#include "render/frame_geometry.h"
-#include "render/framebuffer.h"
-#include "render/framing.h"
-#include "render/line_rasterizer.h"
-#include "render/projection_chain.h"
-#include "render/stroke_transmittance.h"
-#include "render/trail.h"
-#include "scene/scene.h"
 
 namespace ndr {
 

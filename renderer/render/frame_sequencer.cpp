@@ -1,8 +1,7 @@
-#include "render/frame_sequencer.h"
+#include <ndrender/core/error.h>
+#include <ndrender/render/frame_sequencer.h>
 
 #include <algorithm>
-
-#include "core/error.h"
 
 namespace ndr {
 

@@ -1,15 +1,14 @@
-#include "render/render_animation.h"
+#include <ndrender/core/parallel_for.h>
+#include <ndrender/output/frame_files.h>
+#include <ndrender/output/frame_selection.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/render/render_animation.h>
+#include <ndrender/scene/scene_limits.h>
+#include <ndrender/vector/vector_frame_writer.h>
 
 #include <chrono>
 #include <mutex>
 #include <optional>
-
-#include "core/parallel_for.h"
-#include "farm/frame_selection.h"
-#include "render/frame_files.h"
-#include "render/frame_renderer.h"
-#include "render/vector_frame_writer.h"
-#include "scene/scene_limits.h"
 
 namespace ndr {
 

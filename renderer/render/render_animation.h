@@ -21,13 +21,13 @@
 // removed; a frame that was not finished leaves no file (only AtomicFile's temporary, removed
 // when its writer unwinds).
 
+#include <ndrender/encode/image_writer.h>
+#include <ndrender/scene/scene.h>
+
 #include <atomic>
 #include <filesystem>
 #include <functional>
 #include <vector>
-
-#include "render/image_writer.h"
-#include "scene/scene.h"
 
 namespace ndr {
 

@@ -1,15 +1,14 @@
-#include "render/render_video.h"
+#include <ndrender/core/error.h>
+#include <ndrender/core/srgb.h>
+#include <ndrender/encode/video_encoder.h>
+#include <ndrender/encode/video_pixels.h>
+#include <ndrender/render/frame_sequencer.h>
+#include <ndrender/render/render_video.h>
 
 #include <chrono>
 #include <exception>
 #include <mutex>
 #include <thread>
-
-#include "core/error.h"
-#include "core/srgb.h"
-#include "render/frame_sequencer.h"
-#include "render/video_encoder.h"
-#include "render/video_pixels.h"
 
 namespace ndr {
 

@@ -14,12 +14,12 @@
 // ffmpeg flushes its last frames and writes the index. Interrupted (options.cancel), the video
 // is not written (no partial file is left) and the summary says cancelled.
 
+#include <ndrender/encode/video_format.h>
+#include <ndrender/render/render_animation.h>
+
 #include <filesystem>
 #include <functional>
 #include <vector>
-
-#include "render/render_animation.h"
-#include "render/video_format.h"
 
 namespace ndr {
 

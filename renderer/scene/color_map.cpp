@@ -1,9 +1,8 @@
-#include "scene/color_map.h"
+#include <ndrender/core/srgb.h>
+#include <ndrender/scene/color_map.h>
 
 #include <algorithm>
 #include <cmath>
-
-#include "core/srgb.h"
 
 namespace ndr {
 

@@ -11,12 +11,12 @@
 //    entries, interpolated linearly in the tables' sRGB-encoded values (as matplotlib does), then
 //    decoded to linear light.
 
+#include <ndrender/scene/scene.h>
+
 #include <array>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "scene/scene.h"
 
 namespace ndr {
 

@@ -5,7 +5,7 @@
 //   cividis: J. R. Nuñez, C. R. Anderton, R. S. Renslow (2018), "Optimizing colormaps with
 //            consideration for color vision deficiency", PLoS ONE 13(7): e0199239.
 // Not edited by hand.
-#include "scene/color_map.h"
+#include <ndrender/scene/color_map.h>
 
 namespace ndr {
 

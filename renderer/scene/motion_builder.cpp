@@ -1,11 +1,10 @@
-#include "scene/motion_builder.h"
+#include <ndrender/core/json_reader.h>
+#include <ndrender/core/number_text.h>
+#include <ndrender/scene/motion_builder.h>
 
 #include <cmath>
 #include <map>
 #include <utility>
-
-#include "core/json_reader.h"
-#include "core/number_text.h"
 
 namespace ndr {
 namespace {

@@ -3,13 +3,13 @@
 // and the warning for absolute keys that the geodesic cannot honour. Errors are InputErrors at
 // the offending value, like the rest of build_scene().
 
+#include <ndrender/math/easing.h>
+#include <ndrender/math/relative_turn.h>
+#include <ndrender/scene/scene_description.h>
+
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "math/easing.h"
-#include "math/relative_turn.h"
-#include "scene/scene_description.h"
 
 namespace ndr {
 

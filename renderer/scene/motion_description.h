@@ -3,11 +3,11 @@
 // and loops, Tours): plain data with source locations, as SceneDescription holds them; built by
 // motion_builder.h.
 
+#include <ndrender/core/error.h>
+
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "core/error.h"
 
 namespace ndr {
 

@@ -1,7 +1,6 @@
-#include "scene/object_faces.h"
-
-#include "core/error.h"
-#include "scene/scene_limits.h"
+#include <ndrender/core/error.h>
+#include <ndrender/scene/object_faces.h>
+#include <ndrender/scene/scene_limits.h>
 
 namespace ndr {
 

@@ -9,9 +9,9 @@
 // read with the file or the scene, so ensure_faces() has nothing to build for them). Points and
 // Gaussians have none.
 
-#include <string>
+#include <ndrender/scene/scene.h>
 
-#include "scene/scene.h"
+#include <string>
 
 namespace ndr {
 

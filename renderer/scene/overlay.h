@@ -2,7 +2,7 @@
 // Overlay: the text and legends drawn over a frame (scene key "overlay" and an object's "labels";
 // scenes/README.md): a title, a frame counter, an n-D axis glyph, a legend, a colour bar, and
 // labels that follow chosen vertices. Built and checked by the scene builder (overlay_builder.h),
-// laid out per frame by render/overlay_layout.h, drawn by the rasteriser and the vector writer
+// laid out per frame by overlay/overlay_layout.h, drawn by the rasteriser and the vector writer
 // from the same marks.
 //
 // Sizes are pixels of the 1× picture; `pixel_scale` (render --pixel-scale K) multiplies every one

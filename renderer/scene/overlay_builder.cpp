@@ -1,12 +1,11 @@
-#include "scene/overlay_builder.h"
+#include <ndrender/core/json_reader.h>
+#include <ndrender/core/number_text.h>
+#include <ndrender/core/srgb.h>
+#include <ndrender/scene/color_map.h>
+#include <ndrender/scene/overlay_builder.h>
+#include <ndrender/scene/overlay_text.h>
 
 #include <cmath>
-
-#include "core/json_reader.h"
-#include "core/number_text.h"
-#include "core/srgb.h"
-#include "scene/color_map.h"
-#include "scene/overlay_text.h"
 
 namespace ndr {
 

@@ -4,10 +4,10 @@
 // into pieces, axis names one per axis, the objects named by "object" present. Every error names
 // the key's place in the file.
 
-#include <vector>
+#include <ndrender/scene/scene.h>
+#include <ndrender/scene/scene_description.h>
 
-#include "scene/scene.h"
-#include "scene/scene_description.h"
+#include <vector>
 
 namespace ndr {
 

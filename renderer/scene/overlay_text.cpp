@@ -1,4 +1,4 @@
-#include "scene/overlay_text.h"
+#include <ndrender/scene/overlay_text.h>
 
 #include <cstdint>
 #include <cstdio>

@@ -5,11 +5,11 @@
 // bidirectional embedding, override and isolate controls, which would reorder what is drawn),
 // and be at most `max_chars` code points. It is drawn as it is; nothing in it is interpreted.
 
+#include <ndrender/core/error.h>
+
 #include <cstddef>
 #include <string>
 #include <string_view>
-
-#include "core/error.h"
 
 namespace ndr {
 

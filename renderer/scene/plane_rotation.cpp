@@ -1,4 +1,4 @@
-#include "scene/plane_rotation.h"
+#include <ndrender/scene/plane_rotation.h>
 
 #include <cmath>
 #include <numbers>

@@ -1,12 +1,11 @@
-#include "scene/point_data_style.h"
+#include <ndrender/core/json_reader.h>
+#include <ndrender/core/nearest_name.h>
+#include <ndrender/core/number_text.h>
+#include <ndrender/scene/color_map.h>
+#include <ndrender/scene/point_data_style.h>
 
 #include <algorithm>
 #include <cmath>
-
-#include "core/json_reader.h"
-#include "core/nearest_name.h"
-#include "core/number_text.h"
-#include "scene/color_map.h"
 
 namespace ndr {
 

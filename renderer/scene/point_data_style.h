@@ -12,9 +12,9 @@
 //  size_by a column of numbers: radius = r₀ + (r₁ − r₀)·(v − min)/(max − min) px over
 //    size_range [r₀, r₁] (default [1.5, 6]), rounded to SceneObject::kVertexRadiusStep.
 
-#include "geometry/point_columns_reader.h"
-#include "scene/scene.h"
-#include "scene/scene_description.h"
+#include <ndrender/geometry/point_columns_reader.h>
+#include <ndrender/scene/scene.h>
+#include <ndrender/scene/scene_description.h>
 
 namespace ndr {
 

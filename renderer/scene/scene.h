@@ -6,6 +6,12 @@
 // Conventions: n-D points are columns of an n×V matrix. Times are in frames. Colours are linear
 // light (not sRGB). Sizes on screen are in pixels.
 
+#include <ndrender/geometry/polytope_faces.h>
+#include <ndrender/geometry/wire_mesh.h>
+#include <ndrender/math/gaussian_path.h>
+#include <ndrender/math/pose_path.h>
+#include <ndrender/scene/overlay.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
@@ -13,12 +19,6 @@
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "geometry/polytope_faces.h"
-#include "geometry/wire_mesh.h"
-#include "math/gaussian_path.h"
-#include "math/pose_path.h"
-#include "scene/overlay.h"
 
 namespace ndr {
 

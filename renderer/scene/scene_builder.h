@@ -8,8 +8,8 @@
 // Every error is an InputError at the location of the offending value: "file:line:col: /pointer:
 // what is wrong; expected what".
 
-#include "scene/scene.h"
-#include "scene/scene_description.h"
+#include <ndrender/scene/scene.h>
+#include <ndrender/scene/scene_description.h>
 
 namespace ndr {
 

@@ -9,14 +9,14 @@
 // Absent keys are empty optionals; build_scene() applies the defaults documented in
 // scenes/README.md.
 
+#include <ndrender/core/error.h>
+#include <ndrender/scene/motion_description.h>
+#include <ndrender/scene/shape_type.h>
+
 #include <array>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include "core/error.h"
-#include "scene/motion_description.h"
-#include "scene/shape_type.h"
 
 namespace ndr {
 

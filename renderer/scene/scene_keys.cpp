@@ -1,6 +1,5 @@
-#include "scene/scene_keys.h"
-
-#include "scene/scene_parser.h"
+#include <ndrender/scene/scene_keys.h>
+#include <ndrender/scene/scene_parser.h>
 
 namespace ndr {
 

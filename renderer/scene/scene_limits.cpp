@@ -1,48 +1,12 @@
-#include "scene/scene_limits.h"
+#include <ndrender/core/error.h>
+#include <ndrender/scene/scene.h>
+#include <ndrender/scene/scene_limits.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "core/error.h"
-#include "scene/scene.h"
-
 namespace ndr {
-
-double estimated_bytes(const MeshSize& size, int n) {
-  return size.vertices * (16.0 * n + 16) + size.edges * 40;
-}
-
-std::string format_bytes(double bytes) {
-  const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
-  int u = 0;
-  while (bytes >= 1024 && u < 6) {
-    bytes /= 1024;
-    ++u;
-  }
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer,
-                u == 0       ? "%.0f %s"
-                : bytes < 10 ? "%.1f %s"
-                             : "%.0f %s",
-                bytes, units[u]);
-  return buffer;
-}
-
-std::string format_count(double count) {
-  if (count >= 1e18) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.3g", count);
-    return buffer;
-  }
-  std::string digits = std::to_string(static_cast<unsigned long long>(std::llround(count)));
-  std::string out;
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) out += ' ';
-    out += digits[i];
-  }
-  return out;
-}
 
 DrawnPolygons drawn_polygons(const FaceSize& size, bool faces, bool cells) {
   DrawnPolygons d;

@@ -2,22 +2,19 @@
 // SceneLimits: how large a scene may be, and what it costs. A scene beyond a limit is refused
 // before anything is generated, with the limit and the cost in the message.
 //
-// Memory model of a mesh (per object, bytes): V·(16·n + 16) + E·40 —
-//   the mesh (8n per vertex coordinate set, 8 per edge), the per-frame transformed vertices
-//   (another 8n), their projections and depths (16 per vertex), and the rasteriser's per-edge
-//   work (about 32 per edge). The 20-cube (1 048 576 vertices, 10 485 760 edges) comes to about
-//   0.72 GiB; the 22-cube (4.2 M vertices, 46 M edges) would be 3.2 GiB and is refused.
+// Memory model of a mesh (per object): geometry/mesh_limits.h, with the vertex, edge and memory
+// limits that mesh files are checked against as they are read.
 //
 // Faces and cells (built only when drawn or exported, geometry/polytope_faces.h): F polygons with
 // K corners in all (a cell's faces count again, once per cell that draws them) cost F·48 + K·28 —
 // the lists (4 per polygon, 4 per corner), and per frame the projected, clipped polygons (about 24
 // per corner) and their depth-sorted tile bins (about 44 per polygon). The faces of all objects
 // together are limited to kMaxFaces. A frame that draws faces also holds its drawing threads'
-// A-buffers, kFaceBufferBytes each (render/fragment_buffer.h: 2¹⁸ fragments of 32 bytes, twice).
+// A-buffers, kFaceBufferBytes each (raster/fragment_buffer.h: 2¹⁸ fragments of 32 bytes, twice).
 //
 // Memory model of a render (RenderMemory, bytes), everything a frame costs:
 //   once:                 the meshes, V·8n + E·8, and the trail paths, 32 per trail vertex and
-//                         dot frame (render/trail.h traces them once, at the dot frames);
+//                         dot frame (projection/trail.h traces them once, at the dot frames);
 //   per frame in flight:  its geometry, V·(8n + 16) + E·32 (the rest of the mesh model), its
 //                         trail dots, 56 each (Trail::most_shown(): trail vertices × the dots one
 //                         vertex has within reach), and its framebuffer, 16 bytes a pixel (20 with
@@ -28,11 +25,13 @@
 // about 5.3 GiB of dots in a late frame, and are refused; an 8192×8192 frame (1 GiB) is drawn one
 // at a time.
 
+#include <ndrender/core/number_text.h>
+#include <ndrender/geometry/mesh_limits.h>
+#include <ndrender/geometry/polytope_faces.h>
+#include <ndrender/geometry/wire_mesh.h>
+
 #include <cstdint>
 #include <string>
-
-#include "geometry/polytope_faces.h"
-#include "geometry/wire_mesh.h"
 
 namespace ndr {
 
@@ -40,9 +39,6 @@ struct Scene;
 
 inline constexpr int kMinDim = 2;
 inline constexpr int kMaxDim = 64;
-inline constexpr double kMaxEdges = 50'000'000;             // all objects together
-inline constexpr double kMaxVertices = 16'777'216;          // 2²⁴, all objects together
-inline constexpr double kMaxSceneBytes = 2.0 * (1u << 30);  // 2 GiB, the memory models above
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr double kMaxPixels = 8192.0 * 8192.0;  // a 1 GiB float RGBA framebuffer
 inline constexpr int kMaxFrames = 1'000'000;
@@ -71,12 +67,6 @@ double estimated_face_bytes(const DrawnPolygons& drawn);
 // Empty when `drawn` (with `so_far`, the polygons of the objects before) fits kMaxFaces and,
 // with the mesh's own bytes, kMaxSceneBytes; else "<count> faces (about <bytes>); the limit is …".
 std::string face_size_problem(const DrawnPolygons& drawn, double so_far, double mesh_bytes);
-
-double estimated_bytes(const MeshSize& size, int n);
-// "1.9 GiB", "731 MiB", "12 KiB"
-std::string format_bytes(double bytes);
-// "201 326 592" (thin spaces would be nicer, but terminals differ: plain spaces)
-std::string format_count(double count);
 
 struct RenderMemory {
   // Once per render.

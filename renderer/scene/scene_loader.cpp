@@ -1,7 +1,6 @@
-#include "scene/scene_loader.h"
-
-#include "scene/scene_builder.h"
-#include "scene/scene_parser.h"
+#include <ndrender/scene/scene_builder.h>
+#include <ndrender/scene/scene_loader.h>
+#include <ndrender/scene/scene_parser.h>
 
 namespace ndr {
 

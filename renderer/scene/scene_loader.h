@@ -7,9 +7,9 @@
 // a missing file, a syntax error, an unknown key, a wrong type, a value out of range, a matrix
 // that is not a rotation, a referenced file that is missing, a size too large to render.
 
-#include <filesystem>
+#include <ndrender/scene/scene.h>
 
-#include "scene/scene.h"
+#include <filesystem>
 
 namespace ndr {
 

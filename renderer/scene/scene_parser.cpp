@@ -1,11 +1,10 @@
-#include "scene/scene_parser.h"
+#include <ndrender/core/json_reader.h>
+#include <ndrender/core/nearest_name.h>
+#include <ndrender/scene/scene_keys.h>
+#include <ndrender/scene/scene_parser.h>
 
 #include <algorithm>
 #include <tuple>
-
-#include "core/json_reader.h"
-#include "core/nearest_name.h"
-#include "scene/scene_keys.h"
 
 namespace ndr {
 namespace {

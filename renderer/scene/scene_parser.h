@@ -5,11 +5,11 @@
 // right JSON type, no key given twice — and records where each value is. It does not apply
 // defaults, check ranges or read referenced files: build_scene() does.
 
+#include <ndrender/scene/scene_description.h>
+
 #include <filesystem>
 #include <map>
 #include <string>
-
-#include "scene/scene_description.h"
 
 namespace ndr {
 

@@ -1,8 +1,7 @@
-#include "scene/scene_summary.h"
+#include <ndrender/scene/scene_limits.h>
+#include <ndrender/scene/scene_summary.h>
 
 #include <cstdio>
-
-#include "scene/scene_limits.h"
 
 namespace ndr {
 namespace {

@@ -3,9 +3,9 @@
 // vertex and edge counts, and the estimated cost (scene_limits.h: edges, trail dots and memory,
 // one frame at a time and for each further frame in flight) — for `ndrender check` and for logs.
 
-#include <string>
+#include <ndrender/scene/scene.h>
 
-#include "scene/scene.h"
+#include <string>
 
 namespace ndr {
 

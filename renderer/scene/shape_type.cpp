@@ -1,4 +1,4 @@
-#include "scene/shape_type.h"
+#include <ndrender/scene/shape_type.h>
 
 #include <array>
 

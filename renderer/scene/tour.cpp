@@ -1,6 +1,5 @@
-#include "scene/tour.h"
-
-#include "math/haar_rotation.h"
+#include <ndrender/math/haar_rotation.h>
+#include <ndrender/scene/tour.h>
 
 namespace ndr {
 

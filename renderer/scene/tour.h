@@ -8,10 +8,10 @@
 // The grand tour's targets are Haar-random rotations (math/haar_rotation.h) drawn in order from one
 // PortableRandom seeded with `seed`: the same seed gives the same targets on every machine.
 
+#include <ndrender/math/pose_path.h>
+
 #include <cstdint>
 #include <vector>
-
-#include "math/pose_path.h"
 
 namespace ndr {
 

@@ -4,9 +4,9 @@
 //   - the 120-cell's 720 pentagons;
 //   - the 8-cube's 1 792 squares;
 // each twice: all faces in one colour, which ndrender composites exactly through the per-pixel
-// transmittance (render/face_transmittance.h, its fast path), and the faces in two alternating
+// transmittance (raster/face_transmittance.h, its fast path), and the faces in two alternating
 // colours, which need the general path: every fragment stored and sorted per pixel (the A-buffer,
-// render/fragment_buffer.h). cairo fills the same colours. Target: ndrender ≥ 2× cairo (CPU time
+// raster/fragment_buffer.h). cairo fills the same colours. Target: ndrender ≥ 2× cairo (CPU time
 // of one core); the table at the end prints each case's ratio.
 //
 //   build/tests/bench/bench_faces
@@ -19,6 +19,12 @@
 // does not matter, so it keeps only the transmittance; for two it sorts every pixel).
 #include <benchmark/benchmark.h>
 #include <cairo.h>
+#include <ndrender/core/srgb.h>
+#include <ndrender/geometry/cell120.h>
+#include <ndrender/geometry/hypercube.h>
+#include <ndrender/geometry/polytope_faces.h>
+#include <ndrender/raster/depth_cue.h>
+#include <ndrender/render/frame_renderer.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,13 +33,7 @@
 #include <string>
 #include <vector>
 
-#include "core/srgb.h"
 #include "generic_rotation.h"
-#include "geometry/cell120.h"
-#include "geometry/hypercube.h"
-#include "geometry/polytope_faces.h"
-#include "render/depth_cue.h"
-#include "render/frame_renderer.h"
 
 namespace ndr {
 namespace {

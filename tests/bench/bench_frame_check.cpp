@@ -1,12 +1,15 @@
 // What `render --resume` and `frames --check` pay per finished frame: the full check of a
-// 1920×1080 8-bit PNG frame of paper_fig1 (render/frame_files.h: for a PNG, the project's own
-// pass over every chunk, CRC and inflated row, render/png_structure.h), against OpenImageIO
+// 1920×1080 8-bit PNG frame of paper_fig1 (output/frame_files.h: for a PNG, the project's own
+// pass over every chunk, CRC and inflated row, encode/png_structure.h), against OpenImageIO
 // decoding every scanline of the same file (what the check did before it had its own pass), in the
 // same run.
 //
 //   build/tests/bench/bench_frame_check
 #include <OpenImageIO/imageio.h>
 #include <benchmark/benchmark.h>
+#include <ndrender/output/frame_files.h>
+#include <ndrender/render/render_animation.h>
+#include <ndrender/scene/scene_loader.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -14,10 +17,6 @@
 #include <map>
 #include <string>
 #include <vector>
-
-#include "render/frame_files.h"
-#include "render/render_animation.h"
-#include "scene/scene_loader.h"
 
 namespace {
 

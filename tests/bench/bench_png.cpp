@@ -1,5 +1,5 @@
-// The PNG frame path (render/png_writer.h with its line-art encoder render/png_deflate.h,
-// render/image_writer.h) against the one it replaced, OpenImageIO's PNG writer at zlib level 1
+// The PNG frame path (encode/png_writer.h with its line-art encoder encode/png_deflate.h,
+// encode/image_writer.h) against the one it replaced, OpenImageIO's PNG writer at zlib level 1
 // with no row filter fed by one look-up per sample, in the same run: time per frame and file
 // size, for frame 30 of paper_fig1 (a 4-cube, line art on a flat background) at 800×800 and
 // 1920×1080 and a frame of the 12-cube (dense line art) at 1920×1920, 8 and 16 bits. Also the
@@ -11,6 +11,14 @@
 //   build/tests/bench/bench_png
 #include <benchmark/benchmark.h>
 #include <libdeflate.h>
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/core/srgb.h>
+#include <ndrender/encode/image_writer.h>
+#include <ndrender/encode/png_writer.h>
+#include <ndrender/imageio/atomic_image_output.h>
+#include <ndrender/imageio/oiio_frame_writer.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/scene/scene_loader.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -20,15 +28,6 @@
 #include <map>
 #include <string>
 #include <vector>
-
-#include "core/atomic_file.h"
-#include "core/srgb.h"
-#include "imageio/atomic_image_output.h"
-#include "imageio/oiio_frame_writer.h"
-#include "render/frame_renderer.h"
-#include "render/image_writer.h"
-#include "render/png_writer.h"
-#include "scene/scene_loader.h"
 
 namespace {
 
@@ -71,7 +70,7 @@ void set_bytes(benchmark::State& state, const fs::path& path) {
 }
 
 // Today's path before this writer: OpenImageIO's PNG writer (level 1, no filter) fed by one
-// quantiser look-up per sample, as render/image_writer.cpp did.
+// quantiser look-up per sample, as encode/image_writer.cpp did.
 void bm_oiio(benchmark::State& state, int w, int h, int bits, const std::string& name) {
   const Framebuffer& fb = frame(w, h);
   const SrgbQuantizer& q = SrgbQuantizer::instance();
@@ -120,7 +119,7 @@ void bm_own(benchmark::State& state, int w, int h, int bits, const std::string& 
 }
 
 // The project's writer with other compression settings (8 bit RGB); `zlib1_nofilter` is what it
-// wrote before the line-art encoder (render/png_deflate.h).
+// wrote before the line-art encoder (encode/png_deflate.h).
 void bm_variant(benchmark::State& state, int w, int h, PngCompression compression,
                 const std::string& name) {
   const Framebuffer& fb = frame(w, h);

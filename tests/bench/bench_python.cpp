@@ -11,6 +11,7 @@
 //   bench_python [Google Benchmark flags]
 // It needs the module built (build/python/ndrender) and Debian's python3 with numpy.
 #include <benchmark/benchmark.h>
+#include <ndrender/math/rotation_power.h>
 #include <pybind11/eigen.h>
 #include <pybind11/embed.h>
 
@@ -19,8 +20,6 @@
 #include <map>
 #include <random>
 #include <string>
-
-#include "math/rotation_power.h"
 
 namespace py = pybind11;
 

@@ -21,6 +21,12 @@
 // sRGB; ndrender in float linear light.
 #include <benchmark/benchmark.h>
 #include <cairo.h>
+#include <ndrender/encode/image_writer.h>
+#include <ndrender/geometry/hypercube.h>
+#include <ndrender/raster/depth_cue.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/render/render_animation.h>
+#include <ndrender/scene/scene_loader.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -37,12 +43,6 @@
 
 #include "cairo_strokes.h"
 #include "generic_rotation.h"
-#include "geometry/hypercube.h"
-#include "render/depth_cue.h"
-#include "render/frame_renderer.h"
-#include "render/image_writer.h"
-#include "render/render_animation.h"
-#include "scene/scene_loader.h"
 
 namespace ndr {
 namespace {

@@ -19,6 +19,8 @@
 // --ndr_max_n (default 1024) drops the larger sizes: n = 1024 alone takes several minutes (its
 // MatrixPower and RealSchur runs are one iteration each of 10-30 s).
 #include <benchmark/benchmark.h>
+#include <ndrender/math/eigen_decompositions.h>
+#include <ndrender/math/rotation_power.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -30,9 +32,6 @@
 #include <random>
 #include <string>
 #include <unsupported/Eigen/MatrixFunctions>
-
-#include "math/eigen_decompositions.h"
-#include "math/rotation_power.h"
 
 namespace {
 

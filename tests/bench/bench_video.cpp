@@ -6,6 +6,10 @@
 //
 //   build/tests/bench/bench_video
 #include <benchmark/benchmark.h>
+#include <ndrender/encode/video_encoder.h>
+#include <ndrender/render/render_animation.h>
+#include <ndrender/render/render_video.h>
+#include <ndrender/scene/scene_loader.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -14,11 +18,6 @@
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include "render/render_animation.h"
-#include "render/render_video.h"
-#include "render/video_encoder.h"
-#include "scene/scene_loader.h"
 
 extern char** environ;
 

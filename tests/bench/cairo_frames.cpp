@@ -23,6 +23,12 @@
 //   - text overlays and faces are not drawn by this baseline: the benchmark scenes have none.
 // Errors are the project's: a bad scene or argument exits 2, an unwritable frame exits 3.
 #include <cairo.h>
+#include <ndrender/core/error.h>
+#include <ndrender/output/frame_files.h>
+#include <ndrender/output/frame_selection.h>
+#include <ndrender/raster/framebuffer.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/scene/scene_loader.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -34,12 +40,6 @@
 #include <vector>
 
 #include "cairo_strokes.h"
-#include "core/error.h"
-#include "farm/frame_selection.h"
-#include "render/frame_files.h"
-#include "render/frame_renderer.h"
-#include "render/framebuffer.h"
-#include "scene/scene_loader.h"
 
 namespace ndr {
 namespace {

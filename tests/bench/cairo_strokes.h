@@ -8,16 +8,15 @@
 // cairo_stroke() per segment and one cairo_arc() + cairo_fill() per dot.
 
 #include <cairo.h>
+#include <ndrender/core/srgb.h>
+#include <ndrender/raster/depth_cue.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/scene/scene.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
-
-#include "core/srgb.h"
-#include "render/depth_cue.h"
-#include "render/frame_renderer.h"
-#include "scene/scene.h"
 
 namespace ndr::bench {
 

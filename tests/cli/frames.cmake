@@ -63,7 +63,7 @@ set_tests_properties(CliFramesCheckAndResumeAgreeOnATruncatedFrame PROPERTIES
   PASS_REGULAR_EXPRESSION "^invalid 1 [^\n]*frame_0001\\.png: cannot be decoded: truncated inside the IDAT chunk at byte [0-9]+ \\(the file has 1500 bytes\\)\nndrender frames: 1 of 2 selected frames [^\n]*\nexit=1\nrendered 1 frames \\(1 already done\\) into [^\n]*\n2 of 2 selected frames OK in [^\n]*\nexit=0\n$")
 
 # The same agreement for a frame whose file is whole and whose CRCs are right but whose image data
-# is damaged: the project's own PNG check finds it (render/png_structure.h), so libpng never
+# is damaged: the project's own PNG check finds it (encode/png_structure.h), so libpng never
 # prints its own "libpng error" line (the anchored regex would fail on it: ctest joins stderr).
 set(_damaged ${PROJECT_BINARY_DIR}/test_output/cli/frames_damaged)
 add_test(NAME CliFramesCheckAndResumeAgreeOnDamagedData

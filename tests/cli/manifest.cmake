@@ -1,4 +1,4 @@
-# The output folder holds one render (render/render_manifest.h): DIR/ndrender.json describes it,
+# The output folder holds one render (output/render_manifest.h): DIR/ndrender.json describes it,
 # --resume refuses another scene, size or format (exit 2), frames outside the animation are
 # warned about and fail `frames --check`, and `render --clean` removes only that render's files.
 set(_scene ${PROJECT_SOURCE_DIR}/tests/golden/tesseract_trail/scene.json)  # 6 frames, 160×120

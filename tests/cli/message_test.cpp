@@ -1,7 +1,6 @@
 // The one formatter of stderr messages (cli/message.h): one line, control characters escaped.
-#include "cli/message.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/cli/message.h>
 
 #include <string>
 

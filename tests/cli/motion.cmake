@@ -19,7 +19,7 @@ ndrender_add_cli_test(CliCheckAcceptsRelativeTurnsWithoutWarning EXIT_CODE 0
   PASS "^Scene \"spin_5cube\""
   ARGS check scenes/spin_5cube.json)
 
-# Camera sanity: one rule (render/eye_clearance.h). check and render warn with the frame range;
+# Camera sanity: one rule (projection/eye_clearance.h). check and render warn with the frame range;
 # export gltf refuses with the same sentence.
 ndrender_add_cli_test(CliCheckWarnsAboutAnEyeInsideTheObject EXIT_CODE 0
   PASS "ndrender: warning: tests/golden/clip_behind_eye/scene\\.json: object 'hypercube' has vertices behind an eye of the camera at frames 0–2: the eye is inside the object there"

@@ -1,13 +1,11 @@
 // The one rule for numeric options (cli/number_option.h): the whole text is one finite number in
 // the option's range; everything else is an InputError naming the option, the text and the range.
-#include "cli/number_option.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/cli/number_option.h>
+#include <ndrender/core/error.h>
 
 #include <string>
 #include <vector>
-
-#include "core/error.h"
 
 namespace ndr::cli {
 namespace {

@@ -1,6 +1,6 @@
 # `ndrender render --frame N -o FILE.png|.exr|.tif`: one frame as one named file (the -o rule of
-# render/still_file.h), with its DPI recorded, and --pixel-scale (render/pixel_scale.h; the
-# picture itself is checked in tests/render/pixel_scale_test.cpp).
+# output/still_file.h), with its DPI recorded, and --pixel-scale (scene/pixel_scale.h; the
+# picture itself is checked in tests/scene/pixel_scale_test.cpp).
 set(_scene ${PROJECT_SOURCE_DIR}/tests/golden/tesseract_trail/scene.json)  # 6 frames, 160×120
 set(_out ${PROJECT_BINARY_DIR}/test_output/cli/still)
 

@@ -1,5 +1,5 @@
 # `ndrender render --video`: its errors as a user meets them (the media themselves are checked in
-# tests/render/video_media_test.py and gif_quality_test.py).
+# tests/encode/video_media_test.py and gif_quality_test.py).
 set(_scene ${PROJECT_SOURCE_DIR}/tests/golden/tesseract_trail/scene.json)  # 6 frames, 160×120
 set(_out ${PROJECT_BINARY_DIR}/test_output/cli/video)
 

@@ -1,6 +1,6 @@
-#include "core/atomic_file.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/core/error.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -9,7 +9,6 @@
 #include <iterator>
 #include <set>
 
-#include "core/error.h"
 #include "file_size_limit.h"
 
 namespace ndr {

@@ -1,6 +1,5 @@
-#include "core/error.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/error.h>
 
 namespace ndr {
 

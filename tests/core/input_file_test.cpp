@@ -1,6 +1,5 @@
-#include "core/input_file.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/input_file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 

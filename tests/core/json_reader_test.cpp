@@ -1,6 +1,5 @@
-#include "core/json_reader.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/json_reader.h>
 
 #include <chrono>
 

@@ -1,6 +1,5 @@
-#include "core/nearest_name.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/nearest_name.h>
 
 namespace ndr {
 namespace {

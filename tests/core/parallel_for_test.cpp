@@ -1,8 +1,7 @@
 // parallel_for: every index once, per-worker state without locks, cancellation, and the first
 // exception rethrown after every worker has stopped.
-#include "core/parallel_for.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/parallel_for.h>
 
 #include <atomic>
 #include <chrono>

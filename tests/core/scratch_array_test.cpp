@@ -1,10 +1,8 @@
-#include "core/scratch_array.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/huge_pages.h>
+#include <ndrender/core/scratch_array.h>
 
 #include <cstdint>
-
-#include "core/huge_pages.h"
 
 namespace ndr {
 namespace {

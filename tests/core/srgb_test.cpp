@@ -1,6 +1,5 @@
-#include "core/srgb.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/srgb.h>
 
 #include <cmath>
 #include <cstdint>

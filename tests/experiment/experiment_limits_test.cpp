@@ -1,6 +1,8 @@
 // What a run of the Gaussian experiment may cost (issue 10 §4): the values of x, the dimension
 // of the Gaussians and their product are refused before the work, with the option to change.
 #include <gtest/gtest.h>
+#include <ndrender/core/error.h>
+#include <ndrender/experiment/gaussian_experiment.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -8,9 +10,6 @@
 #include <fstream>
 #include <limits>
 #include <random>
-
-#include "core/error.h"
-#include "experiment/gaussian_experiment.h"
 
 namespace ndr {
 namespace {

@@ -1,16 +1,15 @@
 // The stages of the Gaussian experiment: PCA, the Gaussian fit, the sweep and its CSV, the plot.
 #include <gtest/gtest.h>
+#include <ndrender/core/error.h>
+#include <ndrender/experiment/gaussian_experiment.h>
+#include <ndrender/experiment/gaussian_fit.h>
+#include <ndrender/experiment/line_plot.h>
+#include <ndrender/experiment/pca.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
-
-#include "core/error.h"
-#include "experiment/gaussian_experiment.h"
-#include "experiment/gaussian_fit.h"
-#include "experiment/line_plot.h"
-#include "experiment/pca.h"
 
 namespace ndr {
 namespace {

@@ -1,15 +1,13 @@
 // SampleSet: CSV and image-folder input of the Gaussian experiment, and their errors.
-#include "experiment/sample_set.h"
-
 #include <OpenImageIO/imagebuf.h>
 #include <gtest/gtest.h>
+#include <ndrender/core/error.h>
+#include <ndrender/experiment/sample_set.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include "core/error.h"
 
 namespace ndr {
 namespace {

@@ -20,17 +20,17 @@
 //    (with per-face colours, e.g. shrunk cells', over one copy per vertex and colour);
 //  - the camera: the vertices of the first key, seen by the file's camera, land on the pixels of
 //    ndrender's last step and framing (pov_pixel_of), within `camera.tolerance_px`.
+#include <ndrender/export/gltf_exporter.h>
+#include <ndrender/export/pov_camera.h>
+#include <ndrender/export/view_3d.h>
+#include <ndrender/scene/scene_loader.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-
-#include "export/gltf_exporter.h"
-#include "export/pov_camera.h"
-#include "export/view_3d.h"
-#include "scene/scene_loader.h"
 
 using nlohmann::json;
 

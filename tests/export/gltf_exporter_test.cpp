@@ -1,9 +1,8 @@
 // Tests of the glTF exporter's documented choices: which frames become keys, and which trail dots
 // a key shows. The scene-level checks (every scene through the validator and three.js) are the
 // ExportGltf.* ctest tests.
-#include "export/gltf_exporter.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/export/gltf_exporter.h>
 
 namespace ndr {
 namespace {

@@ -10,13 +10,13 @@
 //  - mesh "trail": 3 points at (k, −1, 0) for k = 0, 1, 2 that move up by 0.5 per key, alpha 0.5;
 //  - the square's inside as TRIANGLES (0 1 2, 0 2 3) in a colour of alpha 0.4 (BLEND,
 //    double-sided), and a perspective camera on the +z axis looking at the origin.
+#include <ndrender/export/gltf_writer.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-
-#include "export/gltf_writer.h"
 
 using ndr::LineAnimation;
 

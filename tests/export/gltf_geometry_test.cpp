@@ -2,15 +2,14 @@
 // vertex where ndrender's picture has it, tubes and ribbons sit on their edges with the stroke's
 // width, and faces are triangles over the style's points with the face colour and opacity.
 #include <gtest/gtest.h>
+#include <ndrender/core/error.h>
+#include <ndrender/export/gltf_exporter.h>
+#include <ndrender/export/view_3d.h>
+#include <ndrender/scene/scene_loader.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-
-#include "core/error.h"
-#include "export/gltf_exporter.h"
-#include "export/view_3d.h"
-#include "scene/scene_loader.h"
 
 namespace ndr {
 namespace {

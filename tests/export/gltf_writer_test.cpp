@@ -1,16 +1,15 @@
 // Tests of GltfWriter on synthetic data: the structural rules the Khronos validator enforces
 // (ecosystem notes §2.2, §6.7) are checked here on the tinygltf model, so a regression names the
 // rule; the validator itself runs on the written files in ExportGltfFixtureChecks.
-#include "export/gltf_writer.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/error.h>
+#include <ndrender/export/gltf_writer.h>
 #include <tiny_gltf.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "../core/file_size_limit.h"
-#include "core/error.h"
 
 namespace ndr {
 namespace {

@@ -1,12 +1,10 @@
 // Tests of the faces the exports draw: the triangulation of one n-D polygon and the style's choice
 // of faces or shrunk, coloured cells (face_drawing.h).
-#include "export/polygon_triangulation.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/export/face_drawing.h>
+#include <ndrender/export/polygon_triangulation.h>
 
 #include <cmath>
-
-#include "export/face_drawing.h"
 
 namespace ndr {
 namespace {

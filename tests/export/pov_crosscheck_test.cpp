@@ -19,17 +19,17 @@
 // Images are small (the scenes' size halved) and 3 frames per scene: ~9 povray runs in parallel.
 // On failure both masks and both frames stay in the test's output folder.
 #include <gtest/gtest.h>
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/encode/image_writer.h>
+#include <ndrender/export/pov_exporter.h>
+#include <ndrender/export/view_3d.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/scene/scene_loader.h>
 
 #include <cstdio>
 #include <filesystem>
 
-#include "core/atomic_file.h"
-#include "export/pov_exporter.h"
-#include "export/view_3d.h"
 #include "image_masks.h"
-#include "render/frame_renderer.h"
-#include "render/image_writer.h"
-#include "scene/scene_loader.h"
 
 namespace ndr {
 namespace {

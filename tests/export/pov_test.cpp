@@ -2,6 +2,13 @@
 // last step and framing put them, degenerate strokes never reach povray, and failures name the
 // frame and povray's message. Each povray run is ~0.7 s (mostly start-up), so images are tiny.
 #include <gtest/gtest.h>
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/core/error.h>
+#include <ndrender/export/pov_camera.h>
+#include <ndrender/export/pov_exporter.h>
+#include <ndrender/export/pov_scene_writer.h>
+#include <ndrender/export/povray_runner.h>
+#include <ndrender/scene/scene_loader.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -11,14 +18,7 @@
 #include <map>
 #include <sstream>
 
-#include "core/atomic_file.h"
-#include "core/error.h"
-#include "export/pov_camera.h"
-#include "export/pov_exporter.h"
-#include "export/pov_scene_writer.h"
-#include "export/povray_runner.h"
 #include "image_masks.h"
-#include "scene/scene_loader.h"
 
 namespace ndr {
 namespace {

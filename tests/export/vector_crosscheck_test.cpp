@@ -1,5 +1,5 @@
 // The SVG and PDF cross-check: the same frames drawn by ndrender's rasteriser and written as SVG
-// and PDF (render/vector_frame_writer.h), then rasterised by independent programs, rsvg-convert
+// and PDF (vector/vector_frame_writer.h), then rasterised by independent programs, rsvg-convert
 // (librsvg) and pdftoppm (poppler), at the raster frame's size, must cover the same pixels.
 //
 // librsvg and poppler share nothing with the rasteriser: they stroke cairo's paths with their own
@@ -21,6 +21,10 @@
 // rasteriser's translucent ones give masks of IoU 0.84–0.85 (measured at frame 30).
 // On failure the masks stay in the test's output folder.
 #include <gtest/gtest.h>
+#include <ndrender/encode/image_writer.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/scene/scene_loader.h>
+#include <ndrender/vector/vector_frame_writer.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -30,10 +34,6 @@
 #include <string>
 
 #include "image_masks.h"
-#include "render/frame_renderer.h"
-#include "render/image_writer.h"
-#include "render/vector_frame_writer.h"
-#include "scene/scene_loader.h"
 
 namespace ndr {
 namespace {
@@ -120,7 +120,7 @@ TEST(VectorCrossCheck, SvgAndPdfCoverTheRasterisersPixels) {
   }
 }
 
-// The overlay's text and legends (render/overlay_layout.h) in the SVG and PDF cover the raster
+// The overlay's text and legends (overlay/overlay_layout.h) in the SVG and PDF cover the raster
 // frame's text pixels: the labelled 4-cube at 480×360 with its strokes made invisible (opacity 0),
 // so that the masks hold only glyphs, the axis glyph and the legend's swatch, and then with its
 // strokes.

@@ -1,7 +1,6 @@
-# Farm tests: frame sharding (GoogleTest) and the Slurm job-array front end on a real,
-# throwaway single-node Slurm (tests/farm/slurm_test.sh).
-ndrender_add_gtest(farm_tests frame_selection_test.cpp stale_temporaries_test.cpp)
-
+# The farm test: the Slurm job-array front end (renderer/tools/slurm_render.sh) on a real,
+# throwaway single-node Slurm (tests/farm/slurm_test.sh). Frame sharding itself is tested in
+# tests/output.
 # The Slurm job-array front end on a real single-node Slurm on localhost (ports 6817/6818), with
 # this build's ndrender. ≈20–40 s. Select with `ctest -L slurm`, leave out with `ctest -LE slurm`.
 # Exit 77 = skipped (Slurm not installed, or not root). One local Slurm per machine: RESOURCE_LOCK.

@@ -7,6 +7,7 @@
 // is a bug: an exception other than InputError leaves LLVMFuzzerTestOneInput, std::terminate
 // aborts, and libFuzzer saves the input as a crash.
 
+#include <ndrender/core/error.h>
 #include <unistd.h>
 
 #include <cstddef>
@@ -16,8 +17,6 @@
 #include <fstream>
 #include <string>
 #include <string_view>
-
-#include "core/error.h"
 
 namespace ndr::fuzz {
 

@@ -1,7 +1,8 @@
 // libFuzzer: the Gaussian file reader (math/gaussian_io.h), which takes a path: each input is
 // written to a scratch file first.
+#include <ndrender/math/gaussian_io.h>
+
 #include "fuzz_support.h"
-#include "math/gaussian_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static ndr::fuzz::ScratchFile file("fuzz_gaussian.json");

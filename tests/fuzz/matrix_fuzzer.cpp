@@ -1,9 +1,10 @@
 // libFuzzer: the matrix text reader (math/matrix_io.h) on any bytes, and what `interp rotation`
 // does next with a matrix that passes: the rotation check and a power of the rotation.
+#include <ndrender/math/matrix_io.h>
+#include <ndrender/math/rotation_check.h>
+#include <ndrender/math/rotation_power.h>
+
 #include "fuzz_support.h"
-#include "math/matrix_io.h"
-#include "math/rotation_check.h"
-#include "math/rotation_power.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   ndr::fuzz::accept_input_errors([&] {

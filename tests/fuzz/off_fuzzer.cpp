@@ -1,6 +1,7 @@
 // libFuzzer: the OFF reader (geometry/off_reader.h) on any bytes.
+#include <ndrender/geometry/off_reader.h>
+
 #include "fuzz_support.h"
-#include "geometry/off_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   ndr::fuzz::accept_input_errors([&] {

@@ -1,15 +1,15 @@
-// libFuzzer: the line-art deflate encoder (render/png_deflate.h) on any rows, checked against
+// libFuzzer: the line-art deflate encoder (encode/png_deflate.h) on any rows, checked against
 // zlib's inflate. The first byte picks the bytes per pixel (1 to 8), the next two the row length
 // (1 to 65 536 bytes, so rows past deflate's 32 KiB window too); the rest, cut into rows of that
 // length, is encoded, and zlib must inflate the stream (header, blocks, Adler-32) to exactly those
 // rows. Anything else is a bug (abort).
+#include <ndrender/encode/png_deflate.h>
 #include <zlib.h>
 
 #include <cstring>
 #include <vector>
 
 #include "fuzz_support.h"
-#include "render/png_deflate.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 3) return 0;

@@ -1,14 +1,14 @@
-// libFuzzer: the PNG check (render/png_structure.h) on any bytes, checked against libpng itself.
+// libFuzzer: the PNG check (encode/png_structure.h) on any bytes, checked against libpng itself.
 //
 // The check promises that a PNG it passes decodes, so that a damaged file never reaches libpng:
 // for every input with the PNG signature that it passes, OpenImageIO (libpng) must decode every
 // pixel; a pass that libpng then refuses is a bug (abort). A refusal must be one line.
 #include <OpenImageIO/imageio.h>
+#include <ndrender/encode/png_structure.h>
 
 #include <vector>
 
 #include "fuzz_support.h"
-#include "render/png_structure.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static ndr::fuzz::ScratchFile file("frame.png");

@@ -1,6 +1,7 @@
 // libFuzzer: the point-set reader (geometry/point_set_reader.h) on any bytes.
+#include <ndrender/geometry/point_set_reader.h>
+
 #include "fuzz_support.h"
-#include "geometry/point_set_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   ndr::fuzz::accept_input_errors([&] {

@@ -2,10 +2,11 @@
 // to renderer/cli/interp_rotation_command.cpp, so the fuzzer runs the command itself, as main()
 // does, on each input written to a scratch file, for each --method (the path through the keys is
 // built and evaluated as well). The printed matrix goes to /dev/null.
+#include <ndrender/cli/commands.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
-#include "cli/commands.h"
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {

@@ -1,5 +1,6 @@
 // libFuzzer: the CSV reader of the Gaussian experiment (experiment/sample_set.h) on any bytes.
-#include "experiment/sample_set.h"
+#include <ndrender/experiment/sample_set.h>
+
 #include "fuzz_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,6 +1,5 @@
-#include "geometry/gaussian_ellipsoid_template.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/geometry/gaussian_ellipsoid_template.h>
 
 #include <cmath>
 #include <numbers>

@@ -1,12 +1,10 @@
-#include "geometry/off_reader.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/geometry/hypercube.h>
+#include <ndrender/geometry/off_reader.h>
+#include <ndrender/scene/scene_limits.h>
 
 #include <filesystem>
 #include <string>
-
-#include "geometry/hypercube.h"
-#include "scene/scene_limits.h"
 
 namespace ndr {
 namespace {

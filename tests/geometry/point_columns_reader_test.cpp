@@ -1,6 +1,5 @@
-#include "geometry/point_columns_reader.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/geometry/point_columns_reader.h>
 
 #include <string>
 

@@ -1,11 +1,9 @@
-#include "geometry/point_set_reader.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/geometry/point_set_reader.h>
+#include <ndrender/scene/scene_limits.h>
 
 #include <filesystem>
 #include <string>
-
-#include "scene/scene_limits.h"
 
 namespace ndr {
 namespace {

@@ -2,21 +2,19 @@
 // header states, each face a cycle of mesh edges, planar and convex in its plane; each cell a
 // closed surface (every side of its faces in exactly two of them); in 4-D every face in exactly
 // two cells and the Euler characteristic V − E + F − C = 0 (Euler–Poincaré for a 4-polytope).
-#include "geometry/polytope_faces.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/geometry/cell120.h>
+#include <ndrender/geometry/cell24.h>
+#include <ndrender/geometry/cell600.h>
+#include <ndrender/geometry/cross_polytope.h>
+#include <ndrender/geometry/hypercube.h>
+#include <ndrender/geometry/polytope_faces.h>
+#include <ndrender/geometry/simplex.h>
+#include <ndrender/math/eigen_decompositions.h>
 
 #include <cmath>
 #include <map>
 #include <set>
-
-#include "geometry/cell120.h"
-#include "geometry/cell24.h"
-#include "geometry/cell600.h"
-#include "geometry/cross_polytope.h"
-#include "geometry/hypercube.h"
-#include "geometry/simplex.h"
-#include "math/eigen_decompositions.h"
 
 namespace ndr {
 namespace {

@@ -1,17 +1,16 @@
 // The generated polytopes: vertex and edge counts, equal edge lengths, centred at the origin with
 // circumradius 1, and the vertex numbering the scene format documents (trails name vertices).
 #include <gtest/gtest.h>
+#include <ndrender/geometry/cell120.h>
+#include <ndrender/geometry/cell24.h>
+#include <ndrender/geometry/cell600.h>
+#include <ndrender/geometry/cross_polytope.h>
+#include <ndrender/geometry/hypercube.h>
+#include <ndrender/geometry/shortest_edges.h>
+#include <ndrender/geometry/simplex.h>
 
 #include <cmath>
 #include <set>
-
-#include "geometry/cell120.h"
-#include "geometry/cell24.h"
-#include "geometry/cell600.h"
-#include "geometry/cross_polytope.h"
-#include "geometry/hypercube.h"
-#include "geometry/shortest_edges.h"
-#include "geometry/simplex.h"
 
 namespace ndr {
 namespace {

@@ -1,7 +1,7 @@
 // Golden-image tests: every folder tests/golden/<case>/ holds a scene (scene.json) and its
 // reference frames (reference/frame_NNNN.png). The test renders exactly those frames and compares
-// them with render/scene_comparison.h — the code and default tolerances of `ndrender compare`
-// (render/image_compare.h states and justifies them: a channel may differ by 2/255, and at most
+// them with compare/scene_comparison.h — the code and default tolerances of `ndrender compare`
+// (compare/image_compare.h states and justifies them: a channel may differ by 2/255, and at most
 // 0.05 % of a frame's pixels may).
 //
 // On failure the rendered frames stay in <build>/test_output/golden/<case>/actual/ and
@@ -14,6 +14,10 @@
 // With NDRENDER_UPDATE_GOLDEN set, each case renders every frame of its scene into its
 // reference/ folder (replacing the old frames) and passes.
 #include <gtest/gtest.h>
+#include <ndrender/compare/frame_comparison.h>
+#include <ndrender/compare/scene_comparison.h>
+#include <ndrender/render/render_animation.h>
+#include <ndrender/scene/scene_loader.h>
 
 #include <algorithm>
 #include <cctype>
@@ -21,11 +25,6 @@
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include "render/frame_comparison.h"
-#include "render/render_animation.h"
-#include "render/scene_comparison.h"
-#include "scene/scene_loader.h"
 
 namespace ndr {
 namespace {

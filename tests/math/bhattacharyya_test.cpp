@@ -1,7 +1,6 @@
 // The Bhattacharyya distance (method.md §5) against closed forms.
-#include "math/bhattacharyya.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/math/bhattacharyya.h>
 
 #include <cmath>
 

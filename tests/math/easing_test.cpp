@@ -1,7 +1,6 @@
 // Tests of Easing (math/easing.h): each timing curve against its closed form.
-#include "math/easing.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/math/easing.h>
 
 #include <cmath>
 

@@ -1,8 +1,8 @@
 // The paper's Gaussian interpolation (eqs. 16-19, method.md §4), the linear baseline (eq. 20),
 // the sign rule and the eigenvector assignment.
-#include "math/gaussian_interpolation.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/math/eigen_decompositions.h>
+#include <ndrender/math/gaussian_interpolation.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "gaussian_test_support.h"
-#include "math/eigen_decompositions.h"
 
 namespace ndr {
 namespace {

@@ -1,7 +1,6 @@
 // Gaussian JSON files: round trip with 17 digits, and one-line errors that say where.
-#include "math/gaussian_io.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/math/gaussian_io.h>
 
 #include <filesystem>
 #include <fstream>

@@ -6,11 +6,11 @@
 // reference too, but instantiating its Schur–Parlett machinery cost this file ~100 s of compile
 // time, the longest of the build.)
 #include <gtest/gtest.h>
+#include <ndrender/math/gaussian_interpolation.h>
 
 #include <cmath>
 
 #include "gaussian_test_support.h"
-#include "math/gaussian_interpolation.h"
 
 namespace ndr {
 namespace {

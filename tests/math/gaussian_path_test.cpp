@@ -1,11 +1,10 @@
 // GaussianPath: keys, segments, holding before and after.
-#include "math/gaussian_path.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/math/eigen_decompositions.h>
+#include <ndrender/math/gaussian_path.h>
+#include <ndrender/math/rotation_power.h>
 
 #include "gaussian_test_support.h"
-#include "math/eigen_decompositions.h"
-#include "math/rotation_power.h"
 
 namespace ndr {
 namespace {

@@ -3,14 +3,13 @@
 // NDRENDER_TEST_SEED when set) and random Gaussians with well separated eigenvalues.
 
 #include <gtest/gtest.h>
+#include <ndrender/math/gaussian.h>
 
 #include <Eigen/Dense>
 #include <cstdint>
 #include <cstdlib>
 #include <random>
 #include <string>
-
-#include "math/gaussian.h"
 
 namespace ndr::testing {
 

@@ -1,9 +1,8 @@
 // Tests of PortableRandom and haar_rotation (math/haar_rotation.h): the stream against an
 // independent implementation, rotations in SO(n), and the uniformity of the first column on the
 // sphere by Kolmogorov–Smirnov tests of statistics with known distributions.
-#include "math/haar_rotation.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/math/haar_rotation.h>
 
 #include <algorithm>
 #include <cmath>

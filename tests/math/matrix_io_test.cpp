@@ -1,14 +1,13 @@
 // Tests of the matrix text format of the CLI (math/matrix_io.h).
-#include "math/matrix_io.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/error.h>
+#include <ndrender/math/matrix_io.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.h"
 #include "rotation_test_support.h"
 
 namespace ndr {

@@ -1,12 +1,12 @@
 // Tests of PosePath beyond the paper's eq. 13: relative turn keys (accumulated poses, several full
 // turns, splines through them), easing of the segment parameter, and spins.
 #include <gtest/gtest.h>
+#include <ndrender/math/pose_path.h>
+#include <ndrender/scene/plane_rotation.h>
 
 #include <numbers>
 
-#include "math/pose_path.h"
 #include "rotation_test_support.h"
-#include "scene/plane_rotation.h"
 
 namespace ndr {
 namespace {

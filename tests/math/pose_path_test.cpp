@@ -1,8 +1,7 @@
 // Tests of PosePath with the paper's piecewise geodesic (eq. 13): closed form per time, keys hit
 // exactly, holding outside the keys, and bad keys.
-#include "math/pose_path.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/math/pose_path.h>
 
 #include <numbers>
 

@@ -10,13 +10,13 @@
 // the documented half-turn rule written out afresh: Gram-Schmidt on P_W·e₁, P_W·e₂, … in n-space
 // (skipping residuals below 1e-6), planes (w₁, w₂), (w₃, w₄), … each turned by +π·x.
 
+#include <ndrender/math/eigen_decompositions.h>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
 #include <numbers>
 #include <vector>
-
-#include "math/eigen_decompositions.h"
 
 namespace ndr::reference {
 

@@ -1,14 +1,13 @@
 // Tests of RelativeTurn (math/relative_turn.h): exp(x·L) for turns of any size, against plane
 // rotations in closed form; planes that share an axis; a generic generator.
-#include "math/relative_turn.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/math/relative_turn.h>
+#include <ndrender/math/rotation_power.h>
+#include <ndrender/scene/plane_rotation.h>
 
 #include <numbers>
 
-#include "math/rotation_power.h"
 #include "rotation_test_support.h"
-#include "scene/plane_rotation.h"
 
 namespace ndr {
 namespace {

@@ -1,8 +1,7 @@
 // Tests of check_rotation (eq. 1) and nearest_rotation: each bad input gets its typed error and a
 // one-line message that says what is wrong.
-#include "math/rotation_check.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/math/rotation_check.h>
 
 #include <limits>
 

@@ -3,14 +3,14 @@
 // absolute entry for random rotations with n ≤ 64 and x ∈ [−1, 2], half-turns included, and its
 // output stays orthogonal to 1e-12·n.
 #include <gtest/gtest.h>
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/math/matrix_io.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
 
-#include "core/atomic_file.h"
-#include "math/matrix_io.h"
 #include "reference_rotation_power.h"
 #include "rotation_test_support.h"
 

@@ -6,10 +6,10 @@
 // which prints it with the speed-up; tests/math/rotation_power_test.cpp runs the default path
 // alone at n = 1024.
 #include <gtest/gtest.h>
+#include <ndrender/math/rotation_power.h>
 
 #include <numbers>
 
-#include "math/rotation_power.h"
 #include "rotation_test_support.h"
 
 namespace ndr {

@@ -1,8 +1,7 @@
 // Tests of RotationPower (paper eqs. 7-12) and rotation_exp: the power laws over many dimensions,
 // closed forms in 2-D, 3-D and 4-D, the named hard cases, and the half-turn rule.
-#include "math/rotation_power.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/math/rotation_power.h>
 
 #include <cstdlib>
 #include <numbers>

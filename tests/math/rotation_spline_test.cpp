@@ -3,10 +3,10 @@
 // Catmull-Rom through its keys, the geodesic with two keys, results in SO(n), half-turn segments
 // by the documented rule.
 #include <gtest/gtest.h>
+#include <ndrender/math/pose_path.h>
 
 #include <numbers>
 
-#include "math/pose_path.h"
 #include "rotation_test_support.h"
 
 namespace ndr {

@@ -3,7 +3,7 @@
 The package is installed into a temporary prefix (the same layout as the default /usr/local:
 PREFIX/lib/python3.X/dist-packages/ndrender) and imported from there, by /usr/bin/python3, in a
 fresh process with nothing of the build on its path; an EXR frame there shows that the image I/O
-module (render/image_io.h) is found beside the installed _core.so.
+module (encode/image_io.h) is found beside the installed _core.so.
 """
 
 import os

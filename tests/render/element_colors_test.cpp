@@ -2,13 +2,13 @@
 // drawn in its own colour, exactly as the style's colour would draw it. Over a transparent
 // background, so that a pixel's alpha is the ink's coverage.
 #include <gtest/gtest.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/scene/scene_builder.h>
+#include <ndrender/scene/scene_parser.h>
 
 #include <cmath>
 #include <string>
 
-#include "render/frame_renderer.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_parser.h"
 #include "test_scenes.h"
 
 namespace ndr {

@@ -3,15 +3,15 @@
 // computed here by supersampling; edges composite with faces in depth order; a face through an
 // eye is clipped, not drawn through infinity; a scene without faces draws as before.
 #include <gtest/gtest.h>
+#include <ndrender/geometry/polytope_faces.h>
+#include <ndrender/projection/projection_chain.h>
+#include <ndrender/render/frame_renderer.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
 
-#include "geometry/polytope_faces.h"
-#include "render/frame_renderer.h"
-#include "render/projection_chain.h"
 #include "test_scenes.h"
 
 namespace ndr {

@@ -1,15 +1,14 @@
 // The pipeline for one frame: the centre of projection lands on the centre pixel, the fit keeps
 // every vertex inside the picture over the whole animation, edges behind an eye are clipped,
 // far strokes are drawn under near ones, trails stay put, depth cueing.
-#include "render/frame_renderer.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/projection/mesh_projection.h>
+#include <ndrender/projection/view_transform.h>
+#include <ndrender/raster/depth_cue.h>
+#include <ndrender/render/frame_renderer.h>
 
 #include <cmath>
 
-#include "render/depth_cue.h"
-#include "render/mesh_projection.h"
-#include "render/view_transform.h"
 #include "test_scenes.h"
 
 namespace ndr {

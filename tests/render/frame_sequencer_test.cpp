@@ -1,8 +1,8 @@
 // FrameSequencer: frames put in any order from many threads come out in order, at most
 // `capacity` wait at once, and close()/abort() end the wait.
-#include "render/frame_sequencer.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/parallel_for.h>
+#include <ndrender/render/frame_sequencer.h>
 
 #include <algorithm>
 #include <atomic>
@@ -10,8 +10,6 @@
 #include <random>
 #include <thread>
 #include <vector>
-
-#include "core/parallel_for.h"
 
 namespace ndr {
 namespace {

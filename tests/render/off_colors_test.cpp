@@ -2,14 +2,14 @@
 // and face is drawn exactly as a mesh with that colour draws it, the others in the style's colour.
 // tests/data/off/two_triangles.off: two triangles far apart, vertices 0, 1, 3 and face 0 coloured.
 #include <gtest/gtest.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/scene/scene_builder.h>
+#include <ndrender/scene/scene_parser.h>
 
 #include <cmath>
 #include <filesystem>
 #include <string>
 
-#include "render/frame_renderer.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_parser.h"
 #include "test_scenes.h"
 
 namespace ndr {

@@ -1,15 +1,14 @@
 // render_animation: frames on disk, the same for any thread count, --resume, cancellation.
-#include "render/render_animation.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/error.h>
+#include <ndrender/output/frame_files.h>
+#include <ndrender/output/frame_selection.h>
+#include <ndrender/render/render_animation.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
-#include "core/error.h"
-#include "farm/frame_selection.h"
-#include "render/frame_files.h"
 #include "test_scenes.h"
 
 namespace ndr {

@@ -1,15 +1,15 @@
 #pragma once
 // Small scenes built directly in C++ for the render tests (no scene file involved).
 
+#include <ndrender/geometry/hypercube.h>
+#include <ndrender/math/pose_path.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/scene/scene.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
-
-#include "geometry/hypercube.h"
-#include "math/pose_path.h"
-#include "render/frame_renderer.h"
-#include "scene/scene.h"
 
 namespace ndr::test {
 

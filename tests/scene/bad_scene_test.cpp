@@ -4,14 +4,13 @@
 //   // at: <line>:<column> of the reported location (a line alone when the column is unknown)
 // and optionally "// schema: reject" (the JSON Schema rejects it too; see CMakeLists.txt).
 #include <gtest/gtest.h>
+#include <ndrender/math/rotation_check.h>
+#include <ndrender/scene/scene_loader.h>
 
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
-
-#include "math/rotation_check.h"
-#include "scene/scene_loader.h"
 
 namespace ndr {
 namespace {

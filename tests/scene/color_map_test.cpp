@@ -1,8 +1,6 @@
-#include "scene/color_map.h"
-
 #include <gtest/gtest.h>
-
-#include "core/srgb.h"
+#include <ndrender/core/srgb.h>
+#include <ndrender/scene/color_map.h>
 
 namespace ndr {
 namespace {

@@ -2,17 +2,17 @@
 // the 5-cube, the quarter of a full turn against a 90° key, a looping spin without a
 // stutter, eased Gaussian keys, and the warnings of scene.warnings.
 #include <gtest/gtest.h>
+#include <ndrender/math/rotation_power.h>
+#include <ndrender/scene/plane_rotation.h>
+#include <ndrender/scene/scene_builder.h>
+#include <ndrender/scene/scene_loader.h>
+#include <ndrender/scene/scene_parser.h>
+#include <ndrender/scene/tour.h>
 
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 
-#include "math/rotation_power.h"
-#include "scene/plane_rotation.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_loader.h"
-#include "scene/scene_parser.h"
-#include "scene/tour.h"
 #include "scene_text.h"
 
 namespace ndr {

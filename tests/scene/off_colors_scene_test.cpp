@@ -2,13 +2,13 @@
 // and edge colours, the style's colour for the elements without one, and per_vertex_colors /
 // per_edge_colors (a list or a map by index) over them, for off and mesh shapes.
 #include <gtest/gtest.h>
+#include <ndrender/core/srgb.h>
+#include <ndrender/scene/scene_builder.h>
+#include <ndrender/scene/scene_parser.h>
 
 #include <filesystem>
 #include <string>
 
-#include "core/srgb.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_parser.h"
 #include "scene_text.h"
 
 namespace ndr {

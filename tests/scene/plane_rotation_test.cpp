@@ -1,6 +1,5 @@
-#include "scene/plane_rotation.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/scene/plane_rotation.h>
 
 #include <cmath>
 

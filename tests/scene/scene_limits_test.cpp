@@ -1,16 +1,14 @@
 // The render memory model (scene_limits.h): trail dots and paths, framebuffers × frames in flight,
 // and the refusal when one frame does not fit.
-#include "scene/scene_limits.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/error.h>
+#include <ndrender/geometry/hypercube.h>
+#include <ndrender/geometry/polytope_faces.h>
+#include <ndrender/scene/object_faces.h>
+#include <ndrender/scene/scene.h>
+#include <ndrender/scene/scene_limits.h>
 
 #include <string>
-
-#include "core/error.h"
-#include "geometry/hypercube.h"
-#include "geometry/polytope_faces.h"
-#include "scene/object_faces.h"
-#include "scene/scene.h"
 
 namespace ndr {
 namespace {

@@ -1,16 +1,15 @@
 // load_scene on good scenes: every committed scene loads, defaults are the documented ones, and
 // the keys become the poses, colours and shapes they describe.
-#include "scene/scene_loader.h"
-
 #include <gtest/gtest.h>
+#include <ndrender/core/srgb.h>
+#include <ndrender/scene/plane_rotation.h>
+#include <ndrender/scene/scene_builder.h>
+#include <ndrender/scene/scene_loader.h>
+#include <ndrender/scene/scene_parser.h>
 
 #include <cmath>
 #include <filesystem>
 
-#include "core/srgb.h"
-#include "scene/plane_rotation.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_parser.h"
 #include "scene_text.h"
 
 namespace ndr {

@@ -1,18 +1,17 @@
 // The three descriptions of the format agree: the keys the parser reads (scene_keys.h), the JSON
 // Schema (scenes/scene.schema.json) and the documentation (scenes/README.md).
 #include <gtest/gtest.h>
+#include <ndrender/math/easing.h>
+#include <ndrender/math/gaussian_interpolation.h>
+#include <ndrender/math/pose_path.h>
+#include <ndrender/scene/scene_keys.h>
+#include <ndrender/scene/shape_type.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include "math/easing.h"
-#include "math/gaussian_interpolation.h"
-#include "math/pose_path.h"
-#include "scene/scene_keys.h"
-#include "scene/shape_type.h"
 
 namespace ndr {
 namespace {

@@ -2,12 +2,12 @@
 // Scenes written inline in a test: parsed as "test.json" with relative file names resolved in a
 // folder of the source tree, built, and (error_of) the InputError's message, for the scene tests.
 
+#include <ndrender/core/error.h>
+#include <ndrender/scene/scene_builder.h>
+#include <ndrender/scene/scene_parser.h>
+
 #include <filesystem>
 #include <string>
-
-#include "core/error.h"
-#include "scene/scene_builder.h"
-#include "scene/scene_parser.h"
 
 namespace ndr::test {
 

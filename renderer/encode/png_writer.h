@@ -1,0 +1,94 @@
+#pragma once
+// PngWriter: the project's own PNG encoder for frames and other 8- and 16-bit pictures (grey,
+// grey + alpha, RGB or RGBA), streamed row by row into an AtomicFile (core/atomic_file.h: every
+// write checked, renamed into place only by the caller's commit).
+//
+// What it writes, in this order (the same chunks OpenImageIO 2.4's PNG writer wrote for our
+// frames, so a file reads back with the same metadata):
+//   IHDR; gAMA 1/2.2 (45455), sRGB (intent 3), cHRM (the sRGB primaries and D65), as libpng's
+//   png_set_sRGB_gAMA_and_cHRM writes them; oFFs 0, 0; pHYs when a resolution is asked for
+//   (whole pixels per metre, so 300 dpi is 11811/m); tEXt "oiio:ColorSpace" = "sRGB"; the image
+//   data in IDAT chunks of at most kIdatBytes; IEND.
+//
+// Compression: by default the project's line-art encoder (encode/png_deflate.h: matches with the
+// pixel to the left and the row above only, dynamic Huffman blocks), no row filter. The other
+// encoder is zlib (level 1, no filter: OpenImageIO's settings for our frames), which the benchmark
+// and the tests compare against. tests/bench/bench_png.cpp measures both, with zlib's Z_RLE
+// strategy, the Sub and Up filters and libdeflate at level 1, on frames of line art in the same
+// run, for time and file size (the README's "PNG frames" has the table).
+
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/encode/png_deflate.h>
+#include <zlib.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+namespace ndr {
+
+// How the image data is compressed. The defaults are the chosen settings; the benchmark sets
+// others to compare.
+enum class PngEncoder { kLineArt, kZlib };
+enum class PngFilter { kNone = 0, kSub = 1, kUp = 2 };  // the same filter on every row
+struct PngCompression {
+  PngEncoder encoder = PngEncoder::kLineArt;
+  // zlib only (the line-art encoder writes unfiltered rows):
+  PngFilter filter = PngFilter::kNone;
+  int level = 1;                      // zlib level
+  int strategy = Z_DEFAULT_STRATEGY;  // Z_RLE, Z_DEFAULT_STRATEGY, …
+};
+
+struct PngFormat {
+  int width = 0, height = 0;
+  int channels = 3;  // 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA
+  int bits = 8;      // 8 or 16
+  double dpi = 0;    // > 0: recorded in pHYs
+  PngCompression compression;
+};
+
+class PngWriter {
+ public:
+  static constexpr std::size_t kIdatBytes = 256 * 1024;
+
+  // Writes the signature and the header chunks. Throws OutputError naming the file on a failed
+  // write, InputError for a format it cannot write (NDR_DCHECKed callers never pass one).
+  PngWriter(AtomicFile& file, const PngFormat& format);
+  ~PngWriter();
+  PngWriter(const PngWriter&) = delete;
+  PngWriter& operator=(const PngWriter&) = delete;
+
+  // The next row's samples, width × channels of them, 1 or 2 bytes each (16-bit samples
+  // big-endian, as PNG stores them); fill it, then call write_row(). Rows go top to bottom.
+  std::uint8_t* row() { return row_.data() + 1; }
+  void write_row();
+  // After the last row: the rest of the data, then IEND. Does not commit the file.
+  void finish();
+
+ private:
+  void deflate_row(int flush);
+  void write_full_idat_chunks(bool all);
+  void chunk(const char* type, const std::uint8_t* data, std::size_t size);
+
+  AtomicFile& file_;
+  PngFormat format_;
+  std::size_t row_bytes_ = 0;
+  int pixel_bytes_ = 0;
+  int rows_written_ = 0;
+  std::vector<std::uint8_t> row_;       // filter byte + raw samples
+  std::vector<std::uint8_t> previous_;  // the row before (Up filter)
+  std::vector<std::uint8_t> filtered_;  // filter byte + Sub-filtered samples
+  std::vector<std::uint8_t> out_;       // deflate output, flushed as IDAT chunks
+  z_stream zs_{};
+  bool zs_open_ = false;
+  std::vector<std::uint8_t> above_;  // the line-art encoder: the row before, filter byte first
+  std::unique_ptr<PngDeflate> line_art_;
+};
+
+// A whole 8-bit picture at once: `pixels` holds width × height × channels bytes, rows top to
+// bottom. Written atomically to `target`; throws OutputError naming it.
+void write_png_file(const std::filesystem::path& target, const PngFormat& format,
+                    const std::uint8_t* pixels);
+
+}  // namespace ndr

@@ -1,0 +1,83 @@
+#pragma once
+// VideoFormat: what `render --video FILE` writes, chosen by FILE's extension, and the ffmpeg
+// command line that writes it. The one home of the encoder settings:
+//
+//   .mp4   H.264 (libx264, -tune animation: flat areas and sharp lines), yuv420p, +faststart (the
+//   index first, so browsers and slide software
+//          play it while it loads). yuv420p needs an even width and height: an odd side is padded
+//          by one pixel of the background colour on the right or at the bottom.
+//   .webm  VP9 (libvpx-vp9), yuv420p, constant quality (-b:v 0).
+//   .mov   ProRes 4444 (prores_ks), 10-bit 4:4:4, with an alpha channel when the scene's
+//          background is not opaque (yuva444p10le), else without (yuv444p10le).
+//   .gif   one palette for the whole animation (palettegen → paletteuse), see GifSettings.
+//
+// mp4 and webm are tagged BT.709 (matrix, primaries, transfer; limited range) and converted with
+// the BT.709 matrix (ffmpeg's own default would be BT.601); a transparent background is composited
+// over the background colour for them (and for GIF): only ProRes 4444 keeps alpha.
+//
+// The pixels arrive on ffmpeg's standard input as raw frames (video_pixels.h): rgb24 (sRGB bytes,
+// as in an 8-bit PNG frame) for mp4, webm and GIF, rgba64le (16-bit sRGB, straight alpha) for mov.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ndr {
+
+enum class VideoFormat { kMp4, kWebm, kMov, kGif };
+
+// The format for a file name's extension (case-insensitive); nullopt for any other.
+std::optional<VideoFormat> video_format_for(const std::filesystem::path& file);
+// Throws InputError ("--video: … expected a name ending in .mp4, .webm, .mov or .gif").
+VideoFormat parse_video_format(const std::filesystem::path& file);
+std::string extension_of(VideoFormat format);  // "mp4", …
+
+// Speed against size: x264's veryfast / medium / slow presets, VP9's realtime (cpu-used 8) /
+// good (cpu-used 4) / good (cpu-used 1). ProRes and GIF ignore it.
+enum class EncoderPreset { kFast, kMedium, kSlow };
+EncoderPreset parse_encoder_preset(const std::string& name);  // "fast", "medium", "slow"
+
+struct GifSettings {
+  int width = 0;     // 0: the frames' width; else scaled to this width (height kept in ratio)
+  int colors = 256;  // palette size, 2 … 256
+  std::string dither = "sierra2_4a";  // ffmpeg paletteuse: none, bayer, floyd_steinberg, sierra2_4a
+  int loops = 0;                      // 0: forever; N ≥ 1: plays N times
+};
+
+struct VideoSettings {
+  VideoFormat format = VideoFormat::kMp4;
+  std::optional<int> quality;  // CRF (mp4: 0 … 51, webm: 0 … 63; lower is better)
+  EncoderPreset preset = EncoderPreset::kMedium;
+  GifSettings gif;
+};
+
+// The CRF used when none is given: mp4 16 (with x264 -tune animation), webm 30: on paper_fig1 at
+// 160×120 both give over 40 dB PSNR against the PNG frames, with a margin
+// (tests/encode/video_media_test.py).
+int default_quality(VideoFormat format);
+// Throws InputError if quality is outside the format's CRF range, or given for mov/gif.
+void check_video_settings(const VideoSettings& settings);
+
+// The raw pixel format fed to ffmpeg for this format: "rgb24" or "rgba64le".
+std::string raw_pixel_format(VideoFormat format);
+int raw_bytes_per_pixel(VideoFormat format);  // 3 or 8
+
+struct VideoStream {
+  int width = 0;
+  int height = 0;
+  double fps = 30;
+  bool alpha = false;     // the background is not opaque (only mov keeps it)
+  float background[3]{};  // sRGB-encoded 0…1: the pad colour for odd mp4 sizes
+};
+
+// ffmpeg's arguments (without the program name): raw frames from standard input, the file to
+// `output` (a path ffmpeg opens, e.g. /proc/self/fd/3; the format is given with -f, never guessed
+// from the name), errors only on stderr (-v error).
+std::vector<std::string> ffmpeg_arguments(const VideoSettings& settings, const VideoStream& stream,
+                                          const std::string& output);
+
+// "30", "29.97": the frame rate as ffmpeg reads it (exact for integers, 6 significant digits else).
+std::string ffmpeg_rate(double fps);
+
+}  // namespace ndr

@@ -1,0 +1,370 @@
+#include <cairo.h>
+#include <ndrender/core/number_text.h>
+#include <ndrender/core/srgb.h>
+#include <ndrender/overlay/cairo_deleters.h>
+#include <ndrender/overlay/overlay_layout.h>
+#include <ndrender/overlay/text_font.h>
+#include <ndrender/scene/color_map.h>
+#include <ndrender/scene/overlay_builder.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace ndr {
+
+namespace {
+
+// Measures text with the overlay's font (a 1×1 surface: only the metrics are used).
+class TextMeasure {
+ public:
+  TextMeasure() {
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
+    cr_.reset(cairo_create(surface));
+    cairo_surface_destroy(surface);  // the context keeps it
+  }
+  // Advance width, ascent and descent of `text` at `size` px.
+  struct Extent {
+    double width = 0, ascent = 0, descent = 0;
+    double height() const { return ascent + descent; }
+  };
+  Extent measure(const std::string& text, double size) {
+    set_overlay_font(cr_.get(), size);
+    cairo_font_extents_t fe;
+    cairo_font_extents(cr_.get(), &fe);
+    cairo_text_extents_t te;
+    cairo_text_extents(cr_.get(), text.c_str(), &te);
+    return {te.x_advance, fe.ascent, fe.descent};
+  }
+
+ private:
+  std::unique_ptr<cairo_t, CairoContextDeleter> cr_;
+};
+
+LinearRgb text_color(const Scene& scene) {
+  const Overlay& ov = scene.overlay;
+  if (ov.color_given) return {ov.r, ov.g, ov.b};
+  const LinearRgb& bg = scene.image.background;
+  const float luminance = 0.2126f * bg.r + 0.7152f * bg.g + 0.0722f * bg.b;  // BT.709, linear
+  const bool transparent = scene.image.background_alpha < 0.5f;
+  return luminance > 0.18f && !transparent ? LinearRgb{0.01f, 0.01f, 0.012f}
+                                           : LinearRgb{0.88f, 0.88f, 0.92f};
+}
+
+PixelRect clipped_box(double x0, double y0, double x1, double y1, int width, int height) {
+  const auto clamp_x = [&](double v) {
+    return static_cast<int>(std::clamp(v, 0.0, double(width)));
+  };
+  const auto clamp_y = [&](double v) {
+    return static_cast<int>(std::clamp(v, 0.0, double(height)));
+  };
+  if (!(std::isfinite(x0) && std::isfinite(y0) && std::isfinite(x1) && std::isfinite(y1)))
+    return {};
+  return {clamp_x(std::floor(x0) - 1), clamp_y(std::floor(y0) - 1), clamp_x(std::ceil(x1) + 1),
+          clamp_y(std::ceil(y1) + 1)};
+}
+
+class Layout {
+ public:
+  Layout(const FrameRenderer& renderer, int frame, const FrameWorkspace& workspace)
+      : renderer_(renderer),
+        scene_(renderer.scene()),
+        frame_(frame),
+        workspace_(workspace),
+        k_(scene_.overlay.pixel_scale),
+        s_(overlay_font_size(scene_)),
+        margin_(scene_.overlay.margin > 0 ? scene_.overlay.margin * k_ : 0.75 * s_),
+        color_(text_color(scene_)) {}
+
+  std::vector<OverlayMark> marks() {
+    labels();
+    if (scene_.overlay.axes) axes(*scene_.overlay.axes);
+    if (scene_.overlay.legend) legend(*scene_.overlay.legend);
+    if (scene_.overlay.color_bar) color_bar(*scene_.overlay.color_bar);
+    if (scene_.overlay.title) {
+      const OverlayTitle& t = *scene_.overlay.title;
+      anchored_text(t.text, t.place, 1.3);
+    }
+    if (scene_.overlay.counter)
+      anchored_text(counter_text(*scene_.overlay.counter), scene_.overlay.counter->place, 1.0);
+    return std::move(marks_);
+  }
+
+ private:
+  using Extent = TextMeasure::Extent;
+  int width() const { return scene_.image.width; }
+  int height() const { return scene_.image.height; }
+  double size_of(const OverlayPlacement& p, double relative) const {
+    return p.size > 0 ? p.size * k_ : relative * s_;
+  }
+
+  // The top-left corner of a w × h box placed by `p`.
+  std::pair<double, double> place(const OverlayPlacement& p, double w, double h) const {
+    const int a = static_cast<int>(p.anchor);
+    const int col = a % 3, row = a / 3;
+    const double x = col == 0 ? margin_ : col == 1 ? 0.5 * (width() - w) : width() - margin_ - w;
+    const double y = row == 0 ? margin_ : row == 1 ? 0.5 * (height() - h) : height() - margin_ - h;
+    return {x + p.dx * k_, y + p.dy * k_};
+  }
+
+  void text(const std::string& t, double x, double baseline, double size, const Extent& e,
+            const LinearRgb& color, bool halo = false) {
+    if (t.empty()) return;
+    OverlayMark m;
+    m.text = t;
+    m.x = x;
+    m.y = baseline;
+    m.size = size;
+    const double reach = halo ? 0.2 * size : 0.0;
+    m.box = clipped_box(x - 0.2 * size - reach, baseline - e.ascent - reach,
+                        x + e.width + 0.2 * size + reach, baseline + e.descent + reach, width(),
+                        height());
+    if (halo) {
+      OverlayMark h = m;
+      h.kind = OverlayMark::kTextHalo;
+      h.color = scene_.image.background;
+      h.alpha = std::clamp(scene_.image.background_alpha, 0.0f, 1.0f);
+      h.size = size;
+      if (h.alpha > 0) marks_.push_back(std::move(h));
+    }
+    m.kind = OverlayMark::kText;
+    m.color = color;
+    marks_.push_back(std::move(m));
+  }
+  void anchored_text(const std::string& t, const OverlayPlacement& p, double relative) {
+    double size = size_of(p, relative);
+    Extent e = measure_.measure(t, size);
+    // Wider than the picture within its margins (a long title on a thumbnail): smaller, to fit.
+    const double room = width() - 2 * margin_;
+    if (e.width > room && room > 0) {
+      size *= room / e.width;
+      e = measure_.measure(t, size);
+    }
+    const auto [x, y] = place(p, e.width, e.height());
+    text(t, x, y + e.ascent, size, e, color_);
+  }
+
+  std::string counter_text(const OverlayCounter& c) const {
+    std::string out;
+    for (const CounterPiece& piece : c.pieces) {
+      switch (piece.kind) {
+        case CounterPiece::kText:
+          out += piece.text;
+          break;
+        case CounterPiece::kFrame:
+          out += std::to_string(frame_);
+          break;
+        case CounterPiece::kFrames:
+          out += std::to_string(scene_.animation.frame_count);
+          break;
+        case CounterPiece::kTime: {
+          char buffer[32];
+          std::snprintf(buffer, sizeof buffer, "%.2f", frame_ / scene_.animation.fps);
+          out += buffer;
+          break;
+        }
+      }
+    }
+    return out;
+  }
+
+  void labels() {
+    const double size = 0.85 * s_;
+    for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
+      const SceneObject& object = scene_.objects[o];
+      if (object.labels.empty()) continue;
+      const auto vertices = workspace_.geometry.vertices(static_cast<int>(o));
+      for (const VertexLabel& label : object.labels) {
+        if (label.vertex >= vertices.size() || !vertices[label.vertex].visible) continue;
+        const PixelPoint& p = vertices[label.vertex].point;
+        const double r = object.vertex_radii_px.empty() ? object.style.vertex_radius_px
+                                                        : object.vertex_radii_px[label.vertex];
+        const Extent e = measure_.measure(label.text, size);
+        const double gap = 0.2 * size + 0.7 * r;
+        text(label.text, p.x + gap, p.y - gap, size, e, color_, true);
+      }
+    }
+  }
+
+  void axes(const OverlayAxes& a) {
+    const int n = scene_.dim;
+    if (a.object < 0 || a.object >= static_cast<int>(scene_.objects.size())) return;
+    const SceneObject& object = scene_.objects[a.object];
+    const double t = frame_;
+    const Pose world = object.motion.at(t, n);
+    const Pose camera = scene_.camera.motion.at(t, n);
+    const Eigen::MatrixXd view_rotation = camera.rotation.transpose() * world.rotation;
+    const Eigen::VectorXd origin =
+        camera.rotation.transpose() * (world.translation - camera.translation);
+    const auto centre = renderer_.chain().project(origin);
+    if (!centre) return;
+    const Eigen::Vector2d c = renderer_.framing().pixel_from_image(centre->image);
+    constexpr double kStep = 1e-3;
+    std::vector<Eigen::Vector2d> d(static_cast<std::size_t>(n), Eigen::Vector2d::Zero());
+    double longest = 0;
+    for (int i = 0; i < n; ++i) {
+      const auto tip = renderer_.chain().project(origin + kStep * view_rotation.col(i));
+      if (!tip) continue;
+      d[i] = renderer_.framing().pixel_from_image(tip->image) - c;
+      longest = std::max(longest, d[i].norm());
+    }
+    if (!(longest > 0) || !std::isfinite(longest)) return;
+    const double length = a.length > 0 ? a.length * k_ : 3.0 * s_;
+    const double size = size_of(a.place, 0.85);
+    const double room = 1.4 * size;  // around the arrows, for the labels
+    const double side = 2 * (length + room);
+    const auto [x0, y0] = place(a.place, side, side);
+    const double cx = x0 + 0.5 * side, cy = y0 + 0.5 * side;
+    OverlayMark lines;
+    lines.kind = OverlayMark::kLines;
+    lines.color = color_;
+    lines.size = std::max(1.0, 0.11 * s_);
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d v = d[i] * (length / longest);
+      lines.segments.push_back({cx, cy, cx + v.x(), cy + v.y()});
+    }
+    lines.box = clipped_box(cx - length - lines.size, cy - length - lines.size,
+                            cx + length + lines.size, cy + length + lines.size, width(), height());
+    marks_.push_back(std::move(lines));
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d v = d[i] * (length / longest);
+      const double len = v.norm();
+      const Eigen::Vector2d u = len > 1e-9 ? Eigen::Vector2d(v / len) : Eigen::Vector2d(0, 1);
+      const Extent e = measure_.measure(a.names[i], size);
+      // The label's centre 0.75 size beyond the tip, along the axis.
+      const Eigen::Vector2d at = Eigen::Vector2d(cx, cy) + v + u * (0.75 * size);
+      text(a.names[i], at.x() - 0.5 * e.width, at.y() + 0.5 * e.height() - e.descent, size, e,
+           color_);
+    }
+  }
+
+  void legend(const OverlayLegend& l) {
+    const std::vector<LegendEntry> entries = legend_entries(scene_);
+    const double size = size_of(l.place, 0.9);
+    const double row = 1.35 * size, swatch = 0.7 * size, gap = 0.45 * size;
+    double widest = 0;
+    std::vector<Extent> extents;
+    for (const LegendEntry& e : entries) {
+      extents.push_back(measure_.measure(e.text, size));
+      widest = std::max(widest, extents.back().width);
+    }
+    const double w = swatch + gap + widest, h = row * static_cast<double>(entries.size());
+    const auto [x0, y0] = place(l.place, w, h);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const double top = y0 + row * static_cast<double>(i);
+      const Extent& e = extents[i];
+      const double baseline = top + 0.5 * row + 0.5 * e.height() - e.descent;
+      OverlayMark box;
+      box.kind = OverlayMark::kRect;
+      box.color = entries[i].color;
+      box.x = x0;
+      box.y = top + 0.5 * (row - swatch);
+      box.w = box.h = swatch;
+      box.box = clipped_box(box.x, box.y, box.x + swatch, box.y + swatch, width(), height());
+      marks_.push_back(std::move(box));
+      text(entries[i].text, x0 + swatch + gap, baseline, size, e, color_);
+    }
+  }
+
+  void color_bar(const OverlayColorBar& b) {
+    const ColorKey& key = scene_.objects[b.object].color_key;
+    if (!key.map) return;
+    const double size = size_of(b.place, 0.8);
+    const double bar_w = 0.8 * s_;
+    const double length = b.length > 0 ? b.length * k_ : 0.4 * height();
+    const double gap = 0.45 * size;
+    const double values[3] = {key.high, 0.5 * (key.low + key.high), key.low};
+    double widest = 0;
+    std::string ticks[3];
+    for (int i = 0; i < 3; ++i) {
+      ticks[i] = number_text(values[i], 3);
+      widest = std::max(widest, measure_.measure(ticks[i], size).width);
+    }
+    const Extent label = measure_.measure(b.label, size);
+    const double label_row = 1.5 * size;
+    const double w = std::max(bar_w + gap + widest, label.width);
+    const double h = label_row + length + 0.6 * size;
+    const auto [x0, y0] = place(b.place, w, h);
+    // The label above, left-aligned with the bar.
+    text(b.label, x0, y0 + label.ascent, size, label, color_);
+    const double top = y0 + label_row;
+    OverlayMark bar;
+    bar.kind = OverlayMark::kColorBar;
+    bar.map = *key.map;
+    bar.x = x0;
+    bar.y = top;
+    bar.w = bar_w;
+    bar.h = length;
+    bar.box = clipped_box(bar.x, bar.y, bar.x + bar_w, bar.y + length, width(), height());
+    marks_.push_back(std::move(bar));
+    for (int i = 0; i < 3; ++i) {
+      const double y = top + 0.5 * length * i;
+      const Extent e = measure_.measure(ticks[i], size);
+      text(ticks[i], x0 + bar_w + gap, y + 0.5 * e.height() - e.descent, size, e, color_);
+    }
+  }
+
+  const FrameRenderer& renderer_;
+  const Scene& scene_;
+  int frame_;
+  const FrameWorkspace& workspace_;
+  double k_, s_, margin_;
+  LinearRgb color_;
+  TextMeasure measure_;
+  std::vector<OverlayMark> marks_;
+};
+
+}  // namespace
+
+double overlay_font_size(const Scene& scene) {
+  const Overlay& ov = scene.overlay;
+  const double k = ov.pixel_scale;
+  if (ov.font_size > 0) return ov.font_size * k;
+  const double shorter = std::min(scene.image.width, scene.image.height) / k;
+  return k * std::max(11.0, shorter / 36.0);
+}
+
+std::vector<OverlayMark> overlay_marks(const FrameRenderer& renderer, int frame,
+                                       const FrameWorkspace& workspace) {
+  if (!renderer.scene().has_overlay()) return {};
+  return Layout(renderer, frame, workspace).marks();
+}
+
+void draw_overlay_mark(cairo_t* cr, const OverlayMark& m) {
+  switch (m.kind) {
+    case OverlayMark::kText:
+      set_overlay_font(cr, m.size);
+      cairo_move_to(cr, m.x, m.y);
+      cairo_show_text(cr, m.text.c_str());
+      cairo_new_path(cr);
+      break;
+    case OverlayMark::kTextHalo:
+      set_overlay_font(cr, m.size);
+      cairo_move_to(cr, m.x, m.y);
+      cairo_text_path(cr, m.text.c_str());
+      cairo_set_line_width(cr, 0.3 * m.size);
+      cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+      cairo_stroke(cr);
+      break;
+    case OverlayMark::kLines:
+      cairo_set_line_width(cr, m.size);
+      cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+      for (const OverlayMark::Segment& s : m.segments) {
+        cairo_move_to(cr, s.ax, s.ay);
+        cairo_line_to(cr, s.bx, s.by);
+      }
+      cairo_stroke(cr);
+      break;
+    case OverlayMark::kRect:
+      cairo_rectangle(cr, m.x, m.y, m.w, m.h);
+      cairo_fill(cr);
+      break;
+    case OverlayMark::kColorBar:
+      cairo_rectangle(cr, m.x, m.y, m.w, m.h);
+      cairo_fill(cr);
+      break;
+  }
+}
+
+}  // namespace ndr

@@ -1,0 +1,31 @@
+#pragma once
+// view_from_object: the affine map that takes a mesh point of one object (its object frame) to
+// the camera's view frame at time t, as one n×n matrix and an offset:
+//
+//   object_from_template(t): u ↦ μ(t) + E(t)·diag(s·√λ(t))·u   (Gaussian objects only, §4 eqs.
+//   16-19;
+//                                                              identity for every other object)
+//   world_from_object(t):    p ↦ R(t)·p + T(t)                 (the object's PosePath, eq. 13)
+//   view_from_world(t):      x ↦ R_c(t)ᵀ·(x − T_c(t))          (the camera's PosePath)
+//
+//   view_from_object = view_from_world ∘ world_from_object ∘ object_from_template.
+// Composing once per object and frame leaves one matrix-vector product per vertex.
+
+#include <ndrender/scene/scene.h>
+
+#include <Eigen/Dense>
+
+namespace ndr {
+
+struct AffineMap {
+  Eigen::MatrixXd linear;  // n×n
+  Eigen::VectorXd offset;  // n
+
+  Eigen::VectorXd operator()(const Eigen::Ref<const Eigen::VectorXd>& p) const {
+    return linear * p + offset;
+  }
+};
+
+AffineMap view_from_object(const Scene& scene, const SceneObject& object, double t);
+
+}  // namespace ndr

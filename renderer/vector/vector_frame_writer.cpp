@@ -1,0 +1,412 @@
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/core/error.h>
+#include <ndrender/core/srgb.h>
+#include <ndrender/overlay/cairo_deleters.h>
+#include <ndrender/overlay/overlay_layout.h>
+#include <ndrender/raster/depth_cue.h>
+#include <ndrender/scene/color_map.h>
+#include <ndrender/vector/vector_frame_writer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <system_error>
+
+namespace ndr {
+
+std::optional<VectorFormat> vector_format(ImageFormat format) {
+  if (format == ImageFormat::kSvg) return VectorFormat::kSvg;
+  if (format == ImageFormat::kPdf) return VectorFormat::kPdf;
+  return std::nullopt;
+}
+
+namespace fs = std::filesystem;
+
+namespace {
+
+unsigned char to_byte(float unit) {
+  return static_cast<unsigned char>(std::lround(std::clamp(unit, 0.0f, 1.0f) * 255.0f));
+}
+
+// The stroke's flat colour: the mean of its ends' premultiplied colours. Over an opaque
+// background it is composited over the background here, in linear light, and written opaque:
+// SVG and PDF viewers blend in sRGB-encoded values, which would make every translucent stroke
+// (opacity, the fade cue) darker or lighter than the rasteriser's. Over a background that is not
+// opaque it stays translucent (straight colour and alpha), for compositing later.
+void set_color(VectorPath& path, const Rgba& a, const Rgba& b, const Rgba& background) {
+  Rgba m{0.5f * (a.r + b.r), 0.5f * (a.g + b.g), 0.5f * (a.b + b.b), 0.5f * (a.a + b.a)};
+  if (m.a <= 0.0f) return;  // alpha stays 0: nothing to draw
+  if (background.a >= 1.0f) {
+    const float keep = 1.0f - m.a;
+    m = {m.r + background.r * keep, m.g + background.g * keep, m.b + background.b * keep, 1.0f};
+  }
+  const float inv = 1.0f / m.a;
+  path.r = to_byte(srgb_encode(m.r * inv));
+  path.g = to_byte(srgb_encode(m.g * inv));
+  path.b = to_byte(srgb_encode(m.b * inv));
+  path.alpha = to_byte(m.a);
+}
+
+// Liang–Barsky: the part of a–b inside [x0, x1] × [y0, y1], or nullopt.
+std::optional<VectorPath::Segment> clip_segment(VectorPath::Segment s, double x0, double y0,
+                                                double x1, double y1) {
+  if (!std::isfinite(s.ax) || !std::isfinite(s.ay) || !std::isfinite(s.bx) ||
+      !std::isfinite(s.by)) {
+    return std::nullopt;
+  }
+  const double dx = s.bx - s.ax, dy = s.by - s.ay;
+  double t0 = 0, t1 = 1;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {s.ax - x0, x1 - s.ax, s.ay - y0, y1 - s.ay};
+  for (int i = 0; i < 4; ++i) {
+    if (p[i] == 0) {
+      if (q[i] < 0) return std::nullopt;  // parallel to this edge and outside it
+      continue;
+    }
+    const double t = q[i] / p[i];
+    if (p[i] < 0) {
+      t0 = std::max(t0, t);
+    } else {
+      t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return std::nullopt;
+  }
+  return VectorPath::Segment{s.ax + t0 * dx, s.ay + t0 * dy, s.ax + t1 * dx, s.ay + t1 * dy};
+}
+
+// The pixels a stroke can paint: its segment's box grown by half its width and a pixel of
+// anti-aliasing.
+struct Box {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool meets(const Box& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
+  void include(const Box& o) {
+    x0 = std::min(x0, o.x0);
+    y0 = std::min(y0, o.y0);
+    x1 = std::max(x1, o.x1);
+    y1 = std::max(y1, o.y1);
+  }
+};
+
+Box segment_box(const VectorPath::Segment& s, double width) {
+  const double r = 0.5 * width + 1.0;
+  return {std::min(s.ax, s.bx) - r, std::min(s.ay, s.by) - r, std::max(s.ax, s.bx) + r,
+          std::max(s.ay, s.by) + r};
+}
+
+// How many paths back a stroke may join one (bounds the cost at kLookBack box tests a stroke).
+constexpr std::size_t kLookBack = 64;
+
+// Where cairo's stream callback writes: the atomic file (PDF), or a buffer (SVG, edited before it
+// is written), with the first failure kept (an exception cannot cross cairo's C frames).
+struct StreamTarget {
+  AtomicFile* file = nullptr;
+  std::string* buffer = nullptr;
+  std::exception_ptr failure;
+};
+
+// cairo names the SVG's group after its surface's serial number in the process ("surface26"):
+// the bytes of a frame would depend on how many frames the process drew before. Renamed to
+// "surface1", as a lone frame's is.
+void normalise_surface_id(std::string& svg) {
+  constexpr std::string_view kOpen = "<g id=\"surface";
+  const std::size_t at = svg.find(kOpen);
+  if (at == std::string::npos) return;
+  std::size_t end = at + kOpen.size();
+  while (end < svg.size() && svg[end] >= '0' && svg[end] <= '9') ++end;
+  svg.replace(at + kOpen.size(), end - (at + kOpen.size()), "1");
+}
+
+extern "C" cairo_status_t write_to_target(void* closure, const unsigned char* data,
+                                          unsigned int length) {
+  auto* target = static_cast<StreamTarget*>(closure);
+  if (target->failure) return CAIRO_STATUS_WRITE_ERROR;
+  try {
+    const std::string_view bytes(reinterpret_cast<const char*>(data), length);
+    if (target->buffer) {
+      target->buffer->append(bytes);
+    } else {
+      target->file->write(bytes);
+    }
+  } catch (...) {
+    target->failure = std::current_exception();
+    return CAIRO_STATUS_WRITE_ERROR;
+  }
+  return CAIRO_STATUS_SUCCESS;
+}
+
+void draw_paths(cairo_t* cr, const Scene& scene, const std::vector<VectorPath>& paths) {
+  const ImageSettings& im = scene.image;
+  const float background_alpha = std::clamp(im.background_alpha, 0.0f, 1.0f);
+  if (background_alpha > 0.0f) {
+    cairo_set_source_rgba(cr, to_byte(srgb_encode(im.background.r)) / 255.0,
+                          to_byte(srgb_encode(im.background.g)) / 255.0,
+                          to_byte(srgb_encode(im.background.b)) / 255.0, background_alpha);
+    cairo_rectangle(cr, 0, 0, im.width, im.height);
+    cairo_fill(cr);
+  }
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (const VectorPath& path : paths) {
+    cairo_set_source_rgba(cr, path.r / 255.0, path.g / 255.0, path.b / 255.0, path.alpha / 255.0);
+    if (!path.polygon.empty()) {
+      cairo_move_to(cr, path.polygon[0].first, path.polygon[0].second);
+      for (std::size_t i = 1; i < path.polygon.size(); ++i)
+        cairo_line_to(cr, path.polygon[i].first, path.polygon[i].second);
+      cairo_close_path(cr);
+      cairo_fill(cr);
+      continue;
+    }
+    cairo_set_line_width(cr, path.width);
+    for (const VectorPath::Segment& s : path.segments) {
+      cairo_move_to(cr, s.ax, s.ay);
+      cairo_line_to(cr, s.bx, s.by);
+    }
+    cairo_stroke(cr);
+  }
+}
+
+// A face of the frame for the vector file: its polygon (clipped to the grown picture), its flat
+// colour and its mean depth.
+struct VectorFace {
+  VectorPath path;
+  double depth = 0;
+};
+
+// The corners of `polygon` inside the rectangle [x0, x1] × [y0, y1] (Sutherland–Hodgman, one
+// side at a time), so that cairo's fixed-point coordinates hold them.
+std::vector<std::pair<double, double>> clip_polygon(const std::vector<PixelPoint>& polygon,
+                                                    double x0, double y0, double x1, double y1) {
+  std::vector<std::pair<double, double>> in, out;
+  for (const PixelPoint& p : polygon) in.push_back({p.x, p.y});
+  const auto side = [&](auto inside, auto cross) {
+    out.clear();
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const auto& p = in[i];
+      const auto& q = in[(i + 1) % in.size()];
+      if (inside(p)) out.push_back(p);
+      if (inside(p) != inside(q)) out.push_back(cross(p, q));
+    }
+    std::swap(in, out);
+  };
+  const auto at_x = [](double x) {
+    return [x](const auto& p, const auto& q) {
+      const double t = (x - p.first) / (q.first - p.first);
+      return std::pair<double, double>{x, p.second + t * (q.second - p.second)};
+    };
+  };
+  const auto at_y = [](double y) {
+    return [y](const auto& p, const auto& q) {
+      const double t = (y - p.second) / (q.second - p.second);
+      return std::pair<double, double>{p.first + t * (q.first - p.first), y};
+    };
+  };
+  side([&](const auto& p) { return p.first >= x0; }, at_x(x0));
+  side([&](const auto& p) { return p.first <= x1; }, at_x(x1));
+  side([&](const auto& p) { return p.second >= y0; }, at_y(y0));
+  side([&](const auto& p) { return p.second <= y1; }, at_y(y1));
+  return in;
+}
+
+// Every drawn face of the frame, far to near by mean depth (ties in scene order).
+std::vector<VectorFace> vector_faces(const FrameRenderer& renderer, FrameWorkspace& workspace) {
+  const Scene& scene = renderer.scene();
+  const Framing& framing = renderer.framing();
+  std::vector<VectorFace> faces;
+  const double grow = 2.0;
+  for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
+    const SceneObject& object = scene.objects[o];
+    if (!(object.style.face_opacity > 0)) continue;
+    ObjectStyle style = object.style;
+    style.opacity =
+        std::clamp(style.opacity, 0.0f, 1.0f) * std::clamp(style.face_opacity, 0.0f, 1.0f);
+    for (std::size_t f = 0; f < object.mesh.faces.size(); ++f) {
+      workspace.geometry.face(scene, renderer.chain(), framing, o, f, workspace.polygon_scratch,
+                              workspace.polygon_view, workspace.polygon_image, workspace.polygon);
+      if (workspace.polygon.size() < 3) continue;
+      double depth = 0;
+      bool finite = true;
+      for (const PixelPoint& p : workspace.polygon) {
+        depth += p.depth;
+        finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
+      }
+      if (!finite) continue;
+      depth /= static_cast<double>(workspace.polygon.size());
+      VectorFace face;
+      face.depth = depth;
+      face.path.polygon = clip_polygon(workspace.polygon, -grow, -grow, scene.image.width + grow,
+                                       scene.image.height + grow);
+      if (face.path.polygon.size() < 3) continue;
+      const LinearRgb& base = object.face_colors.empty() ? style.face_color : object.face_colors[f];
+      const Rgba c = depth_cued_color(base, style, framing.depth_fraction(depth));
+      if (!(c.a > 0.0f)) continue;
+      face.path.r = to_byte(srgb_encode(c.r / c.a));
+      face.path.g = to_byte(srgb_encode(c.g / c.a));
+      face.path.b = to_byte(srgb_encode(c.b / c.a));
+      face.path.alpha = to_byte(c.a);
+      if (face.path.alpha == 0) continue;
+      faces.push_back(std::move(face));
+    }
+  }
+  std::stable_sort(faces.begin(), faces.end(),
+                   [](const VectorFace& a, const VectorFace& b) { return a.depth > b.depth; });
+  return faces;
+}
+
+double srgb_unit(float linear) { return to_byte(srgb_encode(linear)) / 255.0; }
+
+// The overlay's marks over the strokes, with the rasteriser's layout (overlay_layout.h). Colours
+// are sRGB-encoded; a colour bar is a linear gradient through 17 stops of its map.
+void draw_overlay_marks(cairo_t* cr, const std::vector<OverlayMark>& marks) {
+  for (const OverlayMark& m : marks) {
+    if (!(m.alpha > 0)) continue;
+    if (m.kind == OverlayMark::kColorBar) {
+      cairo_pattern_t* gradient = cairo_pattern_create_linear(0, m.y + m.h, 0, m.y);
+      constexpr int kStops = 17;
+      for (int i = 0; i < kStops; ++i) {
+        const double t = i / double(kStops - 1);
+        const LinearRgb c = sample_color_map(m.map, t);
+        cairo_pattern_add_color_stop_rgb(gradient, t, srgb_unit(c.r), srgb_unit(c.g),
+                                         srgb_unit(c.b));
+      }
+      cairo_set_source(cr, gradient);
+      cairo_pattern_destroy(gradient);
+    } else {
+      cairo_set_source_rgba(cr, srgb_unit(m.color.r), srgb_unit(m.color.g), srgb_unit(m.color.b),
+                            m.alpha);
+    }
+    draw_overlay_mark(cr, m);
+  }
+}
+
+}  // namespace
+
+std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
+                                     FrameWorkspace& workspace) {
+  const Scene& scene = renderer.scene();
+  const Rgba background = renderer.background();
+  renderer.project(frame, workspace);
+  std::vector<VectorPath> paths;
+  std::vector<Box> boxes;  // per path: where its strokes can paint
+  std::vector<VectorFace> faces = vector_faces(renderer, workspace);
+  std::size_t next_face = 0;
+  // The faces farther than `depth` go before the next stroke; a face is never joined to others,
+  // and no stroke after it joins a path before it (its box is the whole picture).
+  const auto faces_beyond = [&](double depth) {
+    for (; next_face < faces.size() && faces[next_face].depth > depth; ++next_face) {
+      paths.push_back(std::move(faces[next_face].path));
+      boxes.push_back({-1e300, -1e300, 1e300, 1e300});
+    }
+  };
+  renderer.for_each_stroke(
+      frame, workspace,
+      [&](FrameRenderer::StrokeKind kind, std::size_t index, const StrokeEnd& a, const StrokeEnd& b,
+          const CoverageProfile& profile) {
+        if (kind == FrameRenderer::StrokeKind::kItem && !faces.empty())
+          faces_beyond(workspace.draw_order[index].first);
+        // The rasteriser's stroke is the band |s| ≤ h (quality 0: never thinner than a pixel).
+        const double width = 2.0 * (profile.quality() == 0 ? std::max(profile.half_width(), 0.5f)
+                                                           : profile.half_width());
+        if (!(width > 0)) return;
+        const double grow = width + 1.0;
+        const auto s = clip_segment({a.x, a.y, b.x, b.y}, -grow, -grow, scene.image.width + grow,
+                                    scene.image.height + grow);
+        if (!s) return;
+        VectorPath candidate;
+        set_color(candidate, a.color, b.color, background);
+        if (candidate.alpha == 0) return;  // invisible (opacity 0, or faded out entirely)
+        candidate.width = width;
+        // Join the stroke to an earlier path of its colour and width when no path drawn since
+        // can touch it (their boxes, grown by their strokes' reach, do not meet its box): moving
+        // it back past paths it does not touch leaves the picture as it was.
+        const Box box = segment_box(*s, width);
+        const std::size_t oldest = paths.size() > kLookBack ? paths.size() - kLookBack : 0;
+        for (std::size_t i = paths.size(); i-- > oldest;) {
+          VectorPath& p = paths[i];
+          if (p.polygon.empty() && p.r == candidate.r && p.g == candidate.g && p.b == candidate.b &&
+              p.alpha == candidate.alpha && p.width == candidate.width) {
+            p.segments.push_back(*s);
+            boxes[i].include(box);
+            return;
+          }
+          if (boxes[i].meets(box)) break;
+        }
+        boxes.push_back(box);
+        candidate.segments.push_back(*s);
+        paths.push_back(std::move(candidate));
+      });
+  faces_beyond(-std::numeric_limits<double>::infinity());
+  return paths;
+}
+
+void write_vector_frame(const FrameRenderer& renderer, int frame, FrameWorkspace& workspace,
+                        const fs::path& target, VectorFormat format) {
+  const std::vector<VectorPath> paths = vector_paths(renderer, frame, workspace);
+  const std::vector<OverlayMark> marks = overlay_marks(renderer, frame, workspace);
+  const Scene& scene = renderer.scene();
+  AtomicFile file(target);
+  std::string svg;
+  StreamTarget stream{&file, format == VectorFormat::kSvg ? &svg : nullptr, nullptr};
+  std::unique_ptr<cairo_surface_t, CairoSurfaceDeleter> surface(
+      format == VectorFormat::kSvg
+          ? cairo_svg_surface_create_for_stream(write_to_target, &stream, scene.image.width,
+                                                scene.image.height)
+          : cairo_pdf_surface_create_for_stream(write_to_target, &stream, scene.image.width,
+                                                scene.image.height));
+  if (format == VectorFormat::kSvg) {
+    cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
+  } else {
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "ndrender");
+    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE,
+                                   "2000-01-01T00:00:00Z");
+  }
+  {
+    std::unique_ptr<cairo_t, CairoContextDeleter> cr(cairo_create(surface.get()));
+    draw_paths(cr.get(), scene, paths);
+    draw_overlay_marks(cr.get(), marks);
+    if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS) {
+      throw OutputError(target.string(), std::string("drawing failed: ") +
+                                             cairo_status_to_string(cairo_status(cr.get())));
+    }
+  }
+  cairo_surface_finish(surface.get());  // the SVG surface writes everything here
+  if (stream.failure) std::rethrow_exception(stream.failure);
+  if (const cairo_status_t status = cairo_surface_status(surface.get());
+      status != CAIRO_STATUS_SUCCESS) {
+    throw OutputError(target.string(),
+                      std::string("write failed: ") + cairo_status_to_string(status));
+  }
+  surface.reset();
+  if (format == VectorFormat::kSvg) {
+    normalise_surface_id(svg);
+    file.write(svg);
+  }
+  file.commit();
+}
+
+bool vector_frame_is_complete(const fs::path& path, VectorFormat format) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  constexpr std::streamoff kTail = 32;
+  if (size <= 0) return false;
+  in.seekg(std::max<std::streamoff>(0, size - kTail));
+  std::string tail(static_cast<std::size_t>(std::min(size, kTail)), '\0');
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  if (!in) return false;
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
+  const std::string_view trailer = format == VectorFormat::kSvg ? "</svg>" : "%%EOF";
+  return tail.size() >= trailer.size() && tail.ends_with(trailer);
+}
+
+}  // namespace ndr

@@ -1,0 +1,84 @@
+#pragma once
+// VectorFrameWriter: a frame as SVG or PDF line art, drawn by cairo's SVG and PDF surfaces from
+// the rasteriser's own draw list (FrameRenderer::for_each_stroke): the same projected strokes
+// (round caps; a dot is a stroke of length zero, which a round cap makes a disc), the same
+// depth-cued colours and opacity, in the same order (trail dots, then far → near), over the
+// background as one rectangle (none when the scene's background_alpha is 0: transparent).
+//
+// What differs from the raster frame, by design of the formats:
+//  - A stroke has one flat colour, its colour at the midpoint (the rasteriser interpolates the
+//    depth cue along an edge; SVG and PDF strokes cannot, short of a gradient per edge).
+//  - Over an opaque background a translucent stroke (opacity, the fade cue) is written opaque,
+//    as its colour composited over the background in linear light: viewers blend in
+//    sRGB-encoded values, which would make it darker on white and dimmer on black than the
+//    rasteriser's. Where such strokes cross, the nearer one covers the farther. Over a
+//    background that is not opaque, strokes keep their alpha.
+//  - Strokes of the same colour (8-bit sRGB and 8-bit alpha) and width are joined into one path
+//    ("M a L b M c L d …"): a stroke joins the newest such path among the last 64 when no path
+//    drawn after that one can touch it (their bounding boxes, grown by the strokes' reach, are
+//    apart), so the picture is the one the draw order gives. An 8-cube's 1280 strokes become about
+//    300 paths (README: sizes per scene). A translucent path (over a transparent background) is
+//    painted once where its own strokes cross.
+//  - Faces (face_opacity > 0) are filled polygons with one flat colour each (the depth cue at the
+//    corners' mean depth), placed among the strokes in painter's order by that mean depth (far
+//    to near): a vector file has no per-pixel sort, so where faces cross, the nearer by mean
+//    depth covers the other. They keep their alpha even over an opaque background (written
+//    opaque they would hide what lies behind them), so viewers blend them in sRGB.
+//  - Viewers blend and anti-alias in sRGB-encoded values, the rasteriser in linear light; the
+//    cross-check (tests/export/vector_crosscheck_test.cpp) compares ink masks, not pixels.
+// Units: the SVG's unit is the pixel (width="320px", cairo_svg_surface_set_document_unit); the
+// PDF page is width × height points (1 px = 1 pt: at 72 dpi it has the raster frame's size).
+// Coordinates are clipped, in double precision, to the picture grown by the stroke's width
+// (cairo's fixed-point coordinates cannot hold the far ends of near-plane-clipped edges).
+// The PDF's creation date is fixed, so the same frame gives the same bytes.
+//
+// The file is written atomically (core/atomic_file.h), every write checked, and renamed into place
+// only after cairo has finished without error. PDF: cairo's stream callback writes into the
+// temporary's descriptor. SVG: cairo's document (which it writes only when it finishes) is kept in
+// memory, its group id made independent of how many frames the process drew (cairo numbers its
+// surfaces), then written: the same frame gives the same bytes in either format.
+
+#include <ndrender/encode/image_writer.h>
+#include <ndrender/render/frame_renderer.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ndr {
+
+enum class VectorFormat { kSvg, kPdf };
+
+// kSvg for ImageFormat::kSvg, kPdf for kPdf, nullopt for the raster formats.
+std::optional<VectorFormat> vector_format(ImageFormat format);
+
+// One path of the vector frame: segments (a dot is a = b) with one colour and width.
+struct VectorPath {
+  // Straight (not premultiplied) sRGB-encoded colour and alpha, each 0…255.
+  unsigned char r = 0, g = 0, b = 0, alpha = 0;
+  double width = 1;  // pixels
+  struct Segment {
+    double ax = 0, ay = 0, bx = 0, by = 0;
+  };
+  std::vector<Segment> segments;
+  // A face instead (segments empty): one closed polygon, filled.
+  std::vector<std::pair<double, double>> polygon;
+};
+
+// The frame's draw list as paths, in drawing order (runs of equal colour and width joined).
+std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
+                                     FrameWorkspace& workspace);
+
+// Draws frame `frame` into `target` as SVG or PDF. Throws OutputError naming `target` when the
+// file cannot be written; the target is then untouched.
+void write_vector_frame(const FrameRenderer& renderer, int frame, FrameWorkspace& workspace,
+                        const std::filesystem::path& target, VectorFormat format);
+
+// Whether `path` is a vector frame that was written to the end: a regular file whose last bytes
+// are the format's trailer ("</svg>" or "%%EOF"). What `render --resume` trusts for SVG and PDF
+// (the atomic write never leaves a partial file under the final name; this catches other
+// writers' files).
+bool vector_frame_is_complete(const std::filesystem::path& path, VectorFormat format);
+
+}  // namespace ndr

@@ -1,0 +1,178 @@
+// Frame files (output/frame_files.h): their names, the default output folder, and the one check
+// that `render --resume` and `frames --check` share.
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+#include <ndrender/core/error.h>
+#include <ndrender/encode/image_writer.h>
+#include <ndrender/output/frame_files.h>
+#include <ndrender/raster/framebuffer.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace ndr {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(FramePath, IsDeterministicAndSortsInFrameOrder) {
+  EXPECT_EQ(frame_path("out/a", 7, 12, "png"), fs::path("out/a/frame_0007.png"));
+  EXPECT_EQ(frame_path("out/a", 7, 12, ".png"), fs::path("out/a/frame_0007.png"));
+  EXPECT_EQ(frame_path("d", 0, 1, "png").filename(), "frame_0000.png");
+  EXPECT_EQ(frame_path("d", 9999, 10000, "png").filename(), "frame_9999.png");
+  // More than 10 000 frames: every name gets five digits, so they still sort.
+  EXPECT_EQ(frame_path("d", 7, 10001, "png").filename(), "frame_00007.png");
+  EXPECT_EQ(frame_path("d", 10000, 10001, "png").filename(), "frame_10000.png");
+}
+
+TEST(DefaultOutputFolder, IsOutSlashTheSceneName) {
+  EXPECT_EQ(default_output_folder("paper_fig1"), fs::path("out/paper_fig1"));
+  EXPECT_EQ(output_folder_or_default("", "a", "pov"), fs::path("out/a/pov"));
+  EXPECT_EQ(output_folder_or_default("", "a"), fs::path("out/a"));
+  EXPECT_EQ(output_folder_or_default("/tmp/x", "a", "pov"), fs::path("/tmp/x"));
+}
+
+TEST(DefaultOutputFolder, NeverLeavesOut) {
+  // Whatever the scene parser lets through, the default folder is one component below out/.
+  const std::vector<std::string> names{
+      "", ".", "..", "../../x", "/tmp/x", "a/b", std::string("a\0b", 3)};
+  for (const std::string& name : names) {
+    try {
+      default_output_folder(name);
+      FAIL() << "accepted '" << printable(name) << "'";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("pass -o DIR"), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+  }
+}
+
+class FrameFilesTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(testing::TempDir()) / ("ndr_frame_files_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A frame as ndrender writes it, with pixels that compress poorly (so a cut lands in the data).
+  fs::path write_frame_file(const std::string& name, int w, int h, int bits = 8) {
+    Framebuffer fb(w, h);
+    fb.mark_dirty(0, 0, fb.width(), fb.height());  // written below, not drawn (framebuffer.h)
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        float* p = fb.pixel(x, y);
+        const unsigned v = static_cast<unsigned>(x * 7919 + y * 104729) * 2654435761u;
+        p[0] = float(v & 255) / 255.0f;
+        p[1] = float((v >> 8) & 255) / 255.0f;
+        p[2] = float((v >> 16) & 255) / 255.0f;
+        p[3] = 1.0f;
+      }
+    }
+    const fs::path p = dir_ / name;
+    write_frame(fb, p, {ImageFormat::kPng, bits, false});
+    return p;
+  }
+
+  fs::path cut(const fs::path& whole, const std::string& name, double keep) {
+    std::ifstream in(whole, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << bytes.substr(0, std::size_t(bytes.size() * keep));
+    return p;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(FrameFilesTest, CompleteFrame) {
+  for (int bits : {8, 16}) {
+    const fs::path p =
+        write_frame_file("frame_000" + std::to_string(bits / 8) + ".png", 32, 24, bits);
+    EXPECT_TRUE(check_frame(p, 32, 24).complete()) << check_frame(p, 32, 24).describe();
+    EXPECT_TRUE(frame_is_complete(p, 32, 24));
+  }
+}
+
+TEST_F(FrameFilesTest, MissingFrame) {
+  const FrameReport r = check_frame(dir_ / "frame_0001.png", 32, 24);
+  EXPECT_EQ(r.status, FrameStatus::kMissing);
+  EXPECT_EQ(r.describe(), "missing");
+}
+
+TEST_F(FrameFilesTest, WrongSize) {
+  const FrameReport r = check_frame(write_frame_file("frame_0002.png", 16, 24), 32, 24);
+  EXPECT_EQ(r.status, FrameStatus::kWrongSize);
+  EXPECT_EQ(r.describe(), "is 16×24 pixels, expected 32×24");
+  EXPECT_EQ(check_frame(dir_ / "frame_0002.png", 32, 24, FrameCheck::kHeaderOnly).status,
+            FrameStatus::kWrongSize);
+}
+
+TEST_F(FrameFilesTest, TruncatedFrame) {
+  // The header survives, the pixel data does not: only decoding every row finds it. The header-only
+  // check is fooled, which is why --resume and frames --check both decode fully.
+  for (int bits : {8, 16}) {
+    const fs::path whole = write_frame_file("whole.png", 64, 64, bits);
+    for (double keep : {0.5, 0.9, 0.999}) {
+      const fs::path p = cut(whole, "frame_0003.png", keep);
+      const FrameReport r = check_frame(p, 64, 64);
+      EXPECT_EQ(r.status, FrameStatus::kUndecodable) << bits << " " << keep << " " << r.describe();
+      EXPECT_FALSE(frame_is_complete(p, 64, 64));
+      EXPECT_EQ(r.describe().find('\n'), std::string::npos) << r.describe();
+      EXPECT_TRUE(check_frame(p, 64, 64, FrameCheck::kHeaderOnly).complete()) << keep;
+    }
+  }
+}
+
+TEST_F(FrameFilesTest, EmptyFileAndNotAnImage) {
+  const fs::path empty = dir_ / "frame_0004.png";
+  std::ofstream(empty).close();
+  EXPECT_EQ(check_frame(empty, 32, 24).status, FrameStatus::kUnreadable);
+  const fs::path text = dir_ / "frame_0005.png";
+  std::ofstream(text) << "not a png";
+  const FrameReport r = check_frame(text, 32, 24);
+  EXPECT_EQ(r.status, FrameStatus::kUnreadable);
+  EXPECT_EQ(r.describe().rfind("cannot be read: ", 0), 0u) << r.describe();
+  EXPECT_EQ(r.describe().find('\n'), std::string::npos) << r.describe();
+}
+
+TEST_F(FrameFilesTest, FolderAtAFramesName) {
+  fs::create_directories(dir_ / "frame_0006.png");
+  EXPECT_EQ(check_frame(dir_ / "frame_0006.png", 32, 24).status, FrameStatus::kUnreadable);
+}
+
+TEST_F(FrameFilesTest, DamagedDataOfTheRightLength) {
+  // The file is whole and its CRCs are right, but the image data is not: a frame written by a
+  // faulty disk or tool. The check finds it without libpng (encode/png_structure.h), so no
+  // "libpng error" line reaches stderr (the CLI test FramesCheckDamagedPng checks that).
+  const fs::path whole = write_frame_file("frame_0007.png", 64, 64);
+  std::ifstream in(whole, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::size_t idat = bytes.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  const std::uint32_t length = (std::uint32_t(std::uint8_t(bytes[idat - 4])) << 24) |
+                               (std::uint32_t(std::uint8_t(bytes[idat - 3])) << 16) |
+                               (std::uint32_t(std::uint8_t(bytes[idat - 2])) << 8) |
+                               std::uint32_t(std::uint8_t(bytes[idat - 1]));
+  for (std::size_t i = idat + 4 + length / 2; i < idat + 4 + length / 2 + 8; ++i) bytes[i] ^= 0x5a;
+  const std::uint32_t crc = static_cast<std::uint32_t>(
+      crc32(0, reinterpret_cast<const Bytef*>(bytes.data() + idat), length + 4));
+  for (int k = 0; k < 4; ++k) bytes[idat + 4 + length + k] = char((crc >> (24 - 8 * k)) & 255);
+  std::ofstream(whole, std::ios::binary) << bytes;
+  const FrameReport r = check_frame(whole, 64, 64);
+  EXPECT_EQ(r.status, FrameStatus::kUndecodable) << r.describe();
+  EXPECT_EQ(r.describe().rfind("cannot be decoded: the image data is corrupt", 0), 0u)
+      << r.describe();
+}
+
+}  // namespace
+}  // namespace ndr

@@ -1,0 +1,1 @@
+ndrender_add_gtest(overlay_tests overlay_test.cpp)

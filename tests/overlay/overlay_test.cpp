@@ -1,0 +1,293 @@
+// The overlay (scene/overlay.h, overlay/overlay_layout.h): text and legends land where the layout
+// puts them, in raster frames and in SVG and PDF, and a scene without an overlay draws exactly
+// what it drew before. The raster-vs-vector agreement of the ink is checked with the other
+// vector cross-checks (tests/export/vector_crosscheck_test.cpp); bad text is in tests/scene/bad.
+#include <gtest/gtest.h>
+#include <ndrender/overlay/overlay_layout.h>
+#include <ndrender/render/frame_renderer.h>
+#include <ndrender/scene/color_map.h>
+#include <ndrender/scene/pixel_scale.h>
+#include <ndrender/scene/scene_builder.h>
+#include <ndrender/scene/scene_parser.h>
+#include <ndrender/vector/vector_frame_writer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "render/test_scenes.h"
+
+namespace ndr {
+namespace {
+
+namespace fs = std::filesystem;
+
+Scene scene_from(const std::string& overlay, const std::string& object_extra = "") {
+  const std::string text = R"({"dim": 4, "image": {"width": 320, "height": 240},
+    "camera": {"margin": 0.2},)" +
+                           overlay +
+                           R"( "objects": [{"name": "cube", "shape": "hypercube", "keys":
+                           [{"frame": 0, "rotations": [[0, 3, 20], [1, 2, 15]]}])" +
+                           object_extra + "}]}";
+  return build_scene(parse_scene(text, "overlay_test.json"));
+}
+
+using test::render;
+
+// The box of the pixels where a and b differ by more than 1/255 in some channel, and how many.
+struct Difference {
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+  int count = 0;
+};
+Difference difference(const Framebuffer& a, const Framebuffer& b) {
+  Difference d;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      const float* p = a.pixel(x, y);
+      const float* q = b.pixel(x, y);
+      bool differs = false;
+      for (int c = 0; c < 4; ++c) differs |= std::abs(p[c] - q[c]) > 1.0f / 255;
+      if (!differs) continue;
+      ++d.count;
+      d.x0 = std::min(d.x0, x);
+      d.y0 = std::min(d.y0, y);
+      d.x1 = std::max(d.x1, x);
+      d.y1 = std::max(d.y1, y);
+    }
+  }
+  return d;
+}
+
+TEST(Overlay, IsOffUnlessAsked) {
+  const Scene plain = scene_from("");
+  EXPECT_FALSE(plain.has_overlay());
+  const Scene empty = scene_from(R"("overlay": {"title": false, "legend": false},)");
+  EXPECT_FALSE(empty.has_overlay());
+  EXPECT_EQ(difference(render(plain, 0), render(empty, 0)).count, 0);
+}
+
+TEST(Overlay, TitleInkIsInItsBox) {
+  // Font 12 px, margin 10 px, the title (1.3 × 12 = 15.6 px) at the top-left: its ink lies in
+  // x ∈ [10, 10 + advance], y ∈ [10, 10 + ascent + descent] (DejaVu Sans: 1.16 em), give or take
+  // the anti-aliasing's pixel.
+  const Scene plain = scene_from("");
+  const Scene titled = scene_from(
+      R"("overlay": {"font_size": 12, "margin": 10, "title": {"text": "Hello", "anchor": "top-left"}},)");
+  const Difference d = difference(render(plain, 0), render(titled, 0));
+  ASSERT_GT(d.count, 60) << "the title should put ink in the frame";
+  EXPECT_GE(d.x0, 9);
+  EXPECT_LE(d.x0, 13);
+  EXPECT_GE(d.y0, 9);
+  EXPECT_LE(d.y1, 10 + std::ceil(1.17 * 15.6) + 1);
+  // "Hello" at 15.6 px is about 2.9 em × 0.6… wide: between 30 and 50 px.
+  EXPECT_GT(d.x1 - d.x0, 30);
+  EXPECT_LT(d.x1 - d.x0, 50);
+}
+
+TEST(Overlay, AnchorsPlaceItemsInTheirCorner) {
+  const Scene plain = scene_from("");
+  const Framebuffer base = render(plain, 0);
+  struct Case {
+    const char* anchor;
+    bool right, bottom;
+  };
+  for (const Case c : {Case{"top-left", false, false}, Case{"top-right", true, false},
+                       Case{"bottom-left", false, true}, Case{"bottom-right", true, true}}) {
+    const Scene s = scene_from(R"("overlay": {"margin": 6, "counter": {"anchor": ")" +
+                               std::string(c.anchor) + R"(", "format": "frame {frame}"}},)");
+    const Difference d = difference(base, render(s, 0));
+    ASSERT_GT(d.count, 30) << c.anchor;
+    if (c.right) {
+      EXPECT_GE(d.x1, 320 - 6 - 3) << c.anchor;
+      EXPECT_LE(d.x1, 320 - 6 + 1) << c.anchor;
+      EXPECT_GT(d.x0, 200) << c.anchor;
+    } else {
+      EXPECT_LE(d.x0, 6 + 3) << c.anchor;
+      EXPECT_GE(d.x0, 5) << c.anchor;
+      EXPECT_LT(d.x1, 120) << c.anchor;
+    }
+    if (c.bottom) {
+      EXPECT_LE(d.y1, 240 - 6) << c.anchor;
+      EXPECT_GT(d.y0, 200) << c.anchor;
+    } else {
+      EXPECT_GE(d.y0, 5) << c.anchor;
+      EXPECT_LT(d.y1, 40) << c.anchor;
+    }
+  }
+}
+
+TEST(Overlay, CounterFollowsTheFrame) {
+  const Scene s = scene_from(
+      R"("animation": {"frames": 20}, "overlay": {"counter": {"format": "{frame}/{frames} {{t}} {time}"}},)");
+  const FrameRenderer renderer(s);
+  FrameWorkspace workspace;
+  renderer.project(7, workspace);
+  const auto marks = overlay_marks(renderer, 7, workspace);
+  ASSERT_EQ(marks.size(), 1u);
+  EXPECT_EQ(marks[0].text, "7/20 {t} 0.23");  // 7 / 30 fps
+}
+
+TEST(Overlay, LabelsFollowTheirVertex) {
+  const Scene s = scene_from(R"("overlay": {"font_size": 12},)",
+                             R"(, "labels": [{"vertex": 5, "text": "V5"}])");
+  const FrameRenderer renderer(s);
+  for (const int frame : {0}) {
+    FrameWorkspace workspace;
+    renderer.project(frame, workspace);
+    const PixelVertex& v = workspace.geometry.vertices(0)[5];
+    ASSERT_TRUE(v.visible);
+    const auto marks = overlay_marks(renderer, frame, workspace);
+    ASSERT_EQ(marks.size(), 2u);  // the halo, then the text
+    EXPECT_EQ(marks[0].kind, OverlayMark::kTextHalo);
+    EXPECT_EQ(marks[1].text, "V5");
+    // Up and right of the dot (radius 2.5 px): the baseline's origin within 2 … 6 px of it.
+    EXPECT_GT(marks[1].x, v.point.x + 2);
+    EXPECT_LT(marks[1].x, v.point.x + 6);
+    EXPECT_LT(marks[1].y, v.point.y - 2);
+    EXPECT_GT(marks[1].y, v.point.y - 6);
+  }
+  // The ink: right of and above the vertex, within a label's box (2 glyphs of 10.2 px).
+  Scene plain = s;
+  plain.objects[0].labels.clear();
+  FrameWorkspace workspace;
+  renderer.project(0, workspace);
+  const PixelVertex& v = workspace.geometry.vertices(0)[5];
+  const Difference d = difference(render(plain, 0), render(s, 0));
+  ASSERT_GT(d.count, 20);
+  EXPECT_GE(d.x0, v.point.x - 1);
+  EXPECT_LE(d.x1, v.point.x + 30);
+  EXPECT_GE(d.y0, v.point.y - 20);
+  EXPECT_LE(d.y1, v.point.y + 1);
+}
+
+TEST(Overlay, AxisGlyphFollowsTheObjectsAxes) {
+  // No rotation: x₀ projects to the right, x₁ up; x₂ and x₃ (removed axes) to nothing at the
+  // centre of the image — the glyph draws them as zero-length strokes.
+  const std::string text = R"({"dim": 4, "image": {"width": 320, "height": 240},
+    "overlay": {"axes": {"length": 40}},
+    "objects": [{"shape": "hypercube"}]})";
+  const Scene s = build_scene(parse_scene(text, "axes.json"));
+  const FrameRenderer renderer(s);
+  FrameWorkspace workspace;
+  renderer.project(0, workspace);
+  const auto marks = overlay_marks(renderer, 0, workspace);
+  ASSERT_GE(marks.size(), 1u);
+  ASSERT_EQ(marks[0].kind, OverlayMark::kLines);
+  ASSERT_EQ(marks[0].segments.size(), 4u);
+  const auto length = [](const OverlayMark::Segment& g) {
+    return std::hypot(g.bx - g.ax, g.by - g.ay);
+  };
+  EXPECT_NEAR(marks[0].segments[0].bx - marks[0].segments[0].ax, 40, 1e-6);  // x₀: right
+  EXPECT_NEAR(marks[0].segments[1].ay - marks[0].segments[1].by, 40, 1e-6);  // x₁: up
+  EXPECT_LT(length(marks[0].segments[2]), 1e-3);
+  EXPECT_LT(length(marks[0].segments[3]), 1e-3);
+  ASSERT_EQ(marks.size(), 5u);  // the strokes, then four labels
+  EXPECT_EQ(marks[1].text, "x₀");
+  EXPECT_EQ(marks[4].text, "x₃");
+}
+
+TEST(Overlay, ColorBarShowsTheMapLowAtTheBottom) {
+  const fs::path dir = fs::path(NDRENDER_BINARY_DIR) / "test_output" / "overlay";
+  fs::create_directories(dir);
+  {
+    std::ofstream csv(dir / "values.csv");
+    csv << "x0,x1,x2,x3,v\n";
+    for (int i = 0; i < 10; ++i) csv << i * 0.1 << ",0,0,0," << i << "\n";
+  }
+  const std::string text = R"({"dim": 4, "image": {"width": 320, "height": 240},
+    "overlay": {"color_bar": {"length": 100}},
+    "objects": [{"shape": {"type": "points", "file": "values.csv", "color_by": "v"}}]})";
+  const Scene s = build_scene(parse_scene(text, (dir / "s.json").string(), dir.string()));
+  const FrameRenderer renderer(s);
+  FrameWorkspace workspace;
+  renderer.project(0, workspace);
+  const auto marks = overlay_marks(renderer, 0, workspace);
+  const auto bar = std::find_if(marks.begin(), marks.end(), [](const OverlayMark& m) {
+    return m.kind == OverlayMark::kColorBar;
+  });
+  ASSERT_NE(bar, marks.end());
+  EXPECT_EQ(bar->h, 100);
+  Framebuffer fb;
+  renderer.render(0, workspace, fb);
+  const int x = static_cast<int>(bar->x + 0.5 * bar->w);
+  // A pixel fully inside the bar has the map's colour at its row centre's t (low at the bottom),
+  // within 0.01: 8-bit coverage of a full pixel is exact, the rest is float rounding.
+  const auto expect_map_at = [&](int y) {
+    const double t = (bar->y + bar->h - (y + 0.5)) / bar->h;
+    const LinearRgb c = sample_color_map(ColorMapKind::kViridis, t);
+    const Rgba p = fb.at(x, y);
+    EXPECT_NEAR(p.r, c.r, 0.01) << "row " << y << ", t " << t;
+    EXPECT_NEAR(p.g, c.g, 0.01) << "row " << y << ", t " << t;
+    EXPECT_NEAR(p.b, c.b, 0.01) << "row " << y << ", t " << t;
+    return p;
+  };
+  const Rgba top = expect_map_at(static_cast<int>(std::ceil(bar->y)) + 1);
+  const Rgba bottom = expect_map_at(static_cast<int>(std::floor(bar->y + bar->h)) - 2);
+  expect_map_at(static_cast<int>(bar->y + 0.5 * bar->h));
+  EXPECT_GT(top.g, 0.7f);      // viridis' yellow end
+  EXPECT_LT(bottom.g, 0.01f);  // its dark purple end
+  // Its numbers: 9 at the top, 4.5 in the middle, 0 at the bottom.
+  std::vector<std::string> texts;
+  for (const OverlayMark& m : marks)
+    if (m.kind == OverlayMark::kText) texts.push_back(m.text);
+  EXPECT_EQ(texts, (std::vector<std::string>{"v", "9", "4.5", "0"}));
+}
+
+TEST(Overlay, PixelScaleScalesTheLayout) {
+  Scene s = scene_from(R"("overlay": {"font_size": 12, "margin": 10, "title": "Hi"},)");
+  Scene big = s;
+  apply_pixel_scale(big, 3);
+  FrameWorkspace w1, w3;
+  const FrameRenderer r1(s), r3(big);
+  r1.project(0, w1);
+  r3.project(0, w3);
+  const auto a = overlay_marks(r1, 0, w1), b = overlay_marks(r3, 0, w3);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_NEAR(b[0].size, 3 * a[0].size, 1e-9);
+  EXPECT_NEAR(b[0].x, 3 * a[0].x + 0.5 * (3 * 320 - 3 * 320), 1e-6 * b[0].x + 1e-6);
+  EXPECT_NEAR(b[0].y, 3 * a[0].y, 1e-6 * b[0].y);
+}
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(Overlay, VectorFramesHoldTheText) {
+  const fs::path dir = fs::path(NDRENDER_BINARY_DIR) / "test_output" / "overlay";
+  fs::create_directories(dir);
+  const Scene plain = scene_from("");
+  const Scene titled = scene_from(R"("overlay": {"title": "Tesseract"},)");
+  for (const auto* s : {&plain, &titled}) {
+    const FrameRenderer renderer(*s);
+    FrameWorkspace workspace;
+    const std::string stem = s == &plain ? "plain" : "titled";
+    write_vector_frame(renderer, 0, workspace, dir / (stem + ".svg"), VectorFormat::kSvg);
+    write_vector_frame(renderer, 0, workspace, dir / (stem + ".pdf"), VectorFormat::kPdf);
+  }
+  // SVG: cairo 1.16 writes glyph outlines as <symbol id="glyph…"> and places each with <use>:
+  // "Tesseract" has 9 glyphs, 7 different ones; cairo adds the font's .notdef box as glyph 0.
+  const std::string svg = read_file(dir / "titled.svg");
+  EXPECT_EQ(occurrences(read_file(dir / "plain.svg"), "#glyph"), 0u);
+  EXPECT_EQ(occurrences(svg, "xlink:href=\"#glyph"), 9u);
+  EXPECT_EQ(occurrences(svg, "<symbol overflow=\"visible\" id=\"glyph"), 8u);
+  // PDF: real text in the embedded DejaVu Sans subset.
+  const std::string pdf = read_file(dir / "titled.pdf");
+  EXPECT_NE(pdf.find("DejaVuSans"), std::string::npos);
+  EXPECT_EQ(read_file(dir / "plain.pdf").find("DejaVuSans"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ndr

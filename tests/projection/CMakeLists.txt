@@ -1,0 +1,4 @@
+ndrender_add_gtest(projection_tests
+  projection_chain_test.cpp
+  projection_threads_test.cpp
+  trail_test.cpp)

@@ -1,0 +1,1 @@
+ndrender_add_gtest(vector_tests vector_frame_writer_test.cpp)
