@@ -249,7 +249,8 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
     framing_options.threads = options.threads;
     const FrameRenderer renderer(scene, framing_options);
     FrameWorkspace workspace;
-    write_vector_frame(renderer, frame, workspace, target, *vector);  // atomic: temp file + rename
+    write_vector_frame(renderer.items(), frame, workspace.list, target,
+                       *vector);  // atomic: temp file + rename
     if (!o.quiet) {
       std::printf("wrote %s (frame %d, %d×%d px)\n", target.c_str(), frame, scene.image.width,
                   scene.image.height);

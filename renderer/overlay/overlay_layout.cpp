@@ -67,11 +67,11 @@ PixelRect clipped_box(double x0, double y0, double x1, double y1, int width, int
 
 class Layout {
  public:
-  Layout(const FrameRenderer& renderer, int frame, const FrameWorkspace& workspace)
-      : renderer_(renderer),
-        scene_(renderer.scene()),
+  Layout(const DrawList& list, int frame)
+      : items_(*list.items),
+        scene_(items_.scene()),
         frame_(frame),
-        workspace_(workspace),
+        list_(list),
         k_(scene_.overlay.pixel_scale),
         s_(overlay_font_size(scene_)),
         margin_(scene_.overlay.margin > 0 ? scene_.overlay.margin * k_ : 0.75 * s_),
@@ -174,7 +174,7 @@ class Layout {
     for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
       const SceneObject& object = scene_.objects[o];
       if (object.labels.empty()) continue;
-      const auto vertices = workspace_.geometry.vertices(static_cast<int>(o));
+      const auto vertices = list_.geometry.vertices(static_cast<int>(o));
       for (const VertexLabel& label : object.labels) {
         if (label.vertex >= vertices.size() || !vertices[label.vertex].visible) continue;
         const PixelPoint& p = vertices[label.vertex].point;
@@ -197,16 +197,16 @@ class Layout {
     const Eigen::MatrixXd view_rotation = camera.rotation.transpose() * world.rotation;
     const Eigen::VectorXd origin =
         camera.rotation.transpose() * (world.translation - camera.translation);
-    const auto centre = renderer_.chain().project(origin);
+    const auto centre = items_.chain().project(origin);
     if (!centre) return;
-    const Eigen::Vector2d c = renderer_.framing().pixel_from_image(centre->image);
+    const Eigen::Vector2d c = items_.framing().pixel_from_image(centre->image);
     constexpr double kStep = 1e-3;
     std::vector<Eigen::Vector2d> d(static_cast<std::size_t>(n), Eigen::Vector2d::Zero());
     double longest = 0;
     for (int i = 0; i < n; ++i) {
-      const auto tip = renderer_.chain().project(origin + kStep * view_rotation.col(i));
+      const auto tip = items_.chain().project(origin + kStep * view_rotation.col(i));
       if (!tip) continue;
-      d[i] = renderer_.framing().pixel_from_image(tip->image) - c;
+      d[i] = items_.framing().pixel_from_image(tip->image) - c;
       longest = std::max(longest, d[i].norm());
     }
     if (!(longest > 0) || !std::isfinite(longest)) return;
@@ -305,10 +305,10 @@ class Layout {
     }
   }
 
-  const FrameRenderer& renderer_;
+  const DrawItems& items_;
   const Scene& scene_;
   int frame_;
-  const FrameWorkspace& workspace_;
+  const DrawList& list_;
   double k_, s_, margin_;
   LinearRgb color_;
   TextMeasure measure_;
@@ -325,10 +325,9 @@ double overlay_font_size(const Scene& scene) {
   return k * std::max(11.0, shorter / 36.0);
 }
 
-std::vector<OverlayMark> overlay_marks(const FrameRenderer& renderer, int frame,
-                                       const FrameWorkspace& workspace) {
-  if (!renderer.scene().has_overlay()) return {};
-  return Layout(renderer, frame, workspace).marks();
+std::vector<OverlayMark> overlay_marks(const DrawList& list, int frame) {
+  if (!list.items->scene().has_overlay()) return {};
+  return Layout(list, frame).marks();
 }
 
 void draw_overlay_mark(cairo_t* cr, const OverlayMark& m) {

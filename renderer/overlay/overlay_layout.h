@@ -22,7 +22,7 @@
 //    bottom (3 significant
 //    digits), its label above.
 
-#include <ndrender/render/frame_renderer.h>
+#include <ndrender/raster/draw_list.h>
 
 #include <string>
 #include <vector>
@@ -47,10 +47,9 @@ struct OverlayMark {
   PixelRect box;                              // the pixels the mark may touch (clipped)
 };
 
-// The frame's marks, in drawing order. renderer.project(frame, workspace) must have run (labels
-// follow the projected vertices). Empty when the scene has no overlay.
-std::vector<OverlayMark> overlay_marks(const FrameRenderer& renderer, int frame,
-                                       const FrameWorkspace& workspace);
+// The frame's marks, in drawing order, for the frame's draw list `list` (labels follow its
+// projected vertices). Empty when the scene has no overlay.
+std::vector<OverlayMark> overlay_marks(const DrawList& list, int frame);
 
 // The mark's path on `cr`, filled or stroked with the current source (kColorBar: its own
 // gradient, for vector output; the rasteriser fills its rectangle and colours it per row).

@@ -108,8 +108,8 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
         options.resume && frame_is_complete(path, scene.image.width, scene.image.height);
     if (!done && vector) {
       // pose at t → view → projection chain → framing → the draw list, stroked by cairo
-      write_vector_frame(renderer, frame, slots[static_cast<std::size_t>(worker)].workspace, path,
-                         *vector);
+      write_vector_frame(renderer.items(), frame,
+                         slots[static_cast<std::size_t>(worker)].workspace.list, path, *vector);
     } else if (!done) {
       FrameSlot& slot = slots[static_cast<std::size_t>(worker)];
       // pose at t → view → projection chain → framing → rasteriser

@@ -216,9 +216,9 @@ std::vector<std::pair<double, double>> clip_polygon(const std::vector<PixelPoint
 }
 
 // Every drawn face of the frame, far to near by mean depth (ties in scene order).
-std::vector<VectorFace> vector_faces(const FrameRenderer& renderer, FrameWorkspace& workspace) {
-  const Scene& scene = renderer.scene();
-  const Framing& framing = renderer.framing();
+std::vector<VectorFace> vector_faces(const DrawItems& items, DrawList& list) {
+  const Scene& scene = items.scene();
+  const Framing& framing = items.framing();
   std::vector<VectorFace> faces;
   const double grow = 2.0;
   for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
@@ -228,20 +228,20 @@ std::vector<VectorFace> vector_faces(const FrameRenderer& renderer, FrameWorkspa
     style.opacity =
         std::clamp(style.opacity, 0.0f, 1.0f) * std::clamp(style.face_opacity, 0.0f, 1.0f);
     for (std::size_t f = 0; f < object.mesh.faces.size(); ++f) {
-      workspace.geometry.face(scene, renderer.chain(), framing, o, f, workspace.polygon_scratch,
-                              workspace.polygon_view, workspace.polygon_image, workspace.polygon);
-      if (workspace.polygon.size() < 3) continue;
+      list.geometry.face(scene, items.chain(), framing, o, f, list.polygon_scratch,
+                         list.polygon_view, list.polygon_image, list.polygon);
+      if (list.polygon.size() < 3) continue;
       double depth = 0;
       bool finite = true;
-      for (const PixelPoint& p : workspace.polygon) {
+      for (const PixelPoint& p : list.polygon) {
         depth += p.depth;
         finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
       }
       if (!finite) continue;
-      depth /= static_cast<double>(workspace.polygon.size());
+      depth /= static_cast<double>(list.polygon.size());
       VectorFace face;
       face.depth = depth;
-      face.path.polygon = clip_polygon(workspace.polygon, -grow, -grow, scene.image.width + grow,
+      face.path.polygon = clip_polygon(list.polygon, -grow, -grow, scene.image.width + grow,
                                        scene.image.height + grow);
       if (face.path.polygon.size() < 3) continue;
       const LinearRgb& base = object.face_colors.empty() ? style.face_color : object.face_colors[f];
@@ -288,14 +288,13 @@ void draw_overlay_marks(cairo_t* cr, const std::vector<OverlayMark>& marks) {
 
 }  // namespace
 
-std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
-                                     FrameWorkspace& workspace) {
-  const Scene& scene = renderer.scene();
-  const Rgba background = renderer.background();
-  renderer.project(frame, workspace);
+std::vector<VectorPath> vector_paths(const DrawItems& items, int frame, DrawList& list) {
+  const Scene& scene = items.scene();
+  const Rgba background = items.background();
+  items.build(frame, list);
   std::vector<VectorPath> paths;
   std::vector<Box> boxes;  // per path: where its strokes can paint
-  std::vector<VectorFace> faces = vector_faces(renderer, workspace);
+  std::vector<VectorFace> faces = vector_faces(items, list);
   std::size_t next_face = 0;
   // The faces farther than `depth` go before the next stroke; a face is never joined to others,
   // and no stroke after it joins a path before it (its box is the whole picture).
@@ -305,52 +304,50 @@ std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
       boxes.push_back({-1e300, -1e300, 1e300, 1e300});
     }
   };
-  renderer.for_each_stroke(
-      frame, workspace,
-      [&](FrameRenderer::StrokeKind kind, std::size_t index, const StrokeEnd& a, const StrokeEnd& b,
-          const CoverageProfile& profile) {
-        if (kind == FrameRenderer::StrokeKind::kItem && !faces.empty())
-          faces_beyond(workspace.draw_order[index].first);
-        // The rasteriser's stroke is the band |s| ≤ h (quality 0: never thinner than a pixel).
-        const double width = 2.0 * (profile.quality() == 0 ? std::max(profile.half_width(), 0.5f)
-                                                           : profile.half_width());
-        if (!(width > 0)) return;
-        const double grow = width + 1.0;
-        const auto s = clip_segment({a.x, a.y, b.x, b.y}, -grow, -grow, scene.image.width + grow,
-                                    scene.image.height + grow);
-        if (!s) return;
-        VectorPath candidate;
-        set_color(candidate, a.color, b.color, background);
-        if (candidate.alpha == 0) return;  // invisible (opacity 0, or faded out entirely)
-        candidate.width = width;
-        // Join the stroke to an earlier path of its colour and width when no path drawn since
-        // can touch it (their boxes, grown by their strokes' reach, do not meet its box): moving
-        // it back past paths it does not touch leaves the picture as it was.
-        const Box box = segment_box(*s, width);
-        const std::size_t oldest = paths.size() > kLookBack ? paths.size() - kLookBack : 0;
-        for (std::size_t i = paths.size(); i-- > oldest;) {
-          VectorPath& p = paths[i];
-          if (p.polygon.empty() && p.r == candidate.r && p.g == candidate.g && p.b == candidate.b &&
-              p.alpha == candidate.alpha && p.width == candidate.width) {
-            p.segments.push_back(*s);
-            boxes[i].include(box);
-            return;
-          }
-          if (boxes[i].meets(box)) break;
-        }
-        boxes.push_back(box);
-        candidate.segments.push_back(*s);
-        paths.push_back(std::move(candidate));
-      });
+  list.for_each_stroke([&](DrawList::StrokeKind kind, std::size_t index, const StrokeEnd& a,
+                           const StrokeEnd& b, const CoverageProfile& profile) {
+    if (kind == DrawList::StrokeKind::kItem && !faces.empty())
+      faces_beyond(list.draw_order[index].first);
+    // The rasteriser's stroke is the band |s| ≤ h (quality 0: never thinner than a pixel).
+    const double width = 2.0 * (profile.quality() == 0 ? std::max(profile.half_width(), 0.5f)
+                                                       : profile.half_width());
+    if (!(width > 0)) return;
+    const double grow = width + 1.0;
+    const auto s = clip_segment({a.x, a.y, b.x, b.y}, -grow, -grow, scene.image.width + grow,
+                                scene.image.height + grow);
+    if (!s) return;
+    VectorPath candidate;
+    set_color(candidate, a.color, b.color, background);
+    if (candidate.alpha == 0) return;  // invisible (opacity 0, or faded out entirely)
+    candidate.width = width;
+    // Join the stroke to an earlier path of its colour and width when no path drawn since
+    // can touch it (their boxes, grown by their strokes' reach, do not meet its box): moving
+    // it back past paths it does not touch leaves the picture as it was.
+    const Box box = segment_box(*s, width);
+    const std::size_t oldest = paths.size() > kLookBack ? paths.size() - kLookBack : 0;
+    for (std::size_t i = paths.size(); i-- > oldest;) {
+      VectorPath& p = paths[i];
+      if (p.polygon.empty() && p.r == candidate.r && p.g == candidate.g && p.b == candidate.b &&
+          p.alpha == candidate.alpha && p.width == candidate.width) {
+        p.segments.push_back(*s);
+        boxes[i].include(box);
+        return;
+      }
+      if (boxes[i].meets(box)) break;
+    }
+    boxes.push_back(box);
+    candidate.segments.push_back(*s);
+    paths.push_back(std::move(candidate));
+  });
   faces_beyond(-std::numeric_limits<double>::infinity());
   return paths;
 }
 
-void write_vector_frame(const FrameRenderer& renderer, int frame, FrameWorkspace& workspace,
-                        const fs::path& target, VectorFormat format) {
-  const std::vector<VectorPath> paths = vector_paths(renderer, frame, workspace);
-  const std::vector<OverlayMark> marks = overlay_marks(renderer, frame, workspace);
-  const Scene& scene = renderer.scene();
+void write_vector_frame(const DrawItems& items, int frame, DrawList& list, const fs::path& target,
+                        VectorFormat format) {
+  const std::vector<VectorPath> paths = vector_paths(items, frame, list);
+  const std::vector<OverlayMark> marks = overlay_marks(list, frame);
+  const Scene& scene = items.scene();
   AtomicFile file(target);
   std::string svg;
   StreamTarget stream{&file, format == VectorFormat::kSvg ? &svg : nullptr, nullptr};

@@ -1,6 +1,6 @@
 #pragma once
 // VectorFrameWriter: a frame as SVG or PDF line art, drawn by cairo's SVG and PDF surfaces from
-// the rasteriser's own draw list (FrameRenderer::for_each_stroke): the same projected strokes
+// the rasteriser's own draw list (raster/draw_list.h): the same projected strokes
 // (round caps; a dot is a stroke of length zero, which a round cap makes a disc), the same
 // depth-cued colours and opacity, in the same order (trail dots, then far → near), over the
 // background as one rectangle (none when the scene's background_alpha is 0: transparent).
@@ -39,7 +39,7 @@
 // surfaces), then written: the same frame gives the same bytes in either format.
 
 #include <ndrender/encode/image_writer.h>
-#include <ndrender/render/frame_renderer.h>
+#include <ndrender/raster/draw_list.h>
 
 #include <filesystem>
 #include <optional>
@@ -66,13 +66,13 @@ struct VectorPath {
   std::vector<std::pair<double, double>> polygon;
 };
 
-// The frame's draw list as paths, in drawing order (runs of equal colour and width joined).
-std::vector<VectorPath> vector_paths(const FrameRenderer& renderer, int frame,
-                                     FrameWorkspace& workspace);
+// Frame `frame`'s draw list (built into `list`, in depth order) as paths, in drawing order (runs
+// of equal colour and width joined).
+std::vector<VectorPath> vector_paths(const DrawItems& items, int frame, DrawList& list);
 
-// Draws frame `frame` into `target` as SVG or PDF. Throws OutputError naming `target` when the
-// file cannot be written; the target is then untouched.
-void write_vector_frame(const FrameRenderer& renderer, int frame, FrameWorkspace& workspace,
+// Draws frame `frame` into `target` as SVG or PDF (`list`: the draw list's storage). Throws
+// OutputError naming `target` when the file cannot be written; the target is then untouched.
+void write_vector_frame(const DrawItems& items, int frame, DrawList& list,
                         const std::filesystem::path& target, VectorFormat format);
 
 // Whether `path` is a vector frame that was written to the end: a regular file whose last bytes

@@ -103,8 +103,8 @@ std::vector<CairoPolygon> cairo_polygons(const FrameRenderer& renderer) {
   std::vector<ProjectedPoint> image;
   std::vector<PixelPoint> polygon;
   for (std::size_t f = 0; f < scene.objects[0].mesh.faces.size(); ++f) {
-    ws.geometry.face(scene, renderer.chain(), renderer.framing(), 0, f, scratch, view, image,
-                     polygon);
+    ws.list.geometry.face(scene, renderer.chain(), renderer.framing(), 0, f, scratch, view, image,
+                          polygon);
     if (polygon.size() < 3) continue;
     CairoPolygon p;
     const SceneObject& object = scene.objects[0];
@@ -128,7 +128,7 @@ void BM_Ndrender(benchmark::State& state, int index) {
   }
   state.counters["fps"] =
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["faces"] = double(ws.faces.size());
+  state.counters["faces"] = double(ws.list.faces.size());
   state.SetLabel(renderer.transmittance_color() ? "transmittance" : "A-buffer");
 }
 

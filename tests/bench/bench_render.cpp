@@ -123,7 +123,7 @@ void BM_Ndrender(benchmark::State& state, int index, bool png, int threads) {
     if (png) write_frame(fb, path, {});
     benchmark::DoNotOptimize(fb.row(0));
   }
-  set_counters(state, c, renderer.draw_count(ws));
+  set_counters(state, c, ws.list.size());
   // The pixels each frame restores to the background before drawing (framebuffer.h).
   state.counters["restored_px"] = double(fb.dirty_pixels());
 }

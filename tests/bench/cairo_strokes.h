@@ -49,7 +49,7 @@ inline std::vector<CairoStroke> cairo_strokes(const FrameRenderer& renderer, int
         for (int k = 0; k <= frame; k += every) {
           FrameWorkspace past;
           renderer.project(k, past);
-          const PixelVertex& p = past.geometry.vertices(o)[v];
+          const PixelVertex& p = past.list.geometry.vertices(o)[v];
           if (!p.visible) continue;
           CairoStroke s{p.point.x, p.point.y, p.point.x, p.point.y, 0,
                         0,         0,         0,         0,         trail.dot_radius_px};
@@ -67,14 +67,14 @@ inline std::vector<CairoStroke> cairo_strokes(const FrameRenderer& renderer, int
   }
   offsets.push_back(total);
   std::vector<double> scratch;
-  for (const auto& [key, item] : ws.draw_order) {
+  for (const auto& [key, item] : ws.list.draw_order) {
     const int o =
         static_cast<int>(std::upper_bound(offsets.begin(), offsets.end(), item) - offsets.begin()) -
         1;
     const SceneObject& object = scene.objects[o];
     const std::size_t local = item - offsets[o];
     if (local < object.mesh.edges.size()) {
-      const auto seg = ws.geometry.edge(scene, renderer.chain(), framing, o, local, scratch);
+      const auto seg = ws.list.geometry.edge(scene, renderer.chain(), framing, o, local, scratch);
       if (!seg) continue;
       CairoStroke s{seg->a.x, seg->a.y, seg->b.x, seg->b.y, 0, 0, 0, 0, object.style.edge_width_px,
                     0};
@@ -82,7 +82,7 @@ inline std::vector<CairoStroke> cairo_strokes(const FrameRenderer& renderer, int
                                  framing.depth_fraction(0.5 * (seg->a.depth + seg->b.depth))));
       out.push_back(s);
     } else {
-      const PixelPoint& p = ws.geometry.vertices(o)[local - object.mesh.edges.size()].point;
+      const PixelPoint& p = ws.list.geometry.vertices(o)[local - object.mesh.edges.size()].point;
       CairoStroke s{p.x, p.y, p.x, p.y, 0, 0, 0, 0, 0, object.style.vertex_radius_px};
       colour(s, depth_cued_color(object.style.vertex_color, object.style,
                                  framing.depth_fraction(p.depth)));

@@ -84,8 +84,8 @@ TEST(VectorCrossCheck, SvgAndPdfCoverTheRasterisersPixels) {
     fs::create_directories(dir);
     const fs::path raster = dir / "raster.png", svg = dir / "frame.svg", pdf = dir / "frame.pdf";
     write_frame(framebuffer, raster, {});
-    write_vector_frame(renderer, c.frame, workspace, svg, VectorFormat::kSvg);
-    write_vector_frame(renderer, c.frame, workspace, pdf, VectorFormat::kPdf);
+    write_vector_frame(renderer.items(), c.frame, workspace.list, svg, VectorFormat::kSvg);
+    write_vector_frame(renderer.items(), c.frame, workspace.list, pdf, VectorFormat::kPdf);
     const std::string w = std::to_string(scene.image.width), h = std::to_string(scene.image.height);
     run(std::string(NDRENDER_RSVG_CONVERT) + " -w " + w + " -h " + h + " -o '" +
         (dir / "svg.png").string() + "' '" + svg.string() + "'");
@@ -173,8 +173,8 @@ TEST(VectorCrossCheck, OverlayTextCoversTheSamePixels) {
     fs::create_directories(dir);
     const fs::path raster = dir / "raster.png", svg = dir / "frame.svg", pdf = dir / "frame.pdf";
     write_frame(framebuffer, raster, {});
-    write_vector_frame(renderer, frame, workspace, svg, VectorFormat::kSvg);
-    write_vector_frame(renderer, frame, workspace, pdf, VectorFormat::kPdf);
+    write_vector_frame(renderer.items(), frame, workspace.list, svg, VectorFormat::kSvg);
+    write_vector_frame(renderer.items(), frame, workspace.list, pdf, VectorFormat::kPdf);
     run(std::string(NDRENDER_RSVG_CONVERT) + " -w 480 -h 360 -o '" + (dir / "svg.png").string() +
         "' '" + svg.string() + "'");
     run(std::string(NDRENDER_PDFTOPPM) + " -png -singlefile -scale-to-x 480 -scale-to-y 360 '" +

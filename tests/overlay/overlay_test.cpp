@@ -125,7 +125,7 @@ TEST(Overlay, CounterFollowsTheFrame) {
   const FrameRenderer renderer(s);
   FrameWorkspace workspace;
   renderer.project(7, workspace);
-  const auto marks = overlay_marks(renderer, 7, workspace);
+  const auto marks = overlay_marks(workspace.list, 7);
   ASSERT_EQ(marks.size(), 1u);
   EXPECT_EQ(marks[0].text, "7/20 {t} 0.23");  // 7 / 30 fps
 }
@@ -137,9 +137,9 @@ TEST(Overlay, LabelsFollowTheirVertex) {
   for (const int frame : {0}) {
     FrameWorkspace workspace;
     renderer.project(frame, workspace);
-    const PixelVertex& v = workspace.geometry.vertices(0)[5];
+    const PixelVertex& v = workspace.list.geometry.vertices(0)[5];
     ASSERT_TRUE(v.visible);
-    const auto marks = overlay_marks(renderer, frame, workspace);
+    const auto marks = overlay_marks(workspace.list, frame);
     ASSERT_EQ(marks.size(), 2u);  // the halo, then the text
     EXPECT_EQ(marks[0].kind, OverlayMark::kTextHalo);
     EXPECT_EQ(marks[1].text, "V5");
@@ -154,7 +154,7 @@ TEST(Overlay, LabelsFollowTheirVertex) {
   plain.objects[0].labels.clear();
   FrameWorkspace workspace;
   renderer.project(0, workspace);
-  const PixelVertex& v = workspace.geometry.vertices(0)[5];
+  const PixelVertex& v = workspace.list.geometry.vertices(0)[5];
   const Difference d = difference(render(plain, 0), render(s, 0));
   ASSERT_GT(d.count, 20);
   EXPECT_GE(d.x0, v.point.x - 1);
@@ -173,7 +173,7 @@ TEST(Overlay, AxisGlyphFollowsTheObjectsAxes) {
   const FrameRenderer renderer(s);
   FrameWorkspace workspace;
   renderer.project(0, workspace);
-  const auto marks = overlay_marks(renderer, 0, workspace);
+  const auto marks = overlay_marks(workspace.list, 0);
   ASSERT_GE(marks.size(), 1u);
   ASSERT_EQ(marks[0].kind, OverlayMark::kLines);
   ASSERT_EQ(marks[0].segments.size(), 4u);
@@ -204,7 +204,7 @@ TEST(Overlay, ColorBarShowsTheMapLowAtTheBottom) {
   const FrameRenderer renderer(s);
   FrameWorkspace workspace;
   renderer.project(0, workspace);
-  const auto marks = overlay_marks(renderer, 0, workspace);
+  const auto marks = overlay_marks(workspace.list, 0);
   const auto bar = std::find_if(marks.begin(), marks.end(), [](const OverlayMark& m) {
     return m.kind == OverlayMark::kColorBar;
   });
@@ -244,7 +244,7 @@ TEST(Overlay, PixelScaleScalesTheLayout) {
   const FrameRenderer r1(s), r3(big);
   r1.project(0, w1);
   r3.project(0, w3);
-  const auto a = overlay_marks(r1, 0, w1), b = overlay_marks(r3, 0, w3);
+  const auto a = overlay_marks(w1.list, 0), b = overlay_marks(w3.list, 0);
   ASSERT_EQ(a.size(), 1u);
   ASSERT_EQ(b.size(), 1u);
   EXPECT_NEAR(b[0].size, 3 * a[0].size, 1e-9);
@@ -274,8 +274,10 @@ TEST(Overlay, VectorFramesHoldTheText) {
     const FrameRenderer renderer(*s);
     FrameWorkspace workspace;
     const std::string stem = s == &plain ? "plain" : "titled";
-    write_vector_frame(renderer, 0, workspace, dir / (stem + ".svg"), VectorFormat::kSvg);
-    write_vector_frame(renderer, 0, workspace, dir / (stem + ".pdf"), VectorFormat::kPdf);
+    write_vector_frame(renderer.items(), 0, workspace.list, dir / (stem + ".svg"),
+                       VectorFormat::kSvg);
+    write_vector_frame(renderer.items(), 0, workspace.list, dir / (stem + ".pdf"),
+                       VectorFormat::kPdf);
   }
   // SVG: cairo 1.16 writes glyph outlines as <symbol id="glyph…"> and places each with <use>:
   // "Tesseract" has 9 glyphs, 7 different ones; cairo adds the font's .notdef box as glyph 0.

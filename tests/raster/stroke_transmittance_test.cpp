@@ -1,6 +1,6 @@
 // Strokes of one straight colour (raster/stroke_transmittance.h): when the path is taken, and that
 // it draws the picture of the ordered path ("over", far to near) within float rounding; and the
-// rasteriser's passes (FrameRenderer::kPreparedLimit strokes at a time), which keep every pixel's
+// rasteriser's passes (TileScheduler::kPassStrokes strokes at a time), which keep every pixel's
 // drawing order.
 #include <gtest/gtest.h>
 #include <ndrender/raster/line_rasterizer.h>
@@ -52,8 +52,8 @@ StrokePictures render_fast_and_ordered(const Scene& scene, int frame, bool with_
   FrameWorkspace w1, w2;
   fast.render(frame, w1, p.fast, with_depth, threads);
   ordered.render(frame, w2, p.ordered, with_depth, threads);
-  p.fast_hidden = w1.strokes_hidden;
-  p.ordered_hidden = w2.strokes_hidden;
+  p.fast_hidden = w1.raster.bins.strokes_hidden;
+  p.ordered_hidden = w2.raster.bins.strokes_hidden;
   return p;
 }
 
@@ -318,7 +318,7 @@ TEST(StrokeTransmittance, TransmittanceCarriedThroughPassesMatchesTheOrderedPict
   // rounding long before its last stroke (so strokes are skipped), the picture must still be the
   // ordered path's: within 10⁻³ (a quarter of an 8-bit step; the worst-case bound is loose for
   // 10⁴ layers a pixel, and a pass lost or composited twice would differ by far more).
-  static_assert(16 * (1u << 15) == 4 * FrameRenderer::kPreparedLimit);
+  static_assert(16 * (1u << 15) == 4 * TileScheduler::kPassStrokes);
   const StrokePictures p = render_fast_and_ordered(faded_cube(16, 600, 400, 0.3f), 1, false, 2);
   const float worst = max_difference(p.fast, p.ordered);
   std::printf("16-cube over six tiles: worst channel difference %.3g, %zu strokes skipped\n", worst,
@@ -341,13 +341,13 @@ TEST(FrameRenderer, DealtDrawListHoldsEveryItemOnce) {
   ASSERT_TRUE(renderer.stroke_transmittance_color().has_value());
   FrameWorkspace workspace;
   renderer.project(0, workspace, FrameRenderer::DrawOrder::kAny);
-  ASSERT_TRUE(workspace.scene_order);
-  const std::size_t count = renderer.draw_count(workspace);
+  ASSERT_TRUE(workspace.list.scene_order);
+  const std::size_t count = workspace.list.size();
   ASSERT_EQ(count, 16u * (1u << 15) + (1u << 16));
   std::vector<char> seen(count, 0);
   std::size_t moved = 0;
   for (std::size_t pos = 0; pos < count; ++pos) {
-    const std::uint32_t item = renderer.draw_item(workspace, pos);
+    const std::uint32_t item = workspace.list.item(pos);
     ASSERT_LT(item, count);
     ASSERT_EQ(seen[item]++, 0) << "item " << item << " at position " << pos;
     moved += item != pos;
@@ -356,15 +356,14 @@ TEST(FrameRenderer, DealtDrawListHoldsEveryItemOnce) {
 }
 
 // Every stroke of the draw list drawn whole over one framebuffer, in order: the picture the tiles
-// and passes must reproduce (frame_renderer.h).
+// and passes must reproduce (tile_scheduler.h).
 Framebuffer drawn_in_order(const FrameRenderer& renderer, int frame) {
   FrameWorkspace workspace;
   Framebuffer fb(renderer.scene().image.width, renderer.scene().image.height, false,
                  renderer.background());
   renderer.project(frame, workspace);
-  renderer.for_each_stroke(
-      frame, workspace,
-      [&](FrameRenderer::StrokeKind, std::size_t, const StrokeEnd& a, const StrokeEnd& b,
+  workspace.list.for_each_stroke(
+      [&](DrawList::StrokeKind, std::size_t, const StrokeEnd& a, const StrokeEnd& b,
           const CoverageProfile& profile) { draw_stroke(fb, profile, a, b); });
   return fb;
 }
@@ -374,7 +373,7 @@ TEST(FrameRenderer, PassesOfStrokesKeepEveryPixelsDrawingOrder) {
   // depth), more than kPreparedLimit, so the frame is binned and drawn in ten passes — on one
   // thread and on two (where each pass is binned by two workers). One tile (96 × 64 px), so the
   // tile's clip is the whole picture, as draw_stroke's: the pixels must agree to the bit.
-  static_assert(FrameRenderer::kPreparedLimit < 17 * (1u << 16));
+  static_assert(TileScheduler::kPassStrokes < 17 * (1u << 16));
   Scene scene = empty_scene(17, 96, 64, 1.3, 3.0);
   SceneObject cube = turning_hypercube(17, 2, 0.7);
   cube.style.opacity = 0.02f;

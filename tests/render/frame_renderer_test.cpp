@@ -55,7 +55,7 @@ TEST(FrameRenderer, KnownPointLandsOnKnownPixel) {
   const FrameRenderer renderer(scene);
   FrameWorkspace workspace;
   renderer.project(0, workspace);
-  const PixelPoint p = workspace.geometry.vertices(0)[0].point;
+  const PixelPoint p = workspace.list.geometry.vertices(0)[0].point;
   EXPECT_NEAR(p.x, 130.5, 1e-9);
   EXPECT_NEAR(p.y, 40.5, 1e-9);
 }
@@ -70,7 +70,7 @@ TEST(FrameRenderer, FitKeepsEveryVertexInsideOverTheWholeAnimation) {
   FrameWorkspace workspace;
   for (int f = 0; f < 24; ++f) {
     renderer.project(f, workspace);
-    for (const PixelVertex& v : workspace.geometry.vertices(0)) {
+    for (const PixelVertex& v : workspace.list.geometry.vertices(0)) {
       ASSERT_TRUE(v.visible);
       min_x = std::min(min_x, v.point.x), max_x = std::max(max_x, v.point.x);
       min_y = std::min(min_y, v.point.y), max_y = std::max(max_y, v.point.y);
@@ -194,8 +194,8 @@ TEST(FrameRenderer, PassesBinnedWhileTheOnesBeforeAreDrawnDoNotDependOnThreads) 
   // transmittance and opaque blocks from pass to pass, and binning skipping strokes that only
   // touch blocks opaque two passes before: the same floats on one thread and on two, and on two
   // again in the same workspace.
-  static_assert(5 * FrameRenderer::kPreparedLimit > 16 * (1u << 15) + (1u << 16));
-  static_assert(4 * FrameRenderer::kPreparedLimit < 16 * (1u << 15) + (1u << 16));
+  static_assert(5 * TileScheduler::kPassStrokes > 16 * (1u << 15) + (1u << 16));
+  static_assert(4 * TileScheduler::kPassStrokes < 16 * (1u << 15) + (1u << 16));
   Scene scene = test::empty_scene(16, 600, 400, 1.3, 3.0);
   SceneObject cube = test::turning_hypercube(16, 2, 0.7);
   cube.style.opacity = 0.02f;

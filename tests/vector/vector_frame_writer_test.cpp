@@ -42,14 +42,15 @@ TEST(VectorFrameWriter, SvgIsInPixelsWithOneRectangleAndEveryStroke) {
   const FrameRenderer renderer(scene);
   FrameWorkspace workspace;
   const fs::path svg = out_dir() / "cube.svg";
-  write_vector_frame(renderer, 3, workspace, svg, VectorFormat::kSvg);
+  write_vector_frame(renderer.items(), 3, workspace.list, svg, VectorFormat::kSvg);
   const std::string text = read_all(svg);
   EXPECT_NE(text.find("width=\"160px\" height=\"120px\""), std::string::npos)
       << text.substr(0, 300);
   EXPECT_EQ(count(text, "<rect"), 1u);  // the opaque background
   // Every edge (32) and every vertex dot (16) of the 4-cube is one "M … L …" in some path.
   std::size_t strokes = 0;
-  for (const VectorPath& p : vector_paths(renderer, 3, workspace)) strokes += p.segments.size();
+  for (const VectorPath& p : vector_paths(renderer.items(), 3, workspace.list))
+    strokes += p.segments.size();
   EXPECT_EQ(strokes, 48u);
   EXPECT_EQ(count(text, "M "), 48u);
   EXPECT_TRUE(vector_frame_is_complete(svg, VectorFormat::kSvg));
@@ -66,7 +67,7 @@ TEST(VectorFrameWriter, FacesAreFilledPolygonsWithTheirAlpha) {
   scene.objects[0].style.depth_cue = DepthCue::kNone;
   const FrameRenderer renderer(scene);
   FrameWorkspace workspace;
-  const std::vector<VectorPath> paths = vector_paths(renderer, 3, workspace);
+  const std::vector<VectorPath> paths = vector_paths(renderer.items(), 3, workspace.list);
   std::size_t faces = 0, strokes = 0;
   for (const VectorPath& p : paths) {
     if (!p.polygon.empty()) {
@@ -80,7 +81,7 @@ TEST(VectorFrameWriter, FacesAreFilledPolygonsWithTheirAlpha) {
   EXPECT_EQ(faces, 24u);
   EXPECT_EQ(strokes, 48u);
   const fs::path svg = out_dir() / "cube_faces.svg";
-  write_vector_frame(renderer, 3, workspace, svg, VectorFormat::kSvg);
+  write_vector_frame(renderer.items(), 3, workspace.list, svg, VectorFormat::kSvg);
   EXPECT_EQ(count(read_all(svg), "fill-opacity:0.301961"), 24u);
 }
 
@@ -91,7 +92,7 @@ TEST(VectorFrameWriter, TransparentBackgroundHasNoRectangle) {
   const FrameRenderer renderer(scene);
   FrameWorkspace workspace;
   const fs::path svg = out_dir() / "transparent.svg";
-  write_vector_frame(renderer, 0, workspace, svg, VectorFormat::kSvg);
+  write_vector_frame(renderer.items(), 0, workspace.list, svg, VectorFormat::kSvg);
   EXPECT_EQ(count(read_all(svg), "<rect"), 0u);
 }
 
@@ -101,7 +102,7 @@ TEST(VectorFrameWriter, JoinsRunsOfEqualStrokesIntoPaths) {
   const Scene scene = load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/hypercube_8d.json");
   const FrameRenderer renderer(scene);
   FrameWorkspace workspace;
-  const auto paths = vector_paths(renderer, 30, workspace);
+  const auto paths = vector_paths(renderer.items(), 30, workspace.list);
   std::size_t strokes = 0;
   for (const VectorPath& p : paths) strokes += p.segments.size();
   EXPECT_EQ(strokes, 1280u);
@@ -114,8 +115,8 @@ TEST(VectorFrameWriter, PdfIsCompleteAndReproducible) {
   const FrameRenderer renderer(scene);
   FrameWorkspace workspace;
   const fs::path a = out_dir() / "a.pdf", b = out_dir() / "b.pdf";
-  write_vector_frame(renderer, 2, workspace, a, VectorFormat::kPdf);
-  write_vector_frame(renderer, 2, workspace, b, VectorFormat::kPdf);
+  write_vector_frame(renderer.items(), 2, workspace.list, a, VectorFormat::kPdf);
+  write_vector_frame(renderer.items(), 2, workspace.list, b, VectorFormat::kPdf);
   const std::string text = read_all(a);
   EXPECT_EQ(text.rfind("%PDF-", 0), 0u);
   EXPECT_NE(text.find("/MediaBox [ 0 0 160 120 ]"), std::string::npos);
@@ -134,7 +135,8 @@ TEST(VectorFrameWriter, FailedWriteLeavesNoFile) {
   const FrameRenderer renderer(scene);
   FrameWorkspace workspace;
   const fs::path target = out_dir() / "no-such-folder" / "frame.svg";
-  EXPECT_THROW(write_vector_frame(renderer, 0, workspace, target, VectorFormat::kSvg), Error);
+  EXPECT_THROW(write_vector_frame(renderer.items(), 0, workspace.list, target, VectorFormat::kSvg),
+               Error);
   EXPECT_FALSE(fs::exists(target));
 }
 

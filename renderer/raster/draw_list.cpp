@@ -1,0 +1,197 @@
+#include <ndrender/core/error.h>
+#include <ndrender/raster/depth_cue.h>
+#include <ndrender/raster/draw_list.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <utility>
+
+namespace ndr {
+
+namespace {
+StrokeEnd stroke_end(const PixelPoint& p, const Rgba& color) {
+  return {p.x, p.y, color, static_cast<float>(p.depth)};
+}
+}  // namespace
+
+DrawItems::DrawItems(const Scene& scene, const FramingOptions& framing_options, bool order_free)
+    : scene_(scene),
+      chain_(scene.camera, scene.dim),
+      framing_(fit_framing(scene, chain_, framing_options)),
+      trails_(scene, chain_, framing_),
+      order_free_(order_free) {
+  const int quality = scene.image.antialias;
+  std::uint64_t items = 0;
+  for (const SceneObject& object : scene.objects) {
+    ObjectProfiles p{CoverageProfile(0.5f * object.style.edge_width_px, quality),
+                     CoverageProfile(object.style.vertex_radius_px, quality),
+                     {},
+                     {},
+                     {}};
+    for (const Trail& trail : object.trails) p.trails.emplace_back(trail.dot_radius_px, quality);
+    if (!object.vertex_radii_px.empty()) {
+      // Radii come in steps of kVertexRadiusStep up to 64 px: at most 257 profiles.
+      std::map<long, std::uint16_t> index_of_step;
+      p.vertex_size_of.reserve(object.vertex_radii_px.size());
+      for (const float r : object.vertex_radii_px) {
+        const long step = std::lround(r / SceneObject::kVertexRadiusStep);
+        auto [it, added] =
+            index_of_step.try_emplace(step, static_cast<std::uint16_t>(p.vertex_sizes.size()));
+        if (added) p.vertex_sizes.emplace_back(r, quality);
+        p.vertex_size_of.push_back(it->second);
+      }
+    }
+    profiles_.push_back(std::move(p));
+    item_offsets_.push_back(static_cast<std::uint32_t>(items));
+    items += object.mesh.edges.size() + static_cast<std::uint64_t>(object.mesh.vertices.cols());
+  }
+  drawable_first_.push_back(0);
+  for (const SceneObject& object : scene.objects) {
+    drawable_first_.push_back(
+        drawable_first_.back() + object.mesh.edges.size() +
+        (object.draws_dots() ? static_cast<std::size_t>(object.mesh.vertices.cols()) : 0));
+  }
+  if (items > std::numeric_limits<std::uint32_t>::max()) {
+    throw InputError(
+        "scene '" + scene.name + "': " + std::to_string(items) +
+        " edges and vertices are more than one frame can draw (the limit is 2^32 − 1)");
+  }
+  item_offsets_.push_back(static_cast<std::uint32_t>(items));
+  if (drawable_first_.back() > kDealLimit) {
+    deal_blocks_ = drawable_first_.back() / kDealBlock;
+    deal_step_ = std::max<std::size_t>(1, deal_blocks_ / (kDealLimit / kDealBlock));
+    while (std::gcd(deal_step_, deal_blocks_) != 1) ++deal_step_;
+  }
+}
+
+Rgba DrawItems::background() const {
+  const ImageSettings& im = scene_.image;
+  return premultiplied(im.background, std::clamp(im.background_alpha, 0.0f, 1.0f));
+}
+
+void DrawItems::build(int frame, DrawList& list, DrawOrder order, int threads) const {
+  list.items = this;
+  list.geometry.compute(scene_, chain_, framing_, frame, threads);  // times are in frames
+  collect_faces(list);
+  collect_draw_order(list, order == DrawOrder::kDepth || !order_free_ || !list.faces.empty());
+  collect_trail_dots(frame, list);
+}
+
+void DrawItems::collect_faces(DrawList& list) const {
+  list.faces.clear();
+  list.face_order.clear();
+  list.face_sides.clear();
+  std::uint32_t order = 0;
+  for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
+    const SceneObject& object = scene_.objects[o];
+    const std::size_t count = object.mesh.faces.size();
+    if (!object.draws_faces()) continue;
+    ObjectStyle style = object.style;
+    style.opacity =
+        std::clamp(style.opacity, 0.0f, 1.0f) * std::clamp(style.face_opacity, 0.0f, 1.0f);
+    Rgba near_color = depth_cued_color(style.face_color, style, 0.0f);
+    Rgba far_color = depth_cued_color(style.face_color, style, 1.0f);
+    for (std::size_t f = 0; f < count; ++f, ++order) {
+      if (!object.face_colors.empty()) {
+        near_color = depth_cued_color(object.face_colors[f], style, 0.0f);
+        far_color = depth_cued_color(object.face_colors[f], style, 1.0f);
+      }
+      list.geometry.face(scene_, chain_, framing_, o, f, list.polygon_scratch, list.polygon_view,
+                         list.polygon_image, list.polygon);
+      const auto face = prepare_face(list.polygon, scene_.image.width, scene_.image.height,
+                                     framing_, near_color, far_color, list.face_sides);
+      if (!face) continue;
+      list.faces.push_back(*face);
+      list.face_order.push_back(order);
+    }
+  }
+}
+
+void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
+  auto& order = list.draw_order;
+  order.clear();
+  // In scene order the list is implicit (draw_item): items with nothing in front of the eyes
+  // are left out when they are drawn (item_stroke).
+  list.scene_order = !sort;
+  if (!sort) return;
+  const FrameGeometry& geometry = list.geometry;
+  for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
+    const SceneObject& object = scene_.objects[o];
+    const std::uint32_t first = item_offsets_[o];
+    for (std::size_t e = 0; e < object.mesh.edges.size(); ++e) {
+      if (const auto s = geometry.edge(scene_, chain_, framing_, o, e, list.scratch)) {
+        order.emplace_back(static_cast<float>(0.5 * (s->a.depth + s->b.depth)),
+                           first + static_cast<std::uint32_t>(e));
+      }
+    }
+    if (object.draws_dots()) {
+      const auto vertices = geometry.vertices(o);
+      const auto vertex_first = first + static_cast<std::uint32_t>(object.mesh.edges.size());
+      for (std::size_t v = 0; v < vertices.size(); ++v) {
+        if (vertices[v].visible) {
+          order.emplace_back(static_cast<float>(vertices[v].point.depth),
+                             vertex_first + static_cast<std::uint32_t>(v));
+        }
+      }
+    }
+  }
+  // Far to near; equal depths in scene order, so the order is a function of the frame alone.
+  std::sort(order.begin(), order.end(), [](const auto& p, const auto& q) {
+    return p.first > q.first || (p.first == q.first && p.second < q.second);
+  });
+}
+
+void DrawItems::collect_trail_dots(int frame, DrawList& list) const {
+  list.trail_dots.clear();
+  for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
+    const SceneObject& object = scene_.objects[o];
+    for (int t = 0; t < static_cast<int>(object.trails.size()); ++t) {
+      const Trail& trail = object.trails[t];
+      if (trail.dot_radius_px <= 0) continue;
+      const Rgba color = premultiplied(trail.color, std::clamp(object.style.opacity, 0.0f, 1.0f));
+      trails_.for_each_dot(scene_, o, t, frame, [&](const PixelPoint& p) {
+        list.trail_dots.push_back({stroke_end(p, color), &profiles_[o].trails[t]});
+      });
+    }
+  }
+}
+
+std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
+    std::uint32_t item, const DrawList& list, std::vector<double>& scratch,
+    const CoverageProfile*& profile) const {
+  // The object owning the item: the last offset ≤ item (few objects, so a short search).
+  const int o =
+      static_cast<int>(std::upper_bound(item_offsets_.begin(), item_offsets_.end(), item) -
+                       item_offsets_.begin()) -
+      1;
+  const SceneObject& object = scene_.objects[o];
+  const ObjectStyle& style = object.style;
+  const std::size_t local = item - item_offsets_[o];
+  if (local < object.mesh.edges.size()) {
+    const auto s = list.geometry.edge(scene_, chain_, framing_, o, local, scratch);
+    if (!s) return std::nullopt;
+    profile = &profiles_[o].edge;
+    const LinearRgb& color =
+        object.edge_colors.empty() ? style.edge_color : object.edge_colors[local];
+    return std::pair{
+        stroke_end(s->a, depth_cued_color(color, style, framing_.depth_fraction(s->a.depth))),
+        stroke_end(s->b, depth_cued_color(color, style, framing_.depth_fraction(s->b.depth)))};
+  }
+  const std::size_t v = local - object.mesh.edges.size();
+  const PixelVertex& vertex = list.geometry.vertices(o)[v];
+  if (!vertex.visible) return std::nullopt;
+  const PixelPoint& p = vertex.point;
+  const ObjectProfiles& profiles = profiles_[o];
+  profile = profiles.vertex_size_of.empty() ? &profiles.vertex
+                                            : &profiles.vertex_sizes[profiles.vertex_size_of[v]];
+  const LinearRgb& color =
+      object.vertex_colors.empty() ? style.vertex_color : object.vertex_colors[v];
+  const StrokeEnd dot =
+      stroke_end(p, depth_cued_color(color, style, framing_.depth_fraction(p.depth)));
+  return std::pair{dot, dot};
+}
+
+}  // namespace ndr

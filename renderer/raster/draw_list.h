@@ -1,0 +1,197 @@
+#pragma once
+// DrawList: one frame of the scene as the things to draw, in drawing order, each projected to
+// pixels with its colour and its coverage profile:
+//
+//   trail dots (oldest first)  →  edges and vertex dots (far to near)  ·  faces (with the strokes)
+//
+// The rasteriser (frame_rasterizer.h), the vector writer (vector/vector_frame_writer.h) and the
+// overlay (overlay/overlay_layout.h) all read this one list, so PNG, EXR, SVG and PDF draw the
+// same strokes in the same order, and labels sit on the vertices the strokes end at.
+//
+// DrawItems is what is fixed for the whole animation: the projection chain (eqs. 14-15), the
+// framing (one scale and centre for every frame), the trail paths, each object's coverage
+// profiles, and the numbering of the draw items (an object's edges, then its vertices).
+// DrawItems::build(frame, list) then fills a DrawList, per frame:
+//
+//   poses at t = frame → view_from_object → image2_from_view → pixel_from_image   (FrameGeometry)
+//   → faces, clipped and prepared (face_rasterizer.h) → the drawing order → the trail dots
+//
+// Drawing order: trails first (the path lies under the object), then every edge and vertex dot of
+// every object in one order, farthest first by depth (edge: the mean of its two ends), ties in
+// scene order — so nearer strokes are composited over farther ones. The order depends only on the
+// frame, never on threads: frames are reproducible bit for bit. When the order does not change
+// the picture (DrawOrder::kAny: strokes of one straight colour and no face in the frame,
+// stroke_transmittance.h), the list is left in scene order, implicitly (no sort, no storage); a
+// list of more than kDealLimit items is then dealt out in blocks (dealt_position), so that every
+// part of the list a rasteriser's pass takes spreads over the whole object.
+//
+// Items are projected when they are read (stroke()): only the vertices are stored, so a 20-cube's
+// ten million edges cost nothing per frame beyond the mesh itself (frame_geometry.h). Items with
+// nothing in front of the eyes are left out of the drawing.
+
+#include <ndrender/projection/frame_geometry.h>
+#include <ndrender/projection/framing.h>
+#include <ndrender/projection/projection_chain.h>
+#include <ndrender/projection/trail.h>
+#include <ndrender/raster/coverage_profile.h>
+#include <ndrender/raster/face_rasterizer.h>
+#include <ndrender/raster/line_rasterizer.h>
+#include <ndrender/scene/scene.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace ndr {
+
+class DrawItems;
+
+// One trail dot of the frame being drawn.
+struct TrailDot {
+  StrokeEnd centre;
+  const CoverageProfile* profile = nullptr;
+};
+
+// One frame's draw list; its storage is reused from frame to frame (one per worker thread).
+struct DrawList {
+  const DrawItems* items = nullptr;  // the DrawItems that built it
+  FrameGeometry geometry;
+  // (depth key, item), sorted far → near; empty when `scene_order`.
+  std::vector<std::pair<float, std::uint32_t>> draw_order;
+  // Every drawable item in scene order (dealt out, see above) instead of draw_order.
+  bool scene_order = false;
+  std::vector<TrailDot> trail_dots;  // oldest first
+  // Faces ready to fill, with their sides and tie-break order ((object, face) in scene order).
+  std::vector<PreparedFace> faces;
+  std::vector<std::uint32_t> face_order;
+  std::vector<FaceSide> face_sides;
+  // Scratch for the projection of edges that cross an eye's near plane (stroke()) and of faces.
+  std::vector<double> scratch;
+  std::vector<PixelPoint> polygon;
+  std::vector<ProjectedPoint> polygon_image;
+  std::vector<double> polygon_view, polygon_scratch;
+
+  // The number of strokes in the drawing order (not counting trail dots), and the item at
+  // position `pos` (draw_order's, or in scene order every edge and every vertex with a dot,
+  // object by object).
+  std::size_t size() const;
+  std::uint32_t item(std::size_t pos) const;
+  // Position `pos` as a stroke: its ends and its profile; nullopt if nothing of it is in front
+  // of the eyes. `scratch`: for edges that cross an eye's near plane (one per thread).
+  std::optional<std::pair<StrokeEnd, StrokeEnd>> stroke(std::size_t pos,
+                                                        std::vector<double>& scratch,
+                                                        const CoverageProfile*& profile) const;
+
+  // The list in drawing order, as fn(kind, index, a, b, profile): every trail dot (index into
+  // trail_dots), then every stroke (index: its position), with its ends (a == b for a dot) and
+  // its profile. Items with nothing in front of the eyes are left out.
+  enum class StrokeKind { kTrailDot, kItem };
+  template <class Fn>
+  void for_each_stroke(Fn&& fn);
+};
+
+class DrawItems {
+ public:
+  // The list in drawing order (kDepth), or in any order that gives the same picture (kAny: scene
+  // order when `order_free` was given and the frame has no face).
+  enum class DrawOrder { kDepth, kAny };
+
+  // `order_free`: the picture does not depend on the order of the strokes (one straight colour,
+  // stroke_transmittance.h), so DrawOrder::kAny may leave them in scene order.
+  DrawItems(const Scene& scene, const FramingOptions& framing_options, bool order_free);
+
+  const Scene& scene() const { return scene_; }
+  const ProjectionChain& chain() const { return chain_; }
+  const Framing& framing() const { return framing_; }
+  // The scene's background, premultiplied.
+  Rgba background() const;
+  // Every drawable item: the length of the draw list in scene order.
+  std::size_t drawable_count() const { return drawable_first_.back(); }
+
+  // One frame's list. `threads`: for projecting the vertices (the same points for any count).
+  void build(int frame, DrawList& list, DrawOrder order = DrawOrder::kDepth, int threads = 1) const;
+
+  // A list in scene order longer than this is dealt out in blocks of kDealBlock items (the
+  // rasteriser's passes take parts of this length: FrameRasterizer::kPassStrokes).
+  static constexpr std::size_t kDealLimit = std::size_t{1} << 17;
+  static constexpr std::size_t kDealBlock = 1024;
+
+  // DrawList's accessors (draw_list.h).
+  std::uint32_t item(const DrawList& list, std::size_t pos) const {
+    if (!list.scene_order) return list.draw_order[pos].second;
+    pos = dealt_position(pos);
+    // The object: the last whose first drawable position is ≤ pos (few objects).
+    const std::size_t o = static_cast<std::size_t>(
+        std::upper_bound(drawable_first_.begin(), drawable_first_.end(), pos) -
+        drawable_first_.begin() - 1);
+    return item_offsets_[o] + static_cast<std::uint32_t>(pos - drawable_first_[o]);
+  }
+  std::optional<std::pair<StrokeEnd, StrokeEnd>> item_stroke(std::uint32_t item,
+                                                             const DrawList& list,
+                                                             std::vector<double>& scratch,
+                                                             const CoverageProfile*& profile) const;
+
+ private:
+  struct ObjectProfiles {
+    CoverageProfile edge;
+    CoverageProfile vertex;
+    std::vector<CoverageProfile> trails;
+    // With per-vertex radii (SceneObject::vertex_radii_px): one profile per radius that occurs,
+    // and each vertex's index into them.
+    std::vector<CoverageProfile> vertex_sizes;
+    std::vector<std::uint16_t> vertex_size_of;
+  };
+
+  void collect_faces(DrawList& list) const;
+  // draw_order: every visible item, sorted far to near unless `sort` is false (scene order).
+  void collect_draw_order(DrawList& list, bool sort) const;
+  void collect_trail_dots(int frame, DrawList& list) const;
+
+  const Scene& scene_;
+  ProjectionChain chain_;
+  Framing framing_;
+  TrailPaths trails_;
+  bool order_free_ = false;
+  std::vector<ObjectProfiles> profiles_;
+  // The first draw item of each object (items: edges, then vertices), and their count last.
+  std::vector<std::uint32_t> item_offsets_;
+  // The first position of each object's items in the draw list in scene order (its edges, then
+  // its vertices if it draws dots), and the list's length last.
+  std::vector<std::size_t> drawable_first_;
+  // Position block k draws scene block k·deal_step_ mod deal_blocks_ (deal_step_ coprime to
+  // deal_blocks_, about the blocks' count over kDealLimit's), so that each part of kDealLimit
+  // samples the whole object. The full blocks are permuted, the last few items stay last.
+  std::size_t deal_blocks_ = 0, deal_step_ = 1;
+  std::size_t dealt_position(std::size_t pos) const {
+    const std::size_t block = pos / kDealBlock;
+    if (block >= deal_blocks_) return pos;
+    return (block * deal_step_ % deal_blocks_) * kDealBlock + pos % kDealBlock;
+  }
+};
+
+inline std::size_t DrawList::size() const {
+  return scene_order ? items->drawable_count() : draw_order.size();
+}
+inline std::uint32_t DrawList::item(std::size_t pos) const { return items->item(*this, pos); }
+inline std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawList::stroke(
+    std::size_t pos, std::vector<double>& stroke_scratch, const CoverageProfile*& profile) const {
+  return items->item_stroke(item(pos), *this, stroke_scratch, profile);
+}
+
+template <class Fn>
+void DrawList::for_each_stroke(Fn&& fn) {
+  for (std::size_t i = 0; i < trail_dots.size(); ++i) {
+    const TrailDot& dot = trail_dots[i];
+    fn(StrokeKind::kTrailDot, i, dot.centre, dot.centre, *dot.profile);
+  }
+  for (std::size_t pos = 0; pos < size(); ++pos) {
+    const CoverageProfile* profile = nullptr;
+    const auto ends = stroke(pos, scratch, profile);
+    if (ends) fn(StrokeKind::kItem, pos, ends->first, ends->second, *profile);
+  }
+}
+
+}  // namespace ndr

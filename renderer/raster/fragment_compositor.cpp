@@ -1,0 +1,100 @@
+#include <ndrender/raster/face_rasterizer.h>
+#include <ndrender/raster/fragment_compositor.h>
+#include <ndrender/raster/line_rasterizer.h>
+
+#include <algorithm>
+
+namespace ndr {
+
+void FragmentCompositor::begin_frame(const TileGrid& grid, std::size_t passes, int workers,
+                                     CompositorBuffers& buffers) const {
+  const std::size_t count = static_cast<std::size_t>(workers);
+  if (buffers.fragments.size() < count) buffers.fragments.resize(count);
+  if (face_color_ && buffers.transmittance.size() < count) buffers.transmittance.resize(count);
+  strokes_.begin_frame(grid, passes, workers, buffers);
+}
+
+void FragmentCompositor::draw_tile(const TileInput& in, Framebuffer& framebuffer,
+                                   CompositorBuffers& buffers) const {
+  const TileJob& job = in.job;
+  if (!job.first_pass || in.bins.tile_faces[job.tile].empty()) {
+    strokes_.draw_tile(in, framebuffer, buffers);
+    return;
+  }
+  const std::size_t dots = in.bins.tile_dots[job.tile].size();
+  const bool marked = dots + in.strokes().count() > mark_tile_strokes(in.bins.grid);
+  // The A-buffer and the faces' transmittance write wherever a fragment lands: the whole tile may
+  // be drawn.
+  begin_tile(in, framebuffer, true, true, marked);
+  FragmentBuffer& fragments = buffers.fragments[static_cast<std::size_t>(job.worker)];
+  FaceTransmittance* transmittance =
+      face_color_ ? &buffers.transmittance[static_cast<std::size_t>(job.worker)] : nullptr;
+  const PixelRect& rect = job.rect;
+  int band_height = rect.y1 - rect.y0;
+  for (int y = rect.y0; y < rect.y1;) {
+    const PixelRect band{rect.x0, y, rect.x1, std::min(rect.y1, y + band_height)};
+    const bool filled =
+        transmittance ? fill_band_transmittance(in, band, framebuffer, fragments, *transmittance)
+                      : fill_band(in, band, framebuffer, fragments);
+    if (!filled && band_height > 1) {
+      band_height = std::max(1, band_height / 2);  // too many fragments: a thinner band
+      continue;
+    }
+    // The two touch disjoint pixels: the fragments those with a stroke, the transmittance the
+    // others.
+    fragments.resolve(framebuffer);
+    if (transmittance) transmittance->resolve(framebuffer, *face_color_);
+    y = band.y1;
+  }
+}
+
+bool FragmentCompositor::fill_band_transmittance(const TileInput& in, const PixelRect& band,
+                                                 Framebuffer& framebuffer,
+                                                 FragmentBuffer& fragments,
+                                                 FaceTransmittance& transmittance) const {
+  const bool single_row = band.y1 - band.y0 == 1;
+  fragments.begin(band);
+  transmittance.begin(band, framebuffer.has_depth());
+  if (!add_band_strokes(in, band, framebuffer, fragments)) return false;
+  transmittance.mark_strokes(fragments);
+  for (const std::uint32_t f : in.bins.tile_faces[in.job.tile]) {
+    fragments.set_source(in.list.face_order[f], 0.0f);
+    transmittance.fill_face(in.list.faces[f], in.list.face_sides.data(), fragments);
+    if (!single_row && fragments.size() > FragmentBuffer::kMaxBandFragments) return false;
+  }
+  return true;
+}
+
+bool FragmentCompositor::fill_band(const TileInput& in, const PixelRect& band,
+                                   Framebuffer& framebuffer, FragmentBuffer& fragments) const {
+  const bool single_row = band.y1 - band.y0 == 1;
+  fragments.begin(band);
+  for (const std::uint32_t f : in.bins.tile_faces[in.job.tile]) {
+    fragments.set_source(in.list.face_order[f], 0.0f);
+    fill_face(in.list.faces[f], in.list.face_sides.data(), band, fragments);
+    if (!single_row && fragments.size() > FragmentBuffer::kMaxBandFragments) return false;
+  }
+  return add_band_strokes(in, band, framebuffer, fragments);
+}
+
+bool FragmentCompositor::add_band_strokes(const TileInput& in, const PixelRect& band,
+                                          Framebuffer& framebuffer,
+                                          FragmentBuffer& fragments) const {
+  const bool single_row = band.y1 - band.y0 == 1;
+  const Framing& framing = in.list.items->framing();
+  const float bias =
+      static_cast<float>(kStrokeDepthBias * (framing.depth_far - framing.depth_near));
+  bool within_limit = true;
+  in.strokes().for_each(
+      in.scratch, [&](std::uint32_t pos, const PreparedStroke& s, const CoverageProfile& profile) {
+        if (!within_limit) return;
+        // After every face at equal keys: strokes are drawn over the faces they lie on.
+        fragments.set_source(0x80000000u + pos, std::max(0.0f, bias));
+        collect_stroke(framebuffer, profile, s, band, fragments);
+        if (!single_row && fragments.size() > FragmentBuffer::kMaxBandFragments)
+          within_limit = false;
+      });
+  return within_limit;
+}
+
+}  // namespace ndr
