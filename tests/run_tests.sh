@@ -21,7 +21,7 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=${NDRENDER_JOBS:-$(nproc)}
 # Unity builds for both passes (renderer/tools/setup.sh), for builds from an empty ccache, as on a
-# new machine (README, Performance); NDRENDER_UNITY=0 builds file by file.
+# new machine (tests/bench/RESULTS.md, CI from an empty ccache); NDRENDER_UNITY=0 builds file by file.
 export NDRENDER_UNITY=${NDRENDER_UNITY:-1}
 mode=${1:-all}
 case "$mode" in

@@ -1,5 +1,5 @@
 # Google Benchmark programs, one per file bench_<area>.cpp. Speed and memory targets are checked
-# here, as ratios against a baseline measured in the same run (see the README's Performance).
+# here, as ratios against a baseline measured in the same run (the README's Performance; every run in RESULTS.md).
 file(GLOB NDRENDER_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 if(NOT NDRENDER_BUILD_PYTHON)
   list(FILTER NDRENDER_BENCH_SOURCES EXCLUDE REGEX "bench_python\\.cpp$")
@@ -16,7 +16,7 @@ endforeach()
 if(TARGET bench_render)
   target_link_libraries(bench_render PRIVATE PkgConfig::CAIRO)
 endif()
-# bench_faces compares the A-buffer's faces with cairo filling the same polygons (issue 14).
+# bench_faces compares the A-buffer's faces with cairo filling the same polygons.
 if(TARGET bench_faces)
   target_link_libraries(bench_faces PRIVATE PkgConfig::CAIRO)
 endif()

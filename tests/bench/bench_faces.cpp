@@ -1,4 +1,4 @@
-// Face benchmarks (issue 14): frames per second of ndrender drawing translucent faces at
+// Face benchmarks: frames per second of ndrender drawing translucent faces at
 // 1920×1080, beside cairo (Debian's libcairo) filling the same projected polygons in painter's
 // order (sorted far to near by their mean depth, one cairo_fill() each), in the same run:
 //   - the 120-cell's 720 pentagons;

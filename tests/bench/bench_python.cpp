@@ -1,6 +1,6 @@
 // Benchmark of the Python module's call overhead: RotationPower(R).power(x) at n = 16 called from
 // Python (the ndrender module of renderer/python, imported into an embedded interpreter) against
-// the same call in C++, in the same run. The target: < 20 µs of overhead a call.
+// the same call in C++, in the same run. The target: < 20 µs of overhead a call.
 //
 //   cpp_power       ndr::RotationPower::power(x) in C++ (a 16×16 result, about 1 µs)
 //   python_power    rp.power(x) in a Python loop (bytecode, the pybind11 dispatch, the float

@@ -1,13 +1,13 @@
-// Render benchmarks (issue 3): frames per second of the rasteriser and of rasteriser + PNG,
+// Render benchmarks: frames per second of the rasteriser and of rasteriser + PNG,
 // for the default scene (scenes/paper_fig1.json) and n-cubes (n = 4, 8, 12, 16) fitted to
 // 1920×1080, each beside cairo (Debian's libcairo) drawing the same projected strokes, one
 // cairo_stroke() per segment, in the same run. The ratios and the targets are printed at the end:
-//   - 12-cube, raster alone: ndrender ≥ 5× faster than cairo (issue 3), ≥ 10× (issue 16);
-//   - default scene and 4-cube, raster alone: ≥ 1.5× (issue 16);
+//   - 12-cube, raster alone: ndrender ≥ 5× faster than cairo, and the later target ≥ 10×;
+//   - default scene and 4-cube, raster alone: ≥ 1.5×;
 //   - default scene with PNG output: ndrender ≥ 2× faster than cairo drawing + saving;
 // and, in child processes (peak RSS from wait4), one 1920×1080 frame of the 16-cube and of
 // scenes/hypercube_20d.json (the 20-cube: 10.5 M edges) rendered through render_animation to PNG:
-//   - 20-cube: < 2 GiB (issue 3), ≤ 1 GiB (issue 16).
+//   - 20-cube: < 2 GiB, and the later target ≤ 1 GiB.
 //
 //   build/tests/bench/bench_render                      everything (the 20-cube takes a while)
 //   build/tests/bench/bench_render --skip-memory        without the memory children
@@ -239,13 +239,13 @@ void print_summary(const RecordingReporter& rep, bool memory) {
   if (cube12_raster > 0) {
     std::printf("target: 12-cube raster >= 5x cairo: %.2fx %s\n", cube12_raster,
                 cube12_raster >= 5 ? "PASS" : "FAIL");
-    std::printf("target (issue 16): 12-cube raster >= 10x cairo: %.2fx %s\n", cube12_raster,
+    std::printf("target: 12-cube raster >= 10x cairo: %.2fx %s\n", cube12_raster,
                 cube12_raster >= 10 ? "PASS" : "FAIL");
   }
   for (const auto& [name, ratio] :
        {std::pair{"default scene", fig1_raster}, {"4-cube", cube4_raster}}) {
     if (ratio > 0) {
-      std::printf("target (issue 16): %s raster >= 1.5x cairo: %.2fx %s\n", name, ratio,
+      std::printf("target: %s raster >= 1.5x cairo: %.2fx %s\n", name, ratio,
                   ratio >= 1.5 ? "PASS" : "FAIL");
     }
   }
@@ -261,7 +261,7 @@ void print_summary(const RecordingReporter& rep, bool memory) {
         [] { return load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/hypercube_20d.json"); });
     std::printf(
         "peak RSS, one 1920x1080 frame of scenes/hypercube_20d.json (20-cube): %.0f MiB %s (target "
-        "< 2048 MiB), %s (issue 16: <= 1024 MiB)\n",
+        "< 2048 MiB), %s (target <= 1024 MiB)\n",
         m20, m20 > 0 && m20 < 2048 ? "PASS" : "FAIL", m20 > 0 && m20 <= 1024 ? "PASS" : "FAIL");
   }
 }

@@ -9,7 +9,7 @@
 //   - expm(x·L) with L = logm(R) computed once,
 //   - and, up to n = 256, the default decomposition's worst case (an isoclinic rotation) against
 //     RealSchur of the same matrix.
-// After the runs a summary prints the ratios per n and checks the targets at n = 256 and
+// After the runs a summary prints the ratios per n and checks the targets at n = 256 and
 // n = 1024, and an accuracy table: at every n whose two decompositions ran, the default path
 // against the RealSchur reference (max |Δ| of R^x, target 1e-10) and the orthogonality of R^x
 // (max |RᵀR − I|, target 1e-12·n). This is where the n = 1024 agreement is checked; ctest's

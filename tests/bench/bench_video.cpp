@@ -2,7 +2,7 @@
 // render --video's pipe (render_video), against the way without it: render the PNG frames, then run
 // ffmpeg on them with the same encoder settings. Wall time (the encoder is a child process, whose
 // CPU time the parent's clock does not see), both on every core; the ratio is printed at the end
-// (issue 11: streaming must be faster).
+// (the target: streaming is faster).
 //
 //   build/tests/bench/bench_video
 #include <benchmark/benchmark.h>

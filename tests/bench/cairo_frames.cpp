@@ -1,5 +1,5 @@
 // cairo_frames SCENE --frames A-B -o DIR [--width W] [--height H]: the cairo baseline of
-// tests/bench/throughput_vs_cairo.sh (issue 16, point 6). As one process it does what
+// tests/bench/throughput_vs_cairo.sh. As one process it does what
 // `ndrender render SCENE --frames A-B -o DIR --threads 1` does, with cairo (Debian's libcairo) as
 // the rasteriser: it loads the scene with the project's loader (load_scene), projects each frame
 // through the project's FrameRenderer (pose, view, projection chain, the animation's framing,

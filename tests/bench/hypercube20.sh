@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # hypercube20.sh [BUILD_DIR [OLD_NDRENDER]]: one 1920×1080 frame of the 20-cube (scenes/hypercube_20d.json:
-# 1 048 576 vertices, 10 485 760 edges), whole process, on every core, against issue 16's
-# target (point 4: ≤ 2 s wall on both cores, ≤ 1 GiB peak).
+# 1 048 576 vertices, 10 485 760 edges), whole process, on every core, against its
+# target (≤ 2 s wall on both cores, ≤ 1 GiB peak).
 #
 # Two ways of running it, because on a virtual machine the memory a process touches first costs
 # very different amounts (a frame touches about 390 MB):

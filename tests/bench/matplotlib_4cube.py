@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The matplotlib script a Python user writes for ndrender's job (issue 16): 120 frames of a
+"""The matplotlib script a Python user writes for ndrender's job: 120 frames of a
 rotating 4-cube at 800x800, each frame a LineCollection of the 32 projected edges and one
 savefig to PNG. The baseline of tests/bench/png_vs_matplotlib.sh, which times it beside
 `ndrender render` of the same animation (tests/bench/cube4_800.json) with hyperfine.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # png_vs_matplotlib.sh [BUILD_DIR] [BASELINE_NDRENDER]: 120 PNG frames of a rotating 4-cube at
-# 800×800 (tests/bench/cube4_800.json), whole processes timed by hyperfine (issue 16, point 5):
+# 800×800 (tests/bench/cube4_800.json), whole processes timed by hyperfine (target: ≥ 10× matplotlib):
 #   ndrender render, on every core and on one thread;
 #   the matplotlib script a Python user writes for the same animation
 #     (tests/bench/matplotlib_4cube.py: a LineCollection, savefig per frame; one core);

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# startup.sh [BUILD_DIR] [BASELINE_NDRENDER]: how long ndrender takes to start (issue 16, point 2),
+# startup.sh [BUILD_DIR] [BASELINE_NDRENDER]: how long ndrender takes to start (targets: ≤ 60 ms
+# for --version, check and interp; ≤ 100 ms for render to reach its first frame),
 # whole processes timed by hyperfine (Debian's hyperfine; renderer/tools/setup.sh --tests installs
 # it):
 #   --version; check scenes/paper_fig1.json; interp rotation (a quarter turn at x = 0.5);

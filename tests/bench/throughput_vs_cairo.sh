@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # throughput_vs_cairo.sh [BUILD_DIR]: whole-process throughput of `ndrender render` with PNG
-# frames against cairo doing the same (issue 16, point 6), timed by hyperfine in the same run:
+# frames against cairo doing the same, timed by hyperfine in the same run:
 #   12-cube: 10 frames of tests/bench/cube12_1920.json (fitted, 1920×1920, 24 576 edges);
 #            target: cairo's process time ≥ 5× ndrender's on one thread;
 #   4-cube:  frames 0-29 of tests/bench/cube4_800.json (800×800, the animation png_vs_matplotlib.sh
