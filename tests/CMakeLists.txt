@@ -10,7 +10,7 @@ include(GoogleTest)
 #
 # Each TEST is a process of its own, and a process linked with OpenImageIO spends 0.37 s starting
 # (0.63 s under ASan: the dynamic loader binding its 263 libraries; an empty program linked with
-# it, measured 2026-12-23) — most of the suite's time. So only programs whose sources call
+# it) — most of the suite's time. So only programs whose sources call
 # OpenImageIO themselves (IMAGEIO) link it, with the image I/O module; the others link
 # ndrender_lib alone and find the module as the ndrender executable does, beside themselves (a
 # symbolic link to it, made when CMake configures), loading it on the first image read or write

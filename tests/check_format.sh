@@ -17,8 +17,8 @@ fi
 existing=()
 for f in "${files[@]}"; do [ -f "$f" ] && existing+=("$f"); done
 # One clang-format process for every file: it goes on past a file that differs and names each one
-# ("<file>:<line>:<col>: error: code should be clang-formatted"). A process per file spent 35 s of
-# CPU (its start-up, 387 files) where this one spends 1 s (measured 2026-12-23).
+# ("<file>:<line>:<col>: error: code should be clang-formatted"). A process per file would spend
+# most of its CPU starting clang-format, once for every file.
 [ ${#existing[@]} -gt 0 ] || { echo "check_format.sh: no C++ files found" >&2; exit 1; }
 rc=0
 report=$(clang-format --dry-run -Werror "${existing[@]}" 2>&1 >/dev/null) || rc=$?

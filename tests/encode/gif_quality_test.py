@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`ndrender render --video FILE.gif`: one palette that keeps the scene's colours (issue 11).
+"""`ndrender render --video FILE.gif`: one palette that keeps the scene's colours.
 
 usage: gif_quality_test.py NDRENDER SOURCE_DIR OUT_DIR
 
@@ -28,7 +28,7 @@ shutil.rmtree(out, ignore_errors=True)
 os.makedirs(out)
 checks = Checks()
 
-MEAN_LIMIT = 3.0    # mean ΔE00 per pixel, the issue's bound
+MEAN_LIMIT = 3.0    # mean ΔE00 per pixel: hard to see, and room for the dither
 COLOUR_LIMIT = 5.0  # a style colour is "kept" within this ΔE00
 
 
@@ -87,7 +87,7 @@ DRAWN_PIXELS = 20  # a colour is drawn when this many pixels (a few vertex dots)
 
 
 def colour_checks(name, scene, reference, got, report):
-    """The issue's two checks of a GIF's frames `got` against the PNG frames `reference`; calls
+    """The two checks (mean ΔE00, style colours kept) of a GIF's frames `got` against the PNG frames `reference`; calls
     report(ok, text) for each and returns how many failed."""
     failed = 0
 

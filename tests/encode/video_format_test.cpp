@@ -1,5 +1,5 @@
-// VideoFormat: the extension picks the format, and ffmpeg's command line holds what the issue
-// asks for (H.264 yuv420p +faststart with BT.709, VP9, ProRes 4444 with alpha, one GIF palette).
+// VideoFormat: the extension picks the format, and ffmpeg's command line holds what each format
+// needs (H.264 yuv420p +faststart with BT.709, VP9, ProRes 4444 with alpha, one GIF palette).
 #include <gtest/gtest.h>
 #include <ndrender/core/error.h>
 #include <ndrender/encode/video_format.h>

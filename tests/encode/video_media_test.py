@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`ndrender render --video`: the files a user gets are what the issue asks for (issue 11).
+"""`ndrender render --video`: the files a user gets have the streams, tags and pixels checked below.
 
 usage: video_media_test.py NDRENDER SOURCE_DIR OUT_DIR
 

@@ -1,4 +1,4 @@
-# The Gaussian experiment (paper §4.2, issue 5): unit tests of its stages, and the CLI-level checks
+# The Gaussian experiment (paper §4.2): unit tests of its stages, and the CLI-level checks
 # against an independent numpy implementation (Debian's python3-numpy, for /usr/bin/python3).
 # sample_set_test writes its images with OpenImageIO: a program of its own, IMAGEIO
 # (tests/CMakeLists.txt says why).
@@ -16,13 +16,13 @@ if(NOT NDRENDER_PYTHON3)
   find_program(NDRENDER_PYTHON3 NAMES python3 REQUIRED)
 endif()
 
-# interp gaussian (every method) and bhattacharyya vs numpy: 1e-9 (issue 2 "Done when").
+# interp gaussian (every method) and bhattacharyya vs numpy: 1e-9 (reference_gaussian.py says why).
 add_test(NAME GaussianCliMatchesNumpyReference
          COMMAND ${NDRENDER_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/reference_gaussian.py $<TARGET_FILE:ndrender>
                  ${CMAKE_CURRENT_BINARY_DIR}/reference_gaussian)
 set_tests_properties(GaussianCliMatchesNumpyReference PROPERTIES PASS_REGULAR_EXPRESSION "PASS: " TIMEOUT 300)
 
-# The experiment on CSV input vs the numpy pipeline: 1e-6 relative (issue 5 "Done when").
+# The experiment on CSV input vs the numpy pipeline: 1e-6 relative.
 add_test(NAME ExperimentMatchesNumpyPipeline
          COMMAND ${NDRENDER_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/reference_experiment.py $<TARGET_FILE:ndrender>
                  ${CMAKE_CURRENT_BINARY_DIR}/reference_experiment)

@@ -1,4 +1,4 @@
-// What a run of the Gaussian experiment may cost (issue 10 §4): the values of x, the dimension
+// What a run of the Gaussian experiment may cost: the values of x, the dimension
 // of the Gaussians and their product are refused before the work, with the option to change.
 #include <gtest/gtest.h>
 #include <ndrender/core/error.h>

@@ -1,5 +1,5 @@
 """An independent numpy implementation of ndrender's Gaussian interpolations and of the
-Bhattacharyya distance (method.md §4-5, issue 5), used by the CLI-level reference checks.
+Bhattacharyya distance (method.md §4-5), used by the CLI-level reference checks.
 
 Deliberately different formulations from the C++ code where one exists:
   paper:             R₀→₁^x through the complex eigen-decomposition of R (numpy.linalg.eig),

@@ -2,8 +2,9 @@
 """reference_experiment.py NDRENDER WORKDIR: runs `ndrender experiment gaussian` on the CSV
 fixture (data/a.csv, data/b.csv, data/middle.csv) with --pca 5 and --pca 0, and checks every
 number of DIR/distances.csv against an independent numpy pipeline (PCA → fit → interpolate →
-Bhattacharyya, gaussian_reference.py) to 1e-6 relative (issue 5's "Done when"). Also checks the
-CSV header, the x column, the printed minima and that the plot was written."""
+Bhattacharyya, gaussian_reference.py) to 1e-6 relative (looser than interp's 1e-9: the PCA is an
+SVD in ndrender and an eigen-decomposition of the covariance in numpy). Also checks the CSV
+header, the x column, the printed minima and that the plot was written."""
 import os
 import subprocess
 import sys

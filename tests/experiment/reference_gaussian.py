@@ -2,8 +2,8 @@
 """reference_gaussian.py NDRENDER WORKDIR: runs `ndrender interp gaussian` for every method and
 `ndrender bhattacharyya` on random Gaussians with distinct eigenvalues (the paper's method for
 n = 1…8, 12, 16 and x ∈ [−1, 2]; a sample of cases for the other methods) and compares them with the independent numpy implementation in
-gaussian_reference.py (issue 2's "Done when": interp gaussian to 1e-9, the largest absolute entry;
-bhattacharyya to 1e-9 relative). The seed is printed and read from NDRENDER_TEST_SEED."""
+gaussian_reference.py (interp gaussian to 1e-9, the largest absolute entry; bhattacharyya to 1e-9
+relative). The seed is printed and read from NDRENDER_TEST_SEED."""
 import json
 import os
 import subprocess
@@ -52,12 +52,12 @@ def run(*args):
     return out.stdout
 
 
-# The paper's method and the linear one to 1e-9 (issue 2); the other methods to 1e-9 as well.
+# Every method to 1e-9.
 # Covariance entries are O(1), so 1e-9 absolute is ~1e-9 relative; both sides are backward-stable
 # to ~1e-14, except numpy's complex eig of R whose eigenvectors lose ~1/gap digits on close
 # angles: still far below 1e-9 for these random rotations.
 # Which cases each method runs: every ndrender start costs ~0.3 s of dynamic loading, so the
-# paper's method (issue 2's "Done when") gets every dimension and the others a sample.
+# paper's method gets every dimension and the others a sample.
 CASES = {
     "paper": ([1, 2, 3, 4, 5, 8, 16], [-1.0, 0.3, 2.0]),
     "linear": ([3], [-0.5, 0.3]),

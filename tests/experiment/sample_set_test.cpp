@@ -104,7 +104,7 @@ TEST_F(SampleSetTest, ImageFolderErrors) {
             std::string::npos);
 }
 
-// Issue 10: every input is a regular file within its limit, checked before it is read.
+// Every input is a regular file within its limit, checked before it is read.
 TEST_F(SampleSetTest, CsvMustBeARegularFile) {
   const fs::path fifo = dir_ / "fifo.csv";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);

@@ -133,7 +133,7 @@ TEST(PovCrossCheck, RasteriserAndPovrayDrawTheSameEdges) {
 // faces' silhouette. A pixel is face ink when some channel differs from the background by more
 // than kFaceInkThreshold = 0.1 in linear light: one layer of the scene's faces (opacity 0.35, blue
 // channel 1) differs by ~0.35, so the cut lies at ~30 % coverage, inside both renderers'
-// anti-aliased border. Tolerance IoU ≥ kMinFaceIou = 0.85 (issue 14); measured 0.996–0.998. (A
+// anti-aliased border. Tolerance IoU ≥ kMinFaceIou = 0.85; measured 0.996–0.998. (A
 // threshold between the numbers of layers does not give a finer mask here: every pixel inside the
 // 4-cube's outline is covered by several of its 24 squares, so such masks are the outline again.)
 constexpr float kFaceInkThreshold = 0.1f;

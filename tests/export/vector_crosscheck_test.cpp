@@ -13,7 +13,7 @@
 // (they blend there). So every stroke is cut at half its coverage in both, faint or strong; a
 // fixed threshold in one space (the POV-Ray check's) cuts the viewers' anti-aliased borders
 // elsewhere than the rasteriser's, by up to a pixel for the faded strokes.
-// Tolerance: IoU ≥ kMinVectorIou = 0.9, the bar. Measured on these frames: 0.945–0.982.
+// Tolerance: IoU ≥ kMinVectorIou = 0.9. Measured on these frames: 0.945–0.982.
 // What remains is the filters (the rasteriser's tent vs. the viewers' box coverage) and the vector
 // frame's flat colour per edge. A one-pixel shift of a whole frame gives 0.46–0.69 (checked
 // below, so the check can fail on a misplaced document). Not used here: the 8-cube, whose edges

@@ -1,4 +1,4 @@
-# libFuzzer harnesses (issue 10 §7), built in the sanitizer pass only (clang,
+# libFuzzer harnesses of every reader of untrusted input, built in the sanitizer pass only (clang,
 # tests/run_tests.sh --sanitize): every object of ndrender_lib there already carries ASan, UBSan
 # and libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link, renderer/cmake/
 # warnings.cmake), so a fuzzer is its harness linked with -fsanitize=fuzzer against the same

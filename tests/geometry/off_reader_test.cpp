@@ -235,7 +235,7 @@ std::string off_with_face(const std::string& face_line) {
   return "4OFF\n2 1 0\n0 0 0 0\n1 0 0 0\n" + face_line + "\n";
 }
 
-// D5 (issue 10): a face size of 2⁶⁴ − 1 overflowed the check against its line and crashed.
+// A face size of 2⁶⁴ − 1 must not overflow the check against its line.
 TEST(OffReader, FaceSizeBeyondItsLineIsAnError) {
   EXPECT_EQ(message_of(off_with_face("18446744073709551615 0 1")),
             "t.off:5:25: face 0 lists 2 vertex indices; expected 18446744073709551615");
@@ -249,7 +249,7 @@ TEST(OffReader, FaceSizeBeyondItsLineIsAnError) {
   EXPECT_EQ(parse_off(off_with_face("2 0 1 7"), "t.off").mesh.faces[0].size(), 2u);
 }
 
-// D9 (issue 10): "64OFF / 67108864 0 0" allocated 34 GB for a 19-byte file.
+// "64OFF / 67108864 0 0": a 19-byte file must not allocate 34 GB.
 TEST(OffReader, VertexCountBeyondTheLimitsIsRefusedBeforeAllocating) {
   EXPECT_EQ(message_of("64OFF\n67108864 0 0\n"),
             "t.off:2:1: the file has 67 108 864 vertices; expected at most 16 777 216, the "

@@ -48,8 +48,8 @@ TEST(PointSetReader, ReportsRaggedRowsBadNumbersAndEmptyFiles) {
       "p.csv:1:1: the point file has no points; expected one point a line, e.g. '0.5, 1, -2, 0'");
 }
 
-// A first row is a header only when none of its fields reads as a number (issue 10: "inf,0,0"
-// was dropped as a header).
+// A first row is a header only when none of its fields reads as a number (so "inf,0,0" is
+// a point, not a header).
 TEST(PointSetReader, AFirstRowIsAHeaderOnlyWithoutNumbers) {
   EXPECT_EQ(parse_point_set("x0,x1,label\n1,2,3\n", "p.csv").cols(), 1);
   EXPECT_EQ(parse_point_set("x y\n1 2\n3 4\n", "p.csv").cols(), 2);

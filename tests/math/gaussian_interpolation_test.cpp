@@ -270,7 +270,7 @@ TEST(GaussianMethodNames, ParseAndPrintRoundTrip) {
   }
 }
 
-// --- improved matching (issue 5) ------------------------------------------------------------
+// --- improved matching: eigenvectors assigned by overlap, not by eigenvalue order -------------
 
 // Σ₀ = diag(2, 1), Σ₁ = diag(1, 2): the same axes with the lengths swapped. By eigenvalue order
 // the paper turns the ellipse by 90°; the assignment keeps the axes and only stretches them.

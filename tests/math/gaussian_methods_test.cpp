@@ -1,4 +1,4 @@
-// The interpolations beyond the paper (issue 5): log-Euclidean, affine-invariant and
+// The interpolations beyond the paper: log-Euclidean, affine-invariant and
 // Bures–Wasserstein, each tested by the properties its definition implies. Reference values use
 // general matrix iterations that never diagonalise (Denman–Beavers square roots; the logarithm by
 // inverse scaling and squaring with the series of atanh), a different formulation from the
@@ -193,7 +193,7 @@ TEST(AffineInvariant, ReversedPathIsTheSamePath) {
     EXPECT_LT(max_abs_diff(forward.at(x).cov, backward.at(1 - x).cov), kMethodTol);
 }
 
-// The transport midpoint as issue 5 writes it, with T in its other closed form
+// The transport midpoint, with T in its other closed form
 // T = Σ₁^½ (Σ₁^½ Σ₀ Σ₁^½)^-½ Σ₁^½ (both are the unique SPD T with TΣ₀T = Σ₁).
 TEST(BuresWasserstein, MidpointIsTheTransportMidpoint) {
   auto rng = seeded_engine();

@@ -74,7 +74,7 @@ TEST(GaussianPath, EmptyPathIsEmpty) {
   EXPECT_TRUE(path.keys().empty());
 }
 
-// ---- spline paths (issue 5: the object's "interpolation" applied to Gaussian keys) -----------
+// ---- spline paths (the object's "interpolation" applied to Gaussian keys) --------------------
 
 constexpr RotationInterpolation kGaussianSplines[] = {RotationInterpolation::kCatmullRom,
                                                       RotationInterpolation::kBSpline};

@@ -23,7 +23,7 @@ PoseKey turn(double t, int n, const std::vector<TurnPlane>& planes, Easing ease 
 }
 double radians(double degrees) { return degrees * kPi / 180; }
 
-TEST(PosePathTurn, FullTurnsOfTheIssuesFiveCubeMove) {
+TEST(PosePathTurn, FullTurnsInTwoPlanesTurnAndComeBackToTheStart) {
   // The 5-cube keyed [[0, 4, 360], [1, 3, 360]] over frames 0 … 119: as a relative key it turns.
   const int n = 5;
   const PosePath path({absolute(0, Eigen::MatrixXd::Identity(n, n), n),
@@ -45,7 +45,7 @@ TEST(PosePathTurn, QuarterOfAThreeSixtyTurnEqualsANinetyDegreeKey) {
       {absolute(0, Eigen::MatrixXd::Identity(n, n), n), turn(100, n, {{0, 3, radians(360)}})});
   const PosePath ninety({absolute(0, Eigen::MatrixXd::Identity(n, n), n),
                          absolute(25, compose_plane_rotations(n, {{0, 3, 90}}), n)});
-  // The issue's bound: the frame at x = 1/4 equals R(90°) to 1e-12.
+  // The frame at x = 1/4 equals R(90°) to 1e-12: cos/sin of a quarter of 2π to a few ulps.
   EXPECT_LT(max_abs_diff(full.at(25).rotation, ninety.at(25).rotation), 1e-12);
   EXPECT_LT(max_abs_diff(full.at(25).rotation, compose_plane_rotations(n, {{0, 3, 90}})), 1e-12);
 }

@@ -24,7 +24,7 @@ Eigen::MatrixXd planes_matrix(int n, const std::vector<PlaneRotation>& r) {
 }
 
 TEST(RelativeTurn, DisjointPlanesAreTheProductOfPlaneRotations) {
-  // The issue's 5-cube: 360° in planes (0, 4) and (1, 3), and several turns.
+  // A 5-cube's turn: 360° in planes (0, 4) and (1, 3), and several turns.
   for (const double turns : {1.0, 2.5, -3.0, 10.25}) {
     const double degrees = 360 * turns;
     const RelativeTurn t(5, {{0, 4, degrees * kPi / 180}, {1, 3, -degrees * kPi / 180}});
@@ -39,7 +39,7 @@ TEST(RelativeTurn, DisjointPlanesAreTheProductOfPlaneRotations) {
 
 TEST(RelativeTurn, QuarterOfAFullTurnIsNinetyDegrees) {
   const RelativeTurn full(4, {{0, 3, 2 * kPi}});
-  // R(90°) written directly: the exact matrix, to 1e-12 as the issue asks.
+  // R(90°) written directly: the exact matrix, to 1e-12 (cos/sin of 2π·x to a few ulps).
   Eigen::MatrixXd ninety = Eigen::MatrixXd::Identity(4, 4);
   ninety(0, 0) = ninety(3, 3) = 0;
   ninety(3, 0) = 1;   // e_0 → e_3

@@ -1,4 +1,4 @@
-// The Done-when check of issue 2 at the CLI: `ndrender interp rotation` (the real executable,
+// R^x at the CLI: `ndrender interp rotation` (the real executable,
 // NDRENDER_EXE) matches the independent reference (complex diagonalisation) to 1e-9 in the largest
 // absolute entry for random rotations with n ≤ 64 and x ∈ [−1, 2], half-turns included, and its
 // output stays orthogonal to 1e-12·n.
@@ -90,7 +90,8 @@ TEST_F(InterpRotationCli, MatchesTheIndependentReference) {
           with_from ? Eigen::MatrixXd(reference::rotation_power(b * a.transpose(), x) * a)
                     : reference::rotation_power(relative, x);
       ASSERT_EQ(got.rows(), n) << command;
-      // Done-when: 1e-9 in the largest absolute entry; SO(n) to 1e-12·n.
+      // 1e-9 in the largest absolute entry (both algorithms are exact to rounding, about n·ε);
+      // SO(n) to 1e-12·n (a product of O(n)-term sums of unit-size terms).
       EXPECT_LE(max_abs_diff(got, expected), 1e-9) << command;
       EXPECT_LE(orthogonality_residual(got), 1e-12 * n) << command;
     }

@@ -24,7 +24,7 @@ using rotation_testing::seeded_engine;
 
 using rotation_testing::kPi;
 
-// Checks the fast path against the reference at several exponents. Tolerances (issue 16):
+// Checks the fast path against the reference at several exponents. Tolerances:
 // agreement 1e-10 in the largest entry (both are backward stable; what differs is the rounding of
 // two different eigensolvers, ~n·ε, and the dropped couplings below kCouplingUlps·n·ε), and
 // orthogonality of R^x within 1e-12·n (a product of O(n)-term sums of unit-size terms).

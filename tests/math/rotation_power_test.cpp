@@ -23,7 +23,7 @@ using rotation_testing::seeded_engine;
 using rotation_testing::kPi;
 const std::vector<double> kExponents = {-0.5, 0.0, 0.3, 1.0, 1.7};
 
-// The issue's accuracy bound for a product of O(n)-term sums of unit-size terms: 1e-12·n.
+// The accuracy bound for a product of O(n)-term sums of unit-size terms: 1e-12·n.
 double tolerance_for(int n) { return 1e-12 * n; }
 
 Eigen::MatrixXd identity(int n) { return Eigen::MatrixXd::Identity(n, n); }
@@ -353,7 +353,7 @@ TEST(RotationExp, LargeAnglesWrapAround) {
   EXPECT_LE(max_abs_diff(rotation_exp(s), -identity(2)), 1e-14);
 }
 
-// --- The Done-when check: the independent reference, n ≤ 64, x ∈ [−1, 2], half-turns too ---
+// --- Against the independent reference (complex diagonalisation): n ≤ 64, x ∈ [−1, 2], half-turns
 
 TEST(RotationPowerReference, MatchesComplexDiagonalisation) {
   auto rng = seeded_engine();
@@ -366,7 +366,8 @@ TEST(RotationPowerReference, MatchesComplexDiagonalisation) {
     for (const Eigen::MatrixXd& r : cases) {
       const RotationPower p(r);
       for (double x : {-1.0, -0.5, 0.0, 0.5, 1.0, 2.0, exponent(rng), exponent(rng)}) {
-        // Done-when: 1e-9 in the largest absolute entry.
+        // 1e-9 in the largest absolute entry: both algorithms are exact to rounding (about n·ε),
+        // so any real error fails.
         EXPECT_LE(max_abs_diff(p.power(x), reference::rotation_power(r, x)), 1e-9)
             << "n = " << n << ", x = " << x;
       }
@@ -374,7 +375,7 @@ TEST(RotationPowerReference, MatchesComplexDiagonalisation) {
   }
 }
 
-// --- Large n (the issue tests up to 1024) ---
+// --- Large n, up to 1024 ---
 // Two cases at n = 1024: a structured rotation whose Schur form is cheap (its planes lie in
 // coordinate planes) but which exercises every path: 300 generic planes, 142 scattered
 // non-adjacent −1 eigenvalues paired by the rule, and fixed axes; and a dense random rotation

@@ -1,4 +1,4 @@
-// Tests of the rotation splines (issue 5, math/rotation_spline.h) through PosePath, for
+// Tests of the rotation splines (math/rotation_spline.h) through PosePath, for
 // n ∈ {3, 4, 7, 16}: angular velocity continuous at the keys (and acceleration for the B-spline),
 // Catmull-Rom through its keys, the geodesic with two keys, results in SO(n), half-turn segments
 // by the documented rule.
@@ -138,7 +138,7 @@ TEST_P(RotationSplineDims, ResultsStayInSpecialOrthogonalGroup) {
     const PosePath path(keys, method);
     for (double t = keys.front().time; t <= keys.back().time; t += 0.137) {
       const Eigen::MatrixXd r = path.at(t).rotation;
-      // The issue's bound for SO(n) membership.
+      // SO(n) membership to 1e-12·n: a product of O(n)-term sums of unit-size terms.
       EXPECT_LE(orthogonality_residual(r), 1e-12 * n) << to_string(method) << " t = " << t;
       EXPECT_NEAR(r.determinant(), 1.0, 1e-12 * n);
     }

@@ -1,4 +1,4 @@
-// Faces (issue 14): filled in linear light with exact, order-independent transparency. The picture
+// Faces: filled in linear light with exact, order-independent transparency. The picture
 // does not depend on the order of the faces; it matches an exact per-pixel sorted reference
 // computed here by supersampling; edges composite with faces in depth order; a face through an
 // eye is clipped, not drawn through infinity; a scene without faces draws as before.
@@ -52,7 +52,7 @@ TEST(FaceRendering, ShufflingTheFacesGivesTheSameImage) {
   }
   mesh.faces = shuffled;
   const Framebuffer after = render(scene, 4);
-  // 1/255: the issue's bound; float sums of the same fragments in the same order agree exactly,
+  // 1/255, one 8-bit step; float sums of the same fragments in the same order agree exactly,
   // so any difference comes from the rounding of the planes set up from rotated corner lists.
   EXPECT_LE(max_difference(before, after), 1.0f / 255);
   // And the faces are there: the picture differs from the one without them.

@@ -123,7 +123,7 @@ TEST(RenderAnimation, UnwritableFolderIsAnOutputError) {
 }
 
 // Threads beyond the frames draw tiles; frames in flight are bounded by the memory model: 8192²
-// frames (1 GiB each) with 8 threads are drawn one at a time, on 8 threads each (issue 10, D14).
+// frames (1 GiB each) with 8 threads are drawn one at a time, on 8 threads each.
 TEST(RenderAnimation, ThreadsSplitBetweenFramesAndTilesWithinTheMemoryLimit) {
   Scene scene = small_animation();
   RenderOptions o = options_for("", {0, 1, 2, 3, 4, 5}, 8);

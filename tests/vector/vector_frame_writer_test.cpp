@@ -57,7 +57,7 @@ TEST(VectorFrameWriter, SvgIsInPixelsWithOneRectangleAndEveryStroke) {
 }
 
 TEST(VectorFrameWriter, FacesAreFilledPolygonsWithTheirAlpha) {
-  // The 4-cube with its 24 squares (issue 14): every face is one filled path with its alpha
+  // The 4-cube with its 24 squares: every face is one filled path with its alpha
   // (kept even over the opaque background), and the strokes stay as before.
   Scene scene = test::empty_scene(4, 160, 120);
   scene.objects.push_back(test::turning_hypercube(4, 10, 0.5));
