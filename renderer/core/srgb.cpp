@@ -1,9 +1,10 @@
+#include <ndrender/core/simd.h>
 #include <ndrender/core/srgb.h>
 
 #include <algorithm>
 #include <cmath>
 
-#if defined(__SSE2__)
+#if NDRENDER_X86_SIMD
 #include <emmintrin.h>
 #endif
 
@@ -25,7 +26,7 @@ const SrgbQuantizer& SrgbQuantizer::instance() {
   return quantizer;
 }
 
-SrgbQuantizer::SrgbQuantizer() {
+SrgbQuantizer::SrgbQuantizer() : sse2_(simd_level() >= SimdLevel::kSse2) {
   for (int i = 0; i < kTableSize; ++i) {
     const float encoded =
         srgb_encode(static_cast<float>(static_cast<double>(i) / (1 << kTableBits)));
@@ -35,7 +36,13 @@ SrgbQuantizer::SrgbQuantizer() {
 }
 
 void SrgbQuantizer::rgb_to_uint8(const float* px, std::uint8_t* out) const {
-#if defined(__SSE2__)
+#if NDRENDER_X86_SIMD
+  if (!sse2_) {
+    out[0] = to_uint8(px[0]);
+    out[1] = to_uint8(px[1]);
+    out[2] = to_uint8(px[2]);
+    return;
+  }
   // scaled = L·2^16 + 0.5, then clamped to [0, 2^16]: max(NaN, 0) is 0 (maxps returns its second
   // operand when either is NaN), as index() sends NaN to 0; truncation then gives index().
   const __m128 scaled = _mm_add_ps(

@@ -46,6 +46,7 @@ class SrgbQuantizer {
     return static_cast<int>(scaled);
   }
   std::uint8_t table8_[kTableSize];
+  bool sse2_ = false;  // rgb_to_uint8 through SSE2 (core/simd.h): the same bytes
   float table_[kTableSize];
 };
 

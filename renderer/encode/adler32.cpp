@@ -1,8 +1,9 @@
+#include <ndrender/core/simd.h>
 #include <ndrender/encode/adler32.h>
 
 #include <algorithm>
 
-#if defined(__SSE2__)
+#if NDRENDER_X86_SIMD
 #include <emmintrin.h>
 #endif
 
@@ -19,11 +20,14 @@ constexpr std::size_t kMaxRun = 5552;
 
 std::uint32_t adler32_update(std::uint32_t adler, const std::uint8_t* data, std::size_t size) {
   std::uint32_t s1 = adler & 0xffff, s2 = adler >> 16;
+#if NDRENDER_X86_SIMD
+  const bool sse2 = simd_level() >= SimdLevel::kSse2;
+#endif
   while (size > 0) {
     std::size_t n = std::min(size, kMaxRun);
     size -= n;
-#if defined(__SSE2__)
-    const std::size_t blocks = n / 16;
+#if NDRENDER_X86_SIMD
+    const std::size_t blocks = sse2 ? n / 16 : 0;
     if (blocks > 0) {
       const __m128i zero = _mm_setzero_si128();
       // Weights n − i for the 16 bytes of a block: 16…9 for the low half, 8…1 for the high.

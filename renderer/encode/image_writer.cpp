@@ -1,3 +1,4 @@
+#include <ndrender/core/simd.h>
 #include <ndrender/encode/image_writer.h>
 
 #include <algorithm>
@@ -6,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#if defined(__SSE2__)
+#if NDRENDER_X86_SIMD
 #include <emmintrin.h>
 #endif
 
@@ -89,9 +90,9 @@ void quantise_pixel(const SrgbQuantizer& q, const float* px, bool alpha, T* out)
 // The number of pixels from px on (at most n) whose 16 bytes equal those of `first`.
 inline int equal_pixels(const float* first, const float* px, int n) {
   int k = 0;
-#if defined(__SSE2__)
+#if NDRENDER_X86_SIMD
   const __m128i ref = _mm_loadu_si128(reinterpret_cast<const __m128i*>(first));
-  for (; k + 2 <= n; k += 2, px += 8) {
+  for (const bool sse2 = simd_level() >= SimdLevel::kSse2; sse2 && k + 2 <= n; k += 2, px += 8) {
     const __m128i a = _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(px)), ref);
     const __m128i b =
         _mm_cmpeq_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(px + 4)), ref);

@@ -1,14 +1,14 @@
+#include <ndrender/core/error.h>
+#include <ndrender/core/simd.h>
 #include <ndrender/encode/png_deflate.h>
 
 #include <algorithm>
 #include <bit>
 #include <cstring>
 
-#if defined(__SSE2__)
+#if NDRENDER_X86_SIMD
 #include <emmintrin.h>
 #endif
-
-#include <ndrender/core/error.h>
 #include <ndrender/encode/adler32.h>
 
 namespace ndr {
@@ -274,12 +274,15 @@ void PngDeflate::add_row(const std::uint8_t* row, const std::uint8_t* above) {
   const std::size_t n = row_bytes_;
   const std::size_t bpp = std::size_t(pixel_bytes_);
   const bool up = above != nullptr && up_allowed_;
+#if NDRENDER_X86_SIMD
+  const bool sse2 = simd_level() >= SimdLevel::kSse2;
+#endif
   for (std::size_t p = 0; p < n;) {
-#if defined(__SSE2__)
+#if NDRENDER_X86_SIMD
     // Dense line art: the next 16 bytes against both sources at once. Bit j of `starts` is set
     // where 3 bytes from p + j on equal those of one source, the least a match needs; the bytes
     // before the first such j are literals, which the byte-by-byte search below would find too.
-    if (p >= bpp && p + 16 <= n) {
+    if (sse2 && p >= bpp && p + 16 <= n) {
       const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + p));
       const auto equal = [&bytes](const std::uint8_t* source) {
         const __m128i other = _mm_loadu_si128(reinterpret_cast<const __m128i*>(source));

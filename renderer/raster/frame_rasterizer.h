@@ -17,6 +17,7 @@
 #include <ndrender/raster/draw_list.h>
 #include <ndrender/raster/fragment_compositor.h>
 #include <ndrender/raster/framebuffer.h>
+#include <ndrender/raster/raster_kernels.h>
 #include <ndrender/raster/tile_scheduler.h>
 #include <ndrender/raster/transmittance_compositor.h>
 
@@ -51,7 +52,10 @@ class FrameRasterizer {
   };
   static OneColors one_colors(const Scene& scene, FastPaths fast_paths);
 
-  FrameRasterizer(const Scene& scene, const OneColors& colors);
+  // `kernels`: the instruction set of the strokes' transmittance (raster_kernels.h: the
+  // process's by default; tests compare the tables).
+  FrameRasterizer(const Scene& scene, const OneColors& colors,
+                  const RasterKernels& kernels = raster_kernels());
   // The compositors refer to one another: not copied.
   FrameRasterizer(const FrameRasterizer&) = delete;
   FrameRasterizer& operator=(const FrameRasterizer&) = delete;

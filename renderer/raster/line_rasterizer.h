@@ -112,13 +112,6 @@ struct TransmittancePlanes {
   float at(int x, int y) const { return row_factor(x, y) * column_factor(x, y); }
 };
 
-// The instruction set of fill_stroke_transmittance: AVX2 where the CPU has it (the table read by
-// one gather for eight pixels), otherwise the baseline x86-64 (SSE2). Both give the same bits;
-// set_raster_isa lets tests compare them (false, and no change, when the CPU lacks AVX2).
-enum class RasterIsa { kBaseline, kAvx2 };
-RasterIsa raster_isa();
-bool set_raster_isa(RasterIsa isa);
-
 // The 8 × 8-pixel blocks of a tile whose every pixel's transmittance is opaque to float rounding
 // (OpaqueBlocks, stroke_transmittance.h), as two bit masks: rows[by] bit bx, and the same
 // transposed, columns[bx] bit by, for block (bx, by) of the tile. Null: none is known.
@@ -138,8 +131,13 @@ struct OpaqueMasks {
 // the stroke's alpha at the pixel's nearest point. Nothing is composited or marked dirty. A
 // scanline whose pixels all lie in `opaque` blocks is skipped: more factors would only move
 // their colour by float rounding.
+// Through the process's kernels (raster_kernels.h), or those given.
 void fill_stroke_transmittance(const TransmittancePlanes& planes, const CoverageProfile& profile,
                                const PreparedStroke& stroke, const OpaqueMasks& opaque = {});
+struct RasterKernels;
+void fill_stroke_transmittance(const TransmittancePlanes& planes, const CoverageProfile& profile,
+                               const PreparedStroke& stroke, const OpaqueMasks& opaque,
+                               const RasterKernels& kernels);
 
 class FragmentBuffer;
 // The same pixels as fill_stroke, as fragments (colour × coverage, depth) for the A-buffer

@@ -1,10 +1,14 @@
 #include <ndrender/core/error.h>
+#include <ndrender/core/simd.h>
 #include <ndrender/raster/stroke_transmittance.h>
-#include <xmmintrin.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+
+#if NDRENDER_X86_SIMD
+#include <xmmintrin.h>
+#endif
 
 namespace ndr {
 
@@ -159,6 +163,11 @@ void resolve_stroke_transmittance(const TransmittancePlanes& planes, Framebuffer
   // In blocks of kBlock × kBlock pixels: a row of the tile meets a cache line of the columns'
   // factor per pixel, and a block uses each line it loads kBlock times.
   constexpr int kBlock = 16;
+#if NDRENDER_X86_SIMD
+  const bool stream = onto_background && simd_level() >= SimdLevel::kSse2;
+#else
+  constexpr bool stream = false;
+#endif
   for (int y0 = rect.y0; y0 < rect.y1; y0 += kBlock) {
     for (int x0 = rect.x0; x0 < rect.x1; x0 += kBlock) {
       const int y1 = std::min(rect.y1, y0 + kBlock), x1 = std::min(rect.x1, x0 + kBlock);
@@ -172,10 +181,15 @@ void resolve_stroke_transmittance(const TransmittancePlanes& planes, Framebuffer
           float& column_factor = columns[i * h];
           const float t = row_factor * column_factor;
           float* const p = pixels + 4 * i;
-          if (onto_background) {
+          if (stream) {
+#if NDRENDER_X86_SIMD
             // Every pixel of the tile is written, none read: streamed past the cache, so that
             // each line is not read from memory first only to be overwritten.
             _mm_stream_ps(p, static_cast<__m128>(c_bar * (1.0f - t) + background * t));
+#endif
+          } else if (onto_background) {
+            const Float4 c = c_bar * (1.0f - t) + background * t;
+            __builtin_memcpy(p, &c, sizeof c);
           } else {
             Float4 c;
             __builtin_memcpy(&c, p, sizeof c);
@@ -188,7 +202,9 @@ void resolve_stroke_transmittance(const TransmittancePlanes& planes, Framebuffer
       }
     }
   }
-  _mm_sfence();  // the streamed stores before any later access, on any thread
+#if NDRENDER_X86_SIMD
+  if (stream) _mm_sfence();  // the streamed stores before any later access, on any thread
+#endif
 }
 
 }  // namespace ndr

@@ -64,7 +64,7 @@ void TransmittanceCompositor::draw_tile(const TileInput& in, Framebuffer& frameb
                    [&](std::uint32_t, const PreparedStroke& s, const CoverageProfile& profile) {
                      if (--until_scan == 0) opaque.scan(planes), until_scan = kOpaqueRescan;
                      if (opaque.covers(s)) return;
-                     fill_stroke_transmittance(planes, profile, s, opaque.masks());
+                     fill_stroke_transmittance(planes, profile, s, opaque.masks(), kernels_);
                    });
   if (!carried || job.last_pass) {
     resolve_stroke_transmittance(planes, framebuffer, color_, onto_background);

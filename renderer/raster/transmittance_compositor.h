@@ -14,6 +14,7 @@
 // that rounding, and both depend only on the draw list and the passes, never on the threads.
 
 #include <ndrender/raster/compositor.h>
+#include <ndrender/raster/raster_kernels.h>
 
 namespace ndr {
 
@@ -25,7 +26,9 @@ class TransmittanceCompositor final : public Compositor {
   // strokes: a scan costs about as much as a few strokes (it skips the blocks already opaque).
   static constexpr std::size_t kOpaqueRescan = 1024;
 
-  explicit TransmittanceCompositor(const LinearRgb& color) : color_(color) {}
+  // `kernels`: the instruction set the strokes are drawn with (raster_kernels.h).
+  TransmittanceCompositor(const LinearRgb& color, const RasterKernels& kernels)
+      : color_(color), kernels_(kernels) {}
   void begin_frame(const TileGrid& grid, std::size_t passes, int workers,
                    CompositorBuffers& buffers) const override;
   void draw_tile(const TileInput& in, Framebuffer& framebuffer,
@@ -34,6 +37,7 @@ class TransmittanceCompositor final : public Compositor {
 
  private:
   LinearRgb color_;
+  const RasterKernels& kernels_;
   OrderedCompositor ordered_;
 };
 

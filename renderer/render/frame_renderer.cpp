@@ -5,10 +5,10 @@
 namespace ndr {
 
 FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_options,
-                             FastPaths fast_paths)
+                             FastPaths fast_paths, const RasterKernels* kernels)
     : colors_(FrameRasterizer::one_colors(scene, fast_paths)),
       items_(scene, framing_options, colors_.strokes.has_value()),
-      rasterizer_(scene, colors_) {}
+      rasterizer_(scene, colors_, kernels ? *kernels : raster_kernels()) {}
 
 void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
                            bool with_depth, int threads) const {

@@ -28,8 +28,10 @@ class FrameRenderer {
   using FastPaths = FrameRasterizer::FastPaths;
   using DrawOrder = DrawItems::DrawOrder;
 
+  // `kernels`: the rasteriser's instruction set (raster_kernels.h; null: the process's).
   explicit FrameRenderer(const Scene& scene, const FramingOptions& framing_options = {},
-                         FastPaths fast_paths = FastPaths::kAll);
+                         FastPaths fast_paths = FastPaths::kAll,
+                         const RasterKernels* kernels = nullptr);
 
   const Scene& scene() const { return items_.scene(); }
   const DrawItems& items() const { return items_; }

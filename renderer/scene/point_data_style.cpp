@@ -1,3 +1,4 @@
+#include <ndrender/core/join_names.h>
 #include <ndrender/core/json_reader.h>
 #include <ndrender/core/nearest_name.h>
 #include <ndrender/core/number_text.h>
@@ -11,22 +12,16 @@ namespace ndr {
 
 namespace {
 
-std::string joined(const std::vector<std::string>& names) {
-  std::string s;
-  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
-  return s;
-}
-
 ColumnName column(const Located<std::string>& name) { return {name.value, name.where}; }
 
 std::optional<ColorMapKind> color_map_of(const ShapeDescription& shape) {
   if (!shape.color_map) return std::nullopt;
   if (const auto kind = parse_color_map(shape.color_map->value)) return kind;
   const auto near = nearest_name(shape.color_map->value, color_map_names());
-  throw InputError(shape.color_map->where, "unknown colour map \"" +
-                                               printable(shape.color_map->value) + "\"" +
-                                               (near ? " (did you mean \"" + *near + "\"?)" : "") +
-                                               "; expected one of " + joined(color_map_names()));
+  throw InputError(shape.color_map->where,
+                   "unknown colour map \"" + printable(shape.color_map->value) + "\"" +
+                       (near ? " (did you mean \"" + *near + "\"?)" : "") + "; expected one of " +
+                       join_names(color_map_names()));
 }
 
 // [low, high] from a two-number list, low < high (sizes: 0 < low ≤ high ≤ 64).

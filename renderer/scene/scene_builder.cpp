@@ -1,4 +1,5 @@
 #include <ndrender/core/input_file.h>
+#include <ndrender/core/join_names.h>
 #include <ndrender/core/json_reader.h>
 #include <ndrender/core/number_text.h>
 #include <ndrender/core/srgb.h>
@@ -67,12 +68,6 @@ LinearRgb checked_color(const Located<SrgbColor>& c) {
   return linear_from_srgb(c.value);
 }
 
-std::string join(const std::vector<std::string>& names, const char* separator = ", ") {
-  std::string s;
-  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? separator : "") + names[i];
-  return s;
-}
-
 [[noreturn]] void fail(const SourceLocation& where, const std::string& message) {
   throw InputError(where, message);
 }
@@ -102,7 +97,7 @@ RotationInterpolation interpolation_from(const Field<std::string>& f) {
   if (!f) return RotationInterpolation::kGeodesic;
   if (const auto method = parse_rotation_interpolation(f->value)) return *method;
   fail(f->where, "unknown interpolation \"" + printable(f->value) + "\"; expected one of " +
-                     join(interpolation_names()));
+                     join_names(interpolation_names()));
 }
 
 class Builder {
@@ -491,7 +486,7 @@ class Builder {
     const std::vector<std::string> names = gaussian_method_names();
     if (std::find(names.begin(), names.end(), f->value) == names.end())
       fail(f->where, "unknown Gaussian method \"" + printable(f->value) + "\"; expected one of " +
-                         join(names));
+                         join_names(names));
     return parse_gaussian_method(f->value);
   }
 

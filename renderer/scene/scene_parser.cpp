@@ -1,3 +1,4 @@
+#include <ndrender/core/join_names.h>
 #include <ndrender/core/json_reader.h>
 #include <ndrender/core/nearest_name.h>
 #include <ndrender/scene/scene_keys.h>
@@ -8,12 +9,6 @@
 
 namespace ndr {
 namespace {
-
-std::string join(const std::vector<std::string>& names) {
-  std::string s;
-  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + names[i];
-  return s;
-}
 
 // ---- values -------------------------------------------------------------------------------------
 // Each reader returns a function of the JSON value, so that a member reads in one line:
@@ -113,7 +108,7 @@ JsonValue required(const JsonValue& object, std::string_view key, const std::str
 }
 
 Located<std::string> interpolation(const JsonValue& v) {
-  return string_value("an interpolation name: " + join(interpolation_names()))(v);
+  return string_value("an interpolation name: " + join_names(interpolation_names()))(v);
 }
 
 // One value, or a list of them with one per projection step (focal lengths, eye distances).
@@ -278,7 +273,7 @@ Located<ShapeType> shape_type(const JsonValue& v, const std::string& expected) {
       name.size() <= 64 ? nearest_name(name, shape_type_names()) : std::optional<std::string>{};
   v.fail("unknown shape type \"" + printable(name) + "\"" +
          (suggestion ? " (did you mean \"" + *suggestion + "\"?)" : "") + "; expected one of " +
-         join(shape_type_names()));
+         join_names(shape_type_names()));
 }
 
 // What a shape that is more than its name needs, for the message on "shape": "off".
@@ -370,7 +365,7 @@ void element_colors(const JsonValue& v, ShapeDescription& s) {
 }
 
 ShapeDescription shape(const JsonValue& v) {
-  const std::string types = join(shape_type_names());
+  const std::string types = join_names(shape_type_names());
   ShapeDescription s;
   s.where = v.where();
   if (v.is_string()) {  // "shape": "hypercube"
@@ -583,7 +578,7 @@ ObjectDescription object(const JsonValue& v) {
   read(v, "name", o.name, string_value("the object's name, a string"));
   o.shape = shape(required(v, "shape",
                            "this object has no \"shape\"; expected \"shape\": one of " +
-                               join(shape_type_names()) + ", or {\"type\": …}"));
+                               join_names(shape_type_names()) + ", or {\"type\": …}"));
   if (const auto x = v.member("style")) o.style = style(*x);
   if (const auto x = v.member("trails")) {
     const std::size_t n = x->as_array("a list of trails [{\"vertices\": […]}, …]");

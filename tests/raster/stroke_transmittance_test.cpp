@@ -4,6 +4,7 @@
 // drawing order.
 #include <gtest/gtest.h>
 #include <ndrender/raster/line_rasterizer.h>
+#include <ndrender/raster/raster_kernels.h>
 #include <ndrender/raster/stroke_transmittance.h>
 #include <ndrender/render/frame_renderer.h>
 
@@ -129,18 +130,6 @@ TEST(StrokeTransmittance, ManyStrokesOfOneColourMatchTheOrderedPicture) {
   }
 }
 
-// Sets the rasteriser's instruction set for one scope (line_rasterizer.h), and back.
-class ScopedRasterIsa {
- public:
-  explicit ScopedRasterIsa(RasterIsa isa) : before_(raster_isa()), set_(set_raster_isa(isa)) {}
-  ~ScopedRasterIsa() { set_raster_isa(before_); }
-  bool set() const { return set_; }
-
- private:
-  RasterIsa before_;
-  bool set_;
-};
-
 // The bits of every pixel (colour channels), for a bit-for-bit comparison.
 int differing_pixels(const Framebuffer& a, const Framebuffer& b) {
   int n = 0;
@@ -153,28 +142,24 @@ int differing_pixels(const Framebuffer& a, const Framebuffer& b) {
   return n;
 }
 
-TEST(StrokeTransmittance, Avx2AndBaselineDrawTheSameBits) {
-  // The AVX2 runs (eight lanes, a gather, masked ends) and the baseline's (four lanes, scalar
+TEST(StrokeTransmittance, Avx2AndPortableKernelsDrawTheSameBits) {
+  // The AVX2 runs (eight lanes, a gather, masked ends) and the portable ones (four lanes, scalar
   // ends) compute every factor by the same operations in the same order: the same picture, bit
   // for bit, for strokes of every slope and length, with a fading alpha along them.
-  ScopedRasterIsa baseline(RasterIsa::kBaseline);
-  ASSERT_TRUE(baseline.set());
+  const RasterKernels* avx2 = avx2_raster_kernels();
+  if (!avx2) GTEST_SKIP() << "this build or CPU has no AVX2: only the portable kernels run here";
   for (const int frame : {0, 3}) {
     const Scene scene = one_colour_cube(8, 300, 200, 1.5f);
-    const FrameRenderer renderer(scene);
-    ASSERT_TRUE(renderer.stroke_transmittance_color().has_value());
+    const FrameRenderer portable(scene, {}, FrameRenderer::FastPaths::kAll,
+                                 &portable_raster_kernels());
+    const FrameRenderer wide(scene, {}, FrameRenderer::FastPaths::kAll, avx2);
+    ASSERT_TRUE(portable.stroke_transmittance_color().has_value());
     FrameWorkspace w1, w2;
-    Framebuffer base, avx2;
-    renderer.render(frame, w1, base, false, 1);
-    {
-      ScopedRasterIsa wide(RasterIsa::kAvx2);
-      if (!wide.set()) GTEST_SKIP() << "this CPU has no AVX2: only the baseline runs here";
-      EXPECT_EQ(raster_isa(), RasterIsa::kAvx2);
-      renderer.render(frame, w2, avx2, false, 1);
-    }
-    EXPECT_EQ(raster_isa(), RasterIsa::kBaseline);
+    Framebuffer base, with_avx2;
+    portable.render(frame, w1, base, false, 1);
+    wide.render(frame, w2, with_avx2, false, 1);
     EXPECT_GT(stroke_pixels(base), 300 * 200 / 5);  // the comparison is about many strokes
-    EXPECT_EQ(differing_pixels(base, avx2), 0) << "frame " << frame;
+    EXPECT_EQ(differing_pixels(base, with_avx2), 0) << "frame " << frame;
   }
 }
 
