@@ -1,9 +1,10 @@
 #pragma once
-// LinePlot: a small 2-D line chart (axes, ticks, grid, labels, legend) drawn by the project with
-// OpenImageIO, for the Gaussian experiment's plot (like the paper's Fig. 3); each series' minimum
-// is ringed. Lines and markers are
-// anti-aliased by exact coverage (lines) and 4×4 supersampling (markers); text goes through
-// ImageBufAlgo::render_text with the DejaVuSans font (Debian's fonts-dejavu-core).
+// LinePlot: a small 2-D line chart (axes, ticks, grid, labels, legend) for the Gaussian
+// experiment's plot (like the paper's Fig. 3); each series' minimum is ringed. Drawn by the
+// project with cairo onto an image surface: anti-aliased lines, markers and rectangles (cairo's
+// coverage, 8 bits), blended in the sRGB-encoded values, and text in the overlay's font
+// (overlay/text_font.h: DejaVu Sans from its file, the same font options), placed by the height
+// of its capitals so that a label's letters do not move it.
 
 #include <ndrender/encode/float_image.h>
 
@@ -30,8 +31,8 @@ struct LinePlot {
 // "Nice" tick positions covering [lo, hi] with about `target` steps of 1, 2, 2.5 or 5 × 10^k.
 std::vector<double> nice_ticks(double lo, double hi, int target);
 
-// Draws the plot into an RGB float image (through the image I/O module, encode/image_io.h, for
-// its text). Throws OutputError if no font can be loaded.
+// Draws the plot into an RGB float image, values in [0, 1] (the 8-bit codes over 255). Throws
+// Error (exit code 3) if the font cannot be loaded (overlay/text_font.h).
 FloatImage render_line_plot(const LinePlot& plot);
 
 // render_line_plot, written atomically as an 8-bit PNG (encode/png_writer.h). Throws
