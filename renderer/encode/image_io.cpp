@@ -157,10 +157,4 @@ void ImageIo::write_gif_preview(const std::vector<fs::path>& frames, const fs::p
   call([&](ImageIoFailure& e) { api_->write_gif_preview(frames, target, fps, max_size, e); });
 }
 
-FloatImage ImageIo::render_line_plot(const LinePlot& plot) const {
-  FloatImage image;
-  call([&](ImageIoFailure& e) { api_->render_line_plot(plot, image, e); });
-  return image;
-}
-
 }  // namespace ndr

@@ -1,10 +1,10 @@
 #pragma once
 // image_io(): the image I/O module, loaded with dlopen on first use. Everything that needs
-// OpenImageIO (EXR and TIFF frames, reading images of any format, the GIF preview, the plot's
-// text) lives in libndrender_imageio.so (renderer/imageio/), a shared library this project
-// builds; the ndrender executable and the Python module do not link OpenImageIO, so commands
-// that never touch such a file (--version, check, interp, render of PNG frames, …) start
-// without loading its 263 libraries (README, Performance).
+// OpenImageIO (EXR and TIFF frames, reading images of any format, the GIF preview) lives in
+// libndrender_imageio.so (renderer/imageio/), a shared library this project builds; the ndrender
+// executable and the Python module do not link OpenImageIO, so commands that never touch such a
+// file (--version, check, interp, render of PNG frames, …) start without loading its 263 libraries
+// (README, Performance).
 //
 // Where the module is looked for, relative to the file that holds this code (the executable, or
 // the Python module's _core.so), never through LD_LIBRARY_PATH or the working folder:
@@ -36,7 +36,6 @@ class ImageIo {
                           bool full_decode) const;
   void write_gif_preview(const std::vector<std::filesystem::path>& frames,
                          const std::filesystem::path& target, double fps, int max_size) const;
-  FloatImage render_line_plot(const LinePlot& plot) const;
 
  private:
   const ImageIoApi* api_;

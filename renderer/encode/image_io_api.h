@@ -17,9 +17,9 @@ class Framebuffer;
 struct FrameFileOptions;
 struct FrameReport;
 struct FloatImage;
-struct LinePlot;
 
-inline constexpr int kImageIoApiVersion = 2;  // 2: FrameFileOptions::png_compression
+// 2: FrameFileOptions::png_compression; 3: no render_line_plot (the plot is drawn with cairo).
+inline constexpr int kImageIoApiVersion = 3;
 
 struct ImageIoFailure {
   enum class Kind { kNone, kInput, kOutput, kOther };
@@ -45,8 +45,6 @@ struct ImageIoApi {
   // encode/gif_preview.h's write_gif_preview.
   void (*write_gif_preview)(const std::vector<std::filesystem::path>&, const std::filesystem::path&,
                             double fps, int max_size, ImageIoFailure&);
-  // experiment/line_plot.h's render_line_plot (its text goes through ImageBufAlgo::render_text).
-  void (*render_line_plot)(const LinePlot&, FloatImage&, ImageIoFailure&);
 };
 
 }  // namespace ndr

@@ -1,7 +1,7 @@
 #pragma once
 // AtomicImageOutput: an OpenImageIO ImageOutput that writes into an AtomicFile
-// (core/atomic_file.h), for every image ndrender writes (frames, the GIF preview, difference
-// images, plots).
+// (core/atomic_file.h), for every image ndrender writes through OpenImageIO (frames and the GIF
+// preview).
 //
 // Why through the descriptor, and why our own check of every write:
 //  - OpenImageIO's writers open their file by name. AtomicFile created the temporary with O_EXCL

@@ -5,7 +5,6 @@
 #include <ndrender/imageio/oiio_frame_writer.h>
 #include <ndrender/imageio/oiio_gif_writer.h>
 #include <ndrender/imageio/oiio_image_reader.h>
-#include <ndrender/imageio/oiio_line_plot.h>
 
 #include <exception>
 
@@ -60,9 +59,6 @@ const ImageIoApi kApi = {
     [](const std::vector<std::filesystem::path>& frames, const std::filesystem::path& target,
        double fps, int max_size, ImageIoFailure& failure) {
       guarded(failure, [&] { oiio_write_gif_preview(frames, target, fps, max_size); });
-    },
-    [](const LinePlot& plot, FloatImage& image, ImageIoFailure& failure) {
-      guarded(failure, [&] { image = oiio_render_line_plot(plot); });
     },
 };
 

@@ -144,8 +144,7 @@ TEST(LinePlot, NiceTicks) {
   EXPECT_NEAR(t[1] - t[0], 0.5, 1e-12);
 }
 
-// The plot draws every series in its own colour and the text in dark ink on white.
-TEST(LinePlot, DrawsSeriesLegendAndText) {
+LinePlot three_parabolas() {
   LinePlot plot;
   plot.title = "title";
   plot.x_label = "x";
@@ -159,6 +158,22 @@ TEST(LinePlot, DrawsSeriesLegendAndText) {
     }
     plot.series.push_back(s);
   }
+  return plot;
+}
+
+// Whether the image I/O module (encode/image_io.h) is mapped into this process.
+bool image_io_module_loaded() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    if (line.find("libndrender_imageio") != std::string::npos) return true;
+  }
+  return false;
+}
+
+// The plot draws every series in its own colour and the text in dark ink on white.
+TEST(LinePlot, DrawsSeriesLegendAndText) {
+  const LinePlot plot = three_parabolas();
   const FloatImage image = render_line_plot(plot);
   ASSERT_EQ(image.width, plot.width);
   ASSERT_EQ(image.height, plot.height);
@@ -186,6 +201,18 @@ TEST(LinePlot, DrawsSeriesLegendAndText) {
   EXPECT_GT(fs::file_size(png), 1000u);
   fs::remove(png);
   EXPECT_THROW(write_line_plot("/nonexistent-folder/p.png", plot), OutputError);
+}
+
+// The plot is drawn and written by the project (cairo, encode/png_writer.h): the image I/O module
+// is not loaded for it. ctest runs each TEST in a process of its own; run together, an earlier
+// test may have loaded the module already.
+TEST(LinePlot, NeedsNoImageIoModule) {
+  if (image_io_module_loaded()) GTEST_SKIP() << "the image I/O module was loaded by another test";
+  const fs::path png =
+      fs::temp_directory_path() / ("ndr_plot_module_" + std::to_string(::getpid()) + ".png");
+  write_line_plot(png, three_parabolas());
+  fs::remove(png);
+  EXPECT_FALSE(image_io_module_loaded());
 }
 
 }  // namespace
