@@ -69,7 +69,7 @@ if(NDRENDER_SANITIZE)
 endif()
 
 foreach(area core math geometry scene projection raster overlay vector encode output render export farm
-             cli experiment docs python)
+             cli experiment docs python install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -80,8 +80,12 @@ if [ $sanitize = 1 ]; then
   # -O1 -g1: fast enough to run the whole suite, line tables for the sanitizers' stack traces;
   # no NDEBUG, so Eigen's assertions and the project's debug checks are on as well.
   # clang++, for libFuzzer: the fuzzers link the objects of this same build (tests/fuzz).
+  # SIMD compiled out (-DNDRENDER_SIMD=OFF, core/simd.h): this pass is also the test command's
+  # build without intrinsics, the one any CPU runs, so its portable kernels are checked under the
+  # sanitizers; the release pass checks the SSE2 and AVX2 kernels against them bit for bit.
   flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
-         -DCMAKE_CXX_COMPILER=clang++ -DNDRENDER_SANITIZE=ON -DNDRENDER_BUILD_BENCHMARKS=OFF)
+         -DCMAKE_CXX_COMPILER=clang++ -DNDRENDER_SANITIZE=ON -DNDRENDER_BUILD_BENCHMARKS=OFF
+         -DNDRENDER_SIMD=OFF)
   # A build-asan/ configured with another compiler (g++, before the fuzzers) cannot switch: start
   # its configuration afresh (the objects come back from ccache).
   cache=$build/CMakeCache.txt

@@ -14,6 +14,7 @@ function(ndrender_add_one_line_test name)
 endfunction()
 
 ndrender_add_gtest(cli_tests number_option_test.cpp message_test.cpp)
+target_link_libraries(cli_tests PRIVATE ndrender_cli)
 
 file(GLOB NDRENDER_CLI_TEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(f ${NDRENDER_CLI_TEST_FILES})

@@ -16,11 +16,13 @@
 #include <gtest/gtest.h>
 #include <ndrender/compare/frame_comparison.h>
 #include <ndrender/compare/scene_comparison.h>
+#include <ndrender/core/simd.h>
 #include <ndrender/render/render_animation.h>
 #include <ndrender/scene/scene_loader.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -98,3 +100,13 @@ INSTANTIATE_TEST_SUITE_P(Golden, GoldenTest, ::testing::ValuesIn(golden_cases())
 
 }  // namespace
 }  // namespace ndr
+
+// The goldens run twice in the test command: with the kernels this CPU has, and with
+// NDRENDER_SIMD=portable (tests/render/CMakeLists.txt), where every kernel must be the portable
+// one — the pictures a machine without SSE2 or AVX2 draws.
+TEST(GoldenKernels, RunWithTheKernelsTheEnvironmentAsksFor) {
+  const char* cap = std::getenv("NDRENDER_SIMD");
+  std::printf("kernels: %s\n", std::string(ndr::simd_level_name(ndr::simd_level())).c_str());
+  if (cap && std::string(cap) == "portable")
+    EXPECT_EQ(ndr::simd_level(), ndr::SimdLevel::kPortable);
+}

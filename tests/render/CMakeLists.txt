@@ -13,3 +13,10 @@ ndrender_add_gtest(render_tests
 # program so that `ctest -R Golden` selects them. Built from here because tests/CMakeLists.txt
 # walks the folders that mirror renderer/.
 ndrender_add_gtest(golden_tests ${CMAKE_CURRENT_SOURCE_DIR}/../golden/golden_test.cpp)
+
+# The same goldens with the portable kernels forced at run time (core/simd.h): the pictures of a
+# build or CPU without SSE2 and AVX2 must match the same references.
+add_test(NAME GoldenPortableKernels COMMAND golden_tests)
+set_tests_properties(GoldenPortableKernels PROPERTIES ENVIRONMENT
+                     "NDRENDER_SIMD=portable;NDRENDER_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                     PASS_REGULAR_EXPRESSION "kernels: portable" FAIL_REGULAR_EXPRESSION "FAILED")

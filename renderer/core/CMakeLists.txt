@@ -1,0 +1,16 @@
+# core/: errors, files written atomically, the JSON reader, threads, sRGB, SIMD levels.
+ndrender_add_layer(core
+  SOURCES
+    atomic_file.cpp
+    error.cpp
+    external_program.cpp
+    huge_pages.cpp
+    input_file.cpp
+    join_names.cpp
+    json_reader.cpp
+    nearest_name.cpp
+    number_text.cpp
+    parallel_for.cpp
+    simd.cpp
+    srgb.cpp
+  PUBLIC Threads::Threads)

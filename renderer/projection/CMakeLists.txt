@@ -1,0 +1,10 @@
+# projection/: view transform, the perspective chain (eqs. 14-15), framing, frame geometry, trails.
+ndrender_add_layer(projection
+  SOURCES
+    eye_clearance.cpp
+    frame_geometry.cpp
+    framing.cpp
+    projection_chain.cpp
+    trail.cpp
+    view_transform.cpp
+  PUBLIC ndrender::scene)

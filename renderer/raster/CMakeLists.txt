@@ -1,0 +1,20 @@
+# raster/: the draw list, rasterisers, framebuffer, tile scheduler, compositors, kernels.
+ndrender_add_layer(raster
+  SOURCES
+    compositor.cpp
+    coverage_profile.cpp
+    depth_cue.cpp
+    draw_list.cpp
+    face_rasterizer.cpp
+    face_transmittance.cpp
+    fragment_buffer.cpp
+    fragment_compositor.cpp
+    frame_rasterizer.cpp
+    framebuffer.cpp
+    line_rasterizer.cpp
+    raster_kernels.cpp
+    raster_kernels_avx2.cpp
+    stroke_transmittance.cpp
+    tile_scheduler.cpp
+    transmittance_compositor.cpp
+  PUBLIC ndrender::projection)
