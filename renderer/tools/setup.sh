@@ -122,8 +122,9 @@ say "building in ${build#"$root"/} with $jobs jobs"
 cmake --build "$build" -j "$jobs"
 
 # The Python module, where Debian's /usr/bin/python3 finds it (README, Python): release builds,
-# as root. Only the module has install rules.
+# as root. Only the package (install component "python"; `cmake --install build` alone installs
+# the executable, the library and its CMake config too, README, "Using the library").
 if [ $sanitize = 0 ] && [ "$(id -u)" = 0 ] && [ -d "$build/python" ]; then
-  cmake --install "$build" >/dev/null
+  cmake --install "$build" --component python >/dev/null
   say "installed the Python module for /usr/bin/python3 (import ndrender)"
 fi
