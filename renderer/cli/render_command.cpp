@@ -296,7 +296,7 @@ int run_render(const RenderCommandOptions& o) {
   check_image_size(scene.image.width, scene.image.height,
                    o.pixel_scale != 1.0          ? "--pixel-scale"
                    : o.width > 0 || o.height > 0 ? "--width/--height"
-                                                 : "image");
+                                                 : "the image");
 
   RenderOptions options;
   options.format = parse_image_format(o.format);

@@ -5,6 +5,7 @@ ndrender_add_layer(core
     error.cpp
     external_program.cpp
     huge_pages.cpp
+    image_limits.cpp
     input_file.cpp
     join_names.cpp
     json_reader.cpp

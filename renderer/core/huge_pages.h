@@ -4,8 +4,8 @@
 //
 // Why: every first touch of a 4 KiB page is a page fault, and on the virtual machines the
 // renderer runs on a fault costs microseconds. A 20-cube's mesh, projected vertices and binned
-// strokes are some 400 MB, about 100 000 faults: measured on 2026-12-23, half of make_hypercube's
-// time and a tenth of binning's were faults. With huge pages they are 512 times fewer (the
+// strokes are some 400 MB, about 100 000 faults: half of make_hypercube's time and a tenth of
+// binning's were faults. With huge pages they are 512 times fewer (the
 // kernel still zeroes the memory, now 2 MiB at a time).
 //
 // Linux only, and only where THP is "madvise" or "always" (/sys/kernel/mm/transparent_hugepage/

@@ -4,7 +4,7 @@
 //
 // Each is a large template (BDCSVD, with the JacobiSVD it falls back to below 16 columns, is
 // 25 s of g++ -O3 and 36 s of the sanitizer build's clang for a file that only computes one; the
-// real Schur form 8 s and 15 s; the symmetric eigensolver 5 s and 8 s; measured 2026-12-23). The
+// real Schur form 8 s and 15 s; the symmetric eigensolver 5 s and 8 s). The
 // explicit instantiation declarations below tell the compiler that their out-of-line members
 // exist elsewhere, so a file that includes this header after using one compiles its inline parts
 // only (its constructor, its accessors) and calls compute() from eigen_decompositions.cpp.

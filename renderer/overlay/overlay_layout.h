@@ -12,8 +12,7 @@
 //  - title 1.3 s, counter s; vertex labels 0.85 s, up and right of their vertex dot, with a halo
 //    of the background colour so that they stay legible over edges; hidden with their vertex;
 //  - the axis glyph: each axis e_i of the object's frame, from the frame's centre of the object,
-//  its
-//    projected direction (the difference of the projections of the origin and of a point 10⁻³
+//    its projected direction (the difference of the projections of the origin and of a point 10⁻³
 //    along e_i, eq. 14-15), scaled so that the longest is `length` px (default 3 s); a
 //    foreshortened axis (one along the removed directions) is short. Each labelled beyond its tip;
 //  - the legend: a swatch (0.7 s square) and the entry's text per row, rows 1.35 s apart;

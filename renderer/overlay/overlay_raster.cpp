@@ -9,8 +9,6 @@
 
 namespace ndr {
 
-namespace {}  // namespace
-
 void draw_overlay(const std::vector<OverlayMark>& marks, Framebuffer& framebuffer) {
   std::vector<LinearRgb> row_colors;
   for (const OverlayMark& m : marks) {

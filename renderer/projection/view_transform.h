@@ -2,9 +2,8 @@
 // view_from_object: the affine map that takes a mesh point of one object (its object frame) to
 // the camera's view frame at time t, as one n×n matrix and an offset:
 //
-//   object_from_template(t): u ↦ μ(t) + E(t)·diag(s·√λ(t))·u   (Gaussian objects only, §4 eqs.
-//   16-19;
-//                                                              identity for every other object)
+//   object_from_template(t): u ↦ μ(t) + E(t)·diag(s·√λ(t))·u   (Gaussian objects only, eqs.
+//                                                              16-19; identity for the others)
 //   world_from_object(t):    p ↦ R(t)·p + T(t)                 (the object's PosePath, eq. 13)
 //   view_from_world(t):      x ↦ R_c(t)ᵀ·(x − T_c(t))          (the camera's PosePath)
 //

@@ -1,4 +1,5 @@
 #include <ndrender/raster/face_transmittance.h>
+#include <ndrender/raster/transmittance_composite.h>
 
 #include <algorithm>
 #include <limits>
@@ -100,7 +101,7 @@ void FaceTransmittance::fill_face(const PreparedFace& face, const FaceSide* side
 }
 
 void FaceTransmittance::resolve(Framebuffer& fb, const LinearRgb& color) const {
-  const float c[4] = {color.r, color.g, color.b, 1.0f};
+  const TransmittanceColor c_bar = transmittance_color(color);
   for (int y = band_.y0; y < band_.y1; ++y) {
     const std::size_t first = index(band_.x0, y);
     const float* t = transmittance_.data() + first;
@@ -110,16 +111,12 @@ void FaceTransmittance::resolve(Framebuffer& fb, const LinearRgb& color) const {
     if (marked_lo_[row] > marked_hi_[row]) {
       // No stroke in the row: every pixel, without a branch (T = 1 leaves a pixel as it was:
       // c·0 + C·1 = C exactly).
-      for (int i = 0; i < band_width_; ++i, pixel += 4) {
-        const float tr = t[i], covered = 1.0f - tr;
-        for (int k = 0; k < 4; ++k) pixel[k] = c[k] * covered + pixel[k] * tr;
-      }
+      for (int i = 0; i < band_width_; ++i, pixel += 4) composite_transmittance(pixel, c_bar, t[i]);
     } else {
       for (int i = 0; i < band_width_; ++i, pixel += 4) {
         const float tr = t[i];
         if (marked[i] || tr == 1.0f) continue;  // T = 1: no face (or only α below float's ulp)
-        const float covered = 1.0f - tr;
-        for (int k = 0; k < 4; ++k) pixel[k] = c[k] * covered + pixel[k] * tr;
+        composite_transmittance(pixel, c_bar, tr);
       }
     }
     if (!depth_plane_) continue;

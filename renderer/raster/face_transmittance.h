@@ -1,5 +1,5 @@
 #pragma once
-// FaceTransmittance: the A-buffer's exact fast path for faces of one straight colour (issue 14).
+// FaceTransmittance: the A-buffer's exact fast path for faces of one straight colour.
 // fragment_buffer.h stores and sorts every fragment; when every face of the scene has the same
 // straight (not premultiplied) colour c, the order does not matter and nothing need be stored.
 //
@@ -22,7 +22,7 @@
 // below the 1/255 of an 8-bit frame. Both use the same αᵢ, bit for bit (face_sample). T ≥ 0
 // always; after very many layers it may become subnormal (slower, not less exact).
 //
-// When it is taken: FrameRenderer asks one_face_color(scene) once, at construction. A depth cue
+// When it is taken: FrameRasterizer asks one_face_color(scene) once, at construction. A depth cue
 // that only fades (kFade: α·(1 − k·f), the colour unchanged) keeps one straight colour; kHue
 // changes it and falls back, as do faces of several colours. In a band drawn this way, the pixels
 // where any stroke (edge or vertex dot, in other colours and composited with the faces by depth)

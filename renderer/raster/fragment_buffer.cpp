@@ -34,7 +34,7 @@ void FragmentBuffer::resolve(Framebuffer& fb) {
     Fragment* first = sorted_.data() + start_[p];
     Fragment* last = sorted_.data() + start_[p + 1];
     if (first == last) continue;
-    // Insertion sort: the faces arrive far to near by mean depth (FrameRenderer bins them so),
+    // Insertion sort: the faces arrive far to near by mean depth (the tile scheduler bins them so),
     // so a pixel's fragments are nearly sorted and this is about linear; when they are not (more
     // moves than 8 a fragment), std::sort takes over. Either way the result is the same order.
     std::size_t moves = 0;

@@ -6,12 +6,12 @@
 // fragments arrived: only on their depths (and, at exactly equal sort keys, on their `order`,
 // lower first, which callers make a function of the frame, never of threads).
 //
-// When every face has one straight colour the order does not matter, and FrameRenderer keeps
+// When every face has one straight colour the order does not matter, and FragmentCompositor keeps
 // only each pixel's transmittance instead (face_transmittance.h), except at the pixels where a
 // stroke has a fragment: those still come here.
 //
-// Memory is bounded by the caller: FrameRenderer fills a band of a tile, and when the band holds
-// more than kMaxBandFragments it halves the band and fills it again (frame_renderer.h).
+// Memory is bounded by the caller: FragmentCompositor fills a band of a tile, and when the band
+// holds more than kMaxBandFragments it halves the band and fills it again (fragment_compositor.h).
 
 #include <ndrender/raster/framebuffer.h>
 #include <ndrender/raster/line_rasterizer.h>

@@ -12,27 +12,6 @@
 
 namespace ndr {
 
-void check_image_size(std::int64_t width, std::int64_t height, const char* what) {
-  if (width < 1 || height < 1) {
-    throw InputError(std::string(what) + " size " + std::to_string(width) + "×" +
-                     std::to_string(height) +
-                     " is not positive: width and height must be at least 1");
-  }
-  // Doubles: width·height of two huge ints must not overflow before it is compared.
-  const double pixels = double(width) * double(height);
-  if (pixels > double(kMaxImagePixels)) {
-    constexpr double kGiB = 1024.0 * 1024.0 * 1024.0;
-    char text[256];
-    std::snprintf(
-        text, sizeof text,
-        "%s size %lld×%lld (%.1f Mpx) is too large to render: it needs %.2f GiB per float RGBA "
-        "framebuffer (one per thread); the limit is %.1f Mpx (%.2f GiB)",
-        what, static_cast<long long>(width), static_cast<long long>(height), pixels / 1e6,
-        pixels * 16 / kGiB, double(kMaxImagePixels) / 1e6, double(kMaxImagePixels) * 16 / kGiB);
-    throw InputError(text);
-  }
-}
-
 void* allocate_plane(std::size_t bytes) {
   if (bytes < kHugePageBytes) {
     if (void* p = std::malloc(bytes)) return p;
@@ -51,7 +30,7 @@ void free_plane(void* plane) noexcept { std::free(plane); }
 namespace {
 // The pixel count, checked before anything is allocated.
 std::size_t checked_pixel_count(int width, int height) {
-  check_image_size(width, height, "framebuffer");
+  check_image_size(width, height, "the framebuffer");
   return std::size_t(width) * std::size_t(height);
 }
 }  // namespace

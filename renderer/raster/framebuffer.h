@@ -18,18 +18,19 @@
 // spans: a frame of a few strokes clears the pixels its predecessor drew, not the whole frame
 // (the 4-cube of bench_render restores 76 k of 2.07 M pixels at 1920×1080, 1.2 of 33 MB).
 // Whoever writes pixels marks them first (mark_dirty): the rasteriser (fill_stroke) marks the
-// rows of each stroke (FrameRenderer marks a tile of many strokes whole instead), the A-buffer's
+// rows of each stroke (a compositor marks a tile of many strokes whole instead), the A-buffer's
 // tiles and the overlay's boxes their rectangles, read_frame_file the whole frame. Writes through
 // row(), pixel() or data() that are not marked break the invariant: in builds with NDR_DCHECK on,
 // set_background() checks it (every clean pixel is compared with the background).
 //
 // Threads: marks and restores of different cells touch different memory, so tiles that are
-// unions of whole cells (FrameRenderer::kTile is a multiple of both cell sides) may be marked,
+// unions of whole cells (FrameRasterizer::kTile is a multiple of both cell sides) may be marked,
 // drawn and restored on different threads. set_background() and clear() touch every cell: one
 // thread, before the tiles start. Each Framebuffer has its own dirty set, so frames in flight
 // on several threads (one framebuffer each) do not interact.
 
 #include <ndrender/core/huge_pages.h>
+#include <ndrender/core/image_limits.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -52,13 +53,6 @@ inline void composite_over(float* dst, const Rgba& src) {
   dst[2] = src.b + dst[2] * keep;
   dst[3] = src.a + dst[3] * keep;
 }
-
-// The largest picture ndrender renders: 2^26 pixels (e.g. 8192×8192), 1 GiB per float framebuffer.
-constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 26;
-
-// Throws InputError naming `what` (e.g. "image") when width×height is not positive or exceeds
-// kMaxImagePixels; the message states the size, the memory it would cost and the limit.
-void check_image_size(std::int64_t width, std::int64_t height, const char* what = "image");
 
 // Memory for a framebuffer's planes, not initialised. Planes of kHugePageBytes or more start on a
 // kHugePageBytes boundary and ask Linux for transparent huge pages (madvise): the first write

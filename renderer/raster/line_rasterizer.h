@@ -15,7 +15,7 @@
 // picture grown by the reach. Non-finite ends draw nothing.
 //
 // Strokes can be drawn whole (draw_stroke) or tile by tile (prepare_stroke, for_each_tile,
-// fill_stroke with a clip rectangle): FrameRenderer bins a frame's strokes into tiles so that
+// fill_stroke with a clip rectangle): the tile scheduler bins a frame's strokes into tiles so that
 // every tile's pixels stay in cache while its strokes are drawn, in their order.
 
 #include <ndrender/raster/coverage_profile.h>

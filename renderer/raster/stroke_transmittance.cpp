@@ -1,6 +1,7 @@
 #include <ndrender/core/error.h>
 #include <ndrender/core/simd.h>
 #include <ndrender/raster/stroke_transmittance.h>
+#include <ndrender/raster/transmittance_composite.h>
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +31,7 @@ std::optional<LinearRgb> one_stroke_color(const Scene& scene) {
         if (!add(c)) return false;
       return true;
     };
-    // The rasteriser's draw list (FrameRenderer::collect_draw_order): every edge, and vertex dots
+    // The rasteriser's draw list (DrawItems::build, draw_list.h): every edge, and vertex dots
     // when they have a radius.
     if (!object.mesh.edges.empty() && !add_all(object.edge_colors, style.edge_color))
       return std::nullopt;
@@ -153,10 +154,9 @@ void resolve_stroke_transmittance(const TransmittancePlanes& planes, Framebuffer
                                   const LinearRgb& color, bool onto_background) {
   // No branch on T = 1: there c̄·0 + C·1 is C exactly (channels are ≥ 0), and a branch that
   // mispredicts costs more than the four multiply-adds (one vector of four floats).
-  using Float4 = float __attribute__((vector_size(16)));
-  const Float4 c_bar{color.r, color.g, color.b, 1.0f};
+  const TransmittanceColor c_bar = transmittance_color(color);
   const Rgba& b = framebuffer.background();
-  const Float4 background{b.r, b.g, b.b, b.a};
+  const TransmittanceColor background{b.r, b.g, b.b, b.a};
   const PixelRect rect = planes.tile;
   const std::size_t w = static_cast<std::size_t>(planes.width()),
                     h = static_cast<std::size_t>(planes.height());
@@ -181,19 +181,16 @@ void resolve_stroke_transmittance(const TransmittancePlanes& planes, Framebuffer
           float& column_factor = columns[i * h];
           const float t = row_factor * column_factor;
           float* const p = pixels + 4 * i;
-          if (stream) {
+          if (!onto_background) {
+            composite_transmittance(p, c_bar, t);
+          } else if (stream) {
 #if NDRENDER_X86_SIMD
             // Every pixel of the tile is written, none read: streamed past the cache, so that
             // each line is not read from memory first only to be overwritten.
-            _mm_stream_ps(p, static_cast<__m128>(c_bar * (1.0f - t) + background * t));
+            _mm_stream_ps(p, static_cast<__m128>(transmittance_composite(c_bar, background, t)));
 #endif
-          } else if (onto_background) {
-            const Float4 c = c_bar * (1.0f - t) + background * t;
-            __builtin_memcpy(p, &c, sizeof c);
           } else {
-            Float4 c;
-            __builtin_memcpy(&c, p, sizeof c);
-            c = c_bar * (1.0f - t) + c * t;
+            const TransmittanceColor c = transmittance_composite(c_bar, background, t);
             __builtin_memcpy(p, &c, sizeof c);
           }
           row_factor = 1.0f;

@@ -1,5 +1,5 @@
 #pragma once
-// Strokes of one straight colour: the transmittance path of the rasteriser (issue 16).
+// Strokes of one straight colour: the transmittance path of the rasteriser.
 //
 // "over" of premultiplied colours does not commute in general, which is why the rasteriser draws
 // strokes far to near. It does when every stroke has the same straight (not premultiplied)
@@ -16,11 +16,11 @@
 // columns, so that every stroke's scanlines run along contiguous floats (fill_stroke_transmittance,
 // eight pixels at a time with AVX2); T(x, y) is their product.
 //
-// When: FrameRenderer asks one_stroke_color(scene) once. Edges and vertex dots of every object
+// When: FrameRasterizer asks one_stroke_color(scene) once. Edges and vertex dots of every object
 // must share one straight colour at every depth: no per-edge or per-vertex colours that differ, no
 // vertex dots in another colour, no kHue depth cue that changes it (kFade only changes α). Trails
 // are drawn before every stroke (under them), in any colour; faces composite through the A-buffer
-// (frame_renderer.h), so a frame with faces keeps the depth sort.
+// (fragment_compositor.h), so a frame with faces keeps the depth sort.
 
 #include <ndrender/raster/framebuffer.h>
 #include <ndrender/raster/line_rasterizer.h>
@@ -64,9 +64,9 @@ class OpaqueBlocks {
   bool any_ = false;                    // some block is
 };
 
-// The opaque blocks of a whole picture, gathered from its tiles' OpaqueBlocks: FrameRenderer
-// collects them after each pass of a frame drawn in several, and skips binning a later stroke
-// that would only touch pixels opaque here.
+// The opaque blocks of a whole picture, gathered from its tiles' OpaqueBlocks:
+// TransmittanceCompositor collects them after each pass of a frame drawn in several, and skips
+// binning a later stroke that would only touch pixels opaque here.
 class OpaqueBlockMap {
  public:
   static constexpr int kBlock = OpaqueBlocks::kBlock;

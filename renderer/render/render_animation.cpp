@@ -19,8 +19,6 @@ fs::path frame_file(const Scene& scene, const RenderOptions& options, int frame)
                     extension_of(options.format));
 }
 
-namespace {}  // namespace
-
 std::vector<int> frames_to_render(const Scene& scene, const RenderOptions& options) {
   if (!options.resume) return options.frames;
   std::vector<int> out;

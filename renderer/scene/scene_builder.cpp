@@ -1099,13 +1099,9 @@ class Builder {
     const std::string side = "an integer 1 … " + std::to_string(kMaxImageSide) + " pixels";
     if (id.width) im.width = static_cast<int>(integer_in(*id.width, 1, kMaxImageSide, side));
     if (id.height) im.height = static_cast<int>(integer_in(*id.height, 1, kMaxImageSide, side));
-    if (static_cast<double>(im.width) * im.height > kMaxPixels)
+    if (const std::string problem = image_size_problem(im.width, im.height); !problem.empty())
       fail(id.width ? id.width->where : id.height->where,
-           "the image is " + std::to_string(im.width) + "×" + std::to_string(im.height) + " = " +
-               format_count(static_cast<double>(im.width) * im.height) + " pixels (a " +
-               format_bytes(16.0 * im.width * im.height) +
-               " float RGBA framebuffer); the limit is " + format_count(kMaxPixels) +
-               " pixels; expected a smaller image");
+           "the image is " + problem + "; expected a smaller image");
     if (id.antialias)
       im.antialias =
           static_cast<int>(integer_in(*id.antialias, 0, 3, "a quality 0 (none) … 3 (best)"));

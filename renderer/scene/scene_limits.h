@@ -25,6 +25,7 @@
 // about 5.3 GiB of dots in a late frame, and are refused; an 8192×8192 frame (1 GiB) is drawn one
 // at a time.
 
+#include <ndrender/core/image_limits.h>
 #include <ndrender/core/number_text.h>
 #include <ndrender/geometry/mesh_limits.h>
 #include <ndrender/geometry/polytope_faces.h>
@@ -39,8 +40,6 @@ struct Scene;
 
 inline constexpr int kMinDim = 2;
 inline constexpr int kMaxDim = 64;
-inline constexpr int kMaxImageSide = 16384;
-inline constexpr double kMaxPixels = 8192.0 * 8192.0;  // a 1 GiB float RGBA framebuffer
 inline constexpr int kMaxFrames = 1'000'000;
 inline constexpr double kMaxFaces = 10'000'000;  // polygons drawn, all objects together
 

@@ -74,7 +74,7 @@ ndrender_add_cli_test(CliRenderUnwritableFolder EXIT_CODE 3
 ndrender_add_cli_test(CliRenderMissingScene EXIT_CODE 2 PASS "ndrender: error: no/such\\.json: "
   ARGS render no/such.json -o ${_out}/missing)
 ndrender_add_cli_test(CliRenderTooLarge EXIT_CODE 2
-  PASS "ndrender: error: --width/--height size 16384×8192 \\(134\\.2 Mpx\\) is too large to render: it needs 2\\.00 GiB per float RGBA framebuffer \\(one per thread\\); the limit is 67\\.1 Mpx \\(1\\.00 GiB\\)"
+  PASS "ndrender: error: --width/--height is 16384×8192 = 134 217 728 pixels \\(a 2\\.0 GiB float RGBA framebuffer\\); the limit is 67 108 864 pixels"
   ARGS render ${_scene} -o ${_out}/large --width 16384 --height 8192)
 ndrender_add_cli_test(CliRenderFrameRangeOutside EXIT_CODE 2 PASS "ndrender: error: [^\n]*--frames"
   ARGS render ${_scene} -o ${_out}/range --frames 4-99)

@@ -35,5 +35,5 @@ ndrender_add_one_line_test(CliStillNotWithVideo EXIT_CODE 2
   PASS "^ndrender: error: -o [^\n]*/v\\.png is one still; --video and --gif need a folder of frames \\(-o DIR\\) or none\n$"
   ARGS render ${_scene} --frame 1 -o ${_out}/v.png --video ${_out}/v.mp4)
 ndrender_add_one_line_test(CliPixelScaleTooLarge EXIT_CODE 2
-  PASS "^ndrender: error: --pixel-scale size 10240×7680 "
+  PASS "^ndrender: error: --pixel-scale is 10240×7680 = 78 643 200 pixels "
   ARGS render ${_scene} --frame 1 -o ${_out}/big.png --pixel-scale 64)

@@ -153,10 +153,12 @@ TEST(ImageSize, LimitStatesTheCost) {
     check_image_size(20000, 20000);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("400.0 Mpx"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("5.96 GiB"), std::string::npos) << e.what();
+    EXPECT_STREQ(e.what(),
+                 "the image is 20000×20000 = 400 000 000 pixels (a 6.0 GiB float RGBA "
+                 "framebuffer); the limit is 67 108 864 pixels");
   }
   EXPECT_THROW(check_image_size(0, 10), InputError);
+  EXPECT_THROW(check_image_size(8193, 8192), InputError);  // one column past the limit
 }
 
 TEST(GifPreview, AssemblesTheFramesOnDisk) {
