@@ -65,12 +65,22 @@ class InputError : public Error {
   std::string message_;
 };
 
-// An output that cannot be written (bad path, unwritable folder, encoder failure, a failed
-// external renderer). The message names the file.
+// An output that cannot be written (bad path, unwritable folder, encoder failure, a failed or
+// missing external tool). As for InputError, the parts are kept apart: what() is
+// "<path>: <message>", path() the file (or the option, "--video") and message() the rest.
 class OutputError : public Error {
  public:
   OutputError(const std::string& path, const std::string& message)
-      : Error(ExitCode::kOutputFailed, path + ": " + message) {}
+      : Error(ExitCode::kOutputFailed, path + ": " + message), path_(path), message_(message) {}
+  // An error whose place the message names itself ("the image I/O module … is missing: …").
+  explicit OutputError(const std::string& message)
+      : Error(ExitCode::kOutputFailed, message), message_(message) {}
+  const std::string& path() const { return path_; }  // "" when the message names the place
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string path_;
+  std::string message_;
 };
 
 // An echoed value (a key, a string from a scene, a file name) as it goes into a message:

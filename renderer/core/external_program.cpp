@@ -34,6 +34,22 @@ std::optional<fs::path> find_program(const std::string& name, const char* overri
   return std::nullopt;
 }
 
+OutputError missing_program(const std::string& name, const char* override_variable,
+                            const std::string& option, const std::string& install) {
+  if (const char* env = std::getenv(override_variable); env && *env) {
+    return OutputError(
+        option, std::string(override_variable) + "=" + printable(env) + " is not an executable");
+  }
+  return OutputError(option, name + " not found on PATH (Debian: " + install + "; or set " +
+                                 override_variable + ")");
+}
+
+fs::path require_program(const std::string& name, const char* override_variable,
+                         const std::string& option, const std::string& install) {
+  if (auto found = find_program(name, override_variable)) return *found;
+  throw missing_program(name, override_variable, option, install);
+}
+
 std::string read_tool_messages(int fd) {
   std::string text;
   char buffer[4096];

@@ -44,9 +44,8 @@ using Entry = const ImageIoApi* (*)();
 
 const ImageIoApi* checked(const ImageIoApi* api, const std::string& from) {
   if (!api || api->version != kImageIoApiVersion || api->size != sizeof(ImageIoApi)) {
-    throw Error(ExitCode::kOutputFailed,
-                "the image I/O module " + from +
-                    " is from another build of ndrender; rebuild or reinstall ndrender");
+    throw OutputError("the image I/O module " + from +
+                      " is from another build of ndrender; rebuild or reinstall ndrender");
   }
   return api;
 }
@@ -63,23 +62,20 @@ const ImageIoApi* load_module() {
     void* handle = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       const char* why = dlerror();
-      throw Error(ExitCode::kOutputFailed, "cannot load the image I/O module " +
-                                               printable(candidate.string(), 200) + ": " +
-                                               printable(why ? why : "unknown error", 300));
+      throw OutputError("cannot load the image I/O module " + printable(candidate.string(), 200) +
+                        ": " + printable(why ? why : "unknown error", 300));
     }
     void* entry = dlsym(handle, "ndrender_image_io_api");
     if (!entry) {
-      throw Error(ExitCode::kOutputFailed, "the image I/O module " +
-                                               printable(candidate.string(), 200) +
-                                               " has no ndrender_image_io_api; rebuild ndrender");
+      throw OutputError("the image I/O module " + printable(candidate.string(), 200) +
+                        " has no ndrender_image_io_api; rebuild ndrender");
     }
     return checked(reinterpret_cast<Entry>(entry)(), candidate.string());
   }
-  throw Error(ExitCode::kOutputFailed,
-              std::string("the image I/O module ") + kImageIoModuleName +
-                  " (needed for EXR, TIFF, GIF and reading images) is missing: looked for " +
-                  quoted_list(candidates) +
-                  "; rebuild ndrender, or install it with cmake --install");
+  throw OutputError(std::string("the image I/O module ") + kImageIoModuleName +
+                    " (needed for EXR, TIFF, GIF and reading images) is missing: looked for " +
+                    quoted_list(candidates) +
+                    "; rebuild ndrender, or install it with cmake --install");
 }
 
 }  // namespace
@@ -107,13 +103,9 @@ void rethrow(const ImageIoFailure& failure) {
       if (failure.where.file.empty() && failure.where.line == 0 && failure.where.json_path.empty())
         throw InputError(failure.message);
       throw InputError(failure.where, failure.message);
-    case ImageIoFailure::Kind::kOutput: {
-      // what() is "<file>: <message>" (OutputError's constructor); split anywhere at ": ", the
-      // two parts give the same text back.
-      const std::size_t colon = failure.what.find(": ");
-      if (colon == std::string::npos) throw OutputError(failure.what, "failed");
-      throw OutputError(failure.what.substr(0, colon), failure.what.substr(colon + 2));
-    }
+    case ImageIoFailure::Kind::kOutput:
+      if (failure.path.empty()) throw OutputError(failure.message);
+      throw OutputError(failure.path, failure.message);
     case ImageIoFailure::Kind::kOther:
       throw Error(failure.code, failure.what);
   }

@@ -12,7 +12,7 @@
 //      beside _core.so; an installed Python package: beside _core.so);
 //   2. ../lib/ndrender/ from that folder (an executable installed in PREFIX/bin).
 // A process that already has the module loaded (a test program linked with it) uses that copy.
-// When it is missing or cannot be loaded, every call throws one Error line (exit code 3) that
+// When it is missing or cannot be loaded, every call throws one OutputError line (exit code 3) that
 // names the places looked at.
 
 #include <ndrender/encode/float_image.h>
@@ -41,7 +41,7 @@ class ImageIo {
   const ImageIoApi* api_;
 };
 
-// Loads the module on the first call (thread-safe); throws Error (ExitCode::kOutputFailed) if it
+// Loads the module on the first call (thread-safe); throws OutputError (exit code 3) if it
 // cannot, and tries again on the next call.
 const ImageIo& image_io();
 

@@ -18,16 +18,18 @@ struct FrameFileOptions;
 struct FrameReport;
 struct FloatImage;
 
-// 2: FrameFileOptions::png_compression; 3: no render_line_plot (the plot is drawn with cairo).
-inline constexpr int kImageIoApiVersion = 3;
+// 2: FrameFileOptions::png_compression; 3: no render_line_plot (the plot is drawn with cairo);
+// 4: ImageIoFailure::path.
+inline constexpr int kImageIoApiVersion = 4;
 
 struct ImageIoFailure {
   enum class Kind { kNone, kInput, kOutput, kOther };
   Kind kind = Kind::kNone;
   ExitCode code = ExitCode::kInternal;
   std::string what;      // the complete message (every kind)
-  SourceLocation where;  // kInput: InputError's place and bare message
-  std::string message;
+  SourceLocation where;  // kInput: InputError's place
+  std::string path;      // kOutput: OutputError's path ("" when the message names the place)
+  std::string message;   // kInput, kOutput: the error's bare message
 };
 
 struct ImageIoApi {

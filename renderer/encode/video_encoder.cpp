@@ -8,7 +8,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <vector>
@@ -29,13 +28,8 @@ constexpr int kOutputFd = 3;
 std::optional<fs::path> find_ffmpeg() { return find_program("ffmpeg", "NDRENDER_FFMPEG"); }
 
 fs::path require_ffmpeg(const std::string& option) {
-  if (auto ffmpeg = find_ffmpeg()) return *ffmpeg;
-  const char* env = std::getenv("NDRENDER_FFMPEG");
-  throw Error(ExitCode::kOutputFailed,
-              env && *env ? option + ": NDRENDER_FFMPEG=" + printable(env) + " is not an executable"
-                          : option +
-                                ": ffmpeg not found on PATH (Debian: apt-get install -y "
-                                "--no-install-recommends ffmpeg; or set NDRENDER_FFMPEG)");
+  return require_program("ffmpeg", "NDRENDER_FFMPEG", option,
+                         "apt-get install -y --no-install-recommends ffmpeg");
 }
 
 std::string ffmpeg_error_message(const std::string& log) {

@@ -31,8 +31,9 @@ namespace ndr {
 // The ffmpeg executable, or nullopt.
 std::optional<std::filesystem::path> find_ffmpeg();
 
-// find_ffmpeg(), or throws Error(kOutputFailed) "ffmpeg not found on PATH (Debian: apt-get install
-// ffmpeg; or set NDRENDER_FFMPEG)" naming `option`. Call it before any work.
+// find_ffmpeg(), or throws OutputError "<option>: ffmpeg not found on PATH (Debian: apt-get install
+// -y --no-install-recommends ffmpeg; or set NDRENDER_FFMPEG)" (core/external_program.h's
+// require_program). Call it before any work.
 std::filesystem::path require_ffmpeg(const std::string& option = "--video");
 
 // ffmpeg's message in its log: the first non-empty line (with -v error the first line is the

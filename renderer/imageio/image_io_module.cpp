@@ -26,6 +26,8 @@ void guarded(ImageIoFailure& failure, F&& f) noexcept {
     failure.kind = ImageIoFailure::Kind::kOutput;
     failure.code = e.code();
     failure.what = e.what();
+    failure.path = e.path();
+    failure.message = e.message();
   } catch (const Error& e) {
     failure.kind = ImageIoFailure::Kind::kOther;
     failure.code = e.code();

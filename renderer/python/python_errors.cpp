@@ -70,7 +70,9 @@ void translate(std::exception_ptr p) {
   } catch (const InputError& e) {
     raise(error_class("InputError"), py::make_tuple(e.what()), location_fields(e));
   } catch (const OutputError& e) {
-    raise(error_class("OutputError"), py::make_tuple(e.what()), py::dict());
+    py::dict kwargs;
+    kwargs["message"] = py::str(e.message());
+    raise(error_class("OutputError"), py::make_tuple(e.what()), kwargs);
   } catch (const Error& e) {
     raise(error_class("Error"), py::make_tuple(e.what()), py::dict());
   }

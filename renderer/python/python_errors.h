@@ -8,7 +8,7 @@
 //   ndr::RotationError  → ndrender.RotationError (an InputError) with .residual and .kind.
 //   SceneInputError     → ndrender.SceneError (an InputError): any bad input met while loading,
 //                         building or rendering a scene (a key that is no rotation included).
-//   ndr::OutputError    → ndrender.OutputError (an OSError).
+//   ndr::OutputError    → ndrender.OutputError (an OSError): .message without the file.
 //   other ndr::Error    → ndrender.Error, the base of them all.
 
 #include <ndrender/core/error.h>

@@ -144,6 +144,20 @@ TEST_F(FrameFilesTest, EmptyFileAndNotAnImage) {
   EXPECT_EQ(r.describe().find('\n'), std::string::npos) << r.describe();
 }
 
+// A failed EXR write comes back from the image I/O module (encode/image_io.h) as the
+// OutputError it was, its parts intact: a path with ": " in it stays the path.
+TEST_F(FrameFilesTest, AFailedExrWriteKeepsThePathApartFromTheMessage) {
+  const fs::path target = dir_ / "a: b" / "frame_0000.exr";  // the folder does not exist
+  try {
+    write_frame(Framebuffer(8, 6, true), target, {ImageFormat::kExr, 32, false});
+    FAIL() << "expected an OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(e.path(), target.string());
+    EXPECT_EQ(e.message(), "folder '" + (dir_ / "a: b").string() + "' does not exist");
+    EXPECT_EQ(std::string(e.what()), e.path() + ": " + e.message());
+  }
+}
+
 TEST_F(FrameFilesTest, FolderAtAFramesName) {
   fs::create_directories(dir_ / "frame_0006.png");
   EXPECT_EQ(check_frame(dir_ / "frame_0006.png", 32, 24).status, FrameStatus::kUnreadable);
