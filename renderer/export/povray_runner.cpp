@@ -2,6 +2,7 @@
 #include <ndrender/core/atomic_file.h>
 #include <ndrender/core/error.h>
 #include <ndrender/core/external_program.h>
+#include <ndrender/core/parallel_for.h>
 #include <ndrender/export/povray_runner.h>
 #include <ndrender/output/frame_files.h>
 #include <spawn.h>
@@ -10,13 +11,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
 extern char** environ;
 
@@ -123,41 +120,21 @@ std::string povray_error_message(const std::string& log) {
 }
 
 void run_povray(const std::vector<PovrayJob>& jobs, const PovrayOptions& options) {
-  const auto povray = find_povray();
-  if (!povray) {
-    throw Error(ExitCode::kOutputFailed, std::getenv("NDRENDER_POVRAY")
-                                             ? std::string("--render: NDRENDER_POVRAY=") +
-                                                   std::getenv("NDRENDER_POVRAY") +
-                                                   " is not an executable"
-                                             : "--render: povray not found on PATH (Debian: "
-                                               "apt-get install povray; or set NDRENDER_POVRAY)");
-  }
+  const fs::path povray =
+      require_program("povray", "NDRENDER_POVRAY", "--render", "apt-get install povray");
   if (jobs.empty()) return;
-  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  const int cores = hardware_threads();
   const int parallel =
       std::clamp(options.parallel > 0 ? options.parallel : cores, 1, static_cast<int>(jobs.size()));
   // Cores left idle by too few frames go to POV-Ray's own threads.
   const int threads = std::max(1, cores / parallel);
 
+  // A frame povray fails is recorded in its outcome, and the others still run; an exception (a
+  // folder that cannot be written) stops the jobs not started yet and is rethrown.
   std::vector<Outcome> outcomes(jobs.size());
-  std::atomic<std::size_t> next{0};
-  std::mutex error_mutex;
-  std::exception_ptr first_exception;
-  auto worker = [&] {
-    for (std::size_t i; (i = next++) < jobs.size();) {
-      try {
-        outcomes[i] = render_one(*povray, jobs[i], options, threads);
-      } catch (...) {
-        std::lock_guard lock(error_mutex);
-        if (!first_exception) first_exception = std::current_exception();
-        outcomes[i] = {false, ""};
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < parallel; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (first_exception) std::rethrow_exception(first_exception);
+  parallel_for(jobs.size(), parallel, nullptr, [&](std::size_t i, int) {
+    outcomes[i] = render_one(povray, jobs[i], options, threads);
+  });
 
   std::size_t failed = 0, first = jobs.size();
   for (std::size_t i = 0; i < jobs.size(); ++i) {

@@ -35,9 +35,10 @@ struct PovrayOptions {
 // The povray executable, or nullopt when there is none.
 std::optional<std::filesystem::path> find_povray();
 
-// Renders every job. Throws Error(kOutputFailed) "povray not found …" when find_povray() finds
-// nothing, and OutputError naming the first failed frame and povray's own message (plus how many
-// other frames failed) when any frame fails; the frames that succeeded are kept.
+// Renders every job, `parallel` at a time (core/parallel_for.h). Throws OutputError "--render:
+// povray not found …" when find_povray() finds nothing (core/external_program.h's
+// require_program), and OutputError naming the first failed frame and povray's own message (plus
+// how many other frames failed) when any frame fails; the frames that succeeded are kept.
 void run_povray(const std::vector<PovrayJob>& jobs, const PovrayOptions& options);
 
 // POV-Ray's message in a log (its stderr): the error lines, joined into one line.

@@ -203,10 +203,11 @@ TEST(PovrayRunner, MissingPovrayIsAnOutputFailure) {
   EXPECT_FALSE(find_povray().has_value());
   try {
     run_povray({}, {});
-    FAIL() << "expected an Error";
-  } catch (const Error& e) {
+    FAIL() << "expected an OutputError";
+  } catch (const OutputError& e) {
     EXPECT_EQ(e.code(), ExitCode::kOutputFailed);
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/povray"), std::string::npos);
+    EXPECT_EQ(e.path(), "--render");
+    EXPECT_EQ(e.message(), "NDRENDER_POVRAY=/nonexistent/povray is not an executable");
   }
   ::unsetenv("NDRENDER_POVRAY");
   EXPECT_TRUE(find_povray().has_value()) << "povray is installed by renderer/tools/setup.sh";
