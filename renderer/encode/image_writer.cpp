@@ -21,29 +21,48 @@ namespace ndr {
 
 namespace fs = std::filesystem;
 
-std::string extension_of(ImageFormat format) {
-  switch (format) {
-    case ImageFormat::kPng:
-      return "png";
-    case ImageFormat::kExr:
-      return "exr";
-    case ImageFormat::kTiff:
-      return "tif";
-    case ImageFormat::kSvg:
-      return "svg";
-    case ImageFormat::kPdf:
-      return "pdf";
+const std::vector<ImageFormatName>& image_formats() {
+  static const std::vector<ImageFormatName> formats{{ImageFormat::kPng, "png", true},
+                                                    {ImageFormat::kExr, "exr", true},
+                                                    {ImageFormat::kTiff, "tif", false},
+                                                    {ImageFormat::kSvg, "svg", true},
+                                                    {ImageFormat::kPdf, "pdf", true}};
+  return formats;
+}
+
+std::vector<std::string> frame_format_names() {
+  std::vector<std::string> names;
+  for (const ImageFormatName& f : image_formats()) {
+    if (f.frames) names.emplace_back(f.extension);
   }
+  return names;
+}
+
+std::string frame_format_choices(bool upper_case) {
+  const std::vector<std::string> names = frame_format_names();
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) text += i + 1 == names.size() ? " or " : ", ";
+    for (const char c : names[i])
+      text += upper_case && c >= 'a' && c <= 'z' ? char(c - 'a' + 'A') : c;
+  }
+  return text;
+}
+
+std::string extension_of(ImageFormat format) {
+  for (const ImageFormatName& f : image_formats()) {
+    if (f.format == format) return std::string(f.extension);
+  }
+  NDR_DCHECK(false);
   return "png";
 }
 
 ImageFormat parse_image_format(const std::string& name) {
-  if (name == "png") return ImageFormat::kPng;
-  if (name == "exr") return ImageFormat::kExr;
-  if (name == "svg") return ImageFormat::kSvg;
-  if (name == "pdf") return ImageFormat::kPdf;
-  throw InputError("--format: '" + printable(name) +
-                   "' is not an image format; expected png, exr, svg or pdf");
+  for (const ImageFormatName& f : image_formats()) {
+    if (f.frames && f.extension == name) return f.format;
+  }
+  throw InputError("--format: '" + printable(name) + "' is not an image format; expected " +
+                   frame_format_choices());
 }
 
 namespace {

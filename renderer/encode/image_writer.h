@@ -22,14 +22,31 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace ndr {
 
 // kSvg and kPdf are vector frames, drawn by vector/vector_frame_writer.h (not write_frame).
 enum class ImageFormat { kPng, kExr, kTiff, kSvg, kPdf };
 
-// "png" / "exr" / "svg" / "pdf" (without the dot) and back; parse throws InputError naming the
-// choices.
+// image_formats() is the one list of the formats and their file extensions, in the order messages
+// name them; `frames`: a folder of frames can be written in it (render --format), not only a
+// still (TIFF: output/still_file.h). The CLI's choices, help and messages, and the file names the
+// render manifest (output/render_manifest.h) counts as frames, are all derived from it.
+struct ImageFormatName {
+  ImageFormat format;
+  std::string_view extension;  // without the dot: "png"
+  bool frames;
+};
+const std::vector<ImageFormatName>& image_formats();
+// The extensions of the frame formats ("png", "exr", "svg", "pdf") and, for messages,
+// "png, exr, svg or pdf" (with `upper_case`, "PNG, EXR, SVG or PDF").
+std::vector<std::string> frame_format_names();
+std::string frame_format_choices(bool upper_case = false);
+
+// The extension without the dot ("tif" for TIFF), and back for the frame formats; parse throws
+// InputError naming the choices.
 std::string extension_of(ImageFormat format);
 ImageFormat parse_image_format(const std::string& name);
 
