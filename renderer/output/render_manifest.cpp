@@ -1,12 +1,15 @@
 #include <ndrender/core/atomic_file.h>
 #include <ndrender/core/error.h>
 #include <ndrender/core/input_file.h>
+#include <ndrender/core/json_reader.h>
 #include <ndrender/output/render_manifest.h>
+#include <ndrender/scene/scene_limits.h>
 #include <ndrender/scene/scene_parser.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -39,14 +42,67 @@ class Fnv1a64 {
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;
 };
 
+// "png|exr|tif|svg|pdf": every extension of encode/image_writer.h's image_formats().
+std::string extension_alternatives() {
+  std::string text;
+  for (const ImageFormatName& f : image_formats()) {
+    text += (text.empty() ? "" : "|") + std::string(f.extension);
+  }
+  return text;
+}
+
 const std::regex& frame_name() {
-  static const std::regex re(R"(frame_([0-9]+)\.(png|exr|tif|svg|pdf))");
+  static const std::regex re("frame_([0-9]+)\\.(" + extension_alternatives() + ")");
   return re;
 }
 
 const std::regex& temporary_name() {
-  static const std::regex re(R"(\.frame_[0-9]+\..+\.tmp\.(png|exr|tif|svg|pdf))");
+  static const std::regex re("\\.frame_[0-9]+\\..+\\.tmp\\.(" + extension_alternatives() + ")");
   return re;
+}
+
+// Member `key` of the object `v`, which the manifest must have.
+JsonValue required(const JsonValue& v, std::string_view key) {
+  if (const std::optional<JsonValue> member = v.member(key)) return *member;
+  v.fail(v.name() + " has no \"" + std::string(key) + "\"; expected what `ndrender render` writes");
+}
+
+// A whole number lo … hi (never a fraction, and never cast from out of range).
+int integer_in(const JsonValue& v, long long lo, long long hi, const std::string& what) {
+  const std::string expected = what + " " + std::to_string(lo) + " … " + std::to_string(hi);
+  const long long n = v.as_integer(expected);
+  if (n < lo || n > hi)
+    v.fail(v.name() + " is " + printable(v.number_text()) + "; expected " + expected);
+  return static_cast<int>(n);
+}
+
+RenderManifest manifest_of(const JsonValue& root) {
+  root.as_object("render manifest", "an object, as `ndrender render` writes it");
+  constexpr long long kMaxInt = std::numeric_limits<int>::max();
+  RenderManifest m;
+  m.version = required(root, "ndrender").as_string("ndrender's version");
+  m.scene_hash = required(root, "scene").as_string("the scene's hash");
+  const JsonValue frames = required(root, "frames");
+  frames.as_object("frames", "an object {\"first\", \"last\", \"count\"}");
+  m.first = integer_in(required(frames, "first"), 0, kMaxFrames - 1, "a frame");
+  m.last = integer_in(required(frames, "last"), 0, kMaxFrames - 1, "a frame");
+  m.count = integer_in(required(frames, "count"), 1, kMaxFrames, "a frame count");
+  m.width = integer_in(required(root, "width"), 1, kMaxInt, "a width in pixels");
+  m.height = integer_in(required(root, "height"), 1, kMaxInt, "a height in pixels");
+  std::string formats;
+  const JsonValue format = required(root, "format");
+  for (const ImageFormatName& f : image_formats()) {
+    if (format.is_string() && format.string() == f.extension) m.format = f.extension;
+    formats += (formats.empty() ? "" : ", ") + std::string(f.extension);
+  }
+  if (m.format.empty()) format.wrong_type("one of " + formats);
+  const JsonValue bits = required(root, "bits");
+  const long long b = bits.as_integer("8, 16 or 32 bits");
+  if (b != 8 && b != 16 && b != 32) {
+    bits.fail(bits.name() + " is " + printable(bits.number_text()) + "; expected 8, 16 or 32 bits");
+  }
+  m.bits = static_cast<int>(b);
+  return m;
 }
 
 }  // namespace
@@ -66,12 +122,15 @@ std::vector<std::string> RenderManifest::differences(const RenderManifest& o) co
   return out;
 }
 
-RenderManifest describe_render(const Scene& scene, ImageFormat format, int bits) {
+RenderManifest describe_render(const Scene& scene, ImageFormat format, int bits,
+                               const std::optional<SceneText>& text) {
   RenderManifest m;
   m.version = NDRENDER_VERSION;
   Fnv1a64 hash;
-  hash.add(read_input_file(scene.source_path, "scene file"));
-  const SceneDescription description = parse_scene_file(scene.source_path);
+  hash.add(text ? text->text : read_input_file(scene.source_path, "scene file"));
+  const SceneDescription description =
+      text ? parse_scene(text->text, scene.source_path, text->directory)
+           : parse_scene_file(scene.source_path);
   for (const ObjectDescription& object : description.objects) {
     if (!object.shape.file) continue;
     const fs::path p = object.shape.file->value;
@@ -96,22 +155,10 @@ std::optional<RenderManifest> read_manifest(const fs::path& dir) {
   if (!fs::exists(path, ec)) return std::nullopt;
   const std::string text = read_input_file(path, "render manifest", {}, 1 << 20);
   try {
-    const nlohmann::json j = nlohmann::json::parse(text);
-    RenderManifest m;
-    m.version = j.at("ndrender").get<std::string>();
-    m.scene_hash = j.at("scene").get<std::string>();
-    m.first = j.at("frames").at("first").get<int>();
-    m.last = j.at("frames").at("last").get<int>();
-    m.count = j.at("frames").at("count").get<int>();
-    m.width = j.at("width").get<int>();
-    m.height = j.at("height").get<int>();
-    m.format = j.at("format").get<std::string>();
-    m.bits = j.at("bits").get<int>();
-    return m;
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(SourceLocation{path.string(), 0, 0, {}},
-                     "is not an ndrender manifest; expected what `ndrender render` writes (remove "
-                     "it, or use render --clean)");
+    const JsonDocument document = JsonDocument::parse(text, path.string(), "the render manifest");
+    return manifest_of(document.root());
+  } catch (const InputError& e) {
+    throw InputError(e.where(), e.message() + " (remove the manifest, or use render --clean)");
   }
 }
 

@@ -1,8 +1,11 @@
-// RenderManifest: the scene hash covers the files a scene reads, the manifest round-trips, and
-// differences() names what changed.
+// RenderManifest: the scene hash covers the files a scene reads (or the text a scene was built
+// from), the manifest round-trips, differences() names what changed, and the reader
+// (core/json_reader.h) refuses, at the place, a manifest whose values are not what ndrender writes.
 #include <gtest/gtest.h>
+#include <ndrender/core/input_file.h>
 #include <ndrender/output/render_manifest.h>
 #include <ndrender/scene/scene_loader.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <string>
@@ -45,6 +48,107 @@ TEST(RenderManifest, NamesSizeAndFormatChanges) {
   ASSERT_EQ(changed.size(), 2u);
   EXPECT_EQ(changed[0], "the image size (160×120 → 320×120)");
   EXPECT_EQ(changed[1], "the format (png 8 bit → exr 32 bit)");
+}
+
+TEST(RenderManifest, SceneTextHashesLikeItsFile) {
+  const std::string file = kSource + "/scenes/off_polytope.json";  // reads an OFF file
+  const Scene scene = load_scene(file);
+  const SceneText same{read_input_file(file, "scene file"), kSource + "/scenes"};
+  EXPECT_EQ(describe_render(scene, ImageFormat::kPng, 8, same).scene_hash,
+            describe_render(scene, ImageFormat::kPng, 8).scene_hash);
+  const SceneText edited{same.text + "\n", same.directory};
+  EXPECT_NE(describe_render(scene, ImageFormat::kPng, 8, edited).scene_hash,
+            describe_render(scene, ImageFormat::kPng, 8).scene_hash);
+}
+
+class ManifestReader : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ndrender_manifest_reader_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // The manifest ndrender writes, with `field` (a line of it) replaced by `replacement`.
+  std::string manifest(const std::string& field = "", const std::string& replacement = "") const {
+    std::string text =
+        "{\n  \"ndrender\": \"0.1.0\",\n  \"scene\": \"fnv1a64:0123456789abcdef\",\n"
+        "  \"frames\": {\n    \"first\": 0,\n    \"last\": 59,\n    \"count\": 60\n  },\n"
+        "  \"width\": 960,\n  \"height\": 720,\n  \"format\": \"png\",\n  \"bits\": 8\n}\n";
+    if (!field.empty()) {
+      const std::size_t at = text.find(field);
+      EXPECT_NE(at, std::string::npos) << field;
+      text.replace(at, field.size(), replacement);
+    }
+    return text;
+  }
+  // The error read_manifest throws for `text`, or "" when it reads it.
+  std::string error_for(const std::string& text) const {
+    { std::ofstream(dir_ / kManifestName) << text; }
+    try {
+      read_manifest(dir_);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  fs::path dir_;
+};
+
+TEST_F(ManifestReader, ReadsWhatNdrenderWrites) {
+  EXPECT_EQ(error_for(manifest()), "");
+  const auto m = read_manifest(dir_);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->count, 60);
+  EXPECT_EQ(m->width, 960);
+  EXPECT_EQ(m->format, "png");
+  // A whole number written as a float is that number; a key of a later version is no error.
+  EXPECT_EQ(error_for(manifest("\"width\": 960", "\"width\": 960.0, \"later\": 1")), "");
+  EXPECT_EQ(read_manifest(dir_)->width, 960);
+}
+
+TEST_F(ManifestReader, RefusesOutOfRangeAndFractionalNumbersAtTheirPlace) {
+  const std::string file = (dir_ / kManifestName).string();
+  const std::string remedy = " (remove the manifest, or use render --clean)";
+  EXPECT_EQ(error_for(manifest("\"width\": 960", "\"width\": 1e300")),
+            file +
+                ":9:12: /width: \"width\" is 1e300, too large; expected a width in pixels 1 … "
+                "2147483647" +
+                remedy);
+  EXPECT_EQ(error_for(manifest("\"width\": 960", "\"width\": 4294967296")),
+            file +
+                ":9:12: /width: \"width\" is 4294967296; expected a width in pixels 1 … "
+                "2147483647" +
+                remedy);
+  EXPECT_EQ(error_for(manifest("\"count\": 60", "\"count\": 59.5")),
+            file +
+                ":7:14: /frames/count: \"count\" is 59.5, not a whole number; expected a frame "
+                "count 1 … 1000000" +
+                remedy);
+  EXPECT_EQ(error_for(manifest("\"first\": 0", "\"first\": -1")),
+            file + ":5:14: /frames/first: \"first\" is -1; expected a frame 0 … 999999" + remedy);
+  EXPECT_EQ(error_for(manifest("\"bits\": 8", "\"bits\": 12")),
+            file + ":12:11: /bits: \"bits\" is 12; expected 8, 16 or 32 bits" + remedy);
+}
+
+TEST_F(ManifestReader, RefusesMissingKeysWrongTypesAndNonJson) {
+  const std::string file = (dir_ / kManifestName).string();
+  EXPECT_NE(error_for(manifest(",\n  \"bits\": 8", ""))
+                .find(file + ":1:1: the render manifest has no \"bits\"; expected what `ndrender "
+                             "render` writes (remove the manifest, or use render --clean)"),
+            std::string::npos);
+  EXPECT_NE(error_for(manifest("\"format\": \"png\"", "\"format\": \"gif\""))
+                .find("\"format\" is the string \"gif\"; expected one of png, exr, tif, svg, pdf"),
+            std::string::npos);
+  EXPECT_NE(error_for(manifest("\"width\": 960", "\"width\": \"960\""))
+                .find("\"width\" is the string \"960\""),
+            std::string::npos);
+  EXPECT_NE(error_for("[1, 2]").find(file + ":1:1: the render manifest is an array of 2"),
+            std::string::npos);
+  const std::string not_json = error_for("{\"ndrender\": ");
+  EXPECT_EQ(not_json.rfind(file + ":1:", 0), 0u) << not_json;
+  EXPECT_NE(not_json.find("(remove the manifest, or use render --clean)"), std::string::npos);
 }
 
 }  // namespace
