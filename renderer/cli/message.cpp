@@ -19,4 +19,7 @@ void print_message(std::string_view head, std::string_view text) {
   std::fflush(stderr);
 }
 
+void print_warning(std::string_view text) { print_message(kWarningHead, text); }
+void print_note(std::string_view text) { print_message(kNoteHead, text); }
+
 }  // namespace ndr::cli

@@ -12,10 +12,19 @@ namespace ndr::cli {
 
 inline constexpr std::string_view kErrorHead = "ndrender: error";
 inline constexpr std::string_view kInternalErrorHead = "ndrender: internal error";
+// A warning never changes the exit code: "<where>: <what>; <what to do>".
+inline constexpr std::string_view kWarningHead = "ndrender: warning";
+// How a run went that the user may want to know (fewer frames in flight than threads, say).
+inline constexpr std::string_view kNoteHead = "ndrender: note";
+// A run stopped by SIGINT or SIGTERM: what was written, what to do.
+inline constexpr std::string_view kInterruptedHead = "ndrender: interrupted";
 
 // "<head>: <text>\n", the text made printable.
 std::string message_line(std::string_view head, std::string_view text);
 // message_line() on stderr, flushed.
 void print_message(std::string_view head, std::string_view text);
+// print_message(kWarningHead, text) and print_message(kNoteHead, text).
+void print_warning(std::string_view text);
+void print_note(std::string_view text);
 
 }  // namespace ndr::cli

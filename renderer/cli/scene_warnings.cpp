@@ -5,10 +5,10 @@
 namespace ndr::cli {
 
 void print_scene_warnings(const Scene& scene, int threads) {
-  for (const std::string& w : scene.warnings) print_message(kWarningHead, w);
+  for (const std::string& w : scene.warnings) print_warning(w);
   for (const std::string& m :
        eye_clearance_messages(scene, check_eye_clearance(scene, 4e8, threads)))
-    print_message(kWarningHead, scene.source_path + ": " + m);
+    print_warning(scene.source_path + ": " + m);
 }
 
 }  // namespace ndr::cli
