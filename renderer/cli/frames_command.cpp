@@ -1,4 +1,4 @@
-// `ndrender frames SCENE [-o DIR] [--frames A-B] [--shard I/N] [--format png|exr|tif|svg|pdf]
+// `ndrender frames SCENE [-o DIR] [--frames A-B] [--shard I/N] [--format png|exr|svg|pdf]
 //                        [--missing] [--check] [--clean] [--width W] [--height H] [--pixel-scale
 //                        K]`:
 // what a shard of a farm render covers, and whether it is done.
@@ -25,8 +25,8 @@
 #include <ndrender/core/error.h>
 #include <ndrender/output/frame_files.h>
 #include <ndrender/output/frame_selection.h>
+#include <ndrender/output/output_policy.h>
 #include <ndrender/output/render_manifest.h>
-#include <ndrender/output/stale_temporaries.h>
 #include <ndrender/scene/pixel_scale.h>
 #include <ndrender/scene/scene_loader.h>
 
@@ -75,15 +75,8 @@ int run_frames(const FramesOptions& options) {
   const std::string& extension = options.format;
 
   if (options.clean) {
-    for (int f : frames) {
-      for (const fs::path& temp : stale_temporaries(frame_path(dir, f, frame_count, extension))) {
-        std::error_code ec;
-        if (!fs::remove(temp, ec) && ec) {
-          throw OutputError(temp.string(),
-                            "cannot remove the stale temporary file: " + ec.message());
-        }
-        std::printf("removed stale temporary %s\n", temp.c_str());
-      }
+    for (const fs::path& temp : remove_stale_temporaries(dir, frames, frame_count, extension)) {
+      std::printf("removed stale temporary %s\n", temp.c_str());
     }
   }
 
@@ -148,7 +141,7 @@ void add_frames_command(CLI::App& app, CommandResult& result) {
       "--shard", options->shard,
       "Shard I/N: frames I, I+N, I+2N, ... of the range (default: from SLURM_ARRAY_TASK_ID/COUNT)");
   cmd->add_option("--format", options->format, "Format of the frame files (as for render --format)")
-      ->check(CLI::IsMember({"png", "exr", "svg", "pdf"}))
+      ->check(CLI::IsMember(frame_format_names()))
       ->capture_default_str();
   add_image_size_options(*cmd, options->width, options->height,
                          "If render --width/--height overrode the scene's: the frames' image");

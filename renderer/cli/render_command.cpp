@@ -12,6 +12,7 @@
 //                        (DIR/ndrender.json, output/render_manifest.h) must describe the same
 //                        scene, size and format, else exit 2
 //   --clean              first remove an earlier render's frames, temporaries and manifest
+//                        (the folder's rules, for Python's render_to too: output/output_policy.h)
 //   --gif                afterwards, assemble DIR/preview.gif from every frame of the --frames
 //   range
 //                        (all shards' frames must be on disk)
@@ -33,8 +34,8 @@
 #include <ndrender/encode/video_format.h>
 #include <ndrender/output/frame_files.h>
 #include <ndrender/output/frame_selection.h>
+#include <ndrender/output/output_policy.h>
 #include <ndrender/output/progress.h>
-#include <ndrender/output/render_manifest.h>
 #include <ndrender/output/still_file.h>
 #include <ndrender/raster/framebuffer.h>
 #include <ndrender/render/frame_renderer.h>
@@ -120,19 +121,6 @@ class InterruptGuard {
 
 constexpr int kInterruptedExit = 130;  // 128 + SIGINT, the shell's convention
 
-fs::path output_folder(const RenderCommandOptions& o, const Scene& scene) {
-  const fs::path dir = output_folder_or_default(o.output, scene.name);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, ec)) {
-    throw OutputError(dir.string(), "cannot create the output folder" +
-                                        (ec ? ": " + ec.message() : std::string()));
-  }
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw OutputError(dir.string(), "the output folder is not writable");
-  return dir;
-}
-
 // --video's settings from the options; throws InputError.
 VideoSettings video_settings(const RenderCommandOptions& o) {
   VideoSettings settings;
@@ -182,51 +170,24 @@ std::vector<fs::path> frames_on_disk(const Scene& scene, const RenderOptions& op
   return files;
 }
 
-// The folder's manifest (output/render_manifest.h): --clean removes an earlier render's files;
-// --resume refuses a folder that holds another render (exit 2, naming what changed); frames
-// outside this animation are counted in a warning. Then the manifest of this render is written.
-void claim_output_folder(const Scene& scene, const RenderOptions& options,
-                         const RenderCommandOptions& o) {
-  const fs::path& dir = options.output_dir;
-  const RenderManifest manifest = describe_render(scene, options.format, options.bits);
-  if (o.clean) {
-    std::vector<fs::path> files = render_files(dir);
-    std::error_code ec;
-    if (fs::exists(dir / kManifestName, ec)) files.push_back(dir / kManifestName);
-    for (const fs::path& file : files) {
-      if (!fs::remove(file, ec) && ec) {
-        throw OutputError(file.string(), "cannot remove it: " + ec.message());
-      }
-    }
-    if (!o.quiet && !files.empty()) {
-      std::printf("removed %zu files of an earlier render from %s\n", files.size(), dir.c_str());
-    }
+// The output folder, claimed for this render (output/output_policy.h): options.output_dir and
+// options.resume as the policy decides, its notes printed (the files --clean removed on stdout,
+// warnings on stderr).
+void claim_folder(const Scene& scene, RenderOptions& options, const RenderCommandOptions& o) {
+  OutputRequest request;
+  request.folder = o.output;
+  request.format = options.format;
+  request.bits = options.bits;
+  request.resume = o.resume;
+  request.clean = o.clean;
+  const ClaimedOutput claimed = claim_output_folder(scene, request);
+  if (!o.quiet && !claimed.removed.empty()) {
+    std::printf("removed %zu files of an earlier render from %s\n", claimed.removed.size(),
+                claimed.dir.c_str());
   }
-  const std::optional<RenderManifest> existing = read_manifest(dir);
-  if (existing && o.resume) {
-    const std::vector<std::string> changed = manifest.differences(*existing);
-    if (!changed.empty()) {
-      std::string what;
-      for (const std::string& c : changed) what += (what.empty() ? "" : ", ") + c;
-      throw InputError(SourceLocation{(dir / kManifestName).string(), 0, 0, {}},
-                       "--resume: this folder holds another render: " + what +
-                           " changed; expected the same scene, size and format (rerun with "
-                           "--clean instead of --resume to start over)");
-    }
-  }
-  const std::vector<fs::path> outside = frames_outside(dir, scene.animation.frame_count);
-  if (!outside.empty()) {
-    print_message("ndrender: warning", dir.string() + " holds " + std::to_string(outside.size()) +
-                                           " frame files outside this animation's frames 0-" +
-                                           std::to_string(scene.animation.frame_count - 1) +
-                                           " (the first is " + outside.front().filename().string() +
-                                           "); render --clean removes them, or use another folder");
-  }
-  // Rewritten only when it changes: a resumed run (or a shard) writes nothing it need not.
-  if (!existing || !manifest.differences(*existing).empty() ||
-      existing->version != manifest.version) {
-    write_manifest(dir, manifest);
-  }
+  for (const std::string& warning : claimed.warnings) print_warning(warning);
+  options.output_dir = claimed.dir;
+  options.resume = claimed.resume;
 }
 
 // -o FILE.png|.exr|.tif with one frame: that frame as one file (output/still_file.h), with a
@@ -287,7 +248,9 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
   return 0;
 }
 
-int run_render(const RenderCommandOptions& o) {
+// The scene at the size the options ask for (--width, --height, --pixel-scale), its warnings
+// printed.
+Scene load_render_scene(const RenderCommandOptions& o) {
   Scene scene = load_scene(o.scene, o.threads);
   print_scene_warnings(scene, o.threads);
   if (o.width > 0) scene.image.width = o.width;
@@ -297,7 +260,12 @@ int run_render(const RenderCommandOptions& o) {
                    o.pixel_scale != 1.0          ? "--pixel-scale"
                    : o.width > 0 || o.height > 0 ? "--width/--height"
                                                  : "image");
+  return scene;
+}
 
+// The frame file options (format, bits, …; no frames yet); throws InputError for a format that
+// --gif or --video cannot use.
+RenderOptions render_options(const RenderCommandOptions& o) {
   RenderOptions options;
   options.format = parse_image_format(o.format);
   if (o.gif && (options.format == ImageFormat::kSvg || options.format == ImageFormat::kPdf)) {
@@ -314,78 +282,89 @@ int run_render(const RenderCommandOptions& o) {
       o.png_compression == "small" ? PngCompressionMode::kSmall : PngCompressionMode::kFast;
   options.resume = o.resume;
   options.threads = o.threads;
-  const int frame_count = scene.animation.frame_count;
+  return options;
+}
+
+// The frames asked for: the range of --frames or --frame, and the shard (--shard, or a Slurm
+// array task's), with the frames they select (output/frame_selection.h).
+struct FrameChoice {
   std::optional<FrameRange> range;
+  std::optional<Shard> shard;
+  std::vector<int> frames;
+};
+
+FrameChoice choose_frames(const RenderCommandOptions& o, int frame_count) {
+  FrameChoice choice;
   if (!o.frame.empty() && !o.frames.empty()) {
     throw InputError("--frame and --frames are both given; expected one of them");
   }
-  if (!o.frames.empty()) range = parse_frame_range(o.frames, frame_count, "--frames");
+  if (!o.frames.empty()) choice.range = parse_frame_range(o.frames, frame_count, "--frames");
   if (!o.frame.empty()) {
-    range = parse_frame_range(o.frame, frame_count, "--frame");
-    if (range->first != range->last) {
+    choice.range = parse_frame_range(o.frame, frame_count, "--frame");
+    if (choice.range->first != choice.range->last) {
       throw InputError("--frame is " + printable(o.frame) +
                        "; expected one frame number (--frames " + "takes a range)");
     }
   }
-  const std::optional<Shard> shard =
-      o.shard.empty() ? shard_from_environment() : parse_shard(o.shard, "--shard");
-  options.frames = select_frames(frame_count, range, shard);
-  if (!o.output.empty() && is_still_output(o.output, options.frames.size())) {
-    return run_still(scene, options, o);
-  }
+  choice.shard = o.shard.empty() ? shard_from_environment() : parse_shard(o.shard, "--shard");
+  choice.frames = select_frames(frame_count, choice.range, choice.shard);
+  return choice;
+}
 
-  // --video: checked before any work, ffmpeg included (exit 3 naming the package).
-  std::optional<VideoOutput> video;
-  if (!o.video.empty()) {
-    video.emplace();
-    video->file = o.video;
-    video->settings = video_settings(o);
-    if (!o.resume && shard && shard->count > 1) {
-      throw InputError("--video with shard " + std::to_string(shard->index) + "/" +
-                       std::to_string(shard->count) +
-                       ": a shard renders part of the animation only; render the shards' frames "
-                       "with -o DIR, then make the video with --resume --video");
-    }
-    if (!o.list_frames) video->ffmpeg = require_ffmpeg();
+// --video's output, checked before any work, ffmpeg included (exit 3 naming the package); nullopt
+// without --video.
+std::optional<VideoOutput> video_output(const RenderCommandOptions& o,
+                                        const std::optional<Shard>& shard) {
+  if (o.video.empty()) return std::nullopt;
+  VideoOutput video;
+  video.file = o.video;
+  video.settings = video_settings(o);
+  if (!o.resume && shard && shard->count > 1) {
+    throw InputError("--video with shard " + std::to_string(shard->index) + "/" +
+                     std::to_string(shard->count) +
+                     ": a shard renders part of the animation only; render the shards' frames "
+                     "with -o DIR, then make the video with --resume --video");
   }
-  const bool stream = video && !o.resume;  // straight to ffmpeg, frame files only with -o
+  if (!o.list_frames) video.ffmpeg = require_ffmpeg();
+  return video;
+}
 
-  if (o.list_frames) {
-    options.output_dir = output_folder_or_default(o.output, scene.name);
-    for (int frame : frames_to_render(scene, options)) {
-      std::printf("%d %s\n", frame, frame_file(scene, options, frame).c_str());
-    }
-    return 0;
+// --list-frames: "<frame> <path>" for each frame the run would render.
+int list_frames(const Scene& scene, RenderOptions options, const RenderCommandOptions& o) {
+  options.output_dir = output_folder_or_default(o.output, scene.name);
+  for (int frame : frames_to_render(scene, options)) {
+    std::printf("%d %s\n", frame, frame_file(scene, options, frame).c_str());
   }
-  const RenderThreads threads = plan_render_threads(scene, options);  // refuses what cannot fit
-  if (threads.frames_in_flight < threads.wanted) {
-    std::fprintf(stderr,
-                 "ndrender: note: drawing %d frame%s at a time instead of %d, each on %d threads: "
-                 "a frame needs about %s, and the memory limit is %s\n",
-                 threads.frames_in_flight, threads.frames_in_flight == 1 ? "" : "s", threads.wanted,
-                 threads.tile_threads, format_bytes(threads.frame_bytes).c_str(),
-                 format_bytes(kMaxSceneBytes).c_str());
-  }
-  options.write_files = !stream || !o.output.empty();
-  if (options.write_files) {
-    options.output_dir = output_folder(o, scene);
-    claim_output_folder(scene, options, o);
-  }
-  if (video) make_parent_folder(video->file, "the video's");
+  return 0;
+}
 
-  const bool show_progress = !o.quiet && ::isatty(STDERR_FILENO);
+// The memory limit's effect on the threads, when it has one.
+void note_threads(const RenderThreads& threads) {
+  if (threads.frames_in_flight >= threads.wanted) return;
+  print_note("drawing " + std::to_string(threads.frames_in_flight) + " frame" +
+             (threads.frames_in_flight == 1 ? "" : "s") + " at a time instead of " +
+             std::to_string(threads.wanted) + ", each on " + std::to_string(threads.tile_threads) +
+             " threads: a frame needs about " + format_bytes(threads.frame_bytes) +
+             ", and the memory limit is " + format_bytes(kMaxSceneBytes));
+}
+
+// A progress meter's line on stderr, over the one before (the terminal's progress bar).
+void draw_progress_line(const ProgressMeter& meter, const char* suffix = "") {
+  std::fprintf(stderr, "\r%s%s", meter.line().c_str(), suffix);
+  std::fflush(stderr);
+}
+
+// The frames rendered into files, or streamed into the video (`stream`), with the progress bar
+// when `show_progress`; interruptible by SIGINT and SIGTERM.
+RenderSummary render_frames(const Scene& scene, RenderOptions options,
+                            std::optional<VideoOutput> video, bool stream, bool show_progress) {
   ProgressMeter meter(static_cast<int>(options.frames.size()));
-  auto draw_progress = [&meter](const RenderProgress& p) {
-    meter.update(p.rendered, p.skipped, p.elapsed_seconds);
-    std::fprintf(stderr, "\r%s", meter.line().c_str());
-    std::fflush(stderr);
-  };
-  if (show_progress) options.on_progress = draw_progress;
-  if (video && show_progress) {
-    video->finishing = [&] {
-      std::fprintf(stderr, "\r%s  finishing the video", meter.line().c_str());
-      std::fflush(stderr);
+  if (show_progress) {
+    options.on_progress = [&meter](const RenderProgress& p) {
+      meter.update(p.rendered, p.skipped, p.elapsed_seconds);
+      draw_progress_line(meter);
     };
+    if (video) video->finishing = [&meter] { draw_progress_line(meter, "  finishing the video"); };
   }
   RenderSummary summary;
   {
@@ -394,65 +373,102 @@ int run_render(const RenderCommandOptions& o) {
     summary = stream ? render_video(scene, options, *video) : render_animation(scene, options);
   }
   if (show_progress && summary.rendered + summary.skipped > 0) std::fputc('\n', stderr);
+  return summary;
+}
+
+// What the render did: the interruption (exit 130) or, without -q, the summary line.
+int report_render(const RenderSummary& summary, const RenderOptions& options,
+                  const std::optional<VideoOutput>& video, bool stream,
+                  const RenderCommandOptions& o) {
   if (summary.cancelled) {
-    print_message("ndrender: interrupted",
-                  options.write_files
-                      ? std::to_string(summary.rendered) + " frames written to " +
-                            options.output_dir.string() + "; rerun with --resume to finish"
-                      : "no video written");
+    print_message(kInterruptedHead, options.write_files
+                                        ? std::to_string(summary.rendered) + " frames written to " +
+                                              options.output_dir.string() +
+                                              "; rerun with --resume to finish"
+                                        : "no video written");
+    return kInterruptedExit;
+  }
+  if (o.quiet) return 0;
+  if (stream) {
+    std::printf(
+        "wrote %s (%d frames%s) in %.2f s\n", video->file.c_str(), summary.rendered,
+        options.write_files ? (", also as frames in " + options.output_dir.string()).c_str() : "",
+        summary.seconds);
+  } else {
+    std::printf("rendered %d frames (%d already done) into %s in %.2f s\n", summary.rendered,
+                summary.skipped, options.output_dir.c_str(), summary.seconds);
+  }
+  return 0;
+}
+
+// --resume --video: the video from every frame of the range on disk (not just this shard's).
+int assemble_video_from_frames(const Scene& scene, const RenderOptions& options,
+                               const std::optional<FrameRange>& range, VideoOutput video,
+                               bool show_progress, const RenderCommandOptions& o) {
+  const std::vector<fs::path> files =
+      frames_on_disk(scene, options, range, "video", video.file, "--resume");
+  ProgressMeter meter(static_cast<int>(files.size()));
+  std::function<void(const RenderProgress&)> progress;
+  if (show_progress) {
+    progress = [&meter](const RenderProgress& p) {
+      meter.update(p.rendered, 0, p.elapsed_seconds);
+      draw_progress_line(meter);
+    };
+    video.finishing = [&meter] { draw_progress_line(meter, "  finishing the video"); };
+  }
+  RenderSummary assembled;
+  {
+    InterruptGuard guard;
+    assembled = assemble_video(scene, files, video, &g_interrupted, progress);
+  }
+  if (show_progress) std::fputc('\n', stderr);
+  if (assembled.cancelled) {
+    print_message(kInterruptedHead, "no video written");
     return kInterruptedExit;
   }
   if (!o.quiet) {
-    if (stream) {
-      std::printf(
-          "wrote %s (%d frames%s) in %.2f s\n", video->file.c_str(), summary.rendered,
-          options.write_files ? (", also as frames in " + options.output_dir.string()).c_str() : "",
-          summary.seconds);
-    } else {
-      std::printf("rendered %d frames (%d already done) into %s in %.2f s\n", summary.rendered,
-                  summary.skipped, options.output_dir.c_str(), summary.seconds);
-    }
+    std::printf("wrote %s (%d frames from %s) in %.2f s\n", video.file.c_str(), assembled.rendered,
+                options.output_dir.c_str(), assembled.seconds);
   }
+  return 0;
+}
+
+// --gif: DIR/preview.gif from every frame of the range on disk (the whole animation, not just
+// this shard's).
+void write_gif(const Scene& scene, const RenderOptions& options,
+               const std::optional<FrameRange>& range, const RenderCommandOptions& o) {
+  const fs::path target = gif_preview_path(options.output_dir);
+  const std::vector<fs::path> files =
+      frames_on_disk(scene, options, range, "GIF preview", target, "--resume --gif");
+  write_gif_preview(files, target, scene.animation.fps);
+  if (!o.quiet) std::printf("wrote %s\n", target.c_str());
+}
+
+int run_render(const RenderCommandOptions& o) {
+  const Scene scene = load_render_scene(o);
+  RenderOptions options = render_options(o);
+  const FrameChoice choice = choose_frames(o, scene.animation.frame_count);
+  options.frames = choice.frames;
+  if (!o.output.empty() && is_still_output(o.output, options.frames.size())) {
+    return run_still(scene, options, o);
+  }
+  const std::optional<VideoOutput> video = video_output(o, choice.shard);
+  if (o.list_frames) return list_frames(scene, options, o);
+  const bool stream = video && !o.resume;  // straight to ffmpeg, frame files only with -o
+  note_threads(plan_render_threads(scene, options));  // refuses what cannot fit
+  options.write_files = !stream || !o.output.empty();
+  if (options.write_files) claim_folder(scene, options, o);
+  if (video) make_parent_folder(video->file, "the video's");
+
+  const bool show_progress = !o.quiet && ::isatty(STDERR_FILENO);
+  const RenderSummary summary = render_frames(scene, options, video, stream, show_progress);
+  if (const int exit = report_render(summary, options, video, stream, o); exit != 0) return exit;
   if (video && !stream) {
-    // Every frame of the range, not just this shard's, from the files on disk.
-    const std::vector<fs::path> files =
-        frames_on_disk(scene, options, range, "video", video->file, "--resume");
-    ProgressMeter video_meter(static_cast<int>(files.size()));
-    std::function<void(const RenderProgress&)> video_progress;
-    if (show_progress) {
-      video_progress = [&video_meter](const RenderProgress& p) {
-        video_meter.update(p.rendered, 0, p.elapsed_seconds);
-        std::fprintf(stderr, "\r%s", video_meter.line().c_str());
-        std::fflush(stderr);
-      };
-      video->finishing = [&] {
-        std::fprintf(stderr, "\r%s  finishing the video", video_meter.line().c_str());
-        std::fflush(stderr);
-      };
-    }
-    RenderSummary assembled;
-    {
-      InterruptGuard guard;
-      assembled = assemble_video(scene, files, *video, &g_interrupted, video_progress);
-    }
-    if (show_progress) std::fputc('\n', stderr);
-    if (assembled.cancelled) {
-      print_message("ndrender: interrupted", "no video written");
-      return kInterruptedExit;
-    }
-    if (!o.quiet) {
-      std::printf("wrote %s (%d frames from %s) in %.2f s\n", video->file.c_str(),
-                  assembled.rendered, options.output_dir.c_str(), assembled.seconds);
-    }
+    const int exit =
+        assemble_video_from_frames(scene, options, choice.range, *video, show_progress, o);
+    if (exit != 0) return exit;
   }
-  if (o.gif) {
-    // Every frame of the range, not just this shard's: the preview shows the whole animation.
-    const std::vector<fs::path> files =
-        frames_on_disk(scene, options, range, "GIF preview", gif_preview_path(options.output_dir),
-                       "--resume --gif");
-    write_gif_preview(files, gif_preview_path(options.output_dir), scene.animation.fps);
-    if (!o.quiet) std::printf("wrote %s\n", gif_preview_path(options.output_dir).c_str());
-  }
+  if (o.gif) write_gif(scene, options, choice.range, o);
   return 0;
 }
 
@@ -460,8 +476,8 @@ int run_render(const RenderCommandOptions& o) {
 
 void add_render_command(CLI::App& app, CommandResult& result) {
   auto options = std::make_shared<RenderCommandOptions>();
-  CLI::App* cmd =
-      app.add_subcommand("render", "Render a scene's frames to PNG, EXR, SVG or PDF files");
+  CLI::App* cmd = app.add_subcommand(
+      "render", "Render a scene's frames to " + frame_format_choices(true) + " files");
   cmd->add_option("scene", options->scene, "Scene file (JSON, scenes/README.md)")->required();
   cmd->add_option("-o,--output", options->output, "Output folder (default: out/<scene name>/)");
   cmd->add_option("--frames", options->frames, "Frame range A-B, A- or A (inclusive, 0-based)");
@@ -487,7 +503,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
                 "of an earlier render from the output folder; other files are kept (frames "
                 "--clean removes temporaries only)");
   cmd->add_option("--format", options->format, "Frame file format")
-      ->check(CLI::IsMember({"png", "exr", "svg", "pdf"}))
+      ->check(CLI::IsMember(frame_format_names()))
       ->capture_default_str();
   add_integer_choice_option(*cmd, "--bits", options->bits, "PNG bits per channel", {8, 16});
   cmd->add_option("--png-compression", options->png_compression,

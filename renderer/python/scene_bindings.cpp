@@ -16,6 +16,7 @@
 #include <ndrender/export/gltf_exporter.h>
 #include <ndrender/output/frame_files.h>
 #include <ndrender/output/frame_selection.h>
+#include <ndrender/output/output_policy.h>
 #include <ndrender/raster/framebuffer.h>
 #include <ndrender/render/frame_renderer.h>
 #include <ndrender/render/render_animation.h>
@@ -28,7 +29,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -54,12 +54,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Held by unique_ptr (the once_flag makes it neither copyable nor movable).
+// Held by unique_ptr (the once_flag makes it neither copyable nor movable). A scene made from
+// JSON text (from_json, from_dict) keeps that text: the render manifest hashes it in place of a
+// scene file (output/render_manifest.h).
 class PythonScene {
  public:
-  explicit PythonScene(Scene scene) : scene_(std::make_shared<const Scene>(std::move(scene))) {}
+  explicit PythonScene(Scene scene, std::optional<SceneText> text = std::nullopt)
+      : scene_(std::make_shared<const Scene>(std::move(scene))), text_(std::move(text)) {}
 
   const Scene& scene() const { return *scene_; }
+  const std::optional<SceneText>& text() const { return text_; }
 
   // Built on first use; thread-safe (call with the GIL released: it may take a while).
   const FrameRenderer& renderer() const {
@@ -70,17 +74,18 @@ class PythonScene {
 
  private:
   std::shared_ptr<const Scene> scene_;
+  std::optional<SceneText> text_;
   mutable std::once_flag renderer_once_;
   mutable std::unique_ptr<const FrameRenderer> renderer_;
 };
 
 // A scene from JSON text; without a "name" it is called "scene" (the default output folder).
-Scene scene_from_json(const std::string& text, const std::string& file,
-                      const std::string& directory) {
+std::unique_ptr<PythonScene> scene_from_json(const std::string& text, const std::string& file,
+                                             const std::string& directory) {
   const SceneDescription description = parse_scene(text, file, directory);
   Scene scene = build_scene(description);
   if (!description.name) scene.name = "scene";
-  return scene;
+  return std::make_unique<PythonScene>(std::move(scene), SceneText{text, directory});
 }
 
 std::string frame_range_text(int frame_count) {
@@ -200,17 +205,14 @@ py::object render_frame(const PythonScene& self, long long frame_number, const p
   return image;
 }
 
-fs::path output_folder(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, ec)) {
-    throw OutputError(dir.string(), "cannot create the output folder" +
-                                        (ec ? ": " + ec.message() : std::string()));
+// Each warning of the output policy as a Python warning (UserWarning), as the CLI prints it
+// after "ndrender: warning: ".
+void warn(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) {
+    if (PyErr_WarnEx(PyExc_UserWarning, printable(w, std::string::npos).c_str(), 1) != 0) {
+      throw py::error_already_set();  // warnings turned into errors
+    }
   }
-  if (::access(dir.c_str(), W_OK) != 0) {
-    throw OutputError(dir.string(), "the output folder is not writable");
-  }
-  return dir;
 }
 
 // Runs work() on its own thread with the GIL released, checking for Python signals (Ctrl-C, a
@@ -248,7 +250,7 @@ T run_interruptible(std::atomic<bool>* cancel, Work work) {
 
 std::vector<fs::path> render_to(const PythonScene& self, const fs::path& dir,
                                 const py::object& frames, const std::string& format, int bits,
-                                int threads, bool resume) {
+                                int threads, bool resume, bool clean) {
   const Scene& scene = self.scene();
   RenderOptions options;
   as_scene_error([&] {
@@ -261,9 +263,23 @@ std::vector<fs::path> render_to(const PythonScene& self, const fs::path& dir,
   }
   options.bits = bits;
   options.threads = threads_of(threads);
-  options.resume = resume;
   as_scene_error([&] { return plan_render_threads(scene, options); });  // refuses too large
-  options.output_dir = output_folder(dir);
+  // The CLI's output policy (output/output_policy.h): its errors are the CLI's, not the scene's.
+  OutputRequest request;
+  request.folder = dir;
+  request.format = options.format;
+  request.bits = options.bits;
+  request.resume = resume;
+  request.clean = clean;
+  request.scene_text = self.text();
+  ClaimedOutput claimed;
+  {
+    py::gil_scoped_release release;
+    claimed = claim_output_folder(scene, request);
+  }
+  warn(claimed.warnings);
+  options.output_dir = claimed.dir;
+  options.resume = claimed.resume;
   std::atomic<bool> cancel{false};
   options.cancel = &cancel;
   run_interruptible<int>(&cancel, [&] {
@@ -341,7 +357,7 @@ std::unique_ptr<PythonScene> resized(const PythonScene& self, int width, int hei
   });
   scene.image.width = width;
   scene.image.height = height;
-  return std::make_unique<PythonScene>(std::move(scene));
+  return std::make_unique<PythonScene>(std::move(scene), self.text());
 }
 
 const char* const kSceneDoc = R"(A built ndrender scene (the format: scenes/README.md).
@@ -367,8 +383,7 @@ void bind_scenes(py::module_& m) {
           "from_json",
           [](const std::string& text, const std::string& file, const fs::path& directory) {
             py::gil_scoped_release release;
-            return std::make_unique<PythonScene>(
-                as_scene_error([&] { return scene_from_json(text, file, directory.string()); }));
+            return as_scene_error([&] { return scene_from_json(text, file, directory.string()); });
           },
           py::arg("text"), py::arg("file") = "<json>", py::arg("directory") = ".",
           "A scene from JSON text; `file` names it in errors, `directory` is where its relative "
@@ -390,8 +405,8 @@ void bind_scenes(py::module_& m) {
                                    py::arg("default") = plain)
                     .cast<std::string>();
             py::gil_scoped_release release;
-            return std::make_unique<PythonScene>(as_scene_error(
-                [&] { return scene_from_json(text, "<dict>", directory.string()); }));
+            return as_scene_error(
+                [&] { return scene_from_json(text, "<dict>", directory.string()); });
           },
           py::arg("d"), py::arg("directory") = ".",
           "A scene from a dict of the scene file's form (numpy arrays allowed as values). Errors "
@@ -431,11 +446,15 @@ count. depth=True also returns the (height, width) float32 depth plane (+inf whe
 drawn), the EXR's Z channel: (image, depth). The GIL is released while drawing.)")
       .def("render_to", &render_to, py::arg("dir"), py::arg("frames") = py::none(),
            py::arg("format") = "png", py::arg("bits") = 8, py::arg("threads") = 0,
-           py::arg("resume") = false,
+           py::arg("resume") = false, py::arg("clean") = false,
            R"(Renders frames into files dir/frame_0000.png ..., as `ndrender render SCENE -o dir`.
 
 frames: None (all), an int, "A-B" (as --frames) or an iterable of frame numbers. format: "png" or
-"exr"; bits: 8 or 16 (PNG). threads: 0 for every core. resume=True skips complete frames.
+"exr"; bits: 8 or 16 (PNG). threads: 0 for every core. The folder follows the CLI's rules: its
+manifest dir/ndrender.json says which render it holds; resume=True skips complete frames, and
+raises InputError (as --resume exits 2) when the manifest is another scene's, size's or format's;
+clean=True first removes an earlier render's frames and manifest (as --clean); frame files
+outside the animation are a UserWarning.
 Returns the files' paths. Frames are written atomically; the GIL is released, and Ctrl-C (or a
 notebook's interrupt) finishes the frames in flight and raises KeyboardInterrupt.)")
       .def("to_video", &to_video, py::arg("path"), py::arg("quality") = py::none(),

@@ -216,7 +216,8 @@ def test_render_to_stops_on_keyboard_interrupt(tmp_path):
             s.render_to(tmp_path, threads=2)
     finally:
         timer.cancel()
-    names = sorted(p.name for p in tmp_path.iterdir())
+    assert (tmp_path / "ndrender.json").exists()  # the manifest, as the CLI writes it
+    names = sorted(p.name for p in tmp_path.iterdir() if p.name != "ndrender.json")
     assert 0 < len(names) < 3000, len(names)  # stopped early, after some frames
     assert all(n.startswith("frame_") and n.endswith(".png") for n in names), names[:5]
     last = read_png(tmp_path / names[-1])
