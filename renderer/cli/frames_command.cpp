@@ -35,6 +35,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <vector>
 
@@ -42,6 +43,9 @@ namespace ndr::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The head of the command's summary lines on stderr (cli/message.h).
+constexpr std::string_view kFramesHead = "ndrender frames";
 
 struct FramesOptions {
   std::string scene;
@@ -98,16 +102,16 @@ int run_frames(const FramesOptions& options) {
     for (const fs::path& path : outside) std::printf("outside %s\n", path.c_str());
     if (!outside.empty()) {
       std::fflush(stdout);
-      print_message("ndrender frames", std::to_string(outside.size()) + " frame files in " +
-                                           dir.string() + " are outside the animation's frames 0-" +
-                                           std::to_string(frame_count - 1) +
-                                           " (render --clean removes them)");
+      print_message(kFramesHead, std::to_string(outside.size()) + " frame files in " +
+                                     dir.string() + " are outside the animation's frames 0-" +
+                                     std::to_string(frame_count - 1) +
+                                     " (render --clean removes them)");
     }
     if (bad > 0) {
       std::fflush(stdout);  // the list before the summary, also when both go to one pipe
-      print_message("ndrender frames", std::to_string(bad) + " of " +
-                                           std::to_string(frames.size()) + " selected frames in " +
-                                           dir.string() + " are missing or invalid");
+      print_message(kFramesHead, std::to_string(bad) + " of " + std::to_string(frames.size()) +
+                                     " selected frames in " + dir.string() +
+                                     " are missing or invalid");
       return static_cast<int>(ExitCode::kDifferent);
     }
     if (!outside.empty()) return static_cast<int>(ExitCode::kDifferent);

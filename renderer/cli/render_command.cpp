@@ -236,7 +236,7 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
     summary = render_animation(scene, options);
   }
   if (summary.cancelled) {
-    print_message("ndrender: interrupted", "no still written");
+    print_message(kInterruptedHead, "no still written");
     return kInterruptedExit;
   }
   if (!o.quiet) {
