@@ -1,6 +1,7 @@
 #include <ndrender/core/atomic_file.h>
 #include <ndrender/core/error.h>
 #include <ndrender/core/input_file.h>
+#include <ndrender/core/join_names.h>
 #include <ndrender/core/json_reader.h>
 #include <ndrender/output/render_manifest.h>
 #include <ndrender/scene/scene_limits.h>
@@ -42,22 +43,21 @@ class Fnv1a64 {
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;
 };
 
-// "png|exr|tif|svg|pdf": every extension of encode/image_writer.h's image_formats().
-std::string extension_alternatives() {
-  std::string text;
-  for (const ImageFormatName& f : image_formats()) {
-    text += (text.empty() ? "" : "|") + std::string(f.extension);
-  }
-  return text;
+// Every extension of encode/image_writer.h's image_formats(): "png", "exr", "tif", …
+std::vector<std::string> extensions() {
+  std::vector<std::string> out;
+  for (const ImageFormatName& f : image_formats()) out.emplace_back(f.extension);
+  return out;
 }
 
 const std::regex& frame_name() {
-  static const std::regex re("frame_([0-9]+)\\.(" + extension_alternatives() + ")");
+  static const std::regex re("frame_([0-9]+)\\.(" + join_names(extensions(), "|") + ")");
   return re;
 }
 
 const std::regex& temporary_name() {
-  static const std::regex re("\\.frame_[0-9]+\\..+\\.tmp\\.(" + extension_alternatives() + ")");
+  static const std::regex re("\\.frame_[0-9]+\\..+\\.tmp\\.(" + join_names(extensions(), "|") +
+                             ")");
   return re;
 }
 
@@ -89,13 +89,13 @@ RenderManifest manifest_of(const JsonValue& root) {
   m.count = integer_in(required(frames, "count"), 1, kMaxFrames, "a frame count");
   m.width = integer_in(required(root, "width"), 1, kMaxInt, "a width in pixels");
   m.height = integer_in(required(root, "height"), 1, kMaxInt, "a height in pixels");
-  std::string formats;
   const JsonValue format = required(root, "format");
-  for (const ImageFormatName& f : image_formats()) {
-    if (format.is_string() && format.string() == f.extension) m.format = f.extension;
-    formats += (formats.empty() ? "" : ", ") + std::string(f.extension);
+  const std::vector<std::string> formats = extensions();
+  if (!format.is_string() ||
+      std::find(formats.begin(), formats.end(), format.string()) == formats.end()) {
+    format.wrong_type("one of " + join_names(formats));
   }
-  if (m.format.empty()) format.wrong_type("one of " + formats);
+  m.format = format.string();
   const JsonValue bits = required(root, "bits");
   const long long b = bits.as_integer("8, 16 or 32 bits");
   if (b != 8 && b != 16 && b != 32) {
