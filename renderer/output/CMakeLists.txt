@@ -3,6 +3,7 @@ ndrender_add_layer(output
   SOURCES
     frame_files.cpp
     frame_selection.cpp
+    output_policy.cpp
     progress.cpp
     render_manifest.cpp
     stale_temporaries.cpp
