@@ -4,13 +4,15 @@
 // build one directly. Every value here is already checked: renderers trust it.
 //
 // Conventions: n-D points are columns of an n×V matrix. Times are in frames. Colours are linear
-// light (not sRGB). Sizes on screen are in pixels.
+// light (not sRGB). Sizes on screen are in pixels. The defaults of the values a scene key sets
+// are the key's (scene_key_table.h).
 
 #include <ndrender/geometry/polytope_faces.h>
 #include <ndrender/geometry/wire_mesh.h>
 #include <ndrender/math/gaussian_path.h>
 #include <ndrender/math/pose_path.h>
 #include <ndrender/scene/overlay.h>
+#include <ndrender/scene/scene_key_table.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -38,25 +40,27 @@ enum class DepthCue {
 struct ObjectStyle {
   LinearRgb edge_color{0.9f, 0.9f, 0.95f};
   LinearRgb vertex_color{1.0f, 0.55f, 0.1f};
-  float opacity = 1.0f;  // multiplies edges, vertices and trails
-  float edge_width_px = 1.5f;
-  float vertex_radius_px = 2.5f;  // 0: no vertex dots
-  DepthCue depth_cue = DepthCue::kFade;
-  float depth_cue_strength = 0.6f;  // 0..1: how much the farthest point is dimmed or shifted
+  float opacity = scene_key::kOpacity.fallback<float>();  // multiplies edges, vertices and trails
+  float edge_width_px = scene_key::kEdgeWidth.fallback<float>();
+  float vertex_radius_px = scene_key::kVertexRadius.fallback<float>();  // 0: no vertex dots
+  DepthCue depth_cue = static_cast<DepthCue>(scene_key::kDepthCue.fallback<int>());
+  // 0..1: how much the farthest point is dimmed or shifted
+  float depth_cue_strength = scene_key::kDepthCueStrength.fallback<float>();
   LinearRgb depth_color{0.1f, 0.3f, 1.0f};  // for kHue
   // Faces (mesh.faces) are drawn when face_opacity > 0, each filled with face_color (or the
   // object's face_colors), depth-cued like the edges, alpha opacity × face_opacity.
   LinearRgb face_color{0.16f, 0.42f, 0.78f};
-  float face_opacity = 0.0f;
+  float face_opacity = scene_key::kFaceOpacity.fallback<float>();
 };
 
 // The path of chosen vertices across frames, drawn as dots (the paper's Fig. 1).
 struct Trail {
   std::vector<std::uint32_t> vertices;  // indices into the object's mesh
   LinearRgb color{0.0f, 0.0f, 0.0f};
-  float dot_radius_px = 2.0f;
-  int every = 1;   // a dot every `every` frames
-  int length = 0;  // how many frames back; 0 = from the first frame of the animation
+  float dot_radius_px = scene_key::kDotRadius.fallback<float>();
+  int every = scene_key::kTrailEvery.fallback<int>();  // a dot every `every` frames
+  // How many frames back; 0 = from the first frame of the animation.
+  int length = scene_key::kTrailLength.fallback<int>();
 
   // The trail-dot rule, its one home: frame f shows the dot of frame k when
   //   max(0, f − length) ≤ k ≤ f  (length 0: from the first frame)  and  k ≡ 0 (mod every),
@@ -103,7 +107,8 @@ struct SceneObject {
   // For a Gaussian object: at time t, a template point u is first mapped to μ(t) +
   // E(t)·diag(s·√λ(t))·u.
   std::optional<GaussianPath> gaussian;
-  double gaussian_scale = 1.0;  // s: the ellipsoid drawn at s standard deviations
+  // s: the ellipsoid drawn at s standard deviations
+  double gaussian_scale = scene_key::kSigma.fallback<double>();
   // Per vertex, from data (a point file's color_by and size_by), an OFF file's colours or
   // per_vertex_colors; empty: the style's colour and radius for every vertex.
   std::vector<LinearRgb> vertex_colors;
@@ -128,35 +133,37 @@ enum class ProjectionKind { kPerspective, kOrthographic };
 // One step of the perspective chain (method.md §3), removing the last coordinate y_i:
 //   y'_k = f · y_k / (y_i + d),  k < i.
 struct ProjectionStep {
-  double focal_length = 1.0;  // f
-  double eye_distance = 3.0;  // d
+  double focal_length = scene_key::kFocalLength.fallback<double>();  // f
+  double eye_distance = scene_key::kEyeDistance.fallback<double>();  // d
 };
 
 struct Camera {
-  ProjectionKind kind = ProjectionKind::kPerspective;
+  ProjectionKind kind = static_cast<ProjectionKind>(scene_key::kProjection.fallback<int>());
   // steps[0] takes n → n−1, steps[1] takes n−1 → n−2, …, the last takes 3 → 2: n−2 steps.
   std::vector<ProjectionStep> steps;
   // Pixels per unit of the final 2-D image plane. nullopt: fit the image over the whole animation
   // (one scale and centre for every frame, so the picture does not jitter).
   std::optional<double> scale;
-  double margin = 0.08;  // fraction of the shorter image side kept free when fitting
-  PosePath motion;       // the camera frame in the world; view = Rᵀ·(world − translation)
+  // The fraction of the shorter image side kept free when fitting.
+  double margin = scene_key::kCameraMargin.fallback<double>();
+  PosePath motion;  // the camera frame in the world; view = Rᵀ·(world − translation)
 };
 
 struct ImageSettings {
-  int width = 1280;
-  int height = 720;
+  int width = scene_key::kWidth.fallback<int>();
+  int height = scene_key::kHeight.fallback<int>();
   LinearRgb background{0.02f, 0.02f, 0.03f};
-  float background_alpha = 1.0f;
-  int antialias = 2;  // quality 0 (none) … 3 (best); see the rasteriser
+  float background_alpha = scene_key::kBackgroundAlpha.fallback<float>();
+  // Quality 0 (none) … 3 (best); see the rasteriser.
+  int antialias = scene_key::kAntialias.fallback<int>();
 };
 
 struct AnimationSettings {
   int frame_count = 1;
-  double fps = 30.0;
+  double fps = scene_key::kFps.fallback<double>();
   // The animation repeats with period frame_count: frame N ≡ frame 0 (spins complete their turns
   // at frame N, not at frame N − 1).
-  bool loop = false;
+  bool loop = scene_key::kLoop.fallback<bool>();
 };
 
 struct Scene {

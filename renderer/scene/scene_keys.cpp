@@ -1,5 +1,8 @@
+#include <ndrender/scene/scene_key_table.h>
 #include <ndrender/scene/scene_keys.h>
 #include <ndrender/scene/scene_parser.h>
+
+#include <iterator>
 
 namespace ndr {
 
@@ -24,7 +27,8 @@ std::map<std::string, std::vector<std::string>> scene_keys() {
 }
 
 const std::vector<std::string>& interpolation_names() {
-  static const std::vector<std::string> names = {"geodesic", "catmull-rom", "bspline"};
+  static const std::vector<std::string> names(std::begin(scene_key::kInterpolationNames),
+                                              std::end(scene_key::kInterpolationNames));
   return names;
 }
 

@@ -1,10 +1,12 @@
 #include <ndrender/core/json_reader.h>
 #include <ndrender/core/nearest_name.h>
+#include <ndrender/scene/scene_key_table.h>
 #include <ndrender/scene/scene_keys.h>
 #include <ndrender/scene/scene_parser.h>
 
 #include <algorithm>
 #include <tuple>
+#include <type_traits>
 
 namespace ndr {
 namespace {
@@ -105,6 +107,25 @@ template <class T, class Read>
 void read(const JsonValue& object, std::string_view key, T& field, Read read_value) {
   if (const auto x = object.member(key)) field = read_value(*x);
 }
+// A key of the table (scene_key_table.h), read with its name and its type's "expected …".
+template <class T>
+auto reader_for(const SceneKey& key) {
+  const std::string expected(key.type_expected);
+  if constexpr (std::is_same_v<T, Located<double>>)
+    return number(expected);
+  else if constexpr (std::is_same_v<T, Located<long long>>)
+    return integer(expected);
+  else if constexpr (std::is_same_v<T, Located<bool>>)
+    return boolean(expected);
+  else if constexpr (std::is_same_v<T, Located<std::string>>)
+    return string_value(expected);
+  else
+    return numbers(expected);  // a list key, e.g. [dx, dy]
+}
+template <class T>
+void read(const JsonValue& object, const SceneKey& key, std::optional<T>& field) {
+  read(object, key.name, field, reader_for<T>(key));
+}
 // Member `key`, which must be present.
 JsonValue required(const JsonValue& object, std::string_view key, const std::string& message) {
   const auto x = object.member(key);
@@ -112,14 +133,10 @@ JsonValue required(const JsonValue& object, std::string_view key, const std::str
   return *x;
 }
 
-Located<std::string> interpolation(const JsonValue& v) {
-  return string_value("an interpolation name: " + join(interpolation_names()))(v);
-}
-
 // One value, or a list of them with one per projection step (focal lengths, eye distances).
-void per_step(const JsonValue& v, std::optional<NumberList>& out, bool& single, const char* what) {
-  const std::string expected =
-      std::string("a ") + what + " > 0, or a list of them, one per projection step";
+void per_step(const JsonValue& v, std::optional<NumberList>& out, bool& single,
+              const SceneKey& key) {
+  const std::string expected(key.type_expected);
   single = !v.is_array();
   out = single ? NumberList{v.where(), {number(expected)(v)}} : numbers(expected)(v);
 }
@@ -236,20 +253,18 @@ TourDescription tour(const JsonValue& v) {
   v.as_object("tour", "a tour {\"type\": \"grand\" or \"planned\", …}");
   TourDescription t;
   t.where = v.where();
-  t.type = string_value("\"grand\" or \"planned\"")(required(
+  t.type = reader_for<Located<std::string>>(scene_key::kTourType)(required(
       v, "type", "this tour has no \"type\"; expected \"type\": \"grand\" or \"planned\""));
   if (const auto x = v.member("targets")) {
     t.targets_where = x->where();
     if (x->is_array()) {
       for (std::size_t i = 0; i < x->size(); ++i) t.targets.push_back(tour_target((*x)[i]));
     } else {
-      t.target_count = integer(
-          "the number of random targets (grand tour), or a list of targets (planned tour)")(*x);
+      t.target_count = reader_for<Located<long long>>(scene_key::kTourTargets)(*x);
     }
   }
-  read(v, "seed", t.seed, integer("the random seed, an integer ≥ 0"));
-  read(v, "frames_per_target", t.frames_per_target,
-       integer("the frames from one target to the next, an integer ≥ 1"));
+  read(v, scene_key::kTourSeed, t.seed);
+  read(v, scene_key::kFramesPerTarget, t.frames_per_target);
   return t;
 }
 
@@ -305,8 +320,8 @@ void gaussian_shape(const JsonValue& v, ShapeDescription& s) {
   read(v, "mean", s.mean, numbers("a mean [x, y, …] with n numbers"));
   if (const auto x = v.member("cov")) covariance(*x, s.cov.emplace(), s.cov_is_diagonal);
   read(v, "method", s.method, string_value("a Gaussian interpolation method name"));
-  read(v, "sigma", s.sigma, number("the number of standard deviations drawn, a number > 0"));
-  read(v, "segments", s.segments, integer("the segments per ellipse, a multiple of 4"));
+  read(v, scene_key::kSigma, s.sigma);
+  read(v, scene_key::kSegments, s.segments);
 }
 
 // The keys of a point file with named columns (issue 12).
@@ -321,13 +336,9 @@ void point_columns(const JsonValue& v, ShapeDescription& s) {
   read(v, "color_map", s.color_map,
        string_value("a colour map name: okabe-ito, viridis, magma or cividis"));
   read(v, "color_range", s.color_range, numbers("a range [low, high] of color_by's values"));
-  read(v, "clip", s.clip, [](const JsonValue& b) {
-    if (!b.is_boolean()) b.wrong_type("true or false");
-    return Located<bool>{b.boolean(), b.where()};
-  });
+  read(v, scene_key::kClip, s.clip);
   read(v, "size_by", s.size_by, string_value("a column name, a string"));
-  read(v, "size_range", s.size_range,
-       numbers("a range [smallest, largest] of dot radii in pixels"));
+  read(v, scene_key::kSizeRange, s.size_range);
 }
 
 // A decimal element index as a map's key: digits only, no leading zero (so that no two keys name
@@ -430,7 +441,7 @@ ShapeDescription shape(const JsonValue& v) {
     default:
       break;
   }
-  read(v, "scale", s.scale, number("a scale factor > 0"));
+  read(v, scene_key::kShapeScale, s.scale);
   return s;
 }
 
@@ -440,15 +451,15 @@ StyleDescription style(const JsonValue& v) {
   s.where = v.where();
   read(v, "edge_color", s.edge_color, color);
   read(v, "vertex_color", s.vertex_color, color);
-  read(v, "opacity", s.opacity, number("an opacity 0 … 1"));
-  read(v, "edge_width", s.edge_width, number("an edge width in pixels"));
-  read(v, "vertex_radius", s.vertex_radius, number("a vertex radius in pixels"));
-  read(v, "depth_cue", s.depth_cue, string_value("\"none\", \"fade\" or \"hue\""));
-  read(v, "depth_cue_strength", s.depth_cue_strength, number("a strength 0 … 1"));
+  read(v, scene_key::kOpacity, s.opacity);
+  read(v, scene_key::kEdgeWidth, s.edge_width);
+  read(v, scene_key::kVertexRadius, s.vertex_radius);
+  read(v, scene_key::kDepthCue, s.depth_cue);
+  read(v, scene_key::kDepthCueStrength, s.depth_cue_strength);
   read(v, "depth_color", s.depth_color, color);
   read(v, "face_color", s.face_color, color);
-  read(v, "face_opacity", s.face_opacity, number("a face opacity 0 … 1"));
-  read(v, "cell_shrink", s.cell_shrink, number("a shrink factor 0 ≤ s < 1"));
+  read(v, scene_key::kFaceOpacity, s.face_opacity);
+  read(v, scene_key::kCellShrink, s.cell_shrink);
   if (const auto x = v.member("cell_colors")) {
     const std::size_t n =
         x->as_array("a list of colours [\"#rrggbb\", …] (a palette, or one per cell)");
@@ -478,9 +489,9 @@ TrailDescription trail(const JsonValue& v) {
   const auto index = integer("a vertex index, an integer ≥ 0");
   for (std::size_t i = 0; i < n; ++i) t.vertices.push_back(index(vertices[i]));
   read(v, "color", t.color, color);
-  read(v, "dot_radius", t.dot_radius, number("a dot radius in pixels"));
-  read(v, "every", t.every, integer("a dot every this many frames, an integer ≥ 1"));
-  read(v, "length", t.length, integer("how many frames back, an integer ≥ 0 (0: all)"));
+  read(v, scene_key::kDotRadius, t.dot_radius);
+  read(v, scene_key::kTrailEvery, t.every);
+  read(v, scene_key::kTrailLength, t.length);
   return t;
 }
 
@@ -499,11 +510,9 @@ LabelDescription label(const JsonValue& v) {
 
 // The keys every item has: where it sits and its font size.
 void placement(const JsonValue& v, OverlayItemDescription& item) {
-  read(v, "anchor", item.anchor,
-       string_value("an anchor: top-left, top, top-right, left, center, right, bottom-left, "
-                    "bottom or bottom-right"));
-  read(v, "offset", item.offset, numbers("an offset [dx, dy] in pixels"));
-  read(v, "size", item.size, number("a font size in pixels"));
+  read(v, scene_key::kAnchor, item.anchor);
+  read(v, scene_key::kOffset, item.offset);
+  read(v, scene_key::kItemSize, item.size);
 }
 
 enum class ItemKind { kTitle, kCounter, kAxes, kLegend, kColorBar };
@@ -536,7 +545,7 @@ OverlayItemDescription overlay_item(const JsonValue& v, ItemKind kind) {
            string_value("a counter format, text with {frame}, {frames} or {time}"));
       break;
     case ItemKind::kAxes:
-      read(v, "length", item.length, number("the longest axis' length in pixels"));
+      read(v, scene_key::kAxesLength, item.length);
       read(v, "object", item.object, string_value("an object's name"));
       if (const auto x = v.member("names")) {
         item.names_where = x->where();
@@ -549,7 +558,7 @@ OverlayItemDescription overlay_item(const JsonValue& v, ItemKind kind) {
     case ItemKind::kLegend:
       break;
     case ItemKind::kColorBar:
-      read(v, "length", item.length, number("the colour bar's length in pixels"));
+      read(v, scene_key::kColorBarLength, item.length);
       read(v, "object", item.object, string_value("an object's name"));
       read(v, "label", item.label, string_value("the colour bar's label, a string"));
       break;
@@ -561,8 +570,8 @@ OverlayDescription overlay(const JsonValue& v) {
   v.as_object("overlay", "an object {\"title\": …, \"counter\": …, …}");
   OverlayDescription o;
   o.where = v.where();
-  read(v, "font_size", o.font_size, number("a font size in pixels"));
-  read(v, "margin", o.margin, number("a margin in pixels"));
+  read(v, scene_key::kFontSize, o.font_size);
+  read(v, scene_key::kOverlayMargin, o.margin);
   read(v, "color", o.color, color);
   const auto item = [&](const char* key, std::optional<OverlayItemDescription>& out,
                         ItemKind kind) {
@@ -590,7 +599,7 @@ ObjectDescription object(const JsonValue& v) {
     for (std::size_t i = 0; i < n; ++i) o.trails.push_back(trail((*x)[i]));
   }
   read(v, "keys", o.keys, keys);
-  read(v, "interpolation", o.interpolation, interpolation);
+  read(v, scene_key::kObjectInterpolation, o.interpolation);
   motion_defaults(v, o.ease, o.spin);
   read(v, "tour", o.tour, tour);
   if (const auto x = v.member("labels")) {
@@ -604,9 +613,9 @@ ObjectDescription object(const JsonValue& v) {
 AnimationDescription animation(const JsonValue& v) {
   v.as_object("animation", "an object {\"frames\": …, \"fps\": …}");
   AnimationDescription a{v.where(), {}, {}, {}};
-  read(v, "frames", a.frames, integer("the number of frames, an integer ≥ 1"));
-  read(v, "fps", a.fps, number("frames per second, a number 0.01 … 1000"));
-  read(v, "loop", a.loop, boolean("true or false"));
+  read(v, scene_key::kFrames, a.frames);
+  read(v, scene_key::kFps, a.fps);
+  read(v, scene_key::kLoop, a.loop);
   return a;
 }
 
@@ -614,12 +623,11 @@ ImageDescription image(const JsonValue& v) {
   v.as_object("image", "an object {\"width\": …, \"height\": …}");
   ImageDescription im;
   im.where = v.where();
-  read(v, "width", im.width, integer("the width in pixels, an integer"));
-  read(v, "height", im.height, integer("the height in pixels, an integer"));
+  read(v, scene_key::kWidth, im.width);
+  read(v, scene_key::kHeight, im.height);
   read(v, "background", im.background, color);
-  read(v, "background_alpha", im.background_alpha,
-       number("the background's opacity, a number 0 … 1"));
-  read(v, "antialias", im.antialias, integer("the anti-aliasing quality, an integer 0 … 3"));
+  read(v, scene_key::kBackgroundAlpha, im.background_alpha);
+  read(v, scene_key::kAntialias, im.antialias);
   return im;
 }
 
@@ -627,17 +635,18 @@ CameraDescription camera(const JsonValue& v) {
   v.as_object("camera", "an object with the camera's keys");
   CameraDescription c;
   c.where = v.where();
-  read(v, "projection", c.projection, string_value("\"perspective\" or \"orthographic\""));
-  if (const auto x = v.member("focal_length"))
-    per_step(*x, c.focal_length, c.focal_length_single, "focal length");
-  if (const auto x = v.member("eye_distance"))
-    per_step(*x, c.eye_distance, c.eye_distance_single, "eye distance");
+  read(v, scene_key::kProjection, c.projection);
+  if (const auto x = v.member(scene_key::kFocalLength.name))
+    per_step(*x, c.focal_length, c.focal_length_single, scene_key::kFocalLength);
+  if (const auto x = v.member(scene_key::kEyeDistance.name))
+    per_step(*x, c.eye_distance, c.eye_distance_single, scene_key::kEyeDistance);
   // "fit" (the default) frames the whole animation; a number is an explicit scale.
-  if (const auto x = v.member("scale"); x && !(x->is_string() && x->string() == "fit"))
-    c.scale = number("\"fit\" or the pixels per unit of the image plane, a number > 0")(*x);
-  read(v, "margin", c.margin, number("a fraction of the shorter image side, 0 ≤ margin < 0.5"));
+  if (const auto x = v.member(scene_key::kCameraScale.name);
+      x && !(x->is_string() && x->string() == "fit"))
+    c.scale = reader_for<Located<double>>(scene_key::kCameraScale)(*x);
+  read(v, scene_key::kCameraMargin, c.margin);
   read(v, "keys", c.keys, keys);
-  read(v, "interpolation", c.interpolation, interpolation);
+  read(v, scene_key::kCameraInterpolation, c.interpolation);
   motion_defaults(v, c.ease, c.spin);
   return c;
 }
@@ -648,7 +657,7 @@ SceneDescription scene(const JsonValue& root) {
   d.where = root.where();
   if (const auto v = root.member("$schema")) v->as_string("the schema's path or URL, a string");
   read(root, "name", d.name, string_value("the scene's name, a string"));
-  d.dim = integer("the number of dimensions, an integer 2 … 64")(
+  d.dim = reader_for<Located<long long>>(scene_key::kDim)(
       required(root, "dim",
                "the scene has no \"dim\"; expected \"dim\": n, the number of dimensions (2 … 64)"));
   read(root, "animation", d.animation, animation);
