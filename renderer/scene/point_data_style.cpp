@@ -3,8 +3,10 @@
 #include <ndrender/core/number_text.h>
 #include <ndrender/scene/color_map.h>
 #include <ndrender/scene/point_data_style.h>
+#include <ndrender/scene/scene_key_table.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ndr {
@@ -29,7 +31,8 @@ std::optional<ColorMapKind> color_map_of(const ShapeDescription& shape) {
                                                "; expected one of " + joined(color_map_names()));
 }
 
-// [low, high] from a two-number list, low < high (sizes: 0 < low ≤ high ≤ 64).
+// [low, high] from a two-number list, low < high (sizes: low ≤ high, both admitted by
+// size_range's bounds).
 std::pair<double, double> range_of(const NumberList& list, bool sizes) {
   if (list.values.size() != 2) {
     throw InputError(list.where, JsonDocument::value_name(list.where) + " has " +
@@ -37,11 +40,12 @@ std::pair<double, double> range_of(const NumberList& list, bool sizes) {
                                      " numbers; expected two, [low, high]");
   }
   const double lo = list.values[0].value, hi = list.values[1].value;
-  const bool ok = sizes ? (lo > 0 && lo <= hi && hi <= 64) : lo < hi;
+  const SceneKey& key = scene_key::kSizeRange;
+  const bool ok = sizes ? (key.admits(lo) && key.admits(hi) && lo <= hi) : lo < hi;
   if (!ok) {
     throw InputError(list.where, JsonDocument::value_name(list.where) + " is [" + number_text(lo) +
                                      ", " + number_text(hi) + "]; expected " +
-                                     (sizes ? "radii 0 < low ≤ high ≤ 64 pixels" : "low < high"));
+                                     (sizes ? std::string(key.range_expected) : "low < high"));
   }
   return {lo, hi};
 }
@@ -147,8 +151,9 @@ void apply_point_data_style(const ShapeDescription& shape, const PointColumns& c
     }
   }
   if (shape.size_by) {
+    const std::array<double, 2> fallback = *scene_key::kSizeRange.pair_default;
     const auto [r0, r1] =
-        shape.size_range ? range_of(*shape.size_range, true) : std::pair{1.5, 6.0};
+        shape.size_range ? range_of(*shape.size_range, true) : std::pair{fallback[0], fallback[1]};
     const auto [lo, hi] = data_range(columns.size_values);
     const double step = SceneObject::kVertexRadiusStep;
     object.vertex_radii_px.reserve(rows);

@@ -7,6 +7,13 @@
 //
 // Every error is an InputError at the location of the offending value: "file:line:col: /pointer:
 // what is wrong; expected what".
+//
+// The parts, in the order they are built: the sizes the description predicts
+// (scene_size_check.h); each object's mesh (shape_builder.h), Gaussian (gaussian_builder.h),
+// style and trails (style_builder.h), faces or cells (faces_and_cells.h), colours per element
+// and motion (pose_path_builder.h); the camera, animation and image (scene_settings_builder.h);
+// the overlay (overlay_builder.h); and the spins. Ranges and defaults are the keys' of
+// scene_key_table.h.
 
 #include <ndrender/scene/scene.h>
 #include <ndrender/scene/scene_description.h>

@@ -1,0 +1,191 @@
+#include <ndrender/core/number_text.h>
+#include <ndrender/math/rotation_check.h>
+#include <ndrender/scene/motion_builder.h>
+#include <ndrender/scene/plane_rotation.h>
+#include <ndrender/scene/pose_path_builder.h>
+#include <ndrender/scene/scene_limits.h>
+#include <ndrender/scene/scene_value_check.h>
+#include <ndrender/scene/tour.h>
+
+#include <algorithm>
+
+namespace ndr {
+namespace {
+
+// Scene matrices are typed by hand, often to 6 or 7 digits (cos 45° = 0.7071068): accept an
+// orthogonality residual up to 1e-6·n and snap the matrix to the nearest rotation, so that every
+// key is exactly in SO(n) for the interpolation. Anything farther off is an error.
+constexpr RotationTolerance kSceneRotationTolerance{1e-6};
+
+Eigen::MatrixXd matrix_rotation(const MatrixDescription& matrix, int n) {
+  const Eigen::MatrixXd m = square_matrix(matrix, n, "an n×n rotation matrix");
+  try {
+    check_rotation(m, kSceneRotationTolerance, {});
+  } catch (const RotationError& e) {
+    throw RotationError(e.kind(), matrix.where,
+                        e.message() +
+                            "; expected a rotation matrix (R Rᵀ = I and det R = +1, to "
+                            "1e-6·n), or give the pose as \"rotations\"",
+                        e.residual());
+  }
+  return nearest_rotation(m, matrix.where);
+}
+
+Eigen::MatrixXd key_rotation(const PoseKeyDescription& k, int n) {
+  if (k.matrix && k.rotations)
+    fail(k.rotations_where,
+         "this key has both \"matrix\" and \"rotations\"; expected one of them (or neither, for "
+         "the identity)");
+  if (k.matrix) return matrix_rotation(*k.matrix, n);
+  std::vector<PlaneRotation> planes;
+  if (k.rotations)
+    for (const PlaneRotationDescription& r : *k.rotations) {
+      const std::string axes = "an axis 0 … " + std::to_string(n - 1) +
+                               " (axes are numbered from 0; dim is " + std::to_string(n) + ")";
+      const int i = static_cast<int>(integer_in(r.i, 0, n - 1, axes));
+      const int j = static_cast<int>(integer_in(r.j, 0, n - 1, axes));
+      if (i == j)
+        fail(r.where, "this rotation's plane is [" + std::to_string(i) + ", " + std::to_string(j) +
+                          "]; expected two different axes");
+      planes.push_back({i, j, r.degrees.value});
+    }
+  return compose_plane_rotations(n, planes);
+}
+
+// Motion beyond the paper: relative turns and easing (motion_builder.h).
+PoseKey motion_key(const PoseKeyDescription& k, const PoseKeyDescription* previous,
+                   const std::optional<EaseDescription>& ease, int n) {
+  PoseKey key{k.frame.value, Pose{Eigen::MatrixXd(), Eigen::VectorXd::Zero(n)}};
+  if (k.turn) {
+    if (k.matrix || k.rotations)
+      fail(k.turn->where, std::string("this key has both \"turn\" and \"") +
+                              (k.matrix ? "matrix" : "rotations") +
+                              "\"; expected one of them (\"turn\" says how much to turn from "
+                              "the previous key, the others where to end up)");
+    if (!previous)
+      fail(k.turn->where,
+           "the first key has a \"turn\", but there is no key before it to turn from; "
+           "expected \"rotations\" or \"matrix\" in the first key (or a key before this one)");
+    key.turn = build_turn(n, *k.turn);
+  } else {
+    key.pose.rotation = key_rotation(k, n);
+  }
+  if (k.translation) key.pose.translation = dim_vector(*k.translation, n, "the translation");
+  key.ease = easing_or(k.ease, ease);
+  return key;
+}
+
+void warn_unreachable(BuildState& state, const PoseKeyDescription& previous,
+                      const PoseKeyDescription& key, const Eigen::MatrixXd& ra,
+                      const Eigen::MatrixXd& rb) {
+  if (ra.size() == 0) return;  // after a relative key: its pose is known to PosePath only
+  // Equal poses: the keys' rotations agree to rounding (both are snapped rotations).
+  const bool equal = (ra - rb).cwiseAbs().maxCoeff() <= 1e-9;
+  if (auto w = unreachable_rotation_warning(previous, key, equal)) state.warnings.push_back(*w);
+}
+
+// A tour's targets: the listed poses (planned) or Haar-random ones (grand).
+std::vector<Eigen::MatrixXd> tour_targets(const TourDescription& t, bool planned, int n) {
+  std::vector<Eigen::MatrixXd> targets;
+  if (planned) {
+    if (t.target_count || t.targets.empty())
+      fail(t.target_count ? t.target_count->where : t.where,
+           "a planned tour needs \"targets\": [{\"rotations\": […]}, …], a non-empty list of "
+           "poses");
+    if (t.seed)
+      fail(t.seed->where,
+           "a planned tour has no \"seed\"; expected no \"seed\" "
+           "(only a grand tour draws random targets)");
+    for (const PoseKeyDescription& k : t.targets) targets.push_back(key_rotation(k, n));
+    return targets;
+  }
+  if (!t.target_count)
+    fail(t.where,
+         "this grand tour has no \"targets\"; expected \"targets\": K, the number "
+         "of random poses to visit");
+  if (!t.targets.empty())
+    fail(t.targets_where,
+         "a grand tour's \"targets\" is a number; expected \"targets\": K "
+         "(for a list of poses, use \"type\": \"planned\")");
+  const int count = static_cast<int>(checked(*t.target_count, scene_key::kTourTargets));
+  const long long seed = value_or<long long>(t.seed, scene_key::kTourSeed);
+  return grand_tour_targets(n, count, static_cast<std::uint64_t>(seed));
+}
+
+}  // namespace
+
+void check_increasing(const Located<double>& frame, const Located<double>& previous) {
+  if (!(frame.value > previous.value))
+    fail(frame.where,
+         "key frame " + number_text(frame.value, 10) + " is not after the previous key's frame " +
+             number_text(previous.value, 10) + " (line " + std::to_string(previous.where.line) +
+             "); expected strictly increasing frames");
+  if (!keys_far_enough_apart(previous.value, frame.value))
+    fail(frame.where, "key frame " + number_text(frame.value, 10) + " is only " +
+                          number_text(frame.value - previous.value, 10) +
+                          " after the previous key's frame (line " +
+                          std::to_string(previous.where.line) +
+                          "); expected keys at least 1e-9 frames apart (relative to the frame)");
+}
+
+PosePath pose_path(BuildState& state, const std::optional<KeyListDescription>& keys,
+                   const Field<std::string>& interpolation, const SceneKey& interpolation_key,
+                   const std::optional<EaseDescription>& ease) {
+  const int n = state.dim;
+  const RotationInterpolation method = interpolation_from(interpolation, interpolation_key);
+  std::vector<PoseKey> out;
+  if (keys) {
+    const PoseKeyDescription* previous = nullptr;
+    for (const PoseKeyDescription& k : keys->keys) {
+      if (previous) check_increasing(k.frame, previous->frame);
+      PoseKey key = motion_key(k, previous, ease, n);
+      if (previous && !k.turn)
+        warn_unreachable(state, *previous, k, out.back().pose.rotation, key.pose.rotation);
+      out.push_back(std::move(key));
+      previous = &k;
+    }
+  }
+  // No keys: one identity key, so that every path answers at() in the scene's dimension.
+  if (out.empty()) out.push_back({0, Pose::identity(n)});
+  try {
+    return PosePath(std::move(out), method);
+  } catch (const InputError& e) {
+    throw e.relocated(keys ? keys->where : SourceLocation{state.description.file, 0, 0, {}});
+  }
+}
+
+PosePath tour_path(BuildState& state, const TourDescription& t, const ObjectDescription& od) {
+  if (od.keys)
+    fail(t.where,
+         "this object has both \"tour\" and \"keys\"; expected one of them (a tour "
+         "makes the keys)");
+  const bool planned = name_index(t.type, scene_key::kTourType) == 1;
+  const int per_target = value_or<int>(t.frames_per_target, scene_key::kFramesPerTarget);
+  const std::vector<Eigen::MatrixXd> targets = tour_targets(t, planned, state.dim);
+  const bool loop = state.loops();
+  const double last =
+      static_cast<double>(targets.size() - (loop && targets.size() > 1 ? 0 : 1)) * per_target;
+  if (last > kMaxFrames)
+    fail(t.where, "this tour ends at frame " + number_text(last, 10) + "; expected at most " +
+                      format_count(kMaxFrames) + " frames (fewer targets or frames_per_target)");
+  state.note_frame({last, t.where});
+  try {
+    return PosePath(tour_keys(targets, per_target, loop, easing_or(std::nullopt, od.ease)),
+                    interpolation_from(od.interpolation, scene_key::kObjectInterpolation));
+  } catch (const InputError& e) {
+    throw e.relocated(t.where);
+  }
+}
+
+void apply_spins(const BuildState& state, Scene& s) {
+  const double period =
+      s.animation.loop ? s.animation.frame_count : std::max(1, s.animation.frame_count - 1);
+  const auto spin = [&](const std::optional<PlaneAngleListDescription>& d, PosePath& motion) {
+    if (d) motion.set_spin({build_spin(state.dim, *d), period});
+  };
+  const SceneDescription& d = state.description;
+  for (std::size_t i = 0; i < d.objects.size(); ++i) spin(d.objects[i].spin, s.objects[i].motion);
+  if (d.camera) spin(d.camera->spin, s.camera.motion);
+}
+
+}  // namespace ndr
