@@ -4,6 +4,7 @@
 #include <ndrender/scene/color_map.h>
 #include <ndrender/scene/overlay_builder.h>
 #include <ndrender/scene/overlay_text.h>
+#include <ndrender/scene/scene_key_table.h>
 
 #include <cmath>
 
@@ -11,30 +12,25 @@ namespace ndr {
 
 namespace {
 
-constexpr double kMaxFontSize = 1000;  // px
-constexpr double kMaxOffset = 1e5;     // px
-
-float in_range(const Located<double>& v, double lo, double hi, const std::string& expected) {
-  if (!(v.value >= lo && v.value <= hi))
+// The value of a key of the table (scene_key_table.h), checked against its bounds.
+float in_range(const Located<double>& v, const SceneKey& key) {
+  if (!key.admits(v.value))
     throw InputError(v.where, JsonDocument::value_name(v.where) + " is " +
-                                  number_text(v.value, 10) + "; expected " + expected);
+                                  number_text(v.value, 10) + "; expected " +
+                                  std::string(key.range_expected));
   return static_cast<float>(v.value);
 }
 
-float font_size(const Located<double>& v) {
-  return in_range(v, 1, kMaxFontSize, "a font size 1 … 1000 pixels");
-}
-
-const char* const kAnchorNames[] = {"top-left", "top",         "top-right", "left",        "center",
-                                    "right",    "bottom-left", "bottom",    "bottom-right"};
-
+// The anchor's index in kAnchorNames, which are in the order of Anchor.
 Anchor anchor(const Located<std::string>& v) {
-  for (int i = 0; i < 9; ++i)
-    if (v.value == kAnchorNames[i]) return static_cast<Anchor>(i);
-  throw InputError(v.where,
-                   "unknown anchor \"" + printable(v.value) +
-                       "\"; expected one of top-left, top, top-right, left, center, right, "
-                       "bottom-left, bottom, bottom-right");
+  const SceneKey& key = scene_key::kAnchor;
+  for (std::size_t i = 0; i < key.names.size(); ++i)
+    if (v.value == key.names[i]) return static_cast<Anchor>(i);
+  std::string names;
+  for (std::size_t i = 0; i < key.names.size(); ++i)
+    names += (i ? ", " : "") + std::string(key.names[i]);
+  throw InputError(v.where, "unknown " + std::string(key.what) + " \"" + printable(v.value) +
+                                "\"; expected one of " + names);
 }
 
 OverlayPlacement placement(const OverlayItemDescription& d, Anchor fallback) {
@@ -44,12 +40,12 @@ OverlayPlacement placement(const OverlayItemDescription& d, Anchor fallback) {
     if (d.offset->values.size() != 2)
       throw InputError(d.offset->where, JsonDocument::value_name(d.offset->where) + " has " +
                                             std::to_string(d.offset->values.size()) +
-                                            " numbers; expected an offset [dx, dy] in pixels");
-    const std::string expected = "an offset within ±100000 pixels";
-    p.dx = in_range(d.offset->values[0], -kMaxOffset, kMaxOffset, expected);
-    p.dy = in_range(d.offset->values[1], -kMaxOffset, kMaxOffset, expected);
+                                            " numbers; expected " +
+                                            std::string(scene_key::kOffset.type_expected));
+    p.dx = in_range(d.offset->values[0], scene_key::kOffset);
+    p.dy = in_range(d.offset->values[1], scene_key::kOffset);
   }
-  if (d.size) p.size = font_size(*d.size);
+  if (d.size) p.size = in_range(*d.size, scene_key::kItemSize);
   return p;
 }
 
@@ -143,7 +139,10 @@ std::vector<LegendEntry> legend_entries(const Scene& scene) {
   return entries;
 }
 
-void build_overlay(const SceneDescription& d, Scene& scene) {
+namespace {
+
+// Each object's "labels", checked against its vertices.
+void vertex_labels(const SceneDescription& d, Scene& scene) {
   for (std::size_t o = 0; o < d.objects.size(); ++o) {
     const ObjectDescription& od = d.objects[o];
     SceneObject& object = scene.objects[o];
@@ -158,11 +157,83 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
           {static_cast<std::uint32_t>(l.vertex.value), text(l.text, kMaxLabelChars, "the label")});
     }
   }
+}
+
+OverlayAxes overlay_axes(const OverlayItemDescription& a, const Scene& scene) {
+  OverlayAxes axes;
+  axes.place = placement(a, Anchor::kBottomLeft);
+  if (a.length) axes.length = in_range(*a.length, scene_key::kAxesLength);
+  if (a.object) axes.object = object_named(scene, *a.object);
+  if (a.names) {
+    if (a.names->size() != static_cast<std::size_t>(scene.dim))
+      throw InputError(a.names_where, JsonDocument::value_name(a.names_where) + " lists " +
+                                          std::to_string(a.names->size()) + " names; expected " +
+                                          std::to_string(scene.dim) + ", one per axis (dim)");
+    for (const Located<std::string>& n : *a.names)
+      axes.names.push_back(text(n, kMaxLabelChars, "the axis name"));
+  } else {
+    for (int i = 0; i < scene.dim; ++i) axes.names.push_back(default_axis_name(i));
+  }
+  return axes;
+}
+
+// The legend's entries must be short printable text: InputError at the name or column otherwise.
+void check_legend_entries(const SceneDescription& d, const Scene& scene) {
+  for (const LegendEntry& e : legend_entries(scene)) {
+    const ObjectDescription& object = d.objects[static_cast<std::size_t>(e.object)];
+    const std::string problem = overlay_text_problem(e.text, kMaxLabelChars);
+    if (problem.empty()) continue;
+    if (e.category >= 0) {
+      throw InputError(
+          object.shape.color_by->where,
+          "category \"" + overlay_text_echo(e.text) + "\" of column \"" +
+              printable(scene.objects[e.object].color_key.column) + "\" " + problem +
+              " and cannot be a legend entry; expected short printable categories, or no "
+              "legend");
+    }
+    throw InputError(
+        object.name ? object.name->where : object.where,
+        "the object's name \"" + overlay_text_echo(e.text) + "\" " + problem +
+            " and cannot be a legend entry; expected a short printable \"name\", or no "
+            "legend");
+  }
+}
+
+OverlayColorBar overlay_color_bar(const OverlayItemDescription& c, const Scene& scene) {
+  OverlayColorBar bar;
+  bar.place = placement(c, Anchor::kRight);
+  if (c.length) bar.length = in_range(*c.length, scene_key::kColorBarLength);
+  if (c.object) {
+    bar.object = object_named(scene, *c.object);
+    if (!scene.objects[bar.object].color_key.map)
+      throw InputError(c.object->where,
+                       "object \"" + printable(c.object->value) +
+                           "\" takes no colours from numbers; expected an object with "
+                           "\"color_by\" a numeric column");
+  } else {
+    bar.object = -1;
+    for (std::size_t o = 0; o < scene.objects.size() && bar.object < 0; ++o)
+      if (scene.objects[o].color_key.map) bar.object = static_cast<int>(o);
+    if (bar.object < 0)
+      throw InputError(c.where,
+                       "no object takes colours from numbers, so there is no colour bar to draw; "
+                       "expected a points object with \"color_by\" a numeric column");
+  }
+  const ColorKey& key = scene.objects[bar.object].color_key;
+  bar.label = c.label ? text(*c.label, kMaxLabelChars, "the colour bar's label") : key.column;
+  check_overlay_text(bar.label, kMaxLabelChars, c.where, "the colour bar's label");
+  return bar;
+}
+
+}  // namespace
+
+void build_overlay(const SceneDescription& d, Scene& scene) {
+  vertex_labels(d, scene);
   if (!d.overlay) return;
   const OverlayDescription& od = *d.overlay;
   Overlay& ov = scene.overlay;
-  if (od.font_size) ov.font_size = font_size(*od.font_size);
-  if (od.margin) ov.margin = in_range(*od.margin, 0, kMaxOffset, "a margin 0 … 100000 pixels");
+  if (od.font_size) ov.font_size = in_range(*od.font_size, scene_key::kFontSize);
+  if (od.margin) ov.margin = in_range(*od.margin, scene_key::kOverlayMargin);
   if (od.color) {
     for (const double x : {od.color->value.r, od.color->value.g, od.color->value.b})
       if (!(x >= 0 && x <= 1))
@@ -186,71 +257,12 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
     ov.counter->pieces = od.counter->format ? counter_format(*od.counter->format)
                                             : counter_format({"frame {frame}", od.counter->where});
   }
-  if (od.axes && od.axes->on) {
-    const OverlayItemDescription& a = *od.axes;
-    OverlayAxes axes;
-    axes.place = placement(a, Anchor::kBottomLeft);
-    if (a.length) axes.length = in_range(*a.length, 1, kMaxOffset, "a length 1 … 100000 pixels");
-    if (a.object) axes.object = object_named(scene, *a.object);
-    if (a.names) {
-      if (a.names->size() != static_cast<std::size_t>(scene.dim))
-        throw InputError(a.names_where, JsonDocument::value_name(a.names_where) + " lists " +
-                                            std::to_string(a.names->size()) + " names; expected " +
-                                            std::to_string(scene.dim) + ", one per axis (dim)");
-      for (const Located<std::string>& n : *a.names)
-        axes.names.push_back(text(n, kMaxLabelChars, "the axis name"));
-    } else {
-      for (int i = 0; i < scene.dim; ++i) axes.names.push_back(default_axis_name(i));
-    }
-    ov.axes = std::move(axes);
-  }
+  if (od.axes && od.axes->on) ov.axes = overlay_axes(*od.axes, scene);
   if (od.legend && od.legend->on) {
     ov.legend = OverlayLegend{placement(*od.legend, Anchor::kTopRight)};
-    for (const LegendEntry& e : legend_entries(scene)) {
-      const ObjectDescription& object = d.objects[static_cast<std::size_t>(e.object)];
-      const std::string problem = overlay_text_problem(e.text, kMaxLabelChars);
-      if (problem.empty()) continue;
-      if (e.category >= 0) {
-        throw InputError(
-            object.shape.color_by->where,
-            "category \"" + overlay_text_echo(e.text) + "\" of column \"" +
-                printable(scene.objects[e.object].color_key.column) + "\" " + problem +
-                " and cannot be a legend entry; expected short printable categories, or no "
-                "legend");
-      }
-      throw InputError(
-          object.name ? object.name->where : object.where,
-          "the object's name \"" + overlay_text_echo(e.text) + "\" " + problem +
-              " and cannot be a legend entry; expected a short printable \"name\", or no "
-              "legend");
-    }
+    check_legend_entries(d, scene);
   }
-  if (od.color_bar && od.color_bar->on) {
-    const OverlayItemDescription& c = *od.color_bar;
-    OverlayColorBar bar;
-    bar.place = placement(c, Anchor::kRight);
-    if (c.length) bar.length = in_range(*c.length, 1, kMaxOffset, "a length 1 … 100000 pixels");
-    if (c.object) {
-      bar.object = object_named(scene, *c.object);
-      if (!scene.objects[bar.object].color_key.map)
-        throw InputError(c.object->where,
-                         "object \"" + printable(c.object->value) +
-                             "\" takes no colours from numbers; expected an object with "
-                             "\"color_by\" a numeric column");
-    } else {
-      bar.object = -1;
-      for (std::size_t o = 0; o < scene.objects.size() && bar.object < 0; ++o)
-        if (scene.objects[o].color_key.map) bar.object = static_cast<int>(o);
-      if (bar.object < 0)
-        throw InputError(c.where,
-                         "no object takes colours from numbers, so there is no colour bar to draw; "
-                         "expected a points object with \"color_by\" a numeric column");
-    }
-    const ColorKey& key = scene.objects[bar.object].color_key;
-    bar.label = c.label ? text(*c.label, kMaxLabelChars, "the colour bar's label") : key.column;
-    check_overlay_text(bar.label, kMaxLabelChars, c.where, "the colour bar's label");
-    ov.color_bar = std::move(bar);
-  }
+  if (od.color_bar && od.color_bar->on) ov.color_bar = overlay_color_bar(*od.color_bar, scene);
 }
 
 }  // namespace ndr
