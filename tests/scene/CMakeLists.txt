@@ -3,6 +3,7 @@ ndrender_add_gtest(scene_tests
   scene_loader_test.cpp
   bad_scene_test.cpp
   scene_schema_test.cpp
+  scene_key_table_test.cpp
   motion_scene_test.cpp
   color_map_test.cpp
   off_colors_scene_test.cpp
