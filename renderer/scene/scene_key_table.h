@@ -64,6 +64,17 @@ struct SceneKey {
   std::span<const std::string_view> names;  // kName, in the order of the enum they map to
   std::string_view what;                    // kName: "depth cue"
 
+  // (with() comes first: clang needs a member template defined before a constant expression
+  // uses it.)
+ private:
+  template <class Member, class Value>
+  constexpr SceneKey with(Member SceneKey::*member, const Value& value) const {
+    SceneKey copy = *this;
+    copy.*member = value;
+    return copy;
+  }
+
+ public:
   constexpr SceneKey(std::string_view section_name, std::string_view key_name, SceneKeyType t)
       : section(section_name), name(key_name), type(t) {}
   constexpr SceneKey with_low(SceneKeyBound b) const { return with(&SceneKey::low, b); }
@@ -93,14 +104,6 @@ struct SceneKey {
   template <class T>
   constexpr T fallback() const {
     return static_cast<T>(*default_value);
-  }
-
- private:
-  template <class Member, class Value>
-  constexpr SceneKey with(Member SceneKey::*member, const Value& value) const {
-    SceneKey copy = *this;
-    copy.*member = value;
-    return copy;
   }
 };
 

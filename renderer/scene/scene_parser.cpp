@@ -1,5 +1,6 @@
 #include <ndrender/core/json_reader.h>
 #include <ndrender/core/nearest_name.h>
+#include <ndrender/core/number_text.h>
 #include <ndrender/scene/scene_key_table.h>
 #include <ndrender/scene/scene_keys.h>
 #include <ndrender/scene/scene_parser.h>
@@ -657,9 +658,11 @@ SceneDescription scene(const JsonValue& root) {
   d.where = root.where();
   if (const auto v = root.member("$schema")) v->as_string("the schema's path or URL, a string");
   read(root, "name", d.name, string_value("the scene's name, a string"));
-  d.dim = reader_for<Located<long long>>(scene_key::kDim)(
-      required(root, "dim",
-               "the scene has no \"dim\"; expected \"dim\": n, the number of dimensions (2 … 64)"));
+  const SceneKey& dim = scene_key::kDim;
+  d.dim = reader_for<Located<long long>>(dim)(
+      required(root, dim.name,
+               "the scene has no \"dim\"; expected \"dim\": n, the number of dimensions (" +
+                   number_text(dim.low->value) + " … " + number_text(dim.high->value) + ")"));
   read(root, "animation", d.animation, animation);
   read(root, "image", d.image, image);
   read(root, "camera", d.camera, camera);
