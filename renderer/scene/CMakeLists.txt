@@ -3,6 +3,8 @@ ndrender_add_layer(scene
   SOURCES
     color_map.cpp
     color_map_tables.cpp
+    faces_and_cells.cpp
+    gaussian_builder.cpp
     motion_builder.cpp
     object_faces.cpp
     overlay_builder.cpp
@@ -10,12 +12,19 @@ ndrender_add_layer(scene
     pixel_scale.cpp
     plane_rotation.cpp
     point_data_style.cpp
+    pose_path_builder.cpp
     scene_builder.cpp
+    scene_key_table.cpp
     scene_keys.cpp
     scene_limits.cpp
     scene_loader.cpp
     scene_parser.cpp
+    scene_settings_builder.cpp
+    scene_size_check.cpp
     scene_summary.cpp
+    scene_value_check.cpp
+    shape_builder.cpp
     shape_type.cpp
+    style_builder.cpp
     tour.cpp
   PUBLIC ndrender::geometry ndrender::math)
