@@ -1,5 +1,5 @@
 #pragma once
-// What main() says about a command line that CLI11 could not parse (issue 10 §5: one line, exit
+// What main() says about a command line that CLI11 could not parse (one line, exit
 // 2). CLI11's own message is kept, except where it hides what went wrong:
 //   - a missing or misspelt command: CLI11 says "A subcommand is required" even for
 //     `ndrender rendr scene.json`; this names the word, the nearest command, and the choices:

@@ -1,21 +1,19 @@
-// `ndrender render SCENE [-o DIR] [--frames A-B] [--shard I/N] [--list-frames] [--resume]
-//                        [--format png|exr|svg|pdf] [--bits 8|16] [--png-compression fast|small]
-//                        [--gif] [--width W] [--height H] [--threads N] [-q]`
+// `ndrender render SCENE`: every option is listed by `ndrender render --help` (and in README,
+// Commands); the ones that decide where frames go and which are rendered:
 //
 // Renders the scene's frames into DIR (default out/<scene name>/, created if missing) as
 // DIR/frame_0000.png … (output/frame_selection.h names them), through render_animation().
 //   --frames / --shard   which frames (a shard renders every N-th of the range; without --shard a
 //                        Slurm array task's environment picks it)
-//   --list-frames        print "<frame> <path>" for each frame this run would render; render
-//   nothing
+//   --list-frames        print "<frame> <path>" for each frame this run would render, and render
+//                        nothing
 //   --resume             skip frames whose file is already complete; the folder's manifest
 //                        (DIR/ndrender.json, output/render_manifest.h) must describe the same
 //                        scene, size and format, else exit 2
 //   --clean              first remove an earlier render's frames, temporaries and manifest
 //                        (the folder's rules, for Python's render_to too: output/output_policy.h)
 //   --gif                afterwards, assemble DIR/preview.gif from every frame of the --frames
-//   range
-//                        (all shards' frames must be on disk)
+//                        range (all shards' frames must be on disk)
 //   --video FILE         a video of the frames (render/render_video.h, video_format.h): streamed
 //                        to ffmpeg as they render, with no frame files unless -o is given too;
 //                        with --resume, made from the frame files on disk (every frame of the
@@ -218,9 +216,9 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
     }
     return 0;
   }
-  FrameFileOptions file_options{
-      options.format, o.bits,
-      scene.image.background_alpha<1.0f, o.dpi> 0 ? o.dpi : kDefaultStillDpi};
+  // A still records 300 dpi unless --dpi says otherwise.
+  const double dpi = o.dpi > 0 ? o.dpi : kDefaultStillDpi;
+  FrameFileOptions file_options{options.format, o.bits, scene.image.background_alpha < 1.0f, dpi};
   if (options.format == ImageFormat::kExr) file_options.dpi = 0;
   file_options.png_compression = options.png_compression;
   make_parent_folder(target, "the still's");

@@ -331,37 +331,19 @@ void PngDeflate::finish() {
   for (int shift = 24; shift >= 0; shift -= 8) push_byte(std::uint8_t(adler_ >> shift));
 }
 
-// RFC 1951 §3.2.7: the header (BFINAL, BTYPE 2), the code lengths of both codes run-length coded
-// with the code-length code, then the tokens and the end of the block.
-void PngDeflate::emit_block(bool final) {
-  literal_counts_[kEndOfBlock] = 1;
-  ensure_two_symbols(literal_counts_);
-  ensure_two_symbols(distance_counts_);
-  std::array<std::uint8_t, 286> literal_lengths{};
-  std::array<std::uint8_t, 30> distance_lengths{};
-  huffman_lengths(literal_counts_, 15, literal_lengths);
-  huffman_lengths(distance_counts_, 15, distance_lengths);
-  std::array<Code, 286> literal_codes{};
-  std::array<Code, 30> distance_codes{};
-  canonical_codes(literal_lengths, literal_codes);
-  canonical_codes(distance_lengths, distance_codes);
+namespace {
 
-  std::size_t hlit = 286, hdist = 30;
-  while (hlit > 257 && literal_lengths[hlit - 1] == 0) --hlit;
-  while (hdist > 1 && distance_lengths[hdist - 1] == 0) --hdist;
-  std::uint8_t all[286 + 30];
-  std::copy_n(literal_lengths.begin(), hlit, all);
-  std::copy_n(distance_lengths.begin(), hdist, all + hlit);
-  const std::size_t total = hlit + hdist;
-
-  // The lengths as code-length symbols: 0–15 a length, 16 the previous one 3–6 times (2 extra
-  // bits), 17 zero 3–10 times (3 bits), 18 zero 11–138 times (7 bits).
-  struct Symbol {
-    std::uint8_t symbol, extra;
-  };
-  std::vector<Symbol> symbols;
+// The code lengths `lengths[0 … count)` as code-length symbols (RFC 1951 §3.2.7): 0–15 a length,
+// 16 the previous one 3–6 times (2 extra bits), 17 zero 3–10 times (3 bits), 18 zero 11–138
+// times (7 bits); `counts` gets each symbol's count.
+struct CodeLengthSymbol {
+  std::uint8_t symbol, extra;
+};
+void code_length_symbols(const std::uint8_t* all, std::size_t total,
+                         std::vector<CodeLengthSymbol>& symbols,
+                         std::array<std::uint32_t, 19>& cl_counts) {
+  symbols.clear();
   symbols.reserve(total);
-  std::array<std::uint32_t, 19> cl_counts{};
   const auto emit = [&](std::uint8_t symbol, std::uint8_t extra) {
     symbols.push_back({symbol, extra});
     ++cl_counts[symbol];
@@ -392,6 +374,36 @@ void PngDeflate::emit_block(bool final) {
     }
     for (; run > 0; --run) emit(v, 0);
   }
+}
+
+}  // namespace
+
+// RFC 1951 §3.2.7: the header (BFINAL, BTYPE 2), the code lengths of both codes run-length coded
+// with the code-length code, then the tokens and the end of the block.
+void PngDeflate::emit_block(bool final) {
+  literal_counts_[kEndOfBlock] = 1;
+  ensure_two_symbols(literal_counts_);
+  ensure_two_symbols(distance_counts_);
+  std::array<std::uint8_t, 286> literal_lengths{};
+  std::array<std::uint8_t, 30> distance_lengths{};
+  huffman_lengths(literal_counts_, 15, literal_lengths);
+  huffman_lengths(distance_counts_, 15, distance_lengths);
+  std::array<Code, 286> literal_codes{};
+  std::array<Code, 30> distance_codes{};
+  canonical_codes(literal_lengths, literal_codes);
+  canonical_codes(distance_lengths, distance_codes);
+
+  std::size_t hlit = 286, hdist = 30;
+  while (hlit > 257 && literal_lengths[hlit - 1] == 0) --hlit;
+  while (hdist > 1 && distance_lengths[hdist - 1] == 0) --hdist;
+  std::uint8_t all[286 + 30];
+  std::copy_n(literal_lengths.begin(), hlit, all);
+  std::copy_n(distance_lengths.begin(), hdist, all + hlit);
+  const std::size_t total = hlit + hdist;
+
+  std::vector<CodeLengthSymbol> symbols;
+  std::array<std::uint32_t, 19> cl_counts{};
+  code_length_symbols(all, total, symbols, cl_counts);
   ensure_two_symbols(cl_counts);
   std::array<std::uint8_t, 19> cl_lengths{};
   huffman_lengths(cl_counts, 7, cl_lengths);
@@ -413,7 +425,7 @@ void PngDeflate::emit_block(bool final) {
   put(std::uint32_t(hclen - 4), 4);
   for (std::size_t i = 0; i < hclen; ++i) put(cl_lengths[kCodeLengthOrder[i]], 3);
   static constexpr int kRepeatExtraBits[3] = {2, 3, 7};
-  for (const Symbol& s : symbols) {
+  for (const CodeLengthSymbol& s : symbols) {
     put_code(cl_codes[s.symbol]);
     if (s.symbol >= 16) put(s.extra, kRepeatExtraBits[s.symbol - 16]);
   }

@@ -139,7 +139,7 @@ struct StyleDescription {
   Field<SrgbColor> edge_color, vertex_color, depth_color, face_color;
   Field<double> opacity, edge_width, vertex_radius, depth_cue_strength, face_opacity, cell_shrink;
   Field<std::string> depth_cue;
-  // Cells (issue 14): a palette or one colour per cell, and the cells to draw.
+  // Cells: a palette or one colour per cell, and the cells to draw.
   std::optional<std::vector<Located<SrgbColor>>> cell_colors;
   SourceLocation cell_colors_where;
   std::optional<std::vector<Located<long long>>> cells;

@@ -320,7 +320,7 @@ void gaussian_shape(const JsonValue& v, ShapeDescription& s) {
   read(v, scene_key::kSegments, s.segments);
 }
 
-// The keys of a point file with named columns (issue 12).
+// The keys of a point file with named columns.
 void point_columns(const JsonValue& v, ShapeDescription& s) {
   if (const auto x = v.member("columns")) {
     const std::size_t n = x->as_array("a list of column names [\"x0\", \"x1\", …]");

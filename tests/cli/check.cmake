@@ -33,7 +33,7 @@ foreach(_scene ${_bad_scenes})
     ARGS check ${_scene})
 endforeach()
 
-# Hostile scene files (issue 10): each ends with exit 2 and one line at its place, never a crash,
+# Hostile scene files: each ends with exit 2 and one line at its place, never a crash,
 # a hang or exit 4. A scene must be a regular file: not a folder, a device or a FIFO.
 ndrender_add_cli_test(CliCheckSceneIsAFolder EXIT_CODE 2
   PASS "ndrender: error: tests/scene/bad: the scene file 'tests/scene/bad' is a folder. expected a file\n\\[exit 2\\]"

@@ -1,4 +1,4 @@
-# `ndrender experiment gaussian` as a user runs it (issue 5 §3): on the committed POV-Ray face set
+# `ndrender experiment gaussian` as a user runs it: on the committed POV-Ray face set
 # (tests/data/faces, renderer/tools/make_face_dataset.sh), on the CSV fixture, and its bad inputs.
 # The numbers are checked against numpy in tests/experiment (ExperimentMatchesNumpyPipeline).
 # PASS regexes write '.' for a literal [ or ] (CMake does not split lists inside brackets).

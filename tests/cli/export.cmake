@@ -1,4 +1,4 @@
-# `ndrender export gltf|pov`: the command line as a user types it (issue 4). The real-tool checks
+# `ndrender export gltf|pov`: the command line as a user types it. The real-tool checks
 # of what it writes are in tests/export (validator, three.js, POV-Ray cross-check).
 set(_exp_out ${PROJECT_BINARY_DIR}/tests/cli/export_out)
 file(MAKE_DIRECTORY ${_exp_out} ${_exp_out}/folder.glb)

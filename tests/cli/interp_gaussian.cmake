@@ -1,4 +1,4 @@
-# `ndrender interp gaussian` and `ndrender bhattacharyya` as a user runs them (issue 2 §5).
+# `ndrender interp gaussian` and `ndrender bhattacharyya` as a user runs them.
 # Numbers are checked against an independent numpy implementation in tests/experiment
 # (reference_gaussian.py); here: the output format, exact cases, and every bad input.
 # The PASS regexes write '.' for a literal [ or ] and for ';': CMake does not split a list at a

@@ -1,4 +1,4 @@
-# Motion keys (issue 13): the warning for absolute "rotations" keys that the geodesic cannot
+# Motion keys: the warning for absolute "rotations" keys that the geodesic cannot
 # honour, from check and render, and none for a valid half-turn or a relative "turn" key.
 
 ndrender_add_cli_test(CliCheckWarnsAboutAFullTurnKeyedAsAPose EXIT_CODE 0

@@ -1,4 +1,4 @@
-# Numeric options refuse nonsense (issue 10 §5-6, cli/number_option.h): NaN, infinity, an empty
+# Numeric options refuse nonsense (cli/number_option.h): NaN, infinity, an empty
 # text or garbage in any numeric option is exit 2 with one line naming the option, the text and
 # the range; ranges read as integers ("1 to 16384"), not as 309-digit doubles.
 set(_scene tests/golden/tesseract_trail/scene.json)

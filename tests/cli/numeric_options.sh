@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # numeric_options.sh NDRENDER SOURCE_DIR OUT_DIR: the rule behind `--at ""`, `compare --fail nan`
-# and `--width 0` (issue 10 §5-6), on every numeric option of every subcommand. The options are
+# and `--width 0`, on every numeric option of every subcommand. The options are
 # read from each subcommand's --help (every INT or FLOAT option), so an option added later is
 # covered too. For each, a valid run of the subcommand is given the option with NaN, ±inf, an
 # empty text and garbage; each must exit 2 with exactly one stderr line

@@ -1,4 +1,4 @@
-# The one-line contract of the command line (issue 10 §5): every error, the command line parser's
+# The one-line contract of the command line: every error, the command line parser's
 # (CLI11's) included, is exactly one line "ndrender: error: …" on stderr with exit 2, and a value
 # echoed into it cannot start a second line; --help and --version still print to stdout, exit 0.
 # PASS regexes write '.' for a literal [ or ] (CMake does not split lists inside brackets).

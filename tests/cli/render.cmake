@@ -83,9 +83,9 @@ ndrender_add_cli_test(CliRenderBadShard EXIT_CODE 2 PASS "ndrender: error: [^\n]
 ndrender_add_cli_test(CliRenderBadFormat EXIT_CODE 2 PASS "--format: bmp not in \\{png,exr,svg,pdf\\}"
   ARGS render ${_scene} -o ${_out}/format --format bmp)
 
-# The memory model (scene_limits.h) counts everything a frame costs. issue 10, D13: 1 024 trail
-# vertices over 100 000 frames (a late frame draws 102 400 000 dots) are refused at once, and
-# `check` states the figure; D14: 8192² frames with --threads 8 are drawn one at a time, said in
+# The memory model (scene_limits.h) counts everything a frame costs: 1 024 trail vertices over
+# 100 000 frames (a late frame draws 102 400 000 dots) are refused at once, and `check` states
+# the figure; 8192² frames with --threads 8 are drawn one at a time, said in
 # one line on stderr (here before an unwritable output folder stops the run, to keep it cheap).
 set(_trails ${PROJECT_SOURCE_DIR}/tests/cli/data/trails_too_long.json)
 ndrender_add_cli_test(CliRenderRefusesTrailsBeyondTheMemoryLimit EXIT_CODE 2

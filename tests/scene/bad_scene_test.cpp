@@ -82,7 +82,7 @@ std::string pascal_case(const testing::TestParamInfo<std::string>& info) {
 INSTANTIATE_TEST_SUITE_P(Corpus, BadScene, testing::ValuesIn(bad_cases()), pascal_case);
 
 TEST(BadSceneCorpus, CoversTheRequiredKinds) {
-  // The kinds issue 3 names, each present in the corpus (a renamed file must not drop one).
+  // The kinds of mistake the corpus must hold, each present (a renamed file must not drop one).
   const std::vector<std::string> names = bad_cases();
   for (const char* required :
        {"syntax_error", "unknown_key", "wrong_type_dim", "opacity_out_of_range", "not_orthogonal",

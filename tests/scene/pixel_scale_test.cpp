@@ -1,5 +1,5 @@
 // apply_pixel_scale (render --pixel-scale K): a frame rendered at 4× and box-filtered back to 1×
-// has the same ink as the 1× frame (issue 11: IoU of the ink masks ≥ 0.9), while scaling the
+// has the same ink as the 1× frame (IoU of the ink masks ≥ 0.9), while scaling the
 // image alone (strokes kept in pixels) turns them into hairlines that fail the same test.
 #include <gtest/gtest.h>
 #include <ndrender/render/frame_renderer.h>

@@ -45,9 +45,9 @@ std::string refusal(const Scene& s, bool depth = false) {
   return "";
 }
 
-// issue 10, D13: a 10-cube's 1 024 vertices trailed over 100 000 frames. A late frame draws
-// 102 400 000 dots; it used to take 48 s and 3.5 GB before bad_alloc.
-TEST(SceneLimits, RefusesTheTrailsOfD13) {
+// A 10-cube's 1 024 vertices trailed over 100 000 frames: a late frame draws 102 400 000 dots
+// (without the model it took 48 s and 3.5 GB before bad_alloc).
+TEST(SceneLimits, RefusesTrailsWhoseLateFramesDrawTooManyDots) {
   Scene s = trail_scene(1, 1024, 1, 100'000);
   s.dim = 10;
   s.objects[0].mesh.vertices = Eigen::MatrixXd::Zero(10, 1024);
@@ -96,7 +96,7 @@ TEST(SceneLimits, FramesInFlightFitTheFramebuffers) {
   s.image.height = 4096;
   EXPECT_EQ(frames_in_flight_that_fit(s, false), 7);
   EXPECT_EQ(frames_in_flight_that_fit(s, true), 6);  // 320 MiB each
-  // issue 10, D14: 8192² (1 GiB a framebuffer) with --threads 8 reached 3.3 GB, then bad_alloc.
+  // 8192² (1 GiB a framebuffer) with --threads 8 would need 8 GiB: one frame at a time.
   s.image.width = s.image.height = 8192;
   EXPECT_EQ(frames_in_flight_that_fit(s, false), 1);
   EXPECT_EQ(frames_in_flight_that_fit(s, true), 1);
