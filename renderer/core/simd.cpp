@@ -26,21 +26,15 @@ SimdLevel simd_level() {
   return level;
 }
 
-std::string_view simd_level_name(SimdLevel level) {
-  switch (level) {
-    case SimdLevel::kPortable:
-      return "portable";
-    case SimdLevel::kSse2:
-      return "sse2";
-    case SimdLevel::kAvx2:
-      return "avx2";
-  }
-  return "portable";
-}
+namespace {
+constexpr std::string_view kLevelNames[] = {"portable", "sse2", "avx2"};  // in SimdLevel's order
+}  // namespace
+
+std::string_view simd_level_name(SimdLevel level) { return kLevelNames[static_cast<int>(level)]; }
 
 std::optional<SimdLevel> parse_simd_level(std::string_view name) {
-  for (const SimdLevel level : {SimdLevel::kPortable, SimdLevel::kSse2, SimdLevel::kAvx2})
-    if (name == simd_level_name(level)) return level;
+  for (int i = 0; i < 3; ++i)
+    if (name == kLevelNames[i]) return static_cast<SimdLevel>(i);
   return std::nullopt;
 }
 

@@ -338,9 +338,7 @@ FloatImage render_line_plot(const LinePlot& plot) {
     draw_series(cr.get(), frame, plot);
     draw_axes_and_legend(cr.get(), frame, plot);
     draw_text(cr.get(), frame, plot);
-    if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
-      throw Error(ExitCode::kInternal, std::string("drawing the plot failed: ") +
-                                           cairo_status_to_string(cairo_status(cr.get())));
+    throw_if_drawing_failed(cr.get(), "the plot");
   }
   cairo_surface_flush(surface.get());
   const unsigned char* data = cairo_image_surface_get_data(surface.get());

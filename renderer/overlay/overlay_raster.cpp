@@ -23,9 +23,7 @@ void draw_overlay(const std::vector<OverlayMark>& marks, Framebuffer& framebuffe
       cairo_translate(cr.get(), -b.x0, -b.y0);
       cairo_set_source_rgba(cr.get(), 0, 0, 0, 1);
       draw_overlay_mark(cr.get(), m);
-      if (cairo_status(cr.get()) != CAIRO_STATUS_SUCCESS)
-        throw Error(ExitCode::kInternal, std::string("drawing the overlay failed: ") +
-                                             cairo_status_to_string(cairo_status(cr.get())));
+      throw_if_drawing_failed(cr.get(), "the overlay");
     }
     cairo_surface_flush(surface.get());
     const unsigned char* data = cairo_image_surface_get_data(surface.get());
