@@ -6,6 +6,8 @@
 #include <ndrender/scene/scene_size_check.h>
 #include <ndrender/scene/scene_value_check.h>
 
+#include <algorithm>
+
 namespace ndr {
 namespace {
 
@@ -116,6 +118,23 @@ void shrunk_cells(BuildState& state, const ObjectDescription& od, const SourceLo
   state.total_faces += drawn_polygons(o.mesh).polygons;
 }
 
+// "cull": "back" culls the facets facing away from the first eye: a 3-D object's faces, a 4-D
+// object's cells (scenes/README.md, Hidden lines and culling).
+void check_culled_facets(const BuildState& state, const StyleDescription& sd,
+                         const SceneObject& o) {
+  const std::string what = "object '" + printable(o.name) + "'";
+  if (state.dim != 3 && state.dim != 4)
+    fail(sd.cull->where,
+         "\"cull\": \"back\" culls the facets of a 3-D or 4-D object, and the "
+         "scene has dim " +
+             std::to_string(state.dim) + "; expected dim 3 or 4, or no \"cull\"");
+  const bool has_facets = state.dim == 3 ? !o.mesh.faces.empty() : !o.mesh.cells.empty();
+  if (!has_facets || o.gaussian)
+    fail(sd.cull->where, what + " has no " + (state.dim == 3 ? "faces" : "cells") +
+                             " to cull; expected a polytope, an OFF file that lists its " +
+                             (state.dim == 3 ? "faces" : "cells (4OFF)") + ", or no \"cull\"");
+}
+
 }  // namespace
 
 bool draws_cells(const std::optional<StyleDescription>& sd) {
@@ -124,17 +143,38 @@ bool draws_cells(const std::optional<StyleDescription>& sd) {
 
 void faces_and_cells(BuildState& state, const ObjectDescription& od, SceneObject& o) {
   const bool cells = draws_cells(od.style);
-  if (!cells && o.style.face_opacity <= 0) return;
-  const SourceLocation where = cells ? cell_key_where(*od.style) : od.style->face_opacity->where;
+  const bool cull = o.style.cull == Culling::kBack;
+  if (!cells && o.style.face_opacity <= 0 && !cull) return;
+  const SourceLocation where = cells                      ? cell_key_where(*od.style)
+                               : o.style.face_opacity > 0 ? od.style->face_opacity->where
+                                                          : od.style->cull->where;
   try {
-    ensure_faces(o, cells, state.description.file, state.total_faces);
+    ensure_faces(o, cells || (cull && state.dim == 4), state.description.file, state.total_faces);
   } catch (const InputError& e) {
     throw e.relocated(where);
   }
   if (cells)
     shrunk_cells(state, od, where, o);
-  else
+  else if (o.style.face_opacity > 0)
     plain_faces(state, where, o);
+  if (cull) check_culled_facets(state, *od.style, o);
+  if (o.style.face_shading != FaceShading::kNone && !o.draws_faces())
+    state.warnings.push_back(od.style->face_shading->where.to_string() + ": object '" +
+                             printable(o.name) +
+                             "' draws no faces, so face_shading lights nothing; expected "
+                             "face_opacity > 0 or a cell key");
+}
+
+void hidden_line_warnings(BuildState& state, const Scene& scene) {
+  const bool faces = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                 [](const SceneObject& o) { return o.draws_faces(); });
+  if (faces) return;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (scene.objects[i].style.hidden == HiddenLines::kShow) continue;
+    state.warnings.push_back(state.description.objects[i].style->hidden->where.to_string() +
+                             ": no object draws faces, so \"hidden\" hides nothing; expected an "
+                             "object with face_opacity > 0 in front of the edges");
+  }
 }
 
 }  // namespace ndr

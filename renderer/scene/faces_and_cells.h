@@ -15,6 +15,9 @@ namespace ndr {
 // Whether the style asks for the object's cells.
 bool draws_cells(const std::optional<StyleDescription>& sd);
 // Builds o's faces or cells, as the style asks; adds them to state.total_faces.
+// Faces and cells are also built for "cull": "back" (the facets it culls; dim 3 or 4 only).
 void faces_and_cells(BuildState& state, const ObjectDescription& od, SceneObject& o);
+// A warning for each object whose "hidden" hides nothing: no object of the scene draws faces.
+void hidden_line_warnings(BuildState& state, const Scene& scene);
 
 }  // namespace ndr

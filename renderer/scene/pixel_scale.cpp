@@ -19,6 +19,8 @@ void apply_pixel_scale(Scene& scene, double k) {
   for (SceneObject& object : scene.objects) {
     object.style.edge_width_px *= kf;
     object.style.vertex_radius_px *= kf;
+    for (DashPattern* dash : {&object.style.edge_dash, &object.style.hidden_dash})
+      dash->on *= kf, dash->off *= kf;
     for (Trail& trail : object.trails) trail.dot_radius_px *= kf;
   }
   if (scene.camera.scale) {

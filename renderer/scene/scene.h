@@ -37,6 +37,21 @@ enum class DepthCue {
   kHue,   // farther along the removed axes → hue shifts toward depth_color
 };
 
+// Edges behind the faces drawn in front of them (scenes/README.md, Hidden lines and culling).
+enum class HiddenLines { kShow, kDashed, kHide };
+// Facets facing away from the first eye: drawn, or not (kBack).
+enum class Culling { kNone, kBack };
+// Faces lit from a fixed light (raster/face_lighting.h): not, one shade a face, or per corner.
+enum class FaceShading { kNone, kFlat, kSmooth };
+
+// A dash pattern along a stroke, in pixels of the final image: `on` drawn, then `off` left out,
+// repeated from the start of each edge. on + off = 0: solid. A dash of length 0 is a dot.
+struct DashPattern {
+  float on = 0, off = 0;
+  bool dashed() const { return on + off > 0; }
+  friend bool operator==(const DashPattern&, const DashPattern&) = default;
+};
+
 struct ObjectStyle {
   LinearRgb edge_color{0.9f, 0.9f, 0.95f};
   LinearRgb vertex_color{1.0f, 0.55f, 0.1f};
@@ -51,6 +66,12 @@ struct ObjectStyle {
   // object's face_colors), depth-cued like the edges, alpha opacity × face_opacity.
   LinearRgb face_color{0.16f, 0.42f, 0.78f};
   float face_opacity = scene_key::kFaceOpacity.fallback<float>();
+  HiddenLines hidden = static_cast<HiddenLines>(scene_key::kHidden.fallback<int>());
+  DashPattern hidden_dash{static_cast<float>((*scene_key::kHiddenDash.pair_default)[0]),
+                          static_cast<float>((*scene_key::kHiddenDash.pair_default)[1])};
+  DashPattern edge_dash;  // solid unless the style sets edge_dash
+  Culling cull = static_cast<Culling>(scene_key::kCull.fallback<int>());
+  FaceShading face_shading = static_cast<FaceShading>(scene_key::kFaceShading.fallback<int>());
 };
 
 // The path of chosen vertices across frames, drawn as dots (the paper's Fig. 1).

@@ -85,6 +85,7 @@ Scene build_scene(const SceneDescription& d, int threads) {
     state.total.vertices += static_cast<double>(s.objects.back().mesh.vertices.cols());
     state.total.edges += static_cast<double>(s.objects.back().mesh.edges.size());
   }
+  hidden_line_warnings(state, s);
   CameraDescription no_camera;
   no_camera.where = d.where;
   s.camera = camera(state, d.camera ? *d.camera : no_camera);

@@ -139,6 +139,9 @@ struct StyleDescription {
   Field<SrgbColor> edge_color, vertex_color, depth_color, face_color;
   Field<double> opacity, edge_width, vertex_radius, depth_cue_strength, face_opacity, cell_shrink;
   Field<std::string> depth_cue;
+  // Hidden lines, culling, dashes and lit faces.
+  Field<std::string> hidden, cull, face_shading;
+  std::optional<NumberList> hidden_dash, edge_dash;
   // Cells: a palette or one colour per cell, and the cells to draw.
   std::optional<std::vector<Located<SrgbColor>>> cell_colors;
   SourceLocation cell_colors_where;

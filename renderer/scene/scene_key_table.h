@@ -387,5 +387,37 @@ inline constexpr SceneKey kColorBarLength =
         .with_high(at_most(kMaxOverlayPixels))
         .with_phrases("the colour bar's length in pixels", "a length 1 … 100000 pixels");
 
+// ---- style: hidden lines, culling, dashes and lit faces ----------------------------------------
+inline constexpr std::string_view kHiddenNames[] = {"show", "dashed", "hide"};
+inline constexpr SceneKey kHidden =
+    SceneKey("style", "hidden", SceneKeyType::kName)
+        .with_default(0)
+        .with_names(kHiddenNames, "hidden-line mode")
+        .with_phrases("\"show\", \"dashed\" or \"hide\"", "\"show\", \"dashed\" or \"hide\"");
+inline constexpr SceneKey kHiddenDash =
+    SceneKey("style", "hidden_dash", SceneKeyType::kNumber)
+        .with_low(at_least(0))
+        .with_high(at_most(1000))
+        .as_list(2)
+        .with_pair_default(4, 3)
+        .with_phrases("a dash pattern [on, off] in pixels", "dash lengths 0 … 1000 pixels");
+inline constexpr SceneKey kEdgeDash =
+    SceneKey("style", "edge_dash", SceneKeyType::kNumber)
+        .with_low(at_least(0))
+        .with_high(at_most(1000))
+        .as_list(2)
+        .with_phrases("a dash pattern [on, off] in pixels", "dash lengths 0 … 1000 pixels");
+inline constexpr std::string_view kCullNames[] = {"none", "back"};
+inline constexpr SceneKey kCull = SceneKey("style", "cull", SceneKeyType::kName)
+                                      .with_default(0)
+                                      .with_names(kCullNames, "cull mode")
+                                      .with_phrases("\"none\" or \"back\"", "\"none\" or \"back\"");
+inline constexpr std::string_view kFaceShadingNames[] = {"none", "flat", "smooth"};
+inline constexpr SceneKey kFaceShading =
+    SceneKey("style", "face_shading", SceneKeyType::kName)
+        .with_default(0)
+        .with_names(kFaceShadingNames, "face shading")
+        .with_phrases("\"none\", \"flat\" or \"smooth\"", "\"none\", \"flat\" or \"smooth\"");
+
 }  // namespace scene_key
 }  // namespace ndr

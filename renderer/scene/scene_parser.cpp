@@ -456,6 +456,11 @@ StyleDescription style(const JsonValue& v) {
   read(v, "face_color", s.face_color, color);
   read(v, scene_key::kFaceOpacity, s.face_opacity);
   read(v, scene_key::kCellShrink, s.cell_shrink);
+  read(v, scene_key::kHidden, s.hidden);
+  read(v, scene_key::kHiddenDash, s.hidden_dash);
+  read(v, scene_key::kEdgeDash, s.edge_dash);
+  read(v, scene_key::kCull, s.cull);
+  read(v, scene_key::kFaceShading, s.face_shading);
   if (const auto x = v.member("cell_colors")) {
     const std::size_t n =
         x->as_array("a list of colours [\"#rrggbb\", …] (a palette, or one per cell)");

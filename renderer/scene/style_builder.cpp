@@ -1,3 +1,4 @@
+#include <ndrender/core/json_reader.h>
 #include <ndrender/scene/faces_and_cells.h>
 #include <ndrender/scene/scene_value_check.h>
 #include <ndrender/scene/style_builder.h>
@@ -60,6 +61,18 @@ void scene_colors(const ElementColorsDescription& d, std::size_t count, const El
   }
 }
 
+// A dash pattern [on, off]: two lengths in the key's range, not both 0.
+DashPattern dash_pattern(const NumberList& list, const SceneKey& key) {
+  const std::string name = JsonDocument::value_name(list.where);
+  if (list.values.size() != 2)
+    fail(list.where, name + " has " + std::to_string(list.values.size()) + " numbers; expected " +
+                         std::string(key.type_expected));
+  const double on = checked(list.values[0], key), off = checked(list.values[1], key);
+  if (!(on + off > 0))
+    fail(list.where, name + " is [0, 0]; expected a dash or a gap longer than 0 pixels");
+  return {static_cast<float>(on), static_cast<float>(off)};
+}
+
 }  // namespace
 
 ObjectStyle style(const std::optional<StyleDescription>& sd) {
@@ -78,6 +91,12 @@ ObjectStyle style(const std::optional<StyleDescription>& sd) {
   s.vertex_radius_px = value_or<float>(sd->vertex_radius, scene_key::kVertexRadius);
   s.depth_cue_strength = value_or<float>(sd->depth_cue_strength, scene_key::kDepthCueStrength);
   s.depth_cue = static_cast<DepthCue>(name_index_or(sd->depth_cue, scene_key::kDepthCue));
+  s.hidden = static_cast<HiddenLines>(name_index_or(sd->hidden, scene_key::kHidden));
+  if (sd->hidden_dash) s.hidden_dash = dash_pattern(*sd->hidden_dash, scene_key::kHiddenDash);
+  if (sd->edge_dash) s.edge_dash = dash_pattern(*sd->edge_dash, scene_key::kEdgeDash);
+  s.cull = static_cast<Culling>(name_index_or(sd->cull, scene_key::kCull));
+  s.face_shading =
+      static_cast<FaceShading>(name_index_or(sd->face_shading, scene_key::kFaceShading));
   return s;
 }
 
