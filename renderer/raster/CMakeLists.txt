@@ -5,12 +5,16 @@ ndrender_add_layer(raster
     coverage_profile.cpp
     depth_cue.cpp
     draw_list.cpp
+    edge_pieces.cpp
+    face_lighting.cpp
     face_rasterizer.cpp
     face_transmittance.cpp
+    facet_culling.cpp
     fragment_buffer.cpp
     fragment_compositor.cpp
     frame_rasterizer.cpp
     framebuffer.cpp
+    hidden_lines.cpp
     line_rasterizer.cpp
     raster_kernels.cpp
     raster_kernels_avx2.cpp

@@ -1,6 +1,7 @@
 #include <ndrender/core/error.h>
 #include <ndrender/raster/depth_cue.h>
 #include <ndrender/raster/draw_list.h>
+#include <ndrender/raster/fragment_compositor.h>
 
 #include <algorithm>
 #include <cmath>
@@ -60,6 +61,13 @@ DrawItems::DrawItems(const Scene& scene, const FramingOptions& framing_options, 
         " edges and vertices are more than one frame can draw (the limit is 2^32 − 1)");
   }
   item_offsets_.push_back(static_cast<std::uint32_t>(items));
+  culling_.resize(scene.objects.size());
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const ObjectStyle& style = scene.objects[o].style;
+    if (style.cull == Culling::kBack) culling_[o] = FacetCulling(scene.objects[o].mesh, scene.dim);
+    always_sorted_ = always_sorted_ || style.cull == Culling::kBack || style.edge_dash.dashed() ||
+                     style.hidden != HiddenLines::kShow;
+  }
   if (drawable_first_.back() > kDealLimit) {
     deal_blocks_ = drawable_first_.back() / kDealBlock;
     deal_step_ = std::max<std::size_t>(1, deal_blocks_ / (kDealLimit / kDealBlock));
@@ -72,12 +80,54 @@ Rgba DrawItems::background() const {
   return premultiplied(im.background, std::clamp(im.background_alpha, 0.0f, 1.0f));
 }
 
-void DrawItems::build(int frame, DrawList& list, DrawOrder order, int threads) const {
+void DrawItems::build(int frame, DrawList& list, DrawOrder order, int threads,
+                      Dashes dashes) const {
   list.items = this;
   list.geometry.compute(scene_, chain_, framing_, frame, threads);  // times are in frames
+  list.dash_patterns = dashes == Dashes::kPatterns;
+  if (list.culling.size() != culling_.size()) list.culling = culling_;
+  list.shades.resize(scene_.objects.size());
+  for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
+    const SceneObject& object = scene_.objects[o];
+    const AffineMap& map = list.geometry.view_from_object(static_cast<int>(o));
+    if (list.culling[o].facet_count() > 0) list.culling[o].update(map, chain_);
+    if (object.style.face_shading != FaceShading::kNone && object.draws_faces())
+      shade_faces(object.mesh, map, chain_, object.style.face_shading == FaceShading::kSmooth,
+                  list.shades[o], list.shade_scratch);
+  }
   collect_faces(list);
-  collect_draw_order(list, order == DrawOrder::kDepth || !order_free_ || !list.faces.empty());
+  const double bias =
+      FragmentCompositor::kStrokeDepthBias * (framing_.depth_far - framing_.depth_near);
+  list.occlusion.build(list.faces, list.face_sides, scene_.image.width, scene_.image.height,
+                       std::max(0.0, bias));
+  collect_draw_order(
+      list, order == DrawOrder::kDepth || !order_free_ || !list.faces.empty() || always_sorted_);
   collect_trail_dots(frame, list);
+}
+
+DashPattern DrawItems::dash(const EdgePiece& piece) const {
+  const ObjectStyle& style = scene_.objects[object_of(piece.item)].style;
+  if (!piece.hidden) return style.edge_dash;
+  return style.hidden == HiddenLines::kDashed ? style.hidden_dash : DashPattern{};
+}
+
+std::span<const float> DrawItems::face_shades(const DrawList& list, int o, std::size_t face) const {
+  const SceneObject& object = scene_.objects[o];
+  const FaceShades& shades = list.shades[o];
+  if (object.style.face_shading == FaceShading::kNone || shades.flat.empty()) return {};
+  const auto corners = object.mesh.faces[face];
+  const auto vertices = list.geometry.vertices(o);
+  const bool whole = std::all_of(corners.begin(), corners.end(),
+                                 [&](std::uint32_t v) { return vertices[v].visible; });
+  if (!shades.corners.empty() && whole)  // smooth, and not clipped at a near plane
+    return {shades.corners.data() + object.mesh.faces.start[face], corners.size()};
+  return {shades.flat.data() + face, 1};
+}
+
+bool DrawItems::in_pieces(const DrawList& list, int o) const {
+  const ObjectStyle& style = scene_.objects[o].style;
+  return style.edge_dash.dashed() ||
+         (style.hidden != HiddenLines::kShow && !list.occlusion.empty());
 }
 
 void DrawItems::collect_faces(DrawList& list) const {
@@ -94,15 +144,18 @@ void DrawItems::collect_faces(DrawList& list) const {
         std::clamp(style.opacity, 0.0f, 1.0f) * std::clamp(style.face_opacity, 0.0f, 1.0f);
     Rgba near_color = depth_cued_color(style.face_color, style, 0.0f);
     Rgba far_color = depth_cued_color(style.face_color, style, 1.0f);
+    const FacetCulling& culling = list.culling[o];
     for (std::size_t f = 0; f < count; ++f, ++order) {
+      if (culling.facet_count() > 0 && !culling.face_drawn(f)) continue;
       if (!object.face_colors.empty()) {
         near_color = depth_cued_color(object.face_colors[f], style, 0.0f);
         far_color = depth_cued_color(object.face_colors[f], style, 1.0f);
       }
       list.geometry.face(scene_, chain_, framing_, o, f, list.polygon_scratch, list.polygon_view,
                          list.polygon_image, list.polygon);
-      const auto face = prepare_face(list.polygon, scene_.image.width, scene_.image.height,
-                                     framing_, near_color, far_color, list.face_sides);
+      const auto face =
+          prepare_face(list.polygon, scene_.image.width, scene_.image.height, framing_, near_color,
+                       far_color, list.face_sides, face_shades(list, o, f));
       if (!face) continue;
       list.faces.push_back(*face);
       list.face_order.push_back(order);
@@ -113,6 +166,7 @@ void DrawItems::collect_faces(DrawList& list) const {
 void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
   auto& order = list.draw_order;
   order.clear();
+  list.pieces.clear();
   // In scene order the list is implicit (draw_item): items with nothing in front of the eyes
   // are left out when they are drawn (item_stroke).
   list.scene_order = !sort;
@@ -121,8 +175,17 @@ void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
   for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
     const SceneObject& object = scene_.objects[o];
     const std::uint32_t first = item_offsets_[o];
+    const FacetCulling& culling = list.culling[o];
+    const bool culled = culling.facet_count() > 0;
+    const bool pieces = in_pieces(list, o);
+    const bool hidden_dots = object.style.hidden != HiddenLines::kShow && !list.occlusion.empty();
     for (std::size_t e = 0; e < object.mesh.edges.size(); ++e) {
-      if (const auto s = geometry.edge(scene_, chain_, framing_, o, e, list.scratch)) {
+      if (culled && !culling.edge_drawn(e)) continue;
+      const auto s = geometry.edge(scene_, chain_, framing_, o, e, list.scratch);
+      if (!s) continue;
+      if (pieces) {
+        collect_edge_pieces(list, o, e, *s);
+      } else {
         order.emplace_back(static_cast<float>(0.5 * (s->a.depth + s->b.depth)),
                            first + static_cast<std::uint32_t>(e));
       }
@@ -131,10 +194,10 @@ void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
       const auto vertices = geometry.vertices(o);
       const auto vertex_first = first + static_cast<std::uint32_t>(object.mesh.edges.size());
       for (std::size_t v = 0; v < vertices.size(); ++v) {
-        if (vertices[v].visible) {
-          order.emplace_back(static_cast<float>(vertices[v].point.depth),
-                             vertex_first + static_cast<std::uint32_t>(v));
-        }
+        if (!vertices[v].visible || (culled && !culling.vertex_drawn(v))) continue;
+        if (hidden_dots && list.occlusion.hides(vertices[v].point)) continue;
+        order.emplace_back(static_cast<float>(vertices[v].point.depth),
+                           vertex_first + static_cast<std::uint32_t>(v));
       }
     }
   }
@@ -142,6 +205,40 @@ void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
   std::sort(order.begin(), order.end(), [](const auto& p, const auto& q) {
     return p.first > q.first || (p.first == q.first && p.second < q.second);
   });
+}
+
+void DrawItems::collect_edge_pieces(DrawList& list, int o, std::size_t e,
+                                    const PixelSegment& s) const {
+  const ObjectStyle& style = scene_.objects[o].style;
+  const EdgePiece whole{s.a, s.b, 0.0f, item_offsets_[o] + static_cast<std::uint32_t>(e), false};
+  list.piece_scratch.clear();
+  if (style.hidden != HiddenLines::kShow && !list.occlusion.empty()) {
+    list.occlusion.hidden_intervals(s.a, s.b, list.hidden_scratch);
+    split_at_intervals(whole, list.hidden_scratch, list.piece_scratch);
+  } else {
+    list.piece_scratch.push_back(whole);
+  }
+  // Dashes are cut inside the picture grown by the stroke's reach (the rest draws nothing).
+  const double reach = profiles_[o].edge.reach() + 1.0;
+  const PixelBox clip{-reach, -reach, scene_.image.width + reach, scene_.image.height + reach};
+  const std::size_t first = list.pieces.size();
+  for (const EdgePiece& piece : list.piece_scratch) {
+    if (piece.hidden && style.hidden == HiddenLines::kHide) continue;
+    const DashPattern pattern = dash(piece);
+    if (pattern.dashed() && !list.dash_patterns)
+      append_dashes(piece, pattern, clip, list.pieces);
+    else
+      list.pieces.push_back(piece);
+  }
+  if (std::uint64_t(item_count()) + list.pieces.size() > std::numeric_limits<std::uint32_t>::max())
+    throw InputError("scene '" + scene_.name +
+                     "': its edges' dashes and pieces are more than one "
+                     "frame can draw (the limit is 2^32 − 1 items); expected longer dashes");
+  for (std::size_t k = first; k < list.pieces.size(); ++k) {
+    const EdgePiece& p = list.pieces[k];
+    list.draw_order.emplace_back(static_cast<float>(0.5 * (p.a.depth + p.b.depth)),
+                                 item_count() + static_cast<std::uint32_t>(k));
+  }
 }
 
 void DrawItems::collect_trail_dots(int frame, DrawList& list) const {
@@ -159,26 +256,35 @@ void DrawItems::collect_trail_dots(int frame, DrawList& list) const {
   }
 }
 
+std::pair<StrokeEnd, StrokeEnd> DrawItems::edge_stroke(int o, std::size_t local,
+                                                       const PixelPoint& a, const PixelPoint& b,
+                                                       const CoverageProfile*& profile) const {
+  const SceneObject& object = scene_.objects[o];
+  const ObjectStyle& style = object.style;
+  profile = &profiles_[o].edge;
+  const LinearRgb& color =
+      object.edge_colors.empty() ? style.edge_color : object.edge_colors[local];
+  return {stroke_end(a, depth_cued_color(color, style, framing_.depth_fraction(a.depth))),
+          stroke_end(b, depth_cued_color(color, style, framing_.depth_fraction(b.depth)))};
+}
+
 std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
     std::uint32_t item, const DrawList& list, std::vector<double>& scratch,
     const CoverageProfile*& profile) const {
+  if (item >= item_count()) {  // a piece of an edge
+    const EdgePiece& p = list.pieces[item - item_count()];
+    const int o = object_of(p.item);
+    return edge_stroke(o, p.item - item_offsets_[o], p.a, p.b, profile);
+  }
   // The object owning the item: the last offset ≤ item (few objects, so a short search).
-  const int o =
-      static_cast<int>(std::upper_bound(item_offsets_.begin(), item_offsets_.end(), item) -
-                       item_offsets_.begin()) -
-      1;
+  const int o = object_of(item);
   const SceneObject& object = scene_.objects[o];
   const ObjectStyle& style = object.style;
   const std::size_t local = item - item_offsets_[o];
   if (local < object.mesh.edges.size()) {
     const auto s = list.geometry.edge(scene_, chain_, framing_, o, local, scratch);
     if (!s) return std::nullopt;
-    profile = &profiles_[o].edge;
-    const LinearRgb& color =
-        object.edge_colors.empty() ? style.edge_color : object.edge_colors[local];
-    return std::pair{
-        stroke_end(s->a, depth_cued_color(color, style, framing_.depth_fraction(s->a.depth))),
-        stroke_end(s->b, depth_cued_color(color, style, framing_.depth_fraction(s->b.depth)))};
+    return edge_stroke(o, local, s->a, s->b, profile);
   }
   const std::size_t v = local - object.mesh.edges.size();
   const PixelVertex& vertex = list.geometry.vertices(o)[v];

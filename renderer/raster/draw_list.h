@@ -28,13 +28,27 @@
 // Items are projected when they are read (stroke()): only the vertices are stored, so a 20-cube's
 // ten million edges cost nothing per frame beyond the mesh itself (frame_geometry.h). Items with
 // nothing in front of the eyes are left out of the drawing.
+//
+// Edges in pieces (edge_pieces.h). An edge that is dashed (edge_dash), split where it passes
+// behind faces (hidden lines, hidden_lines.h) or drawn as a curve of short strokes is stored as
+// its pieces, each a draw item of its own numbered after the mesh's items (piece k is item
+// item_count() + k), sorted among the others by its own mean depth. Each piece carries its phase
+// along its edge (EdgePiece::phase), so dashes continue from piece to piece. The rasteriser draws
+// each dash as a piece (Dashes::kCut); the vector writer takes the undashed pieces and writes
+// their pattern and phase as a dash array (Dashes::kPatterns). A scene with pieces, or with
+// culled facets (facet_culling.h: a culled facet's faces, edges and dots are not listed), is
+// always sorted.
 
 #include <ndrender/projection/frame_geometry.h>
 #include <ndrender/projection/framing.h>
 #include <ndrender/projection/projection_chain.h>
 #include <ndrender/projection/trail.h>
 #include <ndrender/raster/coverage_profile.h>
+#include <ndrender/raster/edge_pieces.h>
+#include <ndrender/raster/face_lighting.h>
 #include <ndrender/raster/face_rasterizer.h>
+#include <ndrender/raster/facet_culling.h>
+#include <ndrender/raster/hidden_lines.h>
 #include <ndrender/raster/line_rasterizer.h>
 #include <ndrender/scene/scene.h>
 
@@ -73,6 +87,18 @@ struct DrawList {
   std::vector<PixelPoint> polygon;
   std::vector<ProjectedPoint> polygon_image;
   std::vector<double> polygon_view, polygon_scratch;
+  // The frame's edge pieces (items from DrawItems::item_count() on), and whether their dashes
+  // were left as patterns (Dashes::kPatterns) instead of cut into pieces.
+  std::vector<EdgePiece> pieces;
+  bool dash_patterns = false;
+  // Per object: its culled facets (empty for an object without "cull") and its faces' shades.
+  std::vector<FacetCulling> culling;
+  std::vector<FaceShades> shades;
+  FaceOcclusion occlusion;  // the frame's faces, for hidden lines
+  // Scratch for the pieces and the shades.
+  std::vector<EdgePiece> piece_scratch;
+  std::vector<std::pair<double, double>> hidden_scratch;
+  std::vector<Eigen::Vector3d> shade_scratch;
 
   // The number of strokes in the drawing order (not counting trail dots), and the item at
   // position `pos` (draw_order's, or in scene order every edge and every vertex with a dot,
@@ -84,6 +110,8 @@ struct DrawList {
   std::optional<std::pair<StrokeEnd, StrokeEnd>> stroke(std::size_t pos,
                                                         std::vector<double>& scratch,
                                                         const CoverageProfile*& profile) const;
+  // The edge piece at position `pos`, or null when the item there is a whole edge or a dot.
+  const EdgePiece* piece_at(std::size_t pos) const;
 
   // The list in drawing order, as fn(kind, index, a, b, profile): every trail dot (index into
   // trail_dots), then every stroke (index: its position), with its ends (a == b for a dot) and
@@ -111,8 +139,18 @@ class DrawItems {
   // Every drawable item: the length of the draw list in scene order.
   std::size_t drawable_count() const { return drawable_first_.back(); }
 
+  // Dashed pieces: cut into dashes, each a piece (the rasteriser), or left whole with their
+  // pattern (dash()) and phase (the vector writer's dash arrays).
+  enum class Dashes { kCut, kPatterns };
+
   // One frame's list. `threads`: for projecting the vertices (the same points for any count).
-  void build(int frame, DrawList& list, DrawOrder order = DrawOrder::kDepth, int threads = 1) const;
+  void build(int frame, DrawList& list, DrawOrder order = DrawOrder::kDepth, int threads = 1,
+             Dashes dashes = Dashes::kCut) const;
+
+  // The draw items of the mesh (edges, then vertices, object by object): edge pieces come after.
+  std::uint32_t item_count() const { return item_offsets_.back(); }
+  // The dash pattern a piece is drawn with (not dashed() when solid).
+  DashPattern dash(const EdgePiece& piece) const;
 
   // A list in scene order longer than this is dealt out in blocks of kDealBlock items (the
   // rasteriser's passes take parts of this length: FrameRasterizer::kPassStrokes).
@@ -146,16 +184,36 @@ class DrawItems {
   };
 
   void collect_faces(DrawList& list) const;
+  // The shades of object o's faces (none when it is unlit), for prepare_face.
+  std::span<const float> face_shades(const DrawList& list, int o, std::size_t face) const;
   // draw_order: every visible item, sorted far to near unless `sort` is false (scene order).
   void collect_draw_order(DrawList& list, bool sort) const;
+  // Edge e of object o as pieces (dashes, hidden-line splits) into list.pieces and draw_order.
+  void collect_edge_pieces(DrawList& list, int o, std::size_t e, const PixelSegment& s) const;
   void collect_trail_dots(int frame, DrawList& list) const;
+  // The object owning draw item `item` (< item_count()).
+  int object_of(std::uint32_t item) const {
+    return static_cast<int>(std::upper_bound(item_offsets_.begin(), item_offsets_.end(), item) -
+                            item_offsets_.begin()) -
+           1;
+  }
+  // Edge `local` of object o between the pixel points a and b, as a stroke in its colour.
+  std::pair<StrokeEnd, StrokeEnd> edge_stroke(int o, std::size_t local, const PixelPoint& a,
+                                              const PixelPoint& b,
+                                              const CoverageProfile*& profile) const;
+  // Whether object o is drawn in pieces this frame.
+  bool in_pieces(const DrawList& list, int o) const;
 
   const Scene& scene_;
   ProjectionChain chain_;
   Framing framing_;
   TrailPaths trails_;
   bool order_free_ = false;
+  // Some object has pieces or culled facets: the list is always sorted.
+  bool always_sorted_ = false;
   std::vector<ObjectProfiles> profiles_;
+  // Per object: its facets' incidence for "cull": "back" (copied into each DrawList), or empty.
+  std::vector<FacetCulling> culling_;
   // The first draw item of each object (items: edges, then vertices), and their count last.
   std::vector<std::uint32_t> item_offsets_;
   // The first position of each object's items in the draw list in scene order (its edges, then
@@ -176,6 +234,10 @@ inline std::size_t DrawList::size() const {
   return scene_order ? items->drawable_count() : draw_order.size();
 }
 inline std::uint32_t DrawList::item(std::size_t pos) const { return items->item(*this, pos); }
+inline const EdgePiece* DrawList::piece_at(std::size_t pos) const {
+  const std::uint32_t i = item(pos);
+  return i < items->item_count() ? nullptr : &pieces[i - items->item_count()];
+}
 inline std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawList::stroke(
     std::size_t pos, std::vector<double>& stroke_scratch, const CoverageProfile*& profile) const {
   return items->item_stroke(item(pos), *this, stroke_scratch, profile);

@@ -7,7 +7,8 @@ namespace ndr {
 
 std::optional<PreparedFace> prepare_face(std::span<const PixelPoint> polygon, int width, int height,
                                          const Framing& framing, const Rgba& near_color,
-                                         const Rgba& far_color, std::vector<FaceSide>& sides) {
+                                         const Rgba& far_color, std::vector<FaceSide>& sides,
+                                         std::span<const float> shades) {
   const std::size_t n = polygon.size();
   if (n < 3) return std::nullopt;
   // Twice the signed area (shoelace), about the first corner for precision; its sign says which
@@ -57,10 +58,30 @@ std::optional<PreparedFace> prepare_face(std::span<const PixelPoint> polygon, in
     sxx += x * x, sxy += x * y, syy += y * y, sxd += x * d, syd += y * d;
   }
   const double det = sxx * syy - sxy * sxy;
+  const bool planar = det > 1e-12 * (sxx + syy) * (sxx + syy);
   double gx = 0, gy = 0;
-  if (det > 1e-12 * (sxx + syy) * (sxx + syy)) {
+  if (planar) {
     gx = (sxd * syy - syd * sxy) / det;
     gy = (syd * sxx - sxd * sxy) / det;
+  }
+  if (shades.size() == 1) f.s0 = shades[0];
+  if (shades.size() == n) {
+    // The shade plane, by the same least squares as the depth's.
+    double ms = 0, sxs = 0, sys = 0;
+    for (const float s : shades) ms += s;
+    ms /= n;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double d = shades[i] - ms;
+      sxs += (polygon[i].x - mx) * d, sys += (polygon[i].y - my) * d;
+    }
+    double sx = 0, sy = 0;
+    if (planar) {
+      sx = (sxs * syy - sys * sxy) / det;
+      sy = (sys * sxx - sxs * sxy) / det;
+    }
+    f.sdx = static_cast<float>(sx);
+    f.sdy = static_cast<float>(sy);
+    f.s0 = static_cast<float>(ms - sx * mx - sy * my);
   }
   f.ddx = static_cast<float>(gx);
   f.ddy = static_cast<float>(gy);

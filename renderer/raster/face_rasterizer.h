@@ -15,7 +15,10 @@
 // for triangles; the projected depth of a square is close to planar), and colour is depth-cued
 // per pixel: the depth fraction f (Framing::depth_fraction, clamped to [0, 1]) is affine in the
 // depth, and depth_cued_color is affine in f, so the colour is near + f·(far − near) of the face's
-// colours at f = 0 and f = 1.
+// colours at f = 0 and f = 1. A lit face (face_lighting.h) multiplies its colour, not its alpha,
+// by its shade: one number, or the least-squares plane through its corners' shades, clamped to
+// [0, 1] per pixel. An unlit face has the shade 1, which leaves every product as it was, bit for
+// bit.
 //
 // Faces are assumed convex, as the polytopes' faces and their perspective images are (a
 // perspective step maps convex sets in front of the eye to convex sets). A non-convex face from a
@@ -49,14 +52,21 @@ struct PreparedFace {
   float f0 = 0, fdx = 0, fdy = 0;                // depth-fraction plane (clamped per pixel)
   Rgba near_color, far_color;                    // premultiplied at f = 0 and f = 1
   float depth = 0;                               // the corners' mean depth
+  float s0 = 1, sdx = 0, sdy = 0;                // shade plane (1: unlit)
 };
 
 // The face `polygon` (pixels, with depths) prepared for drawing into a width × height picture,
 // its sides appended to `sides`; nullopt when it covers no pixel (outside the picture, fewer than
-// three corners, or no area).
+// three corners, or no area). `shades`: none (unlit), one (flat), or one per corner of `polygon`.
 std::optional<PreparedFace> prepare_face(std::span<const PixelPoint> polygon, int width, int height,
                                          const Framing& framing, const Rgba& near_color,
-                                         const Rgba& far_color, std::vector<FaceSide>& sides);
+                                         const Rgba& far_color, std::vector<FaceSide>& sides,
+                                         std::span<const float> shades = {});
+
+// The face's shade at the pixel centre (cx, cy).
+inline float face_shade(const PreparedFace& f, float cx, float cy) {
+  return std::min(std::max(f.s0 + f.sdx * cx + f.sdy * cy, 0.0f), 1.0f);
+}
 
 // The face's premultiplied colour × `coverage` at the pixel centre (cx, cy), and its depth there:
 // the one definition of a face's fragment, shared by the A-buffer (fill_face) and its one-colour
@@ -68,8 +78,10 @@ inline FaceSample face_sample(const PreparedFace& f, float cx, float cy, float c
   const Rgba& cn = f.near_color;
   const Rgba& cf = f.far_color;
   const float t = std::min(std::max(f.f0 + f.fdx * cx + f.fdy * cy, 0.0f), 1.0f);
-  return {(cn.r + t * (cf.r - cn.r)) * coverage, (cn.g + t * (cf.g - cn.g)) * coverage,
-          (cn.b + t * (cf.b - cn.b)) * coverage, (cn.a + t * (cf.a - cn.a)) * coverage,
+  const float shade = face_shade(f, cx, cy);
+  return {(cn.r + t * (cf.r - cn.r)) * coverage * shade,
+          (cn.g + t * (cf.g - cn.g)) * coverage * shade,
+          (cn.b + t * (cf.b - cn.b)) * coverage * shade, (cn.a + t * (cf.a - cn.a)) * coverage,
           f.d0 + f.ddx * cx + f.ddy * cy};
 }
 

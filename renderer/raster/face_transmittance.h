@@ -45,7 +45,8 @@ namespace ndr {
 // The one straight colour every drawn face of the scene has at every depth, or nullopt: faces in
 // several colours (face_color, face_colors, between objects), or a depth cue that changes a
 // face's colour (kHue with strength > 0 and depth_color ≠ the face's colour). Objects whose faces
-// are not drawn (face_opacity ≤ 0 or no faces) do not count.
+// are not drawn (face_opacity ≤ 0 or no faces) do not count. Lit faces (face_shading) have a
+// colour per face, or per pixel: none.
 std::optional<LinearRgb> one_face_color(const Scene& scene);
 
 class FaceTransmittance {

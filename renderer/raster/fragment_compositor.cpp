@@ -3,6 +3,7 @@
 #include <ndrender/raster/line_rasterizer.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace ndr {
 
@@ -88,8 +89,12 @@ bool FragmentCompositor::add_band_strokes(const TileInput& in, const PixelRect& 
   in.strokes().for_each(
       in.scratch, [&](std::uint32_t pos, const PreparedStroke& s, const CoverageProfile& profile) {
         if (!within_limit) return;
-        // After every face at equal keys: strokes are drawn over the faces they lie on.
-        fragments.set_source(0x80000000u + pos, std::max(0.0f, bias));
+        // After every face at equal keys: strokes are drawn over the faces they lie on. A hidden
+        // edge's dashes are drawn over every face (their key is −∞).
+        const EdgePiece* piece = in.list.piece_at(pos);
+        const bool on_top = piece && piece->hidden;
+        fragments.set_source(0x80000000u + pos, on_top ? std::numeric_limits<float>::infinity()
+                                                       : std::max(0.0f, bias));
         collect_stroke(framebuffer, profile, s, band, fragments);
         if (!single_row && fragments.size() > FragmentBuffer::kMaxBandFragments)
           within_limit = false;

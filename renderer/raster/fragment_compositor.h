@@ -27,7 +27,8 @@ class FragmentCompositor final : public Compositor {
  public:
   // A stroke's A-buffer sort key is its depth less this fraction of the depth range (the
   // animation's, Framing), so that an edge on a face's boundary (at the face's own depth) stays
-  // on top of it.
+  // on top of it. The pieces of hidden edges (hidden: dashed, hidden_lines.h) have the key −∞:
+  // they show through the faces that hide them.
   static constexpr double kStrokeDepthBias = 0.02;
 
   // `face_color`: every face has this one straight colour, so a band keeps only each pixel's

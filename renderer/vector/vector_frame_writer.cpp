@@ -165,6 +165,12 @@ void draw_paths(cairo_t* cr, const Scene& scene, const std::vector<VectorPath>& 
       continue;
     }
     cairo_set_line_width(cr, path.width);
+    if (path.dash.dashed()) {
+      const double pattern[2] = {path.dash.on, path.dash.off};
+      cairo_set_dash(cr, pattern, 2, path.dash_offset);
+    } else {
+      cairo_set_dash(cr, nullptr, 0, 0);
+    }
     for (const VectorPath::Segment& s : path.segments) {
       cairo_move_to(cr, s.ax, s.ay);
       cairo_line_to(cr, s.bx, s.by);
@@ -223,11 +229,14 @@ std::vector<VectorFace> vector_faces(const DrawItems& items, DrawList& list) {
   const double grow = 2.0;
   for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
     const SceneObject& object = scene.objects[o];
-    if (!(object.style.face_opacity > 0)) continue;
+    if (!object.draws_faces()) continue;
+    const FacetCulling& culling = list.culling[o];
+    const FaceShades& shades = list.shades[o];
     ObjectStyle style = object.style;
     style.opacity =
         std::clamp(style.opacity, 0.0f, 1.0f) * std::clamp(style.face_opacity, 0.0f, 1.0f);
     for (std::size_t f = 0; f < object.mesh.faces.size(); ++f) {
+      if (culling.facet_count() > 0 && !culling.face_drawn(f)) continue;
       list.geometry.face(scene, items.chain(), framing, o, f, list.polygon_scratch,
                          list.polygon_view, list.polygon_image, list.polygon);
       if (list.polygon.size() < 3) continue;
@@ -245,7 +254,11 @@ std::vector<VectorFace> vector_faces(const DrawItems& items, DrawList& list) {
                                        scene.image.height + grow);
       if (face.path.polygon.size() < 3) continue;
       const LinearRgb& base = object.face_colors.empty() ? style.face_color : object.face_colors[f];
-      const Rgba c = depth_cued_color(base, style, framing.depth_fraction(depth));
+      Rgba c = depth_cued_color(base, style, framing.depth_fraction(depth));
+      if (!shades.flat.empty() && style.face_shading != FaceShading::kNone) {
+        const float shade = shades.flat[f];
+        c.r *= shade, c.g *= shade, c.b *= shade;
+      }
       if (!(c.a > 0.0f)) continue;
       face.path.r = to_byte(srgb_encode(c.r / c.a));
       face.path.g = to_byte(srgb_encode(c.g / c.a));
@@ -288,59 +301,104 @@ void draw_overlay_marks(cairo_t* cr, const std::vector<OverlayMark>& marks) {
 
 }  // namespace
 
-std::vector<VectorPath> vector_paths(const DrawItems& items, int frame, DrawList& list) {
-  const Scene& scene = items.scene();
-  const Rgba background = items.background();
-  items.build(frame, list);
-  std::vector<VectorPath> paths;
-  std::vector<Box> boxes;  // per path: where its strokes can paint
-  std::vector<VectorFace> faces = vector_faces(items, list);
-  std::size_t next_face = 0;
-  // The faces farther than `depth` go before the next stroke; a face is never joined to others,
-  // and no stroke after it joins a path before it (its box is the whole picture).
-  const auto faces_beyond = [&](double depth) {
-    for (; next_face < faces.size() && faces[next_face].depth > depth; ++next_face) {
-      paths.push_back(std::move(faces[next_face].path));
-      boxes.push_back({-1e300, -1e300, 1e300, 1e300});
-    }
-  };
-  list.for_each_stroke([&](DrawList::StrokeKind kind, std::size_t index, const StrokeEnd& a,
-                           const StrokeEnd& b, const CoverageProfile& profile) {
-    if (kind == DrawList::StrokeKind::kItem && !faces.empty())
-      faces_beyond(list.draw_order[index].first);
+namespace {
+
+// The paths of the frame in drawing order, as strokes are added: each joins an earlier path of its
+// colour, width and dash when no path drawn since can touch it (their boxes, grown by their
+// strokes' reach, do not meet its box): moving it back past paths it does not touch leaves the
+// picture as it was.
+class PathList {
+ public:
+  explicit PathList(const Scene& scene, const Rgba& background)
+      : scene_(scene), background_(background) {}
+
+  // A face: never joined to others, and no stroke after it joins a path before it (its box is
+  // the whole picture).
+  void add_face(VectorPath&& face) {
+    paths_.push_back(std::move(face));
+    boxes_.push_back({-1e300, -1e300, 1e300, 1e300});
+  }
+
+  void add_stroke(const StrokeEnd& a, const StrokeEnd& b, const CoverageProfile& profile,
+                  const DashPattern& dash, double phase) {
     // The rasteriser's stroke is the band |s| ≤ h (quality 0: never thinner than a pixel).
     const double width = 2.0 * (profile.quality() == 0 ? std::max(profile.half_width(), 0.5f)
                                                        : profile.half_width());
     if (!(width > 0)) return;
     const double grow = width + 1.0;
-    const auto s = clip_segment({a.x, a.y, b.x, b.y}, -grow, -grow, scene.image.width + grow,
-                                scene.image.height + grow);
+    const auto s = clip_segment({a.x, a.y, b.x, b.y}, -grow, -grow, scene_.image.width + grow,
+                                scene_.image.height + grow);
     if (!s) return;
     VectorPath candidate;
-    set_color(candidate, a.color, b.color, background);
+    set_color(candidate, a.color, b.color, background_);
     if (candidate.alpha == 0) return;  // invisible (opacity 0, or faded out entirely)
     candidate.width = width;
-    // Join the stroke to an earlier path of its colour and width when no path drawn since
-    // can touch it (their boxes, grown by their strokes' reach, do not meet its box): moving
-    // it back past paths it does not touch leaves the picture as it was.
+    if (dash.dashed()) {
+      candidate.dash = dash;
+      candidate.dash_offset = phase + std::hypot(s->ax - a.x, s->ay - a.y);  // where s starts
+    }
     const Box box = segment_box(*s, width);
-    const std::size_t oldest = paths.size() > kLookBack ? paths.size() - kLookBack : 0;
-    for (std::size_t i = paths.size(); i-- > oldest;) {
-      VectorPath& p = paths[i];
+    const std::size_t oldest = paths_.size() > kLookBack ? paths_.size() - kLookBack : 0;
+    for (std::size_t i = paths_.size(); i-- > oldest;) {
+      VectorPath& p = paths_[i];
       if (p.polygon.empty() && p.r == candidate.r && p.g == candidate.g && p.b == candidate.b &&
-          p.alpha == candidate.alpha && p.width == candidate.width) {
+          p.alpha == candidate.alpha && p.width == candidate.width && p.dash == candidate.dash &&
+          p.dash_offset == candidate.dash_offset) {
         p.segments.push_back(*s);
-        boxes[i].include(box);
+        boxes_[i].include(box);
         return;
       }
-      if (boxes[i].meets(box)) break;
+      if (boxes_[i].meets(box)) break;
     }
-    boxes.push_back(box);
+    boxes_.push_back(box);
     candidate.segments.push_back(*s);
-    paths.push_back(std::move(candidate));
+    paths_.push_back(std::move(candidate));
+  }
+
+  std::vector<VectorPath> take() { return std::move(paths_); }
+
+ private:
+  const Scene& scene_;
+  Rgba background_;
+  std::vector<VectorPath> paths_;
+  std::vector<Box> boxes_;  // per path: where its strokes can paint
+};
+
+}  // namespace
+
+std::vector<VectorPath> vector_paths(const DrawItems& items, int frame, DrawList& list) {
+  items.build(frame, list, DrawItems::DrawOrder::kDepth, 1, DrawItems::Dashes::kPatterns);
+  PathList paths(items.scene(), items.background());
+  std::vector<VectorFace> faces = vector_faces(items, list);
+  std::size_t next_face = 0;
+  // The faces farther than `depth` go before the next stroke.
+  const auto faces_beyond = [&](double depth) {
+    for (; next_face < faces.size() && faces[next_face].depth > depth; ++next_face)
+      paths.add_face(std::move(faces[next_face].path));
+  };
+  // Hidden edges' pieces (hidden: dashed) show through the faces: they go after all of them.
+  struct Deferred {
+    StrokeEnd a, b;
+    const CoverageProfile* profile;
+    const EdgePiece* piece;
+  };
+  std::vector<Deferred> on_top;
+  list.for_each_stroke([&](DrawList::StrokeKind kind, std::size_t index, const StrokeEnd& a,
+                           const StrokeEnd& b, const CoverageProfile& profile) {
+    const EdgePiece* piece = kind == DrawList::StrokeKind::kItem ? list.piece_at(index) : nullptr;
+    if (piece && piece->hidden) {
+      on_top.push_back({a, b, &profile, piece});
+      return;
+    }
+    if (kind == DrawList::StrokeKind::kItem && !faces.empty())
+      faces_beyond(list.draw_order[index].first);
+    paths.add_stroke(a, b, profile, piece ? items.dash(*piece) : DashPattern{},
+                     piece ? piece->phase : 0.0);
   });
   faces_beyond(-std::numeric_limits<double>::infinity());
-  return paths;
+  for (const Deferred& d : on_top)
+    paths.add_stroke(d.a, d.b, *d.profile, items.dash(*d.piece), d.piece->phase);
+  return paths.take();
 }
 
 void write_vector_frame(const DrawItems& items, int frame, DrawList& list, const fs::path& target,

@@ -24,6 +24,13 @@
 //    to near): a vector file has no per-pixel sort, so where faces cross, the nearer by mean
 //    depth covers the other. They keep their alpha even over an opaque background (written
 //    opaque they would hide what lies behind them), so viewers blend them in sRGB.
+//  - Dashed edges (edge_dash, hidden: dashed) are written as dash arrays: each piece of an edge
+//    (raster/edge_pieces.h) is a path with the pattern and, as its dash offset, its phase along
+//    the edge, so the dashes fall where the rasteriser draws them (both draw round caps). Pieces
+//    join a path only with the same pattern and offset. Hidden lines and culled facets are the
+//    draw list's, so they are the same as in the raster frame.
+//  - Lit faces (face_shading) have one flat shade each: the face's (flat), or the mean of its
+//    corners' (smooth: the formats have no Gouraud fill short of a mesh gradient per face).
 //  - Viewers blend and anti-alias in sRGB-encoded values, the rasteriser in linear light; the
 //    cross-check (tests/export/vector_crosscheck_test.cpp) compares ink masks, not pixels.
 // Units: the SVG's unit is the pixel (width="320px", cairo_svg_surface_set_document_unit); the
@@ -57,7 +64,9 @@ std::optional<VectorFormat> vector_format(ImageFormat format);
 struct VectorPath {
   // Straight (not premultiplied) sRGB-encoded colour and alpha, each 0…255.
   unsigned char r = 0, g = 0, b = 0, alpha = 0;
-  double width = 1;  // pixels
+  double width = 1;        // pixels
+  DashPattern dash;        // solid unless dashed()
+  double dash_offset = 0;  // the pattern's phase at the start of each segment
   struct Segment {
     double ax = 0, ay = 0, bx = 0, by = 0;
   };
