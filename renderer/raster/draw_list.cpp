@@ -85,7 +85,7 @@ void DrawItems::build(int frame, DrawList& list, DrawOrder order, int threads,
   list.items = this;
   list.geometry.compute(scene_, chain_, framing_, frame, threads);  // times are in frames
   list.dash_patterns = dashes == Dashes::kPatterns;
-  if (list.culling.size() != culling_.size()) list.culling = culling_;
+  if (list.culling_from != this) list.culling = culling_, list.culling_from = this;
   list.shades.resize(scene_.objects.size());
   for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
     const SceneObject& object = scene_.objects[o];

@@ -93,6 +93,7 @@ struct DrawList {
   bool dash_patterns = false;
   // Per object: its culled facets (empty for an object without "cull") and its faces' shades.
   std::vector<FacetCulling> culling;
+  const DrawItems* culling_from = nullptr;  // the DrawItems `culling` was copied from
   std::vector<FaceShades> shades;
   FaceOcclusion occlusion;  // the frame's faces, for hidden lines
   // Scratch for the pieces and the shades.

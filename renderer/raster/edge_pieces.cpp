@@ -89,7 +89,9 @@ void append_dashes(const EdgePiece& piece, const DashPattern& pattern, const Pix
   const double first = std::floor(s0 / period), last = std::floor(s1 / period);
   for (double k = first; k <= last; ++k) {
     const double lo = std::max(s0, k * period), hi = std::min(s1, k * period + pattern.on);
-    if (lo > hi) continue;
+    // A dash needs some length inside the piece (the next piece draws one that starts at its
+    // end); a dot (on = 0) is the piece's when it lies in [s0, s1).
+    if (pattern.on > 0 ? !(lo < hi) : !(lo == hi && lo < s1)) continue;
     out.push_back(part(piece, (lo - piece.phase) / length, (hi - piece.phase) / length, length));
   }
 }

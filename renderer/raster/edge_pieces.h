@@ -9,8 +9,9 @@
 //
 // Dashes. A pattern [on, off] of period p = on + off draws the parts of an edge whose arc length
 // s satisfies (s mod p) < on: dash k covers s ∈ [k·p, k·p + on]. Each dash is a stroke with round
-// caps, so a dash of length 0 is a dot, as SVG and PDF draw their dash arrays (the vector writer
-// writes the undashed pieces with the pattern and the phase as dash offset instead, and the
+// caps, so a dash of length 0 is a dot (a piece holds the dots in [s₀, s₁) of its arc lengths, so
+// a dot where two pieces meet is drawn once), as SVG and PDF draw their dash arrays (the vector
+// writer writes the undashed pieces with the pattern and the phase as dash offset instead, and the
 // formats restart the pattern there). Only the part of a piece inside `clip` (the picture grown
 // by the stroke's reach) is cut into dashes, so an edge clipped at a near plane far outside the
 // picture costs nothing; a period under kMinDashPeriod pixels is drawn solid (its dashes would

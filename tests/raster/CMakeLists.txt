@@ -1,5 +1,9 @@
 ndrender_add_gtest(raster_tests
+  edge_pieces_test.cpp
   face_transmittance_test.cpp
+  facet_culling_test.cpp
+  face_lighting_test.cpp
   framebuffer_test.cpp
+  hidden_lines_test.cpp
   line_rasterizer_test.cpp
   stroke_transmittance_test.cpp)
