@@ -89,9 +89,13 @@ inline FaceSample face_sample(const PreparedFace& f, float cx, float cy, float c
 //   edge(i, j, coverage) for a pixel near a side (coverage computed, possibly 0),
 //   run(j, lo, hi) for the pixels lo..hi of row j inside every side by ½ px (coverage exactly 1).
 // Each pixel is visited once. fill_face and FaceTransmittance::fill_face both scan with this.
-template <class Edge, class Run>
-void scan_face(const PreparedFace& f, const FaceSide* sides, const PixelRect& clip, Edge&& edge,
-               Run&& run) {
+// scan_face_rows takes row_clip(j, x0, x1) as well, which may narrow the columns [x0, x1) of row j
+// (inside the clip) or return false to skip the row: the pixels it keeps are visited as scan_face
+// visits them, with the same coverage (a pixel's coverage and whether it lies in a run depend on
+// the face's sides only).
+template <class RowClip, class Edge, class Run>
+void scan_face_rows(const PreparedFace& f, const FaceSide* sides, const PixelRect& clip,
+                    RowClip&& row_clip, Edge&& edge, Run&& run) {
   const int row_lo = std::max(clip.y0, static_cast<int>(std::ceil(f.y0 - 0.5f)));
   const int row_hi = std::min(clip.y1 - 1, static_cast<int>(std::floor(f.y1 - 0.5f)));
   const FaceSide* side = sides + f.first_side;
@@ -103,16 +107,18 @@ void scan_face(const PreparedFace& f, const FaceSide* sides, const PixelRect& cl
   float* rest = rest_local;
   if (n > 16) rest_heap.resize(n), rest = rest_heap.data();
   for (int j = row_lo; j <= row_hi; ++j) {
+    int clip_x0 = clip.x0, clip_x1 = clip.x1;
+    if (!row_clip(j, clip_x0, clip_x1)) continue;
     const float cy = j + 0.5f;
     // The pixel centres x where every side's factor is > 0 (s_i > −½), within the clip, and the
     // interior, where every s_i ≥ ½ (coverage 1).
     // The bounding box is widened by a pixel: the product of the sides' factors is > 0 up to
     // about a pixel beyond an acute corner (the coverage "falls off smoothly at corners"), and
     // those pixels are drawn as they always were.
-    float in_lo = std::max(f.x0, clip.x0 + 0.5f);
-    float in_hi = std::min(f.x1, clip.x1 - 0.5f);
-    float x_lo = std::max(f.x0 - 1.0f, clip.x0 + 0.5f);
-    float x_hi = std::min(f.x1 + 1.0f, clip.x1 - 0.5f);
+    float in_lo = std::max(f.x0, clip_x0 + 0.5f);
+    float in_hi = std::min(f.x1, clip_x1 - 0.5f);
+    float x_lo = std::max(f.x0 - 1.0f, clip_x0 + 0.5f);
+    float x_hi = std::min(f.x1 + 1.0f, clip_x1 - 0.5f);
     for (std::uint32_t k = 0; k < n; ++k) {
       const FaceSide& s = side[k];
       const float r = s.ny * cy + s.c + 0.5f;
@@ -133,8 +139,8 @@ void scan_face(const PreparedFace& f, const FaceSide* sides, const PixelRect& cl
     // coverage 1. The bounds are as exact as s itself is in float (its rounding, about
     // 10⁻⁴ px with corners 2 000 px from the origin, is also the error of the coverage formula):
     // a pixel just outside a bound would get a coverage within that of 0 (or of 1).
-    const int lo = std::max(clip.x0, static_cast<int>(std::ceil(x_lo - 0.5f)));
-    const int hi = std::min(clip.x1 - 1, static_cast<int>(std::floor(x_hi - 0.5f)));
+    const int lo = std::max(clip_x0, static_cast<int>(std::ceil(x_lo - 0.5f)));
+    const int hi = std::min(clip_x1 - 1, static_cast<int>(std::floor(x_hi - 0.5f)));
     if (lo > hi) continue;
     int inner_lo = hi + 1, inner_hi = hi;  // empty
     if (in_lo <= in_hi) {
@@ -153,6 +159,13 @@ void scan_face(const PreparedFace& f, const FaceSide* sides, const PixelRect& cl
     if (inner_lo <= inner_hi) run(j, inner_lo, inner_hi);
     for (int i = std::max(lo, inner_hi + 1); i <= hi; ++i) covered(i);
   }
+}
+
+template <class Edge, class Run>
+void scan_face(const PreparedFace& f, const FaceSide* sides, const PixelRect& clip, Edge&& edge,
+               Run&& run) {
+  scan_face_rows(
+      f, sides, clip, [](int, int&, int&) { return true; }, edge, run);
 }
 
 // The face's fragments inside `clip` (within the buffer's band).

@@ -15,6 +15,12 @@
 // touch keep the A-buffer (their face fragments are stored and sorted with the strokes' as
 // above), every other pixel is drawn from T: the A-buffer's picture within float rounding
 // ((7n + 4)·2⁻²⁴ per channel for n faces at a pixel).
+//
+// Lit faces of one colour (one_lit_face_color: shades make their straight colours differ) are
+// streamed instead, far to near by each face's depth in the tile, through ShadedFaceStream
+// (shaded_face_stream.h), which keeps each pixel in exact depth order and hands the few pixels
+// whose fragments arrive out of order, and the strokes' pixels, to the A-buffer: the A-buffer's
+// picture within (10n + 3)·2⁻²⁴ per channel.
 
 #include <ndrender/raster/compositor.h>
 
@@ -33,8 +39,11 @@ class FragmentCompositor final : public Compositor {
 
   // `face_color`: every face has this one straight colour, so a band keeps only each pixel's
   // transmittance where no stroke is (face_transmittance.h); nullopt: the A-buffer everywhere.
-  FragmentCompositor(const Compositor& strokes, std::optional<LinearRgb> face_color)
-      : strokes_(strokes), face_color_(face_color) {}
+  // `lit_color`: every face has this one colour before its shade, and some are lit: the lit
+  // faces' stream (shaded_face_stream.h); nullopt: not.
+  FragmentCompositor(const Compositor& strokes, std::optional<LinearRgb> face_color,
+                     std::optional<LinearRgb> lit_color = std::nullopt)
+      : strokes_(strokes), face_color_(face_color), lit_color_(lit_color) {}
   void begin_frame(const TileGrid& grid, std::size_t passes, int workers,
                    CompositorBuffers& buffers) const override;
   void draw_tile(const TileInput& in, Framebuffer& framebuffer,
@@ -51,13 +60,21 @@ class FragmentCompositor final : public Compositor {
   // transmittance (and into `fragments` where a stroke is); false when over the limit.
   bool fill_band_transmittance(const TileInput& in, const PixelRect& band, Framebuffer& framebuffer,
                                FragmentBuffer& fragments, FaceTransmittance& transmittance) const;
+  // The lit faces' band: the strokes' fragments first, then the faces streamed in `order`, then
+  // the faces' fragments at the pixels the stream marked; false when over the limit.
+  bool fill_band_shaded(const TileInput& in, const PixelRect& band, Framebuffer& framebuffer,
+                        FragmentBuffer& fragments, ShadedFaceStream& stream,
+                        std::vector<std::pair<float, std::uint32_t>>& order) const;
+  // The tile's faces far to near by their depth at the middle of their box in the tile.
+  static void order_tile_faces(const TileInput& in, const PixelRect& band,
+                               std::vector<std::pair<float, std::uint32_t>>& order);
   // Adds the band's strokes to `fragments` (after every face at equal keys); false when over the
   // limit.
   bool add_band_strokes(const TileInput& in, const PixelRect& band, Framebuffer& framebuffer,
                         FragmentBuffer& fragments) const;
 
   const Compositor& strokes_;
-  std::optional<LinearRgb> face_color_;
+  std::optional<LinearRgb> face_color_, lit_color_;
 };
 
 }  // namespace ndr

@@ -6,19 +6,19 @@ namespace ndr {
 
 FrameRasterizer::OneColors FrameRasterizer::one_colors(const Scene& scene, FastPaths fast_paths) {
   if (fast_paths == FastPaths::kNone) return {};
-  return {one_face_color(scene), one_stroke_color(scene)};
+  return {one_face_color(scene), one_stroke_color(scene), one_lit_face_color(scene)};
 }
 
 FrameRasterizer::FrameRasterizer(const Scene& scene, const OneColors& colors,
                                  const RasterKernels& kernels)
-    : colors_(colors), faces_over_(ordered_, colors.faces) {
+    : colors_(colors), faces_over_(ordered_, colors.faces, colors.lit_faces) {
   check_image_size(scene.image.width, scene.image.height);
   if (std::any_of(scene.objects.begin(), scene.objects.end(),
                   [](const SceneObject& o) { return o.draws_faces(); }))
     tile_ = kFaceTile;
   if (colors_.strokes) {
     strokes_.emplace(*colors_.strokes, kernels);
-    faces_transmittance_.emplace(*strokes_, colors_.faces);
+    faces_transmittance_.emplace(*strokes_, colors_.faces, colors_.lit_faces);
   }
 }
 

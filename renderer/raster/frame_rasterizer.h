@@ -3,7 +3,8 @@
 // frame how the tiles composite (compositor.h) and hands the tiles to the tile scheduler
 // (tile_scheduler.h):
 //
-//   faces in the frame                                   → FragmentCompositor (the A-buffer)
+//   faces in the frame                                   → FragmentCompositor (the A-buffer, or
+//                                                          its paths for faces of one colour)
 //   strokes of one straight colour, no depth plane       → TransmittanceCompositor
 //   otherwise                                            → OrderedCompositor ("over", the
 //   reference)
@@ -49,6 +50,7 @@ class FrameRasterizer {
   // The straight colours the fast paths take for `scene` (none with FastPaths::kNone).
   struct OneColors {
     std::optional<LinearRgb> faces, strokes;
+    std::optional<LinearRgb> lit_faces;  // one colour before the shade (shaded_face_stream.h)
   };
   static OneColors one_colors(const Scene& scene, FastPaths fast_paths);
 
@@ -67,6 +69,7 @@ class FrameRasterizer {
 
   const std::optional<LinearRgb>& face_color() const { return colors_.faces; }
   const std::optional<LinearRgb>& stroke_color() const { return colors_.strokes; }
+  const std::optional<LinearRgb>& lit_face_color() const { return colors_.lit_faces; }
 
  private:
   const Compositor& compositor(const DrawList& list, const Framebuffer& framebuffer) const;

@@ -7,7 +7,10 @@
 // transmittance (raster/face_transmittance.h, its fast path), and the faces in two alternating
 // colours, which need the general path: every fragment stored and sorted per pixel (the A-buffer,
 // raster/fragment_buffer.h). cairo fills the same colours. Target: ndrender ≥ 2× cairo (CPU time
-// of one core); the table at the end prints each case's ratio.
+// of one core); the table at the end prints each case's ratio. Lit faces (face_shading flat and
+// smooth, raster/face_lighting.h) in both colourings, against the same faces unlit in this run:
+// one colour lit takes the lit faces' stream (raster/shaded_face_stream.h) where unlit takes the
+// transmittance, two colours take the A-buffer lit or not. Target: lit ≤ 1.3× the cost of unlit.
 //
 //   build/tests/bench/bench_faces
 //
@@ -24,6 +27,7 @@
 #include <ndrender/geometry/hypercube.h>
 #include <ndrender/geometry/polytope_faces.h>
 #include <ndrender/raster/depth_cue.h>
+#include <ndrender/raster/shaded_face_stream.h>
 #include <ndrender/render/frame_renderer.h>
 
 #include <algorithm>
@@ -41,7 +45,7 @@ namespace {
 constexpr LinearRgb kFirst{0.2f, 0.45f, 0.85f}, kSecond{0.85f, 0.35f, 0.2f};
 
 Scene faced_scene(const std::string& name, WireMesh mesh, FacedShape shape, float opacity,
-                  bool two_colours) {
+                  bool two_colours, FaceShading shading = FaceShading::kNone) {
   const int n = static_cast<int>(mesh.vertices.rows());
   Scene scene;
   scene.name = name;
@@ -59,6 +63,7 @@ Scene faced_scene(const std::string& name, WireMesh mesh, FacedShape shape, floa
   o.style.depth_cue = DepthCue::kNone;
   o.style.face_opacity = opacity;
   o.style.face_color = kFirst;
+  o.style.face_shading = shading;
   if (two_colours) {
     for (std::size_t f = 0; f < o.mesh.faces.size(); ++f)
       o.face_colors.push_back(f % 2 ? kSecond : kFirst);
@@ -81,6 +86,18 @@ std::vector<Case>& cases() {
                    faced_scene("cell120", make_120_cell(), FacedShape::kCell120, 0.25f, two)});
       c.push_back({"Cube8" + colours,
                    faced_scene("cube8", make_hypercube(8), FacedShape::kHypercube, 0.15f, two)});
+    }
+    // Lit faces (face_shading), in one colour and in two: against the same faces unlit in this
+    // run.
+    for (const bool two : {false, true}) {
+      for (const FaceShading shading : {FaceShading::kFlat, FaceShading::kSmooth}) {
+        const std::string lit = std::string(two ? "/2colours" : "/1colour") +
+                                (shading == FaceShading::kFlat ? "/flat" : "/smooth");
+        c.push_back({"Cell120" + lit, faced_scene("cell120", make_120_cell(), FacedShape::kCell120,
+                                                  0.25f, two, shading)});
+        c.push_back({"Cube8" + lit, faced_scene("cube8", make_hypercube(8), FacedShape::kHypercube,
+                                                0.15f, two, shading)});
+      }
     }
     return c;
   }();
@@ -117,6 +134,11 @@ std::vector<CairoPolygon> cairo_polygons(const FrameRenderer& renderer) {
   return out;
 }
 
+const char* path_name(const Scene& scene) {
+  if (one_face_color(scene)) return "transmittance";
+  return one_lit_face_color(scene) ? "lit stream" : "A-buffer";
+}
+
 void BM_Ndrender(benchmark::State& state, int index) {
   const Case& c = cases()[index];
   const FrameRenderer renderer(c.scene);
@@ -129,7 +151,7 @@ void BM_Ndrender(benchmark::State& state, int index) {
   state.counters["fps"] =
       benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["faces"] = double(ws.list.faces.size());
-  state.SetLabel(renderer.transmittance_color() ? "transmittance" : "A-buffer");
+  state.SetLabel(path_name(c.scene));
 }
 
 void BM_Cairo(benchmark::State& state, int index) {
@@ -196,9 +218,23 @@ int main(int argc, char** argv) {
     const auto theirs = reporter.seconds.find("Cairo/" + c.name);
     if (ours == reporter.seconds.end() || theirs == reporter.seconds.end()) continue;
     const double ratio = theirs->second / ours->second;
-    const char* path = ndr::one_face_color(c.scene) ? "transmittance" : "A-buffer";
-    std::printf("%-18s %-14s %12.1f %12.1f %9.2fx  target >= 2x: %s\n", c.name.c_str(), path,
-                1 / ours->second, 1 / theirs->second, ratio, ratio >= 2 ? "PASS" : "FAIL");
+    std::printf("%-22s %-14s %12.1f %12.1f %9.2fx  target >= 2x: %s\n", c.name.c_str(),
+                ndr::path_name(c.scene), 1 / ours->second, 1 / theirs->second, ratio,
+                ratio >= 2 ? "PASS" : "FAIL");
+  }
+  // Lit faces against the same faces unlit (the name without its shading), both ndrender.
+  std::printf("\nlit faces against the same faces unlit, CPU time of one core, 1920x1080:\n");
+  for (const auto& c : ndr::cases()) {
+    const std::size_t lit = c.name.rfind('/');
+    const std::string shading = c.name.substr(lit + 1);
+    if (shading != "flat" && shading != "smooth") continue;
+    const auto shaded = reporter.seconds.find("Ndrender/" + c.name);
+    const auto plain = reporter.seconds.find("Ndrender/" + c.name.substr(0, lit));
+    if (shaded == reporter.seconds.end() || plain == reporter.seconds.end()) continue;
+    const double cost = shaded->second / plain->second;
+    std::printf("%-22s %8.2f ms against %8.2f ms: %5.2fx the cost  target <= 1.3x: %s\n",
+                c.name.c_str(), 1e3 * shaded->second, 1e3 * plain->second, cost,
+                cost <= 1.3 ? "PASS" : "FAIL");
   }
   return 0;
 }
