@@ -135,13 +135,7 @@ void check_culled_facets(const BuildState& state, const StyleDescription& sd,
                              (state.dim == 3 ? "faces" : "cells (4OFF)") + ", or no \"cull\"");
 }
 
-}  // namespace
-
-bool draws_cells(const std::optional<StyleDescription>& sd) {
-  return sd && (sd->cell_colors || sd->cell_shrink || sd->cells);
-}
-
-void faces_and_cells(BuildState& state, const ObjectDescription& od, SceneObject& o) {
+void build_faces_and_cells(BuildState& state, const ObjectDescription& od, SceneObject& o) {
   const bool cells = draws_cells(od.style);
   const bool cull = o.style.cull == Culling::kBack;
   if (!cells && o.style.face_opacity <= 0 && !cull) return;
@@ -158,6 +152,16 @@ void faces_and_cells(BuildState& state, const ObjectDescription& od, SceneObject
   else if (o.style.face_opacity > 0)
     plain_faces(state, where, o);
   if (cull) check_culled_facets(state, *od.style, o);
+}
+
+}  // namespace
+
+bool draws_cells(const std::optional<StyleDescription>& sd) {
+  return sd && (sd->cell_colors || sd->cell_shrink || sd->cells);
+}
+
+void faces_and_cells(BuildState& state, const ObjectDescription& od, SceneObject& o) {
+  build_faces_and_cells(state, od, o);
   if (o.style.face_shading != FaceShading::kNone && !o.draws_faces())
     state.warnings.push_back(od.style->face_shading->where.to_string() + ": object '" +
                              printable(o.name) +
