@@ -11,14 +11,14 @@ FrameRasterizer::OneColors FrameRasterizer::one_colors(const Scene& scene, FastP
 
 FrameRasterizer::FrameRasterizer(const Scene& scene, const OneColors& colors,
                                  const RasterKernels& kernels)
-    : colors_(colors), faces_over_(ordered_, colors.faces) {
+    : colors_(colors), faces_strokes_over_(ordered_, colors.faces) {
   check_image_size(scene.image.width, scene.image.height);
   if (std::any_of(scene.objects.begin(), scene.objects.end(),
                   [](const SceneObject& o) { return o.draws_faces(); }))
     tile_ = kFaceTile;
   if (colors_.strokes) {
     strokes_.emplace(*colors_.strokes, kernels);
-    faces_transmittance_.emplace(*strokes_, colors_.faces);
+    faces_strokes_transmittance_.emplace(*strokes_, colors_.faces);
   }
 }
 
@@ -26,7 +26,8 @@ const Compositor& FrameRasterizer::compositor(const DrawList& list,
                                               const Framebuffer& framebuffer) const {
   // The strokes' transmittance needs no depth plane: with one (EXR), strokes draw "over".
   const bool stroke_planes = strokes_ && !framebuffer.has_depth();
-  if (!list.faces.empty()) return stroke_planes ? *faces_transmittance_ : faces_over_;
+  if (!list.faces.empty())
+    return stroke_planes ? *faces_strokes_transmittance_ : faces_strokes_over_;
   if (stroke_planes) return *strokes_;
   return ordered_;
 }

@@ -75,8 +75,8 @@ class FrameRasterizer {
   int tile_ = kTile;  // kTile, or kFaceTile when the scene draws faces
   OrderedCompositor ordered_;
   std::optional<TransmittanceCompositor> strokes_;
-  FragmentCompositor faces_over_;
-  std::optional<FragmentCompositor> faces_transmittance_;
+  FragmentCompositor faces_strokes_over_;
+  std::optional<FragmentCompositor> faces_strokes_transmittance_;
 };
 
 }  // namespace ndr

@@ -22,6 +22,10 @@ foreach(entry ${NDRENDER_FUZZERS})
   target_link_libraries(${target} PRIVATE ndrender_with_imageio ndrender_warnings)
   target_compile_definitions(${target} PRIVATE NDRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  if(name STREQUAL "rotation_keys")
+    # The keys reader is private to the CLI's interp command, so this harness runs the command.
+    target_link_libraries(${target} PRIVATE ndrender_cli)
+  endif()
   add_test(NAME Fuzz${test}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.sh $<TARGET_FILE:${target}>
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
