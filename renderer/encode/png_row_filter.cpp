@@ -1,0 +1,110 @@
+#include <ndrender/encode/png_row_filter.h>
+
+#include <cstdlib>
+#include <cstring>
+
+namespace ndr {
+
+namespace {
+
+// PNG specification §9.4: the one of a, b, c nearest to a + b − c, ties in that order.
+inline int paeth_predictor(int a, int b, int c) {
+  const int p = a + b - c;
+  const int pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+  if (pa <= pb && pa <= pc) return a;
+  return pb <= pc ? b : c;
+}
+
+// The prediction of byte i from the row decoded so far (`row`) and the one above (`up`; for the
+// first row, kAbove is false and b = c = 0). One loop per filter and case keeps each loop simple
+// enough to vectorise.
+template <PngFilterType kType, bool kAbove>
+inline int prediction(const std::uint8_t* row, const std::uint8_t* up, std::size_t i,
+                      std::size_t bpp) {
+  const int a = i >= bpp ? row[i - bpp] : 0;
+  const int b = kAbove ? up[i] : 0;
+  if constexpr (kType == PngFilterType::kSub) return a;
+  if constexpr (kType == PngFilterType::kUp) return b;
+  if constexpr (kType == PngFilterType::kAverage) return (a + b) >> 1;
+  if constexpr (kType == PngFilterType::kPaeth) {
+    const int c = kAbove && i >= bpp ? up[i - bpp] : 0;
+    return paeth_predictor(a, b, c);
+  }
+  return 0;
+}
+
+template <PngFilterType kType>
+void filter_with(const std::uint8_t* row, const std::uint8_t* up, std::size_t n, std::size_t bpp,
+                 std::uint8_t* out) {
+  if (up) {
+    for (std::size_t i = 0; i < n; ++i) {
+      out[i] = static_cast<std::uint8_t>(row[i] - prediction<kType, true>(row, up, i, bpp));
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      out[i] = static_cast<std::uint8_t>(row[i] - prediction<kType, false>(row, up, i, bpp));
+    }
+  }
+}
+
+// Σ |byte as signed|, stopping once it reaches `limit` (it can no longer win).
+std::uint64_t signed_sum(const std::uint8_t* bytes, std::size_t n, std::uint64_t limit) {
+  std::uint64_t sum = 0;
+  for (std::size_t start = 0; start < n && sum < limit; start += 4096) {
+    const std::size_t end = start + 4096 < n ? start + 4096 : n;
+    for (std::size_t i = start; i < end; ++i) sum += bytes[i] < 128 ? bytes[i] : 256 - bytes[i];
+  }
+  return sum;
+}
+
+}  // namespace
+
+void filter_row(PngFilterType type, const std::uint8_t* row, const std::uint8_t* above,
+                std::size_t n, std::size_t bpp, std::uint8_t* out) {
+  out[0] = static_cast<std::uint8_t>(type);
+  std::uint8_t* f = out + 1;
+  if (type == PngFilterType::kNone) {
+    std::memcpy(f, row, n);
+    return;
+  }
+  switch (type) {
+    case PngFilterType::kSub:
+      filter_with<PngFilterType::kSub>(row, above, n, bpp, f);
+      break;
+    case PngFilterType::kUp:
+      filter_with<PngFilterType::kUp>(row, above, n, bpp, f);
+      break;
+    case PngFilterType::kAverage:
+      filter_with<PngFilterType::kAverage>(row, above, n, bpp, f);
+      break;
+    default:
+      filter_with<PngFilterType::kPaeth>(row, above, n, bpp, f);
+      break;
+  }
+}
+
+PngFilterType filter_row_adaptive(const std::uint8_t* row, const std::uint8_t* above, std::size_t n,
+                                  std::size_t bpp, std::uint8_t* out, std::uint8_t* scratch) {
+  // The candidates in the heuristic's order; ties keep the earlier one (libpng's order).
+  constexpr PngFilterType kCandidates[] = {PngFilterType::kNone, PngFilterType::kSub,
+                                           PngFilterType::kUp, PngFilterType::kAverage,
+                                           PngFilterType::kPaeth};
+  PngFilterType best = PngFilterType::kNone;
+  std::uint64_t best_sum = UINT64_MAX;
+  for (PngFilterType type : kCandidates) {
+    if (!above && (type == PngFilterType::kUp || type == PngFilterType::kAverage ||
+                   type == PngFilterType::kPaeth)) {
+      continue;  // against zeros: Up is None, Average is Sub's half, Paeth is Sub
+    }
+    filter_row(type, row, above, n, bpp, scratch);
+    const std::uint64_t sum = signed_sum(scratch + 1, n, best_sum);
+    if (sum < best_sum) {
+      best_sum = sum;
+      best = type;
+      std::memcpy(out, scratch, n + 1);
+    }
+  }
+  return best;
+}
+
+}  // namespace ndr
