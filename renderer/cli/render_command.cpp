@@ -505,8 +505,8 @@ void add_render_command(CLI::App& app, CommandResult& result) {
       ->capture_default_str();
   add_integer_choice_option(*cmd, "--bits", options->bits, "PNG bits per channel", {8, 16});
   cmd->add_option("--png-compression", options->png_compression,
-                  "PNG data: fast (the line-art encoder) or small (zlib: 2-3x slower, up to 40% "
-                  "smaller files where the picture is dense)")
+                  "PNG data: fast (the line-art encoder) or small (filtered or not, whichever is "
+                  "smaller, through libdeflate: 10-40x slower, files 0.6-0.97x of Pillow's)")
       ->check(CLI::IsMember({"fast", "small"}))
       ->capture_default_str();
   cmd->add_flag("--gif", options->gif, "Also assemble DIR/preview.gif from the frames on disk");

@@ -201,7 +201,7 @@ void write_png(const Framebuffer& fb, const fs::path& target, const FrameFileOpt
   format.bits = options.bits;
   format.dpi = options.dpi;
   if (options.png_compression == PngCompressionMode::kSmall) {
-    format.compression.encoder = PngEncoder::kZlib;  // level 1, no filter: PngCompression's
+    format.compression.encoder = PngEncoder::kSmall;
   }
   AtomicFile file(target);
   PngWriter png(file, format);

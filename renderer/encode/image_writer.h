@@ -51,8 +51,9 @@ std::string extension_of(ImageFormat format);
 ImageFormat parse_image_format(const std::string& name);
 
 // How PNG image data is compressed (encode/png_writer.h): kFast, the project's line-art encoder
-// (encode/png_deflate.h), or kSmall, zlib at level 1 without row filters, which is 2–3× slower
-// and writes files up to 40 % smaller where the picture is dense (the README's "PNG frames").
+// (encode/png_deflate.h), or kSmall (encode/png_small_encoder.h: with or without the adaptive row
+// filters, whichever is smaller, through libdeflate), several times slower and smaller than
+// Pillow's files on every frame of the benchmark (the README's "PNG frames").
 enum class PngCompressionMode { kFast, kSmall };
 
 struct FrameFileOptions {

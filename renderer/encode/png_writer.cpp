@@ -1,9 +1,12 @@
 #include <ndrender/core/error.h>
+#include <ndrender/encode/png_row_filter.h>
 #include <ndrender/encode/png_signature.h>
 #include <ndrender/encode/png_writer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 
 namespace ndr {
@@ -84,6 +87,11 @@ PngWriter::PngWriter(AtomicFile& file, const PngFormat& format) : file_(file), f
     above_.assign(row_bytes_ + 1, 0);
     return;
   }
+  if (format.compression.encoder == PngEncoder::kSmall) {
+    small_ = std::make_unique<PngSmallEncoder>(row_bytes_, std::size_t(pixel_bytes_),
+                                               std::size_t(format.height));
+    return;
+  }
   // zlib last: a write above that fails (a full disk) throws from this constructor, and the
   // destructor, which ends the stream, runs only for a constructed writer.
   // zlib's default window and memory; Z_RLE needs neither its hash chains nor a lazy search.
@@ -154,33 +162,33 @@ void PngWriter::write_row() {
     if (line_art_->size() >= kIdatBytes) write_full_idat_chunks(false);
     return;
   }
+  if (small_) {
+    small_->add_row(row_.data() + 1);
+    ++rows_written_;
+    return;
+  }
   std::uint8_t* in = row_.data();
   const std::uint8_t* s = in + 1;
-  std::uint8_t* f = filtered_.data();
-  const std::size_t n = row_bytes_;
+  const std::size_t n = row_bytes_, bpp = std::size_t(pixel_bytes_);
+  const std::uint8_t* above = rows_written_ > 0 ? previous_.data() : nullptr;
   switch (format_.compression.filter) {
     case PngFilter::kNone:
       in[0] = 0;
       break;
-    case PngFilter::kSub: {
-      // Each byte minus the byte of the pixel to its left (the first pixel as is). Plain loops
-      // over bytes, which compilers vectorise.
-      const std::size_t bpp = std::size_t(pixel_bytes_);
-      f[0] = 1;
-      for (std::size_t i = 0; i < bpp; ++i) f[1 + i] = s[i];
-      for (std::size_t i = bpp; i < n; ++i) f[1 + i] = static_cast<std::uint8_t>(s[i] - s[i - bpp]);
-      in = f;
+    case PngFilter::kSub:
+      filter_row(PngFilterType::kSub, s, above, n, bpp, in = filtered_.data());
       break;
-    }
-    case PngFilter::kUp: {
-      // Each byte minus the byte above it (the first row against zeros).
-      if (previous_.empty()) previous_.assign(n, 0);
-      f[0] = 2;
-      for (std::size_t i = 0; i < n; ++i) f[1 + i] = static_cast<std::uint8_t>(s[i] - previous_[i]);
-      std::memcpy(previous_.data(), s, n);
-      in = f;
+    case PngFilter::kUp:
+      filter_row(PngFilterType::kUp, s, above, n, bpp, in = filtered_.data());
       break;
-    }
+    case PngFilter::kAdaptive:
+      if (scratch_.empty()) scratch_.resize(n + 1);
+      filter_row_adaptive(s, above, n, bpp, in = filtered_.data(), scratch_.data());
+      break;
+  }
+  if (format_.compression.filter != PngFilter::kNone) {
+    if (previous_.empty()) previous_.resize(n);
+    std::memcpy(previous_.data(), s, n);
   }
   zs_.next_in = in;
   zs_.avail_in = static_cast<uInt>(row_bytes_ + 1);
@@ -193,6 +201,19 @@ void PngWriter::finish() {
   if (line_art_) {
     line_art_->finish();
     write_full_idat_chunks(true);
+    chunk("IEND", nullptr, 0);
+    return;
+  }
+  if (small_) {
+    std::vector<std::uint8_t> data;
+    try {
+      data = small_->finish();
+    } catch (const std::runtime_error& e) {
+      throw OutputError(file_.target().string(), e.what());
+    }
+    for (std::size_t at = 0; at < data.size(); at += kIdatBytes) {
+      chunk("IDAT", data.data() + at, std::min(kIdatBytes, data.size() - at));
+    }
     chunk("IEND", nullptr, 0);
     return;
   }

@@ -11,14 +11,17 @@
 //   data in IDAT chunks of at most kIdatBytes; IEND.
 //
 // Compression: by default the project's line-art encoder (encode/png_deflate.h: matches with the
-// pixel to the left and the row above only, dynamic Huffman blocks), no row filter. The other
-// encoder is zlib (level 1, no filter: OpenImageIO's settings for our frames), which the benchmark
-// and the tests compare against. tests/bench/bench_png.cpp measures both, with zlib's Z_RLE
-// strategy, the Sub and Up filters and libdeflate at level 1, on frames of line art in the same
-// run, for time and file size (the README's "PNG frames" has the table).
+// pixel to the left and the row above only, dynamic Huffman blocks), no row filter. The small
+// encoder (encode/png_small_encoder.h: the unfiltered or the adaptively filtered picture, the
+// smaller one through libdeflate's level 10) is `--png-compression small`. zlib, with any level,
+// strategy and filter, is what the benchmark and the tests compare against: level 1 without a
+// filter is OpenImageIO's setting for our frames, level 6 with the adaptive filters is Pillow's
+// and libpng's default. tests/bench/bench_png.cpp measures them on the same frames in one run, for
+// time and file size (the README's "PNG frames" has the table).
 
 #include <ndrender/core/atomic_file.h>
 #include <ndrender/encode/png_deflate.h>
+#include <ndrender/encode/png_small_encoder.h>
 #include <zlib.h>
 
 #include <cstdint>
@@ -30,11 +33,13 @@ namespace ndr {
 
 // How the image data is compressed. The defaults are the chosen settings; the benchmark sets
 // others to compare.
-enum class PngEncoder { kLineArt, kZlib };
-enum class PngFilter { kNone = 0, kSub = 1, kUp = 2 };  // the same filter on every row
+enum class PngEncoder { kLineArt, kSmall, kZlib };
+// zlib's filters: the same on every row, or each row's own by the adaptive heuristic
+// (encode/png_row_filter.h).
+enum class PngFilter { kNone, kSub, kUp, kAdaptive };
 struct PngCompression {
   PngEncoder encoder = PngEncoder::kLineArt;
-  // zlib only (the line-art encoder writes unfiltered rows):
+  // zlib only (the line-art encoder writes unfiltered rows, the small encoder chooses):
   PngFilter filter = PngFilter::kNone;
   int level = 1;                      // zlib level
   int strategy = Z_DEFAULT_STRATEGY;  // Z_RLE, Z_DEFAULT_STRATEGY, …
@@ -77,13 +82,15 @@ class PngWriter {
   int pixel_bytes_ = 0;
   int rows_written_ = 0;
   std::vector<std::uint8_t> row_;       // filter byte + raw samples
-  std::vector<std::uint8_t> previous_;  // the row before (Up filter)
-  std::vector<std::uint8_t> filtered_;  // filter byte + Sub-filtered samples
+  std::vector<std::uint8_t> previous_;  // the row before (zlib's Up and adaptive filters)
+  std::vector<std::uint8_t> filtered_;  // filter byte + filtered samples
+  std::vector<std::uint8_t> scratch_;   // the adaptive filter's candidates
   std::vector<std::uint8_t> out_;       // deflate output, flushed as IDAT chunks
   z_stream zs_{};
   bool zs_open_ = false;
   std::vector<std::uint8_t> above_;  // the line-art encoder: the row before, filter byte first
   std::unique_ptr<PngDeflate> line_art_;
+  std::unique_ptr<PngSmallEncoder> small_;
 };
 
 // A whole 8-bit picture at once: `pixels` holds width × height × channels bytes, rows top to

@@ -31,7 +31,6 @@ endif()
 # bench_png measures the project's PNG writer against OpenImageIO's (the image I/O module's code,
 # linked directly) and against libdeflate (Debian's libdeflate-dev, pkg-config), in one run.
 if(TARGET bench_png)
-  pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
   target_link_libraries(bench_png PRIVATE ndrender_imageio_oiio PkgConfig::LIBDEFLATE)
 endif()
 

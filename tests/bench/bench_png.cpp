@@ -8,6 +8,14 @@
 // and the row quantiser alone (it reuses the samples of a pixel equal to the one before)
 // against one table look-up per sample.
 //
+// Then file sizes against Pillow's default method (what `Image.save("x.png")` does for an RGB
+// picture: each row's filter chosen by the least sum of absolute values, zlib level 6; here
+// through the project's writer with PngFilter::kAdaptive, the same chunks as our frames), on four
+// frames of what users render: paper_fig1 (frame 0, 960×720), cell120_cells (frame 10 at
+// 1920×1080, coloured translucent cells), the 12-cube at 1920×1920 and points_6d_clusters (frame
+// 10, points coloured by class); for the default encoder and `--png-compression small`, with each
+// one's time, and the geometric mean of the size ratios.
+//
 //   build/tests/bench/bench_png
 #include <benchmark/benchmark.h>
 #include <libdeflate.h>
@@ -22,6 +30,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -61,6 +70,31 @@ const Framebuffer& frame(int width, int height) {
   Framebuffer fb;
   renderer.render(cube12 ? 9 : 30, ws, fb, false, 1);
   return frames.emplace(std::pair{width, height}, std::move(fb)).first->second;
+}
+
+// The frames of the size table: {scene, frame, width, height (0: the scene's)}.
+struct SizeFrame {
+  const char* name;
+  const char* scene;
+  int frame, width, height;
+};
+constexpr SizeFrame kSizeFrames[] = {
+    {"paper_fig1", NDRENDER_SOURCE_DIR "/scenes/paper_fig1.json", 0, 0, 0},
+    {"cell120_cells", NDRENDER_SOURCE_DIR "/scenes/cell120_cells.json", 10, 1920, 1080},
+    {"cube12_1920", NDRENDER_SOURCE_DIR "/tests/bench/cube12_1920.json", 9, 0, 0},
+    {"points_6d_clusters", NDRENDER_SOURCE_DIR "/scenes/points_6d_clusters.json", 10, 0, 0}};
+
+const Framebuffer& size_frame(const SizeFrame& f) {
+  static std::map<std::string, Framebuffer> frames;
+  auto it = frames.find(f.name);
+  if (it != frames.end()) return it->second;
+  Scene scene = load_scene(f.scene);
+  if (f.width > 0) scene.image.width = f.width, scene.image.height = f.height;
+  const FrameRenderer renderer(scene);
+  FrameWorkspace ws;
+  Framebuffer fb;
+  renderer.render(f.frame, ws, fb, false, 1);
+  return frames.emplace(f.name, std::move(fb)).first->second;
 }
 
 fs::path target(const std::string& name) { return bench_dir() / (name + ".png"); }
@@ -132,6 +166,27 @@ void bm_variant(benchmark::State& state, int w, int h, PngCompression compressio
     PngWriter png(file, format);
     for (int y = 0; y < h; ++y) {
       quantise_srgb8_row(fb.row(y), w, false, png.row());
+      png.write_row();
+    }
+    png.finish();
+    file.commit();
+  }
+  set_bytes(state, target(name));
+}
+
+// One frame of the size table through the project's writer with `compression`.
+void bm_sized(benchmark::State& state, const SizeFrame* f, PngCompression compression,
+              const std::string& name) {
+  const Framebuffer& fb = size_frame(*f);
+  for (auto _ : state) {
+    AtomicFile file(target(name));
+    PngFormat format;
+    format.width = fb.width();
+    format.height = fb.height();
+    format.compression = compression;
+    PngWriter png(file, format);
+    for (int y = 0; y < fb.height(); ++y) {
+      quantise_srgb8_row(fb.row(y), fb.width(), false, png.row());
       png.write_row();
     }
     png.finish();
@@ -250,6 +305,35 @@ class RatioReporter : public benchmark::ConsoleReporter {
                   rows->second.seconds * 1e3, samples->second.seconds * 1e3,
                   samples->second.seconds / rows->second.seconds);
     }
+    print_sizes();
+  }
+
+  // The size table: each encoder's bytes as a ratio to Pillow's method, and its time.
+  void print_sizes() const {
+    std::printf("\n%-20s %-8s %10s %12s %9s\n", "frame (against Pillow)", "encoder", "CPU ms",
+                "bytes", "size");
+    double log_sum[2] = {0, 0};
+    int count = 0;
+    for (const SizeFrame& f : kSizeFrames) {
+      const auto pillow = results_.find(std::string("sizes/") + f.name + "/pillow");
+      if (pillow == results_.end()) continue;
+      ++count;
+      int k = 0;
+      for (const char* encoder : {"default", "small", "pillow"}) {
+        const auto r = results_.find(std::string("sizes/") + f.name + "/" + encoder);
+        if (r == results_.end()) continue;
+        const double ratio = r->second.bytes / pillow->second.bytes;
+        if (k < 2) log_sum[k++] += std::log(ratio);
+        std::printf("%-20s %-8s %10.1f %12.0f %8.3fx\n", f.name, encoder, r->second.seconds * 1e3,
+                    r->second.bytes, ratio);
+      }
+    }
+    if (count > 0) {
+      std::printf(
+          "geometric mean of the size ratios: default %.3fx, small %.3fx (targets: "
+          "default <= 1.10x on each frame; small <= 1.00x on each, <= 0.90x mean)\n",
+          std::exp(log_sum[0] / count), std::exp(log_sum[1] / count));
+    }
   }
 
  private:
@@ -321,6 +405,19 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("quantise_samples/" + size).c_str(), bm_quantise_samples, w, h)
         ->Unit(benchmark::kMillisecond);
+  }
+  for (const SizeFrame& f : kSizeFrames) {
+    size_frame(f);  // render before any timing
+    const std::pair<const char*, PngCompression> encoders[] = {
+        {"default", PngCompression{}},
+        {"small", PngCompression{PngEncoder::kSmall}},
+        {"pillow", PngCompression{PngEncoder::kZlib, PngFilter::kAdaptive, 6, Z_DEFAULT_STRATEGY}}};
+    for (const auto& [encoder, compression] : encoders) {
+      const std::string name = std::string("sizes/") + f.name + "/" + encoder;
+      benchmark::RegisterBenchmark(name.c_str(), bm_sized, &f, compression,
+                                   std::string("sized_") + f.name + "_" + encoder)
+          ->Unit(benchmark::kMillisecond);
+    }
   }
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;

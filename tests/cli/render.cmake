@@ -18,9 +18,9 @@ ndrender_add_cli_test(CliRenderListFramesOfARange EXIT_CODE 0
 ndrender_add_cli_test(CliRenderExr EXIT_CODE 0 PASS "rendered 1 frames"
   ARGS render ${_scene} -o ${_out}/exr --format exr --frames 0)
 
-# --png-compression small writes the same pixels through zlib (compare with --fail 0: bit for bit
-# after decoding) and, on a dense frame (the 12-cube's 24 576 translucent edges at 640×640), a
-# smaller file.
+# --png-compression small writes the same pixels through the small encoder (compare with --fail 0:
+# bit for bit after decoding) and, on a dense frame (the 12-cube's 24 576 translucent edges at
+# 640×640), a smaller file.
 set(_dense ${PROJECT_SOURCE_DIR}/tests/bench/cube12_1920.json)
 add_test(NAME CliRenderPngCompressionSmall
   COMMAND sh -c "rm -rf '${_out}/pngc' && \"$0\" render '${_dense}' -o '${_out}/pngc/fast' --frames 0 -q --width 640 --height 640 && \

@@ -4,8 +4,11 @@
 ndrender_add_gtest(encode_tests
   adler32_test.cpp
   png_deflate_test.cpp
+  png_row_filter_test.cpp
+  png_small_encoder_test.cpp
   video_format_test.cpp)
-# adler32_test and png_deflate_test check the project's deflate against zlib's.
+# adler32_test, png_deflate_test and png_small_encoder_test check the project's deflate streams
+# against zlib's inflate.
 target_link_libraries(encode_tests PRIVATE ZLIB::ZLIB)
 ndrender_add_gtest(encode_image_tests image_output_test.cpp png_structure_test.cpp
                    png_writer_test.cpp IMAGEIO)

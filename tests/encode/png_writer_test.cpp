@@ -173,8 +173,9 @@ TEST(PngWriter, DrawnFramesReadOnlyTheirDirtySpansAndLoseNothing) {
 }
 
 TEST(PngWriter, EveryEncoderAndFilterReadsBackBitExact) {
-  // The line-art encoder (the default, encode/png_deflate.h) and zlib with each filter, which
-  // bench_png compares it with: the same samples back through OIIO from each.
+  // The line-art encoder (the default, encode/png_deflate.h), the small encoder
+  // (encode/png_small_encoder.h) and zlib with each filter, which bench_png compares them with:
+  // the same samples back through OIIO from each.
   const fs::path dir = png_writer_scratch("encoders");
   const Framebuffer fb = noise(301, 41, true, 77);
   const std::vector<std::uint16_t> want = expected_samples(fb, false, 8);
@@ -182,7 +183,9 @@ TEST(PngWriter, EveryEncoderAndFilterReadsBackBitExact) {
       {PngEncoder::kLineArt, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY},
       {PngEncoder::kZlib, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY},
       {PngEncoder::kZlib, PngFilter::kSub, 1, Z_RLE},
-      {PngEncoder::kZlib, PngFilter::kUp, 6, Z_DEFAULT_STRATEGY}};
+      {PngEncoder::kZlib, PngFilter::kUp, 6, Z_DEFAULT_STRATEGY},
+      {PngEncoder::kZlib, PngFilter::kAdaptive, 6, Z_DEFAULT_STRATEGY},
+      {PngEncoder::kSmall, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY}};
   int i = 0;
   for (const PngCompression& compression : settings) {
     const fs::path path = dir / ("encoder_" + std::to_string(i++) + ".png");
@@ -215,12 +218,18 @@ TEST(PngWriter, SamePixelsMetadataAndChunksAsTheOpenImageIoWriter) {
         const FrameFileOptions options{ImageFormat::kPng, bits, alpha, dpi};
         const std::string stem = std::to_string(bits) + (alpha ? "a" : "") + (dpi > 0 ? "d" : "");
         const fs::path ours = dir / (stem + "_ours.png"), theirs = dir / (stem + "_oiio.png");
+        const fs::path small = dir / (stem + "_small.png");
         write_frame(fb, ours, options);
         oiio_write_frame(fb, theirs, options);
+        FrameFileOptions small_options = options;
+        small_options.png_compression = PngCompressionMode::kSmall;
+        write_frame(fb, small, small_options);
         SCOPED_TRACE(stem);
         const Decoded a = decode(ours), b = decode(theirs);
         EXPECT_EQ(a.samples, b.samples);
+        EXPECT_EQ(decode(small).samples, b.samples);
         EXPECT_EQ(chunk_types(ours), chunk_types(theirs));
+        EXPECT_EQ(chunk_types(small), chunk_types(theirs));
         // Every attribute OIIO reports for the old file, with the same value, and no other.
         ASSERT_EQ(a.spec.extra_attribs.size(), b.spec.extra_attribs.size());
         for (const OIIO::ParamValue& p : b.spec.extra_attribs) {
@@ -245,10 +254,12 @@ TEST(PngWriter, LargeFramesSpanSeveralIdatChunks) {
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   for (int y = 0; y < 300; ++y)
     for (int x = 0; x < 700 * 4; ++x) fb.row(y)[x] = x % 4 == 3 ? 1.0f : u(rng);
-  write_frame(fb, path, {ImageFormat::kPng, 8, false});
-  EXPECT_GT(fs::file_size(path), PngWriter::kIdatBytes);
-  EXPECT_EQ(png_structure_problem(path), std::nullopt);
-  EXPECT_EQ(decode(path).samples, expected_samples(fb, false, 8));
+  for (PngCompressionMode mode : {PngCompressionMode::kFast, PngCompressionMode::kSmall}) {
+    write_frame(fb, path, {ImageFormat::kPng, 8, false, 0, mode});
+    EXPECT_GT(fs::file_size(path), PngWriter::kIdatBytes);
+    EXPECT_EQ(png_structure_problem(path), std::nullopt);
+    EXPECT_EQ(decode(path).samples, expected_samples(fb, false, 8));
+  }
 }
 
 TEST(PngWriter, AFailedWriteLeavesNoFile) {
