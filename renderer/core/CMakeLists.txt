@@ -7,9 +7,11 @@ ndrender_add_layer(core
     huge_pages.cpp
     image_limits.cpp
     input_file.cpp
+    interrupt_cleanup.cpp
     join_names.cpp
     json_reader.cpp
     nearest_name.cpp
+    output_folder.cpp
     number_text.cpp
     parallel_for.cpp
     simd.cpp

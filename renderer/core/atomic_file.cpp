@@ -1,10 +1,12 @@
 #include <fcntl.h>
 #include <ndrender/core/atomic_file.h>
 #include <ndrender/core/error.h>
+#include <ndrender/core/output_folder.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -31,7 +33,54 @@ mode_t process_umask() {
 
 std::string errno_text(int error) { return std::strerror(error); }
 
+// 32-bit FNV-1a of a name, as 8 hex digits.
+std::string name_hash(const std::string& name) {
+  std::uint32_t hash = 2166136261u;
+  for (unsigned char c : name) {
+    hash ^= c;
+    hash *= 16777619u;
+  }
+  static const char kHex[] = "0123456789abcdef";
+  std::string text(8, '0');
+  for (int i = 7; i >= 0; --i, hash >>= 4) text[static_cast<std::size_t>(i)] = kHex[hash & 15];
+  return text;
+}
+
+// The first `bytes` bytes of `text` at most, cut before a UTF-8 continuation byte.
+std::string utf8_prefix(const std::string& text, std::size_t bytes) {
+  if (bytes >= text.size()) return text;
+  while (bytes > 0 && (static_cast<unsigned char>(text[bytes]) & 0xC0) == 0x80) --bytes;
+  return text.substr(0, bytes);
+}
+
 }  // namespace
+
+TemporaryName temporary_name_for(const fs::path& target) {
+  const std::string stem = target.stem().string();
+  const std::string ext = target.extension().string();
+  constexpr std::size_t kRandom = 6;  // mkostemps's XXXXXX
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string.
+  TemporaryName name;
+  name.suffix = ".tmp";
+  if (1 + stem.size() + 1 + kRandom + name.suffix.size() + ext.size() <= kMaxNameBytes) {
+    name.suffix += ext;
+    name.prefix = ".";
+    name.prefix += stem;
+    name.prefix += '.';
+    return name;
+  }
+  // The long form: ".<stem cut>~<hash>." with the extension kept when it is short.
+  constexpr std::size_t kMaxKeptExtension = 16;
+  if (ext.size() <= kMaxKeptExtension) name.suffix += ext;
+  const std::string hash = name_hash(target.filename().string());
+  const std::size_t fixed = 1 + 1 + hash.size() + 1 + kRandom + name.suffix.size();
+  name.prefix = ".";
+  name.prefix += utf8_prefix(stem, kMaxNameBytes - fixed);
+  name.prefix += '~';
+  name.prefix += hash;
+  name.prefix += '.';
+  return name;
+}
 
 int write_all_at(int fd, const void* data, std::size_t size, long long offset) {
   const char* p = static_cast<const char*>(data);
@@ -55,19 +104,17 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
     throw OutputError(target_.string(), "folder '" + dir.string() + "' does not exist");
   }
   if (::access(dir.c_str(), W_OK) != 0) {
-    throw OutputError(target_.string(), "folder '" + dir.string() + "' is not writable");
+    throw OutputError(target_.string(),
+                      "folder '" + dir.string() + "' is not writable: " + errno_text(errno));
   }
-  // Built by appending: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string.
-  std::string suffix(".tmp");
-  suffix += target_.extension().string();
-  std::string leaf(".");
-  leaf += target_.stem().string();
-  leaf += ".XXXXXX";
-  leaf += suffix;
-  const std::string name = (dir / leaf).string();
+  if (const std::optional<std::string> problem = output_target_problem(target_)) {
+    throw OutputError(target_.string(), *problem + "; expected a file name");
+  }
+  const TemporaryName temporary = temporary_name_for(target_);
+  const std::string name = (dir / (temporary.prefix + "XXXXXX" + temporary.suffix)).string();
   std::vector<char> buffer(name.begin(), name.end());
   buffer.push_back('\0');
-  fd_ = ::mkostemps(buffer.data(), static_cast<int>(suffix.size()), O_CLOEXEC);
+  fd_ = ::mkostemps(buffer.data(), static_cast<int>(temporary.suffix.size()), O_CLOEXEC);
   if (fd_ < 0) {
     throw OutputError(target_.string(), "cannot create a temporary file in '" + dir.string() +
                                             "': " + errno_text(errno));

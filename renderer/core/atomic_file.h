@@ -11,18 +11,40 @@
 // descriptor, never to the name: an attacker who can rename entries in a shared folder can swap
 // the name under us, but not what the descriptor points at. The extension stays last so that
 // format-sniffing writers (OpenImageIO) still see it. output/stale_temporaries.h finds what an
-// interrupted writer leaves behind by this pattern.
+// interrupted writer leaves behind by this pattern (temporary_name_for()).
+//
+// A name fits in kMaxNameBytes (255, NAME_MAX of Linux's file systems), and the temporary is 12
+// bytes longer than the target's name. When that does not fit, the temporary is
+// "<dir>/.<stem cut>~<hash>.XXXXXX.tmp<ext>": the stem cut at a UTF-8 boundary so the whole name
+// is at most 255 bytes, and <hash> the 8 hex digits of the 32-bit FNV-1a hash of the target's whole
+// name, so that two long names alike in their first 230 bytes still have their own temporaries
+// (an extension of more than 16 bytes is then left out as well). The target's folder must exist
+// and be writable, and the target must not be a folder, FIFO or device
+// (core/output_folder.h's output_target_problem).
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
 
 namespace ndr {
 
+// The longest file name (one path component) in bytes.
+inline constexpr std::size_t kMaxNameBytes = 255;
+
+// The temporary's name for `target`, around mkostemps's six random characters: the file name is
+// prefix + "XXXXXX" + suffix (prefix ".<stem>." or ".<stem cut>~<hash>.", suffix ".tmp<ext>").
+struct TemporaryName {
+  std::string prefix;
+  std::string suffix;
+};
+TemporaryName temporary_name_for(const std::filesystem::path& target);
+
 class AtomicFile {
  public:
   // Creates the temporary file beside `target`. Throws OutputError if the folder does not exist,
-  // is not writable, or the file cannot be created.
+  // is not writable (saying why: a read-only file system, no permission), if `target` is a
+  // folder, FIFO or device, or if the file cannot be created.
   explicit AtomicFile(std::filesystem::path target);
   ~AtomicFile();  // closes the descriptor and removes the temporary unless commit() succeeded
   AtomicFile(const AtomicFile&) = delete;

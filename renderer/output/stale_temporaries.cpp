@@ -1,5 +1,7 @@
-// StaleTemporaries (stale_temporaries.h): match AtomicFile's ".<stem>.XXXXXX.tmp<ext>" names, and
-// the ".<stem>.<pid>.<n>.tmp<ext>" names that versions before mkstemp left.
+// StaleTemporaries (stale_temporaries.h): match AtomicFile's names (core/atomic_file.h's
+// temporary_name_for), and the ".<stem>.<pid>.<n>.tmp<ext>" names that versions before mkstemp
+// left.
+#include <ndrender/core/atomic_file.h>
 #include <ndrender/output/stale_temporaries.h>
 
 #include <algorithm>
@@ -30,30 +32,49 @@ bool is_pid_and_counter(const std::string& text) {
 
 }  // namespace
 
-std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path& frame) {
-  std::filesystem::path dir = frame.parent_path();
+std::vector<std::filesystem::path> stale_temporaries(const std::filesystem::path& target) {
+  std::filesystem::path dir = target.parent_path();
   if (dir.empty()) dir = ".";
-  // Built by appending: GCC 12 warns falsely (-Wrestrict) about "literal" + std::string.
-  std::string prefix(".");
-  prefix += frame.stem().string();
-  prefix += '.';
-  std::string suffix(".tmp");
-  suffix += frame.extension().string();
+  const TemporaryName pattern = temporary_name_for(target);
   std::vector<std::filesystem::path> found;
   std::error_code ec;
   for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.size() <= prefix.size() + suffix.size() || !name.starts_with(prefix) ||
-        !name.ends_with(suffix)) {
+    if (name.size() <= pattern.prefix.size() + pattern.suffix.size() ||
+        !name.starts_with(pattern.prefix) || !name.ends_with(pattern.suffix)) {
       continue;
     }
     // The middle must be AtomicFile's, so that frame_0007 never claims frame_0007b's files.
-    const std::string middle =
-        name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    const std::string middle = name.substr(
+        pattern.prefix.size(), name.size() - pattern.prefix.size() - pattern.suffix.size());
     if (is_mkstemp_suffix(middle) || is_pid_and_counter(middle)) found.push_back(it->path());
   }
   std::sort(found.begin(), found.end());
   return found;
+}
+
+std::optional<TemporaryOf> parse_temporary_name(const std::string& name) {
+  const std::size_t tmp = name.rfind(".tmp");
+  if (name.size() < 2 || name[0] != '.' || tmp == std::string::npos) return std::nullopt;
+  TemporaryOf of;
+  of.extension = name.substr(tmp + 4);
+  if (!of.extension.empty() && (of.extension[0] != '.' || of.extension.size() == 1 ||
+                                of.extension.find('.', 1) != std::string::npos)) {
+    return std::nullopt;
+  }
+  const std::string head = name.substr(1, tmp - 1);  // "<stem>.<random>" or "<stem>.<pid>.<n>"
+  const std::size_t dot = head.rfind('.');
+  if (dot == std::string::npos) return std::nullopt;
+  if (dot > 0 && is_mkstemp_suffix(head.substr(dot + 1))) {
+    of.stem = head.substr(0, dot);
+    return of;
+  }
+  const std::size_t pid_dot = dot == 0 ? std::string::npos : head.rfind('.', dot - 1);
+  if (pid_dot != std::string::npos && pid_dot > 0 && is_pid_and_counter(head.substr(pid_dot + 1))) {
+    of.stem = head.substr(0, pid_dot);
+    return of;
+  }
+  return std::nullopt;
 }
 
 }  // namespace ndr

@@ -122,4 +122,79 @@ TEST_F(AtomicFileTest, MissingFolderIsAnOutputError) {
   }
 }
 
+// A name of `bytes` bytes: a stem of 'n' (or a run of 3-byte "€" when `utf8`) and the extension.
+std::string long_name(std::size_t bytes, const std::string& extension, bool utf8 = false) {
+  std::string stem;
+  while (stem.size() + extension.size() < bytes) {
+    const bool three = utf8 && stem.size() + extension.size() + 3 <= bytes;
+    stem += three ? "\xE2\x82\xAC" : "n";
+  }
+  return stem + extension;
+}
+
+// Every multi-byte sequence of `text` is complete (the names here hold only "€" and ASCII).
+bool whole_utf8(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    if (c != 0xE2 || i + 3 > text.size() || text.compare(i, 3, "\xE2\x82\xAC") != 0) return false;
+    i += 3;
+  }
+  return true;
+}
+
+TEST_F(AtomicFileTest, NamesUpTo255BytesAreWritable) {
+  // The temporary is 12 bytes longer than its target: from 244 bytes on it takes the short form,
+  // whose length is at most 255 and whose stem is cut on a UTF-8 boundary.
+  for (const std::string& ext :
+       {std::string(".png"), std::string(".mp4"), std::string(""), "." + std::string(40, 'e')}) {
+    for (std::size_t bytes = 240; bytes <= kMaxNameBytes; ++bytes) {
+      if (ext.size() + 1 > bytes) continue;
+      for (bool utf8 : {false, true}) {
+        const fs::path target = dir_ / long_name(bytes, ext, utf8);
+        ASSERT_EQ(target.filename().string().size(), bytes);
+        {
+          AtomicFile f(target);
+          const std::string temp = f.temp_path().filename().string();
+          EXPECT_LE(temp.size(), kMaxNameBytes) << temp;
+          EXPECT_EQ(temp.front(), '.');
+          // Never half a UTF-8 sequence: the cut is before a lead byte.
+          EXPECT_TRUE(whole_utf8(temp)) << bytes;
+          const TemporaryName pattern = temporary_name_for(target);
+          EXPECT_EQ(temp.substr(0, pattern.prefix.size()), pattern.prefix);
+          f.write("x");
+          f.commit();
+        }
+        EXPECT_EQ(contents_of(target), "x") << bytes << " bytes";
+        fs::remove(target);
+      }
+    }
+  }
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(AtomicFileTest, LongNamesAlikeInTheirFirstBytesHaveTheirOwnTemporaries) {
+  const std::string a = long_name(250, "a.png"), b = long_name(250, "b.png");
+  const TemporaryName ta = temporary_name_for(dir_ / a), tb = temporary_name_for(dir_ / b);
+  EXPECT_NE(ta.prefix, tb.prefix);
+  EXPECT_EQ(ta.suffix, ".tmp.png");
+  // A short name keeps the plain form.
+  EXPECT_EQ(temporary_name_for(dir_ / "frame_0007.png").prefix, ".frame_0007.");
+  EXPECT_EQ(temporary_name_for(dir_ / "frame_0007.png").suffix, ".tmp.png");
+}
+
+TEST_F(AtomicFileTest, ATargetThatIsAFolderIsRefusedUpFront) {
+  fs::create_directories(dir_ / "d.mp4");
+  try {
+    AtomicFile f(dir_ / "d.mp4");
+    FAIL() << "expected OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_EQ(e.message(), "is a folder; expected a file name");
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+}
+
 }  // namespace ndr

@@ -54,6 +54,39 @@ TEST(StaleTemporaries, IgnoresOtherFramesAndOtherFiles) {
   fs::remove_all(dir);
 }
 
+TEST(StaleTemporaries, FindsTheShortFormOfALongName) {
+  const fs::path dir = fresh_dir("long");
+  const fs::path video = dir / (std::string(248, 'v') + ".mp4");   // 252 bytes
+  const fs::path other = dir / (std::string(247, 'v') + "w.mp4");  // alike in its first 247
+  AtomicFile file(video);
+  AtomicFile other_file(other);
+  ASSERT_NE(file.temp_path().filename().string().find('~'), std::string::npos);
+  EXPECT_EQ(stale_temporaries(video), std::vector<fs::path>{file.temp_path()});
+  EXPECT_EQ(stale_temporaries(other), std::vector<fs::path>{other_file.temp_path()});
+  // parse_temporary_name sees both forms as temporaries, of a video.
+  for (const fs::path& temp : {file.temp_path(), other_file.temp_path()}) {
+    const auto of = parse_temporary_name(temp.filename().string());
+    ASSERT_TRUE(of) << temp;
+    EXPECT_EQ(of->extension, ".mp4");
+  }
+  fs::remove_all(dir);
+}
+
+TEST(StaleTemporaries, ParsesTheNamesOfEveryForm) {
+  const auto of = [](const std::string& name) {
+    const auto t = parse_temporary_name(name);
+    return t ? t->stem + "|" + t->extension : std::string("-");
+  };
+  EXPECT_EQ(of(".frame_0007.Ab3xZ9.tmp.png"), "frame_0007|.png");
+  EXPECT_EQ(of(".frame_0007.123.4.tmp.png"), "frame_0007|.png");
+  EXPECT_EQ(of(".my.clip.Ab3xZ9.tmp.webm"), "my.clip|.webm");
+  EXPECT_EQ(of(".notes.Ab3xZ9.tmp"), "notes|");
+  EXPECT_EQ(of(".frame_0007.Ab3xZ.tmp.png"), "-");
+  EXPECT_EQ(of("frame_0007.Ab3xZ9.tmp.png"), "-");
+  EXPECT_EQ(of(".frame_0007.Ab3xZ9.png"), "-");
+  EXPECT_EQ(of(".Ab3xZ9.tmp.png"), "-");
+}
+
 TEST(StaleTemporaries, MissingFolderHasNone) {
   EXPECT_TRUE(stale_temporaries("/nonexistent/ndr/frame_0000.png").empty());
 }
