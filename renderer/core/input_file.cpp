@@ -35,6 +35,24 @@ struct Descriptor {
 
 }  // namespace
 
+std::optional<std::string> input_file_problem(const std::filesystem::path& path,
+                                              const std::string& what, const std::string& given) {
+  const bool relative = !given.empty() && std::filesystem::path(given).is_relative();
+  const std::string quoted =
+      "the " + what + " '" + printable(given.empty() ? path.string() : given, 4096) + "'" +
+      (relative ? " (looked for '" + printable(path.string(), 4096) + "')" : "");
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ENOENT || errno == ENOTDIR) {
+      return "cannot find " + quoted + "; expected an existing file" +
+             (relative ? ", relative to the scene file's folder" : "");
+    }
+    return "cannot open " + quoted + ": " + std::strerror(errno);
+  }
+  if (!S_ISREG(st.st_mode)) return quoted + " " + file_kind(st.st_mode) + "; expected a file";
+  return std::nullopt;
+}
+
 std::string read_input_file(const std::filesystem::path& path, const std::string& what,
                             const SourceLocation& where, std::uintmax_t max_bytes) {
   SourceLocation at = where;

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -30,6 +31,19 @@ inline constexpr std::uintmax_t kMaxSampleFileBytes = 4ull << 30;    // experime
 std::string read_input_file(const std::filesystem::path& path, const std::string& what,
                             const SourceLocation& where = {},
                             std::uintmax_t max_bytes = kMaxSceneFileBytes);
+
+// Why `path` cannot be read as the input `what` names ("OFF file"), checked before it is read, or
+// nullopt when it is a regular file. `given` is the name as the scene wrote it when `path` is
+// that name resolved against the scene file's folder. One message, ending with what was expected:
+//   cannot find the OFF file 'a.off' (looked for 's/a.off'); expected an existing file, relative
+//     to the scene file's folder
+//   the OFF file 'fifo.off' is a FIFO, not a regular file; expected a file
+//   the OFF file 'data' is a folder; expected a file
+//   cannot open the OFF file 'a.off': Permission denied
+// Names go into the message through printable().
+std::optional<std::string> input_file_problem(const std::filesystem::path& path,
+                                              const std::string& what,
+                                              const std::string& given = {});
 
 struct TextPosition {
   int line = 1;

@@ -36,13 +36,8 @@ std::filesystem::path resolve(const BuildState& state, const Located<std::string
   const std::filesystem::path p(file.value);
   const std::filesystem::path resolved =
       p.is_absolute() ? p : std::filesystem::path(state.description.directory) / p;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(resolved, ec))
-    fail(file.where,
-         "cannot find the " + what + " '" + printable(file.value, 4096) + "'" +
-             (p.is_absolute() ? "" : " (looked for '" + printable(resolved.string(), 4096) + "')") +
-             "; expected an existing file" +
-             (p.is_absolute() ? "" : ", relative to the scene file's folder"));
+  if (const auto problem = input_file_problem(resolved, what, file.value))
+    fail(file.where, *problem);
   return resolved;
 }
 
