@@ -1,8 +1,10 @@
 #include <ndrender/core/external_program.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <system_error>
 
@@ -48,6 +50,17 @@ fs::path require_program(const std::string& name, const char* override_variable,
                          const std::string& option, const std::string& install) {
   if (auto found = find_program(name, override_variable)) return *found;
   throw missing_program(name, override_variable, option, install);
+}
+
+std::string tool_failure(const std::string& name, int status) {
+  if (WIFSIGNALED(status)) {
+    const int signal = WTERMSIG(status);
+    const char* description = ::strsignal(signal);
+    return name + " was killed by signal " + std::to_string(signal) +
+           (description ? " (" + std::string(description) + ")" : std::string());
+  }
+  if (WIFEXITED(status)) return name + " failed (exit " + std::to_string(WEXITSTATUS(status)) + ")";
+  return name + " failed (wait status " + std::to_string(status) + ")";
 }
 
 std::string read_tool_messages(int fd) {

@@ -9,6 +9,7 @@ ndrender_add_layer(encode
     png_deflate.cpp
     png_structure.cpp
     png_writer.cpp
+    video_container.cpp
     video_encoder.cpp
     video_format.cpp
     video_pixels.cpp

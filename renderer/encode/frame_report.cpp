@@ -11,6 +11,7 @@ std::string FrameReport::describe() const {
     case FrameStatus::kUnreadable:
       return "cannot be read: " + detail;
     case FrameStatus::kWrongSize:
+    case FrameStatus::kWrongType:
       return "is " + detail;
     case FrameStatus::kUndecodable:
       return "cannot be decoded: " + detail;

@@ -288,10 +288,30 @@ std::optional<std::string> png_structure_problem(const std::filesystem::path& pa
     if (big_endian(stored.data()) != crc) return "the " + type + " chunk" + at + " fails its CRC";
     if (type == "IEND") {
       if (!image_data) return std::string("it has no IDAT chunk");
-      return image_data->finish();  // bytes after IEND are ignored, as libpng does
+      if (auto problem = image_data->finish()) return problem;
+      if (end != size) {
+        return std::to_string(size - end) + " bytes follow its IEND chunk" + file_size;
+      }
+      return std::nullopt;
     }
     offset = end;
   }
+}
+
+std::string png_colour_type_name(int colour_type) {
+  switch (colour_type) {
+    case 0:
+      return "grey";
+    case 2:
+      return "RGB";
+    case 3:
+      return "palette";
+    case 4:
+      return "grey + alpha";
+    case 6:
+      return "RGBA";
+  }
+  return "colour type " + std::to_string(colour_type);
 }
 
 PngHeaderResult read_png_header(const std::filesystem::path& path) {
@@ -320,6 +340,7 @@ PngHeaderResult read_png_header(const std::filesystem::path& path) {
   result.header.height = static_cast<int>(h.height);
   result.header.bits = h.bit_depth;
   result.header.channels = channels_of(h.colour_type);
+  result.header.colour_type = h.colour_type;
   return result;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 
 namespace ndr {
@@ -90,11 +91,52 @@ void check_video_settings(const VideoSettings& s) {
     throw InputError("--gif-colors is " + std::to_string(g.colors) +
                      "; expected an integer from 2 to 256");
   }
+  if (g.loops < 0 || g.loops > kMaxGifLoops) {
+    throw InputError("--gif-loops is " + std::to_string(g.loops) + "; expected an integer from 0 " +
+                     "(forever) to " + std::to_string(kMaxGifLoops) +
+                     " (a GIF's loop count is 16 bits)");
+  }
+  if (g.width < 0 || g.width > kMaxGifSide) {
+    throw InputError("--gif-width is " + std::to_string(g.width) +
+                     "; expected an integer from 1 to " + std::to_string(kMaxGifSide));
+  }
   static const char* kDithers[] = {"none", "bayer", "floyd_steinberg", "sierra2_4a"};
   if (std::find(std::begin(kDithers), std::end(kDithers), g.dither) == std::end(kDithers)) {
     throw InputError("--gif-dither is " + printable(g.dither) +
                      "; expected none, bayer, floyd_steinberg or sierra2_4a");
   }
+}
+
+int gif_height(int width, const VideoStream& stream) {
+  // scale=W:-2 is av_rescale(W, ih, iw · 2) · 2: rounded to the nearest, then doubled.
+  const long long doubled = 2LL * stream.width;
+  const long long half = (static_cast<long long>(width) * stream.height + doubled / 2) / doubled;
+  return static_cast<int>(std::min<long long>(half * 2, 1LL << 30));
+}
+
+void check_video_stream(const VideoSettings& s, const VideoStream& stream) {
+  if (s.format != VideoFormat::kGif || s.gif.width <= 0 || s.gif.width == stream.width) return;
+  const int height = gif_height(s.gif.width, stream);
+  if (height < 1 || height > kMaxGifSide) {
+    throw InputError("--gif-width " + std::to_string(s.gif.width) + " makes the " +
+                     std::to_string(stream.width) + "×" + std::to_string(stream.height) +
+                     " frames " + std::to_string(s.gif.width) + "×" + std::to_string(height) +
+                     " (the height in ratio, even); expected a width that gives a height of 2 to " +
+                     std::to_string(kMaxGifSide));
+  }
+}
+
+int gif_frame_step(double fps) {
+  return fps > kMaxGifFps ? static_cast<int>(std::ceil(fps / kMaxGifFps)) : 1;
+}
+
+std::string gif_rate_note(double fps) {
+  const int k = gif_frame_step(fps);
+  const std::string nth = k == 2 ? "2nd" : k == 3 ? "3rd" : std::to_string(k) + "th";
+  return "--video .gif: " + ffmpeg_rate(fps) + " fps is above a GIF's " + ffmpeg_rate(kMaxGifFps) +
+         " (its frame delays are whole 1/100 s, and players show delays under 2/100 s at 1/10 s); "
+         "it keeps every " +
+         nth + " frame and plays at " + ffmpeg_rate(fps / k) + " fps";
 }
 
 std::string raw_pixel_format(VideoFormat format) {
@@ -153,6 +195,9 @@ std::vector<std::string> ffmpeg_arguments(const VideoSettings& s, const VideoStr
     case VideoFormat::kGif: {
       const GifSettings& g = s.gif;
       std::string chain = "[0:v]";
+      if (const int step = gif_frame_step(stream.fps); step > 1) {
+        chain += "fps=fps=" + ffmpeg_rate(stream.fps / step) + ",";
+      }
       if (g.width > 0 && g.width != stream.width) {
         // Height in ratio, even: (-2); Lanczos keeps thin lines crisp.
         chain += "scale=" + std::to_string(g.width) + ":-2:flags=lanczos,";

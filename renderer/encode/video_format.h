@@ -10,6 +10,9 @@
 //   .mov   ProRes 4444 (prores_ks), 10-bit 4:4:4, with an alpha channel when the scene's
 //          background is not opaque (yuva444p10le), else without (yuv444p10le).
 //   .gif   one palette for the whole animation (palettegen → paletteuse), see GifSettings.
+//          A GIF's frame delays are whole hundredths of a second, and browsers play a delay under
+//          2/100 s as 1/10 s: above 50 fps a GIF keeps every k-th frame, k = ⌈fps / 50⌉, and
+//          plays at fps / k (60 fps → 30), so it runs at the animation's speed.
 //
 // mp4 and webm are tagged BT.709 (matrix, primaries, transfer; limited range) and converted with
 // the BT.709 matrix (ffmpeg's own default would be BT.601); a transparent background is composited
@@ -38,6 +41,12 @@ std::string extension_of(VideoFormat format);  // "mp4", …
 enum class EncoderPreset { kFast, kMedium, kSlow };
 EncoderPreset parse_encoder_preset(const std::string& name);  // "fast", "medium", "slow"
 
+// A GIF's loop count is 16 bits (65 535 repeats); its sides too, and ffmpeg's scaler keeps the
+// height in ratio rounded to an even number (which must not be 0).
+inline constexpr int kMaxGifLoops = 65536;
+inline constexpr int kMaxGifSide = 16384;
+inline constexpr double kMaxGifFps = 50;
+
 struct GifSettings {
   int width = 0;     // 0: the frames' width; else scaled to this width (height kept in ratio)
   int colors = 256;  // palette size, 2 … 256
@@ -56,7 +65,9 @@ struct VideoSettings {
 // 160×120 both give over 40 dB PSNR against the PNG frames, with a margin
 // (tests/encode/video_media_test.py).
 int default_quality(VideoFormat format);
-// Throws InputError if quality is outside the format's CRF range, or given for mov/gif.
+// Throws InputError if quality is outside the format's CRF range, or given for mov/gif, or a GIF
+// setting is outside its range (colours 2 … 256, loops 0 … kMaxGifLoops, width 0 or
+// 1 … kMaxGifSide, a known dither).
 void check_video_settings(const VideoSettings& settings);
 
 // The raw pixel format fed to ffmpeg for this format: "rgb24" or "rgba64le".
@@ -70,6 +81,17 @@ struct VideoStream {
   bool alpha = false;     // the background is not opaque (only mov keeps it)
   float background[3]{};  // sRGB-encoded 0…1: the pad colour for odd mp4 sizes
 };
+
+// The settings against the stream, before any frame is made: a GIF's --gif-width must leave a
+// height of 1 … kMaxGifSide pixels. Throws InputError.
+void check_video_stream(const VideoSettings& settings, const VideoStream& stream);
+
+// GIF: every how many frames one is kept (1 up to kMaxGifFps), and the note saying so:
+// "--video .gif: 60 fps is above a GIF's 50; it keeps every 2nd frame and plays at 30 fps".
+int gif_frame_step(double fps);
+std::string gif_rate_note(double fps);
+// The GIF's height for `width` (ffmpeg's scale=W:-2: in ratio, rounded to an even number).
+int gif_height(int width, const VideoStream& stream);
 
 // ffmpeg's arguments (without the program name): raw frames from standard input, the file to
 // `output` (a path ffmpeg opens, e.g. /proc/self/fd/3; the format is given with -f, never guessed

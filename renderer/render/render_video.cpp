@@ -47,11 +47,15 @@ RenderSummary render_video(const Scene& scene, RenderOptions options, const Vide
   // The encoder thread: frames in order into ffmpeg; its failure stops the render.
   std::exception_ptr encoder_error;
   const auto on_progress = options.on_progress;
+  const std::atomic<bool>* cancel = options.cancel;
   std::thread writer([&] {
     try {
       int sent = 0;
       while (auto pixels = sequencer.take()) {
-        encoder.write_frame(pixels->data());
+        if (!encoder.write_frame(pixels->data(), cancel)) {
+          sequencer.abort();  // interrupted while ffmpeg was not reading: stop here
+          return;
+        }
         ++sent;
         if (on_progress) on_progress({sent, 0, static_cast<int>(count), seconds_since(start)});
       }
@@ -67,8 +71,12 @@ RenderSummary render_video(const Scene& scene, RenderOptions options, const Vide
   options.on_frame = [&](std::size_t index, const Framebuffer& framebuffer) {
     FrameSequencer::Pixels pixels;
     video_pixels(framebuffer, format, background, pixels);
-    // put() fails only after the encoder failed: stop this render with that error.
-    if (!sequencer.put(index, std::move(pixels))) throw OutputError(video.file.string(), "");
+    // put() fails only after the encoder failed (stop this render with that error) or gave up
+    // on an interrupt (the render is stopping anyway).
+    if (!sequencer.put(index, std::move(pixels))) {
+      if (cancel && cancel->load()) return;
+      throw OutputError(video.file.string(), "");
+    }
   };
   RenderSummary summary;
   try {
@@ -87,7 +95,7 @@ RenderSummary render_video(const Scene& scene, RenderOptions options, const Vide
     return summary;  // the encoder's destructor kills ffmpeg and removes the temporary
   }
   if (video.finishing) video.finishing();
-  encoder.finish();
+  if (!encoder.finish(cancel)) summary.cancelled = true;  // interrupted while finishing
   summary.seconds = seconds_since(start);
   return summary;
 }
@@ -106,14 +114,17 @@ RenderSummary assemble_video(const Scene& scene, const std::vector<fs::path>& fi
     }
     const Framebuffer framebuffer = read_frame_file(file, scene.image.width, scene.image.height);
     video_pixels(framebuffer, video.settings.format, scene.image.background, pixels);
-    encoder.write_frame(pixels.data());
+    if (!encoder.write_frame(pixels.data(), cancel)) {
+      summary.cancelled = true;
+      return summary;
+    }
     ++summary.rendered;
     if (on_progress) {
       on_progress({summary.rendered, 0, static_cast<int>(files.size()), seconds_since(start)});
     }
   }
   if (video.finishing) video.finishing();
-  encoder.finish();
+  if (!encoder.finish(cancel)) summary.cancelled = true;  // interrupted while finishing
   summary.seconds = seconds_since(start);
   return summary;
 }

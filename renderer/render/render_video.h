@@ -11,8 +11,9 @@
 // No frame file is written unless options.write_files is set (then each frame goes to its file
 // and to the video in the same pass). Progress (options.on_progress) counts frames handed to
 // ffmpeg, so the bar covers the encoding; `finishing` is called once the last frame is in, while
-// ffmpeg flushes its last frames and writes the index. Interrupted (options.cancel), the video
-// is not written (no partial file is left) and the summary says cancelled.
+// ffmpeg flushes its last frames and writes the index. Interrupted (options.cancel) at any stage,
+// while ffmpeg finishes included, ffmpeg is killed, the video is not written (no partial file is
+// left) and the summary says cancelled.
 
 #include <ndrender/encode/video_format.h>
 #include <ndrender/render/render_animation.h>

@@ -4,6 +4,7 @@
 ndrender_add_gtest(encode_tests
   adler32_test.cpp
   png_deflate_test.cpp
+  video_container_test.cpp
   video_format_test.cpp)
 # adler32_test and png_deflate_test check the project's deflate against zlib's.
 target_link_libraries(encode_tests PRIVATE ZLIB::ZLIB)
