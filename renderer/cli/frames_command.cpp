@@ -13,9 +13,10 @@
 //              outside the animation (an earlier, longer render's) are listed as
 //              "outside <path>" and also exit 1
 //   --clean    remove temporary files (only; `render --clean` removes a whole earlier render) that
-//   interrupted writers left beside the selected frames
-//              (printing each), and list nothing else unless --missing or --check is given;
-//              only safe when no process is rendering those frames
+//              interrupted writers left beside the selected frames, beside the videos in DIR when
+//              every frame is selected, and beside --video FILE (output/output_policy.h's
+//              temporaries rule), printing each, and list nothing else unless --missing or --check
+//              is given; only safe when no process is rendering those frames
 //
 // The selection is the render command's: --frames narrows the range, --shard (or a Slurm array
 // task's environment) picks every N-th frame of it (output/frame_selection.h).
@@ -23,6 +24,7 @@
 #include <ndrender/cli/message.h>
 #include <ndrender/cli/number_option.h>
 #include <ndrender/core/error.h>
+#include <ndrender/core/image_limits.h>
 #include <ndrender/output/frame_files.h>
 #include <ndrender/output/frame_selection.h>
 #include <ndrender/output/output_policy.h>
@@ -59,6 +61,7 @@ struct FramesOptions {
   int width = 0;             // 0: the scene's (as for `render --width`)
   int height = 0;            // 0: the scene's
   double pixel_scale = 1.0;  // as given to render --pixel-scale
+  std::string video;         // --clean also removes this video's temporaries
 };
 
 int run_frames(const FramesOptions& options) {
@@ -79,16 +82,33 @@ int run_frames(const FramesOptions& options) {
   const std::string& extension = options.format;
 
   if (options.clean) {
-    for (const fs::path& temp : remove_stale_temporaries(dir, frames, frame_count, extension)) {
-      std::printf("removed stale temporary %s\n", temp.c_str());
+    // The temporaries rule (output/output_policy.h): the selected frames', every video's in DIR
+    // when the whole animation is selected, and --video FILE's.
+    std::vector<fs::path> removed;
+    std::error_code ec;
+    if (fs::is_directory(dir, ec)) {
+      removed = remove_stale_temporaries(dir, coverage_of(frames, frame_count));
+    }
+    if (!options.video.empty()) {
+      const std::vector<fs::path> video = remove_temporaries_of(options.video);
+      removed.insert(removed.end(), video.begin(), video.end());
+    }
+    for (const fs::path& temp : removed) {
+      std::printf("removed stale temporary %s\n", printable(temp.string(), 4096).c_str());
     }
   }
 
   if (options.check) {
+    // PNG frames at the manifest's bits when it records this format, else at 8 or 16.
+    std::optional<RenderManifest> manifest;
+    std::error_code ec;
+    if (fs::is_directory(dir, ec)) manifest = read_manifest(dir);
+    const int bits = manifest && manifest->format == extension ? manifest->bits : 0;
+    const ExpectedFrame expected = expected_frame(scene, bits);
     int bad = 0;
     for (int f : frames) {
       const fs::path path = frame_path(dir, f, frame_count, extension);
-      const FrameReport report = check_frame(path, scene.image.width, scene.image.height);
+      const FrameReport report = check_frame(path, expected);
       if (report.complete()) continue;
       ++bad;
       if (report.status == FrameStatus::kMissing) {
@@ -105,7 +125,7 @@ int run_frames(const FramesOptions& options) {
       print_message(kFramesHead, std::to_string(outside.size()) + " frame files in " +
                                      dir.string() + " are outside the animation's frames 0-" +
                                      std::to_string(frame_count - 1) +
-                                     " (render --clean removes them)");
+                                     " (an earlier, longer render's)");
     }
     if (bad > 0) {
       std::fflush(stdout);  // the list before the summary, also when both go to one pipe
@@ -150,15 +170,20 @@ void add_frames_command(CLI::App& app, CommandResult& result) {
   add_image_size_options(*cmd, options->width, options->height,
                          "If render --width/--height overrode the scene's: the frames' image");
   add_real_option(*cmd, "--pixel-scale", options->pixel_scale,
-                  "If render had --pixel-scale K: the frames are K times the size", {0, 64, true});
+                  "If render had --pixel-scale K: the frames are K times the size",
+                  {kMinPixelScale, kMaxPixelScale});
   cmd->add_flag("--missing", options->missing,
                 "List only the frames whose file does not exist yet");
   cmd->add_flag("--check", options->check,
                 "Check every selected frame exists, decodes fully and has the scene's size (what "
                 "render --resume trusts); exit 1 naming any that do not");
   cmd->add_flag("--clean", options->clean,
-                "Remove temporary files left by interrupted writers of the selected frames (only "
-                "when nothing renders them)");
+                "Remove temporary files left by interrupted writers of the selected frames, and "
+                "with every frame selected of the videos in the folder (only when nothing renders "
+                "them)");
+  cmd->add_option("--video", options->video,
+                  "With --clean: also remove the temporaries an interrupted writer left of FILE "
+                  "(render --video FILE)");
   cmd->callback([options, &result] { result.exit_code = run_frames(*options); });
 }
 

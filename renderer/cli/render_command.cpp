@@ -19,14 +19,19 @@
 //                        with --resume, made from the frame files on disk (every frame of the
 //                        --frames range must be there: a farm's shards render them first)
 //   -q                   no progress bar and no summary line
-// Ctrl-C (SIGINT) or SIGTERM: the frames in flight are finished, no new frame is started, and the
-// command exits with 130; a second signal kills at once (no finished frame is ever lost, and no
-// partial frame file is left under a frame's name). Rerun with --resume to continue.
+// Ctrl-C (SIGINT) or SIGTERM, at any stage: the frames in flight are finished, no new frame is
+// started, a video being encoded or finished is abandoned (ffmpeg killed and reaped, its
+// temporary removed), and the command exits with 130 ("wrote …" is never printed); a second
+// signal kills at once, ffmpeg with it (no finished frame is ever lost, and no partial file is
+// left under an output's name). Rerun with --resume to continue.
 #include <ndrender/cli/commands.h>
 #include <ndrender/cli/message.h>
 #include <ndrender/cli/number_option.h>
 #include <ndrender/cli/scene_warnings.h>
 #include <ndrender/core/error.h>
+#include <ndrender/core/image_limits.h>
+#include <ndrender/core/interrupt_cleanup.h>
+#include <ndrender/core/output_folder.h>
 #include <ndrender/encode/gif_preview.h>
 #include <ndrender/encode/video_encoder.h>
 #include <ndrender/encode/video_format.h>
@@ -91,9 +96,16 @@ struct RenderCommandOptions {
 std::atomic<bool> g_interrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free);
 
-extern "C" void on_interrupt(int) { g_interrupted.store(true); }
+// The first signal asks the render to stop; a second one ends the process at once, by that
+// signal, after killing ffmpeg and removing the video's temporary (core/interrupt_cleanup.h).
+extern "C" void on_interrupt(int signal_number) {
+  if (!g_interrupted.exchange(true)) return;
+  run_interrupt_cleanup();
+  ::signal(signal_number, SIG_DFL);
+  ::raise(signal_number);
+}
 
-// Installs the handlers for the duration of a render; SA_RESETHAND makes a second signal fatal.
+// Installs the handlers for the duration of a render.
 class InterruptGuard {
  public:
   InterruptGuard() {
@@ -101,7 +113,7 @@ class InterruptGuard {
     struct sigaction action {};
     action.sa_handler = on_interrupt;
     sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
+    action.sa_flags = 0;
     sigaction(SIGINT, &action, &old_int_);
     sigaction(SIGTERM, &action, &old_term_);
   }
@@ -130,15 +142,16 @@ VideoSettings video_settings(const RenderCommandOptions& o) {
   return settings;
 }
 
-// The folder a file (a video, a still) goes into, created if missing (as -o's folder is).
-void make_parent_folder(const fs::path& file, const std::string& whose) {
+// The folder a file (a video, a still) goes into, created if missing (as -o's folder is), and
+// the file's name, checked before any work: not a folder, FIFO or device (core/output_folder.h).
+void prepare_output_file(const fs::path& file, const std::string& what) {
   const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir, ec)) {
-    throw OutputError(file.string(), "cannot create " + whose + " folder" +
-                                         (ec ? ": " + ec.message() : std::string()));
+  try {
+    make_output_folder(dir, what + "'s folder");
+  } catch (const OutputError& e) {
+    throw OutputError(file.string(), e.message());
   }
+  check_output_target(file, what);
 }
 
 // Every frame file of the animation's range (all shards'), or OutputError naming the first
@@ -168,6 +181,13 @@ std::vector<fs::path> frames_on_disk(const Scene& scene, const RenderOptions& op
   return files;
 }
 
+// What --clean removed beside a video (its temporaries), on stdout unless -q.
+void report_removed(const std::vector<fs::path>& removed, const RenderCommandOptions& o) {
+  if (o.quiet || removed.empty()) return;
+  std::printf("removed %zu stale temporary files of %s\n", removed.size(),
+              printable(o.video, 4096).c_str());
+}
+
 // The output folder, claimed for this render (output/output_policy.h): options.output_dir and
 // options.resume as the policy decides, its notes printed (the files --clean removed on stdout,
 // warnings on stderr).
@@ -176,6 +196,9 @@ void claim_folder(const Scene& scene, RenderOptions& options, const RenderComman
   request.folder = o.output;
   request.format = options.format;
   request.bits = options.bits;
+  request.pixel_scale = o.pixel_scale;
+  request.dpi = options.dpi;
+  request.frames = coverage_of(options.frames, scene.animation.frame_count);
   request.resume = o.resume;
   request.clean = o.clean;
   const ClaimedOutput claimed = claim_output_folder(scene, request);
@@ -203,7 +226,7 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
   }
   options.format = *still_format_for(target);
   if (const std::optional<VectorFormat> vector = vector_format(options.format)) {
-    make_parent_folder(target, "the still's");
+    prepare_output_file(target, "the still");
     FramingOptions framing_options;
     framing_options.threads = options.threads;
     const FrameRenderer renderer(scene, framing_options);
@@ -221,7 +244,7 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
   FrameFileOptions file_options{options.format, o.bits, scene.image.background_alpha < 1.0f, dpi};
   if (options.format == ImageFormat::kExr) file_options.dpi = 0;
   file_options.png_compression = options.png_compression;
-  make_parent_folder(target, "the still's");
+  prepare_output_file(target, "the still");
   options.resume = false;
   options.write_files = false;
   options.on_frame = [&](std::size_t, const Framebuffer& framebuffer) {
@@ -309,9 +332,10 @@ FrameChoice choose_frames(const RenderCommandOptions& o, int frame_count) {
   return choice;
 }
 
-// --video's output, checked before any work, ffmpeg included (exit 3 naming the package); nullopt
-// without --video.
-std::optional<VideoOutput> video_output(const RenderCommandOptions& o,
+// --video's output, checked before any work: its settings against the scene (exit 2), ffmpeg
+// (exit 3 naming the package), its folder (created) and its name (not a folder); nullopt without
+// --video.
+std::optional<VideoOutput> video_output(const RenderCommandOptions& o, const Scene& scene,
                                         const std::optional<Shard>& shard) {
   if (o.video.empty()) return std::nullopt;
   VideoOutput video;
@@ -323,8 +347,24 @@ std::optional<VideoOutput> video_output(const RenderCommandOptions& o,
                      ": a shard renders part of the animation only; render the shards' frames "
                      "with -o DIR, then make the video with --resume --video");
   }
-  if (!o.list_frames) video.ffmpeg = require_ffmpeg();
+  const VideoStream stream = video_stream(scene);
+  check_video_stream(video.settings, stream);
+  if (o.list_frames) return video;
+  video.ffmpeg = require_ffmpeg();
+  prepare_output_file(video.file, "the video");
+  if (video.settings.format == VideoFormat::kGif && gif_frame_step(stream.fps) > 1 && !o.quiet) {
+    print_note(gif_rate_note(stream.fps));
+  }
   return video;
+}
+
+// -o NAME for one frame whose extension is an image format ndrender does not write (.jpg, …):
+// a mistake, not a folder of that name (output/still_file.h).
+void refuse_unsupported_still(const RenderCommandOptions& o, std::size_t frames_selected) {
+  if (o.output.empty() || frames_selected != 1) return;
+  if (const std::optional<std::string> problem = unsupported_still_problem(o.output)) {
+    throw InputError("-o " + printable(o.output) + ": " + *problem);
+  }
 }
 
 // --list-frames: "<frame> <path>" for each frame the run would render.
@@ -450,13 +490,14 @@ int run_render(const RenderCommandOptions& o) {
   if (!o.output.empty() && is_still_output(o.output, options.frames.size())) {
     return run_still(scene, options, o);
   }
-  const std::optional<VideoOutput> video = video_output(o, choice.shard);
+  refuse_unsupported_still(o, options.frames.size());
+  const std::optional<VideoOutput> video = video_output(o, scene, choice.shard);
   if (o.list_frames) return list_frames(scene, options, o);
   const bool stream = video && !o.resume;  // straight to ffmpeg, frame files only with -o
   note_threads(plan_render_threads(scene, options));  // refuses what cannot fit
   options.write_files = !stream || !o.output.empty();
   if (options.write_files) claim_folder(scene, options, o);
-  if (video) make_parent_folder(video->file, "the video's");
+  if (video && o.clean) report_removed(remove_temporaries_of(video->file), o);
 
   const bool show_progress = !o.quiet && ::isatty(STDERR_FILENO);
   const RenderSummary summary = render_frames(scene, options, video, stream, show_progress);
@@ -483,11 +524,11 @@ void add_render_command(CLI::App& app, CommandResult& result) {
                   "One frame N; with -o FILE.png|.exr|.tif|.tiff it is written as that one file");
   add_real_option(*cmd, "--pixel-scale", options->pixel_scale,
                   "Render at K times the size, every pixel size (edges, dots, trails) ×K too",
-                  {0, 64, true});
+                  {kMinPixelScale, kMaxPixelScale});
   add_real_option(*cmd, "--dpi", options->dpi,
                   "Resolution recorded in PNG and TIFF files (default: 300 for a still, none for "
                   "frames)",
-                  {0, 1e6, true})
+                  {kMinDpi, kMaxDpi})
       ->default_str("");
   cmd->add_option("--shard", options->shard,
                   "Render shard I of N: frames I, I+N, … of the range (I/N)");
@@ -527,7 +568,8 @@ void add_render_command(CLI::App& app, CommandResult& result) {
       ->check(CLI::IsMember({"fast", "medium", "slow"}))
       ->capture_default_str();
   add_integer_option(*cmd, "--gif-width", options->gif_settings.width,
-                     "--video .gif: width (height in ratio; default: the frames')", {1, 16384})
+                     "--video .gif: width (height in ratio; default: the frames')",
+                     {1, kMaxGifSide})
       ->default_str("");
   add_integer_option(*cmd, "--gif-colors", options->gif_settings.colors,
                      "--video .gif: colours in its one palette", {2, 256});
@@ -535,7 +577,7 @@ void add_render_command(CLI::App& app, CommandResult& result) {
       ->check(CLI::IsMember({"none", "bayer", "floyd_steinberg", "sierra2_4a"}))
       ->capture_default_str();
   add_integer_option(*cmd, "--gif-loops", options->gif_settings.loops,
-                     "--video .gif: times it plays (0: forever)", kNonNegativeIntegers);
+                     "--video .gif: times it plays (0: forever)", {0, kMaxGifLoops});
   cmd->callback([options, &result] { result.exit_code = run_render(*options); });
 }
 

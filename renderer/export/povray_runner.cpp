@@ -81,15 +81,13 @@ Outcome render_one(const fs::path& povray, const PovrayJob& job, const PovrayOpt
   }
   const bool exited_ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   if (!exited_ok) {
-    std::string why = WIFEXITED(status) ? "exit " + std::to_string(WEXITSTATUS(status))
-                                        : "killed by signal " + std::to_string(WTERMSIG(status));
-    return {false,
-            "povray failed (" + why + "): " + povray_error_message(read_tool_messages(log.fd()))};
+    return {false, tool_failure("povray", status) + ": " +
+                       povray_error_message(read_tool_messages(log.fd()))};
   }
   // povray may not notice a failed write to its standard output (a full disk): the PNG counts
   // only when it decodes completely, read back through the descriptor's own inode.
   const FrameReport written =
-      check_frame("/proc/self/fd/" + std::to_string(png.fd()), o.width, o.height);
+      check_frame("/proc/self/fd/" + std::to_string(png.fd()), {o.width, o.height, 8, 0});
   if (!written.complete()) {
     return {false, "povray's PNG " + written.describe() + " (a full disk?)"};
   }

@@ -46,7 +46,37 @@ fs::path output_folder_or_default(const std::string& given, const std::string& s
                            : default_output_folder(scene_name) / subfolder;
 }
 
-FrameReport check_frame(const fs::path& path, int width, int height, FrameCheck check) {
+ExpectedFrame expected_frame(const Scene& scene, int bits) {
+  return {scene.image.width, scene.image.height, bits, scene.image.background_alpha < 1.0f ? 4 : 3};
+}
+
+namespace {
+
+// Why a PNG's header is not that of the frame expected, or "".
+std::string png_header_problem(const PngHeader& png, const ExpectedFrame& e) {
+  const int width = e.width, height = e.height;
+  if (png.width != width || png.height != height) {
+    return std::to_string(png.width) + "×" + std::to_string(png.height) + " pixels, expected " +
+           std::to_string(width) + "×" + std::to_string(height);
+  }
+  const bool rgb = png.colour_type == 2 || png.colour_type == 6;
+  const bool channels_ok = e.channels == 0 ? rgb : png.channels == e.channels && rgb;
+  const bool bits_ok = e.bits == 0 ? png.bits == 8 || png.bits == 16 : png.bits == e.bits;
+  if (channels_ok && bits_ok) return "";
+  const std::string wanted =
+      (e.channels == 4   ? std::string("RGBA")
+       : e.channels == 3 ? "RGB"
+                         : "RGB or RGBA") +
+      " at " + (e.bits == 0 ? std::string("8 or 16") : std::to_string(e.bits)) + " bits";
+  const std::string kind = png_colour_type_name(png.colour_type);
+  return (kind[0] == 'R' ? "an " : "a ") + kind + " PNG at " + std::to_string(png.bits) +
+         " bits, expected " + wanted;
+}
+
+}  // namespace
+
+FrameReport check_frame(const fs::path& path, const ExpectedFrame& expected, FrameCheck check) {
+  const int width = expected.width, height = expected.height;
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (!fs::exists(status)) return {FrameStatus::kMissing, ""};
@@ -74,16 +104,15 @@ FrameReport check_frame(const fs::path& path, int width, int height, FrameCheck 
   if (png.status == PngHeaderStatus::kBad) return {FrameStatus::kUnreadable, png.problem};
   if (png.status == PngHeaderStatus::kNotPng)
     return image_io().check_frame(path, width, height, full);
-  if (png.header.width != width || png.header.height != height) {
-    return {FrameStatus::kWrongSize, std::to_string(png.header.width) + "×" +
-                                         std::to_string(png.header.height) + " pixels, expected " +
-                                         std::to_string(width) + "×" + std::to_string(height)};
+  if (std::string problem = png_header_problem(png.header, expected); !problem.empty()) {
+    const bool size = png.header.width != width || png.header.height != height;
+    return {size ? FrameStatus::kWrongSize : FrameStatus::kWrongType, std::move(problem)};
   }
   return {FrameStatus::kComplete, ""};
 }
 
-bool frame_is_complete(const fs::path& path, int width, int height) {
-  return check_frame(path, width, height, FrameCheck::kFullDecode).complete();
+bool frame_is_complete(const fs::path& path, const ExpectedFrame& expected) {
+  return check_frame(path, expected, FrameCheck::kFullDecode).complete();
 }
 
 }  // namespace ndr

@@ -1,8 +1,10 @@
 #include <ndrender/core/atomic_file.h>
 #include <ndrender/core/error.h>
+#include <ndrender/core/image_limits.h>
 #include <ndrender/core/input_file.h>
 #include <ndrender/core/join_names.h>
 #include <ndrender/core/json_reader.h>
+#include <ndrender/core/number_text.h>
 #include <ndrender/output/render_manifest.h>
 #include <ndrender/scene/scene_limits.h>
 #include <ndrender/scene/scene_parser.h>
@@ -55,12 +57,6 @@ const std::regex& frame_name() {
   return re;
 }
 
-const std::regex& temporary_name() {
-  static const std::regex re("\\.frame_[0-9]+\\..+\\.tmp\\.(" + join_names(extensions(), "|") +
-                             ")");
-  return re;
-}
-
 // Member `key` of the object `v`, which the manifest must have.
 JsonValue required(const JsonValue& v, std::string_view key) {
   if (const std::optional<JsonValue> member = v.member(key)) return *member;
@@ -76,6 +72,19 @@ int integer_in(const JsonValue& v, long long lo, long long hi, const std::string
   return static_cast<int>(n);
 }
 
+// The optional member `key`: nullopt when missing, else a number lo … hi (or 0 when zero_allowed).
+std::optional<double> real_in(const JsonValue& object, std::string_view key, double lo, double hi,
+                              bool zero_allowed, const std::string& what) {
+  const std::optional<JsonValue> v = object.member(key);
+  if (!v) return std::nullopt;
+  const std::string expected = what + " " + number_text(lo) + " … " + number_text(hi);
+  const double x = v->as_number(expected);
+  if (!(zero_allowed && x == 0) && !(x >= lo && x <= hi)) {
+    v->fail(v->name() + " is " + printable(v->number_text()) + "; expected " + expected);
+  }
+  return x;
+}
+
 RenderManifest manifest_of(const JsonValue& root) {
   root.as_object("render manifest", "an object, as `ndrender render` writes it");
   constexpr long long kMaxInt = std::numeric_limits<int>::max();
@@ -87,6 +96,10 @@ RenderManifest manifest_of(const JsonValue& root) {
   m.first = integer_in(required(frames, "first"), 0, kMaxFrames - 1, "a frame");
   m.last = integer_in(required(frames, "last"), 0, kMaxFrames - 1, "a frame");
   m.count = integer_in(required(frames, "count"), 1, kMaxFrames, "a frame count");
+  if (m.first > m.last || m.last >= m.count) {
+    frames.fail(frames.name() + " are " + std::to_string(m.first) + " … " + std::to_string(m.last) +
+                " of " + std::to_string(m.count) + "; expected first ≤ last < count");
+  }
   m.width = integer_in(required(root, "width"), 1, kMaxInt, "a width in pixels");
   m.height = integer_in(required(root, "height"), 1, kMaxInt, "a height in pixels");
   const JsonValue format = required(root, "format");
@@ -102,6 +115,9 @@ RenderManifest manifest_of(const JsonValue& root) {
     bits.fail(bits.name() + " is " + printable(bits.number_text()) + "; expected 8, 16 or 32 bits");
   }
   m.bits = static_cast<int>(b);
+  m.pixel_scale =
+      real_in(root, "pixel_scale", kMinPixelScale, kMaxPixelScale, false, "a pixel scale");
+  m.dpi = real_in(root, "dpi", kMinDpi, kMaxDpi, true, "0 (none) or a resolution in dpi");
   return m;
 }
 
@@ -118,6 +134,15 @@ std::vector<std::string> RenderManifest::differences(const RenderManifest& o) co
   if (format != o.format || bits != o.bits) {
     out.push_back("the format (" + o.format + " " + std::to_string(o.bits) + " bit → " + format +
                   " " + std::to_string(bits) + " bit)");
+  }
+  const auto text = [](const std::optional<double>& x) {
+    return x ? number_text(*x) : std::string("not recorded");
+  };
+  if (!pixel_scale || !o.pixel_scale || *pixel_scale != *o.pixel_scale) {
+    out.push_back("the pixel scale (" + text(o.pixel_scale) + " → " + text(pixel_scale) + ")");
+  }
+  if (!dpi || !o.dpi || *dpi != *o.dpi) {
+    out.push_back("the resolution (dpi " + text(o.dpi) + " → " + text(dpi) + ")");
   }
   return out;
 }
@@ -149,20 +174,23 @@ RenderManifest describe_render(const Scene& scene, ImageFormat format, int bits,
   return m;
 }
 
-std::optional<RenderManifest> read_manifest(const fs::path& dir) {
-  const fs::path path = dir / kManifestName;
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return std::nullopt;
-  const std::string text = read_input_file(path, "render manifest", {}, 1 << 20);
+RenderManifest parse_manifest(std::string_view text, const std::string& file) {
   try {
-    const JsonDocument document = JsonDocument::parse(text, path.string(), "the render manifest");
+    const JsonDocument document = JsonDocument::parse(text, file, "the render manifest");
     return manifest_of(document.root());
   } catch (const InputError& e) {
     throw InputError(e.where(), e.message() + " (remove the manifest, or use render --clean)");
   }
 }
 
-void write_manifest(const fs::path& dir, const RenderManifest& m) {
+std::optional<RenderManifest> read_manifest(const fs::path& dir) {
+  const fs::path path = dir / kManifestName;
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(path, ec))) return std::nullopt;
+  return parse_manifest(read_input_file(path, "render manifest", {}, 1 << 20), path.string());
+}
+
+std::string manifest_text(const RenderManifest& m) {
   nlohmann::ordered_json j;
   j["ndrender"] = m.version;
   j["scene"] = m.scene_hash;
@@ -171,7 +199,21 @@ void write_manifest(const fs::path& dir, const RenderManifest& m) {
   j["height"] = m.height;
   j["format"] = m.format;
   j["bits"] = m.bits;
-  write_file_atomically(dir / kManifestName, j.dump(2) + "\n");
+  if (m.pixel_scale) j["pixel_scale"] = *m.pixel_scale;
+  if (m.dpi) j["dpi"] = *m.dpi;
+  // Invalid UTF-8 in a string read from an earlier manifest is written as U+FFFD, never thrown.
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+void write_manifest(const fs::path& dir, const RenderManifest& m) {
+  write_file_atomically(dir / kManifestName, manifest_text(m));
+}
+
+bool operator==(const RenderManifest& a, const RenderManifest& b) {
+  return a.version == b.version && a.scene_hash == b.scene_hash && a.first == b.first &&
+         a.last == b.last && a.count == b.count && a.width == b.width && a.height == b.height &&
+         a.format == b.format && a.bits == b.bits && a.pixel_scale == b.pixel_scale &&
+         a.dpi == b.dpi;
 }
 
 std::vector<fs::path> frames_outside(const fs::path& dir, int frame_count) {
@@ -190,17 +232,12 @@ std::vector<fs::path> frames_outside(const fs::path& dir, int frame_count) {
   return out;
 }
 
-std::vector<fs::path> render_files(const fs::path& dir) {
-  std::vector<fs::path> out;
-  std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (std::regex_match(name, frame_name()) || std::regex_match(name, temporary_name())) {
-      out.push_back(it->path());
-    }
-  }
-  std::sort(out.begin(), out.end());
-  return out;
+std::optional<int> frame_file_number(const std::string& name) {
+  std::smatch match;
+  if (!std::regex_match(name, match, frame_name())) return std::nullopt;
+  const std::string digits = match[1].str();
+  if (digits.size() > 9) return std::nullopt;  // more than any frame number
+  return static_cast<int>(std::stoll(digits));
 }
 
 }  // namespace ndr

@@ -1,3 +1,5 @@
+#include <ndrender/core/ascii_lower.h>
+#include <ndrender/core/join_names.h>
 #include <ndrender/output/still_file.h>
 
 #include <algorithm>
@@ -20,6 +22,27 @@ std::optional<ImageFormat> still_format_for(const std::filesystem::path& name) {
     if (f.extension == ext) return f.format;
   }
   return std::nullopt;
+}
+
+std::optional<std::string> unsupported_still_problem(const std::filesystem::path& output) {
+  static const char* const kOtherImageExtensions[] = {
+      ".jpg",  ".jpeg", ".jpe", ".jfif", ".webp", ".bmp", ".dib", ".gif", ".avif", ".heic",
+      ".heif", ".jxl",  ".jp2", ".j2k",  ".tga",  ".ppm", ".pgm", ".pbm", ".pnm",  ".pam",
+      ".ico",  ".psd",  ".eps", ".ps",   ".hdr",  ".dds", ".dpx", ".cin", ".sgi",  ".rgb",
+      ".xpm",  ".xbm",  ".pcx", ".qoi",  ".apng", ".jng", ".mng", ".wmf", ".emf"};
+  const std::string ext = ascii_lower(output.extension().string());
+  if (std::find(std::begin(kOtherImageExtensions), std::end(kOtherImageExtensions), ext) ==
+      std::end(kOtherImageExtensions)) {
+    return std::nullopt;
+  }
+  std::vector<std::string> names;
+  for (const StillFormat& f : still_formats()) names.push_back(f.extension);
+  const std::string last = names.back();
+  names.pop_back();
+  std::string problem = ext + " is not a format ndrender writes; expected a still named " +
+                        join_names(names) + " or " + last + ", or -o DIR for a folder of frames";
+  if (ext == ".gif") problem += " (a GIF animation is --video NAME.gif)";
+  return problem;
 }
 
 bool is_still_output(const std::filesystem::path& output, std::size_t frames_selected) {

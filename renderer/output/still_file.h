@@ -29,6 +29,14 @@ std::optional<ImageFormat> still_format_for(const std::filesystem::path& name);
 // The rule above: -o `output` for `frames_selected` frames is one still file.
 bool is_still_output(const std::filesystem::path& output, std::size_t frames_selected);
 
+// A name for one frame whose extension is an image format ndrender does not write (.jpg, .jpeg,
+// .webp, .bmp, .gif, .avif, .heic, .jxl, .jp2, .tga, .ppm, .pgm, .pnm, .ico, .psd, .eps, …, any
+// case) is a mistake, not a folder of that name (the rule above keeps "a folder" for extensions
+// that are not an image format's): what to say, e.g. ".jpg is not a format ndrender writes;
+// expected a still named .png, .exr, .tif, .tiff, .svg or .pdf, or -o DIR for a folder of
+// frames"; nullopt for any other name.
+std::optional<std::string> unsupported_still_problem(const std::filesystem::path& output);
+
 // The resolution written into a still when --dpi is not given.
 inline constexpr double kDefaultStillDpi = 300;
 

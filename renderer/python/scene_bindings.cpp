@@ -269,6 +269,7 @@ std::vector<fs::path> render_to(const PythonScene& self, const fs::path& dir,
   request.folder = dir;
   request.format = options.format;
   request.bits = options.bits;
+  request.frames = coverage_of(options.frames, scene.animation.frame_count);
   request.resume = resume;
   request.clean = clean;
   request.scene_text = self.text();

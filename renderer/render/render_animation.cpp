@@ -23,8 +23,8 @@ std::vector<int> frames_to_render(const Scene& scene, const RenderOptions& optio
   if (!options.resume) return options.frames;
   std::vector<int> out;
   for (int frame : options.frames) {
-    if (!frame_is_complete(frame_file(scene, options, frame), scene.image.width,
-                           scene.image.height)) {
+    if (!frame_is_complete(frame_file(scene, options, frame),
+                           expected_frame(scene, options.bits))) {
       out.push_back(frame);
     }
   }
@@ -99,11 +99,11 @@ RenderSummary render_animation(const Scene& scene, const RenderOptions& options)
   const bool with_depth = options.format == ImageFormat::kExr;
   const std::optional<VectorFormat> vector = vector_format(options.format);
   std::vector<FrameSlot> slots(static_cast<std::size_t>(threads.frames_in_flight));
+  const ExpectedFrame expected = expected_frame(scene, options.bits);
   auto render_frame = [&](std::size_t i, int worker) {
     const int frame = options.frames[i];
     const fs::path path = frame_file(scene, options, frame);
-    const bool done =
-        options.resume && frame_is_complete(path, scene.image.width, scene.image.height);
+    const bool done = options.resume && frame_is_complete(path, expected);
     if (!done && vector) {
       // pose at t → view → projection chain → framing → the draw list, stroked by cairo
       write_vector_frame(renderer.items(), frame,

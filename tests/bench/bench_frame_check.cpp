@@ -43,7 +43,7 @@ const fs::path& frame_file() {
 
 void bm_check_frame(benchmark::State& state) {
   const fs::path& p = frame_file();
-  for (auto _ : state) benchmark::DoNotOptimize(ndr::frame_is_complete(p, 1920, 1080));
+  for (auto _ : state) benchmark::DoNotOptimize(ndr::frame_is_complete(p, {1920, 1080}));
   state.counters["bytes"] = static_cast<double>(fs::file_size(p));
 }
 

@@ -75,3 +75,19 @@ python3 '${CMAKE_CURRENT_SOURCE_DIR}/damage_png.py' '${_damaged}/frame_0001.png'
           $<TARGET_FILE:ndrender>)
 set_tests_properties(CliFramesCheckAndResumeAgreeOnDamagedData PROPERTIES
   PASS_REGULAR_EXPRESSION "^invalid 1 [^\n]*frame_0001\\.png: cannot be decoded: the image data is corrupt[^\n]*\nndrender frames: 1 of 2 selected frames [^\n]*\nexit=1\nrendered 1 frames \\(1 already done\\) into [^\n]*\n2 of 2 selected frames OK in [^\n]*\nexit=0\n$")
+
+# The same agreement for PNG frames of the right size that the render does not write: greyscale,
+# palette, or a frame with bytes after IEND. `frames --check` names each and `render --resume`
+# renders all three again; afterwards every frame is OK.
+set(_kinds ${PROJECT_BINARY_DIR}/test_output/cli/frames_kinds)
+add_test(NAME CliFramesCheckAndResumeAgreeOnTheKindOfPng
+  COMMAND sh -c "rm -rf '${_kinds}' && \"$0\" render '${PROJECT_SOURCE_DIR}/${_scene}' -o '${_kinds}' --frames 0-3 -q && \
+python3 '${CMAKE_CURRENT_SOURCE_DIR}/plant_png.py' '${_kinds}/frame_0000.png' grey && \
+python3 '${CMAKE_CURRENT_SOURCE_DIR}/plant_png.py' '${_kinds}/frame_0001.png' palette && \
+python3 '${CMAKE_CURRENT_SOURCE_DIR}/plant_png.py' '${_kinds}/frame_0002.png' trailing && \
+\"$0\" frames '${PROJECT_SOURCE_DIR}/${_scene}' -o '${_kinds}' --frames 0-3 --check 2>&1; echo exit=$?; \
+\"$0\" render '${PROJECT_SOURCE_DIR}/${_scene}' -o '${_kinds}' --frames 0-3 --resume; \
+\"$0\" frames '${PROJECT_SOURCE_DIR}/${_scene}' -o '${_kinds}' --frames 0-3 --check; echo exit=$?"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(CliFramesCheckAndResumeAgreeOnTheKindOfPng PROPERTIES
+  PASS_REGULAR_EXPRESSION "^invalid 0 [^\n]*frame_0000\\.png: is a grey PNG at 8 bits, expected RGB at 8 bits\ninvalid 1 [^\n]*frame_0001\\.png: is a palette PNG at 8 bits, expected RGB at 8 bits\ninvalid 2 [^\n]*frame_0002\\.png: cannot be decoded: 4 bytes follow its IEND chunk \\(the file has [0-9]+ bytes\\)\nndrender frames: 3 of 4 selected frames [^\n]*\nexit=1\nrendered 3 frames \\(1 already done\\) into [^\n]*\n4 of 4 selected frames OK in [^\n]*\nexit=0\n$")

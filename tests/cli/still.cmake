@@ -37,3 +37,24 @@ ndrender_add_one_line_test(CliStillNotWithVideo EXIT_CODE 2
 ndrender_add_one_line_test(CliPixelScaleTooLarge EXIT_CODE 2
   PASS "^ndrender: error: --pixel-scale is 10240×7680 = 78 643 200 pixels "
   ARGS render ${_scene} --frame 1 -o ${_out}/big.png --pixel-scale 64)
+
+# Nonsense refused with the range before any work: a resolution that a PNG's pHYs would hold as
+# 0 pixels a metre, and a pixel scale that would leave an empty 1×1 image.
+ndrender_add_one_line_test(CliStillDpiTooSmall EXIT_CODE 2
+  PASS "^ndrender: error: --dpi is 0\\.001. expected a finite number in \\[1, 1e\\+06\\]\n\\[exit 2\\]\n$"
+  ARGS render ${_scene} --frame 1 -o ${_out}/dpi.png --dpi 0.001)
+ndrender_add_one_line_test(CliPixelScaleTooSmall EXIT_CODE 2
+  PASS "^ndrender: error: --pixel-scale is 1e-300. expected a finite number in \\[0\\.015625, 64\\]\n\\[exit 2\\]\n$"
+  ARGS render ${_scene} --frame 1 -o ${_out}/tiny.png --pixel-scale 1e-300)
+# An image extension ndrender does not write, for one frame: a mistake, named with the formats it
+# writes, and nothing made (not a folder x.jpg/). An extension that is no image format's keeps the
+# documented rule (a folder).
+add_test(NAME CliStillUnsupportedImageExtension
+  COMMAND sh -c "rm -rf '${_out}/x.jpg' '${_out}/y.GIF' '${_out}/frames.d'; \
+'${PROJECT_SOURCE_DIR}/tests/cli/expect_one_line.sh' 2 \"$0\" render '${_scene}' --frame 5 -o '${_out}/x.jpg'; \
+'${PROJECT_SOURCE_DIR}/tests/cli/expect_one_line.sh' 2 \"$0\" render '${_scene}' --frame 5 -o '${_out}/y.GIF'; \
+test -e '${_out}/x.jpg' || test -e '${_out}/y.GIF' || echo nothing-made; \
+\"$0\" render '${_scene}' --frame 5 -o '${_out}/frames.d' -q && ls '${_out}/frames.d' | head -1"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(CliStillUnsupportedImageExtension PROPERTIES PASS_REGULAR_EXPRESSION
+  "^ndrender: error: -o [^\n]*/x\\.jpg: \\.jpg is not a format ndrender writes. expected a still named \\.png, \\.exr, \\.tif, \\.tiff, \\.svg or \\.pdf, or -o DIR for a folder of frames\n\\[exit 2\\]\nndrender: error: -o [^\n]*/y\\.GIF: \\.gif is not a format ndrender writes. [^\n]* \\(a GIF animation is --video NAME\\.gif\\)\n\\[exit 2\\]\nnothing-made\nframe_0005\\.png\n$")

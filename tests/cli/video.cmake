@@ -39,3 +39,23 @@ add_test(NAME CliVideoWithFrames
           $<TARGET_FILE:ndrender>)
 set_tests_properties(CliVideoWithFrames PROPERTIES PASS_REGULAR_EXPRESSION
   "^wrote [^\n]*/both\\.mp4 \\(6 frames, also as frames in [^\n]*/both\\) in [0-9.]+ s\n6\n$")
+
+# Every GIF option is checked before any work (exit 2, one line), not by ffmpeg after the render.
+ndrender_add_one_line_test(CliVideoGifLoopsOutOfRange EXIT_CODE 2
+  PASS "^ndrender: error: --gif-loops is 2147483647. expected an integer from 0 to 65536\n\\[exit 2\\]\n$"
+  ARGS render ${_scene} --video ${_out}/loops.gif --gif-loops 2147483647)
+ndrender_add_one_line_test(CliVideoGifWidthLeavesNoHeight EXIT_CODE 2
+  PASS "^ndrender: error: --gif-width 1 makes the 160×120 frames 1×0 \\(the height in ratio, even\\). expected a width that gives a height of 2 to 16384\n\\[exit 2\\]\n$"
+  ARGS render ${_scene} --video ${_out}/narrow.gif --gif-width 1)
+ndrender_add_one_line_test(CliVideoGifWidthTooLarge EXIT_CODE 2
+  PASS "^ndrender: error: --gif-width is 16385. expected an integer from 1 to 16384\n\\[exit 2\\]\n$"
+  ARGS render ${_scene} --video ${_out}/wide.gif --gif-width 16385)
+
+# A GIF above 50 fps (its delays are whole 1/100 s, and players slow delays under 2/100 s to
+# 1/10 s): every 2nd frame of a 60 fps animation, at 30 fps, so it runs at the animation's speed
+# (12 frames at 60 fps: 6 images of 3 or 4 hundredths, 0.2 s in all, give or take the last's).
+add_test(NAME CliVideoGifAbove50FpsKeepsEveryKthFrame
+  COMMAND sh -c "rm -f '${_out}/60fps.gif'; \"$0\" render '${CMAKE_CURRENT_SOURCE_DIR}/data/video/tesseract_60fps.json' --video '${_out}/60fps.gif' && python3 '${CMAKE_CURRENT_SOURCE_DIR}/gif_timing.py' '${_out}/60fps.gif'"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(CliVideoGifAbove50FpsKeepsEveryKthFrame PROPERTIES PASS_REGULAR_EXPRESSION
+  "^ndrender: note: --video \\.gif: 60 fps is above a GIF's 50 \\(its frame delays are whole 1/100 s, and players show delays under 2/100 s at 1/10 s\\). it keeps every 2nd frame and plays at 30 fps\nwrote [^\n]*/60fps\\.gif \\(12 frames\\) in [0-9.]+ s\n6 images, delays \\[3, 4\\], (20|21) cs\n$")

@@ -86,8 +86,8 @@ TEST(ImageWriter, PngRoundTripIsSrgbEncoded) {
   for (int bits : {8, 16}) {
     const fs::path path = dir / ("frame_" + std::to_string(bits) + ".png");
     write_frame(fb, path, {ImageFormat::kPng, bits, false});
-    EXPECT_TRUE(frame_is_complete(path, 33, 17));
-    EXPECT_FALSE(frame_is_complete(path, 32, 17));
+    EXPECT_TRUE(frame_is_complete(path, {33, 17}));
+    EXPECT_FALSE(frame_is_complete(path, {32, 17}));
     OIIO::ImageBuf in(path.string());
     ASSERT_TRUE(in.read(0, 0, true, OIIO::TypeDesc::FLOAT));
     EXPECT_EQ(in.spec().nchannels, 3);  // opaque: RGB

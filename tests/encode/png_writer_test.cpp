@@ -128,7 +128,7 @@ TEST(PngWriter, ReadsBackThroughOpenImageIoBitExact) {
         write_frame(fb, path, {ImageFormat::kPng, bits, alpha});
         SCOPED_TRACE(path.filename().string());
         EXPECT_EQ(png_structure_problem(path), std::nullopt);
-        EXPECT_TRUE(frame_is_complete(path, w, h));
+        EXPECT_TRUE(frame_is_complete(path, {w, h}));
         const Decoded d = decode(path);
         ASSERT_EQ(d.spec.width, w);
         ASSERT_EQ(d.spec.height, h);

@@ -6,6 +6,7 @@ ndrender_add_gtest(output_tests
   output_faults_test.cpp
   output_policy_test.cpp
   render_manifest_test.cpp
-  stale_temporaries_test.cpp)
+  stale_temporaries_test.cpp
+  video_faults_test.cpp)
 ndrender_add_gtest(output_image_tests frame_files_test.cpp IMAGEIO)
 target_link_libraries(output_image_tests PRIVATE ZLIB::ZLIB)

@@ -7,6 +7,8 @@
 //    them.
 // The tmpfs tests mount one (the test command runs as root) and skip with a message where mount
 // is not allowed.
+#include "output/output_faults.h"
+
 #include <gtest/gtest.h>
 #include <ndrender/output/frame_files.h>
 #include <ndrender/output/render_manifest.h>
@@ -30,103 +32,7 @@ namespace ndr {
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::string kScene = std::string(NDRENDER_SOURCE_DIR) + "/tests/farm/tiny_animation.json";
-constexpr int kFrames = 10;
-constexpr int kWidth = 240, kHeight = 180;  // --width/--height: frames of a few KB each
-
-fs::path output_faults_scratch(const std::string& name) {
-  const fs::path dir = fs::path(NDRENDER_BINARY_DIR) / "test_output" / "output_faults" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string bytes_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-// Runs ndrender with `args` (already shell-quoted where needed).
-CommandRun ndrender(const std::string& args) {
-  const fs::path log = fs::path(NDRENDER_BINARY_DIR) / "test_output" / "output_faults" /
-                       ("run_" + std::to_string(::getpid()) + ".log");
-  fs::create_directories(log.parent_path());  // a test may run first in a fresh build
-  const std::string command =
-      std::string("'") + NDRENDER_EXE + "' " + args + " >'" + log.string() + "' 2>&1";
-  const int status = std::system(command.c_str());
-  CommandRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.output = bytes_of(log);
-  fs::remove(log);
-  return run;
-}
-
-std::string render_args(const fs::path& out, const std::string& extra) {
-  return "render '" + kScene + "' -o '" + out.string() + "' -q --width " + std::to_string(kWidth) +
-         " --height " + std::to_string(kHeight) + " " + extra;
-}
-
-// A tmpfs of a given size, unmounted (lazily, so a failed test cannot leave it busy) at the end.
-class Tmpfs {
- public:
-  explicit Tmpfs(std::size_t bytes) {
-    std::string name = (fs::temp_directory_path() / "ndr_tmpfs_XXXXXX").string();
-    if (::mkdtemp(name.data()) == nullptr) return;
-    dir_ = name;
-    const std::string options = "size=" + std::to_string(bytes) + ",mode=0755";
-    if (::mount("tmpfs", dir_.c_str(), "tmpfs", 0, options.c_str()) != 0) {
-      error_ = std::strerror(errno);
-      return;
-    }
-    mounted_ = true;
-  }
-  ~Tmpfs() {
-    if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
-    if (!dir_.empty()) ::rmdir(dir_.c_str());
-  }
-  Tmpfs(const Tmpfs&) = delete;
-  Tmpfs& operator=(const Tmpfs&) = delete;
-
-  bool mounted() const { return mounted_; }
-  const std::string& error() const { return error_; }
-  const fs::path& dir() const { return dir_; }
-
-  bool resize(std::size_t bytes) {
-    const std::string options = "size=" + std::to_string(bytes);
-    return ::mount("tmpfs", dir_.c_str(), "tmpfs", MS_REMOUNT, options.c_str()) == 0;
-  }
-  // Fills what is left with one file, so that the next write fails at once.
-  void fill() {
-    std::ofstream filler(dir_ / "filler", std::ios::binary);
-    const std::string block(4096, 'x');
-    while (filler.write(block.data(), block.size())) {
-    }
-  }
-
- private:
-  fs::path dir_;
-  bool mounted_ = false;
-  std::string error_ = "no folder for the mount point";
-};
-
-#define NDR_MOUNT_OR_SKIP(tmpfs)                                                                 \
-  if (!(tmpfs).mounted()) {                                                                      \
-    GTEST_SKIP() << "cannot mount a tmpfs (needs root with CAP_SYS_ADMIN): " << (tmpfs).error(); \
-  }
-
-// The names of the files in `dir`, sorted.
-std::vector<std::string> names_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using namespace ndr::test;
 
 struct FrameFormat {
   std::string name;  // for messages
@@ -162,7 +68,7 @@ TEST_P(FullDisk, FailsWithExit3LeavesNoBrokenFrameAndResumeFinishesExactly) {
   for (const std::string& name : names_in(out)) {
     EXPECT_NE(name[0], '.') << "temporary left behind: " << name;
     if (name == kManifestName) continue;  // the folder's manifest (render_manifest.h), not a frame
-    const FrameReport report = check_frame(out / name, kWidth, kHeight);
+    const FrameReport report = check_frame(out / name, {kWidth, kHeight});
     EXPECT_TRUE(report.complete()) << name << " " << report.describe();
     EXPECT_EQ(bytes_of(out / name), bytes_of(clean / name)) << name;
     ++complete;
@@ -334,7 +240,7 @@ TEST(PlantedSymlinks, RenderWritesThroughNone) {
   // --gif needs every frame of the range: 0-1 are all there is.
   ASSERT_EQ(run.exit_code, 0) << run.output;
   victim.expect_untouched();
-  EXPECT_TRUE(frame_is_complete(shared / "frame_0001.png", 96, 72));
+  EXPECT_TRUE(frame_is_complete(shared / "frame_0001.png", {96, 72}));
   EXPECT_FALSE(fs::is_symlink(shared / "frame_0001.png"));
   EXPECT_FALSE(fs::is_symlink(shared / "preview.gif"));
 }

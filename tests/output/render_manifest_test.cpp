@@ -151,5 +151,57 @@ TEST_F(ManifestReader, RefusesMissingKeysWrongTypesAndNonJson) {
   EXPECT_NE(not_json.find("(remove the manifest, or use render --clean)"), std::string::npos);
 }
 
+TEST_F(ManifestReader, ReadsThePixelScaleAndDpiWhenRecorded) {
+  const std::string file = (dir_ / kManifestName).string();
+  const std::string remedy = " (remove the manifest, or use render --clean)";
+  // A manifest of an older version has neither: they read as unknown, never as a value.
+  EXPECT_EQ(error_for(manifest()), "");
+  EXPECT_FALSE(read_manifest(dir_)->pixel_scale);
+  EXPECT_FALSE(read_manifest(dir_)->dpi);
+  EXPECT_EQ(error_for(manifest("\"bits\": 8", "\"bits\": 8, \"pixel_scale\": 0.5, \"dpi\": 300")),
+            "");
+  EXPECT_EQ(read_manifest(dir_)->pixel_scale, 0.5);
+  EXPECT_EQ(read_manifest(dir_)->dpi, 300.0);
+  EXPECT_EQ(error_for(manifest("\"bits\": 8", "\"bits\": 8, \"pixel_scale\": 1e-300")),
+            file +
+                ":12:29: /pixel_scale: \"pixel_scale\" is 1e-300; expected a pixel scale "
+                "0.015625 … 64" +
+                remedy);
+  EXPECT_EQ(error_for(manifest("\"bits\": 8", "\"bits\": 8, \"dpi\": 0.001")),
+            file +
+                ":12:21: /dpi: \"dpi\" is 0.001; expected 0 (none) or a resolution in dpi "
+                "1 … 1e+06" +
+                remedy);
+}
+
+TEST_F(ManifestReader, RefusesFramesOutOfOrder) {
+  const std::string file = (dir_ / kManifestName).string();
+  EXPECT_EQ(error_for(manifest("\"last\": 59", "\"last\": 60")),
+            file +
+                ":4:13: /frames: \"frames\" are 0 … 60 of 60; expected first ≤ last < count "
+                "(remove the manifest, or use render --clean)");
+  EXPECT_NE(error_for(manifest("\"first\": 0", "\"first\": 60")), "");
+  EXPECT_EQ(error_for(manifest("\"first\": 0", "\"first\": 7")), "");  // a part is allowed
+}
+
+TEST(RenderManifest, WrittenAndReadBackIsTheSame) {
+  RenderManifest m;
+  m.version = "0.1.0";
+  m.scene_hash = "fnv1a64:0123456789abcdef";
+  m.first = 0;
+  m.last = 9;
+  m.count = 10;
+  m.width = 17;
+  m.height = 2147483647;
+  m.format = "tif";
+  m.bits = 16;
+  for (const std::optional<double> scale :
+       {std::optional<double>(1.0 / 3), std::optional<double>(), std::optional<double>(64.0)}) {
+    m.pixel_scale = scale;
+    m.dpi = scale ? std::optional<double>(72.27) : std::nullopt;
+    EXPECT_EQ(parse_manifest(manifest_text(m), "m.json"), m) << manifest_text(m);
+  }
+}
+
 }  // namespace
 }  // namespace ndr

@@ -124,7 +124,8 @@ def test_without_resume_frames_outside_the_animation_are_a_warning(tmp_path, sce
     assert (code, error) == (0, None)
     assert py_lines == cli_lines == [
         "ndrender: warning: DIR holds 4 frame files outside this animation's frames 0-7 (the first "
-        "is frame_0008.png); render --clean removes them, or use another folder"]
+        "is frame_0008.png), which this render's manifest does not record, so render --clean "
+        "keeps them: remove them, or use another folder"]
     assert contents(cli) == contents(py)
 
 

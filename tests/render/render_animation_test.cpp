@@ -150,7 +150,7 @@ TEST(RenderAnimation, ExrFramesCarryDepth) {
   RenderOptions o = options_for(dir, {1}, 1);
   o.format = ImageFormat::kExr;
   render_animation(scene, o);
-  EXPECT_TRUE(frame_is_complete(dir / "frame_0001.exr", 96, 64));
+  EXPECT_TRUE(frame_is_complete(dir / "frame_0001.exr", {96, 64}));
 }
 
 }  // namespace
