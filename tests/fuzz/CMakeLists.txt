@@ -11,7 +11,7 @@
 # <source name>:<ctest name>
 set(NDRENDER_FUZZERS off:OffReader point_set:PointSetReader matrix:MatrixReader
     gaussian:GaussianReader rotation_keys:RotationKeysReader scene:SceneLoader
-    sample_csv:SampleCsvReader png:PngCheck png_deflate:PngDeflate)
+    sample_csv:SampleCsvReader png:PngCheck png_deflate:PngDeflate manifest:RenderManifestReader)
 
 foreach(entry ${NDRENDER_FUZZERS})
   string(REPLACE ":" ";" entry ${entry})
@@ -28,6 +28,6 @@ foreach(entry ${NDRENDER_FUZZERS})
   # ctest's own limit: the fuzzing time plus start-up and the final merge. COST: ctest -j starts
   # the costliest tests first, and a fresh clone (CI) has no measured costs yet
   # (Testing/Temporary/CTestCostData.txt), so without it the fuzzers, added last, would start last
-  # and the ninth would run alone at the end while the other core idled.
+  # and the last would run alone at the end while the other core idled.
   set_tests_properties(Fuzz${test} PROPERTIES TIMEOUT 1800 LABELS fuzz COST 30)
 endforeach()
