@@ -47,6 +47,14 @@ start_bg() {
   log "started $name (pid $!)"
 }
 
+# "${NAMED_127[@]}" CMD...: CMD (exec'd, so the PID start_bg records is CMD's) in a UTS namespace
+# of its own whose hostname is 127.0.0.1. With NoCtldInAddrAny/NoInAddrAny, slurmctld and slurmd bind to the address their
+# hostname resolves to; a hostname that is an address resolves without any lookup, so the cluster
+# starts where the machine's own name does not resolve (a fresh chroot or container whose
+# /etc/hosts lacks it: "slurm_set_addr: Unable to resolve" and slurmctld exits) and still listens
+# on 127.0.0.1 only. Its jobs see that hostname too; the machine's own is not touched.
+NAMED_127=(unshare --uts -- sh -c 'hostname 127.0.0.1 && exec "$@"' sh)
+
 node_idle() { [ "$(sinfo -h -n localhost -o %t)" = idle ]; }
 
 dump_logs() {
@@ -112,7 +120,8 @@ ClusterName=ndrlocal
 SlurmctldHost=localhost(127.0.0.1)
 SlurmctldPort=6817
 SlurmdPort=6818
-# Listen on 127.0.0.1 (the address of the host names above), not on every interface.
+# Listen on 127.0.0.1 only, not on every interface: the daemons bind to the address of their own
+# hostname, which NAMED_127 makes 127.0.0.1 (no name lookup at all).
 CommunicationParameters=NoCtldInAddrAny,NoInAddrAny
 # State dirs under DIR need no chown to a slurm user.
 SlurmUser=root
@@ -150,11 +159,11 @@ EOF
     --log-file="$BASE/munge/munged.log" --seed-file="$BASE/munge/munged.seed"
   wait_for 10 munged bash -c "munge -S '$MSOCK' -n | unmunge -S '$MSOCK'"
 
-  start_bg slurmctld /usr/sbin/slurmctld -D -c -f "$CONF"  # -c: no old job state
+  start_bg slurmctld "${NAMED_127[@]}" /usr/sbin/slurmctld -D -c -f "$CONF"  # -c: no old job state
   wait_for 20 slurmctld bash -c "scontrol ping | grep -q UP"
 
   # -N localhost: the node name does not depend on the machine's hostname resolving.
-  start_bg slurmd /usr/sbin/slurmd -D -N localhost -f "$CONF"
+  start_bg slurmd "${NAMED_127[@]}" /usr/sbin/slurmd -D -N localhost -f "$CONF"
   wait_for 30 slurmd node_idle
   trap - ERR
   log "ready ($CPUS CPUs)"

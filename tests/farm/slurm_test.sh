@@ -17,6 +17,7 @@
 #   5. as 4, with a 2-task array whose shard 1 Slurm itself re-queues part-way (scontrol requeue,
 #      what it does after a node failure): the original assembly job must then complete;
 #   6. a task that exits 0 but lost a frame: the assembly job must fail, naming the frame.
+# All of it under a hostname that does not resolve (below), as in a fresh chroot.
 #
 # Exit 77 (ctest SKIP_RETURN_CODE) only when Slurm is not installed or we are not root.
 # NDR_SLURM_TEST_KEEP=1 keeps the work folder (frames, Slurm logs) even when the test passes.
@@ -35,6 +36,14 @@ fi
 if [ "$(id -u)" != 0 ]; then
   echo "SKIP: the local Slurm needs root (munged runs as user munge, slurmd as root)"
   exit 77
+fi
+
+# The machine's own name must not matter (a fresh chroot or a container whose /etc/hosts lacks it):
+# where it can, the test runs in a UTS namespace of its own whose hostname resolves nowhere
+# (unshare --uts, as root; the machine's hostname is not touched).
+if [ -z "${NDR_SLURM_TEST_HOSTNAME:-}" ] && unshare --uts true 2>/dev/null; then
+  export NDR_SLURM_TEST_HOSTNAME=ndr-farm-test-unresolvable
+  exec unshare --uts -- bash -c 'hostname "$NDR_SLURM_TEST_HOSTNAME" && exec "$0" "$@"' "$0" "$@"
 fi
 
 work=$(mktemp -d /tmp/ndr-slurm-test.XXXXXX)
@@ -68,7 +77,7 @@ trap 'exit 143' TERM INT HUP  # a killed test (ctest TIMEOUT, Ctrl-C) still runs
 # Shards must come from the jobs, never from an environment this test happens to run in.
 unset SLURM_ARRAY_TASK_ID SLURM_ARRAY_TASK_COUNT SLURM_ARRAY_TASK_MIN SLURM_ARRAY_TASK_MAX SLURM_ARRAY_TASK_STEP
 
-step "starting a local Slurm in $slurm_dir"
+step "starting a local Slurm in $slurm_dir (hostname $(hostname): $(getent hosts "$(hostname)" >/dev/null && echo resolves || echo "does not resolve"))"
 eval "$("$tools/slurm_local.sh" start "$slurm_dir")"  # exports SLURM_CONF
 daemon_pids=$(cat "$slurm_dir"/{munged,slurmctld,slurmd}.pid)
 
