@@ -144,7 +144,7 @@ def test_clean_removes_the_earlier_render_only(tmp_path, scenes):
         ["ndrender.json", "notes.txt"]
 
 
-def test_resume_without_a_manifest_trusts_the_frames(tmp_path, scenes):
+def test_resume_without_a_manifest_renders_every_frame_again(tmp_path, scenes):
     short, _ = scenes
 
     def setup(d):
@@ -153,8 +153,62 @@ def test_resume_without_a_manifest_trusts_the_frames(tmp_path, scenes):
         plant(d, 2, 3)
 
     cli, py = twin_folders(tmp_path, setup)
-    assert render_cli(short, cli, "--resume") == (0, [])
-    assert render_py(short, py, resume=True) == (None, [])
+    code, cli_lines = render_cli(short, cli, "--resume")
+    error, py_lines = render_py(short, py, resume=True)
+    assert (code, error) == (0, None)
+    assert py_lines == cli_lines == [
+        "ndrender: warning: --resume: DIR has no manifest (ndrender.json) to prove its 4 frame "
+        "files are this render's, so every frame is rendered again"]
     assert contents(cli) == contents(py)
-    assert contents(py)["frame_0002.png"] == contents(py)["frame_0003.png"]  # kept: trusted
+    assert contents(py)["frame_0002.png"] != contents(py)["frame_0003.png"]  # not trusted
     assert json.loads(contents(py)["ndrender.json"])["frames"]["count"] == 8  # written
+
+
+def test_clean_of_some_frames_removes_only_theirs(tmp_path, scenes):
+    """--frames 1-2 --clean and render_to(frames=[1, 2], clean=True): only frames 1 and 2 of the
+    earlier render go (and are rendered again); the manifest and the other frames stay."""
+    short, _ = scenes
+
+    def setup(d):
+        run_cli("render", short, "-o", d, "-q")
+        plant(d, 0, 3)  # marks frame 0: a clean of the whole render would remove it
+        for k in (1, 2, 5):
+            (d / f".frame_{k:04d}.a1B2c3.tmp.png").write_bytes(b"x")
+
+    cli, py = twin_folders(tmp_path, setup)
+    r = subprocess.run([EXE, "render", str(short), "-o", str(cli), "--frames", "1-2", "--clean"],
+                       capture_output=True, text=True, cwd=SOURCE_DIR)
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+    assert r.stdout.startswith(f"removed 4 files of an earlier render from {cli}\n"), r.stdout
+    assert render_py(short, py, frames=[1, 2], clean=True) == (None, [])
+    assert contents(cli) == contents(py)
+    names = sorted(contents(py))
+    assert names == [".frame_0005.a1B2c3.tmp.png"] + [f"frame_{k:04d}.png" for k in range(8)] + \
+        ["ndrender.json"], names
+    assert contents(py)["frame_0000.png"] == contents(py)["frame_0003.png"]  # kept
+
+
+def test_clean_without_a_manifest_removes_only_temporaries(tmp_path, scenes):
+    short, _ = scenes
+
+    def setup(d):
+        d.mkdir()
+        (d / "frame_0000.png").write_text("not a frame")
+        (d / ".frame_0001.a1B2c3.tmp.png").write_bytes(b"x")
+        (d / ".preview.Zz09Aa.tmp.gif").write_bytes(b"x")
+
+    cli, py = twin_folders(tmp_path, setup)
+    r = subprocess.run([EXE, "render", str(short), "-o", str(cli), "--frames", "1", "--clean",
+                        "-q"], capture_output=True, text=True, cwd=SOURCE_DIR)
+    error, py_lines = render_py(short, py, frames=[1], clean=True)
+    assert (r.returncode, error) == (0, None)
+    cli_lines = r.stderr.replace(str(cli), "DIR").splitlines()
+    assert py_lines == cli_lines == [
+        "ndrender: warning: --clean: DIR has no manifest (ndrender.json) to say which frame files "
+        "are a render's own, so it removed only temporaries and kept its 1 frame files"]
+    assert contents(cli) == contents(py)
+    # Frame 1's temporary goes; frame 0 (not a frame at all) stays; the preview's temporary stays
+    # too, as this run covers only frame 1.
+    assert sorted(contents(py)) == [".preview.Zz09Aa.tmp.gif", "frame_0000.png", "frame_0001.png",
+                                    "ndrender.json"]
+    assert contents(py)["frame_0000.png"] == b"not a frame"
