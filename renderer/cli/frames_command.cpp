@@ -1,6 +1,6 @@
 // `ndrender frames SCENE [-o DIR] [--frames A-B] [--shard I/N] [--format png|exr|svg|pdf]
-//                        [--missing] [--check] [--clean] [--width W] [--height H] [--pixel-scale
-//                        K]`:
+//                        [--missing] [--check] [--clean] [--video FILE] [--width W] [--height H]
+//                        [--pixel-scale K]`:
 // what a shard of a farm render covers, and whether it is done.
 //
 //   (default)  one line per selected frame: "<frame> <path>", in frame order

@@ -8,10 +8,12 @@
 //   --list-frames        print "<frame> <path>" for each frame this run would render, and render
 //                        nothing
 //   --resume             skip frames whose file is already complete; the folder's manifest
-//                        (DIR/ndrender.json, output/render_manifest.h) must describe the same
-//                        scene, size and format, else exit 2
-//   --clean              first remove an earlier render's frames, temporaries and manifest
-//                        (the folder's rules, for Python's render_to too: output/output_policy.h)
+//                        (DIR/ndrender.json, output/render_manifest.h) must describe this render
+//                        (else exit 2); without one, every frame is rendered again (a warning)
+//   --clean              first remove what the manifest records as an earlier render's own (only
+//                        the frames this run covers) and temporaries; without a manifest only
+//                        temporaries (the folder's rules, for Python's render_to too:
+//                        output/output_policy.h)
 //   --gif                afterwards, assemble DIR/preview.gif from every frame of the --frames
 //                        range (all shards' frames must be on disk)
 //   --video FILE         a video of the frames (render/render_video.h, video_format.h): streamed
@@ -536,10 +538,11 @@ void add_render_command(CLI::App& app, CommandResult& result) {
                 "Print '<frame> <path>' for each frame to render; render nothing");
   cmd->add_flag("--resume", options->resume,
                 "Skip frames whose file is already complete (the folder's ndrender.json must "
-                "describe the same scene, size and format)");
+                "describe this render; without one every frame is rendered again)");
   cmd->add_flag("--clean", options->clean,
-                "First remove the frame files (frame_NNNN.*), their temporaries and the manifest "
-                "of an earlier render from the output folder; other files are kept (frames "
+                "First remove the frame files the folder's manifest records (only those of the "
+                "frames this run renders), their temporaries and, for the whole animation, the "
+                "manifest; without a manifest only temporaries; other files are kept (frames "
                 "--clean removes temporaries only)");
   cmd->add_option("--format", options->format, "Frame file format")
       ->check(CLI::IsMember(frame_format_names()))
