@@ -4,6 +4,7 @@
 #include <ndrender/geometry/token_lines.h>
 
 #include <algorithm>
+#include <string_view>
 #include <unordered_map>
 
 namespace ndr {
@@ -48,6 +49,22 @@ double number_in(const std::string& file, const TokenLine& row, std::size_t rank
   return *x;
 }
 
+// Each column's name is its own: a name given twice would make "columns", "color_by" and
+// "size_by" ambiguous, so it is an error at the second one, naming the first.
+void check_unique_names(const std::string& file, const TokenLine& header,
+                        const std::vector<std::string>& names) {
+  std::unordered_map<std::string_view, std::size_t> first;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const auto [it, fresh] = first.emplace(names[k], k);
+    if (!fresh) {
+      fail_at(file, header, k,
+              "column " + column_label(names[k]) + " is named twice in the header (fields " +
+                  std::to_string(it->second + 1) + " and " + std::to_string(k + 1) +
+                  "); expected a name of its own for each column");
+    }
+  }
+}
+
 }  // namespace
 
 PointColumns parse_point_columns(const std::string& text, const std::string& file,
@@ -63,6 +80,7 @@ PointColumns parse_point_columns(const std::string& text, const std::string& fil
   PointColumns out;
   for (const Token& t : row->tokens) out.names.emplace_back(t.text);
   const TokenLine header = *row;
+  check_unique_names(file, header, out.names);
   row = lines.next();
   if (!row) {
     throw InputError(SourceLocation{file, header.line, 1, {}},

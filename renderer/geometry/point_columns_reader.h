@@ -4,8 +4,8 @@
 //
 // The file is the point-set format (point_set_reader.h: one row a line, fields separated by
 // commas, semicolons and/or whitespace, '#' comments), with a header row that names the columns
-// (a first row none of whose fields reads as a number). Each row must have as many fields as the
-// header. Only the columns asked for are kept, read in one pass:
+// (a first row none of whose fields reads as a number), each column named once. Each row must have
+// as many fields as the header. Only the columns asked for are kept, read in one pass:
 //   coordinates  the named columns, in that order; or by default the first `dim` columns whose
 //                value in the first row is a number. Every value must be a finite number.
 //   color_by     one column: numbers (every value finite), or categories (any text; at most

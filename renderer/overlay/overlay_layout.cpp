@@ -274,7 +274,8 @@ class Layout {
     const double bar_w = 0.8 * s_;
     const double length = b.length > 0 ? b.length * k_ : 0.4 * height();
     const double gap = 0.45 * size;
-    const double values[3] = {key.high, 0.5 * (key.low + key.high), key.low};
+    // The middle from halves: low + high can overflow.
+    const double values[3] = {key.high, 0.5 * key.low + 0.5 * key.high, key.low};
     double widest = 0;
     std::string ticks[3];
     for (int i = 0; i < 3; ++i) {

@@ -50,6 +50,17 @@ std::pair<double, double> data_range(const std::vector<double>& v) {
   return {*lo, *hi};
 }
 
+// t = (v − lo) / (hi − lo), clamped to [0, 1]; ½ when lo = hi. Finite values can span more than
+// the largest double (−1e308 … 1e308), where hi − lo overflows: there the halves are taken, whose
+// difference cannot overflow (halving is exact above the subnormals, which never span that much).
+double position_in(double v, double lo, double hi) {
+  if (!(hi > lo)) return 0.5;
+  const double span = hi - lo;
+  const double t =
+      std::isfinite(span) ? (v - lo) / span : (0.5 * v - 0.5 * lo) / (0.5 * hi - 0.5 * lo);
+  return std::clamp(t, 0.0, 1.0);
+}
+
 }  // namespace
 
 bool uses_point_columns(const ShapeDescription& shape) {
@@ -141,7 +152,7 @@ void apply_point_data_style(const ShapeDescription& shape, const PointColumns& c
                                ", " + number_text(hi) +
                                "]; expected values in the range, or \"clip\": true");
         }
-        object.vertex_colors.push_back(sample_color_map(map, hi > lo ? (v - lo) / (hi - lo) : 0.5));
+        object.vertex_colors.push_back(sample_color_map(map, position_in(v, lo, hi)));
       }
     }
   }
@@ -153,7 +164,7 @@ void apply_point_data_style(const ShapeDescription& shape, const PointColumns& c
     const double step = SceneObject::kVertexRadiusStep;
     object.vertex_radii_px.reserve(rows);
     for (double v : columns.size_values) {
-      const double r = r0 + (r1 - r0) * (hi > lo ? (v - lo) / (hi - lo) : 0.5);
+      const double r = r0 + (r1 - r0) * position_in(v, lo, hi);
       object.vertex_radii_px.push_back(
           static_cast<float>(std::max(step, std::round(r / step) * step)));
     }

@@ -71,6 +71,23 @@ TEST(PointColumnsReader, ErrorsNameTheColumnAndTheRow) {
   EXPECT_NE(message("1,2\n3,4\n", request(2)).find("has no header row"), std::string::npos);
 }
 
+// A name given to two columns is an error at the second, naming both fields: whether the column is
+// asked for or not, next to each other or not, with any separator.
+TEST(PointColumnsReader, AColumnNamedTwiceIsAnError) {
+  EXPECT_EQ(message("x,y,x\n1,2,3\n", request(2)),
+            "p.csv:1:5: column \"x\" is named twice in the header (fields 1 and 3); expected a "
+            "name of its own for each column");
+  PointColumnsRequest r = request(2);
+  r.color_by = ColumnName{"v", {}};
+  EXPECT_EQ(message("a b v v\n1 2 3 4\n", r),
+            "p.csv:1:7: column \"v\" is named twice in the header (fields 3 and 4); expected a "
+            "name of its own for each column");
+  EXPECT_NE(message("x;y;z;w;label;z\n1;2;3;4;a;5\n", request(4)).find("(fields 3 and 6)"),
+            std::string::npos);
+  // Names that differ only in case are different names.
+  EXPECT_EQ(parse_point_columns("x,X\n1,2\n", "p.csv", request(2)).names.size(), 2u);
+}
+
 TEST(PointColumnsReader, KnowsAHeader) {
   EXPECT_TRUE(point_file_has_header("# c\nx,y\n1,2\n"));
   EXPECT_FALSE(point_file_has_header("1,2\n"));
