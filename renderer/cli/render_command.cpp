@@ -480,7 +480,9 @@ void write_gif(const Scene& scene, const RenderOptions& options,
   const fs::path target = gif_preview_path(options.output_dir);
   const std::vector<fs::path> files =
       frames_on_disk(scene, options, range, "GIF preview", target, "--resume --gif");
-  write_gif_preview(files, target, scene.animation.fps);
+  const double fps = scene.animation.fps;
+  if (gif_frame_step(fps) > 1 && !o.quiet) print_note(gif_rate_note(fps, "--gif"));
+  write_gif_preview(files, target, fps);
   if (!o.quiet) std::printf("wrote %s\n", target.c_str());
 }
 

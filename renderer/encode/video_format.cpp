@@ -130,10 +130,10 @@ int gif_frame_step(double fps) {
   return fps > kMaxGifFps ? static_cast<int>(std::ceil(fps / kMaxGifFps)) : 1;
 }
 
-std::string gif_rate_note(double fps) {
+std::string gif_rate_note(double fps, const std::string& what) {
   const int k = gif_frame_step(fps);
   const std::string nth = k == 2 ? "2nd" : k == 3 ? "3rd" : std::to_string(k) + "th";
-  return "--video .gif: " + ffmpeg_rate(fps) + " fps is above a GIF's " + ffmpeg_rate(kMaxGifFps) +
+  return what + ": " + ffmpeg_rate(fps) + " fps is above a GIF's " + ffmpeg_rate(kMaxGifFps) +
          " (its frame delays are whole 1/100 s, and players show delays under 2/100 s at 1/10 s); "
          "it keeps every " +
          nth + " frame and plays at " + ffmpeg_rate(fps / k) + " fps";

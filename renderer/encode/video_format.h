@@ -86,10 +86,11 @@ struct VideoStream {
 // height of 1 … kMaxGifSide pixels. Throws InputError.
 void check_video_stream(const VideoSettings& settings, const VideoStream& stream);
 
-// GIF: every how many frames one is kept (1 up to kMaxGifFps), and the note saying so:
-// "--video .gif: 60 fps is above a GIF's 50; it keeps every 2nd frame and plays at 30 fps".
+// GIF: every how many frames one is kept (1 up to kMaxGifFps), and the note saying so, for the
+// option `what` that makes the GIF ("--video .gif", "--gif"): "--video .gif: 60 fps is above a
+// GIF's 50; it keeps every 2nd frame and plays at 30 fps". The same rule for every GIF written.
 int gif_frame_step(double fps);
-std::string gif_rate_note(double fps);
+std::string gif_rate_note(double fps, const std::string& what = "--video .gif");
 // The GIF's height for `width` (ffmpeg's scale=W:-2: in ratio, rounded to an even number).
 int gif_height(int width, const VideoStream& stream);
 

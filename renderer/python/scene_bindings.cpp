@@ -487,11 +487,12 @@ renamed into place only once ffmpeg has finished. Returns the path. The GIL is r
         if (!(fps > 0)) throw InputError("fps: not positive; expected frames per second > 0");
         if (max_size < 1) throw InputError("max_size: below 1; expected a size in pixels");
         py::gil_scoped_release release;
-        write_gif_preview(frames, target, fps, max_size);
+        return write_gif_preview(frames, target, fps, max_size);
       },
       py::arg("frames"), py::arg("target"), py::arg("fps"), py::arg("max_size") = 640,
       "An animated GIF from frame files (PNG or EXR), as `ndrender render --gif` writes it: "
-      "scaled down in linear light to fit max_size × max_size, looping forever.");
+      "scaled down in linear light to fit max_size × max_size, looping forever; above 50 fps "
+      "every k-th frame, k = ceil(fps / 50). Returns the frame rate it plays at, fps / k.");
 }
 
 }  // namespace ndr::python

@@ -59,3 +59,12 @@ add_test(NAME CliVideoGifAbove50FpsKeepsEveryKthFrame
           $<TARGET_FILE:ndrender>)
 set_tests_properties(CliVideoGifAbove50FpsKeepsEveryKthFrame PROPERTIES PASS_REGULAR_EXPRESSION
   "^ndrender: note: --video \\.gif: 60 fps is above a GIF's 50 \\(its frame delays are whole 1/100 s, and players show delays under 2/100 s at 1/10 s\\). it keeps every 2nd frame and plays at 30 fps\nwrote [^\n]*/60fps\\.gif \\(12 frames\\) in [0-9.]+ s\n6 images, delays \\[3, 4\\], (20|21) cs\n$")
+
+# The same rule for the GIF preview (render --gif, Python's to_gif and show): the library's own GIF
+# writer keeps every 2nd frame of the 60 fps animation and plays at 30 fps (delays of 3/100 s, the
+# writer's 100/fps rounded down), where it wrote 12 images of 1/100 s that players slow to 1/10 s.
+add_test(NAME CliRenderGifPreviewAbove50FpsKeepsEveryKthFrame
+  COMMAND sh -c "rm -rf '${_out}/60fps_preview'; \"$0\" render '${CMAKE_CURRENT_SOURCE_DIR}/data/video/tesseract_60fps.json' -o '${_out}/60fps_preview' --gif >/dev/null && python3 '${CMAKE_CURRENT_SOURCE_DIR}/gif_timing.py' '${_out}/60fps_preview/preview.gif'"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(CliRenderGifPreviewAbove50FpsKeepsEveryKthFrame PROPERTIES PASS_REGULAR_EXPRESSION
+  "^ndrender: note: --gif: 60 fps is above a GIF's 50 \\(its frame delays are whole 1/100 s, and players show delays under 2/100 s at 1/10 s\\). it keeps every 2nd frame and plays at 30 fps\n6 images, delays \\[3\\], 18 cs\n$")

@@ -249,3 +249,21 @@ def test_to_video_equals_the_cli(tmp_path, small_scene_file):
     with pytest.raises(ndrender.InputError, match="quality"):
         s.to_video(tmp_path / "bad.mp4", quality=99)
     assert not (tmp_path / "bad.mp4").exists()
+
+
+def test_to_gif_size_is_a_number_of_pixels(small_scene_file):
+    """to_gif's size bounds the preview's largest side: 2 to 16384 pixels. 0, a fraction, NaN or
+    a non-number is an InputError before anything is rendered (0 used to give a 1 x 1 GIF); a size
+    in range scales the 96 x 64 scene, aspect kept."""
+    s = ndrender.Scene.load(small_scene_file)
+    for bad in (0, -5, 1, 1.5, 0.001, float("nan"), float("inf"), 16385, 1e300):
+        with pytest.raises(ndrender.InputError, match="expected a number of pixels from 2 to 16384"):
+            s.to_gif(size=bad)
+    for bad in ("480", None, True, [48]):
+        with pytest.raises(ndrender.InputError, match="to_gif: size is"):
+            s.to_gif(size=bad)
+    a = s.to_gif(size=48, frames=[0, 1])
+    assert (a.width, a.height) == (48, 32)
+    assert a.data[:6] == b"GIF89a" and a.data[-1:] == b";"
+    b = s.to_gif(size=2, frames=[0])
+    assert (b.width, b.height) == (2, 1)

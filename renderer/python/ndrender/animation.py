@@ -7,10 +7,12 @@ notebook carries the animation itself (it plays in a saved or exported notebook 
 """
 
 import base64
+import numbers
 import os
 import tempfile
 
 from ._core import Scene, write_gif
+from .errors import InputError
 
 
 class Animation:
@@ -45,24 +47,42 @@ class Animation:
             self.width, self.height, len(self.data), self.fps)
 
 
+# A preview's largest side: 2 pixels up to the largest image side a scene may have.
+_MIN_SIZE = 2
+_MAX_SIZE = 16384
+
+
+def _checked_size(size):
+    """size, if it is a number of pixels from _MIN_SIZE to _MAX_SIZE (an InputError otherwise:
+    0 or a fraction of a pixel would make a 1 x 1 animation)."""
+    if isinstance(size, bool) or not isinstance(size, numbers.Real):
+        raise InputError("to_gif: size is {}; expected a number of pixels from {} to {}".format(
+            type(size).__name__, _MIN_SIZE, _MAX_SIZE))
+    if not _MIN_SIZE <= size <= _MAX_SIZE:  # NaN fails too
+        raise InputError("to_gif: size is {:g}; expected a number of pixels from {} to {}".format(
+            float(size), _MIN_SIZE, _MAX_SIZE))
+    return size
+
+
 def _preview_size(scene, size):
     """The scene's image size scaled down (never up) to fit size x size, aspect kept."""
+    size = _checked_size(size)
     scale = min(1.0, size / max(scene.width, scene.height))
     return max(1, round(scene.width * scale)), max(1, round(scene.height * scale))
 
 
 def to_gif(scene, path=None, frames=None, size=480, threads=0):
     """The animation as an animated GIF, rendered at most size x size (aspect kept, lines keep
-    their widths in pixels). frames: as Scene.render_to (None: all). Returns an Animation; with
-    path, also writes it there."""
+    their widths in pixels; size 2 to 16384). frames: as Scene.render_to (None: all). Returns an
+    Animation; with path, also writes it there."""
     width, height = _preview_size(scene, size)
     small = scene.resized(width, height) if (width, height) != (scene.width, scene.height) else scene
     with tempfile.TemporaryDirectory(prefix="ndrender-gif-") as tmp:
         files = small.render_to(tmp, frames=frames, threads=threads)
         target = os.path.join(tmp, "animation.gif")
-        write_gif([str(f) for f in files], target, small.fps, max(width, height))
+        fps = write_gif([str(f) for f in files], target, small.fps, max(width, height))
         with open(target, "rb") as f:
-            animation = Animation(f.read(), width, height, small.fps)
+            animation = Animation(f.read(), width, height, fps)
     if path is not None:
         animation.save(path)
     return animation
