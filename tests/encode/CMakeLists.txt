@@ -6,6 +6,7 @@ ndrender_add_gtest(encode_tests
   png_deflate_test.cpp
   png_row_filter_test.cpp
   png_small_encoder_test.cpp
+  video_container_test.cpp
   video_format_test.cpp)
 # adler32_test, png_deflate_test and png_small_encoder_test check the project's deflate streams
 # against zlib's inflate.
