@@ -11,6 +11,7 @@ ndrender_add_layer(math
     haar_rotation.cpp
     json_matrix.cpp
     matrix_io.cpp
+    plane_geodesic.cpp
     pose_path.cpp
     relative_turn.cpp
     rotation_check.cpp

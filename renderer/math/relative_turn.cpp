@@ -55,6 +55,16 @@ RelativeTurn::RelativeTurn(const Eigen::MatrixXd& generator)
   decompose_by_schur();
 }
 
+RelativeTurn::RelativeTurn(Eigen::MatrixXd basis, Eigen::VectorXd angles)
+    : n_(static_cast<int>(basis.rows())), basis_(std::move(basis)), angles_(std::move(angles)) {
+  NDR_DCHECK(basis_.cols() == 2 * angles_.size());
+  generator_ = Eigen::MatrixXd::Zero(n_, n_);
+  for (Eigen::Index k = 0; k < angles_.size(); ++k)
+    generator_.noalias() += angles_(k) * (basis_.col(2 * k + 1) * basis_.col(2 * k).transpose() -
+                                          basis_.col(2 * k) * basis_.col(2 * k + 1).transpose());
+  basis_t_ = basis_.transpose();
+}
+
 void RelativeTurn::decompose_by_schur() {
   // A skew matrix is normal, so its real Schur form is block diagonal: blocks ω·[[0, −1], [1, 0]]
   // (plane (u₀, u₁) with L u₀ = ω u₁) and zeros, up to rounding (as in rotation_exp).

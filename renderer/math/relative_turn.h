@@ -40,6 +40,9 @@ class RelativeTurn {
   RelativeTurn(int n, const std::vector<TurnPlane>& planes);
   // From a skew-symmetric generator (to 1e-12 of its largest entry, a debug check).
   explicit RelativeTurn(const Eigen::MatrixXd& generator);
+  // From planes already known: `basis` n × 2p with orthonormal columns, plane k spanned by columns
+  // 2k and 2k + 1 and turned from the first towards the second by angles(k) radians.
+  RelativeTurn(Eigen::MatrixXd basis, Eigen::VectorXd angles);
 
   int dim() const { return n_; }
   // The generator L.
