@@ -11,7 +11,9 @@ ndrender_add_layer(math
     haar_rotation.cpp
     json_matrix.cpp
     matrix_io.cpp
+    guided_search.cpp
     plane_geodesic.cpp
+    projection_pursuit.cpp
     pose_path.cpp
     relative_turn.cpp
     rotation_check.cpp
