@@ -19,6 +19,7 @@ ndrender_add_layer(scene
     scene_limits.cpp
     scene_loader.cpp
     scene_parser.cpp
+    scene_pose.cpp
     scene_settings_builder.cpp
     scene_size_check.cpp
     scene_summary.cpp
@@ -27,4 +28,5 @@ ndrender_add_layer(scene
     shape_type.cpp
     style_builder.cpp
     tour.cpp
+    tour_frames_builder.cpp
   PUBLIC ndrender::geometry ndrender::math)

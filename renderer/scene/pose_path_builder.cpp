@@ -5,9 +5,12 @@
 #include <ndrender/scene/pose_path_builder.h>
 #include <ndrender/scene/scene_limits.h>
 #include <ndrender/scene/scene_value_check.h>
+#include <ndrender/scene/shape_type.h>
 #include <ndrender/scene/tour.h>
+#include <ndrender/scene/tour_frames_builder.h>
 
 #include <algorithm>
+#include <numbers>
 
 namespace ndr {
 namespace {
@@ -112,6 +115,51 @@ std::vector<Eigen::MatrixXd> tour_targets(const TourDescription& t, bool planned
   return grand_tour_targets(n, count, static_cast<std::uint64_t>(seed));
 }
 
+// How a tour moves: its path (rotations or planes, and the frame's dimension d) and its timing.
+struct TourPlan {
+  bool planes = false;
+  int frame_dim =
+      2;  // d: 2 for an orthographic picture, else 3 (the 3-D view before the last step)
+  TourTiming timing;
+};
+
+TourPlan tour_plan(const BuildState& state, const TourDescription& t, const ObjectDescription& od) {
+  const SceneDescription& d = state.description;
+  const bool orthographic =
+      d.camera && name_index_or(d.camera->projection, scene_key::kProjection) == 1;
+  TourPlan plan;
+  plan.frame_dim = orthographic ? 2 : 3;
+  const bool points = od.shape.type.value == ShapeType::kPoints;
+  plan.planes = t.path ? name_index(*t.path, scene_key::kTourPath) == 1
+                       : orthographic && points && state.dim > plan.frame_dim;
+  if (plan.planes && state.dim <= plan.frame_dim)
+    fail(t.path->where, "a plane tour in " + std::to_string(state.dim) + "-D moves the " +
+                            std::to_string(plan.frame_dim) + "-D view of a " +
+                            (orthographic ? "orthographic" : "perspective") +
+                            " camera, which already shows every axis; expected \"dim\" above " +
+                            std::to_string(plan.frame_dim) + " (or \"path\": \"rotations\")");
+  if (plan.planes && od.interpolation &&
+      interpolation_from(od.interpolation, scene_key::kObjectInterpolation) !=
+          RotationInterpolation::kGeodesic)
+    fail(od.interpolation->where,
+         "a plane tour moves along the planes' geodesic; expected no \"interpolation\" (or "
+         "\"geodesic\"), or \"path\": \"rotations\" for a spline through the poses");
+  if (t.angular_speed && t.frames_per_target)
+    fail(t.angular_speed->where,
+         "this tour has both \"angular_speed\" and \"frames_per_target\"; expected one of "
+         "them (a speed times each step by its length, frames_per_target gives every step the "
+         "same frames)");
+  if (t.angular_speed) {
+    const double fps = d.animation ? value_or<double>(d.animation->fps, scene_key::kFps)
+                                   : scene_key::kFps.fallback<double>();
+    plan.timing.radians_per_frame =
+        checked(*t.angular_speed, scene_key::kAngularSpeed) * std::numbers::pi / 180.0 / fps;
+  } else {
+    plan.timing.frames_per_target = value_or<int>(t.frames_per_target, scene_key::kFramesPerTarget);
+  }
+  return plan;
+}
+
 }  // namespace
 
 void check_increasing(const Located<double>& frame, const Located<double>& previous) {
@@ -154,23 +202,55 @@ PosePath pose_path(BuildState& state, const std::optional<KeyListDescription>& k
   }
 }
 
-PosePath tour_path(BuildState& state, const TourDescription& t, const ObjectDescription& od) {
+PosePath tour_path(BuildState& state, const TourDescription& t, const ObjectDescription& od,
+                   const Eigen::MatrixXd& points, TourRecord* record) {
   if (od.keys)
     fail(t.where,
          "this object has both \"tour\" and \"keys\"; expected one of them (a tour "
          "makes the keys)");
-  const bool planned = name_index(t.type, scene_key::kTourType) == 1;
-  const int per_target = value_or<int>(t.frames_per_target, scene_key::kFramesPerTarget);
-  const std::vector<Eigen::MatrixXd> targets = tour_targets(t, planned, state.dim);
+  const int type = name_index(t.type, scene_key::kTourType);
+  TourPlan plan = tour_plan(state, t, od);
+  const bool chooses_planes = type >= 2;  // guided, little, local
+  if (chooses_planes && t.path && !plan.planes)
+    fail(t.path->where, "a " + t.type.value +
+                            " tour chooses planes; expected \"path\": \"planes\" (or no "
+                            "\"path\")");
+  if (chooses_planes && state.dim <= plan.frame_dim)
+    fail(t.type.where, "a " + t.type.value + " tour in " + std::to_string(state.dim) +
+                           "-D has no plane to choose; expected \"dim\" above " +
+                           std::to_string(plan.frame_dim));
   const bool loop = state.loops();
-  const double last =
-      static_cast<double>(targets.size() - (loop && targets.size() > 1 ? 0 : 1)) * per_target;
+  const Easing ease = easing_or(std::nullopt, od.ease);
+  std::vector<PoseKey> keys;
+  if (chooses_planes) {
+    TourFrames frames = tour_frames(state, t, od, points, plan.frame_dim);
+    if (record) {
+      record->index = frames.index;
+      record->index_name = frames.index_name;
+    }
+    try {
+      keys = plane_tour_keys(frames.start, frames.frames, plan.timing, loop, ease);
+    } catch (const InputError& e) {
+      throw e.relocated(t.where);
+    }
+  } else {
+    const std::vector<Eigen::MatrixXd> targets = tour_targets(t, type == 1, state.dim);
+    try {
+      keys = plan.planes ? plane_tour_keys(targets, plan.frame_dim, plan.timing, loop, ease)
+                         : tour_keys(targets, plan.timing, loop, ease);
+    } catch (const InputError& e) {
+      throw e.relocated(t.where);
+    }
+  }
+  const double last = keys.back().time;
   if (last > kMaxFrames)
     fail(t.where, "this tour ends at frame " + number_text(last, 10) + "; expected at most " +
-                      format_count(kMaxFrames) + " frames (fewer targets or frames_per_target)");
+                      format_count(kMaxFrames) +
+                      " frames (fewer targets, fewer frames_per_target or a faster "
+                      "angular_speed)");
   state.note_frame({last, t.where});
   try {
-    return PosePath(tour_keys(targets, per_target, loop, easing_or(std::nullopt, od.ease)),
+    return PosePath(std::move(keys),
                     interpolation_from(od.interpolation, scene_key::kObjectInterpolation));
   } catch (const InputError& e) {
     throw e.relocated(t.where);

@@ -21,8 +21,11 @@ void check_increasing(const Located<double>& frame, const Located<double>& previ
 PosePath pose_path(BuildState& state, const std::optional<KeyListDescription>& keys,
                    const Field<std::string>& interpolation, const SceneKey& interpolation_key,
                    const std::optional<EaseDescription>& ease);
-// An object's "tour": keys at frames 0, F, 2F, … through the targets.
-PosePath tour_path(BuildState& state, const TourDescription& tour, const ObjectDescription& od);
+// An object's "tour": keys through its targets (scene/tour.h), timed by frames_per_target or
+// angular_speed; `points` are the object's vertices, which a guided tour scores. A guided tour
+// writes the index at each target into `record`.
+PosePath tour_path(BuildState& state, const TourDescription& tour, const ObjectDescription& od,
+                   const Eigen::MatrixXd& points, TourRecord* record);
 // The objects' and the camera's "spin", once the animation's length is known: the period is the
 // frame count with "loop", else the span from the first frame to the last.
 void apply_spins(const BuildState& state, Scene& scene);

@@ -92,6 +92,12 @@ struct ColorKey {
   double low = 0, high = 1;
 };
 
+// A guided tour's projection pursuit index at each of its targets, for `ndrender check`.
+struct TourRecord {
+  std::string index_name;  // "holes", …; empty for other motion
+  std::vector<double> index;
+};
+
 struct SceneObject {
   std::string name;
   // For a Gaussian, the unit template: principal axes and circles in the planes of pairs of axes.
@@ -104,6 +110,7 @@ struct SceneObject {
   ObjectStyle style;
   std::vector<Trail> trails;
   PosePath motion;  // object frame → world, per frame
+  TourRecord tour;  // what a guided tour found (empty otherwise)
   // For a Gaussian object: at time t, a template point u is first mapped to μ(t) +
   // E(t)·diag(s·√λ(t))·u.
   std::optional<GaussianPath> gaussian;

@@ -60,7 +60,7 @@ SceneObject object(BuildState& state, const ObjectDescription& od, std::size_t i
   faces_and_cells(state, od, o);
   per_element_colors(shape, od, off_colors, o);
   if (od.tour) {
-    o.motion = tour_path(state, *od.tour, od);
+    o.motion = tour_path(state, *od.tour, od, o.mesh.vertices, &o.tour);
   } else {
     o.motion =
         pose_path(state, od.keys, od.interpolation, scene_key::kObjectInterpolation, od.ease);

@@ -70,6 +70,11 @@ struct TourDescription {
   std::vector<PoseKeyDescription> targets;  // planned
   SourceLocation targets_where;
   Field<long long> seed, frames_per_target;
+  Field<std::string> path;          // "rotations" or "planes" (default: from the scene)
+  Field<double> angular_speed;      // degrees per second, instead of frames_per_target
+  Field<std::string> index;         // guided: the projection pursuit index
+  Field<std::string> class_column;  // guided lda, pda: the point file's class column
+  Field<double> angle;              // local: degrees from the start plane
 };
 
 struct KeyListDescription {

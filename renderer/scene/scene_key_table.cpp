@@ -44,7 +44,11 @@ std::span<const SceneKey* const> scene_key_table() {
                                                &kOffset,
                                                &kItemSize,
                                                &kAxesLength,
-                                               &kColorBarLength};
+                                               &kColorBarLength,
+                                               &kTourPath,
+                                               &kAngularSpeed,
+                                               &kTourIndex,
+                                               &kTourAngle};
   return kTable;
 }
 

@@ -315,18 +315,20 @@ inline constexpr SceneKey kTrailLength =
                       "an integer ≥ 0 (0: from the first frame)");
 
 // ---- tours --------------------------------------------------------------------------------------
-inline constexpr std::string_view kTourTypeNames[] = {"grand", "planned"};
+inline constexpr std::string_view kTourTypeNames[] = {"grand", "planned", "guided", "little",
+                                                      "local"};
 inline constexpr SceneKey kTourType =
     SceneKey("tour", "type", SceneKeyType::kName)
         .as_required()
         .with_names(kTourTypeNames, "tour type")
-        .with_phrases("\"grand\" or \"planned\"",
-                      "\"grand\" (random targets) or \"planned\" (a list)");
+        .with_phrases(
+            "\"grand\", \"planned\", \"guided\", \"little\" or \"local\"",
+            "\"grand\" (random targets), \"planned\" (a list), \"guided\" (projection "
+            "pursuit), \"little\" (the axis planes) or \"local\" (rocking about a plane)");
 inline constexpr SceneKey kTourTargets =
     SceneKey("tour", "targets", SceneKeyType::kInteger)
         .with_low(at_least(1))
         .with_high(at_most(100000))
-        .as_required()
         .with_phrases(
             "the number of random targets (grand tour), or a list of targets (planned tour)",
             "an integer 1 … 100 000");
@@ -342,6 +344,33 @@ inline constexpr SceneKey kFramesPerTarget =
         .with_high(guard(kMaxFrames))
         .with_default(60)
         .with_phrases("the frames from one target to the next, an integer ≥ 1", "an integer ≥ 1");
+inline constexpr std::string_view kTourPathNames[] = {"rotations", "planes"};
+// No default value: "planes" for a point set seen orthographically, "rotations" otherwise.
+inline constexpr SceneKey kTourPath =
+    SceneKey("tour", "path", SceneKeyType::kName)
+        .with_names(kTourPathNames, "tour path")
+        .with_phrases("\"rotations\" or \"planes\"",
+                      "\"rotations\" (the paper's geodesic of SO(n)) or \"planes\" (the "
+                      "projection plane's geodesic)");
+inline constexpr std::string_view kTourIndexNames[] = {"holes", "cmass", "lda", "pda"};
+inline constexpr SceneKey kTourIndex =
+    SceneKey("tour", "index", SceneKeyType::kName)
+        .with_default(0)
+        .with_names(kTourIndexNames, "projection pursuit index")
+        .with_phrases("\"holes\", \"cmass\", \"lda\" or \"pda\"",
+                      "\"holes\", \"cmass\", \"lda\" or \"pda\" (lda and pda need \"class\")");
+inline constexpr SceneKey kTourAngle =
+    SceneKey("tour", "angle", SceneKeyType::kNumber)
+        .with_low(above(0))
+        .with_high(at_most(90))
+        .with_default(45)
+        .with_phrases("an angle in degrees > 0 and ≤ 90", "an angle > 0 and ≤ 90 degrees");
+inline constexpr SceneKey kAngularSpeed =
+    SceneKey("tour", "angular_speed", SceneKeyType::kNumber)
+        .with_low(above(0))
+        .with_high(at_most(36000))
+        .with_phrases("a speed in degrees per second > 0 and ≤ 36000",
+                      "a speed > 0 and ≤ 36000 degrees per second");
 
 // ---- overlay ------------------------------------------------------------------------------------
 inline constexpr double kMaxOverlayPixels = 100000;  // offsets, margins and lengths

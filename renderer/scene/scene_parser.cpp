@@ -246,11 +246,14 @@ PoseKeyDescription tour_target(const JsonValue& v) {
 }
 
 TourDescription tour(const JsonValue& v) {
-  v.as_object("tour", "a tour {\"type\": \"grand\" or \"planned\", …}");
+  v.as_object("tour",
+              "a tour {\"type\": \"grand\", \"planned\", \"guided\", \"little\" or \"local\", …}");
   TourDescription t;
   t.where = v.where();
-  t.type = reader_for<Located<std::string>>(scene_key::kTourType)(required(
-      v, "type", "this tour has no \"type\"; expected \"type\": \"grand\" or \"planned\""));
+  t.type = reader_for<Located<std::string>>(scene_key::kTourType)(
+      required(v, "type",
+               "this tour has no \"type\"; expected \"type\": \"grand\", \"planned\", \"guided\", "
+               "\"little\" or \"local\""));
   if (const auto x = v.member("targets")) {
     t.targets_where = x->where();
     if (x->is_array()) {
@@ -261,6 +264,11 @@ TourDescription tour(const JsonValue& v) {
   }
   read(v, scene_key::kTourSeed, t.seed);
   read(v, scene_key::kFramesPerTarget, t.frames_per_target);
+  read(v, scene_key::kTourPath, t.path);
+  read(v, scene_key::kAngularSpeed, t.angular_speed);
+  read(v, scene_key::kTourIndex, t.index);
+  read(v, "class", t.class_column, string_value("a column name, a string"));
+  read(v, scene_key::kTourAngle, t.angle);
   return t;
 }
 

@@ -1,3 +1,4 @@
+#include <ndrender/core/number_text.h>
 #include <ndrender/scene/scene_limits.h>
 #include <ndrender/scene/scene_summary.h>
 
@@ -48,6 +49,11 @@ std::string summarize_scene(const Scene& scene) {
       s += ", " + plural(static_cast<double>(o.motion.keys().size()), "key", "keys");
     if (!o.trails.empty())
       s += ", " + plural(static_cast<double>(o.trails.size()), "trail", "trails");
+    if (!o.tour.index.empty()) {
+      s += ", a guided tour by " + o.tour.index_name + ":";
+      for (std::size_t m = 0; m < o.tour.index.size(); ++m)
+        s += (m ? " →" : "") + (" " + number_text(o.tour.index[m], 4));
+    }
     s += ")";
   }
   s += ". Estimated cost: " + format_count(cost.edges) + " edges a frame, " +

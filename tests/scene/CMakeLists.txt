@@ -8,7 +8,8 @@ ndrender_add_gtest(scene_tests
   color_map_test.cpp
   off_colors_scene_test.cpp
   scene_limits_test.cpp
-  pixel_scale_test.cpp)
+  pixel_scale_test.cpp
+  tour_scene_test.cpp)
 
 # Every scene in scenes/ passes scenes/scene.schema.json (Debian's python3-jsonschema), and every
 # bad scene marked "// schema: reject" fails it, so the schema is shown to reject things too.
