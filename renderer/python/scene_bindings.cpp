@@ -25,6 +25,7 @@
 #include <ndrender/scene/scene_limits.h>
 #include <ndrender/scene/scene_loader.h>
 #include <ndrender/scene/scene_parser.h>
+#include <ndrender/scene/scene_pose.h>
 #include <ndrender/scene/scene_summary.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -45,6 +46,7 @@
 #include <utility>
 #include <vector>
 
+#include "numpy_arrays.h"
 #include "python_errors.h"
 
 namespace ndr::python {
@@ -360,6 +362,14 @@ std::unique_ptr<PythonScene> resized(const PythonScene& self, int width, int hei
   return std::make_unique<PythonScene>(std::move(scene), self.text());
 }
 
+// `object` if the scene has it; IndexError otherwise.
+std::size_t checked_object(const PythonScene& s, std::size_t object) {
+  if (object >= s.scene().objects.size())
+    throw py::index_error("object " + std::to_string(object) + " of a scene with " +
+                          std::to_string(s.scene().objects.size()) + " objects");
+  return object;
+}
+
 const char* const kSceneDoc = R"(A built ndrender scene (the format: scenes/README.md).
 
 Scene.load(path) and Scene.from_dict(d) raise SceneError, with .file, .line, .column, .pointer
@@ -432,6 +442,28 @@ void bind_scenes(py::module_& m) {
       .def_property_readonly(
           "summary", [](const PythonScene& s) { return summarize_scene(s.scene()); },
           "What `ndrender check` prints: n, frames, image, objects and the estimated cost.")
+      .def(
+          "pose",
+          [](const PythonScene& s, double frame, std::size_t object) {
+            const Pose p = object_pose(s.scene(), checked_object(s, object), frame);
+            py::array_t<double> t(static_cast<py::ssize_t>(p.translation.size()));
+            std::copy(p.translation.data(), p.translation.data() + p.translation.size(),
+                      t.mutable_data());
+            return py::make_tuple(stack_matrices({p.rotation}, {}), t);
+          },
+          py::arg("frame"), py::arg("object") = 0,
+          "(R, t) of object `object` at `frame` (any real frame): world = R @ p + t, R an (n, n) "
+          "rotation, t an (n,) vector; what `ndrender check` reports and every renderer uses.")
+      .def(
+          "projection_frame",
+          [](const PythonScene& s, double frame, std::size_t object) {
+            return stack_matrices(
+                {object_projection_frame(s.scene(), checked_object(s, object), frame)}, {});
+          },
+          py::arg("frame"), py::arg("object") = 0,
+          "The (n, d) frame F of object `object` at `frame`: the first d rows of the view rotation "
+          "(camera Rᵀ @ object R), transposed, d = 2 for an orthographic camera, else 3; an "
+          "orthographic picture of a point p is F.T @ p, up to translation and scale.")
       .def("resized", &resized, py::arg("width"), py::arg("height"),
            "The same scene at another image size (as `ndrender render --width W --height H`).")
       .def("render", &render_frame, py::arg("frame"), py::arg("dtype") = py::none(),
