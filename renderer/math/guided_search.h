@@ -1,6 +1,6 @@
 #pragma once
 // GuidedSearch: the targets of a guided tour, by R's tourr's search_geodesic (Cook, Buja, Cabrera
-// and Hurley 1995; Wickham, Cook, Hofmann and Buja 2011; maths notes §10). From the current
+// and Hurley 1995; Wickham, Cook, Hofmann and Buja 2011; maths notes §12). From the current
 // frame F:
 //  1. find_best_dir: draw `directions` random frames (orthonormalised normal n × d matrices from
 //     the seeded PortableRandom) and keep the one whose plane geodesic from F scores best a small

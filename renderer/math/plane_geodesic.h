@@ -1,7 +1,7 @@
 #pragma once
 // PlaneGeodesic: the geodesic of the Grassmann manifold between two d-planes of Rⁿ, without
 // within-plane spin (Buja, Cook, Asimov and Hurley 2005, "Computational methods for
-// high-dimensional rotations in data visualization"; maths notes §9).
+// high-dimensional rotations in data visualization"; maths notes §11).
 //
 // The planes are given by orthonormal frames Fa, Fz (n × d). With the SVD Faᵀ Fz = U·diag(σ)·Vᵀ,
 // the principal directions are Ga = Fa·U and Gz = Fz·V (Gaᵀ Gz = diag σ), and the principal angles

@@ -1,5 +1,5 @@
 #pragma once
-// ProjectionPursuit: the indices a guided tour climbs (maths notes §10), as R's tourr defines them.
+// ProjectionPursuit: the indices a guided tour climbs (maths notes §12), as R's tourr defines them.
 // Each takes the data X (n × N, one point a column, already standardised by the caller) and a frame
 // F (n × d, orthonormal columns), and scores the projection Y = Fᵀ X (d × N); higher is more
 // interesting.

@@ -7,7 +7,7 @@
 // repeats seamlessly; at a constant speed the loop's length is rounded to whole frames (every
 // step's time scaled alike).
 //
-// Two paths join the targets (maths notes §9):
+// Two paths join the targets (maths notes §11):
 //  - rotations: the targets are poses, joined by the object's interpolation (the paper's geodesic
 //    by default, eq. 13, or a spline); a step's length is ‖θ‖ = √Σθⱼ² of R_{m→m+1}.
 //  - planes: only the projection frame F (the first d rows of the pose, transposed) matters; the
