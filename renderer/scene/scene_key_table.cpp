@@ -49,7 +49,11 @@ std::span<const SceneKey* const> scene_key_table() {
                                                &kHiddenDash,
                                                &kEdgeDash,
                                                &kCull,
-                                               &kFaceShading};
+                                               &kFaceShading,
+                                               &kTourPath,
+                                               &kAngularSpeed,
+                                               &kTourIndex,
+                                               &kTourAngle};
   return kTable;
 }
 
