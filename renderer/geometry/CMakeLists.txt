@@ -16,6 +16,8 @@ ndrender_add_layer(geometry
     point_columns_reader.cpp
     point_set_reader.cpp
     polytope_faces.cpp
+    polytope_facets.cpp
+    polytope_section.cpp
     shortest_edges.cpp
     shrunk_cells.cpp
     simplex.cpp

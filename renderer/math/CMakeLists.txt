@@ -8,9 +8,12 @@ ndrender_add_layer(math
     gaussian_interpolation.cpp
     gaussian_io.cpp
     gaussian_path.cpp
+    gaussian_slice.cpp
     haar_rotation.cpp
+    hyperplane_path.cpp
     json_matrix.cpp
     matrix_io.cpp
+    orthonormal_complement.cpp
     pose_path.cpp
     relative_turn.cpp
     rotation_check.cpp

@@ -4,4 +4,5 @@ ndrender_add_gtest(geometry_tests
   off_reader_test.cpp
   point_set_reader_test.cpp
   point_columns_reader_test.cpp
-  polytope_faces_test.cpp)
+  polytope_faces_test.cpp
+  polytope_section_test.cpp)
