@@ -23,8 +23,10 @@ ndrender_add_layer(scene
     scene_size_check.cpp
     scene_summary.cpp
     scene_value_check.cpp
+    schlegel_view.cpp
     shape_builder.cpp
     shape_type.cpp
+    slice_builder.cpp
     style_builder.cpp
     tour.cpp
   PUBLIC ndrender::geometry ndrender::math)

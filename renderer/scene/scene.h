@@ -8,8 +8,10 @@
 // are the key's (scene_key_table.h).
 
 #include <ndrender/geometry/polytope_faces.h>
+#include <ndrender/geometry/polytope_section.h>
 #include <ndrender/geometry/wire_mesh.h>
 #include <ndrender/math/gaussian_path.h>
+#include <ndrender/math/hyperplane_path.h>
 #include <ndrender/math/pose_path.h>
 #include <ndrender/scene/overlay.h>
 #include <ndrender/scene/scene_key_table.h>
@@ -92,6 +94,25 @@ struct ColorKey {
   double low = 0, high = 1;
 };
 
+// A moving cut (scenes/README.md, Slices): what is drawn of a sliced object is its section by the
+// world-frame hyperplane path(t), in place in n-D (projection/object_section.h).
+struct ObjectSlice {
+  // kSection: polytopes and meshes, cut exactly; kGaussian: the conditional Gaussian's ellipsoid;
+  // kSlab: point sets, the points near the hyperplane.
+  enum class Kind { kSection, kGaussian, kSlab };
+  Kind kind = Kind::kSection;
+  HyperplanePath path;  // in the world frame
+  // Point sets: the points within `thickness` of the hyperplane are drawn, with `fade` at the
+  // opacity 1 − |distance|/thickness.
+  double thickness = scene_key::kSliceThickness.fallback<double>();
+  bool fade = scene_key::kSliceFade.fallback<bool>();
+  // Polytopes and meshes: the segments and face sides the cut needs (geometry/polytope_section.h).
+  SectionTables tables;
+  // Gaussians: the (n−1)-D unit template (its principal axes and the circles in their planes),
+  // with a zero n-th row, that the section's conditional Gaussian stretches into the hyperplane.
+  WireMesh gaussian_template;
+};
+
 struct SceneObject {
   std::string name;
   // For a Gaussian, the unit template: principal axes and circles in the planes of pairs of axes.
@@ -121,20 +142,33 @@ struct SceneObject {
   std::vector<LinearRgb> edge_colors;
   static constexpr float kVertexRadiusStep = 0.25f;  // so that few coverage tables serve them
   ColorKey color_key;
-  std::vector<VertexLabel> labels;  // text that follows vertices (overlay.h)
+  std::vector<VertexLabel> labels;   // text that follows vertices (overlay.h)
+  std::optional<ObjectSlice> slice;  // draw the section by a moving hyperplane instead
 
   // Whether the rasteriser draws the vertices as dots, and the faces.
   bool draws_dots() const { return style.vertex_radius_px > 0 || !vertex_radii_px.empty(); }
   bool draws_faces() const { return style.face_opacity > 0 && !mesh.faces.empty(); }
 };
 
-enum class ProjectionKind { kPerspective, kOrthographic };
+// kStereographic: the first step (n → n−1) is the stereographic projection from the unit sphere
+// (projection_chain.h); the later steps are perspective.
+enum class ProjectionKind { kPerspective, kOrthographic, kStereographic };
 
 // One step of the perspective chain (method.md §3), removing the last coordinate y_i:
 //   y'_k = f · y_k / (y_i + d),  k < i.
 struct ProjectionStep {
   double focal_length = scene_key::kFocalLength.fallback<double>();  // f
   double eye_distance = scene_key::kEyeDistance.fallback<double>();  // d
+};
+
+// A Schlegel diagram (scenes/README.md, Schlegel diagrams; scene/schlegel_view.h): the eye just
+// outside facet `facet` of object `object`, on the facet's outward normal. `base` is the frame the
+// camera's own keys turn in: view = R_kᵀ·(baseᵀ(world) − t_k), where baseᵀ(x) = Sᵀ(x − o).
+struct SchlegelView {
+  int object = 0;
+  std::size_t facet = 0;
+  std::vector<std::uint32_t> facet_vertices;  // the framing fits these (projection/framing.h)
+  Pose base;
 };
 
 struct Camera {
@@ -147,6 +181,7 @@ struct Camera {
   // The fraction of the shorter image side kept free when fitting.
   double margin = scene_key::kCameraMargin.fallback<double>();
   PosePath motion;  // the camera frame in the world; view = Rᵀ·(world − translation)
+  std::optional<SchlegelView> schlegel;  // its base frame comes before `motion`
 };
 
 struct ImageSettings {

@@ -8,7 +8,9 @@
 #include <ndrender/scene/scene_settings_builder.h>
 #include <ndrender/scene/scene_size_check.h>
 #include <ndrender/scene/scene_value_check.h>
+#include <ndrender/scene/schlegel_view.h>
 #include <ndrender/scene/shape_builder.h>
+#include <ndrender/scene/slice_builder.h>
 #include <ndrender/scene/style_builder.h>
 
 #include <algorithm>
@@ -66,6 +68,7 @@ SceneObject object(BuildState& state, const ObjectDescription& od, std::size_t i
         pose_path(state, od.keys, od.interpolation, scene_key::kObjectInterpolation, od.ease);
     state.note_frames(od.keys);
   }
+  o.slice = object_slice(state, od, o);
   return o;
 }
 
@@ -88,6 +91,7 @@ Scene build_scene(const SceneDescription& d, int threads) {
   CameraDescription no_camera;
   no_camera.where = d.where;
   s.camera = camera(state, d.camera ? *d.camera : no_camera);
+  build_schlegel_view(state, d.camera ? *d.camera : no_camera, s);
   s.animation = animation(state);
   s.image = image(state);
   build_overlay(d, s);

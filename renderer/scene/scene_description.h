@@ -181,6 +181,26 @@ struct OverlayDescription {
   std::optional<OverlayItemDescription> title, counter, axes, legend, color_bar;
 };
 
+// "slice": a cut by a hyperplane n·x = d (scene/slice_builder.h), fixed or through keys.
+struct SliceKeyDescription {
+  SourceLocation where;
+  Located<double> frame;
+  std::optional<NumberList> normal;  // absent: the previous key's (the first key's: the slice's)
+  Field<double> offset;
+  std::optional<EaseDescription> ease;  // the segment ending at this key
+};
+
+struct SliceDescription {
+  SourceLocation where;
+  std::optional<NumberList> normal;
+  Field<double> offset;
+  std::optional<std::vector<SliceKeyDescription>> keys;
+  SourceLocation keys_where;
+  std::optional<EaseDescription> ease;  // the default for its keys
+  Field<double> thickness;              // points: the slab's half-width
+  Field<bool> fade;                     // points: fade with the distance from the hyperplane
+};
+
 struct ObjectDescription {
   SourceLocation where;
   std::vector<LabelDescription> labels;
@@ -194,6 +214,14 @@ struct ObjectDescription {
   std::optional<EaseDescription> ease;            // the default for its keys
   std::optional<PlaneAngleListDescription> spin;  // [[i, j, turns], …]
   std::optional<TourDescription> tour;            // instead of keys
+  std::optional<SliceDescription> slice;
+};
+
+// "schlegel": the eye just outside one facet of an object (scene/schlegel_view.h).
+struct SchlegelDescription {
+  SourceLocation where;
+  Located<long long> facet;
+  Field<std::string> object;  // absent: the first object
 };
 
 struct CameraDescription {
@@ -208,6 +236,7 @@ struct CameraDescription {
   Field<std::string> interpolation;
   std::optional<EaseDescription> ease;
   std::optional<PlaneAngleListDescription> spin;
+  std::optional<SchlegelDescription> schlegel;
 };
 
 struct ImageDescription {

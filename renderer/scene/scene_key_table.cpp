@@ -44,7 +44,12 @@ std::span<const SceneKey* const> scene_key_table() {
                                                &kOffset,
                                                &kItemSize,
                                                &kAxesLength,
-                                               &kColorBarLength};
+                                               &kColorBarLength,
+                                               &kSliceOffset,
+                                               &kSliceKeyOffset,
+                                               &kSliceThickness,
+                                               &kSliceFade,
+                                               &kSchlegelFacet};
   return kTable;
 }
 

@@ -174,12 +174,14 @@ inline constexpr SceneKey kAntialias =
                       "a quality 0 (none) … 3 (best)");
 
 // ---- camera -------------------------------------------------------------------------------------
-inline constexpr std::string_view kProjectionNames[] = {"perspective", "orthographic"};
+inline constexpr std::string_view kProjectionNames[] = {"perspective", "orthographic",
+                                                        "stereographic"};
 inline constexpr SceneKey kProjection =
     SceneKey("camera", "projection", SceneKeyType::kName)
         .with_default(0)
         .with_names(kProjectionNames, "projection")
-        .with_phrases("\"perspective\" or \"orthographic\"", "\"perspective\" or \"orthographic\"");
+        .with_phrases("\"perspective\", \"orthographic\" or \"stereographic\"",
+                      "\"perspective\", \"orthographic\" or \"stereographic\"");
 inline constexpr SceneKey kFocalLength =
     SceneKey("camera", "focal_length", SceneKeyType::kNumber)
         .with_low(above(0))
@@ -386,6 +388,35 @@ inline constexpr SceneKey kColorBarLength =
         .with_low(at_least(1))
         .with_high(at_most(kMaxOverlayPixels))
         .with_phrases("the colour bar's length in pixels", "a length 1 … 100000 pixels");
+
+// ---- views: slices and Schlegel diagrams
+// ---------------------------------------------------------
+inline constexpr SceneKey kSliceOffset =
+    SceneKey("slice", "offset", SceneKeyType::kNumber)
+        .with_low(guard(-kMaxLength))
+        .with_high(guard(kMaxLength))
+        .with_default(0)
+        .with_phrases("the hyperplane's signed distance from the origin, a number", "a number");
+inline constexpr SceneKey kSliceKeyOffset =
+    SceneKey("slice key", "offset", SceneKeyType::kNumber)
+        .with_low(guard(-kMaxLength))
+        .with_high(guard(kMaxLength))
+        .with_phrases("the hyperplane's signed distance from the origin, a number", "a number");
+inline constexpr SceneKey kSliceThickness =
+    SceneKey("slice", "thickness", SceneKeyType::kNumber)
+        .with_low(above(0))
+        .with_high(guard(kMaxLength))
+        .with_default(0.1)
+        .with_phrases("the half-width of the slab of points drawn, a number > 0",
+                      "a half-width > 0");
+inline constexpr SceneKey kSliceFade =
+    SceneKey("slice", "fade", SceneKeyType::kBoolean).with_default(0).with_phrases("true or false");
+inline constexpr SceneKey kSchlegelFacet =
+    SceneKey("schlegel", "facet", SceneKeyType::kInteger)
+        .with_low(at_least(0))
+        .with_high(guard(4294967295.0))
+        .as_required()
+        .with_phrases("the facet's index, an integer ≥ 0", "an integer ≥ 0");
 
 }  // namespace scene_key
 }  // namespace ndr

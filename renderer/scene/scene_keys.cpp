@@ -10,12 +10,12 @@ std::map<std::string, std::vector<std::string>> scene_keys() {
   // One of each section and each shape type; the values only need the right JSON types.
   static const char* const kEverySection = R"({
     "name": "every_section", "dim": 4, "animation": {}, "image": {},
-    "camera": {"keys": [{"frame": 0}]},
+    "camera": {"keys": [{"frame": 0}], "schlegel": {"facet": 0}},
     "overlay": {"title": {"text": ""}, "counter": {}, "axes": {}, "legend": {}, "color_bar": {}},
     "objects": [
       {"shape": {"type": "hypercube"}, "style": {}, "trails": [{"vertices": [0]}],
        "keys": [{"frame": 0}], "tour": {"type": "planned", "targets": [{}]},
-       "labels": [{"vertex": 0, "text": ""}]},
+       "labels": [{"vertex": 0, "text": ""}], "slice": {"keys": [{"frame": 0}]}},
       {"shape": {"type": "simplex"}}, {"shape": {"type": "cross-polytope"}},
       {"shape": {"type": "24-cell"}}, {"shape": {"type": "120-cell"}},
       {"shape": {"type": "600-cell"}}, {"shape": {"type": "off"}}, {"shape": {"type": "mesh"}},

@@ -12,7 +12,8 @@ namespace ndr {
 
 // Sections: "scene", "animation", "image", "camera", "object", "style", "trail", "key",
 // "gaussian key", "tour", "tour target", "label", "overlay", "overlay title", "overlay counter",
-// "overlay axes", "overlay legend", "overlay color bar", and "shape <type>" for each shape type.
+// "overlay axes", "overlay legend", "overlay color bar", "slice", "slice key", "schlegel", and
+// "shape <type>" for each shape type.
 std::map<std::string, std::vector<std::string>> scene_keys();
 // "geodesic", "catmull-rom", "bspline".
 const std::vector<std::string>& interpolation_names();

@@ -491,6 +491,50 @@ TrailDescription trail(const JsonValue& v) {
   return t;
 }
 
+// ---- views: a moving cut, a Schlegel eye
+// ---------------------------------------------------------
+
+SliceDescription slice(const JsonValue& v) {
+  v.as_object("slice", "a slice {\"normal\": [...], \"offset\": d} or {\"keys\": [...]}");
+  SliceDescription s;
+  s.where = v.where();
+  const auto normal = numbers("the hyperplane's normal [n0, n1, …] with n numbers");
+  read(v, "normal", s.normal, normal);
+  read(v, scene_key::kSliceOffset, s.offset);
+  read(v, "ease", s.ease, ease);
+  read(v, scene_key::kSliceThickness, s.thickness);
+  read(v, scene_key::kSliceFade, s.fade);
+  if (const auto x = v.member("keys")) {
+    const std::size_t n =
+        x->as_array("a list of slice keys [{\"frame\": …, \"normal\": […], \"offset\": d}, …]");
+    s.keys_where = x->where();
+    s.keys.emplace();
+    for (std::size_t i = 0; i < n; ++i) {
+      const JsonValue k = (*x)[i];
+      k.as_object("slice key", "a slice key {\"frame\": …, \"normal\": […], \"offset\": d}");
+      SliceKeyDescription key{k.where(), {}, {}, {}, {}};
+      key.frame = number("the key's frame number")(
+          required(k, "frame",
+                   "this key has no \"frame\"; expected \"frame\": the frame number of the key"));
+      read(k, "normal", key.normal, normal);
+      read(k, scene_key::kSliceKeyOffset, key.offset);
+      read(k, "ease", key.ease, ease);
+      s.keys->push_back(std::move(key));
+    }
+  }
+  return s;
+}
+
+SchlegelDescription schlegel(const JsonValue& v) {
+  v.as_object("schlegel", "a Schlegel view {\"facet\": k}");
+  SchlegelDescription s;
+  s.where = v.where();
+  s.facet = reader_for<Located<long long>>(scene_key::kSchlegelFacet)(required(
+      v, "facet", "this Schlegel view has no \"facet\"; expected \"facet\": the facet's index"));
+  read(v, "object", s.object, string_value("an object's name"));
+  return s;
+}
+
 // ---- overlay: text and legends (scene/overlay.h) ------------------------------------------------
 
 LabelDescription label(const JsonValue& v) {
@@ -598,6 +642,7 @@ ObjectDescription object(const JsonValue& v) {
   read(v, scene_key::kObjectInterpolation, o.interpolation);
   motion_defaults(v, o.ease, o.spin);
   read(v, "tour", o.tour, tour);
+  read(v, "slice", o.slice, slice);
   if (const auto x = v.member("labels")) {
     const std::size_t n = x->as_array("a list of labels [{\"vertex\": i, \"text\": \"…\"}, …]");
     o.labels_where = x->where();
@@ -644,6 +689,7 @@ CameraDescription camera(const JsonValue& v) {
   read(v, "keys", c.keys, keys);
   read(v, scene_key::kCameraInterpolation, c.interpolation);
   motion_defaults(v, c.ease, c.spin);
+  read(v, "schlegel", c.schlegel, schlegel);
   return c;
 }
 

@@ -37,6 +37,10 @@ std::vector<double> per_step(const std::optional<NumberList>& list, bool single,
 Camera camera(BuildState& state, const CameraDescription& cd) {
   Camera c;
   c.kind = static_cast<ProjectionKind>(name_index_or(cd.projection, scene_key::kProjection));
+  if (c.kind == ProjectionKind::kStereographic && state.dim < 3)
+    fail(cd.projection->where,
+         "a stereographic projection takes the unit circle of a 2-D scene to a line, not a "
+         "picture; expected dim ≥ 3, or another projection");
   const std::vector<double> f =
       per_step(cd.focal_length, cd.focal_length_single, scene_key::kFocalLength, state.dim);
   const std::vector<double> e =

@@ -26,9 +26,13 @@ std::string summarize_scene(const Scene& scene) {
       fixed(scene.animation.fps,
             3 * (scene.animation.fps != static_cast<int>(scene.animation.fps))) +
       " fps, " + std::to_string(scene.image.width) + "×" + std::to_string(scene.image.height) +
-      " pixels, " +
-      (scene.camera.kind == ProjectionKind::kPerspective ? "perspective" : "orthographic") +
-      " camera" + (scene.camera.scale ? " with a fixed scale" : " fitted to the animation") + ". " +
+      " pixels, " + std::string(scene_key::kProjectionNames[static_cast<int>(scene.camera.kind)]) +
+      " camera" +
+      (scene.camera.schlegel
+           ? " (a Schlegel diagram of facet " + std::to_string(scene.camera.schlegel->facet) +
+                 " of " + scene.objects[scene.camera.schlegel->object].name + ")"
+           : "") +
+      (scene.camera.scale ? " with a fixed scale" : " fitted to the animation") + ". " +
       plural(static_cast<double>(scene.objects.size()), "object", "objects") + ": ";
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
@@ -48,6 +52,9 @@ std::string summarize_scene(const Scene& scene) {
       s += ", " + plural(static_cast<double>(o.motion.keys().size()), "key", "keys");
     if (!o.trails.empty())
       s += ", " + plural(static_cast<double>(o.trails.size()), "trail", "trails");
+    if (o.slice)
+      s += ", sliced by a hyperplane through " +
+           plural(static_cast<double>(o.slice->path.keys().size()), "key", "keys");
     s += ")";
   }
   s += ". Estimated cost: " + format_count(cost.edges) + " edges a frame, " +
