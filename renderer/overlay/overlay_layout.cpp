@@ -4,6 +4,7 @@
 #include <ndrender/overlay/cairo_deleters.h>
 #include <ndrender/overlay/overlay_layout.h>
 #include <ndrender/overlay/text_font.h>
+#include <ndrender/projection/view_transform.h>
 #include <ndrender/scene/color_map.h>
 #include <ndrender/scene/overlay_builder.h>
 
@@ -193,7 +194,7 @@ class Layout {
     const SceneObject& object = scene_.objects[a.object];
     const double t = frame_;
     const Pose world = object.motion.at(t, n);
-    const Pose camera = scene_.camera.motion.at(t, n);
+    const Pose camera = world_from_camera(scene_, t);
     const Eigen::MatrixXd view_rotation = camera.rotation.transpose() * world.rotation;
     const Eigen::VectorXd origin =
         camera.rotation.transpose() * (world.translation - camera.translation);

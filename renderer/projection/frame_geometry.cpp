@@ -1,4 +1,5 @@
 #include <ndrender/core/huge_pages.h>
+#include <ndrender/projection/arc_curve.h>
 #include <ndrender/projection/frame_geometry.h>
 #include <ndrender/projection/mesh_projection.h>
 
@@ -19,8 +20,9 @@ void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain,
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
     ObjectGeometry& out = objects_[i];
-    out.view_from_object = ndr::view_from_object(scene, object, t);
-    const std::size_t count = static_cast<std::size_t>(object.mesh.vertices.cols());
+    compute_drawn_mesh(scene, object, t, out.drawn);
+    const WireMesh& mesh = *out.drawn.mesh;
+    const std::size_t count = static_cast<std::size_t>(mesh.vertices.cols());
     if (count > out.vertices.capacity()) {  // a fresh block: huge pages before resize zeroes it
       std::vector<PixelVertex>().swap(out.vertices);
       out.vertices.reserve(count);
@@ -29,10 +31,12 @@ void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain,
     }
     out.vertices.resize(count);
     // Each vertex is written by the thread projecting its block.
-    project_vertex_blocks(chain, out.view_from_object, object.mesh.vertices, threads,
+    const std::vector<float>& fade = out.drawn.fade;
+    project_vertex_blocks(chain, out.drawn.view_from_mesh, mesh.vertices, threads,
                           [&](std::size_t, Eigen::Index j, const std::optional<ProjectedPoint>& p) {
                             PixelVertex& v = out.vertices[static_cast<std::size_t>(j)];
-                            v.visible = p.has_value();
+                            v.visible = p.has_value() &&
+                                        (fade.empty() || fade[static_cast<std::size_t>(j)] > 0);
                             if (p) v.point = to_pixels(framing, *p);
                           });
   }
@@ -43,16 +47,21 @@ void FrameGeometry::face(const Scene& scene, const ProjectionChain& chain, const
                          std::vector<double>& view, std::vector<ProjectedPoint>& image,
                          std::vector<PixelPoint>& out) const {
   out.clear();
-  const WireMesh& mesh = scene.objects[object].mesh;
+  (void)scene;
+  const WireMesh& mesh = this->mesh(object);
   const auto corners = mesh.faces[face];
   const auto& vertices = objects_[object].vertices;
   const bool all_visible = std::all_of(corners.begin(), corners.end(),
                                        [&](std::uint32_t v) { return vertices[v].visible; });
+  if (chain.stereographic()) {
+    if (all_visible) curved_face(chain, framing, object, face, scratch, out);
+    return;
+  }
   if (all_visible) {
     for (const std::uint32_t v : corners) out.push_back(vertices[v].point);
     return;
   }
-  const AffineMap& map = objects_[object].view_from_object;
+  const AffineMap& map = objects_[object].drawn.view_from_mesh;
   const Eigen::Index n = mesh.vertices.rows();
   view.resize(corners.size() * static_cast<std::size_t>(n));
   for (std::size_t i = 0; i < corners.size(); ++i) {
@@ -63,12 +72,35 @@ void FrameGeometry::face(const Scene& scene, const ProjectionChain& chain, const
   for (const ProjectedPoint& p : image) out.push_back(to_pixels(framing, p));
 }
 
+void FrameGeometry::curved_face(const ProjectionChain& chain, const Framing& framing, int object,
+                                std::size_t face, std::vector<double>& scratch,
+                                std::vector<PixelPoint>& out) const {
+  const WireMesh& mesh = this->mesh(object);
+  const auto corners = mesh.faces[face];
+  const AffineMap& map = objects_[object].drawn.view_from_mesh;
+  const std::size_t k = corners.size();
+  for (std::size_t i = 0; i < k; ++i) {
+    const Eigen::VectorXd a = map.linear * mesh.vertices.col(corners[i]) + map.offset;
+    const Eigen::VectorXd b = map.linear * mesh.vertices.col(corners[(i + 1) % k]) + map.offset;
+    face_pieces_.clear();
+    arc_pieces(chain, framing, a, b, ArcOptions{}, scratch, face_pieces_);
+    // A side with a gap (near the stereographic pole) leaves no closed boundary.
+    for (std::size_t p = 1; p < face_pieces_.size(); ++p)
+      if (face_pieces_[p].a.x != face_pieces_[p - 1].b.x ||
+          face_pieces_[p].a.y != face_pieces_[p - 1].b.y) {
+        out.clear();
+        return;
+      }
+    for (const PixelSegment& piece : face_pieces_) out.push_back(piece.a);
+  }
+}
+
 std::optional<PixelSegment> FrameGeometry::clip_edge(const WireMesh& mesh,
                                                      const ProjectionChain& chain,
                                                      const Framing& framing, int object,
                                                      std::uint32_t a, std::uint32_t b,
                                                      std::vector<double>& scratch) const {
-  const AffineMap& map = objects_[object].view_from_object;
+  const AffineMap& map = objects_[object].drawn.view_from_mesh;
   const Eigen::Index n = mesh.vertices.rows();
   scratch.resize(4 * static_cast<std::size_t>(n));
   Eigen::Map<Eigen::VectorXd> va(scratch.data(), n), vb(scratch.data() + n, n);

@@ -46,6 +46,36 @@ std::vector<int> framing_sample_frames(const Scene& scene, const FramingOptions&
   return out;
 }
 
+namespace {
+
+// The most edges whose arc midpoints a stereographic fit adds (n doubles each).
+constexpr Eigen::Index kMaxFittedMidpoints = 1 << 22;
+
+// Per object, the points the fit takes besides its vertices, in its own frame: the Schlegel
+// object's facet vertices (instead of all its vertices), and under a stereographic camera the
+// midpoints of the edges, whose radial images are the middles of the arcs (arc_curve.h).
+std::vector<Eigen::MatrixXd> fitted_points(const Scene& scene, const ProjectionChain& chain) {
+  std::vector<Eigen::MatrixXd> out(scene.objects.size());
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const WireMesh& mesh = scene.objects[o].mesh;
+    if (scene.camera.schlegel && scene.camera.schlegel->object == static_cast<int>(o)) {
+      const auto& facet = scene.camera.schlegel->facet_vertices;
+      out[o].resize(mesh.vertices.rows(), static_cast<Eigen::Index>(facet.size()));
+      for (std::size_t i = 0; i < facet.size(); ++i)
+        out[o].col(static_cast<Eigen::Index>(i)) = mesh.vertices.col(facet[i]);
+    } else if (chain.stereographic() &&
+               static_cast<Eigen::Index>(mesh.edges.size()) <= kMaxFittedMidpoints) {
+      out[o].resize(mesh.vertices.rows(), static_cast<Eigen::Index>(mesh.edges.size()));
+      for (std::size_t e = 0; e < mesh.edges.size(); ++e)
+        out[o].col(static_cast<Eigen::Index>(e)) =
+            0.5 * (mesh.vertices.col(mesh.edges[e][0]) + mesh.vertices.col(mesh.edges[e][1]));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 Framing fit_framing(const Scene& scene, const ProjectionChain& chain,
                     const FramingOptions& options) {
   Framing framing;
@@ -68,17 +98,24 @@ Framing fit_framing(const Scene& scene, const ProjectionChain& chain,
   // are those of the one loop over every vertex, to the bit (and whatever the threads).
   Bounds all;
   std::vector<Bounds> blocks;
+  const std::vector<Eigen::MatrixXd> extra = fitted_points(scene, chain);
   for (int frame : framing_sample_frames(scene, options)) {
-    for (const SceneObject& object : scene.objects) {
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+      const SceneObject& object = scene.objects[o];
       const AffineMap map = view_from_object(scene, object, frame);
-      blocks.assign(projection_blocks(object.mesh.vertices.cols()), Bounds{});
-      project_vertex_blocks(
-          chain, map, object.mesh.vertices, options.threads,
-          [&](std::size_t b, Eigen::Index, const std::optional<ProjectedPoint>& p) {
-            if (!p) return;  // behind an eye: it has no place in the picture to fit
-            blocks[b].add(p->image, p->image, p->depth, p->depth);
-          });
-      for (const Bounds& b : blocks) all.add(b.lo, b.hi, b.depth_lo, b.depth_hi);
+      const bool schlegel = scene.camera.schlegel && scene.camera.schlegel->object == int(o);
+      for (const Eigen::MatrixXd* points :
+           {schlegel ? &extra[o] : &object.mesh.vertices, schlegel ? nullptr : &extra[o]}) {
+        if (!points || points->cols() == 0) continue;
+        blocks.assign(projection_blocks(points->cols()), Bounds{});
+        project_vertex_blocks(
+            chain, map, *points, options.threads,
+            [&](std::size_t b, Eigen::Index, const std::optional<ProjectedPoint>& p) {
+              if (!p) return;  // behind an eye: it has no place in the picture to fit
+              blocks[b].add(p->image, p->image, p->depth, p->depth);
+            });
+        for (const Bounds& b : blocks) all.add(b.lo, b.hi, b.depth_lo, b.depth_hi);
+      }
     }
   }
   const Eigen::Vector2d lo = all.lo, hi = all.hi;

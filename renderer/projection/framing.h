@@ -13,6 +13,11 @@
 //
 // Framing also holds the animation's depth range [depth_near, depth_far] of the visible vertices,
 // so depth cueing is the same from frame to frame too.
+//
+// The views beyond the paper: a Schlegel view (scene.h, SchlegelView) fits its object's chosen
+// facet alone, the diagram's outer boundary; a stereographic camera fits each edge's arc middle
+// as well as its ends (arc_curve.h), since arcs bulge beyond their ends. A sliced object is
+// fitted whole, so its section moves within a still frame.
 
 #include <ndrender/projection/projection_chain.h>
 #include <ndrender/scene/scene.h>

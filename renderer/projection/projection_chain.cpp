@@ -15,7 +15,11 @@ constexpr double kNearFraction = 1e-2;
 constexpr double kMinNear = 1e-9;
 }  // namespace
 
-ProjectionChain::ProjectionChain(const Camera& camera, int dim) : kind_(camera.kind), dim_(dim) {
+ProjectionChain::ProjectionChain(const Camera& camera, int dim)
+    : kind_(camera.kind),
+      perspective_(camera.kind != ProjectionKind::kOrthographic),
+      stereographic_(camera.kind == ProjectionKind::kStereographic),
+      dim_(dim) {
   if (dim < 2)
     throw InputError("projection: the dimension must be at least 2, got " + std::to_string(dim));
   const auto needed = static_cast<std::size_t>(dim - 2);
@@ -31,6 +35,17 @@ ProjectionChain::ProjectionChain(const Camera& camera, int dim) : kind_(camera.k
     steps_.push_back({step.focal_length, step.eye_distance,
                       std::max(kNearFraction * std::abs(step.eye_distance), kMinNear)});
   }
+  // The stereographic step: the eye on the unit sphere's pole −e_n, focal length 1.
+  if (stereographic_ && !steps_.empty()) steps_[0] = {1.0, 1.0, kNearFraction};
+}
+
+bool ProjectionChain::onto_sphere(double* y) const {
+  double r2 = 0;
+  for (int k = 0; k < dim_; ++k) r2 += y[k] * y[k];
+  if (!(r2 > 0) || !std::isfinite(r2)) return false;  // the centre has no direction
+  const double inv = 1 / std::sqrt(r2);
+  for (int k = 0; k < dim_; ++k) y[k] *= inv;
+  return true;
 }
 
 std::optional<ProjectedPoint> ProjectionChain::project(
@@ -44,16 +59,17 @@ std::optional<ProjectedPoint> ProjectionChain::project(
 // for the y_i with eye-space distance w = y_i + d_i.
 void ProjectionChain::divide(std::size_t s, double* y, double w) const {
   const Step& step = steps_[s];
-  double scale = step.focal_length;                       // orthographic: y'_k = f·y_k
-  if (kind_ == ProjectionKind::kPerspective) scale /= w;  // eq. 15: y'_k = f·y_k / (y_i + d)
+  double scale = step.focal_length;  // orthographic: y'_k = f·y_k
+  if (perspective_) scale /= w;      // eq. 15: y'_k = f·y_k / (y_i + d)
   for (int k = 0; k < removed_axis(s); ++k) y[k] *= scale;
 }
 
 std::optional<double> ProjectionChain::project_steps(std::span<double> y, std::size_t count) const {
   double depth = 0;
+  if (stereographic_ && count > 0 && !onto_sphere(y.data())) return std::nullopt;
   for (std::size_t s = 0; s < count; ++s) {
     const double w = y[removed_axis(s)] + steps_[s].eye_distance;  // distance from the eye
-    if (kind_ == ProjectionKind::kPerspective && w <= steps_[s].near)
+    if (perspective_ && w <= steps_[s].near)
       return std::nullopt;  // behind (or at) the eye: no image
     divide(s, y.data(), w);
     depth += w;
@@ -73,7 +89,24 @@ void ProjectionChain::project_columns(const Eigen::Ref<const Eigen::MatrixXd>& b
   double* const behind = rows.col(dim_ + 2).data();
   std::fill_n(depth, m, 0.0);
   std::fill_n(behind, m, 0.0);
-  const bool perspective = kind_ == ProjectionKind::kPerspective;
+  const bool perspective = perspective_;
+  if (stereographic_ && !steps_.empty()) {  // onto the unit sphere first, as onto_sphere()
+    double* const r2 = scale;
+    std::fill_n(r2, m, 0.0);
+    for (int k = 0; k < dim_; ++k) {
+      const double* const y_k = rows.col(k).data();
+      for (Eigen::Index j = 0; j < m; ++j) r2[j] += y_k[j] * y_k[j];
+    }
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const bool ok = r2[j] > 0 && std::isfinite(r2[j]);
+      behind[j] += ok ? 0.0 : 1.0;
+      r2[j] = ok ? 1 / std::sqrt(r2[j]) : 0.0;
+    }
+    for (int k = 0; k < dim_; ++k) {
+      double* const y_k = rows.col(k).data();
+      for (Eigen::Index j = 0; j < m; ++j) y_k[j] *= r2[j];
+    }
+  }
   for (std::size_t s = 0; s < steps_.size(); ++s) {
     const Step& step = steps_[s];
     const int i = removed_axis(s);
@@ -128,13 +161,15 @@ std::optional<ProjectedSegment> ProjectionChain::project_segment(std::span<const
   double* pb = scratch.data() + dim_;
   std::copy(a.begin(), a.end(), pa);
   std::copy(b.begin(), b.end(), pb);
+  if (stereographic_ && !steps_.empty() && (!onto_sphere(pa) || !onto_sphere(pb)))
+    return std::nullopt;
   ProjectedSegment out;
   for (std::size_t s = 0; s < steps_.size(); ++s) {
     const Step& step = steps_[s];
     const int last = removed_axis(s);
     double wa = pa[last] + step.eye_distance;
     double wb = pb[last] + step.eye_distance;
-    if (kind_ == ProjectionKind::kPerspective) {
+    if (perspective_) {
       if (wa <= step.near && wb <= step.near) return std::nullopt;  // wholly behind this eye
       // Clip in this step's space, where the segment is still straight: move the end that is
       // behind the eye to the point of the segment at w = near (linear in the parameter).
@@ -177,13 +212,14 @@ void ProjectionChain::project_polygon(std::span<const double> corners, std::size
   for (std::size_t c = 0; c < count; ++c) {
     std::copy_n(corners.data() + c * dim_, dim_, from + c * stride);
     from[c * stride + dim_] = 0;
+    if (stereographic_ && !steps_.empty() && !onto_sphere(from + c * stride)) return;
   }
   std::size_t n = count;
   for (std::size_t s = 0; s < steps_.size() && n > 0; ++s) {
     const Step& step = steps_[s];
     const int last = removed_axis(s);
     const auto w = [&](const double* p) { return p[last] + step.eye_distance; };
-    if (kind_ == ProjectionKind::kPerspective) {
+    if (perspective_) {
       // Sutherland–Hodgman: keep the corners with w > near, and add the crossing of every side
       // that passes the plane, at w = near exactly.
       std::size_t m = 0;

@@ -14,6 +14,16 @@
 // Depth: the coordinates the projection removed. depth = Σ_i w_i = Σ_i (y_i + d_i), each w_i in
 // the space its step removes it from. For n = 3 this is the usual camera-space Z; larger means
 // farther along the removed axes. Depth cueing and the EXR Z channel use it.
+//
+// Stereographic (ProjectionKind::kStereographic, maths notes §10): the first step takes the point
+// radially onto the unit sphere Sⁿ⁻¹, x = y/|y|, and projects it from the pole −e_n onto the
+// hyperplane x_n = 0:  x'_k = x_k / (1 + x_n),  k < n. That is the perspective step with the eye
+// on the sphere (d = 1) and f = 1, so it shares the perspective step's code, its near plane
+// (w = 1 + x_n ≤ 0.01: the points nearest the pole have no image) and its depth w. The later
+// steps are perspective steps with the camera's focal lengths and eye distances (the camera's
+// values for the first step are not used). The origin has no direction and no image. Straight
+// segments and polygons are taken through the chain as chords between their corners' images on
+// the sphere; the true images of edges, great-circle arcs, are drawn by arc_curve.h.
 
 #include <ndrender/scene/scene.h>
 
@@ -47,6 +57,7 @@ class ProjectionChain {
   ProjectionChain(const Camera& camera, int dim);
 
   int dim() const { return dim_; }
+  bool stereographic() const { return stereographic_; }
   int step_count() const { return static_cast<int>(steps_.size()); }
   ProjectionKind kind() const { return kind_; }
   // near_i of step s (s = 0 removes y_n): the eye-space distance at which points count as behind.
@@ -98,6 +109,8 @@ class ProjectionChain {
     double eye_distance;
     double near;
   };
+  // Stereographic: y (dim_ values) scaled onto the unit sphere; false for the origin.
+  bool onto_sphere(double* y) const;
   // The index of y_i, the coordinate step s removes (step 0 removes y_n).
   int removed_axis(std::size_t s) const { return dim_ - 1 - static_cast<int>(s); }
   // Eq. 15 of step s on y[0 … i−1], given the eye-space distance w = y_i + d_i of the point.
@@ -107,6 +120,8 @@ class ProjectionChain {
   std::optional<double> project_steps(std::span<double> y, std::size_t count) const;
 
   ProjectionKind kind_;
+  bool perspective_;    // every step divides (perspective and stereographic)
+  bool stereographic_;  // the first step starts on the unit sphere
   int dim_;
   std::vector<Step> steps_;  // steps_[0] removes y_n, the last removes y_3
 };

@@ -1,4 +1,5 @@
 #include <ndrender/core/error.h>
+#include <ndrender/projection/arc_curve.h>
 #include <ndrender/raster/depth_cue.h>
 #include <ndrender/raster/draw_list.h>
 
@@ -46,13 +47,13 @@ DrawItems::DrawItems(const Scene& scene, const FramingOptions& framing_options, 
     }
     profiles_.push_back(std::move(p));
     item_offsets_.push_back(static_cast<std::uint32_t>(items));
-    items += object.mesh.edges.size() + static_cast<std::uint64_t>(object.mesh.vertices.cols());
+    capacity_.push_back(drawn_capacity(object));
+    items += capacity_.back().edges + static_cast<std::uint64_t>(capacity_.back().vertices);
   }
   drawable_first_.push_back(0);
-  for (const SceneObject& object : scene.objects) {
-    drawable_first_.push_back(
-        drawable_first_.back() + object.mesh.edges.size() +
-        (object.draws_dots() ? static_cast<std::size_t>(object.mesh.vertices.cols()) : 0));
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    drawable_first_.push_back(drawable_first_.back() + capacity_[o].edges +
+                              (scene.objects[o].draws_dots() ? capacity_[o].vertices : 0));
   }
   if (items > std::numeric_limits<std::uint32_t>::max()) {
     throw InputError(
@@ -75,6 +76,7 @@ Rgba DrawItems::background() const {
 void DrawItems::build(int frame, DrawList& list, DrawOrder order, int threads) const {
   list.items = this;
   list.geometry.compute(scene_, chain_, framing_, frame, threads);  // times are in frames
+  collect_curves(list);
   collect_faces(list);
   collect_draw_order(list, order == DrawOrder::kDepth || !order_free_ || !list.faces.empty());
   collect_trail_dots(frame, list);
@@ -87,15 +89,16 @@ void DrawItems::collect_faces(DrawList& list) const {
   std::uint32_t order = 0;
   for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
     const SceneObject& object = scene_.objects[o];
-    const std::size_t count = object.mesh.faces.size();
-    if (!object.draws_faces()) continue;
+    const std::size_t count = list.geometry.mesh(o).faces.size();
+    if (!(object.style.face_opacity > 0) || count == 0) continue;
+    const bool own_colors = !object.face_colors.empty() && !list.geometry.sectioned(o);
     ObjectStyle style = object.style;
     style.opacity =
         std::clamp(style.opacity, 0.0f, 1.0f) * std::clamp(style.face_opacity, 0.0f, 1.0f);
     Rgba near_color = depth_cued_color(style.face_color, style, 0.0f);
     Rgba far_color = depth_cued_color(style.face_color, style, 1.0f);
     for (std::size_t f = 0; f < count; ++f, ++order) {
-      if (!object.face_colors.empty()) {
+      if (own_colors) {
         near_color = depth_cued_color(object.face_colors[f], style, 0.0f);
         far_color = depth_cued_color(object.face_colors[f], style, 1.0f);
       }
@@ -110,6 +113,30 @@ void DrawItems::collect_faces(DrawList& list) const {
   }
 }
 
+void DrawItems::collect_curves(DrawList& list) const {
+  list.curves.clear();
+  if (!chain_.stereographic()) return;
+  const FrameGeometry& geometry = list.geometry;
+  Eigen::VectorXd a(scene_.dim), b(scene_.dim);
+  for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
+    const WireMesh& mesh = geometry.mesh(o);
+    const AffineMap& map = geometry.view_from_object(o);
+    for (std::size_t e = 0; e < mesh.edges.size(); ++e) {
+      a.noalias() = map.linear * mesh.vertices.col(mesh.edges[e][0]) + map.offset;
+      b.noalias() = map.linear * mesh.vertices.col(mesh.edges[e][1]) + map.offset;
+      list.curve_scratch.clear();
+      arc_pieces(chain_, framing_, a, b, ArcOptions{}, list.scratch, list.curve_scratch);
+      for (const PixelSegment& piece : list.curve_scratch)
+        list.curves.push_back(
+            {piece, static_cast<std::uint32_t>(o), static_cast<std::uint32_t>(e)});
+    }
+  }
+  if (item_offsets_.back() + list.curves.size() > std::numeric_limits<std::uint32_t>::max())
+    throw InputError("scene '" + scene_.name + "': " + std::to_string(list.curves.size()) +
+                     " pieces of curve are more than one frame can draw (the limit is 2^32 − 1 "
+                     "items)");
+}
+
 void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
   auto& order = list.draw_order;
   order.clear();
@@ -121,7 +148,8 @@ void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
   for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
     const SceneObject& object = scene_.objects[o];
     const std::uint32_t first = item_offsets_[o];
-    for (std::size_t e = 0; e < object.mesh.edges.size(); ++e) {
+    const std::size_t edges = chain_.stereographic() ? 0 : geometry.mesh(o).edges.size();
+    for (std::size_t e = 0; e < edges; ++e) {
       if (const auto s = geometry.edge(scene_, chain_, framing_, o, e, list.scratch)) {
         order.emplace_back(static_cast<float>(0.5 * (s->a.depth + s->b.depth)),
                            first + static_cast<std::uint32_t>(e));
@@ -129,7 +157,7 @@ void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
     }
     if (object.draws_dots()) {
       const auto vertices = geometry.vertices(o);
-      const auto vertex_first = first + static_cast<std::uint32_t>(object.mesh.edges.size());
+      const auto vertex_first = first + static_cast<std::uint32_t>(capacity_[o].edges);
       for (std::size_t v = 0; v < vertices.size(); ++v) {
         if (vertices[v].visible) {
           order.emplace_back(static_cast<float>(vertices[v].point.depth),
@@ -137,6 +165,11 @@ void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
         }
       }
     }
+  }
+  for (std::size_t c = 0; c < list.curves.size(); ++c) {
+    const PixelSegment& piece = list.curves[c].segment;
+    order.emplace_back(static_cast<float>(0.5 * (piece.a.depth + piece.b.depth)),
+                       item_offsets_.back() + static_cast<std::uint32_t>(c));
   }
   // Far to near; equal depths in scene order, so the order is a function of the frame alone.
   std::sort(order.begin(), order.end(), [](const auto& p, const auto& q) {
@@ -159,9 +192,24 @@ void DrawItems::collect_trail_dots(int frame, DrawList& list) const {
   }
 }
 
+std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::curve_stroke(
+    std::size_t piece, const DrawList& list, const CoverageProfile*& profile) const {
+  const CurvePiece& c = list.curves[piece];
+  const SceneObject& object = scene_.objects[c.object];
+  const ObjectStyle& style = object.style;
+  profile = &profiles_[c.object].edge;
+  const bool own = !object.edge_colors.empty() && !list.geometry.sectioned(int(c.object));
+  const LinearRgb& color = own ? object.edge_colors[c.edge] : style.edge_color;
+  const PixelSegment& s = c.segment;
+  return std::pair{
+      stroke_end(s.a, depth_cued_color(color, style, framing_.depth_fraction(s.a.depth))),
+      stroke_end(s.b, depth_cued_color(color, style, framing_.depth_fraction(s.b.depth)))};
+}
+
 std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
     std::uint32_t item, const DrawList& list, std::vector<double>& scratch,
     const CoverageProfile*& profile) const {
+  if (item >= item_offsets_.back()) return curve_stroke(item - item_offsets_.back(), list, profile);
   // The object owning the item: the last offset ≤ item (few objects, so a short search).
   const int o =
       static_cast<int>(std::upper_bound(item_offsets_.begin(), item_offsets_.end(), item) -
@@ -170,27 +218,34 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
   const SceneObject& object = scene_.objects[o];
   const ObjectStyle& style = object.style;
   const std::size_t local = item - item_offsets_[o];
-  if (local < object.mesh.edges.size()) {
+  const bool own_colors = !list.geometry.sectioned(o);
+  if (local < capacity_[o].edges) {
+    // Beyond this frame's section, or drawn as curves: nothing.
+    if (local >= list.geometry.mesh(o).edges.size() || chain_.stereographic()) return std::nullopt;
     const auto s = list.geometry.edge(scene_, chain_, framing_, o, local, scratch);
     if (!s) return std::nullopt;
     profile = &profiles_[o].edge;
     const LinearRgb& color =
-        object.edge_colors.empty() ? style.edge_color : object.edge_colors[local];
+        object.edge_colors.empty() || !own_colors ? style.edge_color : object.edge_colors[local];
     return std::pair{
         stroke_end(s->a, depth_cued_color(color, style, framing_.depth_fraction(s->a.depth))),
         stroke_end(s->b, depth_cued_color(color, style, framing_.depth_fraction(s->b.depth)))};
   }
-  const std::size_t v = local - object.mesh.edges.size();
-  const PixelVertex& vertex = list.geometry.vertices(o)[v];
-  if (!vertex.visible) return std::nullopt;
-  const PixelPoint& p = vertex.point;
+  const std::size_t v = local - capacity_[o].edges;
+  const auto vertices = list.geometry.vertices(o);
+  if (v >= vertices.size() || !vertices[v].visible) return std::nullopt;
+  const PixelPoint& p = vertices[v].point;
   const ObjectProfiles& profiles = profiles_[o];
-  profile = profiles.vertex_size_of.empty() ? &profiles.vertex
-                                            : &profiles.vertex_sizes[profiles.vertex_size_of[v]];
+  profile = profiles.vertex_size_of.empty() || !own_colors
+                ? &profiles.vertex
+                : &profiles.vertex_sizes[profiles.vertex_size_of[v]];
   const LinearRgb& color =
-      object.vertex_colors.empty() ? style.vertex_color : object.vertex_colors[v];
-  const StrokeEnd dot =
-      stroke_end(p, depth_cued_color(color, style, framing_.depth_fraction(p.depth)));
+      object.vertex_colors.empty() || !own_colors ? style.vertex_color : object.vertex_colors[v];
+  StrokeEnd dot = stroke_end(p, depth_cued_color(color, style, framing_.depth_fraction(p.depth)));
+  if (const auto fade = list.geometry.fade(o); !fade.empty()) {  // a sliced point set's slab
+    const float k = fade[v];
+    dot.color = {dot.color.r * k, dot.color.g * k, dot.color.b * k, dot.color.a * k};
+  }
   return std::pair{dot, dot};
 }
 

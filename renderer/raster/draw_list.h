@@ -28,6 +28,15 @@
 // Items are projected when they are read (stroke()): only the vertices are stored, so a 20-cube's
 // ten million edges cost nothing per frame beyond the mesh itself (frame_geometry.h). Items with
 // nothing in front of the eyes are left out of the drawing.
+//
+// The views beyond the paper:
+//  - A sliced object draws its section (projection/drawn_mesh.h), whose size changes from frame
+//    to frame: its items are numbered up to the most it can have (drawn_capacity), and the ones
+//    beyond this frame's section are left out like items behind an eye. A section is drawn in
+//    the style's colours; a sliced point set's dots fade by their distance from the hyperplane.
+//  - Under a stereographic camera every edge is a curve (projection/arc_curve.h): the frame's
+//    pieces of curve are items of their own after every object's items (`curves`), each a short
+//    stroke in its edge's colour, sorted by depth with the rest; the edges themselves are left out.
 
 #include <ndrender/projection/frame_geometry.h>
 #include <ndrender/projection/framing.h>
@@ -55,6 +64,13 @@ struct TrailDot {
   const CoverageProfile* profile = nullptr;
 };
 
+// One piece of an edge's curve (stereographic camera).
+struct CurvePiece {
+  PixelSegment segment;
+  std::uint32_t object = 0;
+  std::uint32_t edge = 0;  // in the object's drawn mesh
+};
+
 // One frame's draw list; its storage is reused from frame to frame (one per worker thread).
 struct DrawList {
   const DrawItems* items = nullptr;  // the DrawItems that built it
@@ -64,6 +80,8 @@ struct DrawList {
   // Every drawable item in scene order (dealt out, see above) instead of draw_order.
   bool scene_order = false;
   std::vector<TrailDot> trail_dots;  // oldest first
+  std::vector<CurvePiece> curves;    // the items after every object's (stereographic camera)
+  std::vector<PixelSegment> curve_scratch;
   // Faces ready to fill, with their sides and tie-break order ((object, face) in scene order).
   std::vector<PreparedFace> faces;
   std::vector<std::uint32_t> face_order;
@@ -108,7 +126,7 @@ class DrawItems {
   const Framing& framing() const { return framing_; }
   // The scene's background, premultiplied.
   Rgba background() const;
-  // Every drawable item: the length of the draw list in scene order.
+  // Every drawable item: the length of the draw list in scene order (before the frame's curves).
   std::size_t drawable_count() const { return drawable_first_.back(); }
 
   // One frame's list. `threads`: for projecting the vertices (the same points for any count).
@@ -122,6 +140,8 @@ class DrawItems {
   // DrawList's accessors (draw_list.h).
   std::uint32_t item(const DrawList& list, std::size_t pos) const {
     if (!list.scene_order) return list.draw_order[pos].second;
+    if (pos >= drawable_count())  // a piece of curve
+      return item_offsets_.back() + static_cast<std::uint32_t>(pos - drawable_count());
     pos = dealt_position(pos);
     // The object: the last whose first drawable position is ≤ pos (few objects).
     const std::size_t o = static_cast<std::size_t>(
@@ -146,6 +166,9 @@ class DrawItems {
   };
 
   void collect_faces(DrawList& list) const;
+  void collect_curves(DrawList& list) const;
+  std::optional<std::pair<StrokeEnd, StrokeEnd>> curve_stroke(
+      std::size_t piece, const DrawList& list, const CoverageProfile*& profile) const;
   // draw_order: every visible item, sorted far to near unless `sort` is false (scene order).
   void collect_draw_order(DrawList& list, bool sort) const;
   void collect_trail_dots(int frame, DrawList& list) const;
@@ -156,8 +179,10 @@ class DrawItems {
   TrailPaths trails_;
   bool order_free_ = false;
   std::vector<ObjectProfiles> profiles_;
-  // The first draw item of each object (items: edges, then vertices), and their count last.
+  // The first draw item of each object (items: edges, then vertices, as many as it can draw:
+  // drawn_capacity), and their count last, which is the first piece of curve.
   std::vector<std::uint32_t> item_offsets_;
+  std::vector<DrawnCapacity> capacity_;
   // The first position of each object's items in the draw list in scene order (its edges, then
   // its vertices if it draws dots), and the list's length last.
   std::vector<std::size_t> drawable_first_;
@@ -173,7 +198,7 @@ class DrawItems {
 };
 
 inline std::size_t DrawList::size() const {
-  return scene_order ? items->drawable_count() : draw_order.size();
+  return scene_order ? items->drawable_count() + curves.size() : draw_order.size();
 }
 inline std::uint32_t DrawList::item(std::size_t pos) const { return items->item(*this, pos); }
 inline std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawList::stroke(

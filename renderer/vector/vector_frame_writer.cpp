@@ -227,7 +227,7 @@ std::vector<VectorFace> vector_faces(const DrawItems& items, DrawList& list) {
     ObjectStyle style = object.style;
     style.opacity =
         std::clamp(style.opacity, 0.0f, 1.0f) * std::clamp(style.face_opacity, 0.0f, 1.0f);
-    for (std::size_t f = 0; f < object.mesh.faces.size(); ++f) {
+    for (std::size_t f = 0; f < list.geometry.mesh(o).faces.size(); ++f) {
       list.geometry.face(scene, items.chain(), framing, o, f, list.polygon_scratch,
                          list.polygon_view, list.polygon_image, list.polygon);
       if (list.polygon.size() < 3) continue;
@@ -244,7 +244,9 @@ std::vector<VectorFace> vector_faces(const DrawItems& items, DrawList& list) {
       face.path.polygon = clip_polygon(list.polygon, -grow, -grow, scene.image.width + grow,
                                        scene.image.height + grow);
       if (face.path.polygon.size() < 3) continue;
-      const LinearRgb& base = object.face_colors.empty() ? style.face_color : object.face_colors[f];
+      const LinearRgb& base = object.face_colors.empty() || list.geometry.sectioned(o)
+                                  ? style.face_color
+                                  : object.face_colors[f];
       const Rgba c = depth_cued_color(base, style, framing.depth_fraction(depth));
       if (!(c.a > 0.0f)) continue;
       face.path.r = to_byte(srgb_encode(c.r / c.a));
