@@ -10,12 +10,16 @@
 // pov:  one POV-Ray scene per frame, DIR/frame_0000.pov …, whose camera performs ndrender's last
 //       projection step and framing (export/pov_exporter.h); --render runs povray on them, in
 //       parallel, into DIR/frame_0000.png …. Default DIR: out/<scene name>/pov.
+// `ndrender export off SCENE -o FILE.off [--frame N] [--object NAME]`
+// off:  one object's posed (and sliced) geometry at one frame, in world coordinates, as n-D OFF
+//       (export/off_export.h); --object is needed when the scene has several objects.
 #include <ndrender/cli/commands.h>
 #include <ndrender/cli/number_option.h>
 #include <ndrender/cli/scene_warnings.h>
 #include <ndrender/core/error.h>
 #include <ndrender/export/gltf_exporter.h>
 #include <ndrender/export/gltf_writer.h>
+#include <ndrender/export/off_export.h>
 #include <ndrender/export/pov_exporter.h>
 #include <ndrender/output/frame_files.h>
 #include <ndrender/output/frame_selection.h>
@@ -53,6 +57,48 @@ struct PovCommandOptions {
   int width = 0;  // 0: the scene's
   int height = 0;
 };
+
+struct OffCommandOptions {
+  std::string scene;
+  std::string output;
+  int frame = 0;
+  std::string object;
+};
+
+// The object named `name`, or the only one.
+int off_object(const Scene& scene, const std::string& name) {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (!name.empty() && scene.objects[i].name == name) return static_cast<int>(i);
+    names.push_back("'" + printable(scene.objects[i].name) + "'");
+  }
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  if (name.empty() && scene.objects.size() == 1) return 0;
+  if (name.empty())
+    throw InputError("export off: the scene has " + std::to_string(scene.objects.size()) +
+                     " objects; expected --object with one of " + list);
+  throw InputError("--object: no object is named '" + printable(name) + "'; expected one of " +
+                   list);
+}
+
+int run_off(const OffCommandOptions& o) {
+  const Scene scene = load_scene(o.scene);
+  print_scene_warnings(scene);
+  if (o.frame >= scene.animation.frame_count)
+    throw InputError("--frame: " + std::to_string(o.frame) +
+                     " is beyond the animation; expected "
+                     "a frame 0 … " +
+                     std::to_string(scene.animation.frame_count - 1));
+  const int object = off_object(scene, o.object);
+  const WireMesh mesh = posed_geometry(scene, object, o.frame);
+  export_off(scene, object, o.frame, o.output);
+  std::printf("wrote %s: object '%s' at frame %d, %lld vertices, %zu edges, %zu faces in %d-D\n",
+              o.output.c_str(), printable(scene.objects[object].name).c_str(), o.frame,
+              static_cast<long long>(mesh.vertices.cols()), mesh.edges.size(), mesh.faces.size(),
+              scene.dim);
+  return 0;
+}
 
 int run_gltf(const GltfCommandOptions& o) {
   if (o.edge_radius > 0 && o.edges == "lines")
@@ -104,8 +150,20 @@ int run_pov(const PovCommandOptions& o) {
 
 void add_export_command(CLI::App& app, CommandResult& result) {
   CLI::App* cmd = app.add_subcommand(
-      "export", "Export the animation for other tools: glTF (three.js, Blender) or POV-Ray");
+      "export",
+      "Export the animation for other tools: glTF (three.js, Blender), POV-Ray, or one frame's "
+      "geometry as OFF");
   cmd->require_subcommand(1);
+
+  auto f = std::make_shared<OffCommandOptions>();
+  CLI::App* off = cmd->add_subcommand(
+      "off", "One object's posed (and sliced) geometry at one frame as n-D OFF");
+  off->add_option("scene", f->scene, "Scene file (JSON)")->required();
+  off->add_option("-o,--output", f->output, "Output file (.off)")->required();
+  add_integer_option(*off, "--frame", f->frame, "The frame (default 0)", {0, kMaxFrames - 1})
+      ->default_str("0");
+  off->add_option("--object", f->object, "The object, by name (needed when the scene has several)");
+  off->callback([f, &result] { result.exit_code = run_off(*f); });
 
   auto g = std::make_shared<GltfCommandOptions>();
   CLI::App* gltf = cmd->add_subcommand(

@@ -4,6 +4,7 @@ ndrender_add_layer(export
     face_drawing.cpp
     gltf_exporter.cpp
     gltf_writer.cpp
+    off_export.cpp
     polygon_triangulation.cpp
     pov_camera.cpp
     pov_exporter.cpp
