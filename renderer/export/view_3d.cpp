@@ -1,11 +1,36 @@
+#include <ndrender/core/error.h>
 #include <ndrender/export/view_3d.h>
 #include <ndrender/projection/view_transform.h>
 #include <ndrender/raster/depth_cue.h>
 
 namespace ndr {
+namespace {
+
+// A glTF line mesh keeps its vertices and edges from frame to frame, and both exports draw edges
+// straight: a section that changes from frame to frame and stereographic arcs are not theirs.
+const Scene& exportable(const Scene& scene) {
+  const SourceLocation where{scene.source_path, 0, 0, ""};
+  for (const SceneObject& o : scene.objects)
+    if (o.slice)
+      throw InputError(where, "object '" + printable(o.name) +
+                                  "' is sliced: glTF and POV-Ray exports keep an object's "
+                                  "vertices and edges whole, not a section that changes from "
+                                  "frame to frame; expected a scene without \"slice\" (`ndrender "
+                                  "export off` writes one frame's section)");
+  if (scene.camera.kind == ProjectionKind::kStereographic)
+    throw InputError(where,
+                     "a stereographic camera draws edges as arcs, which glTF and POV-Ray exports "
+                     "(straight lines and cylinders) cannot show; expected a perspective or "
+                     "orthographic camera, or `ndrender render`");
+  return scene;
+}
+
+}  // namespace
 
 View3d::View3d(const Scene& scene)
-    : scene_(scene), chain_(scene.camera, scene.dim), framing_(fit_framing(scene, chain_)) {
+    : scene_(exportable(scene)),
+      chain_(scene.camera, scene.dim),
+      framing_(fit_framing(scene, chain_)) {
   if (chain_.step_count() == 0) {
     last_ = {false, 1.0, 0.0};  // 2-D: the image plane is the view itself
   } else {

@@ -13,6 +13,10 @@
 // A 2-D scene has no step: view3 = (y_1, y_2, 0) and the last step is the identity (orthographic,
 // f = 1). A 3-D scene has only the last step. A vertex behind one of the eyes of steps n … 4 has
 // no 3-D place (nullopt).
+//
+// A Schlegel camera is exported like any other (its eye is the first step's, view_transform.h).
+// A sliced object (its section changes from frame to frame) and a stereographic camera (its edges
+// are arcs) are refused with an InputError.
 
 #include <ndrender/export/pov_camera.h>
 #include <ndrender/projection/framing.h>
