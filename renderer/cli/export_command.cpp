@@ -70,7 +70,7 @@ int off_object(const Scene& scene, const std::string& name) {
   std::vector<std::string> names;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     if (!name.empty() && scene.objects[i].name == name) return static_cast<int>(i);
-    names.push_back("'" + printable(scene.objects[i].name) + "'");
+    names.push_back(std::string(1, '\'') + printable(scene.objects[i].name) + '\'');
   }
   std::string list;
   for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;

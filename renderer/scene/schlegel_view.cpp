@@ -21,7 +21,8 @@ int schlegel_object(const SchlegelDescription& sd, const Scene& scene) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     if (scene.objects[i].name == sd.object->value) return static_cast<int>(i);
   std::vector<std::string> names;
-  for (const SceneObject& o : scene.objects) names.push_back("'" + printable(o.name) + "'");
+  for (const SceneObject& o : scene.objects)
+    names.push_back(std::string(1, '\'') + printable(o.name) + '\'');
   fail(sd.object->where, "no object is named '" + printable(sd.object->value) +
                              "'; expected one of " + join_names(names, ", "));
 }
