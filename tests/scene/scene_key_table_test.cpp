@@ -136,7 +136,10 @@ class Schema {
         {"overlay counter", "overlayCounter"},
         {"overlay axes", "overlayAxes"},
         {"overlay legend", "overlayLegend"},
-        {"overlay color bar", "overlayColorBar"}};
+        {"overlay color bar", "overlayColorBar"},
+        {"slice", "slice"},
+        {"slice key", "sliceKey"},
+        {"schlegel", "schlegel"}};
     if (name == "scene") return root_;
     if (root_.at("properties").contains(name) && name != "objects")
       return root_.at("properties").at(name);
@@ -306,7 +309,10 @@ std::string readme_heading(const SceneKey& key) {
                                                                {"overlay", "Overlay"},
                                                                {"overlay item", "Overlay"},
                                                                {"overlay axes", "Overlay"},
-                                                               {"overlay color bar", "Overlay"}};
+                                                               {"overlay color bar", "Overlay"},
+                                                               {"slice", "Slices"},
+                                                               {"slice key", "Slice keys"},
+                                                               {"schlegel", "Schlegel diagrams"}};
   return kHeadings.at(std::string(key.section));
 }
 

@@ -57,6 +57,9 @@ TEST_F(SceneSchema, ListsExactlyTheParsersKeys) {
   EXPECT_EQ(property_names(def("gaussianKey")), as_set(keys.at("gaussian key")));
   EXPECT_EQ(property_names(def("tour")), as_set(keys.at("tour")));
   EXPECT_EQ(property_names(def("tourTarget")), as_set(keys.at("tour target")));
+  EXPECT_EQ(property_names(def("slice")), as_set(keys.at("slice")));
+  EXPECT_EQ(property_names(def("sliceKey")), as_set(keys.at("slice key")));
+  EXPECT_EQ(property_names(def("schlegel")), as_set(keys.at("schlegel")));
   for (const std::string& type : shape_type_names())
     EXPECT_EQ(property_names(shape_variant(type)), as_set(keys.at("shape " + type))) << type;
   EXPECT_EQ(property_names(schema_.at("properties").at("overlay")), as_set(keys.at("overlay")));
