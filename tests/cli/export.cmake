@@ -36,3 +36,19 @@ add_test(NAME CliExportPovPovrayMissing
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(CliExportPovPovrayMissing PROPERTIES PASS_REGULAR_EXPRESSION
   "^ndrender: error: --render: NDRENDER_POVRAY=/nonexistent/povray is not an executable\n\\[exit 3\\]")
+
+# `ndrender export off`: one frame's posed and sliced geometry; the views glTF and POV-Ray refuse.
+ndrender_add_cli_test(CliExportOffSection PASS "wrote .*slice_24cell\\.off: object 'section' at frame 48, [0-9]+ vertices, [0-9]+ edges, [0-9]+ faces in 4-D\n"
+  ARGS export off scenes/slice_24cell.json --object section --frame 48 -o ${_exp_out}/slice_24cell.off)
+ndrender_add_cli_test(CliExportOffWhole PASS "wrote .*cell24\\.off: object '24-cell' at frame 0, 24 vertices, 96 edges, 96 faces in 4-D\n"
+  ARGS export off scenes/cell24.json -o ${_exp_out}/cell24.off)
+ndrender_add_cli_test(CliExportOffNeedsObject EXIT_CODE 2 PASS "error: export off: the scene has 2 objects; expected --object with one of '24-cell', 'section'\n"
+  ARGS export off scenes/slice_24cell.json -o ${_exp_out}/x.off)
+ndrender_add_cli_test(CliExportOffUnknownObject EXIT_CODE 2 PASS "error: --object: no object is named 'cube'; expected one of '24-cell', 'section'\n"
+  ARGS export off scenes/slice_24cell.json --object cube -o ${_exp_out}/x.off)
+ndrender_add_cli_test(CliExportOffBeyondTheAnimation EXIT_CODE 2 PASS "error: --frame: 96 is beyond the animation; expected a frame 0 … 95\n"
+  ARGS export off scenes/slice_24cell.json --object section --frame 96 -o ${_exp_out}/x.off)
+ndrender_add_cli_test(CliExportGltfRefusesASlice EXIT_CODE 2 PASS "error: .*slice_24cell\\.json: object 'section' is sliced: glTF and POV-Ray exports keep"
+  ARGS export gltf scenes/slice_24cell.json -o ${_exp_out}/slice.glb)
+ndrender_add_cli_test(CliExportPovRefusesStereographic EXIT_CODE 2 PASS "error: .*stereographic_120cell\\.json: a stereographic camera draws edges as arcs"
+  ARGS export pov scenes/stereographic_120cell.json -o ${_exp_out}/stereo_pov)
