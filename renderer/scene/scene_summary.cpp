@@ -39,7 +39,9 @@ std::string summarize_scene(const Scene& scene) {
     s += (i ? "; " : "") + o.name + " (" +
          plural(static_cast<double>(o.mesh.vertices.cols()), "vertex", "vertices") + ", " +
          plural(static_cast<double>(o.mesh.edges.size()), "edge", "edges");
-    if (o.draws_faces())
+    if (o.slice && o.style.face_opacity > 0)
+      s += ", its section's faces drawn";
+    else if (o.draws_faces())
       s += ", " + plural(static_cast<double>(o.mesh.faces.size()), "face", "faces") +
            (o.mesh.cells.empty()
                 ? ""

@@ -8,6 +8,15 @@ ndrender_add_cli_test(CliCheckSummarisesTheDefaultScene EXIT_CODE 0
 ndrender_add_cli_test(CliCheckSummarisesAGaussianScene EXIT_CODE 0
   PASS "paper \\(186 vertices, 195 edges, a Gaussian through 2 keys\\); linear \\("
   ARGS check scenes/gaussians_3d.json)
+ndrender_add_cli_test(CliCheckSummarisesASlice EXIT_CODE 0
+  PASS "section \\(24 vertices, 96 edges, its section's faces drawn, 2 keys, sliced by a hyperplane through 2 keys\\)"
+  ARGS check scenes/slice_24cell.json)
+ndrender_add_cli_test(CliCheckSummarisesASchlegelView EXIT_CODE 0
+  PASS "perspective camera \\(a Schlegel diagram of facet 7 of hypercube\\) fitted to the animation"
+  ARGS check scenes/schlegel_4cube.json)
+ndrender_add_cli_test(CliCheckSummarisesAStereographicCamera EXIT_CODE 0
+  PASS "stereographic camera fitted to the animation"
+  ARGS check scenes/stereographic_120cell.json)
 ndrender_add_cli_test(CliCheckMissingScene EXIT_CODE 2
   PASS "ndrender: error: no/such/scene.json: cannot find the scene file 'no/such/scene.json'; expected an existing file"
   ARGS check no/such/scene.json)
