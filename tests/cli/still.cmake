@@ -37,3 +37,16 @@ ndrender_add_one_line_test(CliStillNotWithVideo EXIT_CODE 2
 ndrender_add_one_line_test(CliPixelScaleTooLarge EXIT_CODE 2
   PASS "^ndrender: error: --pixel-scale is 10240×7680 = 78 643 200 pixels "
   ARGS render ${_scene} --frame 1 -o ${_out}/big.png --pixel-scale 64)
+
+# The geometric views as vector stills: a stereographic camera's arcs as many short SVG paths, a
+# slice's section in a PDF.
+add_test(NAME CliStillStereographicSvg
+  COMMAND sh -c "rm -rf '${_out}/stereo'; \"$0\" render '${PROJECT_SOURCE_DIR}/tests/golden/stereographic_120cell/scene.json' --frame 1 -o '${_out}/stereo/arcs.svg' && grep -c '<path' '${_out}/stereo/arcs.svg'"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(CliStillStereographicSvg PROPERTIES PASS_REGULAR_EXPRESSION
+  "^wrote [^\n]*/stereo/arcs\\.svg \\(frame 1, 240×180 px\\)\n[0-9][0-9][0-9]+\n$")
+add_test(NAME CliStillSlicePdf
+  COMMAND sh -c "rm -rf '${_out}/slice'; \"$0\" render '${PROJECT_SOURCE_DIR}/tests/golden/slice_24cell/scene.json' --frame 1 -o '${_out}/slice/section.pdf' && test -s '${_out}/slice/section.pdf'"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(CliStillSlicePdf PROPERTIES PASS_REGULAR_EXPRESSION
+  "^wrote [^\n]*/slice/section\\.pdf \\(frame 1, 200×150 px\\)\n$")
