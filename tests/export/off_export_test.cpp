@@ -13,9 +13,9 @@ namespace {
 namespace fs = std::filesystem;
 
 Scene scene_from(const std::string& objects) {
-  return build_scene(parse_scene(R"({"dim": 4, "animation": {"frames": 3}, "objects": [)" +
-                                     objects + "]}",
-                                 "off_export_test.json"));
+  return build_scene(
+      parse_scene(R"({"dim": 4, "animation": {"frames": 3}, "objects": [)" + objects + "]}",
+                  "off_export_test.json"));
 }
 
 fs::path out_file(const std::string& name) {
