@@ -458,6 +458,7 @@ TEST(SceneKeyTable, SchemaHasNoOtherCheckedKeys) {
   const std::set<std::pair<std::string, std::string>> kElsewhere = {
       {"key", "frame"},              // any number; the frames increase (pose_path_builder.h)
       {"gaussian key", "frame"},     // the same
+      {"slice key", "frame"},        // the same (slice_builder.cpp)
       {"label", "vertex"},           // 0 … V − 1, the object's vertex count
       {"gaussian key", "cov"},       // positive definite, by its eigenvalues (gaussian_builder.cpp)
       {"shape gaussian", "cov"},     // the same
