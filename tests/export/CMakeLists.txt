@@ -68,6 +68,17 @@ target_link_libraries(gltf_expect PRIVATE ndrender_with_imageio ndrender_warning
 file(GLOB NDRENDER_EXPORT_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.json
      ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.json)
 list(FILTER NDRENDER_EXPORT_SCENES EXCLUDE REGEX "schema\\.json$")
+# A sliced object or a stereographic camera is refused by glTF export (tests/cli/export.cmake).
+set(_refused)
+foreach(scene ${NDRENDER_EXPORT_SCENES})
+  file(READ ${scene} _text)
+  if(_text MATCHES "\"(slice|stereographic)\"")
+    list(APPEND _refused ${scene})
+  endif()
+endforeach()
+if(_refused)
+  list(REMOVE_ITEM NDRENDER_EXPORT_SCENES ${_refused})
+endif()
 foreach(scene ${NDRENDER_EXPORT_SCENES})
   get_filename_component(name ${scene} NAME_WE)
   set(exts glb)
