@@ -155,16 +155,6 @@ void add_export_command(CLI::App& app, CommandResult& result) {
       "geometry as OFF");
   cmd->require_subcommand(1);
 
-  auto f = std::make_shared<OffCommandOptions>();
-  CLI::App* off = cmd->add_subcommand(
-      "off", "One object's posed (and sliced) geometry at one frame as n-D OFF");
-  off->add_option("scene", f->scene, "Scene file (JSON)")->required();
-  off->add_option("-o,--output", f->output, "Output file (.off)")->required();
-  add_integer_option(*off, "--frame", f->frame, "The frame (default 0)", {0, kMaxFrames - 1})
-      ->default_str("0");
-  off->add_option("--object", f->object, "The object, by name (needed when the scene has several)");
-  off->callback([f, &result] { result.exit_code = run_off(*f); });
-
   auto g = std::make_shared<GltfCommandOptions>();
   CLI::App* gltf = cmd->add_subcommand(
       "gltf", "Animated glTF 2.0 line mesh (.glb or .gltf): the projection stopped at 3-D");
@@ -212,6 +202,16 @@ void add_export_command(CLI::App& app, CommandResult& result) {
                      {1, 256})
       ->default_str("");
   pov->callback([p, &result] { result.exit_code = run_pov(*p); });
+
+  auto f = std::make_shared<OffCommandOptions>();
+  CLI::App* off = cmd->add_subcommand(
+      "off", "One object's posed (and sliced) geometry at one frame as n-D OFF");
+  off->add_option("scene", f->scene, "Scene file (JSON)")->required();
+  off->add_option("-o,--output", f->output, "Output file (.off)")->required();
+  add_integer_option(*off, "--frame", f->frame, "The frame (default 0)", {0, kMaxFrames - 1})
+      ->default_str("0");
+  off->add_option("--object", f->object, "The object, by name (needed when the scene has several)");
+  off->callback([f, &result] { result.exit_code = run_off(*f); });
 }
 
 }  // namespace ndr::cli
