@@ -8,12 +8,15 @@ ndrender_add_layer(math
     gaussian_interpolation.cpp
     gaussian_io.cpp
     gaussian_path.cpp
+    gaussian_slice.cpp
     haar_rotation.cpp
+    hyperplane_path.cpp
     json_matrix.cpp
     matrix_io.cpp
     guided_search.cpp
     plane_geodesic.cpp
     projection_pursuit.cpp
+    orthonormal_complement.cpp
     pose_path.cpp
     relative_turn.cpp
     rotation_check.cpp

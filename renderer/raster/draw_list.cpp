@@ -1,4 +1,5 @@
 #include <ndrender/core/error.h>
+#include <ndrender/projection/arc_curve.h>
 #include <ndrender/raster/depth_cue.h>
 #include <ndrender/raster/draw_list.h>
 #include <ndrender/raster/fragment_compositor.h>
@@ -47,13 +48,13 @@ DrawItems::DrawItems(const Scene& scene, const FramingOptions& framing_options, 
     }
     profiles_.push_back(std::move(p));
     item_offsets_.push_back(static_cast<std::uint32_t>(items));
-    items += object.mesh.edges.size() + static_cast<std::uint64_t>(object.mesh.vertices.cols());
+    capacity_.push_back(drawn_capacity(object));
+    items += capacity_.back().edges + static_cast<std::uint64_t>(capacity_.back().vertices);
   }
   drawable_first_.push_back(0);
-  for (const SceneObject& object : scene.objects) {
-    drawable_first_.push_back(
-        drawable_first_.back() + object.mesh.edges.size() +
-        (object.draws_dots() ? static_cast<std::size_t>(object.mesh.vertices.cols()) : 0));
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    drawable_first_.push_back(drawable_first_.back() + capacity_[o].edges +
+                              (scene.objects[o].draws_dots() ? capacity_[o].vertices : 0));
   }
   if (items > std::numeric_limits<std::uint32_t>::max()) {
     throw InputError(
@@ -89,12 +90,17 @@ void DrawItems::build(int frame, DrawList& list, DrawOrder order, int threads,
   list.shades.resize(scene_.objects.size());
   for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
     const SceneObject& object = scene_.objects[o];
-    const AffineMap& map = list.geometry.view_from_object(static_cast<int>(o));
-    if (list.culling[o].facet_count() > 0) list.culling[o].update(map, chain_);
+    const int i = static_cast<int>(o);
+    const AffineMap& map = list.geometry.view_from_object(i);
+    // Culling reads the whole object's facets: a sliced object's section is not culled.
+    if (culled(list, i)) list.culling[o].update(map, chain_);
+    list.shades[o] = {};
     if (object.style.face_shading != FaceShading::kNone && object.draws_faces())
-      shade_faces(object.mesh, map, chain_, object.style.face_shading == FaceShading::kSmooth,
-                  list.shades[o], list.shade_scratch);
+      shade_faces(list.geometry.mesh(i), map, chain_,
+                  object.style.face_shading == FaceShading::kSmooth, list.shades[o],
+                  list.shade_scratch);
   }
+  collect_curves(list);
   collect_faces(list);
   const double bias =
       FragmentCompositor::kStrokeDepthBias * (framing_.depth_far - framing_.depth_near);
@@ -115,13 +121,17 @@ std::span<const float> DrawItems::face_shades(const DrawList& list, int o, std::
   const SceneObject& object = scene_.objects[o];
   const FaceShades& shades = list.shades[o];
   if (object.style.face_shading == FaceShading::kNone || shades.flat.empty()) return {};
-  const auto corners = object.mesh.faces[face];
+  const auto corners = list.geometry.mesh(o).faces[face];
   const auto vertices = list.geometry.vertices(o);
   const bool whole = std::all_of(corners.begin(), corners.end(),
                                  [&](std::uint32_t v) { return vertices[v].visible; });
   if (!shades.corners.empty() && whole)  // smooth, and not clipped at a near plane
-    return {shades.corners.data() + object.mesh.faces.start[face], corners.size()};
+    return {shades.corners.data() + list.geometry.mesh(o).faces.start[face], corners.size()};
   return {shades.flat.data() + face, 1};
+}
+
+bool DrawItems::culled(const DrawList& list, int o) const {
+  return list.culling[o].facet_count() > 0 && !list.geometry.sectioned(o);
 }
 
 bool DrawItems::in_pieces(const DrawList& list, int o) const {
@@ -137,17 +147,19 @@ void DrawItems::collect_faces(DrawList& list) const {
   std::uint32_t order = 0;
   for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
     const SceneObject& object = scene_.objects[o];
-    const std::size_t count = object.mesh.faces.size();
-    if (!object.draws_faces()) continue;
+    const std::size_t count = list.geometry.mesh(o).faces.size();
+    if (!(object.style.face_opacity > 0) || count == 0) continue;
+    const bool own_colors = !object.face_colors.empty() && !list.geometry.sectioned(o);
     ObjectStyle style = object.style;
     style.opacity =
         std::clamp(style.opacity, 0.0f, 1.0f) * std::clamp(style.face_opacity, 0.0f, 1.0f);
     Rgba near_color = depth_cued_color(style.face_color, style, 0.0f);
     Rgba far_color = depth_cued_color(style.face_color, style, 1.0f);
     const FacetCulling& culling = list.culling[o];
+    const bool culled_faces = culled(list, o);
     for (std::size_t f = 0; f < count; ++f, ++order) {
-      if (culling.facet_count() > 0 && !culling.face_drawn(f)) continue;
-      if (!object.face_colors.empty()) {
+      if (culled_faces && !culling.face_drawn(f)) continue;
+      if (own_colors) {
         near_color = depth_cued_color(object.face_colors[f], style, 0.0f);
         far_color = depth_cued_color(object.face_colors[f], style, 1.0f);
       }
@@ -163,6 +175,30 @@ void DrawItems::collect_faces(DrawList& list) const {
   }
 }
 
+void DrawItems::collect_curves(DrawList& list) const {
+  list.curves.clear();
+  if (!chain_.stereographic()) return;
+  const FrameGeometry& geometry = list.geometry;
+  Eigen::VectorXd a(scene_.dim), b(scene_.dim);
+  for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
+    const WireMesh& mesh = geometry.mesh(o);
+    const AffineMap& map = geometry.view_from_object(o);
+    for (std::size_t e = 0; e < mesh.edges.size(); ++e) {
+      a.noalias() = map.linear * mesh.vertices.col(mesh.edges[e][0]) + map.offset;
+      b.noalias() = map.linear * mesh.vertices.col(mesh.edges[e][1]) + map.offset;
+      list.curve_scratch.clear();
+      arc_pieces(chain_, framing_, a, b, ArcOptions{}, list.scratch, list.curve_scratch);
+      for (const PixelSegment& piece : list.curve_scratch)
+        list.curves.push_back(
+            {piece, static_cast<std::uint32_t>(o), static_cast<std::uint32_t>(e)});
+    }
+  }
+  if (item_offsets_.back() + list.curves.size() > std::numeric_limits<std::uint32_t>::max())
+    throw InputError("scene '" + scene_.name + "': " + std::to_string(list.curves.size()) +
+                     " pieces of curve are more than one frame can draw (the limit is 2^32 − 1 "
+                     "items)");
+}
+
 void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
   auto& order = list.draw_order;
   order.clear();
@@ -176,10 +212,12 @@ void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
     const SceneObject& object = scene_.objects[o];
     const std::uint32_t first = item_offsets_[o];
     const FacetCulling& culling = list.culling[o];
-    const bool culled = culling.facet_count() > 0;
+    const bool culled = this->culled(list, o);
     const bool pieces = in_pieces(list, o);
     const bool hidden_dots = object.style.hidden != HiddenLines::kShow && !list.occlusion.empty();
-    for (std::size_t e = 0; e < object.mesh.edges.size(); ++e) {
+    // Under a stereographic camera the edges are drawn as curves (collect_curves).
+    const std::size_t edges = chain_.stereographic() ? 0 : geometry.mesh(o).edges.size();
+    for (std::size_t e = 0; e < edges; ++e) {
       if (culled && !culling.edge_drawn(e)) continue;
       const auto s = geometry.edge(scene_, chain_, framing_, o, e, list.scratch);
       if (!s) continue;
@@ -192,7 +230,7 @@ void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
     }
     if (object.draws_dots()) {
       const auto vertices = geometry.vertices(o);
-      const auto vertex_first = first + static_cast<std::uint32_t>(object.mesh.edges.size());
+      const auto vertex_first = first + static_cast<std::uint32_t>(capacity_[o].edges);
       for (std::size_t v = 0; v < vertices.size(); ++v) {
         if (!vertices[v].visible || (culled && !culling.vertex_drawn(v))) continue;
         if (hidden_dots && list.occlusion.hides(vertices[v].point)) continue;
@@ -200,6 +238,13 @@ void DrawItems::collect_draw_order(DrawList& list, bool sort) const {
                            vertex_first + static_cast<std::uint32_t>(v));
       }
     }
+  }
+  // Pieces of curve after the edge pieces (curve_first).
+  const std::uint32_t curves = curve_first(list);
+  for (std::size_t c = 0; c < list.curves.size(); ++c) {
+    const PixelSegment& piece = list.curves[c].segment;
+    order.emplace_back(static_cast<float>(0.5 * (piece.a.depth + piece.b.depth)),
+                       curves + static_cast<std::uint32_t>(c));
   }
   // Far to near; equal depths in scene order, so the order is a function of the frame alone.
   std::sort(order.begin(), order.end(), [](const auto& p, const auto& q) {
@@ -256,14 +301,16 @@ void DrawItems::collect_trail_dots(int frame, DrawList& list) const {
   }
 }
 
-std::pair<StrokeEnd, StrokeEnd> DrawItems::edge_stroke(int o, std::size_t local,
-                                                       const PixelPoint& a, const PixelPoint& b,
+std::pair<StrokeEnd, StrokeEnd> DrawItems::edge_stroke(const DrawList& list, int o,
+                                                       std::size_t local, const PixelPoint& a,
+                                                       const PixelPoint& b,
                                                        const CoverageProfile*& profile) const {
   const SceneObject& object = scene_.objects[o];
   const ObjectStyle& style = object.style;
   profile = &profiles_[o].edge;
-  const LinearRgb& color =
-      object.edge_colors.empty() ? style.edge_color : object.edge_colors[local];
+  // A section's edges are not the object's: they take the style's colour.
+  const bool own = !object.edge_colors.empty() && !list.geometry.sectioned(o);
+  const LinearRgb& color = own ? object.edge_colors[local] : style.edge_color;
   return {stroke_end(a, depth_cued_color(color, style, framing_.depth_fraction(a.depth))),
           stroke_end(b, depth_cued_color(color, style, framing_.depth_fraction(b.depth)))};
 }
@@ -271,32 +318,45 @@ std::pair<StrokeEnd, StrokeEnd> DrawItems::edge_stroke(int o, std::size_t local,
 std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
     std::uint32_t item, const DrawList& list, std::vector<double>& scratch,
     const CoverageProfile*& profile) const {
-  if (item >= item_count()) {  // a piece of an edge
-    const EdgePiece& p = list.pieces[item - item_count()];
-    const int o = object_of(p.item);
-    return edge_stroke(o, p.item - item_offsets_[o], p.a, p.b, profile);
+  if (item >= item_count()) {
+    const std::size_t k = item - item_count();
+    if (k < list.pieces.size()) {  // a piece of an edge
+      const EdgePiece& p = list.pieces[k];
+      const int o = object_of(p.item);
+      return edge_stroke(list, o, p.item - item_offsets_[o], p.a, p.b, profile);
+    }
+    const CurvePiece& c = list.curves[k - list.pieces.size()];  // a piece of curve
+    return edge_stroke(list, static_cast<int>(c.object), c.edge, c.segment.a, c.segment.b,
+                       profile);
   }
   // The object owning the item: the last offset ≤ item (few objects, so a short search).
   const int o = object_of(item);
   const SceneObject& object = scene_.objects[o];
   const ObjectStyle& style = object.style;
   const std::size_t local = item - item_offsets_[o];
-  if (local < object.mesh.edges.size()) {
+  const bool own_colors = !list.geometry.sectioned(o);
+  if (local < capacity_[o].edges) {
+    // Beyond this frame's section, or drawn as curves: nothing.
+    if (local >= list.geometry.mesh(o).edges.size() || chain_.stereographic()) return std::nullopt;
     const auto s = list.geometry.edge(scene_, chain_, framing_, o, local, scratch);
     if (!s) return std::nullopt;
-    return edge_stroke(o, local, s->a, s->b, profile);
+    return edge_stroke(list, o, local, s->a, s->b, profile);
   }
-  const std::size_t v = local - object.mesh.edges.size();
-  const PixelVertex& vertex = list.geometry.vertices(o)[v];
-  if (!vertex.visible) return std::nullopt;
-  const PixelPoint& p = vertex.point;
+  const std::size_t v = local - capacity_[o].edges;
+  const auto vertices = list.geometry.vertices(o);
+  if (v >= vertices.size() || !vertices[v].visible) return std::nullopt;
+  const PixelPoint& p = vertices[v].point;
   const ObjectProfiles& profiles = profiles_[o];
-  profile = profiles.vertex_size_of.empty() ? &profiles.vertex
-                                            : &profiles.vertex_sizes[profiles.vertex_size_of[v]];
+  profile = profiles.vertex_size_of.empty() || !own_colors
+                ? &profiles.vertex
+                : &profiles.vertex_sizes[profiles.vertex_size_of[v]];
   const LinearRgb& color =
-      object.vertex_colors.empty() ? style.vertex_color : object.vertex_colors[v];
-  const StrokeEnd dot =
-      stroke_end(p, depth_cued_color(color, style, framing_.depth_fraction(p.depth)));
+      object.vertex_colors.empty() || !own_colors ? style.vertex_color : object.vertex_colors[v];
+  StrokeEnd dot = stroke_end(p, depth_cued_color(color, style, framing_.depth_fraction(p.depth)));
+  if (const auto fade = list.geometry.fade(o); !fade.empty()) {  // a sliced point set's slab
+    const float k = fade[v];
+    dot.color = {dot.color.r * k, dot.color.g * k, dot.color.b * k, dot.color.a * k};
+  }
   return std::pair{dot, dot};
 }
 

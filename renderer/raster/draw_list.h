@@ -38,6 +38,16 @@
 // their pattern and phase as a dash array (Dashes::kPatterns). A scene with pieces, or with
 // culled facets (facet_culling.h: a culled facet's faces, edges and dots are not listed), is
 // always sorted.
+//
+// The views beyond the paper:
+//  - A sliced object draws its section (projection/drawn_mesh.h), whose size changes from frame
+//    to frame: its items are numbered up to the most it can have (drawn_capacity), and the ones
+//    beyond this frame's section are left out like items behind an eye. A section is drawn in
+//    the style's colours; a sliced point set's dots fade by their distance from the hyperplane.
+//  - Under a stereographic camera every edge is a curve (projection/arc_curve.h): the frame's
+//    pieces of curve are items of their own after the edge pieces (`curves`, from curve_first),
+//    each a short stroke in its edge's colour, sorted by depth with the rest; the edges
+//    themselves are left out, so dashes and hidden lines do not apply to arcs.
 
 #include <ndrender/projection/frame_geometry.h>
 #include <ndrender/projection/framing.h>
@@ -69,6 +79,13 @@ struct TrailDot {
   const CoverageProfile* profile = nullptr;
 };
 
+// One piece of an edge's curve (stereographic camera).
+struct CurvePiece {
+  PixelSegment segment;
+  std::uint32_t object = 0;
+  std::uint32_t edge = 0;  // in the object's drawn mesh
+};
+
 // One frame's draw list; its storage is reused from frame to frame (one per worker thread).
 struct DrawList {
   const DrawItems* items = nullptr;  // the DrawItems that built it
@@ -78,6 +95,8 @@ struct DrawList {
   // Every drawable item in scene order (dealt out, see above) instead of draw_order.
   bool scene_order = false;
   std::vector<TrailDot> trail_dots;  // oldest first
+  std::vector<CurvePiece> curves;    // the items after every object's (stereographic camera)
+  std::vector<PixelSegment> curve_scratch;
   // Faces ready to fill, with their sides and tie-break order ((object, face) in scene order).
   std::vector<PreparedFace> faces;
   std::vector<std::uint32_t> face_order;
@@ -137,7 +156,7 @@ class DrawItems {
   const Framing& framing() const { return framing_; }
   // The scene's background, premultiplied.
   Rgba background() const;
-  // Every drawable item: the length of the draw list in scene order.
+  // Every drawable item: the length of the draw list in scene order (before the frame's curves).
   std::size_t drawable_count() const { return drawable_first_.back(); }
 
   // Dashed pieces: cut into dashes, each a piece (the rasteriser), or left whole with their
@@ -161,6 +180,8 @@ class DrawItems {
   // DrawList's accessors (draw_list.h).
   std::uint32_t item(const DrawList& list, std::size_t pos) const {
     if (!list.scene_order) return list.draw_order[pos].second;
+    if (pos >= drawable_count())  // a piece of curve (a list with edge pieces is always sorted)
+      return curve_first(list) + static_cast<std::uint32_t>(pos - drawable_count());
     pos = dealt_position(pos);
     // The object: the last whose first drawable position is ≤ pos (few objects).
     const std::size_t o = static_cast<std::size_t>(
@@ -187,6 +208,13 @@ class DrawItems {
   void collect_faces(DrawList& list) const;
   // The shades of object o's faces (none when it is unlit), for prepare_face.
   std::span<const float> face_shades(const DrawList& list, int o, std::size_t face) const;
+  void collect_curves(DrawList& list) const;
+  // The item number of the frame's first piece of curve: after the mesh's items and the pieces.
+  std::uint32_t curve_first(const DrawList& list) const {
+    return item_count() + static_cast<std::uint32_t>(list.pieces.size());
+  }
+  // Whether object o's facets are culled this frame (not when it is sliced: its section is drawn).
+  bool culled(const DrawList& list, int o) const;
   // draw_order: every visible item, sorted far to near unless `sort` is false (scene order).
   void collect_draw_order(DrawList& list, bool sort) const;
   // Edge e of object o as pieces (dashes, hidden-line splits) into list.pieces and draw_order.
@@ -199,8 +227,8 @@ class DrawItems {
            1;
   }
   // Edge `local` of object o between the pixel points a and b, as a stroke in its colour.
-  std::pair<StrokeEnd, StrokeEnd> edge_stroke(int o, std::size_t local, const PixelPoint& a,
-                                              const PixelPoint& b,
+  std::pair<StrokeEnd, StrokeEnd> edge_stroke(const DrawList& list, int o, std::size_t local,
+                                              const PixelPoint& a, const PixelPoint& b,
                                               const CoverageProfile*& profile) const;
   // Whether object o is drawn in pieces this frame.
   bool in_pieces(const DrawList& list, int o) const;
@@ -215,8 +243,10 @@ class DrawItems {
   std::vector<ObjectProfiles> profiles_;
   // Per object: its facets' incidence for "cull": "back" (copied into each DrawList), or empty.
   std::vector<FacetCulling> culling_;
-  // The first draw item of each object (items: edges, then vertices), and their count last.
+  // The first draw item of each object (items: edges, then vertices, as many as it can draw:
+  // drawn_capacity), and their count last.
   std::vector<std::uint32_t> item_offsets_;
+  std::vector<DrawnCapacity> capacity_;
   // The first position of each object's items in the draw list in scene order (its edges, then
   // its vertices if it draws dots), and the list's length last.
   std::vector<std::size_t> drawable_first_;
@@ -232,12 +262,13 @@ class DrawItems {
 };
 
 inline std::size_t DrawList::size() const {
-  return scene_order ? items->drawable_count() : draw_order.size();
+  return scene_order ? items->drawable_count() + curves.size() : draw_order.size();
 }
 inline std::uint32_t DrawList::item(std::size_t pos) const { return items->item(*this, pos); }
 inline const EdgePiece* DrawList::piece_at(std::size_t pos) const {
   const std::uint32_t i = item(pos);
-  return i < items->item_count() ? nullptr : &pieces[i - items->item_count()];
+  if (i < items->item_count() || i >= items->item_count() + pieces.size()) return nullptr;
+  return &pieces[i - items->item_count()];
 }
 inline std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawList::stroke(
     std::size_t pos, std::vector<double>& stroke_scratch, const CoverageProfile*& profile) const {

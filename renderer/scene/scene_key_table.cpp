@@ -53,7 +53,12 @@ std::span<const SceneKey* const> scene_key_table() {
                                                &kTourPath,
                                                &kAngularSpeed,
                                                &kTourIndex,
-                                               &kTourAngle};
+                                               &kTourAngle,
+                                               &kSliceOffset,
+                                               &kSliceKeyOffset,
+                                               &kSliceThickness,
+                                               &kSliceFade,
+                                               &kSchlegelFacet};
   return kTable;
 }
 

@@ -27,16 +27,22 @@ std::string summarize_scene(const Scene& scene) {
       fixed(scene.animation.fps,
             3 * (scene.animation.fps != static_cast<int>(scene.animation.fps))) +
       " fps, " + std::to_string(scene.image.width) + "×" + std::to_string(scene.image.height) +
-      " pixels, " +
-      (scene.camera.kind == ProjectionKind::kPerspective ? "perspective" : "orthographic") +
-      " camera" + (scene.camera.scale ? " with a fixed scale" : " fitted to the animation") + ". " +
+      " pixels, " + std::string(scene_key::kProjectionNames[static_cast<int>(scene.camera.kind)]) +
+      " camera" +
+      (scene.camera.schlegel
+           ? " (a Schlegel diagram of facet " + std::to_string(scene.camera.schlegel->facet) +
+                 " of " + scene.objects[scene.camera.schlegel->object].name + ")"
+           : "") +
+      (scene.camera.scale ? " with a fixed scale" : " fitted to the animation") + ". " +
       plural(static_cast<double>(scene.objects.size()), "object", "objects") + ": ";
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
     s += (i ? "; " : "") + o.name + " (" +
          plural(static_cast<double>(o.mesh.vertices.cols()), "vertex", "vertices") + ", " +
          plural(static_cast<double>(o.mesh.edges.size()), "edge", "edges");
-    if (o.draws_faces())
+    if (o.slice && o.style.face_opacity > 0)
+      s += ", its section's faces drawn";
+    else if (o.draws_faces())
       s += ", " + plural(static_cast<double>(o.mesh.faces.size()), "face", "faces") +
            (o.mesh.cells.empty()
                 ? ""
@@ -54,6 +60,9 @@ std::string summarize_scene(const Scene& scene) {
       for (std::size_t m = 0; m < o.tour.index.size(); ++m)
         s += (m ? " →" : "") + (" " + number_text(o.tour.index[m], 4));
     }
+    if (o.slice)
+      s += ", sliced by a hyperplane through " +
+           plural(static_cast<double>(o.slice->path.keys().size()), "key", "keys");
     s += ")";
   }
   s += ". Estimated cost: " + format_count(cost.edges) + " edges a frame, " +

@@ -58,3 +58,15 @@ test -e '${_out}/x.jpg' || test -e '${_out}/y.GIF' || echo nothing-made; \
           $<TARGET_FILE:ndrender>)
 set_tests_properties(CliStillUnsupportedImageExtension PROPERTIES PASS_REGULAR_EXPRESSION
   "^ndrender: error: -o [^\n]*/x\\.jpg: \\.jpg is not a format ndrender writes. expected a still named \\.png, \\.exr, \\.tif, \\.tiff, \\.svg or \\.pdf, or -o DIR for a folder of frames\n\\[exit 2\\]\nndrender: error: -o [^\n]*/y\\.GIF: \\.gif is not a format ndrender writes. [^\n]* \\(a GIF animation is --video NAME\\.gif\\)\n\\[exit 2\\]\nnothing-made\nframe_0005\\.png\n$")
+# The geometric views as vector stills: a stereographic camera's arcs as many short SVG paths, a
+# slice's section in a PDF.
+add_test(NAME CliStillStereographicSvg
+  COMMAND sh -c "rm -rf '${_out}/stereo'; \"$0\" render '${PROJECT_SOURCE_DIR}/tests/golden/stereographic_120cell/scene.json' --frame 1 -o '${_out}/stereo/arcs.svg' && grep -c '<path' '${_out}/stereo/arcs.svg'"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(CliStillStereographicSvg PROPERTIES PASS_REGULAR_EXPRESSION
+  "^wrote [^\n]*/stereo/arcs\\.svg \\(frame 1, 240×180 px\\)\n[0-9][0-9][0-9]+\n$")
+add_test(NAME CliStillSlicePdf
+  COMMAND sh -c "rm -rf '${_out}/slice'; \"$0\" render '${PROJECT_SOURCE_DIR}/tests/golden/slice_24cell/scene.json' --frame 1 -o '${_out}/slice/section.pdf' && test -s '${_out}/slice/section.pdf'"
+          $<TARGET_FILE:ndrender>)
+set_tests_properties(CliStillSlicePdf PROPERTIES PASS_REGULAR_EXPRESSION
+  "^wrote [^\n]*/slice/section\\.pdf \\(frame 1, 200×150 px\\)\n$")

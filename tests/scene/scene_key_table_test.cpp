@@ -136,7 +136,10 @@ class Schema {
         {"overlay counter", "overlayCounter"},
         {"overlay axes", "overlayAxes"},
         {"overlay legend", "overlayLegend"},
-        {"overlay color bar", "overlayColorBar"}};
+        {"overlay color bar", "overlayColorBar"},
+        {"slice", "slice"},
+        {"slice key", "sliceKey"},
+        {"schlegel", "schlegel"}};
     if (name == "scene") return root_;
     if (root_.at("properties").contains(name) && name != "objects")
       return root_.at("properties").at(name);
@@ -306,7 +309,10 @@ std::string readme_heading(const SceneKey& key) {
                                                                {"overlay", "Overlay"},
                                                                {"overlay item", "Overlay"},
                                                                {"overlay axes", "Overlay"},
-                                                               {"overlay color bar", "Overlay"}};
+                                                               {"overlay color bar", "Overlay"},
+                                                               {"slice", "Slices"},
+                                                               {"slice key", "Slice keys"},
+                                                               {"schlegel", "Schlegel diagrams"}};
   return kHeadings.at(std::string(key.section));
 }
 
@@ -452,6 +458,7 @@ TEST(SceneKeyTable, SchemaHasNoOtherCheckedKeys) {
   const std::set<std::pair<std::string, std::string>> kElsewhere = {
       {"key", "frame"},              // any number; the frames increase (pose_path_builder.h)
       {"gaussian key", "frame"},     // the same
+      {"slice key", "frame"},        // the same (slice_builder.cpp)
       {"label", "vertex"},           // 0 … V − 1, the object's vertex count
       {"gaussian key", "cov"},       // positive definite, by its eigenvalues (gaussian_builder.cpp)
       {"shape gaussian", "cov"},     // the same
