@@ -2,6 +2,7 @@
 // summary (scene_summary.h) and exits 0; a bad scene is an InputError, which main() prints as one
 // line "ndrender: error: file:line:col: …" with exit code 2.
 #include <ndrender/cli/commands.h>
+#include <ndrender/cli/message.h>
 #include <ndrender/cli/scene_warnings.h>
 #include <ndrender/scene/scene_loader.h>
 #include <ndrender/scene/scene_summary.h>
@@ -22,7 +23,7 @@ void add_check_command(CLI::App& app, CommandResult&) {
   check->callback([scene_path] {
     const Scene scene = load_scene(*scene_path);
     print_scene_warnings(scene);
-    std::printf("%s\n", summarize_scene(scene).c_str());
+    print_output(summarize_scene(scene));
   });
 }
 

@@ -11,6 +11,7 @@
 // rendered the scene. Exit 0: every frame matches; 1: some differ (a size mismatch or a missing
 // frame is a difference); 2: bad input (no reference frames, an unreadable image, a bad scene).
 #include <ndrender/cli/commands.h>
+#include <ndrender/cli/message.h>
 #include <ndrender/cli/number_option.h>
 #include <ndrender/compare/frame_comparison.h>
 #include <ndrender/compare/scene_comparison.h>
@@ -98,12 +99,12 @@ int run_compare(const CompareCommandOptions& o) {
   for (const FrameComparison& c : results) {
     if (c.passed()) continue;
     ++differing;
-    std::printf("%s\n", c.line().c_str());
+    print_output(c.line());
   }
   if (!o.quiet) {
     std::printf(
         "compared %zu frames with %s: %d differ (tolerance: %.4g per channel, %.4g %% of pixels)\n",
-        results.size(), reference_dir.c_str(), differing, o.tolerance.fail,
+        results.size(), shown(reference_dir.string()).c_str(), differing, o.tolerance.fail,
         o.tolerance.fail_percent);
   }
   return differing == 0 ? static_cast<int>(ExitCode::kOk) : static_cast<int>(ExitCode::kDifferent);

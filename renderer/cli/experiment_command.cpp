@@ -2,6 +2,7 @@
 // experiment (§4.2, Fig. 3) on any data (experiment/gaussian_experiment.h). Writes
 // DIR/distances.csv and DIR/distances.png and prints each method's minimum and its x.
 #include <ndrender/cli/commands.h>
+#include <ndrender/cli/message.h>
 #include <ndrender/cli/number_option.h>
 #include <ndrender/core/atomic_file.h>
 #include <ndrender/experiment/gaussian_experiment.h>
@@ -62,8 +63,8 @@ void run_experiment_gaussian(const ExperimentGaussianOptions& o) {
   for (const MethodMinimum& m : result.minima()) {
     std::printf("%-18s %10.4g %22.17g\n", to_string(m.method).c_str(), m.x, m.distance);
   }
-  std::printf("wrote %s and %s\n", (fs::path(o.out) / "distances.csv").c_str(),
-              (fs::path(o.out) / "distances.png").c_str());
+  std::printf("wrote %s and %s\n", shown((fs::path(o.out) / "distances.csv").string()).c_str(),
+              shown((fs::path(o.out) / "distances.png").string()).c_str());
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 //       projection step and framing (export/pov_exporter.h); --render runs povray on them, in
 //       parallel, into DIR/frame_0000.png …. Default DIR: out/<scene name>/pov.
 #include <ndrender/cli/commands.h>
+#include <ndrender/cli/message.h>
 #include <ndrender/cli/number_option.h>
 #include <ndrender/cli/scene_warnings.h>
 #include <ndrender/core/error.h>
@@ -76,7 +77,7 @@ int run_gltf(const GltfCommandOptions& o) {
   const int keys =
       static_cast<int>(gltf_key_frames(0, std::max(0, frames - 1), options.max_keys).size());
   std::printf("wrote %s: %zu objects, %d frames as %d keys (%d morph targets), %s\n",
-              o.output.c_str(), scene.objects.size(), frames, keys, keys - 1,
+              shown(o.output).c_str(), scene.objects.size(), frames, keys, keys - 1,
               o.step ? "STEP" : "LINEAR");
   return 0;
 }
@@ -95,7 +96,7 @@ int run_pov(const PovCommandOptions& o) {
   options.render = o.render;
   options.parallel = o.jobs;
   const auto jobs = export_pov(scene, dir, options);
-  std::printf("wrote %zu POV-Ray frames to %s%s\n", jobs.size(), dir.c_str(),
+  std::printf("wrote %zu POV-Ray frames to %s%s\n", jobs.size(), shown(dir.string()).c_str(),
               o.render ? " and rendered them to PNG" : "");
   return 0;
 }

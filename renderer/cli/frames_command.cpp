@@ -80,7 +80,7 @@ int run_frames(const FramesOptions& options) {
 
   if (options.clean) {
     for (const fs::path& temp : remove_stale_temporaries(dir, frames, frame_count, extension)) {
-      std::printf("removed stale temporary %s\n", temp.c_str());
+      std::printf("removed stale temporary %s\n", shown(temp.string()).c_str());
     }
   }
 
@@ -92,14 +92,15 @@ int run_frames(const FramesOptions& options) {
       if (report.complete()) continue;
       ++bad;
       if (report.status == FrameStatus::kMissing) {
-        std::printf("missing %d %s\n", f, path.c_str());
+        std::printf("missing %d %s\n", f, shown(path.string()).c_str());
       } else {
-        std::printf("invalid %d %s: %s\n", f, path.c_str(), report.describe().c_str());
+        std::printf("invalid %d %s: %s\n", f, shown(path.string()).c_str(),
+                    shown(report.describe()).c_str());
       }
     }
     // Frame files of an earlier, longer render: a glob or %04d would take them in.
     const std::vector<fs::path> outside = frames_outside(dir, frame_count);
-    for (const fs::path& path : outside) std::printf("outside %s\n", path.c_str());
+    for (const fs::path& path : outside) std::printf("outside %s\n", shown(path.string()).c_str());
     if (!outside.empty()) {
       std::fflush(stdout);
       print_message(kFramesHead, std::to_string(outside.size()) + " frame files in " +
@@ -115,7 +116,8 @@ int run_frames(const FramesOptions& options) {
       return static_cast<int>(ExitCode::kDifferent);
     }
     if (!outside.empty()) return static_cast<int>(ExitCode::kDifferent);
-    std::printf("%zu of %zu selected frames OK in %s\n", frames.size(), frames.size(), dir.c_str());
+    std::printf("%zu of %zu selected frames OK in %s\n", frames.size(), frames.size(),
+                shown(dir.string()).c_str());
     return 0;
   }
 
@@ -125,7 +127,7 @@ int run_frames(const FramesOptions& options) {
     const fs::path path = frame_path(dir, f, frame_count, extension);
     std::error_code ec;
     if (options.missing && fs::exists(path, ec)) continue;
-    std::printf("%d %s\n", f, path.c_str());
+    std::printf("%d %s\n", f, shown(path.string()).c_str());
   }
   return 0;
 }

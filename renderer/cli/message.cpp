@@ -8,7 +8,9 @@ namespace ndr::cli {
 std::string message_line(std::string_view head, std::string_view text) {
   std::string line(head);
   line += ": ";
-  line += printable(text, std::string::npos);
+  const std::size_t room =
+      kMaxMessageChars > head.size() + 2 ? kMaxMessageChars - head.size() - 2 : 1;
+  line += printable_capped(text, room);
   line += '\n';
   return line;
 }
@@ -21,5 +23,13 @@ void print_message(std::string_view head, std::string_view text) {
 
 void print_warning(std::string_view text) { print_message(kWarningHead, text); }
 void print_note(std::string_view text) { print_message(kNoteHead, text); }
+
+std::string shown(std::string_view name) { return printable(name, std::string::npos); }
+
+void print_output(std::string_view text) {
+  std::string line = printable(text, std::string::npos);
+  line += '\n';
+  std::fwrite(line.data(), 1, line.size(), stdout);
+}
 
 }  // namespace ndr::cli

@@ -181,7 +181,7 @@ void claim_folder(const Scene& scene, RenderOptions& options, const RenderComman
   const ClaimedOutput claimed = claim_output_folder(scene, request);
   if (!o.quiet && !claimed.removed.empty()) {
     std::printf("removed %zu files of an earlier render from %s\n", claimed.removed.size(),
-                claimed.dir.c_str());
+                shown(claimed.dir.string()).c_str());
   }
   for (const std::string& warning : claimed.warnings) print_warning(warning);
   options.output_dir = claimed.dir;
@@ -194,7 +194,7 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
   const fs::path target = o.output;
   const int frame = options.frames.front();
   if (o.list_frames) {
-    std::printf("%d %s\n", frame, target.c_str());
+    std::printf("%d %s\n", frame, shown(target.string()).c_str());
     return 0;
   }
   if (!o.video.empty() || o.gif) {
@@ -211,8 +211,8 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
     write_vector_frame(renderer.items(), frame, workspace.list, target,
                        *vector);  // atomic: temp file + rename
     if (!o.quiet) {
-      std::printf("wrote %s (frame %d, %d×%d px)\n", target.c_str(), frame, scene.image.width,
-                  scene.image.height);
+      std::printf("wrote %s (frame %d, %d×%d px)\n", shown(target.string()).c_str(), frame,
+                  scene.image.width, scene.image.height);
     }
     return 0;
   }
@@ -238,8 +238,8 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
     return kInterruptedExit;
   }
   if (!o.quiet) {
-    std::printf("wrote %s (frame %d, %d×%d", target.c_str(), frame, scene.image.width,
-                scene.image.height);
+    std::printf("wrote %s (frame %d, %d×%d", shown(target.string()).c_str(), frame,
+                scene.image.width, scene.image.height);
     if (file_options.dpi > 0) std::printf(", %g dpi", file_options.dpi);
     std::printf(") in %.2f s\n", summary.seconds);
   }
@@ -331,7 +331,7 @@ std::optional<VideoOutput> video_output(const RenderCommandOptions& o,
 int list_frames(const Scene& scene, RenderOptions options, const RenderCommandOptions& o) {
   options.output_dir = output_folder_or_default(o.output, scene.name);
   for (int frame : frames_to_render(scene, options)) {
-    std::printf("%d %s\n", frame, frame_file(scene, options, frame).c_str());
+    std::printf("%d %s\n", frame, shown(frame_file(scene, options, frame).string()).c_str());
   }
   return 0;
 }
@@ -389,12 +389,13 @@ int report_render(const RenderSummary& summary, const RenderOptions& options,
   if (o.quiet) return 0;
   if (stream) {
     std::printf(
-        "wrote %s (%d frames%s) in %.2f s\n", video->file.c_str(), summary.rendered,
-        options.write_files ? (", also as frames in " + options.output_dir.string()).c_str() : "",
+        "wrote %s (%d frames%s) in %.2f s\n", shown(video->file.string()).c_str(), summary.rendered,
+        options.write_files ? (", also as frames in " + shown(options.output_dir.string())).c_str()
+                            : "",
         summary.seconds);
   } else {
     std::printf("rendered %d frames (%d already done) into %s in %.2f s\n", summary.rendered,
-                summary.skipped, options.output_dir.c_str(), summary.seconds);
+                summary.skipped, shown(options.output_dir.string()).c_str(), summary.seconds);
   }
   return 0;
 }
@@ -425,8 +426,8 @@ int assemble_video_from_frames(const Scene& scene, const RenderOptions& options,
     return kInterruptedExit;
   }
   if (!o.quiet) {
-    std::printf("wrote %s (%d frames from %s) in %.2f s\n", video.file.c_str(), assembled.rendered,
-                options.output_dir.c_str(), assembled.seconds);
+    std::printf("wrote %s (%d frames from %s) in %.2f s\n", shown(video.file.string()).c_str(),
+                assembled.rendered, shown(options.output_dir.string()).c_str(), assembled.seconds);
   }
   return 0;
 }
@@ -439,7 +440,7 @@ void write_gif(const Scene& scene, const RenderOptions& options,
   const std::vector<fs::path> files =
       frames_on_disk(scene, options, range, "GIF preview", target, "--resume --gif");
   write_gif_preview(files, target, scene.animation.fps);
-  if (!o.quiet) std::printf("wrote %s\n", target.c_str());
+  if (!o.quiet) std::printf("wrote %s\n", shown(target.string()).c_str());
 }
 
 int run_render(const RenderCommandOptions& o) {

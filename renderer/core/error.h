@@ -10,6 +10,7 @@
 //  3. Programmer invariants are NDR_DCHECK: checked in debug builds, free in release builds.
 
 #include <cassert>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -25,8 +26,12 @@ enum class ExitCode : int {
   kInternal = 4,      // a bug: an exception that is none of the above
 };
 
+// The longest file name or JSON pointer a message quotes, in code points (then "…").
+inline constexpr std::size_t kMaxQuotedPathChars = 240;
+
 // Where in an input a problem is. Any part may be empty; to_string() prints what is known, in the
-// order compilers use: "file:line:col", "file: /json/path" or "file".
+// order compilers use: "file:line:col", "file: /json/path" or "file" (each quoted with
+// printable(), cut after kMaxQuotedPathChars).
 struct SourceLocation {
   std::string file;
   int line = 0;           // 1-based; 0 = unknown
@@ -84,13 +89,31 @@ class OutputError : public Error {
 };
 
 // An echoed value (a key, a string from a scene, a file name) as it goes into a message:
-// control characters escaped (\n, \t, \x1b, …), so a value can neither start a second line
-// nor reach the terminal as an escape sequence, and cut after `max_chars` code points with "…".
+// control characters escaped (\n, \t, \x1b, C1 as its bytes \xc2\x9b, the others of
+// is_control_character() and the noncharacters as \u202E), bytes that are not UTF-8 as \xff, so
+// a value can neither start a second line, nor reach the terminal as an escape sequence, nor
+// reorder the text after it; cut after `max_chars` code points with "…".
 std::string printable(std::string_view value, std::size_t max_chars = 80);
+
+// The longest message line (head, text and all, in code points, without the newline): a message
+// never grows with its input, whatever values it quotes.
+inline constexpr std::size_t kMaxMessageChars = 996;
+// `text` made printable (uncut), then cut to at most `max_chars` code points, the last of them
+// "…" when it was cut (never inside an escape such as \x1b).
+std::string printable_capped(std::string_view text, std::size_t max_chars);
 
 // The length of the well-formed UTF-8 sequence at text[i] (1 to 4), or 0 if it is not one
 // (overlong forms and surrogates are not).
 std::size_t utf8_sequence_length(std::string_view text, std::size_t i);
+// The code point of the well-formed sequence of n = utf8_sequence_length(text, i) bytes at i.
+std::uint32_t utf8_code_point(std::string_view text, std::size_t i, std::size_t n);
+// Characters that change how what follows them is shown: C0, DEL, C1, the line and paragraph
+// separators (U+2028, U+2029), and the bidirectional marks, embeddings, overrides and isolates
+// (U+061C, U+200E, U+200F, U+202A … U+202E, U+2066 … U+2069).
+bool is_control_character(std::uint32_t c);
+// The 66 noncharacters: U+FDD0 … U+FDEF and the last two code points of every plane
+// (U+FFFE, U+FFFF, U+1FFFE, …, U+10FFFF). Not for interchange; cairo refuses them as text.
+bool is_noncharacter(std::uint32_t c);
 
 }  // namespace ndr
 

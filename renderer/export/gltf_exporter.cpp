@@ -78,8 +78,9 @@ std::string unique_name(const std::string& wanted, std::set<std::string>& used, 
 [[noreturn]] void behind_eye(const Scene& scene, const SceneObject& obj, std::uint32_t v,
                              int frame) {
   throw InputError(SourceLocation{scene.source_path, 0, 0, ""},
-                   "glTF export: vertex " + std::to_string(v) + " of object '" + obj.name +
-                       "' is behind an eye at frame " + std::to_string(frame) +
+                   "glTF export: vertex " + std::to_string(v) + " of object '" +
+                       printable(obj.name) + "' is behind an eye at frame " +
+                       std::to_string(frame) +
                        " (a glTF vertex cannot disappear); move the camera back (a larger eye "
                        "distance) or export "
                        "other --frames");

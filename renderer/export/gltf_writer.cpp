@@ -214,15 +214,15 @@ void check_animation(const LineAnimation& a) {
       }
       const auto nv = mesh.positions[p.positions].keys[0].cols();
       if (mesh.colors[p.colors].keys[0].cols() != nv) {
-        throw InputError("glTF export: primitive '" + p.name +
+        throw InputError("glTF export: primitive '" + printable(p.name) +
                          "' has colours for a different vertex count");
       }
       if (p.mode == LineMode::kLines && p.indices.size() % 2 != 0) {
-        throw InputError("glTF export: primitive '" + p.name +
+        throw InputError("glTF export: primitive '" + printable(p.name) +
                          "' has an odd number of line indices");
       }
       if (p.mode == LineMode::kTriangles && p.indices.size() % 3 != 0) {
-        throw InputError("glTF export: primitive '" + p.name +
+        throw InputError("glTF export: primitive '" + printable(p.name) +
                          "' has a number of triangle indices that is not a multiple of 3");
       }
       for (auto i : p.indices) {

@@ -37,6 +37,12 @@ void raise(const py::object& cls, const py::tuple& args, const py::dict& kwargs)
   PyErr_SetObject(cls.ptr(), instance.ptr());
 }
 
+// An error's text as Python shows it: the CLI's message rules (printable, one line, at most
+// kMaxMessageChars code points), so str(e) cannot carry an escape sequence to a terminal either.
+py::str message_text(const std::string& text) {
+  return py::str(printable_capped(text, kMaxMessageChars));
+}
+
 py::object optional_text(const std::string& s) {
   if (s.empty()) return py::none();
   return py::str(s);
@@ -53,7 +59,7 @@ py::dict location_fields(const InputError& e) {
   kwargs["line"] = optional_number(where.line);
   kwargs["column"] = optional_number(where.column);
   kwargs["pointer"] = optional_text(where.json_path);
-  kwargs["message"] = py::str(e.message());
+  kwargs["message"] = message_text(e.message());
   return kwargs;
 }
 
@@ -61,20 +67,20 @@ void translate(std::exception_ptr p) {
   try {
     if (p) std::rethrow_exception(p);
   } catch (const SceneInputError& e) {
-    raise(error_class("SceneError"), py::make_tuple(e.what()), location_fields(e));
+    raise(error_class("SceneError"), py::make_tuple(message_text(e.what())), location_fields(e));
   } catch (const RotationError& e) {
     py::dict kwargs = location_fields(e);
     kwargs["residual"] = e.residual();
     kwargs["kind"] = rotation_error_kind(e.kind());
-    raise(error_class("RotationError"), py::make_tuple(e.what()), kwargs);
+    raise(error_class("RotationError"), py::make_tuple(message_text(e.what())), kwargs);
   } catch (const InputError& e) {
-    raise(error_class("InputError"), py::make_tuple(e.what()), location_fields(e));
+    raise(error_class("InputError"), py::make_tuple(message_text(e.what())), location_fields(e));
   } catch (const OutputError& e) {
     py::dict kwargs;
-    kwargs["message"] = py::str(e.message());
-    raise(error_class("OutputError"), py::make_tuple(e.what()), kwargs);
+    kwargs["message"] = message_text(e.message());
+    raise(error_class("OutputError"), py::make_tuple(message_text(e.what())), kwargs);
   } catch (const Error& e) {
-    raise(error_class("Error"), py::make_tuple(e.what()), py::dict());
+    raise(error_class("Error"), py::make_tuple(message_text(e.what())), py::dict());
   }
 }
 

@@ -4,7 +4,8 @@
 //
 //   ndr::InputError     → ndrender.InputError (a ValueError): .file, .line, .column, .pointer,
 //                         .message (None where unknown); str(e) is the CLI's line after
-//                         "ndrender: error: ".
+//                         "ndrender: error: " (made printable and cut as cli/message.h does;
+//                         .file and .pointer are kept as they are, as data).
 //   ndr::RotationError  → ndrender.RotationError (an InputError) with .residual and .kind.
 //   SceneInputError     → ndrender.SceneError (an InputError): any bad input met while loading,
 //                         building or rendering a scene (a key that is no rotation included).

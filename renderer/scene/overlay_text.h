@@ -3,7 +3,10 @@
 // labels, axis names, legend entries. Such text is hostile input: it must be well-formed UTF-8,
 // hold no control character (C0, DEL, C1, the line and paragraph separators, and the
 // bidirectional embedding, override and isolate controls, which would reorder what is drawn),
-// and be at most `max_chars` code points. It is drawn as it is; nothing in it is interpreted.
+// hold no noncharacter (U+FFFE, U+FFFF, U+FDD0 … U+FDEF and the last two of every plane, which
+// cairo refuses when it draws text for a PNG, an SVG or a PDF), and be at most `max_chars` code
+// points. It is drawn as it is; nothing in it is interpreted. Checked once, at load: no writer
+// finds a problem with the text later.
 
 #include <ndrender/core/error.h>
 
@@ -21,7 +24,7 @@ inline constexpr std::size_t kMaxLabelChars = 40;
 // at character 4"), for a message.
 std::string overlay_text_problem(std::string_view text, std::size_t max_chars);
 
-// `text` as it may appear in a message: the refused characters escaped, cut after 40 characters.
+// `text` as it may appear in a message: printable(text, 40), the refused characters escaped.
 std::string overlay_text_echo(std::string_view text);
 
 // Throws InputError at `where`: "<what> <problem>; expected …" when the text is not acceptable.

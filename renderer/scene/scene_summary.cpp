@@ -1,3 +1,4 @@
+#include <ndrender/core/error.h>
 #include <ndrender/scene/scene_limits.h>
 #include <ndrender/scene/scene_summary.h>
 
@@ -21,7 +22,7 @@ std::string plural(double count, const char* one, const char* many) {
 std::string summarize_scene(const Scene& scene) {
   const SceneCost cost = estimate_cost(scene);
   std::string s =
-      "Scene \"" + scene.name + "\": n = " + std::to_string(scene.dim) + ", " +
+      "Scene \"" + printable(scene.name) + "\": n = " + std::to_string(scene.dim) + ", " +
       plural(scene.animation.frame_count, "frame", "frames") + " at " +
       fixed(scene.animation.fps,
             3 * (scene.animation.fps != static_cast<int>(scene.animation.fps))) +
@@ -32,7 +33,7 @@ std::string summarize_scene(const Scene& scene) {
       plural(static_cast<double>(scene.objects.size()), "object", "objects") + ": ";
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
-    s += (i ? "; " : "") + o.name + " (" +
+    s += (i ? "; " : "") + printable(o.name) + " (" +
          plural(static_cast<double>(o.mesh.vertices.cols()), "vertex", "vertices") + ", " +
          plural(static_cast<double>(o.mesh.edges.size()), "edge", "edges");
     if (o.draws_faces())

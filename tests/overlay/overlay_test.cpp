@@ -6,6 +6,7 @@
 #include <ndrender/overlay/overlay_layout.h>
 #include <ndrender/render/frame_renderer.h>
 #include <ndrender/scene/color_map.h>
+#include <ndrender/scene/overlay_text.h>
 #include <ndrender/scene/pixel_scale.h>
 #include <ndrender/scene/scene_builder.h>
 #include <ndrender/scene/scene_parser.h>
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -289,6 +291,96 @@ TEST(Overlay, VectorFramesHoldTheText) {
   const std::string pdf = read_file(dir / "titled.pdf");
   EXPECT_NE(pdf.find("DejaVuSans"), std::string::npos);
   EXPECT_EQ(read_file(dir / "plain.pdf").find("DejaVuSans"), std::string::npos);
+}
+
+// UTF-8 of one code point.
+std::string utf8(std::uint32_t c) {
+  std::string s;
+  if (c < 0x80) {
+    s += static_cast<char>(c);
+  } else if (c < 0x800) {
+    s += static_cast<char>(0xC0 | (c >> 6));
+    s += static_cast<char>(0x80 | (c & 0x3F));
+  } else if (c < 0x10000) {
+    s += static_cast<char>(0xE0 | (c >> 12));
+    s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    s += static_cast<char>(0x80 | (c & 0x3F));
+  } else {
+    s += static_cast<char>(0xF0 | (c >> 18));
+    s += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+    s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    s += static_cast<char>(0x80 | (c & 0x3F));
+  }
+  return s;
+}
+
+// The scene text check is the only one: text it accepts draws in every writer (the raster overlay
+// for PNG, EXR and TIFF, and SVG and PDF), so no writer can fail later on text.
+void draws_in_every_writer(const std::string& title, const fs::path& dir) {
+  const std::string json = "\"" + title + "\"";  // title: UTF-8 without '"' or '\'
+  const Scene scene = scene_from(R"("overlay": {"title": )" + json + "},");
+  const Framebuffer framebuffer = render(scene);
+  EXPECT_EQ(framebuffer.width(), 320);
+  const FrameRenderer renderer(scene);
+  FrameWorkspace workspace;
+  write_vector_frame(renderer.items(), 0, workspace.list, dir / "title.svg", VectorFormat::kSvg);
+  write_vector_frame(renderer.items(), 0, workspace.list, dir / "title.pdf", VectorFormat::kPdf);
+}
+
+TEST(OverlayText, EveryNoncharacterIsRefusedAtLoad) {
+  std::vector<std::uint32_t> noncharacters;
+  for (std::uint32_t c = 0xFDD0; c <= 0xFDEF; ++c) noncharacters.push_back(c);
+  for (std::uint32_t plane = 0; plane <= 0x10; ++plane) {
+    noncharacters.push_back(plane * 0x10000 + 0xFFFE);
+    noncharacters.push_back(plane * 0x10000 + 0xFFFF);
+  }
+  ASSERT_EQ(noncharacters.size(), 66u);
+  for (const std::uint32_t c : noncharacters) {
+    EXPECT_NE(overlay_text_problem("a" + utf8(c), kMaxTitleChars).find("noncharacter"),
+              std::string::npos)
+        << std::hex << c;
+    EXPECT_THROW(scene_from(R"("overlay": {"title": ")" + utf8(c) + R"("},)"), InputError)
+        << std::hex << c;
+  }
+}
+
+TEST(OverlayText, TheNeighboursOfNoncharactersDrawInEveryWriter) {
+  const fs::path dir = fs::path(NDRENDER_BINARY_DIR) / "test_output" / "overlay_text";
+  fs::create_directories(dir);
+  for (const std::uint32_t c : {0xFDCFu, 0xFDF0u, 0xFFFDu, 0xFFF0u, 0xE000u, 0x1FFFDu, 0x10000u,
+                                0x10FFFDu, 0x0301u, 0x1F600u, 0x00A0u, 0x200Bu}) {
+    const std::string title = "a" + utf8(c) + "b";
+    ASSERT_EQ(overlay_text_problem(title, kMaxTitleChars), "") << std::hex << c;
+    draws_in_every_writer(title, dir);
+  }
+}
+
+TEST(OverlayText, RandomTextTheCheckAcceptsDrawsInEveryWriter) {
+  const unsigned seed = 20240617;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<std::uint32_t> code_point(0x20, 0x10FFFF);
+  const fs::path dir = fs::path(NDRENDER_BINARY_DIR) / "test_output" / "overlay_text";
+  fs::create_directories(dir);
+  int drawn = 0;
+  for (int k = 0; k < 400 && drawn < 40; ++k) {
+    std::string title;
+    for (int i = 0; i < 6; ++i) {
+      std::uint32_t c = code_point(random);
+      if (c >= 0xD800 && c <= 0xDFFF) c -= 0x800;  // no surrogates: not UTF-8
+      // Mostly the planes that hold the special characters (BMP), sometimes the others.
+      if (k % 3 != 0) c &= 0xFFFF;
+      if (c < 0x20 || c == '"' || c == '\\' || (c >= 0xD800 && c <= 0xDFFF)) c = 'x';
+      title += utf8(c);
+    }
+    if (!overlay_text_problem(title, kMaxTitleChars).empty()) {
+      EXPECT_THROW(scene_from(R"("overlay": {"title": ")" + title + R"("},)"), InputError);
+      continue;
+    }
+    draws_in_every_writer(title, dir);
+    ++drawn;
+  }
+  EXPECT_EQ(drawn, 40);
 }
 
 }  // namespace
