@@ -6,9 +6,11 @@ ndrender_add_layer(core
     external_program.cpp
     huge_pages.cpp
     image_limits.cpp
+    input_errors.cpp
     input_file.cpp
     join_names.cpp
     json_reader.cpp
+    json_size.cpp
     nearest_name.cpp
     number_text.cpp
     parallel_for.cpp

@@ -1,4 +1,5 @@
 #include <ndrender/core/json_reader.h>
+#include <ndrender/core/json_size.h>
 #include <ndrender/core/nearest_name.h>
 
 #include <algorithm>
@@ -19,6 +20,12 @@ class JsonParser {
     if (text_.substr(0, 3) == "\xEF\xBB\xBF") i_ = 3;  // a byte order mark is not a column
     skip_space();
     if (done()) fail(TextPosition{}, "the file is empty; expected a JSON value");
+    const JsonSize size = json_size(text_);
+    if (const std::string problem = json_tree_problem(size); !problem.empty())
+      fail(TextPosition{}, problem);
+    d_.nodes_.reserve(size.values);
+    d_.children_.reserve(size.values);
+    d_.string_values_.reserve(size.strings);
     d_.nodes_.emplace_back();
     value(0, 0);
     skip_space();
@@ -27,6 +34,8 @@ class JsonParser {
 
  private:
   using Node = JsonDocument::Node;
+  static_assert(sizeof(Node) + sizeof(std::uint32_t) <= kJsonNodeBytes,
+                "kJsonNodeBytes counts a Node and its index in children_");
 
   bool done() const { return i_ >= text_.size(); }
   char peek() const { return done() ? '\0' : text_[i_]; }
@@ -94,14 +103,14 @@ class JsonParser {
     } else if (c == '"') {
       std::string s = string();
       d_.nodes_[id].type = JsonType::kString;
-      d_.nodes_[id].text = static_cast<std::uint32_t>(d_.string_values_.size());
+      d_.nodes_[id].first = static_cast<std::uint32_t>(d_.string_values_.size());
       d_.string_values_.push_back(std::move(s));
     } else if (c == '-' || (c >= '0' && c <= '9')) {
       number(id);
     } else if (at("true") || at("false") || at("null")) {
       Node& n = d_.nodes_[id];
       n.type = c == 'n' ? JsonType::kNull : JsonType::kBoolean;
-      n.boolean = c == 't';
+      if (c == 't') n.flags |= JsonDocument::kTrue;
       for (std::size_t k = c == 'f' ? 5 : 4; k > 0; --k) advance();
     } else {
       unexpected("a value (an object, array, string, number, true, false or null)");
@@ -326,20 +335,18 @@ class JsonParser {
     const std::string_view token = text_.substr(begin, i_ - begin);
     Node& n = d_.nodes_[id];
     n.type = JsonType::kNumber;
-    n.text = static_cast<std::uint32_t>(d_.strings_.size());
-    n.text_size = static_cast<std::uint32_t>(token.size());
-    d_.strings_ += token;
+    n.first = static_cast<std::uint32_t>(begin);
+    n.count = static_cast<std::uint32_t>(token.size());
     if (whole) {
-      const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), n.integer);
-      n.is_whole = ec == std::errc() && end == token.data() + token.size();
+      long long integer = 0;
+      const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), integer);
+      if (ec == std::errc() && end == token.data() + token.size()) n.flags |= JsonDocument::kWhole;
     }
-    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), n.number);
-    if (ec == std::errc::result_out_of_range) {
-      if (overflows(token))
-        fail(start, "the number " + printable(token) +
-                        " is too large for a double; expected a magnitude below 1.8e308");
-      n.number = 0;  // underflow: a magnitude below 4.9e-324 is zero
-    }
+    double number = 0;
+    const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), number);
+    if (ec == std::errc::result_out_of_range && overflows(token))
+      fail(start, "the number " + printable(token) +
+                      " is too large for a double; expected a magnitude below 1.8e308");
   }
   // Whether a number that from_chars found out of range is too large (and not too small): its
   // decimal exponent, counted from its first significant digit, is positive.
@@ -379,24 +386,41 @@ const JsonDocument::Node& JsonValue::checked(JsonType type) const {
 }
 
 JsonType JsonValue::type() const { return document_->node(node_).type; }
-bool JsonValue::boolean() const { return checked(JsonType::kBoolean).boolean; }
-double JsonValue::number() const { return checked(JsonType::kNumber).number; }
+bool JsonValue::boolean() const {
+  return (checked(JsonType::kBoolean).flags & JsonDocument::kTrue) != 0;
+}
+double JsonValue::number() const {
+  // Read again from the text (the parser has checked it): a double per value would cost 8 bytes
+  // of every value of the tree.
+  const std::string_view token = number_text();
+  double x = 0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), x);
+  return ec == std::errc() ? x : 0.0;  // out of range here is underflow: zero
+}
 std::optional<long long> JsonValue::whole() const {
   const auto& n = checked(JsonType::kNumber);
-  if (n.is_whole) return n.integer;
+  if (n.flags & JsonDocument::kWhole) {
+    const std::string_view token = number_text();
+    long long integer = 0;
+    std::from_chars(token.data(), token.data() + token.size(), integer);
+    return integer;
+  }
   // 60.0 or 6e1 is a whole number written as a float: JSON does not tell them apart.
-  if (n.number == std::floor(n.number) && std::abs(n.number) < 9e15)
-    return static_cast<long long>(n.number);
+  const double x = number();
+  if (x == std::floor(x) && std::abs(x) < 9e15) return static_cast<long long>(x);
   return std::nullopt;
 }
 std::string_view JsonValue::number_text() const {
   const auto& n = checked(JsonType::kNumber);
-  return {document_->strings_.data() + n.text, n.text_size};
+  return std::string_view(*document_->text_).substr(n.first, n.count);
 }
 const std::string& JsonValue::string() const {
-  return document_->string_values_[checked(JsonType::kString).text];
+  return document_->string_values_[checked(JsonType::kString).first];
 }
-std::size_t JsonValue::size() const { return document_->node(node_).count; }
+std::size_t JsonValue::size() const {
+  const auto& n = document_->node(node_);
+  return n.type == JsonType::kArray || n.type == JsonType::kObject ? n.count : 0;
+}
 JsonValue JsonValue::operator[](std::size_t i) const {
   const auto& n = document_->node(node_);
   NDR_DCHECK((n.type == JsonType::kArray || n.type == JsonType::kObject) && i < n.count);
@@ -416,7 +440,7 @@ std::optional<JsonValue> JsonValue::member(std::string_view key) const {
   for (std::uint32_t k = 0; k < n.count; ++k) {
     const std::uint32_t child = document_->children_[n.first + k];
     if (document_->key_of(document_->node(child)) == key) {
-      document_->node(child).read = true;
+      document_->node(child).marks |= JsonDocument::kRead;
       return JsonValue(document_, child);
     }
   }
@@ -511,7 +535,8 @@ JsonDocument JsonDocument::parse(std::string_view text, std::string file, std::s
   JsonDocument d;
   d.file_ = std::move(file);
   d.root_name_ = std::move(root_name);
-  JsonParser(text, d).run();
+  d.text_ = std::make_unique<const std::string>(text);
+  JsonParser(*d.text_, d).run();
   return d;
 }
 
@@ -541,6 +566,7 @@ SourceLocation JsonDocument::locate(const std::string& pointer) const {
     const std::string token =
         pointer.substr(from, slash == std::string::npos ? std::string::npos : slash - from);
     const Node& n = nodes_[id];
+    if (n.type != JsonType::kArray && n.type != JsonType::kObject) break;  // count is text's
     std::optional<std::uint32_t> child;
     for (std::uint32_t k = 0; k < n.count && !child; ++k) {
       const std::uint32_t c = children_[n.first + k];
@@ -556,9 +582,16 @@ SourceLocation JsonDocument::locate(const std::string& pointer) const {
 }
 
 void JsonDocument::report_unused() const {
+  // The nodes are in the order of the text, each after its parent: a value is within a stopped
+  // one when it or its parent is, found in one pass.
+  std::vector<bool> stopped(nodes_.size(), false);
+  InputErrorList all = errors_;
   for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
     const Node& n = nodes_[i];
-    if (n.parent == kNone || n.read || nodes_[n.parent].type != JsonType::kObject) continue;
+    stopped[i] = (n.marks & kStopped) || (n.parent != kNone && stopped[n.parent]);
+    if (n.parent == kNone || (n.marks & kRead) || nodes_[n.parent].type != JsonType::kObject ||
+        stopped[n.parent])
+      continue;
     const auto use = uses_.find(n.parent);
     if (use == uses_.end()) continue;  // an object no reader looked into
     const std::string key(key_of(n));
@@ -569,12 +602,30 @@ void JsonDocument::report_unused() const {
     std::string list;
     for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
     const std::string& section = use->second.section;
-    throw InputError(location(i, n.key_at),
-                     "unknown key \"" + printable(key) + "\" " +
-                         (section == "scene" ? "at the top level" : "in the " + section) +
-                         (suggestion ? " (did you mean \"" + *suggestion + "\"?)" : "") +
-                         "; expected " + (known.empty() ? "no keys" : "one of " + list));
+    all.add(InputError(location(i, n.key_at),
+                       "unknown key \"" + printable(key) + "\" " +
+                           (section == "scene" ? "at the top level" : "in the " + section) +
+                           (suggestion ? " (did you mean \"" + *suggestion + "\"?)" : "") +
+                           "; expected " + (known.empty() ? "no keys" : "one of " + list)));
   }
+  all.throw_if_any();
+}
+
+void JsonDocument::record_error(const JsonValue& stopped) const {
+  NDR_DCHECK(stopped.document_ == this);
+  nodes_[stopped.node_].marks |= kStopped;
+  errors_.add_current();
+}
+
+void JsonDocument::record_error() const { errors_.add_current(); }
+
+double JsonDocument::memory_bytes() const {
+  double strings = static_cast<double>(strings_.capacity());
+  for (const std::string& s : string_values_)
+    strings += sizeof(std::string) + (s.size() > 15 ? s.capacity() + 1 : 0);
+  return static_cast<double>(text_ ? text_->capacity() : 0) +
+         static_cast<double>(nodes_.capacity() * sizeof(Node)) +
+         static_cast<double>(children_.capacity() * sizeof(std::uint32_t)) + strings;
 }
 
 std::map<std::string, std::vector<std::string>> JsonDocument::keys_asked() const {

@@ -11,18 +11,32 @@
 //  - every number within the range of a double (1e309 is an error, not infinity; 1e-400 is 0);
 //  - no key twice in one object;
 //  - no NUL in a string (written \u0000): names and paths cannot hold one.
-// The tree costs a fixed amount per value plus the decoded strings: linear in the text.
+//
+// Memory: the document keeps a copy of the text (numbers are read from it when asked for, not
+// stored), and per value one Node of kJsonNodeBytes, its place among its parent's children, and
+// for strings the decoded string. The values are counted before any Node is made
+// (core/json_size.h), so the tree is allocated once, at its size, and a text whose tree would
+// need more than kMaxJsonTreeBytes is refused before it is built: at most 48 bytes a value, and
+// a value takes at least two bytes of text ("1,"), so the tree is a bounded multiple of the text.
 //
 // Unknown keys are found as pbrt finds unused parameters (ReportUnused): a reader asks each
-// object for the keys it knows (member()), and report_unused() names the first key nobody asked
+// object for the keys it knows (member()), and report_unused() names every key nobody asked
 // for, suggesting the nearest key that was asked for.
+//
+// All the errors at once: a reader may go on after an error in one value (record_error()), so
+// that the text's every error is reported in one pass (core/input_errors.h); report_unused()
+// then throws them all, with the unknown keys, in the order of the text. The objects whose
+// reading an error cut short are not searched for unknown keys (their unread keys are not
+// unknown).
 
 #include <ndrender/core/error.h>
+#include <ndrender/core/input_errors.h>
 #include <ndrender/core/input_file.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -31,6 +45,10 @@
 namespace ndr {
 
 inline constexpr int kMaxJsonDepth = 64;
+// The bytes a value costs in the tree (a Node and its index among its parent's children), and
+// the largest tree read.
+inline constexpr double kJsonNodeBytes = 48;
+inline constexpr double kMaxJsonTreeBytes = 1.5 * (1u << 30);
 
 class JsonValue;
 
@@ -38,8 +56,9 @@ enum class JsonType : std::uint8_t { kNull, kBoolean, kNumber, kString, kArray, 
 
 class JsonDocument {
  public:
-  // Parses `text`. `file` names it in messages; `root_name` is how messages name the whole value
-  // ("the scene", "the Gaussian").
+  // Parses `text` (copied). `file` names it in messages; `root_name` is how messages name the
+  // whole value ("the scene", "the Gaussian"). Throws InputError at the text's first syntax
+  // error, or when its tree would take more than kMaxJsonTreeBytes.
   static JsonDocument parse(std::string_view text, std::string file, std::string root_name);
   // read_input_file(path, what, where), then parse().
   static JsonDocument read_file(const std::filesystem::path& path, const std::string& what,
@@ -51,10 +70,19 @@ class JsonDocument {
   // by code that knows only the pointer, e.g. check_gaussian's "/cov/1/0").
   SourceLocation locate(const std::string& pointer) const;
 
-  // Throws InputError at the first member (in the order of the text) of an object that was asked
-  // for keys whose key no one asked for: "unknown key \"k\" in the style (did you mean …?);
-  // expected one of …".
+  // Records, for every member of an object that was asked for keys whose key no one asked for,
+  // "unknown key \"k\" in the style (did you mean …?); expected one of …" at the key; then
+  // throws the errors recorded (errors().throw_if_any()): the first in the order of the text, or
+  // all of them as an InputErrors.
   void report_unused() const;
+  // Records the InputError being handled (call it in a catch block): `stopped` is the value whose
+  // reading it stopped, so that objects within it are not searched for unknown keys.
+  void record_error(const JsonValue& stopped) const;
+  // The same for an error that stopped no value's reading (a key that is missing).
+  void record_error() const;
+  const InputErrorList& errors() const { return errors_; }
+  // The bytes the document holds: the text, the tree and the decoded strings.
+  double memory_bytes() const;
   // The keys asked for, by section (see JsonValue::as_object), in the order first asked.
   std::map<std::string, std::vector<std::string>> keys_asked() const;
 
@@ -69,19 +97,21 @@ class JsonDocument {
   friend class JsonValue;
   friend class JsonParser;
   static constexpr std::uint32_t kNone = 0xFFFFFFFF;
+  // kBoolean's value, and a number written without fraction or exponent that fits long long.
+  static constexpr std::uint8_t kTrue = 1, kWhole = 2;
+  // Set by readers: a member whose key someone asked for; a value whose reading an error stopped.
+  static constexpr std::uint8_t kRead = 1, kStopped = 2;
   struct Node {
     JsonType type = JsonType::kNull;
-    bool boolean = false;
-    bool is_whole = false;      // a number written without fraction or exponent, in long long
-    mutable bool read = false;  // a member whose key someone asked for
+    std::uint8_t flags = 0;          // kTrue, kWhole
+    mutable std::uint8_t marks = 0;  // kRead, kStopped
     std::uint32_t parent = kNone;
-    std::uint32_t index = 0;                // among the parent's children
-    std::uint32_t first = 0, count = 0;     // children in children_
-    std::uint32_t text = 0, text_size = 0;  // a number's text in strings_; a string's index
-    std::uint32_t key = 0, key_size = 0;    // a member's key, in strings_
+    std::uint32_t index = 0;  // among the parent's children
+    // Containers: the children, children_[first … first + count). Numbers: the text, at byte
+    // `first`, `count` bytes. Strings: string_values_[first].
+    std::uint32_t first = 0, count = 0;
+    std::uint32_t key = 0, key_size = 0;  // a member's key, in strings_
     TextPosition at, key_at;
-    double number = 0;
-    long long integer = 0;
   };
   struct ObjectUse {
     std::string section;
@@ -95,11 +125,13 @@ class JsonDocument {
 
   std::string file_;
   std::string root_name_;
+  std::unique_ptr<const std::string> text_;  // on the heap: JsonValue's views survive a move
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> children_;
-  std::string strings_;  // decoded keys and number texts, back to back
+  std::string strings_;  // decoded keys, back to back
   std::vector<std::string> string_values_;
   mutable std::map<std::uint32_t, ObjectUse> uses_;  // by object node
+  mutable InputErrorList errors_;
 };
 
 // A handle on one value of a JsonDocument (which must outlive it).

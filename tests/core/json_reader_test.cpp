@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 #include <ndrender/core/json_reader.h>
+#include <ndrender/core/json_size.h>
 
 #include <chrono>
 
@@ -249,6 +250,43 @@ TEST(JsonReader, ReadsOnlyRegularFiles) {
           << m;
     }
   }
+}
+
+}  // namespace
+}  // namespace ndr
+
+namespace ndr {
+namespace {
+
+TEST(JsonSize, CountsEveryValueButNotKeysCommentsOrStringContents) {
+  // 1 object, 1 array, 1, 2, "x,[" (a value), null, {} : 7 values, 1 string value.
+  const JsonSize size = json_size(
+      "// [1, 2] \"not\" counted\n{\"a\": [1, 2.5e3, \"x,[\"], /* {} */ \"b\" : null, \"c\": {}}");
+  EXPECT_EQ(size.values, 7u);
+  EXPECT_EQ(size.strings, 1u);
+  EXPECT_EQ(json_size("").values, 0u);
+  EXPECT_EQ(json_size("\"unterminated").values, 1u);
+}
+
+TEST(JsonSize, TheTreeIsABoundedMultipleOfTheText) {
+  // The densest text for the tree: one-digit numbers in short arrays, 2 bytes a value. The tree
+  // is at most kJsonNodeBytes a value plus the copy of the text, so 25 bytes a byte of text (and
+  // the outer array's few bytes).
+  std::string text = "[";
+  for (int i = 0; i < 100'000; ++i) text += std::string(i ? "," : "") + "[0,1,0,1]";
+  text += "]";
+  const JsonDocument d = JsonDocument::parse(text, "t.json", "the test");
+  EXPECT_LE(d.memory_bytes(), 25.0 * static_cast<double>(text.size()) + 1024);
+  EXPECT_GE(d.memory_bytes(), static_cast<double>(text.size()));  // it holds the text
+}
+
+TEST(JsonSize, ATreeOverTheLimitIsRefusedBeforeItIsBuilt) {
+  JsonSize size;
+  size.values = 40'000'000;  // 40 M values of 48 bytes: 1.8 GiB
+  const std::string problem = json_tree_problem(size);
+  EXPECT_NE(problem.find("the limit is about 1.5 GiB"), std::string::npos) << problem;
+  size.values = 1'000'000;
+  EXPECT_EQ(json_tree_problem(size), "");
 }
 
 }  // namespace
