@@ -1,3 +1,4 @@
+#include <ndrender/core/input_errors.h>
 #include <ndrender/scene/build_state.h>
 #include <ndrender/scene/faces_and_cells.h>
 #include <ndrender/scene/gaussian_builder.h>
@@ -74,24 +75,48 @@ SceneObject object(BuildState& state, const ObjectDescription& od, std::size_t i
 Scene build_scene(const SceneDescription& d, int threads) {
   Scene s;
   s.source_path = d.file;
-  s.name = d.name ? scene_name(*d.name) : std::filesystem::path(d.file).stem().string();
+  // Every error found, not only the first (core/input_errors.h): the objects are built one by
+  // one, each error recorded, then the camera, animation and image; the overlay and the spins,
+  // which refer to the objects, only when every object was built.
+  InputErrorList errors;
+  const auto attempt = [&errors](auto&& part) {
+    try {
+      part();
+    } catch (const InputError&) {
+      errors.add_current();
+    }
+  };
+  attempt([&] {
+    s.name = d.name ? scene_name(*d.name) : std::filesystem::path(d.file).stem().string();
+  });
   BuildState state(d, threads);
-  state.dim = static_cast<int>(checked(d.dim, scene_key::kDim));
-  s.dim = state.dim;
-
-  check_predicted_sizes(state);
-  for (std::size_t i = 0; i < d.objects.size(); ++i) {
-    s.objects.push_back(object(state, d.objects[i], i));
-    state.total.vertices += static_cast<double>(s.objects.back().mesh.vertices.cols());
-    state.total.edges += static_cast<double>(s.objects.back().mesh.edges.size());
+  try {
+    state.dim = static_cast<int>(checked(d.dim, scene_key::kDim));
+    // Before anything is generated: a scene too large stops here.
+    check_predicted_sizes(state);
+  } catch (const InputError&) {
+    errors.add_current();
+    errors.throw_if_any();
   }
+  s.dim = state.dim;
+  for (std::size_t i = 0; i < d.objects.size(); ++i) {
+    attempt([&] {
+      s.objects.push_back(object(state, d.objects[i], i));
+      state.total.vertices += static_cast<double>(s.objects.back().mesh.vertices.cols());
+      state.total.edges += static_cast<double>(s.objects.back().mesh.edges.size());
+    });
+  }
+  const bool every_object = s.objects.size() == d.objects.size();
   CameraDescription no_camera;
   no_camera.where = d.where;
-  s.camera = camera(state, d.camera ? *d.camera : no_camera);
-  s.animation = animation(state);
-  s.image = image(state);
-  build_overlay(d, s);
-  apply_spins(state, s);
+  attempt([&] { s.camera = camera(state, d.camera ? *d.camera : no_camera); });
+  attempt([&] { s.animation = animation(state); });
+  attempt([&] { s.image = image(state); });
+  if (every_object && errors.empty()) {
+    attempt([&] { build_overlay(d, s); });
+    attempt([&] { apply_spins(state, s); });
+  }
+  errors.throw_if_any();
   s.warnings = std::move(state.warnings);
   return s;
 }

@@ -16,6 +16,29 @@ namespace {
 // ---- values -------------------------------------------------------------------------------------
 // Each reader returns a function of the JSON value, so that a member reads in one line:
 // read(v, "opacity", s.opacity, number("an opacity 0 … 1")).
+//
+// All the errors at once: a value that is wrong is recorded in the document (record_error) and
+// the reading goes on with the next member or element, its field left empty; parse_scene() then
+// throws every error with the unknown keys, in the order of the text. The description of a scene
+// with errors is never built.
+
+// Runs f(), which reads `v`; an InputError it throws is recorded, and the reading goes on.
+template <class F>
+void attempt(const JsonValue& v, F&& f) {
+  try {
+    f();
+  } catch (const InputError&) {
+    v.document().record_error(v);
+  }
+}
+// f(v[i]) for each element of the array `v`, each attempted on its own.
+template <class F>
+void each(const JsonValue& v, F&& f) {
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const JsonValue e = v[i];
+    attempt(e, [&] { f(e); });
+  }
+}
 
 auto number(std::string expected) {
   return [expected](const JsonValue& v) {
@@ -43,7 +66,8 @@ auto numbers(std::string expected) {
     const std::size_t n = v.as_array(expected);
     NumberList list{v.where(), {}};
     const auto element = number("a number (in " + expected + ")");
-    for (std::size_t i = 0; i < n; ++i) list.values.push_back(element(v[i]));
+    list.values.reserve(n);
+    each(v, [&](const JsonValue& e) { list.values.push_back(element(e)); });
     return list;
   };
 }
@@ -52,7 +76,8 @@ auto matrix(std::string expected) {
     if (!v.is_array() || v.size() == 0 || !v[0].is_array()) v.wrong_type(expected);
     MatrixDescription m{v.where(), {}};
     const auto row = numbers("a row of numbers (in " + expected + ")");
-    for (std::size_t i = 0; i < v.size(); ++i) m.rows.push_back(row(v[i]));
+    m.rows.reserve(v.size());
+    each(v, [&](const JsonValue& e) { m.rows.push_back(row(e)); });
     return m;
   };
 }
@@ -60,13 +85,12 @@ auto matrix(std::string expected) {
 template <class Tuple, class Make>
 auto tuples(std::string list_expected, std::string tuple_expected, std::size_t count, Make make) {
   return [=](const JsonValue& v) {
-    const std::size_t n = v.as_array(list_expected);
     std::vector<Tuple> out;
-    for (std::size_t i = 0; i < n; ++i) {
-      const JsonValue e = v[i];
+    out.reserve(v.as_array(list_expected));
+    each(v, [&](const JsonValue& e) {
       if (!e.is_array() || e.size() != count) e.wrong_type(tuple_expected);
       out.push_back(make(e));
-    }
+    });
     return out;
   };
 }
@@ -98,10 +122,10 @@ Located<SrgbColor> color(const JsonValue& v) {
   return {{component(v[0]).value, component(v[1]).value, component(v[2]).value}, v.where()};
 }
 
-// Member `key` of `object` read into `field`, if present.
+// Member `key` of `object` read into `field`, if present (an error in it recorded).
 template <class T, class Read>
 void read(const JsonValue& object, std::string_view key, T& field, Read read_value) {
-  if (const auto x = object.member(key)) field = read_value(*x);
+  if (const auto x = object.member(key)) attempt(*x, [&] { field = read_value(*x); });
 }
 // A key of the table (scene_key_table.h), read with its name and its type's "expected …".
 template <class T>
@@ -122,11 +146,23 @@ template <class T>
 void read(const JsonValue& object, const SceneKey& key, std::optional<T>& field) {
   read(object, key.name, field, reader_for<T>(key));
 }
-// Member `key`, which must be present.
-JsonValue required(const JsonValue& object, std::string_view key, const std::string& message) {
+// Member `key`, which must be present: when it is not, `message` is recorded at the object.
+std::optional<JsonValue> required(const JsonValue& object, std::string_view key,
+                                  const std::string& message) {
   const auto x = object.member(key);
-  if (!x) object.fail(message);
-  return *x;
+  if (x) return x;
+  try {
+    object.fail(message);
+  } catch (const InputError&) {
+    object.document().record_error();
+  }
+  return std::nullopt;
+}
+// required() read into `field`.
+template <class T, class Read>
+void read_required(const JsonValue& object, std::string_view key, const std::string& message,
+                   T& field, Read read_value) {
+  if (const auto x = required(object, key, message)) attempt(*x, [&] { field = read_value(*x); });
 }
 
 // One value, or a list of them with one per projection step (focal lengths, eye distances).
@@ -199,18 +235,21 @@ PoseKeyDescription key(const JsonValue& v) {
   v.as_object("key", "a key {\"frame\": …, \"rotations\": […]}");
   PoseKeyDescription k;
   k.where = v.where();
-  k.frame = number("the key's frame number")(required(
-      v, "frame", "this key has no \"frame\"; expected \"frame\": the frame number of the key"));
+  read_required(v, "frame",
+                "this key has no \"frame\"; expected \"frame\": the frame number of the key",
+                k.frame, number("the key's frame number"));
   read(v, "matrix", k.matrix, matrix("an n×n rotation matrix [[…], …]"));
   if (const auto x = v.member("rotations")) {
     k.rotations_where = x->where();
-    k.rotations = tuples<PlaneRotationDescription>(
-        "a list of plane rotations [[i, j, degrees], …]",
-        "a plane rotation [i, j, degrees] (axes numbered from 0)", 3, [](const JsonValue& e) {
-          return PlaneRotationDescription{e.where(), integer("the axis index i, an integer")(e[0]),
-                                          integer("the axis index j, an integer")(e[1]),
-                                          number("the angle in degrees")(e[2])};
-        })(*x);
+    read(v, "rotations", k.rotations,
+         tuples<PlaneRotationDescription>(
+             "a list of plane rotations [[i, j, degrees], …]",
+             "a plane rotation [i, j, degrees] (axes numbered from 0)", 3, [](const JsonValue& e) {
+               return PlaneRotationDescription{e.where(),
+                                               integer("the axis index i, an integer")(e[0]),
+                                               integer("the axis index j, an integer")(e[1]),
+                                               number("the angle in degrees")(e[2])};
+             }));
   }
   read(v, "translation", k.translation, numbers("a translation [x, y, …] with n numbers"));
   read(v, "turn", k.turn, plane_angles("a list of relative turns [[i, j, degrees], …]", "degrees"));
@@ -219,9 +258,9 @@ PoseKeyDescription key(const JsonValue& v) {
 }
 
 KeyListDescription keys(const JsonValue& v) {
-  const std::size_t n = v.as_array("an array of keys [{\"frame\": …, \"rotations\": […]}, …]");
+  v.as_array("an array of keys [{\"frame\": …, \"rotations\": […]}, …]");
   KeyListDescription list{v.where(), {}};
-  for (std::size_t i = 0; i < n; ++i) list.keys.push_back(key(v[i]));
+  each(v, [&](const JsonValue& e) { list.keys.push_back(key(e)); });
   return list;
 }
 
@@ -234,13 +273,15 @@ PoseKeyDescription tour_target(const JsonValue& v) {
   read(v, "matrix", k.matrix, matrix("an n×n rotation matrix [[…], …]"));
   if (const auto x = v.member("rotations")) {
     k.rotations_where = x->where();
-    k.rotations = tuples<PlaneRotationDescription>(
-        "a list of plane rotations [[i, j, degrees], …]",
-        "a plane rotation [i, j, degrees] (axes numbered from 0)", 3, [](const JsonValue& e) {
-          return PlaneRotationDescription{e.where(), integer("the axis index i, an integer")(e[0]),
-                                          integer("the axis index j, an integer")(e[1]),
-                                          number("the angle in degrees")(e[2])};
-        })(*x);
+    read(v, "rotations", k.rotations,
+         tuples<PlaneRotationDescription>(
+             "a list of plane rotations [[i, j, degrees], …]",
+             "a plane rotation [i, j, degrees] (axes numbered from 0)", 3, [](const JsonValue& e) {
+               return PlaneRotationDescription{e.where(),
+                                               integer("the axis index i, an integer")(e[0]),
+                                               integer("the axis index j, an integer")(e[1]),
+                                               number("the angle in degrees")(e[2])};
+             }));
   }
   return k;
 }
@@ -249,15 +290,14 @@ TourDescription tour(const JsonValue& v) {
   v.as_object("tour", "a tour {\"type\": \"grand\" or \"planned\", …}");
   TourDescription t;
   t.where = v.where();
-  t.type = reader_for<Located<std::string>>(scene_key::kTourType)(required(
-      v, "type", "this tour has no \"type\"; expected \"type\": \"grand\" or \"planned\""));
+  read_required(v, "type", "this tour has no \"type\"; expected \"type\": \"grand\" or \"planned\"",
+                t.type, reader_for<Located<std::string>>(scene_key::kTourType));
   if (const auto x = v.member("targets")) {
     t.targets_where = x->where();
-    if (x->is_array()) {
-      for (std::size_t i = 0; i < x->size(); ++i) t.targets.push_back(tour_target((*x)[i]));
-    } else {
-      t.target_count = reader_for<Located<long long>>(scene_key::kTourTargets)(*x);
-    }
+    if (x->is_array())
+      each(*x, [&](const JsonValue& e) { t.targets.push_back(tour_target(e)); });
+    else
+      read(v, "targets", t.target_count, reader_for<Located<long long>>(scene_key::kTourTargets));
   }
   read(v, scene_key::kTourSeed, t.seed);
   read(v, scene_key::kFramesPerTarget, t.frames_per_target);
@@ -272,12 +312,10 @@ GaussianKeyDescription gaussian_key(const JsonValue& v) {
   };
   GaussianKeyDescription g;
   g.where = v.where();
-  const JsonValue frame = required(v, "frame", missing("frame"));
-  const JsonValue mean = required(v, "mean", missing("mean"));
-  const JsonValue cov = required(v, "cov", missing("cov"));
-  g.frame = number("the key's frame number")(frame);
-  g.mean = numbers("a mean [x, y, …] with n numbers")(mean);
-  covariance(cov, g.cov, g.cov_is_diagonal);
+  read_required(v, "frame", missing("frame"), g.frame, number("the key's frame number"));
+  read_required(v, "mean", missing("mean"), g.mean, numbers("a mean [x, y, …] with n numbers"));
+  if (const auto cov = required(v, "cov", missing("cov")))
+    attempt(*cov, [&] { covariance(*cov, g.cov, g.cov_is_diagonal); });
   read(v, "ease", g.ease, ease);
   return g;
 }
@@ -307,14 +345,16 @@ std::string parameters_of(ShapeType type) {
 
 void gaussian_shape(const JsonValue& v, ShapeDescription& s) {
   if (const auto x = v.member("keys")) {
-    const std::size_t n =
-        x->as_array("a list of Gaussian keys [{\"frame\": …, \"mean\": […], \"cov\": [[…]]}, …]");
     s.gaussian_keys_where = x->where();
-    s.gaussian_keys.emplace();
-    for (std::size_t i = 0; i < n; ++i) s.gaussian_keys->push_back(gaussian_key((*x)[i]));
+    attempt(*x, [&] {
+      x->as_array("a list of Gaussian keys [{\"frame\": …, \"mean\": […], \"cov\": [[…]]}, …]");
+      s.gaussian_keys.emplace();
+      each(*x, [&](const JsonValue& e) { s.gaussian_keys->push_back(gaussian_key(e)); });
+    });
   }
   read(v, "mean", s.mean, numbers("a mean [x, y, …] with n numbers"));
-  if (const auto x = v.member("cov")) covariance(*x, s.cov.emplace(), s.cov_is_diagonal);
+  if (const auto x = v.member("cov"))
+    attempt(*x, [&] { covariance(*x, s.cov.emplace(), s.cov_is_diagonal); });
   read(v, "method", s.method, string_value("a Gaussian interpolation method name"));
   read(v, scene_key::kSigma, s.sigma);
   read(v, scene_key::kSegments, s.segments);
@@ -323,10 +363,12 @@ void gaussian_shape(const JsonValue& v, ShapeDescription& s) {
 // The keys of a point file with named columns.
 void point_columns(const JsonValue& v, ShapeDescription& s) {
   if (const auto x = v.member("columns")) {
-    const std::size_t n = x->as_array("a list of column names [\"x0\", \"x1\", …]");
-    const auto name = string_value("a column name, a string");
-    s.columns.emplace();
-    for (std::size_t i = 0; i < n; ++i) s.columns->push_back(name((*x)[i]));
+    attempt(*x, [&] {
+      x->as_array("a list of column names [\"x0\", \"x1\", …]");
+      const auto name = string_value("a column name, a string");
+      s.columns.emplace();
+      each(*x, [&](const JsonValue& e) { s.columns->push_back(name(e)); });
+    });
   }
   read(v, "color_by", s.color_by, string_value("a column name, a string"));
   read(v, "color_map", s.color_map,
@@ -355,8 +397,7 @@ void element_colors(const JsonValue& v, ShapeDescription& s) {
     d.where = x->where();
     if (x->is_object()) {
       d.is_map = true;
-      for (std::size_t i = 0; i < x->size(); ++i) {
-        const JsonValue m = (*x)[i];
+      each(*x, [&, key = key, element = element](const JsonValue& m) {
         const std::string index(m.key());
         if (!is_decimal_index(index))
           throw InputError(m.key_where(),
@@ -364,15 +405,17 @@ void element_colors(const JsonValue& v, ShapeDescription& s) {
                                "\"; expected " + element +
                                " indices as keys, written in decimal (\"0\", \"12\": no sign, no "
                                "leading zero)");
+        const Located<SrgbColor> c = color(m);
         d.indices.push_back({index, m.key_where()});
-        d.colors.push_back(color(m));
-      }
+        d.colors.push_back(c);
+      });
       continue;
     }
-    const std::size_t n =
-        x->as_array(std::string("a list of colours [\"#rrggbb\", …], one per ") + element +
-                    ", or a map {\"<" + element + " index>\": \"#rrggbb\", …}");
-    for (std::size_t i = 0; i < n; ++i) d.colors.push_back(color((*x)[i]));
+    attempt(*x, [&, element = element] {
+      x->as_array(std::string("a list of colours [\"#rrggbb\", …], one per ") + element +
+                  ", or a map {\"<" + element + " index>\": \"#rrggbb\", …}");
+      each(*x, [&](const JsonValue& e) { d.colors.push_back(color(e)); });
+    });
   }
 }
 
@@ -391,9 +434,10 @@ ShapeDescription shape(const JsonValue& v) {
     return s;
   }
   v.as_object("shape", "a shape name (" + types + ") or an object {\"type\": …}");
-  s.type = shape_type(
-      required(v, "type", "this shape has no \"type\"; expected \"type\": one of " + types),
-      "a shape type: one of " + types);
+  // Without its type, nothing else of a shape can be read: the error stops the shape.
+  const auto type = v.member("type");
+  if (!type) v.fail("this shape has no \"type\"; expected \"type\": one of " + types);
+  s.type = shape_type(*type, "a shape type: one of " + types);
   v.as_object("shape " + to_string(s.type.value), "");
   switch (s.type.value) {
     case ShapeType::kOff:
@@ -408,26 +452,27 @@ ShapeDescription shape(const JsonValue& v) {
       read(v, "vertices", s.vertices, matrix("a list of vertices [[x, y, …], …]"));
       if (const auto x = v.member("edges")) {
         s.edges_where = x->where();
-        s.edges = tuples<EdgeDescription>(
-            "a list of edges [[a, b], …] (0-based vertex indices)",
-            "an edge [a, b] of two vertex indices", 2, [](const JsonValue& e) {
-              const auto index = integer("a vertex index, an integer ≥ 0");
-              return EdgeDescription{e.where(), {index(e[0]), index(e[1])}};
-            })(*x);
+        read(v, "edges", s.edges,
+             tuples<EdgeDescription>(
+                 "a list of edges [[a, b], …] (0-based vertex indices)",
+                 "an edge [a, b] of two vertex indices", 2, [](const JsonValue& e) {
+                   const auto index = integer("a vertex index, an integer ≥ 0");
+                   return EdgeDescription{e.where(), {index(e[0]), index(e[1])}};
+                 }));
       }
       if (const auto x = v.member("faces")) {
-        const std::size_t n =
-            x->as_array("a list of faces [[a, b, c, …], …] (0-based vertex indices)");
-        const auto index = integer("a vertex index, an integer ≥ 0");
-        s.faces.emplace();
-        for (std::size_t i = 0; i < n; ++i) {
-          const JsonValue f = (*x)[i];
-          if (!f.is_array() || f.size() < 3)
-            f.wrong_type("a face [a, b, c, …] of at least three vertex indices in cyclic order");
-          FaceDescription face{f.where(), {}};
-          for (std::size_t k = 0; k < f.size(); ++k) face.vertices.push_back(index(f[k]));
-          s.faces->push_back(std::move(face));
-        }
+        attempt(*x, [&] {
+          x->as_array("a list of faces [[a, b, c, …], …] (0-based vertex indices)");
+          const auto index = integer("a vertex index, an integer ≥ 0");
+          s.faces.emplace();
+          each(*x, [&](const JsonValue& f) {
+            if (!f.is_array() || f.size() < 3)
+              f.wrong_type("a face [a, b, c, …] of at least three vertex indices in cyclic order");
+            FaceDescription face{f.where(), {}};
+            for (std::size_t k = 0; k < f.size(); ++k) face.vertices.push_back(index(f[k]));
+            s.faces->push_back(std::move(face));
+          });
+        });
       }
       element_colors(v, s);
       break;
@@ -457,18 +502,21 @@ StyleDescription style(const JsonValue& v) {
   read(v, scene_key::kFaceOpacity, s.face_opacity);
   read(v, scene_key::kCellShrink, s.cell_shrink);
   if (const auto x = v.member("cell_colors")) {
-    const std::size_t n =
-        x->as_array("a list of colours [\"#rrggbb\", …] (a palette, or one per cell)");
     s.cell_colors_where = x->where();
-    s.cell_colors.emplace();
-    for (std::size_t i = 0; i < n; ++i) s.cell_colors->push_back(color((*x)[i]));
+    attempt(*x, [&] {
+      x->as_array("a list of colours [\"#rrggbb\", …] (a palette, or one per cell)");
+      s.cell_colors.emplace();
+      each(*x, [&](const JsonValue& e) { s.cell_colors->push_back(color(e)); });
+    });
   }
   if (const auto x = v.member("cells")) {
-    const std::size_t n = x->as_array("a list of cell indices [i, …]");
     s.cells_where = x->where();
-    const auto index = integer("a cell index, an integer ≥ 0");
-    s.cells.emplace();
-    for (std::size_t i = 0; i < n; ++i) s.cells->push_back(index((*x)[i]));
+    attempt(*x, [&] {
+      x->as_array("a list of cell indices [i, …]");
+      const auto index = integer("a cell index, an integer ≥ 0");
+      s.cells.emplace();
+      each(*x, [&](const JsonValue& e) { s.cells->push_back(index(e)); });
+    });
   }
   return s;
 }
@@ -477,13 +525,16 @@ TrailDescription trail(const JsonValue& v) {
   v.as_object("trail", "a trail {\"vertices\": […], …}");
   TrailDescription t;
   t.where = v.where();
-  const JsonValue vertices = required(
-      v, "vertices",
-      "this trail has no \"vertices\"; expected \"vertices\": [index, …], the vertices to follow");
-  const std::size_t n = vertices.as_array("a list of vertex indices [i, …]");
-  t.vertices_where = vertices.where();
-  const auto index = integer("a vertex index, an integer ≥ 0");
-  for (std::size_t i = 0; i < n; ++i) t.vertices.push_back(index(vertices[i]));
+  if (const auto vertices = required(v, "vertices",
+                                     "this trail has no \"vertices\"; expected \"vertices\": "
+                                     "[index, …], the vertices to follow")) {
+    t.vertices_where = vertices->where();
+    attempt(*vertices, [&] {
+      vertices->as_array("a list of vertex indices [i, …]");
+      const auto index = integer("a vertex index, an integer ≥ 0");
+      each(*vertices, [&](const JsonValue& e) { t.vertices.push_back(index(e)); });
+    });
+  }
   read(v, "color", t.color, color);
   read(v, scene_key::kDotRadius, t.dot_radius);
   read(v, scene_key::kTrailEvery, t.every);
@@ -497,10 +548,10 @@ LabelDescription label(const JsonValue& v) {
   v.as_object("label", "a label {\"vertex\": i, \"text\": \"…\"}");
   LabelDescription l;
   l.where = v.where();
-  l.vertex = integer("a vertex index, an integer ≥ 0")(
-      required(v, "vertex", "this label has no \"vertex\"; expected \"vertex\": the vertex index"));
-  l.text = string_value("the label's text, a string")(
-      required(v, "text", "this label has no \"text\"; expected \"text\": the label's text"));
+  read_required(v, "vertex", "this label has no \"vertex\"; expected \"vertex\": the vertex index",
+                l.vertex, integer("a vertex index, an integer ≥ 0"));
+  read_required(v, "text", "this label has no \"text\"; expected \"text\": the label's text",
+                l.text, string_value("the label's text, a string"));
   return l;
 }
 
@@ -533,8 +584,8 @@ OverlayItemDescription overlay_item(const JsonValue& v, ItemKind kind) {
   placement(v, item);
   switch (kind) {
     case ItemKind::kTitle:
-      item.text = string_value("the title's text, a string")(
-          required(v, "text", "this title has no \"text\"; expected \"text\": the title"));
+      read_required(v, "text", "this title has no \"text\"; expected \"text\": the title",
+                    item.text, string_value("the title's text, a string"));
       break;
     case ItemKind::kCounter:
       read(v, "format", item.format,
@@ -545,10 +596,12 @@ OverlayItemDescription overlay_item(const JsonValue& v, ItemKind kind) {
       read(v, "object", item.object, string_value("an object's name"));
       if (const auto x = v.member("names")) {
         item.names_where = x->where();
-        const std::size_t n = x->as_array("a list of axis names [\"x\", \"y\", …], one per axis");
-        const auto name = string_value("an axis name, a string");
-        item.names.emplace();
-        for (std::size_t i = 0; i < n; ++i) item.names->push_back(name((*x)[i]));
+        attempt(*x, [&] {
+          x->as_array("a list of axis names [\"x\", \"y\", …], one per axis");
+          const auto name = string_value("an axis name, a string");
+          item.names.emplace();
+          each(*x, [&](const JsonValue& e) { item.names->push_back(name(e)); });
+        });
       }
       break;
     case ItemKind::kLegend:
@@ -571,7 +624,7 @@ OverlayDescription overlay(const JsonValue& v) {
   read(v, "color", o.color, color);
   const auto item = [&](const char* key, std::optional<OverlayItemDescription>& out,
                         ItemKind kind) {
-    if (const auto x = v.member(key)) out = overlay_item(*x, kind);
+    read(v, key, out, [kind](const JsonValue& x) { return overlay_item(x, kind); });
   };
   item("title", o.title, ItemKind::kTitle);
   item("counter", o.counter, ItemKind::kCounter);
@@ -586,22 +639,27 @@ ObjectDescription object(const JsonValue& v) {
   ObjectDescription o;
   o.where = v.where();
   read(v, "name", o.name, string_value("the object's name, a string"));
-  o.shape = shape(required(v, "shape",
-                           "this object has no \"shape\"; expected \"shape\": one of " +
-                               join_names(shape_type_names()) + ", or {\"type\": …}"));
-  if (const auto x = v.member("style")) o.style = style(*x);
+  read_required(v, "shape",
+                "this object has no \"shape\"; expected \"shape\": one of " +
+                    join_names(shape_type_names()) + ", or {\"type\": …}",
+                o.shape, shape);
+  read(v, "style", o.style, style);
   if (const auto x = v.member("trails")) {
-    const std::size_t n = x->as_array("a list of trails [{\"vertices\": […]}, …]");
-    for (std::size_t i = 0; i < n; ++i) o.trails.push_back(trail((*x)[i]));
+    attempt(*x, [&] {
+      x->as_array("a list of trails [{\"vertices\": […]}, …]");
+      each(*x, [&](const JsonValue& e) { o.trails.push_back(trail(e)); });
+    });
   }
   read(v, "keys", o.keys, keys);
   read(v, scene_key::kObjectInterpolation, o.interpolation);
   motion_defaults(v, o.ease, o.spin);
   read(v, "tour", o.tour, tour);
   if (const auto x = v.member("labels")) {
-    const std::size_t n = x->as_array("a list of labels [{\"vertex\": i, \"text\": \"…\"}, …]");
     o.labels_where = x->where();
-    for (std::size_t i = 0; i < n; ++i) o.labels.push_back(label((*x)[i]));
+    attempt(*x, [&] {
+      x->as_array("a list of labels [{\"vertex\": i, \"text\": \"…\"}, …]");
+      each(*x, [&](const JsonValue& e) { o.labels.push_back(label(e)); });
+    });
   }
   return o;
 }
@@ -651,24 +709,28 @@ SceneDescription scene(const JsonValue& root) {
   root.as_object("scene", "an object {\"dim\": …, \"objects\": […]}");
   SceneDescription d;
   d.where = root.where();
-  if (const auto v = root.member("$schema")) v->as_string("the schema's path or URL, a string");
+  if (const auto v = root.member("$schema"))
+    attempt(*v, [&] { v->as_string("the schema's path or URL, a string"); });
   read(root, "name", d.name, string_value("the scene's name, a string"));
   const SceneKey& dim = scene_key::kDim;
-  d.dim = reader_for<Located<long long>>(dim)(
-      required(root, dim.name,
-               "the scene has no \"dim\"; expected \"dim\": n, the number of dimensions (" +
-                   number_text(dim.low->value) + " … " + number_text(dim.high->value) + ")"));
+  read_required(root, dim.name,
+                "the scene has no \"dim\"; expected \"dim\": n, the number of dimensions (" +
+                    number_text(dim.low->value) + " … " + number_text(dim.high->value) + ")",
+                d.dim, reader_for<Located<long long>>(dim));
   read(root, "animation", d.animation, animation);
   read(root, "image", d.image, image);
   read(root, "camera", d.camera, camera);
   read(root, "overlay", d.overlay, overlay);
-  const JsonValue objects =
+  const auto objects =
       required(root, "objects",
                "the scene has no \"objects\"; expected \"objects\": [ { \"shape\": … }, … ]");
-  if (!objects.is_array() || objects.size() == 0)
-    objects.wrong_type("a non-empty array of objects");
-  d.objects_where = objects.where();
-  for (std::size_t i = 0; i < objects.size(); ++i) d.objects.push_back(object(objects[i]));
+  if (!objects) return d;
+  d.objects_where = objects->where();
+  attempt(*objects, [&] {
+    if (!objects->is_array() || objects->size() == 0)
+      objects->wrong_type("a non-empty array of objects");
+    each(*objects, [&](const JsonValue& e) { d.objects.push_back(object(e)); });
+  });
   return d;
 }
 

@@ -33,6 +33,16 @@ foreach(_scene ${_bad_scenes})
     ARGS check ${_scene})
 endforeach()
 
+# Every error in one pass, in the order of the file, one line each: the text's (an unknown key
+# before a type error the parser met first), or when it has none the values' (object by object);
+# render says the first only.
+ndrender_add_cli_test(CliCheckReportsEveryErrorInFileOrder EXIT_CODE 2
+  PASS "^ndrender: error: [^\n]*three_errors.json:3:3: /colour: unknown key \"colour\"[^\n]*\nndrender: error: [^\n]*three_errors.json:4:22: /image/width: [^\n]*\n\\[exit 2\\]"
+  ARGS check tests/cli/data/check/three_errors.json)
+ndrender_add_cli_test(CliCheckReportsEveryValueError EXIT_CODE 2
+  PASS "^ndrender: error: [^\n]*:3:22: /image/width: [^\n]*\nndrender: error: [^\n]*:4:59: /objects/0/style/opacity: [^\n]*\nndrender: error: [^\n]*:5:56: /objects/1/shape/scale: [^\n]*\n\\[exit 2\\]"
+  ARGS check tests/cli/data/check/value_errors.json)
+
 # Hostile scene files: each ends with exit 2 and one line at its place, never a crash,
 # a hang or exit 4. A scene must be a regular file: not a folder, a device or a FIFO.
 ndrender_add_cli_test(CliCheckSceneIsAFolder EXIT_CODE 2
@@ -71,3 +81,6 @@ endforeach()
 # checks its message); a scene's own limit on time makes a hang a failure, not a stuck CI.
 math(EXPR _hang "20 * ${NDRENDER_HANG_TIMEOUT_FACTOR}")
 set_tests_properties(CliCheckRejectsNulAfterComment PROPERTIES TIMEOUT ${_hang})
+ndrender_add_one_line_test(CliRenderReportsTheFirstErrorOnly EXIT_CODE 2
+  PASS "^ndrender: error: [^\n]*three_errors.json:3:3: /colour: unknown key \"colour\" at the top level"
+  ARGS render tests/cli/data/check/three_errors.json)

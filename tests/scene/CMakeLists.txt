@@ -1,6 +1,7 @@
 ndrender_add_gtest(scene_tests
   plane_rotation_test.cpp
   scene_loader_test.cpp
+  scene_errors_test.cpp
   bad_scene_test.cpp
   scene_schema_test.cpp
   scene_key_table_test.cpp
