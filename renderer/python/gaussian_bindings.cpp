@@ -22,7 +22,8 @@ namespace {
 
 // N_x for each sample: (mean, cov) for a scalar x, else arrays of shape S + (n,) and S + (n, n).
 py::tuple gaussians_at(const GaussianInterpolation& interpolation, const py::object& x) {
-  const Samples samples = samples_of(x, "x");
+  const double n_values = interpolation.dim();
+  const Samples samples = samples_of(x, "x", n_values + n_values * n_values);
   if (samples.scalar) {
     const Gaussian g = interpolation.at(samples.values.front());
     return py::make_tuple(g.mean, g.cov);

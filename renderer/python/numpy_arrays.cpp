@@ -1,5 +1,7 @@
 #include "numpy_arrays.h"
 
+#include <ndrender/core/error.h>
+#include <ndrender/core/number_text.h>
 #include <pybind11/eigen.h>
 
 #include <string>
@@ -12,55 +14,55 @@ bool is_plain_number(const py::handle& x) {
   return (PyFloat_Check(x.ptr()) || PyLong_Check(x.ptr())) && !PyBool_Check(x.ptr());
 }
 
-Samples samples_of(const py::handle& x, const char* name) {
+void check_result_size(double samples, double values_per_sample, const char* name) {
+  const double bytes = samples * values_per_sample * sizeof(double);
+  if (bytes <= kMaxResultBytes) return;
+  throw InputError(std::string(name) + ": " + format_count(samples) + " samples of " +
+                   format_count(values_per_sample) + " numbers each need about " +
+                   format_bytes(bytes) + "; the limit is " + format_bytes(kMaxResultBytes) +
+                   "; expected fewer samples (or several calls)");
+}
+
+Samples samples_of(const py::handle& x, const char* name, double values_per_sample) {
   Samples s;
   if (is_plain_number(x)) {
     s.values.push_back(x.cast<double>());
     return s;
   }
   using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-  const Array a = Array::ensure(x);
   const py::object numpy_bool = py::module_::import("numpy").attr("bool_");
+  // An array's size is known before it is copied (a broadcast view of 10¹² elements holds none).
+  if (py::isinstance<py::array>(x) && !py::isinstance(x, numpy_bool))
+    check_result_size(static_cast<double>(py::reinterpret_borrow<py::array>(x).size()),
+                      values_per_sample, name);
+  const Array a = Array::ensure(x);
   if (!a || PyBool_Check(x.ptr()) || py::isinstance(x, numpy_bool)) {
     throw py::type_error(std::string(name) + ": " + std::string(py::str(py::type::of(x))) +
                          " is not a number; expected a real number or an array of them");
   }
+  check_result_size(static_cast<double>(a.size()), values_per_sample, name);
   s.scalar = a.ndim() == 0;
   s.shape.assign(a.shape(), a.shape() + a.ndim());
   s.values.assign(a.data(), a.data() + a.size());
   return s;
 }
 
-py::array_t<double> stack_matrices(const std::vector<Eigen::MatrixXd>& matrices,
-                                   std::vector<py::ssize_t> shape) {
-  const Eigen::Index rows = matrices.empty() ? 0 : matrices.front().rows();
-  const Eigen::Index cols = matrices.empty() ? 0 : matrices.front().cols();
+py::object matrices_at(const Samples& samples, Eigen::Index rows, Eigen::Index cols,
+                       const std::function<Eigen::MatrixXd(double)>& f) {
+  if (samples.scalar) return py::cast(f(samples.values.front()));
+  std::vector<py::ssize_t> shape = samples.shape;
   shape.push_back(rows);
   shape.push_back(cols);
-  py::array_t<double> out(shape);
+  py::array_t<double> out(shape);  // allocated once, at its size; filled in C order
   double* p = out.mutable_data();
-  for (const Eigen::MatrixXd& m : matrices) {
+  for (const double x : samples.values) {
+    const Eigen::MatrixXd m = f(x);
+    NDR_DCHECK(m.rows() == rows && m.cols() == cols);
     for (Eigen::Index i = 0; i < rows; ++i) {
       for (Eigen::Index j = 0; j < cols; ++j) *p++ = m(i, j);
     }
   }
   return out;
-}
-
-py::object matrices_at(const Samples& samples, const std::function<Eigen::MatrixXd(double)>& f) {
-  if (samples.scalar) return py::cast(f(samples.values.front()));
-  std::vector<Eigen::MatrixXd> results;
-  results.reserve(samples.values.size());
-  for (double x : samples.values) results.push_back(f(x));
-  if (results.empty()) {
-    // No sample: the size comes from evaluating at 0, so the empty result still has its shape.
-    results.push_back(f(0.0));
-    std::vector<py::ssize_t> shape = samples.shape;
-    shape.push_back(results.front().rows());
-    shape.push_back(results.front().cols());
-    return py::array_t<double>(shape);
-  }
-  return stack_matrices(results, samples.shape);
 }
 
 }  // namespace ndr::python

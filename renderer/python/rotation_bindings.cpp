@@ -47,6 +47,7 @@ class PoseInterpolation {
       : r0_(r0), relative_(relative_rotation(r0, r1, orthogonality)) {}
 
   Eigen::MatrixXd at(double x) const { return relative_.apply_power(x, r0_); }
+  Eigen::Index dim() const { return r0_.rows(); }
 
  private:
   static RotationPower relative_rotation(const Eigen::MatrixXd& r0, const Eigen::MatrixXd& r1,
@@ -129,7 +130,9 @@ void bind_rotations(py::module_& m) {
           "power",
           [](const RotationPower& p, const py::object& x) -> py::object {
             if (is_plain_number(x)) return py::cast(p.power(x.cast<double>()));
-            return matrices_at(samples_of(x, "x"), [&](double v) { return p.power(v); });
+            const Eigen::Index n = p.dim();
+            return matrices_at(samples_of(x, "x", double(n) * n), n, n,
+                               [&](double v) { return p.power(v); });
           },
           py::arg("x"),
           "R^x (eq. 8) as an (n, n) array; x may be an array of shape S, giving shape S + (n, n).\n"
@@ -141,8 +144,8 @@ void bind_rotations(py::module_& m) {
               throw InputError("points: " + std::to_string(points.rows()) + " rows; expected " +
                                std::to_string(p.dim()) + " (one column per n-D point)");
             }
-            return matrices_at(samples_of(x, "x"),
-                               [&](double v) { return p.apply_power(v, points); });
+            return matrices_at(samples_of(x, "x", double(points.size())), points.rows(),
+                               points.cols(), [&](double v) { return p.apply_power(v, points); });
           },
           py::arg("x"), py::arg("points"),
           "R^x · points for an (n, m) array whose columns are points, without forming R^x when\n"
@@ -169,7 +172,9 @@ void bind_rotations(py::module_& m) {
       .def(
           "__call__",
           [](const PoseInterpolation& p, const py::object& x) {
-            return matrices_at(samples_of(x, "x"), [&](double v) { return p.at(v); });
+            const Eigen::Index n = p.dim();
+            return matrices_at(samples_of(x, "x", double(n) * n), n, n,
+                               [&](double v) { return p.at(v); });
           },
           py::arg("x"), "R_x; x may be an array of shape S, giving shape S + (n, n).");
 
@@ -178,7 +183,9 @@ void bind_rotations(py::module_& m) {
       [](const Eigen::MatrixXd& r0, const Eigen::MatrixXd& r1, const py::object& x,
          double tolerance) {
         const PoseInterpolation p(r0, r1, tolerance);
-        return matrices_at(samples_of(x, "x"), [&](double v) { return p.at(v); });
+        const Eigen::Index n = p.dim();
+        return matrices_at(samples_of(x, "x", double(n) * n), n, n,
+                           [&](double v) { return p.at(v); });
       },
       py::arg("R0"), py::arg("R1"), py::arg("x"),
       py::arg("tolerance") = RotationTolerance{}.orthogonality,
@@ -202,7 +209,9 @@ of shape S, giving shape S + (n, n). The same numbers as
       .def(
           "__call__",
           [](const PosePath& path, const py::object& t) {
-            return matrices_at(samples_of(t, "t"), [&](double v) { return path.at(v).rotation; });
+            const Eigen::Index n = path.keys().front().pose.rotation.rows();
+            return matrices_at(samples_of(t, "t", double(n) * n), n, n,
+                               [&](double v) { return path.at(v).rotation; });
           },
           py::arg("t"))
       .def_property_readonly("method",

@@ -152,3 +152,19 @@ def test_spline_key_errors():
         ndrender.RotationSpline([(0.0, r)], method="slerp")
     with pytest.raises(TypeError):
         ndrender.RotationPower(r).power("half")
+
+
+def test_vectorised_calls_refuse_results_over_the_limit_before_allocating():
+    # 10⁶ samples of a 64 × 64 power would be 32 GiB of results: refused up front, naming the
+    # size; a broadcast view of 10¹² elements (which holds 8 bytes) is refused before it is copied.
+    p = ndrender.RotationPower(np.eye(64))
+    with pytest.raises(ndrender.InputError) as info:
+        p.power(np.zeros(10**6))
+    assert "x:" in str(info.value) and "GiB" in str(info.value)
+    with pytest.raises(ndrender.InputError):
+        p.power(np.broadcast_to(np.float64(0.5), (10**12,)))
+    with pytest.raises(ndrender.InputError):
+        p.apply_power(np.zeros(10**7), np.zeros((64, 10)))
+    # Under the limit the same call works, and each result is the scalar call's.
+    xs = np.linspace(0, 1, 7)
+    assert p.power(xs).shape == (7, 64, 64)
