@@ -1,4 +1,5 @@
 // PosePath: closed-form evaluation of a pose through keys (paper eq. 13 for the geodesic).
+#include <ndrender/core/number_text.h>
 #include <ndrender/math/pose_path.h>
 
 #include <algorithm>
@@ -41,6 +42,42 @@ SourceLocation labelled(const std::string& name) {
 }
 
 }  // namespace
+
+PathKeyCost path_key_cost(RotationInterpolation method) {
+  return method == RotationInterpolation::kCatmullRom ? PathKeyCost{7.5, 1152}
+                                                      : PathKeyCost{4.5, 640};
+}
+
+double pose_path_bytes(int n, double keys, RotationInterpolation method) {
+  const PathKeyCost cost = path_key_cost(method);
+  return keys * (cost.matrices * 8.0 * n * n + cost.bytes);
+}
+
+double spline_key_count(const std::vector<double>& turn_angles) {
+  constexpr double kLargestStep = 0.5 * 3.14159265358979323846;
+  double count = 0;
+  for (const double angle : turn_angles)
+    count += angle > kLargestStep ? std::ceil(angle / kLargestStep) : 1;
+  return count;
+}
+
+std::string pose_path_size_problem(int n, double keys, RotationInterpolation method) {
+  const double bytes = pose_path_bytes(n, keys, method);
+  if (bytes <= kMaxPathBytes) return {};
+  return format_count(keys) + " keys of " + std::to_string(n) + "×" + std::to_string(n) +
+         " rotations (about " + format_bytes(bytes) + "); the limit is " +
+         format_bytes(kMaxPathBytes) + " a path";
+}
+
+double PosePath::memory_bytes() const {
+  if (keys_.empty()) return 0;
+  const int n = static_cast<int>(keys_.front().pose.translation.size());
+  if (method_ == RotationInterpolation::kGeodesic)
+    return pose_path_bytes(n, double(keys_.size()), method_);
+  std::vector<double> angles;
+  for (const PoseKey& k : keys_) angles.push_back(k.turn ? k.turn->largest_angle() : 0.0);
+  return pose_path_bytes(n, spline_key_count(angles), method_);
+}
 
 PosePath::PosePath(std::vector<PoseKey> keys, RotationInterpolation method)
     : keys_(std::move(keys)), method_(method) {

@@ -20,6 +20,14 @@
 //  - Easing (PoseKey::ease, easing.h) remaps the segment parameter before eq. 13: x' = ease(x),
 //    R(t) = R_{a→b}(x'θ)·R_a, translation (1 − x')·p_a + x'·p_b. A spline is evaluated at
 //    t_a + x'·(t_b − t_a) of the key segment that holds t.
+//  - Memory (pose_path_bytes): every key holds an n×n rotation, and so does what the path derives
+//    from it — a geodesic segment's decomposition (RotationPower: its basis and rotating basis)
+//    and its C; a spline's copies of the keys, its powers (three a Catmull-Rom segment, one a
+//    B-spline's) and each segment's base. Measured (tests/math/pose_path_memory_test.cpp), the
+//    peak while a path is built and after: about 4.5 n×n matrices and 640 bytes of headers and
+//    heap blocks a key for the geodesic and the B-spline, 7.5 and 1 152 for Catmull-Rom. The
+//    splines count the keys they pass through (spline_key_count): a turn of 10⁸° makes 1.1 M.
+//    A path is limited to kMaxPathBytes, checked before its keys are made.
 //  - A spin (PoseSpin) turns the whole path at constant angular velocity:
 //    R(t) = exp((t / period)·S)·R_keys(t), in the world frame, like the keys; the translation is
 //    not turned (the object spins about its own origin). It does not hold outside the keys.
@@ -71,6 +79,22 @@ inline bool keys_far_enough_apart(double previous, double next) {
   return next - previous >= 1e-9 * scale;
 }
 
+// The model above, bytes: matrices·8n² + bytes per key (the splines' keys counted with the
+// steps of the turns).
+struct PathKeyCost {
+  double matrices = 0, bytes = 0;
+};
+PathKeyCost path_key_cost(RotationInterpolation method);
+inline constexpr double kMaxPathBytes = 0.5 * (1u << 30);  // 512 MiB a path
+double pose_path_bytes(int n, double keys, RotationInterpolation method);
+// The keys a spline passes through: each key, and each relative turn's largest angle / 90°
+// rounded up, less one, steps more (the geodesic: keys.size()). Each turn's largest angle in
+// radians, or 0 for an absolute key.
+double spline_key_count(const std::vector<double>& turn_angles);
+// "" when a path of `keys` keys in n-D fits kMaxPathBytes; else "… keys (about 1.2 GiB); the
+// limit is 512 MiB a path".
+std::string pose_path_size_problem(int n, double keys, RotationInterpolation method);
+
 class PosePath {
  public:
   PosePath() = default;  // empty: at() returns the identity of dimension dim given there
@@ -85,6 +109,8 @@ class PosePath {
   const std::vector<PoseKey>& keys() const;
   RotationInterpolation method() const;
   const std::optional<PoseSpin>& spin() const { return spin_; }
+  // The path's memory by the model above.
+  double memory_bytes() const;
 
  private:
   // Geodesic segment k, between keys k and k+1: the decomposition of R_{k→k+1} (or the relative
