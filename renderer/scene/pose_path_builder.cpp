@@ -85,7 +85,8 @@ void warn_unreachable(BuildState& state, const PoseKeyDescription& previous,
 }
 
 // A tour's targets: the listed poses (planned) or Haar-random ones (grand).
-std::vector<Eigen::MatrixXd> tour_targets(const TourDescription& t, bool planned, int n) {
+std::vector<Eigen::MatrixXd> tour_targets(const TourDescription& t, bool planned, int n,
+                                          RotationInterpolation method) {
   std::vector<Eigen::MatrixXd> targets;
   if (planned) {
     if (t.target_count || t.targets.empty())
@@ -108,8 +109,32 @@ std::vector<Eigen::MatrixXd> tour_targets(const TourDescription& t, bool planned
          "a grand tour's \"targets\" is a number; expected \"targets\": K "
          "(for a list of poses, use \"type\": \"planned\")");
   const int count = static_cast<int>(checked(*t.target_count, scene_key::kTourTargets));
+  // Before any target is drawn: a 64-D tour of 100 000 targets would hold 39 GiB of keys.
+  if (const std::string problem = pose_path_size_problem(n, count + 1.0, method); !problem.empty())
+    fail(t.target_count->where,
+         "this tour makes " + problem + "; expected fewer targets (or fewer dimensions)");
   const long long seed = value_or<long long>(t.seed, scene_key::kTourSeed);
   return grand_tour_targets(n, count, static_cast<std::uint64_t>(seed));
+}
+
+// Before the path is made: the splines cut every turn into steps of 90°, so that a turn of 10⁸°
+// would make 1.1 M keys (pose_path.h, the memory model).
+void check_path_size(const std::vector<PoseKey>& keys, RotationInterpolation method, int n,
+                     const SourceLocation& where) {
+  double count = static_cast<double>(keys.size());
+  if (method != RotationInterpolation::kGeodesic) {
+    std::vector<double> angles;
+    for (const PoseKey& k : keys) angles.push_back(k.turn ? k.turn->largest_angle() : 0.0);
+    count = spline_key_count(angles);
+  }
+  const std::string problem = pose_path_size_problem(n, count, method);
+  if (problem.empty()) return;
+  fail(where, "these keys make " + problem +
+                  (method == RotationInterpolation::kGeodesic
+                       ? "; expected fewer keys"
+                       : " (the " + to_string(method) +
+                             " spline cuts each turn into steps of 90°); expected smaller "
+                             "turns, fewer keys or \"interpolation\": \"geodesic\""));
 }
 
 }  // namespace
@@ -147,6 +172,7 @@ PosePath pose_path(BuildState& state, const std::optional<KeyListDescription>& k
   }
   // No keys: one identity key, so that every path answers at() in the scene's dimension.
   if (out.empty()) out.push_back({0, Pose::identity(n)});
+  check_path_size(out, method, n, keys ? keys->where : SourceLocation{});
   try {
     return PosePath(std::move(out), method);
   } catch (const InputError& e) {
@@ -161,7 +187,9 @@ PosePath tour_path(BuildState& state, const TourDescription& t, const ObjectDesc
          "makes the keys)");
   const bool planned = name_index(t.type, scene_key::kTourType) == 1;
   const int per_target = value_or<int>(t.frames_per_target, scene_key::kFramesPerTarget);
-  const std::vector<Eigen::MatrixXd> targets = tour_targets(t, planned, state.dim);
+  const RotationInterpolation method =
+      interpolation_from(od.interpolation, scene_key::kObjectInterpolation);
+  const std::vector<Eigen::MatrixXd> targets = tour_targets(t, planned, state.dim, method);
   const bool loop = state.loops();
   const double last =
       static_cast<double>(targets.size() - (loop && targets.size() > 1 ? 0 : 1)) * per_target;
@@ -170,8 +198,7 @@ PosePath tour_path(BuildState& state, const TourDescription& t, const ObjectDesc
                       format_count(kMaxFrames) + " frames (fewer targets or frames_per_target)");
   state.note_frame({last, t.where});
   try {
-    return PosePath(tour_keys(targets, per_target, loop, easing_or(std::nullopt, od.ease)),
-                    interpolation_from(od.interpolation, scene_key::kObjectInterpolation));
+    return PosePath(tour_keys(targets, per_target, loop, easing_or(std::nullopt, od.ease)), method);
   } catch (const InputError& e) {
     throw e.relocated(t.where);
   }

@@ -51,7 +51,9 @@ RenderMemory render_memory(const Scene& scene, bool depth_plane) {
   const bool draws_faces = std::any_of(scene.objects.begin(), scene.objects.end(),
                                        [](const auto& o) { return o.draws_faces(); });
   if (draws_faces) m.geometry += kFaceBufferBytes;
+  m.motion = scene.camera.motion.memory_bytes();
   for (const SceneObject& o : scene.objects) {
+    m.motion += o.motion.memory_bytes();
     const double v = static_cast<double>(o.mesh.vertices.cols());
     const double e = static_cast<double>(o.mesh.edges.size());
     m.meshes += v * 8.0 * scene.dim + e * 8;

@@ -13,8 +13,10 @@
 // A-buffers, kFaceBufferBytes each (raster/fragment_buffer.h: 2¹⁸ fragments of 32 bytes, twice).
 //
 // Memory model of a render (RenderMemory, bytes), everything a frame costs:
-//   once:                 the meshes, V·8n + E·8, and the trail paths, 32 per trail vertex and
-//                         dot frame (projection/trail.h traces them once, at the dot frames);
+//   once:                 the meshes, V·8n + E·8, the trail paths, 32 per trail vertex and
+//                         dot frame (projection/trail.h traces them once, at the dot frames),
+//                         and the motion of the objects and the camera (math/pose_path.h:
+//                         about 12 n×n matrices a key, a spline's turn steps counted);
 //   per frame in flight:  its geometry, V·(8n + 16) + E·32 (the rest of the mesh model), its
 //                         trail dots, 56 each (Trail::most_shown(): trail vertices × the dots one
 //                         vertex has within reach), and its framebuffer, 16 bytes a pixel (20 with
@@ -69,11 +71,11 @@ std::string face_size_problem(const DrawnPolygons& drawn, double so_far, double 
 
 struct RenderMemory {
   // Once per render.
-  double meshes = 0, trail_paths = 0;
+  double meshes = 0, trail_paths = 0, motion = 0;
   // Per frame in flight.
   double geometry = 0, trail_dots = 0, framebuffer = 0;
 
-  double once() const { return meshes + trail_paths; }
+  double once() const { return meshes + trail_paths + motion; }
   double per_frame() const { return geometry + trail_dots + framebuffer; }
   double total(int frames_in_flight) const { return once() + frames_in_flight * per_frame(); }
 };

@@ -5,10 +5,12 @@
 #include <ndrender/math/rotation_power.h>
 #include <ndrender/scene/plane_rotation.h>
 #include <ndrender/scene/scene_builder.h>
+#include <ndrender/scene/scene_limits.h>
 #include <ndrender/scene/scene_loader.h>
 #include <ndrender/scene/scene_parser.h>
 #include <ndrender/scene/tour.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -171,6 +173,54 @@ TEST(MotionScene, PlannedTourTakesTheListedTargets) {
   EXPECT_LT(max_abs_diff(p.at(5).rotation, compose_plane_rotations(4, {{0, 3, 90}})), 1e-12);
   EXPECT_LT(max_abs_diff(p.at(2.5).rotation, compose_plane_rotations(4, {{0, 3, 45}})), 1e-12);
   EXPECT_LT(max_abs_diff(p.at(10).rotation, compose_plane_rotations(4, {{1, 2, 60}})), 1e-12);
+}
+
+// The memory of motion (math/pose_path.h) is bounded before the keys are made, and counted by
+// the estimate: a spline's turn of 10⁸° (1.1 M steps of 90°) and a 64-D grand tour of 100 000
+// targets are refused in well under a second; a small spline turn is counted in `once`.
+std::string build_error(const std::string& text) {
+  try {
+    build_motion_scene(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MotionMemory, AHugeSplineTurnIsRefusedBeforeItsStepsAreMade) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string e = build_error(R"({"dim": 4, "objects": [{"shape": "hypercube",
+      "interpolation": "catmull-rom",
+      "keys": [{"frame": 0}, {"frame": 10, "turn": [[0, 1, 1e8]]}, {"frame": 20}]}]})");
+  EXPECT_NE(e.find("the catmull-rom spline cuts each turn into steps of 90°"), std::string::npos)
+      << e;
+  EXPECT_NE(e.find("the limit is 512 MiB a path"), std::string::npos) << e;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+  // The geodesic follows the same turn in closed form: one segment, accepted.
+  EXPECT_EQ(build_error(R"({"dim": 4, "objects": [{"shape": "hypercube",
+      "keys": [{"frame": 0}, {"frame": 10, "turn": [[0, 1, 1e8]]}, {"frame": 20}]}]})"),
+            "");
+}
+
+TEST(MotionMemory, AHugeGrandTourIsRefusedBeforeItsTargetsAreDrawn) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string e = build_error(R"({"dim": 64, "animation": {"frames": 10},
+      "objects": [{"shape": "cross-polytope",
+      "tour": {"type": "grand", "targets": 100000, "frames_per_target": 1}}]})");
+  EXPECT_NE(e.find("this tour makes 100 001 keys of 64×64 rotations"), std::string::npos) << e;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+}
+
+TEST(MotionMemory, TheEstimateCountsTheMotion) {
+  // 4-D, a Catmull-Rom spline through a turn of 9 000° (100 steps) besides two keys.
+  const Scene s = build_motion_scene(R"({"dim": 4, "objects": [{"shape": "hypercube",
+      "interpolation": "catmull-rom",
+      "keys": [{"frame": 0}, {"frame": 10, "turn": [[0, 1, 9000]]}, {"frame": 20}]}]})");
+  const double motion = estimate_cost(s).memory.motion;
+  EXPECT_EQ(motion, s.objects[0].motion.memory_bytes() + s.camera.motion.memory_bytes());
+  EXPECT_EQ(s.objects[0].motion.memory_bytes(),
+            pose_path_bytes(4, 102, RotationInterpolation::kCatmullRom));
+  EXPECT_GE(estimate_cost(s).bytes, motion);
 }
 
 }  // namespace
