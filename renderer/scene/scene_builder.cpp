@@ -107,6 +107,7 @@ Scene build_scene(const SceneDescription& d, int threads) {
     });
   }
   const bool every_object = s.objects.size() == d.objects.size();
+  if (every_object) attempt([&] { hidden_line_warnings(state, s); });
   CameraDescription no_camera;
   no_camera.where = d.where;
   attempt([&] { s.camera = camera(state, d.camera ? *d.camera : no_camera); });
