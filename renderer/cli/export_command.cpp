@@ -14,6 +14,7 @@
 // off:  one object's posed (and sliced) geometry at one frame, in world coordinates, as n-D OFF
 //       (export/off_export.h); --object is needed when the scene has several objects.
 #include <ndrender/cli/commands.h>
+#include <ndrender/cli/message.h>
 #include <ndrender/cli/number_option.h>
 #include <ndrender/cli/scene_warnings.h>
 #include <ndrender/core/error.h>
@@ -122,7 +123,7 @@ int run_gltf(const GltfCommandOptions& o) {
   const int keys =
       static_cast<int>(gltf_key_frames(0, std::max(0, frames - 1), options.max_keys).size());
   std::printf("wrote %s: %zu objects, %d frames as %d keys (%d morph targets), %s\n",
-              o.output.c_str(), scene.objects.size(), frames, keys, keys - 1,
+              shown(o.output).c_str(), scene.objects.size(), frames, keys, keys - 1,
               o.step ? "STEP" : "LINEAR");
   return 0;
 }
@@ -141,7 +142,7 @@ int run_pov(const PovCommandOptions& o) {
   options.render = o.render;
   options.parallel = o.jobs;
   const auto jobs = export_pov(scene, dir, options);
-  std::printf("wrote %zu POV-Ray frames to %s%s\n", jobs.size(), dir.c_str(),
+  std::printf("wrote %zu POV-Ray frames to %s%s\n", jobs.size(), shown(dir.string()).c_str(),
               o.render ? " and rendered them to PNG" : "");
   return 0;
 }

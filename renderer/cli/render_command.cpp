@@ -187,7 +187,7 @@ std::vector<fs::path> frames_on_disk(const Scene& scene, const RenderOptions& op
 void report_removed(const std::vector<fs::path>& removed, const RenderCommandOptions& o) {
   if (o.quiet || removed.empty()) return;
   std::printf("removed %zu stale temporary files of %s\n", removed.size(),
-              printable(o.video, 4096).c_str());
+              shown(o.video).c_str());
 }
 
 // The output folder, claimed for this render (output/output_policy.h): options.output_dir and
@@ -206,7 +206,7 @@ void claim_folder(const Scene& scene, RenderOptions& options, const RenderComman
   const ClaimedOutput claimed = claim_output_folder(scene, request);
   if (!o.quiet && !claimed.removed.empty()) {
     std::printf("removed %zu files of an earlier render from %s\n", claimed.removed.size(),
-                claimed.dir.c_str());
+                shown(claimed.dir.string()).c_str());
   }
   for (const std::string& warning : claimed.warnings) print_warning(warning);
   options.output_dir = claimed.dir;
@@ -219,7 +219,7 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
   const fs::path target = o.output;
   const int frame = options.frames.front();
   if (o.list_frames) {
-    std::printf("%d %s\n", frame, target.c_str());
+    std::printf("%d %s\n", frame, shown(target.string()).c_str());
     return 0;
   }
   if (!o.video.empty() || o.gif) {
@@ -236,8 +236,8 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
     write_vector_frame(renderer.items(), frame, workspace.list, target,
                        *vector);  // atomic: temp file + rename
     if (!o.quiet) {
-      std::printf("wrote %s (frame %d, %d×%d px)\n", target.c_str(), frame, scene.image.width,
-                  scene.image.height);
+      std::printf("wrote %s (frame %d, %d×%d px)\n", shown(target.string()).c_str(), frame,
+                  scene.image.width, scene.image.height);
     }
     return 0;
   }
@@ -263,8 +263,8 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
     return kInterruptedExit;
   }
   if (!o.quiet) {
-    std::printf("wrote %s (frame %d, %d×%d", target.c_str(), frame, scene.image.width,
-                scene.image.height);
+    std::printf("wrote %s (frame %d, %d×%d", shown(target.string()).c_str(), frame,
+                scene.image.width, scene.image.height);
     if (file_options.dpi > 0) std::printf(", %g dpi", file_options.dpi);
     std::printf(") in %.2f s\n", summary.seconds);
   }
@@ -373,7 +373,7 @@ void refuse_unsupported_still(const RenderCommandOptions& o, std::size_t frames_
 int list_frames(const Scene& scene, RenderOptions options, const RenderCommandOptions& o) {
   options.output_dir = output_folder_or_default(o.output, scene.name);
   for (int frame : frames_to_render(scene, options)) {
-    std::printf("%d %s\n", frame, frame_file(scene, options, frame).c_str());
+    std::printf("%d %s\n", frame, shown(frame_file(scene, options, frame).string()).c_str());
   }
   return 0;
 }
@@ -431,12 +431,13 @@ int report_render(const RenderSummary& summary, const RenderOptions& options,
   if (o.quiet) return 0;
   if (stream) {
     std::printf(
-        "wrote %s (%d frames%s) in %.2f s\n", video->file.c_str(), summary.rendered,
-        options.write_files ? (", also as frames in " + options.output_dir.string()).c_str() : "",
+        "wrote %s (%d frames%s) in %.2f s\n", shown(video->file.string()).c_str(), summary.rendered,
+        options.write_files ? (", also as frames in " + shown(options.output_dir.string())).c_str()
+                            : "",
         summary.seconds);
   } else {
     std::printf("rendered %d frames (%d already done) into %s in %.2f s\n", summary.rendered,
-                summary.skipped, options.output_dir.c_str(), summary.seconds);
+                summary.skipped, shown(options.output_dir.string()).c_str(), summary.seconds);
   }
   return 0;
 }
@@ -467,8 +468,8 @@ int assemble_video_from_frames(const Scene& scene, const RenderOptions& options,
     return kInterruptedExit;
   }
   if (!o.quiet) {
-    std::printf("wrote %s (%d frames from %s) in %.2f s\n", video.file.c_str(), assembled.rendered,
-                options.output_dir.c_str(), assembled.seconds);
+    std::printf("wrote %s (%d frames from %s) in %.2f s\n", shown(video.file.string()).c_str(),
+                assembled.rendered, shown(options.output_dir.string()).c_str(), assembled.seconds);
   }
   return 0;
 }
@@ -483,7 +484,7 @@ void write_gif(const Scene& scene, const RenderOptions& options,
   const double fps = scene.animation.fps;
   if (gif_frame_step(fps) > 1 && !o.quiet) print_note(gif_rate_note(fps, "--gif"));
   write_gif_preview(files, target, fps);
-  if (!o.quiet) std::printf("wrote %s\n", target.c_str());
+  if (!o.quiet) std::printf("wrote %s\n", shown(target.string()).c_str());
 }
 
 int run_render(const RenderCommandOptions& o) {

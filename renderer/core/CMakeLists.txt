@@ -6,10 +6,12 @@ ndrender_add_layer(core
     external_program.cpp
     huge_pages.cpp
     image_limits.cpp
+    input_errors.cpp
     input_file.cpp
     interrupt_cleanup.cpp
     join_names.cpp
     json_reader.cpp
+    json_size.cpp
     nearest_name.cpp
     output_folder.cpp
     number_text.cpp
