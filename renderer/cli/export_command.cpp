@@ -1,5 +1,6 @@
 // `ndrender export gltf SCENE -o FILE.glb|FILE.gltf [--frames A-B] [--max-keys N] [--step]
 //                        [--edges lines|tubes|ribbons] [--edge-radius PX] [--faces]`
+// `ndrender export html SCENE -o FILE.html [--frames A-B]`
 // `ndrender export pov  SCENE [-o DIR] [--frames A-B] [--render] [--look flat|beauty] [--jobs N]
 //                            [--width W] [--height H]`
 //
@@ -7,15 +8,19 @@
 //       vertices and trail dots; with --faces the style's faces or cells as blended TRIANGLES;
 //       COLOR_0 with the depth cue baked in, morph targets + a weights track, a camera node on
 //       ndrender's last eye; export/gltf_exporter.h).
+// html: one self-contained page that draws the frames with WebGL2 and turns the object in n-D
+//       with the mouse (export/html_exporter.h).
 // pov:  one POV-Ray scene per frame, DIR/frame_0000.pov …, whose camera performs ndrender's last
 //       projection step and framing (export/pov_exporter.h); --render runs povray on them, in
 //       parallel, into DIR/frame_0000.png …. Default DIR: out/<scene name>/pov.
 #include <ndrender/cli/commands.h>
 #include <ndrender/cli/number_option.h>
 #include <ndrender/cli/scene_warnings.h>
+#include <ndrender/core/atomic_file.h>
 #include <ndrender/core/error.h>
 #include <ndrender/export/gltf_exporter.h>
 #include <ndrender/export/gltf_writer.h>
+#include <ndrender/export/html_exporter.h>
 #include <ndrender/export/pov_exporter.h>
 #include <ndrender/output/frame_files.h>
 #include <ndrender/output/frame_selection.h>
@@ -41,6 +46,12 @@ struct GltfCommandOptions {
   std::string edges = "lines";
   double edge_radius = 0;
   bool faces = false;
+};
+
+struct HtmlCommandOptions {
+  std::string scene;
+  std::string output;
+  std::string frames;
 };
 
 struct PovCommandOptions {
@@ -81,6 +92,21 @@ int run_gltf(const GltfCommandOptions& o) {
   return 0;
 }
 
+int run_html(const HtmlCommandOptions& o) {
+  const Scene scene = load_scene(o.scene);
+  print_scene_warnings(scene);
+  ViewerOptions options;
+  if (!o.frames.empty())
+    options.frames = parse_frame_range(o.frames, scene.animation.frame_count, "--frames");
+  const std::string page = viewer_html(scene, options);
+  write_file_atomically(o.output, page);
+  const int first = options.frames ? options.frames->first : 0;
+  const int last = options.frames ? options.frames->last : scene.animation.frame_count - 1;
+  std::printf("wrote %s: %zu objects, frames %d-%d, %zu bytes\n", o.output.c_str(),
+              scene.objects.size(), first, last, page.size());
+  return 0;
+}
+
 int run_pov(const PovCommandOptions& o) {
   Scene scene = load_scene(o.scene);
   print_scene_warnings(scene);
@@ -104,7 +130,8 @@ int run_pov(const PovCommandOptions& o) {
 
 void add_export_command(CLI::App& app, CommandResult& result) {
   CLI::App* cmd = app.add_subcommand(
-      "export", "Export the animation for other tools: glTF (three.js, Blender) or POV-Ray");
+      "export",
+      "Export the animation for other tools: glTF (three.js, Blender), an HTML viewer or POV-Ray");
   cmd->require_subcommand(1);
 
   auto g = std::make_shared<GltfCommandOptions>();
@@ -136,6 +163,14 @@ void add_export_command(CLI::App& app, CommandResult& result) {
                  "Add the faces (or shrunk, coloured cells) the style draws, as alpha-blended "
                  "TRIANGLES");
   gltf->callback([g, &result] { result.exit_code = run_gltf(*g); });
+
+  auto h = std::make_shared<HtmlCommandOptions>();
+  CLI::App* html = cmd->add_subcommand(
+      "html", "One self-contained web page (WebGL2, offline): play the frames, turn in n-D");
+  html->add_option("scene", h->scene, "Scene file (JSON)")->required();
+  html->add_option("-o,--output", h->output, "Output file (.html)")->required();
+  html->add_option("--frames", h->frames, "Only frames A-B (inclusive), A- (to the end) or A");
+  html->callback([h, &result] { result.exit_code = run_html(*h); });
 
   auto p = std::make_shared<PovCommandOptions>();
   CLI::App* pov = cmd->add_subcommand(

@@ -13,6 +13,7 @@
 //   (overshoot). ease(x) = y(s) with x(s) = x, s found by Newton steps safeguarded by bisection to
 //   1e-14 in x.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,8 @@ class Easing {
   // ease(x), with x clamped to [0, 1].
   double operator()(double x) const;
   Kind kind() const { return kind_; }
+  // The Bézier's inner control points (x1, y1, x2, y2); (0, 0, 1, 1) for the other kinds.
+  std::array<double, 4> control_points() const { return {x1_, y1_, x2_, y2_}; }
 
  private:
   Kind kind_ = Kind::kLinear;

@@ -42,16 +42,6 @@ class TextMeasure {
   std::unique_ptr<cairo_t, CairoContextDeleter> cr_;
 };
 
-LinearRgb text_color(const Scene& scene) {
-  const Overlay& ov = scene.overlay;
-  if (ov.color_given) return {ov.r, ov.g, ov.b};
-  const LinearRgb& bg = scene.image.background;
-  const float luminance = 0.2126f * bg.r + 0.7152f * bg.g + 0.0722f * bg.b;  // BT.709, linear
-  const bool transparent = scene.image.background_alpha < 0.5f;
-  return luminance > 0.18f && !transparent ? LinearRgb{0.01f, 0.01f, 0.012f}
-                                           : LinearRgb{0.88f, 0.88f, 0.92f};
-}
-
 PixelRect clipped_box(double x0, double y0, double x1, double y1, int width, int height) {
   const auto clamp_x = [&](double v) {
     return static_cast<int>(std::clamp(v, 0.0, double(width)));
@@ -75,7 +65,7 @@ class Layout {
         k_(scene_.overlay.pixel_scale),
         s_(overlay_font_size(scene_)),
         margin_(scene_.overlay.margin > 0 ? scene_.overlay.margin * k_ : 0.75 * s_),
-        color_(text_color(scene_)) {}
+        color_(overlay_text_color(scene_)) {}
 
   std::vector<OverlayMark> marks() {
     labels();
@@ -323,6 +313,16 @@ double overlay_font_size(const Scene& scene) {
   if (ov.font_size > 0) return ov.font_size * k;
   const double shorter = std::min(scene.image.width, scene.image.height) / k;
   return k * std::max(11.0, shorter / 36.0);
+}
+
+LinearRgb overlay_text_color(const Scene& scene) {
+  const Overlay& ov = scene.overlay;
+  if (ov.color_given) return {ov.r, ov.g, ov.b};
+  const LinearRgb& bg = scene.image.background;
+  const float luminance = 0.2126f * bg.r + 0.7152f * bg.g + 0.0722f * bg.b;  // BT.709, linear
+  const bool transparent = scene.image.background_alpha < 0.5f;
+  return luminance > 0.18f && !transparent ? LinearRgb{0.01f, 0.01f, 0.012f}
+                                           : LinearRgb{0.88f, 0.88f, 0.92f};
 }
 
 std::vector<OverlayMark> overlay_marks(const DrawList& list, int frame) {

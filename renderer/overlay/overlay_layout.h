@@ -56,5 +56,8 @@ void draw_overlay_mark(cairo_t* cr, const OverlayMark& mark);
 
 // The font size and margin of the frame's overlay, in pixels.
 double overlay_font_size(const Scene& scene);
+// The text's colour: the overlay's, or light on a dark (or transparent) background and dark on a
+// light one.
+LinearRgb overlay_text_color(const Scene& scene);
 
 }  // namespace ndr

@@ -1,0 +1,87 @@
+// HtmlExporter: the viewer page, its data filled into the embedded template.
+#include <ndrender/core/atomic_file.h>
+#include <ndrender/core/error.h>
+#include <ndrender/export/html_exporter.h>
+#include <ndrender/export/viewer_data.h>
+#include <ndrender/export/viewer_page.h>
+
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace ndr {
+namespace {
+
+std::string html_text(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// JSON inside <script type="application/json">: every '<' (only ever inside strings) as \u003c,
+// so that no text of the scene can close the element or open a comment.
+std::string script_json(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (const char c : json) {
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
+  }
+  return out;
+}
+
+// The template with each marker replaced by its value, markers found in the template only (never
+// in a value already put in).
+std::string filled(std::string_view page,
+                   const std::vector<std::pair<std::string_view, std::string>>& values) {
+  std::string out;
+  std::size_t from = 0;
+  for (const auto& [marker, value] : values) {
+    const std::size_t at = page.find(marker, from);
+    NDR_DCHECK(at != std::string_view::npos);  // the template has the markers in this order
+    out.append(page.substr(from, at - from));
+    out += value;
+    from = at + marker.size();
+  }
+  out.append(page.substr(from));
+  return out;
+}
+
+}  // namespace
+
+std::string viewer_html(const Scene& scene, const ViewerOptions& options) {
+  const FrameRange frames =
+      options.frames.value_or(FrameRange{0, std::max(0, scene.animation.frame_count - 1)});
+  const std::string data = script_json(viewer_data(scene, frames).dump());
+  const std::string title =
+      scene.overlay.title ? scene.overlay.title->text + " · " + scene.name : scene.name;
+  return filled(viewer_page_template(), {{"@NDR_TITLE@", html_text(title) + " · ndrender"},
+                                         {"@NDR_HEAD@", options.extra_head},
+                                         {"@NDR_DATA@", data}});
+}
+
+void export_html(const Scene& scene, const std::filesystem::path& path,
+                 const ViewerOptions& options) {
+  write_file_atomically(path, viewer_html(scene, options));
+}
+
+}  // namespace ndr
