@@ -13,7 +13,7 @@ const f64 = (s) => new Float64Array(bytesOf(s));
 
 // n-D points as a Float64Array, point after point (n values each).
 function decodePoints(j, n) {
-  if (j.f32) return Float64Array.from(new Float32Array(bytesOf(j.f32)));
+  if (j.f32 !== undefined) return Float64Array.from(new Float32Array(bytesOf(j.f32)));
   const q = new Uint16Array(bytesOf(j.u16));
   const out = new Float64Array(q.length);
   for (let i = 0; i < q.length; i++) {
@@ -24,7 +24,7 @@ function decodePoints(j, n) {
 }
 
 function decodeIndices(j) {
-  return j.u16 ? new Uint16Array(bytesOf(j.u16)) : new Uint32Array(bytesOf(j.u32));
+  return j.u16 !== undefined ? new Uint16Array(bytesOf(j.u16)) : new Uint32Array(bytesOf(j.u32));
 }
 
 // sRGB (IEC 61966-2-1), as core/srgb.h.
