@@ -23,6 +23,7 @@ ndrender_add_layer(export
     pov_exporter.cpp
     pov_scene_writer.cpp
     povray_runner.cpp
+    viewer_blob.cpp
     viewer_data.cpp
     viewer_motion.cpp
     viewer_overlay.cpp

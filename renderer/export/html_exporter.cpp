@@ -2,6 +2,7 @@
 #include <ndrender/core/atomic_file.h>
 #include <ndrender/core/error.h>
 #include <ndrender/export/html_exporter.h>
+#include <ndrender/export/viewer_blob.h>
 #include <ndrender/export/viewer_data.h>
 #include <ndrender/export/viewer_page.h>
 
@@ -35,20 +36,6 @@ std::string html_text(const std::string& text) {
   return out;
 }
 
-// JSON inside <script type="application/json">: every '<' (only ever inside strings) as \u003c,
-// so that no text of the scene can close the element or open a comment.
-std::string script_json(const std::string& json) {
-  std::string out;
-  out.reserve(json.size());
-  for (const char c : json) {
-    if (c == '<')
-      out += "\\u003c";
-    else
-      out += c;
-  }
-  return out;
-}
-
 // The template with each marker replaced by its value, markers found in the template only (never
 // in a value already put in).
 std::string filled(std::string_view page,
@@ -71,7 +58,8 @@ std::string filled(std::string_view page,
 std::string viewer_html(const Scene& scene, const ViewerOptions& options) {
   const FrameRange frames =
       options.frames.value_or(FrameRange{0, std::max(0, scene.animation.frame_count - 1)});
-  const std::string data = script_json(viewer_data(scene, frames).dump());
+  ViewerBlob blob;
+  const std::string data = blob.encode(viewer_data(scene, frames, blob));
   const std::string title =
       scene.overlay.title ? scene.overlay.title->text + " · " + scene.name : scene.name;
   return filled(viewer_page_template(), {{"@NDR_TITLE@", html_text(title) + " · ndrender"},

@@ -1,8 +1,8 @@
 // viewer_data: a built scene as the HTML viewer's data (viewer_data.h).
 #include <ndrender/core/srgb.h>
-#include <ndrender/export/base64.h>
 #include <ndrender/export/face_drawing.h>
 #include <ndrender/export/json_object.h>
+#include <ndrender/export/viewer_blob.h>
 #include <ndrender/export/viewer_data.h>
 #include <ndrender/export/viewer_motion.h>
 #include <ndrender/export/viewer_overlay.h>
@@ -28,7 +28,7 @@ json color_json(const LinearRgb& c) {
 
 // Colours per element: {"palette": [linear colours], "index": u8} for at most 256 distinct
 // colours, else {"srgb": 3 bytes per element}; null when there are none.
-json color_list(const std::vector<LinearRgb>& colors) {
+json color_list(const std::vector<LinearRgb>& colors, ViewerBlob& blob) {
   if (colors.empty()) return nullptr;
   std::map<std::array<float, 3>, std::uint8_t> index_of;
   json palette = json::array();
@@ -42,24 +42,24 @@ json color_list(const std::vector<LinearRgb>& colors) {
     index.push_back(it->second);
   }
   if (index_of.size() <= 256)
-    return json_object({{"palette", palette}, {"index", base64_of(index)}});
+    return json_object({{"palette", palette}, {"index", blob.add(index)}});
   std::vector<std::uint8_t> srgb;
   srgb.reserve(3 * colors.size());
   for (const LinearRgb& c : colors) {
     for (const float v : {c.r, c.g, c.b})
       srgb.push_back(static_cast<std::uint8_t>(std::lround(255.0f * srgb_encode(v))));
   }
-  return json_object({{"srgb", base64_of(srgb)}});
+  return json_object({{"srgb", blob.add(srgb)}});
 }
 
 // n-D points (columns): float32, or 16-bit per coordinate over its range for large sets.
-json points_json(const Eigen::MatrixXd& p) {
+json points_json(const Eigen::MatrixXd& p, ViewerBlob& blob) {
   const Eigen::Index n = p.rows(), count = p.cols();
   if (count <= kViewerQuantizeAbove) {
     std::vector<float> values(static_cast<std::size_t>(p.size()));
     for (Eigen::Index j = 0; j < count; ++j)
       for (Eigen::Index i = 0; i < n; ++i) values[j * n + i] = static_cast<float>(p(i, j));
-    return json_object({{"count", count}, {"f32", base64_of(values)}});
+    return json_object({{"count", count}, {"f32", blob.add(values)}});
   }
   const Eigen::VectorXd low = p.rowwise().minCoeff(), high = p.rowwise().maxCoeff();
   const Eigen::VectorXd step = (high - low) / 65535.0;
@@ -71,18 +71,17 @@ json points_json(const Eigen::MatrixXd& p) {
     }
   }
   return json_object({{"count", count},
-                      {"u16", base64_of(values)},
+                      {"u16", blob.add(values)},
                       {"low", std::vector<double>(low.data(), low.data() + n)},
                       {"step", std::vector<double>(step.data(), step.data() + n)}});
 }
 
 // Indices into `points` points: 16-bit when they fit, else 32-bit.
-json indices_json(const std::vector<std::uint32_t>& index, Eigen::Index points) {
+json indices_json(const std::vector<std::uint32_t>& index, Eigen::Index points, ViewerBlob& blob) {
   if (points <= 65536) {
-    return json_object(
-        {{"u16", base64_of(std::vector<std::uint16_t>(index.begin(), index.end()))}});
+    return json_object({{"u16", blob.add(std::vector<std::uint16_t>(index.begin(), index.end()))}});
   }
-  return json_object({{"u32", base64_of(index)}});
+  return json_object({{"u32", blob.add(index)}});
 }
 
 const char* depth_cue_name(DepthCue cue) {
@@ -111,16 +110,16 @@ json style_json(const SceneObject& o) {
                       {"face_color", color_json(s.face_color)}});
 }
 
-json faces_json(const SceneObject& o) {
+json faces_json(const SceneObject& o, ViewerBlob& blob) {
   if (!o.draws_faces()) return nullptr;
   const FaceDrawing d = face_drawing(o);
   if (d.empty()) return nullptr;
   std::vector<std::uint32_t> corners;
   corners.reserve(3 * d.triangles.size());
   for (const Triangle& t : d.triangles) corners.insert(corners.end(), t.begin(), t.end());
-  return json_object({{"points", points_json(d.points)},
-                      {"colors", color_list(d.colors)},
-                      {"triangles", indices_json(corners, d.points.cols())},
+  return json_object({{"points", points_json(d.points, blob)},
+                      {"colors", color_list(d.colors, blob)},
+                      {"triangles", indices_json(corners, d.points.cols(), blob)},
                       {"opacity", short_value(o.style.face_opacity)}});
 }
 
@@ -137,7 +136,7 @@ json trails_json(const SceneObject& o) {
 }
 
 // A Gaussian's template map per frame: linear n×n (row-major) then the offset μ, float64.
-json gaussian_json(const SceneObject& o, int n, int first, int last) {
+json gaussian_json(const SceneObject& o, int n, int first, int last, ViewerBlob& blob) {
   std::vector<double> maps;
   for (int f = first; f <= last; ++f) {
     const GaussianFrame g = o.gaussian->frame_at(f);
@@ -146,11 +145,10 @@ json gaussian_json(const SceneObject& o, int n, int first, int last) {
       for (int j = 0; j < n; ++j) maps.push_back(linear(i, j));
     maps.insert(maps.end(), g.mean.data(), g.mean.data() + n);
   }
-  return json_object(
-      {{"first", first}, {"count", last - first + 1}, {"maps", base64_doubles(maps)}});
+  return json_object({{"first", first}, {"count", last - first + 1}, {"maps", blob.add(maps)}});
 }
 
-json object_json(const SceneObject& o, int n, int bake_first, int last) {
+json object_json(const SceneObject& o, int n, int bake_first, int last, ViewerBlob& blob) {
   std::vector<std::uint32_t> edges;
   edges.reserve(2 * o.mesh.edges.size());
   for (const Edge& e : o.mesh.edges) edges.insert(edges.end(), e.begin(), e.end());
@@ -161,24 +159,24 @@ json object_json(const SceneObject& o, int n, int bake_first, int last) {
   for (const VertexLabel& l : o.labels)
     labels.push_back(json_object({{"vertex", l.vertex}, {"text", l.text}}));
   json out = json_object({{"name", o.name},
-                          {"vertices", points_json(o.mesh.vertices)},
-                          {"edges", indices_json(edges, o.mesh.vertices.cols())},
+                          {"vertices", points_json(o.mesh.vertices, blob)},
+                          {"edges", indices_json(edges, o.mesh.vertices.cols(), blob)},
                           {"edge_count", o.mesh.edges.size()},
                           {"style", style_json(o)},
-                          {"faces", faces_json(o)},
-                          {"vertex_colors", color_list(o.vertex_colors)},
-                          {"edge_colors", color_list(o.edge_colors)},
+                          {"faces", faces_json(o, blob)},
+                          {"vertex_colors", color_list(o.vertex_colors, blob)},
+                          {"edge_colors", color_list(o.edge_colors, blob)},
                           {"trails", trails_json(o)},
                           {"labels", labels},
-                          {"motion", viewer_path(o.motion, n, bake_first, last)}});
+                          {"motion", viewer_path(o.motion, n, bake_first, last, blob)}});
   if (!radii.empty())
     out["vertex_radii"] =
-        json_object({{"step", SceneObject::kVertexRadiusStep}, {"u16", base64_of(radii)}});
-  if (o.gaussian) out["gaussian"] = gaussian_json(o, n, bake_first, last);
+        json_object({{"step", SceneObject::kVertexRadiusStep}, {"u16", blob.add(radii)}});
+  if (o.gaussian) out["gaussian"] = gaussian_json(o, n, bake_first, last, blob);
   return out;
 }
 
-json camera_json(const Scene& scene, int bake_first, int last) {
+json camera_json(const Scene& scene, int bake_first, int last, ViewerBlob& blob) {
   const ProjectionChain chain(scene.camera, scene.dim);
   const Framing framing = fit_framing(scene, chain);
   json steps = json::array();
@@ -194,7 +192,7 @@ json camera_json(const Scene& scene, int bake_first, int last) {
                      {"centre", std::vector<double>{framing.centre.x(), framing.centre.y()}},
                      {"depth_near", framing.depth_near},
                      {"depth_far", framing.depth_far}})},
-       {"motion", viewer_path(scene.camera.motion, scene.dim, bake_first, last)}});
+       {"motion", viewer_path(scene.camera.motion, scene.dim, bake_first, last, blob)}});
 }
 
 // The first frame whose pose the page needs: the selection's, or an older trail dot's.
@@ -207,11 +205,11 @@ int first_needed_frame(const Scene& scene, int first) {
 
 }  // namespace
 
-json viewer_data(const Scene& scene, const FrameRange& frames) {
+json viewer_data(const Scene& scene, const FrameRange& frames, ViewerBlob& blob) {
   const int bake_first = first_needed_frame(scene, frames.first);
   json objects = json::array();
   for (const SceneObject& o : scene.objects)
-    objects.push_back(object_json(o, scene.dim, bake_first, frames.last));
+    objects.push_back(object_json(o, scene.dim, bake_first, frames.last, blob));
   const ImageSettings& im = scene.image;
   return json_object({{"version", 1},
                       {"name", scene.name},
@@ -226,7 +224,7 @@ json viewer_data(const Scene& scene, const FrameRange& frames) {
                                              {"background", color_json(im.background)},
                                              {"background_alpha", short_value(im.background_alpha)},
                                              {"antialias", im.antialias}})},
-                      {"camera", camera_json(scene, bake_first, frames.last)},
+                      {"camera", camera_json(scene, bake_first, frames.last, blob)},
                       {"objects", objects},
                       {"overlay", viewer_overlay(scene)}});
 }

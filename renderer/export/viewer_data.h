@@ -1,6 +1,6 @@
 #pragma once
 // viewer_data: everything the HTML viewer's page needs to draw a scene's frames as the renderer
-// does (html_exporter.h), as one JSON object with the arrays in base64:
+// does (html_exporter.h), as one JSON object whose arrays are in a ViewerBlob (viewer_blob.h):
 //
 //   frames      the selected frames [first, last], the frame count, fps and loop;
 //   image       size, background (linear light), anti-aliasing quality;
@@ -20,6 +20,7 @@
 // Per-frame data (spline poses, Gaussians) covers the selection and, for objects with trails,
 // the frames their dots come from.
 
+#include <ndrender/export/viewer_blob.h>
 #include <ndrender/output/frame_selection.h>
 #include <ndrender/scene/scene.h>
 
@@ -29,7 +30,7 @@ namespace ndr {
 
 inline constexpr Eigen::Index kViewerQuantizeAbove = 16384;
 
-// The data of `scene` for the frames `frames` (inclusive).
-nlohmann::ordered_json viewer_data(const Scene& scene, const FrameRange& frames);
+// The data of `scene` for the frames `frames` (inclusive), its arrays put into `blob`.
+nlohmann::ordered_json viewer_data(const Scene& scene, const FrameRange& frames, ViewerBlob& blob);
 
 }  // namespace ndr

@@ -17,8 +17,10 @@
 //
 // JSON: null for the identity; {"keys": [{"t", "R", "T", "ease"}], "segments": [{"B", "angles"}],
 // "spin": {"B", "angles", "period"}} or {"first", "count", "R", "T"} (per frame); matrices are
-// row-major float64 arrays in base64 ("R" n×n, "B" n×2p), translations float64 arrays.
+// row-major float64 arrays in the blob (viewer_blob.h) ("R" n×n, "B" n×2p), translations float64
+// arrays.
 
+#include <ndrender/export/viewer_blob.h>
 #include <ndrender/math/pose_path.h>
 
 #include <nlohmann/json.hpp>
@@ -30,10 +32,7 @@ bool viewer_evaluates(const PosePath& path);
 
 // `path` of dimension n; per-frame poses for frames [first, last] when the page cannot evaluate
 // it from its keys.
-nlohmann::ordered_json viewer_path(const PosePath& path, int n, int first, int last);
-
-// Float64 values as base64, and a matrix as its row-major float64 values in base64.
-std::string base64_doubles(const std::vector<double>& values);
-std::string base64_matrix(const Eigen::MatrixXd& m);
+nlohmann::ordered_json viewer_path(const PosePath& path, int n, int first, int last,
+                                   ViewerBlob& blob);
 
 }  // namespace ndr

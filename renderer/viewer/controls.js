@@ -186,21 +186,19 @@ function main() {
     },
   };
   window.ndrenderViewer = api;
-  api.ready = new Promise((resolve, reject) => {
-    try {
-      viewer = new Viewer(JSON.parse($("ndr-data").textContent));
+  api.ready = readData($("ndr-data").textContent).then((data) => {
+      viewer = new Viewer(data);
       setupControls(viewer);
       const f = fragment.frame !== undefined ? +fragment.frame : viewer.first;
       viewer.frame = Math.min(viewer.last, Math.max(viewer.first, Math.round(f) || 0));
       viewer.render();
       viewer.gl.sync();
       api.viewer = viewer;
-      resolve(true);
       if (fragment.ui !== "0" && fragment.frame === undefined && viewer.last > viewer.first) start(viewer);
-    } catch (e) {
-      showMessage(String(e && e.message ? e.message : e));
-      reject(e);
-    }
+      return true;
+  }).catch((e) => {
+    showMessage("ndrender viewer: " + String(e && e.message ? e.message : e));
+    throw e;
   });
   window.addEventListener("hashchange", () => {
     const fr = parseFragment();

@@ -1,20 +1,35 @@
-// data.js: the page's data (export/viewer_data.h) decoded into typed arrays, and colours.
+// data.js: the page's data (export/viewer_data.h, viewer_blob.h) decoded into typed arrays, and
+// colours.
 //
-// Arrays come as base64 of little-endian float64, float32, uint16, uint32 or bytes. Colours are
-// linear light, as in the renderer; the GPU gets them as sRGB bytes (srgbByte) and decodes them.
+// The data is base64 of a zlib stream: u32 JSON length, the JSON, padding to 8 bytes, then the
+// binary section, which the JSON's {"at", "n"} references view in place as typed arrays (little
+// endian). Colours are linear light, as in the renderer; the GPU gets them as sRGB bytes
+// (srgbByte) and decodes them.
+
+let blob = null, blobStart = 0;
 
 function bytesOf(text) {
   const bin = atob(text);
   const out = new Uint8Array(bin.length);
   for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
-  return out.buffer;
+  return out;
 }
-const f64 = (s) => new Float64Array(bytesOf(s));
+
+async function readData(text) {
+  const stream = new Blob([bytesOf(text.trim())]).stream().pipeThrough(new DecompressionStream("deflate"));
+  blob = await new Response(stream).arrayBuffer();
+  const length = new DataView(blob).getUint32(0, true);
+  blobStart = Math.ceil((4 + length) / 8) * 8;
+  return JSON.parse(new TextDecoder().decode(new Uint8Array(blob, 4, length)));
+}
+
+const view = (T) => (ref) => new T(blob, blobStart + ref.at, ref.n);
+const f64 = view(Float64Array), f32 = view(Float32Array), u32 = view(Uint32Array), u16 = view(Uint16Array), u8 = view(Uint8Array);
 
 // n-D points as a Float64Array, point after point (n values each).
 function decodePoints(j, n) {
-  if (j.f32 !== undefined) return Float64Array.from(new Float32Array(bytesOf(j.f32)));
-  const q = new Uint16Array(bytesOf(j.u16));
+  if (j.f32) return Float64Array.from(f32(j.f32));
+  const q = u16(j.u16);
   const out = new Float64Array(q.length);
   for (let i = 0; i < q.length; i++) {
     const k = i % n;
@@ -24,7 +39,7 @@ function decodePoints(j, n) {
 }
 
 function decodeIndices(j) {
-  return j.u16 !== undefined ? new Uint16Array(bytesOf(j.u16)) : new Uint32Array(bytesOf(j.u32));
+  return j.u16 ? u16(j.u16) : u32(j.u32);
 }
 
 // sRGB (IEC 61966-2-1), as core/srgb.h.
@@ -51,7 +66,7 @@ function decodeColors(j, count) {
   if (!j) return null;
   const out = new Float32Array(3 * count);
   if (j.palette) {
-    const index = new Uint8Array(bytesOf(j.index));
+    const index = u8(j.index);
     for (let i = 0; i < count; i++) {
       const c = j.palette[index[i]];
       out[3 * i] = c[0];
@@ -59,7 +74,7 @@ function decodeColors(j, count) {
       out[3 * i + 2] = c[2];
     }
   } else {
-    const b = new Uint8Array(bytesOf(j.srgb));
+    const b = u8(j.srgb);
     for (let i = 0; i < 3 * count; i++) out[i] = decodeTable[b[i]];
   }
   return out;
@@ -95,7 +110,7 @@ function loadScene(d) {
       faces: null,
     };
     if (o.vertex_radii) {
-      const steps = new Uint16Array(bytesOf(o.vertex_radii.u16));
+      const steps = u16(o.vertex_radii.u16);
       obj.radii = Float32Array.from(steps, (s) => s * o.vertex_radii.step);
     }
     if (o.faces) {
