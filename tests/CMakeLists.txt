@@ -68,8 +68,8 @@ if(NDRENDER_SANITIZE)
   set(NDRENDER_HANG_TIMEOUT_FACTOR 10)
 endif()
 
-foreach(area core math geometry scene projection raster overlay vector encode output render export farm
-             cli experiment docs python install)
+foreach(area core math geometry scene projection raster overlay vector encode output render export viewer
+             farm cli experiment docs python install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

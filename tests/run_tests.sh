@@ -11,6 +11,7 @@
 # The sanitizer pass's quick part (setup.sh --sanitize --quick: without the programs of the glTF
 # tool checks, which it does not run) leaves out, to keep CI well under 20 minutes, the tests that
 # exercise other programs more than ndrender's memory (three.js and the glTF validator under node,
+# the HTML viewer in Chromium,
 # Slurm, POV-Ray, rsvg and poppler, ffmpeg, clang-format, Python) and the numerical tests of the
 # rotation powers, decompositions and Gaussian methods at large n and of the experiment (Eigen
 # at -O1 under ASan: each takes 10-35 s there), and the bit-for-bit check of a 17-cube drawn in
@@ -49,7 +50,7 @@ sanitizer_pass() {
   ctest --test-dir "$root/build-asan" --output-on-failure -j "$jobs" "$@"
 }
 
-quick_exclude='^(ExportGltf|FarmSlurm|PovCrossCheck|VectorCrossCheck|CliExportPovRenders|MediaTest|python_|format$'
+quick_exclude='^(ExportGltf|ViewerBrowser|FarmSlurm|PovCrossCheck|VectorCrossCheck|CliExportPovRenders|MediaTest|python_|format$'
 quick_exclude+='|Dimensions/|RotationPower|RotationDecomposition|GaussianMethods|GaussianInterpolation'
 quick_exclude+='|ExperimentGaussian|ExperimentMatches|GaussianExperiment|GaussianCliMatches|CliExportGltfTooLarge'
 quick_exclude+='|FrameRenderer\.PassesOf)'

@@ -6,7 +6,8 @@
 #   renderer/tools/setup.sh --tests    also what the test suite needs (GoogleTest, Benchmark,
 #                                      cairo, POV-Ray, Slurm, pytest and Jupyter's nbconvert,
 #                                      rsvg-convert and pdftoppm for the SVG and PDF cross-checks,
-#                                      the pinned npm packages)
+#                                      the pinned npm packages, Chromium for the HTML viewer's
+#                                      checks)
 #   renderer/tools/setup.sh --sanitize build into build-asan/ with clang, ASan + UBSan instead,
 #                                      and the libFuzzer harnesses of tests/fuzz
 #   renderer/tools/setup.sh --sanitize --quick
@@ -42,7 +43,7 @@ packages=(cmake g++ ninja-build ccache pkg-config libeigen3-dev libopenimageio-d
 if [ $want_tests = 1 ]; then
   packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev slurm-wlm munge python3-jsonschema
              clang-format python3-pytest jupyter-nbconvert python3-ipykernel librsvg2-bin poppler-utils
-             libdeflate-dev hyperfine)
+             libdeflate-dev hyperfine chromium)
 fi
 # libFuzzer and the sanitizer runtimes are in libclang-rt-14-dev, only a recommended package of
 # clang's (and recommends are not installed): named here.
@@ -63,15 +64,17 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-# npm packages for the glTF checks (validator, three.js), pinned by package-lock.json.
-node_dir=$root/tests/export/node
-if [ $want_tests = 1 ] && [ -f "$node_dir/package-lock.json" ]; then
-  stamp=$node_dir/node_modules/.package-lock.json
-  if [ ! -f "$stamp" ] || [ "$node_dir/package-lock.json" -nt "$stamp" ]; then
-    say "installing the pinned npm packages in tests/export/node"
-    (cd "$node_dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+# npm packages, pinned by package-lock.json: the glTF checks' (validator, three.js) and the HTML
+# viewer checks' (playwright-core, which drives Debian's Chromium and downloads no browser).
+for node_dir in "$root/tests/export/node" "$root/tests/viewer/node"; do
+  if [ $want_tests = 1 ] && [ -f "$node_dir/package-lock.json" ]; then
+    stamp=$node_dir/node_modules/.package-lock.json
+    if [ ! -f "$stamp" ] || [ "$node_dir/package-lock.json" -nt "$stamp" ]; then
+      say "installing the pinned npm packages in ${node_dir#"$root"/}"
+      (cd "$node_dir" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+    fi
   fi
-fi
+done
 
 build=$root/build
 flags=(-DCMAKE_BUILD_TYPE=Release)

@@ -4,6 +4,7 @@
 //   frame            the frame shown;  setFrame(n)
 //   pose(o)          object o's n×n rotation at the frame shown, rows as arrays
 //   poseAt(o, t)     the same at any time t (frames), without the user's turns
+//   keys(o)          a keyed path's keys as the page has them: [{t, matrix}]
 //   rotate(i, j, d)  turns the view by d degrees in the plane of axes i and j
 //   reset()          the scene's own pose and zoom
 //   copyPose()       what "copy pose" copies: the pose as scene keys
@@ -159,6 +160,10 @@ function main() {
     setFrame: (f) => viewer.setFrame(f),
     pose: (o = 0) => viewer.pose(o),
     poseAt: (o, t) => rows(poseAt(viewer.scene.objects[o].path, t, viewer.n).R, viewer.n),
+    keys: (o = 0) => {
+      const path = viewer.scene.objects[o].path;
+      return path && path.keys ? path.keys.map((k) => ({ t: k.t, matrix: rows(k.R, viewer.n) })) : [];
+    },
     rotate: (i, j, d) => viewer.rotate(i, j, d),
     reset: () => $("reset").onclick(),
     copyPose: () => viewer.copyText(),

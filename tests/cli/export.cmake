@@ -1,4 +1,4 @@
-# `ndrender export gltf|pov`: the command line as a user types it. The real-tool checks
+# `ndrender export gltf|html|pov`: the command line as a user types it. The real-tool checks
 # of what it writes are in tests/export (validator, three.js, POV-Ray cross-check).
 set(_exp_out ${PROJECT_BINARY_DIR}/tests/cli/export_out)
 file(MAKE_DIRECTORY ${_exp_out} ${_exp_out}/folder.glb)
@@ -36,3 +36,16 @@ add_test(NAME CliExportPovPovrayMissing
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(CliExportPovPovrayMissing PROPERTIES PASS_REGULAR_EXPRESSION
   "^ndrender: error: --render: NDRENDER_POVRAY=/nonexistent/povray is not an executable\n\\[exit 3\\]")
+
+# `ndrender export html`: what the page draws is checked in a browser (tests/viewer).
+file(MAKE_DIRECTORY ${_exp_out}/folder.html)
+ndrender_add_cli_test(CliExportHtmlWrites PASS "wrote .*paper_fig1\\.html: 1 objects, frames 0-59, [0-9]+ bytes"
+  ARGS export html scenes/paper_fig1.json -o ${_exp_out}/paper_fig1.html)
+ndrender_add_cli_test(CliExportHtmlFrames PASS "wrote .*fig1_part\\.html: 1 objects, frames 10-20, "
+  ARGS export html scenes/paper_fig1.json -o ${_exp_out}/fig1_part.html --frames 10-20)
+ndrender_add_cli_test(CliExportHtmlBadFrames EXIT_CODE 2 PASS "error: --frames '50-70': frames out of range"
+  ARGS export html scenes/paper_fig1.json -o ${_exp_out}/f.html --frames 50-70)
+ndrender_add_cli_test(CliExportHtmlMissingFolder EXIT_CODE 3 PASS "error: .*no/such/x\\.html: folder '.*no/such' does not exist"
+  ARGS export html scenes/paper_fig1.json -o ${_exp_out}/no/such/x.html)
+ndrender_add_cli_test(CliExportHtmlOutputIsAFolder EXIT_CODE 3 PASS "error: .*folder\\.html: cannot rename the finished file into place: Is a directory"
+  ARGS export html scenes/paper_fig1.json -o ${_exp_out}/folder.html)

@@ -5,6 +5,7 @@ ndrender_add_gtest(export_test
   gltf_writer_test.cpp
   gltf_exporter_test.cpp
   gltf_geometry_test.cpp
+  html_exporter_test.cpp
   polygon_triangulation_test.cpp)
 # The tests that compare frames as masks read with OpenImageIO (image_masks.h): IMAGEIO
 # (tests/CMakeLists.txt says why).
