@@ -14,6 +14,7 @@
 #include <ndrender/encode/video_encoder.h>
 #include <ndrender/encode/video_format.h>
 #include <ndrender/export/gltf_exporter.h>
+#include <ndrender/export/html_exporter.h>
 #include <ndrender/output/frame_files.h>
 #include <ndrender/output/frame_selection.h>
 #include <ndrender/output/output_policy.h>
@@ -319,6 +320,30 @@ fs::path to_video(const PythonScene& self, const fs::path& path, const py::objec
   return path;
 }
 
+// frames: None, "A-B" or range(A, B + 1), as one range of consecutive frames.
+std::optional<FrameRange> frame_range_of(const py::object& frames, int frame_count) {
+  if (frames.is_none()) return std::nullopt;
+  const std::vector<int> selected = frames_of(frames, frame_count);
+  const FrameRange range{selected.front(), selected.back()};
+  if (static_cast<int>(selected.size()) != range.last - range.first + 1) {
+    throw InputError(
+        "frames: not one range of consecutive frames; expected \"A-B\", "
+        "range(A, B + 1) or None");
+  }
+  return range;
+}
+
+std::string to_html(const PythonScene& self, const py::object& frames) {
+  const Scene& scene = self.scene();
+  ViewerOptions options;
+  as_scene_error([&] {
+    options.frames = frame_range_of(frames, scene.animation.frame_count);
+    return 0;
+  });
+  py::gil_scoped_release release;
+  return as_scene_error([&] { return viewer_html(scene, options); });
+}
+
 void export_gltf_file(const PythonScene& self, const fs::path& path, const py::object& frames,
                       int max_keys, bool step) {
   const Scene& scene = self.scene();
@@ -326,16 +351,7 @@ void export_gltf_file(const PythonScene& self, const fs::path& path, const py::o
   options.max_keys = max_keys;
   options.interpolation = step ? KeyInterpolation::kStep : KeyInterpolation::kLinear;
   as_scene_error([&] {
-    if (!frames.is_none()) {
-      const std::vector<int> selected = frames_of(frames, scene.animation.frame_count);
-      const FrameRange range{selected.front(), selected.back()};
-      if (static_cast<int>(selected.size()) != range.last - range.first + 1) {
-        throw InputError(
-            "frames: not one range of consecutive frames; expected \"A-B\", "
-            "range(A, B + 1) or None");
-      }
-      options.frames = range;
-    }
+    options.frames = frame_range_of(frames, scene.animation.frame_count);
     if (max_keys < 2 || max_keys > kMaxGltfMaxKeys) {
       throw InputError("max_keys: " + std::to_string(max_keys) + "; expected 2 … " +
                        std::to_string(kMaxGltfMaxKeys));
@@ -471,6 +487,11 @@ renamed into place only once ffmpeg has finished. Returns the path. The GIL is r
            "Writes the animation as glTF (.glb or .gltf), as `ndrender export gltf`: frames is "
            "None, \"A-B\" or range(A, B + 1); at most max_keys keyed frames; step=True holds each "
            "key instead of cross-fading.")
+      .def(
+          "to_html", &to_html, py::arg("frames") = py::none(),
+          R"(The HTML viewer of `ndrender export html`, as one self-contained string: the page draws
+the frames with WebGL2 in the browser, plays them, and turns the scene in n-D with the mouse.
+frames: None (all), "A-B" or range(A, B + 1). Jupyter shows it through _repr_html_ (an iframe).)")
       .def("__repr__", [](const PythonScene& s) {
         const Scene& scene = s.scene();
         return "<ndrender.Scene '" + printable(scene.name) + "': " + std::to_string(scene.dim) +

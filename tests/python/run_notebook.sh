@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # run_notebook.sh NOTEBOOK OUT_DIR: executes NOTEBOOK headless (no server, no browser) with
 # jupyter-nbconvert and the python3 kernel, writes the executed copy into OUT_DIR, and checks that
-# it has no error output and that the animation came out inline (a GIF data URI).
+# it has no error output and that the scene came out inline (the HTML viewer in an iframe).
 # Exit 77 (ctest's skip) with a message when jupyter-nbconvert or ipykernel is missing.
 set -euo pipefail
 notebook=$1
@@ -29,6 +29,6 @@ errors = [o for o in outputs if o.get("output_type") == "error"]
 assert not errors, errors
 html = [o["data"]["text/html"] for o in outputs if "text/html" in o.get("data", {})]
 html = ["".join(h) if isinstance(h, list) else h for h in html]
-assert any('src="data:image/gif;base64,' in h for h in html), "no inline animation in the output"
-print(f"{sys.argv[1]}: {len(nb['cells'])} cells executed, the animation is inline")
+assert any('<iframe srcdoc="' in h and 'ndrenderViewer' in h for h in html), "no inline viewer in the output"
+print(f"{sys.argv[1]}: {len(nb['cells'])} cells executed, the viewer is inline")
 PY

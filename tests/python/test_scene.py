@@ -249,3 +249,37 @@ def test_to_video_equals_the_cli(tmp_path, small_scene_file):
     with pytest.raises(ndrender.InputError, match="quality"):
         s.to_video(tmp_path / "bad.mp4", quality=99)
     assert not (tmp_path / "bad.mp4").exists()
+
+
+@pytest.fixture
+def fig1():
+    return ndrender.Scene.load(SOURCE_DIR / "scenes" / "paper_fig1.json")
+
+
+def test_to_html_is_the_viewer_within_budget(fig1):
+    page = fig1.to_html()
+    assert page.startswith("<!DOCTYPE html>")
+    assert "window.ndrenderViewer" in page and "@NDR_" not in page
+    assert len(page.encode("utf-8")) < 200 * 1024, "the viewer of paper_fig1 must stay under 200 KB"
+    part = fig1.to_html(frames="10-20")
+    assert part != page
+    with pytest.raises(ndrender.InputError):
+        fig1.to_html(frames=[1, 3])
+
+
+def test_repr_html_is_an_escaped_iframe(fig1):
+    html = fig1._repr_html_()
+    assert html.startswith('<iframe srcdoc="') and html.endswith("</iframe>")
+    inside = html[len('<iframe srcdoc="'):html.index('" width=')]
+    assert '"' not in inside and "<" not in inside, "srcdoc is escaped"
+    import html as html_module
+    assert html_module.unescape(inside) == fig1.to_html()
+
+
+def test_show_gives_the_viewer_or_a_one_palette_gif(fig1):
+    v = ndrender.show(fig1, size=240)
+    assert isinstance(v, ndrender.Viewer) and v.width == 240 and v.height == 180
+    assert "<iframe" in v._repr_html_()
+    small = fig1.resized(80, 60)
+    g = ndrender.show(small, gif=True, size=80)
+    assert g.data[:6] == b"GIF89a" and (g.width, g.height) == (80, 60)

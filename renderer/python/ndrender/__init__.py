@@ -7,7 +7,8 @@ Takahashi et al., *Interpolation of High-Dimensional Rotation Matrix and its App
 - ``nearest_rotation``, ``check_rotation`` (raising ``RotationError``), ``rotation_exp``;
 - ``interpolate_gaussian`` (eqs. 16-20 and other methods), ``bhattacharyya``;
 - ``Scene``: load a scene file or a dict, render frames as numpy arrays or into files, export glTF;
-- ``show(scene)``: the animation inline in Jupyter (an animated GIF as a data URI, no server).
+- ``show(scene)``: the scene inline in Jupyter, as the HTML viewer of ``Scene.to_html()`` in an
+  iframe (play, scrub, turn it in n-D; no server), or with ``gif=True`` an animated GIF.
 
 Every error is an ``ndrender.Error``; bad inputs are ``InputError`` (a ValueError) with the place
 kept apart (``.file``, ``.line``, ``.column``, ``.pointer``, ``.message``).
@@ -33,7 +34,8 @@ from ._core import (
     rotation_exp,
     write_gif,
 )
-from .animation import Animation, show
+from .animation import Animation
+from .viewer import Viewer, show
 
 __all__ = [
     "Animation",
@@ -47,6 +49,7 @@ __all__ = [
     "RotationSpline",
     "Scene",
     "SceneError",
+    "Viewer",
     "bhattacharyya",
     "check_rotation",
     "gaussian_methods",

@@ -1,9 +1,10 @@
 """Animations for notebooks: a scene's frames as an animated GIF, shown inline with no server.
 
-``show(scene)`` renders the frames at a preview size into a temporary folder, assembles them with
-the library's GIF writer (the same as ``ndrender render --gif``) and returns an ``Animation``,
-which Jupyter displays as an ``<img>`` whose source is a ``data:image/gif;base64,...`` URI, so the
-notebook carries the animation itself (it plays in a saved or exported notebook too).
+``Scene.to_gif()`` renders the frames at a preview size into a temporary folder and assembles
+them with the library's GIF writer (the same as ``ndrender render --gif``); ``show(scene,
+gif=True)`` (viewer.py) makes one with a single palette through ffmpeg instead. Either is an
+``Animation``, which Jupyter displays as an ``<img>`` whose source is a
+``data:image/gif;base64,...`` URI, so the notebook carries the animation itself.
 """
 
 import base64
@@ -66,14 +67,6 @@ def to_gif(scene, path=None, frames=None, size=480, threads=0):
     if path is not None:
         animation.save(path)
     return animation
-
-
-def show(scene, frames=None, size=480, threads=0):
-    """The scene's animation, for a notebook cell: an Animation that Jupyter shows inline.
-
-    ``ndrender.show(ndrender.Scene.load("scenes/paper_fig1.json"))``
-    """
-    return to_gif(scene, frames=frames, size=size, threads=threads)
 
 
 Scene.to_gif = to_gif
