@@ -1,62 +1,57 @@
 // gl.js: the primitives of drawlist.js drawn with WebGL2, as the renderer's rasteriser draws them.
 //
 // One draw of plain triangles (no instancing: SwiftShader runs instanced draws 10-20× slower):
-// primitive k is vertices 6k … 6k+5, and the vertex shader reads its 12 words from an RGBA32UI
+// primitive k is the quad of vertices 4k … 4k+3 (indexed), and the vertex shader reads its 12 words from an RGBA32UI
 // texture (3 texels, 1024 primitives a row). A stroke is the capsule of raster/line_rasterizer.h:
 // a quad around the segment grown by the reach, whose fragments take the distance d from the
 // pixel centre to the segment and the coverage profile of raster/coverage_profile.h (quality
 // 0 aliased, 1 box, 2 tent, 3 Gaussian σ = ½: c(d) = F(d + h) − F(d − h), F the filter's
 // integral), the colour interpolated between the ends. A triangle is filled, not anti-aliased.
 // Colours are composited premultiplied "over" in linear light into an SRGB8_ALPHA8 texture (the
-// GPU blends in linear light), which a last pass encodes to sRGB for the canvas.
+// GPU blends in linear light), which a last pass encodes to sRGB for the canvas (x^(1/2.4) through
+// three square roots, Taylor's fit: within 0.0005, a seventh of an 8-bit step).
 
 const kStrokeVS = `#version 300 es
 precision highp float;
-precision highp int;
-precision highp usampler2D;
-uniform usampler2D uPrims;
 uniform vec2 uSize;
 uniform float uReach;
+in vec2 aA;
+in vec2 aB;
+in vec4 aC0;
+in vec4 aC1;
+in vec2 aShape;
 flat out vec4 vSeg;
 flat out vec4 vC0;
 flat out vec4 vC1;
 flat out vec2 vShape;
 flat out int vKind;
 out vec4 vColor;
-vec4 color(uint c) {
-  vec4 s = vec4(float(c & 255u), float((c >> 8) & 255u), float((c >> 16) & 255u), float(c >> 24)) / 255.0;
+vec4 color(vec4 s) {
   vec3 l = mix(s.rgb / 12.92, pow((s.rgb + 0.055) / 1.055, vec3(2.4)), step(0.04045, s.rgb));
   return vec4(l * s.a, s.a);
 }
 void main() {
-  int prim = gl_VertexID / 6;
-  int corner = gl_VertexID - 6 * prim;
-  ivec2 at = ivec2(3 * (prim % 1024), prim / 1024);
-  uvec4 t0 = texelFetch(uPrims, at, 0);
-  uvec4 t1 = texelFetch(uPrims, at + ivec2(1, 0), 0);
-  uvec4 t2 = texelFetch(uPrims, at + ivec2(2, 0), 0);
-  vec2 a = uintBitsToFloat(t0.xy), b = uintBitsToFloat(t0.zw);
-  vKind = int(t2.z);
-  vSeg = vec4(a, b);
+  int corner = gl_VertexID & 3;
+  vSeg = vec4(aA, aB);
   vColor = vec4(0.0);
   vec2 pos;
-  if (vKind == 1) {
-    pos = corner == 1 ? b : corner == 2 ? uintBitsToFloat(t1.xy) : a;
-    vColor = color(corner == 1 ? t1.w : corner == 2 ? t2.x : t1.z);
+  if (aShape.x < 0.0) {
+    vKind = 1;
+    pos = aA;
+    vColor = color(aC0);
   } else {
-    float h = uintBitsToFloat(t2.y);
-    float ring = uintBitsToFloat(t2.w);
-    float r = (vKind == 2 ? ring + h : h) + uReach + 0.5;
-    vec2 d = b - a;
+    vKind = aShape.y > 0.0 ? 2 : 0;
+    float r = aShape.x + aShape.y + uReach;
+    vec2 d = aB - aA;
     float len = length(d);
     vec2 u = len > 1e-6 ? d / len : vec2(1.0, 0.0);
     vec2 v = vec2(-u.y, u.x);
-    bool far = corner == 1 || corner == 2 || corner == 4;
-    float side = (corner == 2 || corner == 4 || corner == 5) ? 1.0 : -1.0;
-    pos = (far ? b + r * u : a - r * u) + side * r * v;
-    vC0 = color(t1.z);
-    vC1 = color(t1.w);
-    vShape = vec2(h, ring);
+    bool far = corner == 1 || corner == 2;
+    float side = corner >= 2 ? 1.0 : -1.0;
+    pos = (far ? aB + r * u : aA - r * u) + side * r * v;
+    vC0 = color(aC0);
+    vC1 = color(aC1);
+    vShape = aShape;
   }
   gl_Position = vec4(2.0 * pos.x / uSize.x - 1.0, 1.0 - 2.0 * pos.y / uSize.y, 0.0, 1.0);
 }`;
@@ -119,16 +114,19 @@ out vec4 outColor;
 void main() {
   vec4 c = texelFetch(uImage, ivec2(gl_FragCoord.xy), 0);
   vec3 l = c.a > 0.0 ? clamp(c.rgb / c.a, 0.0, 1.0) : vec3(0.0);
-  vec3 e = mix(12.92 * l, 1.055 * pow(l, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, l));
+  vec3 s1 = sqrt(l), s2 = sqrt(s1), s3 = sqrt(s2);
+  vec3 e = mix(12.92 * l, 0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3, step(0.0031308, l));
   outColor = vec4(e * c.a, c.a);
 }`;
 
 const kFilterRadius = [0, 0.5, 1, 1.5];
-const kPerRow = 1024;
+// Indices of the quads: primitive k is vertices 4k … 4k+3 as two triangles (0 1 2, 0 2 3); a
+// triangle primitive repeats its third corner as the fourth, so its second triangle is empty.
 
 class GlRenderer {
   constructor(canvas, image) {
-    const gl = canvas.getContext("webgl2", { alpha: true, premultipliedAlpha: true, antialias: false, preserveDrawingBuffer: true });
+    const opaque = image.background_alpha >= 1;
+    const gl = canvas.getContext("webgl2", { alpha: !opaque, premultipliedAlpha: true, antialias: false, preserveDrawingBuffer: false });
     if (!gl) throw new Error("this browser has no WebGL2");
     this.gl = gl;
     this.W = image.width;
@@ -139,6 +137,18 @@ class GlRenderer {
     this.strokes = this.program(kStrokeVS, kStrokeFS);
     this.resolve = this.program(kResolveVS, kResolveFS);
     this.vao = gl.createVertexArray();
+    this.vertices = gl.createBuffer();
+    this.resolveVao = gl.createVertexArray();
+    gl.bindVertexArray(this.vao);
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.vertices);
+    const p = this.strokes.p;
+    for (const [name, size, type, norm, offset] of [["aA", 2, gl.FLOAT, false, 0], ["aB", 2, gl.FLOAT, false, 8], ["aC0", 4, gl.UNSIGNED_BYTE, true, 16], ["aC1", 4, gl.UNSIGNED_BYTE, true, 20], ["aShape", 2, gl.FLOAT, false, 24]]) {
+      const loc = gl.getAttribLocation(p, name);
+      gl.enableVertexAttribArray(loc);
+      gl.vertexAttribPointer(loc, size, type, norm, 32, offset);
+    }
+    this.indices = gl.createBuffer();
+    this.indexCapacity = 0;
     this.target = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, this.target);
     gl.texStorage2D(gl.TEXTURE_2D, 1, gl.SRGB8_ALPHA8, this.W, this.H);
@@ -146,8 +156,6 @@ class GlRenderer {
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.target, 0);
     if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new Error("WebGL2: the sRGB frame buffer is incomplete");
-    this.prims = gl.createTexture();
-    this.rows = 0;
     this.pixel = new Uint8Array(4);
   }
 
@@ -172,20 +180,39 @@ class GlRenderer {
     return { p, u };
   }
 
+  // The primitives as vertices, 4 a primitive, 8 words each (aA, aB, aC0, aC1, aShape): a stroke
+  // or ring repeats its words in its 4 vertices; a triangle's vertices hold their own corner and
+  // colour (aShape.x = −1), the fourth repeating the third.
   upload(buffer) {
-    const gl = this.gl;
-    const rows = Math.max(1, Math.ceil(buffer.count / kPerRow));
-    gl.activeTexture(gl.TEXTURE0);
-    gl.bindTexture(gl.TEXTURE_2D, this.prims);
-    if (rows > this.rows) {
-      this.rows = Math.max(rows, 2 * this.rows);
-      gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32UI, 3 * kPerRow, this.rows, 0, gl.RGBA_INTEGER, gl.UNSIGNED_INT, null);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    const gl = this.gl, n = buffer.count;
+    if (!this.vf || this.vf.length < 32 * n) {
+      this.vu = new Uint32Array(32 * Math.max(n, 2 * (this.vf ? this.vf.length / 32 : 0), 1024));
+      this.vf = new Float32Array(this.vu.buffer);
     }
-    const need = rows * kPerRow * kPrimWords;
-    if (buffer.u.length < need) buffer.grow(rows * kPerRow);
-    gl.texSubImage2D(gl.TEXTURE_2D, 0, 0, 0, 3 * kPerRow, rows, gl.RGBA_INTEGER, gl.UNSIGNED_INT, buffer.u.subarray(0, need));
+    const u = buffer.u, f = buffer.f, vu = this.vu, vf = this.vf;
+    for (let k = 0; k < n; k++) {
+      const o = k * kPrimWords, w = 32 * k;
+      if (u[o + 10] === 1) {
+        for (let c = 0; c < 4; c++) {
+          const q = w + 8 * c, p = Math.min(c, 2);
+          vf[q] = f[o + 2 * p];
+          vf[q + 1] = f[o + 2 * p + 1];
+          vu[q + 4] = u[o + 6 + p];
+          vf[q + 6] = -1;
+          vf[q + 7] = 0;
+        }
+        continue;
+      }
+      vu[w] = u[o]; vu[w + 1] = u[o + 1]; vu[w + 2] = u[o + 2]; vu[w + 3] = u[o + 3];
+      vu[w + 4] = u[o + 6]; vu[w + 5] = u[o + 7];
+      vf[w + 6] = f[o + 9];
+      vf[w + 7] = u[o + 10] === 2 ? f[o + 11] : 0;
+      vu.copyWithin(w + 8, w, w + 8);
+      vu.copyWithin(w + 16, w, w + 16);
+    }
+    gl.bindVertexArray(this.vao);
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.vertices);
+    gl.bufferData(gl.ARRAY_BUFFER, vu.subarray(0, 32 * n), gl.STREAM_DRAW);
   }
 
   draw(buffer) {
@@ -200,20 +227,32 @@ class GlRenderer {
     gl.bindVertexArray(this.vao);
     const s = this.strokes;
     gl.useProgram(s.p);
-    gl.uniform1i(s.u.uPrims, 0);
     gl.uniform2f(s.u.uSize, this.W, this.H);
     gl.uniform1f(s.u.uReach, kFilterRadius[this.quality]);
     gl.uniform1i(s.u.uQuality, this.quality);
-    if (buffer.count > 0) gl.drawArrays(gl.TRIANGLES, 0, 6 * buffer.count);
+    if (buffer.count > 0) {
+      this.quadIndices(buffer.count);
+      gl.drawElements(gl.TRIANGLES, 6 * buffer.count, gl.UNSIGNED_INT, 0);
+    }
     gl.disable(gl.BLEND);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.viewport(0, 0, this.W, this.H);
+    gl.bindVertexArray(this.resolveVao);
     gl.useProgram(this.resolve.p);
-    gl.activeTexture(gl.TEXTURE1);
     gl.bindTexture(gl.TEXTURE_2D, this.target);
-    gl.uniform1i(this.resolve.u.uImage, 1);
+    gl.uniform1i(this.resolve.u.uImage, 0);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
-    gl.activeTexture(gl.TEXTURE0);
+  }
+
+  // The index buffer for at least `count` quads (bound to the vertex array).
+  quadIndices(count) {
+    const gl = this.gl;
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, this.indices);
+    if (count <= this.indexCapacity) return;
+    this.indexCapacity = Math.max(count, 2 * this.indexCapacity, 1024);
+    const q = new Uint32Array(6 * this.indexCapacity);
+    for (let k = 0; k < this.indexCapacity; k++) q.set([4 * k, 4 * k + 1, 4 * k + 2, 4 * k, 4 * k + 2, 4 * k + 3], 6 * k);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, q, gl.STATIC_DRAW);
   }
 
   // Waits for the GPU: a one-pixel read of the finished picture.

@@ -8,7 +8,8 @@
 //            drag's angle); "copy pose" pasted into the scene renders the page's picture
 //   brush    a box drag with Shift brushes exactly the 10 points inside it, drawn highlighted,
 //            and they stay brushed and highlighted after the view turns
-//   offline  the page makes no request but for itself
+//   offline  the page with its controls (play, pause, drag, copy pose) makes no request but for
+//            itself; its screenshot is out/offline/viewer_ui.png
 // Ink: a pixel whose colour differs from the picture's corner pixel (the background) by more than
 // kInk in some channel, in linear light (both renderers blend in linear light, so the threshold
 // cuts anti-aliased borders at the same coverage). IoU with tolerance: a pixel of one mask counts
@@ -271,10 +272,12 @@ async function brush(browser) {
   await page.close();
 }
 
+// The page with its controls, used as a user would: play, pause, drag, copy pose; then a
+// screenshot of the whole page (the README's), and the requests it made.
 async function offline(browser) {
-  const html = exportHtml(path.join(source, "scenes/paper_fig1.json"), "offline_paper_fig1");
+  const html = exportHtml(path.join(source, "scenes/hypercube_5d.json"), "offline_hypercube_5d");
   const url = "file://" + html;
-  const context = await browser.newContext();
+  const context = await browser.newContext({ viewport: { width: 990, height: 720 }, deviceScaleFactor: 1 });
   const others = [];
   await context.route("**/*", (route) => {
     const u = route.request().url();
@@ -286,12 +289,25 @@ async function offline(browser) {
   page.on("request", (r) => {
     if (r.url().split("#")[0] !== url && !r.url().startsWith("data:")) others.push(r.url());
   });
+  page.on("pageerror", (e) => fail(`offline: page error: ${e.message}`));
   await page.goto(url);
   await page.evaluate(() => window.ndrenderViewer.ready);
-  await page.waitForTimeout(300);
+  await page.waitForTimeout(400);
   await page.click("#play");
+  const playedTo = await page.evaluate(() => window.ndrenderViewer.frame);
+  await page.evaluate(() => window.ndrenderViewer.setFrame(30));
+  const box = await page.locator("#gl").boundingBox();
+  await page.mouse.move(box.x + 300, box.y + 300);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 360, box.y + 270, { steps: 5 });
+  await page.mouse.up();
+  await page.click("#copy");
+  await page.evaluate(() => window.ndrenderViewer.drawNow());
+  const copied = await page.locator("#copied").inputValue();
+  await page.screenshot({ path: path.join(out, "viewer_ui.png"), fullPage: true });
   await context.close();
-  console.log(`offline: requests other than the page: ${others.length}`);
+  console.log(`offline: played to frame ${playedTo}; copy pose gave ${copied.split("\n").length} lines; requests other than the page: ${others.length}`);
+  if (!copied.includes('"matrix"')) fail("offline: copy pose did not show the pose");
   if (others.length) fail("offline: the page requested " + others.join(", "));
 }
 
