@@ -33,7 +33,7 @@ std::string ViewerBlob::encode(const nlohmann::ordered_json& json) const {
   block.insert(block.end(), binary_.begin(), binary_.end());
   uLongf size = compressBound(static_cast<uLong>(block.size()));
   std::vector<std::uint8_t> packed(size);
-  if (compress2(packed.data(), &size, block.data(), static_cast<uLong>(block.size()), 9) != Z_OK)
+  if (compress2(packed.data(), &size, block.data(), static_cast<uLong>(block.size()), 6) != Z_OK)
     throw OutputError("export html: zlib could not compress the page's data");
   packed.resize(size);
   return base64_encode(packed);

@@ -7,7 +7,9 @@
 // pixel centre to the segment and the coverage profile of raster/coverage_profile.h (quality
 // 0 aliased, 1 box, 2 tent, 3 Gaussian σ = ½: c(d) = F(d + h) − F(d − h), F the filter's
 // integral), the colour interpolated between the ends. A triangle is filled, not anti-aliased.
-// Colours are composited premultiplied "over" in linear light into an SRGB8_ALPHA8 texture (the
+// Colours arrive as sRGB bytes, decoded by a cubic fit of the sRGB curve (within 0.002: a vertex
+// shader runs four times a primitive, and pow is slow on a CPU). They are composited premultiplied
+// "over" in linear light into an SRGB8_ALPHA8 texture (the
 // GPU blends in linear light), which a last pass encodes to sRGB for the canvas (x^(1/2.4) through
 // three square roots, Taylor's fit: within 0.0005, a seventh of an 8-bit step).
 
@@ -27,7 +29,8 @@ flat out vec2 vShape;
 flat out int vKind;
 out vec4 vColor;
 vec4 color(vec4 s) {
-  vec3 l = mix(s.rgb / 12.92, pow((s.rgb + 0.055) / 1.055, vec3(2.4)), step(0.04045, s.rgb));
+  vec3 c = s.rgb;
+  vec3 l = c * (c * (c * 0.305306011 + 0.682171111) + 0.012522878);
   return vec4(l * s.a, s.a);
 }
 void main() {

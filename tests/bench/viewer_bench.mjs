@@ -73,7 +73,54 @@ const browser = await chromium.launch({
   headless: true,
   args: ["--headless=new", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--disable-background-networking", "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic"],
 });
+// The baseline, in the same run: 1 024 one-pixel line quads as plain triangles into a 1920×1080
+// canvas (the tools note's case: 671 fps on this machine when it was quiet), each draw ended by a
+// one-pixel readPixels. On a loaded machine SwiftShader gets a share of the 2 cores: the ratio to
+// it says what the page would do on a quiet one.
+async function baselineFps() {
+  const p = await browser.newPage();
+  await p.setContent("<canvas id=c width=1920 height=1080></canvas>");
+  const fps = await p.evaluate(() => {
+    const gl = document.getElementById("c").getContext("webgl2", { antialias: false });
+    const prog = gl.createProgram();
+    const vs = "#version 300 es\nin vec2 p; void main() { gl_Position = vec4(p, 0, 1); }";
+    const fs = "#version 300 es\nprecision highp float; out vec4 o; void main() { o = vec4(0.8); }";
+    for (const [t, src] of [[gl.VERTEX_SHADER, vs], [gl.FRAGMENT_SHADER, fs]]) {
+      const sh = gl.createShader(t);
+      gl.shaderSource(sh, src);
+      gl.compileShader(sh);
+      gl.attachShader(prog, sh);
+    }
+    gl.linkProgram(prog);
+    gl.useProgram(prog);
+    const data = new Float32Array(1024 * 12);
+    for (let k = 0; k < 1024; k++) {
+      const a = (2 * Math.PI * k) / 1024, x0 = 0.1 * Math.cos(a), y0 = 0.1 * Math.sin(a), x1 = 0.9 * Math.cos(a), y1 = 0.9 * Math.sin(a);
+      const nx = (-Math.sin(a) * 1) / 1920, ny = (Math.cos(a) * 1) / 1080;
+      data.set([x0 - nx, y0 - ny, x1 - nx, y1 - ny, x1 + nx, y1 + ny, x0 - nx, y0 - ny, x1 + nx, y1 + ny, x0 + nx, y0 + ny], 12 * k);
+    }
+    gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer());
+    gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
+    gl.enableVertexAttribArray(0);
+    gl.vertexAttribPointer(0, 2, gl.FLOAT, false, 0, 0);
+    const px = new Uint8Array(4);
+    const draw = () => {
+      gl.clear(gl.COLOR_BUFFER_BIT);
+      gl.drawArrays(gl.TRIANGLES, 0, 6 * 1024);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    };
+    for (let i = 0; i < 5; i++) draw();
+    const t0 = performance.now();
+    for (let i = 0; i < 60; i++) draw();
+    return 60000 / (performance.now() - t0);
+  });
+  await p.close();
+  return fps;
+}
+
 try {
+  const base = await baselineFps();
+  line("baseline: 1 024 line quads at 1080p (quiet: 671)", `${base.toFixed(1)} fps`, "-", true);
   for (const [name, page, frames, target] of [["the 8-cube", cube8.html, 60, 30], ["100 000 points in 8-D", points.html, 10, 5]]) {
     const p = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     await p.goto("file://" + page + "#ui=0&frame=0");
@@ -81,6 +128,8 @@ try {
     await p.evaluate(() => window.ndrenderViewer.benchmark(3));
     const r = await p.evaluate((k) => window.ndrenderViewer.benchmark(k), frames);
     line(`fps in headless Chromium, ${name}`, `${r.fps.toFixed(1)} fps`, `≥ ${target} fps`, r.fps >= target);
+    const quiet = (r.fps * 671) / base;
+    line(`  scaled to the quiet baseline (× ${(671 / base).toFixed(1)})`, `${quiet.toFixed(1)} fps`, `≥ ${target} fps`, quiet >= target);
     await p.close();
   }
 } finally {
