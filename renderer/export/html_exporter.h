@@ -13,8 +13,8 @@
 // pixel; faces are not anti-aliased and a face with a corner behind an eye is left out; spline
 // paths and Gaussians are per-frame data (the page holds the nearest frame between frames).
 //
-// The page's code is renderer/viewer/ (viewer.html, viewer.css, viewer*.js), embedded at build
-// time (viewer_page.h).
+// The page's code is renderer/viewer/ (viewer.html, viewer.css and the scripts listed in
+// cmake/embed_viewer.cmake), embedded at build time (viewer_page.h).
 
 #include <ndrender/output/frame_selection.h>
 #include <ndrender/scene/scene.h>

@@ -4,7 +4,7 @@
 // text measured by the browser in DejaVu Sans, the renderer's font): the font size s, the margin
 // and the text colour as the renderer computes them, the title, the counter's pieces, the axis
 // glyph, the legend's entries (scene/overlay_builder.h) and the colour bar's map (128 samples,
-// linear light) and tick texts. null when the scene has no overlay items.
+// linear light) and tick texts; the items the scene has none of are left out.
 
 #include <ndrender/scene/scene.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 // viewer_page: the HTML viewer's page template, renderer/viewer/viewer.html with viewer.css and
-// the viewer*.js files inlined, generated at build time (renderer/cmake/embed_viewer.cmake: full
+// the scripts inlined, generated at build time (renderer/cmake/embed_viewer.cmake: full
 // comment lines and indentation stripped). html_exporter.cpp fills in its placeholders
 // @NDR_TITLE@, @NDR_HEAD@ and @NDR_DATA@.
 
