@@ -23,7 +23,7 @@ function setupControls(v) {
   slider.max = v.last;
   const n = v.n;
   const options = [];
-  for (let k = n - 1; k >= 2; k--) options.push([`auto:${k}`, `drag x → (0, ${k}), y → (1, ${k})`]);
+  for (let k = n - 1; k >= 2; k--) options.push([`auto:${k}`, `x → (0, ${k}), y → (1, ${k})`]);
   for (let i = 0; i < n; i++) for (let j = i + 1; j < n; j++) options.push([`${i},${j}`, `plane (${i}, ${j})`]);
   if (n === 2) options.push(["0,1", "plane (0, 1)"]);
   for (const [value, text] of options) {
@@ -51,7 +51,29 @@ function setupControls(v) {
     v.brushed = v.scene.objects.map(() => new Set());
     v.requestDraw();
   };
+  const shown = v.onDraw;
+  v.onDraw = () => {
+    shown();
+    $("clear").hidden = !v.brushed.some((set) => set.size > 0);
+  };
   setupMouse(v, plane);
+  fitStage(v);
+  window.addEventListener("resize", () => fitStage(v));
+}
+
+// With the controls, the picture shrinks (never grows) to the window's width and to the height
+// left below the toolbar and above the help line, so that it shows whole in a small window or a
+// notebook's iframe; without them (ui=0) it keeps the scene's size.
+function fitStage(v) {
+  const canvas = v.glCanvas;
+  if (document.body.classList.contains("noui")) {
+    canvas.style.maxHeight = "";
+    return;
+  }
+  const help = $("help"), style = getComputedStyle(document.body);
+  const below = help.offsetHeight + parseFloat(getComputedStyle(help).marginTop) + parseFloat(style.paddingBottom);
+  const room = window.innerHeight - $("stage").offsetTop - below;
+  canvas.style.maxHeight = `${Math.max(80, Math.floor(room))}px`;
 }
 
 function start(v) {
@@ -208,6 +230,7 @@ function main() {
   window.addEventListener("hashchange", () => {
     const fr = parseFragment();
     document.body.classList.toggle("noui", fr.ui === "0");
+    if (viewer) fitStage(viewer);
     if (viewer && fr.frame !== undefined) {
       stop(viewer);
       viewer.setFrame(+fr.frame);

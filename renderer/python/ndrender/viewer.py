@@ -14,9 +14,13 @@ import tempfile
 from ._core import Scene
 from .animation import Animation, _preview_size
 
-# Room around the canvas inside the iframe: the page's margin, its toolbar and the help line.
+# Room around the canvas inside the iframe: the page's margin, its toolbar (one row from
+# _ONE_ROW_WIDTH pixels on, two below) and the help line. The page shrinks the canvas to the room
+# left if the toolbar takes more.
 _FRAME_WIDTH_PAD = 16
 _FRAME_HEIGHT_PAD = 96
+_SECOND_ROW = 36
+_ONE_ROW_WIDTH = 760
 
 
 class Viewer:
@@ -32,7 +36,7 @@ class Viewer:
         return ('<iframe srcdoc="{}" width="{}" height="{}" style="border: 0" '
                 'sandbox="allow-scripts" title="ndrender viewer"></iframe>').format(
             _html.escape(self.html, quote=True), self.width + _FRAME_WIDTH_PAD,
-            self.height + _FRAME_HEIGHT_PAD)
+            self.height + _FRAME_HEIGHT_PAD + (_SECOND_ROW if self.width < _ONE_ROW_WIDTH else 0))
 
     def _repr_mimebundle_(self, include=None, exclude=None):
         return {"text/html": self._repr_html_(), "text/plain": repr(self)}
