@@ -276,6 +276,39 @@ def test_repr_html_is_an_escaped_iframe(fig1):
     assert html_module.unescape(inside) == fig1.to_html()
 
 
+def gif_palettes(data):
+    """The colour tables the GIF's frames use (a frame without a local table uses the global one),
+    as a list with one entry per frame."""
+    assert data[:6] in (b"GIF87a", b"GIF89a")
+    packed = data[10]
+    size = 3 << ((packed & 7) + 1) if packed & 0x80 else 0
+    global_table = data[13:13 + size]
+    at = 13 + size
+    used = []
+
+    def skip_sub_blocks(at):
+        while data[at]:
+            at += data[at] + 1
+        return at + 1
+
+    while data[at] != 0x3B:
+        if data[at] == 0x21:  # an extension: label, then sub-blocks
+            at = skip_sub_blocks(at + 2)
+        elif data[at] == 0x2C:  # an image: descriptor, optional local table, LZW size, data
+            flags = data[at + 9]
+            at += 10
+            table = global_table
+            if flags & 0x80:
+                size = 3 << ((flags & 7) + 1)
+                table = data[at:at + size]
+                at += size
+            used.append(bytes(table))
+            at = skip_sub_blocks(at + 1)
+        else:
+            raise AssertionError("not a GIF block at byte {}".format(at))
+    return used
+
+
 def test_show_gives_the_viewer_or_a_one_palette_gif(fig1):
     v = ndrender.show(fig1, size=240)
     assert isinstance(v, ndrender.Viewer) and v.width == 240 and v.height == 180
@@ -283,3 +316,7 @@ def test_show_gives_the_viewer_or_a_one_palette_gif(fig1):
     small = fig1.resized(80, 60)
     g = ndrender.show(small, gif=True, size=80)
     assert g.data[:6] == b"GIF89a" and (g.width, g.height) == (80, 60)
+    tables = gif_palettes(g.data)
+    assert len(tables) == small.frame_count
+    assert len(set(tables)) == 1 and tables[0], \
+        "one palette for every frame, not {}".format(len(set(tables)))
