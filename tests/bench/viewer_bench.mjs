@@ -8,7 +8,13 @@
 //     of seeded normal clusters written here);
 //   - frames per second in headless Chromium (SwiftShader: a CPU renderer, so a floor): the page's
 //     benchmark(k) draws k frames back to back, each ended by a one-pixel readPixels, so that no
-//     draw is queued (requestAnimationFrame is capped at 60 Hz headless).
+//     draw is queued (requestAnimationFrame is capped at 60 Hz headless). Two figures: frames per
+//     second of wall time (on a loaded machine SwiftShader gets a share of the cores), and frames
+//     per second of CPU time, the frames over the CPU seconds (user + system) that every process of
+//     the browser spent meanwhile. On a quiet machine a frame's wall time is at most the CPU time
+//     it takes (the page's thread and SwiftShader's run in turn or at once, never idle but for the
+//     one-pixel read that waits on them), so the CPU figure is a floor for the quiet wall figure
+//     that load hardly changes.
 // Run from the repository's root, with tests/viewer/node's packages installed (setup.sh --tests).
 import { execFileSync } from "node:child_process";
 import fs from "node:fs";
@@ -55,6 +61,32 @@ function pointsScene() {
   const file = path.join(out, "points_8d.json");
   fs.writeFileSync(file, JSON.stringify(scene));
   return file;
+}
+
+// CPU seconds (user + system) of this process's descendants (the browser's processes) so far.
+function browserCpuSeconds() {
+  const parent = new Map(), ticks = new Map();
+  for (const pid of fs.readdirSync("/proc").filter((d) => /^[0-9]+$/.test(d))) {
+    let stat;
+    try {
+      stat = fs.readFileSync(`/proc/${pid}/stat`, "utf8");
+    } catch {
+      continue;  // ended meanwhile
+    }
+    const f = stat.slice(stat.lastIndexOf(")") + 2).split(" ");  // fields from the 3rd (state) on
+    parent.set(+pid, +f[1]);
+    ticks.set(+pid, +f[11] + +f[12]);  // utime, stime: fields 14 and 15
+  }
+  let sum = 0;
+  for (const [pid, t] of ticks) {
+    for (let p = parent.get(pid); p; p = parent.get(p)) {
+      if (p === process.pid) {
+        sum += t;
+        break;
+      }
+    }
+  }
+  return sum / 100;  // USER_HZ: 100 on Linux (getconf CLK_TCK)
 }
 
 const best = (k, f) => Math.min(...Array.from({ length: k }, f));
@@ -126,8 +158,12 @@ try {
     await p.goto("file://" + page + "#ui=0&frame=0");
     await p.evaluate(() => window.ndrenderViewer.ready);
     await p.evaluate(() => window.ndrenderViewer.benchmark(3));
+    const cpu0 = browserCpuSeconds();
     const r = await p.evaluate((k) => window.ndrenderViewer.benchmark(k), frames);
+    const cpu = browserCpuSeconds() - cpu0;
     line(`fps in headless Chromium, ${name}`, `${r.fps.toFixed(1)} fps`, `≥ ${target} fps`, r.fps >= target);
+    const cpuFps = frames / cpu;
+    line(`  frames per CPU second (${cpu.toFixed(2)} s for ${frames})`, `${cpuFps.toFixed(1)} fps`, `≥ ${target} fps`, cpuFps >= target);
     const quiet = (r.fps * 671) / base;
     line(`  scaled to the quiet baseline (× ${(671 / base).toFixed(1)})`, `${quiet.toFixed(1)} fps`, `≥ ${target} fps`, quiet >= target);
     await p.close();
