@@ -130,6 +130,7 @@ const kMatchScenes = [
   ["scenes/labelled_4cube.json", 20, 50],
   ["scenes/easing_4d.json", 70, 25],
   ["scenes/spin_5cube.json", 33, 10],
+  ["scenes/tour_6d_clusters.json", 100, 160],
 ];
 
 async function match(browser) {
