@@ -31,9 +31,9 @@ ndrender_add_one_line_test(OneLineExcludedOptions EXIT_CODE 2
   PASS "^ndrender: error: --to excludes --keys\n"
   ARGS interp rotation --keys tests/cli/data/rotation/keys3.json --to tests/cli/data/rotation/identity3.txt --at 0.5)
 ndrender_add_one_line_test(OneLineSubcommandOfSubcommandRequired EXIT_CODE 2
-  PASS "^ndrender: error: export needs a command. expected one of gltf, pov\n" ARGS export)
+  PASS "^ndrender: error: export needs a command. expected one of gltf, html, pov\n" ARGS export)
 ndrender_add_one_line_test(OneLineMisspeltSubcommandOfSubcommand EXIT_CODE 2
-  PASS "^ndrender: error: unknown command \"gltg\" .did you mean \"gltf\"... expected one of gltf, pov\n"
+  PASS "^ndrender: error: unknown command \"gltg\" .did you mean \"gltf\"... expected one of gltf, html, pov\n"
   ARGS export gltg ${_scene})
 # An option or argument given as "" is refused by name, before any command runs (CLI11 would pass
 # it on, and a command would read it as "not given": --frames "" rendered every frame). An empty
