@@ -1,4 +1,4 @@
-# `ndrender export gltf|pov`: the command line as a user types it. The real-tool checks
+# `ndrender export gltf|html|pov`: the command line as a user types it. The real-tool checks
 # of what it writes are in tests/export (validator, three.js, POV-Ray cross-check).
 set(_exp_out ${PROJECT_BINARY_DIR}/tests/cli/export_out)
 file(MAKE_DIRECTORY ${_exp_out} ${_exp_out}/folder.glb)
@@ -52,3 +52,20 @@ ndrender_add_cli_test(CliExportGltfRefusesASlice EXIT_CODE 2 PASS "error: .*slic
   ARGS export gltf scenes/slice_24cell.json -o ${_exp_out}/slice.glb)
 ndrender_add_cli_test(CliExportPovRefusesStereographic EXIT_CODE 2 PASS "error: .*stereographic_120cell\\.json: a stereographic camera draws edges as arcs"
   ARGS export pov scenes/stereographic_120cell.json -o ${_exp_out}/stereo_pov)
+# `ndrender export html`: what the page draws is checked in a browser (tests/viewer).
+file(MAKE_DIRECTORY ${_exp_out}/folder.html)
+ndrender_add_cli_test(CliExportHtmlWrites PASS "wrote .*paper_fig1\\.html: 1 objects, frames 0-59, [0-9]+ bytes"
+  ARGS export html scenes/paper_fig1.json -o ${_exp_out}/paper_fig1.html)
+ndrender_add_cli_test(CliExportHtmlFrames PASS "wrote .*fig1_part\\.html: 1 objects, frames 10-20, "
+  ARGS export html scenes/paper_fig1.json -o ${_exp_out}/fig1_part.html --frames 10-20)
+ndrender_add_cli_test(CliExportHtmlBadFrames EXIT_CODE 2 PASS "error: --frames '50-70': frames out of range"
+  ARGS export html scenes/paper_fig1.json -o ${_exp_out}/f.html --frames 50-70)
+ndrender_add_cli_test(CliExportHtmlMissingFolder EXIT_CODE 3 PASS "error: .*no/such/x\\.html: folder '.*no/such' does not exist"
+  ARGS export html scenes/paper_fig1.json -o ${_exp_out}/no/such/x.html)
+ndrender_add_cli_test(CliExportHtmlOutputIsAFolder EXIT_CODE 3 PASS "error: .*folder\\.html: cannot rename the finished file into place: Is a directory"
+  ARGS export html scenes/paper_fig1.json -o ${_exp_out}/folder.html)
+# The views the viewer cannot draw are refused, like glTF's.
+ndrender_add_cli_test(CliExportHtmlRefusesASlice EXIT_CODE 2 PASS "error: .*slice_24cell\\.json: object 'section' is sliced, and the HTML viewer draws whole objects"
+  ARGS export html scenes/slice_24cell.json -o ${_exp_out}/slice.html)
+ndrender_add_cli_test(CliExportHtmlRefusesSchlegel EXIT_CODE 2 PASS "error: .*schlegel_4cube\\.json: the HTML viewer has no Schlegel camera"
+  ARGS export html scenes/schlegel_4cube.json -o ${_exp_out}/schlegel.html)
