@@ -47,6 +47,7 @@ set_target_properties(ndrender_imageio PROPERTIES
 
 # No OpenImageIO in the executable: it loads the module with dlopen on first use, so that it
 # starts without OIIO's 263 libraries.
+add_subdirectory(preview)
 add_subdirectory(cli)
 add_executable(ndrender main.cpp)
 target_link_libraries(ndrender PRIVATE ndrender_cli ndrender_warnings)

@@ -32,6 +32,7 @@ void add_commands(CLI::App& app, ndr::cli::CommandResult& result) {
   ndr::cli::add_render_command(app, result);
   ndr::cli::add_compare_command(app, result);
   ndr::cli::add_export_command(app, result);
+  ndr::cli::add_preview_command(app, result);
   ndr::cli::add_frames_command(app, result);
   ndr::cli::add_experiment_command(app, result);
 }

@@ -69,7 +69,7 @@ if(NDRENDER_SANITIZE)
 endif()
 
 foreach(area core math geometry scene projection raster overlay vector encode output render export viewer
-             farm cli experiment docs python install)
+             farm cli experiment docs python install preview)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -12,8 +12,9 @@ add_library(ndrender_cli STATIC
   message.cpp
   number_option.cpp
   parse_error_message.cpp
+  preview_command.cpp
   render_command.cpp
   scene_warnings.cpp)
 target_link_libraries(ndrender_cli
   PUBLIC ndrender::render ndrender::compare ndrender::export ndrender::experiment CLI11::CLI11
-  PRIVATE ndrender::vector ndrender_warnings)
+  PRIVATE ndrender::vector ndrender_preview ndrender_warnings)

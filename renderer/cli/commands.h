@@ -23,5 +23,6 @@ void add_compare_command(CLI::App& app, CommandResult& result);             // c
 void add_export_command(CLI::App& app, CommandResult& result);              // export gltf|pov
 void add_frames_command(CLI::App& app, CommandResult& result);              // frames SCENE
 void add_experiment_command(CLI::App& app, CommandResult& result);          // experiment gaussian
+void add_preview_command(CLI::App& app, CommandResult& result);             // preview SCENE
 
 }  // namespace ndr::cli

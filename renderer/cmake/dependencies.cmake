@@ -37,6 +37,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # FreeType loads the overlay's font file for cairo (overlay/text_font.h).
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+# cpp-httplib serves `ndrender preview` (preview/preview_server.h); Debian's is a shared library
+# with no CMake config.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 if(NDRENDER_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)

@@ -4,6 +4,7 @@
 #include <ndrender/core/join_names.h>
 #include <ndrender/core/json_reader.h>
 #include <ndrender/output/render_manifest.h>
+#include <ndrender/scene/scene_files.h>
 #include <ndrender/scene/scene_limits.h>
 #include <ndrender/scene/scene_parser.h>
 
@@ -131,10 +132,7 @@ RenderManifest describe_render(const Scene& scene, ImageFormat format, int bits,
   const SceneDescription description =
       text ? parse_scene(text->text, scene.source_path, text->directory)
            : parse_scene_file(scene.source_path);
-  for (const ObjectDescription& object : description.objects) {
-    if (!object.shape.file) continue;
-    const fs::path p = object.shape.file->value;
-    const fs::path path = p.is_absolute() ? p : fs::path(description.directory) / p;
+  for (const fs::path& path : scene_data_files(description)) {
     hash.add(path.filename().string());
     hash.add(read_input_file(path, "file", {}, kMaxMeshFileBytes));
   }

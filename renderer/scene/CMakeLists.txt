@@ -14,6 +14,7 @@ ndrender_add_layer(scene
     point_data_style.cpp
     pose_path_builder.cpp
     scene_builder.cpp
+    scene_files.cpp
     scene_key_table.cpp
     scene_keys.cpp
     scene_limits.cpp
