@@ -73,24 +73,30 @@ PreviewServer::State PreviewServer::state() const {
 }
 
 std::string PreviewServer::reload_script(std::uint64_t version) {
-  return R"(<div id="ndrender-preview-error" style="display:none;position:fixed;left:0;right:0;)"
-         R"(bottom:0;padding:8px 12px;background:#7a1020;color:#fff;font:13px/1.4 monospace;)"
-         R"(white-space:pre-wrap;z-index:1000"></div>
-<script>
+  // The viewer's own message line (window.ndrenderViewer.showMessage) carries the error. A reload
+  // keeps the frame shown: it goes into the fragment (#frame=N), which the page reads on load.
+  return R"(<script>
 (function () {
   // ndrender preview: reload when the scene changes, show its error line while it does not load.
   const version = )" +
          std::to_string(version) + R"(;
-  const banner = document.getElementById('ndrender-preview-error');
   function show(text) {
-    banner.textContent = text;
-    banner.style.display = text ? 'block' : 'none';
+    if (window.ndrenderViewer) window.ndrenderViewer.showMessage(text);
+  }
+  function reload() {
+    const viewer = window.ndrenderViewer;
+    const frame = viewer ? viewer.frame : null;
+    if (frame !== null && frame !== undefined) {
+      const rest = location.hash.replace(/^#/, '').split('&').filter(p => p && !p.startsWith('frame='));
+      history.replaceState(null, '', '#' + ['frame=' + frame].concat(rest).join('&'));
+    }
+    location.reload();
   }
   async function poll() {
     try {
       const response = await fetch('/state', {cache: 'no-store'});
       const state = await response.json();
-      if (state.version !== version) { location.reload(); return; }
+      if (state.version !== version) { reload(); return; }
       show(state.error);
     } catch (e) {
       show('ndrender preview: the server has stopped');
