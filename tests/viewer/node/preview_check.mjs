@@ -1,7 +1,7 @@
 // preview_check.mjs NDRENDER OUT_DIR: `ndrender preview` in Debian's headless Chromium, as a user
 // sees it while editing a scene:
 //   - the page served at the printed URL draws the scene (ready, no page error);
-//   - an edit of the scene file reloads the page within 3 s, at the frame that was shown, and the
+//   - an edit of the scene file reloads the page within 2 s, at the frame that was shown, and the
 //     picture changes (a 5-simplex in place of a 4-cube: more than 2 % of the canvas's pixels);
 //   - a bad edit shows the CLI's error line in the page's message line and keeps the picture (the
 //     canvas the same, byte for byte, as before the edit);
@@ -88,7 +88,7 @@ try {
   const before = await shot("before.png");
 
   // An edit: the page reloads at frame 12 and draws the 5-simplex.
-  const reloaded = page.waitForEvent("load", { timeout: 3000 }).then(() => true, () => false);
+  const reloaded = page.waitForEvent("load", { timeout: 2000 }).then(() => true, () => false);
   const t0 = Date.now();
   fs.writeFileSync(scene, simplex);
   check(await reloaded, `an edit reloads the page (${Date.now() - t0} ms)`);
