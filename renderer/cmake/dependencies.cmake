@@ -39,6 +39,9 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 # libdeflate compresses the small PNG encoder's data (encode/png_small_encoder.h).
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+# cpp-httplib serves `ndrender preview` (preview/preview_server.h); Debian's is a shared library
+# with no CMake config.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 if(NDRENDER_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
