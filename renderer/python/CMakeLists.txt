@@ -2,7 +2,7 @@
 # executable, and the pure-Python part beside it (ndrender/*.py). Both end up in
 # ${PROJECT_BINARY_DIR}/python/ndrender/, so `PYTHONPATH=build/python python3 -c "import ndrender"`
 # works right after the build, and `cmake --install build` copies the package where Debian's
-# python3 finds it.
+# python3 finds it. `pip install .` and the wheel take the same folder (pyproject.toml, backend/).
 
 # Python3 and pybind11 are found in renderer/cmake/dependencies.cmake (pinned to /usr/bin/python3).
 
@@ -26,8 +26,9 @@ target_compile_definitions(ndrender_python PRIVATE NDRENDER_VERSION="${PROJECT_V
 # links Eigen or OpenImageIO code of another version).
 target_link_options(ndrender_python PRIVATE -Wl,--exclude-libs,ALL)
 
-# The pure-Python files, copied next to the extension at build time.
-file(GLOB NDRENDER_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ndrender/*.py)
+# The pure-Python files, the type stubs and py.typed, copied next to the extension at build time.
+file(GLOB NDRENDER_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ndrender/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/ndrender/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/ndrender/py.typed)
 set(_copied "")
 foreach(src ${NDRENDER_PYTHON_SOURCES})
   get_filename_component(name ${src} NAME)
