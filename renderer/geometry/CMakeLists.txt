@@ -15,6 +15,7 @@ ndrender_add_layer(geometry
     off_reader.cpp
     point_columns_reader.cpp
     point_set_reader.cpp
+    point_table.cpp
     polytope_faces.cpp
     shortest_edges.cpp
     shrunk_cells.cpp

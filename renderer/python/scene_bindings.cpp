@@ -14,6 +14,7 @@
 #include <ndrender/encode/video_encoder.h>
 #include <ndrender/encode/video_format.h>
 #include <ndrender/export/gltf_exporter.h>
+#include <ndrender/geometry/point_table.h>
 #include <ndrender/output/frame_files.h>
 #include <ndrender/output/frame_selection.h>
 #include <ndrender/output/output_policy.h>
@@ -37,6 +38,7 @@
 #include <exception>
 #include <filesystem>
 #include <future>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -101,6 +103,36 @@ int checked_frame(long long frame, int frame_count, const char* what) {
   return static_cast<int>(frame);
 }
 
+// The type name of a Python value, for TypeErrors ("0.5 is a float").
+std::string type_name(const py::handle& value) {
+  return py::str(py::type::of(value).attr("__name__")).cast<std::string>();
+}
+
+std::string shown(const py::handle& value) {
+  return printable(py::repr(value).cast<std::string>(), 60);
+}
+
+// An int (a Python int or anything with __index__, as numpy's integers) or a TypeError naming
+// the parameter.
+long long int_argument(const py::handle& value, const char* parameter, const char* expected) {
+  if (!PyFloat_Check(value.ptr()) && PyIndex_Check(value.ptr())) {
+    if (PyObject* index = PyNumber_Index(value.ptr())) {
+      int overflow = 0;
+      const long long n = PyLong_AsLongLongAndOverflow(index, &overflow);
+      Py_DECREF(index);
+      if (overflow != 0)
+        return overflow > 0 ? std::numeric_limits<long long>::max()
+                            : std::numeric_limits<long long>::min();
+      return n;
+    }
+    PyErr_Clear();  // an __index__ that refuses (a numpy array of several values)
+  }
+  throw py::type_error(std::string(parameter) + ": " + shown(value) + " is a " + type_name(value) +
+                       "; expected " + expected);
+}
+
+constexpr const char* kFramesExpected = "None, an int, \"A-B\" or an iterable of ints";
+
 // frames: None (all), an int, "A-B" (as --frames), or an iterable of ints (sorted, each once).
 std::vector<int> frames_of(const py::object& frames, int frame_count) {
   if (frames.is_none()) return select_frames(frame_count, std::nullopt, std::nullopt);
@@ -108,12 +140,13 @@ std::vector<int> frames_of(const py::object& frames, int frame_count) {
     const FrameRange range = parse_frame_range(frames.cast<std::string>(), frame_count, "frames");
     return select_frames(frame_count, range, std::nullopt);
   }
-  if (py::isinstance<py::int_>(frames)) {
-    return {checked_frame(frames.cast<long long>(), frame_count, "frames")};
+  if (!py::hasattr(frames, "__iter__")) {
+    return {checked_frame(int_argument(frames, "frames", kFramesExpected), frame_count, "frames")};
   }
   std::vector<int> out;
   for (const py::handle f : py::iter(frames)) {
-    out.push_back(checked_frame(f.cast<long long>(), frame_count, "frames"));
+    out.push_back(
+        checked_frame(int_argument(f, "frames", "ints in the list"), frame_count, "frames"));
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -203,6 +236,49 @@ py::object render_frame(const PythonScene& self, long long frame_number, const p
   }
   if (depth_plane) return py::make_tuple(image, *depth_plane);
   return image;
+}
+
+// Frame `frame`'s projected vertices of every object, in scene order: (xy, depth) with xy the
+// (N, 2) pixel coordinates (x right, y down; pixel (r, c) covers [c, c + 1) × [r, r + 1)) and
+// depth the (N,) depth of the projection chain (larger: farther), NaN for a vertex behind
+// an eye of the camera.
+py::list project_frame(const PythonScene& self, long long frame_number, int threads) {
+  const Scene& scene = self.scene();
+  const int frame = as_scene_error(
+      [&] { return checked_frame(frame_number, scene.animation.frame_count, "frame"); });
+  const int project_threads = threads_of(threads);
+  std::vector<py::array_t<double>> xy, depth;
+  for (const SceneObject& object : scene.objects) {
+    const auto n = static_cast<py::ssize_t>(object.mesh.vertices.cols());
+    xy.emplace_back(std::vector<py::ssize_t>{n, 2});
+    depth.emplace_back(std::vector<py::ssize_t>{n});
+  }
+  std::vector<double*> xy_out, depth_out;
+  for (std::size_t o = 0; o < xy.size(); ++o) {
+    xy_out.push_back(xy[o].mutable_data());
+    depth_out.push_back(depth[o].mutable_data());
+  }
+  {
+    py::gil_scoped_release release;
+    as_scene_error([&] {
+      FrameWorkspace workspace;
+      self.renderer().project(frame, workspace, FrameRenderer::DrawOrder::kAny, project_threads);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      for (std::size_t o = 0; o < xy_out.size(); ++o) {
+        const auto vertices = workspace.list.geometry.vertices(static_cast<int>(o));
+        for (std::size_t i = 0; i < vertices.size(); ++i) {
+          const PixelVertex& v = vertices[i];
+          xy_out[o][2 * i] = v.visible ? v.point.x : nan;
+          xy_out[o][2 * i + 1] = v.visible ? v.point.y : nan;
+          depth_out[o][i] = v.visible ? v.point.depth : nan;
+        }
+      }
+      return 0;
+    });
+  }
+  py::list out;
+  for (std::size_t o = 0; o < xy.size(); ++o) out.append(py::make_tuple(xy[o], depth[o]));
+  return out;
 }
 
 // Each warning of the output policy as a Python warning (UserWarning), as the CLI prints it
@@ -301,7 +377,12 @@ fs::path to_video(const PythonScene& self, const fs::path& path, const py::objec
   RenderOptions options;
   as_scene_error([&] {
     video.settings.format = parse_video_format(path);
-    if (!quality.is_none()) video.settings.quality = quality.cast<int>();
+    if (!quality.is_none()) {
+      const long long q = int_argument(quality, "quality", "an int (the CRF) or None");
+      if (q < std::numeric_limits<int>::min() || q > std::numeric_limits<int>::max())
+        throw InputError("quality: " + std::to_string(q) + " is out of range; expected a CRF");
+      video.settings.quality = static_cast<int>(q);
+    }
     check_video_settings(video.settings);
     options.frames = frames_of(py::none(), scene.animation.frame_count);
     return 0;
@@ -349,6 +430,161 @@ void export_gltf_file(const PythonScene& self, const fs::path& path, const py::o
   });
 }
 
+// A point set given as arrays in an object's shape: {"type": "points", "points": X, "data":
+// {"name": column, ...}}, X an (N, n) array of numbers and each column N numbers or N strings.
+struct DictPoints {
+  std::size_t object = 0;
+  std::shared_ptr<PointTable> table;
+};
+
+std::string dict_pointer(std::size_t object, const std::string& key) {
+  return "/objects/" + std::to_string(object) + "/shape/" + key;
+}
+
+[[noreturn]] void dict_error(std::size_t object, const std::string& key, const std::string& what) {
+  SourceLocation at;
+  at.file = "<dict>";
+  at.json_path = dict_pointer(object, key);
+  throw SceneInputError(InputError(at, what));
+}
+
+// X as dim × N doubles: one copy of the array (a C-ordered (N, n) array of float64 is an n × N
+// column-major matrix, so the copy is a memcpy).
+Eigen::MatrixXd point_matrix(const py::object& points, std::size_t object, py::object& digest) {
+  const py::module_ np = py::module_::import("numpy");
+  py::array array;
+  try {
+    array = np.attr("ascontiguousarray")(points, py::arg("dtype") = np.attr("float64"));
+  } catch (const py::error_already_set&) {
+    throw py::type_error("d: " + dict_pointer(object, "points") + ": " + shown(points) + " is a " +
+                         type_name(points) + "; expected an (N, n) array of numbers");
+  }
+  if (array.ndim() != 2 || array.shape(0) < 1) {
+    dict_error(object, "points",
+               "the points are an array of shape " +
+                   py::str(array.attr("shape")).cast<std::string>() +
+                   "; expected (N, n): one row a point, N ≥ 1");
+  }
+  digest.attr("update")(array.attr("data"));
+  Eigen::MatrixXd m(array.shape(1), array.shape(0));
+  std::memcpy(m.data(), array.data(), std::size_t(m.size()) * sizeof(double));
+  return m;
+}
+
+PointTableColumn data_column(const std::string& name, const py::handle& values, std::size_t object,
+                             py::object& digest) {
+  const py::module_ np = py::module_::import("numpy");
+  const py::array array = np.attr("asarray")(values);
+  const std::string key = "data/" + name;
+  if (array.ndim() != 1) {
+    dict_error(object, key,
+               "column \"" + printable(name, 40) + "\" is an array of shape " +
+                   py::str(array.attr("shape")).cast<std::string>() +
+                   "; expected one value a point, shape (N,)");
+  }
+  PointTableColumn c;
+  c.name = name;
+  const char kind = array.dtype().kind();
+  if (kind == 'b' || kind == 'i' || kind == 'u' || kind == 'f') {
+    const py::array_t<double, py::array::c_style | py::array::forcecast> numbers(array);
+    digest.attr("update")(numbers.attr("data"));
+    c.numbers.assign(numbers.data(), numbers.data() + numbers.size());
+  } else {
+    for (const py::handle v : array.attr("tolist")()) {
+      if (!py::isinstance<py::str>(v)) {
+        throw py::type_error("d: " + dict_pointer(object, key) + ": " + shown(v) + " is a " +
+                             type_name(v) + "; expected numbers or strings");
+      }
+      c.texts.push_back(v.cast<std::string>());
+      digest.attr("update")(py::bytes(c.texts.back() + '\0'));
+    }
+  }
+  return c;
+}
+
+// d with each point set's arrays taken out (into `out`), so json.dumps sees none of them.
+py::dict without_point_arrays(const py::dict& d, std::vector<DictPoints>& out, py::object& digest) {
+  py::dict copy = d.attr("copy")();  // copies: the caller's dicts stay as they are
+  if (!copy.contains("objects") || !py::isinstance<py::list>(copy["objects"])) return copy;
+  py::list objects;
+  std::size_t i = 0;
+  for (const py::handle o : copy["objects"].cast<py::list>()) {
+    py::object object = py::reinterpret_borrow<py::object>(o);
+    if (py::isinstance<py::dict>(o) && o.contains("shape") &&
+        py::isinstance<py::dict>(o["shape"]) && o["shape"].contains("points")) {
+      py::dict shape = o["shape"].attr("copy")();
+      auto table = std::make_shared<PointTable>();
+      table->points = point_matrix(shape["points"], i, digest);
+      if (shape.contains("data")) {
+        if (!py::isinstance<py::dict>(shape["data"])) {
+          throw py::type_error("d: " + dict_pointer(i, "data") + ": expected a dict of columns");
+        }
+        for (const auto& [name, values] : shape["data"].cast<py::dict>()) {
+          table->columns.push_back(data_column(py::str(name), values, i, digest));
+        }
+        PyDict_DelItemString(shape.ptr(), "data");
+      }
+      PyDict_DelItemString(shape.ptr(), "points");
+      py::dict object_copy = o.attr("copy")();
+      object_copy["shape"] = shape;
+      object = object_copy;
+      out.push_back({i, std::move(table)});
+    }
+    objects.append(object);
+    ++i;
+  }
+  copy["objects"] = objects;
+  return copy;
+}
+
+// A scene from a dict of the scene file's form. The dict goes through json.dumps (numpy arrays and
+// numbers become lists and numbers), except the point sets' arrays, which go to the builder as
+// they are; an error names the key path in the dict ("<dict>: /objects/0/style/edge_width: ..."),
+// not a place in that text.
+std::unique_ptr<PythonScene> scene_from_dict(const py::object& d, const fs::path& directory) {
+  if (!py::isinstance<py::dict>(d)) {
+    throw py::type_error("d: " + shown(d) + " is a " + type_name(d) +
+                         "; expected a dict of the scene file's form");
+  }
+  const py::cpp_function plain([](const py::object& o) -> py::object {
+    if (py::hasattr(o, "tolist")) return o.attr("tolist")();
+    throw py::type_error("d: " + shown(o) + " is a " + type_name(o) +
+                         ", which is not JSON; expected dicts, lists, strings, numbers, bools, "
+                         "None or numpy arrays");
+  });
+  std::vector<DictPoints> points;
+  py::object digest = py::module_::import("hashlib").attr("sha256")();
+  const py::dict rest = as_scene_error([&] { return without_point_arrays(d, points, digest); });
+  std::string text = py::module_::import("json")
+                         .attr("dumps")(rest, py::arg("indent") = 2, py::arg("allow_nan") = false,
+                                        py::arg("default") = plain)
+                         .cast<std::string>();
+  // The render manifest hashes this text (output/render_manifest.h): the arrays' digest is in it.
+  if (!points.empty()) {
+    text += "\n// the point sets' arrays: sha256 " + digest.attr("hexdigest")().cast<std::string>();
+  }
+  py::gil_scoped_release release;
+  try {
+    return as_scene_error([&] {
+      SceneDescription description = parse_scene(text, "<dict>", directory.string());
+      for (const DictPoints& p : points) {
+        if (p.object < description.objects.size())
+          description.objects[p.object].shape.point_table = p.table;
+      }
+      Scene scene = build_scene(description);
+      if (!description.name) scene.name = "scene";
+      return std::make_unique<PythonScene>(std::move(scene),
+                                           SceneText{std::move(text), directory.string()});
+    });
+  } catch (const SceneInputError& e) {
+    if (e.where().json_path.empty() || e.where().file != "<dict>") throw;
+    SourceLocation at;
+    at.file = "<dict>";
+    at.json_path = e.where().json_path;
+    throw SceneInputError(e.relocated(at));
+  }
+}
+
 std::unique_ptr<PythonScene> resized(const PythonScene& self, int width, int height) {
   Scene scene = self.scene();
   as_scene_error([&] {
@@ -388,30 +624,11 @@ void bind_scenes(py::module_& m) {
           py::arg("text"), py::arg("file") = "<json>", py::arg("directory") = ".",
           "A scene from JSON text; `file` names it in errors, `directory` is where its relative "
           "file names point. Without a \"name\" the scene is called \"scene\".")
-      .def_static(
-          "from_dict",
-          [](const py::object& d, const fs::path& directory) {
-            // json.dumps with one key a line, so that errors point at a line of that text; numpy
-            // arrays and numbers become lists and numbers.
-            const py::cpp_function plain([](const py::object& o) -> py::object {
-              if (py::hasattr(o, "tolist")) return o.attr("tolist")();
-              throw py::type_error(std::string(py::str(py::type::of(o))) +
-                                   " is not JSON; expected dicts, lists, strings, numbers, bools, "
-                                   "None or numpy arrays");
-            });
-            const std::string text =
-                py::module_::import("json")
-                    .attr("dumps")(d, py::arg("indent") = 2, py::arg("allow_nan") = false,
-                                   py::arg("default") = plain)
-                    .cast<std::string>();
-            py::gil_scoped_release release;
-            return as_scene_error(
-                [&] { return scene_from_json(text, "<dict>", directory.string()); });
-          },
-          py::arg("d"), py::arg("directory") = ".",
-          "A scene from a dict of the scene file's form (numpy arrays allowed as values). Errors "
-          "name \"<dict>\" with the line and column of json.dumps(d, indent=2) and the JSON "
-          "pointer. Without a \"name\" the scene is called \"scene\".")
+      .def_static("from_dict", &scene_from_dict, py::arg("d"), py::arg("directory") = ".",
+                  "A scene from a dict of the scene file's form (numpy arrays allowed as values). "
+                  "Errors name \"<dict>\" and the key path, e.g. \"<dict>: "
+                  "/objects/0/style/edge_width: ...\" (SceneError's .pointer). Without a \"name\" "
+                  "the scene is called \"scene\".")
       .def_property_readonly("name", [](const PythonScene& s) { return s.scene().name; })
       .def_property_readonly("source", [](const PythonScene& s) { return s.scene().source_path; })
       .def_property_readonly(
@@ -438,12 +655,23 @@ void bind_scenes(py::module_& m) {
            py::arg("threads") = 0, py::arg("depth") = false,
            R"(Frame `frame` as an (height, width, 4) numpy array.
 
-dtype=numpy.float32 (the default): linear light, premultiplied RGBA, the framebuffer itself.
+A new array each call: the frame is drawn into a framebuffer of its own and copied out (float32)
+or quantised out (uint8), so the array is the caller's to keep or change.
+dtype=numpy.float32 (the default): linear light, premultiplied RGBA, the framebuffer's values.
 dtype=numpy.uint8: sRGB with straight alpha, quantised as the PNG writer does (alpha 255 when the
 scene's background is opaque), so it equals the PNG `ndrender render` writes.
 threads: how many threads draw the frame's tiles (0: every core); the picture is the same for any
 count. depth=True also returns the (height, width) float32 depth plane (+inf where nothing was
 drawn), the EXR's Z channel: (image, depth). The GIL is released while drawing.)")
+      .def("project", &project_frame, py::arg("frame"), py::arg("threads") = 0,
+           R"(Frame `frame`'s projected vertices, for overlays and hit tests: one (xy, depth)
+pair for each object, in scene order (as `objects`).
+
+xy: (N, 2) float64 pixel coordinates of the object's N vertices in the rendered image (x to the
+right, y down; pixel (row r, column c) covers [c, c + 1) × [r, r + 1), so the vertex is in pixel
+floor(xy); matplotlib's imshow centres pixels on integers: plot xy - 0.5 on it); depth:
+(N,) float64, the projection chain's depth (larger: farther). NaN for a vertex behind an eye of
+the camera. The positions are those render(frame) draws. threads: 0 for every core.)")
       .def("render_to", &render_to, py::arg("dir"), py::arg("frames") = py::none(),
            py::arg("format") = "png", py::arg("bits") = 8, py::arg("threads") = 0,
            py::arg("resume") = false, py::arg("clean") = false,

@@ -10,10 +10,12 @@
 // scenes/README.md.
 
 #include <ndrender/core/error.h>
+#include <ndrender/geometry/point_table.h>
 #include <ndrender/scene/motion_description.h>
 #include <ndrender/scene/shape_type.h>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -111,6 +113,8 @@ struct ShapeDescription {
   Located<ShapeType> type;  // written as a string "hypercube" or as {"type": "hypercube", …}
   Field<double> scale;
   Field<std::string> file;  // "off", "points": relative to the scene file's folder
+  // "points" given in memory in place of a file (Python's Scene.from_dict with numpy arrays)
+  std::shared_ptr<const PointTable> point_table;
   std::optional<MatrixDescription> vertices;  // "mesh"
   std::optional<std::vector<EdgeDescription>> edges;
   SourceLocation edges_where;

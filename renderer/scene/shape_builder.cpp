@@ -105,8 +105,16 @@ WireMesh off_mesh(const BuildState& state, const ShapeDescription& shape,
 
 WireMesh point_mesh(const BuildState& state, const ShapeDescription& shape,
                     SceneObject* object = nullptr) {
-  if (!shape.file) missing(shape, "file", "\"data/points.csv\", one point a line");
   const int n = state.dim;
+  if (shape.point_table) {  // the points and their data columns in memory (point_table.h)
+    PointColumns columns =
+        select_point_columns(*shape.point_table, point_columns_request(shape, n), shape.where);
+    check_generated_size(state, {static_cast<double>(columns.points.cols()), 0}, shape,
+                         "the points");
+    if (object) apply_point_data_style(shape, columns, "the shape's data", *object);
+    return WireMesh{std::move(columns.points), {}, {}, {}};
+  }
+  if (!shape.file) missing(shape, "file", "\"data/points.csv\", one point a line");
   const std::filesystem::path path = resolve(state, *shape.file, "point file");
   const std::string text =
       read_input_file(path, "point file", shape.file->where, kMaxMeshFileBytes);

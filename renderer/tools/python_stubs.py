@@ -163,7 +163,10 @@ def class_stub(name, cls):
         if isinstance(value, property):
             lines += property_stub(attr, value, "    ")
         elif isinstance(value, staticmethod):
-            lines += function_stub(attr, value.__func__.__doc__, "    ", True, static=True)
+            function = getattr(value.__func__, "__wrapped__", value.__func__)
+            lines += function_stub(attr, function.__doc__, "    ", True, static=True)
+        elif hasattr(value, "__wrapped__"):  # ndrender/_arguments.py's TypeError naming
+            lines += function_stub(attr, value.__wrapped__.__doc__, "    ", True)
         elif getattr(value, "__code__", None) is not None:
             lines += python_function_stub(attr, value, "    ")
         elif callable(value):

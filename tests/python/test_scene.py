@@ -88,7 +88,8 @@ def test_from_dict(tmp_path):
         ndrender.Scene.from_dict(bad)
     e = info.value
     assert e.file == "<dict>" and e.pointer == "/animation/frames"
-    assert e.line is not None and e.message in str(e)
+    # The place is the key path in the dict, not a line of a text made from it.
+    assert e.line is None and str(e) == "<dict>: /animation/frames: " + e.message
     with pytest.raises(TypeError):
         ndrender.Scene.from_dict({"dim": 4, "objects": [object()]})
     # The same dict from the same text gives the same scene as the file.

@@ -66,7 +66,7 @@ def test_every_parameter_of_every_function_is_in_the_stubs():
             function = member.__func__ if isinstance(member, staticmethod) else member
             qualified = name if attr is None else f"{name}.{attr}"
             sigs = gen.signatures(getattr(function, "__doc__", None), attr or name)
-            if not sigs or getattr(function, "__code__", None) is not None:
+            if not sigs or not hasattr(function, "__wrapped__") and hasattr(function, "__code__"):
                 continue
             params = [p[0] for p in sigs[0][0]]
             if attr is not None and not isinstance(member, staticmethod):

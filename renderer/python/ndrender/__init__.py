@@ -10,14 +10,20 @@ Takahashi et al., *Interpolation of High-Dimensional Rotation Matrix and its App
 - ``show(scene)``: the animation inline in Jupyter (an animated GIF as a data URI, no server).
 
 Every error is an ``ndrender.Error``; bad inputs are ``InputError`` (a ValueError) with the place
-kept apart (``.file``, ``.line``, ``.column``, ``.pointer``, ``.message``).
+kept apart (``.file``, ``.line``, ``.column``, ``.pointer``, ``.message``), and bad scene content
+``SceneError`` (an InputError). An argument of the wrong type is a ``TypeError`` that names the
+parameter (``render(): frame: 0.5 is a float; expected an int``).
 
 Threads: every object here is immutable once made and may be shared. Scene renders release the
 GIL; the maths functions are short and keep it.
 """
 
 from .errors import Error, InputError, OutputError, RotationError, SceneError
-from ._core import (
+from . import _arguments, _core
+
+_arguments.wrap_module(_core)  # a wrong argument type is a TypeError naming the parameter
+
+from ._core import (  # noqa: E402
     __version__,
     GaussianInterpolation,
     PoseInterpolation,

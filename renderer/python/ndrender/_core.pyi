@@ -73,7 +73,7 @@ class Scene:
         """A scene from JSON text; `file` names it in errors, `directory` is where its relative file names point. Without a "name" the scene is called "scene"."""
     @staticmethod
     def from_dict(d: Any, directory: str | os.PathLike[str] = ...) -> Scene:
-        """A scene from a dict of the scene file's form (numpy arrays allowed as values). Errors name "<dict>" with the line and column of json.dumps(d, indent=2) and the JSON pointer. Without a "name" the scene is called "scene"."""
+        """A scene from a dict of the scene file's form (numpy arrays allowed as values). Errors name "<dict>" and the key path, e.g. "<dict>: /objects/0/style/edge_width: ..." (SceneError's .pointer). Without a "name" the scene is called "scene"."""
     @property
     def name(self) -> str:
         """(arg0: ndrender._core.Scene) -> str"""
@@ -105,6 +105,8 @@ class Scene:
         """The same scene at another image size (as `ndrender render --width W --height H`)."""
     def render(self, frame: int, dtype: Any = ..., threads: int = ..., depth: bool = ...) -> Any:
         """Frame `frame` as an (height, width, 4) numpy array."""
+    def project(self, frame: int, threads: int = ...) -> list:
+        """Frame `frame`'s projected vertices, for overlays and hit tests: one (xy, depth) pair for each object, in scene order (as `objects`)."""
     def render_to(self, dir: str | os.PathLike[str], frames: Any = ..., format: str = ..., bits: int = ..., threads: int = ..., resume: bool = ..., clean: bool = ...) -> list[pathlib.Path]:
         """Renders frames into files dir/frame_0000.png ..., as `ndrender render SCENE -o dir`."""
     def to_video(self, path: str | os.PathLike[str], quality: Any = ..., threads: int = ...) -> pathlib.Path:
