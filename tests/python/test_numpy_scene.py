@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 
 import ndrender
-from conftest import write_matrix  # noqa: F401  (conftest's helpers; write_scene is local)
 
 SEED = 20261225
 

@@ -12,7 +12,6 @@ so that they run one after the other: each runs `cmake --build` on the build fol
 """
 
 import os
-import pathlib
 import subprocess
 import sys
 import zipfile
