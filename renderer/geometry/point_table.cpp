@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <utility>
 
 namespace ndr {
 
@@ -97,8 +98,8 @@ void read_categories(const PointTableColumn& c, const SourceLocation& where, Poi
 
 }  // namespace
 
-PointColumns select_point_columns(const PointTable& table, const PointColumnsRequest& request,
-                                  const SourceLocation& where) {
+PointColumns take_point_columns(PointTable& table, const PointColumnsRequest& request,
+                                const SourceLocation& where) {
   if (table.points.rows() != request.dim) {
     throw InputError(at(where, "/points"),
                      "the points have " + std::to_string(table.points.rows()) +
@@ -120,7 +121,7 @@ PointColumns select_point_columns(const PointTable& table, const PointColumnsReq
     check_length(c, count, where);
     out.names.push_back(c.name);
   }
-  out.points = table.points;
+  out.points = std::move(table.points);
   for (int k = 0; k < request.dim; ++k)
     out.coordinate_names += (k ? ", x" : "x") + std::to_string(k);
   if (request.color_by) {

@@ -2,7 +2,7 @@
 // PointTable: a point set given in memory (Python's Scene.from_dict with numpy arrays) instead of
 // a point file: the coordinates, and named data columns for color_by and size_by.
 //
-// select_point_columns() gives the builder what parse_point_columns (point_columns_reader.h)
+// take_point_columns() gives the builder what parse_point_columns (point_columns_reader.h)
 // gives it for a file with a header, by the same rules: color_by names a column of numbers or of
 // text (categories, numbered in order of first appearance, at most PointColumns::kMaxCategories;
 // numbers are categories too when the request says so, named by their shortest round-trip text);
@@ -29,8 +29,9 @@ struct PointTable {
   std::vector<PointTableColumn> columns;
 };
 
-// Throws InputError at `where` (points: where.json_path + "/points", data: "/data/<name>").
-PointColumns select_point_columns(const PointTable& table, const PointColumnsRequest& request,
-                                  const SourceLocation& where);
+// Moves table.points into the result (the table is used once). Throws InputError at `where`
+// (points: where.json_path + "/points", data: "/data/<name>").
+PointColumns take_point_columns(PointTable& table, const PointColumnsRequest& request,
+                                const SourceLocation& where);
 
 }  // namespace ndr

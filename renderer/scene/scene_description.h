@@ -113,8 +113,9 @@ struct ShapeDescription {
   Located<ShapeType> type;  // written as a string "hypercube" or as {"type": "hypercube", …}
   Field<double> scale;
   Field<std::string> file;  // "off", "points": relative to the scene file's folder
-  // "points" given in memory in place of a file (Python's Scene.from_dict with numpy arrays)
-  std::shared_ptr<const PointTable> point_table;
+  // "points" given in memory in place of a file (Python's Scene.from_dict with numpy arrays). The
+  // build takes its coordinates (no copy of a large array), so such a description builds once.
+  std::shared_ptr<PointTable> point_table;
   std::optional<MatrixDescription> vertices;  // "mesh"
   std::optional<std::vector<EdgeDescription>> edges;
   SourceLocation edges_where;

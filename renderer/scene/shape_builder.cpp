@@ -108,7 +108,7 @@ WireMesh point_mesh(const BuildState& state, const ShapeDescription& shape,
   const int n = state.dim;
   if (shape.point_table) {  // the points and their data columns in memory (point_table.h)
     PointColumns columns =
-        select_point_columns(*shape.point_table, point_columns_request(shape, n), shape.where);
+        take_point_columns(*shape.point_table, point_columns_request(shape, n), shape.where);
     check_generated_size(state, {static_cast<double>(columns.points.cols()), 0}, shape,
                          "the points");
     if (object) apply_point_data_style(shape, columns, "the shape's data", *object);

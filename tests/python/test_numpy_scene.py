@@ -146,11 +146,11 @@ def test_project_gives_the_pixels_that_render_draws():
     assert np.array_equal(s.project(2, threads=1)[0][0], xy)
 
 
-def test_a_million_8d_points_cost_a_small_multiple_of_their_bytes(tmp_path):
+def test_a_million_8d_points_cost_at_most_twice_their_bytes(tmp_path):
     # In a fresh process, so that ru_maxrss (the peak) before from_dict is the array's and the
-    # interpreter's. The peak grows by the point table's copy of the array, the builder's copy that
-    # becomes the scene's mesh, and the colours (2.33x measured): 2.5x allowed. The time is about a
-    # second; 5 s allowed, the machine being shared (printed).
+    # interpreter's. The peak grows by the one copy of the array (the point table's, which the
+    # builder moves into the scene's mesh) and the colours: 1.33x measured, 2x allowed. The time
+    # is about a second; 5 s allowed, the machine being shared (printed).
     import subprocess
     import sys
     code = """if True:
@@ -173,4 +173,4 @@ def test_a_million_8d_points_cost_a_small_multiple_of_their_bytes(tmp_path):
     assert r.returncode == 0, r.stderr
     seconds, ratio = map(float, r.stdout.split())
     print(f"from_dict of 1e6 x 8 points: {seconds:.3f} s, peak {ratio:.2f}x the array's bytes")
-    assert ratio <= 2.5 and seconds <= 5.0, (seconds, ratio)
+    assert ratio <= 2.0 and seconds <= 5.0, (seconds, ratio)
