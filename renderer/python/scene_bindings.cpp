@@ -59,6 +59,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// An n × m matrix as an (n, m) numpy array of its own.
+py::array_t<double> matrix_array(const Eigen::MatrixXd& m) {
+  py::array_t<double> out({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())});
+  auto view = out.mutable_unchecked<2>();
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) view(i, j) = m(i, j);
+  return out;
+}
+
 // Held by unique_ptr (the once_flag makes it neither copyable nor movable). A scene made from
 // JSON text (from_json, from_dict) keeps that text: the render manifest hashes it in place of a
 // scene file (output/render_manifest.h).
@@ -683,7 +692,7 @@ void bind_scenes(py::module_& m) {
             py::array_t<double> t(static_cast<py::ssize_t>(p.translation.size()));
             std::copy(p.translation.data(), p.translation.data() + p.translation.size(),
                       t.mutable_data());
-            return py::make_tuple(stack_matrices({p.rotation}, {}), t);
+            return py::make_tuple(matrix_array(p.rotation), t);
           },
           py::arg("frame"), py::arg("object") = 0,
           "(R, t) of object `object` at `frame` (any real frame): world = R @ p + t, R an (n, n) "
@@ -691,8 +700,8 @@ void bind_scenes(py::module_& m) {
       .def(
           "projection_frame",
           [](const PythonScene& s, double frame, std::size_t object) {
-            return stack_matrices(
-                {object_projection_frame(s.scene(), checked_object(s, object), frame)}, {});
+            return matrix_array(
+                object_projection_frame(s.scene(), checked_object(s, object), frame));
           },
           py::arg("frame"), py::arg("object") = 0,
           "The (n, d) frame F of object `object` at `frame`: the first d rows of the view rotation "

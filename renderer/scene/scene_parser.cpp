@@ -4,6 +4,7 @@
 #include <ndrender/core/number_text.h>
 #include <ndrender/scene/scene_key_table.h>
 #include <ndrender/scene/scene_keys.h>
+#include <ndrender/scene/scene_field_readers.h>
 #include <ndrender/scene/scene_parser.h>
 
 #include <algorithm>
@@ -13,157 +14,7 @@
 namespace ndr {
 namespace {
 
-// ---- values -------------------------------------------------------------------------------------
-// Each reader returns a function of the JSON value, so that a member reads in one line:
-// read(v, "opacity", s.opacity, number("an opacity 0 … 1")).
-//
-// All the errors at once: a value that is wrong is recorded in the document (record_error) and
-// the reading goes on with the next member or element, its field left empty; parse_scene() then
-// throws every error with the unknown keys, in the order of the text. The description of a scene
-// with errors is never built.
-
-// Runs f(), which reads `v`; an InputError it throws is recorded, and the reading goes on.
-template <class F>
-void attempt(const JsonValue& v, F&& f) {
-  try {
-    f();
-  } catch (const InputError&) {
-    v.document().record_error(v);
-  }
-}
-// f(v[i]) for each element of the array `v`, each attempted on its own.
-template <class F>
-void each(const JsonValue& v, F&& f) {
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const JsonValue e = v[i];
-    attempt(e, [&] { f(e); });
-  }
-}
-
-auto number(std::string expected) {
-  return [expected](const JsonValue& v) {
-    return Located<double>{v.as_number(expected), v.where()};
-  };
-}
-auto integer(std::string expected) {
-  return [expected](const JsonValue& v) {
-    return Located<long long>{v.as_integer(expected), v.where()};
-  };
-}
-auto string_value(std::string expected) {
-  return [expected](const JsonValue& v) {
-    return Located<std::string>{v.as_string(expected), v.where()};
-  };
-}
-auto boolean(std::string expected) {
-  return [expected](const JsonValue& v) {
-    if (!v.is_boolean()) v.wrong_type(expected);
-    return Located<bool>{v.boolean(), v.where()};
-  };
-}
-auto numbers(std::string expected) {
-  return [expected](const JsonValue& v) {
-    const std::size_t n = v.as_array(expected);
-    NumberList list{v.where(), {}};
-    const auto element = number("a number (in " + expected + ")");
-    list.values.reserve(n);
-    each(v, [&](const JsonValue& e) { list.values.push_back(element(e)); });
-    return list;
-  };
-}
-auto matrix(std::string expected) {
-  return [expected](const JsonValue& v) {
-    if (!v.is_array() || v.size() == 0 || !v[0].is_array()) v.wrong_type(expected);
-    MatrixDescription m{v.where(), {}};
-    const auto row = numbers("a row of numbers (in " + expected + ")");
-    m.rows.reserve(v.size());
-    each(v, [&](const JsonValue& e) { m.rows.push_back(row(e)); });
-    return m;
-  };
-}
-// A list of `count`-element integer tuples, e.g. edges [a, b].
-template <class Tuple, class Make>
-auto tuples(std::string list_expected, std::string tuple_expected, std::size_t count, Make make) {
-  return [=](const JsonValue& v) {
-    std::vector<Tuple> out;
-    out.reserve(v.as_array(list_expected));
-    each(v, [&](const JsonValue& e) {
-      if (!e.is_array() || e.size() != count) e.wrong_type(tuple_expected);
-      out.push_back(make(e));
-    });
-    return out;
-  };
-}
-
-int hex_digit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
-Located<SrgbColor> color(const JsonValue& v) {
-  static const std::string expected =
-      "a colour \"#rrggbb\" or [r, g, b] with sRGB components 0 … 1";
-  if (v.is_string()) {
-    const std::string& s = v.string();
-    bool ok = s.size() == 7 && s[0] == '#';
-    for (std::size_t i = 1; ok && i < 7; ++i) ok = hex_digit(s[i]) >= 0;
-    if (!ok) v.fail(v.name() + " is \"" + printable(s) + "\", not a colour; expected " + expected);
-    const auto byte = [&](int k) {
-      return (hex_digit(s[1 + 2 * k]) * 16 + hex_digit(s[2 + 2 * k])) / 255.0;
-    };
-    return {{byte(0), byte(1), byte(2)}, v.where()};
-  }
-  if (!v.is_array()) v.wrong_type(expected);
-  if (v.size() != 3)
-    v.fail(v.name() + " has " + std::to_string(v.size()) + " components; expected " + expected);
-  const auto component = number(expected);
-  return {{component(v[0]).value, component(v[1]).value, component(v[2]).value}, v.where()};
-}
-
-// Member `key` of `object` read into `field`, if present (an error in it recorded).
-template <class T, class Read>
-void read(const JsonValue& object, std::string_view key, T& field, Read read_value) {
-  if (const auto x = object.member(key)) attempt(*x, [&] { field = read_value(*x); });
-}
-// A key of the table (scene_key_table.h), read with its name and its type's "expected …".
-template <class T>
-auto reader_for(const SceneKey& key) {
-  const std::string expected(key.type_expected);
-  if constexpr (std::is_same_v<T, Located<double>>)
-    return number(expected);
-  else if constexpr (std::is_same_v<T, Located<long long>>)
-    return integer(expected);
-  else if constexpr (std::is_same_v<T, Located<bool>>)
-    return boolean(expected);
-  else if constexpr (std::is_same_v<T, Located<std::string>>)
-    return string_value(expected);
-  else
-    return numbers(expected);  // a list key, e.g. [dx, dy]
-}
-template <class T>
-void read(const JsonValue& object, const SceneKey& key, std::optional<T>& field) {
-  read(object, key.name, field, reader_for<T>(key));
-}
-// Member `key`, which must be present: when it is not, `message` is recorded at the object.
-std::optional<JsonValue> required(const JsonValue& object, std::string_view key,
-                                  const std::string& message) {
-  const auto x = object.member(key);
-  if (x) return x;
-  try {
-    object.fail(message);
-  } catch (const InputError&) {
-    object.document().record_error();
-  }
-  return std::nullopt;
-}
-// required() read into `field`.
-template <class T, class Read>
-void read_required(const JsonValue& object, std::string_view key, const std::string& message,
-                   T& field, Read read_value) {
-  if (const auto x = required(object, key, message)) attempt(*x, [&] { field = read_value(*x); });
-}
+using namespace scene_fields;  // the value readers (scene_field_readers.h)
 
 // One value, or a list of them with one per projection step (focal lengths, eye distances).
 void per_step(const JsonValue& v, std::optional<NumberList>& out, bool& single,
@@ -577,9 +428,9 @@ SliceDescription slice(const JsonValue& v) {
       const JsonValue k = (*x)[i];
       k.as_object("slice key", "a slice key {\"frame\": …, \"normal\": […], \"offset\": d}");
       SliceKeyDescription key{k.where(), {}, {}, {}, {}};
-      key.frame = number("the key's frame number")(
-          required(k, "frame",
-                   "this key has no \"frame\"; expected \"frame\": the frame number of the key"));
+      read_required(k, "frame",
+                    "this key has no \"frame\"; expected \"frame\": the frame number of the key",
+                    key.frame, number("the key's frame number"));
       read(k, "normal", key.normal, normal);
       read(k, scene_key::kSliceKeyOffset, key.offset);
       read(k, "ease", key.ease, ease);
@@ -593,8 +444,9 @@ SchlegelDescription schlegel(const JsonValue& v) {
   v.as_object("schlegel", "a Schlegel view {\"facet\": k}");
   SchlegelDescription s;
   s.where = v.where();
-  s.facet = reader_for<Located<long long>>(scene_key::kSchlegelFacet)(required(
-      v, "facet", "this Schlegel view has no \"facet\"; expected \"facet\": the facet's index"));
+  read_required(v, "facet",
+                "this Schlegel view has no \"facet\"; expected \"facet\": the facet's index",
+                s.facet, reader_for<Located<long long>>(scene_key::kSchlegelFacet));
   read(v, "object", s.object, string_value("an object's name"));
   return s;
 }

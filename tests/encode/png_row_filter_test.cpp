@@ -12,7 +12,7 @@
 namespace ndr {
 namespace {
 
-using Bytes = std::vector<std::uint8_t>;
+using ByteVector = std::vector<std::uint8_t>;
 
 // The specification's pseudocode for one filtered byte (x, a left, b above, c above-left).
 std::uint8_t reference_byte(int type, int x, int a, int b, int c) {
@@ -27,8 +27,8 @@ std::uint8_t reference_byte(int type, int x, int a, int b, int c) {
   return static_cast<std::uint8_t>((x - predictor) & 0xff);
 }
 
-Bytes reference_filter(int type, const Bytes& row, const Bytes* above, std::size_t bpp) {
-  Bytes out(row.size() + 1);
+ByteVector reference_filter(int type, const ByteVector& row, const ByteVector* above, std::size_t bpp) {
+  ByteVector out(row.size() + 1);
   out[0] = static_cast<std::uint8_t>(type);
   for (std::size_t i = 0; i < row.size(); ++i) {
     const int a = i >= bpp ? row[i - bpp] : 0;
@@ -39,7 +39,7 @@ Bytes reference_filter(int type, const Bytes& row, const Bytes* above, std::size
   return out;
 }
 
-long signed_sum(const Bytes& filtered) {
+long signed_sum(const ByteVector& filtered) {
   long sum = 0;
   for (std::size_t i = 1; i < filtered.size(); ++i) {
     sum += filtered[i] < 128 ? filtered[i] : 256 - filtered[i];
@@ -49,8 +49,8 @@ long signed_sum(const Bytes& filtered) {
 
 // Rows with runs (line art), smooth ramps (where filters win) and noise, so every filter wins
 // somewhere.
-Bytes random_row(std::mt19937& rng, std::size_t n) {
-  Bytes row(n);
+ByteVector random_row(std::mt19937& rng, std::size_t n) {
+  ByteVector row(n);
   const int kind = int(rng() % 3);
   std::uint8_t v = std::uint8_t(rng());
   for (std::size_t i = 0; i < n; ++i) {
@@ -69,10 +69,10 @@ TEST(PngRowFilter, EveryFilterMatchesTheSpecification) {
   for (std::size_t bpp : {1, 2, 3, 4, 6, 8}) {
     for (int trial = 0; trial < 40; ++trial) {
       const std::size_t n = bpp * (1 + rng() % 50);
-      const Bytes above = random_row(rng, n), row = random_row(rng, n);
+      const ByteVector above = random_row(rng, n), row = random_row(rng, n);
       for (int type = 0; type <= 4; ++type) {
-        for (const Bytes* up : {&above, static_cast<const Bytes*>(nullptr)}) {
-          Bytes out(n + 1);
+        for (const ByteVector* up : {&above, static_cast<const ByteVector*>(nullptr)}) {
+          ByteVector out(n + 1);
           filter_row(static_cast<PngFilterType>(type), row.data(), up ? up->data() : nullptr, n,
                      bpp, out.data());
           EXPECT_EQ(out, reference_filter(type, row, up, bpp))
@@ -90,8 +90,8 @@ TEST(PngRowFilter, AdaptiveTakesTheLeastSignedSum) {
   int wins[5] = {};
   for (int trial = 0; trial < 400; ++trial) {
     const std::size_t bpp = 1 + rng() % 8, n = bpp * (1 + rng() % 40);
-    const Bytes above = random_row(rng, n), row = random_row(rng, n);
-    Bytes out(n + 1), scratch(n + 1);
+    const ByteVector above = random_row(rng, n), row = random_row(rng, n);
+    ByteVector out(n + 1), scratch(n + 1);
     const PngFilterType chosen =
         filter_row_adaptive(row.data(), above.data(), n, bpp, out.data(), scratch.data());
     // The first filter, in the order 0…4, whose sum is least.
@@ -110,11 +110,11 @@ TEST(PngRowFilter, AdaptiveTakesTheLeastSignedSum) {
 
 TEST(PngRowFilter, FirstRowChoosesBetweenNoneAndSub) {
   // Without a row above, Up is None and Paeth is Sub; the heuristic tries None and Sub only.
-  const Bytes ramp = {10, 11, 12, 13, 14, 15, 16, 17};
-  Bytes out(ramp.size() + 1), scratch(ramp.size() + 1);
+  const ByteVector ramp = {10, 11, 12, 13, 14, 15, 16, 17};
+  ByteVector out(ramp.size() + 1), scratch(ramp.size() + 1);
   EXPECT_EQ(filter_row_adaptive(ramp.data(), nullptr, ramp.size(), 1, out.data(), scratch.data()),
             PngFilterType::kSub);
-  const Bytes flat(8, 0);
+  const ByteVector flat(8, 0);
   EXPECT_EQ(filter_row_adaptive(flat.data(), nullptr, flat.size(), 1, out.data(), scratch.data()),
             PngFilterType::kNone);
 }

@@ -17,12 +17,12 @@
 namespace ndr {
 namespace {
 
-using Bytes = std::vector<std::uint8_t>;
+using ByteVector = std::vector<std::uint8_t>;
 
 // The decoder's side of PNG §9.2, byte by byte.
-Bytes reference_unfilter(const Bytes& stream_rows, std::size_t row_bytes, std::size_t bpp) {
+ByteVector reference_unfilter(const ByteVector& stream_rows, std::size_t row_bytes, std::size_t bpp) {
   const std::size_t stride = row_bytes + 1, height = stream_rows.size() / stride;
-  Bytes out(row_bytes * height);
+  ByteVector out(row_bytes * height);
   for (std::size_t y = 0; y < height; ++y) {
     const std::uint8_t* f = stream_rows.data() + y * stride;
     std::uint8_t* row = out.data() + y * row_bytes;
@@ -45,21 +45,21 @@ Bytes reference_unfilter(const Bytes& stream_rows, std::size_t row_bytes, std::s
 }
 
 struct Encoded {
-  Bytes stream;
+  ByteVector stream;
   bool filtered;
 };
 
-Encoded encode_small(const Bytes& pixels, std::size_t row_bytes, std::size_t bpp) {
+Encoded encode_small(const ByteVector& pixels, std::size_t row_bytes, std::size_t bpp) {
   const std::size_t height = pixels.size() / row_bytes;
   PngSmallEncoder encoder(row_bytes, bpp, height);
   for (std::size_t y = 0; y < height; ++y) encoder.add_row(pixels.data() + y * row_bytes);
-  Bytes stream = encoder.finish();
+  ByteVector stream = encoder.finish();
   return {stream, encoder.filtered()};
 }
 
-void expect_small_round_trip(const Bytes& pixels, std::size_t row_bytes, std::size_t bpp,
+void expect_small_round_trip(const ByteVector& pixels, std::size_t row_bytes, std::size_t bpp,
                              const Encoded& e) {
-  Bytes rows((row_bytes + 1) * (pixels.size() / row_bytes) + 16);
+  ByteVector rows((row_bytes + 1) * (pixels.size() / row_bytes) + 16);
   uLongf size = rows.size();
   ASSERT_EQ(uncompress(rows.data(), &size, e.stream.data(), uLong(e.stream.size())), Z_OK);
   rows.resize(size);
@@ -72,16 +72,16 @@ void expect_small_round_trip(const Bytes& pixels, std::size_t row_bytes, std::si
 }
 
 // Pillow's default: the adaptive filters, zlib level 6.
-std::size_t pillow_size(const Bytes& pixels, std::size_t row_bytes, std::size_t bpp) {
+std::size_t pillow_size(const ByteVector& pixels, std::size_t row_bytes, std::size_t bpp) {
   const std::size_t height = pixels.size() / row_bytes;
-  Bytes rows((row_bytes + 1) * height), scratch(row_bytes + 1);
+  ByteVector rows((row_bytes + 1) * height), scratch(row_bytes + 1);
   for (std::size_t y = 0; y < height; ++y) {
     filter_row_adaptive(pixels.data() + y * row_bytes,
                         y > 0 ? pixels.data() + (y - 1) * row_bytes : nullptr, row_bytes, bpp,
                         rows.data() + y * (row_bytes + 1), scratch.data());
   }
   uLongf size = compressBound(uLong(rows.size()));
-  Bytes out(size);
+  ByteVector out(size);
   compress2(out.data(), &size, rows.data(), uLong(rows.size()), 6);
   return size;
 }
@@ -90,10 +90,10 @@ std::size_t pillow_size(const Bytes& pixels, std::size_t row_bytes, std::size_t 
 // repeat earlier rows at other offsets. Filters that read the row above (Paeth, which the
 // heuristic prefers here) turn those repeats into new residuals; unfiltered, each row is a few
 // long matches.
-Bytes line_art_picture(int w, int h, int bpp) {
+ByteVector line_art_picture(int w, int h, int bpp) {
   std::mt19937 rng(3);
   const std::size_t row = std::size_t(w) * bpp;
-  Bytes p(row * h);
+  ByteVector p(row * h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       for (int c = 0; c < bpp; ++c) {
@@ -111,9 +111,9 @@ Bytes line_art_picture(int w, int h, int bpp) {
 }
 
 // A smooth picture with a little noise: every pixel new, near its neighbours.
-Bytes smooth_picture(int w, int h, int bpp, unsigned seed) {
+ByteVector smooth_picture(int w, int h, int bpp, unsigned seed) {
   std::mt19937 rng(seed);
-  Bytes p(std::size_t(w) * h * bpp);
+  ByteVector p(std::size_t(w) * h * bpp);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < bpp; ++c)
@@ -126,7 +126,7 @@ TEST(PngSmallEncoder, RoundTripsAndChoosesTheSmallerCandidate) {
     SCOPED_TRACE("bpp " + std::to_string(bpp));
     const int w = 157, h = 61;
     const std::size_t row_bytes = std::size_t(w) * bpp;
-    const Bytes art = line_art_picture(w, h, bpp), ramp = smooth_picture(w, h, bpp, 11u + bpp);
+    const ByteVector art = line_art_picture(w, h, bpp), ramp = smooth_picture(w, h, bpp, 11u + bpp);
     const Encoded a = encode_small(art, row_bytes, bpp), r = encode_small(ramp, row_bytes, bpp);
     expect_small_round_trip(art, row_bytes, bpp, a);
     expect_small_round_trip(ramp, row_bytes, bpp, r);
@@ -141,7 +141,7 @@ TEST(PngSmallEncoder, RoundTripsAndChoosesTheSmallerCandidate) {
 
 TEST(PngSmallEncoder, OneRowAndOnePixel) {
   for (const auto& [w, h] : {std::pair{1, 1}, std::pair{1, 9}, std::pair{9, 1}}) {
-    const Bytes p = smooth_picture(w, h, 3, 5);
+    const ByteVector p = smooth_picture(w, h, 3, 5);
     expect_small_round_trip(p, std::size_t(w) * 3, 3, encode_small(p, std::size_t(w) * 3, 3));
   }
 }
