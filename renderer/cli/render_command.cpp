@@ -186,8 +186,7 @@ std::vector<fs::path> frames_on_disk(const Scene& scene, const RenderOptions& op
 // What --clean removed beside a video (its temporaries), on stdout unless -q.
 void report_removed(const std::vector<fs::path>& removed, const RenderCommandOptions& o) {
   if (o.quiet || removed.empty()) return;
-  std::printf("removed %zu stale temporary files of %s\n", removed.size(),
-              shown(o.video).c_str());
+  std::printf("removed %zu stale temporary files of %s\n", removed.size(), shown(o.video).c_str());
 }
 
 // The output folder, claimed for this render (output/output_policy.h): options.output_dir and

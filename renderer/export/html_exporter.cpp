@@ -58,13 +58,15 @@ std::string filled(std::string_view page,
 // Schlegel camera's eye are not its, and are refused rather than drawn wrong.
 void check_viewable(const Scene& scene) {
   const SourceLocation where{scene.source_path, 0, 0, ""};
-  const std::string rest = "; expected a scene without it, or `ndrender render` (README, See it first)";
+  const std::string rest =
+      "; expected a scene without it, or `ndrender render` (README, See it first)";
   for (const SceneObject& o : scene.objects)
     if (o.slice)
       throw InputError(where, "object '" + printable(o.name) +
                                   "' is sliced, and the HTML viewer draws whole objects" + rest);
   if (scene.camera.kind == ProjectionKind::kStereographic)
-    throw InputError(where, "the HTML viewer draws straight edges, not a stereographic camera's arcs" + rest);
+    throw InputError(
+        where, "the HTML viewer draws straight edges, not a stereographic camera's arcs" + rest);
   if (scene.camera.schlegel)
     throw InputError(where, "the HTML viewer has no Schlegel camera" + rest);
 }

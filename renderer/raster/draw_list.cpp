@@ -326,8 +326,7 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
       return edge_stroke(list, o, p.item - item_offsets_[o], p.a, p.b, profile);
     }
     const CurvePiece& c = list.curves[k - list.pieces.size()];  // a piece of curve
-    return edge_stroke(list, static_cast<int>(c.object), c.edge, c.segment.a, c.segment.b,
-                       profile);
+    return edge_stroke(list, static_cast<int>(c.object), c.edge, c.segment.a, c.segment.b, profile);
   }
   // The object owning the item: the last offset ≤ item (few objects, so a short search).
   const int o = object_of(item);

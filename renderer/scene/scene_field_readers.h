@@ -149,7 +149,7 @@ void read(const JsonValue& object, const SceneKey& key, std::optional<T>& field)
 }
 // Member `key`, which must be present: when it is not, `message` is recorded at the object.
 inline std::optional<JsonValue> required(const JsonValue& object, std::string_view key,
-                                  const std::string& message) {
+                                         const std::string& message) {
   const auto x = object.member(key);
   if (x) return x;
   try {

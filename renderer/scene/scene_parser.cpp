@@ -2,9 +2,9 @@
 #include <ndrender/core/json_reader.h>
 #include <ndrender/core/nearest_name.h>
 #include <ndrender/core/number_text.h>
+#include <ndrender/scene/scene_field_readers.h>
 #include <ndrender/scene/scene_key_table.h>
 #include <ndrender/scene/scene_keys.h>
-#include <ndrender/scene/scene_field_readers.h>
 #include <ndrender/scene/scene_parser.h>
 
 #include <algorithm>

@@ -27,7 +27,8 @@ std::uint8_t reference_byte(int type, int x, int a, int b, int c) {
   return static_cast<std::uint8_t>((x - predictor) & 0xff);
 }
 
-ByteVector reference_filter(int type, const ByteVector& row, const ByteVector* above, std::size_t bpp) {
+ByteVector reference_filter(int type, const ByteVector& row, const ByteVector* above,
+                            std::size_t bpp) {
   ByteVector out(row.size() + 1);
   out[0] = static_cast<std::uint8_t>(type);
   for (std::size_t i = 0; i < row.size(); ++i) {

@@ -20,7 +20,8 @@ namespace {
 using ByteVector = std::vector<std::uint8_t>;
 
 // The decoder's side of PNG §9.2, byte by byte.
-ByteVector reference_unfilter(const ByteVector& stream_rows, std::size_t row_bytes, std::size_t bpp) {
+ByteVector reference_unfilter(const ByteVector& stream_rows, std::size_t row_bytes,
+                              std::size_t bpp) {
   const std::size_t stride = row_bytes + 1, height = stream_rows.size() / stride;
   ByteVector out(row_bytes * height);
   for (std::size_t y = 0; y < height; ++y) {
