@@ -62,7 +62,7 @@ ndrender_add_cli_test(CliExportHtmlBadFrames EXIT_CODE 2 PASS "error: --frames '
   ARGS export html scenes/paper_fig1.json -o ${_exp_out}/f.html --frames 50-70)
 ndrender_add_cli_test(CliExportHtmlMissingFolder EXIT_CODE 3 PASS "error: .*no/such/x\\.html: folder '.*no/such' does not exist"
   ARGS export html scenes/paper_fig1.json -o ${_exp_out}/no/such/x.html)
-ndrender_add_cli_test(CliExportHtmlOutputIsAFolder EXIT_CODE 3 PASS "error: .*folder\\.html: cannot rename the finished file into place: Is a directory"
+ndrender_add_cli_test(CliExportHtmlOutputIsAFolder EXIT_CODE 3 PASS "error: .*folder\\.html: is a folder; expected a file name"
   ARGS export html scenes/paper_fig1.json -o ${_exp_out}/folder.html)
 # The views the viewer cannot draw are refused, like glTF's.
 ndrender_add_cli_test(CliExportHtmlRefusesASlice EXIT_CODE 2 PASS "error: .*slice_24cell\\.json: object 'section' is sliced, and the HTML viewer draws whole objects"

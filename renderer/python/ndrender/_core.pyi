@@ -101,6 +101,10 @@ class Scene:
     @property
     def summary(self) -> str:
         """(arg0: ndrender._core.Scene) -> str"""
+    def pose(self, frame: float, object: int = ...) -> tuple[Any, ...]:
+        """(R, t) of object `object` at `frame` (any real frame): world = R @ p + t, R an (n, n) rotation, t an (n,) vector; what `ndrender check` reports and every renderer uses."""
+    def projection_frame(self, frame: float, object: int = ...) -> NDArray[numpy.float64]:
+        """The (n, d) frame F of object `object` at `frame`: the first d rows of the view rotation (camera Rᵀ @ object R), transposed, d = 2 for an orthographic camera, else 3; an orthographic picture of a point p is F.T @ p, up to translation and scale."""
     def resized(self, width: int, height: int) -> Scene:
         """The same scene at another image size (as `ndrender render --width W --height H`)."""
     def render(self, frame: int, dtype: Any = ..., threads: int = ..., depth: bool = ...) -> Any:
@@ -113,9 +117,11 @@ class Scene:
         """Renders the whole animation into a video, as `ndrender render SCENE --video path`."""
     def export_gltf(self, path: str | os.PathLike[str], frames: Any = ..., max_keys: int = ..., step: bool = ...) -> None:
         """Writes the animation as glTF (.glb or .gltf), as `ndrender export gltf`: frames is None, "A-B" or range(A, B + 1); at most max_keys keyed frames; step=True holds each key instead of cross-fading."""
+    def to_html(self, frames: Any = ...) -> str:
+        """The HTML viewer of `ndrender export html`, as one self-contained string: the page draws the frames with WebGL2 in the browser, plays them, and turns the scene in n-D with the mouse. frames: None (all), "A-B" or range(A, B + 1). Jupyter shows it through _repr_html_ (an iframe)."""
     def __repr__(self) -> str: ...
     def to_gif(self, path: Any = ..., frames: Any = ..., size: Any = ..., threads: Any = ...) -> Any:
-        """The animation as an animated GIF, rendered at most size x size (aspect kept, lines keep their widths in pixels). frames: as Scene.render_to (None: all). Returns an Animation; with path, also writes it there."""
+        """The animation as an animated GIF, rendered at most size x size (aspect kept, lines keep their widths in pixels; size 2 to 16384). frames: as Scene.render_to (None: all). Returns an Animation; with path, also writes it there."""
 
 def bhattacharyya(mean0: ArrayLike, cov0: ArrayLike, mean1: ArrayLike, cov1: ArrayLike) -> float:
     """The Bhattacharyya distance between N(mean0, cov0) and N(mean1, cov1) (method.md §5): D_B = ⅛ Δμᵀ Σ̄⁻¹ Δμ + ½ ln(det Σ̄ / √(det Σ0 det Σ1)), Σ̄ = (Σ0 + Σ1)/2."""
@@ -138,5 +144,5 @@ def pose_interp(R0: ArrayLike, R1: ArrayLike, x: Any, tolerance: float = ...) ->
 def rotation_exp(L: ArrayLike) -> NDArray[numpy.float64]:
     """exp(L) of a skew-symmetric matrix: the inverse of RotationPower(R).log()."""
 
-def write_gif(frames: Sequence[str | os.PathLike[str]], target: str | os.PathLike[str], fps: float, max_size: int = ...) -> None:
-    """An animated GIF from frame files (PNG or EXR), as `ndrender render --gif` writes it: scaled down in linear light to fit max_size × max_size, looping forever."""
+def write_gif(frames: Sequence[str | os.PathLike[str]], target: str | os.PathLike[str], fps: float, max_size: int = ...) -> float:
+    """An animated GIF from frame files (PNG or EXR), as `ndrender render --gif` writes it: scaled down in linear light to fit max_size × max_size, looping forever; above 50 fps every k-th frame, k = ceil(fps / 50). Returns the frame rate it plays at, fps / k."""
