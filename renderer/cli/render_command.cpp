@@ -107,10 +107,13 @@ extern "C" void on_interrupt(int signal_number) {
   ::raise(signal_number);
 }
 
-// Installs the handlers for the duration of a render.
+// Installs the handlers for the duration of a render command, loading included. Guards nest: only
+// the outermost clears the flag and restores the handlers, so an interrupt while the scene loads
+// is still seen by the render after it.
 class InterruptGuard {
  public:
   InterruptGuard() {
+    if (depth_++ > 0) return;
     g_interrupted = false;
     struct sigaction action {};
     action.sa_handler = on_interrupt;
@@ -120,6 +123,7 @@ class InterruptGuard {
     sigaction(SIGTERM, &action, &old_term_);
   }
   ~InterruptGuard() {
+    if (--depth_ > 0) return;
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
   }
@@ -127,6 +131,7 @@ class InterruptGuard {
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 
  private:
+  static inline int depth_ = 0;  // the command's thread alone makes guards
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
 };
@@ -487,7 +492,12 @@ void write_gif(const Scene& scene, const RenderOptions& options,
 }
 
 int run_render(const RenderCommandOptions& o) {
+  InterruptGuard guard;  // from the start: a Ctrl-C while the scene loads stops before any work
   const Scene scene = load_render_scene(o);
+  if (g_interrupted) {
+    print_message(kInterruptedHead, "nothing rendered");
+    return kInterruptedExit;
+  }
   RenderOptions options = render_options(o);
   const FrameChoice choice = choose_frames(o, scene.animation.frame_count);
   options.frames = choice.frames;

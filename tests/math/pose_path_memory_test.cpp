@@ -60,7 +60,21 @@ void expect_within_model(double measured, double model, const std::string& what)
   EXPECT_GE(measured, model / 1.5) << what;
 }
 
+// Under AddressSanitizer every allocation carries redzones and freed memory waits in quarantine,
+// so the resident peak is ASan's, not the model's: these tests measure the release build only.
+#if defined(__SANITIZE_ADDRESS__)
+#define NDR_SKIP_UNDER_ASAN() GTEST_SKIP() << "AddressSanitizer's own memory is not the model's"
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define NDR_SKIP_UNDER_ASAN() GTEST_SKIP() << "AddressSanitizer's own memory is not the model's"
+#endif
+#endif
+#ifndef NDR_SKIP_UNDER_ASAN
+#define NDR_SKIP_UNDER_ASAN() (void)0
+#endif
+
 TEST(PosePathMemory, TheGeodesicThroughManyKeysIsWithinTheModel) {
+  NDR_SKIP_UNDER_ASAN();
   for (const int n : {4, 16, 48}) {
     const int keys = static_cast<int>(64e6 / pose_path_bytes(n, 1, kGeodesic));  // about 64 MB
     const double measured = peak_bytes_of([&] {
@@ -76,6 +90,7 @@ TEST(PosePathMemory, TheGeodesicThroughManyKeysIsWithinTheModel) {
 }
 
 TEST(PosePathMemory, ASplineThroughABigTurnIsWithinTheModel) {
+  NDR_SKIP_UNDER_ASAN();
   for (const auto method : {RotationInterpolation::kCatmullRom, RotationInterpolation::kBSpline}) {
     for (const int n : {4, 12}) {
       // A turn cut into steps of 90°: about 64 MB of spline keys.
