@@ -5,6 +5,35 @@
 
 namespace ndr {
 
+namespace {
+
+// The least-squares plane v ≈ mean + gx·(x − x̄) + gy·(y − ȳ) through the values at the corners,
+// x̄, ȳ the corners' mean (flat, gx = gy = 0, when the corners are nearly on a line).
+struct CornerPlane {
+  double mean = 0, gx = 0, gy = 0;
+};
+
+template <class Value>
+CornerPlane corner_plane(std::span<const PixelPoint> polygon, double mx, double my, Value value) {
+  const std::size_t n = polygon.size();
+  CornerPlane plane;
+  for (std::size_t i = 0; i < n; ++i) plane.mean += value(i);
+  plane.mean /= n;
+  double sxx = 0, sxy = 0, syy = 0, sxv = 0, syv = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = polygon[i].x - mx, y = polygon[i].y - my, v = value(i) - plane.mean;
+    sxx += x * x, sxy += x * y, syy += y * y, sxv += x * v, syv += y * v;
+  }
+  const double det = sxx * syy - sxy * sxy;
+  if (det > 1e-12 * (sxx + syy) * (sxx + syy)) {
+    plane.gx = (sxv * syy - syv * sxy) / det;
+    plane.gy = (syv * sxx - sxv * sxy) / det;
+  }
+  return plane;
+}
+
+}  // namespace
+
 std::optional<PreparedFace> prepare_face(std::span<const PixelPoint> polygon, int width, int height,
                                          const Framing& framing, const Rgba& near_color,
                                          const Rgba& far_color, std::vector<FaceSide>& sides,
@@ -48,40 +77,20 @@ std::optional<PreparedFace> prepare_face(std::span<const PixelPoint> polygon, in
                      std::abs(fx) > 1e-6f ? 1.0f / fx : 0.0f});
   }
   f.side_count = static_cast<std::uint32_t>(sides.size()) - f.first_side;
-  // Depth plane: least squares over the corners, about their mean.
-  double mx = 0, my = 0, md = 0;
-  for (const PixelPoint& p : polygon) mx += p.x, my += p.y, md += p.depth;
-  mx /= n, my /= n, md /= n;
-  double sxx = 0, sxy = 0, syy = 0, sxd = 0, syd = 0;
-  for (const PixelPoint& p : polygon) {
-    const double x = p.x - mx, y = p.y - my, d = p.depth - md;
-    sxx += x * x, sxy += x * y, syy += y * y, sxd += x * d, syd += y * d;
-  }
-  const double det = sxx * syy - sxy * sxy;
-  const bool planar = det > 1e-12 * (sxx + syy) * (sxx + syy);
-  double gx = 0, gy = 0;
-  if (planar) {
-    gx = (sxd * syy - syd * sxy) / det;
-    gy = (syd * sxx - sxd * sxy) / det;
-  }
+  // Depth plane, and with per-corner shades the shade plane: least squares over the corners.
+  double mx = 0, my = 0;
+  for (const PixelPoint& p : polygon) mx += p.x, my += p.y;
+  mx /= n, my /= n;
+  const CornerPlane depth =
+      corner_plane(polygon, mx, my, [&](std::size_t i) { return polygon[i].depth; });
+  const double md = depth.mean, gx = depth.gx, gy = depth.gy;
   if (shades.size() == 1) f.s0 = shades[0];
   if (shades.size() == n) {
-    // The shade plane, by the same least squares as the depth's.
-    double ms = 0, sxs = 0, sys = 0;
-    for (const float s : shades) ms += s;
-    ms /= n;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double d = shades[i] - ms;
-      sxs += (polygon[i].x - mx) * d, sys += (polygon[i].y - my) * d;
-    }
-    double sx = 0, sy = 0;
-    if (planar) {
-      sx = (sxs * syy - sys * sxy) / det;
-      sy = (sys * sxx - sxs * sxy) / det;
-    }
-    f.sdx = static_cast<float>(sx);
-    f.sdy = static_cast<float>(sy);
-    f.s0 = static_cast<float>(ms - sx * mx - sy * my);
+    const CornerPlane shade =
+        corner_plane(polygon, mx, my, [&](std::size_t i) { return double(shades[i]); });
+    f.sdx = static_cast<float>(shade.gx);
+    f.sdy = static_cast<float>(shade.gy);
+    f.s0 = static_cast<float>(shade.mean - shade.gx * mx - shade.gy * my);
   }
   f.ddx = static_cast<float>(gx);
   f.ddy = static_cast<float>(gy);
