@@ -82,13 +82,8 @@ void motion_defaults(const JsonValue& v, std::optional<EaseDescription>& e,
 
 // ---- sections -----------------------------------------------------------------------------------
 
-PoseKeyDescription key(const JsonValue& v) {
-  v.as_object("key", "a key {\"frame\": …, \"rotations\": […]}");
-  PoseKeyDescription k;
-  k.where = v.where();
-  read_required(v, "frame",
-                "this key has no \"frame\"; expected \"frame\": the frame number of the key",
-                k.frame, number("the key's frame number"));
+// A key's or a tour target's absolute pose: "matrix" or "rotations".
+void absolute_pose(const JsonValue& v, PoseKeyDescription& k) {
   read(v, "matrix", k.matrix, matrix("an n×n rotation matrix [[…], …]"));
   if (const auto x = v.member("rotations")) {
     k.rotations_where = x->where();
@@ -102,6 +97,16 @@ PoseKeyDescription key(const JsonValue& v) {
                                                number("the angle in degrees")(e[2])};
              }));
   }
+}
+
+PoseKeyDescription key(const JsonValue& v) {
+  v.as_object("key", "a key {\"frame\": …, \"rotations\": […]}");
+  PoseKeyDescription k;
+  k.where = v.where();
+  read_required(v, "frame",
+                "this key has no \"frame\"; expected \"frame\": the frame number of the key",
+                k.frame, number("the key's frame number"));
+  absolute_pose(v, k);
   read(v, "translation", k.translation, numbers("a translation [x, y, …] with n numbers"));
   read(v, "turn", k.turn, plane_angles("a list of relative turns [[i, j, degrees], …]", "degrees"));
   read(v, "ease", k.ease, ease);
@@ -121,19 +126,7 @@ PoseKeyDescription tour_target(const JsonValue& v) {
   PoseKeyDescription k;
   k.where = v.where();
   k.frame.where = v.where();
-  read(v, "matrix", k.matrix, matrix("an n×n rotation matrix [[…], …]"));
-  if (const auto x = v.member("rotations")) {
-    k.rotations_where = x->where();
-    read(v, "rotations", k.rotations,
-         tuples<PlaneRotationDescription>(
-             "a list of plane rotations [[i, j, degrees], …]",
-             "a plane rotation [i, j, degrees] (axes numbered from 0)", 3, [](const JsonValue& e) {
-               return PlaneRotationDescription{e.where(),
-                                               integer("the axis index i, an integer")(e[0]),
-                                               integer("the axis index j, an integer")(e[1]),
-                                               number("the angle in degrees")(e[2])};
-             }));
-  }
+  absolute_pose(v, k);
   return k;
 }
 

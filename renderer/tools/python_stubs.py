@@ -29,25 +29,9 @@ from numpy.typing import ArrayLike, NDArray
 __version__: str
 '''
 
-SIGNATURE = re.compile(r"^(\w+)\((.*)\)\s*->\s*(.+)$")
-
-
-def split_top(text, sep=","):
-    """text split at sep outside brackets."""
-    parts, depth, current = [], 0, ""
-    for ch in text:
-        if ch in "[(":
-            depth += 1
-        elif ch in "])":
-            depth -= 1
-        if ch == sep and depth == 0:
-            parts.append(current.strip())
-            current = ""
-        else:
-            current += ch
-    if current.strip():
-        parts.append(current.strip())
-    return parts
+# pybind11's signature lines, read as the package reads them for its argument errors.
+from ndrender._arguments import _SIGNATURE as SIGNATURE  # noqa: E402
+from ndrender._arguments import _split as split_top  # noqa: E402
 
 
 def python_type(name, out):

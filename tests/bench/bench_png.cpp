@@ -152,25 +152,28 @@ void bm_own(benchmark::State& state, int w, int h, int bits, const std::string& 
   set_bytes(state, target(name));
 }
 
+// `fb` as an 8-bit RGB PNG through the project's writer with `compression`.
+void write_with(const Framebuffer& fb, const PngCompression& compression, const fs::path& path) {
+  AtomicFile file(path);
+  PngFormat format;
+  format.width = fb.width();
+  format.height = fb.height();
+  format.compression = compression;
+  PngWriter png(file, format);
+  for (int y = 0; y < fb.height(); ++y) {
+    quantise_srgb8_row(fb.row(y), fb.width(), false, png.row());
+    png.write_row();
+  }
+  png.finish();
+  file.commit();
+}
+
 // The project's writer with other compression settings (8 bit RGB); `zlib1_nofilter` is what it
 // wrote before the line-art encoder (encode/png_deflate.h).
 void bm_variant(benchmark::State& state, int w, int h, PngCompression compression,
                 const std::string& name) {
   const Framebuffer& fb = frame(w, h);
-  for (auto _ : state) {
-    AtomicFile file(target(name));
-    PngFormat format;
-    format.width = w;
-    format.height = h;
-    format.compression = compression;
-    PngWriter png(file, format);
-    for (int y = 0; y < h; ++y) {
-      quantise_srgb8_row(fb.row(y), w, false, png.row());
-      png.write_row();
-    }
-    png.finish();
-    file.commit();
-  }
+  for (auto _ : state) write_with(fb, compression, target(name));
   set_bytes(state, target(name));
 }
 
@@ -178,20 +181,7 @@ void bm_variant(benchmark::State& state, int w, int h, PngCompression compressio
 void bm_sized(benchmark::State& state, const SizeFrame* f, PngCompression compression,
               const std::string& name) {
   const Framebuffer& fb = size_frame(*f);
-  for (auto _ : state) {
-    AtomicFile file(target(name));
-    PngFormat format;
-    format.width = fb.width();
-    format.height = fb.height();
-    format.compression = compression;
-    PngWriter png(file, format);
-    for (int y = 0; y < fb.height(); ++y) {
-      quantise_srgb8_row(fb.row(y), fb.width(), false, png.row());
-      png.write_row();
-    }
-    png.finish();
-    file.commit();
-  }
+  for (auto _ : state) write_with(fb, compression, target(name));
   set_bytes(state, target(name));
 }
 

@@ -17,16 +17,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib_4cube import plane_rotation  # noqa: E402  (degrees)
 
 # Okabe–Ito, as ndrender's class palette.
 PALETTE = ["#E69F00", "#56B4E9", "#009E73", "#F0E442", "#0072B2", "#D55E00", "#CC79A7"]
-
-
-def plane_rotation(n, i, j, radians):
-    r = np.eye(n)
-    r[i, i] = r[j, j] = np.cos(radians)
-    r[i, j], r[j, i] = -np.sin(radians), np.sin(radians)
-    return r
 
 
 def main():
@@ -44,7 +38,7 @@ def main():
     ax = fig.add_axes([0, 0, 1, 1])
     for f in range(args.frames):
         t = f / max(1, args.frames - 1)
-        r = plane_rotation(n, 0, n - 1, 0.8 * t) @ plane_rotation(n, 1, n - 2, 0.5 * t)
+        r = plane_rotation(n, 0, n - 1, np.degrees(0.8 * t)) @ plane_rotation(n, 1, n - 2, np.degrees(0.5 * t))
         y = x @ r.T
         ax.clear()
         ax.set_axis_off()

@@ -21,6 +21,7 @@ _SIGNATURE = re.compile(r"^(\w+)\((.*)\)\s*->\s*(.+)$")
 
 
 def _split(text):
+    """text split at commas outside brackets (also renderer/tools/python_stubs.py's)."""
     parts, depth, current = [], 0, ""
     for ch in text:
         depth += ch in "[("
