@@ -22,8 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The descriptor ffmpeg writes the file to: /proc/self/fd/3 in the child.
-constexpr int kOutputFd = 3;
+// The first of the descriptors ffmpeg's files are handed to it as: /proc/self/fd/3 in the child.
+constexpr int kFirstFileFd = 3;
 
 }  // namespace
 
@@ -50,9 +50,79 @@ std::string ffmpeg_failure(int status, const std::string& log) {
   return how + ": " + message;
 }
 
+namespace {
+
+// A descriptor of ours copied to 64 or above (close-on-exec), so that none of the copies is a
+// descriptor the child's dup2s below overwrite before they read it (those are 0 … 2 + files).
+int high_copy(int fd) { return ::fcntl(fd, F_DUPFD_CLOEXEC, 64); }
+
+// Starts ffmpeg with `args` (after the program's name): standard input from `input` (−1:
+// /dev/null), standard output to /dev/null, standard error to `log`, and files[i] as descriptor
+// 3 + i (opened by ffmpeg as /proc/self/fd/3 …). In its own process group, so that a terminal's
+// Ctrl-C goes to ndrender only, which then stops feeding frames and kills ffmpeg itself; SIGPIPE
+// at its default there. Throws OutputError naming `target`.
+pid_t spawn_ffmpeg(const fs::path& ffmpeg, std::vector<std::string> args, int input, int log,
+                   const std::vector<int>& files, const fs::path& target) {
+  args.insert(args.begin(), ffmpeg.string());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  std::vector<int> copies;
+  for (int fd : files) copies.push_back(high_copy(fd));
+  const int input_copy = input >= 0 ? high_copy(input) : -1;
+  const int log_copy = high_copy(log);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (input_copy >= 0) {
+    posix_spawn_file_actions_adddup2(&actions, input_copy, 0);
+  } else {
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  }
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, log_copy, 2);
+  for (std::size_t k = 0; k < copies.size(); ++k) {
+    posix_spawn_file_actions_adddup2(&actions, copies[k], kFirstFileFd + static_cast<int>(k));
+  }
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGPIPE);  // ignored here, default in ffmpeg
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
+  pid_t pid = -1;
+  bool copied = log_copy >= 0 && (input < 0 || input_copy >= 0);
+  for (int fd : copies) copied = copied && fd >= 0;
+  const int spawn_error =
+      copied ? posix_spawn(&pid, ffmpeg.c_str(), &actions, &attr, argv.data(), environ) : errno;
+  posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
+  for (int fd : copies) {
+    if (fd >= 0) ::close(fd);
+  }
+  if (input_copy >= 0) ::close(input_copy);
+  if (log_copy >= 0) ::close(log_copy);
+  if (spawn_error != 0) {
+    throw OutputError(target.string(), "cannot start " + printable(ffmpeg.string()) + ": " +
+                                           std::strerror(spawn_error));
+  }
+  return pid;
+}
+
+// The name ffmpeg opens descriptor 3 + k by.
+std::string file_fd_name(int k) { return "file:/proc/self/fd/" + std::to_string(kFirstFileFd + k); }
+
+}  // namespace
+
 VideoEncoder::VideoEncoder(const fs::path& ffmpeg, const fs::path& target,
                            const VideoSettings& settings, const VideoStream& stream)
-    : target_(target), format_(settings.format), file_(target) {
+    : target_(target),
+      ffmpeg_(ffmpeg),
+      settings_(settings),
+      format_(settings.format),
+      file_(target) {
   check_video_stream(settings, stream);
   frame_bytes_ = std::size_t(stream.width) * std::size_t(stream.height) *
                  std::size_t(raw_bytes_per_pixel(settings.format));
@@ -74,42 +144,33 @@ VideoEncoder::VideoEncoder(const fs::path& ffmpeg, const fs::path& target,
   sigemptyset(&ignore.sa_mask);
   sigaction(SIGPIPE, &ignore, &old_sigpipe_);
 
-  std::vector<std::string> args = ffmpeg_arguments(settings, stream, "file:/proc/self/fd/3");
-  args.insert(args.begin(), ffmpeg.string());
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fds[0], 0);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, log_fd_, 2);
-  posix_spawn_file_actions_adddup2(&actions, file_.fd(), kOutputFd);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  sigset_t defaults;
-  sigemptyset(&defaults);
-  sigaddset(&defaults, SIGPIPE);  // ignored here, default in ffmpeg
-  posix_spawnattr_setsigdefault(&attr, &defaults);
-  // ffmpeg in its own process group: a terminal's Ctrl-C goes to ndrender only, which then stops
-  // feeding frames and kills ffmpeg itself (no half-written video survives either way).
-  posix_spawnattr_setpgroup(&attr, 0);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
-  const int spawn_error = posix_spawn(&pid_, ffmpeg.c_str(), &actions, &attr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  ::close(fds[0]);
-  if (spawn_error != 0) {
-    pid_ = -1;
+  try {
+    std::vector<std::string> args;
+    std::vector<int> files;
+    if (settings.format == VideoFormat::kGif) {
+      const std::vector<fs::path> intermediates = gif_intermediates(target);
+      palette_.emplace(intermediates[0]);
+      frames_.emplace(intermediates[1]);
+      palette_cleanup_.emplace(-1, palette_->temp_path());
+      frames_cleanup_.emplace(-1, frames_->temp_path());
+      // Descriptor 3 is the video in every run (the first does not write it).
+      args = gif_palette_arguments(settings, stream, file_fd_name(2), file_fd_name(1));
+      files = {file_.fd(), frames_->fd(), palette_->fd()};
+    } else {
+      args = ffmpeg_arguments(settings, stream, file_fd_name(0));
+      files = {file_.fd()};
+    }
+    pid_ = spawn_ffmpeg(ffmpeg, std::move(args), fds[0], log_fd_, files, target);
+  } catch (...) {
+    ::close(fds[0]);
     ::close(pipe_fd_);
     pipe_fd_ = -1;
     ::close(log_fd_);
     log_fd_ = -1;
     sigaction(SIGPIPE, &old_sigpipe_, nullptr);
-    throw OutputError(target.string(), "cannot start " + printable(ffmpeg.string()) + ": " +
-                                           std::strerror(spawn_error));
+    throw;
   }
+  ::close(fds[0]);
   cleanup_.emplace(pid_, file_.temp_path());
 }
 
@@ -184,19 +245,33 @@ bool VideoEncoder::write_frame(const std::uint8_t* pixels, const std::atomic<boo
   return true;
 }
 
-bool VideoEncoder::finish(const std::atomic<bool>* cancel) {
-  ::close(pipe_fd_);
-  pipe_fd_ = -1;
-  const std::optional<int> status = wait_for_ffmpeg(cancel);
-  if (!status) return false;
+void VideoEncoder::check_run(int status) {
   const std::string log = read_tool_messages(log_fd_);
-  if (!(WIFEXITED(*status) && WEXITSTATUS(*status) == 0)) {
-    throw OutputError(target_.string(), ffmpeg_failure(*status, log));
+  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+    throw OutputError(target_.string(), ffmpeg_failure(status, log));
   }
   // -v error: any message at all is an error, whatever the exit status says.
   if (log.find_first_not_of(" \t\r\n") != std::string::npos) {
     throw OutputError(target_.string(),
                       "ffmpeg reported an error and exited 0: " + ffmpeg_error_message(log));
+  }
+}
+
+bool VideoEncoder::finish(const std::atomic<bool>* cancel) {
+  ::close(pipe_fd_);
+  pipe_fd_ = -1;
+  std::optional<int> status = wait_for_ffmpeg(cancel);
+  if (!status) return false;
+  check_run(*status);
+  if (settings_.format == VideoFormat::kGif) {
+    // The second run: the frames and their palette into the GIF.
+    pid_ = spawn_ffmpeg(
+        ffmpeg_, gif_encode_arguments(settings_, file_fd_name(1), file_fd_name(2), file_fd_name(0)),
+        -1, log_fd_, {file_.fd(), frames_->fd(), palette_->fd()}, target_);
+    cleanup_.emplace(pid_, file_.temp_path());
+    status = wait_for_ffmpeg(cancel);
+    if (!status) return false;
+    check_run(*status);
   }
   if (const std::optional<std::string> problem = video_container_problem(file_.fd(), format_)) {
     throw OutputError(target_.string(), "ffmpeg exited 0 but the ." + extension_of(format_) +

@@ -3,7 +3,10 @@
 // which settings). ffmpeg is started with posix_spawn, never through a shell: every argument,
 // the file name included, is data. Its standard input is a pipe that write_frame() fills, one
 // frame at a time, in order; its messages go to an anonymous memory file (-v error: only
-// errors), read back if it fails.
+// errors), read back if it fails. A GIF takes two runs (video_format.h): the frames go to the
+// first, which writes the palette and a lossless copy of the frames to two temporaries beside the
+// target; finish() then runs the second, which maps them into the GIF. So no run holds more than
+// a few frames in memory; the copy costs disk instead (FFV1: line art compresses well).
 //
 // The output is atomic like every other ndrender output (core/atomic_file.h): ffmpeg writes the
 // AtomicFile's temporary through its descriptor (handed to it as fd 3, opened as
@@ -15,7 +18,9 @@
 // finishes, or a destructor without finish() kills ffmpeg (SIGKILL, then reaped), and leaves no
 // file under the target name; the encoder also registers ffmpeg and the temporary with
 // core/interrupt_cleanup.h, so that a second interrupt, which ends the process at once, kills
-// ffmpeg and removes the temporary too.
+// ffmpeg and removes the temporaries too. A GIF's intermediates are temporaries by the same
+// naming (".<name>.palette.XXXXXX.tmp.png", ".<name>.frames.XXXXXX.tmp.mkv"), so `frames --clean`
+// finds what a killed run left.
 //
 // ffmpeg's failures name how it ended: "ffmpeg failed (exit 1): <its first line>", "ffmpeg was
 // killed by signal 9 (Killed)", "ffmpeg reported an error and exited 0: <line>", "ffmpeg exited 0
@@ -86,9 +91,18 @@ class VideoEncoder {
   // reaped).
   std::optional<int> wait_for_ffmpeg(const std::atomic<bool>* cancel = nullptr);
 
+  // Checks a finished run: exit 0 and no message. Throws OutputError with how it failed.
+  void check_run(int status);
+
   std::filesystem::path target_;
+  std::filesystem::path ffmpeg_;
+  VideoSettings settings_;
   VideoFormat format_;
   AtomicFile file_;
+  // A GIF's palette and frames between its two runs (video_format.h): temporaries only, removed
+  // by their destructors, and by a second interrupt (their registrations).
+  std::optional<AtomicFile> palette_, frames_;
+  std::optional<InterruptCleanup> palette_cleanup_, frames_cleanup_;
   std::optional<InterruptCleanup> cleanup_;
   int log_fd_ = -1;
   int pipe_fd_ = -1;  // our end of ffmpeg's standard input

@@ -151,13 +151,27 @@ std::string ffmpeg_rate(double fps) {
   return text;
 }
 
-std::vector<std::string> ffmpeg_arguments(const VideoSettings& s, const VideoStream& stream,
-                                          const std::string& output) {
-  std::vector<std::string> a{"-hide_banner", "-nostdin", "-nostats", "-v", "error", "-y"};
-  // The input: raw frames on standard input.
+namespace {
+
+// Errors only on stderr, no questions, no progress.
+std::vector<std::string> ffmpeg_common_arguments() {
+  return {"-hide_banner", "-nostdin", "-nostats", "-v", "error", "-y"};
+}
+
+// The common arguments, then the input: raw frames on standard input.
+std::vector<std::string> raw_input_arguments(const VideoSettings& s, const VideoStream& stream) {
+  std::vector<std::string> a = ffmpeg_common_arguments();
   a.insert(a.end(), {"-f", "rawvideo", "-pix_fmt", raw_pixel_format(s.format), "-s",
                      std::to_string(stream.width) + "x" + std::to_string(stream.height),
                      "-framerate", ffmpeg_rate(stream.fps), "-i", "pipe:0"});
+  return a;
+}
+
+}  // namespace
+
+std::vector<std::string> ffmpeg_arguments(const VideoSettings& s, const VideoStream& stream,
+                                          const std::string& output) {
+  std::vector<std::string> a = raw_input_arguments(s, stream);
   const std::string crf = std::to_string(s.quality.value_or(default_quality(s.format)));
   switch (s.format) {
     case VideoFormat::kMp4: {
@@ -192,32 +206,83 @@ std::vector<std::string> ffmpeg_arguments(const VideoSettings& s, const VideoStr
       add_bt709_tags(a);
       a.insert(a.end(), {"-f", "mov"});
       break;
-    case VideoFormat::kGif: {
-      const GifSettings& g = s.gif;
-      std::string chain = "[0:v]";
-      if (const int step = gif_frame_step(stream.fps); step > 1) {
-        chain += "fps=fps=" + ffmpeg_rate(stream.fps / step) + ",";
-      }
-      if (g.width > 0 && g.width != stream.width) {
-        // Height in ratio, even: (-2); Lanczos keeps thin lines crisp.
-        chain += "scale=" + std::to_string(g.width) + ":-2:flags=lanczos,";
-      }
-      // One palette from every pixel of every frame (stats_mode=full), no slot kept for
-      // transparency (the frames are opaque), then each frame mapped to it.
-      chain += "split[a][b];[a]palettegen=max_colors=" + std::to_string(g.colors) +
-               ":stats_mode=full:reserve_transparent=0[p];[b][p]paletteuse=dither=" + g.dither;
-      if (g.dither == "bayer") chain += ":bayer_scale=3";
-      chain += "[out]";
-      a.insert(a.end(), {"-filter_complex", chain, "-map", "[out]", "-loop",
-                         g.loops == 0   ? "0"
-                         : g.loops == 1 ? "-1"
-                                        : std::to_string(g.loops - 1),
-                         "-f", "gif"});
+    case VideoFormat::kGif:
+      NDR_DCHECK(false && "GIFs take two runs: gif_palette_arguments, gif_encode_arguments");
       break;
-    }
   }
   a.push_back(output);
   return a;
+}
+
+std::vector<std::string> gif_palette_arguments(const VideoSettings& s, const VideoStream& stream,
+                                               const std::string& palette,
+                                               const std::string& frames) {
+  NDR_DCHECK(s.format == VideoFormat::kGif);
+  std::vector<std::string> a = raw_input_arguments(s, stream);
+  const GifSettings& g = s.gif;
+  std::string chain = "[0:v]";
+  if (const int step = gif_frame_step(stream.fps); step > 1) {
+    chain += "fps=fps=" + ffmpeg_rate(stream.fps / step) + ",";
+  }
+  if (g.width > 0 && g.width != stream.width) {
+    // Height in ratio, even: (-2); Lanczos keeps thin lines crisp.
+    chain += "scale=" + std::to_string(g.width) + ":-2:flags=lanczos,";
+  }
+  // One palette from every pixel of every frame (stats_mode=full), no slot kept for
+  // transparency (the frames are opaque).
+  chain += "split[a][frames];[a]palettegen=max_colors=" + std::to_string(g.colors) +
+           ":stats_mode=full:reserve_transparent=0[palette]";
+  a.insert(a.end(), {"-filter_complex", chain});
+  // The palette: one 16 × 16 PNG, written at the end of the input.
+  a.insert(a.end(), {"-map", "[palette]", "-frames:v", "1", "-update", "1", "-c:v", "png", "-f",
+                     "image2", palette});
+  // The frames as they go to paletteuse, lossless (FFV1 keeps rgb24 exactly).
+  a.insert(a.end(), {"-map", "[frames]", "-c:v", "ffv1", "-f", "matroska", frames});
+  return a;
+}
+
+std::vector<std::string> gif_encode_arguments(const VideoSettings& s, const std::string& frames,
+                                              const std::string& palette,
+                                              const std::string& output) {
+  NDR_DCHECK(s.format == VideoFormat::kGif);
+  const GifSettings& g = s.gif;
+  std::vector<std::string> a = ffmpeg_common_arguments();
+  a.insert(a.end(), {"-f", "matroska", "-i", frames, "-f", "png_pipe", "-i", palette});
+  std::string chain = "[0:v][1:v]paletteuse=dither=" + g.dither;
+  if (g.dither == "bayer") chain += ":bayer_scale=3";
+  chain += "[out]";
+  a.insert(a.end(), {"-filter_complex", chain, "-map", "[out]", "-loop",
+                     g.loops == 0   ? "0"
+                     : g.loops == 1 ? "-1"
+                                    : std::to_string(g.loops - 1),
+                     "-f", "gif", output});
+  return a;
+}
+
+namespace {
+
+constexpr const char* kGifIntermediates[] = {".palette.png", ".frames.mkv"};
+
+}  // namespace
+
+std::vector<std::filesystem::path> gif_intermediates(const std::filesystem::path& target) {
+  std::vector<std::filesystem::path> out;
+  for (const char* what : kGifIntermediates) {
+    out.push_back(target.parent_path() / (target.filename().string() + what));
+  }
+  return out;
+}
+
+bool is_video_intermediate(const std::string& name) {
+  for (const std::string what : kGifIntermediates) {
+    if (name.size() > what.size() &&
+        name.compare(name.size() - what.size(), what.size(), what) == 0) {
+      const std::string video = name.substr(0, name.size() - what.size());
+      const std::size_t dot = video.rfind('.');
+      if (dot != std::string::npos && dot > 0 && video_format_for(video)) return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace ndr

@@ -94,11 +94,34 @@ std::string gif_rate_note(double fps, const std::string& what = "--video .gif");
 // The GIF's height for `width` (ffmpeg's scale=W:-2: in ratio, rounded to an even number).
 int gif_height(int width, const VideoStream& stream);
 
-// ffmpeg's arguments (without the program name): raw frames from standard input, the file to
-// `output` (a path ffmpeg opens, e.g. /proc/self/fd/3; the format is given with -f, never guessed
-// from the name), errors only on stderr (-v error).
+// ffmpeg's arguments (without the program name) for mp4, webm and mov: raw frames from standard
+// input, the file to `output` (a path ffmpeg opens, e.g. /proc/self/fd/3; the format is given
+// with -f, never guessed from the name), errors only on stderr (-v error).
 std::vector<std::string> ffmpeg_arguments(const VideoSettings& settings, const VideoStream& stream,
                                           const std::string& output);
+
+// A GIF is made in two ffmpeg runs, so that no run holds more than a few frames: one palette for
+// the whole animation needs every frame before the first can be mapped to it, and a one-run
+// filter graph (split → palettegen → paletteuse) keeps every frame in memory until the input
+// ends (about 1 MB per 640 × 480 frame, 8 GB for 600 frames at 1080p).
+//  1. gif_palette_arguments: raw frames from standard input → (every k-th frame, scaled) →
+//     split: palettegen (stats_mode=full: every pixel of every frame counts) to `palette` (one
+//     PNG), and the same frames, losslessly (FFV1 in Matroska), to `frames`, a temporary;
+//  2. gif_encode_arguments: `frames` and `palette` → paletteuse → the GIF at `output`.
+// The GIF is byte for byte the one-run graph's (the frames pass through FFV1 unchanged).
+// The two intermediates of the GIF `target` (names it only ever has as AtomicFile temporaries:
+// "<target's name>.palette.png" and "<target's name>.frames.mkv"), and whether a file name is
+// one of them for some video name ("v.gif.palette.png"), for `frames --clean`.
+std::vector<std::filesystem::path> gif_intermediates(const std::filesystem::path& target);
+bool is_video_intermediate(const std::string& name);
+
+std::vector<std::string> gif_palette_arguments(const VideoSettings& settings,
+                                               const VideoStream& stream,
+                                               const std::string& palette,
+                                               const std::string& frames);
+std::vector<std::string> gif_encode_arguments(const VideoSettings& settings,
+                                              const std::string& frames, const std::string& palette,
+                                              const std::string& output);
 
 // "30", "29.97": the frame rate as ffmpeg reads it (exact for integers, 6 significant digits else).
 std::string ffmpeg_rate(double fps);

@@ -42,7 +42,8 @@ std::vector<fs::path> stale_temporaries_in(const fs::path& dir, const FrameCover
     if (!of) continue;
     if (const std::optional<int> frame = frame_file_number(of->stem + of->extension)) {
       if (covers(frames, *frame)) out.push_back(it->path());
-    } else if (!frames && video_format_for("video" + of->extension)) {
+    } else if (!frames && (video_format_for("video" + of->extension) ||
+                           is_video_intermediate(of->stem + of->extension))) {
       out.push_back(it->path());
     }
   }
@@ -197,7 +198,14 @@ std::vector<fs::path> remove_stale_temporaries(const fs::path& dir, const FrameC
 }
 
 std::vector<fs::path> remove_temporaries_of(const fs::path& output) {
-  const std::vector<fs::path> removed = stale_temporaries(output);
+  std::vector<fs::path> removed = stale_temporaries(output);
+  if (video_format_for(output) == VideoFormat::kGif) {
+    for (const fs::path& intermediate : gif_intermediates(output)) {
+      const std::vector<fs::path> more = stale_temporaries(intermediate);
+      removed.insert(removed.end(), more.begin(), more.end());
+    }
+    std::sort(removed.begin(), removed.end());
+  }
   remove_files(removed, "the stale temporary file");
   return removed;
 }

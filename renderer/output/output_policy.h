@@ -14,8 +14,9 @@
 //  - the temporaries rule (also `ndrender frames --clean`): the temporaries interrupted writers
 //    left (stale_temporaries.h) of the frames this run covers (any frame extension), and, when it
 //    covers the whole animation, of the videos written into the folder (.<name>.XXXXXX.tmp.mp4,
-//    .webm, .mov, .gif: a video killed while ffmpeg wrote it, preview.gif's too). Only AtomicFile's
-//    own temporary names are ever matched;
+//    .webm, .mov, .gif: a video killed while ffmpeg wrote it, preview.gif's too, and a GIF's
+//    intermediates .<name>.gif.palette.XXXXXX.tmp.png and .<name>.gif.frames.XXXXXX.tmp.mkv).
+//    Only AtomicFile's own temporary names are ever matched;
 //  - resume needs proof: a manifest in the folder that describes this render (manifest's
 //    differences(): the scene, frames, size, format and bits, pixel scale, dpi). One of another
 //    render is refused (InputError at the manifest, exit 2, naming what changed). Without a
@@ -73,7 +74,7 @@ std::vector<std::filesystem::path> remove_stale_temporaries(const std::filesyste
                                                             const FrameCoverage& frames);
 
 // The temporaries of one output file (a --video FILE, a still) that an interrupted writer left
-// beside it; returns them, sorted. Throws OutputError as above.
+// beside it (a GIF's: its intermediates' too); returns them, sorted. Throws OutputError as above.
 std::vector<std::filesystem::path> remove_temporaries_of(const std::filesystem::path& output);
 
 }  // namespace ndr

@@ -89,17 +89,22 @@ TEST(VideoFormat, GifHasOnePaletteAndLoops) {
   s.format = VideoFormat::kGif;
   s.gif.colors = 64;
   s.gif.loops = 3;
-  const auto a = ffmpeg_arguments(s, stream(160, 120), "o");
-  const std::string text = joined(a);
+  const auto palette = gif_palette_arguments(s, stream(160, 120), "p", "f");
+  const std::string text = joined(palette);
   EXPECT_NE(text.find("palettegen=max_colors=64:stats_mode=full"), std::string::npos);
-  EXPECT_NE(text.find("paletteuse=dither=sierra2_4a"), std::string::npos);
-  EXPECT_EQ(text.find("scale="), std::string::npos);  // full size by default
-  EXPECT_TRUE(has(a, "-loop", "2"));                  // plays 3 times: 2 repeats
+  EXPECT_EQ(text.find("paletteuse"), std::string::npos);  // the second run's
+  EXPECT_EQ(text.find("scale="), std::string::npos);      // full size by default
+  EXPECT_TRUE(has(palette, "-f", "image2"));
+  EXPECT_TRUE(has(palette, "-c:v", "ffv1"));  // the frames kept exactly for the second run
+  const auto gif = gif_encode_arguments(s, "f", "p", "o");
+  EXPECT_NE(joined(gif).find("paletteuse=dither=sierra2_4a"), std::string::npos);
+  EXPECT_TRUE(has(gif, "-loop", "2"));  // plays 3 times: 2 repeats
+  EXPECT_EQ(gif.back(), "o");
   s.gif.loops = 0;
   s.gif.width = 80;
-  const std::string scaled = joined(ffmpeg_arguments(s, stream(160, 120), "o"));
+  const std::string scaled = joined(gif_palette_arguments(s, stream(160, 120), "p", "f"));
   EXPECT_NE(scaled.find("scale=80:-2"), std::string::npos);
-  EXPECT_TRUE(has(ffmpeg_arguments(s, stream(160, 120), "o"), "-loop", "0"));
+  EXPECT_TRUE(has(gif_encode_arguments(s, "f", "p", "o"), "-loop", "0"));
 }
 
 TEST(VideoFormat, SettingsAreChecked) {

@@ -314,6 +314,83 @@ TEST(VideoInterrupts, SigkillLeavesATemporaryThatFramesCleanRemoves) {
   }
 }
 
+TEST(VideoInterrupts, SigkillDuringAGifLeavesItsIntermediatesForFramesClean) {
+  const fs::path dir = output_faults_scratch("sigkill_gif");
+  const fs::path out = dir / "out";
+  fs::create_directories(out);
+  for (const bool named : {true, false}) {
+    Background run(video_args(out / "v.gif"), {"NDRENDER_FFMPEG=" + finishing_slowly(dir).string(),
+                                               "NDR_FAKE_PID=" + (dir / "pid").string()});
+    KillAtEnd fake{recorded_pid(dir / "pid", 20s)};
+    ASSERT_TRUE(fake.pid) << run.output();
+    run.signal(SIGKILL);
+    ASSERT_TRUE(run.wait(5s));
+    ::kill(*fake.pid, SIGKILL);
+    fs::remove(dir / "pid");
+    fs::remove(dir / "pid.eof");
+    // The GIF's temporary, its palette's and its frames' (the two runs' intermediates).
+    const std::vector<std::string> left = names_in(out);
+    ASSERT_EQ(left.size(), 3u);
+    for (const std::string& name : left) EXPECT_EQ(name.rfind(".v.", 0), 0u) << name;
+    const std::string clean =
+        "frames '" + kScene + "' --clean " +
+        (named ? "-o '" + (dir / "frames").string() + "' --video '" + (out / "v.gif").string() + "'"
+               : "-o '" + out.string() + "'");
+    const CommandRun cleaned = ndrender(clean);
+    EXPECT_EQ(cleaned.exit_code, 0) << cleaned.output;
+    EXPECT_EQ(lines(cleaned.output), 3u) << cleaned.output;
+    EXPECT_TRUE(names_in(out).empty()) << cleaned.output;
+  }
+}
+
+// The largest resident set of the ffmpeg runs that made a GIF of `frames` frames at 320 × 240
+// (a Python stand-in runs the real ffmpeg and records its children's ru_maxrss, in KiB).
+long gif_ffmpeg_peak_kib(const fs::path& dir, const fs::path& ffmpeg, int frames) {
+  const fs::path log = dir / ("rss_" + std::to_string(frames));
+  const fs::path scene = dir / ("scene_" + std::to_string(frames) + ".json");
+  // Every frame alike, so that the colours paletteuse looks up (and caches) are the same few
+  // whatever the count: only holding frames could make the runs grow.
+  std::ofstream(scene) << R"({"dim": 4, "animation": {"frames": )" << frames
+                       << R"(, "fps": 25}, "image": {"width": 320, "height": 240},
+    "objects": [{"shape": "hypercube", "keys": [{"frame": 0, "rotations": [[0, 3, 30]]}]}]})";
+  const fs::path wrapper = dir / "rss_ffmpeg.py";
+  std::ofstream(wrapper)
+      << "#!/usr/bin/env python3\n"
+         "import os, resource, subprocess, sys\n"
+         "fds = [fd for fd in (3, 4, 5) if os.path.exists('/proc/self/fd/%d' % fd)]\n"
+         "r = subprocess.run(['"
+      << ffmpeg.string()
+      << "'] + sys.argv[1:], pass_fds=fds)\n"
+         "with open(os.environ['NDR_RSS_LOG'], 'a') as f:\n"
+         "    f.write('%d\\n' % resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)\n"
+         "sys.exit(r.returncode)\n";
+  fs::permissions(wrapper, fs::perms::owner_all);
+  fs::remove(log);
+  const std::string command = "NDR_RSS_LOG='" + log.string() + "' NDRENDER_FFMPEG='" +
+                              wrapper.string() + "' '" + NDRENDER_EXE + "' render '" +
+                              scene.string() + "' -q --video '" + (dir / "v.gif").string() +
+                              "' >'" + (dir / "out").string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 0) << bytes_of(dir / "out");
+  long peak = 0;
+  std::ifstream in(log);
+  for (long kib; in >> kib;) peak = std::max(peak, kib);
+  return peak;
+}
+
+TEST(VideoMemory, AGifsFfmpegRunsDoNotGrowWithTheFrameCount) {
+  const auto ffmpeg = find_ffmpeg();
+  if (!ffmpeg) GTEST_SKIP() << "ffmpeg is not installed";
+  const fs::path dir = output_faults_scratch("gif_memory");
+  const long few = gif_ffmpeg_peak_kib(dir, *ffmpeg, 25);
+  const long many = gif_ffmpeg_peak_kib(dir, *ffmpeg, 250);
+  ASSERT_GT(few, 0);
+  // One filter graph holding every frame until the palette is made grows by about 300 KiB a
+  // frame here (320 × 240 RGBA), 67 MiB for the 225 frames more; the two runs stay flat. 16 MiB
+  // allows for ffmpeg's own buffers and allocator noise (measured: under 1 MiB).
+  EXPECT_LT(many - few, 16 * 1024) << few << " KiB for 25 frames, " << many << " KiB for 250";
+}
+
 TEST(OutputFolders, AReadOnlyFolderSaysSo) {
   Tmpfs disk(1 << 20);
   NDR_MOUNT_OR_SKIP(disk);
