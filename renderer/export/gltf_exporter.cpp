@@ -1,9 +1,11 @@
+#include <ndrender/core/ascii_lower.h>
 #include <ndrender/core/error.h>
 #include <ndrender/export/face_drawing.h>
 #include <ndrender/export/gltf_exporter.h>
 #include <ndrender/export/gltf_writer.h>
 #include <ndrender/projection/eye_clearance.h>
 #include <ndrender/projection/trail.h>
+#include <ndrender/scene/scene_limits.h>
 
 #include <algorithm>
 #include <cmath>
@@ -90,8 +92,13 @@ std::string unique_name(const std::string& wanted, std::set<std::string>& used, 
 
 namespace {
 
-// The range, the cap and the size, checked before any projection work.
-std::vector<int> checked_key_frames(const Scene& scene, const GltfExportOptions& options) {
+std::string mib(double bytes) { return std::to_string(static_cast<long long>(bytes / (1 << 20))); }
+
+// The range, the cap and the size, checked before any projection work: the data must fit the
+// writer's buffer, and, when the file is known (`path`), the memory to write it must fit the
+// memory limit of renders.
+std::vector<int> checked_key_frames(const Scene& scene, const GltfExportOptions& options,
+                                    const std::filesystem::path* path = nullptr) {
   const int frame_count = std::max(1, scene.animation.frame_count);
   const FrameRange range = options.frames.value_or(FrameRange{0, frame_count - 1});
   if (range.first < 0 || range.last >= frame_count || range.first > range.last) {
@@ -104,16 +111,26 @@ std::vector<int> checked_key_frames(const Scene& scene, const GltfExportOptions&
   }
   const std::vector<int> keys = gltf_key_frames(range.first, range.last, options.max_keys);
   const std::size_t bytes = estimate_bytes(scene, keys.size(), options);
-  if (bytes > kMaxGltfBufferBytes) {
+  const double peak = path ? estimate_cost(scene).memory.meshes + gltf_peak_bytes(bytes, *path) : 0;
+  if (bytes > kMaxGltfBufferBytes || peak > kMaxSceneBytes) {
     std::size_t vertices = 0;
     for (const auto& o : scene.objects)
       vertices += static_cast<std::size_t>(o.mesh.vertices.cols());
+    std::string what = "too large for glTF export: " + std::to_string(vertices) + " vertices × " +
+                       std::to_string(keys.size()) + " keyed frames need about " + mib(bytes) +
+                       " MiB of vertex data, ";
+    if (bytes > kMaxGltfBufferBytes) {
+      what += "over the " + mib(kMaxGltfBufferBytes) + " MiB limit";
+    } else {
+      what += "and about " + mib(peak) + " MiB of memory to write a " +
+              ascii_lower(path->extension().string()) + ", over the " + mib(kMaxSceneBytes) +
+              " MiB limit";
+    }
     throw InputError(SourceLocation{scene.source_path, 0, 0, ""},
-                     "too large for glTF export: " + std::to_string(vertices) + " vertices × " +
-                         std::to_string(keys.size()) + " keyed frames need about " +
-                         std::to_string(bytes >> 20) + " MiB of vertex data, over the " +
-                         std::to_string(kMaxGltfBufferBytes >> 20) +
-                         " MiB limit; lower --max-keys or export fewer --frames");
+                     what + "; lower --max-keys or export fewer --frames" +
+                         (path && ascii_lower(path->extension().string()) == ".gltf"
+                              ? " (a .glb needs half the memory)"
+                              : ""));
   }
   return keys;
 }
@@ -504,7 +521,7 @@ GltfCamera gltf_camera(const View3d& view, const LineAnimation& a) {
 void export_gltf(const Scene& scene, const std::filesystem::path& path,
                  const GltfExportOptions& options) {
   check_gltf_output_path(path);  // before the work, not after it
-  checked_key_frames(scene, options);
+  checked_key_frames(scene, options, &path);
   const View3d view(scene);
   write_gltf(build_line_animation(view, options), path);
 }

@@ -251,6 +251,11 @@ bool stream_used(const LineMesh& mesh, std::size_t s, bool positions) {
 
 }  // namespace
 
+double gltf_peak_bytes(std::size_t binary_bytes, const std::filesystem::path& path) {
+  const bool text = ascii_lower(path.extension().string()) == ".gltf";
+  return static_cast<double>(binary_bytes) * (text ? kGltfPeakBytesPerByte : kGlbPeakBytesPerByte);
+}
+
 std::size_t gltf_buffer_bytes(const LineAnimation& a) {
   const std::size_t k = a.key_times.size();
   const std::size_t targets = k > 0 ? k - 1 : 0;

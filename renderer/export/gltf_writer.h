@@ -40,6 +40,17 @@ namespace ndr {
 // model and its serialisation in memory at once, so 1 GiB keeps the peak around 3–4 GiB.
 inline constexpr std::size_t kMaxGltfBufferBytes = std::size_t{1} << 30;
 
+// Memory while a file is made, per byte of its binary data (measured with /usr/bin/time on
+// 12- and 14-cubes as tubes, 10 keys: 3.0 and 6.0, plus a margin): a .glb holds the line
+// animation, the model's buffer and the file's bytes (about 3×); a .gltf also holds the buffer's
+// base64 three times over (tinygltf's string, its JSON value and the JSON text: about 6×). The
+// export is refused when that passes the memory limit of renders, kMaxSceneBytes
+// (geometry/mesh_limits.h).
+inline constexpr double kGlbPeakBytesPerByte = 3.2;
+inline constexpr double kGltfPeakBytesPerByte = 6.3;
+// The memory write_gltf() needs to write `binary_bytes` of data to `path` (.glb or .gltf).
+double gltf_peak_bytes(std::size_t binary_bytes, const std::filesystem::path& path);
+
 // Bytes of binary data that write_gltf() will produce for `animation` (before any padding of a
 // few bytes per view). Lets callers refuse a scene before computing it all.
 std::size_t gltf_buffer_bytes(const LineAnimation& animation);

@@ -17,6 +17,8 @@ ndrender_add_cli_test(CliExportGltfOutputIsAFolder EXIT_CODE 3 PASS "error: .*fo
   ARGS export gltf scenes/paper_fig1.json -o ${_exp_out}/folder.glb)
 ndrender_add_cli_test(CliExportGltfTooLarge EXIT_CODE 2 PASS "too large for glTF export: 262144 vertices × 200 keyed frames need about [0-9]+ MiB of vertex data, over the 1024 MiB limit"
   ARGS export gltf tests/export/limits/gltf_too_large_18cube.json -o ${_exp_out}/big.glb --max-keys 200)
+ndrender_add_cli_test(CliExportGltfTooMuchMemory EXIT_CODE 2 PASS "too large for glTF export: 16384 vertices × 10 keyed frames need about 517 MiB of vertex data, and about 32[0-9][0-9] MiB of memory to write a \\.gltf, over the 2048 MiB limit; lower --max-keys or export fewer --frames \\(a \\.glb needs half the memory\\)"
+  ARGS export gltf tests/export/limits/gltf_tubes_memory_14cube.json -o ${_exp_out}/big.gltf --edges tubes)
 ndrender_add_cli_test(CliExportGltfBadFrames EXIT_CODE 2 PASS "--frames"
   ARGS export gltf scenes/paper_fig1.json -o ${_exp_out}/f.glb --frames 50-70)
 
