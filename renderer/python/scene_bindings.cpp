@@ -213,6 +213,39 @@ void copy_pixels(const Framebuffer& fb, PixelType type, bool alpha, void* out) {
   }
 }
 
+// Runs work() on its own thread with the GIL released, checking for Python signals (Ctrl-C, a
+// notebook's interrupt) every 50 ms: on one, *cancel is set, work() is awaited (it finishes what
+// is in flight) and the KeyboardInterrupt is raised.
+template <class T, class Work>
+T run_interruptible(std::atomic<bool>* cancel, Work work) {
+  std::future<T> result;
+  {
+    py::gil_scoped_release release;
+    result = std::async(std::launch::async, std::move(work));
+  }
+  for (;;) {
+    bool ready;
+    {
+      py::gil_scoped_release release;
+      ready = result.wait_for(std::chrono::milliseconds(50)) == std::future_status::ready;
+    }
+    if (ready) return result.get();
+    if (PyErr_CheckSignals() != 0) {
+      cancel->store(true);
+      {
+        py::gil_scoped_release release;
+        result.wait();
+      }
+      try {
+        result.get();
+      } catch (...) {
+        // The interrupt is what the user asked about; the render's own error is secondary.
+      }
+      throw py::error_already_set();
+    }
+  }
+}
+
 py::object render_frame(const PythonScene& self, long long frame_number, const py::object& dtype,
                         int threads, bool depth) {
   const Scene& scene = self.scene();
@@ -229,13 +262,14 @@ py::object render_frame(const PythonScene& self, long long frame_number, const p
   void* pixels = image.mutable_data();
   float* depth_out = depth_plane ? depth_plane->mutable_data() : nullptr;
   const bool alpha = scene.image.background_alpha < 1.0f;
-  {
-    py::gil_scoped_release release;
-    as_scene_error([&] {
+  // A long frame stops at Ctrl-C (a notebook's interrupt) between its tiles.
+  std::atomic<bool> cancel{false};
+  run_interruptible<int>(&cancel, [&] {
+    return as_scene_error([&] {
       const FrameRenderer& renderer = self.renderer();
       FrameWorkspace workspace;
       Framebuffer framebuffer;
-      renderer.render(frame, workspace, framebuffer, depth, tile_threads);
+      if (!renderer.render(frame, workspace, framebuffer, depth, tile_threads, &cancel)) return 0;
       copy_pixels(framebuffer, type, alpha, pixels);
       if (depth_out) {
         for (int y = 0; y < framebuffer.height(); ++y) {
@@ -245,7 +279,7 @@ py::object render_frame(const PythonScene& self, long long frame_number, const p
       }
       return 0;
     });
-  }
+  });
   if (depth_plane) return py::make_tuple(image, *depth_plane);
   return image;
 }
@@ -299,39 +333,6 @@ void warn(const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings) {
     if (PyErr_WarnEx(PyExc_UserWarning, printable(w, std::string::npos).c_str(), 1) != 0) {
       throw py::error_already_set();  // warnings turned into errors
-    }
-  }
-}
-
-// Runs work() on its own thread with the GIL released, checking for Python signals (Ctrl-C, a
-// notebook's interrupt) every 50 ms: on one, *cancel is set, work() is awaited (it finishes what
-// is in flight) and the KeyboardInterrupt is raised.
-template <class T, class Work>
-T run_interruptible(std::atomic<bool>* cancel, Work work) {
-  std::future<T> result;
-  {
-    py::gil_scoped_release release;
-    result = std::async(std::launch::async, std::move(work));
-  }
-  for (;;) {
-    bool ready;
-    {
-      py::gil_scoped_release release;
-      ready = result.wait_for(std::chrono::milliseconds(50)) == std::future_status::ready;
-    }
-    if (ready) return result.get();
-    if (PyErr_CheckSignals() != 0) {
-      cancel->store(true);
-      {
-        py::gil_scoped_release release;
-        result.wait();
-      }
-      try {
-        result.get();
-      } catch (...) {
-        // The interrupt is what the user asked about; the render's own error is secondary.
-      }
-      throw py::error_already_set();
     }
   }
 }
@@ -720,7 +721,8 @@ dtype=numpy.uint8: sRGB with straight alpha, quantised as the PNG writer does (a
 scene's background is opaque), so it equals the PNG `ndrender render` writes.
 threads: how many threads draw the frame's tiles (0: every core); the picture is the same for any
 count. depth=True also returns the (height, width) float32 depth plane (+inf where nothing was
-drawn), the EXR's Z channel: (image, depth). The GIL is released while drawing.)")
+drawn), the EXR's Z channel: (image, depth). The GIL is released while drawing; Ctrl-C (a notebook's
+interrupt) stops the frame between its tiles and raises KeyboardInterrupt.)")
       .def("project", &project_frame, py::arg("frame"), py::arg("threads") = 0,
            R"(Frame `frame`'s projected vertices, for overlays and hit tests: one (xy, depth)
 pair for each object, in scene order (as `objects`).

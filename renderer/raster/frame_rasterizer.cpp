@@ -33,12 +33,13 @@ const Compositor& FrameRasterizer::compositor(const DrawList& list,
 }
 
 void FrameRasterizer::draw(const DrawList& list, RasterWorkspace& workspace,
-                           Framebuffer& framebuffer, int threads) const {
+                           Framebuffer& framebuffer, int threads,
+                           const std::atomic<bool>* cancel) const {
   // Each tile first restores the pixels the framebuffer's previous frame drew there; a new
   // background makes every pixel dirty here, before the tiles start.
   framebuffer.set_background(list.items->background());
   TileScheduler::run(list, compositor(list, framebuffer), tile_, workspace.bins, workspace.buffers,
-                     framebuffer, threads);
+                     framebuffer, threads, cancel);
 }
 
 }  // namespace ndr

@@ -22,6 +22,7 @@
 #include <ndrender/raster/tile_scheduler.h>
 #include <ndrender/raster/transmittance_compositor.h>
 
+#include <atomic>
 #include <optional>
 
 namespace ndr {
@@ -64,8 +65,9 @@ class FrameRasterizer {
 
   // `threads` > 1 draws the tiles of this one frame on that many threads; the picture is the same
   // for any count. The framebuffer has the scene's size.
+  // Once *cancel is true no new tile starts (TileScheduler::run): the frame is not whole.
   void draw(const DrawList& list, RasterWorkspace& workspace, Framebuffer& framebuffer,
-            int threads = 1) const;
+            int threads = 1, const std::atomic<bool>* cancel = nullptr) const;
 
   const std::optional<LinearRgb>& face_color() const { return colors_.faces; }
   const std::optional<LinearRgb>& stroke_color() const { return colors_.strokes; }

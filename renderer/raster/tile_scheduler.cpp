@@ -76,7 +76,7 @@ void TileScheduler::order_tiles(BinnedFrame& bins, bool first_pass) {
 
 void TileScheduler::run(const DrawList& list, const Compositor& compositor, int tile_size,
                         BinnedFrame& bins, CompositorBuffers& buffers, Framebuffer& framebuffer,
-                        int threads) {
+                        int threads, const std::atomic<bool>* cancel) {
   threads = std::max(1, threads);
   bins.grid = TileGrid(tile_size, framebuffer.width(), framebuffer.height());
   const std::size_t tiles = bins.grid.count();
@@ -117,7 +117,7 @@ void TileScheduler::run(const DrawList& list, const Compositor& compositor, int 
     order_tiles(bins, first == 0);
     // Tasks 1 … parts (right after the heaviest tile) bin the next pass, if there is one.
     const std::size_t binning = more ? parts : 0;
-    parallel_for(tiles + binning, threads, nullptr, [&](std::size_t i, int worker) {
+    parallel_for(tiles + binning, threads, cancel, [&](std::size_t i, int worker) {
       if (i >= 1 && i <= binning) {
         bin_part(first + pass, i - 1, parts, next[i - 1], std::span(&worker_scratch[worker], 1), 1);
         return;
@@ -128,7 +128,7 @@ void TileScheduler::run(const DrawList& list, const Compositor& compositor, int 
       compositor.draw_tile(in, framebuffer, buffers);
     });
     bins.drawing = 1 - bins.drawing;
-    if (!more) break;
+    if (!more || (cancel && cancel->load())) break;
     for (const BinnedPass& part : bins.drawn())  // the next pass's
       for (const std::size_t h : part.hidden) bins.strokes_hidden += h;
     // After each pass: the compositor's opaque blocks, for binning the pass after next (the next

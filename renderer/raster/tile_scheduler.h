@@ -30,6 +30,7 @@
 #include <ndrender/raster/line_rasterizer.h>
 #include <ndrender/raster/stroke_transmittance.h>
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -160,9 +161,11 @@ class TileScheduler {
 
   // Draws `list` into `framebuffer` with `compositor`, tile by tile in passes, on `threads`
   // threads (the picture is the same for any count).
+  // Once *cancel is true (cancel may be null) no new tile starts and it returns: the framebuffer
+  // then holds part of the frame, not a picture.
   static void run(const DrawList& list, const Compositor& compositor, int tile_size,
                   BinnedFrame& bins, CompositorBuffers& buffers, Framebuffer& framebuffer,
-                  int threads);
+                  int threads, const std::atomic<bool>* cancel = nullptr);
 
  private:
   static void bin_dots_and_faces(const DrawList& list, BinnedFrame& bins);

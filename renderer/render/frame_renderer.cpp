@@ -10,8 +10,8 @@ FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_o
       items_(scene, framing_options, colors_.strokes.has_value()),
       rasterizer_(scene, colors_, kernels ? *kernels : raster_kernels()) {}
 
-void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
-                           bool with_depth, int threads) const {
+bool FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
+                           bool with_depth, int threads, const std::atomic<bool>* cancel) const {
   const ImageSettings& image = scene().image;
   if (framebuffer.width() != image.width || framebuffer.height() != image.height ||
       framebuffer.has_depth() != with_depth) {
@@ -19,8 +19,10 @@ void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& fr
     framebuffer = Framebuffer(image.width, image.height, with_depth, background());
   }
   project(frame, workspace, DrawOrder::kAny, threads);  // poses at t → view → chain → framing
-  rasterize(workspace, framebuffer, threads);           // background, trails, edges, dots, faces
+  rasterize(workspace, framebuffer, threads, cancel);   // background, trails, edges, dots, faces
+  if (cancel && cancel->load()) return false;
   if (scene().has_overlay()) draw_overlay(overlay_marks(workspace.list, frame), framebuffer);
+  return true;
 }
 
 }  // namespace ndr

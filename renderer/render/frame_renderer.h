@@ -15,6 +15,8 @@
 #include <ndrender/raster/framebuffer.h>
 #include <ndrender/scene/scene.h>
 
+#include <atomic>
+
 namespace ndr {
 
 // A worker's per-frame scratch, reused from frame to frame.
@@ -49,8 +51,12 @@ class FrameRenderer {
   // has another size; `with_depth` asks for its depth plane (the EXR Z channel). `threads` > 1
   // projects and draws this one frame on that many threads (for a single frame, or fewer frames
   // than cores); the picture is the same for any count.
-  void render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
-              bool with_depth = false, int threads = 1) const;
+  // Once *cancel is true (cancel may be null) no new tile starts and it returns false: the
+  // framebuffer then holds part of the frame (an interrupted long frame, Python's Ctrl-C);
+  // true when the frame is whole.
+  bool render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
+              bool with_depth = false, int threads = 1,
+              const std::atomic<bool>* cancel = nullptr) const;
 
   // The stages, for tests, benchmarks and the vector writer: the frame's draw list (kAny: in
   // scene order when the order does not change the picture), then its raster.
@@ -58,8 +64,9 @@ class FrameRenderer {
                int threads = 1) const {
     items_.build(frame, workspace.list, order, threads);
   }
-  void rasterize(FrameWorkspace& workspace, Framebuffer& framebuffer, int threads = 1) const {
-    rasterizer_.draw(workspace.list, workspace.raster, framebuffer, threads);
+  void rasterize(FrameWorkspace& workspace, Framebuffer& framebuffer, int threads = 1,
+                 const std::atomic<bool>* cancel = nullptr) const {
+    rasterizer_.draw(workspace.list, workspace.raster, framebuffer, threads, cancel);
   }
 
  private:

@@ -225,6 +225,26 @@ def test_render_to_stops_on_keyboard_interrupt(tmp_path):
     assert last.shape == (150, 200, 3)  # the last one written is whole
 
 
+def test_a_long_frame_stops_on_keyboard_interrupt():
+    # One frame of the 120-cell's cells at 4096 x 4096 on one thread takes about 5 s here (21 s
+    # at 8192 x 8192): SIGINT 0.3 s in stops it between its tiles, well before it would end.
+    import os
+    import signal
+    import time
+
+    s = ndrender.Scene.load(SOURCE_DIR / "scenes" / "cell120_cells.json").resized(4096, 4096)
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    start = time.monotonic()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            s.render(0, threads=1)
+    finally:
+        timer.cancel()
+    # 0.3 s, then at most a tile and the 50 ms signal poll; 1.5 s leaves room for a busy machine.
+    assert time.monotonic() - start < 1.8
+
+
 def test_to_video_equals_the_cli(tmp_path, small_scene_file):
     """Scene.to_video is `ndrender render SCENE --video FILE`: the same frames to the same ffmpeg
     command, so the two mp4 files decode to the same pixels (x264 with the same settings and input
