@@ -2,10 +2,10 @@
 // first, then every edge, vertex dot and face triangle of every object far to near (ties in scene
 // order), then the brushed points on top, each with a ring.
 //
-// The order is found by one numeric sort of doubles: key = (far-to-near bucket of the depth, 2^26
-// buckets over the frame's depth range) · 2^26 + the item's index in scene order.
+// The order is found by a stable radix sort (two passes of 16 bits) of each item's far-to-near
+// bucket of the depth, 2^32 buckets over the frame's depth range: ties stay in scene order.
 
-const kBuckets = 1 << 26;
+const kBucketMax = 4294967295;
 
 class DrawList {
   constructor(scene, proj) {
@@ -30,7 +30,7 @@ class DrawList {
   build(frame, U, brushed) {
     const scene = this.scene, proj = this.proj;
     this.maps = viewMaps(scene, frame, U);
-    this.geo = scene.objects.map((o, i) => proj.projectAll(this.maps[i], o.points, o.count));
+    this.geo = scene.objects.map((o, i) => proj.projectAll(this.maps[i], o.points, o.count, this.geo && this.geo[i]));
     this.out.count = 0;
     this.stage.count = 0;
     this.trails(frame, U);
@@ -82,9 +82,9 @@ class DrawList {
         if (!seg) continue;
         [ax, ay, az, bx, by, bz] = seg;
       }
-      const c = o.edgeColors ? o.edgeColors.subarray(3 * e, 3 * e + 3) : s.edge_color;
-      const ca = cuedColor(s, c[0], c[1], c[2], proj.depthFraction(az), s.opacity);
-      const cb = cuedColor(s, c[0], c[1], c[2], proj.depthFraction(bz), s.opacity);
+      const c = o.edgeColors || s.edge_color, at = o.edgeColors ? 3 * e : 0;
+      const ca = cuedColor(s, c[at], c[at + 1], c[at + 2], proj.depthFraction(az), s.opacity);
+      const cb = cuedColor(s, c[at], c[at + 1], c[at + 2], proj.depthFraction(bz), s.opacity);
       this.addDepth(this.stage.count, 0.5 * (az + bz));
       this.stage.stroke(ax, ay, bx, by, ca, cb, h);
     }
@@ -92,8 +92,8 @@ class DrawList {
 
   dotColor(o, v, depth) {
     const s = o.style;
-    const c = o.vertexColors ? o.vertexColors.subarray(3 * v, 3 * v + 3) : s.vertex_color;
-    return cuedColor(s, c[0], c[1], c[2], this.proj.depthFraction(depth), s.opacity);
+    const c = o.vertexColors || s.vertex_color, at = o.vertexColors ? 3 * v : 0;
+    return cuedColor(s, c[at], c[at + 1], c[at + 2], this.proj.depthFraction(depth), s.opacity);
   }
 
   dots(o, i) {
@@ -111,14 +111,15 @@ class DrawList {
   faces(o, i) {
     const F = o.faces;
     if (!F) return;
-    const g = this.proj.projectAll(this.maps[i], F.points, F.count);
+    this.faceGeo = this.faceGeo || [];
+    const g = (this.faceGeo[i] = this.proj.projectAll(this.maps[i], F.points, F.count, this.faceGeo[i]));
     const s = o.style, T = F.triangles, proj = this.proj;
     const opacity = Math.min(1, Math.max(0, s.opacity)) * Math.min(1, Math.max(0, F.opacity));
     const colors = new Uint32Array(F.count);
     for (let p = 0; p < F.count; p++) {
       if (!g.vis[p]) continue;
-      const c = F.colors ? F.colors.subarray(3 * p, 3 * p + 3) : s.face_color;
-      colors[p] = cuedColor(s, c[0], c[1], c[2], proj.depthFraction(g.Z[p]), opacity);
+      const c = F.colors || s.face_color, at = F.colors ? 3 * p : 0;
+      colors[p] = cuedColor(s, c[at], c[at + 1], c[at + 2], proj.depthFraction(g.Z[p]), opacity);
     }
     for (let t = 0; t < T.length; t += 3) {
       const p0 = T[t], p1 = T[t + 1], p2 = T[t + 2];
@@ -137,17 +138,46 @@ class DrawList {
       lo = Math.min(lo, depth[k]);
       hi = Math.max(hi, depth[k]);
     }
-    const scale = hi > lo ? (kBuckets - 1) / (hi - lo) : 0;
-    const keys = new Float64Array(count);
-    for (let k = 0; k < count; k++) keys[k] = Math.floor((hi - depth[k]) * scale) * kBuckets + k;
-    keys.sort();
+    const scale = hi > lo ? kBucketMax / (hi - lo) : 0;
+    if (!this.keys || this.keys.length < count) {
+      this.keys = new Uint32Array(count);
+      this.order = new Uint32Array(count);
+      this.swap = new Uint32Array(count);
+    }
+    const keys = this.keys;
+    for (let k = 0; k < count; k++) keys[k] = Math.min(kBucketMax, Math.floor((hi - depth[k]) * scale));
+    const order = this.radixOrder(count);
     const src = this.stage.u;
     for (let k = 0; k < count; k++) {
-      const from = (keys[k] % kBuckets) * kPrimWords;
+      const from = order[k] * kPrimWords;
       const to = this.out.next();
       const dst = this.out.u;
       for (let w = 0; w < kPrimWords; w++) dst[to + w] = src[from + w];
     }
+  }
+
+  // The indices 0 … count−1 ordered by this.keys, stably: two counting passes of 16 bits.
+  radixOrder(count) {
+    const keys = this.keys;
+    let order = this.order, next = this.swap;
+    const hist = this.hist || (this.hist = new Uint32Array(65536));
+    for (let k = 0; k < count; k++) order[k] = k;
+    for (let shift = 0; shift < 32; shift += 16) {
+      hist.fill(0);
+      for (let k = 0; k < count; k++) hist[(keys[k] >>> shift) & 0xffff]++;
+      let sum = 0;
+      for (let b = 0; b < 65536; b++) {
+        const c = hist[b];
+        hist[b] = sum;
+        sum += c;
+      }
+      for (let k = 0; k < count; k++) {
+        const item = order[k];
+        next[hist[(keys[item] >>> shift) & 0xffff]++] = item;
+      }
+      [order, next] = [next, order];
+    }
+    return order;
   }
 
   highlights(brushed) {

@@ -144,19 +144,40 @@ class Projector {
     }
     return out;
   }
-  // Every point of pts through map: {X, Y, Z, vis}.
-  projectAll(map, pts, count) {
-    const X = new Float32Array(count), Y = new Float32Array(count), Z = new Float64Array(count);
-    const vis = new Uint8Array(count);
-    const y = this.y;
-    for (let v = 0; v < count; v++) {
-      if (!this.projectInPlace(this.view(map, pts, v, y))) continue;
-      X[v] = this.px;
-      Y[v] = this.py;
-      Z[v] = this.depth;
-      vis[v] = 1;
+  // Every point of pts through map: {X, Y, Z, vis}, into `into`'s arrays when they fit. One loop
+  // without calls or allocation: view = L·p + off, then the chain and the pixel map.
+  projectAll(map, pts, count, into) {
+    const g = into && into.X.length === count ? into : { X: new Float32Array(count), Y: new Float32Array(count), Z: new Float64Array(count), vis: new Uint8Array(count) };
+    const { X, Y, Z, vis } = g;
+    const n = this.n, L = map.L, off = map.off, y = this.y, steps = this.steps, perspective = this.perspective;
+    const fs = new Float64Array(steps.length), ds = new Float64Array(steps.length), nears = new Float64Array(steps.length);
+    steps.forEach(([f, d, near], s) => ((fs[s] = f), (ds[s] = d), (nears[s] = near)));
+    const scale = this.fr.scale * this.zoom, hx = 0.5 * this.W, hy = 0.5 * this.H;
+    const cx = this.fr.centre[0], cy = this.fr.centre[1];
+    for (let v = 0, base = 0; v < count; v++, base += n) {
+      for (let i = 0, row = 0; i < n; i++, row += n) {
+        let acc = off[i];
+        for (let k = 0; k < n; k++) acc += L[row + k] * pts[base + k];
+        y[i] = acc;
+      }
+      let depth = 0, front = 1;
+      for (let s = 0; s < fs.length; s++) {
+        const i = n - 1 - s, w = y[i] + ds[s];
+        if (perspective && w <= nears[s]) {
+          front = 0;
+          break;
+        }
+        const k = perspective ? fs[s] / w : fs[s];
+        for (let j = 0; j < i; j++) y[j] *= k;
+        depth += w;
+      }
+      vis[v] = front;
+      if (!front) continue;
+      X[v] = hx + scale * (y[0] - cx);
+      Y[v] = hy - scale * (y[1] - cy);
+      Z[v] = depth;
     }
-    return { X, Y, Z, vis };
+    return g;
   }
   // The part of view segment a–b in front of every eye (project_segment), or null.
   clipSegment(a, b) {

@@ -1,16 +1,19 @@
 // gl.js: the primitives of drawlist.js drawn with WebGL2, as the renderer's rasteriser draws them.
 //
-// One draw of plain triangles (no instancing: SwiftShader runs instanced draws 10-20× slower):
-// primitive k is the quad of vertices 4k … 4k+3 (indexed), and the vertex shader reads its 12 words from an RGBA32UI
-// texture (3 texels, 1024 primitives a row). A stroke is the capsule of raster/line_rasterizer.h:
+// Plain draws, no instancing (SwiftShader runs instanced draws 10-20× slower): a primitive is
+// the quad of vertices 4k … 4k+3 (indexed, each vertex holding the primitive's words), or, for a
+// dot (a stroke whose ends coincide), one GL point of side 2·(h + reach) around it: a quarter of
+// the vertices and no triangle set-up, which is what 100 000 points cost SwiftShader. The draw
+// list's runs of dots and of other primitives become one draw each, in order; past kMaxRuns runs
+// everything is drawn as quads in one draw. A stroke is the capsule of raster/line_rasterizer.h:
 // a quad around the segment grown by the reach, whose fragments take the distance d from the
 // pixel centre to the segment and the coverage profile of raster/coverage_profile.h (quality
 // 0 aliased, 1 box, 2 tent, 3 Gaussian σ = ½: c(d) = F(d + h) − F(d − h), F the filter's
 // integral), the colour interpolated between the ends. A triangle is filled, not anti-aliased.
 // Colours arrive as sRGB bytes, decoded by a cubic fit of the sRGB curve (within 0.002: a vertex
-// shader runs four times a primitive, and pow is slow on a CPU). They are composited premultiplied
-// "over" in linear light into an SRGB8_ALPHA8 texture (the
-// GPU blends in linear light), which a last pass encodes to sRGB for the canvas (x^(1/2.4) through
+// shader runs once or four times a primitive, and pow is slow on a CPU). They are composited
+// premultiplied "over" in linear light into an RGBA32F texture (SRGB8_ALPHA8 where floats cannot be
+// blended: the GPU blends it in linear light too), which a last pass encodes to sRGB for the canvas (x^(1/2.4) through
 // three square roots, Taylor's fit: within 0.0005, a seventh of an 8-bit step).
 
 const kStrokeVS = `#version 300 es
@@ -57,6 +60,36 @@ void main() {
     vShape = aShape;
   }
   gl_Position = vec4(2.0 * pos.x / uSize.x - 1.0, 1.0 - 2.0 * pos.y / uSize.y, 0.0, 1.0);
+}`;
+
+// A dot as one point, with the stroke shader's outputs (a = b, so the fragment shader is shared).
+const kDotVS = `#version 300 es
+precision highp float;
+uniform vec2 uSize;
+uniform float uReach;
+in vec2 aA;
+in vec4 aC0;
+in float aH;
+flat out vec4 vSeg;
+flat out vec4 vC0;
+flat out vec4 vC1;
+flat out vec2 vShape;
+flat out int vKind;
+out vec4 vColor;
+vec4 color(vec4 s) {
+  vec3 c = s.rgb;
+  vec3 l = c * (c * (c * 0.305306011 + 0.682171111) + 0.012522878);
+  return vec4(l * s.a, s.a);
+}
+void main() {
+  vSeg = vec4(aA, aA);
+  vC0 = color(aC0);
+  vC1 = vC0;
+  vShape = vec2(aH, 0.0);
+  vKind = 0;
+  vColor = vec4(0.0);
+  gl_PointSize = 2.0 * (aH + uReach);
+  gl_Position = vec4(2.0 * aA.x / uSize.x - 1.0, 1.0 - 2.0 * aA.y / uSize.y, 0.0, 1.0);
 }`;
 
 const kStrokeFS = `#version 300 es
@@ -123,6 +156,7 @@ void main() {
 }`;
 
 const kFilterRadius = [0, 0.5, 1, 1.5];
+const kMaxRuns = 64;
 // Indices of the quads: primitive k is vertices 4k … 4k+3 as two triangles (0 1 2, 0 2 3); a
 // triangle primitive repeats its third corner as the fourth, so its second triangle is empty.
 
@@ -138,6 +172,8 @@ class GlRenderer {
     const bg = image.background, ba = Math.min(1, Math.max(0, image.background_alpha));
     this.clear = [bg[0] * ba, bg[1] * ba, bg[2] * ba, ba];
     this.strokes = this.program(kStrokeVS, kStrokeFS);
+    this.dotProgram = this.program(kDotVS, kStrokeFS);
+    this.maxPoint = gl.getParameter(gl.ALIASED_POINT_SIZE_RANGE)[1];
     this.resolve = this.program(kResolveVS, kResolveFS);
     this.vao = gl.createVertexArray();
     this.vertices = gl.createBuffer();
@@ -150,15 +186,42 @@ class GlRenderer {
       gl.enableVertexAttribArray(loc);
       gl.vertexAttribPointer(loc, size, type, norm, 32, offset);
     }
+    this.dotVao = gl.createVertexArray();
+    this.dotVertices = gl.createBuffer();
+    gl.bindVertexArray(this.dotVao);
+    gl.bindBuffer(gl.ARRAY_BUFFER, this.dotVertices);
+    for (const [name, size, type, norm, offset] of [["aA", 2, gl.FLOAT, false, 0], ["aC0", 4, gl.UNSIGNED_BYTE, true, 8], ["aH", 1, gl.FLOAT, false, 12]]) {
+      const loc = gl.getAttribLocation(this.dotProgram.p, name);
+      gl.enableVertexAttribArray(loc);
+      gl.vertexAttribPointer(loc, size, type, norm, 16, offset);
+    }
     this.indices = gl.createBuffer();
     this.indexCapacity = 0;
-    this.target = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, this.target);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.SRGB8_ALPHA8, this.W, this.H);
+    this.target = null;
     this.fbo = gl.createFramebuffer();
-    gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.target, 0);
-    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new Error("WebGL2: the sRGB frame buffer is incomplete");
+    this.targetFormat = this.linearTarget();
+    this.pixel = new Uint8Array(4);
+  }
+
+  // The texture the primitives are composited into: RGBA32F (linear light at full precision, and
+  // blended by SwiftShader about as fast as RGBA8, where SRGB8_ALPHA8 takes 1.6× as long) when
+  // the browser can render to and blend floats, else SRGB8_ALPHA8. Returns the format's name.
+  linearTarget() {
+    const gl = this.gl;
+    const float = gl.getExtension("EXT_color_buffer_float") && gl.getExtension("EXT_float_blend");
+    for (const format of float ? ["RGBA32F", "SRGB8_ALPHA8"] : ["SRGB8_ALPHA8"]) {
+      if (this.target) gl.deleteTexture(this.target);
+      this.target = gl.createTexture();
+      gl.bindTexture(gl.TEXTURE_2D, this.target);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, gl[format], this.W, this.H);
+      // Floats are not filterable: a filtering texture would be incomplete, and read as black.
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.target, 0);
+      if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) === gl.FRAMEBUFFER_COMPLETE) return format;
+    }
+    throw new Error("WebGL2: the linear frame buffer is incomplete");
     this.pixel = new Uint8Array(4);
   }
 
@@ -183,18 +246,57 @@ class GlRenderer {
     return { p, u };
   }
 
-  // The primitives as vertices, 4 a primitive, 8 words each (aA, aB, aC0, aC1, aShape): a stroke
-  // or ring repeats its words in its 4 vertices; a triangle's vertices hold their own corner and
-  // colour (aShape.x = −1), the fourth repeating the third.
+  // Whether primitive o (word offset) of `buffer` is drawn as a GL point: a stroke with a = b
+  // whose square fits the implementation's point sizes.
+  isDot(u, f, o) {
+    if (u[o + 10] !== 0 || f[o] !== f[o + 2] || f[o + 1] !== f[o + 3]) return false;
+    const side = 2 * (f[o + 9] + kFilterRadius[this.quality]);
+    return side >= 1 && side <= this.maxPoint;
+  }
+
+  // The draw list as runs [dots?, first, count] (first in the dots' or the quads' own numbering),
+  // at most kMaxRuns of them, or one run of quads.
+  runs(buffer) {
+    const n = buffer.count, u = buffer.u, f = buffer.f;
+    const runs = [], counts = [0, 0];
+    this.dot = this.dot && this.dot.length >= n ? this.dot : new Uint8Array(Math.max(n, 1024));
+    for (let k = 0; k < n; k++) {
+      const d = this.isDot(u, f, k * kPrimWords) ? 1 : 0;
+      this.dot[k] = d;
+      const last = runs[runs.length - 1];
+      if (last && last[0] === d) last[2]++;
+      else runs.push([d, counts[d], 1]);
+      counts[d]++;
+      if (runs.length > kMaxRuns) {
+        this.dot.fill(0, 0, n);
+        return [[0, 0, n]];
+      }
+    }
+    return runs;
+  }
+
+  // The quads as vertices, 4 a primitive, 8 words each (aA, aB, aC0, aC1, aShape): a stroke or
+  // ring repeats its words in its 4 vertices; a triangle's vertices hold their own corner and
+  // colour (aShape.x = −1), the fourth repeating the third. The dots as one vertex of 4 words
+  // each (aA, aC0, aH).
   upload(buffer) {
     const gl = this.gl, n = buffer.count;
+    const runs = this.runs(buffer);
     if (!this.vf || this.vf.length < 32 * n) {
       this.vu = new Uint32Array(32 * Math.max(n, 2 * (this.vf ? this.vf.length / 32 : 0), 1024));
       this.vf = new Float32Array(this.vu.buffer);
+      this.du = new Uint32Array(this.vu.length / 8);
     }
-    const u = buffer.u, f = buffer.f, vu = this.vu, vf = this.vf;
+    const u = buffer.u, f = buffer.f, vu = this.vu, vf = this.vf, du = this.du, dot = this.dot;
+    let quads = 0, dots = 0;
     for (let k = 0; k < n; k++) {
-      const o = k * kPrimWords, w = 32 * k;
+      const o = k * kPrimWords;
+      if (dot[k]) {
+        const w = 4 * dots++;
+        du[w] = u[o]; du[w + 1] = u[o + 1]; du[w + 2] = u[o + 6]; du[w + 3] = u[o + 9];
+        continue;
+      }
+      const w = 32 * quads++;
       if (u[o + 10] === 1) {
         for (let c = 0; c < 4; c++) {
           const q = w + 8 * c, p = Math.min(c, 2);
@@ -213,29 +315,43 @@ class GlRenderer {
       vu.copyWithin(w + 8, w, w + 8);
       vu.copyWithin(w + 16, w, w + 16);
     }
-    gl.bindVertexArray(this.vao);
-    gl.bindBuffer(gl.ARRAY_BUFFER, this.vertices);
-    gl.bufferData(gl.ARRAY_BUFFER, vu.subarray(0, 32 * n), gl.STREAM_DRAW);
+    if (quads > 0) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, this.vertices);
+      gl.bufferData(gl.ARRAY_BUFFER, vu.subarray(0, 32 * quads), gl.STREAM_DRAW);
+      gl.bindVertexArray(this.vao);
+      this.quadIndices(quads);
+    }
+    if (dots > 0) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, this.dotVertices);
+      gl.bufferData(gl.ARRAY_BUFFER, du.subarray(0, 4 * dots), gl.STREAM_DRAW);
+    }
+    return runs;
   }
 
   draw(buffer) {
     const gl = this.gl;
-    this.upload(buffer);
+    const runs = this.upload(buffer);
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
     gl.viewport(0, 0, this.W, this.H);
     gl.clearColor(...this.clear);
     gl.clear(gl.COLOR_BUFFER_BIT);
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
-    gl.bindVertexArray(this.vao);
-    const s = this.strokes;
-    gl.useProgram(s.p);
-    gl.uniform2f(s.u.uSize, this.W, this.H);
-    gl.uniform1f(s.u.uReach, kFilterRadius[this.quality]);
-    gl.uniform1i(s.u.uQuality, this.quality);
-    if (buffer.count > 0) {
-      this.quadIndices(buffer.count);
-      gl.drawElements(gl.TRIANGLES, 6 * buffer.count, gl.UNSIGNED_INT, 0);
+    for (const s of [this.strokes, this.dotProgram]) {
+      gl.useProgram(s.p);
+      gl.uniform2f(s.u.uSize, this.W, this.H);
+      gl.uniform1f(s.u.uReach, kFilterRadius[this.quality]);
+      gl.uniform1i(s.u.uQuality, this.quality);
+    }
+    let bound = -1;
+    for (const [dots, first, count] of buffer.count > 0 ? runs : []) {
+      if (dots !== bound) {
+        gl.useProgram(dots ? this.dotProgram.p : this.strokes.p);
+        gl.bindVertexArray(dots ? this.dotVao : this.vao);
+        bound = dots;
+      }
+      if (dots) gl.drawArrays(gl.POINTS, first, count);
+      else gl.drawElements(gl.TRIANGLES, 6 * count, gl.UNSIGNED_INT, 24 * first);
     }
     gl.disable(gl.BLEND);
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
