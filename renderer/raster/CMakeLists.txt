@@ -19,6 +19,7 @@ ndrender_add_layer(raster
     raster_kernels.cpp
     raster_kernels_avx2.cpp
     shaded_face_stream.cpp
+    stroke_tone.cpp
     stroke_transmittance.cpp
     tile_scheduler.cpp
     transmittance_compositor.cpp

@@ -33,8 +33,8 @@ float filter_radius(int quality) {
 }
 }  // namespace
 
-CoverageProfile::CoverageProfile(float half_width, int quality)
-    : half_width_(std::max(half_width, 0.0f)), quality_(std::clamp(quality, 0, 3)) {
+CoverageProfile::CoverageProfile(float half_width, int quality, const StrokeTone& tone)
+    : half_width_(std::max(half_width, 0.0f)), quality_(std::clamp(quality, 0, 3)), tone_(tone) {
   // Aliased strokes are drawn at least one pixel wide so thin lines stay connected.
   const float solid = quality_ == 0 ? std::max(half_width_, 0.5f) : half_width_;
   // The aliased reach is nudged out by a hair so that d == h exactly (a pixel centre on the
@@ -48,7 +48,7 @@ CoverageProfile::CoverageProfile(float half_width, int quality)
       // Aliased: an entry is covered when its interval starts inside the stroke (d ≤ h).
       table_[i] = i / index_scale_ <= solid ? 1.0f : 0.0f;
     } else {
-      table_[i] = exact((i + 0.5f) / index_scale_);
+      table_[i] = tone_.apply(exact((i + 0.5f) / index_scale_));
     }
   }
 }

@@ -16,8 +16,12 @@
 //
 // c is tabulated against d: kTableSize entries over [0, R), R the reach h + filter radius (then
 // zeros), each holding c at the middle of its interval (so within ½·R/kTableSize px of the exact d;
-// the filters' slopes are at most 1). Indexing by d² instead would save the square root but not the
-// accuracy: the box filter at h = ½ has a kink at d = 0, where d² resolves d poorly.
+// the filters' slopes are at most 1), passed through the stroke's tone curve (stroke_tone.h: the
+// identity by default; the exact() values are the filter's alone). Indexing by d² instead would
+// save the square root but not the accuracy: the box filter at h = ½ has a kink at d = 0, where d²
+// resolves d poorly.
+
+#include <ndrender/raster/stroke_tone.h>
 
 #include <algorithm>
 #include <cmath>
@@ -32,10 +36,11 @@ class CoverageProfile {
   static constexpr int kSlack = 8;  // zero entries past the reach
 
   CoverageProfile() : CoverageProfile(0.5f, 2) {}
-  CoverageProfile(float half_width, int quality);
+  CoverageProfile(float half_width, int quality, const StrokeTone& tone = {});
 
   float half_width() const { return half_width_; }
   int quality() const { return quality_; }
+  const StrokeTone& tone() const { return tone_; }
   float reach() const { return reach_; }  // coverage is 0 at distances ≥ reach
   float reach_squared() const { return reach_squared_; }
 
@@ -69,6 +74,7 @@ class CoverageProfile {
  private:
   float half_width_;
   int quality_;
+  StrokeTone tone_;
   float reach_;
   float reach_squared_;
   float index_scale_;

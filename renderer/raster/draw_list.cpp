@@ -28,8 +28,11 @@ DrawItems::DrawItems(const Scene& scene, const FramingOptions& framing_options, 
   const int quality = scene.image.antialias;
   std::uint64_t items = 0;
   for (const SceneObject& object : scene.objects) {
-    ObjectProfiles p{CoverageProfile(0.5f * object.style.edge_width_px, quality),
-                     CoverageProfile(object.style.vertex_radius_px, quality),
+    // Edges and dots anti-alias as viewers do (stroke_tone.h); trail dots stay linear.
+    const StrokeTone edge_tone = stroke_tone(object.style.edge_color, object.style, scene.image);
+    const StrokeTone dot_tone = stroke_tone(object.style.vertex_color, object.style, scene.image);
+    ObjectProfiles p{CoverageProfile(0.5f * object.style.edge_width_px, quality, edge_tone),
+                     CoverageProfile(object.style.vertex_radius_px, quality, dot_tone),
                      {},
                      {},
                      {}};
@@ -42,7 +45,7 @@ DrawItems::DrawItems(const Scene& scene, const FramingOptions& framing_options, 
         const long step = std::lround(r / SceneObject::kVertexRadiusStep);
         auto [it, added] =
             index_of_step.try_emplace(step, static_cast<std::uint16_t>(p.vertex_sizes.size()));
-        if (added) p.vertex_sizes.emplace_back(r, quality);
+        if (added) p.vertex_sizes.emplace_back(r, quality, dot_tone);
         p.vertex_size_of.push_back(it->second);
       }
     }

@@ -36,18 +36,32 @@ unsigned char to_byte(float unit) {
   return static_cast<unsigned char>(std::lround(std::clamp(unit, 0.0f, 1.0f) * 255.0f));
 }
 
-// The stroke's flat colour: the mean of its ends' premultiplied colours. Over an opaque
-// background it is composited over the background here, in linear light, and written opaque:
-// SVG and PDF viewers blend in sRGB-encoded values, which would make every translucent stroke
-// (opacity, the fade cue) darker or lighter than the rasteriser's. Over a background that is not
-// opaque it stays translucent (straight colour and alpha), for compositing later.
+// The stroke's flat colour: the mean of its ends' premultiplied colours, written as its straight
+// colour and an alpha. Over an opaque background the alpha is the one that makes a viewer's
+// sRGB-encoded blend over the background give the rasteriser's linear one (for the colour's
+// luminance Y over the background's Y_b, enc the sRGB encoding):
+//   α' = (enc(Y_b + α·(Y − Y_b)) − enc(Y_b)) / (enc(Y) − enc(Y_b)),
+// so a translucent stroke (opacity, the fade cue) shows the raster frame's tone alone and
+// darkens or lightens where strokes cross, as in the raster frame (maths notes §16). Where the
+// colour's luminance is the background's, the colour is composited over the background in linear
+// light and written opaque. Over a background that is not opaque the alpha is the stroke's own.
 void set_color(VectorPath& path, const Rgba& a, const Rgba& b, const Rgba& background) {
   Rgba m{0.5f * (a.r + b.r), 0.5f * (a.g + b.g), 0.5f * (a.b + b.b), 0.5f * (a.a + b.a)};
   if (m.a <= 0.0f) return;  // alpha stays 0: nothing to draw
-  if (background.a >= 1.0f) {
-    const float keep = 1.0f - m.a;
-    m = {m.r + background.r * keep, m.g + background.g * keep, m.b + background.b * keep, 1.0f};
+  if (background.a >= 1.0f && m.a < 1.0f) {
+    const float inv = 1.0f / m.a;
+    const float y = luminance({m.r * inv, m.g * inv, m.b * inv});
+    const float yb = luminance({background.r, background.g, background.b});
+    const float span = srgb_encode(y) - srgb_encode(yb);
+    if (std::abs(span) > 1e-3f) {
+      const float alpha = (srgb_encode(yb + m.a * (y - yb)) - srgb_encode(yb)) / span;
+      m = {m.r * inv * alpha, m.g * inv * alpha, m.b * inv * alpha, std::clamp(alpha, 0.0f, 1.0f)};
+    } else {
+      const float keep = 1.0f - m.a;
+      m = {m.r + background.r * keep, m.g + background.g * keep, m.b + background.b * keep, 1.0f};
+    }
   }
+  if (m.a <= 0.0f) return;
   const float inv = 1.0f / m.a;
   path.r = to_byte(srgb_encode(m.r * inv));
   path.g = to_byte(srgb_encode(m.g * inv));

@@ -14,6 +14,7 @@ ndrender_add_gtest(export_image_test
   pov_test.cpp
   pov_crosscheck_test.cpp
   vector_crosscheck_test.cpp
+  vector_tone_test.cpp
   image_masks.cpp
   IMAGEIO)
 target_include_directories(export_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,12 +8,10 @@
 // make the same ink) and that the document's size and units put them on the same pixels.
 //
 // Masks at half maximum (image_masks.h): a pixel is ink when it differs from the background by
-// more than half the largest difference within kPeakRadius px, each image in its own renderer's
-// blending space: the raster frame in linear light, librsvg's and poppler's in sRGB-encoded values
-// (they blend there). So every stroke is cut at half its coverage in both, faint or strong; a
-// fixed threshold in one space (the POV-Ray check's) cuts the viewers' anti-aliased borders
-// elsewhere than the rasteriser's, by up to a pixel for the faded strokes.
-// Tolerance: IoU ≥ kMinVectorIou = 0.9. Measured on these frames: 0.945–0.982.
+// more than half the largest difference within kPeakRadius px, in each image's sRGB-encoded
+// values: librsvg and poppler blend there, and the rasteriser anti-aliases its strokes' borders
+// as they do (raster/stroke_tone.h). So every stroke is cut at half its coverage in both, faint or
+// strong. Tolerance: IoU ≥ kMinVectorIou = 0.9. Measured on these frames: 0.916–0.986.
 // What remains is the filters (the rasteriser's tent vs. the viewers' box coverage) and the vector
 // frame's flat colour per edge. A one-pixel shift of a whole frame gives 0.46–0.69 (checked
 // below, so the check can fail on a misplaced document). Not used here: the 8-cube, whose edges
@@ -93,7 +91,7 @@ TEST(VectorCrossCheck, SvgAndPdfCoverTheRasterisersPixels) {
     run(std::string(NDRENDER_PDFTOPPM) + " -png -singlefile -scale-to-x " + w + " -scale-to-y " +
         h + " '" + pdf.string() + "' '" + (dir / "pdf").string() + "'");
 
-    const test::Image ours = test::to_linear(test::read_image(raster));
+    const test::Image ours = test::read_image(raster);
     const Eigen::Vector3f bg = test::corner_colour(ours);  // the fit keeps a margin
     const test::Mask a = test::half_maximum_mask(ours, bg, kPeakRadius, kPeakFloor);
     EXPECT_GT(a.count(), 200u) << "the frame should show the object";
