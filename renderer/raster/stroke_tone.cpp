@@ -19,7 +19,11 @@ StrokeTone::StrokeTone(float stroke_luminance, float background_luminance)
 
 float StrokeTone::apply(float coverage) const {
   if (identity_) return coverage;
-  const double c = std::clamp(coverage, 0.0f, 1.0f);
+  // Exactly 0 and 1 at the ends (the sRGB round trip is not exact in float): a fully covered
+  // pixel stays fully covered.
+  if (coverage <= 0.0f) return 0.0f;
+  if (coverage >= 1.0f) return 1.0f;
+  const double c = coverage;
   const double shown = srgb_decode(c * stroke_encoded_ + (1.0 - c) * background_encoded_);
   return static_cast<float>(std::clamp((shown - background_) / (stroke_ - background_), 0.0, 1.0));
 }

@@ -304,7 +304,7 @@ TEST(StrokeTransmittance, TransmittanceCarriedThroughPassesMatchesTheOrderedPict
   // ordered path's: within 10⁻³ (a quarter of an 8-bit step; the worst-case bound is loose for
   // 10⁴ layers a pixel, and a pass lost or composited twice would differ by far more).
   static_assert(16 * (1u << 15) == 4 * TileScheduler::kPassStrokes);
-  const StrokePictures p = render_fast_and_ordered(faded_cube(16, 600, 400, 0.3f), 1, false, 2);
+  const StrokePictures p = render_fast_and_ordered(faded_cube(16, 600, 400, 0.5f), 1, false, 2);
   const float worst = max_difference(p.fast, p.ordered);
   std::printf("16-cube over six tiles: worst channel difference %.3g, %zu strokes skipped\n", worst,
               p.fast_hidden);
