@@ -7,6 +7,7 @@ ndrender_add_layer(geometry
     cross_polytope.cpp
     even_permutations.cpp
     explicit_mesh.cpp
+    mesh_arrays.cpp
     gaussian_ellipsoid_template.cpp
     hypercube.cpp
     mesh_file_limits.cpp

@@ -13,6 +13,7 @@ set(NDRENDER_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/ndrender)
 pybind11_add_module(ndrender_python MODULE NO_EXTRAS
   module.cpp
   python_errors.cpp
+  dict_scene.cpp
   numpy_arrays.cpp
   rotation_bindings.cpp
   gaussian_bindings.cpp

@@ -88,4 +88,12 @@ void translate(std::exception_ptr p) {
 
 void register_error_translator() { py::register_exception_translator(&translate); }
 
+std::string type_name(const pybind11::handle& value) {
+  return pybind11::str(pybind11::type::of(value).attr("__name__")).cast<std::string>();
+}
+
+std::string shown(const pybind11::handle& value) {
+  return printable(pybind11::repr(value).cast<std::string>(), 60);
+}
+
 }  // namespace ndr::python

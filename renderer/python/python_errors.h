@@ -15,6 +15,7 @@
 #include <ndrender/core/error.h>
 #include <pybind11/pybind11.h>
 
+#include <string>
 #include <utility>
 
 namespace ndr::python {
@@ -24,6 +25,11 @@ class SceneInputError : public InputError {
  public:
   explicit SceneInputError(const InputError& error) : InputError(error) {}
 };
+
+// A Python value's type name ("float"), and its repr made printable and cut at 60 characters,
+// for TypeErrors: "frame: 0.5 is a float".
+std::string type_name(const pybind11::handle& value);
+std::string shown(const pybind11::handle& value);
 
 // Registers the translator above with pybind11 (once, at import).
 void register_error_translator();

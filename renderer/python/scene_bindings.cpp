@@ -49,6 +49,7 @@
 #include <utility>
 #include <vector>
 
+#include "dict_scene.h"
 #include "numpy_arrays.h"
 #include "python_errors.h"
 
@@ -113,15 +114,6 @@ int checked_frame(long long frame, int frame_count, const char* what) {
                      frame_range_text(frame_count));
   }
   return static_cast<int>(frame);
-}
-
-// The type name of a Python value, for TypeErrors ("0.5 is a float").
-std::string type_name(const py::handle& value) {
-  return py::str(py::type::of(value).attr("__name__")).cast<std::string>();
-}
-
-std::string shown(const py::handle& value) {
-  return printable(py::repr(value).cast<std::string>(), 60);
 }
 
 // An int (a Python int or anything with __index__, as numpy's integers) or a TypeError naming
@@ -459,151 +451,25 @@ void export_gltf_file(const PythonScene& self, const fs::path& path, const py::o
   });
 }
 
-// A point set given as arrays in an object's shape: {"type": "points", "points": X, "data":
-// {"name": column, ...}}, X an (N, n) array of numbers and each column N numbers or N strings.
-struct DictPoints {
-  std::size_t object = 0;
-  std::shared_ptr<PointTable> table;
-};
-
-std::string dict_pointer(std::size_t object, const std::string& key) {
-  return "/objects/" + std::to_string(object) + "/shape/" + key;
-}
-
-[[noreturn]] void dict_error(std::size_t object, const std::string& key, const std::string& what) {
-  SourceLocation at;
-  at.file = "<dict>";
-  at.json_path = dict_pointer(object, key);
-  throw SceneInputError(InputError(at, what));
-}
-
-// X as dim × N doubles: one copy of the array (a C-ordered (N, n) array of float64 is an n × N
-// column-major matrix, so the copy is a memcpy).
-Eigen::MatrixXd point_matrix(const py::object& points, std::size_t object, py::object& digest) {
-  const py::module_ np = py::module_::import("numpy");
-  py::array array;
-  try {
-    array = np.attr("ascontiguousarray")(points, py::arg("dtype") = np.attr("float64"));
-  } catch (const py::error_already_set&) {
-    throw py::type_error("d: " + dict_pointer(object, "points") + ": " + shown(points) + " is a " +
-                         type_name(points) + "; expected an (N, n) array of numbers");
-  }
-  if (array.ndim() != 2 || array.shape(0) < 1) {
-    dict_error(object, "points",
-               "the points are an array of shape " +
-                   py::str(array.attr("shape")).cast<std::string>() +
-                   "; expected (N, n): one row a point, N ≥ 1");
-  }
-  digest.attr("update")(array.attr("data"));
-  Eigen::MatrixXd m(array.shape(1), array.shape(0));
-  std::memcpy(m.data(), array.data(), std::size_t(m.size()) * sizeof(double));
-  return m;
-}
-
-PointTableColumn data_column(const std::string& name, const py::handle& values, std::size_t object,
-                             py::object& digest) {
-  const py::module_ np = py::module_::import("numpy");
-  const py::array array = np.attr("asarray")(values);
-  const std::string key = "data/" + name;
-  if (array.ndim() != 1) {
-    dict_error(object, key,
-               "column \"" + printable(name, 40) + "\" is an array of shape " +
-                   py::str(array.attr("shape")).cast<std::string>() +
-                   "; expected one value a point, shape (N,)");
-  }
-  PointTableColumn c;
-  c.name = name;
-  const char kind = array.dtype().kind();
-  if (kind == 'b' || kind == 'i' || kind == 'u' || kind == 'f') {
-    const py::array_t<double, py::array::c_style | py::array::forcecast> numbers(array);
-    digest.attr("update")(numbers.attr("data"));
-    c.numbers.assign(numbers.data(), numbers.data() + numbers.size());
-  } else {
-    for (const py::handle v : array.attr("tolist")()) {
-      if (!py::isinstance<py::str>(v)) {
-        throw py::type_error("d: " + dict_pointer(object, key) + ": " + shown(v) + " is a " +
-                             type_name(v) + "; expected numbers or strings");
-      }
-      c.texts.push_back(v.cast<std::string>());
-      digest.attr("update")(py::bytes(c.texts.back() + '\0'));
-    }
-  }
-  return c;
-}
-
-// d with each point set's arrays taken out (into `out`), so json.dumps sees none of them.
-py::dict without_point_arrays(const py::dict& d, std::vector<DictPoints>& out, py::object& digest) {
-  py::dict copy = d.attr("copy")();  // copies: the caller's dicts stay as they are
-  if (!copy.contains("objects") || !py::isinstance<py::list>(copy["objects"])) return copy;
-  py::list objects;
-  std::size_t i = 0;
-  for (const py::handle o : copy["objects"].cast<py::list>()) {
-    py::object object = py::reinterpret_borrow<py::object>(o);
-    if (py::isinstance<py::dict>(o) && o.contains("shape") &&
-        py::isinstance<py::dict>(o["shape"]) && o["shape"].contains("points")) {
-      py::dict shape = o["shape"].attr("copy")();
-      auto table = std::make_shared<PointTable>();
-      table->points = point_matrix(shape["points"], i, digest);
-      if (shape.contains("data")) {
-        if (!py::isinstance<py::dict>(shape["data"])) {
-          throw py::type_error("d: " + dict_pointer(i, "data") + ": expected a dict of columns");
-        }
-        for (const auto& [name, values] : shape["data"].cast<py::dict>()) {
-          table->columns.push_back(data_column(py::str(name), values, i, digest));
-        }
-        PyDict_DelItemString(shape.ptr(), "data");
-      }
-      PyDict_DelItemString(shape.ptr(), "points");
-      py::dict object_copy = o.attr("copy")();
-      object_copy["shape"] = shape;
-      object = object_copy;
-      out.push_back({i, std::move(table)});
-    }
-    objects.append(object);
-    ++i;
-  }
-  copy["objects"] = objects;
-  return copy;
-}
-
 // A scene from a dict of the scene file's form. The dict goes through json.dumps (numpy arrays and
-// numbers become lists and numbers), except the point sets' arrays, which go to the builder as
-// they are; an error names the key path in the dict ("<dict>: /objects/0/style/edge_width: ..."),
-// not a place in that text.
+// numbers become lists and numbers), except the point sets' and meshes' arrays, which go to the
+// builder as they are; an error names the key path in the dict ("<dict>:
+// /objects/0/style/edge_width: ..."), not a place in that text.
 std::unique_ptr<PythonScene> scene_from_dict(const py::object& d, const fs::path& directory) {
   if (!py::isinstance<py::dict>(d)) {
     throw py::type_error("d: " + shown(d) + " is a " + type_name(d) +
                          "; expected a dict of the scene file's form");
   }
-  const py::cpp_function plain([](const py::object& o) -> py::object {
-    if (py::hasattr(o, "tolist")) return o.attr("tolist")();
-    throw py::type_error("d: " + shown(o) + " is a " + type_name(o) +
-                         ", which is not JSON; expected dicts, lists, strings, numbers, bools, "
-                         "None or numpy arrays");
-  });
-  std::vector<DictPoints> points;
-  py::object digest = py::module_::import("hashlib").attr("sha256")();
-  const py::dict rest = as_scene_error([&] { return without_point_arrays(d, points, digest); });
-  std::string text = py::module_::import("json")
-                         .attr("dumps")(rest, py::arg("indent") = 2, py::arg("allow_nan") = false,
-                                        py::arg("default") = plain)
-                         .cast<std::string>();
-  // The render manifest hashes this text (output/render_manifest.h): the arrays' digest is in it.
-  if (!points.empty()) {
-    text += "\n// the point sets' arrays: sha256 " + digest.attr("hexdigest")().cast<std::string>();
-  }
+  DictScene dict = as_scene_error([&] { return dict_scene(d.cast<py::dict>()); });
   py::gil_scoped_release release;
   try {
     return as_scene_error([&] {
-      SceneDescription description = parse_scene(text, "<dict>", directory.string());
-      for (const DictPoints& p : points) {
-        if (p.object < description.objects.size())
-          description.objects[p.object].shape.point_table = p.table;
-      }
+      SceneDescription description = parse_scene(dict.text, "<dict>", directory.string());
+      dict.attach_arrays(description);
       Scene scene = build_scene(description);
       if (!description.name) scene.name = "scene";
       return std::make_unique<PythonScene>(std::move(scene),
-                                           SceneText{std::move(text), directory.string()});
+                                           SceneText{std::move(dict.text), directory.string()});
     });
   } catch (const SceneInputError& e) {
     if (e.where().json_path.empty() || e.where().file != "<dict>") throw;

@@ -10,6 +10,7 @@
 // scenes/README.md.
 
 #include <ndrender/core/error.h>
+#include <ndrender/geometry/mesh_arrays.h>
 #include <ndrender/geometry/point_table.h>
 #include <ndrender/scene/motion_description.h>
 #include <ndrender/scene/shape_type.h>
@@ -121,6 +122,9 @@ struct ShapeDescription {
   // "points" given in memory in place of a file (Python's Scene.from_dict with numpy arrays). The
   // build takes its coordinates (no copy of a large array), so such a description builds once.
   std::shared_ptr<PointTable> point_table;
+  // "mesh" given in memory the same way: its arrays in place of "vertices", "edges", "faces"
+  // (each of those given as a list instead stays in the fields below).
+  std::shared_ptr<MeshArrays> mesh_arrays;
   std::optional<MatrixDescription> vertices;  // "mesh"
   std::optional<std::vector<EdgeDescription>> edges;
   SourceLocation edges_where;

@@ -173,7 +173,25 @@ PolygonList faces(const std::vector<FaceDescription>& list, Eigen::Index vertice
   return out;
 }
 
+// A mesh from arrays in memory (mesh_arrays.h); lists given beside them are read as lists.
+WireMesh array_mesh(const BuildState& state, const ShapeDescription& shape, MeshArrays& arrays) {
+  CheckedMeshArrays a = take_mesh_arrays(arrays, state.dim);
+  const Eigen::Index count = a.vertices.cols();
+  std::vector<Edge> e = a.edges       ? std::move(*a.edges)
+                        : shape.edges ? edges(*shape.edges, count)
+                                      : std::vector<Edge>{};
+  check_generated_size(state, {static_cast<double>(count), static_cast<double>(e.size())}, shape,
+                       "this mesh");
+  PolygonList f = a.faces       ? std::move(*a.faces)
+                  : shape.faces ? faces(*shape.faces, count)
+                                : PolygonList{};
+  WireMesh mesh = make_explicit_mesh(std::move(a.vertices), std::move(e));
+  mesh.faces = std::move(f);
+  return mesh;
+}
+
 WireMesh explicit_mesh(const BuildState& state, const ShapeDescription& shape) {
+  if (shape.mesh_arrays) return array_mesh(state, shape, *shape.mesh_arrays);
   if (!shape.vertices) missing(shape, "vertices", "[[x, y, …], …]");
   Eigen::MatrixXd v = vertex_matrix(*shape.vertices, state.dim);
   std::vector<Edge> e = shape.edges ? edges(*shape.edges, v.cols()) : std::vector<Edge>{};

@@ -174,3 +174,59 @@ def test_a_million_8d_points_cost_at_most_twice_their_bytes(tmp_path):
     seconds, ratio = map(float, r.stdout.split())
     print(f"from_dict of 1e6 x 8 points: {seconds:.3f} s, peak {ratio:.2f}x the array's bytes")
     assert ratio <= 2.0 and seconds <= 5.0, (seconds, ratio)
+
+
+@pytest.mark.parametrize("shape, pointer, text", [
+    ({"type": "mesh", "vertices": np.zeros((3, 3)), "edges": np.array([[0, 1]])},
+     "/objects/0/shape/vertices", "have 3 coordinates each; expected 4"),
+    ({"type": "mesh", "vertices": np.zeros((3, 4)), "edges": np.array([[0, 1], [1, 3]])},
+     "/objects/0/shape/edges/1/1", "vertex index 3 is out of range; expected 0 … 2"),
+    ({"type": "mesh", "vertices": np.zeros((3, 4)), "edges": np.array([[0, 1], [2, 2]])},
+     "/objects/0/shape/edges/1", "expected"),
+    ({"type": "mesh", "vertices": np.zeros((3, 4)), "edges": np.array([0, 1])},
+     "/objects/0/shape/edges", "expected (M, 2)"),
+    ({"type": "mesh", "vertices": np.zeros((4, 4)), "faces": np.array([[0, 1, 2], [0, 3, 3]])},
+     "/objects/0/shape/faces/1/2", "repeated in this face"),
+    ({"type": "mesh", "vertices": np.array([[0, 0, 0, np.inf]] * 2), "edges": np.array([[0, 1]])},
+     "/objects/0/shape/vertices/0/3", "expected a finite number"),
+])
+def test_bad_mesh_arrays_are_scene_errors_at_the_element(shape, pointer, text):
+    with pytest.raises(ndrender.SceneError) as info:
+        ndrender.Scene.from_dict(point_scene(shape))
+    assert info.value.pointer == pointer, str(info.value)
+    assert text in str(info.value) and str(info.value).startswith(f"<dict>: {pointer}: ")
+
+
+def test_mesh_indices_that_are_not_integers_are_a_type_error():
+    with pytest.raises(TypeError) as info:
+        ndrender.Scene.from_dict(point_scene({"type": "mesh", "vertices": np.zeros((2, 4)),
+                                              "edges": np.array([[0.0, 1.0]])}))
+    assert "/objects/0/shape/edges" in str(info.value) and "expected integers" in str(info.value)
+
+
+def test_a_million_vertex_mesh_goes_in_without_text():
+    # 1e6 vertices in 3-D and 1e6 - 1 edges (40 MB of arrays): from_dict takes the arrays as they
+    # are (no JSON text: that took 48 s and 1.7 GB), so about 0.25 s and one copy of each array:
+    # at most 2x their bytes and 5 s allowed on a shared machine (printed).
+    import subprocess
+    import sys
+    code = """if True:
+        import resource, time
+        import numpy as np
+        import ndrender
+        V = np.random.default_rng(3).standard_normal((1_000_000, 3))
+        E = np.stack([np.arange(999_999), np.arange(1, 1_000_000)], 1)
+        d = {"dim": 3, "image": {"width": 64, "height": 64},
+             "objects": [{"shape": {"type": "mesh", "vertices": V, "edges": E}}]}
+        before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+        start = time.perf_counter()
+        scene = ndrender.Scene.from_dict(d)
+        seconds = time.perf_counter() - start
+        after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+        print(seconds, (after - before) / (V.nbytes + E.nbytes))
+    """
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    seconds, ratio = map(float, r.stdout.split())
+    print(f"from_dict of a 1e6-vertex mesh: {seconds:.3f} s, peak {ratio:.2f}x the arrays' bytes")
+    assert seconds < 5 and ratio <= 2.0
