@@ -1,6 +1,7 @@
 #include <cairo.h>
 #include <ndrender/core/number_text.h>
 #include <ndrender/core/srgb.h>
+#include <ndrender/overlay/arrow_marks.h>
 #include <ndrender/overlay/cairo_deleters.h>
 #include <ndrender/overlay/overlay_layout.h>
 #include <ndrender/overlay/text_font.h>
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 namespace ndr {
 
@@ -68,22 +70,83 @@ class Layout {
         margin_(scene_.overlay.margin > 0 ? scene_.overlay.margin * k_ : 0.75 * s_),
         color_(overlay_text_color(scene_)) {}
 
-  std::vector<OverlayMark> marks() {
-    labels();
-    if (scene_.overlay.axes) axes(*scene_.overlay.axes);
-    if (scene_.overlay.legend) legend(*scene_.overlay.legend);
-    if (scene_.overlay.color_bar) color_bar(*scene_.overlay.color_bar);
-    if (scene_.overlay.title) {
-      const OverlayTitle& t = *scene_.overlay.title;
-      anchored_text(t.text, t.place, 1.3);
+  OverlayFrame frame() {
+    const Overlay& ov = scene_.overlay;
+    const bool placing = needs_placer();
+    if (placing) collect_obstacles();
+    std::vector<OverlayMark> axes_m, legend_m, bar_m, title_m, counter_m;
+    if (ov.axes) axes_m = group([&] { axes(*ov.axes); }, ov.axes->place.z);
+    if (ov.legend) legend_m = group([&] { legend(*ov.legend); }, ov.legend->place.z);
+    if (ov.color_bar) bar_m = group([&] { color_bar(*ov.color_bar); }, ov.color_bar->place.z);
+    if (ov.title) {
+      const OverlayTitle& t = *ov.title;
+      title_m = group([&] { anchored_text(t.text, t.place, 1.3); }, t.place.z);
     }
-    if (scene_.overlay.counter)
-      anchored_text(counter_text(*scene_.overlay.counter), scene_.overlay.counter->place, 1.0);
-    return std::move(marks_);
+    if (ov.counter)
+      counter_m = group(
+          [&] { anchored_text(counter_text(*ov.counter), ov.counter->place, 1.0); },
+          ov.counter->place.z);
+    if (placing)
+      for (const auto* g : {&axes_m, &legend_m, &bar_m, &title_m, &counter_m})
+        for (const OverlayMark& m : *g) placer_->add_box(box_of(m.box));
+    std::vector<OverlayMark> arrows_m = group([&] { arrows(); }, 0, false);
+    std::vector<OverlayMark> labels_m = group([&] { labels(); }, 0, false);
+    OverlayFrame out;
+    for (auto* g : {&arrows_m, &labels_m, &axes_m, &legend_m, &bar_m, &title_m, &counter_m})
+      out.marks.insert(out.marks.end(), std::make_move_iterator(g->begin()),
+                       std::make_move_iterator(g->end()));
+    std::stable_sort(out.marks.begin(), out.marks.end(),
+                     [](const OverlayMark& a, const OverlayMark& b) { return a.z < b.z; });
+    out.labels = std::move(label_boxes_);
+    return out;
   }
 
  private:
   using Extent = TextMeasure::Extent;
+
+  // The marks fn() makes, each given z (when `set_z`).
+  template <class Fn>
+  std::vector<OverlayMark> group(Fn&& fn, float z, bool set_z = true) {
+    std::vector<OverlayMark> saved = std::move(marks_);
+    marks_.clear();
+    fn();
+    std::vector<OverlayMark> out = std::move(marks_);
+    marks_ = std::move(saved);
+    if (set_z)
+      for (OverlayMark& m : out) m.z = z;
+    return out;
+  }
+  static LabelBox box_of(const PixelRect& r) { return {double(r.x0), double(r.y0), double(r.x1), double(r.y1)}; }
+
+  bool needs_placer() const {
+    if (scene_.overlay.legend && scene_.overlay.legend->best) return true;
+    for (const SceneObject& o : scene_.objects)
+      if (!o.labels.empty() || !o.arrows.empty()) return true;
+    return false;
+  }
+  // Every drawn vertex dot and edge of the frame, for the labels and the legend's "best".
+  void collect_obstacles() {
+    placer_.emplace(width(), height(), 1.5 * s_);
+    std::vector<double> scratch;
+    for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
+      const SceneObject& object = scene_.objects[o];
+      const auto vertices = list_.geometry.vertices(static_cast<int>(o));
+      for (std::size_t v = 0; v < vertices.size(); ++v) {
+        if (!vertices[v].visible) continue;
+        const double r = object.vertex_radii_px.empty() ? object.style.vertex_radius_px
+                                                        : object.vertex_radii_px[v];
+        if (r > 0) placer_->add_dot(vertices[v].point.x, vertices[v].point.y, r);
+      }
+      if (!(object.style.edge_width_px > 0)) continue;
+      const WireMesh& mesh = list_.geometry.mesh(static_cast<int>(o));
+      for (std::size_t e = 0; e < mesh.edges.size(); ++e) {
+        const auto seg = list_.geometry.edge(scene_, items_.chain(), items_.framing(),
+                                             static_cast<int>(o), e, scratch);
+        if (seg) placer_->add_stroke(seg->a.x, seg->a.y, seg->b.x, seg->b.y);
+      }
+    }
+  }
+
   int width() const { return scene_.image.width; }
   int height() const { return scene_.image.height; }
   double size_of(const OverlayPlacement& p, double relative) const {
@@ -160,23 +223,109 @@ class Layout {
     return out;
   }
 
+  // One label placed (label_placement.h), as its leader, halo and text, and its box recorded.
+  void place_label(LabelPlacer::Label l, const std::string& label_text, float z,
+                   OverlayLabelBox record, std::vector<OverlayMark>& halos,
+                   std::vector<OverlayMark>& texts) {
+    l.extent = to_text_extent(measure_.measure(label_text, l.size));
+    const LabelPlacement p = placer_->place(l);
+    if (p.leader) {
+      OverlayMark leader;
+      leader.kind = OverlayMark::kLines;
+      leader.color = color_;
+      leader.size = std::max(1.0, 0.06 * s_);
+      leader.segments.push_back({p.lx0, p.ly0, p.lx1, p.ly1});
+      leader.box = clipped_box(std::min(p.lx0, p.lx1) - 2, std::min(p.ly0, p.ly1) - 2,
+                               std::max(p.lx0, p.lx1) + 2, std::max(p.ly0, p.ly1) + 2, width(),
+                               height());
+      leader.z = z;
+      halos.push_back(std::move(leader));
+    }
+    const std::size_t first = marks_.size();
+    text(label_text, p.x, p.baseline, l.size, measure_.measure(label_text, l.size), color_, true);
+    for (std::size_t i = first; i < marks_.size(); ++i) {
+      OverlayMark& m = marks_[i];
+      m.z = z;
+      if (m.kind == OverlayMark::kTextHalo) {
+        add_trail_holes(m);
+        halos.push_back(std::move(m));
+      } else {
+        texts.push_back(std::move(m));
+      }
+    }
+    marks_.resize(first);
+    record.text = label_text;
+    record.box = p.box;
+    label_boxes_.push_back(std::move(record));
+  }
+
+  // The trail dots under a halo, which it leaves undrawn.
+  void add_trail_holes(OverlayMark& halo) const {
+    const PixelRect& b = halo.box;
+    for (const TrailDot& dot : list_.trail_dots) {
+      const double r = dot.profile ? dot.profile->reach() : 1.0;
+      const double x = dot.centre.x, y = dot.centre.y;
+      if (x + r < b.x0 || x - r > b.x1 || y + r < b.y0 || y - r > b.y1) continue;
+      halo.holes.push_back({x, y, r});
+    }
+  }
+
+  // Every label: leaders and halos first, then the texts (so no halo covers a label's text).
   void labels() {
     const double size = 0.85 * s_;
+    std::vector<OverlayMark> halos, texts;
     for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
       const SceneObject& object = scene_.objects[o];
-      if (object.labels.empty()) continue;
       const auto vertices = list_.geometry.vertices(static_cast<int>(o));
-      for (const VertexLabel& label : object.labels) {
+      for (std::size_t i = 0; i < object.labels.size(); ++i) {
+        const VertexLabel& label = object.labels[i];
         if (label.vertex >= vertices.size() || !vertices[label.vertex].visible) continue;
         const PixelPoint& p = vertices[label.vertex].point;
-        const double r = object.vertex_radii_px.empty() ? object.style.vertex_radius_px
-                                                        : object.vertex_radii_px[label.vertex];
-        const Extent e = measure_.measure(label.text, size);
-        const double gap = 0.2 * size + 0.7 * r;
-        text(label.text, p.x + gap, p.y - gap, size, e, color_, true);
+        LabelPlacer::Label l;
+        l.x = p.x;
+        l.y = p.y;
+        l.radius = object.vertex_radii_px.empty() ? object.style.vertex_radius_px
+                                                  : object.vertex_radii_px[label.vertex];
+        l.size = size;
+        l.fixed = label.fixed || scene_.overlay.fixed_labels;
+        l.side = label.fixed ? label.side : Anchor::kTopRight;
+        l.dx = label.dx * k_;
+        l.dy = label.dy * k_;
+        place_label(l, label.text, label.z,
+                    {OverlayLabelBox::kVertex, static_cast<int>(o), static_cast<int>(i), {}, {}},
+                    halos, texts);
+      }
+    }
+    for (const FrameArrow& a : arrows_) {
+      const ObjectArrow& arrow = scene_.objects[a.object].arrows[a.index];
+      if (arrow.label.empty()) continue;
+      LabelPlacer::Label l;
+      l.x = a.bx;
+      l.y = a.by;
+      l.radius = 0.5 * a.head_length;
+      l.size = size;
+      l.fixed = scene_.overlay.fixed_labels;
+      place_label(l, arrow.label, a.z, {OverlayLabelBox::kArrow, a.object, a.index, {}, {}},
+                  halos, texts);
+    }
+    for (auto* g : {&halos, &texts})
+      marks_.insert(marks_.end(), std::make_move_iterator(g->begin()),
+                    std::make_move_iterator(g->end()));
+  }
+
+  // The arrows' marks; their shafts and heads become obstacles for the labels.
+  void arrows() {
+    arrows_ = frame_arrows(list_, frame_, color_);
+    for (const FrameArrow& a : arrows_) {
+      append_arrow_marks(a, width(), height(), marks_);
+      if (placer_) {
+        placer_->add_stroke(a.ax, a.ay, a.bx, a.by);
+        placer_->add_dot(a.bx, a.by, 0.5 * a.head_length);
       }
     }
   }
+
+  static TextExtent to_text_extent(const Extent& e) { return {e.width, e.ascent, e.descent}; }
 
   void axes(const OverlayAxes& a) {
     const int n = scene_.dim;
@@ -218,44 +367,81 @@ class Layout {
     lines.box = clipped_box(cx - length - lines.size, cy - length - lines.size,
                             cx + length + lines.size, cy + length + lines.size, width(), height());
     marks_.push_back(std::move(lines));
+    std::vector<AxisLabel> axis_labels;
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d v = d[i] * (length / longest);
       const double len = v.norm();
       const Eigen::Vector2d u = len > 1e-9 ? Eigen::Vector2d(v / len) : Eigen::Vector2d(0, 1);
-      const Extent e = measure_.measure(a.names[i], size);
-      // The label's centre 0.75 size beyond the tip, along the axis.
-      const Eigen::Vector2d at = Eigen::Vector2d(cx, cy) + v + u * (0.75 * size);
-      text(a.names[i], at.x() - 0.5 * e.width, at.y() + 0.5 * e.height() - e.descent, size, e,
-           color_);
+      axis_labels.push_back({cx + v.x(), cy + v.y(), u.x(), u.y(), len, a.names[i]});
+    }
+    const auto placed = place_axis_labels(
+        axis_labels, size, width(), height(),
+        [&](const std::string& t, double sz) { return to_text_extent(measure_.measure(t, sz)); });
+    for (int i = 0; i < n; ++i) {
+      const LabelPlacement& p = placed[i];
+      text(a.names[i], p.x, p.baseline, p.size, measure_.measure(a.names[i], p.size), color_);
+      label_boxes_.push_back({OverlayLabelBox::kAxis, a.object, i, a.names[i], p.box});
     }
   }
 
+  // The legend: `columns` columns filled top to bottom, in the legend's order.
   void legend(const OverlayLegend& l) {
-    const std::vector<LegendEntry> entries = legend_entries(scene_);
+    const std::vector<LegendEntry> all = legend_entries(scene_);
+    std::vector<LegendEntry> entries;
+    for (const int i : l.order) entries.push_back(all[static_cast<std::size_t>(i)]);
+    if (entries.empty()) return;
     const double size = size_of(l.place, 0.9);
     const double row = 1.35 * size, swatch = 0.7 * size, gap = 0.45 * size;
-    double widest = 0;
+    const std::size_t columns = static_cast<std::size_t>(std::max(1, l.columns));
+    const std::size_t rows = (entries.size() + columns - 1) / columns;
     std::vector<Extent> extents;
-    for (const LegendEntry& e : entries) {
-      extents.push_back(measure_.measure(e.text, size));
-      widest = std::max(widest, extents.back().width);
-    }
-    const double w = swatch + gap + widest, h = row * static_cast<double>(entries.size());
-    const auto [x0, y0] = place(l.place, w, h);
+    std::vector<double> column_x(1, 0.0);
+    double widest = 0;
     for (std::size_t i = 0; i < entries.size(); ++i) {
-      const double top = y0 + row * static_cast<double>(i);
+      extents.push_back(measure_.measure(entries[i].text, size));
+      widest = std::max(widest, extents.back().width);
+      if ((i + 1) % rows == 0 || i + 1 == entries.size()) {
+        column_x.push_back(column_x.back() + swatch + gap + widest + 1.2 * size);
+        widest = 0;
+      }
+    }
+    const double w = column_x.back() - 1.2 * size, h = row * static_cast<double>(rows);
+    OverlayPlacement where = l.place;
+    if (l.best) where.anchor = best_corner(w, h, where);
+    const auto [x0, y0] = place(where, w, h);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const double left = x0 + column_x[i / rows];
+      const double top = y0 + row * static_cast<double>(i % rows);
       const Extent& e = extents[i];
       const double baseline = top + 0.5 * row + 0.5 * e.height() - e.descent;
       OverlayMark box;
       box.kind = OverlayMark::kRect;
       box.color = entries[i].color;
-      box.x = x0;
+      box.x = left;
       box.y = top + 0.5 * (row - swatch);
       box.w = box.h = swatch;
       box.box = clipped_box(box.x, box.y, box.x + swatch, box.y + swatch, width(), height());
       marks_.push_back(std::move(box));
-      text(entries[i].text, x0 + swatch + gap, baseline, size, e, color_);
+      text(entries[i].text, left + swatch + gap, baseline, size, e, color_);
     }
+  }
+
+  // "best": of the four corners, the first (top-right, top-left, bottom-right, bottom-left) whose
+  // w × h box covers the fewest dots and edges.
+  Anchor best_corner(double w, double h, OverlayPlacement p) {
+    Anchor best = Anchor::kTopRight;
+    double fewest = INFINITY;
+    for (const Anchor a :
+         {Anchor::kTopRight, Anchor::kTopLeft, Anchor::kBottomRight, Anchor::kBottomLeft}) {
+      p.anchor = a;
+      const auto [x, y] = place(p, w, h);
+      const double n = placer_->clutter({x, y, x + w, y + h});
+      if (n < fewest) {
+        fewest = n;
+        best = a;
+      }
+    }
+    return best;
   }
 
   void color_bar(const OverlayColorBar& b) {
@@ -305,6 +491,9 @@ class Layout {
   LinearRgb color_;
   TextMeasure measure_;
   std::vector<OverlayMark> marks_;
+  std::optional<LabelPlacer> placer_;
+  std::vector<FrameArrow> arrows_;
+  std::vector<OverlayLabelBox> label_boxes_;
 };
 
 }  // namespace
@@ -327,9 +516,13 @@ LinearRgb overlay_text_color(const Scene& scene) {
                                            : LinearRgb{0.88f, 0.88f, 0.92f};
 }
 
-std::vector<OverlayMark> overlay_marks(const DrawList& list, int frame) {
+OverlayFrame overlay_frame(const DrawList& list, int frame) {
   if (!list.items->scene().has_overlay()) return {};
-  return Layout(list, frame).marks();
+  return Layout(list, frame).frame();
+}
+
+std::vector<OverlayMark> overlay_marks(const DrawList& list, int frame) {
+  return overlay_frame(list, frame).marks;
 }
 
 void draw_overlay_mark(cairo_t* cr, const OverlayMark& m) {
@@ -341,12 +534,30 @@ void draw_overlay_mark(cairo_t* cr, const OverlayMark& m) {
       cairo_new_path(cr);
       break;
     case OverlayMark::kTextHalo:
+      if (!m.holes.empty()) {
+        // Clipped to the halo's box less the trail dots' discs (even-odd).
+        cairo_save(cr);
+        cairo_rectangle(cr, m.box.x0, m.box.y0, m.box.x1 - m.box.x0, m.box.y1 - m.box.y0);
+        for (const OverlayMark::Circle& c : m.holes) {
+          cairo_new_sub_path(cr);
+          cairo_arc(cr, c.x, c.y, c.r, 0, 2 * M_PI);
+        }
+        cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+        cairo_clip(cr);
+      }
       set_overlay_font(cr, m.size);
       cairo_move_to(cr, m.x, m.y);
       cairo_text_path(cr, m.text.c_str());
       cairo_set_line_width(cr, 0.3 * m.size);
       cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
       cairo_stroke(cr);
+      if (!m.holes.empty()) cairo_restore(cr);
+      break;
+    case OverlayMark::kPolygon:
+      for (std::size_t i = 0; i < m.points.size(); ++i)
+        (i ? cairo_line_to : cairo_move_to)(cr, m.points[i].x, m.points[i].y);
+      cairo_close_path(cr);
+      cairo_fill(cr);
       break;
     case OverlayMark::kLines:
       cairo_set_line_width(cr, m.size);

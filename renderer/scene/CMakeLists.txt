@@ -3,6 +3,7 @@ ndrender_add_layer(scene
   SOURCES
     color_map.cpp
     color_map_tables.cpp
+    css_colors.cpp
     faces_and_cells.cpp
     gaussian_builder.cpp
     motion_builder.cpp

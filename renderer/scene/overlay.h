@@ -34,6 +34,7 @@ struct OverlayPlacement {
   Anchor anchor = Anchor::kTopLeft;
   float dx = 0, dy = 0;  // px, added to the anchored position (x right, y down)
   float size = 0;        // font size px; 0: the overlay's
+  float z = 0;           // drawing order among the overlay's items: higher is drawn later
 };
 
 // One piece of the counter's format: literal text, or a value.
@@ -61,6 +62,11 @@ struct OverlayAxes {
 
 struct OverlayLegend {
   OverlayPlacement place{Anchor::kTopRight};
+  bool best = false;  // "position": "best": the corner that covers the fewest vertices and edges
+  int columns = 1;    // filled column by column
+  // Indices into legend_entries() (overlay_builder.h) in the order drawn: "order"'s entries
+  // first, then the others in their usual order.
+  std::vector<int> order;
 };
 
 struct OverlayColorBar {
@@ -81,14 +87,33 @@ struct Overlay {
   std::optional<OverlayAxes> axes;
   std::optional<OverlayLegend> legend;
   std::optional<OverlayColorBar> color_bar;
+  bool fixed_labels = false;  // "label_placement": "fixed": every label up and right of its dot
 
   bool has_items() const { return title || counter || axes || legend || color_bar; }
 };
 
-// A label that follows vertex `vertex` of its object.
+// A label that follows vertex `vertex` of its object: placed automatically
+// (overlay/label_placement.h), or, when it gives an anchor or an offset, on the `side` of its
+// dot that its anchor names, moved by (dx, dy) px.
 struct VertexLabel {
   std::uint32_t vertex = 0;
   std::string text;
+  bool fixed = false;
+  Anchor side = Anchor::kTopRight;
+  float dx = 0, dy = 0;
+  float z = 0;
+};
+
+// An arrow of an object: a vector from `from` to `to` (n-D, in the object's coordinates, posed
+// with it), drawn through the projection chain as a shaft and a head of a fixed pixel size
+// (overlay/arrow_marks.h), with an optional label at its tip.
+struct ObjectArrow {
+  std::vector<double> from, to;
+  bool color_given = false;
+  float r = 0, g = 0, b = 0;  // linear light; default: the overlay's text colour
+  float width = 1.5f;         // px
+  std::string label;
+  float z = 0;
 };
 
 }  // namespace ndr

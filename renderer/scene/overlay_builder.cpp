@@ -1,12 +1,16 @@
 #include <ndrender/core/json_reader.h>
+#include <ndrender/core/nearest_name.h>
 #include <ndrender/core/number_text.h>
 #include <ndrender/core/srgb.h>
 #include <ndrender/scene/color_map.h>
 #include <ndrender/scene/overlay_builder.h>
 #include <ndrender/scene/overlay_text.h>
 #include <ndrender/scene/scene_key_table.h>
+#include <ndrender/scene/scene_value_check.h>
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace ndr {
 
@@ -21,31 +25,35 @@ float in_range(const Located<double>& v, const SceneKey& key) {
   return static_cast<float>(v.value);
 }
 
-// The anchor's index in kAnchorNames, which are in the order of Anchor.
-Anchor anchor(const Located<std::string>& v) {
-  const SceneKey& key = scene_key::kAnchor;
+// The index of the name `v` among the key's names (kAnchorNames are in the order of Anchor).
+std::size_t key_name_index(const Located<std::string>& v, const SceneKey& key) {
   for (std::size_t i = 0; i < key.names.size(); ++i)
-    if (v.value == key.names[i]) return static_cast<Anchor>(i);
+    if (v.value == key.names[i]) return i;
   std::string names;
   for (std::size_t i = 0; i < key.names.size(); ++i)
     names += (i ? ", " : "") + std::string(key.names[i]);
   throw InputError(v.where, "unknown " + std::string(key.what) + " \"" + printable(v.value) +
                                 "\"; expected one of " + names);
 }
+Anchor anchor(const Located<std::string>& v, const SceneKey& key = scene_key::kAnchor) {
+  return static_cast<Anchor>(key_name_index(v, key));
+}
+
+// [dx, dy] of an offset key.
+std::pair<float, float> offset_pair(const NumberList& offset, const SceneKey& key) {
+  if (offset.values.size() != 2)
+    throw InputError(offset.where, JsonDocument::value_name(offset.where) + " has " +
+                                       std::to_string(offset.values.size()) +
+                                       " numbers; expected " + std::string(key.type_expected));
+  return {in_range(offset.values[0], key), in_range(offset.values[1], key)};
+}
 
 OverlayPlacement placement(const OverlayItemDescription& d, Anchor fallback) {
   OverlayPlacement p{fallback};
   if (d.anchor) p.anchor = anchor(*d.anchor);
-  if (d.offset) {
-    if (d.offset->values.size() != 2)
-      throw InputError(d.offset->where, JsonDocument::value_name(d.offset->where) + " has " +
-                                            std::to_string(d.offset->values.size()) +
-                                            " numbers; expected " +
-                                            std::string(scene_key::kOffset.type_expected));
-    p.dx = in_range(d.offset->values[0], scene_key::kOffset);
-    p.dy = in_range(d.offset->values[1], scene_key::kOffset);
-  }
+  if (d.offset) std::tie(p.dx, p.dy) = offset_pair(*d.offset, scene_key::kOffset);
   if (d.size) p.size = in_range(*d.size, scene_key::kItemSize);
+  if (d.z) p.z = in_range(*d.z, scene_key::kItemZ);
   return p;
 }
 
@@ -153,8 +161,65 @@ void vertex_labels(const SceneDescription& d, Scene& scene) {
                                              " is out of range; expected 0 … " +
                                              std::to_string(vertices - 1) + " (the shape has " +
                                              std::to_string(vertices) + " vertices)");
-      object.labels.push_back(
-          {static_cast<std::uint32_t>(l.vertex.value), text(l.text, kMaxLabelChars, "the label")});
+      VertexLabel label{static_cast<std::uint32_t>(l.vertex.value),
+                        text(l.text, kMaxLabelChars, "the label")};
+      label.fixed = l.anchor || l.offset;
+      if (l.anchor) label.side = anchor(*l.anchor);
+      if (l.offset) {
+        const auto [dx, dy] = offset_pair(*l.offset, scene_key::kLabelOffset);
+        label.dx = dx;
+        label.dy = dy;
+      }
+      if (l.z) label.z = in_range(*l.z, scene_key::kLabelZ);
+      object.labels.push_back(std::move(label));
+    }
+  }
+}
+
+// An arrow's point: dim coordinates, finite.
+std::vector<double> arrow_point(const NumberList& list, int dim) {
+  if (list.values.size() != static_cast<std::size_t>(dim))
+    throw InputError(list.where, JsonDocument::value_name(list.where) + " has " +
+                                     std::to_string(list.values.size()) + " coordinates; expected " +
+                                     std::to_string(dim) + ", one per dimension (dim)");
+  std::vector<double> out;
+  for (const Located<double>& x : list.values) {
+    if (!std::isfinite(x.value) || std::abs(x.value) > scene_key::kMaxLength)
+      throw InputError(x.where, JsonDocument::value_name(x.where) + " is " +
+                                    number_text(x.value, 10) + "; expected a coordinate within ±1e12");
+    out.push_back(x.value);
+  }
+  return out;
+}
+
+// Each object's "arrows": "from" (default the origin) and "to" or "vector" (one of them).
+void object_arrows(const SceneDescription& d, Scene& scene) {
+  for (std::size_t o = 0; o < d.objects.size(); ++o) {
+    for (const ArrowDescription& a : d.objects[o].arrows) {
+      ObjectArrow arrow;
+      arrow.from = a.from ? arrow_point(*a.from, scene.dim)
+                          : std::vector<double>(static_cast<std::size_t>(scene.dim), 0.0);
+      if (a.to.has_value() == a.vector.has_value())
+        throw InputError(a.where, std::string(a.to ? "this arrow has both \"to\" and \"vector\""
+                                                   : "this arrow has no \"to\" or \"vector\"") +
+                                      "; expected one of them: its tip, or the tip minus \"from\"");
+      if (a.to) {
+        arrow.to = arrow_point(*a.to, scene.dim);
+      } else {
+        arrow.to = arrow_point(*a.vector, scene.dim);
+        for (std::size_t i = 0; i < arrow.to.size(); ++i) arrow.to[i] += arrow.from[i];
+      }
+      if (a.color) {
+        const LinearRgb c = checked_color(*a.color);
+        arrow.color_given = true;
+        arrow.r = c.r;
+        arrow.g = c.g;
+        arrow.b = c.b;
+      }
+      if (a.width) arrow.width = in_range(*a.width, scene_key::kArrowWidth);
+      if (a.label) arrow.label = text(*a.label, kMaxLabelChars, "the arrow's label");
+      if (a.z) arrow.z = in_range(*a.z, scene_key::kArrowZ);
+      scene.objects[o].arrows.push_back(std::move(arrow));
     }
   }
 }
@@ -199,6 +264,50 @@ void check_legend_entries(const SceneDescription& d, const Scene& scene) {
   }
 }
 
+// The legend: its place ("position" an anchor, or "best"), columns and order.
+OverlayLegend overlay_legend(const OverlayItemDescription& l, const Scene& scene) {
+  OverlayLegend legend{placement(l, Anchor::kTopRight)};
+  if (l.position) {
+    if (l.anchor)
+      throw InputError(l.position->where,
+                       "the legend has both \"anchor\" and \"position\"; expected one of them");
+    const std::size_t index = key_name_index(*l.position, scene_key::kLegendPosition);
+    legend.best = index == 9;  // "best", after the nine anchors
+    if (!legend.best) legend.place.anchor = static_cast<Anchor>(index);
+  }
+  if (l.columns) {
+    if (!scene_key::kLegendColumns.admits(static_cast<double>(l.columns->value)))
+      throw InputError(l.columns->where, JsonDocument::value_name(l.columns->where) + " is " +
+                                             std::to_string(l.columns->value) + "; expected " +
+                                             std::string(scene_key::kLegendColumns.range_expected));
+    legend.columns = static_cast<int>(l.columns->value);
+  }
+  const std::vector<LegendEntry> entries = legend_entries(scene);
+  std::vector<bool> listed(entries.size(), false);
+  if (l.order) {
+    std::vector<std::string> names;
+    for (const LegendEntry& e : entries) names.push_back(e.text);
+    for (const Located<std::string>& name : *l.order) {
+      const auto it = std::find(names.begin(), names.end(), name.value);
+      if (it == names.end()) {
+        const auto near = nearest_name(name.value, names);
+        throw InputError(name.where, "\"" + printable(name.value) + "\" is not a legend entry" +
+                                         (near ? " (did you mean \"" + printable(*near) + "\"?)" : "") +
+                                         "; expected one of " + join_names(names, ", "));
+      }
+      const std::size_t i = static_cast<std::size_t>(it - names.begin());
+      if (listed[i])
+        throw InputError(name.where, "\"" + printable(name.value) +
+                                         "\" is listed twice; expected each entry once");
+      listed[i] = true;
+      legend.order.push_back(static_cast<int>(i));
+    }
+  }
+  for (std::size_t i = 0; i < entries.size(); ++i)
+    if (!listed[i]) legend.order.push_back(static_cast<int>(i));
+  return legend;
+}
+
 OverlayColorBar overlay_color_bar(const OverlayItemDescription& c, const Scene& scene) {
   OverlayColorBar bar;
   bar.place = placement(c, Anchor::kRight);
@@ -229,11 +338,14 @@ OverlayColorBar overlay_color_bar(const OverlayItemDescription& c, const Scene& 
 
 void build_overlay(const SceneDescription& d, Scene& scene) {
   vertex_labels(d, scene);
+  object_arrows(d, scene);
   if (!d.overlay) return;
   const OverlayDescription& od = *d.overlay;
   Overlay& ov = scene.overlay;
   if (od.font_size) ov.font_size = in_range(*od.font_size, scene_key::kFontSize);
   if (od.margin) ov.margin = in_range(*od.margin, scene_key::kOverlayMargin);
+  if (od.label_placement)
+    ov.fixed_labels = key_name_index(*od.label_placement, scene_key::kLabelPlacement) == 1;
   if (od.color) {
     for (const double x : {od.color->value.r, od.color->value.g, od.color->value.b})
       if (!(x >= 0 && x <= 1))
@@ -259,7 +371,7 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
   }
   if (od.axes && od.axes->on) ov.axes = overlay_axes(*od.axes, scene);
   if (od.legend && od.legend->on) {
-    ov.legend = OverlayLegend{placement(*od.legend, Anchor::kTopRight)};
+    ov.legend = overlay_legend(*od.legend, scene);
     check_legend_entries(d, scene);
   }
   if (od.color_bar && od.color_bar->on) ov.color_bar = overlay_color_bar(*od.color_bar, scene);

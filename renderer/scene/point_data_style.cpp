@@ -61,11 +61,42 @@ double position_in(double v, double lo, double hi) {
   return std::clamp(t, 0.0, 1.0);
 }
 
+// The rank of each category (in order of first appearance) in the order of "classes": the listed
+// ones first, as listed, then the others as they first appear. A listed name that is not a
+// category, or one listed twice, is an error at it.
+std::vector<std::uint32_t> category_ranks(const ShapeDescription& shape,
+                                          const std::vector<std::string>& categories,
+                                          const std::string& column) {
+  std::vector<std::uint32_t> rank(categories.size(), 0);
+  std::vector<bool> placed(categories.size(), false);
+  std::uint32_t next = 0;
+  if (shape.classes) {
+    for (const Located<std::string>& name : *shape.classes) {
+      const auto it = std::find(categories.begin(), categories.end(), name.value);
+      if (it == categories.end()) {
+        const auto near = nearest_name(name.value, categories);
+        throw InputError(name.where, "\"" + printable(name.value) + "\" is not a category of column " +
+                                         column + (near ? " (did you mean \"" + printable(*near) + "\"?)" : "") +
+                                         "; expected one of " + join_names(categories));
+      }
+      const std::size_t c = static_cast<std::size_t>(it - categories.begin());
+      if (placed[c])
+        throw InputError(name.where, "\"" + printable(name.value) +
+                                         "\" is listed twice; expected each category once");
+      placed[c] = true;
+      rank[c] = next++;
+    }
+  }
+  for (std::size_t c = 0; c < categories.size(); ++c)
+    if (!placed[c]) rank[c] = next++;
+  return rank;
+}
+
 }  // namespace
 
 bool uses_point_columns(const ShapeDescription& shape) {
   return shape.columns || shape.color_by || shape.color_map || shape.color_range || shape.clip ||
-         shape.size_by || shape.size_range;
+         shape.size_by || shape.size_range || shape.classes;
 }
 
 PointColumnsRequest point_columns_request(const ShapeDescription& shape, int dim) {
@@ -84,6 +115,11 @@ PointColumnsRequest point_columns_request(const ShapeDescription& shape, int dim
                                         " needs a column to colour by; expected \"color_by\": "
                                         "a column name as well");
     }
+  }
+  if (shape.classes && !shape.color_by) {
+    throw InputError(shape.classes_where, JsonDocument::value_name(shape.classes_where) +
+                                              " needs a column to colour by; expected \"color_by\": "
+                                              "a column name as well");
   }
   if ((shape.color_range || shape.clip) && !shape.color_by) {
     const SourceLocation where = shape.color_range ? shape.color_range->where : shape.clip->where;
@@ -127,13 +163,21 @@ void apply_point_data_style(const ShapeDescription& shape, const PointColumns& c
                              " categories; expected at most " + std::to_string(palette.size()) +
                              ", the colours of the Okabe–Ito palette");
       }
+      const std::vector<std::uint32_t> rank = category_ranks(shape, columns.categories, column);
       object.vertex_colors.reserve(rows);
-      for (std::uint32_t c : columns.color_category) object.vertex_colors.push_back(palette[c]);
+      for (std::uint32_t c : columns.color_category)
+        object.vertex_colors.push_back(palette[rank[c]]);
       object.color_key.column = shape.color_by->value;
-      object.color_key.categories = columns.categories;
+      object.color_key.categories.resize(columns.categories.size());
+      for (std::size_t c = 0; c < rank.size(); ++c)
+        object.color_key.categories[rank[c]] = columns.categories[c];
       object.color_key.category_colors.assign(palette.begin(),
                                               palette.begin() + columns.categories.size());
     } else {
+      if (shape.classes)
+        throw InputError(shape.classes_where,
+                         JsonDocument::value_name(shape.classes_where) + " orders categories, but column " +
+                             column + " holds numbers; expected no classes, or \"color_map\": \"okabe-ito\"");
       const ColorMapKind map = kind.value_or(ColorMapKind::kViridis);
       const auto [lo, hi] = shape.color_range ? range_of(*shape.color_range, false)
                                               : data_range(columns.color_values);

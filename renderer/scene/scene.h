@@ -171,6 +171,7 @@ struct SceneObject {
   static constexpr float kVertexRadiusStep = 0.25f;  // so that few coverage tables serve them
   ColorKey color_key;
   std::vector<VertexLabel> labels;   // text that follows vertices (overlay.h)
+  std::vector<ObjectArrow> arrows;   // vectors drawn with the overlay (overlay.h)
   std::optional<ObjectSlice> slice;  // draw the section by a moving hyperplane instead
 
   // Whether the rasteriser draws the vertices as dots, and the faces.
@@ -246,7 +247,7 @@ struct Scene {
   bool has_overlay() const {
     if (overlay.has_items()) return true;
     for (const SceneObject& o : objects)
-      if (!o.labels.empty()) return true;
+      if (!o.labels.empty() || !o.arrows.empty()) return true;
     return false;
   }
 };

@@ -140,6 +140,9 @@ struct ShapeDescription {
   // "points": coordinates, colours and sizes from named columns (point_columns_reader.h)
   std::optional<std::vector<Located<std::string>>> columns;
   Field<std::string> color_by, color_map, size_by;
+  // "classes": the categories of color_by in the order they take colours and legend rows
+  std::optional<std::vector<Located<std::string>>> classes;
+  SourceLocation classes_where;
   std::optional<NumberList> color_range, size_range;
   Field<bool> clip;
 };
@@ -168,11 +171,23 @@ struct TrailDescription {
   Field<long long> every, length;
 };
 
-// A vertex label {"vertex": i, "text": "…"}.
+// A vertex label {"vertex": i, "text": "…", "anchor": …, "offset": [dx, dy], "z": …}.
 struct LabelDescription {
   SourceLocation where;
   Located<long long> vertex;
   Located<std::string> text;
+  Field<std::string> anchor;
+  std::optional<NumberList> offset;
+  Field<double> z;
+};
+
+// An arrow {"from": […], "to": […] or "vector": […], "color", "width", "label", "z"}.
+struct ArrowDescription {
+  SourceLocation where;
+  std::optional<NumberList> from, to, vector;
+  Field<SrgbColor> color;
+  Field<double> width, z;
+  Field<std::string> label;
 };
 
 // One item of the overlay: true/false, a string (the title's text), or an object with its keys.
@@ -182,15 +197,21 @@ struct OverlayItemDescription {
   bool on = true;
   Field<std::string> text, format, anchor, object, label;
   std::optional<NumberList> offset;
-  Field<double> size, length;
+  Field<double> size, length, z;
   std::optional<std::vector<Located<std::string>>> names;
   SourceLocation names_where;
+  // The legend: "order" (entry names), "position" (an anchor or "best"), "columns".
+  std::optional<std::vector<Located<std::string>>> order;
+  SourceLocation order_where;
+  Field<std::string> position;
+  Field<long long> columns;
 };
 
 struct OverlayDescription {
   SourceLocation where;
   Field<double> font_size, margin;
   Field<SrgbColor> color;
+  Field<std::string> label_placement;
   std::optional<OverlayItemDescription> title, counter, axes, legend, color_bar;
 };
 
@@ -218,6 +239,7 @@ struct ObjectDescription {
   SourceLocation where;
   std::vector<LabelDescription> labels;
   SourceLocation labels_where;
+  std::vector<ArrowDescription> arrows;
   Field<std::string> name;
   ShapeDescription shape;
   std::optional<StyleDescription> style;

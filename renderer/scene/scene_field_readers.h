@@ -4,6 +4,7 @@
 // instead of stopping, so that `check` reports every error at once. Internal to the parser.
 
 #include <ndrender/core/json_reader.h>
+#include <ndrender/scene/css_colors.h>
 #include <ndrender/scene/scene_description.h>
 #include <ndrender/scene/scene_key_table.h>
 
@@ -105,16 +106,23 @@ inline int hex_digit(char c) {
 
 inline Located<SrgbColor> color(const JsonValue& v) {
   static const std::string expected =
-      "a colour \"#rrggbb\" or [r, g, b] with sRGB components 0 … 1";
+      "a colour \"#rrggbb\" or [r, g, b] with sRGB components 0 … 1, or a CSS colour name";
   if (v.is_string()) {
     const std::string& s = v.string();
-    bool ok = s.size() == 7 && s[0] == '#';
+    const auto byte = [](std::uint32_t rgb, int k) { return ((rgb >> (16 - 8 * k)) & 255) / 255.0; };
+    if (s.empty() || s[0] != '#') {
+      const auto named = css_named_color(s);
+      if (!named)
+        v.fail(v.name() + " is \"" + printable(s) + "\", not a colour" + css_color_hint(s) +
+               "; expected " + expected);
+      return {{byte(*named, 0), byte(*named, 1), byte(*named, 2)}, v.where()};
+    }
+    bool ok = s.size() == 7;
     for (std::size_t i = 1; ok && i < 7; ++i) ok = hex_digit(s[i]) >= 0;
     if (!ok) v.fail(v.name() + " is \"" + printable(s) + "\", not a colour; expected " + expected);
-    const auto byte = [&](int k) {
-      return (hex_digit(s[1 + 2 * k]) * 16 + hex_digit(s[2 + 2 * k])) / 255.0;
-    };
-    return {{byte(0), byte(1), byte(2)}, v.where()};
+    std::uint32_t rgb = 0;
+    for (std::size_t i = 1; i < 7; ++i) rgb = rgb * 16 + static_cast<std::uint32_t>(hex_digit(s[i]));
+    return {{byte(rgb, 0), byte(rgb, 1), byte(rgb, 2)}, v.where()};
   }
   if (!v.is_array()) v.wrong_type(expected);
   if (v.size() != 3)

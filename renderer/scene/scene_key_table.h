@@ -418,6 +418,69 @@ inline constexpr SceneKey kColorBarLength =
         .with_high(at_most(kMaxOverlayPixels))
         .with_phrases("the colour bar's length in pixels", "a length 1 … 100000 pixels");
 
+// ---- overlay: label placement, drawing order, legend layout, labels and arrows ----------------
+inline constexpr std::string_view kLabelPlacementNames[] = {"auto", "fixed"};
+inline constexpr SceneKey kLabelPlacement =
+    SceneKey("overlay", "label_placement", SceneKeyType::kName)
+        .with_default(0)
+        .with_names(kLabelPlacementNames, "label placement")
+        .with_phrases("\"auto\" or \"fixed\"",
+                      "\"auto\" (each label beside its dot where it overlaps nothing) or "
+                      "\"fixed\" (up and right of its dot)");
+inline constexpr double kMaxZ = 1000;
+inline constexpr SceneKey kItemZ =
+    SceneKey("overlay item", "z", SceneKeyType::kNumber)
+        .with_low(at_least(-kMaxZ))
+        .with_high(at_most(kMaxZ))
+        .with_default(0)
+        .with_phrases("a drawing order, a number −1000 … 1000", "a number −1000 … 1000");
+inline constexpr std::string_view kLegendPositionNames[] = {
+    "top-left", "top",         "top-right", "left",         "center",
+    "right",    "bottom-left", "bottom",    "bottom-right", "best"};
+inline constexpr SceneKey kLegendPosition =
+    SceneKey("overlay legend", "position", SceneKeyType::kName)
+        .with_names(kLegendPositionNames, "legend position")
+        .with_phrases(
+            "an anchor: top-left, top, top-right, left, center, right, bottom-left, bottom or "
+            "bottom-right, or best");
+inline constexpr SceneKey kLegendColumns =
+    SceneKey("overlay legend", "columns", SceneKeyType::kInteger)
+        .with_low(at_least(1))
+        .with_high(at_most(64))
+        .with_default(1)
+        .with_phrases("the number of columns, an integer 1 … 64", "an integer 1 … 64");
+inline constexpr SceneKey kLabelAnchor =
+    SceneKey("label", "anchor", SceneKeyType::kName)
+        .with_names(kAnchorNames, "anchor")
+        .with_phrases(
+            "an anchor: top-left, top, top-right, left, center, right, bottom-left, "
+            "bottom or bottom-right");
+inline constexpr SceneKey kLabelOffset =
+    SceneKey("label", "offset", SceneKeyType::kNumber)
+        .with_low(at_least(-kMaxOverlayPixels))
+        .with_high(at_most(kMaxOverlayPixels))
+        .as_list(2)
+        .with_pair_default(0, 0)
+        .with_phrases("an offset [dx, dy] in pixels", "an offset within ±100000 pixels");
+inline constexpr SceneKey kLabelZ =
+    SceneKey("label", "z", SceneKeyType::kNumber)
+        .with_low(at_least(-kMaxZ))
+        .with_high(at_most(kMaxZ))
+        .with_default(0)
+        .with_phrases("a drawing order, a number −1000 … 1000", "a number −1000 … 1000");
+inline constexpr SceneKey kArrowWidth =
+    SceneKey("arrow", "width", SceneKeyType::kNumber)
+        .with_low(above(0))
+        .with_high(at_most(64))
+        .with_default(1.5)
+        .with_phrases("an arrow's width in pixels", "a width > 0 and ≤ 64 pixels");
+inline constexpr SceneKey kArrowZ =
+    SceneKey("arrow", "z", SceneKeyType::kNumber)
+        .with_low(at_least(-kMaxZ))
+        .with_high(at_most(kMaxZ))
+        .with_default(0)
+        .with_phrases("a drawing order, a number −1000 … 1000", "a number −1000 … 1000");
+
 // ---- style: hidden lines, culling, dashes and lit faces ----------------------------------------
 inline constexpr std::string_view kHiddenNames[] = {"show", "dashed", "hide"};
 inline constexpr SceneKey kHidden =

@@ -15,7 +15,8 @@ std::map<std::string, std::vector<std::string>> scene_keys() {
     "objects": [
       {"shape": {"type": "hypercube"}, "style": {}, "trails": [{"vertices": [0]}],
        "keys": [{"frame": 0}], "tour": {"type": "planned", "targets": [{}]},
-       "labels": [{"vertex": 0, "text": ""}], "slice": {"keys": [{"frame": 0}]}},
+       "labels": [{"vertex": 0, "text": ""}], "arrows": [{}],
+       "slice": {"keys": [{"frame": 0}]}},
       {"shape": {"type": "simplex"}}, {"shape": {"type": "cross-polytope"}},
       {"shape": {"type": "24-cell"}}, {"shape": {"type": "120-cell"}},
       {"shape": {"type": "600-cell"}}, {"shape": {"type": "off"}}, {"shape": {"type": "mesh"}},

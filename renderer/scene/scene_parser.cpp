@@ -212,6 +212,20 @@ void gaussian_shape(const JsonValue& v, ShapeDescription& s) {
   read(v, scene_key::kSegments, s.segments);
 }
 
+// A list of strings, each located ("order", "classes").
+void string_list(const JsonValue& v, const char* key, const char* expected,
+                 std::optional<std::vector<Located<std::string>>>& out, SourceLocation& where) {
+  const auto x = v.member(key);
+  if (!x) return;
+  where = x->where();
+  attempt(*x, [&] {
+    x->as_array(expected);
+    const auto name = string_value("a name, a string");
+    out.emplace();
+    each(*x, [&](const JsonValue& e) { out->push_back(name(e)); });
+  });
+}
+
 // The keys of a point file with named columns.
 void point_columns(const JsonValue& v, ShapeDescription& s) {
   if (const auto x = v.member("columns")) {
@@ -223,6 +237,8 @@ void point_columns(const JsonValue& v, ShapeDescription& s) {
     });
   }
   read(v, "color_by", s.color_by, string_value("a column name, a string"));
+  string_list(v, "classes", "a list of the color_by column's categories [\"name\", …]",
+              s.classes, s.classes_where);
   read(v, "color_map", s.color_map,
        string_value("a colour map name: okabe-ito, viridis, magma or cividis"));
   read(v, "color_range", s.color_range, numbers("a range [low, high] of color_by's values"));
@@ -454,14 +470,34 @@ LabelDescription label(const JsonValue& v) {
                 l.vertex, integer("a vertex index, an integer ≥ 0"));
   read_required(v, "text", "this label has no \"text\"; expected \"text\": the label's text",
                 l.text, string_value("the label's text, a string"));
+  read(v, scene_key::kLabelAnchor, l.anchor);
+  read(v, scene_key::kLabelOffset, l.offset);
+  read(v, scene_key::kLabelZ, l.z);
   return l;
 }
+
+ArrowDescription arrow(const JsonValue& v) {
+  v.as_object("arrow", "an arrow {\"from\": […], \"to\": […]}");
+  ArrowDescription a;
+  a.where = v.where();
+  const auto point = numbers("a point [x₀, x₁, …], one coordinate per dimension");
+  read(v, "from", a.from, point);
+  read(v, "to", a.to, point);
+  read(v, "vector", a.vector, point);
+  read(v, "color", a.color, color);
+  read(v, scene_key::kArrowWidth, a.width);
+  read(v, "label", a.label, string_value("the arrow's label, a string"));
+  read(v, scene_key::kArrowZ, a.z);
+  return a;
+}
+
 
 // The keys every item has: where it sits and its font size.
 void placement(const JsonValue& v, OverlayItemDescription& item) {
   read(v, scene_key::kAnchor, item.anchor);
   read(v, scene_key::kOffset, item.offset);
   read(v, scene_key::kItemSize, item.size);
+  read(v, scene_key::kItemZ, item.z);
 }
 
 enum class ItemKind { kTitle, kCounter, kAxes, kLegend, kColorBar };
@@ -507,6 +543,10 @@ OverlayItemDescription overlay_item(const JsonValue& v, ItemKind kind) {
       }
       break;
     case ItemKind::kLegend:
+      string_list(v, "order", "a list of legend entries [\"name\", …]", item.order,
+                  item.order_where);
+      read(v, scene_key::kLegendPosition, item.position);
+      read(v, scene_key::kLegendColumns, item.columns);
       break;
     case ItemKind::kColorBar:
       read(v, scene_key::kColorBarLength, item.length);
@@ -524,6 +564,7 @@ OverlayDescription overlay(const JsonValue& v) {
   read(v, scene_key::kFontSize, o.font_size);
   read(v, scene_key::kOverlayMargin, o.margin);
   read(v, "color", o.color, color);
+  read(v, scene_key::kLabelPlacement, o.label_placement);
   const auto item = [&](const char* key, std::optional<OverlayItemDescription>& out,
                         ItemKind kind) {
     read(v, key, out, [kind](const JsonValue& x) { return overlay_item(x, kind); });
@@ -562,6 +603,12 @@ ObjectDescription object(const JsonValue& v) {
     attempt(*x, [&] {
       x->as_array("a list of labels [{\"vertex\": i, \"text\": \"…\"}, …]");
       each(*x, [&](const JsonValue& e) { o.labels.push_back(label(e)); });
+    });
+  }
+  if (const auto x = v.member("arrows")) {
+    attempt(*x, [&] {
+      x->as_array("a list of arrows [{\"from\": […], \"to\": […]}, …]");
+      each(*x, [&](const JsonValue& e) { o.arrows.push_back(arrow(e)); });
     });
   }
   return o;

@@ -133,7 +133,8 @@ TEST(Overlay, CounterFollowsTheFrame) {
 }
 
 TEST(Overlay, LabelsFollowTheirVertex) {
-  const Scene s = scene_from(R"("overlay": {"font_size": 12},)",
+  // Fixed placement: up and right of the dot (automatic placement is label_placement_test.cpp's).
+  const Scene s = scene_from(R"("overlay": {"font_size": 12, "label_placement": "fixed"},)",
                              R"(, "labels": [{"vertex": 5, "text": "V5"}])");
   const FrameRenderer renderer(s);
   for (const int frame : {0}) {

@@ -158,7 +158,7 @@ TEST(OffColorsScene, ErrorsPointAtTheKey) {
   EXPECT_EQ(off_scene_error_of(scene(off + R"("per_vertex_colors": {"1": "#12345"})")),
             "test.json:1:106: /objects/0/shape/per_vertex_colors/1: \"1\" is \"#12345\", not a "
             "colour; expected a colour \"#rrggbb\" or "
-            "[r, g, b] with sRGB components 0 … 1");
+            "[r, g, b] with sRGB components 0 … 1, or a CSS colour name");
   EXPECT_EQ(off_scene_error_of(scene(off + R"("per_vertex_colors": {"1": [0, 2, 0]})")),
             "test.json:1:106: /objects/0/shape/per_vertex_colors/1: \"per_vertex_colors\"[1] has "
             "the component 2; expected sRGB components 0 … 1, or "

@@ -64,6 +64,7 @@ TEST_F(SceneSchema, ListsExactlyTheParsersKeys) {
     EXPECT_EQ(property_names(shape_variant(type)), as_set(keys.at("shape " + type))) << type;
   EXPECT_EQ(property_names(schema_.at("properties").at("overlay")), as_set(keys.at("overlay")));
   EXPECT_EQ(property_names(def("label")), as_set(keys.at("label")));
+  EXPECT_EQ(property_names(def("arrow")), as_set(keys.at("arrow")));
   // Each item's object form (the last of its oneOf).
   for (const auto& [name, section] :
        std::vector<std::pair<const char*, const char*>>{{"overlayTitle", "overlay title"},
