@@ -1,1 +1,1 @@
-ndrender_add_gtest(overlay_tests overlay_test.cpp)
+ndrender_add_gtest(overlay_tests overlay_test.cpp label_placement_test.cpp)
