@@ -8,8 +8,7 @@ namespace ndr {
 
 namespace {
 
-PixelRect bounds(const std::vector<OverlayMark::Point>& points, double pad, int width,
-                 int height) {
+PixelRect bounds(const std::vector<OverlayMark::Point>& points, double pad, int width, int height) {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
   for (const OverlayMark::Point& p : points) {
     x0 = std::min(x0, p.x);
@@ -25,8 +24,7 @@ PixelRect bounds(const std::vector<OverlayMark::Point>& points, double pad, int 
 
 }  // namespace
 
-std::vector<FrameArrow> frame_arrows(const DrawList& list, int frame,
-                                     const LinearRgb& text_color) {
+std::vector<FrameArrow> frame_arrows(const DrawList& list, int frame, const LinearRgb& text_color) {
   const DrawItems& items = *list.items;
   const Scene& scene = items.scene();
   const double k = scene.overlay.pixel_scale;
@@ -65,8 +63,7 @@ std::vector<FrameArrow> frame_arrows(const DrawList& list, int frame,
   return out;
 }
 
-void append_arrow_marks(const FrameArrow& a, int width, int height,
-                        std::vector<OverlayMark>& out) {
+void append_arrow_marks(const FrameArrow& a, int width, int height, std::vector<OverlayMark>& out) {
   const double dx = a.bx - a.ax, dy = a.by - a.ay;
   const double length = std::hypot(dx, dy);
   if (!(length > 1e-9)) return;
@@ -82,8 +79,8 @@ void append_arrow_marks(const FrameArrow& a, int width, int height,
   // Into the head, so that no gap shows; the round cap stays inside the head.
   const double end = std::max(0.0, length - 0.8 * head);
   shaft.segments.push_back({a.ax, a.ay, a.ax + ux * end, a.ay + uy * end});
-  shaft.box = bounds({{a.ax, a.ay}, {a.ax + ux * end, a.ay + uy * end}}, a.width + 1, width,
-                     height);
+  shaft.box =
+      bounds({{a.ax, a.ay}, {a.ax + ux * end, a.ay + uy * end}}, a.width + 1, width, height);
   if (end > 0) out.push_back(std::move(shaft));
   OverlayMark tip;
   tip.kind = OverlayMark::kPolygon;

@@ -12,8 +12,8 @@ constexpr int kRings = 6;
 constexpr double kRingStep = 0.5;  // × the font size
 constexpr double kHaloReach = 0.15;
 constexpr double kLabelCost = 1e6, kOutsideCost = 1e5, kDotCost = 1e4, kStrokeCost = 10;
-constexpr Anchor kPriority[8] = {Anchor::kTopRight, Anchor::kTopLeft,    Anchor::kBottomRight,
-                                 Anchor::kBottomLeft, Anchor::kRight,    Anchor::kLeft,
+constexpr Anchor kPriority[8] = {Anchor::kTopRight,   Anchor::kTopLeft, Anchor::kBottomRight,
+                                 Anchor::kBottomLeft, Anchor::kRight,   Anchor::kLeft,
                                  Anchor::kTop,        Anchor::kBottom};
 
 bool circle_meets_box(double x, double y, double r, const LabelBox& b) {
@@ -146,9 +146,7 @@ LabelPlacement LabelPlacer::candidate(const Label& l, Anchor side, int ring) {
   p.size = s;
   p.ring = ring;
   p.x = col > 0 ? l.x + g : col < 0 ? l.x - g - e.width : l.x - 0.5 * e.width;
-  p.baseline = row < 0   ? l.y - g
-               : row > 0 ? l.y + g + e.ascent
-                         : l.y - 0.5 * e.height() + e.ascent;
+  p.baseline = row < 0 ? l.y - g : row > 0 ? l.y + g + e.ascent : l.y - 0.5 * e.height() + e.ascent;
   if (side == Anchor::kCenter) p.baseline = l.y - 0.5 * e.height() + e.ascent;
   p.box = text_box(p.x, p.baseline, e, kHaloReach * s);
   return p;

@@ -83,9 +83,8 @@ class Layout {
       title_m = group([&] { anchored_text(t.text, t.place, 1.3); }, t.place.z);
     }
     if (ov.counter)
-      counter_m = group(
-          [&] { anchored_text(counter_text(*ov.counter), ov.counter->place, 1.0); },
-          ov.counter->place.z);
+      counter_m = group([&] { anchored_text(counter_text(*ov.counter), ov.counter->place, 1.0); },
+                        ov.counter->place.z);
     if (placing)
       for (const auto* g : {&axes_m, &legend_m, &bar_m, &title_m, &counter_m})
         for (const OverlayMark& m : *g) placer_->add_box(box_of(m.box));
@@ -116,7 +115,9 @@ class Layout {
       for (OverlayMark& m : out) m.z = z;
     return out;
   }
-  static LabelBox box_of(const PixelRect& r) { return {double(r.x0), double(r.y0), double(r.x1), double(r.y1)}; }
+  static LabelBox box_of(const PixelRect& r) {
+    return {double(r.x0), double(r.y0), double(r.x1), double(r.y1)};
+  }
 
   bool needs_placer() const {
     if (scene_.overlay.legend && scene_.overlay.legend->best) return true;
@@ -235,9 +236,9 @@ class Layout {
       leader.color = color_;
       leader.size = std::max(1.0, 0.06 * s_);
       leader.segments.push_back({p.lx0, p.ly0, p.lx1, p.ly1});
-      leader.box = clipped_box(std::min(p.lx0, p.lx1) - 2, std::min(p.ly0, p.ly1) - 2,
-                               std::max(p.lx0, p.lx1) + 2, std::max(p.ly0, p.ly1) + 2, width(),
-                               height());
+      leader.box =
+          clipped_box(std::min(p.lx0, p.lx1) - 2, std::min(p.ly0, p.ly1) - 2,
+                      std::max(p.lx0, p.lx1) + 2, std::max(p.ly0, p.ly1) + 2, width(), height());
       leader.z = z;
       halos.push_back(std::move(leader));
     }
@@ -305,8 +306,8 @@ class Layout {
       l.radius = 0.5 * a.head_length;
       l.size = size;
       l.fixed = scene_.overlay.fixed_labels;
-      place_label(l, arrow.label, a.z, {OverlayLabelBox::kArrow, a.object, a.index, {}, {}},
-                  halos, texts);
+      place_label(l, arrow.label, a.z, {OverlayLabelBox::kArrow, a.object, a.index, {}, {}}, halos,
+                  texts);
     }
     for (auto* g : {&halos, &texts})
       marks_.insert(marks_.end(), std::make_move_iterator(g->begin()),

@@ -50,7 +50,7 @@ struct OverlayMark {
   struct Segment {
     double ax = 0, ay = 0, bx = 0, by = 0;
   };
-  std::vector<Segment> segments;              // kLines (round caps)
+  std::vector<Segment> segments;  // kLines (round caps)
   struct Point {
     double x = 0, y = 0;
   };
@@ -60,7 +60,7 @@ struct OverlayMark {
   };
   std::vector<Circle> holes;  // kTextHalo: left undrawn (the trail dots under a halo)
   float z = 0;                // drawing order (see above): higher is drawn later
-  double w = 0, h = 0;                        // kRect, kColorBar: the rectangle from (x, y)
+  double w = 0, h = 0;        // kRect, kColorBar: the rectangle from (x, y)
   ColorMapKind map = ColorMapKind::kViridis;  // kColorBar: low at the bottom
   PixelRect box;                              // the pixels the mark may touch (clipped)
 };

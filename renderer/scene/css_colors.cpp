@@ -176,9 +176,9 @@ std::span<const CssNamedColor> css_named_colors() { return kNamedColors; }
 std::optional<std::uint32_t> css_named_color(std::string_view name) {
   if (name.size() > 32) return std::nullopt;
   const std::string lower = ascii_lower(name);
-  const auto it = std::lower_bound(
-      std::begin(kNamedColors), std::end(kNamedColors), lower,
-      [](const CssNamedColor& c, const std::string& n) { return c.name < n; });
+  const auto it =
+      std::lower_bound(std::begin(kNamedColors), std::end(kNamedColors), lower,
+                       [](const CssNamedColor& c, const std::string& n) { return c.name < n; });
   if (it == std::end(kNamedColors) || it->name != lower) return std::nullopt;
   return it->rgb;
 }

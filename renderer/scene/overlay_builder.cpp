@@ -180,13 +180,15 @@ void vertex_labels(const SceneDescription& d, Scene& scene) {
 std::vector<double> arrow_point(const NumberList& list, int dim) {
   if (list.values.size() != static_cast<std::size_t>(dim))
     throw InputError(list.where, JsonDocument::value_name(list.where) + " has " +
-                                     std::to_string(list.values.size()) + " coordinates; expected " +
-                                     std::to_string(dim) + ", one per dimension (dim)");
+                                     std::to_string(list.values.size()) +
+                                     " coordinates; expected " + std::to_string(dim) +
+                                     ", one per dimension (dim)");
   std::vector<double> out;
   for (const Located<double>& x : list.values) {
     if (!std::isfinite(x.value) || std::abs(x.value) > scene_key::kMaxLength)
       throw InputError(x.where, JsonDocument::value_name(x.where) + " is " +
-                                    number_text(x.value, 10) + "; expected a coordinate within ±1e12");
+                                    number_text(x.value, 10) +
+                                    "; expected a coordinate within ±1e12");
     out.push_back(x.value);
   }
   return out;
@@ -291,9 +293,10 @@ OverlayLegend overlay_legend(const OverlayItemDescription& l, const Scene& scene
       const auto it = std::find(names.begin(), names.end(), name.value);
       if (it == names.end()) {
         const auto near = nearest_name(name.value, names);
-        throw InputError(name.where, "\"" + printable(name.value) + "\" is not a legend entry" +
-                                         (near ? " (did you mean \"" + printable(*near) + "\"?)" : "") +
-                                         "; expected one of " + join_names(names, ", "));
+        throw InputError(name.where,
+                         "\"" + printable(name.value) + "\" is not a legend entry" +
+                             (near ? " (did you mean \"" + printable(*near) + "\"?)" : "") +
+                             "; expected one of " + join_names(names, ", "));
       }
       const std::size_t i = static_cast<std::size_t>(it - names.begin());
       if (listed[i])

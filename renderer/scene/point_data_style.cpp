@@ -75,9 +75,10 @@ std::vector<std::uint32_t> category_ranks(const ShapeDescription& shape,
       const auto it = std::find(categories.begin(), categories.end(), name.value);
       if (it == categories.end()) {
         const auto near = nearest_name(name.value, categories);
-        throw InputError(name.where, "\"" + printable(name.value) + "\" is not a category of column " +
-                                         column + (near ? " (did you mean \"" + printable(*near) + "\"?)" : "") +
-                                         "; expected one of " + join_names(categories));
+        throw InputError(name.where,
+                         "\"" + printable(name.value) + "\" is not a category of column " + column +
+                             (near ? " (did you mean \"" + printable(*near) + "\"?)" : "") +
+                             "; expected one of " + join_names(categories));
       }
       const std::size_t c = static_cast<std::size_t>(it - categories.begin());
       if (placed[c])
@@ -117,9 +118,10 @@ PointColumnsRequest point_columns_request(const ShapeDescription& shape, int dim
     }
   }
   if (shape.classes && !shape.color_by) {
-    throw InputError(shape.classes_where, JsonDocument::value_name(shape.classes_where) +
-                                              " needs a column to colour by; expected \"color_by\": "
-                                              "a column name as well");
+    throw InputError(shape.classes_where,
+                     JsonDocument::value_name(shape.classes_where) +
+                         " needs a column to colour by; expected \"color_by\": "
+                         "a column name as well");
   }
   if ((shape.color_range || shape.clip) && !shape.color_by) {
     const SourceLocation where = shape.color_range ? shape.color_range->where : shape.clip->where;
@@ -175,9 +177,10 @@ void apply_point_data_style(const ShapeDescription& shape, const PointColumns& c
                                               palette.begin() + columns.categories.size());
     } else {
       if (shape.classes)
-        throw InputError(shape.classes_where,
-                         JsonDocument::value_name(shape.classes_where) + " orders categories, but column " +
-                             column + " holds numbers; expected no classes, or \"color_map\": \"okabe-ito\"");
+        throw InputError(
+            shape.classes_where,
+            JsonDocument::value_name(shape.classes_where) + " orders categories, but column " +
+                column + " holds numbers; expected no classes, or \"color_map\": \"okabe-ito\"");
       const ColorMapKind map = kind.value_or(ColorMapKind::kViridis);
       const auto [lo, hi] = shape.color_range ? range_of(*shape.color_range, false)
                                               : data_range(columns.color_values);

@@ -109,7 +109,9 @@ inline Located<SrgbColor> color(const JsonValue& v) {
       "a colour \"#rrggbb\" or [r, g, b] with sRGB components 0 … 1, or a CSS colour name";
   if (v.is_string()) {
     const std::string& s = v.string();
-    const auto byte = [](std::uint32_t rgb, int k) { return ((rgb >> (16 - 8 * k)) & 255) / 255.0; };
+    const auto byte = [](std::uint32_t rgb, int k) {
+      return ((rgb >> (16 - 8 * k)) & 255) / 255.0;
+    };
     if (s.empty() || s[0] != '#') {
       const auto named = css_named_color(s);
       if (!named)
@@ -121,7 +123,8 @@ inline Located<SrgbColor> color(const JsonValue& v) {
     for (std::size_t i = 1; ok && i < 7; ++i) ok = hex_digit(s[i]) >= 0;
     if (!ok) v.fail(v.name() + " is \"" + printable(s) + "\", not a colour; expected " + expected);
     std::uint32_t rgb = 0;
-    for (std::size_t i = 1; i < 7; ++i) rgb = rgb * 16 + static_cast<std::uint32_t>(hex_digit(s[i]));
+    for (std::size_t i = 1; i < 7; ++i)
+      rgb = rgb * 16 + static_cast<std::uint32_t>(hex_digit(s[i]));
     return {{byte(rgb, 0), byte(rgb, 1), byte(rgb, 2)}, v.where()};
   }
   if (!v.is_array()) v.wrong_type(expected);

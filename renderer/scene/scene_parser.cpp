@@ -237,8 +237,8 @@ void point_columns(const JsonValue& v, ShapeDescription& s) {
     });
   }
   read(v, "color_by", s.color_by, string_value("a column name, a string"));
-  string_list(v, "classes", "a list of the color_by column's categories [\"name\", …]",
-              s.classes, s.classes_where);
+  string_list(v, "classes", "a list of the color_by column's categories [\"name\", …]", s.classes,
+              s.classes_where);
   read(v, "color_map", s.color_map,
        string_value("a colour map name: okabe-ito, viridis, magma or cividis"));
   read(v, "color_range", s.color_range, numbers("a range [low, high] of color_by's values"));
@@ -490,7 +490,6 @@ ArrowDescription arrow(const JsonValue& v) {
   read(v, scene_key::kArrowZ, a.z);
   return a;
 }
-
 
 // The keys every item has: where it sits and its font size.
 void placement(const JsonValue& v, OverlayItemDescription& item) {

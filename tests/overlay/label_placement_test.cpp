@@ -89,11 +89,10 @@ TEST(LabelPlacement, CrowdedAxisGlyphLabelsOverlapNothing) {
   // 8-D, no rotation: x₂ … x₇ are removed axes, of zero length, whose labels all start at the
   // glyph's centre; x₀ and x₁ nearly coincide after a small rotation of x₁ towards x₀.
   for (const char* rotation : {"[]", "[[0, 1, 80], [2, 0, 3], [3, 1, 2]]"}) {
-    const Scene s = scene_of(
-        std::string(R"({"dim": 8, "image": {"width": 480, "height": 360},
+    const Scene s = scene_of(std::string(R"({"dim": 8, "image": {"width": 480, "height": 360},
           "overlay": {"axes": true},
           "objects": [{"shape": "cross-polytope", "keys": [{"frame": 0, "rotations": )") +
-        rotation + "}]}]}");
+                             rotation + "}]}]}");
     const OverlayFrame f = frame_of(s);
     ASSERT_EQ(f.labels.size(), 8u) << rotation;
     EXPECT_EQ(overlaps(f.labels), 0) << rotation;
@@ -131,11 +130,12 @@ TEST(Legend, OrderAndColumns) {
       if (m.kind == OverlayMark::kText) out.push_back({m.text, m.x});
     return out;
   };
-  const auto plain = texts(frame_of(scene_of(R"({"dim": 4, "overlay": {"legend": true},)" + objects)));
+  const auto plain =
+      texts(frame_of(scene_of(R"({"dim": 4, "overlay": {"legend": true},)" + objects)));
   ASSERT_EQ(plain.size(), 3u);
   EXPECT_EQ(plain[0].first + plain[1].first + plain[2].first, "abc");
-  const auto ordered = texts(frame_of(
-      scene_of(R"({"dim": 4, "overlay": {"legend": {"order": ["c", "a"]}},)" + objects)));
+  const auto ordered = texts(
+      frame_of(scene_of(R"({"dim": 4, "overlay": {"legend": {"order": ["c", "a"]}},)" + objects)));
   ASSERT_EQ(ordered.size(), 3u);
   EXPECT_EQ(ordered[0].first + ordered[1].first + ordered[2].first, "cab");
   const auto columns = texts(frame_of(scene_of(
