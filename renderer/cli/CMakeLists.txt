@@ -17,4 +17,4 @@ add_library(ndrender_cli STATIC
   scene_warnings.cpp)
 target_link_libraries(ndrender_cli
   PUBLIC ndrender::render ndrender::compare ndrender::export ndrender::experiment CLI11::CLI11
-  PRIVATE ndrender::vector ndrender_preview ndrender_warnings)
+  PRIVATE ndrender::overlay ndrender::vector ndrender_preview ndrender_warnings)

@@ -2,11 +2,14 @@
 // summary (scene_summary.h) and exits 0; a bad scene is exit code 2 with every error found in
 // one pass (core/input_errors.h: up to 20, in the order of the file), each one line
 // "ndrender: error: file:line:col: /pointer: …", and a note when there were more. (`render` and
-// the other commands print the first error only.)
+// the other commands print the first error only.) The overlay is prepared as render prepares it
+// (overlay/overlay_prepare.h): an unknown font and LaTeX that does not typeset (or a missing
+// LaTeX) are errors here too, and the typeset texts are cached for the render.
 #include <ndrender/cli/commands.h>
 #include <ndrender/cli/message.h>
 #include <ndrender/cli/scene_warnings.h>
 #include <ndrender/core/input_errors.h>
+#include <ndrender/overlay/overlay_prepare.h>
 #include <ndrender/scene/scene_loader.h>
 #include <ndrender/scene/scene_summary.h>
 
@@ -26,6 +29,7 @@ void add_check_command(CLI::App& app, CommandResult& result) {
   check->callback([scene_path, &result] {
     try {
       const Scene scene = load_scene(*scene_path);
+      prepare_overlay(scene);
       print_scene_warnings(scene);
       print_output(summarize_scene(scene));
     } catch (const InputErrors& errors) {

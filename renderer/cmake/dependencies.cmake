@@ -37,6 +37,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # FreeType loads the overlay's font file for cairo (overlay/text_font.h).
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+# fontconfig finds the file of a scene's "font" family (overlay/font_family.h).
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 # libdeflate compresses the small PNG encoder's data (encode/png_small_encoder.h).
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 # cpp-httplib serves `ndrender preview` (preview/preview_server.h); Debian's is a shared library

@@ -1,8 +1,13 @@
-# overlay/: title, counter, axis glyph, legend and labels (cairo).
+# overlay/: title, counter, axis glyph, legend and labels (cairo); LaTeX in text; font families.
 ndrender_add_layer(overlay
   SOURCES
+    font_family.cpp
+    latex_cache.cpp
+    latex_paths.cpp
+    latex_typesetter.cpp
     overlay_layout.cpp
+    overlay_prepare.cpp
     overlay_raster.cpp
     text_font.cpp
   PUBLIC ndrender::raster PkgConfig::CAIRO
-  PRIVATE PkgConfig::FREETYPE)
+  PRIVATE PkgConfig::FREETYPE PkgConfig::FONTCONFIG)

@@ -2,10 +2,12 @@
 #include <ndrender/core/number_text.h>
 #include <ndrender/core/srgb.h>
 #include <ndrender/overlay/cairo_deleters.h>
+#include <ndrender/overlay/latex_typesetter.h>
 #include <ndrender/overlay/overlay_layout.h>
 #include <ndrender/overlay/text_font.h>
 #include <ndrender/projection/view_transform.h>
 #include <ndrender/scene/color_map.h>
+#include <ndrender/scene/latex_text.h>
 #include <ndrender/scene/overlay_builder.h>
 
 #include <algorithm>
@@ -30,8 +32,8 @@ class TextMeasure {
     double width = 0, ascent = 0, descent = 0;
     double height() const { return ascent + descent; }
   };
-  Extent measure(const std::string& text, double size) {
-    set_overlay_font(cr_.get(), size);
+  Extent measure(const std::string& text, double size, const std::string& family) {
+    set_overlay_font(cr_.get(), size, family);
     cairo_font_extents_t fe;
     cairo_font_extents(cr_.get(), &fe);
     cairo_text_extents_t te;
@@ -78,7 +80,7 @@ class Layout {
       anchored_text(t.text, t.place, 1.3);
     }
     if (scene_.overlay.counter)
-      anchored_text(counter_text(*scene_.overlay.counter), scene_.overlay.counter->place, 1.0);
+      anchored_text(overlay_counter_text(scene_, frame_), scene_.overlay.counter->place, 1.0);
     return std::move(marks_);
   }
 
@@ -99,65 +101,69 @@ class Layout {
     return {x + p.dx * k_, y + p.dy * k_};
   }
 
+  // The text's logical extent: LaTeX's box (scaled from its 10 pt), or the font's.
+  Extent extent(const std::string& t, double size) {
+    if (!is_latex_text(t, scene_.overlay.latex))
+      return measure_.measure(plain_text(t, scene_.overlay.latex), size, scene_.overlay.font);
+    const LatexPaths& p = *latex(t);
+    const double k = size / 10;
+    return {k * p.width, k * p.height, k * p.depth};
+  }
+  std::shared_ptr<const LatexPaths> latex(const std::string& t) const {
+    const std::string& preamble = scene_.overlay.latex_preamble;
+    for (const LatexSource& source : scene_.overlay.latex_texts)
+      if (source.text == t) return latex_paths({t, source.where, source.what}, preamble);
+    for (const LatexSource& source : scene_.overlay.latex_texts)  // a frame's counter
+      if (source.counter) return latex_paths({t, source.where, source.what}, preamble);
+    return latex_paths({t, {}, "the text"}, preamble);
+  }
+
   void text(const std::string& t, double x, double baseline, double size, const Extent& e,
             const LinearRgb& color, bool halo = false) {
     if (t.empty()) return;
     OverlayMark m;
-    m.text = t;
     m.x = x;
     m.y = baseline;
     m.size = size;
+    m.font = scene_.overlay.font;
     const double reach = halo ? 0.2 * size : 0.0;
     m.box = clipped_box(x - 0.2 * size - reach, baseline - e.ascent - reach,
                         x + e.width + 0.2 * size + reach, baseline + e.descent + reach, width(),
                         height());
+    if (is_latex_text(t, scene_.overlay.latex)) {
+      m.latex = latex(t);
+      const LatexPaths& p = *m.latex;
+      const double k = size / 10;  // px per pt (latex_paths.h)
+      m.box = clipped_box(x + k * std::min(0.0, p.ink_x0) - reach - 1,
+                          baseline + k * std::min(-p.height, p.ink_y0) - reach - 1,
+                          x + k * std::max(p.width, p.ink_x1) + reach + 1,
+                          baseline + k * std::max(p.depth, p.ink_y1) + reach + 1, width(), height());
+    } else {
+      m.text = plain_text(t, scene_.overlay.latex);
+    }
     if (halo) {
       OverlayMark h = m;
-      h.kind = OverlayMark::kTextHalo;
+      h.kind = m.latex ? OverlayMark::kLatexHalo : OverlayMark::kTextHalo;
       h.color = scene_.image.background;
       h.alpha = std::clamp(scene_.image.background_alpha, 0.0f, 1.0f);
       h.size = size;
       if (h.alpha > 0) marks_.push_back(std::move(h));
     }
-    m.kind = OverlayMark::kText;
+    m.kind = m.latex ? OverlayMark::kLatex : OverlayMark::kText;
     m.color = color;
     marks_.push_back(std::move(m));
   }
   void anchored_text(const std::string& t, const OverlayPlacement& p, double relative) {
     double size = size_of(p, relative);
-    Extent e = measure_.measure(t, size);
+    Extent e = extent(t, size);
     // Wider than the picture within its margins (a long title on a thumbnail): smaller, to fit.
     const double room = width() - 2 * margin_;
     if (e.width > room && room > 0) {
       size *= room / e.width;
-      e = measure_.measure(t, size);
+      e = extent(t, size);
     }
     const auto [x, y] = place(p, e.width, e.height());
     text(t, x, y + e.ascent, size, e, color_);
-  }
-
-  std::string counter_text(const OverlayCounter& c) const {
-    std::string out;
-    for (const CounterPiece& piece : c.pieces) {
-      switch (piece.kind) {
-        case CounterPiece::kText:
-          out += piece.text;
-          break;
-        case CounterPiece::kFrame:
-          out += std::to_string(frame_);
-          break;
-        case CounterPiece::kFrames:
-          out += std::to_string(scene_.animation.frame_count);
-          break;
-        case CounterPiece::kTime: {
-          char buffer[32];
-          std::snprintf(buffer, sizeof buffer, "%.2f", frame_ / scene_.animation.fps);
-          out += buffer;
-          break;
-        }
-      }
-    }
-    return out;
   }
 
   void labels() {
@@ -171,7 +177,7 @@ class Layout {
         const PixelPoint& p = vertices[label.vertex].point;
         const double r = object.vertex_radii_px.empty() ? object.style.vertex_radius_px
                                                         : object.vertex_radii_px[label.vertex];
-        const Extent e = measure_.measure(label.text, size);
+        const Extent e = extent(label.text, size);
         const double gap = 0.2 * size + 0.7 * r;
         text(label.text, p.x + gap, p.y - gap, size, e, color_, true);
       }
@@ -222,7 +228,7 @@ class Layout {
       const Eigen::Vector2d v = d[i] * (length / longest);
       const double len = v.norm();
       const Eigen::Vector2d u = len > 1e-9 ? Eigen::Vector2d(v / len) : Eigen::Vector2d(0, 1);
-      const Extent e = measure_.measure(a.names[i], size);
+      const Extent e = extent(a.names[i], size);
       // The label's centre 0.75 size beyond the tip, along the axis.
       const Eigen::Vector2d at = Eigen::Vector2d(cx, cy) + v + u * (0.75 * size);
       text(a.names[i], at.x() - 0.5 * e.width, at.y() + 0.5 * e.height() - e.descent, size, e,
@@ -237,7 +243,7 @@ class Layout {
     double widest = 0;
     std::vector<Extent> extents;
     for (const LegendEntry& e : entries) {
-      extents.push_back(measure_.measure(e.text, size));
+      extents.push_back(extent(e.text, size));
       widest = std::max(widest, extents.back().width);
     }
     const double w = swatch + gap + widest, h = row * static_cast<double>(entries.size());
@@ -271,9 +277,9 @@ class Layout {
     std::string ticks[3];
     for (int i = 0; i < 3; ++i) {
       ticks[i] = number_text(values[i], 3);
-      widest = std::max(widest, measure_.measure(ticks[i], size).width);
+      widest = std::max(widest, extent(ticks[i], size).width);
     }
-    const Extent label = measure_.measure(b.label, size);
+    const Extent label = extent(b.label, size);
     const double label_row = 1.5 * size;
     const double w = std::max(bar_w + gap + widest, label.width);
     const double h = label_row + length + 0.6 * size;
@@ -292,7 +298,7 @@ class Layout {
     marks_.push_back(std::move(bar));
     for (int i = 0; i < 3; ++i) {
       const double y = top + 0.5 * length * i;
-      const Extent e = measure_.measure(ticks[i], size);
+      const Extent e = extent(ticks[i], size);
       text(ticks[i], x0 + bar_w + gap, y + 0.5 * e.height() - e.descent, size, e, color_);
     }
   }
@@ -308,6 +314,31 @@ class Layout {
 };
 
 }  // namespace
+
+std::string overlay_counter_text(const Scene& scene, int frame) {
+  if (!scene.overlay.counter) return "";
+  std::string out;
+  for (const CounterPiece& piece : scene.overlay.counter->pieces) {
+    switch (piece.kind) {
+      case CounterPiece::kText:
+        out += piece.text;
+        break;
+      case CounterPiece::kFrame:
+        out += std::to_string(frame);
+        break;
+      case CounterPiece::kFrames:
+        out += std::to_string(scene.animation.frame_count);
+        break;
+      case CounterPiece::kTime: {
+        char buffer[32];
+        std::snprintf(buffer, sizeof buffer, "%.2f", frame / scene.animation.fps);
+        out += buffer;
+        break;
+      }
+    }
+  }
+  return out;
+}
 
 double overlay_font_size(const Scene& scene) {
   const Overlay& ov = scene.overlay;
@@ -335,15 +366,25 @@ std::vector<OverlayMark> overlay_marks(const DrawList& list, int frame) {
 void draw_overlay_mark(cairo_t* cr, const OverlayMark& m) {
   switch (m.kind) {
     case OverlayMark::kText:
-      set_overlay_font(cr, m.size);
+      set_overlay_font(cr, m.size, m.font);
       cairo_move_to(cr, m.x, m.y);
       cairo_show_text(cr, m.text.c_str());
       cairo_new_path(cr);
       break;
     case OverlayMark::kTextHalo:
-      set_overlay_font(cr, m.size);
+      set_overlay_font(cr, m.size, m.font);
       cairo_move_to(cr, m.x, m.y);
       cairo_text_path(cr, m.text.c_str());
+      cairo_set_line_width(cr, 0.3 * m.size);
+      cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+      cairo_stroke(cr);
+      break;
+    case OverlayMark::kLatex:
+      append_latex_paths(cr, *m.latex, m.x, m.y, m.size);
+      cairo_fill(cr);
+      break;
+    case OverlayMark::kLatexHalo:
+      append_latex_paths(cr, *m.latex, m.x, m.y, m.size);
       cairo_set_line_width(cr, 0.3 * m.size);
       cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
       cairo_stroke(cr);

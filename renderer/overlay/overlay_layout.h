@@ -21,8 +21,10 @@
 //    bottom (3 significant
 //    digits), its label above.
 
+#include <ndrender/overlay/latex_paths.h>
 #include <ndrender/raster/draw_list.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,7 +34,9 @@ typedef struct _cairo cairo_t;
 namespace ndr {
 
 struct OverlayMark {
-  enum Kind { kText, kTextHalo, kLines, kRect, kColorBar } kind = kText;
+  // kLatex, kLatexHalo: a text typeset by LaTeX (latex_paths.h), filled or stroked as kText and
+  // kTextHalo are, its baseline's left end at (x, y).
+  enum Kind { kText, kTextHalo, kLines, kRect, kColorBar, kLatex, kLatexHalo } kind = kText;
   LinearRgb color;                // linear light (kColorBar: the map's colours instead)
   float alpha = 1;                // straight
   std::string text;               // kText, kTextHalo: drawn at the baseline origin (x, y)
@@ -44,6 +48,8 @@ struct OverlayMark {
   double w = 0, h = 0;                        // kRect, kColorBar: the rectangle from (x, y)
   ColorMapKind map = ColorMapKind::kViridis;  // kColorBar: low at the bottom
   PixelRect box;                              // the pixels the mark may touch (clipped)
+  std::string font;                           // kText, kTextHalo: the family ("": DejaVu Sans)
+  std::shared_ptr<const LatexPaths> latex;    // kLatex, kLatexHalo
 };
 
 // The frame's marks, in drawing order, for the frame's draw list `list` (labels follow its
@@ -53,6 +59,9 @@ std::vector<OverlayMark> overlay_marks(const DrawList& list, int frame);
 // The mark's path on `cr`, filled or stroked with the current source (kColorBar: its own
 // gradient, for vector output; the rasteriser fills its rectangle and colours it per row).
 void draw_overlay_mark(cairo_t* cr, const OverlayMark& mark);
+
+// The counter's text at `frame` (its format's fields filled in).
+std::string overlay_counter_text(const Scene& scene, int frame);
 
 // The font size and margin of the frame's overlay, in pixels.
 double overlay_font_size(const Scene& scene);

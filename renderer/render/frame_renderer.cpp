@@ -1,4 +1,5 @@
 #include <ndrender/overlay/overlay_layout.h>
+#include <ndrender/overlay/overlay_prepare.h>
 #include <ndrender/overlay/overlay_raster.h>
 #include <ndrender/render/frame_renderer.h>
 
@@ -8,7 +9,9 @@ FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_o
                              FastPaths fast_paths, const RasterKernels* kernels)
     : colors_(FrameRasterizer::one_colors(scene, fast_paths)),
       items_(scene, framing_options, colors_.strokes.has_value()),
-      rasterizer_(scene, colors_, kernels ? *kernels : raster_kernels()) {}
+      rasterizer_(scene, colors_, kernels ? *kernels : raster_kernels()) {
+  prepare_overlay(scene);  // the font, and the LaTeX texts typeset in one run
+}
 
 void FrameRenderer::render(int frame, FrameWorkspace& workspace, Framebuffer& framebuffer,
                            bool with_depth, int threads) const {

@@ -7,6 +7,8 @@ ndrender_add_layer(scene
     gaussian_builder.cpp
     motion_builder.cpp
     object_faces.cpp
+    latex_sources.cpp
+    latex_text.cpp
     overlay_builder.cpp
     overlay_text.cpp
     pixel_scale.cpp

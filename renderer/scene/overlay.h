@@ -10,6 +10,8 @@
 // UTF-8 without control characters (scene/overlay_text.h); it is only ever drawn, never read as
 // markup or a format.
 
+#include <ndrender/core/error.h>
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -70,6 +72,14 @@ struct OverlayColorBar {
   std::string label;
 };
 
+// A text of the scene that LaTeX typesets (scene/latex_text.h), and the key it came from.
+struct LatexSource {
+  std::string text;  // as written; a counter's format still holds its {…} fields
+  SourceLocation where;
+  std::string what;      // "the label", for messages
+  bool counter = false;  // the counter's format: typeset per frame, with its fields filled in
+};
+
 struct Overlay {
   float font_size = 0;  // px; 0: max(11, min(width, height) / 36)
   bool color_given = false;
@@ -81,6 +91,13 @@ struct Overlay {
   std::optional<OverlayAxes> axes;
   std::optional<OverlayLegend> legend;
   std::optional<OverlayColorBar> color_bar;
+  // "latex": text with $…$ is typeset by LaTeX (false: dollars are plain text); the preamble's
+  // lines; every such text of the scene, checked (scene/latex_sources.h).
+  bool latex = true;
+  std::string latex_preamble;
+  std::vector<LatexSource> latex_texts;
+  std::string font;  // "font": the family of all text; empty: DejaVu Sans (overlay/text_font.h)
+  SourceLocation font_where;
 
   bool has_items() const { return title || counter || axes || legend || color_bar; }
 };

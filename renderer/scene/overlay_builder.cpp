@@ -2,6 +2,7 @@
 #include <ndrender/core/number_text.h>
 #include <ndrender/core/srgb.h>
 #include <ndrender/scene/color_map.h>
+#include <ndrender/scene/latex_sources.h>
 #include <ndrender/scene/overlay_builder.h>
 #include <ndrender/scene/overlay_text.h>
 #include <ndrender/scene/scene_key_table.h>
@@ -225,11 +226,7 @@ OverlayColorBar overlay_color_bar(const OverlayItemDescription& c, const Scene& 
   return bar;
 }
 
-}  // namespace
-
-void build_overlay(const SceneDescription& d, Scene& scene) {
-  vertex_labels(d, scene);
-  if (!d.overlay) return;
+void build_overlay_items(const SceneDescription& d, Scene& scene) {
   const OverlayDescription& od = *d.overlay;
   Overlay& ov = scene.overlay;
   if (od.font_size) ov.font_size = in_range(*od.font_size, scene_key::kFontSize);
@@ -263,6 +260,14 @@ void build_overlay(const SceneDescription& d, Scene& scene) {
     check_legend_entries(d, scene);
   }
   if (od.color_bar && od.color_bar->on) ov.color_bar = overlay_color_bar(*od.color_bar, scene);
+}
+
+}  // namespace
+
+void build_overlay(const SceneDescription& d, Scene& scene) {
+  vertex_labels(d, scene);
+  if (d.overlay) build_overlay_items(d, scene);
+  collect_latex_sources(d, scene);
 }
 
 }  // namespace ndr

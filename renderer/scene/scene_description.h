@@ -191,6 +191,8 @@ struct OverlayDescription {
   SourceLocation where;
   Field<double> font_size, margin;
   Field<SrgbColor> color;
+  Field<bool> latex;
+  Field<std::string> latex_preamble, font;
   std::optional<OverlayItemDescription> title, counter, axes, legend, color_bar;
 };
 

@@ -40,6 +40,7 @@ std::span<const SceneKey* const> scene_key_table() {
                                                &kFramesPerTarget,
                                                &kFontSize,
                                                &kOverlayMargin,
+                                               &kLatex,
                                                &kAnchor,
                                                &kOffset,
                                                &kItemSize,

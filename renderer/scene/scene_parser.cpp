@@ -524,6 +524,10 @@ OverlayDescription overlay(const JsonValue& v) {
   read(v, scene_key::kFontSize, o.font_size);
   read(v, scene_key::kOverlayMargin, o.margin);
   read(v, "color", o.color, color);
+  read(v, scene_key::kLatex, o.latex);
+  read(v, "latex_preamble", o.latex_preamble,
+       string_value("LaTeX preamble lines (\\usepackage{…}), a string"));
+  read(v, "font", o.font, string_value("a font family, e.g. \"DejaVu Serif\""));
   const auto item = [&](const char* key, std::optional<OverlayItemDescription>& out,
                         ItemKind kind) {
     read(v, key, out, [kind](const JsonValue& x) { return overlay_item(x, kind); });

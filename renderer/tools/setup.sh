@@ -39,8 +39,8 @@ say() { printf '[setup] %s\n' "$*" >&2; }
 
 packages=(cmake g++ ninja-build ccache pkg-config libeigen3-dev libopenimageio-dev openimageio-tools
           libtinygltf-dev nlohmann-json3-dev zlib1g-dev libcli11-dev fonts-dejavu-core povray
-          python3-dev pybind11-dev python3-numpy python3-venv ffmpeg libcairo2-dev libfreetype-dev libdeflate-dev
-          libcpp-httplib-dev)
+          python3-dev pybind11-dev python3-numpy python3-venv ffmpeg libcairo2-dev libfreetype-dev libfontconfig-dev libdeflate-dev
+          libcpp-httplib-dev texlive-latex-base dvisvgm)
 if [ $want_tests = 1 ]; then
   packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev slurm-wlm munge python3-jsonschema
              clang-format python3-pytest jupyter-nbconvert python3-ipykernel librsvg2-bin poppler-utils
