@@ -28,8 +28,8 @@ std::optional<FontFile> find_font_family(const std::string& family) {
     if (ascii_lower(reinterpret_cast<const char*>(name)) != ascii_lower(family)) continue;
     if (FcPatternGetString(match, FC_FILE, 0, &file) != FcResultMatch) break;
     if (FcPatternGetInteger(match, FC_INDEX, 0, &index) != FcResultMatch) index = 0;
-    found = FontFile{reinterpret_cast<const char*>(file), index,
-                     reinterpret_cast<const char*>(name)};
+    found =
+        FontFile{reinterpret_cast<const char*>(file), index, reinterpret_cast<const char*>(name)};
     break;
   }
   FcPatternDestroy(match);

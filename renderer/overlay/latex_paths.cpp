@@ -245,9 +245,9 @@ std::optional<LatexPaths> parse_latex_svg(std::string_view svg, double width, do
     } else if (n == "path") {
       const auto d = e.attributes.find("d");
       if (d == e.attributes.end()) return std::nullopt;
-      LatexPaths& target = defs_depth > 0 ? defs[e.attributes.count("id") ? e.attributes.at("id")
-                                                                          : std::string()]
-                                          : out;
+      LatexPaths& target =
+          defs_depth > 0 ? defs[e.attributes.count("id") ? e.attributes.at("id") : std::string()]
+                         : out;
       if (!PathReader(d->second, numbers).read(target, 0, 0)) return std::nullopt;
     } else if (n == "use") {
       double x = 0, y = 0;
@@ -257,7 +257,8 @@ std::optional<LatexPaths> parse_latex_svg(std::string_view svg, double width, do
         return std::nullopt;
       const auto def = defs.find(href->second.substr(1));
       if (def == defs.end()) return std::nullopt;
-      if ((out.points.size() + def->second.points.size()) / 2 > kMaxPathNumbers) return std::nullopt;
+      if ((out.points.size() + def->second.points.size()) / 2 > kMaxPathNumbers)
+        return std::nullopt;
       std::size_t k = 0;
       for (const LatexPaths::Verb v : def->second.verbs) {
         out.verbs.push_back(v);

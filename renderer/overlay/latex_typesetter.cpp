@@ -64,12 +64,11 @@ Tools find_tools(const LatexJob& first) {
   const auto latex = find_program("latex", "NDRENDER_LATEX");
   const auto dvisvgm = find_program("dvisvgm", "NDRENDER_DVISVGM");
   if (!latex || !dvisvgm) {
-    const std::string missing = !latex ? "latex (Debian package texlive-latex-base)"
-                                       : "dvisvgm (Debian package dvisvgm)";
+    const std::string missing =
+        !latex ? "latex (Debian package texlive-latex-base)" : "dvisvgm (Debian package dvisvgm)";
     throw InputError(first.where, first.what + " \"" + printable(first.text, 40) +
-                                      "\" is LaTeX, but " + missing +
-                                      " is not on PATH; expected " + kPackages +
-                                      " installed, or \"latex\": false in \"overlay\"");
+                                      "\" is LaTeX, but " + missing + " is not on PATH; expected " +
+                                      kPackages + " installed, or \"latex\": false in \"overlay\"");
   }
   return {*latex, *dvisvgm, file_fingerprint(*latex) + "|" + file_fingerprint(*dvisvgm)};
 }
@@ -80,8 +79,8 @@ class TempFolder {
     const char* tmp = std::getenv("TMPDIR");
     std::string pattern = std::string(tmp && *tmp ? tmp : "/tmp") + "/ndrender-latex-XXXXXX";
     if (!::mkdtemp(pattern.data()))
-      throw OutputError(pattern, std::string("cannot make a folder for LaTeX: ") +
-                                     std::strerror(errno));
+      throw OutputError(pattern,
+                        std::string("cannot make a folder for LaTeX: ") + std::strerror(errno));
     path_ = pattern;
   }
   ~TempFolder() {
@@ -198,8 +197,7 @@ LogReading read_log(const std::string& log, std::size_t jobs) {
     unsigned long i = 0;
     double w = 0, h = 0, d = 0;
     if (std::sscanf(line.c_str(), "NDR-BEGIN:%lu", &i) == 1) current = i;
-    if (std::sscanf(line.c_str(), "NDR-BOX:%lu:%lfpt,%lfpt,%lfpt", &i, &w, &h, &d) == 4 &&
-        i < jobs)
+    if (std::sscanf(line.c_str(), "NDR-BOX:%lu:%lfpt,%lfpt,%lfpt", &i, &w, &h, &d) == 4 && i < jobs)
       r.boxes[i] = {w, h, d, true};
     if (r.error.empty() && !line.empty() && line[0] == '!') {
       r.error = line;
@@ -230,10 +228,9 @@ void typeset_missing(const std::vector<const LatexJob*>& jobs, const std::vector
   const TempFolder folder;
   std::ofstream(folder.path() / "doc.tex") << document(jobs, preamble);
   ++runs;
-  const ToolResult latex =
-      run_tool({tools.latex.string(), "-interaction=nonstopmode", "-halt-on-error",
-                "-no-shell-escape", "doc.tex"},
-               folder.path());
+  const ToolResult latex = run_tool({tools.latex.string(), "-interaction=nonstopmode",
+                                     "-halt-on-error", "-no-shell-escape", "doc.tex"},
+                                    folder.path());
   const LogReading log = read_log(read_file(folder.path() / "doc.log"), jobs.size());
   if (!log.error.empty()) {
     const LatexJob& job = *jobs[log.error_job];
@@ -243,12 +240,14 @@ void typeset_missing(const std::vector<const LatexJob*>& jobs, const std::vector
                                     "\"; expected LaTeX that typesets");
   }
   if (latex.timed_out || latex.status != 0)
-    throw OutputError("latex", latex.timed_out ? "took longer than 60 s" : tool_failure("latex", latex.status));
-  const ToolResult svg = run_tool({tools.dvisvgm.string(), "--no-fonts", "--page=1-",
-                                   "--bbox=min", "-o", "p%p.svg", "doc.dvi"},
-                                  folder.path());
+    throw OutputError(
+        "latex", latex.timed_out ? "took longer than 60 s" : tool_failure("latex", latex.status));
+  const ToolResult svg = run_tool(
+      {tools.dvisvgm.string(), "--no-fonts", "--page=1-", "--bbox=min", "-o", "p%p.svg", "doc.dvi"},
+      folder.path());
   if (svg.timed_out || svg.status != 0)
-    throw OutputError("dvisvgm", svg.timed_out ? "took longer than 60 s" : tool_failure("dvisvgm", svg.status));
+    throw OutputError(
+        "dvisvgm", svg.timed_out ? "took longer than 60 s" : tool_failure("dvisvgm", svg.status));
   const auto pages = page_files(folder.path());
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const Box& b = log.boxes[i];
@@ -258,8 +257,8 @@ void typeset_missing(const std::vector<const LatexJob*>& jobs, const std::vector
     const std::string text = read_file(page->second);
     auto paths = parse_latex_svg(text, b.width, b.height, b.depth);
     if (!paths)
-      throw OutputError("dvisvgm", "wrote an SVG for " + jobs[i]->what +
-                                       " that is not the outlines of text");
+      throw OutputError("dvisvgm",
+                        "wrote an SVG for " + jobs[i]->what + " that is not the outlines of text");
     write_latex_cache(keys[i], b.width, b.height, b.depth, text);
     const std::lock_guard lock(memory_mutex());
     memory()[memory_key(jobs[i]->text, preamble)] =
@@ -305,5 +304,10 @@ std::shared_ptr<const LatexPaths> latex_paths(const LatexJob& job, const std::st
 }
 
 int latex_runs() { return runs.load(); }
+
+void forget_typeset_texts() {
+  const std::lock_guard lock(memory_mutex());
+  memory().clear();
+}
 
 }  // namespace ndr

@@ -46,7 +46,9 @@ void typeset_latex(const std::vector<LatexJob>& jobs, const std::string& preambl
 // The text's outlines: from this process's memory, else typeset_latex({job}, preamble).
 std::shared_ptr<const LatexPaths> latex_paths(const LatexJob& job, const std::string& preamble);
 
-// How many times this process has run latex (for tests of the cache).
+// For tests of the disk cache: how many times this process has run latex, and forgetting what it
+// typeset (so the next request reads the disk cache).
 int latex_runs();
+void forget_typeset_texts();
 
 }  // namespace ndr

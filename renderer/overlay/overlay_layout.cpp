@@ -134,10 +134,11 @@ class Layout {
       m.latex = latex(t);
       const LatexPaths& p = *m.latex;
       const double k = size / 10;  // px per pt (latex_paths.h)
-      m.box = clipped_box(x + k * std::min(0.0, p.ink_x0) - reach - 1,
-                          baseline + k * std::min(-p.height, p.ink_y0) - reach - 1,
-                          x + k * std::max(p.width, p.ink_x1) + reach + 1,
-                          baseline + k * std::max(p.depth, p.ink_y1) + reach + 1, width(), height());
+      m.box =
+          clipped_box(x + k * std::min(0.0, p.ink_x0) - reach - 1,
+                      baseline + k * std::min(-p.height, p.ink_y0) - reach - 1,
+                      x + k * std::max(p.width, p.ink_x1) + reach + 1,
+                      baseline + k * std::max(p.depth, p.ink_y1) + reach + 1, width(), height());
     } else {
       m.text = plain_text(t, scene_.overlay.latex);
     }

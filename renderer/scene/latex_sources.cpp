@@ -45,8 +45,9 @@ void settings(const OverlayDescription& od, Overlay& ov) {
   if (od.font) {
     check_overlay_text(od.font->value, kMaxLabelChars, od.font->where, "the font family");
     if (od.font->value.empty())
-      throw InputError(od.font->where, "the font family is empty; expected a family that "
-                                       "fontconfig knows, e.g. \"DejaVu Serif\" (fc-list : family)");
+      throw InputError(od.font->where,
+                       "the font family is empty; expected a family that "
+                       "fontconfig knows, e.g. \"DejaVu Serif\" (fc-list : family)");
     ov.font = od.font->value;
     ov.font_where = od.font->where;
   }
@@ -86,7 +87,8 @@ void collect_latex_sources(const SceneDescription& d, Scene& scene) {
     }
   }
   for (std::size_t o = 0; o < d.objects.size(); ++o)
-    for (const LabelDescription& l : d.objects[o].labels) c.add(l.text.value, l.text.where, "the label");
+    for (const LabelDescription& l : d.objects[o].labels)
+      c.add(l.text.value, l.text.where, "the label");
 }
 
 }  // namespace ndr

@@ -10,10 +10,10 @@ namespace {
 
 // Refused wherever they occur in a control word's name, and as whole names.
 constexpr std::array<std::string_view, 23> kRefusedParts = {
-    "input",   "include", "open",       "close",  "read",    "write",         "immediate",
-    "shell",   "file",    "special",    "pdf",    "code",    "csname",        "scantokens",
-    "makeat",  "every",   "output",     "font",   "shipout", "documentclass", "loadclass",
-    "usepackage", "requirepackage"};
+    "input",     "include",       "open",      "close",      "read",          "write",
+    "immediate", "shell",         "file",      "special",    "pdf",           "code",
+    "csname",    "scantokens",    "makeat",    "every",      "output",        "font",
+    "shipout",   "documentclass", "loadclass", "usepackage", "requirepackage"};
 constexpr std::array<std::string_view, 8> kRefusedNames = {
     "batchmode", "nonstopmode", "scrollmode", "errorstopmode",
     "dump",      "jobname",     "endinput",   "directlua"};
@@ -101,8 +101,7 @@ std::string plain_text(std::string_view text, bool latex) {
   return out;
 }
 
-void check_latex_text(std::string_view text, const SourceLocation& where,
-                      const std::string& what) {
+void check_latex_text(std::string_view text, const SourceLocation& where, const std::string& what) {
   const std::string problem = tex_problem(text, false);
   if (problem.empty()) return;
   throw InputError(where, what + " \"" + printable(text, 60) + "\" " + problem +

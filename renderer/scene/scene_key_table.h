@@ -387,8 +387,10 @@ inline constexpr SceneKey kOverlayMargin =
         .with_high(at_most(kMaxOverlayPixels))
         .with_phrases("a margin in pixels", "a margin 0 … 100000 pixels");
 inline constexpr SceneKey kLatex =
-    SceneKey("overlay", "latex", SceneKeyType::kBoolean).with_default(1).with_phrases(
-        "true (text between $…$ is typeset by LaTeX) or false (dollars are plain text)");
+    SceneKey("overlay", "latex", SceneKeyType::kBoolean)
+        .with_default(1)
+        .with_phrases(
+            "true (text between $…$ is typeset by LaTeX) or false (dollars are plain text)");
 inline constexpr std::string_view kAnchorNames[] = {"top-left",    "top",    "top-right",
                                                     "left",        "center", "right",
                                                     "bottom-left", "bottom", "bottom-right"};

@@ -1,1 +1,17 @@
 ndrender_add_gtest(overlay_tests overlay_test.cpp)
+
+# LaTeX in text and font families: frames read back with OpenImageIO (IMAGEIO) and the SVG and PDF
+# rasterised by rsvg-convert and pdftoppm, as tests/export's cross-check does.
+ndrender_add_gtest(latex_tests latex_test.cpp ${PROJECT_SOURCE_DIR}/tests/export/image_masks.cpp
+  IMAGEIO)
+target_include_directories(latex_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/export)
+find_program(NDRENDER_RSVG_CONVERT_PROGRAM rsvg-convert)
+find_program(NDRENDER_PDFTOPPM_PROGRAM pdftoppm)
+foreach(tool RSVG_CONVERT PDFTOPPM)
+  if(NDRENDER_${tool}_PROGRAM)
+    set(_path ${NDRENDER_${tool}_PROGRAM})
+  else()
+    set(_path /nonexistent/${tool}-not-found-run-setup.sh--tests)
+  endif()
+  target_compile_definitions(latex_tests PRIVATE NDRENDER_${tool}="${_path}")
+endforeach()
