@@ -3,10 +3,12 @@
 #include <ndrender/core/srgb.h>
 #include <ndrender/overlay/arrow_marks.h>
 #include <ndrender/overlay/cairo_deleters.h>
+#include <ndrender/overlay/latex_typesetter.h>
 #include <ndrender/overlay/overlay_layout.h>
 #include <ndrender/overlay/text_font.h>
 #include <ndrender/projection/view_transform.h>
 #include <ndrender/scene/color_map.h>
+#include <ndrender/scene/latex_text.h>
 #include <ndrender/scene/overlay_builder.h>
 
 #include <algorithm>
@@ -32,8 +34,8 @@ class TextMeasure {
     double width = 0, ascent = 0, descent = 0;
     double height() const { return ascent + descent; }
   };
-  Extent measure(const std::string& text, double size) {
-    set_overlay_font(cr_.get(), size);
+  Extent measure(const std::string& text, double size, const std::string& family) {
+    set_overlay_font(cr_.get(), size, family);
     cairo_font_extents_t fe;
     cairo_font_extents(cr_.get(), &fe);
     cairo_text_extents_t te;
@@ -83,8 +85,9 @@ class Layout {
       title_m = group([&] { anchored_text(t.text, t.place, 1.3); }, t.place.z);
     }
     if (ov.counter)
-      counter_m = group([&] { anchored_text(counter_text(*ov.counter), ov.counter->place, 1.0); },
-                        ov.counter->place.z);
+      counter_m = group(
+          [&] { anchored_text(overlay_counter_text(scene_, frame_), ov.counter->place, 1.0); },
+          ov.counter->place.z);
     if (placing)
       for (const auto* g : {&axes_m, &legend_m, &bar_m, &title_m, &counter_m})
         for (const OverlayMark& m : *g) placer_->add_box(box_of(m.box));
@@ -163,72 +166,77 @@ class Layout {
     return {x + p.dx * k_, y + p.dy * k_};
   }
 
+  // The text's logical extent: LaTeX's box (scaled from its 10 pt), or the font's.
+  Extent extent(const std::string& t, double size) {
+    if (!is_latex_text(t, scene_.overlay.latex))
+      return measure_.measure(plain_text(t, scene_.overlay.latex), size, scene_.overlay.font);
+    const LatexPaths& p = *latex(t);
+    const double k = size / 10;
+    return {k * p.width, k * p.height, k * p.depth};
+  }
+  std::shared_ptr<const LatexPaths> latex(const std::string& t) const {
+    const std::string& preamble = scene_.overlay.latex_preamble;
+    for (const LatexSource& source : scene_.overlay.latex_texts)
+      if (source.text == t) return latex_paths({t, source.where, source.what}, preamble);
+    for (const LatexSource& source : scene_.overlay.latex_texts)  // a frame's counter
+      if (source.counter) return latex_paths({t, source.where, source.what}, preamble);
+    return latex_paths({t, {}, "the text"}, preamble);
+  }
+
   void text(const std::string& t, double x, double baseline, double size, const Extent& e,
             const LinearRgb& color, bool halo = false) {
     if (t.empty()) return;
     OverlayMark m;
-    m.text = t;
     m.x = x;
     m.y = baseline;
     m.size = size;
+    m.font = scene_.overlay.font;
     const double reach = halo ? 0.2 * size : 0.0;
     m.box = clipped_box(x - 0.2 * size - reach, baseline - e.ascent - reach,
                         x + e.width + 0.2 * size + reach, baseline + e.descent + reach, width(),
                         height());
+    if (is_latex_text(t, scene_.overlay.latex)) {
+      m.latex = latex(t);
+      const LatexPaths& p = *m.latex;
+      const double k = size / 10;  // px per pt (latex_paths.h)
+      m.box =
+          clipped_box(x + k * std::min(0.0, p.ink_x0) - reach - 1,
+                      baseline + k * std::min(-p.height, p.ink_y0) - reach - 1,
+                      x + k * std::max(p.width, p.ink_x1) + reach + 1,
+                      baseline + k * std::max(p.depth, p.ink_y1) + reach + 1, width(), height());
+    } else {
+      m.text = plain_text(t, scene_.overlay.latex);
+    }
     if (halo) {
       OverlayMark h = m;
-      h.kind = OverlayMark::kTextHalo;
+      h.kind = m.latex ? OverlayMark::kLatexHalo : OverlayMark::kTextHalo;
       h.color = scene_.image.background;
       h.alpha = std::clamp(scene_.image.background_alpha, 0.0f, 1.0f);
       h.size = size;
       if (h.alpha > 0) marks_.push_back(std::move(h));
     }
-    m.kind = OverlayMark::kText;
+    m.kind = m.latex ? OverlayMark::kLatex : OverlayMark::kText;
     m.color = color;
     marks_.push_back(std::move(m));
   }
   void anchored_text(const std::string& t, const OverlayPlacement& p, double relative) {
     double size = size_of(p, relative);
-    Extent e = measure_.measure(t, size);
+    Extent e = extent(t, size);
     // Wider than the picture within its margins (a long title on a thumbnail): smaller, to fit.
     const double room = width() - 2 * margin_;
     if (e.width > room && room > 0) {
       size *= room / e.width;
-      e = measure_.measure(t, size);
+      e = extent(t, size);
     }
     const auto [x, y] = place(p, e.width, e.height());
     text(t, x, y + e.ascent, size, e, color_);
-  }
-
-  std::string counter_text(const OverlayCounter& c) const {
-    std::string out;
-    for (const CounterPiece& piece : c.pieces) {
-      switch (piece.kind) {
-        case CounterPiece::kText:
-          out += piece.text;
-          break;
-        case CounterPiece::kFrame:
-          out += std::to_string(frame_);
-          break;
-        case CounterPiece::kFrames:
-          out += std::to_string(scene_.animation.frame_count);
-          break;
-        case CounterPiece::kTime: {
-          char buffer[32];
-          std::snprintf(buffer, sizeof buffer, "%.2f", frame_ / scene_.animation.fps);
-          out += buffer;
-          break;
-        }
-      }
-    }
-    return out;
   }
 
   // One label placed (label_placement.h), as its leader, halo and text, and its box recorded.
   void place_label(LabelPlacer::Label l, const std::string& label_text, float z,
                    OverlayLabelBox record, std::vector<OverlayMark>& halos,
                    std::vector<OverlayMark>& texts) {
-    l.extent = to_text_extent(measure_.measure(label_text, l.size));
+    l.extent = to_text_extent(extent(label_text, l.size));
     const LabelPlacement p = placer_->place(l);
     if (p.leader) {
       OverlayMark leader;
@@ -243,11 +251,11 @@ class Layout {
       halos.push_back(std::move(leader));
     }
     const std::size_t first = marks_.size();
-    text(label_text, p.x, p.baseline, l.size, measure_.measure(label_text, l.size), color_, true);
+    text(label_text, p.x, p.baseline, l.size, extent(label_text, l.size), color_, true);
     for (std::size_t i = first; i < marks_.size(); ++i) {
       OverlayMark& m = marks_[i];
       m.z = z;
-      if (m.kind == OverlayMark::kTextHalo) {
+      if (m.kind == OverlayMark::kTextHalo || m.kind == OverlayMark::kLatexHalo) {
         add_trail_holes(m);
         halos.push_back(std::move(m));
       } else {
@@ -377,10 +385,10 @@ class Layout {
     }
     const auto placed = place_axis_labels(
         axis_labels, size, width(), height(),
-        [&](const std::string& t, double sz) { return to_text_extent(measure_.measure(t, sz)); });
+        [&](const std::string& t, double sz) { return to_text_extent(extent(t, sz)); });
     for (int i = 0; i < n; ++i) {
       const LabelPlacement& p = placed[i];
-      text(a.names[i], p.x, p.baseline, p.size, measure_.measure(a.names[i], p.size), color_);
+      text(a.names[i], p.x, p.baseline, p.size, extent(a.names[i], p.size), color_);
       label_boxes_.push_back({OverlayLabelBox::kAxis, a.object, i, a.names[i], p.box});
     }
   }
@@ -399,7 +407,7 @@ class Layout {
     std::vector<double> column_x(1, 0.0);
     double widest = 0;
     for (std::size_t i = 0; i < entries.size(); ++i) {
-      extents.push_back(measure_.measure(entries[i].text, size));
+      extents.push_back(extent(entries[i].text, size));
       widest = std::max(widest, extents.back().width);
       if ((i + 1) % rows == 0 || i + 1 == entries.size()) {
         column_x.push_back(column_x.back() + swatch + gap + widest + 1.2 * size);
@@ -458,9 +466,9 @@ class Layout {
     std::string ticks[3];
     for (int i = 0; i < 3; ++i) {
       ticks[i] = number_text(values[i], 3);
-      widest = std::max(widest, measure_.measure(ticks[i], size).width);
+      widest = std::max(widest, extent(ticks[i], size).width);
     }
-    const Extent label = measure_.measure(b.label, size);
+    const Extent label = extent(b.label, size);
     const double label_row = 1.5 * size;
     const double w = std::max(bar_w + gap + widest, label.width);
     const double h = label_row + length + 0.6 * size;
@@ -479,7 +487,7 @@ class Layout {
     marks_.push_back(std::move(bar));
     for (int i = 0; i < 3; ++i) {
       const double y = top + 0.5 * length * i;
-      const Extent e = measure_.measure(ticks[i], size);
+      const Extent e = extent(ticks[i], size);
       text(ticks[i], x0 + bar_w + gap, y + 0.5 * e.height() - e.descent, size, e, color_);
     }
   }
@@ -498,6 +506,31 @@ class Layout {
 };
 
 }  // namespace
+
+std::string overlay_counter_text(const Scene& scene, int frame) {
+  if (!scene.overlay.counter) return "";
+  std::string out;
+  for (const CounterPiece& piece : scene.overlay.counter->pieces) {
+    switch (piece.kind) {
+      case CounterPiece::kText:
+        out += piece.text;
+        break;
+      case CounterPiece::kFrame:
+        out += std::to_string(frame);
+        break;
+      case CounterPiece::kFrames:
+        out += std::to_string(scene.animation.frame_count);
+        break;
+      case CounterPiece::kTime: {
+        char buffer[32];
+        std::snprintf(buffer, sizeof buffer, "%.2f", frame / scene.animation.fps);
+        out += buffer;
+        break;
+      }
+    }
+  }
+  return out;
+}
 
 double overlay_font_size(const Scene& scene) {
   const Overlay& ov = scene.overlay;
@@ -526,38 +559,57 @@ std::vector<OverlayMark> overlay_marks(const DrawList& list, int frame) {
   return overlay_frame(list, frame).marks;
 }
 
+namespace {
+
+// A halo's clip: its box less the trail dots' discs under it (even-odd), so that a halo never
+// erases a trail; true when one was set (cairo_save'd).
+bool clip_halo(cairo_t* cr, const OverlayMark& m) {
+  if (m.holes.empty()) return false;
+  cairo_save(cr);
+  cairo_rectangle(cr, m.box.x0, m.box.y0, m.box.x1 - m.box.x0, m.box.y1 - m.box.y0);
+  for (const OverlayMark::Circle& c : m.holes) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, c.x, c.y, c.r, 0, 2 * M_PI);
+  }
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
+  cairo_clip(cr);
+  return true;
+}
+
+}  // namespace
+
 void draw_overlay_mark(cairo_t* cr, const OverlayMark& m) {
   switch (m.kind) {
     case OverlayMark::kText:
-      set_overlay_font(cr, m.size);
+      set_overlay_font(cr, m.size, m.font);
       cairo_move_to(cr, m.x, m.y);
       cairo_show_text(cr, m.text.c_str());
       cairo_new_path(cr);
       break;
     case OverlayMark::kTextHalo:
-      if (!m.holes.empty()) {
-        // Clipped to the halo's box less the trail dots' discs (even-odd).
-        cairo_save(cr);
-        cairo_rectangle(cr, m.box.x0, m.box.y0, m.box.x1 - m.box.x0, m.box.y1 - m.box.y0);
-        for (const OverlayMark::Circle& c : m.holes) {
-          cairo_new_sub_path(cr);
-          cairo_arc(cr, c.x, c.y, c.r, 0, 2 * M_PI);
-        }
-        cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
-        cairo_clip(cr);
+    case OverlayMark::kLatexHalo: {
+      const bool clipped = clip_halo(cr, m);
+      if (m.kind == OverlayMark::kLatexHalo) {
+        append_latex_paths(cr, *m.latex, m.x, m.y, m.size);
+      } else {
+        set_overlay_font(cr, m.size, m.font);
+        cairo_move_to(cr, m.x, m.y);
+        cairo_text_path(cr, m.text.c_str());
       }
-      set_overlay_font(cr, m.size);
-      cairo_move_to(cr, m.x, m.y);
-      cairo_text_path(cr, m.text.c_str());
       cairo_set_line_width(cr, 0.3 * m.size);
       cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
       cairo_stroke(cr);
-      if (!m.holes.empty()) cairo_restore(cr);
+      if (clipped) cairo_restore(cr);
       break;
+    }
     case OverlayMark::kPolygon:
       for (std::size_t i = 0; i < m.points.size(); ++i)
         (i ? cairo_line_to : cairo_move_to)(cr, m.points[i].x, m.points[i].y);
       cairo_close_path(cr);
+      cairo_fill(cr);
+      break;
+    case OverlayMark::kLatex:
+      append_latex_paths(cr, *m.latex, m.x, m.y, m.size);
       cairo_fill(cr);
       break;
     case OverlayMark::kLines:

@@ -31,8 +31,10 @@
 //    digits), its label above.
 
 #include <ndrender/overlay/label_placement.h>
+#include <ndrender/overlay/latex_paths.h>
 #include <ndrender/raster/draw_list.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,7 +44,18 @@ typedef struct _cairo cairo_t;
 namespace ndr {
 
 struct OverlayMark {
-  enum Kind { kText, kTextHalo, kLines, kRect, kColorBar, kPolygon } kind = kText;
+  // kLatex, kLatexHalo: a text typeset by LaTeX (latex_paths.h), filled or stroked as kText and
+  // kTextHalo are, its baseline's left end at (x, y).
+  enum Kind {
+    kText,
+    kTextHalo,
+    kLines,
+    kRect,
+    kColorBar,
+    kPolygon,
+    kLatex,
+    kLatexHalo
+  } kind = kText;
   LinearRgb color;                // linear light (kColorBar: the map's colours instead)
   float alpha = 1;                // straight
   std::string text;               // kText, kTextHalo: drawn at the baseline origin (x, y)
@@ -63,6 +76,8 @@ struct OverlayMark {
   double w = 0, h = 0;        // kRect, kColorBar: the rectangle from (x, y)
   ColorMapKind map = ColorMapKind::kViridis;  // kColorBar: low at the bottom
   PixelRect box;                              // the pixels the mark may touch (clipped)
+  std::string font;                           // kText, kTextHalo: the family ("": DejaVu Sans)
+  std::shared_ptr<const LatexPaths> latex;    // kLatex, kLatexHalo
 };
 
 // The frame's marks, in drawing order, for the frame's draw list `list` (labels follow its
@@ -87,6 +102,9 @@ OverlayFrame overlay_frame(const DrawList& list, int frame);
 // The mark's path on `cr`, filled or stroked with the current source (kColorBar: its own
 // gradient, for vector output; the rasteriser fills its rectangle and colours it per row).
 void draw_overlay_mark(cairo_t* cr, const OverlayMark& mark);
+
+// The counter's text at `frame` (its format's fields filled in).
+std::string overlay_counter_text(const Scene& scene, int frame);
 
 // The font size and margin of the frame's overlay, in pixels.
 double overlay_font_size(const Scene& scene);

@@ -216,6 +216,8 @@ struct OverlayDescription {
   Field<double> font_size, margin;
   Field<SrgbColor> color;
   Field<std::string> label_placement;
+  Field<bool> latex;
+  Field<std::string> latex_preamble, font;
   std::optional<OverlayItemDescription> title, counter, axes, legend, color_bar;
 };
 

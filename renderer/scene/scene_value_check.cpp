@@ -109,10 +109,4 @@ Eigen::MatrixXd square_matrix(const MatrixDescription& m, int n, const std::stri
   return r;
 }
 
-std::string join_names(const std::vector<std::string>& names, const char* separator) {
-  std::string s;
-  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? separator : "") + names[i];
-  return s;
-}
-
 }  // namespace ndr
