@@ -8,10 +8,18 @@
 // and, in child processes (peak RSS from wait4), one 1920×1080 frame of the 16-cube and of
 // scenes/hypercube_20d.json (the 20-cube: 10.5 M edges) rendered through render_animation to PNG:
 //   - 20-cube: < 2 GiB, and the later target ≤ 1 GiB.
+// The views of the 120-cell at 1920×1080 (views.h here), each frame timed beside its baseline,
+// the plain projection of the same object, interleaved in one benchmark (CPU time of the thread;
+// counters ms, base_ms and the ratio x_base):
+//   - a slice sweeping through it, edges, dots and translucent faces: ≤ 5 ms a frame (cut plus
+//     draw; the counter cut_ms is the draw list alone);
+//   - its stereographic projection (edges as arcs): ≤ 3× its perspective projection;
+//   - its faces lit (face_shading flat, smooth): ≤ 1.3× the same faces unlit.
 //
 //   build/tests/bench/bench_render                      everything (the 20-cube takes a while)
 //   build/tests/bench/bench_render --skip-memory        without the memory children
 //   build/tests/bench/bench_render --benchmark_filter=Cube12
+//   build/tests/bench/bench_render --skip-memory --benchmark_filter=Views
 //
 // Fairness: both sides draw on one core. ndrender's time includes projecting the frame (pose,
 // view, chain, framing) and its depth sort; cairo is handed the finished pixel segments and only
@@ -43,6 +51,7 @@
 
 #include "cairo_strokes.h"
 #include "generic_rotation.h"
+#include "views.h"
 
 namespace ndr {
 namespace {
@@ -163,6 +172,7 @@ void register_all() {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }
+  bench::register_views(bench_dir());
 }
 
 // Keeps each benchmark's time per iteration for the ratio table.
@@ -253,6 +263,7 @@ void print_summary(const RecordingReporter& rep, bool memory) {
     std::printf("target: default scene with PNG >= 2x cairo: %.2fx %s\n", fig1_png,
                 fig1_png >= 2 ? "PASS" : "FAIL");
   }
+  bench::print_view_targets();
   if (memory) {
     const double m16 = child_peak_rss_mib([] { return hypercube_scene(16); });
     std::printf("peak RSS, one 1920x1080 frame of the 16-cube (render_animation, PNG): %.0f MiB\n",
