@@ -25,9 +25,11 @@ void ShadedFaceStream::begin(const PixelRect& band, bool depth_plane) {
   folded_.assign(pixels, 0.0f);
   transmittance_.assign(pixels, 1.0f);
   folded_key_.assign(pixels, kFarthest);
-  kept_e_.assign(pixels, 0.0f);
-  kept_alpha_.assign(pixels, 0.0f);
-  kept_key_.assign(pixels, kFarthest);
+  for (int slot = 0; slot < 2; ++slot) {
+    kept_e_[slot].assign(pixels, 0.0f);
+    kept_alpha_[slot].assign(pixels, 0.0f);
+    kept_key_[slot].assign(pixels, kFarthest);
+  }
   marked_.assign(pixels, 0);
   marked_count_ = 0;
   marked_lo_.assign(rows, band.x1);
@@ -53,22 +55,38 @@ void ShadedFaceStream::fill_face(const PreparedFace& face, const FaceSide* sides
   float* const folded = folded_.data();
   float* const transmittance = transmittance_.data();
   float* const folded_key = folded_key_.data();
-  float* const kept_e = kept_e_.data();
-  float* const kept_alpha = kept_alpha_.data();
-  float* const kept_key = kept_key_.data();
+  float* const e0 = kept_e_[0].data();
+  float* const a0 = kept_alpha_[0].data();
+  float* const k0 = kept_key_[0].data();
+  float* const e1 = kept_e_[1].data();
+  float* const a1 = kept_alpha_[1].data();
+  float* const k1 = kept_key_[1].data();
   const std::uint8_t* const marked = marked_.data();
+  // Folds the second kept fragment in (a no-op while it is empty: e = α = 0, key ∞, and then
+  // nothing has been folded yet).
+  const auto fold_second = [&](std::size_t p) {
+    const float keep = 1.0f - a1[p];
+    folded[p] = e1[p] + keep * folded[p];
+    transmittance[p] = keep * transmittance[p];
+    folded_key[p] = k1[p];
+  };
   // One fragment (key k, α, e = shade·α) at pixel p; false when it is out of order.
   const auto take = [&](std::size_t p, float k, float a, float e) {
-    const float kept = kept_key[p];
-    const bool nearer = k < kept;
-    const bool between = k > kept && k < folded_key[p];
-    const float fold_e = nearer ? kept_e[p] : e;
-    const float fold_keep = 1.0f - (nearer ? kept_alpha[p] : a);
-    if (!(nearer || between)) return false;
-    folded[p] = fold_e + fold_keep * folded[p];
-    transmittance[p] = fold_keep * transmittance[p];
-    folded_key[p] = nearer ? kept : k;
-    if (nearer) kept_e[p] = e, kept_alpha[p] = a, kept_key[p] = k;
+    if (k < k0[p]) {  // the nearest yet: the first kept moves to second
+      fold_second(p);
+      e1[p] = e0[p], a1[p] = a0[p], k1[p] = k0[p];
+      e0[p] = e, a0[p] = a, k0[p] = k;
+    } else if (k > k0[p] && k < k1[p]) {  // between the two kept
+      fold_second(p);
+      e1[p] = e, a1[p] = a, k1[p] = k;
+    } else if (k > k1[p] && k < folded_key[p]) {  // just behind the kept, before the folded
+      const float keep = 1.0f - a;
+      folded[p] = e + keep * folded[p];
+      transmittance[p] = keep * transmittance[p];
+      folded_key[p] = k;
+    } else {
+      return false;
+    }
     return true;
   };
   const auto sample = [&](int i, int j, float coverage) {
@@ -114,16 +132,16 @@ void ShadedFaceStream::resolve(Framebuffer& fb, const LinearRgb& color) const {
     float* depth = depth_plane_ ? fb.depth_row(y) + band_.x0 : nullptr;
     for (int i = 0; i < band_width_; ++i, pixel += 4) {
       const std::size_t p = first + static_cast<std::size_t>(i);
-      if (marked_[p] || !(kept_alpha_[p] > 0.0f)) continue;  // the A-buffer's, or no face
-      // The kept fragment last, then C = c·P + C·T.
-      const float keep = 1.0f - kept_alpha_[p];
-      const float folded = kept_e_[p] + keep * folded_[p];
-      const float t = keep * transmittance_[p];
+      if (marked_[p] || !(kept_alpha_[0][p] > 0.0f)) continue;  // the A-buffer's, or no face
+      // The two kept fragments last, far to near, then C = c·P + C·T.
+      const float keep1 = 1.0f - kept_alpha_[1][p], keep0 = 1.0f - kept_alpha_[0][p];
+      const float folded = kept_e_[0][p] + keep0 * (kept_e_[1][p] + keep1 * folded_[p]);
+      const float t = keep0 * (keep1 * transmittance_[p]);
       pixel[0] = color.r * folded + pixel[0] * t;
       pixel[1] = color.g * folded + pixel[1] * t;
       pixel[2] = color.b * folded + pixel[2] * t;
       pixel[3] = (1.0f - t) + pixel[3] * t;
-      if (depth) depth[i] = std::min(depth[i], kept_key_[p]);
+      if (depth) depth[i] = std::min(depth[i], kept_key_[0][p]);
     }
   }
 }

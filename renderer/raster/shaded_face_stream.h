@@ -10,20 +10,28 @@
 // which each pixel can accumulate as its fragments arrive, P ← e + (1 − α)·P and T ← (1 − α)·T,
 // as long as they arrive far to near. The tile's faces are handed over sorted far to near by their
 // depth at the middle of their box in the tile, so a pixel's fragments nearly always do. Each
-// pixel keeps P and T of the fragments it has folded in, the newest fragment apart (its e, α and
-// depth key) and the key of the nearest fragment folded in, and takes each new fragment as:
+// pixel keeps P and T of the fragments it has folded in, the two newest nearest fragments apart
+// (each its e, α and depth key; first the nearer) and the key of the nearest fragment folded in,
+// and takes each new fragment as:
 //
-//   nearer than the one kept apart        → fold the kept one in, keep the new one apart;
-//   between it and the nearest folded in  → fold the new one in (it goes just behind the kept);
+//   nearer than the first kept            → fold the second in, keep the new one first;
+//   between the first and the second      → fold the second in, keep the new one second;
+//   between the second and the folded     → fold the new one in (it goes just behind the kept);
 //   otherwise (farther, or an equal key)  → mark the pixel.
 //
-// Folded fragments are thus always in depth order, and the one kept apart nearer than all of
-// them: an unmarked pixel ends with exactly the A-buffer's order, and one inversion per step (two
-// faces crossing, the faces on both sides of a shared edge) costs nothing. A marked pixel goes to
-// the A-buffer: after the faces are streamed, collect_marked() adds every face's fragments there
-// (scan_face_rows: only the rows and columns that hold marks), with the strokes' (mark_strokes()
-// marks the pixels where a stroke has a fragment first, as face_transmittance.h does). Ties go to
-// the A-buffer too, which orders them by the faces' order.
+// Folded fragments are thus always in depth order, and the two kept apart nearer than all of
+// them: an unmarked pixel ends with exactly the A-buffer's order. Any order of three fragments in
+// a row costs nothing: the three faces of the 120-cell that meet at an edge lie at nearly one
+// depth there and arrive in any order (with one fragment kept apart, two of the six orders
+// would mark the pixel).
+// A marked pixel goes to the A-buffer: after the faces are streamed, collect_marked() adds every
+// face's fragments there (scan_face_rows: only the rows and columns that hold marks), with the
+// strokes' (mark_strokes() marks the pixels where a stroke has a fragment first, as
+// face_transmittance.h does). Ties go to the A-buffer too, which orders them by the faces' order.
+//
+// Why not a transmittance: flat shading gives one shade sᵢ per face, but the straight colours
+// sᵢ·c still differ from face to face, so "over" does not commute and only the depth order gives
+// P exactly (face_transmittance.h needs one straight colour).
 //
 // Float error against the A-buffer, per channel, n fragments at a pixel, u = 2⁻²⁴, first order:
 // each fold rounds e = s·α, 1 − α, a product and a sum (4u, damped by the later factors), and the
@@ -74,9 +82,10 @@ class ShadedFaceStream {
   PixelRect band_;
   int band_width_ = 0;
   bool depth_plane_ = false;
-  // Per pixel: P and T of the fragments folded in, the key of the nearest of them; the fragment
-  // kept apart (e, α, key).
-  std::vector<float> folded_, transmittance_, folded_key_, kept_e_, kept_alpha_, kept_key_;
+  // Per pixel: P and T of the fragments folded in, the key of the nearest of them; the two
+  // fragments kept apart (e, α, key; [0] the nearer, key ∞ and e = α = 0 while empty).
+  std::vector<float> folded_, transmittance_, folded_key_;
+  std::vector<float> kept_e_[2], kept_alpha_[2], kept_key_[2];
   std::vector<std::uint8_t> marked_;
   std::size_t marked_count_ = 0;
   // Per row of the band: the marked pixels' x range, lo > hi when none.
