@@ -11,11 +11,13 @@
 // more than kInkThreshold = 0.3 of full scale (image_masks.h says why linear). For a stroke of
 // full contrast that is 30 % coverage; for the faintest strokes here (fade-cued far edges at
 // ~45 % opacity) about two thirds — always inside the anti-aliased border, never in the tail.
-// Tolerance: intersection over union ≥ kMinIou = 0.9. The strokes are 1.6–2.5 px wide, so about
+// Tolerance: intersection over union ≥ kMinIou = 0.8. The strokes are 1.6–2.5 px wide, so about
 // half of every mask is border pixels, where the two anti-aliasing filters differ (POV-Ray's
-// adaptive supersampling, a box filter, vs. the rasteriser's coverage profile): measured IoU is
-// 0.93–0.96. Shifting the POV-Ray mask by one pixel drops it to 0.53–0.72 (measured on these
-// frames), so a camera or framing error of that size cannot pass.
+// adaptive supersampling, a box filter in linear light, vs. the rasteriser's coverage profile
+// through the viewers' tone, raster/stroke_tone.h, which makes dark borders on a light ground
+// fuller): measured IoU 0.83–0.89 (0.93–0.96 with linear borders). Shifting the POV-Ray mask by
+// one pixel drops it to 0.53–0.72 (measured on these frames), so a camera or framing error of
+// that size cannot pass.
 // Images are small (the scenes' size halved) and 3 frames per scene: ~9 povray runs in parallel.
 // On failure both masks and both frames stay in the test's output folder.
 #include <gtest/gtest.h>
@@ -36,7 +38,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr float kInkThreshold = 0.3f;
-constexpr double kMinIou = 0.9;
+constexpr double kMinIou = 0.8;
 
 struct Case {
   std::string scene;  // relative to the source tree
