@@ -37,6 +37,7 @@ StrokeTone stroke_tone(const LinearRgb& color, const ObjectStyle& style,
   float alpha = std::clamp(style.opacity, 0.0f, 1.0f);
   LinearRgb c = color;
   if (style.depth_cue == DepthCue::kFade) alpha *= 1.0f - kFadeShare * k;
+  if (alpha < StrokeTone::kMinAlpha) return {};
   if (style.depth_cue == DepthCue::kHue) {
     const float h = 0.5f * k;
     c = {c.r + h * (style.depth_color.r - c.r), c.g + h * (style.depth_color.g - c.g),

@@ -17,8 +17,12 @@
 // pixel and every compositor and kernel (portable, AVX2) reads the same values. It is exact for a
 // grey stroke at the typical alpha over the background; elsewhere (colours: by luminance; other
 // alphas along the fade cue; strokes over strokes) it is the nearest one curve can do. Identity
-// over a background that is not opaque (a viewer's backdrop is unknown), or when the stroke's
-// luminance is within kFlat of the background's.
+// over a background that is not opaque (a viewer's backdrop is unknown), when the stroke's
+// luminance is within kFlat of the background's, and for translucent strokes (typical alpha below
+// kMinAlpha = ½): a dense wireframe drawn as a glow of thousands of faint strokes a pixel looks
+// like their sum, which no viewer's per-stroke blend matches anyway, and in linear light its
+// middle becomes opaque to float rounding soon enough for the strokes behind to be skipped
+// (stroke_transmittance.h; with the curve the 20-cube at opacity 0.08 took 17 % more time).
 //
 // The typical alpha: opacity, × (1 − ½·strength) with the fade cue (its mean over the depth range);
 // the typical colour: the style's, mixed halfway to depth_color with the hue cue.
@@ -30,6 +34,8 @@ namespace ndr {
 class StrokeTone {
  public:
   static constexpr float kFlat = 1e-4f;
+  // Strokes whose typical alpha is below this stay linear (identity).
+  static constexpr float kMinAlpha = 0.5f;
 
   StrokeTone() = default;  // identity: coverage as filtered
   StrokeTone(float stroke_luminance, float background_luminance);
