@@ -13,10 +13,14 @@ WireMesh posed_geometry(const Scene& scene, int object, int frame) {
   compute_drawn_mesh(scene, o, frame, drawn, CoordinateFrame::kWorld);
   const WireMesh& mesh = *drawn.mesh;
   WireMesh out;
-  // A point set keeps the points within its slab, renumbered.
+  // A point set keeps the points within its slab, renumbered (a slice tour's are at fade 1, the
+  // others at its outside opacity < 1).
+  const float inside = o.slice && o.slice->kind == ObjectSlice::Kind::kPlaneSlab ? 1.0f : 0.0f;
   std::vector<Eigen::Index> kept;
   for (Eigen::Index v = 0; v < mesh.vertices.cols(); ++v)
-    if (drawn.fade.empty() || drawn.fade[static_cast<std::size_t>(v)] > 0) kept.push_back(v);
+    if (drawn.fade.empty() || (drawn.fade[static_cast<std::size_t>(v)] > 0 &&
+                               drawn.fade[static_cast<std::size_t>(v)] >= inside))
+      kept.push_back(v);
   out.vertices.resize(mesh.vertices.rows(), static_cast<Eigen::Index>(kept.size()));
   const AffineMap& map = drawn.view_from_mesh;
   for (std::size_t i = 0; i < kept.size(); ++i)

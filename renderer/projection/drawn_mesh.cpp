@@ -1,5 +1,6 @@
 #include <ndrender/math/gaussian_slice.h>
 #include <ndrender/projection/drawn_mesh.h>
+#include <ndrender/scene/scene_pose.h>
 
 #include <cmath>
 
@@ -42,6 +43,22 @@ void gaussian_section(const Scene& scene, const SceneObject& object, double t,
   out.mesh = &slice.gaussian_template;
 }
 
+// A slice tour's slab: per point, 1 within `thickness` of the plane anchor + span F, else the
+// outside opacity; ‖(I − FFᵀ)u‖² = ‖u‖² − ‖Fᵀu‖² for u = p − anchor (F orthonormal), computed as
+// the difference so that a point on the plane is at distance 0 to rounding.
+void plane_slab(const Scene& scene, const SceneObject& object, double t, std::vector<float>& fade) {
+  const ObjectSlice& slice = *object.slice;
+  const Eigen::MatrixXd frame = object_projection_frame(scene, object, t);
+  const Eigen::MatrixXd u = object.mesh.vertices.colwise() - slice.anchor;
+  const Eigen::VectorXd along = (frame.transpose() * u).colwise().squaredNorm().transpose();
+  const Eigen::VectorXd all = u.colwise().squaredNorm().transpose();
+  const double h2 = slice.thickness * slice.thickness;
+  fade.resize(static_cast<std::size_t>(u.cols()));
+  for (Eigen::Index v = 0; v < u.cols(); ++v)
+    fade[static_cast<std::size_t>(v)] =
+        all[v] - along[v] <= h2 ? 1.0f : static_cast<float>(slice.outside_opacity);
+}
+
 }  // namespace
 
 void compute_drawn_mesh(const Scene& scene, const SceneObject& object, double t, DrawnMesh& out,
@@ -54,6 +71,11 @@ void compute_drawn_mesh(const Scene& scene, const SceneObject& object, double t,
     return;
   }
   const ObjectSlice& slice = *object.slice;
+  if (slice.kind == ObjectSlice::Kind::kPlaneSlab) {
+    out.view_from_mesh = view_from_object(scene, object, t, frame);
+    plane_slab(scene, object, t, out.fade);
+    return;
+  }
   const Hyperplane plane = object_plane(scene, object, t);
   if (slice.kind == ObjectSlice::Kind::kGaussian) {
     out.sectioned = true;
@@ -85,7 +107,7 @@ DrawnCapacity drawn_capacity(const SceneObject& object) {
   if (slice.kind == ObjectSlice::Kind::kGaussian)
     return {slice.gaussian_template.edges.size(),
             static_cast<std::size_t>(slice.gaussian_template.vertices.cols())};
-  if (slice.kind == ObjectSlice::Kind::kSlab)
+  if (slice.kind == ObjectSlice::Kind::kSlab || slice.kind == ObjectSlice::Kind::kPlaneSlab)
     return {mesh.edges.size(), static_cast<std::size_t>(mesh.vertices.cols())};
   return {slice.tables.most_edges(), slice.tables.most_vertices(mesh)};
 }

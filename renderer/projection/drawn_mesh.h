@@ -13,7 +13,10 @@
 //                            (sigma): the (n−1)-D template u ↦ d·u_H + B(μ_c + E_c·diag(k′√λ_c)·u)
 //                            (nothing when k′² ≤ 0: H misses the ellipsoid);
 //     point sets             the points within `thickness` of H, with `fade` at the opacity
-//                            1 − |u·p − d|/thickness.
+//                            1 − |u·p − d|/thickness;
+//   a slice tour's point set   its points at opacity 1 within `thickness` of the affine plane
+//                            anchor + span F(t) (F the projection frame, scene/scene_pose.h):
+//                            ‖(I − FFᵀ)(p − anchor)‖ ≤ thickness; the others at outside_opacity.
 // Per-element colours (edge_colors, vertex_colors, face_colors) belong to the object's own mesh:
 // a section (`sectioned`) is drawn in the style's colours. A point set keeps its mesh and its
 // colours.

@@ -122,17 +122,22 @@ struct TourRecord {
 };
 
 // A moving cut (scenes/README.md, Slices): what is drawn of a sliced object is its section by the
-// world-frame hyperplane path(t), in place in n-D (projection/drawn_mesh.h).
+// world-frame hyperplane path(t), in place in n-D (projection/drawn_mesh.h). A slice tour's slab
+// (scenes/README.md, Slice tours) is the same for a point set, about the projection plane.
 struct ObjectSlice {
   // kSection: polytopes and meshes, cut exactly; kGaussian: the conditional Gaussian's ellipsoid;
-  // kSlab: point sets, the points near the hyperplane.
-  enum class Kind { kSection, kGaussian, kSlab };
+  // kSlab: point sets, the points near the hyperplane; kPlaneSlab: point sets, the points near
+  // the affine d-plane a + span F(t), F(t) the object's projection frame (scene_pose.h).
+  enum class Kind { kSection, kGaussian, kSlab, kPlaneSlab };
   Kind kind = Kind::kSection;
-  HyperplanePath path;  // in the world frame
+  HyperplanePath path;  // in the world frame (not for kPlaneSlab)
   // Point sets: the points within `thickness` of the hyperplane are drawn, with `fade` at the
-  // opacity 1 − |distance|/thickness.
+  // opacity 1 − |distance|/thickness. kPlaneSlab: the points p with ‖(I − FFᵀ)(p − anchor)‖ ≤
+  // thickness (object coordinates), the others at `outside_opacity` (0: hidden).
   double thickness = scene_key::kSliceThickness.fallback<double>();
   bool fade = scene_key::kSliceFade.fallback<bool>();
+  Eigen::VectorXd anchor;
+  double outside_opacity = scene_key::kTourSliceOutsideOpacity.fallback<double>();
   // Polytopes and meshes: the segments and face sides the cut needs (geometry/polytope_section.h).
   SectionTables tables;
   // Gaussians: the (n−1)-D unit template (its principal axes and the circles in their planes),

@@ -63,6 +63,14 @@ struct PoseKeyDescription {
   std::optional<EaseDescription> ease;            // the segment ending at this key
 };
 
+// A tour's "slice": the slab of points near the projection plane (the slice tour).
+struct TourSliceDescription {
+  SourceLocation where;
+  Located<double> half_width;
+  Field<double> outside_opacity;
+  std::optional<NumberList> anchor;  // absent: the points' mean
+};
+
 // "tour": generated keys (scene/tour.h). "grand": `targets` Haar-random poses from `seed`;
 // "planned": the listed targets (each a key without "frame").
 struct TourDescription {
@@ -72,11 +80,12 @@ struct TourDescription {
   std::vector<PoseKeyDescription> targets;  // planned
   SourceLocation targets_where;
   Field<long long> seed, frames_per_target;
-  Field<std::string> path;          // "rotations" or "planes" (default: from the scene)
-  Field<double> angular_speed;      // degrees per second, instead of frames_per_target
-  Field<std::string> index;         // guided: the projection pursuit index
-  Field<std::string> class_column;  // guided lda, pda: the point file's class column
-  Field<double> angle;              // local: degrees from the start plane
+  Field<std::string> path;                    // "rotations" or "planes" (default: from the scene)
+  Field<double> angular_speed;                // degrees per second, instead of frames_per_target
+  Field<std::string> index;                   // guided: the projection pursuit index
+  Field<std::string> class_column;            // guided lda, pda: the point file's class column
+  Field<double> angle;                        // local: degrees from the start plane
+  std::optional<TourSliceDescription> slice;  // points: draw only the slab about the plane
 };
 
 struct KeyListDescription {

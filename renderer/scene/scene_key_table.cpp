@@ -54,6 +54,8 @@ std::span<const SceneKey* const> scene_key_table() {
                                                &kAngularSpeed,
                                                &kTourIndex,
                                                &kTourAngle,
+                                               &kTourSliceHalfWidth,
+                                               &kTourSliceOutsideOpacity,
                                                &kSliceOffset,
                                                &kSliceKeyOffset,
                                                &kSliceThickness,

@@ -373,6 +373,23 @@ inline constexpr SceneKey kAngularSpeed =
         .with_high(at_most(36000))
         .with_phrases("a speed in degrees per second > 0 and ≤ 36000",
                       "a speed > 0 and ≤ 36000 degrees per second");
+// The slice tour's slab about the projection plane (scene.h, ObjectSlice::Kind::kPlaneSlab).
+inline constexpr SceneKey kTourSliceHalfWidth =
+    SceneKey("tour slice", "half_width", SceneKeyType::kNumber)
+        .with_low(above(0))
+        .with_high(guard(kMaxLength))
+        .as_required()
+        .with_phrases("the slab's half-width, the largest distance from the plane, a number > 0",
+                      "a half-width > 0");
+inline constexpr SceneKey kTourSliceOutsideOpacity =
+    SceneKey("tour slice", "outside_opacity", SceneKeyType::kNumber)
+        .with_low(at_least(0))
+        .with_high(below(1))
+        .with_default(0)
+        .with_phrases(
+            "the opacity of the points outside the slab, a number ≥ 0 and < 1 (0: "
+            "hidden)",
+            "a number ≥ 0 and < 1");
 
 // ---- overlay ------------------------------------------------------------------------------------
 inline constexpr double kMaxOverlayPixels = 100000;  // offsets, margins and lengths

@@ -14,7 +14,8 @@ std::map<std::string, std::vector<std::string>> scene_keys() {
     "overlay": {"title": {"text": ""}, "counter": {}, "axes": {}, "legend": {}, "color_bar": {}},
     "objects": [
       {"shape": {"type": "hypercube"}, "style": {}, "trails": [{"vertices": [0]}],
-       "keys": [{"frame": 0}], "tour": {"type": "planned", "targets": [{}]},
+       "keys": [{"frame": 0}],
+       "tour": {"type": "planned", "targets": [{}], "slice": {"half_width": 1}},
        "labels": [{"vertex": 0, "text": ""}], "slice": {"keys": [{"frame": 0}]}},
       {"shape": {"type": "simplex"}}, {"shape": {"type": "cross-polytope"}},
       {"shape": {"type": "24-cell"}}, {"shape": {"type": "120-cell"}},

@@ -130,6 +130,19 @@ PoseKeyDescription tour_target(const JsonValue& v) {
   return k;
 }
 
+TourSliceDescription tour_slice(const JsonValue& v) {
+  v.as_object("tour slice", "a slice tour's slab {\"half_width\": h}");
+  TourSliceDescription s;
+  s.where = v.where();
+  read_required(v, "half_width",
+                "this slice has no \"half_width\"; expected \"half_width\": h, the largest "
+                "distance from the projection plane of a point drawn",
+                s.half_width, reader_for<Located<double>>(scene_key::kTourSliceHalfWidth));
+  read(v, scene_key::kTourSliceOutsideOpacity, s.outside_opacity);
+  read(v, "anchor", s.anchor, numbers("the slab's centre [a0, a1, …] with n numbers"));
+  return s;
+}
+
 TourDescription tour(const JsonValue& v) {
   v.as_object("tour",
               "a tour {\"type\": \"grand\", \"planned\", \"guided\", \"little\" or \"local\", …}");
@@ -153,6 +166,7 @@ TourDescription tour(const JsonValue& v) {
   read(v, scene_key::kTourIndex, t.index);
   read(v, "class", t.class_column, string_value("a column name, a string"));
   read(v, scene_key::kTourAngle, t.angle);
+  read(v, "slice", t.slice, tour_slice);
   return t;
 }
 

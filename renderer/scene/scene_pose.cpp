@@ -13,8 +13,14 @@ int projection_frame_dim(const Scene& scene) {
 }
 
 Eigen::MatrixXd object_projection_frame(const Scene& scene, std::size_t object, double frame) {
+  NDR_DCHECK(object < scene.objects.size());
+  return object_projection_frame(scene, scene.objects[object], frame);
+}
+
+Eigen::MatrixXd object_projection_frame(const Scene& scene, const SceneObject& object,
+                                        double frame) {
   const Eigen::MatrixXd view = scene.camera.motion.at(frame, scene.dim).rotation.transpose() *
-                               object_pose(scene, object, frame).rotation;
+                               object.motion.at(frame, scene.dim).rotation;
   return view.topRows(projection_frame_dim(scene)).transpose();
 }
 

@@ -19,5 +19,7 @@ Pose object_pose(const Scene& scene, std::size_t object, double frame);
 int projection_frame_dim(const Scene& scene);
 // The object's projection frame at `frame` (n × d).
 Eigen::MatrixXd object_projection_frame(const Scene& scene, std::size_t object, double frame);
+Eigen::MatrixXd object_projection_frame(const Scene& scene, const SceneObject& object,
+                                        double frame);
 
 }  // namespace ndr

@@ -61,7 +61,10 @@ std::string summarize_scene(const Scene& scene) {
       for (std::size_t m = 0; m < o.tour.index.size(); ++m)
         s += (m ? " →" : "") + (" " + number_text(o.tour.index[m], 4));
     }
-    if (o.slice)
+    if (o.slice && o.slice->kind == ObjectSlice::Kind::kPlaneSlab)
+      s += ", a slice tour drawing the points within " + number_text(o.slice->thickness, 4) +
+           " of the projection plane";
+    else if (o.slice)
       s += ", sliced by a hyperplane through " +
            plural(static_cast<double>(o.slice->path.keys().size()), "key", "keys");
     s += ")";

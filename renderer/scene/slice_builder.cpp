@@ -55,10 +55,33 @@ HyperplanePath slice_path(BuildState& state, const SliceDescription& sd,
                   "; expected the slice on a second object");
 }
 
+// A slice tour's slab about the projection plane: points only, and not with a hyperplane cut.
+ObjectSlice tour_slice(const TourSliceDescription& ts, const ObjectDescription& od,
+                       const SceneObject& o, int n) {
+  if (od.shape.type.value != ShapeType::kPoints)
+    fail(ts.where,
+         "a slice tour draws the points near the projection plane; expected a "
+         "\"points\" shape, not a " +
+             to_string(od.shape.type.value));
+  if (od.slice)
+    fail(od.slice->where,
+         "this object's tour already has a \"slice\" (the slab about the "
+         "projection plane); expected one slice, the tour's or this one");
+  ObjectSlice slice;
+  slice.kind = ObjectSlice::Kind::kPlaneSlab;
+  slice.thickness = checked(ts.half_width, scene_key::kTourSliceHalfWidth);
+  slice.outside_opacity = value_or<double>(ts.outside_opacity, scene_key::kTourSliceOutsideOpacity);
+  slice.anchor = ts.anchor                    ? dim_vector(*ts.anchor, n, "the slab's centre")
+                 : o.mesh.vertices.cols() > 0 ? Eigen::VectorXd(o.mesh.vertices.rowwise().mean())
+                                              : Eigen::VectorXd::Zero(n);
+  return slice;
+}
+
 }  // namespace
 
 std::optional<ObjectSlice> object_slice(BuildState& state, const ObjectDescription& od,
                                         SceneObject& o) {
+  if (od.tour && od.tour->slice) return tour_slice(*od.tour->slice, od, o, state.dim);
   if (!od.slice) return std::nullopt;
   const SliceDescription& sd = *od.slice;
   const ShapeType type = od.shape.type.value;

@@ -5,6 +5,8 @@
   clusters_6d.csv      600 points in 6-D: three clusters (column "class") around the vertices of
                        a simplex, with a numeric column "weight" (the distance from the cluster's
                        centre) and a header naming the columns
+  shell_ball_4d.csv    2400 points in 4-D: 1200 on the unit sphere S³ (class "shell") and 1200
+                       in the unit ball (class "ball"), both about the origin, for the slice tour
 """
 import math
 import pathlib
@@ -60,6 +62,32 @@ def clusters_6d(per_cluster):
     return "\n".join(rows) + "\n"
 
 
+def shell_ball_4d(per_class):
+    # The generator of clusters_6d, its own seed; a normal vector's direction is uniform on the
+    # sphere, and radius u^(1/4) makes the ball uniform.
+    state = [2024]
+
+    def uniform():
+        state[0] = (1103515245 * state[0] + 12345) % 2**31
+        return (state[0] + 0.5) / 2**31
+
+    def normal():
+        return math.sqrt(-2 * math.log(uniform())) * math.cos(2 * math.pi * uniform())
+
+    def direction():
+        v = [normal() for _ in range(4)]
+        r = math.sqrt(sum(x * x for x in v))
+        return [x / r for x in v]
+
+    rows = ["# a sphere shell and a solid ball in 4-D, written by scenes/data/make_data.py", "x0,x1,x2,x3,class"]
+    for i in range(per_class):
+        rows.append(",".join("%.6g" % x for x in direction()) + ",shell")
+        r = uniform() ** 0.25
+        rows.append(",".join("%.6g" % (r * x) for x in direction()) + ",ball")
+    return "\n".join(rows) + "\n"
+
+
 (here / "duoprism_5_6.off").write_text(duoprism(5, 6))
 (here / "clifford_torus.csv").write_text(clifford_torus(40, 30))
 (here / "clusters_6d.csv").write_text(clusters_6d(200))
+(here / "shell_ball_4d.csv").write_text(shell_ball_4d(1200))

@@ -7,4 +7,5 @@ ndrender_add_gtest(raster_tests
   hidden_lines_test.cpp
   line_rasterizer_test.cpp
   shaded_face_stream_test.cpp
+  slice_tour_test.cpp
   stroke_transmittance_test.cpp)
