@@ -7,7 +7,8 @@ ndrender_add_gtest(render_tests
   frame_renderer_test.cpp
   frame_sequencer_test.cpp
   off_colors_test.cpp
-  render_animation_test.cpp)
+  render_animation_test.cpp
+  tour_reproducibility_test.cpp)
 
 # The golden-image tests (tests/golden/<case>/: a scene and its reference frames), as their own
 # program so that `ctest -R Golden` selects them. Built from here because tests/CMakeLists.txt

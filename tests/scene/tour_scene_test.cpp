@@ -1,6 +1,7 @@
 // Tours through the scene loader (scenes/README.md, Tours): the plane path's default, its frames
 // (the principal angles to each target shrink linearly, no within-plane spin), constant arc
-// length at an angular speed across targets, the seamless loop, and the errors.
+// length at an angular speed across targets, the seamless loop, the errors, and the little tour
+// (every axis plane in order) and the local tour (within its angle of the start, and back).
 #include <gtest/gtest.h>
 #include <ndrender/math/plane_geodesic.h>
 #include <ndrender/math/rotation_power.h>
@@ -161,6 +162,62 @@ TEST(TourScene, SpeedAndFramesPerTargetAreOneOrTheOther) {
       {"shape": "hypercube", "tour": {"type": "grand", "targets": 2, "path": "planes"}}]})")
                 .find("already shows every axis"),
             std::string::npos);
+}
+
+// A tour of the golden little tour's 5-D points (tests/golden/little_tour_5d), orthographic.
+Scene tour_5d(const std::string& tour) {
+  return build_scene_text(R"({"dim": 5, "camera": {"projection": "orthographic"}, "objects": [
+      {"shape": {"type": "points", "file": "points.csv"}, "tour": )" +
+                              tour + "}]}",
+                          "tests/golden/little_tour_5d");
+}
+
+TEST(TourScene, LittleTourVisitsEveryPairOfAxisPlanesInOrder) {
+  const Scene s = tour_5d(R"({"type": "little", "frames_per_target": 8})");
+  const PosePath& p = s.objects[0].motion;
+  // (x0, x1), (x0, x2), …, (x0, x4), (x1, x2), …, (x3, x4): the 10 pairs in lexicographic order.
+  std::vector<std::pair<int, int>> pairs;
+  for (int i = 0; i < 5; ++i)
+    for (int j = i + 1; j < 5; ++j) pairs.emplace_back(i, j);
+  ASSERT_EQ(p.keys().size(), pairs.size());
+  EXPECT_EQ(s.animation.frame_count, 9 * 8 + 1);
+  for (std::size_t m = 0; m < pairs.size(); ++m) {
+    const auto [i, j] = pairs[m];
+    SCOPED_TRACE("plane (x" + std::to_string(i) + ", x" + std::to_string(j) + ")");
+    Eigen::MatrixXd axes = Eigen::MatrixXd::Zero(5, 2);
+    axes(i, 0) = axes(j, 1) = 1;
+    EXPECT_EQ(p.keys()[m].time, 8.0 * static_cast<double>(m));
+    // 1e-9: the pose is accumulated through m relative keys, each rounding at 1e-15.
+    EXPECT_LT(principal_angles(frame_at(p, 8.0 * static_cast<double>(m)), axes).maxCoeff(), 1e-9);
+    // Between two axis planes that share an axis the tour turns by 90° in one plane, so half-way
+    // it is 45° from both; (x0, x4) → (x1, x2) shares none: 90° in two planes, 45° in each.
+    if (m + 1 < pairs.size()) {
+      const Eigen::VectorXd half = principal_angles(frame_at(p, 8.0 * m + 4), axes);
+      EXPECT_NEAR(half.maxCoeff(), std::numbers::pi / 4, 1e-9);
+    }
+  }
+}
+
+TEST(TourScene, LocalTourStaysWithinItsAngleAndReturns) {
+  const double angle = 30 * std::numbers::pi / 180;
+  const Scene s = tour_5d(R"({"type": "local", "targets": 7, "seed": 9, "angle": 30,
+                              "frames_per_target": 10})");
+  const PosePath& p = s.objects[0].motion;
+  ASSERT_EQ(p.keys().size(), 7u);
+  // The start plane: the first Haar target of the seed, as the grand tour draws it.
+  const Eigen::MatrixXd home = projection_frame(grand_tour_targets(5, 1, 9)[0], 2);
+  double farthest = 0;
+  for (int f = 0; f <= 60; ++f) {
+    const double away = principal_angles(frame_at(p, f), home).norm();
+    farthest = std::max(farthest, away);
+    // 1e-9: rounding of the accumulated relative keys.
+    EXPECT_LE(away, angle + 1e-9) << "frame " << f;
+    if (f % 20 == 0) EXPECT_LT(away, 1e-9) << "back home at frame " << f;
+    if (f % 20 == 10) EXPECT_NEAR(away, angle, 1e-9) << "the far end at frame " << f;
+  }
+  EXPECT_NEAR(farthest, angle, 1e-9);
+  // Each excursion goes another way: the far planes differ.
+  EXPECT_GT(principal_angles(frame_at(p, 10), frame_at(p, 30)).maxCoeff(), 1e-3);
 }
 
 }  // namespace
