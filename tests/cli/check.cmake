@@ -17,6 +17,18 @@ ndrender_add_cli_test(CliCheckSummarisesASchlegelView EXIT_CODE 0
 ndrender_add_cli_test(CliCheckSummarisesAStereographicCamera EXIT_CODE 0
   PASS "stereographic camera fitted to the animation"
   ARGS check scenes/stereographic_120cell.json)
+ndrender_add_cli_test(CliCheckSummarisesASliceTour EXIT_CODE 0
+  PASS "shell and ball \\(2 400 vertices, 0 edges, 4 keys, a slice tour drawing the points within 0\\.3 of the projection plane\\)"
+  ARGS check scenes/slice_tour_4d.json)
+ndrender_add_cli_test(CliCheckPrintsAPose EXIT_CODE 0
+  PASS "# object 0 'clusters' at frame 12\\.5: R \\(6 × 6\\), world = R·p \\+ t\n-?0\\.[0-9]+ [^#]+\n# t\n0 0 0 0 0 0"
+  ARGS check scenes/guided_tour_6d.json --pose 12.5)
+ndrender_add_cli_test(CliCheckPoseOfAMissingObject EXIT_CODE 2
+  PASS "ndrender: error: --object is 3; expected an object index 0 … 0"
+  ARGS check scenes/guided_tour_6d.json --pose 0 --object 3)
+ndrender_add_cli_test(CliCheckObjectNeedsPose EXIT_CODE 2
+  PASS "--object requires --pose"
+  ARGS check scenes/guided_tour_6d.json --object 0)
 ndrender_add_cli_test(CliCheckMissingScene EXIT_CODE 2
   PASS "ndrender: error: no/such/scene.json: cannot find the scene file 'no/such/scene.json'; expected an existing file"
   ARGS check no/such/scene.json)

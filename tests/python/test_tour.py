@@ -1,12 +1,13 @@
 """Plane tours from Python: Scene.projection_frame against an independent numpy implementation of
 the Grassmann geodesic of Buja, Cook, Asimov and Hurley (2005), written here from the paper's
-description (not from ndrender's code), and Scene.pose against it."""
+description (not from ndrender's code), Scene.pose against it, and Scene.pose against
+`ndrender check --pose` for the gallery's tours (the same numbers, bit for bit)."""
 
 import numpy as np
 import pytest
 
 import ndrender
-from conftest import random_rotation
+from conftest import SOURCE_DIR, parse_matrix, random_rotation, run_cli
 
 
 def buja_geodesic(fa, fz):
@@ -70,3 +71,16 @@ def test_a_perspective_camera_has_a_three_column_frame():
     scene = ndrender.Scene.from_dict({"dim": 5, "objects": [{"shape": "hypercube", "tour": {
         "type": "grand", "targets": 2, "path": "planes"}}]})
     assert scene.projection_frame(30).shape == (5, 3)
+
+
+@pytest.mark.parametrize("name", ["guided_tour_6d", "tour_6d_clusters", "slice_tour_4d"])
+def test_pose_is_what_check_prints(name):
+    path = SOURCE_DIR / "scenes" / (name + ".json")
+    scene = ndrender.Scene.load(str(path))
+    for t in [0, 1, 17.25, 60, 101.5, 1e6, -3]:
+        out = run_cli("check", path, "--pose", t).stdout
+        numbers = parse_matrix("\n".join(l for l in out.splitlines() if not l.startswith("#")))
+        r, translation = scene.pose(t)
+        # The one definition (scene/scene_pose.h) printed at 17 digits, which round-trip a double.
+        assert np.array_equal(numbers[:-1], r), (name, t)
+        assert np.array_equal(numbers[-1], translation), (name, t)

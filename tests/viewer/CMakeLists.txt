@@ -8,7 +8,7 @@ if(NODE)
 else()
   set(_node /nonexistent/node-not-found-run-setup.sh--tests)
 endif()
-foreach(check match pose drag brush offline)
+foreach(check match pose tour drag brush offline)
   add_test(NAME ViewerBrowser.${check}
            COMMAND ${_node} ${CMAKE_CURRENT_SOURCE_DIR}/node/viewer_check.mjs ${check}
                    $<TARGET_FILE:ndrender> ${PROJECT_SOURCE_DIR}

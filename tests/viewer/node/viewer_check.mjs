@@ -4,6 +4,8 @@
 //            with a 2 px tolerance, IoU ≥ 0.9; the page against another frame M scores < 0.9
 //   pose     the page's pose at 20 times t against `ndrender interp rotation --keys` (1e-12),
 //            and orthogonal to 1e-12
+//   tour     tours (guided, grand on the plane path, little): the page's pose(0) at frames it
+//            shows and poseAt(0, t) at real t against `ndrender check --pose t`, R and t (1e-12)
 //   drag     a mouse drag changes the picture; pose() is then R_0,4(θ)·pose() before (θ the
 //            drag's angle); "copy pose" pasted into the scene renders the page's picture
 //   brush    a box drag with Shift brushes exactly the 10 points inside it, drawn highlighted,
@@ -181,6 +183,51 @@ async function pose(browser) {
   if (!(worstOrtho <= 1e-12)) fail(`pose: the page's pose is orthogonal only to ${worstOrtho}`);
 }
 
+// R and t of `ndrender check SCENE --pose T`: the numeric lines, R's rows then t.
+function checkPose(scene, t) {
+  const rows = readMatrix(run("check", scene, "--pose", String(t)));
+  return { R: rows.slice(0, -1), t: rows[rows.length - 1] };
+}
+
+function largestDifference(a, b) {
+  let worst = a.length === b.length ? 0 : Infinity;
+  for (let i = 0; i < a.length; i++)
+    for (let j = 0; j < a[i].length; j++) worst = Math.max(worst, Math.abs(a[i][j] - b[i][j]));
+  return worst;
+}
+
+const kTourScenes = [
+  ["scenes/guided_tour_6d.json", [0, 40, 111, 223]],
+  ["scenes/tour_6d_clusters.json", [0, 59, 160]],
+  ["tests/golden/little_tour_5d/scene.json", [0, 4, 9]],
+];
+
+async function tour(browser) {
+  for (const [rel, frames] of kTourScenes) {
+    const scene = path.join(source, rel), name = "tour_" + rel.replace(/[/.]/g, "_");
+    const page = await openPage(browser, exportHtml(scene, name), "ui=0&frame=0");
+    let worst = 0, worstT = 0;
+    for (const f of frames) {
+      await page.evaluate((f) => window.ndrenderViewer.setFrame(f), f);
+      const shown = await page.evaluate(() => window.ndrenderViewer.pose(0));
+      worst = Math.max(worst, largestDifference(shown, checkPose(scene, f).R));
+    }
+    const times = [-2.5, 0.5, 3.25, 17.75, 42.1, 90.6, 150.3, 1e4];
+    for (const t of times) {
+      const js = await page.evaluate((t) => window.ndrenderViewer.poseAt(0, t), t);
+      const cli = checkPose(scene, t);
+      worst = Math.max(worst, largestDifference(js, cli.R));
+      worstT = Math.max(worstT, Math.max(...cli.t.map(Math.abs)));
+    }
+    const keys = await page.evaluate(() => window.ndrenderViewer.keys(0).length);
+    await page.close();
+    console.log(`tour: ${name}: ${keys} keys, pose() at ${frames.length} frames and poseAt at ${times.length} times: largest |R_js − R_check| = ${worst.toExponential(2)}`);
+    if (!(keys > 2)) fail(`tour: ${name}: the page holds ${keys} keys, not the tour's`);
+    if (!(worst <= 1e-12)) fail(`tour: ${name}: the page's pose differs from check --pose by ${worst}`);
+    if (worstT !== 0) fail(`tour: ${name}: a tour's translation is ${worstT}, not 0`);
+  }
+}
+
 function multiply(a, b) {
   return a.map((row) => b[0].map((_, j) => row.reduce((s, v, k) => s + v * b[k][j], 0)));
 }
@@ -312,7 +359,7 @@ async function offline(browser) {
   if (others.length) fail("offline: the page requested " + others.join(", "));
 }
 
-const checks = { match, pose, drag, brush, offline };
+const checks = { match, pose, tour, drag, brush, offline };
 if (!checks[check]) {
   console.log(`viewer_check: unknown check '${check}' (expected ${Object.keys(checks).join(", ")})`);
   process.exit(2);
