@@ -7,6 +7,9 @@
                        centre) and a header naming the columns
   shell_ball_4d.csv    2400 points in 4-D: 1200 on the unit sphere S³ (class "shell") and 1200
                        in the unit ball (class "ball"), both about the origin, for the slice tour
+  hidden_square_8d.csv 1000 points in 8-D: four clusters (column "class") at the corners (±2, ±2)
+                       of a square in a random 2-plane, standard normal noise in the other six
+                       directions, for the guided tour
 """
 import math
 import pathlib
@@ -87,7 +90,40 @@ def shell_ball_4d(per_class):
     return "\n".join(rows) + "\n"
 
 
+def hidden_square_8d(per_cluster):
+    # The generator of clusters_6d, its own seed. The plane: the first two columns of a random
+    # orthonormal basis (Gram-Schmidt of normal vectors).
+    state = [31337]
+
+    def uniform():
+        state[0] = (1103515245 * state[0] + 12345) % 2**31
+        return (state[0] + 0.5) / 2**31
+
+    def normal():
+        return math.sqrt(-2 * math.log(uniform())) * math.cos(2 * math.pi * uniform())
+
+    n = 8
+    basis = []
+    while len(basis) < n:
+        v = [normal() for _ in range(n)]
+        for b in basis:
+            d = sum(x * y for x, y in zip(v, b))
+            v = [x - d * y for x, y in zip(v, b)]
+        r = math.sqrt(sum(x * x for x in v))
+        basis.append([x / r for x in v])
+    names = {(-1, -1): "a", (1, -1): "b", (-1, 1): "c", (1, 1): "d"}
+    rows = ["# four clusters on a square hidden in a random plane of 8-D, written by scenes/data/make_data.py",
+            ",".join("x%d" % i for i in range(n)) + ",class"]
+    for i in range(per_cluster):
+        for (sx, sy), name in names.items():
+            local = [2 * sx + 0.45 * normal(), 2 * sy + 0.45 * normal()] + [normal() for _ in range(n - 2)]
+            p = [sum(local[k] * basis[k][j] for k in range(n)) for j in range(n)]
+            rows.append(",".join("%.6g" % x for x in p) + "," + name)
+    return "\n".join(rows) + "\n"
+
+
 (here / "duoprism_5_6.off").write_text(duoprism(5, 6))
 (here / "clifford_torus.csv").write_text(clifford_torus(40, 30))
 (here / "clusters_6d.csv").write_text(clusters_6d(200))
 (here / "shell_ball_4d.csv").write_text(shell_ball_4d(1200))
+(here / "hidden_square_8d.csv").write_text(hidden_square_8d(250))
