@@ -7,6 +7,7 @@
 #include <ndrender/scene/scene_parser.h>
 
 #include <filesystem>
+#include <fstream>
 
 namespace ndr {
 namespace {
@@ -75,6 +76,39 @@ TEST(OffExport, AnObjectWithoutASliceWritesItsWholeMeshWithCells) {
   EXPECT_EQ(back.mesh.edges.size(), 96u);
   EXPECT_EQ(back.mesh.faces.size(), 96u);
   EXPECT_EQ(back.mesh.cells.size(), 24u);
+}
+
+TEST(OffExport, ASliceTourWritesThePointsOfItsSlabNotTheFaintOnes) {
+  // 400 points of a tilted grid: the slab of half-width 0.35 about the tour's plane at frame 0
+  // (the grand tour's first target) keeps those within 0.35 of it; the faint others are left out.
+  const fs::path csv = out_file("slice_tour_points.csv");
+  {
+    std::ofstream out(csv);
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j)
+        out << 0.1 * i - 1 << ",0," << 0.1 * j - 1 << "," << 0.05 * (i - j) << "\n";
+  }
+  const Scene scene = build_scene(parse_scene(
+      R"({"dim": 4, "camera": {"projection": "orthographic"}, "objects": [{"shape": {"type":
+          "points", "file": ")" +
+          csv.string() + R"("}, "tour": {"type": "grand", "targets": 2, "seed": 3, "slice":
+          {"half_width": 0.35, "outside_opacity": 0.3, "anchor": [0, 0, 0, 0]}}}]})",
+      "off_export_test.json"));
+  const Eigen::MatrixXd& p = scene.objects[0].mesh.vertices;
+  const Eigen::MatrixXd r = scene.objects[0].motion.at(0).rotation;
+  const Eigen::MatrixXd f = r.topRows(2).transpose();
+  Eigen::Index inside = 0;
+  for (Eigen::Index v = 0; v < p.cols(); ++v)
+    inside += (p.col(v) - f * (f.transpose() * p.col(v))).norm() <= 0.35 ? 1 : 0;
+  const WireMesh written = posed_geometry(scene, 0, 0);
+  EXPECT_EQ(written.vertices.cols(), inside);
+  EXPECT_GT(inside, 0);
+  EXPECT_LT(inside, p.cols());
+  // In the world: each written point is the pose applied to one in the slab.
+  for (Eigen::Index v = 0; v < written.vertices.cols(); ++v) {
+    const Eigen::VectorXd object = r.transpose() * written.vertices.col(v);
+    EXPECT_LE((object - f * (f.transpose() * object)).norm(), 0.35 + kTolerance) << v;
+  }
 }
 
 }  // namespace
