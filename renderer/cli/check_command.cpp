@@ -21,7 +21,6 @@
 #include <ndrender/scene/scene_summary.h>
 
 #include <cstdio>
-#include <optional>
 #include <string>
 
 namespace ndr::cli {
