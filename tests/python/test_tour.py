@@ -84,3 +84,26 @@ def test_pose_is_what_check_prints(name):
         # The one definition (scene/scene_pose.h) printed at 17 digits, which round-trip a double.
         assert np.array_equal(numbers[:-1], r), (name, t)
         assert np.array_equal(numbers[-1], translation), (name, t)
+
+
+def test_the_gallery_guided_tour_finds_the_hidden_plane():
+    """scenes/guided_hidden_8d.json (the README's GIF): the plane of the four clusters' means, an
+    estimate of the hidden plane from the data's class column (which the index never sees), is
+    far from the first view and close to the last."""
+    path = SOURCE_DIR / "scenes" / "guided_hidden_8d.json"
+    lines = (SOURCE_DIR / "scenes" / "data" / "hidden_square_8d.csv").read_text().splitlines()
+    rows = [line.split(",") for line in lines[2:]]  # after the comment and the header
+    x = np.array([[float(v) for v in r[:8]] for r in rows])
+    label = np.array([r[8] for r in rows])
+    means = np.stack([x[label == c].mean(axis=0) for c in ("a", "b", "c", "d")])
+    hidden = np.linalg.qr((means[1:] - means[0]).T)[0][:, :2]  # the square's sides span it
+    assert np.linalg.matrix_rank(means[1:] - means[0], tol=0.5) == 2
+
+    def largest_angle(f):
+        s = np.linalg.svd(f.T @ hidden, compute_uv=False)
+        return np.degrees(np.arccos(np.clip(s.min(), -1.0, 1.0)))
+
+    scene = ndrender.Scene.load(str(path))
+    # 45° and 15°: the issue's bound at the end; the start is one blob, far from the plane.
+    assert largest_angle(scene.projection_frame(0)) > 45
+    assert largest_angle(scene.projection_frame(scene.frame_count - 1)) < 15
