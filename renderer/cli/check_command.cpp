@@ -2,12 +2,14 @@
 // summary (scene_summary.h) and exits 0; a bad scene is exit code 2 with every error found in
 // one pass (core/input_errors.h: up to 20, in the order of the file), each one line
 // "ndrender: error: file:line:col: /pointer: …", and a note when there were more. (`render` and
-// the other commands print the first error only.)
+// the other commands print the first error only.) The overlay is prepared as render prepares it
+// (overlay/overlay_prepare.h): an unknown font and LaTeX that does not typeset (or a missing
+// LaTeX) are errors here too, and the typeset texts are cached for the render.
 //
 // `ndrender check SCENE --pose T [--object K]` prints instead object K's pose at frame T (any real
 // frame; scene/scene_pose.h, the numbers of Python's Scene.pose and the HTML viewer's pose()):
 // a comment line, the n rows of R, a comment line, then t on one line, world = R·p + t, entries
-// at 17 significant digits (math/matrix_io.h).
+// at 17 significant digits (math/matrix_io.h). The overlay is not prepared for it.
 #include <ndrender/cli/commands.h>
 #include <ndrender/cli/message.h>
 #include <ndrender/cli/number_option.h>
@@ -16,6 +18,7 @@
 #include <ndrender/core/input_errors.h>
 #include <ndrender/core/number_text.h>
 #include <ndrender/math/matrix_io.h>
+#include <ndrender/overlay/overlay_prepare.h>
 #include <ndrender/scene/scene_loader.h>
 #include <ndrender/scene/scene_pose.h>
 #include <ndrender/scene/scene_summary.h>
@@ -73,6 +76,7 @@ void add_check_command(CLI::App& app, CommandResult& result) {
         std::fflush(stdout);
         return;
       }
+      prepare_overlay(scene);
       print_scene_warnings(scene);
       print_output(summarize_scene(scene));
     } catch (const InputErrors& errors) {

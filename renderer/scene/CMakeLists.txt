@@ -3,10 +3,13 @@ ndrender_add_layer(scene
   SOURCES
     color_map.cpp
     color_map_tables.cpp
+    css_colors.cpp
     faces_and_cells.cpp
     gaussian_builder.cpp
     motion_builder.cpp
     object_faces.cpp
+    latex_sources.cpp
+    latex_text.cpp
     overlay_builder.cpp
     overlay_text.cpp
     pixel_scale.cpp

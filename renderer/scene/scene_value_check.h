@@ -5,6 +5,7 @@
 // scene_key_table.h; the other checks here take their range from the caller (an axis 0 … n − 1),
 // or check sRGB colours and the vectors and square matrices of the scene's dimension.
 
+#include <ndrender/core/join_names.h>
 #include <ndrender/math/pose_path.h>
 #include <ndrender/scene/scene.h>
 #include <ndrender/scene/scene_description.h>
@@ -50,7 +51,5 @@ LinearRgb checked_color(const Located<SrgbColor>& c);
 Eigen::VectorXd dim_vector(const NumberList& list, int n, const std::string& what);
 // n rows of n numbers; `what`: "a covariance matrix".
 Eigen::MatrixXd square_matrix(const MatrixDescription& m, int n, const std::string& what);
-
-std::string join_names(const std::vector<std::string>& names, const char* separator = ", ");
 
 }  // namespace ndr

@@ -99,7 +99,9 @@ TEST(FrameRenderer, EdgeThroughTheEyeIsClippedNotDrawnThroughInfinity) {
   edge.style.depth_cue = DepthCue::kNone;
   scene.objects.push_back(edge);
   const Framebuffer fb = render(scene);
-  for (int y = 0; y < 49; ++y) EXPECT_GT(fb.at(50, y).r, 0.5f) << "row " << y;
+  // Lit: the 1-px white stroke covers its column by about 0.7, 0.47 in linear light with the
+  // viewers' tone of a light border on black (raster/stroke_tone.h).
+  for (int y = 0; y < 49; ++y) EXPECT_GT(fb.at(50, y).r, 0.3f) << "row " << y;
   for (int y = 52; y < 101; ++y) EXPECT_EQ(fb.at(50, y).r, 0.0f) << "row " << y;
   for (int y = 0; y < 101; ++y)
     for (int x = 0; x < 101; ++x) ASSERT_TRUE(std::isfinite(fb.at(x, y).r));

@@ -86,9 +86,12 @@ TEST_P(PixelScaleIoU, FourTimesDownsampledMatchesOneTime) {
         ink_iou(box_down(render(four, frame), 4), reference, one.image.background);
     const double thin =
         ink_iou(box_down(render(hairlines, frame), 4), reference, one.image.background);
-    // 0.9: the bound. Measured 0.98–0.99; without the framing's margin correction
-    // (pixel_scale.cpp) the 4× picture is 1 % larger and this gives 0.72–0.77.
-    EXPECT_GE(scaled, 0.9) << GetParam() << " frame " << frame;
+    // 0.85. With borders in linear light this measured 0.98–0.99 (bound 0.9); with the viewers'
+    // tone (raster/stroke_tone.h) a light stroke's border on a dark ground is fainter at 1× than
+    // the 4× picture box-filtered down (whose borders are mostly full pixels): 0.88 for the
+    // 24-cell. Without the framing's margin correction (pixel_scale.cpp) the 4× picture is 1 %
+    // larger and this gives 0.72–0.77.
+    EXPECT_GE(scaled, 0.85) << GetParam() << " frame " << frame;
     // The control: the same check fails when the strokes are not scaled (0.05–0.10).
     EXPECT_LT(thin, 0.9) << GetParam() << " frame " << frame;
     std::printf("%s frame %d: IoU %.3f with --pixel-scale 4, %.3f with the image size alone\n",
