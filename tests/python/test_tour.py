@@ -1,12 +1,13 @@
 """Plane tours from Python: Scene.projection_frame against an independent numpy implementation of
 the Grassmann geodesic of Buja, Cook, Asimov and Hurley (2005), written here from the paper's
-description (not from ndrender's code), and Scene.pose against it."""
+description (not from ndrender's code), Scene.pose against it, and Scene.pose against
+`ndrender check --pose` for the gallery's tours (the same numbers, bit for bit)."""
 
 import numpy as np
 import pytest
 
 import ndrender
-from conftest import random_rotation
+from conftest import SOURCE_DIR, parse_matrix, random_rotation, run_cli
 
 
 def buja_geodesic(fa, fz):
@@ -70,3 +71,39 @@ def test_a_perspective_camera_has_a_three_column_frame():
     scene = ndrender.Scene.from_dict({"dim": 5, "objects": [{"shape": "hypercube", "tour": {
         "type": "grand", "targets": 2, "path": "planes"}}]})
     assert scene.projection_frame(30).shape == (5, 3)
+
+
+@pytest.mark.parametrize("name", ["guided_tour_6d", "tour_6d_clusters", "slice_tour_4d"])
+def test_pose_is_what_check_prints(name):
+    path = SOURCE_DIR / "scenes" / (name + ".json")
+    scene = ndrender.Scene.load(str(path))
+    for t in [0, 1, 17.25, 60, 101.5, 1e6, -3]:
+        out = run_cli("check", path, "--pose", t).stdout
+        numbers = parse_matrix("\n".join(l for l in out.splitlines() if not l.startswith("#")))
+        r, translation = scene.pose(t)
+        # The one definition (scene/scene_pose.h) printed at 17 digits, which round-trip a double.
+        assert np.array_equal(numbers[:-1], r), (name, t)
+        assert np.array_equal(numbers[-1], translation), (name, t)
+
+
+def test_the_gallery_guided_tour_finds_the_hidden_plane():
+    """scenes/guided_hidden_8d.json (the README's GIF): the plane of the four clusters' means, an
+    estimate of the hidden plane from the data's class column (which the index never sees), is
+    far from the first view and close to the last."""
+    path = SOURCE_DIR / "scenes" / "guided_hidden_8d.json"
+    lines = (SOURCE_DIR / "scenes" / "data" / "hidden_square_8d.csv").read_text().splitlines()
+    rows = [line.split(",") for line in lines[2:]]  # after the comment and the header
+    x = np.array([[float(v) for v in r[:8]] for r in rows])
+    label = np.array([r[8] for r in rows])
+    means = np.stack([x[label == c].mean(axis=0) for c in ("a", "b", "c", "d")])
+    hidden = np.linalg.qr((means[1:] - means[0]).T)[0][:, :2]  # the square's sides span it
+    assert np.linalg.matrix_rank(means[1:] - means[0], tol=0.5) == 2
+
+    def largest_angle(f):
+        s = np.linalg.svd(f.T @ hidden, compute_uv=False)
+        return np.degrees(np.arccos(np.clip(s.min(), -1.0, 1.0)))
+
+    scene = ndrender.Scene.load(str(path))
+    # 45° and 15°: the issue's bound at the end; the start is one blob, far from the plane.
+    assert largest_angle(scene.projection_frame(0)) > 45
+    assert largest_angle(scene.projection_frame(scene.frame_count - 1)) < 15
