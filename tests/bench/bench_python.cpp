@@ -8,6 +8,14 @@
 //   python_call     the same bound method called from C++ through pybind11 (no bytecode)
 // The summary prints the overhead, python_power − cpp_power, per call.
 //
+// And numpy data into a scene, Scene.from_dict with arrays (no JSON text), against copying the
+// same arrays once in numpy (the least any taking of the data costs), in the same run:
+//   from_dict_points   1 000 000 points in 8-D with a class column (target ≤ 1 s)
+//   from_dict_mesh     a mesh of 1 000 000 vertices in 3-D and 999 999 edges
+//   copy_points, copy_mesh   X.copy() (and E.copy()) of the same arrays
+// The memory bound (≤ 2× the arrays' bytes at the peak) needs a fresh process for ru_maxrss: it
+// is tests/python/test_numpy_scene.py's.
+//
 //   bench_python [Google Benchmark flags]
 // It needs the module built (build/python/ndrender) and Debian's python3 with numpy.
 #include <benchmark/benchmark.h>
@@ -87,6 +95,32 @@ void bm_python_call(benchmark::State& state) {
   set_per_call(state);
 }
 
+// The arrays and dicts of the from_dict benchmarks, made once.
+py::dict numpy_scenes() {
+  py::dict scope;
+  scope["ndrender"] = py::module_::import("ndrender");
+  py::exec(R"(
+import numpy as np
+rng = np.random.default_rng(7)
+X = rng.standard_normal((1_000_000, 8))
+cls = np.arange(1_000_000) % 5
+points = {"dim": 8, "image": {"width": 64, "height": 64},
+          "objects": [{"shape": {"type": "points", "points": X, "data": {"cls": cls},
+                                 "color_by": "cls", "color_map": "okabe-ito"}}]}
+V = rng.standard_normal((1_000_000, 3))
+E = np.stack([np.arange(999_999), np.arange(1, 1_000_000)], 1)
+mesh = {"dim": 3, "image": {"width": 64, "height": 64},
+        "objects": [{"shape": {"type": "mesh", "vertices": V, "edges": E}}]}
+)",
+           scope);
+  return scope;
+}
+
+void bm_python_code(benchmark::State& state, const char* code) {
+  const py::dict scope = numpy_scenes();  // made before the timing, for each benchmark
+  for (auto _ : state) py::exec(code, scope);
+}
+
 // The fastest repetition of each benchmark's CPU time per call, for the summary.
 class SummaryReporter : public benchmark::ConsoleReporter {
  public:
@@ -95,7 +129,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
       const double seconds = run.GetAdjustedCPUTime() /
                              benchmark::GetTimeUnitMultiplier(run.time_unit) / kCallsPerIteration;
-      auto [it, inserted] = seconds_.emplace(run.benchmark_name(), seconds);
+      auto [it, inserted] = seconds_.emplace(run.run_name.function_name, seconds);
       if (!inserted) it->second = std::min(it->second, seconds);
     }
     ConsoleReporter::ReportRuns(runs);
@@ -103,6 +137,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
 
   void print_summary() const {
     const double cpp = get("cpp_power"), python = get("python_power"), call = get("python_call");
+    print_numpy_summary();
     if (cpp <= 0 || python <= 0) return;
     const double overhead = python - cpp;
     std::printf("\nRotationPower(R).power(x), n = %d, CPU time per call:\n", kN);
@@ -110,6 +145,23 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                 python * 1e6, call * 1e6);
     std::printf("  Python overhead %.2f us per call (%.1fx the C++ call); target < 20 us: %s\n",
                 overhead * 1e6, python / cpp, overhead < 20e-6 ? "met" : "MISSED");
+  }
+
+  void print_numpy_summary() const {
+    const double points = get("from_dict_points") * kCallsPerIteration;
+    const double mesh = get("from_dict_mesh") * kCallsPerIteration;
+    const double copy_points = get("copy_points") * kCallsPerIteration;
+    const double copy_mesh = get("copy_mesh") * kCallsPerIteration;
+    if (points > 0 && copy_points > 0) {
+      std::printf(
+          "\nScene.from_dict, 1e6 points in 8-D: %.3f s (%.1fx a numpy copy of them); "
+          "target <= 1 s: %s\n",
+          points, points / copy_points, points <= 1.0 ? "met" : "MISSED");
+    }
+    if (mesh > 0 && copy_mesh > 0) {
+      std::printf("Scene.from_dict, a mesh of 1e6 vertices and edges: %.3f s (%.1fx a copy)\n",
+                  mesh, mesh / copy_mesh);
+    }
   }
 
  private:
@@ -129,6 +181,15 @@ int main(int argc, char** argv) {
   benchmark::RegisterBenchmark("cpp_power", bm_cpp_power)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("python_power", bm_python_power)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("python_call", bm_python_call)->Unit(benchmark::kMillisecond);
+  const auto code = [](const char* name, const char* text) {
+    benchmark::RegisterBenchmark(name, bm_python_code, text)
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(3);
+  };
+  code("from_dict_points", "s = ndrender.Scene.from_dict(points); del s");
+  code("copy_points", "c = X.copy(); del c");
+  code("from_dict_mesh", "s = ndrender.Scene.from_dict(mesh); del s");
+  code("copy_mesh", "c = (V.copy(), E.copy()); del c");
   benchmark::Initialize(&argc, argv);
   SummaryReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
