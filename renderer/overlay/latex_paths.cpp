@@ -202,7 +202,8 @@ bool read_number(const Element& e, const char* key, double& v) {
   if (it == e.attributes.end()) return false;
   std::size_t numbers = 0;
   LatexPaths scratch;
-  PathReader reader("M" + it->second + " 0", numbers);  // the path reader's number syntax
+  const std::string path = "M" + it->second + " 0";  // the path reader's number syntax
+  PathReader reader(path, numbers);                  // (which keeps a view of `path`)
   if (!reader.read(scratch, 0, 0) || scratch.points.size() != 2) return false;
   v = scratch.points[0];
   return true;
