@@ -43,6 +43,22 @@ function(ndrender_add_gtest target)
                        PROPERTIES ENVIRONMENT "NDRENDER_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${_asan})
 endfunction()
 
+# The SVG and PDF rasterisers a test program runs (librsvg's rsvg-convert and poppler's pdftoppm,
+# which setup.sh --tests installs), as NDRENDER_RSVG_CONVERT and NDRENDER_PDFTOPPM. A missing
+# tool is a broken setup: the path names it, and the test fails saying so.
+find_program(NDRENDER_RSVG_CONVERT_PROGRAM rsvg-convert)
+find_program(NDRENDER_PDFTOPPM_PROGRAM pdftoppm)
+function(ndrender_use_vector_rasterisers target)
+  foreach(tool RSVG_CONVERT PDFTOPPM)
+    if(NDRENDER_${tool}_PROGRAM)
+      set(_path ${NDRENDER_${tool}_PROGRAM})
+    else()
+      set(_path /nonexistent/${tool}-not-found-run-setup.sh--tests)
+    endif()
+    target_compile_definitions(${target} PRIVATE NDRENDER_${tool}="${_path}")
+  endforeach()
+endfunction()
+
 # ndrender_add_cli_test(<name> PASS <regex> [EXIT_CODE <n>] ARGS <args>...):
 # runs the ndrender executable as a user would and checks what it prints (stdout and stderr) and,
 # with EXIT_CODE, its exit status (through tests/cli/expect_exit.sh).

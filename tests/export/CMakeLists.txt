@@ -22,16 +22,7 @@ target_include_directories(export_image_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 
 # The SVG and PDF cross-check rasterises with librsvg and poppler (setup.sh --tests installs
 # librsvg2-bin and poppler-utils). A missing tool is a broken setup: the test fails naming it.
-find_program(NDRENDER_RSVG_CONVERT_PROGRAM rsvg-convert)
-find_program(NDRENDER_PDFTOPPM_PROGRAM pdftoppm)
-foreach(tool RSVG_CONVERT PDFTOPPM)
-  if(NDRENDER_${tool}_PROGRAM)
-    set(_path ${NDRENDER_${tool}_PROGRAM})
-  else()
-    set(_path /nonexistent/${tool}-not-found-run-setup.sh--tests)
-  endif()
-  target_compile_definitions(export_image_test PRIVATE NDRENDER_${tool}="${_path}")
-endforeach()
+ndrender_use_vector_rasterisers(export_image_test)
 
 # Everything below is the checks by the real tools and the two programs that feed them:
 # NDRENDER_GLTF_TOOL_CHECKS=OFF (CMakeLists.txt) leaves them out.

@@ -285,13 +285,20 @@ TEST(VideoInterrupts, ASecondSigintKillsFfmpegAndRemovesTheTemporaryToo) {
   EXPECT_TRUE(names_in(out).empty()) << "the temporary was left";
 }
 
-TEST(VideoInterrupts, SigkillLeavesATemporaryThatFramesCleanRemoves) {
-  const fs::path dir = output_faults_scratch("sigkill");
+// A SIGKILL leaves the video's temporaries (a GIF's: its own, its palette's and its frames', the
+// two runs' intermediates), which `frames --clean` removes, named by --video or by the folder.
+class SigkillVideo : public testing::TestWithParam<std::string> {};
+
+TEST_P(SigkillVideo, LeavesTemporariesThatFramesCleanRemoves) {
+  const std::string& extension = GetParam();
+  const std::size_t temporaries = extension == "gif" ? 3 : 1;
+  const fs::path dir = output_faults_scratch("sigkill_" + extension);
   const fs::path out = dir / "out";
+  const fs::path video = out / ("v." + extension);
   fs::create_directories(out);
   for (const bool named : {true, false}) {
-    Background run(video_args(out / "v.mp4"), {"NDRENDER_FFMPEG=" + finishing_slowly(dir).string(),
-                                               "NDR_FAKE_PID=" + (dir / "pid").string()});
+    Background run(video_args(video), {"NDRENDER_FFMPEG=" + finishing_slowly(dir).string(),
+                                       "NDR_FAKE_PID=" + (dir / "pid").string()});
     KillAtEnd fake{recorded_pid(dir / "pid", 20s)};
     ASSERT_TRUE(fake.pid) << run.output();
     run.signal(SIGKILL);
@@ -300,48 +307,24 @@ TEST(VideoInterrupts, SigkillLeavesATemporaryThatFramesCleanRemoves) {
     fs::remove(dir / "pid");
     fs::remove(dir / "pid.eof");
     const std::vector<std::string> left = names_in(out);
-    ASSERT_EQ(left.size(), 1u);
-    EXPECT_EQ(left[0].rfind(".v.", 0), 0u) << left[0];
+    ASSERT_EQ(left.size(), temporaries);
+    for (const std::string& name : left) EXPECT_EQ(name.rfind(".v.", 0), 0u) << name;
     // `frames --clean` with --video FILE, or for the folder the video is in.
     const std::string clean =
         "frames '" + kScene + "' --clean " +
-        (named ? "-o '" + (dir / "frames").string() + "' --video '" + (out / "v.mp4").string() + "'"
+        (named ? "-o '" + (dir / "frames").string() + "' --video '" + video.string() + "'"
                : "-o '" + out.string() + "'");
     const CommandRun cleaned = ndrender(clean);
     EXPECT_EQ(cleaned.exit_code, 0) << cleaned.output;
-    EXPECT_EQ(cleaned.output, "removed stale temporary " + (out / left[0]).string() + "\n");
-    EXPECT_TRUE(names_in(out).empty());
-  }
-}
-
-TEST(VideoInterrupts, SigkillDuringAGifLeavesItsIntermediatesForFramesClean) {
-  const fs::path dir = output_faults_scratch("sigkill_gif");
-  const fs::path out = dir / "out";
-  fs::create_directories(out);
-  for (const bool named : {true, false}) {
-    Background run(video_args(out / "v.gif"), {"NDRENDER_FFMPEG=" + finishing_slowly(dir).string(),
-                                               "NDR_FAKE_PID=" + (dir / "pid").string()});
-    KillAtEnd fake{recorded_pid(dir / "pid", 20s)};
-    ASSERT_TRUE(fake.pid) << run.output();
-    run.signal(SIGKILL);
-    ASSERT_TRUE(run.wait(5s));
-    ::kill(*fake.pid, SIGKILL);
-    fs::remove(dir / "pid");
-    fs::remove(dir / "pid.eof");
-    // The GIF's temporary, its palette's and its frames' (the two runs' intermediates).
-    const std::vector<std::string> left = names_in(out);
-    ASSERT_EQ(left.size(), 3u);
-    for (const std::string& name : left) EXPECT_EQ(name.rfind(".v.", 0), 0u) << name;
-    const std::string clean =
-        "frames '" + kScene + "' --clean " +
-        (named ? "-o '" + (dir / "frames").string() + "' --video '" + (out / "v.gif").string() + "'"
-               : "-o '" + out.string() + "'");
-    const CommandRun cleaned = ndrender(clean);
-    EXPECT_EQ(cleaned.exit_code, 0) << cleaned.output;
-    EXPECT_EQ(lines(cleaned.output), 3u) << cleaned.output;
+    std::string expected;
+    for (const std::string& name : left)
+      expected += "removed stale temporary " + (out / name).string() + "\n";
+    EXPECT_EQ(cleaned.output, expected);
     EXPECT_TRUE(names_in(out).empty()) << cleaned.output;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Formats, SigkillVideo, testing::Values("mp4", "gif"));
 
 // The largest resident set of the ffmpeg runs that made a GIF of `frames` frames at 320 × 240
 // (a Python stand-in runs the real ffmpeg and records its children's ru_maxrss, in KiB).
