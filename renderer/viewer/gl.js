@@ -16,16 +16,9 @@
 // blended: the GPU blends it in linear light too), which a last pass encodes to sRGB for the canvas (x^(1/2.4) through
 // three square roots, Taylor's fit: within 0.0005, a seventh of an 8-bit step).
 
-const kStrokeVS = `#version 300 es
-precision highp float;
-uniform vec2 uSize;
-uniform float uReach;
-in vec2 aA;
-in vec2 aB;
-in vec4 aC0;
-in vec4 aC1;
-in vec2 aShape;
-flat out vec4 vSeg;
+// The outputs the stroke and dot vertex shaders share with the fragment shader, and the sRGB →
+// linear conversion (premultiplied) of their colours.
+const kStrokeOutputs = `flat out vec4 vSeg;
 flat out vec4 vC0;
 flat out vec4 vC1;
 flat out vec2 vShape;
@@ -35,7 +28,18 @@ vec4 color(vec4 s) {
   vec3 c = s.rgb;
   vec3 l = c * (c * (c * 0.305306011 + 0.682171111) + 0.012522878);
   return vec4(l * s.a, s.a);
-}
+}`;
+
+const kStrokeVS = `#version 300 es
+precision highp float;
+uniform vec2 uSize;
+uniform float uReach;
+in vec2 aA;
+in vec2 aB;
+in vec4 aC0;
+in vec4 aC1;
+in vec2 aShape;
+${kStrokeOutputs}
 void main() {
   int corner = gl_VertexID & 3;
   vSeg = vec4(aA, aB);
@@ -70,17 +74,7 @@ uniform float uReach;
 in vec2 aA;
 in vec4 aC0;
 in float aH;
-flat out vec4 vSeg;
-flat out vec4 vC0;
-flat out vec4 vC1;
-flat out vec2 vShape;
-flat out int vKind;
-out vec4 vColor;
-vec4 color(vec4 s) {
-  vec3 c = s.rgb;
-  vec3 l = c * (c * (c * 0.305306011 + 0.682171111) + 0.012522878);
-  return vec4(l * s.a, s.a);
-}
+${kStrokeOutputs}
 void main() {
   vSeg = vec4(aA, aA);
   vC0 = color(aC0);
