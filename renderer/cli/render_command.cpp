@@ -279,7 +279,6 @@ int run_still(const Scene& scene, RenderOptions options, const RenderCommandOpti
 // printed.
 Scene load_render_scene(const RenderCommandOptions& o) {
   Scene scene = load_scene(o.scene, o.threads);
-  print_scene_warnings(scene, o.threads);
   if (o.width > 0) scene.image.width = o.width;
   if (o.height > 0) scene.image.height = o.height;
   apply_pixel_scale(scene, o.pixel_scale);  // sizes in pixels ×K (scene/pixel_scale.h)
@@ -287,6 +286,7 @@ Scene load_render_scene(const RenderCommandOptions& o) {
                    o.pixel_scale != 1.0          ? "--pixel-scale"
                    : o.width > 0 || o.height > 0 ? "--width/--height"
                                                  : "the image");
+  print_scene_warnings(scene, o.threads);  // at the size drawn: the slow-frame estimate uses it
   return scene;
 }
 

@@ -463,6 +463,7 @@ std::string JsonValue::pointer() const {
 SourceLocation JsonValue::where() const {
   return document_->location(node_, document_->node(node_).at);
 }
+TextPosition JsonValue::position() const { return document_->node(node_).at; }
 SourceLocation JsonValue::key_where() const {
   return document_->location(node_, document_->node(node_).key_at);
 }

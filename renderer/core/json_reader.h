@@ -166,6 +166,7 @@ class JsonValue {
   // itself for array elements and the root).
   SourceLocation where() const;
   SourceLocation key_where() const;
+  TextPosition position() const;  // where() without the file and the pointer: no allocation
   std::string pointer() const;
   // How a message names the value: its key with the indices below it ("\"rotations\"[0][2]"),
   // or the document's name for the root ("the scene").

@@ -7,6 +7,7 @@ ndrender_add_layer(scene
     faces_and_cells.cpp
     gaussian_builder.cpp
     motion_builder.cpp
+    number_table.cpp
     object_faces.cpp
     latex_sources.cpp
     latex_text.cpp

@@ -247,6 +247,8 @@ struct Scene {
   // Problems that do not stop a render, one line each ("<where>: <what>; <what to do>"), printed
   // by check, render and export (cli/scene_warnings.h).
   std::vector<std::string> warnings;
+  // The memory its file took to read (SceneDescription::read_bytes), for estimate_cost().
+  double read_bytes = 0;
 
   // Whether any text or legend is drawn over the frames.
   bool has_overlay() const {

@@ -78,6 +78,7 @@ SceneObject object(BuildState& state, const ObjectDescription& od, std::size_t i
 Scene build_scene(const SceneDescription& d, int threads) {
   Scene s;
   s.source_path = d.file;
+  s.read_bytes = d.read_bytes;
   // Every error found, not only the first (core/input_errors.h): the objects are built one by
   // one, each error recorded, then the camera, animation and image; the overlay and the spins,
   // which refer to the objects, only when every object was built.

@@ -13,6 +13,7 @@
 #include <ndrender/geometry/mesh_arrays.h>
 #include <ndrender/geometry/point_table.h>
 #include <ndrender/scene/motion_description.h>
+#include <ndrender/scene/number_table.h>
 #include <ndrender/scene/shape_type.h>
 
 #include <array>
@@ -103,16 +104,6 @@ struct GaussianKeyDescription {
   std::optional<EaseDescription> ease;
 };
 
-struct EdgeDescription {
-  SourceLocation where;
-  std::array<Located<long long>, 2> ends;
-};
-
-struct FaceDescription {
-  SourceLocation where;
-  std::vector<Located<long long>> vertices;  // in cyclic order
-};
-
 // Colours per element: a list, one per element in order, or a map {"<index>": colour, …} that
 // colours the listed elements only. The parser has checked that each key is a decimal index
 // ("0", "12": no sign, no leading zero); the builder checks its range.
@@ -134,10 +125,9 @@ struct ShapeDescription {
   // "mesh" given in memory the same way: its arrays in place of "vertices", "edges", "faces"
   // (each of those given as a list instead stays in the fields below).
   std::shared_ptr<MeshArrays> mesh_arrays;
-  std::optional<MatrixDescription> vertices;  // "mesh"
-  std::optional<std::vector<EdgeDescription>> edges;
-  SourceLocation edges_where;
-  std::optional<std::vector<FaceDescription>> faces;  // "mesh": polygons, vertex indices
+  // "mesh": the vertices (a row each), the edges (two vertex indices each) and the faces
+  // (polygons, their vertex indices in cyclic order), compact (number_table.h).
+  std::optional<NumberTable> vertices, edges, faces;
   // "mesh", "off": colours per vertex and per edge (named apart from the style's vertex_color and
   // edge_color, so that a misspelt style key still gets a useful nearest-name hint)
   std::optional<ElementColorsDescription> per_vertex_colors, per_edge_colors;
@@ -315,6 +305,9 @@ struct SceneDescription {
   std::optional<OverlayDescription> overlay;
   std::vector<ObjectDescription> objects;
   SourceLocation objects_where;
+  // The memory the file took to read, at its peak (the text, its JSON tree and this
+  // description's number tables): the cost model's reading (scene_limits.h).
+  double read_bytes = 0;
 };
 
 }  // namespace ndr

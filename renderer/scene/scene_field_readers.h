@@ -5,6 +5,7 @@
 
 #include <ndrender/core/json_reader.h>
 #include <ndrender/scene/css_colors.h>
+#include <ndrender/scene/number_table.h>
 #include <ndrender/scene/scene_description.h>
 #include <ndrender/scene/scene_key_table.h>
 
@@ -81,6 +82,41 @@ inline auto matrix(std::string expected) {
     m.rows.reserve(v.size());
     each(v, [&](const JsonValue& e) { m.rows.push_back(row(e)); });
     return m;
+  };
+}
+// A list of lists of numbers into a NumberTable (number_table.h): each row an array of
+// `min_row` … `max_row` elements (else `row_expected`), each a number, or with `integers` an
+// integer (`element_expected`). A wrong number is recorded and the row goes on; with `integers`
+// the row stops at its first wrong element (an index list is read whole or not at all).
+struct TableRules {
+  std::string expected, row_expected, element_expected;
+  std::size_t min_row = 0, max_row = static_cast<std::size_t>(-1);
+  bool integers = false;
+};
+inline auto number_table(TableRules rules) {
+  return [rules](const JsonValue& v) {
+    const std::size_t rows = v.as_array(rules.expected);
+    NumberTable t;
+    t.where = v.where();
+    t.row_end.reserve(rows);
+    t.row_places.reserve(rows);
+    each(v, [&](const JsonValue& row) {
+      if (!row.is_array() || row.size() < rules.min_row || row.size() > rules.max_row)
+        row.wrong_type(rules.row_expected);
+      const auto p = row.position();
+      t.add_row({p.line, p.column});
+      const auto element = [&](const JsonValue& e) {
+        const double x = rules.integers ? static_cast<double>(e.as_integer(rules.element_expected))
+                                        : e.as_number(rules.element_expected);
+        const auto q = e.position();
+        t.add_value(x, {q.line, q.column});
+      };
+      if (rules.integers)
+        for (std::size_t k = 0; k < row.size(); ++k) element(row[k]);
+      else
+        each(row, element);
+    });
+    return t;
   };
 }
 // A list of `count`-element integer tuples, e.g. edges [a, b].

@@ -51,6 +51,7 @@ RenderMemory render_memory(const Scene& scene, bool depth_plane) {
   const bool draws_faces = std::any_of(scene.objects.begin(), scene.objects.end(),
                                        [](const auto& o) { return o.draws_faces(); });
   if (draws_faces) m.geometry += kFaceBufferBytes;
+  m.reading = scene.read_bytes;
   m.motion = scene.camera.motion.memory_bytes();
   for (const SceneObject& o : scene.objects) {
     m.motion += o.motion.memory_bytes();
@@ -90,6 +91,7 @@ SceneCost estimate_cost(const Scene& scene, bool depth_plane) {
     cost.vertices += static_cast<double>(o.mesh.vertices.cols());
     cost.edges += static_cast<double>(o.mesh.edges.size());
     if (o.style.face_opacity > 0) cost.faces += drawn_polygons(o.mesh).polygons;
+    if (o.draws_dots()) cost.dots += static_cast<double>(o.mesh.vertices.cols());
     for (const Trail& t : o.trails) {
       cost.trail_dots +=
           static_cast<double>(t.vertices.size()) * t.most_shown(scene.animation.frame_count);
@@ -97,9 +99,26 @@ SceneCost estimate_cost(const Scene& scene, bool depth_plane) {
     }
   }
   cost.edge_draws = cost.edges * scene.animation.frame_count;
+  const double pixels = static_cast<double>(scene.image.width) * scene.image.height;
+  cost.frame_seconds = cost.edges * kEdgeSeconds + (cost.dots + cost.trail_dots) * kDotSeconds +
+                       cost.faces * pixels * kFacePixelSeconds + pixels * kPixelSeconds;
   cost.memory = render_memory(scene, depth_plane);
-  cost.bytes = cost.memory.total(1);
+  cost.bytes = cost.memory.peak(1);
   return cost;
+}
+
+std::string slow_frame_warning(const Scene& scene) {
+  const SceneCost cost = estimate_cost(scene);
+  // A scene too large to render is refused with its own message (frames_in_flight_that_fit).
+  if (cost.frame_seconds <= kSlowFrameSeconds || cost.memory.total(1) > kMaxSceneBytes) return {};
+  return scene.source_path + ": one frame is estimated at about " +
+         format_count(cost.frame_seconds) + " s of one core's time (" + format_count(cost.edges) +
+         " edges, " + format_count(cost.faces) + " faces, " +
+         format_count(cost.dots + cost.trail_dots) + " dots, " + std::to_string(scene.image.width) +
+         "×" + std::to_string(scene.image.height) + " pixels), over " +
+         number_text(kSlowFrameSeconds, 2) +
+         " s; expected a first look at one small frame (--frames 0 --width 480 --height 270) "
+         "before the whole animation";
 }
 
 int frames_in_flight_that_fit(const Scene& scene, bool depth_plane) {

@@ -301,6 +301,26 @@ void element_colors(const JsonValue& v, ShapeDescription& s) {
   }
 }
 
+// A "mesh" shape's lists, each read into a NumberTable (16 bytes a number, number_table.h).
+void mesh_lists(const JsonValue& v, ShapeDescription& s) {
+  const std::string vertices = "a list of vertices [[x, y, …], …]";
+  const std::string row = "a row of numbers (in " + vertices + ")";
+  if (const auto x = v.member("vertices")) {
+    attempt(*x, [&] {
+      if (!x->is_array() || x->size() == 0 || !(*x)[0].is_array()) x->wrong_type(vertices);
+      s.vertices = number_table({vertices, row, "a number (in " + row + ")"})(*x);
+    });
+  }
+  const std::string index = "a vertex index, an integer ≥ 0";
+  read(v, "edges", s.edges,
+       number_table({"a list of edges [[a, b], …] (0-based vertex indices)",
+                     "an edge [a, b] of two vertex indices", index, 2, 2, true}));
+  read(v, "faces", s.faces,
+       number_table({"a list of faces [[a, b, c, …], …] (0-based vertex indices)",
+                     "a face [a, b, c, …] of at least three vertex indices in cyclic order", index,
+                     3, static_cast<std::size_t>(-1), true}));
+}
+
 ShapeDescription shape(const JsonValue& v) {
   const std::string types = join_names(shape_type_names());
   ShapeDescription s;
@@ -331,31 +351,7 @@ ShapeDescription shape(const JsonValue& v) {
       point_columns(v, s);
       break;
     case ShapeType::kMesh:
-      read(v, "vertices", s.vertices, matrix("a list of vertices [[x, y, …], …]"));
-      if (const auto x = v.member("edges")) {
-        s.edges_where = x->where();
-        read(v, "edges", s.edges,
-             tuples<EdgeDescription>(
-                 "a list of edges [[a, b], …] (0-based vertex indices)",
-                 "an edge [a, b] of two vertex indices", 2, [](const JsonValue& e) {
-                   const auto index = integer("a vertex index, an integer ≥ 0");
-                   return EdgeDescription{e.where(), {index(e[0]), index(e[1])}};
-                 }));
-      }
-      if (const auto x = v.member("faces")) {
-        attempt(*x, [&] {
-          x->as_array("a list of faces [[a, b, c, …], …] (0-based vertex indices)");
-          const auto index = integer("a vertex index, an integer ≥ 0");
-          s.faces.emplace();
-          each(*x, [&](const JsonValue& f) {
-            if (!f.is_array() || f.size() < 3)
-              f.wrong_type("a face [a, b, c, …] of at least three vertex indices in cyclic order");
-            FaceDescription face{f.where(), {}};
-            for (std::size_t k = 0; k < f.size(); ++k) face.vertices.push_back(index(f[k]));
-            s.faces->push_back(std::move(face));
-          });
-        });
-      }
+      mesh_lists(v, s);
       element_colors(v, s);
       break;
     case ShapeType::kGaussian:
@@ -709,6 +705,10 @@ SceneDescription parse_scene(const std::string& text, const std::string& file,
   const JsonDocument document = JsonDocument::parse(text, file, "the scene");
   SceneDescription d = scene(document.root());
   document.report_unused();
+  d.read_bytes = static_cast<double>(text.size()) + document.memory_bytes();
+  for (const ObjectDescription& o : d.objects)
+    for (const auto* t : {&o.shape.vertices, &o.shape.edges, &o.shape.faces})
+      if (*t) d.read_bytes += (*t)->memory_bytes();
   d.file = file;
   d.directory = directory;
   return d;

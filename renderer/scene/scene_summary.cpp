@@ -74,7 +74,8 @@ std::string summarize_scene(const Scene& scene) {
        (cost.faces > 0 ? ", " + format_count(cost.faces) + " faces" : "") +
        (cost.trail_dots > 0 ? ", " + format_count(cost.trail_dots) + " trail dots" : "") +
        ", about " + format_bytes(cost.bytes) + " of memory to render one frame at a time (" +
-       format_bytes(cost.memory.per_frame()) + " more for each further frame in flight).";
+       format_bytes(cost.memory.per_frame()) + " more for each further frame in flight), about " +
+       number_text(cost.frame_seconds, 2) + " s of one core's time for the costliest frame.";
   return s;
 }
 

@@ -49,15 +49,15 @@ void require_4d(const ShapeDescription& shape, int n) {
                                "(hypercube, simplex, cross-polytope)");
 }
 
-Eigen::MatrixXd vertex_matrix(const MatrixDescription& m, int n) {
-  Eigen::MatrixXd v(n, static_cast<Eigen::Index>(m.rows.size()));
-  for (std::size_t c = 0; c < m.rows.size(); ++c) {
-    const NumberList& row = m.rows[c];
-    if (row.values.size() != static_cast<std::size_t>(n))
-      fail(row.where, JsonDocument::value_name(row.where) + " has " +
-                          std::to_string(row.values.size()) + " coordinates; expected " +
-                          std::to_string(n) + " (the scene's dim)");
-    for (int k = 0; k < n; ++k) v(k, static_cast<Eigen::Index>(c)) = row.values[k].value;
+Eigen::MatrixXd vertex_matrix(const NumberTable& t, int n) {
+  Eigen::MatrixXd v(n, static_cast<Eigen::Index>(t.rows()));
+  for (std::size_t c = 0; c < t.rows(); ++c) {
+    if (t.row_size(c) != static_cast<std::size_t>(n)) {
+      const SourceLocation where = t.row_where(c);
+      fail(where, JsonDocument::value_name(where) + " has " + std::to_string(t.row_size(c)) +
+                      " coordinates; expected " + std::to_string(n) + " (the scene's dim)");
+    }
+    for (int k = 0; k < n; ++k) v(k, static_cast<Eigen::Index>(c)) = t.at(c, k);
   }
   return v;
 }
@@ -132,40 +132,40 @@ WireMesh point_mesh(const BuildState& state, const ShapeDescription& shape,
   return WireMesh{std::move(points), {}, {}, {}};
 }
 
-std::vector<Edge> edges(const std::vector<EdgeDescription>& list, Eigen::Index vertices) {
+// Element k of row r of an index table, checked to be a vertex of a shape of `vertices`.
+std::uint32_t vertex_index(const NumberTable& t, std::size_t r, std::size_t k,
+                           Eigen::Index vertices) {
+  const double i = t.at(r, k);  // an integer (the parser checked), exact below 2⁵³
+  if (i < 0 || i >= static_cast<double>(vertices))
+    fail(t.element_where(r, k), "vertex index " + std::to_string(static_cast<long long>(i)) +
+                                    " is out of range; expected 0 … " +
+                                    std::to_string(vertices - 1) + " (the shape has " +
+                                    std::to_string(vertices) + " vertices)");
+  return static_cast<std::uint32_t>(i);
+}
+
+std::vector<Edge> edges(const NumberTable& list, Eigen::Index vertices) {
   std::vector<Edge> out;
-  for (const EdgeDescription& e : list) {
-    Edge edge{};
-    for (int k = 0; k < 2; ++k) {
-      if (e.ends[k].value < 0 || e.ends[k].value >= vertices)
-        fail(e.ends[k].where, "vertex index " + std::to_string(e.ends[k].value) +
-                                  " is out of range; expected 0 … " + std::to_string(vertices - 1) +
-                                  " (the shape has " + std::to_string(vertices) + " vertices)");
-      edge[k] = static_cast<std::uint32_t>(e.ends[k].value);
-    }
-    out.push_back(edge);
-  }
+  out.reserve(list.rows());
+  for (std::size_t r = 0; r < list.rows(); ++r)
+    out.push_back({vertex_index(list, r, 0, vertices), vertex_index(list, r, 1, vertices)});
   if (const auto problem = find_edge_problem(out, static_cast<std::size_t>(vertices)))
-    fail(list[problem->edge].where, problem->message);
+    fail(list.row_where(problem->edge), problem->message);
   return out;
 }
 
 // A mesh's "faces": polygons of distinct, valid vertex indices (their sides need not be edges).
-PolygonList faces(const std::vector<FaceDescription>& list, Eigen::Index vertices) {
+PolygonList faces(const NumberTable& list, Eigen::Index vertices) {
   PolygonList out;
   std::vector<std::uint32_t> face;
-  for (const FaceDescription& f : list) {
+  for (std::size_t r = 0; r < list.rows(); ++r) {
     face.clear();
-    for (const Located<long long>& i : f.vertices) {
-      if (i.value < 0 || i.value >= vertices)
-        fail(i.where, "vertex index " + std::to_string(i.value) +
-                          " is out of range; expected 0 … " + std::to_string(vertices - 1) +
-                          " (the shape has " + std::to_string(vertices) + " vertices)");
-      const auto v = static_cast<std::uint32_t>(i.value);
+    for (std::size_t k = 0; k < list.row_size(r); ++k) {
+      const std::uint32_t v = vertex_index(list, r, k, vertices);
       if (std::find(face.begin(), face.end(), v) != face.end())
-        fail(i.where, "vertex " + std::to_string(v) +
-                          " is repeated in this face; expected each vertex once, in cyclic "
-                          "order");
+        fail(list.element_where(r, k), "vertex " + std::to_string(v) +
+                                           " is repeated in this face; expected each vertex "
+                                           "once, in cyclic order");
       face.push_back(v);
     }
     out.push_back(face);

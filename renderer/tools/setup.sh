@@ -44,7 +44,7 @@ packages=(cmake g++ ninja-build ccache pkg-config libeigen3-dev libopenimageio-d
 if [ $want_tests = 1 ]; then
   packages+=(googletest libgtest-dev libgmock-dev libbenchmark-dev slurm-wlm munge python3-jsonschema
              clang-format python3-pytest jupyter-nbconvert python3-ipykernel librsvg2-bin poppler-utils
-             hyperfine python3-pil chromium python3-build)
+             hyperfine python3-pil chromium python3-build time)
 fi
 # libFuzzer and the sanitizer runtimes are in libclang-rt-14-dev, only a recommended package of
 # clang's (and recommends are not installed): named here.

@@ -11,7 +11,8 @@ ndrender_add_gtest(scene_tests
   scene_limits_test.cpp
   pixel_scale_test.cpp
   point_data_style_test.cpp
-  tour_scene_test.cpp)
+  tour_scene_test.cpp
+  cost_model_corpus_test.cpp)
 
 # Every scene in scenes/ passes scenes/scene.schema.json (Debian's python3-jsonschema), and every
 # bad scene marked "// schema: reject" fails it, so the schema is shown to reject things too.

@@ -135,7 +135,7 @@ TEST(SceneLimits, CountsTheFacesThatAreDrawn) {
   const SceneCost drawn = estimate_cost(s);
   EXPECT_EQ(drawn.faces, 1792);
   EXPECT_DOUBLE_EQ(drawn.memory.geometry - bare.memory.geometry,
-                   1792.0 * 44 + 7168.0 * 24 + 16.0 * (1 << 20));
+                   1792.0 * 44 + 7168.0 * 24 + kFaceBufferBytes);
 }
 
 TEST(SceneLimits, EnsureFacesRefusesTooManyBeforeBuilding) {
