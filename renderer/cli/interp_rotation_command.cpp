@@ -111,10 +111,11 @@ void run_interp_rotation(const InterpRotationOptions& o) {
     if (o.method != "geodesic") {
       throw InputError("--method applies to --keys only (two matrices give the geodesic)");
     }
-    const Eigen::MatrixXd b = read_rotation_file(o.to);
     if (o.from.empty()) {
-      result = RotationPower(b).power(o.at);  // A = I: R_X = B^X
+      // A = I: R_X = B^X; the decomposition checks B, naming the file.
+      result = RotationPower(read_matrix_file(o.to), {}, located(o.to)).power(o.at);
     } else {
+      const Eigen::MatrixXd b = read_rotation_file(o.to);
       const Eigen::MatrixXd a = read_rotation_file(o.from);
       if (a.rows() != b.rows()) {
         throw InputError(located(o.to), "the matrix is " + std::to_string(b.rows()) + "x" +

@@ -4,7 +4,6 @@
 #include <ndrender/math/matrix_io.h>
 
 #include <charconv>
-#include <cstdio>
 #include <vector>
 
 namespace ndr {
@@ -92,14 +91,18 @@ Eigen::MatrixXd read_matrix_file(const std::string& path) {
 }
 
 std::string format_matrix(const Eigen::MatrixXd& m) {
+  // Shortest round trip: std::to_chars without a precision writes the fewest digits that read
+  // back as the same double, in the shorter of the fixed and scientific forms (at most 24
+  // characters: "-2.2250738585072014e-308").
   std::string out;
-  out.reserve(static_cast<std::size_t>(m.size()) * 25);
+  out.reserve(static_cast<std::size_t>(m.size()) * 25 + static_cast<std::size_t>(m.rows()));
   char buf[40];
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     for (Eigen::Index j = 0; j < m.cols(); ++j) {
-      std::snprintf(buf, sizeof buf, "%.17g", m(i, j));
-      if (j > 0) out += ' ';
-      out += buf;
+      char* p = buf;
+      if (j > 0) *p++ = ' ';
+      p = std::to_chars(p, buf + sizeof buf, m(i, j)).ptr;
+      out.append(buf, static_cast<std::size_t>(p - buf));
     }
     out += '\n';
   }

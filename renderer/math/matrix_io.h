@@ -1,8 +1,8 @@
 #pragma once
 // The matrix text format of the CLI (`ndrender interp rotation`): one matrix row per line,
 // numbers separated by white space; blank lines and lines whose first non-blank character is '#'
-// are ignored. Output uses the same format with 17 significant digits, so that a double survives
-// the round trip exactly.
+// are ignored. Output uses the same format with the shortest text that reads back as the same
+// double, so that every entry survives the round trip exactly.
 
 #include <Eigen/Dense>
 #include <string>
@@ -18,7 +18,8 @@ Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& so
 // Throws InputError if it cannot be read.
 Eigen::MatrixXd read_matrix_file(const std::string& path);
 
-// One line per row, entries "%.17g" separated by one space, each line ending in '\n'.
+// One line per row, entries in their shortest round-trip form (std::to_chars: "0.1", "1e-16",
+// "-0.7071067811865476") separated by one space, each line ending in '\n'.
 std::string format_matrix(const Eigen::MatrixXd& m);
 
 }  // namespace ndr

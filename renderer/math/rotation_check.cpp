@@ -2,6 +2,7 @@
 #include <ndrender/math/eigen_decompositions.h>
 #include <ndrender/math/rotation_check.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -55,11 +56,15 @@ void check_rotation(const Eigen::MatrixXd& r, const RotationTolerance& tolerance
   check_shape_and_finite(r, where);
   const Eigen::Index n = r.rows();
   // Eq. 1: RᵀR = I. For a square matrix RᵀR = I implies RRᵀ = I, and the two residuals agree to
-  // first order, so one product suffices.
-  Eigen::MatrixXd gram(n, n);
-  gram.noalias() = r.transpose() * r;
+  // first order, so one product suffices; RᵀR is symmetric, so only its lower triangle is formed
+  // (a rank update, half the multiplications of the full product).
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(n, n);
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(r.transpose());
   gram.diagonal().array() -= 1.0;
-  const double residual = gram.cwiseAbs().maxCoeff();
+  double residual = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    residual = std::max(residual, gram.col(j).tail(n - j).cwiseAbs().maxCoeff());
+  }
   const double limit = tolerance.orthogonality * static_cast<double>(n);
   if (!(residual <= limit)) {
     throw RotationError(RotationError::Kind::kNotOrthogonal, where,

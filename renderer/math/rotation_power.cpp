@@ -233,8 +233,12 @@ SchurForm symmetric_eigen_form(const Eigen::MatrixXd& r) {
 }  // namespace
 
 RotationPower::RotationPower(const Eigen::MatrixXd& r, const RotationTolerance& tolerance,
-                             RotationDecomposition method) {
-  check_rotation(r, tolerance);
+                             RotationDecomposition method)
+    : RotationPower(r, tolerance, SourceLocation{}, method) {}
+
+RotationPower::RotationPower(const Eigen::MatrixXd& r, const RotationTolerance& tolerance,
+                             const SourceLocation& where, RotationDecomposition method) {
+  check_rotation(r, tolerance, where);
   n_ = static_cast<int>(r.rows());
   const Eigen::Index n = n_;
   basis_.resize(n, n);

@@ -32,6 +32,11 @@ class RotationPower {
   // `tolerance`.
   explicit RotationPower(const Eigen::MatrixXd& r, const RotationTolerance& tolerance = {},
                          RotationDecomposition method = RotationDecomposition::kSymmetricEigen);
+  // The same, with `where` naming the input in the RotationError (a file, a JSON pointer), so that
+  // a caller with a location does not check r once itself and once more here.
+  RotationPower(const Eigen::MatrixXd& r, const RotationTolerance& tolerance,
+                const SourceLocation& where,
+                RotationDecomposition method = RotationDecomposition::kSymmetricEigen);
 
   int dim() const;
 

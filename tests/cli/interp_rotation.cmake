@@ -1,12 +1,12 @@
 # CLI tests of `ndrender interp rotation` (renderer/cli/interp_rotation_command.cpp): the
 # contract's output and every bad input, each with its one-line message and exit code 2.
 set(_rot tests/cli/data/rotation)
-# A number printed with 17 significant digits that is zero up to rounding (|v| < 1e-15).
+# A number printed in its shortest round-trip form that is zero up to rounding (|v| < 1e-15).
 set(_zero "-?(0|[0-9.]+e-(1[5-9]|[2-9][0-9]))")
 
 # R_X = B^X without --from: half a quarter turn is an eighth turn (cos = sin = √½).
 ndrender_add_cli_test(InterpRotationHalfOfQuarterTurn
-  PASS "^0\\.7071067811865474[0-9] -0\\.7071067811865474[0-9] 0\n0\\.7071067811865474[0-9] 0\\.7071067811865474[0-9] 0\n0 0 1\n$"
+  PASS "^0\\.707106781186547[0-9]* -0\\.707106781186547[0-9]* 0\n0\\.707106781186547[0-9]* 0\\.707106781186547[0-9]* 0\n0 0 1\n$"
   ARGS interp rotation --to ${_rot}/quarter_turn_z.txt --at 0.5)
 # Extrapolation: twice a quarter turn is a half-turn.
 ndrender_add_cli_test(InterpRotationExtrapolates
@@ -28,7 +28,7 @@ ndrender_add_cli_test(InterpRotationMinusIdentityPairsAxes
   ARGS interp rotation --to ${_rot}/minus_identity4.txt --at 0.5)
 # Through keys: the geodesic between the first two keys.
 ndrender_add_cli_test(InterpRotationKeysGeodesic
-  PASS "^0\\.7071067811865474[0-9] -0\\.7071067811865474[0-9] 0\n0\\.7071067811865474[0-9] 0\\.7071067811865474[0-9] 0\n0 0 1\n$"
+  PASS "^0\\.707106781186547[0-9]* -0\\.707106781186547[0-9]* 0\n0\\.707106781186547[0-9]* 0\\.707106781186547[0-9]* 0\n0 0 1\n$"
   ARGS interp rotation --keys ${_rot}/keys3.json --at 0.5 --method geodesic)
 # The splines on keys that turn one plane by 0, π/2, π/2 at t = 0, 1, 2: at t = ½ the angle is the
 # scalar scheme's, Catmull-Rom's Hermite cubic 0.28125π and the B-spline's 23π/96 (control angles

@@ -5,8 +5,14 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <limits>
+#include <random>
 
 #include "rotation_test_support.h"
 
@@ -51,12 +57,50 @@ TEST(MatrixText, ErrorsNameFileLineAndColumn) {
             std::string::npos);
 }
 
-TEST(MatrixText, SeventeenDigitsRoundTripExactly) {
+TEST(MatrixText, ShortestTextRoundTripsExactly) {
   auto rng = rotation_testing::seeded_engine();
   const Eigen::MatrixXd r = rotation_testing::random_rotation(7, rng);
   const std::string text = format_matrix(r);
   EXPECT_EQ(parse_matrix_text(text, "out"), r);
   EXPECT_EQ(format_matrix(Eigen::MatrixXd::Identity(2, 2)), "1 0\n0 1\n");
+  // The shortest text, not 17 digits: 0.1 is "0.1", not "0.10000000000000001".
+  Eigen::MatrixXd m(1, 4);
+  m << 0.1, -0.5, 1e-16, 123456789.0;
+  EXPECT_EQ(format_matrix(m), "0.1 -0.5 1e-16 123456789\n");
+}
+
+TEST(MatrixText, EveryDoubleRoundTripsBitForBit) {
+  // Extremes (the longest texts, subnormals, −0) and random bit patterns of finite doubles.
+  const double lim[] = {std::numeric_limits<double>::max(),
+                        std::numeric_limits<double>::lowest(),
+                        std::numeric_limits<double>::min(),
+                        -std::numeric_limits<double>::min(),
+                        std::numeric_limits<double>::denorm_min(),
+                        -2.2250738585072014e-308,
+                        -0.0,
+                        0.7071067811865476,
+                        5e-324};
+  std::mt19937_64 bits(20261225u);
+  std::printf("seed 20261225\n");
+  Eigen::MatrixXd m(40, 25);
+  for (Eigen::Index k = 0; k < m.size(); ++k) {
+    double v;
+    if (k < static_cast<Eigen::Index>(std::size(lim))) {
+      v = lim[k];
+    } else {
+      do {
+        const std::uint64_t b = bits();
+        std::memcpy(&v, &b, sizeof v);
+      } while (!std::isfinite(v));
+    }
+    m(k % m.rows(), k / m.rows()) = v;
+  }
+  const Eigen::MatrixXd back = parse_matrix_text(format_matrix(m), "out");
+  ASSERT_EQ(back.rows(), m.rows());
+  ASSERT_EQ(back.cols(), m.cols());
+  for (Eigen::Index k = 0; k < m.size(); ++k) {
+    EXPECT_EQ(std::memcmp(&back(k), &m(k), sizeof(double)), 0) << m(k);
+  }
 }
 
 TEST(MatrixFile, MissingFileAndFolderAreInputErrors) {
