@@ -1,7 +1,12 @@
+#include <ndrender/core/simd.h>
 #include <ndrender/encode/png_row_filter.h>
 
 #include <cstdlib>
 #include <cstring>
+
+#if NDRENDER_X86_SIMD
+#include <emmintrin.h>
+#endif
 
 namespace ndr {
 
@@ -47,6 +52,40 @@ void filter_with(const std::uint8_t* row, const std::uint8_t* up, std::size_t n,
   }
 }
 
+#if NDRENDER_X86_SIMD
+// Paeth with a row above, 16 bytes at a time from byte bpp on (SSE2, part of x86-64): encoding
+// reads only raw bytes, so every byte's prediction is independent of the others. Returns the
+// index of the first byte not done.
+std::size_t paeth_sse2(const std::uint8_t* row, const std::uint8_t* up, std::size_t n,
+                       std::size_t bpp, std::uint8_t* out) {
+  const __m128i zero = _mm_setzero_si128(), low = _mm_set1_epi16(0xff);
+  const auto half = [&](__m128i x, __m128i a, __m128i b, __m128i c) {
+    const __m128i bc = _mm_sub_epi16(b, c), ac = _mm_sub_epi16(a, c);
+    const auto abs16 = [&](__m128i v) { return _mm_max_epi16(v, _mm_sub_epi16(zero, v)); };
+    const __m128i pa = abs16(bc), pb = abs16(ac), pc = abs16(_mm_add_epi16(bc, ac));
+    const __m128i not_a = _mm_or_si128(_mm_cmpgt_epi16(pa, pb), _mm_cmpgt_epi16(pa, pc));
+    const __m128i take_c = _mm_cmpgt_epi16(pb, pc);
+    const __m128i b_or_c = _mm_or_si128(_mm_and_si128(take_c, c), _mm_andnot_si128(take_c, b));
+    const __m128i pred = _mm_or_si128(_mm_and_si128(not_a, b_or_c), _mm_andnot_si128(not_a, a));
+    return _mm_and_si128(_mm_sub_epi16(x, pred), low);
+  };
+  const auto load = [](const std::uint8_t* p) {
+    return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+  };
+  std::size_t i = bpp;
+  for (; i + 16 <= n; i += 16) {
+    const __m128i x = load(row + i), a = load(row + i - bpp), b = load(up + i),
+                  c = load(up + i - bpp);
+    const __m128i lo = half(_mm_unpacklo_epi8(x, zero), _mm_unpacklo_epi8(a, zero),
+                            _mm_unpacklo_epi8(b, zero), _mm_unpacklo_epi8(c, zero));
+    const __m128i hi = half(_mm_unpackhi_epi8(x, zero), _mm_unpackhi_epi8(a, zero),
+                            _mm_unpackhi_epi8(b, zero), _mm_unpackhi_epi8(c, zero));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), _mm_packus_epi16(lo, hi));
+  }
+  return i;
+}
+#endif
+
 // Σ |byte as signed|, stopping once it reaches `limit` (it can no longer win).
 std::uint64_t signed_sum(const std::uint8_t* bytes, std::size_t n, std::uint64_t limit) {
   std::uint64_t sum = 0;
@@ -78,6 +117,16 @@ void filter_row(PngFilterType type, const std::uint8_t* row, const std::uint8_t*
       filter_with<PngFilterType::kAverage>(row, above, n, bpp, f);
       break;
     default:
+#if NDRENDER_X86_SIMD
+      if (above && n >= bpp + 16) {
+        const std::size_t done = paeth_sse2(row, above, n, bpp, f);
+        for (std::size_t i = 0; i < bpp; ++i) f[i] = std::uint8_t(row[i] - above[i]);
+        for (std::size_t i = done; i < n; ++i) {
+          f[i] = std::uint8_t(row[i] - paeth_predictor(row[i - bpp], above[i], above[i - bpp]));
+        }
+        break;
+      }
+#endif
       filter_with<PngFilterType::kPaeth>(row, above, n, bpp, f);
       break;
   }
