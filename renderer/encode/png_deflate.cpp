@@ -1,10 +1,15 @@
 #include <ndrender/core/error.h>
-#include <ndrender/encode/adler32.h>
+#include <ndrender/core/simd.h>
 #include <ndrender/encode/png_deflate.h>
 
 #include <algorithm>
 #include <bit>
 #include <cstring>
+
+#if NDRENDER_X86_SIMD
+#include <emmintrin.h>
+#endif
+#include <ndrender/encode/adler32.h>
 
 namespace ndr {
 
@@ -14,25 +19,6 @@ constexpr std::size_t kMinMatch = 3, kMaxMatch = 258;  // RFC 1951 §3.2.5
 constexpr std::size_t kWindow = 32768;
 constexpr std::size_t kBlockTokens = std::size_t{1} << 16;  // a new block after this many
 constexpr int kEndOfBlock = 256;
-constexpr std::uint32_t kMatchFlag = 0x80000000u;  // a token: (length << 16) | (distance − 1)
-
-// The match search (png_deflate.h): candidates followed along a hash chain, the search stopped
-// at a match this long, no search at i + 1 after a match this long at i, the positions inside a
-// match hashed only up to this length, and a 3-byte match no farther than this.
-constexpr int kChainDepth = 12;
-constexpr std::size_t kNiceMatch = 128, kLazyEnough = 32, kMaxInsert = 32, kTooFar = 4096;
-constexpr int kHashBits = 15;
-constexpr std::size_t kWindowSlack = 8;  // bytes read past the data by a 4-byte load
-// The window holds this much beyond the 32 KiB kept when it slides, so that a slide (which moves
-// the kept bytes and renumbers every hash position) comes once per 224 KiB of rows.
-constexpr std::size_t kWindowFill = 7 * kWindow;
-constexpr std::size_t kHashSize = std::size_t{1} << kHashBits;
-inline std::size_t hash4(std::uint32_t key) { return (key * 2654435761u) >> (32 - kHashBits); }
-inline std::uint32_t load32(const std::uint8_t* p) {
-  std::uint32_t v;
-  std::memcpy(&v, p, 4);
-  return v;
-}
 
 // RFC 1951 §3.2.5: the length symbols 257–285 and the distance symbols 0–29, with their base
 // values and extra bits.
@@ -49,24 +35,6 @@ constexpr std::uint8_t kDistanceExtra[30] = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,
 // The order in which the code-length code's lengths are sent (RFC 1951 §3.2.7).
 constexpr std::uint8_t kCodeLengthOrder[19] = {16, 17, 18, 0, 8,  7, 9,  6, 10, 5,
                                                11, 4,  12, 3, 13, 2, 14, 1, 15};
-
-// For each distance − 1 below 256, and for (distance − 1) >> 7 from 2 on: its symbol (zlib's
-// table), so that distance_symbol is two look-ups at most.
-struct DistanceTable {
-  std::uint8_t code[512] = {};
-  constexpr DistanceTable() {
-    for (std::size_t s = 0; s < 30; ++s) {
-      const std::size_t first = kDistanceBase[s] - 1u, count = std::size_t{1} << kDistanceExtra[s];
-      for (std::size_t d = first; d < first + count; ++d) {
-        code[d < 256 ? d : 256 + (d >> 7)] = std::uint8_t(s);
-      }
-    }
-  }
-};
-constexpr DistanceTable kDistances;
-inline std::size_t distance_symbol(std::size_t d) {
-  return d < 256 ? kDistances.code[d] : kDistances.code[256 + (d >> 7)];
-}
 
 // For each match length 3–258: its symbol's index into kLengthBase.
 struct LengthTable {
@@ -251,10 +219,6 @@ struct SpareBuffers {
   std::vector<std::uint32_t> tokens;
   std::unique_ptr<std::uint8_t[]> out;
   std::size_t out_capacity = 0;
-  std::unique_ptr<std::uint8_t[]> window;
-  std::unique_ptr<std::int32_t[]> chain;
-  std::size_t window_capacity = 0;
-  std::unique_ptr<std::int32_t[]> head;
 };
 thread_local SpareBuffers spare;
 
@@ -263,23 +227,19 @@ thread_local SpareBuffers spare;
 PngDeflate::PngDeflate(std::size_t row_bytes, int pixel_bytes)
     : row_bytes_(row_bytes), pixel_bytes_(pixel_bytes), up_allowed_(row_bytes <= kWindow) {
   NDR_DCHECK(row_bytes > 0 && pixel_bytes >= 1 && pixel_bytes <= 8);
+  const std::size_t distances[2] = {std::size_t(pixel_bytes), row_bytes};
+  for (int kind = 0; kind < 2; ++kind) {
+    int s = 0;
+    while (s + 1 < 30 && kDistanceBase[s + 1] <= distances[kind]) ++s;
+    distance_symbol_[kind] = s;
+    distance_extra_bits_[kind] = kDistanceExtra[s];
+    distance_extra_[kind] = int(std::min(distances[kind], kWindow) - kDistanceBase[s]);
+  }
   tokens_ = std::move(spare.tokens);
   tokens_.clear();
   tokens_.reserve(kBlockTokens + row_bytes);
   out_ = std::move(spare.out);
   out_capacity_ = out_ ? spare.out_capacity : 0;
-  window_capacity_ = kWindowFill + kWindow + row_bytes;
-  window_ = std::move(spare.window);
-  chain_ = std::move(spare.chain);
-  if (!window_ || spare.window_capacity < window_capacity_) {
-    window_.reset(new std::uint8_t[window_capacity_ + kWindowSlack]());
-    chain_.reset(new std::int32_t[window_capacity_]);
-  } else {
-    window_capacity_ = spare.window_capacity;
-  }
-  head_ = std::move(spare.head);
-  if (!head_) head_.reset(new std::int32_t[kHashSize]);
-  std::fill_n(head_.get(), kHashSize, -1);
   // RFC 1950: CM 8 (deflate) with a 32 KiB window, no dictionary, FLEVEL 0; 0x7801 % 31 == 0.
   push_byte(0x78);
   push_byte(0x01);
@@ -291,12 +251,6 @@ PngDeflate::~PngDeflate() {
     spare.out_capacity = out_capacity_;
   }
   if (tokens_.capacity() >= spare.tokens.capacity()) spare.tokens = std::move(tokens_);
-  if (window_capacity_ >= spare.window_capacity) {
-    spare.window = std::move(window_);
-    spare.chain = std::move(chain_);
-    spare.window_capacity = window_capacity_;
-  }
-  spare.head = std::move(head_);
 }
 
 std::uint8_t* PngDeflate::reserve(std::size_t n) {
@@ -316,113 +270,52 @@ void PngDeflate::take(std::size_t n) {
   out_size_ -= n;
 }
 
-// Keeps the last kWindow bytes at the front of the window and moves the hash positions with them
-// (a position that falls off the front becomes −1, no candidate).
-void PngDeflate::slide() {
-  const std::size_t shift = fill_ - kWindow;
-  std::memmove(window_.get(), window_.get() + shift, kWindow);
-  std::memmove(chain_.get(), chain_.get() + shift, kWindow * sizeof(std::int32_t));
-  const auto moved = [shift](std::int32_t v) {
-    return v >= std::int32_t(shift) ? v - std::int32_t(shift) : -1;
-  };
-  for (std::size_t h = 0; h < kHashSize; ++h) head_[h] = moved(head_[h]);
-  for (std::size_t i = 0; i < kWindow; ++i) chain_[i] = moved(chain_[i]);
-  fill_ = kWindow;
-}
-
-PngDeflate::Match PngDeflate::longest_match(std::size_t i, std::size_t end, std::uint32_t key,
-                                            std::int32_t c) {
-  const std::uint8_t* w = window_.get();
-  const std::size_t max = std::min(kMaxMatch, end - i);
-  Match best;
-  if (max < kMinMatch) return best;
-  const auto consider = [&](std::size_t distance) {
-    const std::uint8_t* from = w + i - distance;
-    if (((load32(from) ^ key) & 0xffffffu) != 0) return;  // not even the 3 bytes of a match
-    if (best.length > 0 && from[best.length] != w[i + best.length]) return;
-    const std::size_t len = match_length(w + i, from, max);
-    if (len > best.length) best = {len, distance};
-  };
-  // The two matches of line art first (the shortest distances, the cheapest to code).
-  const std::size_t bpp = std::size_t(pixel_bytes_);
-  if (bpp <= i) consider(bpp);
-  if (up_allowed_ && best.length < max && row_bytes_ <= i) consider(row_bytes_);
-  // Then the hash chain of the next 4 bytes: a stroke's anti-aliased edge repeats one row up and
-  // a pixel or a few to the side, a dot repeats where the same dot was drawn before.
-  const std::size_t nice = std::min(max, kNiceMatch);
-  for (int depth = kChainDepth; c >= 0 && depth > 0 && best.length < nice; --depth) {
-    const std::size_t distance = i - std::size_t(c);
-    if (distance > kWindow) break;
-    if (load32(w + c) == key) consider(distance);
-    c = chain_[std::size_t(c)];
-  }
-  // A 3-byte match far away codes longer than its literals (zlib's TOO_FAR).
-  if (best.length < kMinMatch || (best.length == kMinMatch && best.distance > kTooFar)) return {};
-  return best;
-}
-
-void PngDeflate::insert(std::size_t i) {
-  const std::size_t h = hash4(load32(window_.get() + i));
-  chain_[i] = head_[h];
-  head_[h] = std::int32_t(i);
-}
-
-void PngDeflate::push_literal(std::uint8_t b) {
-  tokens_.push_back(b);
-  ++literal_counts_[b];
-}
-
-void PngDeflate::push_match(const Match& m) {
-  tokens_.push_back(kMatchFlag | std::uint32_t(m.length) << 16 | std::uint32_t(m.distance - 1));
-  ++literal_counts_[257 + std::size_t(kLengths.index[m.length])];
-  ++distance_counts_[distance_symbol(m.distance - 1)];
-}
-
-void PngDeflate::add_row(const std::uint8_t* row) {
+void PngDeflate::add_row(const std::uint8_t* row, const std::uint8_t* above) {
   const std::size_t n = row_bytes_;
-  if (fill_ + n > window_capacity_) slide();
-  std::memcpy(window_.get() + fill_, row, n);
-  const std::size_t start = fill_, end = fill_ + n;
-  fill_ = end;
-  // zlib's lazy evaluation: the match found at i − 1 (`held`) is taken only if the one at i is no
-  // longer; else the byte at i − 1 is a literal and the match at i is held against i + 1.
-  const std::uint8_t* w = window_.get();
   const std::size_t bpp = std::size_t(pixel_bytes_);
-  Match held;
-  bool pending = false;  // the byte at i − 1 waits for that decision
-  for (std::size_t i = start; i < end;) {
-    // The next 4 bytes (past `end` the window's slack: they only pick the hash chain, every
-    // candidate is measured against the real bytes up to the end of the row), hashed.
-    const std::uint32_t key = load32(w + i);
-    const std::size_t h = hash4(key);
-    const std::int32_t c = head_[h];
-    chain_[i] = c;
-    head_[h] = std::int32_t(i);
-    // Most bytes of a dense picture start no match: the left, the upper and the latest
-    // candidate of the chain differ in their first bytes, and the search is skipped.
-    const auto starts_match = [&](std::size_t distance) {
-      return distance <= i && ((load32(w + i - distance) ^ key) & 0xffffffu) == 0;
-    };
-    const bool search = !(pending && held.length >= kLazyEnough) &&
-                        (starts_match(bpp) || (up_allowed_ && starts_match(row_bytes_)) ||
-                         (c >= 0 && load32(w + c) == key));
-    const Match m = search ? longest_match(i, end, key, c) : Match{};
-    if (pending && held.length >= kMinMatch && m.length <= held.length) {
-      push_match(held);
-      const std::size_t to = i - 1 + held.length;  // [i − 1, to) is matched
-      if (held.length <= kMaxInsert) {
-        for (std::size_t k = i + 1; k < to; ++k) insert(k);
+  const bool up = above != nullptr && up_allowed_;
+#if NDRENDER_X86_SIMD
+  const bool sse2 = simd_level() >= SimdLevel::kSse2;
+#endif
+  for (std::size_t p = 0; p < n;) {
+#if NDRENDER_X86_SIMD
+    // Dense line art: the next 16 bytes against both sources at once. Bit j of `starts` is set
+    // where 3 bytes from p + j on equal those of one source, the least a match needs; the bytes
+    // before the first such j are literals, which the byte-by-byte search below would find too.
+    if (sse2 && p >= bpp && p + 16 <= n) {
+      const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + p));
+      const auto equal = [&bytes](const std::uint8_t* source) {
+        const __m128i other = _mm_loadu_si128(reinterpret_cast<const __m128i*>(source));
+        const auto m = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(bytes, other)));
+        return m & m >> 1 & m >> 2;
+      };
+      const unsigned starts = (equal(row + p - bpp) | (up ? equal(above + p) : 0u)) & 0x3fffu;
+      const std::size_t literals = starts != 0 ? std::size_t(std::countr_zero(starts)) : 14;
+      for (std::size_t i = 0; i < literals; ++i) {
+        tokens_.push_back(row[p + i]);
+        ++literal_counts_[row[p + i]];
       }
-      i = to;
-      pending = false;
-      continue;
+      p += literals;
+      if (literals > 0) continue;
     }
-    if (pending) push_literal(w[i - 1]);
-    held = m;
-    pending = true;
-    ++i;
+#endif
+    const std::size_t max = std::min(kMaxMatch, n - p);
+    std::size_t run = 0, same_as_above = 0;
+    if (p >= bpp && row[p] == row[p - bpp]) run = match_length(row + p, row + p - bpp, max);
+    if (up && row[p] == above[p]) same_as_above = match_length(row + p, above + p, max);
+    const std::size_t len = std::max(run, same_as_above);
+    if (len >= kMinMatch) {
+      const int kind = same_as_above > run ? 1 : 0;
+      tokens_.push_back(std::uint32_t(kind + 1) << 16 | std::uint32_t(len));
+      ++literal_counts_[257 + std::size_t(kLengths.index[len])];
+      ++distance_counts_[std::size_t(distance_symbol_[kind])];
+      p += len;
+    } else {
+      tokens_.push_back(row[p]);
+      ++literal_counts_[row[p]];
+      ++p;
+    }
   }
-  if (pending) push_literal(w[end - 1]);  // a match there would be 1 byte long
   adler_ = adler32_update(adler_, row, n);
   if (tokens_.size() >= kBlockTokens) emit_block(false);
 }
@@ -542,14 +435,15 @@ void PngDeflate::emit_block(bool final) {
       put_code(literal_codes[t]);
       continue;
     }
-    const std::size_t len = (t >> 16) & 0x1ff;
-    const std::size_t d = t & 0x7fff;  // distance − 1
+    const std::size_t len = t & 0xffff;
+    const int kind = int(t >> 16) - 1;
     const int li = kLengths.index[len];
     put_code(literal_codes[257 + std::size_t(li)]);
     if (kLengthExtra[li] > 0) put(std::uint32_t(len - kLengthBase[li]), kLengthExtra[li]);
-    const std::size_t ds = distance_symbol(d);
-    put_code(distance_codes[ds]);
-    if (kDistanceExtra[ds] > 0) put(std::uint32_t(d + 1 - kDistanceBase[ds]), kDistanceExtra[ds]);
+    put_code(distance_codes[std::size_t(distance_symbol_[kind])]);
+    if (distance_extra_bits_[kind] > 0) {
+      put(std::uint32_t(distance_extra_[kind]), distance_extra_bits_[kind]);
+    }
   }
   put_code(literal_codes[kEndOfBlock]);
   out_size_ = std::size_t(bits.end() - out_.get());

@@ -1,19 +1,18 @@
 #pragma once
 // PngDeflate: the project's own encoder of a PNG's image data as a zlib stream (RFC 1950 around
-// RFC 1951 deflate), made for what ndrender writes: line art, a flat background with strokes,
-// translucent faces and dots, filtered by PngWriter with PNG's Paeth filter.
+// RFC 1951 deflate), made for what ndrender writes: line art, a flat background with strokes.
 //
-// Matches (RFC 1951 §3.2.5: 3 to 258 bytes, at most 32 KiB back) are looked for among:
-//   - the pixel to the left (distance = bytes per pixel) and the row above (distance = bytes per
-//     row, filter byte included): runs of one colour or of zero residuals, rows like the one
-//     before; tried first, as the shortest distances cost the fewest bits;
-//   - the earlier positions with the same next 4 bytes, followed along a hash chain (at most
-//     kChainDepth of them, the search stopping at a match of kNiceMatch): an anti-aliased stroke
-//     repeats a row up and a pixel or a few to the side, a dot or a face's edge where it was drawn
-//     before.
-// with zlib's lazy evaluation (a match at i is taken only if the one at i + 1 is no longer) and
-// no 3-byte match farther than 4 KiB. A match does not run past the end of its row (each row is
-// searched as it arrives). The encoder keeps the last 32 KiB and the current row in its window.
+// zlib's level 1 hashes every byte and follows a hash chain to look for a match anywhere in the
+// last 32 KiB. A frame of line art repeats itself in two ways only, so this encoder looks for
+// those two matches and nothing else:
+//   - the pixel to the left (distance = bytes per pixel): a run of one colour inside a row, the
+//     background between strokes, the inside of a wide stroke;
+//   - the row above (distance = bytes per row, filter byte included): the background rows above,
+//     below and between the strokes, which are the same as the row before.
+// At each byte it takes the longer of the two (at least 3 bytes, at most 258: RFC 1951 §3.2.5),
+// else the byte is a literal. A match is measured 8 bytes at a time, so a background row costs
+// about one comparison per 8 bytes. Every byte of a row is the filter byte 0 (no filter) or a
+// sample: row filters would break the runs this encoder looks for.
 //
 // Tokens (literals and matches) are gathered for a block of rows; each block is written as a
 // dynamic-Huffman block (RFC 1951 §3.2.7) whose codes are built from that block's counts, limited
@@ -35,8 +34,9 @@ class PngDeflate {
   // header to out().
   PngDeflate(std::size_t row_bytes, int pixel_bytes);
 
-  // The next scanline, row_bytes of them (the encoder copies it into its window).
-  void add_row(const std::uint8_t* row);
+  // The next scanline, row_bytes of them. `above` is the scanline passed before (nullptr for the
+  // first); the encoder does not keep a copy, so the caller keeps it alive until this returns.
+  void add_row(const std::uint8_t* row, const std::uint8_t* above);
   // After the last row: the last block, the padding to a byte and the Adler-32 checksum.
   void finish();
 
@@ -55,36 +55,23 @@ class PngDeflate {
     std::uint16_t bits = 0;  // already bit-reversed: deflate sends Huffman codes MSB first
     std::uint8_t length = 0;
   };
-  struct Match {
-    std::size_t length = 0, distance = 0;
-  };
   void emit_block(bool final);
   std::uint8_t* reserve(std::size_t n);  // room for n more bytes at data() + size()
   void push_byte(std::uint8_t b) { *reserve(1) = b, ++out_size_; }
-  void slide();
-  // The longest match for window position i (not past `end`), or length 0; `key` is the 4 bytes
-  // at i, `chain` the latest earlier position with their hash (−1: none).
-  Match longest_match(std::size_t i, std::size_t end, std::uint32_t key, std::int32_t chain);
-  void insert(std::size_t i);  // hashes position i
-  void push_literal(std::uint8_t b);
-  void push_match(const Match& m);
 
   std::size_t row_bytes_;
   int pixel_bytes_;
   bool up_allowed_;  // the row above is within deflate's 32 KiB window
   std::uint32_t adler_ = 1;
 
-  // A token: a literal byte (< 256), or a match: 1 << 31 | length << 16 | (distance − 1).
+  // A token: a literal byte (< 256), or a match: (kind + 1) << 16 | length, kind 0 the pixel to
+  // the left, kind 1 the row above.
   std::vector<std::uint32_t> tokens_;
   std::array<std::uint32_t, 286> literal_counts_{};  // literals, end of block, length symbols
   std::array<std::uint32_t, 30> distance_counts_{};
-
-  // The window: the stream's last bytes, fill_ of them; chain_[i] is the previous window position
-  // with the same hash as i (−1: none), head_[h] the latest one with hash h.
-  std::unique_ptr<std::uint8_t[]> window_;
-  std::unique_ptr<std::int32_t[]> chain_;
-  std::unique_ptr<std::int32_t[]> head_;
-  std::size_t window_capacity_ = 0, fill_ = 0;
+  int distance_symbol_[2] = {0, 0};  // per match kind
+  int distance_extra_bits_[2] = {0, 0};
+  int distance_extra_[2] = {0, 0};
 
   // Not a std::vector: a block is written into room reserved for its worst case, which a vector
   // would zero first. The token and output buffers of a thread's last encoder are kept for its

@@ -7,7 +7,9 @@
 // one (each 0 outside the image):
 //   None    x                 Sub   x − a             Up     x − b
 //   Average x − ⌊(a + b)/2⌋   Paeth x − PaethPredictor(a, b, c)
-// all modulo 256. The filter's type goes in the scanline's first byte.
+// all modulo 256. The filter's type goes in the scanline's first byte. Encoding reads raw bytes
+// only, so each byte's prediction is independent of the others: Paeth runs 16 bytes at a time
+// with SSE2 (part of x86-64), the same bytes as the specification's formula.
 //
 // The adaptive choice is libpng's and Pillow's heuristic (PNG specification §12.8): the filter
 // whose output has the least sum of absolute values, each byte read as signed (−128…127). It

@@ -155,12 +155,8 @@ void PngWriter::write_full_idat_chunks(bool all) {
 void PngWriter::write_row() {
   NDR_DCHECK(rows_written_ < format_.height);
   if (line_art_) {
-    // Paeth on every row: a flat background and the inside of a stroke become zeros, an
-    // anti-aliased edge small residuals that repeat along it.
-    filter_row(PngFilterType::kPaeth, row_.data() + 1,
-               rows_written_ > 0 ? above_.data() + 1 : nullptr, row_bytes_,
-               std::size_t(pixel_bytes_), filtered_.data());
-    line_art_->add_row(filtered_.data());
+    row_[0] = 0;  // no filter
+    line_art_->add_row(row_.data(), rows_written_ > 0 ? above_.data() : nullptr);
     row_.swap(above_);  // the next row is written into the other buffer
     ++rows_written_;
     if (line_art_->size() >= kIdatBytes) write_full_idat_chunks(false);

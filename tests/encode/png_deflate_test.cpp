@@ -24,7 +24,8 @@ std::vector<std::uint8_t> encode(const Rows& rows, std::size_t row_bytes, int pi
   std::vector<std::uint8_t> stream;
   const std::size_t n = rows.size() / row_bytes;
   for (std::size_t y = 0; y < n; ++y) {
-    deflate.add_row(rows.data() + y * row_bytes);
+    deflate.add_row(rows.data() + y * row_bytes,
+                    y > 0 ? rows.data() + (y - 1) * row_bytes : nullptr);
     // Take part of the output, as PngWriter takes whole IDAT chunks and leaves the rest.
     const std::size_t half = deflate.size() / 2;
     stream.insert(stream.end(), deflate.data(), deflate.data() + half);

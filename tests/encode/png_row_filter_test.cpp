@@ -84,6 +84,28 @@ TEST(PngRowFilter, EveryFilterMatchesTheSpecification) {
   }
 }
 
+TEST(PngRowFilter, PaethSixteenBytesAtATimeMatchesTheSpecification) {
+  // The SSE2 Paeth loop (16 bytes a step from byte bpp on, the rest byte by byte): every row
+  // length from one pixel to past several steps, and bytes 0 and 255 only, where a + b − 2c spans
+  // −510…510 and ties between the three predictions are common.
+  const unsigned seed = 1225;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
+  for (std::size_t bpp : {1, 2, 3, 4, 6, 8}) {
+    for (std::size_t pixels = 1; pixels <= 80; ++pixels) {
+      const std::size_t n = bpp * pixels;
+      ByteVector above(n), row(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        above[i] = (rng() & 1) ? 255 : 0;
+        row[i] = pixels % 2 ? std::uint8_t(rng()) : ((rng() & 1) ? 255 : 0);
+      }
+      ByteVector out(n + 1);
+      filter_row(PngFilterType::kPaeth, row.data(), above.data(), n, bpp, out.data());
+      ASSERT_EQ(out, reference_filter(4, row, &above, bpp)) << "bpp " << bpp << ", n " << n;
+    }
+  }
+}
+
 TEST(PngRowFilter, AdaptiveTakesTheLeastSignedSum) {
   const unsigned seed = 7;
   SCOPED_TRACE("seed " + std::to_string(seed));
