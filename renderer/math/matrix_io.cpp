@@ -22,7 +22,10 @@ bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' |
 }  // namespace
 
 Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& source) {
-  std::vector<std::vector<double>> rows;
+  // Every number of every row, in reading order; `columns` numbers a row.
+  std::vector<double> values;
+  values.reserve(text.size() / 8);
+  std::size_t rows = 0, columns = 0;
   int first_row_line = 0;
   std::size_t pos = 0;
   int line_number = 0;
@@ -31,7 +34,7 @@ Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& so
     if (end == std::string::npos) end = text.size();
     const std::string_view line(text.data() + pos, end - pos);
     ++line_number;
-    std::vector<double> row;
+    const std::size_t row_start = values.size();
     std::size_t i = 0;
     while (i < line.size() && is_blank(line[i])) ++i;
     const bool comment = i < line.size() && line[i] == '#';
@@ -55,34 +58,33 @@ Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& so
                          "cannot read '" + printable(token) +
                              "' as a number (expected n lines of n numbers separated by spaces)");
       }
-      row.push_back(value);
+      values.push_back(value);
       i = j;
       while (i < line.size() && is_blank(line[i])) ++i;
     }
-    if (!row.empty()) {
-      if (rows.empty()) {
+    const std::size_t count = values.size() - row_start;
+    if (count > 0) {
+      if (rows == 0) {
         first_row_line = line_number;
-      } else if (row.size() != rows.front().size()) {
+        columns = count;
+      } else if (count != columns) {
         throw InputError(at(source, line_number),
-                         "this row has " + std::to_string(row.size()) +
-                             " numbers but the row on line " + std::to_string(first_row_line) +
-                             " has " + std::to_string(rows.front().size()) +
+                         "this row has " + std::to_string(count) + " numbers but the row on line " +
+                             std::to_string(first_row_line) + " has " + std::to_string(columns) +
                              " (the matrix is not square: expected n lines of n numbers)");
       }
-      rows.push_back(std::move(row));
+      ++rows;
     }
     pos = end + 1;
   }
-  if (rows.empty()) {
+  if (rows == 0) {
     throw InputError(at(source),
                      "no matrix: the input is empty or only comments (expected n lines of n "
                      "numbers)");
   }
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
-                    static_cast<Eigen::Index>(rows.front().size()));
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (std::size_t c = 0; c < rows[r].size(); ++c) m(r, c) = rows[r][c];
-  }
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::MatrixXd m = Eigen::Map<const RowMajor>(
+      values.data(), static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(columns));
   return m;
 }
 

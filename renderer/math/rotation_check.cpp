@@ -1,4 +1,5 @@
 // Validation of rotation inputs (eq. 1) and the opt-in nearest rotation (polar decomposition).
+#include <ndrender/math/dense_kernels.h>
 #include <ndrender/math/eigen_decompositions.h>
 #include <ndrender/math/rotation_check.h>
 
@@ -58,8 +59,15 @@ void check_rotation(const Eigen::MatrixXd& r, const RotationTolerance& tolerance
   // Eq. 1: RᵀR = I. For a square matrix RᵀR = I implies RRᵀ = I, and the two residuals agree to
   // first order, so one product suffices; RᵀR is symmetric, so only its lower triangle is formed
   // (a rank update, half the multiplications of the full product).
-  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(n, n);
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(r.transpose());
+  // From kDenseKernelMinSize on with the AVX2 kernels (dense_kernels.h), the full product.
+  const DenseKernels* kernels = n >= kDenseKernelMinSize ? dense_kernels() : nullptr;
+  Eigen::MatrixXd gram(n, n);
+  if (kernels) {
+    kernels->product(r.data(), true, r.data(), false, gram.data(), n, n, n);
+  } else {
+    gram.setZero();
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(r.transpose());
+  }
   gram.diagonal().array() -= 1.0;
   double residual = 0;
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -74,7 +82,8 @@ void check_rotation(const Eigen::MatrixXd& r, const RotationTolerance& tolerance
                         residual);
   }
   // Orthogonal, so det = ±1 up to rounding; the sign decides (eq. 1: det R = +1).
-  if (r.partialPivLu().determinant() < 0) throw_reflection(where, "the matrix");
+  const double det = kernels ? kernels->determinant(r.data(), n) : r.partialPivLu().determinant();
+  if (det < 0) throw_reflection(where, "the matrix");
 }
 
 Eigen::MatrixXd nearest_rotation(const Eigen::MatrixXd& r, const SourceLocation& where) {

@@ -33,6 +33,7 @@
 // Powers (eq. 8). R^x = R''·R'(xθ)·R''ᵀ = I + R''_a·(R'_a(xθ) − I)·R''_aᵀ over the rotating planes
 // a. R''_a·(R'_a(xθ) − I) is formed column pair by column pair in O(n²), so a frame costs one
 // n×2p×n matrix product (p ≤ n/2 rotating planes): one n×n GEMM for a generic rotation.
+#include <ndrender/math/dense_kernels.h>
 #include <ndrender/math/eigen_decompositions.h>
 #include <ndrender/math/rotation_power.h>
 
@@ -188,12 +189,19 @@ std::vector<std::vector<Eigen::Index>> connected_groups(Eigen::Index n, Linked l
 SchurForm symmetric_eigen_form(const Eigen::MatrixXd& r) {
   const Eigen::Index n = r.rows();
   const Eigen::MatrixXd s = 0.5 * (r + r.transpose());
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(s);
-  if (eigen.info() != Eigen::Success) return real_schur_form(r);
-  const Eigen::MatrixXd& v = eigen.eigenvectors();
-  Eigen::MatrixXd rv(n, n), e(n, n);
-  rv.noalias() = r * v;
-  e.noalias() = v.transpose() * rv;
+  Eigen::MatrixXd v(n, n), rv(n, n), e(n, n);
+  if (const DenseKernels* k = n >= kDenseKernelMinSize ? dense_kernels() : nullptr) {
+    Eigen::VectorXd values(n);
+    if (!k->symmetric_eigen(s.data(), n, values.data(), v.data())) return real_schur_form(r);
+    k->product(r.data(), false, v.data(), false, rv.data(), n, n, n);
+    k->product(v.data(), true, rv.data(), false, e.data(), n, n, n);
+  } else {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(s);
+    if (eigen.info() != Eigen::Success) return real_schur_form(r);
+    v = eigen.eigenvectors();
+    rv.noalias() = r * v;
+    e.noalias() = v.transpose() * rv;
+  }
 
   const double tau = RotationPower::kCouplingUlps * static_cast<double>(n) *
                      std::numeric_limits<double>::epsilon();
@@ -304,7 +312,9 @@ RotationPower::RotationPower(const Eigen::MatrixXd& r, const RotationTolerance& 
   NDR_DCHECK(col == n);
 
   // Make R'' a rotation where that leaves R^x unchanged (see the header comment).
-  if (basis_.partialPivLu().determinant() < 0) {
+  const DenseKernels* kernels = n >= kDenseKernelMinSize ? dense_kernels() : nullptr;
+  if ((kernels ? kernels->determinant(basis_.data(), n) : basis_.partialPivLu().determinant()) <
+      0) {
     const bool has_fixed_column = n % 2 == 1 || rotating_planes_ < n / 2;
     if (has_fixed_column) {
       basis_.col(n - 1) *= -1.0;
@@ -332,7 +342,13 @@ Eigen::MatrixXd RotationPower::rotated_basis_delta(double x) const {
 Eigen::MatrixXd RotationPower::power(double x) const {
   if (rotating_planes_ == 0) return Eigen::MatrixXd::Identity(n_, n_);
   Eigen::MatrixXd result(n_, n_);
-  result.noalias() = rotated_basis_delta(x) * rotating_basis_t_;  // eq. 8: one GEMM
+  if (const DenseKernels* k = n_ >= kDenseKernelMinSize ? dense_kernels() : nullptr) {
+    const Eigen::MatrixXd delta = rotated_basis_delta(x);
+    k->product(delta.data(), false, rotating_basis_t_.data(), false, result.data(), n_,
+               2 * rotating_planes_, n_);
+  } else {
+    result.noalias() = rotated_basis_delta(x) * rotating_basis_t_;  // eq. 8: one GEMM
+  }
   result.diagonal().array() += 1.0;
   return result;
 }
