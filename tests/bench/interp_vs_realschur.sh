@@ -3,7 +3,9 @@
 # --at 0.3` for a random rotation R of size N (default 640), whole process, against a whole
 # process that only reads R and computes Eigen's RealSchur with its Schur vectors
 # (tests/bench/realschur_probe.cpp, compiled here with -O2 -march=native). Target: ndrender ≥ 4×
-# faster. Timed by hyperfine (RUNS, default 10); with BASELINE_NDRENDER another build's executable
+# faster. Timed by hyperfine (RUNS, default 10), which reports wall time and the CPU time (user +
+# system) of each process: on this shared 2-core machine the wall time moves with the load, the
+# CPU time much less, and both processes are single-threaded, so both ratios are printed; with BASELINE_NDRENDER another build's executable
 # runs the same command in the same run. Checks that the printed matrix reads back as a rotation
 # close to the one numpy's matrix power gives.
 set -euo pipefail
@@ -45,10 +47,12 @@ hyperfine -N --warmup 1 --runs "${RUNS:-10}" --output=null --export-json "$tmp/t
 /usr/bin/python3 - "$tmp/t.json" "$n" <<'PY'
 import json, sys
 r = {x["command"]: x for x in json.load(open(sys.argv[1]))["results"]}
-base = r["realschur"]["mean"]
+base = r["realschur"]
+cpu = lambda x: x["user"] + x["system"]
 for name, x in r.items():
-    print("%-10s n = %s: %8.1f ms ± %.1f (user %.1f, sys %.1f)  RealSchur / this = %.2fx" % (
-        name, sys.argv[2], x["mean"] * 1e3, x["stddev"] * 1e3, x["user"] * 1e3,
-        x["system"] * 1e3, base / x["mean"]))
-print("target: ndrender >= 4x RealSchur alone")
+    print("%-10s n = %s: wall %7.1f ms ± %.1f, CPU %7.1f ms (user %.1f, sys %.1f); RealSchur / this: "
+          "wall %.2fx, CPU %.2fx" % (name, sys.argv[2], x["mean"] * 1e3, x["stddev"] * 1e3,
+                                     cpu(x) * 1e3, x["user"] * 1e3, x["system"] * 1e3,
+                                     base["mean"] / x["mean"], cpu(base) / cpu(x)))
+print("target: ndrender >= 4x RealSchur alone (wall on a quiet machine; CPU when loaded)")
 PY
