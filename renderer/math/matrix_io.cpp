@@ -4,7 +4,6 @@
 #include <ndrender/math/matrix_io.h>
 
 #include <charconv>
-#include <cstdio>
 #include <vector>
 
 namespace ndr {
@@ -23,7 +22,10 @@ bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' |
 }  // namespace
 
 Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& source) {
-  std::vector<std::vector<double>> rows;
+  // Every number of every row, in reading order; `columns` numbers a row.
+  std::vector<double> values;
+  values.reserve(text.size() / 8);
+  std::size_t rows = 0, columns = 0;
   int first_row_line = 0;
   std::size_t pos = 0;
   int line_number = 0;
@@ -32,7 +34,7 @@ Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& so
     if (end == std::string::npos) end = text.size();
     const std::string_view line(text.data() + pos, end - pos);
     ++line_number;
-    std::vector<double> row;
+    const std::size_t row_start = values.size();
     std::size_t i = 0;
     while (i < line.size() && is_blank(line[i])) ++i;
     const bool comment = i < line.size() && line[i] == '#';
@@ -56,34 +58,33 @@ Eigen::MatrixXd parse_matrix_text(const std::string& text, const std::string& so
                          "cannot read '" + printable(token) +
                              "' as a number (expected n lines of n numbers separated by spaces)");
       }
-      row.push_back(value);
+      values.push_back(value);
       i = j;
       while (i < line.size() && is_blank(line[i])) ++i;
     }
-    if (!row.empty()) {
-      if (rows.empty()) {
+    const std::size_t count = values.size() - row_start;
+    if (count > 0) {
+      if (rows == 0) {
         first_row_line = line_number;
-      } else if (row.size() != rows.front().size()) {
+        columns = count;
+      } else if (count != columns) {
         throw InputError(at(source, line_number),
-                         "this row has " + std::to_string(row.size()) +
-                             " numbers but the row on line " + std::to_string(first_row_line) +
-                             " has " + std::to_string(rows.front().size()) +
+                         "this row has " + std::to_string(count) + " numbers but the row on line " +
+                             std::to_string(first_row_line) + " has " + std::to_string(columns) +
                              " (the matrix is not square: expected n lines of n numbers)");
       }
-      rows.push_back(std::move(row));
+      ++rows;
     }
     pos = end + 1;
   }
-  if (rows.empty()) {
+  if (rows == 0) {
     throw InputError(at(source),
                      "no matrix: the input is empty or only comments (expected n lines of n "
                      "numbers)");
   }
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()),
-                    static_cast<Eigen::Index>(rows.front().size()));
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (std::size_t c = 0; c < rows[r].size(); ++c) m(r, c) = rows[r][c];
-  }
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::MatrixXd m = Eigen::Map<const RowMajor>(
+      values.data(), static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(columns));
   return m;
 }
 
@@ -92,14 +93,18 @@ Eigen::MatrixXd read_matrix_file(const std::string& path) {
 }
 
 std::string format_matrix(const Eigen::MatrixXd& m) {
+  // Shortest round trip: std::to_chars without a precision writes the fewest digits that read
+  // back as the same double, in the shorter of the fixed and scientific forms (at most 24
+  // characters: "-2.2250738585072014e-308").
   std::string out;
-  out.reserve(static_cast<std::size_t>(m.size()) * 25);
+  out.reserve(static_cast<std::size_t>(m.size()) * 25 + static_cast<std::size_t>(m.rows()));
   char buf[40];
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     for (Eigen::Index j = 0; j < m.cols(); ++j) {
-      std::snprintf(buf, sizeof buf, "%.17g", m(i, j));
-      if (j > 0) out += ' ';
-      out += buf;
+      char* p = buf;
+      if (j > 0) *p++ = ' ';
+      p = std::to_chars(p, buf + sizeof buf, m(i, j)).ptr;
+      out.append(buf, static_cast<std::size_t>(p - buf));
     }
     out += '\n';
   }
