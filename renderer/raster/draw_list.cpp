@@ -37,6 +37,20 @@ DrawItems::DrawItems(const Scene& scene, const FramingOptions& framing_options, 
                      {},
                      {}};
     for (const Trail& trail : object.trails) p.trails.emplace_back(trail.dot_radius_px, quality);
+    if (object.style.depth_cue != DepthCue::kNone) {
+      // The tone follows the cue: one profile per depth level (stroke_tone.h).
+      for (int level = 0; level < kToneLevels; ++level) {
+        const float f = tone_level_depth(level);
+        if (!edge_tone.identity())
+          p.edge_levels.emplace_back(
+              0.5f * object.style.edge_width_px, quality,
+              stroke_tone_at(object.style.edge_color, object.style, scene.image, f));
+        if (!dot_tone.identity())
+          p.vertex_levels.emplace_back(
+              object.style.vertex_radius_px, quality,
+              stroke_tone_at(object.style.vertex_color, object.style, scene.image, f));
+      }
+    }
     if (!object.vertex_radii_px.empty()) {
       // Radii come in steps of kVertexRadiusStep up to 64 px: at most 257 profiles.
       std::map<long, std::uint16_t> index_of_step;
@@ -310,12 +324,14 @@ std::pair<StrokeEnd, StrokeEnd> DrawItems::edge_stroke(const DrawList& list, int
                                                        const CoverageProfile*& profile) const {
   const SceneObject& object = scene_.objects[o];
   const ObjectStyle& style = object.style;
-  profile = &profiles_[o].edge;
   // A section's edges are not the object's: they take the style's colour.
   const bool own = !object.edge_colors.empty() && !list.geometry.sectioned(o);
   const LinearRgb& color = own ? object.edge_colors[local] : style.edge_color;
-  return {stroke_end(a, depth_cued_color(color, style, framing_.depth_fraction(a.depth))),
-          stroke_end(b, depth_cued_color(color, style, framing_.depth_fraction(b.depth)))};
+  const float fa = framing_.depth_fraction(a.depth), fb = framing_.depth_fraction(b.depth);
+  const std::vector<CoverageProfile>& levels = profiles_[o].edge_levels;
+  profile = levels.empty() ? &profiles_[o].edge : &levels[tone_level(0.5f * (fa + fb))];
+  return {stroke_end(a, depth_cued_color(color, style, fa)),
+          stroke_end(b, depth_cued_color(color, style, fb))};
 }
 
 std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
@@ -349,12 +365,14 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
   if (v >= vertices.size() || !vertices[v].visible) return std::nullopt;
   const PixelPoint& p = vertices[v].point;
   const ObjectProfiles& profiles = profiles_[o];
-  profile = profiles.vertex_size_of.empty() || !own_colors
-                ? &profiles.vertex
-                : &profiles.vertex_sizes[profiles.vertex_size_of[v]];
+  const float f = framing_.depth_fraction(p.depth);
+  profile = !profiles.vertex_size_of.empty() && own_colors
+                ? &profiles.vertex_sizes[profiles.vertex_size_of[v]]
+            : profiles.vertex_levels.empty() ? &profiles.vertex
+                                             : &profiles.vertex_levels[tone_level(f)];
   const LinearRgb& color =
       object.vertex_colors.empty() || !own_colors ? style.vertex_color : object.vertex_colors[v];
-  StrokeEnd dot = stroke_end(p, depth_cued_color(color, style, framing_.depth_fraction(p.depth)));
+  StrokeEnd dot = stroke_end(p, depth_cued_color(color, style, f));
   if (const auto fade = list.geometry.fade(o); !fade.empty()) {  // a sliced point set's slab
     const float k = fade[v];
     dot.color = {dot.color.r * k, dot.color.g * k, dot.color.b * k, dot.color.a * k};

@@ -199,6 +199,9 @@ class DrawItems {
     CoverageProfile edge;
     CoverageProfile vertex;
     std::vector<CoverageProfile> trails;
+    // With a depth cue: the edges' and dots' profiles per depth level, their tone made for the
+    // cue there (stroke_tone.h: tone_level); empty where the tone is the identity.
+    std::vector<CoverageProfile> edge_levels, vertex_levels;
     // With per-vertex radii (SceneObject::vertex_radii_px): one profile per radius that occurs,
     // and each vertex's index into them.
     std::vector<CoverageProfile> vertex_sizes;
