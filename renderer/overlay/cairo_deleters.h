@@ -18,6 +18,10 @@ struct CairoContextDeleter {
   void operator()(cairo_t* c) const { cairo_destroy(c); }
 };
 
+struct CairoPatternDeleter {
+  void operator()(cairo_pattern_t* p) const { cairo_pattern_destroy(p); }
+};
+
 // Throws an internal Error "drawing <what> failed: <cairo's reason>" when `cr` is in an error
 // state (cairo had no memory for a surface, or was asked something impossible).
 inline void throw_if_drawing_failed(cairo_t* cr, const char* what) {

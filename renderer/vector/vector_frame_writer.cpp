@@ -69,6 +69,76 @@ void set_color(VectorPath& path, const Rgba& a, const Rgba& b, const Rgba& backg
   path.alpha = to_byte(m.a);
 }
 
+// A stroke's gradient: strokes whose shown colour changes by at most kFlatLevels (8-bit) between
+// their ends stay flat; stops are added halfway between two until the viewer's linear
+// interpolation is within kStopLevels of the exact colour, kStopDepth halvings at most.
+constexpr int kFlatLevels = 32;
+constexpr double kStopLevels = 1.0;
+constexpr int kStopDepth = 4;  // at most 2⁴ + 1 = 17 stops
+
+VectorPath::Stop stop_at(double t, const Rgba& premultiplied, const Rgba& background) {
+  VectorPath p;
+  set_color(p, premultiplied, premultiplied, background);
+  return {t, p.r, p.g, p.b, p.alpha};
+}
+
+// How far apart two stops look, in 8-bit levels: their colours as shown over an opaque
+// background, or their channels and alphas over one that is not.
+double levels_apart(const VectorPath::Stop& p, const VectorPath::Stop& q, const Rgba& background) {
+  if (background.a < 1.0f) {
+    return std::max({std::abs(p.r - q.r), std::abs(p.g - q.g), std::abs(p.b - q.b),
+                     std::abs(p.alpha - q.alpha)});
+  }
+  const float bg[3] = {srgb_encode(background.r) * 255.0f, srgb_encode(background.g) * 255.0f,
+                       srgb_encode(background.b) * 255.0f};
+  const unsigned char pc[3] = {p.r, p.g, p.b}, qc[3] = {q.r, q.g, q.b};
+  double apart = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double shown_p = (p.alpha * pc[i] + (255 - p.alpha) * bg[i]) / 255.0;
+    const double shown_q = (q.alpha * qc[i] + (255 - q.alpha) * bg[i]) / 255.0;
+    apart = std::max(apart, std::abs(shown_p - shown_q));
+  }
+  return apart;
+}
+
+// Halfway between two stops, as the viewer interpolates.
+VectorPath::Stop halfway(const VectorPath::Stop& p, const VectorPath::Stop& q) {
+  const auto mid = [](unsigned char x, unsigned char y) {
+    return static_cast<unsigned char>((x + y + 1) / 2);
+  };
+  return {0.5 * (p.t + q.t), mid(p.r, q.r), mid(p.g, q.g), mid(p.b, q.b), mid(p.alpha, q.alpha)};
+}
+
+// The stops strictly between p and q (by t), appended in order; color(t) is the exact colour.
+template <class Color>
+void add_stops_between(const VectorPath::Stop& p, const VectorPath::Stop& q, const Color& color,
+                       const Rgba& background, int depth, std::vector<VectorPath::Stop>& out) {
+  const double t = 0.5 * (p.t + q.t);
+  const VectorPath::Stop exact = stop_at(t, color(t), background);
+  if (depth >= kStopDepth || levels_apart(exact, halfway(p, q), background) <= kStopLevels) return;
+  add_stops_between(p, exact, color, background, depth + 1, out);
+  out.push_back(exact);
+  add_stops_between(exact, q, color, background, depth + 1, out);
+}
+
+// The gradient of the stroke a–b over its part from t0 to t1 (clipped), or none when its colour
+// is flat enough.
+std::vector<VectorPath::Stop> stroke_gradient(const Rgba& a, const Rgba& b, double t0, double t1,
+                                              const Rgba& background) {
+  const auto color = [&](double u) {
+    const float t = static_cast<float>(t0 + u * (t1 - t0));
+    return Rgba{a.r + t * (b.r - a.r), a.g + t * (b.g - a.g), a.b + t * (b.b - a.b),
+                a.a + t * (b.a - a.a)};
+  };
+  const VectorPath::Stop first = stop_at(0, color(0), background);
+  const VectorPath::Stop last = stop_at(1, color(1), background);
+  if (levels_apart(first, last, background) <= kFlatLevels) return {};
+  std::vector<VectorPath::Stop> stops{first};
+  add_stops_between(first, last, color, background, 0, stops);
+  stops.push_back(last);
+  return stops;
+}
+
 // Liang–Barsky: the part of a–b inside [x0, x1] × [y0, y1], or nullopt.
 std::optional<VectorPath::Segment> clip_segment(VectorPath::Segment s, double x0, double y0,
                                                 double x1, double y1) {
@@ -169,7 +239,18 @@ void draw_paths(cairo_t* cr, const Scene& scene, const std::vector<VectorPath>& 
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (const VectorPath& path : paths) {
-    cairo_set_source_rgba(cr, path.r / 255.0, path.g / 255.0, path.b / 255.0, path.alpha / 255.0);
+    if (!path.gradient.empty() && path.segments.size() == 1) {
+      const VectorPath::Segment& s = path.segments[0];
+      std::unique_ptr<cairo_pattern_t, CairoPatternDeleter> gradient(
+          cairo_pattern_create_linear(s.ax, s.ay, s.bx, s.by));
+      cairo_pattern_set_extend(gradient.get(), CAIRO_EXTEND_PAD);
+      for (const VectorPath::Stop& stop : path.gradient)
+        cairo_pattern_add_color_stop_rgba(gradient.get(), stop.t, stop.r / 255.0, stop.g / 255.0,
+                                          stop.b / 255.0, stop.alpha / 255.0);
+      cairo_set_source(cr, gradient.get());
+    } else {
+      cairo_set_source_rgba(cr, path.r / 255.0, path.g / 255.0, path.b / 255.0, path.alpha / 255.0);
+    }
     if (!path.polygon.empty()) {
       cairo_move_to(cr, path.polygon[0].first, path.polygon[0].second);
       for (std::size_t i = 1; i < path.polygon.size(); ++i)
@@ -349,19 +430,31 @@ class PathList {
     if (!s) return;
     VectorPath candidate;
     set_color(candidate, a.color, b.color, background_);
-    if (candidate.alpha == 0) return;  // invisible (opacity 0, or faded out entirely)
+    const double length = std::hypot(b.x - a.x, b.y - a.y);
+    if (length > 0) {
+      const double t0 = std::hypot(s->ax - a.x, s->ay - a.y) / length;
+      const double t1 = std::hypot(s->bx - a.x, s->by - a.y) / length;
+      candidate.gradient = stroke_gradient(a.color, b.color, t0, t1, background_);
+    }
+    if (candidate.alpha == 0 && candidate.gradient.empty()) return;  // invisible
     candidate.width = width;
     if (dash.dashed()) {
       candidate.dash = dash;
       candidate.dash_offset = phase + std::hypot(s->ax - a.x, s->ay - a.y);  // where s starts
     }
     const Box box = segment_box(*s, width);
+    if (!candidate.gradient.empty()) {  // its own path: a gradient runs along one segment
+      boxes_.push_back(box);
+      candidate.segments.push_back(*s);
+      paths_.push_back(std::move(candidate));
+      return;
+    }
     const std::size_t oldest = paths_.size() > kLookBack ? paths_.size() - kLookBack : 0;
     for (std::size_t i = paths_.size(); i-- > oldest;) {
       VectorPath& p = paths_[i];
-      if (p.polygon.empty() && p.r == candidate.r && p.g == candidate.g && p.b == candidate.b &&
-          p.alpha == candidate.alpha && p.width == candidate.width && p.dash == candidate.dash &&
-          p.dash_offset == candidate.dash_offset) {
+      if (p.polygon.empty() && p.gradient.empty() && p.r == candidate.r && p.g == candidate.g &&
+          p.b == candidate.b && p.alpha == candidate.alpha && p.width == candidate.width &&
+          p.dash == candidate.dash && p.dash_offset == candidate.dash_offset) {
         p.segments.push_back(*s);
         boxes_[i].include(box);
         return;

@@ -6,8 +6,11 @@
 // background as one rectangle (none when the scene's background_alpha is 0: transparent).
 //
 // What differs from the raster frame, by design of the formats:
-//  - A stroke has one flat colour, its colour at the midpoint (the rasteriser interpolates the
-//    depth cue along an edge; SVG and PDF strokes cannot, short of a gradient per edge).
+//  - A stroke whose depth cue changes along it by more than kFlatLevels (the shown colour's
+//    8-bit levels between its ends) is its own path, painted with a linear gradient along it, so
+//    its colour follows the rasteriser's, which interpolates the cue along the edge: stops where
+//    the viewer's linear interpolation between them stays within one level of the exact colour
+//    (at most kMaxStops). Other strokes have one flat colour, their colour at the midpoint.
 //  - Over an opaque background a translucent stroke (opacity, the fade cue) is written opaque,
 //    as its colour composited over the background in linear light: viewers blend in
 //    sRGB-encoded values, which would make it darker on white and dimmer on black than the
@@ -71,6 +74,14 @@ struct VectorPath {
     double ax = 0, ay = 0, bx = 0, by = 0;
   };
   std::vector<Segment> segments;
+  // A stroke whose colour changes along it (a depth cue): its one segment is painted with a
+  // linear gradient from a to b through these stops (t along the segment, 0…1; colour as above),
+  // padded beyond the ends (the round caps take the ends' colours, as in the raster frame).
+  struct Stop {
+    double t = 0;
+    unsigned char r = 0, g = 0, b = 0, alpha = 0;
+  };
+  std::vector<Stop> gradient;
   // A face instead (segments empty): one closed polygon, filled.
   std::vector<std::pair<double, double>> polygon;
 };
