@@ -43,13 +43,15 @@ function(ndrender_add_gtest target)
                        PROPERTIES ENVIRONMENT "NDRENDER_SOURCE_DIR=${PROJECT_SOURCE_DIR}" ${_asan})
 endfunction()
 
-# The SVG and PDF rasterisers a test program runs (librsvg's rsvg-convert and poppler's pdftoppm,
-# which setup.sh --tests installs), as NDRENDER_RSVG_CONVERT and NDRENDER_PDFTOPPM. A missing
+# The SVG and PDF rasterisers a test program runs (librsvg's rsvg-convert and poppler's pdftoppm
+# and pdftocairo, which setup.sh --tests installs: poppler-utils), as NDRENDER_RSVG_CONVERT,
+# NDRENDER_PDFTOPPM and NDRENDER_PDFTOCAIRO. A missing
 # tool is a broken setup: the path names it, and the test fails saying so.
 find_program(NDRENDER_RSVG_CONVERT_PROGRAM rsvg-convert)
 find_program(NDRENDER_PDFTOPPM_PROGRAM pdftoppm)
+find_program(NDRENDER_PDFTOCAIRO_PROGRAM pdftocairo)
 function(ndrender_use_vector_rasterisers target)
-  foreach(tool RSVG_CONVERT PDFTOPPM)
+  foreach(tool RSVG_CONVERT PDFTOPPM PDFTOCAIRO)
     if(NDRENDER_${tool}_PROGRAM)
       set(_path ${NDRENDER_${tool}_PROGRAM})
     else()

@@ -1,11 +1,16 @@
 // One tone across PNG, SVG and PDF: the same line-art frame drawn by the rasteriser and written
-// as SVG and PDF, rasterised by rsvg-convert (librsvg) and pdftoppm (poppler) at the raster
-// frame's size, must look alike in tone, not just cover the same pixels: the rasteriser
-// anti-aliases thin strokes as those viewers do (raster/stroke_tone.h).
+// as SVG and PDF, rasterised at the raster frame's size by rsvg-convert (librsvg), pdftoppm
+// (poppler's Splash back-end, as Okular draws) and pdftocairo (poppler's cairo back-end, as
+// Evince draws), must look alike in tone, not just cover the same pixels: the rasteriser
+// anti-aliases thin strokes as those viewers do, with the curve made for the depth cue where the
+// stroke lies (raster/stroke_tone.h), and a vector stroke whose cue changes along it is a
+// gradient (vector/vector_frame_writer.h).
 //
 // Four scenes, the 24-cell at 640×360 (frame 30): dark (#202020) edges and dots on white, and
-// light (#e0e0e0) on black, each with no depth cue and with the fade cue. For each image pair
-// (PNG vs the SVG's, PNG vs the PDF's), on 8-bit grey values (the mean of R, G, B as stored):
+// light (#e0e0e0) on black, each with no depth cue and with the fade cue; each rendered with the
+// viewers' own pixel filter (antialias 1: the area of the pixel covered) and with the default
+// (antialias 2, the tent). For each image pair (PNG vs each viewer's), on 8-bit grey values (the
+// mean of R, G, B as stored):
 //   - ink: the pixels that differ from the background (the corner pixel) by more than 5 levels in
 //     either image;
 //   - the mean grey over the ink must differ by at most kMaxGreyDifference = 6 levels;
@@ -13,13 +18,16 @@
 //     must overlap with IoU ≥ kMinMidIou = 0.9.
 // Blending the borders in linear light instead gave, for the dark edges without a cue, a mean
 // ink grey of 163 (PNG) against 131 (SVG) and mid-grey IoU 0.68–0.76.
-// Where the target is not met yet, each case holds the bound it does meet (measured, rounded
-// out), so the check still sees a regression:
-//   - pdftoppm draws thin strokes heavier than librsvg (dark 118 vs 127, light 136 vs 127 without
-//     a cue): PNG vs PDF differs by 9–11 levels where PNG vs SVG differs by ≤ 3;
-//   - with the fade cue the mid-grey masks overlap 0.62–0.93: a vector stroke has one flat colour
-//     (its midpoint's) where the rasteriser interpolates the cue along the edge, and one tone
-//     curve per style cannot be exact at every alpha the cue gives (stroke_tone.h).
+// Where the target is not met, the case holds the bound it does meet (measured, rounded out), so
+// the check still sees a regression:
+//   - pdftoppm draws every stroke about 0.13 device pixels wider than its geometry (Splash's
+//     anti-aliasing sets, in each of 4 sub-rows, every sub-pixel an edge passes through; measured
+//     on lines of width 1, 1.6 and 3 at 72, 144 and 288 dpi; no option, -aa, -aaVector,
+//     -thinlinemode, nor the graphics state's /SA changes it): 9–11 levels heavier than the PNG,
+//     where pdftocairo, from the same PDF, is within 3 of it;
+//   - with the default tent filter and the fade cue, the dark scene's mid-grey masks overlap 0.82:
+//     faded strokes' cores sit near grey 128, and the tent's peak coverage of a 1.6 px line is
+//     0.96 where a viewer's area coverage is 1 (with antialias 1 the same scene meets 0.94).
 // A one-pixel shift of the viewer's image must fail the IoU target (checked), so the check sees
 // misplaced strokes. The images stay in the test's output folder.
 #include <gtest/gtest.h>
@@ -54,7 +62,8 @@ struct ToneCase {
   const char* name;
   float stroke, background;  // sRGB-encoded grey, 0..1
   bool fade;
-  ToneBound svg, pdf;  // the target, or what is met where it is not yet (above)
+  ToneBound svg;  // against rsvg-convert and pdftocairo: the target, or what is met (above)
+  ToneBound pdf;  // against pdftoppm
 };
 
 // 8-bit grey values (the mean of the first three channels), row-major.
@@ -103,62 +112,106 @@ ToneMeasure measure_tone(const std::vector<double>& ours, const std::vector<doub
 
 void run_tool(const std::string& command) { ASSERT_EQ(std::system(command.c_str()), 0) << command; }
 
+// The grey images of frame 30 of `c` as the PNG and each viewer shows it, in `dir`.
+struct ToneImages {
+  std::vector<double> png, svg, pdftoppm, pdftocairo;
+};
+
+ToneImages render_tone_case(const ToneCase& c, int antialias, const fs::path& dir) {
+  Scene scene = load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/cell24.json");
+  scene.image.width = 640;
+  scene.image.height = 360;
+  scene.image.antialias = antialias;
+  const float s = srgb_decode(c.stroke), b = srgb_decode(c.background);
+  scene.image.background = {b, b, b};
+  for (SceneObject& o : scene.objects) {
+    o.style.edge_color = o.style.vertex_color = {s, s, s};
+    o.style.depth_cue = c.fade ? DepthCue::kFade : DepthCue::kNone;
+    o.style.depth_cue_strength = scene_key::kDepthCueStrength.fallback<float>();
+  }
+  const int frame = 30;
+  const FrameRenderer renderer(scene);
+  FrameWorkspace workspace;
+  Framebuffer framebuffer;
+  renderer.render(frame, workspace, framebuffer);
+  fs::create_directories(dir);
+  const fs::path raster = dir / "raster.png", svg = dir / "frame.svg", pdf = dir / "frame.pdf";
+  write_frame(framebuffer, raster, {});
+  write_vector_frame(renderer.items(), frame, workspace.list, svg, VectorFormat::kSvg);
+  write_vector_frame(renderer.items(), frame, workspace.list, pdf, VectorFormat::kPdf);
+  const std::string size = " -scale-to-x 640 -scale-to-y 360 '" + pdf.string() + "' '";
+  run_tool(std::string(NDRENDER_RSVG_CONVERT) + " -w 640 -h 360 -o '" + (dir / "svg.png").string() +
+           "' '" + svg.string() + "'");
+  run_tool(std::string(NDRENDER_PDFTOPPM) + " -png -singlefile" + size +
+           (dir / "pdftoppm").string() + "'");
+  run_tool(std::string(NDRENDER_PDFTOCAIRO) + " -png -singlefile" + size +
+           (dir / "pdftocairo").string() + "'");
+  ToneImages images;
+  images.png = grey_levels(test::read_image(raster));
+  const auto read = [&](const char* name) {
+    const test::Image image = test::read_image(dir / (std::string(name) + ".png"));
+    EXPECT_EQ(image.width, 640) << name;
+    EXPECT_EQ(image.height, 360) << name;
+    return grey_levels(image);
+  };
+  images.svg = read("svg");
+  images.pdftoppm = read("pdftoppm");
+  images.pdftocairo = read("pdftocairo");
+  return images;
+}
+
 TEST(VectorTone, PngSvgAndPdfAgreeInTone) {
   const ToneBound target{kMaxGreyDifference, kMinMidIou};
-  const std::vector<ToneCase> cases{
-      {"dark_on_white", 0x20 / 255.0f, 1.0f, false, target, {10, kMinMidIou}},
-      {"dark_on_white_fade", 0x20 / 255.0f, 1.0f, true, {kMaxGreyDifference, 0.68}, {8, 0.6}},
-      {"light_on_black", 0xe0 / 255.0f, 0.0f, false, target, {12, kMinMidIou}},
-      {"light_on_black_fade", 0xe0 / 255.0f, 0.0f, true, target, {12, 0.82}}};
+  // Per scene: the bounds against rsvg-convert and pdftocairo, and against pdftoppm (above),
+  // with the viewers' area filter (antialias 1) and the default tent (antialias 2).
+  struct FilterCase {
+    int antialias;
+    const char* name;
+    std::vector<ToneCase> cases;
+  };
+  const std::vector<FilterCase> filters{
+      {1,
+       "area",
+       {{"dark_on_white", 0x20 / 255.0f, 1.0f, false, target, {11, kMinMidIou}},
+        {"dark_on_white_fade", 0x20 / 255.0f, 1.0f, true, target, {8, 0.8}},
+        {"light_on_black", 0xe0 / 255.0f, 0.0f, false, target, {12, kMinMidIou}},
+        {"light_on_black_fade", 0xe0 / 255.0f, 0.0f, true, target, {12, 0.84}}}},
+      {2,
+       "tent",
+       {{"dark_on_white", 0x20 / 255.0f, 1.0f, false, target, {10, kMinMidIou}},
+        {"dark_on_white_fade", 0x20 / 255.0f, 1.0f, true, {kMaxGreyDifference, 0.78}, {8, 0.68}},
+        {"light_on_black", 0xe0 / 255.0f, 0.0f, false, target, {12, kMinMidIou}},
+        {"light_on_black_fade", 0xe0 / 255.0f, 0.0f, true, target, {12, 0.82}}}}};
   const fs::path out = fs::path(NDRENDER_BINARY_DIR) / "tests" / "export" / "out" / "vector_tone";
   fs::remove_all(out);
-  fs::create_directories(out);
-  const int frame = 30;
-  for (const ToneCase& c : cases) {
-    Scene scene = load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/cell24.json");
-    scene.image.width = 640;
-    scene.image.height = 360;
-    const float s = srgb_decode(c.stroke), b = srgb_decode(c.background);
-    scene.image.background = {b, b, b};
-    for (SceneObject& o : scene.objects) {
-      o.style.edge_color = o.style.vertex_color = {s, s, s};
-      o.style.depth_cue = c.fade ? DepthCue::kFade : DepthCue::kNone;
-      o.style.depth_cue_strength = scene_key::kDepthCueStrength.fallback<float>();
-    }
-    const FrameRenderer renderer(scene);
-    FrameWorkspace workspace;
-    Framebuffer framebuffer;
-    renderer.render(frame, workspace, framebuffer);
-    const fs::path dir = out / c.name;
-    fs::create_directories(dir);
-    const fs::path raster = dir / "raster.png", svg = dir / "frame.svg", pdf = dir / "frame.pdf";
-    write_frame(framebuffer, raster, {});
-    write_vector_frame(renderer.items(), frame, workspace.list, svg, VectorFormat::kSvg);
-    write_vector_frame(renderer.items(), frame, workspace.list, pdf, VectorFormat::kPdf);
-    run_tool(std::string(NDRENDER_RSVG_CONVERT) + " -w 640 -h 360 -o '" +
-             (dir / "svg.png").string() + "' '" + svg.string() + "'");
-    run_tool(std::string(NDRENDER_PDFTOPPM) +
-             " -png -singlefile -scale-to-x 640 -scale-to-y 360 '" + pdf.string() + "' '" +
-             (dir / "pdf").string() + "'");
-    const std::vector<double> ours = grey_levels(test::read_image(raster));
-    const bool light = c.background > 0.5f;
-    for (const char* name : {"svg", "pdf"}) {
-      const ToneBound& bound = std::string(name) == "svg" ? c.svg : c.pdf;
-      const test::Image image = test::read_image(dir / (std::string(name) + ".png"));
-      ASSERT_EQ(image.width, 640) << name;
-      ASSERT_EQ(image.height, 360) << name;
-      const std::vector<double> theirs = grey_levels(image);
-      const ToneMeasure m = measure_tone(ours, theirs, light);
-      const double shifted_iou = measure_tone(ours, grey_shifted(theirs, 640), light).mid_iou;
-      std::printf(
-          "[tone] %s %s: ink %zu px, mean grey %.1f (PNG) vs %.1f, mid-grey IoU %.3f (shifted "
-          "by 1 px: %.3f)\n",
-          c.name, name, m.ink, m.mean_ours, m.mean_theirs, m.mid_iou, shifted_iou);
-      EXPECT_GT(m.ink, 2000u) << c.name << " " << name << ": the frame should show the 24-cell";
-      EXPECT_LE(std::abs(m.mean_ours - m.mean_theirs), bound.max_grey_difference)
-          << c.name << " " << name << ": images in " << dir;
-      EXPECT_GE(m.mid_iou, bound.min_mid_iou) << c.name << " " << name << ": images in " << dir;
-      EXPECT_LT(shifted_iou, kMinMidIou) << "the check should see a one-pixel shift";
+  for (const FilterCase& f : filters) {
+    for (const ToneCase& c : f.cases) {
+      const fs::path dir = out / f.name / c.name;
+      const ToneImages images = render_tone_case(c, f.antialias, dir);
+      const bool light = c.background > 0.5f;
+      const struct {
+        const char* name;
+        const std::vector<double>& image;
+        const ToneBound& bound;
+      } viewers[] = {{"svg", images.svg, c.svg},
+                     {"pdftocairo", images.pdftocairo, c.svg},
+                     {"pdftoppm", images.pdftoppm, c.pdf}};
+      for (const auto& v : viewers) {
+        if (v.image.size() != images.png.size()) continue;  // the size check above failed
+        const ToneMeasure m = measure_tone(images.png, v.image, light);
+        const double shifted_iou =
+            measure_tone(images.png, grey_shifted(v.image, 640), light).mid_iou;
+        std::printf(
+            "[tone] %s %s %s: ink %zu px, mean grey %.1f (PNG) vs %.1f, mid-grey IoU %.3f "
+            "(shifted by 1 px: %.3f)\n",
+            f.name, c.name, v.name, m.ink, m.mean_ours, m.mean_theirs, m.mid_iou, shifted_iou);
+        const std::string where = std::string(f.name) + " " + c.name + " " + v.name;
+        EXPECT_GT(m.ink, 2000u) << where << ": the frame should show the 24-cell";
+        EXPECT_LE(std::abs(m.mean_ours - m.mean_theirs), v.bound.max_grey_difference)
+            << where << ": images in " << dir;
+        EXPECT_GE(m.mid_iou, v.bound.min_mid_iou) << where << ": images in " << dir;
+        EXPECT_LT(shifted_iou, kMinMidIou) << where << ": the check should see a one-pixel shift";
+      }
     }
   }
 }
