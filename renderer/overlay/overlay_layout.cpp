@@ -561,18 +561,36 @@ std::vector<OverlayMark> overlay_marks(const DrawList& list, int frame) {
 
 namespace {
 
-// A halo's clip: its box less the trail dots' discs under it (even-odd), so that a halo never
-// erases a trail; true when one was set (cairo_save'd).
+// A halo's clip: its box less the union of the trail dots' discs under it, so that a halo never
+// erases a trail; true when one was set (cairo_save'd). One clip path "box + discs" filled
+// even-odd is the box less the discs only where no two discs overlap (where an even number
+// overlap it is inside again, and a dense trail's dots overlap their neighbours), so the discs
+// are dealt into layers of discs that do not overlap (greedily, each into the first layer it
+// fits), and each layer is one even-odd clip: cairo intersects successive clips.
 bool clip_halo(cairo_t* cr, const OverlayMark& m) {
   if (m.holes.empty()) return false;
-  cairo_save(cr);
-  cairo_rectangle(cr, m.box.x0, m.box.y0, m.box.x1 - m.box.x0, m.box.y1 - m.box.y0);
+  std::vector<std::vector<const OverlayMark::Circle*>> layers;
   for (const OverlayMark::Circle& c : m.holes) {
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, c.x, c.y, c.r, 0, 2 * M_PI);
+    const auto apart = [&](const OverlayMark::Circle* o) {
+      const double dx = c.x - o->x, dy = c.y - o->y, r = c.r + o->r;
+      return dx * dx + dy * dy > r * r;
+    };
+    auto layer = std::find_if(layers.begin(), layers.end(), [&](const auto& l) {
+      return std::all_of(l.begin(), l.end(), apart);
+    });
+    if (layer == layers.end()) layer = layers.emplace(layers.end());
+    layer->push_back(&c);
   }
+  cairo_save(cr);
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
-  cairo_clip(cr);
+  for (const auto& layer : layers) {
+    cairo_rectangle(cr, m.box.x0, m.box.y0, m.box.x1 - m.box.x0, m.box.y1 - m.box.y0);
+    for (const OverlayMark::Circle* c : layer) {
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, c->x, c->y, c->r, 0, 2 * M_PI);
+    }
+    cairo_clip(cr);
+  }
   return true;
 }
 

@@ -166,6 +166,68 @@ TEST(Overlay, LabelsFollowTheirVertex) {
   EXPECT_LE(d.y1, v.point.y + 1);
 }
 
+// A label's halo (the background colour around its text) hides edges, never trail dots or other
+// labels' text. A red trail of vertex 5 ends under label A, centred on the dot; label B, moved
+// onto A with an offset, overlaps A's text with its halo. Every pixel that is trail ink (red) with
+// no labels, or A's text ink with A alone, must still be ink (far from the white background)
+// with both labels: a halo drawn over it would make it white. Each check covers at least 20 such
+// pixels inside a halo's box, so it sees an erasing halo.
+TEST(Overlay, HalosNeverEraseTrailDotsOrOtherLabels) {
+  const std::string labels_a = R"({"vertex": 5, "text": "AAAA", "anchor": "center"})";
+  const std::string labels_b = R"({"vertex": 5, "text": "BBBB", "offset": [-14, 7]})";
+  const auto scene_with = [](const std::string& labels) {
+    const std::string text = R"({"dim": 4, "animation": {"frames": 30},
+      "image": {"width": 320, "height": 240, "background": "#ffffff"},
+      "overlay": {"font_size": 14}, "camera": {"margin": 0.2},
+      "objects": [{"shape": "hypercube", "style": {"depth_cue": "none"},
+        "trails": [{"vertices": [5], "color": "#ff0000", "dot_radius": 3}],
+        "labels": [)" + labels +
+                             R"(],
+        "keys": [{"frame": 0, "rotations": [[0, 3, 20], [1, 2, 15]]},
+                 {"frame": 29, "rotations": [[0, 3, 50], [1, 2, 35]]}]}]})";
+    return build_scene(parse_scene(text, "halo_test.json"));
+  };
+  const int frame = 29;
+  const Framebuffer none = render(scene_with(""), frame);
+  const Framebuffer only_a = render(scene_with(labels_a), frame);
+  const Scene both_scene = scene_with(labels_a + ", " + labels_b);
+  const Framebuffer both = render(both_scene, frame);
+  // The halos' boxes with both labels.
+  const FrameRenderer renderer(both_scene);
+  FrameWorkspace workspace;
+  renderer.project(frame, workspace);
+  std::vector<PixelRect> halos;
+  for (const OverlayMark& m : overlay_marks(workspace.list, frame))
+    if (m.kind == OverlayMark::kTextHalo) halos.push_back(m.box);
+  ASSERT_EQ(halos.size(), 2u);
+  const auto in_halo = [&](int x, int y) {
+    return std::any_of(halos.begin(), halos.end(), [&](const PixelRect& b) {
+      return x >= b.x0 && x < b.x1 && y >= b.y0 && y < b.y1;
+    });
+  };
+  // Ink: a channel more than 0.3 from the white background (linear values).
+  const auto ink = [](const float* p) { return std::min({p[0], p[1], p[2]}) < 0.7f; };
+  const auto red = [](const float* p) { return p[0] - p[1] > 0.4f && p[0] - p[2] > 0.4f; };
+  const auto dark = [](const float* p) { return std::max({p[0], p[1], p[2]}) < 0.3f; };
+  int trail_checked = 0, text_checked = 0;
+  for (int y = 0; y < both.height(); ++y) {
+    for (int x = 0; x < both.width(); ++x) {
+      if (!in_halo(x, y)) continue;
+      if (red(none.pixel(x, y))) {
+        ++trail_checked;
+        EXPECT_TRUE(ink(both.pixel(x, y))) << "trail dot erased at (" << x << ", " << y << ")";
+      }
+      // A's text: dark with A alone where it was not without labels.
+      if (dark(only_a.pixel(x, y)) && !dark(none.pixel(x, y))) {
+        ++text_checked;
+        EXPECT_TRUE(ink(both.pixel(x, y))) << "label A erased at (" << x << ", " << y << ")";
+      }
+    }
+  }
+  EXPECT_GE(trail_checked, 20) << "the trail should run under a halo";
+  EXPECT_GE(text_checked, 20) << "label A's text should lie under B's halo";
+}
+
 TEST(Overlay, AxisGlyphFollowsTheObjectsAxes) {
   // No rotation: x₀ projects to the right, x₁ up; x₂ and x₃ (removed axes) to nothing at the
   // centre of the image — the glyph draws them as zero-length strokes.
