@@ -78,7 +78,6 @@ class Layout {
     if (placing) collect_obstacles();
     std::vector<OverlayMark> axes_m, legend_m, bar_m, title_m, counter_m;
     if (ov.axes) axes_m = group([&] { axes(*ov.axes); }, ov.axes->place.z);
-    if (ov.legend) legend_m = group([&] { legend(*ov.legend); }, ov.legend->place.z);
     if (ov.color_bar) bar_m = group([&] { color_bar(*ov.color_bar); }, ov.color_bar->place.z);
     if (ov.title) {
       const OverlayTitle& t = *ov.title;
@@ -88,6 +87,10 @@ class Layout {
       counter_m = group(
           [&] { anchored_text(overlay_counter_text(scene_, frame_), ov.counter->place, 1.0); },
           ov.counter->place.z);
+    // The legend last: "best" keeps off the other items.
+    for (const auto* g : {&axes_m, &bar_m, &title_m, &counter_m})
+      for (const OverlayMark& m : *g) items_boxes_.push_back(m.box);
+    if (ov.legend) legend_m = group([&] { legend(*ov.legend); }, ov.legend->place.z);
     if (placing)
       for (const auto* g : {&axes_m, &legend_m, &bar_m, &title_m, &counter_m})
         for (const OverlayMark& m : *g) placer_->add_box(box_of(m.box));
@@ -436,7 +439,8 @@ class Layout {
   }
 
   // "best": of the four corners, the first (top-right, top-left, bottom-right, bottom-left) whose
-  // w × h box covers the fewest dots and edges.
+  // w × h box meets the fewest other overlay items (title, counter, axis glyph, colour bar), then
+  // covers the fewest dots and edges.
   Anchor best_corner(double w, double h, OverlayPlacement p) {
     Anchor best = Anchor::kTopRight;
     double fewest = INFINITY;
@@ -444,7 +448,11 @@ class Layout {
          {Anchor::kTopRight, Anchor::kTopLeft, Anchor::kBottomRight, Anchor::kBottomLeft}) {
       p.anchor = a;
       const auto [x, y] = place(p, w, h);
-      const double n = placer_->clutter({x, y, x + w, y + h});
+      const auto meets = [&](const PixelRect& r) {
+        return r.x0 < x + w && x < r.x1 && r.y0 < y + h && y < r.y1;
+      };
+      const double items = double(std::count_if(items_boxes_.begin(), items_boxes_.end(), meets));
+      const double n = 1e9 * items + placer_->clutter({x, y, x + w, y + h});
       if (n < fewest) {
         fewest = n;
         best = a;
@@ -503,6 +511,7 @@ class Layout {
   std::optional<LabelPlacer> placer_;
   std::vector<FrameArrow> arrows_;
   std::vector<OverlayLabelBox> label_boxes_;
+  std::vector<PixelRect> items_boxes_;  // the anchored items laid out before the legend
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <cairo.h>
 #include <ndrender/core/error.h>
+#include <ndrender/core/srgb.h>
 #include <ndrender/overlay/cairo_deleters.h>
 #include <ndrender/overlay/overlay_raster.h>
 #include <ndrender/scene/color_map.h>
@@ -41,10 +42,17 @@ void draw_overlay(const std::vector<OverlayMark>& marks, Framebuffer& framebuffe
       const unsigned char* coverage = data + static_cast<std::ptrdiff_t>(y) * stride;
       float* out = framebuffer.pixel(b.x0, b.y0 + y);
       const LinearRgb& c = m.kind == OverlayMark::kColorBar ? row_colors[y] : m.color;
+      const float encoded[3] = {srgb_encode(c.r), srgb_encode(c.g), srgb_encode(c.b)};
       for (int x = 0; x < w; ++x, out += 4) {
         if (coverage[x] == 0) continue;
         const float a = m.alpha * (coverage[x] / 255.0f);
-        composite_over(out, Rgba{c.r * a, c.g * a, c.b * a, a});
+        if (out[3] >= 1.0f) {  // an opaque pixel: blended as a viewer does (above)
+          out[0] = srgb_decode(a * encoded[0] + (1.0f - a) * srgb_encode(out[0]));
+          out[1] = srgb_decode(a * encoded[1] + (1.0f - a) * srgb_encode(out[1]));
+          out[2] = srgb_decode(a * encoded[2] + (1.0f - a) * srgb_encode(out[2]));
+        } else {
+          composite_over(out, Rgba{c.r * a, c.g * a, c.b * a, a});
+        }
       }
     }
   }

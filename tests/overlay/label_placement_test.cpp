@@ -145,6 +145,25 @@ TEST(Legend, OrderAndColumns) {
   EXPECT_GT(columns[2].second, columns[0].second + 5);
 }
 
+// "position": "best" keeps the legend off the other overlay items: with a title across the top,
+// the top corners (which the legend takes first) meet it, so the legend goes to a bottom corner.
+TEST(Legend, BestKeepsOffTheTitle) {
+  const Scene s = scene_of(R"({"dim": 4, "image": {"width": 320, "height": 240},
+    "overlay": {"font_size": 14, "legend": {"position": "best"},
+      "title": "A title long enough to run from one corner of the frame to the other"},
+    "objects": [{"name": "a 4-cube", "shape": "hypercube"}]})");
+  const OverlayFrame f = frame_of(s);
+  PixelRect title{}, legend{};
+  for (const OverlayMark& m : f.marks) {
+    if (m.kind == OverlayMark::kText && m.text.rfind("A title", 0) == 0) title = m.box;
+    if (m.kind == OverlayMark::kText && m.text == "a 4-cube") legend = m.box;
+  }
+  ASSERT_GT(title.x1, title.x0);
+  ASSERT_GT(legend.x1, legend.x0);
+  EXPECT_GT(legend.y0, 120) << "the legend should be in a bottom corner";
+  EXPECT_TRUE(legend.y0 >= title.y1 || legend.x1 <= title.x0 || legend.x0 >= title.x1);
+}
+
 // The arrow's head: the filled triangle's length (tip to the base's middle) in pixels.
 double head_length(const OverlayFrame& f) {
   for (const OverlayMark& m : f.marks)
