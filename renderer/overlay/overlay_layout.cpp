@@ -447,7 +447,8 @@ class Layout {
     for (const Anchor a :
          {Anchor::kTopRight, Anchor::kTopLeft, Anchor::kBottomRight, Anchor::kBottomLeft}) {
       p.anchor = a;
-      const auto [x, y] = place(p, w, h);
+      const std::pair<double, double> corner = place(p, w, h);
+      const double x = corner.first, y = corner.second;
       const auto meets = [&](const PixelRect& r) {
         return r.x0 < x + w && x < r.x1 && r.y0 < y + h && y < r.y1;
       };

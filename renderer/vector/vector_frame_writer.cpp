@@ -136,6 +136,15 @@ std::vector<VectorPath::Stop> stroke_gradient(const Rgba& a, const Rgba& b, doub
   std::vector<VectorPath::Stop> stops{first};
   add_stops_between(first, last, color, background, 0, stops);
   stops.push_back(last);
+  // A stop faded out entirely has no colour of its own: its neighbour's, so that the viewer's
+  // interpolation towards it changes only the alpha.
+  for (std::size_t i = 0; i < stops.size(); ++i) {
+    if (stops[i].alpha != 0) continue;
+    const VectorPath::Stop& n = i + 1 < stops.size() && stops[i + 1].alpha ? stops[i + 1]
+                                : i > 0                                    ? stops[i - 1]
+                                                                           : stops[i];
+    stops[i].r = n.r, stops[i].g = n.g, stops[i].b = n.b;
+  }
   return stops;
 }
 

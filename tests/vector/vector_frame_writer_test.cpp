@@ -6,6 +6,8 @@
 #include <ndrender/scene/scene_loader.h>
 #include <ndrender/vector/vector_frame_writer.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -107,6 +109,35 @@ TEST(VectorFrameWriter, JoinsRunsOfEqualStrokesIntoPaths) {
   for (const VectorPath& p : paths) strokes += p.segments.size();
   EXPECT_EQ(strokes, 1280u);
   EXPECT_LT(paths.size(), strokes / 3) << paths.size() << " paths";  // measured: 296
+}
+
+// An edge whose fade changes along it by more than 32 levels is its own path with a gradient
+// from one end to the other: paper_fig1's frame 30 has some (measured: 15 of 47 paths); without
+// the fade cue, none.
+TEST(VectorFrameWriter, FadingEdgesAreGradients) {
+  Scene scene = load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/paper_fig1.json");
+  const auto gradients = [&] {
+    const FrameRenderer renderer(scene);
+    FrameWorkspace workspace;
+    std::size_t n = 0;
+    for (const VectorPath& p : vector_paths(renderer.items(), 30, workspace.list)) {
+      if (p.gradient.empty()) continue;
+      ++n;
+      EXPECT_EQ(p.segments.size(), 1u);
+      EXPECT_GE(p.gradient.size(), 2u);
+      EXPECT_EQ(p.gradient.front().t, 0.0);
+      EXPECT_EQ(p.gradient.back().t, 1.0);
+      for (std::size_t i = 1; i < p.gradient.size(); ++i)
+        EXPECT_LT(p.gradient[i - 1].t, p.gradient[i].t);
+      // The fade changes the alpha alone: one straight colour along the edge.
+      EXPECT_EQ(p.gradient.front().r, p.gradient.back().r);
+      EXPECT_GT(std::abs(p.gradient.front().alpha - p.gradient.back().alpha), 32 / 2);
+    }
+    return n;
+  };
+  EXPECT_GE(gradients(), 5u);
+  for (SceneObject& o : scene.objects) o.style.depth_cue = DepthCue::kNone;
+  EXPECT_EQ(gradients(), 0u);
 }
 
 TEST(VectorFrameWriter, PdfIsCompleteAndReproducible) {
