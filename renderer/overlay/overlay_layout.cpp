@@ -78,7 +78,6 @@ class Layout {
     if (placing) collect_obstacles();
     std::vector<OverlayMark> axes_m, legend_m, bar_m, title_m, counter_m;
     if (ov.axes) axes_m = group([&] { axes(*ov.axes); }, ov.axes->place.z);
-    if (ov.legend) legend_m = group([&] { legend(*ov.legend); }, ov.legend->place.z);
     if (ov.color_bar) bar_m = group([&] { color_bar(*ov.color_bar); }, ov.color_bar->place.z);
     if (ov.title) {
       const OverlayTitle& t = *ov.title;
@@ -88,6 +87,10 @@ class Layout {
       counter_m = group(
           [&] { anchored_text(overlay_counter_text(scene_, frame_), ov.counter->place, 1.0); },
           ov.counter->place.z);
+    // The legend last: "best" keeps off the other items.
+    for (const auto* g : {&axes_m, &bar_m, &title_m, &counter_m})
+      for (const OverlayMark& m : *g) items_boxes_.push_back(m.box);
+    if (ov.legend) legend_m = group([&] { legend(*ov.legend); }, ov.legend->place.z);
     if (placing)
       for (const auto* g : {&axes_m, &legend_m, &bar_m, &title_m, &counter_m})
         for (const OverlayMark& m : *g) placer_->add_box(box_of(m.box));
@@ -436,15 +439,21 @@ class Layout {
   }
 
   // "best": of the four corners, the first (top-right, top-left, bottom-right, bottom-left) whose
-  // w × h box covers the fewest dots and edges.
+  // w × h box meets the fewest other overlay items (title, counter, axis glyph, colour bar), then
+  // covers the fewest dots and edges.
   Anchor best_corner(double w, double h, OverlayPlacement p) {
     Anchor best = Anchor::kTopRight;
     double fewest = INFINITY;
     for (const Anchor a :
          {Anchor::kTopRight, Anchor::kTopLeft, Anchor::kBottomRight, Anchor::kBottomLeft}) {
       p.anchor = a;
-      const auto [x, y] = place(p, w, h);
-      const double n = placer_->clutter({x, y, x + w, y + h});
+      const std::pair<double, double> corner = place(p, w, h);
+      const double x = corner.first, y = corner.second;
+      const auto meets = [&](const PixelRect& r) {
+        return r.x0 < x + w && x < r.x1 && r.y0 < y + h && y < r.y1;
+      };
+      const double items = double(std::count_if(items_boxes_.begin(), items_boxes_.end(), meets));
+      const double n = 1e9 * items + placer_->clutter({x, y, x + w, y + h});
       if (n < fewest) {
         fewest = n;
         best = a;
@@ -503,6 +512,7 @@ class Layout {
   std::optional<LabelPlacer> placer_;
   std::vector<FrameArrow> arrows_;
   std::vector<OverlayLabelBox> label_boxes_;
+  std::vector<PixelRect> items_boxes_;  // the anchored items laid out before the legend
 };
 
 }  // namespace
@@ -561,18 +571,36 @@ std::vector<OverlayMark> overlay_marks(const DrawList& list, int frame) {
 
 namespace {
 
-// A halo's clip: its box less the trail dots' discs under it (even-odd), so that a halo never
-// erases a trail; true when one was set (cairo_save'd).
+// A halo's clip: its box less the union of the trail dots' discs under it, so that a halo never
+// erases a trail; true when one was set (cairo_save'd). One clip path "box + discs" filled
+// even-odd is the box less the discs only where no two discs overlap (where an even number
+// overlap it is inside again, and a dense trail's dots overlap their neighbours), so the discs
+// are dealt into layers of discs that do not overlap (greedily, each into the first layer it
+// fits), and each layer is one even-odd clip: cairo intersects successive clips.
 bool clip_halo(cairo_t* cr, const OverlayMark& m) {
   if (m.holes.empty()) return false;
-  cairo_save(cr);
-  cairo_rectangle(cr, m.box.x0, m.box.y0, m.box.x1 - m.box.x0, m.box.y1 - m.box.y0);
+  std::vector<std::vector<const OverlayMark::Circle*>> layers;
   for (const OverlayMark::Circle& c : m.holes) {
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, c.x, c.y, c.r, 0, 2 * M_PI);
+    const auto apart = [&](const OverlayMark::Circle* o) {
+      const double dx = c.x - o->x, dy = c.y - o->y, r = c.r + o->r;
+      return dx * dx + dy * dy > r * r;
+    };
+    auto layer = std::find_if(layers.begin(), layers.end(), [&](const auto& l) {
+      return std::all_of(l.begin(), l.end(), apart);
+    });
+    if (layer == layers.end()) layer = layers.emplace(layers.end());
+    layer->push_back(&c);
   }
+  cairo_save(cr);
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
-  cairo_clip(cr);
+  for (const auto& layer : layers) {
+    cairo_rectangle(cr, m.box.x0, m.box.y0, m.box.x1 - m.box.x0, m.box.y1 - m.box.y0);
+    for (const OverlayMark::Circle* c : layer) {
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, c->x, c->y, c->r, 0, 2 * M_PI);
+    }
+    cairo_clip(cr);
+  }
   return true;
 }
 
