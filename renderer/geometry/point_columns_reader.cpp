@@ -140,7 +140,8 @@ PointColumns parse_point_columns(const std::string& text, const std::string& fil
   if (color && !categories) out.color_values.reserve(count);
   if (categories) out.color_category.reserve(count);
   if (size) out.size_values.reserve(count);
-  std::unordered_map<std::string, std::uint32_t> category_of;
+  // Keyed by the categories' text in `text`, which outlives the map.
+  std::unordered_map<std::string_view, std::uint32_t> category_of;
 
   for (std::size_t p = 0; p < count; ++p) {
     if (p > 0) row = lines.next();
@@ -159,7 +160,7 @@ PointColumns parse_point_columns(const std::string& text, const std::string& fil
       out.color_values.push_back(
           number_in(file, *row, rank, *color, out.names[*color], "color_by, for a colour map"));
     } else if (categories) {
-      const std::string value(row->tokens[*color].text);
+      const std::string_view value = row->tokens[*color].text;
       auto [it, added] =
           category_of.try_emplace(value, static_cast<std::uint32_t>(out.categories.size()));
       if (added) {
@@ -170,7 +171,7 @@ PointColumns parse_point_columns(const std::string& text, const std::string& fil
                       std::to_string(rank) +
                       " adds another); expected categories, or numbers for a colour map");
         }
-        out.categories.push_back(value);
+        out.categories.emplace_back(value);
       }
       out.color_category.push_back(it->second);
     }

@@ -16,17 +16,43 @@ int TokenLine::column_of(std::size_t index) const {
   return last.column + width;
 }
 
-TokenLineReader::TokenLineReader(std::string_view text, std::string_view extra_separators)
-    : text_(text), extra_separators_(extra_separators) {}
+namespace {
 
-bool TokenLineReader::is_separator(char c) const {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' ||
-         extra_separators_.find(c) != std::string_view::npos;
+std::array<bool, 256> separator_table(std::string_view extra_separators) {
+  std::array<bool, 256> table{};
+  for (const char c : std::string_view(" \t\r\v\f")) table[static_cast<unsigned char>(c)] = true;
+  for (const char c : extra_separators) table[static_cast<unsigned char>(c)] = true;
+  return table;
 }
+
+// Whether every byte of `row` is ASCII (then a column is a byte).
+bool all_ascii(std::string_view row) {
+  unsigned char any = 0;
+  for (const char c : row) any |= static_cast<unsigned char>(c);
+  return any < 0x80;
+}
+
+}  // namespace
+
+TokenLineReader::TokenLineReader(std::string_view text, std::string_view extra_separators)
+    : text_(text), separator_(separator_table(extra_separators)) {}
 
 void TokenLineReader::split(std::string_view row, int line) {
   current_.line = line;
   current_.tokens.clear();
+  row = row.substr(0, row.find('#'));
+  const std::size_t n = row.size();
+  if (all_ascii(row)) {
+    std::size_t k = 0;
+    while (k < n) {
+      while (k < n && is_separator(row[k])) ++k;
+      const std::size_t start = k;
+      while (k < n && !is_separator(row[k])) ++k;
+      if (k > start)
+        current_.tokens.push_back({row.substr(start, k - start), static_cast<int>(start) + 1});
+    }
+    return;
+  }
   int column = 1;
   std::size_t k = 0;
   const auto advance = [&] {
@@ -34,11 +60,11 @@ void TokenLineReader::split(std::string_view row, int line) {
     column += (static_cast<unsigned char>(row[k]) & 0xC0) != 0x80;
     ++k;
   };
-  while (k < row.size()) {
-    while (k < row.size() && is_separator(row[k])) advance();
+  while (k < n) {
+    while (k < n && is_separator(row[k])) advance();
     const std::size_t start = k;
     const int start_column = column;
-    while (k < row.size() && !is_separator(row[k])) advance();
+    while (k < n && !is_separator(row[k])) advance();
     if (k > start) current_.tokens.push_back({row.substr(start, k - start), start_column});
   }
 }
@@ -47,8 +73,7 @@ const TokenLine* TokenLineReader::next() {
   while (offset_ < text_.size()) {
     const std::size_t newline = text_.find('\n', offset_);
     const std::size_t end = std::min(newline, text_.size());
-    std::string_view row = text_.substr(offset_, end - offset_);
-    row = row.substr(0, row.find('#'));
+    const std::string_view row = text_.substr(offset_, end - offset_);
     offset_ = newline == std::string_view::npos ? text_.size() : newline + 1;
     split(row, line_++);
     if (!current_.tokens.empty()) return &current_;
@@ -57,9 +82,19 @@ const TokenLine* TokenLineReader::next() {
 }
 
 std::size_t count_token_lines(std::string_view text, std::string_view extra_separators) {
-  TokenLineReader reader(text, extra_separators);
+  // A line has tokens when a byte before its end and its first '#' is not a separator.
+  const std::array<bool, 256> separator = separator_table(extra_separators);
   std::size_t count = 0;
-  while (reader.next()) ++count;
+  std::size_t k = 0;
+  const std::size_t n = text.size();
+  while (k < n) {
+    while (k < n && separator[static_cast<unsigned char>(text[k])]) ++k;
+    if (k == n) break;
+    if (text[k] != '\n' && text[k] != '#') ++count;
+    const std::size_t newline = text.find('\n', k);
+    if (newline == std::string_view::npos) break;
+    k = newline + 1;
+  }
   return count;
 }
 

@@ -6,7 +6,12 @@
 //
 // Reading one line at a time keeps the memory of a reader at the size of the file plus what it
 // builds, and lets it compare a count declared in the file with the bytes that are left.
+//
+// Speed (a million-row CSV is read in one pass a row): separators are looked up in a 256-entry
+// table, a row of ASCII bytes only takes its columns from the byte offsets (one column a byte),
+// and only a row with other bytes counts code points byte by byte.
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -40,11 +45,12 @@ class TokenLineReader {
   std::size_t bytes_left() const { return text_.size() - offset_; }
 
  private:
-  bool is_separator(char c) const;
+  bool is_separator(char c) const { return separator_[static_cast<unsigned char>(c)]; }
+  // The row's tokens up to its end or its first '#'.
   void split(std::string_view row, int line);
 
   std::string_view text_;
-  std::string_view extra_separators_;
+  std::array<bool, 256> separator_{};  // whitespace, the extra separators (not '#', not '\n')
   std::size_t offset_ = 0;
   int line_ = 1;
   TokenLine current_;

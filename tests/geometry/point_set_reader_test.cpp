@@ -18,6 +18,16 @@ TEST(PointSetReader, ReadsCsvAndWhitespaceWithHeaderAndComments) {
   EXPECT_EQ(p(2, 2), 0.9);
 }
 
+// Lines of separators only, comment lines and CR line ends hold no point; the last line may lack
+// its newline (the reader counts the points before it reads them).
+TEST(PointSetReader, CountsOnlyLinesWithTokens) {
+  const Eigen::MatrixXd p =
+      parse_point_set("1 2\n ,; \t\r\n# c\n  # c2\n\v\f\n3 4\r\n5,6", "p.csv");
+  ASSERT_EQ(p.cols(), 3);
+  EXPECT_EQ(p(0, 1), 3);
+  EXPECT_EQ(p(1, 2), 6);
+}
+
 TEST(PointSetReader, ReadsTheCommittedTorus) {
   const Eigen::MatrixXd p =
       read_point_set(std::filesystem::path(NDRENDER_SOURCE_DIR) / "scenes/data/clifford_torus.csv");
