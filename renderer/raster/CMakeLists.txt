@@ -4,6 +4,7 @@ ndrender_add_layer(raster
     compositor.cpp
     coverage_profile.cpp
     depth_cue.cpp
+    dot_splats.cpp
     draw_list.cpp
     edge_pieces.cpp
     face_lighting.cpp

@@ -19,12 +19,14 @@ StrokeEnd stroke_end(const PixelPoint& p, const Rgba& color) {
 }
 }  // namespace
 
-DrawItems::DrawItems(const Scene& scene, const FramingOptions& framing_options, bool order_free)
+DrawItems::DrawItems(const Scene& scene, const FramingOptions& framing_options, bool order_free,
+                     bool dots_in_tiles)
     : scene_(scene),
       chain_(scene.camera, scene.dim),
       framing_(fit_framing(scene, chain_, framing_options)),
       trails_(scene, chain_, framing_),
-      order_free_(order_free) {
+      order_free_(order_free),
+      dots_in_tiles_(dots_in_tiles) {
   const int quality = scene.image.antialias;
   std::uint64_t items = 0;
   for (const SceneObject& object : scene.objects) {
@@ -109,8 +111,10 @@ void DrawItems::build(int frame, DrawList& list, DrawOrder order, int threads,
       FragmentCompositor::kStrokeDepthBias * (framing_.depth_far - framing_.depth_near);
   list.occlusion.build(list.faces, list.face_sides, scene_.image.width, scene_.image.height,
                        std::max(0.0, bias));
-  collect_draw_order(
-      list, order == DrawOrder::kDepth || !order_free_ || !list.faces.empty() || always_sorted_);
+  const bool sort =
+      order == DrawOrder::kDepth || !order_free_ || !list.faces.empty() || always_sorted_;
+  list.dots_unsorted = sort && order == DrawOrder::kAny && dots_in_tiles_ && dots_only(list);
+  collect_draw_order(list, sort && !list.dots_unsorted);
   collect_trail_dots(frame, list);
 }
 
@@ -141,6 +145,14 @@ bool DrawItems::in_pieces(const DrawList& list, int o) const {
   const ObjectStyle& style = scene_.objects[o].style;
   return style.edge_dash.dashed() ||
          (style.hidden != HiddenLines::kShow && !list.occlusion.empty());
+}
+
+bool DrawItems::dots_only(const DrawList& list) const {
+  if (!list.faces.empty() || !list.curves.empty() || always_sorted_) return false;
+  for (int o = 0; o < static_cast<int>(scene_.objects.size()); ++o) {
+    if (!list.geometry.mesh(o).edges.empty() || culled(list, o)) return false;
+  }
+  return true;
 }
 
 void DrawItems::collect_faces(DrawList& list) const {
@@ -333,10 +345,7 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
   }
   // The object owning the item: the last offset ≤ item (few objects, so a short search).
   const int o = object_of(item);
-  const SceneObject& object = scene_.objects[o];
-  const ObjectStyle& style = object.style;
   const std::size_t local = item - item_offsets_[o];
-  const bool own_colors = !list.geometry.sectioned(o);
   if (local < capacity_[o].edges) {
     // Beyond this frame's section, or drawn as curves: nothing.
     if (local >= list.geometry.mesh(o).edges.size() || chain_.stereographic()) return std::nullopt;
@@ -344,7 +353,16 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
     if (!s) return std::nullopt;
     return edge_stroke(list, o, local, s->a, s->b, profile);
   }
-  const std::size_t v = local - capacity_[o].edges;
+  const auto dot = vertex_dot(list, o, local - capacity_[o].edges, profile);
+  if (!dot) return std::nullopt;
+  return std::pair{*dot, *dot};
+}
+
+std::optional<StrokeEnd> DrawItems::vertex_dot(const DrawList& list, int o, std::size_t v,
+                                               const CoverageProfile*& profile) const {
+  const SceneObject& object = scene_.objects[o];
+  const ObjectStyle& style = object.style;
+  const bool own_colors = !list.geometry.sectioned(o);
   const auto vertices = list.geometry.vertices(o);
   if (v >= vertices.size() || !vertices[v].visible) return std::nullopt;
   const PixelPoint& p = vertices[v].point;
@@ -359,7 +377,7 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
     const float k = fade[v];
     dot.color = {dot.color.r * k, dot.color.g * k, dot.color.b * k, dot.color.a * k};
   }
-  return std::pair{dot, dot};
+  return dot;
 }
 
 }  // namespace ndr

@@ -23,7 +23,10 @@
 // the picture (DrawOrder::kAny: strokes of one straight colour and no face in the frame,
 // stroke_transmittance.h), the list is left in scene order, implicitly (no sort, no storage); a
 // list of more than kDealLimit items is then dealt out in blocks (dealt_position), so that every
-// part of the list a rasteriser's pass takes spreads over the whole object.
+// part of the list a rasteriser's pass takes spreads over the whole object. A frame of dots only
+// (no edge, face or curve: a point cloud) is left in scene order too under DrawOrder::kAny when
+// `dots_in_tiles` was given (DrawList::dots_unsorted): the rasteriser sorts each tile's dots
+// itself (dot_splats.h), which is the same order restricted to the tile.
 //
 // Items are projected when they are read (stroke()): only the vertices are stored, so a 20-cube's
 // ten million edges cost nothing per frame beyond the mesh itself (frame_geometry.h). Items with
@@ -94,6 +97,9 @@ struct DrawList {
   std::vector<std::pair<float, std::uint32_t>> draw_order;
   // Every drawable item in scene order (dealt out, see above) instead of draw_order.
   bool scene_order = false;
+  // The list is dots only and in scene order, though their order changes the picture: whoever
+  // draws it sorts them far to near, ties in scene order (dot_splats.h).
+  bool dots_unsorted = false;
   std::vector<TrailDot> trail_dots;  // oldest first
   std::vector<CurvePiece> curves;    // the items after every object's (stereographic camera)
   std::vector<PixelSegment> curve_scratch;
@@ -144,12 +150,15 @@ struct DrawList {
 class DrawItems {
  public:
   // The list in drawing order (kDepth), or in any order that gives the same picture (kAny: scene
-  // order when `order_free` was given and the frame has no face).
+  // order when `order_free` was given and the frame has no face), or that its rasteriser orders
+  // (kAny: a frame of dots only when `dots_in_tiles` was given, DrawList::dots_unsorted).
   enum class DrawOrder { kDepth, kAny };
 
   // `order_free`: the picture does not depend on the order of the strokes (one straight colour,
   // stroke_transmittance.h), so DrawOrder::kAny may leave them in scene order.
-  DrawItems(const Scene& scene, const FramingOptions& framing_options, bool order_free);
+  // `dots_in_tiles`: the rasteriser orders a frame of dots only itself (dot_splats.h).
+  DrawItems(const Scene& scene, const FramingOptions& framing_options, bool order_free,
+            bool dots_in_tiles = false);
 
   const Scene& scene() const { return scene_; }
   const ProjectionChain& chain() const { return chain_; }
@@ -193,6 +202,10 @@ class DrawItems {
                                                              const DrawList& list,
                                                              std::vector<double>& scratch,
                                                              const CoverageProfile*& profile) const;
+  // Vertex v of object o (< list.geometry.vertices(o).size()) as the dot it draws: its centre,
+  // colour and profile; nullopt when it is behind an eye. The dots of item_stroke.
+  std::optional<StrokeEnd> vertex_dot(const DrawList& list, int o, std::size_t v,
+                                      const CoverageProfile*& profile) const;
 
  private:
   struct ObjectProfiles {
@@ -232,12 +245,15 @@ class DrawItems {
                                               const CoverageProfile*& profile) const;
   // Whether object o is drawn in pieces this frame.
   bool in_pieces(const DrawList& list, int o) const;
+  // Whether the frame draws dots only (besides trail dots): no face, edge, piece or curve.
+  bool dots_only(const DrawList& list) const;
 
   const Scene& scene_;
   ProjectionChain chain_;
   Framing framing_;
   TrailPaths trails_;
   bool order_free_ = false;
+  bool dots_in_tiles_ = false;
   // Some object has pieces or culled facets: the list is always sorted.
   bool always_sorted_ = false;
   std::vector<ObjectProfiles> profiles_;

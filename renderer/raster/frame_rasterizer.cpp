@@ -38,6 +38,10 @@ void FrameRasterizer::draw(const DrawList& list, RasterWorkspace& workspace,
   // Each tile first restores the pixels the framebuffer's previous frame drew there; a new
   // background makes every pixel dirty here, before the tiles start.
   framebuffer.set_background(list.items->background());
+  if (list.dots_unsorted) {
+    draw_dot_frame(list, workspace.dots, framebuffer, threads, cancel);
+    return;
+  }
   TileScheduler::run(list, compositor(list, framebuffer), tile_, workspace.bins, workspace.buffers,
                      framebuffer, threads, cancel);
 }

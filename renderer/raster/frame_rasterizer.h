@@ -6,6 +6,7 @@
 //   faces in the frame                                   → FragmentCompositor (the A-buffer, or
 //                                                          its paths for faces of one colour)
 //   strokes of one straight colour, no depth plane       → TransmittanceCompositor
+//   dots only, left unsorted (DrawList::dots_unsorted)   → dot splats (dot_splats.h)
 //   otherwise                                            → OrderedCompositor ("over", the
 //   reference)
 //
@@ -15,6 +16,7 @@
 // A FrameRasterizer is immutable and shared by every worker thread.
 
 #include <ndrender/raster/compositor.h>
+#include <ndrender/raster/dot_splats.h>
 #include <ndrender/raster/draw_list.h>
 #include <ndrender/raster/fragment_compositor.h>
 #include <ndrender/raster/framebuffer.h>
@@ -31,6 +33,7 @@ namespace ndr {
 struct RasterWorkspace {
   BinnedFrame bins;
   CompositorBuffers buffers;
+  DotBins dots;  // frames of dots only (dot_splats.h)
 };
 
 class FrameRasterizer {

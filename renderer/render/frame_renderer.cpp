@@ -8,7 +8,7 @@ namespace ndr {
 FrameRenderer::FrameRenderer(const Scene& scene, const FramingOptions& framing_options,
                              FastPaths fast_paths, const RasterKernels* kernels)
     : colors_(FrameRasterizer::one_colors(scene, fast_paths)),
-      items_(scene, framing_options, colors_.strokes.has_value()),
+      items_(scene, framing_options, colors_.strokes.has_value(), fast_paths == FastPaths::kAll),
       rasterizer_(scene, colors_, kernels ? *kernels : raster_kernels()) {
   prepare_overlay(scene);  // the font, and the LaTeX texts typeset in one run
 }

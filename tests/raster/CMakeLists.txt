@@ -1,4 +1,5 @@
 ndrender_add_gtest(raster_tests
+  dot_splats_test.cpp
   edge_pieces_test.cpp
   face_transmittance_test.cpp
   facet_culling_test.cpp
@@ -9,3 +10,8 @@ ndrender_add_gtest(raster_tests
   shaded_face_stream_test.cpp
   slice_tour_test.cpp
   stroke_transmittance_test.cpp)
+
+# The dot splats against the reference with the portable kernels forced at run time (core/simd.h).
+add_test(NAME DotSplatsPortableKernels COMMAND raster_tests --gtest_filter=DotSplats.*)
+set_tests_properties(DotSplatsPortableKernels PROPERTIES ENVIRONMENT "NDRENDER_SIMD=portable"
+                     FAIL_REGULAR_EXPRESSION "FAILED")
