@@ -1,4 +1,5 @@
 #include <fcntl.h>
+#include <ndrender/core/huge_pages.h>
 #include <ndrender/core/input_file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -88,7 +89,12 @@ std::string read_input_file(const std::filesystem::path& path, const std::string
   // The size fstat() gave is read into place; whatever follows (a file that grew since, or one
   // whose size the kernel does not report, as in /proc) is appended in small steps, so memory
   // stays the file's size and the limit holds either way.
-  std::string text(static_cast<std::size_t>(size), '\0');
+  // A big file's buffer in huge pages (core/huge_pages.h): a 74 MB point file's 18 000 page
+  // faults become 37.
+  std::string text;
+  text.reserve(static_cast<std::size_t>(size));
+  advise_huge_pages(text.data(), static_cast<std::size_t>(size));
+  text.resize(static_cast<std::size_t>(size));
   std::size_t done = 0;
   char chunk[1 << 16];
   for (;;) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 
 #if NDRENDER_X86_SIMD
@@ -75,6 +76,23 @@ PreparedStroke prepared(const Splat& d) {
   return s;
 }
 
+// prepare_stroke(width, height, profile, dot, dot) as a splat, with the same operations for a
+// segment of length 0 (t0 = 0, every difference 0); false when it returns nullopt.
+bool prepare_dot(int width, int height, const CoverageProfile& profile, const StrokeEnd& a,
+                 Splat& out) {
+  if (!std::isfinite(a.x) || !std::isfinite(a.y)) return false;
+  const double grow = profile.reach() + 1.0;
+  if (!(a.x >= -grow && a.x <= width + grow) || !(a.y >= -grow && a.y <= height + grow))
+    return false;
+  out.x = static_cast<float>(a.x + 0.0);
+  out.y = static_cast<float>(a.y + 0.0);
+  out.color = {a.color.r + 0.0f, a.color.g + 0.0f, a.color.b + 0.0f, a.color.a + 0.0f};
+  out.depth = a.depth + 0.0f;
+  out.key = depth_key(out.depth);
+  out.profile = &profile;
+  return true;
+}
+
 // Bins every dot of the list into the tiles it may touch, on up to `threads` workers, each a
 // contiguous part of the dots in scene order.
 void bin_splats(const DrawList& list, DotBins& bins, int width, int height, int threads) {
@@ -100,17 +118,25 @@ void bin_splats(const DrawList& list, DotBins& bins, int width, int height, int 
     const std::size_t begin = std::min(dots, b * part), end = std::min(dots, (b + 1) * part);
     for (int o = 0; o < objects; ++o) {
       const std::size_t lo = std::max(begin, first[o]), hi = std::min(end, first[o + 1]);
-      for (std::size_t i = lo; i < hi; ++i) {
-        const CoverageProfile* profile = nullptr;
-        const auto dot = items.vertex_dot(list, o, i - first[o], profile);
-        if (!dot || covers_nothing(*profile)) continue;
-        const auto s = prepare_stroke(width, height, *profile, *dot, *dot);
-        if (!s) continue;
-        const Splat splat{s->ax, s->ay, s->c0, depth_key(s->z0), s->z0, profile};
-        for_each_tile(*s, grid.size, grid.tiles_x, grid.tiles_y, [&](int tx, int ty) {
-          out[std::size_t(ty) * grid.tiles_x + tx].push_back(splat);
-        });
-      }
+      if (lo >= hi) continue;
+      items.for_each_vertex_dot(
+          list, o, lo - first[o], hi - first[o],
+          [&](std::size_t, const StrokeEnd& dot, const CoverageProfile& profile) {
+            if (covers_nothing(profile)) return;
+            Splat splat;
+            if (!prepare_dot(width, height, profile, dot, splat)) return;
+            // for_each_tile's tiles for a dot (dy = 0: every row of tiles the same columns).
+            const float reach = profile.reach(), tile = static_cast<float>(grid.size);
+            const int row_lo = std::max(0, static_cast<int>(std::floor((splat.y - reach) / tile)));
+            const int row_hi = std::min(grid.tiles_y - 1,
+                                        static_cast<int>(std::floor((splat.y + reach) / tile)));
+            const int col_lo = std::max(0, static_cast<int>(std::floor((splat.x - reach) / tile)));
+            const int col_hi = std::min(grid.tiles_x - 1,
+                                        static_cast<int>(std::floor((splat.x + reach) / tile)));
+            for (int ty = row_lo; ty <= row_hi; ++ty)
+              for (int tx = col_lo; tx <= col_hi; ++tx)
+                out[std::size_t(ty) * grid.tiles_x + tx].push_back(splat);
+          });
     }
   });
 }

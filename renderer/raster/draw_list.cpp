@@ -360,24 +360,13 @@ std::optional<std::pair<StrokeEnd, StrokeEnd>> DrawItems::item_stroke(
 
 std::optional<StrokeEnd> DrawItems::vertex_dot(const DrawList& list, int o, std::size_t v,
                                                const CoverageProfile*& profile) const {
-  const SceneObject& object = scene_.objects[o];
-  const ObjectStyle& style = object.style;
-  const bool own_colors = !list.geometry.sectioned(o);
-  const auto vertices = list.geometry.vertices(o);
-  if (v >= vertices.size() || !vertices[v].visible) return std::nullopt;
-  const PixelPoint& p = vertices[v].point;
-  const ObjectProfiles& profiles = profiles_[o];
-  profile = profiles.vertex_size_of.empty() || !own_colors
-                ? &profiles.vertex
-                : &profiles.vertex_sizes[profiles.vertex_size_of[v]];
-  const LinearRgb& color =
-      object.vertex_colors.empty() || !own_colors ? style.vertex_color : object.vertex_colors[v];
-  StrokeEnd dot = stroke_end(p, depth_cued_color(color, style, framing_.depth_fraction(p.depth)));
-  if (const auto fade = list.geometry.fade(o); !fade.empty()) {  // a sliced point set's slab
-    const float k = fade[v];
-    dot.color = {dot.color.r * k, dot.color.g * k, dot.color.b * k, dot.color.a * k};
-  }
-  return dot;
+  std::optional<StrokeEnd> out;
+  for_each_vertex_dot(list, o, v, v + 1,
+                      [&](std::size_t, const StrokeEnd& dot, const CoverageProfile& p) {
+                        out = dot;
+                        profile = &p;
+                      });
+  return out;
 }
 
 }  // namespace ndr

@@ -57,6 +57,7 @@
 #include <ndrender/projection/projection_chain.h>
 #include <ndrender/projection/trail.h>
 #include <ndrender/raster/coverage_profile.h>
+#include <ndrender/raster/depth_cue.h>
 #include <ndrender/raster/edge_pieces.h>
 #include <ndrender/raster/face_lighting.h>
 #include <ndrender/raster/face_rasterizer.h>
@@ -206,6 +207,11 @@ class DrawItems {
   // colour and profile; nullopt when it is behind an eye. The dots of item_stroke.
   std::optional<StrokeEnd> vertex_dot(const DrawList& list, int o, std::size_t v,
                                       const CoverageProfile*& profile) const;
+  // fn(v, dot, profile) for each vertex first ≤ v < last of object o in front of the eyes, in
+  // order: vertex_dot's dots, the object's constants taken once.
+  template <class Fn>
+  void for_each_vertex_dot(const DrawList& list, int o, std::size_t first, std::size_t last,
+                           Fn&& fn) const;
 
  private:
   struct ObjectProfiles {
@@ -276,6 +282,35 @@ class DrawItems {
     return (block * deal_step_ % deal_blocks_) * kDealBlock + pos % kDealBlock;
   }
 };
+
+template <class Fn>
+void DrawItems::for_each_vertex_dot(const DrawList& list, int o, std::size_t first,
+                                    std::size_t last, Fn&& fn) const {
+  const SceneObject& object = scene_.objects[o];
+  const ObjectStyle& style = object.style;
+  // A section's vertices are not the object's: they take the style's colour and radius.
+  const bool own = !list.geometry.sectioned(o);
+  const auto vertices = list.geometry.vertices(o);
+  const ObjectProfiles& profiles = profiles_[o];
+  const bool sizes = own && !profiles.vertex_size_of.empty();
+  const bool colors = own && !object.vertex_colors.empty();
+  const auto fade = list.geometry.fade(o);  // a sliced point set's slab
+  last = std::min(last, vertices.size());
+  for (std::size_t v = first; v < last; ++v) {
+    if (!vertices[v].visible) continue;
+    const PixelPoint& p = vertices[v].point;
+    const CoverageProfile& profile =
+        sizes ? profiles.vertex_sizes[profiles.vertex_size_of[v]] : profiles.vertex;
+    const LinearRgb& color = colors ? object.vertex_colors[v] : style.vertex_color;
+    StrokeEnd dot{p.x, p.y, depth_cued_color(color, style, framing_.depth_fraction(p.depth)),
+                  static_cast<float>(p.depth)};
+    if (!fade.empty()) {
+      const float k = fade[v];
+      dot.color = {dot.color.r * k, dot.color.g * k, dot.color.b * k, dot.color.a * k};
+    }
+    fn(v, dot, profile);
+  }
+}
 
 inline std::size_t DrawList::size() const {
   return scene_order ? items->drawable_count() + curves.size() : draw_order.size();
