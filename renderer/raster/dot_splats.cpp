@@ -128,11 +128,11 @@ void bin_splats(const DrawList& list, DotBins& bins, int width, int height, int 
             // for_each_tile's tiles for a dot (dy = 0: every row of tiles the same columns).
             const float reach = profile.reach(), tile = static_cast<float>(grid.size);
             const int row_lo = std::max(0, static_cast<int>(std::floor((splat.y - reach) / tile)));
-            const int row_hi = std::min(grid.tiles_y - 1,
-                                        static_cast<int>(std::floor((splat.y + reach) / tile)));
+            const int row_hi =
+                std::min(grid.tiles_y - 1, static_cast<int>(std::floor((splat.y + reach) / tile)));
             const int col_lo = std::max(0, static_cast<int>(std::floor((splat.x - reach) / tile)));
-            const int col_hi = std::min(grid.tiles_x - 1,
-                                        static_cast<int>(std::floor((splat.x + reach) / tile)));
+            const int col_hi =
+                std::min(grid.tiles_x - 1, static_cast<int>(std::floor((splat.x + reach) / tile)));
             for (int ty = row_lo; ty <= row_hi; ++ty)
               for (int tx = col_lo; tx <= col_hi; ++tx)
                 out[std::size_t(ty) * grid.tiles_x + tx].push_back(splat);
@@ -221,11 +221,10 @@ struct Avx2Coverage {
 // reads overlap instead of each row waiting for its own.
 template <class Coverage>
 [[gnu::always_inline]] inline void fill_splat(float* pixels, std::size_t width, const Splat& d,
+                                              const CoverageProfile::Lookup& lut, float reach,
                                               const PixelRect& clip) {
   constexpr int kRows = 2 * 16, kColumns = 2 * 16 + 8;  // a reach ≤ kFastReach, rounded up to 8
-  const CoverageProfile& profile = *d.profile;
-  const CoverageProfile::Lookup lut = profile.lookup();
-  const float reach = profile.reach(), reach2 = reach * reach;
+  const float reach2 = reach * reach;
   const float x_min = clip.x0 - 1.0f, x_max = clip.x1 + 1.0f;
   const int row_lo = std::max(clip.y0, ceil_int(std::max(d.y - reach - 0.5f, clip.y0 - 1.0f)));
   const int row_hi = std::min(clip.y1 - 1, floor_int(std::min(d.y + reach - 0.5f, clip.y1 + 1.0f)));
@@ -265,13 +264,23 @@ template <class Coverage>
                                                const PixelRect& rect) {
   float* pixels = fb.data();
   const auto width = static_cast<std::size_t>(fb.width());
+  const TileSplats local = splats;  // kept in registers: pixel stores cannot alias a local
+  // The profile's values, taken again only when the profile changes (one a cloud, mostly).
+  const CoverageProfile* profile = nullptr;
+  CoverageProfile::Lookup lut{nullptr, 0.0f};
+  float reach = 0.0f;
   constexpr std::size_t kAhead = 8;
   for (std::size_t k = 0; k < count; ++k) {
     if (k + kAhead < count)
-      __builtin_prefetch(&splats[static_cast<std::uint32_t>(order[k + kAhead])]);
-    const Splat& d = splats[static_cast<std::uint32_t>(order[k])];
-    if (d.profile->reach() <= kFastReach) {
-      fill_splat<Coverage>(pixels, width, d, rect);
+      __builtin_prefetch(&local[static_cast<std::uint32_t>(order[k + kAhead])]);
+    const Splat& d = local[static_cast<std::uint32_t>(order[k])];
+    if (d.profile != profile) {
+      profile = d.profile;
+      lut = profile->lookup();
+      reach = profile->reach();
+    }
+    if (reach <= kFastReach) {
+      fill_splat<Coverage>(pixels, width, d, lut, reach, rect);
     } else {
       fill_stroke(fb, *d.profile, prepared(d), rect, true);
     }
