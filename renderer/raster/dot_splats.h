@@ -14,9 +14,8 @@
 //
 // A splat is drawn with the reference's own formulas: the scanlines of its reach's disc (one
 // chord a row), each pixel's coverage from its squared distance to the centre
-// (CoverageProfile::at_squared), composited "over" — only faster: every row's coverages first,
-// eight at a time (AVX2: the square roots in one instruction, the table by scalar loads) or one at
-// a time (the portable kernel), then the rows' pixels, two a register with AVX2; the same float
+// (CoverageProfile::at_squared), composited "over" — faster: all rows' coverages first, eight at a
+// time with AVX2 (the table by scalar loads), then the pixels, two a register; the same float
 // operations in the same order (no FMA), so every level gives the reference's bits.
 // A tile with few dots, a framebuffer with a depth plane or a dot wider than kFastReach draws
 // through fill_stroke itself, in the same sorted order.
