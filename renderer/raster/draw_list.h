@@ -23,7 +23,10 @@
 // the picture (DrawOrder::kAny: strokes of one straight colour and no face in the frame,
 // stroke_transmittance.h), the list is left in scene order, implicitly (no sort, no storage); a
 // list of more than kDealLimit items is then dealt out in blocks (dealt_position), so that every
-// part of the list a rasteriser's pass takes spreads over the whole object.
+// part of the list a rasteriser's pass takes spreads over the whole object. A frame of dots only
+// (no edge, face or curve: a point cloud) is left in scene order too under DrawOrder::kAny when
+// `dots_in_tiles` was given (DrawList::dots_unsorted): the rasteriser sorts each tile's dots
+// itself (dot_splats.h), which is the same order restricted to the tile.
 //
 // Items are projected when they are read (stroke()): only the vertices are stored, so a 20-cube's
 // ten million edges cost nothing per frame beyond the mesh itself (frame_geometry.h). Items with
@@ -54,9 +57,11 @@
 #include <ndrender/projection/projection_chain.h>
 #include <ndrender/projection/trail.h>
 #include <ndrender/raster/coverage_profile.h>
+#include <ndrender/raster/depth_cue.h>
 #include <ndrender/raster/edge_pieces.h>
 #include <ndrender/raster/face_lighting.h>
 #include <ndrender/raster/face_rasterizer.h>
+#include <ndrender/raster/stroke_tone.h>
 #include <ndrender/raster/facet_culling.h>
 #include <ndrender/raster/hidden_lines.h>
 #include <ndrender/raster/line_rasterizer.h>
@@ -94,6 +99,9 @@ struct DrawList {
   std::vector<std::pair<float, std::uint32_t>> draw_order;
   // Every drawable item in scene order (dealt out, see above) instead of draw_order.
   bool scene_order = false;
+  // The list is dots only and in scene order, though their order changes the picture: whoever
+  // draws it sorts them far to near, ties in scene order (dot_splats.h).
+  bool dots_unsorted = false;
   std::vector<TrailDot> trail_dots;  // oldest first
   std::vector<CurvePiece> curves;    // the items after every object's (stereographic camera)
   std::vector<PixelSegment> curve_scratch;
@@ -144,12 +152,15 @@ struct DrawList {
 class DrawItems {
  public:
   // The list in drawing order (kDepth), or in any order that gives the same picture (kAny: scene
-  // order when `order_free` was given and the frame has no face).
+  // order when `order_free` was given and the frame has no face), or that its rasteriser orders
+  // (kAny: a frame of dots only when `dots_in_tiles` was given, DrawList::dots_unsorted).
   enum class DrawOrder { kDepth, kAny };
 
   // `order_free`: the picture does not depend on the order of the strokes (one straight colour,
   // stroke_transmittance.h), so DrawOrder::kAny may leave them in scene order.
-  DrawItems(const Scene& scene, const FramingOptions& framing_options, bool order_free);
+  // `dots_in_tiles`: the rasteriser orders a frame of dots only itself (dot_splats.h).
+  DrawItems(const Scene& scene, const FramingOptions& framing_options, bool order_free,
+            bool dots_in_tiles = false);
 
   const Scene& scene() const { return scene_; }
   const ProjectionChain& chain() const { return chain_; }
@@ -193,6 +204,15 @@ class DrawItems {
                                                              const DrawList& list,
                                                              std::vector<double>& scratch,
                                                              const CoverageProfile*& profile) const;
+  // Vertex v of object o (< list.geometry.vertices(o).size()) as the dot it draws: its centre,
+  // colour and profile; nullopt when it is behind an eye. The dots of item_stroke.
+  std::optional<StrokeEnd> vertex_dot(const DrawList& list, int o, std::size_t v,
+                                      const CoverageProfile*& profile) const;
+  // fn(v, dot, profile) for each vertex first ≤ v < last of object o in front of the eyes, in
+  // order: vertex_dot's dots, the object's constants taken once.
+  template <class Fn>
+  void for_each_vertex_dot(const DrawList& list, int o, std::size_t first, std::size_t last,
+                           Fn&& fn) const;
 
  private:
   struct ObjectProfiles {
@@ -235,12 +255,15 @@ class DrawItems {
                                               const CoverageProfile*& profile) const;
   // Whether object o is drawn in pieces this frame.
   bool in_pieces(const DrawList& list, int o) const;
+  // Whether the frame draws dots only (besides trail dots): no face, edge, piece or curve.
+  bool dots_only(const DrawList& list) const;
 
   const Scene& scene_;
   ProjectionChain chain_;
   Framing framing_;
   TrailPaths trails_;
   bool order_free_ = false;
+  bool dots_in_tiles_ = false;
   // Some object has pieces or culled facets: the list is always sorted.
   bool always_sorted_ = false;
   std::vector<ObjectProfiles> profiles_;
@@ -263,6 +286,37 @@ class DrawItems {
     return (block * deal_step_ % deal_blocks_) * kDealBlock + pos % kDealBlock;
   }
 };
+
+template <class Fn>
+void DrawItems::for_each_vertex_dot(const DrawList& list, int o, std::size_t first,
+                                    std::size_t last, Fn&& fn) const {
+  const SceneObject& object = scene_.objects[o];
+  const ObjectStyle& style = object.style;
+  // A section's vertices are not the object's: they take the style's colour and radius.
+  const bool own = !list.geometry.sectioned(o);
+  const auto vertices = list.geometry.vertices(o);
+  const ObjectProfiles& profiles = profiles_[o];
+  const bool sizes = own && !profiles.vertex_size_of.empty();
+  const bool colors = own && !object.vertex_colors.empty();
+  const auto fade = list.geometry.fade(o);  // a sliced point set's slab
+  last = std::min(last, vertices.size());
+  for (std::size_t v = first; v < last; ++v) {
+    if (!vertices[v].visible) continue;
+    const PixelPoint& p = vertices[v].point;
+    const float f = framing_.depth_fraction(p.depth);
+    const CoverageProfile& profile = sizes ? profiles.vertex_sizes[profiles.vertex_size_of[v]]
+                                     : profiles.vertex_levels.empty()
+                                         ? profiles.vertex
+                                         : profiles.vertex_levels[tone_level(f)];
+    const LinearRgb& color = colors ? object.vertex_colors[v] : style.vertex_color;
+    StrokeEnd dot{p.x, p.y, depth_cued_color(color, style, f), static_cast<float>(p.depth)};
+    if (!fade.empty()) {
+      const float k = fade[v];
+      dot.color = {dot.color.r * k, dot.color.g * k, dot.color.b * k, dot.color.a * k};
+    }
+    fn(v, dot, profile);
+  }
+}
 
 inline std::size_t DrawList::size() const {
   return scene_order ? items->drawable_count() + curves.size() : draw_order.size();
