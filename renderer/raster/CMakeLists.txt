@@ -6,6 +6,7 @@ ndrender_add_layer(raster
     depth_cue.cpp
     draw_list.cpp
     edge_pieces.cpp
+    face_k_buffer.cpp
     face_lighting.cpp
     face_rasterizer.cpp
     face_transmittance.cpp

@@ -8,7 +8,9 @@
 //                            transmittance, and the tile composites once (stroke_transmittance.h),
 //                            carried from pass to pass in a frame of several;
 //   FragmentCompositor       tiles with faces: every face and stroke becomes fragments, composited
-//                            per pixel in depth order (the A-buffer, fragment_buffer.h), or with
+//                            per pixel in depth order (the A-buffer, fragment_buffer.h), or
+//                            per pixel's k-buffer where the faces arrive nearly in order
+//                            (face_k_buffer.h), or with
 //                            faces of one straight colour their transmittance where no stroke is
 //                            (face_transmittance.h), or with lit faces of one colour a stream
 //                            in depth order (shaded_face_stream.h); tiles without faces go to a
@@ -19,6 +21,7 @@
 // there are set back to the background (its dirty set, framebuffer.h), so the picture is the same
 // whatever the framebuffer held before.
 
+#include <ndrender/raster/face_k_buffer.h>
 #include <ndrender/raster/face_transmittance.h>
 #include <ndrender/raster/fragment_buffer.h>
 #include <ndrender/raster/framebuffer.h>
@@ -36,6 +39,7 @@ namespace ndr {
 // (a transmittance carried from pass to pass) per tile.
 struct CompositorBuffers {
   std::vector<FragmentBuffer> fragments;         // the A-buffer, per drawing thread
+  std::vector<FaceKBuffer> k_buffers;            // faces of any colours, per drawing thread
   std::vector<FaceTransmittance> transmittance;  // faces of one colour, per drawing thread
   std::vector<ShadedFaceStream> shaded;          // lit faces of one colour, per drawing thread
   // Per drawing thread: a tile's faces, far to near by their depth in the tile (lit faces).

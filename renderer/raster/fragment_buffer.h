@@ -16,6 +16,7 @@
 #include <ndrender/raster/framebuffer.h>
 #include <ndrender/raster/line_rasterizer.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -50,6 +51,14 @@ class FragmentBuffer {
     fragments_.push_back(
         {r, g, b, a, depth - key_bias_, depth, order_,
          static_cast<std::uint32_t>((y - band_.y0) * band_width_ + (x - band_.x0))});
+  }
+
+  // Keeps only the fragments f with keep(f) (in arrival order).
+  template <class Keep>
+  void retain(Keep&& keep) {
+    fragments_.erase(std::remove_if(fragments_.begin(), fragments_.end(),
+                                    [&](const Fragment& f) { return !keep(f); }),
+                     fragments_.end());
   }
 
   // Composites every pixel's fragments over the framebuffer's pixel, far to near; the depth plane

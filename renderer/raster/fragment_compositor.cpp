@@ -13,6 +13,7 @@ void FragmentCompositor::begin_frame(const TileGrid& grid, std::size_t passes, i
   if (buffers.fragments.size() < count) buffers.fragments.resize(count);
   if (face_color_ && buffers.transmittance.size() < count) buffers.transmittance.resize(count);
   if (lit_color_ && buffers.shaded.size() < count) buffers.shaded.resize(count);
+  if (buffers.k_buffers.size() < count) buffers.k_buffers.resize(count);
   if (lit_color_ && buffers.tile_face_order.size() < count) buffers.tile_face_order.resize(count);
   strokes_.begin_frame(grid, passes, workers, buffers);
 }
@@ -35,6 +36,18 @@ void FragmentCompositor::draw_tile(const TileInput& in, Framebuffer& framebuffer
   ShadedFaceStream* shaded = lit_color_ ? &buffers.shaded[worker] : nullptr;
   const PixelRect& rect = job.rect;
   int band_height = rect.y1 - rect.y0;
+  if (!transmittance && !shaded && !exact_only_) {
+    FaceKBuffer& k_buffer = buffers.k_buffers[worker];
+    for (int y = rect.y0; y < rect.y1;) {
+      const PixelRect band{rect.x0, y, rect.x1, std::min(rect.y1, y + band_height)};
+      if (!draw_band_k_buffer(in, band, framebuffer, fragments, k_buffer) && band_height > 1) {
+        band_height = std::max(1, band_height / 2);  // too many strokes' fragments
+        continue;
+      }
+      y = band.y1;
+    }
+    return;
+  }
   for (int y = rect.y0; y < rect.y1;) {
     const PixelRect band{rect.x0, y, rect.x1, std::min(rect.y1, y + band_height)};
     const bool filled =
@@ -53,6 +66,52 @@ void FragmentCompositor::draw_tile(const TileInput& in, Framebuffer& framebuffer
     if (shaded) shaded->resolve(framebuffer, *lit_color_);
     y = band.y1;
   }
+}
+
+bool FragmentCompositor::draw_band_k_buffer(const TileInput& in, const PixelRect& band,
+                                            Framebuffer& framebuffer, FragmentBuffer& fragments,
+                                            FaceKBuffer& k_buffer) const {
+  fragments.begin(band);
+  k_buffer.begin(band);
+  if (!add_band_strokes(in, band, framebuffer, fragments)) return false;
+  k_buffer.set_strokes(fragments);
+  if (k_buffer.draw(in.list, in.bins.tile_faces[in.job.tile], kernels_, framebuffer, fragments)) {
+    fragments.resolve(framebuffer);  // the strokes' pixels, and the pixels out of order
+    return true;
+  }
+  // Too many fragments at the marked pixels for one band: the A-buffer in thinner ones.
+  resolve_marked(in, {band.x0, band.y0, band.x1, band.y0 + (band.y1 - band.y0) / 2}, framebuffer,
+                 fragments, k_buffer);
+  resolve_marked(in, {band.x0, band.y0 + (band.y1 - band.y0) / 2, band.x1, band.y1}, framebuffer,
+                 fragments, k_buffer);
+  return true;
+}
+
+void FragmentCompositor::resolve_marked(const TileInput& in, const PixelRect& rect,
+                                        Framebuffer& framebuffer, FragmentBuffer& fragments,
+                                        const FaceKBuffer& k_buffer) const {
+  const bool single_row = rect.y1 - rect.y0 == 1;
+  fragments.begin(rect);
+  bool within_limit = add_band_strokes(in, rect, framebuffer, fragments);
+  // The strokes' fragments at unmarked pixels are drawn already.
+  const int width = rect.x1 - rect.x0;
+  fragments.retain([&](const Fragment& f) {
+    return k_buffer.marked(rect.x0 + static_cast<int>(f.pixel % width),
+                           rect.y0 + static_cast<int>(f.pixel / width));
+  });
+  for (const std::uint32_t f : in.bins.tile_faces[in.job.tile]) {
+    if (!within_limit) break;
+    fragments.set_source(in.list.face_order[f], 0.0f);
+    k_buffer.collect_marked(in.list.faces[f], in.list.face_sides.data(), rect, fragments);
+    within_limit = single_row || fragments.size() <= FragmentBuffer::kMaxBandFragments;
+  }
+  if (within_limit) {
+    fragments.resolve(framebuffer);
+    return;
+  }
+  const int middle = rect.y0 + (rect.y1 - rect.y0) / 2;
+  resolve_marked(in, {rect.x0, rect.y0, rect.x1, middle}, framebuffer, fragments, k_buffer);
+  resolve_marked(in, {rect.x0, middle, rect.x1, rect.y1}, framebuffer, fragments, k_buffer);
 }
 
 void FragmentCompositor::order_tile_faces(const TileInput& in, const PixelRect& r,

@@ -16,6 +16,12 @@
 // above), every other pixel is drawn from T: the A-buffer's picture within float rounding
 // ((7n + 4)·2⁻²⁴ per channel for n faces at a pixel).
 //
+// Faces of several colours (neither of the paths below) go through FaceKBuffer (face_k_buffer.h):
+// per block of 8 × 8 pixels the faces far to near at its centre, each pixel a k-buffer in
+// registers; the pixels whose fragments arrive too far out of that order, and the strokes'
+// pixels, are the A-buffer's (its band split further when their fragments exceed its limit).
+// The A-buffer's picture within (7n + 2)·2⁻²⁴ per channel.
+//
 // Lit faces of one colour (one_lit_face_color: shades make their straight colours differ) are
 // streamed instead, far to near by each face's depth in the tile, through ShadedFaceStream
 // (shaded_face_stream.h), which keeps each pixel in exact depth order and hands the few pixels
@@ -41,9 +47,16 @@ class FragmentCompositor final : public Compositor {
   // transmittance where no stroke is (face_transmittance.h); nullopt: the A-buffer everywhere.
   // `lit_color`: every face has this one colour before its shade, and some are lit: the lit
   // faces' stream (shaded_face_stream.h); nullopt: not.
-  FragmentCompositor(const Compositor& strokes, std::optional<LinearRgb> face_color,
-                     std::optional<LinearRgb> lit_color = std::nullopt)
-      : strokes_(strokes), face_color_(face_color), lit_color_(lit_color) {}
+  // `kernels`: the k-buffer's (raster_kernels.h). `exact_only`: the A-buffer for every face of
+  // several colours (the reference the k-buffer is tested against).
+  FragmentCompositor(const Compositor& strokes, const RasterKernels& kernels,
+                     std::optional<LinearRgb> face_color,
+                     std::optional<LinearRgb> lit_color = std::nullopt, bool exact_only = false)
+      : strokes_(strokes),
+        kernels_(kernels),
+        face_color_(face_color),
+        lit_color_(lit_color),
+        exact_only_(exact_only) {}
   void begin_frame(const TileGrid& grid, std::size_t passes, int workers,
                    CompositorBuffers& buffers) const override;
   void draw_tile(const TileInput& in, Framebuffer& framebuffer,
@@ -65,6 +78,14 @@ class FragmentCompositor final : public Compositor {
   bool fill_band_shaded(const TileInput& in, const PixelRect& band, Framebuffer& framebuffer,
                         FragmentBuffer& fragments, ShadedFaceStream& stream,
                         std::vector<std::pair<float, std::uint32_t>>& order) const;
+  // The k-buffer's band: the strokes' fragments first (false when over the limit), then the
+  // faces through the k-buffer, then the A-buffer at the pixels it marked.
+  bool draw_band_k_buffer(const TileInput& in, const PixelRect& band, Framebuffer& framebuffer,
+                          FragmentBuffer& fragments, FaceKBuffer& k_buffer) const;
+  // The A-buffer at the k-buffer's marked pixels of `rect` (the strokes' and every face's
+  // fragments there); halves `rect` while the fragments exceed the limit.
+  void resolve_marked(const TileInput& in, const PixelRect& rect, Framebuffer& framebuffer,
+                      FragmentBuffer& fragments, const FaceKBuffer& k_buffer) const;
   // The tile's faces far to near by their depth at the middle of their box in the tile.
   static void order_tile_faces(const TileInput& in, const PixelRect& band,
                                std::vector<std::pair<float, std::uint32_t>>& order);
@@ -74,7 +95,9 @@ class FragmentCompositor final : public Compositor {
                         FragmentBuffer& fragments) const;
 
   const Compositor& strokes_;
+  const RasterKernels& kernels_;
   std::optional<LinearRgb> face_color_, lit_color_;
+  bool exact_only_;
 };
 
 }  // namespace ndr

@@ -6,19 +6,21 @@ namespace ndr {
 
 FrameRasterizer::OneColors FrameRasterizer::one_colors(const Scene& scene, FastPaths fast_paths) {
   if (fast_paths == FastPaths::kNone) return {};
-  return {one_face_color(scene), one_stroke_color(scene), one_lit_face_color(scene)};
+  return {one_face_color(scene), one_stroke_color(scene), one_lit_face_color(scene), true};
 }
 
 FrameRasterizer::FrameRasterizer(const Scene& scene, const OneColors& colors,
                                  const RasterKernels& kernels)
-    : colors_(colors), faces_strokes_over_(ordered_, colors.faces, colors.lit_faces) {
+    : colors_(colors),
+      faces_strokes_over_(ordered_, kernels, colors.faces, colors.lit_faces, !colors.k_buffer) {
   check_image_size(scene.image.width, scene.image.height);
   if (std::any_of(scene.objects.begin(), scene.objects.end(),
                   [](const SceneObject& o) { return o.draws_faces(); }))
     tile_ = kFaceTile;
   if (colors_.strokes) {
     strokes_.emplace(*colors_.strokes, kernels);
-    faces_strokes_transmittance_.emplace(*strokes_, colors_.faces, colors_.lit_faces);
+    faces_strokes_transmittance_.emplace(*strokes_, kernels, colors_.faces, colors_.lit_faces,
+                                         !colors_.k_buffer);
   }
 }
 

@@ -52,10 +52,12 @@ class FrameRasterizer {
   struct OneColors {
     std::optional<LinearRgb> faces, strokes;
     std::optional<LinearRgb> lit_faces;  // one colour before the shade (shaded_face_stream.h)
+    bool k_buffer = false;  // faces of several colours through their k-buffer (face_k_buffer.h)
   };
   static OneColors one_colors(const Scene& scene, FastPaths fast_paths);
 
-  // `kernels`: the instruction set of the strokes' transmittance (raster_kernels.h: the
+  // `kernels`: the instruction set of the strokes' transmittance and the faces' k-buffer
+  // (raster_kernels.h: the
   // process's by default; tests compare the tables).
   FrameRasterizer(const Scene& scene, const OneColors& colors,
                   const RasterKernels& kernels = raster_kernels());

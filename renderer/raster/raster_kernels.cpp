@@ -1,4 +1,5 @@
 #include <ndrender/core/simd.h>
+#include <ndrender/raster/face_block_kernel.h>
 #include <ndrender/raster/raster_kernels.h>
 #include <ndrender/raster/scanlines.h>
 
@@ -16,10 +17,17 @@ void fill_factor_portable(float* plane, const CoverageProfile& profile, const Pr
                                                        nullptr, opaque);
 }
 
+struct PortableIsa {};
+
+std::size_t composite_face_block_portable(const FaceBlock& block) {
+  return face_block::composite_block<PortableIsa>(block);
+}
+
 }  // namespace
 
 const RasterKernels& portable_raster_kernels() {
-  static const RasterKernels kernels{"portable", fill_factor_portable};
+  static const RasterKernels kernels{"portable", fill_factor_portable,
+                                     composite_face_block_portable};
   return kernels;
 }
 

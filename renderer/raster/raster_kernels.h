@@ -12,6 +12,8 @@
 
 namespace ndr {
 
+struct FaceBlock;
+
 struct RasterKernels {
   const char* name;  // "portable", "avx2"
   // A stroke's scanlines into one factor of a transmittance plane (TransmittancePlanes: one float
@@ -20,6 +22,9 @@ struct RasterKernels {
   // lie in `opaque` blocks (OpaqueMasks, for this orientation; null: none) are skipped.
   void (*fill_factor)(float* plane, const CoverageProfile& profile, const PreparedStroke& stroke,
                       const PixelRect& clip, const std::uint64_t* opaque);
+  // One block of faces in any colours through its pixels' k-buffers (face_block_kernel.h): the
+  // unmarked pixels composited, the pixels out of order marked; returns how many it marked.
+  std::size_t (*composite_face_block)(const FaceBlock& block);
 };
 
 // The table this process uses.

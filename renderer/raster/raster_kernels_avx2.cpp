@@ -3,6 +3,7 @@
 
 #if NDRENDER_X86_SIMD
 #include <immintrin.h>
+#include <ndrender/raster/face_block_kernel.h>
 #include <ndrender/raster/scanlines.h>
 #endif
 
@@ -73,12 +74,19 @@ struct Avx2Runs {
                                                                  clip, nullptr, opaque);
 }
 
+struct Avx2Isa {};
+
+[[gnu::target("avx2"), gnu::flatten]] std::size_t composite_face_block_avx2(
+    const FaceBlock& block) {
+  return face_block::composite_block<Avx2Isa>(block);
+}
+
 }  // namespace
 #endif
 
 const RasterKernels* avx2_raster_kernels() {
 #if NDRENDER_X86_SIMD
-  static const RasterKernels kernels{"avx2", fill_factor_avx2};
+  static const RasterKernels kernels{"avx2", fill_factor_avx2, composite_face_block_avx2};
   return supported_simd_level() >= SimdLevel::kAvx2 ? &kernels : nullptr;
 #else
   return nullptr;

@@ -1,5 +1,6 @@
 ndrender_add_gtest(raster_tests
   edge_pieces_test.cpp
+  face_k_buffer_test.cpp
   face_transmittance_test.cpp
   facet_culling_test.cpp
   face_lighting_test.cpp

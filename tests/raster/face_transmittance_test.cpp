@@ -176,11 +176,12 @@ TEST(FaceTransmittance, FacesOfSeveralColoursFallBackToTheABuffer) {
   two.objects[1].style.face_color = {0.85f, 0.3f, 0.2f};
   EXPECT_FALSE(one_face_color(two));
   EXPECT_FALSE(FrameRenderer(two).transmittance_color());
-  // The fallback is the A-buffer itself: bit for bit the forced A-buffer's picture (the fast path
-  // would paint both objects in one colour, far from it).
+  // The fallback is the faces' k-buffer (face_k_buffer.h): the forced A-buffer's picture within
+  // its float bound, (7n + 2)·2⁻²⁴ for n = 16 layers (the fast path would paint both objects in
+  // one colour, far from it).
   const Pictures p = render_both(two);
   EXPECT_FALSE(p.fast_taken);
-  EXPECT_EQ(max_difference(p.fast, p.exact), 0.0f);
+  EXPECT_LE(max_difference(p.fast, p.exact), (7.0f * 16 + 2) * std::ldexp(1.0f, -24));
   // Per-face colours that differ; the same per-face colours are one colour.
   Scene per_face = scene;
   per_face.objects[0].face_colors.assign(8, kBlue);

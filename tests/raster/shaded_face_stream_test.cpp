@@ -127,9 +127,10 @@ TEST(ShadedFaceStream, TakenOnlyForLitFacesOfOneColour) {
   Scene two = lit;
   two.objects[1].style.face_color = {0.85f, 0.3f, 0.2f};
   EXPECT_FALSE(one_lit_face_color(two));
-  // The fallback is the A-buffer itself, bit for bit.
+  // Faces of two colours take the k-buffer (face_k_buffer.h), within its bound (7n + 2)·2⁻²⁴,
+  // below this one.
   const Pictures p = render_both(two);
-  EXPECT_EQ(max_difference(p.fast, p.exact), 0.0f);
+  EXPECT_LE(max_difference(p.fast, p.exact), bound(8));
 }
 
 }  // namespace
