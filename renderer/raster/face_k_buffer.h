@@ -7,10 +7,11 @@
 // (face_block_kernel.h, through the raster_kernels table) keeps, per pixel, a k-buffer of the
 // kSlots nearest unfolded fragments and the composite of the others, in registers, while the faces
 // stream by. A pixel whose fragments arrive more than kSlots places out of that order, or with
-// equal depths, is marked, and the A-buffer draws it: after the blocks, collect_marked() adds every
-// face's fragments at the marked pixels to a FragmentBuffer. Pixels where a stroke has a fragment
-// are marked before (mark_strokes()), as face_transmittance.h does, so edges and dots keep their
-// depth order among the faces.
+// equal depths, is marked, and the A-buffer draws it: the faces' fragments at the marked pixels
+// of a block go to a FragmentBuffer. The strokes' fragments (edges and dots among the faces, with
+// their A-buffer keys) enter each pixel's k-buffer before its faces (set_strokes(): sorted by
+// pixel, equal keys at a pixel merged into one by "over" in the A-buffer's order); a block or a
+// strip of blocks without faces leaves its strokes' pixels to the A-buffer.
 //
 // Every unmarked pixel is composited in exact depth order: the A-buffer's picture within
 // (7n + 2)·2⁻²⁴ per channel for n fragments at a pixel (face_block_kernel.h), and the marked ones

@@ -18,15 +18,17 @@
 //
 // Faces of several colours (neither of the paths below) go through FaceKBuffer (face_k_buffer.h):
 // per block of 8 × 8 pixels the faces far to near at its centre, each pixel a k-buffer in
-// registers; the pixels whose fragments arrive too far out of that order, and the strokes'
-// pixels, are the A-buffer's (its band split further when their fragments exceed its limit).
+// registers, the strokes' fragments of the band among them; the pixels whose fragments arrive too
+// far out of that order, and strokes' pixels without faces, are the A-buffer's (its band split
+// further when their fragments exceed its limit).
 // The A-buffer's picture within (7n + 2)·2⁻²⁴ per channel.
 //
-// Lit faces of one colour (one_lit_face_color: shades make their straight colours differ) are
-// streamed instead, far to near by each face's depth in the tile, through ShadedFaceStream
-// (shaded_face_stream.h), which keeps each pixel in exact depth order and hands the few pixels
-// whose fragments arrive out of order, and the strokes' pixels, to the A-buffer: the A-buffer's
-// picture within (10n + 3)·2⁻²⁴ per channel.
+// Given `lit_color` (FrameRasterizer no longer does: lit faces take the k-buffer, which draws them
+// faster), lit faces of one colour (one_lit_face_color: shades make their straight colours
+// differ) are streamed instead, far to near by each face's depth in the tile, through
+// ShadedFaceStream (shaded_face_stream.h), which keeps each pixel in exact depth order and hands
+// the few pixels whose fragments arrive out of order, and the strokes' pixels, to the A-buffer: the
+// A-buffer's picture within (10n + 3)·2⁻²⁴ per channel.
 
 #include <ndrender/raster/compositor.h>
 

@@ -6,7 +6,10 @@ namespace ndr {
 
 FrameRasterizer::OneColors FrameRasterizer::one_colors(const Scene& scene, FastPaths fast_paths) {
   if (fast_paths == FastPaths::kNone) return {};
-  return {one_face_color(scene), one_stroke_color(scene), one_lit_face_color(scene), true};
+  // Lit faces of one colour take the faces' k-buffer (face_k_buffer.h) like faces of several
+  // colours: it draws the 120-cell's lit faces in about 0.6 of the lit faces' stream's time
+  // (shaded_face_stream.h, no longer chosen; tests/bench/RESULTS.md).
+  return {one_face_color(scene), one_stroke_color(scene), std::nullopt, true};
 }
 
 FrameRasterizer::FrameRasterizer(const Scene& scene, const OneColors& colors,

@@ -51,7 +51,9 @@ class FrameRasterizer {
   // The straight colours the fast paths take for `scene` (none with FastPaths::kNone).
   struct OneColors {
     std::optional<LinearRgb> faces, strokes;
-    std::optional<LinearRgb> lit_faces;  // one colour before the shade (shaded_face_stream.h)
+    // One colour before the shade (shaded_face_stream.h); one_colors() leaves it empty: lit
+    // faces take the k-buffer.
+    std::optional<LinearRgb> lit_faces;
     bool k_buffer = false;  // faces of several colours through their k-buffer (face_k_buffer.h)
   };
   static OneColors one_colors(const Scene& scene, FastPaths fast_paths);
