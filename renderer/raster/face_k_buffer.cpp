@@ -1,3 +1,4 @@
+#include <ndrender/core/error.h>
 #include <ndrender/raster/face_block_kernel.h>
 #include <ndrender/raster/face_k_buffer.h>
 
@@ -187,6 +188,7 @@ bool FaceKBuffer::draw(const DrawList& list, std::span<const std::uint32_t> tile
       const int first = static_cast<int>(std::floor(face.x0 - 1.5f)) - band_.x0;
       const int last = static_cast<int>(std::floor(face.x1 + 0.5f)) - band_.x0;
       if (last < 0 || first >= band_width_) continue;
+      NDR_DCHECK(f <= kFaceBlockIndex);  // an entry keeps the index in 30 bits
       strip_.push_back({face.d0 + face.ddx * ccx + face.ddy * ccy, f, list.face_order[f],
                         std::max(first, 0) / kBlock, std::min(last, band_width_ - 1) / kBlock});
     }

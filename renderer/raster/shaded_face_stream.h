@@ -1,6 +1,8 @@
 #pragma once
-// ShadedFaceStream: the A-buffer's exact fast path for lit faces of one colour (renderer/math/
-// README.md §10). A lit face's straight colour is s·c — its shade s (face_lighting.h) times the
+// ShadedFaceStream: an exact fast path for lit faces of one colour (renderer/math/README.md §10),
+// which FrameRasterizer no longer chooses: the faces' k-buffer (face_k_buffer.h) draws lit faces
+// in about 0.6 of its time (tests/bench/RESULTS.md); FragmentCompositor takes it when given the
+// lit colour. A lit face's straight colour is s·c — its shade s (face_lighting.h) times the
 // one colour c every face has — so "over" no longer commutes (face_transmittance.h needs one
 // straight colour) and the order of a pixel's fragments matters. But it is one number per
 // fragment: with eᵢ = sᵢ·αᵢ, "over" far to near gives
