@@ -7,6 +7,7 @@ ndrender_add_layer(raster
     dot_splats.cpp
     draw_list.cpp
     edge_pieces.cpp
+    face_k_buffer.cpp
     face_lighting.cpp
     face_rasterizer.cpp
     face_transmittance.cpp

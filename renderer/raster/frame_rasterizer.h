@@ -54,11 +54,15 @@ class FrameRasterizer {
   // The straight colours the fast paths take for `scene` (none with FastPaths::kNone).
   struct OneColors {
     std::optional<LinearRgb> faces, strokes;
-    std::optional<LinearRgb> lit_faces;  // one colour before the shade (shaded_face_stream.h)
+    // One colour before the shade (shaded_face_stream.h); one_colors() leaves it empty: lit
+    // faces take the k-buffer.
+    std::optional<LinearRgb> lit_faces;
+    bool k_buffer = false;  // faces of several colours through their k-buffer (face_k_buffer.h)
   };
   static OneColors one_colors(const Scene& scene, FastPaths fast_paths);
 
-  // `kernels`: the instruction set of the strokes' transmittance (raster_kernels.h: the
+  // `kernels`: the instruction set of the strokes' transmittance and the faces' k-buffer
+  // (raster_kernels.h: the
   // process's by default; tests compare the tables).
   FrameRasterizer(const Scene& scene, const OneColors& colors,
                   const RasterKernels& kernels = raster_kernels());

@@ -1,6 +1,7 @@
 ndrender_add_gtest(raster_tests
   dot_splats_test.cpp
   edge_pieces_test.cpp
+  face_k_buffer_test.cpp
   face_transmittance_test.cpp
   facet_culling_test.cpp
   face_lighting_test.cpp
