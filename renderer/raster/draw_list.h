@@ -61,10 +61,10 @@
 #include <ndrender/raster/edge_pieces.h>
 #include <ndrender/raster/face_lighting.h>
 #include <ndrender/raster/face_rasterizer.h>
-#include <ndrender/raster/stroke_tone.h>
 #include <ndrender/raster/facet_culling.h>
 #include <ndrender/raster/hidden_lines.h>
 #include <ndrender/raster/line_rasterizer.h>
+#include <ndrender/raster/stroke_tone.h>
 #include <ndrender/scene/scene.h>
 
 #include <algorithm>

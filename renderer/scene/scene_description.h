@@ -306,7 +306,7 @@ struct SceneDescription {
   std::vector<ObjectDescription> objects;
   SourceLocation objects_where;
   // The memory the file took to read, at its peak (the text, its JSON tree and this
-  // description's number tables): the cost model's reading (scene_limits.h).
+  // description's lists that grow with the file): the cost model's reading (scene_limits.h).
   double read_bytes = 0;
 };
 

@@ -27,7 +27,8 @@
 //                         vertex has within reach), and its framebuffer, 16 bytes a pixel (20 with
 //                         the EXR depth plane).
 //   before both:          reading the scene file (Scene::read_bytes: the text, its JSON tree, the
-//                         description's number tables), freed before the render starts;
+//                         description's lists that grow with the file), freed before the render
+//                         starts;
 //   always:               the program itself, kProgramBytes (code, libraries, allocator arenas,
 //                         thread stacks: the peak resident size of a 16×16 render of a 5-simplex,
 //                         14.2–14.9 MiB on Debian 12).

@@ -700,15 +700,43 @@ SceneDescription scene(const JsonValue& root) {
 
 }  // namespace
 
+namespace {
+
+// The heap a SourceLocation holds beyond its own size (strings past the short-string buffer).
+double heap_bytes(const SourceLocation& where) {
+  const auto heap = [](const std::string& t) { return t.size() > 15 ? t.capacity() + 1.0 : 0.0; };
+  return heap(where.file) + heap(where.json_path);
+}
+template <class T>
+double located_bytes(const std::vector<Located<T>>& list) {
+  double bytes = static_cast<double>(list.capacity() * sizeof(Located<T>));
+  for (const Located<T>& x : list) bytes += heap_bytes(x.where);
+  return bytes;
+}
+
+// The description's lists that grow with the file: the mesh tables, and the lists of one value
+// per element (colours, trail vertices), a SourceLocation each.
+double list_bytes(const SceneDescription& d) {
+  double bytes = 0;
+  for (const ObjectDescription& o : d.objects) {
+    for (const auto* t : {&o.shape.vertices, &o.shape.edges, &o.shape.faces})
+      if (*t) bytes += (*t)->memory_bytes();
+    for (const auto* c : {&o.shape.per_vertex_colors, &o.shape.per_edge_colors})
+      if (*c) bytes += located_bytes((*c)->colors) + located_bytes((*c)->indices);
+    if (o.style && o.style->cell_colors) bytes += located_bytes(*o.style->cell_colors);
+    for (const TrailDescription& t : o.trails) bytes += located_bytes(t.vertices);
+  }
+  return bytes;
+}
+
+}  // namespace
+
 SceneDescription parse_scene(const std::string& text, const std::string& file,
                              const std::string& directory) {
   const JsonDocument document = JsonDocument::parse(text, file, "the scene");
   SceneDescription d = scene(document.root());
   document.report_unused();
-  d.read_bytes = static_cast<double>(text.size()) + document.memory_bytes();
-  for (const ObjectDescription& o : d.objects)
-    for (const auto* t : {&o.shape.vertices, &o.shape.edges, &o.shape.faces})
-      if (*t) d.read_bytes += (*t)->memory_bytes();
+  d.read_bytes = static_cast<double>(text.size()) + document.memory_bytes() + list_bytes(d);
   d.file = file;
   d.directory = directory;
   return d;

@@ -109,7 +109,7 @@ ndrender_add_one_line_test(CliRenderReportsTheFirstErrorOnly EXIT_CODE 2
 # The time model (scene/scene_limits.h): a frame estimated at more than 30 s of one core's time is
 # a warning with the estimate; a quick frame is none.
 ndrender_add_cli_test(CliCheckWarnsOfASlowFrame EXIT_CODE 0
-  PASS "ndrender: warning: [^\n]*slow_frame\\.json: one frame is estimated at about [3-9][0-9] s of one core's time \\(1 200 edges, 720 faces, 0 dots, 8000×8000 pixels\\), over 30 s; expected a first look at one small frame"
+  PASS "ndrender: warning: [^\n]*slow_frame\\.json: one frame is estimated at about [3-9][0-9] s of one core's time \\(1 200 edges, 720 faces, 600 dots, 8000×8000 pixels\\), over 30 s; expected a first look at one small frame"
   ARGS check tests/cli/data/slow_frame.json)
 ndrender_add_cli_test(CliCheckGivesTheFrameTimeWithoutWarning EXIT_CODE 0
   PASS "s of one core's time for the costliest frame\\."
