@@ -173,7 +173,7 @@ template <class Isa, int kSlots>
   const Floats zero = {}, one = zero + 1.0f;
   const Floats infs = zero + std::numeric_limits<float>::infinity();
   x.key = select<Isa>(valid, x.key, infs);
-  st.nearest = valid & (depth < st.nearest) ? depth : st.nearest;
+  st.nearest = (valid & (depth < st.nearest)) ? depth : st.nearest;
   // Behind every folded fragment: folded in behind; inside their range: marked.
   st.marked |= valid & (x.key >= st.f_near) & (x.key <= st.f_far);
   const Ints behind = valid & (x.key > st.f_far) & (x.key > st.f_near);
