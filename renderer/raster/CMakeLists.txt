@@ -20,7 +20,6 @@ ndrender_add_layer(raster
     line_rasterizer.cpp
     raster_kernels.cpp
     raster_kernels_avx2.cpp
-    shaded_face_stream.cpp
     stroke_tone.cpp
     stroke_transmittance.cpp
     tile_scheduler.cpp

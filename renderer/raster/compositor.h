@@ -12,9 +12,8 @@
 //                            per pixel's k-buffer where the faces arrive nearly in order
 //                            (face_k_buffer.h), or with
 //                            faces of one straight colour their transmittance where no stroke is
-//                            (face_transmittance.h), or with lit faces of one colour a stream
-//                            in depth order (shaded_face_stream.h); tiles without faces go to a
-//                            strokes' compositor.
+//                            (face_transmittance.h); tiles without faces go to a strokes'
+//                            compositor.
 //
 // Every fast path gives the reference's picture within float rounding, and is tested against it.
 // A tile is "restored" before its first pass: the pixels the framebuffer's previous frame drew
@@ -25,7 +24,6 @@
 #include <ndrender/raster/face_transmittance.h>
 #include <ndrender/raster/fragment_buffer.h>
 #include <ndrender/raster/framebuffer.h>
-#include <ndrender/raster/shaded_face_stream.h>
 #include <ndrender/raster/stroke_transmittance.h>
 #include <ndrender/raster/tile_scheduler.h>
 
@@ -41,9 +39,6 @@ struct CompositorBuffers {
   std::vector<FragmentBuffer> fragments;         // the A-buffer, per drawing thread
   std::vector<FaceKBuffer> k_buffers;            // faces of any colours, per drawing thread
   std::vector<FaceTransmittance> transmittance;  // faces of one colour, per drawing thread
-  std::vector<ShadedFaceStream> shaded;          // lit faces of one colour, per drawing thread
-  // Per drawing thread: a tile's faces, far to near by their depth in the tile (lit faces).
-  std::vector<std::vector<std::pair<float, std::uint32_t>>> tile_face_order;
   // Strokes of one straight colour: per drawing thread, the two factors of a tile's transmittance
   // (TransmittancePlanes, tile² floats each), all 1 between tiles.
   std::vector<std::vector<float>> stroke_transmittance;

@@ -6,13 +6,13 @@
 
 namespace ndr {
 
-std::optional<LinearRgb> one_face_color(const Scene& scene, bool before_shading) {
+std::optional<LinearRgb> one_face_color(const Scene& scene) {
   std::optional<LinearRgb> color;
   for (const SceneObject& object : scene.objects) {
     const ObjectStyle& style = object.style;
     if (!object.draws_faces()) continue;
     // A lit face's colour is its shade × its colour (face_lighting.h): one colour no longer.
-    if (style.face_shading != FaceShading::kNone && !before_shading) return std::nullopt;
+    if (style.face_shading != FaceShading::kNone) return std::nullopt;
     // kHue mixes toward depth_color by k = strength·f (depth_cue.h): the colour stays the face's
     // only when k is 0 or the two colours are equal.
     const bool hue = style.depth_cue == DepthCue::kHue && style.depth_cue_strength > 0;

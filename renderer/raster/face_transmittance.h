@@ -46,9 +46,8 @@ namespace ndr {
 // several colours (face_color, face_colors, between objects), or a depth cue that changes a
 // face's colour (kHue with strength > 0 and depth_color ≠ the face's colour). Objects whose faces
 // are not drawn (face_opacity ≤ 0 or no faces) do not count. Lit faces (face_shading) have a
-// colour per face, or per pixel: none, unless `before_shading` (the colour before the shade,
-// shaded_face_stream.h).
-std::optional<LinearRgb> one_face_color(const Scene& scene, bool before_shading = false);
+// colour per face, or per pixel: none.
+std::optional<LinearRgb> one_face_color(const Scene& scene);
 
 class FaceTransmittance {
  public:

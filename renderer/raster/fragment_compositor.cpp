@@ -12,9 +12,7 @@ void FragmentCompositor::begin_frame(const TileGrid& grid, std::size_t passes, i
   const std::size_t count = static_cast<std::size_t>(workers);
   if (buffers.fragments.size() < count) buffers.fragments.resize(count);
   if (face_color_ && buffers.transmittance.size() < count) buffers.transmittance.resize(count);
-  if (lit_color_ && buffers.shaded.size() < count) buffers.shaded.resize(count);
   if (buffers.k_buffers.size() < count) buffers.k_buffers.resize(count);
-  if (lit_color_ && buffers.tile_face_order.size() < count) buffers.tile_face_order.resize(count);
   strokes_.begin_frame(grid, passes, workers, buffers);
 }
 
@@ -33,10 +31,9 @@ void FragmentCompositor::draw_tile(const TileInput& in, Framebuffer& framebuffer
   FragmentBuffer& fragments = buffers.fragments[static_cast<std::size_t>(job.worker)];
   const std::size_t worker = static_cast<std::size_t>(job.worker);
   FaceTransmittance* transmittance = face_color_ ? &buffers.transmittance[worker] : nullptr;
-  ShadedFaceStream* shaded = lit_color_ ? &buffers.shaded[worker] : nullptr;
   const PixelRect& rect = job.rect;
   int band_height = rect.y1 - rect.y0;
-  if (!transmittance && !shaded && !exact_only_) {
+  if (!transmittance && !exact_only_) {
     FaceKBuffer& k_buffer = buffers.k_buffers[worker];
     for (int y = rect.y0; y < rect.y1;) {
       const PixelRect band{rect.x0, y, rect.x1, std::min(rect.y1, y + band_height)};
@@ -52,18 +49,15 @@ void FragmentCompositor::draw_tile(const TileInput& in, Framebuffer& framebuffer
     const PixelRect band{rect.x0, y, rect.x1, std::min(rect.y1, y + band_height)};
     const bool filled =
         transmittance ? fill_band_transmittance(in, band, framebuffer, fragments, *transmittance)
-        : shaded      ? fill_band_shaded(in, band, framebuffer, fragments, *shaded,
-                                         buffers.tile_face_order[worker])
                       : fill_band(in, band, framebuffer, fragments);
     if (!filled && band_height > 1) {
       band_height = std::max(1, band_height / 2);  // too many fragments: a thinner band
       continue;
     }
-    // They touch disjoint pixels: the fragments those with a stroke (or marked by the stream),
-    // the transmittance or the stream the others.
+    // They touch disjoint pixels: the fragments those with a stroke, the transmittance the
+    // others.
     fragments.resolve(framebuffer);
     if (transmittance) transmittance->resolve(framebuffer, *face_color_);
-    if (shaded) shaded->resolve(framebuffer, *lit_color_);
     y = band.y1;
   }
 }
@@ -112,43 +106,6 @@ void FragmentCompositor::resolve_marked(const TileInput& in, const PixelRect& re
   const int middle = rect.y0 + (rect.y1 - rect.y0) / 2;
   resolve_marked(in, {rect.x0, rect.y0, rect.x1, middle}, framebuffer, fragments, k_buffer);
   resolve_marked(in, {rect.x0, middle, rect.x1, rect.y1}, framebuffer, fragments, k_buffer);
-}
-
-void FragmentCompositor::order_tile_faces(const TileInput& in, const PixelRect& r,
-                                          std::vector<std::pair<float, std::uint32_t>>& order) {
-  order.clear();
-  for (const std::uint32_t f : in.bins.tile_faces[in.job.tile]) {
-    const PreparedFace& face = in.list.faces[f];
-    const float cx = 0.5f * (std::max(face.x0, float(r.x0)) + std::min(face.x1, float(r.x1)));
-    const float cy = 0.5f * (std::max(face.y0, float(r.y0)) + std::min(face.y1, float(r.y1)));
-    order.emplace_back(face.d0 + face.ddx * cx + face.ddy * cy, f);
-  }
-  // Far to near; ties by the faces' order (any order is exact: it only decides how many pixels
-  // arrive out of order).
-  std::sort(order.begin(), order.end(), [&](const auto& p, const auto& q) {
-    return p.first > q.first ||
-           (p.first == q.first && in.list.face_order[p.second] < in.list.face_order[q.second]);
-  });
-}
-
-bool FragmentCompositor::fill_band_shaded(
-    const TileInput& in, const PixelRect& band, Framebuffer& framebuffer, FragmentBuffer& fragments,
-    ShadedFaceStream& stream, std::vector<std::pair<float, std::uint32_t>>& order) const {
-  const bool single_row = band.y1 - band.y0 == 1;
-  order_tile_faces(in, band, order);
-  fragments.begin(band);
-  stream.begin(band, framebuffer.has_depth());
-  if (!add_band_strokes(in, band, framebuffer, fragments)) return false;
-  stream.mark_strokes(fragments);
-  const FaceSide* sides = in.list.face_sides.data();
-  for (const auto& [depth, f] : order) stream.fill_face(in.list.faces[f], sides);
-  if (!stream.any_marked()) return true;
-  for (const std::uint32_t f : in.bins.tile_faces[in.job.tile]) {
-    fragments.set_source(in.list.face_order[f], 0.0f);
-    stream.collect_marked(in.list.faces[f], sides, fragments);
-    if (!single_row && fragments.size() > FragmentBuffer::kMaxBandFragments) return false;
-  }
-  return true;
 }
 
 bool FragmentCompositor::fill_band_transmittance(const TileInput& in, const PixelRect& band,

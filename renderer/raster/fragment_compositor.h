@@ -22,13 +22,6 @@
 // far out of that order, and strokes' pixels without faces, are the A-buffer's (its band split
 // further when their fragments exceed its limit).
 // The A-buffer's picture within (7n + 2)·2⁻²⁴ per channel.
-//
-// Given `lit_color` (FrameRasterizer no longer does: lit faces take the k-buffer, which draws them
-// faster), lit faces of one colour (one_lit_face_color: shades make their straight colours
-// differ) are streamed instead, far to near by each face's depth in the tile, through
-// ShadedFaceStream (shaded_face_stream.h), which keeps each pixel in exact depth order and hands
-// the few pixels whose fragments arrive out of order, and the strokes' pixels, to the A-buffer: the
-// A-buffer's picture within (10n + 3)·2⁻²⁴ per channel.
 
 #include <ndrender/raster/compositor.h>
 
@@ -47,18 +40,11 @@ class FragmentCompositor final : public Compositor {
 
   // `face_color`: every face has this one straight colour, so a band keeps only each pixel's
   // transmittance where no stroke is (face_transmittance.h); nullopt: the A-buffer everywhere.
-  // `lit_color`: every face has this one colour before its shade, and some are lit: the lit
-  // faces' stream (shaded_face_stream.h); nullopt: not.
   // `kernels`: the k-buffer's (raster_kernels.h). `exact_only`: the A-buffer for every face of
   // several colours (the reference the k-buffer is tested against).
   FragmentCompositor(const Compositor& strokes, const RasterKernels& kernels,
-                     std::optional<LinearRgb> face_color,
-                     std::optional<LinearRgb> lit_color = std::nullopt, bool exact_only = false)
-      : strokes_(strokes),
-        kernels_(kernels),
-        face_color_(face_color),
-        lit_color_(lit_color),
-        exact_only_(exact_only) {}
+                     std::optional<LinearRgb> face_color, bool exact_only = false)
+      : strokes_(strokes), kernels_(kernels), face_color_(face_color), exact_only_(exact_only) {}
   void begin_frame(const TileGrid& grid, std::size_t passes, int workers,
                    CompositorBuffers& buffers) const override;
   void draw_tile(const TileInput& in, Framebuffer& framebuffer,
@@ -75,11 +61,6 @@ class FragmentCompositor final : public Compositor {
   // transmittance (and into `fragments` where a stroke is); false when over the limit.
   bool fill_band_transmittance(const TileInput& in, const PixelRect& band, Framebuffer& framebuffer,
                                FragmentBuffer& fragments, FaceTransmittance& transmittance) const;
-  // The lit faces' band: the strokes' fragments first, then the faces streamed in `order`, then
-  // the faces' fragments at the pixels the stream marked; false when over the limit.
-  bool fill_band_shaded(const TileInput& in, const PixelRect& band, Framebuffer& framebuffer,
-                        FragmentBuffer& fragments, ShadedFaceStream& stream,
-                        std::vector<std::pair<float, std::uint32_t>>& order) const;
   // The k-buffer's band: the strokes' fragments first (false when over the limit), then the
   // faces through the k-buffer, then the A-buffer at the pixels it marked.
   bool draw_band_k_buffer(const TileInput& in, const PixelRect& band, Framebuffer& framebuffer,
@@ -88,9 +69,6 @@ class FragmentCompositor final : public Compositor {
   // fragments there); halves `rect` while the fragments exceed the limit.
   void resolve_marked(const TileInput& in, const PixelRect& rect, Framebuffer& framebuffer,
                       FragmentBuffer& fragments, const FaceKBuffer& k_buffer) const;
-  // The tile's faces far to near by their depth at the middle of their box in the tile.
-  static void order_tile_faces(const TileInput& in, const PixelRect& band,
-                               std::vector<std::pair<float, std::uint32_t>>& order);
   // Adds the band's strokes to `fragments` (after every face at equal keys); false when over the
   // limit.
   bool add_band_strokes(const TileInput& in, const PixelRect& band, Framebuffer& framebuffer,
@@ -98,7 +76,7 @@ class FragmentCompositor final : public Compositor {
 
   const Compositor& strokes_;
   const RasterKernels& kernels_;
-  std::optional<LinearRgb> face_color_, lit_color_;
+  std::optional<LinearRgb> face_color_;
   bool exact_only_;
 };
 

@@ -6,24 +6,20 @@ namespace ndr {
 
 FrameRasterizer::OneColors FrameRasterizer::one_colors(const Scene& scene, FastPaths fast_paths) {
   if (fast_paths == FastPaths::kNone) return {};
-  // Lit faces of one colour take the faces' k-buffer (face_k_buffer.h) like faces of several
-  // colours: it draws the 120-cell's lit faces in about 0.6 of the lit faces' stream's time
-  // (shaded_face_stream.h, no longer chosen; tests/bench/RESULTS.md).
-  return {one_face_color(scene), one_stroke_color(scene), std::nullopt, true};
+  // Lit faces take the faces' k-buffer (face_k_buffer.h) like faces of several colours.
+  return {one_face_color(scene), one_stroke_color(scene), true};
 }
 
 FrameRasterizer::FrameRasterizer(const Scene& scene, const OneColors& colors,
                                  const RasterKernels& kernels)
-    : colors_(colors),
-      faces_strokes_over_(ordered_, kernels, colors.faces, colors.lit_faces, !colors.k_buffer) {
+    : colors_(colors), faces_strokes_over_(ordered_, kernels, colors.faces, !colors.k_buffer) {
   check_image_size(scene.image.width, scene.image.height);
   if (std::any_of(scene.objects.begin(), scene.objects.end(),
                   [](const SceneObject& o) { return o.draws_faces(); }))
     tile_ = kFaceTile;
   if (colors_.strokes) {
     strokes_.emplace(*colors_.strokes, kernels);
-    faces_strokes_transmittance_.emplace(*strokes_, kernels, colors_.faces, colors_.lit_faces,
-                                         !colors_.k_buffer);
+    faces_strokes_transmittance_.emplace(*strokes_, kernels, colors_.faces, !colors_.k_buffer);
   }
 }
 

@@ -54,9 +54,6 @@ class FrameRasterizer {
   // The straight colours the fast paths take for `scene` (none with FastPaths::kNone).
   struct OneColors {
     std::optional<LinearRgb> faces, strokes;
-    // One colour before the shade (shaded_face_stream.h); one_colors() leaves it empty: lit
-    // faces take the k-buffer.
-    std::optional<LinearRgb> lit_faces;
     bool k_buffer = false;  // faces of several colours through their k-buffer (face_k_buffer.h)
   };
   static OneColors one_colors(const Scene& scene, FastPaths fast_paths);
@@ -78,7 +75,6 @@ class FrameRasterizer {
 
   const std::optional<LinearRgb>& face_color() const { return colors_.faces; }
   const std::optional<LinearRgb>& stroke_color() const { return colors_.strokes; }
-  const std::optional<LinearRgb>& lit_face_color() const { return colors_.lit_faces; }
 
  private:
   const Compositor& compositor(const DrawList& list, const Framebuffer& framebuffer) const;

@@ -8,7 +8,6 @@ ndrender_add_gtest(raster_tests
   framebuffer_test.cpp
   hidden_lines_test.cpp
   line_rasterizer_test.cpp
-  shaded_face_stream_test.cpp
   slice_tour_test.cpp
   stroke_transmittance_test.cpp)
 

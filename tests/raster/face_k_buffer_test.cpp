@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 #include <ndrender/raster/face_block_kernel.h>
 #include <ndrender/raster/face_transmittance.h>
-#include <ndrender/raster/shaded_face_stream.h>
 #include <ndrender/render/frame_renderer.h>
 #include <ndrender/scene/scene_loader.h>
 
@@ -93,7 +92,6 @@ TEST(FaceKBuffer, RandomFacesOfSeveralColoursMatchTheABuffer) {
     for (const unsigned seed : {1u, 2u, 3u, 4u}) {
       const Scene scene = random_faces(12, colours, seed);
       ASSERT_FALSE(one_face_color(scene));
-      ASSERT_FALSE(one_lit_face_color(scene));
       const Pictures p = render_both(scene, true);
       const float worst = max_difference(p.fast, p.exact);
       std::printf("%d colours, seed %u: worst channel difference %.3g (bound %.3g for 36 layers)\n",
