@@ -205,6 +205,9 @@ std::optional<int> VideoEncoder::wait_for_ffmpeg(const std::atomic<bool>* cancel
   }
   pid_ = -1;
   if (cleanup_) cleanup_->forget_child();
+  // Ended, but an interrupt came meanwhile: the interrupt is what the user asked about (a second
+  // one may have killed ffmpeg from its handler, just before it ends the process).
+  if (cancel && cancel->load()) return std::nullopt;
   return status;
 }
 
@@ -233,6 +236,9 @@ bool VideoEncoder::write_frame(const std::uint8_t* pixels, const std::atomic<boo
       continue;
     }
     if (n < 0 && errno == EINTR) continue;
+    // ffmpeg has gone, but an interrupt came first (a second one kills ffmpeg in its handler, an
+    // instant before the process ends by the signal): report the interrupt, not ffmpeg's death.
+    if (cancel && cancel->load()) return false;
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
       // The pipe is full: ffmpeg is busy (or stuck). An interrupt is not kept waiting for it.
       if (cancel && cancel->load()) return false;

@@ -76,7 +76,8 @@ class VideoEncoder {
 
   // Sends one frame (frame_bytes() bytes); true when it was sent. While ffmpeg is not reading,
   // *cancel is looked at every 100 ms: when it is true, the frame is given up and it returns
-  // false. Throws OutputError with how ffmpeg failed if it has stopped reading.
+  // false. Throws OutputError with how ffmpeg failed if it has stopped reading, unless *cancel
+  // is already true (then false: an interrupt wins over what it caused).
   bool write_frame(const std::uint8_t* pixels, const std::atomic<bool>* cancel = nullptr);
 
   // Ends the input, waits for ffmpeg, checks what it wrote (above), and renames the file into
@@ -87,8 +88,8 @@ class VideoEncoder {
 
  private:
   [[noreturn]] void fail();
-  // The raw waitpid status; nullopt when *cancel became true first (ffmpeg is then killed and
-  // reaped).
+  // The raw waitpid status; nullopt when *cancel became true before ffmpeg ended (ffmpeg is then
+  // killed and reaped) or by the time it was reaped.
   std::optional<int> wait_for_ffmpeg(const std::atomic<bool>* cancel = nullptr);
 
   // Checks a finished run: exit 0 and no message. Throws OutputError with how it failed.

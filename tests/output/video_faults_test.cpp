@@ -278,7 +278,8 @@ TEST(VideoInterrupts, ASecondSigintKillsFfmpegAndRemovesTheTemporaryToo) {
   // Killed by the second SIGINT; or, if the frame in flight ended within those 5 ms, stopped by
   // the first (exit 130). Either way nothing may be left.
   const bool second = WIFSIGNALED(*status) && WTERMSIG(*status) == SIGINT;
-  EXPECT_TRUE(second || (WIFEXITED(*status) && WEXITSTATUS(*status) == 130)) << *status;
+  EXPECT_TRUE(second || (WIFEXITED(*status) && WEXITSTATUS(*status) == 130))
+      << *status << ": " << run.output();
   if (!second) std::printf("note: the first SIGINT ended the render before the second came\n");
   std::this_thread::sleep_for(200ms);
   EXPECT_FALSE(alive(*fake.pid)) << "ffmpeg was left running as an orphan";
