@@ -2,6 +2,7 @@
 #include <ndrender/raster/transmittance_composite.h>
 
 #include <algorithm>
+#include <bit>
 #include <limits>
 
 namespace ndr {
@@ -40,19 +41,52 @@ void FaceTransmittance::begin(const PixelRect& band, bool depth_plane) {
   transmittance_.assign(pixels, 1.0f);
   if (depth_plane) nearest_.assign(pixels, std::numeric_limits<float>::infinity());
   marked_.assign(pixels, 0);
+  words_per_row_ = (static_cast<std::size_t>(band_width_) + 63) / 64;
+  marked_bits_.assign(rows * words_per_row_, 0);
   marked_lo_.assign(rows, band.x1);
   marked_hi_.assign(rows, band.x0 - 1);
+  touched_lo_.assign(rows, band.x1);
+  touched_hi_.assign(rows, band.x0 - 1);
 }
 
 void FaceTransmittance::mark_strokes(const FragmentBuffer& strokes) {
   for (const Fragment& f : strokes.fragments()) {
     marked_[f.pixel] = 1;
     const std::size_t row = f.pixel / static_cast<std::uint32_t>(band_width_);
-    const int x = band_.x0 + static_cast<int>(f.pixel % static_cast<std::uint32_t>(band_width_));
+    const std::size_t column = f.pixel % static_cast<std::uint32_t>(band_width_);
+    marked_bits_[row * words_per_row_ + column / 64] |= std::uint64_t{1} << (column % 64);
+    const int x = band_.x0 + static_cast<int>(column);
     marked_lo_[row] = std::min(marked_lo_[row], x);
     marked_hi_[row] = std::max(marked_hi_[row], x);
   }
 }
+
+namespace {
+
+// An interior run of a face whose α changes with depth (a fading cue) or that keeps a depth plane:
+// pixels lo … lo + n − 1 of row j, coverage 1. face_sample's α and depth, expression for
+// expression (so bit for bit the A-buffer's), without its colour or a branch, so that the compiler
+// vectorises the loops. α ≥ 0 here (near and far α ≥ 0, t ∈ [0, 1]), and α = 0 leaves T and the
+// depth as face_sample's caller does, which skips it. Marked pixels get T too, never read.
+void interior_run(const PreparedFace& f, int j, int lo, int n, float* t, float* nearest) {
+  const float cy = static_cast<float>(j) + 0.5f;
+  const float near_a = f.near_color.a, far_a = f.far_color.a;
+  for (int k = 0; k < n; ++k) {
+    const float cx = static_cast<float>(lo + k) + 0.5f;
+    const float fraction = std::min(std::max(f.f0 + f.fdx * cx + f.fdy * cy, 0.0f), 1.0f);
+    t[k] *= 1.0f - (near_a + fraction * (far_a - near_a)) * 1.0f;
+  }
+  if (!nearest) return;
+  for (int k = 0; k < n; ++k) {
+    const float cx = static_cast<float>(lo + k) + 0.5f;
+    const float fraction = std::min(std::max(f.f0 + f.fdx * cx + f.fdy * cy, 0.0f), 1.0f);
+    const float a = (near_a + fraction * (far_a - near_a)) * 1.0f;
+    const float depth = f.d0 + f.ddx * cx + f.ddy * cy;
+    nearest[k] = a > 0.0f ? std::min(nearest[k], depth) : nearest[k];
+  }
+}
+
+}  // namespace
 
 void FaceTransmittance::fill_face(const PreparedFace& face, const FaceSide* sides,
                                   FragmentBuffer& marked) {
@@ -65,8 +99,14 @@ void FaceTransmittance::fill_face(const PreparedFace& face, const FaceSide* side
   const float alpha = f.near_color.a;
   const bool flat = f.far_color.a == alpha && !depth_plane_;
   const float keep = 1.0f - alpha;
+  const auto touch = [&](int j, int lo, int hi) {
+    const std::size_t r = static_cast<std::size_t>(j - band_.y0);
+    touched_lo_[r] = std::min(touched_lo_[r], lo);
+    touched_hi_[r] = std::max(touched_hi_[r], hi);
+  };
   const auto sample = [&](int i, int j, float coverage) {
     if (!(coverage > 0.0f)) return;
+    touch(j, i, i);
     const std::size_t p = index(i, j);
     if (marked_[p]) {
       const FaceSample s = face_sample(f, i + 0.5f, j + 0.5f, coverage);
@@ -83,20 +123,30 @@ void FaceTransmittance::fill_face(const PreparedFace& face, const FaceSide* side
     if (depth_plane_) nearest_[p] = std::min(nearest_[p], s.depth);
   };
   const auto run = [&](int j, int lo, int hi) {
-    if (!flat) {
-      for (int i = lo; i <= hi; ++i) sample(i, j, 1.0f);
-      return;
-    }
-    if (!(alpha > 0.0f)) return;
     float* row = t + index(lo, j);
     const int n = hi - lo + 1;
-    for (int k = 0; k < n; ++k) row[k] *= keep;  // marked pixels' T is never read
+    if (flat) {
+      if (!(alpha > 0.0f)) return;
+      for (int k = 0; k < n; ++k) row[k] *= keep;  // marked pixels' T is never read
+    } else {
+      interior_run(f, j, lo, n, row, depth_plane_ ? nearest_.data() + index(lo, j) : nullptr);
+    }
+    touch(j, lo, hi);
     const std::size_t r = static_cast<std::size_t>(j - band_.y0);
     const int m_lo = std::max(lo, marked_lo_[r]), m_hi = std::min(hi, marked_hi_[r]);
-    for (int i = m_lo; i <= m_hi; ++i) {
-      if (!marked_[index(i, j)]) continue;
-      const FaceSample s = face_sample(f, i + 0.5f, j + 0.5f, 1.0f);
-      marked.add(i, j, s.r, s.g, s.b, s.a, s.depth);
+    if (m_lo > m_hi) return;
+    // The run's marked pixels, left to right, from the row's bits.
+    const std::uint64_t* bits = marked_bits_.data() + r * words_per_row_;
+    const int c_lo = m_lo - band_.x0, c_hi = m_hi - band_.x0;
+    for (int w = c_lo / 64; w <= c_hi / 64; ++w) {
+      std::uint64_t word = bits[w];
+      if (w == c_lo / 64) word &= ~std::uint64_t{0} << (c_lo % 64);
+      if (w == c_hi / 64 && c_hi % 64 != 63) word &= (std::uint64_t{1} << (c_hi % 64 + 1)) - 1;
+      for (; word != 0; word &= word - 1) {
+        const int i = band_.x0 + 64 * w + std::countr_zero(word);
+        const FaceSample s = face_sample(f, i + 0.5f, j + 0.5f, 1.0f);
+        marked.add(i, j, s.r, s.g, s.b, s.a, s.depth);
+      }
     }
   };
   scan_face(f, sides, band_, sample, run);
@@ -110,21 +160,23 @@ void FaceTransmittance::resolve(Framebuffer& fb, const LinearRgb& color) const {
     const std::uint8_t* marked = marked_.data() + first;
     float* pixel = fb.pixel(band_.x0, y);
     const std::size_t row = static_cast<std::size_t>(y - band_.y0);
+    // Only the pixels a face reached: T = 1 elsewhere, which leaves a pixel as it was
+    // (c·0 + C·1 = C exactly).
+    const int lo = touched_lo_[row] - band_.x0, hi = touched_hi_[row] - band_.x0;
     if (marked_lo_[row] > marked_hi_[row]) {
-      // No stroke in the row: every pixel, without a branch (T = 1 leaves a pixel as it was:
-      // c·0 + C·1 = C exactly).
-      for (int i = 0; i < band_width_; ++i, pixel += 4) composite_transmittance(pixel, c_bar, t[i]);
+      // No stroke in the row: every pixel touched, without a branch.
+      for (int i = lo; i <= hi; ++i) composite_transmittance(pixel + 4 * i, c_bar, t[i]);
     } else {
-      for (int i = 0; i < band_width_; ++i, pixel += 4) {
+      for (int i = lo; i <= hi; ++i) {
         const float tr = t[i];
         if (marked[i] || tr == 1.0f) continue;  // T = 1: no face (or only α below float's ulp)
-        composite_transmittance(pixel, c_bar, tr);
+        composite_transmittance(pixel + 4 * i, c_bar, tr);
       }
     }
     if (!depth_plane_) continue;
     const float* nearest = nearest_.data() + first;
     float* depth = fb.depth_row(y) + band_.x0;
-    for (int i = 0; i < band_width_; ++i)
+    for (int i = lo; i <= hi; ++i)
       if (!marked[i]) depth[i] = std::min(depth[i], nearest[i]);
   }
 }

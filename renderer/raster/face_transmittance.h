@@ -77,8 +77,13 @@ class FaceTransmittance {
   bool depth_plane_ = false;
   std::vector<float> transmittance_, nearest_;
   std::vector<std::uint8_t> marked_;
-  // Per row of the band: the marked pixels' x range, lo > hi when none.
-  std::vector<int> marked_lo_, marked_hi_;
+  // The same marks as bits, words_per_row_ 64-bit words a row: a run finds its marked pixels
+  // without looking at every one.
+  std::vector<std::uint64_t> marked_bits_;
+  std::size_t words_per_row_ = 0;
+  // Per row of the band: the marked pixels' x range, and the x range the faces reached (resolve
+  // composites only there); lo > hi when none.
+  std::vector<int> marked_lo_, marked_hi_, touched_lo_, touched_hi_;
 };
 
 }  // namespace ndr

@@ -66,12 +66,22 @@ class FragmentBuffer {
   void resolve(Framebuffer& framebuffer);
 
  private:
+  // Below one fragment per kSparse pixels of the band, resolve sorts the fragments by pixel
+  // instead of counting over every pixel.
+  static constexpr std::size_t kSparse = 8;
+  void resolve_sparse(Framebuffer& framebuffer);
+  // sorted_ (the fragments grouped by pixel, each pixel's in arrival order), pixel by pixel.
+  void composite_sorted(Framebuffer& framebuffer);
+  // One pixel's fragments [first, last): sorted far to near, composited over the framebuffer.
+  void composite_pixel(Framebuffer& framebuffer, Fragment* first, Fragment* last) const;
+
   PixelRect band_;
   int band_width_ = 0;
   std::uint32_t order_ = 0;
   float key_bias_ = 0;
   std::vector<Fragment> fragments_, sorted_;
   std::vector<std::uint32_t> start_;
+  std::vector<std::uint64_t> order_keys_;
 };
 
 }  // namespace ndr

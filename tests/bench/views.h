@@ -4,8 +4,10 @@
 // the same benchmark. Each iteration draws one frame of the baseline and the same frame of the
 // view, each timed by the thread's CPU clock (less disturbed than wall time on a shared machine),
 // so both see the same load; the frame advances every iteration (the slice sweeps, the object
-// turns). Counters: ms and base_ms (CPU ms a frame), x_base = ms / base_ms, and for the slice
-// cut_ms, its draw list alone (the cut, the projection and the depth sort). Targets:
+// turns), and each case draws each of the 48 frames twice, so that its mean is over the whole
+// sweep (a slice's cost depends on where the cut is). Counters: ms and base_ms (CPU ms a frame),
+// x_base = ms / base_ms, and for the slice cut_ms, its draw list alone (the cut, the projection and
+// the depth sort). Targets:
 //   slice            ≤ 5 ms a frame, cut plus draw;
 //   stereographic    ≤ 3× the perspective projection of the same 120-cell (its edges as arcs,
 //                    projection/arc_curve.h, against straight edges);
@@ -138,7 +140,7 @@ inline void register_views(const std::filesystem::path& dir) {
     benchmark::RegisterBenchmark(("Views/Cell120/" + c.name).c_str(),
                                  [&c, dir](benchmark::State& s) { view_benchmark(s, c, dir); })
         ->Unit(benchmark::kMillisecond)
-        ->MinTime(1.0);
+        ->Iterations(2 * 48);  // two sweeps: every frame twice, whatever the load
   }
 }
 

@@ -5,6 +5,7 @@ ndrender_add_gtest(raster_tests
   face_transmittance_test.cpp
   facet_culling_test.cpp
   face_lighting_test.cpp
+  fragment_buffer_test.cpp
   framebuffer_test.cpp
   hidden_lines_test.cpp
   line_rasterizer_test.cpp
