@@ -49,6 +49,36 @@ struct LengthTable {
 };
 constexpr LengthTable kLengths;
 
+// The distance symbol of each distance 1–32768, as zlib indexes it: d − 1 below 256, else
+// 256 + (d − 1) / 128 (from 257 on, every symbol's range starts at a multiple of 128, plus 1).
+struct DistanceTable {
+  std::uint8_t symbol[512] = {};
+  constexpr DistanceTable() {
+    int s = 0;
+    for (std::size_t d = 1; d <= 256; ++d) {
+      while (s + 1 < 30 && kDistanceBase[s + 1] <= d) ++s;
+      symbol[d - 1] = std::uint8_t(s);
+    }
+    for (std::size_t k = 2; k < 256; ++k) {
+      const std::size_t d = 128 * k + 1;
+      while (s + 1 < 30 && kDistanceBase[s + 1] <= d) ++s;
+      symbol[256 + k] = std::uint8_t(s);
+    }
+  }
+};
+constexpr DistanceTable kDistances;
+inline int distance_symbol(std::size_t d) {
+  return kDistances.symbol[d <= 256 ? d - 1 : 256 + ((d - 1) >> 7)];
+}
+
+// The hashed matches (png_deflate.h): 2^15 entries; a match found there is kept from 5 bytes on
+// (4-byte matches at a far distance cost about as many bits as the filtered residuals they
+// replace); a row is searched if the row before had at most 1/kDenseRow of its bytes as literals.
+constexpr int kHashBits = 15;
+constexpr std::size_t kHashedMinMatch = 5;
+constexpr std::size_t kDenseRow = 8;
+inline std::uint32_t hash4(std::uint32_t v) { return (v * 0x9E3779B1u) >> (32 - kHashBits); }
+
 // The number of equal bytes at a and b, at most `max`; 8 bytes at a time.
 inline std::size_t match_length(const std::uint8_t* a, const std::uint8_t* b, std::size_t max) {
   std::size_t k = 0;
@@ -219,21 +249,36 @@ struct SpareBuffers {
   std::vector<std::uint32_t> tokens;
   std::unique_ptr<std::uint8_t[]> out;
   std::size_t out_capacity = 0;
+  std::unique_ptr<std::uint8_t[]> history;
+  std::size_t history_capacity = 0;
+  std::unique_ptr<std::uint32_t[]> hash;
 };
 thread_local SpareBuffers spare;
 
 }  // namespace
 
-PngDeflate::PngDeflate(std::size_t row_bytes, int pixel_bytes)
-    : row_bytes_(row_bytes), pixel_bytes_(pixel_bytes), up_allowed_(row_bytes <= kWindow) {
+PngDeflate::PngDeflate(std::size_t row_bytes, int pixel_bytes, bool search)
+    : row_bytes_(row_bytes),
+      pixel_bytes_(pixel_bytes),
+      up_allowed_(row_bytes <= kWindow),
+      search_(search) {
   NDR_DCHECK(row_bytes > 0 && pixel_bytes >= 1 && pixel_bytes <= 8);
-  const std::size_t distances[2] = {std::size_t(pixel_bytes), row_bytes};
-  for (int kind = 0; kind < 2; ++kind) {
-    int s = 0;
-    while (s + 1 < 30 && kDistanceBase[s + 1] <= distances[kind]) ++s;
-    distance_symbol_[kind] = s;
-    distance_extra_bits_[kind] = kDistanceExtra[s];
-    distance_extra_[kind] = int(std::min(distances[kind], kWindow) - kDistanceBase[s]);
+  left_symbol_ = distance_symbol(std::size_t(pixel_bytes));
+  up_symbol_ = up_allowed_ ? distance_symbol(row_bytes) : 0;
+  // Room for the window and a few rows more, so that it slides once every few rows.
+  const std::size_t capacity = 4 * kWindow + 2 * row_bytes;
+  if (spare.history_capacity >= capacity) {
+    history_ = std::move(spare.history);
+    history_capacity_ = spare.history_capacity;
+    spare.history_capacity = 0;
+  } else {
+    history_.reset(new std::uint8_t[capacity]);
+    history_capacity_ = capacity;
+  }
+  if (search_) {
+    hash_ = spare.hash ? std::move(spare.hash)
+                       : std::unique_ptr<std::uint32_t[]>(new std::uint32_t[1u << kHashBits]);
+    std::fill_n(hash_.get(), 1u << kHashBits, 0u);  // every entry: stream position 0
   }
   tokens_ = std::move(spare.tokens);
   tokens_.clear();
@@ -251,6 +296,11 @@ PngDeflate::~PngDeflate() {
     spare.out_capacity = out_capacity_;
   }
   if (tokens_.capacity() >= spare.tokens.capacity()) spare.tokens = std::move(tokens_);
+  if (history_capacity_ >= spare.history_capacity) {
+    spare.history = std::move(history_);
+    spare.history_capacity = history_capacity_;
+  }
+  if (hash_) spare.hash = std::move(hash_);
 }
 
 std::uint8_t* PngDeflate::reserve(std::size_t n) {
@@ -270,10 +320,60 @@ void PngDeflate::take(std::size_t n) {
   out_size_ -= n;
 }
 
-void PngDeflate::add_row(const std::uint8_t* row, const std::uint8_t* above) {
+// Room for the next row at the history's end, sliding the last 32 KiB to the front if needed.
+std::uint8_t* PngDeflate::next_row() {
+  if (history_capacity_ - history_size_ < row_bytes_) {
+    const std::size_t keep = std::min(history_size_, kWindow);
+    std::memmove(history_.get(), history_.get() + history_size_ - keep, keep);
+    history_start_ += history_size_ - keep;
+    history_size_ = keep;
+  }
+  return history_.get() + history_size_;
+}
+
+void PngDeflate::add_match(std::size_t length, std::size_t distance, int distance_symbol) {
+  tokens_.push_back(std::uint32_t(distance) << 16 | std::uint32_t(length));
+  ++literal_counts_[257 + std::size_t(kLengths.index[length])];
+  ++distance_counts_[std::size_t(distance_symbol)];
+}
+
+// The match at s (history index `at`) with the last position of the same hash, at most `max`
+// bytes, or 0 if it has fewer than 4 equal bytes; records `at` as that hash's last position.
+[[gnu::always_inline]] inline std::size_t PngDeflate::hashed_match(const std::uint8_t* s,
+                                                                   std::size_t at, std::size_t max,
+                                                                   std::size_t& distance) {
+  if (max < 4) return 0;
+  std::uint32_t v, w;
+  std::memcpy(&v, s, 4);
+  std::uint32_t& entry = hash_[hash4(v)];
+  const auto here = static_cast<std::uint32_t>(history_start_ + at);
+  const std::uint32_t d = here - entry;
+  entry = here;
+  if (d == 0 || d > std::min(kWindow, at)) return 0;
+  std::memcpy(&w, s - d, 4);
+  if (w != v) return 0;
+  distance = d;
+  const std::size_t len = 4 + match_length(s + 4, s + 4 - d, max - 4);
+  return len >= kHashedMinMatch ? len : 0;
+}
+
+void PngDeflate::add_row(const std::uint8_t* row) {
+  std::memcpy(next_row(), row, row_bytes_);
+  add_row();
+}
+
+void PngDeflate::add_row() {
   const std::size_t n = row_bytes_;
   const std::size_t bpp = std::size_t(pixel_bytes_);
-  const bool up = above != nullptr && up_allowed_;
+  const std::uint8_t* row = history_.get() + history_size_;
+  const std::size_t at = history_size_;  // the row's index in the history
+  const std::uint8_t* above = at >= n && up_allowed_ ? row - n : nullptr;
+  const bool up = above != nullptr;
+  // Dense rows (as the row before was) have few repeats at other distances worth the look-ups.
+  const bool search = search_ && literals_in_row_ * kDenseRow <= n;
+  const std::size_t tokens_before = tokens_.size();
+  std::size_t matches = 0;
+  std::size_t distance = 0;
 #if NDRENDER_X86_SIMD
   const bool sse2 = simd_level() >= SimdLevel::kSse2;
 #endif
@@ -281,7 +381,8 @@ void PngDeflate::add_row(const std::uint8_t* row, const std::uint8_t* above) {
 #if NDRENDER_X86_SIMD
     // Dense line art: the next 16 bytes against both sources at once. Bit j of `starts` is set
     // where 3 bytes from p + j on equal those of one source, the least a match needs; the bytes
-    // before the first such j are literals, which the byte-by-byte search below would find too.
+    // before the first such j are literals for both sources, which the byte-by-byte search below
+    // would find too.
     if (sse2 && p >= bpp && p + 16 <= n) {
       const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(row + p));
       const auto equal = [&bytes](const std::uint8_t* source) {
@@ -291,9 +392,20 @@ void PngDeflate::add_row(const std::uint8_t* row, const std::uint8_t* above) {
       };
       const unsigned starts = (equal(row + p - bpp) | (up ? equal(above + p) : 0u)) & 0x3fffu;
       const std::size_t literals = starts != 0 ? std::size_t(std::countr_zero(starts)) : 14;
-      for (std::size_t i = 0; i < literals; ++i) {
-        tokens_.push_back(row[p + i]);
-        ++literal_counts_[row[p + i]];
+      std::size_t i = 0, len = 0;
+      for (; i < literals; ++i) {
+        if (search) {
+          const std::size_t q = p + i;
+          len = hashed_match(row + q, at + q, std::min(kMaxMatch, n - q), distance);
+          if (len > 0) break;
+        }
+        add_literal(row[p + i]);
+      }
+      if (len > 0) {
+        add_match(len, distance, distance_symbol(distance));
+        ++matches;
+        p += i + len;
+        continue;
       }
       p += literals;
       if (literals > 0) continue;
@@ -303,19 +415,25 @@ void PngDeflate::add_row(const std::uint8_t* row, const std::uint8_t* above) {
     std::size_t run = 0, same_as_above = 0;
     if (p >= bpp && row[p] == row[p - bpp]) run = match_length(row + p, row + p - bpp, max);
     if (up && row[p] == above[p]) same_as_above = match_length(row + p, above + p, max);
-    const std::size_t len = std::max(run, same_as_above);
+    std::size_t len = std::max(run, same_as_above);
     if (len >= kMinMatch) {
-      const int kind = same_as_above > run ? 1 : 0;
-      tokens_.push_back(std::uint32_t(kind + 1) << 16 | std::uint32_t(len));
-      ++literal_counts_[257 + std::size_t(kLengths.index[len])];
-      ++distance_counts_[std::size_t(distance_symbol_[kind])];
+      const bool from_above = same_as_above > run;
+      add_match(len, from_above ? n : bpp, from_above ? up_symbol_ : left_symbol_);
+      ++matches;
       p += len;
-    } else {
-      tokens_.push_back(row[p]);
-      ++literal_counts_[row[p]];
-      ++p;
+      continue;
     }
+    if (search && (len = hashed_match(row + p, at + p, max, distance)) > 0) {
+      add_match(len, distance, distance_symbol(distance));
+      ++matches;
+      p += len;
+      continue;
+    }
+    add_literal(row[p]);
+    ++p;
   }
+  history_size_ += n;
+  literals_in_row_ = tokens_.size() - tokens_before - matches;
   adler_ = adler32_update(adler_, row, n);
   if (tokens_.size() >= kBlockTokens) emit_block(false);
 }
@@ -435,15 +553,14 @@ void PngDeflate::emit_block(bool final) {
       put_code(literal_codes[t]);
       continue;
     }
-    const std::size_t len = t & 0xffff;
-    const int kind = int(t >> 16) - 1;
+    const std::size_t len = t & 0xffff, distance = t >> 16;
     const int li = kLengths.index[len];
     put_code(literal_codes[257 + std::size_t(li)]);
     if (kLengthExtra[li] > 0) put(std::uint32_t(len - kLengthBase[li]), kLengthExtra[li]);
-    put_code(distance_codes[std::size_t(distance_symbol_[kind])]);
-    if (distance_extra_bits_[kind] > 0) {
-      put(std::uint32_t(distance_extra_[kind]), distance_extra_bits_[kind]);
-    }
+    const auto ds = std::size_t(distance_symbol(distance));
+    put_code(distance_codes[ds]);
+    if (kDistanceExtra[ds] > 0)
+      put(std::uint32_t(distance - kDistanceBase[ds]), kDistanceExtra[ds]);
   }
   put_code(literal_codes[kEndOfBlock]);
   out_size_ = std::size_t(bits.end() - out_.get());

@@ -3,16 +3,23 @@
 // RFC 1951 deflate), made for what ndrender writes: line art, a flat background with strokes.
 //
 // zlib's level 1 hashes every byte and follows a hash chain to look for a match anywhere in the
-// last 32 KiB. A frame of line art repeats itself in two ways only, so this encoder looks for
-// those two matches and nothing else:
+// last 32 KiB. A frame of line art repeats itself mostly in two ways, so this encoder looks for
+// those two matches first, 16 bytes at a time with SSE2:
 //   - the pixel to the left (distance = bytes per pixel): a run of one colour inside a row, the
-//     background between strokes, the inside of a wide stroke;
+//     background between strokes, the inside of a wide stroke; after a row filter
+//     (encode/png_row_filter.h), the runs of zero residuals;
 //   - the row above (distance = bytes per row, filter byte included): the background rows above,
 //     below and between the strokes, which are the same as the row before.
-// At each byte it takes the longer of the two (at least 3 bytes, at most 258: RFC 1951 §3.2.5),
-// else the byte is a literal. A match is measured 8 bytes at a time, so a background row costs
-// about one comparison per 8 bytes. Every byte of a row is the filter byte 0 (no filter) or a
-// sample: row filters would break the runs this encoder looks for.
+// At each byte it takes the longer of the two (at least 3 bytes, at most 258: RFC 1951 §3.2.5).
+// A match is measured 8 bytes at a time, so a background row costs about one comparison per 8
+// bytes. Only where neither source gives a match (a literal, in the strokes), and with `search`,
+// it looks up the last position whose next 4 bytes had the same hash (one entry per hash, 2^15
+// of them, anywhere in the last 32 KiB): the same anti-aliased pattern of a stroke repeated along
+// it, on a parallel edge, or shifted by a pixel from the row above. Such a match is kept from 5
+// equal bytes on; every position looked at is recorded. The per-byte cost of a general search
+// (hash, look-up, insert) is so paid only where the bytes are literals anyway, and not at all in a
+// row that follows a dense one (more than 1/8 of its bytes literals), where the look-ups would
+// cost as much as the rest of the encoding and find few matches worth their bits.
 //
 // Tokens (literals and matches) are gathered for a block of rows; each block is written as a
 // dynamic-Huffman block (RFC 1951 §3.2.7) whose codes are built from that block's counts, limited
@@ -30,13 +37,16 @@ namespace ndr {
 
 class PngDeflate {
  public:
-  // row_bytes: one scanline, filter byte included (> 0); pixel_bytes: 1 to 8. Writes the zlib
-  // header to out().
-  PngDeflate(std::size_t row_bytes, int pixel_bytes);
+  // row_bytes: one scanline, filter byte included (> 0); pixel_bytes: 1 to 8; search: also the
+  // hashed matches. Writes the zlib header to out().
+  PngDeflate(std::size_t row_bytes, int pixel_bytes, bool search = true);
 
-  // The next scanline, row_bytes of them. `above` is the scanline passed before (nullptr for the
-  // first); the encoder does not keep a copy, so the caller keeps it alive until this returns.
-  void add_row(const std::uint8_t* row, const std::uint8_t* above);
+  // Room for the next scanline, row_bytes of them: fill it, then call add_row(). The encoder keeps
+  // the last 32 KiB of scanlines it was given.
+  std::uint8_t* next_row();
+  void add_row();
+  // The same with a copy of `row`.
+  void add_row(const std::uint8_t* row);
   // After the last row: the last block, the padding to a byte and the Adler-32 checksum.
   void finish();
 
@@ -58,20 +68,35 @@ class PngDeflate {
   void emit_block(bool final);
   std::uint8_t* reserve(std::size_t n);  // room for n more bytes at data() + size()
   void push_byte(std::uint8_t b) { *reserve(1) = b, ++out_size_; }
+  void add_literal(std::uint8_t b) {
+    tokens_.push_back(b);
+    ++literal_counts_[b];
+  }
+  void add_match(std::size_t length, std::size_t distance, int distance_symbol);
+  std::size_t hashed_match(const std::uint8_t* s, std::size_t at, std::size_t max,
+                           std::size_t& distance);
 
   std::size_t row_bytes_;
   int pixel_bytes_;
   bool up_allowed_;  // the row above is within deflate's 32 KiB window
+  bool search_;
+  std::size_t literals_in_row_ = 0;
   std::uint32_t adler_ = 1;
 
-  // A token: a literal byte (< 256), or a match: (kind + 1) << 16 | length, kind 0 the pixel to
-  // the left, kind 1 the row above.
+  // A token: a literal byte (< 256), or a match: distance << 16 | length.
   std::vector<std::uint32_t> tokens_;
   std::array<std::uint32_t, 286> literal_counts_{};  // literals, end of block, length symbols
   std::array<std::uint32_t, 30> distance_counts_{};
-  int distance_symbol_[2] = {0, 0};  // per match kind
-  int distance_extra_bits_[2] = {0, 0};
-  int distance_extra_[2] = {0, 0};
+  int left_symbol_ = 0, up_symbol_ = 0;  // the distance symbols of the two fixed sources
+
+  // The rows given, back to back, from the stream position history_start_ on: at least the last
+  // 32 KiB (or the whole stream) before the row being encoded. The hash table holds stream
+  // positions modulo 2^32; a position is used only if it is within the window and the history,
+  // and its bytes are compared, so a stale entry costs a comparison and nothing else.
+  std::unique_ptr<std::uint8_t[]> history_;
+  std::size_t history_size_ = 0, history_capacity_ = 0;
+  std::uint64_t history_start_ = 0;
+  std::unique_ptr<std::uint32_t[]> hash_;
 
   // Not a std::vector: a block is written into room reserved for its worst case, which a vector
   // would zero first. The token and output buffers of a thread's last encoder are kept for its

@@ -28,8 +28,10 @@ enum class PngFilterType : std::uint8_t { kNone = 0, kSub = 1, kUp = 2, kAverage
 void filter_row(PngFilterType type, const std::uint8_t* row, const std::uint8_t* above,
                 std::size_t n, std::size_t bpp, std::uint8_t* out);
 
-// The heuristic's filter for `row`, written as filter_row does; `scratch` holds n + 1 bytes.
+// The heuristic's filter for `row`, written as filter_row does. The five sums are taken in one
+// pass, 16 bytes at a time with SSE2; 16 bytes equal to their three neighbours (a flat
+// background) add to None's sum only.
 PngFilterType filter_row_adaptive(const std::uint8_t* row, const std::uint8_t* above, std::size_t n,
-                                  std::size_t bpp, std::uint8_t* out, std::uint8_t* scratch);
+                                  std::size_t bpp, std::uint8_t* out);
 
 }  // namespace ndr

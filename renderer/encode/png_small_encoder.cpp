@@ -30,7 +30,7 @@ std::vector<std::uint8_t> zlib_compress(const std::vector<std::uint8_t>& data, i
 }  // namespace
 
 PngSmallEncoder::PngSmallEncoder(std::size_t row_bytes, std::size_t pixel_bytes, std::size_t rows)
-    : row_bytes_(row_bytes), pixel_bytes_(pixel_bytes), scratch_(row_bytes + 1) {
+    : row_bytes_(row_bytes), pixel_bytes_(pixel_bytes) {
   plain_.reserve((row_bytes + 1) * rows);
   adaptive_.reserve((row_bytes + 1) * rows);
 }
@@ -40,8 +40,7 @@ void PngSmallEncoder::add_row(const std::uint8_t* row) {
   // The row above, raw: the plain candidate holds it after its filter byte.
   const std::uint8_t* above = rows_ > 0 ? plain_.data() + (rows_ - 1) * stride + 1 : nullptr;
   adaptive_.resize(adaptive_.size() + stride);
-  filter_row_adaptive(row, above, row_bytes_, pixel_bytes_, adaptive_.data() + rows_ * stride,
-                      scratch_.data());
+  filter_row_adaptive(row, above, row_bytes_, pixel_bytes_, adaptive_.data() + rows_ * stride);
   plain_.push_back(0);
   plain_.insert(plain_.end(), row, row + row_bytes_);
   ++rows_;

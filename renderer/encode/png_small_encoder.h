@@ -38,7 +38,6 @@ class PngSmallEncoder {
   std::size_t row_bytes_, pixel_bytes_;
   std::vector<std::uint8_t> plain_;     // every row with filter byte 0
   std::vector<std::uint8_t> adaptive_;  // every row filtered by filter_row_adaptive
-  std::vector<std::uint8_t> scratch_;
   std::size_t rows_ = 0;
   bool filtered_ = false;
 };

@@ -47,6 +47,7 @@ PngWriter::PngWriter(AtomicFile& file, const PngFormat& format) : file_(file), f
   pixel_bytes_ = format.channels * format.bits / 8;
   row_bytes_ = std::size_t(format.width) * std::size_t(pixel_bytes_);
   row_.assign(row_bytes_ + 1, 0);
+  previous_.assign(row_bytes_ + 1, 0);
   filtered_.assign(row_bytes_ + 1, 0);
   out_.resize(kIdatBytes);
   file_.write(
@@ -83,8 +84,8 @@ PngWriter::PngWriter(AtomicFile& file, const PngFormat& format) : file_(file), f
   static constexpr char kText[] = "oiio:ColorSpace\0sRGB";
   chunk("tEXt", reinterpret_cast<const std::uint8_t*>(kText), sizeof kText - 1);
   if (format.compression.encoder == PngEncoder::kLineArt) {
-    line_art_ = std::make_unique<PngDeflate>(row_bytes_ + 1, pixel_bytes_);
-    above_.assign(row_bytes_ + 1, 0);
+    line_art_ =
+        std::make_unique<PngDeflate>(row_bytes_ + 1, pixel_bytes_, format.compression.search);
     return;
   }
   if (format.compression.encoder == PngEncoder::kSmall) {
@@ -152,45 +153,53 @@ void PngWriter::write_full_idat_chunks(bool all) {
   out.take(done);
 }
 
+// The row just filled, filtered by the chosen filter, filter byte first, in `out` (row_bytes_ + 1
+// bytes) or, unfiltered, where it is; remembers its raw samples for the next row's filters.
+const std::uint8_t* PngWriter::filtered_row(std::uint8_t* out) {
+  std::uint8_t* in = row_.data();
+  const std::uint8_t* s = in + 1;
+  const std::size_t n = row_bytes_, bpp = std::size_t(pixel_bytes_);
+  const std::uint8_t* above = rows_written_ > 0 ? previous_.data() + 1 : nullptr;
+  switch (format_.compression.filter) {
+    case PngFilter::kNone:
+      in[0] = 0;
+      return in;
+    case PngFilter::kSub:
+      filter_row(PngFilterType::kSub, s, above, n, bpp, out);
+      break;
+    case PngFilter::kUp:
+      filter_row(PngFilterType::kUp, s, above, n, bpp, out);
+      break;
+    case PngFilter::kPaeth:
+      filter_row(above ? PngFilterType::kPaeth : PngFilterType::kSub, s, above, n, bpp, out);
+      break;
+    case PngFilter::kAdaptive:
+      filter_row_adaptive(s, above, n, bpp, out);
+      break;
+  }
+  row_.swap(previous_);  // the next row is written into the other buffer
+  return out;
+}
+
 void PngWriter::write_row() {
   NDR_DCHECK(rows_written_ < format_.height);
-  if (line_art_) {
-    row_[0] = 0;  // no filter
-    line_art_->add_row(row_.data(), rows_written_ > 0 ? above_.data() : nullptr);
-    row_.swap(above_);  // the next row is written into the other buffer
-    ++rows_written_;
-    if (line_art_->size() >= kIdatBytes) write_full_idat_chunks(false);
-    return;
-  }
   if (small_) {
     small_->add_row(row_.data() + 1);
     ++rows_written_;
     return;
   }
-  std::uint8_t* in = row_.data();
-  const std::uint8_t* s = in + 1;
-  const std::size_t n = row_bytes_, bpp = std::size_t(pixel_bytes_);
-  const std::uint8_t* above = rows_written_ > 0 ? previous_.data() : nullptr;
-  switch (format_.compression.filter) {
-    case PngFilter::kNone:
-      in[0] = 0;
-      break;
-    case PngFilter::kSub:
-      filter_row(PngFilterType::kSub, s, above, n, bpp, in = filtered_.data());
-      break;
-    case PngFilter::kUp:
-      filter_row(PngFilterType::kUp, s, above, n, bpp, in = filtered_.data());
-      break;
-    case PngFilter::kAdaptive:
-      if (scratch_.empty()) scratch_.resize(n + 1);
-      filter_row_adaptive(s, above, n, bpp, in = filtered_.data(), scratch_.data());
-      break;
+  if (line_art_) {
+    // Filtered straight into the encoder's history.
+    std::uint8_t* next = line_art_->next_row();
+    const std::uint8_t* in = filtered_row(next);
+    if (in != next) std::memcpy(next, in, row_bytes_ + 1);
+    line_art_->add_row();
+    ++rows_written_;
+    if (line_art_->size() >= kIdatBytes) write_full_idat_chunks(false);
+    return;
   }
-  if (format_.compression.filter != PngFilter::kNone) {
-    if (previous_.empty()) previous_.resize(n);
-    std::memcpy(previous_.data(), s, n);
-  }
-  zs_.next_in = in;
+  const std::uint8_t* in = filtered_row(filtered_.data());
+  zs_.next_in = const_cast<std::uint8_t*>(in);
   zs_.avail_in = static_cast<uInt>(row_bytes_ + 1);
   deflate_row(Z_NO_FLUSH);
   ++rows_written_;

@@ -10,8 +10,10 @@
 //   (whole pixels per metre, so 300 dpi is 11811/m); tEXt "oiio:ColorSpace" = "sRGB"; the image
 //   data in IDAT chunks of at most kIdatBytes; IEND.
 //
-// Compression: by default the project's line-art encoder (encode/png_deflate.h: matches with the
-// pixel to the left and the row above only, dynamic Huffman blocks), no row filter. The small
+// Compression: by default each row gets the filter of the adaptive heuristic (the least sum of
+// absolute residuals: encode/png_row_filter.h, as libpng and Pillow choose), and the filtered rows
+// go through the project's line-art encoder (encode/png_deflate.h: matches with the pixel to the
+// left and the row above, hashed matches where those fail, dynamic Huffman blocks). The small
 // encoder (encode/png_small_encoder.h: the unfiltered or the adaptively filtered picture, the
 // smaller one through libdeflate's level 10) is `--png-compression small`. zlib, with any level,
 // strategy and filter, is what the benchmark and the tests compare against: level 1 without a
@@ -34,15 +36,17 @@ namespace ndr {
 // How the image data is compressed. The defaults are the chosen settings; the benchmark sets
 // others to compare.
 enum class PngEncoder { kLineArt, kSmall, kZlib };
-// zlib's filters: the same on every row, or each row's own by the adaptive heuristic
+// The row filters of zlib and the line-art encoder: the same on every row (Paeth: Sub on the
+// first row, which has none above), or each row's own by the adaptive heuristic
 // (encode/png_row_filter.h).
-enum class PngFilter { kNone, kSub, kUp, kAdaptive };
+enum class PngFilter { kNone, kSub, kUp, kPaeth, kAdaptive };
 struct PngCompression {
   PngEncoder encoder = PngEncoder::kLineArt;
-  // zlib only (the line-art encoder writes unfiltered rows, the small encoder chooses):
-  PngFilter filter = PngFilter::kNone;
+  // zlib's and the line-art encoder's (the small encoder chooses its own):
+  PngFilter filter = PngFilter::kAdaptive;
   int level = 1;                      // zlib level
   int strategy = Z_DEFAULT_STRATEGY;  // Z_RLE, Z_DEFAULT_STRATEGY, …
+  bool search = true;                 // the line-art encoder's hashed matches
 };
 
 struct PngFormat {
@@ -72,6 +76,7 @@ class PngWriter {
   void finish();
 
  private:
+  const std::uint8_t* filtered_row(std::uint8_t* out);
   void deflate_row(int flush);
   void write_full_idat_chunks(bool all);
   void chunk(const char* type, const std::uint8_t* data, std::size_t size);
@@ -82,13 +87,11 @@ class PngWriter {
   int pixel_bytes_ = 0;
   int rows_written_ = 0;
   std::vector<std::uint8_t> row_;       // filter byte + raw samples
-  std::vector<std::uint8_t> previous_;  // the row before (zlib's Up and adaptive filters)
+  std::vector<std::uint8_t> previous_;  // the row before, filter byte first (for the filters)
   std::vector<std::uint8_t> filtered_;  // filter byte + filtered samples
-  std::vector<std::uint8_t> scratch_;   // the adaptive filter's candidates
   std::vector<std::uint8_t> out_;       // deflate output, flushed as IDAT chunks
   z_stream zs_{};
   bool zs_open_ = false;
-  std::vector<std::uint8_t> above_;  // the line-art encoder: the row before, filter byte first
   std::unique_ptr<PngDeflate> line_art_;
   std::unique_ptr<PngSmallEncoder> small_;
 };

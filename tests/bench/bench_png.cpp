@@ -84,6 +84,23 @@ constexpr SizeFrame kSizeFrames[] = {
     {"cube12_1920", NDRENDER_SOURCE_DIR "/tests/bench/cube12_1920.json", 9, 0, 0},
     {"points_6d_clusters", NDRENDER_SOURCE_DIR "/scenes/points_6d_clusters.json", 10, 0, 0}};
 
+// The encoders of the size table: the two the CLI offers first (their geometric means are
+// printed), then the line-art encoder as it was before its row filters and hashed matches, with
+// each of the two alone, and Pillow's method.
+constexpr const char* kSizeEncoders[] = {
+    "default", "small", "unfiltered_nosearch", "unfiltered", "nosearch", "paeth", "pillow"};
+PngCompression size_encoder(const std::string& name) {
+  if (name == "small") return PngCompression{PngEncoder::kSmall};
+  if (name == "pillow") {
+    return PngCompression{PngEncoder::kZlib, PngFilter::kAdaptive, 6, Z_DEFAULT_STRATEGY};
+  }
+  PngCompression c;
+  if (name.find("unfiltered") != std::string::npos) c.filter = PngFilter::kNone;
+  if (name.find("nosearch") != std::string::npos) c.search = false;
+  if (name == "paeth") c.filter = PngFilter::kPaeth;
+  return c;
+}
+
 const Framebuffer& size_frame(const SizeFrame& f) {
   static std::map<std::string, Framebuffer> frames;
   auto it = frames.find(f.name);
@@ -309,11 +326,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
       if (pillow == results_.end()) continue;
       ++count;
       int k = 0;
-      for (const char* encoder : {"default", "small", "pillow"}) {
+      for (const char* encoder : kSizeEncoders) {
         const auto r = results_.find(std::string("sizes/") + f.name + "/" + encoder);
         if (r == results_.end()) continue;
         const double ratio = r->second.bytes / pillow->second.bytes;
-        if (k < 2) log_sum[k++] += std::log(ratio);
+        if (k < 2) log_sum[k] += std::log(ratio);
+        ++k;
         std::printf("%-20s %-8s %10.1f %12.0f %8.3fx\n", f.name, encoder, r->second.seconds * 1e3,
                     r->second.bytes, ratio);
       }
@@ -398,13 +416,9 @@ int main(int argc, char** argv) {
   }
   for (const SizeFrame& f : kSizeFrames) {
     size_frame(f);  // render before any timing
-    const std::pair<const char*, PngCompression> encoders[] = {
-        {"default", PngCompression{}},
-        {"small", PngCompression{PngEncoder::kSmall}},
-        {"pillow", PngCompression{PngEncoder::kZlib, PngFilter::kAdaptive, 6, Z_DEFAULT_STRATEGY}}};
-    for (const auto& [encoder, compression] : encoders) {
+    for (const char* encoder : kSizeEncoders) {
       const std::string name = std::string("sizes/") + f.name + "/" + encoder;
-      benchmark::RegisterBenchmark(name.c_str(), bm_sized, &f, compression,
+      benchmark::RegisterBenchmark(name.c_str(), bm_sized, &f, size_encoder(encoder),
                                    std::string("sized_") + f.name + "_" + encoder)
           ->Unit(benchmark::kMillisecond);
     }

@@ -19,13 +19,13 @@ namespace {
 // Rows of `row_bytes` each (filter byte first, as PngWriter passes them), back to back.
 using Rows = std::vector<std::uint8_t>;
 
-std::vector<std::uint8_t> encode(const Rows& rows, std::size_t row_bytes, int pixel_bytes) {
-  PngDeflate deflate(row_bytes, pixel_bytes);
+std::vector<std::uint8_t> encode(const Rows& rows, std::size_t row_bytes, int pixel_bytes,
+                                 bool search = true) {
+  PngDeflate deflate(row_bytes, pixel_bytes, search);
   std::vector<std::uint8_t> stream;
   const std::size_t n = rows.size() / row_bytes;
   for (std::size_t y = 0; y < n; ++y) {
-    deflate.add_row(rows.data() + y * row_bytes,
-                    y > 0 ? rows.data() + (y - 1) * row_bytes : nullptr);
+    deflate.add_row(rows.data() + y * row_bytes);
     // Take part of the output, as PngWriter takes whole IDAT chunks and leaves the rest.
     const std::size_t half = deflate.size() / 2;
     stream.insert(stream.end(), deflate.data(), deflate.data() + half);
@@ -38,8 +38,8 @@ std::vector<std::uint8_t> encode(const Rows& rows, std::size_t row_bytes, int pi
 
 // zlib's uncompress checks the header, every block and the Adler-32.
 void expect_round_trip(const Rows& rows, std::size_t row_bytes, int pixel_bytes,
-                       const std::string& what) {
-  const std::vector<std::uint8_t> stream = encode(rows, row_bytes, pixel_bytes);
+                       const std::string& what, bool search = true) {
+  const std::vector<std::uint8_t> stream = encode(rows, row_bytes, pixel_bytes, search);
   std::vector<std::uint8_t> back(rows.size() + 16);
   uLongf size = back.size();
   const int rc = uncompress(back.data(), &size, stream.data(), uLong(stream.size()));
@@ -150,6 +150,77 @@ TEST(PngDeflate, SkewedCountsKeepCodesWithinFifteenBits) {
   rows.push_back(0);  // the filter byte
   rows.insert(rows.end(), bytes.begin(), bytes.end());
   expect_round_trip(rows, rows.size(), 8, "Fibonacci counts");
+}
+
+// Rows of a background with copies of a few random motifs at random places: repeats at every
+// distance, which only the hashed matches find. With `far`, each motif is used in one band of
+// rows only and comes back 40 KiB later, beyond deflate's window.
+Rows motif_rows(std::mt19937& rng, std::size_t row_bytes, int height, bool far) {
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<std::vector<std::uint8_t>> motifs(8);
+  for (auto& m : motifs) {
+    m.resize(5 + rng() % 20);
+    for (auto& b : m) b = std::uint8_t(byte(rng));
+  }
+  Rows rows(row_bytes * std::size_t(height), 7);
+  for (int y = 0; y < height; ++y) {
+    std::uint8_t* r = rows.data() + std::size_t(y) * row_bytes;
+    r[0] = 0;
+    const std::size_t band = far ? std::size_t(y) * row_bytes / 40960 % motifs.size() : 0;
+    for (int copy = 0; copy < 6; ++copy) {
+      const auto& m = motifs[far ? band : rng() % motifs.size()];
+      if (m.size() + 1 >= row_bytes) continue;
+      const std::size_t at = 1 + rng() % (row_bytes - m.size() - 1);
+      std::copy(m.begin(), m.end(), r + at);
+    }
+  }
+  return rows;
+}
+
+TEST(PngDeflate, HashedMatchesRoundTripAndPay) {
+  const unsigned seed = 5;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
+  for (const std::size_t row_bytes : {std::size_t(9), std::size_t(301), std::size_t(3001)}) {
+    for (const bool far : {false, true}) {
+      for (const int bpp : {1, 3, 8}) {
+        const Rows rows = motif_rows(rng, row_bytes, 200, far);
+        const std::string what = "motifs, rows of " + std::to_string(row_bytes) +
+                                 (far ? ", far" : "") + ", " + std::to_string(bpp) +
+                                 " bytes a pixel";
+        expect_round_trip(rows, row_bytes, bpp, what);
+        expect_round_trip(rows, row_bytes, bpp, what + ", no search", false);
+        // Rows of 3 001 bytes hold about 3 % motif bytes; rows of 301 about 30 %, which the
+        // encoder counts as dense and does not search.
+        if (row_bytes == 3001 && !far) {
+          EXPECT_LT(encode(rows, row_bytes, bpp).size(), encode(rows, row_bytes, bpp, false).size())
+              << what;
+        }
+      }
+    }
+  }
+}
+
+TEST(PngDeflate, SlidingWindowOfShortRowsRoundTrips) {
+  // 7-byte rows: the kept history slides many times; repeats reach back across each slide.
+  const unsigned seed = 9;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
+  const Rows rows = motif_rows(rng, 7, 40000, false);
+  expect_round_trip(rows, 7, 1, "40 000 rows of 7 bytes");
+}
+
+TEST(PngDeflate, SameRowsGiveTheSameStreamOnOneThread) {
+  // The history and the hash table are kept for the thread's next encoder (png_deflate.h): a
+  // stream must not depend on what the encoder before it saw.
+  const unsigned seed = 13;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
+  const Rows rows = motif_rows(rng, 301, 120, false);
+  const std::vector<std::uint8_t> first = encode(rows, 301, 3);
+  (void)encode(motif_rows(rng, 3001, 50, true), 3001, 3);
+  (void)encode(motif_rows(rng, 9, 50, false), 9, 1);
+  EXPECT_EQ(encode(rows, 301, 3), first);
 }
 
 TEST(PngDeflate, OneByteRowsRoundTrip) {

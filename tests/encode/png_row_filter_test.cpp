@@ -114,9 +114,8 @@ TEST(PngRowFilter, AdaptiveTakesTheLeastSignedSum) {
   for (int trial = 0; trial < 400; ++trial) {
     const std::size_t bpp = 1 + rng() % 8, n = bpp * (1 + rng() % 40);
     const ByteVector above = random_row(rng, n), row = random_row(rng, n);
-    ByteVector out(n + 1), scratch(n + 1);
-    const PngFilterType chosen =
-        filter_row_adaptive(row.data(), above.data(), n, bpp, out.data(), scratch.data());
+    ByteVector out(n + 1);
+    const PngFilterType chosen = filter_row_adaptive(row.data(), above.data(), n, bpp, out.data());
     // The first filter, in the order 0…4, whose sum is least.
     int best = 0;
     long best_sum = signed_sum(reference_filter(0, row, &above, bpp));
@@ -131,14 +130,44 @@ TEST(PngRowFilter, AdaptiveTakesTheLeastSignedSum) {
   for (int type = 0; type <= 4; ++type) EXPECT_GT(wins[type], 0) << "filter " << type;
 }
 
+// Line art: a flat background, where 16 bytes equal their three neighbours and add to None's
+// sum only, with a few short strokes in this row and others in the row above, at every pixel
+// size and at lengths around the 16-byte steps.
+TEST(PngRowFilter, AdaptiveOnFlatBackgroundWithStrokes) {
+  const unsigned seed = 11;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
+  for (int trial = 0; trial < 600; ++trial) {
+    const std::size_t bpp = 1 + rng() % 8, n = bpp * (1 + rng() % 80);
+    ByteVector row(n), above(n);
+    for (std::size_t i = 0; i < n; ++i) row[i] = above[i] = std::uint8_t(200 + i % bpp);
+    for (ByteVector* r : {&row, &above}) {
+      for (int stroke = int(rng() % 4); stroke > 0; --stroke) {
+        const std::size_t at = rng() % n, length = 1 + rng() % 6;
+        for (std::size_t i = at; i < n && i < at + length; ++i) (*r)[i] = std::uint8_t(rng());
+      }
+    }
+    ByteVector out(n + 1);
+    const PngFilterType chosen = filter_row_adaptive(row.data(), above.data(), n, bpp, out.data());
+    int best = 0;
+    long best_sum = signed_sum(reference_filter(0, row, &above, bpp));
+    for (int type = 1; type <= 4; ++type) {
+      const long sum = signed_sum(reference_filter(type, row, &above, bpp));
+      if (sum < best_sum) best = type, best_sum = sum;
+    }
+    ASSERT_EQ(int(chosen), best) << "trial " << trial << ", bpp " << bpp << ", n " << n;
+    ASSERT_EQ(out, reference_filter(best, row, &above, bpp)) << "trial " << trial;
+  }
+}
+
 TEST(PngRowFilter, FirstRowChoosesBetweenNoneAndSub) {
   // Without a row above, Up is None and Paeth is Sub; the heuristic tries None and Sub only.
   const ByteVector ramp = {10, 11, 12, 13, 14, 15, 16, 17};
-  ByteVector out(ramp.size() + 1), scratch(ramp.size() + 1);
-  EXPECT_EQ(filter_row_adaptive(ramp.data(), nullptr, ramp.size(), 1, out.data(), scratch.data()),
+  ByteVector out(ramp.size() + 1);
+  EXPECT_EQ(filter_row_adaptive(ramp.data(), nullptr, ramp.size(), 1, out.data()),
             PngFilterType::kSub);
   const ByteVector flat(8, 0);
-  EXPECT_EQ(filter_row_adaptive(flat.data(), nullptr, flat.size(), 1, out.data(), scratch.data()),
+  EXPECT_EQ(filter_row_adaptive(flat.data(), nullptr, flat.size(), 1, out.data()),
             PngFilterType::kNone);
 }
 

@@ -75,11 +75,11 @@ void expect_small_round_trip(const ByteVector& pixels, std::size_t row_bytes, st
 // Pillow's default: the adaptive filters, zlib level 6.
 std::size_t pillow_size(const ByteVector& pixels, std::size_t row_bytes, std::size_t bpp) {
   const std::size_t height = pixels.size() / row_bytes;
-  ByteVector rows((row_bytes + 1) * height), scratch(row_bytes + 1);
+  ByteVector rows((row_bytes + 1) * height);
   for (std::size_t y = 0; y < height; ++y) {
     filter_row_adaptive(pixels.data() + y * row_bytes,
                         y > 0 ? pixels.data() + (y - 1) * row_bytes : nullptr, row_bytes, bpp,
-                        rows.data() + y * (row_bytes + 1), scratch.data());
+                        rows.data() + y * (row_bytes + 1));
   }
   uLongf size = compressBound(uLong(rows.size()));
   ByteVector out(size);

@@ -173,40 +173,92 @@ TEST(PngWriter, DrawnFramesReadOnlyTheirDirtySpansAndLoseNothing) {
 }
 
 TEST(PngWriter, EveryEncoderAndFilterReadsBackBitExact) {
-  // The line-art encoder (the default, encode/png_deflate.h), the small encoder
-  // (encode/png_small_encoder.h) and zlib with each filter, which bench_png compares them with:
-  // the same samples back through OIIO from each.
+  // The line-art encoder (the default, encode/png_deflate.h) with each filter, with and without
+  // its hashed matches, the small encoder (encode/png_small_encoder.h) and zlib with each filter,
+  // which bench_png compares them with: the same samples back through OIIO from each, for noise
+  // and for a drawn frame (runs, strokes repeated along rows), at odd sizes.
   const fs::path dir = png_writer_scratch("encoders");
-  const Framebuffer fb = noise(301, 41, true, 77);
-  const std::vector<std::uint16_t> want = expected_samples(fb, false, 8);
+  Scene scene = load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/paper_fig1.json");
+  scene.image.width = 257;
+  scene.image.height = 131;
+  const FrameRenderer renderer(scene);
+  FrameWorkspace workspace;
+  Framebuffer drawn;
+  renderer.render(2, workspace, drawn, false, 1);
+  const Framebuffer frames[] = {noise(301, 41, true, 77), std::move(drawn)};
   const PngCompression settings[] = {
-      {PngEncoder::kLineArt, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY},
+      {PngEncoder::kLineArt, PngFilter::kAdaptive, 1, Z_DEFAULT_STRATEGY, true},
+      {PngEncoder::kLineArt, PngFilter::kAdaptive, 1, Z_DEFAULT_STRATEGY, false},
+      {PngEncoder::kLineArt, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY, true},
+      {PngEncoder::kLineArt, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY, false},
+      {PngEncoder::kLineArt, PngFilter::kSub, 1, Z_DEFAULT_STRATEGY, true},
+      {PngEncoder::kLineArt, PngFilter::kUp, 1, Z_DEFAULT_STRATEGY, true},
+      {PngEncoder::kLineArt, PngFilter::kPaeth, 1, Z_DEFAULT_STRATEGY, true},
       {PngEncoder::kZlib, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY},
       {PngEncoder::kZlib, PngFilter::kSub, 1, Z_RLE},
       {PngEncoder::kZlib, PngFilter::kUp, 6, Z_DEFAULT_STRATEGY},
+      {PngEncoder::kZlib, PngFilter::kPaeth, 6, Z_DEFAULT_STRATEGY},
       {PngEncoder::kZlib, PngFilter::kAdaptive, 6, Z_DEFAULT_STRATEGY},
       {PngEncoder::kSmall, PngFilter::kNone, 1, Z_DEFAULT_STRATEGY}};
   int i = 0;
-  for (const PngCompression& compression : settings) {
-    const fs::path path = dir / ("encoder_" + std::to_string(i++) + ".png");
-    {
-      AtomicFile file(path);
-      PngFormat format;
-      format.width = fb.width();
-      format.height = fb.height();
-      format.compression = compression;
-      PngWriter png(file, format);
-      for (int y = 0; y < fb.height(); ++y) {
-        quantise_srgb8_row(fb.row(y), fb.width(), false, png.row());
-        png.write_row();
+  for (const Framebuffer& fb : frames) {
+    const std::vector<std::uint16_t> want = expected_samples(fb, false, 8);
+    for (const PngCompression& compression : settings) {
+      const fs::path path = dir / ("encoder_" + std::to_string(i++) + ".png");
+      {
+        AtomicFile file(path);
+        PngFormat format;
+        format.width = fb.width();
+        format.height = fb.height();
+        format.compression = compression;
+        PngWriter png(file, format);
+        for (int y = 0; y < fb.height(); ++y) {
+          quantise_srgb8_row(fb.row(y), fb.width(), false, png.row());
+          png.write_row();
+        }
+        png.finish();
+        file.commit();
       }
-      png.finish();
-      file.commit();
+      SCOPED_TRACE(path.filename().string());
+      EXPECT_EQ(png_structure_problem(path), std::nullopt);
+      EXPECT_EQ(decode(path).samples, want);
     }
-    SCOPED_TRACE(path.filename().string());
-    EXPECT_EQ(png_structure_problem(path), std::nullopt);
-    EXPECT_EQ(decode(path).samples, want);
   }
+}
+
+TEST(PngWriter, DefaultEncoderFiltersAndSearchShrinkLineArt) {
+  // The default's row filters and hashed matches must pay on line art: a drawn frame of
+  // paper_fig1 at 640×480 is smaller with both than without either. Sizes only, no tolerance:
+  // both are the same pixels (the tests above read every setting back).
+  const fs::path dir = png_writer_scratch("shrink");
+  Scene scene = load_scene(fs::path(NDRENDER_SOURCE_DIR) / "scenes/paper_fig1.json");
+  scene.image.width = 640;
+  scene.image.height = 480;
+  const FrameRenderer renderer(scene);
+  FrameWorkspace workspace;
+  Framebuffer fb;
+  renderer.render(0, workspace, fb, false, 1);
+  const auto size_with = [&](PngFilter filter, bool search) {
+    const fs::path path = dir / "f.png";
+    AtomicFile file(path);
+    PngFormat format;
+    format.width = fb.width();
+    format.height = fb.height();
+    format.compression.filter = filter;
+    format.compression.search = search;
+    PngWriter png(file, format);
+    for (int y = 0; y < fb.height(); ++y) {
+      quantise_srgb8_row(fb.row(y), fb.width(), false, png.row());
+      png.write_row();
+    }
+    png.finish();
+    file.commit();
+    return fs::file_size(path);
+  };
+  const auto both = size_with(PngFilter::kAdaptive, true);
+  EXPECT_LT(both, size_with(PngFilter::kAdaptive, false));
+  EXPECT_LT(both, size_with(PngFilter::kNone, true));
+  EXPECT_LT(both, size_with(PngFilter::kNone, false));
 }
 
 TEST(PngWriter, SamePixelsMetadataAndChunksAsTheOpenImageIoWriter) {

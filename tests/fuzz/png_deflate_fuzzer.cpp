@@ -21,7 +21,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   ndr::PngDeflate deflate(row_bytes, pixel_bytes);
   std::vector<std::uint8_t> stream;
   for (std::size_t y = 0; y < rows; ++y) {
-    deflate.add_row(data + y * row_bytes, y > 0 ? data + (y - 1) * row_bytes : nullptr);
+    deflate.add_row(data + y * row_bytes);
     stream.insert(stream.end(), deflate.data(), deflate.data() + deflate.size());
     deflate.take(deflate.size());
   }
