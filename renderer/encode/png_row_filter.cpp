@@ -102,32 +102,49 @@ inline bool is_flat(__m128i x, __m128i a, __m128i b, __m128i c) {
   return _mm_movemask_epi8(flat) == 0xffff;
 }
 
-// Sub, Up, Average or Paeth with a row above, 16 bytes at a time from byte bpp on; flat bytes
-// give zeros without the arithmetic (found here, or read from `flat_bits` if given). Returns the
-// index of the first byte not done.
+// Sub, Up, Average or Paeth with a row above, 16 bytes at a time from byte bpp on. Up is one
+// subtraction. The others give zeros without the arithmetic for flat bytes (read from
+// `flat_bits` if given, else found here); Paeth's test is cheaper: where the row equals the one
+// above over the 16 bytes and the bpp before them (b = x, c = a), its prediction is b, or a if
+// a = x, so x itself. Returns the index of the first byte not done.
 template <PngFilterType kType>
 std::size_t filter_sse2(const std::uint8_t* row, const std::uint8_t* up, std::size_t n,
                         std::size_t bpp, std::uint8_t* out, const std::uint64_t* flat_bits) {
   const __m128i zero = _mm_setzero_si128(), one = _mm_set1_epi8(1);
+  const auto store = [out](std::size_t i, __m128i v) {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), v);
+  };
   std::size_t i = bpp;
+  bool before_equal = kType == PngFilterType::kPaeth && std::memcmp(row, up, bpp) == 0;
   for (std::size_t k = 0; i + 16 <= n; i += 16, ++k) {
     if (flat_bits && (flat_bits[k / 64] >> (k % 64) & 1)) {
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), zero);
+      store(i, zero);
       continue;
     }
-    const __m128i x = load16(row + i), a = load16(row + i - bpp), b = load16(up + i),
-                  c = load16(up + i - bpp);
+    const __m128i x = load16(row + i), b = load16(up + i);
+    if constexpr (kType == PngFilterType::kUp) {
+      store(i, _mm_sub_epi8(x, b));
+      continue;
+    }
+    if (kType == PngFilterType::kPaeth && !flat_bits) {
+      const bool equal = _mm_movemask_epi8(_mm_cmpeq_epi8(x, b)) == 0xffff;
+      if (equal && before_equal) {
+        store(i, zero);
+        continue;
+      }
+      before_equal = equal;
+    }
+    const __m128i a = load16(row + i - bpp), c = load16(up + i - bpp);
     __m128i r = zero;
-    if (flat_bits || !is_flat(x, a, b, c)) {
+    if (kType == PngFilterType::kPaeth || flat_bits || !is_flat(x, a, b, c)) {
       if constexpr (kType == PngFilterType::kSub) r = _mm_sub_epi8(x, a);
-      if constexpr (kType == PngFilterType::kUp) r = _mm_sub_epi8(x, b);
       if constexpr (kType == PngFilterType::kAverage) {
         r = _mm_sub_epi8(x,
                          _mm_sub_epi8(_mm_avg_epu8(a, b), _mm_and_si128(_mm_xor_si128(a, b), one)));
       }
       if constexpr (kType == PngFilterType::kPaeth) r = paeth_residuals(x, a, b, c);
     }
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + i), r);
+    store(i, r);
   }
   return i;
 }

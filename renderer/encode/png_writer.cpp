@@ -174,7 +174,16 @@ const std::uint8_t* PngWriter::filtered_row(std::uint8_t* out) {
       filter_row(above ? PngFilterType::kPaeth : PngFilterType::kSub, s, above, n, bpp, out);
       break;
     case PngFilter::kAdaptive:
-      filter_row_adaptive(s, above, n, bpp, out);
+      // For the line-art encoder, the heuristic chooses on every kChooseEvery-th row and rows
+      // equal to the one above (its first test: Up's zeros); the rows between keep the last
+      // choice (neighbouring rows of line art choose alike, and the sums cost more than the
+      // filter).
+      if (line_art_ && above && rows_written_ % kChooseEvery != 0 &&
+          std::memcmp(s, above, n) != 0) {
+        filter_row(last_filter_, s, above, n, bpp, out);
+      } else {
+        last_filter_ = filter_row_adaptive(s, above, n, bpp, out);
+      }
       break;
   }
   row_.swap(previous_);  // the next row is written into the other buffer

@@ -10,19 +10,21 @@
 //   (whole pixels per metre, so 300 dpi is 11811/m); tEXt "oiio:ColorSpace" = "sRGB"; the image
 //   data in IDAT chunks of at most kIdatBytes; IEND.
 //
-// Compression: by default each row gets the filter of the adaptive heuristic (the least sum of
-// absolute residuals: encode/png_row_filter.h, as libpng and Pillow choose), and the filtered rows
-// go through the project's line-art encoder (encode/png_deflate.h: matches with the pixel to the
-// left and the row above, hashed matches where those fail, dynamic Huffman blocks). The small
-// encoder (encode/png_small_encoder.h: the unfiltered or the adaptively filtered picture, the
-// smaller one through libdeflate's level 10) is `--png-compression small`. zlib, with any level,
-// strategy and filter, is what the benchmark and the tests compare against: level 1 without a
-// filter is OpenImageIO's setting for our frames, level 6 with the adaptive filters is Pillow's
-// and libpng's default. tests/bench/bench_png.cpp measures them on the same frames in one run, for
-// time and file size (the README's "PNG frames" has the table).
+// Compression: by default the rows get the filters of the adaptive heuristic (the least sum of
+// absolute residuals: encode/png_row_filter.h, as libpng and Pillow choose; evaluated on every
+// fourth row and on rows equal to the one above, the rows between keeping the last choice), and
+// the filtered rows go through the project's line-art encoder (encode/png_deflate.h: matches with
+// the pixel to the left and the row above, hashed matches where those fail, dynamic Huffman
+// blocks). The small encoder (encode/png_small_encoder.h: the unfiltered or the adaptively filtered
+// picture, the smaller one through libdeflate's level 10) is `--png-compression small`. zlib, with
+// any level, strategy and filter, is what the benchmark and the tests compare against: level 1
+// without a filter is OpenImageIO's setting for our frames, level 6 with the adaptive filters is
+// Pillow's and libpng's default. tests/bench/bench_png.cpp measures them on the same frames in one
+// run, for time and file size (the README's "PNG frames" has the table).
 
 #include <ndrender/core/atomic_file.h>
 #include <ndrender/encode/png_deflate.h>
+#include <ndrender/encode/png_row_filter.h>
 #include <ndrender/encode/png_small_encoder.h>
 #include <zlib.h>
 
@@ -60,6 +62,7 @@ struct PngFormat {
 class PngWriter {
  public:
   static constexpr std::size_t kIdatBytes = 256 * 1024;
+  static constexpr int kChooseEvery = 4;  // see filtered_row()
 
   // Writes the signature and the header chunks. Throws OutputError naming the file on a failed
   // write, InputError for a format it cannot write (NDR_DCHECKed callers never pass one).
@@ -93,6 +96,7 @@ class PngWriter {
   z_stream zs_{};
   bool zs_open_ = false;
   std::unique_ptr<PngDeflate> line_art_;
+  PngFilterType last_filter_ = PngFilterType::kNone;
   std::unique_ptr<PngSmallEncoder> small_;
 };
 

@@ -130,17 +130,22 @@ TEST(PngRowFilter, AdaptiveTakesTheLeastSignedSum) {
   for (int type = 0; type <= 4; ++type) EXPECT_GT(wins[type], 0) << "filter " << type;
 }
 
-// Line art: a flat background, where 16 bytes equal their three neighbours and add to None's
-// sum only, with a few short strokes in this row and others in the row above, at every pixel
-// size and at lengths around the 16-byte steps.
+// Line art: a flat background (16 bytes equal to their three neighbours add to None's sum only),
+// or a ramp or noise that the row above repeats, with a few short strokes in this row and others
+// in the row above, at every pixel size and at lengths around the 16-byte steps.
 TEST(PngRowFilter, AdaptiveOnFlatBackgroundWithStrokes) {
   const unsigned seed = 11;
   SCOPED_TRACE("seed " + std::to_string(seed));
   std::mt19937 rng(seed);
-  for (int trial = 0; trial < 600; ++trial) {
+  for (int trial = 0; trial < 1500; ++trial) {
     const std::size_t bpp = 1 + rng() % 8, n = bpp * (1 + rng() % 80);
     ByteVector row(n), above(n);
-    for (std::size_t i = 0; i < n; ++i) row[i] = above[i] = std::uint8_t(200 + i % bpp);
+    const int base = trial % 3;
+    for (std::size_t i = 0; i < n; ++i) {
+      row[i] = above[i] = base == 0   ? std::uint8_t(200 + i % bpp)
+                          : base == 1 ? std::uint8_t(i / bpp * 3)
+                                      : std::uint8_t(rng());
+    }
     for (ByteVector* r : {&row, &above}) {
       for (int stroke = int(rng() % 4); stroke > 0; --stroke) {
         const std::size_t at = rng() % n, length = 1 + rng() % 6;
@@ -157,6 +162,37 @@ TEST(PngRowFilter, AdaptiveOnFlatBackgroundWithStrokes) {
     }
     ASSERT_EQ(int(chosen), best) << "trial " << trial << ", bpp " << bpp << ", n " << n;
     ASSERT_EQ(out, reference_filter(best, row, &above, bpp)) << "trial " << trial;
+  }
+}
+
+// The SSE2 filters skip arithmetic where the bytes are flat (all four filters) or repeat the row
+// above (Paeth): rows of a flat background, a ramp or noise that the row above repeats but for a
+// few short strokes, each filter against the specification.
+TEST(PngRowFilter, EveryFilterOnRowsThatRepeatTheRowAbove) {
+  const unsigned seed = 17;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
+  for (int trial = 0; trial < 900; ++trial) {
+    const std::size_t bpp = 1 + rng() % 8, n = bpp * (1 + rng() % 80);
+    ByteVector row(n), above(n);
+    const int base = trial % 3;
+    for (std::size_t i = 0; i < n; ++i) {
+      row[i] = above[i] = base == 0   ? std::uint8_t(200 + i % bpp)
+                          : base == 1 ? std::uint8_t(i / bpp * 3)
+                                      : std::uint8_t(rng());
+    }
+    for (ByteVector* r : {&row, &above}) {
+      for (int stroke = int(rng() % 3); stroke > 0; --stroke) {
+        const std::size_t at = rng() % n, length = 1 + rng() % 6;
+        for (std::size_t i = at; i < n && i < at + length; ++i) (*r)[i] = std::uint8_t(rng());
+      }
+    }
+    for (int type = 1; type <= 4; ++type) {
+      ByteVector out(n + 1);
+      filter_row(PngFilterType(type), row.data(), above.data(), n, bpp, out.data());
+      ASSERT_EQ(out, reference_filter(type, row, &above, bpp))
+          << "trial " << trial << ", filter " << type << ", bpp " << bpp << ", n " << n;
+    }
   }
 }
 
