@@ -14,7 +14,9 @@
 // frames of what users render: paper_fig1 (frame 0, 960×720), cell120_cells (frame 10 at
 // 1920×1080, coloured translucent cells), the 12-cube at 1920×1920 and points_6d_clusters (frame
 // 10, points coloured by class); for the default encoder and `--png-compression small`, with each
-// one's time, and the geometric mean of the size ratios.
+// one's time, and the geometric mean of the size ratios; beside them the default encoder without
+// its row filters and hashed matches (as it was before them), with either alone, with Paeth on
+// every row, and libdeflate at levels 1, 4 and 6 on the adaptively filtered picture.
 //
 //   build/tests/bench/bench_png
 #include <benchmark/benchmark.h>
@@ -22,6 +24,7 @@
 #include <ndrender/core/atomic_file.h>
 #include <ndrender/core/srgb.h>
 #include <ndrender/encode/image_writer.h>
+#include <ndrender/encode/png_row_filter.h>
 #include <ndrender/encode/png_writer.h>
 #include <ndrender/imageio/atomic_image_output.h>
 #include <ndrender/imageio/oiio_frame_writer.h>
@@ -86,9 +89,11 @@ constexpr SizeFrame kSizeFrames[] = {
 
 // The encoders of the size table: the two the CLI offers first (their geometric means are
 // printed), then the line-art encoder as it was before its row filters and hashed matches, with
-// each of the two alone, and Pillow's method.
+// each of the two alone, with Paeth on every row, libdeflate at levels 1, 4 and 6 on the
+// adaptively filtered picture (whole in memory), and Pillow's method.
 constexpr const char* kSizeEncoders[] = {
-    "default", "small", "unfiltered_nosearch", "unfiltered", "nosearch", "paeth", "pillow"};
+    "default", "small",       "unfiltered_nosearch", "unfiltered",  "nosearch",
+    "paeth",   "libdeflate1", "libdeflate4",         "libdeflate6", "pillow"};
 PngCompression size_encoder(const std::string& name) {
   if (name == "small") return PngCompression{PngEncoder::kSmall};
   if (name == "pillow") {
@@ -213,6 +218,45 @@ void chunk(std::string& out, const char* type, const std::string& data) {
                  crc32(0, reinterpret_cast<const Bytef*>(body.data()), uInt(body.size()))));
 }
 
+// A minimal 8-bit RGB PNG (IHDR, one IDAT, IEND) of the zlib stream `data`.
+void write_minimal_png(const fs::path& path, int w, int h, const std::uint8_t* data,
+                       std::size_t n) {
+  std::string png = "\x89PNG\r\n\x1a\n";
+  std::string ihdr;
+  put32(ihdr, std::uint32_t(w));
+  put32(ihdr, std::uint32_t(h));
+  ihdr += std::string("\x08\x02\x00\x00\x00", 5);
+  chunk(png, "IHDR", ihdr);
+  chunk(png, "IDAT", std::string(reinterpret_cast<const char*>(data), n));
+  chunk(png, "IEND", "");
+  write_file_atomically(path, png);
+}
+
+// One frame of the size table, adaptively filtered (encode/png_row_filter.h) into memory and
+// compressed whole by libdeflate at `level`.
+void bm_sized_libdeflate(benchmark::State& state, const SizeFrame* f, int level,
+                         const std::string& name) {
+  const Framebuffer& fb = size_frame(*f);
+  const int w = fb.width(), h = fb.height();
+  const std::size_t row = std::size_t(w) * 3;
+  libdeflate_compressor* c = libdeflate_alloc_compressor(level);
+  std::vector<std::uint8_t> raw((row + 1) * std::size_t(h)), q(row), above(row);
+  std::vector<std::uint8_t> packed(libdeflate_zlib_compress_bound(c, raw.size()));
+  for (auto _ : state) {
+    for (int y = 0; y < h; ++y) {
+      quantise_srgb8_row(fb.row(y), w, false, q.data());
+      filter_row_adaptive(q.data(), y > 0 ? above.data() : nullptr, row, 3,
+                          raw.data() + (row + 1) * std::size_t(y));
+      q.swap(above);
+    }
+    const std::size_t n =
+        libdeflate_zlib_compress(c, raw.data(), raw.size(), packed.data(), packed.size());
+    write_minimal_png(target(name), w, h, packed.data(), n);
+  }
+  libdeflate_free_compressor(c);
+  set_bytes(state, target(name));
+}
+
 // libdeflate (whole-buffer only: the image is quantised and filtered into memory first) at level
 // 1, with the Sub filter or none; a minimal PNG (IHDR, one IDAT, IEND).
 void bm_libdeflate(benchmark::State& state, int w, int h, bool sub, const std::string& name) {
@@ -231,15 +275,7 @@ void bm_libdeflate(benchmark::State& state, int w, int h, bool sub, const std::s
     }
     const std::size_t n =
         libdeflate_zlib_compress(c, raw.data(), raw.size(), packed.data(), packed.size());
-    std::string png = "\x89PNG\r\n\x1a\n";
-    std::string ihdr;
-    put32(ihdr, std::uint32_t(w));
-    put32(ihdr, std::uint32_t(h));
-    ihdr += std::string("\x08\x02\x00\x00\x00", 5);
-    chunk(png, "IHDR", ihdr);
-    chunk(png, "IDAT", std::string(reinterpret_cast<const char*>(packed.data()), n));
-    chunk(png, "IEND", "");
-    write_file_atomically(target(name), png);
+    write_minimal_png(target(name), w, h, packed.data(), n);
   }
   libdeflate_free_compressor(c);
   set_bytes(state, target(name));
@@ -418,6 +454,12 @@ int main(int argc, char** argv) {
     size_frame(f);  // render before any timing
     for (const char* encoder : kSizeEncoders) {
       const std::string name = std::string("sizes/") + f.name + "/" + encoder;
+      if (std::string(encoder).rfind("libdeflate", 0) == 0) {
+        benchmark::RegisterBenchmark(name.c_str(), bm_sized_libdeflate, &f, encoder[10] - '0',
+                                     std::string("sized_") + f.name + "_" + encoder)
+            ->Unit(benchmark::kMillisecond);
+        continue;
+      }
       benchmark::RegisterBenchmark(name.c_str(), bm_sized, &f, size_encoder(encoder),
                                    std::string("sized_") + f.name + "_" + encoder)
           ->Unit(benchmark::kMillisecond);
