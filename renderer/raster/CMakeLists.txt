@@ -20,8 +20,11 @@ ndrender_add_layer(raster
     line_rasterizer.cpp
     raster_kernels.cpp
     raster_kernels_avx2.cpp
+    raster_kernels_avx512.cpp
     stroke_tone.cpp
     stroke_transmittance.cpp
     tile_scheduler.cpp
     transmittance_compositor.cpp
   PUBLIC ndrender::projection)
+# AVX-512 includes FMA: no contraction, so that its face kernel rounds as the other tables do.
+set_source_files_properties(raster_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

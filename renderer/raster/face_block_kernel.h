@@ -74,12 +74,17 @@ struct FaceBlock {
 inline constexpr int kFaceBlockSlots = 2, kFaceBlockDeepSlots = 4;
 inline constexpr std::size_t kFaceBlockDeep = 24;  // faces in a block
 
-// An entry is a face's index and two flags: its face covers every pixel of the block by more than
-// ½ px on every side (coverage 1), and its colour and shade are constant (no fading or hue depth
-// cue, no shade plane).
+// An entry is a face's index and three flags: its face covers every pixel of the block by more
+// than ½ px on every side (coverage 1); its colour and shade are constant (no fading or hue depth
+// cue, no shade plane); and its depth is, at every pixel of the block, less than the depth of
+// every face before it in the list (its keys are nearer than every key the faces' fragments
+// before it, and of every stroke's fragment in the block, can have there, rounding included), so
+// that each of its fragments enters K in front with no comparison: the insertion's result when
+// every compare is known, bit for bit.
 inline constexpr std::uint32_t kFaceBlockInterior = 0x80000000u;
 inline constexpr std::uint32_t kFaceBlockConstant = 0x40000000u;
-inline constexpr std::uint32_t kFaceBlockIndex = 0x3fffffffu;
+inline constexpr std::uint32_t kFaceBlockNearest = 0x20000000u;
+inline constexpr std::uint32_t kFaceBlockIndex = 0x1fffffffu;
 
 namespace face_block {
 
@@ -158,6 +163,14 @@ template <class Isa>
   return (w[0] | w[1] | w[2] | w[3]) != 0;
 }
 
+// Whether every lane of the mask is set.
+template <class Isa>
+[[gnu::always_inline]] inline bool all(Ints mask) {
+  std::uint64_t w[4];
+  __builtin_memcpy(w, &mask, sizeof w);
+  return (w[0] & w[1] & w[2] & w[3]) == ~std::uint64_t{0};
+}
+
 // One row's k-buffers and folded composites, eight pixels.
 template <int kSlots>
 struct RowState {
@@ -200,6 +213,44 @@ template <class Isa, int kSlots>
   st.t = keep * st.t;
   st.f_far = select<Isa>((x.key < infs) & (st.f_far == -infs), x.key, st.f_far);
   st.f_near = x.key < st.f_near ? x.key : st.f_near;
+}
+
+// One fragment per lane (`valid` lanes) nearer than every fragment of the lane so far (an entry
+// flagged kFaceBlockNearest): what insert() does when every comparison is known. x goes in front
+// of K, K's farthest is folded in front of F; no mark is possible (no key is equal to x's).
+template <class Isa, int kSlots>
+[[gnu::always_inline]] inline void insert_nearest(RowState<kSlots>& st, const Slot& x, Ints valid,
+                                                  Floats depth) {
+  const Floats zero = {}, one = zero + 1.0f;
+  const Floats infs = zero + std::numeric_limits<float>::infinity();
+  st.nearest = (valid & (depth < st.nearest)) ? depth : st.nearest;
+  Slot out = st.kept[kSlots - 1];
+  if (all<Isa>(valid)) {
+    for (int s = kSlots - 1; s > 0; --s) st.kept[s] = st.kept[s - 1];
+    st.kept[0] = x;
+  } else {
+    out.key = select<Isa>(valid, out.key, infs);
+    out.r = select<Isa>(valid, out.r, zero);
+    out.g = select<Isa>(valid, out.g, zero);
+    out.b = select<Isa>(valid, out.b, zero);
+    out.a = select<Isa>(valid, out.a, zero);
+    for (int s = kSlots - 1; s >= 0; --s) {
+      const Slot& from = s > 0 ? st.kept[s - 1] : x;
+      Slot& to = st.kept[s];
+      to.key = select<Isa>(valid, from.key, to.key);
+      to.r = select<Isa>(valid, from.r, to.r);
+      to.g = select<Isa>(valid, from.g, to.g);
+      to.b = select<Isa>(valid, from.b, to.b);
+      to.a = select<Isa>(valid, from.a, to.a);
+    }
+  }
+  const Floats keep = one - out.a;  // 1 for an empty slot: P and T stay as they were
+  st.pr = out.r + keep * st.pr;
+  st.pg = out.g + keep * st.pg;
+  st.pb = out.b + keep * st.pb;
+  st.t = keep * st.t;
+  st.f_far = select<Isa>((out.key < infs) & (st.f_far == -infs), out.key, st.f_far);
+  st.f_near = out.key < st.f_near ? out.key : st.f_near;
 }
 
 // The strokes' fragments of the row's pixels (the A-buffer's: colour × coverage, key, depth),
@@ -255,7 +306,10 @@ template <class Isa, int kSlots>
     face_colour<Isa>(f, entry, cx, cy, coverage, x);
     x.key = f.d0 + f.ddx * cx + f.ddy * cy;
     valid &= x.a > zero;  // as FragmentBuffer::add drops it
-    insert<Isa, kSlots>(st, x, valid, x.key);
+    if (entry & kFaceBlockNearest)
+      insert_nearest<Isa, kSlots>(st, x, valid, x.key);
+    else
+      insert<Isa, kSlots>(st, x, valid, x.key);
   }
   for (int s = kSlots - 1; s >= 0; --s) {
     const Floats keep = one - st.kept[s].a;

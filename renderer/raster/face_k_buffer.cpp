@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ndr {
 
@@ -111,7 +112,35 @@ bool farther(float key_p, std::uint32_t order_p, float key_q, std::uint32_t orde
   return key_p > key_q || (key_p == key_q && order_p < order_q);
 }
 
+// The keys the kernel can compute for the face at the block's pixel centres (ccx ± hw, ccy ± hh):
+// the exact plane's range, in double, widened by the float evaluation's rounding,
+// d₀ + d_x·x + d_y·y in three roundings: within 3u·(|d₀| + |d_x·x| + |d_y·y|), taken as 4u.
+struct KeyRange {
+  double lo, hi;
+};
+KeyRange key_range(const PreparedFace& f, float ccx, float ccy, float hw, float hh) {
+  const double dx = f.ddx, dy = f.ddy;
+  const double centre = f.d0 + dx * ccx + dy * ccy;
+  const double spread = std::abs(dx) * hw + std::abs(dy) * hh;
+  const double magnitude = std::abs(static_cast<double>(f.d0)) +
+                           std::abs(dx) * (std::abs(ccx) + hw) +
+                           std::abs(dy) * (std::abs(ccy) + hh);
+  const double rounding = std::ldexp(4.0, -24) * magnitude;
+  return {centre - spread - rounding, centre + spread + rounding};
+}
+
 }  // namespace
+
+double FaceKBuffer::strokes_least_key(int bx, int by, int bw, int bh) const {
+  double least = std::numeric_limits<double>::infinity();
+  if (strokes_.empty()) return least;
+  for (int y = by; y < by + bh; ++y) {
+    const std::size_t p = index(bx, y);
+    for (std::uint32_t k = stroke_start_[p]; k < stroke_start_[p + bw]; ++k)
+      least = std::min(least, static_cast<double>(strokes_[k].key));
+  }
+  return least;
+}
 
 void FaceKBuffer::block_entries(const DrawList& list, int b, int bx, int by, int bw, int bh) {
   // The centre of the block's pixel centres, and half the span of its corners' centres.
@@ -142,9 +171,14 @@ void FaceKBuffer::block_entries(const DrawList& list, int b, int bx, int by, int
     block_[k] = d;
   }
   entries_.clear();
+  // The least key any fragment before the next entry can have in the block: the strokes' first.
+  double least = strokes_least_key(bx, by, bw, bh);
   for (const Candidate& c : block_) {
     const PreparedFace& f = list.faces[c.face];
     const FaceSide* side = list.face_sides.data() + f.first_side;
+    const KeyRange keys = key_range(f, ccx, ccy, hw, hh);
+    const bool nearest = keys.hi < least;
+    least = std::min(least, keys.lo);
     bool interior = true;
     for (std::uint32_t k = 0; k < f.side_count && interior; ++k) {
       const float s = side[k].nx * ccx + side[k].ny * ccy + side[k].c;
@@ -155,7 +189,7 @@ void FaceKBuffer::block_entries(const DrawList& list, int b, int bx, int by, int
     const bool constant = cn.r == cf.r && cn.g == cf.g && cn.b == cf.b && cn.a == cf.a &&
                           f.sdx == 0.0f && f.sdy == 0.0f;
     entries_.push_back(c.face | (interior ? kFaceBlockInterior : 0u) |
-                       (constant ? kFaceBlockConstant : 0u));
+                       (constant ? kFaceBlockConstant : 0u) | (nearest ? kFaceBlockNearest : 0u));
   }
 }
 
@@ -188,7 +222,7 @@ bool FaceKBuffer::draw(const DrawList& list, std::span<const std::uint32_t> tile
       const int first = static_cast<int>(std::floor(face.x0 - 1.5f)) - band_.x0;
       const int last = static_cast<int>(std::floor(face.x1 + 0.5f)) - band_.x0;
       if (last < 0 || first >= band_width_) continue;
-      NDR_DCHECK(f <= kFaceBlockIndex);  // an entry keeps the index in 30 bits
+      NDR_DCHECK(f <= kFaceBlockIndex);  // an entry keeps the index in 29 bits
       strip_.push_back({face.d0 + face.ddx * ccx + face.ddy * ccy, f, list.face_order[f],
                         std::max(first, 0) / kBlock, std::min(last, band_width_ - 1) / kBlock});
     }

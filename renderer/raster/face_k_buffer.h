@@ -6,12 +6,15 @@
 // centre of the strip of blocks, which is nearly the same), and the block kernel
 // (face_block_kernel.h, through the raster_kernels table) keeps, per pixel, a k-buffer of the
 // kSlots nearest unfolded fragments and the composite of the others, in registers, while the faces
-// stream by. A pixel whose fragments arrive more than kSlots places out of that order, or with
-// equal depths, is marked, and the A-buffer draws it: the faces' fragments at the marked pixels
-// of a block go to a FragmentBuffer. The strokes' fragments (edges and dots among the faces, with
-// their A-buffer keys) enter each pixel's k-buffer before its faces (set_strokes(): sorted by
-// pixel, equal keys at a pixel merged into one by "over" in the A-buffer's order); a block or a
-// strip of blocks without faces leaves its strokes' pixels to the A-buffer.
+// stream by. A face whose depth range over the block (rounding included) lies wholly in front of
+// every fragment before it in the block is flagged, and the kernel puts its fragments in front of
+// the k-buffer without comparing (the same bits as comparing). A pixel whose fragments arrive more
+// than kSlots places out of that order, or with equal depths, is marked, and the A-buffer draws it:
+// the faces' fragments at the marked pixels of a block go to a FragmentBuffer. The strokes'
+// fragments (edges and dots among the faces, with their A-buffer keys) enter each pixel's k-buffer
+// before its faces (set_strokes(): sorted by pixel, equal keys at a pixel merged into one by "over"
+// in the A-buffer's order); a block or a strip of blocks without faces leaves its strokes' pixels
+// to the A-buffer.
 //
 // Every unmarked pixel is composited in exact depth order: the A-buffer's picture within
 // (7n + 2)·2⁻²⁴ per channel for n fragments at a pixel (face_block_kernel.h), and the marked ones
@@ -75,6 +78,8 @@ class FaceKBuffer {
   void find_marked_spans(const PixelRect& rect);
   // The fragments of the block's entries at its marked pixels, into `marked`.
   void collect_block(const DrawList& list, const PixelRect& block, FragmentBuffer& marked) const;
+  // The least key of the strokes' fragments in the block (+∞: none).
+  double strokes_least_key(int bx, int by, int bw, int bh) const;
   // The strip's faces that touch block `b` (at bx, by, bw × bh pixels), far to near, into
   // entries_.
   void block_entries(const DrawList& list, int b, int bx, int by, int bw, int bh);

@@ -33,8 +33,10 @@ const RasterKernels& portable_raster_kernels() {
 
 const RasterKernels& raster_kernels() {
   static const RasterKernels& chosen = [&]() -> const RasterKernels& {
-    if (simd_level() >= SimdLevel::kAvx2)
+    if (simd_level() >= SimdLevel::kAvx2) {
+      if (const RasterKernels* avx512 = avx512_raster_kernels()) return *avx512;
       if (const RasterKernels* avx2 = avx2_raster_kernels()) return *avx2;
+    }
     return portable_raster_kernels();
   }();
   return chosen;

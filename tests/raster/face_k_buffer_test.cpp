@@ -174,31 +174,43 @@ TEST(FaceKBuffer, ThreadsDoNotChangeThePicture) {
             0.0f);
 }
 
-TEST(FaceKBuffer, PortableAndAvx2KernelsGiveTheSameBits) {
-  const RasterKernels* avx2 = avx2_raster_kernels();
-  if (!avx2) GTEST_SKIP() << "this build or CPU has no AVX2: only the portable kernels run here";
-  for (const unsigned seed : {1u, 2u}) {
-    Scene scene = random_faces(40, 4, seed, 200, 150);
-    scene.objects[1].style.depth_cue = DepthCue::kHue;
-    scene.objects[1].style.depth_cue_strength = 0.5f;
-    scene.objects[2].style.face_shading = FaceShading::kSmooth;
-    const FrameRenderer portable(scene, {}, FrameRenderer::FastPaths::kAll,
-                                 &portable_raster_kernels());
-    const FrameRenderer simd(scene, {}, FrameRenderer::FastPaths::kAll, avx2);
-    Framebuffer a, b;
-    FrameWorkspace w1, w2;
-    portable.render(0, w1, a, true, 1);
-    simd.render(0, w2, b, true, 1);
-    EXPECT_EQ(max_difference(a, b), 0.0f);
-    for (int y = 0; y < a.height(); ++y)
-      for (int x = 0; x < a.width(); ++x) ASSERT_EQ(a.depth_row(y)[x], b.depth_row(y)[x]);
+// The SIMD tables this build and CPU have.
+std::vector<const RasterKernels*> simd_tables() {
+  std::vector<const RasterKernels*> tables;
+  if (avx2_raster_kernels()) tables.push_back(avx2_raster_kernels());
+  if (avx512_raster_kernels()) tables.push_back(avx512_raster_kernels());
+  return tables;
+}
+
+TEST(FaceKBuffer, PortableAndSimdKernelsGiveTheSameBits) {
+  const std::vector<const RasterKernels*> tables = simd_tables();
+  if (tables.empty())
+    GTEST_SKIP() << "this build or CPU has no AVX2: only the portable kernels run here";
+  for (const RasterKernels* avx2 : tables) {
+    std::printf("portable against %s\n", avx2->name);
+    for (const unsigned seed : {1u, 2u}) {
+      Scene scene = random_faces(40, 4, seed, 200, 150);
+      scene.objects[1].style.depth_cue = DepthCue::kHue;
+      scene.objects[1].style.depth_cue_strength = 0.5f;
+      scene.objects[2].style.face_shading = FaceShading::kSmooth;
+      const FrameRenderer portable(scene, {}, FrameRenderer::FastPaths::kAll,
+                                   &portable_raster_kernels());
+      const FrameRenderer simd(scene, {}, FrameRenderer::FastPaths::kAll, avx2);
+      Framebuffer a, b;
+      FrameWorkspace w1, w2;
+      portable.render(0, w1, a, true, 1);
+      simd.render(0, w2, b, true, 1);
+      EXPECT_EQ(max_difference(a, b), 0.0f);
+      for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) ASSERT_EQ(a.depth_row(y)[x], b.depth_row(y)[x]);
+    }
   }
 }
 
 // A block of 8 × 8 pixels covered whole by faces of constant depths, handed to each kernel in
 // `depths` order: returns the pixels it marked, and the first pixel's colour in `pixel`.
 std::size_t composite(const RasterKernels& kernels, const std::vector<float>& depths,
-                      float (&pixel)[4]) {
+                      float (&pixel)[4], std::uint32_t flags = 0) {
   std::vector<PreparedFace> faces;
   std::vector<std::uint32_t> entries;
   for (std::size_t i = 0; i < depths.size(); ++i) {
@@ -208,7 +220,8 @@ std::size_t composite(const RasterKernels& kernels, const std::vector<float>& de
     const float shade = 0.2f + 0.1f * static_cast<float>(i);  // a colour per face
     f.near_color = f.far_color = Rgba{shade * 0.3f, 0.3f - shade * 0.2f, 0.1f, 0.3f};
     faces.push_back(f);
-    entries.push_back(static_cast<std::uint32_t>(i) | kFaceBlockInterior | kFaceBlockConstant);
+    entries.push_back(static_cast<std::uint32_t>(i) | kFaceBlockInterior | kFaceBlockConstant |
+                      flags);
   }
   std::vector<float> pixels(8 * 8 * 4, 0.5f);
   std::vector<std::uint8_t> marks(64, 0);
@@ -233,7 +246,7 @@ std::size_t composite(const RasterKernels& kernels, const std::vector<float>& de
 
 TEST(FaceKBuffer, KernelMarksFragmentsFartherThanItsSlotsAllow) {
   std::vector<const RasterKernels*> tables{&portable_raster_kernels()};
-  if (avx2_raster_kernels()) tables.push_back(avx2_raster_kernels());
+  for (const RasterKernels* simd : simd_tables()) tables.push_back(simd);
   for (const RasterKernels* kernels : tables) {
     // Far to near, or near to far, or out of order by fewer places than the slots (2): exact.
     float in_order[4], reversed[4], swapped[4], expected[4] = {0.5f, 0.5f, 0.5f, 0.5f};
@@ -252,6 +265,22 @@ TEST(FaceKBuffer, KernelMarksFragmentsFartherThanItsSlotsAllow) {
     EXPECT_EQ(composite(*kernels, {5, 4, 3, 2, 4.5f}, marked), 64u) << kernels->name;
     EXPECT_EQ(marked[0], 0.5f);
     EXPECT_EQ(composite(*kernels, {5, 3, 3}, marked), 64u) << kernels->name;
+  }
+}
+
+TEST(FaceKBuffer, KernelTakesFacesNearerThanAllBeforeThemWithoutComparing) {
+  // Faces far to near, each nearer than all before it: flagged kFaceBlockNearest (as
+  // FaceKBuffer flags them), the kernel gives the bits of the general insertion, with no mark.
+  std::vector<const RasterKernels*> tables{&portable_raster_kernels()};
+  for (const RasterKernels* simd : simd_tables()) tables.push_back(simd);
+  for (const RasterKernels* kernels : tables) {
+    for (const std::vector<float>& depths :
+         {std::vector<float>{5}, {5, 4.5f}, {5, 4.5f, 4, 3, 2}, {9, 8, 7, 6, 5, 4, 3, 2, 1}}) {
+      float general[4], nearest[4];
+      EXPECT_EQ(composite(*kernels, depths, general), 0u) << kernels->name;
+      EXPECT_EQ(composite(*kernels, depths, nearest, kFaceBlockNearest), 0u) << kernels->name;
+      for (int c = 0; c < 4; ++c) EXPECT_EQ(general[c], nearest[c]) << kernels->name << " " << c;
+    }
   }
 }
 
