@@ -155,15 +155,20 @@ void FaceKBuffer::block_entries(const DrawList& list, int b, int bx, int by, int
     if (b < c.first_block || b > c.last_block) continue;
     const PreparedFace& f = list.faces[c.face];
     const FaceSide* side = list.face_sides.data() + f.first_side;
-    bool outside = false;
+    // Outside a side by more than the margin: the face misses the block; inside every side: it
+    // covers the block whole.
+    bool outside = false, interior = true;
     for (std::uint32_t k = 0; k < f.side_count && !outside; ++k) {
       const float s = side[k].nx * ccx + side[k].ny * ccy + side[k].c;
-      outside = s + std::abs(side[k].nx) * hw + std::abs(side[k].ny) * hh < -0.5f - kMargin;
+      const float extent = std::abs(side[k].nx) * hw + std::abs(side[k].ny) * hh;
+      outside = s + extent < -0.5f - kMargin;
+      interior = interior && s - extent > 0.5f + kMargin;
     }
     if (outside) continue;
     // Insertion by the depth at the block's centre into a list nearly in that order already.
     Candidate d = c;
     d.key = f.d0 + f.ddx * ccx + f.ddy * ccy;
+    if (interior) d.flags |= kFaceBlockInterior;
     std::size_t k = block_.size();
     block_.push_back(d);
     for (; k > 0 && farther(d.key, d.order, block_[k - 1].key, block_[k - 1].order); --k)
@@ -174,22 +179,10 @@ void FaceKBuffer::block_entries(const DrawList& list, int b, int bx, int by, int
   // The least key any fragment before the next entry can have in the block: the strokes' first.
   double least = strokes_least_key(bx, by, bw, bh);
   for (const Candidate& c : block_) {
-    const PreparedFace& f = list.faces[c.face];
-    const FaceSide* side = list.face_sides.data() + f.first_side;
-    const KeyRange keys = key_range(f, ccx, ccy, hw, hh);
+    const KeyRange keys = key_range(list.faces[c.face], ccx, ccy, hw, hh);
     const bool nearest = keys.hi < least;
     least = std::min(least, keys.lo);
-    bool interior = true;
-    for (std::uint32_t k = 0; k < f.side_count && interior; ++k) {
-      const float s = side[k].nx * ccx + side[k].ny * ccy + side[k].c;
-      interior = s - std::abs(side[k].nx) * hw - std::abs(side[k].ny) * hh > 0.5f + kMargin;
-    }
-    const Rgba& cn = f.near_color;
-    const Rgba& cf = f.far_color;
-    const bool constant = cn.r == cf.r && cn.g == cf.g && cn.b == cf.b && cn.a == cf.a &&
-                          f.sdx == 0.0f && f.sdy == 0.0f;
-    entries_.push_back(c.face | (interior ? kFaceBlockInterior : 0u) |
-                       (constant ? kFaceBlockConstant : 0u) | (nearest ? kFaceBlockNearest : 0u));
+    entries_.push_back(c.face | c.flags | (nearest ? kFaceBlockNearest : 0u));
   }
 }
 
@@ -223,8 +216,13 @@ bool FaceKBuffer::draw(const DrawList& list, std::span<const std::uint32_t> tile
       const int last = static_cast<int>(std::floor(face.x1 + 0.5f)) - band_.x0;
       if (last < 0 || first >= band_width_) continue;
       NDR_DCHECK(f <= kFaceBlockIndex);  // an entry keeps the index in 29 bits
+      const Rgba& cn = face.near_color;
+      const Rgba& cf = face.far_color;
+      const bool constant = cn.r == cf.r && cn.g == cf.g && cn.b == cf.b && cn.a == cf.a &&
+                            face.sdx == 0.0f && face.sdy == 0.0f;
       strip_.push_back({face.d0 + face.ddx * ccx + face.ddy * ccy, f, list.face_order[f],
-                        std::max(first, 0) / kBlock, std::min(last, band_width_ - 1) / kBlock});
+                        std::max(first, 0) / kBlock, std::min(last, band_width_ - 1) / kBlock,
+                        constant ? kFaceBlockConstant : 0u});
     }
     if (strip_.empty()) {
       if (!strokes_.empty()) mark_strokes_in(band_.x0, by, band_width_, bh);  // the A-buffer's

@@ -63,6 +63,7 @@ class FaceKBuffer {
     float key;  // the face's depth at the centre of the strip, then of the block
     std::uint32_t face, order;
     int first_block, last_block;  // the strip's blocks the face's columns meet
+    std::uint32_t flags;          // kFaceBlockConstant, then kFaceBlockInterior in a block
   };
   std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y - band_.y0) * band_width_ + (x - band_.x0);
