@@ -213,19 +213,26 @@ int main(int argc, char** argv) {
   }
   ndr::RecordingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::printf("\nper CPU second of one core, 1920x1080, faces only:\n%-18s %-14s %12s %12s %10s\n",
+  std::printf("\nper CPU second of one core, 1920x1080, faces only:\n%-23s %-14s %12s %12s %10s\n",
               "scene", "ndrender path", "ndrender fps", "cairo fps", "speed-up");
   for (const auto& c : ndr::cases()) {
     const auto ours = reporter.seconds.find("Ndrender/" + c.name);
     const auto theirs = reporter.seconds.find("Cairo/" + c.name);
     if (ours == reporter.seconds.end() || theirs == reporter.seconds.end()) continue;
     const double ratio = theirs->second / ours->second;
+    std::printf("%-23s %-14s %12.1f %12.1f %9.2fx", c.name.c_str(), ndr::path_name(c.scene),
+                1 / ours->second, 1 / theirs->second, ratio);
+    // Lit faces have their target against the same faces unlit (below), not against cairo.
+    const bool lit =
+        c.name.find("/flat") != std::string::npos || c.name.find("/smooth") != std::string::npos;
+    if (lit) {
+      std::printf("  (lit: target below)\n");
+      continue;
+    }
     const double target = c.name.find("/2colours") == std::string::npos ? 2.0
                           : c.name.rfind("Cell120", 0) == 0             ? 1.5
                                                                         : 1.0;
-    std::printf("%-22s %-14s %12.1f %12.1f %9.2fx  target >= %.1fx: %s\n", c.name.c_str(),
-                ndr::path_name(c.scene), 1 / ours->second, 1 / theirs->second, ratio, target,
-                ratio >= target ? "PASS" : "FAIL");
+    std::printf("  target >= %.1fx: %s\n", target, ratio >= target ? "PASS" : "FAIL");
   }
   // Lit faces against the same faces unlit (the name without its shading), both ndrender.
   std::printf("\nlit faces against the same faces unlit, CPU time of one core, 1920x1080:\n");
