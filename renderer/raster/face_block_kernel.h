@@ -70,9 +70,13 @@ struct FaceBlock {
 
 // The slots of each pixel's k-buffer: more where strokes take some of them (an edge lies where
 // the faces beside it meet, at nearly one depth, and they arrive in either order there) or where
-// the faces are many.
+// the faces are many (deep crossing faces, as the 8-cube's, are displaced from the block's order
+// by more places the more they are; every slot costs in every lane, but less than the A-buffer
+// for the pixels it keeps).
 inline constexpr int kFaceBlockSlots = 2, kFaceBlockDeepSlots = 4;
-inline constexpr std::size_t kFaceBlockDeep = 24;  // faces in a block
+inline constexpr int kFaceBlockDeeperSlots = 8, kFaceBlockDeepestSlots = 16;
+// Faces in a block beyond which it takes 4, 8, 16 slots.
+inline constexpr std::size_t kFaceBlockDeep = 24, kFaceBlockDeeper = 48, kFaceBlockDeepest = 96;
 
 // An entry is a face's index and three flags: its face covers every pixel of the block by more
 // than ½ px on every side (coverage 1); its colour and shade are constant (no fading or hue depth
@@ -350,6 +354,8 @@ template <class Isa, int kSlots>
 // The whole block; returns how many pixels it marked (besides those marked before).
 template <class Isa>
 [[gnu::always_inline]] inline std::size_t composite_block(const FaceBlock& b) {
+  if (b.count > kFaceBlockDeepest) return composite_rows<Isa, kFaceBlockDeepestSlots>(b);
+  if (b.count > kFaceBlockDeeper) return composite_rows<Isa, kFaceBlockDeeperSlots>(b);
   if (b.strokes || b.count > kFaceBlockDeep) return composite_rows<Isa, kFaceBlockDeepSlots>(b);
   return composite_rows<Isa, kFaceBlockSlots>(b);
 }

@@ -284,6 +284,30 @@ TEST(FaceKBuffer, KernelTakesFacesNearerThanAllBeforeThemWithoutComparing) {
   }
 }
 
+TEST(FaceKBuffer, DeepBlocksKeepMoreSlots) {
+  // Faces far to near but one, which arrives `late` places after its turn. A block of more than
+  // kFaceBlockDeep faces keeps 4 slots, of more than kFaceBlockDeeper 8, of more than
+  // kFaceBlockDeepest 16: a fragment that late by the slots or fewer marks nothing; one place
+  // later, with fragments on both sides of it folded, every pixel is marked.
+  std::vector<const RasterKernels*> tables{&portable_raster_kernels()};
+  for (const RasterKernels* simd : simd_tables()) tables.push_back(simd);
+  const auto delayed = [](int faces, int late) {
+    std::vector<float> depths;
+    for (int i = 0; i < faces; ++i) depths.push_back(200.0f - static_cast<float>(i));
+    std::rotate(depths.begin() + 10, depths.begin() + 11, depths.begin() + 11 + late);
+    return depths;
+  };
+  for (const RasterKernels* kernels : tables) {
+    float pixel[4];
+    for (const auto& [faces, slots] : {std::pair{30, 4}, {64, 8}, {112, 16}}) {
+      EXPECT_EQ(composite(*kernels, delayed(faces, slots), pixel), 0u)
+          << kernels->name << " " << faces;
+      EXPECT_EQ(composite(*kernels, delayed(faces, slots + 1), pixel), 64u)
+          << kernels->name << " " << faces;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace face_k_buffer_test
 }  // namespace ndr
