@@ -4,6 +4,8 @@
 #include <ndrender/projection/mesh_projection.h>
 
 #include <algorithm>
+#include <optional>
+#include <span>
 
 namespace ndr {
 
@@ -12,11 +14,46 @@ PixelPoint to_pixels(const Framing& framing, const ProjectedPoint& p) {
   const Eigen::Vector2d px = framing.pixel_from_image(p.image);
   return {px.x(), px.y(), p.depth};
 }
+
+// The orthographic chain's map composed with the view map and the framing: pixel x, y, depth.
+ImageDepthMap pixel_depth_map(const ImageDepthMap& image, const AffineMap& view,
+                              const Framing& framing) {
+  ImageDepthMap m{image.linear * view.linear, image.linear * view.offset + image.offset};
+  m.linear.row(0) *= framing.scale;
+  m.linear.row(1) *= -framing.scale;
+  m.offset.x() = 0.5 * framing.width + framing.scale * (m.offset.x() - framing.centre.x());
+  m.offset.y() = 0.5 * framing.height - framing.scale * (m.offset.y() - framing.centre.y());
+  return m;
+}
+
+// Every vertex through `map`, in blocks of kProjectionBlock on up to `threads` threads.
+void project_points(const ImageDepthMap& map, const Eigen::MatrixXd& vertices,
+                    std::span<const float> fade, int threads, std::vector<PixelVertex>& out) {
+  const Eigen::Index count = vertices.cols();
+  const std::size_t blocks = projection_blocks(count);
+  const int workers = blocks < static_cast<std::size_t>(kParallelProjectionBlocks)
+                          ? 1
+                          : parallel_workers(blocks, threads);
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> scratch(static_cast<std::size_t>(workers));
+  parallel_for(blocks, workers, nullptr, [&](std::size_t b, int worker) {
+    const Eigen::Index begin = static_cast<Eigen::Index>(b) * kProjectionBlock;
+    const Eigen::Index size = std::min(kProjectionBlock, count - begin);
+    Eigen::Matrix<double, 3, Eigen::Dynamic>& p = scratch[static_cast<std::size_t>(worker)];
+    p.noalias() = map.linear * vertices.middleCols(begin, size);
+    for (Eigen::Index j = 0; j < size; ++j) {
+      PixelVertex& v = out[static_cast<std::size_t>(begin + j)];
+      v.point = {p(0, j) + map.offset.x(), p(1, j) + map.offset.y(), p(2, j) + map.offset.z()};
+      v.visible = fade.empty() || fade[static_cast<std::size_t>(begin + j)] > 0;
+    }
+  });
+}
 }  // namespace
 
 void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain,
-                            const Framing& framing, double t, int threads) {
+                            const Framing& framing, double t, int threads, bool affine_points) {
   objects_.resize(scene.objects.size());
+  const std::optional<ImageDepthMap> orthographic =
+      affine_points ? chain.orthographic_map() : std::nullopt;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
     ObjectGeometry& out = objects_[i];
@@ -32,6 +69,11 @@ void FrameGeometry::compute(const Scene& scene, const ProjectionChain& chain,
     out.vertices.resize(count);
     // Each vertex is written by the thread projecting its block.
     const std::vector<float>& fade = out.drawn.fade;
+    if (orthographic && mesh.edges.empty() && mesh.faces.empty()) {
+      project_points(pixel_depth_map(*orthographic, out.drawn.view_from_mesh, framing),
+                     mesh.vertices, fade, threads, out.vertices);
+      continue;
+    }
     project_vertex_blocks(chain, out.drawn.view_from_mesh, mesh.vertices, threads,
                           [&](std::size_t, Eigen::Index j, const std::optional<ProjectedPoint>& p) {
                             PixelVertex& v = out.vertices[static_cast<std::size_t>(j)];

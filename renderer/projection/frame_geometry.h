@@ -48,8 +48,11 @@ class FrameGeometry {
  public:
   // Projects every object's vertices at time t, on up to `threads` threads (≤ 0: every core;
   // the same points for any count, mesh_projection.h). Reuses the buffers of the previous call.
+  // With `affine_points` and an orthographic chain, the vertices of a mesh of points only (no
+  // edge, no face) go through one 3 × n affine map instead (pixel x, y and depth: the chain's
+  // orthographic_map composed with view_from_object and the framing), equal up to rounding.
   void compute(const Scene& scene, const ProjectionChain& chain, const Framing& framing, double t,
-               int threads = 1);
+               int threads = 1, bool affine_points = false);
 
   std::span<const PixelVertex> vertices(int object) const { return objects_[object].vertices; }
   const AffineMap& view_from_object(int object) const {

@@ -48,6 +48,21 @@ bool ProjectionChain::onto_sphere(double* y) const {
   return true;
 }
 
+std::optional<ImageDepthMap> ProjectionChain::orthographic_map() const {
+  if (perspective_) return std::nullopt;
+  ImageDepthMap map{Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, dim_),
+                    Eigen::Vector3d::Zero()};
+  double f = 1;  // the product of the focal lengths of the steps so far
+  for (std::size_t s = 0; s < steps_.size(); ++s) {
+    map.linear(2, removed_axis(s)) = f;
+    map.offset.z() += steps_[s].eye_distance;
+    f *= steps_[s].focal_length;
+  }
+  map.linear(0, 0) = f;
+  map.linear(1, 1) = f;
+  return map;
+}
+
 std::optional<ProjectedPoint> ProjectionChain::project(
     const Eigen::Ref<const Eigen::VectorXd>& view) const {
   NDR_DCHECK(view.size() == dim_);

@@ -50,6 +50,12 @@ struct ProjectedSegment {
   bool clipped = false;  // an end was moved to a near plane
 };
 
+// An affine map onto (image x, image y, depth): out = linear·y + offset (linear: 3 × n).
+struct ImageDepthMap {
+  Eigen::Matrix<double, 3, Eigen::Dynamic> linear;
+  Eigen::Vector3d offset;
+};
+
 class ProjectionChain {
  public:
   // camera.steps holds n−2 steps (one per removed axis), or a single step that serves them all.
@@ -84,6 +90,12 @@ class ProjectionChain {
   // along contiguous values, with no chain of divisions from one step to the next of a point.
   void project_columns(const Eigen::Ref<const Eigen::MatrixXd>& block, Eigen::MatrixXd& rows,
                        std::span<std::optional<ProjectedPoint>> out) const;
+
+  // An orthographic chain is affine in view space (eq. 15 without the division): image x and y
+  // are f·y_1 and f·y_2, f the product of every step's focal length, and the depth is
+  // Σ_s (f_<s·y_i(s) + d_s), f_<s the product of the focal lengths of the steps before s.
+  // nullopt for a perspective or stereographic chain. Equal to project() up to rounding.
+  std::optional<ImageDepthMap> orthographic_map() const;
 
   // The visible part of the view-space segment a–b: clipped at each step's near plane;
   // nullopt when nothing of it is in front of every eye. `scratch` holds 2·dim() values.

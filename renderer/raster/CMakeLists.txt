@@ -5,6 +5,7 @@ ndrender_add_layer(raster
     coverage_profile.cpp
     depth_cue.cpp
     dot_splats.cpp
+    splat_layer.cpp
     draw_list.cpp
     edge_pieces.cpp
     face_k_buffer.cpp

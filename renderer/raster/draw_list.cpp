@@ -27,6 +27,9 @@ DrawItems::DrawItems(const Scene& scene, const FramingOptions& framing_options, 
       trails_(scene, chain_, framing_),
       order_free_(order_free),
       dots_in_tiles_(dots_in_tiles) {
+  points_only_ = std::all_of(scene.objects.begin(), scene.objects.end(), [](const SceneObject& o) {
+    return o.mesh.edges.empty() && o.mesh.faces.empty();
+  });
   const int quality = scene.image.antialias;
   std::uint64_t items = 0;
   for (const SceneObject& object : scene.objects) {
@@ -103,7 +106,9 @@ Rgba DrawItems::background() const {
 void DrawItems::build(int frame, DrawList& list, DrawOrder order, int threads,
                       Dashes dashes) const {
   list.items = this;
-  list.geometry.compute(scene_, chain_, framing_, frame, threads);  // times are in frames
+  // Times are in frames.
+  list.geometry.compute(scene_, chain_, framing_, frame, threads,
+                        order == DrawOrder::kAny && dots_in_tiles_ && points_only_);
   list.dash_patterns = dashes == Dashes::kPatterns;
   if (list.culling_from != this) list.culling = culling_, list.culling_from = this;
   list.shades.resize(scene_.objects.size());

@@ -264,6 +264,9 @@ class DrawItems {
   TrailPaths trails_;
   bool order_free_ = false;
   bool dots_in_tiles_ = false;
+  // Every object is points only (no edge, no face): with dots_in_tiles, an orthographic frame's
+  // vertices take FrameGeometry's affine map.
+  bool points_only_ = false;
   // Some object has pieces or culled facets: the list is always sorted.
   bool always_sorted_ = false;
   std::vector<ObjectProfiles> profiles_;

@@ -10,16 +10,20 @@
 //   DrawList/N/…        the draw list alone (projection; the reference's also sorts);
 // each frame from the pose to the finished float framebuffer (no PNG), after one frame untimed
 // (the buffers' growth, once per process). The frame advances every iteration (five frames of
-// the turn). At the end: the speed-up of the dot path, and whether its
-// pictures equal the reference's (compared bit for bit on every frame of the turn).
+// the turn). At the end: the speed-up of the dot path, and how far its pictures are from the
+// reference's (the largest difference of a channel over every frame of the turn, against the
+// bound of raster/splat_layer.h: ε = kSkipTransmittance plus rounding, 2⁻¹⁴).
 //
 //   build/tests/bench/bench_points
 //   build/tests/bench/bench_points --benchmark_filter=1000000
 #include <benchmark/benchmark.h>
+#include <ndrender/raster/splat_layer.h>
 #include <ndrender/render/frame_renderer.h>
 #include <ndrender/scene/scene_loader.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -111,20 +115,23 @@ void BM_DrawList(benchmark::State& state, FrameRenderer::FastPaths paths, int co
   }
 }
 
-// Whether the dot path's frames are the reference's, bit for bit.
-bool same_pictures(int count) {
+// The largest difference of a channel between the dot path's frames and the reference's (−1 if
+// the frame did not take the dot path).
+float picture_difference(int count) {
   const FrameRenderer fast(scene_of(count)),
       reference(scene_of(count), {}, FrameRenderer::FastPaths::kNone);
   FrameWorkspace wf, wr;
   Framebuffer ff, fr;
+  float worst = 0;
   for (int f = 0; f < kFrames; ++f) {
     fast.render(f, wf, ff, false, 2);
     reference.render(f, wr, fr, false, 1);
-    if (!wf.list.dots_unsorted) return false;  // not the dot path at all
-    if (std::memcmp(ff.data(), fr.data(), sizeof(float) * 4 * ff.width() * ff.height()) != 0)
-      return false;
+    if (!wf.list.dots_unsorted) return -1;  // not the dot path at all
+    const std::size_t n = std::size_t{4} * ff.width() * ff.height();
+    for (std::size_t i = 0; i < n; ++i)
+      worst = std::max(worst, std::abs(ff.data()[i] - fr.data()[i]));
   }
-  return true;
+  return worst;
 }
 
 void register_all() {
@@ -181,15 +188,18 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&summary);
   std::printf(
       "\n| points | reference, CPU ms a frame | dots, CPU ms | speed-up | dots on 2 threads, "
-      "wall ms | pictures |\n|---|---|---|---|---|---|\n");
+      "wall ms | pictures: largest difference of a channel |\n|---|---|---|---|---|---|\n");
   for (const int n : ndr::kCounts) {
     const std::string p = "Frame/" + std::to_string(n) + "/";
     const auto ref = summary.times.find(p + "reference"), dots = summary.times.find(p + "dots"),
                two = summary.times.find(p + "dots_2threads");
     if (ref == summary.times.end() || dots == summary.times.end()) continue;
-    std::printf("| %d | %.1f | %.1f | %.2fx | %.1f | %s |\n", n, ref->second, dots->second,
-                ref->second / dots->second, two == summary.times.end() ? 0.0 : two->second,
-                ndr::same_pictures(n) ? "the reference's, bit for bit" : "DIFFERENT");
+    const float worst = ndr::picture_difference(n);
+    const float bound = ndr::kSkipTransmittance + 1.0f / 16384;
+    std::printf("| %d | %.1f | %.1f | %.2fx | %.1f | %s: %.2g (bound %.2g) |\n", n, ref->second,
+                dots->second, ref->second / dots->second,
+                two == summary.times.end() ? 0.0 : two->second,
+                worst >= 0 && worst <= bound ? "within the bound" : "OUT OF BOUND", worst, bound);
   }
   std::printf(
       "(target: a 10^6-point frame <= 60 ms on both cores, PNG included: "
