@@ -56,6 +56,11 @@ bool covers_nothing(const CoverageProfile& profile) {
   return profile.half_width() == 0 && profile.quality() != 0;
 }
 
+// A tile's splats go "under" a layer of their own when they cover more than this many times its
+// pixels on average (the layer's set-up and its compositing cost about one more coat of dots).
+constexpr float kUnderOverdraw = 3.0f;
+constexpr float kPi = 3.14159265f;
+
 // Below this many dots one worker bins them all.
 constexpr std::size_t kParallelDots = std::size_t{1} << 14;
 
@@ -183,15 +188,25 @@ void draw_tile(const DrawList& list, DotBins& bins, std::size_t tile, int worker
   radix_sort_keys(order.data(), scratch.data(), count);
   const Splat* splats = bins.splats.data();
   if (marked && !fb.has_depth()) {
-    static const DrawSplatsUnder kernel = draw_splats_under_kernel();
-    // The splats in order, gathered by one loop of independent loads (the kernel then reads
-    // them in sequence instead of waiting for each).
+    // The splats in order, gathered by one loop of independent loads (the kernels then read
+    // them in sequence instead of waiting for each), and the pixels they cover.
     ScratchArray<Splat>& sorted = bins.sorted[w];
     sorted.resize_uninitialized(count);
-    for (std::size_t i = 0; i < count; ++i)
+    float area = 0;
+    for (std::size_t i = 0; i < count; ++i) {
       sorted[i] = splats[static_cast<std::uint32_t>(order[i])];
-    kernel(bins.layers[w], sorted.data(), count, rect, skip);
-    composite_layer(bins.layers[w], fb, rect);
+      area += sorted[i].profile->reach_squared();
+    }
+    const auto pixels =
+        static_cast<float>(rect.x1 - rect.x0) * static_cast<float>(rect.y1 - rect.y0);
+    if (kPi * area > kUnderOverdraw * pixels) {
+      static const DrawSplatsUnder under = draw_splats_under_kernel();
+      under(bins.layers[w], sorted.data(), count, rect, skip);
+      composite_layer(bins.layers[w], fb, rect);
+    } else {
+      static const DrawSplatsOver over = draw_splats_over_kernel();
+      over(fb, sorted.data(), count, rect);
+    }
     return;
   }
   for (std::size_t i = 0; i < count; ++i) {

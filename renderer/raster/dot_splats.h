@@ -11,12 +11,14 @@
 // Each pixel sees the dots that touch it in the same order as the whole frame's sort would give
 // them (a tile's dots, sorted, are the frame's order restricted to the tile).
 //
-// A tile with many splats and no depth plane draws them nearest first into a layer of their own
-// with the "under" operator, skipping dots under pixels already opaque to within ε, then puts the
-// layer over the tile (splat_layer.h): each channel within ε plus rounding of the reference's
-// picture (OrderedCompositor over the sorted draw list, compositor.h). A tile with few splats, or
-// a framebuffer with a depth plane, draws them far to near through fill_stroke itself: there the
-// picture is the reference's bit for bit.
+// A tile of many splats (more than mark_tile_strokes) without a depth plane gathers them in that
+// order; if they cover it more than three times over, it draws them nearest first into a layer
+// of their own with the "under" operator, skipping dots under pixels already opaque to within ε,
+// then puts the layer over the tile (splat_layer.h): each channel within ε plus rounding of the
+// reference's picture (OrderedCompositor over the sorted draw list, compositor.h). Otherwise it
+// draws them far to near "over" the tile with the reference's own operations, as a tile of few
+// splats or a framebuffer with a depth plane does through fill_stroke itself: there the picture
+// is the reference's bit for bit.
 //
 // Sort key: the depth as a float, +0 for −0, its bits mapped so that the unsigned order of keys
 // is the descending order of depths (far first); sorted by 8-bit digits, least significant first,

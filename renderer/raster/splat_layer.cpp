@@ -36,6 +36,10 @@ struct PortableOps {
       store4(p + 4 * k, dst + (c * coverage[k]) * (1.0f - dst[3]));
     }
   }
+  // "over" of c × coverage[k] onto pixels p … p + 4(n − 1) (scanlines.h's blend).
+  static void over_row(float* p, Float4 c, const float* coverage, int n) {
+    for (int k = 0; k < n; ++k) blend(p + 4 * k, c, coverage[k]);
+  }
   // The smallest α of a block's `rows` × `columns` pixels from p.
   static float min_alpha(const float* p, int rows, int columns) {
     float m = p[3];
@@ -81,6 +85,24 @@ struct Avx2Ops {
       _mm256_storeu_ps(p + 4 * k, _mm256_add_ps(dst, _mm256_mul_ps(src, keep)));
     }
     if (k < n) PortableOps::under_row(p + 4 * k, c, coverage + k, 1);
+  }
+  // Two pixels a register, each lane's operations blend()'s: src = c·coverage, then
+  // src + dst·(1 − src_α).
+  [[gnu::target("avx2")]] static inline void over_row(float* p, Float4 c, const float* coverage,
+                                                      int n) {
+    const __m128 c4 = _mm_loadu_ps(reinterpret_cast<const float*>(&c));
+    const __m256 c8 = _mm256_set_m128(c4, c4);
+    const __m256 one = _mm256_set1_ps(1.0f);
+    int k = 0;
+    for (; k + 2 <= n; k += 2) {
+      const __m256 cov = _mm256_set_m128(_mm_set1_ps(coverage[k + 1]), _mm_set1_ps(coverage[k]));
+      const __m256 src = _mm256_mul_ps(c8, cov);
+      const __m256 alpha = _mm256_shuffle_ps(src, src, 0xff);
+      const __m256 dst = _mm256_loadu_ps(p + 4 * k);
+      _mm256_storeu_ps(p + 4 * k,
+                       _mm256_add_ps(src, _mm256_mul_ps(dst, _mm256_sub_ps(one, alpha))));
+    }
+    if (k < n) blend(p + 4 * k, c, coverage[k]);
   }
   [[gnu::target("avx2")]] static inline float min_alpha(const float* p, int rows, int columns) {
     if (rows != kBlock || columns != kBlock) return PortableOps::min_alpha(p, rows, columns);
@@ -176,15 +198,22 @@ inline void touch(SplatLayer& layer, const BlockRange& r) {
   }
 }
 
-inline float* layer_pixel(SplatLayer& layer, const PixelRect& clip, int x, int y) {
-  return layer.pixels.data() + std::size_t(y - clip.y0) * kStride + std::size_t(x - clip.x0) * 4;
-}
+// Where a kernel writes: pixel (x, y) at base + (y − y0)·stride + (x − x0)·4.
+struct PixelTarget {
+  float* base;
+  int x0, y0;
+  std::size_t stride;
+  float* pixel(int x, int y) const {
+    return base + std::size_t(y - y0) * stride + std::size_t(x - x0) * 4;
+  }
+};
 
-// One splat of reach ≤ kFastReach: every row's chord and coverages, then the pixels.
-template <class Ops>
-[[gnu::always_inline]] inline void under_splat(SplatLayer& layer, const Splat& d,
-                                               const CoverageProfile::Lookup& lut, float reach,
-                                               const PixelRect& clip, const SplatRect& s) {
+// One splat of reach ≤ kFastReach ("under" or "over" its target): every row's chord and
+// coverages, then the pixels.
+template <class Ops, bool kUnder>
+[[gnu::always_inline]] inline void fill_splat(const PixelTarget& target, const Splat& d,
+                                              const CoverageProfile::Lookup& lut, float reach,
+                                              const PixelRect& clip, const SplatRect& s) {
   constexpr int kRows = 2 * 16, kColumns = 2 * 16 + 8;  // a reach ≤ kFastReach, rounded up to 8
   const float reach2 = reach * reach;
   const float x_min = clip.x0 - 1.0f, x_max = clip.x1 + 1.0f;
@@ -199,15 +228,20 @@ template <class Ops>
     if (lo[r] <= hi[r]) Ops::row(coverage[r], lo[r], hi[r] - lo[r] + 1, d.x, oy * oy, lut);
   }
   const Float4 c{d.color.r, d.color.g, d.color.b, d.color.a};
-  for (int r = 0; r < rows; ++r)
-    Ops::under_row(layer_pixel(layer, clip, lo[r], s.row_lo + r), c, coverage[r],
-                   hi[r] - lo[r] + 1);
+  for (int r = 0; r < rows; ++r) {
+    float* p = target.pixel(lo[r], s.row_lo + r);
+    if constexpr (kUnder) {
+      Ops::under_row(p, c, coverage[r], hi[r] - lo[r] + 1);
+    } else {
+      Ops::over_row(p, c, coverage[r], hi[r] - lo[r] + 1);
+    }
+  }
 }
 
 // A wider splat, row by row, 32 columns at a time.
-template <class Ops>
-void under_wide_splat(SplatLayer& layer, const Splat& d, const CoverageProfile::Lookup& lut,
-                      float reach, const PixelRect& clip, const SplatRect& s) {
+template <class Ops, bool kUnder>
+void fill_wide_splat(const PixelTarget& target, const Splat& d, const CoverageProfile::Lookup& lut,
+                     float reach, const PixelRect& clip, const SplatRect& s) {
   constexpr int kChunk = 32;
   const float reach2 = reach * reach;
   const float x_min = clip.x0 - 1.0f, x_max = clip.x1 + 1.0f;
@@ -221,8 +255,45 @@ void under_wide_splat(SplatLayer& layer, const Splat& d, const CoverageProfile::
     for (int i = lo; i <= hi; i += kChunk) {
       const int n = std::min(kChunk, hi - i + 1);
       Ops::row(coverage, i, n, d.x, oy * oy, lut);
-      Ops::under_row(layer_pixel(layer, clip, i, j), c, coverage, n);
+      if constexpr (kUnder) {
+        Ops::under_row(target.pixel(i, j), c, coverage, n);
+      } else {
+        Ops::over_row(target.pixel(i, j), c, coverage, n);
+      }
     }
+  }
+}
+
+template <class Ops, bool kUnder>
+[[gnu::always_inline]] inline void fill(const PixelTarget& target, const Splat& d,
+                                        const CoverageProfile::Lookup& lut, float reach,
+                                        const PixelRect& clip, const SplatRect& s) {
+  if (reach <= kFastReach) {
+    fill_splat<Ops, kUnder>(target, d, lut, reach, clip, s);
+  } else {
+    fill_wide_splat<Ops, kUnder>(target, d, lut, reach, clip, s);
+  }
+}
+
+// Far to near, "over" the framebuffer: the reference's fill_dot (scanlines.h), the same float
+// operations in the same order.
+template <class Ops>
+[[gnu::always_inline]] inline void draw_over(Framebuffer& fb, const Splat* splats,
+                                             std::size_t count, const PixelRect& clip) {
+  const PixelTarget target{fb.data(), 0, 0, std::size_t(fb.width()) * 4};
+  const CoverageProfile* profile = nullptr;
+  CoverageProfile::Lookup lut{nullptr, 0.0f};
+  float reach = 0.0f;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Splat& d = splats[k];
+    if (d.profile != profile) {
+      profile = d.profile;
+      lut = profile->lookup();
+      reach = profile->reach();
+    }
+    const SplatRect s = splat_rect(d, reach, clip);
+    if (s.row_lo <= s.row_hi && s.col_lo <= s.col_hi)
+      fill<Ops, false>(target, d, lut, reach, clip, s);
   }
 }
 
@@ -236,6 +307,7 @@ template <class Ops>
   layer.stale.fill(false);
   const float opaque = 1.0f - skip;
   const BlockRange tile{0, 0, (clip.x1 - clip.x0 - 1) / kBlock, (clip.y1 - clip.y0 - 1) / kBlock};
+  const PixelTarget target{layer.pixels.data(), clip.x0, clip.y0, kStride};
   // The profile's values, taken again only when the profile changes (one a cloud, mostly).
   const CoverageProfile* profile = nullptr;
   CoverageProfile::Lookup lut{nullptr, 0.0f};
@@ -253,11 +325,7 @@ template <class Ops>
     if (s.row_lo > s.row_hi || s.col_lo > s.col_hi) continue;
     touch(layer, s.blocks);
     ++drawn;
-    if (reach <= kFastReach) {
-      under_splat<Ops>(layer, d, lut, reach, clip, s);
-    } else {
-      under_wide_splat<Ops>(layer, d, lut, reach, clip, s);
-    }
+    fill<Ops, true>(target, d, lut, reach, clip, s);
   }
   return drawn;
 }
@@ -267,7 +335,18 @@ std::size_t draw_under_portable(SplatLayer& layer, const Splat* splats, std::siz
   return draw_under<PortableOps>(layer, splats, count, clip, skip);
 }
 
+void draw_over_portable(Framebuffer& fb, const Splat* splats, std::size_t count,
+                        const PixelRect& clip) {
+  draw_over<PortableOps>(fb, splats, count, clip);
+}
+
 #if NDRENDER_X86_SIMD
+[[gnu::target("avx2"), gnu::flatten]] void draw_over_avx2(Framebuffer& fb, const Splat* splats,
+                                                          std::size_t count,
+                                                          const PixelRect& clip) {
+  draw_over<Avx2Ops>(fb, splats, count, clip);
+}
+
 [[gnu::target("avx2"), gnu::flatten]] std::size_t draw_under_avx2(
     SplatLayer& layer, const Splat* splats, std::size_t count, const PixelRect& clip, float skip) {
   return draw_under<Avx2Ops>(layer, splats, count, clip, skip);
@@ -284,6 +363,13 @@ DrawSplatsUnder draw_splats_under_kernel() {
 }
 
 DrawSplatsUnder draw_splats_under_portable() { return draw_under_portable; }
+
+DrawSplatsOver draw_splats_over_kernel() {
+#if NDRENDER_X86_SIMD
+  if (simd_level() >= SimdLevel::kAvx2) return draw_over_avx2;
+#endif
+  return draw_over_portable;
+}
 
 void composite_layer(const SplatLayer& layer, Framebuffer& fb, const PixelRect& rect) {
   const auto width = static_cast<std::size_t>(fb.width());

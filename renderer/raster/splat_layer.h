@@ -23,6 +23,9 @@
 // by less than ε (plus float rounding) against drawing every splat. ε = 0 skips only splats under
 // pixels of α exactly 1, which changes nothing: T·src = 0 there.
 //
+// A tile of few coats of dots (dot_splats.h chooses) is drawn far to near "over" the framebuffer
+// instead, with the reference's own operations: its picture bit for bit.
+//
 // The kernels (portable, AVX2: the same operations in the same order, no FMA, so both levels
 // give the same bits) compute each row's coverages as the reference does (the disc's chord a
 // row, CoverageProfile::at_squared of each pixel centre's squared distance), all rows of a dot
@@ -80,6 +83,12 @@ using DrawSplatsUnder = std::size_t (*)(SplatLayer& layer, const Splat* splats, 
 DrawSplatsUnder draw_splats_under_kernel();
 // The portable kernel, whatever the level.
 DrawSplatsUnder draw_splats_under_portable();
+
+// Draws splats[0], …, splats[count − 1] (far to near) of the tile `rect` "over" the framebuffer
+// (marked dirty), with the reference's float operations: its picture bit for bit.
+using DrawSplatsOver = void (*)(Framebuffer& framebuffer, const Splat* splats, std::size_t count,
+                                const PixelRect& rect);
+DrawSplatsOver draw_splats_over_kernel();
 
 // The layer "over" the framebuffer's pixels of `rect` (only the blocks a splat touched).
 void composite_layer(const SplatLayer& layer, Framebuffer& framebuffer, const PixelRect& rect);

@@ -4,13 +4,14 @@
 // each channel may differ by less than ε, plus the rounding of "under" against "over": float
 // operations in another order, a few ulps of 1 per layer, a few hundred layers at most here,
 // bounded by kRounding = 2⁻¹⁴ (the largest seen is about 10⁻⁵). With ε = 0 (skip only what is
-// exactly hidden) only the rounding remains. With a depth plane every tile draws "over" far to
-// near through the reference's own operations: bit for bit. Random clouds (seed printed): several
-// objects, per-vertex colours and radii (some past the batched kernel's reach), opaque and
-// translucent dots, depth cues, equal depths (ties keep scene order: a wrong order would move a
-// pixel by up to a whole colour), dots across tile borders and off the picture, sparse and dense
-// tiles, one and two threads. Both kernel levels: the ctest DotSplatsPortableKernels runs these
-// with NDRENDER_SIMD=portable, and PortableKernelGivesTheSameBits compares the two directly.
+// exactly hidden) only the rounding remains. Tiles of few coats, and every tile with a depth
+// plane, draw "over" far to near through the reference's own operations: bit for bit. Random clouds
+// (seed printed): several objects, per-vertex colours and radii (some past the batched kernel's
+// reach), opaque and translucent dots, depth cues, equal depths (ties keep scene order: a wrong
+// order would move a pixel by up to a whole colour), dots across tile borders and off the picture,
+// sparse and dense tiles, one and two threads. Both kernel levels: the ctest
+// DotSplatsPortableKernels runs these with NDRENDER_SIMD=portable, and
+// PortableKernelGivesTheSameBits compares the two directly.
 #include <gtest/gtest.h>
 #include <ndrender/raster/dot_splats.h>
 #include <ndrender/render/frame_renderer.h>
@@ -229,6 +230,39 @@ TEST(DotSplats, PortableKernelGivesTheSameBits) {
                                          kSkipTransmittance),
             drawn);
   EXPECT_TRUE(same_layers(fast, portable));
+}
+
+// The "over" kernel (tiles of few coats) against fill_stroke, the reference's rasteriser, splat by
+// splat: bit for bit, wide splats included.
+TEST(DotSplats, OverKernelIsTheReferenceBitForBit) {
+  const unsigned seed = std::random_device{}();
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> pos(-20.0f, 276.0f), unit(0.0f, 1.0f);
+  std::vector<CoverageProfile> profiles;
+  for (const float r : {0.5f, 1.25f, 2.5f, 6.0f, 17.0f}) profiles.emplace_back(r, 2);
+  std::vector<Splat> splats;
+  for (int i = 0; i < 3000; ++i) {
+    const float a = i % 3 == 0 ? 1.0f : unit(rng);
+    splats.push_back({pos(rng),
+                      pos(rng),
+                      {a * unit(rng), a * unit(rng), a * unit(rng), a},
+                      &profiles[rng() % profiles.size()]});
+  }
+  const PixelRect rect{0, 0, kDotTile, kDotTile};
+  Framebuffer fast(300, 280), reference(300, 280);
+  fast.mark_dirty(0, 0, 300, 280);
+  draw_splats_over_kernel()(fast, splats.data(), splats.size(), rect);
+  for (const Splat& d : splats) {
+    PreparedStroke s;
+    s.ax = d.x;
+    s.ay = d.y;
+    s.c0 = d.color;
+    s.reach = d.profile->reach();
+    fill_stroke(reference, *d.profile, s, rect, true);
+  }
+  EXPECT_EQ(std::memcmp(fast.data(), reference.data(), sizeof(float) * 4 * 300 * 280), 0)
+      << "largest difference " << max_difference(fast, reference);
 }
 
 // A frame with an edge, or with faces, is not dots only: it keeps the sorted list.
