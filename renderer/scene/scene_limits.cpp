@@ -48,9 +48,10 @@ double trail_path_points(const Trail& t, int frame_count) {
 
 RenderMemory render_memory(const Scene& scene, bool depth_plane) {
   RenderMemory m;
-  const bool draws_faces = std::any_of(scene.objects.begin(), scene.objects.end(),
-                                       [](const auto& o) { return o.draws_faces(); });
-  if (draws_faces) m.geometry += kFaceBufferBytes;
+  double drawn_faces = 0;
+  for (const SceneObject& o : scene.objects)
+    if (o.draws_faces()) drawn_faces += drawn_polygons(o.mesh).polygons;
+  if (drawn_faces > 0) m.geometry += std::min(kFaceBufferBytes, drawn_faces * kFaceBufferFaceBytes);
   m.reading = scene.read_bytes;
   m.motion = scene.camera.motion.memory_bytes();
   for (const SceneObject& o : scene.objects) {

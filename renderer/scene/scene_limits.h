@@ -14,8 +14,9 @@
 // kFaceBufferBytes each: the pages a frame touches are those its fullest band needs. One-colour
 // faces send only the pixels where strokes cross them there (4–9 MiB measured: slices, lit and
 // hidden-line scenes); cells and faces of many colours fill the buffers (16–21 MiB measured); the
-// model takes 12 MiB. A band row where thousands of faces overlap holds more than the band's
-// bound (its fragments are kept whole): the model does not see that depth.
+// model takes 12 MiB, or 64 KiB a drawn face when that is less (a scene of a few faces, such as a
+// 5-simplex's 20, fills little: 2 MiB measured). A band row where thousands of faces overlap holds
+// more than the band's bound (its fragments are kept whole): the model does not see that depth.
 //
 // Memory model of a render (RenderMemory, bytes), everything a frame costs:
 //   once:                 the meshes, V·8n + E·8, the trail paths, 32 per trail vertex and
@@ -78,6 +79,7 @@ inline constexpr double kDepthPixelBytes = 4;  // the EXR Z channel's plane
 inline constexpr double kFaceListBytes = 4, kFaceCornerListBytes = 4;      // once
 inline constexpr double kFaceFrameBytes = 44, kFaceCornerFrameBytes = 24;  // per frame
 inline constexpr double kFaceBufferBytes = 12.0 * (1 << 20);               // per frame
+inline constexpr double kFaceBufferFaceBytes = 64.0 * (1 << 10);  // … at most, a drawn face
 inline constexpr double kEdgeSeconds = 1e-6, kDotSeconds = 2e-6;
 inline constexpr double kFacePixelSeconds = 7e-10, kPixelSeconds = 2e-8;
 inline constexpr double kSlowFrameSeconds = 30;            // slow_frame_warning's threshold
