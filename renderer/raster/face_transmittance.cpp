@@ -64,25 +64,20 @@ void FaceTransmittance::mark_strokes(const FragmentBuffer& strokes) {
 namespace {
 
 // An interior run of a face whose α changes with depth (a fading cue) or that keeps a depth plane:
-// pixels lo … lo + n − 1 of row j, coverage 1. face_sample's α and depth, expression for
-// expression (so bit for bit the A-buffer's), without its colour or a branch, so that the compiler
-// vectorises the loops. α ≥ 0 here (near and far α ≥ 0, t ∈ [0, 1]), and α = 0 leaves T and the
-// depth as face_sample's caller does, which skips it. Marked pixels get T too, never read.
+// pixels lo … lo + n − 1 of row j, coverage 1, through face_sample itself (so bit for bit the
+// A-buffer's α and depth; the colour it also works out is unused and compiled away), without a
+// branch, so that the compiler vectorises the loops. α ≥ 0 here (near and far α ≥ 0, t ∈ [0, 1]),
+// and α = 0 leaves T and the depth as fill_face's pixel does, which skips it. Marked pixels get T
+// too, never read.
 void interior_run(const PreparedFace& f, int j, int lo, int n, float* t, float* nearest) {
   const float cy = static_cast<float>(j) + 0.5f;
-  const float near_a = f.near_color.a, far_a = f.far_color.a;
   for (int k = 0; k < n; ++k) {
-    const float cx = static_cast<float>(lo + k) + 0.5f;
-    const float fraction = std::min(std::max(f.f0 + f.fdx * cx + f.fdy * cy, 0.0f), 1.0f);
-    t[k] *= 1.0f - (near_a + fraction * (far_a - near_a)) * 1.0f;
+    t[k] *= 1.0f - face_sample(f, static_cast<float>(lo + k) + 0.5f, cy, 1.0f).a;
   }
   if (!nearest) return;
   for (int k = 0; k < n; ++k) {
-    const float cx = static_cast<float>(lo + k) + 0.5f;
-    const float fraction = std::min(std::max(f.f0 + f.fdx * cx + f.fdy * cy, 0.0f), 1.0f);
-    const float a = (near_a + fraction * (far_a - near_a)) * 1.0f;
-    const float depth = f.d0 + f.ddx * cx + f.ddy * cy;
-    nearest[k] = a > 0.0f ? std::min(nearest[k], depth) : nearest[k];
+    const FaceSample s = face_sample(f, static_cast<float>(lo + k) + 0.5f, cy, 1.0f);
+    nearest[k] = s.a > 0.0f ? std::min(nearest[k], s.depth) : nearest[k];
   }
 }
 
